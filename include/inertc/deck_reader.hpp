@@ -1,0 +1,20 @@
+#pragma once
+/// \file deck_reader.hpp
+/// The two-pass deck reader (thesis §4.1): the first pass checks every card and counts records,
+/// stations, legs and parameters; the second builds the Deck. All errors are collected
+/// (up to kMaxDeckDiagnostics) and thrown together as a DeckError.
+
+#include <istream>
+#include <string_view>
+
+#include "inertc/deck.hpp"
+#include "inertc/deck_error.hpp"
+
+namespace inertc {
+
+/// Reads a deck. Throws DeckError listing every violation of the contract.
+[[nodiscard]] Deck read_deck(std::istream& in);
+/// Reads a deck held in a string.
+[[nodiscard]] Deck read_deck(std::string_view text);
+
+}  // namespace inertc

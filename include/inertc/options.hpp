@@ -1,0 +1,52 @@
+#pragma once
+/// \file options.hpp
+/// The `*OP*` options (../shared/deck-format.md) with their defaults.
+
+#include <set>
+#include <string>
+#include <vector>
+
+namespace inertc {
+
+/// Reordering of the unknowns before the Cholesky factorisation (thesis §4.1).
+enum class OrderingMethod { Banker, ReverseCuthillMcKee, Amd, Natural };
+/// Observation model; only eq. 3.2 of the thesis for now.
+enum class ObservationModelKind { Challstrom };
+/// Origin t0 of the time terms of eq. 3.2.
+enum class TimeOrigin { Leg, Run };
+/// Optional listing sections (`PRINT=`).
+enum class PrintSection { Residuals, Correlations, Accuracy, Echo };
+
+/// The options in force for one deck. Defaults are those of the deck contract.
+struct Options {
+  double sd_latitude = 0.1;   ///< SDLAT, metres, one inertial latitude difference
+  double sd_longitude = 0.1;  ///< SDLON, metres
+  double sd_height = 0.1;     ///< SDHGT, metres
+  double variance = 1.0;      ///< VARIANCE, a-priori variance of unit weight sigma0^2
+  int max_iterations = 10;    ///< MAXITER
+  double converge = 0.0001;   ///< CONVERGE, metres
+  double alpha = 0.05;        ///< ALPHA, significance level of chi-square and F tests
+  OrderingMethod ordering = OrderingMethod::Banker;                               ///< ORDER
+  ObservationModelKind model = ObservationModelKind::Challstrom;                  ///< MODEL
+  TimeOrigin t0 = TimeOrigin::Leg;                                                ///< T0
+  std::set<PrintSection> print{PrintSection::Residuals, PrintSection::Accuracy};  ///< PRINT
+
+  /// Keys given explicitly in the deck ("SDLAT", ...); the listing marks the others as defaults.
+  std::set<std::string> explicit_keys;
+
+  [[nodiscard]] bool is_default(const std::string& key) const {
+    return explicit_keys.count(key) == 0;
+  }
+  [[nodiscard]] bool prints(PrintSection s) const { return print.count(s) != 0; }
+};
+
+/// The option keys of the contract, in the order the listing prints them.
+[[nodiscard]] const std::vector<std::string>& option_keys();
+
+/// Card spelling of enum values: "BANKER", "RCM", "AMD", "NATURAL"; "LEG"/"RUN"; ...
+[[nodiscard]] std::string to_string(OrderingMethod m);
+[[nodiscard]] std::string to_string(ObservationModelKind m);
+[[nodiscard]] std::string to_string(TimeOrigin t);
+[[nodiscard]] std::string to_string(PrintSection s);
+
+}  // namespace inertc

@@ -1,0 +1,34 @@
+#include "inertc/deck_error.hpp"
+
+#include <fmt/format.h>
+
+namespace inertc {
+
+std::string DeckDiagnostic::message() const {
+  std::string where = line > 0 ? fmt::format("deck line {}", line) : std::string("deck");
+  if (first_column > 0) {
+    where += first_column == last_column
+                 ? fmt::format(", column {}", first_column)
+                 : fmt::format(", columns {}-{}", first_column, last_column);
+  }
+  std::string what;
+  if (!record.empty() || !field.empty()) {
+    what = " (" + record + (record.empty() || field.empty() ? "" : " ") + field + ")";
+  }
+  return fmt::format("{}{}: expected {}, found \"{}\"", where, what, expected, found);
+}
+
+namespace {
+std::string summary(const std::vector<DeckDiagnostic>& diagnostics) {
+  if (diagnostics.empty()) return "deck error";
+  return diagnostics.size() == 1
+             ? diagnostics.front().message()
+             : fmt::format("{} (and {} more deck errors)", diagnostics.front().message(),
+                           diagnostics.size() - 1);
+}
+}  // namespace
+
+DeckError::DeckError(std::vector<DeckDiagnostic> diagnostics)
+    : std::runtime_error(summary(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+
+}  // namespace inertc

@@ -1,0 +1,52 @@
+#include "inertc/options.hpp"
+
+namespace inertc {
+
+const std::vector<std::string>& option_keys() {
+  static const std::vector<std::string> keys{"SDLAT",   "SDLON",    "SDHGT", "VARIANCE",
+                                             "MAXITER", "CONVERGE", "ALPHA", "ORDER",
+                                             "MODEL",   "T0",       "PRINT"};
+  return keys;
+}
+
+std::string to_string(OrderingMethod m) {
+  switch (m) {
+    case OrderingMethod::Banker:
+      return "BANKER";
+    case OrderingMethod::ReverseCuthillMcKee:
+      return "RCM";
+    case OrderingMethod::Amd:
+      return "AMD";
+    case OrderingMethod::Natural:
+      return "NATURAL";
+  }
+  return "?";
+}
+
+std::string to_string(ObservationModelKind m) {
+  switch (m) {
+    case ObservationModelKind::Challstrom:
+      return "CHALLSTROM";
+  }
+  return "?";
+}
+
+std::string to_string(TimeOrigin t) {
+  return t == TimeOrigin::Leg ? "LEG" : "RUN";
+}
+
+std::string to_string(PrintSection s) {
+  switch (s) {
+    case PrintSection::Residuals:
+      return "RESIDUALS";
+    case PrintSection::Correlations:
+      return "CORRELATIONS";
+    case PrintSection::Accuracy:
+      return "ACCURACY";
+    case PrintSection::Echo:
+      return "ECHO";
+  }
+  return "?";
+}
+
+}  // namespace inertc

@@ -1,0 +1,30 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# Where the tests find the shipped decks and the test data, and the executables they run.
+set(INERTC_TEST_DEFINITIONS
+  INERTC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  INERTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  INERTC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  INERTC_EXE="$<TARGET_FILE:inertc>"
+  INERTC_SIM_EXE="$<TARGET_FILE:inertc-sim>")
+
+add_library(inertc_catch_main STATIC catch_main.cpp)
+target_link_libraries(inertc_catch_main PUBLIC Catch2::Catch2)
+target_include_directories(inertc_catch_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# Unit tests: one concept at a time, fast.
+file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
+add_executable(inertc_unit_tests ${UNIT_TEST_SOURCES})
+target_link_libraries(inertc_unit_tests PRIVATE inertc_core inertc_catch_main inertc_warnings)
+target_compile_definitions(inertc_unit_tests PRIVATE ${INERTC_TEST_DEFINITIONS})
+add_dependencies(inertc_unit_tests inertc inertc-sim)
+catch_discover_tests(inertc_unit_tests PROPERTIES LABELS unit)
+
+# Regression tests: whole decks, the executables, shipped data and golden listings.
+file(GLOB REGRESSION_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cpp")
+add_executable(inertc_regression_tests ${REGRESSION_TEST_SOURCES})
+target_link_libraries(inertc_regression_tests PRIVATE inertc_core inertc_catch_main inertc_warnings)
+target_compile_definitions(inertc_regression_tests PRIVATE ${INERTC_TEST_DEFINITIONS})
+add_dependencies(inertc_regression_tests inertc inertc-sim)
+catch_discover_tests(inertc_regression_tests PROPERTIES LABELS regression)

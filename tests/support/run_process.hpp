@@ -1,0 +1,50 @@
+#pragma once
+// Runs one of the executables as a user would, with a deck on standard input, and captures
+// standard output, standard error and the exit status. Test support only.
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace inertc::test {
+
+struct ProcessResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Runs `command` (a shell command line) with `input` on standard input.
+inline ProcessResult run_process(const std::string& command, const std::string& input = {}) {
+  namespace fs = std::filesystem;
+  static int counter = 0;
+  const fs::path dir = fs::temp_directory_path() / ("inertc-test-" + std::to_string(::getpid()) +
+                                                    "-" + std::to_string(counter++));
+  fs::create_directories(dir);
+  const fs::path in = dir / "stdin", out = dir / "stdout", err = dir / "stderr";
+  { std::ofstream(in, std::ios::binary) << input; }
+  const std::string line =
+      command + " < '" + in.string() + "' > '" + out.string() + "' 2> '" + err.string() + "'";
+  const int status = std::system(line.c_str());
+  ProcessResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.out = read_file(out);
+  result.err = read_file(err);
+  fs::remove_all(dir);
+  return result;
+}
+
+}  // namespace inertc::test

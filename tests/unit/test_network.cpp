@@ -1,0 +1,26 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "inertc/ellipsoid.hpp"
+#include "inertc/network.hpp"
+
+using namespace inertc;
+
+TEST_CASE("CivilDate counts days like the calendar", "[network]") {
+  // Reference values from Python's datetime.date subtraction.
+  CHECK(CivilDate{1970, 1, 1}.days_since_epoch() == 0);
+  CHECK(CivilDate{1981, 3, 19}.days_since_epoch() == 4095);
+  CHECK(CivilDate{2000, 2, 29}.days_since_epoch() == 11016);
+  CHECK(CivilDate{1981, 2, 29}.valid() == false);
+  CHECK(CivilDate{2000, 2, 29}.valid());
+  CHECK(CivilDate{1900, 2, 29}.valid() == false);
+  CHECK(CivilDate{1981, 13, 1}.valid() == false);
+}
+
+TEST_CASE("Radii of curvature on GRS 80 at 45 degrees", "[ellipsoid]") {
+  // M = a(1-e^2)/W^3, N = a/W with W^2 = 1 - e^2 sin^2 phi, evaluated independently.
+  const Ellipsoid grs80 = Ellipsoid::grs80();
+  const double phi = M_PI / 4;
+  CHECK(grs80.meridian_radius(phi) == Approx(6367381.815566519).epsilon(1e-13));
+  CHECK(grs80.prime_vertical_radius(phi) == Approx(6388838.290173647).epsilon(1e-13));
+}
