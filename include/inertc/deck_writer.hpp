@@ -5,12 +5,15 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "inertc/deck.hpp"
 
 namespace inertc {
 
 void write_deck(const Deck& deck, std::ostream& out);
+/// As above, preceded by one `# ` comment line per entry of `comments` (the reader skips them).
+void write_deck(const Deck& deck, std::ostream& out, const std::vector<std::string>& comments);
 [[nodiscard]] std::string deck_text(const Deck& deck);
 
 }  // namespace inertc
