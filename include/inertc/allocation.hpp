@@ -100,4 +100,13 @@ class Allocation {
 [[nodiscard]] Allocation allocate(const std::vector<AllocationControl>& controls,
                                   std::size_t leg_count);
 
+/// True when `coarse` is `fine` with some parameters constrained (thesis §3.3.1), so that the
+/// F-test between the two adjustments is valid: in every category, every parameter set of
+/// `coarse` is a union of parameter sets of `fine`, and a leg without a `fine` parameter has no
+/// `coarse` parameter. A `fine` set whose legs have no `coarse` parameter is allowed (the
+/// parameter is constrained to zero). Equal allocations are constraints of each other; on the
+/// thesis' network (Table 2) this reproduces the twelve arrows of Figure 2 between letters.
+/// Throws std::invalid_argument when the two allocations cover different numbers of legs.
+[[nodiscard]] bool is_constraint_of(const Allocation& coarse, const Allocation& fine);
+
 }  // namespace inertc
