@@ -1,12 +1,12 @@
 #include "inertc/deck_writer.hpp"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace inertc {
 namespace {
@@ -22,8 +22,8 @@ class Card {
   void put(int first, int last, std::string_view text) {
     const auto width = static_cast<std::size_t>(last - first + 1);
     if (text.size() > width)
-      throw std::invalid_argument(fmt::format("deck writer: '{}' does not fit columns {}-{}", text,
-                                              first, last));
+      throw std::invalid_argument(
+          fmt::format("deck writer: '{}' does not fit columns {}-{}", text, first, last));
     if (text_.size() < static_cast<std::size_t>(last)) text_.resize(last, ' ');
     text_.replace(static_cast<std::size_t>(first - 1), text.size(), text);
   }
@@ -58,7 +58,8 @@ std::pair<std::string, char> angle_field(double radians, int degree_digits, char
 /// A number with an explicit decimal point and as few digits as reproduce the double.
 std::string explicit_number(double value) {
   char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed);
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed);
   std::string text(buffer, result.ptr);
   if (text.find('.') == std::string::npos) text += '.';
   return text;
@@ -246,7 +247,9 @@ void write_deck(const Deck& deck, std::ostream& out, const std::vector<std::stri
   if (!legs.empty()) write_controls_before(deck, legs.size(), w);
 }
 
-void write_deck(const Deck& deck, std::ostream& out) { write_deck(deck, out, {}); }
+void write_deck(const Deck& deck, std::ostream& out) {
+  write_deck(deck, out, {});
+}
 
 std::string deck_text(const Deck& deck) {
   std::ostringstream out;

@@ -1,10 +1,9 @@
 #include "inertc/simulator.hpp"
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <stdexcept>
-
-#include <nlohmann/json.hpp>
 
 #include "inertc/model.hpp"
 
@@ -117,7 +116,9 @@ Course arizona_course() {
   return c;
 }
 
-std::vector<std::string> course_names() { return {"arizona"}; }
+std::vector<std::string> course_names() {
+  return {"arizona"};
+}
 
 Course course_by_name(const std::string& name) {
   if (name == "arizona") return arizona_course();
@@ -125,13 +126,13 @@ Course course_by_name(const std::string& name) {
 }
 
 const SystemParameters& representative_parameters() {
-  static const SystemParameters values{-4.72e-5, 4.31e-5,  9.96e-14, -1.04e-5, -1.81e-4,
+  static const SystemParameters values{-4.72e-5, 4.31e-5, 9.96e-14, -1.04e-5, -1.81e-4,
                                        6.93e-15, 3.94e+2, 3.20e+2,  -2.27e-3};
   return values;
 }
 
 const SystemParameters& parameter_spreads() {
-  static const SystemParameters spreads{2.36e-5, 6.46e-6,  9.84e-15, 6.16e-6, 3.61e-5,
+  static const SystemParameters spreads{2.36e-5,  6.46e-6, 9.84e-15, 6.16e-6, 3.61e-5,
                                         1.05e-14, 2.13e+2, 1.52e+2,  7.21e-4};
   return spreads;
 }
@@ -167,10 +168,9 @@ struct Visit {
 double flight_time(const Station& from, const Station& to, const Course& course,
                    const FieldTiming& timing) {
   double distance = 0.0;
-  course.ellipsoid.geodesic().Inverse(from.latitude * 180.0 / std::numbers::pi,
-                                      from.longitude * 180.0 / std::numbers::pi,
-                                      to.latitude * 180.0 / std::numbers::pi,
-                                      to.longitude * 180.0 / std::numbers::pi, distance);
+  course.ellipsoid.geodesic().Inverse(
+      from.latitude * 180.0 / std::numbers::pi, from.longitude * 180.0 / std::numbers::pi,
+      to.latitude * 180.0 / std::numbers::pi, to.longitude * 180.0 / std::numbers::pi, distance);
   const double flying = std::round(distance / timing.speed);
   const double stops = std::max(0.0, std::ceil(flying / timing.zupt_interval) - 1.0);
   return flying + stops * timing.zupt_duration;
@@ -192,16 +192,16 @@ std::vector<Visit> plan_leg(const std::vector<int>& path, double start, int repe
         depart + flight_time(station_of(course.stations, path[k - 1]),
                              station_of(course.stations, path[k]), course, timing);
     if (k + 1 == path.size()) {
-      visits.push_back({ReadingKind::Update, path[k], landing + timing.arrival_reading,
-                        "UPDATE, END OF LEG"});
+      visits.push_back(
+          {ReadingKind::Update, path[k], landing + timing.arrival_reading, "UPDATE, END OF LEG"});
       break;
     }
     const double reading = landing + timing.mark_reading;
     visits.push_back({ReadingKind::Mark, path[k], reading, ""});
     depart = landing + timing.mark_stop;
     if (static_cast<int>(k) == repeat_mark) {
-      visits.push_back({ReadingKind::Mark, path[k], reading + timing.repeat_gap,
-                        "REPEAT AFTER ZUPT"});
+      visits.push_back(
+          {ReadingKind::Mark, path[k], reading + timing.repeat_gap, "REPEAT AFTER ZUPT"});
       depart += timing.repeat_gap;
     }
   }
@@ -295,8 +295,8 @@ std::vector<TrueParameter> true_parameters(const Allocation& allocation, const N
   std::vector<TrueParameter> parameters;
   for (int c = 0; c < kCategories; ++c) {
     for (int k = 1; k <= allocation.count(c); ++k) {
-      TrueParameter p{c, k, representative_parameters()[c] + normal.next(parameter_spreads()[c]),
-                      {}};
+      TrueParameter p{
+          c, k, representative_parameters()[c] + normal.next(parameter_spreads()[c]), {}};
       for (std::size_t leg : allocation.legs_using(c, k))
         p.legs.push_back(network.legs[leg].number);
       parameters.push_back(std::move(p));
@@ -325,9 +325,8 @@ void observe_leg(Leg& leg, const std::vector<Visit>& visits, const SystemParamet
                  NormalSource& normal) {
   const double t0 = visits.front().clock;
   const Station& start = station_of(course.stations, visits.front().ssn);
-  Reading shown{visits.front().kind, visits.front().ssn, visits.front().clock, 0.0,
-                start.latitude,      start.longitude,    start.elevation,      visits.front().remark,
-                0};
+  Reading shown{visits.front().kind, visits.front().ssn, visits.front().clock,  0.0, start.latitude,
+                start.longitude,     start.elevation,    visits.front().remark, 0};
   leg.readings.push_back(shown);
   for (std::size_t k = 1; k < visits.size(); ++k) {
     const Station& from = station_of(truth, visits[k - 1].ssn);
@@ -353,7 +352,9 @@ void observe_leg(Leg& leg, const std::vector<Visit>& visits, const SystemParamet
   }
 }
 
-std::string held_suffix(HeldMode mode) { return mode == HeldMode::Free ? "FREE" : "CALIBRATION"; }
+std::string held_suffix(HeldMode mode) {
+  return mode == HeldMode::Free ? "FREE" : "CALIBRATION";
+}
 
 }  // namespace
 
@@ -372,8 +373,8 @@ Simulation simulate(const SimulationOptions& options) {
   const Allocation allocation = allocate(options.truth_scheme, network);
   truth.parameters = true_parameters(allocation, network, normal);
   for (std::size_t i = 0; i < network.legs.size(); ++i)
-    observe_leg(network.legs[i], visits[i], leg_parameters(allocation, i, truth.parameters),
-                course, truth.stations, options.noise, normal);
+    observe_leg(network.legs[i], visits[i], leg_parameters(allocation, i, truth.parameters), course,
+                truth.stations, options.noise, normal);
 
   Deck deck;
   deck.title = course.title + " " + held_suffix(options.held);
@@ -400,16 +401,15 @@ std::string truth_json(const Truth& truth) {
   j["seed"] = truth.seed;
   j["scheme"] = truth.scheme;
   j["noise_m"] = truth.noise;
-  j["units"] = {{"latitude", "radians"},
-                {"longitude", "radians, positive east"},
-                {"elevation", "metres"},
-                {"parameters", "eq. 3.2: S1 S2 S4 S5 unitless; S3 S6 rad/s^2; S7 S8 m/rad; S9 m/s"}};
+  j["units"] = {
+      {"latitude", "radians"},
+      {"longitude", "radians, positive east"},
+      {"elevation", "metres"},
+      {"parameters", "eq. 3.2: S1 S2 S4 S5 unitless; S3 S6 rad/s^2; S7 S8 m/rad; S9 m/s"}};
   auto& parameters = j["parameters"] = nlohmann::ordered_json::array();
   for (const auto& p : truth.parameters)
-    parameters.push_back({{"category", p.category + 1},
-                          {"number", p.number},
-                          {"value", p.value},
-                          {"legs", p.legs}});
+    parameters.push_back(
+        {{"category", p.category + 1}, {"number", p.number}, {"value", p.value}, {"legs", p.legs}});
   auto& stations = j["stations"] = nlohmann::ordered_json::array();
   for (const auto& s : truth.stations)
     stations.push_back({{"ssn", s.ssn},

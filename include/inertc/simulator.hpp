@@ -15,13 +15,14 @@
 #include "inertc/allocation.hpp"
 #include "inertc/deck.hpp"
 #include "inertc/ellipsoid.hpp"
+#include "inertc/model.hpp"
 #include "inertc/network.hpp"
 
 namespace inertc {
 
 /// A straight traverse line of the course, its stations in order away from the junction.
 struct TraverseLine {
-  std::vector<int> stations;  ///< SSNs, the junction first, the far end last
+  std::vector<int> stations;             ///< SSNs, the junction first, the far end last
   Direction outbound = Direction::East;  ///< direction of travel away from the junction
   int midpoint = 0;  ///< the station held as the line's midpoint in a free adjustment (§4.3.2)
 };
@@ -55,17 +56,17 @@ struct Course {
 
 /// Timing of the field work (the helicopter-borne system of §4.2).
 struct FieldTiming {
-  double speed = 100.0 / 3.6;      ///< helicopter ground speed, m/s (100 km/h)
-  double zupt_interval = 240.0;    ///< flying time between zero-velocity stops, s
-  double zupt_duration = 30.0;     ///< one zero-velocity stop, s
-  double mark_reading = 90.0;      ///< from landing on a mark to its reading, s
-  double mark_stop = 180.0;        ///< from landing on a mark to take-off, s
-  double repeat_gap = 120.0;       ///< from a mark reading to its repeat (after a further ZUPT), s
-  double update_departure = 60.0;  ///< from the starting UPDATE reading to take-off, s
-  double arrival_reading = 30.0;   ///< from landing at the far end to the closing UPDATE, s
-  double turnaround = 300.0;       ///< closing UPDATE to the reverse leg's starting UPDATE, s
-  double run_gap = 1200.0;         ///< end of a run to the start of the next on the same day, s
-  double day_start = 8.0 * 3600.0; ///< first UPDATE of the day, seconds after midnight
+  double speed = 100.0 / 3.6;       ///< helicopter ground speed, m/s (100 km/h)
+  double zupt_interval = 240.0;     ///< flying time between zero-velocity stops, s
+  double zupt_duration = 30.0;      ///< one zero-velocity stop, s
+  double mark_reading = 90.0;       ///< from landing on a mark to its reading, s
+  double mark_stop = 180.0;         ///< from landing on a mark to take-off, s
+  double repeat_gap = 120.0;        ///< from a mark reading to its repeat (after a further ZUPT), s
+  double update_departure = 60.0;   ///< from the starting UPDATE reading to take-off, s
+  double arrival_reading = 30.0;    ///< from landing at the far end to the closing UPDATE, s
+  double turnaround = 300.0;        ///< closing UPDATE to the reverse leg's starting UPDATE, s
+  double run_gap = 1200.0;          ///< end of a run to the start of the next on the same day, s
+  double day_start = 8.0 * 3600.0;  ///< first UPDATE of the day, seconds after midnight
 };
 
 enum class HeldMode {
@@ -87,9 +88,9 @@ struct SimulationOptions {
 
 /// One true system parameter.
 struct TrueParameter {
-  int category = 0;  ///< 0..8 for S1..S9
-  int number = 0;    ///< 1-based within the category
-  double value = 0;  ///< units of eq. 3.2
+  int category = 0;       ///< 0..8 for S1..S9
+  int number = 0;         ///< 1-based within the category
+  double value = 0;       ///< units of eq. 3.2
   std::vector<int> legs;  ///< numbers of the legs that use it
 };
 
