@@ -43,4 +43,69 @@ inline std::vector<Appendix1Row> read_appendix1() {
   return rows;
 }
 
+/// One printed F-test probability of Appendix 2 or 3, with the schemes it compares.
+struct FTestCell {
+  int table = 0;       ///< 1-3 within the appendix
+  std::string fine;    ///< group code of the fine adjustment, e.g. "AAA"
+  std::string coarse;  ///< group code of the coarse adjustment (a constraint of the fine), "BAA"
+  double probability = 0.0;    ///< as printed
+  bool parenthesized = false;  ///< printed in parentheses
+  int row = 0;                 ///< 1-12
+  int column = 0;              ///< 1-6
+};
+
+/// Fills the '-' of a row pattern ("A--") from a column pattern ("-AA"): "AAA".
+inline std::string fill_pattern(const std::string& row, const std::string& column) {
+  if (row.size() != 3 || column.size() != 3) throw std::runtime_error("bad pattern " + row);
+  std::string code = row;
+  for (std::size_t g = 0; g < 3; ++g) {
+    if ((row[g] == '-') == (column[g] == '-'))
+      throw std::runtime_error("patterns do not complement: " + row + " " + column);
+    if (row[g] == '-') code[g] = column[g];
+  }
+  return code;
+}
+
+/// Reads tests/data/appendix2.txt or appendix3.txt (format in the files' header).
+inline std::vector<FTestCell> read_ftest_appendix(const std::string& file) {
+  std::vector<FTestCell> cells;
+  int table = 0;
+  int row = 0;
+  std::vector<std::string> columns;
+  for (const std::string& line : data_lines(INERTC_TEST_DATA_DIR "/" + file)) {
+    std::istringstream fields(line);
+    std::string first;
+    fields >> first;
+    if (first == "table") {
+      fields >> table;
+      row = 0;
+      columns.clear();
+    } else if (first == "columns") {
+      for (std::string c; fields >> c;) columns.push_back(c);
+    } else {
+      std::string coarse;
+      fields >> coarse;
+      ++row;
+      int column = 0;
+      for (std::string value; fields >> value;) {
+        if (column >= static_cast<int>(columns.size()))
+          throw std::runtime_error(file + ": too many values: " + line);
+        FTestCell cell;
+        cell.table = table;
+        cell.parenthesized = value.front() == '(';
+        if (cell.parenthesized) value = value.substr(1, value.size() - 2);
+        cell.probability = std::stod(value);
+        cell.fine = fill_pattern(first, columns[column]);
+        cell.coarse = fill_pattern(coarse, columns[column]);
+        cell.row = row;
+        cell.column = ++column;
+        cells.push_back(cell);
+      }
+      if (column != static_cast<int>(columns.size()))
+        throw std::runtime_error(file + ": too few values: " + line);
+    }
+  }
+  return cells;
+}
+
 }  // namespace inertc::test
