@@ -37,6 +37,8 @@ struct SchemeCode {
   std::array<AllocationLetter, kCategories> letters{};
 
   /// Parses a three-letter group code ("DCA") or a nine-letter code ("DCADCACCA", '-' for off).
+  /// Leading and trailing blanks are ignored (a card field); letters are upper case; a
+  /// three-letter code allocates every group ('-' only in nine-letter codes).
   /// Returns nothing if the text is not a valid code.
   [[nodiscard]] static std::optional<SchemeCode> parse(std::string_view text);
   /// A three-letter code where every group is allocated alike, else nine letters.
