@@ -180,3 +180,13 @@ TEST_CASE("Comment lines come first and start with '# '", "[deck_writer]") {
   write_deck(d, out, {"inertc-sim --seed 1", "second"});
   CHECK(out.str() == "# inertc-sim --seed 1\n# second\n    10*AA*COMMENTED\n");
 }
+
+#include "inertc/deck_reader.hpp"
+
+TEST_CASE("Writing what the reader read gives the same cards", "[deck_writer]") {
+  // Canonical decks written by hand-built data models: read back, write again, compare.
+  for (const std::string& text : {deck_text(small_deck())}) {
+    const Deck read = read_deck(text);
+    CHECK(deck_text(read) == text);
+  }
+}
