@@ -79,6 +79,53 @@ Deck small_deck() {
   return d;
 }
 
+Deck controls_deck() {
+  Deck d;
+  d.title = "CONTROLS";
+  d.allocation_source = AllocationSource::Controls;
+  AllocationControl first;
+  for (auto& f : first.fields) f.kind = ControlField::Kind::New;
+  first.fields[2].kind = ControlField::Kind::Off;
+  first.before_leg = 0;
+  AllocationControl second;
+  second.fields[0] = {ControlField::Kind::Reuse, 1};
+  second.fields[8].kind = ControlField::Kind::New;
+  second.before_leg = 1;
+  d.controls = {first, second};
+  ParameterWeight all_s7{6, std::nullopt, 394.0, 213.0, 0, 0};
+  ParameterWeight s9_2{8, 2, 9.96e-14, 1e-14, 1, 0};
+  d.weights = {all_s7, s9_2};
+  d.study_cards = {{"DCA"}};
+  for (int n = 1; n <= 2; ++n) {
+    Leg leg;
+    leg.number = n;
+    leg.run = 1;
+    leg.date = {1981, 3, 21};
+    leg.direction = n == 1 ? Direction::North : Direction::South;
+    d.network.legs.push_back(leg);
+  }
+  return d;
+}
+
+Deck rounding_deck() {
+  Deck d;
+  d.title = "ROUNDING";
+  // 45°59'59.999994" rounds down, 45°59'59.999995" would round up: stay clear of the tie and
+  // take 59.999996" (up, carries into degrees) and 0.000004" (down to zero).
+  d.network.stations = {station(1, "UP", dms(45, 59, 59.999996), -dms(0, 0, 0.000004), 0.004, 2),
+                        station(2, "DOWN", -dms(0, 0, 0.000004), dms(179, 59, 59.999996), 95.1, 1)};
+  return d;
+}
+
+/// The controls deck with stations and readings, as the reader requires of a whole deck.
+Deck controls_with_readings() {
+  Deck d = controls_deck();
+  const Deck small = small_deck();
+  d.network.stations = small.network.stations;
+  for (Leg& leg : d.network.legs) leg.readings = small.network.legs.front().readings;
+  return d;
+}
+
 }  // namespace
 
 TEST_CASE("The writer lays out every record in the contract's columns", "[deck_writer]") {
@@ -113,12 +160,7 @@ TEST_CASE("The writer lays out every record in the contract's columns", "[deck_w
 }
 
 TEST_CASE("The writer rounds angles once, from the radians", "[deck_writer]") {
-  Deck d;
-  d.title = "ROUNDING";
-  // 45°59'59.999994" rounds down, 45°59'59.999995" would round up: stay clear of the tie and
-  // take 59.999996" (up, carries into degrees) and 0.000004" (down to zero).
-  d.network.stations = {station(1, "UP", dms(45, 59, 59.999996), -dms(0, 0, 0.000004), 0.004, 2),
-                        station(2, "DOWN", -dms(0, 0, 0.000004), dms(179, 59, 59.999996), 95.1, 1)};
+  const Deck d = rounding_deck();
   const auto lines = lines_of(deck_text(d));
   REQUIRE(lines.size() == 3);
   CHECK(lines[1] == "    20*80*   1UP" + std::string(28, ' ') + "46000000000N000000000000W   0.00");
@@ -129,30 +171,7 @@ TEST_CASE("The writer rounds angles once, from the radians", "[deck_writer]") {
 
 TEST_CASE("Allocation controls and weights stand before the legs they were read before",
           "[deck_writer]") {
-  Deck d;
-  d.title = "CONTROLS";
-  d.allocation_source = AllocationSource::Controls;
-  AllocationControl first;
-  for (auto& f : first.fields) f.kind = ControlField::Kind::New;
-  first.fields[2].kind = ControlField::Kind::Off;
-  first.before_leg = 0;
-  AllocationControl second;
-  second.fields[0] = {ControlField::Kind::Reuse, 1};
-  second.fields[8].kind = ControlField::Kind::New;
-  second.before_leg = 1;
-  d.controls = {first, second};
-  ParameterWeight all_s7{6, std::nullopt, 394.0, 213.0, 0, 0};
-  ParameterWeight s3_2{2, 2, 9.96e-14, 1e-14, 1, 0};
-  d.weights = {all_s7, s3_2};
-  d.study_cards = {{"DCA"}};
-  for (int n = 1; n <= 2; ++n) {
-    Leg leg;
-    leg.number = n;
-    leg.run = 1;
-    leg.date = {1981, 3, 21};
-    leg.direction = n == 1 ? Direction::North : Direction::South;
-    d.network.legs.push_back(leg);
-  }
+  const Deck d = controls_deck();
   const auto lines = lines_of(deck_text(d));
   const std::vector<std::string> expected{
       "    10*AA*CONTROLS",
@@ -163,7 +182,7 @@ TEST_CASE("Allocation controls and weights stand before the legs they were read 
       "    40*ST*DCA",
       "    50*LG*   1   119810321N",
       "    60*AL*    1" + std::string(35, ' ') + "  NEW",
-      "    70*PW*3    2" + std::string(12, ' ') + "9.96E-14" + std::string(15, ' ') + "1E-14",
+      "    70*PW*9    2" + std::string(12, ' ') + "9.96E-14" + std::string(15, ' ') + "1E-14",
       "    80*LG*   2   119810321S",
   };
   REQUIRE(lines.size() == expected.size());
@@ -185,7 +204,7 @@ TEST_CASE("Comment lines come first and start with '# '", "[deck_writer]") {
 
 TEST_CASE("Writing what the reader read gives the same cards", "[deck_writer]") {
   // Canonical decks written by hand-built data models: read back, write again, compare.
-  for (const std::string& text : {deck_text(small_deck())}) {
+  for (const std::string& text : {deck_text(small_deck()), deck_text(controls_with_readings())}) {
     const Deck read = read_deck(text);
     CHECK(deck_text(read) == text);
   }
