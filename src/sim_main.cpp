@@ -1,5 +1,7 @@
 // inertc-sim: the deck simulator. Parses the command line, simulates, writes the deck to
 // standard output and, with --truth, the truth as JSON. Exit 0, or 64 on usage errors.
+#include <fmt/format.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fstream>
@@ -30,15 +32,16 @@ std::vector<std::string> study_tokens(const std::vector<std::string>& arguments)
 /// The command line that regenerates the deck, with every option explicit (no --truth file:
 /// the deck does not depend on it), for the deck's leading comment.
 std::string canonical_command(const inertc::SimulationOptions& o, const std::string& held) {
-  std::ostringstream s;
-  s << "inertc-sim --course " << o.course << " --truth-scheme " << o.truth_scheme_text
-    << " --noise " << o.noise << " --seed " << o.seed << " --held " << held;
-  if (o.deck_scheme) s << " --scheme " << *o.deck_scheme;
+  // {} prints the shortest text that reads back as the same double.
+  std::string s =
+      fmt::format("inertc-sim --course {} --truth-scheme {} --noise {} --seed {} --held {}",
+                  o.course, o.truth_scheme_text, o.noise, o.seed, held);
+  if (o.deck_scheme) s += " --scheme " + *o.deck_scheme;
   if (!o.study.empty()) {
-    s << " --study";
-    for (const auto& t : o.study) s << ' ' << t;
+    s += " --study";
+    for (const auto& t : o.study) s += ' ' + t;
   }
-  return s.str();
+  return s;
 }
 
 }  // namespace

@@ -96,3 +96,16 @@ TEST_CASE("inertc-sim writes *AS* and *ST* when asked", "[simulator]") {
   CHECK(plain.out.find("*AS*") == std::string::npos);
   CHECK(plain.out.find("*ST*") == std::string::npos);
 }
+
+TEST_CASE("A shipped deck's comment line regenerates it", "[simulator]") {
+  for (const std::string name : {"arizona.dat", "arizona-calibration.dat", "arizona-study.dat"}) {
+    INFO(name);
+    const std::string deck = read_file(std::string(INERTC_DATA_DIR) + "/" + name);
+    const std::string prefix = "# inertc-sim ";
+    REQUIRE(deck.rfind(prefix, 0) == 0);
+    const std::string arguments = deck.substr(prefix.size(), deck.find('\n') - prefix.size());
+    const auto r = run_process(sim(arguments));
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out == deck);
+  }
+}
