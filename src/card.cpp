@@ -11,7 +11,9 @@ namespace inertc {
 
 namespace {
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
 
 bool all_digits(std::string_view s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), is_digit);
@@ -29,8 +31,6 @@ std::string_view trim(std::string_view s) {
   const auto last = s.find_last_not_of(' ');
   return s.substr(first, last - first + 1);
 }
-
-std::string range_text(int min, int max) { return fmt::format("{}-{}", min, max); }
 
 }  // namespace
 
@@ -52,9 +52,13 @@ std::string_view Card::text(int first, int last) const {
                                          static_cast<std::size_t>(last - first + 1));
 }
 
-bool Card::blank(const Field& f) const { return trim(text(f)).empty(); }
+bool Card::blank(const Field& f) const {
+  return trim(text(f)).empty();
+}
 
-std::string Card::trimmed(const Field& f) const { return std::string(trim(text(f))); }
+std::string Card::trimmed(const Field& f) const {
+  return std::string(trim(text(f)));
+}
 
 std::string Card::trimmed_right(const Field& f) const {
   const std::string_view s = text(f);
@@ -98,28 +102,48 @@ std::optional<DeckDiagnostic> require_blank(const Card& card, const Field& f) {
   return card.error(f, "blank columns");
 }
 
-Parsed<std::optional<int>> read_optional_integer(const Card& card, const Field& f,
-                                                 Justify justify, int min, int max) {
+namespace {
+
+std::string integer_text(long long min, long long max, Justify justify) {
+  return fmt::format("an integer {}-{}{}", min, max,
+                     justify == Justify::Right ? ", right-justified" : "");
+}
+
+/// Blank: nothing. Otherwise digits (at most 18, so no overflow) in [min, max].
+Parsed<std::optional<long long>> read_optional_long(const Card& card, const Field& f,
+                                                    Justify justify, long long min, long long max) {
   const std::string_view raw = card.text(f);
   const std::string_view core = trim(raw);
-  if (core.empty()) return std::optional<int>{};
+  if (core.empty()) return std::optional<long long>{};
   const bool right_justified = raw.back() != ' ';
-  const std::string what =
-      fmt::format("an integer {}{}", range_text(min, max),
-                  justify == Justify::Right ? ", right-justified" : "");
-  if (!all_digits(core) || core.size() > 9 || (justify == Justify::Right && !right_justified))
-    return card.error(f, what);
-  const auto value = static_cast<int>(digits_value(core));
-  if (value < min || value > max) return card.error(f, what);
-  return std::optional<int>{value};
+  if (!all_digits(core) || core.size() > 18 || (justify == Justify::Right && !right_justified))
+    return card.error(f, integer_text(min, max, justify));
+  const long long value = digits_value(core);
+  if (value < min || value > max) return card.error(f, integer_text(min, max, justify));
+  return std::optional<long long>{value};
+}
+
+}  // namespace
+
+Parsed<std::optional<int>> read_optional_integer(const Card& card, const Field& f, Justify justify,
+                                                 int min, int max) {
+  const auto parsed = read_optional_long(card, f, justify, min, max);
+  if (!parsed.ok()) return parsed.error();
+  if (!parsed.value()) return std::optional<int>{};
+  return std::optional<int>{static_cast<int>(*parsed.value())};
 }
 
 Parsed<int> read_integer(const Card& card, const Field& f, Justify justify, int min, int max) {
-  const auto parsed = read_optional_integer(card, f, justify, min, max);
+  const auto parsed = read_long(card, f, justify, min, max);
   if (!parsed.ok()) return parsed.error();
-  if (!parsed.value())
-    return card.error(f, fmt::format("an integer {}{}", range_text(min, max),
-                                     justify == Justify::Right ? ", right-justified" : ""));
+  return static_cast<int>(parsed.value());
+}
+
+Parsed<long long> read_long(const Card& card, const Field& f, Justify justify, long long min,
+                            long long max) {
+  const auto parsed = read_optional_long(card, f, justify, min, max);
+  if (!parsed.ok()) return parsed.error();
+  if (!parsed.value()) return card.error(f, integer_text(min, max, justify));
   return *parsed.value();
 }
 
@@ -185,8 +209,8 @@ std::optional<double> parse_number(std::string_view text) {
   if (text.empty()) return std::nullopt;
   if (text.front() == '+') text.remove_prefix(1);
   double value = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value,
-                                         std::chars_format::general);
+  const auto [end, ec] =
+      std::from_chars(text.data(), text.data() + text.size(), value, std::chars_format::general);
   if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
     return std::nullopt;
   return value;
@@ -202,9 +226,8 @@ Parsed<ExplicitDecimal> read_explicit(const Card& card, const Field& f, bool all
     body.remove_prefix(1);
   const bool shape_ok =
       point != std::string::npos && core.find('.', point + 1) == std::string::npos &&
-      body.size() > 1 && std::all_of(body.begin(), body.end(), [](char c) {
-        return is_digit(c) || c == '.';
-      });
+      body.size() > 1 &&
+      std::all_of(body.begin(), body.end(), [](char c) { return is_digit(c) || c == '.'; });
   const auto value = shape_ok ? parse_number(core) : std::nullopt;
   if (!value) return card.error(f, expected, core);
   return ExplicitDecimal{*value, static_cast<int>(core.size() - point - 1)};

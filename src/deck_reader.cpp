@@ -43,7 +43,9 @@ bool known_code(std::string_view code) {
 constexpr double kMidnightWindow = 6.0 * 3600.0;
 constexpr double kDay = 86400.0;
 
-std::string category_name(int category) { return fmt::format("S{}", category + 1); }
+std::string category_name(int category) {
+  return fmt::format("S{}", category + 1);
+}
 
 // ---------------------------------------------------------------------------------------------
 // Lines to cards
@@ -82,8 +84,9 @@ void check_card_frame(const Card& card, Diagnostics& diags) {
                                   [](char c) { return c >= '0' && c <= '9'; });
   if (!seq_ok) diags.add(card.error(kSequence, "blank or digits, right-justified"));
   if (!known_code(card.code())) {
-    DeckDiagnostic d = card.error(kCode, "a record code *AA* *13* *OP* *80* *FX* *AS* *AL* "
-                                         "*PW* *ST* *LG* *UP* *MK*");
+    DeckDiagnostic d = card.error(kCode,
+                                  "a record code *AA* *13* *OP* *80* *FX* *AS* *AL* "
+                                  "*PW* *ST* *LG* *UP* *MK*");
     d.record.clear();
     diags.add(std::move(d));
   }
@@ -152,9 +155,8 @@ std::optional<std::string> set_option(Options& o, std::string_view key, std::str
     o.alpha = *v;
   } else if (key == "MAXITER") {
     const auto v = parse_number(value);
-    const bool digits = !value.empty() && std::all_of(value.begin(), value.end(), [](char c) {
-      return c >= '0' && c <= '9';
-    });
+    const bool digits = !value.empty() && std::all_of(value.begin(), value.end(),
+                                                      [](char c) { return c >= '0' && c <= '9'; });
     if (!digits || !v || *v < 1.0 || *v > 10000.0) return "MAXITER=an integer 1-10000";
     o.max_iterations = static_cast<int>(*v);
   } else if (key == "ORDER") {
@@ -232,9 +234,8 @@ struct ReadingRec {
   int elevation_decimals = 0;
 };
 
-using RecordData = std::variant<std::monostate, TitleRec, DatumRec, OptionRec, StationRec,
-                                HeldRec, SchemeRec, ControlRec, WeightRec, StudyRec, LegRec,
-                                ReadingRec>;
+using RecordData = std::variant<std::monostate, TitleRec, DatumRec, OptionRec, StationRec, HeldRec,
+                                SchemeRec, ControlRec, WeightRec, StudyRec, LegRec, ReadingRec>;
 
 struct Record {
   const Card* card = nullptr;
@@ -266,14 +267,14 @@ DatumRec decode_datum(const Card& card, Diagnostics& diags) {
   const Field a_field{51, 60, "semi-major axis"};
   const Field f_field{61, 70, "inverse flattening"};
   check_blank(card, {71, 80, "unused"}, diags);
-  const auto a_mm = diags.take(read_integer(card, a_field, Justify::Right, 1, 999'999'999));
+  const auto a_mm = diags.take(read_long(card, a_field, Justify::Right, 1, 9'999'999'999));
   auto inv_f = diags.take(read_digits(card, f_field, "with 7 implied decimals"));
   if (inv_f && *inv_f <= 10'000'000) {  // 1/f must exceed 1 for an oblate ellipsoid
     diags.add(card.error(f_field, "an inverse flattening > 1 with 7 implied decimals"));
     inv_f.reset();
   }
   if (!a_mm || !inv_f) return {};
-  return {Ellipsoid(card.trimmed_right(name), *a_mm / 1000.0,
+  return {Ellipsoid(card.trimmed_right(name), static_cast<double>(*a_mm) / 1000.0,
                     static_cast<double>(*inv_f) / 1e7)};
 }
 
@@ -319,10 +320,10 @@ std::optional<double> signed_angle(const Card& card, const Field& digits, const 
 
 StationRec decode_station(const Card& card, Diagnostics& diags) {
   const auto ssn = diags.take(read_integer(card, kSsn, Justify::Right, 1, 9999));
-  const auto lat = signed_angle(card, {45, 55, "latitude"}, {56, 56, "latitude hemisphere"}, 2,
-                                90, "NS", diags);
-  const auto lon = signed_angle(card, {57, 68, "longitude"}, {69, 69, "longitude hemisphere"},
-                                3, 180, "EW", diags);
+  const auto lat =
+      signed_angle(card, {45, 55, "latitude"}, {56, 56, "latitude hemisphere"}, 2, 90, "NS", diags);
+  const auto lon = signed_angle(card, {57, 68, "longitude"}, {69, 69, "longitude hemisphere"}, 3,
+                                180, "EW", diags);
   const auto elev = diags.take(read_explicit(card, {70, 76, "elevation"}, true));
   check_blank(card, {79, 80, "unused"}, diags);
   if (!ssn) return {};
@@ -393,8 +394,8 @@ std::optional<ControlField> decode_control_field(const Card& card, const Field& 
   return std::nullopt;
 }
 
-constexpr std::array<std::string_view, kCategories> kControlFieldNames{
-    "S1", "S2", "S3", "S4", "S5", "S6", "S7", "S8", "S9"};
+constexpr std::array<std::string_view, kCategories> kControlFieldNames{"S1", "S2", "S3", "S4", "S5",
+                                                                       "S6", "S7", "S8", "S9"};
 
 ControlRec decode_control(const Card& card, Diagnostics& diags) {
   ControlRec rec;
@@ -442,9 +443,8 @@ StudyRec decode_study(const Card& card, Diagnostics& diags) {
     } else if (t.text == "ALL216") {
       const auto schemes = all_group_schemes();
       rec.schemes.insert(rec.schemes.end(), schemes.begin(), schemes.end());
-    } else if (auto s = (t.text.size() == 3 || t.text.size() == 9)
-                            ? SchemeCode::parse(t.text)
-                            : std::nullopt) {
+    } else if (auto s = (t.text.size() == 3 || t.text.size() == 9) ? SchemeCode::parse(t.text)
+                                                                   : std::nullopt) {
       rec.schemes.push_back(*s);
     } else {
       diags.add(card.error({t.first, t.last, "scheme code"},
@@ -488,10 +488,10 @@ ReadingRec decode_reading(const Card& card, ReadingKind kind, Diagnostics& diags
   rec.ssn = diags.take(read_integer(card, kSsn, Justify::Right, 1, 9999));
   rec.clock = diags.take(read_clock(card, {15, 22, "time"}));
   check_blank(card, {23, 23, "unused"}, diags);
-  const auto lat = signed_angle(card, {24, 34, "latitude"}, {35, 35, "latitude hemisphere"}, 2,
-                                90, "NS", diags);
-  const auto lon = signed_angle(card, {36, 47, "longitude"}, {48, 48, "longitude hemisphere"},
-                                3, 180, "EW", diags);
+  const auto lat =
+      signed_angle(card, {24, 34, "latitude"}, {35, 35, "latitude hemisphere"}, 2, 90, "NS", diags);
+  const auto lon = signed_angle(card, {36, 47, "longitude"}, {48, 48, "longitude hemisphere"}, 3,
+                                180, "EW", diags);
   const auto elev = diags.take(read_explicit(card, {49, 57, "elevation"}, true));
   Reading& r = rec.reading;
   r.kind = kind;
@@ -537,7 +537,8 @@ void count(const Record& r, Counts& counts) {
   if (const auto* control = std::get_if<ControlRec>(&r.data)) {
     for (int c = 0; c < kCategories; ++c) {
       const auto& f = control->fields[static_cast<std::size_t>(c)];
-      if (f && f->kind == ControlField::Kind::New) ++counts.new_parameters[static_cast<std::size_t>(c)];
+      if (f && f->kind == ControlField::Kind::New)
+        ++counts.new_parameters[static_cast<std::size_t>(c)];
     }
   }
 }
@@ -656,7 +657,8 @@ class DeckBuilder {
 
 bool DeckBuilder::before_first_leg(const Card& card) {
   if (first_leg_line_ == 0) return true;
-  error(card, kCode, fmt::format("{} before the first *LG* (line {})", card.code(), first_leg_line_));
+  error(card, kCode,
+        fmt::format("{} before the first *LG* (line {})", card.code(), first_leg_line_));
   return false;
 }
 
@@ -679,8 +681,7 @@ void DeckBuilder::close_leg() {
   leg_open_ = false;
   const Leg& leg = deck_.network.legs.back();
   if (leg.readings.size() < 2) {
-    error(*leg_card_, {11, 14, "leg number"},
-          "a leg of at least two readings (*UP* then *MK* ...)",
+    error(*leg_card_, {11, 14, "leg number"}, "a leg of at least two readings (*UP* then *MK* ...)",
           fmt::format("leg {} with {} reading{}", leg.number, leg.readings.size(),
                       leg.readings.size() == 1 ? "" : "s"));
   }
@@ -688,7 +689,8 @@ void DeckBuilder::close_leg() {
 
 void DeckBuilder::on(const Card& card, const TitleRec& rec) {
   if (title_line_ != 0) {
-    error(card, kCode, fmt::format("exactly one *AA* record (the first is on line {})", title_line_));
+    error(card, kCode,
+          fmt::format("exactly one *AA* record (the first is on line {})", title_line_));
     return;
   }
   title_line_ = card.line();
@@ -699,7 +701,8 @@ void DeckBuilder::on(const Card& card, const TitleRec& rec) {
 void DeckBuilder::on(const Card& card, const DatumRec& rec) {
   if (!before_first_leg(card)) return;
   if (datum_line_ != 0) {
-    error(card, kCode, fmt::format("at most one *13* record (the first is on line {})", datum_line_));
+    error(card, kCode,
+          fmt::format("at most one *13* record (the first is on line {})", datum_line_));
     return;
   }
   datum_line_ = card.line();
@@ -731,8 +734,9 @@ void DeckBuilder::on(const Card& card, const StationRec& rec) {
   if (!before_first_leg(card) || !rec.station) return;
   const auto [it, inserted] = station_lines_.emplace(rec.station->ssn, card.line());
   if (!inserted) {
-    error(card, kSsn, fmt::format("an SSN not used before (SSN {} is on line {})",
-                                  rec.station->ssn, it->second));
+    error(
+        card, kSsn,
+        fmt::format("an SSN not used before (SSN {} is on line {})", rec.station->ssn, it->second));
     return;
   }
   deck_.network.stations.push_back(*rec.station);
@@ -742,8 +746,9 @@ void DeckBuilder::on(const Card& card, const HeldRec& rec) {
   if (!before_first_leg(card) || !rec.held) return;
   const auto [it, inserted] = held_lines_.emplace(rec.held->ssn, card.line());
   if (!inserted) {
-    error(card, kSsn, fmt::format("one *FX* record per station (SSN {} is held on line {})",
-                                  rec.held->ssn, it->second));
+    error(card, kSsn,
+          fmt::format("one *FX* record per station (SSN {} is held on line {})", rec.held->ssn,
+                      it->second));
     return;
   }
   deck_.network.held.push_back(*rec.held);
@@ -752,13 +757,15 @@ void DeckBuilder::on(const Card& card, const HeldRec& rec) {
 void DeckBuilder::on(const Card& card, const SchemeRec& rec) {
   if (!before_first_leg(card)) return;
   if (scheme_line_ != 0) {
-    error(card, kCode, fmt::format("at most one *AS* record (the first is on line {})", scheme_line_));
+    error(card, kCode,
+          fmt::format("at most one *AS* record (the first is on line {})", scheme_line_));
     return;
   }
   scheme_line_ = card.line();
   if (deck_.allocation_source == AllocationSource::Controls) {
     error(card, kCode,
-          fmt::format("*AS* or *AL* records, not both (*AL* on line {})", counts_.first_control_line));
+          fmt::format("*AS* or *AL* records, not both (*AL* on line {})",
+                      counts_.first_control_line));
     return;
   }
   if (rec.scheme) deck_.scheme = *rec.scheme;
@@ -782,10 +789,10 @@ void DeckBuilder::check_control_field(const Card& card, int category, const Cont
     case ControlField::Kind::Reuse:
       if (f.reuse > allocated_[c]) {
         error(card, where,
-              allocated_[c] == 0
-                  ? fmt::format("NEW or OFF (no {} parameter allocated yet)", category_name(category))
-                  : fmt::format("a {} parameter allocated earlier, 1-{}", category_name(category),
-                                allocated_[c]),
+              allocated_[c] == 0 ? fmt::format("NEW or OFF (no {} parameter allocated yet)",
+                                               category_name(category))
+                                 : fmt::format("a {} parameter allocated earlier, 1-{}",
+                                               category_name(category), allocated_[c]),
               card.trimmed(where));
       }
       break;
@@ -798,7 +805,8 @@ void DeckBuilder::on(const Card& card, const ControlRec& rec) {
   if (deck_.allocation_source != AllocationSource::Controls) {
     if (card.line() == counts_.first_control_line)
       error(card, kCode,
-            fmt::format("*AS* or *AL* records, not both (*AS* on line {})", counts_.first_scheme_line));
+            fmt::format("*AS* or *AL* records, not both (*AS* on line {})",
+                        counts_.first_scheme_line));
     return;
   }
   if (!between_legs(card)) return;
@@ -983,8 +991,7 @@ void DeckBuilder::check_scheme_weights() {
                         category_name(w.category)));
     } else if (w.number && *w.number > have) {
       error(*card, {12, 16, "parameter number"},
-            fmt::format("a {} parameter of scheme {}, 1-{}", category_name(w.category), code,
-                        have),
+            fmt::format("a {} parameter of scheme {}, 1-{}", category_name(w.category), code, have),
             card->trimmed({12, 16, ""}));
     }
   }
@@ -997,7 +1004,8 @@ Deck DeckBuilder::finish() {
   check_held();
   auto& stations = deck_.network.stations;
   stations.insert(stations.end(), new_points_.begin(), new_points_.end());
-  if (deck_.allocation_source == AllocationSource::Default) deck_.scheme.letters.fill(AllocationLetter::A);
+  if (deck_.allocation_source == AllocationSource::Default)
+    deck_.scheme.letters.fill(AllocationLetter::A);
   check_scheme_weights();
   if (!diags_.empty()) return std::move(deck_);
   if (deck_.allocation_source == AllocationSource::Controls) {

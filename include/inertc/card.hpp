@@ -28,8 +28,8 @@ struct Field {
 template <class T>
 class Parsed {
  public:
-  Parsed(T value) : content_(std::move(value)) {}                  // NOLINT(implicit)
-  Parsed(DeckDiagnostic error) : content_(std::move(error)) {}     // NOLINT(implicit)
+  Parsed(T value) : content_(std::move(value)) {}               // NOLINT(implicit)
+  Parsed(DeckDiagnostic error) : content_(std::move(error)) {}  // NOLINT(implicit)
   [[nodiscard]] bool ok() const { return content_.index() == 0; }
   [[nodiscard]] const T& value() const { return std::get<0>(content_); }
   [[nodiscard]] const DeckDiagnostic& error() const { return std::get<1>(content_); }
@@ -98,8 +98,7 @@ class Card {
 
   /// A diagnostic for field f; `found` is the raw field text unless given.
   [[nodiscard]] DeckDiagnostic error(const Field& f, std::string expected) const;
-  [[nodiscard]] DeckDiagnostic error(const Field& f, std::string expected,
-                                     std::string found) const;
+  [[nodiscard]] DeckDiagnostic error(const Field& f, std::string expected, std::string found) const;
 
  private:
   std::string image_;
@@ -116,17 +115,18 @@ enum class Justify { Right, Either };
 
 /// A decimal integer in [min, max]; a blank field is nothing.
 [[nodiscard]] Parsed<std::optional<int>> read_optional_integer(const Card& card, const Field& f,
-                                                               Justify justify, int min,
-                                                               int max);
+                                                               Justify justify, int min, int max);
 /// A decimal integer in [min, max]; a blank field is an error.
-[[nodiscard]] Parsed<int> read_integer(const Card& card, const Field& f, Justify justify,
-                                       int min, int max);
+[[nodiscard]] Parsed<int> read_integer(const Card& card, const Field& f, Justify justify, int min,
+                                       int max);
+/// A decimal integer in [min, max] that may exceed int (the `*13*` axis in millimetres).
+[[nodiscard]] Parsed<long long> read_long(const Card& card, const Field& f, Justify justify,
+                                          long long min, long long max);
 /// Exactly f's width in digits, no blanks (implied-decimal fields), as an integer.
 [[nodiscard]] Parsed<long long> read_digits(const Card& card, const Field& f,
                                             std::string_view layout);
 /// One character among `allowed` (hemisphere letters, directions).
-[[nodiscard]] Parsed<char> read_letter(const Card& card, const Field& f,
-                                       std::string_view allowed);
+[[nodiscard]] Parsed<char> read_letter(const Card& card, const Field& f, std::string_view allowed);
 /// An angle `DDMMSSsssss` (degree_digits = 2) or `DDDMMSSsssss` (3): degrees, minutes below
 /// 60, seconds with 5 implied decimals below 60, at most max_degrees in all. Radians, >= 0,
 /// computed from the exact count of 1e-5 arc-seconds so that nothing is lost but the final
