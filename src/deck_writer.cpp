@@ -83,9 +83,10 @@ std::string elevation_field(double metres, int decimals) {
   return text;
 }
 
-/// Time of day `HHMMSSss` from seconds after midnight, rounded to the card's centiseconds.
+/// Time of day `HHMMSSss` from seconds after midnight, rounded to the card's centiseconds; a
+/// clock that rounds up to midnight is written 00000000, which the reader takes as the next day.
 std::string time_field(double clock) {
-  const long long cs = std::llround(clock * 100.0);
+  const long long cs = std::llround(clock * 100.0) % (24LL * 3600 * 100);
   return fmt::format("{:02}{:02}{:02}{:02}", cs / 360000, cs / 6000 % 60, cs / 100 % 60, cs % 100);
 }
 

@@ -96,7 +96,13 @@ int main(int argc, char** argv) {
     return kUsageError;
   }
 
-  const inertc::Simulation simulation = inertc::simulate(options);
+  inertc::Simulation simulation;
+  try {
+    simulation = inertc::simulate(options);
+  } catch (const std::exception& e) {
+    std::cerr << "inertc-sim: " << e.what() << '\n';
+    return 1;
+  }
   if (!truth_file.empty()) {
     std::ofstream out(truth_file, std::ios::binary);
     out << inertc::truth_json(simulation.truth);

@@ -1,5 +1,6 @@
 #include "inertc/simulator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -377,7 +378,8 @@ Simulation simulate(const SimulationOptions& options) {
                 truth.stations, options.noise, normal);
 
   Deck deck;
-  deck.title = course.title + " " + held_suffix(options.held);
+  deck.title =
+      course.title + " " + held_suffix(options.held) + (options.study.empty() ? "" : " STUDY");
   deck.ellipsoid = course.ellipsoid;
   deck.ellipsoid_from_deck = course.ellipsoid_on_deck;
   deck.network = std::move(network);

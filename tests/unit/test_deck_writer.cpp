@@ -209,3 +209,17 @@ TEST_CASE("Writing what the reader read gives the same cards", "[deck_writer]") 
     CHECK(deck_text(read) == text);
   }
 }
+
+TEST_CASE("A clock that rounds up to midnight is written as 00000000", "[deck_writer]") {
+  Deck d;
+  d.title = "MIDNIGHT";
+  Leg leg;
+  leg.number = 1;
+  leg.run = 1;
+  leg.date = {1981, 3, 19};
+  leg.readings = {reading(ReadingKind::Update, 1, 86399.996, 0.0, 0.0, 0.0)};
+  d.network.legs = {leg};
+  const auto lines = lines_of(deck_text(d));
+  REQUIRE(lines.size() == 3);
+  CHECK(lines[2] == "    30*UP*   100000000 00000000000N000000000000E    0.000");
+}
