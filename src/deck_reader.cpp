@@ -373,6 +373,10 @@ SchemeRec decode_scheme(const Card& card, Diagnostics& diags) {
     return {};
   }
   const Field f = three ? Field{11, 13, "group code"} : Field{11, 19, "scheme code"};
+  if (card.blank({11, 11, ""})) {
+    diags.add(card.error(f, "a scheme code starting in column 11"));
+    return {};
+  }
   const std::string text(card.text(f));
   auto scheme = SchemeCode::parse(text);
   if (!scheme) {
@@ -627,6 +631,7 @@ class DeckBuilder {
   void check_control_field(const Card& card, int category, const ControlField& f, bool first);
   void check_scheme_weights();
   void check_held();
+  void check_control_weights();
   void take_reading_time(const Card& card, const ReadingRec& rec, Reading& reading);
   void take_reading_station(const Card& card, const ReadingRec& rec);
 
@@ -997,6 +1002,20 @@ void DeckBuilder::check_scheme_weights() {
   }
 }
 
+/// A parameter that an `*AL*` after the last leg starts acts on no leg and is not part of the
+/// model (allocate()), so a `*PW*` that names it names nothing.
+void DeckBuilder::check_control_weights() {
+  for (const ParameterWeight& w : deck_.weights) {
+    const int have = deck_.allocation.count(w.category);
+    if (have > 0 && (!w.number || *w.number <= have)) continue;
+    diags_.add(
+        {w.line, w.number ? 12 : 11, w.number ? 16 : 11, "*PW*",
+         w.number ? "parameter number" : "category",
+         fmt::format("a {} parameter used by some leg (1-{})", category_name(w.category), have),
+         w.number ? std::to_string(*w.number) : std::string()});
+  }
+}
+
 Deck DeckBuilder::finish() {
   close_leg();
   if (deck_.network.legs.empty())
@@ -1010,6 +1029,7 @@ Deck DeckBuilder::finish() {
   if (!diags_.empty()) return std::move(deck_);
   if (deck_.allocation_source == AllocationSource::Controls) {
     deck_.allocation = allocate(deck_.controls, deck_.network.legs.size());
+    check_control_weights();
   } else {
     deck_.allocation = allocate(deck_.scheme, deck_.network);
   }

@@ -358,3 +358,36 @@ TEST_CASE("Deck errors: at most 100 are reported", "[deck_errors]") {
   CHECK(d[1].line == 2);
   CHECK(d.back().line == 100);
 }
+
+TEST_CASE("Deck errors: no single-character change crashes the reader", "[deck_errors]") {
+  // Every column of every card of a small deck, changed to a digit, a letter, a blank and a
+  // '.', either reads or throws DeckError whose diagnostics all name a line of the deck.
+  const std::array<std::string_view, 9> all_new{"NEW", "NEW", "NEW", "NEW", "NEW",
+                                                "NEW", "NEW", "NEW", "NEW"};
+  auto cards = with(with(base(), 1, options("SDLAT=0.2 PRINT=ECHO")), 4, control(all_new));
+  cards.push_back(weight(1, "1", "0.0", "1.0E-5"));
+  cards.push_back(leg(2, 1, "19810319", 'S'));
+  cards.push_back(up(2, "23590000"));
+  cards.push_back(mk(1, "00100000"));
+  for (auto& c : cards) c.resize(80, ' ');
+  int reads = 0;
+  int errors = 0;
+  for (std::size_t i = 0; i < cards.size(); ++i) {
+    for (std::size_t col = 0; col < 80; ++col) {
+      for (char ch : {'7', 'X', ' ', '.'}) {
+        auto changed = cards;
+        changed[i][col] = ch;
+        try {
+          (void)read_deck(deck_text(changed));
+          ++reads;
+        } catch (const DeckError& e) {
+          ++errors;
+          REQUIRE_FALSE(e.diagnostics().empty());
+          for (const auto& d : e.diagnostics()) REQUIRE(d.line <= static_cast<int>(cards.size()));
+        }
+      }
+    }
+  }
+  CHECK(reads > 0);
+  CHECK(errors > 0);
+}
