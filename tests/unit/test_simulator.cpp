@@ -75,25 +75,34 @@ std::string trimmed(std::string s) {
 }  // namespace
 
 TEST_CASE("Arizona stations: Table 1's coordinates to the printed digits", "[simulator]") {
-  const std::string text = deck_text(simulate(arizona()).deck);
-  std::map<int, std::string> cards;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    if (line.substr(6, 4) == "*80*")
-      cards[std::stoi(line.substr(10, 4))] = line + std::string(80, ' ');
-  const auto rows = table1();
-  REQUIRE(rows.size() == 24);
-  REQUIRE(cards.size() == 24);
-  for (const auto& r : rows) {
-    INFO(r[0]);
-    REQUIRE(r.size() == 9);
-    const std::string& card = cards.at(std::stoi(r[1]));
-    CHECK(trimmed(card.substr(14, 30)) == r[0]);
-    CHECK(card.substr(44, 11) == card_angle(r[2], r[3], r[4], 2));
-    CHECK(card[55] == 'N');
-    CHECK(card.substr(56, 12) == card_angle(r[5], r[6], r[7], 3));
-    CHECK(card[68] == 'W');
-    CHECK(trimmed(card.substr(69, 7)) == r[8]);
+  // The simulator's deck and the three shipped ones.
+  std::vector<std::string> texts{deck_text(simulate(arizona()).deck)};
+  for (const char* name : {"arizona.dat", "arizona-calibration.dat", "arizona-study.dat"}) {
+    std::ifstream file(std::string(INERTC_DATA_DIR) + "/" + name);
+    std::ostringstream content;
+    content << file.rdbuf();
+    texts.push_back(content.str());
+  }
+  for (const std::string& text : texts) {
+    std::map<int, std::string> cards;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+      if (line.size() > 10 && line.substr(6, 4) == "*80*")
+        cards[std::stoi(line.substr(10, 4))] = line + std::string(80, ' ');
+    const auto rows = table1();
+    REQUIRE(rows.size() == 24);
+    REQUIRE(cards.size() == 24);
+    for (const auto& r : rows) {
+      INFO(r[0]);
+      REQUIRE(r.size() == 9);
+      const std::string& card = cards.at(std::stoi(r[1]));
+      CHECK(trimmed(card.substr(14, 30)) == r[0]);
+      CHECK(card.substr(44, 11) == card_angle(r[2], r[3], r[4], 2));
+      CHECK(card[55] == 'N');
+      CHECK(card.substr(56, 12) == card_angle(r[5], r[6], r[7], 3));
+      CHECK(card[68] == 'W');
+      CHECK(trimmed(card.substr(69, 7)) == r[8]);
+    }
   }
 }
 
