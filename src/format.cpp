@@ -1,0 +1,93 @@
+#include "inertc/format.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+namespace inertc {
+
+namespace {
+
+/// True when the text holds a minus sign and no digit other than 0 ("-0.000").
+bool negative_zero(const std::string& text) {
+  if (text.find('-') == std::string::npos) return false;
+  for (const char c : text)
+    if (c >= '1' && c <= '9') return false;
+  return true;
+}
+
+/// The widest E-notation of `value` with at most `digits` decimals that fits in `width`, or
+/// the one with no decimals when none fits (wider than asked, but never asterisks).
+std::string e_notation(double value, int width, int digits) {
+  for (int d = digits; d >= 0; --d) {
+    std::string text = fmt::format("{:.{}E}", value, d);
+    if (static_cast<int>(text.size()) <= width || d == 0) return fmt::format("{:>{}}", text, width);
+  }
+  return {};  // not reached: the loop returns at d == 0
+}
+
+}  // namespace
+
+std::string fixed(double value, int width, int decimals) {
+  if (!std::isfinite(value)) return fmt::format("{:>{}}", std::isnan(value) ? "NAN" : "INF", width);
+  std::string text = fmt::format("{:>{}.{}f}", value, width, decimals);
+  if (negative_zero(text)) text = fmt::format("{:>{}.{}f}", 0.0, width, decimals);
+  if (static_cast<int>(text.size()) <= width) return text;
+  // The fixed form overflows: keep every significant digit that still fits.
+  return e_notation(value, width, width);
+}
+
+std::string scientific(double value, int width, int digits) {
+  if (!std::isfinite(value)) return fmt::format("{:>{}}", std::isnan(value) ? "NAN" : "INF", width);
+  return e_notation(value == 0.0 ? 0.0 : value, width, digits);
+}
+
+std::string metres(double value, int width, int decimals) {
+  return fixed(value, width, decimals) + " m";
+}
+
+Dms to_dms(double radians) {
+  // Round once, in integer units of 1e-5 arc-second, then split: the carries are exact.
+  constexpr long long kPerSecond = 100000;
+  constexpr long long kPerMinute = 60 * kPerSecond;
+  constexpr long long kPerDegree = 60 * kPerMinute;
+  const double degrees = radians * 180.0 / std::numbers::pi;
+  const long long units = std::llround(std::abs(degrees) * static_cast<double>(kPerDegree));
+  Dms dms;
+  dms.degrees = static_cast<int>(units / kPerDegree);
+  dms.minutes = static_cast<int>(units % kPerDegree / kPerMinute);
+  dms.seconds = static_cast<int>(units % kPerMinute / kPerSecond);
+  dms.seconds_fraction = static_cast<int>(units % kPerSecond);
+  dms.negative = degrees < 0.0 && units != 0;
+  return dms;
+}
+
+namespace {
+std::string dms_text(const Dms& d, int degree_width, char positive, char negative) {
+  return fmt::format("{:>{}} {:02} {:02}.{:05} {}", d.degrees, degree_width, d.minutes, d.seconds,
+                     d.seconds_fraction, d.negative ? negative : positive);
+}
+}  // namespace
+
+std::string latitude_dms(double radians) {
+  return dms_text(to_dms(radians), 2, 'N', 'S');
+}
+
+std::string longitude_dms(double radians) {
+  return dms_text(to_dms(radians), 3, 'E', 'W');
+}
+
+std::string utc_date_time(std::int64_t seconds_since_epoch) {
+  using namespace std::chrono;
+  const sys_seconds time{seconds{seconds_since_epoch}};
+  const sys_days day = floor<days>(time);
+  const year_month_day date{day};
+  const hh_mm_ss clock{time - day};
+  return fmt::format("{:04}-{:02}-{:02} {:02}:{:02}:{:02} UTC", static_cast<int>(date.year()),
+                     static_cast<unsigned>(date.month()), static_cast<unsigned>(date.day()),
+                     clock.hours().count(), clock.minutes().count(), clock.seconds().count());
+}
+
+}  // namespace inertc

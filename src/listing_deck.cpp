@@ -1,0 +1,299 @@
+// The listing sections that need only the deck: 1 deck summary, 2 parameter allocation, and
+// 12 end (listing-style.md).
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "inertc/format.hpp"
+#include "inertc/listing.hpp"
+
+namespace inertc {
+
+namespace {
+
+/// The record codes of the contract in deck order, with what they hold.
+struct RecordKind {
+  std::string_view code;
+  std::string_view meaning;
+};
+constexpr RecordKind kRecordKinds[] = {
+    {"*AA*", "TITLE"},
+    {"*13*", "DATUM AND ELLIPSOID"},
+    {"*OP*", "OPTIONS"},
+    {"*80*", "STATIONS"},
+    {"*FX*", "HELD STATIONS"},
+    {"*AS*", "ALLOCATION SCHEME"},
+    {"*AL*", "ALLOCATION CONTROL"},
+    {"*PW*", "PARAMETER WEIGHTS"},
+    {"*ST*", "ALLOCATION STUDY"},
+    {"*LG*", "LEGS"},
+    {"*UP*", "UPDATE READINGS"},
+    {"*MK*", "MARK READINGS"},
+};
+
+/// A count line: label, then the number right-aligned, then an optional remark.
+std::string count_line(std::string_view label, long long count, std::string_view remark = {}) {
+  return fmt::format("   {:<44}{:>8}   {}", label, count, remark);
+}
+
+void write_records(Listing& listing, const Deck& deck) {
+  listing.line(" RECORDS READ");
+  long long total = 0;
+  for (const RecordKind& kind : kRecordKinds) {
+    const auto found = deck.record_counts.find(std::string(kind.code));
+    const int count = found == deck.record_counts.end() ? 0 : found->second;
+    listing.line(count_line(fmt::format("{}  {}", kind.code, kind.meaning), count));
+  }
+  for (const auto& [code, count] : deck.record_counts) total += count;
+  for (const auto& [code, count] : deck.record_counts) {
+    bool listed = false;
+    for (const RecordKind& kind : kRecordKinds) listed = listed || kind.code == code;
+    if (!listed) listing.line(count_line(code, count));
+  }
+  listing.line(count_line("ALL RECORDS", total));
+  listing.line();
+}
+
+void write_network(Listing& listing, const Network& network) {
+  long long readings = 0;
+  long long differences = 0;
+  for (const Leg& leg : network.legs) {
+    readings += static_cast<long long>(leg.readings.size());
+    if (!leg.readings.empty()) differences += 3 * static_cast<long long>(leg.readings.size() - 1);
+  }
+  const auto count = [](std::size_t n) { return static_cast<long long>(n); };
+  listing.keep(13);
+  listing.line(" NETWORK");
+  listing.line(count_line("STATIONS", count(network.stations.size())));
+  listing.line(count_line("  KNOWN (*80* RECORD)", count(network.known_station_count())));
+  listing.line(count_line("  NEW (MARK READINGS ONLY)", count(network.new_station_count())));
+  listing.line(count_line("HELD STATIONS (*FX*)", count(network.held.size())));
+  listing.line(count_line("LEGS (SINGLE-RUN TRAVERSES)", count(network.legs.size())));
+  listing.line(count_line("RUNS (DOUBLE-RUN TRAVERSES)", count(network.runs.size())));
+  listing.line(
+      count_line("DAYS", count(network.day_count()), "DAY OF A LEG: ITS RUN'S FIRST DATE"));
+  listing.line(count_line("DIRECTION-DAYS", count(network.direction_day_count())));
+  listing.line(count_line("DIRECTIONS OF TRAVEL", count(network.direction_count())));
+  listing.line(count_line("READINGS (*UP* AND *MK*)", readings));
+  listing.line(count_line("INERTIAL COORDINATE DIFFERENCES", differences,
+                          "3 PER PAIR OF CONSECUTIVE READINGS"));
+  listing.line();
+}
+
+/// One option: key, value as used (shortest exact decimal form), meaning, default mark.
+std::string option_line(std::string_view key, std::string_view value, std::string_view meaning,
+                        bool is_default) {
+  const std::string text = fmt::format("   {:<10}{:<30}{}", key, value, meaning);
+  return fmt::format("{:<109}{}", text, is_default ? "(DEFAULT)" : "");
+}
+
+std::string print_list(const Options& options) {
+  std::string text;
+  for (const PrintSection s : options.print) text += (text.empty() ? "" : ",") + to_string(s);
+  return text.empty() ? "NONE" : text;
+}
+
+void write_options(Listing& listing, const Deck& deck) {
+  const Options& o = deck.options;
+  const Ellipsoid& e = deck.ellipsoid;
+  listing.keep(15);
+  listing.line(" OPTIONS IN FORCE");
+  listing.line(option_line(
+      "ELLIPSOID", fmt::format("{}  A = {} m  1/F = {}", e.name(), e.a(), e.inverse_flattening()),
+      "", !deck.ellipsoid_from_deck));
+  const auto option = [&](std::string_view key, std::string value, std::string_view meaning) {
+    listing.line(option_line(key, value, meaning, o.is_default(std::string(key))));
+  };
+  option("SDLAT", fmt::format("{} m", o.sd_latitude),
+         "A-PRIORI STANDARD ERROR OF AN INERTIAL LATITUDE DIFFERENCE");
+  option("SDLON", fmt::format("{} m", o.sd_longitude),
+         "A-PRIORI STANDARD ERROR OF AN INERTIAL LONGITUDE DIFFERENCE");
+  option("SDHGT", fmt::format("{} m", o.sd_height),
+         "A-PRIORI STANDARD ERROR OF AN INERTIAL ELEVATION DIFFERENCE");
+  option("VARIANCE", fmt::format("{}", o.variance), "A-PRIORI VARIANCE OF UNIT WEIGHT");
+  option("MAXITER", fmt::format("{}", o.max_iterations), "ITERATION LIMIT");
+  option("CONVERGE", fmt::format("{} m", o.converge),
+         "CONVERGED WHEN THE LARGEST COORDINATE CORRECTION IS BELOW");
+  option("ALPHA", fmt::format("{}", o.alpha), "SIGNIFICANCE LEVEL OF THE CHI-SQUARE AND F TESTS");
+  option("ORDER", to_string(o.ordering), "REORDERING OF THE UNKNOWNS");
+  option("MODEL", to_string(o.model), "OBSERVATION MODEL (EQ. 3.2, NINE SYSTEM PARAMETERS)");
+  option("T0", to_string(o.t0),
+         o.t0 == TimeOrigin::Leg ? "TIME ORIGIN: FIRST READING OF THE LEG"
+                                 : "TIME ORIGIN: FIRST READING OF THE RUN");
+  option("PRINT", print_list(o), "OPTIONAL LISTING SECTIONS");
+  listing.line();
+}
+
+void write_echo(Listing& listing, std::string_view deck_text) {
+  listing.keep(4);
+  listing.line(" DECK (PRINT=ECHO)");
+  listing.begin_table({fmt::format("   {:>6}  {}", "LINE", "CARD")});
+  int number = 0;
+  while (!deck_text.empty()) {
+    const auto end = deck_text.find('\n');
+    std::string_view card = deck_text.substr(0, end);
+    deck_text.remove_prefix(end == std::string_view::npos ? deck_text.size() : end + 1);
+    if (!card.empty() && card.back() == '\r') card.remove_suffix(1);
+    listing.line(fmt::format("   {:>6}  {}", ++number, card));
+  }
+  listing.end_table();
+  listing.line();
+}
+
+}  // namespace
+
+void write_deck_summary(Listing& listing, const Deck& deck, std::string_view deck_text) {
+  listing.section(Section::DeckSummary);
+  write_records(listing, deck);
+  write_network(listing, deck.network);
+  write_options(listing, deck);
+  if (deck.options.prints(PrintSection::Echo) && !deck_text.empty()) write_echo(listing, deck_text);
+}
+
+namespace {
+
+/// What each category multiplies in eq. 3.2, and its unit.
+struct CategoryTerm {
+  std::string_view meaning;
+  std::string_view unit;
+};
+constexpr CategoryTerm kCategoryTerms[kCategories] = {
+    {"SCALE OF LATITUDE DIFFERENCES", "1"},
+    {"LATITUDE FROM LONGITUDE DIFFERENCES", "1"},
+    {"LATITUDE DRIFT, TIME SQUARED", "RAD/S**2"},
+    {"SCALE OF LONGITUDE DIFFERENCES", "1"},
+    {"LONGITUDE FROM LATITUDE DIFFERENCES", "1"},
+    {"LONGITUDE DRIFT, TIME SQUARED", "RAD/S**2"},
+    {"ELEVATION FROM LATITUDE DIFFERENCES", "M/RAD"},
+    {"ELEVATION FROM LONGITUDE DIFFERENCES", "M/RAD"},
+    {"ELEVATION DRIFT, TIME", "M/S"},
+};
+
+std::string_view letter_meaning(AllocationLetter letter) {
+  switch (letter) {
+    case AllocationLetter::A:
+      return "A  ONE SET PER LEG";
+    case AllocationLetter::B:
+      return "B  ONE SET PER RUN";
+    case AllocationLetter::C:
+      return "C  ONE SET PER DIRECTION PER DAY";
+    case AllocationLetter::D:
+      return "D  ONE SET PER DAY";
+    case AllocationLetter::E:
+      return "E  ONE SET PER DIRECTION, ALL DAYS";
+    case AllocationLetter::F:
+      return "F  ONE SET FOR ALL DAYS";
+    case AllocationLetter::Off:
+      return "-  LEFT OUT OF THE MODEL";
+  }
+  return "?";
+}
+
+std::string scheme_description(const Deck& deck) {
+  switch (deck.allocation_source) {
+    case AllocationSource::Default:
+      return "AAA (default: no *AS* or *AL* record)";
+    case AllocationSource::Scheme:
+      return deck.scheme_text.empty() ? deck.scheme.to_string() : deck.scheme_text;
+    case AllocationSource::Controls:
+      return fmt::format("CONTROL RECORDS (*AL*), {} RECORDS", deck.controls.size());
+  }
+  return "?";
+}
+
+void write_category_counts(Listing& listing, const Deck& deck) {
+  const bool by_scheme = deck.allocation_source != AllocationSource::Controls;
+  listing.begin_table(
+      {fmt::format("   {:<10}{:<40}{:<12}{:<38}{:>10}", "CATEGORY", "TERM OF EQ. 3.2", "UNIT",
+                   "ALLOCATION (THESIS 4.3.1)", "PARAMETERS")});
+  int total = 0;
+  for (int c = 0; c < kCategories; ++c) {
+    total += deck.allocation.count(c);
+    const std::string_view allocation =
+        by_scheme ? letter_meaning(deck.scheme.letters[c]) : "BY *AL* RECORDS";
+    listing.line(fmt::format("   {:<10}{:<40}{:<12}{:<38}{:>10}", fmt::format("S{}", c + 1),
+                             kCategoryTerms[c].meaning, kCategoryTerms[c].unit, allocation,
+                             deck.allocation.count(c)));
+  }
+  listing.line(fmt::format("   {:<100}{:>10}", "ALL CATEGORIES", total));
+  listing.end_table();
+  listing.line();
+}
+
+std::string leg_row(std::string_view leg, std::string_view run, std::string_view day,
+                    std::string_view direction, const std::array<std::string, kCategories>& s) {
+  std::string row = fmt::format("   {:>6}{:>6}  {:<10}  {:^3} ", leg, run, day, direction);
+  for (const std::string& cell : s) row += fmt::format("{:>7}", cell);
+  return row;
+}
+
+void write_leg_table(Listing& listing, const Deck& deck) {
+  const Network& network = deck.network;
+  if (deck.allocation.leg_count() != network.legs.size())
+    throw std::logic_error(fmt::format("the allocation covers {} legs, the network has {}",
+                                       deck.allocation.leg_count(), network.legs.size()));
+  listing.keep(6);
+  listing.line(" PARAMETER NUMBER (WITHIN ITS CATEGORY) USED BY EACH LEG; - : CATEGORY LEFT OUT");
+  std::array<std::string, kCategories> names;
+  for (int c = 0; c < kCategories; ++c) names[c] = fmt::format("S{}", c + 1);
+  listing.begin_table({leg_row("LEG", "RUN", "DAY", "DIR", names)});
+  for (std::size_t i = 0; i < network.legs.size(); ++i) {
+    const Leg& leg = network.legs[i];
+    const CivilDate day = network.run_of(leg).day;
+    std::array<std::string, kCategories> cells;
+    for (int c = 0; c < kCategories; ++c) {
+      const std::optional<int> k = deck.allocation.parameter(i, c);
+      cells[c] = k ? fmt::format("{}", *k) : "-";
+    }
+    listing.line(leg_row(fmt::format("{}", leg.number), fmt::format("{}", leg.run),
+                         fmt::format("{:04}-{:02}-{:02}", day.year, day.month, day.day),
+                         std::string(1, direction_letter(leg.direction)), cells));
+  }
+  listing.end_table();
+  listing.line();
+}
+
+}  // namespace
+
+void write_allocation(Listing& listing, const Deck& deck) {
+  listing.section(Section::ParameterAllocation);
+  listing.line(fmt::format(" SCHEME  {}", scheme_description(deck)));
+  listing.line();
+  write_category_counts(listing, deck);
+  write_leg_table(listing, deck);
+}
+
+void skip_unrequested_sections(Listing& listing, const Deck& deck) {
+  const Options& o = deck.options;
+  const std::string not_asked = fmt::format("not asked for (PRINT={})", print_list(o));
+  if (!o.prints(PrintSection::Residuals)) listing.skip(Section::Residuals, not_asked);
+  if (!o.prints(PrintSection::Accuracy)) listing.skip(Section::LengthAccuracies, not_asked);
+  if (!o.prints(PrintSection::Correlations)) listing.skip(Section::Correlations, not_asked);
+  if (deck.study.empty()) listing.skip(Section::Study, "no *ST* record in the deck");
+}
+
+void write_check_sections(Listing& listing, const Deck& deck, std::string_view deck_text) {
+  write_deck_summary(listing, deck, deck_text);
+  write_allocation(listing, deck);
+  for (int s = static_cast<int>(Section::Reordering); s <= static_cast<int>(Section::Study); ++s)
+    listing.skip(static_cast<Section>(s), "--check: the deck is read and checked, not adjusted");
+}
+
+void write_end(Listing& listing, int adjustments, std::optional<double> processor_seconds) {
+  listing.section(Section::End);
+  listing.line(" SECTIONS NOT PRINTED");
+  if (listing.skipped().empty()) listing.line("   NONE");
+  for (const auto& [section, reason] : listing.skipped())
+    listing.line(fmt::format("   {:>2}. {:<40}{}", static_cast<int>(section),
+                             section_title(section), reason));
+  listing.line();
+  listing.line(count_line("ADJUSTMENTS RUN", adjustments));
+  listing.line(processor_seconds
+                   ? fmt::format("   {:<44}{} s", "PROCESSOR TIME", fixed(*processor_seconds, 8, 2))
+                   : fmt::format("   {:<44}(processor time not shown: SOURCE_DATE_EPOCH is set)",
+                                 "PROCESSOR TIME"));
+  listing.line();
+  listing.line(" END OF INERTC");
+}
+
+}  // namespace inertc
