@@ -89,7 +89,10 @@ std::string option_line(std::string_view key, std::string_view value, std::strin
 
 std::string print_list(const Options& options) {
   std::string text;
-  for (const PrintSection s : options.print) text += (text.empty() ? "" : ",") + to_string(s);
+  for (const PrintSection s : options.print) {
+    if (!text.empty()) text += ',';
+    text += to_string(s);
+  }
   return text.empty() ? "NONE" : text;
 }
 
@@ -206,16 +209,14 @@ void write_category_counts(Listing& listing, const Deck& deck) {
   listing.begin_table(
       {fmt::format("   {:<10}{:<40}{:<12}{:<38}{:>10}", "CATEGORY", "TERM OF EQ. 3.2", "UNIT",
                    "ALLOCATION (THESIS 4.3.1)", "PARAMETERS")});
-  int total = 0;
   for (int c = 0; c < kCategories; ++c) {
-    total += deck.allocation.count(c);
     const std::string_view allocation =
         by_scheme ? letter_meaning(deck.scheme.letters[c]) : "BY *AL* RECORDS";
     listing.line(fmt::format("   {:<10}{:<40}{:<12}{:<38}{:>10}", fmt::format("S{}", c + 1),
                              kCategoryTerms[c].meaning, kCategoryTerms[c].unit, allocation,
                              deck.allocation.count(c)));
   }
-  listing.line(fmt::format("   {:<100}{:>10}", "ALL CATEGORIES", total));
+  listing.line(fmt::format("   {:<100}{:>10}", "ALL CATEGORIES", deck.allocation.total()));
   listing.end_table();
   listing.line();
 }
