@@ -71,7 +71,8 @@ void Listing::section(Section section) {
   keep(8);  // the heading, its rule and the first lines of the section stay together
   line();
   line(heading);
-  line(std::string(heading.size(), '='));
+  const std::size_t indent = heading.find_first_not_of(' ');
+  line(std::string(indent, ' ') + std::string(heading.size() - indent, '='));
   line();
 }
 

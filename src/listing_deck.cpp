@@ -83,7 +83,7 @@ void write_network(Listing& listing, const Network& network) {
 /// One option: key, value as used (shortest exact decimal form), meaning, default mark.
 std::string option_line(std::string_view key, std::string_view value, std::string_view meaning,
                         bool is_default) {
-  const std::string text = fmt::format("   {:<10}{:<30}{}", key, value, meaning);
+  const std::string text = fmt::format("   {:<11}{:<30}{}", key, value, meaning);
   return fmt::format("{:<109}{}", text, is_default ? "(DEFAULT)" : "");
 }
 
@@ -206,6 +206,7 @@ std::string scheme_description(const Deck& deck) {
 
 void write_category_counts(Listing& listing, const Deck& deck) {
   const bool by_scheme = deck.allocation_source != AllocationSource::Controls;
+  listing.keep(kCategories + 3);  // a short table: keep it on one page
   listing.begin_table(
       {fmt::format("   {:<10}{:<40}{:<12}{:<38}{:>10}", "CATEGORY", "TERM OF EQ. 3.2", "UNIT",
                    "ALLOCATION (THESIS 4.3.1)", "PARAMETERS")});
@@ -257,6 +258,7 @@ void write_leg_table(Listing& listing, const Deck& deck) {
 }  // namespace
 
 void write_allocation(Listing& listing, const Deck& deck) {
+  listing.keep(kCategories + 12);  // the heading, the scheme and the category table together
   listing.section(Section::ParameterAllocation);
   listing.line(fmt::format(" SCHEME  {}", scheme_description(deck)));
   listing.line();
