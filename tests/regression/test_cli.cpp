@@ -1,0 +1,145 @@
+// The inertc command line as a user meets it: --check on good and bad decks, usage errors,
+// --version, and byte-for-byte reproducible listings under SOURCE_DATE_EPOCH.
+#include <catch2/catch.hpp>
+#include <string>
+#include <vector>
+
+#include "support/run_process.hpp"
+
+using inertc::test::read_file;
+using inertc::test::run_process;
+
+namespace {
+
+const std::string kExe = std::string("'") + INERTC_EXE + "'";
+
+/// The example deck of data/DECK-FORMAT.md, between its example-deck markers, so that the
+/// user's documentation is checked against the program.
+std::string example_deck() {
+  const std::string doc = read_file(std::string(INERTC_DATA_DIR) + "/DECK-FORMAT.md");
+  const auto marker = doc.find("<!-- example-deck");
+  const auto open = doc.find("```\n", marker);
+  const auto close = doc.find("```\n", open + 4);
+  REQUIRE(marker != std::string::npos);
+  REQUIRE(close != std::string::npos);
+  return doc.substr(open + 4, close - open - 4);
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::string line;
+  for (const char c : text) {
+    if (c == '\n') {
+      lines.push_back(line);
+      line.clear();
+    } else {
+      line += c;
+    }
+  }
+  return lines;
+}
+
+/// Replaces the `length` characters at 0-based `column` of line `line` (1-based).
+std::string with_field(const std::string& deck, int line, std::size_t column,
+                       const std::string& text) {
+  std::vector<std::string> lines = lines_of(deck);
+  lines.at(static_cast<std::size_t>(line - 1)).replace(column, text.size(), text);
+  std::string out;
+  for (const std::string& l : lines) out += l + "\n";
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("inertc --check prints the summary of a valid deck and exits 0", "[cli]") {
+  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --check", example_deck());
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.empty());
+  for (const char* text :
+       {" 1. DECK SUMMARY", " 2. PARAMETER ALLOCATION", "12. END", "END OF INERTC", "SCHEME  DCA",
+        "1970-01-01 00:00:00 UTC   PAGE    1", "EXAMPLE TRAVERSE, TWO DOUBLE RUNS"})
+    CHECK(r.out.find(text) != std::string::npos);
+  // Counted by hand from the example deck: 3 *80* stations and new mark 10; 4 legs, 2 runs;
+  // readings 3 + 3 + 3 + 2 = 11, coordinate differences 3 * (2 + 2 + 2 + 1) = 21.
+  for (const char* text : {"STATIONS                                           4",
+                           "LEGS (SINGLE-RUN TRAVERSES)                        4",
+                           "RUNS (DOUBLE-RUN TRAVERSES)                        2",
+                           "READINGS (*UP* AND *MK*)                          11",
+                           "INERTIAL COORDINATE DIFFERENCES                   21",
+                           "ALL CATEGORIES                                                         "
+                           "                                     32"})
+    CHECK(r.out.find(text) != std::string::npos);
+  // 132 columns, and 60 lines a page, form feed (which starts a page) aside.
+  std::size_t line_on_page = 0;
+  for (std::string line : lines_of(r.out)) {
+    if (!line.empty() && line.front() == '\f') {
+      line.erase(0, 1);
+      line_on_page = 0;
+    }
+    CHECK(line.size() <= 132);
+    CHECK(++line_on_page <= 60);
+  }
+  CHECK(r.out.find('\f') != std::string::npos);  // this deck's listing takes two pages
+}
+
+TEST_CASE("A deck with errors: every error on stderr, nothing on stdout, exit 2", "[cli]") {
+  // Two faults: BRAVO's latitude holds a letter O (line 5, columns 45-55), and leg 3's date is
+  // the 40th of March (line 18, columns 19-26).
+  std::string deck = with_field(example_deck(), 5, 44, "325O0000000");
+  deck = with_field(deck, 18, 18, "19810340");
+  const auto r = run_process(kExe + " --check", deck);
+  CHECK(r.exit_code == 2);
+  CHECK(r.out.empty());
+  const std::vector<std::string> errors = lines_of(r.err);
+  REQUIRE(errors.size() == 2);
+  CHECK(errors[0].find("deck line 5, columns 45-55 (*80* latitude)") == 0);
+  CHECK(errors[0].find("\"325O0000000\"") != std::string::npos);
+  CHECK(errors[1].find("deck line 18, columns 19-26 (*LG* date)") == 0);
+  // The same without --check: the deck is read first.
+  const auto again = run_process(kExe, deck);
+  CHECK(again.exit_code == 2);
+  CHECK(again.out.empty());
+}
+
+TEST_CASE("Usage errors exit 64", "[cli]") {
+  const auto flag = run_process(kExe + " --no-such-flag", example_deck());
+  CHECK(flag.exit_code == 64);
+  CHECK(flag.out.empty());
+  CHECK_FALSE(flag.err.empty());
+  const auto missing = run_process(kExe + " --check /nonexistent/deck.dat");
+  CHECK(missing.exit_code == 64);
+  CHECK(missing.err.find("/nonexistent/deck.dat") != std::string::npos);
+  const auto epoch =
+      run_process("SOURCE_DATE_EPOCH=yesterday " + kExe + " --check", example_deck());
+  CHECK(epoch.exit_code == 64);
+  CHECK(epoch.out.empty());
+}
+
+TEST_CASE("--version and --help", "[cli]") {
+  const auto version = run_process(kExe + " --version");
+  CHECK(version.exit_code == 0);
+  CHECK(version.out == "inertc " INERTC_VERSION "\n");
+  const auto help = run_process(kExe + " --help");
+  CHECK(help.exit_code == 0);
+  CHECK(help.out.find("--check") != std::string::npos);
+}
+
+TEST_CASE("With SOURCE_DATE_EPOCH two runs give the same bytes", "[cli]") {
+  namespace fs = std::filesystem;
+  const fs::path file = fs::temp_directory_path() / "inertc-test-cli-example.dat";
+  { std::ofstream(file, std::ios::binary) << example_deck(); }
+  const std::string command = "SOURCE_DATE_EPOCH=951782400 " + kExe + " --check";
+  const auto first = run_process(command, example_deck());
+  const auto second = run_process(command + " '" + file.string() + "'");
+  fs::remove(file);
+  CHECK(first.exit_code == 0);
+  CHECK(second.exit_code == 0);
+  CHECK(first.out == second.out);  // standard input and a DECK file give one listing
+  CHECK(first.out.find("2000-02-29 00:00:00 UTC") != std::string::npos);
+  CHECK(first.out.find("(processor time not shown: SOURCE_DATE_EPOCH is set)") !=
+        std::string::npos);
+  // Without it the run time and processor time are shown instead.
+  const auto timed = run_process("env -u SOURCE_DATE_EPOCH " + kExe + " --check", example_deck());
+  CHECK(timed.out.find("not shown") == std::string::npos);
+  CHECK(timed.out.find("PROCESSOR TIME") != std::string::npos);
+}
