@@ -83,18 +83,18 @@ TEST_CASE("inertc --check prints the summary of a valid deck and exits 0", "[cli
 }
 
 TEST_CASE("A deck with errors: every error on stderr, nothing on stdout, exit 2", "[cli]") {
-  // Two faults: BRAVO's latitude holds a letter O (line 5, columns 45-55), and leg 3's date is
-  // the 40th of March (line 18, columns 19-26).
-  std::string deck = with_field(example_deck(), 5, 44, "325O0000000");
-  deck = with_field(deck, 18, 18, "19810340");
+  // Two faults: BRAVO's latitude holds a letter O (line 6, columns 45-55), and leg 3's date is
+  // the 40th of March (line 19, columns 19-26).
+  std::string deck = with_field(example_deck(), 6, 44, "325O0000000");
+  deck = with_field(deck, 19, 18, "19810340");
   const auto r = run_process(kExe + " --check", deck);
   CHECK(r.exit_code == 2);
   CHECK(r.out.empty());
   const std::vector<std::string> errors = lines_of(r.err);
   REQUIRE(errors.size() == 2);
-  CHECK(errors[0].find("deck line 5, columns 45-55 (*80* latitude)") == 0);
+  CHECK(errors[0].find("deck line 6, columns 45-55 (*80* latitude)") == 0);
   CHECK(errors[0].find("\"325O0000000\"") != std::string::npos);
-  CHECK(errors[1].find("deck line 18, columns 19-26 (*LG* date)") == 0);
+  CHECK(errors[1].find("deck line 19, columns 19-26 (*LG* date)") == 0);
   // The same without --check: the deck is read first.
   const auto again = run_process(kExe, deck);
   CHECK(again.exit_code == 2);
