@@ -57,7 +57,8 @@ TEST_CASE("inertc --check prints the summary of a valid deck and exits 0", "[cli
   CHECK(r.err.empty());
   for (const char* text :
        {" 1. DECK SUMMARY", " 2. PARAMETER ALLOCATION", "12. END", "END OF INERTC", "SCHEME  DCA",
-        "1970-01-01 00:00:00 UTC   PAGE    1", "EXAMPLE TRAVERSE, TWO DOUBLE RUNS"})
+        "1970-01-01 00:00:00 UTC   PAGE    1", "EXAMPLE TRAVERSE, TWO DOUBLE RUNS",
+        "CLARKE 1866  A = 6378206.4 m  1/F = 294.9786982"})
     CHECK(r.out.find(text) != std::string::npos);
   // Counted by hand from the example deck: 3 *80* stations and new mark 10; 4 legs, 2 runs;
   // readings 3 + 3 + 3 + 2 = 11, coordinate differences 3 * (2 + 2 + 2 + 1) = 21.
