@@ -61,10 +61,10 @@ Listing::Listing(std::ostream& out, PageHeading heading, int lines_per_page)
 }
 
 void Listing::section(Section section) {
-  if (skipped_.count(section) != 0 || (last_section_ && *last_section_ >= section))
+  if (skipped_.count(section) != 0 || (!printed_.empty() && *printed_.rbegin() >= section))
     throw std::logic_error(
         fmt::format("listing section {} out of order", static_cast<int>(section)));
-  last_section_ = section;
+  printed_.insert(section);
   end_table();
   const std::string heading =
       fmt::format("{:>2}. {}", static_cast<int>(section), section_title(section));
@@ -77,13 +77,21 @@ void Listing::section(Section section) {
 }
 
 void Listing::skip(Section section, std::string reason) {
-  if (last_section_ == section)
+  if (printed_.count(section) != 0)
     throw std::logic_error(
         fmt::format("listing section {} both printed and skipped", static_cast<int>(section)));
   skipped_.emplace(section, std::move(reason));
 }
 
 void Listing::line(std::string_view text) {
+  // Page counting relies on one emit() per printed line: newlines and overlong lines are
+  // broken here, never passed on.
+  const auto newline = text.find('\n');
+  if (newline != std::string_view::npos) {
+    line(text.substr(0, newline));
+    line(text.substr(newline + 1));
+    return;
+  }
   do {
     const std::string_view piece = text.substr(0, kWidth);
     text.remove_prefix(piece.size());

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <ostream>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -62,8 +63,8 @@ class Listing {
   void section(Section section);
   /// Records that a section is left out and why; write_end() lists these.
   void skip(Section section, std::string reason);
-  /// One line; a longer line than kWidth continues on the next line, nothing is cut off.
-  /// A blank line at the top of a page is dropped.
+  /// One line; a longer line than kWidth continues on the next line, nothing is cut off, and
+  /// a newline in `text` starts a new line. A blank line at the top of a page is dropped.
   void line(std::string_view text = {});
   /// Starts a new page unless `lines` more lines still fit on this one (keeps a heading with
   /// the lines that follow it).
@@ -90,7 +91,7 @@ class Listing {
   int line_on_page_ = 0;  ///< lines written on the current page, heading included
   int body_start_ = 0;    ///< line_on_page_ just after the heading (and any table heading)
   std::vector<std::string> table_heading_;
-  std::optional<Section> last_section_;
+  std::set<Section> printed_;
   std::map<Section, std::string> skipped_;
 };
 

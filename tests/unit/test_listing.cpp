@@ -230,6 +230,8 @@ TEST_CASE("Sections come in order and may not be both printed and skipped", "[li
   CHECK_THROWS_AS(listing.skip(Section::ParameterAllocation, "x"), std::logic_error);
   listing.skip(Section::Residuals, "not asked for");
   CHECK_THROWS_AS(listing.section(Section::Residuals), std::logic_error);
+  listing.section(Section::SystemParameters);
+  CHECK_THROWS_AS(listing.skip(Section::ParameterAllocation, "x"), std::logic_error);
   CHECK(out.str().find(" 2. PARAMETER ALLOCATION\n") != std::string::npos);
 }
 
@@ -383,4 +385,22 @@ TEST_CASE("PRINT=ECHO lists the deck's cards by line number", "[listing]") {
   Listing listing(out, {deck.title, 0});
   write_deck_summary(listing, deck, "      *AA*SMALL\n      *80*1001\n");
   CHECK(line_starting(out.str(), "2  ") == "        2        *80*1001");
+}
+
+TEST_CASE("Overlong lines and embedded newlines still count one line each", "[listing]") {
+  std::ostringstream out;
+  Listing listing(out, {"T", 0}, 13);
+  listing.line(std::string(140, 'X'));  // 132 + 8 columns: two printed lines
+  listing.line("A\nB");
+  for (int i = 0; i < 6; ++i) listing.line("F");  // 10 body lines: page 1 is full
+  listing.line("NEXT");
+  const std::vector<std::string> pages = split(out.str(), '\f');
+  REQUIRE(pages.size() == 2);
+  const std::vector<std::string> first = split(pages[0], '\n');
+  CHECK(first[3] == std::string(132, 'X'));
+  CHECK(first[4] == std::string(8, 'X'));
+  CHECK(first[5] == "A");
+  CHECK(first[6] == "B");
+  CHECK(first.size() == 13);
+  CHECK(split(pages[1], '\n')[3] == "NEXT");
 }
