@@ -116,7 +116,7 @@ TEST_CASE("Usage errors exit 64", "[cli]") {
   CHECK(epoch.out.empty());
 }
 
-TEST_CASE("--version and --help", "[cli]") {
+TEST_CASE("inertc answers --version and --help", "[cli]") {
   const auto version = run_process(kExe + " --version");
   CHECK(version.exit_code == 0);
   CHECK(version.out == "inertc " INERTC_VERSION "\n");
