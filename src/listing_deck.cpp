@@ -44,8 +44,9 @@ void write_records(Listing& listing, const Deck& deck) {
     const int count = found == deck.record_counts.end() ? 0 : found->second;
     listing.line(count_line(fmt::format("{}  {}", kind.code, kind.meaning), count));
   }
-  for (const auto& [code, count] : deck.record_counts) total += count;
+  // A code outside the contract cannot pass the reader; listed anyway so the total adds up.
   for (const auto& [code, count] : deck.record_counts) {
+    total += count;
     bool listed = false;
     for (const RecordKind& kind : kRecordKinds) listed = listed || kind.code == code;
     if (!listed) listing.line(count_line(code, count));
