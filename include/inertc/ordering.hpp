@@ -1,0 +1,44 @@
+#pragma once
+/// \file ordering.hpp
+/// The permutation of the unknowns fed to the Cholesky factorisation (thesis §4.1: INERTC
+/// used Snay's Banker's algorithm to reduce storage). An ordering looks at the sparsity
+/// pattern of the normal matrix and either returns a permutation or leaves the choice to
+/// CHOLMOD (AMD). Orderings change the cost of the factorisation, never the solution.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "inertc/options.hpp"
+
+namespace inertc {
+
+/// The pattern of a symmetric matrix: its upper triangle, diagonal included, compressed by
+/// columns (row indices sorted within each column).
+struct SparsityPattern {
+  int size = 0;
+  std::vector<int> column_starts;  ///< size + 1 entries
+  std::vector<int> row_indices;
+};
+
+/// perm[k] = the original unknown that is eliminated k-th (CHOLMOD's convention: the
+/// factorised matrix is P N P' with row k of P N P' = row perm[k] of N).
+using Permutation = std::vector<int>;
+
+/// An ordering strategy: a name for the listing and the function that computes it. Nothing
+/// returned means "let CHOLMOD choose" (AMD).
+struct Ordering {
+  std::string name;
+  std::function<std::optional<Permutation>(const SparsityPattern&)> permute;
+};
+
+/// CHOLMOD's approximate minimum degree ordering (with its postordering).
+[[nodiscard]] Ordering cholmod_amd_ordering();
+/// The unknowns in their own order (station coordinates, then parameters).
+[[nodiscard]] Ordering natural_ordering();
+/// The ordering an `ORDER=` option asks for. Banker and RCM are not implemented yet: until
+/// they are, they use CHOLMOD's AMD, and the returned name says so.
+[[nodiscard]] Ordering ordering_for(OrderingMethod method);
+
+}  // namespace inertc

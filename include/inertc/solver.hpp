@@ -1,0 +1,56 @@
+#pragma once
+/// \file solver.hpp
+/// A CHOLMOD supernodal Cholesky solver for the (scaled) normal equations: the symbolic
+/// analysis (ordering, elimination tree, supernodes) is done once for the fixed pattern and
+/// kept across the Gauss-Newton iterations; each iteration factors numerically and solves.
+/// It also gives the pivot ratios ("Googe numbers") and the selected inverse.
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <memory>
+#include <optional>
+
+#include "inertc/ordering.hpp"
+#include "inertc/selected_inverse.hpp"
+
+namespace inertc {
+
+class CholeskySolver {
+ public:
+  CholeskySolver();
+  ~CholeskySolver();
+  CholeskySolver(const CholeskySolver&) = delete;
+  CholeskySolver& operator=(const CholeskySolver&) = delete;
+  CholeskySolver(CholeskySolver&&) noexcept;
+  CholeskySolver& operator=(CholeskySolver&&) noexcept;
+
+  /// Symbolic analysis of a symmetric matrix given by its upper triangle (compressed). With a
+  /// permutation it is used as given (no postordering); without, CHOLMOD orders by AMD.
+  void analyse(const Eigen::SparseMatrix<double>& upper,
+               const std::optional<Permutation>& permutation);
+  /// Numeric factorisation of a matrix with the analysed pattern. Returns false when the
+  /// matrix is not positive definite; failed_unknown() then names the column.
+  bool factorise(const Eigen::SparseMatrix<double>& upper);
+  /// The original unknown at which the last factorisation found a non-positive pivot.
+  [[nodiscard]] std::optional<int> failed_unknown() const;
+  /// Solves N x = b with the last successful factorisation.
+  [[nodiscard]] Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  /// For every original unknown k: its reduced pivot L_kk^2 over its original diagonal N_kk,
+  /// 1 minus the squared multiple correlation with the unknowns eliminated before it.
+  [[nodiscard]] Eigen::VectorXd pivot_ratios() const;
+  /// Entries of N^-1 on the pattern of the factor.
+  [[nodiscard]] SelectedInverse selected_inverse() const;
+  /// The permutation used: row k of P N P' is row perm[k] of N.
+  [[nodiscard]] Permutation permutation() const;
+  /// Non-zeros of the factor L (supernodal storage, explicit zeros included).
+  [[nodiscard]] long factor_nonzeros() const;
+  /// How many symbolic analyses and numeric factorisations were made.
+  [[nodiscard]] int analyses() const;
+  [[nodiscard]] int factorisations() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace inertc

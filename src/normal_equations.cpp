@@ -1,0 +1,100 @@
+#include "inertc/normal_equations.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace inertc {
+
+namespace {
+
+int value_index(const Eigen::SparseMatrix<double>& m, int row, int col) {
+  const int* begin = m.innerIndexPtr() + m.outerIndexPtr()[col];
+  const int* end = m.innerIndexPtr() + m.outerIndexPtr()[col + 1];
+  const int* it = std::lower_bound(begin, end, row);
+  if (it == end || *it != row) throw std::logic_error("entry outside the normal pattern");
+  return static_cast<int>(it - m.innerIndexPtr());
+}
+
+}  // namespace
+
+NormalEquations::NormalEquations(const std::vector<Observation>& observations, int unknowns) {
+  std::vector<std::vector<int>> columns(static_cast<std::size_t>(unknowns));
+  for (int k = 0; k < unknowns; ++k) columns[k].push_back(k);  // a zero diagonal is still there
+  rows_.reserve(observations.size());
+  for (const Observation& o : observations) {
+    RowSlots row;
+    row.unknowns = row_pattern(o);
+    for (std::size_t b = 0; b < row.unknowns.size(); ++b)
+      for (std::size_t a = 0; a <= b; ++a) columns[row.unknowns[b]].push_back(row.unknowns[a]);
+    rows_.push_back(std::move(row));
+  }
+  matrix_.resize(unknowns, unknowns);
+  Eigen::VectorXi counts(unknowns);
+  for (int k = 0; k < unknowns; ++k) {
+    std::sort(columns[k].begin(), columns[k].end());
+    columns[k].erase(std::unique(columns[k].begin(), columns[k].end()), columns[k].end());
+    counts[k] = static_cast<int>(columns[k].size());
+  }
+  matrix_.reserve(counts);
+  for (int k = 0; k < unknowns; ++k)
+    for (int r : columns[k]) matrix_.insert(r, k) = 0.0;
+  matrix_.makeCompressed();
+  for (RowSlots& row : rows_)
+    for (std::size_t b = 0; b < row.unknowns.size(); ++b)
+      for (std::size_t a = 0; a <= b; ++a)
+        row.slots.push_back(value_index(matrix_, row.unknowns[a], row.unknowns[b]));
+  scaled_ = matrix_;
+  rhs_ = Eigen::VectorXd::Zero(unknowns);
+  scale_ = Eigen::VectorXd::Ones(unknowns);
+}
+
+void NormalEquations::assemble(const std::vector<LinearisedRow>& rows,
+                               const std::vector<double>& weights,
+                               const Eigen::VectorXd& misclosure) {
+  if (rows.size() != rows_.size()) throw std::logic_error("one row per observation expected");
+  double* values = matrix_.valuePtr();
+  std::fill(values, values + matrix_.nonZeros(), 0.0);
+  rhs_.setZero();
+  std::vector<double> a;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const RowSlots& slots = rows_[i];
+    // The row's partials in the order of its pattern.
+    a.assign(slots.unknowns.size(), 0.0);
+    for (int k = 0; k < rows[i].size; ++k) {
+      const auto it =
+          std::lower_bound(slots.unknowns.begin(), slots.unknowns.end(), rows[i].unknowns[k]);
+      a[it - slots.unknowns.begin()] += rows[i].partials[k];
+    }
+    const double p = weights[i];
+    std::size_t slot = 0;
+    for (std::size_t b = 0; b < a.size(); ++b) {
+      for (std::size_t c = 0; c <= b; ++c) values[slots.slots[slot++]] += p * a[c] * a[b];
+      rhs_[slots.unknowns[b]] -= p * a[b] * misclosure[static_cast<Eigen::Index>(i)];
+    }
+  }
+  const Eigen::VectorXd diagonal = matrix_.diagonal();
+  for (int k = 0; k < size(); ++k)
+    scale_[k] = diagonal[k] > 0.0 ? 1.0 / std::sqrt(diagonal[k]) : 1.0;
+  for (int col = 0; col < size(); ++col)
+    for (int v = matrix_.outerIndexPtr()[col]; v < matrix_.outerIndexPtr()[col + 1]; ++v)
+      scaled_.valuePtr()[v] = values[v] * scale_[matrix_.innerIndexPtr()[v]] * scale_[col];
+}
+
+std::vector<int> NormalEquations::zero_diagonal() const {
+  std::vector<int> zeros;
+  const Eigen::VectorXd diagonal = matrix_.diagonal();
+  for (int k = 0; k < size(); ++k)
+    if (!(diagonal[k] > 0.0)) zeros.push_back(k);
+  return zeros;
+}
+
+SparsityPattern NormalEquations::pattern() const {
+  SparsityPattern p;
+  p.size = size();
+  p.column_starts.assign(matrix_.outerIndexPtr(), matrix_.outerIndexPtr() + size() + 1);
+  p.row_indices.assign(matrix_.innerIndexPtr(), matrix_.innerIndexPtr() + matrix_.nonZeros());
+  return p;
+}
+
+}  // namespace inertc

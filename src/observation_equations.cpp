@@ -1,0 +1,282 @@
+#include "inertc/observation_equations.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace inertc {
+
+std::string to_string(Component c) {
+  switch (c) {
+    case Component::Latitude:
+      return "latitude";
+    case Component::Longitude:
+      return "longitude";
+    case Component::Elevation:
+      return "elevation";
+  }
+  return "?";
+}
+
+UnknownIndex::UnknownIndex(std::size_t station_count, const Allocation& allocation)
+    : station_count_(station_count) {
+  for (std::size_t s = 0; s < station_count; ++s)
+    for (int c = 0; c < 3; ++c)
+      unknowns_.push_back({Unknown::Kind::StationCoordinate, s, static_cast<Component>(c), 0, 0});
+  for (int category = 0; category < kCategories; ++category) {
+    parameter_offset_[category] = static_cast<int>(unknowns_.size());
+    for (int k = 1; k <= allocation.count(category); ++k)
+      unknowns_.push_back({Unknown::Kind::Parameter, 0, Component::Latitude, category, k});
+  }
+}
+
+namespace {
+
+std::map<int, std::size_t> station_by_ssn(const Network& network) {
+  std::map<int, std::size_t> map;
+  for (std::size_t i = 0; i < network.stations.size(); ++i) map[network.stations[i].ssn] = i;
+  return map;
+}
+
+std::size_t station_of(const std::map<int, std::size_t>& map, int ssn) {
+  const auto it = map.find(ssn);
+  if (it == map.end()) throw std::logic_error("SSN " + std::to_string(ssn) + " has no station");
+  return it->second;
+}
+
+// Seconds from the leg's first reading to t0 (negative or zero): 0 with T0=LEG; with T0=RUN
+// the run's first leg started that much earlier.
+double leg_time_offset(const Network& network, const Leg& leg, TimeOrigin origin) {
+  if (origin == TimeOrigin::Leg) return 0.0;
+  const Run& run = network.run_of(leg);
+  const Leg& first = network.legs[run.legs.front()];
+  return leg.start_epoch() - first.start_epoch();
+}
+
+void add_leg(const Deck& deck, const UnknownIndex& index, std::size_t leg_index,
+             const std::map<int, std::size_t>& stations, std::vector<Observation>& out) {
+  const Network& network = deck.network;
+  const Leg& leg = network.legs[leg_index];
+  const double offset = leg_time_offset(network, leg, deck.options.t0);
+  const Ellipsoid& ellipsoid = deck.ellipsoid;
+  const double sds[3] = {deck.options.sd_latitude, deck.options.sd_longitude,
+                         deck.options.sd_height};
+  for (std::size_t r = 0; r + 1 < leg.readings.size(); ++r) {
+    const Reading& ri = leg.readings[r];
+    const Reading& rj = leg.readings[r + 1];
+    const double mid = 0.5 * (ri.latitude + rj.latitude);
+    const double metres[3] = {ellipsoid.meridian_radius(mid),
+                              ellipsoid.prime_vertical_radius(mid) * std::cos(mid), 1.0};
+    const double shown[3] = {rj.latitude - ri.latitude, rj.longitude - ri.longitude,
+                             rj.elevation - ri.elevation};
+    for (int c = 0; c < 3; ++c) {
+      Observation o;
+      o.kind = ObservationKind::InertialDifference;
+      o.component = static_cast<Component>(c);
+      o.leg = leg_index;
+      o.from = r;
+      o.to = r + 1;
+      o.station_from = station_of(stations, ri.ssn);
+      o.station_to = station_of(stations, rj.ssn);
+      o.t_from = ri.time + offset;
+      o.t_to = rj.time + offset;
+      for (int k = 0; k < 3; ++k) {
+        const int category = kParametersOfComponent[c][k];
+        const auto number = deck.allocation.parameter(leg_index, category);
+        o.parameters[k] = number ? index.parameter(category, *number) : -1;
+      }
+      o.observed = shown[c];
+      o.metres_per_unit = metres[c];
+      o.sd = sds[c] / metres[c];
+      o.line = rj.line;
+      out.push_back(o);
+    }
+  }
+}
+
+void add_held(const Deck& deck, const UnknownIndex& index,
+              const std::map<int, std::size_t>& stations, std::vector<Observation>& out) {
+  for (const HeldStation& held : deck.network.held) {
+    const std::size_t s = station_of(stations, held.ssn);
+    const Station& station = deck.network.stations[s];
+    const double phi = station.latitude;
+    const double metres[3] = {deck.ellipsoid.meridian_radius(phi),
+                              deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi), 1.0};
+    const double values[3] = {station.latitude, station.longitude, station.elevation};
+    const double sds[3] = {held.latitude_sd(), held.longitude_sd(), held.elevation_sd(station)};
+    for (int c = 0; c < 3; ++c) {
+      Observation o;
+      o.kind = ObservationKind::HeldCoordinate;
+      o.component = static_cast<Component>(c);
+      o.station_to = s;
+      o.unknown = index.station(s, o.component);
+      o.observed = values[c];
+      o.metres_per_unit = metres[c];
+      o.sd = sds[c] / metres[c];
+      o.line = held.line;
+      out.push_back(o);
+    }
+  }
+}
+
+void add_weights(const Deck& deck, const UnknownIndex& index, std::vector<Observation>& out) {
+  for (const ParameterWeight& w : deck.weights) {
+    const int count = deck.allocation.count(w.category);
+    const int first = w.number.value_or(1);
+    const int last = w.number.value_or(count);
+    if (first < 1 || last > count)
+      throw std::logic_error("*PW* on line " + std::to_string(w.line) +
+                             " names a parameter that does not exist");
+    for (int k = first; k <= last; ++k) {
+      Observation o;
+      o.kind = ObservationKind::ParameterWeight;
+      o.unknown = index.parameter(w.category, k);
+      o.observed = w.value;
+      o.sd = w.sd;
+      o.line = w.line;
+      out.push_back(o);
+    }
+  }
+}
+
+// The coordinate differences j - i and the time terms of a difference row.
+struct DifferenceTerms {
+  double dphi, dlam, dh, dt2, dt;
+};
+
+DifferenceTerms difference_terms(const Observation& o, const Eigen::VectorXd& x) {
+  const int i = static_cast<int>(3 * o.station_from);
+  const int j = static_cast<int>(3 * o.station_to);
+  return {x[j] - x[i], x[j + 1] - x[i + 1], x[j + 2] - x[i + 2],
+          o.t_to * o.t_to - o.t_from * o.t_from, o.t_to - o.t_from};
+}
+
+double parameter_value(const Eigen::VectorXd& x, int unknown) {
+  return unknown < 0 ? 0.0 : x[unknown];
+}
+
+void add_partial(LinearisedRow& row, int unknown, double partial) {
+  if (unknown < 0) return;
+  for (int k = 0; k < row.size; ++k)
+    if (row.unknowns[k] == unknown) {
+      row.partials[k] += partial;
+      return;
+    }
+  row.unknowns[row.size] = unknown;
+  row.partials[row.size] = partial;
+  ++row.size;
+}
+
+// A term S (x_j - x_i) of another coordinate: part of the row only while S is in the model,
+// so that the row's unknowns are those of row_pattern().
+void add_cross(LinearisedRow& row, int parameter, int from, int to, double s) {
+  if (parameter < 0) return;
+  add_partial(row, from, -s);
+  add_partial(row, to, s);
+}
+
+// Eq. 3.2 and its derivatives with respect to both stations' coordinates and the three S.
+LinearisedRow linearise_difference(const Observation& o, const Eigen::VectorXd& x) {
+  const DifferenceTerms d = difference_terms(o, x);
+  const int i = static_cast<int>(3 * o.station_from);
+  const int j = static_cast<int>(3 * o.station_to);
+  const double s0 = parameter_value(x, o.parameters[0]);
+  const double s1 = parameter_value(x, o.parameters[1]);
+  const double s2 = parameter_value(x, o.parameters[2]);
+  LinearisedRow row;
+  switch (o.component) {
+    case Component::Latitude:  // (1+S1) dphi + S2 dlam + S3 dt2
+      row.value = (1.0 + s0) * d.dphi + s1 * d.dlam + s2 * d.dt2;
+      add_partial(row, i, -(1.0 + s0));
+      add_partial(row, j, 1.0 + s0);
+      add_cross(row, o.parameters[1], i + 1, j + 1, s1);
+      add_partial(row, o.parameters[0], d.dphi);
+      add_partial(row, o.parameters[1], d.dlam);
+      add_partial(row, o.parameters[2], d.dt2);
+      break;
+    case Component::Longitude:  // (1+S4) dlam + S5 dphi + S6 dt2
+      row.value = (1.0 + s0) * d.dlam + s1 * d.dphi + s2 * d.dt2;
+      add_partial(row, i + 1, -(1.0 + s0));
+      add_partial(row, j + 1, 1.0 + s0);
+      add_cross(row, o.parameters[1], i, j, s1);
+      add_partial(row, o.parameters[0], d.dlam);
+      add_partial(row, o.parameters[1], d.dphi);
+      add_partial(row, o.parameters[2], d.dt2);
+      break;
+    case Component::Elevation:  // dh + S7 dphi + S8 dlam + S9 dt
+      row.value = d.dh + s0 * d.dphi + s1 * d.dlam + s2 * d.dt;
+      add_partial(row, i + 2, -1.0);
+      add_partial(row, j + 2, 1.0);
+      add_cross(row, o.parameters[0], i, j, s0);
+      add_cross(row, o.parameters[1], i + 1, j + 1, s1);
+      add_partial(row, o.parameters[0], d.dphi);
+      add_partial(row, o.parameters[1], d.dlam);
+      add_partial(row, o.parameters[2], d.dt);
+      break;
+  }
+  return row;
+}
+
+}  // namespace
+
+std::vector<Observation> observations(const Deck& deck, const UnknownIndex& index) {
+  const auto stations = station_by_ssn(deck.network);
+  std::vector<Observation> out;
+  for (std::size_t leg = 0; leg < deck.network.legs.size(); ++leg)
+    add_leg(deck, index, leg, stations, out);
+  add_held(deck, index, stations, out);
+  add_weights(deck, index, out);
+  return out;
+}
+
+Eigen::VectorXd initial_values(const Network& network, const UnknownIndex& index) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(index.size());
+  for (std::size_t s = 0; s < network.stations.size(); ++s) {
+    x[index.station(s, Component::Latitude)] = network.stations[s].latitude;
+    x[index.station(s, Component::Longitude)] = network.stations[s].longitude;
+    x[index.station(s, Component::Elevation)] = network.stations[s].elevation;
+  }
+  return x;
+}
+
+LinearisedRow linearise(const Observation& observation, const Eigen::VectorXd& x) {
+  if (observation.kind == ObservationKind::InertialDifference)
+    return linearise_difference(observation, x);
+  LinearisedRow row;
+  row.value = x[observation.unknown];
+  add_partial(row, observation.unknown, 1.0);
+  return row;
+}
+
+double evaluate(const Observation& observation, const Eigen::VectorXd& x) {
+  return linearise(observation, x).value;
+}
+
+std::vector<int> row_pattern(const Observation& observation) {
+  std::vector<int> pattern;
+  if (observation.kind != ObservationKind::InertialDifference) {
+    pattern.push_back(observation.unknown);
+    return pattern;
+  }
+  const int i = static_cast<int>(3 * observation.station_from);
+  const int j = static_cast<int>(3 * observation.station_to);
+  const int c = static_cast<int>(observation.component);
+  pattern = {i + c, j + c};
+  // Cross-coordinate terms exist whenever the multiplying parameter is in the model.
+  if (observation.component == Component::Latitude && observation.parameters[1] >= 0)
+    pattern.insert(pattern.end(), {i + 1, j + 1});
+  if (observation.component == Component::Longitude && observation.parameters[1] >= 0)
+    pattern.insert(pattern.end(), {i, j});
+  if (observation.component == Component::Elevation) {
+    if (observation.parameters[0] >= 0) pattern.insert(pattern.end(), {i, j});
+    if (observation.parameters[1] >= 0) pattern.insert(pattern.end(), {i + 1, j + 1});
+  }
+  for (int p : observation.parameters)
+    if (p >= 0) pattern.push_back(p);
+  std::sort(pattern.begin(), pattern.end());
+  pattern.erase(std::unique(pattern.begin(), pattern.end()), pattern.end());
+  return pattern;
+}
+
+}  // namespace inertc
