@@ -1,0 +1,101 @@
+#pragma once
+/// \file adjustment.hpp
+/// The least squares adjustment by the method of observation equations (thesis §3.2): the
+/// Gauss-Newton iteration X = -(A'PA)^-1 A'PL (eq. 3.7) until the largest coordinate
+/// correction is below CONVERGE metres, then the residuals (eq. 3.8), the variance of unit
+/// weight (eq. 3.9), the standard deviations (eq. 3.10), redundancy numbers and pivot ratios.
+
+#include <Eigen/Core>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "inertc/deck.hpp"
+#include "inertc/observation_equations.hpp"
+#include "inertc/ordering.hpp"
+#include "inertc/selected_inverse.hpp"
+
+namespace inertc {
+
+/// The adjustment cannot be made: the normal equations are singular. The message names in
+/// words the stations and parameters that the observations do not determine. Exit status 1.
+class AdjustmentError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Pivot ratios below this flag an unknown as poorly determined (listed, not fatal).
+inline constexpr double kPoorPivotRatio = 1e-3;
+/// Pivot ratios below this make the normal equations numerically singular (AdjustmentError).
+inline constexpr double kSingularPivotRatio = 1e-10;
+
+/// One Gauss-Newton iteration.
+struct IterationRecord {
+  int number = 0;                   ///< 1-based
+  double largest_correction = 0.0;  ///< metres: latitude, longitude via M, N cos(phi)
+  int largest_unknown = -1;         ///< the station coordinate it belongs to
+  double vtpv = 0.0;                ///< V'PV after applying the corrections
+  int degrees_of_freedom = 0;
+  std::optional<double> variance_of_unit_weight;  ///< V'PV / DF, none when DF <= 0
+};
+
+/// An unknown whose pivot ratio is below kPoorPivotRatio.
+struct PoorlyDetermined {
+  int unknown = -1;
+  double pivot_ratio = 0.0;
+  std::string description;  ///< e.g. "S1 parameter 7 (leg 13)"
+};
+
+/// The adjusted observation and its residual, in the observation's own units (radians for
+/// latitude and longitude; Observation::metres_per_unit converts to metres).
+struct ObservationResult {
+  double computed = 0.0;     ///< L_a = F(X_a)
+  double residual = 0.0;     ///< V = L_a - L_b (eq. 3.8)
+  double residual_sd = 0.0;  ///< sqrt(sigma0^2 (1/p - a Q a'))
+  double redundancy = 0.0;   ///< r = 1 - p a Q a'; they sum to DF
+};
+
+struct AdjustmentResult {
+  UnknownIndex unknowns;
+  std::vector<Observation> observations;
+  Eigen::VectorXd initial;                   ///< X0
+  Eigen::VectorXd values;                    ///< X_a, adjusted coordinates and parameters
+  Eigen::VectorXd standard_deviations;       ///< sqrt(sigma0^2 Q_ii), eq. 3.10 (a-priori sigma0^2)
+  std::vector<ObservationResult> residuals;  ///< one per observation, same order
+  double vtpv = 0.0;
+  int observation_count = 0;                      ///< n
+  int unknown_count = 0;                          ///< u
+  int degrees_of_freedom = 0;                     ///< n - u
+  double a_priori_variance = 1.0;                 ///< sigma0^2
+  std::optional<double> variance_of_unit_weight;  ///< eq. 3.9, none when DF <= 0
+  Eigen::VectorXd pivot_ratios;                   ///< per unknown, at the final solution
+  std::vector<PoorlyDetermined> poorly_determined;
+  std::vector<IterationRecord> iterations;
+  bool converged = false;
+  std::string ordering;      ///< name of the ordering used
+  long factor_nonzeros = 0;  ///< non-zeros of the Cholesky factor
+
+  /// Q_ij = (A'PA)^-1_ij for unknowns whose entry lies on the pattern of the factor (every
+  /// pair that shares an observation, among others); none otherwise. Covariance: sigma0^2 Q.
+  [[nodiscard]] std::optional<double> cofactor(int i, int j) const;
+
+  SelectedInverse scaled_cofactors;  ///< (D N D)^-1 on the factor's pattern
+  Eigen::VectorXd scale;             ///< D
+};
+
+/// Adjusts a deck with the ordering its ORDER= option asks for.
+[[nodiscard]] AdjustmentResult adjust(const Deck& deck);
+/// Adjusts a deck with the given ordering. Throws AdjustmentError when the observations do
+/// not determine every unknown.
+[[nodiscard]] AdjustmentResult adjust(const Deck& deck, const Ordering& ordering);
+
+/// An unknown in words: "latitude of station 12 (LANG 1960)", "S1 parameter 7 (leg 13)".
+[[nodiscard]] std::string describe_unknown(const Deck& deck, const UnknownIndex& index,
+                                           int unknown);
+
+/// Why the iteration stopped without converging, with the corrections of its last iterations;
+/// empty when it converged.
+[[nodiscard]] std::string convergence_failure(const Deck& deck, const AdjustmentResult& result);
+
+}  // namespace inertc

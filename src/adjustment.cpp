@@ -1,0 +1,317 @@
+#include "inertc/adjustment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include "inertc/normal_equations.hpp"
+#include "inertc/solver.hpp"
+
+namespace inertc {
+
+namespace {
+
+std::string join(const std::vector<std::string>& parts, const std::string& separator) {
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? separator : "") + parts[i];
+  return out;
+}
+
+std::string station_words(const Station& station) {
+  std::string words = "station " + std::to_string(station.ssn);
+  if (!station.name.empty()) words += " (" + station.name + ")";
+  if (!station.known) words += " (new)";
+  return words;
+}
+
+// Stations linked by the legs, as a union-find over station indices.
+std::vector<std::size_t> connected_components(const Network& network) {
+  std::vector<std::size_t> parent(network.stations.size());
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  const auto root = [&parent](std::size_t s) {
+    while (parent[s] != s) s = parent[s] = parent[parent[s]];
+    return s;
+  };
+  for (const Leg& leg : network.legs)
+    for (std::size_t r = 0; r + 1 < leg.readings.size(); ++r) {
+      const auto a = network.find_station(leg.readings[r].ssn);
+      const auto b = network.find_station(leg.readings[r + 1].ssn);
+      if (a && b) parent[root(*a)] = root(*b);
+    }
+  for (std::size_t s = 0; s < parent.size(); ++s) parent[s] = root(s);
+  return parent;
+}
+
+// The station coordinates are observed only through differences and held coordinates, so
+// every group of stations the legs connect needs a held station (§4.3.2).
+void check_datum(const Network& network) {
+  const std::size_t count = network.stations.size();
+  if (network.held.empty())
+    throw AdjustmentError("no held station: latitude, longitude and elevation of all " +
+                          std::to_string(count) + " stations are undetermined (datum defect)");
+  const std::vector<std::size_t> component = connected_components(network);
+  std::set<std::size_t> held_components;
+  for (const HeldStation& held : network.held)
+    if (const auto s = network.find_station(held.ssn)) held_components.insert(component[*s]);
+  std::map<std::size_t, std::vector<std::string>> free_groups;
+  for (std::size_t s = 0; s < count; ++s)
+    if (!held_components.count(component[s]))
+      free_groups[component[s]].push_back(station_words(network.stations[s]));
+  if (free_groups.empty()) return;
+  std::vector<std::string> messages;
+  for (const auto& [root, names] : free_groups)
+    messages.push_back("no held station among " + join(names, ", ") +
+                       ": their latitude, longitude and elevation are undetermined "
+                       "(datum defect)");
+  throw AdjustmentError(join(messages, "; "));
+}
+
+[[noreturn]] void throw_undetermined(const Deck& deck, const UnknownIndex& index,
+                                     const std::vector<int>& unknowns, const std::string& why) {
+  std::vector<std::string> messages;
+  for (int k : unknowns)
+    messages.push_back(describe_unknown(deck, index, k) + " is not determined by the observations" +
+                       why);
+  throw AdjustmentError(join(messages, "; "));
+}
+
+// Metres per unit of a station unknown at its current latitude (1 for elevations).
+double metres_per_unit(const Deck& deck, const UnknownIndex& index, const Eigen::VectorXd& x,
+                       int unknown) {
+  const Unknown& u = index[unknown];
+  const double phi = x[index.station(u.station, Component::Latitude)];
+  switch (u.component) {
+    case Component::Latitude:
+      return deck.ellipsoid.meridian_radius(phi);
+    case Component::Longitude:
+      return deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);
+    case Component::Elevation:
+      return 1.0;
+  }
+  return 1.0;
+}
+
+// The linearised system at x: rows and misclosures L = F(x) - Lb.
+struct Linearisation {
+  std::vector<LinearisedRow> rows;
+  Eigen::VectorXd misclosure;
+};
+
+Linearisation linearise_all(const std::vector<Observation>& observations,
+                            const Eigen::VectorXd& x) {
+  Linearisation lin;
+  lin.rows.reserve(observations.size());
+  lin.misclosure.resize(static_cast<Eigen::Index>(observations.size()));
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    lin.rows.push_back(linearise(observations[i], x));
+    lin.misclosure[static_cast<Eigen::Index>(i)] = lin.rows.back().value - observations[i].observed;
+  }
+  return lin;
+}
+
+double vtpv_at(const std::vector<Observation>& observations, const std::vector<double>& weights,
+               const Eigen::VectorXd& x) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const double v = evaluate(observations[i], x) - observations[i].observed;
+    sum += weights[i] * v * v;
+  }
+  return sum;
+}
+
+std::optional<double> variance_of_unit_weight(double vtpv, int df) {
+  if (df <= 0) return std::nullopt;
+  return vtpv / df;
+}
+
+// Assembles and factors the scaled normal equations at x; throws AdjustmentError with the
+// undetermined unknowns in words when they are singular.
+class NormalSystem {
+ public:
+  NormalSystem(const Deck& deck, const UnknownIndex& index,
+               const std::vector<Observation>& observations, const std::vector<double>& weights,
+               const Ordering& ordering)
+      : deck_(deck),
+        index_(index),
+        observations_(observations),
+        weights_(weights),
+        ordering_(ordering),
+        normal_(observations, index.size()) {}
+
+  void factor_at(const Eigen::VectorXd& x) {
+    Linearisation lin = linearise_all(observations_, x);
+    normal_.assemble(lin.rows, weights_, lin.misclosure);
+    rows_ = std::move(lin.rows);
+    if (const auto zeros = normal_.zero_diagonal(); !zeros.empty())
+      throw_undetermined(deck_, index_, zeros, "");
+    if (solver_.analyses() == 0)
+      solver_.analyse(normal_.scaled_matrix(), ordering_.permute(normal_.pattern()));
+    if (!solver_.factorise(normal_.scaled_matrix()))
+      throw_undetermined(deck_, index_, {*solver_.failed_unknown()},
+                         " (it depends linearly on the other unknowns)");
+    ratios_ = solver_.pivot_ratios();
+    std::vector<int> singular;
+    for (int k = 0; k < ratios_.size(); ++k)
+      if (ratios_[k] < kSingularPivotRatio) singular.push_back(k);
+    if (!singular.empty())
+      throw_undetermined(deck_, index_, singular, " (pivot ratio below 1e-10)");
+  }
+
+  [[nodiscard]] Eigen::VectorXd correction() const {
+    return normal_.scale().cwiseProduct(solver_.solve(normal_.scaled_rhs()));
+  }
+  [[nodiscard]] const std::vector<LinearisedRow>& rows() const { return rows_; }
+  [[nodiscard]] const Eigen::VectorXd& pivot_ratios() const { return ratios_; }
+  [[nodiscard]] const Eigen::VectorXd& scale() const { return normal_.scale(); }
+  [[nodiscard]] const CholeskySolver& solver() const { return solver_; }
+
+ private:
+  const Deck& deck_;
+  const UnknownIndex& index_;
+  const std::vector<Observation>& observations_;
+  const std::vector<double>& weights_;
+  const Ordering& ordering_;
+  NormalEquations normal_;
+  CholeskySolver solver_;
+  std::vector<LinearisedRow> rows_;
+  Eigen::VectorXd ratios_;
+};
+
+IterationRecord largest_correction(const Deck& deck, const UnknownIndex& index,
+                                   const Eigen::VectorXd& x, const Eigen::VectorXd& correction) {
+  IterationRecord record;
+  for (int k = 0; k < index.station_unknowns(); ++k) {
+    const double metres = std::abs(correction[k]) * metres_per_unit(deck, index, x, k);
+    if (record.largest_unknown < 0 || metres > record.largest_correction) {
+      record.largest_correction = metres;
+      record.largest_unknown = k;
+    }
+  }
+  return record;
+}
+
+// a Q a' of one row, Q = D Z D from the selected inverse (all pairs of a row's unknowns are
+// coupled in N, hence on the factor's pattern).
+double row_cofactor(const AdjustmentResult& result, const LinearisedRow& row) {
+  double q = 0.0;
+  for (int a = 0; a < row.size; ++a)
+    for (int b = 0; b < row.size; ++b)
+      q += row.partials[a] * row.partials[b] * *result.cofactor(row.unknowns[a], row.unknowns[b]);
+  return q;
+}
+
+void fill_statistics(const Deck& deck, const std::vector<double>& weights,
+                     const NormalSystem& system, AdjustmentResult& result) {
+  const double variance = result.a_priori_variance;
+  result.scale = system.scale();
+  result.scaled_cofactors = system.solver().selected_inverse();
+  result.pivot_ratios = system.pivot_ratios();
+  result.factor_nonzeros = system.solver().factor_nonzeros();
+  result.standard_deviations.resize(result.unknown_count);
+  const Eigen::VectorXd z = result.scaled_cofactors.diagonal();
+  for (int k = 0; k < result.unknown_count; ++k)
+    result.standard_deviations[k] = std::sqrt(variance * z[k]) * result.scale[k];
+  for (int k = 0; k < result.unknown_count; ++k)
+    if (result.pivot_ratios[k] < kPoorPivotRatio)
+      result.poorly_determined.push_back(
+          {k, result.pivot_ratios[k], describe_unknown(deck, result.unknowns, k)});
+  result.residuals.resize(result.observations.size());
+  for (std::size_t i = 0; i < result.observations.size(); ++i) {
+    const LinearisedRow& row = system.rows()[i];
+    ObservationResult& r = result.residuals[i];
+    r.computed = row.value;
+    r.residual = row.value - result.observations[i].observed;
+    const double q = row_cofactor(result, row);
+    r.redundancy = 1.0 - weights[i] * q;
+    r.residual_sd = std::sqrt(std::max(0.0, variance * (1.0 / weights[i] - q)));
+  }
+}
+
+}  // namespace
+
+std::optional<double> AdjustmentResult::cofactor(int i, int j) const {
+  const auto z = scaled_cofactors.entry(i, j);
+  if (!z) return std::nullopt;
+  return *z * scale[i] * scale[j];
+}
+
+std::string describe_unknown(const Deck& deck, const UnknownIndex& index, int unknown) {
+  const Unknown& u = index[unknown];
+  if (u.kind == Unknown::Kind::StationCoordinate)
+    return to_string(u.component) + " of " + station_words(deck.network.stations[u.station]);
+  std::vector<std::string> legs;
+  for (std::size_t leg : deck.allocation.legs_using(u.category, u.number))
+    legs.push_back(std::to_string(deck.network.legs[leg].number));
+  const std::string where = legs.empty()       ? "no leg"
+                            : legs.size() == 1 ? "leg " + legs.front()
+                                               : "legs " + join(legs, ", ");
+  std::ostringstream out;  // (not "S" + std::to_string(): GCC 12 warns falsely, -Wrestrict)
+  out << 'S' << u.category + 1 << " parameter " << u.number << " (" << where << ")";
+  return out.str();
+}
+
+AdjustmentResult adjust(const Deck& deck) {
+  return adjust(deck, ordering_for(deck.options.ordering));
+}
+
+AdjustmentResult adjust(const Deck& deck, const Ordering& ordering) {
+  check_datum(deck.network);
+  AdjustmentResult result;
+  result.unknowns = UnknownIndex(deck.network.stations.size(), deck.allocation);
+  result.observations = observations(deck, result.unknowns);
+  result.initial = initial_values(deck.network, result.unknowns);
+  result.observation_count = static_cast<int>(result.observations.size());
+  result.unknown_count = result.unknowns.size();
+  result.degrees_of_freedom = result.observation_count - result.unknown_count;
+  result.a_priori_variance = deck.options.variance;
+  result.ordering = ordering.name;
+  std::vector<double> weights;
+  for (const Observation& o : result.observations)
+    weights.push_back(weight(o, deck.options.variance));
+
+  NormalSystem system(deck, result.unknowns, result.observations, weights, ordering);
+  Eigen::VectorXd x = result.initial;
+  for (int iteration = 1; iteration <= deck.options.max_iterations; ++iteration) {
+    system.factor_at(x);
+    const Eigen::VectorXd correction = system.correction();
+    IterationRecord record = largest_correction(deck, result.unknowns, x, correction);
+    x += correction;
+    record.number = iteration;
+    record.vtpv = vtpv_at(result.observations, weights, x);
+    record.degrees_of_freedom = result.degrees_of_freedom;
+    record.variance_of_unit_weight =
+        variance_of_unit_weight(record.vtpv, result.degrees_of_freedom);
+    result.iterations.push_back(record);
+    if (record.largest_correction < deck.options.converge) {
+      result.converged = true;
+      break;
+    }
+  }
+  // Cofactors, residuals and redundancies belong to the final solution: linearise there.
+  system.factor_at(x);
+  result.values = x;
+  result.vtpv = vtpv_at(result.observations, weights, x);
+  result.variance_of_unit_weight = variance_of_unit_weight(result.vtpv, result.degrees_of_freedom);
+  fill_statistics(deck, weights, system, result);
+  return result;
+}
+
+std::string convergence_failure(const Deck& deck, const AdjustmentResult& result) {
+  if (result.converged) return {};
+  std::ostringstream out;
+  out << "the adjustment did not converge in " << result.iterations.size()
+      << " iterations (CONVERGE=" << deck.options.converge << " m); largest corrections:";
+  const std::size_t shown = std::min<std::size_t>(3, result.iterations.size());
+  for (std::size_t i = result.iterations.size() - shown; i < result.iterations.size(); ++i) {
+    const IterationRecord& r = result.iterations[i];
+    out << (i + shown == result.iterations.size() ? " " : "; ") << "iteration " << r.number << ": "
+        << r.largest_correction << " m ("
+        << describe_unknown(deck, result.unknowns, r.largest_unknown) << ")";
+  }
+  return out.str();
+}
+
+}  // namespace inertc
