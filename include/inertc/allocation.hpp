@@ -37,6 +37,8 @@ struct SchemeCode {
   std::array<AllocationLetter, kCategories> letters{};
 
   /// Parses a three-letter group code ("DCA") or a nine-letter code ("DCADCACCA", '-' for off).
+  /// Leading and trailing blanks are ignored (a card field); letters are upper case; a
+  /// three-letter code allocates every group ('-' only in nine-letter codes).
   /// Returns nothing if the text is not a valid code.
   [[nodiscard]] static std::optional<SchemeCode> parse(std::string_view text);
   /// A three-letter code where every group is allocated alike, else nine letters.
@@ -99,5 +101,14 @@ class Allocation {
 /// The allocation `*AL*` records spell out (already validated by the reader).
 [[nodiscard]] Allocation allocate(const std::vector<AllocationControl>& controls,
                                   std::size_t leg_count);
+
+/// True when `coarse` is `fine` with some parameters constrained (thesis §3.3.1), so that the
+/// F-test between the two adjustments is valid: in every category, every parameter set of
+/// `coarse` is a union of parameter sets of `fine`, and a leg without a `fine` parameter has no
+/// `coarse` parameter. A `fine` set whose legs have no `coarse` parameter is allowed (the
+/// parameter is constrained to zero). Equal allocations are constraints of each other; on the
+/// thesis' network (Table 2) this reproduces the twelve arrows of Figure 2 between letters.
+/// Throws std::invalid_argument when the two allocations cover different numbers of legs.
+[[nodiscard]] bool is_constraint_of(const Allocation& coarse, const Allocation& fine);
 
 }  // namespace inertc
