@@ -295,6 +295,9 @@ AdjustmentResult adjust(const Deck& deck, const Ordering& ordering) {
   result.values = x;
   result.vtpv = vtpv_at(result.observations, weights, x);
   result.variance_of_unit_weight = variance_of_unit_weight(result.vtpv, result.degrees_of_freedom);
+  if (result.degrees_of_freedom > 0)
+    result.chi_square = chi_square_test(result.vtpv, result.degrees_of_freedom,
+                                        deck.options.variance, deck.options.alpha);
   fill_statistics(deck, weights, system, result);
   return result;
 }

@@ -15,6 +15,7 @@
 #include "inertc/observation_equations.hpp"
 #include "inertc/ordering.hpp"
 #include "inertc/selected_inverse.hpp"
+#include "inertc/statistics.hpp"
 
 namespace inertc {
 
@@ -69,6 +70,7 @@ struct AdjustmentResult {
   int degrees_of_freedom = 0;                     ///< n - u
   double a_priori_variance = 1.0;                 ///< sigma0^2
   std::optional<double> variance_of_unit_weight;  ///< eq. 3.9, none when DF <= 0
+  std::optional<ChiSquareTest> chi_square;        ///< §3.3.4 at Options::alpha, none when DF <= 0
   Eigen::VectorXd pivot_ratios;                   ///< per unknown, at the final solution
   std::vector<PoorlyDetermined> poorly_determined;
   std::vector<IterationRecord> iterations;

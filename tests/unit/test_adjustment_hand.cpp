@@ -86,6 +86,10 @@ TEST_CASE("two stations, one leg, no parameters: the closed-form solution", "[ad
   CHECK(result.vtpv == Approx(vtpv).epsilon(1e-9));
   REQUIRE(result.variance_of_unit_weight.has_value());
   CHECK(*result.variance_of_unit_weight == Approx(vtpv / 3.0).epsilon(1e-9));
+  REQUIRE(result.chi_square.has_value());
+  CHECK(result.chi_square->statistic == Approx(vtpv / s0).epsilon(1e-9));
+  CHECK(result.chi_square->df == 3);
+  CHECK(result.chi_square->alpha == 0.05);
   // The model is linear: the second iteration's correction is (numerically) nothing.
   REQUIRE(result.iterations.size() == 2);
   CHECK(result.iterations[1].largest_correction < 1e-6);

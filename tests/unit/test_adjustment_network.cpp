@@ -1,0 +1,198 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numeric>
+
+#include "inertc/adjustment.hpp"
+#include "network_builder.hpp"
+
+using namespace inertc;
+using namespace inertc::test;
+
+namespace {
+
+// Eight stations zig-zagging north over ~70 km, SSN 101..108. Station 106 is a new point.
+std::vector<TruePoint> course() {
+  std::vector<TruePoint> truth;
+  const double dlat[] = {0.0, 0.0016, 0.0013, 0.0019, 0.0011, 0.0017, 0.0014, 0.0018};
+  const double dlon[] = {0.0, 0.0009, -0.0011, 0.0004, 0.0013, -0.0007, 0.0010, -0.0012};
+  double lat = 0.57, lon = -1.98;
+  for (int k = 0; k < 8; ++k) {
+    lat += dlat[k];
+    lon += dlon[k];
+    truth.push_back({101 + k, lat, lon, 300.0 + 25.0 * k + 10.0 * std::sin(k)});
+  }
+  return truth;
+}
+
+// The truth of the system parameters of the forward and reverse legs.
+const SystemParameters kForward{2e-5, -3e-5, 4e-13, -1e-5, 5e-5, -2e-13, 12.0, -7.0, 3e-4};
+const SystemParameters kReverse{-1.5e-5, 2e-5, -3e-13, 2e-5, -4e-5, 3e-13, -9.0, 6.0, -2e-4};
+
+// A double-run traverse: leg 1 north through 101..108, leg 2 back south; each leg its own
+// nine parameters (scheme A); stations 101, 104 and 108 held (three points, §4.3.2).
+// Preliminary coordinates of the free stations are off the truth by metres; the new point's
+// come from its first reading.
+Deck simulated_deck(double noise_sd, unsigned seed, bool held = true) {
+  const std::vector<TruePoint> truth = course();
+  std::mt19937 rng(seed);
+  Deck deck;
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    const TruePoint& t = truth[k];
+    const bool fixed = k == 0 || k == 3 || k == 7;
+    const double off = fixed ? 0.0 : 3.0 + static_cast<double>(k);  // metres
+    deck.network.stations.push_back(
+        make_station(t.ssn, t.lat + off / 6.37e6, t.lon - off / 5.3e6, t.h + off, k != 5));
+  }
+  if (held) deck.network.held = {make_held(101), make_held(104), make_held(108)};
+  std::vector<int> north(8), south(8);
+  std::iota(north.begin(), north.end(), 0);
+  std::iota(south.rbegin(), south.rend(), 0);
+  const std::vector<double> t_north{0, 700, 1500, 2000, 2900, 3400, 4300, 4800};
+  const std::vector<double> t_south{0, 400, 1300, 1700, 2700, 3100, 3800, 4900};
+  deck.network.legs = {
+      simulate_leg(1, 1, Direction::North, truth, north, t_north, kForward, noise_sd, rng),
+      simulate_leg(2, 1, Direction::South, truth, south, t_south, kReverse, noise_sd, rng)};
+  deck.network.legs[1].readings.front().clock += 5400.0;
+  build_runs(deck.network);
+  // The new point is positioned from its first reading.
+  Station& fresh = deck.network.stations[5];
+  const Reading& first = deck.network.legs[0].readings[5];
+  fresh.latitude = first.latitude;
+  fresh.longitude = first.longitude;
+  fresh.elevation = first.elevation;
+  deck.allocation = per_leg_allocation(2, kAllOn);
+  return deck;
+}
+
+}  // namespace
+
+TEST_CASE("noise-free simulated traverse: the adjustment recovers the truth", "[adjustment]") {
+  const Deck deck = simulated_deck(0.0, 1);
+  const AdjustmentResult result = adjust(deck, cholmod_amd_ordering());
+  REQUIRE(result.converged);
+  CHECK(result.unknown_count == 24 + 18);
+  CHECK(result.observation_count == 2 * 7 * 3 + 9);
+  CHECK(result.degrees_of_freedom == 9);
+  const std::vector<TruePoint> truth = course();
+  const UnknownIndex& index = result.unknowns;
+  for (std::size_t s = 0; s < truth.size(); ++s) {
+    const double m = deck.ellipsoid.meridian_radius(truth[s].lat);
+    CHECK(std::abs(result.values[index.station(s, Component::Latitude)] - truth[s].lat) * m < 1e-6);
+    CHECK(std::abs(result.values[index.station(s, Component::Longitude)] - truth[s].lon) * m <
+          1e-6);
+    CHECK(std::abs(result.values[index.station(s, Component::Elevation)] - truth[s].h) < 1e-6);
+  }
+  for (int c = 0; c < 9; ++c) {
+    CHECK(result.values[index.parameter(c, 1)] == Approx(kForward[c]).epsilon(1e-6));
+    CHECK(result.values[index.parameter(c, 2)] == Approx(kReverse[c]).epsilon(1e-6));
+  }
+  CHECK(result.vtpv < 1e-12);
+}
+
+TEST_CASE("noisy simulated traverse: convergence, redundancies sum to DF", "[adjustment]") {
+  const Deck deck = simulated_deck(0.1, 42);
+  const AdjustmentResult result = adjust(deck, cholmod_amd_ordering());
+  REQUIRE(result.converged);
+  CHECK(result.iterations.size() >= 2);
+  CHECK(result.iterations.back().largest_correction < deck.options.converge);
+  double sum = 0.0;
+  for (const ObservationResult& r : result.residuals) {
+    CHECK(r.redundancy > -1e-9);
+    CHECK(r.redundancy < 1.0 + 1e-9);
+    sum += r.redundancy;
+  }
+  CHECK(sum == Approx(result.degrees_of_freedom).margin(1e-6));
+  // V'PV from the residuals as the result lists them.
+  double vtpv = 0.0;
+  for (std::size_t i = 0; i < result.residuals.size(); ++i)
+    vtpv += weight(result.observations[i], 1.0) * std::pow(result.residuals[i].residual, 2);
+  CHECK(result.vtpv == Approx(vtpv).epsilon(1e-12));
+  CHECK(result.vtpv > 0.0);
+  // Least squares: the weighted residuals are orthogonal to the columns of A (A'PV = 0),
+  // checked here through the first-order optimality of V'PV along each unknown.
+  const auto obs = result.observations;
+  for (int k = 0; k < result.unknown_count; ++k) {
+    double gradient = 0.0, norm = 0.0;
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      const LinearisedRow row = linearise(obs[i], result.values);
+      for (int j = 0; j < row.size; ++j)
+        if (row.unknowns[j] == k) {
+          gradient += weight(obs[i], 1.0) * row.partials[j] * result.residuals[i].residual;
+          norm += weight(obs[i], 1.0) * std::abs(row.partials[j]) *
+                  (result.residuals[i].residual_sd + std::abs(result.residuals[i].residual));
+        }
+    }
+    CHECK(std::abs(gradient) <= 1e-6 * norm);
+  }
+}
+
+TEST_CASE("the solution does not depend on the ordering", "[adjustment]") {
+  const Deck deck = simulated_deck(0.1, 7);
+  const AdjustmentResult amd = adjust(deck, cholmod_amd_ordering());
+  const AdjustmentResult natural = adjust(deck, natural_ordering());
+  REQUIRE(amd.converged);
+  REQUIRE(natural.converged);
+  CHECK(amd.ordering == "AMD");
+  CHECK(natural.ordering == "NATURAL");
+  for (int k = 0; k < amd.unknown_count; ++k) {
+    // Same corrections X = Xa - X0 to 1e-9 of their size (or of the unknown's sd).
+    const double x_amd = amd.values[k] - amd.initial[k];
+    const double x_nat = natural.values[k] - natural.initial[k];
+    CHECK(std::abs(x_amd - x_nat) <= 1e-9 * std::max(std::abs(x_amd), amd.standard_deviations[k]));
+    CHECK(amd.standard_deviations[k] == Approx(natural.standard_deviations[k]).epsilon(1e-9));
+    CHECK(amd.pivot_ratios[k] > 0.0);
+  }
+  CHECK(amd.vtpv == Approx(natural.vtpv).epsilon(1e-9));
+}
+
+TEST_CASE("no held station: the datum defect is named", "[adjustment]") {
+  const Deck deck = simulated_deck(0.0, 1, false);
+  CHECK_THROWS_WITH(adjust(deck),
+                    "no held station: latitude, longitude and elevation of all 8 stations are "
+                    "undetermined (datum defect)");
+}
+
+TEST_CASE("a group of stations without a held station is named", "[adjustment]") {
+  Deck deck = simulated_deck(0.0, 1);
+  deck.network.stations.push_back(make_station(900, 0.6, -1.9, 10.0));  // in no leg
+  CHECK_THROWS_WITH(adjust(deck), Catch::Contains("no held station among station 900 "
+                                                  "(STATION 900): their latitude, longitude and "
+                                                  "elevation are undetermined (datum defect)"));
+}
+
+TEST_CASE("a parameter no observation determines is named", "[adjustment]") {
+  SECTION("allocated but used by no leg") {
+    Deck deck = simulated_deck(0.0, 1);
+    std::vector<std::array<std::optional<int>, kCategories>> table(2);
+    std::array<int, kCategories> counts{};
+    for (int c = 0; c < kCategories; ++c) {
+      table[0][c] = 1;
+      table[1][c] = c == 8 ? 1 : 2;  // S9 parameter 2 exists, but both legs use number 1
+      counts[c] = 2;
+    }
+    deck.allocation = Allocation(table, counts);
+    CHECK_THROWS_WITH(adjust(deck),
+                      "S9 parameter 2 (no leg) is not determined by the observations");
+  }
+  SECTION("a leg due north: no longitude change for S2") {
+    Deck deck = simulated_deck(0.0, 1);
+    for (Leg& leg : deck.network.legs)
+      for (Reading& r : leg.readings) r.longitude = -1.98;
+    for (Station& s : deck.network.stations) s.longitude = -1.98;
+    CHECK_THROWS_WITH(adjust(deck), Catch::Contains("S2 parameter 1 (leg 1) is not determined "
+                                                    "by the observations"));
+  }
+  SECTION("a linear dependence: stations on a straight line, S1 and S2 inseparable") {
+    Deck deck = simulated_deck(0.0, 1);
+    for (Station& s : deck.network.stations) s.longitude = -1.98 + 0.5 * (s.latitude - 0.57);
+    for (Leg& leg : deck.network.legs)
+      for (Reading& r : leg.readings) r.longitude = -1.98 + 0.5 * (r.latitude - 0.57);
+    try {
+      (void)adjust(deck, natural_ordering());
+      FAIL("no AdjustmentError");
+    } catch (const AdjustmentError& e) {
+      INFO(e.what());
+      CHECK_THAT(e.what(), Catch::Contains("S2 parameter 1 (leg 1) is not determined"));
+    }
+  }
+}
