@@ -196,3 +196,76 @@ TEST_CASE("a parameter no observation determines is named", "[adjustment]") {
     }
   }
 }
+
+TEST_CASE("nearly collinear parameters are listed as poorly determined", "[adjustment]") {
+  // The course bent only slightly off a straight line: S1 and S2 (and S4, S5, S7, S8) become
+  // nearly inseparable, their pivot ratios small but not singular.
+  Deck deck = simulated_deck(0.0, 1);
+  const auto bend = [](double lat) {
+    return -1.98 + 0.5 * (lat - 0.57) + 2e-6 * std::sin(900.0 * (lat - 0.57));
+  };
+  for (Station& s : deck.network.stations) s.longitude = bend(s.latitude);
+  for (Leg& leg : deck.network.legs)
+    for (Reading& r : leg.readings) r.longitude = bend(r.latitude);
+  const AdjustmentResult result = adjust(deck, natural_ordering());
+  REQUIRE_FALSE(result.poorly_determined.empty());
+  bool s2 = false;
+  for (const PoorlyDetermined& p : result.poorly_determined) {
+    CHECK(p.pivot_ratio < kPoorPivotRatio);
+    CHECK(p.pivot_ratio >= kSingularPivotRatio);
+    CHECK(result.pivot_ratios[p.unknown] == p.pivot_ratio);
+    s2 = s2 || p.description == "S2 parameter 1 (leg 1)";
+  }
+  CHECK(s2);
+  // On the well-bent course of the other tests, in the same order, S2 is well determined.
+  const AdjustmentResult regular = adjust(simulated_deck(0.0, 1), natural_ordering());
+  const int s2_1 = regular.unknowns.parameter(1, 1);
+  CHECK(regular.pivot_ratios[s2_1] > kPoorPivotRatio);
+  CHECK(result.pivot_ratios[s2_1] < 1e-2 * regular.pivot_ratios[s2_1]);
+}
+
+TEST_CASE("*PW* records observe parameters directly", "[adjustment]") {
+  const Deck deck = simulated_deck(0.1, 42);
+  const AdjustmentResult free = adjust(deck);
+  const UnknownIndex& index = free.unknowns;
+  SECTION("a weight far tighter than the data pins the parameter to its a-priori value") {
+    Deck pinned = deck;
+    pinned.weights.push_back({8, 1, 1.0e-4, 1e-12, 0, 60});
+    const AdjustmentResult result = adjust(pinned);
+    REQUIRE(result.converged);
+    CHECK(result.degrees_of_freedom == free.degrees_of_freedom + 1);
+    CHECK(std::abs(result.values[index.parameter(8, 1)] - 1.0e-4) < 1e-14);
+    CHECK(result.standard_deviations[index.parameter(8, 1)] < 1.01e-12);
+    CHECK(result.residuals.back().redundancy == Approx(0.0).margin(1e-6));
+    double sum = 0.0;
+    for (const ObservationResult& r : result.residuals) sum += r.redundancy;
+    CHECK(sum == Approx(result.degrees_of_freedom).margin(1e-6));
+  }
+  SECTION("a weight far looser than the data, on every S7, changes nothing") {
+    Deck loose = deck;
+    loose.weights.push_back({6, std::nullopt, 0.0, 1e6, 0, 61});
+    const AdjustmentResult result = adjust(loose);
+    REQUIRE(result.converged);
+    CHECK(result.observation_count == free.observation_count + 2);
+    for (int k = 0; k < free.unknown_count; ++k)
+      CHECK(std::abs(result.values[k] - free.values[k]) < 1e-6 * free.standard_deviations[k]);
+    const std::size_t n = result.residuals.size();
+    CHECK(result.residuals[n - 2].redundancy == Approx(1.0).margin(1e-6));
+    CHECK(result.residuals[n - 1].redundancy == Approx(1.0).margin(1e-6));
+  }
+}
+
+TEST_CASE("non-convergence is reported with the last corrections", "[adjustment]") {
+  Deck deck = simulated_deck(0.1, 3);
+  deck.options.max_iterations = 1;
+  const AdjustmentResult result = adjust(deck);
+  CHECK_FALSE(result.converged);
+  REQUIRE(result.iterations.size() == 1);
+  CHECK(result.iterations[0].largest_correction > 1.0);  // preliminary positions metres off
+  const std::string message = convergence_failure(deck, result);
+  CHECK_THAT(message, Catch::StartsWith("the adjustment did not converge in 1 iterations"));
+  CHECK_THAT(message, Catch::Contains("iteration 1: "));
+  CHECK_THAT(message, Catch::Contains(" of station 10"));
+  deck.options.max_iterations = 10;
+  CHECK(convergence_failure(deck, adjust(deck)).empty());
+}
