@@ -78,6 +78,14 @@ struct AdjustmentResult {
   std::string ordering;      ///< name of the ordering used
   long factor_nonzeros = 0;  ///< non-zeros of the Cholesky factor
 
+  /// Adjusted coordinate of station `station` (index into Network::stations).
+  [[nodiscard]] double station_value(std::size_t station, Component c) const {
+    return values[unknowns.station(station, c)];
+  }
+  /// Adjusted value of parameter `number` (1-based) of `category` (0..8).
+  [[nodiscard]] double parameter_value(int category, int number) const {
+    return values[unknowns.parameter(category, number)];
+  }
   /// Q_ij = (A'PA)^-1_ij for unknowns whose entry lies on the pattern of the factor (every
   /// pair that shares an observation, among others); none otherwise. Covariance: sigma0^2 Q.
   [[nodiscard]] std::optional<double> cofactor(int i, int j) const;
