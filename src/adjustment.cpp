@@ -277,6 +277,9 @@ AdjustmentResult adjust(const Deck& deck, const Ordering& ordering) {
   for (int iteration = 1; iteration <= deck.options.max_iterations; ++iteration) {
     system.factor_at(x);
     const Eigen::VectorXd correction = system.correction();
+    if (!correction.allFinite())
+      throw AdjustmentError("the adjustment diverged in iteration " + std::to_string(iteration) +
+                            ": the corrections are not finite numbers");
     IterationRecord record = largest_correction(deck, result.unknowns, x, correction);
     x += correction;
     record.number = iteration;

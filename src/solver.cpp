@@ -112,6 +112,7 @@ bool CholeskySolver::factorise(const Eigen::SparseMatrix<double>& upper) {
   if (s.common.status == CHOLMOD_NOT_POSDEF) {
     const int* perm = static_cast<const int*>(s.factor->Perm);
     s.failed = perm[s.factor->minor];
+    s.lower = {};  // nothing of an earlier factorisation may be mistaken for this one's
     return false;
   }
   s.check("factorize");
@@ -144,6 +145,7 @@ Eigen::VectorXd CholeskySolver::solve(const Eigen::VectorXd& b) const {
 
 Eigen::VectorXd CholeskySolver::pivot_ratios() const {
   const Impl& s = *impl_;
+  if (s.failed) throw std::logic_error("pivot ratios of a failed factorisation");
   const Permutation perm = permutation();
   Eigen::VectorXd ratios(static_cast<Eigen::Index>(perm.size()));
   for (std::size_t k = 0; k < perm.size(); ++k) {
@@ -154,6 +156,7 @@ Eigen::VectorXd CholeskySolver::pivot_ratios() const {
 }
 
 SelectedInverse CholeskySolver::selected_inverse() const {
+  if (impl_->failed) throw std::logic_error("inverse of a failed factorisation");
   return SelectedInverse(impl_->lower, permutation());
 }
 
