@@ -75,12 +75,13 @@ TEST_CASE("noise-free simulated traverse: the adjustment recovers the truth", "[
   CHECK(result.degrees_of_freedom == 9);
   const std::vector<TruePoint> truth = course();
   const UnknownIndex& index = result.unknowns;
+  // Metres (a radian taken as M), i.e. about 1e-14 rad: far below any listing's digits.
   for (std::size_t s = 0; s < truth.size(); ++s) {
     const double m = deck.ellipsoid.meridian_radius(truth[s].lat);
-    CHECK(std::abs(result.values[index.station(s, Component::Latitude)] - truth[s].lat) * m < 1e-6);
+    CHECK(std::abs(result.values[index.station(s, Component::Latitude)] - truth[s].lat) * m < 1e-7);
     CHECK(std::abs(result.values[index.station(s, Component::Longitude)] - truth[s].lon) * m <
-          1e-6);
-    CHECK(std::abs(result.values[index.station(s, Component::Elevation)] - truth[s].h) < 1e-6);
+          1e-7);
+    CHECK(std::abs(result.values[index.station(s, Component::Elevation)] - truth[s].h) < 1e-7);
   }
   for (int c = 0; c < 9; ++c) {
     CHECK(result.values[index.parameter(c, 1)] == Approx(kForward[c]).epsilon(1e-6));
