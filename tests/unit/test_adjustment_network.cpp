@@ -270,3 +270,19 @@ TEST_CASE("non-convergence is reported with the last corrections", "[adjustment]
   deck.options.max_iterations = 10;
   CHECK(convergence_failure(deck, adjust(deck)).empty());
 }
+
+TEST_CASE("an allocation derived from a scheme code drives the same adjustment", "[adjustment]") {
+  Deck deck = simulated_deck(0.1, 5);
+  const AdjustmentResult by_hand = adjust(deck);
+  deck.allocation = allocate(*SchemeCode::parse("AAA"), deck.network);  // one set per leg
+  const AdjustmentResult by_scheme = adjust(deck);
+  CHECK(by_scheme.unknown_count == by_hand.unknown_count);
+  CHECK(by_scheme.vtpv == Approx(by_hand.vtpv).epsilon(1e-12));
+  // Scheme B: both legs share one run, hence one set: 9 parameters fewer, 9 more DF, and a
+  // V'PV no smaller (B is a constraint of A, §3.3.1).
+  deck.allocation = allocate(*SchemeCode::parse("BBB"), deck.network);
+  const AdjustmentResult per_run = adjust(deck);
+  CHECK(per_run.unknown_count == by_hand.unknown_count - 9);
+  CHECK(per_run.degrees_of_freedom == by_hand.degrees_of_freedom + 9);
+  CHECK(per_run.vtpv >= by_hand.vtpv);
+}
