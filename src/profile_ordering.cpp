@@ -1,0 +1,232 @@
+#include "inertc/profile_ordering.hpp"
+
+#include <algorithm>
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/cuthill_mckee_ordering.hpp>
+#include <boost/property_map/property_map.hpp>
+#include <deque>
+#include <numeric>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+namespace inertc {
+
+bool is_permutation(std::span<const int> perm) {
+  std::vector<bool> seen(perm.size(), false);
+  for (const int v : perm) {
+    if (v < 0 || static_cast<std::size_t>(v) >= perm.size() || seen[v]) return false;
+    seen[v] = true;
+  }
+  return true;
+}
+
+Permutation inverse(std::span<const int> perm) {
+  if (!is_permutation(perm))
+    throw std::invalid_argument("inverse: not a permutation of 0.." +
+                                std::to_string(static_cast<long>(perm.size()) - 1));
+  Permutation pos(perm.size());
+  for (std::size_t k = 0; k < perm.size(); ++k) pos[perm[k]] = static_cast<int>(k);
+  return pos;
+}
+
+Permutation natural_ordering(int n) {
+  if (n < 0) throw std::invalid_argument("natural_ordering: negative size " + std::to_string(n));
+  Permutation perm(static_cast<std::size_t>(n));
+  std::iota(perm.begin(), perm.end(), 0);
+  return perm;
+}
+
+namespace {
+
+/// Row lengths i - f_i of the lower triangle of P N P', row by row.
+std::vector<int> row_lengths(const UnknownGraph& graph, std::span<const int> perm) {
+  if (static_cast<int>(perm.size()) != graph.size())
+    throw std::invalid_argument("profile: permutation of " + std::to_string(perm.size()) +
+                                " unknowns for a graph of " + std::to_string(graph.size()));
+  const Permutation pos = inverse(perm);
+  std::vector<int> lengths(perm.size());
+  for (std::size_t i = 0; i < perm.size(); ++i) {
+    int first = static_cast<int>(i);
+    for (const int w : graph.neighbours(perm[i])) first = std::min(first, pos[w]);
+    lengths[i] = static_cast<int>(i) - first;
+  }
+  return lengths;
+}
+
+/// The node of smallest degree among `nodes`, ties by smallest index.
+int min_degree_node(const UnknownGraph& graph, std::span<const int> nodes) {
+  int best = nodes.front();
+  for (const int v : nodes)
+    if (graph.degree(v) < graph.degree(best) || (graph.degree(v) == graph.degree(best) && v < best))
+      best = v;
+  return best;
+}
+
+/// The level structure rooted at `root`: level 0 = {root}, level k+1 = the unvisited
+/// neighbours of level k. Only the number of levels and the last level are needed.
+struct LevelStructure {
+  int levels = 0;
+  std::vector<int> last;
+};
+
+LevelStructure rooted_level_structure(const UnknownGraph& graph, int root) {
+  std::vector<bool> seen(static_cast<std::size_t>(graph.size()), false);
+  std::vector<int> level{root};
+  seen[root] = true;
+  LevelStructure result;
+  while (!level.empty()) {
+    ++result.levels;
+    std::vector<int> next;
+    for (const int v : level)
+      for (const int w : graph.neighbours(v))
+        if (!seen[w]) {
+          seen[w] = true;
+          next.push_back(w);
+        }
+    if (next.empty()) result.last = std::move(level);
+    level = std::move(next);
+  }
+  return result;
+}
+
+/// Reverses each component's block of `order` in place (the blocks are contiguous, in the
+/// order of `components`).
+void reverse_within_components(Permutation& order,
+                               const std::vector<std::vector<int>>& components) {
+  auto block = order.begin();
+  for (const auto& component : components) {
+    std::reverse(block, block + static_cast<long>(component.size()));
+    block += static_cast<long>(component.size());
+  }
+}
+
+/// The forward greedy front minimisation of banker_ordering for one component, appended to
+/// `order`. `state` is shared across components: 0 outside, 1 in the front, 2 numbered.
+class FrontNumbering {
+ public:
+  explicit FrontNumbering(const UnknownGraph& graph)
+      : graph_(graph),
+        state_(static_cast<std::size_t>(graph.size()), kOutside),
+        loan_(static_cast<std::size_t>(graph.size()), 0) {}
+
+  void number_component(int start, Permutation& order) {
+    number(start, order);
+    while (!candidates_.empty()) {
+      const int next = std::get<2>(*candidates_.begin());
+      number(next, order);
+    }
+  }
+
+ private:
+  enum State : unsigned char { kOutside, kFront, kNumbered };
+  using Key = std::tuple<int, int, int>;  // loan, degree, index: the priority, smallest first
+
+  Key key(int v) const { return {loan_[v], graph_.degree(v), v}; }
+
+  void number(int v, Permutation& order) {
+    if (state_[v] == kFront) candidates_.erase(key(v));
+    state_[v] = kNumbered;
+    order.push_back(v);
+    for (const int w : graph_.neighbours(v))
+      if (state_[w] == kOutside) enter_front(w);
+  }
+
+  /// `u` joins the front: it is no longer a loan of the front nodes adjacent to it.
+  void enter_front(int u) {
+    state_[u] = kFront;
+    int loan = 0;
+    for (const int w : graph_.neighbours(u)) {
+      if (state_[w] == kOutside) ++loan;
+      if (state_[w] != kFront) continue;
+      candidates_.erase(key(w));
+      --loan_[w];
+      candidates_.insert(key(w));
+    }
+    loan_[u] = loan;
+    candidates_.insert(key(u));
+  }
+
+  const UnknownGraph& graph_;
+  std::vector<State> state_;
+  std::vector<int> loan_;
+  std::set<Key> candidates_;
+};
+
+}  // namespace
+
+std::int64_t profile(const UnknownGraph& graph, std::span<const int> perm) {
+  const std::vector<int> lengths = row_lengths(graph, perm);
+  return std::accumulate(lengths.begin(), lengths.end(), std::int64_t{0});
+}
+
+int half_bandwidth(const UnknownGraph& graph, std::span<const int> perm) {
+  const std::vector<int> lengths = row_lengths(graph, perm);
+  return lengths.empty() ? 0 : *std::max_element(lengths.begin(), lengths.end());
+}
+
+std::int64_t lower_nonzeros(const UnknownGraph& graph) {
+  return graph.size() + graph.edge_count();
+}
+
+int pseudo_peripheral_node(const UnknownGraph& graph, std::span<const int> component) {
+  if (component.empty()) throw std::invalid_argument("pseudo_peripheral_node: empty component");
+  for (const int v : component)
+    if (v < 0 || v >= graph.size())
+      throw std::invalid_argument("pseudo_peripheral_node: node " + std::to_string(v) +
+                                  " outside the graph of " + std::to_string(graph.size()));
+  int root = min_degree_node(graph, component);
+  LevelStructure structure = rooted_level_structure(graph, root);
+  while (true) {
+    const int candidate = min_degree_node(graph, structure.last);
+    LevelStructure next = rooted_level_structure(graph, candidate);
+    if (next.levels <= structure.levels) return root;
+    root = candidate;
+    structure = std::move(next);
+  }
+}
+
+Permutation banker_ordering(const UnknownGraph& graph) {
+  const auto components = graph.components();
+  Permutation order;
+  order.reserve(static_cast<std::size_t>(graph.size()));
+  FrontNumbering numbering(graph);
+  for (const auto& component : components)
+    numbering.number_component(pseudo_peripheral_node(graph, component), order);
+  return order;
+}
+
+Permutation reverse_cuthill_mckee_ordering(const UnknownGraph& graph) {
+  using BoostGraph =
+      boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
+                            boost::property<boost::vertex_color_t, boost::default_color_type>>;
+  const int n = graph.size();
+  BoostGraph boost_graph(static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v)
+    for (const int w : graph.neighbours(v))
+      if (v < w)
+        boost::add_edge(static_cast<std::size_t>(v), static_cast<std::size_t>(w), boost_graph);
+
+  // Boost sorts each node's newly reached neighbours with std::sort by this "degree", which is
+  // not stable; degree * n + index makes the order total: by degree, then smallest index.
+  std::vector<std::int64_t> sort_key(static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) sort_key[v] = std::int64_t{graph.degree(v)} * n + v;
+  const auto degree_map =
+      boost::make_iterator_property_map(sort_key.begin(), get(boost::vertex_index, boost_graph));
+
+  const auto components = graph.components();
+  std::deque<std::size_t> starts;
+  for (const auto& component : components)
+    starts.push_back(static_cast<std::size_t>(pseudo_peripheral_node(graph, component)));
+
+  std::vector<std::size_t> visited;
+  visited.reserve(static_cast<std::size_t>(n));
+  boost::cuthill_mckee_ordering(boost_graph, starts, std::back_inserter(visited),
+                                get(boost::vertex_color, boost_graph), degree_map);
+  Permutation order(visited.begin(), visited.end());
+  reverse_within_components(order, components);
+  return order;
+}
+
+}  // namespace inertc

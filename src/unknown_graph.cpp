@@ -1,0 +1,87 @@
+#include "inertc/unknown_graph.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace inertc {
+
+UnknownGraph::UnknownGraph(FromPairs, int size, std::vector<std::pair<int, int>> directed_pairs) {
+  std::sort(directed_pairs.begin(), directed_pairs.end());
+  directed_pairs.erase(std::unique(directed_pairs.begin(), directed_pairs.end()),
+                       directed_pairs.end());
+  offsets_.assign(static_cast<std::size_t>(size) + 1, 0);
+  adjacency_.reserve(directed_pairs.size());
+  for (const auto& [from, to] : directed_pairs) {
+    ++offsets_[static_cast<std::size_t>(from) + 1];
+    adjacency_.push_back(to);
+  }
+  for (std::size_t v = 1; v < offsets_.size(); ++v) offsets_[v] += offsets_[v - 1];
+}
+
+namespace {
+
+std::vector<std::pair<int, int>> pairs_of_pattern(const Eigen::SparseMatrix<double>& pattern) {
+  if (pattern.rows() != pattern.cols())
+    throw std::invalid_argument("UnknownGraph: the sparsity pattern is " +
+                                std::to_string(pattern.rows()) + " x " +
+                                std::to_string(pattern.cols()) + ", not square");
+  std::vector<std::pair<int, int>> pairs;
+  for (int column = 0; column < pattern.outerSize(); ++column)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(pattern, column); it; ++it) {
+      const int row = static_cast<int>(it.row());
+      if (row == column) continue;
+      pairs.emplace_back(row, column);
+      pairs.emplace_back(column, row);
+    }
+  return pairs;
+}
+
+std::vector<std::pair<int, int>> pairs_of_observations(
+    int size, const std::vector<std::vector<int>>& observations) {
+  if (size < 0)
+    throw std::invalid_argument("UnknownGraph: negative number of unknowns " +
+                                std::to_string(size));
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t k = 0; k < observations.size(); ++k) {
+    const auto& unknowns = observations[k];
+    for (const int u : unknowns)
+      if (u < 0 || u >= size)
+        throw std::invalid_argument("UnknownGraph: observation " + std::to_string(k) +
+                                    " involves unknown " + std::to_string(u) + ", expected 0.." +
+                                    std::to_string(size - 1));
+    for (const int u : unknowns)
+      for (const int v : unknowns)
+        if (u != v) pairs.emplace_back(u, v);
+  }
+  return pairs;
+}
+
+}  // namespace
+
+UnknownGraph::UnknownGraph(const Eigen::SparseMatrix<double>& pattern)
+    : UnknownGraph(FromPairs{}, static_cast<int>(pattern.rows()), pairs_of_pattern(pattern)) {}
+
+UnknownGraph::UnknownGraph(int size, const std::vector<std::vector<int>>& observations)
+    : UnknownGraph(FromPairs{}, size, pairs_of_observations(size, observations)) {}
+
+std::vector<std::vector<int>> UnknownGraph::components() const {
+  std::vector<std::vector<int>> result;
+  std::vector<bool> seen(static_cast<std::size_t>(size()), false);
+  for (int start = 0; start < size(); ++start) {
+    if (seen[start]) continue;
+    std::vector<int> component{start};
+    seen[start] = true;
+    for (std::size_t head = 0; head < component.size(); ++head)
+      for (const int w : neighbours(component[head]))
+        if (!seen[w]) {
+          seen[w] = true;
+          component.push_back(w);
+        }
+    std::sort(component.begin(), component.end());
+    result.push_back(std::move(component));
+  }
+  return result;
+}
+
+}  // namespace inertc
