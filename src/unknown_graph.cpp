@@ -65,6 +65,30 @@ UnknownGraph::UnknownGraph(const Eigen::SparseMatrix<double>& pattern)
 UnknownGraph::UnknownGraph(int size, const std::vector<std::vector<int>>& observations)
     : UnknownGraph(FromPairs{}, size, pairs_of_observations(size, observations)) {}
 
+UnknownGraph UnknownGraph::from_compressed_columns(int size, std::span<const int> column_starts,
+                                                   std::span<const int> row_indices) {
+  if (size < 0 || column_starts.size() != static_cast<std::size_t>(size) + 1 ||
+      column_starts.front() != 0 ||
+      static_cast<std::size_t>(column_starts.back()) != row_indices.size() ||
+      !std::is_sorted(column_starts.begin(), column_starts.end()))
+    throw std::invalid_argument("UnknownGraph: column starts are not " + std::to_string(size) +
+                                " + 1 non-decreasing offsets from 0 to " +
+                                std::to_string(row_indices.size()));
+  std::vector<std::pair<int, int>> pairs;
+  for (int column = 0; column < size; ++column)
+    for (int k = column_starts[column]; k < column_starts[column + 1]; ++k) {
+      const int row = row_indices[k];
+      if (row < 0 || row >= size)
+        throw std::invalid_argument("UnknownGraph: row index " + std::to_string(row) +
+                                    " in column " + std::to_string(column) + ", expected 0.." +
+                                    std::to_string(size - 1));
+      if (row == column) continue;
+      pairs.emplace_back(row, column);
+      pairs.emplace_back(column, row);
+    }
+  return UnknownGraph(FromPairs{}, size, std::move(pairs));
+}
+
 std::vector<std::vector<int>> UnknownGraph::components() const {
   std::vector<std::vector<int>> result;
   std::vector<bool> seen(static_cast<std::size_t>(size()), false);

@@ -32,6 +32,15 @@ class UnknownGraph {
   /// Throws std::invalid_argument when an index is outside 0..size-1 or size is negative.
   UnknownGraph(int size, const std::vector<std::vector<int>>& observations);
 
+  /// The graph of a pattern in compressed-column form without values (CHOLMOD's and
+  /// Eigen's layout): the row indices of column j are row_indices[column_starts[j] ..
+  /// column_starts[j+1]). Either triangle or both, as for the sparse-matrix constructor.
+  /// Throws std::invalid_argument when column_starts does not have size + 1 non-decreasing
+  /// entries from 0 to row_indices.size(), or a row index is outside 0..size-1.
+  [[nodiscard]] static UnknownGraph from_compressed_columns(int size,
+                                                            std::span<const int> column_starts,
+                                                            std::span<const int> row_indices);
+
   [[nodiscard]] int size() const { return static_cast<int>(offsets_.size()) - 1; }
   /// The neighbours of `node`, in increasing order, without `node` itself.
   [[nodiscard]] std::span<const int> neighbours(int node) const {

@@ -102,6 +102,20 @@ TEST_CASE("UnknownGraph from a sparse pattern: either triangle, stored zeros cou
     CHECK(std::vector<int>(g.neighbours(0).begin(), g.neighbours(0).end()) == std::vector<int>{2});
   }
   CHECK_THROWS_AS(UnknownGraph(Eigen::SparseMatrix<double>(2, 3)), std::invalid_argument);
+
+  // The same upper triangle as bare compressed columns: column 0 {0}, 1 {}, 2 {0}, 3 {1, 2}.
+  const std::vector<int> starts{0, 1, 1, 2, 4};
+  const std::vector<int> rows{0, 0, 1, 2};
+  const UnknownGraph g = UnknownGraph::from_compressed_columns(4, starts, rows);
+  CHECK(g.edge_count() == 3);
+  CHECK(std::vector<int>(g.neighbours(3).begin(), g.neighbours(3).end()) == std::vector<int>{1, 2});
+  CHECK(UnknownGraph::from_compressed_columns(0, std::vector<int>{0}, {}).size() == 0);
+  CHECK_THROWS_AS(UnknownGraph::from_compressed_columns(4, std::vector<int>{0, 1, 1, 2}, rows),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(UnknownGraph::from_compressed_columns(4, std::vector<int>{0, 2, 1, 2, 4}, rows),
+                  std::invalid_argument);
+  CHECK_THROWS_AS(UnknownGraph::from_compressed_columns(4, starts, std::vector<int>{0, 0, 1, 4}),
+                  std::invalid_argument);
 }
 
 TEST_CASE("Permutation helpers", "[ordering]") {
