@@ -401,6 +401,19 @@ TEST_CASE("Arizona-like adjustment: Banker no worse than RCM, below natural", "[
   }
 }
 
+TEST_CASE("Arizona-like adjustment with eq. 3.2 rows: both orderings below natural", "[ordering]") {
+  // With the sparser rows of eq. 3.2 RCM's profile is smaller than Banker's (see the
+  // [.bench] measurement); both are still well below the natural order's.
+  for (const char* code : {"AAA", "DCA"}) {
+    const UnknownGraph g =
+        test::arizona_unknowns(*SchemeCode::parse(code), test::RowShape::Equation32).graph();
+    const std::int64_t natural = profile(g, natural_ordering(g.size()));
+    INFO(code);
+    CHECK(2 * profile(g, banker_ordering(g)) < natural);
+    CHECK(2 * profile(g, reverse_cuthill_mckee_ordering(g)) < natural);
+  }
+}
+
 namespace {
 
 /// A network of traverse lines over a rows x columns grid of stations: every grid row and
