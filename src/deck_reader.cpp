@@ -139,48 +139,66 @@ std::optional<std::set<PrintSection>> parse_print(std::string_view value) {
   return sections;
 }
 
-/// Sets one option from its card spelling; returns what was expected if the value is bad.
-std::optional<std::string> set_option(Options& o, std::string_view key, std::string_view value) {
-  if (key == "SDLAT" || key == "SDLON" || key == "SDHGT" || key == "VARIANCE" ||
-      key == "CONVERGE") {
-    double& target = key == "SDLAT"      ? o.sd_latitude
-                     : key == "SDLON"    ? o.sd_longitude
-                     : key == "SDHGT"    ? o.sd_height
-                     : key == "VARIANCE" ? o.variance
-                                         : o.converge;
-    if (!positive(value, target)) return fmt::format("{}=a number > 0", key);
-  } else if (key == "ALPHA") {
+/// The numeric options; returns what was expected if the value is bad.
+std::optional<std::string> set_number_option(Options& o, std::string_view key,
+                                             std::string_view value) {
+  if (key == "ALPHA") {
     const auto v = parse_number(value);
     if (!v || *v <= 0.0 || *v >= 1.0) return "ALPHA=a number between 0 and 1";
     o.alpha = *v;
-  } else if (key == "MAXITER") {
+    return std::nullopt;
+  }
+  if (key == "MAXITER") {
     const auto v = parse_number(value);
     const bool digits = !value.empty() && std::all_of(value.begin(), value.end(),
                                                       [](char c) { return c >= '0' && c <= '9'; });
     if (!digits || !v || *v < 1.0 || *v > 10000.0) return "MAXITER=an integer 1-10000";
     o.max_iterations = static_cast<int>(*v);
-  } else if (key == "ORDER") {
-    bool found = false;
+    return std::nullopt;
+  }
+  double& target = key == "SDLAT"      ? o.sd_latitude
+                   : key == "SDLON"    ? o.sd_longitude
+                   : key == "SDHGT"    ? o.sd_height
+                   : key == "VARIANCE" ? o.variance
+                                       : o.converge;
+  if (!positive(value, target)) return fmt::format("{}=a number > 0", key);
+  return std::nullopt;
+}
+
+/// The options that take a word or a list of words.
+std::optional<std::string> set_word_option(Options& o, std::string_view key,
+                                           std::string_view value) {
+  if (key == "ORDER") {
     for (OrderingMethod m : {OrderingMethod::Banker, OrderingMethod::ReverseCuthillMcKee,
                              OrderingMethod::Amd, OrderingMethod::Natural}) {
       if (value == to_string(m)) {
         o.ordering = m;
-        found = true;
+        return std::nullopt;
       }
     }
-    if (!found) return "ORDER=BANKER, RCM, AMD or NATURAL";
-  } else if (key == "MODEL") {
+    return "ORDER=BANKER, RCM, AMD or NATURAL";
+  }
+  if (key == "MODEL") {
     if (value != to_string(ObservationModelKind::Challstrom)) return "MODEL=CHALLSTROM";
     o.model = ObservationModelKind::Challstrom;
-  } else if (key == "T0") {
+    return std::nullopt;
+  }
+  if (key == "T0") {
     if (value != "LEG" && value != "RUN") return "T0=LEG or RUN";
     o.t0 = value == "LEG" ? TimeOrigin::Leg : TimeOrigin::Run;
-  } else if (key == "PRINT") {
-    const auto sections = parse_print(value);
-    if (!sections) return "PRINT=a comma list of RESIDUALS, CORRELATIONS, ACCURACY, ECHO";
-    o.print = *sections;
+    return std::nullopt;
   }
+  const auto sections = parse_print(value);
+  if (!sections) return "PRINT=a comma list of RESIDUALS, CORRELATIONS, ACCURACY, ECHO";
+  o.print = *sections;
   return std::nullopt;
+}
+
+/// Sets one option (a key of option_keys()) from its card spelling; returns what was expected
+/// if the value is bad.
+std::optional<std::string> set_option(Options& o, std::string_view key, std::string_view value) {
+  const bool word = key == "ORDER" || key == "MODEL" || key == "T0" || key == "PRINT";
+  return word ? set_word_option(o, key, value) : set_number_option(o, key, value);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -631,6 +649,7 @@ class DeckBuilder {
   void check_control_field(const Card& card, int category, const ControlField& f, bool first);
   void check_scheme_weights();
   void check_held();
+  void add_to_run(const Card& card, int number, Direction direction, std::size_t index);
   void check_control_weights();
   void take_reading_time(const Card& card, const ReadingRec& rec, Reading& reading);
   void take_reading_station(const Card& card, const ReadingRec& rec);
@@ -880,21 +899,28 @@ void DeckBuilder::on(const Card& card, const LegRec& rec) {
   leg_card_ = &card;
   closing_update_ = nullptr;
   last_clock_.reset();
-  if (!rec.run || !rec.direction) return;
-  const bool ns = north_south(*rec.direction);
-  if (const auto run = net.find_run(*rec.run)) {
-    Run& r = net.runs[*run];
-    if (r.north_south != ns) {
-      const Leg& first = net.legs[r.legs.front()];
-      error(card, {27, 27, "direction"},
-            fmt::format("{} like the other legs of run {} (leg {} on line {} goes {})",
-                        r.north_south ? "N or S" : "E or W", r.number, first.number, first.line,
-                        direction_letter(first.direction)));
-    }
-    r.legs.push_back(index);
-  } else {
-    net.runs.push_back(Run{*rec.run, {index}, rec.leg.date, ns});
+  if (rec.run && rec.direction) add_to_run(card, *rec.run, *rec.direction, index);
+}
+
+/// The legs of one run share one travel axis (deck-format.md, `*AS*`); its day is the date of
+/// its first leg, so that every run lies within one day (§4.3.1, schemes C and D).
+void DeckBuilder::add_to_run(const Card& card, int number, Direction direction, std::size_t index) {
+  Network& net = deck_.network;
+  const bool ns = north_south(direction);
+  const auto run = net.find_run(number);
+  if (!run) {
+    net.runs.push_back(Run{number, {index}, net.legs[index].date, ns});
+    return;
   }
+  Run& r = net.runs[*run];
+  if (r.north_south != ns) {
+    const Leg& first = net.legs[r.legs.front()];
+    error(card, {27, 27, "direction"},
+          fmt::format("{} like the other legs of run {} (leg {} on line {} goes {})",
+                      r.north_south ? "N or S" : "E or W", r.number, first.number, first.line,
+                      direction_letter(first.direction)));
+  }
+  r.legs.push_back(index);
 }
 
 std::string clock_text(double clock) {
