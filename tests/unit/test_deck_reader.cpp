@@ -401,3 +401,40 @@ TEST_CASE("Card fields: typed access by column range", "[card]") {
   CHECK_FALSE(parse_number("1.5X").has_value());
   CHECK_FALSE(parse_number("nan").has_value());
 }
+
+TEST_CASE("Card fields: angles, clock, decimals and tokens", "[card]") {
+  const Card card(
+      reading("*UP*", 12, "08150050", "32400739636", 'N', "114242994778", 'W', "-12.345", "REMARK"),
+      3);
+  const auto lat = read_angle(card, {24, 34, "latitude"}, 2, 90);
+  REQUIRE(lat.ok());
+  CHECK(lat.value() == Approx((32 + 40 / 60.0 + 7.39636 / 3600.0) * M_PI / 180.0).margin(1e-16));
+  const auto clock = read_clock(card, {15, 22, "time"});
+  REQUIRE(clock.ok());
+  CHECK(clock.value() == 8 * 3600 + 15 * 60 + 0.5);
+  const auto elev = read_explicit(card, {49, 57, "elevation"}, true);
+  REQUIRE(elev.ok());
+  CHECK(elev.value().value == -12.345);
+  CHECK(elev.value().decimals == 3);
+  CHECK_FALSE(read_explicit(card, {49, 57, "elevation"}, false).ok());  // unsigned field
+  const auto tokens = card.tokens({58, 80, "remark"});
+  REQUIRE(tokens.size() == 1);
+  CHECK(tokens[0].text == "REMARK");
+  CHECK(tokens[0].first == 58);
+  CHECK(tokens[0].last == 63);
+
+  // Right-justified integers may not have trailing blanks; either-justified ones may.
+  const Card al("      *AL*3    ", 4);
+  CHECK_FALSE(read_optional_integer(al, {11, 15, "S1"}, Justify::Right, 1, 9).ok());
+  const auto k = read_optional_integer(al, {11, 15, "S1"}, Justify::Either, 1, 9);
+  REQUIRE(k.ok());
+  CHECK(k.value() == 3);
+  CHECK(read_optional_integer(al, {16, 20, "S2"}, Justify::Either, 1, 9).value() == std::nullopt);
+
+  // 90 degrees exactly is a latitude; one 1e-5 arc-second more is not.
+  CHECK(read_angle(Card("90000000000", 1), {1, 11, "latitude"}, 2, 90).value() ==
+        Approx(M_PI / 2).margin(1e-16));
+  CHECK_FALSE(read_angle(Card("90000000001", 1), {1, 11, "latitude"}, 2, 90).ok());
+  CHECK(read_angle(Card("180000000000", 1), {1, 12, "longitude"}, 3, 180).value() ==
+        Approx(M_PI).margin(1e-16));
+}
