@@ -13,7 +13,6 @@
 
 #include <algorithm>
 #include <array>
-#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -92,7 +91,8 @@ void check_card_frame(const Card& card, Diagnostics& diags) {
   }
 }
 
-/// Splits the deck into cards; blank lines and `#` comments are not cards.
+/// Splits the deck into cards. Blank lines and `#` comments are not cards, so their columns
+/// (and a TAB in a comment) do not matter.
 std::vector<Card> read_cards(std::istream& in, Diagnostics& diags) {
   std::vector<Card> cards;
   std::string line;
@@ -102,6 +102,7 @@ std::vector<Card> read_cards(std::istream& in, Diagnostics& diags) {
     if (!line.empty() && line.back() == '\r') line.pop_back();  // a deck saved with CR LF
     if (line.find_first_not_of(' ') == std::string::npos || line.front() == '#') continue;
     check_tabs(line, number, diags);
+    if (line.find_first_not_of(' ') == std::string::npos) continue;  // only blanks and TABs
     check_length(line, number, diags);
     cards.emplace_back(line, number);
     check_card_frame(cards.back(), diags);
@@ -666,7 +667,8 @@ class DeckBuilder {
   std::map<int, int> held_lines_;            ///< SSN -> line of its `*FX*`
   std::map<int, int> leg_lines_;             ///< leg number -> line of its `*LG*`
   std::map<std::string, int> option_lines_;  ///< key -> line that set it
-  std::vector<Station> new_points_;
+  std::vector<Station> new_points_;          ///< in order of first appearance
+  std::set<int> new_ssns_;
   std::vector<std::pair<const Card*, ParameterWeight>> scheme_weights_;
   std::array<int, kCategories> allocated_{};  ///< parameters the `*AL*` records created so far
 
@@ -964,9 +966,7 @@ void DeckBuilder::take_reading_station(const Card& card, const ReadingRec& rec) 
     error(card, kSsn, "the SSN of a station with an *80* record (an *UP* is at a known point)");
     return;
   }
-  const bool seen = std::any_of(new_points_.begin(), new_points_.end(),
-                                [&](const Station& s) { return s.ssn == *rec.ssn; });
-  if (seen) return;
+  if (!new_ssns_.insert(*rec.ssn).second) return;  // positioned by an earlier reading
   Station s;
   s.ssn = *rec.ssn;
   s.latitude = rec.reading.latitude;
