@@ -16,6 +16,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <variant>
 
 #include "inertc/card.hpp"
@@ -266,7 +267,6 @@ struct Counts {
   RecordCounts records;
   std::size_t stations = 0;
   std::size_t legs = 0;
-  std::size_t readings = 0;
   std::array<int, kCategories> new_parameters{};  ///< `NEW` fields per category
   int first_scheme_line = 0;                      ///< first `*AS*`
   int first_control_line = 0;                     ///< first `*AL*`
@@ -553,7 +553,6 @@ void count(const Record& r, Counts& counts) {
   const int line = r.card->line();
   if (code == "*80*") ++counts.stations;
   if (code == "*LG*") ++counts.legs;
-  if (code == "*UP*" || code == "*MK*") ++counts.readings;
   if (code == "*AA*" && counts.first_title_line == 0) counts.first_title_line = line;
   if (code == "*AS*" && counts.first_scheme_line == 0) counts.first_scheme_line = line;
   if (code == "*AL*" && counts.first_control_line == 0) counts.first_control_line = line;
@@ -1054,6 +1053,9 @@ Deck DeckBuilder::finish() {
   check_scheme_weights();
   if (!diags_.empty()) return std::move(deck_);
   if (deck_.allocation_source == AllocationSource::Controls) {
+    // Pass one counted the parameters to set aside; pass two must have created as many.
+    if (allocated_ != counts_.new_parameters)
+      throw std::logic_error("deck reader: *AL* parameter counts of the two passes differ");
     deck_.allocation = allocate(deck_.controls, deck_.network.legs.size());
     check_control_weights();
   } else {
