@@ -117,7 +117,7 @@ class DeckBuilder {
   void check_scheme_weights();
   void check_held();
   void add_to_run(const Card& card, int number, Direction direction, std::size_t index);
-  void check_control_weights();
+  void check_weights_against_allocation();
   void take_reading_time(const Card& card, const ReadingRecord& rec, Reading& reading);
   void take_reading_station(const Card& card, const ReadingRecord& rec);
 
@@ -495,9 +495,10 @@ void DeckBuilder::check_scheme_weights() {
   }
 }
 
-/// A parameter that an `*AL*` after the last leg starts acts on no leg and is not part of the
+/// The last word on a `*PW*`: the parameter must be in the allocation built. With `*AL*`, a
+/// parameter that an `*AL*` after the last leg starts acts on no leg and is not part of the
 /// model (allocate()), so a `*PW*` that names it names nothing.
-void DeckBuilder::check_control_weights() {
+void DeckBuilder::check_weights_against_allocation() {
   for (const ParameterWeight& w : deck_.weights) {
     const int have = deck_.allocation.count(w.category);
     if (have > 0 && (!w.number || *w.number <= have)) continue;
@@ -525,10 +526,10 @@ Deck DeckBuilder::finish() {
     if (allocated_ != counts_.new_parameters)
       throw std::logic_error("deck reader: *AL* parameter counts of the two passes differ");
     deck_.allocation = allocate(deck_.controls, deck_.network.legs.size());
-    check_control_weights();
   } else {
     deck_.allocation = allocate(deck_.scheme, deck_.network);
   }
+  check_weights_against_allocation();
   return std::move(deck_);
 }
 
