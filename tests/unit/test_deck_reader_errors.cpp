@@ -296,6 +296,12 @@ TEST_CASE("Deck errors: allocation", "[deck_errors]") {
     cards.push_back(mk(1, "09300000"));
     check_error(cards, 8, 11, 11, "*PW*");
   }
+  SECTION("*PW* for a parameter an *AL* after the last leg would start") {
+    auto cards = with(base(), 3, control(all_new));
+    cards.push_back(control({"NEW", "", "", "", "", "", "", "", ""}));  // acts on no leg
+    cards.push_back(weight(1, "2", "0.0", "1.0E-5"));
+    check_error(cards, 9, 12, 16, "*PW*");
+  }
   SECTION("*PW* with a non-positive standard error") {
     check_error(with(base(), 3, weight(1, "", "0.0", "0.0")), 4, 37, 56, "*PW*");
     check_error(with(base(), 3, weight(1, "", "0.0", "-1.0E-5")), 4, 37, 56, "*PW*");
