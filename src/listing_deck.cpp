@@ -267,6 +267,10 @@ void write_allocation(Listing& listing, const Deck& deck) {
   write_leg_table(listing, deck);
 }
 
+std::string_view category_unit(int category) {
+  return kCategoryTerms[category].unit;
+}
+
 void skip_unrequested_sections(Listing& listing, const Deck& deck) {
   const Options& o = deck.options;
   const std::string not_asked = fmt::format("not asked for (PRINT={})", print_list(o));

@@ -9,12 +9,17 @@
 #include <iterator>
 #include <sstream>
 
+#include "inertc/adjustment.hpp"
 #include "inertc/deck_reader.hpp"
+#include "inertc/json_writer.hpp"
 #include "inertc/listing.hpp"
+#include "inertc/listing_adjustment.hpp"
 #include "inertc/run_time.hpp"
 
 namespace {
 
+constexpr int kAdjustmentFailed = 1;
+constexpr int kDeckErrors = 2;
 constexpr int kUsage = 64;
 
 std::string read_all(std::istream& in) {
@@ -26,14 +31,54 @@ std::int64_t now_utc_seconds() {
   return duration_cast<seconds>(system_clock::now().time_since_epoch()).count();
 }
 
+std::optional<double> processor_seconds(const inertc::RunTime& when) {
+  if (when.reproducible) return std::nullopt;
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+int check(const inertc::Deck& deck, const std::string& text, const inertc::RunTime& when) {
+  inertc::Listing listing(std::cout, {deck.title, when.utc_seconds});
+  inertc::write_check_sections(listing, deck, text);
+  inertc::write_end(listing, 0, processor_seconds(when));
+  return 0;
+}
+
+// The listing is written only once the adjustment has been made, so that a failed one leaves
+// standard output empty. A run that does not converge still prints its listing, which says
+// why, and writes its JSON (converged: false), but exits 1: its results are not a solution.
+int adjust(const inertc::Deck& deck, const std::string& text, const inertc::RunTime& when,
+           const std::string& json_path) {
+  const inertc::AdjustmentResult result = inertc::adjust(deck);
+  inertc::Listing listing(std::cout, {deck.title, when.utc_seconds});
+  inertc::write_adjustment_listing(listing, deck, result, text);
+  inertc::write_end(listing, 1, processor_seconds(when));
+  std::cout.flush();
+  if (!json_path.empty()) {
+    std::ofstream file(json_path, std::ios::binary);
+    inertc::write_json(file, inertc::json_document(deck, {inertc::adjustment_json(deck, result)}));
+    if (!file) {
+      std::cerr << "inertc: cannot write the JSON file \"" << json_path << "\"\n";
+      return kUsage;
+    }
+  }
+  if (!result.converged) {
+    std::cerr << "inertc: " << inertc::convergence_failure(deck, result) << '\n';
+    return kAdjustmentFailed;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"inertc: least squares adjustment of inertial surveying system data"};
   std::string deck_path;
-  bool check = false;
+  bool check_only = false;
+  std::string json_path;
   app.add_option("DECK", deck_path, "deck file (80-column cards); standard input when omitted");
-  app.add_flag("--check", check, "read and check the deck, print sections 1, 2 and the end");
+  app.add_flag("--check", check_only, "read and check the deck, print sections 1, 2 and the end");
+  app.add_option("--json", json_path, "also write the results as JSON to FILE")
+      ->option_text("FILE");
   app.set_version_flag("--version", "inertc " INERTC_VERSION);
   try {
     app.parse(argc, argv);
@@ -63,19 +108,12 @@ int main(int argc, char** argv) {
 
   try {
     const inertc::Deck deck = inertc::read_deck(std::string_view(text));
-    if (!check) {
-      std::cerr << "inertc: the adjustment is not implemented yet; use --check to read and "
-                   "check the deck\n";
-      return 1;
-    }
-    inertc::Listing listing(std::cout, {deck.title, when.utc_seconds});
-    inertc::write_check_sections(listing, deck, text);
-    std::optional<double> cpu;
-    if (!when.reproducible) cpu = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
-    inertc::write_end(listing, 0, cpu);
+    return check_only ? check(deck, text, when) : adjust(deck, text, when, json_path);
   } catch (const inertc::DeckError& e) {
     for (const auto& diagnostic : e.diagnostics()) std::cerr << diagnostic.message() << '\n';
-    return 2;
+    return kDeckErrors;
+  } catch (const inertc::AdjustmentError& e) {
+    std::cerr << "inertc: " << e.what() << '\n';
+    return kAdjustmentFailed;
   }
-  return 0;
 }

@@ -1,0 +1,211 @@
+#include "inertc/json_writer.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <string>
+
+#include "inertc/adjustment_report.hpp"
+
+namespace inertc {
+
+namespace {
+
+double degrees(double radians) {
+  return radians * 180.0 / std::numbers::pi;
+}
+
+template <typename T>
+Json optional_number(const std::optional<T>& value) {
+  return value ? Json(*value) : Json(nullptr);
+}
+
+/// The scheme as a code ("DCA", "DCADCACCA"), or "*AL*" when control records spell it out.
+std::string scheme_code(const Deck& deck) {
+  switch (deck.allocation_source) {
+    case AllocationSource::Default:
+    case AllocationSource::Scheme:
+      return deck.scheme.to_string();
+    case AllocationSource::Controls:
+      return "*AL*";
+  }
+  return {};
+}
+
+std::string kind_name(ObservationKind kind) {
+  switch (kind) {
+    case ObservationKind::InertialDifference:
+      return "inertial_difference";
+    case ObservationKind::HeldCoordinate:
+      return "held_coordinate";
+    case ObservationKind::ParameterWeight:
+      return "parameter_weight";
+  }
+  return {};
+}
+
+Json options_json(const Options& o) {
+  Json print = Json::array();
+  for (const PrintSection s : o.print) print.push_back(to_string(s));
+  return {{"sd_latitude_m", o.sd_latitude},
+          {"sd_longitude_m", o.sd_longitude},
+          {"sd_height_m", o.sd_height},
+          {"variance", o.variance},
+          {"max_iterations", o.max_iterations},
+          {"converge_m", o.converge},
+          {"alpha", o.alpha},
+          {"order", to_string(o.ordering)},
+          {"model", to_string(o.model)},
+          {"t0", to_string(o.t0)},
+          {"print", print}};
+}
+
+Json allocation_json(const Deck& deck) {
+  Json counts = Json::array();
+  for (int c = 0; c < kCategories; ++c) counts.push_back(deck.allocation.count(c));
+  return {{"scheme", scheme_code(deck)},
+          {"source", deck.allocation_source == AllocationSource::Controls ? "control records"
+                     : deck.allocation_source == AllocationSource::Scheme ? "*AS*"
+                                                                          : "default"},
+          {"parameters_per_category", counts},
+          {"parameters", deck.allocation.total()}};
+}
+
+Json chi_square_json(const std::optional<ChiSquareTest>& test) {
+  if (!test) return nullptr;
+  return {{"statistic", test->statistic}, {"df", test->df},       {"lower", test->lower},
+          {"upper", test->upper},         {"alpha", test->alpha}, {"accepted", test->accepted}};
+}
+
+Json iterations_json(const Deck& deck, const AdjustmentResult& result) {
+  Json rows = Json::array();
+  for (const IterationRecord& r : result.iterations)
+    rows.push_back({{"number", r.number},
+                    {"largest_correction_m", r.largest_correction},
+                    {"largest_unknown", describe_unknown(deck, result.unknowns, r.largest_unknown)},
+                    {"vtpv", r.vtpv},
+                    {"degrees_of_freedom", r.degrees_of_freedom},
+                    {"variance_of_unit_weight", optional_number(r.variance_of_unit_weight)}});
+  return rows;
+}
+
+Json stations_json(const Deck& deck, const AdjustmentResult& result) {
+  Json rows = Json::array();
+  for (const AdjustedStation& s : adjusted_stations(deck, result))
+    rows.push_back({{"ssn", s.ssn},
+                    {"name", s.name},
+                    {"latitude_deg", degrees(s.latitude)},
+                    {"longitude_deg", degrees(s.longitude)},
+                    {"elevation_m", s.elevation},
+                    {"shift_north_m", s.shift_north},
+                    {"shift_east_m", s.shift_east},
+                    {"shift_up_m", s.shift_up},
+                    {"sd_north_m", s.sd_north},
+                    {"sd_east_m", s.sd_east},
+                    {"sd_up_m", s.sd_up},
+                    {"held", s.held},
+                    {"new", s.is_new}});
+  return rows;
+}
+
+Json parameters_json(const Deck& deck, const AdjustmentResult& result) {
+  Json rows = Json::array();
+  for (const AdjustedParameter& p : adjusted_parameters(deck, result))
+    rows.push_back({{"category", p.category + 1},
+                    {"number", p.number},
+                    {"value", p.value},
+                    {"sd", p.sd},
+                    {"value_over_sd", optional_number(p.normalized())},
+                    {"legs", p.legs}});
+  return rows;
+}
+
+Json residuals_json(const Deck& deck, const AdjustmentResult& result) {
+  Json rows = Json::array();
+  for (const ObservationReport& o : observation_reports(deck, result)) {
+    Json row = {{"number", o.number},
+                {"kind", kind_name(o.kind)},
+                {"leg", optional_number(o.leg)},
+                {"from", optional_number(o.from)},
+                {"to", optional_number(o.to)}};
+    if (o.kind == ObservationKind::ParameterWeight) {
+      row["component"] = "parameter";
+      row["category"] = o.category + 1;
+      row["parameter"] = o.parameter;
+    } else {
+      row["component"] = to_string(o.component);
+    }
+    row["v"] = o.v;
+    row["sd_v"] = o.sd_v;
+    row["v_over_sd"] = optional_number(o.v_over_sd);
+    row["redundancy"] = o.redundancy;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+Json poorly_determined_json(const AdjustmentResult& result) {
+  Json rows = Json::array();
+  for (const PoorlyDetermined& p : result.poorly_determined)
+    rows.push_back({{"unknown", p.description}, {"pivot_ratio", p.pivot_ratio}});
+  return rows;
+}
+
+}  // namespace
+
+Json deck_json(const Deck& deck) {
+  const Network& n = deck.network;
+  const Ellipsoid& e = deck.ellipsoid;
+  return {{"title", deck.title},
+          {"ellipsoid",
+           {{"name", e.name()}, {"a_m", e.a()}, {"inverse_flattening", e.inverse_flattening()}}},
+          {"stations", n.stations.size()},
+          {"known_stations", n.known_station_count()},
+          {"new_stations", n.new_station_count()},
+          {"held_stations", n.held.size()},
+          {"legs", n.legs.size()},
+          {"runs", n.runs.size()},
+          {"allocation", allocation_json(deck)},
+          {"options", options_json(deck.options)}};
+}
+
+Json adjustment_json(const Deck& deck, const AdjustmentResult& result) {
+  const ObservationCounts counts = count_observations(result);
+  return {{"scheme", scheme_code(deck)},
+          {"converged", result.converged},
+          {"iterations", result.iterations.size()},
+          {"observations", result.observation_count},
+          {"observation_counts",
+           {{"inertial_differences", counts.inertial_differences},
+            {"held_coordinates", counts.held_coordinates},
+            {"parameter_weights", counts.parameter_weights}}},
+          {"unknowns", result.unknown_count},
+          {"unknown_counts",
+           {{"coordinates", result.unknowns.station_unknowns()},
+            {"parameters", result.unknowns.parameter_unknowns()}}},
+          {"degrees_of_freedom", result.degrees_of_freedom},
+          {"vtpv", result.vtpv},
+          {"a_priori_variance", result.a_priori_variance},
+          {"variance_of_unit_weight", optional_number(result.variance_of_unit_weight)},
+          {"chi_square", chi_square_json(result.chi_square)},
+          {"iteration_log", iterations_json(deck, result)},
+          {"stations", stations_json(deck, result)},
+          {"parameters", parameters_json(deck, result)},
+          {"residuals", residuals_json(deck, result)},
+          {"poorly_determined", poorly_determined_json(result)}};
+}
+
+Json json_document(const Deck& deck, std::vector<Json> adjustments) {
+  Json document;
+  document["program"] = "inertc";
+  document["version"] = INERTC_VERSION;
+  document["deck"] = deck_json(deck);
+  document["adjustments"] = Json(std::move(adjustments));
+  return document;
+}
+
+void write_json(std::ostream& out, const Json& document) {
+  out << document.dump(2) << '\n';
+}
+
+}  // namespace inertc

@@ -1,0 +1,424 @@
+// The listing sections of one adjustment: 4 iterations, 5 statistics, 6 adjusted positions,
+// 7 system parameters, 8 residuals (listing-style.md), and the order of sections 3-11.
+#include "inertc/listing_adjustment.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "inertc/adjustment_report.hpp"
+#include "inertc/format.hpp"
+
+namespace inertc {
+
+namespace {
+
+/// A label and a value right-aligned after it, in the manner of section 1's count lines.
+std::string value_line(std::string_view label, std::string_view value,
+                       std::string_view remark = {}) {
+  return fmt::format("   {:<44}{:>14}   {}", label, value, remark);
+}
+
+std::string count_text(long long n) {
+  return fmt::format("{}", n);
+}
+
+/// A number inside a sentence: no column to fit, so no padding.
+std::string compact(double value, int decimals) {
+  return fmt::format("{:.{}f}", value, decimals);
+}
+
+std::string optional_fixed(const std::optional<double>& value, int width, int decimals) {
+  return value ? fixed(*value, width, decimals) : fmt::format("{:>{}}", "-", width);
+}
+
+// ---------------------------------------------------------------- 4. iterations
+
+std::string iteration_row(std::string_view number, std::string_view correction,
+                          std::string_view unknown, std::string_view vtpv, std::string_view df,
+                          std::string_view variance) {
+  return fmt::format("   {:>9}  {:>16}  {:<56}{:>18}{:>8}{:>14}", number, correction, unknown, vtpv,
+                     df, variance);
+}
+
+void write_convergence(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
+  listing.line();
+  if (result.converged) {
+    const IterationRecord& last = result.iterations.back();
+    listing.line(
+        fmt::format(" ADJUSTMENT CONVERGED: THE LARGEST CORRECTION OF ITERATION {}, {} m, IS BELOW "
+                    "CONVERGE = {} m",
+                    last.number, compact(last.largest_correction, 7), deck.options.converge));
+  } else {
+    listing.line(" ADJUSTMENT NOT CONVERGED: " + convergence_failure(deck, result));
+    listing.line(
+        " THE RESULTS BELOW ARE THOSE OF THE LAST ITERATION; THEY ARE NOT A CONVERGED "
+        "SOLUTION");
+  }
+}
+
+}  // namespace
+
+void write_iterations(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
+  listing.section(Section::Iterations);
+  listing.line(
+      fmt::format(" GAUSS-NEWTON ITERATION (THESIS 3.2), AT MOST MAXITER = {}. "
+                  "CORRECTIONS OF LATITUDE AND LONGITUDE IN METRES ON THE GROUND.",
+                  deck.options.max_iterations));
+  listing.line();
+  listing.begin_table({iteration_row("ITERATION", "LARGEST CORRECTION", "OF THE UNKNOWN", "VTPV",
+                                     "DF", "VARIANCE OF"),
+                       iteration_row("", "", "", "", "", "UNIT WEIGHT")});
+  for (const IterationRecord& r : result.iterations)
+    listing.line(iteration_row(count_text(r.number), metres(r.largest_correction, 12, 7),
+                               describe_unknown(deck, result.unknowns, r.largest_unknown),
+                               fixed(r.vtpv, 18, 6), count_text(r.degrees_of_freedom),
+                               optional_fixed(r.variance_of_unit_weight, 14, 6)));
+  listing.end_table();
+  write_convergence(listing, deck, result);
+}
+
+// ---------------------------------------------------------------- 5. statistics
+
+namespace {
+
+void write_counts(Listing& listing, const AdjustmentResult& result) {
+  const ObservationCounts counts = count_observations(result);
+  listing.keep(12);
+  listing.line(" OBSERVATIONS");
+  listing.line(value_line("INERTIAL COORDINATE DIFFERENCES (EQ. 3.2)",
+                          count_text(counts.inertial_differences)));
+  listing.line(
+      value_line("HELD-COORDINATE OBSERVATIONS (*FX*)", count_text(counts.held_coordinates)));
+  listing.line(value_line("PARAMETER WEIGHTS (*PW*)", count_text(counts.parameter_weights)));
+  listing.line(value_line("ALL OBSERVATIONS (N)", count_text(result.observation_count)));
+  listing.line();
+  listing.line(" UNKNOWNS");
+  listing.line(value_line("STATION COORDINATES", count_text(result.unknowns.station_unknowns())));
+  listing.line(value_line("SYSTEM PARAMETERS", count_text(result.unknowns.parameter_unknowns())));
+  listing.line(value_line("ALL UNKNOWNS (U)", count_text(result.unknown_count)));
+  listing.line();
+}
+
+void write_variance(Listing& listing, const AdjustmentResult& result) {
+  listing.keep(6);
+  listing.line(
+      value_line("DEGREES OF FREEDOM (DF = N - U)", count_text(result.degrees_of_freedom)));
+  listing.line(value_line("VTPV", fixed(result.vtpv, 14, 6)));
+  listing.line(value_line("A-PRIORI VARIANCE OF UNIT WEIGHT",
+                          fixed(result.a_priori_variance, 14, 6), "SIGMA0**2 (VARIANCE=)"));
+  const std::optional<double> variance = result.variance_of_unit_weight;
+  listing.line(value_line("VARIANCE OF UNIT WEIGHT", optional_fixed(variance, 14, 6),
+                          variance ? "VTPV / DF (EQ. 3.9)" : "NONE: DF IS NOT POSITIVE"));
+  const std::optional<double> sd =
+      variance ? std::optional<double>(std::sqrt(*variance)) : std::nullopt;
+  listing.line(value_line("STANDARD DEVIATION OF UNIT WEIGHT", optional_fixed(sd, 14, 6)));
+  listing.line();
+}
+
+std::string verdict(const ChiSquareTest& test) {
+  if (test.accepted) return "ACCEPTED: THE VARIANCE OF UNIT WEIGHT AGREES WITH ITS A-PRIORI VALUE";
+  if (test.statistic > test.upper)
+    return "REJECTED: THE VARIANCE OF UNIT WEIGHT IS TOO LARGE (BLUNDERS, A MODEL OR ALLOCATION "
+           "TOO COARSE, OR A-PRIORI STANDARD ERRORS TOO SMALL)";
+  return "REJECTED: THE VARIANCE OF UNIT WEIGHT IS TOO SMALL (A-PRIORI STANDARD ERRORS TOO LARGE)";
+}
+
+void write_chi_square(Listing& listing, const AdjustmentResult& result) {
+  listing.keep(6);
+  if (!result.chi_square) {
+    listing.line(" CHI-SQUARE TEST OF THE VARIANCE OF UNIT WEIGHT (THESIS 3.3.4)");
+    listing.line("   NOT MADE: THE ADJUSTMENT HAS NO DEGREES OF FREEDOM");
+    listing.line();
+    return;
+  }
+  const ChiSquareTest& t = *result.chi_square;
+  listing.line(
+      fmt::format(" CHI-SQUARE TEST OF THE VARIANCE OF UNIT WEIGHT (THESIS 3.3.4), "
+                  "TWO-SIDED, ALPHA = {}, DF = {}",
+                  t.alpha, t.df));
+  listing.line(value_line("STATISTIC", fixed(t.statistic, 14, 6), "VTPV / SIGMA0**2"));
+  listing.line(value_line("ACCEPTANCE INTERVAL, LOWER BOUND", fixed(t.lower, 14, 6),
+                          fmt::format("CHI-SQUARE QUANTILE AT ALPHA/2 = {}", t.alpha / 2)));
+  listing.line(value_line("ACCEPTANCE INTERVAL, UPPER BOUND", fixed(t.upper, 14, 6),
+                          fmt::format("CHI-SQUARE QUANTILE AT 1 - ALPHA/2 = {}", 1 - t.alpha / 2)));
+  listing.line("   " + verdict(t));
+  listing.line();
+}
+
+void write_poorly_determined(Listing& listing, const AdjustmentResult& result) {
+  listing.keep(4);
+  listing.line(
+      fmt::format(" POORLY DETERMINED UNKNOWNS (PIVOT RATIO, REDUCED PIVOT OVER ORIGINAL "
+                  "DIAGONAL, BELOW {})",
+                  scientific(kPoorPivotRatio, 0, 0)));
+  if (result.poorly_determined.empty()) listing.line("   NONE");
+  for (const PoorlyDetermined& p : result.poorly_determined)
+    listing.line(fmt::format("   {:<70}{}", p.description, scientific(p.pivot_ratio, 12, 3)));
+  listing.line();
+}
+
+}  // namespace
+
+void write_statistics(Listing& listing, const Deck& /*deck*/, const AdjustmentResult& result) {
+  listing.section(Section::Statistics);
+  write_counts(listing, result);
+  write_variance(listing, result);
+  write_chi_square(listing, result);
+  write_poorly_determined(listing, result);
+}
+
+// ---------------------------------------------------------------- 6. adjusted positions
+
+namespace {
+
+std::string flags(const AdjustedStation& s) {
+  std::string text;
+  if (s.held) text += "HELD";
+  if (s.is_new) text += text.empty() ? "NEW" : " NEW";
+  return text;
+}
+
+}  // namespace
+
+void write_adjusted_positions(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
+  listing.section(Section::AdjustedPositions);
+  listing.line(" ON THE ELLIPSOID " + deck.ellipsoid.name() +
+               ". SHIFTS: ADJUSTED MINUS PRELIMINARY POSITION.");
+  listing.line(" STANDARD DEVIATIONS (SD) WITH THE A-PRIORI VARIANCE OF UNIT WEIGHT (EQ. 3.10).");
+  listing.line();
+  listing.begin_table(
+      {fmt::format("   {:>6}  {:<30}  {:<16}  {:<17}  {:>14}  {}", "SSN", "NAME", "LATITUDE",
+                   "LONGITUDE", "ELEVATION", "FLAGS"),
+       fmt::format("   {:>6}  {:<30}  {:>14}{:>14}{:>14}  {:>12}{:>12}{:>12}", "", "",
+                   "SHIFT NORTH", "SHIFT EAST", "SHIFT UP", "SD NORTH", "SD EAST", "SD UP")});
+  for (const AdjustedStation& s : adjusted_stations(deck, result)) {
+    listing.keep(2);
+    listing.line(fmt::format("   {:>6}  {:<30}  {}  {}  {}  {}", s.ssn, s.name,
+                             latitude_dms(s.latitude), longitude_dms(s.longitude),
+                             metres(s.elevation, 12, 4), flags(s)));
+    listing.line(fmt::format("   {:>6}  {:<30}  {}{}{}  {}{}{}", "", "",
+                             metres(s.shift_north, 12, 4), metres(s.shift_east, 12, 4),
+                             metres(s.shift_up, 12, 4), metres(s.sd_north, 10, 4),
+                             metres(s.sd_east, 10, 4), metres(s.sd_up, 10, 4)));
+  }
+  listing.end_table();
+  listing.line();
+}
+
+// ---------------------------------------------------------------- 7. system parameters
+
+namespace {
+
+/// Leg numbers with consecutive runs written as ranges: "1-4, 7, 9-12".
+std::string leg_ranges(const std::vector<int>& legs) {
+  std::string text;
+  for (std::size_t i = 0; i < legs.size();) {
+    std::size_t j = i;
+    while (j + 1 < legs.size() && legs[j + 1] == legs[j] + 1) ++j;
+    if (!text.empty()) text += ", ";
+    text += j == i ? fmt::format("{}", legs[i]) : fmt::format("{}-{}", legs[i], legs[j]);
+    i = j + 1;
+  }
+  return text.empty() ? "NONE" : text;
+}
+
+std::string parameter_row(std::string_view category, std::string_view number, std::string_view unit,
+                          std::string_view value, std::string_view sd, std::string_view ratio,
+                          std::string_view legs) {
+  return fmt::format("   {:<10}{:>6}  {:<10}{:>16}{:>16}{:>12}   {}", category, number, unit, value,
+                     sd, ratio, legs);
+}
+
+}  // namespace
+
+void write_system_parameters(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
+  listing.section(Section::SystemParameters);
+  const std::vector<AdjustedParameter> parameters = adjusted_parameters(deck, result);
+  if (parameters.empty()) {
+    listing.line(" NONE: EVERY CATEGORY IS LEFT OUT OF THE MODEL");
+    listing.line();
+    return;
+  }
+  listing.line(
+      " THE NINE SYSTEM PARAMETERS OF EQ. 3.2; SD: A-PRIORI VARIANCE OF UNIT WEIGHT; "
+      "VALUE/SD IS THE NORMALIZED PARAMETER");
+  listing.line();
+  listing.begin_table(
+      {parameter_row("CATEGORY", "NUMBER", "UNIT", "VALUE", "SD", "VALUE/SD", "LEGS USING IT")});
+  int category = -1;
+  for (const AdjustedParameter& p : parameters) {
+    if (p.category != category && category >= 0) listing.line();
+    category = p.category;
+    listing.line(parameter_row(fmt::format("S{}", p.category + 1), count_text(p.number),
+                               category_unit(p.category), scientific(p.value, 16, 6),
+                               scientific(p.sd, 16, 6), optional_fixed(p.normalized(), 12, 2),
+                               leg_ranges(p.legs)));
+  }
+  listing.end_table();
+  listing.line();
+}
+
+// ---------------------------------------------------------------- 8. residuals
+
+namespace {
+
+/// How many of the largest |V/SDV| are listed again.
+constexpr std::size_t kLargestShown = 10;
+
+std::string residual_row(std::string_view number, std::string_view leg, std::string_view from,
+                         std::string_view to, std::string_view component, std::string_view observed,
+                         std::string_view computed, std::string_view v, std::string_view sd,
+                         std::string_view ratio, std::string_view redundancy) {
+  return fmt::format("   {:>6}{:>6}{:>6}{:>6}  {:<10}{:>19}{:>19}{:>12}{:>12}{:>9}{:>11}", number,
+                     leg, from, to, component, observed, computed, v, sd, ratio, redundancy);
+}
+
+std::string component_name(const ObservationReport& o) {
+  if (o.kind == ObservationKind::ParameterWeight)
+    return fmt::format("S{} {}", o.category + 1, o.parameter);
+  switch (o.component) {
+    case Component::Latitude:
+      return "LATITUDE";
+    case Component::Longitude:
+      return "LONGITUDE";
+    case Component::Elevation:
+      return "ELEVATION";
+  }
+  return "?";
+}
+
+/// An observed or computed value: differences in metres, held coordinates as angles or
+/// metres, parameter weights in E-notation.
+std::string observation_value(const ObservationReport& o, double value) {
+  switch (o.kind) {
+    case ObservationKind::InertialDifference:
+      return metres(value * o.metres_per_unit, 15, 4);
+    case ObservationKind::HeldCoordinate:
+      if (o.component == Component::Latitude) return latitude_dms(value);
+      if (o.component == Component::Longitude) return longitude_dms(value);
+      return metres(value, 15, 4);
+    case ObservationKind::ParameterWeight:
+      return scientific(value, 17, 6);
+  }
+  return {};
+}
+
+std::string optional_int(const std::optional<int>& n) {
+  return n ? count_text(*n) : "-";
+}
+
+std::string report_row(const ObservationReport& o) {
+  const bool parameter = o.kind == ObservationKind::ParameterWeight;
+  const std::string v = parameter ? scientific(o.v, 12, 3) : fixed(o.v, 12, 4);
+  const std::string sd = parameter ? scientific(o.sd_v, 12, 3) : fixed(o.sd_v, 12, 4);
+  const std::string leg = o.kind == ObservationKind::HeldCoordinate    ? "*FX*"
+                          : o.kind == ObservationKind::ParameterWeight ? "*PW*"
+                                                                       : optional_int(o.leg);
+  return residual_row(count_text(o.number), leg, optional_int(o.from), optional_int(o.to),
+                      component_name(o), observation_value(o, o.observed),
+                      observation_value(o, o.computed), v, sd, optional_fixed(o.v_over_sd, 9, 2),
+                      fixed(o.redundancy, 11, 4));
+}
+
+void begin_residual_table(Listing& listing) {
+  listing.begin_table({residual_row("OBS.", "LEG", "FROM", "TO", "COMPONENT", "OBSERVED",
+                                    "COMPUTED", "V = C - O", "SD OF V", "V/SDV", "REDUNDANCY"),
+                       residual_row("NO.", "", "SSN", "SSN", "", "", "", "(M)", "(M)", "", "")});
+}
+
+void write_largest(Listing& listing, const std::vector<ObservationReport>& reports) {
+  std::vector<const ObservationReport*> ranked;
+  for (const ObservationReport& o : reports)
+    if (o.v_over_sd) ranked.push_back(&o);
+  // Ties keep observation order, so that the listing does not depend on the sort.
+  std::stable_sort(ranked.begin(), ranked.end(), [](const auto* a, const auto* b) {
+    return std::abs(*a->v_over_sd) > std::abs(*b->v_over_sd);
+  });
+  ranked.resize(std::min(ranked.size(), kLargestShown));
+  listing.keep(static_cast<int>(ranked.size()) + 6);
+  listing.line(fmt::format(" THE {} LARGEST |V/SDV|", ranked.size()));
+  begin_residual_table(listing);
+  for (const ObservationReport* o : ranked) listing.line(report_row(*o));
+  listing.end_table();
+  listing.line();
+}
+
+}  // namespace
+
+void write_residuals(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
+  listing.section(Section::Residuals);
+  const std::vector<ObservationReport> reports = observation_reports(deck, result);
+  listing.line(
+      " V = C - O: COMPUTED (ADJUSTED) MINUS OBSERVED (EQ. 3.8). INERTIAL DIFFERENCES IN "
+      "METRES: LATITUDE TIMES M, LONGITUDE TIMES N COS(LAT).");
+  listing.line(
+      " HELD COORDINATES (LEG *FX*) AS ANGLES OR METRES; PARAMETER WEIGHTS (LEG *PW*) IN "
+      "THE UNITS OF EQ. 3.2.");
+  listing.line(
+      " SD OF V WITH THE A-PRIORI VARIANCE OF UNIT WEIGHT. V/SDV IS NOT DEFINED (-) FOR AN "
+      "OBSERVATION WITHOUT REDUNDANCY.");
+  listing.line(" THE REDUNDANCY NUMBERS SUM TO DF.");
+  listing.line();
+  begin_residual_table(listing);
+  std::optional<int> leg;
+  ObservationKind kind = ObservationKind::InertialDifference;
+  for (const ObservationReport& o : reports) {
+    if (o.number > 1 && (o.leg != leg || o.kind != kind)) listing.line();
+    leg = o.leg;
+    kind = o.kind;
+    listing.line(report_row(o));
+  }
+  listing.end_table();
+  listing.line();
+  write_largest(listing, reports);
+}
+
+// ---------------------------------------------------------------- sections 3-11
+
+namespace {
+
+using SectionWriter = void (*)(Listing&, const Deck&, const AdjustmentResult&);
+
+struct SectionStep {
+  Section section;
+  SectionWriter write;  ///< nullptr: this version of inertc does not print the section yet
+};
+
+// The order of listing-style.md. Another stage joins the listing by naming its writer here.
+constexpr SectionStep kAdjustmentSections[] = {
+    {Section::Reordering, nullptr},
+    {Section::Iterations, write_iterations},
+    {Section::Statistics, write_statistics},
+    {Section::AdjustedPositions, write_adjusted_positions},
+    {Section::SystemParameters, write_system_parameters},
+    {Section::Residuals, write_residuals},
+    {Section::LengthAccuracies, nullptr},
+    {Section::Correlations, nullptr},
+    {Section::Study, nullptr},
+};
+
+}  // namespace
+
+void write_adjustment_sections(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
+  skip_unrequested_sections(listing, deck);
+  for (const SectionStep& step : kAdjustmentSections) {
+    if (listing.skipped().count(step.section) != 0) continue;
+    if (step.write == nullptr)
+      listing.skip(step.section, "not printed by this version of inertc");
+    else
+      step.write(listing, deck, result);
+  }
+}
+
+void write_adjustment_listing(Listing& listing, const Deck& deck, const AdjustmentResult& result,
+                              std::string_view deck_text) {
+  write_deck_summary(listing, deck, deck_text);
+  write_allocation(listing, deck);
+  write_adjustment_sections(listing, deck, result);
+}
+
+}  // namespace inertc
