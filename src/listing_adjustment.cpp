@@ -44,6 +44,16 @@ std::string iteration_row(std::string_view number, std::string_view correction,
                      df, variance);
 }
 
+/// The unknown of an iteration's largest correction, unless that correction prints as zero:
+/// then which of the vanishing corrections is largest is rounding noise, and naming one would
+/// make the listing differ between compilers.
+std::string correction_unknown(const Deck& deck, const AdjustmentResult& result,
+                               const IterationRecord& record) {
+  constexpr double kHalfLastDigit = 0.5e-7;  // of metres(..., 7)
+  if (record.largest_correction < kHalfLastDigit) return "(EVERY CORRECTION BELOW 0.00000005 m)";
+  return describe_unknown(deck, result.unknowns, record.largest_unknown);
+}
+
 void write_convergence(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
   listing.line();
   if (result.converged) {
@@ -74,8 +84,8 @@ void write_iterations(Listing& listing, const Deck& deck, const AdjustmentResult
                        iteration_row("", "", "", "", "", "UNIT WEIGHT")});
   for (const IterationRecord& r : result.iterations)
     listing.line(iteration_row(count_text(r.number), metres(r.largest_correction, 12, 7),
-                               describe_unknown(deck, result.unknowns, r.largest_unknown),
-                               fixed(r.vtpv, 18, 6), count_text(r.degrees_of_freedom),
+                               correction_unknown(deck, result, r), fixed(r.vtpv, 18, 6),
+                               count_text(r.degrees_of_freedom),
                                optional_fixed(r.variance_of_unit_weight, 14, 6)));
   listing.end_table();
   write_convergence(listing, deck, result);

@@ -1,0 +1,203 @@
+// inertc adjusting a deck, as a user meets it: the listing of the Arizona deck, the exit-1
+// paths (datum defect, no convergence), and --json against the listing and against
+// properties that hold whatever the numbers (redundancies sum to DF, the chi-square interval
+// is Boost's quantiles, held stations keep their coordinates).
+#include <boost/math/distributions/chi_squared.hpp>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "support/numeric_text.hpp"
+#include "support/run_process.hpp"
+
+using inertc::test::read_file;
+using inertc::test::run_process;
+using inertc::test::split_lines;
+using inertc::test::split_words;
+
+namespace {
+
+const std::string kExe = std::string("'") + INERTC_EXE + "'";
+
+std::string arizona() {
+  return read_file(std::string(INERTC_DATA_DIR) + "/arizona.dat");
+}
+
+/// The deck without the cards whose record code (columns 7-10) is `code`.
+std::string without_records(const std::string& deck, const std::string& code) {
+  std::string out;
+  for (const std::string& line : split_lines(deck))
+    if (line.size() < 10 || line.compare(6, 4, code) != 0) out += line + "\n";
+  return out;
+}
+
+/// The deck with an `*OP*` card after its `*AA*` title.
+std::string with_options(const std::string& deck, const std::string& options) {
+  std::string out;
+  for (const std::string& line : split_lines(deck)) {
+    out += line + "\n";
+    if (line.size() >= 10 && line.compare(6, 4, "*AA*") == 0) out += "      *OP*" + options + "\n";
+  }
+  return out;
+}
+
+/// The listing's lines between the heading of section `from` and that of section `to`.
+std::vector<std::string> section_lines(const std::string& listing, const std::string& from,
+                                       const std::string& to) {
+  std::vector<std::string> lines;
+  bool inside = false;
+  for (const std::string& line : split_lines(listing)) {
+    if (line.rfind(from, 0) == 0) inside = true;
+    if (line.rfind(to, 0) == 0) break;
+    if (inside) lines.push_back(line);
+  }
+  return lines;
+}
+
+/// Degrees from the words "32 40 42.73314 N" (or E/W) of a listing line.
+double degrees_from(const std::vector<std::string>& w, std::size_t at) {
+  const double value = std::stod(w[at]) + std::stod(w[at + 1]) / 60 + std::stod(w[at + 2]) / 3600;
+  return (w[at + 3] == "S" || w[at + 3] == "W") ? -value : value;
+}
+
+nlohmann::json run_json(const std::string& deck, std::string& listing) {
+  namespace fs = std::filesystem;
+  const fs::path file =
+      fs::temp_directory_path() / ("inertc-cli-json-" + std::to_string(::getpid()) + ".json");
+  const auto r =
+      run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --json '" + file.string() + "'", deck);
+  REQUIRE(r.exit_code == 0);
+  listing = r.out;
+  nlohmann::json j = nlohmann::json::parse(read_file(file));
+  fs::remove(file);
+  return j;
+}
+
+}  // namespace
+
+TEST_CASE("inertc adjusts the Arizona deck: sections 1, 2, 4-8 and 12, exit 0", "[cli]") {
+  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe, arizona());
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.empty());
+  for (const char* text : {" 1. DECK SUMMARY", " 2. PARAMETER ALLOCATION", " 4. ITERATIONS",
+                           " 5. STATISTICS", " 6. ADJUSTED POSITIONS", " 7. SYSTEM PARAMETERS",
+                           " 8. RESIDUALS", "12. END", "ADJUSTMENT CONVERGED",
+                           "ADJUSTMENTS RUN                                    1", "END OF INERTC"})
+    CHECK(r.out.find(text) != std::string::npos);
+  // Counted from the deck (data/README.md, thesis Table 2): 24 stations, 5 held; scheme DCA
+  // on 36 legs, 18 runs and 3 days (of 2 directions) gives S1 9, S2 18, S3 36 ... 198 in all.
+  for (const char* text : {"STATION COORDINATES                                     72",
+                           "SYSTEM PARAMETERS                                      198",
+                           "HELD-COORDINATE OBSERVATIONS (*FX*)                     15"})
+    CHECK(r.out.find(text) != std::string::npos);
+  for (const std::string& line : split_lines(r.out))
+    CHECK(line.size() <= (line.rfind('\f', 0) == 0 ? 133U : 132U));
+}
+
+TEST_CASE("No held station: the datum defect named on stderr, nothing on stdout, exit 1", "[cli]") {
+  const auto r = run_process(kExe, without_records(arizona(), "*FX*"));
+  CHECK(r.exit_code == 1);
+  CHECK(r.out.empty());
+  CHECK(r.err.find("no held station") != std::string::npos);
+  CHECK(r.err.find("all 24 stations are undetermined (datum defect)") != std::string::npos);
+}
+
+TEST_CASE("An adjustment stopped by MAXITER prints its listing and why, and exits 1", "[cli]") {
+  // One Gauss-Newton step cannot converge: the preliminary elevations are whole metres off.
+  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe, with_options(arizona(), "MAXITER=1"));
+  CHECK(r.exit_code == 1);
+  CHECK(r.out.find("ADJUSTMENT NOT CONVERGED: the adjustment did not converge in 1 iterations") !=
+        std::string::npos);
+  CHECK(r.out.find("END OF INERTC") != std::string::npos);
+  CHECK(r.err.find("did not converge") != std::string::npos);
+}
+
+TEST_CASE("The --json file holds the results of the listing", "[cli][json]") {
+  std::string listing;
+  const nlohmann::json j = run_json(arizona(), listing);
+  CHECK(j["program"] == "inertc");
+  CHECK(j["version"] == INERTC_VERSION);
+  CHECK(j["deck"]["title"] == "SW ARIZONA ISS TEST COURSE MARCH 1981 (SIMULATED) FREE");
+  REQUIRE(j["adjustments"].size() == 1);
+  const nlohmann::json& a = j["adjustments"][0];
+  for (const char* key :
+       {"scheme", "converged", "iterations", "observations", "unknowns", "degrees_of_freedom",
+        "vtpv", "variance_of_unit_weight", "chi_square", "stations", "parameters", "residuals"})
+    CHECK(a.contains(key));
+  CHECK(a["scheme"] == "DCA");
+  CHECK(a["converged"] == true);
+  CHECK(a["unknowns"] == 72 + 198);
+  CHECK(a["degrees_of_freedom"] == a["observations"].get<int>() - a["unknowns"].get<int>());
+
+  SECTION("the chi-square interval is the two-sided chi-square quantiles at ALPHA") {
+    const nlohmann::json& c = a["chi_square"];
+    const double df = a["degrees_of_freedom"];
+    const boost::math::chi_squared chi(df);
+    CHECK(c["alpha"] == 0.05);
+    CHECK(c["lower"].get<double>() == Approx(boost::math::quantile(chi, 0.025)).epsilon(1e-12));
+    CHECK(c["upper"].get<double>() == Approx(boost::math::quantile(chi, 0.975)).epsilon(1e-12));
+    CHECK(c["statistic"].get<double>() == Approx(a["vtpv"].get<double>()).epsilon(1e-15));
+    CHECK(a["variance_of_unit_weight"].get<double>() ==
+          Approx(a["vtpv"].get<double>() / df).epsilon(1e-15));
+    CHECK(c["accepted"] == (c["lower"] <= c["statistic"] && c["statistic"] <= c["upper"]));
+  }
+
+  SECTION("the redundancy numbers sum to DF, one residual per observation") {
+    REQUIRE(a["residuals"].size() == a["observations"].get<std::size_t>());
+    double sum = 0.0;
+    for (const auto& r : a["residuals"]) sum += r["redundancy"].get<double>();
+    CHECK(sum == Approx(a["degrees_of_freedom"].get<double>()).margin(1e-6));
+  }
+
+  SECTION("a held station keeps its *80* position (LANG 1960 RM 4: 32 40 07.39636 N, 104 m)") {
+    const nlohmann::json& s = a["stations"][0];
+    CHECK(s["ssn"] == 1001);
+    CHECK(s["held"] == true);
+    CHECK(s["new"] == false);
+    CHECK(s["latitude_deg"].get<double>() ==
+          Approx(32 + 40 / 60.0 + 7.39636 / 3600).margin(1e-9));  // 0.1 mm
+    CHECK(s["longitude_deg"].get<double>() ==
+          Approx(-(114 + 24 / 60.0 + 29.94778 / 3600)).margin(1e-9));
+    CHECK(s["elevation_m"].get<double>() == Approx(104.0).margin(0.01));
+  }
+
+  SECTION("station 1002 and parameter S1 1 agree with the listing, sds included") {
+    const nlohmann::json& s = a["stations"][1];
+    REQUIRE(s["ssn"] == 1002);
+    const auto positions =
+        section_lines(listing, " 6. ADJUSTED POSITIONS", " 7. SYSTEM PARAMETERS");
+    std::size_t row = 0;
+    while (row < positions.size() && positions[row].rfind("     1002  BEACON", 0) != 0) ++row;
+    REQUIRE(row + 1 < positions.size());
+    const std::vector<std::string> w = split_words(positions[row]);  // 1002 BEACON 2 1971 AZ MK 2
+    CHECK(degrees_from(w, 7) == Approx(s["latitude_deg"].get<double>()).margin(0.6e-5 / 3600));
+    CHECK(degrees_from(w, 11) == Approx(s["longitude_deg"].get<double>()).margin(0.6e-5 / 3600));
+    CHECK(std::stod(w[15]) == Approx(s["elevation_m"].get<double>()).margin(0.6e-4));
+    const std::vector<std::string> v = split_words(positions[row + 1]);  // 6 values, each "m"
+    REQUIRE(v.size() == 12);
+    const char* keys[] = {"shift_north_m", "shift_east_m", "shift_up_m",
+                          "sd_north_m",    "sd_east_m",    "sd_up_m"};
+    for (int k = 0; k < 6; ++k)
+      CHECK(std::stod(v[2 * k]) == Approx(s[keys[k]].get<double>()).margin(0.6e-4));
+
+    const nlohmann::json& p = a["parameters"][0];
+    CHECK(p["category"] == 1);
+    CHECK(p["number"] == 1);
+    const auto parameters = section_lines(listing, " 7. SYSTEM PARAMETERS", " 8. RESIDUALS");
+    std::vector<std::string> pw;
+    for (const std::string& line : parameters) {
+      const std::vector<std::string> words = split_words(line);
+      if (pw.empty() && words.size() >= 7 && words[0] == "S1" && words[1] == "1") pw = words;
+    }
+    REQUIRE(pw.size() >= 7);
+    CHECK(std::stod(pw[3]) == Approx(p["value"].get<double>()).epsilon(1e-6));
+    CHECK(std::stod(pw[4]) == Approx(p["sd"].get<double>()).epsilon(1e-6));
+    // DCA: S1 is allocated per day; the first day holds the runs of legs 1 and 2.
+    CHECK(pw[6] == "1-2");
+    CHECK(p["legs"] == nlohmann::json::array({1, 2}));
+  }
+}
