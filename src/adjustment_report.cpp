@@ -82,6 +82,7 @@ std::vector<ObservationReport> observation_reports(const Deck& deck,
     row.number = static_cast<int>(i) + 1;
     row.kind = o.kind;
     row.component = o.component;
+    row.line = o.line;
     switch (o.kind) {
       case ObservationKind::InertialDifference:
         row.leg = network.legs[o.leg].number;

@@ -139,6 +139,7 @@ Json residuals_json(const Deck& deck, const AdjustmentResult& result) {
     row["sd_v"] = o.sd_v;
     row["v_over_sd"] = optional_number(o.v_over_sd);
     row["redundancy"] = o.redundancy;
+    row["deck_line"] = o.line;
     rows.push_back(std::move(row));
   }
   return rows;

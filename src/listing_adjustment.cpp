@@ -132,8 +132,9 @@ void write_variance(Listing& listing, const AdjustmentResult& result) {
 std::string verdict(const ChiSquareTest& test) {
   if (test.accepted) return "ACCEPTED: THE VARIANCE OF UNIT WEIGHT AGREES WITH ITS A-PRIORI VALUE";
   if (test.statistic > test.upper)
-    return "REJECTED: THE VARIANCE OF UNIT WEIGHT IS TOO LARGE (BLUNDERS, A MODEL OR ALLOCATION "
-           "TOO COARSE, OR A-PRIORI STANDARD ERRORS TOO SMALL)";
+    return "REJECTED: THE VARIANCE OF UNIT WEIGHT IS TOO LARGE (A BLUNDER, A MODEL OR ALLOCATION "
+           "TOO "
+           "COARSE, A-PRIORI ERRORS TOO SMALL)";
   return "REJECTED: THE VARIANCE OF UNIT WEIGHT IS TOO SMALL (A-PRIORI STANDARD ERRORS TOO LARGE)";
 }
 
@@ -282,9 +283,11 @@ constexpr std::size_t kLargestShown = 10;
 std::string residual_row(std::string_view number, std::string_view leg, std::string_view from,
                          std::string_view to, std::string_view component, std::string_view observed,
                          std::string_view computed, std::string_view v, std::string_view sd,
-                         std::string_view ratio, std::string_view redundancy) {
-  return fmt::format("   {:>6}{:>6}{:>6}{:>6}  {:<10}{:>19}{:>19}{:>12}{:>12}{:>9}{:>11}", number,
-                     leg, from, to, component, observed, computed, v, sd, ratio, redundancy);
+                         std::string_view ratio, std::string_view redundancy,
+                         std::string_view line) {
+  return fmt::format("   {:>6}{:>6}{:>6}{:>6}  {:<10}{:>19}{:>19}{:>12}{:>12}{:>9}{:>11}{:>7}",
+                     number, leg, from, to, component, observed, computed, v, sd, ratio, redundancy,
+                     line);
 }
 
 std::string component_name(const ObservationReport& o) {
@@ -331,13 +334,14 @@ std::string report_row(const ObservationReport& o) {
   return residual_row(count_text(o.number), leg, optional_int(o.from), optional_int(o.to),
                       component_name(o), observation_value(o, o.observed),
                       observation_value(o, o.computed), v, sd, optional_fixed(o.v_over_sd, 9, 2),
-                      fixed(o.redundancy, 11, 4));
+                      fixed(o.redundancy, 11, 4), count_text(o.line));
 }
 
 void begin_residual_table(Listing& listing) {
-  listing.begin_table({residual_row("OBS.", "LEG", "FROM", "TO", "COMPONENT", "OBSERVED",
-                                    "COMPUTED", "V = C - O", "SD OF V", "V/SDV", "REDUNDANCY"),
-                       residual_row("NO.", "", "SSN", "SSN", "", "", "", "(M)", "(M)", "", "")});
+  listing.begin_table(
+      {residual_row("OBS.", "LEG", "FROM", "TO", "COMPONENT", "OBSERVED", "COMPUTED", "V = C - O",
+                    "SD OF V", "V/SDV", "REDUNDANCY", "DECK"),
+       residual_row("NO.", "", "SSN", "SSN", "", "", "", "(M)", "(M)", "", "", "LINE")});
 }
 
 void write_largest(Listing& listing, const std::vector<ObservationReport>& reports) {
@@ -371,7 +375,9 @@ void write_residuals(Listing& listing, const Deck& deck, const AdjustmentResult&
   listing.line(
       " SD OF V WITH THE A-PRIORI VARIANCE OF UNIT WEIGHT. V/SDV IS NOT DEFINED (-) FOR AN "
       "OBSERVATION WITHOUT REDUNDANCY.");
-  listing.line(" THE REDUNDANCY NUMBERS SUM TO DF.");
+  listing.line(
+      " THE REDUNDANCY NUMBERS SUM TO DF. DECK LINE: THE READING AT THE END OF A DIFFERENCE, "
+      "OR THE *FX* OR *PW* RECORD.");
   listing.line();
   begin_residual_table(listing);
   std::optional<int> leg;

@@ -57,6 +57,7 @@ struct ObservationReport {
   std::optional<int> leg;   ///< leg number, inertial differences only
   std::optional<int> from;  ///< SSN of reading i, inertial differences only
   std::optional<int> to;    ///< SSN of reading j, or of the held station
+  int line = 0;             ///< deck line of its record (reading j, `*FX*`, `*PW*`)
   int category = -1;        ///< parameter weights: 0..8
   int parameter = 0;        ///< parameter weights: 1-based number
   /// Observed and computed value in the observation's own units: radians for latitude and

@@ -201,3 +201,40 @@ TEST_CASE("The --json file holds the results of the listing", "[cli][json]") {
     CHECK(p["legs"] == nlohmann::json::array({1, 2}));
   }
 }
+
+TEST_CASE("A 100 m blunder in one elevation: converged, rejected, the largest |V/SDV| at it",
+          "[cli]") {
+  // Deck line 38 is leg 1's reading at station 1003 (elevation 88.241 m): make it 188.241 m.
+  std::vector<std::string> lines = split_lines(arizona());
+  REQUIRE(lines.at(37).substr(0, 10) == "   370*MK*");
+  REQUIRE(lines[37].substr(48, 9) == "   88.241");
+  lines[37].replace(48, 9, "  188.241");
+  std::string deck;
+  for (const std::string& line : lines) deck += line + "\n";
+  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe, deck);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("ADJUSTMENT CONVERGED") != std::string::npos);
+  CHECK(r.out.find("REJECTED: THE VARIANCE OF UNIT WEIGHT IS TOO LARGE") != std::string::npos);
+  const auto largest = section_lines(r.out, " THE 10 LARGEST |V/SDV|", "12. END");
+  REQUIRE(largest.size() > 3);
+  const std::vector<std::string> w = split_words(largest[3]);  // after the two heading lines
+  REQUIRE(w.size() == 14);  // observed and computed carry their unit "m"
+  CHECK(w[1] == "1");       // leg 1
+  CHECK((w[3] == "1003" || w[2] == "1003"));
+  CHECK(w[4] == "ELEVATION");
+  CHECK((w[13] == "38" || w[13] == "39"));  // the reading itself, or the one after it
+  CHECK(std::abs(std::stod(w[11])) > 100);  // V/SDV: the blunder stands out
+}
+
+TEST_CASE("A run stopped by MAXITER still writes its JSON, converged false", "[cli][json]") {
+  namespace fs = std::filesystem;
+  const fs::path file =
+      fs::temp_directory_path() / ("inertc-cli-maxiter-" + std::to_string(::getpid()) + ".json");
+  const auto r =
+      run_process(kExe + " --json '" + file.string() + "'", with_options(arizona(), "MAXITER=1"));
+  CHECK(r.exit_code == 1);
+  const nlohmann::json j = nlohmann::json::parse(read_file(file));
+  fs::remove(file);
+  CHECK(j["adjustments"][0]["converged"] == false);
+  CHECK(j["adjustments"][0]["iterations"] == 1);
+}
