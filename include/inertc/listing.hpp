@@ -5,6 +5,8 @@
 /// 2 parameter allocation, 12 end). Later stages (reordering, iterations, statistics, ...) plug
 /// in the same way: a free function `write_xxx(Listing&, ...)` that opens its section with
 /// Listing::section() and prints lines, or records with Listing::skip() why it is left out.
+/// write_adjustment_sections() (listing_adjustment.hpp) calls the writers of sections 3-11 in
+/// order; a new section joins the listing there.
 
 #include <cstdint>
 #include <map>

@@ -2,6 +2,7 @@
 // (tests/regression/golden/README.md says how to remake them). Words must match; decimal
 // numbers may differ in their last printed digit, so that another compiler's rounding noise
 // does not fail the test while any change of layout, wording or result does.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <string>
@@ -76,4 +77,23 @@ TEST_CASE("Two runs of one deck give the same listing and JSON, byte for byte", 
   CHECK(first.out == second.out);
   CHECK(read_file(a) == read_file(b));
   fs::remove_all(dir);
+}
+
+TEST_CASE("The README's listing excerpt is a part of the Arizona listing", "[golden]") {
+  const std::string readme = read_file(std::string(INERTC_SOURCE_DIR) + "/README.md");
+  const auto open = readme.find("```text\n");
+  REQUIRE(open != std::string::npos);
+  const auto close = readme.find("```\n", open + 8);
+  REQUIRE(close != std::string::npos);
+  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " " + deck_path("arizona.dat"));
+  const std::vector<std::string> listing = inertc::test::split_lines(r.out);
+  int checked = 0;
+  for (const std::string& line :
+       inertc::test::split_lines(readme.substr(open + 8, close - open - 8))) {
+    if (line == "...") continue;  // the excerpt's elision
+    INFO(line);
+    CHECK(std::find(listing.begin(), listing.end(), line) != listing.end());
+    ++checked;
+  }
+  CHECK(checked > 10);
 }
