@@ -1,0 +1,124 @@
+#pragma once
+// Simulated decks with the truth they were drawn from, and the comparison of an adjustment
+// with that truth in units of its standard deviations. Test support only: the truth comes from
+// the simulator (or a shipped truth file), never from the adjustment under test.
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "inertc/adjustment.hpp"
+#include "inertc/deck_reader.hpp"
+#include "inertc/simulator.hpp"
+
+namespace inertc::test {
+
+/// A deck, a name for messages, and the truth behind it.
+struct TruthDeck {
+  std::string label;
+  Deck deck;
+  Truth truth;
+};
+
+inline std::string file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// A truth file written by `inertc-sim --truth` (category 1-9 there, 0-8 here).
+inline Truth read_truth(const std::string& path) {
+  const nlohmann::json j = nlohmann::json::parse(file_text(path));
+  Truth truth;
+  truth.course = j.at("course").get<std::string>();
+  truth.seed = j.at("seed").get<std::uint64_t>();
+  truth.scheme = j.at("scheme").get<std::string>();
+  truth.noise = j.at("noise_m").get<double>();
+  for (const auto& p : j.at("parameters"))
+    truth.parameters.push_back({p.at("category").get<int>() - 1, p.at("number").get<int>(),
+                                p.at("value").get<double>(), p.at("legs").get<std::vector<int>>()});
+  for (const auto& s : j.at("stations")) {
+    Station station;
+    station.ssn = s.at("ssn").get<int>();
+    station.latitude = s.at("latitude").get<double>();
+    station.longitude = s.at("longitude").get<double>();
+    station.elevation = s.at("elevation").get<double>();
+    truth.stations.push_back(station);
+  }
+  return truth;
+}
+
+/// A shipped deck (data/NAME.dat) with its truth (data/NAME.truth.json).
+inline TruthDeck shipped_deck(const std::string& name) {
+  const std::string base = std::string(INERTC_DATA_DIR) + "/" + name;
+  return {name + ".dat", read_deck(file_text(base + ".dat")), read_truth(base + ".truth.json")};
+}
+
+/// A simulated Arizona deck whose `*AS*` is its truth scheme.
+inline TruthDeck simulated_deck(const std::string& scheme, std::uint64_t seed, HeldMode held) {
+  SimulationOptions options;
+  options.truth_scheme = *SchemeCode::parse(scheme);
+  options.truth_scheme_text = scheme;
+  options.seed = seed;
+  options.held = held;
+  options.deck_scheme = scheme;
+  Simulation simulation = simulate(options);
+  const std::string label = "simulated " + scheme + " seed " + std::to_string(seed) +
+                            (held == HeldMode::Free ? " free" : " calibration");
+  return {label, std::move(simulation.deck), std::move(simulation.truth)};
+}
+
+/// (estimate - truth) / sd of every true parameter.
+inline std::vector<double> parameter_ratios(const AdjustmentResult& result, const Truth& truth) {
+  std::vector<double> ratios;
+  for (const TrueParameter& p : truth.parameters) {
+    const int k = result.unknowns.parameter(p.category, p.number);
+    ratios.push_back((result.values[k] - p.value) / result.standard_deviations[k]);
+  }
+  return ratios;
+}
+
+inline bool is_held(const Deck& deck, int ssn) {
+  for (const HeldStation& h : deck.network.held)
+    if (h.ssn == ssn) return true;
+  return false;
+}
+
+/// (adjusted - true) / sd of the three coordinates of every station the deck does not hold.
+inline std::vector<double> station_ratios(const Deck& deck, const AdjustmentResult& result,
+                                          const Truth& truth) {
+  std::vector<double> ratios;
+  for (const Station& t : truth.stations) {
+    if (is_held(deck, t.ssn)) continue;
+    const std::size_t s = *deck.network.find_station(t.ssn);
+    const double values[3] = {t.latitude, t.longitude, t.elevation};
+    for (int c = 0; c < 3; ++c) {
+      const int k = result.unknowns.station(s, static_cast<Component>(c));
+      ratios.push_back((result.values[k] - values[c]) / result.standard_deviations[k]);
+    }
+  }
+  return ratios;
+}
+
+struct RatioSummary {
+  std::size_t count = 0;
+  double sum_of_squares = 0.0;
+  double largest = 0.0;  ///< max |ratio|
+  void add(const std::vector<double>& ratios) {
+    for (double r : ratios) {
+      ++count;
+      sum_of_squares += r * r;
+      largest = std::max(largest, std::abs(r));
+    }
+  }
+  [[nodiscard]] double rms() const {
+    return count ? std::sqrt(sum_of_squares / static_cast<double>(count)) : 0.0;
+  }
+};
+
+}  // namespace inertc::test
