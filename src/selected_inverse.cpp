@@ -27,26 +27,41 @@ SelectedInverse::SelectedInverse(const Eigen::SparseMatrix<double>& factor, Perm
   const int* rows = factor.innerIndexPtr();
   const double* l = factor.valuePtr();
   double* z = z_.valuePtr();
+  // where[r]: position of row r among the off-diagonal rows S of the current column j, or -1.
+  std::vector<int> where(static_cast<std::size_t>(n), -1);
+  std::vector<double> sums;
   for (int j = n - 1; j >= 0; --j) {
     const int diag = starts[j];
+    const int end = starts[j + 1];
     if (rows[diag] != j) throw std::logic_error("factor column without its diagonal first");
     const double ljj = l[diag];
-    // Off-diagonal entries of column j, from the bottom so that each Z_ij uses only columns
-    // > j (all known) and the Z_kj of this column are not needed yet.
-    for (int a = starts[j + 1] - 1; a > diag; --a) {
-      const int i = rows[a];
-      double sum = 0.0;
-      for (int b = diag + 1; b < starts[j + 1]; ++b) {
-        const int k = rows[b];
-        const int at = k >= i ? find_entry(z_, k, i) : find_entry(z_, i, k);
-        if (at < 0) throw std::logic_error("factor pattern is not chordal");
-        sum += z[at] * l[b];
+    const int count = end - diag - 1;
+    sums.assign(static_cast<std::size_t>(count), 0.0);
+    for (int b = diag + 1; b < end; ++b) where[rows[b]] = b - diag - 1;
+    // sums[i] = sum over k in S of Z_ik L_kj. Every pair (i, k) of S lies in column min(i, k)
+    // of Z (the pattern is chordal), and every column k > j is final: one pass down each
+    // column k of S adds Z_rk L_kj to row r and Z_rk L_rj to row k, so the cost is that of
+    // the pattern, with no search.
+    for (int b = diag + 1; b < end; ++b) {
+      const int k = rows[b];
+      const int at_k = b - diag - 1;
+      int found = 0;
+      for (int a = starts[k]; a < starts[k + 1]; ++a) {
+        const int w = where[rows[a]];
+        if (w < 0) continue;
+        ++found;
+        sums[w] += z[a] * l[b];
+        if (rows[a] != k) sums[at_k] += z[a] * l[diag + 1 + w];
       }
-      z[a] = -sum / ljj;
+      if (found != end - b) throw std::logic_error("factor pattern is not chordal");
     }
-    double sum = 0.0;
-    for (int b = diag + 1; b < starts[j + 1]; ++b) sum += z[b] * l[b];
-    z[diag] = 1.0 / (ljj * ljj) - sum / ljj;
+    double diagonal_sum = 0.0;
+    for (int b = diag + 1; b < end; ++b) {
+      z[b] = -sums[b - diag - 1] / ljj;
+      diagonal_sum += z[b] * l[b];
+      where[rows[b]] = -1;
+    }
+    z[diag] = 1.0 / (ljj * ljj) - diagonal_sum / ljj;
   }
 }
 
