@@ -197,9 +197,12 @@ IterationRecord largest_correction(const Deck& deck, const UnknownIndex& index,
 // coupled in N, hence on the factor's pattern).
 double row_cofactor(const AdjustmentResult& result, const LinearisedRow& row) {
   double q = 0.0;
-  for (int a = 0; a < row.size; ++a)
-    for (int b = 0; b < row.size; ++b)
-      q += row.partials[a] * row.partials[b] * *result.cofactor(row.unknowns[a], row.unknowns[b]);
+  for (int a = 0; a < row.size; ++a) {
+    q += row.partials[a] * row.partials[a] * *result.cofactor(row.unknowns[a], row.unknowns[a]);
+    for (int b = a + 1; b < row.size; ++b)  // Q is symmetric: each pair once, twice over
+      q += 2.0 * row.partials[a] * row.partials[b] *
+           *result.cofactor(row.unknowns[a], row.unknowns[b]);
+  }
   return q;
 }
 

@@ -19,27 +19,35 @@ int value_index(const Eigen::SparseMatrix<double>& m, int row, int col) {
 }  // namespace
 
 NormalEquations::NormalEquations(const std::vector<Observation>& observations, int unknowns) {
-  std::vector<std::vector<int>> columns(static_cast<std::size_t>(unknowns));
-  for (int k = 0; k < unknowns; ++k) columns[k].push_back(k);  // a zero diagonal is still there
   rows_.reserve(observations.size());
-  for (const Observation& o : observations) {
-    RowSlots row;
-    row.unknowns = row_pattern(o);
-    for (std::size_t b = 0; b < row.unknowns.size(); ++b)
-      for (std::size_t a = 0; a <= b; ++a) columns[row.unknowns[b]].push_back(row.unknowns[a]);
-    rows_.push_back(std::move(row));
+  for (const Observation& o : observations) rows_.push_back({row_pattern(o), {}});
+  // The observations that involve each unknown, then each column's rows (the unknowns that
+  // share an observation with it, up to the diagonal) gathered once each with a marker: the
+  // pattern is built in time proportional to its size, without sorting duplicates.
+  std::vector<std::vector<int>> touching(static_cast<std::size_t>(unknowns));
+  for (std::size_t i = 0; i < rows_.size(); ++i)
+    for (int k : rows_[i].unknowns) touching[k].push_back(static_cast<int>(i));
+  std::vector<int> starts{0}, inner, marker(static_cast<std::size_t>(unknowns), -1);
+  for (int k = 0; k < unknowns; ++k) {
+    const std::size_t first = inner.size();
+    marker[k] = k;
+    inner.push_back(k);  // a zero diagonal is still there
+    for (int i : touching[k])
+      for (int r : rows_[i].unknowns) {
+        if (r >= k) break;  // patterns are sorted
+        if (marker[r] != k) {
+          marker[r] = k;
+          inner.push_back(r);
+        }
+      }
+    std::sort(inner.begin() + static_cast<std::ptrdiff_t>(first), inner.end());
+    starts.push_back(static_cast<int>(inner.size()));
   }
   matrix_.resize(unknowns, unknowns);
-  Eigen::VectorXi counts(unknowns);
-  for (int k = 0; k < unknowns; ++k) {
-    std::sort(columns[k].begin(), columns[k].end());
-    columns[k].erase(std::unique(columns[k].begin(), columns[k].end()), columns[k].end());
-    counts[k] = static_cast<int>(columns[k].size());
-  }
-  matrix_.reserve(counts);
-  for (int k = 0; k < unknowns; ++k)
-    for (int r : columns[k]) matrix_.insert(r, k) = 0.0;
-  matrix_.makeCompressed();
+  matrix_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(starts.begin(), starts.end(), matrix_.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), matrix_.innerIndexPtr());
+  std::fill(matrix_.valuePtr(), matrix_.valuePtr() + inner.size(), 0.0);
   for (RowSlots& row : rows_)
     for (std::size_t b = 0; b < row.unknowns.size(); ++b)
       for (std::size_t a = 0; a <= b; ++a)
