@@ -48,10 +48,12 @@ NormalEquations::NormalEquations(const std::vector<Observation>& observations, i
   std::copy(starts.begin(), starts.end(), matrix_.outerIndexPtr());
   std::copy(inner.begin(), inner.end(), matrix_.innerIndexPtr());
   std::fill(matrix_.valuePtr(), matrix_.valuePtr() + inner.size(), 0.0);
-  for (RowSlots& row : rows_)
+  for (RowSlots& row : rows_) {
+    row.slots.reserve(row.unknowns.size() * (row.unknowns.size() + 1) / 2);
     for (std::size_t b = 0; b < row.unknowns.size(); ++b)
       for (std::size_t a = 0; a <= b; ++a)
         row.slots.push_back(value_index(matrix_, row.unknowns[a], row.unknowns[b]));
+  }
   scaled_ = matrix_;
   rhs_ = Eigen::VectorXd::Zero(unknowns);
   scale_ = Eigen::VectorXd::Ones(unknowns);
