@@ -20,7 +20,7 @@ int find_entry(const Eigen::SparseMatrix<double>& m, int row, int col) {
 }  // namespace
 
 SelectedInverse::SelectedInverse(const Eigen::SparseMatrix<double>& factor, Permutation permutation)
-    : z_(factor), perm_(std::move(permutation)), position_(perm_.size()) {
+    : factor_(factor), z_(factor), perm_(std::move(permutation)), position_(perm_.size()) {
   for (std::size_t k = 0; k < perm_.size(); ++k) position_[perm_[k]] = static_cast<int>(k);
   const int n = static_cast<int>(factor.cols());
   const int* starts = factor.outerIndexPtr();
@@ -69,6 +69,21 @@ Eigen::VectorXd SelectedInverse::diagonal() const {
   Eigen::VectorXd d(size());
   for (int i = 0; i < size(); ++i) d[i] = at(i, i);
   return d;
+}
+
+Eigen::VectorXd SelectedInverse::column(int j) const {
+  const int n = size();
+  if (j < 0 || j >= n) throw std::out_of_range("inverse column outside the matrix");
+  // (P N P')^-1 e_{position(j)} = L'^-1 L^-1 e: only rows from position(j) on are non-zero
+  // after the forward substitution, but the back substitution fills the whole column.
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
+  y[position_[j]] = 1.0;
+  const auto lower = factor_.triangularView<Eigen::Lower>();
+  lower.solveInPlace(y);
+  lower.transpose().solveInPlace(y);
+  Eigen::VectorXd out(n);
+  for (int k = 0; k < n; ++k) out[perm_[k]] = y[k];
+  return out;
 }
 
 }  // namespace inertc

@@ -32,9 +32,14 @@ class SelectedInverse {
   [[nodiscard]] double at(int i, int j) const;
   /// diag(N^-1), in the original order.
   [[nodiscard]] Eigen::VectorXd diagonal() const;
+  /// Column j of N^-1 in the original order, by a forward and a back substitution with the
+  /// factor (N^-1 e_j): for the entries off the pattern, at O(nonzeros of L) per column and
+  /// without a dense inverse.
+  [[nodiscard]] Eigen::VectorXd column(int j) const;
 
  private:
-  Eigen::SparseMatrix<double> z_;  ///< lower triangle of (P N P')^-1 on the pattern of L
+  Eigen::SparseMatrix<double> factor_;  ///< L, kept for column()
+  Eigen::SparseMatrix<double> z_;       ///< lower triangle of (P N P')^-1 on the pattern of L
   Permutation perm_;
   std::vector<int> position_;  ///< inverse of perm_: permuted index of each original unknown
 };
