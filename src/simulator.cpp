@@ -276,7 +276,7 @@ std::vector<HeldStation> held_stations(const Course& course, HeldMode mode) {
 
 /// True coordinates: the published ones disturbed by the standard errors they are held with
 /// (§4.3.3, Table 1 note): 1 mm in latitude and longitude, the printed precision in elevation.
-std::vector<Station> true_stations(const Course& course, NormalSource& normal) {
+std::vector<Station> true_stations(const Course& course, NormalSource& normal, bool disturb) {
   std::vector<Station> stations = course.stations;
   for (Station& s : stations) {
     const double m = course.ellipsoid.meridian_radius(s.latitude);
@@ -284,6 +284,7 @@ std::vector<Station> true_stations(const Course& course, NormalSource& normal) {
     const double dlat = normal.next(0.001) / m;
     const double dlon = normal.next(0.001) / n_cos;
     const double dh = normal.next(s.elevation_precision());
+    if (!disturb) continue;
     s.latitude += dlat;
     s.longitude += dlon;
     s.elevation += dh;
@@ -370,7 +371,7 @@ Simulation simulate(const SimulationOptions& options) {
   truth.seed = options.seed;
   truth.scheme = options.truth_scheme_text;
   truth.noise = options.noise;
-  truth.stations = true_stations(course, normal);
+  truth.stations = true_stations(course, normal, options.disturb_control);
   const Allocation allocation = allocate(options.truth_scheme, network);
   truth.parameters = true_parameters(allocation, network, normal);
   for (std::size_t i = 0; i < network.legs.size(); ++i)

@@ -81,6 +81,11 @@ struct SimulationOptions {
   double noise = 0.1;  ///< standard deviation of each coordinate-difference component, metres
   std::uint64_t seed = 1;
   HeldMode held = HeldMode::Free;
+  /// Draw the true coordinates off the published ones by their standard errors (the default).
+  /// false: the truth is the published coordinates, for checks that need an adjustment to
+  /// reproduce them exactly. The deviates are drawn either way, so the rest of the random
+  /// stream (parameters, noise) is the same.
+  bool disturb_control = true;
   std::optional<std::string> deck_scheme;  ///< written as `*AS*`
   std::vector<std::string> study;          ///< written as `*ST*` tokens
   FieldTiming timing;

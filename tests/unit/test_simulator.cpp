@@ -376,3 +376,22 @@ TEST_CASE("Unknown courses are refused", "[simulator]") {
   o.course = "nevada";
   CHECK_THROWS_AS(simulate(o), std::invalid_argument);
 }
+
+TEST_CASE("Undisturbed control: the truth is the published coordinates, the stream unchanged",
+          "[simulator]") {
+  SimulationOptions o = arizona(77);
+  const Simulation disturbed = simulate(o);
+  o.disturb_control = false;
+  const Simulation exact = simulate(o);
+  const Course course = arizona_course();
+  REQUIRE(exact.truth.stations.size() == course.stations.size());
+  for (std::size_t k = 0; k < course.stations.size(); ++k) {
+    CHECK(exact.truth.stations[k].latitude == course.stations[k].latitude);
+    CHECK(exact.truth.stations[k].longitude == course.stations[k].longitude);
+    CHECK(exact.truth.stations[k].elevation == course.stations[k].elevation);
+    CHECK(disturbed.truth.stations[k].latitude != course.stations[k].latitude);
+  }
+  REQUIRE(exact.truth.parameters.size() == disturbed.truth.parameters.size());
+  for (std::size_t k = 0; k < exact.truth.parameters.size(); ++k)
+    CHECK(exact.truth.parameters[k].value == disturbed.truth.parameters[k].value);
+}
