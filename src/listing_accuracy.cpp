@@ -119,7 +119,7 @@ void write_block(Listing& listing, const AdjustmentResult& result, const Correla
   }
 }
 
-nlohmann::json json_ratio(RelativeAccuracy accuracy) {
+Json json_ratio(RelativeAccuracy accuracy) {
   if (accuracy.unbounded()) return nullptr;
   return accuracy.denominator;
 }
@@ -147,12 +147,30 @@ void write_length_accuracies(Listing& listing, const Deck& deck, const AccuracyA
                   "DEVIATION OF UNIT WEIGHT ({:.4f})",
                   analysis.posterior_factor));
   listing.line();
-  if (analysis.lines.empty()) {
+  if (analysis.lines.empty() && analysis.unevaluated.empty()) {
     listing.line(" NO LINE JOINS TWO DIRECTLY CONNECTED STATIONS OF KNOWN COORDINATES");
     return;
   }
   write_line_table(listing, deck, analysis);
-  write_summary(listing, deck, analysis);
+  for (const UnevaluatedLine& u : analysis.unevaluated)
+    listing.line(fmt::format(" LINE {} NOT EVALUATED: {}", line_text(deck, u.line), u.reason));
+  if (!analysis.unevaluated.empty()) listing.line();
+  if (analysis.summary) write_summary(listing, deck, analysis);
+}
+
+void write_length_accuracies(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
+  write_length_accuracies(listing, deck, analyse_accuracy(deck, result));
+}
+
+void write_correlations(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
+  write_correlations(listing, deck, result, parameter_correlations(deck, result));
+}
+
+void add_accuracy_json(Json& adjustment, const Deck& deck, const AdjustmentResult& result) {
+  add_accuracy_json(adjustment, deck, analyse_accuracy(deck, result));
+  if (deck.options.prints(PrintSection::Correlations))
+    adjustment["correlations"] =
+        correlations_json(deck, result, parameter_correlations(deck, result));
 }
 
 void write_correlations(Listing& listing, const Deck& deck, const AdjustmentResult& result,
@@ -182,9 +200,8 @@ void write_correlations(Listing& listing, const Deck& deck, const AdjustmentResu
   }
 }
 
-void add_accuracy_json(nlohmann::json& adjustment, const Deck& deck,
-                       const AccuracyAnalysis& analysis) {
-  nlohmann::json lines = nlohmann::json::array();
+void add_accuracy_json(Json& adjustment, const Deck& deck, const AccuracyAnalysis& analysis) {
+  Json lines = Json::array();
   for (const LineResult& r : analysis.lines) {
     const LineAccuracy& a = r.accuracy;
     lines.push_back({{"from", deck.network.stations[r.line.from].ssn},
@@ -206,9 +223,9 @@ void add_accuracy_json(nlohmann::json& adjustment, const Deck& deck,
   const AccuracySummary& s = *analysis.summary;
   const auto line_of = [&](const MinimumAccuracy& m) {
     const Line& line = analysis.lines[m.line].line;
-    return nlohmann::json{{"from", deck.network.stations[line.from].ssn},
-                          {"to", deck.network.stations[line.to].ssn},
-                          {"fgcc_class", std::string(m.fgcc.words())}};
+    return Json{{"from", deck.network.stations[line.from].ssn},
+                {"to", deck.network.stations[line.to].ssn},
+                {"fgcc_class", std::string(m.fgcc.words())}};
   };
   adjustment["min_ratio_propagated"] = json_ratio(s.propagated.accuracy);
   adjustment["min_ratio_shift"] = json_ratio(s.from_shift.accuracy);
@@ -219,16 +236,15 @@ void add_accuracy_json(nlohmann::json& adjustment, const Deck& deck,
   adjustment["fgcc_class"] = std::string(worst.fgcc.words());
 }
 
-nlohmann::json correlations_json(const Deck& deck, const AdjustmentResult& result,
-                                 const ParameterCorrelations& correlations) {
-  nlohmann::json blocks = nlohmann::json::array();
+Json correlations_json(const Deck& deck, const AdjustmentResult& result,
+                       const ParameterCorrelations& correlations) {
+  Json blocks = Json::array();
   for (const CorrelationBlock& block : correlations.blocks) {
-    nlohmann::json labels = nlohmann::json::array(), legs = nlohmann::json::array(),
-                   matrix = nlohmann::json::array();
+    Json labels = Json::array(), legs = Json::array(), matrix = Json::array();
     for (int u : block.unknowns) labels.push_back(parameter_label(result, u));
     for (std::size_t leg : block.legs) legs.push_back(deck.network.legs[leg].number);
     for (Eigen::Index a = 0; a < block.matrix.rows(); ++a) {
-      nlohmann::json row = nlohmann::json::array();
+      Json row = Json::array();
       for (Eigen::Index b = 0; b < block.matrix.cols(); ++b) row.push_back(block.matrix(a, b));
       matrix.push_back(std::move(row));
     }

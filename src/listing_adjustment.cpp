@@ -11,6 +11,7 @@
 
 #include "inertc/adjustment_report.hpp"
 #include "inertc/format.hpp"
+#include "inertc/listing_accuracy.hpp"
 
 namespace inertc {
 
@@ -396,8 +397,8 @@ constexpr SectionStep kAdjustmentSections[] = {
     {Section::AdjustedPositions, write_adjusted_positions},
     {Section::SystemParameters, write_system_parameters},
     {Section::Residuals, write_residuals},
-    {Section::LengthAccuracies, nullptr},
-    {Section::Correlations, nullptr},
+    {Section::LengthAccuracies, write_length_accuracies},
+    {Section::Correlations, write_correlations},
     {Section::Study, nullptr},
 };
 

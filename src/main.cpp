@@ -13,6 +13,7 @@
 #include "inertc/deck_reader.hpp"
 #include "inertc/json_writer.hpp"
 #include "inertc/listing.hpp"
+#include "inertc/listing_accuracy.hpp"
 #include "inertc/listing_adjustment.hpp"
 #include "inertc/run_time.hpp"
 
@@ -55,7 +56,9 @@ int adjust(const inertc::Deck& deck, const std::string& text, const inertc::RunT
   std::cout.flush();
   if (!json_path.empty()) {
     std::ofstream file(json_path, std::ios::binary);
-    inertc::write_json(file, inertc::json_document(deck, {inertc::adjustment_json(deck, result)}));
+    inertc::Json adjustment = inertc::adjustment_json(deck, result);
+    inertc::add_accuracy_json(adjustment, deck, result);
+    inertc::write_json(file, inertc::json_document(deck, {std::move(adjustment)}));
     if (!file) {
       std::cerr << "inertc: cannot write the JSON file \"" << json_path << "\"\n";
       return kUsage;

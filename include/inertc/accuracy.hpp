@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "inertc/adjustment.hpp"
@@ -23,11 +24,19 @@ struct LineResult {
   LineAccuracy accuracy;
 };
 
+/// A line whose accuracy cannot be computed (coincident adjusted ends, a covariance that gives
+/// its length a negative variance), with the reason in words.
+struct UnevaluatedLine {
+  Line line;
+  std::string reason;
+};
+
 /// Every line's accuracies, in the order of directly_connected_lines(), and their minima.
 struct AccuracyAnalysis {
   std::vector<LineResult> lines;
-  std::optional<AccuracySummary> summary;  ///< none without lines
-  double posterior_factor = 1.0;           ///< sigma0_hat / sigma0 used for 3 sigma
+  std::vector<UnevaluatedLine> unevaluated;  ///< left out of `lines` and of the minima
+  std::optional<AccuracySummary> summary;    ///< none without lines
+  double posterior_factor = 1.0;             ///< sigma0_hat / sigma0 used for 3 sigma
   /// Cofactor columns solved for because an entry of a line's 4x4 block was off the factor's
   /// pattern (0 when every block lies on it, as it does when the two stations share a reading).
   int columns_solved = 0;

@@ -83,10 +83,10 @@ TEST_CASE("Section 9 lists every line and states both minima with their FGCC cla
 
 TEST_CASE("JSON of the accuracies: one object per line, minima and class", "[accwire]") {
   const Adjusted a = adjusted_arizona(22);
-  nlohmann::json j = nlohmann::json::object();
+  Json j = Json::object();
   add_accuracy_json(j, a.sim.deck, a.analysis);
   REQUIRE(j["length_relative_accuracies"].size() == a.analysis.lines.size());
-  const nlohmann::json& first = j["length_relative_accuracies"][0];
+  const Json& first = j["length_relative_accuracies"][0];
   const LineAccuracy& line = a.analysis.lines[0].accuracy;
   CHECK(first["length_m"].get<double>() == line.length);
   CHECK(first["sd_m"].get<double>() == line.sd);
@@ -109,6 +109,6 @@ TEST_CASE("Section 10 prints the upper triangle of each correlation block", "[ac
   const std::string text = out.str();
   CHECK(text.find("PER SET OF PARAMETERS USED BY A LEG") != std::string::npos);
   CHECK(text.find("1.000E+00") != std::string::npos);
-  const nlohmann::json j = correlations_json(a.sim.deck, a.result, sets);
+  const Json j = correlations_json(a.sim.deck, a.result, sets);
   CHECK(j["blocks"].size() == sets.blocks.size());
 }
