@@ -45,6 +45,16 @@ std::string iteration_row(std::string_view number, std::string_view correction,
                      df, variance);
 }
 
+/// The unknown of an iteration's largest correction, unless that correction prints as zero:
+/// then which of the vanishing corrections is largest is rounding noise, and naming one would
+/// make the listing differ between compilers.
+std::string correction_unknown(const Deck& deck, const AdjustmentResult& result,
+                               const IterationRecord& record) {
+  constexpr double kHalfLastDigit = 0.5e-7;  // of metres(..., 7)
+  if (record.largest_correction < kHalfLastDigit) return "(EVERY CORRECTION BELOW 0.00000005 m)";
+  return describe_unknown(deck, result.unknowns, record.largest_unknown);
+}
+
 void write_convergence(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
   listing.line();
   if (result.converged) {
@@ -75,8 +85,8 @@ void write_iterations(Listing& listing, const Deck& deck, const AdjustmentResult
                        iteration_row("", "", "", "", "", "UNIT WEIGHT")});
   for (const IterationRecord& r : result.iterations)
     listing.line(iteration_row(count_text(r.number), metres(r.largest_correction, 12, 7),
-                               describe_unknown(deck, result.unknowns, r.largest_unknown),
-                               fixed(r.vtpv, 18, 6), count_text(r.degrees_of_freedom),
+                               correction_unknown(deck, result, r), fixed(r.vtpv, 18, 6),
+                               count_text(r.degrees_of_freedom),
                                optional_fixed(r.variance_of_unit_weight, 14, 6)));
   listing.end_table();
   write_convergence(listing, deck, result);
@@ -123,8 +133,9 @@ void write_variance(Listing& listing, const AdjustmentResult& result) {
 std::string verdict(const ChiSquareTest& test) {
   if (test.accepted) return "ACCEPTED: THE VARIANCE OF UNIT WEIGHT AGREES WITH ITS A-PRIORI VALUE";
   if (test.statistic > test.upper)
-    return "REJECTED: THE VARIANCE OF UNIT WEIGHT IS TOO LARGE (BLUNDERS, A MODEL OR ALLOCATION "
-           "TOO COARSE, OR A-PRIORI STANDARD ERRORS TOO SMALL)";
+    return "REJECTED: THE VARIANCE OF UNIT WEIGHT IS TOO LARGE (A BLUNDER, A MODEL OR ALLOCATION "
+           "TOO "
+           "COARSE, A-PRIORI ERRORS TOO SMALL)";
   return "REJECTED: THE VARIANCE OF UNIT WEIGHT IS TOO SMALL (A-PRIORI STANDARD ERRORS TOO LARGE)";
 }
 
@@ -273,9 +284,11 @@ constexpr std::size_t kLargestShown = 10;
 std::string residual_row(std::string_view number, std::string_view leg, std::string_view from,
                          std::string_view to, std::string_view component, std::string_view observed,
                          std::string_view computed, std::string_view v, std::string_view sd,
-                         std::string_view ratio, std::string_view redundancy) {
-  return fmt::format("   {:>6}{:>6}{:>6}{:>6}  {:<10}{:>19}{:>19}{:>12}{:>12}{:>9}{:>11}", number,
-                     leg, from, to, component, observed, computed, v, sd, ratio, redundancy);
+                         std::string_view ratio, std::string_view redundancy,
+                         std::string_view line) {
+  return fmt::format("   {:>6}{:>6}{:>6}{:>6}  {:<10}{:>19}{:>19}{:>12}{:>12}{:>9}{:>11}{:>7}",
+                     number, leg, from, to, component, observed, computed, v, sd, ratio, redundancy,
+                     line);
 }
 
 std::string component_name(const ObservationReport& o) {
@@ -322,13 +335,14 @@ std::string report_row(const ObservationReport& o) {
   return residual_row(count_text(o.number), leg, optional_int(o.from), optional_int(o.to),
                       component_name(o), observation_value(o, o.observed),
                       observation_value(o, o.computed), v, sd, optional_fixed(o.v_over_sd, 9, 2),
-                      fixed(o.redundancy, 11, 4));
+                      fixed(o.redundancy, 11, 4), count_text(o.line));
 }
 
 void begin_residual_table(Listing& listing) {
-  listing.begin_table({residual_row("OBS.", "LEG", "FROM", "TO", "COMPONENT", "OBSERVED",
-                                    "COMPUTED", "V = C - O", "SD OF V", "V/SDV", "REDUNDANCY"),
-                       residual_row("NO.", "", "SSN", "SSN", "", "", "", "(M)", "(M)", "", "")});
+  listing.begin_table(
+      {residual_row("OBS.", "LEG", "FROM", "TO", "COMPONENT", "OBSERVED", "COMPUTED", "V = C - O",
+                    "SD OF V", "V/SDV", "REDUNDANCY", "DECK"),
+       residual_row("NO.", "", "SSN", "SSN", "", "", "", "(M)", "(M)", "", "", "LINE")});
 }
 
 void write_largest(Listing& listing, const std::vector<ObservationReport>& reports) {
@@ -362,7 +376,9 @@ void write_residuals(Listing& listing, const Deck& deck, const AdjustmentResult&
   listing.line(
       " SD OF V WITH THE A-PRIORI VARIANCE OF UNIT WEIGHT. V/SDV IS NOT DEFINED (-) FOR AN "
       "OBSERVATION WITHOUT REDUNDANCY.");
-  listing.line(" THE REDUNDANCY NUMBERS SUM TO DF.");
+  listing.line(
+      " THE REDUNDANCY NUMBERS SUM TO DF. DECK LINE: THE READING AT THE END OF A DIFFERENCE, "
+      "OR THE *FX* OR *PW* RECORD.");
   listing.line();
   begin_residual_table(listing);
   std::optional<int> leg;
