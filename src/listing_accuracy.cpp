@@ -14,6 +14,10 @@ namespace inertc {
 namespace {
 
 constexpr int kNameColumns = 20;  // station names are cut to this in the line table
+// Beyond 1:10,000,000 a ratio says only that the discrepancy is far below the millimetre of the
+// control (a shift of 0.1 mm on a 5 km line is 1:50,000,000); printing its digits would show
+// rounding noise, so it is printed as ">1:10,000,000" (the JSON keeps the number).
+constexpr unsigned long long kLargestPrintedRatio = 9'999'999;
 // Correlation panels: a label column, then as many E-notation columns as fit in the width.
 constexpr int kLabelColumns = 12;
 constexpr int kCellColumns = 11;
@@ -42,7 +46,7 @@ std::string line_text(const Deck& deck, const Line& line) {
 std::string line_row(std::string_view from, std::string_view to, std::string_view length,
                      std::string_view sd, std::string_view ratio_sd, std::string_view shift,
                      std::string_view ratio_shift, std::string_view three_sigma) {
-  return fmt::format("   {:<26} {:<26} {:>13} {:>9} {:>14} {:>9} {:>14} {:>9}", from, to, length,
+  return fmt::format("   {:<26} {:<26} {:>13} {:>9} {:>14} {:>9} {:>14} {:>11}", from, to, length,
                      sd, ratio_sd, shift, ratio_shift, three_sigma);
 }
 
@@ -128,6 +132,8 @@ Json json_ratio(RelativeAccuracy accuracy) {
 
 std::string ratio_text(RelativeAccuracy accuracy) {
   if (accuracy.unbounded()) return "UNBOUNDED";
+  if (accuracy.denominator >= static_cast<double>(kLargestPrintedRatio) + 1.0)
+    return fmt::format(">1:{}", with_separators(kLargestPrintedRatio + 1));
   // (fmt, not "1:" + std::string: GCC 12 warns falsely, -Wrestrict)
   return fmt::format(
       "1:{}", with_separators(static_cast<unsigned long long>(std::floor(accuracy.denominator))));

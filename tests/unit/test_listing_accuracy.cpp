@@ -51,6 +51,9 @@ TEST_CASE("Ratios print truncated with separators, a zero discrepancy in words",
   CHECK(ratio_text({99999.6}) == "1:99,999");
   CHECK(ratio_text({1234567.0}) == "1:1,234,567");
   CHECK(ratio_text({999.0}) == "1:999");
+  CHECK(ratio_text({9999999.9}) == "1:9,999,999");
+  CHECK(ratio_text({10000000.0}) == ">1:10,000,000");
+  CHECK(ratio_text({5.1e10}) == ">1:10,000,000");
   CHECK(ratio_text({std::numeric_limits<double>::infinity()}) == "UNBOUNDED");
 }
 
