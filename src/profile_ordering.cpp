@@ -102,55 +102,95 @@ void reverse_within_components(Permutation& order,
   }
 }
 
-/// The forward greedy front minimisation of banker_ordering for one component, appended to
-/// `order`. `state` is shared across components: 0 outside, 1 in the front, 2 numbered.
+/// Distances (number of edges) from `root` to every node of its component; -1 elsewhere.
+std::vector<int> distances_from(const UnknownGraph& graph, int root) {
+  std::vector<int> distance(static_cast<std::size_t>(graph.size()), -1);
+  std::vector<int> queue{root};
+  distance[root] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head)
+    for (const int w : graph.neighbours(queue[head]))
+      if (distance[w] < 0) {
+        distance[w] = distance[queue[head]] + 1;
+        queue.push_back(w);
+      }
+  return distance;
+}
+
+/// The greedy front minimisation of banker_ordering for one component, appended to `order`.
+/// The state is shared across components (they touch no common node).
 class FrontNumbering {
  public:
   explicit FrontNumbering(const UnknownGraph& graph)
       : graph_(graph),
         state_(static_cast<std::size_t>(graph.size()), kOutside),
-        loan_(static_cast<std::size_t>(graph.size()), 0) {}
+        outside_(static_cast<std::size_t>(graph.size()), 0),
+        front_neighbours_(static_cast<std::size_t>(graph.size()), 0),
+        distance_(static_cast<std::size_t>(graph.size()), 0) {
+    for (int v = 0; v < graph.size(); ++v) outside_[v] = graph.degree(v);
+  }
 
   void number_component(int start, Permutation& order) {
+    const std::vector<int> distance = distances_from(graph_, start);
+    for (std::size_t v = 0; v < distance.size(); ++v)
+      if (distance[v] >= 0) distance_[v] = distance[v];
     number(start, order);
-    while (!candidates_.empty()) {
-      const int next = std::get<2>(*candidates_.begin());
-      number(next, order);
-    }
+    while (!candidates_.empty()) number(std::get<4>(*candidates_.begin()), order);
   }
 
  private:
   enum State : unsigned char { kOutside, kFront, kNumbered };
-  using Key = std::tuple<int, int, int>;  // loan, degree, index: the priority, smallest first
+  /// growth of the front, outside (1) before front (0)... see banker_ordering: smallest first
+  using Key = std::tuple<int, int, int, int, int>;
 
-  Key key(int v) const { return {loan_[v], graph_.degree(v), v}; }
+  [[nodiscard]] bool candidate(int v) const {
+    return state_[v] == kFront || (state_[v] == kOutside && front_neighbours_[v] > 0);
+  }
+  [[nodiscard]] Key key(int v) const {
+    const int in_front = state_[v] == kFront ? 1 : 0;
+    return {outside_[v] - in_front, 1 - in_front, distance_[v], graph_.degree(v), v};
+  }
+  void withdraw(int v) {
+    if (candidate(v)) candidates_.erase(key(v));
+  }
+  void offer(int v) {
+    if (candidate(v)) candidates_.insert(key(v));
+  }
 
   void number(int v, Permutation& order) {
-    if (state_[v] == kFront) candidates_.erase(key(v));
+    withdraw(v);
+    const State before = state_[v];
     state_[v] = kNumbered;
     order.push_back(v);
+    for (const int w : graph_.neighbours(v)) {
+      if (state_[w] == kNumbered) continue;
+      withdraw(w);
+      if (before == kFront) --front_neighbours_[w];
+      if (before == kOutside) --outside_[w];
+      offer(w);
+    }
     for (const int w : graph_.neighbours(v))
       if (state_[w] == kOutside) enter_front(w);
   }
 
-  /// `u` joins the front: it is no longer a loan of the front nodes adjacent to it.
+  /// `u` joins the front: it is no longer outside for its neighbours, and they border it.
   void enter_front(int u) {
+    withdraw(u);
     state_[u] = kFront;
-    int loan = 0;
     for (const int w : graph_.neighbours(u)) {
-      if (state_[w] == kOutside) ++loan;
-      if (state_[w] != kFront) continue;
-      candidates_.erase(key(w));
-      --loan_[w];
-      candidates_.insert(key(w));
+      if (state_[w] == kNumbered) continue;
+      withdraw(w);
+      --outside_[w];
+      ++front_neighbours_[w];
+      offer(w);
     }
-    loan_[u] = loan;
-    candidates_.insert(key(u));
+    offer(u);
   }
 
   const UnknownGraph& graph_;
   std::vector<State> state_;
-  std::vector<int> loan_;
+  std::vector<int> outside_;           ///< neighbours in state kOutside
+  std::vector<int> front_neighbours_;  ///< neighbours in state kFront
+  std::vector<int> distance_;          ///< from the component's start node
   std::set<Key> candidates_;
 };
 

@@ -57,25 +57,36 @@ using Permutation = std::vector<int>;
 [[nodiscard]] int pseudo_peripheral_node(const UnknownGraph& graph, std::span<const int> component);
 
 /// Snay's Banker's algorithm (NOAA TM NOS NGS-4, 1976) as inertc defines it; the memorandum is
-/// not available, so these are our rules, a King-type greedy front minimisation:
+/// not available, so these are our rules, a greedy front minimisation of the King/Levy family
+/// whose candidates reach one step beyond the front (as Sloan's "preactive" nodes do):
 ///  - components are numbered one after another, in increasing order of their smallest index;
 ///  - within a component, the first node numbered is pseudo_peripheral_node(component);
-///  - the front is the set of unnumbered nodes adjacent to a numbered node; the candidates
-///    are the front (when the front is empty the component is finished);
-///  - the "loan" of a candidate c is the number of its unnumbered neighbours not yet in the
-///    front, i.e. how many nodes numbering c would bring into the front;
-///  - at each step the candidate of smallest loan is numbered; ties go to the smallest degree
-///    (in the whole graph), then to the smallest original index;
+///  - the front is the set of unnumbered nodes adjacent to a numbered node; a node is
+///    "outside" when it is neither numbered nor in the front;
+///  - the candidates are the front and the outside nodes adjacent to a front node (when there
+///    are none the component is finished);
+///  - the "loan" of a candidate c is the number of its outside neighbours (the nodes numbering
+///    c brings into the front) and its "net loan" is the loan less 1 when c is itself in the
+///    front (numbering it repays that place): the change of the front's size;
+///  - at each step the candidate of smallest net loan is numbered; ties go to a front node
+///    before an outside one, then to the smaller distance (edges) from the component's first
+///    node, then to the smaller degree (in the whole graph), then to the smaller index;
 ///  - the order is not reversed (King does not reverse; NGS ADJUST does).
-/// Why forward: the profile equals the sum, over the steps, of the size of the front after the
-/// step (row i counts once for every step k with f_i <= k < i, the steps during which it is in
-/// the front), which is exactly what the greedy rule keeps small; reversing turns it into the
-/// sum of the numbered nodes that still have unnumbered neighbours, which the rule does not
-/// control. Measured (tests/unit/test_profile_ordering.cpp, [.bench]): forward is smaller on
-/// the Arizona-like graphs of the thesis' network (e.g. AAA with eq. 3.2 rows 29343 against
-/// 73380), on a 3 x 4 and a 7 x 30 grid and on a 50 x 100 network of traverse lines; reversed
-/// is smaller on a star (the hub, numbered second, heads every later row) and slightly on a
-/// 10 x 10 grid.
+/// Why: the profile equals the sum, over the steps, of the size of the front after the step
+/// (row i counts once for every step k with f_i <= k < i, the steps during which it is in the
+/// front), which is exactly what the greedy rule keeps small. Why beyond the front: in the
+/// normal matrix of eq. 3.2 the system parameters of a leg are adjacent to every coordinate of
+/// its line (hubs). A front-only rule numbers a line's coordinates first, and then every hub of
+/// that line waits in the front while the whole line is numbered (Banker's profile was up to
+/// 28% above RCM's on the Arizona decks). Letting a hub that brings few new nodes be numbered
+/// as soon as it borders the front numbers the hubs before the coordinates they share, and
+/// the coordinates enter the front once instead of carrying the hubs.
+/// Measured on the normal matrices of data/arizona.dat (tests/unit/test_ordering_adjustment.cpp,
+/// bench/bench_ordering.cpp): profile 12912 against RCM's 26087 under AAA, 8000 against 14660
+/// under DCA. Where it is worse: a scheme with one parameter set for all legs (FFF: 9 hubs
+/// adjacent to nearly every coordinate) gives 2310 against RCM's 1809 and the natural
+/// order's 1071: the best order there numbers the few hubs last, and a greedy rule that
+/// starts from a peripheral coordinate pulls the hubs into the front at the first step.
 /// Cost: O(E log n) for E edges.
 [[nodiscard]] Permutation banker_ordering(const UnknownGraph& graph);
 

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <limits>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include "inertc/allocation.hpp"
@@ -148,21 +149,38 @@ std::vector<int> naive_banker(const UnknownGraph& g) {
       if (numbered[w]) return true;
     return false;
   };
+  auto outside = [&](int v) { return !numbered[v] && !in_front(v); };
   for (const auto& component : g.components()) {
-    int next = pseudo_peripheral_node(g, component);
+    const int start = pseudo_peripheral_node(g, component);
+    // Distances from the start by breadth-first search.
+    std::vector<int> distance(static_cast<std::size_t>(n), -1);
+    std::vector<int> queue{start};
+    distance[start] = 0;
+    for (std::size_t h = 0; h < queue.size(); ++h)
+      for (const int w : g.neighbours(queue[h]))
+        if (distance[w] < 0) {
+          distance[w] = distance[queue[h]] + 1;
+          queue.push_back(w);
+        }
+    int next = start;
     while (next >= 0) {
       numbered[next] = true;
       order.push_back(next);
       next = -1;
-      int best_loan = 0;
+      std::tuple<int, int, int, int> best{};
       for (const int c : component) {
-        if (!in_front(c)) continue;
+        bool is_candidate = in_front(c);
+        if (!is_candidate && outside(c))
+          for (const int w : g.neighbours(c)) is_candidate = is_candidate || in_front(w);
+        if (!is_candidate) continue;
         int loan = 0;
         for (const int w : g.neighbours(c))
-          if (!numbered[w] && !in_front(w)) ++loan;
-        if (next < 0 || loan < best_loan || (loan == best_loan && g.degree(c) < g.degree(next))) {
+          if (outside(w)) ++loan;
+        const std::tuple<int, int, int, int> key{loan - (in_front(c) ? 1 : 0), in_front(c) ? 0 : 1,
+                                                 distance[c], g.degree(c)};
+        if (next < 0 || key < best) {
           next = c;  // components are sorted, so the first of equal keys has the smallest index
-          best_loan = loan;
+          best = key;
         }
       }
     }
@@ -216,11 +234,13 @@ TEST_CASE("Profile of a star (centre 0, leaves 1..5) by hand", "[ordering]") {
   CHECK(minimum_profile(g) == 5);
   // Start: leaf 1 (3 levels; the leaf 2 at the end of its structure also has 3 levels).
   CHECK(pseudo_peripheral_node(g, g.components().front()) == 1);
-  // Banker: 1, then its only front node 0 (loan 4), then the leaves with loan 0 by index.
-  // Rows: 0 (1): 0; 1 (centre): 1; 2..5 (leaves, first column 1 = the centre): 1+2+3+4.
-  // Profile 11: numbered second, the hub heads every later row (reversing would give 5).
-  CHECK(banker_ordering(g) == std::vector<int>{1, 0, 2, 3, 4, 5});
-  CHECK(profile(g, banker_ordering(g)) == 11);
+  // Banker: 1; front {0} (net loan 4 - 1 = 3); the leaves 2..5 border the front and bring
+  // nothing in (net loan 0): they go first, by index, until with 1..4 numbered the centre's
+  // net loan is 1 - 1 = 0 too and, in the front, it beats leaf 5. Rows 0..3 hold only their
+  // diagonal, the centre's row 4 reaches back to column 0, leaf 5's to the centre: profile
+  // 4 + 1 = 5, the optimum.
+  CHECK(banker_ordering(g) == std::vector<int>{1, 2, 3, 4, 0, 5});
+  CHECK(profile(g, banker_ordering(g)) == 5);
   CHECK(half_bandwidth(g, banker_ordering(g)) == 4);
   // CM from 1: 1, 0, then 0's new neighbours by degree and index: 2 3 4 5. Reversed, the
   // centre is next to last: rows 0..3 leaves (0), row 4 the centre (4), row 5 leaf 1 (1).
@@ -244,24 +264,25 @@ TEST_CASE("Profiles on a 3 x 4 grid by hand", "[ordering]") {
   CHECK(half_bandwidth(g, by_columns) == 3);
   // Start: 0 (6 levels; 11, at the end, also 6).
   CHECK(pseudo_peripheral_node(g, g.components().front()) == 0);
-  // Banker by hand: front and loans (new nodes) of the candidates after each step:
-  //  0: {1:2, 4:2}                 -> 1 (tie loan and degree 3, smaller index)
-  //  1: {4:1, 2:2, 5:2}            -> 4
-  //  4: {2:2, 5:2, 8:1}            -> 8
-  //  8: {2:2, 5:1, 9:1}            -> 9 (degree 3 < 4)
-  //  9: {2:2, 5:1, 10:2}           -> 5
-  //  5: {2:1, 10:1, 6:1}           -> 2 (degree 3 as 10, smaller index)
-  //  2: {10:1, 6:1, 3:1}           -> 3 (degree 2)
-  //  3: {10:1, 6:0, 7:1}           -> 6
-  //  6: {10:1, 7:1}                -> 7
-  //  7: {10:0, 11:0}               -> 11 (degree 2)
-  // 11: {10:0}                     -> 10
+  // Banker by hand. After each step: the front, and the net loans of the candidates (front
+  // nodes, then in brackets outside nodes bordering the front); distances d from node 0 are
+  // r + c:
+  //  0: {1:1, 4:1} [2:2, 5:2, 8:1]           -> 1 (front before outside; d, degree tie; index)
+  //  1: {4:0, 2:1, 5:1} [3:1, 6:2, 8:1, 9:2] -> 4
+  //  4: {2:1, 5:1, 8:0} [...]                -> 8
+  //  8: {2:1, 5:0, 9:0} [...]                -> 5 (d 2 < 3)
+  //  5: {2:0, 9:0, 6:1} [3:1, 7:2, 10:1]     -> 2 (d 2 < 3)
+  //  2: {9:0, 6:1, 3:0} [...]                -> 3 (d 3 as 9, degree 2 < 3)
+  //  3: {9:0, 6:0, 7:0} [...]                -> 9 (d 3 as 6, degree 3 < 4)
+  //  9: {6:-1, 7:0, 10:0} [11:1]             -> 6
+  //  6: {7:0, 10:0} [11:0]                   -> 7 (front first; d 4, degree 3 tie; index)
+  //  7: {10:-1, 11:-1}                       -> 10 (d 4 < 5), then 11
   // Profile = sum of the front sizes after each step = 2+3+3+3+3+3+3+3+2+2+1 = 28; row by row:
-  // 0 1 2 1 1 4 5 1 3 2 1 7 (node 10, last, starts at node 9's column 4): bandwidth 7.
-  const std::vector<int> banker{0, 1, 4, 8, 9, 5, 2, 3, 6, 7, 11, 10};
+  // 0 1 2 1 3 4 1 4 4 3 3 2: bandwidth 4.
+  const std::vector<int> banker{0, 1, 4, 8, 5, 2, 3, 9, 6, 7, 10, 11};
   CHECK(banker_ordering(g) == banker);
   CHECK(profile(g, banker) == 28);
-  CHECK(half_bandwidth(g, banker) == 7);
+  CHECK(half_bandwidth(g, banker) == 4);
   // CM from 0 by hand (new neighbours by degree, then index): 0 | 1 4 | 2 5 | 8 | 3 6 | 9 | 7 |
   // 10 | 11, reversed. Row by row 0 1 2 2 3 3 3 4 4 3 3 2: profile 30, bandwidth 4.
   const std::vector<int> rcm{11, 10, 7, 9, 6, 3, 8, 5, 2, 4, 1, 0};
@@ -401,9 +422,10 @@ TEST_CASE("Arizona-like adjustment: Banker no worse than RCM, below natural", "[
   }
 }
 
-TEST_CASE("Arizona-like adjustment with eq. 3.2 rows: both orderings below natural", "[ordering]") {
-  // With the sparser rows of eq. 3.2 RCM's profile is smaller than Banker's (see the
-  // [.bench] measurement); both are still well below the natural order's.
+TEST_CASE("Arizona-like adjustment with eq. 3.2 rows: Banker no worse than RCM, both below natural",
+          "[ordering]") {
+  // The parameters of eq. 3.2 rows are hubs adjacent to their whole arm: the case that made a
+  // front-only Banker lose to RCM (profile_ordering.hpp).
   for (const char* code : {"AAA", "DCA"}) {
     const UnknownGraph g =
         test::arizona_unknowns(*SchemeCode::parse(code), test::RowShape::Equation32).graph();
@@ -411,6 +433,7 @@ TEST_CASE("Arizona-like adjustment with eq. 3.2 rows: both orderings below natur
     INFO(code);
     CHECK(2 * profile(g, banker_ordering(g)) < natural);
     CHECK(2 * profile(g, reverse_cuthill_mckee_ordering(g)) < natural);
+    CHECK(profile(g, banker_ordering(g)) <= profile(g, reverse_cuthill_mckee_ordering(g)));
   }
 }
 
