@@ -19,6 +19,8 @@ std::string to_string(OrderingMethod m) {
       return "AMD";
     case OrderingMethod::Natural:
       return "NATURAL";
+    case OrderingMethod::Metis:
+      return "METIS";
   }
   return "?";
 }

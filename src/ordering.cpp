@@ -2,17 +2,45 @@
 
 #include <numeric>
 
+#include "inertc/profile_ordering.hpp"
+#include "inertc/unknown_graph.hpp"
+
 namespace inertc {
 
+namespace {
+
+UnknownGraph graph_of(const SparsityPattern& pattern) {
+  return UnknownGraph::from_compressed_columns(pattern.size, pattern.column_starts,
+                                               pattern.row_indices);
+}
+
+}  // namespace
+
 Ordering cholmod_amd_ordering() {
-  return {"AMD", [](const SparsityPattern&) -> std::optional<Permutation> { return {}; }};
+  return {"AMD", [](const SparsityPattern&) -> std::optional<Permutation> { return {}; },
+          CholmodOrdering::Amd};
+}
+
+Ordering cholmod_metis_ordering() {
+  return {"METIS", [](const SparsityPattern&) -> std::optional<Permutation> { return {}; },
+          CholmodOrdering::Metis};
 }
 
 Ordering natural_ordering() {
   return {"NATURAL", [](const SparsityPattern& pattern) -> std::optional<Permutation> {
-            Permutation perm(static_cast<std::size_t>(pattern.size));
-            std::iota(perm.begin(), perm.end(), 0);
-            return perm;
+            return natural_ordering(pattern.size);
+          }};
+}
+
+Ordering banker_profile_ordering() {
+  return {"BANKER", [](const SparsityPattern& pattern) -> std::optional<Permutation> {
+            return banker_ordering(graph_of(pattern));
+          }};
+}
+
+Ordering rcm_profile_ordering() {
+  return {"RCM", [](const SparsityPattern& pattern) -> std::optional<Permutation> {
+            return reverse_cuthill_mckee_ordering(graph_of(pattern));
           }};
 }
 
@@ -23,11 +51,11 @@ Ordering ordering_for(OrderingMethod method) {
     case OrderingMethod::Amd:
       return cholmod_amd_ordering();
     case OrderingMethod::Banker:
-    case OrderingMethod::ReverseCuthillMcKee: {
-      Ordering amd = cholmod_amd_ordering();
-      amd.name = "AMD (" + to_string(method) + " not yet implemented)";
-      return amd;
-    }
+      return banker_profile_ordering();
+    case OrderingMethod::ReverseCuthillMcKee:
+      return rcm_profile_ordering();
+    case OrderingMethod::Metis:
+      return cholmod_metis_ordering();
   }
   return cholmod_amd_ordering();
 }

@@ -83,7 +83,8 @@ CholeskySolver::CholeskySolver(CholeskySolver&&) noexcept = default;
 CholeskySolver& CholeskySolver::operator=(CholeskySolver&&) noexcept = default;
 
 void CholeskySolver::analyse(const Eigen::SparseMatrix<double>& upper,
-                             const std::optional<Permutation>& permutation) {
+                             const std::optional<Permutation>& permutation,
+                             CholmodOrdering fallback) {
   Impl& s = *impl_;
   if (s.factor) cholmod_free_factor(&s.factor, &s.common);
   cholmod_sparse a = view_of(upper);
@@ -94,7 +95,7 @@ void CholeskySolver::analyse(const Eigen::SparseMatrix<double>& upper,
     s.common.postorder = 0;
     s.factor = cholmod_analyze_p(&a, const_cast<int*>(permutation->data()), nullptr, 0, &s.common);
   } else {
-    s.common.method[0].ordering = CHOLMOD_AMD;
+    s.common.method[0].ordering = fallback == CholmodOrdering::Metis ? CHOLMOD_METIS : CHOLMOD_AMD;
     s.common.postorder = 1;
     s.factor = cholmod_analyze(&a, &s.common);
   }

@@ -8,8 +8,10 @@
 
 namespace inertc {
 
-/// Reordering of the unknowns before the Cholesky factorisation (thesis §4.1).
-enum class OrderingMethod { Banker, ReverseCuthillMcKee, Amd, Natural };
+/// Reordering of the unknowns before the Cholesky factorisation (thesis §4.1). Metis is
+/// CHOLMOD's nested dissection; the deck contract does not list it yet, so the reader does not
+/// produce it (the library, the tests and the benchmark use it).
+enum class OrderingMethod { Banker, ReverseCuthillMcKee, Amd, Natural, Metis };
 /// Observation model; only eq. 3.2 of the thesis for now.
 enum class ObservationModelKind { Challstrom };
 /// Origin t0 of the time terms of eq. 3.2.
@@ -43,7 +45,7 @@ struct Options {
 /// The option keys of the contract, in the order the listing prints them.
 [[nodiscard]] const std::vector<std::string>& option_keys();
 
-/// Card spelling of enum values: "BANKER", "RCM", "AMD", "NATURAL"; "LEG"/"RUN"; ...
+/// Card spelling of enum values: "BANKER", "RCM", "AMD", "NATURAL", "METIS"; "LEG"/"RUN"; ...
 [[nodiscard]] std::string to_string(OrderingMethod m);
 [[nodiscard]] std::string to_string(ObservationModelKind m);
 [[nodiscard]] std::string to_string(TimeOrigin t);

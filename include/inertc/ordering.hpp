@@ -2,8 +2,9 @@
 /// \file ordering.hpp
 /// The permutation of the unknowns fed to the Cholesky factorisation (thesis §4.1: INERTC
 /// used Snay's Banker's algorithm to reduce storage). An ordering looks at the sparsity
-/// pattern of the normal matrix and either returns a permutation or leaves the choice to
-/// CHOLMOD (AMD). Orderings change the cost of the factorisation, never the solution.
+/// pattern of the normal matrix and either returns a permutation, which CHOLMOD factors as
+/// given (no postordering), or leaves the choice to one of CHOLMOD's own fill-reducing
+/// orderings (AMD, METIS). Orderings change the cost of the factorisation, never the solution.
 
 #include <functional>
 #include <optional>
@@ -26,19 +27,32 @@ struct SparsityPattern {
 /// factorised matrix is P N P' with row k of P N P' = row perm[k] of N).
 using Permutation = std::vector<int>;
 
+/// CHOLMOD's own orderings, used when an ordering returns no permutation. Both are
+/// postordered by CHOLMOD (the elimination tree's postorder, which keeps the fill).
+enum class CholmodOrdering {
+  Amd,    ///< approximate minimum degree
+  Metis,  ///< METIS nested dissection (Debian's CHOLMOD is built with METIS)
+};
+
 /// An ordering strategy: a name for the listing and the function that computes it. Nothing
-/// returned means "let CHOLMOD choose" (AMD).
+/// returned means "let CHOLMOD choose" with `cholmod`.
 struct Ordering {
   std::string name;
   std::function<std::optional<Permutation>(const SparsityPattern&)> permute;
+  CholmodOrdering cholmod = CholmodOrdering::Amd;
 };
 
 /// CHOLMOD's approximate minimum degree ordering (with its postordering).
 [[nodiscard]] Ordering cholmod_amd_ordering();
+/// CHOLMOD's METIS nested dissection ordering (with its postordering).
+[[nodiscard]] Ordering cholmod_metis_ordering();
 /// The unknowns in their own order (station coordinates, then parameters).
 [[nodiscard]] Ordering natural_ordering();
-/// The ordering an `ORDER=` option asks for. Banker and RCM are not implemented yet: until
-/// they are, they use CHOLMOD's AMD, and the returned name says so.
+/// banker_ordering (profile_ordering.hpp) of the pattern's graph.
+[[nodiscard]] Ordering banker_profile_ordering();
+/// reverse_cuthill_mckee_ordering (profile_ordering.hpp) of the pattern's graph.
+[[nodiscard]] Ordering rcm_profile_ordering();
+/// The ordering an `ORDER=` option asks for; its name is the option's card spelling.
 [[nodiscard]] Ordering ordering_for(OrderingMethod method);
 
 }  // namespace inertc

@@ -25,9 +25,11 @@ class CholeskySolver {
   CholeskySolver& operator=(CholeskySolver&&) noexcept;
 
   /// Symbolic analysis of a symmetric matrix given by its upper triangle (compressed). With a
-  /// permutation it is used as given (no postordering); without, CHOLMOD orders by AMD.
+  /// permutation it is used as given (no postordering); without, CHOLMOD orders by
+  /// `fallback` (AMD or METIS, postordered).
   void analyse(const Eigen::SparseMatrix<double>& upper,
-               const std::optional<Permutation>& permutation);
+               const std::optional<Permutation>& permutation,
+               CholmodOrdering fallback = CholmodOrdering::Amd);
   /// Numeric factorisation of a matrix with the analysed pattern. Returns false when the
   /// matrix is not positive definite; failed_unknown() then names the column.
   bool factorise(const Eigen::SparseMatrix<double>& upper);
