@@ -1,6 +1,7 @@
 #include "inertc/adjustment.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "inertc/normal_equations.hpp"
+#include "inertc/ordering_report.hpp"
 #include "inertc/solver.hpp"
 
 namespace inertc {
@@ -147,8 +149,7 @@ class NormalSystem {
     rows_ = std::move(lin.rows);
     if (const auto zeros = normal_.zero_diagonal(); !zeros.empty())
       throw_undetermined(deck_, index_, zeros, "");
-    if (solver_.analyses() == 0)
-      solver_.analyse(normal_.scaled_matrix(), ordering_.permute(normal_.pattern()));
+    if (solver_.analyses() == 0) analyse();
     if (!solver_.factorise(normal_.scaled_matrix()))
       throw_undetermined(deck_, index_, {*solver_.failed_unknown()},
                          " (it depends linearly on the other unknowns)");
@@ -158,6 +159,13 @@ class NormalSystem {
       if (ratios_[k] < kSingularPivotRatio) singular.push_back(k);
     if (!singular.empty())
       throw_undetermined(deck_, index_, singular, " (pivot ratio below 1e-10)");
+  }
+
+  /// The reordering's figures (listing section 3), complete after the first factor_at().
+  [[nodiscard]] OrderingReport ordering_report() const {
+    OrderingReport report = report_;
+    report.factor_nonzeros = solver_.factor_nonzeros();
+    return report;
   }
 
   [[nodiscard]] Eigen::VectorXd correction() const {
@@ -178,6 +186,17 @@ class NormalSystem {
   CholeskySolver solver_;
   std::vector<LinearisedRow> rows_;
   Eigen::VectorXd ratios_;
+  OrderingReport report_;
+
+  // The ordering and the symbolic analysis, timed together: they are the reordering's cost.
+  void analyse() {
+    const SparsityPattern pattern = normal_.pattern();
+    const auto start = std::chrono::steady_clock::now();
+    solver_.analyse(normal_.scaled_matrix(), ordering_.permute(pattern), ordering_.cholmod);
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    report_ = inertc::ordering_report(pattern, solver_.permutation(), ordering_.name);
+    report_.seconds = elapsed.count();
+  }
 };
 
 IterationRecord largest_correction(const Deck& deck, const UnknownIndex& index,
@@ -210,6 +229,7 @@ void fill_statistics(const Deck& deck, const std::vector<double>& weights,
   result.scaled_cofactors = system.solver().selected_inverse();
   result.pivot_ratios = system.pivot_ratios();
   result.factor_nonzeros = system.solver().factor_nonzeros();
+  result.ordering_report = system.ordering_report();
   result.standard_deviations.resize(result.unknown_count);
   const Eigen::VectorXd z = result.scaled_cofactors.diagonal();
   for (int k = 0; k < result.unknown_count; ++k)

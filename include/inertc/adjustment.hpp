@@ -14,6 +14,7 @@
 #include "inertc/deck.hpp"
 #include "inertc/observation_equations.hpp"
 #include "inertc/ordering.hpp"
+#include "inertc/ordering_report.hpp"
 #include "inertc/selected_inverse.hpp"
 #include "inertc/statistics.hpp"
 
@@ -75,8 +76,9 @@ struct AdjustmentResult {
   std::vector<PoorlyDetermined> poorly_determined;
   std::vector<IterationRecord> iterations;
   bool converged = false;
-  std::string ordering;      ///< name of the ordering used
-  long factor_nonzeros = 0;  ///< non-zeros of the Cholesky factor
+  std::string ordering;            ///< name of the ordering used
+  long factor_nonzeros = 0;        ///< non-zeros of the Cholesky factor
+  OrderingReport ordering_report;  ///< the reordering's figures (listing section 3)
 
   /// Adjusted coordinate of station `station` (index into Network::stations).
   [[nodiscard]] double station_value(std::size_t station, Component c) const {

@@ -1,0 +1,33 @@
+#pragma once
+/// \file ordering_report.hpp
+/// What the reordering of the unknowns achieved (listing section 3, JSON "ordering"): the size
+/// of the normal matrix, its profile and half-bandwidth in the deck's (natural) order and in
+/// the order CHOLMOD factored, and the cost of the factor (thesis §4.1).
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "inertc/ordering.hpp"
+
+namespace inertc {
+
+struct OrderingReport {
+  std::string method;               ///< the ordering's name: BANKER, RCM, AMD, METIS, NATURAL
+  int unknowns = 0;                 ///< order of the normal matrix
+  std::int64_t nonzeros = 0;        ///< structural non-zeros of its lower triangle, diagonal incl.
+  std::int64_t profile_before = 0;  ///< profile in the natural order (profile_ordering.hpp)
+  int bandwidth_before = 0;         ///< half-bandwidth in the natural order
+  std::int64_t profile_after = 0;   ///< profile in the order CHOLMOD factored
+  int bandwidth_after = 0;          ///< half-bandwidth in that order
+  long factor_nonzeros = 0;         ///< non-zeros of the Cholesky factor L
+  double seconds = 0.0;  ///< wall time to compute the ordering and CHOLMOD's symbolic analysis
+};
+
+/// The report of an ordering of `pattern` (the upper triangle of N) by `permutation` (the one
+/// CHOLMOD factored, CHOLMOD's convention). factor_nonzeros and seconds are the caller's.
+/// Throws std::invalid_argument unless `permutation` is a permutation of pattern.size.
+[[nodiscard]] OrderingReport ordering_report(const SparsityPattern& pattern,
+                                             std::span<const int> permutation, std::string method);
+
+}  // namespace inertc
