@@ -36,6 +36,7 @@ std::string canonical_command(const inertc::SimulationOptions& o, const std::str
   std::string s =
       fmt::format("inertc-sim --course {} --truth-scheme {} --noise {} --seed {} --held {}",
                   o.course, o.truth_scheme_text, o.noise, o.seed, held);
+  if (o.course == "grid") s += fmt::format(" --lines {}", o.grid_lines);
   if (o.deck_scheme) s += " --scheme " + *o.deck_scheme;
   if (!o.study.empty()) {
     s += " --study";
@@ -58,6 +59,10 @@ int main(int argc, char** argv) {
   std::string truth_file;
   app.add_option("--course", options.course, "test course")
       ->check(CLI::IsMember(inertc::course_names()))
+      ->capture_default_str();
+  app.add_option("--lines", options.grid_lines,
+                 "grid course: traverse lines each way (lines x lines stations)")
+      ->check(CLI::Range(2, 99))
       ->capture_default_str();
   app.add_option("--truth-scheme", truth_scheme,
                  "allocation of the true system parameters (3- or 9-letter code)")

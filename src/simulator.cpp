@@ -117,12 +117,83 @@ Course arizona_course() {
   return c;
 }
 
-std::vector<std::string> course_names() {
-  return {"arizona"};
+namespace {
+
+CivilDate next_day(CivilDate d) {
+  ++d.day;
+  if (!d.valid()) {
+    d.day = 1;
+    if (++d.month > 12) {
+      d.month = 1;
+      ++d.year;
+    }
+  }
+  return d;
 }
 
-Course course_by_name(const std::string& name) {
+/// An angle rounded to the card's 1e-5 arc-second.
+double on_card(double radians) {
+  return std::round(radians / kRadiansPerUnit) * kRadiansPerUnit;
+}
+
+}  // namespace
+
+Course grid_course(int lines) {
+  if (lines < 2 || lines > 99)
+    throw std::invalid_argument("grid course: lines must be 2 to 99, not " + std::to_string(lines));
+  Course c;
+  c.name = "grid";
+  c.title = "GRID OF " + std::to_string(lines) + " X " + std::to_string(lines) +
+            " TRAVERSE LINES (SIMULATED)";
+  const double spacing = 4000.0;  // metres between neighbouring stations
+  const double lat0 = 33.0 * std::numbers::pi / 180.0;
+  const double lon0 = -112.0 * std::numbers::pi / 180.0;
+  const double dlat = spacing / c.ellipsoid.meridian_radius(lat0);
+  const double dlon = spacing / (c.ellipsoid.prime_vertical_radius(lat0) * std::cos(lat0));
+  const auto ssn = [](int r, int col) { return 100 * (r + 1) + col + 1; };
+  for (int r = 0; r < lines; ++r)
+    for (int col = 0; col < lines; ++col) {
+      Station s;
+      s.ssn = ssn(r, col);
+      s.name = "GRID R" + std::to_string(r + 1) + " C" + std::to_string(col + 1);
+      // The marks wander up to 300 m off the ideal grid, as real marks do: a perfectly
+      // straight line would leave S7 (east-west, no latitude change) or S8 (north-south)
+      // undetermined, since eq. 3.2 multiplies them by the leg's latitude or longitude change.
+      const double north = 300.0 * std::sin(1.7 * col + 0.9 * r);
+      const double east = 300.0 * std::cos(1.3 * r + 0.5 * col);
+      s.latitude = on_card(lat0 + (r * spacing + north) / spacing * dlat);
+      s.longitude = on_card(lon0 + (col * spacing + east) / spacing * dlon);
+      // A gentle, deterministic terrain to the decimetre (held elevations get 0.1 m).
+      s.elevation =
+          std::round(10.0 * (400.0 + 3.0 * r + 2.0 * col + 15.0 * std::sin(0.8 * col + 1.1 * r))) /
+          10.0;
+      s.elevation_decimals = 1;
+      s.state_code = "AZ";
+      s.line = static_cast<int>(c.stations.size()) + 1;
+      c.stations.push_back(std::move(s));
+    }
+  for (int r = 0; r < lines; ++r) {
+    TraverseLine line{{}, Direction::East, ssn(r, lines / 2)};
+    for (int col = 0; col < lines; ++col) line.stations.push_back(ssn(r, col));
+    c.lines.push_back(std::move(line));
+  }
+  for (int col = 0; col < lines; ++col) {
+    TraverseLine line{{}, Direction::North, ssn(lines / 2, col)};
+    for (int r = 0; r < lines; ++r) line.stations.push_back(ssn(r, col));
+    c.lines.push_back(std::move(line));
+  }
+  CivilDate day{1982, 4, 1};
+  for (std::size_t l = 0; l < c.lines.size(); ++l, day = next_day(day)) c.runs.push_back({day, l});
+  return c;
+}
+
+std::vector<std::string> course_names() {
+  return {"arizona", "grid"};
+}
+
+Course course_by_name(const std::string& name, int grid_lines) {
   if (name == "arizona") return arizona_course();
+  if (name == "grid") return grid_course(grid_lines);
   throw std::invalid_argument("unknown course '" + name + "'");
 }
 
@@ -360,7 +431,7 @@ std::string held_suffix(HeldMode mode) {
 }  // namespace
 
 Simulation simulate(const SimulationOptions& options) {
-  const Course course = course_by_name(options.course);
+  const Course course = course_by_name(options.course, options.grid_lines);
   auto [network, visits] = plan_survey(course, options.timing);
   network.held = held_stations(course, options.held);
 

@@ -49,8 +49,18 @@ struct Course {
 
 /// The thesis' test course in south-western Arizona (§4.2, Tables 1 and 2), NAD 27.
 [[nodiscard]] Course arizona_course();
-/// The course of that name; throws std::invalid_argument for an unknown name.
-[[nodiscard]] Course course_by_name(const std::string& name);
+/// A large synthetic course for measuring the orderings (data/README.md): a square grid of
+/// `lines` x `lines` stations 4 km apart, south-west corner at 33 N 112 W (GRS 80), station
+/// (row r, column c), both 0-based from the south-west, numbered SSN 100 (r + 1) + c + 1.
+/// Every grid row is an east-west traverse line flown from its west end, every grid column a
+/// north-south line flown from its south end, so crossing lines share their crossing station;
+/// each line is one double run on a day of its own (rows first, then columns), from
+/// 1982-04-01 on; no repeat marks. The midpoint of a line is its station (lines / 2).
+/// Throws std::invalid_argument unless 2 <= lines <= 99 (SSNs have four digits).
+[[nodiscard]] Course grid_course(int lines);
+/// The course of that name ("arizona", or "grid" with `grid_lines` lines each way); throws
+/// std::invalid_argument for an unknown name.
+[[nodiscard]] Course course_by_name(const std::string& name, int grid_lines = 40);
 /// The names `course_by_name` knows.
 [[nodiscard]] std::vector<std::string> course_names();
 
@@ -76,6 +86,7 @@ enum class HeldMode {
 
 struct SimulationOptions {
   std::string course = "arizona";
+  int grid_lines = 40;  ///< lines each way of the "grid" course
   SchemeCode truth_scheme = *SchemeCode::parse("DCA");
   std::string truth_scheme_text = "DCA";
   double noise = 0.1;  ///< standard deviation of each coordinate-difference component, metres
