@@ -1,0 +1,108 @@
+// bench_ordering: profile, half-bandwidth, factor non-zeros and factorisation time of the normal
+// matrix under every ordering (issue 4), for data/arizona.dat under schemes AAA and DCA and for
+// a large simulated network (the grid course, 50 x 50 stations, scheme AAA). The matrix is the
+// adjustment's own scaled normal matrix at the preliminary values.
+//   usage: bench_ordering [grid lines, default 50]
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "inertc/deck_reader.hpp"
+#include "inertc/normal_equations.hpp"
+#include "inertc/observation_equations.hpp"
+#include "inertc/ordering.hpp"
+#include "inertc/ordering_report.hpp"
+#include "inertc/simulator.hpp"
+#include "inertc/solver.hpp"
+
+using namespace inertc;
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+Deck shipped(const std::string& name, const char* scheme) {
+  std::ifstream in(std::string(INERTC_DATA_DIR) + "/" + name, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  Deck deck = read_deck(text.str());
+  deck.scheme = *SchemeCode::parse(scheme);
+  deck.allocation = allocate(deck.scheme, deck.network);
+  return deck;
+}
+
+Deck grid(int lines) {
+  SimulationOptions options;
+  options.course = "grid";
+  options.grid_lines = lines;
+  options.seed = 1;
+  options.deck_scheme = "AAA";
+  return simulate(options).deck;
+}
+
+void measure(const std::string& name, const Deck& deck) {
+  const UnknownIndex index(deck.network.stations.size(), deck.allocation);
+  const std::vector<Observation> obs = observations(deck, index);
+  NormalEquations normal(obs, index.size());
+  const Eigen::VectorXd x = initial_values(deck.network, index);
+  std::vector<LinearisedRow> rows;
+  Eigen::VectorXd misclosure(static_cast<Eigen::Index>(obs.size()));
+  std::vector<double> weights;
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    rows.push_back(linearise(obs[i], x));
+    misclosure[static_cast<Eigen::Index>(i)] = rows.back().value - obs[i].observed;
+    weights.push_back(weight(obs[i], deck.options.variance));
+  }
+  normal.assemble(rows, weights, misclosure);
+  const SparsityPattern pattern = normal.pattern();
+  std::cout << fmt::format("{}: {} stations, {} observations\n", name, deck.network.stations.size(),
+                           obs.size());
+  std::cout << fmt::format("  {:<8} {:>8} {:>10} {:>12} {:>9} {:>12} {:>10} {:>10}\n", "ORDER",
+                           "UNKNOWNS", "NONZEROS", "PROFILE", "BANDWIDTH", "FACTOR NNZ", "ORDER S",
+                           "FACTOR S");
+  for (const Ordering& ordering :
+       {ordering_for(OrderingMethod::Natural), ordering_for(OrderingMethod::Banker),
+        ordering_for(OrderingMethod::ReverseCuthillMcKee), ordering_for(OrderingMethod::Amd),
+        ordering_for(OrderingMethod::Metis)}) {
+    CholeskySolver solver;
+    const auto start = std::chrono::steady_clock::now();
+    solver.analyse(normal.scaled_matrix(), ordering.permute(pattern), ordering.cholmod);
+    const double analyse_seconds = seconds_since(start);
+    // Best of three numeric factorisations: the machine is shared.
+    double factor_seconds = 1e300;
+    for (int repeat = 0; repeat < 3; ++repeat) {
+      const auto f = std::chrono::steady_clock::now();
+      if (!solver.factorise(normal.scaled_matrix())) {
+        std::cout << "  " << ordering.name << ": factorisation failed\n";
+        break;
+      }
+      factor_seconds = std::min(factor_seconds, seconds_since(f));
+    }
+    const OrderingReport r = ordering_report(pattern, solver.permutation(), ordering.name);
+    std::cout << fmt::format("  {:<8} {:>8} {:>10} {:>12} {:>9} {:>12} {:>10.4f} {:>10.4f}\n",
+                             r.method, r.unknowns, r.nonzeros, r.profile_after, r.bandwidth_after,
+                             solver.factor_nonzeros(), analyse_seconds, factor_seconds);
+  }
+  std::cout << '\n';
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int lines = argc > 1 ? std::atoi(argv[1]) : 50;
+  std::cout << "PROFILE and BANDWIDTH: lower triangle of P N P' (row i from its first non-zero);\n"
+               "FACTOR NNZ: CHOLMOD supernodal L; ORDER S: ordering + symbolic analysis;\n"
+               "FACTOR S: numeric factorisation, best of 3. Natural order = the deck's.\n\n";
+  measure("data/arizona.dat, scheme AAA", shipped("arizona.dat", "AAA"));
+  measure("data/arizona.dat, scheme DCA", shipped("arizona.dat", "DCA"));
+  measure(fmt::format("grid course {0} x {0}, scheme AAA", lines), grid(lines));
+  return 0;
+}

@@ -1,0 +1,161 @@
+// The orderings inside the adjustment (issue 4): every ORDER factors the same normal equations,
+// so the adjusted coordinates, parameters and V'PV agree; the permutation CHOLMOD factors is
+// the one the ordering computed; and on the real normal matrices of the Arizona decks Banker's
+// profile is no worse than reverse Cuthill-McKee's.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "inertc/adjustment.hpp"
+#include "inertc/deck_reader.hpp"
+#include "inertc/normal_equations.hpp"
+#include "inertc/profile_ordering.hpp"
+#include "inertc/simulator.hpp"
+#include "inertc/solver.hpp"
+#include "inertc/unknown_graph.hpp"
+
+using namespace inertc;
+
+namespace {
+
+Deck shipped(const std::string& name) {
+  std::ifstream in(std::string(INERTC_DATA_DIR) + "/" + name, std::ios::binary);
+  REQUIRE(in);
+  std::stringstream text;
+  text << in.rdbuf();
+  return read_deck(text.str());
+}
+
+/// The same deck under another allocation scheme.
+Deck with_scheme(Deck deck, const char* code) {
+  deck.scheme = *SchemeCode::parse(code);
+  deck.scheme_text = code;
+  deck.allocation_source = AllocationSource::Scheme;
+  deck.allocation = allocate(deck.scheme, deck.network);
+  return deck;
+}
+
+/// A small grid course (6 x 6 stations, 12 lines) under scheme AAA: another course and scheme.
+Deck simulated_grid() {
+  SimulationOptions options;
+  options.course = "grid";
+  options.grid_lines = 6;
+  options.seed = 4;
+  options.deck_scheme = "AAA";
+  return simulate(options).deck;
+}
+
+/// The graph of the deck's normal matrix, as the adjustment builds it.
+UnknownGraph normal_graph(const Deck& deck) {
+  const UnknownIndex index(deck.network.stations.size(), deck.allocation);
+  const NormalEquations normal(observations(deck, index), index.size());
+  const SparsityPattern p = normal.pattern();
+  return UnknownGraph::from_compressed_columns(p.size, p.column_starts, p.row_indices);
+}
+
+std::vector<Ordering> every_ordering() {
+  return {ordering_for(OrderingMethod::Natural), ordering_for(OrderingMethod::Banker),
+          ordering_for(OrderingMethod::ReverseCuthillMcKee), ordering_for(OrderingMethod::Amd),
+          ordering_for(OrderingMethod::Metis)};
+}
+
+void check_same_solution(const AdjustmentResult& a, const AdjustmentResult& b) {
+  REQUIRE(a.unknown_count == b.unknown_count);
+  for (int k = 0; k < a.unknown_count; ++k) {
+    INFO("unknown " << k);
+    // The adjusted values to 1e-9 of their size, and the corrections X = Xa - X0 to 1e-9 of
+    // their size or of the unknown's standard deviation (a parameter near zero).
+    CHECK(std::abs(a.values[k] - b.values[k]) <= 1e-9 * std::abs(a.values[k]) + 1e-300);
+    const double xa = a.values[k] - a.initial[k];
+    const double xb = b.values[k] - b.initial[k];
+    CHECK(std::abs(xa - xb) <= 1e-9 * std::max(std::abs(xa), a.standard_deviations[k]));
+    CHECK(std::abs(a.standard_deviations[k] - b.standard_deviations[k]) <=
+          1e-9 * a.standard_deviations[k]);
+  }
+  CHECK(std::abs(a.vtpv - b.vtpv) <= 1e-9 * a.vtpv);
+}
+
+}  // namespace
+
+TEST_CASE("ordering_for: each ORDER is its own method, no longer AMD in disguise", "[ordering]") {
+  CHECK(ordering_for(OrderingMethod::Banker).name == "BANKER");
+  CHECK(ordering_for(OrderingMethod::ReverseCuthillMcKee).name == "RCM");
+  CHECK(ordering_for(OrderingMethod::Amd).name == "AMD");
+  CHECK(ordering_for(OrderingMethod::Natural).name == "NATURAL");
+  CHECK(ordering_for(OrderingMethod::Metis).name == "METIS");
+  CHECK(ordering_for(OrderingMethod::Metis).cholmod == CholmodOrdering::Metis);
+}
+
+TEST_CASE("every ORDER gives the same adjustment of the shipped and a simulated deck",
+          "[ordering][adjustment]") {
+  const std::vector<std::pair<std::string, Deck>> decks{
+      {"arizona.dat (DCA)", shipped("arizona.dat")},
+      {"arizona-calibration.dat (DCA)", shipped("arizona-calibration.dat")},
+      {"grid 6 x 6 (AAA)", simulated_grid()}};
+  for (const auto& [name, deck] : decks) {
+    INFO(name);
+    const AdjustmentResult reference = adjust(deck, natural_ordering());
+    REQUIRE(reference.converged);
+    for (const Ordering& ordering : every_ordering()) {
+      INFO(ordering.name);
+      const AdjustmentResult result = adjust(deck, ordering);
+      REQUIRE(result.converged);
+      CHECK(result.ordering_report.method == ordering.name);
+      check_same_solution(reference, result);
+    }
+  }
+}
+
+TEST_CASE("CHOLMOD factors the permutation the ordering asked for", "[ordering][solver]") {
+  const Deck deck = shipped("arizona.dat");
+  const UnknownIndex index(deck.network.stations.size(), deck.allocation);
+  const std::vector<Observation> obs = observations(deck, index);
+  const NormalEquations normal(obs, index.size());
+  const UnknownGraph graph = normal_graph(deck);
+  for (const auto& [ordering, expected] :
+       {std::pair{ordering_for(OrderingMethod::Banker), banker_ordering(graph)},
+        std::pair{ordering_for(OrderingMethod::ReverseCuthillMcKee),
+                  reverse_cuthill_mckee_ordering(graph)},
+        std::pair{ordering_for(OrderingMethod::Natural), natural_ordering(graph.size())}}) {
+    INFO(ordering.name);
+    CholeskySolver solver;
+    solver.analyse(normal.matrix(), ordering.permute(normal.pattern()), ordering.cholmod);
+    CHECK(solver.permutation() == expected);
+    // And the adjustment reports the profile of that permutation (computed here directly).
+    const AdjustmentResult result = adjust(deck, ordering);
+    CHECK(result.ordering_report.profile_after == profile(graph, expected));
+    CHECK(result.ordering_report.bandwidth_after == half_bandwidth(graph, expected));
+    CHECK(result.ordering_report.profile_before == profile(graph, natural_ordering(graph.size())));
+    CHECK(result.ordering_report.unknowns == graph.size());
+    CHECK(result.ordering_report.nonzeros == graph.size() + graph.edge_count());
+    CHECK(result.ordering_report.factor_nonzeros == result.factor_nonzeros);
+    CHECK(result.ordering_report.factor_nonzeros >= result.ordering_report.nonzeros);
+  }
+  // AMD and METIS: CHOLMOD's own permutations, each a permutation of all unknowns.
+  for (const Ordering& ordering : {cholmod_amd_ordering(), cholmod_metis_ordering()}) {
+    CholeskySolver solver;
+    solver.analyse(normal.matrix(), ordering.permute(normal.pattern()), ordering.cholmod);
+    CHECK(is_permutation(solver.permutation()));
+    CHECK(static_cast<int>(solver.permutation().size()) == graph.size());
+  }
+}
+
+TEST_CASE("Banker's profile is no worse than RCM's on the Arizona normal matrices (AAA, DCA)",
+          "[ordering]") {
+  const Deck arizona = shipped("arizona.dat");
+  for (const char* code : {"AAA", "DCA"}) {
+    INFO(code);
+    const UnknownGraph graph = normal_graph(with_scheme(arizona, code));
+    const Permutation banker = banker_ordering(graph);
+    const Permutation rcm = reverse_cuthill_mckee_ordering(graph);
+    REQUIRE(is_permutation(banker));
+    CHECK(profile(graph, banker) <= profile(graph, rcm));
+    CHECK(2 * profile(graph, banker) < profile(graph, natural_ordering(graph.size())));
+    // The envelope holds every edge of the lower triangle.
+    CHECK(profile(graph, banker) >= graph.edge_count());
+  }
+}
