@@ -11,6 +11,7 @@
 
 #include "inertc/adjustment_report.hpp"
 #include "inertc/format.hpp"
+#include "inertc/listing_ordering.hpp"
 
 namespace inertc {
 
@@ -400,7 +401,7 @@ struct SectionStep {
 
 // The order of listing-style.md. Another stage joins the listing by naming its writer here.
 constexpr SectionStep kAdjustmentSections[] = {
-    {Section::Reordering, nullptr},
+    {Section::Reordering, nullptr},  // write_ordering (listing_ordering.hpp), see below
     {Section::Iterations, write_iterations},
     {Section::Statistics, write_statistics},
     {Section::AdjustedPositions, write_adjusted_positions},
@@ -413,11 +414,15 @@ constexpr SectionStep kAdjustmentSections[] = {
 
 }  // namespace
 
-void write_adjustment_sections(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
+void write_adjustment_sections(Listing& listing, const Deck& deck, const AdjustmentResult& result,
+                               bool print_times) {
   skip_unrequested_sections(listing, deck);
   for (const SectionStep& step : kAdjustmentSections) {
     if (listing.skipped().count(step.section) != 0) continue;
-    if (step.write == nullptr)
+    // Section 3 is the one with a run-time figure, which a reproducible listing leaves out.
+    if (step.section == Section::Reordering)
+      write_ordering(listing, result.ordering_report, print_times);
+    else if (step.write == nullptr)
       listing.skip(step.section, "not printed by this version of inertc");
     else
       step.write(listing, deck, result);
@@ -425,10 +430,10 @@ void write_adjustment_sections(Listing& listing, const Deck& deck, const Adjustm
 }
 
 void write_adjustment_listing(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                              std::string_view deck_text) {
+                              std::string_view deck_text, bool print_times) {
   write_deck_summary(listing, deck, deck_text);
   write_allocation(listing, deck);
-  write_adjustment_sections(listing, deck, result);
+  write_adjustment_sections(listing, deck, result, print_times);
 }
 
 }  // namespace inertc

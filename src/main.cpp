@@ -14,6 +14,7 @@
 #include "inertc/json_writer.hpp"
 #include "inertc/listing.hpp"
 #include "inertc/listing_adjustment.hpp"
+#include "inertc/listing_ordering.hpp"
 #include "inertc/run_time.hpp"
 
 namespace {
@@ -50,12 +51,14 @@ int adjust(const inertc::Deck& deck, const std::string& text, const inertc::RunT
            const std::string& json_path) {
   const inertc::AdjustmentResult result = inertc::adjust(deck);
   inertc::Listing listing(std::cout, {deck.title, when.utc_seconds});
-  inertc::write_adjustment_listing(listing, deck, result, text);
+  inertc::write_adjustment_listing(listing, deck, result, text, !when.reproducible);
   inertc::write_end(listing, 1, processor_seconds(when));
   std::cout.flush();
   if (!json_path.empty()) {
     std::ofstream file(json_path, std::ios::binary);
-    inertc::write_json(file, inertc::json_document(deck, {inertc::adjustment_json(deck, result)}));
+    inertc::Json adjustment = inertc::adjustment_json(deck, result);
+    adjustment["ordering"] = inertc::ordering_json(result.ordering_report, !when.reproducible);
+    inertc::write_json(file, inertc::json_document(deck, {std::move(adjustment)}));
     if (!file) {
       std::cerr << "inertc: cannot write the JSON file \"" << json_path << "\"\n";
       return kUsage;

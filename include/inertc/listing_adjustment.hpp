@@ -34,10 +34,13 @@ void write_residuals(Listing& listing, const Deck& deck, const AdjustmentResult&
 /// Sections 3-11 of one adjustment in order: those the deck's options leave out are skipped
 /// (skip_unrequested_sections), the others printed; a section that this version of inertc
 /// cannot print yet is recorded as skipped, with that reason, in the end section.
-void write_adjustment_sections(Listing& listing, const Deck& deck, const AdjustmentResult& result);
+/// \param print_times false when the listing must not vary (SOURCE_DATE_EPOCH set): section 3
+/// then leaves out the time the reordering took.
+void write_adjustment_sections(Listing& listing, const Deck& deck, const AdjustmentResult& result,
+                               bool print_times);
 
 /// Everything before the end for one adjusted deck: sections 1, 2 and 3-11.
 void write_adjustment_listing(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                              std::string_view deck_text = {});
+                              std::string_view deck_text, bool print_times);
 
 }  // namespace inertc
