@@ -76,9 +76,9 @@ void measure(const std::string& name, const Deck& deck) {
     const auto start = std::chrono::steady_clock::now();
     solver.analyse(normal.scaled_matrix(), ordering.permute(pattern), ordering.cholmod);
     const double analyse_seconds = seconds_since(start);
-    // Best of three numeric factorisations: the machine is shared.
+    // Best of three numeric factorisations (the machine is shared), or one when it is slow.
     double factor_seconds = 1e300;
-    for (int repeat = 0; repeat < 3; ++repeat) {
+    for (int repeat = 0; repeat < 3 && (repeat == 0 || factor_seconds < 1.0); ++repeat) {
       const auto f = std::chrono::steady_clock::now();
       if (!solver.factorise(normal.scaled_matrix())) {
         std::cout << "  " << ordering.name << ": factorisation failed\n";
@@ -89,7 +89,8 @@ void measure(const std::string& name, const Deck& deck) {
     const OrderingReport r = ordering_report(pattern, solver.permutation(), ordering.name);
     std::cout << fmt::format("  {:<8} {:>8} {:>10} {:>12} {:>9} {:>12} {:>10.4f} {:>10.4f}\n",
                              r.method, r.unknowns, r.nonzeros, r.profile_after, r.bandwidth_after,
-                             solver.factor_nonzeros(), analyse_seconds, factor_seconds);
+                             solver.factor_nonzeros(), analyse_seconds, factor_seconds)
+              << std::flush;
   }
   std::cout << '\n';
 }
@@ -100,7 +101,8 @@ int main(int argc, char** argv) {
   const int lines = argc > 1 ? std::atoi(argv[1]) : 50;
   std::cout << "PROFILE and BANDWIDTH: lower triangle of P N P' (row i from its first non-zero);\n"
                "FACTOR NNZ: CHOLMOD supernodal L; ORDER S: ordering + symbolic analysis;\n"
-               "FACTOR S: numeric factorisation, best of 3. Natural order = the deck's.\n\n";
+               "FACTOR S: numeric factorisation, best of 3 (one when over 1 s). Natural order = "
+               "the deck's.\n\n";
   measure("data/arizona.dat, scheme AAA", shipped("arizona.dat", "AAA"));
   measure("data/arizona.dat, scheme DCA", shipped("arizona.dat", "DCA"));
   measure(fmt::format("grid course {0} x {0}, scheme AAA", lines), grid(lines));

@@ -120,8 +120,11 @@ std::vector<int> distances_from(const UnknownGraph& graph, int root) {
 /// The state is shared across components (they touch no common node).
 class FrontNumbering {
  public:
-  explicit FrontNumbering(const UnknownGraph& graph)
+  /// \param border true: candidates are the front and the outside nodes bordering it; false:
+  /// the front alone.
+  FrontNumbering(const UnknownGraph& graph, bool border)
       : graph_(graph),
+        border_(border),
         state_(static_cast<std::size_t>(graph.size()), kOutside),
         outside_(static_cast<std::size_t>(graph.size()), 0),
         front_neighbours_(static_cast<std::size_t>(graph.size()), 0),
@@ -143,7 +146,7 @@ class FrontNumbering {
   using Key = std::tuple<int, int, int, int, int>;
 
   [[nodiscard]] bool candidate(int v) const {
-    return state_[v] == kFront || (state_[v] == kOutside && front_neighbours_[v] > 0);
+    return state_[v] == kFront || (border_ && state_[v] == kOutside && front_neighbours_[v] > 0);
   }
   [[nodiscard]] Key key(int v) const {
     const int in_front = state_[v] == kFront ? 1 : 0;
@@ -187,6 +190,7 @@ class FrontNumbering {
   }
 
   const UnknownGraph& graph_;
+  bool border_;
   std::vector<State> state_;
   std::vector<int> outside_;           ///< neighbours in state kOutside
   std::vector<int> front_neighbours_;  ///< neighbours in state kFront
@@ -227,14 +231,28 @@ int pseudo_peripheral_node(const UnknownGraph& graph, std::span<const int> compo
   }
 }
 
-Permutation banker_ordering(const UnknownGraph& graph) {
-  const auto components = graph.components();
+namespace {
+
+Permutation greedy_front_numbering(const UnknownGraph& graph,
+                                   const std::vector<std::vector<int>>& components,
+                                   const std::vector<int>& starts, bool border) {
   Permutation order;
   order.reserve(static_cast<std::size_t>(graph.size()));
-  FrontNumbering numbering(graph);
-  for (const auto& component : components)
-    numbering.number_component(pseudo_peripheral_node(graph, component), order);
+  FrontNumbering numbering(graph, border);
+  for (std::size_t c = 0; c < components.size(); ++c) numbering.number_component(starts[c], order);
   return order;
+}
+
+}  // namespace
+
+Permutation banker_ordering(const UnknownGraph& graph) {
+  const auto components = graph.components();
+  std::vector<int> starts;
+  for (const auto& component : components)
+    starts.push_back(pseudo_peripheral_node(graph, component));
+  Permutation bordered = greedy_front_numbering(graph, components, starts, true);
+  Permutation front_only = greedy_front_numbering(graph, components, starts, false);
+  return profile(graph, front_only) < profile(graph, bordered) ? front_only : bordered;
 }
 
 Permutation reverse_cuthill_mckee_ordering(const UnknownGraph& graph) {

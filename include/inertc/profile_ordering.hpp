@@ -71,7 +71,10 @@ using Permutation = std::vector<int>;
 ///  - at each step the candidate of smallest net loan is numbered; ties go to a front node
 ///    before an outside one, then to the smaller distance (edges) from the component's first
 ///    node, then to the smaller degree (in the whole graph), then to the smaller index;
-///  - the order is not reversed (King does not reverse; NGS ADJUST does).
+///  - the order is not reversed (King does not reverse; NGS ADJUST does);
+///  - the same greedy numbering is also made with the front alone as candidates (King's
+///    rule, same priority); the result is the numbering of smaller profile, the bordered one
+///    on equal profiles. So Banker's is never worse than the front-only rule.
 /// Why: the profile equals the sum, over the steps, of the size of the front after the step
 /// (row i counts once for every step k with f_i <= k < i, the steps during which it is in the
 /// front), which is exactly what the greedy rule keeps small. Why beyond the front: in the
@@ -87,6 +90,13 @@ using Permutation = std::vector<int>;
 /// adjacent to nearly every coordinate) gives 2310 against RCM's 1809 and the natural
 /// order's 1071: the best order there numbers the few hubs last, and a greedy rule that
 /// starts from a peripheral coordinate pulls the hubs into the front at the first step.
+/// And on the grid course (simulator.hpp, 50 x 50 stations, AAA: 9300 unknowns) it is about
+/// twice RCM's (26.2e6 against 13.9e6; natural 12.9e6): every line's 18 parameters touch all
+/// 150 coordinates of the line and every station joins a row line to a column line, so the
+/// parameters of all 100 lines enter the front within the first sweep whatever the order,
+/// and the one-step loan misleads (a hub that brings 150 coordinates looks costly, a
+/// coordinate that brings its crossing line's 18 hubs looks cheap). No profile ordering does
+/// well there; CHOLMOD's AMD or METIS are the orderings to use for such networks.
 /// Cost: O(E log n) for E edges.
 [[nodiscard]] Permutation banker_ordering(const UnknownGraph& graph);
 

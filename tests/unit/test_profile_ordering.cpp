@@ -139,7 +139,7 @@ namespace {
 
 /// Banker's rules applied literally, by rescanning every node at every step (a second
 /// implementation of the documented rules, O(n^2 deg)).
-std::vector<int> naive_banker(const UnknownGraph& g) {
+std::vector<int> naive_numbering(const UnknownGraph& g, bool border) {
   const int n = g.size();
   std::vector<int> order;
   std::vector<bool> numbered(static_cast<std::size_t>(n), false);
@@ -170,7 +170,7 @@ std::vector<int> naive_banker(const UnknownGraph& g) {
       std::tuple<int, int, int, int> best{};
       for (const int c : component) {
         bool is_candidate = in_front(c);
-        if (!is_candidate && outside(c))
+        if (border && !is_candidate && outside(c))
           for (const int w : g.neighbours(c)) is_candidate = is_candidate || in_front(w);
         if (!is_candidate) continue;
         int loan = 0;
@@ -186,6 +186,14 @@ std::vector<int> naive_banker(const UnknownGraph& g) {
     }
   }
   return order;
+}
+
+/// The documented choice between the two numberings: the front-only one only when its
+/// profile is smaller.
+std::vector<int> naive_banker(const UnknownGraph& g) {
+  const std::vector<int> bordered = naive_numbering(g, true);
+  const std::vector<int> front_only = naive_numbering(g, false);
+  return profile(g, front_only) < profile(g, bordered) ? front_only : bordered;
 }
 
 /// Reproducible pseudo-random graph (std::mt19937's sequence is fixed by the standard).

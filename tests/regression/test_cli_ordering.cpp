@@ -1,0 +1,78 @@
+// ORDER= through the program (issue 4): section 3 names the method the deck asks for, the
+// "ordering" JSON object carries the same figures, the time only without SOURCE_DATE_EPOCH.
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "support/numeric_text.hpp"
+#include "support/run_process.hpp"
+
+using inertc::test::read_file;
+using inertc::test::run_process;
+using inertc::test::split_lines;
+
+namespace {
+
+const std::string kExe = std::string("'") + INERTC_EXE + "'";
+
+std::string arizona() {
+  return read_file(std::string(INERTC_DATA_DIR) + "/arizona.dat");
+}
+
+/// The deck with an `*OP*` card after its `*AA*` title.
+std::string with_options(const std::string& deck, const std::string& options) {
+  std::string out;
+  for (const std::string& line : split_lines(deck)) {
+    out += line + "\n";
+    if (line.size() >= 10 && line.compare(6, 4, "*AA*") == 0) out += "      *OP*" + options + "\n";
+  }
+  return out;
+}
+
+nlohmann::json ordering_of(const std::string& deck, bool reproducible, std::string& listing) {
+  namespace fs = std::filesystem;
+  const fs::path file =
+      fs::temp_directory_path() / ("inertc-cli-order-" + std::to_string(::getpid()) + ".json");
+  const auto r = run_process(std::string(reproducible ? "SOURCE_DATE_EPOCH=0 " : "") + kExe +
+                                 " --json '" + file.string() + "'",
+                             deck);
+  REQUIRE(r.exit_code == 0);
+  listing = r.out;
+  const nlohmann::json j = nlohmann::json::parse(read_file(file));
+  fs::remove(file);
+  return j["adjustments"][0]["ordering"];
+}
+
+}  // namespace
+
+TEST_CASE("ORDER= selects the method of section 3 and of the JSON ordering object", "[cli]") {
+  for (const char* method : {"BANKER", "RCM", "AMD", "NATURAL"}) {
+    INFO(method);
+    std::string listing;
+    const nlohmann::json o =
+        ordering_of(with_options(arizona(), std::string("ORDER=") + method), true, listing);
+    CHECK(o["method"] == method);
+    CHECK(listing.find(std::string(" METHOD OF REORDERING                ") + method) !=
+          std::string::npos);
+    // 24 stations x 3 + 198 parameters of DCA (data/README.md).
+    CHECK(o["unknowns"] == 270);
+    CHECK((o["profile"]["after"].get<long>() <= o["profile"]["before"].get<long>()));
+    CHECK_FALSE(o.contains("seconds"));
+    CHECK(listing.find("NOT PRINTED (SOURCE_DATE_EPOCH IS SET)") != std::string::npos);
+    if (std::string(method) == "NATURAL") CHECK(o["profile"]["after"] == o["profile"]["before"]);
+  }
+}
+
+TEST_CASE("Without SOURCE_DATE_EPOCH the time of the reordering is given", "[cli]") {
+  std::string listing;
+  const nlohmann::json o = ordering_of(arizona(), false, listing);
+  CHECK(o["method"] == "BANKER");
+  REQUIRE(o.contains("seconds"));
+  CHECK(o["seconds"].get<double>() >= 0.0);
+  CHECK(listing.find(" TIME TAKEN (ORDERING AND ANALYSIS)") != std::string::npos);
+  CHECK(listing.find("NOT PRINTED (SOURCE_DATE_EPOCH IS SET)") == std::string::npos);
+}
