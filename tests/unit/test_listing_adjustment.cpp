@@ -78,7 +78,7 @@ ClosedForm closed_form(const Ellipsoid& e, int c) {
 std::string listing_of(const Deck& deck, const AdjustmentResult& result) {
   std::ostringstream out;
   Listing listing(out, {deck.title, 0});
-  write_adjustment_listing(listing, deck, result);
+  write_adjustment_listing(listing, deck, result, {}, false);  // no run times: reproducible
   write_end(listing, 1, std::nullopt);
   return out.str();
 }
