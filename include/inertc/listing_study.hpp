@@ -1,0 +1,28 @@
+#pragma once
+/// \file listing_study.hpp
+/// Listing section 11, the allocation study (listing-style.md; thesis Appendices 1-3, Table 3).
+
+#include <string>
+#include <vector>
+
+#include "inertc/deck.hpp"
+#include "inertc/listing.hpp"
+#include "inertc/study.hpp"
+
+namespace inertc {
+
+/// Section 11: one line per scheme in the manner of Appendix 1 (failed schemes with the
+/// reason), the F-test tables of Appendices 2 and 3, the ranking of Table 3 and the preferred
+/// allocation with its reasons. `deck` names the stations of the ranking's lines; without one
+/// (a table of prior results) the columns the table lacks are left out.
+void write_study(Listing& listing, const Study& study, const Deck* deck);
+
+/// A ratio 1:a as printed: "1:28,258" (a truncated, so that it agrees with its FGCC class),
+/// "NO SHIFT" for an unbounded one.
+[[nodiscard]] std::string ratio_text(const RelativeAccuracy& accuracy);
+
+/// Splits `text` at blanks into lines of at most `width` characters, each begun by `indent`.
+[[nodiscard]] std::vector<std::string> wrap_words(const std::string& text, std::size_t width,
+                                                  const std::string& indent);
+
+}  // namespace inertc
