@@ -20,6 +20,9 @@ find_package(Boost 1.74 REQUIRED)
 find_package(fmt 9 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# CHOLMOD runs OpenMP teams; the study (src/study.cpp) limits them to one thread inside its own
+# worker threads, which already use every core (GCC's libgomp, no extra package).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # Warnings for our own code only (dependencies come in as SYSTEM includes).
 add_library(inertc_warnings INTERFACE)
@@ -35,7 +38,7 @@ target_include_directories(inertc_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIR
 target_link_libraries(inertc_core
   PUBLIC Eigen3::Eigen SuiteSparse::CHOLMOD ${GeographicLib_LIBRARIES} Boost::headers fmt::fmt
          nlohmann_json::nlohmann_json
-  PRIVATE inertc_warnings)
+  PRIVATE inertc_warnings OpenMP::OpenMP_CXX)
 target_compile_definitions(inertc_core PUBLIC INERTC_VERSION="${PROJECT_VERSION}")
 
 add_executable(inertc src/main.cpp)

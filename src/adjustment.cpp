@@ -204,7 +204,8 @@ double row_cofactor(const AdjustmentResult& result, const LinearisedRow& row) {
 }
 
 void fill_statistics(const Deck& deck, const std::vector<double>& weights,
-                     const NormalSystem& system, AdjustmentResult& result) {
+                     const NormalSystem& system, AdjustmentDetail detail,
+                     AdjustmentResult& result) {
   const double variance = result.a_priori_variance;
   result.scale = system.scale();
   result.scaled_cofactors = system.solver().selected_inverse();
@@ -218,6 +219,7 @@ void fill_statistics(const Deck& deck, const std::vector<double>& weights,
     if (result.pivot_ratios[k] < kPoorPivotRatio)
       result.poorly_determined.push_back(
           {k, result.pivot_ratios[k], describe_unknown(deck, result.unknowns, k)});
+  if (detail == AdjustmentDetail::Summary) return;
   result.residuals.resize(result.observations.size());
   for (std::size_t i = 0; i < result.observations.size(); ++i) {
     const LinearisedRow& row = system.rows()[i];
@@ -257,7 +259,11 @@ AdjustmentResult adjust(const Deck& deck) {
   return adjust(deck, ordering_for(deck.options.ordering));
 }
 
-AdjustmentResult adjust(const Deck& deck, const Ordering& ordering) {
+AdjustmentResult adjust(const Deck& deck, AdjustmentDetail detail) {
+  return adjust(deck, ordering_for(deck.options.ordering), detail);
+}
+
+AdjustmentResult adjust(const Deck& deck, const Ordering& ordering, AdjustmentDetail detail) {
   check_datum(deck.network);
   AdjustmentResult result;
   result.unknowns = UnknownIndex(deck.network.stations.size(), deck.allocation);
@@ -301,7 +307,7 @@ AdjustmentResult adjust(const Deck& deck, const Ordering& ordering) {
   if (result.degrees_of_freedom > 0)
     result.chi_square = chi_square_test(result.vtpv, result.degrees_of_freedom,
                                         deck.options.variance, deck.options.alpha);
-  fill_statistics(deck, weights, system, result);
+  fill_statistics(deck, weights, system, detail, result);
   return result;
 }
 

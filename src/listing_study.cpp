@@ -154,9 +154,13 @@ void write_preferred(Listing& listing, const Study& study) {
 std::string ratio_text(const RelativeAccuracy& accuracy) {
   if (accuracy.unbounded()) return "NO SHIFT";
   const auto a = static_cast<long long>(std::floor(accuracy.denominator));
-  std::string digits = std::to_string(a);
-  for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3) digits.insert(i, ",");
-  return fmt::format("1:{}", digits);
+  const std::string digits = std::to_string(a);
+  std::string grouped;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) grouped.push_back(',');
+    grouped.push_back(digits[i]);
+  }
+  return "1:" + grouped;
 }
 
 std::vector<std::string> wrap_words(const std::string& text, std::size_t width,

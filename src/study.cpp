@@ -8,6 +8,10 @@
 #include <sstream>
 #include <thread>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "inertc/adjustment.hpp"
 
 namespace inertc {
@@ -122,7 +126,7 @@ StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme, const std::ve
   try {
     const Deck copy = deck_for(deck, scheme);
     row.parameters = copy.allocation.total();
-    const AdjustmentResult r = adjust(copy);
+    const AdjustmentResult r = adjust(copy, AdjustmentDetail::Summary);
     row.degrees_of_freedom = r.degrees_of_freedom;
     row.vtpv = r.vtpv;
     row.variance_of_unit_weight = r.variance_of_unit_weight;
@@ -398,6 +402,10 @@ Study run_study(const Deck& deck, unsigned threads) {
   // Each worker takes the next scheme; every result lands in its scheme's slot, so the order
   // of the rows, and everything after, does not depend on the scheduling.
   const auto work = [&] {
+#ifdef _OPENMP
+    // CHOLMOD's OpenMP teams would compete with the other workers for the same cores.
+    omp_set_num_threads(1);
+#endif
     for (std::size_t i = next++; i < rows.size(); i = next++)
       rows[i] = adjust_scheme(deck, deck.study[i], lines);
   };

@@ -94,11 +94,24 @@ struct AdjustmentResult {
   Eigen::VectorXd scale;             ///< D
 };
 
+/// How much an adjustment computes after the solution.
+enum class AdjustmentDetail {
+  Full,     ///< everything in AdjustmentResult
+  /// No per-observation statistics (`residuals` left empty): the solution, V'PV, DF, the
+  /// variance of unit weight, the chi-square test, pivot ratios, standard deviations and
+  /// cofactors. What each scheme of the allocation study needs; a residual's a Q a' is the
+  /// most expensive part of a small adjustment.
+  Summary,
+};
+
 /// Adjusts a deck with the ordering its ORDER= option asks for.
 [[nodiscard]] AdjustmentResult adjust(const Deck& deck);
+/// The same, computing only what `detail` asks for.
+[[nodiscard]] AdjustmentResult adjust(const Deck& deck, AdjustmentDetail detail);
 /// Adjusts a deck with the given ordering. Throws AdjustmentError when the observations do
 /// not determine every unknown.
-[[nodiscard]] AdjustmentResult adjust(const Deck& deck, const Ordering& ordering);
+[[nodiscard]] AdjustmentResult adjust(const Deck& deck, const Ordering& ordering,
+                                      AdjustmentDetail detail = AdjustmentDetail::Full);
 
 /// An unknown in words: "latitude of station 12 (LANG 1960)", "S1 parameter 7 (leg 13)".
 [[nodiscard]] std::string describe_unknown(const Deck& deck, const UnknownIndex& index,
