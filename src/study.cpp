@@ -302,72 +302,93 @@ bool letters_nest(const SchemeCode& coarse, const SchemeCode& fine) {
 Preference choose_preferred(const std::vector<StudyRow>& rows,
                             const std::vector<StudyComparison>& comparisons, double alpha) {
   Preference p;
-  std::optional<std::size_t> current;
+  std::optional<std::size_t> finest;
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (!rows[i].failed &&
-        (!current || rows[i].degrees_of_freedom < rows[*current].degrees_of_freedom))
-      current = i;
-  if (!current) {
+        (!finest || rows[i].degrees_of_freedom < rows[*finest].degrees_of_freedom))
+      finest = i;
+  if (!finest) {
     p.reasons.push_back("No scheme of the study was adjusted successfully: nothing to prefer.");
     return p;
   }
-  p.reasons.push_back("Start from the finest scheme, " + rows[*current].code + " (DF " +
-                      std::to_string(rows[*current].degrees_of_freedom) + ").");
+  std::map<std::pair<std::size_t, std::size_t>, const StudyComparison*> by_pair;
+  for (const StudyComparison& k : comparisons) by_pair.emplace(std::pair{k.fine, k.coarse}, &k);
+  const auto test_of = [&by_pair](std::size_t fine, std::size_t coarse) -> const StudyComparison* {
+    const auto it = by_pair.find({fine, coarse});
+    return it == by_pair.end() ? nullptr : it->second;
+  };
+  std::size_t current = *finest;
+  p.reasons.push_back("Start from the finest scheme, " + rows[current].code + " (DF " +
+                      std::to_string(rows[current].degrees_of_freedom) +
+                      "); each coarser candidate is tested against it.");
   const std::string level = alpha_words(alpha);
-  // A group kept at a scheme is reported once, not again on every later pass.
-  std::array<std::optional<std::size_t>, 3> kept_at;
-  for (bool changed = true; changed;) {
-    changed = false;
+  {
     for (int g = 0; g < 3; ++g) {
+      // The coarsenings of the current scheme in this group, finest first.
+      std::vector<const StudyComparison*> steps;
+      for (const StudyComparison& step : comparisons)
+        if (step.fine == current &&
+            differs_only_in_group(rows[step.fine].scheme, rows[step.coarse].scheme, g))
+          steps.push_back(&step);
+      std::stable_sort(steps.begin(), steps.end(), [&rows](const auto* a, const auto* b) {
+        return rows[a->coarse].degrees_of_freedom < rows[b->coarse].degrees_of_freedom;
+      });
       const StudyComparison* best = nullptr;
+      std::vector<std::size_t> acceptable;
       std::vector<std::string> rejected;
-      for (const StudyComparison& k : comparisons) {
-        if (k.fine != *current ||
-            !differs_only_in_group(rows[k.fine].scheme, rows[k.coarse].scheme, g))
-          continue;
-        if (k.test.rejected) {
-          rejected.push_back(rows[k.coarse].code + " (" + probability_words(k.test) + ")");
+      for (const StudyComparison* step : steps) {
+        // Against the finest scheme, whose variance of unit weight is free of every
+        // constraint, so that the coarsenings accepted so far are tested together.
+        const StudyComparison* k = test_of(*finest, step->coarse);
+        if (!k) k = step;
+        // ... and not significantly worse than a finer acceptable candidate it constrains,
+        // which a test against the finest scheme, diluted over more parameters, can miss.
+        const StudyComparison* worse = k->test.rejected ? k : nullptr;
+        for (std::size_t a : acceptable)
+          if (const StudyComparison* t = test_of(a, step->coarse); !worse && t && t->test.rejected)
+            worse = t;
+        if (worse) {
+          rejected.push_back(rows[step->coarse].code + " (" + probability_words(worse->test) +
+                             " against " + rows[worse->fine].code + ")");
           continue;
         }
+        acceptable.push_back(step->coarse);
         const auto key = [&rows](const StudyComparison& c) {
           return std::pair{rows[c.coarse].degrees_of_freedom, -c.test.probability};
         };
-        if (!best || key(k) > key(*best)) best = &k;
+        if (!best || key(*k) > key(*best)) best = k;
       }
       std::string sentence =
-          "Group " + std::to_string(g + 1) + " from " + rows[*current].code + ": ";
+          "Group " + std::to_string(g + 1) + " from " + rows[current].code + ": ";
       if (!best) {
-        if (rejected.empty() || kept_at[g] == current) continue;
-        kept_at[g] = current;
+        if (rejected.empty()) continue;
         sentence += "every coarser allocation is significantly worse at ALPHA=" + level + " (";
         for (std::size_t i = 0; i < rejected.size(); ++i) sentence += (i ? ", " : "") + rejected[i];
         p.reasons.push_back(sentence + "); keep it.");
         continue;
       }
-      sentence += rows[best->coarse].code +
-                  " is not significantly worse (probability of "
-                  "rejecting equal parameters " +
-                  probability_words(best->test) + " < " + alpha_words(1.0 - alpha) + ") with " +
-                  std::to_string(rows[best->coarse].degrees_of_freedom -
-                                 rows[best->fine].degrees_of_freedom) +
-                  " parameters fewer";
+      sentence +=
+          rows[best->coarse].code + " is not significantly worse than " + rows[best->fine].code +
+          " (probability of rejecting equal parameters " + probability_words(best->test) + " < " +
+          alpha_words(1.0 - alpha) + ") with " +
+          std::to_string(rows[best->coarse].degrees_of_freedom - rows[current].degrees_of_freedom) +
+          " parameters fewer than " + rows[current].code;
       if (!rejected.empty()) {
         sentence += "; significantly worse: ";
         for (std::size_t i = 0; i < rejected.size(); ++i) sentence += (i ? ", " : "") + rejected[i];
       }
       p.reasons.push_back(sentence + ".");
       current = best->coarse;
-      changed = true;
     }
   }
   p.scheme = current;
   for (const StudyComparison& k : comparisons) {
     if (k.test.rejected) continue;
-    if (k.fine == *current) p.indistinguishable.push_back(k.coarse);
-    if (k.coarse == *current) p.indistinguishable.push_back(k.fine);
+    if (k.fine == current) p.indistinguishable.push_back(k.coarse);
+    if (k.coarse == current) p.indistinguishable.push_back(k.fine);
   }
   std::sort(p.indistinguishable.begin(), p.indistinguishable.end());
-  std::string last = "Preferred: " + rows[*current].code + ".";
+  std::string last = "Preferred: " + rows[current].code + ".";
   if (p.indistinguishable.empty()) {
     last += " Every nested scheme of the study differs from it significantly.";
   } else {

@@ -128,14 +128,19 @@ using NestingTest = std::function<bool(std::size_t coarse, std::size_t fine)>;
 /// The preferred allocation (§5.1: "the coarsest scheme not significantly worse than a finer
 /// one"). Rule, at level ALPHA:
 ///  1. Start from the finest scheme of the study (fewest degrees of freedom; first on a tie).
-///  2. For each group 1, 2, 3 in turn: among the schemes that differ from the current one only
-///     in that group's categories and are constraints of it, keep those whose F-test against
-///     the current one does not reject H0; move to the coarsest of them (most degrees of
-///     freedom; on a tie the lower probability of rejection, then the first in the study).
+///  2. For each group 1, 2, 3 in turn: the candidates are the schemes that differ from the
+///     current one only in that group's categories and are constraints of it. A candidate is
+///     acceptable when its F-test against the finest scheme does not reject H0 (against the
+///     current one when it is not a constraint of the finest). Move to the coarsest acceptable
+///     candidate (most degrees of freedom; on a tie the lower probability of rejection, then
+///     the first in the study).
 ///  3. Repeat step 2 until a pass over the three groups changes nothing.
-/// Testing each coarsening against the scheme it constrains, one group at a time, is the
-/// thesis' own reading of Appendix 2 (§5.1.1). The schemes nested with the result whose
-/// F-test against it is not rejected are listed as indistinguishable from it.
+/// One group at a time is the thesis' reading of Appendix 2 (§5.1.1). Testing against the
+/// finest scheme rather than the current one tests all the constraints accepted so far
+/// together, with the variance of unit weight of the model that has none of them: a chain of
+/// separate tests at ALPHA would reject a true constraint about once in 1/ALPHA steps each.
+/// The schemes nested with the result whose F-test against it does not reject H0 are listed as
+/// indistinguishable from it.
 [[nodiscard]] Preference choose_preferred(const std::vector<StudyRow>& rows,
                                           const std::vector<StudyComparison>& comparisons,
                                           double alpha);
