@@ -9,8 +9,12 @@
 #include <iterator>
 #include <sstream>
 
+#include "inertc/adjustment.hpp"
 #include "inertc/deck_reader.hpp"
+#include "inertc/json_writer.hpp"
 #include "inertc/listing.hpp"
+#include "inertc/listing_accuracy.hpp"
+#include "inertc/listing_adjustment.hpp"
 #include "inertc/listing_study.hpp"
 #include "inertc/run_time.hpp"
 #include "inertc/study.hpp"
@@ -18,6 +22,8 @@
 
 namespace {
 
+constexpr int kAdjustmentFailed = 1;
+constexpr int kDeckErrors = 2;
 constexpr int kUsage = 64;
 
 std::string read_all(std::istream& in) {
@@ -29,26 +35,85 @@ std::int64_t now_utc_seconds() {
   return duration_cast<seconds>(system_clock::now().time_since_epoch()).count();
 }
 
-// --compare: the F-test tables of a table of prior results (no deck, so nesting by the
-// letters of Figure 2). Exit 2 when the table cannot be read.
-int compare(const std::string& text, const std::string& path, bool json, double alpha,
-            std::int64_t utc_seconds) {
-  try {
-    const inertc::Study study =
-        inertc::compare_prior_results(inertc::read_prior_results(text), alpha);
-    if (json) {
-      nlohmann::ordered_json out;
-      out["study"] = inertc::study_json(study);
-      std::cout << out.dump(2) << '\n';
-      return 0;
+std::optional<double> processor_seconds(const inertc::RunTime& when) {
+  if (when.reproducible) return std::nullopt;
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+int check(const inertc::Deck& deck, const std::string& text, const inertc::RunTime& when) {
+  inertc::Listing listing(std::cout, {deck.title, when.utc_seconds});
+  inertc::write_check_sections(listing, deck, text);
+  inertc::write_end(listing, 0, processor_seconds(when));
+  return 0;
+}
+
+// The listing is written only once the adjustment has been made, so that a failed one leaves
+// standard output empty. A run that does not converge still prints its listing, which says
+// why, and writes its JSON (converged: false), but exits 1: its results are not a solution.
+// The study's schemes (`*ST*`) are adjusted after the main adjustment, and only when it
+// converged: section 11 compares them.
+int adjust(const inertc::Deck& deck, const std::string& text, const inertc::RunTime& when,
+           const std::string& json_path) {
+  const inertc::AdjustmentResult result = inertc::adjust(deck);
+  std::optional<inertc::Study> study;
+  if (!deck.study.empty() && result.converged) study = inertc::run_study(deck);
+  inertc::Listing listing(std::cout, {deck.title, when.utc_seconds});
+  inertc::write_adjustment_listing(listing, deck, result, text, study ? &*study : nullptr);
+  const int adjustments = 1 + (study ? static_cast<int>(study->rows.size()) : 0);
+  inertc::write_end(listing, adjustments, processor_seconds(when));
+  std::cout.flush();
+  if (!json_path.empty()) {
+    std::ofstream file(json_path, std::ios::binary);
+    inertc::Json adjustment = inertc::adjustment_json(deck, result);
+    inertc::add_accuracy_json(adjustment, deck, result);
+    inertc::Json document = inertc::json_document(deck, {std::move(adjustment)});
+    if (study) document["study"] = inertc::study_json(*study);
+    inertc::write_json(file, document);
+    if (!file) {
+      std::cerr << "inertc: cannot write the JSON file \"" << json_path << "\"\n";
+      return kUsage;
     }
-    inertc::Listing listing(std::cout, {"COMPARISON OF PRIOR RESULTS " + path, utc_seconds});
-    inertc::write_study(listing, study, nullptr);
-    return 0;
+  }
+  if (!result.converged) {
+    std::cerr << "inertc: " << inertc::convergence_failure(deck, result) << '\n';
+    return kAdjustmentFailed;
+  }
+  return 0;
+}
+
+// --compare: the F-test tables of a table of prior results. There is no deck, hence no
+// network: which schemes are nested is judged by the letters of Figure 2.
+int compare(const std::string& path, const std::string& json_path, double alpha,
+            const inertc::RunTime& when) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::cerr << "inertc: cannot read the table of prior results \"" << path << "\"\n";
+    return kUsage;
+  }
+  inertc::Study study;
+  try {
+    study = inertc::compare_prior_results(inertc::read_prior_results(read_all(in)), alpha);
   } catch (const inertc::PriorResultsError& e) {
     std::cerr << path << ": " << e.what() << '\n';
-    return 2;
+    return kDeckErrors;
   }
+  inertc::Listing listing(std::cout, {"COMPARISON OF PRIOR RESULTS: " + path, when.utc_seconds});
+  inertc::write_study(listing, study, nullptr);
+  inertc::write_end(listing, 0, processor_seconds(when));
+  std::cout.flush();
+  if (!json_path.empty()) {
+    std::ofstream file(json_path, std::ios::binary);
+    inertc::Json document;
+    document["program"] = "inertc";
+    document["version"] = INERTC_VERSION;
+    document["study"] = inertc::study_json(study);
+    inertc::write_json(file, document);
+    if (!file) {
+      std::cerr << "inertc: cannot write the JSON file \"" << json_path << "\"\n";
+      return kUsage;
+    }
+  }
+  return 0;
 }
 
 }  // namespace
@@ -56,18 +121,21 @@ int compare(const std::string& text, const std::string& path, bool json, double 
 int main(int argc, char** argv) {
   CLI::App app{"inertc: least squares adjustment of inertial surveying system data"};
   std::string deck_path;
-  bool check = false;
+  bool check_only = false;
+  std::string json_path;
   auto* deck_option =
       app.add_option("DECK", deck_path, "deck file (80-column cards); standard input when omitted");
-  app.add_flag("--check", check, "read and check the deck, print sections 1, 2 and the end");
+  app.add_flag("--check", check_only, "read and check the deck, print sections 1, 2 and the end");
+  app.add_option("--json", json_path, "also write the results as JSON to FILE")
+      ->option_text("FILE");
   std::string compare_path;
-  bool json = false;
   double alpha = 0.05;
   app.add_option("--compare", compare_path,
-                 "table of prior results (CODE DF [VTPV] VARIANCE per line): print the F-tests "
-                 "between nested schemes, nesting judged by the letters of Figure 2")
+                 "table of prior results, one scheme per line (CODE DF [VTPV] "
+                 "VARIANCE_OF_UNIT_WEIGHT): print the F-tests between nested schemes, judged "
+                 "nested by the letters of Figure 2")
+      ->option_text("TABLE")
       ->excludes(deck_option);
-  app.add_flag("--json", json, "write JSON instead of the listing");
   app.add_option("--alpha", alpha, "significance level of the F-tests with --compare")
       ->check(CLI::Range(1e-9, 1.0 - 1e-9));
   app.set_version_flag("--version", "inertc " INERTC_VERSION);
@@ -78,20 +146,14 @@ int main(int argc, char** argv) {
   }
 
   if (!compare_path.empty()) {
-    std::ifstream file(compare_path, std::ios::binary);
-    if (!file) {
-      std::cerr << "inertc: cannot read table \"" << compare_path << "\"\n";
-      return kUsage;
-    }
-    const char* epoch = std::getenv("SOURCE_DATE_EPOCH");
-    std::int64_t when = now_utc_seconds();
+    inertc::RunTime when;
     try {
-      when = inertc::run_time(epoch, when).utc_seconds;
+      when = inertc::run_time(std::getenv("SOURCE_DATE_EPOCH"), now_utc_seconds());
     } catch (const std::invalid_argument& e) {
       std::cerr << "inertc: " << e.what() << '\n';
       return kUsage;
     }
-    return compare(read_all(file), compare_path, json, alpha, when);
+    return compare(compare_path, json_path, alpha, when);
   }
 
   std::string text;
@@ -116,19 +178,12 @@ int main(int argc, char** argv) {
 
   try {
     const inertc::Deck deck = inertc::read_deck(std::string_view(text));
-    if (!check) {
-      std::cerr << "inertc: the adjustment is not implemented yet; use --check to read and "
-                   "check the deck\n";
-      return 1;
-    }
-    inertc::Listing listing(std::cout, {deck.title, when.utc_seconds});
-    inertc::write_check_sections(listing, deck, text);
-    std::optional<double> cpu;
-    if (!when.reproducible) cpu = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
-    inertc::write_end(listing, 0, cpu);
+    return check_only ? check(deck, text, when) : adjust(deck, text, when, json_path);
   } catch (const inertc::DeckError& e) {
     for (const auto& diagnostic : e.diagnostics()) std::cerr << diagnostic.message() << '\n';
-    return 2;
+    return kDeckErrors;
+  } catch (const inertc::AdjustmentError& e) {
+    std::cerr << "inertc: " << e.what() << '\n';
+    return kAdjustmentFailed;
   }
-  return 0;
 }

@@ -20,33 +20,48 @@ int find_entry(const Eigen::SparseMatrix<double>& m, int row, int col) {
 }  // namespace
 
 SelectedInverse::SelectedInverse(const Eigen::SparseMatrix<double>& factor, Permutation permutation)
-    : z_(factor), perm_(std::move(permutation)), position_(perm_.size()) {
+    : factor_(factor), z_(factor), perm_(std::move(permutation)), position_(perm_.size()) {
   for (std::size_t k = 0; k < perm_.size(); ++k) position_[perm_[k]] = static_cast<int>(k);
   const int n = static_cast<int>(factor.cols());
   const int* starts = factor.outerIndexPtr();
   const int* rows = factor.innerIndexPtr();
   const double* l = factor.valuePtr();
   double* z = z_.valuePtr();
+  // where[r]: position of row r among the off-diagonal rows S of the current column j, or -1.
+  std::vector<int> where(static_cast<std::size_t>(n), -1);
+  std::vector<double> sums;
   for (int j = n - 1; j >= 0; --j) {
     const int diag = starts[j];
+    const int end = starts[j + 1];
     if (rows[diag] != j) throw std::logic_error("factor column without its diagonal first");
     const double ljj = l[diag];
-    // Off-diagonal entries of column j, from the bottom so that each Z_ij uses only columns
-    // > j (all known) and the Z_kj of this column are not needed yet.
-    for (int a = starts[j + 1] - 1; a > diag; --a) {
-      const int i = rows[a];
-      double sum = 0.0;
-      for (int b = diag + 1; b < starts[j + 1]; ++b) {
-        const int k = rows[b];
-        const int at = k >= i ? find_entry(z_, k, i) : find_entry(z_, i, k);
-        if (at < 0) throw std::logic_error("factor pattern is not chordal");
-        sum += z[at] * l[b];
+    const int count = end - diag - 1;
+    sums.assign(static_cast<std::size_t>(count), 0.0);
+    for (int b = diag + 1; b < end; ++b) where[rows[b]] = b - diag - 1;
+    // sums[i] = sum over k in S of Z_ik L_kj. Every pair (i, k) of S lies in column min(i, k)
+    // of Z (the pattern is chordal), and every column k > j is final: one pass down each
+    // column k of S adds Z_rk L_kj to row r and Z_rk L_rj to row k, so the cost is that of
+    // the pattern, with no search.
+    for (int b = diag + 1; b < end; ++b) {
+      const int k = rows[b];
+      const int at_k = b - diag - 1;
+      int found = 0;
+      for (int a = starts[k]; a < starts[k + 1]; ++a) {
+        const int w = where[rows[a]];
+        if (w < 0) continue;
+        ++found;
+        sums[w] += z[a] * l[b];
+        if (rows[a] != k) sums[at_k] += z[a] * l[diag + 1 + w];
       }
-      z[a] = -sum / ljj;
+      if (found != end - b) throw std::logic_error("factor pattern is not chordal");
     }
-    double sum = 0.0;
-    for (int b = diag + 1; b < starts[j + 1]; ++b) sum += z[b] * l[b];
-    z[diag] = 1.0 / (ljj * ljj) - sum / ljj;
+    double diagonal_sum = 0.0;
+    for (int b = diag + 1; b < end; ++b) {
+      z[b] = -sums[b - diag - 1] / ljj;
+      diagonal_sum += z[b] * l[b];
+      where[rows[b]] = -1;
+    }
+    z[diag] = 1.0 / (ljj * ljj) - diagonal_sum / ljj;
   }
 }
 
@@ -69,6 +84,21 @@ Eigen::VectorXd SelectedInverse::diagonal() const {
   Eigen::VectorXd d(size());
   for (int i = 0; i < size(); ++i) d[i] = at(i, i);
   return d;
+}
+
+Eigen::VectorXd SelectedInverse::column(int j) const {
+  const int n = size();
+  if (j < 0 || j >= n) throw std::out_of_range("inverse column outside the matrix");
+  // (P N P')^-1 e_{position(j)} = L'^-1 L^-1 e: only rows from position(j) on are non-zero
+  // after the forward substitution, but the back substitution fills the whole column.
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
+  y[position_[j]] = 1.0;
+  const auto lower = factor_.triangularView<Eigen::Lower>();
+  lower.solveInPlace(y);
+  lower.transpose().solveInPlace(y);
+  Eigen::VectorXd out(n);
+  for (int k = 0; k < n; ++k) out[perm_[k]] = y[k];
+  return out;
 }
 
 }  // namespace inertc

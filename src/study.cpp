@@ -12,6 +12,7 @@
 #include <omp.h>
 #endif
 
+#include "inertc/accuracy.hpp"
 #include "inertc/adjustment.hpp"
 
 namespace inertc {
@@ -75,50 +76,16 @@ Deck deck_for(const Deck& deck, const SchemeCode& scheme) {
   return copy;
 }
 
-GeodeticPoint adjusted_point(const AdjustmentResult& r, std::size_t station) {
-  return {r.station_value(station, Component::Latitude),
-          r.station_value(station, Component::Longitude)};
+// The worst line by length shift, from the accuracy analysis of the scheme's adjustment.
+std::optional<MinimumShift> minimum_shift(const Deck& deck, const AdjustmentResult& r) {
+  const AccuracyAnalysis analysis = analyse_accuracy(deck, r);
+  if (!analysis.summary) return std::nullopt;
+  const LineResult& worst = analysis.lines[analysis.summary->from_shift.line];
+  return MinimumShift{worst.line, worst.accuracy.length, worst.accuracy.shift,
+                      worst.accuracy.from_shift, worst.accuracy.three_sigma};
 }
 
-GeodeticPoint preliminary_point(const Network& network, std::size_t station) {
-  return {network.stations[station].latitude, network.stations[station].longitude};
-}
-
-// Covariance sigma0^2 Q of (phi1, lambda1, phi2, lambda2). Entries off the factor's pattern
-// (two ends sharing no observation, which a directly connected line never is) count as 0.
-Eigen::Matrix4d line_covariance(const AdjustmentResult& r, const Line& line) {
-  const std::array<int, 4> k{r.unknowns.station(line.from, Component::Latitude),
-                             r.unknowns.station(line.from, Component::Longitude),
-                             r.unknowns.station(line.to, Component::Latitude),
-                             r.unknowns.station(line.to, Component::Longitude)};
-  Eigen::Matrix4d c;
-  for (int a = 0; a < 4; ++a)
-    for (int b = 0; b < 4; ++b)
-      c(a, b) = r.cofactor(k[a], k[b]).value_or(0.0) * r.a_priori_variance;
-  return c;
-}
-
-std::optional<MinimumShift> minimum_shift(const Deck& deck, const std::vector<Line>& lines,
-                                          const AdjustmentResult& r) {
-  if (lines.empty()) return std::nullopt;
-  const double factor =
-      r.variance_of_unit_weight ? std::sqrt(*r.variance_of_unit_weight / r.a_priori_variance) : 1.0;
-  std::optional<MinimumShift> worst;
-  for (const Line& line : lines) {
-    LineCoordinates c;
-    c.adjusted_from = adjusted_point(r, line.from);
-    c.adjusted_to = adjusted_point(r, line.to);
-    c.preliminary_from = preliminary_point(deck.network, line.from);
-    c.preliminary_to = preliminary_point(deck.network, line.to);
-    c.covariance = line_covariance(r, line);
-    const LineAccuracy a = line_accuracy(deck.ellipsoid, c, factor);
-    if (!worst || a.from_shift < worst->ratio)
-      worst = MinimumShift{line, a.length, a.shift, a.from_shift, a.three_sigma};
-  }
-  return worst;
-}
-
-StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme, const std::vector<Line>& lines) {
+StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme) {
   StudyRow row;
   row.scheme = scheme;
   row.code = scheme.to_string();
@@ -138,7 +105,7 @@ StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme, const std::ve
       row.failed = true;
       row.failure = "no degrees of freedom (" + std::to_string(r.degrees_of_freedom) + ")";
     } else {
-      row.min_shift = minimum_shift(copy, lines, r);
+      row.min_shift = minimum_shift(copy, r);
     }
   } catch (const std::exception& e) {  // AdjustmentError, or a degenerate line
     row.failed = true;
@@ -416,7 +383,6 @@ Study analyse_study(std::vector<StudyRow> rows, const NestingTest& nested, Nesti
 Study run_study(const Deck& deck, unsigned threads) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   threads = std::min<unsigned>(threads, std::max<std::size_t>(1, deck.study.size()));
-  const std::vector<Line> lines = directly_connected_lines(deck.network);
   std::vector<StudyRow> rows(deck.study.size());
   std::atomic<std::size_t> next{0};
   const auto start = Clock::now();
@@ -428,7 +394,7 @@ Study run_study(const Deck& deck, unsigned threads) {
     omp_set_num_threads(1);
 #endif
     for (std::size_t i = next++; i < rows.size(); i = next++)
-      rows[i] = adjust_scheme(deck, deck.study[i], lines);
+      rows[i] = adjust_scheme(deck, deck.study[i]);
   };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
