@@ -21,9 +21,9 @@ std::string line_text(const Deck* deck, const Line& line) {
 void write_summary(Listing& listing, const Study& study, const Deck* deck) {
   int failed = 0;
   for (const StudyRow& r : study.rows) failed += r.failed ? 1 : 0;
-  listing.line(
-      fmt::format(" SCHEMES: {}   ADJUSTED: {}   FAILED: {}   SIGNIFICANCE LEVEL ALPHA: {}",
-                  study.rows.size(), study.rows.size() - failed, failed, fmt::format("{:g}", study.alpha)));
+  listing.line(fmt::format(
+      " SCHEMES: {}   ADJUSTED: {}   FAILED: {}   SIGNIFICANCE LEVEL ALPHA: {}", study.rows.size(),
+      study.rows.size() - failed, failed, fmt::format("{:g}", study.alpha)));
   listing.line(study.basis == NestingBasis::Allocations
                    ? " NESTING OF SCHEMES CHECKED FROM THE ALLOCATIONS OF THIS NETWORK"
                    : " NESTING OF SCHEMES FROM THE LETTERS OF FIGURE 2 (NO NETWORK GIVEN)");
@@ -140,9 +140,11 @@ void write_preferred(Listing& listing, const Study& study) {
   listing.line(fmt::format(" PREFERRED ALLOCATION: {}",
                            p.scheme ? study.rows[*p.scheme].code : std::string("NONE")));
   listing.line(
-      " RULE: FROM THE FINEST SCHEME, GROUP BY GROUP, MOVE TO THE COARSEST SCHEME THAT IS "
-      "A CONSTRAINT OF THE CURRENT ONE AND");
-  listing.line(" NOT SIGNIFICANTLY WORSE BY THE F-TEST AT ALPHA; REPEAT UNTIL NOTHING CHANGES.");
+      " RULE: FROM THE FINEST SCHEME, FOR GROUPS 1, 2, 3 IN TURN, MOVE TO THE COARSEST "
+      "ONE-GROUP COARSENING OF THE CURRENT SCHEME");
+  listing.line(
+      " THAT IS NOT SIGNIFICANTLY WORSE (F-TEST AT ALPHA) THAN THE FINEST SCHEME, NOR THAN A "
+      "FINER ACCEPTABLE ALTERNATIVE OF THE SAME GROUP.");
   for (const std::string& reason : p.reasons)
     for (const std::string& text : wrap_words(reason, Listing::kWidth - 4, "   "))
       listing.line(text);

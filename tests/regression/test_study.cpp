@@ -34,7 +34,7 @@ std::vector<inertc::SchemeCode> schemes(std::initializer_list<const char*> codes
 
 }  // namespace
 
-TEST_CASE("--compare on Appendix 1 reproduces the 432 probabilities of Appendices 2 and 3",
+TEST_CASE("inertc --compare on Appendix 1 reproduces the 432 probabilities of Appendices 2 and 3",
           "[study][thesis]") {
   const auto json_path = std::filesystem::temp_directory_path() / "inertc_compare_appendix1.json";
   const auto run = run_process("SOURCE_DATE_EPOCH=0 " + kExe +
@@ -62,7 +62,7 @@ TEST_CASE("--compare on Appendix 1 reproduces the 432 probabilities of Appendice
   CHECK(cells == 432);
 }
 
-TEST_CASE("--compare: a bad table is exit 2 with line and column, a missing one 64", "[study]") {
+TEST_CASE("inertc --compare: a bad table is exit 2 with line and column, a missing one 64", "[study]") {
   const auto path = std::filesystem::temp_directory_path() / "inertc_compare_bad.txt";
   {
     std::ofstream out(path);
