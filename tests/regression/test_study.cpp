@@ -62,7 +62,8 @@ TEST_CASE("inertc --compare on Appendix 1 reproduces the 432 probabilities of Ap
   CHECK(cells == 432);
 }
 
-TEST_CASE("inertc --compare: a bad table is exit 2 with line and column, a missing one 64", "[study]") {
+TEST_CASE("inertc --compare: a bad table is exit 2 with line and column, a missing one 64",
+          "[study]") {
   const auto path = std::filesystem::temp_directory_path() / "inertc_compare_bad.txt";
   {
     std::ofstream out(path);
@@ -161,4 +162,38 @@ TEST_CASE("Simulated decks with truth DCA: the preferred allocation is DCA", "[s
     if (preferred == "DCA" || indistinguishable) ++found;
   }
   CHECK(found >= 9);
+}
+
+TEST_CASE("inertc on the Arizona study deck: section 11 and the study JSON", "[study]") {
+  const auto json_path = std::filesystem::temp_directory_path() / "inertc_arizona_study.json";
+  const auto run =
+      run_process("SOURCE_DATE_EPOCH=0 " + kExe +
+                  " '" INERTC_DATA_DIR "/arizona-study.dat' --json '" + json_path.string() + "'");
+  REQUIRE(run.exit_code == 0);
+  const auto json = nlohmann::json::parse(read_file(json_path));
+  std::filesystem::remove(json_path);
+  const auto& study = json["study"];
+  REQUIRE(study["schemes"].size() == 96);
+  CHECK(run.out.find("11. ALLOCATION STUDY") != std::string::npos);
+  CHECK(run.out.find("ADJUSTMENTS RUN                                   97") != std::string::npos);
+  // Every scheme of the JSON has its Appendix 1 line in the listing, with its DF.
+  for (const auto& s : study["schemes"]) {
+    const std::string code = s["scheme"].get<std::string>();
+    INFO(code);
+    CHECK(s["chi_square_accepted"].is_boolean());
+    CHECK(s["min_ratio_shift"].get<double>() > 0.0);
+    CHECK(run.out.find(" " + code + " ") != std::string::npos);
+  }
+  // Each F-test of the JSON is the statistic of §3.3.1 on the two schemes' V'PV and DF.
+  std::map<std::string, std::pair<double, int>> fit;
+  for (const auto& s : study["schemes"])
+    fit[s["scheme"].get<std::string>()] = {s["vtpv"].get<double>(),
+                                           s["degrees_of_freedom"].get<int>()};
+  for (const auto& t : study["f_tests"]) {
+    const auto [v1, d1] = fit.at(t["fine"].get<std::string>());
+    const auto [v2, d2] = fit.at(t["coarse"].get<std::string>());
+    CHECK(t["statistic"].get<double>() == Approx(((v2 - v1) / (d2 - d1)) / (v1 / d1)));
+  }
+  const std::string preferred = study["preferred"].get<std::string>();
+  CHECK(run.out.find("PREFERRED ALLOCATION: " + preferred) != std::string::npos);
 }
