@@ -13,6 +13,7 @@
 #include "inertc/format.hpp"
 #include "inertc/listing_accuracy.hpp"
 #include "inertc/listing_ordering.hpp"
+#include "inertc/listing_study.hpp"
 
 namespace inertc {
 
@@ -443,13 +444,15 @@ constexpr SectionStep kAdjustmentSections[] = {
 }  // namespace
 
 void write_adjustment_sections(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                               bool print_times) {
+                               bool print_times, const Study* study) {
   skip_unrequested_sections(listing, deck);
   for (const SectionStep& step : kAdjustmentSections) {
     if (listing.skipped().count(step.section) != 0) continue;
     // Section 3 is the one with a run-time figure, which a reproducible listing leaves out.
     if (step.section == Section::Reordering)
       write_ordering(listing, result.ordering_report, print_times);
+    else if (step.section == Section::Study && study)
+      write_study(listing, *study, &deck);
     else if (step.write == nullptr)
       listing.skip(step.section, "not printed by this version of inertc");
     else
@@ -458,10 +461,11 @@ void write_adjustment_sections(Listing& listing, const Deck& deck, const Adjustm
 }
 
 void write_adjustment_listing(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                              std::string_view deck_text, bool print_times) {
+                              std::string_view deck_text, bool print_times,
+                              const Study* study) {
   write_deck_summary(listing, deck, deck_text);
   write_allocation(listing, deck);
-  write_adjustment_sections(listing, deck, result, print_times);
+  write_adjustment_sections(listing, deck, result, print_times, study);
 }
 
 }  // namespace inertc

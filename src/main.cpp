@@ -16,7 +16,10 @@
 #include "inertc/listing_accuracy.hpp"
 #include "inertc/listing_adjustment.hpp"
 #include "inertc/listing_ordering.hpp"
+#include "inertc/listing_study.hpp"
 #include "inertc/run_time.hpp"
+#include "inertc/study.hpp"
+#include "inertc/study_json.hpp"
 
 namespace {
 
@@ -48,19 +51,27 @@ int check(const inertc::Deck& deck, const std::string& text, const inertc::RunTi
 // The listing is written only once the adjustment has been made, so that a failed one leaves
 // standard output empty. A run that does not converge still prints its listing, which says
 // why, and writes its JSON (converged: false), but exits 1: its results are not a solution.
+// The study's schemes (`*ST*`) are adjusted after the main adjustment, and only when it
+// converged: section 11 compares them.
 int adjust(const inertc::Deck& deck, const std::string& text, const inertc::RunTime& when,
            const std::string& json_path) {
   const inertc::AdjustmentResult result = inertc::adjust(deck);
+  std::optional<inertc::Study> study;
+  if (!deck.study.empty() && result.converged) study = inertc::run_study(deck);
   inertc::Listing listing(std::cout, {deck.title, when.utc_seconds});
-  inertc::write_adjustment_listing(listing, deck, result, text, !when.reproducible);
-  inertc::write_end(listing, 1, processor_seconds(when));
+  inertc::write_adjustment_listing(listing, deck, result, text, !when.reproducible,
+                                   study ? &*study : nullptr);
+  const int adjustments = 1 + (study ? static_cast<int>(study->rows.size()) : 0);
+  inertc::write_end(listing, adjustments, processor_seconds(when));
   std::cout.flush();
   if (!json_path.empty()) {
     std::ofstream file(json_path, std::ios::binary);
     inertc::Json adjustment = inertc::adjustment_json(deck, result);
     inertc::add_accuracy_json(adjustment, deck, result);
     adjustment["ordering"] = inertc::ordering_json(result.ordering_report, !when.reproducible);
-    inertc::write_json(file, inertc::json_document(deck, {std::move(adjustment)}));
+    inertc::Json document = inertc::json_document(deck, {std::move(adjustment)});
+    if (study) document["study"] = inertc::study_json(*study);
+    inertc::write_json(file, document);
     if (!file) {
       std::cerr << "inertc: cannot write the JSON file \"" << json_path << "\"\n";
       return kUsage;
@@ -73,6 +84,41 @@ int adjust(const inertc::Deck& deck, const std::string& text, const inertc::RunT
   return 0;
 }
 
+// --compare: the F-test tables of a table of prior results. There is no deck, hence no
+// network: which schemes are nested is judged by the letters of Figure 2.
+int compare(const std::string& path, const std::string& json_path, double alpha,
+            const inertc::RunTime& when) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::cerr << "inertc: cannot read the table of prior results \"" << path << "\"\n";
+    return kUsage;
+  }
+  inertc::Study study;
+  try {
+    study = inertc::compare_prior_results(inertc::read_prior_results(read_all(in)), alpha);
+  } catch (const inertc::PriorResultsError& e) {
+    std::cerr << path << ": " << e.what() << '\n';
+    return kDeckErrors;
+  }
+  inertc::Listing listing(std::cout, {"COMPARISON OF PRIOR RESULTS: " + path, when.utc_seconds});
+  inertc::write_study(listing, study, nullptr);
+  inertc::write_end(listing, 0, processor_seconds(when));
+  std::cout.flush();
+  if (!json_path.empty()) {
+    std::ofstream file(json_path, std::ios::binary);
+    inertc::Json document;
+    document["program"] = "inertc";
+    document["version"] = INERTC_VERSION;
+    document["study"] = inertc::study_json(study);
+    inertc::write_json(file, document);
+    if (!file) {
+      std::cerr << "inertc: cannot write the JSON file \"" << json_path << "\"\n";
+      return kUsage;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -80,15 +126,37 @@ int main(int argc, char** argv) {
   std::string deck_path;
   bool check_only = false;
   std::string json_path;
-  app.add_option("DECK", deck_path, "deck file (80-column cards); standard input when omitted");
+  auto* deck_option =
+      app.add_option("DECK", deck_path, "deck file (80-column cards); standard input when omitted");
   app.add_flag("--check", check_only, "read and check the deck, print sections 1, 2 and the end");
   app.add_option("--json", json_path, "also write the results as JSON to FILE")
       ->option_text("FILE");
+  std::string compare_path;
+  double alpha = 0.05;
+  app.add_option("--compare", compare_path,
+                 "table of prior results, one scheme per line (CODE DF [VTPV] "
+                 "VARIANCE_OF_UNIT_WEIGHT): print the F-tests between nested schemes, judged "
+                 "nested by the letters of Figure 2")
+      ->option_text("TABLE")
+      ->excludes(deck_option);
+  app.add_option("--alpha", alpha, "significance level of the F-tests with --compare")
+      ->check(CLI::Range(1e-9, 1.0 - 1e-9));
   app.set_version_flag("--version", "inertc " INERTC_VERSION);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kUsage;
+  }
+
+  if (!compare_path.empty()) {
+    inertc::RunTime when;
+    try {
+      when = inertc::run_time(std::getenv("SOURCE_DATE_EPOCH"), now_utc_seconds());
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "inertc: " << e.what() << '\n';
+      return kUsage;
+    }
+    return compare(compare_path, json_path, alpha, when);
   }
 
   std::string text;

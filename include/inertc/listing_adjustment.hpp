@@ -10,6 +10,7 @@
 #include "inertc/adjustment.hpp"
 #include "inertc/deck.hpp"
 #include "inertc/listing.hpp"
+#include "inertc/study.hpp"
 
 namespace inertc {
 
@@ -36,11 +37,13 @@ void write_residuals(Listing& listing, const Deck& deck, const AdjustmentResult&
 /// cannot print yet is recorded as skipped, with that reason, in the end section.
 /// \param print_times false when the listing must not vary (SOURCE_DATE_EPOCH set): section 3
 /// then leaves out the time the reordering took.
+/// With `study`, section 11 is the deck's allocation study (write_study).
 void write_adjustment_sections(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                               bool print_times);
+                               bool print_times, const Study* study = nullptr);
 
 /// Everything before the end for one adjusted deck: sections 1, 2 and 3-11.
 void write_adjustment_listing(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                              std::string_view deck_text, bool print_times);
+                              std::string_view deck_text, bool print_times,
+                              const Study* study = nullptr);
 
 }  // namespace inertc
