@@ -50,5 +50,4 @@ target_link_libraries(inertc-sim PRIVATE inertc_core CLI11::CLI11 inertc_warning
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
-  add_subdirectory(bench)
 endif()

@@ -28,3 +28,6 @@ target_link_libraries(inertc_regression_tests PRIVATE inertc_core inertc_catch_m
 target_compile_definitions(inertc_regression_tests PRIVATE ${INERTC_TEST_DEFINITIONS})
 add_dependencies(inertc_regression_tests inertc inertc-sim)
 catch_discover_tests(inertc_regression_tests PROPERTIES LABELS regression)
+
+# Benchmarks (label bench, excluded from the default test run).
+add_subdirectory(bench)

@@ -85,7 +85,7 @@ using Permutation = std::vector<int>;
 /// as soon as it borders the front numbers the hubs before the coordinates they share, and
 /// the coordinates enter the front once instead of carrying the hubs.
 /// Measured on the normal matrices of data/arizona.dat (tests/unit/test_ordering_adjustment.cpp,
-/// bench/bench_ordering.cpp): profile 12912 against RCM's 26087 under AAA, 8000 against 14660
+/// tests/bench/bench_ordering.cpp): profile 12912 against RCM's 26087 under AAA, 8000 against 14660
 /// under DCA. Where it is worse: a scheme with one parameter set for all legs (FFF: 9 hubs
 /// adjacent to nearly every coordinate) gives 2310 against RCM's 1809 and the natural
 /// order's 1071: the best order there numbers the few hubs last, and a greedy rule that
