@@ -287,7 +287,8 @@ void write_check_sections(Listing& listing, const Deck& deck, std::string_view d
     listing.skip(static_cast<Section>(s), "--check: the deck is read and checked, not adjusted");
 }
 
-void write_end(Listing& listing, int adjustments, std::optional<double> processor_seconds) {
+void write_end(Listing& listing, int adjustments, std::optional<double> processor_seconds,
+               const std::vector<std::string>& notes) {
   listing.section(Section::End);
   listing.line(" SECTIONS NOT PRINTED");
   if (listing.skipped().empty()) listing.line("   NONE");
@@ -295,6 +296,11 @@ void write_end(Listing& listing, int adjustments, std::optional<double> processo
     listing.line(fmt::format("   {:>2}. {:<40}{}", static_cast<int>(section),
                              section_title(section), reason));
   listing.line();
+  if (!notes.empty()) {
+    listing.line(" NOTES");
+    for (const std::string& note : notes) listing.line("   " + note);
+    listing.line();
+  }
   listing.line(count_line("ADJUSTMENTS RUN", adjustments));
   listing.line(processor_seconds
                    ? fmt::format("   {:<44}{} s", "PROCESSOR TIME", fixed(*processor_seconds, 8, 2))

@@ -17,6 +17,7 @@
 #include "inertc/listing_adjustment.hpp"
 #include "inertc/listing_ordering.hpp"
 #include "inertc/listing_study.hpp"
+#include "inertc/plots.hpp"
 #include "inertc/run_time.hpp"
 #include "inertc/study.hpp"
 #include "inertc/study_json.hpp"
@@ -53,16 +54,44 @@ int check(const inertc::Deck& deck, const std::string& text, const inertc::RunTi
 // why, and writes its JSON (converged: false), but exits 1: its results are not a solution.
 // The study's schemes (`*ST*`) are adjusted after the main adjustment, and only when it
 // converged: section 11 compares them.
+// Where --plots draws and with what program; no directory: no plots.
+struct PlotsRequest {
+  std::string dir;
+  std::string gnuplot = "gnuplot";
+};
+
+// The plots are made before the listing, whose end says what became of them.
+std::vector<std::string> make_plots(const PlotsRequest& plots, const inertc::Deck& deck,
+                                    const inertc::AdjustmentResult& result,
+                                    const inertc::Study* study, bool& io_error) {
+  if (plots.dir.empty()) return {};
+  if (!result.converged)
+    return {"PLOTS SKIPPED: the adjustment did not converge, its results are not a solution"};
+  const char* path = std::getenv("PATH");
+  const inertc::PlotsOutcome outcome = inertc::plot_adjustment(
+      plots.dir, deck, result, study, plots.gnuplot, path ? path : "/usr/bin:/bin");
+  if (outcome.io_error) {
+    std::cerr << "inertc: " << *outcome.io_error << '\n';
+    io_error = true;
+  } else if (outcome.skipped) {
+    std::cerr << "inertc: plots skipped: " << *outcome.skipped << '\n';
+  }
+  return inertc::plots_notes(plots.dir, outcome);
+}
+
 int adjust(const inertc::Deck& deck, const std::string& text, const inertc::RunTime& when,
-           const std::string& json_path) {
+           const std::string& json_path, const PlotsRequest& plots) {
   const inertc::AdjustmentResult result = inertc::adjust(deck);
   std::optional<inertc::Study> study;
   if (!deck.study.empty() && result.converged) study = inertc::run_study(deck);
+  bool plots_io_error = false;
+  const std::vector<std::string> notes =
+      make_plots(plots, deck, result, study ? &*study : nullptr, plots_io_error);
   inertc::Listing listing(std::cout, {deck.title, when.utc_seconds});
   inertc::write_adjustment_listing(listing, deck, result, text, !when.reproducible,
                                    study ? &*study : nullptr);
   const int adjustments = 1 + (study ? static_cast<int>(study->rows.size()) : 0);
-  inertc::write_end(listing, adjustments, processor_seconds(when));
+  inertc::write_end(listing, adjustments, processor_seconds(when), notes);
   std::cout.flush();
   if (!json_path.empty()) {
     std::ofstream file(json_path, std::ios::binary);
@@ -81,7 +110,7 @@ int adjust(const inertc::Deck& deck, const std::string& text, const inertc::RunT
     std::cerr << "inertc: " << inertc::convergence_failure(deck, result) << '\n';
     return kAdjustmentFailed;
   }
-  return 0;
+  return plots_io_error ? kUsage : 0;
 }
 
 // --compare: the F-test tables of a table of prior results. There is no deck, hence no
@@ -131,6 +160,17 @@ int main(int argc, char** argv) {
   app.add_flag("--check", check_only, "read and check the deck, print sections 1, 2 and the end");
   app.add_option("--json", json_path, "also write the results as JSON to FILE")
       ->option_text("FILE");
+  PlotsRequest plots;
+  if (const char* program = std::getenv("INERTC_GNUPLOT"); program && *program)
+    plots.gnuplot = program;
+  app.add_option("--plots", plots.dir,
+                 "also draw the thesis' figures (SVG, PNG, their data as CSV, gnuplot scripts, "
+                 "index.html) into DIR")
+      ->option_text("DIR");
+  app.add_option("--gnuplot", plots.gnuplot,
+                 "the gnuplot program for --plots (default: $INERTC_GNUPLOT, else gnuplot on "
+                 "PATH)")
+      ->option_text("PROGRAM");
   std::string compare_path;
   double alpha = 0.05;
   app.add_option("--compare", compare_path,
@@ -181,7 +221,7 @@ int main(int argc, char** argv) {
 
   try {
     const inertc::Deck deck = inertc::read_deck(std::string_view(text));
-    return check_only ? check(deck, text, when) : adjust(deck, text, when, json_path);
+    return check_only ? check(deck, text, when) : adjust(deck, text, when, json_path, plots);
   } catch (const inertc::DeckError& e) {
     for (const auto& diagnostic : e.diagnostics()) std::cerr << diagnostic.message() << '\n';
     return kDeckErrors;

@@ -58,23 +58,6 @@ constexpr std::string_view kGroupLetters = "ABCDEF";
 // ---------------------------------------------------------------------------------------------
 // One scheme's adjustment
 
-// The deck as it would be with `scheme` as its *AS*. *PW* records naming a parameter number
-// the scheme does not have are left out (a weight of "all parameters" of a category is kept).
-Deck deck_for(const Deck& deck, const SchemeCode& scheme) {
-  Deck copy = deck;
-  copy.allocation_source = AllocationSource::Scheme;
-  copy.scheme = scheme;
-  copy.scheme_text = scheme.to_string();
-  copy.controls.clear();
-  copy.allocation = allocate(scheme, deck.network);
-  std::erase_if(copy.weights, [&copy](const ParameterWeight& w) {
-    return copy.allocation.count(w.category) == 0 ||
-           (w.number && *w.number > copy.allocation.count(w.category));
-  });
-  copy.study.clear();
-  copy.study_cards.clear();
-  return copy;
-}
 
 // The worst line by length shift, from the accuracy analysis of the scheme's adjustment.
 std::optional<MinimumShift> minimum_shift(const Deck& deck, const AdjustmentResult& r) {
@@ -91,7 +74,7 @@ StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme) {
   row.code = scheme.to_string();
   const auto start = Clock::now();
   try {
-    const Deck copy = deck_for(deck, scheme);
+    const Deck copy = scheme_deck(deck, scheme);
     row.parameters = copy.allocation.total();
     const AdjustmentResult r = adjust(copy, AdjustmentDetail::Summary);
     row.degrees_of_freedom = r.degrees_of_freedom;
@@ -254,6 +237,22 @@ std::string alpha_words(double alpha) {
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
+
+Deck scheme_deck(const Deck& deck, const SchemeCode& scheme) {
+  Deck copy = deck;
+  copy.allocation_source = AllocationSource::Scheme;
+  copy.scheme = scheme;
+  copy.scheme_text = scheme.to_string();
+  copy.controls.clear();
+  copy.allocation = allocate(scheme, deck.network);
+  std::erase_if(copy.weights, [&copy](const ParameterWeight& w) {
+    return copy.allocation.count(w.category) == 0 ||
+           (w.number && *w.number > copy.allocation.count(w.category));
+  });
+  copy.study.clear();
+  copy.study_cards.clear();
+  return copy;
+}
 
 bool letters_nest(const SchemeCode& coarse, const SchemeCode& fine) {
   for (int c = 0; c < kCategories; ++c) {

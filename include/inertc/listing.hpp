@@ -115,9 +115,11 @@ void skip_unrequested_sections(Listing& listing, const Deck& deck);
 /// Everything `inertc --check` prints before the end: sections 1 and 2; 3-11 skipped.
 void write_check_sections(Listing& listing, const Deck& deck, std::string_view deck_text = {});
 
-/// Section 12: the sections not printed and why, the number of adjustments run, the processor
-/// time in seconds (none when SOURCE_DATE_EPOCH is set, so that the listing is reproducible,
-/// which the listing then says), and `END OF INERTC`.
-void write_end(Listing& listing, int adjustments, std::optional<double> processor_seconds);
+/// Section 12: the sections not printed and why, `notes` on what else the run made or skipped
+/// (the plots of `--plots`; printed only when there are any), the number of adjustments run,
+/// the processor time in seconds (none when SOURCE_DATE_EPOCH is set, so that the listing is
+/// reproducible, which the listing then says), and `END OF INERTC`.
+void write_end(Listing& listing, int adjustments, std::optional<double> processor_seconds,
+               const std::vector<std::string>& notes = {});
 
 }  // namespace inertc

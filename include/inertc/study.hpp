@@ -145,6 +145,11 @@ using NestingTest = std::function<bool(std::size_t coarse, std::size_t fine)>;
                                           const std::vector<StudyComparison>& comparisons,
                                           double alpha);
 
+/// The deck as it would be with `scheme` as its `*AS*`, without its study: `*PW*` records
+/// naming a parameter number the scheme does not have are left out (a weight of "all
+/// parameters" of a category is kept).
+[[nodiscard]] Deck scheme_deck(const Deck& deck, const SchemeCode& scheme);
+
 /// Adjusts the deck under each of its `*ST*` schemes (a copy of the deck with the scheme's
 /// allocation; the deck's `*PW*` records are kept only if every parameter they name exists in
 /// the scheme), on `threads` threads (0: all cores), and analyses the results with
