@@ -222,12 +222,14 @@ void check_coordinate_csv(const fs::path& csv, const std::string& series,
     const nlohmann::json& s = station(adjustment, ssn);
     CHECK(num(row, "difference_m") == Approx(latitude_difference ? s["shift_north_m"].get<double>()
                                                                  : s["shift_east_m"].get<double>())
-                                          .margin(1e-12));
+                                          .epsilon(0)
+                                          .margin(1e-9));  // a nanometre
     const auto [lat, lon] = known.at(ssn);
     const auto [lat0, lon0] = known.at(1001);
-    CHECK(num(row, "x") == Approx(60.0 * (south_north ? lat - lat0 : lon - lon0)).margin(1e-9));
+    CHECK(num(row, "x") ==
+          Approx(60.0 * (south_north ? lat - lat0 : lon - lon0)).epsilon(0).margin(1e-9));
     CHECK(num(row, "adjusted_latitude_deg") ==
-          Approx(s["latitude_deg"].get<double>()).margin(1e-12));
+          Approx(s["latitude_deg"].get<double>()).epsilon(0).margin(1e-12));
   }
   CHECK(rows == (south_north ? 12 : 13));  // 1001 and 2002-2012; 1001-1013
 }
