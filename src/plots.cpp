@@ -399,7 +399,7 @@ std::string gnuplot_script(const FigureTable& f) {
   s += fmt::format("set xlabel {} noenhanced\n", gp_string(f.x_label));
   s += fmt::format("set ylabel {} noenhanced\n", gp_string(f.y_label));
   s += "set key outside right top vertical box opaque noenhanced width 1 spacing 1.2\n";
-  s += "set grid xtics ytics lc rgb '#c8c8c8' lw 1 dt 3\n";
+  s += "set grid back xtics ytics lc rgb '#dcdcdc' lw 1 dt 1\n";
   s += "set xzeroaxis linetype -1 linewidth 1.5\n";
   if (f.run_axis)
     s += "set offsets 0, 0, graph 0.08, graph 0.08\n" + run_axis_commands(f);

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -363,6 +364,19 @@ TEST_CASE("Without gnuplot the adjustment runs, the data are written, the listin
   CHECK(index.find("The figures were not drawn: gnuplot not found") != std::string::npos);
   CHECK(index.find("<img") == std::string::npos);
   fs::remove_all(run.dir);
+}
+
+TEST_CASE("A --plots directory that cannot be made: the listing is printed, exit 64", "[plots]") {
+  const fs::path file =
+      fs::temp_directory_path() / ("inertc-plots-" + std::to_string(::getpid()) + "-file");
+  { std::ofstream(file) << "a file, not a directory\n"; }
+  const auto run = run_process(kExe + " --plots '" + (file / "sub").string() + "' '" +
+                               INERTC_DATA_DIR + "/arizona.dat'");
+  CHECK(run.exit_code == 64);
+  CHECK(run.out.find("PLOTS NOT WRITTEN: cannot create the directory") != std::string::npos);
+  CHECK(run.out.find("END OF INERTC") != std::string::npos);
+  CHECK(run.err.find("cannot create the directory") != std::string::npos);
+  fs::remove(file);
 }
 
 TEST_CASE("The README shows a figure that is a PNG in data/figures", "[plots]") {
