@@ -119,10 +119,10 @@ FigureTable parameter_figure(
       "{}, {} parameters / standard deviation, {}, scheme {}", joined(names, ", "), group,
       spec.forward_reverse ? "forward and reverse legs" : "all legs", main_scheme(deck));
   f.caption = fmt::format(
-      "{} {} parameters normalised by their standard deviation against the run{} (scheme {}).",
+      "{} {} parameters normalised by their standard deviation against the run{}; scheme {}.",
       joined(names, ", "), group,
       spec.forward_reverse ? ", forward and reverse legs apart"
-                           : ", all legs (a reverse leg half a run after its forward leg)",
+                           : ", all legs, a reverse leg half a run after its forward leg",
       main_scheme(deck));
   f.x_label = "run";
   f.y_label = "parameter / standard deviation (dimensionless)";
@@ -441,7 +441,9 @@ std::string index_html(const std::string& deck_title, const std::vector<FigureTa
        "inertc for this deck: system parameters over their standard deviations against the "
        "run (§5.2, Figures 3-23) and coordinate differences, adjusted minus known, against "
        "the change in latitude or longitude (§5.4, Figures 24-35). Each figure's data is the "
-       "CSV file next to it, and its gnuplot script draws it again.</p>\n";
+       "CSV file next to it, and its gnuplot script draws it again. The thesis drew Figures 3-23 "
+       "from adjustments with one set of parameters per leg (AAA); these are of the deck's own "
+       "allocation (adjust the deck with <code>*AS*AAA</code> for the thesis' view).</p>\n";
   if (skipped)
     h += fmt::format(
         "<p><strong>The figures were not drawn: {}.</strong> Their data and "
