@@ -39,10 +39,15 @@ LineCoordinates line_coordinates(const Deck& deck, const AdjustmentResult& resul
 }
 
 AccuracyAnalysis analyse_accuracy(const Deck& deck, const AdjustmentResult& result) {
+  return analyse_accuracy(deck, result, directly_connected_lines(deck.network));
+}
+
+AccuracyAnalysis analyse_accuracy(const Deck& deck, const AdjustmentResult& result,
+                                  const std::vector<Line>& lines) {
   AccuracyAnalysis analysis;
   analysis.posterior_factor = posterior_factor(result);
   std::vector<LineAccuracy> accuracies;
-  for (const Line& line : directly_connected_lines(deck.network)) {
+  for (const Line& line : lines) {
     int solved = 0;
     const LineCoordinates c = line_coordinates(deck, result, line, &solved);
     analysis.columns_solved += solved;

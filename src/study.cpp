@@ -14,6 +14,7 @@
 
 #include "inertc/accuracy.hpp"
 #include "inertc/adjustment.hpp"
+#include "inertc/study_context.hpp"
 
 namespace inertc {
 
@@ -77,15 +78,16 @@ Deck deck_for(const Deck& deck, const SchemeCode& scheme) {
 }
 
 // The worst line by length shift, from the accuracy analysis of the scheme's adjustment.
-std::optional<MinimumShift> minimum_shift(const Deck& deck, const AdjustmentResult& r) {
-  const AccuracyAnalysis analysis = analyse_accuracy(deck, r);
+std::optional<MinimumShift> minimum_shift(const Deck& deck, const AdjustmentResult& r,
+                                          const StudyContext& context) {
+  const AccuracyAnalysis analysis = analyse_accuracy(deck, r, context.lines);
   if (!analysis.summary) return std::nullopt;
   const LineResult& worst = analysis.lines[analysis.summary->from_shift.line];
   return MinimumShift{worst.line, worst.accuracy.length, worst.accuracy.shift,
                       worst.accuracy.from_shift, worst.accuracy.three_sigma};
 }
 
-StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme) {
+StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme, const StudyContext& context) {
   StudyRow row;
   row.scheme = scheme;
   row.code = scheme.to_string();
@@ -93,7 +95,7 @@ StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme) {
   try {
     const Deck copy = deck_for(deck, scheme);
     row.parameters = copy.allocation.total();
-    const AdjustmentResult r = adjust(copy, AdjustmentDetail::Summary);
+    const AdjustmentResult r = adjust(copy, context.ordering, AdjustmentDetail::Summary);
     row.degrees_of_freedom = r.degrees_of_freedom;
     row.vtpv = r.vtpv;
     row.variance_of_unit_weight = r.variance_of_unit_weight;
@@ -105,7 +107,7 @@ StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme) {
       row.failed = true;
       row.failure = "no degrees of freedom (" + std::to_string(r.degrees_of_freedom) + ")";
     } else {
-      row.min_shift = minimum_shift(copy, r);
+      row.min_shift = minimum_shift(copy, r, context);
     }
   } catch (const std::exception& e) {  // AdjustmentError, or a degenerate line
     row.failed = true;
@@ -380,12 +382,30 @@ Study analyse_study(std::vector<StudyRow> rows, const NestingTest& nested, Nesti
   return s;
 }
 
+namespace {
+
+// Without reuse: what adjust(copy) would do for each scheme on its own.
+StudyContext per_scheme_context(const Deck& deck) {
+  StudyContext context;
+  context.ordering = ordering_for(deck.options.ordering);
+  context.lines = directly_connected_lines(deck.network);
+  return context;
+}
+
+}  // namespace
+
 Study run_study(const Deck& deck, unsigned threads) {
+  return run_study(deck, threads, SchemeReuse::Shared);
+}
+
+Study run_study(const Deck& deck, unsigned threads, SchemeReuse reuse) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   threads = std::min<unsigned>(threads, std::max<std::size_t>(1, deck.study.size()));
   std::vector<StudyRow> rows(deck.study.size());
   std::atomic<std::size_t> next{0};
   const auto start = Clock::now();
+  const StudyContext context =
+      reuse == SchemeReuse::Shared ? study_context(deck) : per_scheme_context(deck);
   // Each worker takes the next scheme; every result lands in its scheme's slot, so the order
   // of the rows, and everything after, does not depend on the scheduling.
   const auto work = [&] {
@@ -394,7 +414,7 @@ Study run_study(const Deck& deck, unsigned threads) {
     omp_set_num_threads(1);
 #endif
     for (std::size_t i = next++; i < rows.size(); i = next++)
-      rows[i] = adjust_scheme(deck, deck.study[i]);
+      rows[i] = adjust_scheme(deck, deck.study[i], context);
   };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);

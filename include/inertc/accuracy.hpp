@@ -59,5 +59,9 @@ struct AccuracyAnalysis {
 /// The length relative accuracies of every directly connected line of the deck's network, on
 /// the deck's ellipsoid, from an adjustment of that deck.
 [[nodiscard]] AccuracyAnalysis analyse_accuracy(const Deck& deck, const AdjustmentResult& result);
+/// The same for `lines`, directly_connected_lines(deck.network) computed once (the schemes of a
+/// study share them, study_context.hpp).
+[[nodiscard]] AccuracyAnalysis analyse_accuracy(const Deck& deck, const AdjustmentResult& result,
+                                                const std::vector<Line>& lines);
 
 }  // namespace inertc

@@ -151,6 +151,14 @@ using NestingTest = std::function<bool(std::size_t coarse, std::size_t fine)>;
 /// is_constraint_of. A scheme whose adjustment fails is a failed row, with the reason.
 [[nodiscard]] Study run_study(const Deck& deck, unsigned threads = 0);
 
+/// Whether the schemes of a study share what does not depend on the allocation.
+enum class SchemeReuse {
+  Shared,  ///< study_context(): the station ordering and the lines computed once (the default)
+  None,    ///< each scheme ordered and analysed on its own, as adjust(deck) would
+};
+/// run_study with the reuse given; the rows agree to rounding either way.
+[[nodiscard]] Study run_study(const Deck& deck, unsigned threads, SchemeReuse reuse);
+
 /// A table of prior results could not be read; the message names the line and the field.
 class PriorResultsError : public std::runtime_error {
  public:

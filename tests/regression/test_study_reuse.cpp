@@ -1,0 +1,102 @@
+// The reuse between the schemes of a study (study_context.hpp, issue 6): the ordering of the
+// stations computed once must not change the study's rows beyond rounding. The reference is the
+// study without reuse, each scheme ordered on its own as adjust(deck) orders it.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+#include "inertc/deck_reader.hpp"
+#include "inertc/profile_ordering.hpp"
+#include "inertc/simulator.hpp"
+#include "inertc/study.hpp"
+#include "inertc/study_context.hpp"
+#include "support/run_process.hpp"
+
+namespace {
+
+inertc::Deck arizona_study_deck() {
+  const std::string text =
+      inertc::test::read_file(std::string(INERTC_DATA_DIR) + "/arizona-study.dat");
+  return inertc::read_deck(std::string_view(text));
+}
+
+bool close(double a, double b, double relative) {
+  return std::abs(a - b) <= relative * std::max(std::abs(a), std::abs(b));
+}
+
+void check_same_rows(const inertc::Deck& deck) {
+  const inertc::Study alone = inertc::run_study(deck, 0, inertc::SchemeReuse::None);
+  const inertc::Study shared = inertc::run_study(deck, 0, inertc::SchemeReuse::Shared);
+  REQUIRE(alone.rows.size() == deck.study.size());
+  REQUIRE(shared.rows.size() == alone.rows.size());
+  for (std::size_t i = 0; i < alone.rows.size(); ++i) {
+    const inertc::StudyRow& a = alone.rows[i];
+    const inertc::StudyRow& s = shared.rows[i];
+    INFO(a.code << ": " << a.failure << " / " << s.failure);
+    REQUIRE(a.failed == s.failed);
+    if (a.failed) continue;
+    CHECK(a.degrees_of_freedom == s.degrees_of_freedom);
+    CHECK(close(a.vtpv, s.vtpv, 1e-12));
+    REQUIRE(a.min_shift.has_value() == s.min_shift.has_value());
+    if (!a.min_shift) continue;
+    CHECK(a.min_shift->line == s.min_shift->line);
+    CHECK(close(a.min_shift->ratio.denominator, s.min_shift->ratio.denominator, 1e-9));
+    CHECK(close(a.min_shift->three_sigma, s.min_shift->three_sigma, 1e-9));
+  }
+  CHECK(alone.comparisons.size() == shared.comparisons.size());
+  REQUIRE(alone.preferred.scheme.has_value() == shared.preferred.scheme.has_value());
+  if (alone.preferred.scheme) CHECK(*alone.preferred.scheme == *shared.preferred.scheme);
+}
+
+}  // namespace
+
+TEST_CASE("with_parameters: each parameter right after the last station it touches",
+          "[study][reuse]") {
+  // Two stations (unknowns 0-5) and two parameters: 6 touches unknowns 0 and 1, 7 touches 3
+  // and 6. The stations ordered 3 4 5 0 1 2: 7 follows 3 (position 0), 6 follows 1 (position 4).
+  inertc::SparsityPattern pattern;
+  pattern.size = 8;
+  pattern.column_starts = {0, 1, 2, 3, 4, 5, 6, 9, 12};
+  pattern.row_indices = {0, 1, 2, 3, 4, 5, 0, 1, 6, 3, 6, 7};
+  const inertc::Permutation stations{3, 4, 5, 0, 1, 2};
+  CHECK(inertc::with_parameters(stations, pattern) == inertc::Permutation{3, 7, 4, 5, 0, 1, 6, 2});
+}
+
+TEST_CASE("station_ordering: a permutation of the station coordinates", "[study][reuse]") {
+  const inertc::Deck deck = arizona_study_deck();
+  for (const auto method :
+       {inertc::OrderingMethod::Banker, inertc::OrderingMethod::ReverseCuthillMcKee}) {
+    const inertc::Permutation p = inertc::station_ordering(deck.network, method);
+    CHECK(p.size() == 3 * deck.network.stations.size());
+    CHECK(inertc::is_permutation(p));
+  }
+  CHECK_THROWS_AS(inertc::station_ordering(deck.network, inertc::OrderingMethod::Amd),
+                  std::invalid_argument);
+}
+
+TEST_CASE("Arizona study (ALL96): the same rows with and without reuse", "[study][reuse]") {
+  const inertc::Deck deck = arizona_study_deck();
+  REQUIRE(deck.study.size() == 96);
+  check_same_rows(deck);
+}
+
+TEST_CASE("Reuse with RCM and with categories off (no cross-coordinate terms)", "[study][reuse]") {
+  inertc::Deck deck = arizona_study_deck();
+  deck.options.ordering = inertc::OrderingMethod::ReverseCuthillMcKee;
+  deck.study.clear();
+  for (const char* code : {"DCA", "AAA", "D-CA-AA-A", "D-C---A--", "DDDDDDDDD", "FFF"})
+    deck.study.push_back(*inertc::SchemeCode::parse(code));
+  check_same_rows(deck);
+}
+
+TEST_CASE("Simulated grid deck: the same rows with and without reuse", "[study][reuse][sim]") {
+  inertc::SimulationOptions options;
+  options.course = "grid";
+  options.grid_lines = 8;
+  options.seed = 7;
+  options.deck_scheme = "DCA";
+  inertc::Deck deck = inertc::simulate(options).deck;
+  for (const char* code : {"AAA", "DCA", "BDB", "CCE", "FFF", "EFA"})
+    deck.study.push_back(*inertc::SchemeCode::parse(code));
+  check_same_rows(deck);
+}
