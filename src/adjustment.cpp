@@ -135,12 +135,13 @@ class NormalSystem {
  public:
   NormalSystem(const Deck& deck, const UnknownIndex& index,
                const std::vector<Observation>& observations, const std::vector<double>& weights,
-               const Ordering& ordering)
+               const Ordering& ordering, OrderingFigures figures = OrderingFigures::Computed)
       : deck_(deck),
         index_(index),
         observations_(observations),
         weights_(weights),
         ordering_(ordering),
+        figures_(figures),
         normal_(observations, index.size()) {}
 
   void factor_at(const Eigen::VectorXd& x) {
@@ -182,6 +183,7 @@ class NormalSystem {
   const std::vector<Observation>& observations_;
   const std::vector<double>& weights_;
   const Ordering& ordering_;
+  OrderingFigures figures_;
   NormalEquations normal_;
   CholeskySolver solver_;
   std::vector<LinearisedRow> rows_;
@@ -194,7 +196,12 @@ class NormalSystem {
     const auto start = std::chrono::steady_clock::now();
     solver_.analyse(normal_.scaled_matrix(), ordering_.permute(pattern), ordering_.cholmod);
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-    report_ = inertc::ordering_report(pattern, solver_.permutation(), ordering_.name);
+    if (figures_ == OrderingFigures::Computed) {
+      report_ = inertc::ordering_report(pattern, solver_.permutation(), ordering_.name);
+    } else {
+      report_.method = ordering_.name;
+      report_.unknowns = pattern.size;
+    }
     report_.seconds = elapsed.count();
   }
 };
@@ -287,6 +294,11 @@ AdjustmentResult adjust(const Deck& deck, AdjustmentDetail detail) {
 }
 
 AdjustmentResult adjust(const Deck& deck, const Ordering& ordering, AdjustmentDetail detail) {
+  return adjust(deck, ordering, detail, OrderingFigures::Computed);
+}
+
+AdjustmentResult adjust(const Deck& deck, const Ordering& ordering, AdjustmentDetail detail,
+                        OrderingFigures figures) {
   check_datum(deck.network);
   AdjustmentResult result;
   result.unknowns = UnknownIndex(deck.network.stations.size(), deck.allocation);
@@ -301,7 +313,7 @@ AdjustmentResult adjust(const Deck& deck, const Ordering& ordering, AdjustmentDe
   for (const Observation& o : result.observations)
     weights.push_back(weight(o, deck.options.variance));
 
-  NormalSystem system(deck, result.unknowns, result.observations, weights, ordering);
+  NormalSystem system(deck, result.unknowns, result.observations, weights, ordering, figures);
   Eigen::VectorXd x = result.initial;
   for (int iteration = 1; iteration <= deck.options.max_iterations; ++iteration) {
     system.factor_at(x);

@@ -79,15 +79,17 @@ Deck deck_for(const Deck& deck, const SchemeCode& scheme) {
 
 // The worst line by length shift, from the accuracy analysis of the scheme's adjustment.
 std::optional<MinimumShift> minimum_shift(const Deck& deck, const AdjustmentResult& r,
-                                          const StudyContext& context) {
-  const AccuracyAnalysis analysis = analyse_accuracy(deck, r, context.lines);
+                                          const StudyContext* context) {
+  const AccuracyAnalysis analysis =
+      context ? analyse_accuracy(deck, r, context->lines) : analyse_accuracy(deck, r);
   if (!analysis.summary) return std::nullopt;
   const LineResult& worst = analysis.lines[analysis.summary->from_shift.line];
   return MinimumShift{worst.line, worst.accuracy.length, worst.accuracy.shift,
                       worst.accuracy.from_shift, worst.accuracy.three_sigma};
 }
 
-StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme, const StudyContext& context) {
+// With a context the scheme reuses it; without, it is adjusted as adjust(deck) would.
+StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme, const StudyContext* context) {
   StudyRow row;
   row.scheme = scheme;
   row.code = scheme.to_string();
@@ -95,7 +97,9 @@ StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme, const StudyCo
   try {
     const Deck copy = deck_for(deck, scheme);
     row.parameters = copy.allocation.total();
-    const AdjustmentResult r = adjust(copy, context.ordering, AdjustmentDetail::Summary);
+    const AdjustmentResult r = context ? adjust(copy, context->ordering, AdjustmentDetail::Summary,
+                                                OrderingFigures::Skipped)
+                                       : adjust(copy, AdjustmentDetail::Summary);
     row.degrees_of_freedom = r.degrees_of_freedom;
     row.vtpv = r.vtpv;
     row.variance_of_unit_weight = r.variance_of_unit_weight;
@@ -116,6 +120,53 @@ StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme, const StudyCo
   row.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return row;
 }
+
+// is_constraint_of, category by category. Whether one allocation constrains another is decided
+// in each category separately, from that category's parameters of every leg (allocation.cpp),
+// and the schemes of a study have few distinct ones per category (at most seven for group
+// codes), so each distinct pair is tested once, by is_constraint_of on allocations holding that
+// category alone (an off category nests in an off one). On the ALL216 Arizona study the 23 000
+// whole-allocation tests took 634e6 instructions after the parallel part; these take ~1e6.
+class CategoryNesting {
+ public:
+  explicit CategoryNesting(const std::vector<Allocation>& allocations)
+      : column_of_(allocations.size()) {
+    for (int c = 0; c < kCategories; ++c) {
+      std::map<std::vector<std::optional<int>>, int> ids;
+      std::vector<Allocation> alone;
+      for (std::size_t s = 0; s < allocations.size(); ++s) {
+        const Allocation& a = allocations[s];
+        std::vector<std::optional<int>> column(a.leg_count());
+        for (std::size_t leg = 0; leg < a.leg_count(); ++leg) column[leg] = a.parameter(leg, c);
+        const auto [it, fresh] = ids.try_emplace(column, static_cast<int>(alone.size()));
+        if (fresh) alone.push_back(only_category(a, c));
+        column_of_[s][c] = it->second;
+      }
+      nests_[c].assign(alone.size(), std::vector<char>(alone.size(), 0));
+      for (std::size_t i = 0; i < alone.size(); ++i)
+        for (std::size_t j = 0; j < alone.size(); ++j)
+          nests_[c][i][j] = is_constraint_of(alone[i], alone[j]) ? 1 : 0;
+    }
+  }
+  [[nodiscard]] bool operator()(std::size_t coarse, std::size_t fine) const {
+    for (int c = 0; c < kCategories; ++c)
+      if (!nests_[c][column_of_[coarse][c]][column_of_[fine][c]]) return false;
+    return true;
+  }
+
+ private:
+  std::vector<std::array<int, kCategories>> column_of_;            // per scheme: its column's id
+  std::array<std::vector<std::vector<char>>, kCategories> nests_;  // [category][coarse][fine]
+
+  static Allocation only_category(const Allocation& a, int category) {
+    std::vector<std::array<std::optional<int>, kCategories>> legs(a.leg_count());
+    for (std::size_t leg = 0; leg < a.leg_count(); ++leg)
+      legs[leg][category] = a.parameter(leg, category);
+    std::array<int, kCategories> counts{};
+    counts[category] = a.count(category);
+    return Allocation(std::move(legs), counts);
+  }
+};
 
 // ---------------------------------------------------------------------------------------------
 // The analysis
@@ -382,18 +433,6 @@ Study analyse_study(std::vector<StudyRow> rows, const NestingTest& nested, Nesti
   return s;
 }
 
-namespace {
-
-// Without reuse: what adjust(copy) would do for each scheme on its own.
-StudyContext per_scheme_context(const Deck& deck) {
-  StudyContext context;
-  context.ordering = ordering_for(deck.options.ordering);
-  context.lines = directly_connected_lines(deck.network);
-  return context;
-}
-
-}  // namespace
-
 Study run_study(const Deck& deck, unsigned threads) {
   return run_study(deck, threads, SchemeReuse::Shared);
 }
@@ -404,8 +443,8 @@ Study run_study(const Deck& deck, unsigned threads, SchemeReuse reuse) {
   std::vector<StudyRow> rows(deck.study.size());
   std::atomic<std::size_t> next{0};
   const auto start = Clock::now();
-  const StudyContext context =
-      reuse == SchemeReuse::Shared ? study_context(deck) : per_scheme_context(deck);
+  std::optional<StudyContext> context;
+  if (reuse == SchemeReuse::Shared) context = study_context(deck);
   // Each worker takes the next scheme; every result lands in its scheme's slot, so the order
   // of the rows, and everything after, does not depend on the scheduling.
   const auto work = [&] {
@@ -414,7 +453,7 @@ Study run_study(const Deck& deck, unsigned threads, SchemeReuse reuse) {
     omp_set_num_threads(1);
 #endif
     for (std::size_t i = next++; i < rows.size(); i = next++)
-      rows[i] = adjust_scheme(deck, deck.study[i], context);
+      rows[i] = adjust_scheme(deck, deck.study[i], context ? &*context : nullptr);
   };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
@@ -425,9 +464,10 @@ Study run_study(const Deck& deck, unsigned threads, SchemeReuse reuse) {
   std::vector<Allocation> allocations;
   allocations.reserve(deck.study.size());
   for (const SchemeCode& scheme : deck.study) allocations.push_back(allocate(scheme, deck.network));
-  const NestingTest nested = [&allocations](std::size_t coarse, std::size_t fine) {
+  NestingTest nested = [&allocations](std::size_t coarse, std::size_t fine) {
     return is_constraint_of(allocations[coarse], allocations[fine]);
   };
+  if (reuse == SchemeReuse::Shared) nested = CategoryNesting(allocations);
   Study s = analyse_study(std::move(rows), nested, NestingBasis::Allocations, deck.options.alpha);
   s.wall_seconds = wall;
   s.threads = static_cast<int>(threads);

@@ -65,17 +65,7 @@ Permutation with_parameters(const Permutation& stations, const SparsityPattern& 
 
 StudyContext study_context(const Deck& deck) {
   StudyContext context;
-  const OrderingMethod method = deck.options.ordering;
-  if (method == OrderingMethod::Banker || method == OrderingMethod::ReverseCuthillMcKee) {
-    Permutation stations = station_ordering(deck.network, method);
-    context.ordering.name = to_string(method);
-    context.ordering.permute = [stations = std::move(stations)](
-                                   const SparsityPattern& pattern) -> std::optional<Permutation> {
-      return with_parameters(stations, pattern);
-    };
-  } else {
-    context.ordering = ordering_for(method);
-  }
+  context.ordering = ordering_for(deck.options.ordering);
   context.lines = directly_connected_lines(deck.network);
   return context;
 }

@@ -98,7 +98,7 @@ struct AdjustmentResult {
 
 /// How much an adjustment computes after the solution.
 enum class AdjustmentDetail {
-  Full,     ///< everything in AdjustmentResult
+  Full,  ///< everything in AdjustmentResult
   /// No per-observation statistics (`residuals` left empty): the solution, V'PV, DF, the
   /// variance of unit weight, the chi-square test, pivot ratios, standard deviations and
   /// cofactors. What each scheme of the allocation study needs; a residual's a Q a' is the
@@ -114,6 +114,15 @@ enum class AdjustmentDetail {
 /// not determine every unknown.
 [[nodiscard]] AdjustmentResult adjust(const Deck& deck, const Ordering& ordering,
                                       AdjustmentDetail detail = AdjustmentDetail::Full);
+
+/// Whether an adjustment computes the profile figures of its ordering (OrderingReport's profiles
+/// and bandwidths, listing section 3). The schemes of a study print no section 3: 4 % of a
+/// scheme's instructions on the Arizona deck.
+enum class OrderingFigures { Computed, Skipped };
+/// adjust(deck, ordering, detail); with OrderingFigures::Skipped the result's ordering_report
+/// holds only the method, the order of N, the factor's non-zeros and the seconds.
+[[nodiscard]] AdjustmentResult adjust(const Deck& deck, const Ordering& ordering,
+                                      AdjustmentDetail detail, OrderingFigures figures);
 
 /// An unknown in words: "latitude of station 12 (LANG 1960)", "S1 parameter 7 (leg 13)".
 [[nodiscard]] std::string describe_unknown(const Deck& deck, const UnknownIndex& index,

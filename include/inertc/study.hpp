@@ -153,8 +153,10 @@ using NestingTest = std::function<bool(std::size_t coarse, std::size_t fine)>;
 
 /// Whether the schemes of a study share what does not depend on the allocation.
 enum class SchemeReuse {
-  Shared,  ///< study_context(): the station ordering and the lines computed once (the default)
-  None,    ///< each scheme ordered and analysed on its own, as adjust(deck) would
+  /// study_context(): the lines computed once, no ordering figures per scheme, the nesting
+  /// tested category by category (the default)
+  Shared,
+  None,  ///< each scheme adjusted and analysed as adjust(deck) would, nesting pair by pair
 };
 /// run_study with the reuse given; the rows agree to rounding either way.
 [[nodiscard]] Study run_study(const Deck& deck, unsigned threads, SchemeReuse reuse);

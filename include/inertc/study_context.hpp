@@ -5,16 +5,21 @@
 /// matrix change. Computed once per deck, before the schemes run in parallel, and read-only
 /// afterwards, so that the workers share it without locks.
 ///
-/// What is reused, and what is not (measured with callgrind on the ALL216 study of
-/// data/arizona-study.dat; see tests/bench/bench_study.cpp):
-///  - the profile ordering of the stations (BANKER, RCM): 37 % of a scheme's instructions went
-///    to ordering the whole graph again. The stations are ordered once, by station (the three
-///    coordinates of a station together, on the graph of consecutive readings), and each
-///    scheme's parameters are numbered right after the last station they touch. The solution
-///    does not depend on the ordering (it changes V'PV by rounding only).
-///  - the directly connected lines (§3.3.3) and their preliminary geodesic lengths.
-/// AMD, METIS and NATURAL stay per scheme: CHOLMOD's orderings cost little at this size.
-
+/// What is reused, and what is not (callgrind instruction counts, Ir, of the ALL216 study of
+/// data/arizona-study.dat; tests/bench/bench_study.cpp has the times):
+///  - reused: the directly connected lines (§3.3.3); the nesting of the schemes, category by
+///    category (study.cpp); each scheme skips the profile figures of listing section 3.
+///  - not reused, the ordering of the stations. Banker over each scheme's whole graph is 37 %
+///    of a scheme's Ir (18.6e6 of 49.8e6), but the stations ordered once (the graph of
+///    consecutive readings, a station's coordinates together, station_ordering) with each
+///    parameter right after the last station it touches (with_parameters) gives the factor of
+///    AAA 68634 non-zeros instead of Banker's 13410, of DCA 29061 instead of 8677: the whole
+///    study rose from 11.7e9 to 18.2e9 Ir. A per-leg parameter touches stations spread over
+///    the network, and only an ordering of the whole graph interleaves them well. Both
+///    functions stay, tested, for decks with few parameters (FFF: 1413 against 2847).
+///  - not reused, the pattern of N (13 % of a scheme's Ir) and the observations (1 %): see the
+///    report of issue 6.
+///
 #include <vector>
 
 #include "inertc/deck.hpp"
@@ -24,13 +29,13 @@
 namespace inertc {
 
 struct StudyContext {
-  /// The ordering every scheme's adjustment uses (named after the deck's ORDER=).
+  /// The ordering every scheme's adjustment uses: the deck's ORDER=, as adjust(deck) uses it.
   Ordering ordering;
   /// directly_connected_lines(deck.network).
   std::vector<Line> lines;
 };
 
-/// The context of a deck's study: the deck's ORDER= with the station part computed once.
+/// The context of a deck's study.
 [[nodiscard]] StudyContext study_context(const Deck& deck);
 
 /// The stations' coordinates (unknowns 0 .. 3 stations - 1) ordered by `method` (BANKER or RCM)

@@ -43,7 +43,16 @@ void check_same_rows(const inertc::Deck& deck) {
     CHECK(close(a.min_shift->ratio.denominator, s.min_shift->ratio.denominator, 1e-9));
     CHECK(close(a.min_shift->three_sigma, s.min_shift->three_sigma, 1e-9));
   }
-  CHECK(alone.comparisons.size() == shared.comparisons.size());
+  REQUIRE(alone.comparisons.size() == shared.comparisons.size());
+  for (std::size_t k = 0; k < alone.comparisons.size(); ++k) {
+    CHECK(alone.comparisons[k].fine == shared.comparisons[k].fine);
+    CHECK(alone.comparisons[k].coarse == shared.comparisons[k].coarse);
+  }
+  REQUIRE(alone.tables.size() == shared.tables.size());
+  for (std::size_t t = 0; t < alone.tables.size(); ++t)
+    for (std::size_t r = 0; r < alone.tables[t].cells.size(); ++r)
+      for (std::size_t c = 0; c < alone.tables[t].cells[r].size(); ++c)
+        CHECK(alone.tables[t].cells[r][c].status == shared.tables[t].cells[r][c].status);
   REQUIRE(alone.preferred.scheme.has_value() == shared.preferred.scheme.has_value());
   if (alone.preferred.scheme) CHECK(*alone.preferred.scheme == *shared.preferred.scheme);
 }
