@@ -7,10 +7,22 @@
 // and checks that both modes give the same rows (DF equal, V'PV and minimum shift ratio to 1e-12
 // relative); exits 1 when a scheme failed or the modes disagree.
 //
-// Measured 2026-12-13 on the shared 2-core machine (load average 4-5 from other jobs, so the
-// wall times vary by +-50 % between runs; the instruction counts are the stable measure):
-//   callgrind Ir of the ALL216 schemes' adjustments (adjust_scheme, all 216):
-//     before 10.77e9 (49.8e6 per scheme), after: see the report in the commit message.
+// Measured 2026-12-13, Release build, `build/tests/bench/bench_study`, 2 threads, on the shared
+// 2-core machine with a load average of 5-7 from other jobs: wall times vary by a factor of two
+// between runs, so the instruction counts are the measure to trust.
+//   callgrind (valgrind --tool=callgrind build/tests/bench/bench_study), Ir per scheme over the
+//   312 schemes of ALL96 + ALL216:  adjustment 49.1e6 without reuse, 47.1e6 with (-4 %: no
+//   ordering figures); accuracy 0.55e6 -> 0.42e6 (shared lines); nesting of the pairs, serial
+//   after the schemes, 804e6 -> 1.1e6 in all (CategoryNesting).
+//   Where a scheme's 49.8e6 Ir went before (ALL216): Banker ordering of the whole graph 37 %,
+//   CHOLMOD factorisations (4 per scheme) 16 %, the pattern of N 13 %, assembly 10 %, selected
+//   inverse 6 %, ordering figures 4 %, linearisation and V'PV 5 %, analyse 2 %, observations 1 %,
+//   accuracy 1 %.
+//   Processor time per scheme (run_study's processor time / schemes), two runs each:
+//     ALL96   8.8 and 11.1 ms without reuse,  8.2 and 10.9 ms with
+//     ALL216 10.2 and 10.0 ms without reuse,  8.1 and  7.5 ms with
+//   Wall time of run_study: ALL96 0.56/1.05 s -> 0.45/1.01 s; ALL216 2.01/1.81 s -> 1.09/2.05 s
+//   (under load; ~0.7 s unloaded before this change, by the issue).
 #include <chrono>
 #include <cmath>
 #include <ctime>
