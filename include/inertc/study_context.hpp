@@ -17,8 +17,10 @@
 ///    study rose from 11.7e9 to 18.2e9 Ir. A per-leg parameter touches stations spread over
 ///    the network, and only an ordering of the whole graph interleaves them well. Both
 ///    functions stay, tested, for decks with few parameters (FFF: 1413 against 2847).
-///  - not reused, the pattern of N (13 % of a scheme's Ir) and the observations (1 %): see the
-///    report of issue 6.
+///  - not reused yet: the pattern of N (6.6e6 Ir, 13 % of a scheme) — the station columns come
+///    first in N, so their entries and the rows' slots into them are the same in every scheme
+///    (with the cross-coordinate terms kept as explicit zeros where a category is off) and only
+///    the parameter columns would be built per scheme; the observations (0.5e6 Ir, 1 %).
 ///
 #include <vector>
 
