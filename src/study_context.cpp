@@ -65,7 +65,7 @@ Permutation with_parameters(const Permutation& stations, const SparsityPattern& 
 
 StudyContext study_context(const Deck& deck) {
   StudyContext context;
-  context.ordering = ordering_for(deck.options.ordering);
+  context.ordering = ordering_for(OrderingMethod::Amd);
   context.lines = directly_connected_lines(deck.network);
   return context;
 }

@@ -31,7 +31,11 @@
 namespace inertc {
 
 struct StudyContext {
-  /// The ordering every scheme's adjustment uses: the deck's ORDER=, as adjust(deck) uses it.
+  /// The ordering every scheme's adjustment uses: CHOLMOD's AMD, whatever the deck's ORDER=.
+  /// A scheme's results do not depend on the ordering (the tests hold every ORDER to 1e-9),
+  /// the study lists no ordering figures, and AMD computes an ordering of about the same fill
+  /// in a fraction of Banker's time (Arizona AAA 8.7 ms against 17.4 ms per adjustment, DCA
+  /// 5.4 against 8.6). ORDER= governs the deck's main adjustment, whose section 3 shows it.
   Ordering ordering;
   /// directly_connected_lines(deck.network).
   std::vector<Line> lines;

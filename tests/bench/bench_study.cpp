@@ -52,8 +52,10 @@ Timed timed_study(const inertc::Deck& deck, inertc::SchemeReuse reuse) {
   return t;
 }
 
+// The shared path factors every scheme with AMD, the other with the deck's ORDER=: the two
+// agree to the project's ordering tolerance, 1e-9 relative, not to the last bit.
 bool close(double a, double b) {
-  return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
+  return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b));
 }
 
 // The rows of the two modes agree: returns the number of rows that differ.
