@@ -36,7 +36,9 @@ void check_same_rows(const inertc::Deck& deck) {
     REQUIRE(a.failed == s.failed);
     if (a.failed) continue;
     CHECK(a.degrees_of_freedom == s.degrees_of_freedom);
-    CHECK(close(a.vtpv, s.vtpv, 1e-12));
+    // The shared path factors with AMD, the other with the deck's ORDER=: the project holds
+    // results of different orderings to 1e-9 relative.
+    CHECK(close(a.vtpv, s.vtpv, 1e-9));
     REQUIRE(a.min_shift.has_value() == s.min_shift.has_value());
     if (!a.min_shift) continue;
     CHECK(a.min_shift->line == s.min_shift->line);
