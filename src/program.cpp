@@ -1,0 +1,151 @@
+#include "inertc/program.hpp"
+
+#include <ctime>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <sstream>
+
+#include "inertc/adjustment.hpp"
+#include "inertc/deck_reader.hpp"
+#include "inertc/json_writer.hpp"
+#include "inertc/listing.hpp"
+#include "inertc/listing_accuracy.hpp"
+#include "inertc/listing_adjustment.hpp"
+#include "inertc/listing_ordering.hpp"
+#include "inertc/listing_study.hpp"
+#include "inertc/plots.hpp"
+#include "inertc/study.hpp"
+#include "inertc/study_json.hpp"
+
+namespace inertc {
+
+namespace {
+
+std::string read_all(std::istream& in) {
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::optional<double> processor_seconds(const RunTime& when) {
+  if (when.reproducible) return std::nullopt;
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+int check(const Deck& deck, std::string_view text, const RunTime& when, std::ostream& out) {
+  Listing listing(out, {deck.title, when.utc_seconds});
+  write_check_sections(listing, deck, text);
+  write_end(listing, 0, processor_seconds(when));
+  return 0;
+}
+
+// The listing is written only once the adjustment has been made, so that a failed one leaves
+// standard output empty. A run that does not converge still prints its listing, which says
+// why, and writes its JSON (converged: false), but exits 1: its results are not a solution.
+// The study's schemes (`*ST*`) are adjusted after the main adjustment, and only when it
+// converged: section 11 compares them.
+// The plots are made before the listing, whose end says what became of them.
+std::vector<std::string> make_plots(const PlotsRequest& plots, const Deck& deck,
+                                    const AdjustmentResult& result, const Study* study,
+                                    std::ostream& err, bool& io_error) {
+  if (plots.dir.empty()) return {};
+  if (!result.converged)
+    return {"PLOTS SKIPPED: the adjustment did not converge, its results are not a solution"};
+  const PlotsOutcome outcome =
+      plot_adjustment(plots.dir, deck, result, study, plots.gnuplot, plots.search_path);
+  if (outcome.io_error) {
+    err << "inertc: " << *outcome.io_error << '\n';
+    io_error = true;
+  } else if (outcome.skipped) {
+    err << "inertc: plots skipped: " << *outcome.skipped << '\n';
+  }
+  return plots_notes(plots.dir, outcome);
+}
+
+int adjust(const Deck& deck, std::string_view text, const RunTime& when,
+           const AdjustmentRequest& request, std::ostream& out, std::ostream& err) {
+  const std::string& json_path = request.json_path;
+  const AdjustmentResult result = adjust(deck);
+  std::optional<Study> study;
+  if (!deck.study.empty() && result.converged) study = run_study(deck);
+  bool plots_io_error = false;
+  const std::vector<std::string> notes =
+      make_plots(request.plots, deck, result, study ? &*study : nullptr, err, plots_io_error);
+  Listing listing(out, {deck.title, when.utc_seconds});
+  write_adjustment_listing(listing, deck, result, text, !when.reproducible,
+                           study ? &*study : nullptr);
+  const int adjustments = 1 + (study ? static_cast<int>(study->rows.size()) : 0);
+  write_end(listing, adjustments, processor_seconds(when), notes);
+  out.flush();
+  if (!json_path.empty()) {
+    std::ofstream file(json_path, std::ios::binary);
+    Json adjustment = adjustment_json(deck, result);
+    add_accuracy_json(adjustment, deck, result);
+    adjustment["ordering"] = ordering_json(result.ordering_report, !when.reproducible);
+    Json document = json_document(deck, {std::move(adjustment)});
+    if (study) document["study"] = study_json(*study);
+    write_json(file, document);
+    if (!file) {
+      err << "inertc: cannot write the JSON file \"" << json_path << "\"\n";
+      return kExitUsage;
+    }
+  }
+  if (!result.converged) {
+    err << "inertc: " << convergence_failure(deck, result) << '\n';
+    return kExitAdjustmentFailed;
+  }
+  return plots_io_error ? kExitUsage : 0;
+}
+
+// --compare: the F-test tables of a table of prior results. There is no deck, hence no
+// network: which schemes are nested is judged by the letters of Figure 2.
+}  // namespace
+
+int run_compare(const std::string& path, const std::string& json_path, double alpha,
+                const RunTime& when, std::ostream& out, std::ostream& err) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    err << "inertc: cannot read the table of prior results \"" << path << "\"\n";
+    return kExitUsage;
+  }
+  Study study;
+  try {
+    study = compare_prior_results(read_prior_results(read_all(in)), alpha);
+  } catch (const PriorResultsError& e) {
+    err << path << ": " << e.what() << '\n';
+    return kExitDeckErrors;
+  }
+  Listing listing(out, {"COMPARISON OF PRIOR RESULTS: " + path, when.utc_seconds});
+  write_study(listing, study, nullptr);
+  write_end(listing, 0, processor_seconds(when));
+  out.flush();
+  if (!json_path.empty()) {
+    std::ofstream file(json_path, std::ios::binary);
+    Json document;
+    document["program"] = "inertc";
+    document["version"] = INERTC_VERSION;
+    document["study"] = study_json(study);
+    write_json(file, document);
+    if (!file) {
+      err << "inertc: cannot write the JSON file \"" << json_path << "\"\n";
+      return kExitUsage;
+    }
+  }
+  return 0;
+}
+
+int run_deck(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
+             std::ostream& out, std::ostream& err) {
+  try {
+    const Deck deck = read_deck(text);
+    return request.check_only ? check(deck, text, when, out)
+                              : adjust(deck, text, when, request, out, err);
+  } catch (const DeckError& e) {
+    for (const auto& diagnostic : e.diagnostics()) err << diagnostic.message() << '\n';
+    return kExitDeckErrors;
+  } catch (const AdjustmentError& e) {
+    err << "inertc: " << e.what() << '\n';
+    return kExitAdjustmentFailed;
+  }
+}
+
+}  // namespace inertc
