@@ -174,6 +174,10 @@ class NormalSystem {
   [[nodiscard]] const std::vector<LinearisedRow>& rows() const { return rows_; }
   [[nodiscard]] const Eigen::VectorXd& pivot_ratios() const { return ratios_; }
   [[nodiscard]] const Eigen::VectorXd& scale() const { return normal_.scale(); }
+  /// diag(D N D): 1 up to rounding.
+  [[nodiscard]] Eigen::VectorXd scaled_diagonal() const {
+    return normal_.scaled_matrix().diagonal();
+  }
   [[nodiscard]] const CholeskySolver& solver() const { return solver_; }
 
  private:
@@ -238,10 +242,12 @@ void fill_statistics(const Deck& deck, const std::vector<double>& weights,
   const Eigen::VectorXd z = result.scaled_cofactors.diagonal();
   for (int k = 0; k < result.unknown_count; ++k)
     result.standard_deviations[k] = std::sqrt(variance * z[k]) * result.scale[k];
+  // 1 / (N_kk Q_kk) = 1 / ((D N D)_kk (D N D)^-1_kk): the scaling cancels.
+  result.determinacies = system.scaled_diagonal().cwiseProduct(z).cwiseInverse();
   for (int k = 0; k < result.unknown_count; ++k)
-    if (result.pivot_ratios[k] < kPoorPivotRatio)
-      result.poorly_determined.push_back(
-          {k, result.pivot_ratios[k], describe_unknown(deck, result.unknowns, k)});
+    if (result.determinacies[k] < kPoorDeterminacy)
+      result.poorly_determined.push_back({k, result.determinacies[k], result.pivot_ratios[k],
+                                          describe_unknown(deck, result.unknowns, k)});
   if (detail == AdjustmentDetail::Summary) return;
   result.residuals.resize(result.observations.size());
   for (std::size_t i = 0; i < result.observations.size(); ++i) {

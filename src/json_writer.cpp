@@ -148,7 +148,9 @@ Json residuals_json(const Deck& deck, const AdjustmentResult& result) {
 Json poorly_determined_json(const AdjustmentResult& result) {
   Json rows = Json::array();
   for (const PoorlyDetermined& p : result.poorly_determined)
-    rows.push_back({{"unknown", p.description}, {"pivot_ratio", p.pivot_ratio}});
+    rows.push_back({{"unknown", p.description},
+                    {"determinacy", p.determinacy},
+                    {"pivot_ratio", p.pivot_ratio}});
   return rows;
 }
 

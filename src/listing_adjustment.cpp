@@ -184,15 +184,22 @@ void write_chi_square(Listing& listing, const AdjustmentResult& result) {
   listing.line();
 }
 
+// The list is made from the determinacy, which no ordering changes; the pivot ratio of the
+// order in hand is shown beside it for the singularity test it serves.
 void write_poorly_determined(Listing& listing, const AdjustmentResult& result) {
   listing.keep(4);
   listing.line(
-      fmt::format(" POORLY DETERMINED UNKNOWNS (PIVOT RATIO, REDUCED PIVOT OVER ORIGINAL "
-                  "DIAGONAL, BELOW {})",
-                  scientific(kPoorPivotRatio, 0, 0)));
-  if (result.poorly_determined.empty()) listing.line("   NONE");
+      fmt::format(" POORLY DETERMINED UNKNOWNS: DETERMINACY (PIVOT RATIO IF ELIMINATED LAST, "
+                  "1/(N(K,K) Q(K,K)), THE SAME IN EVERY ORDER) BELOW {}",
+                  scientific(kPoorDeterminacy, 0, 0)));
+  if (result.poorly_determined.empty())
+    listing.line("   NONE");
+  else
+    listing.line(fmt::format("   {:<70}{:>12}{:>27}", "UNKNOWN", "DETERMINACY",
+                             "PIVOT RATIO IN THIS ORDER"));
   for (const PoorlyDetermined& p : result.poorly_determined)
-    listing.line(fmt::format("   {:<70}{}", p.description, scientific(p.pivot_ratio, 12, 3)));
+    listing.line(fmt::format("   {:<70}{}{}", p.description, scientific(p.determinacy, 12, 3),
+                             scientific(p.pivot_ratio, 27, 3)));
   listing.line();
 }
 
@@ -461,8 +468,7 @@ void write_adjustment_sections(Listing& listing, const Deck& deck, const Adjustm
 }
 
 void write_adjustment_listing(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                              std::string_view deck_text, bool print_times,
-                              const Study* study) {
+                              std::string_view deck_text, bool print_times, const Study* study) {
   write_deck_summary(listing, deck, deck_text);
   write_allocation(listing, deck);
   write_adjustment_sections(listing, deck, result, print_times, study);

@@ -4,6 +4,16 @@
 /// Gauss-Newton iteration X = -(A'PA)^-1 A'PL (eq. 3.7) until the largest coordinate
 /// correction is below CONVERGE metres, then the residuals (eq. 3.8), the variance of unit
 /// weight (eq. 3.9), the standard deviations (eq. 3.10), redundancy numbers and pivot ratios.
+///
+/// Two ratios measure how well the observations separate an unknown k from the others:
+/// - its pivot ratio, L_kk^2 / N_kk: 1 - R^2 of k on the unknowns eliminated before it. It
+///   depends on the elimination order (the first unknown always has 1), so it serves only the
+///   singularity test of the factorisation in hand (below kSingularPivotRatio: AdjustmentError).
+/// - its determinacy, 1 / (N_kk Q_kk) with Q = N^-1: the pivot ratio k would have if it were
+///   eliminated last, 1 - R^2 of k on all other unknowns. No order gives k a smaller pivot
+///   ratio, and no order changes it, so the list of poorly determined unknowns is made from
+///   it: results must not depend on the ordering. On the unit-diagonal scaled matrix D N D
+///   it is 1 / (D N D)^-1_kk, from the selected inverse's diagonal.
 
 #include <Eigen/Core>
 #include <optional>
@@ -27,8 +37,8 @@ class AdjustmentError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Pivot ratios below this flag an unknown as poorly determined (listed, not fatal).
-inline constexpr double kPoorPivotRatio = 1e-3;
+/// Determinacies below this flag an unknown as poorly determined (listed, not fatal).
+inline constexpr double kPoorDeterminacy = 1e-3;
 /// Pivot ratios below this make the normal equations numerically singular (AdjustmentError).
 inline constexpr double kSingularPivotRatio = 1e-10;
 
@@ -42,11 +52,12 @@ struct IterationRecord {
   std::optional<double> variance_of_unit_weight;  ///< V'PV / DF, none when DF <= 0
 };
 
-/// An unknown whose pivot ratio is below kPoorPivotRatio.
+/// An unknown whose determinacy is below kPoorDeterminacy.
 struct PoorlyDetermined {
   int unknown = -1;
-  double pivot_ratio = 0.0;
-  std::string description;  ///< e.g. "S1 parameter 7 (leg 13)"
+  double determinacy = 0.0;  ///< 1 / (N_kk Q_kk), the pivot ratio if eliminated last
+  double pivot_ratio = 0.0;  ///< L_kk^2 / N_kk in the order used (>= determinacy)
+  std::string description;   ///< e.g. "S1 parameter 7 (leg 13)"
 };
 
 /// The adjusted observation and its residual, in the observation's own units (radians for
@@ -73,7 +84,8 @@ struct AdjustmentResult {
   std::optional<double> variance_of_unit_weight;  ///< eq. 3.9, none when DF <= 0
   std::optional<ChiSquareTest> chi_square;        ///< §3.3.4 at Options::alpha, none when DF <= 0
   Eigen::VectorXd pivot_ratios;                   ///< per unknown, at the final solution
-  std::vector<PoorlyDetermined> poorly_determined;
+  Eigen::VectorXd determinacies;                  ///< per unknown, 1 / (N_kk Q_kk), ditto
+  std::vector<PoorlyDetermined> poorly_determined;  ///< in the order of the unknowns
   std::vector<IterationRecord> iterations;
   bool converged = false;
   std::string ordering;            ///< name of the ordering used
@@ -98,11 +110,11 @@ struct AdjustmentResult {
 
 /// How much an adjustment computes after the solution.
 enum class AdjustmentDetail {
-  Full,     ///< everything in AdjustmentResult
+  Full,  ///< everything in AdjustmentResult
   /// No per-observation statistics (`residuals` left empty): the solution, V'PV, DF, the
-  /// variance of unit weight, the chi-square test, pivot ratios, standard deviations and
-  /// cofactors. What each scheme of the allocation study needs; a residual's a Q a' is the
-  /// most expensive part of a small adjustment.
+  /// variance of unit weight, the chi-square test, pivot ratios, determinacies, standard deviations
+  /// and cofactors. What each scheme of the allocation study needs; a residual's a Q a' is the most
+  /// expensive part of a small adjustment.
   Summary,
 };
 

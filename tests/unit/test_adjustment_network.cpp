@@ -1,3 +1,4 @@
+#include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numeric>
@@ -62,6 +63,32 @@ Deck simulated_deck(double noise_sd, unsigned seed, bool held = true) {
   fresh.elevation = first.elevation;
   deck.allocation = per_leg_allocation(2, kAllOn);
   return deck;
+}
+
+// The course bent only slightly off a straight line: S1 and S2 (and S4, S5, S7, S8) become
+// nearly inseparable, their determinacies small but not singular.
+Deck bent_deck() {
+  Deck deck = simulated_deck(0.0, 1);
+  const auto bend = [](double lat) {
+    return -1.98 + 0.5 * (lat - 0.57) + 2e-6 * std::sin(900.0 * (lat - 0.57));
+  };
+  for (Station& s : deck.network.stations) s.longitude = bend(s.latitude);
+  for (Leg& leg : deck.network.legs)
+    for (Reading& r : leg.readings) r.longitude = bend(r.latitude);
+  return deck;
+}
+
+// N = sum of p a a' over the observation rows at the adjusted values, dense.
+Eigen::MatrixXd dense_normal_matrix(const AdjustmentResult& result, double variance) {
+  Eigen::MatrixXd n = Eigen::MatrixXd::Zero(result.unknown_count, result.unknown_count);
+  for (const Observation& o : result.observations) {
+    const LinearisedRow row = linearise(o, result.values);
+    const double p = weight(o, variance);
+    for (int a = 0; a < row.size; ++a)
+      for (int b = 0; b < row.size; ++b)
+        n(row.unknowns[a], row.unknowns[b]) += p * row.partials[a] * row.partials[b];
+  }
+  return n;
 }
 
 }  // namespace
@@ -199,30 +226,44 @@ TEST_CASE("a parameter no observation determines is named", "[adjustment]") {
 }
 
 TEST_CASE("nearly collinear parameters are listed as poorly determined", "[adjustment]") {
-  // The course bent only slightly off a straight line: S1 and S2 (and S4, S5, S7, S8) become
-  // nearly inseparable, their pivot ratios small but not singular.
-  Deck deck = simulated_deck(0.0, 1);
-  const auto bend = [](double lat) {
-    return -1.98 + 0.5 * (lat - 0.57) + 2e-6 * std::sin(900.0 * (lat - 0.57));
-  };
-  for (Station& s : deck.network.stations) s.longitude = bend(s.latitude);
-  for (Leg& leg : deck.network.legs)
-    for (Reading& r : leg.readings) r.longitude = bend(r.latitude);
+  const Deck deck = bent_deck();
   const AdjustmentResult result = adjust(deck, natural_ordering());
   REQUIRE_FALSE(result.poorly_determined.empty());
   bool s2 = false;
   for (const PoorlyDetermined& p : result.poorly_determined) {
-    CHECK(p.pivot_ratio < kPoorPivotRatio);
-    CHECK(p.pivot_ratio >= kSingularPivotRatio);
+    CHECK(p.determinacy < kPoorDeterminacy);
+    CHECK(p.determinacy >= kSingularPivotRatio);
+    CHECK(result.determinacies[p.unknown] == p.determinacy);
     CHECK(result.pivot_ratios[p.unknown] == p.pivot_ratio);
     s2 = s2 || p.description == "S2 parameter 1 (leg 1)";
   }
   CHECK(s2);
-  // On the well-bent course of the other tests, in the same order, S2 is well determined.
+  // On the well-bent course of the other tests S2 is determined a hundred times better; yet
+  // nine parameters a leg on eight stations stay strongly correlated, below the threshold. The
+  // natural order, which eliminates S2 early, hid that: its pivot ratio there is above it.
   const AdjustmentResult regular = adjust(simulated_deck(0.0, 1), natural_ordering());
   const int s2_1 = regular.unknowns.parameter(1, 1);
-  CHECK(regular.pivot_ratios[s2_1] > kPoorPivotRatio);
-  CHECK(result.pivot_ratios[s2_1] < 1e-2 * regular.pivot_ratios[s2_1]);
+  CHECK(result.determinacies[s2_1] < 1e-2 * regular.determinacies[s2_1]);
+  CHECK(regular.determinacies[s2_1] < kPoorDeterminacy);
+  CHECK(regular.pivot_ratios[s2_1] > kPoorDeterminacy);
+}
+
+TEST_CASE("the determinacy is 1/(N_kk (N^-1)_kk) of a dense inverse", "[adjustment]") {
+  const Deck deck = bent_deck();
+  const AdjustmentResult result = adjust(deck, cholmod_amd_ordering());
+  const Eigen::MatrixXd n = dense_normal_matrix(result, deck.options.variance);
+  // Inverted as D (D N D)^-1 D with D = diag(1/sqrt(N_kk)): the same inverse, computed
+  // without the 1e26 spread of N's diagonal (metres against drift rates in rad/s^2).
+  const Eigen::VectorXd d = n.diagonal().cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd q =
+      d.asDiagonal() * (d.asDiagonal() * n * d.asDiagonal()).inverse() * d.asDiagonal();
+  int poor = 0;
+  for (int k = 0; k < result.unknown_count; ++k) {
+    INFO("unknown " << k);
+    CHECK(result.determinacies[k] == Approx(1.0 / (n(k, k) * q(k, k))).epsilon(1e-6));
+    poor += 1.0 / (n(k, k) * q(k, k)) < kPoorDeterminacy;
+  }
+  CHECK(poor == static_cast<int>(result.poorly_determined.size()));
 }
 
 TEST_CASE("*PW* records observe parameters directly", "[adjustment]") {

@@ -159,3 +159,41 @@ TEST_CASE("Banker's profile is no worse than RCM's on the Arizona normal matrice
     CHECK(profile(graph, banker) >= graph.edge_count());
   }
 }
+
+TEST_CASE("the poorly determined unknowns do not depend on the ordering",
+          "[ordering][adjustment]") {
+  // The determinacy 1/(N_kk Q_kk) is the pivot ratio of unknown k eliminated last: 1 - R^2 of
+  // k on all the others. Eliminated anywhere else its pivot ratio is 1 - R^2 on fewer unknowns,
+  // never smaller; so every unknown some order gives a pivot ratio below the threshold is
+  // listed, whatever the order in hand.
+  SimulationOptions aaa;
+  aaa.truth_scheme = *SchemeCode::parse("AAA");
+  aaa.truth_scheme_text = "AAA";
+  aaa.deck_scheme = "AAA";
+  aaa.seed = 11;
+  const std::vector<std::pair<std::string, Deck>> decks{
+      {"arizona.dat (DCA)", shipped("arizona.dat")},
+      {"simulated Arizona (AAA)", simulate(aaa).deck}};
+  for (const auto& [name, deck] : decks) {
+    INFO(name);
+    const AdjustmentResult reference = adjust(deck, natural_ordering());
+    for (const Ordering& ordering : every_ordering()) {
+      INFO(ordering.name);
+      const AdjustmentResult result = adjust(deck, ordering);
+      REQUIRE(result.poorly_determined.size() == reference.poorly_determined.size());
+      for (std::size_t i = 0; i < result.poorly_determined.size(); ++i) {
+        const PoorlyDetermined& p = result.poorly_determined[i];
+        CHECK(p.unknown == reference.poorly_determined[i].unknown);
+        CHECK(p.description == reference.poorly_determined[i].description);
+        CHECK(p.determinacy == Approx(reference.poorly_determined[i].determinacy).epsilon(1e-6));
+        CHECK(p.pivot_ratio == result.pivot_ratios[p.unknown]);
+      }
+      for (int k = 0; k < result.unknown_count; ++k) {
+        INFO("unknown " << k);
+        CHECK(result.determinacies[k] <= result.pivot_ratios[k] * (1 + 1e-9));
+        if (result.pivot_ratios[k] < kPoorDeterminacy)
+          CHECK(result.determinacies[k] < kPoorDeterminacy);
+      }
+    }
+  }
+}
