@@ -9,8 +9,7 @@
 namespace inertc {
 
 /// Reordering of the unknowns before the Cholesky factorisation (thesis §4.1). Metis is
-/// CHOLMOD's nested dissection; the deck contract does not list it yet, so the reader does not
-/// produce it (the library, the tests and the benchmark use it).
+/// CHOLMOD's nested dissection, an extension of the deck contract's list (issue 4).
 enum class OrderingMethod { Banker, ReverseCuthillMcKee, Amd, Natural, Metis };
 /// Observation model; only eq. 3.2 of the thesis for now.
 enum class ObservationModelKind { Challstrom };

@@ -1,11 +1,13 @@
 // ORDER= through the program (issue 4): section 3 names the method the deck asks for, the
-// "ordering" JSON object carries the same figures, the time only without SOURCE_DATE_EPOCH.
+// "ordering" JSON object carries the same figures, the time only without SOURCE_DATE_EPOCH;
+// the poorly determined unknowns are the same under every ORDER.
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "support/numeric_text.hpp"
@@ -33,7 +35,8 @@ std::string with_options(const std::string& deck, const std::string& options) {
   return out;
 }
 
-nlohmann::json ordering_of(const std::string& deck, bool reproducible, std::string& listing) {
+/// The deck's first adjustment in the --json file, and its listing.
+nlohmann::json adjustment_of(const std::string& deck, bool reproducible, std::string& listing) {
   namespace fs = std::filesystem;
   const fs::path file =
       fs::temp_directory_path() / ("inertc-cli-order-" + std::to_string(::getpid()) + ".json");
@@ -44,17 +47,23 @@ nlohmann::json ordering_of(const std::string& deck, bool reproducible, std::stri
   listing = r.out;
   const nlohmann::json j = nlohmann::json::parse(read_file(file));
   fs::remove(file);
-  return j["adjustments"][0]["ordering"];
+  return j["adjustments"][0];
+}
+
+nlohmann::json ordering_of(const std::string& deck, bool reproducible, std::string& listing) {
+  return adjustment_of(deck, reproducible, listing)["ordering"];
 }
 
 }  // namespace
 
 TEST_CASE("ORDER= selects the method of section 3 and of the JSON ordering object", "[cli]") {
-  for (const char* method : {"BANKER", "RCM", "AMD", "NATURAL"}) {
+  std::optional<nlohmann::json> first_poorly_determined;
+  for (const char* method : {"BANKER", "RCM", "AMD", "NATURAL", "METIS"}) {
     INFO(method);
     std::string listing;
-    const nlohmann::json o =
-        ordering_of(with_options(arizona(), std::string("ORDER=") + method), true, listing);
+    const nlohmann::json a =
+        adjustment_of(with_options(arizona(), std::string("ORDER=") + method), true, listing);
+    const nlohmann::json& o = a["ordering"];
     CHECK(o["method"] == method);
     CHECK(listing.find(std::string(" METHOD OF REORDERING                ") + method) !=
           std::string::npos);
@@ -64,6 +73,13 @@ TEST_CASE("ORDER= selects the method of section 3 and of the JSON ordering objec
     CHECK_FALSE(o.contains("seconds"));
     CHECK(listing.find("NOT PRINTED (SOURCE_DATE_EPOCH IS SET)") != std::string::npos);
     if (std::string(method) == "NATURAL") CHECK(o["profile"]["after"] == o["profile"]["before"]);
+    // The poorly determined unknowns are the same whatever the order (their determinacies to
+    // rounding: each order factors the matrix differently).
+    nlohmann::json unknowns = nlohmann::json::array();
+    for (const nlohmann::json& p : a["poorly_determined"]) unknowns.push_back(p["unknown"]);
+    CHECK_FALSE(unknowns.empty());
+    if (!first_poorly_determined) first_poorly_determined = unknowns;
+    CHECK(unknowns == *first_poorly_determined);
   }
 }
 

@@ -96,6 +96,23 @@ TEST_CASE("Deck reader: title, datum and options", "[deck_reader]") {
             {"SDLAT=0.05", "ORDER=RCM", "PRINT=ECHO,RESIDUALS", "T0=RUN"}, {"MAXITER=25"}});
 }
 
+TEST_CASE("Deck reader: every ORDER of the contract, and METIS", "[deck_reader]") {
+  const std::pair<const char*, OrderingMethod> orders[] = {
+      {"BANKER", OrderingMethod::Banker},
+      {"RCM", OrderingMethod::ReverseCuthillMcKee},
+      {"AMD", OrderingMethod::Amd},
+      {"NATURAL", OrderingMethod::Natural},
+      {"METIS", OrderingMethod::Metis}};
+  for (const auto& [word, method] : orders) {
+    INFO(word);
+    std::vector<std::string> cards = full_deck();
+    cards[4] = options(std::string("ORDER=") + word);
+    const Deck deck = read_deck(deck_text(cards));
+    CHECK(deck.options.ordering == method);
+    CHECK(deck.options.explicit_keys.count("ORDER") == 1);
+  }
+}
+
 TEST_CASE("Deck reader: stations, angles, elevations and held sds", "[deck_reader]") {
   const Deck deck = read_deck(deck_text(full_deck()));
   const auto& st = deck.network.stations;
