@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -134,19 +135,28 @@ void write_ranking(Listing& listing, const Study& study, const Deck* deck) {
   listing.line();
 }
 
+std::string in_capitals(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return text;
+}
+
 void write_preferred(Listing& listing, const Study& study) {
   listing.keep(4);
   const Preference& p = study.preferred;
   listing.line(fmt::format(" PREFERRED ALLOCATION: {}",
                            p.scheme ? study.rows[*p.scheme].code : std::string("NONE")));
-  listing.line(
-      " RULE: FROM THE FINEST SCHEME, FOR GROUPS 1, 2, 3 IN TURN, MOVE TO THE COARSEST "
-      "ONE-GROUP COARSENING OF THE CURRENT SCHEME");
-  listing.line(
-      " THAT IS NOT SIGNIFICANTLY WORSE (F-TEST AT ALPHA) THAN THE FINEST SCHEME, NOR THAN A "
-      "FINER ACCEPTABLE ALTERNATIVE OF THE SAME GROUP.");
+  // Broken between words to the page width: split by hand, a line could overflow by its
+  // last character and the listing would continue it on a line of its own.
+  for (const std::string& text :
+       wrap_words("RULE: FROM THE FINEST SCHEME, FOR GROUPS 1, 2, 3 IN TURN, MOVE TO THE "
+                  "COARSEST ONE-GROUP COARSENING OF THE CURRENT SCHEME THAT IS NOT "
+                  "SIGNIFICANTLY WORSE (F-TEST AT ALPHA) THAN THE FINEST SCHEME, NOR THAN A "
+                  "FINER ACCEPTABLE ALTERNATIVE OF THE SAME GROUP.",
+                  Listing::kWidth, " "))
+    listing.line(text);
+  // The reasons are kept in mixed case for the JSON; the listing prints in capitals.
   for (const std::string& reason : p.reasons)
-    for (const std::string& text : wrap_words(reason, Listing::kWidth - 4, "   "))
+    for (const std::string& text : wrap_words(in_capitals(reason), Listing::kWidth - 4, "   "))
       listing.line(text);
   listing.line();
 }

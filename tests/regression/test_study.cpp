@@ -1,7 +1,9 @@
 // The allocation study against the thesis and against simulated truths (issue 6):
 // --compare on Appendix 1 reproduces Appendices 2 and 3; the Arizona study's degrees of freedom
 // follow Appendix 1; on decks simulated with truth DCA the preferred allocation is DCA.
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -11,11 +13,13 @@
 #include "inertc/deck_reader.hpp"
 #include "inertc/simulator.hpp"
 #include "inertc/study.hpp"
+#include "support/numeric_text.hpp"
 #include "support/run_process.hpp"
 #include "support/thesis_tables.hpp"
 
 using inertc::test::read_file;
 using inertc::test::run_process;
+using inertc::test::split_lines;
 
 namespace {
 
@@ -196,4 +200,22 @@ TEST_CASE("inertc on the Arizona study deck: section 11 and the study JSON", "[s
   }
   const std::string preferred = study["preferred"].get<std::string>();
   CHECK(run.out.find("PREFERRED ALLOCATION: " + preferred) != std::string::npos);
+  // No line is a stray continuation of punctuation (a line that overflowed the page width by
+  // its full stop); only the rules under headings are punctuation, and they are dashes or
+  // equals signs. The preferred allocation and its reasons are in capitals like the rest.
+  bool in_preferred = false;
+  for (std::string line : split_lines(run.out)) {
+    if (!line.empty() && line.front() == '\f') line.erase(0, 1);
+    INFO(line);
+    const bool rule = line.find_first_not_of(" -") == std::string::npos ||
+                      line.find_first_not_of(" =") == std::string::npos;
+    const bool punctuation_only =
+        std::none_of(line.begin(), line.end(), [](unsigned char c) { return std::isalnum(c); });
+    CHECK((rule || !punctuation_only));
+    if (line.rfind(" PREFERRED ALLOCATION:", 0) == 0) in_preferred = true;
+    if (in_preferred && line.empty()) in_preferred = false;
+    if (in_preferred)
+      CHECK(
+          std::none_of(line.begin(), line.end(), [](unsigned char c) { return std::islower(c); }));
+  }
 }
