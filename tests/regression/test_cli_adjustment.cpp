@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "support/deck_edits.hpp"
 #include "support/numeric_text.hpp"
 #include "support/run_process.hpp"
 
@@ -18,6 +19,8 @@ using inertc::test::read_file;
 using inertc::test::run_process;
 using inertc::test::split_lines;
 using inertc::test::split_words;
+using inertc::test::with_options;
+using inertc::test::without_records;
 
 namespace {
 
@@ -25,24 +28,6 @@ const std::string kExe = std::string("'") + INERTC_EXE + "'";
 
 std::string arizona() {
   return read_file(std::string(INERTC_DATA_DIR) + "/arizona.dat");
-}
-
-/// The deck without the cards whose record code (columns 7-10) is `code`.
-std::string without_records(const std::string& deck, const std::string& code) {
-  std::string out;
-  for (const std::string& line : split_lines(deck))
-    if (line.size() < 10 || line.compare(6, 4, code) != 0) out += line + "\n";
-  return out;
-}
-
-/// The deck with an `*OP*` card after its `*AA*` title.
-std::string with_options(const std::string& deck, const std::string& options) {
-  std::string out;
-  for (const std::string& line : split_lines(deck)) {
-    out += line + "\n";
-    if (line.size() >= 10 && line.compare(6, 4, "*AA*") == 0) out += "      *OP*" + options + "\n";
-  }
-  return out;
 }
 
 /// The listing's lines between the heading of section `from` and that of section `to`.

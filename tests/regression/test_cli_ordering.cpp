@@ -10,12 +10,13 @@
 #include <optional>
 #include <string>
 
+#include "support/deck_edits.hpp"
 #include "support/numeric_text.hpp"
 #include "support/run_process.hpp"
 
 using inertc::test::read_file;
 using inertc::test::run_process;
-using inertc::test::split_lines;
+using inertc::test::with_options;
 
 namespace {
 
@@ -23,16 +24,6 @@ const std::string kExe = std::string("'") + INERTC_EXE + "'";
 
 std::string arizona() {
   return read_file(std::string(INERTC_DATA_DIR) + "/arizona.dat");
-}
-
-/// The deck with an `*OP*` card after its `*AA*` title.
-std::string with_options(const std::string& deck, const std::string& options) {
-  std::string out;
-  for (const std::string& line : split_lines(deck)) {
-    out += line + "\n";
-    if (line.size() >= 10 && line.compare(6, 4, "*AA*") == 0) out += "      *OP*" + options + "\n";
-  }
-  return out;
 }
 
 /// The deck's first adjustment in the --json file, and its listing.

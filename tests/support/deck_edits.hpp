@@ -1,6 +1,6 @@
 #pragma once
 // Edits of deck text for tests: records removed, an `*AS*` replaced by the `*AL*` records that
-// spell out an allocation, cards inserted. Test support only.
+// spell out an allocation, cards inserted (options among them). Test support only.
 
 #include <array>
 #include <catch2/catch.hpp>
@@ -110,6 +110,16 @@ inline std::string without_records(const std::string& text, const char* code) {
   std::vector<std::string> out;
   for (const std::string& line : lines_of(text))
     if (!is_record(line, code)) out.push_back(line);
+  return joined(out);
+}
+
+// The deck text with an `*OP*` card of `options` after its `*AA*` title.
+inline std::string with_options(const std::string& text, const std::string& options) {
+  std::vector<std::string> out;
+  for (const std::string& line : lines_of(text)) {
+    out.push_back(line);
+    if (is_record(line, "*AA*")) out.push_back("      *OP*" + options);
+  }
   return joined(out);
 }
 
