@@ -19,11 +19,6 @@ using namespace inertc::test;
 
 namespace {
 
-const std::string& arizona_text() {
-  static const std::string text = file_text(INERTC_DATA_DIR "/arizona.dat");
-  return text;
-}
-
 void check_identical(const AdjustmentResult& a, const AdjustmentResult& b) {
   REQUIRE(a.unknown_count == b.unknown_count);
   REQUIRE(a.observation_count == b.observation_count);

@@ -18,11 +18,6 @@ using namespace inertc::test;
 
 namespace {
 
-const std::string& arizona_text() {
-  static const std::string text = file_text(INERTC_DATA_DIR "/arizona.dat");
-  return text;
-}
-
 std::string adjustment_error(const Deck& deck) {
   try {
     (void)adjust(deck);

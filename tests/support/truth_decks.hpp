@@ -53,6 +53,12 @@ inline Truth read_truth(const std::string& path) {
   return truth;
 }
 
+/// The text of data/arizona.dat, read once.
+inline const std::string& arizona_text() {
+  static const std::string text = file_text(INERTC_DATA_DIR "/arizona.dat");
+  return text;
+}
+
 /// A shipped deck (data/NAME.dat) with its truth (data/NAME.truth.json).
 inline TruthDeck shipped_deck(const std::string& name) {
   const std::string base = std::string(INERTC_DATA_DIR) + "/" + name;
