@@ -59,7 +59,6 @@ constexpr std::string_view kGroupLetters = "ABCDEF";
 // ---------------------------------------------------------------------------------------------
 // One scheme's adjustment
 
-
 // The worst line by length shift, from the accuracy analysis of the scheme's adjustment.
 std::optional<MinimumShift> minimum_shift(const Deck& deck, const AdjustmentResult& r,
                                           const StudyContext* context) {
