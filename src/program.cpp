@@ -26,6 +26,15 @@ std::string read_all(std::istream& in) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// Writes a JSON document to `path`; false (with the message on `err`) when it cannot.
+bool write_json_file(const std::string& path, const Json& document, std::ostream& err) {
+  std::ofstream file(path, std::ios::binary);
+  write_json(file, document);
+  if (file) return true;
+  err << "inertc: cannot write the JSON file \"" << path << "\"\n";
+  return false;
+}
+
 std::optional<double> processor_seconds(const RunTime& when) {
   if (when.reproducible) return std::nullopt;
   return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
@@ -38,11 +47,6 @@ int check(const Deck& deck, std::string_view text, const RunTime& when, std::ost
   return 0;
 }
 
-// The listing is written only once the adjustment has been made, so that a failed one leaves
-// standard output empty. A run that does not converge still prints its listing, which says
-// why, and writes its JSON (converged: false), but exits 1: its results are not a solution.
-// The study's schemes (`*ST*`) are adjusted after the main adjustment, and only when it
-// converged: section 11 compares them.
 // The plots are made before the listing, whose end says what became of them.
 std::vector<std::string> make_plots(const PlotsRequest& plots, const Deck& deck,
                                     const AdjustmentResult& result, const Study* study,
@@ -61,6 +65,11 @@ std::vector<std::string> make_plots(const PlotsRequest& plots, const Deck& deck,
   return plots_notes(plots.dir, outcome);
 }
 
+// The listing is written only once the adjustment has been made, so that a failed one leaves
+// standard output empty. A run that does not converge still prints its listing, which says
+// why, and writes its JSON (converged: false), but exits 1: its results are not a solution.
+// The study's schemes (`*ST*`) are adjusted after the main adjustment, and only when it
+// converged: section 11 compares them.
 int adjust(const Deck& deck, std::string_view text, const RunTime& when,
            const AdjustmentRequest& request, std::ostream& out, std::ostream& err) {
   const std::string& json_path = request.json_path;
@@ -77,17 +86,12 @@ int adjust(const Deck& deck, std::string_view text, const RunTime& when,
   write_end(listing, adjustments, processor_seconds(when), notes);
   out.flush();
   if (!json_path.empty()) {
-    std::ofstream file(json_path, std::ios::binary);
     Json adjustment = adjustment_json(deck, result);
     add_accuracy_json(adjustment, deck, result);
     adjustment["ordering"] = ordering_json(result.ordering_report, !when.reproducible);
     Json document = json_document(deck, {std::move(adjustment)});
     if (study) document["study"] = study_json(*study);
-    write_json(file, document);
-    if (!file) {
-      err << "inertc: cannot write the JSON file \"" << json_path << "\"\n";
-      return kExitUsage;
-    }
+    if (!write_json_file(json_path, document, err)) return kExitUsage;
   }
   if (!result.converged) {
     err << "inertc: " << convergence_failure(deck, result) << '\n';
@@ -96,10 +100,10 @@ int adjust(const Deck& deck, std::string_view text, const RunTime& when,
   return plots_io_error ? kExitUsage : 0;
 }
 
-// --compare: the F-test tables of a table of prior results. There is no deck, hence no
-// network: which schemes are nested is judged by the letters of Figure 2.
 }  // namespace
 
+// --compare: the F-test tables of a table of prior results. There is no deck, hence no
+// network: which schemes are nested is judged by the letters of Figure 2.
 int run_compare(const std::string& path, const std::string& json_path, double alpha,
                 const RunTime& when, std::ostream& out, std::ostream& err) {
   std::ifstream in(path, std::ios::binary);
@@ -119,16 +123,11 @@ int run_compare(const std::string& path, const std::string& json_path, double al
   write_end(listing, 0, processor_seconds(when));
   out.flush();
   if (!json_path.empty()) {
-    std::ofstream file(json_path, std::ios::binary);
     Json document;
     document["program"] = "inertc";
     document["version"] = INERTC_VERSION;
     document["study"] = study_json(study);
-    write_json(file, document);
-    if (!file) {
-      err << "inertc: cannot write the JSON file \"" << json_path << "\"\n";
-      return kExitUsage;
-    }
+    if (!write_json_file(json_path, document, err)) return kExitUsage;
   }
   return 0;
 }
