@@ -11,7 +11,7 @@ using inertc::test::run_process;
 
 namespace {
 
-const std::string kExe = std::string("'") + INERTC_EXE + "'";
+const std::string& kExe = inertc::test::kInertcCommand;
 
 // The shipped deck with an *OP* card asking for correlations, after the *13* record.
 std::string with_correlations(const std::string& deck) {

@@ -11,7 +11,7 @@ using inertc::test::run_process;
 
 namespace {
 
-const std::string kExe = std::string("'") + INERTC_EXE + "'";
+const std::string& kExe = inertc::test::kInertcCommand;
 
 /// The example deck of data/DECK-FORMAT.md, between its example-deck markers, so that the
 /// user's documentation is checked against the program.

@@ -24,7 +24,7 @@ using inertc::test::without_records;
 
 namespace {
 
-const std::string kExe = std::string("'") + INERTC_EXE + "'";
+const std::string& kExe = inertc::test::kInertcCommand;
 
 std::string arizona() {
   return read_file(std::string(INERTC_DATA_DIR) + "/arizona.dat");

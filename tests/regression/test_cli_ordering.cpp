@@ -20,7 +20,7 @@ using inertc::test::with_options;
 
 namespace {
 
-const std::string kExe = std::string("'") + INERTC_EXE + "'";
+const std::string& kExe = inertc::test::kInertcCommand;
 
 std::string arizona() {
   return read_file(std::string(INERTC_DATA_DIR) + "/arizona.dat");

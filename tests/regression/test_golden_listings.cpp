@@ -17,7 +17,7 @@ using inertc::test::run_process;
 
 namespace {
 
-const std::string kExe = std::string("'") + INERTC_EXE + "'";
+const std::string& kExe = inertc::test::kInertcCommand;
 
 std::string golden(const std::string& name) {
   return read_file(std::string(INERTC_SOURCE_DIR) + "/tests/regression/golden/" + name);

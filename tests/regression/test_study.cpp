@@ -23,7 +23,7 @@ using inertc::test::split_lines;
 
 namespace {
 
-const std::string kExe = std::string("'") + INERTC_EXE + "'";
+const std::string& kExe = inertc::test::kInertcCommand;
 
 inertc::Deck arizona_study_deck() {
   const std::string text = read_file(std::string(INERTC_DATA_DIR) + "/arizona-study.dat");

@@ -27,6 +27,11 @@ inline std::string read_file(const std::filesystem::path& path) {
   return s.str();
 }
 
+#ifdef INERTC_EXE
+/// The inertc executable, quoted for a shell command line.
+inline const std::string kInertcCommand = std::string("'") + INERTC_EXE + "'";
+#endif
+
 /// Runs `command` (a shell command line) with `input` on standard input.
 inline ProcessResult run_process(const std::string& command, const std::string& input = {}) {
   namespace fs = std::filesystem;
