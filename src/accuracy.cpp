@@ -4,8 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "inertc/cofactors.hpp"
-
 namespace inertc {
 
 double posterior_factor(const AdjustmentResult& result) {
@@ -19,7 +17,7 @@ Eigen::Matrix4d line_covariance(const AdjustmentResult& result, const Line& line
                                     result.unknowns.station(line.from, Component::Longitude),
                                     result.unknowns.station(line.to, Component::Latitude),
                                     result.unknowns.station(line.to, Component::Longitude)};
-  const Eigen::MatrixXd q = cofactor_block(result, unknowns, columns_solved);
+  const Eigen::MatrixXd q = result.cofactors.block(unknowns, columns_solved);
   return result.a_priori_variance * Eigen::Matrix4d(q);
 }
 

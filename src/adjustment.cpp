@@ -228,10 +228,11 @@ IterationRecord largest_correction(const Deck& deck, const UnknownIndex& index,
 double row_cofactor(const AdjustmentResult& result, const LinearisedRow& row) {
   double q = 0.0;
   for (int a = 0; a < row.size; ++a) {
-    q += row.partials[a] * row.partials[a] * *result.cofactor(row.unknowns[a], row.unknowns[a]);
+    q += row.partials[a] * row.partials[a] *
+         *result.cofactors.entry(row.unknowns[a], row.unknowns[a]);
     for (int b = a + 1; b < row.size; ++b)  // Q is symmetric: each pair once, twice over
       q += 2.0 * row.partials[a] * row.partials[b] *
-           *result.cofactor(row.unknowns[a], row.unknowns[b]);
+           *result.cofactors.entry(row.unknowns[a], row.unknowns[b]);
   }
   return q;
 }
@@ -240,15 +241,16 @@ void fill_statistics(const Deck& deck, const std::vector<double>& weights,
                      const NormalSystem& system, AdjustmentDetail detail,
                      AdjustmentResult& result) {
   const double variance = result.a_priori_variance;
-  result.scale = system.scale();
-  result.scaled_cofactors = system.solver().selected_inverse();
+  SelectedInverse scaled = system.solver().selected_inverse();
+  const Eigen::VectorXd z = scaled.diagonal();
+  const Eigen::VectorXd& scale = system.scale();
+  result.cofactors = Cofactors(std::move(scaled), scale);
   result.pivot_ratios = system.pivot_ratios();
   result.factor_nonzeros = system.solver().factor_nonzeros();
   result.ordering_report = system.ordering_report();
   result.standard_deviations.resize(result.unknown_count);
-  const Eigen::VectorXd z = result.scaled_cofactors.diagonal();
   for (int k = 0; k < result.unknown_count; ++k)
-    result.standard_deviations[k] = std::sqrt(variance * z[k]) * result.scale[k];
+    result.standard_deviations[k] = std::sqrt(variance * z[k]) * scale[k];
   // 1 / (N_kk Q_kk) = 1 / ((D N D)_kk (D N D)^-1_kk): the scaling cancels.
   result.determinacies = system.scaled_diagonal().cwiseProduct(z).cwiseInverse();
   for (int k = 0; k < result.unknown_count; ++k)
@@ -269,12 +271,6 @@ void fill_statistics(const Deck& deck, const std::vector<double>& weights,
 }
 
 }  // namespace
-
-std::optional<double> AdjustmentResult::cofactor(int i, int j) const {
-  const auto z = scaled_cofactors.entry(i, j);
-  if (!z) return std::nullopt;
-  return *z * scale[i] * scale[j];
-}
 
 std::string describe_unknown(const Deck& deck, const UnknownIndex& index, int unknown) {
   const Unknown& u = index[unknown];
@@ -350,6 +346,13 @@ AdjustmentResult adjust(const Deck& deck, const Ordering& ordering, AdjustmentDe
                                         deck.options.variance, deck.options.alpha);
   fill_statistics(deck, weights, system, detail, result);
   return result;
+}
+
+std::string parameter_label(const UnknownIndex& index, int unknown) {
+  const Unknown& u = index[unknown];
+  std::ostringstream out;  // (not "S" + std::to_string(): GCC 12 warns falsely, -Wrestrict)
+  out << 'S' << u.category + 1 << '-' << u.number;
+  return out.str();
 }
 
 std::string convergence_failure(const Deck& deck, const AdjustmentResult& result) {

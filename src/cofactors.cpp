@@ -1,25 +1,41 @@
 #include "inertc/cofactors.hpp"
 
+#include <utility>
+
 namespace inertc {
 
-Eigen::VectorXd cofactor_column(const AdjustmentResult& result, int j) {
-  return result.scale.cwiseProduct(result.scaled_cofactors.column(j)) * result.scale[j];
+Cofactors::Cofactors(SelectedInverse scaled, Eigen::VectorXd scale)
+    : scaled_(std::move(scaled)), scale_(std::move(scale)) {}
+
+std::optional<double> Cofactors::entry(int i, int j) const {
+  const auto z = scaled_.entry(i, j);
+  if (!z) return std::nullopt;
+  return *z * scale_[i] * scale_[j];
 }
 
-Eigen::MatrixXd cofactor_block(const AdjustmentResult& result, std::span<const int> unknowns,
-                               int* columns_solved) {
+Eigen::VectorXd Cofactors::diagonal() const {
+  return scaled_.diagonal().cwiseProduct(scale_.cwiseAbs2());
+}
+
+Eigen::VectorXd Cofactors::column(int j) const {
+  ++counters_.columns_solved;
+  return scale_.cwiseProduct(scaled_.column(j)) * scale_[j];
+}
+
+Eigen::MatrixXd Cofactors::block(std::span<const int> unknowns, int* columns_solved) const {
+  ++counters_.blocks;
   const auto n = static_cast<Eigen::Index>(unknowns.size());
   Eigen::MatrixXd q(n, n);
   if (columns_solved) *columns_solved = 0;
   for (Eigen::Index b = 0; b < n; ++b) {
     bool complete = true;
     for (Eigen::Index a = b; a < n && complete; ++a)
-      complete = result.cofactor(unknowns[a], unknowns[b]).has_value();
+      complete = entry(unknowns[a], unknowns[b]).has_value();
     if (complete) {
-      for (Eigen::Index a = b; a < n; ++a) q(a, b) = *result.cofactor(unknowns[a], unknowns[b]);
+      for (Eigen::Index a = b; a < n; ++a) q(a, b) = *entry(unknowns[a], unknowns[b]);
     } else {
-      const Eigen::VectorXd column = cofactor_column(result, unknowns[b]);
-      for (Eigen::Index a = b; a < n; ++a) q(a, b) = column[unknowns[a]];
+      const Eigen::VectorXd whole = column(unknowns[b]);
+      for (Eigen::Index a = b; a < n; ++a) q(a, b) = whole[unknowns[a]];
       if (columns_solved) ++*columns_solved;
     }
     for (Eigen::Index a = b + 1; a < n; ++a) q(b, a) = q(a, b);

@@ -4,8 +4,6 @@
 #include <map>
 #include <numeric>
 
-#include "inertc/cofactors.hpp"
-
 namespace inertc {
 
 namespace {
@@ -24,7 +22,7 @@ std::vector<int> leg_parameters(const Deck& deck, const AdjustmentResult& result
 CorrelationBlock correlation_block(const AdjustmentResult& result, std::vector<int> unknowns,
                                    int* columns_solved) {
   CorrelationBlock block;
-  const Eigen::MatrixXd q = cofactor_block(result, unknowns, columns_solved);
+  const Eigen::MatrixXd q = result.cofactors.block(unknowns, columns_solved);
   const Eigen::VectorXd inverse_sd = q.diagonal().cwiseSqrt().cwiseInverse();
   block.matrix = inverse_sd.asDiagonal() * q * inverse_sd.asDiagonal();
   // Exactly 1 on the diagonal, and symmetric to the last bit whatever the rounding above.

@@ -145,6 +145,27 @@ Json residuals_json(const Deck& deck, const AdjustmentResult& result) {
   return rows;
 }
 
+Json scheme_json(const StudyRow& r) {
+  Json j;
+  j["scheme"] = r.code;
+  j["degrees_of_freedom"] = r.degrees_of_freedom;
+  j["vtpv"] = r.vtpv;
+  j["variance_of_unit_weight"] = nullptr;
+  if (r.variance_of_unit_weight) j["variance_of_unit_weight"] = *r.variance_of_unit_weight;
+  j["chi_square_accepted"] = nullptr;
+  if (r.chi_square) j["chi_square_accepted"] = r.chi_square->accepted;
+  j["min_ratio_shift"] = nullptr;
+  if (r.min_shift && !r.min_shift->ratio.unbounded())
+    j["min_ratio_shift"] = r.min_shift->ratio.denominator;
+  if (r.failed) j["failure"] = r.failure;
+  return j;
+}
+
+Json json_ratio(RelativeAccuracy accuracy) {
+  if (accuracy.unbounded()) return nullptr;
+  return accuracy.denominator;
+}
+
 Json poorly_determined_json(const AdjustmentResult& result) {
   Json rows = Json::array();
   for (const PoorlyDetermined& p : result.poorly_determined)
@@ -198,12 +219,112 @@ Json adjustment_json(const Deck& deck, const AdjustmentResult& result) {
           {"poorly_determined", poorly_determined_json(result)}};
 }
 
-Json json_document(const Deck& deck, std::vector<Json> adjustments) {
+void add_accuracy_json(Json& adjustment, const Deck& deck, const AccuracyAnalysis& analysis) {
+  Json lines = Json::array();
+  for (const LineResult& r : analysis.lines) {
+    const LineAccuracy& a = r.accuracy;
+    lines.push_back({{"from", deck.network.stations[r.line.from].ssn},
+                     {"to", deck.network.stations[r.line.to].ssn},
+                     {"length_m", a.length},
+                     {"sd_m", a.sd},
+                     {"ratio_propagated", json_ratio(a.propagated)},
+                     {"shift_m", a.shift},
+                     {"ratio_shift", json_ratio(a.from_shift)},
+                     {"three_sigma_m", a.three_sigma}});
+  }
+  adjustment["length_relative_accuracies"] = std::move(lines);
+  if (!analysis.summary) {
+    adjustment["min_ratio_propagated"] = nullptr;
+    adjustment["min_ratio_shift"] = nullptr;
+    adjustment["fgcc_class"] = nullptr;
+    return;
+  }
+  const AccuracySummary& s = *analysis.summary;
+  const auto line_of = [&](const MinimumAccuracy& m) {
+    const Line& line = analysis.lines[m.line].line;
+    return Json{{"from", deck.network.stations[line.from].ssn},
+                {"to", deck.network.stations[line.to].ssn},
+                {"fgcc_class", std::string(m.fgcc.words())}};
+  };
+  adjustment["min_ratio_propagated"] = json_ratio(s.propagated.accuracy);
+  adjustment["min_ratio_shift"] = json_ratio(s.from_shift.accuracy);
+  adjustment["min_propagated_line"] = line_of(s.propagated);
+  adjustment["min_shift_line"] = line_of(s.from_shift);
+  const MinimumAccuracy& worst =
+      s.from_shift.accuracy < s.propagated.accuracy ? s.from_shift : s.propagated;
+  adjustment["fgcc_class"] = std::string(worst.fgcc.words());
+}
+
+Json correlations_json(const Deck& deck, const AdjustmentResult& result,
+                       const ParameterCorrelations& correlations) {
+  Json blocks = Json::array();
+  for (const CorrelationBlock& block : correlations.blocks) {
+    Json labels = Json::array(), legs = Json::array(), matrix = Json::array();
+    for (int u : block.unknowns) labels.push_back(parameter_label(result.unknowns, u));
+    for (std::size_t leg : block.legs) legs.push_back(deck.network.legs[leg].number);
+    for (Eigen::Index a = 0; a < block.matrix.rows(); ++a) {
+      Json row = Json::array();
+      for (Eigen::Index b = 0; b < block.matrix.cols(); ++b) row.push_back(block.matrix(a, b));
+      matrix.push_back(std::move(row));
+    }
+    blocks.push_back({{"parameters", labels}, {"legs", legs}, {"matrix", matrix}});
+  }
+  return {{"full", correlations.full}, {"blocks", blocks}};
+}
+
+Json ordering_json(const OrderingReport& report, bool print_time) {
+  Json j;
+  j["method"] = report.method;
+  j["unknowns"] = report.unknowns;
+  j["nonzeros"] = report.nonzeros;
+  j["profile"] = {{"before", report.profile_before}, {"after", report.profile_after}};
+  j["half_bandwidth"] = {{"before", report.bandwidth_before}, {"after", report.bandwidth_after}};
+  j["factor_nonzeros"] = report.factor_nonzeros;
+  if (print_time) j["seconds"] = report.seconds;
+  return j;
+}
+
+Json study_json(const Study& study) {
+  Json j;
+  j["schemes"] = Json::array();
+  for (const StudyRow& r : study.rows) j["schemes"].push_back(scheme_json(r));
+  j["f_tests"] = Json::array();
+  for (const StudyComparison& k : study.comparisons)
+    j["f_tests"].push_back({{"fine", study.rows[k.fine].code},
+                            {"coarse", study.rows[k.coarse].code},
+                            {"statistic", k.test.statistic},
+                            {"probability", k.test.probability}});
+  j["preferred"] = nullptr;
+  if (study.preferred.scheme) j["preferred"] = study.rows[*study.preferred.scheme].code;
+  j["indistinguishable"] = Json::array();
+  for (std::size_t i : study.preferred.indistinguishable)
+    j["indistinguishable"].push_back(study.rows[i].code);
+  j["nesting"] = study.basis == NestingBasis::Allocations ? "allocations" : "letters";
+  return j;
+}
+
+Json results_json(const Deck& deck, const RunResults& results, bool print_times) {
+  const AdjustmentResult& main = results.adjustment;
+  Json adjustment = adjustment_json(deck, main);
+  add_accuracy_json(adjustment, deck, results.accuracy);
+  if (results.correlations.has_value())
+    adjustment["correlations"] = correlations_json(deck, main, *results.correlations);
+  adjustment["ordering"] = ordering_json(main.ordering_report, print_times);
   Json document;
   document["program"] = "inertc";
   document["version"] = INERTC_VERSION;
   document["deck"] = deck_json(deck);
-  document["adjustments"] = Json(std::move(adjustments));
+  document["adjustments"] = Json::array();
+  document["adjustments"].push_back(std::move(adjustment));
+  if (results.study.has_value()) document["study"] = study_json(*results.study);
+  return document;
+}
+
+Json compare_json(const Study& study) {
+  Json document;
+  document["program"] = "inertc";
+  document["version"] = INERTC_VERSION;
+  document["study"] = study_json(study);
   return document;
 }
 

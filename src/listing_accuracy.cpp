@@ -88,11 +88,6 @@ void write_summary(Listing& listing, const Deck& deck, const AccuracyAnalysis& a
       "CLASS I 1:10,000, CLASS II 1:5,000)");
 }
 
-std::string parameter_label(const AdjustmentResult& result, int unknown) {
-  const Unknown& u = result.unknowns[unknown];
-  return fmt::format("S{}-{}", u.category + 1, u.number);
-}
-
 std::string legs_text(const Deck& deck, const std::vector<std::size_t>& legs) {
   std::string text;
   for (std::size_t k = 0; k < legs.size(); ++k)
@@ -107,12 +102,13 @@ void write_block(Listing& listing, const AdjustmentResult& result, const Correla
     const int last = std::min(n, first + kCellsPerPanel);
     std::string heading = fmt::format("   {:<{}}", "", kLabelColumns - 3);
     for (int b = first; b < last; ++b)
-      heading += fmt::format("{:>{}}", parameter_label(result, block.unknowns[b]), kCellColumns);
+      heading +=
+          fmt::format("{:>{}}", parameter_label(result.unknowns, block.unknowns[b]), kCellColumns);
     listing.keep(std::min(last, 8) + 2);
     listing.begin_table({heading});
     for (int a = 0; a < last; ++a) {
-      std::string row =
-          fmt::format("   {:<{}}", parameter_label(result, block.unknowns[a]), kLabelColumns - 3);
+      std::string row = fmt::format(
+          "   {:<{}}", parameter_label(result.unknowns, block.unknowns[a]), kLabelColumns - 3);
       for (int b = first; b < last; ++b)
         row += b < a ? std::string(kCellColumns, ' ')
                      : scientific(block.matrix(a, b), kCellColumns, 3);
@@ -121,11 +117,6 @@ void write_block(Listing& listing, const AdjustmentResult& result, const Correla
     listing.end_table();
     listing.line();
   }
-}
-
-Json json_ratio(RelativeAccuracy accuracy) {
-  if (accuracy.unbounded()) return nullptr;
-  return accuracy.denominator;
 }
 
 }  // namespace
@@ -164,21 +155,6 @@ void write_length_accuracies(Listing& listing, const Deck& deck, const AccuracyA
   if (analysis.summary) write_summary(listing, deck, analysis);
 }
 
-void write_length_accuracies(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
-  write_length_accuracies(listing, deck, analyse_accuracy(deck, result));
-}
-
-void write_correlations(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
-  write_correlations(listing, deck, result, parameter_correlations(deck, result));
-}
-
-void add_accuracy_json(Json& adjustment, const Deck& deck, const AdjustmentResult& result) {
-  add_accuracy_json(adjustment, deck, analyse_accuracy(deck, result));
-  if (deck.options.prints(PrintSection::Correlations))
-    adjustment["correlations"] =
-        correlations_json(deck, result, parameter_correlations(deck, result));
-}
-
 void write_correlations(Listing& listing, const Deck& deck, const AdjustmentResult& result,
                         const ParameterCorrelations& correlations) {
   listing.section(Section::Correlations);
@@ -204,59 +180,6 @@ void write_correlations(Listing& listing, const Deck& deck, const AdjustmentResu
                              legs_text(deck, block.legs)));
     write_block(listing, result, block);
   }
-}
-
-void add_accuracy_json(Json& adjustment, const Deck& deck, const AccuracyAnalysis& analysis) {
-  Json lines = Json::array();
-  for (const LineResult& r : analysis.lines) {
-    const LineAccuracy& a = r.accuracy;
-    lines.push_back({{"from", deck.network.stations[r.line.from].ssn},
-                     {"to", deck.network.stations[r.line.to].ssn},
-                     {"length_m", a.length},
-                     {"sd_m", a.sd},
-                     {"ratio_propagated", json_ratio(a.propagated)},
-                     {"shift_m", a.shift},
-                     {"ratio_shift", json_ratio(a.from_shift)},
-                     {"three_sigma_m", a.three_sigma}});
-  }
-  adjustment["length_relative_accuracies"] = std::move(lines);
-  if (!analysis.summary) {
-    adjustment["min_ratio_propagated"] = nullptr;
-    adjustment["min_ratio_shift"] = nullptr;
-    adjustment["fgcc_class"] = nullptr;
-    return;
-  }
-  const AccuracySummary& s = *analysis.summary;
-  const auto line_of = [&](const MinimumAccuracy& m) {
-    const Line& line = analysis.lines[m.line].line;
-    return Json{{"from", deck.network.stations[line.from].ssn},
-                {"to", deck.network.stations[line.to].ssn},
-                {"fgcc_class", std::string(m.fgcc.words())}};
-  };
-  adjustment["min_ratio_propagated"] = json_ratio(s.propagated.accuracy);
-  adjustment["min_ratio_shift"] = json_ratio(s.from_shift.accuracy);
-  adjustment["min_propagated_line"] = line_of(s.propagated);
-  adjustment["min_shift_line"] = line_of(s.from_shift);
-  const MinimumAccuracy& worst =
-      s.from_shift.accuracy < s.propagated.accuracy ? s.from_shift : s.propagated;
-  adjustment["fgcc_class"] = std::string(worst.fgcc.words());
-}
-
-Json correlations_json(const Deck& deck, const AdjustmentResult& result,
-                       const ParameterCorrelations& correlations) {
-  Json blocks = Json::array();
-  for (const CorrelationBlock& block : correlations.blocks) {
-    Json labels = Json::array(), legs = Json::array(), matrix = Json::array();
-    for (int u : block.unknowns) labels.push_back(parameter_label(result, u));
-    for (std::size_t leg : block.legs) legs.push_back(deck.network.legs[leg].number);
-    for (Eigen::Index a = 0; a < block.matrix.rows(); ++a) {
-      Json row = Json::array();
-      for (Eigen::Index b = 0; b < block.matrix.cols(); ++b) row.push_back(block.matrix(a, b));
-      matrix.push_back(std::move(row));
-    }
-    blocks.push_back({{"parameters", labels}, {"legs", legs}, {"matrix", matrix}});
-  }
-  return {{"full", correlations.full}, {"blocks", blocks}};
 }
 
 }  // namespace inertc

@@ -1,5 +1,5 @@
 // The listing sections of one adjustment: 4 iterations, 5 statistics, 6 adjusted positions,
-// 7 system parameters, 8 residuals (listing-style.md), and the order of sections 3-11.
+// 7 system parameters, 8 residuals (docs/LISTING.md), and the table of sections 1-11.
 #include "inertc/listing_adjustment.hpp"
 
 #include <fmt/format.h>
@@ -424,54 +424,90 @@ void write_residuals(Listing& listing, const Deck& deck, const AdjustmentResult&
   write_largest(listing, reports);
 }
 
-// ---------------------------------------------------------------- sections 3-11
+// ---------------------------------------------------------------- the section table
 
 namespace {
 
-using SectionWriter = void (*)(Listing&, const Deck&, const AdjustmentResult&);
-
-struct SectionStep {
-  Section section;
-  SectionWriter write;  ///< nullptr: this version of inertc does not print the section yet
+/// What every section's entry reads.
+struct RunView {
+  const Deck& deck;
+  const RunResults& results;
+  const ListingOptions& options;
 };
 
-// The order of listing-style.md. Another stage joins the listing by naming its writer here.
-constexpr SectionStep kAdjustmentSections[] = {
-    {Section::Reordering, nullptr},  // write_ordering (listing_ordering.hpp), see below
-    {Section::Iterations, write_iterations},
-    {Section::Statistics, write_statistics},
-    {Section::AdjustedPositions, write_adjusted_positions},
-    {Section::SystemParameters, write_system_parameters},
-    {Section::Residuals, write_residuals},
-    {Section::LengthAccuracies, write_length_accuracies},
-    {Section::Correlations, write_correlations},
-    {Section::Study, nullptr},
+/// Why a section is left out of this run's listing; none: it is printed.
+using LeftOut = std::optional<std::string> (*)(const RunView&);
+using SectionWriter = void (*)(Listing&, const RunView&);
+
+struct SectionEntry {
+  Section section;
+  LeftOut left_out;
+  SectionWriter write;
+};
+
+std::optional<std::string> always_printed(const RunView&) {
+  return std::nullopt;
+}
+
+template <PrintSection kind>
+std::optional<std::string> unless_asked(const RunView& r) {
+  if (r.deck.options.prints(kind)) return std::nullopt;
+  return not_asked_for(r.deck.options);
+}
+
+template <typename T>
+std::optional<std::string> unless_computed(const Computed<T>& result) {
+  if (result.has_value()) return std::nullopt;
+  return result.reason;
+}
+
+// The order of docs/LISTING.md. A new section is one more entry: when it is left out, and
+// its writer, which prints only what RunResults holds.
+constexpr SectionEntry kSections[] = {
+    {Section::DeckSummary, always_printed,
+     [](Listing& l, const RunView& r) { write_deck_summary(l, r.deck, r.options.deck_text); }},
+    {Section::ParameterAllocation, always_printed,
+     [](Listing& l, const RunView& r) { write_allocation(l, r.deck); }},
+    {Section::Reordering, always_printed,
+     [](Listing& l, const RunView& r) {
+       write_ordering(l, r.results.adjustment.ordering_report, r.options.print_times);
+     }},
+    {Section::Iterations, always_printed,
+     [](Listing& l, const RunView& r) { write_iterations(l, r.deck, r.results.adjustment); }},
+    {Section::Statistics, always_printed,
+     [](Listing& l, const RunView& r) { write_statistics(l, r.deck, r.results.adjustment); }},
+    {Section::AdjustedPositions, always_printed,
+     [](Listing& l, const RunView& r) {
+       write_adjusted_positions(l, r.deck, r.results.adjustment);
+     }},
+    {Section::SystemParameters, always_printed,
+     [](Listing& l, const RunView& r) {
+       write_system_parameters(l, r.deck, r.results.adjustment);
+     }},
+    {Section::Residuals, unless_asked<PrintSection::Residuals>,
+     [](Listing& l, const RunView& r) { write_residuals(l, r.deck, r.results.adjustment); }},
+    {Section::LengthAccuracies, unless_asked<PrintSection::Accuracy>,
+     [](Listing& l, const RunView& r) { write_length_accuracies(l, r.deck, r.results.accuracy); }},
+    {Section::Correlations,
+     [](const RunView& r) { return unless_computed(r.results.correlations); },
+     [](Listing& l, const RunView& r) {
+       write_correlations(l, r.deck, r.results.adjustment, *r.results.correlations);
+     }},
+    {Section::Study, [](const RunView& r) { return unless_computed(r.results.study); },
+     [](Listing& l, const RunView& r) { write_study(l, *r.results.study, &r.deck); }},
 };
 
 }  // namespace
 
-void write_adjustment_sections(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                               bool print_times, const Study* study) {
-  skip_unrequested_sections(listing, deck);
-  for (const SectionStep& step : kAdjustmentSections) {
-    if (listing.skipped().count(step.section) != 0) continue;
-    // Section 3 is the one with a run-time figure, which a reproducible listing leaves out.
-    if (step.section == Section::Reordering)
-      write_ordering(listing, result.ordering_report, print_times);
-    else if (step.section == Section::Study && study)
-      write_study(listing, *study, &deck);
-    else if (step.write == nullptr)
-      listing.skip(step.section, "not printed by this version of inertc");
+void write_listing(Listing& listing, const Deck& deck, const RunResults& results,
+                   const ListingOptions& options) {
+  const RunView view{deck, results, options};
+  for (const SectionEntry& entry : kSections) {
+    if (const auto reason = entry.left_out(view))
+      listing.skip(entry.section, *reason);
     else
-      step.write(listing, deck, result);
+      entry.write(listing, view);
   }
-}
-
-void write_adjustment_listing(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                              std::string_view deck_text, bool print_times, const Study* study) {
-  write_deck_summary(listing, deck, deck_text);
-  write_allocation(listing, deck);
-  write_adjustment_sections(listing, deck, result, print_times, study);
 }
 
 }  // namespace inertc

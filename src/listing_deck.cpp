@@ -88,15 +88,6 @@ std::string option_line(std::string_view key, std::string_view value, std::strin
   return fmt::format("{:<109}{}", text, is_default ? "(DEFAULT)" : "");
 }
 
-std::string print_list(const Options& options) {
-  std::string text;
-  for (const PrintSection s : options.print) {
-    if (!text.empty()) text += ',';
-    text += to_string(s);
-  }
-  return text.empty() ? "NONE" : text;
-}
-
 void write_options(Listing& listing, const Deck& deck) {
   const Options& o = deck.options;
   const Ellipsoid& e = deck.ellipsoid;
@@ -269,15 +260,6 @@ void write_allocation(Listing& listing, const Deck& deck) {
 
 std::string_view category_unit(int category) {
   return kCategoryTerms[category].unit;
-}
-
-void skip_unrequested_sections(Listing& listing, const Deck& deck) {
-  const Options& o = deck.options;
-  const std::string not_asked = fmt::format("not asked for (PRINT={})", print_list(o));
-  if (!o.prints(PrintSection::Residuals)) listing.skip(Section::Residuals, not_asked);
-  if (!o.prints(PrintSection::Accuracy)) listing.skip(Section::LengthAccuracies, not_asked);
-  if (!o.prints(PrintSection::Correlations)) listing.skip(Section::Correlations, not_asked);
-  if (deck.study.empty()) listing.skip(Section::Study, "no *ST* record in the deck");
 }
 
 void write_check_sections(Listing& listing, const Deck& deck, std::string_view deck_text) {

@@ -40,16 +40,4 @@ void write_ordering(Listing& listing, const OrderingReport& report, bool print_t
   listing.line();
 }
 
-nlohmann::ordered_json ordering_json(const OrderingReport& report, bool print_time) {
-  nlohmann::ordered_json j;
-  j["method"] = report.method;
-  j["unknowns"] = report.unknowns;
-  j["nonzeros"] = report.nonzeros;
-  j["profile"] = {{"before", report.profile_before}, {"after", report.profile_after}};
-  j["half_bandwidth"] = {{"before", report.bandwidth_before}, {"after", report.bandwidth_after}};
-  j["factor_nonzeros"] = report.factor_nonzeros;
-  if (print_time) j["seconds"] = report.seconds;
-  return j;
-}
-
 }  // namespace inertc

@@ -51,4 +51,17 @@ std::string to_string(PrintSection s) {
   return "?";
 }
 
+std::string print_list(const Options& options) {
+  std::string text;
+  for (const PrintSection s : options.print) {
+    if (!text.empty()) text += ',';
+    text += to_string(s);
+  }
+  return text.empty() ? "NONE" : text;
+}
+
+std::string not_asked_for(const Options& options) {
+  return "not asked for (PRINT=" + print_list(options) + ")";
+}
+
 }  // namespace inertc

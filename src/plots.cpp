@@ -356,16 +356,14 @@ std::vector<FigureTable> coordinate_figures(const Deck& deck,
   return figures;
 }
 
-std::vector<SchemeStations> study_comparison_stations(const Deck& deck, const Study& study) {
+std::vector<SchemeStations> study_comparison_stations(const Study& study) {
   std::vector<SchemeStations> out;
   for (const char letter : std::string_view("ABCDEF")) {
     const SchemeCode scheme = *SchemeCode::parse(std::string(3, letter));
     const auto row = std::find_if(study.rows.begin(), study.rows.end(),
                                   [&](const StudyRow& r) { return r.scheme == scheme; });
-    if (row == study.rows.end() || row->failed) continue;
-    const Deck copy = scheme_deck(deck, scheme);
-    const AdjustmentResult result = adjust(copy, AdjustmentDetail::Summary);
-    if (result.converged) out.push_back({row->code, adjusted_stations(copy, result)});
+    if (row == study.rows.end() || row->failed || row->stations.empty()) continue;
+    out.push_back({row->code, row->stations});
   }
   return out;
 }
@@ -610,12 +608,12 @@ PlotsOutcome write_plots(const std::string& dir, const std::string& deck_title,
   return outcome;
 }
 
-PlotsOutcome plot_adjustment(const std::string& dir, const Deck& deck,
-                             const AdjustmentResult& result, const Study* study,
-                             const std::string& gnuplot_program, std::string_view path) {
+PlotsOutcome plot_results(const std::string& dir, const Deck& deck, const RunResults& results,
+                          const std::string& gnuplot_program, std::string_view path) {
+  const AdjustmentResult& result = results.adjustment;
   std::vector<FigureTable> figures = parameter_figures(deck, adjusted_parameters(deck, result));
   std::vector<SchemeStations> schemes;
-  if (study) schemes = study_comparison_stations(deck, *study);
+  if (results.study.has_value()) schemes = study_comparison_stations(*results.study);
   if (schemes.empty()) schemes.push_back({main_scheme(deck), adjusted_stations(deck, result)});
   for (FigureTable& f : coordinate_figures(deck, schemes)) figures.push_back(std::move(f));
   return write_plots(dir, deck.title, figures, gnuplot_program, path);

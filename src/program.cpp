@@ -10,13 +10,11 @@
 #include "inertc/deck_reader.hpp"
 #include "inertc/json_writer.hpp"
 #include "inertc/listing.hpp"
-#include "inertc/listing_accuracy.hpp"
 #include "inertc/listing_adjustment.hpp"
-#include "inertc/listing_ordering.hpp"
 #include "inertc/listing_study.hpp"
 #include "inertc/plots.hpp"
+#include "inertc/run_results.hpp"
 #include "inertc/study.hpp"
-#include "inertc/study_json.hpp"
 
 namespace inertc {
 
@@ -49,13 +47,12 @@ int check(const Deck& deck, std::string_view text, const RunTime& when, std::ost
 
 // The plots are made before the listing, whose end says what became of them.
 std::vector<std::string> make_plots(const PlotsRequest& plots, const Deck& deck,
-                                    const AdjustmentResult& result, const Study* study,
-                                    std::ostream& err, bool& io_error) {
+                                    const RunResults& results, std::ostream& err, bool& io_error) {
   if (plots.dir.empty()) return {};
-  if (!result.converged)
+  if (!results.adjustment.converged)
     return {"PLOTS SKIPPED: the adjustment did not converge, its results are not a solution"};
   const PlotsOutcome outcome =
-      plot_adjustment(plots.dir, deck, result, study, plots.gnuplot, plots.search_path);
+      plot_results(plots.dir, deck, results, plots.gnuplot, plots.search_path);
   if (outcome.io_error) {
     err << "inertc: " << *outcome.io_error << '\n';
     io_error = true;
@@ -65,42 +62,32 @@ std::vector<std::string> make_plots(const PlotsRequest& plots, const Deck& deck,
   return plots_notes(plots.dir, outcome);
 }
 
-// The listing is written only once the adjustment has been made, so that a failed one leaves
-// standard output empty. A run that does not converge still prints its listing, which says
-// why, and writes its JSON (converged: false), but exits 1: its results are not a solution.
-// The study's schemes (`*ST*`) are adjusted after the main adjustment, and only when it
-// converged: section 11 compares them.
-int adjust(const Deck& deck, std::string_view text, const RunTime& when,
-           const AdjustmentRequest& request, std::ostream& out, std::ostream& err) {
-  const std::string& json_path = request.json_path;
-  const AdjustmentResult result = adjust(deck);
-  std::optional<Study> study;
-  if (!deck.study.empty() && result.converged) study = run_study(deck);
+}  // namespace
+
+// The results are computed once (compute_results); the listing, the JSON and the plots only
+// print them. The listing is written only once the adjustment has been made, so that a failed
+// one leaves standard output empty. A run that does not converge still prints its listing,
+// which says why, and writes its JSON (converged: false), but exits 1: its results are not a
+// solution.
+int write_outputs(const Deck& deck, std::string_view text, const RunResults& results,
+                  const AdjustmentRequest& request, const RunTime& when, std::ostream& out,
+                  std::ostream& err) {
   bool plots_io_error = false;
   const std::vector<std::string> notes =
-      make_plots(request.plots, deck, result, study ? &*study : nullptr, err, plots_io_error);
+      make_plots(request.plots, deck, results, err, plots_io_error);
   Listing listing(out, {deck.title, when.utc_seconds});
-  write_adjustment_listing(listing, deck, result, text, !when.reproducible,
-                           study ? &*study : nullptr);
-  const int adjustments = 1 + (study ? static_cast<int>(study->rows.size()) : 0);
-  write_end(listing, adjustments, processor_seconds(when), notes);
+  write_listing(listing, deck, results, {text, !when.reproducible});
+  write_end(listing, results.adjustments(), processor_seconds(when), notes);
   out.flush();
-  if (!json_path.empty()) {
-    Json adjustment = adjustment_json(deck, result);
-    add_accuracy_json(adjustment, deck, result);
-    adjustment["ordering"] = ordering_json(result.ordering_report, !when.reproducible);
-    Json document = json_document(deck, {std::move(adjustment)});
-    if (study) document["study"] = study_json(*study);
-    if (!write_json_file(json_path, document, err)) return kExitUsage;
-  }
-  if (!result.converged) {
-    err << "inertc: " << convergence_failure(deck, result) << '\n';
+  if (!request.json_path.empty() &&
+      !write_json_file(request.json_path, results_json(deck, results, !when.reproducible), err))
+    return kExitUsage;
+  if (!results.adjustment.converged) {
+    err << "inertc: " << convergence_failure(deck, results.adjustment) << '\n';
     return kExitAdjustmentFailed;
   }
   return plots_io_error ? kExitUsage : 0;
 }
-
-}  // namespace
 
 // --compare: the F-test tables of a table of prior results. There is no deck, hence no
 // network: which schemes are nested is judged by the letters of Figure 2.
@@ -122,13 +109,8 @@ int run_compare(const std::string& path, const std::string& json_path, double al
   write_study(listing, study, nullptr);
   write_end(listing, 0, processor_seconds(when));
   out.flush();
-  if (!json_path.empty()) {
-    Json document;
-    document["program"] = "inertc";
-    document["version"] = INERTC_VERSION;
-    document["study"] = study_json(study);
-    if (!write_json_file(json_path, document, err)) return kExitUsage;
-  }
+  if (!json_path.empty() && !write_json_file(json_path, compare_json(study), err))
+    return kExitUsage;
   return 0;
 }
 
@@ -136,8 +118,8 @@ int run_deck(std::string_view text, const AdjustmentRequest& request, const RunT
              std::ostream& out, std::ostream& err) {
   try {
     const Deck deck = read_deck(text);
-    return request.check_only ? check(deck, text, when, out)
-                              : adjust(deck, text, when, request, out, err);
+    if (request.check_only) return check(deck, text, when, out);
+    return write_outputs(deck, text, compute_results(deck), request, when, out, err);
   } catch (const DeckError& e) {
     for (const auto& diagnostic : e.diagnostics()) err << diagnostic.message() << '\n';
     return kExitDeckErrors;

@@ -94,6 +94,7 @@ StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme, const StudyCo
       row.failure = "no degrees of freedom (" + std::to_string(r.degrees_of_freedom) + ")";
     } else {
       row.min_shift = minimum_shift(copy, r, context);
+      if (keeps_stations(scheme)) row.stations = adjusted_stations(copy, r);
     }
   } catch (const std::exception& e) {  // AdjustmentError, or a degenerate line
     row.failed = true;
@@ -304,6 +305,12 @@ Deck scheme_deck(const Deck& deck, const SchemeCode& scheme) {
   copy.study.clear();
   copy.study_cards.clear();
   return copy;
+}
+
+bool keeps_stations(const SchemeCode& scheme) {
+  return scheme.letters[0] != AllocationLetter::Off &&
+         std::all_of(scheme.letters.begin(), scheme.letters.end(),
+                     [&scheme](AllocationLetter l) { return l == scheme.letters[0]; });
 }
 
 bool letters_nest(const SchemeCode& coarse, const SchemeCode& fine) {

@@ -48,7 +48,7 @@ struct AccuracyAnalysis {
 [[nodiscard]] double posterior_factor(const AdjustmentResult& result);
 
 /// Covariance sigma0^2 Q of the adjusted (phi1, lambda1, phi2, lambda2) of a line, radians^2,
-/// cross-covariances included (eq. 3.10). `columns_solved` as in cofactor_block().
+/// cross-covariances included (eq. 3.10). `columns_solved` as in Cofactors::block().
 [[nodiscard]] Eigen::Matrix4d line_covariance(const AdjustmentResult& result, const Line& line,
                                               int* columns_solved = nullptr);
 

@@ -21,11 +21,11 @@
 #include <string>
 #include <vector>
 
+#include "inertc/cofactors.hpp"
 #include "inertc/deck.hpp"
 #include "inertc/observation_equations.hpp"
 #include "inertc/ordering.hpp"
 #include "inertc/ordering_report.hpp"
-#include "inertc/selected_inverse.hpp"
 #include "inertc/statistics.hpp"
 
 namespace inertc {
@@ -100,12 +100,8 @@ struct AdjustmentResult {
   [[nodiscard]] double parameter_value(int category, int number) const {
     return values[unknowns.parameter(category, number)];
   }
-  /// Q_ij = (A'PA)^-1_ij for unknowns whose entry lies on the pattern of the factor (every
-  /// pair that shares an observation, among others); none otherwise. Covariance: sigma0^2 Q.
-  [[nodiscard]] std::optional<double> cofactor(int i, int j) const;
-
-  SelectedInverse scaled_cofactors;  ///< (D N D)^-1 on the factor's pattern
-  Eigen::VectorXd scale;             ///< D
+  /// Q = (A'PA)^-1 at the final solution (covariance sigma0^2 Q), on the factor's pattern.
+  Cofactors cofactors;
 };
 
 /// How much an adjustment computes after the solution.
@@ -139,6 +135,10 @@ enum class OrderingFigures { Computed, Skipped };
 /// An unknown in words: "latitude of station 12 (LANG 1960)", "S1 parameter 7 (leg 13)".
 [[nodiscard]] std::string describe_unknown(const Deck& deck, const UnknownIndex& index,
                                            int unknown);
+
+/// A system parameter's short label, as the correlations print it: "S1-7" (category 1,
+/// parameter 7).
+[[nodiscard]] std::string parameter_label(const UnknownIndex& index, int unknown);
 
 /// Why the iteration stopped without converging, with the corrections of its last iterations;
 /// empty when it converged.

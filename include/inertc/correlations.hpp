@@ -9,7 +9,7 @@
 /// one per category S1..S9, in category order), each distinct set once with the legs that use
 /// it. Legs that share every parameter (scheme A groups) therefore share one block.
 /// Entries off the Cholesky factor's pattern are obtained by solving for the columns needed
-/// (cofactors.hpp), never from a dense inverse.
+/// (Cofactors::block), never from a dense inverse.
 
 #include <Eigen/Core>
 #include <cstddef>

@@ -1,12 +1,11 @@
 #pragma once
 /// \file listing.hpp
-/// The printed listing (../shared/listing-style.md): a paginated printer for a 132-column line
-/// printer, and the writers of the sections that need only the deck (1 deck summary,
-/// 2 parameter allocation, 12 end). Later stages (reordering, iterations, statistics, ...) plug
-/// in the same way: a free function `write_xxx(Listing&, ...)` that opens its section with
-/// Listing::section() and prints lines, or records with Listing::skip() why it is left out.
-/// write_adjustment_sections() (listing_adjustment.hpp) calls the writers of sections 3-11 in
-/// order; a new section joins the listing there.
+/// The printed listing (docs/LISTING.md): a paginated printer for a 132-column line printer,
+/// and the writers of the sections that need only the deck (1 deck summary, 2 parameter
+/// allocation, 12 end). Every other section is a free function `write_xxx(Listing&, ...)` that
+/// opens its section with Listing::section() and prints lines; write_listing()
+/// (listing_adjustment.hpp) calls them in order from its section table, which also says when
+/// a section is left out and why (Listing::skip(), listed by the end).
 
 #include <cstdint>
 #include <map>
@@ -21,7 +20,7 @@
 
 namespace inertc {
 
-/// The sections of the listing, numbered and ordered as in listing-style.md.
+/// The sections of the listing, numbered and ordered as in docs/LISTING.md.
 enum class Section {
   DeckSummary = 1,
   ParameterAllocation = 2,
@@ -107,10 +106,6 @@ void write_allocation(Listing& listing, const Deck& deck);
 
 /// The unit of a system parameter of category 0..8 in eq. 3.2 ("1", "RAD/S**2", "M/RAD", "M/S").
 [[nodiscard]] std::string_view category_unit(int category);
-
-/// Records as skipped the optional sections that the deck's options leave out: residuals,
-/// correlations and length accuracies by PRINT, the study without `*ST*` records.
-void skip_unrequested_sections(Listing& listing, const Deck& deck);
 
 /// Everything `inertc --check` prints before the end: sections 1 and 2; 3-11 skipped.
 void write_check_sections(Listing& listing, const Deck& deck, std::string_view deck_text = {});

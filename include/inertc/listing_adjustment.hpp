@@ -1,16 +1,16 @@
 #pragma once
 /// \file listing_adjustment.hpp
-/// The listing sections of one adjustment (../shared/listing-style.md): 4 iterations,
-/// 5 statistics, 6 adjusted positions, 7 system parameters, 8 residuals, and the sequence
-/// that prints sections 3-11 in order. Standard deviations are those of eq. 3.10 with the
-/// a-priori variance of unit weight (sigma0^2 Q), like the JSON's.
+/// The listing sections of one adjustment (docs/LISTING.md): 4 iterations, 5 statistics,
+/// 6 adjusted positions, 7 system parameters, 8 residuals, and write_listing(), which prints
+/// sections 1-11 of a run in order from its results (run_results.hpp). Standard deviations are
+/// those of eq. 3.10 with the a-priori variance of unit weight (sigma0^2 Q), like the JSON's.
 
 #include <string_view>
 
 #include "inertc/adjustment.hpp"
 #include "inertc/deck.hpp"
 #include "inertc/listing.hpp"
-#include "inertc/study.hpp"
+#include "inertc/run_results.hpp"
 
 namespace inertc {
 
@@ -32,18 +32,19 @@ void write_system_parameters(Listing& listing, const Deck& deck, const Adjustmen
 /// the largest |V/SDV| again.
 void write_residuals(Listing& listing, const Deck& deck, const AdjustmentResult& result);
 
-/// Sections 3-11 of one adjustment in order: those the deck's options leave out are skipped
-/// (skip_unrequested_sections), the others printed; a section that this version of inertc
-/// cannot print yet is recorded as skipped, with that reason, in the end section.
-/// \param print_times false when the listing must not vary (SOURCE_DATE_EPOCH set): section 3
-/// then leaves out the time the reordering took.
-/// With `study`, section 11 is the deck's allocation study (write_study).
-void write_adjustment_sections(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                               bool print_times, const Study* study = nullptr);
+/// What the listing of a run shows besides its results.
+struct ListingOptions {
+  std::string_view deck_text;  ///< the cards, for PRINT=ECHO in section 1
+  /// false when the listing must not vary (SOURCE_DATE_EPOCH set): section 3 then leaves out
+  /// the time the reordering took.
+  bool print_times = true;
+};
 
-/// Everything before the end for one adjusted deck: sections 1, 2 and 3-11.
-void write_adjustment_listing(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                              std::string_view deck_text, bool print_times,
-                              const Study* study = nullptr);
+/// Sections 1-11 of a run, in order, from its results: each section is printed, or recorded
+/// as left out with the reason (the results' own reason for one they did not compute, "not
+/// asked for" for one PRINT= leaves out), which the end (write_end) lists. The section table
+/// in listing_adjustment.cpp says which is which; a new section joins the listing there.
+void write_listing(Listing& listing, const Deck& deck, const RunResults& results,
+                   const ListingOptions& options);
 
 }  // namespace inertc

@@ -1,9 +1,7 @@
 #pragma once
 /// \file listing_ordering.hpp
-/// Listing section 3, REORDERING (../shared/listing-style.md), and the same figures as the
-/// JSON object "ordering": what the reordering of the unknowns did to the normal matrix.
-
-#include <nlohmann/json.hpp>
+/// Listing section 3, REORDERING (docs/LISTING.md): what the reordering of the unknowns did to
+/// the normal matrix.
 
 #include "inertc/listing.hpp"
 #include "inertc/ordering_report.hpp"
@@ -14,9 +12,5 @@ namespace inertc {
 /// (SOURCE_DATE_EPOCH set, RunTime::reproducible): the time is then left out and the line
 /// says so.
 void write_ordering(Listing& listing, const OrderingReport& report, bool print_time);
-
-/// The JSON object "ordering": method, unknowns, nonzeros, profile and half_bandwidth
-/// {before, after}, factor_nonzeros, and seconds (omitted unless `print_time`).
-[[nodiscard]] nlohmann::ordered_json ordering_json(const OrderingReport& report, bool print_time);
 
 }  // namespace inertc

@@ -50,4 +50,9 @@ struct Options {
 [[nodiscard]] std::string to_string(TimeOrigin t);
 [[nodiscard]] std::string to_string(PrintSection s);
 
+/// The PRINT= list in force as a card spells it ("RESIDUALS,ACCURACY"; "NONE" when empty).
+[[nodiscard]] std::string print_list(const Options& options);
+/// Why an optional result or section is left out: "not asked for (PRINT=...)".
+[[nodiscard]] std::string not_asked_for(const Options& options);
+
 }  // namespace inertc

@@ -29,6 +29,7 @@
 #include "inertc/adjustment.hpp"
 #include "inertc/adjustment_report.hpp"
 #include "inertc/deck.hpp"
+#include "inertc/run_results.hpp"
 #include "inertc/study.hpp"
 
 namespace inertc {
@@ -81,9 +82,9 @@ struct SchemeStations {
     const Deck& deck, const std::vector<SchemeStations>& schemes);
 
 /// The schemes of the study that the thesis compared in Figures 24-35 (AAA, BBB, CCC, DDD,
-/// EEE, FFF), those present and not failed, adjusted again to get their coordinates.
-[[nodiscard]] std::vector<SchemeStations> study_comparison_stations(const Deck& deck,
-                                                                    const Study& study);
+/// EEE, FFF), those present and not failed, with the stations the study adjusted
+/// (StudyRow::stations).
+[[nodiscard]] std::vector<SchemeStations> study_comparison_stations(const Study& study);
 
 /// The CSV text of a figure (RFC 4180 quoting, LF line ends).
 [[nodiscard]] std::string figure_csv(const FigureTable& figure);
@@ -120,13 +121,13 @@ struct PlotsOutcome {
                                        const std::vector<FigureTable>& figures,
                                        const std::string& gnuplot_program, std::string_view path);
 
-/// Everything `inertc --plots DIR` does after the adjustment: figures 3-23 of the main
+/// Everything `inertc --plots DIR` draws from a run's results: figures 3-23 of the main
 /// adjustment, figures 24-35 of the study's AAA..FFF schemes (of the main adjustment alone
-/// without a study, or when the study has none of them), written by write_plots().
-[[nodiscard]] PlotsOutcome plot_adjustment(const std::string& dir, const Deck& deck,
-                                           const AdjustmentResult& result, const Study* study,
-                                           const std::string& gnuplot_program,
-                                           std::string_view path);
+/// without a study, or when the study has none of them), written by write_plots(). Adjusts
+/// nothing: the study kept the schemes' stations.
+[[nodiscard]] PlotsOutcome plot_results(const std::string& dir, const Deck& deck,
+                                        const RunResults& results,
+                                        const std::string& gnuplot_program, std::string_view path);
 
 /// The lines for the listing's end (section 12) that say what became of the plots.
 [[nodiscard]] std::vector<std::string> plots_notes(const std::string& dir,

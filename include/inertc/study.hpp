@@ -17,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "inertc/adjustment_report.hpp"
 #include "inertc/allocation.hpp"
 #include "inertc/deck.hpp"
 #include "inertc/length_relative_accuracy.hpp"
@@ -48,7 +49,15 @@ struct StudyRow {
   std::optional<ChiSquareTest> chi_square;        ///< §3.3.4; none from a table of prior results
   std::optional<MinimumShift> min_shift;          ///< none without lines, or from a table
   double seconds = 0.0;                           ///< wall time of this scheme's adjustment
+  /// The adjusted stations, for the schemes keeps_stations() names (else empty): the plots
+  /// draw them (Figures 24-35) from here rather than adjusting the schemes again.
+  std::vector<AdjustedStation> stations;
 };
+
+/// Whether a study keeps the adjusted stations of `scheme`: those with one letter in every
+/// category (AAA, BBB, ..., FFF), which the thesis compared in Figures 24-35 (§5.4). Only
+/// these, so that a study of 216 schemes on a large network does not hold 216 networks.
+[[nodiscard]] bool keeps_stations(const SchemeCode& scheme);
 
 /// One F-test between two schemes of the study (§3.3.1): `coarse` is a constraint of `fine`.
 struct StudyComparison {

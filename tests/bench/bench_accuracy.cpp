@@ -150,7 +150,7 @@ int main() {
         3, [&] { correlations = parameter_correlations(deck, result, 0); });  // per leg
     // The fallback for entries off the pattern: one column of Q, O(nnz(L)) each.
     const double column = best_seconds(5, [&] {
-      volatile double sink = cofactor_column(result, result.unknown_count - 1)[0];
+      volatile double sink = result.cofactors.column(result.unknown_count - 1)[0];
       (void)sink;
     });
     const auto n_lines = static_cast<double>(analysis.lines.size());

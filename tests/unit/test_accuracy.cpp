@@ -124,7 +124,7 @@ TEST_CASE("Off-pattern cofactors come from column solves and match the dense inv
     unknowns.push_back(result.unknowns.station(s, Component::Latitude));
   unknowns.push_back(result.unknown_count - 1);
   int solved = 0;
-  const Eigen::MatrixXd block = cofactor_block(result, unknowns, &solved);
+  const Eigen::MatrixXd block = result.cofactors.block(unknowns, &solved);
   CHECK(solved > 0);
   for (std::size_t a = 0; a < unknowns.size(); ++a)
     for (std::size_t b = 0; b < unknowns.size(); ++b) {

@@ -81,7 +81,7 @@ TEST_CASE("two stations, one leg, no parameters: the closed-form solution", "[ad
     CHECK(std::abs(result.residuals[6 + c].redundancy) < 1e-9);
     CHECK(result.residuals[c].residual_sd ==
           Approx(std::sqrt(s0 * (1.0 / p1 - 1.0 / (p1 + p2)))).epsilon(1e-7));
-    CHECK(*result.cofactor(c, 3 + c) == Approx(1.0 / pA).epsilon(1e-9));
+    CHECK(*result.cofactors.entry(c, 3 + c) == Approx(1.0 / pA).epsilon(1e-9));
   }
   CHECK(result.vtpv == Approx(vtpv).epsilon(1e-9));
   REQUIRE(result.variance_of_unit_weight.has_value());

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "inertc/json_writer.hpp"
 #include "inertc/listing_accuracy.hpp"
 #include "inertc/simulator.hpp"
 

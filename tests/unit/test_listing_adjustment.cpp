@@ -14,6 +14,7 @@
 #include "inertc/format.hpp"
 #include "inertc/json_writer.hpp"
 #include "inertc/listing_adjustment.hpp"
+#include "inertc/run_results.hpp"
 #include "network_builder.hpp"
 
 using namespace inertc;
@@ -75,11 +76,12 @@ ClosedForm closed_form(const Ellipsoid& e, int c) {
   return {a[c] + u, std::sqrt(kS0 * (1.0 / pA + 1.0 / (p1 + p2))), u - d1};
 }
 
-std::string listing_of(const Deck& deck, const AdjustmentResult& result) {
+std::string listing_of(const Deck& deck) {
+  const RunResults results = compute_results(deck);
   std::ostringstream out;
   Listing listing(out, {deck.title, 0});
-  write_adjustment_listing(listing, deck, result, {}, false);  // no run times: reproducible
-  write_end(listing, 1, std::nullopt);
+  write_listing(listing, deck, results, {.deck_text = {}, .print_times = false});
+  write_end(listing, results.adjustments(), std::nullopt);
   return out.str();
 }
 
@@ -119,7 +121,7 @@ TEST_CASE("Adjusted station rows: shifts and sds in metres from the closed form"
 TEST_CASE("Sections 4-8 print in order with the closed-form numbers", "[listing]") {
   const Deck deck = hand_deck();
   const AdjustmentResult result = adjust(deck);
-  const std::string text = listing_of(deck, result);
+  const std::string text = listing_of(deck);
   std::size_t at = 0;
   for (const char* heading :
        {" 1. DECK SUMMARY", " 2. PARAMETER ALLOCATION", " 4. ITERATIONS", " 5. STATISTICS",
@@ -149,20 +151,36 @@ TEST_CASE("Sections 4-8 print in order with the closed-form numbers", "[listing]
 TEST_CASE("PRINT without RESIDUALS leaves section 8 out and says so", "[listing]") {
   Deck deck = hand_deck();
   deck.options.print = {PrintSection::Accuracy};
-  const std::string text = listing_of(deck, adjust(deck));
+  const std::string text = listing_of(deck);
   CHECK(text.find("\n 8. RESIDUALS\n") == std::string::npos);  // no heading
   CHECK(text.find(" 8. RESIDUALS                               not asked for (PRINT=ACCURACY)") !=
         std::string::npos);
   CHECK(text.find(" 7. SYSTEM PARAMETERS") != std::string::npos);
 }
 
+TEST_CASE("The end names every section left out, with the reason of its entry", "[listing]") {
+  const Deck deck = hand_deck();  // PRINT=RESIDUALS,ACCURACY by default, no *ST* record
+  const std::string text = listing_of(deck);
+  const auto end = text.find("12. END");
+  REQUIRE(end != std::string::npos);
+  const std::string tail = text.substr(end);
+  CHECK(tail.find("10. CORRELATIONS OF THE SYSTEM PARAMETERS   not asked for "
+                  "(PRINT=RESIDUALS,ACCURACY)") != std::string::npos);
+  CHECK(tail.find("11. ALLOCATION STUDY                        no *ST* record in the deck") !=
+        std::string::npos);
+  CHECK(tail.find(" 8. ") == std::string::npos);
+  CHECK(tail.find(" 9. ") == std::string::npos);
+  CHECK(tail.find("not printed by this version") == std::string::npos);
+}
+
 TEST_CASE("The JSON document: shape, key order and the closed-form numbers", "[json]") {
   const Deck deck = hand_deck();
-  const AdjustmentResult result = adjust(deck);
-  const Json doc = json_document(deck, {adjustment_json(deck, result)});
+  const RunResults results = compute_results(deck);
+  const AdjustmentResult& result = results.adjustment;
+  const Json doc = results_json(deck, results, false);
   std::vector<std::string> keys;
   for (const auto& item : doc.items()) keys.push_back(item.key());
-  CHECK(keys == std::vector<std::string>{"program", "version", "deck", "adjustments"});
+  CHECK(keys == std::vector<std::string>{"program", "version", "deck", "adjustments"});  // no *ST*
   const Json& a = doc["adjustments"][0];
   CHECK(a["observations"] == 9);
   CHECK(a["unknowns"] == 6);

@@ -1,8 +1,10 @@
-// Listing section 3 and the JSON "ordering" object from a report whose figures are given here.
+// Listing section 3 and the JSON "ordering" object (json_writer.hpp) from a report whose figures
+// are given here.
 #include <catch2/catch.hpp>
 #include <sstream>
 #include <string>
 
+#include "inertc/json_writer.hpp"
 #include "inertc/listing_ordering.hpp"
 
 using namespace inertc;

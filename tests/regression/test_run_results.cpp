@@ -1,0 +1,116 @@
+// The results of a run are computed once, by compute_results(), and the outputs only print
+// them: the cofactor blocks asked for are counted by the adjustment's own Cofactors value, and
+// writing the listing and the --json file asks for none. A study whose main adjustment does
+// not converge is left out with that reason, which section 12 prints. In process (run_deck,
+// write_outputs): no executable needed.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "inertc/deck_reader.hpp"
+#include "inertc/length_relative_accuracy.hpp"
+#include "inertc/program.hpp"
+#include "inertc/run_results.hpp"
+#include "support/deck_edits.hpp"
+#include "support/run_process.hpp"
+#include "support/truth_decks.hpp"
+
+using namespace inertc;
+using namespace inertc::test;
+
+namespace {
+
+// The distinct sets of parameters that the legs use (legs using none left out): the blocks
+// of per-set correlations (correlations.hpp), counted here from the allocation alone.
+std::size_t parameter_sets(const Deck& deck) {
+  std::set<std::vector<std::optional<int>>> sets;
+  for (std::size_t leg = 0; leg < deck.network.legs.size(); ++leg) {
+    std::vector<std::optional<int>> set;
+    bool any = false;
+    for (int c = 0; c < kCategories; ++c) {
+      set.push_back(deck.allocation.parameter(leg, c));
+      any = any || set.back().has_value();
+    }
+    if (any) sets.insert(set);
+  }
+  return sets.size();
+}
+
+std::string line_starting(const std::string& text, const std::string& start) {
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (line.find_first_not_of(' ') != std::string::npos &&
+        line.substr(line.find_first_not_of(' ')).starts_with(start))
+      return line;
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("A --json run computes the accuracy analysis and the correlations once", "[results]") {
+  const std::string text = with_options(arizona_text(), "PRINT=RESIDUALS,ACCURACY,CORRELATIONS");
+  const Deck deck = read_deck(text);
+  REQUIRE(deck.allocation.total() > kFullCorrelationLimit);  // per-set blocks
+  const std::size_t lines = directly_connected_lines(deck.network).size();
+  const std::size_t sets = parameter_sets(deck);
+  REQUIRE(lines > 0);
+  REQUIRE(sets > 1);
+
+  const RunResults results = compute_results(deck);
+  const Cofactors::Counters computed = results.adjustment.cofactors.counters();
+  // One block per line (its 4x4 covariance) and one per parameter set: each analysis once.
+  CHECK(computed.blocks == static_cast<long>(lines + sets));
+  REQUIRE(results.correlations.has_value());
+  CHECK(computed.columns_solved ==
+        results.accuracy.columns_solved + results.correlations->columns_solved);
+
+  const std::filesystem::path json =
+      std::filesystem::temp_directory_path() / "inertc-test-run-results.json";
+  AdjustmentRequest request;
+  request.json_path = json.string();
+  std::ostringstream out, err;
+  REQUIRE(write_outputs(deck, text, results, request, {0, true}, out, err) == kExitSuccess);
+  // The listing (sections 9 and 10 printed) and the JSON asked the cofactors for nothing.
+  const Cofactors::Counters printed = results.adjustment.cofactors.counters();
+  CHECK(printed.blocks == computed.blocks);
+  CHECK(printed.columns_solved == computed.columns_solved);
+  CHECK(out.str().find(" 9. LENGTH RELATIVE ACCURACIES") != std::string::npos);
+  CHECK(out.str().find("10. CORRELATIONS OF THE SYSTEM PARAMETERS") != std::string::npos);
+  const nlohmann::json document = nlohmann::json::parse(read_file(json));
+  std::filesystem::remove(json);
+  CHECK(document["adjustments"][0]["length_relative_accuracies"].size() == lines);
+  CHECK(document["adjustments"][0]["correlations"]["blocks"].size() == sets);
+}
+
+TEST_CASE("A study whose main adjustment does not converge: section 12 says why it is missing",
+          "[results][study]") {
+  // One Gauss-Newton step cannot converge: the preliminary elevations are whole metres off.
+  const std::string text =
+      with_options(file_text(INERTC_DATA_DIR "/arizona-study.dat"), "MAXITER=1");
+  const std::filesystem::path json =
+      std::filesystem::temp_directory_path() / "inertc-test-study-not-converged.json";
+  AdjustmentRequest request;
+  request.json_path = json.string();
+  std::ostringstream out, err;
+  CHECK(run_deck(text, request, {0, true}, out, err) == kExitAdjustmentFailed);
+  const std::string listing = out.str();
+  CHECK(listing.find("ADJUSTMENT NOT CONVERGED") != std::string::npos);
+  CHECK(listing.find("\n11. ALLOCATION STUDY\n") == std::string::npos);  // no heading
+  CHECK(line_starting(listing, "11. ALLOCATION STUDY") ==
+        "   11. ALLOCATION STUDY                        not run: the main adjustment did not "
+        "converge (section 4 says why)");
+  CHECK(listing.find("not printed by this version") == std::string::npos);
+  CHECK(line_starting(listing, "ADJUSTMENTS RUN").ends_with(" 1"));
+  CHECK(err.str().find("did not converge") != std::string::npos);
+  const nlohmann::json document = nlohmann::json::parse(read_file(json));
+  std::filesystem::remove(json);
+  CHECK(document["adjustments"][0]["converged"] == false);
+  CHECK_FALSE(document.contains("study"));
+}
