@@ -76,6 +76,9 @@ std::string e_number(double value) {
   return text;
 }
 
+/// Columns 70-76 of a `*80*` card.
+constexpr std::size_t kElevationColumns = 7;
+
 /// An elevation with a fixed number of decimals and always a point (`104.`, `95.1`).
 std::string elevation_field(double metres, int decimals) {
   std::string text = fmt::format("{:.{}f}", metres, decimals);
@@ -140,22 +143,24 @@ void write_header(const Deck& deck, CardWriter& w) {
   }
 }
 
+void write_station(const Station& s, CardWriter& w) {
+  Card c = w.card("*80*");
+  c.put_right(11, 14, std::to_string(s.ssn));
+  c.put(15, 44, s.name);
+  const auto [lat, ns] = angle_field(s.latitude, 2, 'N', 'S');
+  const auto [lon, ew] = angle_field(s.longitude, 3, 'E', 'W');
+  c.put(45, 55, lat);
+  c.put(56, 56, std::string(1, ns));
+  c.put(57, 68, lon);
+  c.put(69, 69, std::string(1, ew));
+  c.put_right(70, 76, elevation_field(s.elevation, s.elevation_decimals));
+  c.put(77, 78, s.state_code);
+  w.emit(c);
+}
+
 void write_stations(const Network& network, CardWriter& w) {
-  for (const Station& s : network.stations) {
-    if (!s.known) continue;
-    Card c = w.card("*80*");
-    c.put_right(11, 14, std::to_string(s.ssn));
-    c.put(15, 44, s.name);
-    const auto [lat, ns] = angle_field(s.latitude, 2, 'N', 'S');
-    const auto [lon, ew] = angle_field(s.longitude, 3, 'E', 'W');
-    c.put(45, 55, lat);
-    c.put(56, 56, std::string(1, ns));
-    c.put(57, 68, lon);
-    c.put(69, 69, std::string(1, ew));
-    c.put_right(70, 76, elevation_field(s.elevation, s.elevation_decimals));
-    c.put(77, 78, s.state_code);
-    w.emit(c);
-  }
+  for (const Station& s : network.stations)
+    if (s.known) write_station(s, w);
   for (const HeldStation& h : network.held) {
     Card c = w.card("*FX*");
     c.put_right(11, 14, std::to_string(h.ssn));
@@ -246,6 +251,17 @@ void write_deck(const Deck& deck, std::ostream& out, const std::vector<std::stri
   }
   // Records that stood after the last leg (legal for *AL* acting on no leg) keep their place.
   if (!legs.empty()) write_controls_before(deck, legs.size(), w);
+}
+
+void write_station_cards(const std::vector<Station>& stations, std::ostream& out) {
+  CardWriter w(out);
+  for (const Station& s : stations) write_station(s, w);
+}
+
+int elevation_decimals_that_fit(double metres) {
+  for (int decimals = 3; decimals > 0; --decimals)
+    if (elevation_field(metres, decimals).size() <= kElevationColumns) return decimals;
+  return 0;
 }
 
 void write_deck(const Deck& deck, std::ostream& out) {

@@ -16,4 +16,13 @@ void write_deck(const Deck& deck, std::ostream& out);
 void write_deck(const Deck& deck, std::ostream& out, const std::vector<std::string>& comments);
 [[nodiscard]] std::string deck_text(const Deck& deck);
 
+/// `*80*` cards of `stations`, every one (known or not) in the given order, numbered 10, 20, ...:
+/// the station card as write_deck() writes it, for outputs made of station records alone
+/// (bluebook_writer.hpp).
+void write_station_cards(const std::vector<Station>& stations, std::ostream& out);
+
+/// The most decimals (3 at most) with which `metres` fits the elevation field of a `*80*` card
+/// (columns 70-76, the point and sign included): 3 up to 999.999 m, 2 up to 9999.99 m.
+[[nodiscard]] int elevation_decimals_that_fit(double metres);
+
 }  // namespace inertc
