@@ -47,6 +47,42 @@ target_link_libraries(inertc PRIVATE inertc_core CLI11::CLI11 inertc_warnings)
 add_executable(inertc-sim src/sim_main.cpp)
 target_link_libraries(inertc-sim PRIVATE inertc_core CLI11::CLI11 inertc_warnings)
 
+# Installation where Debian expects it (GNUInstallDirs): the two programs, their man pages, the
+# README with the pages it links (the deck guide, its figures) under the documentation
+# directory, and the shipped decks under share/inertc.
+include(GNUInstallDirs)
+install(TARGETS inertc inertc-sim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(FILES docs/man/inertc.1 docs/man/inertc-sim.1 DESTINATION "${CMAKE_INSTALL_MANDIR}/man1")
+install(FILES docs/man/inertc-deck.5 DESTINATION "${CMAKE_INSTALL_MANDIR}/man5")
+install(FILES README.md DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+install(FILES data/DECK-FORMAT.md data/README.md DESTINATION "${CMAKE_INSTALL_DOCDIR}/data")
+install(DIRECTORY docs/ DESTINATION "${CMAKE_INSTALL_DOCDIR}/docs" FILES_MATCHING PATTERN "*.md")
+install(DIRECTORY data/figures/ DESTINATION "${CMAKE_INSTALL_DOCDIR}/data/figures"
+        FILES_MATCHING PATTERN "*.png")
+file(GLOB INERTC_SHIPPED_DECKS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/*.dat"
+     "${CMAKE_CURRENT_SOURCE_DIR}/data/*.truth.json")
+install(FILES ${INERTC_SHIPPED_DECKS} DESTINATION "${CMAKE_INSTALL_DATADIR}/inertc")
+
+# `cpack -G DEB` in the build directory makes the Debian package. Its Depends are found by
+# dpkg-shlibdeps from the shared libraries the executables link (CHOLMOD, GeographicLib, fmt,
+# libgomp, libstdc++, ...), so the list cannot fall behind the link line. gnuplot is run as a
+# program by --plots, not linked: a recommendation.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME inertc)
+set(CPACK_PACKAGE_VENDOR "inertc")
+set(CPACK_PACKAGE_CONTACT "inertc maintainers <inertc@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
+       "inertc adjusts inertial surveying system data by least squares in the manner of NGS's "
+       "INERTC (Challstrom 1982), from a Blue-Book-like deck to an NGS-style printed listing; "
+       "inertc-sim writes simulated decks.")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox")
+set(CPACK_STRIP_FILES ON)
+include(CPack)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

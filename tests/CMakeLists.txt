@@ -31,3 +31,12 @@ catch_discover_tests(inertc_regression_tests PROPERTIES LABELS regression)
 
 # Benchmarks (label bench, excluded from the default test run).
 add_subdirectory(bench)
+
+# The installed program: cmake --install into a prefix and the Debian package (cpack -G DEB),
+# each running the shipped deck and printing its man page (tests/package/test_install.sh says
+# when the package is installed for real). The release build is the one that is packaged.
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME package_install
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/package/test_install.sh" "${PROJECT_BINARY_DIR}")
+  set_tests_properties(package_install PROPERTIES LABELS package TIMEOUT 600)
+endif()
