@@ -1,4 +1,4 @@
-// Pass two of the deck reader (thesis §4.1; ../shared/deck-format.md).
+// Pass two of the deck reader (thesis §4.1; data/DECK-FORMAT.md).
 //
 // Pass one (deck_records.hpp) turns every line into a card, checks every field of every card
 // and counts what the deck holds (records by code, stations, legs, parameters the `*AL*`
@@ -370,7 +370,7 @@ void DeckBuilder::on(const Card& card, const LegRecord& rec) {
   if (rec.run && rec.direction) add_to_run(card, *rec.run, *rec.direction, index);
 }
 
-/// The legs of one run share one travel axis (deck-format.md, `*AS*`); its day is the date of
+/// The legs of one run share one travel axis (data/DECK-FORMAT.md, `*AS*`); its day is the date of
 /// its first leg, so that every run lies within one day (§4.3.1, schemes C and D).
 void DeckBuilder::add_to_run(const Card& card, int number, Direction direction, std::size_t index) {
   Network& net = deck_.network;

@@ -1,4 +1,4 @@
-// Pass one of the deck reader (thesis §4.1; ../shared/deck-format.md): lines to cards, every
+// Pass one of the deck reader (thesis §4.1; data/DECK-FORMAT.md): lines to cards, every
 // field of every card decoded and checked, and the counts INERTC's preliminary pass made.
 
 #include "inertc/deck_records.hpp"
@@ -156,7 +156,7 @@ std::optional<std::string> set_number_option(Options& o, std::string_view key,
 std::optional<std::string> set_word_option(Options& o, std::string_view key,
                                            std::string_view value) {
   if (key == "ORDER") {
-    // METIS extends the contract's list (issue 4: Debian's CHOLMOD is built with it).
+    // METIS extends the contract's list (Debian's CHOLMOD is built with it).
     for (OrderingMethod m : {OrderingMethod::Banker, OrderingMethod::ReverseCuthillMcKee,
                              OrderingMethod::Amd, OrderingMethod::Natural, OrderingMethod::Metis}) {
       if (value == to_string(m)) {

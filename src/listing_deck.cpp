@@ -1,5 +1,5 @@
 // The listing sections that need only the deck: 1 deck summary, 2 parameter allocation, and
-// 12 end (listing-style.md).
+// 12 end (docs/LISTING.md).
 #include <fmt/format.h>
 
 #include <stdexcept>

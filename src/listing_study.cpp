@@ -1,4 +1,4 @@
-// Listing section 11: the allocation study (listing-style.md; thesis Appendices 1-3, Table 3).
+// Listing section 11: the allocation study (docs/LISTING.md; thesis Appendices 1-3, Table 3).
 #include "inertc/listing_study.hpp"
 
 #include <fmt/format.h>

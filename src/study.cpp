@@ -348,7 +348,7 @@ Preference choose_preferred(const std::vector<StudyRow>& rows,
                       "); each coarser candidate is tested against it.");
   const std::string level = alpha_words(alpha);
   {
-    for (int g = 0; g < 3; ++g) {
+    for (int g = 0; g < 3; ++g) {  // one pass over the groups
       // The coarsenings of the current scheme in this group, finest first.
       std::vector<const StudyComparison*> steps;
       for (const StudyComparison& step : comparisons)

@@ -1,7 +1,7 @@
 #pragma once
 /// \file card.hpp
 /// One 80-column card image of a deck and typed access to its fields by 1-based column range
-/// (../shared/deck-format.md, "General rules"). Every failure to read a field is a
+/// (data/DECK-FORMAT.md, "General rules"). Every failure to read a field is a
 /// DeckDiagnostic naming the line, the columns, the record code, what was expected and what
 /// the card holds.
 

@@ -1,6 +1,6 @@
 #pragma once
 /// \file deck.hpp
-/// Everything a deck says (../shared/deck-format.md): the data model the reader builds in its
+/// Everything a deck says (data/DECK-FORMAT.md): the data model the reader builds in its
 /// second pass, the writer writes, and the adjustment reads.
 
 #include <map>

@@ -1,7 +1,7 @@
 #pragma once
 /// \file deck_error.hpp
 /// Errors found in a deck: each names the line, the columns and the record code, what was
-/// expected and what was found (../shared/deck-format.md, "General rules").
+/// expected and what was found (data/DECK-FORMAT.md, "General rules").
 
 #include <stdexcept>
 #include <string>

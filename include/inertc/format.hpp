@@ -1,6 +1,6 @@
 #pragma once
 /// \file format.hpp
-/// Number formatting for the printed listing (../shared/listing-style.md): fixed-width numbers
+/// Number formatting for the printed listing (docs/LISTING.md): fixed-width numbers
 /// that never print asterisks, angles in degrees, minutes and seconds with 5 decimals of
 /// arc-seconds (0.15 mm on the ground), metres with their unit, and the UTC date and time of
 /// the page heading. Pure functions of their arguments (no locale, no environment).

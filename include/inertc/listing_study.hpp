@@ -1,6 +1,6 @@
 #pragma once
 /// \file listing_study.hpp
-/// Listing section 11, the allocation study (listing-style.md; thesis Appendices 1-3, Table 3).
+/// Listing section 11, the allocation study (docs/LISTING.md; thesis Appendices 1-3, Table 3).
 
 #include <string>
 #include <vector>

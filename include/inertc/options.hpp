@@ -1,6 +1,6 @@
 #pragma once
 /// \file options.hpp
-/// The `*OP*` options (../shared/deck-format.md) with their defaults.
+/// The `*OP*` options (data/DECK-FORMAT.md) with their defaults.
 
 #include <set>
 #include <string>
@@ -9,7 +9,7 @@
 namespace inertc {
 
 /// Reordering of the unknowns before the Cholesky factorisation (thesis §4.1). Metis is
-/// CHOLMOD's nested dissection, an extension of the deck contract's list (issue 4).
+/// CHOLMOD's nested dissection, an extension of the deck contract's list.
 enum class OrderingMethod { Banker, ReverseCuthillMcKee, Amd, Natural, Metis };
 /// Observation model; only eq. 3.2 of the thesis for now.
 enum class ObservationModelKind { Challstrom };

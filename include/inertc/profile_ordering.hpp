@@ -22,12 +22,10 @@
 #include <span>
 #include <vector>
 
+#include "inertc/ordering.hpp"
 #include "inertc/unknown_graph.hpp"
 
 namespace inertc {
-
-/// perm[k] = original index of the unknown numbered k-th (see the file comment).
-using Permutation = std::vector<int>;
 
 /// True when `perm` holds each of 0..perm.size()-1 exactly once.
 [[nodiscard]] bool is_permutation(std::span<const int> perm);

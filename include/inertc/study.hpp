@@ -135,15 +135,15 @@ using NestingTest = std::function<bool(std::size_t coarse, std::size_t fine)>;
                                   NestingBasis basis, double alpha);
 
 /// The preferred allocation (§5.1: "the coarsest scheme not significantly worse than a finer
-/// one"). Rule, at level ALPHA:
+/// one"). Rule, at level ALPHA, in one pass:
 ///  1. Start from the finest scheme of the study (fewest degrees of freedom; first on a tie).
-///  2. For each group 1, 2, 3 in turn: the candidates are the schemes that differ from the
-///     current one only in that group's categories and are constraints of it. A candidate is
-///     acceptable when its F-test against the finest scheme does not reject H0 (against the
-///     current one when it is not a constraint of the finest). Move to the coarsest acceptable
-///     candidate (most degrees of freedom; on a tie the lower probability of rejection, then
-///     the first in the study).
-///  3. Repeat step 2 until a pass over the three groups changes nothing.
+///  2. For each group 1, 2, 3 in turn, once: the candidates are the schemes that differ from
+///     the current one only in that group's categories and are constraints of it. A candidate
+///     is acceptable when its F-test against the finest scheme does not reject H0 (against the
+///     current one when it is not a constraint of the finest), and no finer acceptable
+///     candidate of the same group that it constrains rejects it. Move to the coarsest
+///     acceptable candidate (most degrees of freedom; on a tie the lower probability of
+///     rejection, then the first in the study); with none, keep the current scheme.
 /// One group at a time is the thesis' reading of Appendix 2 (§5.1.1). Testing against the
 /// finest scheme rather than the current one tests all the constraints accepted so far
 /// together, with the variance of unit weight of the model that has none of them: a chain of

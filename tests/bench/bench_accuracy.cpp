@@ -1,4 +1,4 @@
-// Cost of the accuracy analysis against the size of the network (issue 5): the covariance work
+// Cost of the accuracy analysis against the size of the network: the covariance work
 // of section 9 (every line's 4x4 block from the selected inverse) should grow about linearly.
 // Networks built in code: K east-west traverse lines of M stations about 5.6 km apart, tied by
 // two north-south lines through their ends (a ladder), all zig-zagging, each line flown as a double

@@ -1,4 +1,4 @@
-// Processor time and peak memory of one adjustment of data/arizona.dat (issue 3: target under
+// Processor time and peak memory of one adjustment of data/arizona.dat (target: under
 // 20 ms of processor time). The deck is read once; the adjustment is repeated and timed with
 // std::clock (processor time of the process); peak resident memory from getrusage.
 //

@@ -1,5 +1,5 @@
 // bench_ordering: profile, half-bandwidth, factor non-zeros and factorisation time of the normal
-// matrix under every ordering (issue 4), for data/arizona.dat under schemes AAA and DCA and for
+// matrix under every ordering, for data/arizona.dat under schemes AAA and DCA and for
 // a large simulated network (the grid course, 50 x 50 stations, scheme AAA). The matrix is the
 // adjustment's own scaled normal matrix at the preliminary values.
 //   usage: bench_ordering [grid lines, default 50]

@@ -1,4 +1,4 @@
-// Benchmark: the allocation study of the Arizona deck (issue 6: the ALL216 study under 1 s wall
+// Benchmark: the allocation study of the Arizona deck (target: the ALL216 study under 1 s wall
 // time on two cores), with and without the reuse between schemes (study_context.hpp).
 //
 //   build/tests/bench/bench_study            ALL96 (the deck's *ST*) and ALL216, both modes
@@ -22,7 +22,21 @@
 //     ALL96   8.8 and 11.1 ms without reuse,  8.2 and 10.9 ms with
 //     ALL216 10.2 and 10.0 ms without reuse,  8.1 and  7.5 ms with
 //   Wall time of run_study: ALL96 0.56/1.05 s -> 0.45/1.01 s; ALL216 2.01/1.81 s -> 1.09/2.05 s
-//   (under load; ~0.7 s unloaded before this change, by the issue).
+//   (under load; ~0.7 s unloaded before this change).
+//
+// Measured earlier (callgrind Ir of the ALL216 study of data/arizona-study.dat), the choices of
+// study_context.hpp:
+//  - not reused, the ordering of the stations: Banker over each scheme's whole graph is 37 % of
+//    a scheme's Ir (18.6e6 of 49.8e6), but the stations ordered once (the graph of consecutive
+//    readings, a station's coordinates together) with each parameter right after the last
+//    station it touches gave the factor of AAA 68634 non-zeros instead of Banker's 13410, of DCA
+//    29061 instead of 8677: the whole study rose from 11.7e9 to 18.2e9 Ir. (That code is gone;
+//    FFF, with few parameters, did better with it: 1413 against 2847.)
+//  - not reused yet: the pattern of N (6.6e6 Ir, 13 % of a scheme) — the station columns come
+//    first in N, so their entries and the rows' slots into them are the same in every scheme and
+//    only the parameter columns would be built per scheme; the observations (0.5e6 Ir, 1 %).
+//  - AMD for every scheme: Arizona AAA 8.7 ms against Banker's 17.4 ms per adjustment, DCA 5.4
+//    against 8.6.
 #include <chrono>
 #include <cmath>
 #include <ctime>

@@ -1,4 +1,4 @@
-// The allocation paths of the adjustment (issue 3, "Done when"): `*AL*` control records that
+// The allocation paths of the adjustment: `*AL*` control records that
 // spell out the allocation of `*AS* DCA` give the same adjustment, and `OFF` removes a
 // category's terms, as a `*PW*` pinning it to zero does. The decks go through the reader.
 

@@ -1,4 +1,4 @@
-// Bad numerics on the Arizona deck (issue 3, "Done when"): no held station, a parameter no
+// Bad numerics on the Arizona deck: no held station, a parameter no
 // observation determines, and a 100 m blunder in one reading.
 
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// The adjustment against the simulated truth (issue 3, "Done when"): parameters and station
+// The adjustment against the simulated truth: parameters and station
 // coordinates recovered within their standard deviations, the chi-square test accepting in
 // about 1 - ALPHA of the decks, redundancies summing to DF, convergence, and independence of
 // the ordering. The truth comes from the simulator, never from the adjustment.

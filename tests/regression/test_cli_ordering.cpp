@@ -1,4 +1,4 @@
-// ORDER= through the program (issue 4): section 3 names the method the deck asks for, the
+// ORDER= through the program: section 3 names the method the deck asks for, the
 // "ordering" JSON object carries the same figures, the time only without SOURCE_DATE_EPOCH;
 // the poorly determined unknowns are the same under every ORDER.
 #include <unistd.h>

@@ -1,10 +1,14 @@
-// The listings of the shipped Arizona decks against golden files made with SOURCE_DATE_EPOCH=0
-// (tests/regression/golden/README.md says how to remake them). Words must match; decimal
-// numbers may differ in their last printed digit, so that another compiler's rounding noise
-// does not fail the test while any change of layout, wording or result does.
+// The listings of the shipped Arizona decks, and the JSON of the study deck, against golden
+// files made with SOURCE_DATE_EPOCH=0 (tests/regression/golden/README.md says how to remake
+// them). Words must match; decimal numbers may differ in their last printed digit, so that
+// another compiler's rounding noise does not fail the test while any change of layout, wording
+// or result does. In the JSON, keys, their order, types, strings and integers must match, and
+// numbers agree to 1e-9 relative (the JSON has every digit, the noise included).
 #include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "support/numeric_text.hpp"
@@ -32,6 +36,43 @@ std::string deck_path(const std::string& name) {
   return quoted;
 }
 
+// The first place where two JSON values differ beyond rounding noise, as a JSON pointer and
+// both values; empty when they agree.
+std::string json_difference(const nlohmann::ordered_json& expected,
+                            const nlohmann::ordered_json& actual, const std::string& where = "") {
+  const auto both = [&] {
+    return where + ": expected " + expected.dump() + ", found " + actual.dump();
+  };
+  if (expected.is_number_float() || actual.is_number_float()) {
+    if (!expected.is_number() || !actual.is_number()) return both();
+    const double e = expected.get<double>(), a = actual.get<double>();
+    return std::abs(e - a) <= 1e-9 * std::max(std::abs(e), 1e-3) ? "" : both();
+  }
+  if (expected.type() != actual.type()) return both();
+  if (expected.is_object()) {
+    auto a = actual.begin();
+    for (auto e = expected.begin(); e != expected.end(); ++e, ++a) {
+      if (a == actual.end() || a.key() != e.key())
+        return where + ": expected key \"" + e.key() + "\", found " +
+               (a == actual.end() ? std::string("none") : "\"" + a.key() + "\"");
+      if (std::string d = json_difference(e.value(), a.value(), where + "/" + e.key()); !d.empty())
+        return d;
+    }
+    return a == actual.end() ? "" : where + ": unexpected key \"" + a.key() + "\"";
+  }
+  if (expected.is_array()) {
+    if (expected.size() != actual.size())
+      return where + ": expected " + std::to_string(expected.size()) + " elements, found " +
+             std::to_string(actual.size());
+    for (std::size_t i = 0; i < expected.size(); ++i)
+      if (std::string d = json_difference(expected[i], actual[i], where + "/" + std::to_string(i));
+          !d.empty())
+        return d;
+    return "";
+  }
+  return expected == actual ? "" : both();
+}
+
 }  // namespace
 
 TEST_CASE("The comparison tolerates last-digit noise, nothing more", "[golden]") {
@@ -53,7 +94,7 @@ TEST_CASE("The comparison tolerates last-digit noise, nothing more", "[golden]")
 }
 
 TEST_CASE("The Arizona listings match their golden files", "[golden][cli]") {
-  for (const char* name : {"arizona", "arizona-calibration"}) {
+  for (const char* name : {"arizona", "arizona-calibration", "arizona-study"}) {
     INFO(name);
     const auto r =
         run_process("SOURCE_DATE_EPOCH=0 " + kExe + " " + deck_path(std::string(name) + ".dat"));
@@ -61,6 +102,31 @@ TEST_CASE("The Arizona listings match their golden files", "[golden][cli]") {
     CHECK(r.err.empty());
     CHECK(first_difference(golden(std::string(name) + ".lst"), r.out) == "");
   }
+}
+
+TEST_CASE("The JSON comparison tolerates rounding noise, nothing more", "[golden][json]") {
+  using J = nlohmann::ordered_json;
+  CHECK(json_difference(J::parse(R"({"a":1.0,"b":[1,"x"]})"),
+                        J::parse(R"({"a":1.0000000000001,"b":[1,"x"]})")) == "");
+  CHECK(json_difference(J::parse(R"({"a":1.0})"), J::parse(R"({"a":1.00001})")) != "");
+  CHECK(json_difference(J::parse(R"({"a":1,"b":2})"), J::parse(R"({"b":2,"a":1})")) != "");
+  CHECK(json_difference(J::parse(R"({"a":1})"), J::parse(R"({"a":1,"c":null})")) != "");
+  CHECK(json_difference(J::parse(R"({"a":[1,2]})"), J::parse(R"({"a":[1]})")) != "");
+  CHECK(json_difference(J::parse(R"({"a":"x"})"), J::parse(R"({"a":"y"})")) != "");
+  CHECK(json_difference(J::parse(R"({"a":null})"), J::parse(R"({"a":0.0})")) != "");
+}
+
+TEST_CASE("The study deck's JSON matches its golden file", "[golden][json][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path file =
+      fs::temp_directory_path() / ("inertc-golden-json-" + std::to_string(::getpid()) + ".json");
+  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --json '" + file.string() + "' " +
+                             deck_path("arizona-study.dat"));
+  CHECK(r.exit_code == 0);
+  const auto expected = nlohmann::ordered_json::parse(golden("arizona-study.json"));
+  const auto actual = nlohmann::ordered_json::parse(read_file(file));
+  fs::remove(file);
+  CHECK(json_difference(expected, actual) == "");
 }
 
 TEST_CASE("Two runs of one deck give the same listing and JSON, byte for byte", "[golden][cli]") {

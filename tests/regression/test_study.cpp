@@ -1,4 +1,4 @@
-// The allocation study against the thesis and against simulated truths (issue 6):
+// The allocation study against the thesis and against simulated truths:
 // --compare on Appendix 1 reproduces Appendices 2 and 3; the Arizona study's degrees of freedom
 // follow Appendix 1; on decks simulated with truth DCA the preferred allocation is DCA.
 #include <algorithm>

@@ -1,5 +1,5 @@
-// The reuse between the schemes of a study (study_context.hpp, issue 6): the ordering of the
-// stations computed once must not change the study's rows beyond rounding. The reference is the
+// The reuse between the schemes of a study (study_context.hpp): what the schemes share must
+// not change the study's rows beyond rounding. The reference is the
 // study without reuse, each scheme ordered on its own as adjust(deck) orders it.
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -60,30 +60,6 @@ void check_same_rows(const inertc::Deck& deck) {
 }
 
 }  // namespace
-
-TEST_CASE("with_parameters: each parameter right after the last station it touches",
-          "[study][reuse]") {
-  // Two stations (unknowns 0-5) and two parameters: 6 touches unknowns 0 and 1, 7 touches 3
-  // and 6. The stations ordered 3 4 5 0 1 2: 7 follows 3 (position 0), 6 follows 1 (position 4).
-  inertc::SparsityPattern pattern;
-  pattern.size = 8;
-  pattern.column_starts = {0, 1, 2, 3, 4, 5, 6, 9, 12};
-  pattern.row_indices = {0, 1, 2, 3, 4, 5, 0, 1, 6, 3, 6, 7};
-  const inertc::Permutation stations{3, 4, 5, 0, 1, 2};
-  CHECK(inertc::with_parameters(stations, pattern) == inertc::Permutation{3, 7, 4, 5, 0, 1, 6, 2});
-}
-
-TEST_CASE("station_ordering: a permutation of the station coordinates", "[study][reuse]") {
-  const inertc::Deck deck = arizona_study_deck();
-  for (const auto method :
-       {inertc::OrderingMethod::Banker, inertc::OrderingMethod::ReverseCuthillMcKee}) {
-    const inertc::Permutation p = inertc::station_ordering(deck.network, method);
-    CHECK(p.size() == 3 * deck.network.stations.size());
-    CHECK(inertc::is_permutation(p));
-  }
-  CHECK_THROWS_AS(inertc::station_ordering(deck.network, inertc::OrderingMethod::Amd),
-                  std::invalid_argument);
-}
 
 TEST_CASE("Arizona study (ALL96): the same rows with and without reuse", "[study][reuse]") {
   const inertc::Deck deck = arizona_study_deck();

@@ -1,6 +1,6 @@
 #pragma once
 // Card images for hand-written test decks: each function places its fields in the columns of
-// ../shared/deck-format.md, so that a test deck reads as a list of records. Test support only.
+// data/DECK-FORMAT.md, so that a test deck reads as a list of records. Test support only.
 
 #include <array>
 #include <string>

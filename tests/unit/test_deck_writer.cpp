@@ -130,7 +130,7 @@ Deck controls_with_readings() {
 
 TEST_CASE("The writer lays out every record in the contract's columns", "[deck_writer]") {
   const auto lines = lines_of(deck_text(small_deck()));
-  // Columns 1-6 sequence, 7-10 code; the fields worked out by hand from deck-format.md.
+  // Columns 1-6 sequence, 7-10 code; the fields worked out by hand from data/DECK-FORMAT.md.
   const std::vector<std::string> expected{
       "    10*AA*WRITER TEST",
       // 11-50 name, 51-60 a in mm, 61-70 1/f with 7 implied decimals (294.9786982|14).

@@ -1,4 +1,4 @@
-// The orderings inside the adjustment (issue 4): every ORDER factors the same normal equations,
+// The orderings inside the adjustment: every ORDER factors the same normal equations,
 // so the adjusted coordinates, parameters and V'PV agree; the permutation CHOLMOD factors is
 // the one the ordering computed; and on the real normal matrices of the Arizona decks Banker's
 // profile is no worse than reverse Cuthill-McKee's.
