@@ -1,4 +1,6 @@
 find_package(Catch2 2.13 REQUIRED)
+# libxml2 reads the KML export back as strict XML (tests only; inertc writes it without it).
+find_package(LibXml2 REQUIRED)
 include(Catch)
 
 # Where the tests find the shipped decks and the test data, and the executables they run.
@@ -24,7 +26,8 @@ catch_discover_tests(inertc_unit_tests PROPERTIES LABELS unit)
 # Regression tests: whole decks, the executables, shipped data and golden listings.
 file(GLOB REGRESSION_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cpp")
 add_executable(inertc_regression_tests ${REGRESSION_TEST_SOURCES})
-target_link_libraries(inertc_regression_tests PRIVATE inertc_core inertc_catch_main inertc_warnings)
+target_link_libraries(inertc_regression_tests PRIVATE inertc_core inertc_catch_main inertc_warnings
+                                                      LibXml2::LibXml2)
 target_compile_definitions(inertc_regression_tests PRIVATE ${INERTC_TEST_DEFINITIONS})
 add_dependencies(inertc_regression_tests inertc inertc-sim)
 catch_discover_tests(inertc_regression_tests PROPERTIES LABELS regression)
