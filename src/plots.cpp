@@ -16,7 +16,10 @@
 #include <numbers>
 #include <set>
 
+#include "inertc/accuracy.hpp"
 #include "inertc/listing.hpp"
+#include "inertc/network_figure.hpp"
+#include "inertc/network_map.hpp"
 
 namespace inertc {
 
@@ -386,6 +389,7 @@ std::string figure_csv(const FigureTable& figure) {
 }
 
 std::string gnuplot_script(const FigureTable& f) {
+  if (f.script) return *f.script;
   std::string s;
   s += fmt::format("# {}{}\n", f.title,
                    f.thesis_figure ? fmt::format(" (Challstrom 1982, Figure {})", *f.thesis_figure)
@@ -438,7 +442,8 @@ std::string index_html(const std::string& deck_title, const std::vector<FigureTa
   h += "</head>\n<body>\n";
   h += fmt::format("<h1>Graphical analysis: {}</h1>\n", html_escaped(deck_title));
   h += "<p>The figures of Challstrom (1982), NOAA Technical Report NOS 96 NGS 25, drawn by "
-       "inertc for this deck: system parameters over their standard deviations against the "
+       "inertc for this deck: the network (Figure 1, the map of the course, drawn from the deck "
+       "and its adjustment), system parameters over their standard deviations against the "
        "run (§5.2, Figures 3-23) and coordinate differences, adjusted minus known, against "
        "the change in latitude or longitude (§5.4, Figures 24-35). Each figure's data is the "
        "CSV file next to it, and its gnuplot script draws it again. The thesis drew Figures 3-23 "
@@ -473,8 +478,7 @@ std::string index_html(const std::string& deck_title, const std::vector<FigureTa
         "the auxiliary graphs 25-26, 28-29, 31-32 and 34-35, which need more than "
         "three of the schemes AAA-FFF in an <code>*ST*</code> study).</li>\n",
         joined(missing, ", "));
-  h += "<li>Figures 1 and 2 (the map of the test course, the diagram of the allocations) are "
-       "not figures of results.</li>\n";
+  h += "<li>Figure 2 (the diagram of the allocations) is not a figure of results.</li>\n";
   h += "<li>Figures 36-39 compare the selected model with the Gregerson twelve-parameter "
        "model; inertc implements only the nine-parameter model of eq. 3.2, so they do not "
        "apply.</li>\n</ul>\n</body>\n</html>\n";
@@ -613,7 +617,10 @@ PlotsOutcome write_plots(const std::string& dir, const std::string& deck_title,
 PlotsOutcome plot_adjustment(const std::string& dir, const Deck& deck,
                              const AdjustmentResult& result, const Study* study,
                              const std::string& gnuplot_program, std::string_view path) {
-  std::vector<FigureTable> figures = parameter_figures(deck, adjusted_parameters(deck, result));
+  std::vector<FigureTable> figures{
+      network_figure(network_map(deck, result, analyse_accuracy(deck, result)))};
+  for (FigureTable& f : parameter_figures(deck, adjusted_parameters(deck, result)))
+    figures.push_back(std::move(f));
   std::vector<SchemeStations> schemes;
   if (study) schemes = study_comparison_stations(deck, *study);
   if (schemes.empty()) schemes.push_back({main_scheme(deck), adjusted_stations(deck, result)});

@@ -51,6 +51,9 @@ struct FigureTable {
   std::vector<std::string> columns;  ///< CSV header, columns[0] == "series"
   std::vector<std::string> series;   ///< the series, in legend order
   std::vector<std::vector<CsvCell>> rows;
+  /// A figure that is not series against x (the network figure) brings its own gnuplot
+  /// script, which gnuplot_script() then returns as it is.
+  std::optional<std::string> script;
 };
 
 /// Whether a leg is the forward (first) or a reverse (later) leg of its run (Network::Run:

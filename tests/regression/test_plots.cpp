@@ -156,7 +156,8 @@ void check_png(const fs::path& file) {
            static_cast<unsigned char>(bytes[at + 3]);
   };
   CHECK(be32(16) == 1000);
-  CHECK(be32(20) == 600);
+  // The network figure is a map with its key below: taller than the graphs.
+  CHECK(be32(20) == (file.stem() == "fig01-network" ? 1150 : 600));
 }
 
 struct PlotRun {
@@ -235,8 +236,14 @@ void check_coordinate_csv(const fs::path& csv, const std::string& series,
   CHECK(rows == (south_north ? 12 : 13));  // 1001 and 2002-2012; 1001-1013
 }
 
-void check_figure_files(const fs::path& dir, const std::vector<std::string>& stems) {
+// Every run draws the network figure first (Figure 1), then the figures of `figures`.
+void check_figure_files(const fs::path& dir, const std::vector<std::string>& figures) {
+  std::vector<std::string> stems{"fig01-network"};
+  stems.insert(stems.end(), figures.begin(), figures.end());
   const std::string index = read_file(dir / "index.html");
+  const std::size_t first_figure = index.find("<figure>");
+  REQUIRE(first_figure != std::string::npos);
+  CHECK(index.find("fig01-network", first_figure) < index.find("</figure>", first_figure));
   for (const std::string& stem : stems) {
     INFO(stem);
     for (const char* ext : {".csv", ".gp"}) CHECK(fs::exists(dir / (stem + ext)));
@@ -265,7 +272,7 @@ TEST_CASE("inertc --plots draws the main adjustment's figures of data/arizona.da
   for (const std::string& s : main_coordinate_stems()) stems.push_back(s);
   check_figure_files(run.dir, stems);
   if (have_gnuplot())
-    CHECK(run.process.out.find("PLOTS: 25 FIGURES IN " + run.dir.string()) != std::string::npos);
+    CHECK(run.process.out.find("PLOTS: 26 FIGURES IN " + run.dir.string()) != std::string::npos);
 
   const nlohmann::json& adjustment = run.json["adjustments"][0];
   std::map<std::pair<int, int>, nlohmann::json> parameters;
