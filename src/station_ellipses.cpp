@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "inertc/cofactors.hpp"
 
 namespace inertc {
 
@@ -12,18 +11,10 @@ Eigen::Matrix2d station_north_east_covariance(const Deck& deck, const Adjustment
                                               std::size_t station) {
   const int lat = result.unknowns.station(station, Component::Latitude);
   const int lon = result.unknowns.station(station, Component::Longitude);
-  // A station's latitude and longitude share every reading of it, so the pair lies on the
-  // factor's pattern; the solve is there for a block that would not.
-  Eigen::Matrix2d q;
-  const auto q_lat = result.cofactor(lat, lat);
-  const auto q_lon = result.cofactor(lon, lon);
-  const auto q_cross = result.cofactor(lat, lon);
-  if (q_lat && q_lon && q_cross) {
-    q << *q_lat, *q_cross, *q_cross, *q_lon;
-  } else {
-    const std::array<int, 2> unknowns{lat, lon};
-    q = cofactor_block(result, unknowns);
-  }
+  // A station's latitude and longitude share every reading of it, so the block lies on the
+  // factor's pattern (Cofactors::block solves for a column only where it would not).
+  const std::array<int, 2> unknowns{lat, lon};
+  const Eigen::Matrix2d q = result.cofactors.block(unknowns);
   const double phi = result.values[lat];
   const double m = deck.ellipsoid.meridian_radius(phi);
   const double n_cos = deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);

@@ -232,8 +232,8 @@ TEST_CASE("A station's north/east covariance is its block of Q, in metres", "[ge
   for (const std::size_t s : {std::size_t{0}, std::size_t{5}, std::size_t{20}}) {
     const int lat = a.result.unknowns.station(s, inertc::Component::Latitude);
     const int lon = a.result.unknowns.station(s, inertc::Component::Longitude);
-    const Eigen::VectorXd q_lat = inertc::cofactor_column(a.result, lat);
-    const Eigen::VectorXd q_lon = inertc::cofactor_column(a.result, lon);
+    const Eigen::VectorXd q_lat = a.result.cofactors.column(lat);
+    const Eigen::VectorXd q_lon = a.result.cofactors.column(lon);
     const double phi = a.result.values[lat];
     const double m = a.deck.ellipsoid.meridian_radius(phi);
     const double nc = a.deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);
