@@ -7,13 +7,17 @@
 #include <sstream>
 
 #include "inertc/adjustment.hpp"
+#include "inertc/bluebook_writer.hpp"
 #include "inertc/deck_reader.hpp"
+#include "inertc/geojson_writer.hpp"
 #include "inertc/json_writer.hpp"
+#include "inertc/kml_writer.hpp"
 #include "inertc/listing.hpp"
 #include "inertc/listing_adjustment.hpp"
 #include "inertc/listing_study.hpp"
 #include "inertc/plots.hpp"
 #include "inertc/run_results.hpp"
+#include "inertc/stations_csv.hpp"
 #include "inertc/study.hpp"
 
 namespace inertc {
@@ -31,6 +35,44 @@ bool write_json_file(const std::string& path, const Json& document, std::ostream
   if (file) return true;
   err << "inertc: cannot write the JSON file \"" << path << "\"\n";
   return false;
+}
+
+// Writes `text` to `path`; false (with the message naming `what` on `err`) when it cannot.
+bool write_text_file(const std::string& path, const std::string& text, std::string_view what,
+                     std::ostream& err) {
+  std::ofstream file(path, std::ios::binary);
+  file << text;
+  if (file.flush()) return true;
+  err << "inertc: cannot write the " << what << " file \"" << path << "\"\n";
+  return false;
+}
+
+// --bluebook, --geojson, --kml, --csv: each a pure function of the results. Every file asked
+// for is tried, so that one unwritable path does not keep the others from being written.
+bool write_exports(const Deck& deck, const RunResults& results, const ExportRequest& exports,
+                   const RunTime& when, std::ostream& err) {
+  const NetworkMap& map = results.network;
+  bool ok = true;
+  if (!exports.bluebook_path.empty()) {
+    std::vector<AdjustedStation> stations;
+    for (const MapStation& s : map.stations) stations.push_back(s.adjusted);
+    std::ostringstream text;
+    write_bluebook(deck, stations,
+                   {map.scheme, when.utc_seconds,
+                    static_cast<int>(results.adjustment.iterations.size()), map.converged},
+                   text);
+    ok = write_text_file(exports.bluebook_path, text.str(), "Blue Book", err) && ok;
+  }
+  if (!exports.geojson_path.empty()) {
+    std::ostringstream text;
+    write_json(text, geojson_document(map));
+    ok = write_text_file(exports.geojson_path, text.str(), "GeoJSON", err) && ok;
+  }
+  if (!exports.kml_path.empty())
+    ok = write_text_file(exports.kml_path, kml_document(map), "KML", err) && ok;
+  if (!exports.csv_path.empty())
+    ok = write_text_file(exports.csv_path, stations_csv(map), "CSV", err) && ok;
+  return ok;
 }
 
 std::optional<double> processor_seconds(const RunTime& when) {
@@ -82,6 +124,7 @@ int write_outputs(const Deck& deck, std::string_view text, const RunResults& res
   if (!request.json_path.empty() &&
       !write_json_file(request.json_path, results_json(deck, results, !when.reproducible), err))
     return kExitUsage;
+  if (!write_exports(deck, results, request.exports, when, err)) return kExitUsage;
   if (!results.adjustment.converged) {
     err << "inertc: " << convergence_failure(deck, results.adjustment) << '\n';
     return kExitAdjustmentFailed;

@@ -29,11 +29,20 @@ struct PlotsRequest {
   std::string search_path = "/usr/bin:/bin";  ///< the PATH in which to look for it
 };
 
+/// The files of adjusted positions a run writes; an empty path: not asked for.
+struct ExportRequest {
+  std::string bluebook_path;  ///< --bluebook FILE: `*80*` cards (bluebook_writer.hpp)
+  std::string geojson_path;   ///< --geojson FILE: RFC 7946 (geojson_writer.hpp)
+  std::string kml_path;       ///< --kml FILE: KML 2.2 (kml_writer.hpp)
+  std::string csv_path;       ///< --csv FILE: the stations (stations_csv.hpp)
+};
+
 /// What the command line asks of one deck.
 struct AdjustmentRequest {
   bool check_only = false;  ///< --check: read and check, print sections 1, 2 and the end
   std::string json_path;    ///< --json FILE; empty: none
   PlotsRequest plots;       ///< --plots DIR
+  ExportRequest exports;    ///< --bluebook, --geojson, --kml, --csv
 };
 
 /// Reads the deck `text`, then checks or adjusts it as `request` says: the listing goes to
