@@ -10,6 +10,7 @@
 #include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -27,6 +28,7 @@
 #include "inertc/network_figure.hpp"
 #include "inertc/network_map.hpp"
 #include "inertc/stations_csv.hpp"
+#include "support/run_process.hpp"
 #include "support/truth_decks.hpp"
 
 namespace {
@@ -388,4 +390,30 @@ TEST_CASE("The network figure of the Arizona deck draws its stations, legs and w
                             std::to_string(a.deck.network.stations[line.to].ssn);
   CHECK(f.caption.find("weakest line " + label) != std::string::npos);
   CHECK(f.caption.find(std::string(worst.fgcc.words())) != std::string::npos);
+}
+
+TEST_CASE("inertc writes the exports it is asked for; an unwritable one is exit 64", "[exports]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("inertc-exports-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string files = " --bluebook '" + (dir / "a.bb").string() + "' --geojson '" +
+                            (dir / "a.geojson").string() + "' --kml '" + (dir / "a.kml").string() +
+                            "' --csv '" + (dir / "a.csv").string() + "'";
+  const auto run = inertc::test::run_process("SOURCE_DATE_EPOCH=0 " + inertc::test::kInertcCommand +
+                                             files + " '" INERTC_DATA_DIR "/arizona.dat'");
+  CHECK(run.exit_code == 0);
+  CHECK(run.err.empty());
+  for (const char* name : {"a.bb", "a.geojson", "a.kml", "a.csv"}) {
+    INFO(name);
+    CHECK(fs::file_size(dir / name) > 1000);
+  }
+  CHECK(inertc::test::read_file(dir / "a.bb").find("adjusted 1970-01-01 00:00:00 UTC") !=
+        std::string::npos);
+  const auto bad = inertc::test::run_process(inertc::test::kInertcCommand + " --kml '" +
+                                             (dir / "no/such/dir/a.kml").string() + "' '" +
+                                             INERTC_DATA_DIR "/arizona.dat'");
+  CHECK(bad.exit_code == 64);
+  CHECK(bad.err.find("cannot write the KML file") != std::string::npos);
+  CHECK(bad.out.find("ADJUSTED POSITIONS") != std::string::npos);
+  fs::remove_all(dir);
 }

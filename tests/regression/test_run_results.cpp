@@ -65,8 +65,9 @@ TEST_CASE("A --json run computes the accuracy analysis and the correlations once
 
   const RunResults results = compute_results(deck);
   const Cofactors::Counters computed = results.adjustment.cofactors.counters();
-  // One block per line (its 4x4 covariance) and one per parameter set: each analysis once.
-  CHECK(computed.blocks == static_cast<long>(lines + sets));
+  // One block per line (its 4x4 covariance), one per parameter set and one per station (its
+  // 2x2 north/east block for the network map's error ellipses): each analysis once.
+  CHECK(computed.blocks == static_cast<long>(lines + sets + deck.network.stations.size()));
   REQUIRE(results.correlations.has_value());
   CHECK(computed.columns_solved ==
         results.accuracy.columns_solved + results.correlations->columns_solved);
