@@ -10,6 +10,7 @@ RunResults compute_results(const Deck& deck) {
   RunResults r;
   r.adjustment = adjust(deck);
   r.accuracy = analyse_accuracy(deck, r.adjustment);
+  r.network = network_map(deck, r.adjustment, r.accuracy);
   if (deck.options.prints(PrintSection::Correlations))
     r.correlations =
         Computed<ParameterCorrelations>::made(parameter_correlations(deck, r.adjustment));

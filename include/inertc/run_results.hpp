@@ -30,6 +30,7 @@
 #include "inertc/adjustment.hpp"
 #include "inertc/correlations.hpp"
 #include "inertc/deck.hpp"
+#include "inertc/network_map.hpp"
 #include "inertc/study.hpp"
 
 namespace inertc {
@@ -54,6 +55,9 @@ struct RunResults {
   /// The length relative accuracies of the main adjustment (§3.3.3). Always computed: the
   /// JSON has them whatever PRINT= says. Section 9.
   AccuracyAnalysis accuracy;
+  /// The network as the map exports (--geojson, --kml, --csv) and the network figure of
+  /// --plots show it: stations with their error ellipses, legs, the lines above.
+  NetworkMap network;
   /// The correlations of the system parameters (Appendix 4), with PRINT=CORRELATIONS.
   /// Section 10.
   Computed<ParameterCorrelations> correlations;
