@@ -37,6 +37,12 @@ std::string canonical_command(const inertc::SimulationOptions& o, const std::str
       fmt::format("inertc-sim --course {} --truth-scheme {} --noise {} --seed {} --held {}",
                   o.course, o.truth_scheme_text, o.noise, o.seed, held);
   if (o.course == "grid") s += fmt::format(" --lines {}", o.grid_lines);
+  if (o.errors.name != "ideal") s += " --errors " + o.errors.name;
+  const inertc::ErrorModel preset = inertc::error_model_by_name(o.errors.name);
+  for (const auto& key : inertc::error_magnitude_keys())
+    if (const double v = inertc::error_magnitude(o.errors, key);
+        v != inertc::error_magnitude(preset, key))
+      s += fmt::format(" --error {}={}", key, v);
   if (o.deck_scheme) s += " --scheme " + *o.deck_scheme;
   if (!o.study.empty()) {
     s += " --study";
@@ -71,6 +77,14 @@ int main(int argc, char** argv) {
                  "standard deviation of each coordinate-difference component, metres")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  std::string errors = "ideal";
+  app.add_option("--errors", errors,
+                 "errors beyond eq. 3.2 and --noise: ideal (none) or thesis (a 1981 system)")
+      ->check(CLI::IsMember(inertc::error_model_names()))
+      ->capture_default_str();
+  std::vector<std::string> error_settings;
+  app.add_option("--error", error_settings,
+                 "change one magnitude of the error model: KEY=VALUE (keys in data/README.md)");
   app.add_option("--seed", options.seed, "seed of the random generator")->capture_default_str();
   app.add_option("--held", held, "held stations: free (3 per line) or all (calibration)")
       ->check(CLI::IsMember({"free", "all"}))
@@ -85,6 +99,20 @@ int main(int argc, char** argv) {
       throw CLI::ValidationError("--truth-scheme", "not a scheme code: " + truth_scheme);
     options.truth_scheme = *truth_code;
     options.truth_scheme_text = truth_scheme;
+    options.errors = inertc::error_model_by_name(errors);
+    for (const auto& setting : error_settings) {
+      const auto equals = setting.find('=');
+      if (equals == std::string::npos)
+        throw CLI::ValidationError("--error", "expected KEY=VALUE, found '" + setting + "'");
+      try {
+        inertc::set_error_magnitude(options.errors, setting.substr(0, equals),
+                                    std::stod(setting.substr(equals + 1)));
+      } catch (const std::invalid_argument& e) {
+        throw CLI::ValidationError("--error", e.what());
+      } catch (const std::out_of_range&) {
+        throw CLI::ValidationError("--error", "value out of range in '" + setting + "'");
+      }
+    }
     if (!scheme.empty()) {
       if (!inertc::SchemeCode::parse(scheme))
         throw CLI::ValidationError("--scheme", "not a scheme code: " + scheme);

@@ -363,13 +363,14 @@ std::vector<Station> true_stations(const Course& course, NormalSource& normal, b
   return stations;
 }
 
+/// `spread`: the multiple of the §6.1.1 spreads to draw with (1 but for the error model's).
 std::vector<TrueParameter> true_parameters(const Allocation& allocation, const Network& network,
-                                           NormalSource& normal) {
+                                           double spread, NormalSource& normal) {
   std::vector<TrueParameter> parameters;
   for (int c = 0; c < kCategories; ++c) {
     for (int k = 1; k <= allocation.count(c); ++k) {
       TrueParameter p{
-          c, k, representative_parameters()[c] + normal.next(parameter_spreads()[c]), {}};
+          c, k, representative_parameters()[c] + spread * normal.next(parameter_spreads()[c]), {}};
       for (std::size_t leg : allocation.legs_using(c, k))
         p.legs.push_back(network.legs[leg].number);
       parameters.push_back(std::move(p));
@@ -393,9 +394,10 @@ SystemParameters leg_parameters(const Allocation& allocation, std::size_t index,
 
 /// The readings of one leg: the first shows the published coordinates of its update point,
 /// each next one the previous plus eq. 3.2 between the true positions plus noise.
+/// `extra`: the error model's errors of the leg's differences (north, east, up, m), or empty.
 void observe_leg(Leg& leg, const std::vector<Visit>& visits, const SystemParameters& s,
                  const Course& course, const std::vector<Station>& truth, double noise,
-                 NormalSource& normal) {
+                 const std::vector<std::array<double, 3>>& extra, NormalSource& normal) {
   const double t0 = visits.front().clock;
   const Station& start = station_of(course.stations, visits.front().ssn);
   Reading shown{visits.front().kind, visits.front().ssn, visits.front().clock,  0.0, start.latitude,
@@ -413,6 +415,11 @@ void observe_leg(Leg& leg, const std::vector<Visit>& visits, const SystemParamet
     const double e_lat = normal.next(noise) / m;
     const double e_lon = normal.next(noise) / n_cos;
     const double e_h = normal.next(noise);
+    if (!extra.empty()) {
+      shown.latitude += extra[k - 1][0] / m;
+      shown.longitude += extra[k - 1][1] / n_cos;
+      shown.elevation += extra[k - 1][2];
+    }
     shown.kind = visits[k].kind;
     shown.ssn = visits[k].ssn;
     shown.clock = visits[k].clock;
@@ -425,6 +432,42 @@ void observe_leg(Leg& leg, const std::vector<Visit>& visits, const SystemParamet
   }
 }
 
+/// The timing variation of the error model: each interval between readings of a leg stretched
+/// by exp(sd z), whole seconds, at least one; a leg starts no earlier than planned and no
+/// earlier after the previous leg of its day than planned.
+void vary_timing(std::vector<std::vector<Visit>>& visits, const Network& network, double sd,
+                 NormalSource& normal) {
+  double delay = 0.0;  // how much later than planned the previous leg of the day ended
+  for (std::size_t i = 0; i < visits.size(); ++i) {
+    auto& leg = visits[i];
+    if (i == 0 || network.legs[i].date != network.legs[i - 1].date) delay = 0.0;
+    const double planned_end = leg.back().clock;
+    std::vector<double> intervals;
+    for (std::size_t k = 1; k < leg.size(); ++k)
+      intervals.push_back(leg[k].clock - leg[k - 1].clock);
+    leg.front().clock += delay;
+    for (std::size_t k = 1; k < leg.size(); ++k)
+      leg[k].clock = leg[k - 1].clock +
+                     std::max(1.0, std::round(intervals[k - 1] * std::exp(sd * normal.next())));
+    delay = std::max(0.0, leg.back().clock - planned_end);
+  }
+}
+
+/// The true position and time of every reading, leg by leg.
+std::vector<std::vector<TimedPosition>> true_positions(
+    const std::vector<std::vector<Visit>>& visits, const std::vector<Station>& truth) {
+  std::vector<std::vector<TimedPosition>> positions;
+  for (const auto& leg : visits) {
+    std::vector<TimedPosition> at;
+    for (const Visit& v : leg) {
+      const Station& s = station_of(truth, v.ssn);
+      at.push_back({s.latitude, s.longitude, s.elevation, v.clock - leg.front().clock});
+    }
+    positions.push_back(std::move(at));
+  }
+  return positions;
+}
+
 std::string held_suffix(HeldMode mode) {
   return mode == HeldMode::Free ? "FREE" : "CALIBRATION";
 }
@@ -435,6 +478,10 @@ Simulation simulate(const SimulationOptions& options) {
   const Course course = course_by_name(options.course, options.grid_lines);
   auto [network, visits] = plan_survey(course, options.timing);
   network.held = held_stations(course, options.held);
+  // The error model's stream of its own, so that the deck's other numbers do not depend on it.
+  NormalSource extra(options.seed ^ 0x9e3779b97f4a7c15ULL);
+  if (options.errors.timing_variation > 0.0)
+    vary_timing(visits, network, options.errors.timing_variation, extra);
 
   NormalSource normal(options.seed);
   Truth truth;
@@ -444,10 +491,21 @@ Simulation simulate(const SimulationOptions& options) {
   truth.noise = options.noise;
   truth.stations = true_stations(course, normal, options.disturb_control);
   const Allocation allocation = allocate(options.truth_scheme, network);
-  truth.parameters = true_parameters(allocation, network, normal);
-  for (std::size_t i = 0; i < network.legs.size(); ++i)
-    observe_leg(network.legs[i], visits[i], leg_parameters(allocation, i, truth.parameters), course,
-                truth.stations, options.noise, normal);
+  truth.parameters = true_parameters(allocation, network, options.errors.truth_spread, normal);
+  truth.error_model = options.errors;
+  if (options.errors.name != "ideal") {
+    truth.errors = realise_errors(options.errors, network, true_positions(visits, truth.stations),
+                                  course.ellipsoid, parameter_spreads(), extra);
+  }
+  for (std::size_t i = 0; i < network.legs.size(); ++i) {
+    SystemParameters s = leg_parameters(allocation, i, truth.parameters);
+    if (!truth.errors.leg_offsets.empty())
+      for (std::size_t c = 0; c < s.size(); ++c) s[c] += truth.errors.leg_offsets[i][c];
+    static const std::vector<std::array<double, 3>> none;
+    observe_leg(network.legs[i], visits[i], s, course, truth.stations, options.noise,
+                truth.errors.difference_errors.empty() ? none : truth.errors.difference_errors[i],
+                normal);
+  }
 
   Deck deck;
   deck.title =
@@ -468,6 +526,44 @@ Simulation simulate(const SimulationOptions& options) {
   if (!options.study.empty()) deck.study_cards.push_back(options.study);
   return {std::move(deck), std::move(truth)};
 }
+
+namespace {
+
+/// The error model's magnitudes and what it drew (error_model.hpp for the meaning and units).
+nlohmann::ordered_json error_realisation_json(const Truth& truth) {
+  const ErrorModel& m = truth.error_model;
+  nlohmann::ordered_json j;
+  j["model"] = m.name;
+  j["random_walk_m_per_sqrt_s"] = {{"horizontal", m.random_walk_horizontal},
+                                   {"vertical", m.random_walk_vertical}};
+  j["reading_noise_m"] = {{"north", m.reading_noise[0]},
+                          {"east", m.reading_noise[1]},
+                          {"up", m.reading_noise[2]},
+                          {"correlation", m.reading_correlation}};
+  j["parameter_variation_in_spreads"] = {
+      {"heading", m.heading_variation}, {"run", m.run_variation}, {"leg", m.leg_variation}};
+  auto& field = j["field"];
+  field["amplitude_m"] = {{"horizontal", m.field_horizontal}, {"vertical", m.field_vertical}};
+  field["wavelength_m"] = m.field_wavelength;
+  field["origin"] = {{"latitude", truth.errors.field.origin_latitude},
+                     {"longitude", truth.errors.field.origin_longitude}};
+  static constexpr std::array<const char*, 3> components{"north", "east", "up"};
+  for (std::size_t c = 0; c < 3; ++c) {
+    auto& waves = field["waves"][components[c]] = nlohmann::ordered_json::array();
+    for (const FieldWave& w : truth.errors.field.waves[c])
+      waves.push_back({{"k_north_rad_per_m", w.k_north},
+                       {"k_east_rad_per_m", w.k_east},
+                       {"phase_rad", w.phase},
+                       {"amplitude_m", w.amplitude}});
+  }
+  auto& legs = j["leg_parameter_offsets"] = nlohmann::ordered_json::array();
+  for (const auto& offset : truth.errors.leg_offsets) legs.push_back(offset);
+  auto& differences = j["difference_errors_m"] = nlohmann::ordered_json::array();
+  for (const auto& leg : truth.errors.difference_errors) differences.push_back(leg);
+  return j;
+}
+
+}  // namespace
 
 std::string truth_json(const Truth& truth) {
   nlohmann::ordered_json j;
@@ -491,6 +587,7 @@ std::string truth_json(const Truth& truth) {
                         {"latitude", s.latitude},
                         {"longitude", s.longitude},
                         {"elevation", s.elevation}});
+  if (truth.error_model.name != "ideal") j["errors"] = error_realisation_json(truth);
   return j.dump(2) + "\n";
 }
 

@@ -15,6 +15,7 @@
 #include "inertc/allocation.hpp"
 #include "inertc/deck.hpp"
 #include "inertc/ellipsoid.hpp"
+#include "inertc/error_model.hpp"
 #include "inertc/model.hpp"
 #include "inertc/network.hpp"
 
@@ -100,6 +101,8 @@ struct SimulationOptions {
   std::optional<std::string> deck_scheme;  ///< written as `*AS*`
   std::vector<std::string> study;          ///< written as `*ST*` tokens
   FieldTiming timing;
+  /// The errors beyond eq. 3.2 and `noise` (error_model.hpp); `ideal`: none.
+  ErrorModel errors;
 };
 
 /// One true system parameter.
@@ -118,6 +121,8 @@ struct Truth {
   double noise = 0;
   std::vector<TrueParameter> parameters;
   std::vector<Station> stations;  ///< true coordinates
+  ErrorModel error_model;         ///< the model the errors were drawn from
+  ErrorRealisation errors;        ///< what it drew (empty for `ideal`)
 };
 
 struct Simulation {
