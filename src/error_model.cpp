@@ -142,18 +142,23 @@ ErrorModel ideal_errors() {
 }
 
 ErrorModel thesis_errors() {
+  // Fitted to the pattern of the thesis' Appendices 1-2 and Table 3 on the Arizona course with
+  // --truth-scheme DDD (a random local search scored on the worst of seeds 1981, 2 and 3;
+  // tests/bench/thesis_calibration.py checks the targets for any seed), rounded to two digits.
   ErrorModel m;
   m.name = "thesis";
-  m.random_walk_horizontal = 0.004;
-  m.random_walk_vertical = 0.004;
-  m.reading_noise = {0.10, 0.10, 0.10};
-  m.reading_correlation = 0.5;
-  m.heading_variation = {1.0, 1.0, 1.0};
-  m.run_variation = {0.1, 0.1, 0.1};
-  m.leg_variation = {0.1, 0.1, 0.1};
-  m.field_horizontal = 0.2;
-  m.field_vertical = 0.2;
-  m.field_wavelength = 30000.0;
+  m.random_walk_horizontal = 0.0034;
+  m.random_walk_vertical = 0.0058;
+  m.reading_noise = {0.085, 0.028, 0.14};
+  m.reading_correlation = 0.63;
+  m.truth_spread = 0.096;
+  m.heading_variation = {1.6, 1.1, 0.6};
+  m.run_variation = {0.14, 0.5, 0.3};
+  m.leg_variation = {0.0, 0.12, 0.048};
+  m.field_horizontal = 0.44;
+  m.field_vertical = 0.0;
+  m.field_wavelength = 60000.0;
+  m.timing_variation = 0.14;
   return m;
 }
 

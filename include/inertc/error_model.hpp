@@ -69,8 +69,9 @@ struct ErrorModel {
 
 /// No error beyond eq. 3.2 and the white noise of `--noise`.
 [[nodiscard]] ErrorModel ideal_errors();
-/// The model calibrated so that the Arizona course reproduces the pattern of the thesis'
-/// Appendices 1-3 and Table 3 (data/README.md says what was fitted, to what, and how well).
+/// The model calibrated so that the Arizona course (with `--truth-scheme DDD`) reproduces the
+/// pattern of the thesis' Appendices 1-2 and Table 3; tests/bench/thesis_calibration.py checks
+/// it for any seed.
 [[nodiscard]] ErrorModel thesis_errors();
 /// The preset of that name ("ideal", "thesis"); throws std::invalid_argument otherwise.
 [[nodiscard]] ErrorModel error_model_by_name(const std::string& name);
