@@ -143,11 +143,12 @@ std::optional<std::string> set_number_option(Options& o, std::string_view key,
     o.max_iterations = static_cast<int>(*v);
     return std::nullopt;
   }
-  double& target = key == "SDLAT"      ? o.sd_latitude
-                   : key == "SDLON"    ? o.sd_longitude
-                   : key == "SDHGT"    ? o.sd_height
-                   : key == "VARIANCE" ? o.variance
-                                       : o.converge;
+  double& target = key == "SDLAT"        ? o.sd_latitude
+                   : key == "SDLON"      ? o.sd_longitude
+                   : key == "SDHGT"      ? o.sd_height
+                   : key == "VARIANCE"   ? o.variance
+                   : key == "FARREADING" ? o.far_reading
+                                         : o.converge;
   if (!positive(value, target)) return fmt::format("{}=a number > 0", key);
   return std::nullopt;
 }
@@ -278,6 +279,7 @@ StationRecord decode_station(const Card& card, Diagnostics& diags) {
   s.elevation_decimals = elev ? elev->decimals : 0;
   s.state_code = card.trimmed({77, 78, "state code"});
   s.line = card.line();
+  s.sequence = card.trimmed(kSequence);
   return {s};
 }
 
@@ -446,6 +448,7 @@ ReadingRecord decode_reading(const Card& card, ReadingKind kind, Diagnostics& di
   rec.elevation_decimals = elev ? elev->decimals : 0;
   r.remark = card.trimmed_right({58, 80, "remark"});
   r.line = card.line();
+  r.sequence = card.trimmed(kSequence);
   return rec;
 }
 

@@ -125,6 +125,8 @@ void write_options(Listing& listing, const Deck& deck) {
          o.t0 == TimeOrigin::Leg ? "TIME ORIGIN: FIRST READING OF THE LEG"
                                  : "TIME ORIGIN: FIRST READING OF THE RUN");
   option("PRINT", print_list(o), "OPTIONAL LISTING SECTIONS");
+  option("FARREADING", fmt::format("{} m", o.far_reading),
+         "WARN OF A READING FARTHER THAN THIS FROM ITS *80* POSITION");
   listing.line();
 }
 

@@ -5,7 +5,7 @@ namespace inertc {
 const std::vector<std::string>& option_keys() {
   static const std::vector<std::string> keys{"SDLAT",   "SDLON",    "SDHGT", "VARIANCE",
                                              "MAXITER", "CONVERGE", "ALPHA", "ORDER",
-                                             "MODEL",   "T0",       "PRINT"};
+                                             "MODEL",   "T0",       "PRINT", "FARREADING"};
   return keys;
 }
 

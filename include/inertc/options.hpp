@@ -31,6 +31,9 @@ struct Options {
   ObservationModelKind model = ObservationModelKind::Challstrom;                  ///< MODEL
   TimeOrigin t0 = TimeOrigin::Leg;                                                ///< T0
   std::set<PrintSection> print{PrintSection::Residuals, PrintSection::Accuracy};  ///< PRINT
+  /// FARREADING, metres: a reading farther than this from its station's `*80*` position is
+  /// warned about before the adjustment (deck_checks.hpp).
+  double far_reading = 50.0;
 
   /// Keys given explicitly in the deck ("SDLAT", ...); the listing marks the others as defaults.
   std::set<std::string> explicit_keys;
