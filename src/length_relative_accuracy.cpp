@@ -130,13 +130,16 @@ LineAccuracy line_accuracy(const Ellipsoid& ellipsoid, const LineCoordinates& co
   a.shift = a.length - a.preliminary_length;
   a.from_shift = RelativeAccuracy::of(a.length, a.shift);
   a.three_sigma = 3.0 * a.sd * posterior_factor;
+  a.sd_posterior = a.sd * posterior_factor;
+  a.propagated_posterior = RelativeAccuracy::of(a.length, a.sd_posterior);
   return a;
 }
 
 std::optional<AccuracySummary> summarize_accuracies(std::span<const LineAccuracy> lines) {
   if (lines.empty()) return std::nullopt;
   return AccuracySummary{minimum_of(lines, &LineAccuracy::propagated),
-                         minimum_of(lines, &LineAccuracy::from_shift)};
+                         minimum_of(lines, &LineAccuracy::from_shift),
+                         minimum_of(lines, &LineAccuracy::propagated_posterior)};
 }
 
 }  // namespace inertc

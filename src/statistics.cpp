@@ -39,6 +39,8 @@ ChiSquareTest chi_square_test(double vpv, int df, double sigma0_squared, double 
   test.upper = boost::math::quantile(distribution, 1.0 - alpha / 2.0);
   test.alpha = alpha;
   test.accepted = test.lower <= test.statistic && test.statistic <= test.upper;
+  test.one_sided_upper = boost::math::quantile(distribution, 1.0 - alpha);
+  test.one_sided_accepted = test.statistic <= test.one_sided_upper;
   return test;
 }
 

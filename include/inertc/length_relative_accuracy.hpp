@@ -93,6 +93,10 @@ struct LineAccuracy {
   /// Table 3 compares the shift (§6.2.1: the standard deviation "multiplied by the a posteriori
   /// standard deviation of unit weight", the thesis' a-priori variance of unit weight being 1).
   double three_sigma = 0.0;
+  /// sigma_s (sigma0_hat / sigma0), metres: the propagated standard deviation with the
+  /// a-posteriori variance of unit weight (eq. 3.9) in place of the a-priori one.
+  double sd_posterior = 0.0;
+  RelativeAccuracy propagated_posterior;  ///< 1:(s / sd_posterior)
 };
 
 /// The accuracies of one line. `posterior_factor` is sigma0_hat / sigma0, the a-posteriori over
@@ -114,6 +118,8 @@ struct MinimumAccuracy {
 struct AccuracySummary {
   MinimumAccuracy propagated;  ///< by linear error propagation
   MinimumAccuracy from_shift;  ///< by length shifts (the thesis' Table 3)
+  /// By linear error propagation with the a-posteriori variance of unit weight.
+  MinimumAccuracy propagated_posterior;
 };
 
 /// The minima over `lines`; nothing when there are no lines.

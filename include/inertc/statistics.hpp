@@ -18,6 +18,10 @@ struct ChiSquareTest {
   double upper = 0.0;      ///< chi-square quantile at 1 - alpha/2
   double alpha = 0.0;      ///< significance level
   bool accepted = false;   ///< lower <= statistic <= upper
+  /// The thesis' one-sided test (§3.3.4): reject only when V'PV/sigma0^2 exceeds the
+  /// chi-square quantile at 1 - alpha (too small a V'PV is not evidence against the model).
+  double one_sided_upper = 0.0;
+  bool one_sided_accepted = false;  ///< statistic <= one_sided_upper
 };
 
 /// The chi-square test for `vpv` = V'PV (sum of squared weighted residuals), `df` > 0 degrees of

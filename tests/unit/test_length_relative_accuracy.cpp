@@ -198,6 +198,9 @@ TEST_CASE("Three sigma uses the a-posteriori standard deviation of unit weight",
   const LineAccuracy a = line_accuracy(e, unshifted(kArizona, p2, q), 1.7);
   CHECK(a.sd == Approx(sd_apriori).epsilon(1e-6));
   CHECK(a.three_sigma == Approx(3.0 * 1.7 * sd_apriori).epsilon(1e-6));
+  // The length relative accuracy with the a-posteriori variance: 1:(s / (1.7 sigma_s)).
+  CHECK(a.sd_posterior == Approx(1.7 * sd_apriori).epsilon(1e-6));
+  CHECK(a.propagated_posterior.denominator == Approx(6200.0 / (1.7 * sd_apriori)).epsilon(1e-6));
 
   // Four times the a-priori variance doubles sigma_s; sigma0_hat / sigma0 is then halved for
   // the same residuals, so the a-posteriori three sigma stays the same.

@@ -20,6 +20,9 @@ TEST_CASE("Chi-square bounds match printed tables", "[statistics]") {
   CHECK(t10.df == 10);
   CHECK(t10.alpha == 0.05);
   CHECK(t10.accepted);
+  // The thesis' one-sided test at alpha = 0.05: chi-square(10) at 0.95 is 18.307.
+  CHECK(t10.one_sided_upper == Approx(18.307).margin(0.0005));
+  CHECK(t10.one_sided_accepted);
 
   const ChiSquareTest t30 = chi_square_test(60.0, 30, 1.0, 0.01);
   CHECK(t30.lower == Approx(13.787).margin(0.0005));
@@ -30,6 +33,13 @@ TEST_CASE("Chi-square bounds match printed tables", "[statistics]") {
   CHECK(t100.lower == Approx(74.222).margin(0.0005));
   CHECK(t100.upper == Approx(129.561).margin(0.0005));
   CHECK_FALSE(t100.accepted);  // too small a V'PV fails as well
+  // ... the two-sided interval, not the one-sided test: chi-square(100) at 0.95 is 124.342.
+  CHECK(t100.one_sided_upper == Approx(124.342).margin(0.0005));
+  CHECK(t100.one_sided_accepted);
+  // Between the one-sided and the two-sided upper bound: rejected one-sided only.
+  const ChiSquareTest between = chi_square_test(126.0, 100, 1.0, 0.05);
+  CHECK(between.accepted);
+  CHECK_FALSE(between.one_sided_accepted);
 }
 
 TEST_CASE("Chi-square with two degrees of freedom has a closed form", "[statistics]") {
