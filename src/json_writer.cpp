@@ -6,6 +6,7 @@
 #include <string>
 
 #include "inertc/adjustment_report.hpp"
+#include "inertc/listing_quality.hpp"
 
 namespace inertc {
 
@@ -73,8 +74,14 @@ Json allocation_json(const Deck& deck) {
 
 Json chi_square_json(const std::optional<ChiSquareTest>& test) {
   if (!test) return nullptr;
-  return {{"statistic", test->statistic}, {"df", test->df},       {"lower", test->lower},
-          {"upper", test->upper},         {"alpha", test->alpha}, {"accepted", test->accepted}};
+  return {{"statistic", test->statistic},
+          {"df", test->df},
+          {"lower", test->lower},
+          {"upper", test->upper},
+          {"alpha", test->alpha},
+          {"accepted", test->accepted},
+          {"one_sided_upper", test->one_sided_upper},
+          {"one_sided_accepted", test->one_sided_accepted}};
 }
 
 Json iterations_json(const Deck& deck, const AdjustmentResult& result) {
@@ -230,7 +237,9 @@ void add_accuracy_json(Json& adjustment, const Deck& deck, const AccuracyAnalysi
                      {"ratio_propagated", json_ratio(a.propagated)},
                      {"shift_m", a.shift},
                      {"ratio_shift", json_ratio(a.from_shift)},
-                     {"three_sigma_m", a.three_sigma}});
+                     {"three_sigma_m", a.three_sigma},
+                     {"sd_posterior_m", a.sd_posterior},
+                     {"ratio_propagated_posterior", json_ratio(a.propagated_posterior)}});
   }
   adjustment["length_relative_accuracies"] = std::move(lines);
   if (!analysis.summary) {
@@ -248,6 +257,7 @@ void add_accuracy_json(Json& adjustment, const Deck& deck, const AccuracyAnalysi
   };
   adjustment["min_ratio_propagated"] = json_ratio(s.propagated.accuracy);
   adjustment["min_ratio_shift"] = json_ratio(s.from_shift.accuracy);
+  adjustment["min_ratio_propagated_posterior"] = json_ratio(s.propagated_posterior.accuracy);
   adjustment["min_propagated_line"] = line_of(s.propagated);
   adjustment["min_shift_line"] = line_of(s.from_shift);
   const MinimumAccuracy& worst =
@@ -310,6 +320,13 @@ Json results_json(const Deck& deck, const RunResults& results, bool print_times)
   if (results.correlations.has_value())
     adjustment["correlations"] = correlations_json(deck, main, *results.correlations);
   adjustment["ordering"] = ordering_json(main.ordering_report, print_times);
+  adjustment["error_ellipses"] = error_ellipses_json(results.station_quality);
+  adjustment["relative_ellipses"] = relative_ellipses_json(results.relative_quality);
+  adjustment["closures"] = closures_json(results.checks);
+  adjustment["run_comparisons"] = run_comparisons_json(results.checks);
+  Json geometry = Json::array();
+  for (const CollinearHeldStations& note : results.geometry) geometry.push_back(note.words);
+  adjustment["geometry"] = std::move(geometry);
   Json document;
   document["program"] = "inertc";
   document["version"] = INERTC_VERSION;
@@ -317,6 +334,10 @@ Json results_json(const Deck& deck, const RunResults& results, bool print_times)
   document["adjustments"] = Json::array();
   document["adjustments"].push_back(std::move(adjustment));
   if (results.study.has_value()) document["study"] = study_json(*results.study);
+  document["warnings"] = warnings_json(results.checks.warnings);
+  Json unobserved = Json::array();
+  for (int ssn : results.checks.unobserved) unobserved.push_back(ssn);
+  document["unobserved_stations"] = std::move(unobserved);
   return document;
 }
 

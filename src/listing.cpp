@@ -11,6 +11,8 @@ namespace inertc {
 
 std::string_view section_title(Section section) {
   switch (section) {
+    case Section::Summary:
+      return "SUMMARY";
     case Section::DeckSummary:
       return "DECK SUMMARY";
     case Section::ParameterAllocation:

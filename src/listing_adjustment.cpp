@@ -13,6 +13,7 @@
 #include "inertc/format.hpp"
 #include "inertc/listing_accuracy.hpp"
 #include "inertc/listing_ordering.hpp"
+#include "inertc/listing_quality.hpp"
 #include "inertc/listing_study.hpp"
 
 namespace inertc {
@@ -181,6 +182,12 @@ void write_chi_square(Listing& listing, const AdjustmentResult& result) {
   listing.line(value_line("ACCEPTANCE INTERVAL, UPPER BOUND", fixed(t.upper, 14, 6),
                           fmt::format("CHI-SQUARE QUANTILE AT 1 - ALPHA/2 = {}", 1 - t.alpha / 2)));
   listing.line("   " + verdict(t));
+  listing.line(value_line("ONE-SIDED TEST (THESIS 3.3.4), UPPER BOUND",
+                          fixed(t.one_sided_upper, 14, 6),
+                          fmt::format("CHI-SQUARE QUANTILE AT 1 - ALPHA = {}", 1 - t.alpha)));
+  listing.line(t.one_sided_accepted
+                   ? "   ONE-SIDED: ACCEPTED, THE STATISTIC DOES NOT EXCEED THE UPPER BOUND"
+                   : "   ONE-SIDED: REJECTED, THE STATISTIC EXCEEDS THE UPPER BOUND");
   listing.line();
 }
 
@@ -464,8 +471,19 @@ std::optional<std::string> unless_computed(const Computed<T>& result) {
 // The order of docs/LISTING.md. A new section is one more entry: when it is left out, and
 // its writer, which prints only what RunResults holds.
 constexpr SectionEntry kSections[] = {
+    {Section::Summary, always_printed,
+     [](Listing& l, const RunView& r) {
+       l.section(Section::Summary);
+       write_quality_summary(
+           l, summarize_quality(r.deck, r.results.adjustment, r.results.accuracy,
+                                r.results.station_quality, r.results.checks, r.results.geometry));
+       l.new_page();
+     }},
     {Section::DeckSummary, always_printed,
-     [](Listing& l, const RunView& r) { write_deck_summary(l, r.deck, r.options.deck_text); }},
+     [](Listing& l, const RunView& r) {
+       write_deck_summary(l, r.deck, r.options.deck_text);
+       write_deck_checks(l, r.deck, r.results.checks);
+     }},
     {Section::ParameterAllocation, always_printed,
      [](Listing& l, const RunView& r) { write_allocation(l, r.deck); }},
     {Section::Reordering, always_printed,
@@ -475,10 +493,14 @@ constexpr SectionEntry kSections[] = {
     {Section::Iterations, always_printed,
      [](Listing& l, const RunView& r) { write_iterations(l, r.deck, r.results.adjustment); }},
     {Section::Statistics, always_printed,
-     [](Listing& l, const RunView& r) { write_statistics(l, r.deck, r.results.adjustment); }},
+     [](Listing& l, const RunView& r) {
+       write_statistics(l, r.deck, r.results.adjustment);
+       write_geometry_notes(l, r.results.geometry);
+     }},
     {Section::AdjustedPositions, always_printed,
      [](Listing& l, const RunView& r) {
        write_adjusted_positions(l, r.deck, r.results.adjustment);
+       write_station_ellipses(l, r.deck, r.results.station_quality);
      }},
     {Section::SystemParameters, always_printed,
      [](Listing& l, const RunView& r) {
@@ -487,7 +509,11 @@ constexpr SectionEntry kSections[] = {
     {Section::Residuals, unless_asked<PrintSection::Residuals>,
      [](Listing& l, const RunView& r) { write_residuals(l, r.deck, r.results.adjustment); }},
     {Section::LengthAccuracies, unless_asked<PrintSection::Accuracy>,
-     [](Listing& l, const RunView& r) { write_length_accuracies(l, r.deck, r.results.accuracy); }},
+     [](Listing& l, const RunView& r) {
+       write_length_accuracies(l, r.deck, r.results.accuracy);
+       write_posterior_accuracies(l, r.deck, r.results.accuracy);
+       write_relative_ellipses(l, r.results.relative_quality);
+     }},
     {Section::Correlations,
      [](const RunView& r) { return unless_computed(r.results.correlations); },
      [](Listing& l, const RunView& r) {

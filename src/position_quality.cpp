@@ -40,7 +40,7 @@ std::vector<StationQuality> station_qualities(const Deck& deck, const Adjustment
   rows.reserve(deck.network.stations.size());
   for (std::size_t s = 0; s < deck.network.stations.size(); ++s) {
     const std::array<int, 3> unknowns = station_unknowns(result, s);
-    const Eigen::Matrix3d q = cofactor_block(result, unknowns);
+    const Eigen::Matrix3d q = result.cofactors.block(unknowns);
     const Eigen::Vector3d j = ground_scale(deck.ellipsoid, result.values[unknowns[0]]);
     const Eigen::Matrix3d covariance =
         result.a_priori_variance * (j.asDiagonal() * q * j.asDiagonal());
@@ -58,7 +58,7 @@ std::vector<RelativeQuality> relative_qualities(const Deck& deck, const Adjustme
     const std::array<int, 3> a = station_unknowns(result, line.from);
     const std::array<int, 3> b = station_unknowns(result, line.to);
     const std::array<int, 6> unknowns{a[0], a[1], a[2], b[0], b[1], b[2]};
-    const Eigen::MatrixXd q = cofactor_block(result, unknowns, columns_solved);
+    const Eigen::MatrixXd q = result.cofactors.block(unknowns, columns_solved);
     const double phi = 0.5 * (result.values[a[0]] + result.values[b[0]]);
     const Eigen::Vector3d j = ground_scale(deck.ellipsoid, phi);
     // d(to - from) = [-J  J] d(x_from, x_to)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "inertc/adjustment.hpp"
+#include "inertc/deck_checks.hpp"
 #include "inertc/deck_reader.hpp"
 #include "inertc/json_writer.hpp"
 #include "inertc/listing.hpp"
@@ -117,9 +118,14 @@ int run_compare(const std::string& path, const std::string& json_path, double al
 int run_deck(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
              std::ostream& out, std::ostream& err) {
   try {
-    const Deck deck = read_deck(text);
-    if (request.check_only) return check(deck, text, when, out);
-    return write_outputs(deck, text, compute_results(deck), request, when, out, err);
+    const Deck read = read_deck(text);
+    if (request.check_only) return check(read, text, when, out);
+    // The checks see the deck as read; the adjustment leaves out the stations no leg reads
+    // (listed as unobserved in section 1), which nothing else would determine.
+    DeckChecks checks = check_deck(read, deck_check_options(read));
+    const Deck deck = without_unobserved_stations(read);
+    return write_outputs(deck, text, compute_results(deck, std::move(checks)), request, when, out,
+                         err);
   } catch (const DeckError& e) {
     for (const auto& diagnostic : e.diagnostics()) err << diagnostic.message() << '\n';
     return kExitDeckErrors;

@@ -7,9 +7,19 @@ int RunResults::adjustments() const {
 }
 
 RunResults compute_results(const Deck& deck) {
+  return compute_results(deck, check_deck(deck, deck_check_options(deck)));
+}
+
+RunResults compute_results(const Deck& deck, DeckChecks checks) {
   RunResults r;
+  r.checks = std::move(checks);
   r.adjustment = adjust(deck);
   r.accuracy = analyse_accuracy(deck, r.adjustment);
+  r.station_quality = station_qualities(deck, r.adjustment);
+  std::vector<Line> lines;
+  for (const LineResult& line : r.accuracy.lines) lines.push_back(line.line);
+  r.relative_quality = relative_qualities(deck, r.adjustment, lines);
+  r.geometry = collinear_held_stations(deck);
   if (deck.options.prints(PrintSection::Correlations))
     r.correlations =
         Computed<ParameterCorrelations>::made(parameter_correlations(deck, r.adjustment));

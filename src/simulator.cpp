@@ -399,7 +399,7 @@ void observe_leg(Leg& leg, const std::vector<Visit>& visits, const SystemParamet
   const double t0 = visits.front().clock;
   const Station& start = station_of(course.stations, visits.front().ssn);
   Reading shown{visits.front().kind, visits.front().ssn, visits.front().clock,  0.0, start.latitude,
-                start.longitude,     start.elevation,    visits.front().remark, 0};
+                start.longitude,     start.elevation,    visits.front().remark, 0,   {}};
   leg.readings.push_back(shown);
   for (std::size_t k = 1; k < visits.size(); ++k) {
     const Station& from = station_of(truth, visits[k - 1].ssn);

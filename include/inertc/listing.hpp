@@ -22,6 +22,7 @@ namespace inertc {
 
 /// The sections of the listing, numbered and ordered as in docs/LISTING.md.
 enum class Section {
+  Summary = 0,
   DeckSummary = 1,
   ParameterAllocation = 2,
   Reordering = 3,

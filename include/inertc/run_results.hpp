@@ -30,6 +30,9 @@
 #include "inertc/adjustment.hpp"
 #include "inertc/correlations.hpp"
 #include "inertc/deck.hpp"
+#include "inertc/deck_checks.hpp"
+#include "inertc/geometry_notes.hpp"
+#include "inertc/position_quality.hpp"
 #include "inertc/study.hpp"
 
 namespace inertc {
@@ -49,11 +52,21 @@ struct Computed {
 
 /// Everything a run of a deck computed.
 struct RunResults {
+  /// The checks made before the adjustment (closures, forward/reverse, warnings) on the deck
+  /// as read, unobserved stations included. Section 1 and the top-level JSON `warnings`.
+  DeckChecks checks;
   /// The deck's main adjustment (its `*AS*` or `*AL*` allocation). Listing sections 3-8.
   AdjustmentResult adjustment;
   /// The length relative accuracies of the main adjustment (§3.3.3). Always computed: the
   /// JSON has them whatever PRINT= says. Section 9.
   AccuracyAnalysis accuracy;
+  /// Every station's north/east/up covariance and error ellipses. Section 6.
+  std::vector<StationQuality> station_quality;
+  /// The relative ellipses of the lines of the length relative accuracies. Section 9.
+  std::vector<RelativeQuality> relative_quality;
+  /// Held stations nearly on one line (the geometry behind poorly determined unknowns).
+  /// Section 5.
+  std::vector<CollinearHeldStations> geometry;
   /// The correlations of the system parameters (Appendix 4), with PRINT=CORRELATIONS.
   /// Section 10.
   Computed<ParameterCorrelations> correlations;
@@ -70,5 +83,8 @@ struct RunResults {
 /// not converge still gives results (its listing says why); the analyses that need a
 /// solution (the study) are then left out with that reason.
 [[nodiscard]] RunResults compute_results(const Deck& deck);
+/// The same with the checks made on the deck as read (`deck` is then the deck without its
+/// unobserved stations, without_unobserved_stations()).
+[[nodiscard]] RunResults compute_results(const Deck& deck, DeckChecks checks);
 
 }  // namespace inertc

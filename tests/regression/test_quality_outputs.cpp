@@ -1,0 +1,148 @@
+// The quality-control results in the listing and the JSON of whole runs (run_deck, as the
+// executable makes them): the summary page first, the warnings of a mistyped station number
+// and of an unobserved station, the JSON members scripts rely on. Values are checked against
+// the card text and against the program's own definitions of the members (e.g. the ellipse
+// of a station's JSON covariance), not copied from an earlier run.
+#include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "inertc/program.hpp"
+#include "support/deck_edits.hpp"
+#include "support/truth_decks.hpp"
+
+using namespace inertc;
+using namespace inertc::test;
+
+namespace {
+
+struct Run {
+  int status = 0;
+  std::string listing;
+  std::string errors;
+  nlohmann::json json;
+};
+
+Run run(const std::string& text, const std::string& name) {
+  const std::filesystem::path json =
+      std::filesystem::temp_directory_path() / ("inertc-quality-" + name + ".json");
+  AdjustmentRequest request;
+  request.json_path = json.string();
+  std::ostringstream out, err;
+  Run r;
+  r.status = run_deck(text, request, RunTime{0, true}, out, err);
+  r.listing = out.str();
+  r.errors = err.str();
+  if (std::filesystem::exists(json)) {
+    r.json = nlohmann::json::parse(file_text(json.string()));
+    std::filesystem::remove(json);
+  }
+  return r;
+}
+
+int line_of(const std::string& text, const std::string& prefix) {
+  const std::vector<std::string> lines = lines_of(text);
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (lines[i].rfind(prefix, 0) == 0) return static_cast<int>(i + 1);
+  return 0;
+}
+
+}  // namespace
+
+TEST_CASE("The listing opens with the summary page", "[quality][listing]") {
+  const Run r = run(arizona_text(), "summary");
+  REQUIRE(r.status == 0);
+  const std::size_t summary = r.listing.find(" 0. SUMMARY");
+  const std::size_t deck = r.listing.find(" 1. DECK SUMMARY");
+  REQUIRE(summary != std::string::npos);
+  REQUIRE(deck != std::string::npos);
+  CHECK(summary < deck);
+  // The summary is a page of its own: a form feed before section 1.
+  CHECK(r.listing.find('\f', summary) < deck);
+  const std::string page = r.listing.substr(summary, deck - summary);
+  CHECK_THAT(page, Catch::Contains("CHI-SQUARE, ONE-SIDED"));
+  CHECK_THAT(page, Catch::Contains("CHI-SQUARE, TWO-SIDED"));
+  CHECK_THAT(page, Catch::Contains("MINIMUM LRA, PROPAGATED, A-POSTERIORI"));
+  CHECK_THAT(page, Catch::Contains("LARGEST 95 % ELLIPSE"));
+  CHECK_THAT(page, Catch::Contains("WARNINGS                             NONE"));
+  CHECK_THAT(r.listing, Catch::Contains("CHECKS BEFORE THE ADJUSTMENT"));
+  CHECK_THAT(r.listing, Catch::Contains("ERROR ELLIPSES: STANDARD (1 SIGMA) AND 95 %"));
+  CHECK_THAT(r.listing, Catch::Contains("RELATIVE ERROR ELLIPSES"));
+}
+
+TEST_CASE("JSON error ellipses are those of the JSON covariance", "[quality][json]") {
+  const Run r = run(arizona_text(), "ellipses");
+  REQUIRE(r.status == 0);
+  const nlohmann::json& a = r.json.at("adjustments").at(0);
+  const nlohmann::json& stations = a.at("stations");
+  const nlohmann::json& ellipses = a.at("error_ellipses");
+  REQUIRE(ellipses.size() == stations.size());
+  for (std::size_t k = 0; k < ellipses.size(); ++k) {
+    const nlohmann::json& e = ellipses[k];
+    CHECK(e.at("ssn") == stations[k].at("ssn"));
+    Eigen::Matrix3d c;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) c(i, j) = e.at("covariance_neu_m2")[i][j].get<double>();
+    // The diagonal is the square of the stations' standard deviations.
+    CHECK(std::sqrt(c(0, 0)) == Approx(stations[k].at("sd_north_m").get<double>()).epsilon(1e-9));
+    CHECK(std::sqrt(c(1, 1)) == Approx(stations[k].at("sd_east_m").get<double>()).epsilon(1e-9));
+    CHECK(std::sqrt(c(2, 2)) == Approx(stations[k].at("sd_up_m").get<double>()).epsilon(1e-9));
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(c.topLeftCorner<2, 2>());
+    CHECK(e.at("semi_major_m").get<double>() ==
+          Approx(std::sqrt(solver.eigenvalues()(1))).epsilon(1e-9));
+    CHECK(e.at("semi_minor_m").get<double>() ==
+          Approx(std::sqrt(solver.eigenvalues()(0))).epsilon(1e-9));
+    const double azimuth = e.at("azimuth_deg").get<double>();
+    CHECK(azimuth >= 0.0);
+    CHECK(azimuth < 180.0);
+  }
+  CHECK(a.at("relative_ellipses").size() == a.at("length_relative_accuracies").size());
+  CHECK(a.at("closures").size() == 36);
+  CHECK(a.at("chi_square").contains("one_sided_accepted"));
+  CHECK(r.json.at("warnings").empty());
+}
+
+TEST_CASE("A mistyped station number is a warning in the listing and the JSON", "[quality][json]") {
+  std::vector<std::string> lines = lines_of(arizona_text());
+  const int line = line_of(arizona_text(), "   460*MK*1012");
+  REQUIRE(line > 0);
+  lines[static_cast<std::size_t>(line - 1)].replace(10, 4, "1021");
+  const Run r = run(joined(lines), "typo");
+  REQUIRE(r.status == 0);
+  const nlohmann::json& warnings = r.json.at("warnings");
+  REQUIRE(warnings.size() == 2);
+  for (const nlohmann::json& w : warnings) {
+    CHECK(w.at("deck_line") == line);
+    CHECK(w.at("sequence") == "460");
+    CHECK(w.at("ssn") == 1021);
+  }
+  CHECK(warnings[0].at("kind") == "new_station_one_leg");
+  CHECK(warnings[1].at("kind") == "new_station_near_station");
+  const std::string where = "deck line " + std::to_string(line) + ", sequence 460";
+  CHECK_THAT(r.listing, Catch::Contains(where + ": new station 1021 lies"));
+  CHECK_THAT(r.listing, Catch::Contains("WARNINGS                             2"));
+}
+
+TEST_CASE("An *80* station no leg reads is listed, not fatal", "[quality][json]") {
+  std::vector<std::string> lines = lines_of(arizona_text());
+  const int after = line_of(arizona_text(), "   260*80*2012");
+  lines.insert(lines.begin() + after,
+               "   265*80*3000LONELY MARK 1981              33000000000N114000000000W   300.AZ");
+  const Run r = run(joined(lines), "unobserved");
+  CHECK(r.errors.empty());
+  REQUIRE(r.status == 0);
+  CHECK(r.json.at("unobserved_stations") == nlohmann::json::array({3000}));
+  REQUIRE(r.json.at("warnings").size() == 1);
+  CHECK(r.json.at("warnings")[0].at("kind") == "unobserved_station");
+  CHECK(r.json.at("warnings")[0].at("deck_line") == after + 1);
+  CHECK(r.json.at("warnings")[0].at("sequence") == "265");
+  CHECK_THAT(r.listing, Catch::Contains("UNOBSERVED STATIONS, LEFT OUT OF THE ADJUSTMENT: 3000"));
+  // The adjustment is that of the shipped deck: 24 stations, the same V'PV.
+  const Run shipped = run(arizona_text(), "shipped");
+  CHECK(r.json.at("adjustments")[0].at("stations").size() == 24);
+  CHECK(r.json.at("adjustments")[0].at("vtpv").get<double>() ==
+        Approx(shipped.json.at("adjustments")[0].at("vtpv").get<double>()).epsilon(1e-12));
+}
