@@ -19,20 +19,20 @@ using namespace inertc::test;
 
 namespace {
 
-struct Run {
+struct QualityRun {
   int status = 0;
   std::string listing;
   std::string errors;
   nlohmann::json json;
 };
 
-Run run(const std::string& text, const std::string& name) {
+QualityRun run(const std::string& text, const std::string& name) {
   const std::filesystem::path json =
       std::filesystem::temp_directory_path() / ("inertc-quality-" + name + ".json");
   AdjustmentRequest request;
   request.json_path = json.string();
   std::ostringstream out, err;
-  Run r;
+  QualityRun r;
   r.status = run_deck(text, request, RunTime{0, true}, out, err);
   r.listing = out.str();
   r.errors = err.str();
@@ -53,7 +53,7 @@ int line_of(const std::string& text, const std::string& prefix) {
 }  // namespace
 
 TEST_CASE("The listing opens with the summary page", "[quality][listing]") {
-  const Run r = run(arizona_text(), "summary");
+  const QualityRun r = run(arizona_text(), "summary");
   REQUIRE(r.status == 0);
   const std::size_t summary = r.listing.find(" 0. SUMMARY");
   const std::size_t deck = r.listing.find(" 1. DECK SUMMARY");
@@ -74,7 +74,7 @@ TEST_CASE("The listing opens with the summary page", "[quality][listing]") {
 }
 
 TEST_CASE("JSON error ellipses are those of the JSON covariance", "[quality][json]") {
-  const Run r = run(arizona_text(), "ellipses");
+  const QualityRun r = run(arizona_text(), "ellipses");
   REQUIRE(r.status == 0);
   const nlohmann::json& a = r.json.at("adjustments").at(0);
   const nlohmann::json& stations = a.at("stations");
@@ -110,7 +110,7 @@ TEST_CASE("A mistyped station number is a warning in the listing and the JSON", 
   const int line = line_of(arizona_text(), "   460*MK*1012");
   REQUIRE(line > 0);
   lines[static_cast<std::size_t>(line - 1)].replace(10, 4, "1021");
-  const Run r = run(joined(lines), "typo");
+  const QualityRun r = run(joined(lines), "typo");
   REQUIRE(r.status == 0);
   const nlohmann::json& warnings = r.json.at("warnings");
   REQUIRE(warnings.size() == 2);
@@ -131,7 +131,7 @@ TEST_CASE("An *80* station no leg reads is listed, not fatal", "[quality][json]"
   const int after = line_of(arizona_text(), "   260*80*2012");
   lines.insert(lines.begin() + after,
                "   265*80*3000LONELY MARK 1981              33000000000N114000000000W   300.AZ");
-  const Run r = run(joined(lines), "unobserved");
+  const QualityRun r = run(joined(lines), "unobserved");
   CHECK(r.errors.empty());
   REQUIRE(r.status == 0);
   CHECK(r.json.at("unobserved_stations") == nlohmann::json::array({3000}));
@@ -141,7 +141,7 @@ TEST_CASE("An *80* station no leg reads is listed, not fatal", "[quality][json]"
   CHECK(r.json.at("warnings")[0].at("sequence") == "265");
   CHECK_THAT(r.listing, Catch::Contains("UNOBSERVED STATIONS, LEFT OUT OF THE ADJUSTMENT: 3000"));
   // The adjustment is that of the shipped deck: 24 stations, the same V'PV.
-  const Run shipped = run(arizona_text(), "shipped");
+  const QualityRun shipped = run(arizona_text(), "shipped");
   CHECK(r.json.at("adjustments")[0].at("stations").size() == 24);
   CHECK(r.json.at("adjustments")[0].at("vtpv").get<double>() ==
         Approx(shipped.json.at("adjustments")[0].at("vtpv").get<double>()).epsilon(1e-12));

@@ -65,8 +65,10 @@ TEST_CASE("A --json run computes the accuracy analysis and the correlations once
 
   const RunResults results = compute_results(deck);
   const Cofactors::Counters computed = results.adjustment.cofactors.counters();
-  // One block per line (its 4x4 covariance) and one per parameter set: each analysis once.
-  CHECK(computed.blocks == static_cast<long>(lines + sets));
+  // One block per line (its 4x4 covariance), one per parameter set, one per station (its 3x3
+  // error ellipse) and one per line again (its 6x6 relative ellipse): each analysis once.
+  const std::size_t stations = deck.network.stations.size();
+  CHECK(computed.blocks == static_cast<long>(lines + sets + stations + lines));
   REQUIRE(results.correlations.has_value());
   CHECK(computed.columns_solved ==
         results.accuracy.columns_solved + results.correlations->columns_solved);
