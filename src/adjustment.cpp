@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <map>
-#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -29,24 +28,6 @@ std::string station_words(const Station& station) {
   return words;
 }
 
-// Stations linked by the legs, as a union-find over station indices.
-std::vector<std::size_t> connected_components(const Network& network) {
-  std::vector<std::size_t> parent(network.stations.size());
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
-  const auto root = [&parent](std::size_t s) {
-    while (parent[s] != s) s = parent[s] = parent[parent[s]];
-    return s;
-  };
-  for (const Leg& leg : network.legs)
-    for (std::size_t r = 0; r + 1 < leg.readings.size(); ++r) {
-      const auto a = network.find_station(leg.readings[r].ssn);
-      const auto b = network.find_station(leg.readings[r + 1].ssn);
-      if (a && b) parent[root(*a)] = root(*b);
-    }
-  for (std::size_t s = 0; s < parent.size(); ++s) parent[s] = root(s);
-  return parent;
-}
-
 // The station coordinates are observed only through differences and held coordinates, so
 // every group of stations the legs connect needs a held station (§4.3.2).
 void check_datum(const Network& network) {
@@ -54,7 +35,7 @@ void check_datum(const Network& network) {
   if (network.held.empty())
     throw AdjustmentError("no held station: latitude, longitude and elevation of all " +
                           std::to_string(count) + " stations are undetermined (datum defect)");
-  const std::vector<std::size_t> component = connected_components(network);
+  const std::vector<std::size_t> component = connected_parts(network);
   std::set<std::size_t> held_components;
   for (const HeldStation& held : network.held)
     if (const auto s = network.find_station(held.ssn)) held_components.insert(component[*s]);

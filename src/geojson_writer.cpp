@@ -29,7 +29,7 @@ std::string iso_date(const CivilDate& d) {
 
 Json station_feature(const MapStation& m) {
   const AdjustedStation& s = m.adjusted;
-  const ErrorEllipse& e = m.ellipse.confidence;
+  const ErrorEllipse& e = m.quality.confidence;
   Json properties{{"feature", "station"},
                   {"ssn", s.ssn},
                   {"name", s.name},
@@ -43,7 +43,7 @@ Json station_feature(const MapStation& m) {
                   {"sd_north_m", s.sd_north},
                   {"sd_east_m", s.sd_east},
                   {"sd_up_m", s.sd_up},
-                  {"cov_north_east_m2", m.ellipse.covariance(1, 0)},
+                  {"cov_north_east_m2", m.quality.covariance(1, 0)},
                   {"ellipse95_semi_major_m", e.semi_major},
                   {"ellipse95_semi_minor_m", e.semi_minor},
                   {"ellipse95_azimuth_deg", e.azimuth_degrees()}};
@@ -133,7 +133,7 @@ Json geojson_document(const NetworkMap& map) {
              {"ellipsoid_a_m", map.ellipsoid.a()},
              {"ellipsoid_inverse_flattening", map.ellipsoid.inverse_flattening()},
              {"datum_note", "positions on the deck's datum, not transformed to WGS 84"},
-             {"ellipse_probability", kEllipseProbability},
+             {"ellipse_probability", kConfidence},
              {"fgcc_class", map.fgcc ? Json(std::string(map.fgcc->words())) : Json(nullptr)}};
   document["inertc"] = std::move(about);
   document["features"] = std::move(features);

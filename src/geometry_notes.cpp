@@ -5,31 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <numeric>
 
 #include "inertc/error_ellipse.hpp"
 
 namespace inertc {
 
 namespace {
-
-// Stations linked by the legs, as a union-find over station indices.
-std::vector<std::size_t> parts(const Network& network) {
-  std::vector<std::size_t> parent(network.stations.size());
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
-  const auto root = [&parent](std::size_t s) {
-    while (parent[s] != s) s = parent[s] = parent[parent[s]];
-    return s;
-  };
-  for (const Leg& leg : network.legs)
-    for (std::size_t r = 0; r + 1 < leg.readings.size(); ++r) {
-      const auto a = network.find_station(leg.readings[r].ssn);
-      const auto b = network.find_station(leg.readings[r + 1].ssn);
-      if (a && b) parent[root(*a)] = root(*b);
-    }
-  for (std::size_t s = 0; s < parent.size(); ++s) parent[s] = root(s);
-  return parent;
-}
 
 std::string distance_words(double metres) {
   return metres >= 10000.0  ? fmt::format("{:.0f} km", metres / 1000.0)
@@ -50,7 +31,7 @@ std::string ssn_list(const std::vector<int>& ssns) {
 
 std::vector<CollinearHeldStations> collinear_held_stations(const Deck& deck) {
   const Network& network = deck.network;
-  const std::vector<std::size_t> part = parts(network);
+  const std::vector<std::size_t> part = connected_parts(network);
   std::map<std::size_t, std::vector<std::size_t>> held_of;  // part root -> station indices
   std::vector<std::size_t> order;
   for (const HeldStation& h : network.held) {

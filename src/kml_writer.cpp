@@ -5,35 +5,15 @@
 #include <cmath>
 #include <numbers>
 
+#include "inertc/ellipse_outline.hpp"
+#include "inertc/format.hpp"
+
 namespace inertc {
 
 namespace {
 
 double degrees(double radians) {
   return radians * 180.0 / std::numbers::pi;
-}
-
-std::string escaped(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 // KML writes longitude,latitude[,altitude]; 10 decimals of a degree are 0.01 mm.
@@ -52,7 +32,7 @@ std::string coordinate(const AdjustedStation& s) {
 }
 
 std::string data(std::string_view name, const std::string& value) {
-  return fmt::format("<Data name=\"{}\"><value>{}</value></Data>", name, escaped(value));
+  return fmt::format("<Data name=\"{}\"><value>{}</value></Data>", name, markup_escaped(value));
 }
 
 std::string ratio_text(const RelativeAccuracy& r) {
@@ -82,11 +62,11 @@ constexpr std::string_view kStyles =
 
 std::string station_placemark(const MapStation& m) {
   const AdjustedStation& s = m.adjusted;
-  const ErrorEllipse& e = m.ellipse.confidence;
+  const ErrorEllipse& e = m.quality.confidence;
   std::string p = "<Placemark>";
   p += fmt::format("<name>{}</name>", s.ssn);
   p += fmt::format("<description>{} ({} station)</description>",
-                   escaped(s.name.empty() ? "new point" : s.name), role_name(m.role));
+                   markup_escaped(s.name.empty() ? "new point" : s.name), role_name(m.role));
   p += fmt::format("<styleUrl>#{}</styleUrl><ExtendedData>", role_name(m.role));
   p += data("ssn", std::to_string(s.ssn)) + data("name", s.name) + data("role", role_name(m.role));
   p += data("latitude_deg", fmt::format("{}", degrees(s.latitude)));
@@ -108,7 +88,7 @@ std::string station_placemark(const MapStation& m) {
 
 std::string ellipse_placemark(const NetworkMap& map, const MapStation& m) {
   const AdjustedStation& s = m.adjusted;
-  const ErrorEllipse& e = m.ellipse.confidence;
+  const ErrorEllipse& e = m.quality.confidence;
   std::string ring;
   for (const GeodeticPoint& p : ellipse_outline(map.ellipsoid, {s.latitude, s.longitude}, e, 1.0))
     append_position(ring, coordinate(p.latitude, p.longitude));
@@ -160,7 +140,7 @@ std::string line_placemark(const NetworkMap& map, const MapLine& line) {
       "<Placemark><name>{}-{}</name><description>{}</description><styleUrl>#{}</styleUrl>"
       "<LineString><tessellate>1</tessellate><coordinates>{}</coordinates></LineString>"
       "</Placemark>\n",
-      from, to, escaped(description), weakest ? "weakest-line" : "line",
+      from, to, markup_escaped(description), weakest ? "weakest-line" : "line",
       path(map, {line.from, line.to}));
 }
 
@@ -169,12 +149,13 @@ std::string line_placemark(const NetworkMap& map, const MapLine& line) {
 std::string kml_document(const NetworkMap& map) {
   std::string k = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   k += "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n";
-  k += fmt::format("<name>{}</name>\n", escaped(map.title));
+  k += fmt::format("<name>{}</name>\n", markup_escaped(map.title));
   k += fmt::format(
       "<description>inertc {}: scheme {}{}; datum {}, positions not transformed to WGS 84; "
       "FGCC {}</description>\n",
-      INERTC_VERSION, escaped(map.scheme), map.converged ? "" : " (NOT CONVERGED)",
-      escaped(map.ellipsoid.name()), map.fgcc ? map.fgcc->words() : "not classified (no lines)");
+      INERTC_VERSION, markup_escaped(map.scheme), map.converged ? "" : " (NOT CONVERGED)",
+      markup_escaped(map.ellipsoid.name()),
+      map.fgcc ? map.fgcc->words() : "not classified (no lines)");
   k += kStyles;
   k += "<Folder><name>Stations</name>\n";
   for (const MapStation& s : map.stations) k += station_placemark(s);

@@ -1,6 +1,7 @@
 #include "inertc/network.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -92,6 +93,24 @@ const Run& Network::run_of(const Leg& leg) const {
   const auto index = find_run(leg.run);
   if (!index) throw std::logic_error("leg " + std::to_string(leg.number) + " has no run");
   return runs[*index];
+}
+
+// A union-find over station indices, with path halving.
+std::vector<std::size_t> connected_parts(const Network& network) {
+  std::vector<std::size_t> parent(network.stations.size());
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  const auto root = [&parent](std::size_t s) {
+    while (parent[s] != s) s = parent[s] = parent[parent[s]];
+    return s;
+  };
+  for (const Leg& leg : network.legs)
+    for (std::size_t r = 0; r + 1 < leg.readings.size(); ++r) {
+      const auto a = network.find_station(leg.readings[r].ssn);
+      const auto b = network.find_station(leg.readings[r + 1].ssn);
+      if (a && b) parent[root(*a)] = root(*b);
+    }
+  for (std::size_t s = 0; s < parent.size(); ++s) parent[s] = root(s);
+  return parent;
 }
 
 }  // namespace inertc

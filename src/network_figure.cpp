@@ -6,6 +6,8 @@
 #include <array>
 #include <cmath>
 
+#include "inertc/ellipse_outline.hpp"
+
 namespace inertc {
 
 namespace {
@@ -81,7 +83,7 @@ FigureTable network_figure(const NetworkMap& map) {
   double largest_ellipse = 0.0;
   double largest_shift = 0.0;
   for (const MapStation& s : map.stations) {
-    largest_ellipse = std::max(largest_ellipse, s.ellipse.confidence.semi_major);
+    largest_ellipse = std::max(largest_ellipse, s.quality.confidence.semi_major);
     largest_shift =
         std::max(largest_shift, std::hypot(s.adjusted.shift_north, s.adjusted.shift_east));
   }
@@ -141,7 +143,7 @@ FigureTable network_figure(const NetworkMap& map) {
     const MapStation& station = map.stations[s];
     const auto outline =
         ellipse_outline(map.ellipsoid, {station.adjusted.latitude, station.adjusted.longitude},
-                        station.ellipse.confidence, ellipse_factor, 48);
+                        station.quality.confidence, ellipse_factor, 48);
     for (std::size_t i = 1; i < outline.size(); ++i) {
       const auto a = plane.km(outline[i - 1].latitude, outline[i - 1].longitude);
       const auto b = plane.km(outline[i].latitude, outline[i].longitude);

@@ -19,7 +19,8 @@ const char* role_name(StationRole role) {
 }
 
 NetworkMap network_map(const Deck& deck, const AdjustmentResult& result,
-                       const AccuracyAnalysis& accuracy) {
+                       const AccuracyAnalysis& accuracy,
+                       const std::vector<StationQuality>& quality) {
   const Network& network = deck.network;
   NetworkMap map;
   map.title = deck.title;
@@ -29,9 +30,8 @@ NetworkMap network_map(const Deck& deck, const AdjustmentResult& result,
   map.converged = result.converged;
 
   const std::vector<AdjustedStation> adjusted = adjusted_stations(deck, result);
-  const std::vector<StationEllipse> ellipses = station_ellipses(deck, result);
   for (std::size_t s = 0; s < adjusted.size(); ++s) {
-    MapStation station{adjusted[s], ellipses[s], StationRole::Known,
+    MapStation station{adjusted[s], quality.at(s).quality, StationRole::Known,
                        network.stations[s].state_code};
     if (adjusted[s].is_new)
       station.role = StationRole::New;

@@ -16,6 +16,7 @@
 #include <numbers>
 #include <set>
 
+#include "inertc/format.hpp"
 #include "inertc/listing.hpp"
 #include "inertc/network_figure.hpp"
 
@@ -268,29 +269,6 @@ std::string gp_string(std::string_view text) {
   return out + "'";
 }
 
-std::string html_escaped(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // Colour-blind-safe colours (Okabe and Ito) with a point type each, so that series differ in
 // both; the second series is dashed.
 struct SeriesStyle {
@@ -432,11 +410,11 @@ std::string index_html(const std::string& deck_title, const std::vector<FigureTa
                        const std::optional<std::string>& skipped) {
   std::string h;
   h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  h += fmt::format("<title>inertc figures: {}</title>\n", html_escaped(deck_title));
+  h += fmt::format("<title>inertc figures: {}</title>\n", markup_escaped(deck_title));
   h += "<style>body{font-family:sans-serif;max-width:1040px;margin:auto}"
        "figure{margin:2em 0}img{max-width:100%}figcaption{margin-top:.4em}</style>\n";
   h += "</head>\n<body>\n";
-  h += fmt::format("<h1>Graphical analysis: {}</h1>\n", html_escaped(deck_title));
+  h += fmt::format("<h1>Graphical analysis: {}</h1>\n", markup_escaped(deck_title));
   h += "<p>The figures of Challstrom (1982), NOAA Technical Report NOS 96 NGS 25, drawn by "
        "inertc for this deck: the network (Figure 1, the map of the course, drawn from the deck "
        "and its adjustment), system parameters over their standard deviations against the "
@@ -450,19 +428,19 @@ std::string index_html(const std::string& deck_title, const std::vector<FigureTa
         "<p><strong>The figures were not drawn: {}.</strong> Their data and "
         "scripts are here; run <code>gnuplot FILE.gp</code> in this directory to "
         "draw one.</p>\n",
-        html_escaped(*skipped));
+        markup_escaped(*skipped));
   std::set<int> drawn;
   for (const FigureTable& f : figures) {
     if (f.thesis_figure) drawn.insert(*f.thesis_figure);
     h += "<figure>\n";
     if (!skipped)
       h += fmt::format("<a href=\"{0}.svg\"><img src=\"{0}.png\" alt=\"{1}\"></a>\n", f.stem,
-                       html_escaped(f.title));
+                       markup_escaped(f.title));
     h += fmt::format(
         "<figcaption>{}{} <a href=\"{}.csv\">data (CSV)</a> · <a href=\"{}.gp\">"
         "gnuplot script</a></figcaption>\n</figure>\n",
         f.thesis_figure ? fmt::format("<b>Figure {}.</b> ", *f.thesis_figure) : std::string(),
-        html_escaped(f.caption), f.stem, f.stem);
+        markup_escaped(f.caption), f.stem, f.stem);
   }
   std::vector<std::string> missing;
   for (int n = 3; n <= 35; ++n)

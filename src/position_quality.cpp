@@ -25,11 +25,12 @@ std::array<int, 3> station_unknowns(const AdjustmentResult& result, std::size_t 
 
 PositionQuality position_quality(const Eigen::Matrix3d& covariance, double probability) {
   PositionQuality q;
-  q.covariance = covariance;
+  // J Q J' is symmetric only to rounding; the exports print both off-diagonal entries.
+  q.covariance = 0.5 * (covariance + covariance.transpose());
   q.probability = probability;
-  q.standard = error_ellipse(covariance.topLeftCorner<2, 2>());
+  q.standard = error_ellipse(q.covariance.topLeftCorner<2, 2>());
   q.confidence = q.standard.scaled(ellipse_scale(probability));
-  q.sd_up = std::sqrt(std::max(covariance(2, 2), 0.0));
+  q.sd_up = std::sqrt(std::max(q.covariance(2, 2), 0.0));
   q.up_interval = q.sd_up * interval_scale(probability);
   return q;
 }

@@ -31,12 +31,12 @@ std::string stations_csv(const NetworkMap& map) {
   const auto degrees = [](double radians) { return radians * 180.0 / std::numbers::pi; };
   for (const MapStation& m : map.stations) {
     const AdjustedStation& s = m.adjusted;
-    const ErrorEllipse& e = m.ellipse.confidence;
+    const ErrorEllipse& e = m.quality.confidence;
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.ssn,
                        quoted(s.name), role_name(m.role), degrees(s.latitude), degrees(s.longitude),
                        latitude_dms(s.latitude), longitude_dms(s.longitude), s.elevation,
                        s.shift_north, s.shift_east, s.shift_up, s.sd_north, s.sd_east, s.sd_up,
-                       m.ellipse.covariance(1, 0), e.semi_major, e.semi_minor, e.azimuth_degrees());
+                       m.quality.covariance(1, 0), e.semi_major, e.semi_minor, e.azimuth_degrees());
   }
   return out;
 }

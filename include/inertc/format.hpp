@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace inertc {
 
@@ -41,6 +42,10 @@ struct Dms {
 [[nodiscard]] std::string latitude_dms(double radians);
 /// Longitude (radians, positive east) as `DDD MM SS.sssss H`, H = E or W: 17 characters.
 [[nodiscard]] std::string longitude_dms(double radians);
+
+/// `text` with the characters that XML and HTML treat as markup (& < > ") escaped as
+/// entities, for the KML and the figures' index page.
+[[nodiscard]] std::string markup_escaped(std::string_view text);
 
 /// Seconds since 1970-01-01 00:00:00 UTC as `YYYY-MM-DD HH:MM:SS UTC` (proleptic Gregorian).
 [[nodiscard]] std::string utc_date_time(std::int64_t seconds_since_epoch);

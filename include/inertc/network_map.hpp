@@ -16,7 +16,7 @@
 #include "inertc/adjustment.hpp"
 #include "inertc/adjustment_report.hpp"
 #include "inertc/deck.hpp"
-#include "inertc/station_ellipses.hpp"
+#include "inertc/position_quality.hpp"
 
 namespace inertc {
 
@@ -32,7 +32,7 @@ enum class StationRole {
 
 struct MapStation {
   AdjustedStation adjusted;
-  StationEllipse ellipse;
+  PositionQuality quality;  ///< its covariance and error ellipses (section 6's)
   StationRole role = StationRole::Known;
   std::string state_code;  ///< `*80*` columns 77-78
 };
@@ -72,7 +72,9 @@ struct NetworkMap {
   std::optional<FgccClass> fgcc;
 };
 
+/// `quality` is station_qualities(deck, result), computed once for the listing and the map.
 [[nodiscard]] NetworkMap network_map(const Deck& deck, const AdjustmentResult& result,
-                                     const AccuracyAnalysis& accuracy);
+                                     const AccuracyAnalysis& accuracy,
+                                     const std::vector<StationQuality>& quality);
 
 }  // namespace inertc

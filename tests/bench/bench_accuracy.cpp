@@ -53,7 +53,7 @@ Leg fly(int number, int run, Direction direction, const std::vector<Station>& st
   leg.direction = direction;
   const Station& first = stations[path.front()];
   Reading shown{ReadingKind::Update, first.ssn,       28800.0, 0.0, first.latitude,
-                first.longitude,     first.elevation, "",      0};
+                first.longitude,     first.elevation, "",      0,   {}};
   leg.readings.push_back(shown);
   double t = 0.0;
   for (std::size_t k = 1; k < path.size(); ++k) {

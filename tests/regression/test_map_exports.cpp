@@ -27,6 +27,7 @@
 #include "inertc/kml_writer.hpp"
 #include "inertc/network_figure.hpp"
 #include "inertc/network_map.hpp"
+#include "inertc/position_quality.hpp"
 #include "inertc/stations_csv.hpp"
 #include "support/run_process.hpp"
 #include "support/truth_decks.hpp"
@@ -48,7 +49,8 @@ const Arizona& arizona() {
     Arizona x{inertc::read_deck(inertc::test::arizona_text()), {}, {}, {}};
     x.result = inertc::adjust(x.deck);
     x.accuracy = inertc::analyse_accuracy(x.deck, x.result);
-    x.map = inertc::network_map(x.deck, x.result, x.accuracy);
+    x.map = inertc::network_map(x.deck, x.result, x.accuracy,
+                                inertc::station_qualities(x.deck, x.result));
     return x;
   }();
   return a;
@@ -239,7 +241,7 @@ TEST_CASE("A station's north/east covariance is its block of Q, in metres", "[ge
     const double phi = a.result.values[lat];
     const double m = a.deck.ellipsoid.meridian_radius(phi);
     const double nc = a.deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);
-    const Eigen::Matrix2d c = inertc::station_north_east_covariance(a.deck, a.result, s);
+    const Eigen::Matrix3d c = a.map.stations[s].quality.covariance;
     const double v = a.result.a_priori_variance;
     CHECK(c(0, 0) == Approx(v * q_lat[lat] * m * m).epsilon(1e-9));
     CHECK(c(1, 1) == Approx(v * q_lon[lon] * nc * nc).epsilon(1e-9));
@@ -327,8 +329,8 @@ TEST_CASE("The KML of the Arizona deck is well-formed with the expected placemar
       const double north = (lat * kDegree - phi) * m;
       const double east = (lon * kDegree - station.adjusted.longitude) * nc;
       const double r = std::hypot(north, east);
-      CHECK(r <= station.ellipse.confidence.semi_major * (1 + 1e-6) + 2e-5);
-      CHECK(r >= station.ellipse.confidence.semi_minor * (1 - 1e-6) - 2e-5);
+      CHECK(r <= station.quality.confidence.semi_major * (1 + 1e-6) + 2e-5);
+      CHECK(r >= station.quality.confidence.semi_minor * (1 - 1e-6) - 2e-5);
     }
   }
 }
