@@ -135,13 +135,13 @@ class NormalSystem {
  public:
   NormalSystem(const Deck& deck, const UnknownIndex& index,
                const std::vector<Observation>& observations, const std::vector<double>& weights,
-               const Ordering& ordering, OrderingFigures figures = OrderingFigures::Computed)
+               const Ordering& ordering, bool ordering_figures)
       : deck_(deck),
         index_(index),
         observations_(observations),
         weights_(weights),
         ordering_(ordering),
-        figures_(figures),
+        ordering_figures_(ordering_figures),
         normal_(observations, index.size()) {}
 
   void factor_at(const Eigen::VectorXd& x) {
@@ -187,7 +187,7 @@ class NormalSystem {
   const std::vector<Observation>& observations_;
   const std::vector<double>& weights_;
   const Ordering& ordering_;
-  OrderingFigures figures_;
+  bool ordering_figures_;
   NormalEquations normal_;
   CholeskySolver solver_;
   std::vector<LinearisedRow> rows_;
@@ -200,7 +200,7 @@ class NormalSystem {
     const auto start = std::chrono::steady_clock::now();
     solver_.analyse(normal_.scaled_matrix(), ordering_.permute(pattern), ordering_.cholmod);
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-    if (figures_ == OrderingFigures::Computed) {
+    if (ordering_figures_) {
       report_ = inertc::ordering_report(pattern, solver_.permutation(), ordering_.name);
     } else {
       report_.method = ordering_.name;
@@ -238,7 +238,7 @@ double row_cofactor(const AdjustmentResult& result, const LinearisedRow& row) {
 }
 
 void fill_statistics(const Deck& deck, const std::vector<double>& weights,
-                     const NormalSystem& system, AdjustmentDetail detail,
+                     const NormalSystem& system, bool observation_statistics,
                      AdjustmentResult& result) {
   const double variance = result.a_priori_variance;
   SelectedInverse scaled = system.solver().selected_inverse();
@@ -246,18 +246,17 @@ void fill_statistics(const Deck& deck, const std::vector<double>& weights,
   const Eigen::VectorXd& scale = system.scale();
   result.cofactors = Cofactors(std::move(scaled), scale);
   result.pivot_ratios = system.pivot_ratios();
-  result.factor_nonzeros = system.solver().factor_nonzeros();
   result.ordering_report = system.ordering_report();
-  result.standard_deviations.resize(result.unknown_count);
-  for (int k = 0; k < result.unknown_count; ++k)
+  result.standard_deviations.resize(result.unknown_count());
+  for (int k = 0; k < result.unknown_count(); ++k)
     result.standard_deviations[k] = std::sqrt(variance * z[k]) * scale[k];
   // 1 / (N_kk Q_kk) = 1 / ((D N D)_kk (D N D)^-1_kk): the scaling cancels.
   result.determinacies = system.scaled_diagonal().cwiseProduct(z).cwiseInverse();
-  for (int k = 0; k < result.unknown_count; ++k)
+  for (int k = 0; k < result.unknown_count(); ++k)
     if (result.determinacies[k] < kPoorDeterminacy)
       result.poorly_determined.push_back({k, result.determinacies[k], result.pivot_ratios[k],
                                           describe_unknown(deck, result.unknowns, k)});
-  if (detail == AdjustmentDetail::Summary) return;
+  if (!observation_statistics) return;
   result.residuals.resize(result.observations.size());
   for (std::size_t i = 0; i < result.observations.size(); ++i) {
     const LinearisedRow& row = system.rows()[i];
@@ -287,35 +286,22 @@ std::string describe_unknown(const Deck& deck, const UnknownIndex& index, int un
   return out.str();
 }
 
-AdjustmentResult adjust(const Deck& deck) {
-  return adjust(deck, ordering_for(deck.options.ordering));
-}
-
-AdjustmentResult adjust(const Deck& deck, AdjustmentDetail detail) {
-  return adjust(deck, ordering_for(deck.options.ordering), detail);
-}
-
-AdjustmentResult adjust(const Deck& deck, const Ordering& ordering, AdjustmentDetail detail) {
-  return adjust(deck, ordering, detail, OrderingFigures::Computed);
-}
-
-AdjustmentResult adjust(const Deck& deck, const Ordering& ordering, AdjustmentDetail detail,
-                        OrderingFigures figures) {
+AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
   check_datum(deck.network);
+  const Ordering ordering =
+      options.ordering ? *options.ordering : ordering_for(deck.options.ordering);
   AdjustmentResult result;
   result.unknowns = UnknownIndex(deck.network.stations.size(), deck.allocation);
   result.observations = observations(deck, result.unknowns);
   result.initial = initial_values(deck.network, result.unknowns);
-  result.observation_count = static_cast<int>(result.observations.size());
-  result.unknown_count = result.unknowns.size();
-  result.degrees_of_freedom = result.observation_count - result.unknown_count;
+  result.degrees_of_freedom = result.observation_count() - result.unknown_count();
   result.a_priori_variance = deck.options.variance;
-  result.ordering = ordering.name;
   std::vector<double> weights;
   for (const Observation& o : result.observations)
     weights.push_back(weight(o, deck.options.variance));
 
-  NormalSystem system(deck, result.unknowns, result.observations, weights, ordering, figures);
+  NormalSystem system(deck, result.unknowns, result.observations, weights, ordering,
+                      options.ordering_figures);
   Eigen::VectorXd x = result.initial;
   for (int iteration = 1; iteration <= deck.options.max_iterations; ++iteration) {
     system.factor_at(x);
@@ -344,7 +330,7 @@ AdjustmentResult adjust(const Deck& deck, const Ordering& ordering, AdjustmentDe
   if (result.degrees_of_freedom > 0)
     result.chi_square = chi_square_test(result.vtpv, result.degrees_of_freedom,
                                         deck.options.variance, deck.options.alpha);
-  fill_statistics(deck, weights, system, detail, result);
+  fill_statistics(deck, weights, system, options.observation_statistics, result);
   return result;
 }
 

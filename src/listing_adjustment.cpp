@@ -128,12 +128,12 @@ void write_counts(Listing& listing, const AdjustmentResult& result) {
   listing.line(
       value_line("HELD-COORDINATE OBSERVATIONS (*FX*)", count_text(counts.held_coordinates)));
   listing.line(value_line("PARAMETER WEIGHTS (*PW*)", count_text(counts.parameter_weights)));
-  listing.line(value_line("ALL OBSERVATIONS (N)", count_text(result.observation_count)));
+  listing.line(value_line("ALL OBSERVATIONS (N)", count_text(result.observation_count())));
   listing.line();
   listing.line(" UNKNOWNS");
   listing.line(value_line("STATION COORDINATES", count_text(result.unknowns.station_unknowns())));
   listing.line(value_line("SYSTEM PARAMETERS", count_text(result.unknowns.parameter_unknowns())));
-  listing.line(value_line("ALL UNKNOWNS (U)", count_text(result.unknown_count)));
+  listing.line(value_line("ALL UNKNOWNS (U)", count_text(result.unknown_count())));
   listing.line();
 }
 

@@ -79,9 +79,12 @@ StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme, const StudyCo
   try {
     const Deck copy = scheme_deck(deck, scheme);
     row.parameters = copy.allocation.total();
-    const AdjustmentResult r = context ? adjust(copy, context->ordering, AdjustmentDetail::Summary,
-                                                OrderingFigures::Skipped)
-                                       : adjust(copy, AdjustmentDetail::Summary);
+    AdjustmentOptions options{.observation_statistics = false};
+    if (context) {
+      options.ordering = context->ordering;
+      options.ordering_figures = false;
+    }
+    const AdjustmentResult r = adjust(copy, options);
     row.degrees_of_freedom = r.degrees_of_freedom;
     row.vtpv = r.vtpv;
     row.variance_of_unit_weight = r.variance_of_unit_weight;

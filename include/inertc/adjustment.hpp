@@ -77,8 +77,6 @@ struct AdjustmentResult {
   Eigen::VectorXd standard_deviations;       ///< sqrt(sigma0^2 Q_ii), eq. 3.10 (a-priori sigma0^2)
   std::vector<ObservationResult> residuals;  ///< one per observation, same order
   double vtpv = 0.0;
-  int observation_count = 0;                      ///< n
-  int unknown_count = 0;                          ///< u
   int degrees_of_freedom = 0;                     ///< n - u
   double a_priori_variance = 1.0;                 ///< sigma0^2
   std::optional<double> variance_of_unit_weight;  ///< eq. 3.9, none when DF <= 0
@@ -88,9 +86,14 @@ struct AdjustmentResult {
   std::vector<PoorlyDetermined> poorly_determined;  ///< in the order of the unknowns
   std::vector<IterationRecord> iterations;
   bool converged = false;
-  std::string ordering;            ///< name of the ordering used
-  long factor_nonzeros = 0;        ///< non-zeros of the Cholesky factor
-  OrderingReport ordering_report;  ///< the reordering's figures (listing section 3)
+  /// The ordering used (its method) and its figures (listing section 3), the factor's
+  /// non-zeros among them.
+  OrderingReport ordering_report;
+
+  /// n, the observations.
+  [[nodiscard]] int observation_count() const { return static_cast<int>(observations.size()); }
+  /// u, the unknowns.
+  [[nodiscard]] int unknown_count() const { return unknowns.size(); }
 
   /// Adjusted coordinate of station `station` (index into Network::stations).
   [[nodiscard]] double station_value(std::size_t station, Component c) const {
@@ -104,33 +107,26 @@ struct AdjustmentResult {
   Cofactors cofactors;
 };
 
-/// How much an adjustment computes after the solution.
-enum class AdjustmentDetail {
-  Full,  ///< everything in AdjustmentResult
-  /// No per-observation statistics (`residuals` left empty): the solution, V'PV, DF, the
-  /// variance of unit weight, the chi-square test, pivot ratios, determinacies, standard deviations
-  /// and cofactors. What each scheme of the allocation study needs; a residual's a Q a' is the most
-  /// expensive part of a small adjustment.
-  Summary,
+/// How an adjustment is made, and how much it computes after the solution.
+struct AdjustmentOptions {
+  /// The ordering of the unknowns; none: the one the deck's ORDER= asks for.
+  std::optional<Ordering> ordering = std::nullopt;
+  /// The per-observation statistics (AdjustmentResult::residuals: residual sd, redundancy).
+  /// Without them, the solution, V'PV, DF, the variance of unit weight, the chi-square test,
+  /// pivot ratios, determinacies, standard deviations and cofactors: what each scheme of the
+  /// allocation study needs. A residual's a Q a' is the most expensive part of a small
+  /// adjustment.
+  bool observation_statistics = true;
+  /// The profile figures of the ordering (OrderingReport's profiles and bandwidths, listing
+  /// section 3). Without them the report holds only the method, the order of N, the factor's
+  /// non-zeros and the seconds; the schemes of a study print no section 3 (4 % of a scheme's
+  /// instructions on the Arizona deck).
+  bool ordering_figures = true;
 };
 
-/// Adjusts a deck with the ordering its ORDER= option asks for.
-[[nodiscard]] AdjustmentResult adjust(const Deck& deck);
-/// The same, computing only what `detail` asks for.
-[[nodiscard]] AdjustmentResult adjust(const Deck& deck, AdjustmentDetail detail);
-/// Adjusts a deck with the given ordering. Throws AdjustmentError when the observations do
-/// not determine every unknown.
-[[nodiscard]] AdjustmentResult adjust(const Deck& deck, const Ordering& ordering,
-                                      AdjustmentDetail detail = AdjustmentDetail::Full);
-
-/// Whether an adjustment computes the profile figures of its ordering (OrderingReport's profiles
-/// and bandwidths, listing section 3). The schemes of a study print no section 3: 4 % of a
-/// scheme's instructions on the Arizona deck.
-enum class OrderingFigures { Computed, Skipped };
-/// adjust(deck, ordering, detail); with OrderingFigures::Skipped the result's ordering_report
-/// holds only the method, the order of N, the factor's non-zeros and the seconds.
-[[nodiscard]] AdjustmentResult adjust(const Deck& deck, const Ordering& ordering,
-                                      AdjustmentDetail detail, OrderingFigures figures);
+/// Adjusts a deck. Throws AdjustmentError when the observations do not determine every
+/// unknown.
+[[nodiscard]] AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options = {});
 
 /// An unknown in words: "latitude of station 12 (LANG 1960)", "S1 parameter 7 (leg 13)".
 [[nodiscard]] std::string describe_unknown(const Deck& deck, const UnknownIndex& index,

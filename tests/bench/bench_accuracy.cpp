@@ -150,16 +150,16 @@ int main() {
         3, [&] { correlations = parameter_correlations(deck, result, 0); });  // per leg
     // The fallback for entries off the pattern: one column of Q, O(nnz(L)) each.
     const double column = best_seconds(5, [&] {
-      volatile double sink = result.cofactors.column(result.unknown_count - 1)[0];
+      volatile double sink = result.cofactors.column(result.unknown_count() - 1)[0];
       (void)sink;
     });
     const auto n_lines = static_cast<double>(analysis.lines.size());
     const auto n_legs = static_cast<double>(deck.network.legs.size());
     std::printf("%6d %8zu %8d %9ld %6zu %7d %10.3f %10.3f %12.2f %10.3f %12.2f %7d %10.1f\n", lines,
-                deck.network.stations.size(), result.unknown_count, result.factor_nonzeros,
-                analysis.lines.size(), analysis.columns_solved, adjust_s, 1e3 * sec9,
-                1e6 * sec9 / n_lines, 1e3 * corr, 1e6 * corr / n_legs, correlations.columns_solved,
-                1e6 * column);
+                deck.network.stations.size(), result.unknown_count(),
+                result.ordering_report.factor_nonzeros, analysis.lines.size(),
+                analysis.columns_solved, adjust_s, 1e3 * sec9, 1e6 * sec9 / n_lines, 1e3 * corr,
+                1e6 * corr / n_legs, correlations.columns_solved, 1e6 * column);
   }
   return failures == 0 ? 0 : 1;
 }

@@ -49,9 +49,9 @@ int main(int argc, char** argv) {
     const double start = processor_ms();
     const inertc::AdjustmentResult result = inertc::adjust(deck);
     times.push_back(processor_ms() - start);
-    unknowns = result.unknown_count;
+    unknowns = result.unknown_count();
     iterations = static_cast<int>(result.iterations.size());
-    factor = result.factor_nonzeros;
+    factor = result.ordering_report.factor_nonzeros;
   }
   std::sort(times.begin(), times.end());
   const double median = times[times.size() / 2];

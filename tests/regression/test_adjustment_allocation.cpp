@@ -20,10 +20,10 @@ using namespace inertc::test;
 namespace {
 
 void check_identical(const AdjustmentResult& a, const AdjustmentResult& b) {
-  REQUIRE(a.unknown_count == b.unknown_count);
-  REQUIRE(a.observation_count == b.observation_count);
+  REQUIRE(a.unknown_count() == b.unknown_count());
+  REQUIRE(a.observation_count() == b.observation_count());
   CHECK(std::abs(a.vtpv - b.vtpv) <= 1e-12 * a.vtpv);
-  for (int k = 0; k < a.unknown_count; ++k) {
+  for (int k = 0; k < a.unknown_count(); ++k) {
     CHECK(std::abs(a.values[k] - b.values[k]) <= 1e-12 * a.standard_deviations[k]);
     CHECK(std::abs(a.standard_deviations[k] - b.standard_deviations[k]) <=
           1e-12 * a.standard_deviations[k]);
@@ -59,8 +59,8 @@ TEST_CASE("OFF removes a category's terms", "[allocation-paths]") {
   CHECK(off_controls.allocation.count(8) == 0);
   const AdjustmentResult full = adjust(dca);
   const AdjustmentResult off = adjust(off_scheme);
-  CHECK(off.unknown_count == full.unknown_count - dca.allocation.count(8));
-  CHECK(off.observation_count == full.observation_count);
+  CHECK(off.unknown_count() == full.unknown_count() - dca.allocation.count(8));
+  CHECK(off.observation_count() == full.observation_count());
   check_identical(off, adjust(off_controls));
   // No observation row involves an S9 unknown any more.
   for (const Observation& o : off.observations)

@@ -171,16 +171,18 @@ TEST_CASE("the Arizona free and calibration decks converge in a few iterations",
 
 TEST_CASE("the Arizona adjustment does not depend on the ordering", "[truth]") {
   const TruthDeck d = shipped_deck("arizona");
-  const AdjustmentResult amd = adjust(d.deck, cholmod_amd_ordering());
-  const AdjustmentResult natural = adjust(d.deck, natural_ordering());
-  const AdjustmentResult banker = adjust(d.deck, ordering_for(OrderingMethod::Banker));
-  const AdjustmentResult rcm = adjust(d.deck, ordering_for(OrderingMethod::ReverseCuthillMcKee));
+  const AdjustmentResult amd = adjust(d.deck, {.ordering = cholmod_amd_ordering()});
+  const AdjustmentResult natural = adjust(d.deck, {.ordering = natural_ordering()});
+  const AdjustmentResult banker =
+      adjust(d.deck, {.ordering = ordering_for(OrderingMethod::Banker)});
+  const AdjustmentResult rcm =
+      adjust(d.deck, {.ordering = ordering_for(OrderingMethod::ReverseCuthillMcKee)});
   for (const AdjustmentResult* other : {&natural, &banker, &rcm}) {
-    INFO("AMD against " << other->ordering);
+    INFO("AMD against " << other->ordering_report.method);
     REQUIRE(other->converged);
     CHECK(other->iterations.size() == amd.iterations.size());
     CHECK(std::abs(other->vtpv - amd.vtpv) <= 1e-9 * amd.vtpv);
-    for (int k = 0; k < amd.unknown_count; ++k) {
+    for (int k = 0; k < amd.unknown_count(); ++k) {
       // The corrections X = Xa - X0 agree to 1e-9 of their size or of the unknown's sd.
       const double x = amd.values[k] - amd.initial[k];
       const double y = other->values[k] - other->initial[k];

@@ -31,7 +31,7 @@ Simulation arizona(std::uint64_t seed, double noise = 0.1, bool disturb = true) 
 // Q = (A'PA)^-1 formed densely from the adjustment's final linearisation: a second method that
 // shares nothing with the factor, the selected inverse or the column solves.
 Eigen::MatrixXd dense_cofactors(const AdjustmentResult& result) {
-  const int u = result.unknown_count;
+  const int u = result.unknown_count();
   Eigen::MatrixXd n = Eigen::MatrixXd::Zero(u, u);
   for (const Observation& o : result.observations) {
     const LinearisedRow row = linearise(o, result.values);
@@ -122,7 +122,7 @@ TEST_CASE("Off-pattern cofactors come from column solves and match the dense inv
   std::vector<int> unknowns;
   for (std::size_t s = 0; s < sim.deck.network.stations.size(); ++s)
     unknowns.push_back(result.unknowns.station(s, Component::Latitude));
-  unknowns.push_back(result.unknown_count - 1);
+  unknowns.push_back(result.unknown_count() - 1);
   int solved = 0;
   const Eigen::MatrixXd block = result.cofactors.block(unknowns, &solved);
   CHECK(solved > 0);

@@ -42,8 +42,8 @@ TEST_CASE("two stations, one leg, no parameters: the closed-form solution", "[ad
 
   const AdjustmentResult result = adjust(deck);
   REQUIRE(result.converged);
-  CHECK(result.observation_count == 9);
-  CHECK(result.unknown_count == 6);
+  CHECK(result.observation_count() == 9);
+  CHECK(result.unknown_count() == 6);
   CHECK(result.degrees_of_freedom == 3);
 
   const Ellipsoid& e = deck.ellipsoid;

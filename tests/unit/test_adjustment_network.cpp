@@ -80,7 +80,7 @@ Deck bent_deck() {
 
 // N = sum of p a a' over the observation rows at the adjusted values, dense.
 Eigen::MatrixXd dense_normal_matrix(const AdjustmentResult& result, double variance) {
-  Eigen::MatrixXd n = Eigen::MatrixXd::Zero(result.unknown_count, result.unknown_count);
+  Eigen::MatrixXd n = Eigen::MatrixXd::Zero(result.unknown_count(), result.unknown_count());
   for (const Observation& o : result.observations) {
     const LinearisedRow row = linearise(o, result.values);
     const double p = weight(o, variance);
@@ -95,10 +95,10 @@ Eigen::MatrixXd dense_normal_matrix(const AdjustmentResult& result, double varia
 
 TEST_CASE("noise-free simulated traverse: the adjustment recovers the truth", "[adjustment]") {
   const Deck deck = simulated_deck(0.0, 1);
-  const AdjustmentResult result = adjust(deck, cholmod_amd_ordering());
+  const AdjustmentResult result = adjust(deck, {.ordering = cholmod_amd_ordering()});
   REQUIRE(result.converged);
-  CHECK(result.unknown_count == 24 + 18);
-  CHECK(result.observation_count == 2 * 7 * 3 + 9);
+  CHECK(result.unknown_count() == 24 + 18);
+  CHECK(result.observation_count() == 2 * 7 * 3 + 9);
   CHECK(result.degrees_of_freedom == 9);
   const std::vector<TruePoint> truth = course();
   const UnknownIndex& index = result.unknowns;
@@ -119,7 +119,7 @@ TEST_CASE("noise-free simulated traverse: the adjustment recovers the truth", "[
 
 TEST_CASE("noisy simulated traverse: convergence, redundancies sum to DF", "[adjustment]") {
   const Deck deck = simulated_deck(0.1, 42);
-  const AdjustmentResult result = adjust(deck, cholmod_amd_ordering());
+  const AdjustmentResult result = adjust(deck, {.ordering = cholmod_amd_ordering()});
   REQUIRE(result.converged);
   CHECK(result.iterations.size() >= 2);
   CHECK(result.iterations.back().largest_correction < deck.options.converge);
@@ -139,7 +139,7 @@ TEST_CASE("noisy simulated traverse: convergence, redundancies sum to DF", "[adj
   // Least squares: the weighted residuals are orthogonal to the columns of A (A'PV = 0),
   // checked here through the first-order optimality of V'PV along each unknown.
   const auto obs = result.observations;
-  for (int k = 0; k < result.unknown_count; ++k) {
+  for (int k = 0; k < result.unknown_count(); ++k) {
     double gradient = 0.0, norm = 0.0;
     for (std::size_t i = 0; i < obs.size(); ++i) {
       const LinearisedRow row = linearise(obs[i], result.values);
@@ -156,13 +156,13 @@ TEST_CASE("noisy simulated traverse: convergence, redundancies sum to DF", "[adj
 
 TEST_CASE("the solution does not depend on the ordering", "[adjustment]") {
   const Deck deck = simulated_deck(0.1, 7);
-  const AdjustmentResult amd = adjust(deck, cholmod_amd_ordering());
-  const AdjustmentResult natural = adjust(deck, natural_ordering());
+  const AdjustmentResult amd = adjust(deck, {.ordering = cholmod_amd_ordering()});
+  const AdjustmentResult natural = adjust(deck, {.ordering = natural_ordering()});
   REQUIRE(amd.converged);
   REQUIRE(natural.converged);
-  CHECK(amd.ordering == "AMD");
-  CHECK(natural.ordering == "NATURAL");
-  for (int k = 0; k < amd.unknown_count; ++k) {
+  CHECK(amd.ordering_report.method == "AMD");
+  CHECK(natural.ordering_report.method == "NATURAL");
+  for (int k = 0; k < amd.unknown_count(); ++k) {
     // Same corrections X = Xa - X0 to 1e-9 of their size (or of the unknown's sd).
     const double x_amd = amd.values[k] - amd.initial[k];
     const double x_nat = natural.values[k] - natural.initial[k];
@@ -216,7 +216,7 @@ TEST_CASE("a parameter no observation determines is named", "[adjustment]") {
     for (Leg& leg : deck.network.legs)
       for (Reading& r : leg.readings) r.longitude = -1.98 + 0.5 * (r.latitude - 0.57);
     try {
-      (void)adjust(deck, natural_ordering());
+      (void)adjust(deck, {.ordering = natural_ordering()});
       FAIL("no AdjustmentError");
     } catch (const AdjustmentError& e) {
       INFO(e.what());
@@ -227,7 +227,7 @@ TEST_CASE("a parameter no observation determines is named", "[adjustment]") {
 
 TEST_CASE("nearly collinear parameters are listed as poorly determined", "[adjustment]") {
   const Deck deck = bent_deck();
-  const AdjustmentResult result = adjust(deck, natural_ordering());
+  const AdjustmentResult result = adjust(deck, {.ordering = natural_ordering()});
   REQUIRE_FALSE(result.poorly_determined.empty());
   bool s2 = false;
   for (const PoorlyDetermined& p : result.poorly_determined) {
@@ -241,7 +241,7 @@ TEST_CASE("nearly collinear parameters are listed as poorly determined", "[adjus
   // On the well-bent course of the other tests S2 is determined a hundred times better; yet
   // nine parameters a leg on eight stations stay strongly correlated, below the threshold. The
   // natural order, which eliminates S2 early, hid that: its pivot ratio there is above it.
-  const AdjustmentResult regular = adjust(simulated_deck(0.0, 1), natural_ordering());
+  const AdjustmentResult regular = adjust(simulated_deck(0.0, 1), {.ordering = natural_ordering()});
   const int s2_1 = regular.unknowns.parameter(1, 1);
   CHECK(result.determinacies[s2_1] < 1e-2 * regular.determinacies[s2_1]);
   CHECK(regular.determinacies[s2_1] < kPoorDeterminacy);
@@ -250,7 +250,7 @@ TEST_CASE("nearly collinear parameters are listed as poorly determined", "[adjus
 
 TEST_CASE("the determinacy is 1/(N_kk (N^-1)_kk) of a dense inverse", "[adjustment]") {
   const Deck deck = bent_deck();
-  const AdjustmentResult result = adjust(deck, cholmod_amd_ordering());
+  const AdjustmentResult result = adjust(deck, {.ordering = cholmod_amd_ordering()});
   const Eigen::MatrixXd n = dense_normal_matrix(result, deck.options.variance);
   // Inverted as D (D N D)^-1 D with D = diag(1/sqrt(N_kk)): the same inverse, computed
   // without the 1e26 spread of N's diagonal (metres against drift rates in rad/s^2).
@@ -258,7 +258,7 @@ TEST_CASE("the determinacy is 1/(N_kk (N^-1)_kk) of a dense inverse", "[adjustme
   const Eigen::MatrixXd q =
       d.asDiagonal() * (d.asDiagonal() * n * d.asDiagonal()).inverse() * d.asDiagonal();
   int poor = 0;
-  for (int k = 0; k < result.unknown_count; ++k) {
+  for (int k = 0; k < result.unknown_count(); ++k) {
     INFO("unknown " << k);
     CHECK(result.determinacies[k] == Approx(1.0 / (n(k, k) * q(k, k))).epsilon(1e-6));
     poor += 1.0 / (n(k, k) * q(k, k)) < kPoorDeterminacy;
@@ -288,8 +288,8 @@ TEST_CASE("*PW* records observe parameters directly", "[adjustment]") {
     loose.weights.push_back({6, std::nullopt, 0.0, 1e6, 0, 61});
     const AdjustmentResult result = adjust(loose);
     REQUIRE(result.converged);
-    CHECK(result.observation_count == free.observation_count + 2);
-    for (int k = 0; k < free.unknown_count; ++k)
+    CHECK(result.observation_count() == free.observation_count() + 2);
+    for (int k = 0; k < free.unknown_count(); ++k)
       CHECK(std::abs(result.values[k] - free.values[k]) < 1e-6 * free.standard_deviations[k]);
     const std::size_t n = result.residuals.size();
     CHECK(result.residuals[n - 2].redundancy == Approx(1.0).margin(1e-6));
@@ -317,13 +317,13 @@ TEST_CASE("an allocation derived from a scheme code drives the same adjustment",
   const AdjustmentResult by_hand = adjust(deck);
   deck.allocation = allocate(*SchemeCode::parse("AAA"), deck.network);  // one set per leg
   const AdjustmentResult by_scheme = adjust(deck);
-  CHECK(by_scheme.unknown_count == by_hand.unknown_count);
+  CHECK(by_scheme.unknown_count() == by_hand.unknown_count());
   CHECK(by_scheme.vtpv == Approx(by_hand.vtpv).epsilon(1e-12));
   // Scheme B: both legs share one run, hence one set: 9 parameters fewer, 9 more DF, and a
   // V'PV no smaller (B is a constraint of A, §3.3.1).
   deck.allocation = allocate(*SchemeCode::parse("BBB"), deck.network);
   const AdjustmentResult per_run = adjust(deck);
-  CHECK(per_run.unknown_count == by_hand.unknown_count - 9);
+  CHECK(per_run.unknown_count() == by_hand.unknown_count() - 9);
   CHECK(per_run.degrees_of_freedom == by_hand.degrees_of_freedom + 9);
   CHECK(per_run.vtpv >= by_hand.vtpv);
 }

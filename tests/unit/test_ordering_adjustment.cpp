@@ -64,8 +64,8 @@ std::vector<Ordering> every_ordering() {
 }
 
 void check_same_solution(const AdjustmentResult& a, const AdjustmentResult& b) {
-  REQUIRE(a.unknown_count == b.unknown_count);
-  for (int k = 0; k < a.unknown_count; ++k) {
+  REQUIRE(a.unknown_count() == b.unknown_count());
+  for (int k = 0; k < a.unknown_count(); ++k) {
     INFO("unknown " << k);
     // The adjusted values to 1e-9 of their size, and the corrections X = Xa - X0 to 1e-9 of
     // their size or of the unknown's standard deviation (a parameter near zero).
@@ -98,11 +98,11 @@ TEST_CASE("every ORDER gives the same adjustment of the shipped and a simulated 
       {"grid 6 x 6 (AAA)", simulated_grid()}};
   for (const auto& [name, deck] : decks) {
     INFO(name);
-    const AdjustmentResult reference = adjust(deck, natural_ordering());
+    const AdjustmentResult reference = adjust(deck, {.ordering = natural_ordering()});
     REQUIRE(reference.converged);
     for (const Ordering& ordering : every_ordering()) {
       INFO(ordering.name);
-      const AdjustmentResult result = adjust(deck, ordering);
+      const AdjustmentResult result = adjust(deck, {.ordering = ordering});
       REQUIRE(result.converged);
       CHECK(result.ordering_report.method == ordering.name);
       check_same_solution(reference, result);
@@ -126,13 +126,12 @@ TEST_CASE("CHOLMOD factors the permutation the ordering asked for", "[ordering][
     solver.analyse(normal.matrix(), ordering.permute(normal.pattern()), ordering.cholmod);
     CHECK(solver.permutation() == expected);
     // And the adjustment reports the profile of that permutation (computed here directly).
-    const AdjustmentResult result = adjust(deck, ordering);
+    const AdjustmentResult result = adjust(deck, {.ordering = ordering});
     CHECK(result.ordering_report.profile_after == profile(graph, expected));
     CHECK(result.ordering_report.bandwidth_after == half_bandwidth(graph, expected));
     CHECK(result.ordering_report.profile_before == profile(graph, natural_ordering(graph.size())));
     CHECK(result.ordering_report.unknowns == graph.size());
     CHECK(result.ordering_report.nonzeros == graph.size() + graph.edge_count());
-    CHECK(result.ordering_report.factor_nonzeros == result.factor_nonzeros);
     CHECK(result.ordering_report.factor_nonzeros >= result.ordering_report.nonzeros);
   }
   // AMD and METIS: CHOLMOD's own permutations, each a permutation of all unknowns.
@@ -176,10 +175,10 @@ TEST_CASE("the poorly determined unknowns do not depend on the ordering",
       {"simulated Arizona (AAA)", simulate(aaa).deck}};
   for (const auto& [name, deck] : decks) {
     INFO(name);
-    const AdjustmentResult reference = adjust(deck, natural_ordering());
+    const AdjustmentResult reference = adjust(deck, {.ordering = natural_ordering()});
     for (const Ordering& ordering : every_ordering()) {
       INFO(ordering.name);
-      const AdjustmentResult result = adjust(deck, ordering);
+      const AdjustmentResult result = adjust(deck, {.ordering = ordering});
       REQUIRE(result.poorly_determined.size() == reference.poorly_determined.size());
       for (std::size_t i = 0; i < result.poorly_determined.size(); ++i) {
         const PoorlyDetermined& p = result.poorly_determined[i];
@@ -188,7 +187,7 @@ TEST_CASE("the poorly determined unknowns do not depend on the ordering",
         CHECK(p.determinacy == Approx(reference.poorly_determined[i].determinacy).epsilon(1e-6));
         CHECK(p.pivot_ratio == result.pivot_ratios[p.unknown]);
       }
-      for (int k = 0; k < result.unknown_count; ++k) {
+      for (int k = 0; k < result.unknown_count(); ++k) {
         INFO("unknown " << k);
         CHECK(result.determinacies[k] <= result.pivot_ratios[k] * (1 + 1e-9));
         if (result.pivot_ratios[k] < kPoorDeterminacy)
