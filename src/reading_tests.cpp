@@ -118,7 +118,7 @@ ReadingCofactors::~ReadingCofactors() = default;
 
 ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
     : impl_(std::make_unique<Impl>()) {
-  const int n = result.unknown_count;
+  const int n = result.unknown_count();
   const std::vector<double> weights = observation_weights(result);
   using Triplet = Eigen::Triplet<double>;
   std::vector<Triplet> triplets;
@@ -276,7 +276,9 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
 ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                            const ReadingCofactors& cofactors, const BMethodLevels& levels) {
   if (result.residuals.size() != result.observations.size())
-    throw std::logic_error("reading tests need an adjustment with AdjustmentDetail::Full");
+    throw std::logic_error(
+        "reading tests need an adjustment with observation statistics "
+        "(AdjustmentOptions::observation_statistics)");
   ReadingTests tests;
   tests.levels = levels;
   const int df = result.degrees_of_freedom;
@@ -324,7 +326,7 @@ Eigen::VectorXd blunder_normal_column(const Deck& deck, const AdjustmentResult& 
                                       const ReadingTest& test, const Eigen::Vector3d& nabla) {
   const Reading& reading = deck.network.legs[test.ref.leg].readings[test.ref.reading];
   const Eigen::Vector3d metres = reading_metres_per_unit(deck, reading);
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(result.unknown_count);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(result.unknown_count());
   const double variance = result.a_priori_variance;
   for (std::size_t i : test.observations) {
     const Observation& o = result.observations[i];

@@ -123,7 +123,7 @@ struct ReadingTests {
 };
 
 /// Tests the readings and differences of `result`, an adjustment of `deck` made with
-/// AdjustmentDetail::Full.
+/// observation statistics (AdjustmentOptions::observation_statistics, the default).
 [[nodiscard]] ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                                          const ReadingCofactors& cofactors,
                                          const BMethodLevels& levels);

@@ -21,7 +21,7 @@ namespace {
 // Q = (A'PA)^-1 formed densely from the final linearisation (equilibrated, then LDL'): a
 // second method sharing nothing with the factor, the selected inverse or the column solves.
 Eigen::MatrixXd dense_cofactors(const AdjustmentResult& result) {
-  const int u = result.unknown_count;
+  const int u = result.unknown_count();
   Eigen::MatrixXd n = Eigen::MatrixXd::Zero(u, u);
   for (const Observation& o : result.observations) {
     const LinearisedRow row = linearise(o, result.values);
@@ -139,7 +139,7 @@ TEST_CASE("The true position lies inside the 95 % ellipse in 95 % of the cases",
   int cases = 0, horizontal = 0, vertical = 0;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
     const Simulation sim = free_arizona(1000 + seed);
-    const AdjustmentResult result = adjust(sim.deck, AdjustmentDetail::Summary);
+    const AdjustmentResult result = adjust(sim.deck, {.observation_statistics = false});
     REQUIRE(result.converged);
     const std::vector<StationQuality> stations = station_qualities(sim.deck, result);
     for (const Station& truth : sim.truth.stations) {

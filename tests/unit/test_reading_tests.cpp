@@ -31,7 +31,7 @@ struct Dense {
 
 Dense dense(const AdjustmentResult& result) {
   const auto n = static_cast<Eigen::Index>(result.observations.size());
-  Dense d{Eigen::MatrixXd::Zero(n, result.unknown_count), Eigen::VectorXd(n), Eigen::VectorXd(n)};
+  Dense d{Eigen::MatrixXd::Zero(n, result.unknown_count()), Eigen::VectorXd(n), Eigen::VectorXd(n)};
   const std::vector<double> weights = observation_weights(result);
   for (Eigen::Index i = 0; i < n; ++i) {
     const LinearisedRow row = linearise(result.observations[i], result.values);
