@@ -87,9 +87,9 @@ double metres_per_unit(const Deck& deck, const UnknownIndex& index, const Eigen:
   const double phi = x[index.station(u.station, Component::Latitude)];
   switch (u.component) {
     case Component::Latitude:
-      return deck.ellipsoid.meridian_radius(phi);
+      return deck.ellipsoid.metres_per_radian(phi).latitude;
     case Component::Longitude:
-      return deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);
+      return deck.ellipsoid.metres_per_radian(phi).longitude;
     case Component::Elevation:
       return 1.0;
   }
@@ -286,8 +286,8 @@ std::string describe_unknown(const Deck& deck, const UnknownIndex& index, int un
   const std::string where = legs.empty()       ? "no leg"
                             : legs.size() == 1 ? "leg " + legs.front()
                                                : "legs " + join(legs, ", ");
-  std::ostringstream out;  // (not "S" + std::to_string(): GCC 12 warns falsely, -Wrestrict)
-  out << 'S' << u.category + 1 << " parameter " << u.number << " (" << where << ")";
+  std::ostringstream out;  // (not string + std::to_string(): GCC 12 warns falsely, -Wrestrict)
+  out << system_parameter_name(u.category) << " parameter " << u.number << " (" << where << ")";
   return out.str();
 }
 

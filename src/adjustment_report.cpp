@@ -36,14 +36,12 @@ std::vector<AdjustedStation> adjusted_stations(const Deck& deck, const Adjustmen
     row.latitude = result.values[lat];
     row.longitude = result.values[lon];
     row.elevation = result.values[up];
-    const double m = deck.ellipsoid.meridian_radius(row.latitude);
-    const double n_cos =
-        deck.ellipsoid.prime_vertical_radius(row.latitude) * std::cos(row.latitude);
-    row.shift_north = (row.latitude - result.initial[lat]) * m;
-    row.shift_east = (row.longitude - result.initial[lon]) * n_cos;
+    const MetresPerRadian radii = deck.ellipsoid.metres_per_radian(row.latitude);
+    row.shift_north = (row.latitude - result.initial[lat]) * radii.latitude;
+    row.shift_east = (row.longitude - result.initial[lon]) * radii.longitude;
     row.shift_up = row.elevation - result.initial[up];
-    row.sd_north = result.standard_deviations[lat] * m;
-    row.sd_east = result.standard_deviations[lon] * n_cos;
+    row.sd_north = result.standard_deviations[lat] * radii.latitude;
+    row.sd_east = result.standard_deviations[lon] * radii.longitude;
     row.sd_up = result.standard_deviations[up];
     row.held = is_held(network, station.ssn);
     row.is_new = !station.known;

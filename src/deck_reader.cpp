@@ -29,7 +29,7 @@ constexpr double kMidnightWindow = 6.0 * 3600.0;
 constexpr double kDay = 86400.0;
 
 std::string category_name(int category) {
-  return fmt::format("S{}", category + 1);
+  return std::string(system_parameter_name(category));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -490,9 +490,7 @@ void count_record(const DeckRecord& r, DeckCounts& counts) {
 namespace {}  // namespace
 
 Field control_field(int category) {
-  static constexpr std::array<std::string_view, kCategories> kNames{"S1", "S2", "S3", "S4", "S5",
-                                                                    "S6", "S7", "S8", "S9"};
-  return {11 + 5 * category, 15 + 5 * category, kNames[static_cast<std::size_t>(category)]};
+  return {11 + 5 * category, 15 + 5 * category, system_parameter_name(category)};
 }
 
 }  // namespace inertc

@@ -90,7 +90,7 @@ void write_summary(Listing& listing, const Deck& deck, const AccuracyAnalysis& a
 
 std::string parameter_label(const AdjustmentResult& result, int unknown) {
   const Unknown& u = result.unknowns[unknown];
-  return fmt::format("S{}-{}", u.category + 1, u.number);
+  return fmt::format("{}-{}", system_parameter_name(u.category), u.number);
 }
 
 std::string legs_text(const Deck& deck, const std::vector<std::size_t>& legs) {

@@ -280,6 +280,7 @@ std::string parameter_row(std::string_view category, std::string_view number, st
 void write_system_parameters(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
   listing.section(Section::SystemParameters);
   const std::vector<AdjustedParameter> parameters = adjusted_parameters(deck, result);
+  const ObservationModel& model = observation_model(deck.options.model);
   if (parameters.empty()) {
     listing.line(" NONE: EVERY CATEGORY IS LEFT OUT OF THE MODEL");
     listing.line();
@@ -295,8 +296,8 @@ void write_system_parameters(Listing& listing, const Deck& deck, const Adjustmen
   for (const AdjustedParameter& p : parameters) {
     if (p.category != category && category >= 0) listing.line();
     category = p.category;
-    listing.line(parameter_row(fmt::format("S{}", p.category + 1), count_text(p.number),
-                               category_unit(p.category), scientific(p.value, 16, 6),
+    listing.line(parameter_row(system_parameter_name(p.category), count_text(p.number),
+                               model.term(p.category).unit, scientific(p.value, 16, 6),
                                scientific(p.sd, 16, 6), optional_fixed(p.normalized(), 12, 2),
                                leg_ranges(p.legs)));
   }
@@ -323,7 +324,7 @@ std::string residual_row(std::string_view number, std::string_view leg, std::str
 
 std::string component_name(const ObservationReport& o) {
   if (o.kind == ObservationKind::ParameterWeight)
-    return fmt::format("S{} {}", o.category + 1, o.parameter);
+    return fmt::format("{} {}", system_parameter_name(o.category), o.parameter);
   switch (o.component) {
     case Component::Latitude:
       return "LATITUDE";

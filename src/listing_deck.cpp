@@ -156,23 +156,6 @@ void write_deck_summary(Listing& listing, const Deck& deck, std::string_view dec
 
 namespace {
 
-/// What each category multiplies in eq. 3.2, and its unit.
-struct CategoryTerm {
-  std::string_view meaning;
-  std::string_view unit;
-};
-constexpr CategoryTerm kCategoryTerms[kCategories] = {
-    {"SCALE OF LATITUDE DIFFERENCES", "1"},
-    {"LATITUDE FROM LONGITUDE DIFFERENCES", "1"},
-    {"LATITUDE DRIFT, TIME SQUARED", "RAD/S**2"},
-    {"SCALE OF LONGITUDE DIFFERENCES", "1"},
-    {"LONGITUDE FROM LATITUDE DIFFERENCES", "1"},
-    {"LONGITUDE DRIFT, TIME SQUARED", "RAD/S**2"},
-    {"ELEVATION FROM LATITUDE DIFFERENCES", "M/RAD"},
-    {"ELEVATION FROM LONGITUDE DIFFERENCES", "M/RAD"},
-    {"ELEVATION DRIFT, TIME", "M/S"},
-};
-
 std::string_view letter_meaning(AllocationLetter letter) {
   switch (letter) {
     case AllocationLetter::A:
@@ -207,6 +190,7 @@ std::string scheme_description(const Deck& deck) {
 
 void write_category_counts(Listing& listing, const Deck& deck) {
   const bool by_scheme = deck.allocation_source != AllocationSource::Controls;
+  const ObservationModel& model = observation_model(deck.options.model);
   listing.keep(kCategories + 3);  // a short table: keep it on one page
   listing.begin_table(
       {fmt::format("   {:<10}{:<40}{:<12}{:<38}{:>10}", "CATEGORY", "TERM OF EQ. 3.2", "UNIT",
@@ -214,9 +198,9 @@ void write_category_counts(Listing& listing, const Deck& deck) {
   for (int c = 0; c < kCategories; ++c) {
     const std::string_view allocation =
         by_scheme ? letter_meaning(deck.scheme.letters[c]) : "BY *AL* RECORDS";
-    listing.line(fmt::format("   {:<10}{:<40}{:<12}{:<38}{:>10}", fmt::format("S{}", c + 1),
-                             kCategoryTerms[c].meaning, kCategoryTerms[c].unit, allocation,
-                             deck.allocation.count(c)));
+    const SystemParameterTerm& term = model.term(c);
+    listing.line(fmt::format("   {:<10}{:<40}{:<12}{:<38}{:>10}", system_parameter_name(c),
+                             term.meaning, term.unit, allocation, deck.allocation.count(c)));
   }
   listing.line(fmt::format("   {:<100}{:>10}", "ALL CATEGORIES", deck.allocation.total()));
   listing.end_table();
@@ -238,7 +222,7 @@ void write_leg_table(Listing& listing, const Deck& deck) {
   listing.keep(6);
   listing.line(" PARAMETER NUMBER (WITHIN ITS CATEGORY) USED BY EACH LEG; - : CATEGORY LEFT OUT");
   std::array<std::string, kCategories> names;
-  for (int c = 0; c < kCategories; ++c) names[c] = fmt::format("S{}", c + 1);
+  for (int c = 0; c < kCategories; ++c) names[c] = system_parameter_name(c);
   listing.begin_table({leg_row("LEG", "RUN", "DAY", "DIR", names)});
   for (std::size_t i = 0; i < network.legs.size(); ++i) {
     const Leg& leg = network.legs[i];
@@ -265,10 +249,6 @@ void write_allocation(Listing& listing, const Deck& deck) {
   listing.line();
   write_category_counts(listing, deck);
   write_leg_table(listing, deck);
-}
-
-std::string_view category_unit(int category) {
-  return kCategoryTerms[category].unit;
 }
 
 void skip_unrequested_sections(Listing& listing, const Deck& deck) {

@@ -7,18 +7,6 @@
 
 namespace inertc {
 
-std::string to_string(Component c) {
-  switch (c) {
-    case Component::Latitude:
-      return "latitude";
-    case Component::Longitude:
-      return "longitude";
-    case Component::Elevation:
-      return "elevation";
-  }
-  return "?";
-}
-
 UnknownIndex::UnknownIndex(std::size_t station_count, const Allocation& allocation)
     : station_count_(station_count) {
   for (std::size_t s = 0; s < station_count; ++s)
@@ -60,14 +48,14 @@ void add_leg(const Deck& deck, const UnknownIndex& index, std::size_t leg_index,
   const Leg& leg = network.legs[leg_index];
   const double offset = leg_time_offset(network, leg, deck.options.t0);
   const Ellipsoid& ellipsoid = deck.ellipsoid;
+  const ObservationModel& model = observation_model(deck.options.model);
   const double sds[3] = {deck.options.sd_latitude, deck.options.sd_longitude,
                          deck.options.sd_height};
   for (std::size_t r = 0; r + 1 < leg.readings.size(); ++r) {
     const Reading& ri = leg.readings[r];
     const Reading& rj = leg.readings[r + 1];
-    const double mid = 0.5 * (ri.latitude + rj.latitude);
-    const double metres[3] = {ellipsoid.meridian_radius(mid),
-                              ellipsoid.prime_vertical_radius(mid) * std::cos(mid), 1.0};
+    const MetresPerRadian radii = ellipsoid.metres_per_radian(0.5 * (ri.latitude + rj.latitude));
+    const double metres[3] = {radii.latitude, radii.longitude, 1.0};
     const double shown[3] = {rj.latitude - ri.latitude, rj.longitude - ri.longitude,
                              rj.elevation - ri.elevation};
     for (int c = 0; c < 3; ++c) {
@@ -90,6 +78,7 @@ void add_leg(const Deck& deck, const UnknownIndex& index, std::size_t leg_index,
       o.metres_per_unit = metres[c];
       o.sd = sds[c] / metres[c];
       o.line = rj.line;
+      o.model = &model;
       out.push_back(o);
     }
   }
@@ -100,9 +89,8 @@ void add_held(const Deck& deck, const UnknownIndex& index,
   for (const HeldStation& held : deck.network.held) {
     const std::size_t s = station_of(stations, held.ssn);
     const Station& station = deck.network.stations[s];
-    const double phi = station.latitude;
-    const double metres[3] = {deck.ellipsoid.meridian_radius(phi),
-                              deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi), 1.0};
+    const MetresPerRadian radii = deck.ellipsoid.metres_per_radian(station.latitude);
+    const double metres[3] = {radii.latitude, radii.longitude, 1.0};
     const double values[3] = {station.latitude, station.longitude, station.elevation};
     const double sds[3] = {held.latitude_sd(), held.longitude_sd(), held.elevation_sd(station)};
     for (int c = 0; c < 3; ++c) {
@@ -140,24 +128,7 @@ void add_weights(const Deck& deck, const UnknownIndex& index, std::vector<Observ
   }
 }
 
-// The coordinate differences j - i and the time terms of a difference row.
-struct DifferenceTerms {
-  double dphi, dlam, dh, dt2, dt;
-};
-
-DifferenceTerms difference_terms(const Observation& o, const Eigen::VectorXd& x) {
-  const int i = static_cast<int>(3 * o.station_from);
-  const int j = static_cast<int>(3 * o.station_to);
-  return {x[j] - x[i], x[j + 1] - x[i + 1], x[j + 2] - x[i + 2],
-          o.t_to * o.t_to - o.t_from * o.t_from, o.t_to - o.t_from};
-}
-
-double parameter_value(const Eigen::VectorXd& x, int unknown) {
-  return unknown < 0 ? 0.0 : x[unknown];
-}
-
 void add_partial(LinearisedRow& row, int unknown, double partial) {
-  if (unknown < 0) return;
   for (int k = 0; k < row.size; ++k)
     if (row.unknowns[k] == unknown) {
       row.partials[k] += partial;
@@ -168,53 +139,44 @@ void add_partial(LinearisedRow& row, int unknown, double partial) {
   ++row.size;
 }
 
-// A term S (x_j - x_i) of another coordinate: part of the row only while S is in the model,
-// so that the row's unknowns are those of row_pattern().
-void add_cross(LinearisedRow& row, int parameter, int from, int to, double s) {
-  if (parameter < 0) return;
-  add_partial(row, from, -s);
-  add_partial(row, to, s);
+ParametersPresent present_parameters(const Observation& o) {
+  return {o.parameters[0] >= 0, o.parameters[1] >= 0, o.parameters[2] >= 0};
 }
 
-// Eq. 3.2 and its derivatives with respect to both stations' coordinates and the three S.
-LinearisedRow linearise_difference(const Observation& o, const Eigen::VectorXd& x) {
-  const DifferenceTerms d = difference_terms(o, x);
-  const int i = static_cast<int>(3 * o.station_from);
-  const int j = static_cast<int>(3 * o.station_to);
-  const double s0 = parameter_value(x, o.parameters[0]);
-  const double s1 = parameter_value(x, o.parameters[1]);
-  const double s2 = parameter_value(x, o.parameters[2]);
-  LinearisedRow row;
-  switch (o.component) {
-    case Component::Latitude:  // (1+S1) dphi + S2 dlam + S3 dt2
-      row.value = (1.0 + s0) * d.dphi + s1 * d.dlam + s2 * d.dt2;
-      add_partial(row, i, -(1.0 + s0));
-      add_partial(row, j, 1.0 + s0);
-      add_cross(row, o.parameters[1], i + 1, j + 1, s1);
-      add_partial(row, o.parameters[0], d.dphi);
-      add_partial(row, o.parameters[1], d.dlam);
-      add_partial(row, o.parameters[2], d.dt2);
-      break;
-    case Component::Longitude:  // (1+S4) dlam + S5 dphi + S6 dt2
-      row.value = (1.0 + s0) * d.dlam + s1 * d.dphi + s2 * d.dt2;
-      add_partial(row, i + 1, -(1.0 + s0));
-      add_partial(row, j + 1, 1.0 + s0);
-      add_cross(row, o.parameters[1], i, j, s1);
-      add_partial(row, o.parameters[0], d.dlam);
-      add_partial(row, o.parameters[1], d.dphi);
-      add_partial(row, o.parameters[2], d.dt2);
-      break;
-    case Component::Elevation:  // dh + S7 dphi + S8 dlam + S9 dt
-      row.value = d.dh + s0 * d.dphi + s1 * d.dlam + s2 * d.dt;
-      add_partial(row, i + 2, -1.0);
-      add_partial(row, j + 2, 1.0);
-      add_cross(row, o.parameters[0], i, j, s0);
-      add_cross(row, o.parameters[1], i + 1, j + 1, s1);
-      add_partial(row, o.parameters[0], d.dphi);
-      add_partial(row, o.parameters[1], d.dlam);
-      add_partial(row, o.parameters[2], d.dt);
+// The coordinates a difference row involves: its own component first, then the others the
+// model makes it depend on.
+std::array<Component, 3> coordinate_order(Component own) {
+  switch (own) {
+    case Component::Latitude:
+      return {Component::Latitude, Component::Longitude, Component::Elevation};
+    case Component::Longitude:
+      return {Component::Longitude, Component::Latitude, Component::Elevation};
+    case Component::Elevation:
       break;
   }
+  return {Component::Elevation, Component::Latitude, Component::Longitude};
+}
+
+// The model's value and derivatives, placed on the unknowns of both stations and the three S.
+LinearisedRow linearise_difference(const Observation& o, const Eigen::VectorXd& x) {
+  const int i = static_cast<int>(3 * o.station_from);
+  const int j = static_cast<int>(3 * o.station_to);
+  const TimedPosition from{x[i], x[i + 1], x[i + 2], o.t_from};
+  const TimedPosition to{x[j], x[j + 1], x[j + 2], o.t_to};
+  ComponentParameters s{};
+  for (int k = 0; k < 3; ++k) s[k] = o.parameters[k] < 0 ? 0.0 : x[o.parameters[k]];
+  const ModelledDifference d = o.model->difference(o.component, s, from, to);
+  const ParametersPresent present = present_parameters(o);
+  LinearisedRow row;
+  row.value = d.value;
+  for (const Component c : coordinate_order(o.component)) {
+    if (!o.model->involves(o.component, c, present)) continue;
+    const int k = static_cast<int>(c);
+    add_partial(row, i + k, d.d_from[k]);
+    add_partial(row, j + k, d.d_to[k]);
+  }
+  for (int k = 0; k < 3; ++k)
+    if (present[k]) add_partial(row, o.parameters[k], d.d_parameters[k]);
   return row;
 }
 
@@ -261,17 +223,10 @@ std::vector<int> row_pattern(const Observation& observation) {
   }
   const int i = static_cast<int>(3 * observation.station_from);
   const int j = static_cast<int>(3 * observation.station_to);
-  const int c = static_cast<int>(observation.component);
-  pattern = {i + c, j + c};
-  // Cross-coordinate terms exist whenever the multiplying parameter is in the model.
-  if (observation.component == Component::Latitude && observation.parameters[1] >= 0)
-    pattern.insert(pattern.end(), {i + 1, j + 1});
-  if (observation.component == Component::Longitude && observation.parameters[1] >= 0)
-    pattern.insert(pattern.end(), {i, j});
-  if (observation.component == Component::Elevation) {
-    if (observation.parameters[0] >= 0) pattern.insert(pattern.end(), {i, j});
-    if (observation.parameters[1] >= 0) pattern.insert(pattern.end(), {i + 1, j + 1});
-  }
+  const ParametersPresent present = present_parameters(observation);
+  for (const Component c : coordinate_order(observation.component))
+    if (observation.model->involves(observation.component, c, present))
+      pattern.insert(pattern.end(), {i + static_cast<int>(c), j + static_cast<int>(c)});
   for (int p : observation.parameters)
     if (p >= 0) pattern.push_back(p);
   std::sort(pattern.begin(), pattern.end());

@@ -25,8 +25,6 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Figures 3-23: system parameters / sd against the run (§5.2)
 
-constexpr std::array<std::string_view, 3> kGroupNames{"scale", "misalignment", "drift"};
-
 struct ParameterFigureSpec {
   int figure;
   std::vector<int> categories;  // 0..8
@@ -45,7 +43,7 @@ std::vector<ParameterFigureSpec> parameter_figure_specs() {
 }
 
 std::string category_name(int category) {
-  return "S" + std::to_string(category + 1);
+  return std::string(system_parameter_name(category));
 }
 
 std::string joined(const std::vector<std::string>& parts, std::string_view separator) {
@@ -133,6 +131,7 @@ FigureTable parameter_figure(
   f.y_column = 10;
   const Network& network = deck.network;
   for (const int category : spec.categories) {
+    const std::string unit(observation_model(deck.options.model).term(category).unit);
     std::vector<std::pair<std::string, std::optional<bool>>> series;
     if (spec.forward_reverse)
       series = {{category_name(category) + " forward", true},
@@ -146,12 +145,12 @@ FigureTable parameter_figure(
       f.series.push_back(label);
       for (const ParameterPoint& p : points) {
         const Leg& leg = network.legs[p.leg];
-        f.rows.push_back(
-            {label, static_cast<long>(network.run_of(leg).number), p.x,
-             static_cast<long>(leg.number), std::string(1, direction_letter(leg.direction)),
-             std::string(is_forward_leg(network, p.leg) ? "forward" : "reverse"),
-             category_name(category), static_cast<long>(p.parameter->number), p.parameter->value,
-             p.parameter->sd, *p.parameter->normalized(), std::string(category_unit(category))});
+        f.rows.push_back({label, static_cast<long>(network.run_of(leg).number), p.x,
+                          static_cast<long>(leg.number),
+                          std::string(1, direction_letter(leg.direction)),
+                          std::string(is_forward_leg(network, p.leg) ? "forward" : "reverse"),
+                          category_name(category), static_cast<long>(p.parameter->number),
+                          p.parameter->value, p.parameter->sd, *p.parameter->normalized(), unit});
       }
     }
   }

@@ -6,8 +6,6 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "inertc/model.hpp"
-
 namespace inertc {
 namespace {
 
@@ -148,8 +146,9 @@ Course grid_course(int lines) {
   const double spacing = 4000.0;  // metres between neighbouring stations
   const double lat0 = 33.0 * std::numbers::pi / 180.0;
   const double lon0 = -112.0 * std::numbers::pi / 180.0;
-  const double dlat = spacing / c.ellipsoid.meridian_radius(lat0);
-  const double dlon = spacing / (c.ellipsoid.prime_vertical_radius(lat0) * std::cos(lat0));
+  const MetresPerRadian radii = c.ellipsoid.metres_per_radian(lat0);
+  const double dlat = spacing / radii.latitude;
+  const double dlon = spacing / radii.longitude;
   const auto ssn = [](int r, int col) { return 100 * (r + 1) + col + 1; };
   for (int r = 0; r < lines; ++r)
     for (int col = 0; col < lines; ++col) {
@@ -350,10 +349,9 @@ std::vector<HeldStation> held_stations(const Course& course, HeldMode mode) {
 std::vector<Station> true_stations(const Course& course, NormalSource& normal, bool disturb) {
   std::vector<Station> stations = course.stations;
   for (Station& s : stations) {
-    const double m = course.ellipsoid.meridian_radius(s.latitude);
-    const double n_cos = course.ellipsoid.prime_vertical_radius(s.latitude) * std::cos(s.latitude);
-    const double dlat = normal.next(0.001) / m;
-    const double dlon = normal.next(0.001) / n_cos;
+    const MetresPerRadian radii = course.ellipsoid.metres_per_radian(s.latitude);
+    const double dlat = normal.next(0.001) / radii.latitude;
+    const double dlon = normal.next(0.001) / radii.longitude;
     const double dh = normal.next(s.elevation_precision());
     if (!disturb) continue;
     s.latitude += dlat;
@@ -392,10 +390,10 @@ SystemParameters leg_parameters(const Allocation& allocation, std::size_t index,
 }
 
 /// The readings of one leg: the first shows the published coordinates of its update point,
-/// each next one the previous plus eq. 3.2 between the true positions plus noise.
-void observe_leg(Leg& leg, const std::vector<Visit>& visits, const SystemParameters& s,
-                 const Course& course, const std::vector<Station>& truth, double noise,
-                 NormalSource& normal) {
+/// each next one the previous plus the model (eq. 3.2) between the true positions plus noise.
+void observe_leg(Leg& leg, const std::vector<Visit>& visits, const ObservationModel& model,
+                 const SystemParameters& s, const Course& course, const std::vector<Station>& truth,
+                 double noise, NormalSource& normal) {
   const double t0 = visits.front().clock;
   const Station& start = station_of(course.stations, visits.front().ssn);
   Reading shown{visits.front().kind, visits.front().ssn, visits.front().clock,  0.0, start.latitude,
@@ -406,12 +404,11 @@ void observe_leg(Leg& leg, const std::vector<Visit>& visits, const SystemParamet
     const Station& to = station_of(truth, visits[k].ssn);
     const TimedPosition i{from.latitude, from.longitude, from.elevation, visits[k - 1].clock - t0};
     const TimedPosition j{to.latitude, to.longitude, to.elevation, visits[k].clock - t0};
-    const CoordinateDifference d = challstrom_difference(s, i, j);
-    const double mid = 0.5 * (from.latitude + to.latitude);
-    const double m = course.ellipsoid.meridian_radius(mid);
-    const double n_cos = course.ellipsoid.prime_vertical_radius(mid) * std::cos(mid);
-    const double e_lat = normal.next(noise) / m;
-    const double e_lon = normal.next(noise) / n_cos;
+    const CoordinateDifference d = model.differences(s, i, j);
+    const MetresPerRadian radii =
+        course.ellipsoid.metres_per_radian(0.5 * (from.latitude + to.latitude));
+    const double e_lat = normal.next(noise) / radii.latitude;
+    const double e_lon = normal.next(noise) / radii.longitude;
     const double e_h = normal.next(noise);
     shown.kind = visits[k].kind;
     shown.ssn = visits[k].ssn;
@@ -446,8 +443,9 @@ Simulation simulate(const SimulationOptions& options) {
   const Allocation allocation = allocate(options.truth_scheme, network);
   truth.parameters = true_parameters(allocation, network, normal);
   for (std::size_t i = 0; i < network.legs.size(); ++i)
-    observe_leg(network.legs[i], visits[i], leg_parameters(allocation, i, truth.parameters), course,
-                truth.stations, options.noise, normal);
+    observe_leg(network.legs[i], visits[i], *options.model,
+                leg_parameters(allocation, i, truth.parameters), course, truth.stations,
+                options.noise, normal);
 
   Deck deck;
   deck.title =

@@ -189,7 +189,8 @@ std::string group_title(const std::array<bool, 3>& varied) {
   std::string cats;
   std::string groups;
   for (int c = 0; c < kCategories; ++c)
-    if (varied[kGroupOfCategory[c]]) cats += (cats.empty() ? "S" : " S") + std::to_string(c + 1);
+    if (varied[kGroupOfCategory[c]])
+      cats += (cats.empty() ? "" : " ") + std::string(system_parameter_name(c));
   for (int g = 0; g < 3; ++g)
     if (varied[g]) groups += (groups.empty() ? "GROUP " : " AND GROUP ") + std::to_string(g + 1);
   return cats + " - " + groups;

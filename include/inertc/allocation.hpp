@@ -11,11 +11,9 @@
 #include <vector>
 
 #include "inertc/network.hpp"
+#include "inertc/observation_model.hpp"
 
 namespace inertc {
-
-/// Number of system parameter categories S1..S9 of eq. 3.2.
-inline constexpr int kCategories = 9;
 
 /// How one category is allocated (thesis §4.3.1).
 enum class AllocationLetter {
@@ -27,10 +25,6 @@ enum class AllocationLetter {
   F,    ///< one set for all days
   Off,  ///< '-': the category is left out of the model
 };
-
-/// The parameter groups of §4.3.1: group 1 scale (S1 S4), group 2 misalignment
-/// (S2 S5 S7 S8), group 3 drift (S3 S6 S9). Index: category 0..8 -> group 0..2.
-inline constexpr std::array<int, kCategories> kGroupOfCategory{0, 1, 2, 0, 1, 2, 1, 1, 2};
 
 /// An allocation scheme: one letter per category S1..S9.
 struct SchemeCode {

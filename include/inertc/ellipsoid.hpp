@@ -4,9 +4,16 @@
 /// turn metre standard errors into radians (thesis §4.3.3).
 
 #include <GeographicLib/Geodesic.hpp>
+#include <cmath>
 #include <string>
 
 namespace inertc {
+
+/// Metres per radian of latitude (M) and of longitude (N cos phi) at one latitude.
+struct MetresPerRadian {
+  double latitude = 0.0;
+  double longitude = 0.0;
+};
 
 class Ellipsoid {
  public:
@@ -27,6 +34,11 @@ class Ellipsoid {
   [[nodiscard]] double meridian_radius(double phi) const;
   /// Prime-vertical radius of curvature N at latitude phi (radians), metres.
   [[nodiscard]] double prime_vertical_radius(double phi) const;
+  /// M and N cos(phi) at latitude phi (radians): what turns metres on the ground into radians
+  /// of latitude and longitude there.
+  [[nodiscard]] MetresPerRadian metres_per_radian(double phi) const {
+    return {meridian_radius(phi), prime_vertical_radius(phi) * std::cos(phi)};
+  }
   /// GeographicLib geodesic calculations on this ellipsoid.
   [[nodiscard]] const GeographicLib::Geodesic& geodesic() const { return geodesic_; }
 

@@ -105,9 +105,6 @@ void write_deck_summary(Listing& listing, const Deck& deck, std::string_view dec
 /// §4.3.1) and, leg by leg, the parameter number each category uses.
 void write_allocation(Listing& listing, const Deck& deck);
 
-/// The unit of a system parameter of category 0..8 in eq. 3.2 ("1", "RAD/S**2", "M/RAD", "M/S").
-[[nodiscard]] std::string_view category_unit(int category);
-
 /// Records as skipped the optional sections that the deck's options leave out: residuals,
 /// correlations and length accuracies by PRINT, the study without `*ST*` records.
 void skip_unrequested_sections(Listing& listing, const Deck& deck);

@@ -1,8 +1,9 @@
 #pragma once
 /// \file observation_equations.hpp
-/// The unknowns and the observation equations of the adjustment (thesis §3.1 eq. 3.2, §3.2
-/// eqs. 3.3-3.6, §4.3.3): which quantities are estimated, how they are numbered, which
-/// observations there are, their weights, and the linearised rows A and misclosures L.
+/// The unknowns and the observation equations of the adjustment (thesis §3.2 eqs. 3.3-3.6,
+/// §4.3.3): which quantities are estimated, how they are numbered, which observations there
+/// are, their weights, and the linearised rows A and misclosures L. The inertial differences
+/// are those of the deck's observation model (observation_model.hpp, eq. 3.2).
 ///
 /// Units: latitude and longitude in radians (longitude positive east), elevation in metres,
 /// time in seconds, system parameters in the units of eq. 3.2.
@@ -14,14 +15,9 @@
 #include <vector>
 
 #include "inertc/deck.hpp"
+#include "inertc/observation_model.hpp"
 
 namespace inertc {
-
-/// The coordinate a station unknown or an observation refers to.
-enum class Component { Latitude = 0, Longitude = 1, Elevation = 2 };
-
-/// "latitude", "longitude", "elevation".
-[[nodiscard]] std::string to_string(Component c);
 
 /// One unknown: a coordinate of a station, or a system parameter.
 struct Unknown {
@@ -83,11 +79,9 @@ struct Observation {
   double sd = 0.0;               ///< standard error in the units of `observed`
   double metres_per_unit = 1.0;  ///< M or N cos(phi) for latitude/longitude rows, else 1
   int line = 0;                  ///< deck line of the record behind it (reading j, *FX*, *PW*)
+  /// InertialDifference: the model that explains it (the deck's MODEL=).
+  const ObservationModel* model = &challstrom_model();
 };
-
-/// The three system parameters of eq. 3.2 that enter each component (indices 0..8).
-inline constexpr std::array<std::array<int, 3>, 3> kParametersOfComponent{
-    {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}}};
 
 /// The observations of a deck in a fixed order: for every leg, for every consecutive pair of
 /// readings, latitude, longitude and elevation differences; then for every held station its
@@ -103,7 +97,8 @@ inline constexpr std::array<std::array<int, 3>, 3> kParametersOfComponent{
 /// The initial values X0: the stations' preliminary coordinates and zero parameters.
 [[nodiscard]] Eigen::VectorXd initial_values(const Network& network, const UnknownIndex& index);
 
-/// One linearised row of eq. 3.5: F(X0) and the non-zero partial derivatives dF/dX (eq. 3.4).
+/// One linearised row of eq. 3.5: F(X0) and the non-zero partial derivatives dF/dX (eq. 3.4),
+/// from ObservationModel::difference() for an inertial difference.
 /// `unknowns` lists every unknown the observation involves, whatever the value of its
 /// derivative, so that the sparsity pattern does not change between iterations; an unknown
 /// appears once (derivatives of the same unknown are added, e.g. a leg that returns to the
@@ -115,10 +110,11 @@ struct LinearisedRow {
   std::array<double, 9> partials{};
 };
 
-/// The structural unknowns of an observation (those of LinearisedRow::unknowns), sorted.
+/// The structural unknowns of an observation (those of LinearisedRow::unknowns), sorted: from
+/// ObservationModel::involves(), so that they are the same as linearise()'s.
 [[nodiscard]] std::vector<int> row_pattern(const Observation& observation);
 
-/// Evaluates F at x and its analytic partial derivatives (eq. 3.2 differentiated).
+/// Evaluates F at x and its analytic partial derivatives (the model's, differentiated).
 [[nodiscard]] LinearisedRow linearise(const Observation& observation, const Eigen::VectorXd& x);
 
 /// F(x) alone.

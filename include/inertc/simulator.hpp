@@ -15,8 +15,8 @@
 #include "inertc/allocation.hpp"
 #include "inertc/deck.hpp"
 #include "inertc/ellipsoid.hpp"
-#include "inertc/model.hpp"
 #include "inertc/network.hpp"
+#include "inertc/observation_model.hpp"
 
 namespace inertc {
 
@@ -100,6 +100,9 @@ struct SimulationOptions {
   std::optional<std::string> deck_scheme;  ///< written as `*AS*`
   std::vector<std::string> study;          ///< written as `*ST*` tokens
   FieldTiming timing;
+  /// The model the readings follow: the same object the adjustment linearises (the deck's
+  /// MODEL=, here always the default).
+  const ObservationModel* model = &challstrom_model();
 };
 
 /// One true system parameter.

@@ -16,7 +16,7 @@
 #include "inertc/adjustment.hpp"
 #include "inertc/cofactors.hpp"
 #include "inertc/correlations.hpp"
-#include "inertc/model.hpp"
+#include "inertc/observation_model.hpp"
 #include "inertc/simulator.hpp"
 
 using namespace inertc;
@@ -62,8 +62,8 @@ Leg fly(int number, int run, Direction direction, const std::vector<Station>& st
     // Unequal hops, so that the time terms S3, S6, S9 are not collinear with the others.
     const double hop = kHopSeconds + 150.0 * static_cast<double>(k % 3);
     const CoordinateDifference d =
-        challstrom_difference(s, {a.latitude, a.longitude, a.elevation, t},
-                              {b.latitude, b.longitude, b.elevation, t + hop});
+        challstrom_model().differences(s, {a.latitude, a.longitude, a.elevation, t},
+                                       {b.latitude, b.longitude, b.elevation, t + hop});
     t += hop;
     shown.kind = k + 1 == path.size() ? ReadingKind::Update : ReadingKind::Mark;
     shown.ssn = b.ssn;

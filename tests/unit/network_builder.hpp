@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "inertc/deck.hpp"
-#include "inertc/model.hpp"
+#include "inertc/observation_model.hpp"
 
 namespace inertc::test {
 
@@ -101,8 +101,8 @@ inline Leg simulate_leg(int number, int run, Direction direction,
   for (std::size_t k = 1; k < points.size(); ++k) {
     const TruePoint& a = truth[points[k - 1]];
     const TruePoint& b = truth[points[k]];
-    const CoordinateDifference d =
-        challstrom_difference(s, {a.lat, a.lon, a.h, times[k - 1]}, {b.lat, b.lon, b.h, times[k]});
+    const CoordinateDifference d = challstrom_model().differences(
+        s, {a.lat, a.lon, a.h, times[k - 1]}, {b.lat, b.lon, b.h, times[k]});
     lat += d.latitude + noise(rng) / 6.37e6;
     lon += d.longitude + noise(rng) / 6.37e6;
     h += d.elevation + noise(rng);
