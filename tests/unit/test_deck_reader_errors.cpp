@@ -1,5 +1,5 @@
 // One test per rule of the deck contract: the reader reports the exact line, columns and
-// record code of the offending field.
+// record code of the offending field, and which rule it broke (what was expected).
 
 #include <catch2/catch.hpp>
 
@@ -44,9 +44,10 @@ std::vector<DeckDiagnostic> diagnostics_of(const std::string& text) {
   return {};
 }
 
-/// The deck has exactly one error, at this line, these columns, on this record.
+/// The deck has exactly one error, at this line, these columns, on this record, and it is the
+/// rule whose expectation contains `rule`.
 void check_error(const std::vector<std::string>& cards, int line, int first, int last,
-                 const std::string& record) {
+                 const std::string& record, const std::string& rule) {
   const auto d = diagnostics_of(deck_text(cards));
   INFO(deck_text(cards));
   for (const auto& x : d) INFO(x.message());
@@ -56,6 +57,7 @@ void check_error(const std::vector<std::string>& cards, int line, int first, int
   CHECK(d[0].first_column == first);
   CHECK(d[0].last_column == last);
   CHECK(d[0].record == record);
+  CHECK_THAT(d[0].expected, Catch::Contains(rule));
 }
 
 }  // namespace
@@ -76,47 +78,50 @@ TEST_CASE("Deck errors: the message format", "[deck_errors]") {
 
 TEST_CASE("Deck errors: cards and lines", "[deck_errors]") {
   SECTION("unknown record code") {
-    check_error(with(base(), 3, "      *XX* WHAT"), 4, 7, 10, "");
+    check_error(with(base(), 3, "      *XX* WHAT"), 4, 7, 10, "",
+                "a record code *AA* *13* *OP* *80* *FX* *AS* *AL* *PW* *ST* *LG* *UP* *MK*");
   }
   SECTION("line too long") {
     auto cards = base();
     cards[1] += std::string(80 - cards[1].size(), ' ') + "EXTRA";
-    check_error(cards, 2, 81, 85, "*80*");
+    check_error(cards, 2, 81, 85, "*80*", "at most 80 columns");
   }
   SECTION("TAB, with its column") {
     auto cards = base();
     cards[0] = "      *AA* TITLE\tX";
-    check_error(cards, 1, 17, 17, "*AA*");
+    check_error(cards, 1, 17, 17, "*AA*", "blanks only (a TAB makes the columns ambiguous)");
   }
   SECTION("sequence number not digits") {
     auto cards = base();
     cards[1].replace(0, 6, "  1A10");
-    check_error(cards, 2, 1, 6, "*80*");
+    check_error(cards, 2, 1, 6, "*80*", "blank or digits, right-justified");
   }
   SECTION("something in an unused column") {
     auto cards = base();
     cards[4][22] = '7';  // column 23 of *UP*, between time and latitude
-    check_error(cards, 5, 23, 23, "*UP*");
+    check_error(cards, 5, 23, 23, "*UP*", "blank columns");
   }
   SECTION("empty deck") {
-    check_error({}, 0, 0, 0, "");
-    check_error({"# only a comment", ""}, 0, 0, 0, "");
+    check_error({}, 0, 0, 0, "", "a deck of 80-column cards beginning with *AA*");
+    check_error({"# only a comment", ""}, 0, 0, 0, "",
+                "a deck of 80-column cards beginning with *AA*");
   }
   SECTION("missing *AA*") {
     auto cards = base();
     cards.erase(cards.begin());
-    check_error(cards, 1, 7, 10, "*80*");
+    check_error(cards, 1, 7, 10, "*80*", "an *AA* title record as the first record");
   }
   SECTION("*AA* not first") {
     auto cards = base();
     std::swap(cards[0], cards[1]);
-    check_error(cards, 2, 7, 10, "*AA*");
+    check_error(cards, 2, 7, 10, "*AA*", "the *AA* title record as the first record");
   }
   SECTION("two *AA*") {
-    check_error(with(base(), 1, title("AGAIN")), 2, 7, 10, "*AA*");
+    check_error(with(base(), 1, title("AGAIN")), 2, 7, 10, "*AA*",
+                "exactly one *AA* record (the first is on line 1)");
   }
   SECTION("deck without legs") {
-    check_error({title("X"), station1()}, 0, 0, 0, "");
+    check_error({title("X"), station1()}, 0, 0, 0, "", "at least one *LG* leg block");
   }
 }
 
@@ -128,114 +133,117 @@ TEST_CASE("Deck errors: station fields", "[deck_errors]") {
   };
   SECTION("bad digits") {
     check_error(with_station(station(2, "TWO", "32450000000", 'N', "1143000O0000", 'W', "95.1")), 3,
-                57, 68, "*80*");
+                57, 68, "*80*", "12 digits DDDMMSSsssss");
   }
   SECTION("minutes >= 60") {
     check_error(with_station(station(2, "TWO", "32600000000", 'N', "114300000000", 'W', "95.1")), 3,
-                45, 55, "*80*");
+                45, 55, "*80*", "minutes below 60");
   }
   SECTION("seconds >= 60") {
     check_error(with_station(station(2, "TWO", "32456000000", 'N', "114300000000", 'W', "95.1")), 3,
-                45, 55, "*80*");
+                45, 55, "*80*", "seconds below 60");
   }
   SECTION("latitude above 90 degrees") {
     check_error(with_station(station(2, "TWO", "90000000001", 'N', "114300000000", 'W', "95.1")), 3,
-                45, 55, "*80*");
+                45, 55, "*80*", "at most 90 degrees");
   }
   SECTION("longitude above 180 degrees") {
     check_error(with_station(station(2, "TWO", "32450000000", 'N', "180000000001", 'W', "95.1")), 3,
-                57, 68, "*80*");
+                57, 68, "*80*", "at most 180 degrees");
   }
   SECTION("bad hemisphere letter") {
     check_error(with_station(station(2, "TWO", "32450000000", 'X', "114300000000", 'W', "95.1")), 3,
-                56, 56, "*80*");
+                56, 56, "*80*", "N or S");
     check_error(with_station(station(2, "TWO", "32450000000", 'N', "114300000000", 'N', "95.1")), 3,
-                69, 69, "*80*");
+                69, 69, "*80*", "E or W");
   }
   SECTION("elevation without a decimal point") {
     check_error(with_station(station(2, "TWO", "32450000000", 'N', "114300000000", 'W', "95")), 3,
-                70, 76, "*80*");
+                70, 76, "*80*", "a signed number with a decimal point");
   }
   SECTION("SSN out of range") {
     check_error(with_station(station(0, "TWO", "32450000000", 'N', "114300000000", 'W', "95.1")), 3,
-                11, 14, "*80*");
+                11, 14, "*80*", "an integer 1-9999, right-justified");
   }
   SECTION("duplicate SSN") {
     check_error(with_station(station(1, "TWO", "32450000000", 'N', "114300000000", 'W', "95.1")), 3,
-                11, 14, "*80*");
+                11, 14, "*80*", "an SSN not used before (SSN 1 is on line 2)");
   }
   SECTION("*FX* for an unknown station") {
-    check_error(with(base(), 3, held(9)), 4, 11, 14, "*FX*");
+    check_error(with(base(), 3, held(9)), 4, 11, 14, "*FX*",
+                "the SSN of a station with an *80* record");
   }
   SECTION("*FX* with a zero standard error") {
-    check_error(with(base(), 3, held(1, "0.000")), 4, 15, 24, "*FX*");
+    check_error(with(base(), 3, held(1, "0.000")), 4, 15, 24, "*FX*", "a standard error > 0");
   }
   SECTION("*80* after the first *LG*") {
     check_error(
         with(base(), 6, station(3, "THREE", "32450000000", 'N', "114300000000", 'W', "95.1")), 7, 7,
-        10, "*80*");
+        10, "*80*", "*80* before the first *LG* (line 4)");
   }
 }
 
 TEST_CASE("Deck errors: legs and readings", "[deck_errors]") {
   SECTION("reading before any *LG*") {
-    check_error(with(base(), 3, up(1, "07000000")), 4, 7, 10, "*UP*");
+    check_error(with(base(), 3, up(1, "07000000")), 4, 7, 10, "*UP*",
+                "a *LG* record before the readings of a leg");
   }
   SECTION("leg with fewer than two readings") {
     auto cards = base();
     cards.pop_back();
-    check_error(cards, 4, 11, 14, "*LG*");
+    check_error(cards, 4, 11, 14, "*LG*", "a leg of at least two readings");
   }
   SECTION("leg starting with *MK*") {
     auto cards = base();
     cards[4] = mk(2, "08000000");
     cards[5] = mk(1, "08300000");
-    check_error(cards, 5, 7, 10, "*MK*");
+    check_error(cards, 5, 7, 10, "*MK*", "a leg starting with *UP*");
   }
   SECTION("*UP* in the middle of a leg") {
     // *UP* 1, *UP* 2, *MK* 2: the second *UP* is followed by another reading.
-    check_error(with(base(), 5, up(2, "08100000")), 6, 7, 10, "*UP*");
+    check_error(with(base(), 5, up(2, "08100000")), 6, 7, 10, "*UP*",
+                "*UP* only first or last in a leg");
   }
   SECTION("*UP* at a point without *80*") {
     auto cards = base();
     cards[4] = up(7, "08000000");
-    check_error(cards, 5, 11, 14, "*UP*");
+    check_error(cards, 5, 11, 14, "*UP*", "an *UP* is at a known point");
   }
   SECTION("time going backwards") {
     auto cards = base();
     cards[5] = mk(2, "07000000");  // an hour earlier: 23 h as the next day, too long
-    check_error(cards, 6, 15, 22, "*MK*");
+    check_error(cards, 6, 15, 22, "*MK*", "a time later than 08:00:00.00 on line 5");
   }
   SECTION("equal times") {
     auto cards = base();
     cards[5] = mk(2, "08000000");
-    check_error(cards, 6, 15, 22, "*MK*");
+    check_error(cards, 6, 15, 22, "*MK*", "a time later than 08:00:00.00 on line 5");
   }
   SECTION("bad time digits") {
     auto cards = base();
     cards[5] = mk(2, "08610000");
-    check_error(cards, 6, 15, 22, "*MK*");
+    check_error(cards, 6, 15, 22, "*MK*", "a time of day HHMMSSss");
   }
   SECTION("duplicate leg number") {
     auto cards = base();
     cards.push_back(leg(1, 2, "19810319", 'S'));
     cards.push_back(up(2, "09000000"));
     cards.push_back(mk(1, "09300000"));
-    check_error(cards, 7, 11, 14, "*LG*");
+    check_error(cards, 7, 11, 14, "*LG*", "a leg number not used before (leg 1 is on line 4)");
   }
   SECTION("run whose legs change axis") {
     auto cards = base();
     cards.push_back(leg(2, 1, "19810319", 'E'));
     cards.push_back(up(2, "09000000"));
     cards.push_back(mk(1, "09300000"));
-    check_error(cards, 7, 27, 27, "*LG*");
+    check_error(cards, 7, 27, 27, "*LG*", "N or S like the other legs of run 1");
   }
   SECTION("bad date and direction") {
     auto cards = base();
     cards[3] = leg(1, 1, "19810229", 'N');
-    check_error(cards, 4, 19, 26, "*LG*");
+    check_error(cards, 4, 19, 26, "*LG*", "a calendar date YYYYMMDD");
     cards[3] = leg(1, 1, "19810319", 'X');
-    check_error(cards, 4, 27, 27, "*LG*");
+    check_error(cards, 4, 27, 27, "*LG*", "N, S, E or W");
   }
 }
 
@@ -243,13 +251,16 @@ TEST_CASE("Deck errors: allocation", "[deck_errors]") {
   const std::array<std::string_view, 9> all_new{"NEW", "NEW", "NEW", "NEW", "NEW",
                                                 "NEW", "NEW", "NEW", "NEW"};
   SECTION("*AS* and *AL* both present") {
-    check_error(with(with(base(), 3, scheme("DCA")), 4, control(all_new)), 5, 7, 10, "*AL*");
+    check_error(with(with(base(), 3, scheme("DCA")), 4, control(all_new)), 5, 7, 10, "*AL*",
+                "*AS* or *AL* records, not both");
   }
   SECTION("bad scheme code") {
-    check_error(with(base(), 3, scheme("DGA")), 4, 11, 13, "*AS*");
+    check_error(with(base(), 3, scheme("DGA")), 4, 11, 13, "*AS*",
+                "a three-letter group code of letters A-F");
   }
   SECTION("bad nine-letter scheme code") {
-    check_error(with(base(), 3, scheme("DCADCAXCA")), 4, 11, 19, "*AS*");
+    check_error(with(base(), 3, scheme("DCADCAXCA")), 4, 11, 19, "*AS*",
+                "a nine-letter code of letters A-F and '-'");
   }
   SECTION("*AL* reuse of a parameter that does not exist") {
     auto cards = with(base(), 3, control(all_new));
@@ -257,12 +268,12 @@ TEST_CASE("Deck errors: allocation", "[deck_errors]") {
     cards.push_back(leg(2, 2, "19810319", 'S'));
     cards.push_back(up(2, "09000000"));
     cards.push_back(mk(1, "09300000"));
-    check_error(cards, 8, 11, 15, "*AL*");
+    check_error(cards, 8, 11, 15, "*AL*", "S1 parameter allocated earlier, 1-1");
   }
   SECTION("category never allocated") {
     check_error(
         with(base(), 3, control({"NEW", "NEW", "", "NEW", "NEW", "NEW", "NEW", "NEW", "OFF"})), 4,
-        21, 25, "*AL*");
+        21, 25, "*AL*", "NEW or OFF in the first *AL* record (S3 never allocated)");
   }
   SECTION("first *AL* after the first leg") {
     auto cards = base();
@@ -270,21 +281,21 @@ TEST_CASE("Deck errors: allocation", "[deck_errors]") {
     cards.push_back(leg(2, 2, "19810319", 'S'));
     cards.push_back(up(2, "09000000"));
     cards.push_back(mk(1, "09300000"));
-    check_error(cards, 7, 7, 10, "*AL*");
+    check_error(cards, 7, 7, 10, "*AL*", "the first *AL* record before the first *LG*");
   }
   SECTION("bad *AL* field") {
     check_error(
         with(base(), 3, control({"NEW", "NEW", "NEU", "NEW", "NEW", "NEW", "NEW", "NEW", "NEW"})),
-        4, 21, 25, "*AL*");
+        4, 21, 25, "*AL*", "blank, NEW, OFF or a parameter number");
   }
   SECTION("*PW* for a missing parameter, *AS*") {
     // DCA on one day: a single S1 parameter, so there is no parameter 2.
     check_error(with(with(base(), 3, scheme("DCA")), 4, weight(1, "2", "0.0", "1.0E-5")), 5, 12, 16,
-                "*PW*");
+                "*PW*", "S1 parameter of scheme DCA, 1-1");
   }
   SECTION("*PW* for a category the scheme leaves out") {
     check_error(with(with(base(), 3, scheme("AAAAAAAA-")), 4, weight(9, "", "0.0", "1.0E-5")), 5,
-                11, 11, "*PW*");
+                11, 11, "*PW*", "a category the scheme AAAAAAAA- allocates (S9 is off)");
   }
   SECTION("*PW* before the *AL* that creates the parameter") {
     auto cards =
@@ -294,46 +305,55 @@ TEST_CASE("Deck errors: allocation", "[deck_errors]") {
     cards.push_back(leg(2, 2, "19810319", 'S'));
     cards.push_back(up(2, "09000000"));
     cards.push_back(mk(1, "09300000"));
-    check_error(cards, 8, 11, 11, "*PW*");
+    check_error(cards, 8, 11, 11, "*PW*",
+                "a category with a parameter allocated by an earlier *AL* (no S3 yet)");
   }
   SECTION("*PW* for a parameter an *AL* after the last leg would start") {
     auto cards = with(base(), 3, control(all_new));
     cards.push_back(control({"NEW", "", "", "", "", "", "", "", ""}));  // acts on no leg
     cards.push_back(weight(1, "2", "0.0", "1.0E-5"));
-    check_error(cards, 9, 12, 16, "*PW*");
+    check_error(cards, 9, 12, 16, "*PW*", "S1 parameter used by some leg (1-1)");
   }
   SECTION("*PW* with a non-positive standard error") {
-    check_error(with(base(), 3, weight(1, "", "0.0", "0.0")), 4, 37, 56, "*PW*");
-    check_error(with(base(), 3, weight(1, "", "0.0", "-1.0E-5")), 4, 37, 56, "*PW*");
+    check_error(with(base(), 3, weight(1, "", "0.0", "0.0")), 4, 37, 56, "*PW*",
+                "a standard error > 0");
+    check_error(with(base(), 3, weight(1, "", "0.0", "-1.0E-5")), 4, 37, 56, "*PW*",
+                "a standard error > 0");
   }
   SECTION("*PW* after the first leg with *AS*") {
-    check_error(with(base(), 6, weight(1, "", "0.0", "1.0E-5")), 7, 7, 10, "*PW*");
+    check_error(with(base(), 6, weight(1, "", "0.0", "1.0E-5")), 7, 7, 10, "*PW*",
+                "*PW* before the first *LG*");
   }
   SECTION("bad study token") {
-    check_error(with(base(), 3, study("DCA ALL97")), 4, 15, 19, "*ST*");
+    check_error(with(base(), 3, study("DCA ALL97")), 4, 15, 19, "*ST*",
+                "a three- or nine-letter scheme code, ALL96 or ALL216");
   }
 }
 
 TEST_CASE("Deck errors: options", "[deck_errors]") {
   SECTION("unknown option key") {
-    check_error(with(base(), 1, options("SDLAT=0.2 FOO=1")), 2, 21, 25, "*OP*");
+    check_error(with(base(), 1, options("SDLAT=0.2 FOO=1")), 2, 21, 25, "*OP*", "an option key");
   }
   SECTION("bad option value") {
-    check_error(with(base(), 1, options("ORDER=FAST")), 2, 11, 20, "*OP*");
+    check_error(with(base(), 1, options("ORDER=FAST")), 2, 11, 20, "*OP*",
+                "ORDER=BANKER, RCM, AMD, NATURAL or METIS");
     const auto d = diagnostics_of(deck_text(with(base(), 1, options("ORDER=FAST"))));
     REQUIRE(d.size() == 1);
     CHECK_THAT(d[0].message(), Catch::Contains("ORDER=BANKER, RCM, AMD, NATURAL or METIS"));
-    check_error(with(base(), 1, options("ALPHA=1.5")), 2, 11, 19, "*OP*");
-    check_error(with(base(), 1, options("SDHGT=-0.1")), 2, 11, 20, "*OP*");
-    check_error(with(base(), 1, options("PRINT=RESIDUALS,,ECHO")), 2, 11, 31, "*OP*");
-    check_error(with(base(), 1, options("MAXITER=2.5")), 2, 11, 21, "*OP*");
+    check_error(with(base(), 1, options("ALPHA=1.5")), 2, 11, 19, "*OP*",
+                "ALPHA=a number between 0 and 1");
+    check_error(with(base(), 1, options("SDHGT=-0.1")), 2, 11, 20, "*OP*", "SDHGT=a number > 0");
+    check_error(with(base(), 1, options("PRINT=RESIDUALS,,ECHO")), 2, 11, 31, "*OP*",
+                "PRINT=a comma list of RESIDUALS, CORRELATIONS, ACCURACY, ECHO");
+    check_error(with(base(), 1, options("MAXITER=2.5")), 2, 11, 21, "*OP*",
+                "MAXITER=an integer 1-10000");
   }
   SECTION("token without =") {
-    check_error(with(base(), 1, options("SDLAT")), 2, 11, 15, "*OP*");
+    check_error(with(base(), 1, options("SDLAT")), 2, 11, 15, "*OP*", "KEY=VALUE");
   }
   SECTION("a key given twice names both lines") {
     auto cards = with(with(base(), 1, options("SDLAT=0.2")), 2, options("T0=RUN SDLAT=0.3"));
-    check_error(cards, 3, 18, 26, "*OP*");
+    check_error(cards, 3, 18, 26, "*OP*", "each option at most once (SDLAT is set on line 2)");
     const auto d = diagnostics_of(deck_text(cards));
     CHECK_THAT(d[0].message(), Catch::Contains("line 2"));
   }
