@@ -84,7 +84,7 @@ class DeckBuilder {
   void add(const DeckRecord& r) {
     const Card& card = *r.card;
     if (records_seen_++ == 0 && card.code() != "*AA*" && counts_.first_title_line == 0)
-      error(card, kCodeField, "an *AA* title record as the first record");
+      error(card, layout::kCode, "an *AA* title record as the first record");
     std::visit([&](const auto& data) { on(card, data); }, r.data);
   }
 
@@ -149,7 +149,7 @@ class DeckBuilder {
 
 bool DeckBuilder::before_first_leg(const Card& card) {
   if (first_leg_line_ == 0) return true;
-  error(card, kCodeField,
+  error(card, layout::kCode,
         fmt::format("{} before the first *LG* (line {})", card.code(), first_leg_line_));
   return false;
 }
@@ -159,7 +159,7 @@ bool DeckBuilder::before_first_leg(const Card& card) {
 bool DeckBuilder::between_legs(const Card& card) {
   if (!leg_open_) return true;
   if (deck_.network.legs.back().readings.empty()) {
-    error(card, kCodeField,
+    error(card, layout::kCode,
           fmt::format("{} between leg blocks, not between the *LG* on line {} and its readings",
                       card.code(), leg_card_->line()));
     return false;
@@ -173,7 +173,7 @@ void DeckBuilder::close_leg() {
   leg_open_ = false;
   const Leg& leg = deck_.network.legs.back();
   if (leg.readings.size() < 2) {
-    error(*leg_card_, {11, 14, "leg number"}, "a leg of at least two readings (*UP* then *MK* ...)",
+    error(*leg_card_, layout::leg::kNumber, "a leg of at least two readings (*UP* then *MK* ...)",
           fmt::format("leg {} with {} reading{}", leg.number, leg.readings.size(),
                       leg.readings.size() == 1 ? "" : "s"));
   }
@@ -181,19 +181,19 @@ void DeckBuilder::close_leg() {
 
 void DeckBuilder::on(const Card& card, const TitleRecord& rec) {
   if (title_line_ != 0) {
-    error(card, kCodeField,
+    error(card, layout::kCode,
           fmt::format("exactly one *AA* record (the first is on line {})", title_line_));
     return;
   }
   title_line_ = card.line();
-  if (records_seen_ != 1) error(card, kCodeField, "the *AA* title record as the first record");
+  if (records_seen_ != 1) error(card, layout::kCode, "the *AA* title record as the first record");
   deck_.title = rec.title;
 }
 
 void DeckBuilder::on(const Card& card, const DatumRecord& rec) {
   if (!before_first_leg(card)) return;
   if (datum_line_ != 0) {
-    error(card, kCodeField,
+    error(card, layout::kCode,
           fmt::format("at most one *13* record (the first is on line {})", datum_line_));
     return;
   }
@@ -227,7 +227,7 @@ void DeckBuilder::on(const Card& card, const StationRecord& rec) {
   const auto [it, inserted] = station_lines_.emplace(rec.station->ssn, card.line());
   if (!inserted) {
     error(
-        card, kSsnField,
+        card, layout::station::kSsn,
         fmt::format("an SSN not used before (SSN {} is on line {})", rec.station->ssn, it->second));
     return;
   }
@@ -238,7 +238,7 @@ void DeckBuilder::on(const Card& card, const HeldRecord& rec) {
   if (!before_first_leg(card) || !rec.held) return;
   const auto [it, inserted] = held_lines_.emplace(rec.held->ssn, card.line());
   if (!inserted) {
-    error(card, kSsnField,
+    error(card, layout::held::kSsn,
           fmt::format("one *FX* record per station (SSN {} is held on line {})", rec.held->ssn,
                       it->second));
     return;
@@ -249,13 +249,13 @@ void DeckBuilder::on(const Card& card, const HeldRecord& rec) {
 void DeckBuilder::on(const Card& card, const SchemeRecord& rec) {
   if (!before_first_leg(card)) return;
   if (scheme_line_ != 0) {
-    error(card, kCodeField,
+    error(card, layout::kCode,
           fmt::format("at most one *AS* record (the first is on line {})", scheme_line_));
     return;
   }
   scheme_line_ = card.line();
   if (deck_.allocation_source == AllocationSource::Controls) {
-    error(card, kCodeField,
+    error(card, layout::kCode,
           fmt::format("*AS* or *AL* records, not both (*AL* on line {})",
                       counts_.first_control_line));
     return;
@@ -267,7 +267,7 @@ void DeckBuilder::on(const Card& card, const SchemeRecord& rec) {
 void DeckBuilder::check_control_field(const Card& card, int category, const ControlField& f,
                                       bool first) {
   const auto c = static_cast<std::size_t>(category);
-  const Field where = control_field(category);
+  const Field where = layout::control::category(category);
   switch (f.kind) {
     case ControlField::Kind::NoChange:
       if (first)
@@ -296,7 +296,7 @@ void DeckBuilder::check_control_field(const Card& card, int category, const Cont
 void DeckBuilder::on(const Card& card, const ControlRecord& rec) {
   if (deck_.allocation_source != AllocationSource::Controls) {
     if (card.line() == counts_.first_control_line)
-      error(card, kCodeField,
+      error(card, layout::kCode,
             fmt::format("*AS* or *AL* records, not both (*AS* on line {})",
                         counts_.first_scheme_line));
     return;
@@ -304,7 +304,7 @@ void DeckBuilder::on(const Card& card, const ControlRecord& rec) {
   if (!between_legs(card)) return;
   const bool first = deck_.controls.empty();
   if (first && !deck_.network.legs.empty())
-    error(card, kCodeField,
+    error(card, layout::kCode,
           fmt::format("the first *AL* record before the first *LG* (line {})", first_leg_line_));
   AllocationControl control;
   for (int c = 0; c < kCategories; ++c) {
@@ -329,14 +329,14 @@ void DeckBuilder::on(const Card& card, const WeightRecord& rec) {
   } else {
     const int have = allocated_[static_cast<std::size_t>(w.category)];
     if (have == 0) {
-      error(card, {11, 11, "category"},
+      error(card, layout::weight::kCategory,
             fmt::format("a category with a parameter allocated by an earlier *AL* (no {} yet)",
                         category_name(w.category)));
     } else if (w.number && *w.number > have) {
-      error(card, {12, 16, "parameter number"},
+      error(card, layout::weight::kNumber,
             fmt::format("a {} parameter allocated by an earlier *AL*, 1-{}",
                         category_name(w.category), have),
-            card.trimmed({12, 16, ""}));
+            card.trimmed(layout::weight::kNumber));
     }
   }
   deck_.weights.push_back(w);
@@ -356,7 +356,7 @@ void DeckBuilder::on(const Card& card, const LegRecord& rec) {
   if (rec.number) {
     const auto [it, inserted] = leg_lines_.emplace(*rec.number, card.line());
     if (!inserted)
-      error(card, {11, 14, "leg number"},
+      error(card, layout::leg::kNumber,
             fmt::format("a leg number not used before (leg {} is on line {})", *rec.number,
                         it->second));
   }
@@ -383,7 +383,7 @@ void DeckBuilder::add_to_run(const Card& card, int number, Direction direction, 
   Run& r = net.runs[*run];
   if (r.north_south != ns) {
     const Leg& first = net.legs[r.legs.front()];
-    error(card, {27, 27, "direction"},
+    error(card, layout::leg::kDirection,
           fmt::format("{} like the other legs of run {} (leg {} on line {} goes {})",
                       r.north_south ? "N or S" : "E or W", r.number, first.number, first.line,
                       direction_letter(first.direction)));
@@ -410,7 +410,7 @@ void DeckBuilder::take_reading_time(const Card& card, const ReadingRecord& rec, 
     double dt = *rec.clock - *last_clock_;
     if (dt < 0.0 && dt + kDay < kMidnightWindow) dt += kDay;
     if (dt <= 0.0) {
-      error(card, {15, 22, "time"},
+      error(card, layout::reading::kTime,
             fmt::format("a time later than {} on line {} (an earlier time is the next day only "
                         "if the interval is shorter than 6 hours)",
                         clock_text(*last_clock_), last_clock_line_));
@@ -429,7 +429,7 @@ void DeckBuilder::take_reading_time(const Card& card, const ReadingRecord& rec, 
 void DeckBuilder::take_reading_station(const Card& card, const ReadingRecord& rec) {
   if (!rec.ssn || station_lines_.count(*rec.ssn) != 0) return;
   if (rec.reading.kind == ReadingKind::Update) {
-    error(card, kSsnField,
+    error(card, layout::reading::kSsn,
           "the SSN of a station with an *80* record (an *UP* is at a known point)");
     return;
   }
@@ -447,14 +447,14 @@ void DeckBuilder::take_reading_station(const Card& card, const ReadingRecord& re
 
 void DeckBuilder::on(const Card& card, const ReadingRecord& rec) {
   if (!leg_open_) {
-    error(card, kCodeField, "a *LG* record before the readings of a leg");
+    error(card, layout::kCode, "a *LG* record before the readings of a leg");
     return;
   }
   Leg& leg = deck_.network.legs.back();
   if (leg.readings.empty() && rec.reading.kind == ReadingKind::Mark)
-    error(card, kCodeField, "a leg starting with *UP*");
+    error(card, layout::kCode, "a leg starting with *UP*");
   if (closing_update_ != nullptr) {
-    error(*closing_update_, kCodeField,
+    error(*closing_update_, layout::kCode,
           "*UP* only first or last in a leg (start a new leg at an update)",
           fmt::format("*UP* followed by {} on line {}", card.code(), card.line()));
     closing_update_ = nullptr;
@@ -469,7 +469,8 @@ void DeckBuilder::on(const Card& card, const ReadingRecord& rec) {
 void DeckBuilder::check_held() {
   for (const HeldStation& h : deck_.network.held) {
     if (station_lines_.count(h.ssn) != 0) continue;
-    diags_.add({h.line, kSsnField.first, kSsnField.last, "*FX*", std::string(kSsnField.name),
+    const Field& ssn = layout::held::kSsn;
+    diags_.add({h.line, ssn.first, ssn.last, "*FX*", std::string(ssn.name),
                 "the SSN of a station with an *80* record", std::to_string(h.ssn)});
   }
 }
@@ -484,13 +485,13 @@ void DeckBuilder::check_scheme_weights() {
                                  ? deck_.scheme_text
                                  : std::string("AAA");
     if (have == 0) {
-      error(*card, {11, 11, "category"},
+      error(*card, layout::weight::kCategory,
             fmt::format("a category the scheme {} allocates ({} is off)", code,
                         category_name(w.category)));
     } else if (w.number && *w.number > have) {
-      error(*card, {12, 16, "parameter number"},
+      error(*card, layout::weight::kNumber,
             fmt::format("a {} parameter of scheme {}, 1-{}", category_name(w.category), code, have),
-            card->trimmed({12, 16, ""}));
+            card->trimmed(layout::weight::kNumber));
     }
   }
 }
@@ -502,9 +503,9 @@ void DeckBuilder::check_weights_against_allocation() {
   for (const ParameterWeight& w : deck_.weights) {
     const int have = deck_.allocation.count(w.category);
     if (have > 0 && (!w.number || *w.number <= have)) continue;
+    const Field& where = w.number ? layout::weight::kNumber : layout::weight::kCategory;
     diags_.add(
-        {w.line, w.number ? 12 : 11, w.number ? 16 : 11, "*PW*",
-         w.number ? "parameter number" : "category",
+        {w.line, where.first, where.last, "*PW*", std::string(where.name),
          fmt::format("a {} parameter used by some leg (1-{})", category_name(w.category), have),
          w.number ? std::to_string(*w.number) : std::string()});
   }

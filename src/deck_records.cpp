@@ -1,5 +1,6 @@
-// Pass one of the deck reader (thesis §4.1; ../shared/deck-format.md): lines to cards, every
-// field of every card decoded and checked, and the counts INERTC's preliminary pass made.
+// Pass one of the deck reader (thesis §4.1; data/DECK-FORMAT.md): lines to cards, every field of
+// every card decoded and checked, and the counts INERTC's preliminary pass made. The fields
+// are those of card_layout.hpp.
 
 #include "inertc/deck_records.hpp"
 
@@ -10,20 +11,8 @@
 
 namespace inertc {
 
-namespace {
-
-// ---------------------------------------------------------------------------------------------
-// Fields of the contract
-
-constexpr Field kSequence{1, 6, "sequence number"};
-
-constexpr std::array<std::string_view, 12> kRecordCodes{
-    "*AA*", "*13*", "*OP*", "*80*", "*FX*", "*AS*", "*AL*", "*PW*", "*ST*", "*LG*", "*UP*", "*MK*"};
-
-}  // namespace
-
 bool known_record_code(std::string_view code) {
-  return std::find(kRecordCodes.begin(), kRecordCodes.end(), code) != kRecordCodes.end();
+  return record_layout(code) != nullptr;
 }
 
 namespace {
@@ -32,8 +21,9 @@ namespace {
 // Lines to cards
 
 std::string code_if_known(const std::string& line) {
-  if (line.size() < 10) return {};
-  const std::string code = line.substr(6, 4);
+  if (line.size() < static_cast<std::size_t>(layout::kCode.last)) return {};
+  const std::string code = line.substr(static_cast<std::size_t>(layout::kCode.first - 1),
+                                       static_cast<std::size_t>(layout::kCode.width()));
   return known_record_code(code) ? code : std::string();
 }
 
@@ -58,16 +48,16 @@ void check_length(std::string& line, int number, Diagnostics& diags) {
 }
 
 void check_card_frame(const Card& card, Diagnostics& diags) {
-  const std::string_view seq = card.text(kSequence);
+  const std::string_view seq = card.text(layout::kSequence);
   const auto first = seq.find_first_not_of(' ');
   const bool seq_ok = first == std::string_view::npos ||
                       std::all_of(seq.begin() + static_cast<long>(first), seq.end(),
                                   [](char c) { return c >= '0' && c <= '9'; });
-  if (!seq_ok) diags.add(card.error(kSequence, "blank or digits, right-justified"));
+  if (!seq_ok) diags.add(card.error(layout::kSequence, "blank or digits, right-justified"));
   if (!known_record_code(card.code())) {
-    DeckDiagnostic d = card.error(kCodeField,
-                                  "a record code *AA* *13* *OP* *80* *FX* *AS* *AL* "
-                                  "*PW* *ST* *LG* *UP* *MK*");
+    std::string codes = "a record code";
+    for (const RecordLayout& r : kRecordLayouts) codes += fmt::format(" {}", r.code);
+    DeckDiagnostic d = card.error(layout::kCode, codes);
     d.record.clear();
     diags.add(std::move(d));
   }
@@ -201,15 +191,16 @@ void check_blank(const Card& card, const Field& f, Diagnostics& diags) {
 }
 
 TitleRecord decode_title(const Card& card, Diagnostics&) {
-  return {card.trimmed_right({11, 80, "title"})};
+  return {card.trimmed_right(layout::title::kTitle)};
 }
 
 DatumRecord decode_datum(const Card& card, Diagnostics& diags) {
-  const Field name{11, 50, "datum name"};
-  const Field a_field{51, 60, "semi-major axis"};
-  const Field f_field{61, 70, "inverse flattening"};
-  check_blank(card, {71, 80, "unused"}, diags);
-  const auto a_mm = diags.take(read_long(card, a_field, Justify::Right, 1, 9'999'999'999));
+  const Field& name = layout::datum::kName;
+  const Field& a_field = layout::datum::kSemiMajorAxis;
+  const Field& f_field = layout::datum::kInverseFlattening;
+  check_blank(card, layout::datum::kUnused, diags);
+  const auto a_mm =
+      diags.take(read_long(card, a_field, Justify::Right, 1, largest_number(a_field)));
   auto inv_f = diags.take(read_digits(card, f_field, "with 7 implied decimals"));
   if (inv_f && *inv_f <= 10'000'000) {  // 1/f must exceed 1 for an oblate ellipsoid
     diags.add(card.error(f_field, "an inverse flattening > 1 with 7 implied decimals"));
@@ -223,7 +214,7 @@ DatumRecord decode_datum(const Card& card, Diagnostics& diags) {
 OptionRecord decode_options(const Card& card, Diagnostics& diags) {
   OptionRecord rec;
   Options scratch;  // validates the values; pass two applies them in deck order
-  for (const Token& token : card.tokens({11, 80, "option"})) {
+  for (const Token& token : card.tokens(layout::options::kOptions)) {
     rec.tokens.push_back(token.text);
     const Field where{token.first, token.last, "option"};
     const auto eq = token.text.find('=');
@@ -260,23 +251,27 @@ std::optional<double> signed_angle(const Card& card, const Field& digits, const 
   return *hemisphere == letters[1] ? -*magnitude : *magnitude;
 }
 
+/// A station number (SSN) in its field.
+std::optional<int> read_ssn(const Card& card, const Field& f, Diagnostics& diags) {
+  return diags.take(read_integer(card, f, Justify::Right, 1, static_cast<int>(largest_number(f))));
+}
+
 StationRecord decode_station(const Card& card, Diagnostics& diags) {
-  const auto ssn = diags.take(read_integer(card, kSsnField, Justify::Right, 1, 9999));
-  const auto lat =
-      signed_angle(card, {45, 55, "latitude"}, {56, 56, "latitude hemisphere"}, 2, 90, "NS", diags);
-  const auto lon = signed_angle(card, {57, 68, "longitude"}, {69, 69, "longitude hemisphere"}, 3,
-                                180, "EW", diags);
-  const auto elev = diags.take(read_explicit(card, {70, 76, "elevation"}, true));
-  check_blank(card, {79, 80, "unused"}, diags);
+  namespace f = layout::station;
+  const auto ssn = read_ssn(card, f::kSsn, diags);
+  const auto lat = signed_angle(card, f::kLatitude, f::kLatitudeHemisphere, 2, 90, "NS", diags);
+  const auto lon = signed_angle(card, f::kLongitude, f::kLongitudeHemisphere, 3, 180, "EW", diags);
+  const auto elev = diags.take(read_explicit(card, f::kElevation, true));
+  check_blank(card, f::kUnused, diags);
   if (!ssn) return {};
   Station s;
   s.ssn = *ssn;
-  s.name = card.trimmed_right({15, 44, "station name"});
+  s.name = card.trimmed_right(f::kName);
   s.latitude = lat.value_or(0.0);
   s.longitude = lon.value_or(0.0);
   s.elevation = elev ? elev->value : 0.0;
   s.elevation_decimals = elev ? elev->decimals : 0;
-  s.state_code = card.trimmed({77, 78, "state code"});
+  s.state_code = card.trimmed(f::kStateCode);
   s.line = card.line();
   return {s};
 }
@@ -292,12 +287,13 @@ std::optional<double> read_sd(const Card& card, const Field& f, Diagnostics& dia
 }
 
 HeldRecord decode_held(const Card& card, Diagnostics& diags) {
-  const auto ssn = diags.take(read_integer(card, kSsnField, Justify::Right, 1, 9999));
+  namespace f = layout::held;
+  const auto ssn = read_ssn(card, f::kSsn, diags);
   HeldStation h;
-  h.sd_latitude = read_sd(card, {15, 24, "latitude standard error"}, diags);
-  h.sd_longitude = read_sd(card, {25, 34, "longitude standard error"}, diags);
-  h.sd_elevation = read_sd(card, {35, 44, "elevation standard error"}, diags);
-  check_blank(card, {45, 80, "unused"}, diags);
+  h.sd_latitude = read_sd(card, f::kLatitudeSd, diags);
+  h.sd_longitude = read_sd(card, f::kLongitudeSd, diags);
+  h.sd_elevation = read_sd(card, f::kElevationSd, diags);
+  check_blank(card, f::kUnused, diags);
   if (!ssn) return {};
   h.ssn = *ssn;
   h.line = card.line();
@@ -305,18 +301,22 @@ HeldRecord decode_held(const Card& card, Diagnostics& diags) {
 }
 
 SchemeRecord decode_scheme(const Card& card, Diagnostics& diags) {
-  const bool three = card.blank({14, 80, ""});
-  const bool nine = card.blank({20, 80, ""});
+  namespace fields = layout::scheme;
+  const bool three = card.blank(layout::rest_of_card(fields::kGroupCode.last + 1, ""));
+  const bool nine = card.blank(layout::rest_of_card(fields::kNineLetterCode.last + 1, ""));
   if (!three && !nine) {
-    diags.add(card.error({11, 80, "scheme code"},
-                         "a three-letter group code in columns 11-13 or a nine-letter code in "
-                         "columns 11-19",
-                         card.trimmed({11, 80, ""})));
+    diags.add(card.error(
+        fields::kAnyCode,
+        fmt::format("a three-letter group code in columns {}-{} or a nine-letter code in "
+                    "columns {}-{}",
+                    fields::kGroupCode.first, fields::kGroupCode.last,
+                    fields::kNineLetterCode.first, fields::kNineLetterCode.last),
+        card.trimmed(fields::kAnyCode)));
     return {};
   }
-  const Field f = three ? Field{11, 13, "group code"} : Field{11, 19, "scheme code"};
-  if (card.blank({11, 11, ""})) {
-    diags.add(card.error(f, "a scheme code starting in column 11"));
+  const Field f = three ? fields::kGroupCode : fields::kNineLetterCode;
+  if (card.blank({f.first, f.first, ""})) {
+    diags.add(card.error(f, fmt::format("a scheme code starting in column {}", f.first)));
     return {};
   }
   const std::string text(card.text(f));
@@ -343,26 +343,27 @@ std::optional<ControlField> decode_control_field(const Card& card, const Field& 
 ControlRecord decode_control(const Card& card, Diagnostics& diags) {
   ControlRecord rec;
   for (int c = 0; c < kCategories; ++c) {
-    const Field f = control_field(c);
-    rec.fields[static_cast<std::size_t>(c)] = decode_control_field(card, f, diags);
+    rec.fields[static_cast<std::size_t>(c)] =
+        decode_control_field(card, layout::control::category(c), diags);
   }
-  check_blank(card, {56, 80, "unused"}, diags);
+  check_blank(card, layout::control::kUnused, diags);
   return rec;
 }
 
 WeightRecord decode_weight(const Card& card, Diagnostics& diags) {
+  namespace f = layout::weight;
   const auto category =
-      diags.take(read_integer(card, {11, 11, "category"}, Justify::Right, 1, kCategories));
-  const auto number = diags.take(
-      read_optional_integer(card, {12, 16, "parameter number"}, Justify::Either, 1, 99999));
-  const auto value = diags.take(read_real(card, {17, 36, "a-priori value"}));
-  const Field sd_field{37, 56, "standard error"};
+      diags.take(read_integer(card, f::kCategory, Justify::Right, 1, kCategories));
+  const auto number = diags.take(read_optional_integer(
+      card, f::kNumber, Justify::Either, 1, static_cast<int>(largest_number(f::kNumber))));
+  const auto value = diags.take(read_real(card, f::kValue));
+  const Field& sd_field = f::kSd;
   auto sd = diags.take(read_real(card, sd_field));
   if (sd && *sd <= 0.0) {
     diags.add(card.error(sd_field, "a standard error > 0", card.trimmed(sd_field)));
     sd.reset();
   }
-  check_blank(card, {57, 80, "unused"}, diags);
+  check_blank(card, f::kUnused, diags);
   if (!category || !number || !value || !sd) return {};
   ParameterWeight w;
   w.category = *category - 1;
@@ -375,7 +376,7 @@ WeightRecord decode_weight(const Card& card, Diagnostics& diags) {
 
 StudyRecord decode_study(const Card& card, Diagnostics& diags) {
   StudyRecord rec;
-  const Field all{11, 80, "study"};
+  const Field& all = layout::study::kSchemes;
   const auto tokens = card.tokens(all);
   if (tokens.empty()) diags.add(card.error(all, "scheme codes, ALL96 or ALL216", ""));
   for (const Token& t : tokens) {
@@ -411,31 +412,33 @@ Direction direction_of(char c) {
 }
 
 LegRecord decode_leg(const Card& card, Diagnostics& diags) {
+  namespace f = layout::leg;
   LegRecord rec;
-  rec.number = diags.take(read_integer(card, {11, 14, "leg number"}, Justify::Right, 1, 9999));
-  rec.run = diags.take(read_integer(card, {15, 18, "run number"}, Justify::Right, 1, 9999));
-  const auto date = diags.take(read_date(card, {19, 26, "date"}));
-  const auto letter = diags.take(read_letter(card, {27, 27, "direction"}, "NSEW"));
+  rec.number = diags.take(read_integer(card, f::kNumber, Justify::Right, 1,
+                                       static_cast<int>(largest_number(f::kNumber))));
+  rec.run = diags.take(
+      read_integer(card, f::kRun, Justify::Right, 1, static_cast<int>(largest_number(f::kRun))));
+  const auto date = diags.take(read_date(card, f::kDate));
+  const auto letter = diags.take(read_letter(card, f::kDirection, "NSEW"));
   if (letter) rec.direction = direction_of(*letter);
   rec.leg.number = rec.number.value_or(0);
   rec.leg.run = rec.run.value_or(0);
   rec.leg.date = date.value_or(CivilDate{1970, 1, 1});
   rec.leg.direction = rec.direction.value_or(Direction::North);
-  rec.leg.remark = card.trimmed_right({28, 80, "remark"});
+  rec.leg.remark = card.trimmed_right(f::kRemark);
   rec.leg.line = card.line();
   return rec;
 }
 
 ReadingRecord decode_reading(const Card& card, ReadingKind kind, Diagnostics& diags) {
+  namespace f = layout::reading;
   ReadingRecord rec;
-  rec.ssn = diags.take(read_integer(card, kSsnField, Justify::Right, 1, 9999));
-  rec.clock = diags.take(read_clock(card, {15, 22, "time"}));
-  check_blank(card, {23, 23, "unused"}, diags);
-  const auto lat =
-      signed_angle(card, {24, 34, "latitude"}, {35, 35, "latitude hemisphere"}, 2, 90, "NS", diags);
-  const auto lon = signed_angle(card, {36, 47, "longitude"}, {48, 48, "longitude hemisphere"}, 3,
-                                180, "EW", diags);
-  const auto elev = diags.take(read_explicit(card, {49, 57, "elevation"}, true));
+  rec.ssn = read_ssn(card, f::kSsn, diags);
+  rec.clock = diags.take(read_clock(card, f::kTime));
+  check_blank(card, f::kUnused, diags);
+  const auto lat = signed_angle(card, f::kLatitude, f::kLatitudeHemisphere, 2, 90, "NS", diags);
+  const auto lon = signed_angle(card, f::kLongitude, f::kLongitudeHemisphere, 3, 180, "EW", diags);
+  const auto elev = diags.take(read_explicit(card, f::kElevation, true));
   Reading& r = rec.reading;
   r.kind = kind;
   r.ssn = rec.ssn.value_or(0);
@@ -444,7 +447,7 @@ ReadingRecord decode_reading(const Card& card, ReadingKind kind, Diagnostics& di
   r.longitude = lon.value_or(0.0);
   r.elevation = elev ? elev->value : 0.0;
   rec.elevation_decimals = elev ? elev->decimals : 0;
-  r.remark = card.trimmed_right({58, 80, "remark"});
+  r.remark = card.trimmed_right(f::kRemark);
   r.line = card.line();
   return rec;
 }
@@ -485,12 +488,6 @@ void count_record(const DeckRecord& r, DeckCounts& counts) {
         ++counts.new_parameters[static_cast<std::size_t>(c)];
     }
   }
-}
-
-namespace {}  // namespace
-
-Field control_field(int category) {
-  return {11 + 5 * category, 15 + 5 * category, system_parameter_name(category)};
 }
 
 }  // namespace inertc

@@ -4,32 +4,34 @@
 
 #include <charconv>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 #include <stdexcept>
+
+#include "inertc/angle.hpp"
+#include "inertc/card_layout.hpp"
 
 namespace inertc {
 namespace {
 
-/// One card under construction: fields are placed by the contract's 1-based column ranges.
-class Card {
+/// One card image under construction, its text placed in the fields of card_layout.hpp.
+class CardImage {
  public:
-  Card(int sequence, const char* code) {
-    put(1, 6, fmt::format("{:>6}", sequence));
-    put(7, 10, code);
+  CardImage(int sequence, std::string_view code) {
+    put(layout::kSequence, std::to_string(sequence));
+    put(layout::kCode, code);
   }
-  /// Places `text` at columns first..last; text longer than the field is a programming error.
-  void put(int first, int last, std::string_view text) {
-    const auto width = static_cast<std::size_t>(last - first + 1);
+  /// Places `text` in field f, on the side the field's alignment says; text longer than the
+  /// field is a programming error.
+  void put(const Field& f, std::string_view text) {
+    const auto width = static_cast<std::size_t>(f.width());
     if (text.size() > width)
       throw std::invalid_argument(
-          fmt::format("deck writer: '{}' does not fit columns {}-{}", text, first, last));
-    if (text_.size() < static_cast<std::size_t>(last)) text_.resize(last, ' ');
-    text_.replace(static_cast<std::size_t>(first - 1), text.size(), text);
+          fmt::format("deck writer: '{}' does not fit columns {}-{}", text, f.first, f.last));
+    if (text_.size() < static_cast<std::size_t>(f.last)) text_.resize(f.last, ' ');
+    const std::size_t pad = f.align == Align::Right ? width - text.size() : 0;
+    text_.replace(static_cast<std::size_t>(f.first - 1) + pad, text.size(), text);
   }
-  void put_right(int first, int last, std::string_view text) {
-    put(first, last, fmt::format("{:>{}}", text, last - first + 1));
-  }
+  void put(const Field& f, char letter) { put(f, std::string_view(&letter, 1)); }
   /// The card with trailing blanks removed (the reader pads short lines).
   [[nodiscard]] std::string text() const {
     const auto end = text_.find_last_not_of(' ');
@@ -40,19 +42,12 @@ class Card {
   std::string text_;
 };
 
-/// An angle as `DDMMSSsssss` (or `DDDMMSSsssss` with three degree digits) and its hemisphere
-/// letter. The radians are rounded once to the card's 1e-5 arc-second unit, so that carries
-/// (59.999995" -> next minute) come out right; the sign bit picks the letter, so -0 is S/W.
-std::pair<std::string, char> angle_field(double radians, int degree_digits, char positive,
-                                         char negative) {
-  const double units = std::abs(radians) * 180.0 / std::numbers::pi * 3600.0 * 1e5;
-  const long long total = std::llround(units);
-  const long long per_degree = 3600LL * 100000LL;
-  const long long degrees = total / per_degree;
-  const long long minutes = (total % per_degree) / (60LL * 100000LL);
-  const long long seconds = total % (60LL * 100000LL);
-  return {fmt::format("{:0{}}{:02}{:07}", degrees, degree_digits, minutes, seconds),
-          std::signbit(radians) ? negative : positive};
+/// An angle and its hemisphere letter, rounded once to the card's 1e-5 arc-second (to_dms()).
+void put_angle(CardImage& c, const Field& digits, const Field& letter, double radians,
+               int degree_digits, char positive, char negative) {
+  const Dms angle = to_dms(radians);
+  c.put(digits, card_angle_digits(angle, degree_digits));
+  c.put(letter, hemisphere(angle, positive, negative));
 }
 
 /// A number with an explicit decimal point and as few digits as reproduce the double.
@@ -96,7 +91,7 @@ std::string joined(const std::vector<std::string>& tokens) {
   return text;
 }
 
-std::string control_field(const ControlField& field) {
+std::string control_text(const ControlField& field) {
   switch (field.kind) {
     case ControlField::Kind::NoChange:
       return "";
@@ -114,8 +109,8 @@ std::string control_field(const ControlField& field) {
 class CardWriter {
  public:
   explicit CardWriter(std::ostream& out) : out_(out) {}
-  Card card(const char* code) { return Card(sequence_ += 10, code); }
-  void emit(const Card& card) { out_ << card.text() << '\n'; }
+  CardImage card(std::string_view code) { return CardImage(sequence_ += 10, code); }
+  void emit(const CardImage& card) { out_ << card.text() << '\n'; }
 
  private:
   std::ostream& out_;
@@ -123,19 +118,21 @@ class CardWriter {
 };
 
 void write_header(const Deck& deck, CardWriter& w) {
-  Card aa = w.card("*AA*");
-  aa.put(11, 80, deck.title);
+  CardImage aa = w.card("*AA*");
+  aa.put(layout::title::kTitle, deck.title);
   w.emit(aa);
   if (deck.ellipsoid_from_deck) {
-    Card c = w.card("*13*");
-    c.put(11, 50, deck.ellipsoid.name());
-    c.put_right(51, 60, std::to_string(std::llround(deck.ellipsoid.a() * 1000.0)));
-    c.put_right(61, 70, std::to_string(std::llround(deck.ellipsoid.inverse_flattening() * 1e7)));
+    namespace f = layout::datum;
+    CardImage c = w.card("*13*");
+    c.put(f::kName, deck.ellipsoid.name());
+    c.put(f::kSemiMajorAxis, std::to_string(std::llround(deck.ellipsoid.a() * 1000.0)));
+    c.put(f::kInverseFlattening,
+          std::to_string(std::llround(deck.ellipsoid.inverse_flattening() * 1e7)));
     w.emit(c);
   }
   for (const auto& tokens : deck.option_cards) {
-    Card c = w.card("*OP*");
-    c.put(11, 80, joined(tokens));
+    CardImage c = w.card("*OP*");
+    c.put(layout::options::kOptions, joined(tokens));
     w.emit(c);
   }
 }
@@ -143,42 +140,41 @@ void write_header(const Deck& deck, CardWriter& w) {
 void write_stations(const Network& network, CardWriter& w) {
   for (const Station& s : network.stations) {
     if (!s.known) continue;
-    Card c = w.card("*80*");
-    c.put_right(11, 14, std::to_string(s.ssn));
-    c.put(15, 44, s.name);
-    const auto [lat, ns] = angle_field(s.latitude, 2, 'N', 'S');
-    const auto [lon, ew] = angle_field(s.longitude, 3, 'E', 'W');
-    c.put(45, 55, lat);
-    c.put(56, 56, std::string(1, ns));
-    c.put(57, 68, lon);
-    c.put(69, 69, std::string(1, ew));
-    c.put_right(70, 76, elevation_field(s.elevation, s.elevation_decimals));
-    c.put(77, 78, s.state_code);
+    namespace f = layout::station;
+    CardImage c = w.card("*80*");
+    c.put(f::kSsn, std::to_string(s.ssn));
+    c.put(f::kName, s.name);
+    put_angle(c, f::kLatitude, f::kLatitudeHemisphere, s.latitude, 2, 'N', 'S');
+    put_angle(c, f::kLongitude, f::kLongitudeHemisphere, s.longitude, 3, 'E', 'W');
+    c.put(f::kElevation, elevation_field(s.elevation, s.elevation_decimals));
+    c.put(f::kStateCode, s.state_code);
     w.emit(c);
   }
   for (const HeldStation& h : network.held) {
-    Card c = w.card("*FX*");
-    c.put_right(11, 14, std::to_string(h.ssn));
-    if (h.sd_latitude) c.put_right(15, 24, explicit_number(*h.sd_latitude));
-    if (h.sd_longitude) c.put_right(25, 34, explicit_number(*h.sd_longitude));
-    if (h.sd_elevation) c.put_right(35, 44, explicit_number(*h.sd_elevation));
+    namespace f = layout::held;
+    CardImage c = w.card("*FX*");
+    c.put(f::kSsn, std::to_string(h.ssn));
+    if (h.sd_latitude) c.put(f::kLatitudeSd, explicit_number(*h.sd_latitude));
+    if (h.sd_longitude) c.put(f::kLongitudeSd, explicit_number(*h.sd_longitude));
+    if (h.sd_elevation) c.put(f::kElevationSd, explicit_number(*h.sd_elevation));
     w.emit(c);
   }
 }
 
 void write_control(const AllocationControl& control, CardWriter& w) {
-  Card c = w.card("*AL*");
+  CardImage c = w.card("*AL*");
   for (int k = 0; k < kCategories; ++k)
-    c.put_right(11 + 5 * k, 15 + 5 * k, control_field(control.fields[k]));
+    c.put(layout::control::category(k), control_text(control.fields[k]));
   w.emit(c);
 }
 
 void write_weight(const ParameterWeight& weight, CardWriter& w) {
-  Card c = w.card("*PW*");
-  c.put(11, 11, std::to_string(weight.category + 1));
-  if (weight.number) c.put_right(12, 16, std::to_string(*weight.number));
-  c.put_right(17, 36, e_number(weight.value));
-  c.put_right(37, 56, e_number(weight.sd));
+  namespace f = layout::weight;
+  CardImage c = w.card("*PW*");
+  c.put(f::kCategory, std::to_string(weight.category + 1));
+  if (weight.number) c.put(f::kNumber, std::to_string(*weight.number));
+  c.put(f::kValue, e_number(weight.value));
+  c.put(f::kSd, e_number(weight.sd));
   w.emit(c);
 }
 
@@ -193,40 +189,38 @@ void write_controls_before(const Deck& deck, std::size_t index, CardWriter& w) {
 
 void write_allocation(const Deck& deck, CardWriter& w) {
   if (deck.allocation_source == AllocationSource::Scheme) {
-    Card c = w.card("*AS*");
-    c.put(11, 80, deck.scheme_text);
+    CardImage c = w.card("*AS*");
+    c.put(layout::scheme::kAnyCode, deck.scheme_text);
     w.emit(c);
   }
   write_controls_before(deck, 0, w);
   for (const auto& tokens : deck.study_cards) {
-    Card c = w.card("*ST*");
-    c.put(11, 80, joined(tokens));
+    CardImage c = w.card("*ST*");
+    c.put(layout::study::kSchemes, joined(tokens));
     w.emit(c);
   }
 }
 
 void write_reading(const Reading& r, CardWriter& w) {
-  Card c = w.card(r.kind == ReadingKind::Update ? "*UP*" : "*MK*");
-  c.put_right(11, 14, std::to_string(r.ssn));
-  c.put(15, 22, time_field(r.clock));
-  const auto [lat, ns] = angle_field(r.latitude, 2, 'N', 'S');
-  const auto [lon, ew] = angle_field(r.longitude, 3, 'E', 'W');
-  c.put(24, 34, lat);
-  c.put(35, 35, std::string(1, ns));
-  c.put(36, 47, lon);
-  c.put(48, 48, std::string(1, ew));
-  c.put_right(49, 57, elevation_field(r.elevation, 3));
-  c.put(58, 80, r.remark);
+  namespace f = layout::reading;
+  CardImage c = w.card(r.kind == ReadingKind::Update ? "*UP*" : "*MK*");
+  c.put(f::kSsn, std::to_string(r.ssn));
+  c.put(f::kTime, time_field(r.clock));
+  put_angle(c, f::kLatitude, f::kLatitudeHemisphere, r.latitude, 2, 'N', 'S');
+  put_angle(c, f::kLongitude, f::kLongitudeHemisphere, r.longitude, 3, 'E', 'W');
+  c.put(f::kElevation, elevation_field(r.elevation, 3));
+  c.put(f::kRemark, r.remark);
   w.emit(c);
 }
 
 void write_leg(const Leg& leg, CardWriter& w) {
-  Card c = w.card("*LG*");
-  c.put_right(11, 14, std::to_string(leg.number));
-  c.put_right(15, 18, std::to_string(leg.run));
-  c.put(19, 26, fmt::format("{:08}", leg.date.yyyymmdd()));
-  c.put(27, 27, std::string(1, direction_letter(leg.direction)));
-  c.put(28, 80, leg.remark);
+  namespace f = layout::leg;
+  CardImage c = w.card("*LG*");
+  c.put(f::kNumber, std::to_string(leg.number));
+  c.put(f::kRun, std::to_string(leg.run));
+  c.put(f::kDate, fmt::format("{:08}", leg.date.yyyymmdd()));
+  c.put(f::kDirection, direction_letter(leg.direction));
+  c.put(f::kRemark, leg.remark);
   w.emit(c);
   for (const Reading& r : leg.readings) write_reading(r, w);
 }

@@ -48,26 +48,10 @@ std::string metres(double value, int width, int decimals) {
   return fixed(value, width, decimals) + " m";
 }
 
-Dms to_dms(double radians) {
-  // Round once, in integer units of 1e-5 arc-second, then split: the carries are exact.
-  constexpr long long kPerSecond = 100000;
-  constexpr long long kPerMinute = 60 * kPerSecond;
-  constexpr long long kPerDegree = 60 * kPerMinute;
-  const double degrees = radians * 180.0 / std::numbers::pi;
-  const long long units = std::llround(std::abs(degrees) * static_cast<double>(kPerDegree));
-  Dms dms;
-  dms.degrees = static_cast<int>(units / kPerDegree);
-  dms.minutes = static_cast<int>(units % kPerDegree / kPerMinute);
-  dms.seconds = static_cast<int>(units % kPerMinute / kPerSecond);
-  dms.seconds_fraction = static_cast<int>(units % kPerSecond);
-  dms.negative = degrees < 0.0 && units != 0;
-  return dms;
-}
-
 namespace {
 std::string dms_text(const Dms& d, int degree_width, char positive, char negative) {
   return fmt::format("{:>{}} {:02} {:02}.{:05} {}", d.degrees, degree_width, d.minutes, d.seconds,
-                     d.seconds_fraction, d.negative ? negative : positive);
+                     d.seconds_fraction, hemisphere(d, positive, negative));
 }
 }  // namespace
 

@@ -4,32 +4,13 @@
 
 #include <stdexcept>
 
+#include "inertc/card_layout.hpp"
 #include "inertc/format.hpp"
 #include "inertc/listing.hpp"
 
 namespace inertc {
 
 namespace {
-
-/// The record codes of the contract in deck order, with what they hold.
-struct RecordKind {
-  std::string_view code;
-  std::string_view meaning;
-};
-constexpr RecordKind kRecordKinds[] = {
-    {"*AA*", "TITLE"},
-    {"*13*", "DATUM AND ELLIPSOID"},
-    {"*OP*", "OPTIONS"},
-    {"*80*", "STATIONS"},
-    {"*FX*", "HELD STATIONS"},
-    {"*AS*", "ALLOCATION SCHEME"},
-    {"*AL*", "ALLOCATION CONTROL"},
-    {"*PW*", "PARAMETER WEIGHTS"},
-    {"*ST*", "ALLOCATION STUDY"},
-    {"*LG*", "LEGS"},
-    {"*UP*", "UPDATE READINGS"},
-    {"*MK*", "MARK READINGS"},
-};
 
 /// A count line: label, then the number right-aligned, then an optional remark.
 std::string count_line(std::string_view label, long long count, std::string_view remark = {}) {
@@ -39,17 +20,15 @@ std::string count_line(std::string_view label, long long count, std::string_view
 void write_records(Listing& listing, const Deck& deck) {
   listing.line(" RECORDS READ");
   long long total = 0;
-  for (const RecordKind& kind : kRecordKinds) {
+  for (const RecordLayout& kind : kRecordLayouts) {
     const auto found = deck.record_counts.find(std::string(kind.code));
     const int count = found == deck.record_counts.end() ? 0 : found->second;
-    listing.line(count_line(fmt::format("{}  {}", kind.code, kind.meaning), count));
+    listing.line(count_line(fmt::format("{}  {}", kind.code, kind.holds), count));
   }
   // A code outside the contract cannot pass the reader; listed anyway so the total adds up.
   for (const auto& [code, count] : deck.record_counts) {
     total += count;
-    bool listed = false;
-    for (const RecordKind& kind : kRecordKinds) listed = listed || kind.code == code;
-    if (!listed) listing.line(count_line(code, count));
+    if (record_layout(code) == nullptr) listing.line(count_line(code, count));
   }
   listing.line(count_line("ALL RECORDS", total));
   listing.line();

@@ -1,9 +1,9 @@
 #pragma once
 /// \file card.hpp
 /// One 80-column card image of a deck and typed access to its fields by 1-based column range
-/// (../shared/deck-format.md, "General rules"). Every failure to read a field is a
-/// DeckDiagnostic naming the line, the columns, the record code, what was expected and what
-/// the card holds.
+/// (data/DECK-FORMAT.md; the fields themselves are in card_layout.hpp). Every failure to read a
+/// field is a DeckDiagnostic naming the line, the columns, the record code, what was expected
+/// and what the card holds.
 
 #include <optional>
 #include <string>
@@ -12,17 +12,11 @@
 #include <variant>
 #include <vector>
 
+#include "inertc/card_layout.hpp"
 #include "inertc/deck_error.hpp"
 #include "inertc/network.hpp"
 
 namespace inertc {
-
-/// A field of a card: columns first..last (1-based, inclusive) and its name in messages.
-struct Field {
-  int first = 0;
-  int last = 0;
-  std::string_view name;
-};
 
 /// The value of a field, or the diagnostic that says why it could not be read.
 template <class T>
@@ -76,15 +70,15 @@ struct ExplicitDecimal {
 /// One card image, padded with blanks to 80 columns.
 class Card {
  public:
-  static constexpr int kWidth = 80;
+  static constexpr int kWidth = layout::kWidth;
 
   /// \param image the line, at most 80 characters (the reader checks longer lines)
   /// \param line 1-based line number in the deck
   Card(std::string_view image, int line);
 
   [[nodiscard]] int line() const { return line_; }
-  /// Columns 7-10, the record code as on the card (e.g. `*80*`).
-  [[nodiscard]] std::string_view code() const { return text(7, 10); }
+  /// The record code as on the card (e.g. `*80*`).
+  [[nodiscard]] std::string_view code() const { return text(layout::kCode); }
   /// The raw text of columns first..last.
   [[nodiscard]] std::string_view text(int first, int last) const;
   [[nodiscard]] std::string_view text(const Field& f) const { return text(f.first, f.last); }

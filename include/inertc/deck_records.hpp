@@ -20,12 +20,7 @@
 
 namespace inertc {
 
-inline constexpr Field kCodeField{7, 10, "record code"};
-inline constexpr Field kSsnField{11, 14, "SSN"};
-
-/// The `*AL*` field of category 0..8 (S1..S9): columns 11-15, 16-20, ..., 51-55.
-[[nodiscard]] Field control_field(int category);
-/// One of the twelve record codes of the contract.
+/// One of the twelve record codes of the contract (kRecordLayouts).
 [[nodiscard]] bool known_record_code(std::string_view code);
 
 /// The deck's cards. Blank lines and `#` comments are skipped; TABs, lines longer than 80

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <string>
 
+#include "inertc/angle.hpp"
+
 namespace inertc {
 
 /// `value` right-aligned in `width` columns with `decimals` decimals. When the fixed form is
@@ -24,20 +26,7 @@ namespace inertc {
 /// A length in metres with its unit: fixed(value, width, decimals) followed by " m".
 [[nodiscard]] std::string metres(double value, int width, int decimals);
 
-/// An angle split into degrees, minutes and seconds, rounded to 1e-5 arc-second first so that
-/// the rounding carries into minutes and degrees (59.999996" becomes the next minute).
-struct Dms {
-  int degrees = 0;
-  int minutes = 0;
-  int seconds = 0;           ///< whole seconds, 0..59
-  int seconds_fraction = 0;  ///< the 5 decimals of the seconds, 0..99999
-  bool negative = false;     ///< south or west; never set when every field is zero
-};
-
-/// Splits an angle given in radians.
-[[nodiscard]] Dms to_dms(double radians);
-
-/// Latitude (radians) as `DD MM SS.sssss H`, H = N or S: 16 characters.
+/// Latitude (radians) as `DD MM SS.sssss H`, H = N or S: 16 characters (to_dms()).
 [[nodiscard]] std::string latitude_dms(double radians);
 /// Longitude (radians, positive east) as `DDD MM SS.sssss H`, H = E or W: 17 characters.
 [[nodiscard]] std::string longitude_dms(double radians);

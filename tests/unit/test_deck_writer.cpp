@@ -149,8 +149,8 @@ TEST_CASE("The writer lays out every record in the contract's columns", "[deck_w
       "   100*LG*   1   119810319EFWD",
       // 11-14 SSN, 15-22 HHMMSSss, 24-34 lat, 35, 36-47 lon, 48, 49-57 elevation, 58- remark.
       "   110*UP*100108050725 32400739636N114242994778W  104.000START",
-      // 23:59:59.994 -> 23595999; -0 longitude keeps the W of its sign bit.
-      "   120*MK*   723595999 02000000000N000000000000W   -3.250",
+      // 23:59:59.994 -> 23595999; a -0 longitude has no hemisphere of its own: E.
+      "   120*MK*   723595999 02000000000N000000000000E   -3.250",
   };
   REQUIRE(lines.size() == expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
@@ -164,9 +164,10 @@ TEST_CASE("The writer rounds angles once, from the radians", "[deck_writer]") {
   const auto lines = lines_of(deck_text(d));
   REQUIRE(lines.size() == 3);
   CHECK(lines[1] == "    20*80*   1UP" + std::string(28, ' ') + "46000000000N000000000000W   0.00");
-  // Rounded to zero but negative: the sign bit keeps S and the longitude carries to 180°.
+  // Rounded to zero: no hemisphere of its own (N, as the listing prints it); the longitude
+  // carries to 180°.
   CHECK(lines[2] ==
-        "    30*80*   2DOWN" + std::string(26, ' ') + "00000000000S180000000000E   95.1");
+        "    30*80*   2DOWN" + std::string(26, ' ') + "00000000000N180000000000E   95.1");
 }
 
 TEST_CASE("Allocation controls and weights stand before the legs they were read before",

@@ -1,0 +1,36 @@
+#pragma once
+/// \file angle.hpp
+/// The one rounding and splitting of an angle into degrees, minutes and seconds with 5 decimals
+/// of arc-seconds (0.3 mm on the ground), shared by the deck's `DDMMSSsssss` fields and the
+/// listing's `DD MM SS.sssss` columns so that a card and a listing never disagree on a digit or
+/// a hemisphere.
+
+#include <string>
+
+namespace inertc {
+
+/// An angle split into degrees, minutes and seconds, rounded to 1e-5 arc-second first so that
+/// the rounding carries into minutes and degrees (59.999996" becomes the next minute).
+struct Dms {
+  int degrees = 0;
+  int minutes = 0;
+  int seconds = 0;           ///< whole seconds, 0..59
+  int seconds_fraction = 0;  ///< the 5 decimals of the seconds, 0..99999
+  /// South or west. Never set when every field is zero: a value that rounds to zero (-0.0, or
+  /// -1e-13 left by a sum) has no hemisphere of its own and is shown N or E.
+  bool negative = false;
+};
+
+/// Splits an angle given in radians.
+[[nodiscard]] Dms to_dms(double radians);
+
+/// The digits of a card angle field: `DDMMSSsssss` with degree_digits = 2 (latitude),
+/// `DDDMMSSsssss` with 3 (longitude).
+[[nodiscard]] std::string card_angle_digits(const Dms& angle, int degree_digits);
+
+/// `positive` (N or E) or `negative` (S or W).
+[[nodiscard]] inline char hemisphere(const Dms& angle, char positive, char negative) {
+  return angle.negative ? negative : positive;
+}
+
+}  // namespace inertc
