@@ -137,19 +137,21 @@ void write_header(const Deck& deck, CardWriter& w) {
   }
 }
 
+void write_station(const Station& s, CardWriter& w) {
+  namespace f = layout::station;
+  CardImage c = w.card("*80*");
+  c.put(f::kSsn, std::to_string(s.ssn));
+  c.put(f::kName, s.name);
+  put_angle(c, f::kLatitude, f::kLatitudeHemisphere, s.latitude, 2, 'N', 'S');
+  put_angle(c, f::kLongitude, f::kLongitudeHemisphere, s.longitude, 3, 'E', 'W');
+  c.put(f::kElevation, elevation_field(s.elevation, s.elevation_decimals));
+  c.put(f::kStateCode, s.state_code);
+  w.emit(c);
+}
+
 void write_stations(const Network& network, CardWriter& w) {
-  for (const Station& s : network.stations) {
-    if (!s.known) continue;
-    namespace f = layout::station;
-    CardImage c = w.card("*80*");
-    c.put(f::kSsn, std::to_string(s.ssn));
-    c.put(f::kName, s.name);
-    put_angle(c, f::kLatitude, f::kLatitudeHemisphere, s.latitude, 2, 'N', 'S');
-    put_angle(c, f::kLongitude, f::kLongitudeHemisphere, s.longitude, 3, 'E', 'W');
-    c.put(f::kElevation, elevation_field(s.elevation, s.elevation_decimals));
-    c.put(f::kStateCode, s.state_code);
-    w.emit(c);
-  }
+  for (const Station& s : network.stations)
+    if (s.known) write_station(s, w);
   for (const HeldStation& h : network.held) {
     namespace f = layout::held;
     CardImage c = w.card("*FX*");
@@ -240,6 +242,19 @@ void write_deck(const Deck& deck, std::ostream& out, const std::vector<std::stri
   }
   // Records that stood after the last leg (legal for *AL* acting on no leg) keep their place.
   if (!legs.empty()) write_controls_before(deck, legs.size(), w);
+}
+
+void write_station_cards(const std::vector<Station>& stations, std::ostream& out) {
+  CardWriter w(out);
+  for (const Station& s : stations) write_station(s, w);
+}
+
+int elevation_decimals_that_fit(double metres) {
+  for (int decimals = 3; decimals > 0; --decimals)
+    if (elevation_field(metres, decimals).size() <=
+        static_cast<std::size_t>(layout::station::kElevation.width()))
+      return decimals;
+  return 0;
 }
 
 void write_deck(const Deck& deck, std::ostream& out) {
