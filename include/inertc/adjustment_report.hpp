@@ -42,7 +42,7 @@ struct AdjustedParameter {
   int unknown = -1;
   int category = 0;       ///< 0..8 for S1..S9
   int number = 0;         ///< 1-based within the category
-  double value = 0.0;     ///< in the units of eq. 3.2 (category_unit())
+  double value = 0.0;     ///< in the units of the model (ObservationModel::term())
   double sd = 0.0;        ///< same units
   std::vector<int> legs;  ///< leg numbers (`*LG*` columns) that use it, in deck order
   /// value / sd, the "normalized" parameter the thesis plots; none when sd is 0.
