@@ -41,12 +41,17 @@ std::pair<std::string, std::string> written(double lat, double lon) {
           std::string(card.text(f::kLongitude)) + std::string(card.text(f::kLongitudeHemisphere))};
 }
 
-/// The listing's text without its blanks and decimal point: the card's digits and letter.
-std::string squeezed(std::string text) {
-  std::string out;
-  for (char c : text)
-    if (c != ' ' && c != '.') out += c;
-  return out;
+/// The listing's `DD MM SS.sssss H` as a card field: degrees zero-padded to `degree_digits`,
+/// then minutes, seconds and their decimals without the point, then the letter.
+std::string as_card(const std::string& text, int degree_digits) {
+  std::istringstream in(text);
+  std::string degrees, minutes, seconds, letter;
+  in >> degrees >> minutes >> seconds >> letter;
+  std::string out(static_cast<std::size_t>(degree_digits) - degrees.size(), '0');
+  out += degrees + minutes;
+  for (char c : seconds)
+    if (c != '.') out += c;
+  return out + letter;
 }
 
 }  // namespace
@@ -84,7 +89,7 @@ TEST_CASE("Angles: the card and the listing show the same digits and letter", "[
         radians(89, 59, 59.99999), -radians(0, 0, 0.000004), radians(0, 0, 0.000006)}) {
     INFO(v);
     const auto [lat, lon] = written(v, 2 * v);
-    CHECK(lat == squeezed(latitude_dms(v)));
-    CHECK(lon == squeezed(longitude_dms(2 * v)));
+    CHECK(lat == as_card(latitude_dms(v), 2));
+    CHECK(lon == as_card(longitude_dms(2 * v), 3));
   }
 }

@@ -163,7 +163,8 @@ TEST_CASE("The writer rounds angles once, from the radians", "[deck_writer]") {
   const Deck d = rounding_deck();
   const auto lines = lines_of(deck_text(d));
   REQUIRE(lines.size() == 3);
-  CHECK(lines[1] == "    20*80*   1UP" + std::string(28, ' ') + "46000000000N000000000000W   0.00");
+  // -0.000004" of longitude rounds to zero: E, like every zero.
+  CHECK(lines[1] == "    20*80*   1UP" + std::string(28, ' ') + "46000000000N000000000000E   0.00");
   // Rounded to zero: no hemisphere of its own (N, as the listing prints it); the longitude
   // carries to 180°.
   CHECK(lines[2] ==
