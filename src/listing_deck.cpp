@@ -4,32 +4,13 @@
 
 #include <stdexcept>
 
+#include "inertc/card_layout.hpp"
 #include "inertc/format.hpp"
 #include "inertc/listing.hpp"
 
 namespace inertc {
 
 namespace {
-
-/// The record codes of the contract in deck order, with what they hold.
-struct RecordKind {
-  std::string_view code;
-  std::string_view meaning;
-};
-constexpr RecordKind kRecordKinds[] = {
-    {"*AA*", "TITLE"},
-    {"*13*", "DATUM AND ELLIPSOID"},
-    {"*OP*", "OPTIONS"},
-    {"*80*", "STATIONS"},
-    {"*FX*", "HELD STATIONS"},
-    {"*AS*", "ALLOCATION SCHEME"},
-    {"*AL*", "ALLOCATION CONTROL"},
-    {"*PW*", "PARAMETER WEIGHTS"},
-    {"*ST*", "ALLOCATION STUDY"},
-    {"*LG*", "LEGS"},
-    {"*UP*", "UPDATE READINGS"},
-    {"*MK*", "MARK READINGS"},
-};
 
 /// A count line: label, then the number right-aligned, then an optional remark.
 std::string count_line(std::string_view label, long long count, std::string_view remark = {}) {
@@ -39,17 +20,15 @@ std::string count_line(std::string_view label, long long count, std::string_view
 void write_records(Listing& listing, const Deck& deck) {
   listing.line(" RECORDS READ");
   long long total = 0;
-  for (const RecordKind& kind : kRecordKinds) {
+  for (const RecordLayout& kind : kRecordLayouts) {
     const auto found = deck.record_counts.find(std::string(kind.code));
     const int count = found == deck.record_counts.end() ? 0 : found->second;
-    listing.line(count_line(fmt::format("{}  {}", kind.code, kind.meaning), count));
+    listing.line(count_line(fmt::format("{}  {}", kind.code, kind.holds), count));
   }
   // A code outside the contract cannot pass the reader; listed anyway so the total adds up.
   for (const auto& [code, count] : deck.record_counts) {
     total += count;
-    bool listed = false;
-    for (const RecordKind& kind : kRecordKinds) listed = listed || kind.code == code;
-    if (!listed) listing.line(count_line(code, count));
+    if (record_layout(code) == nullptr) listing.line(count_line(code, count));
   }
   listing.line(count_line("ALL RECORDS", total));
   listing.line();
@@ -149,23 +128,6 @@ void write_deck_summary(Listing& listing, const Deck& deck, std::string_view dec
 
 namespace {
 
-/// What each category multiplies in eq. 3.2, and its unit.
-struct CategoryTerm {
-  std::string_view meaning;
-  std::string_view unit;
-};
-constexpr CategoryTerm kCategoryTerms[kCategories] = {
-    {"SCALE OF LATITUDE DIFFERENCES", "1"},
-    {"LATITUDE FROM LONGITUDE DIFFERENCES", "1"},
-    {"LATITUDE DRIFT, TIME SQUARED", "RAD/S**2"},
-    {"SCALE OF LONGITUDE DIFFERENCES", "1"},
-    {"LONGITUDE FROM LATITUDE DIFFERENCES", "1"},
-    {"LONGITUDE DRIFT, TIME SQUARED", "RAD/S**2"},
-    {"ELEVATION FROM LATITUDE DIFFERENCES", "M/RAD"},
-    {"ELEVATION FROM LONGITUDE DIFFERENCES", "M/RAD"},
-    {"ELEVATION DRIFT, TIME", "M/S"},
-};
-
 std::string_view letter_meaning(AllocationLetter letter) {
   switch (letter) {
     case AllocationLetter::A:
@@ -200,6 +162,7 @@ std::string scheme_description(const Deck& deck) {
 
 void write_category_counts(Listing& listing, const Deck& deck) {
   const bool by_scheme = deck.allocation_source != AllocationSource::Controls;
+  const ObservationModel& model = observation_model(deck.options.model);
   listing.keep(kCategories + 3);  // a short table: keep it on one page
   listing.begin_table(
       {fmt::format("   {:<10}{:<40}{:<12}{:<38}{:>10}", "CATEGORY", "TERM OF EQ. 3.2", "UNIT",
@@ -207,9 +170,9 @@ void write_category_counts(Listing& listing, const Deck& deck) {
   for (int c = 0; c < kCategories; ++c) {
     const std::string_view allocation =
         by_scheme ? letter_meaning(deck.scheme.letters[c]) : "BY *AL* RECORDS";
-    listing.line(fmt::format("   {:<10}{:<40}{:<12}{:<38}{:>10}", fmt::format("S{}", c + 1),
-                             kCategoryTerms[c].meaning, kCategoryTerms[c].unit, allocation,
-                             deck.allocation.count(c)));
+    const SystemParameterTerm& term = model.term(c);
+    listing.line(fmt::format("   {:<10}{:<40}{:<12}{:<38}{:>10}", system_parameter_name(c),
+                             term.meaning, term.unit, allocation, deck.allocation.count(c)));
   }
   listing.line(fmt::format("   {:<100}{:>10}", "ALL CATEGORIES", deck.allocation.total()));
   listing.end_table();
@@ -231,7 +194,7 @@ void write_leg_table(Listing& listing, const Deck& deck) {
   listing.keep(6);
   listing.line(" PARAMETER NUMBER (WITHIN ITS CATEGORY) USED BY EACH LEG; - : CATEGORY LEFT OUT");
   std::array<std::string, kCategories> names;
-  for (int c = 0; c < kCategories; ++c) names[c] = fmt::format("S{}", c + 1);
+  for (int c = 0; c < kCategories; ++c) names[c] = system_parameter_name(c);
   listing.begin_table({leg_row("LEG", "RUN", "DAY", "DIR", names)});
   for (std::size_t i = 0; i < network.legs.size(); ++i) {
     const Leg& leg = network.legs[i];
@@ -258,10 +221,6 @@ void write_allocation(Listing& listing, const Deck& deck) {
   listing.line();
   write_category_counts(listing, deck);
   write_leg_table(listing, deck);
-}
-
-std::string_view category_unit(int category) {
-  return kCategoryTerms[category].unit;
 }
 
 void write_check_sections(Listing& listing, const Deck& deck, std::string_view deck_text) {

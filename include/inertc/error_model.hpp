@@ -7,15 +7,15 @@
 /// exactly in distribution.
 ///
 /// Each process has a physical reason (said beside it) and SI units: metres, seconds, and the
-/// units of S1..S9 (model.hpp). Every random number they use comes from a stream of its own
-/// (seeded from the deck's seed), so the deck's other numbers are the same whatever the model.
+/// units of S1..S9 (observation_model.hpp). Every random number they use comes from a stream of its
+/// own (seeded from the deck's seed), so the deck's other numbers are the same whatever the model.
 
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "inertc/model.hpp"
+#include "inertc/observation_model.hpp"
 
 namespace inertc {
 

@@ -16,8 +16,8 @@
 #include "inertc/deck.hpp"
 #include "inertc/ellipsoid.hpp"
 #include "inertc/error_model.hpp"
-#include "inertc/model.hpp"
 #include "inertc/network.hpp"
+#include "inertc/observation_model.hpp"
 
 namespace inertc {
 
@@ -103,6 +103,9 @@ struct SimulationOptions {
   FieldTiming timing;
   /// The errors beyond eq. 3.2 and `noise` (error_model.hpp); `ideal`: none.
   ErrorModel errors;
+  /// The model the readings follow: the same object the adjustment linearises (the deck's
+  /// MODEL=, here always the default).
+  const ObservationModel* model = &challstrom_model();
 };
 
 /// One true system parameter.
