@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "inertc/allocation.hpp"
 #include "inertc/ellipsoid.hpp"
 #include "inertc/network.hpp"
 #include "inertc/simulator.hpp"
@@ -13,12 +14,6 @@
 namespace inertc {
 
 namespace {
-
-/// The group of §4.3.1 a category belongs to: S1 S4 | S2 S5 S7 S8 | S3 S6 S9.
-int group_of(int category) {
-  static constexpr std::array<int, 9> groups{0, 1, 2, 0, 1, 2, 1, 1, 2};
-  return groups[static_cast<std::size_t>(category)];
-}
 
 /// Plane waves per component of a field with the given amplitude and wavelength: six waves of
 /// random direction and phase, wavelengths 0.7-1.3 times the nominal one, scaled so that the
@@ -80,7 +75,7 @@ std::vector<SystemParameters> draw_leg_offsets(const ErrorModel& model, const Ne
   for (const Leg& leg : network.legs) {
     SystemParameters offset{};
     for (int c = 0; c < 9; ++c) {
-      const auto g = static_cast<std::size_t>(group_of(c));
+      const auto g = static_cast<std::size_t>(kGroupOfCategory[static_cast<std::size_t>(c)]);
       const double spread = spreads[static_cast<std::size_t>(c)];
       double d = 0.0;
       // A heading error changes sign with the heading: it is drawn once per day and axis of
@@ -142,18 +137,22 @@ ErrorModel ideal_errors() {
 }
 
 ErrorModel thesis_errors() {
+  // Fitted to the thesis' Appendices 1-2 and Table 3 on the Arizona course (data/README.md,
+  // tests/bench/thesis_calibration.py), rounded to two digits.
   ErrorModel m;
   m.name = "thesis";
-  m.random_walk_horizontal = 0.004;
-  m.random_walk_vertical = 0.004;
-  m.reading_noise = {0.10, 0.10, 0.10};
-  m.reading_correlation = 0.5;
-  m.heading_variation = {1.0, 1.0, 1.0};
-  m.run_variation = {0.1, 0.1, 0.1};
-  m.leg_variation = {0.1, 0.1, 0.1};
-  m.field_horizontal = 0.2;
-  m.field_vertical = 0.2;
-  m.field_wavelength = 30000.0;
+  m.random_walk_horizontal = 0.0034;
+  m.random_walk_vertical = 0.0058;
+  m.reading_noise = {0.085, 0.028, 0.14};
+  m.reading_correlation = 0.63;
+  m.truth_spread = 0.096;
+  m.heading_variation = {1.6, 1.1, 0.6};
+  m.run_variation = {0.14, 0.5, 0.3};
+  m.leg_variation = {0.0, 0.12, 0.048};
+  m.field_horizontal = 0.44;
+  m.field_vertical = 0.0;
+  m.field_wavelength = 60000.0;
+  m.timing_variation = 0.14;
   return m;
 }
 

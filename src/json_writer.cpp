@@ -303,6 +303,42 @@ Json study_json(const Study& study) {
   return j;
 }
 
+/// `plan`: the design's propagated minimum and class, the simulations and the classes reached.
+Json plan_json(const AccuracyAnalysis& design, const SurveyPlan& plan) {
+  Json j;
+  j["readings"] = plan.readings_given ? "given" : "noise-free";
+  j["min_ratio_propagated"] = nullptr;
+  j["fgcc_class"] = nullptr;
+  if (design.summary) {
+    const RelativeAccuracy a = design.summary->propagated.accuracy;
+    if (!a.unbounded()) j["min_ratio_propagated"] = a.denominator;
+    j["fgcc_class"] = std::string(design.summary->propagated.fgcc.words());
+  }
+  j["error_model"] = plan.error_model;
+  j["simulations"] = Json::array();
+  for (const SimulatedSurvey& s : plan.simulations) {
+    Json k;
+    k["seed"] = s.seed;
+    k["adjusted"] = s.adjusted;
+    if (!s.adjusted) k["failure"] = s.failure;
+    k["converged"] = s.converged;
+    k["variance_of_unit_weight"] =
+        s.variance_of_unit_weight ? Json(*s.variance_of_unit_weight) : Json();
+    k["chi_square_accepted"] = s.chi_square_accepted ? Json(*s.chi_square_accepted) : Json();
+    k["min_ratio_shift"] = s.min_ratio_shift && !s.min_ratio_shift->unbounded()
+                               ? Json(s.min_ratio_shift->denominator)
+                               : Json();
+    k["fgcc_class"] = std::string(s.fgcc_class.words());
+    j["simulations"].push_back(std::move(k));
+  }
+  j["classes"] = Json::array();
+  for (const ClassReached& c : plan.classes)
+    j["classes"].push_back({{"fgcc_class", std::string(c.fgcc_class.words())},
+                            {"predicted", c.predicted},
+                            {"simulated", c.surveys}});
+  return j;
+}
+
 Json results_json(const Deck& deck, const RunResults& results, bool print_times) {
   const AdjustmentResult& main = results.adjustment;
   Json adjustment = adjustment_json(deck, main);
@@ -317,6 +353,7 @@ Json results_json(const Deck& deck, const RunResults& results, bool print_times)
   document["adjustments"] = Json::array();
   document["adjustments"].push_back(std::move(adjustment));
   if (results.study.has_value()) document["study"] = study_json(*results.study);
+  if (results.plan.has_value()) document["plan"] = plan_json(results.accuracy, *results.plan);
   return document;
 }
 

@@ -33,6 +33,8 @@ std::string_view section_title(Section section) {
       return "CORRELATIONS OF THE SYSTEM PARAMETERS";
     case Section::Study:
       return "ALLOCATION STUDY";
+    case Section::SurveyPlan:
+      return "SURVEY PLAN";
     case Section::End:
       return "END";
   }

@@ -13,6 +13,7 @@
 #include "inertc/format.hpp"
 #include "inertc/listing_accuracy.hpp"
 #include "inertc/listing_ordering.hpp"
+#include "inertc/listing_plan.hpp"
 #include "inertc/listing_study.hpp"
 
 namespace inertc {
@@ -461,6 +462,13 @@ std::optional<std::string> unless_computed(const Computed<T>& result) {
   return result.reason;
 }
 
+/// A plan made noise-free readings: the iterations, statistics, parameters and residuals of
+/// their adjustment say nothing of the survey (zero corrections and residuals).
+std::optional<std::string> unless_noise_free_plan(const RunView& r) {
+  if (!r.results.plan.has_value() || r.results.plan->readings_given) return std::nullopt;
+  return "a plan of noise-free readings: nothing to show (the SURVEY PLAN section is the plan)";
+}
+
 // The order of docs/LISTING.md. A new section is one more entry: when it is left out, and
 // its writer, which prints only what RunResults holds.
 constexpr SectionEntry kSections[] = {
@@ -472,19 +480,23 @@ constexpr SectionEntry kSections[] = {
      [](Listing& l, const RunView& r) {
        write_ordering(l, r.results.adjustment.ordering_report, r.options.print_times);
      }},
-    {Section::Iterations, always_printed,
+    {Section::Iterations, unless_noise_free_plan,
      [](Listing& l, const RunView& r) { write_iterations(l, r.deck, r.results.adjustment); }},
-    {Section::Statistics, always_printed,
+    {Section::Statistics, unless_noise_free_plan,
      [](Listing& l, const RunView& r) { write_statistics(l, r.deck, r.results.adjustment); }},
     {Section::AdjustedPositions, always_printed,
      [](Listing& l, const RunView& r) {
        write_adjusted_positions(l, r.deck, r.results.adjustment);
      }},
-    {Section::SystemParameters, always_printed,
+    {Section::SystemParameters, unless_noise_free_plan,
      [](Listing& l, const RunView& r) {
        write_system_parameters(l, r.deck, r.results.adjustment);
      }},
-    {Section::Residuals, unless_asked<PrintSection::Residuals>,
+    {Section::Residuals,
+     [](const RunView& r) {
+       if (auto plan = unless_noise_free_plan(r)) return plan;
+       return unless_asked<PrintSection::Residuals>(r);
+     },
      [](Listing& l, const RunView& r) { write_residuals(l, r.deck, r.results.adjustment); }},
     {Section::LengthAccuracies, unless_asked<PrintSection::Accuracy>,
      [](Listing& l, const RunView& r) { write_length_accuracies(l, r.deck, r.results.accuracy); }},
@@ -495,6 +507,10 @@ constexpr SectionEntry kSections[] = {
      }},
     {Section::Study, [](const RunView& r) { return unless_computed(r.results.study); },
      [](Listing& l, const RunView& r) { write_study(l, *r.results.study, &r.deck); }},
+    {Section::SurveyPlan, [](const RunView& r) { return unless_computed(r.results.plan); },
+     [](Listing& l, const RunView& r) {
+       write_survey_plan(l, r.results.accuracy, *r.results.plan);
+     }},
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <iterator>
 
+#include "inertc/error_model.hpp"
 #include "inertc/program.hpp"
 #include "inertc/run_time.hpp"
 
@@ -58,12 +59,34 @@ int main(int argc, char** argv) {
       ->excludes(deck_option);
   app.add_option("--alpha", alpha, "significance level of the F-tests with --compare")
       ->check(CLI::Range(1e-9, 1.0 - 1e-9));
+  bool plan = false;
+  int simulations = 0;
+  std::string errors = "ideal";
+  std::uint64_t seed = 1;
+  auto* plan_flag = app.add_flag(
+      "--plan", plan,
+      "plan the deck's survey: the propagated accuracies and FGCC class it will reach (its "
+      "readings may leave their coordinates blank)");
+  app.add_option("--simulate", simulations, "with --plan: fly and adjust K simulated surveys")
+      ->option_text("K")
+      ->check(CLI::Range(0, 100000))
+      ->needs(plan_flag);
+  app.add_option("--errors", errors,
+                 "with --plan --simulate: the simulated surveys' errors, ideal or thesis")
+      ->check(CLI::IsMember(inertc::error_model_names()))
+      ->needs(plan_flag);
+  app.add_option("--seed", seed, "with --plan --simulate: the first simulated survey's seed")
+      ->needs(plan_flag);
+  plan_flag->excludes(app.get_option("--check"));
   app.set_version_flag("--version", "inertc " INERTC_VERSION);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
   }
+
+  if (plan)
+    request.plan = inertc::PlanRequest{simulations, inertc::error_model_by_name(errors), seed};
 
   inertc::RunTime when;
   try {

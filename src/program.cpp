@@ -12,6 +12,7 @@
 #include "inertc/listing.hpp"
 #include "inertc/listing_adjustment.hpp"
 #include "inertc/listing_study.hpp"
+#include "inertc/planner.hpp"
 #include "inertc/plots.hpp"
 #include "inertc/run_results.hpp"
 #include "inertc/study.hpp"
@@ -119,6 +120,10 @@ int run_deck(std::string_view text, const AdjustmentRequest& request, const RunT
   try {
     const Deck deck = read_deck(text);
     if (request.check_only) return check(deck, text, when, out);
+    if (request.plan) {
+      const PlannedSurvey run = plan_survey(deck, *request.plan);
+      return write_outputs(run.deck, text, run.results, request, when, out, err);
+    }
     return write_outputs(deck, text, compute_results(deck), request, when, out, err);
   } catch (const DeckError& e) {
     for (const auto& diagnostic : e.diagnostics()) err << diagnostic.message() << '\n';

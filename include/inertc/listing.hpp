@@ -33,7 +33,8 @@ enum class Section {
   LengthAccuracies = 9,
   Correlations = 10,
   Study = 11,
-  End = 12,
+  SurveyPlan = 12,
+  End = 13,
 };
 
 /// The heading printed for a section ("DECK SUMMARY", ...).

@@ -77,6 +77,9 @@ struct Reading {
   double elevation = 0.0;  ///< shown elevation, metres
   std::string remark;      ///< columns 58-80, trailing blanks removed
   int line = 0;
+  /// false for a planned reading, whose coordinate fields are blank (inertc --plan only):
+  /// latitude, longitude and elevation are then 0 and mean nothing.
+  bool has_coordinates = true;
 };
 
 /// Direction of travel of a leg (`*LG*` column 27).

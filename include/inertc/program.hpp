@@ -5,12 +5,14 @@
 /// map the outcome to the exit status. In the library, so that main() only parses the command line
 /// and so that the whole run can be tested without a process.
 
+#include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
 
 #include "inertc/run_results.hpp"
 #include "inertc/run_time.hpp"
+#include "inertc/survey_plan.hpp"
 
 namespace inertc {
 
@@ -31,9 +33,10 @@ struct PlotsRequest {
 
 /// What the command line asks of one deck.
 struct AdjustmentRequest {
-  bool check_only = false;  ///< --check: read and check, print sections 1, 2 and the end
-  std::string json_path;    ///< --json FILE; empty: none
-  PlotsRequest plots;       ///< --plots DIR
+  bool check_only = false;          ///< --check: read and check, print sections 1, 2 and the end
+  std::string json_path;            ///< --json FILE; empty: none
+  PlotsRequest plots;               ///< --plots DIR
+  std::optional<PlanRequest> plan;  ///< --plan: plan the survey instead of adjusting it
 };
 
 /// Reads the deck `text`, then checks or adjusts it as `request` says: the listing goes to

@@ -31,6 +31,7 @@
 #include "inertc/correlations.hpp"
 #include "inertc/deck.hpp"
 #include "inertc/study.hpp"
+#include "inertc/survey_plan.hpp"
 
 namespace inertc {
 
@@ -60,6 +61,9 @@ struct RunResults {
   /// The allocation study of the deck's `*ST*` schemes (§3.3.1), run only when the main
   /// adjustment converged. Section 11.
   Computed<Study> study;
+  /// What the planned survey achieves (`inertc --plan`, planner.hpp): made only by
+  /// plan_survey(), whose design adjustment the members above then are.
+  Computed<SurveyPlan> plan = Computed<SurveyPlan>::left_out("not a plan (inertc --plan)");
 
   /// Adjustments made: the main one and one per scheme of the study.
   [[nodiscard]] int adjustments() const;
