@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "inertc/allocation.hpp"
 #include "inertc/ellipsoid.hpp"
 #include "inertc/network.hpp"
 #include "inertc/simulator.hpp"
@@ -13,12 +14,6 @@
 namespace inertc {
 
 namespace {
-
-/// The group of §4.3.1 a category belongs to: S1 S4 | S2 S5 S7 S8 | S3 S6 S9.
-int group_of(int category) {
-  static constexpr std::array<int, 9> groups{0, 1, 2, 0, 1, 2, 1, 1, 2};
-  return groups[static_cast<std::size_t>(category)];
-}
 
 /// Plane waves per component of a field with the given amplitude and wavelength: six waves of
 /// random direction and phase, wavelengths 0.7-1.3 times the nominal one, scaled so that the
@@ -80,7 +75,7 @@ std::vector<SystemParameters> draw_leg_offsets(const ErrorModel& model, const Ne
   for (const Leg& leg : network.legs) {
     SystemParameters offset{};
     for (int c = 0; c < 9; ++c) {
-      const auto g = static_cast<std::size_t>(group_of(c));
+      const auto g = static_cast<std::size_t>(kGroupOfCategory[static_cast<std::size_t>(c)]);
       const double spread = spreads[static_cast<std::size_t>(c)];
       double d = 0.0;
       // A heading error changes sign with the heading: it is drawn once per day and axis of

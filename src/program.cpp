@@ -16,6 +16,7 @@
 #include "inertc/listing.hpp"
 #include "inertc/listing_adjustment.hpp"
 #include "inertc/listing_study.hpp"
+#include "inertc/planner.hpp"
 #include "inertc/plots.hpp"
 #include "inertc/run_results.hpp"
 #include "inertc/stations_csv.hpp"
@@ -163,6 +164,10 @@ int run_deck(std::string_view text, const AdjustmentRequest& request, const RunT
   try {
     const Deck read = read_deck(text);
     if (request.check_only) return check(read, text, when, out);
+    if (request.plan) {
+      const PlannedSurvey run = plan_survey(read, *request.plan);
+      return write_outputs(run.deck, text, run.results, request, when, out, err);
+    }
     // The checks see the deck as read; the adjustment leaves out the stations no leg reads
     // (listed as unobserved in section 1), which nothing else would determine.
     DeckChecks checks = check_deck(read, deck_check_options(read));

@@ -79,6 +79,9 @@ struct Reading {
   std::string remark;      ///< columns 58-80, trailing blanks removed
   int line = 0;
   std::string sequence;  ///< columns 1-6, blanks removed (quoted in messages)
+  /// false for a planned reading, whose coordinate fields are blank (inertc --plan only):
+  /// latitude, longitude and elevation are then 0 and mean nothing.
+  bool has_coordinates = true;
 };
 
 /// Direction of travel of a leg (`*LG*` column 27).
