@@ -305,6 +305,11 @@ AdjustmentResult adjust(const Deck& deck, const Ordering& ordering, AdjustmentDe
 
 AdjustmentResult adjust(const Deck& deck, const Ordering& ordering, AdjustmentDetail detail,
                         OrderingFigures figures) {
+  return adjust(deck, ordering, detail, figures, {});
+}
+
+AdjustmentResult adjust(const Deck& deck, const Ordering& ordering, AdjustmentDetail detail,
+                        OrderingFigures figures, std::span<const double> variance_factors) {
   check_datum(deck.network);
   AdjustmentResult result;
   result.unknowns = UnknownIndex(deck.network.stations.size(), deck.allocation);
@@ -315,9 +320,12 @@ AdjustmentResult adjust(const Deck& deck, const Ordering& ordering, AdjustmentDe
   result.degrees_of_freedom = result.observation_count - result.unknown_count;
   result.a_priori_variance = deck.options.variance;
   result.ordering = ordering.name;
+  if (!variance_factors.empty() && variance_factors.size() != result.observations.size())
+    throw std::invalid_argument("one variance factor per observation expected");
   std::vector<double> weights;
-  for (const Observation& o : result.observations)
-    weights.push_back(weight(o, deck.options.variance));
+  for (std::size_t i = 0; i < result.observations.size(); ++i)
+    weights.push_back(weight(result.observations[i], deck.options.variance) /
+                      (variance_factors.empty() ? 1.0 : variance_factors[i]));
 
   NormalSystem system(deck, result.unknowns, result.observations, weights, ordering, figures);
   Eigen::VectorXd x = result.initial;
@@ -349,6 +357,7 @@ AdjustmentResult adjust(const Deck& deck, const Ordering& ordering, AdjustmentDe
     result.chi_square = chi_square_test(result.vtpv, result.degrees_of_freedom,
                                         deck.options.variance, deck.options.alpha);
   fill_statistics(deck, weights, system, detail, result);
+  result.weights = std::move(weights);
   return result;
 }
 

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -76,6 +77,9 @@ struct AdjustmentResult {
   Eigen::VectorXd values;                    ///< X_a, adjusted coordinates and parameters
   Eigen::VectorXd standard_deviations;       ///< sqrt(sigma0^2 Q_ii), eq. 3.10 (a-priori sigma0^2)
   std::vector<ObservationResult> residuals;  ///< one per observation, same order
+  /// p = sigma0^2 / (f sd^2) of each observation (eq. 3.6), f its variance factor (1 unless
+  /// the adjustment was given factors, as variance component estimation does).
+  std::vector<double> weights;
   double vtpv = 0.0;
   int observation_count = 0;                      ///< n
   int unknown_count = 0;                          ///< u
@@ -135,6 +139,13 @@ enum class OrderingFigures { Computed, Skipped };
 /// holds only the method, the order of N, the factor's non-zeros and the seconds.
 [[nodiscard]] AdjustmentResult adjust(const Deck& deck, const Ordering& ordering,
                                       AdjustmentDetail detail, OrderingFigures figures);
+
+/// adjust(deck, ordering, detail, figures) with the variance of each observation (in the order
+/// of observations()) multiplied by `variance_factors` (> 0; empty: all 1): what variance
+/// component estimation adjusts with.
+[[nodiscard]] AdjustmentResult adjust(const Deck& deck, const Ordering& ordering,
+                                      AdjustmentDetail detail, OrderingFigures figures,
+                                      std::span<const double> variance_factors);
 
 /// An unknown in words: "latitude of station 12 (LANG 1960)", "S1 parameter 7 (leg 13)".
 [[nodiscard]] std::string describe_unknown(const Deck& deck, const UnknownIndex& index,
