@@ -1,0 +1,143 @@
+#pragma once
+/// \file reading_tests.hpp
+/// Tests for blunders at the reading, the unit in which they happen in an inertial survey, and
+/// the internal and external reliability of each reading (Baarda 1968; Teunissen 2000, ch. 4).
+///
+/// A reading j of a leg enters the differences j-1 -> j and j -> j+1 (eq. 3.2; the first and
+/// the last reading of a leg only one). A blunder nabla = (north, east, up) in the latitude,
+/// longitude and elevation the system showed at j adds +nabla to the first difference and
+/// -nabla to the second: the alternative hypothesis L_b = F(X) + C nabla + e with a C of six
+/// non-zero rows (three at the ends of a leg). With the least squares residuals e^ = -V, their
+/// cofactors Q_vv = P^-1 - A Q A' (Q = (A'PA)^-1) and M = C'P Q_vv P C:
+///   nabla^ = M^-1 C'P e^,   T_q = e^'P C M^-1 C'P e^ / sigma0^2 ~ chi-square(3) under H0,
+/// the generalised likelihood ratio test of the q = 3 alternative (Teunissen's T_q); M / sigma0^2
+/// is the inverse covariance of nabla^, so a blunder nabla is found with power beta0 when
+/// nabla' M nabla / sigma0^2 = lambda0: the minimal detectable blunder (MDB) along a direction d
+/// is sqrt(lambda0 sigma0^2 / d'M d), largest along the eigenvector of M's least eigenvalue.
+///
+/// The 6x6 block of Q_vv of a reading needs Q between the stations before and after it, which
+/// need not be coupled in N and so may lie off the pattern of the adjustment's factor. The
+/// tests therefore factor N once more with those couplings added to its pattern (explicit
+/// zeros: the matrix is the same), and take every entry they need from that factor's selected
+/// inverse: one factorisation and one selected inverse in all, whatever the number of readings,
+/// and a fixed amount of work per reading.
+///
+/// Units: blunders and MDBs in metres north, east, up at the reading (latitude and longitude
+/// converted with M and N cos(phi) at the latitude shown there); statistics dimensionless.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "inertc/adjustment.hpp"
+#include "inertc/deck.hpp"
+#include "inertc/testing_theory.hpp"
+
+namespace inertc {
+
+/// Cofactors Q = (A'PA)^-1 of an adjustment on a pattern that couples, for every reading, all
+/// unknowns of the differences it enters (see above).
+class ReadingCofactors {
+ public:
+  /// Factors A'PA of `result` (its observations and weights, linearised at its solution).
+  explicit ReadingCofactors(const AdjustmentResult& result);
+  ReadingCofactors(ReadingCofactors&&) noexcept;
+  ReadingCofactors& operator=(ReadingCofactors&&) noexcept;
+  ~ReadingCofactors();
+
+  /// Q_ij; throws std::out_of_range for a pair no reading couples (nor N).
+  [[nodiscard]] double at(int i, int j) const;
+  /// Q b, by a forward and a back substitution with the factor.
+  [[nodiscard]] Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// A reading of the deck: leg and position in it.
+struct ReadingRef {
+  std::size_t leg = 0;      ///< index into Network::legs
+  std::size_t reading = 0;  ///< index into Leg::readings
+  friend bool operator==(const ReadingRef&, const ReadingRef&) = default;
+};
+
+/// The test and the internal reliability of one reading.
+struct ReadingTest {
+  ReadingRef ref;
+  int line = 0;        ///< deck line of the `*UP*` / `*MK*` card
+  int ssn = 0;         ///< its station
+  int leg_number = 0;  ///< Leg::number
+  std::vector<std::size_t> observations;  ///< the difference rows it enters (3 or 6)
+  /// False when the adjustment absorbs a blunder of this reading whole (the least eigenvalue of
+  /// M is below 1e-8 of that of C'PC, e.g. the only reading of a new station): no test, no MDB.
+  bool testable = false;
+  Eigen::Vector3d blunder = Eigen::Vector3d::Zero();  ///< nabla^, metres north, east, up
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();  ///< M (1/m^2 times sigma0^2)
+  double statistic = 0.0;    ///< T_q, chi-square(3) under H0
+  double f_statistic = 0.0;  ///< its F form, F(3, df - 3); NaN when df <= 3
+  bool rejected = false;     ///< T_q > BMethodLevels::critical_q
+  /// The MDB, metres: its length along the worst direction, the vector there, and the extents
+  /// north, east and up of the ellipsoid nabla' M nabla = lambda0 sigma0^2.
+  double mdb = 0.0;
+  Eigen::Vector3d mdb_vector = Eigen::Vector3d::Zero();
+  Eigen::Vector3d mdb_extent = Eigen::Vector3d::Zero();
+};
+
+/// The w- and tau-tests and the MDB of one difference component.
+struct DifferenceTest {
+  std::size_t observation = 0;  ///< index into AdjustmentResult::observations
+  double w = 0.0;               ///< e^ / (sigma0 sqrt(q_vv)) = -V / SDV
+  double tau = 0.0;             ///< e^ / (sigma0_hat sqrt(q_vv)); NaN when DF <= 1
+  bool w_rejected = false;      ///< |w| > z_(1 - alpha0/2)
+  bool tau_rejected = false;    ///< |tau| > tau_critical(alpha0, DF)
+  double mdb = 0.0;             ///< sigma sqrt(lambda0 / r) metres; infinite when r ~ 0
+};
+
+/// External reliability of a reading: the effect of its undetected MDB (mdb_vector).
+struct ExternalReliability {
+  double coordinate = 0.0;        ///< largest |shift| of a station coordinate, metres
+  std::size_t station = 0;        ///< the station it moves most (index into Network::stations)
+  Component component = Component::Latitude;
+  double length_ratio = 0.0;      ///< largest |shift of length| / length over the lines
+  std::optional<std::size_t> line;  ///< index into directly_connected_lines(), if any line
+};
+
+/// Every test of an adjustment.
+struct ReadingTests {
+  BMethodLevels levels;        ///< q = 3
+  double tau_critical = 0.0;   ///< NaN when DF <= 1
+  double f_critical = 0.0;     ///< F(3, DF - 3) at 1 - alpha_q; NaN when DF <= 3
+  std::vector<ReadingTest> readings;        ///< legs, readings in deck order
+  std::vector<DifferenceTest> differences;  ///< every InertialDifference row, in order
+};
+
+/// Tests the readings and differences of `result`, an adjustment of `deck` made with
+/// AdjustmentDetail::Full.
+[[nodiscard]] ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
+                                         const ReadingCofactors& cofactors,
+                                         const BMethodLevels& levels);
+/// The same, factoring the cofactors itself.
+[[nodiscard]] ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
+                                         const BMethodLevels& levels);
+
+/// The external reliability of each testable reading of `tests` (same order; untestable ones
+/// get zeros): one solve with the factor per reading.
+[[nodiscard]] std::vector<ExternalReliability> external_reliability(
+    const Deck& deck, const AdjustmentResult& result, const ReadingCofactors& cofactors,
+    const ReadingTests& tests);
+
+/// The sparse column A'P C nabla of a blunder nabla (metres north, east, up) in reading `ref`:
+/// the change of A'PL that it makes (exposed for tests).
+[[nodiscard]] Eigen::VectorXd blunder_normal_column(const Deck& deck,
+                                                    const AdjustmentResult& result,
+                                                    const ReadingTest& test,
+                                                    const Eigen::Vector3d& nabla);
+
+/// Metres per unit of latitude and longitude (and 1 for elevation) at a reading's shown
+/// latitude: how a blunder in metres enters its differences.
+[[nodiscard]] Eigen::Vector3d reading_metres_per_unit(const Deck& deck, const Reading& reading);
+
+}  // namespace inertc

@@ -1,0 +1,372 @@
+#include "inertc/reading_tests.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "inertc/length_relative_accuracy.hpp"
+#include "inertc/solver.hpp"
+
+namespace inertc {
+
+namespace {
+
+constexpr double kUntestable = 1e-8;
+
+// First observation row (the latitude) of every difference: rows[leg][pair], pair r being the
+// difference from reading r to r + 1.
+std::vector<std::vector<std::size_t>> difference_rows(const AdjustmentResult& result,
+                                                      std::size_t legs) {
+  std::vector<std::vector<std::size_t>> rows(legs);
+  for (std::size_t i = 0; i < result.observations.size(); ++i) {
+    const Observation& o = result.observations[i];
+    if (o.kind != ObservationKind::InertialDifference || o.component != Component::Latitude)
+      continue;
+    auto& leg = rows[o.leg];
+    if (leg.size() <= o.from) leg.resize(o.from + 1, result.observations.size());
+    leg[o.from] = i;
+  }
+  return rows;
+}
+
+// The rows (and signs) a reading enters: +nabla in the difference ending at it, -nabla in the
+// one starting from it.
+struct ReadingRows {
+  std::vector<std::size_t> observations;
+  std::vector<double> signs;
+};
+
+ReadingRows reading_rows(const std::vector<std::vector<std::size_t>>& rows, ReadingRef ref,
+                         std::size_t readings) {
+  ReadingRows out;
+  const auto add = [&](std::size_t first, double sign) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      out.observations.push_back(first + c);
+      out.signs.push_back(sign);
+    }
+  };
+  if (ref.reading >= 1) add(rows[ref.leg][ref.reading - 1], 1.0);
+  if (ref.reading + 1 < readings) add(rows[ref.leg][ref.reading], -1.0);
+  return out;
+}
+
+// The unknowns of a set of rows, sorted, each once.
+std::vector<int> union_of(const std::vector<LinearisedRow>& rows) {
+  std::vector<int> u;
+  for (const LinearisedRow& row : rows) u.insert(u.end(), row.unknowns.begin(),
+                                                 row.unknowns.begin() + row.size);
+  std::sort(u.begin(), u.end());
+  u.erase(std::unique(u.begin(), u.end()), u.end());
+  return u;
+}
+
+std::vector<LinearisedRow> linearised(const AdjustmentResult& result,
+                                      const std::vector<std::size_t>& observations) {
+  std::vector<LinearisedRow> rows;
+  rows.reserve(observations.size());
+  for (std::size_t i : observations) rows.push_back(linearise(result.observations[i], result.values));
+  return rows;
+}
+
+// Every reading of the deck that enters at least one difference, with its rows.
+struct ReadingLayout {
+  ReadingRef ref;
+  ReadingRows rows;
+};
+
+std::vector<ReadingLayout> reading_layout(const Network& network, const AdjustmentResult& result) {
+  const auto rows = difference_rows(result, network.legs.size());
+  std::vector<ReadingLayout> out;
+  for (std::size_t l = 0; l < network.legs.size(); ++l) {
+    const std::size_t n = network.legs[l].readings.size();
+    if (n < 2) continue;
+    for (std::size_t r = 0; r < n; ++r) out.push_back({{l, r}, reading_rows(rows, {l, r}, n)});
+  }
+  return out;
+}
+
+double station_metres(const Deck& deck, const AdjustmentResult& result, int unknown) {
+  const Unknown& u = result.unknowns[unknown];
+  const double phi = result.station_value(u.station, Component::Latitude);
+  switch (u.component) {
+    case Component::Latitude:
+      return deck.ellipsoid.meridian_radius(phi);
+    case Component::Longitude:
+      return deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);
+    case Component::Elevation:
+      return 1.0;
+  }
+  return 1.0;
+}
+
+}  // namespace
+
+struct ReadingCofactors::Impl {
+  CholeskySolver solver;
+  SelectedInverse inverse;
+  Eigen::VectorXd scale;
+};
+
+ReadingCofactors::ReadingCofactors(ReadingCofactors&&) noexcept = default;
+ReadingCofactors& ReadingCofactors::operator=(ReadingCofactors&&) noexcept = default;
+ReadingCofactors::~ReadingCofactors() = default;
+
+ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
+    : impl_(std::make_unique<Impl>()) {
+  const int n = result.unknown_count;
+  if (result.weights.size() != result.observations.size())
+    throw std::logic_error("reading cofactors need the adjustment's weights");
+  using Triplet = Eigen::Triplet<double>;
+  std::vector<Triplet> triplets;
+  const auto add_upper = [&triplets](int a, int b, double value) {
+    triplets.emplace_back(std::min(a, b), std::max(a, b), value);
+  };
+  for (std::size_t i = 0; i < result.observations.size(); ++i) {
+    const LinearisedRow row = linearise(result.observations[i], result.values);
+    const double p = result.weights[i];
+    for (int a = 0; a < row.size; ++a)
+      for (int b = a; b < row.size; ++b)
+        add_upper(row.unknowns[a], row.unknowns[b], p * row.partials[a] * row.partials[b]);
+  }
+  // The couplings of every reading's rows, as explicit zeros: the pattern the tests read.
+  std::size_t legs = 0;
+  for (const Observation& o : result.observations)
+    if (o.kind == ObservationKind::InertialDifference) legs = std::max(legs, o.leg + 1);
+  const auto rows = difference_rows(result, legs);
+  for (const auto& leg : rows)
+    for (std::size_t r = 0; r + 1 < leg.size(); ++r) {
+      // Readings r + 1: differences r and r + 1; all unknowns of both rows' components.
+      std::vector<int> u;
+      for (std::size_t k : {leg[r], leg[r + 1]})
+        for (std::size_t c = 0; c < 3; ++c) {
+          const std::vector<int> pattern = row_pattern(result.observations[k + c]);
+          u.insert(u.end(), pattern.begin(), pattern.end());
+        }
+      std::sort(u.begin(), u.end());
+      u.erase(std::unique(u.begin(), u.end()), u.end());
+      for (std::size_t a = 0; a < u.size(); ++a)
+        for (std::size_t b = a + 1; b < u.size(); ++b) add_upper(u[a], u[b], 0.0);
+    }
+  Eigen::SparseMatrix<double> upper(n, n);
+  upper.setFromTriplets(triplets.begin(), triplets.end());
+  upper.makeCompressed();
+  Eigen::VectorXd& scale = impl_->scale;
+  scale = Eigen::VectorXd::Ones(n);
+  for (int k = 0; k < n; ++k)
+    if (upper.coeff(k, k) > 0.0) scale[k] = 1.0 / std::sqrt(upper.coeff(k, k));
+  for (int col = 0; col < n; ++col)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(upper, col); it; ++it)
+      it.valueRef() *= scale[it.row()] * scale[col];
+  impl_->solver.analyse(upper, std::nullopt, CholmodOrdering::Amd);
+  if (!impl_->solver.factorise(upper))
+    throw std::logic_error("the normal equations of a finished adjustment are not positive definite");
+  impl_->inverse = impl_->solver.selected_inverse();
+}
+
+double ReadingCofactors::at(int i, int j) const {
+  return impl_->inverse.at(i, j) * impl_->scale[i] * impl_->scale[j];
+}
+
+Eigen::VectorXd ReadingCofactors::solve(const Eigen::VectorXd& b) const {
+  const Eigen::VectorXd& d = impl_->scale;
+  return d.cwiseProduct(impl_->solver.solve(d.cwiseProduct(b)));
+}
+
+Eigen::Vector3d reading_metres_per_unit(const Deck& deck, const Reading& reading) {
+  const double phi = reading.latitude;
+  return {deck.ellipsoid.meridian_radius(phi),
+          deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi), 1.0};
+}
+
+namespace {
+
+// C of the reading's rows: sign / (metres per unit) in the row's component.
+Eigen::MatrixXd blunder_design(const Deck& deck, const AdjustmentResult& result,
+                               const ReadingRef& ref, const ReadingRows& rows) {
+  const Reading& reading = deck.network.legs[ref.leg].readings[ref.reading];
+  const Eigen::Vector3d metres = reading_metres_per_unit(deck, reading);
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.observations.size()), 3);
+  for (std::size_t r = 0; r < rows.observations.size(); ++r) {
+    const int k = static_cast<int>(result.observations[rows.observations[r]].component);
+    c(static_cast<Eigen::Index>(r), k) = rows.signs[r] / metres[k];
+  }
+  return c;
+}
+
+ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
+                     const ReadingCofactors& cofactors, const BMethodLevels& levels,
+                     const ReadingLayout& layout) {
+  const Leg& leg = deck.network.legs[layout.ref.leg];
+  const Reading& reading = leg.readings[layout.ref.reading];
+  ReadingTest test;
+  test.ref = layout.ref;
+  test.line = reading.line;
+  test.ssn = reading.ssn;
+  test.leg_number = leg.number;
+  test.observations = layout.rows.observations;
+  const std::vector<LinearisedRow> rows = linearised(result, test.observations);
+  const std::vector<int> u = union_of(rows);
+  const auto nu = static_cast<Eigen::Index>(u.size());
+  const auto nr = static_cast<Eigen::Index>(rows.size());
+  Eigen::MatrixXd q(nu, nu);
+  for (Eigen::Index a = 0; a < nu; ++a)
+    for (Eigen::Index b = a; b < nu; ++b) q(a, b) = q(b, a) = cofactors.at(u[a], u[b]);
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(nr, nu);
+  Eigen::VectorXd p(nr);
+  Eigen::VectorXd e(nr);
+  for (Eigen::Index r = 0; r < nr; ++r) {
+    const LinearisedRow& row = rows[r];
+    for (int k = 0; k < row.size; ++k) {
+      const auto at = std::lower_bound(u.begin(), u.end(), row.unknowns[k]) - u.begin();
+      g(r, at) += row.partials[k];
+    }
+    const std::size_t i = test.observations[r];
+    p[r] = result.weights[i];
+    e[r] = -result.residuals[i].residual;
+  }
+  Eigen::MatrixXd qvv = -(g * q * g.transpose());
+  qvv.diagonal() += p.cwiseInverse();
+  const Eigen::MatrixXd c = blunder_design(deck, result, layout.ref, layout.rows);
+  const Eigen::MatrixXd pc = p.asDiagonal() * c;
+  Eigen::Matrix3d m = pc.transpose() * qvv * pc;
+  m = 0.5 * (m + m.transpose()).eval();
+  test.information = m;
+  // Testability: M against C'PC, the information the differences alone give on nabla; their
+  // ratio is the redundancy of the reading in each direction, between 0 and 1.
+  const Eigen::Vector3d cpc = (c.transpose() * pc).diagonal();
+  const Eigen::Vector3d root = cpc.cwiseSqrt().cwiseInverse();
+  const Eigen::Matrix3d relative = root.asDiagonal() * m * root.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> redundancy(relative);
+  if (!(redundancy.eigenvalues()[0] > kUntestable)) return test;
+  test.testable = true;
+  const double variance = result.a_priori_variance;
+  const Eigen::Vector3d gradient = pc.transpose() * e;
+  const Eigen::Matrix3d m_inverse = m.inverse();
+  test.blunder = m_inverse * gradient;
+  test.statistic = gradient.dot(test.blunder) / variance;
+  test.f_statistic = f_statistic(test.statistic, levels.q, result.vtpv / variance,
+                                 result.degrees_of_freedom);
+  test.rejected = test.statistic > levels.critical_q;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(m);
+  test.mdb = std::sqrt(levels.lambda0 * variance / eigen.eigenvalues()[0]);
+  Eigen::Vector3d direction = eigen.eigenvectors().col(0);
+  Eigen::Index largest = 0;
+  direction.cwiseAbs().maxCoeff(&largest);
+  if (direction[largest] < 0.0) direction = -direction;  // one sign, for the same output
+  test.mdb_vector = test.mdb * direction;
+  for (int k = 0; k < 3; ++k) test.mdb_extent[k] = std::sqrt(levels.lambda0 * variance * m_inverse(k, k));
+  return test;
+}
+
+}  // namespace
+
+ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
+                           const ReadingCofactors& cofactors, const BMethodLevels& levels) {
+  if (result.residuals.size() != result.observations.size())
+    throw std::logic_error("reading tests need an adjustment with AdjustmentDetail::Full");
+  ReadingTests tests;
+  tests.levels = levels;
+  const int df = result.degrees_of_freedom;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  tests.tau_critical = df >= 2 ? tau_critical(levels.alpha0, df) : nan;
+  tests.f_critical = df > levels.q ? f_critical(levels.alpha_q, levels.q, df) : nan;
+  for (const ReadingLayout& layout : reading_layout(deck.network, result))
+    tests.readings.push_back(test_one(deck, result, cofactors, levels, layout));
+  const double variance = result.a_priori_variance;
+  const double posterior = result.variance_of_unit_weight.value_or(nan);
+  for (std::size_t i = 0; i < result.observations.size(); ++i) {
+    const Observation& o = result.observations[i];
+    if (o.kind != ObservationKind::InertialDifference) continue;
+    const ObservationResult& r = result.residuals[i];
+    DifferenceTest t;
+    t.observation = i;
+    const double sd_metres = std::sqrt(variance / result.weights[i]) * o.metres_per_unit;
+    if (r.residual_sd > 0.0 && r.redundancy > kUntestable) {
+      t.w = -r.residual / r.residual_sd;
+      t.tau = t.w * std::sqrt(variance / posterior);
+      t.w_rejected = std::abs(t.w) > levels.critical_w;
+      t.tau_rejected = std::abs(t.tau) > tests.tau_critical;
+      t.mdb = sd_metres * std::sqrt(levels.lambda0 / r.redundancy);
+    } else {
+      t.w = t.tau = nan;
+      t.mdb = std::numeric_limits<double>::infinity();
+    }
+    tests.differences.push_back(t);
+  }
+  return tests;
+}
+
+ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
+                           const BMethodLevels& levels) {
+  return test_readings(deck, result, ReadingCofactors(result), levels);
+}
+
+Eigen::VectorXd blunder_normal_column(const Deck& deck, const AdjustmentResult& result,
+                                      const ReadingTest& test, const Eigen::Vector3d& nabla) {
+  const Reading& reading = deck.network.legs[test.ref.leg].readings[test.ref.reading];
+  const Eigen::Vector3d metres = reading_metres_per_unit(deck, reading);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(result.unknown_count);
+  for (std::size_t i : test.observations) {
+    const Observation& o = result.observations[i];
+    const int k = static_cast<int>(o.component);
+    // The difference ending at the reading has it as `to`: +nabla; the next one: -nabla.
+    const bool ends_here = o.to == test.ref.reading;
+    const double c = (ends_here ? 1.0 : -1.0) * nabla[k] / metres[k];
+    const LinearisedRow row = linearise(o, result.values);
+    for (int a = 0; a < row.size; ++a) b[row.unknowns[a]] += row.partials[a] * result.weights[i] * c;
+  }
+  return b;
+}
+
+std::vector<ExternalReliability> external_reliability(const Deck& deck,
+                                                      const AdjustmentResult& result,
+                                                      const ReadingCofactors& cofactors,
+                                                      const ReadingTests& tests) {
+  const std::vector<Line> lines = directly_connected_lines(deck.network);
+  std::vector<LineGeodesic> geodesics;
+  for (const Line& line : lines) {
+    const GeodeticPoint from{result.station_value(line.from, Component::Latitude),
+                             result.station_value(line.from, Component::Longitude)};
+    const GeodeticPoint to{result.station_value(line.to, Component::Latitude),
+                           result.station_value(line.to, Component::Longitude)};
+    geodesics.push_back(line_geodesic(deck.ellipsoid, from, to));
+  }
+  std::vector<double> metres(static_cast<std::size_t>(result.unknowns.station_unknowns()));
+  for (int k = 0; k < result.unknowns.station_unknowns(); ++k)
+    metres[static_cast<std::size_t>(k)] = station_metres(deck, result, k);
+  std::vector<ExternalReliability> out;
+  out.reserve(tests.readings.size());
+  for (const ReadingTest& test : tests.readings) {
+    ExternalReliability ext;
+    if (test.testable) {
+      const Eigen::VectorXd dx =
+          cofactors.solve(blunder_normal_column(deck, result, test, test.mdb_vector));
+      for (int k = 0; k < result.unknowns.station_unknowns(); ++k) {
+        const double shift = std::abs(dx[k]) * metres[static_cast<std::size_t>(k)];
+        if (shift > ext.coordinate) {
+          ext.coordinate = shift;
+          ext.station = result.unknowns[k].station;
+          ext.component = result.unknowns[k].component;
+        }
+      }
+      for (std::size_t l = 0; l < lines.size(); ++l) {
+        const int a = result.unknowns.station(lines[l].from, Component::Latitude);
+        const int b = result.unknowns.station(lines[l].to, Component::Latitude);
+        const Eigen::Vector4d d{dx[a], dx[a + 1], dx[b], dx[b + 1]};
+        const double ratio = std::abs(geodesics[l].gradient.dot(d)) / geodesics[l].length;
+        if (!ext.line || ratio > ext.length_ratio) {
+          ext.length_ratio = ratio;
+          ext.line = l;
+        }
+      }
+    }
+    out.push_back(ext);
+  }
+  return out;
+}
+
+}  // namespace inertc

@@ -1,0 +1,178 @@
+// Reading tests against a second method: the dense least squares adjustment of the alternative
+// hypothesis itself (the design matrix A augmented by the blunder's columns C), whose estimate
+// of nabla and V'PV reduction T_q must equal what the tests compute from Q_vv blocks.
+
+#include <Eigen/Dense>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "inertc/reading_tests.hpp"
+#include "inertc/simulator.hpp"
+#include "inertc/testing_theory.hpp"
+
+using namespace inertc;
+
+namespace {
+
+Deck small_deck(std::uint64_t seed) {
+  SimulationOptions options;
+  options.seed = seed;
+  options.held = HeldMode::Free;
+  options.deck_scheme = "DCA";
+  return simulate(options).deck;
+}
+
+// Dense A (observation units) and P at the solution.
+struct Dense {
+  Eigen::MatrixXd a;
+  Eigen::VectorXd p;
+  Eigen::VectorXd e;  // e^ = -V
+};
+
+Dense dense(const AdjustmentResult& result) {
+  const auto n = static_cast<Eigen::Index>(result.observations.size());
+  Dense d{Eigen::MatrixXd::Zero(n, result.unknown_count), Eigen::VectorXd(n), Eigen::VectorXd(n)};
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const LinearisedRow row = linearise(result.observations[i], result.values);
+    for (int k = 0; k < row.size; ++k) d.a(i, row.unknowns[k]) += row.partials[k];
+    d.p[i] = result.weights[i];
+    d.e[i] = -result.residuals[i].residual;
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("B-method levels: lambda0 from alpha0 and beta0, the q = 3 level with the same power") {
+  const BMethodLevels b = b_method(0.001, 0.80, 3);
+  // z(0.9995) = 3.2905267, z(0.80) = 0.8416212 (normal tables).
+  CHECK(b.critical_w == Approx(3.2905267).epsilon(1e-7));
+  CHECK(b.lambda0 == Approx(std::pow(3.2905267 + 0.8416212, 2)).epsilon(1e-6));
+  CHECK(chi_square_power(3, b.critical_q, b.lambda0) == Approx(0.80).epsilon(1e-9));
+  CHECK(chi_square_power(3, b.critical_q, 0.0) == Approx(b.alpha_q).epsilon(1e-9));
+  // The one-dimensional test at lambda0 has power beta0 (up to the negligible far tail).
+  CHECK(chi_square_power(1, b.critical_w * b.critical_w, b.lambda0) == Approx(0.80).epsilon(1e-3));
+  CHECK(b.alpha_q > b.alpha0);  // a q = 3 test needs a larger level for the same power
+  CHECK_THROWS_AS(b_method(0.0, 0.8, 3), std::invalid_argument);
+  CHECK_THROWS_AS(b_method(0.5, 0.4, 3), std::invalid_argument);
+  // Pope's tau: for large df the critical value tends to the normal one.
+  CHECK(tau_critical(0.001, 100000) == Approx(3.2905).epsilon(1e-3));
+  CHECK(tau_critical(0.05, 10) < 1.96 * std::sqrt(10.0));
+}
+
+TEST_CASE("Reading tests equal the dense adjustment of the alternative hypothesis") {
+  Deck deck = small_deck(7);
+  // A blunder of 3 m north, -2 m east, 1 m up in one mark reading of leg 5.
+  Leg& leg = deck.network.legs[4];
+  const std::size_t j = 3;
+  Reading& reading = leg.readings[j];
+  const Eigen::Vector3d metres = reading_metres_per_unit(deck, reading);
+  reading.latitude += 3.0 / metres[0];
+  reading.longitude += -2.0 / metres[1];
+  reading.elevation += 1.0;
+  const AdjustmentResult result = adjust(deck);
+  const BMethodLevels levels = b_method(0.001, 0.8, 3);
+  const ReadingCofactors cofactors(result);
+  const ReadingTests tests = test_readings(deck, result, cofactors, levels);
+
+  const Dense d = dense(result);
+  const Eigen::MatrixXd n = d.a.transpose() * d.p.asDiagonal() * d.a;
+  // Inverted on the unit diagonal: radians, metres and drift rates differ by 20 orders.
+  const Eigen::VectorXd dscale = n.diagonal().cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd q = dscale.asDiagonal() *
+                            (dscale.asDiagonal() * n * dscale.asDiagonal()).inverse() *
+                            dscale.asDiagonal();
+  const double s0 = result.a_priori_variance;
+  int checked = 0;
+  for (const ReadingTest& t : tests.readings) {
+    // Every reading of a few legs, the planted one among them, the ends of legs included.
+    if (t.ref.leg > 5) continue;
+    REQUIRE(t.testable);
+    const Reading& r = deck.network.legs[t.ref.leg].readings[t.ref.reading];
+    const Eigen::Vector3d mpu = reading_metres_per_unit(deck, r);
+    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(d.a.rows(), 3);
+    for (std::size_t i : t.observations) {
+      const Observation& o = result.observations[i];
+      const int k = static_cast<int>(o.component);
+      c(static_cast<Eigen::Index>(i), k) = (o.to == t.ref.reading ? 1.0 : -1.0) / mpu[k];
+    }
+    // The alternative hypothesis adjusted: [A C] with the misclosure e^ (the linear model at
+    // the solution), so that the extra unknowns are nabla^ and V'PV drops by sigma0^2 T_q.
+    Eigen::MatrixXd ac(d.a.rows(), d.a.cols() + 3);
+    ac << d.a, c;
+    const Eigen::MatrixXd nac = ac.transpose() * d.p.asDiagonal() * ac;
+    const Eigen::VectorXd x = nac.ldlt().solve(ac.transpose() * d.p.asDiagonal() * d.e);
+    const Eigen::VectorXd rest = d.e - ac * x;
+    const double drop = d.e.dot(d.p.asDiagonal() * d.e) - rest.dot(d.p.asDiagonal() * rest);
+    for (int k = 0; k < 3; ++k) CHECK(t.blunder[k] == Approx(x[d.a.cols() + k]).margin(1e-6));
+    CHECK(t.statistic == Approx(drop / s0).epsilon(1e-6).margin(1e-6));
+    // M from the dense Q_vv.
+    const Eigen::MatrixXd qvv =
+        Eigen::MatrixXd(d.p.cwiseInverse().asDiagonal()) - d.a * q * d.a.transpose();
+    const Eigen::MatrixXd pc = d.p.asDiagonal() * c;
+    const Eigen::Matrix3d m = pc.transpose() * qvv * pc;
+    CHECK((t.information - m).norm() == Approx(0.0).margin(1e-6 * m.norm()));
+    // The MDB has non-centrality lambda0 and is the largest over directions.
+    CHECK(t.mdb_vector.dot(m * t.mdb_vector) / s0 == Approx(levels.lambda0).epsilon(1e-6));
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d axis = Eigen::Vector3d::Zero();
+      axis[k] = 1.0;
+      CHECK(std::sqrt(levels.lambda0 * s0 / axis.dot(t.information * axis)) <= t.mdb * (1 + 1e-9));
+    }
+    ++checked;
+  }
+  CHECK(checked > 20);
+  const auto planted = std::find_if(tests.readings.begin(), tests.readings.end(),
+                                    [&](const ReadingTest& t) { return t.ref.leg == 4 && t.ref.reading == j; });
+  REQUIRE(planted != tests.readings.end());
+  CHECK(planted->rejected);
+  // The estimate recovers the planted blunder within a few of its standard deviations.
+  const Eigen::Matrix3d cov = s0 * planted->information.inverse();
+  for (int k = 0; k < 3; ++k)
+    CHECK(std::abs(planted->blunder[k] - Eigen::Vector3d(3, -2, 1)[k]) < 4 * std::sqrt(cov(k, k)));
+
+  // External reliability: the dense effect of the MDB on the unknowns, Q A'P C nabla.
+  const std::vector<ExternalReliability> ext = external_reliability(deck, result, cofactors, tests);
+  REQUIRE(ext.size() == tests.readings.size());
+  const ReadingTest& t = *planted;
+  const Eigen::VectorXd b = blunder_normal_column(deck, result, t, t.mdb_vector);
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(d.a.rows(), 3);
+  const Eigen::Vector3d mpu = reading_metres_per_unit(deck, deck.network.legs[4].readings[j]);
+  for (std::size_t i : t.observations) {
+    const Observation& o = result.observations[i];
+    c(static_cast<Eigen::Index>(i), static_cast<int>(o.component)) =
+        (o.to == t.ref.reading ? 1.0 : -1.0) / mpu[static_cast<int>(o.component)];
+  }
+  const Eigen::VectorXd b_dense = d.a.transpose() * d.p.asDiagonal() * c * t.mdb_vector;
+  CHECK((b - b_dense).norm() == Approx(0.0).margin(1e-9 * b_dense.norm()));
+  const Eigen::VectorXd dx = q * b_dense;
+  double largest = 0.0;
+  for (int k = 0; k < result.unknowns.station_unknowns(); ++k) {
+    const Unknown& u = result.unknowns[k];
+    const double phi = result.station_value(u.station, Component::Latitude);
+    const double m = u.component == Component::Latitude
+                         ? deck.ellipsoid.meridian_radius(phi)
+                         : u.component == Component::Longitude
+                               ? deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi)
+                               : 1.0;
+    largest = std::max(largest, std::abs(dx[k]) * m);
+  }
+  const auto at = static_cast<std::size_t>(planted - tests.readings.begin());
+  CHECK(ext[at].coordinate == Approx(largest).epsilon(1e-6));
+}
+
+TEST_CASE("Difference tests: w is -V/SDV, tau uses the a-posteriori sigma, MDB sigma sqrt(l0/r)") {
+  const Deck deck = small_deck(11);
+  const AdjustmentResult result = adjust(deck);
+  const BMethodLevels levels = b_method(0.001, 0.8, 3);
+  const ReadingTests tests = test_readings(deck, result, levels);
+  REQUIRE_FALSE(tests.differences.empty());
+  const double sigma_hat = std::sqrt(*result.variance_of_unit_weight);
+  for (const DifferenceTest& t : tests.differences) {
+    const ObservationResult& r = result.residuals[t.observation];
+    const Observation& o = result.observations[t.observation];
+    CHECK(t.w == Approx(-r.residual / r.residual_sd));
+    CHECK(t.tau == Approx(t.w / sigma_hat));
+    CHECK(t.mdb == Approx(o.sd * o.metres_per_unit * std::sqrt(levels.lambda0 / r.redundancy)));
+  }
+}
