@@ -135,6 +135,20 @@ std::optional<std::string> set_number_option(Options& o, std::string_view key,
     o.alpha = *v;
     return std::nullopt;
   }
+  if (key == "ALPHA0") {
+    // The w-test's level: beyond 0.5 it would reject most clean readings, below 1e-9 no
+    // blunder of a sensible size would be found.
+    const auto v = parse_number(value);
+    if (!v || *v < 1e-9 || *v > 0.5) return "ALPHA0=a number from 1e-9 to 0.5";
+    o.alpha0 = *v;
+    return std::nullopt;
+  }
+  if (key == "BETA0") {
+    const auto v = parse_number(value);
+    if (!v || *v < 0.5 || *v > 0.999) return "BETA0=a number from 0.5 to 0.999";
+    o.beta0 = *v;
+    return std::nullopt;
+  }
   if (key == "MAXITER") {
     const auto v = parse_number(value);
     const bool digits = !value.empty() && std::all_of(value.begin(), value.end(),
@@ -176,6 +190,24 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
     o.t0 = value == "LEG" ? TimeOrigin::Leg : TimeOrigin::Run;
     return std::nullopt;
   }
+  if (key == "SNOOP") {
+    for (SnoopMode m : {SnoopMode::Report, SnoopMode::Remove, SnoopMode::Off})
+      if (value == to_string(m)) {
+        o.snoop = m;
+        return std::nullopt;
+      }
+    return "SNOOP=REPORT, REMOVE or OFF";
+  }
+  if (key == "VCE") {
+    for (VarianceGrouping g : {VarianceGrouping::Off, VarianceGrouping::Component,
+                               VarianceGrouping::Direction, VarianceGrouping::Day,
+                               VarianceGrouping::Run})
+      if (value == to_string(g)) {
+        o.vce = g;
+        return std::nullopt;
+      }
+    return "VCE=OFF, COMPONENT, DIRECTION, DAY or RUN";
+  }
   const auto sections = parse_print(value);
   if (!sections) return "PRINT=a comma list of RESIDUALS, CORRELATIONS, ACCURACY, ECHO";
   o.print = *sections;
@@ -187,7 +219,8 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
 /// Sets one option (a key of option_keys()) from its card spelling; returns what was expected
 /// if the value is bad.
 std::optional<std::string> set_option(Options& o, std::string_view key, std::string_view value) {
-  const bool word = key == "ORDER" || key == "MODEL" || key == "T0" || key == "PRINT";
+  const bool word = key == "ORDER" || key == "MODEL" || key == "T0" || key == "PRINT" ||
+                    key == "SNOOP" || key == "VCE";
   return word ? set_word_option(o, key, value) : set_number_option(o, key, value);
 }
 
@@ -237,7 +270,7 @@ OptionRecord decode_options(const Card& card, Diagnostics& diags) {
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
       diags.add(card.error(where,
                            "an option key SDLAT, SDLON, SDHGT, VARIANCE, MAXITER, CONVERGE, "
-                           "ALPHA, ORDER, MODEL, T0 or PRINT",
+                           "ALPHA, ORDER, MODEL, T0, PRINT, ALPHA0, BETA0, SNOOP or VCE",
                            token.text));
       continue;
     }
@@ -278,6 +311,7 @@ StationRecord decode_station(const Card& card, Diagnostics& diags) {
   s.elevation_decimals = elev ? elev->decimals : 0;
   s.state_code = card.trimmed({77, 78, "state code"});
   s.line = card.line();
+  s.sequence = card.trimmed(kSequence);
   return {s};
 }
 
@@ -446,6 +480,7 @@ ReadingRecord decode_reading(const Card& card, ReadingKind kind, Diagnostics& di
   rec.elevation_decimals = elev ? elev->decimals : 0;
   r.remark = card.trimmed_right({58, 80, "remark"});
   r.line = card.line();
+  r.sequence = card.trimmed(kSequence);
   return rec;
 }
 

@@ -5,7 +5,8 @@ namespace inertc {
 const std::vector<std::string>& option_keys() {
   static const std::vector<std::string> keys{"SDLAT",   "SDLON",    "SDHGT", "VARIANCE",
                                              "MAXITER", "CONVERGE", "ALPHA", "ORDER",
-                                             "MODEL",   "T0",       "PRINT"};
+                                             "MODEL",   "T0",       "PRINT", "ALPHA0",
+                                             "BETA0",   "SNOOP",    "VCE"};
   return keys;
 }
 
@@ -47,6 +48,34 @@ std::string to_string(PrintSection s) {
       return "ACCURACY";
     case PrintSection::Echo:
       return "ECHO";
+  }
+  return "?";
+}
+
+std::string to_string(SnoopMode m) {
+  switch (m) {
+    case SnoopMode::Report:
+      return "REPORT";
+    case SnoopMode::Remove:
+      return "REMOVE";
+    case SnoopMode::Off:
+      return "OFF";
+  }
+  return "?";
+}
+
+std::string to_string(VarianceGrouping g) {
+  switch (g) {
+    case VarianceGrouping::Off:
+      return "OFF";
+    case VarianceGrouping::Component:
+      return "COMPONENT";
+    case VarianceGrouping::Direction:
+      return "DIRECTION";
+    case VarianceGrouping::Day:
+      return "DAY";
+    case VarianceGrouping::Run:
+      return "RUN";
   }
   return "?";
 }

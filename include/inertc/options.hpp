@@ -15,6 +15,12 @@ enum class OrderingMethod { Banker, ReverseCuthillMcKee, Amd, Natural, Metis };
 enum class ObservationModelKind { Challstrom };
 /// Origin t0 of the time terms of eq. 3.2.
 enum class TimeOrigin { Leg, Run };
+/// Iterated data snooping of the readings (`SNOOP=`): REPORT lists the suspects and what the
+/// adjustment without them gives, REMOVE prints that adjustment, OFF tests nothing.
+enum class SnoopMode { Report, Remove, Off };
+/// Variance component estimation (`VCE=`): none, or one factor per component (latitude,
+/// longitude, elevation differences), per component and direction of travel, day or run.
+enum class VarianceGrouping { Off, Component, Direction, Day, Run };
 /// Optional listing sections (`PRINT=`).
 enum class PrintSection { Residuals, Correlations, Accuracy, Echo };
 
@@ -30,6 +36,10 @@ struct Options {
   OrderingMethod ordering = OrderingMethod::Banker;                               ///< ORDER
   ObservationModelKind model = ObservationModelKind::Challstrom;                  ///< MODEL
   TimeOrigin t0 = TimeOrigin::Leg;                                                ///< T0
+  double alpha0 = 0.001;  ///< ALPHA0, level of the one-dimensional w-test (B-method)
+  double beta0 = 0.80;    ///< BETA0, power of every blunder test at the MDB (B-method)
+  SnoopMode snoop = SnoopMode::Report;                                            ///< SNOOP
+  VarianceGrouping vce = VarianceGrouping::Off;                                   ///< VCE
   std::set<PrintSection> print{PrintSection::Residuals, PrintSection::Accuracy};  ///< PRINT
 
   /// Keys given explicitly in the deck ("SDLAT", ...); the listing marks the others as defaults.
@@ -49,5 +59,7 @@ struct Options {
 [[nodiscard]] std::string to_string(ObservationModelKind m);
 [[nodiscard]] std::string to_string(TimeOrigin t);
 [[nodiscard]] std::string to_string(PrintSection s);
+[[nodiscard]] std::string to_string(SnoopMode m);
+[[nodiscard]] std::string to_string(VarianceGrouping g);
 
 }  // namespace inertc
