@@ -442,6 +442,7 @@ void DeckBuilder::take_reading_station(const Card& card, const ReadingRecord& re
   s.elevation_decimals = rec.elevation_decimals;
   s.known = false;
   s.line = card.line();
+  s.sequence = rec.reading.sequence;
   new_points_.push_back(s);
 }
 

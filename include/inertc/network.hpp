@@ -40,6 +40,7 @@ struct Station {
   std::string state_code;      ///< `*80*` columns 77-78 (kept for the writer, not used)
   bool known = true;           ///< false for a new point (no `*80*` record)
   int line = 0;                ///< deck line of the `*80*` record (or of the first `*MK*`)
+  std::string sequence;        ///< that card's sequence number (columns 1-6, blanks removed)
 
   /// Default standard error of a held elevation from the number of decimals on the card,
   /// as Table 1 of the thesis does: none 1.0 m, one 0.1 m, two or more 0.01 m.
@@ -77,6 +78,7 @@ struct Reading {
   double elevation = 0.0;  ///< shown elevation, metres
   std::string remark;      ///< columns 58-80, trailing blanks removed
   int line = 0;
+  std::string sequence;  ///< columns 1-6, blanks removed (quoted in messages)
 };
 
 /// Direction of travel of a leg (`*LG*` column 27).
