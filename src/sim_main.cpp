@@ -3,11 +3,14 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "inertc/blunder_planting.hpp"
+#include "inertc/deck_reader.hpp"
 #include "inertc/deck_writer.hpp"
 #include "inertc/simulator.hpp"
 
@@ -31,7 +34,8 @@ std::vector<std::string> study_tokens(const std::vector<std::string>& arguments)
 
 /// The command line that regenerates the deck, with every option explicit (no --truth file:
 /// the deck does not depend on it), for the deck's leading comment.
-std::string canonical_command(const inertc::SimulationOptions& o, const std::string& held) {
+std::string canonical_command(const inertc::SimulationOptions& o, const std::string& held,
+                              const std::vector<std::string>& plants) {
   // {} prints the shortest text that reads back as the same double.
   std::string s =
       fmt::format("inertc-sim --course {} --truth-scheme {} --noise {} --seed {} --held {}",
@@ -42,6 +46,10 @@ std::string canonical_command(const inertc::SimulationOptions& o, const std::str
     s += " --study";
     for (const auto& t : o.study) s += ' ' + t;
   }
+  if (o.component_noise)
+    s += fmt::format(" --noise-components {},{},{}", (*o.component_noise)[0],
+                     (*o.component_noise)[1], (*o.component_noise)[2]);
+  for (const auto& p : plants) s += ' ' + p;
   return s;
 }
 
@@ -78,6 +86,20 @@ int main(int argc, char** argv) {
   app.add_option("--scheme", scheme, "allocation scheme written as *AS* (3- or 9-letter code)");
   app.add_option("--study", study, "*ST* tokens: scheme codes, ALL96, ALL216");
   app.add_option("--truth", truth_file, "write the truth as JSON to this file");
+  std::vector<double> component_noise;
+  std::vector<std::string> blunders;
+  std::vector<std::string> wrong_ssns;
+  app.add_option("--noise-components", component_noise,
+                 "standard deviations of the latitude, longitude and elevation differences, "
+                 "metres (LAT,LON,ELEV)")
+      ->delimiter(',')
+      ->expected(3);
+  app.add_option("--blunder", blunders,
+                 "plant a blunder: LEG:READING:N,E,U (metres), LEG:READING:KMDB, random:N,E,U "
+                 "or random:KMDB (repeatable)");
+  app.add_option("--wrong-ssn", wrong_ssns,
+                 "write the reading LEG:READING with the station number SSN (LEG:READING:SSN, "
+                 "repeatable)");
   try {
     app.parse(argc, argv);
     const auto truth_code = inertc::SchemeCode::parse(truth_scheme);
@@ -92,6 +114,12 @@ int main(int argc, char** argv) {
     }
     options.study = study_tokens(study);
     options.held = held == "all" ? inertc::HeldMode::All : inertc::HeldMode::Free;
+    if (!component_noise.empty()) {
+      if (component_noise.size() != 3 ||
+          std::any_of(component_noise.begin(), component_noise.end(), [](double v) { return v < 0; }))
+        throw CLI::ValidationError("--noise-components", "three numbers >= 0 expected");
+      options.component_noise = {component_noise[0], component_noise[1], component_noise[2]};
+    }
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
@@ -102,8 +130,31 @@ int main(int argc, char** argv) {
   }
 
   inertc::Simulation simulation;
+  std::vector<std::string> plants;
+  std::string deck_text;
   try {
+    std::vector<inertc::BlunderRequest> blunder_requests;
+    std::vector<inertc::WrongStationRequest> wrong_requests;
+    try {
+      for (const auto& b : blunders) {
+        blunder_requests.push_back(inertc::parse_blunder_request(b));
+        plants.push_back("--blunder " + b);
+      }
+      for (const auto& w : wrong_ssns) {
+        wrong_requests.push_back(inertc::parse_wrong_station_request(w));
+        plants.push_back("--wrong-ssn " + w);
+      }
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "inertc-sim: " << e.what() << '\n';
+      return kUsageError;
+    }
     simulation = inertc::simulate(options);
+    inertc::plant(simulation, blunder_requests, wrong_requests, options.seed);
+    std::ostringstream text;
+    inertc::write_deck(simulation.deck, text, {canonical_command(options, held, plants)});
+    deck_text = text.str();
+    if (!simulation.truth.blunders.empty() || !simulation.truth.wrong_stations.empty())
+      inertc::record_deck_lines(simulation.truth, inertc::read_deck(deck_text));
   } catch (const std::exception& e) {
     std::cerr << "inertc-sim: " << e.what() << '\n';
     return 1;
@@ -116,7 +167,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  inertc::write_deck(simulation.deck, std::cout, {canonical_command(options, held)});
+  std::cout << deck_text;
   std::cout.flush();
   return std::cout ? 0 : 1;
 }

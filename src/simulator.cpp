@@ -394,8 +394,8 @@ SystemParameters leg_parameters(const Allocation& allocation, std::size_t index,
 /// The readings of one leg: the first shows the published coordinates of its update point,
 /// each next one the previous plus eq. 3.2 between the true positions plus noise.
 void observe_leg(Leg& leg, const std::vector<Visit>& visits, const SystemParameters& s,
-                 const Course& course, const std::vector<Station>& truth, double noise,
-                 NormalSource& normal) {
+                 const Course& course, const std::vector<Station>& truth,
+                 const std::array<double, 3>& noise, NormalSource& normal) {
   const double t0 = visits.front().clock;
   const Station& start = station_of(course.stations, visits.front().ssn);
   Reading shown{visits.front().kind, visits.front().ssn, visits.front().clock,  0.0, start.latitude,
@@ -410,9 +410,9 @@ void observe_leg(Leg& leg, const std::vector<Visit>& visits, const SystemParamet
     const double mid = 0.5 * (from.latitude + to.latitude);
     const double m = course.ellipsoid.meridian_radius(mid);
     const double n_cos = course.ellipsoid.prime_vertical_radius(mid) * std::cos(mid);
-    const double e_lat = normal.next(noise) / m;
-    const double e_lon = normal.next(noise) / n_cos;
-    const double e_h = normal.next(noise);
+    const double e_lat = normal.next(noise[0]) / m;
+    const double e_lon = normal.next(noise[1]) / n_cos;
+    const double e_h = normal.next(noise[2]);
     shown.kind = visits[k].kind;
     shown.ssn = visits[k].ssn;
     shown.clock = visits[k].clock;
@@ -442,12 +442,16 @@ Simulation simulate(const SimulationOptions& options) {
   truth.seed = options.seed;
   truth.scheme = options.truth_scheme_text;
   truth.noise = options.noise;
+  truth.component_noise = options.component_noise;
+  const std::array<double, 3> noise =
+      options.component_noise.value_or(std::array<double, 3>{options.noise, options.noise,
+                                                             options.noise});
   truth.stations = true_stations(course, normal, options.disturb_control);
   const Allocation allocation = allocate(options.truth_scheme, network);
   truth.parameters = true_parameters(allocation, network, normal);
   for (std::size_t i = 0; i < network.legs.size(); ++i)
     observe_leg(network.legs[i], visits[i], leg_parameters(allocation, i, truth.parameters), course,
-                truth.stations, options.noise, normal);
+                truth.stations, noise, normal);
 
   Deck deck;
   deck.title =
@@ -480,6 +484,7 @@ std::string truth_json(const Truth& truth) {
       {"longitude", "radians, positive east"},
       {"elevation", "metres"},
       {"parameters", "eq. 3.2: S1 S2 S4 S5 unitless; S3 S6 rad/s^2; S7 S8 m/rad; S9 m/s"}};
+  if (truth.component_noise) j["noise_components_m"] = *truth.component_noise;
   auto& parameters = j["parameters"] = nlohmann::ordered_json::array();
   for (const auto& p : truth.parameters)
     parameters.push_back(
@@ -491,6 +496,27 @@ std::string truth_json(const Truth& truth) {
                         {"latitude", s.latitude},
                         {"longitude", s.longitude},
                         {"elevation", s.elevation}});
+  if (!truth.blunders.empty()) {
+    auto& blunders = j["blunders"] = nlohmann::ordered_json::array();
+    for (const auto& b : truth.blunders)
+      blunders.push_back({{"leg", b.leg},
+                          {"reading", b.reading},
+                          {"ssn", b.ssn},
+                          {"deck_line", b.line},
+                          {"north_m", b.metres[0]},
+                          {"east_m", b.metres[1]},
+                          {"up_m", b.metres[2]},
+                          {"mdb_multiple", b.mdb_multiple}});
+  }
+  if (!truth.wrong_stations.empty()) {
+    auto& wrong = j["wrong_stations"] = nlohmann::ordered_json::array();
+    for (const auto& w : truth.wrong_stations)
+      wrong.push_back({{"leg", w.leg},
+                       {"reading", w.reading},
+                       {"deck_line", w.line},
+                       {"true_ssn", w.true_ssn},
+                       {"written_ssn", w.written_ssn}});
+  }
   return j.dump(2) + "\n";
 }
 

@@ -6,6 +6,7 @@
 ///
 /// Units: radians (longitude positive east), metres, seconds, as everywhere in inertc.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <random>
@@ -90,6 +91,9 @@ struct SimulationOptions {
   SchemeCode truth_scheme = *SchemeCode::parse("DCA");
   std::string truth_scheme_text = "DCA";
   double noise = 0.1;  ///< standard deviation of each coordinate-difference component, metres
+  /// Standard deviations of the latitude, longitude and elevation differences, metres, when
+  /// they differ; none: `noise` for all three. The random stream is the same either way.
+  std::optional<std::array<double, 3>> component_noise;
   std::uint64_t seed = 1;
   HeldMode held = HeldMode::Free;
   /// Draw the true coordinates off the published ones by their standard errors (the default).
@@ -100,6 +104,25 @@ struct SimulationOptions {
   std::optional<std::string> deck_scheme;  ///< written as `*AS*`
   std::vector<std::string> study;          ///< written as `*ST*` tokens
   FieldTiming timing;
+};
+
+/// A blunder planted in a reading (blunder_planting.hpp).
+struct PlantedBlunder {
+  int leg = 0;      ///< Leg::number
+  int reading = 0;  ///< 1-based position in the leg (1: the starting `*UP*`)
+  int ssn = 0;
+  std::array<double, 3> metres{};  ///< added to the shown latitude, longitude, elevation: N, E, U
+  double mdb_multiple = 0.0;       ///< the size in MDBs of the reading when so planted, else 0
+  int line = 0;                    ///< deck line of the card as written (0 until known)
+};
+
+/// A reading written with another station's number than the one it was made at.
+struct PlantedWrongStation {
+  int leg = 0;
+  int reading = 0;  ///< 1-based
+  int true_ssn = 0;
+  int written_ssn = 0;
+  int line = 0;
 };
 
 /// One true system parameter.
@@ -116,7 +139,10 @@ struct Truth {
   std::uint64_t seed = 0;
   std::string scheme;  ///< the truth scheme's code
   double noise = 0;
+  std::optional<std::array<double, 3>> component_noise;  ///< when given
   std::vector<TrueParameter> parameters;
+  std::vector<PlantedBlunder> blunders;
+  std::vector<PlantedWrongStation> wrong_stations;
   std::vector<Station> stations;  ///< true coordinates
 };
 
