@@ -1,0 +1,333 @@
+#include "inertc/quality_report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "inertc/format.hpp"
+#include "inertc/length_relative_accuracy.hpp"
+
+namespace inertc {
+
+namespace {
+
+const Reading& reading_of(const Deck& deck, ReadingRef ref) {
+  return deck.network.legs[ref.leg].readings[ref.reading];
+}
+
+std::string verdict(const std::optional<ChiSquareTest>& t) {
+  if (!t) return "NO TEST (DF <= 0)";
+  return t->accepted ? "ACCEPTED" : "REJECTED";
+}
+
+Json number_or_null(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+std::string ratio_text(double ratio) {
+  if (!(ratio > 0.0)) return "-";
+  return fmt::format("1:{:.0f}", 1.0 / ratio);
+}
+
+// Readings sorted by decreasing T_q (testable ones), the earlier card on a tie.
+std::vector<const ReadingTest*> by_statistic(const ReadingTests& tests) {
+  std::vector<const ReadingTest*> out;
+  for (const ReadingTest& t : tests.readings)
+    if (t.testable) out.push_back(&t);
+  std::sort(out.begin(), out.end(), [](const ReadingTest* a, const ReadingTest* b) {
+    return a->statistic != b->statistic ? a->statistic > b->statistic : a->line < b->line;
+  });
+  return out;
+}
+
+}  // namespace
+
+void write_blunder_detection(Listing& listing, const Deck& deck, const AdjustmentResult& result,
+                             const SnoopingResult& s) {
+  const BMethodLevels& b = s.tests.levels;
+  listing.line(fmt::format(" CRITICAL VALUES BY BAARDA'S B-METHOD: ALPHA0 = {}  BETA0 = {}  "
+                           "LAMBDA0 = {:.4f} (NON-CENTRALITY SHARED BY ALL TESTS)",
+                           b.alpha0, b.beta0, b.lambda0));
+  listing.line(fmt::format("   W-TEST OF A DIFFERENCE (BAARDA)        |W| > {:9.4f}   LEVEL {}",
+                           b.critical_w, b.alpha0));
+  listing.line(fmt::format("   TAU-TEST OF A DIFFERENCE (POPE)        |TAU| > {:7.4f}   LEVEL {}, "
+                           "DF = {}",
+                           s.tests.tau_critical, b.alpha0, result.degrees_of_freedom));
+  listing.line(fmt::format("   T(Q=3) TEST OF A READING (TEUNISSEN)   T > {:11.4f}   LEVEL {:.6f}, "
+                           "CHI-SQUARE 3 DF, SAME LAMBDA0 AND BETA0",
+                           b.critical_q, b.alpha_q));
+  listing.line(fmt::format("   ITS F FORM (A-POSTERIORI VARIANCE)     F > {:11.4f}   F(3, {})",
+                           s.tests.f_critical, result.degrees_of_freedom - 3));
+  listing.line();
+  const int testable = static_cast<int>(
+      std::count_if(s.tests.readings.begin(), s.tests.readings.end(),
+                    [](const ReadingTest& t) { return t.testable; }));
+  const int rejected = static_cast<int>(
+      std::count_if(s.tests.readings.begin(), s.tests.readings.end(),
+                    [](const ReadingTest& t) { return t.rejected; }));
+  listing.line(fmt::format(" READINGS TESTED {}   NOT TESTABLE {}   REJECTED IN THE FIRST ROUND {}",
+                           testable, s.tests.readings.size() - static_cast<std::size_t>(testable),
+                           rejected));
+  listing.line();
+  const std::string mode = to_string(deck.options.snoop);
+  if (deck.options.snoop == SnoopMode::Off) {
+    listing.line(" ITERATED DATA SNOOPING NOT MADE (SNOOP=OFF)");
+  } else if (s.suspects.empty()) {
+    listing.line(fmt::format(" ITERATED DATA SNOOPING (SNOOP={}): NO READING IS SUSPECT", mode));
+  } else {
+    listing.keep(6);
+    listing.line(fmt::format(" ITERATED DATA SNOOPING (SNOOP={}): SUSPECT READINGS, MOST SUSPECT "
+                             "FIRST (EACH REMOVED BEFORE THE NEXT ROUND)",
+                             mode));
+    listing.begin_table({fmt::format("   {:>5} {:>6} {:>6} {:>5} {:>5} {:>11} {:>10} {:>10}  {:>10} "
+                                     "{:>10} {:>10}",
+                                     "ROUND", "LINE", "SEQ", "LEG", "SSN", "T(Q=3)", "CRITICAL",
+                                     "F", "NORTH (M)", "EAST (M)", "UP (M)")});
+    for (const Suspect& x : s.suspects)
+      listing.line(fmt::format("   {:>5} {:>6} {:>6} {:>5} {:>5} {:>11.3f} {:>10.3f} {:>10.3f}  "
+                               "{:>10.3f} {:>10.3f} {:>10.3f}",
+                               x.round, x.line, reading_of(deck, x.ref).sequence, x.leg_number,
+                               x.ssn, x.statistic, x.critical, x.f_statistic, x.blunder[0],
+                               x.blunder[1], x.blunder[2]));
+    listing.end_table();
+    if (!s.stopped.empty()) listing.line(" SNOOPING STOPPED: " + s.stopped);
+    if (s.cleaned_summary) {
+      const CleanedSummary& c = *s.cleaned_summary;
+      listing.line();
+      listing.line(fmt::format(" THE ADJUSTMENT WITHOUT THE SUSPECTS{}: DF {}  VTPV {:.6f}  "
+                               "VARIANCE OF UNIT WEIGHT {}  CHI-SQUARE (TWO-SIDED) {}",
+                               deck.options.snoop == SnoopMode::Remove ? " (PRINTED ABOVE)" : "",
+                               c.degrees_of_freedom, c.vtpv,
+                               c.variance_of_unit_weight
+                                   ? fmt::format("{:.6f}", *c.variance_of_unit_weight)
+                                   : std::string("-"),
+                               verdict(c.chi_square)));
+      listing.line(fmt::format(" THE ADJUSTMENT OF ALL READINGS: DF {}  VTPV {:.6f}  VARIANCE OF "
+                               "UNIT WEIGHT {}  CHI-SQUARE (TWO-SIDED) {}",
+                               result.degrees_of_freedom, result.vtpv,
+                               result.variance_of_unit_weight
+                                   ? fmt::format("{:.6f}", *result.variance_of_unit_weight)
+                                   : std::string("-"),
+                               verdict(result.chi_square)));
+    }
+  }
+  listing.line();
+  const auto sorted = by_statistic(s.tests);
+  const std::size_t shown = std::min<std::size_t>(10, sorted.size());
+  listing.keep(4);
+  listing.line(fmt::format(" THE {} LARGEST READING STATISTICS OF THE ADJUSTMENT OF ALL READINGS",
+                           shown));
+  listing.begin_table({fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>11} {:>10}  {:>10} {:>10} {:>10}  {}",
+                                   "LINE", "SEQ", "LEG", "SSN", "T(Q=3)", "F", "NORTH (M)",
+                                   "EAST (M)", "UP (M)", "")});
+  for (std::size_t i = 0; i < shown; ++i) {
+    const ReadingTest& t = *sorted[i];
+    listing.line(fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>11.3f} {:>10.3f}  {:>10.3f} {:>10.3f} "
+                             "{:>10.3f}  {}",
+                             t.line, reading_of(deck, t.ref).sequence, t.leg_number, t.ssn,
+                             t.statistic, t.f_statistic, t.blunder[0], t.blunder[1], t.blunder[2],
+                             t.rejected ? "REJECTED" : ""));
+  }
+  listing.end_table();
+  int w = 0;
+  int tau = 0;
+  for (const DifferenceTest& d : s.tests.differences) {
+    w += d.w_rejected ? 1 : 0;
+    tau += d.tau_rejected ? 1 : 0;
+  }
+  listing.line();
+  listing.line(fmt::format(" DIFFERENCES REJECTED BY THE W-TEST {} AND BY THE TAU-TEST {} OF {} "
+                           "(W = -V/SDV OF SECTION 8)",
+                           w, tau, s.tests.differences.size()));
+}
+
+void write_reliability(Listing& listing, const Deck& deck, const SnoopingResult& s) {
+  const BMethodLevels& b = s.tests.levels;
+  const std::vector<Line> lines = directly_connected_lines(deck.network);
+  listing.line(fmt::format(" MINIMAL DETECTABLE BLUNDERS (MDB) WITH LAMBDA0 = {:.4f}, BETA0 = {}: "
+                           "3-D (THE LARGEST OVER DIRECTIONS) AND ITS NORTH, EAST, UP EXTENTS",
+                           b.lambda0, b.beta0));
+  listing.line(" EXTERNAL RELIABILITY: THE LARGEST SHIFT OF A STATION COORDINATE AND OF A LENGTH "
+               "(OVER ITS LENGTH) THAT THE UNDETECTED MDB CAUSES");
+  listing.begin_table({fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9} {:>9} {:>9} {:>9}  {:>10} "
+                                   "{:>5} {:<9} {:>12} {}",
+                                   "LINE", "SEQ", "LEG", "SSN", "MDB (M)", "NORTH", "EAST", "UP",
+                                   "SHIFT (M)", "SSN", "COMPONENT", "LENGTH", "LINE"),
+                       ""});
+  for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
+    const ReadingTest& t = s.tests.readings[i];
+    const std::string seq = reading_of(deck, t.ref).sequence;
+    if (!t.testable) {
+      listing.line(fmt::format("   {:>6} {:>6} {:>5} {:>5}  NOT TESTABLE: THE ADJUSTMENT ABSORBS A "
+                               "BLUNDER OF THIS READING",
+                               t.line, seq, t.leg_number, t.ssn));
+      continue;
+    }
+    const ExternalReliability& e = s.external[i];
+    std::string line_text = "-";
+    if (e.line)
+      line_text = fmt::format("{}-{}", deck.network.stations[lines[*e.line].from].ssn,
+                              deck.network.stations[lines[*e.line].to].ssn);
+    listing.line(fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f}  "
+                             "{:>10.3f} {:>5} {:<9} {:>12} {}",
+                             t.line, seq, t.leg_number, t.ssn, t.mdb, t.mdb_extent[0],
+                             t.mdb_extent[1], t.mdb_extent[2], e.coordinate,
+                             deck.network.stations[e.station].ssn, to_string(e.component),
+                             ratio_text(e.length_ratio), line_text));
+  }
+  listing.end_table();
+  // Per difference: the extremes (the full list is in the JSON).
+  const auto& d = s.tests.differences;
+  if (!d.empty()) {
+    const auto [lo, hi] = std::minmax_element(d.begin(), d.end(), [](const auto& a, const auto& c) {
+      return a.mdb < c.mdb;
+    });
+    listing.line();
+    listing.line(fmt::format(" MDB OF ONE DIFFERENCE COMPONENT, SIGMA SQRT(LAMBDA0 / R): SMALLEST "
+                             "{:.3f} M, LARGEST {:.3f} M (ALL OF THEM IN THE JSON)",
+                             lo->mdb, hi->mdb));
+  }
+}
+
+void write_variance_components(Listing& listing, const VarianceEstimation& e) {
+  listing.line(fmt::format(" VARIANCE COMPONENTS (VCE={}), FOERSTNER'S ESTIMATOR ITERATED: {} "
+                           "ADJUSTMENTS, {}",
+                           to_string(e.grouping), e.iterations,
+                           e.converged ? "CONVERGED" : "NOT CONVERGED"));
+  listing.line(" THE ADJUSTMENT PRINTED USES THE ESTIMATED STANDARD ERRORS");
+  listing.begin_table({fmt::format("   {:<32} {:>6} {:>11} {:>10} {:>10}  {:>12} {:>12}", "GROUP",
+                                   "OBS", "REDUNDANCY", "FACTOR", "SD FACTOR", "A-PRIORI (M)",
+                                   "ESTIMATED (M)")});
+  for (const VarianceComponent& c : e.components)
+    listing.line(fmt::format("   {:<32} {:>6} {:>11.2f} {:>10.4f} {:>10.4f}  {:>12.4f} {:>12.4f}",
+                             c.name, c.observations, c.redundancy, c.factor, c.factor_sd,
+                             c.sd_a_priori, c.sd_estimated));
+  listing.end_table();
+}
+
+Json blunder_detection_json(const Deck& deck, const AdjustmentResult& result,
+                            const SnoopingResult& s) {
+  const BMethodLevels& b = s.tests.levels;
+  Json j;
+  j["alpha0"] = b.alpha0;
+  j["beta0"] = b.beta0;
+  j["lambda0"] = b.lambda0;
+  j["critical_w"] = b.critical_w;
+  j["critical_tau"] = number_or_null(s.tests.tau_critical);
+  j["q"] = b.q;
+  j["alpha_q"] = b.alpha_q;
+  j["critical_q"] = b.critical_q;
+  j["critical_f"] = number_or_null(s.tests.f_critical);
+  j["snoop"] = to_string(deck.options.snoop);
+  Json suspects = Json::array();
+  for (const Suspect& x : s.suspects)
+    suspects.push_back({{"deck_line", x.line},
+                        {"sequence", reading_of(deck, x.ref).sequence},
+                        {"ssn", x.ssn},
+                        {"leg", x.leg_number},
+                        {"round", x.round},
+                        {"statistic", x.statistic},
+                        {"critical_value", x.critical},
+                        {"f_statistic", number_or_null(x.f_statistic)},
+                        {"blunder_north_m", x.blunder[0]},
+                        {"blunder_east_m", x.blunder[1]},
+                        {"blunder_up_m", x.blunder[2]}});
+  j["suspects"] = std::move(suspects);
+  j["stopped"] = s.stopped.empty() ? Json(nullptr) : Json(s.stopped);
+  if (s.cleaned_summary) {
+    const CleanedSummary& c = *s.cleaned_summary;
+    Json w;
+    w["degrees_of_freedom"] = c.degrees_of_freedom;
+    w["vtpv"] = c.vtpv;
+    w["variance_of_unit_weight"] =
+        c.variance_of_unit_weight ? Json(*c.variance_of_unit_weight) : Json(nullptr);
+    w["chi_square_accepted"] = c.chi_square ? Json(c.chi_square->accepted) : Json(nullptr);
+    j["without_suspects"] = std::move(w);
+  } else {
+    j["without_suspects"] = nullptr;
+  }
+  Json readings = Json::array();
+  for (const ReadingTest& t : s.tests.readings) {
+    Json r;
+    r["deck_line"] = t.line;
+    r["sequence"] = reading_of(deck, t.ref).sequence;
+    r["ssn"] = t.ssn;
+    r["leg"] = t.leg_number;
+    r["testable"] = t.testable;
+    r["statistic"] = t.testable ? Json(t.statistic) : Json(nullptr);
+    r["f_statistic"] = t.testable ? number_or_null(t.f_statistic) : Json(nullptr);
+    r["rejected"] = t.rejected;
+    r["blunder_north_m"] = t.blunder[0];
+    r["blunder_east_m"] = t.blunder[1];
+    r["blunder_up_m"] = t.blunder[2];
+    readings.push_back(std::move(r));
+  }
+  j["readings"] = std::move(readings);
+  Json differences = Json::array();
+  for (const DifferenceTest& d : s.tests.differences) {
+    const Observation& o = result.observations[d.observation];
+    const Leg& leg = deck.network.legs[o.leg];
+    differences.push_back({{"leg", leg.number},
+                           {"from", leg.readings[o.from].ssn},
+                           {"to", leg.readings[o.to].ssn},
+                           {"component", to_string(o.component)},
+                           {"w", number_or_null(d.w)},
+                           {"tau", number_or_null(d.tau)},
+                           {"w_rejected", d.w_rejected},
+                           {"tau_rejected", d.tau_rejected},
+                           {"mdb_m", number_or_null(d.mdb)}});
+  }
+  j["differences"] = std::move(differences);
+  return j;
+}
+
+Json reliability_json(const Deck& deck, const SnoopingResult& s) {
+  const std::vector<Line> lines = directly_connected_lines(deck.network);
+  Json out = Json::array();
+  for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
+    const ReadingTest& t = s.tests.readings[i];
+    Json r;
+    r["deck_line"] = t.line;
+    r["sequence"] = reading_of(deck, t.ref).sequence;
+    r["ssn"] = t.ssn;
+    r["leg"] = t.leg_number;
+    r["testable"] = t.testable;
+    if (t.testable) {
+      const ExternalReliability& e = s.external[i];
+      r["mdb_m"] = t.mdb;
+      r["mdb_north_m"] = t.mdb_extent[0];
+      r["mdb_east_m"] = t.mdb_extent[1];
+      r["mdb_up_m"] = t.mdb_extent[2];
+      r["mdb_vector_m"] = {t.mdb_vector[0], t.mdb_vector[1], t.mdb_vector[2]};
+      r["external_coordinate_m"] = e.coordinate;
+      r["external_ssn"] = deck.network.stations[e.station].ssn;
+      r["external_component"] = to_string(e.component);
+      r["external_length_ratio"] = e.line ? Json(e.length_ratio) : Json(nullptr);
+      r["external_line"] = e.line ? Json({{"from", deck.network.stations[lines[*e.line].from].ssn},
+                                          {"to", deck.network.stations[lines[*e.line].to].ssn}})
+                                  : Json(nullptr);
+    } else {
+      r["mdb_m"] = nullptr;
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+Json variance_components_json(const VarianceEstimation& e) {
+  Json out = Json::array();
+  for (const VarianceComponent& c : e.components)
+    out.push_back({{"group", c.name},
+                   {"component", to_string(c.group.component)},
+                   {"observations", c.observations},
+                   {"redundancy", c.redundancy},
+                   {"factor", c.factor},
+                   {"factor_sd", c.factor_sd},
+                   {"sd", c.sd_estimated},
+                   {"sd_a_priori", c.sd_a_priori}});
+  return out;
+}
+
+}  // namespace inertc
