@@ -43,7 +43,8 @@ int integer(const std::string& text, const std::string& what) {
 void parse_size(const std::string& text, BlunderRequest& r) {
   if (text.size() > 3 && text.substr(text.size() - 3) == "MDB") {
     r.mdb_multiple = number(text.substr(0, text.size() - 3), "a multiple of the MDB");
-    if (!(r.mdb_multiple > 0.0)) throw std::invalid_argument("a positive multiple of the MDB expected");
+    if (!(r.mdb_multiple > 0.0))
+      throw std::invalid_argument("a positive multiple of the MDB expected");
     return;
   }
   const auto parts = split(text, ',');
@@ -76,8 +77,10 @@ BlunderRequest parse_blunder_request(const std::string& text) {
     return r;
   }
   if (parts.size() != 3)
-    throw std::invalid_argument("LEG:READING:N,E,U, LEG:READING:KMDB, random:N,E,U or random:KMDB "
-                                "expected, found '" + text + "'");
+    throw std::invalid_argument(
+        "LEG:READING:N,E,U, LEG:READING:KMDB, random:N,E,U or random:KMDB "
+        "expected, found '" +
+        text + "'");
   r.leg = integer(parts[0], "a leg number");
   r.reading = integer(parts[1], "a reading number");
   parse_size(parts[2], r);
@@ -96,9 +99,8 @@ WrongStationRequest parse_wrong_station_request(const std::string& text) {
 void plant(Simulation& simulation, const std::vector<BlunderRequest>& blunders,
            const std::vector<WrongStationRequest>& wrong_stations, std::uint64_t seed) {
   Deck& deck = simulation.deck;
-  const bool need_tests = std::any_of(blunders.begin(), blunders.end(), [](const auto& b) {
-    return b.mdb_multiple > 0.0 || !b.leg;
-  });
+  const bool need_tests = std::any_of(blunders.begin(), blunders.end(),
+                                      [](const auto& b) { return b.mdb_multiple > 0.0 || !b.leg; });
   std::optional<ReadingTests> tests;
   if (need_tests) {
     const AdjustmentResult clean = adjust(deck);
@@ -132,8 +134,8 @@ void plant(Simulation& simulation, const std::vector<BlunderRequest>& blunders,
         Eigen::Vector3d d((*request.direction)[0], (*request.direction)[1],
                           (*request.direction)[2]);
         d.normalize();
-        const double length = std::sqrt(tests->levels.lambda0 * deck.options.variance /
-                                        d.dot(test->information * d));
+        const double length =
+            std::sqrt(tests->levels.lambda0 * deck.options.variance / d.dot(test->information * d));
         nabla = request.mdb_multiple * length * d;
       } else {
         nabla = request.mdb_multiple * test->mdb_vector;

@@ -32,6 +32,7 @@ CleanedSummary summary_of(const AdjustmentResult& r) {
 
 SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const VarianceModel& model) {
   SnoopingResult out;
+  out.all_readings = summary_of(result);
   const BMethodLevels levels = b_method(deck.options.alpha0, deck.options.beta0, 3);
   {
     const ReadingCofactors cofactors(result);
@@ -61,6 +62,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     Suspect s;
     s.ref = {worst->ref.leg, original[worst->ref.leg][worst->ref.reading]};
     s.line = worst->line;
+    s.sequence = worst->sequence;
     s.ssn = worst->ssn;
     s.leg_number = worst->leg_number;
     s.round = round;

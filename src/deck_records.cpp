@@ -199,9 +199,9 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
     return "SNOOP=REPORT, REMOVE or OFF";
   }
   if (key == "VCE") {
-    for (VarianceGrouping g : {VarianceGrouping::Off, VarianceGrouping::Component,
-                               VarianceGrouping::Direction, VarianceGrouping::Day,
-                               VarianceGrouping::Run})
+    for (VarianceGrouping g :
+         {VarianceGrouping::Off, VarianceGrouping::Component, VarianceGrouping::Direction,
+          VarianceGrouping::Day, VarianceGrouping::Run})
       if (value == to_string(g)) {
         o.vce = g;
         return std::nullopt;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "inertc/adjustment_report.hpp"
+#include "inertc/quality_report.hpp"
 
 namespace inertc {
 
@@ -310,6 +311,12 @@ Json results_json(const Deck& deck, const RunResults& results, bool print_times)
   if (results.correlations.has_value())
     adjustment["correlations"] = correlations_json(deck, main, *results.correlations);
   adjustment["ordering"] = ordering_json(main.ordering_report, print_times);
+  if (results.blunders.has_value()) {
+    adjustment["blunder_detection"] = blunder_detection_json(deck, *results.blunders);
+    adjustment["reliability"] = reliability_json(*results.blunders);
+  }
+  if (results.variance_components.has_value())
+    adjustment["variance_components"] = variance_components_json(*results.variance_components);
   Json document;
   document["program"] = "inertc";
   document["version"] = INERTC_VERSION;

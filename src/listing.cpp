@@ -33,6 +33,12 @@ std::string_view section_title(Section section) {
       return "CORRELATIONS OF THE SYSTEM PARAMETERS";
     case Section::Study:
       return "ALLOCATION STUDY";
+    case Section::VarianceComponents:
+      return "VARIANCE COMPONENTS";
+    case Section::BlunderDetection:
+      return "BLUNDER DETECTION AT THE READING";
+    case Section::Reliability:
+      return "RELIABILITY OF THE READINGS";
     case Section::End:
       return "END";
   }

@@ -14,6 +14,7 @@
 #include "inertc/listing_accuracy.hpp"
 #include "inertc/listing_ordering.hpp"
 #include "inertc/listing_study.hpp"
+#include "inertc/quality_report.hpp"
 
 namespace inertc {
 
@@ -495,6 +496,23 @@ constexpr SectionEntry kSections[] = {
      }},
     {Section::Study, [](const RunView& r) { return unless_computed(r.results.study); },
      [](Listing& l, const RunView& r) { write_study(l, *r.results.study, &r.deck); }},
+    {Section::VarianceComponents,
+     [](const RunView& r) { return unless_computed(r.results.variance_components); },
+     [](Listing& l, const RunView& r) {
+       l.section(Section::VarianceComponents);
+       write_variance_components(l, *r.results.variance_components);
+     }},
+    {Section::BlunderDetection,
+     [](const RunView& r) { return unless_computed(r.results.blunders); },
+     [](Listing& l, const RunView& r) {
+       l.section(Section::BlunderDetection);
+       write_blunder_detection(l, r.deck, *r.results.blunders);
+     }},
+    {Section::Reliability, [](const RunView& r) { return unless_computed(r.results.blunders); },
+     [](Listing& l, const RunView& r) {
+       l.section(Section::Reliability);
+       write_reliability(l, *r.results.blunders);
+     }},
 };
 
 }  // namespace

@@ -91,7 +91,7 @@ std::string option_line(std::string_view key, std::string_view value, std::strin
 void write_options(Listing& listing, const Deck& deck) {
   const Options& o = deck.options;
   const Ellipsoid& e = deck.ellipsoid;
-  listing.keep(15);
+  listing.keep(19);
   listing.line(" OPTIONS IN FORCE");
   listing.line(option_line(
       "ELLIPSOID", fmt::format("{}  A = {} m  1/F = {}", e.name(), e.a(), e.inverse_flattening()),
@@ -116,6 +116,10 @@ void write_options(Listing& listing, const Deck& deck) {
          o.t0 == TimeOrigin::Leg ? "TIME ORIGIN: FIRST READING OF THE LEG"
                                  : "TIME ORIGIN: FIRST READING OF THE RUN");
   option("PRINT", print_list(o), "OPTIONAL LISTING SECTIONS");
+  option("ALPHA0", fmt::format("{}", o.alpha0), "LEVEL OF THE W-TEST OF A DIFFERENCE (B-METHOD)");
+  option("BETA0", fmt::format("{}", o.beta0), "POWER OF THE BLUNDER TESTS AT THE MDB (B-METHOD)");
+  option("SNOOP", to_string(o.snoop), "ITERATED DATA SNOOPING OF THE READINGS");
+  option("VCE", to_string(o.vce), "VARIANCE COMPONENT ESTIMATION");
   listing.line();
 }
 

@@ -3,10 +3,9 @@
 namespace inertc {
 
 const std::vector<std::string>& option_keys() {
-  static const std::vector<std::string> keys{"SDLAT",   "SDLON",    "SDHGT", "VARIANCE",
-                                             "MAXITER", "CONVERGE", "ALPHA", "ORDER",
-                                             "MODEL",   "T0",       "PRINT", "ALPHA0",
-                                             "BETA0",   "SNOOP",    "VCE"};
+  static const std::vector<std::string> keys{"SDLAT",    "SDLON",  "SDHGT", "VARIANCE", "MAXITER",
+                                             "CONVERGE", "ALPHA",  "ORDER", "MODEL",    "T0",
+                                             "PRINT",    "ALPHA0", "BETA0", "SNOOP",    "VCE"};
   return keys;
 }
 

@@ -69,9 +69,11 @@ std::vector<std::string> make_plots(const PlotsRequest& plots, const Deck& deck,
 // one leaves standard output empty. A run that does not converge still prints its listing,
 // which says why, and writes its JSON (converged: false), but exits 1: its results are not a
 // solution.
-int write_outputs(const Deck& deck, std::string_view text, const RunResults& results,
+int write_outputs(const Deck& given, std::string_view text, const RunResults& results,
                   const AdjustmentRequest& request, const RunTime& when, std::ostream& out,
                   std::ostream& err) {
+  // SNOOP=REMOVE: the adjustment printed is that of the deck without the suspects' cards.
+  const Deck& deck = results.printed_deck ? *results.printed_deck : given;
   bool plots_io_error = false;
   const std::vector<std::string> notes =
       make_plots(request.plots, deck, results, err, plots_io_error);

@@ -7,15 +7,10 @@
 #include <numeric>
 
 #include "inertc/format.hpp"
-#include "inertc/length_relative_accuracy.hpp"
 
 namespace inertc {
 
 namespace {
-
-const Reading& reading_of(const Deck& deck, ReadingRef ref) {
-  return deck.network.legs[ref.leg].readings[ref.reading];
-}
 
 std::string verdict(const std::optional<ChiSquareTest>& t) {
   if (!t) return "NO TEST (DF <= 0)";
@@ -44,29 +39,32 @@ std::vector<const ReadingTest*> by_statistic(const ReadingTests& tests) {
 
 }  // namespace
 
-void write_blunder_detection(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                             const SnoopingResult& s) {
+void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingResult& s) {
+  const CleanedSummary& all = s.all_readings;
   const BMethodLevels& b = s.tests.levels;
-  listing.line(fmt::format(" CRITICAL VALUES BY BAARDA'S B-METHOD: ALPHA0 = {}  BETA0 = {}  "
-                           "LAMBDA0 = {:.4f} (NON-CENTRALITY SHARED BY ALL TESTS)",
-                           b.alpha0, b.beta0, b.lambda0));
+  listing.line(
+      fmt::format(" CRITICAL VALUES BY BAARDA'S B-METHOD: ALPHA0 = {}  BETA0 = {}  "
+                  "LAMBDA0 = {:.4f} (NON-CENTRALITY SHARED BY ALL TESTS)",
+                  b.alpha0, b.beta0, b.lambda0));
   listing.line(fmt::format("   W-TEST OF A DIFFERENCE (BAARDA)        |W| > {:9.4f}   LEVEL {}",
                            b.critical_w, b.alpha0));
-  listing.line(fmt::format("   TAU-TEST OF A DIFFERENCE (POPE)        |TAU| > {:7.4f}   LEVEL {}, "
-                           "DF = {}",
-                           s.tests.tau_critical, b.alpha0, result.degrees_of_freedom));
-  listing.line(fmt::format("   T(Q=3) TEST OF A READING (TEUNISSEN)   T > {:11.4f}   LEVEL {:.6f}, "
-                           "CHI-SQUARE 3 DF, SAME LAMBDA0 AND BETA0",
-                           b.critical_q, b.alpha_q));
+  listing.line(
+      fmt::format("   TAU-TEST OF A DIFFERENCE (POPE)        |TAU| > {:7.4f}   LEVEL {}, "
+                  "DF = {}",
+                  s.tests.tau_critical, b.alpha0, all.degrees_of_freedom));
+  listing.line(
+      fmt::format("   T(Q=3) TEST OF A READING (TEUNISSEN)   T > {:11.4f}   LEVEL {:.6f}, "
+                  "CHI-SQUARE 3 DF, SAME LAMBDA0 AND BETA0",
+                  b.critical_q, b.alpha_q));
   listing.line(fmt::format("   ITS F FORM (A-POSTERIORI VARIANCE)     F > {:11.4f}   F(3, {})",
-                           s.tests.f_critical, result.degrees_of_freedom - 3));
+                           s.tests.f_critical, all.degrees_of_freedom - 3));
   listing.line();
-  const int testable = static_cast<int>(
-      std::count_if(s.tests.readings.begin(), s.tests.readings.end(),
-                    [](const ReadingTest& t) { return t.testable; }));
-  const int rejected = static_cast<int>(
-      std::count_if(s.tests.readings.begin(), s.tests.readings.end(),
-                    [](const ReadingTest& t) { return t.rejected; }));
+  const int testable =
+      static_cast<int>(std::count_if(s.tests.readings.begin(), s.tests.readings.end(),
+                                     [](const ReadingTest& t) { return t.testable; }));
+  const int rejected =
+      static_cast<int>(std::count_if(s.tests.readings.begin(), s.tests.readings.end(),
+                                     [](const ReadingTest& t) { return t.rejected; }));
   listing.line(fmt::format(" READINGS TESTED {}   NOT TESTABLE {}   REJECTED IN THE FIRST ROUND {}",
                            testable, s.tests.readings.size() - static_cast<std::size_t>(testable),
                            rejected));
@@ -78,57 +76,59 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const Adjustmen
     listing.line(fmt::format(" ITERATED DATA SNOOPING (SNOOP={}): NO READING IS SUSPECT", mode));
   } else {
     listing.keep(6);
-    listing.line(fmt::format(" ITERATED DATA SNOOPING (SNOOP={}): SUSPECT READINGS, MOST SUSPECT "
-                             "FIRST (EACH REMOVED BEFORE THE NEXT ROUND)",
-                             mode));
-    listing.begin_table({fmt::format("   {:>5} {:>6} {:>6} {:>5} {:>5} {:>11} {:>10} {:>10}  {:>10} "
-                                     "{:>10} {:>10}",
-                                     "ROUND", "LINE", "SEQ", "LEG", "SSN", "T(Q=3)", "CRITICAL",
-                                     "F", "NORTH (M)", "EAST (M)", "UP (M)")});
+    listing.line(
+        fmt::format(" ITERATED DATA SNOOPING (SNOOP={}): SUSPECT READINGS, MOST SUSPECT "
+                    "FIRST (EACH REMOVED BEFORE THE NEXT ROUND)",
+                    mode));
+    listing.begin_table(
+        {fmt::format("   {:>5} {:>6} {:>6} {:>5} {:>5} {:>11} {:>10} {:>10}  {:>10} "
+                     "{:>10} {:>10}",
+                     "ROUND", "LINE", "SEQ", "LEG", "SSN", "T(Q=3)", "CRITICAL", "F", "NORTH (M)",
+                     "EAST (M)", "UP (M)")});
     for (const Suspect& x : s.suspects)
-      listing.line(fmt::format("   {:>5} {:>6} {:>6} {:>5} {:>5} {:>11.3f} {:>10.3f} {:>10.3f}  "
-                               "{:>10.3f} {:>10.3f} {:>10.3f}",
-                               x.round, x.line, reading_of(deck, x.ref).sequence, x.leg_number,
-                               x.ssn, x.statistic, x.critical, x.f_statistic, x.blunder[0],
-                               x.blunder[1], x.blunder[2]));
+      listing.line(
+          fmt::format("   {:>5} {:>6} {:>6} {:>5} {:>5} {:>11.3f} {:>10.3f} {:>10.3f}  "
+                      "{:>10.3f} {:>10.3f} {:>10.3f}",
+                      x.round, x.line, x.sequence, x.leg_number, x.ssn, x.statistic, x.critical,
+                      x.f_statistic, x.blunder[0], x.blunder[1], x.blunder[2]));
     listing.end_table();
     if (!s.stopped.empty()) listing.line(" SNOOPING STOPPED: " + s.stopped);
     if (s.cleaned_summary) {
       const CleanedSummary& c = *s.cleaned_summary;
       listing.line();
-      listing.line(fmt::format(" THE ADJUSTMENT WITHOUT THE SUSPECTS{}: DF {}  VTPV {:.6f}  "
-                               "VARIANCE OF UNIT WEIGHT {}  CHI-SQUARE (TWO-SIDED) {}",
-                               deck.options.snoop == SnoopMode::Remove ? " (PRINTED ABOVE)" : "",
-                               c.degrees_of_freedom, c.vtpv,
-                               c.variance_of_unit_weight
-                                   ? fmt::format("{:.6f}", *c.variance_of_unit_weight)
-                                   : std::string("-"),
-                               verdict(c.chi_square)));
-      listing.line(fmt::format(" THE ADJUSTMENT OF ALL READINGS: DF {}  VTPV {:.6f}  VARIANCE OF "
-                               "UNIT WEIGHT {}  CHI-SQUARE (TWO-SIDED) {}",
-                               result.degrees_of_freedom, result.vtpv,
-                               result.variance_of_unit_weight
-                                   ? fmt::format("{:.6f}", *result.variance_of_unit_weight)
-                                   : std::string("-"),
-                               verdict(result.chi_square)));
+      listing.line(
+          fmt::format(" THE ADJUSTMENT WITHOUT THE SUSPECTS{}: DF {}  VTPV {:.6f}  "
+                      "VARIANCE OF UNIT WEIGHT {}  CHI-SQUARE (TWO-SIDED) {}",
+                      deck.options.snoop == SnoopMode::Remove ? " (PRINTED ABOVE)" : "",
+                      c.degrees_of_freedom, c.vtpv,
+                      c.variance_of_unit_weight ? fmt::format("{:.6f}", *c.variance_of_unit_weight)
+                                                : std::string("-"),
+                      verdict(c.chi_square)));
+      listing.line(fmt::format(
+          " THE ADJUSTMENT OF ALL READINGS: DF {}  VTPV {:.6f}  VARIANCE OF "
+          "UNIT WEIGHT {}  CHI-SQUARE (TWO-SIDED) {}",
+          all.degrees_of_freedom, all.vtpv,
+          all.variance_of_unit_weight ? fmt::format("{:.6f}", *all.variance_of_unit_weight)
+                                      : std::string("-"),
+          verdict(all.chi_square)));
     }
   }
   listing.line();
   const auto sorted = by_statistic(s.tests);
   const std::size_t shown = std::min<std::size_t>(10, sorted.size());
   listing.keep(4);
-  listing.line(fmt::format(" THE {} LARGEST READING STATISTICS OF THE ADJUSTMENT OF ALL READINGS",
-                           shown));
-  listing.begin_table({fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>11} {:>10}  {:>10} {:>10} {:>10}  {}",
-                                   "LINE", "SEQ", "LEG", "SSN", "T(Q=3)", "F", "NORTH (M)",
-                                   "EAST (M)", "UP (M)", "")});
+  listing.line(
+      fmt::format(" THE {} LARGEST READING STATISTICS OF THE ADJUSTMENT OF ALL READINGS", shown));
+  listing.begin_table(
+      {fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>11} {:>10}  {:>10} {:>10} {:>10}  {}", "LINE",
+                   "SEQ", "LEG", "SSN", "T(Q=3)", "F", "NORTH (M)", "EAST (M)", "UP (M)", "")});
   for (std::size_t i = 0; i < shown; ++i) {
     const ReadingTest& t = *sorted[i];
-    listing.line(fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>11.3f} {:>10.3f}  {:>10.3f} {:>10.3f} "
-                             "{:>10.3f}  {}",
-                             t.line, reading_of(deck, t.ref).sequence, t.leg_number, t.ssn,
-                             t.statistic, t.f_statistic, t.blunder[0], t.blunder[1], t.blunder[2],
-                             t.rejected ? "REJECTED" : ""));
+    listing.line(
+        fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>11.3f} {:>10.3f}  {:>10.3f} {:>10.3f} "
+                    "{:>10.3f}  {}",
+                    t.line, t.sequence, t.leg_number, t.ssn, t.statistic, t.f_statistic,
+                    t.blunder[0], t.blunder[1], t.blunder[2], t.rejected ? "REJECTED" : ""));
   }
   listing.end_table();
   int w = 0;
@@ -138,19 +138,21 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const Adjustmen
     tau += d.tau_rejected ? 1 : 0;
   }
   listing.line();
-  listing.line(fmt::format(" DIFFERENCES REJECTED BY THE W-TEST {} AND BY THE TAU-TEST {} OF {} "
-                           "(W = -V/SDV OF SECTION 8)",
-                           w, tau, s.tests.differences.size()));
+  listing.line(
+      fmt::format(" DIFFERENCES REJECTED BY THE W-TEST {} AND BY THE TAU-TEST {} OF {} "
+                  "(W = -V/SDV OF SECTION 8)",
+                  w, tau, s.tests.differences.size()));
 }
 
-void write_reliability(Listing& listing, const Deck& deck, const SnoopingResult& s) {
+void write_reliability(Listing& listing, const SnoopingResult& s) {
   const BMethodLevels& b = s.tests.levels;
-  const std::vector<Line> lines = directly_connected_lines(deck.network);
-  listing.line(fmt::format(" MINIMAL DETECTABLE BLUNDERS (MDB) WITH LAMBDA0 = {:.4f}, BETA0 = {}: "
-                           "3-D (THE LARGEST OVER DIRECTIONS) AND ITS NORTH, EAST, UP EXTENTS",
-                           b.lambda0, b.beta0));
-  listing.line(" EXTERNAL RELIABILITY: THE LARGEST SHIFT OF A STATION COORDINATE AND OF A LENGTH "
-               "(OVER ITS LENGTH) THAT THE UNDETECTED MDB CAUSES");
+  listing.line(
+      fmt::format(" MINIMAL DETECTABLE BLUNDERS (MDB) WITH LAMBDA0 = {:.4f}, BETA0 = {}: "
+                  "3-D (THE LARGEST OVER DIRECTIONS) AND ITS NORTH, EAST, UP EXTENTS",
+                  b.lambda0, b.beta0));
+  listing.line(
+      " EXTERNAL RELIABILITY: THE LARGEST SHIFT OF A STATION COORDINATE AND OF A LENGTH "
+      "(OVER ITS LENGTH) THAT THE UNDETECTED MDB CAUSES");
   listing.begin_table({fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9} {:>9} {:>9} {:>9}  {:>10} "
                                    "{:>5} {:<9} {:>12} {}",
                                    "LINE", "SEQ", "LEG", "SSN", "MDB (M)", "NORTH", "EAST", "UP",
@@ -158,48 +160,47 @@ void write_reliability(Listing& listing, const Deck& deck, const SnoopingResult&
                        ""});
   for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
     const ReadingTest& t = s.tests.readings[i];
-    const std::string seq = reading_of(deck, t.ref).sequence;
+    const std::string seq = t.sequence;
     if (!t.testable) {
-      listing.line(fmt::format("   {:>6} {:>6} {:>5} {:>5}  NOT TESTABLE: THE ADJUSTMENT ABSORBS A "
-                               "BLUNDER OF THIS READING",
-                               t.line, seq, t.leg_number, t.ssn));
+      listing.line(
+          fmt::format("   {:>6} {:>6} {:>5} {:>5}  NOT TESTABLE: THE ADJUSTMENT ABSORBS A "
+                      "BLUNDER OF THIS READING",
+                      t.line, seq, t.leg_number, t.ssn));
       continue;
     }
     const ExternalReliability& e = s.external[i];
     std::string line_text = "-";
-    if (e.line)
-      line_text = fmt::format("{}-{}", deck.network.stations[lines[*e.line].from].ssn,
-                              deck.network.stations[lines[*e.line].to].ssn);
-    listing.line(fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f}  "
-                             "{:>10.3f} {:>5} {:<9} {:>12} {}",
-                             t.line, seq, t.leg_number, t.ssn, t.mdb, t.mdb_extent[0],
-                             t.mdb_extent[1], t.mdb_extent[2], e.coordinate,
-                             deck.network.stations[e.station].ssn, to_string(e.component),
-                             ratio_text(e.length_ratio), line_text));
+    if (e.line) line_text = fmt::format("{}-{}", e.line_from_ssn, e.line_to_ssn);
+    listing.line(
+        fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f}  "
+                    "{:>10.3f} {:>5} {:<9} {:>12} {}",
+                    t.line, seq, t.leg_number, t.ssn, t.mdb, t.mdb_extent[0], t.mdb_extent[1],
+                    t.mdb_extent[2], e.coordinate, e.station_ssn, to_string(e.component),
+                    ratio_text(e.length_ratio), line_text));
   }
   listing.end_table();
   // Per difference: the extremes (the full list is in the JSON).
   const auto& d = s.tests.differences;
   if (!d.empty()) {
-    const auto [lo, hi] = std::minmax_element(d.begin(), d.end(), [](const auto& a, const auto& c) {
-      return a.mdb < c.mdb;
-    });
+    const auto [lo, hi] = std::minmax_element(
+        d.begin(), d.end(), [](const auto& a, const auto& c) { return a.mdb < c.mdb; });
     listing.line();
-    listing.line(fmt::format(" MDB OF ONE DIFFERENCE COMPONENT, SIGMA SQRT(LAMBDA0 / R): SMALLEST "
-                             "{:.3f} M, LARGEST {:.3f} M (ALL OF THEM IN THE JSON)",
-                             lo->mdb, hi->mdb));
+    listing.line(
+        fmt::format(" MDB OF ONE DIFFERENCE COMPONENT, SIGMA SQRT(LAMBDA0 / R): SMALLEST "
+                    "{:.3f} M, LARGEST {:.3f} M (ALL OF THEM IN THE JSON)",
+                    lo->mdb, hi->mdb));
   }
 }
 
 void write_variance_components(Listing& listing, const VarianceEstimation& e) {
-  listing.line(fmt::format(" VARIANCE COMPONENTS (VCE={}), FOERSTNER'S ESTIMATOR ITERATED: {} "
-                           "ADJUSTMENTS, {}",
-                           to_string(e.grouping), e.iterations,
-                           e.converged ? "CONVERGED" : "NOT CONVERGED"));
+  listing.line(fmt::format(
+      " VARIANCE COMPONENTS (VCE={}), FOERSTNER'S ESTIMATOR ITERATED: {} "
+      "ADJUSTMENTS, {}",
+      to_string(e.grouping), e.iterations, e.converged ? "CONVERGED" : "NOT CONVERGED"));
   listing.line(" THE ADJUSTMENT PRINTED USES THE ESTIMATED STANDARD ERRORS");
-  listing.begin_table({fmt::format("   {:<32} {:>6} {:>11} {:>10} {:>10}  {:>12} {:>12}", "GROUP",
-                                   "OBS", "REDUNDANCY", "FACTOR", "SD FACTOR", "A-PRIORI (M)",
-                                   "ESTIMATED (M)")});
+  listing.begin_table(
+      {fmt::format("   {:<32} {:>6} {:>11} {:>10} {:>10}  {:>12} {:>12}", "GROUP", "OBS",
+                   "REDUNDANCY", "FACTOR", "SD FACTOR", "A-PRIORI (M)", "ESTIMATED (M)")});
   for (const VarianceComponent& c : e.components)
     listing.line(fmt::format("   {:<32} {:>6} {:>11.2f} {:>10.4f} {:>10.4f}  {:>12.4f} {:>12.4f}",
                              c.name, c.observations, c.redundancy, c.factor, c.factor_sd,
@@ -207,8 +208,7 @@ void write_variance_components(Listing& listing, const VarianceEstimation& e) {
   listing.end_table();
 }
 
-Json blunder_detection_json(const Deck& deck, const AdjustmentResult& result,
-                            const SnoopingResult& s) {
+Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
   const BMethodLevels& b = s.tests.levels;
   Json j;
   j["alpha0"] = b.alpha0;
@@ -224,7 +224,7 @@ Json blunder_detection_json(const Deck& deck, const AdjustmentResult& result,
   Json suspects = Json::array();
   for (const Suspect& x : s.suspects)
     suspects.push_back({{"deck_line", x.line},
-                        {"sequence", reading_of(deck, x.ref).sequence},
+                        {"sequence", x.sequence},
                         {"ssn", x.ssn},
                         {"leg", x.leg_number},
                         {"round", x.round},
@@ -252,7 +252,7 @@ Json blunder_detection_json(const Deck& deck, const AdjustmentResult& result,
   for (const ReadingTest& t : s.tests.readings) {
     Json r;
     r["deck_line"] = t.line;
-    r["sequence"] = reading_of(deck, t.ref).sequence;
+    r["sequence"] = t.sequence;
     r["ssn"] = t.ssn;
     r["leg"] = t.leg_number;
     r["testable"] = t.testable;
@@ -267,12 +267,10 @@ Json blunder_detection_json(const Deck& deck, const AdjustmentResult& result,
   j["readings"] = std::move(readings);
   Json differences = Json::array();
   for (const DifferenceTest& d : s.tests.differences) {
-    const Observation& o = result.observations[d.observation];
-    const Leg& leg = deck.network.legs[o.leg];
-    differences.push_back({{"leg", leg.number},
-                           {"from", leg.readings[o.from].ssn},
-                           {"to", leg.readings[o.to].ssn},
-                           {"component", to_string(o.component)},
+    differences.push_back({{"leg", d.leg_number},
+                           {"from", d.from_ssn},
+                           {"to", d.to_ssn},
+                           {"component", to_string(d.component)},
                            {"w", number_or_null(d.w)},
                            {"tau", number_or_null(d.tau)},
                            {"w_rejected", d.w_rejected},
@@ -283,14 +281,13 @@ Json blunder_detection_json(const Deck& deck, const AdjustmentResult& result,
   return j;
 }
 
-Json reliability_json(const Deck& deck, const SnoopingResult& s) {
-  const std::vector<Line> lines = directly_connected_lines(deck.network);
+Json reliability_json(const SnoopingResult& s) {
   Json out = Json::array();
   for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
     const ReadingTest& t = s.tests.readings[i];
     Json r;
     r["deck_line"] = t.line;
-    r["sequence"] = reading_of(deck, t.ref).sequence;
+    r["sequence"] = t.sequence;
     r["ssn"] = t.ssn;
     r["leg"] = t.leg_number;
     r["testable"] = t.testable;
@@ -302,12 +299,11 @@ Json reliability_json(const Deck& deck, const SnoopingResult& s) {
       r["mdb_up_m"] = t.mdb_extent[2];
       r["mdb_vector_m"] = {t.mdb_vector[0], t.mdb_vector[1], t.mdb_vector[2]};
       r["external_coordinate_m"] = e.coordinate;
-      r["external_ssn"] = deck.network.stations[e.station].ssn;
+      r["external_ssn"] = e.station_ssn;
       r["external_component"] = to_string(e.component);
       r["external_length_ratio"] = e.line ? Json(e.length_ratio) : Json(nullptr);
-      r["external_line"] = e.line ? Json({{"from", deck.network.stations[lines[*e.line].from].ssn},
-                                          {"to", deck.network.stations[lines[*e.line].to].ssn}})
-                                  : Json(nullptr);
+      r["external_line"] =
+          e.line ? Json({{"from", e.line_from_ssn}, {"to", e.line_to_ssn}}) : Json(nullptr);
     } else {
       r["mdb_m"] = nullptr;
     }

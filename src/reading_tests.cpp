@@ -57,8 +57,8 @@ ReadingRows reading_rows(const std::vector<std::vector<std::size_t>>& rows, Read
 // The unknowns of a set of rows, sorted, each once.
 std::vector<int> union_of(const std::vector<LinearisedRow>& rows) {
   std::vector<int> u;
-  for (const LinearisedRow& row : rows) u.insert(u.end(), row.unknowns.begin(),
-                                                 row.unknowns.begin() + row.size);
+  for (const LinearisedRow& row : rows)
+    u.insert(u.end(), row.unknowns.begin(), row.unknowns.begin() + row.size);
   std::sort(u.begin(), u.end());
   u.erase(std::unique(u.begin(), u.end()), u.end());
   return u;
@@ -68,7 +68,8 @@ std::vector<LinearisedRow> linearised(const AdjustmentResult& result,
                                       const std::vector<std::size_t>& observations) {
   std::vector<LinearisedRow> rows;
   rows.reserve(observations.size());
-  for (std::size_t i : observations) rows.push_back(linearise(result.observations[i], result.values));
+  for (std::size_t i : observations)
+    rows.push_back(linearise(result.observations[i], result.values));
   return rows;
 }
 
@@ -163,7 +164,8 @@ ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
       it.valueRef() *= scale[it.row()] * scale[col];
   impl_->solver.analyse(upper, std::nullopt, CholmodOrdering::Amd);
   if (!impl_->solver.factorise(upper))
-    throw std::logic_error("the normal equations of a finished adjustment are not positive definite");
+    throw std::logic_error(
+        "the normal equations of a finished adjustment are not positive definite");
   impl_->inverse = impl_->solver.selected_inverse();
 }
 
@@ -205,6 +207,7 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
   ReadingTest test;
   test.ref = layout.ref;
   test.line = reading.line;
+  test.sequence = reading.sequence;
   test.ssn = reading.ssn;
   test.leg_number = leg.number;
   test.observations = layout.rows.observations;
@@ -248,8 +251,8 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
   const Eigen::Matrix3d m_inverse = m.inverse();
   test.blunder = m_inverse * gradient;
   test.statistic = gradient.dot(test.blunder) / variance;
-  test.f_statistic = f_statistic(test.statistic, levels.q, result.vtpv / variance,
-                                 result.degrees_of_freedom);
+  test.f_statistic =
+      f_statistic(test.statistic, levels.q, result.vtpv / variance, result.degrees_of_freedom);
   test.rejected = test.statistic > levels.critical_q;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(m);
   test.mdb = std::sqrt(levels.lambda0 * variance / eigen.eigenvalues()[0]);
@@ -258,7 +261,8 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
   direction.cwiseAbs().maxCoeff(&largest);
   if (direction[largest] < 0.0) direction = -direction;  // one sign, for the same output
   test.mdb_vector = test.mdb * direction;
-  for (int k = 0; k < 3; ++k) test.mdb_extent[k] = std::sqrt(levels.lambda0 * variance * m_inverse(k, k));
+  for (int k = 0; k < 3; ++k)
+    test.mdb_extent[k] = std::sqrt(levels.lambda0 * variance * m_inverse(k, k));
   return test;
 }
 
@@ -284,6 +288,11 @@ ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
     const ObservationResult& r = result.residuals[i];
     DifferenceTest t;
     t.observation = i;
+    const Leg& leg = deck.network.legs[o.leg];
+    t.leg_number = leg.number;
+    t.from_ssn = leg.readings[o.from].ssn;
+    t.to_ssn = leg.readings[o.to].ssn;
+    t.component = o.component;
     const double sd_metres = std::sqrt(variance / result.weights[i]) * o.metres_per_unit;
     if (r.residual_sd > 0.0 && r.redundancy > kUntestable) {
       t.w = -r.residual / r.residual_sd;
@@ -317,7 +326,8 @@ Eigen::VectorXd blunder_normal_column(const Deck& deck, const AdjustmentResult& 
     const bool ends_here = o.to == test.ref.reading;
     const double c = (ends_here ? 1.0 : -1.0) * nabla[k] / metres[k];
     const LinearisedRow row = linearise(o, result.values);
-    for (int a = 0; a < row.size; ++a) b[row.unknowns[a]] += row.partials[a] * result.weights[i] * c;
+    for (int a = 0; a < row.size; ++a)
+      b[row.unknowns[a]] += row.partials[a] * result.weights[i] * c;
   }
   return b;
 }
@@ -350,6 +360,7 @@ std::vector<ExternalReliability> external_reliability(const Deck& deck,
         if (shift > ext.coordinate) {
           ext.coordinate = shift;
           ext.station = result.unknowns[k].station;
+          ext.station_ssn = deck.network.stations[ext.station].ssn;
           ext.component = result.unknowns[k].component;
         }
       }
@@ -361,6 +372,8 @@ std::vector<ExternalReliability> external_reliability(const Deck& deck,
         if (!ext.line || ratio > ext.length_ratio) {
           ext.length_ratio = ratio;
           ext.line = l;
+          ext.line_from_ssn = deck.network.stations[lines[l].from].ssn;
+          ext.line_to_ssn = deck.network.stations[lines[l].to].ssn;
         }
       }
     }

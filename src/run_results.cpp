@@ -9,10 +9,39 @@ int RunResults::adjustments() const {
 RunResults compute_results(const Deck& deck) {
   RunResults r;
   r.adjustment = adjust(deck);
-  r.accuracy = analyse_accuracy(deck, r.adjustment);
+  VarianceModel model;
+  if (deck.options.vce == VarianceGrouping::Off) {
+    r.variance_components = Computed<VarianceEstimation>::left_out("not asked for (VCE=OFF)");
+  } else if (!r.adjustment.converged) {
+    r.variance_components = Computed<VarianceEstimation>::left_out(
+        "not made: the adjustment with the a-priori weights did not converge");
+  } else {
+    VarianceEstimation e = estimate_variance_components(deck, r.adjustment);
+    r.adjustment = std::move(e.final);
+    model = e.model;
+    r.variance_components = Computed<VarianceEstimation>::made(std::move(e));
+  }
+  if (!r.adjustment.converged) {
+    r.blunders = Computed<SnoopingResult>::left_out(
+        "not made: the adjustment did not converge (section 4 says why)");
+  } else {
+    SnoopingResult s = snoop(deck, r.adjustment, model);
+    if (deck.options.snoop == SnoopMode::Remove && s.cleaned) {
+      r.adjustment = std::move(*s.cleaned);
+      s.cleaned.reset();
+      r.printed_deck = std::move(s.cleaned_deck);
+      s.cleaned_deck.reset();
+    } else {
+      s.cleaned.reset();  // its figures are in cleaned_summary
+      s.cleaned_deck.reset();
+    }
+    r.blunders = Computed<SnoopingResult>::made(std::move(s));
+  }
+  const Deck& printed = r.printed_deck ? *r.printed_deck : deck;
+  r.accuracy = analyse_accuracy(printed, r.adjustment);
   if (deck.options.prints(PrintSection::Correlations))
     r.correlations =
-        Computed<ParameterCorrelations>::made(parameter_correlations(deck, r.adjustment));
+        Computed<ParameterCorrelations>::made(parameter_correlations(printed, r.adjustment));
   else
     r.correlations = Computed<ParameterCorrelations>::left_out(not_asked_for(deck.options));
   // The schemes of a study are compared with the main adjustment's solution: without one

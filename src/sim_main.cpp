@@ -115,8 +115,8 @@ int main(int argc, char** argv) {
     options.study = study_tokens(study);
     options.held = held == "all" ? inertc::HeldMode::All : inertc::HeldMode::Free;
     if (!component_noise.empty()) {
-      if (component_noise.size() != 3 ||
-          std::any_of(component_noise.begin(), component_noise.end(), [](double v) { return v < 0; }))
+      if (component_noise.size() != 3 || std::any_of(component_noise.begin(), component_noise.end(),
+                                                     [](double v) { return v < 0; }))
         throw CLI::ValidationError("--noise-components", "three numbers >= 0 expected");
       options.component_noise = {component_noise[0], component_noise[1], component_noise[2]};
     }

@@ -443,9 +443,8 @@ Simulation simulate(const SimulationOptions& options) {
   truth.scheme = options.truth_scheme_text;
   truth.noise = options.noise;
   truth.component_noise = options.component_noise;
-  const std::array<double, 3> noise =
-      options.component_noise.value_or(std::array<double, 3>{options.noise, options.noise,
-                                                             options.noise});
+  const std::array<double, 3> noise = options.component_noise.value_or(
+      std::array<double, 3>{options.noise, options.noise, options.noise});
   truth.stations = true_stations(course, normal, options.disturb_control);
   const Allocation allocation = allocate(options.truth_scheme, network);
   truth.parameters = true_parameters(allocation, network, normal);

@@ -1,7 +1,8 @@
 #include "inertc/variance_components.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 
 namespace inertc {
 

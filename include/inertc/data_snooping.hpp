@@ -21,12 +21,13 @@ namespace inertc {
 struct Suspect {
   ReadingRef ref;
   int line = 0;
+  std::string sequence;
   int ssn = 0;
   int leg_number = 0;
-  int round = 0;             ///< 1 for the first suspect
-  double statistic = 0.0;    ///< T_q in the round it was found
-  double critical = 0.0;     ///< BMethodLevels::critical_q
-  double f_statistic = 0.0;  ///< its F form
+  int round = 0;                                      ///< 1 for the first suspect
+  double statistic = 0.0;                             ///< T_q in the round it was found
+  double critical = 0.0;                              ///< BMethodLevels::critical_q
+  double f_statistic = 0.0;                           ///< its F form
   Eigen::Vector3d blunder = Eigen::Vector3d::Zero();  ///< estimated, metres north, east, up
 };
 
@@ -39,13 +40,14 @@ struct CleanedSummary {
 };
 
 struct SnoopingResult {
-  ReadingTests tests;  ///< of the adjustment given (all readings)
+  ReadingTests tests;                         ///< of the adjustment given (all readings)
+  CleanedSummary all_readings;                ///< that adjustment's figures
   std::vector<ExternalReliability> external;  ///< same order as tests.readings
   std::vector<Suspect> suspects;              ///< most suspect first
   /// Why the snooping stopped with a reading still rejected (its removal would leave the
   /// adjustment undetermined, or no degrees of freedom); empty when no reading is rejected.
   std::string stopped;
-  std::optional<Deck> cleaned_deck;  ///< the deck without the suspects' cards, if any
+  std::optional<Deck> cleaned_deck;         ///< the deck without the suspects' cards, if any
   std::optional<AdjustmentResult> cleaned;  ///< its adjustment, with the same weights model
   std::optional<CleanedSummary> cleaned_summary;
 };

@@ -33,7 +33,10 @@ enum class Section {
   LengthAccuracies = 9,
   Correlations = 10,
   Study = 11,
-  End = 12,
+  VarianceComponents = 12,
+  BlunderDetection = 13,
+  Reliability = 14,
+  End = 15,
 };
 
 /// The heading printed for a section ("DECK SUMMARY", ...).

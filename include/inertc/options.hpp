@@ -33,9 +33,9 @@ struct Options {
   int max_iterations = 10;    ///< MAXITER
   double converge = 0.0001;   ///< CONVERGE, metres
   double alpha = 0.05;        ///< ALPHA, significance level of chi-square and F tests
-  OrderingMethod ordering = OrderingMethod::Banker;                               ///< ORDER
-  ObservationModelKind model = ObservationModelKind::Challstrom;                  ///< MODEL
-  TimeOrigin t0 = TimeOrigin::Leg;                                                ///< T0
+  OrderingMethod ordering = OrderingMethod::Banker;               ///< ORDER
+  ObservationModelKind model = ObservationModelKind::Challstrom;  ///< MODEL
+  TimeOrigin t0 = TimeOrigin::Leg;                                ///< T0
   double alpha0 = 0.001;  ///< ALPHA0, level of the one-dimensional w-test (B-method)
   double beta0 = 0.80;    ///< BETA0, power of every blunder test at the MDB (B-method)
   SnoopMode snoop = SnoopMode::Report;                                            ///< SNOOP

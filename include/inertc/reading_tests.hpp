@@ -29,6 +29,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "inertc/adjustment.hpp"
@@ -67,16 +68,17 @@ struct ReadingRef {
 /// The test and the internal reliability of one reading.
 struct ReadingTest {
   ReadingRef ref;
-  int line = 0;        ///< deck line of the `*UP*` / `*MK*` card
-  int ssn = 0;         ///< its station
-  int leg_number = 0;  ///< Leg::number
+  int line = 0;                           ///< deck line of the `*UP*` / `*MK*` card
+  std::string sequence;                   ///< its sequence number (columns 1-6)
+  int ssn = 0;                            ///< its station
+  int leg_number = 0;                     ///< Leg::number
   std::vector<std::size_t> observations;  ///< the difference rows it enters (3 or 6)
   /// False when the adjustment absorbs a blunder of this reading whole (the least eigenvalue of
   /// M is below 1e-8 of that of C'PC, e.g. the only reading of a new station): no test, no MDB.
   bool testable = false;
-  Eigen::Vector3d blunder = Eigen::Vector3d::Zero();  ///< nabla^, metres north, east, up
+  Eigen::Vector3d blunder = Eigen::Vector3d::Zero();      ///< nabla^, metres north, east, up
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();  ///< M (1/m^2 times sigma0^2)
-  double statistic = 0.0;    ///< T_q, chi-square(3) under H0
+  double statistic = 0.0;                                 ///< T_q, chi-square(3) under H0
   double f_statistic = 0.0;  ///< its F form, F(3, df - 3); NaN when df <= 3
   bool rejected = false;     ///< T_q > BMethodLevels::critical_q
   /// The MDB, metres: its length along the worst direction, the vector there, and the extents
@@ -89,27 +91,34 @@ struct ReadingTest {
 /// The w- and tau-tests and the MDB of one difference component.
 struct DifferenceTest {
   std::size_t observation = 0;  ///< index into AdjustmentResult::observations
-  double w = 0.0;               ///< e^ / (sigma0 sqrt(q_vv)) = -V / SDV
-  double tau = 0.0;             ///< e^ / (sigma0_hat sqrt(q_vv)); NaN when DF <= 1
-  bool w_rejected = false;      ///< |w| > z_(1 - alpha0/2)
-  bool tau_rejected = false;    ///< |tau| > tau_critical(alpha0, DF)
-  double mdb = 0.0;             ///< sigma sqrt(lambda0 / r) metres; infinite when r ~ 0
+  int leg_number = 0;           ///< Leg::number
+  int from_ssn = 0;             ///< the stations of its two readings
+  int to_ssn = 0;
+  Component component = Component::Latitude;
+  double w = 0.0;             ///< e^ / (sigma0 sqrt(q_vv)) = -V / SDV
+  double tau = 0.0;           ///< e^ / (sigma0_hat sqrt(q_vv)); NaN when DF <= 1
+  bool w_rejected = false;    ///< |w| > z_(1 - alpha0/2)
+  bool tau_rejected = false;  ///< |tau| > tau_critical(alpha0, DF)
+  double mdb = 0.0;           ///< sigma sqrt(lambda0 / r) metres; infinite when r ~ 0
 };
 
 /// External reliability of a reading: the effect of its undetected MDB (mdb_vector).
 struct ExternalReliability {
-  double coordinate = 0.0;        ///< largest |shift| of a station coordinate, metres
-  std::size_t station = 0;        ///< the station it moves most (index into Network::stations)
+  double coordinate = 0.0;  ///< largest |shift| of a station coordinate, metres
+  std::size_t station = 0;  ///< the station it moves most (index into Network::stations)
+  int station_ssn = 0;      ///< its SSN
   Component component = Component::Latitude;
-  double length_ratio = 0.0;      ///< largest |shift of length| / length over the lines
+  double length_ratio = 0.0;        ///< largest |shift of length| / length over the lines
   std::optional<std::size_t> line;  ///< index into directly_connected_lines(), if any line
+  int line_from_ssn = 0;            ///< that line's ends
+  int line_to_ssn = 0;
 };
 
 /// Every test of an adjustment.
 struct ReadingTests {
-  BMethodLevels levels;        ///< q = 3
-  double tau_critical = 0.0;   ///< NaN when DF <= 1
-  double f_critical = 0.0;     ///< F(3, DF - 3) at 1 - alpha_q; NaN when DF <= 3
+  BMethodLevels levels;                     ///< q = 3
+  double tau_critical = 0.0;                ///< NaN when DF <= 1
+  double f_critical = 0.0;                  ///< F(3, DF - 3) at 1 - alpha_q; NaN when DF <= 3
   std::vector<ReadingTest> readings;        ///< legs, readings in deck order
   std::vector<DifferenceTest> differences;  ///< every InertialDifference row, in order
 };

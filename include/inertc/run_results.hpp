@@ -29,8 +29,10 @@
 #include "inertc/accuracy.hpp"
 #include "inertc/adjustment.hpp"
 #include "inertc/correlations.hpp"
+#include "inertc/data_snooping.hpp"
 #include "inertc/deck.hpp"
 #include "inertc/study.hpp"
+#include "inertc/variance_components.hpp"
 
 namespace inertc {
 
@@ -60,6 +62,15 @@ struct RunResults {
   /// The allocation study of the deck's `*ST*` schemes (§3.3.1), run only when the main
   /// adjustment converged. Section 11.
   Computed<Study> study;
+  /// Variance component estimation (VCE=), made first: with it `adjustment` is the adjustment
+  /// with the estimated weights. Section 12.
+  Computed<VarianceEstimation> variance_components;
+  /// The blunder tests of the readings and differences, the iterated data snooping (SNOOP=)
+  /// and the reliability, of the adjustment of all readings. Sections 13 and 14.
+  Computed<SnoopingResult> blunders;
+  /// With SNOOP=REMOVE and suspects: the deck without their cards. `adjustment` (and every
+  /// result made from it) is then that deck's adjustment, and the outputs print this deck.
+  std::optional<Deck> printed_deck;
 
   /// Adjustments made: the main one and one per scheme of the study.
   [[nodiscard]] int adjustments() const;

@@ -56,7 +56,7 @@ TEST_CASE("inertc --check prints the summary of a valid deck and exits 0", "[cli
   CHECK(r.exit_code == 0);
   CHECK(r.err.empty());
   for (const char* text :
-       {" 1. DECK SUMMARY", " 2. PARAMETER ALLOCATION", "12. END", "END OF INERTC", "SCHEME  DCA",
+       {" 1. DECK SUMMARY", " 2. PARAMETER ALLOCATION", "15. END", "END OF INERTC", "SCHEME  DCA",
         "1970-01-01 00:00:00 UTC   PAGE    1", "EXAMPLE TRAVERSE, TWO DOUBLE RUNS",
         "CLARKE 1866  A = 6378206.4 m  1/F = 294.9786982"})
     CHECK(r.out.find(text) != std::string::npos);

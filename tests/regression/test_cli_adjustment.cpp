@@ -70,7 +70,7 @@ TEST_CASE("inertc adjusts the Arizona deck: sections 1, 2, 4-8 and 12, exit 0", 
   CHECK(r.err.empty());
   for (const char* text : {" 1. DECK SUMMARY", " 2. PARAMETER ALLOCATION", " 4. ITERATIONS",
                            " 5. STATISTICS", " 6. ADJUSTED POSITIONS", " 7. SYSTEM PARAMETERS",
-                           " 8. RESIDUALS", "12. END", "ADJUSTMENT CONVERGED",
+                           " 8. RESIDUALS", "15. END", "ADJUSTMENT CONVERGED",
                            "ADJUSTMENTS RUN                                    1", "END OF INERTC"})
     CHECK(r.out.find(text) != std::string::npos);
   // Counted from the deck (data/README.md, thesis Table 2): 24 stations, 5 held; scheme DCA
@@ -200,7 +200,7 @@ TEST_CASE("A 100 m blunder in one elevation: converged, rejected, the largest |V
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("ADJUSTMENT CONVERGED") != std::string::npos);
   CHECK(r.out.find("REJECTED: THE VARIANCE OF UNIT WEIGHT IS TOO LARGE") != std::string::npos);
-  const auto largest = section_lines(r.out, " THE 10 LARGEST |V/SDV|", "12. END");
+  const auto largest = section_lines(r.out, " THE 10 LARGEST |V/SDV|", "15. END");
   REQUIRE(largest.size() > 3);
   const std::vector<std::string> w = split_words(largest[3]);  // after the two heading lines
   REQUIRE(w.size() == 14);  // observed and computed carry their unit "m"

@@ -130,8 +130,10 @@ TEST_CASE("Clean decks: rejected readings within the binomial 99 % interval of t
   CHECK(w_rejected <= boost::math::quantile(boost::math::complement(diffs, 0.005)));
 }
 
-TEST_CASE("A 15 m blunder in one reading of data/arizona.dat is the first suspect, its size "
-          "within 10 %", "[calibration]") {
+TEST_CASE(
+    "A 15 m blunder in one reading of data/arizona.dat is the first suspect, its size "
+    "within 10 %",
+    "[calibration]") {
   std::ifstream in(INERTC_DATA_DIR "/arizona.dat", std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();

@@ -125,7 +125,7 @@ TEST_CASE("Sections 4-8 print in order with the closed-form numbers", "[listing]
   std::size_t at = 0;
   for (const char* heading :
        {" 1. DECK SUMMARY", " 2. PARAMETER ALLOCATION", " 4. ITERATIONS", " 5. STATISTICS",
-        " 6. ADJUSTED POSITIONS", " 7. SYSTEM PARAMETERS", " 8. RESIDUALS", "12. END"}) {
+        " 6. ADJUSTED POSITIONS", " 7. SYSTEM PARAMETERS", " 8. RESIDUALS", "15. END"}) {
     const auto found = text.find(heading, at);
     CHECK(found != std::string::npos);
     if (found != std::string::npos) at = found;
@@ -161,7 +161,7 @@ TEST_CASE("PRINT without RESIDUALS leaves section 8 out and says so", "[listing]
 TEST_CASE("The end names every section left out, with the reason of its entry", "[listing]") {
   const Deck deck = hand_deck();  // PRINT=RESIDUALS,ACCURACY by default, no *ST* record
   const std::string text = listing_of(deck);
-  const auto end = text.find("12. END");
+  const auto end = text.find("15. END");
   REQUIRE(end != std::string::npos);
   const std::string tail = text.substr(end);
   CHECK(tail.find("10. CORRELATIONS OF THE SYSTEM PARAMETERS   not asked for "

@@ -122,8 +122,9 @@ TEST_CASE("Reading tests equal the dense adjustment of the alternative hypothesi
     ++checked;
   }
   CHECK(checked > 20);
-  const auto planted = std::find_if(tests.readings.begin(), tests.readings.end(),
-                                    [&](const ReadingTest& t) { return t.ref.leg == 4 && t.ref.reading == j; });
+  const auto planted =
+      std::find_if(tests.readings.begin(), tests.readings.end(),
+                   [&](const ReadingTest& t) { return t.ref.leg == 4 && t.ref.reading == j; });
   REQUIRE(planted != tests.readings.end());
   CHECK(planted->rejected);
   // The estimate recovers the planted blunder within a few of its standard deviations.
@@ -150,11 +151,10 @@ TEST_CASE("Reading tests equal the dense adjustment of the alternative hypothesi
   for (int k = 0; k < result.unknowns.station_unknowns(); ++k) {
     const Unknown& u = result.unknowns[k];
     const double phi = result.station_value(u.station, Component::Latitude);
-    const double m = u.component == Component::Latitude
-                         ? deck.ellipsoid.meridian_radius(phi)
-                         : u.component == Component::Longitude
-                               ? deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi)
-                               : 1.0;
+    const double m = u.component == Component::Latitude ? deck.ellipsoid.meridian_radius(phi)
+                     : u.component == Component::Longitude
+                         ? deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi)
+                         : 1.0;
     largest = std::max(largest, std::abs(dx[k]) * m);
   }
   const auto at = static_cast<std::size_t>(planted - tests.readings.begin());
