@@ -150,7 +150,10 @@ TEST_CASE(
   CHECK(s.blunder.norm() == Approx(15.0).epsilon(0.10));
   CHECK(s.blunder[0] == Approx(15.0).epsilon(0.10));
   REQUIRE(snooped.cleaned_summary);
-  CHECK(snooped.cleaned_summary->degrees_of_freedom == result.degrees_of_freedom - 3);
+  // Each suspect removed takes 3 degrees of freedom; at alpha_q = 0.0055 a few of the deck's
+  // ~430 clean readings are expected to follow the planted one.
+  CHECK(snooped.cleaned_summary->degrees_of_freedom ==
+        result.degrees_of_freedom - 3 * static_cast<int>(snooped.suspects.size()));
   CHECK(snooped.cleaned_summary->vtpv < result.vtpv);
 }
 
