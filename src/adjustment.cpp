@@ -277,9 +277,13 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
   result.initial = initial_values(deck.network, result.unknowns);
   result.degrees_of_freedom = result.observation_count() - result.unknown_count();
   result.a_priori_variance = deck.options.variance;
+  if (!options.variance_factors.empty() &&
+      options.variance_factors.size() != result.observations.size())
+    throw std::invalid_argument("one variance factor per observation expected");
   std::vector<double> weights;
-  for (const Observation& o : result.observations)
-    weights.push_back(weight(o, deck.options.variance));
+  for (std::size_t i = 0; i < result.observations.size(); ++i)
+    weights.push_back(weight(result.observations[i], deck.options.variance) /
+                      (options.variance_factors.empty() ? 1.0 : options.variance_factors[i]));
 
   NormalSystem system(deck, result.unknowns, result.observations, weights, ordering,
                       options.ordering_figures);
@@ -312,6 +316,7 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
     result.chi_square = chi_square_test(result.vtpv, result.degrees_of_freedom,
                                         deck.options.variance, deck.options.alpha);
   fill_statistics(deck, weights, system, options.observation_statistics, result);
+  result.weights = std::move(weights);
   return result;
 }
 

@@ -30,15 +30,16 @@ CleanedSummary summary_of(const AdjustmentResult& r) {
 
 }  // namespace
 
-SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result,
-                     const BMethodLevels& levels) {
+SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const VarianceModel& model) {
   SnoopingResult out;
   out.all_readings = summary_of(result);
+  const BMethodLevels levels = b_method(deck.options.alpha0, deck.options.beta0, 3);
   {
     const ReadingCofactors cofactors(result);
     out.tests = test_readings(deck, result, cofactors, levels);
     out.external = external_reliability(deck, result, cofactors, out.tests);
   }
+  if (deck.options.snoop == SnoopMode::Off) return out;
   // original[l][k]: index in the given deck's leg l of reading k of the current deck's leg l.
   std::vector<std::vector<std::size_t>> original(deck.network.legs.size());
   for (std::size_t l = 0; l < original.size(); ++l) {
@@ -61,6 +62,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result,
     Suspect s;
     s.ref = {worst->ref.leg, original[worst->ref.leg][worst->ref.reading]};
     s.line = worst->line;
+    s.sequence = worst->sequence;
     s.ssn = worst->ssn;
     s.leg_number = worst->leg_number;
     s.round = round;
@@ -71,7 +73,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result,
     Deck next = without_reading(current_deck, worst->ref);
     AdjustmentResult adjusted;
     try {
-      adjusted = adjust(next);
+      adjusted = adjust_with(next, model);
     } catch (const AdjustmentError& e) {
       out.suspects.push_back(s);
       out.stopped = "removing the reading on line " + std::to_string(s.line) +

@@ -7,6 +7,7 @@
 
 #include "inertc/adjustment_report.hpp"
 #include "inertc/listing_quality.hpp"
+#include "inertc/quality_report.hpp"
 
 namespace inertc {
 
@@ -363,6 +364,12 @@ Json results_json(const Deck& deck, const RunResults& results, bool print_times)
   Json geometry = Json::array();
   for (const CollinearHeldStations& note : results.geometry) geometry.push_back(note.words);
   adjustment["geometry"] = std::move(geometry);
+  if (results.blunders.has_value()) {
+    adjustment["blunder_detection"] = blunder_detection_json(deck, *results.blunders);
+    adjustment["reliability"] = reliability_json(*results.blunders);
+  }
+  if (results.variance_components.has_value())
+    adjustment["variance_components"] = variance_components_json(*results.variance_components);
   Json document;
   document["program"] = "inertc";
   document["version"] = INERTC_VERSION;

@@ -37,6 +37,12 @@ std::string_view section_title(Section section) {
       return "ALLOCATION STUDY";
     case Section::SurveyPlan:
       return "SURVEY PLAN";
+    case Section::VarianceComponents:
+      return "VARIANCE COMPONENTS";
+    case Section::BlunderDetection:
+      return "BLUNDER DETECTION AT THE READING";
+    case Section::Reliability:
+      return "RELIABILITY OF THE READINGS";
     case Section::End:
       return "END";
   }

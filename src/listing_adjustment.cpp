@@ -16,6 +16,7 @@
 #include "inertc/listing_plan.hpp"
 #include "inertc/listing_quality.hpp"
 #include "inertc/listing_study.hpp"
+#include "inertc/quality_report.hpp"
 
 namespace inertc {
 
@@ -534,6 +535,23 @@ constexpr SectionEntry kSections[] = {
      }},
     {Section::Study, [](const RunView& r) { return unless_computed(r.results.study); },
      [](Listing& l, const RunView& r) { write_study(l, *r.results.study, &r.deck); }},
+    {Section::VarianceComponents,
+     [](const RunView& r) { return unless_computed(r.results.variance_components); },
+     [](Listing& l, const RunView& r) {
+       l.section(Section::VarianceComponents);
+       write_variance_components(l, *r.results.variance_components);
+     }},
+    {Section::BlunderDetection,
+     [](const RunView& r) { return unless_computed(r.results.blunders); },
+     [](Listing& l, const RunView& r) {
+       l.section(Section::BlunderDetection);
+       write_blunder_detection(l, r.deck, *r.results.blunders);
+     }},
+    {Section::Reliability, [](const RunView& r) { return unless_computed(r.results.blunders); },
+     [](Listing& l, const RunView& r) {
+       l.section(Section::Reliability);
+       write_reliability(l, *r.results.blunders);
+     }},
     {Section::SurveyPlan, [](const RunView& r) { return unless_computed(r.results.plan); },
      [](Listing& l, const RunView& r) {
        write_survey_plan(l, r.results.accuracy, *r.results.plan);

@@ -119,7 +119,8 @@ ReadingCofactors::~ReadingCofactors() = default;
 ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
     : impl_(std::make_unique<Impl>()) {
   const int n = result.unknown_count();
-  const std::vector<double> weights = observation_weights(result);
+  if (result.weights.size() != result.observations.size())
+    throw std::logic_error("reading cofactors need the adjustment's weights");
   using Triplet = Eigen::Triplet<double>;
   std::vector<Triplet> triplets;
   const auto add_upper = [&triplets](int a, int b, double value) {
@@ -127,7 +128,7 @@ ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
   };
   for (std::size_t i = 0; i < result.observations.size(); ++i) {
     const LinearisedRow row = linearise(result.observations[i], result.values);
-    const double p = weights[i];
+    const double p = result.weights[i];
     for (int a = 0; a < row.size; ++a)
       for (int b = a; b < row.size; ++b)
         add_upper(row.unknowns[a], row.unknowns[b], p * row.partials[a] * row.partials[b]);
@@ -177,13 +178,6 @@ Eigen::VectorXd ReadingCofactors::solve(const Eigen::VectorXd& b) const {
   return d.cwiseProduct(impl_->solver.solve(d.cwiseProduct(b)));
 }
 
-std::vector<double> observation_weights(const AdjustmentResult& result) {
-  std::vector<double> w;
-  w.reserve(result.observations.size());
-  for (const Observation& o : result.observations) w.push_back(weight(o, result.a_priori_variance));
-  return w;
-}
-
 Eigen::Vector3d reading_metres_per_unit(const Deck& deck, const Reading& reading) {
   const double phi = reading.latitude;
   return {deck.ellipsoid.meridian_radius(phi),
@@ -206,13 +200,14 @@ Eigen::MatrixXd blunder_design(const Deck& deck, const AdjustmentResult& result,
 }
 
 ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
-                     const std::vector<double>& weights, const ReadingCofactors& cofactors,
-                     const BMethodLevels& levels, const ReadingLayout& layout) {
+                     const ReadingCofactors& cofactors, const BMethodLevels& levels,
+                     const ReadingLayout& layout) {
   const Leg& leg = deck.network.legs[layout.ref.leg];
   const Reading& reading = leg.readings[layout.ref.reading];
   ReadingTest test;
   test.ref = layout.ref;
   test.line = reading.line;
+  test.sequence = reading.sequence;
   test.ssn = reading.ssn;
   test.leg_number = leg.number;
   test.observations = layout.rows.observations;
@@ -233,7 +228,7 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
       g(r, at) += row.partials[k];
     }
     const std::size_t i = test.observations[r];
-    p[r] = weights[i];
+    p[r] = result.weights[i];
     e[r] = -result.residuals[i].residual;
   }
   Eigen::MatrixXd qvv = -(g * q * g.transpose());
@@ -276,18 +271,15 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
 ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                            const ReadingCofactors& cofactors, const BMethodLevels& levels) {
   if (result.residuals.size() != result.observations.size())
-    throw std::logic_error(
-        "reading tests need an adjustment with observation statistics "
-        "(AdjustmentOptions::observation_statistics)");
+    throw std::logic_error("reading tests need an adjustment with observation statistics (AdjustmentOptions::observation_statistics)");
   ReadingTests tests;
   tests.levels = levels;
   const int df = result.degrees_of_freedom;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   tests.tau_critical = df >= 2 ? tau_critical(levels.alpha0, df) : nan;
   tests.f_critical = df > levels.q ? f_critical(levels.alpha_q, levels.q, df) : nan;
-  const std::vector<double> weights = observation_weights(result);
   for (const ReadingLayout& layout : reading_layout(deck.network, result))
-    tests.readings.push_back(test_one(deck, result, weights, cofactors, levels, layout));
+    tests.readings.push_back(test_one(deck, result, cofactors, levels, layout));
   const double variance = result.a_priori_variance;
   const double posterior = result.variance_of_unit_weight.value_or(nan);
   for (std::size_t i = 0; i < result.observations.size(); ++i) {
@@ -301,7 +293,7 @@ ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
     t.from_ssn = leg.readings[o.from].ssn;
     t.to_ssn = leg.readings[o.to].ssn;
     t.component = o.component;
-    const double sd_metres = std::sqrt(variance / weights[i]) * o.metres_per_unit;
+    const double sd_metres = std::sqrt(variance / result.weights[i]) * o.metres_per_unit;
     if (r.residual_sd > 0.0 && r.redundancy > kUntestable) {
       t.w = -r.residual / r.residual_sd;
       t.tau = t.w * std::sqrt(variance / posterior);
@@ -327,7 +319,6 @@ Eigen::VectorXd blunder_normal_column(const Deck& deck, const AdjustmentResult& 
   const Reading& reading = deck.network.legs[test.ref.leg].readings[test.ref.reading];
   const Eigen::Vector3d metres = reading_metres_per_unit(deck, reading);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(result.unknown_count());
-  const double variance = result.a_priori_variance;
   for (std::size_t i : test.observations) {
     const Observation& o = result.observations[i];
     const int k = static_cast<int>(o.component);
@@ -336,7 +327,7 @@ Eigen::VectorXd blunder_normal_column(const Deck& deck, const AdjustmentResult& 
     const double c = (ends_here ? 1.0 : -1.0) * nabla[k] / metres[k];
     const LinearisedRow row = linearise(o, result.values);
     for (int a = 0; a < row.size; ++a)
-      b[row.unknowns[a]] += row.partials[a] * weight(o, variance) * c;
+      b[row.unknowns[a]] += row.partials[a] * result.weights[i] * c;
   }
   return b;
 }

@@ -395,7 +395,7 @@ SystemParameters leg_parameters(const Allocation& allocation, std::size_t index,
 /// `extra`: the error model's errors of the leg's differences (north, east, up, m), or empty.
 void observe_leg(Leg& leg, const std::vector<Visit>& visits, const ObservationModel& model,
                  const SystemParameters& s, const Course& course, const std::vector<Station>& truth,
-                 double noise, const std::vector<std::array<double, 3>>& extra,
+                 const std::array<double, 3>& noise, const std::vector<std::array<double, 3>>& extra,
                  NormalSource& normal) {
   const double t0 = visits.front().clock;
   const Station& start = station_of(course.stations, visits.front().ssn);
@@ -410,9 +410,9 @@ void observe_leg(Leg& leg, const std::vector<Visit>& visits, const ObservationMo
     const CoordinateDifference d = model.differences(s, i, j);
     const MetresPerRadian radii =
         course.ellipsoid.metres_per_radian(0.5 * (from.latitude + to.latitude));
-    const double e_lat = normal.next(noise) / radii.latitude;
-    const double e_lon = normal.next(noise) / radii.longitude;
-    const double e_h = normal.next(noise);
+    const double e_lat = normal.next(noise[0]) / radii.latitude;
+    const double e_lon = normal.next(noise[1]) / radii.longitude;
+    const double e_h = normal.next(noise[2]);
     if (!extra.empty()) {
       shown.latitude += extra[k - 1][0] / radii.latitude;
       shown.longitude += extra[k - 1][1] / radii.longitude;
@@ -487,6 +487,9 @@ Simulation simulate(const SimulationOptions& options) {
   truth.seed = options.seed;
   truth.scheme = options.truth_scheme_text;
   truth.noise = options.noise;
+  truth.component_noise = options.component_noise;
+  const std::array<double, 3> noise = options.component_noise.value_or(
+      std::array<double, 3>{options.noise, options.noise, options.noise});
   truth.stations = true_stations(course, normal, options.disturb_control);
   const Allocation allocation = allocate(options.truth_scheme, network);
   truth.parameters = true_parameters(allocation, network, options.errors.truth_spread, normal);
@@ -501,7 +504,7 @@ Simulation simulate(const SimulationOptions& options) {
       for (std::size_t c = 0; c < s.size(); ++c) s[c] += truth.errors.leg_offsets[i][c];
     static const std::vector<std::array<double, 3>> none;
     observe_leg(
-        network.legs[i], visits[i], *options.model, s, course, truth.stations, options.noise,
+        network.legs[i], visits[i], *options.model, s, course, truth.stations, noise,
         truth.errors.difference_errors.empty() ? none : truth.errors.difference_errors[i], normal);
   }
 
@@ -574,6 +577,7 @@ std::string truth_json(const Truth& truth) {
       {"longitude", "radians, positive east"},
       {"elevation", "metres"},
       {"parameters", "eq. 3.2: S1 S2 S4 S5 unitless; S3 S6 rad/s^2; S7 S8 m/rad; S9 m/s"}};
+  if (truth.component_noise) j["noise_components_m"] = *truth.component_noise;
   auto& parameters = j["parameters"] = nlohmann::ordered_json::array();
   for (const auto& p : truth.parameters)
     parameters.push_back(
@@ -586,6 +590,27 @@ std::string truth_json(const Truth& truth) {
                         {"longitude", s.longitude},
                         {"elevation", s.elevation}});
   if (truth.error_model.name != "ideal") j["errors"] = error_realisation_json(truth);
+  if (!truth.blunders.empty()) {
+    auto& blunders = j["blunders"] = nlohmann::ordered_json::array();
+    for (const auto& b : truth.blunders)
+      blunders.push_back({{"leg", b.leg},
+                          {"reading", b.reading},
+                          {"ssn", b.ssn},
+                          {"deck_line", b.line},
+                          {"north_m", b.metres[0]},
+                          {"east_m", b.metres[1]},
+                          {"up_m", b.metres[2]},
+                          {"mdb_multiple", b.mdb_multiple}});
+  }
+  if (!truth.wrong_stations.empty()) {
+    auto& wrong = j["wrong_stations"] = nlohmann::ordered_json::array();
+    for (const auto& w : truth.wrong_stations)
+      wrong.push_back({{"leg", w.leg},
+                       {"reading", w.reading},
+                       {"deck_line", w.line},
+                       {"true_ssn", w.true_ssn},
+                       {"written_ssn", w.written_ssn}});
+  }
   return j.dump(2) + "\n";
 }
 

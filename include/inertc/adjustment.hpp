@@ -76,6 +76,9 @@ struct AdjustmentResult {
   Eigen::VectorXd values;                    ///< X_a, adjusted coordinates and parameters
   Eigen::VectorXd standard_deviations;       ///< sqrt(sigma0^2 Q_ii), eq. 3.10 (a-priori sigma0^2)
   std::vector<ObservationResult> residuals;  ///< one per observation, same order
+  /// p = sigma0^2 / (f sd^2) of each observation (eq. 3.6), f its variance factor (1 unless
+  /// the adjustment was given factors, as variance component estimation does).
+  std::vector<double> weights;
   double vtpv = 0.0;
   int degrees_of_freedom = 0;                     ///< n - u
   double a_priori_variance = 1.0;                 ///< sigma0^2
@@ -122,11 +125,15 @@ struct AdjustmentOptions {
   /// non-zeros and the seconds; the schemes of a study print no section 3 (4 % of a scheme's
   /// instructions on the Arizona deck).
   bool ordering_figures = true;
+  /// The variance of each observation (in the order of observations()) multiplied by its
+  /// factor (> 0; empty: all 1): what variance component estimation adjusts with.
+  std::vector<double> variance_factors = {};
 };
 
 /// Adjusts a deck. Throws AdjustmentError when the observations do not determine every
 /// unknown.
 [[nodiscard]] AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options = {});
+
 
 /// An unknown in words: "latitude of station 12 (LANG 1960)", "S1 parameter 7 (leg 13)".
 [[nodiscard]] std::string describe_unknown(const Deck& deck, const UnknownIndex& index,

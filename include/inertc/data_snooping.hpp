@@ -13,6 +13,7 @@
 #include "inertc/adjustment.hpp"
 #include "inertc/deck.hpp"
 #include "inertc/reading_tests.hpp"
+#include "inertc/variance_components.hpp"
 
 namespace inertc {
 
@@ -20,6 +21,7 @@ namespace inertc {
 struct Suspect {
   ReadingRef ref;
   int line = 0;
+  std::string sequence;
   int ssn = 0;
   int leg_number = 0;
   int round = 0;                                      ///< 1 for the first suspect
@@ -53,10 +55,10 @@ struct SnoopingResult {
 /// The largest number of suspects snooping removes.
 inline constexpr int kSnoopRounds = 50;
 
-/// Snoops `deck`, whose adjustment (Full detail) is `result`, with the B-method's `levels`
-/// (q = 3).
+/// Snoops `deck`, whose adjustment (Full detail, with the variance model `model`) is `result`.
+/// With Options::snoop == SnoopMode::Off only the tests and reliability of `result` are made.
 [[nodiscard]] SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result,
-                                   const BMethodLevels& levels);
+                                   const VarianceModel& model = {});
 
 /// The deck with the reading `ref` removed from its leg.
 [[nodiscard]] Deck without_reading(const Deck& deck, ReadingRef ref);

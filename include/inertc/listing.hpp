@@ -34,8 +34,11 @@ enum class Section {
   LengthAccuracies = 9,
   Correlations = 10,
   Study = 11,
-  SurveyPlan = 12,
-  End = 13,
+  VarianceComponents = 12,
+  BlunderDetection = 13,
+  Reliability = 14,
+  SurveyPlan = 15,
+  End = 16,
 };
 
 /// The heading printed for a section ("DECK SUMMARY", ...).

@@ -15,6 +15,12 @@ enum class OrderingMethod { Banker, ReverseCuthillMcKee, Amd, Natural, Metis };
 enum class ObservationModelKind { Challstrom };
 /// Origin t0 of the time terms of eq. 3.2.
 enum class TimeOrigin { Leg, Run };
+/// Iterated data snooping of the readings (`SNOOP=`): REPORT lists the suspects and what the
+/// adjustment without them gives, REMOVE prints that adjustment, OFF tests nothing.
+enum class SnoopMode { Report, Remove, Off };
+/// Variance component estimation (`VCE=`): none, or one factor per component (latitude,
+/// longitude, elevation differences), per component and direction of travel, day or run.
+enum class VarianceGrouping { Off, Component, Direction, Day, Run };
 /// Optional listing sections (`PRINT=`).
 enum class PrintSection { Residuals, Correlations, Accuracy, Echo };
 
@@ -27,9 +33,13 @@ struct Options {
   int max_iterations = 10;    ///< MAXITER
   double converge = 0.0001;   ///< CONVERGE, metres
   double alpha = 0.05;        ///< ALPHA, significance level of chi-square and F tests
-  OrderingMethod ordering = OrderingMethod::Banker;                               ///< ORDER
-  ObservationModelKind model = ObservationModelKind::Challstrom;                  ///< MODEL
-  TimeOrigin t0 = TimeOrigin::Leg;                                                ///< T0
+  OrderingMethod ordering = OrderingMethod::Banker;               ///< ORDER
+  ObservationModelKind model = ObservationModelKind::Challstrom;  ///< MODEL
+  TimeOrigin t0 = TimeOrigin::Leg;                                ///< T0
+  double alpha0 = 0.001;  ///< ALPHA0, level of the one-dimensional w-test (B-method)
+  double beta0 = 0.80;    ///< BETA0, power of every blunder test at the MDB (B-method)
+  SnoopMode snoop = SnoopMode::Report;                                            ///< SNOOP
+  VarianceGrouping vce = VarianceGrouping::Off;                                   ///< VCE
   std::set<PrintSection> print{PrintSection::Residuals, PrintSection::Accuracy};  ///< PRINT
   /// FARREADING, metres: a reading farther than this from its station's `*80*` position is
   /// warned about before the adjustment (deck_checks.hpp).
@@ -52,6 +62,8 @@ struct Options {
 [[nodiscard]] std::string to_string(ObservationModelKind m);
 [[nodiscard]] std::string to_string(TimeOrigin t);
 [[nodiscard]] std::string to_string(PrintSection s);
+[[nodiscard]] std::string to_string(SnoopMode m);
+[[nodiscard]] std::string to_string(VarianceGrouping g);
 
 /// The PRINT= list in force as a card spells it ("RESIDUALS,ACCURACY"; "NONE" when empty).
 [[nodiscard]] std::string print_list(const Options& options);

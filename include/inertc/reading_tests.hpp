@@ -69,6 +69,7 @@ struct ReadingRef {
 struct ReadingTest {
   ReadingRef ref;
   int line = 0;                           ///< deck line of the `*UP*` / `*MK*` card
+  std::string sequence;                   ///< its sequence number (columns 1-6)
   int ssn = 0;                            ///< its station
   int leg_number = 0;                     ///< Leg::number
   std::vector<std::size_t> observations;  ///< the difference rows it enters (3 or 6)
@@ -143,9 +144,6 @@ struct ReadingTests {
                                                     const AdjustmentResult& result,
                                                     const ReadingTest& test,
                                                     const Eigen::Vector3d& nabla);
-
-/// The weights p = sigma0^2 / sd^2 (eq. 3.6) of the adjustment's observations.
-[[nodiscard]] std::vector<double> observation_weights(const AdjustmentResult& result);
 
 /// Metres per unit of latitude and longitude (and 1 for elevation) at a reading's shown
 /// latitude: how a blunder in metres enters its differences.

@@ -29,6 +29,7 @@
 #include "inertc/accuracy.hpp"
 #include "inertc/adjustment.hpp"
 #include "inertc/correlations.hpp"
+#include "inertc/data_snooping.hpp"
 #include "inertc/deck.hpp"
 #include "inertc/deck_checks.hpp"
 #include "inertc/geometry_notes.hpp"
@@ -36,6 +37,7 @@
 #include "inertc/position_quality.hpp"
 #include "inertc/study.hpp"
 #include "inertc/survey_plan.hpp"
+#include "inertc/variance_components.hpp"
 
 namespace inertc {
 
@@ -81,6 +83,15 @@ struct RunResults {
   /// What the planned survey achieves (`inertc --plan`, planner.hpp): made only by
   /// plan_survey(), whose design adjustment the members above then are.
   Computed<SurveyPlan> plan = Computed<SurveyPlan>::left_out("not a plan (inertc --plan)");
+  /// Variance component estimation (VCE=), made first: with it `adjustment` is the adjustment
+  /// with the estimated weights. Section 12.
+  Computed<VarianceEstimation> variance_components;
+  /// The blunder tests of the readings and differences, the iterated data snooping (SNOOP=)
+  /// and the reliability, of the adjustment of all readings. Sections 13 and 14.
+  Computed<SnoopingResult> blunders;
+  /// With SNOOP=REMOVE and suspects: the deck without their cards. `adjustment` (and every
+  /// result made from it) is then that deck's adjustment, and the outputs print this deck.
+  std::optional<Deck> printed_deck;
 
   /// Adjustments made: the main one and one per scheme of the study.
   [[nodiscard]] int adjustments() const;

@@ -32,11 +32,10 @@ struct Dense {
 Dense dense(const AdjustmentResult& result) {
   const auto n = static_cast<Eigen::Index>(result.observations.size());
   Dense d{Eigen::MatrixXd::Zero(n, result.unknown_count()), Eigen::VectorXd(n), Eigen::VectorXd(n)};
-  const std::vector<double> weights = observation_weights(result);
   for (Eigen::Index i = 0; i < n; ++i) {
     const LinearisedRow row = linearise(result.observations[i], result.values);
     for (int k = 0; k < row.size; ++k) d.a(i, row.unknowns[k]) += row.partials[k];
-    d.p[i] = weights[static_cast<std::size_t>(i)];
+    d.p[i] = result.weights[i];
     d.e[i] = -result.residuals[i].residual;
   }
   return d;
