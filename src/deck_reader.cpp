@@ -565,4 +565,25 @@ Deck read_deck(std::string_view text) {
   return read_deck(in);
 }
 
+void require_reading_coordinates(const Deck& deck, bool plan) {
+  namespace f = layout::reading;
+  std::vector<DeckDiagnostic> errors;
+  for (const Leg& leg : deck.network.legs)
+    for (const Reading& r : leg.readings) {
+      if (r.has_coordinates) continue;
+      const auto s = deck.network.find_station(r.ssn);
+      const bool known = s && deck.network.stations[*s].known;
+      if (plan && known) continue;
+      if (errors.size() == kMaxDeckDiagnostics) break;
+      errors.push_back({r.line, f::kLatitude.first, f::kElevation.last,
+                        r.kind == ReadingKind::Update ? "*UP*" : "*MK*",
+                        "latitude, longitude and elevation",
+                        plan ? "the reading's position: station " + std::to_string(r.ssn) +
+                                   " has no *80* record to plan it from"
+                             : "the reading's position (blank only in a plan, inertc --plan)",
+                        std::string(f::kElevation.last - f::kLatitude.first + 1, ' ')});
+    }
+  if (!errors.empty()) throw DeckError(std::move(errors));
+}
+
 }  // namespace inertc

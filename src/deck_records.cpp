@@ -471,10 +471,19 @@ ReadingRecord decode_reading(const Card& card, ReadingKind kind, Diagnostics& di
   rec.ssn = read_ssn(card, f::kSsn, diags);
   rec.clock = diags.take(read_clock(card, f::kTime));
   check_blank(card, f::kUnused, diags);
-  const auto lat = signed_angle(card, f::kLatitude, f::kLatitudeHemisphere, 2, 90, "NS", diags);
-  const auto lon = signed_angle(card, f::kLongitude, f::kLongitudeHemisphere, 3, 180, "EW", diags);
-  const auto elev = diags.take(read_explicit(card, f::kElevation, true));
   Reading& r = rec.reading;
+  // A planned reading (inertc --plan) leaves the whole position blank; whether that is allowed
+  // is the run's to say (require_reading_coordinates), not the card's.
+  r.has_coordinates = !(card.blank(f::kLatitude) && card.blank(f::kLatitudeHemisphere) &&
+                        card.blank(f::kLongitude) && card.blank(f::kLongitudeHemisphere) &&
+                        card.blank(f::kElevation));
+  std::optional<double> lat, lon;
+  std::optional<ExplicitDecimal> elev;
+  if (r.has_coordinates) {
+    lat = signed_angle(card, f::kLatitude, f::kLatitudeHemisphere, 2, 90, "NS", diags);
+    lon = signed_angle(card, f::kLongitude, f::kLongitudeHemisphere, 3, 180, "EW", diags);
+    elev = diags.take(read_explicit(card, f::kElevation, true));
+  }
   r.kind = kind;
   r.ssn = rec.ssn.value_or(0);
   r.clock = rec.clock.value_or(0.0);

@@ -542,7 +542,12 @@ constexpr SectionEntry kSections[] = {
        write_variance_components(l, *r.results.variance_components);
      }},
     {Section::BlunderDetection,
-     [](const RunView& r) { return unless_computed(r.results.blunders); },
+     [](const RunView& r) {
+       // Noise-free readings have nothing to test; their reliability (section 14) is the
+       // design's and stays.
+       if (auto plan = unless_noise_free_plan(r)) return plan;
+       return unless_computed(r.results.blunders);
+     },
      [](Listing& l, const RunView& r) {
        l.section(Section::BlunderDetection);
        write_blunder_detection(l, r.deck, *r.results.blunders);
@@ -554,7 +559,7 @@ constexpr SectionEntry kSections[] = {
      }},
     {Section::SurveyPlan, [](const RunView& r) { return unless_computed(r.results.plan); },
      [](Listing& l, const RunView& r) {
-       write_survey_plan(l, r.results.accuracy, *r.results.plan);
+       write_survey_plan(l, r.deck, r.results.accuracy, *r.results.plan);
      }},
 };
 

@@ -10,7 +10,8 @@ namespace inertc {
 
 namespace {
 
-void write_design(Listing& listing, const AccuracyAnalysis& design, const SurveyPlan& plan) {
+void write_design(Listing& listing, const Deck& deck, const AccuracyAnalysis& design,
+                  const SurveyPlan& plan) {
   listing.line(
       " THE DESIGN: LINEAR ERROR PROPAGATION, WHICH NEEDS NO READINGS (THESIS 3.2, 3.3.3)");
   listing.line(
@@ -25,7 +26,8 @@ void write_design(Listing& listing, const AccuracyAnalysis& design, const Survey
   const Line& line = design.lines[p.line].line;
   listing.line(
       fmt::format("   MINIMUM LENGTH RELATIVE ACCURACY BY ERROR PROPAGATION {:>12}   LINE {} - {}",
-                  ratio_text(p.accuracy), line.from, line.to));
+                  ratio_text(p.accuracy), deck.network.stations[line.from].ssn,
+                  deck.network.stations[line.to].ssn));
   listing.line(
       fmt::format("   FGCC ORDER AND CLASS BY ERROR PROPAGATION          {}", p.fgcc.words()));
   listing.line("   (SECTION 9 LISTS EVERY LINE; ITS SHIFTS ARE ZERO FOR NOISE-FREE READINGS)");
@@ -104,9 +106,10 @@ void write_classes(Listing& listing, const SurveyPlan& plan) {
 
 }  // namespace
 
-void write_survey_plan(Listing& listing, const AccuracyAnalysis& design, const SurveyPlan& plan) {
+void write_survey_plan(Listing& listing, const Deck& deck, const AccuracyAnalysis& design,
+                       const SurveyPlan& plan) {
   listing.section(Section::SurveyPlan);
-  write_design(listing, design, plan);
+  write_design(listing, deck, design, plan);
   if (!plan.simulations.empty()) write_simulations(listing, plan);
   write_classes(listing, plan);
 }

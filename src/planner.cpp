@@ -9,7 +9,6 @@ namespace inertc {
 
 namespace {
 
-/// Metres per radian of latitude (M) and of longitude (N cos φ) at a latitude.
 bool readings_have_coordinates(const Network& network) {
   for (const Leg& leg : network.legs)
     for (const Reading& r : leg.readings)

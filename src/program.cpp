@@ -165,6 +165,7 @@ int run_deck(std::string_view text, const AdjustmentRequest& request, const RunT
              std::ostream& out, std::ostream& err) {
   try {
     const Deck read = read_deck(text);
+    require_reading_coordinates(read, request.plan.has_value());
     if (request.check_only) return check(read, text, when, out);
     if (request.plan) {
       const PlannedSurvey run = plan_survey(read, *request.plan);

@@ -17,4 +17,10 @@ namespace inertc {
 /// Reads a deck held in a string.
 [[nodiscard]] Deck read_deck(std::string_view text);
 
+/// The reader takes a `*UP*` or `*MK*` card whose latitude, longitude and elevation are all
+/// blank as a planned reading (Reading::has_coordinates false). Only a plan (`inertc --plan`)
+/// can use one, and only of a station with `*80*` coordinates, from which the planner makes
+/// the reading. Throws DeckError naming every reading that breaks this rule.
+void require_reading_coordinates(const Deck& deck, bool plan);
+
 }  // namespace inertc

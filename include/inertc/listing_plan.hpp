@@ -3,6 +3,7 @@
 /// The survey plan's section of the listing (`inertc --plan`, docs/LISTING.md).
 
 #include "inertc/accuracy.hpp"
+#include "inertc/deck.hpp"
 #include "inertc/listing.hpp"
 #include "inertc/survey_plan.hpp"
 
@@ -11,6 +12,7 @@ namespace inertc {
 /// The plan: the design's propagated minimum ratio and FGCC class, the simulated surveys
 /// (variance of unit weight, chi-square verdicts, minimum ratios by shifts) and, per FGCC order
 /// and class, the probability the design predicts and the share of simulations that reached it.
-void write_survey_plan(Listing& listing, const AccuracyAnalysis& design, const SurveyPlan& plan);
+void write_survey_plan(Listing& listing, const Deck& deck, const AccuracyAnalysis& design,
+                       const SurveyPlan& plan);
 
 }  // namespace inertc

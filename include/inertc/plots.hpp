@@ -132,7 +132,7 @@ struct PlotsOutcome {
                                         const RunResults& results,
                                         const std::string& gnuplot_program, std::string_view path);
 
-/// The lines for the listing's end (section 12) that say what became of the plots.
+/// The lines for the listing's end (section 16) that say what became of the plots.
 [[nodiscard]] std::vector<std::string> plots_notes(const std::string& dir,
                                                    const PlotsOutcome& outcome);
 

@@ -11,7 +11,7 @@
 ///
 /// How to add a result (one computation, one printer each):
 ///  1. Give RunResults a member. A result that not every run computes is a Computed<T>, whose
-///     `reason` says in words why it is absent (section 12 of the listing prints it).
+///     `reason` says in words why it is absent (the listing's end, section 16, prints it).
 ///  2. Compute it in compute_results() (run_results.cpp), from the deck and the members above
 ///     it. Only there: the printers get `const RunResults&` and call no analysis.
 ///  3. Print it: a writer `void write_xxx(Listing&, const Deck&, const Xxx&)` for its section

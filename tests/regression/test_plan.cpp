@@ -1,8 +1,11 @@
 // Survey planning (planner.hpp): the propagated figures of a plan against the adjustment of the
 // same deck, and the planner's predicted FGCC classes against the surveys it simulates.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -98,4 +101,102 @@ TEST_CASE("inertc --plan prints the plan section and writes the JSON plan", "[pl
   const auto usage = inertc::test::run_process(inertc::test::kInertcCommand + " --simulate 3 '" +
                                                std::string(INERTC_DATA_DIR) + "/arizona.dat'");
   CHECK(usage.exit_code == 64);  // --simulate needs --plan
+}
+
+namespace {
+
+// data/arizona.dat with the position (columns 24-57) of every *MK* card blanked: a plan as a
+// surveyor writes it before the survey, with the stations, legs and times only.
+std::string blank_marks(const std::string& deck) {
+  std::string out;
+  std::size_t start = 0;
+  while (start < deck.size()) {
+    std::size_t end = deck.find('\n', start);
+    if (end == std::string::npos) end = deck.size();
+    std::string line = deck.substr(start, end - start);
+    if (line.size() >= 57 && line.compare(6, 4, "*MK*") == 0) line.replace(23, 34, 34, ' ');
+    out += line + '\n';
+    start = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("A plan whose marks leave their positions blank is the noise-free design", "[plan]") {
+  const std::string text = read_file(std::string(INERTC_DATA_DIR) + "/arizona.dat");
+  const std::string blanked = blank_marks(text);
+  REQUIRE(blanked != text);
+  const inertc::Deck planned_deck = inertc::read_deck(std::string_view(blanked));
+  int blank = 0;
+  for (const auto& leg : planned_deck.network.legs)
+    for (const auto& r : leg.readings) blank += r.has_coordinates ? 0 : 1;
+  CHECK(blank > 400);  // every *MK* of the 36 legs
+  const inertc::PlannedSurvey planned = inertc::plan_survey(planned_deck, {});
+  REQUIRE(planned.results.plan.has_value());
+  CHECK_FALSE(planned.results.plan->readings_given);
+  // The second way: the original deck's readings replaced by its stations' positions, adjusted
+  // as an ordinary deck. The blanked cards carry nothing else, so the figures are the same.
+  const inertc::Deck noise_free = inertc::noise_free_readings(arizona());
+  const inertc::RunResults design = inertc::compute_results(noise_free);
+  const auto& p = planned.results.accuracy.lines;
+  const auto& d = design.accuracy.lines;
+  REQUIRE(p.size() == d.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    CHECK(p[i].accuracy.sd == Approx(d[i].accuracy.sd).epsilon(1e-12));
+
+  // The listing names the weakest line by its stations' numbers, as section 9 does.
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto path = dir / ("inertc_blank_plan_" + std::to_string(::getpid()) + ".dat");
+  { std::ofstream(path) << blanked; }
+  const auto run = inertc::test::run_process("SOURCE_DATE_EPOCH=0 " + inertc::test::kInertcCommand +
+                                             " --plan '" + path.string() + "'");
+  CHECK(run.exit_code == 0);
+  const auto& weakest = design.accuracy.lines[design.accuracy.summary->propagated.line].line;
+  const std::string names = "LINE " +
+                            std::to_string(noise_free.network.stations[weakest.from].ssn) + " - " +
+                            std::to_string(noise_free.network.stations[weakest.to].ssn);
+  CHECK(run.out.find("MINIMUM LENGTH RELATIVE ACCURACY BY ERROR PROPAGATION") != std::string::npos);
+  CHECK(run.out.find(names) != std::string::npos);
+
+  // Without --plan the same deck is an error at every blanked card: line and columns 24-57.
+  const auto adjust =
+      inertc::test::run_process(inertc::test::kInertcCommand + " '" + path.string() + "'");
+  CHECK(adjust.exit_code == 2);
+  CHECK(adjust.out.empty());
+  CHECK(adjust.err.find("deck line 36, columns 24-57 (*MK* latitude, longitude and elevation): "
+                        "expected the reading's position (blank only in a plan, inertc --plan)") !=
+        std::string::npos);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("A plan cannot make the reading of a station without *80* coordinates", "[plan]") {
+  // Station 1002's *80* card removed: its readings make it a new point, which a blank reading
+  // cannot position.
+  std::string text = blank_marks(read_file(std::string(INERTC_DATA_DIR) + "/arizona.dat"));
+  std::string out;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    const std::string line = text.substr(start, end - start);
+    if (!(line.compare(6, 8, "*80*1002") == 0)) out += line + '\n';
+    start = end + 1;
+  }
+  const inertc::Deck deck = inertc::read_deck(std::string_view(out));
+  try {
+    inertc::require_reading_coordinates(deck, true);
+    FAIL("no deck error");
+  } catch (const inertc::DeckError& e) {
+    REQUIRE(!e.diagnostics().empty());
+    for (const auto& d : e.diagnostics()) {
+      CHECK(d.expected.find("station 1002 has no *80* record to plan it from") !=
+            std::string::npos);
+      CHECK(d.first_column == 24);
+      CHECK(d.last_column == 57);
+    }
+  }
+  CHECK_NOTHROW(inertc::require_reading_coordinates(
+      inertc::read_deck(
+          std::string_view(blank_marks(read_file(std::string(INERTC_DATA_DIR) + "/arizona.dat")))),
+      true));
 }
