@@ -24,6 +24,16 @@ find_package(nlohmann_json 3 REQUIRED)
 # worker threads, which already use every core (GCC's libgomp, no extra package).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
+option(INERTC_CI_BUILDS "Register the CI-only tests (label ci) that build the project again" ON)
+# The libFuzzer target (tests/fuzz; the `fuzz` preset): clang only. Every object is instrumented
+# for coverage and built with ASan and UBSan, so that the fuzzer sees inside the library.
+option(INERTC_FUZZ "Build the libFuzzer target inertc_fuzz_deck (needs clang)" OFF)
+if(INERTC_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings for our own code only (dependencies come in as SYSTEM includes).
 add_library(inertc_warnings INTERFACE)
 target_compile_options(inertc_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -50,4 +60,7 @@ target_link_libraries(inertc-sim PRIVATE inertc_core CLI11::CLI11 inertc_warning
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(INERTC_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

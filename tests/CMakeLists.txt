@@ -31,3 +31,8 @@ catch_discover_tests(inertc_regression_tests PROPERTIES LABELS regression)
 
 # Benchmarks (label bench, excluded from the default test run).
 add_subdirectory(bench)
+
+# The CI-only tests (label ci): the sanitizer suite and the fuzz smoke test, nested builds.
+if(INERTC_CI_BUILDS)
+  add_subdirectory(ci)
+endif()

@@ -1,0 +1,5 @@
+# The libFuzzer target (configured by the `fuzz` preset, INERTC_FUZZ=ON, clang): see smoke.sh
+# for the CI smoke run and README.md ("Hardening") for a longer campaign.
+add_executable(inertc_fuzz_deck fuzz_deck.cpp)
+target_link_libraries(inertc_fuzz_deck PRIVATE inertc_core inertc_warnings)
+target_link_options(inertc_fuzz_deck PRIVATE -fsanitize=fuzzer)
