@@ -1,6 +1,22 @@
 #include "inertc/options.hpp"
 
+#include <fmt/format.h>
+
+#include "inertc/card.hpp"
+
 namespace inertc {
+
+std::string describe(OptionRange range) {
+  return fmt::format("a number from {:g} to {:g}", range.min, range.max);
+}
+
+std::optional<std::string> read_option_in_range(std::string_view key, std::string_view text,
+                                                OptionRange range, double& value) {
+  const auto v = parse_number(text);
+  if (!v || !range.contains(*v)) return fmt::format("{}={}", key, describe(range));
+  value = *v;
+  return std::nullopt;
+}
 
 const std::vector<std::string>& option_keys() {
   static const std::vector<std::string> keys{"SDLAT",   "SDLON",    "SDHGT", "VARIANCE",

@@ -35,8 +35,10 @@ ChiSquareTest chi_square_test(double vpv, int df, double sigma0_squared, double 
   ChiSquareTest test;
   test.statistic = vpv / sigma0_squared;
   test.df = df;
+  // The upper quantile from the complement: 1 - alpha/2 rounds to 1 for alpha below about
+  // 1e-16, where the quantile itself is still finite.
   test.lower = boost::math::quantile(distribution, alpha / 2.0);
-  test.upper = boost::math::quantile(distribution, 1.0 - alpha / 2.0);
+  test.upper = boost::math::quantile(boost::math::complement(distribution, alpha / 2.0));
   test.alpha = alpha;
   test.accepted = test.lower <= test.statistic && test.statistic <= test.upper;
   return test;
@@ -64,7 +66,7 @@ FTest f_test(double vpv_fine, int df_fine, double vpv_coarse, int df_coarse, dou
   // A coarse adjustment that fits better than the fine one (rounding, or not truly nested)
   // gives no evidence against H0.
   test.probability = test.statistic <= 0.0 ? 0.0 : boost::math::cdf(distribution, test.statistic);
-  test.critical = boost::math::quantile(distribution, 1.0 - alpha);
+  test.critical = boost::math::quantile(boost::math::complement(distribution, alpha));
   test.alpha = alpha;
   test.rejected = test.statistic > test.critical;
   return test;

@@ -152,3 +152,19 @@ TEST_CASE("Appendix 3: the 216 two-group F-tests are reproduced from Appendix 1"
           "[statistics][thesis]") {
   check_appendix("appendix3.txt", 3);
 }
+
+TEST_CASE("Tiny significance levels: the upper quantiles come from the complement",
+          "[statistics]") {
+  // Closed forms: chi-square with 2 DF has P(X > x) = exp(-x / 2), so the upper bound at
+  // alpha / 2 is -2 ln(alpha / 2); F(2, 2) has P(F > f) = 1 / (1 + f), so the critical value
+  // at alpha is 1 / alpha - 1. Through 1 - alpha/2 the first lost about 4e-4 at alpha = 1e-12
+  // and overflowed below alpha = 1e-16.
+  for (const double alpha : {1e-3, 1e-9, 1e-12, 1e-16, 1e-20}) {
+    INFO(alpha);
+    const auto chi = inertc::chi_square_test(1.0, 2, 1.0, alpha);
+    CHECK(chi.upper == Approx(-2.0 * std::log(alpha / 2.0)).epsilon(1e-12));
+    CHECK(chi.lower == Approx(-2.0 * std::log1p(-alpha / 2.0)).epsilon(1e-9));
+    const auto f = inertc::f_test(1.0, 2, 2.0, 4, alpha);
+    CHECK(f.critical == Approx(1.0 / alpha - 1.0).epsilon(1e-12));
+  }
+}
