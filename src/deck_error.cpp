@@ -15,7 +15,22 @@ std::string DeckDiagnostic::message() const {
   if (!record.empty() || !field.empty()) {
     what = " (" + record + (record.empty() || field.empty() ? "" : " ") + field + ")";
   }
-  return fmt::format("{}{}: expected {}, found \"{}\"", where, what, expected, found);
+  return fmt::format("{}{}: expected {}, found {}", where, what, expected, quote_input(found));
+}
+
+std::string quote_input(std::string_view raw) {
+  std::string quoted = "\"";
+  std::size_t shown = 0;
+  for (; shown < raw.size() && shown < kMaxQuotedCharacters; ++shown) {
+    const auto c = static_cast<unsigned char>(raw[shown]);
+    if (c >= 0x20 && c < 0x7F)
+      quoted += static_cast<char>(c);
+    else
+      quoted += fmt::format("\\x{:02X}", c);
+  }
+  quoted += '"';
+  if (shown < raw.size()) quoted += fmt::format("... ({} characters in all)", raw.size());
+  return quoted;
 }
 
 namespace {

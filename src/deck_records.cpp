@@ -17,6 +17,8 @@ namespace {
 
 constexpr Field kSequence{1, 6, "sequence number"};
 
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+
 constexpr std::array<std::string_view, 12> kRecordCodes{
     "*AA*", "*13*", "*OP*", "*80*", "*FX*", "*AS*", "*AL*", "*PW*", "*ST*", "*LG*", "*UP*", "*MK*"};
 
@@ -46,6 +48,68 @@ void check_tabs(std::string& line, int number, Diagnostics& diags) {
   std::replace(line.begin(), line.end(), '\t', ' ');
   diags.add({number, column, column, code_if_known(line), "TAB",
              "blanks only (a TAB makes the columns ambiguous)", "TAB"});
+}
+
+/// A byte as it can be shown in a message: `\x1B (ESC)`, `\x00 (NUL)`, `\x7F (DEL)`.
+std::string control_name(unsigned char c) {
+  static constexpr std::array<std::string_view, 32> kNames{
+      "NUL", "SOH", "STX", "ETX", "EOT", "ENQ", "ACK", "BEL", "BS",  "TAB", "LF",
+      "VT",  "FF",  "CR",  "SO",  "SI",  "DLE", "DC1", "DC2", "DC3", "DC4", "NAK",
+      "SYN", "ETB", "CAN", "EM",  "SUB", "ESC", "FS",  "GS",  "RS",  "US"};
+  return fmt::format("\\x{:02X} ({})", c, c < 32 ? kNames[c] : std::string_view("DEL"));
+}
+
+/// Cards are ASCII (data/DECK-FORMAT.md): one byte, one column. A non-ASCII character (a
+/// UTF-8 letter in a name, say) would shift every later field by its extra bytes, so it is
+/// reported at the column it appears in, as the user counts columns (one per character), and
+/// replaced by one `?` so that the rest of the card is still read in the right columns. A
+/// control character is reported and read as a blank. One error of each kind per line.
+void check_characters(std::string& line, int number, Diagnostics& diags) {
+  const auto outside = [](unsigned char c) { return c < 0x20 || c >= 0x7F; };
+  if (std::none_of(line.begin(), line.end(),
+                   [&](char c) { return outside(static_cast<unsigned char>(c)); }))
+    return;
+  std::string cleaned;
+  cleaned.reserve(line.size());
+  bool control_reported = false;
+  bool non_ascii_reported = false;
+  std::vector<DeckDiagnostic> found;
+  for (std::size_t i = 0; i < line.size();) {
+    const auto c = static_cast<unsigned char>(line[i]);
+    const int column = static_cast<int>(cleaned.size()) + 1;
+    if (!outside(c)) {
+      cleaned += line[i++];
+    } else if (c < 0x80) {
+      if (!control_reported)
+        found.push_back({number, column, column, "", "control character",
+                         "printable ASCII characters (a control character has no column of "
+                         "its own)",
+                         control_name(c)});
+      control_reported = true;
+      cleaned += ' ';
+      ++i;
+    } else {
+      // One character: a UTF-8 lead byte and its continuation bytes (or one stray byte).
+      std::size_t end = i + 1;
+      if (c >= 0xC0)
+        while (end < line.size() && end - i < 4 &&
+               (static_cast<unsigned char>(line[end]) & 0xC0) == 0x80)
+          ++end;
+      // The message escapes the bytes (quote_input): "\xC3\xA9".
+      if (!non_ascii_reported)
+        found.push_back({number, column, column, "", "non-ASCII character",
+                         "ASCII characters only (cards are 80 ASCII columns)",
+                         line.substr(i, end - i)});
+      non_ascii_reported = true;
+      cleaned += '?';
+      i = end;
+    }
+  }
+  line = std::move(cleaned);
+  for (auto& d : found) {
+    d.record = code_if_known(line);
+    diags.add(std::move(d));
+  }
 }
 
 void check_length(std::string& line, int number, Diagnostics& diags) {
@@ -83,9 +147,17 @@ std::vector<Card> read_cards(std::istream& in, Diagnostics& diags) {
   int number = 0;
   while (std::getline(in, line)) {
     ++number;
+    if (number == 1 && line.starts_with(kUtf8ByteOrderMark)) {
+      // Some editors put one before the first card; say so, then read the deck without it.
+      diags.add({1, 1, 1, "", "UTF-8 byte-order mark",
+                 "ASCII cards (save the deck without a byte-order mark)",
+                 std::string(kUtf8ByteOrderMark)});
+      line.erase(0, kUtf8ByteOrderMark.size());
+    }
     if (!line.empty() && line.back() == '\r') line.pop_back();  // a deck saved with CR LF
     if (line.find_first_not_of(' ') == std::string::npos || line.front() == '#') continue;
     check_tabs(line, number, diags);
+    check_characters(line, number, diags);
     if (line.find_first_not_of(' ') == std::string::npos) continue;  // only blanks and TABs
     check_length(line, number, diags);
     cards.emplace_back(line, number);
@@ -99,15 +171,9 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Options
 
-bool positive(std::string_view value, double& out) {
-  const auto v = parse_number(value);
-  if (!v || *v <= 0.0) return false;
-  out = *v;
-  return true;
-}
-
 std::optional<std::set<PrintSection>> parse_print(std::string_view value) {
   std::set<PrintSection> sections;
+  if (value == "NONE") return sections;  // every optional section off
   std::size_t start = 0;
   while (start <= value.size()) {
     const auto comma = std::min(value.find(',', start), value.size());
@@ -129,12 +195,7 @@ std::optional<std::set<PrintSection>> parse_print(std::string_view value) {
 /// The numeric options; returns what was expected if the value is bad.
 std::optional<std::string> set_number_option(Options& o, std::string_view key,
                                              std::string_view value) {
-  if (key == "ALPHA") {
-    const auto v = parse_number(value);
-    if (!v || *v <= 0.0 || *v >= 1.0) return "ALPHA=a number between 0 and 1";
-    o.alpha = *v;
-    return std::nullopt;
-  }
+  if (key == "ALPHA") return read_option_in_range(key, value, kSignificanceRange, o.alpha);
   if (key == "MAXITER") {
     const auto v = parse_number(value);
     const bool digits = !value.empty() && std::all_of(value.begin(), value.end(),
@@ -143,13 +204,10 @@ std::optional<std::string> set_number_option(Options& o, std::string_view key,
     o.max_iterations = static_cast<int>(*v);
     return std::nullopt;
   }
-  double& target = key == "SDLAT"      ? o.sd_latitude
-                   : key == "SDLON"    ? o.sd_longitude
-                   : key == "SDHGT"    ? o.sd_height
-                   : key == "VARIANCE" ? o.variance
-                                       : o.converge;
-  if (!positive(value, target)) return fmt::format("{}=a number > 0", key);
-  return std::nullopt;
+  if (key == "VARIANCE") return read_option_in_range(key, value, kVarianceRange, o.variance);
+  if (key == "CONVERGE") return read_option_in_range(key, value, kConvergeRange, o.converge);
+  double& target = key == "SDLAT" ? o.sd_latitude : key == "SDLON" ? o.sd_longitude : o.sd_height;
+  return read_option_in_range(key, value, kCoordinateDifferenceSdRange, target);
 }
 
 /// The options that take a word or a list of words.
@@ -177,7 +235,7 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
     return std::nullopt;
   }
   const auto sections = parse_print(value);
-  if (!sections) return "PRINT=a comma list of RESIDUALS, CORRELATIONS, ACCURACY, ECHO";
+  if (!sections) return "PRINT=NONE or a comma list of RESIDUALS, CORRELATIONS, ACCURACY, ECHO";
   o.print = *sections;
   return std::nullopt;
 }
@@ -284,8 +342,10 @@ StationRecord decode_station(const Card& card, Diagnostics& diags) {
 std::optional<double> read_sd(const Card& card, const Field& f, Diagnostics& diags) {
   if (card.blank(f)) return std::nullopt;
   const auto v = diags.take(read_explicit(card, f, false));
-  if (v && v->value <= 0.0) {
-    diags.add(card.error(f, "a standard error > 0 with a decimal point", card.trimmed(f)));
+  if (v && !kHeldStationSdRange.contains(v->value)) {
+    diags.add(card.error(
+        f, "a standard error in metres with a decimal point, " + describe(kHeldStationSdRange),
+        card.trimmed(f)));
     return std::nullopt;
   }
   return v ? std::optional<double>(v->value) : std::nullopt;
