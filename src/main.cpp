@@ -3,9 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
-#include <iterator>
+#include <optional>
 
 #include "inertc/program.hpp"
 #include "inertc/run_time.hpp"
@@ -14,10 +13,6 @@ namespace {
 
 using inertc::kExitAdjustmentFailed;
 using inertc::kExitUsage;
-
-std::string read_all(std::istream& in) {
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 std::int64_t now_utc_seconds() {
   using namespace std::chrono;
@@ -32,8 +27,9 @@ int main(int argc, char** argv) {
   inertc::AdjustmentRequest request;
   inertc::PlotsRequest& plots = request.plots;
   if (const char* path = std::getenv("PATH"); path && *path) plots.search_path = path;
-  auto* deck_option =
-      app.add_option("DECK", deck_path, "deck file (80-column cards); standard input when omitted");
+  app.footer(inertc::kHelpFooter);
+  app.add_option("DECK", deck_path, "deck file (80-column cards); standard input when omitted")
+      ->option_text(" ");
   app.add_flag("--check", request.check_only,
                "read and check the deck, print sections 1, 2 and the end");
   app.add_option("--json", request.json_path, "also write the results as JSON to FILE")
@@ -53,16 +49,26 @@ int main(int argc, char** argv) {
   app.add_option("--compare", compare_path,
                  "table of prior results, one scheme per line (CODE DF [VTPV] "
                  "VARIANCE_OF_UNIT_WEIGHT): print the F-tests between nested schemes, judged "
-                 "nested by the letters of Figure 2")
-      ->option_text("TABLE")
-      ->excludes(deck_option);
-  app.add_option("--alpha", alpha, "significance level of the F-tests with --compare")
-      ->check(CLI::Range(1e-9, 1.0 - 1e-9));
+                 "nested by the letters of Figure 2; no DECK")
+      ->option_text("TABLE");
+  // Only with --compare: a deck sets its level with ALPHA= on an *OP* card, which its listing
+  // shows, so a second way would let the listing and the command line disagree.
+  auto* alpha_option =
+      app.add_option("--alpha", alpha,
+                     "significance level of the F-tests with --compare (default 0.05, from "
+                     "1e-9 to 0.5); a deck sets it with ALPHA=")
+          ->option_text("A")
+          ->check(CLI::Range(inertc::kSignificanceRange.min, inertc::kSignificanceRange.max));
   app.set_version_flag("--version", "inertc " INERTC_VERSION);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
+  }
+  if (const auto misuse = inertc::command_line_conflict(!compare_path.empty(), !deck_path.empty(),
+                                                        alpha_option->count() > 0)) {
+    std::cerr << "inertc: " << *misuse << "\nRun with --help for more information.\n";
+    return kExitUsage;
   }
 
   inertc::RunTime when;
@@ -77,18 +83,14 @@ int main(int argc, char** argv) {
     if (!compare_path.empty())
       return inertc::run_compare(compare_path, request.json_path, alpha, when, std::cout,
                                  std::cerr);
-    std::string text;
-    if (deck_path.empty()) {
-      text = read_all(std::cin);
-    } else {
-      std::ifstream file(deck_path, std::ios::binary);
-      if (!file) {
-        std::cerr << "inertc: cannot read deck file \"" << deck_path << "\"\n";
-        return kExitUsage;
-      }
-      text = read_all(file);
+    std::optional<std::string> text =
+        deck_path.empty() ? inertc::read_stream(std::cin) : inertc::read_text_file(deck_path);
+    if (!text) {
+      std::cerr << "inertc: cannot read deck file \"" << (deck_path.empty() ? "-" : deck_path)
+                << "\"" << (inertc::is_directory(deck_path) ? ": it is a directory" : "") << '\n';
+      return kExitUsage;
     }
-    return inertc::run_deck(text, request, when, std::cout, std::cerr);
+    return inertc::run_deck(*text, request, when, std::cout, std::cerr);
   } catch (const std::exception& e) {
     // Nothing should reach here; if something does, say so instead of aborting.
     std::cerr << "inertc: internal error: " << e.what() << '\n';

@@ -1,6 +1,7 @@
 #include "inertc/program.hpp"
 
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <optional>
@@ -35,16 +36,26 @@ bool write_json_file(const std::string& path, const Json& document, std::ostream
   return false;
 }
 
+// A listing that could not be written (a full disk, a closed standard output) is lost: say so
+// rather than exit 0 with nothing to show for it.
+bool listing_written(std::ostream& out, std::ostream& err) {
+  out.flush();
+  if (out) return true;
+  err << "inertc: cannot write the listing to standard output (disk full, or output closed?)\n";
+  return false;
+}
+
 std::optional<double> processor_seconds(const RunTime& when) {
   if (when.reproducible) return std::nullopt;
   return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 
-int check(const Deck& deck, std::string_view text, const RunTime& when, std::ostream& out) {
+int check(const Deck& deck, std::string_view text, const RunTime& when, std::ostream& out,
+          std::ostream& err) {
   Listing listing(out, {deck.title, when.utc_seconds});
   write_check_sections(listing, deck, text);
   write_end(listing, 0, processor_seconds(when));
-  return 0;
+  return listing_written(out, err) ? kExitSuccess : kExitUsage;
 }
 
 // The plots are made before the listing, whose end says what became of them.
@@ -84,7 +95,7 @@ int adjust(const Deck& deck, std::string_view text, const RunTime& when,
                            study ? &*study : nullptr);
   const int adjustments = 1 + (study ? static_cast<int>(study->rows.size()) : 0);
   write_end(listing, adjustments, processor_seconds(when), notes);
-  out.flush();
+  const bool listing_ok = listing_written(out, err);
   if (!json_path.empty()) {
     Json adjustment = adjustment_json(deck, result);
     add_accuracy_json(adjustment, deck, result);
@@ -97,7 +108,7 @@ int adjust(const Deck& deck, std::string_view text, const RunTime& when,
     err << "inertc: " << convergence_failure(deck, result) << '\n';
     return kExitAdjustmentFailed;
   }
-  return plots_io_error ? kExitUsage : 0;
+  return plots_io_error || !listing_ok ? kExitUsage : kExitSuccess;
 }
 
 }  // namespace
@@ -106,14 +117,15 @@ int adjust(const Deck& deck, std::string_view text, const RunTime& when,
 // network: which schemes are nested is judged by the letters of Figure 2.
 int run_compare(const std::string& path, const std::string& json_path, double alpha,
                 const RunTime& when, std::ostream& out, std::ostream& err) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    err << "inertc: cannot read the table of prior results \"" << path << "\"\n";
+  const std::optional<std::string> table = read_text_file(path);
+  if (!table) {
+    err << "inertc: cannot read the table of prior results \"" << path << "\""
+        << (is_directory(path) ? ": it is a directory" : "") << '\n';
     return kExitUsage;
   }
   Study study;
   try {
-    study = compare_prior_results(read_prior_results(read_all(in)), alpha);
+    study = compare_prior_results(read_prior_results(*table), alpha);
   } catch (const PriorResultsError& e) {
     err << path << ": " << e.what() << '\n';
     return kExitDeckErrors;
@@ -121,7 +133,7 @@ int run_compare(const std::string& path, const std::string& json_path, double al
   Listing listing(out, {"COMPARISON OF PRIOR RESULTS: " + path, when.utc_seconds});
   write_study(listing, study, nullptr);
   write_end(listing, 0, processor_seconds(when));
-  out.flush();
+  const bool listing_ok = listing_written(out, err);
   if (!json_path.empty()) {
     Json document;
     document["program"] = "inertc";
@@ -129,14 +141,43 @@ int run_compare(const std::string& path, const std::string& json_path, double al
     document["study"] = study_json(study);
     if (!write_json_file(json_path, document, err)) return kExitUsage;
   }
-  return 0;
+  return listing_ok ? kExitSuccess : kExitUsage;
+}
+
+std::optional<std::string> command_line_conflict(bool compare, bool deck, bool alpha) {
+  if (compare && deck) return "--compare reads a table of prior results, not a DECK: give one";
+  if (alpha && !compare)
+    return "--alpha applies to --compare only; a deck sets its level with ALPHA= on an *OP* card";
+  return std::nullopt;
+}
+
+bool is_directory(const std::string& path) {
+  std::error_code ignored;
+  return !path.empty() && std::filesystem::is_directory(path, ignored);
+}
+
+std::optional<std::string> read_stream(std::istream& in) {
+  try {
+    std::string text = read_all(in);
+    if (in.bad()) return std::nullopt;
+    return text;
+  } catch (const std::ios_base::failure&) {
+    return std::nullopt;  // libstdc++ throws from underflow when read() fails (EISDIR, EIO)
+  }
+}
+
+std::optional<std::string> read_text_file(const std::string& path) {
+  if (is_directory(path)) return std::nullopt;
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return std::nullopt;
+  return read_stream(file);
 }
 
 int run_deck(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
              std::ostream& out, std::ostream& err) {
   try {
     const Deck deck = read_deck(text);
-    return request.check_only ? check(deck, text, when, out)
+    return request.check_only ? check(deck, text, when, out, err)
                               : adjust(deck, text, when, request, out, err);
   } catch (const DeckError& e) {
     for (const auto& diagnostic : e.diagnostics()) err << diagnostic.message() << '\n';

@@ -5,10 +5,13 @@
 /// exit status. In the library, so that main() only parses the command line and so that the
 /// whole run can be tested without a process.
 
+#include <istream>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
 
+#include "inertc/options.hpp"
 #include "inertc/run_time.hpp"
 
 namespace inertc {
@@ -20,6 +23,27 @@ inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitAdjustmentFailed = 1;
 inline constexpr int kExitDeckErrors = 2;
 inline constexpr int kExitUsage = 64;
+
+/// The end of `inertc --help`: the exit statuses and where the documentation is.
+inline constexpr const char* kHelpFooter =
+    "Exit status: 0 success; 1 the adjustment failed (the message names the stations and\n"
+    "parameters); 2 the deck has errors (each with its line and columns, no listing);\n"
+    "64 usage error (command line, a file that cannot be read or written, including the\n"
+    "listing on standard output).\n"
+    "The listing goes to standard output, messages to standard error. The program and its\n"
+    "options: README.md; how to write a deck: data/DECK-FORMAT.md (the deck guide).";
+
+/// What is wrong with a command line that CLI11 parsed (`--compare` with a deck, `--alpha`
+/// without `--compare`), in words; nothing when it is fine.
+[[nodiscard]] std::optional<std::string> command_line_conflict(bool compare, bool deck, bool alpha);
+
+/// The whole content of a file; nothing when it cannot be opened or read (missing, no
+/// permission, a directory).
+[[nodiscard]] std::optional<std::string> read_text_file(const std::string& path);
+/// The whole content of a stream; nothing when reading it fails.
+[[nodiscard]] std::optional<std::string> read_stream(std::istream& in);
+/// Whether `path` names a directory (for the message of a deck that is one).
+[[nodiscard]] bool is_directory(const std::string& path);
 
 /// Where `--plots` draws and with what program; an empty `dir`: no plots.
 struct PlotsRequest {
