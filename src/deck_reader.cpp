@@ -19,6 +19,7 @@
 
 #include "inertc/card.hpp"
 #include "inertc/deck_records.hpp"
+#include "inertc/weight_span.hpp"
 
 namespace inertc {
 
@@ -554,6 +555,7 @@ Deck read_deck(std::istream& in) {
   DeckBuilder builder(counts, diags);
   for (const DeckRecord& r : records) builder.add(r);
   Deck deck = builder.finish();
+  if (diags.empty()) check_standard_error_span(deck, diags);
   if (!diags.empty()) throw DeckError(diags.sorted());
   return deck;
 }
