@@ -397,9 +397,9 @@ void write_largest(Listing& listing, const std::vector<ObservationReport>& repor
 void write_residuals(Listing& listing, const Deck& deck, const AdjustmentResult& result) {
   listing.section(Section::Residuals);
   const std::vector<ObservationReport> reports = observation_reports(deck, result);
-  listing.line(
-      " V = C - O: COMPUTED (ADJUSTED) MINUS OBSERVED (EQ. 3.8). INERTIAL DIFFERENCES IN "
-      "METRES: LATITUDE TIMES M, LONGITUDE TIMES N COS(LAT).");
+  // Two lines: as one it ran past column 132 and was broken in the middle of a word.
+  listing.line(" V = C - O: COMPUTED (ADJUSTED) MINUS OBSERVED (EQ. 3.8).");
+  listing.line(" INERTIAL DIFFERENCES IN METRES: LATITUDE TIMES M, LONGITUDE TIMES N COS(LAT).");
   listing.line(
       " HELD COORDINATES (LEG *FX*) AS ANGLES OR METRES; PARAMETER WEIGHTS (LEG *PW*) IN "
       "THE UNITS OF EQ. 3.2.");
