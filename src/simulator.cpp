@@ -117,6 +117,27 @@ Course arizona_course() {
   return c;
 }
 
+Course tutorial_course() {
+  // The first five stations of each line of the Arizona L: small enough to read, with marks
+  // that are off a straight line (S7 and S8 need latitude and longitude changes, eq. 3.2).
+  Course c;
+  c.name = "tutorial";
+  c.title = "TUTORIAL: A SMALL L OF TWO LINES (SIMULATED)";
+  c.ellipsoid = Ellipsoid("NORTH AMERICAN DATUM-27 CLARKE 1866", 6378206.4, 294.978698214);
+  c.ellipsoid_on_deck = true;
+  int line = 0;
+  for (const auto& p : kArizonaStations)
+    if ((p.ssn >= 1001 && p.ssn <= 1005) || (p.ssn >= 2002 && p.ssn <= 2005))
+      c.stations.push_back(published(p, ++line));
+  c.lines = {TraverseLine{{1001, 1002, 1003, 1004, 1005}, Direction::East, 1003},
+             TraverseLine{{1001, 2002, 2003, 2004, 2005}, Direction::North, 2003}};
+  c.runs = {{CivilDate{1981, 3, 19}, 0},
+            {CivilDate{1981, 3, 19}, 0},
+            {CivilDate{1981, 3, 21}, 1},
+            {CivilDate{1981, 3, 21}, 1}};
+  return c;
+}
+
 namespace {
 
 CivilDate next_day(CivilDate d) {
@@ -188,12 +209,13 @@ Course grid_course(int lines) {
 }
 
 std::vector<std::string> course_names() {
-  return {"arizona", "grid"};
+  return {"arizona", "grid", "tutorial"};
 }
 
 Course course_by_name(const std::string& name, int grid_lines) {
   if (name == "arizona") return arizona_course();
   if (name == "grid") return grid_course(grid_lines);
+  if (name == "tutorial") return tutorial_course();
   throw std::invalid_argument("unknown course '" + name + "'");
 }
 

@@ -56,19 +56,19 @@ TEST_CASE("inertc --check prints the summary of a valid deck and exits 0", "[cli
   CHECK(r.exit_code == 0);
   CHECK(r.err.empty());
   for (const char* text :
-       {" 1. DECK SUMMARY", " 2. PARAMETER ALLOCATION", "12. END", "END OF INERTC", "SCHEME  DCA",
-        "1970-01-01 00:00:00 UTC   PAGE    1", "EXAMPLE TRAVERSE, TWO DOUBLE RUNS",
+       {" 1. DECK SUMMARY", " 2. PARAMETER ALLOCATION", "12. END", "END OF INERTC", "SCHEME  BBB",
+        "1970-01-01 00:00:00 UTC   PAGE    1", "TUTORIAL: A SMALL L OF TWO LINES (SIMULATED)",
         "CLARKE 1866  A = 6378206.4 m  1/F = 294.9786982"})
     CHECK(r.out.find(text) != std::string::npos);
-  // Counted by hand from the example deck: 3 *80* stations and new mark 10; 4 legs, 2 runs;
-  // readings 3 + 3 + 3 + 2 = 11, coordinate differences 3 * (2 + 2 + 2 + 1) = 21.
-  for (const char* text : {"STATIONS                                           4",
-                           "LEGS (SINGLE-RUN TRAVERSES)                        4",
-                           "RUNS (DOUBLE-RUN TRAVERSES)                        2",
-                           "READINGS (*UP* AND *MK*)                          11",
-                           "INERTIAL COORDINATE DIFFERENCES                   21",
+  // Counted by hand from the example deck: 9 *80* stations; 8 legs of 5 readings, 4 runs;
+  // coordinate differences 8 legs x 4 x 3 = 96; scheme BBB: 9 parameters x 4 runs = 36.
+  for (const char* text : {"STATIONS                                           9",
+                           "LEGS (SINGLE-RUN TRAVERSES)                        8",
+                           "RUNS (DOUBLE-RUN TRAVERSES)                        4",
+                           "READINGS (*UP* AND *MK*)                          40",
+                           "INERTIAL COORDINATE DIFFERENCES                   96",
                            "ALL CATEGORIES                                                         "
-                           "                                     32"})
+                           "                                     36"})
     CHECK(r.out.find(text) != std::string::npos);
   // 132 columns, and 60 lines a page, form feed (which starts a page) aside.
   std::size_t line_on_page = 0;
@@ -83,9 +83,22 @@ TEST_CASE("inertc --check prints the summary of a valid deck and exits 0", "[cli
   CHECK(r.out.find('\f') != std::string::npos);  // this deck's listing takes two pages
 }
 
+TEST_CASE("The deck guide's example is the shipped tutorial deck, and it adjusts", "[cli]") {
+  CHECK(example_deck() == read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat"));
+  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe, example_deck());
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.empty());
+  // Counted by hand (data/DECK-FORMAT.md): 96 differences + 3 x 5 held coordinates = 111
+  // observations; 9 stations x 3 + 36 parameters = 63 unknowns; DF 48.
+  for (const char* text : {"ALL OBSERVATIONS (N)                                   111",
+                           "ALL UNKNOWNS (U)                                        63",
+                           "DEGREES OF FREEDOM (DF = N - U)                         48"})
+    CHECK(r.out.find(text) != std::string::npos);
+}
+
 TEST_CASE("A deck with errors: every error on stderr, nothing on stdout, exit 2", "[cli]") {
-  // Two faults: BRAVO's latitude holds a letter O (line 6, columns 45-55), and leg 3's date is
-  // the 40th of March (line 19, columns 19-26).
+  // Two faults: OVERPASS's latitude holds a letter O (line 6, columns 45-55), and leg 1's date
+  // is the 40th of March (line 19, columns 19-26).
   std::string deck = with_field(example_deck(), 6, 44, "325O0000000");
   deck = with_field(deck, 19, 18, "19810340");
   const auto r = run_process(kExe + " --check", deck);

@@ -98,7 +98,8 @@ TEST_CASE("inertc-sim writes *AS* and *ST* when asked", "[simulator]") {
 }
 
 TEST_CASE("A shipped deck's comment line regenerates it", "[simulator]") {
-  for (const std::string name : {"arizona.dat", "arizona-calibration.dat", "arizona-study.dat"}) {
+  for (const std::string name :
+       {"arizona.dat", "arizona-calibration.dat", "arizona-study.dat", "tutorial.dat"}) {
     INFO(name);
     const std::string deck = read_file(std::string(INERTC_DATA_DIR) + "/" + name);
     const std::string prefix = "# inertc-sim ";
