@@ -2,22 +2,19 @@
 
 #include <fmt/format.h>
 
+#include <string_view>
+
 namespace inertc {
 
-std::string DeckDiagnostic::message() const {
-  std::string where = line > 0 ? fmt::format("deck line {}", line) : std::string("deck");
-  if (first_column > 0) {
-    where += first_column == last_column
-                 ? fmt::format(", column {}", first_column)
-                 : fmt::format(", columns {}-{}", first_column, last_column);
-  }
-  std::string what;
-  if (!record.empty() || !field.empty()) {
-    what = " (" + record + (record.empty() || field.empty() ? "" : " ") + field + ")";
-  }
-  return fmt::format("{}{}: expected {}, found {}", where, what, expected, quote_input(found));
-}
+namespace {
 
+// The most characters of raw input a message quotes: a 10 MB line must not become a 10 MB
+// message.
+constexpr std::size_t kMaxQuotedCharacters = 40;
+
+// Raw input as a message shows it: in double quotes, at most kMaxQuotedCharacters of it (then
+// "... (N characters in all)"), every byte that is not printable ASCII written \xHH, so that
+// control bytes, terminal escapes and invalid UTF-8 never reach a terminal.
 std::string quote_input(std::string_view raw) {
   std::string quoted = "\"";
   std::size_t shown = 0;
@@ -31,6 +28,22 @@ std::string quote_input(std::string_view raw) {
   quoted += '"';
   if (shown < raw.size()) quoted += fmt::format("... ({} characters in all)", raw.size());
   return quoted;
+}
+
+}  // namespace
+
+std::string DeckDiagnostic::message() const {
+  std::string where = line > 0 ? fmt::format("deck line {}", line) : std::string("deck");
+  if (first_column > 0) {
+    where += first_column == last_column
+                 ? fmt::format(", column {}", first_column)
+                 : fmt::format(", columns {}-{}", first_column, last_column);
+  }
+  std::string what;
+  if (!record.empty() || !field.empty()) {
+    what = " (" + record + (record.empty() || field.empty() ? "" : " ") + field + ")";
+  }
+  return fmt::format("{}{}: expected {}, found {}", where, what, expected, quote_input(found));
 }
 
 namespace {

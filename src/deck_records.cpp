@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <set>
 
+#include "inertc/option_ranges.hpp"
+
 namespace inertc {
 
 namespace {

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 
+#include "inertc/option_ranges.hpp"
 #include "inertc/program.hpp"
 #include "inertc/run_time.hpp"
 

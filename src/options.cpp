@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "inertc/card.hpp"
+#include "inertc/option_ranges.hpp"
 
 namespace inertc {
 

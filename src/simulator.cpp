@@ -117,6 +117,9 @@ Course arizona_course() {
   return c;
 }
 
+// The deck guide's tutorial (data/tutorial.dat): the first five stations of each line of the
+// Arizona course (1001-1005 east-west, 1001 and 2002-2005 north-south), two double runs per
+// line, the east-west ones on 1981-03-19, the north-south ones on 1981-03-21; no repeat marks.
 Course tutorial_course() {
   // The first five stations of each line of the Arizona L: small enough to read, with marks
   // that are off a straight line (S7 and S8 need latitude and longitude changes, eq. 3.2).

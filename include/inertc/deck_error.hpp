@@ -5,7 +5,6 @@
 
 #include <stdexcept>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace inertc {
@@ -24,15 +23,6 @@ struct DeckDiagnostic {
   /// found "3240O739636"`.
   [[nodiscard]] std::string message() const;
 };
-
-/// The most characters of raw input a message quotes: a 10 MB line must not become a 10 MB
-/// message.
-inline constexpr std::size_t kMaxQuotedCharacters = 40;
-
-/// Raw input as a message shows it: in double quotes, at most kMaxQuotedCharacters of it
-/// (then `... (N characters in all)`), every byte that is not printable ASCII written `\xHH`,
-/// so that control bytes, terminal escapes and invalid UTF-8 never reach a terminal.
-[[nodiscard]] std::string quote_input(std::string_view raw);
 
 /// The most diagnostics one run reports before it stops reading.
 inline constexpr std::size_t kMaxDeckDiagnostics = 100;

@@ -11,7 +11,6 @@
 #include <string>
 #include <string_view>
 
-#include "inertc/options.hpp"
 #include "inertc/run_time.hpp"
 
 namespace inertc {

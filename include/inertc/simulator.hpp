@@ -58,12 +58,8 @@ struct Course {
 /// 1982-04-01 on; no repeat marks. The midpoint of a line is its station (lines / 2).
 /// Throws std::invalid_argument unless 2 <= lines <= 99 (SSNs have four digits).
 [[nodiscard]] Course grid_course(int lines);
-/// The deck guide's tutorial (data/tutorial.dat): the first five stations of each line of the
-/// Arizona course (1001-1005 east-west, 1001 and 2002-2005 north-south), two double runs per
-/// line, the east-west ones on 1981-03-19, the north-south ones on 1981-03-21; no repeat marks.
-[[nodiscard]] Course tutorial_course();
-/// The course of that name ("arizona", "tutorial", or "grid" with `grid_lines` lines each way);
-/// throws std::invalid_argument for an unknown name.
+/// The course of that name ("arizona", or "grid" with `grid_lines` lines each way); throws
+/// std::invalid_argument for an unknown name.
 [[nodiscard]] Course course_by_name(const std::string& name, int grid_lines = 40);
 /// The names `course_by_name` knows.
 [[nodiscard]] std::vector<std::string> course_names();
