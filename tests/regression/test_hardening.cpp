@@ -1,0 +1,236 @@
+// Robustness of every input and output path: the defects a robustness campaign found (bad
+// options that crashed or were misreported, lost listings, a directory as the deck, unbounded
+// and unescaped raw input in messages, non-ASCII input, --alpha with a deck), each through the
+// executable as a user meets it, and PRINT=NONE, --help and the section 8 heading.
+#include <catch2/catch.hpp>
+#include <string>
+#include <vector>
+
+#include "support/deck_edits.hpp"
+#include "support/run_process.hpp"
+
+using inertc::test::lines_of;
+using inertc::test::read_file;
+using inertc::test::run_process;
+using inertc::test::with_options;
+
+namespace {
+
+const std::string& kExe = inertc::test::kInertcCommand;
+
+std::string tutorial() {
+  return read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat");
+}
+std::string tutorial_path() {
+  return std::string("'") + INERTC_DATA_DIR + "/tutorial.dat'";
+}
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+/// The deck with line `line` (1-based) replaced.
+std::string with_line(const std::string& deck, std::size_t line, const std::string& text) {
+  std::vector<std::string> lines = lines_of(deck);
+  REQUIRE(line >= 1);
+  REQUIRE(line <= lines.size());
+  lines[line - 1] = text;
+  return inertc::test::joined(lines);
+}
+
+/// Line 4 of the tutorial deck: `*80*` station 1001, name in columns 15-44.
+constexpr std::size_t kStationLine = 4;
+const std::string kStationCard =
+    "    30*80*1001LANG 1960 RM 4                32400739636N114242994778W   104.AZ";
+
+}  // namespace
+
+TEST_CASE("ALPHA below the range is a deck error, not an internal error", "[hardening]") {
+  // 1e-16 used to pass the reader and make the chi-square quantile at 1 - ALPHA/2 overflow.
+  for (const std::string value : {"1e-16", "1e-300", "0", "0.6", "1"}) {
+    INFO(value);
+    const auto r = run_process(kExe, with_options(tutorial(), "ALPHA=" + value));
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK(has(r.err, "deck line 3, columns 11-"));
+    CHECK(has(r.err, "(*OP* option): expected ALPHA=a number from 1e-09 to 0.5"));
+    CHECK_FALSE(has(r.err, "internal error"));
+  }
+  // The ends of the range adjust.
+  for (const std::string value : {"1e-9", "0.5"}) {
+    INFO(value);
+    const auto r = run_process(kExe, with_options(tutorial(), "ALPHA=" + value));
+    CHECK(r.exit_code == 0);
+    CHECK(has(r.out, "ALPHA = " + std::string(value == "0.5" ? "0.5" : "1e-09")));
+  }
+}
+
+TEST_CASE("Extreme a-priori values are deck errors with their range", "[hardening]") {
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"VARIANCE=1e-300", "expected VARIANCE=a number from 1e-06 to 1e+06"},
+      {"SDLAT=1e-200", "expected SDLAT=a number from 0.001 to 1000"},
+      {"SDLAT=1e300", "expected SDLAT=a number from 0.001 to 1000"},
+      {"SDLAT=1e-6", "expected SDLAT=a number from 0.001 to 1000"},
+      {"SDHGT=5000", "expected SDHGT=a number from 0.001 to 1000"},
+      {"CONVERGE=1e-12", "expected CONVERGE=a number from 1e-09 to 1000"}};
+  for (const auto& [option, message] : cases) {
+    INFO(option);
+    const auto r = run_process(kExe, with_options(tutorial(), option));
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK(has(r.err, message));
+    CHECK_FALSE(has(r.err, "not determined"));
+  }
+  // Line 13 is the *FX* card of 1001; 9,999,999.99 m used to blame an unrelated station.
+  const auto lines = lines_of(tutorial());
+  REQUIRE(lines[12] == "   120*FX*1001");
+  const auto huge = run_process(kExe, with_line(tutorial(), 13, "   120*FX*10019999999.99"));
+  CHECK(huge.exit_code == 2);
+  CHECK(has(huge.err,
+            "deck line 13, columns 15-24 (*FX* latitude standard error): expected a "
+            "standard error in metres with a decimal point, a number from 1e-05 to "
+            "1000, found \"9999999.99\""));
+  // Each in range, but 1e-5 m beside SDLAT=1000 puts the weights 16 orders apart: the deck
+  // says so at the *FX* card, instead of a failed adjustment blaming the geometry.
+  const auto span = run_process(
+      kExe, with_options(with_line(tutorial(), 13, "   120*FX*1001   0.00001"), "SDLAT=1000"));
+  CHECK(span.exit_code == 2);
+  CHECK(has(span.err,
+            "deck line 14, columns 15-24 (*FX* latitude standard error): expected a "
+            "standard error within a factor 1e+06 of the deck's others"));
+  CHECK(has(span.err, "found \"1e-05\""));
+}
+
+TEST_CASE("A listing that cannot be written is an error with a message", "[hardening]") {
+  // The listing to /dev/full: the write fails at the flush. Exit 64, as for a --json FILE that
+  // cannot be written.
+  for (const std::string options : {"", "--check "}) {
+    INFO(options);
+    const auto r =
+        run_process("sh -c \"" + kExe + " " + options + tutorial_path() + " > /dev/full\"");
+    CHECK(r.exit_code == 64);
+    CHECK(has(r.err, "inertc: cannot write the listing to standard output"));
+  }
+  const auto compare = run_process("sh -c \"" + kExe + " --compare '" + INERTC_TEST_DATA_DIR +
+                                   "/appendix1.txt' > /dev/full\"");
+  CHECK(compare.exit_code == 64);
+  CHECK(has(compare.err, "inertc: cannot write the listing to standard output"));
+}
+
+TEST_CASE("A directory as the deck is a usage error", "[hardening]") {
+  const auto r = run_process(kExe + " '" + INERTC_DATA_DIR + "'");
+  CHECK(r.exit_code == 64);
+  CHECK(r.out.empty());
+  CHECK(has(r.err, "inertc: cannot read deck file"));
+  CHECK(has(r.err, "it is a directory"));
+  CHECK_FALSE(has(r.err, "internal error"));
+  const auto table = run_process(kExe + " --compare '" + INERTC_DATA_DIR + "'");
+  CHECK(table.exit_code == 64);
+  CHECK(has(table.err, "cannot read the table of prior results"));
+  const auto stdin_dir = run_process(kExe + " < '" + INERTC_DATA_DIR + "'");
+  CHECK(stdin_dir.exit_code == 64);
+}
+
+TEST_CASE("Messages quote a few dozen characters of raw input, escaped", "[hardening]") {
+  // A 10 MB line past column 80: the message quotes 40 characters and the length.
+  const std::string long_card = kStationCard + "  " + std::string(10'000'000, 'X');
+  const auto r = run_process(kExe, with_line(tutorial(), kStationLine, long_card));
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.size() < 400);
+  CHECK(has(r.err,
+            "deck line 4, columns 81-10000002 (*80* past column 80): expected at most 80 "
+            "columns, found \"  XXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXX\"... (10000002 "
+            "characters in all)"));
+  // ESC and NUL in the title: a deck error each at its column, escaped in the message, and
+  // never a byte of a listing.
+  std::string title = "    10*AA*TUTORIAL \x1b[2J";
+  title += '\0';
+  title += "NUL";
+  const auto control = run_process(kExe, with_line(tutorial(), 2, title));
+  CHECK(control.exit_code == 2);
+  CHECK(control.out.empty());
+  CHECK(has(control.err,
+            "deck line 2, column 20 (*AA* control character): expected printable "
+            "ASCII characters"));
+  CHECK(has(control.err, "found \"\\x1B (ESC)\""));
+  CHECK(control.err.find('\x1b') == std::string::npos);
+  CHECK(control.err.find('\0') == std::string::npos);
+  CHECK(lines_of(control.err).size() == 1);  // one per line and kind
+}
+
+TEST_CASE("Non-ASCII input is named at its line and column", "[hardening]") {
+  // A UTF-8 name (two bytes for the e acute): one error at the character's column, and the
+  // latitude that follows is read in its own columns, not blamed.
+  const std::string utf8 =
+      "    30*80*1001LANG 1960 RM 4 \xc3\xa9               32400739636N114242994778W   104.AZ";
+  const auto r = run_process(kExe, with_line(tutorial(), kStationLine, utf8));
+  CHECK(r.exit_code == 2);
+  CHECK(r.out.empty());
+  const auto errors = lines_of(r.err);
+  REQUIRE(errors.size() == 1);
+  CHECK(errors[0] ==
+        "deck line 4, column 30 (*80* non-ASCII character): expected ASCII characters only "
+        "(cards are 80 ASCII columns), found \"\\xC3\\xA9\"");
+  // A stray invalid byte.
+  const auto invalid = run_process(kExe, with_line(tutorial(), 2, "    10*AA*TITLE \xff"));
+  CHECK(has(invalid.err, "deck line 2, column 17 (*AA* non-ASCII character)"));
+  CHECK(has(invalid.err, "\\xFF"));
+  // A byte-order mark: one error, named as such, and the deck is otherwise read as it is.
+  const auto bom = run_process(kExe, "\xef\xbb\xbf" + tutorial());
+  CHECK(bom.exit_code == 2);
+  const auto bom_errors = lines_of(bom.err);
+  REQUIRE(bom_errors.size() == 1);
+  CHECK(bom_errors[0] ==
+        "deck line 1, column 1 (UTF-8 byte-order mark): expected ASCII cards (save the deck "
+        "without a byte-order mark), found \"\\xEF\\xBB\\xBF\"");
+}
+
+TEST_CASE("--alpha with a deck is a usage error", "[hardening]") {
+  const auto r = run_process(kExe + " --alpha 0.01 " + tutorial_path());
+  CHECK(r.exit_code == 64);
+  CHECK(r.out.empty());
+  CHECK(has(r.err, "--alpha applies to --compare only; a deck sets its level with ALPHA="));
+  const auto piped = run_process(kExe + " --alpha 0.01", tutorial());
+  CHECK(piped.exit_code == 64);
+  const auto both = run_process(kExe + " --compare x.txt " + tutorial_path());
+  CHECK(both.exit_code == 64);
+  // With --compare it sets the level of the F-tests (and its range is ALPHA='s).
+  const auto compare =
+      run_process(kExe + " --alpha 0.01 --compare '" + INERTC_TEST_DATA_DIR + "/appendix1.txt'");
+  CHECK(compare.exit_code == 0);
+  CHECK(run_process(kExe + " --alpha 0.6 --compare '" + INERTC_TEST_DATA_DIR + "/appendix1.txt'")
+            .exit_code == 64);
+}
+
+TEST_CASE("PRINT=NONE switches the optional sections off", "[hardening]") {
+  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe, with_options(tutorial(), "PRINT=NONE"));
+  CHECK(r.exit_code == 0);
+  CHECK(has(r.out, "PRINT      NONE"));
+  CHECK_FALSE(has(r.out, " 8. RESIDUALS\n"));
+  CHECK_FALSE(has(r.out, " 9. LENGTH RELATIVE ACCURACIES\n"));
+  CHECK(has(r.out, "not asked for (PRINT=NONE)"));
+  CHECK(has(r.out, " 6. ADJUSTED POSITIONS"));
+  const auto mixed = run_process(kExe, with_options(tutorial(), "PRINT=NONE,ECHO"));
+  CHECK(mixed.exit_code == 2);
+  CHECK(has(mixed.err, "expected PRINT=NONE or a comma list of RESIDUALS"));
+}
+
+TEST_CASE("--help names the exit statuses and the documentation", "[hardening]") {
+  const auto r = run_process(kExe + " --help");
+  CHECK(r.exit_code == 0);
+  for (const char* text :
+       {"Exit status: 0 success; 1 the adjustment failed", "2 the deck has errors",
+        "64 usage error", "README.md", "data/DECK-FORMAT.md"})
+    CHECK(has(r.out, text));
+  CHECK_FALSE(has(r.out, "Excludes"));
+  CHECK_FALSE(has(r.out, "TEXT"));
+}
+
+TEST_CASE("Section 8's heading is not cut in the middle of a word", "[hardening]") {
+  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe, tutorial());
+  REQUIRE(r.exit_code == 0);
+  CHECK(has(r.out,
+            "\n INERTIAL DIFFERENCES IN METRES: LATITUDE TIMES M, LONGITUDE TIMES N "
+            "COS(LAT).\n"));
+  for (const std::string& line : lines_of(r.out)) CHECK(line.size() <= 132);
+}
