@@ -84,11 +84,15 @@ int main(int argc, char** argv) {
     if (!compare_path.empty())
       return inertc::run_compare(compare_path, request.json_path, alpha, when, std::cout,
                                  std::cerr);
-    std::optional<std::string> text =
-        deck_path.empty() ? inertc::read_stream(std::cin) : inertc::read_text_file(deck_path);
+    // A directory on standard input reads as an empty deck through std::cin: ask the file
+    // system what /dev/stdin is.
+    const std::string source = deck_path.empty() ? "/dev/stdin" : deck_path;
+    std::optional<std::string> text;
+    if (!inertc::is_directory(source))
+      text = deck_path.empty() ? inertc::read_stream(std::cin) : inertc::read_text_file(deck_path);
     if (!text) {
       std::cerr << "inertc: cannot read deck file \"" << (deck_path.empty() ? "-" : deck_path)
-                << "\"" << (inertc::is_directory(deck_path) ? ": it is a directory" : "") << '\n';
+                << "\"" << (inertc::is_directory(source) ? ": it is a directory" : "") << '\n';
       return kExitUsage;
     }
     return inertc::run_deck(*text, request, when, std::cout, std::cerr);

@@ -41,8 +41,11 @@ std::vector<fs::path> catalogue() {
 
 std::string comment_value(const std::vector<std::string>& lines, const std::string& key) {
   std::string value;
-  for (const std::string& line : lines)
-    if (line.rfind(key, 0) == 0) value += (value.empty() ? "" : " ") + line.substr(key.size());
+  for (const std::string& line : lines) {
+    if (line.rfind(key, 0) != 0) continue;
+    if (!value.empty()) value += ' ';
+    value.append(line, key.size());
+  }
   return value;
 }
 

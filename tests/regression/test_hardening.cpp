@@ -127,7 +127,8 @@ TEST_CASE("A directory as the deck is a usage error", "[hardening]") {
   const auto table = run_process(kExe + " --compare '" + INERTC_DATA_DIR + "'");
   CHECK(table.exit_code == 64);
   CHECK(has(table.err, "cannot read the table of prior results"));
-  const auto stdin_dir = run_process(kExe + " < '" + INERTC_DATA_DIR + "'");
+  // run_process gives the command its own standard input: the directory goes inside sh -c.
+  const auto stdin_dir = run_process("sh -c \"" + kExe + " < '" + INERTC_DATA_DIR + "'\"");
   CHECK(stdin_dir.exit_code == 64);
 }
 
@@ -137,10 +138,11 @@ TEST_CASE("Messages quote a few dozen characters of raw input, escaped", "[harde
   const auto r = run_process(kExe, with_line(tutorial(), kStationLine, long_card));
   CHECK(r.exit_code == 2);
   CHECK(r.err.size() < 400);
+  // The card is 78 columns, two blanks bring it to 80, and the X's start at column 81.
   CHECK(has(r.err,
-            "deck line 4, columns 81-10000002 (*80* past column 80): expected at most 80 "
-            "columns, found \"  XXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXXX\"... (10000002 "
-            "characters in all)"));
+            "deck line 4, columns 81-10000080 (*80* past column 80): expected at most 80 "
+            "columns, found \"" +
+                std::string(40, 'X') + "\"... (10000000 characters in all)"));
   // ESC and NUL in the title: a deck error each at its column, escaped in the message, and
   // never a byte of a listing.
   std::string title = "    10*AA*TUTORIAL \x1b[2J";
@@ -162,7 +164,7 @@ TEST_CASE("Non-ASCII input is named at its line and column", "[hardening]") {
   // A UTF-8 name (two bytes for the e acute): one error at the character's column, and the
   // latitude that follows is read in its own columns, not blamed.
   const std::string utf8 =
-      "    30*80*1001LANG 1960 RM 4 \xc3\xa9               32400739636N114242994778W   104.AZ";
+      "    30*80*1001LANG 1960 RM 4 \xc3\xa9              32400739636N114242994778W   104.AZ";
   const auto r = run_process(kExe, with_line(tutorial(), kStationLine, utf8));
   CHECK(r.exit_code == 2);
   CHECK(r.out.empty());
@@ -185,7 +187,7 @@ TEST_CASE("Non-ASCII input is named at its line and column", "[hardening]") {
         "without a byte-order mark), found \"\\xEF\\xBB\\xBF\"");
 }
 
-TEST_CASE("--alpha with a deck is a usage error", "[hardening]") {
+TEST_CASE("inertc --alpha with a deck is a usage error", "[hardening]") {
   const auto r = run_process(kExe + " --alpha 0.01 " + tutorial_path());
   CHECK(r.exit_code == 64);
   CHECK(r.out.empty());
@@ -215,7 +217,7 @@ TEST_CASE("PRINT=NONE switches the optional sections off", "[hardening]") {
   CHECK(has(mixed.err, "expected PRINT=NONE or a comma list of RESIDUALS"));
 }
 
-TEST_CASE("--help names the exit statuses and the documentation", "[hardening]") {
+TEST_CASE("inertc --help names the exit statuses and the documentation", "[hardening]") {
   const auto r = run_process(kExe + " --help");
   CHECK(r.exit_code == 0);
   for (const char* text :
@@ -232,5 +234,8 @@ TEST_CASE("Section 8's heading is not cut in the middle of a word", "[hardening]
   CHECK(has(r.out,
             "\n INERTIAL DIFFERENCES IN METRES: LATITUDE TIMES M, LONGITUDE TIMES N "
             "COS(LAT).\n"));
-  for (const std::string& line : lines_of(r.out)) CHECK(line.size() <= 132);
+  for (std::string line : lines_of(r.out)) {
+    if (!line.empty() && line.front() == '\f') line.erase(0, 1);  // the form feed of a new page
+    CHECK(line.size() <= 132);
+  }
 }

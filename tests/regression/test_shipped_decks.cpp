@@ -42,7 +42,7 @@ std::string sim(const std::string& arguments) {
 TEST_CASE("The shipped decks regenerate byte for byte from data/README.md", "[simulator]") {
   namespace fs = std::filesystem;
   const auto commands = readme_commands();
-  REQUIRE(commands.size() == 3);
+  REQUIRE(commands.size() == 4);
   for (const auto& c : commands) {
     INFO(c.deck);
     const fs::path truth =
