@@ -32,6 +32,8 @@ rm -rf "$corpus"
 mkdir -p "$corpus"
 export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+# One OpenMP thread: CHOLMOD's idle threads spin, and made one adjustment 10 times slower.
+export OMP_NUM_THREADS=1
 # New inputs go to $corpus; the seeds are only read. -timeout: one input that runs longer
 # than this is a finding (a hang).
 "$binary_dir/inertc_fuzz_deck" -runs="$runs" -max_total_time=300 -timeout=60 -rss_limit_mb=4096 \
