@@ -3,11 +3,11 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
-#include <iterator>
+#include <optional>
 
 #include "inertc/error_model.hpp"
+#include "inertc/option_ranges.hpp"
 #include "inertc/program.hpp"
 #include "inertc/run_time.hpp"
 
@@ -15,10 +15,6 @@ namespace {
 
 using inertc::kExitAdjustmentFailed;
 using inertc::kExitUsage;
-
-std::string read_all(std::istream& in) {
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 std::int64_t now_utc_seconds() {
   using namespace std::chrono;
@@ -33,8 +29,9 @@ int main(int argc, char** argv) {
   inertc::AdjustmentRequest request;
   inertc::PlotsRequest& plots = request.plots;
   if (const char* path = std::getenv("PATH"); path && *path) plots.search_path = path;
-  auto* deck_option =
-      app.add_option("DECK", deck_path, "deck file (80-column cards); standard input when omitted");
+  app.footer(inertc::kHelpFooter);
+  app.add_option("DECK", deck_path, "deck file (80-column cards); standard input when omitted")
+      ->option_text(" ");
   app.add_flag("--check", request.check_only,
                "read and check the deck, print sections 1, 2 and the end");
   app.add_option("--json", request.json_path, "also write the results as JSON to FILE")
@@ -66,35 +63,52 @@ int main(int argc, char** argv) {
   app.add_option("--compare", compare_path,
                  "table of prior results, one scheme per line (CODE DF [VTPV] "
                  "VARIANCE_OF_UNIT_WEIGHT): print the F-tests between nested schemes, judged "
-                 "nested by the letters of Figure 2")
-      ->option_text("TABLE")
-      ->excludes(deck_option);
-  app.add_option("--alpha", alpha, "significance level of the F-tests with --compare")
-      ->check(CLI::Range(1e-9, 1.0 - 1e-9));
+                 "nested by the letters of Figure 2; no DECK")
+      ->option_text("TABLE");
+  // Only with --compare: a deck sets its level with ALPHA= on an *OP* card, which its listing
+  // shows, so a second way would let the listing and the command line disagree.
+  auto* alpha_option =
+      app.add_option("--alpha", alpha,
+                     "significance level of the F-tests with --compare (default 0.05, from "
+                     "1e-9 to 0.5); a deck sets it with ALPHA=")
+          ->option_text("A")
+          ->check(CLI::Range(inertc::kSignificanceRange.min, inertc::kSignificanceRange.max));
   bool plan = false;
   int simulations = 0;
   std::string errors = "ideal";
   std::uint64_t seed = 1;
-  auto* plan_flag = app.add_flag(
+  app.add_flag(
       "--plan", plan,
       "plan the deck's survey: the propagated accuracies and FGCC class it will reach (its "
       "readings may leave their coordinates blank)");
-  app.add_option("--simulate", simulations, "with --plan: fly and adjust K simulated surveys")
-      ->option_text("K")
-      ->check(CLI::Range(0, 100000))
-      ->needs(plan_flag);
-  app.add_option("--errors", errors,
-                 "with --plan --simulate: the simulated surveys' errors, ideal or thesis")
-      ->check(CLI::IsMember(inertc::error_model_names()))
-      ->needs(plan_flag);
-  app.add_option("--seed", seed, "with --plan --simulate: the first simulated survey's seed")
-      ->needs(plan_flag);
-  plan_flag->excludes(app.get_option("--check"));
+  auto* simulate_option =
+      app.add_option("--simulate", simulations, "with --plan: fly and adjust K simulated surveys")
+          ->option_text("K")
+          ->check(CLI::Range(0, 100000));
+  auto* errors_option =
+      app.add_option("--errors", errors,
+                     "with --plan --simulate: the simulated surveys' errors, ideal or thesis")
+          ->option_text("ideal|thesis")
+          ->check(CLI::IsMember(inertc::error_model_names()));
+  auto* seed_option =
+      app.add_option("--seed", seed, "with --plan --simulate: the first simulated survey's seed")
+          ->option_text("N");
   app.set_version_flag("--version", "inertc " INERTC_VERSION);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
+  }
+  const inertc::CommandLineUse use{
+      !compare_path.empty(),
+      !deck_path.empty(),
+      alpha_option->count() > 0,
+      request.check_only,
+      plan,
+      simulate_option->count() + errors_option->count() + seed_option->count() > 0};
+  if (const auto misuse = inertc::command_line_conflict(use)) {
+    std::cerr << "inertc: " << *misuse << "\nRun with --help for more information.\n";
+    return kExitUsage;
   }
 
   if (plan)
@@ -112,18 +126,18 @@ int main(int argc, char** argv) {
     if (!compare_path.empty())
       return inertc::run_compare(compare_path, request.json_path, alpha, when, std::cout,
                                  std::cerr);
-    std::string text;
-    if (deck_path.empty()) {
-      text = read_all(std::cin);
-    } else {
-      std::ifstream file(deck_path, std::ios::binary);
-      if (!file) {
-        std::cerr << "inertc: cannot read deck file \"" << deck_path << "\"\n";
-        return kExitUsage;
-      }
-      text = read_all(file);
+    // A directory on standard input reads as an empty deck through std::cin: ask the file
+    // system what /dev/stdin is.
+    const std::string source = deck_path.empty() ? "/dev/stdin" : deck_path;
+    std::optional<std::string> text;
+    if (!inertc::is_directory(source))
+      text = deck_path.empty() ? inertc::read_stream(std::cin) : inertc::read_text_file(deck_path);
+    if (!text) {
+      std::cerr << "inertc: cannot read deck file \"" << (deck_path.empty() ? "-" : deck_path)
+                << "\"" << (inertc::is_directory(source) ? ": it is a directory" : "") << '\n';
+      return kExitUsage;
     }
-    return inertc::run_deck(text, request, when, std::cout, std::cerr);
+    return inertc::run_deck(*text, request, when, std::cout, std::cerr);
   } catch (const std::exception& e) {
     // Nothing should reach here; if something does, say so instead of aborting.
     std::cerr << "inertc: internal error: " << e.what() << '\n';

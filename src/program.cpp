@@ -1,6 +1,7 @@
 #include "inertc/program.hpp"
 
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <optional>
@@ -77,16 +78,26 @@ bool write_exports(const Deck& deck, const RunResults& results, const ExportRequ
   return ok;
 }
 
+// A listing that could not be written (a full disk, a closed standard output) is lost: say so
+// rather than exit 0 with nothing to show for it.
+bool listing_written(std::ostream& out, std::ostream& err) {
+  out.flush();
+  if (out) return true;
+  err << "inertc: cannot write the listing to standard output (disk full, or output closed?)\n";
+  return false;
+}
+
 std::optional<double> processor_seconds(const RunTime& when) {
   if (when.reproducible) return std::nullopt;
   return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 
-int check(const Deck& deck, std::string_view text, const RunTime& when, std::ostream& out) {
+int check(const Deck& deck, std::string_view text, const RunTime& when, std::ostream& out,
+          std::ostream& err) {
   Listing listing(out, {deck.title, when.utc_seconds});
   write_check_sections(listing, deck, text);
   write_end(listing, 0, processor_seconds(when));
-  return 0;
+  return listing_written(out, err) ? kExitSuccess : kExitUsage;
 }
 
 // The plots are made before the listing, whose end says what became of them.
@@ -124,7 +135,7 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
   Listing listing(out, {deck.title, when.utc_seconds});
   write_listing(listing, deck, results, {text, !when.reproducible});
   write_end(listing, results.adjustments(), processor_seconds(when), notes);
-  out.flush();
+  const bool listing_ok = listing_written(out, err);
   if (!request.json_path.empty() &&
       !write_json_file(request.json_path, results_json(deck, results, !when.reproducible), err))
     return kExitUsage;
@@ -133,21 +144,22 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
     err << "inertc: " << convergence_failure(deck, results.adjustment) << '\n';
     return kExitAdjustmentFailed;
   }
-  return plots_io_error ? kExitUsage : 0;
+  return plots_io_error || !listing_ok ? kExitUsage : kExitSuccess;
 }
 
 // --compare: the F-test tables of a table of prior results. There is no deck, hence no
 // network: which schemes are nested is judged by the letters of Figure 2.
 int run_compare(const std::string& path, const std::string& json_path, double alpha,
                 const RunTime& when, std::ostream& out, std::ostream& err) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    err << "inertc: cannot read the table of prior results \"" << path << "\"\n";
+  const std::optional<std::string> table = read_text_file(path);
+  if (!table) {
+    err << "inertc: cannot read the table of prior results \"" << path << "\""
+        << (is_directory(path) ? ": it is a directory" : "") << '\n';
     return kExitUsage;
   }
   Study study;
   try {
-    study = compare_prior_results(read_prior_results(read_all(in)), alpha);
+    study = compare_prior_results(read_prior_results(*table), alpha);
   } catch (const PriorResultsError& e) {
     err << path << ": " << e.what() << '\n';
     return kExitDeckErrors;
@@ -155,10 +167,43 @@ int run_compare(const std::string& path, const std::string& json_path, double al
   Listing listing(out, {"COMPARISON OF PRIOR RESULTS: " + path, when.utc_seconds});
   write_study(listing, study, nullptr);
   write_end(listing, 0, processor_seconds(when));
-  out.flush();
+  const bool listing_ok = listing_written(out, err);
   if (!json_path.empty() && !write_json_file(json_path, compare_json(study), err))
     return kExitUsage;
-  return 0;
+  return listing_ok ? kExitSuccess : kExitUsage;
+}
+
+std::optional<std::string> command_line_conflict(const CommandLineUse& use) {
+  if (use.compare && use.deck)
+    return "--compare reads a table of prior results, not a DECK: give one";
+  if (use.alpha && !use.compare)
+    return "--alpha applies to --compare only; a deck sets its level with ALPHA= on an *OP* card";
+  if (use.plan && use.check) return "--plan and --check exclude each other: give one";
+  if (use.plan && use.compare) return "--plan plans a DECK, --compare reads a table: give one";
+  if (use.plan_options && !use.plan) return "--simulate, --errors and --seed go with --plan";
+  return std::nullopt;
+}
+
+bool is_directory(const std::string& path) {
+  std::error_code ignored;
+  return !path.empty() && std::filesystem::is_directory(path, ignored);
+}
+
+std::optional<std::string> read_stream(std::istream& in) {
+  try {
+    std::string text = read_all(in);
+    if (in.bad()) return std::nullopt;
+    return text;
+  } catch (const std::ios_base::failure&) {
+    return std::nullopt;  // libstdc++ throws from underflow when read() fails (EISDIR, EIO)
+  }
+}
+
+std::optional<std::string> read_text_file(const std::string& path) {
+  if (is_directory(path)) return std::nullopt;
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return std::nullopt;
+  return read_stream(file);
 }
 
 int run_deck(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
@@ -166,7 +211,7 @@ int run_deck(std::string_view text, const AdjustmentRequest& request, const RunT
   try {
     const Deck read = read_deck(text);
     require_reading_coordinates(read, request.plan.has_value());
-    if (request.check_only) return check(read, text, when, out);
+    if (request.check_only) return check(read, text, when, out, err);
     if (request.plan) {
       const PlannedSurvey run = plan_survey(read, *request.plan);
       return write_outputs(run.deck, text, run.results, request, when, out, err);

@@ -43,3 +43,8 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/package/test_install.sh" "${PROJECT_BINARY_DIR}")
   set_tests_properties(package_install PROPERTIES LABELS package TIMEOUT 600)
 endif()
+
+# The CI-only tests (label ci): the sanitizer suite and the fuzz smoke test, nested builds.
+if(INERTC_CI_BUILDS)
+  add_subdirectory(ci)
+endif()

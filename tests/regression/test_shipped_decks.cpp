@@ -42,7 +42,7 @@ std::string sim(const std::string& arguments) {
 TEST_CASE("The shipped decks regenerate byte for byte from data/README.md", "[simulator]") {
   namespace fs = std::filesystem;
   const auto commands = readme_commands();
-  REQUIRE(commands.size() == 4);
+  REQUIRE(commands.size() == 5);
   for (const auto& c : commands) {
     INFO(c.deck);
     const fs::path truth =
@@ -98,7 +98,8 @@ TEST_CASE("inertc-sim writes *AS* and *ST* when asked", "[simulator]") {
 }
 
 TEST_CASE("A shipped deck's comment line regenerates it", "[simulator]") {
-  for (const std::string name : {"arizona.dat", "arizona-calibration.dat", "arizona-study.dat"}) {
+  for (const std::string name :
+       {"arizona.dat", "arizona-calibration.dat", "arizona-study.dat", "tutorial.dat"}) {
     INFO(name);
     const std::string deck = read_file(std::string(INERTC_DATA_DIR) + "/" + name);
     const std::string prefix = "# inertc-sim ";
