@@ -27,6 +27,30 @@ std::string iso_date(const CivilDate& d) {
   return fmt::format("{:04}-{:02}-{:02}", d.year, d.month, d.day);
 }
 
+// Properties stay flat (a GIS shows them as columns): the warnings as one text, and of the
+// suspect readings their number, their words, and the figures of the most suspect one.
+void add_quality_control(Json& properties, const MapStation& m) {
+  std::string warnings;
+  for (const std::string& w : m.warnings) warnings += (warnings.empty() ? "" : " | ") + w;
+  properties["warnings"] = warnings;
+  properties["warning_count"] = m.warnings.size();
+  properties["suspect_count"] = m.suspects.size();
+  std::string words;
+  for (const MapSuspect& x : m.suspects)
+    words += fmt::format("{}deck line {} (leg {}, round {})", words.empty() ? "" : " | ",
+                         x.deck_line, x.leg, x.round);
+  properties["suspects"] = words;
+  const MapSuspect* first = m.suspects.empty() ? nullptr : &m.suspects.front();
+  const auto value = [first](auto member) { return first ? Json(first->*member) : Json(nullptr); };
+  properties["suspect_deck_line"] = value(&MapSuspect::deck_line);
+  properties["suspect_round"] = value(&MapSuspect::round);
+  properties["suspect_t_q"] = value(&MapSuspect::statistic);
+  properties["suspect_critical"] = value(&MapSuspect::critical);
+  properties["suspect_blunder_north_m"] = value(&MapSuspect::north);
+  properties["suspect_blunder_east_m"] = value(&MapSuspect::east);
+  properties["suspect_blunder_up_m"] = value(&MapSuspect::up);
+}
+
 Json station_feature(const MapStation& m) {
   const AdjustedStation& s = m.adjusted;
   const ErrorEllipse& e = m.quality.confidence;
@@ -47,6 +71,7 @@ Json station_feature(const MapStation& m) {
                   {"ellipse95_semi_major_m", e.semi_major},
                   {"ellipse95_semi_minor_m", e.semi_minor},
                   {"ellipse95_azimuth_deg", e.azimuth_degrees()}};
+  add_quality_control(properties, m);
   return {{"type", "Feature"},
           {"id", fmt::format("station-{}", s.ssn)},
           {"geometry", {{"type", "Point"}, {"coordinates", position(s)}}},

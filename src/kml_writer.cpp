@@ -81,6 +81,18 @@ std::string station_placemark(const MapStation& m) {
   p += data("ellipse95_semi_major_m", fmt::format("{:.4f}", e.semi_major));
   p += data("ellipse95_semi_minor_m", fmt::format("{:.4f}", e.semi_minor));
   p += data("ellipse95_azimuth_deg", fmt::format("{:.1f}", e.azimuth_degrees()));
+  // Google Earth shows ExtendedData as a table: one row for all warnings, one for all suspects.
+  std::string warnings;
+  for (const std::string& w : m.warnings) warnings += (warnings.empty() ? "" : " | ") + w;
+  p += data("warnings", warnings);
+  std::string suspects;
+  for (const MapSuspect& x : m.suspects)
+    suspects += fmt::format(
+        "{}deck line {} (leg {}): T(q=3) {:.3f} > {:.3f}, blunder N {:.3f} "
+        "E {:.3f} U {:.3f} m",
+        suspects.empty() ? "" : " | ", x.deck_line, x.leg, x.statistic, x.critical, x.north, x.east,
+        x.up);
+  p += data("suspects", suspects);
   p += "</ExtendedData>";
   p += fmt::format("<Point><coordinates>{}</coordinates></Point></Placemark>\n", coordinate(s));
   return p;

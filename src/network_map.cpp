@@ -31,8 +31,10 @@ NetworkMap network_map(const Deck& deck, const AdjustmentResult& result,
 
   const std::vector<AdjustedStation> adjusted = adjusted_stations(deck, result);
   for (std::size_t s = 0; s < adjusted.size(); ++s) {
-    MapStation station{adjusted[s], quality.at(s).quality, StationRole::Known,
-                       network.stations[s].state_code};
+    MapStation station;
+    station.adjusted = adjusted[s];
+    station.quality = quality.at(s).quality;
+    station.state_code = network.stations[s].state_code;
     if (adjusted[s].is_new)
       station.role = StationRole::New;
     else if (adjusted[s].held)
@@ -68,6 +70,21 @@ NetworkMap network_map(const Deck& deck, const AdjustmentResult& result,
     map.fgcc = (s.from_shift.accuracy < s.propagated.accuracy ? s.from_shift : s.propagated).fgcc;
   }
   return map;
+}
+
+void add_quality_control(NetworkMap& map, const DeckChecks& checks,
+                         const std::vector<Suspect>& suspects) {
+  const auto station = [&map](int ssn) -> MapStation* {
+    for (MapStation& s : map.stations)
+      if (s.adjusted.ssn == ssn) return &s;
+    return nullptr;  // an unobserved station, left out of the adjustment
+  };
+  for (const DeckWarning& w : checks.warnings)
+    if (MapStation* s = station(w.ssn)) s->warnings.push_back(w.message);
+  for (const Suspect& x : suspects)
+    if (MapStation* s = station(x.ssn))
+      s->suspects.push_back({x.line, x.sequence, x.leg_number, x.round, x.statistic, x.critical,
+                             x.blunder[0], x.blunder[1], x.blunder[2]});
 }
 
 }  // namespace inertc

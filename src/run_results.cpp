@@ -50,6 +50,8 @@ RunResults compute_results(const Deck& deck, DeckChecks checks) {
   r.relative_quality = relative_qualities(printed, r.adjustment, lines);
   r.geometry = collinear_held_stations(printed);
   r.network = network_map(printed, r.adjustment, r.accuracy, r.station_quality);
+  add_quality_control(r.network, r.checks,
+                      r.blunders.has_value() ? r.blunders->suspects : std::vector<Suspect>{});
   if (deck.options.prints(PrintSection::Correlations))
     r.correlations =
         Computed<ParameterCorrelations>::made(parameter_correlations(printed, r.adjustment));

@@ -15,7 +15,9 @@
 #include "inertc/accuracy.hpp"
 #include "inertc/adjustment.hpp"
 #include "inertc/adjustment_report.hpp"
+#include "inertc/data_snooping.hpp"
 #include "inertc/deck.hpp"
+#include "inertc/deck_checks.hpp"
 #include "inertc/position_quality.hpp"
 
 namespace inertc {
@@ -30,11 +32,28 @@ enum class StationRole {
 /// "held", "known" or "new".
 [[nodiscard]] const char* role_name(StationRole role);
 
+/// A reading of the station that the iterated data snooping found suspect (section 13).
+struct MapSuspect {
+  int deck_line = 0;
+  std::string sequence;  ///< columns 1-6 of the card
+  int leg = 0;           ///< `*LG*` number
+  int round = 0;         ///< 1 for the most suspect reading of the deck
+  double statistic = 0.0;
+  double critical = 0.0;
+  double north = 0.0;  ///< the estimated blunder, metres
+  double east = 0.0;
+  double up = 0.0;
+};
+
 struct MapStation {
   AdjustedStation adjusted;
   PositionQuality quality;  ///< its covariance and error ellipses (section 6's)
   StationRole role = StationRole::Known;
   std::string state_code;  ///< `*80*` columns 77-78
+  /// The deck checks' warnings about the station (section 1), their messages.
+  std::vector<std::string> warnings;
+  /// Its suspect readings, most suspect first.
+  std::vector<MapSuspect> suspects;
 };
 
 struct MapLeg {
@@ -76,5 +95,10 @@ struct NetworkMap {
 [[nodiscard]] NetworkMap network_map(const Deck& deck, const AdjustmentResult& result,
                                      const AccuracyAnalysis& accuracy,
                                      const std::vector<StationQuality>& quality);
+
+/// The map with the deck checks' warnings and the data snooping's suspects (when it ran) put
+/// on the stations they name: what the maps show of the quality control.
+void add_quality_control(NetworkMap& map, const DeckChecks& checks,
+                         const std::vector<Suspect>& suspects);
 
 }  // namespace inertc

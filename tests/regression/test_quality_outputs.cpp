@@ -10,7 +10,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "inertc/deck_reader.hpp"
+#include "inertc/geojson_writer.hpp"
 #include "inertc/program.hpp"
+#include "inertc/reading_tests.hpp"
+#include "inertc/run_results.hpp"
 #include "support/deck_edits.hpp"
 #include "support/truth_decks.hpp"
 
@@ -145,4 +149,71 @@ TEST_CASE("An *80* station no leg reads is listed, not fatal", "[quality][json]"
   CHECK(r.json.at("adjustments")[0].at("stations").size() == 24);
   CHECK(r.json.at("adjustments")[0].at("vtpv").get<double>() ==
         Approx(shipped.json.at("adjustments")[0].at("vtpv").get<double>()).epsilon(1e-12));
+}
+
+TEST_CASE("The maps carry the warnings of the station they name", "[quality][geojson][kml]") {
+  std::vector<std::string> lines = lines_of(arizona_text());
+  const int line = line_of(arizona_text(), "   460*MK*1012");
+  REQUIRE(line > 0);
+  lines[static_cast<std::size_t>(line - 1)].replace(10, 4, "1021");
+  const std::filesystem::path dir = std::filesystem::temp_directory_path();
+  AdjustmentRequest request;
+  request.exports.geojson_path = (dir / "inertc-quality-typo.geojson").string();
+  request.exports.kml_path = (dir / "inertc-quality-typo.kml").string();
+  std::ostringstream out, err;
+  REQUIRE(run_deck(joined(lines), request, RunTime{0, true}, out, err) == 0);
+  const nlohmann::json geojson = nlohmann::json::parse(file_text(request.exports.geojson_path));
+  const std::string kml = file_text(request.exports.kml_path);
+  std::filesystem::remove(request.exports.geojson_path);
+  std::filesystem::remove(request.exports.kml_path);
+  const std::string where = "deck line " + std::to_string(line) + ", sequence 460";
+  int stations = 0;
+  for (const nlohmann::json& f : geojson.at("features")) {
+    const nlohmann::json& p = f.at("properties");
+    if (p.at("feature") != "station") continue;
+    ++stations;
+    if (p.at("ssn") == 1021) {
+      // The two warnings of the typo (one leg only; near station 1012), both at its card.
+      CHECK(p.at("warning_count") == 2);
+      const std::string text = p.at("warnings").get<std::string>();
+      const std::size_t first = text.find(where);
+      REQUIRE(first != std::string::npos);
+      CHECK(text.find(where, first + 1) != std::string::npos);
+    } else {
+      CHECK(p.at("warning_count") == 0);
+      CHECK(p.at("warnings") == "");
+    }
+  }
+  CHECK(stations == 25);  // the 24 of the deck and the mistyped new point
+  const std::size_t placemark = kml.find("<Placemark><name>1021</name>");
+  REQUIRE(placemark != std::string::npos);
+  const std::size_t warnings = kml.find("<Data name=\"warnings\"><value>", placemark);
+  REQUIRE(warnings != std::string::npos);
+  CHECK(kml.substr(warnings, 200).find(where) != std::string::npos);
+}
+
+TEST_CASE("The maps put a planted blunder's suspect reading on its station", "[quality][geojson]") {
+  // 15 m north added to the third reading of the seventh leg (as the calibration test of the
+  // blunder tests does): the snooping's first suspect, and the GeoJSON's, is that card.
+  Deck deck = read_deck(arizona_text());
+  Reading& reading = deck.network.legs[6].readings[2];
+  reading.latitude += 15.0 / reading_metres_per_unit(deck, reading)[0];
+  const int line = reading.line;
+  const int ssn = reading.ssn;
+  const RunResults results = compute_results(deck);
+  const nlohmann::json geojson = geojson_document(results.network);
+  bool found = false;
+  for (const nlohmann::json& f : geojson.at("features")) {
+    const nlohmann::json& p = f.at("properties");
+    if (p.at("feature") != "station" || p.at("ssn") != ssn) continue;
+    REQUIRE(p.at("suspect_count").get<int>() >= 1);
+    found = true;
+    CHECK(p.at("suspect_round") == 1);
+    CHECK(p.at("suspect_deck_line") == line);
+    CHECK(p.at("suspect_blunder_north_m").get<double>() == Approx(15.0).epsilon(0.10));
+    CHECK(p.at("suspect_t_q").get<double>() > p.at("suspect_critical").get<double>());
+    CHECK_THAT(p.at("suspects").get<std::string>(),
+               Catch::Contains("deck line " + std::to_string(line)));
+  }
+  CHECK(found);
 }
