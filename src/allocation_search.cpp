@@ -223,7 +223,8 @@ struct AllocationScreen::Walk {
   // Eliminates category k's coarse parameters under letter l from level k into level k + 1.
   // Returns false when the scheme is singular there.
   bool step(int k, int l) {
-    const Letter& letter = screen.letters_[static_cast<std::size_t>(k)][static_cast<std::size_t>(l)];
+    const Letter& letter =
+        screen.letters_[static_cast<std::size_t>(k)][static_cast<std::size_t>(l)];
     const int m = letter.sets;
     const Eigen::MatrixXd& r = matrix[static_cast<std::size_t>(k)];
     const Eigen::VectorXd& v = rhs[static_cast<std::size_t>(k)];
@@ -262,8 +263,8 @@ struct AllocationScreen::Walk {
       if (!(lower(a, a) * lower(a, a) >= kSingularPivotRatio)) return false;
     factor.solveInPlace(block_rhs);  // L^-1 E G'r
     const auto next = static_cast<std::size_t>(k + 1);
-    constant[next] = constant[static_cast<std::size_t>(k)] + letter.pw_constant -
-                     block_rhs.squaredNorm();
+    constant[next] =
+        constant[static_cast<std::size_t>(k)] + letter.pw_constant - block_rhs.squaredNorm();
     parameters[next] = parameters[static_cast<std::size_t>(k)] + m;
     extra_rows[next] = extra_rows[static_cast<std::size_t>(k)] + letter.pw_rows;
     code.letters[static_cast<std::size_t>(k)] = kSearchLetterValues[static_cast<std::size_t>(l)];
@@ -273,8 +274,9 @@ struct AllocationScreen::Walk {
       coupling = r.bottomLeftCorner(rest, legs).transpose();
     } else {
       coupling.setZero(m, rest);
-      for (int j = 0; j < legs; ++j) coupling.row(set[static_cast<std::size_t>(j)]) +=
-                                     r.bottomLeftCorner(rest, legs).col(j).transpose();
+      for (int j = 0; j < legs; ++j)
+        coupling.row(set[static_cast<std::size_t>(j)]) +=
+            r.bottomLeftCorner(rest, legs).col(j).transpose();
     }
     coupling = equilibration.asDiagonal() * coupling;
     factor.solveInPlace(coupling);
@@ -343,6 +345,30 @@ ScreenedScheme AllocationScreen::screen(const SchemeCode& scheme) const {
   return walk.result(false, kCategories);
 }
 
+std::array<ScreenedScheme, kSearchLetters> AllocationScreen::screen_variants(const SchemeCode& base,
+                                                                             int category) const {
+  std::array<ScreenedScheme, kSearchLetters> out;
+  Walk walk(*this);
+  const auto letter_of = [&base](int k) {
+    if (base.letters[static_cast<std::size_t>(k)] == AllocationLetter::Off)
+      throw std::invalid_argument("AllocationScreen::screen_variants: a category is off");
+    return static_cast<int>(base.letters[static_cast<std::size_t>(k)]);
+  };
+  bool singular = false;
+  for (int k = 0; k < category && !singular; ++k) singular = !walk.step(k, letter_of(k));
+  for (int l = 0; l < kSearchLetters; ++l) {
+    SchemeCode code = base;
+    code.letters[static_cast<std::size_t>(category)] =
+        kSearchLetterValues[static_cast<std::size_t>(l)];
+    bool bad = singular || !walk.step(category, l);
+    for (int k = category + 1; k < kCategories && !bad; ++k) bad = !walk.step(k, letter_of(k));
+    out[static_cast<std::size_t>(l)] = bad ? ScreenedScheme{} : walk.result(false, kCategories);
+    out[static_cast<std::size_t>(l)].scheme = code;
+    out[static_cast<std::size_t>(l)].singular = bad;
+  }
+  return out;
+}
+
 void AllocationScreen::screen_all(SearchSlice slice,
                                   const std::function<void(const ScreenedScheme&)>& visit) const {
   if (slice.first >= slice.last) return;
@@ -359,8 +385,7 @@ std::string to_string(SearchMode mode) {
 
 namespace {
 
-SearchRow make_row(const ScreenedScheme& s, const std::optional<SearchRow>& finest,
-                   double alpha) {
+SearchRow make_row(const ScreenedScheme& s, const std::optional<SearchRow>& finest, double alpha) {
   SearchRow row;
   row.scheme = s.scheme;
   row.code = nine_letter_code(s.scheme);
@@ -387,8 +412,7 @@ bool ranks_before(const SearchRow& a, const SearchRow& b) {
 
 // The rows nested with the best one (either way) whose F-test against it does not reject.
 std::vector<std::string> indistinguishable_from(const Deck* deck, const SearchRow& best,
-                                                const std::vector<SearchRow>& rows,
-                                                double alpha) {
+                                                const std::vector<SearchRow>& rows, double alpha) {
   std::vector<std::string> codes;
   for (const SearchRow& row : rows) {
     if (row.code == best.code) continue;
@@ -400,8 +424,8 @@ std::vector<std::string> indistinguishable_from(const Deck* deck, const SearchRo
                                                 allocate(fine.scheme, deck->network))
                              : letters_nest(coarse.scheme, fine.scheme);
     if (!nested) continue;
-    const FTest t = f_test(fine.vtpv, fine.degrees_of_freedom, coarse.vtpv,
-                           coarse.degrees_of_freedom, alpha);
+    const FTest t =
+        f_test(fine.vtpv, fine.degrees_of_freedom, coarse.vtpv, coarse.degrees_of_freedom, alpha);
     if (!t.rejected) codes.push_back(row.code);
   }
   return codes;
@@ -417,7 +441,7 @@ struct Candidate {
 SearchRow stepwise(const Deck& deck, const AllocationScreen& screen, const SearchRow& finest,
                    double alpha, std::uint64_t& screened,
                    const std::function<bool(const SearchRow&, const SearchRow&)>& accept,
-                   std::vector<SearchRow>* path, std::vector<std::string>* steps) {
+                   std::vector<SearchRow>* path, std::vector<std::string>* steps, bool f_tests) {
   SearchRow current = finest;
   std::array<Allocation, kSearchLetters> per_letter;
   for (int l = 0; l < kSearchLetters; ++l) {
@@ -445,18 +469,39 @@ SearchRow stepwise(const Deck& deck, const AllocationScreen& screen, const Searc
   while (changed) {
     changed = false;
     for (int c = 0; c < kCategories; ++c) {
-      const auto from = static_cast<std::size_t>(current.scheme.letters[static_cast<std::size_t>(c)]);
+      const auto from =
+          static_cast<std::size_t>(current.scheme.letters[static_cast<std::size_t>(c)]);
       std::optional<SearchRow> chosen;
+      bool any = false;
+      for (int l = 0; l < kSearchLetters; ++l)
+        any = any || (static_cast<std::size_t>(l) != from &&
+                      nests[static_cast<std::size_t>(c)][from][static_cast<std::size_t>(l)]);
+      if (!any) continue;
+      const auto variants = screen.screen_variants(current.scheme, c);
+      std::vector<std::pair<int, SearchRow>> acceptable;
       for (int l = 0; l < kSearchLetters; ++l) {
         if (static_cast<std::size_t>(l) == from) continue;
         if (!nests[static_cast<std::size_t>(c)][from][static_cast<std::size_t>(l)]) continue;
-        SchemeCode candidate = current.scheme;
-        candidate.letters[static_cast<std::size_t>(c)] = kSearchLetterValues[static_cast<std::size_t>(l)];
-        const ScreenedScheme s = screen.screen(candidate);
+        const ScreenedScheme& s = variants[static_cast<std::size_t>(l)];
         ++screened;
         if (s.singular || s.degrees_of_freedom <= current.degrees_of_freedom) continue;
         SearchRow row = make_row(s, finest, alpha);
         if (!accept(row, current)) continue;
+        acceptable.push_back({l, row});
+      }
+      for (const auto& [l, row] : acceptable) {
+        // With the F-tests: not significantly worse than a finer acceptable alternative of
+        // the same category that it is a constraint of (a test of fewer constraints has
+        // more power to see the one that matters).
+        bool worse = false;
+        for (const auto& [k, finer] : acceptable)
+          if (f_tests && finer.degrees_of_freedom < row.degrees_of_freedom &&
+              nests[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]
+                   [static_cast<std::size_t>(l)] &&
+              f_test(finer.vtpv, finer.degrees_of_freedom, row.vtpv, row.degrees_of_freedom, alpha)
+                  .rejected)
+            worse = true;
+        if (worse) continue;
         const double p = row.against_finest ? row.against_finest->probability : 0.0;
         if (!chosen || row.degrees_of_freedom > chosen->degrees_of_freedom ||
             (row.degrees_of_freedom == chosen->degrees_of_freedom &&
@@ -486,9 +531,8 @@ SearchRow stepwise(const Deck& deck, const AllocationScreen& screen, const Searc
 void readjust(const Deck& deck, SearchRow& row) {
   try {
     const Deck copy = scheme_deck(deck, row.scheme);
-    const AdjustmentResult r =
-        adjust(copy, ordering_for(OrderingMethod::Amd), AdjustmentDetail::Summary,
-               OrderingFigures::Skipped);
+    const AdjustmentResult r = adjust(copy, ordering_for(OrderingMethod::Amd),
+                                      AdjustmentDetail::Summary, OrderingFigures::Skipped);
     row.exact_iterations = static_cast<int>(r.iterations.size());
     if (!r.converged)
       row.exact_failure = convergence_failure(copy, r);
@@ -506,7 +550,8 @@ std::vector<SearchRow> exhaustive(const AllocationScreen& screen, SearchSlice sl
                                   std::uint64_t& singular) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   const std::uint64_t size = slice.last - slice.first;
-  threads = static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(size, 1)));
+  threads =
+      static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(size, 1)));
   struct Part {
     std::vector<SearchRow> heap;  // a max-heap by ranks_before: the worst kept on top
     std::uint64_t screened = 0, singular = 0;
@@ -522,10 +567,10 @@ std::vector<SearchRow> exhaustive(const AllocationScreen& screen, SearchSlice sl
         return;
       }
       const double b = bic(s.vtpv, s.observations, s.degrees_of_freedom);
-      if (part.heap.size() == keep && !(b < part.heap.front().bic ||
-                                       (b == part.heap.front().bic &&
-                                        search_index(s.scheme) <
-                                            search_index(part.heap.front().scheme))))
+      if (part.heap.size() == keep &&
+          !(b < part.heap.front().bic ||
+            (b == part.heap.front().bic &&
+             search_index(s.scheme) < search_index(part.heap.front().scheme))))
         return;
       part.heap.push_back(make_row(s, finest, alpha));
       std::push_heap(part.heap.begin(), part.heap.end(), ranks_before);
@@ -572,24 +617,34 @@ AllocationSearch run_allocation_search(const Deck& deck, const AllocationScreen&
     search.ranking.push_back(search.finest);
     const SearchRow best = stepwise(
         deck, screen, search.finest, alpha, search.schemes_screened,
-        [](const SearchRow& candidate, const SearchRow&) { return !candidate.rejected; },
-        &search.ranking, &search.steps);
+        [alpha](const SearchRow& candidate, const SearchRow& current) {
+          // Not rejected against the finest (all constraints so far together) nor against the
+          // current scheme (the one constraint added: the sharper test of it).
+          if (candidate.rejected) return false;
+          return !f_test(current.vtpv, current.degrees_of_freedom, candidate.vtpv,
+                         candidate.degrees_of_freedom, alpha)
+                      .rejected;
+        },
+        &search.ranking, &search.steps, true);
     std::uint64_t extra = 0;
     search.bic_choice =
-        stepwise(deck, screen, search.finest, alpha, extra,
-                 [](const SearchRow& c, const SearchRow& cur) { return c.bic < cur.bic; },
-                 nullptr, nullptr)
+        stepwise(
+            deck, screen, search.finest, alpha, extra,
+            [](const SearchRow& c, const SearchRow& cur) { return c.bic < cur.bic; }, nullptr,
+            nullptr, false)
             .code;
     search.aic_choice =
-        stepwise(deck, screen, search.finest, alpha, extra,
-                 [](const SearchRow& c, const SearchRow& cur) { return c.aic < cur.aic; },
-                 nullptr, nullptr)
+        stepwise(
+            deck, screen, search.finest, alpha, extra,
+            [](const SearchRow& c, const SearchRow& cur) { return c.aic < cur.aic; }, nullptr,
+            nullptr, false)
             .code;
     search.schemes_screened += extra;
     search.best = search.ranking.size() - 1;
     (void)best;
   } else {
     search.slice = request.slice;
+    search.keep = request.keep;
     search.ranking = exhaustive(screen, request.slice, request.keep, search.finest, alpha,
                                 request.threads, search.schemes_screened, search.singular);
     if (!search.ranking.empty()) search.best = 0;
@@ -598,14 +653,239 @@ AllocationSearch run_allocation_search(const Deck& deck, const AllocationScreen&
     search.indistinguishable =
         indistinguishable_from(&deck, search.ranking[*search.best], search.ranking, alpha);
   search.processor_seconds = cpu_seconds() - start;
-  // Re-adjust the best rows rigorously: the best first, then the ranking's order.
+  // Re-adjust the best rows rigorously: the finest, the best, then the ranking's order.
+  if (request.exact == 0) return search;
+  readjust(deck, search.finest);
   std::vector<std::size_t> order;
   if (search.best) order.push_back(*search.best);
   for (std::size_t i = 0; i < search.ranking.size(); ++i)
     if (!search.best || i != *search.best) order.push_back(i);
-  if (request.exact > 0) readjust(deck, search.finest);
-  for (std::size_t i = 0; i < order.size() && i < request.exact; ++i)
-    readjust(deck, search.ranking[order[i]]);
+  std::size_t done = 0;
+  for (std::size_t i : order) {
+    if (done == request.exact) break;
+    SearchRow& row = search.ranking[i];
+    if (row.code == search.finest.code) {  // SEARCH starts its path at the finest
+      row.exact_vtpv = search.finest.exact_vtpv;
+      row.exact_iterations = search.finest.exact_iterations;
+      row.exact_failure = search.finest.exact_failure;
+      continue;
+    }
+    readjust(deck, row);
+    ++done;
+  }
+  return search;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Shard tables
+
+namespace {
+
+std::string exact_digits(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+void write_row(std::ostringstream& out, const SearchRow& row) {
+  out << "#! row " << row.code << ' ' << row.parameters << ' ' << row.observations << '\n';
+  out << row.code << ' ' << row.degrees_of_freedom << ' ' << exact_digits(row.vtpv) << ' '
+      << exact_digits(row.variance_of_unit_weight) << '\n';
+}
+
+std::vector<std::string_view> words_of(std::string_view line) {
+  std::vector<std::string_view> words;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    if (i > start) words.push_back(line.substr(start, i - start));
+  }
+  return words;
+}
+
+int column_of(std::string_view line, std::string_view word) {
+  return static_cast<int>(word.data() - line.data()) + 1;
+}
+
+// Parses a number of a shard table, naming the line and column when it is not one.
+template <typename T>
+T number_of(std::string_view line, int line_number, std::string_view word, const char* what) {
+  const std::string text(word);
+  std::size_t used = 0;
+  T value{};
+  try {
+    if constexpr (std::is_same_v<T, double>)
+      value = std::stod(text, &used);
+    else
+      value = static_cast<T>(std::stoull(text, &used));
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty())
+    throw PriorResultsError(line_number, column_of(line, word),
+                            std::string("expected ") + what + ", found \"" + text + "\"");
+  return value;
+}
+
+std::string_view value_of(std::string_view line, int line_number, std::string_view word,
+                          std::string_view key) {
+  if (word.substr(0, key.size()) != key || word.size() <= key.size() || word[key.size()] != '=')
+    throw PriorResultsError(
+        line_number, column_of(line, word),
+        "expected " + std::string(key) + "=..., found \"" + std::string(word) + "\"");
+  return word.substr(key.size() + 1);
+}
+
+struct ShardTable {
+  SearchSlice slice;
+  std::uint64_t screened = 0, singular = 0;
+  double alpha = 0.05;
+  std::size_t keep = 20;
+  std::vector<ScreenedScheme> rows;  // the finest first
+};
+
+ShardTable read_shard_table(std::string_view text) {
+  ShardTable table;
+  bool header = false;
+  std::optional<ScreenedScheme> pending;
+  int line_number = 0;
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    const std::string_view line = text.substr(0, end);
+    text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
+    ++line_number;
+    const std::vector<std::string_view> words = words_of(line);
+    if (words.empty()) continue;
+    if (words[0] == "#!") {
+      if (words.size() >= 2 && words[1] == "search") {
+        if (words.size() != 9)
+          throw PriorResultsError(line_number, 1,
+                                  "expected \"#! search EXHAUSTIVE first= last= screened= "
+                                  "singular= alpha= keep=\"");
+        table.slice.first = number_of<std::uint64_t>(
+            line, line_number, value_of(line, line_number, words[3], "first"), "a number");
+        table.slice.last = number_of<std::uint64_t>(
+            line, line_number, value_of(line, line_number, words[4], "last"), "a number");
+        table.screened = number_of<std::uint64_t>(
+            line, line_number, value_of(line, line_number, words[5], "screened"), "a number");
+        table.singular = number_of<std::uint64_t>(
+            line, line_number, value_of(line, line_number, words[6], "singular"), "a number");
+        table.alpha = number_of<double>(line, line_number,
+                                        value_of(line, line_number, words[7], "alpha"), "a number");
+        table.keep = number_of<std::size_t>(
+            line, line_number, value_of(line, line_number, words[8], "keep"), "a number");
+        if (table.slice.first > table.slice.last || table.slice.last > kSearchSpaceSize)
+          throw PriorResultsError(line_number, column_of(line, words[3]),
+                                  "the slice lies outside the 6^9 schemes");
+        header = true;
+      } else if (words.size() == 5 && words[1] == "row") {
+        const auto code = SchemeCode::parse(words[2]);
+        if (!code || words[2].size() != 9 || words[2].find('-') != std::string_view::npos)
+          throw PriorResultsError(
+              line_number, column_of(line, words[2]),
+              "expected a nine-letter code A-F, found \"" + std::string(words[2]) + "\"");
+        pending = ScreenedScheme{};
+        pending->scheme = *code;
+        pending->parameters = number_of<int>(line, line_number, words[3], "a parameter count");
+        pending->observations = number_of<int>(line, line_number, words[4], "an observation count");
+      } else {
+        throw PriorResultsError(line_number, 1,
+                                "expected \"#! search ...\" or \"#! row CODE PARAMETERS "
+                                "OBSERVATIONS\"");
+      }
+      continue;
+    }
+    if (words[0][0] == '#') continue;
+    if (!pending) throw PriorResultsError(line_number, 1, "a row without its \"#! row\" line");
+    if (words.size() != 4 || words[0] != nine_letter_code(pending->scheme))
+      throw PriorResultsError(line_number, 1,
+                              "expected \"" + nine_letter_code(pending->scheme) +
+                                  " DF VTPV VARIANCE\", as the \"#! row\" line before it says");
+    pending->degrees_of_freedom = number_of<int>(line, line_number, words[1], "DF");
+    pending->vtpv = number_of<double>(line, line_number, words[2], "V'PV");
+    table.rows.push_back(*pending);
+    pending.reset();
+  }
+  if (!header) throw PriorResultsError(1, 1, "not a shard table: no \"#! search\" line");
+  if (table.rows.empty() || search_index(table.rows.front().scheme) != 0)
+    throw PriorResultsError(line_number, 1, "the finest scheme AAAAAAAAA is not the first row");
+  return table;
+}
+
+}  // namespace
+
+std::string shard_table(const AllocationSearch& search) {
+  std::ostringstream out;
+  out << "# inertc allocation search: schemes " << search.slice.first << " to " << search.slice.last
+      << " (exclusive) of the 6^9, ranked by BIC; merge with inertc --compare\n";
+  out << "#! search " << to_string(search.mode) << " first=" << search.slice.first
+      << " last=" << search.slice.last << " screened=" << search.schemes_screened
+      << " singular=" << search.singular << " alpha=" << exact_digits(search.alpha)
+      << " keep=" << search.keep << '\n';
+  write_row(out, search.finest);
+  for (const SearchRow& row : search.ranking) write_row(out, row);
+  return out.str();
+}
+
+bool is_shard_table(std::string_view text) {
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::vector<std::string_view> words = words_of(text.substr(start, end - start));
+    if (words.size() >= 2 && words[0] == "#!" && words[1] == "search") return true;
+    start = end + 1;
+  }
+  return false;
+}
+
+AllocationSearch merge_shard_tables(const std::vector<std::string>& tables, std::size_t keep) {
+  AllocationSearch search;
+  search.mode = SearchMode::Exhaustive;
+  search.keep = keep;
+  std::vector<ShardTable> shards;
+  for (const std::string& text : tables) shards.push_back(read_shard_table(text));
+  if (shards.empty()) throw std::invalid_argument("no shard table to merge");
+  std::sort(shards.begin(), shards.end(),
+            [](const ShardTable& a, const ShardTable& b) { return a.slice.first < b.slice.first; });
+  const ScreenedScheme finest = shards.front().rows.front();
+  search.alpha = shards.front().alpha;
+  search.finest = make_row(finest, std::nullopt, search.alpha);
+  search.slice = {shards.front().slice.first, shards.back().slice.last};
+  std::vector<SearchRow> rows;
+  for (std::size_t i = 0; i < shards.size(); ++i) {
+    const ShardTable& shard = shards[i];
+    if (i > 0 && shard.slice.first < shards[i - 1].slice.last)
+      throw std::invalid_argument("the shard tables overlap: schemes " +
+                                  std::to_string(shard.slice.first) + " to " +
+                                  std::to_string(shards[i - 1].slice.last) + " appear twice");
+    if (i > 0 && shard.slice.first > shards[i - 1].slice.last)
+      throw std::invalid_argument("the shard tables leave out schemes " +
+                                  std::to_string(shards[i - 1].slice.last) + " to " +
+                                  std::to_string(shard.slice.first));
+    const ScreenedScheme& f = shard.rows.front();
+    if (f.degrees_of_freedom != finest.degrees_of_freedom || f.vtpv != finest.vtpv ||
+        shard.alpha != search.alpha)
+      throw std::invalid_argument(
+          "the shard tables disagree on the finest scheme or ALPHA: not from the same deck");
+    if (shard.keep < keep)
+      throw std::invalid_argument("a shard kept " + std::to_string(shard.keep) +
+                                  " rows, fewer than the " + std::to_string(keep) +
+                                  " of the merged ranking");
+    search.schemes_screened += shard.screened;
+    search.singular += shard.singular;
+    for (std::size_t r = 1; r < shard.rows.size(); ++r)
+      rows.push_back(make_row(shard.rows[r], search.finest, search.alpha));
+  }
+  std::sort(rows.begin(), rows.end(), ranks_before);
+  if (rows.size() > keep) rows.resize(keep);
+  search.ranking = std::move(rows);
+  if (!search.ranking.empty()) {
+    search.best = 0;
+    search.indistinguishable =
+        indistinguishable_from(nullptr, search.ranking.front(), search.ranking, search.alpha);
+  }
   return search;
 }
 

@@ -345,6 +345,13 @@ void DeckBuilder::on(const Card& card, const WeightRecord& rec) {
 void DeckBuilder::on(const Card& card, const StudyRecord& rec) {
   if (!before_first_leg(card)) return;
   deck_.study_cards.push_back(rec.tokens);
+  if (rec.search) {
+    if (deck_.search && *deck_.search != *rec.search)
+      error(card, {rec.search_first, rec.search_last, "search mode"},
+            "one allocation search mode (SEARCH or EXHAUSTIVE) per deck",
+            *rec.search == SearchMode::Search ? "SEARCH" : "EXHAUSTIVE");
+    deck_.search = rec.search;
+  }
   for (const SchemeCode& s : rec.schemes)
     if (std::find(deck_.study.begin(), deck_.study.end(), s) == deck_.study.end())
       deck_.study.push_back(s);

@@ -377,10 +377,19 @@ StudyRecord decode_study(const Card& card, Diagnostics& diags) {
   StudyRecord rec;
   const Field all{11, 80, "study"};
   const auto tokens = card.tokens(all);
-  if (tokens.empty()) diags.add(card.error(all, "scheme codes, ALL96 or ALL216", ""));
+  if (tokens.empty())
+    diags.add(card.error(all, "scheme codes, ALL96, ALL216, SEARCH or EXHAUSTIVE", ""));
   for (const Token& t : tokens) {
     rec.tokens.push_back(t.text);
-    if (t.text == "ALL96") {
+    if (t.text == "SEARCH" || t.text == "EXHAUSTIVE") {
+      const SearchMode mode = t.text == "SEARCH" ? SearchMode::Search : SearchMode::Exhaustive;
+      if (rec.search && *rec.search != mode)
+        diags.add(card.error({t.first, t.last, "search mode"},
+                             "one allocation search mode (SEARCH or EXHAUSTIVE) per deck", t.text));
+      rec.search = mode;
+      rec.search_first = t.first;
+      rec.search_last = t.last;
+    } else if (t.text == "ALL96") {
       const auto schemes = appendix1_schemes();
       rec.schemes.insert(rec.schemes.end(), schemes.begin(), schemes.end());
     } else if (t.text == "ALL216") {
@@ -390,8 +399,9 @@ StudyRecord decode_study(const Card& card, Diagnostics& diags) {
                                                                    : std::nullopt) {
       rec.schemes.push_back(*s);
     } else {
-      diags.add(card.error({t.first, t.last, "scheme code"},
-                           "a three- or nine-letter scheme code, ALL96 or ALL216", t.text));
+      diags.add(card.error(
+          {t.first, t.last, "scheme code"},
+          "a three- or nine-letter scheme code, ALL96, ALL216, SEARCH or EXHAUSTIVE", t.text));
     }
   }
   return rec;

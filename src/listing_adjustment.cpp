@@ -14,6 +14,7 @@
 #include "inertc/listing_accuracy.hpp"
 #include "inertc/listing_ordering.hpp"
 #include "inertc/listing_study.hpp"
+#include "inertc/search_report.hpp"
 
 namespace inertc {
 
@@ -428,6 +429,18 @@ void write_residuals(Listing& listing, const Deck& deck, const AdjustmentResult&
 
 namespace {
 
+// Section 11: the study's schemes, then the allocation search.
+void write_study_and_search(Listing& listing, const Deck& deck, const Study* study,
+                            const AllocationSearch* search, bool print_times) {
+  if (study)
+    write_study(listing, *study, &deck);
+  else
+    listing.section(Section::Study);
+  if (!search) return;
+  if (study) listing.line();
+  write_allocation_search(listing, *search, print_times);
+}
+
 using SectionWriter = void (*)(Listing&, const Deck&, const AdjustmentResult&);
 
 struct SectionStep {
@@ -451,15 +464,16 @@ constexpr SectionStep kAdjustmentSections[] = {
 }  // namespace
 
 void write_adjustment_sections(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                               bool print_times, const Study* study) {
+                               bool print_times, const Study* study,
+                               const AllocationSearch* search) {
   skip_unrequested_sections(listing, deck);
   for (const SectionStep& step : kAdjustmentSections) {
     if (listing.skipped().count(step.section) != 0) continue;
     // Section 3 is the one with a run-time figure, which a reproducible listing leaves out.
     if (step.section == Section::Reordering)
       write_ordering(listing, result.ordering_report, print_times);
-    else if (step.section == Section::Study && study)
-      write_study(listing, *study, &deck);
+    else if (step.section == Section::Study && (study || search))
+      write_study_and_search(listing, deck, study, search, print_times);
     else if (step.write == nullptr)
       listing.skip(step.section, "not printed by this version of inertc");
     else
@@ -468,10 +482,11 @@ void write_adjustment_sections(Listing& listing, const Deck& deck, const Adjustm
 }
 
 void write_adjustment_listing(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                              std::string_view deck_text, bool print_times, const Study* study) {
+                              std::string_view deck_text, bool print_times, const Study* study,
+                              const AllocationSearch* search) {
   write_deck_summary(listing, deck, deck_text);
   write_allocation(listing, deck);
-  write_adjustment_sections(listing, deck, result, print_times, study);
+  write_adjustment_sections(listing, deck, result, print_times, study, search);
 }
 
 }  // namespace inertc

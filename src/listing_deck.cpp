@@ -277,7 +277,8 @@ void skip_unrequested_sections(Listing& listing, const Deck& deck) {
   if (!o.prints(PrintSection::Residuals)) listing.skip(Section::Residuals, not_asked);
   if (!o.prints(PrintSection::Accuracy)) listing.skip(Section::LengthAccuracies, not_asked);
   if (!o.prints(PrintSection::Correlations)) listing.skip(Section::Correlations, not_asked);
-  if (deck.study.empty()) listing.skip(Section::Study, "no *ST* record in the deck");
+  if (deck.study.empty() && !deck.search)
+    listing.skip(Section::Study, "no *ST* record in the deck");
 }
 
 void write_check_sections(Listing& listing, const Deck& deck, std::string_view deck_text) {

@@ -48,14 +48,22 @@ int main(int argc, char** argv) {
                  "the gnuplot program for --plots (default: $INERTC_GNUPLOT, else gnuplot on "
                  "PATH)")
       ->option_text("PROGRAM");
-  std::string compare_path;
+  std::vector<std::string> compare_paths;
   double alpha = 0.05;
-  app.add_option("--compare", compare_path,
-                 "table of prior results, one scheme per line (CODE DF [VTPV] "
-                 "VARIANCE_OF_UNIT_WEIGHT): print the F-tests between nested schemes, judged "
-                 "nested by the letters of Figure 2")
-      ->option_text("TABLE")
-      ->excludes(deck_option);
+  auto* compare_option =
+      app.add_option("--compare", compare_paths,
+                     "table of prior results, one scheme per line (CODE DF [VTPV] "
+                     "VARIANCE_OF_UNIT_WEIGHT): print the F-tests between nested schemes, judged "
+                     "nested by the letters of Figure 2; or the tables of --shard runs: their "
+                     "merged ranking")
+          ->option_text("TABLE...")
+          ->excludes(deck_option);
+  std::string shard_text;
+  app.add_option("--shard", shard_text,
+                 "screen the K-th of N equal slices of the 6^9 per-category allocations and "
+                 "write its ranked table (merge the tables with --compare) instead of a listing")
+      ->option_text("K/N")
+      ->excludes(compare_option);
   app.add_option("--alpha", alpha, "significance level of the F-tests with --compare")
       ->check(CLI::Range(1e-9, 1.0 - 1e-9));
   app.set_version_flag("--version", "inertc " INERTC_VERSION);
@@ -63,6 +71,22 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
+  }
+
+  if (!shard_text.empty()) {
+    const auto slash = shard_text.find('/');
+    try {
+      std::size_t used_k = 0, used_n = 0;
+      request.shard = std::stoi(shard_text.substr(0, slash), &used_k);
+      request.shards = std::stoi(shard_text.substr(slash + 1), &used_n);
+      if (slash == std::string::npos || used_k != slash ||
+          used_n != shard_text.size() - slash - 1 || request.shards < 1 || request.shard < 1 ||
+          request.shard > request.shards)
+        throw std::invalid_argument("range");
+    } catch (const std::exception&) {
+      std::cerr << "--shard: expected K/N with 1 <= K <= N, found \"" << shard_text << "\"\n";
+      return kExitUsage;
+    }
   }
 
   inertc::RunTime when;
@@ -74,8 +98,8 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (!compare_path.empty())
-      return inertc::run_compare(compare_path, request.json_path, alpha, when, std::cout,
+    if (!compare_paths.empty())
+      return inertc::run_compare(compare_paths, request.json_path, alpha, when, std::cout,
                                  std::cerr);
     std::string text;
     if (deck_path.empty()) {

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "inertc/adjustment.hpp"
+#include "inertc/allocation_search.hpp"
 #include "inertc/deck_reader.hpp"
 #include "inertc/json_writer.hpp"
 #include "inertc/listing.hpp"
@@ -15,6 +16,7 @@
 #include "inertc/listing_ordering.hpp"
 #include "inertc/listing_study.hpp"
 #include "inertc/plots.hpp"
+#include "inertc/search_report.hpp"
 #include "inertc/study.hpp"
 #include "inertc/study_json.hpp"
 
@@ -65,6 +67,29 @@ std::vector<std::string> make_plots(const PlotsRequest& plots, const Deck& deck,
   return plots_notes(plots.dir, outcome);
 }
 
+std::vector<double> station_values(const AdjustmentResult& result) {
+  return {result.values.data(), result.values.data() + result.unknowns.station_unknowns()};
+}
+
+// --shard K/N: the slice's table on `out`, no listing. The deck's adjustment gives the station
+// coordinates the screening is linearised at.
+int shard(const Deck& deck, const AdjustmentRequest& request, std::ostream& out,
+          std::ostream& err) {
+  const AdjustmentResult result = adjust(deck);
+  if (!result.converged) {
+    err << "inertc: " << convergence_failure(deck, result) << '\n';
+    return kExitAdjustmentFailed;
+  }
+  const AllocationScreen screen(deck, station_values(result));
+  SearchRequest search;
+  search.mode = SearchMode::Exhaustive;
+  search.slice = shard_slice(request.shard, request.shards);
+  search.exact = 0;
+  out << shard_table(run_allocation_search(deck, screen, search));
+  out.flush();
+  return 0;
+}
+
 // The listing is written only once the adjustment has been made, so that a failed one leaves
 // standard output empty. A run that does not converge still prints its listing, which says
 // why, and writes its JSON (converged: false), but exits 1: its results are not a solution.
@@ -76,13 +101,24 @@ int adjust(const Deck& deck, std::string_view text, const RunTime& when,
   const AdjustmentResult result = adjust(deck);
   std::optional<Study> study;
   if (!deck.study.empty() && result.converged) study = run_study(deck);
+  std::optional<AllocationSearch> search;
+  if (deck.search && result.converged) {
+    SearchRequest asked;
+    asked.mode = *deck.search;
+    search = run_allocation_search(deck, AllocationScreen(deck, station_values(result)), asked);
+  }
   bool plots_io_error = false;
   const std::vector<std::string> notes =
       make_plots(request.plots, deck, result, study ? &*study : nullptr, err, plots_io_error);
   Listing listing(out, {deck.title, when.utc_seconds});
   write_adjustment_listing(listing, deck, result, text, !when.reproducible,
-                           study ? &*study : nullptr);
-  const int adjustments = 1 + (study ? static_cast<int>(study->rows.size()) : 0);
+                           study ? &*study : nullptr, search ? &*search : nullptr);
+  int adjustments = 1 + (study ? static_cast<int>(study->rows.size()) : 0);
+  if (search) {
+    adjustments += search->finest.exact_iterations ? 1 : 0;
+    for (const SearchRow& row : search->ranking)
+      adjustments += row.exact_iterations && row.code != search->finest.code ? 1 : 0;
+  }
   write_end(listing, adjustments, processor_seconds(when), notes);
   out.flush();
   if (!json_path.empty()) {
@@ -91,6 +127,7 @@ int adjust(const Deck& deck, std::string_view text, const RunTime& when,
     adjustment["ordering"] = ordering_json(result.ordering_report, !when.reproducible);
     Json document = json_document(deck, {std::move(adjustment)});
     if (study) document["study"] = study_json(*study);
+    if (search) document["search"] = search_json(*search);
     if (!write_json_file(json_path, document, err)) return kExitUsage;
   }
   if (!result.converged) {
@@ -104,6 +141,58 @@ int adjust(const Deck& deck, std::string_view text, const RunTime& when,
 
 // --compare: the F-test tables of a table of prior results. There is no deck, hence no
 // network: which schemes are nested is judged by the letters of Figure 2.
+int run_compare(const std::vector<std::string>& paths, const std::string& json_path, double alpha,
+                const RunTime& when, std::ostream& out, std::ostream& err) {
+  std::vector<std::string> texts;
+  for (const std::string& path : paths) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      err << "inertc: cannot read the table \"" << path << "\"\n";
+      return kExitUsage;
+    }
+    texts.push_back(read_all(in));
+  }
+  if (texts.size() == 1 && !is_shard_table(texts.front()))
+    return run_compare(paths.front(), json_path, alpha, when, out, err);
+  for (std::size_t i = 0; i < texts.size(); ++i)
+    if (!is_shard_table(texts[i])) {
+      err << "inertc: " << paths[i]
+          << " is not a shard table of inertc --shard (no \"#! search\" line); several "
+             "tables are merged only as shards\n";
+      return kExitUsage;
+    }
+  AllocationSearch search;
+  std::size_t current = 0;
+  try {
+    std::vector<std::string> one(1);
+    for (current = 0; current < texts.size(); ++current) {  // each table's errors by its name
+      one.front() = texts[current];
+      (void)merge_shard_tables(one, 0);
+    }
+    search = merge_shard_tables(texts);
+  } catch (const PriorResultsError& e) {
+    err << paths[current] << ": " << e.what() << '\n';
+    return kExitDeckErrors;
+  } catch (const std::invalid_argument& e) {
+    err << "inertc: " << e.what() << '\n';
+    return kExitDeckErrors;
+  }
+  Listing listing(out, {"MERGED ALLOCATION SEARCH: " + std::to_string(paths.size()) + " SHARDS",
+                        when.utc_seconds});
+  listing.section(Section::Study);
+  write_allocation_search(listing, search, false);
+  write_end(listing, 0, processor_seconds(when));
+  out.flush();
+  if (!json_path.empty()) {
+    Json document;
+    document["program"] = "inertc";
+    document["version"] = INERTC_VERSION;
+    document["search"] = search_json(search);
+    if (!write_json_file(json_path, document, err)) return kExitUsage;
+  }
+  return 0;
+}
+
 int run_compare(const std::string& path, const std::string& json_path, double alpha,
                 const RunTime& when, std::ostream& out, std::ostream& err) {
   std::ifstream in(path, std::ios::binary);
@@ -136,6 +225,7 @@ int run_deck(std::string_view text, const AdjustmentRequest& request, const RunT
              std::ostream& out, std::ostream& err) {
   try {
     const Deck deck = read_deck(text);
+    if (request.shards > 0) return shard(deck, request, out, err);
     return request.check_only ? check(deck, text, when, out)
                               : adjust(deck, text, when, request, out, err);
   } catch (const DeckError& e) {

@@ -15,14 +15,17 @@ namespace {
 
 constexpr int kUsageError = 64;
 
-/// `*ST*` tokens: blank-separated within each argument, each a scheme code, ALL96 or ALL216.
+/// `*ST*` tokens: blank-separated within each argument, each a scheme code, ALL96, ALL216,
+/// SEARCH or EXHAUSTIVE.
 std::vector<std::string> study_tokens(const std::vector<std::string>& arguments) {
   std::vector<std::string> tokens;
   for (const auto& argument : arguments) {
     std::istringstream words(argument);
     for (std::string token; words >> token;) {
-      if (token != "ALL96" && token != "ALL216" && !inertc::SchemeCode::parse(token))
-        throw CLI::ValidationError("--study", "not a scheme code, ALL96 or ALL216: " + token);
+      if (token != "ALL96" && token != "ALL216" && token != "SEARCH" && token != "EXHAUSTIVE" &&
+          !inertc::SchemeCode::parse(token))
+        throw CLI::ValidationError(
+            "--study", "not a scheme code, ALL96, ALL216, SEARCH or EXHAUSTIVE: " + token);
       tokens.push_back(token);
     }
   }
@@ -76,7 +79,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"free", "all"}))
       ->capture_default_str();
   app.add_option("--scheme", scheme, "allocation scheme written as *AS* (3- or 9-letter code)");
-  app.add_option("--study", study, "*ST* tokens: scheme codes, ALL96, ALL216");
+  app.add_option("--study", study, "*ST* tokens: scheme codes, ALL96, ALL216, SEARCH, EXHAUSTIVE");
   app.add_option("--truth", truth_file, "write the truth as JSON to this file");
   try {
     app.parse(argc, argv);

@@ -32,6 +32,10 @@ enum class AllocationLetter {
 /// (S2 S5 S7 S8), group 3 drift (S3 S6 S9). Index: category 0..8 -> group 0..2.
 inline constexpr std::array<int, kCategories> kGroupOfCategory{0, 1, 2, 0, 1, 2, 1, 1, 2};
 
+/// The allocation searches an `*ST*` record can ask for (allocation_search.hpp): a stepwise
+/// SEARCH from the finest scheme, or an EXHAUSTIVE screening of all 6^9 schemes.
+enum class SearchMode { Search, Exhaustive };
+
 /// An allocation scheme: one letter per category S1..S9.
 struct SchemeCode {
   std::array<AllocationLetter, kCategories> letters{};

@@ -22,6 +22,7 @@
 /// where eq. 3.2 is linear. Eq. 3.2 multiplies parameters by coordinate differences, so the
 /// best schemes are re-adjusted rigorously (adjust(), iterated) and both values reported.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -85,6 +86,10 @@ class AllocationScreen {
 
   /// The screened V'PV etc. of one scheme (nine letters A-F).
   [[nodiscard]] ScreenedScheme screen(const SchemeCode& scheme) const;
+  /// The six schemes that differ from `base` at most in `category` (0..8), letters A-F in
+  /// order; the levels above the category are reduced once for all six.
+  [[nodiscard]] std::array<ScreenedScheme, kSearchLetters> screen_variants(const SchemeCode& base,
+                                                                           int category) const;
   /// Every scheme of the slice [first, last) in index order, passed to `visit`. Singular
   /// schemes are passed too (singular = true).
   void screen_all(SearchSlice slice, const std::function<void(const ScreenedScheme&)>& visit) const;
@@ -115,8 +120,7 @@ class AllocationScreen {
   friend struct Walk;
 };
 
-/// What kind of search an `*ST*` record asks for.
-enum class SearchMode { Search, Exhaustive };
+/// "SEARCH" or "EXHAUSTIVE", as on the `*ST*` card.
 [[nodiscard]] std::string to_string(SearchMode mode);
 
 /// One scheme of the search's report.
@@ -126,15 +130,15 @@ struct SearchRow {
   int parameters = 0;
   int observations = 0;
   int degrees_of_freedom = 0;
-  double vtpv = 0.0;                       ///< screened
-  double variance_of_unit_weight = 0.0;    ///< screened V'PV / DF
+  double vtpv = 0.0;                     ///< screened
+  double variance_of_unit_weight = 0.0;  ///< screened V'PV / DF
   double bic = 0.0;
   double aic = 0.0;
-  std::optional<FTest> against_finest;     ///< F-test against the finest scheme (none: itself)
-  bool rejected = false;                   ///< H0 (the constraint holds) rejected at ALPHA
-  std::optional<double> exact_vtpv;        ///< the rigorous adjustment's V'PV, if re-adjusted
-  std::optional<int> exact_iterations;     ///< its Gauss-Newton iterations
-  std::string exact_failure;               ///< why the re-adjustment failed, if it did
+  std::optional<FTest> against_finest;  ///< F-test against the finest scheme (none: itself)
+  bool rejected = false;                ///< H0 (the constraint holds) rejected at ALPHA
+  std::optional<double> exact_vtpv;     ///< the rigorous adjustment's V'PV, if re-adjusted
+  std::optional<int> exact_iterations;  ///< its Gauss-Newton iterations
+  std::string exact_failure;            ///< why the re-adjustment failed, if it did
 };
 
 /// The result of an allocation search.
@@ -142,7 +146,8 @@ struct AllocationSearch {
   SearchMode mode = SearchMode::Search;
   double alpha = 0.05;
   std::uint64_t schemes_screened = 0;  ///< every scheme looked at (singular ones included)
-  std::uint64_t singular = 0;          ///< of those, singular
+  std::uint64_t singular = 0;          ///< of those, singular (or without degrees of freedom)
+  std::size_t keep = 20;               ///< EXHAUSTIVE: rows of the ranking kept
   SearchSlice slice;                   ///< EXHAUSTIVE: the part of the space screened
   SearchRow finest;                    ///< AAAAAAAAA, the reference of the F-tests
   std::optional<std::size_t> best;     ///< index into ranking
@@ -159,29 +164,33 @@ struct AllocationSearch {
 /// Options of a search.
 struct SearchRequest {
   SearchMode mode = SearchMode::Search;
-  SearchSlice slice;        ///< EXHAUSTIVE only
-  std::size_t keep = 20;    ///< EXHAUSTIVE: rows of the ranking kept
-  std::size_t exact = 5;    ///< rows re-adjusted rigorously (the best first)
-  unsigned threads = 0;     ///< EXHAUSTIVE: screening threads (0: all cores)
+  SearchSlice slice;      ///< EXHAUSTIVE only
+  std::size_t keep = 20;  ///< EXHAUSTIVE: rows of the ranking kept
+  std::size_t exact = 5;  ///< rows re-adjusted rigorously (the best first)
+  unsigned threads = 0;   ///< EXHAUSTIVE: screening threads (0: all cores)
 };
 
 /// Stepwise SEARCH from the finest scheme (the rule is that of choose_preferred, category by
 /// category): in each pass over S1..S9, the candidates for a category are the current scheme
 /// with that category's letter changed to one that is a constraint of it (is_constraint_of);
-/// a candidate is acceptable when its F-test against the finest scheme does not reject H0 at
-/// ALPHA; move to the coarsest acceptable candidate (most DF, then the lower F probability,
-/// then the letter order). Passes repeat until one changes nothing. The same walk with "lower
-/// BIC (AIC) than the current scheme" as the acceptance gives the criteria's second opinion.
-/// EXHAUSTIVE: every scheme of the slice, the `keep` best by BIC (ties by index) kept.
-/// The `exact` best rows are then re-adjusted rigorously (adjust()) when `deck` is given.
+/// a candidate is acceptable when neither its F-test against the finest scheme (all the
+/// constraints so far together) nor that against the current scheme (the constraint added, the
+/// sharper test of it) rejects H0 at ALPHA, nor that against a finer acceptable candidate of
+/// the same category that it is a constraint of; move to the coarsest acceptable candidate (most
+/// DF, then the lower F probability, then the letter order). Passes repeat until one changes
+/// nothing. The same walk with "lower BIC (AIC) than the current scheme" as the acceptance gives
+/// the criteria's second opinion. EXHAUSTIVE: every scheme of the slice, the `keep` best by BIC
+/// (ties by index) kept. The `exact` best rows are then re-adjusted rigorously (adjust()) when
+/// `deck` is given.
 [[nodiscard]] AllocationSearch run_allocation_search(const Deck& deck,
                                                      const AllocationScreen& screen,
                                                      const SearchRequest& request);
 
-/// The table a shard writes (the `--compare` format with `#!` directive lines that carry what
-/// the merge needs): `#! search EXHAUSTIVE observations=N slice=FIRST-LAST screened=S
-/// singular=Z alpha=A`, then `CODE DF VTPV VARIANCE` rows, the finest first. V'PV is written
-/// with 17 significant digits so that a merge reproduces the figures bit for bit.
+/// The table a shard writes: the `--compare` format (`CODE DF VTPV VARIANCE` rows, the finest
+/// first, then the ranking) with `#!` lines, comments to read_prior_results, that carry what
+/// the merge needs: `#! search EXHAUSTIVE first=F last=L screened=S singular=Z alpha=A
+/// keep=K` and before each row `#! row CODE PARAMETERS OBSERVATIONS`. V'PV is written with 17
+/// significant digits so that a merge reproduces the figures bit for bit.
 [[nodiscard]] std::string shard_table(const AllocationSearch& search);
 
 /// True when a table of prior results is a shard table (it has a `#! search` line).

@@ -59,6 +59,8 @@ struct Deck {
   std::vector<std::vector<std::string>> study_cards;
   /// The study's schemes, expanded (ALL96, ALL216) and in order, duplicates removed.
   std::vector<SchemeCode> study;
+  /// `*ST*SEARCH` or `*ST*EXHAUSTIVE`: the allocation search asked for, if any.
+  std::optional<SearchMode> search;
 
   RecordCounts record_counts;
 };

@@ -82,6 +82,10 @@ struct WeightRecord {
 struct StudyRecord {
   std::vector<std::string> tokens;
   std::vector<SchemeCode> schemes;
+  /// `SEARCH` or `EXHAUSTIVE` (allocation_search.hpp), with the columns of the last such token.
+  std::optional<SearchMode> search;
+  int search_first = 0;
+  int search_last = 0;
 };
 /// `*LG*`: the leg, and which of its key fields were valid (pass two needs them).
 struct LegRecord {

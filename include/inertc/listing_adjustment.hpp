@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "inertc/adjustment.hpp"
+#include "inertc/allocation_search.hpp"
 #include "inertc/deck.hpp"
 #include "inertc/listing.hpp"
 #include "inertc/study.hpp"
@@ -37,13 +38,16 @@ void write_residuals(Listing& listing, const Deck& deck, const AdjustmentResult&
 /// cannot print yet is recorded as skipped, with that reason, in the end section.
 /// \param print_times false when the listing must not vary (SOURCE_DATE_EPOCH set): section 3
 /// then leaves out the time the reordering took.
-/// With `study`, section 11 is the deck's allocation study (write_study).
+/// With `study`, section 11 is the deck's allocation study (write_study); with `search`, the
+/// allocation search follows in it (write_allocation_search).
 void write_adjustment_sections(Listing& listing, const Deck& deck, const AdjustmentResult& result,
-                               bool print_times, const Study* study = nullptr);
+                               bool print_times, const Study* study = nullptr,
+                               const AllocationSearch* search = nullptr);
 
 /// Everything before the end for one adjusted deck: sections 1, 2 and 3-11.
 void write_adjustment_listing(Listing& listing, const Deck& deck, const AdjustmentResult& result,
                               std::string_view deck_text, bool print_times,
-                              const Study* study = nullptr);
+                              const Study* study = nullptr,
+                              const AllocationSearch* search = nullptr);
 
 }  // namespace inertc

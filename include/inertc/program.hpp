@@ -8,6 +8,7 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "inertc/run_time.hpp"
 
@@ -33,6 +34,11 @@ struct AdjustmentRequest {
   bool check_only = false;  ///< --check: read and check, print sections 1, 2 and the end
   std::string json_path;    ///< --json FILE; empty: none
   PlotsRequest plots;       ///< --plots DIR
+  /// --shard K/N: screen the K-th of N slices of the 6^9 allocations (EXHAUSTIVE) and write
+  /// its table (shard_table in allocation_search.hpp) to the output instead of a listing;
+  /// 0/0: none.
+  int shard = 0;
+  int shards = 0;
 };
 
 /// Reads the deck `text`, then checks or adjusts it as `request` says: the listing goes to
@@ -46,5 +52,12 @@ struct AdjustmentRequest {
 [[nodiscard]] int run_compare(const std::string& table_path, const std::string& json_path,
                               double alpha, const RunTime& when, std::ostream& out,
                               std::ostream& err);
+
+/// `--compare TABLE...`: with one table of prior results, as above; with the shard tables of
+/// an allocation search (`--shard`), their merged ranking (merge_shard_tables), the same as
+/// one process over the whole space would give.
+[[nodiscard]] int run_compare(const std::vector<std::string>& table_paths,
+                              const std::string& json_path, double alpha, const RunTime& when,
+                              std::ostream& out, std::ostream& err);
 
 }  // namespace inertc

@@ -57,9 +57,10 @@ int main(int argc, char** argv) {
   const double stepwise = cpu() - t0;
 
   std::printf("reduced system: %.3f s processor\n", setup);
-  std::printf("screened %llu schemes in %.3f s processor: %.0f schemes/s on one core "
-              "(checksum %.6e)\n",
-              static_cast<unsigned long long>(seen), walk, rate, sum);
+  std::printf(
+      "screened %llu schemes in %.3f s processor: %.0f schemes/s on one core "
+      "(checksum %.6e)\n",
+      static_cast<unsigned long long>(seen), walk, rate, sum);
   std::printf("6^9 on two cores at this rate: %.1f minutes\n",
               static_cast<double>(kSearchSpaceSize) / rate / 2.0 / 60.0);
   std::printf("SEARCH: %.3f s processor, %llu schemes, best %s\n", stepwise,

@@ -66,7 +66,8 @@ TEST_CASE("search indices are base-6 numbers with S1 most significant", "[search
   CHECK(search_index(*SchemeCode::parse("AAAAAAAAB")) == 1);
   CHECK(search_index(*SchemeCode::parse("BAAAAAAAA")) == 1679616);  // 6^8
   CHECK(search_index(*SchemeCode::parse("FFFFFFFFF")) == kSearchSpaceSize - 1);
-  for (std::uint64_t i : {0ull, 7ull, 123456ull, 10077695ull}) CHECK(search_index(scheme_at(i)) == i);
+  for (std::uint64_t i : {0ull, 7ull, 123456ull, 10077695ull})
+    CHECK(search_index(scheme_at(i)) == i);
   CHECK(nine_letter_code(*SchemeCode::parse("DCA")) == "DCADCACCA");
 }
 
