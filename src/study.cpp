@@ -94,6 +94,7 @@ StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme, const StudyCo
       row.failure = "no degrees of freedom (" + std::to_string(r.degrees_of_freedom) + ")";
     } else {
       row.min_shift = minimum_shift(copy, r, context);
+      if (keeps_stations(scheme)) row.stations = adjusted_stations(copy, r);
     }
   } catch (const std::exception& e) {  // AdjustmentError, or a degenerate line
     row.failed = true;
@@ -306,6 +307,12 @@ Deck scheme_deck(const Deck& deck, const SchemeCode& scheme) {
   return copy;
 }
 
+bool keeps_stations(const SchemeCode& scheme) {
+  return scheme.letters[0] != AllocationLetter::Off &&
+         std::all_of(scheme.letters.begin(), scheme.letters.end(),
+                     [&scheme](AllocationLetter l) { return l == scheme.letters[0]; });
+}
+
 bool letters_nest(const SchemeCode& coarse, const SchemeCode& fine) {
   for (int c = 0; c < kCategories; ++c) {
     const AllocationLetter f = fine.letters[c];
@@ -341,7 +348,7 @@ Preference choose_preferred(const std::vector<StudyRow>& rows,
                       "); each coarser candidate is tested against it.");
   const std::string level = alpha_words(alpha);
   {
-    for (int g = 0; g < 3; ++g) {
+    for (int g = 0; g < 3; ++g) {  // one pass over the groups
       // The coarsenings of the current scheme in this group, finest first.
       std::vector<const StudyComparison*> steps;
       for (const StudyComparison& step : comparisons)
