@@ -8,6 +8,7 @@
 #include "inertc/adjustment_report.hpp"
 #include "inertc/listing_quality.hpp"
 #include "inertc/quality_report.hpp"
+#include "inertc/search_report.hpp"
 
 namespace inertc {
 
@@ -382,6 +383,7 @@ Json results_json(const Deck& deck, const RunResults& results, bool print_times)
   for (int ssn : results.checks.unobserved) unobserved.push_back(ssn);
   document["unobserved_stations"] = std::move(unobserved);
   if (results.plan.has_value()) document["plan"] = plan_json(results.accuracy, *results.plan);
+  if (results.search.has_value()) document["search"] = search_json(*results.search);
   return document;
 }
 

@@ -17,6 +17,7 @@
 #include "inertc/listing_quality.hpp"
 #include "inertc/listing_study.hpp"
 #include "inertc/quality_report.hpp"
+#include "inertc/search_report.hpp"
 
 namespace inertc {
 
@@ -533,8 +534,19 @@ constexpr SectionEntry kSections[] = {
      [](Listing& l, const RunView& r) {
        write_correlations(l, r.deck, r.results.adjustment, *r.results.correlations);
      }},
-    {Section::Study, [](const RunView& r) { return unless_computed(r.results.study); },
-     [](Listing& l, const RunView& r) { write_study(l, *r.results.study, &r.deck); }},
+    {Section::Study,
+     [](const RunView& r) {
+       return r.results.search.has_value() ? std::nullopt : unless_computed(r.results.study);
+     },
+     [](Listing& l, const RunView& r) {
+       if (r.results.study.has_value())
+         write_study(l, *r.results.study, &r.deck);
+       else
+         l.section(Section::Study);
+       if (!r.results.search.has_value()) return;
+       if (r.results.study.has_value()) l.line();
+       write_allocation_search(l, *r.results.search, r.options.print_times);
+     }},
     {Section::VarianceComponents,
      [](const RunView& r) { return unless_computed(r.results.variance_components); },
      [](Listing& l, const RunView& r) {

@@ -58,13 +58,19 @@ int main(int argc, char** argv) {
                  "the gnuplot program for --plots (default: $INERTC_GNUPLOT, else gnuplot on "
                  "PATH)")
       ->option_text("PROGRAM");
-  std::string compare_path;
+  std::vector<std::string> compare_paths;
   double alpha = 0.05;
-  app.add_option("--compare", compare_path,
+  app.add_option("--compare", compare_paths,
                  "table of prior results, one scheme per line (CODE DF [VTPV] "
                  "VARIANCE_OF_UNIT_WEIGHT): print the F-tests between nested schemes, judged "
-                 "nested by the letters of Figure 2; no DECK")
-      ->option_text("TABLE");
+                 "nested by the letters of Figure 2; or the tables of --shard runs: their "
+                 "merged ranking; no DECK")
+      ->option_text("TABLE...");
+  std::string shard_text;
+  app.add_option("--shard", shard_text,
+                 "screen the K-th of N equal slices of the 6^9 per-category allocations and "
+                 "write its ranked table (merge the tables with --compare) instead of a listing")
+      ->option_text("K/N");
   // Only with --compare: a deck sets its level with ALPHA= on an *OP* card, which its listing
   // shows, so a second way would let the listing and the command line disagree.
   auto* alpha_option =
@@ -100,12 +106,13 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
   }
   const inertc::CommandLineUse use{
-      !compare_path.empty(),
+      !compare_paths.empty(),
       !deck_path.empty(),
       alpha_option->count() > 0,
       request.check_only,
       plan,
-      simulate_option->count() + errors_option->count() + seed_option->count() > 0};
+      simulate_option->count() + errors_option->count() + seed_option->count() > 0,
+      !shard_text.empty()};
   if (const auto misuse = inertc::command_line_conflict(use)) {
     std::cerr << "inertc: " << *misuse << "\nRun with --help for more information.\n";
     return kExitUsage;
@@ -113,6 +120,22 @@ int main(int argc, char** argv) {
 
   if (plan)
     request.plan = inertc::PlanRequest{simulations, inertc::error_model_by_name(errors), seed};
+
+  if (!shard_text.empty()) {
+    const auto slash = shard_text.find('/');
+    try {
+      std::size_t used_k = 0, used_n = 0;
+      request.shard = std::stoi(shard_text.substr(0, slash), &used_k);
+      request.shards = std::stoi(shard_text.substr(slash + 1), &used_n);
+      if (slash == std::string::npos || used_k != slash ||
+          used_n != shard_text.size() - slash - 1 || request.shards < 1 || request.shard < 1 ||
+          request.shard > request.shards)
+        throw std::invalid_argument("range");
+    } catch (const std::exception&) {
+      std::cerr << "--shard: expected K/N with 1 <= K <= N, found \"" << shard_text << "\"\n";
+      return kExitUsage;
+    }
+  }
 
   inertc::RunTime when;
   try {
@@ -123,8 +146,8 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (!compare_path.empty())
-      return inertc::run_compare(compare_path, request.json_path, alpha, when, std::cout,
+    if (!compare_paths.empty())
+      return inertc::run_compare(compare_paths, request.json_path, alpha, when, std::cout,
                                  std::cerr);
     // A directory on standard input reads as an empty deck through std::cin: ask the file
     // system what /dev/stdin is.

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "inertc/adjustment.hpp"
+#include "inertc/allocation_search.hpp"
 #include "inertc/bluebook_writer.hpp"
 #include "inertc/deck_checks.hpp"
 #include "inertc/deck_reader.hpp"
@@ -20,6 +21,7 @@
 #include "inertc/planner.hpp"
 #include "inertc/plots.hpp"
 #include "inertc/run_results.hpp"
+#include "inertc/search_report.hpp"
 #include "inertc/stations_csv.hpp"
 #include "inertc/study.hpp"
 
@@ -147,6 +149,83 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
   return plots_io_error || !listing_ok ? kExitUsage : kExitSuccess;
 }
 
+namespace {
+
+// --shard K/N: the slice's table on `out`, no listing. The deck's adjustment gives the station
+// coordinates the screening is linearised at.
+int shard(const Deck& deck, const AdjustmentRequest& request, std::ostream& out,
+          std::ostream& err) {
+  const AdjustmentResult result = adjust(deck);
+  if (!result.converged) {
+    err << "inertc: " << convergence_failure(deck, result) << '\n';
+    return kExitAdjustmentFailed;
+  }
+  const std::vector<double> stations(result.values.data(),
+                                     result.values.data() + result.unknowns.station_unknowns());
+  const AllocationScreen screen(deck, stations);
+  SearchRequest search;
+  search.mode = SearchMode::Exhaustive;
+  search.slice = shard_slice(request.shard, request.shards);
+  search.exact = 0;
+  out << shard_table(run_allocation_search(deck, screen, search));
+  return listing_written(out, err) ? 0 : kExitUsage;
+}
+
+}  // namespace
+
+int run_compare(const std::vector<std::string>& paths, const std::string& json_path, double alpha,
+                const RunTime& when, std::ostream& out, std::ostream& err) {
+  std::vector<std::string> texts;
+  for (const std::string& path : paths) {
+    std::optional<std::string> text = read_text_file(path);
+    if (!text) {
+      err << "inertc: cannot read the table of prior results \"" << path << "\""
+          << (is_directory(path) ? ": it is a directory" : "") << '\n';
+      return kExitUsage;
+    }
+    texts.push_back(std::move(*text));
+  }
+  if (texts.size() == 1 && !is_shard_table(texts.front()))
+    return run_compare(paths.front(), json_path, alpha, when, out, err);
+  for (std::size_t i = 0; i < texts.size(); ++i)
+    if (!is_shard_table(texts[i])) {
+      err << "inertc: " << paths[i]
+          << " is not a shard table of inertc --shard (no \"#! search\" line); several "
+             "tables are merged only as shards\n";
+      return kExitUsage;
+    }
+  AllocationSearch search;
+  std::size_t current = 0;
+  try {
+    std::vector<std::string> one(1);
+    for (current = 0; current < texts.size(); ++current) {  // each table's errors by its name
+      one.front() = texts[current];
+      (void)merge_shard_tables(one, 0);
+    }
+    search = merge_shard_tables(texts);
+  } catch (const PriorResultsError& e) {
+    err << paths[std::min(current, paths.size() - 1)] << ": " << e.what() << '\n';
+    return kExitDeckErrors;
+  } catch (const std::invalid_argument& e) {
+    err << "inertc: " << e.what() << '\n';
+    return kExitDeckErrors;
+  }
+  Listing listing(out, {"MERGED ALLOCATION SEARCH: " + std::to_string(paths.size()) + " SHARDS",
+                        when.utc_seconds});
+  listing.section(Section::Study);
+  write_allocation_search(listing, search, false);
+  write_end(listing, 0, processor_seconds(when));
+  if (!listing_written(out, err)) return kExitUsage;
+  if (!json_path.empty()) {
+    Json document;
+    document["program"] = "inertc";
+    document["version"] = INERTC_VERSION;
+    document["search"] = search_json(search);
+    if (!write_json_file(json_path, document, err)) return kExitUsage;
+  }
+  return 0;
+}
+
 // --compare: the F-test tables of a table of prior results. There is no deck, hence no
 // network: which schemes are nested is judged by the letters of Figure 2.
 int run_compare(const std::string& path, const std::string& json_path, double alpha,
@@ -181,6 +260,8 @@ std::optional<std::string> command_line_conflict(const CommandLineUse& use) {
   if (use.plan && use.check) return "--plan and --check exclude each other: give one";
   if (use.plan && use.compare) return "--plan plans a DECK, --compare reads a table: give one";
   if (use.plan_options && !use.plan) return "--simulate, --errors and --seed go with --plan";
+  if (use.shard && (use.compare || use.plan || use.check))
+    return "--shard screens a DECK's allocations: not with --compare, --plan or --check";
   return std::nullopt;
 }
 
@@ -212,6 +293,7 @@ int run_deck(std::string_view text, const AdjustmentRequest& request, const RunT
     const Deck read = read_deck(text);
     require_reading_coordinates(read, request.plan.has_value());
     if (request.check_only) return check(read, text, when, out, err);
+    if (request.shards > 0) return shard(read, request, out, err);
     if (request.plan) {
       const PlannedSurvey run = plan_survey(read, *request.plan);
       return write_outputs(run.deck, text, run.results, request, when, out, err);

@@ -3,7 +3,13 @@
 namespace inertc {
 
 int RunResults::adjustments() const {
-  return 1 + (study.has_value() ? static_cast<int>(study->rows.size()) : 0);
+  int count = 1 + (study.has_value() ? static_cast<int>(study->rows.size()) : 0);
+  if (search.has_value()) {  // the re-adjusted rows (SEARCH's path starts at the finest)
+    count += search->finest.exact_iterations ? 1 : 0;
+    for (const SearchRow& row : search->ranking)
+      count += row.exact_iterations && row.code != search->finest.code ? 1 : 0;
+  }
+  return count;
 }
 
 RunResults compute_results(const Deck& deck) {
@@ -66,6 +72,20 @@ RunResults compute_results(const Deck& deck, DeckChecks checks) {
         "not run: the main adjustment did not converge (section 4 says why)");
   else
     r.study = Computed<Study>::made(run_study(deck));
+  if (!deck.search) {
+    r.search = Computed<AllocationSearch>::left_out("no *ST*SEARCH or *ST*EXHAUSTIVE record");
+  } else if (!r.adjustment.converged) {
+    r.search = Computed<AllocationSearch>::left_out(
+        "not run: the main adjustment did not converge (section 4 says why)");
+  } else {
+    const AdjustmentResult& a = r.adjustment;
+    const std::vector<double> stations(a.values.data(),
+                                       a.values.data() + a.unknowns.station_unknowns());
+    SearchRequest asked;
+    asked.mode = *deck.search;
+    r.search = Computed<AllocationSearch>::made(
+        run_allocation_search(deck, AllocationScreen(deck, stations), asked));
+  }
   return r;
 }
 

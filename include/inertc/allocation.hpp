@@ -26,6 +26,10 @@ enum class AllocationLetter {
   Off,  ///< '-': the category is left out of the model
 };
 
+/// The allocation searches an `*ST*` record can ask for (allocation_search.hpp): a stepwise
+/// SEARCH from the finest scheme, or an EXHAUSTIVE screening of all 6^9 schemes.
+enum class SearchMode { Search, Exhaustive };
+
 /// An allocation scheme: one letter per category S1..S9.
 struct SchemeCode {
   std::array<AllocationLetter, kCategories> letters{};

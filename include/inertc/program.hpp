@@ -10,6 +10,7 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "inertc/run_results.hpp"
 #include "inertc/run_time.hpp"
@@ -42,6 +43,7 @@ struct CommandLineUse {
   bool check = false;         ///< --check
   bool plan = false;          ///< --plan
   bool plan_options = false;  ///< --simulate, --errors or --seed
+  bool shard = false;         ///< --shard K/N
 };
 
 /// What is wrong with a command line that CLI11 parsed (`--compare` with a deck, `--alpha`
@@ -79,6 +81,11 @@ struct AdjustmentRequest {
   PlotsRequest plots;               ///< --plots DIR
   ExportRequest exports;            ///< --bluebook, --geojson, --kml, --csv
   std::optional<PlanRequest> plan;  ///< --plan: plan the survey instead of adjusting it
+  /// --shard K/N: screen the K-th of N slices of the 6^9 allocations (EXHAUSTIVE) and write
+  /// its table (shard_table in allocation_search.hpp) to the output instead of a listing;
+  /// 0/0: none.
+  int shard = 0;
+  int shards = 0;
 };
 
 /// Reads the deck `text`, then checks or adjusts it as `request` says: the listing goes to
@@ -99,5 +106,12 @@ struct AdjustmentRequest {
 [[nodiscard]] int run_compare(const std::string& table_path, const std::string& json_path,
                               double alpha, const RunTime& when, std::ostream& out,
                               std::ostream& err);
+
+/// `--compare TABLE...`: with one table of prior results, as above; with the shard tables of
+/// an allocation search (`--shard`), their merged ranking (merge_shard_tables), the same as
+/// one process over the whole space would give.
+[[nodiscard]] int run_compare(const std::vector<std::string>& table_paths,
+                              const std::string& json_path, double alpha, const RunTime& when,
+                              std::ostream& out, std::ostream& err);
 
 }  // namespace inertc

@@ -28,6 +28,7 @@
 
 #include "inertc/accuracy.hpp"
 #include "inertc/adjustment.hpp"
+#include "inertc/allocation_search.hpp"
 #include "inertc/correlations.hpp"
 #include "inertc/data_snooping.hpp"
 #include "inertc/deck.hpp"
@@ -92,6 +93,10 @@ struct RunResults {
   /// With SNOOP=REMOVE and suspects: the deck without their cards. `adjustment` (and every
   /// result made from it) is then that deck's adjustment, and the outputs print this deck.
   std::optional<Deck> printed_deck;
+  /// The allocation search of `*ST*SEARCH` or `*ST*EXHAUSTIVE` (allocation_search.hpp),
+  /// linearised at the main adjustment's station coordinates, run only when it converged.
+  /// Section 11, after the study.
+  Computed<AllocationSearch> search;
 
   /// Adjustments made: the main one and one per scheme of the study.
   [[nodiscard]] int adjustments() const;

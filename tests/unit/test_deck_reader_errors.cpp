@@ -326,7 +326,7 @@ TEST_CASE("Deck errors: allocation", "[deck_errors]") {
   }
   SECTION("bad study token") {
     check_error(with(base(), 3, study("DCA ALL97")), 4, 15, 19, "*ST*",
-                "a three- or nine-letter scheme code, ALL96 or ALL216");
+                "a three- or nine-letter scheme code, ALL96, ALL216, SEARCH or EXHAUSTIVE");
   }
 }
 
