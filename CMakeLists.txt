@@ -23,6 +23,10 @@ find_package(nlohmann_json 3 REQUIRED)
 # CHOLMOD runs OpenMP teams; the study (src/study.cpp) limits them to one thread inside its own
 # worker threads, which already use every core (GCC's libgomp, no extra package).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# The selected inverse (src/selected_inverse.cpp) calls BLAS-3 and LAPACK kernels itself, as
+# CHOLMOD does; both resolve at run time to Debian's libblas.so.3 / liblapack.so.3, which are
+# OpenBLAS when libopenblas0-openmp is installed (cmake/debian-packages.txt).
+find_package(LAPACK REQUIRED)
 
 # Warnings for our own code only (dependencies come in as SYSTEM includes).
 add_library(inertc_warnings INTERFACE)
@@ -38,7 +42,7 @@ target_include_directories(inertc_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIR
 target_link_libraries(inertc_core
   PUBLIC Eigen3::Eigen SuiteSparse::CHOLMOD ${GeographicLib_LIBRARIES} Boost::headers fmt::fmt
          nlohmann_json::nlohmann_json
-  PRIVATE inertc_warnings OpenMP::OpenMP_CXX)
+  PRIVATE inertc_warnings OpenMP::OpenMP_CXX LAPACK::LAPACK)
 target_compile_definitions(inertc_core PUBLIC INERTC_VERSION="${PROJECT_VERSION}")
 
 add_executable(inertc src/main.cpp)
