@@ -156,15 +156,16 @@ std::optional<std::string> set_number_option(Options& o, std::string_view key,
 std::optional<std::string> set_word_option(Options& o, std::string_view key,
                                            std::string_view value) {
   if (key == "ORDER") {
-    // METIS extends the contract's list (issue 4: Debian's CHOLMOD is built with it).
-    for (OrderingMethod m : {OrderingMethod::Banker, OrderingMethod::ReverseCuthillMcKee,
-                             OrderingMethod::Amd, OrderingMethod::Natural, OrderingMethod::Metis}) {
+    // METIS and AUTO extend the contract's list (Debian's CHOLMOD is built with METIS).
+    for (OrderingMethod m :
+         {OrderingMethod::Banker, OrderingMethod::ReverseCuthillMcKee, OrderingMethod::Amd,
+          OrderingMethod::Natural, OrderingMethod::Metis, OrderingMethod::Auto}) {
       if (value == to_string(m)) {
         o.ordering = m;
         return std::nullopt;
       }
     }
-    return "ORDER=BANKER, RCM, AMD, NATURAL or METIS";
+    return "ORDER=AUTO, BANKER, RCM, AMD, NATURAL or METIS";
   }
   if (key == "MODEL") {
     if (value != to_string(ObservationModelKind::Challstrom)) return "MODEL=CHALLSTROM";

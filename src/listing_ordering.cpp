@@ -16,20 +16,41 @@ std::string reduction(std::int64_t before, std::int64_t after) {
 
 void write_ordering(Listing& listing, const OrderingReport& report, bool print_time) {
   listing.section(Section::Reordering);
-  listing.line(fmt::format(" METHOD OF REORDERING                {}", report.method));
+  const bool automatic = !report.candidates.empty();
+  listing.line(fmt::format(" METHOD OF REORDERING                {}{}", report.method,
+                           automatic ? "   (ORDER=AUTO: THE CANDIDATE WHOSE FACTOR TAKES THE "
+                                       "FEWEST OPERATIONS)"
+                                     : ""));
   listing.line(fmt::format(" UNKNOWNS                            {:>12}", report.unknowns));
   listing.line(fmt::format(
       " NON-ZEROS OF THE NORMAL MATRIX      {:>12}   (LOWER TRIANGLE, DIAGONAL INCLUDED)",
       report.nonzeros));
   listing.line();
-  listing.line(fmt::format("                                     {:>12}  {:>12}  {:>10}", "BEFORE",
-                           "AFTER", "REDUCTION"));
-  listing.line(fmt::format(" PROFILE                             {:>12}  {:>12}  {}",
+  if (automatic) {
+    listing.line(
+        fmt::format(" CANDIDATES OF ORDER=AUTO            {:>12}  {:>12}", "FACTOR", "OPERATIONS"));
+    listing.line(
+        fmt::format("                                     {:>12}  {:>12}", "NON-ZEROS", "(FLOPS)"));
+    for (const OrderingCandidate& c : report.candidates)
+      listing.line(fmt::format("   {:<33} {:>12.0f}  {:>12.4E}{}", c.name, c.factor_nonzeros,
+                               c.flops, c.name == report.method ? "   TAKEN" : ""));
+    listing.line();
+  }
+  const bool banker = report.profile_banker && report.bandwidth_banker;
+  listing.line(fmt::format("                                     {:>12}  {:>12}  {:>10}{}",
+                           "BEFORE", "AFTER", "REDUCTION", banker ? "        BANKER" : ""));
+  listing.line(fmt::format(" PROFILE                             {:>12}  {:>12}  {}{}",
                            report.profile_before, report.profile_after,
-                           reduction(report.profile_before, report.profile_after)));
-  listing.line(fmt::format(" HALF-BANDWIDTH                      {:>12}  {:>12}  {}",
+                           reduction(report.profile_before, report.profile_after),
+                           banker ? fmt::format("  {:>12}", *report.profile_banker) : ""));
+  listing.line(fmt::format(" HALF-BANDWIDTH                      {:>12}  {:>12}  {}{}",
                            report.bandwidth_before, report.bandwidth_after,
-                           reduction(report.bandwidth_before, report.bandwidth_after)));
+                           reduction(report.bandwidth_before, report.bandwidth_after),
+                           banker ? fmt::format("  {:>12}", *report.bandwidth_banker) : ""));
+  if (banker)
+    listing.line(
+        " (BANKER: THE PROFILE AND HALF-BANDWIDTH OF BANKER'S ORDERING, THE MEASURE OF THESIS "
+        "4.1)");
   listing.line();
   listing.line(fmt::format(" NON-ZEROS OF THE CHOLESKY FACTOR    {:>12}", report.factor_nonzeros));
   listing.line(
@@ -48,6 +69,17 @@ nlohmann::ordered_json ordering_json(const OrderingReport& report, bool print_ti
   j["profile"] = {{"before", report.profile_before}, {"after", report.profile_after}};
   j["half_bandwidth"] = {{"before", report.bandwidth_before}, {"after", report.bandwidth_after}};
   j["factor_nonzeros"] = report.factor_nonzeros;
+  if (!report.candidates.empty()) {
+    j["requested"] = report.requested;
+    nlohmann::ordered_json candidates = nlohmann::ordered_json::array();
+    for (const OrderingCandidate& c : report.candidates)
+      candidates.push_back(
+          {{"method", c.name}, {"factor_nonzeros", c.factor_nonzeros}, {"flops", c.flops}});
+    j["candidates"] = candidates;
+  }
+  if (report.profile_banker && report.bandwidth_banker)
+    j["banker"] = {{"profile", *report.profile_banker},
+                   {"half_bandwidth", *report.bandwidth_banker}};
   if (print_time) j["seconds"] = report.seconds;
   return j;
 }

@@ -21,6 +21,8 @@ std::string to_string(OrderingMethod m) {
       return "NATURAL";
     case OrderingMethod::Metis:
       return "METIS";
+    case OrderingMethod::Auto:
+      return "AUTO";
   }
   return "?";
 }

@@ -17,31 +17,54 @@ UnknownGraph graph_of(const SparsityPattern& pattern) {
 }  // namespace
 
 Ordering cholmod_amd_ordering() {
-  return {"AMD", [](const SparsityPattern&) -> std::optional<Permutation> { return {}; },
-          CholmodOrdering::Amd};
+  return {"AMD",
+          [](const SparsityPattern&) -> std::optional<Permutation> { return {}; },
+          CholmodOrdering::Amd,
+          {}};
 }
 
 Ordering cholmod_metis_ordering() {
-  return {"METIS", [](const SparsityPattern&) -> std::optional<Permutation> { return {}; },
-          CholmodOrdering::Metis};
+  return {"METIS",
+          [](const SparsityPattern&) -> std::optional<Permutation> { return {}; },
+          CholmodOrdering::Metis,
+          {}};
 }
 
 Ordering natural_ordering() {
-  return {"NATURAL", [](const SparsityPattern& pattern) -> std::optional<Permutation> {
+  return {"NATURAL",
+          [](const SparsityPattern& pattern) -> std::optional<Permutation> {
             return natural_ordering(pattern.size);
-          }};
+          },
+          CholmodOrdering::Amd,
+          {}};
 }
 
 Ordering banker_profile_ordering() {
-  return {"BANKER", [](const SparsityPattern& pattern) -> std::optional<Permutation> {
+  return {"BANKER",
+          [](const SparsityPattern& pattern) -> std::optional<Permutation> {
             return banker_ordering(graph_of(pattern));
-          }};
+          },
+          CholmodOrdering::Amd,
+          {}};
 }
 
 Ordering rcm_profile_ordering() {
-  return {"RCM", [](const SparsityPattern& pattern) -> std::optional<Permutation> {
+  return {"RCM",
+          [](const SparsityPattern& pattern) -> std::optional<Permutation> {
             return reverse_cuthill_mckee_ordering(graph_of(pattern));
-          }};
+          },
+          CholmodOrdering::Amd,
+          {}};
+}
+
+Ordering automatic_ordering() {
+  Ordering automatic{"AUTO",
+                     [](const SparsityPattern&) -> std::optional<Permutation> { return {}; },
+                     CholmodOrdering::Amd,
+                     {}};
+  automatic.candidates = {cholmod_amd_ordering(), cholmod_metis_ordering(),
+                          banker_profile_ordering()};
+  return automatic;
 }
 
 Ordering ordering_for(OrderingMethod method) {
@@ -56,6 +79,8 @@ Ordering ordering_for(OrderingMethod method) {
       return rcm_profile_ordering();
     case OrderingMethod::Metis:
       return cholmod_metis_ordering();
+    case OrderingMethod::Auto:
+      return automatic_ordering();
   }
   return cholmod_amd_ordering();
 }

@@ -9,8 +9,9 @@
 namespace inertc {
 
 /// Reordering of the unknowns before the Cholesky factorisation (thesis §4.1). Metis is
-/// CHOLMOD's nested dissection, an extension of the deck contract's list (issue 4).
-enum class OrderingMethod { Banker, ReverseCuthillMcKee, Amd, Natural, Metis };
+/// CHOLMOD's nested dissection and Auto the choice among AMD, METIS and Banker's by the cost of
+/// the factor (ordering.hpp), both extensions of the deck contract's list.
+enum class OrderingMethod { Banker, ReverseCuthillMcKee, Amd, Natural, Metis, Auto };
 /// Observation model; only eq. 3.2 of the thesis for now.
 enum class ObservationModelKind { Challstrom };
 /// Origin t0 of the time terms of eq. 3.2.
@@ -27,7 +28,7 @@ struct Options {
   int max_iterations = 10;    ///< MAXITER
   double converge = 0.0001;   ///< CONVERGE, metres
   double alpha = 0.05;        ///< ALPHA, significance level of chi-square and F tests
-  OrderingMethod ordering = OrderingMethod::Banker;                               ///< ORDER
+  OrderingMethod ordering = OrderingMethod::Auto;                                 ///< ORDER
   ObservationModelKind model = ObservationModelKind::Challstrom;                  ///< MODEL
   TimeOrigin t0 = TimeOrigin::Leg;                                                ///< T0
   std::set<PrintSection> print{PrintSection::Residuals, PrintSection::Accuracy};  ///< PRINT
@@ -44,7 +45,8 @@ struct Options {
 /// The option keys of the contract, in the order the listing prints them.
 [[nodiscard]] const std::vector<std::string>& option_keys();
 
-/// Card spelling of enum values: "BANKER", "RCM", "AMD", "NATURAL", "METIS"; "LEG"/"RUN"; ...
+/// Card spelling of enum values: "BANKER", "RCM", "AMD", "NATURAL", "METIS", "AUTO"; "LEG"/"RUN";
+/// ...
 [[nodiscard]] std::string to_string(OrderingMethod m);
 [[nodiscard]] std::string to_string(ObservationModelKind m);
 [[nodiscard]] std::string to_string(TimeOrigin t);

@@ -36,10 +36,17 @@ enum class CholmodOrdering {
 
 /// An ordering strategy: a name for the listing and the function that computes it. Nothing
 /// returned means "let CHOLMOD choose" with `cholmod`.
+///
+/// An ordering with `candidates` (ORDER=AUTO) is a choice: each candidate is analysed and the
+/// factorisation uses the one whose factor takes the fewest floating-point operations (the
+/// fewest non-zeros on a tie). Operations rather than non-zeros, because the time of the
+/// factorisation and of the selected inverse grows with them; the memory, with the non-zeros,
+/// is reported beside them. Its own `permute` is then not used.
 struct Ordering {
   std::string name;
   std::function<std::optional<Permutation>(const SparsityPattern&)> permute;
   CholmodOrdering cholmod = CholmodOrdering::Amd;
+  std::vector<Ordering> candidates;
 };
 
 /// CHOLMOD's approximate minimum degree ordering (with its postordering).
@@ -52,6 +59,9 @@ struct Ordering {
 [[nodiscard]] Ordering banker_profile_ordering();
 /// reverse_cuthill_mckee_ordering (profile_ordering.hpp) of the pattern's graph.
 [[nodiscard]] Ordering rcm_profile_ordering();
+/// ORDER=AUTO: the cheapest factor of AMD, METIS and Banker's (the thesis' ordering, whose
+/// profile section 3 prints beside the one taken).
+[[nodiscard]] Ordering automatic_ordering();
 /// The ordering an `ORDER=` option asks for; its name is the option's card spelling.
 [[nodiscard]] Ordering ordering_for(OrderingMethod method);
 

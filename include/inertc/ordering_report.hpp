@@ -5,15 +5,27 @@
 /// the order CHOLMOD factored, and the cost of the factor (thesis §4.1).
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "inertc/ordering.hpp"
 
 namespace inertc {
 
+/// One ordering that ORDER=AUTO analysed, with the cost of its factor (CHOLMOD's symbolic
+/// analysis: exact non-zeros of L, without the explicit zeros of the supernodes, and the
+/// floating-point operations of the numeric factorisation).
+struct OrderingCandidate {
+  std::string name;
+  double factor_nonzeros = 0.0;
+  double flops = 0.0;
+};
+
 struct OrderingReport {
   std::string method;               ///< the ordering's name: BANKER, RCM, AMD, METIS, NATURAL
+  std::string requested;            ///< the ORDER= asked for: `method`, or AUTO
   int unknowns = 0;                 ///< order of the normal matrix
   std::int64_t nonzeros = 0;        ///< structural non-zeros of its lower triangle, diagonal incl.
   std::int64_t profile_before = 0;  ///< profile in the natural order (profile_ordering.hpp)
@@ -22,6 +34,12 @@ struct OrderingReport {
   int bandwidth_after = 0;          ///< half-bandwidth in that order
   long factor_nonzeros = 0;         ///< non-zeros of the Cholesky factor L
   double seconds = 0.0;  ///< wall time to compute the ordering and CHOLMOD's symbolic analysis
+  /// ORDER=AUTO: every candidate analysed, in the order tried; `method` is the one taken.
+  std::vector<OrderingCandidate> candidates;
+  /// ORDER=AUTO: the profile and half-bandwidth of Banker's ordering (thesis §4.1's measure),
+  /// printed beside those of the ordering taken.
+  std::optional<std::int64_t> profile_banker;
+  std::optional<int> bandwidth_banker;
 };
 
 /// The report of an ordering of `pattern` (the upper triangle of N) by `permutation` (the one

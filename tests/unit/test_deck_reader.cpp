@@ -96,13 +96,14 @@ TEST_CASE("Deck reader: title, datum and options", "[deck_reader]") {
             {"SDLAT=0.05", "ORDER=RCM", "PRINT=ECHO,RESIDUALS", "T0=RUN"}, {"MAXITER=25"}});
 }
 
-TEST_CASE("Deck reader: every ORDER of the contract, and METIS", "[deck_reader]") {
+TEST_CASE("Deck reader: every ORDER of the contract, and METIS and AUTO", "[deck_reader]") {
   const std::pair<const char*, OrderingMethod> orders[] = {
       {"BANKER", OrderingMethod::Banker},
       {"RCM", OrderingMethod::ReverseCuthillMcKee},
       {"AMD", OrderingMethod::Amd},
       {"NATURAL", OrderingMethod::Natural},
-      {"METIS", OrderingMethod::Metis}};
+      {"METIS", OrderingMethod::Metis},
+      {"AUTO", OrderingMethod::Auto}};
   for (const auto& [word, method] : orders) {
     INFO(word);
     std::vector<std::string> cards = full_deck();

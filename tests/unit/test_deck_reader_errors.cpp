@@ -322,7 +322,7 @@ TEST_CASE("Deck errors: options", "[deck_errors]") {
     check_error(with(base(), 1, options("ORDER=FAST")), 2, 11, 20, "*OP*");
     const auto d = diagnostics_of(deck_text(with(base(), 1, options("ORDER=FAST"))));
     REQUIRE(d.size() == 1);
-    CHECK_THAT(d[0].message(), Catch::Contains("ORDER=BANKER, RCM, AMD, NATURAL or METIS"));
+    CHECK_THAT(d[0].message(), Catch::Contains("ORDER=AUTO, BANKER, RCM, AMD, NATURAL or METIS"));
     check_error(with(base(), 1, options("ALPHA=1.5")), 2, 11, 19, "*OP*");
     check_error(with(base(), 1, options("SDHGT=-0.1")), 2, 11, 20, "*OP*");
     check_error(with(base(), 1, options("PRINT=RESIDUALS,,ECHO")), 2, 11, 31, "*OP*");

@@ -107,6 +107,51 @@ TEST_CASE("every ORDER gives the same adjustment of the shipped and a simulated 
       CHECK(result.ordering_report.method == ordering.name);
       check_same_solution(reference, result);
     }
+    // ORDER=AUTO: one of its candidates, the same results.
+    const AdjustmentResult automatic = adjust(deck, automatic_ordering());
+    REQUIRE(automatic.converged);
+    check_same_solution(reference, automatic);
+  }
+}
+
+TEST_CASE("ORDER=AUTO factors with the candidate whose factor takes the fewest operations",
+          "[ordering][adjustment]") {
+  const std::vector<std::pair<std::string, Deck>> decks{
+      {"arizona.dat (DCA)", shipped("arizona.dat")}, {"grid 6 x 6 (AAA)", simulated_grid()}};
+  for (const auto& [name, deck] : decks) {
+    INFO(name);
+    CHECK(deck.options.ordering == OrderingMethod::Auto);  // the default
+    const AdjustmentResult result = adjust(deck);
+    const OrderingReport& r = result.ordering_report;
+    CHECK(r.requested == "AUTO");
+    REQUIRE(r.candidates.size() == 3);
+    CHECK(r.candidates[0].name == "AMD");
+    CHECK(r.candidates[1].name == "METIS");
+    CHECK(r.candidates[2].name == "BANKER");
+    // Each candidate's figures are those of its own analysis, made here separately.
+    const UnknownIndex index(deck.network.stations.size(), deck.allocation);
+    const NormalEquations normal(observations(deck, index), index.size());
+    double fewest = 1e300;
+    std::string cheapest;
+    for (const OrderingCandidate& c : r.candidates) {
+      const Ordering o = c.name == "AMD"     ? cholmod_amd_ordering()
+                         : c.name == "METIS" ? cholmod_metis_ordering()
+                                             : banker_profile_ordering();
+      CholeskySolver solver;
+      solver.analyse(normal.matrix(), o.permute(normal.pattern()), o.cholmod);
+      CHECK(c.flops == solver.costs().front().flops);
+      CHECK(c.factor_nonzeros == solver.costs().front().nonzeros);
+      if (c.flops < fewest) {
+        fewest = c.flops;
+        cheapest = c.name;
+      }
+    }
+    CHECK(r.method == cheapest);
+    // Banker's profile figures beside it, those of Banker's own permutation.
+    const UnknownGraph graph = normal_graph(deck);
+    REQUIRE(r.profile_banker.has_value());
+    CHECK(*r.profile_banker == profile(graph, banker_ordering(graph)));
+    CHECK(*r.bandwidth_banker == half_bandwidth(graph, banker_ordering(graph)));
   }
 }
 
