@@ -7,7 +7,10 @@
 #include <numeric>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
+#include "inertc/correlations.hpp"
+#include "inertc/length_relative_accuracy.hpp"
 #include "inertc/normal_equations.hpp"
 #include "inertc/ordering_report.hpp"
 #include "inertc/solver.hpp"
@@ -37,11 +40,15 @@ std::vector<std::size_t> connected_components(const Network& network) {
     while (parent[s] != s) s = parent[s] = parent[parent[s]];
     return s;
   };
+  // One map, not Network::find_station per reading: that search is linear in the stations.
+  std::unordered_map<int, std::size_t> by_ssn;
+  for (std::size_t s = 0; s < network.stations.size(); ++s)
+    by_ssn.emplace(network.stations[s].ssn, s);
   for (const Leg& leg : network.legs)
     for (std::size_t r = 0; r + 1 < leg.readings.size(); ++r) {
-      const auto a = network.find_station(leg.readings[r].ssn);
-      const auto b = network.find_station(leg.readings[r + 1].ssn);
-      if (a && b) parent[root(*a)] = root(*b);
+      const auto a = by_ssn.find(leg.readings[r].ssn);
+      const auto b = by_ssn.find(leg.readings[r + 1].ssn);
+      if (a != by_ssn.end() && b != by_ssn.end()) parent[root(a->second)] = root(b->second);
     }
   for (std::size_t s = 0; s < parent.size(); ++s) parent[s] = root(s);
   return parent;
@@ -129,6 +136,43 @@ std::optional<double> variance_of_unit_weight(double vtpv, int df) {
   return vtpv / df;
 }
 
+// The pairs of unknowns whose cofactors the accuracy analysis (every directly connected line's
+// latitudes and longitudes) and, with PRINT=CORRELATIONS, the parameter correlations (all of
+// them up to kFullCorrelationLimit, else each leg's set) need. The factor's pattern is made to
+// hold them (CholeskySolver::cover), so that the selected inverse gives them all and no section
+// solves for a column per line: that would make the section's cost grow with the square of the
+// network.
+std::vector<std::pair<int, int>> covariance_pairs(const Deck& deck, const UnknownIndex& index) {
+  std::vector<std::pair<int, int>> pairs;
+  const auto clique = [&pairs](const std::vector<int>& unknowns) {
+    for (std::size_t a = 0; a < unknowns.size(); ++a)
+      for (std::size_t b = a + 1; b < unknowns.size(); ++b)
+        pairs.emplace_back(unknowns[a], unknowns[b]);
+  };
+  for (const Line& line : directly_connected_lines(deck.network))
+    clique({index.station(line.from, Component::Latitude),
+            index.station(line.from, Component::Longitude),
+            index.station(line.to, Component::Latitude),
+            index.station(line.to, Component::Longitude)});
+  if (!deck.options.prints(PrintSection::Correlations)) return pairs;
+  const int first = index.station_unknowns();
+  const int count = index.parameter_unknowns();
+  if (count <= kFullCorrelationLimit) {
+    std::vector<int> all(static_cast<std::size_t>(count));
+    std::iota(all.begin(), all.end(), first);
+    clique(all);
+    return pairs;
+  }
+  std::set<std::vector<int>> seen;
+  for (std::size_t leg = 0; leg < deck.network.legs.size(); ++leg) {
+    std::vector<int> set;
+    for (int c = 0; c < kCategories; ++c)
+      if (const auto k = deck.allocation.parameter(leg, c)) set.push_back(index.parameter(c, *k));
+    if (set.size() > 1 && seen.insert(set).second) clique(set);
+  }
+  return pairs;
+}
+
 // Assembles and factors the scaled normal equations at x; throws AdjustmentError with the
 // undetermined unknowns in words when they are singular.
 class NormalSystem {
@@ -180,6 +224,8 @@ class NormalSystem {
     return normal_.scaled_matrix().diagonal();
   }
   [[nodiscard]] const CholeskySolver& solver() const { return solver_; }
+  /// Pairs of unknowns added to the factor's pattern for the covariances (CholeskySolver::cover).
+  [[nodiscard]] int covered() const { return covered_; }
 
  private:
   const Deck& deck_;
@@ -193,19 +239,40 @@ class NormalSystem {
   std::vector<LinearisedRow> rows_;
   Eigen::VectorXd ratios_;
   OrderingReport report_;
+  int covered_ = 0;
 
   // The ordering and the symbolic analysis, timed together: they are the reordering's cost.
+  // ORDER=AUTO analyses each candidate and factors with the cheapest (ordering.hpp).
   void analyse() {
     const SparsityPattern pattern = normal_.pattern();
     const auto start = std::chrono::steady_clock::now();
-    solver_.analyse(normal_.scaled_matrix(), ordering_.permute(pattern), ordering_.cholmod);
+    const bool automatic = !ordering_.candidates.empty();
+    std::vector<CholeskySolver::Candidate> candidates;
+    std::optional<Permutation> banker;
+    for (const Ordering& o : automatic ? ordering_.candidates : std::vector<Ordering>{ordering_}) {
+      candidates.push_back({o.permute(pattern), o.cholmod});
+      if (o.name == "BANKER") banker = candidates.back().permutation;
+    }
+    const std::size_t chosen = solver_.analyse_cheapest(normal_.scaled_matrix(), candidates);
+    covered_ = solver_.cover(normal_.scaled_matrix(), covariance_pairs(deck_, index_));
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    const std::string name = automatic ? ordering_.candidates[chosen].name : ordering_.name;
     if (figures_ == OrderingFigures::Computed) {
-      report_ = inertc::ordering_report(pattern, solver_.permutation(), ordering_.name);
+      report_ = inertc::ordering_report(pattern, solver_.permutation(), name);
+      if (automatic && banker) {
+        const OrderingReport figures = inertc::ordering_report(pattern, *banker, "BANKER");
+        report_.profile_banker = figures.profile_after;
+        report_.bandwidth_banker = figures.bandwidth_after;
+      }
     } else {
-      report_.method = ordering_.name;
+      report_.method = name;
       report_.unknowns = pattern.size;
     }
+    report_.requested = ordering_.name;
+    if (automatic)
+      for (std::size_t c = 0; c < candidates.size(); ++c)
+        report_.candidates.push_back(
+            {ordering_.candidates[c].name, solver_.costs()[c].nonzeros, solver_.costs()[c].flops});
     report_.seconds = elapsed.count();
   }
 };
@@ -245,6 +312,7 @@ void fill_statistics(const Deck& deck, const std::vector<double>& weights,
   result.pivot_ratios = system.pivot_ratios();
   result.factor_nonzeros = system.solver().factor_nonzeros();
   result.ordering_report = system.ordering_report();
+  result.pattern_pairs_added = system.covered();
   result.standard_deviations.resize(result.unknown_count);
   const Eigen::VectorXd z = result.scaled_cofactors.diagonal();
   for (int k = 0; k < result.unknown_count; ++k)

@@ -1,5 +1,8 @@
 #include "inertc/program.hpp"
 
+#include <omp.h>
+
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <iterator>
@@ -134,6 +137,10 @@ int run_compare(const std::string& path, const std::string& json_path, double al
 
 int run_deck(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
              std::ostream& out, std::ostream& err) {
+  // One OpenMP thread (CHOLMOD, OpenBLAS) unless OMP_NUM_THREADS asks for more: libgomp's idle
+  // threads spin, and on a loaded machine that spinning cost 17 times the processor time of a
+  // one-thread run of a 32 x 32 grid (README: speed, memory and threads).
+  if (!std::getenv("OMP_NUM_THREADS")) omp_set_num_threads(1);
   try {
     const Deck deck = read_deck(text);
     return request.check_only ? check(deck, text, when, out)

@@ -4,64 +4,117 @@
 #include <stdexcept>
 #include <utility>
 
-namespace inertc {
-
-namespace {
-
-// Index into the value array of the lower-triangle entry (row, col), row >= col, or -1.
-int find_entry(const Eigen::SparseMatrix<double>& m, int row, int col) {
-  const int* inner = m.innerIndexPtr();
-  const int* begin = inner + m.outerIndexPtr()[col];
-  const int* end = inner + m.outerIndexPtr()[col + 1];
-  const int* it = std::lower_bound(begin, end, row);
-  return (it != end && *it == row) ? static_cast<int>(it - inner) : -1;
+// The reference BLAS/LAPACK interface (Fortran calling convention), as CHOLMOD itself calls it;
+// Debian resolves libblas.so.3 and liblapack.so.3 to OpenBLAS when it is installed.
+extern "C" {
+void dtrmm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
+            const int* n, const double* alpha, const double* a, const int* lda, double* b,
+            const int* ldb);
+void dsymm_(const char* side, const char* uplo, const int* m, const int* n, const double* alpha,
+            const double* a, const int* lda, const double* b, const int* ldb, const double* beta,
+            double* c, const int* ldc);
+void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
+            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
+            const double* beta, double* c, const int* ldc);
+void dtrtri_(const char* uplo, const char* diag, const int* n, double* a, const int* lda,
+             int* info);
+void dlauum_(const char* uplo, const int* n, double* a, const int* lda, int* info);
 }
 
-}  // namespace
+namespace inertc {
 
-SelectedInverse::SelectedInverse(const Eigen::SparseMatrix<double>& factor, Permutation permutation)
-    : factor_(factor), z_(factor), perm_(std::move(permutation)), position_(perm_.size()) {
+SelectedInverse::SelectedInverse(const SupernodalFactor& factor, Permutation permutation,
+                                 BlockSolve solve)
+    : super_(factor.super, factor.super + factor.supernodes + 1),
+      row_starts_(factor.row_starts, factor.row_starts + factor.supernodes + 1),
+      value_starts_(factor.value_starts, factor.value_starts + factor.supernodes + 1),
+      rows_(factor.rows, factor.rows + factor.row_starts[factor.supernodes]),
+      supernode_of_(static_cast<std::size_t>(factor.size)),
+      z_(static_cast<std::size_t>(factor.value_starts[factor.supernodes]), 0.0),
+      perm_(std::move(permutation)),
+      position_(perm_.size()),
+      solve_(std::move(solve)) {
+  if (static_cast<int>(perm_.size()) != factor.size)
+    throw std::logic_error("permutation of the wrong size");
   for (std::size_t k = 0; k < perm_.size(); ++k) position_[perm_[k]] = static_cast<int>(k);
-  const int n = static_cast<int>(factor.cols());
-  const int* starts = factor.outerIndexPtr();
-  const int* rows = factor.innerIndexPtr();
-  const double* l = factor.valuePtr();
-  double* z = z_.valuePtr();
-  // where[r]: position of row r among the off-diagonal rows S of the current column j, or -1.
-  std::vector<int> where(static_cast<std::size_t>(n), -1);
-  std::vector<double> sums;
-  for (int j = n - 1; j >= 0; --j) {
-    const int diag = starts[j];
-    const int end = starts[j + 1];
-    if (rows[diag] != j) throw std::logic_error("factor column without its diagonal first");
-    const double ljj = l[diag];
-    const int count = end - diag - 1;
-    sums.assign(static_cast<std::size_t>(count), 0.0);
-    for (int b = diag + 1; b < end; ++b) where[rows[b]] = b - diag - 1;
-    // sums[i] = sum over k in S of Z_ik L_kj. Every pair (i, k) of S lies in column min(i, k)
-    // of Z (the pattern is chordal), and every column k > j is final: one pass down each
-    // column k of S adds Z_rk L_kj to row r and Z_rk L_rj to row k, so the cost is that of
-    // the pattern, with no search.
-    for (int b = diag + 1; b < end; ++b) {
-      const int k = rows[b];
-      const int at_k = b - diag - 1;
-      int found = 0;
-      for (int a = starts[k]; a < starts[k + 1]; ++a) {
-        const int w = where[rows[a]];
-        if (w < 0) continue;
-        ++found;
-        sums[w] += z[a] * l[b];
-        if (rows[a] != k) sums[at_k] += z[a] * l[diag + 1 + w];
+  for (int s = 0; s < factor.supernodes; ++s)
+    for (int c = super_[s]; c < super_[s + 1]; ++c) supernode_of_[c] = s;
+  // The root of each supernode's tree: its parent is the supernode of its first row below its
+  // own columns, always a later one.
+  root_.resize(static_cast<std::size_t>(factor.supernodes));
+  for (int s = factor.supernodes - 1; s >= 0; --s) {
+    const int below = row_starts_[s] + super_[s + 1] - super_[s];
+    root_[s] = below < row_starts_[s + 1] ? root_[supernode_of_[rows_[below]]] : s;
+  }
+
+  const double one = 1.0, minus_one = -1.0, zero = 0.0;
+  std::vector<double> inverse;  // L_JJ^-1, then Z_JJ
+  std::vector<double> y;        // Y = L_RJ L_JJ^-1
+  std::vector<double> z_rr;     // Z_RR gathered, lower triangle
+  std::vector<double> z_rj;     // Z_RJ
+  std::vector<int> relative;    // position of each row of R in an ancestor's row list
+  for (int j = factor.supernodes - 1; j >= 0; --j) {
+    const int first = super_[j];
+    const int nc = super_[j + 1] - first;
+    const int nrows = row_starts_[j + 1] - row_starts_[j];
+    const int nr = nrows - nc;
+    const int* r_rows = rows_.data() + row_starts_[j] + nc;
+    const double* l = factor.values + value_starts_[j];
+
+    inverse.assign(static_cast<std::size_t>(nc) * nc, 0.0);
+    for (int c = 0; c < nc; ++c)
+      for (int r = c; r < nc; ++r) inverse[c * nc + r] = l[c * nrows + r];
+    int info = 0;
+    dtrtri_("L", "N", &nc, inverse.data(), &nc, &info);
+    if (info != 0) throw std::logic_error("selected inverse: singular diagonal block of L");
+
+    if (nr > 0) {
+      y.resize(static_cast<std::size_t>(nr) * nc);
+      for (int c = 0; c < nc; ++c)
+        std::copy(l + c * nrows + nc, l + (c + 1) * nrows, y.begin() + c * nr);
+      dtrmm_("R", "L", "N", "N", &nr, &nc, &one, inverse.data(), &nc, y.data(), &nr);
+
+      // Gather Z_RR, lower triangle. The rows of R that fall in one ancestor supernode K are
+      // consecutive and share K's row list, so their positions in it are found once per K.
+      z_rr.resize(static_cast<std::size_t>(nr) * nr);
+      relative.resize(static_cast<std::size_t>(nr));
+      for (int a = 0; a < nr;) {
+        const int k = supernode_of_[r_rows[a]];
+        const int* k_rows = rows_.data() + row_starts_[k];
+        const int k_nrows = row_starts_[k + 1] - row_starts_[k];
+        int p = r_rows[a] - super_[k];
+        for (int b = a; b < nr; ++b) {
+          while (p < k_nrows && k_rows[p] < r_rows[b]) ++p;
+          if (p == k_nrows || k_rows[p] != r_rows[b])
+            throw std::logic_error("selected inverse: factor pattern is not chordal");
+          relative[b] = p;
+        }
+        const int group_end =
+            static_cast<int>(std::lower_bound(r_rows + a, r_rows + nr, super_[k + 1]) - r_rows);
+        for (; a < group_end; ++a) {
+          const double* z_col = z_.data() + value_starts_[k] +
+                                static_cast<std::size_t>(r_rows[a] - super_[k]) * k_nrows;
+          double* out = z_rr.data() + static_cast<std::size_t>(a) * nr;
+          for (int b = a; b < nr; ++b) out[b] = z_col[relative[b]];
+        }
       }
-      if (found != end - b) throw std::logic_error("factor pattern is not chordal");
+      z_rj.resize(static_cast<std::size_t>(nr) * nc);
+      dsymm_("L", "L", &nr, &nc, &minus_one, z_rr.data(), &nr, y.data(), &nr, &zero, z_rj.data(),
+             &nr);
     }
-    double diagonal_sum = 0.0;
-    for (int b = diag + 1; b < end; ++b) {
-      z[b] = -sums[b - diag - 1] / ljj;
-      diagonal_sum += z[b] * l[b];
-      where[rows[b]] = -1;
+    // Z_JJ = L_JJ^-T L_JJ^-1 - Y' Z_RJ (lower triangle from LAUUM, then the full block).
+    dlauum_("L", &nc, inverse.data(), &nc, &info);
+    for (int c = 0; c < nc; ++c)
+      for (int r = 0; r < c; ++r) inverse[c * nc + r] = inverse[r * nc + c];
+    if (nr > 0)
+      dgemm_("T", "N", &nc, &nc, &nr, &minus_one, y.data(), &nr, z_rj.data(), &nr, &one,
+             inverse.data(), &nc);
+    double* z = z_.data() + value_starts_[j];
+    for (int c = 0; c < nc; ++c) {
+      for (int r = 0; r < nc; ++r)
+        z[c * nrows + r] = 0.5 * (inverse[c * nc + r] + inverse[r * nc + c]);
+      if (nr > 0) std::copy(z_rj.begin() + c * nr, z_rj.begin() + (c + 1) * nr, z + c * nrows + nc);
     }
-    z[diag] = 1.0 / (ljj * ljj) - diagonal_sum / ljj;
   }
 }
 
@@ -69,9 +122,19 @@ std::optional<double> SelectedInverse::entry(int i, int j) const {
   int a = position_[i];
   int b = position_[j];
   if (a < b) std::swap(a, b);
-  const int at = find_entry(z_, a, b);
-  if (at < 0) return std::nullopt;
-  return z_.valuePtr()[at];
+  const int k = supernode_of_[b];
+  const int* begin = rows_.data() + row_starts_[k];
+  const int* end = rows_.data() + row_starts_[k + 1];
+  const int* it = std::lower_bound(begin + (b - super_[k]), end, a);
+  if (it == end || *it != a) {
+    // In different trees of the elimination forest, the unknowns are in different connected
+    // components of N's graph: N is block diagonal between them, and so is its inverse.
+    if (root_[supernode_of_[a]] != root_[k]) return 0.0;
+    return std::nullopt;
+  }
+  return z_[static_cast<std::size_t>(value_starts_[k]) +
+            static_cast<std::size_t>(b - super_[k]) * static_cast<std::size_t>(end - begin) +
+            static_cast<std::size_t>(it - begin)];
 }
 
 double SelectedInverse::at(int i, int j) const {
@@ -87,18 +150,19 @@ Eigen::VectorXd SelectedInverse::diagonal() const {
 }
 
 Eigen::VectorXd SelectedInverse::column(int j) const {
+  const int js[] = {j};
+  return columns(js).col(0);
+}
+
+Eigen::MatrixXd SelectedInverse::columns(std::span<const int> js) const {
   const int n = size();
-  if (j < 0 || j >= n) throw std::out_of_range("inverse column outside the matrix");
-  // (P N P')^-1 e_{position(j)} = L'^-1 L^-1 e: only rows from position(j) on are non-zero
-  // after the forward substitution, but the back substitution fills the whole column.
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
-  y[position_[j]] = 1.0;
-  const auto lower = factor_.triangularView<Eigen::Lower>();
-  lower.solveInPlace(y);
-  lower.transpose().solveInPlace(y);
-  Eigen::VectorXd out(n);
-  for (int k = 0; k < n; ++k) out[perm_[k]] = y[k];
-  return out;
+  Eigen::MatrixXd e = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(js.size()));
+  for (std::size_t c = 0; c < js.size(); ++c) {
+    if (js[c] < 0 || js[c] >= n) throw std::out_of_range("inverse column outside the matrix");
+    e(js[c], static_cast<Eigen::Index>(c)) = 1.0;
+  }
+  if (!solve_) throw std::logic_error("selected inverse without its factor");
+  return solve_(e);
 }
 
 }  // namespace inertc

@@ -248,7 +248,13 @@ double flight_time(const Station& from, const Station& to, const Course& course,
   return flying + stops * timing.zupt_duration;
 }
 
+// A binary search first (every course lists its stations in SSN order; a hit is the station
+// whatever the order), a linear one only when it misses: a grid of 10^5 stations is looked up
+// twice per reading.
 const Station& station_of(const std::vector<Station>& stations, int ssn) {
+  const auto it = std::lower_bound(stations.begin(), stations.end(), ssn,
+                                   [](const Station& s, int n) { return s.ssn < n; });
+  if (it != stations.end() && it->ssn == ssn) return *it;
   for (const auto& s : stations)
     if (s.ssn == ssn) return s;
   throw std::logic_error("course has no station " + std::to_string(ssn));

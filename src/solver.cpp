@@ -2,6 +2,7 @@
 
 #include <cholmod.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -28,54 +29,88 @@ cholmod_sparse view_of(const Eigen::SparseMatrix<double>& upper) {
   return a;
 }
 
+void check(const cholmod_common& common, const char* what) {
+  if (common.status < CHOLMOD_OK)
+    throw std::runtime_error(std::string("CHOLMOD ") + what + " failed, status " +
+                             std::to_string(common.status));
+}
+
+// One CHOLMOD workspace, started and finished with its owner.
+struct Common {
+  cholmod_common c{};
+  Common() {
+    cholmod_start(&c);
+    c.print = 0;  // no messages on stdout: the listing is ours
+    c.supernodal = CHOLMOD_SUPERNODAL;
+  }
+  ~Common() { cholmod_finish(&c); }
+  Common(const Common&) = delete;
+  Common& operator=(const Common&) = delete;
+};
+
+// A factor, shared between the solver and the selected inverses made from it: they solve with
+// it after the solver has moved on, so the solver never overwrites a shared one.
+struct Factor {
+  Common common;
+  cholmod_factor* f = nullptr;
+  ~Factor() {
+    if (f) cholmod_free_factor(&f, &common.c);
+  }
+};
+
+// The diagonal entry L_kk of a supernodal factor.
+double factor_diagonal(const cholmod_factor& f, const std::vector<int>& supernode_of, int k) {
+  const int* super = static_cast<const int*>(f.super);
+  const int* pi = static_cast<const int*>(f.pi);
+  const int* px = static_cast<const int*>(f.px);
+  const int s = supernode_of[k];
+  const int nrows = pi[s + 1] - pi[s];
+  const int c = k - super[s];
+  return static_cast<const double*>(f.x)[px[s] + c * nrows + c];
+}
+
 }  // namespace
 
 struct CholeskySolver::Impl {
-  cholmod_common common{};
-  cholmod_factor* factor = nullptr;
-  Eigen::SparseMatrix<double> lower;  // simplicial copy of the last factor
-  Eigen::VectorXd diagonal;           // the factorised matrix's diagonal, original order
+  Common common;  // analyses and factorisations
+  std::shared_ptr<Factor> factor;
+  std::vector<int> supernode_of;  // of each column of the factor
+  Eigen::VectorXd diagonal;       // the factorised matrix's diagonal, original order
+  std::vector<FactorCost> costs;
   std::optional<int> failed;
+  bool factored = false;
   int analyses = 0;
   int factorisations = 0;
 
-  Impl() {
-    cholmod_start(&common);
-    common.print = 0;  // no messages on stdout: the listing is ours
-    common.supernodal = CHOLMOD_SUPERNODAL;
+  cholmod_factor* analyse_one(cholmod_sparse& a, const Candidate& candidate) {
+    common.c.nmethods = 1;
+    cholmod_factor* f = nullptr;
+    if (candidate.permutation) {
+      if (candidate.permutation->size() != a.ncol)
+        throw std::logic_error("permutation of the wrong size");
+      common.c.method[0].ordering = CHOLMOD_GIVEN;
+      common.c.postorder = 0;
+      f = cholmod_analyze_p(&a, const_cast<int*>(candidate.permutation->data()), nullptr, 0,
+                            &common.c);
+    } else {
+      common.c.method[0].ordering =
+          candidate.fallback == CholmodOrdering::Metis ? CHOLMOD_METIS : CHOLMOD_AMD;
+      common.c.postorder = 1;
+      f = cholmod_analyze(&a, &common.c);
+    }
+    check(common.c, "analyse");
+    costs.push_back({common.c.lnz, common.c.fl});
+    return f;
   }
-  ~Impl() {
-    if (factor) cholmod_free_factor(&factor, &common);
-    cholmod_finish(&common);
-  }
-  void check(const char* what) const {
-    if (common.status < CHOLMOD_OK)
-      throw std::runtime_error(std::string("CHOLMOD ") + what + " failed, status " +
-                               std::to_string(common.status));
-  }
-  Eigen::SparseMatrix<double> to_lower();
-};
 
-// CHOLMOD turns the factor it converts into a symbolic one, so convert a copy.
-Eigen::SparseMatrix<double> CholeskySolver::Impl::to_lower() {
-  cholmod_factor* copy = cholmod_copy_factor(factor, &common);
-  check("copy_factor");
-  cholmod_sparse* l = cholmod_factor_to_sparse(copy, &common);
-  cholmod_free_factor(&copy, &common);
-  check("factor_to_sparse");
-  const int n = static_cast<int>(l->ncol);
-  const int* p = static_cast<const int*>(l->p);
-  const int nnz = p[n];
-  Eigen::SparseMatrix<double> out(n, n);
-  out.resizeNonZeros(nnz);
-  std::copy(p, p + n + 1, out.outerIndexPtr());
-  std::copy(static_cast<const int*>(l->i), static_cast<const int*>(l->i) + nnz,
-            out.innerIndexPtr());
-  std::copy(static_cast<const double*>(l->x), static_cast<const double*>(l->x) + nnz,
-            out.valuePtr());
-  cholmod_free_sparse(&l, &common);
-  return out;
-}
+  void keep(cholmod_factor* f) {
+    factor = std::make_shared<Factor>();
+    factor->f = f;  // CHOLMOD's default allocators: any common frees it
+    factored = false;
+    failed.reset();
+    ++analyses;
+  }
+};
 
 CholeskySolver::CholeskySolver() : impl_(std::make_unique<Impl>()) {}
 CholeskySolver::~CholeskySolver() = default;
@@ -85,40 +120,146 @@ CholeskySolver& CholeskySolver::operator=(CholeskySolver&&) noexcept = default;
 void CholeskySolver::analyse(const Eigen::SparseMatrix<double>& upper,
                              const std::optional<Permutation>& permutation,
                              CholmodOrdering fallback) {
+  analyse_cheapest(upper, {Candidate{permutation, fallback}});
+}
+
+std::size_t CholeskySolver::analyse_cheapest(const Eigen::SparseMatrix<double>& upper,
+                                             const std::vector<Candidate>& candidates) {
   Impl& s = *impl_;
-  if (s.factor) cholmod_free_factor(&s.factor, &s.common);
+  if (candidates.empty()) throw std::logic_error("no ordering to analyse");
   cholmod_sparse a = view_of(upper);
-  s.common.nmethods = 1;
-  if (permutation) {
-    if (permutation->size() != a.ncol) throw std::logic_error("permutation of the wrong size");
-    s.common.method[0].ordering = CHOLMOD_GIVEN;
-    s.common.postorder = 0;
-    s.factor = cholmod_analyze_p(&a, const_cast<int*>(permutation->data()), nullptr, 0, &s.common);
-  } else {
-    s.common.method[0].ordering = fallback == CholmodOrdering::Metis ? CHOLMOD_METIS : CHOLMOD_AMD;
-    s.common.postorder = 1;
-    s.factor = cholmod_analyze(&a, &s.common);
+  s.costs.clear();
+  if (candidates.size() == 1) {
+    s.keep(s.analyse_one(a, candidates.front()));
+    return 0;
   }
-  s.check("analyse");
-  ++s.analyses;
+  // The candidates are compared by a simplicial analysis: the column counts give the factor's
+  // non-zeros and operations in time linear in N's non-zeros, without building the supernodal
+  // pattern of an ordering that is not taken (a profile ordering of a large network can have a
+  // hundred times the fill). The winner's permutation is then analysed supernodally as given.
+  s.common.c.supernodal = CHOLMOD_SIMPLICIAL;
+  std::size_t chosen = 0;
+  Permutation best;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    cholmod_factor* f = s.analyse_one(a, candidates[c]);
+    const FactorCost& cost = s.costs.back();
+    const FactorCost& best_cost = s.costs[chosen];
+    if (c == 0 || cost.flops < best_cost.flops ||
+        (cost.flops == best_cost.flops && cost.nonzeros < best_cost.nonzeros)) {
+      const int* perm = static_cast<const int*>(f->Perm);
+      best.assign(perm, perm + f->n);
+      chosen = c;
+    }
+    cholmod_free_factor(&f, &s.common.c);
+  }
+  s.common.c.supernodal = CHOLMOD_SUPERNODAL;
+  const std::vector<FactorCost> costs = s.costs;
+  s.keep(s.analyse_one(a, Candidate{best, CholmodOrdering::Amd}));
+  s.costs = costs;
+  return chosen;
+}
+
+int CholeskySolver::cover(const Eigen::SparseMatrix<double>& upper,
+                          const std::vector<std::pair<int, int>>& pairs) {
+  Impl& s = *impl_;
+  if (!s.factor) throw std::logic_error("cover before analyse");
+  const cholmod_factor& f = *s.factor->f;
+  if (!f.is_super) throw std::logic_error("CHOLMOD returned a simplicial analysis");
+  const int n = static_cast<int>(f.n);
+  const int* super = static_cast<const int*>(f.super);
+  const int* pi = static_cast<const int*>(f.pi);
+  const int* rows = static_cast<const int*>(f.s);
+  const int* perm = static_cast<const int*>(f.Perm);
+  const int supernodes = static_cast<int>(f.nsuper);
+  std::vector<int> supernode_of(static_cast<std::size_t>(n));
+  for (int k = 0; k < supernodes; ++k)
+    for (int c = super[k]; c < super[k + 1]; ++c) supernode_of[c] = k;
+  std::vector<int> root(static_cast<std::size_t>(supernodes));
+  for (int k = supernodes - 1; k >= 0; --k) {
+    const int below = pi[k] + super[k + 1] - super[k];
+    root[k] = below < pi[k + 1] ? root[supernode_of[rows[below]]] : k;
+  }
+  std::vector<int> position(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) position[perm[k]] = k;
+  std::vector<std::pair<int, int>> missing;  // (row, column) of the upper triangle of N
+  for (const auto& [i, j] : pairs) {
+    int a = position[i], b = position[j];
+    if (a < b) std::swap(a, b);
+    const int k = supernode_of[b];
+    if (root[supernode_of[a]] != root[k]) continue;
+    const int* end = rows + pi[k + 1];
+    const int* it = std::lower_bound(rows + pi[k] + (b - super[k]), end, a);
+    if (it == end || *it != a) missing.emplace_back(std::min(i, j), std::max(i, j));
+  }
+  if (missing.empty()) return 0;
+  // The pattern of N with the missing pairs: an upper triangle, sorted and without duplicates.
+  std::vector<std::vector<int>> columns(static_cast<std::size_t>(n));
+  for (int c = 0; c < n; ++c)
+    for (int p = upper.outerIndexPtr()[c]; p < upper.outerIndexPtr()[c + 1]; ++p)
+      columns[c].push_back(upper.innerIndexPtr()[p]);
+  for (const auto& [r, c] : missing) columns[c].push_back(r);
+  std::vector<int> starts{0}, indices;
+  for (auto& column : columns) {
+    std::sort(column.begin(), column.end());
+    column.erase(std::unique(column.begin(), column.end()), column.end());
+    indices.insert(indices.end(), column.begin(), column.end());
+    starts.push_back(static_cast<int>(indices.size()));
+  }
+  cholmod_sparse a{};
+  a.nrow = a.ncol = static_cast<std::size_t>(n);
+  a.nzmax = indices.size();
+  a.p = starts.data();
+  a.i = indices.data();
+  a.stype = 1;
+  a.itype = CHOLMOD_INT;
+  a.xtype = CHOLMOD_PATTERN;
+  a.dtype = CHOLMOD_DOUBLE;
+  a.sorted = 1;
+  a.packed = 1;
+  Permutation given(perm, perm + n);
+  s.common.c.nmethods = 1;
+  s.common.c.method[0].ordering = CHOLMOD_GIVEN;
+  s.common.c.postorder = 0;
+  cholmod_factor* covered = cholmod_analyze_p(&a, given.data(), nullptr, 0, &s.common.c);
+  check(s.common.c, "analyse");
+  s.factor = std::make_shared<Factor>();
+  s.factor->f = covered;
+  s.factored = false;
+  return static_cast<int>(missing.size());
+}
+
+const std::vector<FactorCost>& CholeskySolver::costs() const {
+  return impl_->costs;
 }
 
 bool CholeskySolver::factorise(const Eigen::SparseMatrix<double>& upper) {
   Impl& s = *impl_;
   if (!s.factor) throw std::logic_error("factorise before analyse");
+  if (s.factor.use_count() > 1) {  // a selected inverse still solves with this one
+    auto fresh = std::make_shared<Factor>();
+    fresh->f = cholmod_copy_factor(s.factor->f, &fresh->common.c);
+    check(fresh->common.c, "copy_factor");
+    s.factor = std::move(fresh);
+  }
   cholmod_sparse a = view_of(upper);
-  cholmod_factorize(&a, s.factor, &s.common);
+  cholmod_factorize(&a, s.factor->f, &s.common.c);
   ++s.factorisations;
   s.failed.reset();
-  if (s.common.status == CHOLMOD_NOT_POSDEF) {
-    const int* perm = static_cast<const int*>(s.factor->Perm);
-    s.failed = perm[s.factor->minor];
-    s.lower = {};  // nothing of an earlier factorisation may be mistaken for this one's
+  s.factored = false;
+  if (s.common.c.status == CHOLMOD_NOT_POSDEF) {
+    const int* perm = static_cast<const int*>(s.factor->f->Perm);
+    s.failed = perm[s.factor->f->minor];
     return false;
   }
-  s.check("factorize");
+  check(s.common.c, "factorize");
+  const cholmod_factor& f = *s.factor->f;
+  if (!f.is_super) throw std::logic_error("CHOLMOD returned a simplicial factor");
+  s.supernode_of.resize(f.n);
+  const int* super = static_cast<const int*>(f.super);
+  for (std::size_t k = 0; k < f.nsuper; ++k)
+    for (int c = super[k]; c < super[k + 1]; ++c) s.supernode_of[c] = static_cast<int>(k);
   s.diagonal = upper.diagonal();
-  s.lower = s.to_lower();
+  s.factored = true;
   return true;
 }
 
@@ -126,50 +267,84 @@ std::optional<int> CholeskySolver::failed_unknown() const {
   return impl_->failed;
 }
 
-Eigen::VectorXd CholeskySolver::solve(const Eigen::VectorXd& b) const {
-  Impl& s = *impl_;
-  if (!s.factor || s.failed) throw std::logic_error("solve without a factorisation");
+namespace {
+
+Eigen::MatrixXd solve_with(const Factor& factor, const Eigen::MatrixXd& b) {
+  Common common;  // a workspace of its own: solves from several threads do not share one
   cholmod_dense rhs{};
-  rhs.nrow = static_cast<std::size_t>(b.size());
-  rhs.ncol = 1;
-  rhs.nzmax = rhs.nrow;
+  rhs.nrow = static_cast<std::size_t>(b.rows());
+  rhs.ncol = static_cast<std::size_t>(b.cols());
+  rhs.nzmax = rhs.nrow * rhs.ncol;
   rhs.d = rhs.nrow;
   rhs.x = const_cast<double*>(b.data());
   rhs.xtype = CHOLMOD_REAL;
   rhs.dtype = CHOLMOD_DOUBLE;
-  cholmod_dense* x = cholmod_solve(CHOLMOD_A, s.factor, &rhs, &s.common);
-  s.check("solve");
-  Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(static_cast<double*>(x->x), b.size());
-  cholmod_free_dense(&x, &s.common);
+  cholmod_dense* x = cholmod_solve(CHOLMOD_A, factor.f, &rhs, &common.c);
+  check(common.c, "solve");
+  Eigen::MatrixXd out =
+      Eigen::Map<const Eigen::MatrixXd>(static_cast<double*>(x->x), b.rows(), b.cols());
+  cholmod_free_dense(&x, &common.c);
   return out;
+}
+
+}  // namespace
+
+Eigen::VectorXd CholeskySolver::solve(const Eigen::VectorXd& b) const {
+  const Impl& s = *impl_;
+  if (!s.factored) throw std::logic_error("solve without a factorisation");
+  return solve_with(*s.factor, b);
 }
 
 Eigen::VectorXd CholeskySolver::pivot_ratios() const {
   const Impl& s = *impl_;
-  if (s.failed) throw std::logic_error("pivot ratios of a failed factorisation");
+  if (!s.factored) throw std::logic_error("pivot ratios without a factorisation");
   const Permutation perm = permutation();
   Eigen::VectorXd ratios(static_cast<Eigen::Index>(perm.size()));
   for (std::size_t k = 0; k < perm.size(); ++k) {
-    const double lkk = s.lower.valuePtr()[s.lower.outerIndexPtr()[k]];
+    const double lkk = factor_diagonal(*s.factor->f, s.supernode_of, static_cast<int>(k));
     ratios[perm[k]] = lkk * lkk / s.diagonal[perm[k]];
   }
   return ratios;
 }
 
 SelectedInverse CholeskySolver::selected_inverse() const {
-  if (impl_->failed) throw std::logic_error("inverse of a failed factorisation");
-  return SelectedInverse(impl_->lower, permutation());
+  const Impl& s = *impl_;
+  if (!s.factored) throw std::logic_error("inverse without a factorisation");
+  const cholmod_factor& f = *s.factor->f;
+  SupernodalFactor view;
+  view.size = static_cast<int>(f.n);
+  view.supernodes = static_cast<int>(f.nsuper);
+  view.super = static_cast<const int*>(f.super);
+  view.row_starts = static_cast<const int*>(f.pi);
+  view.value_starts = static_cast<const int*>(f.px);
+  view.rows = static_cast<const int*>(f.s);
+  view.values = static_cast<const double*>(f.x);
+  std::shared_ptr<const Factor> keep = s.factor;
+  return SelectedInverse(view, permutation(),
+                         [keep](const Eigen::MatrixXd& b) { return solve_with(*keep, b); });
 }
 
 Permutation CholeskySolver::permutation() const {
   const Impl& s = *impl_;
   if (!s.factor) throw std::logic_error("no analysis");
-  const int* perm = static_cast<const int*>(s.factor->Perm);
-  return Permutation(perm, perm + s.factor->n);
+  const int* perm = static_cast<const int*>(s.factor->f->Perm);
+  return Permutation(perm, perm + s.factor->f->n);
 }
 
 long CholeskySolver::factor_nonzeros() const {
-  return impl_->lower.nonZeros();
+  const Impl& s = *impl_;
+  if (!s.factor || !s.factor->f->is_super) return 0;
+  // The supernodes' lower trapezoids, explicit zeros included: what the factor stores.
+  const cholmod_factor& f = *s.factor->f;
+  const int* super = static_cast<const int*>(f.super);
+  const int* pi = static_cast<const int*>(f.pi);
+  long count = 0;
+  for (std::size_t k = 0; k < f.nsuper; ++k) {
+    const long nc = super[k + 1] - super[k];
+    const long nrows = pi[k + 1] - pi[k];
+    count += nc * nrows - nc * (nc - 1) / 2;
+  }
+  return count;
 }
 
 int CholeskySolver::analyses() const {

@@ -91,6 +91,10 @@ struct AdjustmentResult {
   std::string ordering;            ///< name of the ordering used
   long factor_nonzeros = 0;        ///< non-zeros of the Cholesky factor
   OrderingReport ordering_report;  ///< the reordering's figures (listing section 3)
+  /// Pairs of unknowns that the accuracy analysis and the correlations need and that were
+  /// added to the factor's pattern so that the selected inverse holds them (0 when the
+  /// pattern of N already gives them all).
+  int pattern_pairs_added = 0;
 
   /// Adjusted coordinate of station `station` (index into Network::stations).
   [[nodiscard]] double station_value(std::size_t station, Component c) const {

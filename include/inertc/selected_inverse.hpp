@@ -1,32 +1,58 @@
 #pragma once
 /// \file selected_inverse.hpp
 /// Entries of the inverse of a sparse symmetric positive definite matrix on the pattern of its
-/// Cholesky factor (Takahashi, Fagan and Chen 1973), without forming the dense inverse.
-/// With P N P' = L L' and Z = (P N P')^-1 = L'^-1 L^-1, for every column j, from the last:
-///   Z_ij = -(1/L_jj) sum_{k > j, k in struct L_*j} Z_ik L_kj   (i > j in struct L_*j)
-///   Z_jj = 1/L_jj^2 - (1/L_jj) sum_{k > j, k in struct L_*j} Z_kj L_kj
-/// which needs only entries of Z on the pattern of L (a chordal pattern). That gives every
-/// entry of N^-1 on the pattern of L + L': the variances (eq. 3.10), a Q a' for every
-/// observation row (whose unknowns are coupled in N, hence in L), and 2x2 station blocks.
+/// Cholesky factor (Takahashi, Fagan and Chen 1973), without forming the dense inverse, computed
+/// supernode by supernode with dense blocks (the supernodal form of the recursion, as in Lin et
+/// al.'s SelInv, 2011) straight from CHOLMOD's supernodal factor.
+///
+/// With P N P' = L L' and Z = (P N P')^-1 = L'^-1 L^-1, take a supernode J (columns J, the rows
+/// R below them in its pattern): L = [L_JJ 0; L_RJ L_RR]. Then with Y = L_RJ L_JJ^-1,
+///   Z_RJ = -Z_RR Y,    Z_JJ = L_JJ^-T L_JJ^-1 - Y' Z_RJ,
+/// and Z_RR lies on the pattern of the later supernodes (the pattern is chordal: the rows R of
+/// a supernode are a clique of its ancestors), so from the last supernode to the first every
+/// block needed is final. The work is two BLAS-3 products per supernode (TRMM, SYMM, GEMM), of
+/// the order of the factorisation's own. That gives every entry of N^-1 on the pattern of
+/// L + L': the variances (eq. 3.10), a Q a' for every observation row (whose unknowns are coupled
+/// in N, hence in L), and 2x2 station blocks.
 
 #include <Eigen/Core>
-#include <Eigen/SparseCore>
+#include <functional>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "inertc/ordering.hpp"
 
 namespace inertc {
 
+/// A non-owning view of a supernodal Cholesky factor L of P N P' in CHOLMOD's layout:
+/// supernode s holds columns super[s] .. super[s+1]-1; its row indices are
+/// rows[row_starts[s] .. row_starts[s+1]) (its own columns first, in order), and its values a
+/// dense column-major block of those rows by its columns from values[value_starts[s]].
+struct SupernodalFactor {
+  int size = 0;
+  int supernodes = 0;
+  const int* super = nullptr;         ///< supernodes + 1
+  const int* row_starts = nullptr;    ///< supernodes + 1
+  const int* value_starts = nullptr;  ///< supernodes + 1
+  const int* rows = nullptr;
+  const double* values = nullptr;
+};
+
+/// Solves N X = B for a block of right-hand sides in the original order of the unknowns.
+using BlockSolve = std::function<Eigen::MatrixXd(const Eigen::MatrixXd&)>;
+
 class SelectedInverse {
  public:
   SelectedInverse() = default;
-  /// \param factor the Cholesky factor L of P N P' (lower triangle, columns sorted, diagonal
-  ///        first), \param permutation CHOLMOD's perm: row k of P N P' is row perm[k] of N.
-  SelectedInverse(const Eigen::SparseMatrix<double>& factor, Permutation permutation);
+  /// \param factor L of P N P'; \param permutation CHOLMOD's perm: row k of P N P' is row
+  /// perm[k] of N; \param solve solves with the same factor, for column() and columns().
+  SelectedInverse(const SupernodalFactor& factor, Permutation permutation, BlockSolve solve);
 
-  [[nodiscard]] int size() const { return static_cast<int>(z_.cols()); }
-  /// (N^-1)_ij for original unknowns i, j, if it lies on the pattern of L + L'.
+  [[nodiscard]] int size() const { return static_cast<int>(perm_.size()); }
+  /// (N^-1)_ij for original unknowns i, j, if it lies on the pattern of L + L' or if i and j
+  /// are not connected in the graph of N (then exactly 0: on a deck without cross-component
+  /// parameters the latitudes, longitudes and elevations are three independent systems).
   [[nodiscard]] std::optional<double> entry(int i, int j) const;
   /// (N^-1)_ij; throws std::out_of_range outside the pattern.
   [[nodiscard]] double at(int i, int j) const;
@@ -36,12 +62,21 @@ class SelectedInverse {
   /// factor (N^-1 e_j): for the entries off the pattern, at O(nonzeros of L) per column and
   /// without a dense inverse.
   [[nodiscard]] Eigen::VectorXd column(int j) const;
+  /// Columns js of N^-1 (one per column of the result), in one multi-right-hand-side solve:
+  /// CHOLMOD's supernodal solve then runs at BLAS-3 speed over the block.
+  [[nodiscard]] Eigen::MatrixXd columns(std::span<const int> js) const;
 
  private:
-  Eigen::SparseMatrix<double> factor_;  ///< L, kept for column()
-  Eigen::SparseMatrix<double> z_;       ///< lower triangle of (P N P')^-1 on the pattern of L
+  std::vector<int> super_;
+  std::vector<int> row_starts_;
+  std::vector<int> value_starts_;
+  std::vector<int> rows_;
+  std::vector<int> supernode_of_;  ///< supernode of each column of L
+  std::vector<int> root_;          ///< root supernode of each supernode's elimination tree
+  std::vector<double> z_;          ///< Z in the layout of L, each diagonal block full
   Permutation perm_;
   std::vector<int> position_;  ///< inverse of perm_: permuted index of each original unknown
+  BlockSolve solve_;
 };
 
 }  // namespace inertc

@@ -9,11 +9,19 @@
 #include <Eigen/SparseCore>
 #include <memory>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "inertc/ordering.hpp"
 #include "inertc/selected_inverse.hpp"
 
 namespace inertc {
+
+/// What CHOLMOD's symbolic analysis of one ordering predicts for the factor.
+struct FactorCost {
+  double nonzeros = 0.0;  ///< non-zeros of L (without the explicit zeros of supernodes)
+  double flops = 0.0;     ///< floating-point operations of the numeric factorisation
+};
 
 class CholeskySolver {
  public:
@@ -30,6 +38,26 @@ class CholeskySolver {
   void analyse(const Eigen::SparseMatrix<double>& upper,
                const std::optional<Permutation>& permutation,
                CholmodOrdering fallback = CholmodOrdering::Amd);
+  /// One ordering to analyse: a permutation, or CHOLMOD's own by `fallback`.
+  struct Candidate {
+    std::optional<Permutation> permutation;
+    CholmodOrdering fallback = CholmodOrdering::Amd;
+  };
+  /// Analyses every candidate and keeps the one whose factor takes the fewest operations (the
+  /// first of equals); returns its index. costs() then gives every candidate's figures. Counts
+  /// as one analysis.
+  std::size_t analyse_cheapest(const Eigen::SparseMatrix<double>& upper,
+                               const std::vector<Candidate>& candidates);
+  /// Makes the pattern of the analysed factor hold every pair (i, j) of original unknowns
+  /// given, so that the selected inverse has their entries: pairs already on it, or in
+  /// different connected components of N's graph (their entry is exactly 0), need nothing; the
+  /// others are added to the pattern of `upper` and the analysis is repeated with the same
+  /// permutation (the fill grows only along their paths in the elimination tree). Returns how
+  /// many pairs were added; factorise() then takes `upper` itself.
+  int cover(const Eigen::SparseMatrix<double>& upper,
+            const std::vector<std::pair<int, int>>& pairs);
+  /// The predicted cost of the factor of each ordering of the last analysis.
+  [[nodiscard]] const std::vector<FactorCost>& costs() const;
   /// Numeric factorisation of a matrix with the analysed pattern. Returns false when the
   /// matrix is not positive definite; failed_unknown() then names the column.
   bool factorise(const Eigen::SparseMatrix<double>& upper);
@@ -40,7 +68,8 @@ class CholeskySolver {
   /// For every original unknown k: its reduced pivot L_kk^2 over its original diagonal N_kk,
   /// 1 minus the squared multiple correlation with the unknowns eliminated before it.
   [[nodiscard]] Eigen::VectorXd pivot_ratios() const;
-  /// Entries of N^-1 on the pattern of the factor.
+  /// Entries of N^-1 on the pattern of the factor (supernodal Takahashi, selected_inverse.hpp),
+  /// which keeps the factor for its column solves: the next factorise() then works on a copy.
   [[nodiscard]] SelectedInverse selected_inverse() const;
   /// The permutation used: row k of P N P' is row perm[k] of N.
   [[nodiscard]] Permutation permutation() const;

@@ -5,7 +5,10 @@ foreach(source ${BENCH_SOURCES})
   get_filename_component(name "${source}" NAME_WE)
   add_executable(${name} "${source}")
   target_link_libraries(${name} PRIVATE inertc_core inertc_warnings)
-  target_compile_definitions(${name} PRIVATE INERTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  target_compile_definitions(${name} PRIVATE INERTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                             INERTC_EXE="$<TARGET_FILE:inertc>"
+                             INERTC_SIM_EXE="$<TARGET_FILE:inertc-sim>")
+  add_dependencies(${name} inertc inertc-sim)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS bench)
 endforeach()

@@ -121,3 +121,172 @@ TEST_CASE("the symbolic analysis is reused for a second factorisation", "[solver
   CHECK(solver.analyses() == 1);
   CHECK(solver.factorisations() == 2);
 }
+
+namespace {
+
+// The normal matrix of a 2-D grid of `side` x `side` nodes with `block` unknowns per node,
+// coupled between neighbours and within a node: wide supernodes under nested dissection and
+// AMD, many supernodes under the natural order. Returned dense (small enough for a dense
+// inverse).
+Eigen::MatrixXd grid_spd(int side, int block, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  const int n = side * side * block;
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(2 * n, n);
+  int row = 0;
+  const auto couple = [&](int p, int q) {
+    for (int u = 0; u < block; ++u) {
+      for (int v = 0; v < block; ++v) {
+        b(row, p * block + v) += value(rng);
+        b(row, q * block + v) += value(rng);
+      }
+      ++row;
+      if (row == 2 * n) row = 0;
+    }
+  };
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j) {
+      if (i + 1 < side) couple(i * side + j, (i + 1) * side + j);
+      if (j + 1 < side) couple(i * side + j, i * side + j + 1);
+    }
+  return b.transpose() * b + 0.5 * Eigen::MatrixXd::Identity(n, n);
+}
+
+}  // namespace
+
+TEST_CASE("supernodal selected inverse: every entry on the pattern equals the dense inverse's",
+          "[solver]") {
+  // 12 x 12 nodes of 3 unknowns: 432 unknowns, supernodes of several columns.
+  const Eigen::MatrixXd a = grid_spd(12, 3, 5);
+  const int n = static_cast<int>(a.rows());
+  const Eigen::MatrixXd inverse = a.inverse();
+  const double scale = inverse.cwiseAbs().maxCoeff();
+  const Eigen::SparseMatrix<double> upper = upper_of(a);
+  for (const Ordering& ordering :
+       {cholmod_amd_ordering(), cholmod_metis_ordering(), natural_ordering()}) {
+    INFO(ordering.name);
+    CholeskySolver solver;
+    solver.analyse(upper, ordering.permute({n, {}, {}}), ordering.cholmod);
+    REQUIRE(solver.factorise(upper));
+    const SelectedInverse z = solver.selected_inverse();
+    double worst = 0.0;
+    long checked = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        if (a(i, j) != 0.0) REQUIRE(z.entry(i, j).has_value());
+        if (const auto e = z.entry(i, j)) {
+          worst = std::max(worst, std::abs(*e - inverse(i, j)));
+          ++checked;
+        }
+      }
+    CHECK(worst < 1e-10 * scale);
+    CHECK(checked >= upper.nonZeros());
+    // The batched column solve gives the entries off the pattern as well.
+    const int js[] = {0, n / 2, n - 1};
+    const Eigen::MatrixXd columns = z.columns(js);
+    for (int c = 0; c < 3; ++c)
+      CHECK((columns.col(c) - inverse.col(js[c])).cwiseAbs().maxCoeff() < 1e-10 * scale);
+  }
+}
+
+TEST_CASE("selected inverse: entries between unconnected unknowns are exactly zero", "[solver]") {
+  // Two independent blocks, interleaved: unknowns 0, 2, 4, ... and 1, 3, 5, ...
+  const Eigen::MatrixXd one = random_spd(20, 0.2, 3);
+  const Eigen::MatrixXd two = random_spd(20, 0.2, 4);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(40, 40);
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      a(2 * i, 2 * j) = one(i, j);
+      a(2 * i + 1, 2 * j + 1) = two(i, j);
+    }
+  CholeskySolver solver;
+  const Eigen::SparseMatrix<double> upper = upper_of(a);
+  solver.analyse(upper, std::nullopt);
+  REQUIRE(solver.factorise(upper));
+  const SelectedInverse z = solver.selected_inverse();
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j)
+      if ((i + j) % 2 == 1) {
+        REQUIRE(z.entry(i, j).has_value());
+        CHECK(*z.entry(i, j) == 0.0);
+      }
+}
+
+TEST_CASE("a selected inverse keeps its factor when the solver factors again", "[solver]") {
+  const int n = 30;
+  const Eigen::MatrixXd a = random_spd(n, 0.1, 21);
+  const Eigen::MatrixXd a2 = a + 2.0 * Eigen::MatrixXd::Identity(n, n);
+  CholeskySolver solver;
+  solver.analyse(upper_of(a), std::nullopt);
+  REQUIRE(solver.factorise(upper_of(a)));
+  const SelectedInverse z = solver.selected_inverse();
+  REQUIRE(solver.factorise(upper_of(a2)));
+  const Eigen::MatrixXd inverse = a.inverse();
+  CHECK((z.column(3) - inverse.col(3)).norm() < 1e-10 * inverse.col(3).norm());
+  CHECK(
+      (solver.solve(Eigen::VectorXd::Ones(n)) - a2.ldlt().solve(Eigen::VectorXd::Ones(n))).norm() <
+      1e-10);
+}
+
+TEST_CASE("analyse_cheapest keeps the ordering with the fewest operations", "[solver]") {
+  const Eigen::MatrixXd a = grid_spd(10, 2, 9);
+  const int n = static_cast<int>(a.rows());
+  const Eigen::SparseMatrix<double> upper = upper_of(a);
+  std::vector<CholeskySolver::Candidate> candidates{
+      {natural_ordering().permute({n, {}, {}}), CholmodOrdering::Amd},
+      {std::nullopt, CholmodOrdering::Amd},
+      {std::nullopt, CholmodOrdering::Metis}};
+  // Each candidate's figures, analysed alone.
+  std::vector<FactorCost> alone;
+  for (const auto& c : candidates) {
+    CholeskySolver s;
+    s.analyse(upper, c.permutation, c.fallback);
+    alone.push_back(s.costs().front());
+  }
+  CholeskySolver solver;
+  const std::size_t chosen = solver.analyse_cheapest(upper, candidates);
+  REQUIRE(solver.costs().size() == 3);
+  for (std::size_t c = 0; c < 3; ++c) {
+    CHECK(solver.costs()[c].flops == alone[c].flops);
+    CHECK(solver.costs()[chosen].flops <= alone[c].flops);
+  }
+  CHECK(chosen != 0);  // the natural order of a grid is never the cheapest
+  CHECK(solver.analyses() == 1);
+  REQUIRE(solver.factorise(upper));
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(n);
+  CHECK((solver.solve(b) - a.ldlt().solve(b)).norm() < 1e-9 * a.ldlt().solve(b).norm());
+}
+
+TEST_CASE("cover puts requested pairs on the factor's pattern; the factor is still N's",
+          "[solver]") {
+  const Eigen::MatrixXd a = grid_spd(8, 1, 13);  // a 2-D grid: many pairs off the pattern
+  const int n = static_cast<int>(a.rows());
+  const Eigen::MatrixXd inverse = a.inverse();
+  const Eigen::SparseMatrix<double> upper = upper_of(a);
+  CholeskySolver solver;
+  solver.analyse(upper, std::nullopt);
+  REQUIRE(solver.factorise(upper));
+  std::vector<std::pair<int, int>> wanted;
+  {
+    const SelectedInverse before = solver.selected_inverse();
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        if (!before.entry(i, j) && (i * 7 + j) % 5 == 0) wanted.emplace_back(i, j);
+  }
+  REQUIRE(wanted.size() > 20);
+  const long nonzeros_before = solver.factor_nonzeros();
+  solver.analyse(upper, std::nullopt);
+  CHECK(solver.cover(upper, wanted) == static_cast<int>(wanted.size()));
+  CHECK(solver.cover(upper, wanted) == 0);  // now all on it
+  CHECK(solver.factor_nonzeros() > nonzeros_before);
+  REQUIRE(solver.factorise(upper));
+  const SelectedInverse z = solver.selected_inverse();
+  const double scale = inverse.cwiseAbs().maxCoeff();
+  for (const auto& [i, j] : wanted) {
+    REQUIRE(z.entry(i, j).has_value());
+    CHECK(std::abs(*z.entry(i, j) - inverse(i, j)) < 1e-10 * scale);
+  }
+  for (int i = 0; i < n; ++i) CHECK(std::abs(*z.entry(i, i) - inverse(i, i)) < 1e-10 * scale);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
+  CHECK((solver.solve(b) - inverse * b).norm() < 1e-10 * (inverse * b).norm());
+}
