@@ -1,36 +1,52 @@
 #include "inertc/cofactors.hpp"
 
+#include <utility>
 #include <vector>
 
 namespace inertc {
 
-Eigen::VectorXd cofactor_column(const AdjustmentResult& result, int j) {
-  return result.scale.cwiseProduct(result.scaled_cofactors.column(j)) * result.scale[j];
+Cofactors::Cofactors(SelectedInverse scaled, Eigen::VectorXd scale)
+    : scaled_(std::move(scaled)), scale_(std::move(scale)) {}
+
+std::optional<double> Cofactors::entry(int i, int j) const {
+  const auto z = scaled_.entry(i, j);
+  if (!z) return std::nullopt;
+  return *z * scale_[i] * scale_[j];
 }
 
-Eigen::MatrixXd cofactor_block(const AdjustmentResult& result, std::span<const int> unknowns,
-                               int* columns_solved) {
+Eigen::VectorXd Cofactors::diagonal() const {
+  return scaled_.diagonal().cwiseProduct(scale_.cwiseAbs2());
+}
+
+Eigen::VectorXd Cofactors::column(int j) const {
+  ++counters_.columns_solved;
+  return scale_.cwiseProduct(scaled_.column(j)) * scale_[j];
+}
+
+Eigen::MatrixXd Cofactors::block(std::span<const int> unknowns, int* columns_solved) const {
+  ++counters_.blocks;
   const auto n = static_cast<Eigen::Index>(unknowns.size());
   Eigen::MatrixXd q(n, n);
   std::vector<Eigen::Index> incomplete;  // columns of the block with an entry off the pattern
   for (Eigen::Index b = 0; b < n; ++b) {
     bool complete = true;
     for (Eigen::Index a = b; a < n && complete; ++a)
-      complete = result.cofactor(unknowns[a], unknowns[b]).has_value();
+      complete = entry(unknowns[a], unknowns[b]).has_value();
     if (complete)
-      for (Eigen::Index a = b; a < n; ++a) q(a, b) = *result.cofactor(unknowns[a], unknowns[b]);
+      for (Eigen::Index a = b; a < n; ++a) q(a, b) = *entry(unknowns[a], unknowns[b]);
     else
       incomplete.push_back(b);
   }
   if (!incomplete.empty()) {  // one multi-right-hand-side solve for all of them
     std::vector<int> js;
     for (Eigen::Index b : incomplete) js.push_back(unknowns[b]);
-    const Eigen::MatrixXd columns = result.scaled_cofactors.columns(js);
+    const Eigen::MatrixXd columns = scaled_.columns(js);
+    counters_.columns_solved += static_cast<long>(incomplete.size());
     for (std::size_t c = 0; c < incomplete.size(); ++c) {
       const Eigen::Index b = incomplete[c];
       for (Eigen::Index a = b; a < n; ++a)
-        q(a, b) = columns(unknowns[a], static_cast<Eigen::Index>(c)) * result.scale[unknowns[a]] *
-                  result.scale[unknowns[b]];
+        q(a, b) = columns(unknowns[a], static_cast<Eigen::Index>(c)) * scale_[unknowns[a]] *
+                  scale_[unknowns[b]];
     }
   }
   for (Eigen::Index b = 0; b < n; ++b)
