@@ -1,6 +1,7 @@
 #include "inertc/cofactors.hpp"
 
 #include <utility>
+#include <vector>
 
 namespace inertc {
 
@@ -26,20 +27,31 @@ Eigen::MatrixXd Cofactors::block(std::span<const int> unknowns, int* columns_sol
   ++counters_.blocks;
   const auto n = static_cast<Eigen::Index>(unknowns.size());
   Eigen::MatrixXd q(n, n);
-  if (columns_solved) *columns_solved = 0;
+  std::vector<Eigen::Index> incomplete;  // columns of the block with an entry off the pattern
   for (Eigen::Index b = 0; b < n; ++b) {
     bool complete = true;
     for (Eigen::Index a = b; a < n && complete; ++a)
       complete = entry(unknowns[a], unknowns[b]).has_value();
-    if (complete) {
+    if (complete)
       for (Eigen::Index a = b; a < n; ++a) q(a, b) = *entry(unknowns[a], unknowns[b]);
-    } else {
-      const Eigen::VectorXd whole = column(unknowns[b]);
-      for (Eigen::Index a = b; a < n; ++a) q(a, b) = whole[unknowns[a]];
-      if (columns_solved) ++*columns_solved;
-    }
-    for (Eigen::Index a = b + 1; a < n; ++a) q(b, a) = q(a, b);
+    else
+      incomplete.push_back(b);
   }
+  if (!incomplete.empty()) {  // one multi-right-hand-side solve for all of them
+    std::vector<int> js;
+    for (Eigen::Index b : incomplete) js.push_back(unknowns[b]);
+    const Eigen::MatrixXd columns = scaled_.columns(js);
+    counters_.columns_solved += static_cast<long>(incomplete.size());
+    for (std::size_t c = 0; c < incomplete.size(); ++c) {
+      const Eigen::Index b = incomplete[c];
+      for (Eigen::Index a = b; a < n; ++a)
+        q(a, b) = columns(unknowns[a], static_cast<Eigen::Index>(c)) * scale_[unknowns[a]] *
+                  scale_[unknowns[b]];
+    }
+  }
+  for (Eigen::Index b = 0; b < n; ++b)
+    for (Eigen::Index a = b + 1; a < n; ++a) q(b, a) = q(a, b);
+  if (columns_solved) *columns_solved = static_cast<int>(incomplete.size());
   return q;
 }
 

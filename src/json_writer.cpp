@@ -292,6 +292,17 @@ Json ordering_json(const OrderingReport& report, bool print_time) {
   j["profile"] = {{"before", report.profile_before}, {"after", report.profile_after}};
   j["half_bandwidth"] = {{"before", report.bandwidth_before}, {"after", report.bandwidth_after}};
   j["factor_nonzeros"] = report.factor_nonzeros;
+  if (!report.candidates.empty()) {
+    j["requested"] = report.requested;
+    Json candidates = Json::array();
+    for (const OrderingCandidate& c : report.candidates)
+      candidates.push_back(
+          {{"method", c.name}, {"factor_nonzeros", c.factor_nonzeros}, {"flops", c.flops}});
+    j["candidates"] = candidates;
+  }
+  if (report.profile_banker && report.bandwidth_banker)
+    j["banker"] = {{"profile", *report.profile_banker},
+                   {"half_bandwidth", *report.bandwidth_banker}};
   if (print_time) j["seconds"] = report.seconds;
   return j;
 }

@@ -4,6 +4,7 @@
 #include <numeric>
 #include <set>
 #include <stdexcept>
+#include <unordered_map>
 #include <utility>
 
 namespace inertc {
@@ -103,11 +104,15 @@ std::vector<std::size_t> connected_parts(const Network& network) {
     while (parent[s] != s) s = parent[s] = parent[parent[s]];
     return s;
   };
+  // One map, not Network::find_station per reading: that search is linear in the stations.
+  std::unordered_map<int, std::size_t> by_ssn;
+  for (std::size_t s = 0; s < network.stations.size(); ++s)
+    by_ssn.emplace(network.stations[s].ssn, s);
   for (const Leg& leg : network.legs)
     for (std::size_t r = 0; r + 1 < leg.readings.size(); ++r) {
-      const auto a = network.find_station(leg.readings[r].ssn);
-      const auto b = network.find_station(leg.readings[r + 1].ssn);
-      if (a && b) parent[root(*a)] = root(*b);
+      const auto a = by_ssn.find(leg.readings[r].ssn);
+      const auto b = by_ssn.find(leg.readings[r + 1].ssn);
+      if (a != by_ssn.end() && b != by_ssn.end()) parent[root(a->second)] = root(b->second);
     }
   for (std::size_t s = 0; s < parent.size(); ++s) parent[s] = root(s);
   return parent;

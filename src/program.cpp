@@ -1,5 +1,8 @@
 #include "inertc/program.hpp"
 
+#include <omp.h>
+
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -289,6 +292,10 @@ std::optional<std::string> read_text_file(const std::string& path) {
 
 int run_deck(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
              std::ostream& out, std::ostream& err) {
+  // One OpenMP thread (CHOLMOD, OpenBLAS) unless OMP_NUM_THREADS asks for more: libgomp's idle
+  // threads spin, and on a loaded machine that spinning cost 17 times the processor time of a
+  // one-thread run of a 32 x 32 grid (README: speed, memory and threads).
+  if (!std::getenv("OMP_NUM_THREADS")) omp_set_num_threads(1);
   try {
     const Deck read = read_deck(text);
     require_reading_coordinates(read, request.plan.has_value());

@@ -92,6 +92,10 @@ struct AdjustmentResult {
   /// The ordering used (its method) and its figures (listing section 3), the factor's
   /// non-zeros among them.
   OrderingReport ordering_report;
+  /// Pairs of unknowns that the accuracy analysis and the correlations need and that were
+  /// added to the factor's pattern so that the selected inverse holds them (0 when the
+  /// pattern of N already gives them all).
+  int pattern_pairs_added = 0;
 
   /// n, the observations.
   [[nodiscard]] int observation_count() const { return static_cast<int>(observations.size()); }

@@ -336,10 +336,10 @@ TEST_CASE("Deck errors: options", "[deck_errors]") {
   }
   SECTION("bad option value") {
     check_error(with(base(), 1, options("ORDER=FAST")), 2, 11, 20, "*OP*",
-                "ORDER=BANKER, RCM, AMD, NATURAL or METIS");
+                "ORDER=AUTO, BANKER, RCM, AMD, NATURAL or METIS");
     const auto d = diagnostics_of(deck_text(with(base(), 1, options("ORDER=FAST"))));
     REQUIRE(d.size() == 1);
-    CHECK_THAT(d[0].message(), Catch::Contains("ORDER=BANKER, RCM, AMD, NATURAL or METIS"));
+    CHECK_THAT(d[0].message(), Catch::Contains("ORDER=AUTO, BANKER, RCM, AMD, NATURAL or METIS"));
     check_error(with(base(), 1, options("ALPHA=1.5")), 2, 11, 19, "*OP*",
                 "ALPHA=a number from 1e-09 to 0.5");
     check_error(with(base(), 1, options("SDHGT=-0.1")), 2, 11, 20, "*OP*", "SDHGT=a number from 0.001 to 1000");
