@@ -49,7 +49,14 @@ AccuracyAnalysis analyse_accuracy(const Deck& deck, const AdjustmentResult& resu
     int solved = 0;
     const LineCoordinates c = line_coordinates(deck, result, line, &solved);
     analysis.columns_solved += solved;
-    analysis.lines.push_back({line, line_accuracy(deck.ellipsoid, c, analysis.posterior_factor)});
+    try {
+      analysis.lines.push_back({line, line_accuracy(deck.ellipsoid, c, analysis.posterior_factor)});
+    } catch (const std::invalid_argument& e) {
+      // Adjusted ends that coincide have no length and no direction: the line is named with
+      // the reason (section 9), not fatal, and left out of the minima.
+      analysis.unevaluated.push_back({line, e.what()});
+      continue;
+    }
     accuracies.push_back(analysis.lines.back().accuracy);
   }
   analysis.summary = summarize_accuracies(accuracies);

@@ -239,3 +239,20 @@ TEST_CASE("Section 8's heading is not cut in the middle of a word", "[hardening]
     CHECK(line.size() <= 132);
   }
 }
+
+TEST_CASE("A line whose adjusted ends coincide is named in section 9, not an internal error",
+          "[hardening][fuzz]") {
+  // Found by the fuzz target (tests/fuzz): a mutated tutorial deck whose adjustment puts two
+  // directly connected stations on the same point. The length relative accuracy of that line
+  // has no length and no direction; before, its exception ended the run as "internal error"
+  // with the listing lost.
+  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " '" + INERTC_SOURCE_DIR +
+                             "/tests/data/fuzz-findings/coincident-line-ends.dat'");
+  CHECK_FALSE(has(r.err, "internal error"));
+  // The mutated deck does not converge (exit 1, said on standard error); its listing is
+  // printed whole, and names each such line.
+  CHECK(r.exit_code == 1);
+  CHECK(has(r.err, "did not converge"));
+  CHECK(has(r.out, "NOT EVALUATED: geodesic: the two points coincide"));
+  CHECK(has(r.out, "END OF INERTC"));
+}
