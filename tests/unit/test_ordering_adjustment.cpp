@@ -108,7 +108,7 @@ TEST_CASE("every ORDER gives the same adjustment of the shipped and a simulated 
       check_same_solution(reference, result);
     }
     // ORDER=AUTO: one of its candidates, the same results.
-    const AdjustmentResult automatic = adjust(deck, automatic_ordering());
+    const AdjustmentResult automatic = adjust(deck, {.ordering = automatic_ordering()});
     REQUIRE(automatic.converged);
     check_same_solution(reference, automatic);
   }
