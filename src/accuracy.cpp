@@ -51,7 +51,7 @@ AccuracyAnalysis analyse_accuracy(const Deck& deck, const AdjustmentResult& resu
     analysis.columns_solved += solved;
     try {
       analysis.lines.push_back({line, line_accuracy(deck.ellipsoid, c, analysis.posterior_factor)});
-    } catch (const std::invalid_argument& e) {
+    } catch (const CoincidentLineEnds& e) {
       // Adjusted ends that coincide have no length and no direction: the line is named with
       // the reason (section 9), not fatal, and left out of the minima.
       analysis.unevaluated.push_back({line, e.what()});

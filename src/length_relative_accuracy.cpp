@@ -94,7 +94,7 @@ LineGeodesic line_geodesic(const Ellipsoid& ellipsoid, GeodeticPoint from, Geode
                                to.latitude / kDegree, to.longitude / kDegree, g.length, azi1_deg,
                                azi2_deg);
   if (!(g.length > 0.0)) {
-    throw std::invalid_argument("geodesic: the two points coincide, so the line has no direction");
+    throw CoincidentLineEnds("geodesic: the two points coincide, so the line has no direction");
   }
   g.azimuth1 = full_circle(azi1_deg) * kDegree;
   g.azimuth2 = full_circle(azi2_deg) * kDegree;

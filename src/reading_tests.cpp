@@ -271,7 +271,9 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
 ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                            const ReadingCofactors& cofactors, const BMethodLevels& levels) {
   if (result.residuals.size() != result.observations.size())
-    throw std::logic_error("reading tests need an adjustment with observation statistics (AdjustmentOptions::observation_statistics)");
+    throw std::logic_error(
+        "reading tests need an adjustment with observation statistics "
+        "(AdjustmentOptions::observation_statistics)");
   ReadingTests tests;
   tests.levels = levels;
   const int df = result.degrees_of_freedom;
@@ -337,13 +339,19 @@ std::vector<ExternalReliability> external_reliability(const Deck& deck,
                                                       const ReadingCofactors& cofactors,
                                                       const ReadingTests& tests) {
   const std::vector<Line> lines = directly_connected_lines(deck.network);
-  std::vector<LineGeodesic> geodesics;
+  // A line whose adjusted ends coincide has no length to shift relative to: it is left out of
+  // the largest ratio here, as section 9 leaves it out of the minima and names it.
+  std::vector<std::optional<LineGeodesic>> geodesics;
   for (const Line& line : lines) {
     const GeodeticPoint from{result.station_value(line.from, Component::Latitude),
                              result.station_value(line.from, Component::Longitude)};
     const GeodeticPoint to{result.station_value(line.to, Component::Latitude),
                            result.station_value(line.to, Component::Longitude)};
-    geodesics.push_back(line_geodesic(deck.ellipsoid, from, to));
+    try {
+      geodesics.push_back(line_geodesic(deck.ellipsoid, from, to));
+    } catch (const CoincidentLineEnds&) {
+      geodesics.push_back(std::nullopt);
+    }
   }
   std::vector<double> metres(static_cast<std::size_t>(result.unknowns.station_unknowns()));
   for (int k = 0; k < result.unknowns.station_unknowns(); ++k)
@@ -365,10 +373,11 @@ std::vector<ExternalReliability> external_reliability(const Deck& deck,
         }
       }
       for (std::size_t l = 0; l < lines.size(); ++l) {
+        if (!geodesics[l]) continue;
         const int a = result.unknowns.station(lines[l].from, Component::Latitude);
         const int b = result.unknowns.station(lines[l].to, Component::Latitude);
         const Eigen::Vector4d d{dx[a], dx[a + 1], dx[b], dx[b + 1]};
-        const double ratio = std::abs(geodesics[l].gradient.dot(d)) / geodesics[l].length;
+        const double ratio = std::abs(geodesics[l]->gradient.dot(d)) / geodesics[l]->length;
         if (!ext.line || ratio > ext.length_ratio) {
           ext.length_ratio = ratio;
           ext.line = l;

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "inertc/ellipsoid.hpp"
@@ -55,6 +56,14 @@ struct LineGeodesic {
   Eigen::RowVector4d gradient = Eigen::RowVector4d::Zero();
 };
 
+/// The two ends of a line coincide (its length is 0), so it has no direction and no relative
+/// accuracy: a fact about the data (a mutated or badly digitised deck can produce it), which
+/// callers report per line; any other std::invalid_argument is a programming error.
+class CoincidentLineEnds : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 /// The geodesic inverse on the deck's ellipsoid with the first variation of its length.
 /// Moving an end point by a small displacement changes s by the displacement's component
 /// along the geodesic's direction there, pointing away from the other end: at the second point
@@ -63,7 +72,7 @@ struct LineGeodesic {
 ///   ds/dphi1 = -M1 cos alpha1,    ds/dlambda1 = -N1 cos(phi1) sin alpha1,
 ///   ds/dphi2 = +M2 cos alpha2,    ds/dlambda2 = +N2 cos(phi2) sin alpha2.
 /// The reduced length m12 does not enter: it belongs to the derivatives of the azimuths.
-/// Throws std::invalid_argument for coincident points, where the azimuths are undefined.
+/// Throws CoincidentLineEnds for coincident points, where the azimuths are undefined.
 [[nodiscard]] LineGeodesic line_geodesic(const Ellipsoid& ellipsoid, GeodeticPoint from,
                                          GeodeticPoint to);
 

@@ -256,3 +256,19 @@ TEST_CASE("A line whose adjusted ends coincide is named in section 9, not an int
   CHECK(has(r.out, "NOT EVALUATED: geodesic: the two points coincide"));
   CHECK(has(r.out, "END OF INERTC"));
 }
+
+TEST_CASE("The external reliability passes over a line whose adjusted ends coincide",
+          "[hardening][fuzz]") {
+  // Found by the fuzz campaign of issue 13 (a mutated tutorial deck, station 1001 moved to
+  // latitude 82 degrees): the same zero-length line as above, met first by the external
+  // reliability of section 14, whose largest length shift divides by the line's length. Before,
+  // its exception ended the run as "internal error" with no listing at all.
+  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " '" + INERTC_SOURCE_DIR +
+                             "/tests/data/fuzz-findings/coincident-line-ends-reliability.dat'");
+  CHECK_FALSE(has(r.err, "internal error"));
+  CHECK(has(r.out, "14. RELIABILITY OF THE READINGS"));
+  CHECK(has(r.out, "NOT EVALUATED: geodesic: the two points coincide"));
+  CHECK(has(r.out, "END OF INERTC"));
+  CHECK((r.exit_code == 0 || r.exit_code == 1));
+  if (r.exit_code == 1) CHECK_FALSE(r.err.empty());
+}
