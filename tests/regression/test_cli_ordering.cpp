@@ -77,7 +77,10 @@ TEST_CASE("ORDER= selects the method of section 3 and of the JSON ordering objec
 TEST_CASE("Without SOURCE_DATE_EPOCH the time of the reordering is given", "[cli]") {
   std::string listing;
   const nlohmann::json o = ordering_of(arizona(), false, listing);
-  CHECK(o["method"] == "BANKER");
+  // The default, ORDER=AUTO, takes one of its candidates; the time covers all their analyses.
+  CHECK(o["requested"] == "AUTO");
+  const std::string taken = o["method"];
+  CHECK((taken == "AMD" || taken == "METIS" || taken == "BANKER"));
   REQUIRE(o.contains("seconds"));
   CHECK(o["seconds"].get<double>() >= 0.0);
   CHECK(listing.find(" TIME TAKEN (ORDERING AND ANALYSIS)") != std::string::npos);
