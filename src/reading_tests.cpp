@@ -138,15 +138,21 @@ ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
   for (const Observation& o : result.observations)
     if (o.kind == ObservationKind::InertialDifference) legs = std::max(legs, o.leg + 1);
   const auto rows = difference_rows(result, legs);
+  // Reading r + 1 enters differences r and r + 1: all unknowns of both, in all three
+  // components. A leg of one difference (two readings, an *UP* straight to an *UP*) still
+  // needs its own three components coupled: each of its readings enters only that one.
+  const std::size_t none = result.observations.size();  // difference_rows' filler
   for (const auto& leg : rows)
-    for (std::size_t r = 0; r + 1 < leg.size(); ++r) {
-      // Readings r + 1: differences r and r + 1; all unknowns of both rows' components.
+    for (std::size_t r = 0; r < leg.size(); ++r) {
+      if (r + 1 == leg.size() && r > 0) break;  // the last difference: coupled with the one before
       std::vector<int> u;
-      for (std::size_t k : {leg[r], leg[r + 1]})
+      for (std::size_t k : {leg[r], r + 1 < leg.size() ? leg[r + 1] : none}) {
+        if (k == none) continue;
         for (std::size_t c = 0; c < 3; ++c) {
           const std::vector<int> pattern = row_pattern(result.observations[k + c]);
           u.insert(u.end(), pattern.begin(), pattern.end());
         }
+      }
       std::sort(u.begin(), u.end());
       u.erase(std::unique(u.begin(), u.end()), u.end());
       for (std::size_t a = 0; a < u.size(); ++a)

@@ -3,6 +3,7 @@
 // and unescaped raw input in messages, non-ASCII input, --alpha with a deck), each through the
 // executable as a user meets it, and PRINT=NONE, --help and the section 8 heading.
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -271,4 +272,24 @@ TEST_CASE("The external reliability passes over a line whose adjusted ends coinc
   CHECK(has(r.out, "END OF INERTC"));
   CHECK((r.exit_code == 0 || r.exit_code == 1));
   if (r.exit_code == 1) CHECK_FALSE(r.err.empty());
+}
+
+TEST_CASE("Every input the fuzzer once failed on runs to a whole listing or a reasoned failure",
+          "[hardening][fuzz]") {
+  // tests/data/fuzz-findings keeps each input of a fuzz finding (the smoke test also seeds the
+  // fuzzer with them). None may end as an internal error; one that is adjusted (exit 0) or fails
+  // in the adjustment (exit 1) prints its whole listing, and a failure says why.
+  int decks = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(INERTC_SOURCE_DIR) +
+                                                               "/tests/data/fuzz-findings")) {
+    if (entry.path().extension() != ".dat") continue;
+    INFO(entry.path().filename().string());
+    ++decks;
+    const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " '" + entry.path().string() + "'");
+    CHECK_FALSE(has(r.err, "internal error"));
+    CHECK((r.exit_code == 0 || r.exit_code == 1 || r.exit_code == 2));
+    if (r.exit_code != 2) CHECK(has(r.out, "END OF INERTC"));
+    if (r.exit_code != 0) CHECK_FALSE(r.err.empty());
+  }
+  CHECK(decks >= 3);
 }

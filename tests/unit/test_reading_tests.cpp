@@ -161,6 +161,74 @@ TEST_CASE("Reading tests equal the dense adjustment of the alternative hypothesi
   CHECK(ext[at].coordinate == Approx(largest).epsilon(1e-6));
 }
 
+TEST_CASE("A leg of two readings (one difference) is tested like any other", "[fuzz]") {
+  // Found by the fuzz campaign of issue 13: an *UP* followed straight by the closing *UP*. Each
+  // of its readings enters only that one difference, whose latitude, longitude and elevation
+  // rows the reading cofactors had not coupled, so the test asked for an entry of Q off the
+  // factor's pattern ("internal error"). The statistic and the estimate must equal those of
+  // the dense adjustment of the alternative hypothesis, as for every other reading. With the
+  // scheme FFF (one set of parameters for all days) the readings are testable; with DCA the
+  // leg's own parameters absorb any blunder of its one difference, so they are not, and the
+  // dense M = C'P Q_vv P C says the same (rank below 3).
+  for (const std::string scheme : {"FFF", "DCA"}) {
+    INFO(scheme);
+    SimulationOptions options;
+    options.seed = 7;
+    options.held = HeldMode::Free;
+    options.deck_scheme = scheme;
+    Deck deck = simulate(options).deck;
+    auto& readings = deck.network.legs[2].readings;
+    readings.erase(readings.begin() + 1, readings.end() - 1);
+    REQUIRE(readings.size() == 2);
+    const AdjustmentResult result = adjust(deck);
+    const ReadingTests tests = test_readings(deck, result, b_method(0.001, 0.8, 3));
+    const Dense d = dense(result);
+    const Eigen::MatrixXd n = d.a.transpose() * d.p.asDiagonal() * d.a;
+    const Eigen::VectorXd dscale = n.diagonal().cwiseSqrt().cwiseInverse();
+    const Eigen::MatrixXd q = dscale.asDiagonal() *
+                              (dscale.asDiagonal() * n * dscale.asDiagonal()).inverse() *
+                              dscale.asDiagonal();
+    const Eigen::MatrixXd qvv =
+        Eigen::MatrixXd(d.p.cwiseInverse().asDiagonal()) - d.a * q * d.a.transpose();
+    int checked = 0;
+    for (const ReadingTest& t : tests.readings) {
+      if (t.ref.leg != 2) continue;
+      REQUIRE(t.observations.size() == 3);
+      const Eigen::Vector3d mpu =
+          reading_metres_per_unit(deck, deck.network.legs[2].readings[t.ref.reading]);
+      Eigen::MatrixXd c = Eigen::MatrixXd::Zero(d.a.rows(), 3);
+      for (std::size_t i : t.observations) {
+        const Observation& o = result.observations[i];
+        const int k = static_cast<int>(o.component);
+        c(static_cast<Eigen::Index>(i), k) = (o.to == t.ref.reading ? 1.0 : -1.0) / mpu[k];
+      }
+      const Eigen::MatrixXd pc = d.p.asDiagonal() * c;
+      const Eigen::Matrix3d m = pc.transpose() * qvv * pc;
+      // Against the blunder's own scale, C'PC: 1 where nothing absorbs it, 0 where all does.
+      const Eigen::Matrix3d cpc = pc.transpose() * c;
+      const double share = (m.diagonal().cwiseQuotient(cpc.diagonal())).minCoeff();
+      if (scheme == "DCA") {
+        CHECK_FALSE(t.testable);
+        CHECK(share < 1e-6);
+      } else {
+        REQUIRE(t.testable);
+        CHECK(share > 1e-3);
+        Eigen::MatrixXd ac(d.a.rows(), d.a.cols() + 3);
+        ac << d.a, c;
+        const Eigen::MatrixXd nac = ac.transpose() * d.p.asDiagonal() * ac;
+        const Eigen::VectorXd x = nac.ldlt().solve(ac.transpose() * d.p.asDiagonal() * d.e);
+        const Eigen::VectorXd rest = d.e - ac * x;
+        const double drop = d.e.dot(d.p.asDiagonal() * d.e) - rest.dot(d.p.asDiagonal() * rest);
+        for (int k = 0; k < 3; ++k) CHECK(t.blunder[k] == Approx(x[d.a.cols() + k]).margin(1e-6));
+        CHECK(t.statistic == Approx(drop / result.a_priori_variance).epsilon(1e-6).margin(1e-6));
+        CHECK((t.information - m).norm() == Approx(0.0).margin(1e-6 * m.norm()));
+      }
+      ++checked;
+    }
+    CHECK(checked == 2);
+  }
+}
+
 TEST_CASE("Difference tests: w is -V/SDV, tau uses the a-posteriori sigma, MDB sigma sqrt(l0/r)") {
   const Deck deck = small_deck(11);
   const AdjustmentResult result = adjust(deck);
