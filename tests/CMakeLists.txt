@@ -21,7 +21,12 @@ add_executable(inertc_unit_tests ${UNIT_TEST_SOURCES})
 target_link_libraries(inertc_unit_tests PRIVATE inertc_core inertc_catch_main inertc_warnings)
 target_compile_definitions(inertc_unit_tests PRIVATE ${INERTC_TEST_DEFINITIONS})
 add_dependencies(inertc_unit_tests inertc inertc-sim)
-catch_discover_tests(inertc_unit_tests PROPERTIES LABELS unit)
+# One OpenMP thread per test (CHOLMOD's and OpenBLAS's teams): CTest runs a test per core, and
+# libgomp's idle threads spin, so two tests of two threads each on two cores ran the suite at
+# half speed. The executables choose one thread themselves (run_deck); the tests call the
+# library directly.
+set(INERTC_TEST_ENVIRONMENT "OMP_NUM_THREADS=1")
+catch_discover_tests(inertc_unit_tests PROPERTIES LABELS unit ENVIRONMENT "${INERTC_TEST_ENVIRONMENT}")
 
 # Regression tests: whole decks, the executables, shipped data and golden listings.
 file(GLOB REGRESSION_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cpp")
@@ -30,7 +35,8 @@ target_link_libraries(inertc_regression_tests PRIVATE inertc_core inertc_catch_m
                                                       LibXml2::LibXml2)
 target_compile_definitions(inertc_regression_tests PRIVATE ${INERTC_TEST_DEFINITIONS})
 add_dependencies(inertc_regression_tests inertc inertc-sim)
-catch_discover_tests(inertc_regression_tests PROPERTIES LABELS regression)
+catch_discover_tests(inertc_regression_tests PROPERTIES LABELS regression
+                     ENVIRONMENT "${INERTC_TEST_ENVIRONMENT}")
 
 # Benchmarks (label bench, excluded from the default test run).
 add_subdirectory(bench)
