@@ -351,7 +351,9 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
 
   NormalSystem system(deck, result.unknowns, result.observations, weights, ordering,
                       options.ordering_figures);
-  Eigen::VectorXd x = result.initial;
+  if (options.start && options.start->size() != result.unknown_count())
+    throw std::invalid_argument("one start value per unknown expected");
+  Eigen::VectorXd x = options.start ? *options.start : result.initial;
   for (int iteration = 1; iteration <= deck.options.max_iterations; ++iteration) {
     system.factor_at(x);
     const Eigen::VectorXd correction = system.correction();

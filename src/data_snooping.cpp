@@ -28,6 +28,22 @@ CleanedSummary summary_of(const AdjustmentResult& r) {
   return {r.degrees_of_freedom, r.vtpv, r.variance_of_unit_weight, r.chi_square};
 }
 
+// How a round adjusts the deck without one more reading: from the solution with it (a
+// reading's removal moves the solution by about its blunder, so one iteration and the final
+// linearisation instead of the three or four from the preliminary values), with the ordering
+// the first adjustment took (the pattern of N barely changes: ORDER=AUTO's comparison of its
+// candidates is not repeated) and without section 3's profile figures, which a round does not
+// print. The values it gives are those of a full adjustment to within CONVERGE.
+AdjustmentOptions round_options(const AdjustmentResult& previous) {
+  AdjustmentOptions options;
+  for (OrderingMethod m : {OrderingMethod::Amd, OrderingMethod::Metis, OrderingMethod::Banker,
+                           OrderingMethod::ReverseCuthillMcKee, OrderingMethod::Natural})
+    if (to_string(m) == previous.ordering_report.method) options.ordering = ordering_for(m);
+  options.ordering_figures = false;
+  options.start = previous.values;
+  return options;
+}
+
 }  // namespace
 
 SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const VarianceModel& model) {
@@ -73,7 +89,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     Deck next = without_reading(current_deck, worst->ref);
     AdjustmentResult adjusted;
     try {
-      adjusted = adjust_with(next, model);
+      adjusted = adjust_with(next, model, round_options(current ? *current : result));
     } catch (const AdjustmentError& e) {
       out.suspects.push_back(s);
       out.stopped = "removing the reading on line " + std::to_string(s.line) +
@@ -89,6 +105,12 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     tests = &later;
     if (round == kSnoopRounds && most_significant(*tests))
       out.stopped = "the snooping stopped after " + std::to_string(kSnoopRounds) + " suspects";
+  }
+  if (current && deck.options.snoop == SnoopMode::Remove) {
+    // SNOOP=REMOVE prints the cleaned adjustment in full (sections 3 to 16): it is made again
+    // from the deck's preliminary values with the deck's own ordering, as the listing of that
+    // deck alone would show it.
+    current = adjust_with(current_deck, model);
   }
   if (current) {
     out.cleaned_summary = summary_of(*current);

@@ -58,10 +58,14 @@ std::string group_name(VarianceGrouping grouping, const VarianceGroup& group) {
   return name;
 }
 
-AdjustmentResult adjust_with(const Deck& deck, const VarianceModel& model) {
-  if (model.grouping == VarianceGrouping::Off) return adjust(deck);
-  const UnknownIndex index(deck.network.stations.size(), deck.allocation);
-  return adjust(deck, {.variance_factors = model.factors_for(deck, observations(deck, index))});
+AdjustmentResult adjust_with(const Deck& deck, const VarianceModel& model,
+                             AdjustmentOptions options) {
+  options.variance_factors.clear();
+  if (model.grouping != VarianceGrouping::Off) {
+    const UnknownIndex index(deck.network.stations.size(), deck.allocation);
+    options.variance_factors = model.factors_for(deck, observations(deck, index));
+  }
+  return adjust(deck, options);
 }
 
 namespace {

@@ -132,6 +132,12 @@ struct AdjustmentOptions {
   /// The variance of each observation (in the order of observations()) multiplied by its
   /// factor (> 0; empty: all 1): what variance component estimation adjusts with.
   std::vector<double> variance_factors = {};
+  /// The values the Gauss-Newton iteration starts from, in the order of the unknowns (none:
+  /// the deck's preliminary values). The preliminary values themselves (AdjustmentResult::
+  /// initial, and so every shift printed) stay the deck's: a start near the solution only
+  /// saves iterations, as in the rounds of data snooping, where the adjustment without one
+  /// reading starts from the adjustment with it.
+  std::optional<Eigen::VectorXd> start = std::nullopt;
 };
 
 /// Adjusts a deck. Throws AdjustmentError when the observations do not determine every

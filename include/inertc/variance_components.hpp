@@ -73,7 +73,9 @@ inline constexpr int kVarianceIterations = 50;
 [[nodiscard]] VarianceEstimation estimate_variance_components(const Deck& deck,
                                                               const AdjustmentResult& first);
 
-/// The deck adjusted with the factors of `model` (Full detail, the deck's ordering).
-[[nodiscard]] AdjustmentResult adjust_with(const Deck& deck, const VarianceModel& model);
+/// The deck adjusted with the factors of `model` (their variance_factors replace those of
+/// `options`; by default Full detail and the deck's ordering).
+[[nodiscard]] AdjustmentResult adjust_with(const Deck& deck, const VarianceModel& model,
+                                           AdjustmentOptions options = {});
 
 }  // namespace inertc
