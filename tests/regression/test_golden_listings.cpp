@@ -86,6 +86,12 @@ TEST_CASE("The comparison tolerates last-digit noise, nothing more", "[golden]")
   CHECK(first_difference("  A 0.0395 m\n", "  A 0.0394 m\n").empty());
   CHECK_FALSE(first_difference("  A 0.0395 m\n", "  A 0.0398 m\n").empty());
   CHECK_FALSE(first_difference("  A 1001 m\n", "  A 1002 m\n").empty());
+  // Ratios 1:N: two units and a part in a million.
+  CHECK(first_difference("  R 1:4807780541\n", "  R 1:4807780542\n").empty());
+  CHECK(first_difference("  R 1:4807780541\n", "  R 1:4807783541\n").empty());
+  CHECK_FALSE(first_difference("  R 1:4807780541\n", "  R 1:4807880541\n").empty());
+  CHECK_FALSE(first_difference("  R 1:10070\n", "  R 1:10073\n").empty());
+  CHECK(first_difference("  R 1:10070\n", "  R 1:10072\n").empty());
   CHECK_FALSE(first_difference("  A 0.0395 m\n", "  B 0.0395 m\n").empty());
   CHECK_FALSE(first_difference("  A 0.0395 m\n", "   A 0.0395 m\n").empty());  // alignment
   CHECK_FALSE(first_difference("A\nB\n", "A\n").empty());

@@ -2,7 +2,9 @@
 // Compares two listings as text whose decimal numbers may differ in their last printed digit:
 // lines must have the same length and the same words, except that a word holding a decimal
 // number (a point or an exponent) may differ by two units of its last printed digit plus one
-// part in a million. Integers (SSNs, counts, degrees) and every other word compare exactly.
+// part in a million, and so may a ratio "1:N" (section 14 prints the external reliability's
+// ratios of about 1:10^9 to every digit, where the last digits are the summation order's
+// noise). Integers (SSNs, counts, degrees) and every other word compare exactly.
 // Test support only.
 
 #include <cmath>
@@ -47,6 +49,14 @@ inline std::vector<std::string> split_words(const std::string& line) {
   return words;
 }
 
+/// A ratio "1:N" as printed: N, whose last digit is a unit.
+inline std::optional<PrintedNumber> printed_ratio(const std::string& word) {
+  static const std::regex pattern(R"(1:(\d+))");
+  std::smatch m;
+  if (!std::regex_match(word, m, pattern)) return std::nullopt;
+  return PrintedNumber{std::stod(m[1].str()), 1.0};
+}
+
 /// Empty when `actual` matches `expected`, else the first difference in words.
 inline std::string first_difference(const std::string& expected, const std::string& actual) {
   const std::vector<std::string> e = split_lines(expected), a = split_lines(actual);
@@ -61,8 +71,12 @@ inline std::string first_difference(const std::string& expected, const std::stri
       return where + "words differ\n  expected \"" + e[i] + "\"\n  actual   \"" + a[i] + "\"";
     for (std::size_t k = 0; k < ew.size(); ++k) {
       if (ew[k] == aw[k]) continue;
-      const auto x = printed_number(ew[k]);
-      const auto y = printed_number(aw[k]);
+      auto x = printed_number(ew[k]);
+      auto y = printed_number(aw[k]);
+      if (!x && !y) {
+        x = printed_ratio(ew[k]);
+        y = printed_ratio(aw[k]);
+      }
       const bool close =
           x && y && std::abs(x->value - y->value) <= 2.0 * x->unit + 1e-6 * std::abs(x->value);
       if (!close)
