@@ -184,6 +184,11 @@ Eigen::VectorXd ReadingCofactors::solve(const Eigen::VectorXd& b) const {
   return d.cwiseProduct(impl_->solver.solve(d.cwiseProduct(b)));
 }
 
+Eigen::MatrixXd ReadingCofactors::solve_columns(const Eigen::MatrixXd& b) const {
+  const Eigen::VectorXd& d = impl_->scale;
+  return d.asDiagonal() * impl_->solver.solve_columns(d.asDiagonal() * b);
+}
+
 Eigen::Vector3d reading_metres_per_unit(const Deck& deck, const Reading& reading) {
   const double phi = reading.latitude;
   return {deck.ellipsoid.meridian_radius(phi),
@@ -362,37 +367,48 @@ std::vector<ExternalReliability> external_reliability(const Deck& deck,
   std::vector<double> metres(static_cast<std::size_t>(result.unknowns.station_unknowns()));
   for (int k = 0; k < result.unknowns.station_unknowns(); ++k)
     metres[static_cast<std::size_t>(k)] = station_metres(deck, result, k);
-  std::vector<ExternalReliability> out;
-  out.reserve(tests.readings.size());
-  for (const ReadingTest& test : tests.readings) {
-    ExternalReliability ext;
-    if (test.testable) {
-      const Eigen::VectorXd dx =
-          cofactors.solve(blunder_normal_column(deck, result, test, test.mdb_vector));
-      for (int k = 0; k < result.unknowns.station_unknowns(); ++k) {
-        const double shift = std::abs(dx[k]) * metres[static_cast<std::size_t>(k)];
-        if (shift > ext.coordinate) {
-          ext.coordinate = shift;
-          ext.station = result.unknowns[k].station;
-          ext.station_ssn = deck.network.stations[ext.station].ssn;
-          ext.component = result.unknowns[k].component;
-        }
-      }
-      for (std::size_t l = 0; l < lines.size(); ++l) {
-        if (!geodesics[l]) continue;
-        const int a = result.unknowns.station(lines[l].from, Component::Latitude);
-        const int b = result.unknowns.station(lines[l].to, Component::Latitude);
-        const Eigen::Vector4d d{dx[a], dx[a + 1], dx[b], dx[b + 1]};
-        const double ratio = std::abs(geodesics[l]->gradient.dot(d)) / geodesics[l]->length;
-        if (!ext.line || ratio > ext.length_ratio) {
-          ext.length_ratio = ratio;
-          ext.line = l;
-          ext.line_from_ssn = deck.network.stations[lines[l].from].ssn;
-          ext.line_to_ssn = deck.network.stations[lines[l].to].ssn;
-        }
+  // dx = Q A'P C nabla for each testable reading: every coordinate can move, so each needs
+  // a whole solve. They are made for blocks of readings at once, in one supernodal solve each.
+  const auto effect = [&](ExternalReliability& ext, const auto& dx) {
+    for (int k = 0; k < result.unknowns.station_unknowns(); ++k) {
+      const double shift = std::abs(dx[k]) * metres[static_cast<std::size_t>(k)];
+      if (shift > ext.coordinate) {
+        ext.coordinate = shift;
+        ext.station = result.unknowns[k].station;
+        ext.station_ssn = deck.network.stations[ext.station].ssn;
+        ext.component = result.unknowns[k].component;
       }
     }
-    out.push_back(ext);
+    for (std::size_t l = 0; l < lines.size(); ++l) {
+      if (!geodesics[l]) continue;
+      const int a = result.unknowns.station(lines[l].from, Component::Latitude);
+      const int b = result.unknowns.station(lines[l].to, Component::Latitude);
+      const Eigen::Vector4d d{dx[a], dx[a + 1], dx[b], dx[b + 1]};
+      const double ratio = std::abs(geodesics[l]->gradient.dot(d)) / geodesics[l]->length;
+      if (!ext.line || ratio > ext.length_ratio) {
+        ext.length_ratio = ratio;
+        ext.line = l;
+        ext.line_from_ssn = deck.network.stations[lines[l].from].ssn;
+        ext.line_to_ssn = deck.network.stations[lines[l].to].ssn;
+      }
+    }
+  };
+  std::vector<ExternalReliability> out(tests.readings.size());
+  std::vector<std::size_t> testable;
+  for (std::size_t t = 0; t < tests.readings.size(); ++t)
+    if (tests.readings[t].testable) testable.push_back(t);
+  constexpr std::size_t kBlock = 32;
+  for (std::size_t first = 0; first < testable.size(); first += kBlock) {
+    const std::size_t count = std::min(kBlock, testable.size() - first);
+    Eigen::MatrixXd b(result.unknown_count(), static_cast<Eigen::Index>(count));
+    for (std::size_t c = 0; c < count; ++c) {
+      const ReadingTest& test = tests.readings[testable[first + c]];
+      b.col(static_cast<Eigen::Index>(c)) =
+          blunder_normal_column(deck, result, test, test.mdb_vector);
+    }
+    const Eigen::MatrixXd dx = cofactors.solve_columns(b);
+    for (std::size_t c = 0; c < count; ++c)
+      effect(out[testable[first + c]], dx.col(static_cast<Eigen::Index>(c)));
   }
   return out;
 }

@@ -295,6 +295,12 @@ Eigen::VectorXd CholeskySolver::solve(const Eigen::VectorXd& b) const {
   return solve_with(*s.factor, b);
 }
 
+Eigen::MatrixXd CholeskySolver::solve_columns(const Eigen::MatrixXd& b) const {
+  const Impl& s = *impl_;
+  if (!s.factored) throw std::logic_error("solve without a factorisation");
+  return solve_with(*s.factor, b);
+}
+
 Eigen::VectorXd CholeskySolver::pivot_ratios() const {
   const Impl& s = *impl_;
   if (!s.factored) throw std::logic_error("pivot ratios without a factorisation");

@@ -52,6 +52,8 @@ class ReadingCofactors {
   [[nodiscard]] double at(int i, int j) const;
   /// Q b, by a forward and a back substitution with the factor.
   [[nodiscard]] Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  /// Q B for a block of columns, in one solve.
+  [[nodiscard]] Eigen::MatrixXd solve_columns(const Eigen::MatrixXd& b) const;
 
  private:
   struct Impl;
@@ -133,7 +135,7 @@ struct ReadingTests {
                                          const BMethodLevels& levels);
 
 /// The external reliability of each testable reading of `tests` (same order; untestable ones
-/// get zeros): one solve with the factor per reading.
+/// get zeros): a solve with the factor per reading, made for blocks of readings at a time.
 [[nodiscard]] std::vector<ExternalReliability> external_reliability(
     const Deck& deck, const AdjustmentResult& result, const ReadingCofactors& cofactors,
     const ReadingTests& tests);

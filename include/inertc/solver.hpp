@@ -65,6 +65,9 @@ class CholeskySolver {
   [[nodiscard]] std::optional<int> failed_unknown() const;
   /// Solves N x = b with the last successful factorisation.
   [[nodiscard]] Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  /// N^-1 B for a block of right-hand sides in one supernodal solve (BLAS-3 over the block:
+  /// several times faster per column than one solve per column).
+  [[nodiscard]] Eigen::MatrixXd solve_columns(const Eigen::MatrixXd& b) const;
   /// For every original unknown k: its reduced pivot L_kk^2 over its original diagonal N_kk,
   /// 1 minus the squared multiple correlation with the unknowns eliminated before it.
   [[nodiscard]] Eigen::VectorXd pivot_ratios() const;
