@@ -121,28 +121,35 @@ ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
   const int n = result.unknown_count();
   if (result.weights.size() != result.observations.size())
     throw std::logic_error("reading cofactors need the adjustment's weights");
-  using Triplet = Eigen::Triplet<double>;
-  std::vector<Triplet> triplets;
-  const auto add_upper = [&triplets](int a, int b, double value) {
-    triplets.emplace_back(std::min(a, b), std::max(a, b), value);
+  // The pattern first, as each column's rows (upper triangle): N's own entries and the
+  // couplings of every reading's rows. The cliques of consecutive readings overlap (a leg's
+  // parameters are in all of them), so each column's list is sorted and made unique once,
+  // which is several times cheaper than summing duplicate triplets.
+  std::vector<std::vector<int>> column_rows(static_cast<std::size_t>(n));
+  const auto clique = [&column_rows](const std::vector<int>& sorted) {
+    for (std::size_t b = 0; b < sorted.size(); ++b)
+      column_rows[sorted[b]].insert(column_rows[sorted[b]].end(), sorted.begin(),
+                                    sorted.begin() + static_cast<std::ptrdiff_t>(b) + 1);
   };
+  std::vector<LinearisedRow> rows;
+  rows.reserve(result.observations.size());
   for (std::size_t i = 0; i < result.observations.size(); ++i) {
-    const LinearisedRow row = linearise(result.observations[i], result.values);
-    const double p = result.weights[i];
-    for (int a = 0; a < row.size; ++a)
-      for (int b = a; b < row.size; ++b)
-        add_upper(row.unknowns[a], row.unknowns[b], p * row.partials[a] * row.partials[b]);
+    rows.push_back(linearise(result.observations[i], result.values));
+    // A row's unknowns are distinct (LinearisedRow).
+    std::vector<int> u(rows.back().unknowns.begin(),
+                       rows.back().unknowns.begin() + rows.back().size);
+    std::sort(u.begin(), u.end());
+    clique(u);
   }
-  // The couplings of every reading's rows, as explicit zeros: the pattern the tests read.
-  std::size_t legs = 0;
-  for (const Observation& o : result.observations)
-    if (o.kind == ObservationKind::InertialDifference) legs = std::max(legs, o.leg + 1);
-  const auto rows = difference_rows(result, legs);
   // Reading r + 1 enters differences r and r + 1: all unknowns of both, in all three
   // components. A leg of one difference (two readings, an *UP* straight to an *UP*) still
   // needs its own three components coupled: each of its readings enters only that one.
+  std::size_t legs = 0;
+  for (const Observation& o : result.observations)
+    if (o.kind == ObservationKind::InertialDifference) legs = std::max(legs, o.leg + 1);
+  const auto differences = difference_rows(result, legs);
   const std::size_t none = result.observations.size();  // difference_rows' filler
-  for (const auto& leg : rows)
+  for (const auto& leg : differences)
     for (std::size_t r = 0; r < leg.size(); ++r) {
       if (r + 1 == leg.size() && r > 0) break;  // the last difference: coupled with the one before
       std::vector<int> u;
@@ -155,12 +162,38 @@ ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
       }
       std::sort(u.begin(), u.end());
       u.erase(std::unique(u.begin(), u.end()), u.end());
-      for (std::size_t a = 0; a < u.size(); ++a)
-        for (std::size_t b = a + 1; b < u.size(); ++b) add_upper(u[a], u[b], 0.0);
+      clique(u);
     }
   Eigen::SparseMatrix<double> upper(n, n);
-  upper.setFromTriplets(triplets.begin(), triplets.end());
-  upper.makeCompressed();
+  {
+    std::vector<int> starts{0};
+    std::vector<int> indices;
+    for (auto& column : column_rows) {
+      std::sort(column.begin(), column.end());
+      column.erase(std::unique(column.begin(), column.end()), column.end());
+      indices.insert(indices.end(), column.begin(), column.end());
+      starts.push_back(static_cast<int>(indices.size()));
+      std::vector<int>().swap(column);
+    }
+    upper.resizeNonZeros(static_cast<Eigen::Index>(indices.size()));
+    std::copy(starts.begin(), starts.end(), upper.outerIndexPtr());
+    std::copy(indices.begin(), indices.end(), upper.innerIndexPtr());
+    std::fill(upper.valuePtr(), upper.valuePtr() + indices.size(), 0.0);
+  }
+  // Then the values of N = A'PA, each found in its column by a binary search.
+  const auto add = [&upper](int a, int b, double value) {
+    if (a > b) std::swap(a, b);
+    const int* begin = upper.innerIndexPtr() + upper.outerIndexPtr()[b];
+    const int* end = upper.innerIndexPtr() + upper.outerIndexPtr()[b + 1];
+    upper.valuePtr()[std::lower_bound(begin, end, a) - upper.innerIndexPtr()] += value;
+  };
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const LinearisedRow& row = rows[i];
+    const double p = result.weights[i];
+    for (int a = 0; a < row.size; ++a)
+      for (int b = a; b < row.size; ++b)
+        add(row.unknowns[a], row.unknowns[b], p * row.partials[a] * row.partials[b]);
+  }
   Eigen::VectorXd& scale = impl_->scale;
   scale = Eigen::VectorXd::Ones(n);
   for (int k = 0; k < n; ++k)
