@@ -241,3 +241,38 @@ TEST_CASE("the poorly determined unknowns do not depend on the ordering",
     }
   }
 }
+
+TEST_CASE("On a large network the selected inverse agrees with column solves",
+          "[ordering][solver]") {
+  // The adjustment of a 24 x 24 AAA grid (2,496 unknowns, too many for a dense inverse in a
+  // unit test). The second method is a forward and back substitution per column
+  // (Cofactors::column), which shares only the factor with the supernodal Takahashi
+  // recursion. Entries are compared on the scale of their correlation, sqrt(Q_ii Q_jj): the
+  // unknowns' units differ by twenty orders.
+  SimulationOptions options;
+  options.course = "grid";
+  options.grid_lines = 24;
+  options.seed = 4;
+  options.deck_scheme = "AAA";
+  const Deck deck = simulate(options).deck;
+  for (const Ordering& ordering : {cholmod_amd_ordering(), cholmod_metis_ordering()}) {
+    INFO(ordering.name);
+    const AdjustmentResult result =
+        adjust(deck, {.ordering = ordering, .observation_statistics = false});
+    const int n = result.unknown_count();
+    REQUIRE(n > 2000);
+    const Eigen::VectorXd q = result.cofactors.diagonal();
+    double worst = 0.0;
+    long checked = 0;
+    for (int j = 0; j < n; j += 37) {
+      const Eigen::VectorXd column = result.cofactors.column(j);
+      for (int i = 0; i < n; ++i)
+        if (const auto e = result.cofactors.entry(i, j)) {
+          worst = std::max(worst, std::abs(*e - column[i]) / std::sqrt(q[i] * q[j]));
+          ++checked;
+        }
+    }
+    CHECK(checked > 20 * (n / 37));
+    CHECK(worst < 1e-10);
+  }
+}
