@@ -41,6 +41,38 @@ Dense dense(const AdjustmentResult& result) {
   return d;
 }
 
+// C of a reading's rows in the dense design: +1 / (metres per unit) in the difference ending
+// at the reading, -1 in the one starting from it.
+Eigen::MatrixXd blunder_columns(const Deck& deck, const AdjustmentResult& result,
+                                const ReadingTest& t) {
+  const Eigen::Vector3d mpu =
+      reading_metres_per_unit(deck, deck.network.legs[t.ref.leg].readings[t.ref.reading]);
+  Eigen::MatrixXd c =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(result.observations.size()), 3);
+  for (std::size_t i : t.observations) {
+    const Observation& o = result.observations[i];
+    const int k = static_cast<int>(o.component);
+    c(static_cast<Eigen::Index>(i), k) = (o.to == t.ref.reading ? 1.0 : -1.0) / mpu[k];
+  }
+  return c;
+}
+
+// The alternative hypothesis adjusted: [A C] with the misclosure e^ (the linear model at the
+// solution), so that the extra unknowns are nabla^ and V'PV drops by sigma0^2 T_q.
+struct Alternative {
+  Eigen::Vector3d nabla;
+  double drop = 0.0;
+};
+
+Alternative adjust_alternative(const Dense& d, const Eigen::MatrixXd& c) {
+  Eigen::MatrixXd ac(d.a.rows(), d.a.cols() + 3);
+  ac << d.a, c;
+  const Eigen::MatrixXd nac = ac.transpose() * d.p.asDiagonal() * ac;
+  const Eigen::VectorXd x = nac.ldlt().solve(ac.transpose() * d.p.asDiagonal() * d.e);
+  const Eigen::VectorXd rest = d.e - ac * x;
+  return {x.tail<3>(), d.e.dot(d.p.asDiagonal() * d.e) - rest.dot(d.p.asDiagonal() * rest)};
+}
+
 }  // namespace
 
 TEST_CASE("B-method levels: lambda0 from alpha0 and beta0, the q = 3 level with the same power") {
@@ -88,24 +120,10 @@ TEST_CASE("Reading tests equal the dense adjustment of the alternative hypothesi
     // Every reading of a few legs, the planted one among them, the ends of legs included.
     if (t.ref.leg > 5) continue;
     REQUIRE(t.testable);
-    const Reading& r = deck.network.legs[t.ref.leg].readings[t.ref.reading];
-    const Eigen::Vector3d mpu = reading_metres_per_unit(deck, r);
-    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(d.a.rows(), 3);
-    for (std::size_t i : t.observations) {
-      const Observation& o = result.observations[i];
-      const int k = static_cast<int>(o.component);
-      c(static_cast<Eigen::Index>(i), k) = (o.to == t.ref.reading ? 1.0 : -1.0) / mpu[k];
-    }
-    // The alternative hypothesis adjusted: [A C] with the misclosure e^ (the linear model at
-    // the solution), so that the extra unknowns are nabla^ and V'PV drops by sigma0^2 T_q.
-    Eigen::MatrixXd ac(d.a.rows(), d.a.cols() + 3);
-    ac << d.a, c;
-    const Eigen::MatrixXd nac = ac.transpose() * d.p.asDiagonal() * ac;
-    const Eigen::VectorXd x = nac.ldlt().solve(ac.transpose() * d.p.asDiagonal() * d.e);
-    const Eigen::VectorXd rest = d.e - ac * x;
-    const double drop = d.e.dot(d.p.asDiagonal() * d.e) - rest.dot(d.p.asDiagonal() * rest);
-    for (int k = 0; k < 3; ++k) CHECK(t.blunder[k] == Approx(x[d.a.cols() + k]).margin(1e-6));
-    CHECK(t.statistic == Approx(drop / s0).epsilon(1e-6).margin(1e-6));
+    const Eigen::MatrixXd c = blunder_columns(deck, result, t);
+    const Alternative alt = adjust_alternative(d, c);
+    for (int k = 0; k < 3; ++k) CHECK(t.blunder[k] == Approx(alt.nabla[k]).margin(1e-6));
+    CHECK(t.statistic == Approx(alt.drop / s0).epsilon(1e-6).margin(1e-6));
     // M from the dense Q_vv.
     const Eigen::MatrixXd qvv =
         Eigen::MatrixXd(d.p.cwiseInverse().asDiagonal()) - d.a * q * d.a.transpose();
@@ -137,13 +155,7 @@ TEST_CASE("Reading tests equal the dense adjustment of the alternative hypothesi
   REQUIRE(ext.size() == tests.readings.size());
   const ReadingTest& t = *planted;
   const Eigen::VectorXd b = blunder_normal_column(deck, result, t, t.mdb_vector);
-  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(d.a.rows(), 3);
-  const Eigen::Vector3d mpu = reading_metres_per_unit(deck, deck.network.legs[4].readings[j]);
-  for (std::size_t i : t.observations) {
-    const Observation& o = result.observations[i];
-    c(static_cast<Eigen::Index>(i), static_cast<int>(o.component)) =
-        (o.to == t.ref.reading ? 1.0 : -1.0) / mpu[static_cast<int>(o.component)];
-  }
+  const Eigen::MatrixXd c = blunder_columns(deck, result, t);
   const Eigen::VectorXd b_dense = d.a.transpose() * d.p.asDiagonal() * c * t.mdb_vector;
   CHECK((b - b_dense).norm() == Approx(0.0).margin(1e-9 * b_dense.norm()));
   const Eigen::VectorXd dx = q * b_dense;
@@ -194,14 +206,7 @@ TEST_CASE("A leg of two readings (one difference) is tested like any other", "[f
     for (const ReadingTest& t : tests.readings) {
       if (t.ref.leg != 2) continue;
       REQUIRE(t.observations.size() == 3);
-      const Eigen::Vector3d mpu =
-          reading_metres_per_unit(deck, deck.network.legs[2].readings[t.ref.reading]);
-      Eigen::MatrixXd c = Eigen::MatrixXd::Zero(d.a.rows(), 3);
-      for (std::size_t i : t.observations) {
-        const Observation& o = result.observations[i];
-        const int k = static_cast<int>(o.component);
-        c(static_cast<Eigen::Index>(i), k) = (o.to == t.ref.reading ? 1.0 : -1.0) / mpu[k];
-      }
+      const Eigen::MatrixXd c = blunder_columns(deck, result, t);
       const Eigen::MatrixXd pc = d.p.asDiagonal() * c;
       const Eigen::Matrix3d m = pc.transpose() * qvv * pc;
       // Against the blunder's own scale, C'PC: 1 where nothing absorbs it, 0 where all does.
@@ -213,14 +218,10 @@ TEST_CASE("A leg of two readings (one difference) is tested like any other", "[f
       } else {
         REQUIRE(t.testable);
         CHECK(share > 1e-3);
-        Eigen::MatrixXd ac(d.a.rows(), d.a.cols() + 3);
-        ac << d.a, c;
-        const Eigen::MatrixXd nac = ac.transpose() * d.p.asDiagonal() * ac;
-        const Eigen::VectorXd x = nac.ldlt().solve(ac.transpose() * d.p.asDiagonal() * d.e);
-        const Eigen::VectorXd rest = d.e - ac * x;
-        const double drop = d.e.dot(d.p.asDiagonal() * d.e) - rest.dot(d.p.asDiagonal() * rest);
-        for (int k = 0; k < 3; ++k) CHECK(t.blunder[k] == Approx(x[d.a.cols() + k]).margin(1e-6));
-        CHECK(t.statistic == Approx(drop / result.a_priori_variance).epsilon(1e-6).margin(1e-6));
+        const Alternative alt = adjust_alternative(d, c);
+        for (int k = 0; k < 3; ++k) CHECK(t.blunder[k] == Approx(alt.nabla[k]).margin(1e-6));
+        CHECK(t.statistic ==
+              Approx(alt.drop / result.a_priori_variance).epsilon(1e-6).margin(1e-6));
         CHECK((t.information - m).norm() == Approx(0.0).margin(1e-6 * m.norm()));
       }
       ++checked;
