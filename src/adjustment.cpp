@@ -221,13 +221,13 @@ class NormalSystem {
   // The ordering and the symbolic analysis, timed together: they are the reordering's cost.
   // ORDER=AUTO analyses each candidate and factors with the cheapest (ordering.hpp).
   void analyse() {
-    const SparsityPattern pattern = normal_.pattern();
     const auto start = std::chrono::steady_clock::now();
+    const UnknownGraph graph = graph_of(normal_.pattern());
     const bool automatic = !ordering_.candidates.empty();
     std::vector<CholeskySolver::Candidate> candidates;
     std::optional<Permutation> banker;
     for (const Ordering& o : automatic ? ordering_.candidates : std::vector<Ordering>{ordering_}) {
-      candidates.push_back({o.permute(pattern), o.cholmod});
+      candidates.push_back({o.permute(graph), o.cholmod});
       if (o.name == "BANKER") banker = candidates.back().permutation;
     }
     const std::size_t chosen = solver_.analyse_cheapest(normal_.scaled_matrix(), candidates);
@@ -235,15 +235,15 @@ class NormalSystem {
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
     const std::string name = automatic ? ordering_.candidates[chosen].name : ordering_.name;
     if (ordering_figures_) {
-      report_ = inertc::ordering_report(pattern, solver_.permutation(), name);
+      report_ = inertc::ordering_report(graph, solver_.permutation(), name);
       if (automatic && banker) {
-        const OrderingReport figures = inertc::ordering_report(pattern, *banker, "BANKER");
+        const OrderingReport figures = inertc::ordering_report(graph, *banker, "BANKER");
         report_.profile_banker = figures.profile_after;
         report_.bandwidth_banker = figures.bandwidth_after;
       }
     } else {
       report_.method = name;
-      report_.unknowns = pattern.size;
+      report_.unknowns = graph.size();
     }
     report_.requested = ordering_.name;
     if (automatic)

@@ -3,37 +3,32 @@
 #include <numeric>
 
 #include "inertc/profile_ordering.hpp"
-#include "inertc/unknown_graph.hpp"
 
 namespace inertc {
-
-namespace {
 
 UnknownGraph graph_of(const SparsityPattern& pattern) {
   return UnknownGraph::from_compressed_columns(pattern.size, pattern.column_starts,
                                                pattern.row_indices);
 }
 
-}  // namespace
-
 Ordering cholmod_amd_ordering() {
   return {"AMD",
-          [](const SparsityPattern&) -> std::optional<Permutation> { return {}; },
+          [](const UnknownGraph&) -> std::optional<Permutation> { return {}; },
           CholmodOrdering::Amd,
           {}};
 }
 
 Ordering cholmod_metis_ordering() {
   return {"METIS",
-          [](const SparsityPattern&) -> std::optional<Permutation> { return {}; },
+          [](const UnknownGraph&) -> std::optional<Permutation> { return {}; },
           CholmodOrdering::Metis,
           {}};
 }
 
 Ordering natural_ordering() {
   return {"NATURAL",
-          [](const SparsityPattern& pattern) -> std::optional<Permutation> {
-            return natural_ordering(pattern.size);
+          [](const UnknownGraph& graph) -> std::optional<Permutation> {
+            return natural_ordering(graph.size());
           },
           CholmodOrdering::Amd,
           {}};
@@ -41,8 +36,8 @@ Ordering natural_ordering() {
 
 Ordering banker_profile_ordering() {
   return {"BANKER",
-          [](const SparsityPattern& pattern) -> std::optional<Permutation> {
-            return banker_ordering(graph_of(pattern));
+          [](const UnknownGraph& graph) -> std::optional<Permutation> {
+            return banker_ordering(graph);
           },
           CholmodOrdering::Amd,
           {}};
@@ -50,8 +45,8 @@ Ordering banker_profile_ordering() {
 
 Ordering rcm_profile_ordering() {
   return {"RCM",
-          [](const SparsityPattern& pattern) -> std::optional<Permutation> {
-            return reverse_cuthill_mckee_ordering(graph_of(pattern));
+          [](const UnknownGraph& graph) -> std::optional<Permutation> {
+            return reverse_cuthill_mckee_ordering(graph);
           },
           CholmodOrdering::Amd,
           {}};
@@ -59,7 +54,7 @@ Ordering rcm_profile_ordering() {
 
 Ordering automatic_ordering() {
   Ordering automatic{"AUTO",
-                     [](const SparsityPattern&) -> std::optional<Permutation> { return {}; },
+                     [](const UnknownGraph&) -> std::optional<Permutation> { return {}; },
                      CholmodOrdering::Amd,
                      {}};
   automatic.candidates = {cholmod_amd_ordering(), cholmod_metis_ordering(),

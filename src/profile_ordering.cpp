@@ -5,8 +5,10 @@
 #include <boost/graph/cuthill_mckee_ordering.hpp>
 #include <boost/property_map/property_map.hpp>
 #include <deque>
+#include <functional>
 #include <numeric>
-#include <set>
+#include <optional>
+#include <queue>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -137,7 +139,7 @@ class FrontNumbering {
     for (std::size_t v = 0; v < distance.size(); ++v)
       if (distance[v] >= 0) distance_[v] = distance[v];
     number(start, order);
-    while (!candidates_.empty()) number(std::get<4>(*candidates_.begin()), order);
+    while (const std::optional<int> next = best_candidate()) number(*next, order);
   }
 
  private:
@@ -152,24 +154,36 @@ class FrontNumbering {
     const int in_front = state_[v] == kFront ? 1 : 0;
     return {outside_[v] - in_front, 1 - in_front, distance_[v], graph_.degree(v), v};
   }
-  void withdraw(int v) {
-    if (candidate(v)) candidates_.erase(key(v));
-  }
+  // The candidates are a heap of keys with lazy deletion: a node's key is pushed again
+  // whenever it changes, and an entry that is no longer the node's current key is dropped when
+  // it reaches the top. The smallest current key is then the same one an ordered set of the
+  // current keys would give, at a fraction of the cost of erasing and inserting.
   void offer(int v) {
-    if (candidate(v)) candidates_.insert(key(v));
+    if (candidate(v)) candidates_.push(key(v));
+  }
+  [[nodiscard]] bool current(const Key& entry) const {
+    const int v = std::get<4>(entry);
+    return candidate(v) && key(v) == entry;
+  }
+  std::optional<int> best_candidate() {
+    while (!candidates_.empty() && !current(candidates_.top())) candidates_.pop();
+    if (candidates_.empty()) return std::nullopt;
+    return std::get<4>(candidates_.top());
   }
 
   void number(int v, Permutation& order) {
-    withdraw(v);
     const State before = state_[v];
     state_[v] = kNumbered;
     order.push_back(v);
     for (const int w : graph_.neighbours(v)) {
       if (state_[w] == kNumbered) continue;
-      withdraw(w);
+      // A front node leaving changes no key (front_neighbours_ is not part of it), at most a
+      // border node's candidacy, which the heap checks when the entry comes up.
       if (before == kFront) --front_neighbours_[w];
-      if (before == kOutside) --outside_[w];
-      offer(w);
+      if (before == kOutside) {
+        --outside_[w];
+        offer(w);
+      }
     }
     for (const int w : graph_.neighbours(v))
       if (state_[w] == kOutside) enter_front(w);
@@ -177,11 +191,9 @@ class FrontNumbering {
 
   /// `u` joins the front: it is no longer outside for its neighbours, and they border it.
   void enter_front(int u) {
-    withdraw(u);
     state_[u] = kFront;
     for (const int w : graph_.neighbours(u)) {
       if (state_[w] == kNumbered) continue;
-      withdraw(w);
       --outside_[w];
       ++front_neighbours_[w];
       offer(w);
@@ -195,7 +207,7 @@ class FrontNumbering {
   std::vector<int> outside_;           ///< neighbours in state kOutside
   std::vector<int> front_neighbours_;  ///< neighbours in state kFront
   std::vector<int> distance_;          ///< from the component's start node
-  std::set<Key> candidates_;
+  std::priority_queue<Key, std::vector<Key>, std::greater<>> candidates_;
 };
 
 }  // namespace

@@ -6,17 +6,26 @@
 
 namespace inertc {
 
+// A counting sort by the first node, then each node's short list sorted and made unique in
+// place. One sort of all the pairs, O(E log E), was the largest cost of ordering a small network.
 UnknownGraph::UnknownGraph(FromPairs, int size, std::vector<std::pair<int, int>> directed_pairs) {
-  std::sort(directed_pairs.begin(), directed_pairs.end());
-  directed_pairs.erase(std::unique(directed_pairs.begin(), directed_pairs.end()),
-                       directed_pairs.end());
   offsets_.assign(static_cast<std::size_t>(size) + 1, 0);
-  adjacency_.reserve(directed_pairs.size());
-  for (const auto& [from, to] : directed_pairs) {
-    ++offsets_[static_cast<std::size_t>(from) + 1];
-    adjacency_.push_back(to);
-  }
+  for (const auto& pair : directed_pairs) ++offsets_[static_cast<std::size_t>(pair.first) + 1];
   for (std::size_t v = 1; v < offsets_.size(); ++v) offsets_[v] += offsets_[v - 1];
+  adjacency_.resize(directed_pairs.size());
+  std::vector<int> next(offsets_.begin(), offsets_.end() - 1);
+  for (const auto& [from, to] : directed_pairs) adjacency_[next[from]++] = to;
+  int kept = 0;
+  for (int v = 0; v < size; ++v) {
+    const auto first = adjacency_.begin() + offsets_[v];
+    const auto last = adjacency_.begin() + offsets_[v + 1];
+    std::sort(first, last);
+    const auto unique_end = std::unique(first, last);
+    offsets_[v] = kept;  // the list moves down over the duplicates removed before it
+    for (auto it = first; it != unique_end; ++it) adjacency_[kept++] = *it;
+  }
+  offsets_[static_cast<std::size_t>(size)] = kept;
+  adjacency_.resize(static_cast<std::size_t>(kept));
 }
 
 namespace {

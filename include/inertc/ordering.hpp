@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "inertc/options.hpp"
+#include "inertc/unknown_graph.hpp"
 
 namespace inertc {
 
@@ -34,8 +35,12 @@ enum class CholmodOrdering {
   Metis,  ///< METIS nested dissection (Debian's CHOLMOD is built with METIS)
 };
 
-/// An ordering strategy: a name for the listing and the function that computes it. Nothing
-/// returned means "let CHOLMOD choose" with `cholmod`.
+/// The graph of the unknowns (unknown_graph.hpp) whose adjacency is `pattern`.
+[[nodiscard]] UnknownGraph graph_of(const SparsityPattern& pattern);
+
+/// An ordering strategy: a name for the listing and the function that computes it from the
+/// graph of the normal matrix (built once per analysis, however many orderings look at it).
+/// Nothing returned means "let CHOLMOD choose" with `cholmod`.
 ///
 /// An ordering with `candidates` (ORDER=AUTO) is a choice: each candidate is analysed and the
 /// factorisation uses the one whose factor takes the fewest floating-point operations (the
@@ -44,7 +49,7 @@ enum class CholmodOrdering {
 /// is reported beside them. Its own `permute` is then not used.
 struct Ordering {
   std::string name;
-  std::function<std::optional<Permutation>(const SparsityPattern&)> permute;
+  std::function<std::optional<Permutation>(const UnknownGraph&)> permute;
   CholmodOrdering cholmod = CholmodOrdering::Amd;
   std::vector<Ordering> candidates;
 };

@@ -42,10 +42,11 @@ struct OrderingReport {
   std::optional<int> bandwidth_banker;
 };
 
-/// The report of an ordering of `pattern` (the upper triangle of N) by `permutation` (the one
-/// CHOLMOD factored, CHOLMOD's convention). factor_nonzeros and seconds are the caller's.
-/// Throws std::invalid_argument unless `permutation` is a permutation of pattern.size.
-[[nodiscard]] OrderingReport ordering_report(const SparsityPattern& pattern,
+/// The report of an ordering of `graph` (the graph of N, ordering.hpp's graph_of) by
+/// `permutation` (the one CHOLMOD factored, CHOLMOD's convention). factor_nonzeros and seconds
+/// are the caller's. Throws std::invalid_argument unless `permutation` is a permutation of
+/// graph.size().
+[[nodiscard]] OrderingReport ordering_report(const UnknownGraph& graph,
                                              std::span<const int> permutation, std::string method);
 
 }  // namespace inertc

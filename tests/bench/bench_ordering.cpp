@@ -62,7 +62,7 @@ void measure(const std::string& name, const Deck& deck) {
     weights.push_back(weight(obs[i], deck.options.variance));
   }
   normal.assemble(rows, weights, misclosure);
-  const SparsityPattern pattern = normal.pattern();
+  const UnknownGraph graph = graph_of(normal.pattern());
   std::cout << fmt::format("{}: {} stations, {} observations\n", name, deck.network.stations.size(),
                            obs.size());
   std::cout << fmt::format("  {:<8} {:>8} {:>10} {:>12} {:>9} {:>12} {:>10} {:>10}\n", "ORDER",
@@ -74,7 +74,7 @@ void measure(const std::string& name, const Deck& deck) {
         ordering_for(OrderingMethod::Metis)}) {
     CholeskySolver solver;
     const auto start = std::chrono::steady_clock::now();
-    solver.analyse(normal.scaled_matrix(), ordering.permute(pattern), ordering.cholmod);
+    solver.analyse(normal.scaled_matrix(), ordering.permute(graph), ordering.cholmod);
     const double analyse_seconds = seconds_since(start);
     // Best of three numeric factorisations (the machine is shared), or one when it is slow.
     double factor_seconds = 1e300;
@@ -86,7 +86,7 @@ void measure(const std::string& name, const Deck& deck) {
       }
       factor_seconds = std::min(factor_seconds, seconds_since(f));
     }
-    const OrderingReport r = ordering_report(pattern, solver.permutation(), ordering.name);
+    const OrderingReport r = ordering_report(graph, solver.permutation(), ordering.name);
     std::cout << fmt::format("  {:<8} {:>8} {:>10} {:>12} {:>9} {:>12} {:>10.4f} {:>10.4f}\n",
                              r.method, r.unknowns, r.nonzeros, r.profile_after, r.bandwidth_after,
                              solver.factor_nonzeros(), analyse_seconds, factor_seconds)

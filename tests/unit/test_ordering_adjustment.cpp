@@ -138,7 +138,7 @@ TEST_CASE("ORDER=AUTO factors with the candidate whose factor takes the fewest o
                          : c.name == "METIS" ? cholmod_metis_ordering()
                                              : banker_profile_ordering();
       CholeskySolver solver;
-      solver.analyse(normal.matrix(), o.permute(normal.pattern()), o.cholmod);
+      solver.analyse(normal.matrix(), o.permute(graph_of(normal.pattern())), o.cholmod);
       CHECK(c.flops == solver.costs().front().flops);
       CHECK(c.factor_nonzeros == solver.costs().front().nonzeros);
       if (c.flops < fewest) {
@@ -168,7 +168,7 @@ TEST_CASE("CHOLMOD factors the permutation the ordering asked for", "[ordering][
         std::pair{ordering_for(OrderingMethod::Natural), natural_ordering(graph.size())}}) {
     INFO(ordering.name);
     CholeskySolver solver;
-    solver.analyse(normal.matrix(), ordering.permute(normal.pattern()), ordering.cholmod);
+    solver.analyse(normal.matrix(), ordering.permute(graph_of(normal.pattern())), ordering.cholmod);
     CHECK(solver.permutation() == expected);
     // And the adjustment reports the profile of that permutation (computed here directly).
     const AdjustmentResult result = adjust(deck, {.ordering = ordering});
@@ -182,7 +182,7 @@ TEST_CASE("CHOLMOD factors the permutation the ordering asked for", "[ordering][
   // AMD and METIS: CHOLMOD's own permutations, each a permutation of all unknowns.
   for (const Ordering& ordering : {cholmod_amd_ordering(), cholmod_metis_ordering()}) {
     CholeskySolver solver;
-    solver.analyse(normal.matrix(), ordering.permute(normal.pattern()), ordering.cholmod);
+    solver.analyse(normal.matrix(), ordering.permute(graph_of(normal.pattern())), ordering.cholmod);
     CHECK(is_permutation(solver.permutation()));
     CHECK(static_cast<int>(solver.permutation().size()) == graph.size());
   }

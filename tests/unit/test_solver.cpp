@@ -41,8 +41,8 @@ TEST_CASE("selected inverse matches the dense inverse on the factor's pattern", 
       const Eigen::MatrixXd inverse = a.inverse();
       CholeskySolver solver;
       const Eigen::SparseMatrix<double> upper = upper_of(a);
-      solver.analyse(
-          upper, natural ? natural_ordering().permute({n, {}, {}}) : std::optional<Permutation>{});
+      solver.analyse(upper, natural ? natural_ordering().permute(UnknownGraph(n, {}))
+                                    : std::optional<Permutation>{});
       REQUIRE(solver.factorise(upper));
       const SelectedInverse z = solver.selected_inverse();
       const Eigen::VectorXd diagonal = z.diagonal();
@@ -94,7 +94,7 @@ TEST_CASE("a singular matrix is reported as not positive definite", "[solver]") 
   a << 1, 1, 0, 1, 1, 0, 0, 0, 2;
   CholeskySolver solver;
   const Eigen::SparseMatrix<double> upper = upper_of(a);
-  solver.analyse(upper, natural_ordering().permute({3, {}, {}}));
+  solver.analyse(upper, natural_ordering().permute(UnknownGraph(3, {})));
   CHECK_FALSE(solver.factorise(upper));
   REQUIRE(solver.failed_unknown().has_value());
   CHECK(*solver.failed_unknown() == 1);
@@ -166,7 +166,7 @@ TEST_CASE("supernodal selected inverse: every entry on the pattern equals the de
        {cholmod_amd_ordering(), cholmod_metis_ordering(), natural_ordering()}) {
     INFO(ordering.name);
     CholeskySolver solver;
-    solver.analyse(upper, ordering.permute({n, {}, {}}), ordering.cholmod);
+    solver.analyse(upper, ordering.permute(UnknownGraph(n, {})), ordering.cholmod);
     REQUIRE(solver.factorise(upper));
     const SelectedInverse z = solver.selected_inverse();
     double worst = 0.0;
@@ -233,7 +233,7 @@ TEST_CASE("analyse_cheapest keeps the ordering with the fewest operations", "[so
   const int n = static_cast<int>(a.rows());
   const Eigen::SparseMatrix<double> upper = upper_of(a);
   std::vector<CholeskySolver::Candidate> candidates{
-      {natural_ordering().permute({n, {}, {}}), CholmodOrdering::Amd},
+      {natural_ordering().permute(UnknownGraph(n, {})), CholmodOrdering::Amd},
       {std::nullopt, CholmodOrdering::Amd},
       {std::nullopt, CholmodOrdering::Metis}};
   // Each candidate's figures, analysed alone.
