@@ -4,11 +4,9 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/cuthill_mckee_ordering.hpp>
 #include <boost/property_map/property_map.hpp>
+#include <cstdint>
 #include <deque>
-#include <functional>
 #include <numeric>
-#include <optional>
-#include <queue>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -118,6 +116,75 @@ std::vector<int> distances_from(const UnknownGraph& graph, int root) {
   return distance;
 }
 
+/// A binary min-heap of nodes 0..size-1, each held at most once with its own key, that can
+/// change a node's key or take it out wherever it sits: it never holds more than the candidates
+/// of the moment, where a heap of every key ever pushed grows with the edges.
+template <class Key>
+class IndexedMinHeap {
+ public:
+  explicit IndexedMinHeap(int size)
+      : key_(static_cast<std::size_t>(size)), position_(static_cast<std::size_t>(size), -1) {}
+
+  [[nodiscard]] bool empty() const { return heap_.empty(); }
+  /// The node of the smallest key; the heap must not be empty.
+  [[nodiscard]] int top() const { return heap_.front(); }
+
+  /// Puts `node` in with `key`, or gives it `key` if it is in already.
+  void set(int node, const Key& key) {
+    key_[node] = key;
+    if (position_[node] < 0) {
+      position_[node] = static_cast<int>(heap_.size());
+      heap_.push_back(node);
+    }
+    sift_down(sift_up(position_[node]));
+  }
+  /// Takes `node` out; nothing when it is not in.
+  void remove(int node) {
+    const int at = position_[node];
+    if (at < 0) return;
+    position_[node] = -1;
+    const int last = heap_.back();
+    heap_.pop_back();
+    if (last == node) return;
+    place(at, last);
+    sift_down(sift_up(at));
+  }
+
+ private:
+  std::vector<Key> key_;
+  std::vector<int> position_;  ///< index in heap_, or -1
+  std::vector<int> heap_;
+
+  [[nodiscard]] bool less(int a, int b) const { return key_[heap_[a]] < key_[heap_[b]]; }
+  void place(int at, int node) {
+    heap_[at] = node;
+    position_[node] = at;
+  }
+  void swap_entries(int a, int b) {
+    const int node_a = heap_[a];
+    place(a, heap_[b]);
+    place(b, node_a);
+  }
+  int sift_up(int at) {
+    while (at > 0 && less(at, (at - 1) / 2)) {
+      swap_entries(at, (at - 1) / 2);
+      at = (at - 1) / 2;
+    }
+    return at;
+  }
+  void sift_down(int at) {
+    const int size = static_cast<int>(heap_.size());
+    while (true) {
+      int smallest = at;
+      for (const int child : {2 * at + 1, 2 * at + 2})
+        if (child < size && less(child, smallest)) smallest = child;
+      if (smallest == at) return;
+      swap_entries(at, smallest);
+      at = smallest;
+    }
+  }
+};
+
 /// The greedy front minimisation of banker_ordering for one component, appended to `order`.
 /// The state is shared across components (they touch no common node).
 class FrontNumbering {
@@ -130,7 +197,8 @@ class FrontNumbering {
         state_(static_cast<std::size_t>(graph.size()), kOutside),
         outside_(static_cast<std::size_t>(graph.size()), 0),
         front_neighbours_(static_cast<std::size_t>(graph.size()), 0),
-        distance_(static_cast<std::size_t>(graph.size()), 0) {
+        distance_(static_cast<std::size_t>(graph.size()), 0),
+        candidates_(graph.size()) {
     for (int v = 0; v < graph.size(); ++v) outside_[v] = graph.degree(v);
   }
 
@@ -139,50 +207,51 @@ class FrontNumbering {
     for (std::size_t v = 0; v < distance.size(); ++v)
       if (distance[v] >= 0) distance_[v] = distance[v];
     number(start, order);
-    while (const std::optional<int> next = best_candidate()) number(*next, order);
+    while (!candidates_.empty()) number(candidates_.top(), order);
   }
 
  private:
   enum State : unsigned char { kOutside, kFront, kNumbered };
-  /// growth of the front, outside (1) before front (0)... see banker_ordering: smallest first
-  using Key = std::tuple<int, int, int, int, int>;
+  /// (growth of the front, outside (1) before front (0), distance, degree, node), see
+  /// banker_ordering: smallest first. Packed into two words, every part non-negative (growth
+  /// >= -1 is stored + 1), so that the heap compares two integers, not five: first = growth + 1
+  /// in the high 32 bits, the outside flag in bit 31, the distance below; second = degree in
+  /// the high 32 bits, the node below.
+  using Key = std::pair<std::uint64_t, std::uint64_t>;
 
   [[nodiscard]] bool candidate(int v) const {
     return state_[v] == kFront || (border_ && state_[v] == kOutside && front_neighbours_[v] > 0);
   }
   [[nodiscard]] Key key(int v) const {
     const int in_front = state_[v] == kFront ? 1 : 0;
-    return {outside_[v] - in_front, 1 - in_front, distance_[v], graph_.degree(v), v};
+    const auto growth_plus_one = static_cast<std::uint64_t>(outside_[v] - in_front + 1);
+    return {growth_plus_one << 32U | static_cast<std::uint64_t>(1 - in_front) << 31U |
+                static_cast<std::uint64_t>(distance_[v]),
+            static_cast<std::uint64_t>(graph_.degree(v)) << 32U | static_cast<std::uint64_t>(v)};
   }
-  // The candidates are a heap of keys with lazy deletion: a node's key is pushed again
-  // whenever it changes, and an entry that is no longer the node's current key is dropped when
-  // it reaches the top. The smallest current key is then the same one an ordered set of the
-  // current keys would give, at a fraction of the cost of erasing and inserting.
-  void offer(int v) {
-    if (candidate(v)) candidates_.push(key(v));
-  }
-  [[nodiscard]] bool current(const Key& entry) const {
-    const int v = std::get<4>(entry);
-    return candidate(v) && key(v) == entry;
-  }
-  std::optional<int> best_candidate() {
-    while (!candidates_.empty() && !current(candidates_.top())) candidates_.pop();
-    if (candidates_.empty()) return std::nullopt;
-    return std::get<4>(candidates_.top());
+  /// After a change of v's state or counts: v is among the candidates with its current key, or
+  /// not among them.
+  void refresh(int v) {
+    if (candidate(v))
+      candidates_.set(v, key(v));
+    else
+      candidates_.remove(v);
   }
 
   void number(int v, Permutation& order) {
     const State before = state_[v];
     state_[v] = kNumbered;
+    candidates_.remove(v);
     order.push_back(v);
     for (const int w : graph_.neighbours(v)) {
       if (state_[w] == kNumbered) continue;
-      // A front node leaving changes no key (front_neighbours_ is not part of it), at most a
-      // border node's candidacy, which the heap checks when the entry comes up.
-      if (before == kFront) --front_neighbours_[w];
       if (before == kOutside) {
         --outside_[w];
-        offer(w);
+        refresh(w);
+      } else if (--front_neighbours_[w] == 0 && state_[w] == kOutside) {
+        // A front node leaving changes no key (front_neighbours_ is not part of it), only, here,
+        // a border node's candidacy.
+        refresh(w);
       }
     }
     for (const int w : graph_.neighbours(v))
@@ -196,9 +265,9 @@ class FrontNumbering {
       if (state_[w] == kNumbered) continue;
       --outside_[w];
       ++front_neighbours_[w];
-      offer(w);
+      refresh(w);
     }
-    offer(u);
+    refresh(u);
   }
 
   const UnknownGraph& graph_;
@@ -207,7 +276,7 @@ class FrontNumbering {
   std::vector<int> outside_;           ///< neighbours in state kOutside
   std::vector<int> front_neighbours_;  ///< neighbours in state kFront
   std::vector<int> distance_;          ///< from the component's start node
-  std::priority_queue<Key, std::vector<Key>, std::greater<>> candidates_;
+  IndexedMinHeap<Key> candidates_;
 };
 
 }  // namespace
