@@ -15,16 +15,21 @@ UnknownGraph::UnknownGraph(FromPairs, int size, std::vector<std::pair<int, int>>
   adjacency_.resize(directed_pairs.size());
   std::vector<int> next(offsets_.begin(), offsets_.end() - 1);
   for (const auto& [from, to] : directed_pairs) adjacency_[next[from]++] = to;
+  sort_and_deduplicate();
+}
+
+void UnknownGraph::sort_and_deduplicate() {
+  const int nodes = size();
   int kept = 0;
-  for (int v = 0; v < size; ++v) {
+  for (int v = 0; v < nodes; ++v) {
     const auto first = adjacency_.begin() + offsets_[v];
     const auto last = adjacency_.begin() + offsets_[v + 1];
-    std::sort(first, last);
+    if (!std::is_sorted(first, last)) std::sort(first, last);
     const auto unique_end = std::unique(first, last);
     offsets_[v] = kept;  // the list moves down over the duplicates removed before it
     for (auto it = first; it != unique_end; ++it) adjacency_[kept++] = *it;
   }
-  offsets_[static_cast<std::size_t>(size)] = kept;
+  offsets_[static_cast<std::size_t>(nodes)] = kept;
   adjacency_.resize(static_cast<std::size_t>(kept));
 }
 
@@ -83,19 +88,36 @@ UnknownGraph UnknownGraph::from_compressed_columns(int size, std::span<const int
     throw std::invalid_argument("UnknownGraph: column starts are not " + std::to_string(size) +
                                 " + 1 non-decreasing offsets from 0 to " +
                                 std::to_string(row_indices.size()));
-  std::vector<std::pair<int, int>> pairs;
+  for (int column = 0; column < size; ++column)
+    for (int k = column_starts[column]; k < column_starts[column + 1]; ++k)
+      if (row_indices[k] < 0 || row_indices[k] >= size)
+        throw std::invalid_argument("UnknownGraph: row index " + std::to_string(row_indices[k]) +
+                                    " in column " + std::to_string(column) + ", expected 0.." +
+                                    std::to_string(size - 1));
+  // Straight from the columns, without a list of pairs: count each node's entries, then place
+  // them. Column by column, a node receives its neighbours in increasing order when one
+  // triangle is stored; sort_and_deduplicate mends the order and the repeats of both.
+  UnknownGraph graph;
+  graph.offsets_.assign(static_cast<std::size_t>(size) + 1, 0);
+  for (int column = 0; column < size; ++column)
+    for (int k = column_starts[column]; k < column_starts[column + 1]; ++k)
+      if (row_indices[k] != column) {
+        ++graph.offsets_[static_cast<std::size_t>(row_indices[k]) + 1];
+        ++graph.offsets_[static_cast<std::size_t>(column) + 1];
+      }
+  for (std::size_t v = 1; v < graph.offsets_.size(); ++v)
+    graph.offsets_[v] += graph.offsets_[v - 1];
+  graph.adjacency_.resize(static_cast<std::size_t>(graph.offsets_.back()));
+  std::vector<int> next(graph.offsets_.begin(), graph.offsets_.end() - 1);
   for (int column = 0; column < size; ++column)
     for (int k = column_starts[column]; k < column_starts[column + 1]; ++k) {
       const int row = row_indices[k];
-      if (row < 0 || row >= size)
-        throw std::invalid_argument("UnknownGraph: row index " + std::to_string(row) +
-                                    " in column " + std::to_string(column) + ", expected 0.." +
-                                    std::to_string(size - 1));
       if (row == column) continue;
-      pairs.emplace_back(row, column);
-      pairs.emplace_back(column, row);
+      graph.adjacency_[next[row]++] = column;
+      graph.adjacency_[next[column]++] = row;
     }
-  return UnknownGraph(FromPairs{}, size, std::move(pairs));
+  graph.sort_and_deduplicate();
+  return graph;
 }
 
 std::vector<std::vector<int>> UnknownGraph::components() const {

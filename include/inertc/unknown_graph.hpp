@@ -61,6 +61,8 @@ class UnknownGraph {
   struct FromPairs {};
   /// Builds the adjacency lists from pairs given in both directions (duplicates allowed).
   UnknownGraph(FromPairs, int size, std::vector<std::pair<int, int>> directed_pairs);
+  /// Sorts each node's list and removes repeats, closing the gaps (offsets_ move down).
+  void sort_and_deduplicate();
 
   std::vector<int> offsets_{
       0};  ///< size() + 1 entries; node v's list is [offsets_[v], offsets_[v+1])

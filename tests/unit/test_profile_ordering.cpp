@@ -117,6 +117,15 @@ TEST_CASE("UnknownGraph from a sparse pattern: either triangle, stored zeros cou
                   std::invalid_argument);
   CHECK_THROWS_AS(UnknownGraph::from_compressed_columns(4, starts, std::vector<int>{0, 0, 1, 4}),
                   std::invalid_argument);
+  // Both triangles of the same matrix, rows out of order and one entry repeated: the same
+  // graph, each list sorted and without repeats (edges 0-2, 1-3, 2-3 by hand).
+  const std::vector<int> both_starts{0, 2, 3, 6, 9};
+  const std::vector<int> both_rows{2, 0, 3, 3, 0, 2, 2, 1, 2};
+  const UnknownGraph both = UnknownGraph::from_compressed_columns(4, both_starts, both_rows);
+  CHECK(both.edge_count() == 3);
+  for (int v = 0; v < 4; ++v)
+    CHECK(std::vector<int>(both.neighbours(v).begin(), both.neighbours(v).end()) ==
+          std::vector<int>(g.neighbours(v).begin(), g.neighbours(v).end()));
 }
 
 TEST_CASE("Permutation helpers", "[ordering]") {
