@@ -36,9 +36,8 @@ CleanedSummary summary_of(const AdjustmentResult& r) {
 // print. The values it gives are those of a full adjustment to within CONVERGE.
 AdjustmentOptions round_options(const AdjustmentResult& previous) {
   AdjustmentOptions options;
-  for (OrderingMethod m : {OrderingMethod::Amd, OrderingMethod::Metis, OrderingMethod::Banker,
-                           OrderingMethod::ReverseCuthillMcKee, OrderingMethod::Natural})
-    if (to_string(m) == previous.ordering_report.method) options.ordering = ordering_for(m);
+  if (const auto taken = ordering_method_named(previous.ordering_report.method))
+    options.ordering = ordering_for(*taken);
   options.ordering_figures = false;
   options.start = previous.values;
   return options;

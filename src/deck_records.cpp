@@ -216,15 +216,10 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
                                            std::string_view value) {
   if (key == "ORDER") {
     // METIS and AUTO extend the contract's list (Debian's CHOLMOD is built with METIS).
-    for (OrderingMethod m :
-         {OrderingMethod::Banker, OrderingMethod::ReverseCuthillMcKee, OrderingMethod::Amd,
-          OrderingMethod::Natural, OrderingMethod::Metis, OrderingMethod::Auto}) {
-      if (value == to_string(m)) {
-        o.ordering = m;
-        return std::nullopt;
-      }
-    }
-    return "ORDER=AUTO, BANKER, RCM, AMD, NATURAL or METIS";
+    const auto method = ordering_method_named(value);
+    if (!method) return "ORDER=AUTO, BANKER, RCM, AMD, NATURAL or METIS";
+    o.ordering = *method;
+    return std::nullopt;
   }
   if (key == "MODEL") {
     if (value != to_string(ObservationModelKind::Challstrom)) return "MODEL=CHALLSTROM";
@@ -237,22 +232,16 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
     return std::nullopt;
   }
   if (key == "SNOOP") {
-    for (SnoopMode m : {SnoopMode::Report, SnoopMode::Remove, SnoopMode::Off})
-      if (value == to_string(m)) {
-        o.snoop = m;
-        return std::nullopt;
-      }
-    return "SNOOP=REPORT, REMOVE or OFF";
+    const auto mode = snoop_mode_named(value);
+    if (!mode) return "SNOOP=REPORT, REMOVE or OFF";
+    o.snoop = *mode;
+    return std::nullopt;
   }
   if (key == "VCE") {
-    for (VarianceGrouping g :
-         {VarianceGrouping::Off, VarianceGrouping::Component, VarianceGrouping::Direction,
-          VarianceGrouping::Day, VarianceGrouping::Run})
-      if (value == to_string(g)) {
-        o.vce = g;
-        return std::nullopt;
-      }
-    return "VCE=OFF, COMPONENT, DIRECTION, DAY or RUN";
+    const auto grouping = variance_grouping_named(value);
+    if (!grouping) return "VCE=OFF, COMPONENT, DIRECTION, DAY or RUN";
+    o.vce = *grouping;
+    return std::nullopt;
   }
   const auto sections = parse_print(value);
   if (!sections) return "PRINT=NONE or a comma list of RESIDUALS, CORRELATIONS, ACCURACY, ECHO";

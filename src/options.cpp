@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <initializer_list>
+
 #include "inertc/card.hpp"
 #include "inertc/option_ranges.hpp"
 
@@ -21,8 +23,8 @@ std::optional<std::string> read_option_in_range(std::string_view key, std::strin
 
 const std::vector<std::string>& option_keys() {
   static const std::vector<std::string> keys{
-      "SDLAT", "SDLON", "SDHGT",  "VARIANCE", "MAXITER", "CONVERGE", "ALPHA", "ORDER",
-      "MODEL", "T0",    "PRINT",  "FARREADING", "ALPHA0", "BETA0",  "SNOOP", "VCE"};
+      "SDLAT", "SDLON", "SDHGT", "VARIANCE",   "MAXITER", "CONVERGE", "ALPHA", "ORDER",
+      "MODEL", "T0",    "PRINT", "FARREADING", "ALPHA0",  "BETA0",    "SNOOP", "VCE"};
   return keys;
 }
 
@@ -42,6 +44,32 @@ std::string to_string(OrderingMethod m) {
       return "AUTO";
   }
   return "?";
+}
+
+namespace {
+
+template <class Value>
+std::optional<Value> named(std::string_view word, std::initializer_list<Value> values) {
+  for (const Value v : values)
+    if (word == to_string(v)) return v;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<OrderingMethod> ordering_method_named(std::string_view word) {
+  return named(word,
+               {OrderingMethod::Banker, OrderingMethod::ReverseCuthillMcKee, OrderingMethod::Amd,
+                OrderingMethod::Natural, OrderingMethod::Metis, OrderingMethod::Auto});
+}
+
+std::optional<SnoopMode> snoop_mode_named(std::string_view word) {
+  return named(word, {SnoopMode::Report, SnoopMode::Remove, SnoopMode::Off});
+}
+
+std::optional<VarianceGrouping> variance_grouping_named(std::string_view word) {
+  return named(word, {VarianceGrouping::Off, VarianceGrouping::Component,
+                      VarianceGrouping::Direction, VarianceGrouping::Day, VarianceGrouping::Run});
 }
 
 std::string to_string(ObservationModelKind m) {

@@ -2,8 +2,10 @@
 /// \file options.hpp
 /// The `*OP*` options (data/DECK-FORMAT.md) with their defaults.
 
+#include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace inertc {
@@ -66,6 +68,12 @@ struct Options {
 [[nodiscard]] std::string to_string(PrintSection s);
 [[nodiscard]] std::string to_string(SnoopMode m);
 [[nodiscard]] std::string to_string(VarianceGrouping g);
+
+/// The value a card's word names, the inverse of to_string; nothing for any other word (the
+/// spelling is exact: upper case, no blanks).
+[[nodiscard]] std::optional<OrderingMethod> ordering_method_named(std::string_view word);
+[[nodiscard]] std::optional<SnoopMode> snoop_mode_named(std::string_view word);
+[[nodiscard]] std::optional<VarianceGrouping> variance_grouping_named(std::string_view word);
 
 /// The PRINT= list in force as a card spells it ("RESIDUALS,ACCURACY"; "NONE" when empty).
 [[nodiscard]] std::string print_list(const Options& options);

@@ -114,6 +114,26 @@ TEST_CASE("Deck reader: every ORDER of the contract, and METIS and AUTO", "[deck
   }
 }
 
+TEST_CASE("Option words: each value's card spelling names it, and nothing else does",
+          "[deck_reader]") {
+  for (const OrderingMethod m :
+       {OrderingMethod::Banker, OrderingMethod::ReverseCuthillMcKee, OrderingMethod::Amd,
+        OrderingMethod::Natural, OrderingMethod::Metis, OrderingMethod::Auto})
+    CHECK(ordering_method_named(to_string(m)) == m);
+  for (const SnoopMode m : {SnoopMode::Report, SnoopMode::Remove, SnoopMode::Off})
+    CHECK(snoop_mode_named(to_string(m)) == m);
+  for (const VarianceGrouping g :
+       {VarianceGrouping::Off, VarianceGrouping::Component, VarianceGrouping::Direction,
+        VarianceGrouping::Day, VarianceGrouping::Run})
+    CHECK(variance_grouping_named(to_string(g)) == g);
+  for (const char* word : {"banker", "AMD ", "", "CUTHILL", "REPORTS"}) {
+    INFO(word);
+    CHECK_FALSE(ordering_method_named(word).has_value());
+    CHECK_FALSE(snoop_mode_named(word).has_value());
+    CHECK_FALSE(variance_grouping_named(word).has_value());
+  }
+}
+
 TEST_CASE("Deck reader: stations, angles, elevations and held sds", "[deck_reader]") {
   const Deck deck = read_deck(deck_text(full_deck()));
   const auto& st = deck.network.stations;
