@@ -25,28 +25,10 @@ namespace inertc {
 
 SelectedInverse::SelectedInverse(const SupernodalFactor& factor, Permutation permutation,
                                  BlockSolve solve)
-    : super_(factor.super, factor.super + factor.supernodes + 1),
-      row_starts_(factor.row_starts, factor.row_starts + factor.supernodes + 1),
+    : layout_(factor, std::move(permutation)),
       value_starts_(factor.value_starts, factor.value_starts + factor.supernodes + 1),
-      rows_(factor.rows, factor.rows + factor.row_starts[factor.supernodes]),
-      supernode_of_(static_cast<std::size_t>(factor.size)),
       z_(static_cast<std::size_t>(factor.value_starts[factor.supernodes]), 0.0),
-      perm_(std::move(permutation)),
-      position_(perm_.size()),
       solve_(std::move(solve)) {
-  if (static_cast<int>(perm_.size()) != factor.size)
-    throw std::logic_error("permutation of the wrong size");
-  for (std::size_t k = 0; k < perm_.size(); ++k) position_[perm_[k]] = static_cast<int>(k);
-  for (int s = 0; s < factor.supernodes; ++s)
-    for (int c = super_[s]; c < super_[s + 1]; ++c) supernode_of_[c] = s;
-  // The root of each supernode's tree: its parent is the supernode of its first row below its
-  // own columns, always a later one.
-  root_.resize(static_cast<std::size_t>(factor.supernodes));
-  for (int s = factor.supernodes - 1; s >= 0; --s) {
-    const int below = row_starts_[s] + super_[s + 1] - super_[s];
-    root_[s] = below < row_starts_[s + 1] ? root_[supernode_of_[rows_[below]]] : s;
-  }
-
   const double one = 1.0, minus_one = -1.0, zero = 0.0;
   std::vector<double> inverse;  // L_JJ^-1, then Z_JJ
   std::vector<double> y;        // Y = L_RJ L_JJ^-1
@@ -54,11 +36,11 @@ SelectedInverse::SelectedInverse(const SupernodalFactor& factor, Permutation per
   std::vector<double> z_rj;     // Z_RJ
   std::vector<int> relative;    // position of each row of R in an ancestor's row list
   for (int j = factor.supernodes - 1; j >= 0; --j) {
-    const int first = super_[j];
-    const int nc = super_[j + 1] - first;
-    const int nrows = row_starts_[j + 1] - row_starts_[j];
+    const int first = layout_.first_column(j);
+    const int nc = layout_.first_column(j + 1) - first;
+    const int nrows = layout_.row_count(j);
     const int nr = nrows - nc;
-    const int* r_rows = rows_.data() + row_starts_[j] + nc;
+    const int* r_rows = layout_.rows_of(j) + nc;
     const double* l = factor.values + value_starts_[j];
 
     inverse.assign(static_cast<std::size_t>(nc) * nc, 0.0);
@@ -79,21 +61,22 @@ SelectedInverse::SelectedInverse(const SupernodalFactor& factor, Permutation per
       z_rr.resize(static_cast<std::size_t>(nr) * nr);
       relative.resize(static_cast<std::size_t>(nr));
       for (int a = 0; a < nr;) {
-        const int k = supernode_of_[r_rows[a]];
-        const int* k_rows = rows_.data() + row_starts_[k];
-        const int k_nrows = row_starts_[k + 1] - row_starts_[k];
-        int p = r_rows[a] - super_[k];
+        const int k = layout_.supernode_of(r_rows[a]);
+        const int* k_rows = layout_.rows_of(k);
+        const int k_nrows = layout_.row_count(k);
+        int p = r_rows[a] - layout_.first_column(k);
         for (int b = a; b < nr; ++b) {
           while (p < k_nrows && k_rows[p] < r_rows[b]) ++p;
           if (p == k_nrows || k_rows[p] != r_rows[b])
             throw std::logic_error("selected inverse: factor pattern is not chordal");
           relative[b] = p;
         }
-        const int group_end =
-            static_cast<int>(std::lower_bound(r_rows + a, r_rows + nr, super_[k + 1]) - r_rows);
+        const int group_end = static_cast<int>(
+            std::lower_bound(r_rows + a, r_rows + nr, layout_.first_column(k + 1)) - r_rows);
         for (; a < group_end; ++a) {
-          const double* z_col = z_.data() + value_starts_[k] +
-                                static_cast<std::size_t>(r_rows[a] - super_[k]) * k_nrows;
+          const double* z_col =
+              z_.data() + value_starts_[k] +
+              static_cast<std::size_t>(r_rows[a] - layout_.first_column(k)) * k_nrows;
           double* out = z_rr.data() + static_cast<std::size_t>(a) * nr;
           for (int b = a; b < nr; ++b) out[b] = z_col[relative[b]];
         }
@@ -119,22 +102,17 @@ SelectedInverse::SelectedInverse(const SupernodalFactor& factor, Permutation per
 }
 
 std::optional<double> SelectedInverse::entry(int i, int j) const {
-  int a = position_[i];
-  int b = position_[j];
-  if (a < b) std::swap(a, b);
-  const int k = supernode_of_[b];
-  const int* begin = rows_.data() + row_starts_[k];
-  const int* end = rows_.data() + row_starts_[k + 1];
-  const int* it = std::lower_bound(begin + (b - super_[k]), end, a);
-  if (it == end || *it != a) {
+  const auto at = layout_.locate(i, j);
+  if (!at) {
     // In different trees of the elimination forest, the unknowns are in different connected
     // components of N's graph: N is block diagonal between them, and so is its inverse.
-    if (root_[supernode_of_[a]] != root_[k]) return 0.0;
+    if (!layout_.connected(i, j)) return 0.0;
     return std::nullopt;
   }
-  return z_[static_cast<std::size_t>(value_starts_[k]) +
-            static_cast<std::size_t>(b - super_[k]) * static_cast<std::size_t>(end - begin) +
-            static_cast<std::size_t>(it - begin)];
+  return z_[static_cast<std::size_t>(value_starts_[at->supernode]) +
+            static_cast<std::size_t>(at->column) *
+                static_cast<std::size_t>(layout_.row_count(at->supernode)) +
+            static_cast<std::size_t>(at->row)];
 }
 
 double SelectedInverse::at(int i, int j) const {

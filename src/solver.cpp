@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "inertc/supernodal_layout.hpp"
+
 namespace inertc {
 
 namespace {
@@ -58,15 +60,32 @@ struct Factor {
   }
 };
 
-// The diagonal entry L_kk of a supernodal factor.
-double factor_diagonal(const cholmod_factor& f, const std::vector<int>& supernode_of, int k) {
-  const int* super = static_cast<const int*>(f.super);
-  const int* pi = static_cast<const int*>(f.pi);
-  const int* px = static_cast<const int*>(f.px);
-  const int s = supernode_of[k];
-  const int nrows = pi[s + 1] - pi[s];
-  const int c = k - super[s];
-  return static_cast<const double*>(f.x)[px[s] + c * nrows + c];
+// CHOLMOD's supernodal factor seen as selected_inverse.hpp's view (values null before the
+// numeric factorisation).
+SupernodalFactor view_of(const cholmod_factor& f) {
+  if (!f.is_super) throw std::logic_error("CHOLMOD returned a simplicial analysis");
+  SupernodalFactor view;
+  view.size = static_cast<int>(f.n);
+  view.supernodes = static_cast<int>(f.nsuper);
+  view.super = static_cast<const int*>(f.super);
+  view.row_starts = static_cast<const int*>(f.pi);
+  view.value_starts = static_cast<const int*>(f.px);
+  view.rows = static_cast<const int*>(f.s);
+  view.values = static_cast<const double*>(f.x);
+  return view;
+}
+
+SupernodalLayout layout_of(const cholmod_factor& f) {
+  const int* perm = static_cast<const int*>(f.Perm);
+  return {view_of(f), Permutation(perm, perm + f.n)};
+}
+
+// The diagonal entry L_kk of a supernodal factor, k in the permuted order.
+double factor_diagonal(const cholmod_factor& f, const SupernodalLayout& layout, int k) {
+  const int s = layout.supernode_of(k);
+  const int nrows = layout.row_count(s);
+  const int c = k - layout.first_column(s);
+  return static_cast<const double*>(f.x)[static_cast<const int*>(f.px)[s] + c * nrows + c];
 }
 
 }  // namespace
@@ -74,8 +93,8 @@ double factor_diagonal(const cholmod_factor& f, const std::vector<int>& supernod
 struct CholeskySolver::Impl {
   Common common;  // analyses and factorisations
   std::shared_ptr<Factor> factor;
-  std::vector<int> supernode_of;  // of each column of the factor
-  Eigen::VectorXd diagonal;       // the factorised matrix's diagonal, original order
+  SupernodalLayout layout;   // of the factor's pattern, from its analysis
+  Eigen::VectorXd diagonal;  // the factorised matrix's diagonal, original order
   std::vector<FactorCost> costs;
   std::optional<int> failed;
   bool factored = false;
@@ -106,6 +125,7 @@ struct CholeskySolver::Impl {
   void keep(cholmod_factor* f) {
     factor = std::make_shared<Factor>();
     factor->f = f;  // CHOLMOD's default allocators: any common frees it
+    layout = layout_of(*f);
     factored = false;
     failed.reset();
     ++analyses;
@@ -163,34 +183,12 @@ int CholeskySolver::cover(const Eigen::SparseMatrix<double>& upper,
                           const std::vector<std::pair<int, int>>& pairs) {
   Impl& s = *impl_;
   if (!s.factor) throw std::logic_error("cover before analyse");
-  const cholmod_factor& f = *s.factor->f;
-  if (!f.is_super) throw std::logic_error("CHOLMOD returned a simplicial analysis");
-  const int n = static_cast<int>(f.n);
-  const int* super = static_cast<const int*>(f.super);
-  const int* pi = static_cast<const int*>(f.pi);
-  const int* rows = static_cast<const int*>(f.s);
-  const int* perm = static_cast<const int*>(f.Perm);
-  const int supernodes = static_cast<int>(f.nsuper);
-  std::vector<int> supernode_of(static_cast<std::size_t>(n));
-  for (int k = 0; k < supernodes; ++k)
-    for (int c = super[k]; c < super[k + 1]; ++c) supernode_of[c] = k;
-  std::vector<int> root(static_cast<std::size_t>(supernodes));
-  for (int k = supernodes - 1; k >= 0; --k) {
-    const int below = pi[k] + super[k + 1] - super[k];
-    root[k] = below < pi[k + 1] ? root[supernode_of[rows[below]]] : k;
-  }
-  std::vector<int> position(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k) position[perm[k]] = k;
+  const SupernodalLayout& layout = s.layout;
+  const int n = layout.size();
   std::vector<std::pair<int, int>> missing;  // (row, column) of the upper triangle of N
-  for (const auto& [i, j] : pairs) {
-    int a = position[i], b = position[j];
-    if (a < b) std::swap(a, b);
-    const int k = supernode_of[b];
-    if (root[supernode_of[a]] != root[k]) continue;
-    const int* end = rows + pi[k + 1];
-    const int* it = std::lower_bound(rows + pi[k] + (b - super[k]), end, a);
-    if (it == end || *it != a) missing.emplace_back(std::min(i, j), std::max(i, j));
-  }
+  for (const auto& [i, j] : pairs)
+    if (layout.connected(i, j) && !layout.locate(i, j))
+      missing.emplace_back(std::min(i, j), std::max(i, j));
   if (missing.empty()) return 0;
   // The pattern of N with the missing pairs: an upper triangle, sorted and without duplicates.
   std::vector<std::vector<int>> columns(static_cast<std::size_t>(n));
@@ -216,7 +214,7 @@ int CholeskySolver::cover(const Eigen::SparseMatrix<double>& upper,
   a.dtype = CHOLMOD_DOUBLE;
   a.sorted = 1;
   a.packed = 1;
-  Permutation given(perm, perm + n);
+  Permutation given = layout.permutation();
   s.common.c.nmethods = 1;
   s.common.c.method[0].ordering = CHOLMOD_GIVEN;
   s.common.c.postorder = 0;
@@ -224,6 +222,7 @@ int CholeskySolver::cover(const Eigen::SparseMatrix<double>& upper,
   check(s.common.c, "analyse");
   s.factor = std::make_shared<Factor>();
   s.factor->f = covered;
+  s.layout = layout_of(*covered);
   s.factored = false;
   return static_cast<int>(missing.size());
 }
@@ -254,10 +253,6 @@ bool CholeskySolver::factorise(const Eigen::SparseMatrix<double>& upper) {
   check(s.common.c, "factorize");
   const cholmod_factor& f = *s.factor->f;
   if (!f.is_super) throw std::logic_error("CHOLMOD returned a simplicial factor");
-  s.supernode_of.resize(f.n);
-  const int* super = static_cast<const int*>(f.super);
-  for (std::size_t k = 0; k < f.nsuper; ++k)
-    for (int c = super[k]; c < super[k + 1]; ++c) s.supernode_of[c] = static_cast<int>(k);
   s.diagonal = upper.diagonal();
   s.factored = true;
   return true;
@@ -307,7 +302,7 @@ Eigen::VectorXd CholeskySolver::pivot_ratios() const {
   const Permutation perm = permutation();
   Eigen::VectorXd ratios(static_cast<Eigen::Index>(perm.size()));
   for (std::size_t k = 0; k < perm.size(); ++k) {
-    const double lkk = factor_diagonal(*s.factor->f, s.supernode_of, static_cast<int>(k));
+    const double lkk = factor_diagonal(*s.factor->f, s.layout, static_cast<int>(k));
     ratios[perm[k]] = lkk * lkk / s.diagonal[perm[k]];
   }
   return ratios;
@@ -316,15 +311,7 @@ Eigen::VectorXd CholeskySolver::pivot_ratios() const {
 SelectedInverse CholeskySolver::selected_inverse() const {
   const Impl& s = *impl_;
   if (!s.factored) throw std::logic_error("inverse without a factorisation");
-  const cholmod_factor& f = *s.factor->f;
-  SupernodalFactor view;
-  view.size = static_cast<int>(f.n);
-  view.supernodes = static_cast<int>(f.nsuper);
-  view.super = static_cast<const int*>(f.super);
-  view.row_starts = static_cast<const int*>(f.pi);
-  view.value_starts = static_cast<const int*>(f.px);
-  view.rows = static_cast<const int*>(f.s);
-  view.values = static_cast<const double*>(f.x);
+  const SupernodalFactor view = view_of(*s.factor->f);
   std::shared_ptr<const Factor> keep = s.factor;
   return SelectedInverse(view, permutation(),
                          [keep](const Eigen::MatrixXd& b) { return solve_with(*keep, b); });

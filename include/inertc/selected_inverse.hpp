@@ -22,22 +22,9 @@
 #include <vector>
 
 #include "inertc/ordering.hpp"
+#include "inertc/supernodal_layout.hpp"
 
 namespace inertc {
-
-/// A non-owning view of a supernodal Cholesky factor L of P N P' in CHOLMOD's layout:
-/// supernode s holds columns super[s] .. super[s+1]-1; its row indices are
-/// rows[row_starts[s] .. row_starts[s+1]) (its own columns first, in order), and its values a
-/// dense column-major block of those rows by its columns from values[value_starts[s]].
-struct SupernodalFactor {
-  int size = 0;
-  int supernodes = 0;
-  const int* super = nullptr;         ///< supernodes + 1
-  const int* row_starts = nullptr;    ///< supernodes + 1
-  const int* value_starts = nullptr;  ///< supernodes + 1
-  const int* rows = nullptr;
-  const double* values = nullptr;
-};
 
 /// Solves N X = B for a block of right-hand sides in the original order of the unknowns.
 using BlockSolve = std::function<Eigen::MatrixXd(const Eigen::MatrixXd&)>;
@@ -49,7 +36,7 @@ class SelectedInverse {
   /// perm[k] of N; \param solve solves with the same factor, for column() and columns().
   SelectedInverse(const SupernodalFactor& factor, Permutation permutation, BlockSolve solve);
 
-  [[nodiscard]] int size() const { return static_cast<int>(perm_.size()); }
+  [[nodiscard]] int size() const { return layout_.size(); }
   /// (N^-1)_ij for original unknowns i, j, if it lies on the pattern of L + L' or if i and j
   /// are not connected in the graph of N (then exactly 0: on a deck without cross-component
   /// parameters the latitudes, longitudes and elevations are three independent systems).
@@ -67,15 +54,9 @@ class SelectedInverse {
   [[nodiscard]] Eigen::MatrixXd columns(std::span<const int> js) const;
 
  private:
-  std::vector<int> super_;
-  std::vector<int> row_starts_;
+  SupernodalLayout layout_;
   std::vector<int> value_starts_;
-  std::vector<int> rows_;
-  std::vector<int> supernode_of_;  ///< supernode of each column of L
-  std::vector<int> root_;          ///< root supernode of each supernode's elimination tree
-  std::vector<double> z_;          ///< Z in the layout of L, each diagonal block full
-  Permutation perm_;
-  std::vector<int> position_;  ///< inverse of perm_: permuted index of each original unknown
+  std::vector<double> z_;  ///< Z in the layout of L, each diagonal block full
   BlockSolve solve_;
 };
 

@@ -3,6 +3,7 @@
 #include <random>
 
 #include "inertc/solver.hpp"
+#include "inertc/supernodal_layout.hpp"
 
 using namespace inertc;
 
@@ -289,4 +290,39 @@ TEST_CASE("cover puts requested pairs on the factor's pattern; the factor is sti
   for (int i = 0; i < n; ++i) CHECK(std::abs(*z.entry(i, i) - inverse(i, i)) < 1e-10 * scale);
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 1.0);
   CHECK((solver.solve(b) - inverse * b).norm() < 1e-10 * (inverse * b).norm());
+}
+
+TEST_CASE("Supernodal layout: where an entry of L + L' lies, and which unknowns are connected",
+          "[solver]") {
+  // By hand: 4 columns of L in three supernodes. Supernode 0 = column 0, rows {0, 2};
+  // supernode 1 = columns 1-2, rows {1, 2}; supernode 2 = column 3, rows {3} (a component of its
+  // own). Positions: perm = {2, 0, 1, 3}, so original unknown 2 is eliminated first.
+  const std::vector<int> super{0, 1, 3, 4}, row_starts{0, 2, 4, 5}, value_starts{0, 2, 6, 7};
+  const std::vector<int> rows{0, 2, 1, 2, 3};
+  const SupernodalFactor factor{
+      4, 3, super.data(), row_starts.data(), value_starts.data(), rows.data(), nullptr};
+  const SupernodalLayout layout(factor, {2, 0, 1, 3});
+  CHECK(layout.size() == 4);
+  CHECK(layout.supernodes() == 3);
+  CHECK(layout.position(2) == 0);
+  CHECK(layout.position(3) == 3);
+  // Original (2, 1) is permuted (0, 2): supernode 0, its column 0, row 1 of its list.
+  for (const auto& [i, j] : {std::pair{2, 1}, std::pair{1, 2}}) {
+    const auto at = layout.locate(i, j);
+    REQUIRE(at.has_value());
+    CHECK(at->supernode == 0);
+    CHECK(at->column == 0);
+    CHECK(at->row == 1);
+  }
+  // Original (1, 0) is permuted (2, 1): supernode 1, column 0, row 1.
+  const auto lower = layout.locate(1, 0);
+  REQUIRE(lower.has_value());
+  CHECK((lower->supernode == 1 && lower->column == 0 && lower->row == 1));
+  // Permuted (1, 0), original (0, 2): not on the pattern, though in the same tree.
+  CHECK_FALSE(layout.locate(0, 2).has_value());
+  CHECK(layout.connected(0, 2));
+  CHECK_FALSE(layout.connected(2, 3));
+  CHECK_FALSE(layout.locate(3, 0).has_value());
+  CHECK(layout.locate(3, 3).has_value());
+  CHECK_THROWS_AS(SupernodalLayout(factor, {0, 1, 2}), std::logic_error);
 }
