@@ -52,6 +52,36 @@ bool RelativeAccuracy::unbounded() const {
   return std::isinf(denominator);
 }
 
+namespace {
+
+std::string grouped_digits(const std::string& digits) {
+  std::string out;
+  for (std::size_t k = 0; k < digits.size(); ++k) {
+    if (k > 0 && (digits.size() - k) % 3 == 0) out.push_back(',');
+    out.push_back(digits[k]);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string with_separators(unsigned long long value) {
+  return grouped_digits(std::to_string(value));
+}
+
+std::string ratio_text(const RelativeAccuracy& accuracy, const RatioStyle& style) {
+  if (accuracy.unbounded()) return std::string(style.unbounded);
+  double a = std::floor(accuracy.denominator);
+  std::string_view prefix = "1:";
+  if (style.largest && accuracy.denominator >= static_cast<double>(*style.largest) + 1.0) {
+    a = static_cast<double>(*style.largest) + 1.0;
+    prefix = ">1:";
+  }
+  // The digits of the double itself: a ratio past 2^64 (a shift of 1e-16 m) has no integer type.
+  const std::string digits = fmt::format("{:.0f}", a);
+  return fmt::format("{}{}", prefix, style.grouped ? grouped_digits(digits) : digits);
+}
+
 FgccClass FgccClass::of(RelativeAccuracy accuracy) {
   for (const Threshold& t : kThresholds) {
     if (accuracy.denominator >= t.denominator) return {t.order};

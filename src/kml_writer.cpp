@@ -35,10 +35,7 @@ std::string data(std::string_view name, const std::string& value) {
   return fmt::format("<Data name=\"{}\"><value>{}</value></Data>", name, markup_escaped(value));
 }
 
-std::string ratio_text(const RelativeAccuracy& r) {
-  return r.unbounded() ? std::string("unbounded (no discrepancy)")
-                       : fmt::format("1:{:.0f}", std::floor(r.denominator));
-}
+constexpr RatioStyle kKmlRatio{"unbounded (no discrepancy)", false, std::nullopt};
 
 // KML colours are aabbggrr; these are the network figure's (Okabe and Ito).
 constexpr std::string_view kStyles =
@@ -141,9 +138,9 @@ std::string line_placemark(const NetworkMap& map, const MapLine& line) {
     description = fmt::format(
         "length {:.3f} m; propagated sd {:.4f} m, {} ({}); shift {:.4f} m, {} ({}); 3 sigma "
         "{:.4f} m{}",
-        a.length, a.sd, ratio_text(a.propagated), FgccClass::of(a.propagated).words(), a.shift,
-        ratio_text(a.from_shift), FgccClass::of(a.from_shift).words(), a.three_sigma,
-        line.weakest_propagated || line.weakest_shift ? "; the weakest line" : "");
+        a.length, a.sd, ratio_text(a.propagated, kKmlRatio), FgccClass::of(a.propagated).words(),
+        a.shift, ratio_text(a.from_shift, kKmlRatio), FgccClass::of(a.from_shift).words(),
+        a.three_sigma, line.weakest_propagated || line.weakest_shift ? "; the weakest line" : "");
   } else {
     description = "not evaluated: " + line.reason;
   }

@@ -14,24 +14,10 @@ namespace inertc {
 namespace {
 
 constexpr int kNameColumns = 20;  // station names are cut to this in the line table
-// Beyond 1:10,000,000 a ratio says only that the discrepancy is far below the millimetre of the
-// control (a shift of 0.1 mm on a 5 km line is 1:50,000,000); printing its digits would show
-// rounding noise, so it is printed as ">1:10,000,000" (the JSON keeps the number).
-constexpr unsigned long long kLargestPrintedRatio = 9'999'999;
 // Correlation panels: a label column, then as many E-notation columns as fit in the width.
 constexpr int kLabelColumns = 12;
 constexpr int kCellColumns = 11;
 constexpr int kCellsPerPanel = (Listing::kWidth - kLabelColumns) / kCellColumns;
-
-std::string with_separators(unsigned long long value) {
-  const std::string digits = std::to_string(value);
-  std::string out;
-  for (std::size_t k = 0; k < digits.size(); ++k) {
-    if (k > 0 && (digits.size() - k) % 3 == 0) out.push_back(',');
-    out.push_back(digits[k]);
-  }
-  return out;
-}
 
 std::string station_text(const Station& station) {
   return fmt::format("{:>5} {:<{}}", station.ssn, station.name.substr(0, kNameColumns),
@@ -57,8 +43,9 @@ void write_line_table(Listing& listing, const Deck& deck, const AccuracyAnalysis
     const LineAccuracy& a = r.accuracy;
     listing.line(line_row(station_text(deck.network.stations[r.line.from]),
                           station_text(deck.network.stations[r.line.to]), fixed(a.length, 13, 4),
-                          fixed(a.sd, 9, 4), ratio_text(a.propagated), fixed(a.shift, 9, 4),
-                          ratio_text(a.from_shift), fixed(a.three_sigma, 9, 4)));
+                          fixed(a.sd, 9, 4), ratio_text(a.propagated, kListingRatio),
+                          fixed(a.shift, 9, 4), ratio_text(a.from_shift, kListingRatio),
+                          fixed(a.three_sigma, 9, 4)));
   }
   listing.end_table();
   listing.line();
@@ -67,7 +54,7 @@ void write_line_table(Listing& listing, const Deck& deck, const AccuracyAnalysis
 void write_minimum(Listing& listing, const Deck& deck, const AccuracyAnalysis& analysis,
                    std::string_view kind, const MinimumAccuracy& minimum) {
   listing.line(fmt::format(" MINIMUM LENGTH RELATIVE ACCURACY BY {:<18}{:<16} LINE {:<12} {}", kind,
-                           ratio_text(minimum.accuracy),
+                           ratio_text(minimum.accuracy, kListingRatio),
                            line_text(deck, analysis.lines[minimum.line].line),
                            minimum.fgcc.words()));
 }
@@ -120,15 +107,6 @@ void write_block(Listing& listing, const AdjustmentResult& result, const Correla
 }
 
 }  // namespace
-
-std::string ratio_text(RelativeAccuracy accuracy) {
-  if (accuracy.unbounded()) return "UNBOUNDED";
-  if (accuracy.denominator >= static_cast<double>(kLargestPrintedRatio) + 1.0)
-    return fmt::format(">1:{}", with_separators(kLargestPrintedRatio + 1));
-  // (fmt, not "1:" + std::string: GCC 12 warns falsely, -Wrestrict)
-  return fmt::format(
-      "1:{}", with_separators(static_cast<unsigned long long>(std::floor(accuracy.denominator))));
-}
 
 void write_length_accuracies(Listing& listing, const Deck& deck, const AccuracyAnalysis& analysis) {
   listing.section(Section::LengthAccuracies);

@@ -26,7 +26,7 @@ void write_design(Listing& listing, const Deck& deck, const AccuracyAnalysis& de
   const Line& line = design.lines[p.line].line;
   listing.line(
       fmt::format("   MINIMUM LENGTH RELATIVE ACCURACY BY ERROR PROPAGATION {:>12}   LINE {} - {}",
-                  ratio_text(p.accuracy), deck.network.stations[line.from].ssn,
+                  ratio_text(p.accuracy, kListingRatio), deck.network.stations[line.from].ssn,
                   deck.network.stations[line.to].ssn));
   listing.line(
       fmt::format("   FGCC ORDER AND CLASS BY ERROR PROPAGATION          {}", p.fgcc.words()));
@@ -73,9 +73,9 @@ void write_simulations(Listing& listing, const SurveyPlan& plan) {
   if (!ratios.empty()) {
     std::sort(ratios.begin(), ratios.end());
     listing.line(fmt::format("   MINIMUM RATIO BY LENGTH SHIFTS: WORST {}, MEDIAN {}, BEST {}",
-                             ratio_text(RelativeAccuracy{ratios.front()}),
-                             ratio_text(RelativeAccuracy{ratios[ratios.size() / 2]}),
-                             ratio_text(RelativeAccuracy{ratios.back()})));
+                             ratio_text(RelativeAccuracy{ratios.front()}, kListingRatio),
+                             ratio_text(RelativeAccuracy{ratios[ratios.size() / 2]}, kListingRatio),
+                             ratio_text(RelativeAccuracy{ratios.back()}, kListingRatio)));
   }
   if (failed > 0)
     for (const SimulatedSurvey& s : sims)

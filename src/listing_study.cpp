@@ -52,7 +52,7 @@ void write_summary(Listing& listing, const Study& study, const Deck* deck) {
     else
       text += std::string(12, ' ');
     if (r.min_shift)
-      text += fmt::format("   {:>17} {} {}  {}", ratio_text(r.min_shift->ratio),
+      text += fmt::format("   {:>17} {} {}  {}", ratio_text(r.min_shift->ratio, kStudyRatio),
                           fixed(r.min_shift->shift, 11, 3), fixed(r.min_shift->three_sigma, 13, 3),
                           line_text(deck, r.min_shift->line));
     listing.line(text);
@@ -126,10 +126,10 @@ void write_ranking(Listing& listing, const Study& study, const Deck* deck) {
   listing.begin_table({"  RANK SCHEME     RELATIVE ACCURACY   SHIFT (M)  3 SIGMA (M)  LINE"});
   for (std::size_t k = 0; k < study.ranking.size(); ++k) {
     const StudyRow& r = study.rows[study.ranking[k]];
-    listing.line(fmt::format("  {:>4} {:<9}  {:>17} {} {}  {}", k + 1, r.code,
-                             ratio_text(r.min_shift->ratio), fixed(r.min_shift->shift, 11, 3),
-                             fixed(r.min_shift->three_sigma, 12, 3),
-                             line_text(deck, r.min_shift->line)));
+    listing.line(
+        fmt::format("  {:>4} {:<9}  {:>17} {} {}  {}", k + 1, r.code,
+                    ratio_text(r.min_shift->ratio, kStudyRatio), fixed(r.min_shift->shift, 11, 3),
+                    fixed(r.min_shift->three_sigma, 12, 3), line_text(deck, r.min_shift->line)));
   }
   listing.end_table();
   listing.line();
@@ -162,18 +162,6 @@ void write_preferred(Listing& listing, const Study& study) {
 }
 
 }  // namespace
-
-std::string ratio_text(const RelativeAccuracy& accuracy) {
-  if (accuracy.unbounded()) return "NO SHIFT";
-  const auto a = static_cast<long long>(std::floor(accuracy.denominator));
-  const std::string digits = std::to_string(a);
-  std::string grouped;
-  for (std::size_t i = 0; i < digits.size(); ++i) {
-    if (i > 0 && (digits.size() - i) % 3 == 0) grouped.push_back(',');
-    grouped.push_back(digits[i]);
-  }
-  return "1:" + grouped;
-}
 
 std::vector<std::string> wrap_words(const std::string& text, std::size_t width,
                                     const std::string& indent) {

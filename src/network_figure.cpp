@@ -23,11 +23,6 @@ std::string factor_text(double factor) {
   return fmt::format("{:.0f}", factor);
 }
 
-std::string ratio_text(const RelativeAccuracy& r) {
-  return r.unbounded() ? std::string("unbounded")
-                       : fmt::format("1:{:.0f}", std::floor(r.denominator));
-}
-
 // The local plane: kilometres east and north of an origin.
 struct Plane {
   double latitude0 = 0.0;
@@ -133,8 +128,9 @@ FigureTable network_figure(const NetworkMap& map) {
                                             map.stations[line.to].adjusted.ssn);
       f.rows.push_back({std::string("weakest line"), label, a[0], a[1], b[0] - a[0], b[1] - a[1]});
       const MinimumAccuracy& m = by_shift ? s.from_shift : s.propagated;
-      weakest_title = fmt::format("weakest line {}, {} by {} ({})", label, ratio_text(m.accuracy),
-                                  by_shift ? "shift" : "propagation", m.fgcc.words());
+      weakest_title =
+          fmt::format("weakest line {}, {} by {} ({})", label, ratio_text(m.accuracy, kPlotRatio),
+                      by_shift ? "shift" : "propagation", m.fgcc.words());
     }
   }
 

@@ -4,6 +4,8 @@
 /// (thesis §3.3.3: surveys are classified by the minimum length relative accuracy between
 /// directly connected, adjacent points; FGCC 1984 standards, notes/ngs-background.md).
 
+#include <optional>
+#include <string>
 #include <string_view>
 
 namespace inertc {
@@ -21,6 +23,31 @@ struct RelativeAccuracy {
   /// Smaller a is worse; the summary looks for the minimum.
   friend auto operator<=>(const RelativeAccuracy&, const RelativeAccuracy&) = default;
 };
+
+/// How a ratio 1:a is written. a is truncated, not rounded, so that the number printed and
+/// its FGCC class agree (1:99,999.6 is second order, and is printed 1:99,999).
+struct RatioStyle {
+  std::string_view unbounded;  ///< written for a zero discrepancy
+  bool grouped = false;        ///< thousands separators: 1:1,234,567
+  /// When set, a ratio better than 1:largest is written ">1:(largest + 1)": sub-millimetre
+  /// discrepancies, whose digits would be rounding noise.
+  std::optional<unsigned long long> largest;
+};
+
+/// The listing's section 8 and the survey plan: "1:28,258", ">1:10,000,000", "UNBOUNDED".
+/// Beyond 1:10,000,000 a ratio says only that the discrepancy is far below the millimetre of
+/// the control (a shift of 0.1 mm on a 5 km line is 1:50,000,000); the JSON keeps the number.
+inline constexpr RatioStyle kListingRatio{"UNBOUNDED", true, 9'999'999ULL};
+/// The study's table of schemes: "1:28,258", "NO SHIFT".
+inline constexpr RatioStyle kStudyRatio{"NO SHIFT", true, std::nullopt};
+/// The plots' and the KML's labels: "1:28258", "unbounded".
+inline constexpr RatioStyle kPlotRatio{"unbounded", false, std::nullopt};
+
+/// `accuracy` written in `style`.
+[[nodiscard]] std::string ratio_text(const RelativeAccuracy& accuracy, const RatioStyle& style);
+
+/// `value` in decimal with a comma between groups of three digits: 12,345,678.
+[[nodiscard]] std::string with_separators(unsigned long long value);
 
 /// The FGCC horizontal orders and classes, best first.
 enum class FgccOrder {

@@ -12,12 +12,6 @@
 
 namespace inertc {
 
-/// 1:a as printed: a truncated to an integer with thousands separators ("1:99,999"; truncated,
-/// not rounded, so that the number and its FGCC class agree), ">1:10,000,000" for a ratio of
-/// 1:10,000,000 or better (sub-millimetre discrepancies: their digits would be rounding noise),
-/// "UNBOUNDED" for a zero discrepancy.
-[[nodiscard]] std::string ratio_text(RelativeAccuracy accuracy);
-
 /// Section 9: per line (from, to), geodesic length, propagated sd and 1:a, length shift
 /// (adjusted minus preliminary) and 1:a, 3 sigma-hat; then the minimum of each ratio, its line
 /// and the FGCC order and class it reaches. Metres throughout.

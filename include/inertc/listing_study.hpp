@@ -17,10 +17,6 @@ namespace inertc {
 /// (a table of prior results) the columns the table lacks are left out.
 void write_study(Listing& listing, const Study& study, const Deck* deck);
 
-/// A ratio 1:a as printed: "1:28,258" (a truncated, so that it agrees with its FGCC class),
-/// "NO SHIFT" for an unbounded one.
-[[nodiscard]] std::string ratio_text(const RelativeAccuracy& accuracy);
-
 /// Splits `text` at blanks into lines of at most `width` characters, each begun by `indent`.
 [[nodiscard]] std::vector<std::string> wrap_words(const std::string& text, std::size_t width,
                                                   const std::string& indent);

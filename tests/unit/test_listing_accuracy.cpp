@@ -49,13 +49,24 @@ std::string line_containing(const std::string& text, const std::string& what) {
 }  // namespace
 
 TEST_CASE("Ratios print truncated with separators, a zero discrepancy in words", "[accwire]") {
-  CHECK(ratio_text({99999.6}) == "1:99,999");
-  CHECK(ratio_text({1234567.0}) == "1:1,234,567");
-  CHECK(ratio_text({999.0}) == "1:999");
-  CHECK(ratio_text({9999999.9}) == "1:9,999,999");
-  CHECK(ratio_text({10000000.0}) == ">1:10,000,000");
-  CHECK(ratio_text({5.1e10}) == ">1:10,000,000");
-  CHECK(ratio_text({std::numeric_limits<double>::infinity()}) == "UNBOUNDED");
+  CHECK(ratio_text({99999.6}, kListingRatio) == "1:99,999");
+  CHECK(ratio_text({1234567.0}, kListingRatio) == "1:1,234,567");
+  CHECK(ratio_text({999.0}, kListingRatio) == "1:999");
+  CHECK(ratio_text({9999999.9}, kListingRatio) == "1:9,999,999");
+  CHECK(ratio_text({10000000.0}, kListingRatio) == ">1:10,000,000");
+  CHECK(ratio_text({5.1e10}, kListingRatio) == ">1:10,000,000");
+  CHECK(ratio_text({std::numeric_limits<double>::infinity()}, kListingRatio) == "UNBOUNDED");
+  // The other styles of the one function: the study's and the plots' (by hand).
+  CHECK(ratio_text({std::numeric_limits<double>::infinity()}, kStudyRatio) == "NO SHIFT");
+  CHECK(ratio_text({5.1e10}, kStudyRatio) == "1:51,000,000,000");
+  CHECK(ratio_text({28258.9}, kPlotRatio) == "1:28258");
+  CHECK(ratio_text({std::numeric_limits<double>::infinity()}, kPlotRatio) == "unbounded");
+  // Past 2^64 (a shift of 1e-19 m on a 5 km line) the digits are still those of the ratio:
+  // 2^75, exact in a double.
+  CHECK(ratio_text({std::ldexp(1.0, 75)}, kPlotRatio) == "1:37778931862957161709568");
+  CHECK(with_separators(0) == "0");
+  CHECK(with_separators(1000) == "1,000");
+  CHECK(with_separators(999) == "999");
 }
 
 TEST_CASE("Section 9 lists every line and states both minima with their FGCC class", "[accwire]") {
@@ -72,15 +83,15 @@ TEST_CASE("Section 9 lists every line and states both minima with their FGCC cla
   }
   const std::string by_sd = line_containing(text, "MINIMUM LENGTH RELATIVE ACCURACY BY ERROR");
   const std::string by_shift = line_containing(text, "MINIMUM LENGTH RELATIVE ACCURACY BY LENGTH");
-  CHECK(by_sd.find(ratio_text({smallest_sd})) != std::string::npos);
+  CHECK(by_sd.find(ratio_text({smallest_sd}, kListingRatio)) != std::string::npos);
   CHECK(by_sd.find(class_words(smallest_sd)) != std::string::npos);
-  CHECK(by_shift.find(ratio_text({smallest_shift})) != std::string::npos);
+  CHECK(by_shift.find(ratio_text({smallest_shift}, kListingRatio)) != std::string::npos);
   CHECK(by_shift.find(class_words(smallest_shift)) != std::string::npos);
   const std::string overall = line_containing(text, "FGCC HORIZONTAL CLASSIFICATION");
   CHECK(overall.find(class_words(std::min(smallest_sd, smallest_shift))) != std::string::npos);
   for (const LineResult& line : a.analysis.lines) {
     const Station& from = a.sim.deck.network.stations[line.line.from];
-    CHECK(text.find(ratio_text(line.accuracy.propagated)) != std::string::npos);
+    CHECK(text.find(ratio_text(line.accuracy.propagated, kListingRatio)) != std::string::npos);
     CHECK(text.find(std::to_string(from.ssn)) != std::string::npos);
   }
 }

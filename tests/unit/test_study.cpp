@@ -136,9 +136,10 @@ TEST_CASE("choose_preferred: the rule on a hand-made table", "[study]") {
 }
 
 TEST_CASE("ratio_text and wrap_words", "[study]") {
-  CHECK(inertc::ratio_text(inertc::RelativeAccuracy{28258.9}) == "1:28,258");
-  CHECK(inertc::ratio_text(inertc::RelativeAccuracy{999.0}) == "1:999");
-  CHECK(inertc::ratio_text(inertc::RelativeAccuracy{1234567.0}) == "1:1,234,567");
+  CHECK(inertc::ratio_text(inertc::RelativeAccuracy{28258.9}, inertc::kStudyRatio) == "1:28,258");
+  CHECK(inertc::ratio_text(inertc::RelativeAccuracy{999.0}, inertc::kStudyRatio) == "1:999");
+  CHECK(inertc::ratio_text(inertc::RelativeAccuracy{1234567.0}, inertc::kStudyRatio) ==
+        "1:1,234,567");
   const auto lines = inertc::wrap_words("one two three four", 12, "  ");
   CHECK(lines == std::vector<std::string>{"  one two", "  three four"});
 }
