@@ -1,6 +1,7 @@
-// Processor time and peak memory of one adjustment of data/arizona.dat (target: under
-// 20 ms of processor time). The deck is read once; the adjustment is repeated and timed with
-// std::clock (processor time of the process); peak resident memory from getrusage.
+// Processor time and peak memory of one adjustment of data/arizona.dat (target: at most
+// 5 ms of processor time, issue 12; it was 20 ms when the whole program was first timed). The deck
+// is read once; the adjustment is repeated and timed with std::clock (processor time of the
+// process); peak resident memory from getrusage.
 //
 // Usage: bench_adjustment [repetitions, default 50]. Exit status 1 when the median exceeds the
 // target, so that `ctest --preset bench` shows a regression.
@@ -20,7 +21,7 @@
 
 namespace {
 
-constexpr double kTargetMs = 20.0;
+constexpr double kTargetMs = 5.0;
 
 double processor_ms() {
   return 1000.0 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
