@@ -1,5 +1,7 @@
 #include "inertc/adjustment.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,12 +19,6 @@
 namespace inertc {
 
 namespace {
-
-std::string join(const std::vector<std::string>& parts, const std::string& separator) {
-  std::string out;
-  for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? separator : "") + parts[i];
-  return out;
-}
 
 std::string station_words(const Station& station) {
   std::string words = "station " + std::to_string(station.ssn);
@@ -49,10 +45,10 @@ void check_datum(const Network& network) {
   if (free_groups.empty()) return;
   std::vector<std::string> messages;
   for (const auto& [root, names] : free_groups)
-    messages.push_back("no held station among " + join(names, ", ") +
+    messages.push_back(fmt::format("no held station among {}", fmt::join(names, ", ")) +
                        ": their latitude, longitude and elevation are undetermined "
                        "(datum defect)");
-  throw AdjustmentError(join(messages, "; "));
+  throw AdjustmentError(fmt::format("{}", fmt::join(messages, "; ")));
 }
 
 [[noreturn]] void throw_undetermined(const Deck& deck, const UnknownIndex& index,
@@ -61,7 +57,7 @@ void check_datum(const Network& network) {
   for (int k : unknowns)
     messages.push_back(describe_unknown(deck, index, k) + " is not determined by the observations" +
                        why);
-  throw AdjustmentError(join(messages, "; "));
+  throw AdjustmentError(fmt::format("{}", fmt::join(messages, "; ")));
 }
 
 // Metres per unit of a station unknown at its current latitude (1 for elevations).
@@ -325,7 +321,7 @@ std::string describe_unknown(const Deck& deck, const UnknownIndex& index, int un
     legs.push_back(std::to_string(deck.network.legs[leg].number));
   const std::string where = legs.empty()       ? "no leg"
                             : legs.size() == 1 ? "leg " + legs.front()
-                                               : "legs " + join(legs, ", ");
+                                               : fmt::format("legs {}", fmt::join(legs, ", "));
   std::ostringstream out;  // (not string + std::to_string(): GCC 12 warns falsely, -Wrestrict)
   out << system_parameter_name(u.category) << " parameter " << u.number << " (" << where << ")";
   return out.str();

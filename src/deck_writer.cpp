@@ -85,12 +85,6 @@ std::string time_field(double clock) {
   return fmt::format("{:02}{:02}{:02}{:02}", cs / 360000, cs / 6000 % 60, cs / 100 % 60, cs % 100);
 }
 
-std::string joined(const std::vector<std::string>& tokens) {
-  std::string text;
-  for (const auto& token : tokens) text += (text.empty() ? "" : " ") + token;
-  return text;
-}
-
 std::string control_text(const ControlField& field) {
   switch (field.kind) {
     case ControlField::Kind::NoChange:
@@ -132,7 +126,7 @@ void write_header(const Deck& deck, CardWriter& w) {
   }
   for (const auto& tokens : deck.option_cards) {
     CardImage c = w.card("*OP*");
-    c.put(layout::options::kOptions, joined(tokens));
+    c.put(layout::options::kOptions, fmt::format("{}", fmt::join(tokens, " ")));
     w.emit(c);
   }
 }
@@ -198,7 +192,7 @@ void write_allocation(const Deck& deck, CardWriter& w) {
   write_controls_before(deck, 0, w);
   for (const auto& tokens : deck.study_cards) {
     CardImage c = w.card("*ST*");
-    c.put(layout::study::kSchemes, joined(tokens));
+    c.put(layout::study::kSchemes, fmt::format("{}", fmt::join(tokens, " ")));
     w.emit(c);
   }
 }

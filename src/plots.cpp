@@ -48,15 +48,6 @@ std::string category_name(int category) {
   return std::string(system_parameter_name(category));
 }
 
-std::string joined(const std::vector<std::string>& parts, std::string_view separator) {
-  std::string out;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    if (i > 0) out += separator;
-    out += parts[i];
-  }
-  return out;
-}
-
 std::string lower(std::string text) {
   std::transform(text.begin(), text.end(), text.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -112,15 +103,16 @@ FigureTable parameter_figure(
   for (const int c : spec.categories) names.push_back(category_name(c));
   const std::string_view group = kGroupNames[kGroupOfCategory[spec.categories.front()]];
   FigureTable f;
-  f.stem = fmt::format("fig{:02}-{}-{}{}", spec.figure, lower(joined(names, "-")), group,
-                       spec.forward_reverse ? "-fwd-rev" : "");
+  f.stem =
+      fmt::format("fig{:02}-{}-{}{}", spec.figure, lower(fmt::format("{}", fmt::join(names, "-"))),
+                  group, spec.forward_reverse ? "-fwd-rev" : "");
   f.thesis_figure = spec.figure;
   f.title = fmt::format(
-      "{}, {} parameters / standard deviation, {}, scheme {}", joined(names, ", "), group,
+      "{}, {} parameters / standard deviation, {}, scheme {}", fmt::join(names, ", "), group,
       spec.forward_reverse ? "forward and reverse legs" : "all legs", main_scheme(deck));
   f.caption = fmt::format(
       "{} {} parameters normalised by their standard deviation against the run{}; scheme {}.",
-      joined(names, ", "), group,
+      fmt::join(names, ", "), group,
       spec.forward_reverse ? ", forward and reverse legs apart"
                            : ", all legs, a reverse leg half a run after its forward leg",
       main_scheme(deck));
@@ -197,16 +189,17 @@ FigureTable coordinate_figure(const Deck& deck, const std::vector<SchemeStations
   std::vector<std::string> codes;
   for (const SchemeStations& s : schemes) codes.push_back(s.scheme);
   FigureTable f;
-  f.stem = fmt::format("fig{:02}-{}-diff-{}{}", figure, spec.latitude_difference ? "lat" : "lon",
-                       axis, auxiliary ? "-" + lower(joined(codes, "-")) : "");
+  f.stem =
+      fmt::format("fig{:02}-{}-diff-{}{}", figure, spec.latitude_difference ? "lat" : "lon", axis,
+                  auxiliary ? "-" + lower(fmt::format("{}", fmt::join(codes, "-"))) : "");
   f.thesis_figure = figure;
   f.title = fmt::format("{} differences adjusted - known, {} legs, {}{}", what, axis,
-                        codes.size() == 1 ? "scheme " : "schemes ", joined(codes, ", "));
+                        codes.size() == 1 ? "scheme " : "schemes ", fmt::join(codes, ", "));
   f.caption = fmt::format(
       "{} differences, adjusted minus known (*80*), of the stations of the {} legs against the "
       "change in {} from {} ({}).",
       what, axis, along, origin.ssn,
-      (schemes.size() == 1 ? "scheme " : "schemes ") + joined(codes, ", "));
+      (schemes.size() == 1 ? "scheme " : "schemes ") + fmt::format("{}", fmt::join(codes, ", ")));
   f.x_label = fmt::format("change in {} from {} (arc-minutes{})", along, origin.ssn,
                           spec.south_north ? ", north" : ", east");
   f.y_label = fmt::format("{} difference, adjusted - known (m{})", lower(what),
@@ -450,7 +443,7 @@ std::string index_html(const std::string& deck_title, const std::vector<FigureTa
         "<li>Figures {}: not for this deck (a category off in its allocation, or "
         "the auxiliary graphs 25-26, 28-29, 31-32 and 34-35, which need more than "
         "three of the schemes AAA-FFF in an <code>*ST*</code> study).</li>\n",
-        joined(missing, ", "));
+        fmt::join(missing, ", "));
   h += "<li>Figure 2 (the diagram of the allocations) is not a figure of results.</li>\n";
   h += "<li>Figures 36-39 compare the selected model with the Gregerson twelve-parameter "
        "model; inertc implements only the nine-parameter model of eq. 3.2, so they do not "
