@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -96,6 +97,33 @@ std::string markup_escaped(std::string_view text) {
     }
   }
   return out;
+}
+
+std::vector<std::string> wrap_words(std::string_view text, std::size_t width,
+                                    std::string_view indent, std::string_view continuation) {
+  std::vector<std::string> lines;
+  std::string line(indent);
+  bool has_words = false;
+  for (std::size_t start = 0; start < text.size();) {
+    // A word with the blanks before it: they separate it from the previous one on its line.
+    const std::size_t first = text.find_first_not_of(' ', start);
+    if (first == std::string_view::npos) break;
+    const std::size_t end = std::min(text.find(' ', first), text.size());
+    const std::string_view word = text.substr(first, end - first);
+    const std::string_view blanks = has_words ? text.substr(start, first - start) : "";
+    if (has_words && line.size() + blanks.size() + word.size() > width) {
+      lines.push_back(std::move(line));
+      line = std::string(continuation);
+      line += word;
+    } else {
+      line += blanks;
+      line += word;
+    }
+    has_words = true;
+    start = end;
+  }
+  if (has_words) lines.push_back(std::move(line));
+  return lines;
 }
 
 }  // namespace inertc

@@ -33,27 +33,6 @@ std::string count_text(long long n) {
   return fmt::format("{}", n);
 }
 
-/// A long sentence over as many lines as it needs, broken between words, continuation lines
-/// indented by `indent` blanks, so that no number is split by the printer's width.
-void wrapped_line(Listing& listing, std::string_view text, std::size_t indent) {
-  std::string line;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    const std::size_t end = std::min(text.find(' ', start + 1), text.size());
-    const std::string_view word = text.substr(start, end - start);
-    if (!line.empty() && line.size() + word.size() > static_cast<std::size_t>(Listing::kWidth)) {
-      listing.line(line);
-      line = std::string(indent, ' ');
-      const auto first = word.find_first_not_of(' ');
-      line += first == std::string_view::npos ? std::string_view{} : word.substr(first);
-    } else {
-      line += word;
-    }
-    start = end;
-  }
-  if (!line.empty()) listing.line(line);
-}
-
 /// A number inside a sentence: no column to fit, so no padding.
 std::string compact(double value, int decimals) {
   return fmt::format("{:.{}f}", value, decimals);
@@ -91,7 +70,10 @@ void write_convergence(Listing& listing, const Deck& deck, const AdjustmentResul
                     "CONVERGE = {} m",
                     last.number, compact(last.largest_correction, 7), deck.options.converge));
   } else {
-    wrapped_line(listing, " ADJUSTMENT NOT CONVERGED: " + convergence_failure(deck, result), 3);
+    for (const std::string& line :
+         wrap_words("ADJUSTMENT NOT CONVERGED: " + convergence_failure(deck, result),
+                    Listing::kWidth, " ", "   "))
+      listing.line(line);
     listing.line(
         " THE RESULTS BELOW ARE THOSE OF THE LAST ITERATION; THEY ARE NOT A CONVERGED "
         "SOLUTION");

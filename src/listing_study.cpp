@@ -152,32 +152,17 @@ void write_preferred(Listing& listing, const Study& study) {
                   "COARSEST ONE-GROUP COARSENING OF THE CURRENT SCHEME THAT IS NOT "
                   "SIGNIFICANTLY WORSE (F-TEST AT ALPHA) THAN THE FINEST SCHEME, NOR THAN A "
                   "FINER ACCEPTABLE ALTERNATIVE OF THE SAME GROUP.",
-                  Listing::kWidth, " "))
+                  Listing::kWidth, " ", " "))
     listing.line(text);
   // The reasons are kept in mixed case for the JSON; the listing prints in capitals.
   for (const std::string& reason : p.reasons)
-    for (const std::string& text : wrap_words(in_capitals(reason), Listing::kWidth - 4, "   "))
+    for (const std::string& text :
+         wrap_words(in_capitals(reason), Listing::kWidth - 4, "   ", "   "))
       listing.line(text);
   listing.line();
 }
 
 }  // namespace
-
-std::vector<std::string> wrap_words(const std::string& text, std::size_t width,
-                                    const std::string& indent) {
-  std::vector<std::string> lines;
-  std::istringstream words(text);
-  std::string line = indent;
-  for (std::string word; words >> word;) {
-    if (line.size() > indent.size() && line.size() + 1 + word.size() > width) {
-      lines.push_back(line);
-      line = indent;
-    }
-    line += (line.size() > indent.size() ? " " : "") + word;
-  }
-  if (line.size() > indent.size()) lines.push_back(line);
-  return lines;
-}
 
 void write_study(Listing& listing, const Study& study, const Deck* deck) {
   listing.section(Section::Study);

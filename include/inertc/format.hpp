@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "inertc/angle.hpp"
 
@@ -38,5 +39,13 @@ namespace inertc {
 
 /// Seconds since 1970-01-01 00:00:00 UTC as `YYYY-MM-DD HH:MM:SS UTC` (proleptic Gregorian).
 [[nodiscard]] std::string utc_date_time(std::int64_t seconds_since_epoch);
+
+/// `text` over as many lines of at most `width` characters as it needs, broken at blanks so
+/// that no number or word is split (a word longer than the width stands alone on its line):
+/// the first line begun by `indent`, the others by `continuation`. Blanks inside a line are kept
+/// as the text has them; those at a break are dropped.
+[[nodiscard]] std::vector<std::string> wrap_words(std::string_view text, std::size_t width,
+                                                  std::string_view indent,
+                                                  std::string_view continuation);
 
 }  // namespace inertc

@@ -17,8 +17,4 @@ namespace inertc {
 /// (a table of prior results) the columns the table lacks are left out.
 void write_study(Listing& listing, const Study& study, const Deck* deck);
 
-/// Splits `text` at blanks into lines of at most `width` characters, each begun by `indent`.
-[[nodiscard]] std::vector<std::string> wrap_words(const std::string& text, std::size_t width,
-                                                  const std::string& indent);
-
 }  // namespace inertc

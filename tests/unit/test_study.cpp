@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "inertc/format.hpp"
 #include "inertc/listing_study.hpp"
 #include "inertc/study.hpp"
 
@@ -140,6 +141,11 @@ TEST_CASE("ratio_text and wrap_words", "[study]") {
   CHECK(inertc::ratio_text(inertc::RelativeAccuracy{999.0}, inertc::kStudyRatio) == "1:999");
   CHECK(inertc::ratio_text(inertc::RelativeAccuracy{1234567.0}, inertc::kStudyRatio) ==
         "1:1,234,567");
-  const auto lines = inertc::wrap_words("one two three four", 12, "  ");
+  const auto lines = inertc::wrap_words("one two three four", 12, "  ", "  ");
   CHECK(lines == std::vector<std::string>{"  one two", "  three four"});
+  // By hand: the first line unindented, blanks inside a line kept, those at a break dropped,
+  // a word wider than the line alone on its own.
+  CHECK(inertc::wrap_words("a  bb ccc", 5, "", "-") == std::vector<std::string>{"a  bb", "-ccc"});
+  CHECK(inertc::wrap_words("abcdefgh ij", 4, "", "") == std::vector<std::string>{"abcdefgh", "ij"});
+  CHECK(inertc::wrap_words("   ", 4, "x", "y").empty());
 }
