@@ -38,6 +38,14 @@ add_dependencies(inertc_regression_tests inertc inertc-sim)
 catch_discover_tests(inertc_regression_tests PROPERTIES LABELS regression
                      ENVIRONMENT "${INERTC_TEST_ENVIRONMENT}")
 
+# Comments and documentation cite only what the repository holds (docs/, data/DECK-FORMAT.md,
+# the thesis by its sections): no path outside it, no tracker's issue numbers. The patterns are
+# bracketed so that this file does not match them itself.
+add_test(NAME sources_cite_only_the_repository
+         COMMAND sh -c "! grep -rnE 'shared[/]|DEVELOPERS[.]md|issue [0-9]' src include tests docs"
+         WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(sources_cite_only_the_repository PROPERTIES LABELS regression)
+
 # Benchmarks (label bench, excluded from the default test run).
 add_subdirectory(bench)
 

@@ -1,5 +1,5 @@
 // Processor time and peak memory of one adjustment of data/arizona.dat (target: at most
-// 5 ms of processor time, issue 12; it was 20 ms when the whole program was first timed). The deck
+// 5 ms of processor time; it was 20 ms when the whole program was first timed). The deck
 // is read once; the adjustment is repeated and timed with std::clock (processor time of the
 // process); peak resident memory from getrusage.
 //

@@ -260,7 +260,7 @@ TEST_CASE("A line whose adjusted ends coincide is named in section 9, not an int
 
 TEST_CASE("The external reliability passes over a line whose adjusted ends coincide",
           "[hardening][fuzz]") {
-  // Found by the fuzz campaign of issue 13 (a mutated tutorial deck, station 1001 moved to
+  // Found by fuzzing (tests/fuzz; a mutated tutorial deck, station 1001 moved to
   // latitude 82 degrees): the same zero-length line as above, met first by the external
   // reliability of section 14, whose largest length shift divides by the line's length. Before,
   // its exception ended the run as "internal error" with no listing at all.

@@ -174,7 +174,7 @@ TEST_CASE("Reading tests equal the dense adjustment of the alternative hypothesi
 }
 
 TEST_CASE("A leg of two readings (one difference) is tested like any other", "[fuzz]") {
-  // Found by the fuzz campaign of issue 13: an *UP* followed straight by the closing *UP*. Each
+  // Found by fuzzing (tests/fuzz): an *UP* followed straight by the closing *UP*. Each
   // of its readings enters only that one difference, whose latitude, longitude and elevation
   // rows the reading cofactors had not coupled, so the test asked for an entry of Q off the
   // factor's pattern ("internal error"). The statistic and the estimate must equal those of
