@@ -23,18 +23,6 @@ Json optional_number(const std::optional<T>& value) {
   return value ? Json(*value) : Json(nullptr);
 }
 
-/// The scheme as a code ("DCA", "DCADCACCA"), or "*AL*" when control records spell it out.
-std::string scheme_code(const Deck& deck) {
-  switch (deck.allocation_source) {
-    case AllocationSource::Default:
-    case AllocationSource::Scheme:
-      return deck.scheme.to_string();
-    case AllocationSource::Controls:
-      return "*AL*";
-  }
-  return {};
-}
-
 std::string kind_name(ObservationKind kind) {
   switch (kind) {
     case ObservationKind::InertialDifference:
@@ -66,7 +54,7 @@ Json options_json(const Options& o) {
 Json allocation_json(const Deck& deck) {
   Json counts = Json::array();
   for (int c = 0; c < kCategories; ++c) counts.push_back(deck.allocation.count(c));
-  return {{"scheme", scheme_code(deck)},
+  return {{"scheme", deck.scheme_code()},
           {"source", deck.allocation_source == AllocationSource::Controls ? "control records"
                      : deck.allocation_source == AllocationSource::Scheme ? "*AS*"
                                                                           : "default"},
@@ -204,7 +192,7 @@ Json deck_json(const Deck& deck) {
 
 Json adjustment_json(const Deck& deck, const AdjustmentResult& result) {
   const ObservationCounts counts = count_observations(result);
-  return {{"scheme", scheme_code(deck)},
+  return {{"scheme", deck.scheme_code()},
           {"converged", result.converged},
           {"iterations", result.iterations.size()},
           {"observations", result.observation_count()},

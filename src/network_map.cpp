@@ -24,8 +24,7 @@ NetworkMap network_map(const Deck& deck, const AdjustmentResult& result,
   const Network& network = deck.network;
   NetworkMap map;
   map.title = deck.title;
-  map.scheme = deck.allocation_source == AllocationSource::Controls ? std::string("*AL*")
-                                                                    : deck.scheme.to_string();
+  map.scheme = deck.scheme_code();
   map.ellipsoid = deck.ellipsoid;
   map.converged = result.converged;
 

@@ -54,11 +54,6 @@ std::string lower(std::string text) {
   return text;
 }
 
-std::string main_scheme(const Deck& deck) {
-  return deck.allocation_source == AllocationSource::Controls ? std::string("*AL*")
-                                                              : deck.scheme.to_string();
-}
-
 // Position of a leg within its run (0: the forward leg) and the run's number of legs.
 std::pair<std::size_t, std::size_t> place_in_run(const Network& network, std::size_t leg) {
   const Run& run = network.run_of(network.legs[leg]);
@@ -109,13 +104,13 @@ FigureTable parameter_figure(
   f.thesis_figure = spec.figure;
   f.title = fmt::format(
       "{}, {} parameters / standard deviation, {}, scheme {}", fmt::join(names, ", "), group,
-      spec.forward_reverse ? "forward and reverse legs" : "all legs", main_scheme(deck));
+      spec.forward_reverse ? "forward and reverse legs" : "all legs", deck.scheme_code());
   f.caption = fmt::format(
       "{} {} parameters normalised by their standard deviation against the run{}; scheme {}.",
       fmt::join(names, ", "), group,
       spec.forward_reverse ? ", forward and reverse legs apart"
                            : ", all legs, a reverse leg half a run after its forward leg",
-      main_scheme(deck));
+      deck.scheme_code());
   f.x_label = "run";
   f.y_label = "parameter / standard deviation (dimensionless)";
   f.run_axis = true;
@@ -588,7 +583,7 @@ PlotsOutcome plot_results(const std::string& dir, const Deck& deck, const RunRes
     figures.push_back(std::move(f));
   std::vector<SchemeStations> schemes;
   if (results.study.has_value()) schemes = study_comparison_stations(*results.study);
-  if (schemes.empty()) schemes.push_back({main_scheme(deck), adjusted_stations(deck, result)});
+  if (schemes.empty()) schemes.push_back({deck.scheme_code(), adjusted_stations(deck, result)});
   for (FigureTable& f : coordinate_figures(deck, schemes)) figures.push_back(std::move(f));
   return write_plots(dir, deck.title, figures, gnuplot_program, path);
 }

@@ -63,6 +63,13 @@ struct Deck {
   std::optional<SearchMode> search;
 
   RecordCounts record_counts;
+
+  /// The allocation as the JSON, the plots and the maps label it: the scheme's code ("DCA",
+  /// "DCADCACCA"; "AAA" by default), or "*AL*" when control records spell it out.
+  [[nodiscard]] std::string scheme_code() const {
+    return allocation_source == AllocationSource::Controls ? std::string("*AL*")
+                                                           : scheme.to_string();
+  }
 };
 
 }  // namespace inertc
