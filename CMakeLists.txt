@@ -53,7 +53,9 @@ target_link_libraries(inertc_core
   PUBLIC Eigen3::Eigen SuiteSparse::CHOLMOD ${GeographicLib_LIBRARIES} Boost::headers fmt::fmt
          nlohmann_json::nlohmann_json
   PRIVATE inertc_warnings OpenMP::OpenMP_CXX LAPACK::LAPACK)
-target_compile_definitions(inertc_core PUBLIC INERTC_VERSION="${PROJECT_VERSION}")
+# The version, as a configured header in the build tree (include "inertc/version.hpp").
+configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/inertc/version.hpp" @ONLY)
+target_include_directories(inertc_core PUBLIC "${PROJECT_BINARY_DIR}/include")
 
 add_executable(inertc src/main.cpp)
 target_link_libraries(inertc PRIVATE inertc_core CLI11::CLI11 inertc_warnings)

@@ -4,6 +4,7 @@
 
 #include "inertc/deck_writer.hpp"
 #include "inertc/format.hpp"
+#include "inertc/version.hpp"
 
 namespace inertc {
 

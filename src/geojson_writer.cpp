@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "inertc/version.hpp"
+
 namespace inertc {
 
 namespace {

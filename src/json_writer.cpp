@@ -9,6 +9,7 @@
 #include "inertc/listing_quality.hpp"
 #include "inertc/quality_report.hpp"
 #include "inertc/search_report.hpp"
+#include "inertc/version.hpp"
 
 namespace inertc {
 

@@ -7,6 +7,7 @@
 
 #include "inertc/ellipse_outline.hpp"
 #include "inertc/format.hpp"
+#include "inertc/version.hpp"
 
 namespace inertc {
 

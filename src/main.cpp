@@ -10,6 +10,7 @@
 #include "inertc/option_ranges.hpp"
 #include "inertc/program.hpp"
 #include "inertc/run_time.hpp"
+#include "inertc/version.hpp"
 
 namespace {
 

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "inertc/ellipse_outline.hpp"
+#include "inertc/version.hpp"
 
 namespace inertc {
 

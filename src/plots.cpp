@@ -19,6 +19,7 @@
 #include "inertc/format.hpp"
 #include "inertc/listing.hpp"
 #include "inertc/network_figure.hpp"
+#include "inertc/version.hpp"
 
 namespace inertc {
 

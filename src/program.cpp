@@ -27,6 +27,7 @@
 #include "inertc/search_report.hpp"
 #include "inertc/stations_csv.hpp"
 #include "inertc/study.hpp"
+#include "inertc/version.hpp"
 
 namespace inertc {
 

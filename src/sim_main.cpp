@@ -13,6 +13,7 @@
 #include "inertc/deck_reader.hpp"
 #include "inertc/deck_writer.hpp"
 #include "inertc/simulator.hpp"
+#include "inertc/version.hpp"
 
 namespace {
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "inertc/deck.hpp"
+#include "inertc/version.hpp"
 
 namespace inertc {
 
@@ -49,7 +50,7 @@ struct PageHeading {
   std::string title;             ///< the deck's `*AA*` title
   std::int64_t utc_seconds = 0;  ///< the run's date and time (see run_time.hpp)
   std::string program = "INERTC";
-  std::string version = INERTC_VERSION;
+  std::string version{kVersion};
 };
 
 /// A paginated listing. Pages hold a fixed number of lines, the three heading lines included;

@@ -12,6 +12,7 @@
 #include "inertc/format.hpp"
 #include "inertc/listing.hpp"
 #include "inertc/run_time.hpp"
+#include "inertc/version.hpp"
 
 using namespace inertc;
 
