@@ -60,7 +60,7 @@ struct Factor {
   }
 };
 
-// CHOLMOD's supernodal factor seen as selected_inverse.hpp's view (values null before the
+// CHOLMOD's supernodal factor seen as supernodal_layout.hpp's view (values null before the
 // numeric factorisation).
 SupernodalFactor view_of(const cholmod_factor& f) {
   if (!f.is_super) throw std::logic_error("CHOLMOD returned a simplicial analysis");
