@@ -8,7 +8,6 @@
 #include <Eigen/SparseCore>
 #include <cstdint>
 #include <span>
-#include <utility>
 #include <vector>
 
 namespace inertc {
@@ -58,9 +57,10 @@ class UnknownGraph {
   [[nodiscard]] std::vector<std::vector<int>> components() const;
 
  private:
-  struct FromPairs {};
-  /// Builds the adjacency lists from pairs given in both directions (duplicates allowed).
-  UnknownGraph(FromPairs, int size, std::vector<std::pair<int, int>> directed_pairs);
+  /// Builds the adjacency lists of `size` nodes: for_each_edge(add) calls add(a, b) for every
+  /// adjacent pair, a != b, once or more, in either order; it is called twice (count, place).
+  template <class ForEachEdge>
+  void build(int size, ForEachEdge for_each_edge);
   /// Sorts each node's list and removes repeats, closing the gaps (offsets_ move down).
   void sort_and_deduplicate();
 

@@ -53,8 +53,7 @@ Deck simulated_grid() {
 UnknownGraph normal_graph(const Deck& deck) {
   const UnknownIndex index(deck.network.stations.size(), deck.allocation);
   const NormalEquations normal(observations(deck, index), index.size());
-  const SparsityPattern p = normal.pattern();
-  return UnknownGraph::from_compressed_columns(p.size, p.column_starts, p.row_indices);
+  return graph_of(normal.pattern());
 }
 
 std::vector<Ordering> every_ordering() {
