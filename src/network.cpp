@@ -96,6 +96,11 @@ const Run& Network::run_of(const Leg& leg) const {
   return runs[*index];
 }
 
+bool is_forward_leg(const Network& network, std::size_t leg) {
+  const Run& run = network.run_of(network.legs.at(leg));
+  return !run.legs.empty() && run.legs.front() == leg;
+}
+
 // A union-find over station indices, with path halving.
 std::vector<std::size_t> connected_parts(const Network& network) {
   std::vector<std::size_t> parent(network.stations.size());

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "inertc/plots.hpp"
-
 namespace inertc {
 
 const char* role_name(StationRole role) {

@@ -288,10 +288,6 @@ std::string run_axis_commands(const FigureTable& f) {
 
 }  // namespace
 
-bool is_forward_leg(const Network& network, std::size_t leg) {
-  return place_in_run(network, leg).first == 0;
-}
-
 std::vector<FigureTable> parameter_figures(const Deck& deck,
                                            const std::vector<AdjustedParameter>& parameters) {
   std::map<std::pair<int, int>, const AdjustedParameter*> by_number;

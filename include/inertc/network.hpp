@@ -143,6 +143,10 @@ struct Network {
   [[nodiscard]] const Run& run_of(const Leg& leg) const;
 };
 
+/// Whether leg `leg` (index into Network::legs) is the forward (first) or a reverse (later)
+/// leg of its run (Run::legs: the legs of a double run, forward then reverse).
+[[nodiscard]] bool is_forward_leg(const Network& network, std::size_t leg);
+
 /// The parts of the network that the legs connect: for every station (Network::stations
 /// order) the index of one station of its part, the same for all stations of a part.
 [[nodiscard]] std::vector<std::size_t> connected_parts(const Network& network);

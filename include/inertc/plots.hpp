@@ -57,10 +57,6 @@ struct FigureTable {
   std::optional<std::string> script;
 };
 
-/// Whether a leg is the forward (first) or a reverse (later) leg of its run (Network::Run:
-/// the legs of a double run, forward then reverse).
-[[nodiscard]] bool is_forward_leg(const Network& network, std::size_t leg);
-
 /// Figures 3-23 for one adjustment: for each leg and category, the value / sd of the
 /// parameter the leg uses, against its run. In the "all legs" figures the forward leg of run r
 /// is drawn at r and the reverse at r + 1/2 (so that the saw-tooth between them shows); in the
