@@ -23,25 +23,25 @@ void dlauum_(const char* uplo, const int* n, double* a, const int* lda, int* inf
 
 namespace inertc {
 
-SelectedInverse::SelectedInverse(const SupernodalFactor& factor, Permutation permutation,
-                                 BlockSolve solve)
-    : layout_(factor, std::move(permutation)),
-      value_starts_(factor.value_starts, factor.value_starts + factor.supernodes + 1),
-      z_(static_cast<std::size_t>(factor.value_starts[factor.supernodes]), 0.0),
+SelectedInverse::SelectedInverse(std::shared_ptr<const SupernodalLayout> layout,
+                                 const double* values, BlockSolve solve)
+    : layout_(std::move(layout)),
+      z_(static_cast<std::size_t>(layout_->value_count()), 0.0),
       solve_(std::move(solve)) {
+  const SupernodalLayout& pattern = *layout_;
   const double one = 1.0, minus_one = -1.0, zero = 0.0;
   std::vector<double> inverse;  // L_JJ^-1, then Z_JJ
   std::vector<double> y;        // Y = L_RJ L_JJ^-1
   std::vector<double> z_rr;     // Z_RR gathered, lower triangle
   std::vector<double> z_rj;     // Z_RJ
   std::vector<int> relative;    // position of each row of R in an ancestor's row list
-  for (int j = factor.supernodes - 1; j >= 0; --j) {
-    const int first = layout_.first_column(j);
-    const int nc = layout_.first_column(j + 1) - first;
-    const int nrows = layout_.row_count(j);
+  for (int j = pattern.supernodes() - 1; j >= 0; --j) {
+    const int first = pattern.first_column(j);
+    const int nc = pattern.first_column(j + 1) - first;
+    const int nrows = pattern.row_count(j);
     const int nr = nrows - nc;
-    const int* r_rows = layout_.rows_of(j) + nc;
-    const double* l = factor.values + value_starts_[j];
+    const int* r_rows = pattern.rows_of(j) + nc;
+    const double* l = values + pattern.value_start(j);
 
     inverse.assign(static_cast<std::size_t>(nc) * nc, 0.0);
     for (int c = 0; c < nc; ++c)
@@ -61,10 +61,10 @@ SelectedInverse::SelectedInverse(const SupernodalFactor& factor, Permutation per
       z_rr.resize(static_cast<std::size_t>(nr) * nr);
       relative.resize(static_cast<std::size_t>(nr));
       for (int a = 0; a < nr;) {
-        const int k = layout_.supernode_of(r_rows[a]);
-        const int* k_rows = layout_.rows_of(k);
-        const int k_nrows = layout_.row_count(k);
-        int p = r_rows[a] - layout_.first_column(k);
+        const int k = pattern.supernode_of(r_rows[a]);
+        const int* k_rows = pattern.rows_of(k);
+        const int k_nrows = pattern.row_count(k);
+        int p = r_rows[a] - pattern.first_column(k);
         for (int b = a; b < nr; ++b) {
           while (p < k_nrows && k_rows[p] < r_rows[b]) ++p;
           if (p == k_nrows || k_rows[p] != r_rows[b])
@@ -72,11 +72,11 @@ SelectedInverse::SelectedInverse(const SupernodalFactor& factor, Permutation per
           relative[b] = p;
         }
         const int group_end = static_cast<int>(
-            std::lower_bound(r_rows + a, r_rows + nr, layout_.first_column(k + 1)) - r_rows);
+            std::lower_bound(r_rows + a, r_rows + nr, pattern.first_column(k + 1)) - r_rows);
         for (; a < group_end; ++a) {
           const double* z_col =
-              z_.data() + value_starts_[k] +
-              static_cast<std::size_t>(r_rows[a] - layout_.first_column(k)) * k_nrows;
+              z_.data() + pattern.value_start(k) +
+              static_cast<std::size_t>(r_rows[a] - pattern.first_column(k)) * k_nrows;
           double* out = z_rr.data() + static_cast<std::size_t>(a) * nr;
           for (int b = a; b < nr; ++b) out[b] = z_col[relative[b]];
         }
@@ -92,7 +92,7 @@ SelectedInverse::SelectedInverse(const SupernodalFactor& factor, Permutation per
     if (nr > 0)
       dgemm_("T", "N", &nc, &nc, &nr, &minus_one, y.data(), &nr, z_rj.data(), &nr, &one,
              inverse.data(), &nc);
-    double* z = z_.data() + value_starts_[j];
+    double* z = z_.data() + pattern.value_start(j);
     for (int c = 0; c < nc; ++c) {
       for (int r = 0; r < nc; ++r)
         z[c * nrows + r] = 0.5 * (inverse[c * nc + r] + inverse[r * nc + c]);
@@ -102,17 +102,15 @@ SelectedInverse::SelectedInverse(const SupernodalFactor& factor, Permutation per
 }
 
 std::optional<double> SelectedInverse::entry(int i, int j) const {
-  const auto at = layout_.locate(i, j);
+  if (!layout_) throw std::logic_error("selected inverse without its factor");
+  const auto at = layout_->locate(i, j);
   if (!at) {
     // In different trees of the elimination forest, the unknowns are in different connected
     // components of N's graph: N is block diagonal between them, and so is its inverse.
-    if (!layout_.connected(i, j)) return 0.0;
+    if (!layout_->connected(i, j)) return 0.0;
     return std::nullopt;
   }
-  return z_[static_cast<std::size_t>(value_starts_[at->supernode]) +
-            static_cast<std::size_t>(at->column) *
-                static_cast<std::size_t>(layout_.row_count(at->supernode)) +
-            static_cast<std::size_t>(at->row)];
+  return z_[layout_->value_index(*at)];
 }
 
 double SelectedInverse::at(int i, int j) const {

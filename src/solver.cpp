@@ -75,17 +75,16 @@ SupernodalFactor view_of(const cholmod_factor& f) {
   return view;
 }
 
-SupernodalLayout layout_of(const cholmod_factor& f) {
+std::shared_ptr<const SupernodalLayout> layout_of(const cholmod_factor& f) {
   const int* perm = static_cast<const int*>(f.Perm);
-  return {view_of(f), Permutation(perm, perm + f.n)};
+  return std::make_shared<const SupernodalLayout>(view_of(f), Permutation(perm, perm + f.n));
 }
 
 // The diagonal entry L_kk of a supernodal factor, k in the permuted order.
 double factor_diagonal(const cholmod_factor& f, const SupernodalLayout& layout, int k) {
   const int s = layout.supernode_of(k);
-  const int nrows = layout.row_count(s);
   const int c = k - layout.first_column(s);
-  return static_cast<const double*>(f.x)[static_cast<const int*>(f.px)[s] + c * nrows + c];
+  return static_cast<const double*>(f.x)[layout.value_index({s, c, c})];
 }
 
 }  // namespace
@@ -93,7 +92,8 @@ double factor_diagonal(const cholmod_factor& f, const SupernodalLayout& layout, 
 struct CholeskySolver::Impl {
   Common common;  // analyses and factorisations
   std::shared_ptr<Factor> factor;
-  SupernodalLayout layout;   // of the factor's pattern, from its analysis
+  // The factor's pattern, from its analysis; shared with the selected inverses made from it.
+  std::shared_ptr<const SupernodalLayout> layout;
   Eigen::VectorXd diagonal;  // the factorised matrix's diagonal, original order
   std::vector<FactorCost> costs;
   std::optional<int> failed;
@@ -183,7 +183,7 @@ int CholeskySolver::cover(const Eigen::SparseMatrix<double>& upper,
                           const std::vector<std::pair<int, int>>& pairs) {
   Impl& s = *impl_;
   if (!s.factor) throw std::logic_error("cover before analyse");
-  const SupernodalLayout& layout = s.layout;
+  const SupernodalLayout& layout = *s.layout;
   const int n = layout.size();
   std::vector<std::pair<int, int>> missing;  // (row, column) of the upper triangle of N
   for (const auto& [i, j] : pairs)
@@ -302,7 +302,7 @@ Eigen::VectorXd CholeskySolver::pivot_ratios() const {
   const Permutation perm = permutation();
   Eigen::VectorXd ratios(static_cast<Eigen::Index>(perm.size()));
   for (std::size_t k = 0; k < perm.size(); ++k) {
-    const double lkk = factor_diagonal(*s.factor->f, s.layout, static_cast<int>(k));
+    const double lkk = factor_diagonal(*s.factor->f, *s.layout, static_cast<int>(k));
     ratios[perm[k]] = lkk * lkk / s.diagonal[perm[k]];
   }
   return ratios;
@@ -311,9 +311,8 @@ Eigen::VectorXd CholeskySolver::pivot_ratios() const {
 SelectedInverse CholeskySolver::selected_inverse() const {
   const Impl& s = *impl_;
   if (!s.factored) throw std::logic_error("inverse without a factorisation");
-  const SupernodalFactor view = view_of(*s.factor->f);
   std::shared_ptr<const Factor> keep = s.factor;
-  return SelectedInverse(view, permutation(),
+  return SelectedInverse(s.layout, static_cast<const double*>(s.factor->f->x),
                          [keep](const Eigen::MatrixXd& b) { return solve_with(*keep, b); });
 }
 

@@ -10,6 +10,7 @@ SupernodalLayout::SupernodalLayout(const SupernodalFactor& factor, Permutation p
     : super_(factor.super, factor.super + factor.supernodes + 1),
       row_starts_(factor.row_starts, factor.row_starts + factor.supernodes + 1),
       rows_(factor.rows, factor.rows + factor.row_starts[factor.supernodes]),
+      value_starts_(factor.value_starts, factor.value_starts + factor.supernodes + 1),
       supernode_of_(static_cast<std::size_t>(factor.size)),
       root_(static_cast<std::size_t>(factor.supernodes)),
       perm_(std::move(permutation)),

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <vector>
@@ -32,11 +33,13 @@ using BlockSolve = std::function<Eigen::MatrixXd(const Eigen::MatrixXd&)>;
 class SelectedInverse {
  public:
   SelectedInverse() = default;
-  /// \param factor L of P N P'; \param permutation CHOLMOD's perm: row k of P N P' is row
-  /// perm[k] of N; \param solve solves with the same factor, for column() and columns().
-  SelectedInverse(const SupernodalFactor& factor, Permutation permutation, BlockSolve solve);
+  /// \param layout the factor's pattern, shared with the solver that analysed it;
+  /// \param values L of P N P' in that layout (layout->value_count() of them, read only here);
+  /// \param solve solves with the same factor, for column() and columns().
+  SelectedInverse(std::shared_ptr<const SupernodalLayout> layout, const double* values,
+                  BlockSolve solve);
 
-  [[nodiscard]] int size() const { return layout_.size(); }
+  [[nodiscard]] int size() const { return layout_ ? layout_->size() : 0; }
   /// (N^-1)_ij for original unknowns i, j, if it lies on the pattern of L + L' or if i and j
   /// are not connected in the graph of N (then exactly 0: on a deck without cross-component
   /// parameters the latitudes, longitudes and elevations are three independent systems).
@@ -54,8 +57,7 @@ class SelectedInverse {
   [[nodiscard]] Eigen::MatrixXd columns(std::span<const int> js) const;
 
  private:
-  SupernodalLayout layout_;
-  std::vector<int> value_starts_;
+  std::shared_ptr<const SupernodalLayout> layout_;
   std::vector<double> z_;  ///< Z in the layout of L, each diagonal block full
   BlockSolve solve_;
 };

@@ -27,7 +27,8 @@ struct SupernodalFactor {
   const double* values = nullptr;
 };
 
-/// The pattern of a supernodal factor, owned, with the maps from original unknowns to it.
+/// The pattern of a supernodal factor, owned, with the maps from original unknowns to it and
+/// where each supernode's values start (known from the symbolic analysis, before the values).
 class SupernodalLayout {
  public:
   /// Where entry (i, j) of L + L' is kept: in supernode `supernode`, column `column` of its
@@ -39,7 +40,7 @@ class SupernodalLayout {
   };
 
   SupernodalLayout() = default;
-  /// \param factor the pattern (values are not read); \param permutation CHOLMOD's perm: row k
+  /// \param factor the pattern and value starts (values are not read); \param permutation CHOLMOD's perm: row k
   /// of P N P' is row perm[k] of N. Throws std::logic_error when their sizes differ.
   SupernodalLayout(const SupernodalFactor& factor, Permutation permutation);
 
@@ -60,6 +61,16 @@ class SupernodalLayout {
   [[nodiscard]] int row_count(int s) const { return row_starts_[s + 1] - row_starts_[s]; }
   /// The supernode that holds column c of L (permuted order).
   [[nodiscard]] int supernode_of(int c) const { return supernode_of_[c]; }
+  /// Where supernode s's block of values starts in the factor's values, and how many values
+  /// the factor holds.
+  [[nodiscard]] int value_start(int s) const { return value_starts_[s]; }
+  [[nodiscard]] int value_count() const { return value_starts_.back(); }
+  /// The index in the factor's values of the entry at `at` (column-major blocks).
+  [[nodiscard]] std::size_t value_index(const Location& at) const {
+    return static_cast<std::size_t>(value_starts_[at.supernode]) +
+           static_cast<std::size_t>(at.column) * static_cast<std::size_t>(row_count(at.supernode)) +
+           static_cast<std::size_t>(at.row);
+  }
   /// The permuted position of original unknown i, and the original unknown at position k.
   [[nodiscard]] int position(int i) const { return position_[i]; }
   [[nodiscard]] const Permutation& permutation() const { return perm_; }
@@ -68,6 +79,7 @@ class SupernodalLayout {
   std::vector<int> super_;
   std::vector<int> row_starts_;
   std::vector<int> rows_;
+  std::vector<int> value_starts_;
   std::vector<int> supernode_of_;  ///< supernode of each column of L
   std::vector<int> root_;          ///< root supernode of each supernode's elimination tree
   Permutation perm_;
