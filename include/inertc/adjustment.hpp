@@ -126,8 +126,8 @@ struct AdjustmentOptions {
   bool observation_statistics = true;
   /// The profile figures of the ordering (OrderingReport's profiles and bandwidths, listing
   /// section 3). Without them the report holds only the method, the order of N, the factor's
-  /// non-zeros and the seconds; the schemes of a study print no section 3 (4 % of a scheme's
-  /// instructions on the Arizona deck).
+  /// non-zeros and the seconds; the schemes of a study print no section 3, so they skip them
+  /// (what that saves: tests/bench/bench_adjustment.cpp).
   bool ordering_figures = true;
   /// The variance of each observation (in the order of observations()) multiplied by its
   /// factor (> 0; empty: all 1): what variance component estimation adjusts with.

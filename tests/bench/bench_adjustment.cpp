@@ -1,7 +1,10 @@
 // Processor time and peak memory of one adjustment of data/arizona.dat (target: at most
 // 5 ms of processor time; it was 20 ms when the whole program was first timed). The deck
 // is read once; the adjustment is repeated and timed with std::clock (processor time of the
-// process); peak resident memory from getrusage.
+// process); peak resident memory from getrusage. Then an allocation study's kind of
+// adjustment (no per-observation statistics), with and without the ordering's profile figures
+// (AdjustmentOptions::ordering_figures), interleaved: what a study saves by printing no section 3
+// for its schemes.
 //
 // Usage: bench_adjustment [repetitions, default 50]. Exit status 1 when the median exceeds the
 // target, so that `ctest --preset bench` shows a regression.
@@ -22,6 +25,11 @@
 namespace {
 
 constexpr double kTargetMs = 5.0;
+
+double median_of(std::vector<double> times) {
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
 
 double processor_ms() {
   return 1000.0 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
@@ -63,5 +71,20 @@ int main(int argc, char** argv) {
             << " ms, max " << times.back() << " ms (target " << kTargetMs << " ms)\n"
             << "peak resident memory: " << peak_resident_kib() << " KiB (" << before
             << " KiB after reading the deck)\n";
+
+  std::vector<double> with_figures, without_figures;
+  for (int k = 0; k < repetitions; ++k)
+    for (const bool figures : {true, false}) {
+      inertc::AdjustmentOptions options;
+      options.observation_statistics = false;
+      options.ordering_figures = figures;
+      const double start = processor_ms();
+      const inertc::AdjustmentResult result = inertc::adjust(deck, options);
+      (figures ? with_figures : without_figures).push_back(processor_ms() - start);
+    }
+  const double with_ms = median_of(with_figures), without_ms = median_of(without_figures);
+  std::cout << "a study scheme's adjustment (no observation statistics): median " << with_ms
+            << " ms with the ordering's profile figures, " << without_ms << " ms without ("
+            << 100.0 * (with_ms - without_ms) / with_ms << " % for the figures)\n";
   return median <= kTargetMs ? 0 : 1;
 }
