@@ -42,26 +42,12 @@ endif()
 add_library(inertc_warnings INTERFACE)
 target_compile_options(inertc_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
-# The library: everything but the two thin main() files. Sources are globbed so that a new
-# concept is one header plus one source, with no build-file edit to forget.
-file(GLOB INERTC_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
-list(FILTER INERTC_CORE_SOURCES EXCLUDE REGEX "/src/(main|sim_main)\\.cpp$")
-add_library(inertc_core STATIC ${INERTC_CORE_SOURCES})
-target_include_directories(inertc_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-target_include_directories(inertc_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(inertc_core
-  PUBLIC Eigen3::Eigen SuiteSparse::CHOLMOD ${GeographicLib_LIBRARIES} Boost::headers fmt::fmt
-         nlohmann_json::nlohmann_json
-  PRIVATE inertc_warnings OpenMP::OpenMP_CXX LAPACK::LAPACK)
 # The version, as a configured header in the build tree (include "inertc/version.hpp").
 configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/inertc/version.hpp" @ONLY)
-target_include_directories(inertc_core PUBLIC "${PROJECT_BINARY_DIR}/include")
 
-add_executable(inertc src/main.cpp)
-target_link_libraries(inertc PRIVATE inertc_core CLI11::CLI11 inertc_warnings)
-
-add_executable(inertc-sim src/sim_main.cpp)
-target_link_libraries(inertc-sim PRIVATE inertc_core CLI11::CLI11 inertc_warnings)
+# The library, one static library per stage of the data flow, and the two programs whose
+# main() files only parse the command line: src/CMakeLists.txt.
+add_subdirectory(src)
 
 # Installation where Debian expects it (GNUInstallDirs): the two programs, their man pages, the
 # README with the pages it links (the deck guide, its figures) under the documentation

@@ -18,7 +18,7 @@ target_include_directories(inertc_catch_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}
 # Unit tests: one concept at a time, fast.
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(inertc_unit_tests ${UNIT_TEST_SOURCES})
-target_link_libraries(inertc_unit_tests PRIVATE inertc_core inertc_catch_main inertc_warnings)
+target_link_libraries(inertc_unit_tests PRIVATE inertc_program inertc_catch_main inertc_warnings)
 target_compile_definitions(inertc_unit_tests PRIVATE ${INERTC_TEST_DEFINITIONS})
 add_dependencies(inertc_unit_tests inertc inertc-sim)
 # One OpenMP thread per test (CHOLMOD's and OpenBLAS's teams): CTest runs a test per core, and
@@ -31,7 +31,7 @@ catch_discover_tests(inertc_unit_tests PROPERTIES LABELS unit ENVIRONMENT "${INE
 # Regression tests: whole decks, the executables, shipped data and golden listings.
 file(GLOB REGRESSION_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cpp")
 add_executable(inertc_regression_tests ${REGRESSION_TEST_SOURCES})
-target_link_libraries(inertc_regression_tests PRIVATE inertc_core inertc_catch_main inertc_warnings
+target_link_libraries(inertc_regression_tests PRIVATE inertc_program inertc_catch_main inertc_warnings
                                                       LibXml2::LibXml2)
 target_compile_definitions(inertc_regression_tests PRIVATE ${INERTC_TEST_DEFINITIONS})
 add_dependencies(inertc_regression_tests inertc inertc-sim)
@@ -45,6 +45,23 @@ add_test(NAME sources_cite_only_the_repository
          COMMAND sh -c "! grep -rnE 'shared[/]|DEVELOPERS[.]md|issue [0-9]' src include tests docs"
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(sources_cite_only_the_repository PROPERTIES LABELS regression)
+
+# No file includes a header of a later stage of the data flow (src/CMakeLists.txt). The probe
+# is a two-stage tree whose first stage includes the second's header: the check must name it.
+add_test(NAME layering
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DSTAGES_FILE=${INERTC_STAGES_FILE} -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering PROPERTIES LABELS regression)
+set(probe "${CMAKE_CURRENT_BINARY_DIR}/layering-probe")
+file(CONFIGURE OUTPUT "${probe}/src/first.cpp" CONTENT "#include \"inertc/second.hpp\"\n")
+file(CONFIGURE OUTPUT "${probe}/include/inertc/second.hpp" CONTENT "#pragma once\n")
+file(CONFIGURE OUTPUT "${probe}/stages.cmake"
+     CONTENT "set(INERTC_STAGES one two)\nset(INERTC_STAGE_one first)\nset(INERTC_STAGE_two second)\n")
+add_test(NAME layering_names_an_include_against_the_flow
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${probe} -DSTAGES_FILE=${probe}/stages.cmake
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering_names_an_include_against_the_flow PROPERTIES LABELS regression
+  PASS_REGULAR_EXPRESSION "src/first.cpp includes inertc/second.hpp of stage two, after its own stage one")
 
 # Benchmarks (label bench, excluded from the default test run).
 add_subdirectory(bench)

@@ -4,7 +4,7 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 foreach(source ${BENCH_SOURCES})
   get_filename_component(name "${source}" NAME_WE)
   add_executable(${name} "${source}")
-  target_link_libraries(${name} PRIVATE inertc_core inertc_warnings)
+  target_link_libraries(${name} PRIVATE inertc_program inertc_warnings)
   target_compile_definitions(${name} PRIVATE INERTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                              INERTC_EXE="$<TARGET_FILE:inertc>"
                              INERTC_SIM_EXE="$<TARGET_FILE:inertc-sim>")
