@@ -15,6 +15,7 @@
 #include "inertc/adjustment.hpp"
 #include "inertc/normal_equations.hpp"
 #include "inertc/observation_equations.hpp"
+#include "inertc/prior_results.hpp"
 #include "inertc/solver.hpp"
 #include "inertc/study.hpp"
 

@@ -155,7 +155,8 @@ void write_preferred(Listing& listing, const Study& study) {
                   Listing::kWidth, " ", " "))
     listing.line(text);
   // The reasons are kept in mixed case for the JSON; the listing prints in capitals.
-  for (const std::string& reason : p.reasons)
+  for (const std::string& reason :
+       preference_reasons(p, study.rows, study.comparisons, study.alpha))
     for (const std::string& text :
          wrap_words(in_capitals(reason), Listing::kWidth - 4, "   ", "   "))
       listing.line(text);

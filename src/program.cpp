@@ -23,6 +23,7 @@
 #include "inertc/listing_study.hpp"
 #include "inertc/planner.hpp"
 #include "inertc/plots.hpp"
+#include "inertc/prior_results.hpp"
 #include "inertc/run_results.hpp"
 #include "inertc/search_report.hpp"
 #include "inertc/stations_csv.hpp"

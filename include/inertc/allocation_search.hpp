@@ -198,7 +198,7 @@ struct SearchRequest {
 
 /// Merges shard tables into the search one process over their slices would give: the rows
 /// ranked by BIC (ties by index), the `keep` best, F-tests against the finest. Throws
-/// PriorResultsError (study.hpp) naming the table's line when a table cannot be read, and
+/// PriorResultsError (prior_results.hpp) naming the table's line when a table cannot be read, and
 /// std::invalid_argument when the shards overlap or disagree on the finest scheme.
 [[nodiscard]] AllocationSearch merge_shard_tables(const std::vector<std::string>& tables,
                                                   std::size_t keep = 20);

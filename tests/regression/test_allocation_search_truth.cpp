@@ -12,6 +12,7 @@
 #include "inertc/allocation_search.hpp"
 #include "inertc/deck_reader.hpp"
 #include "inertc/deck_writer.hpp"
+#include "inertc/prior_results.hpp"
 #include "inertc/simulator.hpp"
 #include "inertc/study.hpp"
 #include "support/run_process.hpp"

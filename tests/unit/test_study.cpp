@@ -7,6 +7,7 @@
 
 #include "inertc/format.hpp"
 #include "inertc/listing_study.hpp"
+#include "inertc/prior_results.hpp"
 #include "inertc/study.hpp"
 
 using inertc::SchemeCode;
@@ -133,7 +134,56 @@ TEST_CASE("choose_preferred: the rule on a hand-made table", "[study]") {
   for (std::size_t i : study.preferred.indistinguishable)
     indistinguishable.push_back(study.rows[i].code);
   CHECK(indistinguishable == std::vector<std::string>{"AAA", "DAA"});
-  CHECK(study.preferred.reasons.back().find("Preferred: DCA") != std::string::npos);
+  CHECK(inertc::preference_reasons(study.preferred, study.rows, study.comparisons, study.alpha)
+            .back()
+            .find("Preferred: DCA") != std::string::npos);
+}
+
+TEST_CASE("choose_preferred: the decision as data, its reasons apart", "[study]") {
+  // The second table above: DAA in group 1; DCA in group 2, DDA rejected against DCA.
+  const auto rows = inertc::read_prior_results(
+      "AAA 1000 1000 1\n"
+      "DAA 1050 1055 1\n"
+      "DCA 1100 1105 1\n"
+      "DDA 1120 1145 1\n");
+  const auto study = inertc::compare_prior_results(rows, 0.05);
+  const inertc::Preference& p = study.preferred;
+  REQUIRE(p.finest == 0u);
+  REQUIRE(p.steps.size() == 3);
+  const auto code = [&study](std::size_t i) { return study.rows[i].code; };
+  const auto& comparisons = study.comparisons;
+  CHECK(code(p.steps[0].from) == "AAA");
+  CHECK(code(p.steps[0].to) == "DAA");
+  REQUIRE(p.steps[0].accepted);
+  CHECK(code(comparisons[*p.steps[0].accepted].fine) == "AAA");
+  CHECK(p.steps[0].rejected.empty());
+  CHECK(code(p.steps[1].to) == "DCA");
+  REQUIRE(p.steps[1].rejected.size() == 1);
+  CHECK(code(p.steps[1].rejected[0].scheme) == "DDA");
+  CHECK(code(comparisons[p.steps[1].rejected[0].comparison].fine) == "DCA");
+  CHECK_FALSE(p.steps[2].accepted);  // no coarsening of group 3 in the table
+  CHECK(p.steps[2].to == p.steps[2].from);
+
+  // A group without a candidate has no sentence: start, groups 1 and 2, the preferred.
+  const auto reasons = inertc::preference_reasons(p, study.rows, comparisons, study.alpha);
+  REQUIRE(reasons.size() == 4);
+  CHECK(reasons[0] ==
+        "Start from the finest scheme, AAA (DF 1000); each coarser candidate is tested against "
+        "it.");
+  CHECK(reasons[2].rfind("Group 2 from DAA: DCA is not significantly worse than AAA", 0) == 0);
+  CHECK(reasons[2].find("; significantly worse: DDA (") != std::string::npos);
+  CHECK(reasons[2].find(" against DCA)") != std::string::npos);
+
+  // Every scheme failed: no finest, no steps, one sentence.
+  auto failed = rows;
+  for (auto& r : failed) r.failed = true;
+  const inertc::Preference none = inertc::choose_preferred(failed, {});
+  CHECK_FALSE(none.finest);
+  CHECK_FALSE(none.scheme);
+  CHECK(none.steps.empty());
+  CHECK(inertc::preference_reasons(none, failed, {}, 0.05) ==
+        std::vector<std::string>{
+            "No scheme of the study was adjusted successfully: nothing to prefer."});
 }
 
 TEST_CASE("ratio_text and wrap_words", "[study]") {
