@@ -1,14 +1,9 @@
 #include "inertc/plots.hpp"
 
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +12,7 @@
 #include <set>
 
 #include "inertc/format.hpp"
+#include "inertc/gnuplot_process.hpp"
 #include "inertc/listing.hpp"
 #include "inertc/network_figure.hpp"
 #include "inertc/version.hpp"
@@ -447,76 +443,7 @@ std::string index_html(const std::string& deck_title, const std::vector<FigureTa
   return h;
 }
 
-std::optional<std::string> find_program(const std::string& name, std::string_view path) {
-  const auto executable = [](const std::string& file) {
-    struct stat info {};
-    return ::stat(file.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
-           ::access(file.c_str(), X_OK) == 0;
-  };
-  if (name.empty()) return std::nullopt;
-  if (name.find('/') != std::string::npos)
-    return executable(name) ? std::optional<std::string>(name) : std::nullopt;
-  std::size_t start = 0;
-  while (start <= path.size()) {
-    const std::size_t end = std::min(path.find(':', start), path.size());
-    const std::string dir(path.substr(start, end - start));
-    const std::string file = (dir.empty() ? std::string(".") : dir) + "/" + name;
-    if (executable(file)) return file;
-    start = end + 1;
-  }
-  return std::nullopt;
-}
-
 namespace {
-
-struct ChildOutcome {
-  int status = -1;  // exit status, -1 when it did not exit normally
-  std::string output;
-};
-
-// Runs `program` with `arguments` in directory `dir`, standard input from /dev/null, standard
-// output and error captured. fork and exec with an argument vector: no shell sees the paths.
-std::optional<ChildOutcome> run_in_directory(const std::string& dir, const std::string& program,
-                                             const std::vector<std::string>& arguments) {
-  std::vector<std::string> args{program};
-  args.insert(args.end(), arguments.begin(), arguments.end());
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  int pipe_fds[2];
-  if (::pipe(pipe_fds) != 0) return std::nullopt;
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(pipe_fds[0]);
-    ::close(pipe_fds[1]);
-    return std::nullopt;
-  }
-  if (pid == 0) {  // the child: only async-signal-safe calls until exec
-    const int null = ::open("/dev/null", O_RDONLY);
-    if (null >= 0) ::dup2(null, STDIN_FILENO);
-    ::dup2(pipe_fds[1], STDOUT_FILENO);
-    ::dup2(pipe_fds[1], STDERR_FILENO);
-    ::close(pipe_fds[0]);
-    if (::chdir(dir.c_str()) == 0) ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  ::close(pipe_fds[1]);
-  ChildOutcome outcome;
-  std::array<char, 4096> buffer{};
-  for (ssize_t n; (n = ::read(pipe_fds[0], buffer.data(), buffer.size())) != 0;) {
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      break;
-    }
-    outcome.output.append(buffer.data(), static_cast<std::size_t>(n));
-  }
-  ::close(pipe_fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return outcome;
-}
 
 bool write_text(const std::filesystem::path& file, const std::string& text) {
   std::ofstream out(file, std::ios::binary);
@@ -559,12 +486,12 @@ PlotsOutcome write_plots(const std::string& dir, const std::string& deck_title,
             ? fmt::format("gnuplot not found (no program \"{}\" on PATH)", gnuplot_program)
             : fmt::format("gnuplot not found (no program \"{}\")", gnuplot_program);
   } else if (!scripts.empty()) {
-    const std::optional<ChildOutcome> run =
-        run_in_directory(fs::absolute(dir).string(), *program, scripts);
+    const std::optional<ProgramRun> run =
+        run_program(*program, scripts, fs::absolute(dir).string());
     if (!run)
       outcome.skipped = fmt::format("{} could not be started", *program);
-    else if (run->status != 0)
-      outcome.skipped = fmt::format("{} failed (exit status {}): {}", *program, run->status,
+    else if (run->exit_status != 0)
+      outcome.skipped = fmt::format("{} failed (exit status {}): {}", *program, run->exit_status,
                                     first_line(run->output));
     else
       outcome.drawn = true;

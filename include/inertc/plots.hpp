@@ -17,8 +17,8 @@
 ///
 /// Why gnuplot rather than PLplot: it is driven by plain script files, which stay next to the
 /// figures as an editable record of how each was drawn; it needs no link dependency (it is run
-/// as a program, found on PATH at run time), so inertc builds and adjusts without it; and its
-/// `svg` and `pngcairo` terminals give both formats from one script.
+/// as a program, found on PATH at run time: gnuplot_process.hpp), so inertc builds and adjusts
+/// without it; and its `svg` and `pngcairo` terminals give both formats from one script.
 
 #include <optional>
 #include <string>
@@ -101,12 +101,6 @@ struct SchemeStations {
 [[nodiscard]] std::string index_html(const std::string& deck_title,
                                      const std::vector<FigureTable>& figures,
                                      const std::optional<std::string>& skipped);
-
-/// The program `name` as it would be run: itself if it contains a '/' and is an executable
-/// file, else the first executable `dir/name` of the ':'-separated `path` (an empty entry is
-/// the current directory). None when there is no such program.
-[[nodiscard]] std::optional<std::string> find_program(const std::string& name,
-                                                      std::string_view path);
 
 /// What writing the plots came to.
 struct PlotsOutcome {

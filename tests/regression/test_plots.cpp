@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "inertc/gnuplot_process.hpp"
 #include "inertc/plots.hpp"
 #include "support/numeric_text.hpp"
 #include "support/run_process.hpp"

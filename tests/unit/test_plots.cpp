@@ -202,11 +202,3 @@ TEST_CASE("CSV quoting, gnuplot strings and the index page", "[plots]") {
   CHECK(skipped.find("gnuplot not found") != std::string::npos);
   CHECK(skipped.find("fig99-test.csv") != std::string::npos);
 }
-
-TEST_CASE("find_program looks a name up on the path, a path as it is", "[plots]") {
-  CHECK(find_program("sh", "/nonexistent-dir:/bin:/usr/bin") == "/bin/sh");
-  CHECK(find_program("sh", "/nonexistent-dir") == std::nullopt);
-  CHECK(find_program("/bin/sh", "") == "/bin/sh");
-  CHECK(find_program("/nonexistent-dir/gnuplot", "/bin") == std::nullopt);
-  CHECK(find_program("", "/bin") == std::nullopt);
-}
