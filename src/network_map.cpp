@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "inertc/plots.hpp"
+#include "inertc/figure_data.hpp"
 
 namespace inertc {
 

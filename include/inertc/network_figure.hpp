@@ -11,8 +11,8 @@
 /// radii M and N cos(phi) at that station (equirectangular; over the Arizona course, 100 km,
 /// its scale errs by well under 1 %, invisible at the figure's size).
 
+#include "inertc/figure_data.hpp"
 #include "inertc/network_map.hpp"
-#include "inertc/plots.hpp"
 
 namespace inertc {
 

@@ -1,6 +1,7 @@
-// The figure data of --plots as pure functions (plots.hpp): which legs and stations each figure
-// holds, at which x, with which value, on the Arizona deck with hand-made parameter and station
-// values, so that every number can be checked by hand. No gnuplot is run here.
+// The figure data of --plots as pure functions (figure_data.hpp): which legs and stations each
+// figure holds, at which x, with which value, on the Arizona deck with hand-made parameter and
+// station values, so that every number can be checked by hand; and the files written from them
+// (plots.hpp). No gnuplot is run here.
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <sstream>
