@@ -22,7 +22,8 @@ set(INERTC_STAGE_adjustment
     ordering_report supernodal_layout solver selected_inverse cofactors statistics adjustment
     adjustment_report fgcc length_relative_accuracy accuracy correlations error_ellipse
     position_quality geometry_notes testing_theory reading_tests data_snooping
-    variance_components study_context study allocation_search)
+    variance_components study_context study_row study f_test_tables preferred_allocation
+    prior_results allocation_search)
 # Simulated decks: the courses, errors beyond eq. 3.2, planted blunders (sized by reliability).
 set(INERTC_STAGE_simulator simulator error_model blunder_planting)
 # One run's results, computed once, survey planning among them.
@@ -31,7 +32,8 @@ set(INERTC_STAGE_results run_results network_map survey_plan planner)
 set(INERTC_STAGE_report
     format run_time listing listing_deck listing_ordering listing_accuracy listing_quality
     listing_study listing_plan listing_adjustment quality_report search_report json_writer
-    plots network_figure ellipse_outline kml_writer geojson_writer stations_csv bluebook_writer)
+    figure_data gnuplot_process plots network_figure ellipse_outline kml_writer geojson_writer
+    stations_csv bluebook_writer)
 # What `inertc` does with a deck (run_deck, run_compare); main() only parses the command line.
 set(INERTC_STAGE_program program)
 

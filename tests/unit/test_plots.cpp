@@ -1,6 +1,7 @@
-// The figure data of --plots as pure functions (plots.hpp): which legs and stations each figure
-// holds, at which x, with which value, on the Arizona deck with hand-made parameter and station
-// values, so that every number can be checked by hand. No gnuplot is run here.
+// The figure data of --plots as pure functions (figure_data.hpp): which legs and stations each
+// figure holds, at which x, with which value, on the Arizona deck with hand-made parameter and
+// station values, so that every number can be checked by hand; and the files written from them
+// (plots.hpp). No gnuplot is run here.
 #include <catch2/catch.hpp>
 #include <fstream>
 #include <sstream>
@@ -201,12 +202,4 @@ TEST_CASE("CSV quoting, gnuplot strings and the index page", "[plots]") {
   CHECK(skipped.find("<img") == std::string::npos);
   CHECK(skipped.find("gnuplot not found") != std::string::npos);
   CHECK(skipped.find("fig99-test.csv") != std::string::npos);
-}
-
-TEST_CASE("find_program looks a name up on the path, a path as it is", "[plots]") {
-  CHECK(find_program("sh", "/nonexistent-dir:/bin:/usr/bin") == "/bin/sh");
-  CHECK(find_program("sh", "/nonexistent-dir") == std::nullopt);
-  CHECK(find_program("/bin/sh", "") == "/bin/sh");
-  CHECK(find_program("/nonexistent-dir/gnuplot", "/bin") == std::nullopt);
-  CHECK(find_program("", "/bin") == std::nullopt);
 }
