@@ -46,11 +46,13 @@ add_test(NAME sources_cite_only_the_repository
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(sources_cite_only_the_repository PROPERTIES LABELS regression)
 
-# No file includes a header of a later stage of the data flow (src/CMakeLists.txt). The probe
+# No file includes a header of a later stage of the data flow (src/CMakeLists.txt), and the
+# README's table of the code names every header under its own library. The probe
 # is a two-stage tree whose first stage includes the second's header: the check must name it.
 add_test(NAME layering
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-                 -DSTAGES_FILE=${INERTC_STAGES_FILE} -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+                 -DSTAGES_FILE=${INERTC_STAGES_FILE} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
 set_tests_properties(layering PROPERTIES LABELS regression)
 set(probe "${CMAKE_CURRENT_BINARY_DIR}/layering-probe")
 file(CONFIGURE OUTPUT "${probe}/src/first.cpp" CONTENT "#include \"inertc/second.hpp\"\n")
