@@ -12,16 +12,22 @@
 #include <string>
 
 #include "support/numeric_text.hpp"
-#include "support/run_process.hpp"
+#include "support/run_in_process.hpp"
 
 using inertc::test::first_difference;
+using inertc::test::json_request;
 using inertc::test::printed_number;
 using inertc::test::read_file;
+using inertc::test::run_in_process;
 using inertc::test::run_process;
 
 namespace {
 
 const std::string& kExe = inertc::test::kInertcCommand;
+
+std::string shipped_deck(const std::string& name) {
+  return read_file(std::string(INERTC_DATA_DIR) + "/" + name);
+}
 
 std::string golden(const std::string& name) {
   return read_file(std::string(INERTC_SOURCE_DIR) + "/tests/regression/golden/" + name);
@@ -99,11 +105,10 @@ TEST_CASE("The comparison tolerates last-digit noise, nothing more", "[golden]")
   CHECK_FALSE(first_difference("x 1.234567E-12\n", "x 1.234567E-13\n").empty());
 }
 
-TEST_CASE("The Arizona listings match their golden files", "[golden][cli]") {
+TEST_CASE("The Arizona listings match their golden files", "[golden]") {
   for (const char* name : {"arizona", "arizona-calibration", "arizona-study"}) {
     INFO(name);
-    const auto r =
-        run_process("SOURCE_DATE_EPOCH=0 " + kExe + " " + deck_path(std::string(name) + ".dat"));
+    const auto r = run_in_process(shipped_deck(std::string(name) + ".dat"));
     CHECK(r.exit_code == 0);
     CHECK(r.err.empty());
     CHECK(first_difference(golden(std::string(name) + ".lst"), r.out) == "");
@@ -122,12 +127,11 @@ TEST_CASE("The JSON comparison tolerates rounding noise, nothing more", "[golden
   CHECK(json_difference(J::parse(R"({"a":null})"), J::parse(R"({"a":0.0})")) != "");
 }
 
-TEST_CASE("The study deck's JSON matches its golden file", "[golden][json][cli]") {
+TEST_CASE("The study deck's JSON matches its golden file", "[golden][json]") {
   namespace fs = std::filesystem;
   const fs::path file =
       fs::temp_directory_path() / ("inertc-golden-json-" + std::to_string(::getpid()) + ".json");
-  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --json '" + file.string() + "' " +
-                             deck_path("arizona-study.dat"));
+  const auto r = run_in_process(shipped_deck("arizona-study.dat"), json_request(file.string()));
   CHECK(r.exit_code == 0);
   const auto expected = nlohmann::ordered_json::parse(golden("arizona-study.json"));
   const auto actual = nlohmann::ordered_json::parse(read_file(file));
@@ -140,7 +144,8 @@ TEST_CASE("Two runs of one deck give the same listing and JSON, byte for byte", 
   const fs::path dir = fs::temp_directory_path() / ("inertc-golden-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string a = (dir / "a.json").string(), b = (dir / "b.json").string();
-  const std::string deck = read_file(std::string(INERTC_DATA_DIR) + "/arizona.dat");
+  const std::string c = (dir / "c.json").string();
+  const std::string deck = shipped_deck("arizona.dat");
   const auto first = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --json '" + a + "'", deck);
   const auto second = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --json '" + b + "' " +
                                   deck_path("arizona.dat"));
@@ -148,6 +153,13 @@ TEST_CASE("Two runs of one deck give the same listing and JSON, byte for byte", 
   CHECK(second.exit_code == 0);
   CHECK(first.out == second.out);
   CHECK(read_file(a) == read_file(b));
+  // The other tests run decks in process (run_in_process.hpp): what they see is what the
+  // executable writes, byte for byte.
+  const auto third = run_in_process(deck, json_request(c));
+  CHECK(third.exit_code == 0);
+  CHECK(third.out == first.out);
+  CHECK(third.err == first.err);
+  CHECK(read_file(c) == read_file(a));
   fs::remove_all(dir);
 }
 
@@ -157,7 +169,7 @@ TEST_CASE("The README's listing excerpt is a part of the Arizona listing", "[gol
   REQUIRE(open != std::string::npos);
   const auto close = readme.find("```\n", open + 8);
   REQUIRE(close != std::string::npos);
-  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " " + deck_path("arizona.dat"));
+  const auto r = run_in_process(shipped_deck("arizona.dat"));
   const std::vector<std::string> listing = inertc::test::split_lines(r.out);
   int checked = 0;
   for (const std::string& line :

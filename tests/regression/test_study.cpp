@@ -14,10 +14,12 @@
 #include "inertc/simulator.hpp"
 #include "inertc/study.hpp"
 #include "support/numeric_text.hpp"
-#include "support/run_process.hpp"
+#include "support/run_in_process.hpp"
 #include "support/thesis_tables.hpp"
 
+using inertc::test::json_request;
 using inertc::test::read_file;
+using inertc::test::run_in_process;
 using inertc::test::run_process;
 using inertc::test::split_lines;
 
@@ -170,9 +172,8 @@ TEST_CASE("Simulated decks with truth DCA: the preferred allocation is DCA", "[s
 
 TEST_CASE("inertc on the Arizona study deck: section 11 and the study JSON", "[study]") {
   const auto json_path = std::filesystem::temp_directory_path() / "inertc_arizona_study.json";
-  const auto run =
-      run_process("SOURCE_DATE_EPOCH=0 " + kExe +
-                  " '" INERTC_DATA_DIR "/arizona-study.dat' --json '" + json_path.string() + "'");
+  const auto run = run_in_process(read_file(std::string(INERTC_DATA_DIR) + "/arizona-study.dat"),
+                                  json_request(json_path.string()));
   REQUIRE(run.exit_code == 0);
   const auto json = nlohmann::json::parse(read_file(json_path));
   std::filesystem::remove(json_path);
