@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "support/deck_edits.hpp"
-#include "support/run_process.hpp"
+#include "support/run_in_process.hpp"
 
 using inertc::test::lines_of;
 using inertc::test::read_file;
-using inertc::test::run_process;
+using inertc::test::run_in_process;
 
 namespace {
 
@@ -64,7 +64,7 @@ TEST_CASE("Every rule of the deck guide has a bad deck that breaks it", "[catalo
     REQUIRE_FALSE(rule.empty());
     REQUIRE_FALSE(expected.empty());
     CHECK(guide.find(squeezed(rule)) != std::string::npos);  // the rule is the guide's
-    const auto r = run_process(inertc::test::kInertcCommand + " '" + file.string() + "'");
+    const auto r = run_in_process(deck);
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
     const std::vector<std::string> errors = lines_of(r.err);

@@ -1,17 +1,21 @@
 // Robustness of every input and output path: the defects a robustness campaign found (bad
 // options that crashed or were misreported, lost listings, a directory as the deck, unbounded
-// and unescaped raw input in messages, non-ASCII input, --alpha with a deck), each through the
-// executable as a user meets it, and PRINT=NONE, --help and the section 8 heading.
+// and unescaped raw input in messages, non-ASCII input, --alpha with a deck), and PRINT=NONE,
+// --help and the section 8 heading. What the command line and the streams do (a listing that
+// cannot be written, a directory as the deck, --alpha, --help) goes through the executable as a
+// user meets it; what a deck does goes through run_deck in process, as main() hands it the deck
+// (run_in_process.hpp), exceptions out of it reported as main() reports them.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "support/deck_edits.hpp"
-#include "support/run_process.hpp"
+#include "support/run_in_process.hpp"
 
 using inertc::test::lines_of;
 using inertc::test::read_file;
+using inertc::test::run_in_process;
 using inertc::test::run_process;
 using inertc::test::with_options;
 
@@ -50,7 +54,7 @@ TEST_CASE("ALPHA below the range is a deck error, not an internal error", "[hard
   // 1e-16 used to pass the reader and make the chi-square quantile at 1 - ALPHA/2 overflow.
   for (const std::string value : {"1e-16", "1e-300", "0", "0.6", "1"}) {
     INFO(value);
-    const auto r = run_process(kExe, with_options(tutorial(), "ALPHA=" + value));
+    const auto r = run_in_process(with_options(tutorial(), "ALPHA=" + value));
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
     CHECK(has(r.err, "deck line 3, columns 11-"));
@@ -60,7 +64,7 @@ TEST_CASE("ALPHA below the range is a deck error, not an internal error", "[hard
   // The ends of the range adjust.
   for (const std::string value : {"1e-9", "0.5"}) {
     INFO(value);
-    const auto r = run_process(kExe, with_options(tutorial(), "ALPHA=" + value));
+    const auto r = run_in_process(with_options(tutorial(), "ALPHA=" + value));
     CHECK(r.exit_code == 0);
     CHECK(has(r.out, "ALPHA = " + std::string(value == "0.5" ? "0.5" : "1e-09")));
   }
@@ -76,7 +80,7 @@ TEST_CASE("Extreme a-priori values are deck errors with their range", "[hardenin
       {"CONVERGE=1e-12", "expected CONVERGE=a number from 1e-09 to 1000"}};
   for (const auto& [option, message] : cases) {
     INFO(option);
-    const auto r = run_process(kExe, with_options(tutorial(), option));
+    const auto r = run_in_process(with_options(tutorial(), option));
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
     CHECK(has(r.err, message));
@@ -85,7 +89,7 @@ TEST_CASE("Extreme a-priori values are deck errors with their range", "[hardenin
   // Line 13 is the *FX* card of 1001; 9,999,999.99 m used to blame an unrelated station.
   const auto lines = lines_of(tutorial());
   REQUIRE(lines[12] == "   120*FX*1001");
-  const auto huge = run_process(kExe, with_line(tutorial(), 13, "   120*FX*10019999999.99"));
+  const auto huge = run_in_process(with_line(tutorial(), 13, "   120*FX*10019999999.99"));
   CHECK(huge.exit_code == 2);
   CHECK(has(huge.err,
             "deck line 13, columns 15-24 (*FX* latitude standard error): expected a "
@@ -93,8 +97,8 @@ TEST_CASE("Extreme a-priori values are deck errors with their range", "[hardenin
             "1000, found \"9999999.99\""));
   // Each in range, but 1e-5 m beside SDLAT=1000 puts the weights 16 orders apart: the deck
   // says so at the *FX* card, instead of a failed adjustment blaming the geometry.
-  const auto span = run_process(
-      kExe, with_options(with_line(tutorial(), 13, "   120*FX*1001   0.00001"), "SDLAT=1000"));
+  const auto span = run_in_process(
+      with_options(with_line(tutorial(), 13, "   120*FX*1001   0.00001"), "SDLAT=1000"));
   CHECK(span.exit_code == 2);
   CHECK(has(span.err,
             "deck line 14, columns 15-24 (*FX* latitude standard error): expected a "
@@ -136,7 +140,7 @@ TEST_CASE("A directory as the deck is a usage error", "[hardening]") {
 TEST_CASE("Messages quote a few dozen characters of raw input, escaped", "[hardening]") {
   // A 10 MB line past column 80: the message quotes 40 characters and the length.
   const std::string long_card = kStationCard + "  " + std::string(10'000'000, 'X');
-  const auto r = run_process(kExe, with_line(tutorial(), kStationLine, long_card));
+  const auto r = run_in_process(with_line(tutorial(), kStationLine, long_card));
   CHECK(r.exit_code == 2);
   CHECK(r.err.size() < 400);
   // The card is 78 columns, two blanks bring it to 80, and the X's start at column 81.
@@ -149,7 +153,7 @@ TEST_CASE("Messages quote a few dozen characters of raw input, escaped", "[harde
   std::string title = "    10*AA*TUTORIAL \x1b[2J";
   title += '\0';
   title += "NUL";
-  const auto control = run_process(kExe, with_line(tutorial(), 2, title));
+  const auto control = run_in_process(with_line(tutorial(), 2, title));
   CHECK(control.exit_code == 2);
   CHECK(control.out.empty());
   CHECK(has(control.err,
@@ -166,7 +170,7 @@ TEST_CASE("Non-ASCII input is named at its line and column", "[hardening]") {
   // latitude that follows is read in its own columns, not blamed.
   const std::string utf8 =
       "    30*80*1001LANG 1960 RM 4 \xc3\xa9              32400739636N114242994778W   104.AZ";
-  const auto r = run_process(kExe, with_line(tutorial(), kStationLine, utf8));
+  const auto r = run_in_process(with_line(tutorial(), kStationLine, utf8));
   CHECK(r.exit_code == 2);
   CHECK(r.out.empty());
   const auto errors = lines_of(r.err);
@@ -175,11 +179,11 @@ TEST_CASE("Non-ASCII input is named at its line and column", "[hardening]") {
         "deck line 4, column 30 (*80* non-ASCII character): expected ASCII characters only "
         "(cards are 80 ASCII columns), found \"\\xC3\\xA9\"");
   // A stray invalid byte.
-  const auto invalid = run_process(kExe, with_line(tutorial(), 2, "    10*AA*TITLE \xff"));
+  const auto invalid = run_in_process(with_line(tutorial(), 2, "    10*AA*TITLE \xff"));
   CHECK(has(invalid.err, "deck line 2, column 17 (*AA* non-ASCII character)"));
   CHECK(has(invalid.err, "\\xFF"));
   // A byte-order mark: one error, named as such, and the deck is otherwise read as it is.
-  const auto bom = run_process(kExe, "\xef\xbb\xbf" + tutorial());
+  const auto bom = run_in_process("\xef\xbb\xbf" + tutorial());
   CHECK(bom.exit_code == 2);
   const auto bom_errors = lines_of(bom.err);
   REQUIRE(bom_errors.size() == 1);
@@ -206,14 +210,14 @@ TEST_CASE("inertc --alpha with a deck is a usage error", "[hardening]") {
 }
 
 TEST_CASE("PRINT=NONE switches the optional sections off", "[hardening]") {
-  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe, with_options(tutorial(), "PRINT=NONE"));
+  const auto r = run_in_process(with_options(tutorial(), "PRINT=NONE"));
   CHECK(r.exit_code == 0);
   CHECK(has(r.out, "PRINT      NONE"));
   CHECK_FALSE(has(r.out, " 8. RESIDUALS\n"));
   CHECK_FALSE(has(r.out, " 9. LENGTH RELATIVE ACCURACIES\n"));
   CHECK(has(r.out, "not asked for (PRINT=NONE)"));
   CHECK(has(r.out, " 6. ADJUSTED POSITIONS"));
-  const auto mixed = run_process(kExe, with_options(tutorial(), "PRINT=NONE,ECHO"));
+  const auto mixed = run_in_process(with_options(tutorial(), "PRINT=NONE,ECHO"));
   CHECK(mixed.exit_code == 2);
   CHECK(has(mixed.err, "expected PRINT=NONE or a comma list of RESIDUALS"));
 }
@@ -230,7 +234,7 @@ TEST_CASE("inertc --help names the exit statuses and the documentation", "[harde
 }
 
 TEST_CASE("Section 8's heading is not cut in the middle of a word", "[hardening]") {
-  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe, tutorial());
+  const auto r = run_in_process(tutorial());
   REQUIRE(r.exit_code == 0);
   CHECK(has(r.out,
             "\n INERTIAL DIFFERENCES IN METRES: LATITUDE TIMES M, LONGITUDE TIMES N "
@@ -247,8 +251,8 @@ TEST_CASE("A line whose adjusted ends coincide is named in section 9, not an int
   // directly connected stations on the same point. The length relative accuracy of that line
   // has no length and no direction; before, its exception ended the run as "internal error"
   // with the listing lost.
-  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " '" + INERTC_SOURCE_DIR +
-                             "/tests/data/fuzz-findings/coincident-line-ends.dat'");
+  const auto r = run_in_process(read_file(std::string(INERTC_SOURCE_DIR) +
+                                          "/tests/data/fuzz-findings/coincident-line-ends.dat"));
   CHECK_FALSE(has(r.err, "internal error"));
   // The mutated deck does not converge (exit 1, said on standard error); its listing is
   // printed whole, and names each such line.
@@ -264,8 +268,9 @@ TEST_CASE("The external reliability passes over a line whose adjusted ends coinc
   // latitude 82 degrees): the same zero-length line as above, met first by the external
   // reliability of section 14, whose largest length shift divides by the line's length. Before,
   // its exception ended the run as "internal error" with no listing at all.
-  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " '" + INERTC_SOURCE_DIR +
-                             "/tests/data/fuzz-findings/coincident-line-ends-reliability.dat'");
+  const auto r =
+      run_in_process(read_file(std::string(INERTC_SOURCE_DIR) +
+                               "/tests/data/fuzz-findings/coincident-line-ends-reliability.dat"));
   CHECK_FALSE(has(r.err, "internal error"));
   CHECK(has(r.out, "14. RELIABILITY OF THE READINGS"));
   CHECK(has(r.out, "NOT EVALUATED: geodesic: the two points coincide"));
@@ -285,7 +290,7 @@ TEST_CASE("Every input the fuzzer once failed on runs to a whole listing or a re
     if (entry.path().extension() != ".dat") continue;
     INFO(entry.path().filename().string());
     ++decks;
-    const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " '" + entry.path().string() + "'");
+    const auto r = run_in_process(read_file(entry.path()));
     CHECK_FALSE(has(r.err, "internal error"));
     CHECK((r.exit_code == 0 || r.exit_code == 1 || r.exit_code == 2));
     if (r.exit_code != 2) CHECK(has(r.out, "END OF INERTC"));
