@@ -4,14 +4,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "support/run_process.hpp"
+#include "support/run_in_process.hpp"
 
+using inertc::test::json_request;
 using inertc::test::read_file;
-using inertc::test::run_process;
+using inertc::test::run_in_process;
 
 namespace {
-
-const std::string& kExe = inertc::test::kInertcCommand;
 
 // The shipped deck with an *OP* card asking for correlations, after the *13* record.
 std::string with_correlations(const std::string& deck) {
@@ -23,8 +22,7 @@ std::string with_correlations(const std::string& deck) {
 
 nlohmann::json run_with_json(const std::string& deck, std::string& listing) {
   const auto json_path = std::filesystem::temp_directory_path() / "inertc-accwire-test.json";
-  const auto r =
-      run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --json '" + json_path.string() + "'", deck);
+  const auto r = run_in_process(deck, json_request(json_path.string()));
   REQUIRE(r.exit_code == 0);
   listing = r.out;
   const nlohmann::json j = nlohmann::json::parse(read_file(json_path));

@@ -14,7 +14,7 @@
 #include "inertc/deck_writer.hpp"
 #include "inertc/simulator.hpp"
 #include "inertc/study.hpp"
-#include "support/run_process.hpp"
+#include "support/run_in_process.hpp"
 
 using namespace inertc;
 
@@ -81,7 +81,8 @@ bool indistinguishable(const Deck& deck, const AllocationScreen& screen, const S
 
 }  // namespace
 
-TEST_CASE("SEARCH finds a planted nine-letter truth or one the F-tests cannot tell from it", "[search]") {
+TEST_CASE("SEARCH finds a planted nine-letter truth or one the F-tests cannot tell from it",
+          "[search]") {
   const SchemeCode truth = *SchemeCode::parse(kTruth);
   int found = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
@@ -202,8 +203,7 @@ TEST_CASE("*ST*SEARCH runs end to end: listing section and JSON", "[search]") {
   const std::string text = card_text.str();
   const std::string json_path =
       (std::filesystem::temp_directory_path() / "inertc-search-test.json").string();
-  const test::ProcessResult r = test::run_process(
-      "SOURCE_DATE_EPOCH=0 " + test::kInertcCommand + " --json '" + json_path + "'", text);
+  const test::ProcessResult r = test::run_in_process(text, test::json_request(json_path));
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.find("ALLOCATION SEARCH: SEARCH") != std::string::npos);
   const auto j = nlohmann::json::parse(test::read_file(json_path));

@@ -14,9 +14,11 @@
 #include "inertc/version.hpp"
 #include "support/deck_edits.hpp"
 #include "support/numeric_text.hpp"
-#include "support/run_process.hpp"
+#include "support/run_in_process.hpp"
 
+using inertc::test::json_request;
 using inertc::test::read_file;
+using inertc::test::run_in_process;
 using inertc::test::run_process;
 using inertc::test::split_lines;
 using inertc::test::split_words;
@@ -54,8 +56,7 @@ nlohmann::json run_json(const std::string& deck, std::string& listing) {
   namespace fs = std::filesystem;
   const fs::path file =
       fs::temp_directory_path() / ("inertc-cli-json-" + std::to_string(::getpid()) + ".json");
-  const auto r =
-      run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --json '" + file.string() + "'", deck);
+  const auto r = run_in_process(deck, json_request(file.string()));
   REQUIRE(r.exit_code == 0);
   listing = r.out;
   nlohmann::json j = nlohmann::json::parse(read_file(file));
@@ -66,7 +67,7 @@ nlohmann::json run_json(const std::string& deck, std::string& listing) {
 }  // namespace
 
 TEST_CASE("inertc adjusts the Arizona deck: sections 1, 2, 4-8 and 16, exit 0", "[cli]") {
-  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe, arizona());
+  const auto r = run_in_process(arizona());
   CHECK(r.exit_code == 0);
   CHECK(r.err.empty());
   for (const char* text : {" 1. DECK SUMMARY", " 2. PARAMETER ALLOCATION", " 4. ITERATIONS",
@@ -85,7 +86,7 @@ TEST_CASE("inertc adjusts the Arizona deck: sections 1, 2, 4-8 and 16, exit 0", 
 }
 
 TEST_CASE("No held station: the datum defect named on stderr, nothing on stdout, exit 1", "[cli]") {
-  const auto r = run_process(kExe, without_records(arizona(), "*FX*"));
+  const auto r = run_in_process(without_records(arizona(), "*FX*"));
   CHECK(r.exit_code == 1);
   CHECK(r.out.empty());
   CHECK(r.err.find("no held station") != std::string::npos);
@@ -94,7 +95,7 @@ TEST_CASE("No held station: the datum defect named on stderr, nothing on stdout,
 
 TEST_CASE("An adjustment stopped by MAXITER prints its listing and why, and exits 1", "[cli]") {
   // One Gauss-Newton step cannot converge: the preliminary elevations are whole metres off.
-  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe, with_options(arizona(), "MAXITER=1"));
+  const auto r = run_in_process(with_options(arizona(), "MAXITER=1"));
   CHECK(r.exit_code == 1);
   CHECK(r.out.find("ADJUSTMENT NOT CONVERGED: the adjustment did not converge in 1 iterations") !=
         std::string::npos);
@@ -197,7 +198,7 @@ TEST_CASE("A 100 m blunder in one elevation: converged, rejected, the largest |V
   lines[37].replace(48, 9, "  188.241");
   std::string deck;
   for (const std::string& line : lines) deck += line + "\n";
-  const auto r = run_process("SOURCE_DATE_EPOCH=0 " + kExe, deck);
+  const auto r = run_in_process(deck);
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("ADJUSTMENT CONVERGED") != std::string::npos);
   CHECK(r.out.find("REJECTED: THE VARIANCE OF UNIT WEIGHT IS TOO LARGE") != std::string::npos);
@@ -213,6 +214,7 @@ TEST_CASE("A 100 m blunder in one elevation: converged, rejected, the largest |V
 }
 
 TEST_CASE("A run stopped by MAXITER still writes its JSON, converged false", "[cli][json]") {
+  // The executable itself: its exit 1 and its --json file, end to end.
   namespace fs = std::filesystem;
   const fs::path file =
       fs::temp_directory_path() / ("inertc-cli-maxiter-" + std::to_string(::getpid()) + ".json");

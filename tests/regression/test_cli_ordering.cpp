@@ -12,9 +12,11 @@
 
 #include "support/deck_edits.hpp"
 #include "support/numeric_text.hpp"
-#include "support/run_process.hpp"
+#include "support/run_in_process.hpp"
 
+using inertc::test::json_request;
 using inertc::test::read_file;
+using inertc::test::run_in_process;
 using inertc::test::run_process;
 using inertc::test::with_options;
 
@@ -31,9 +33,10 @@ nlohmann::json adjustment_of(const std::string& deck, bool reproducible, std::st
   namespace fs = std::filesystem;
   const fs::path file =
       fs::temp_directory_path() / ("inertc-cli-order-" + std::to_string(::getpid()) + ".json");
-  const auto r = run_process(std::string(reproducible ? "SOURCE_DATE_EPOCH=0 " : "") + kExe +
-                                 " --json '" + file.string() + "'",
-                             deck);
+  // Reproducible: in process, as `SOURCE_DATE_EPOCH=0 inertc` would run it. Not: the
+  // executable itself, which takes its time from the clock when the variable is not set.
+  const auto r = reproducible ? run_in_process(deck, json_request(file.string()))
+                              : run_process(kExe + " --json '" + file.string() + "'", deck);
   REQUIRE(r.exit_code == 0);
   listing = r.out;
   const nlohmann::json j = nlohmann::json::parse(read_file(file));
