@@ -1,17 +1,16 @@
 // Survey planning (planner.hpp): the propagated figures of a plan against the adjustment of the
 // same deck, and the planner's predicted FGCC classes against the surveys it simulates.
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "inertc/deck_reader.hpp"
+#include "inertc/error_model.hpp"
 #include "inertc/planner.hpp"
-#include "support/run_process.hpp"
+#include "support/run_in_process.hpp"
 
 using inertc::test::read_file;
 
@@ -145,12 +144,11 @@ TEST_CASE("A plan whose marks leave their positions blank is the noise-free desi
   for (std::size_t i = 0; i < p.size(); ++i)
     CHECK(p[i].accuracy.sd == Approx(d[i].accuracy.sd).epsilon(1e-12));
 
-  // The listing names the weakest line by its stations' numbers, as section 9 does.
-  const auto dir = std::filesystem::temp_directory_path();
-  const auto path = dir / ("inertc_blank_plan_" + std::to_string(::getpid()) + ".dat");
-  { std::ofstream(path) << blanked; }
-  const auto run = inertc::test::run_process("SOURCE_DATE_EPOCH=0 " + inertc::test::kInertcCommand +
-                                             " --plan '" + path.string() + "'");
+  // The listing names the weakest line by its stations' numbers, as section 9 does. `--plan`
+  // alone: no simulations, the ideal error model, seed 1 (as main() fills it in).
+  inertc::AdjustmentRequest plan;
+  plan.plan = inertc::PlanRequest{0, inertc::error_model_by_name("ideal"), 1};
+  const auto run = inertc::test::run_in_process(blanked, plan);
   CHECK(run.exit_code == 0);
   const auto& weakest = design.accuracy.lines[design.accuracy.summary->propagated.line].line;
   const std::string names = "LINE " +
@@ -160,14 +158,12 @@ TEST_CASE("A plan whose marks leave their positions blank is the noise-free desi
   CHECK(run.out.find(names) != std::string::npos);
 
   // Without --plan the same deck is an error at every blanked card: line and columns 24-57.
-  const auto adjust =
-      inertc::test::run_process(inertc::test::kInertcCommand + " '" + path.string() + "'");
+  const auto adjust = inertc::test::run_in_process(blanked);
   CHECK(adjust.exit_code == 2);
   CHECK(adjust.out.empty());
   CHECK(adjust.err.find("deck line 36, columns 24-57 (*MK* latitude, longitude and elevation): "
                         "expected the reading's position (blank only in a plan, inertc --plan)") !=
         std::string::npos);
-  std::filesystem::remove(path);
 }
 
 TEST_CASE("A plan cannot make the reading of a station without *80* coordinates", "[plan]") {

@@ -12,14 +12,17 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "inertc/plots.hpp"
 #include "support/numeric_text.hpp"
-#include "support/run_process.hpp"
+#include "support/run_in_process.hpp"
 
+using inertc::test::json_request;
 using inertc::test::read_file;
+using inertc::test::run_in_process;
 using inertc::test::run_process;
 using inertc::test::split_lines;
 namespace fs = std::filesystem;
@@ -166,14 +169,28 @@ struct PlotRun {
   nlohmann::json json;
 };
 
-PlotRun run_plots(const std::string& deck, const std::string& name, const std::string& extra = "") {
+/// `inertc --plots DIR --json FILE` on the shipped deck `deck`: in process (run_deck, the
+/// gnuplot looked for as main() looks for it), or, with `options` for the command line, the
+/// executable itself.
+PlotRun run_plots(const std::string& deck, const std::string& name,
+                  const std::optional<std::string>& options = std::nullopt) {
   PlotRun run;
   run.dir = fs::temp_directory_path() / ("inertc-plots-" + std::to_string(::getpid()) + "-" + name);
   fs::remove_all(run.dir);
   const fs::path json = run.dir.string() + ".json";
-  run.process =
-      run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --plots '" + run.dir.string() + "' --json '" +
-                  json.string() + "' " + extra + " '" + INERTC_DATA_DIR + "/" + deck + "'");
+  const std::string deck_path = std::string(INERTC_DATA_DIR) + "/" + deck;
+  if (options) {
+    run.process =
+        run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --plots '" + run.dir.string() + "' --json '" +
+                    json.string() + "' " + *options + " '" + deck_path + "'");
+  } else {
+    inertc::AdjustmentRequest request = json_request(json.string());
+    request.plots.dir = run.dir.string();
+    if (const char* path = std::getenv("PATH"); path && *path) request.plots.search_path = path;
+    if (const char* program = std::getenv("INERTC_GNUPLOT"); program && *program)
+      request.plots.gnuplot = program;
+    run.process = run_in_process(read_file(deck_path), request);
+  }
   run.json = nlohmann::json::parse(read_file(json));
   fs::remove(json);
   return run;
@@ -339,7 +356,7 @@ TEST_CASE("inertc --plots with *ST*: Figures 24-35 compare the study's schemes A
                 "\n";
     }
     const fs::path json = run.dir.string() + "-" + scheme + ".json";
-    const auto single_run = run_process(kExe + " --json '" + json.string() + "'", single);
+    const auto single_run = run_in_process(single, json_request(json.string()));
     REQUIRE(single_run.exit_code == 0);
     const nlohmann::json document = nlohmann::json::parse(read_file(json));
     fs::remove(json);
@@ -357,6 +374,7 @@ TEST_CASE("inertc --plots with *ST*: Figures 24-35 compare the study's schemes A
 
 TEST_CASE("Without gnuplot the adjustment runs, the data are written, the listing says why",
           "[plots]") {
+  // The executable itself, end to end: --plots, --gnuplot and --json on its command line.
   const PlotRun run = run_plots("arizona.dat", "nognuplot", "--gnuplot /nonexistent/gnuplot");
   REQUIRE(run.process.exit_code == 0);
   CHECK(run.process.out.find("PLOTS SKIPPED: gnuplot not found (no program "
