@@ -292,12 +292,14 @@ TEST_CASE("inertc --plots draws the main adjustment's figures of data/arizona.da
   if (have_gnuplot())
     CHECK(run.process.out.find("PLOTS: 26 FIGURES IN " + run.dir.string()) != std::string::npos);
 
+  // One run serves every check below (plain blocks, not SECTIONs, which would run the whole
+  // plots pipeline again for each).
   const nlohmann::json& adjustment = run.json["adjustments"][0];
   std::map<std::pair<int, int>, nlohmann::json> parameters;
   for (const auto& p : adjustment["parameters"])
     parameters[{p["category"].get<int>(), p["number"].get<int>()}] = p;
 
-  SECTION("parameter figures: value, sd and value / sd as in the JSON, every leg once") {
+  {  // parameter figures: value, sd and value / sd as in the JSON, every leg once
     for (const std::string& stem : parameter_stems()) {
       INFO(stem);
       std::map<std::string, int> legs_per_series;
@@ -320,12 +322,12 @@ TEST_CASE("inertc --plots draws the main adjustment's figures of data/arizona.da
         CHECK(legs == (stem.ends_with("fwd-rev") ? 18 : 36));
     }
   }
-  SECTION("coordinate figures: the shifts of the JSON against the *80* cards") {
+  {  // coordinate figures: the shifts of the JSON against the *80* cards
     const auto known = known_positions("arizona.dat");
     for (const std::string& stem : main_coordinate_stems())
       check_coordinate_csv(run.dir / (stem + ".csv"), "DCA", adjustment, known);
   }
-  SECTION("the same files byte for byte on a second run") {
+  {  // the same files byte for byte on a second run
     const PlotRun again = run_plots("arizona.dat", "main-again");
     REQUIRE(again.process.exit_code == 0);
     for (const auto& entry : fs::directory_iterator(run.dir)) {
