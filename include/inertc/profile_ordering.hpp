@@ -78,23 +78,21 @@ namespace inertc {
 /// front), which is exactly what the greedy rule keeps small. Why beyond the front: in the
 /// normal matrix of eq. 3.2 the system parameters of a leg are adjacent to every coordinate of
 /// its line (hubs). A front-only rule numbers a line's coordinates first, and then every hub of
-/// that line waits in the front while the whole line is numbered (Banker's profile was up to
-/// 28% above RCM's on the Arizona decks). Letting a hub that brings few new nodes be numbered
+/// that line waits in the front while the whole line is numbered (such a rule's profile was
+/// above RCM's on the Arizona decks). Letting a hub that brings few new nodes be numbered
 /// as soon as it borders the front numbers the hubs before the coordinates they share, and
-/// the coordinates enter the front once instead of carrying the hubs.
-/// Measured on the normal matrices of data/arizona.dat (tests/unit/test_ordering_adjustment.cpp,
-/// tests/bench/bench_ordering.cpp): profile 12912 against RCM's 26087 under AAA, 8000 against 14660
-/// under DCA. Where it is worse: a scheme with one parameter set for all legs (FFF: 9 hubs
-/// adjacent to nearly every coordinate) gives 2310 against RCM's 1809 and the natural
-/// order's 1071: the best order there numbers the few hubs last, and a greedy rule that
-/// starts from a peripheral coordinate pulls the hubs into the front at the first step.
-/// And on the grid course (simulator.hpp, 50 x 50 stations, AAA: 9300 unknowns) it is about
-/// twice RCM's (26.2e6 against 13.9e6; natural 12.9e6): every line's 18 parameters touch all
-/// 150 coordinates of the line and every station joins a row line to a column line, so the
-/// parameters of all 100 lines enter the front within the first sweep whatever the order,
-/// and the one-step loan misleads (a hub that brings 150 coordinates looks costly, a
-/// coordinate that brings its crossing line's 18 hubs looks cheap). No profile ordering does
-/// well there; CHOLMOD's AMD or METIS are the orderings to use for such networks.
+/// the coordinates enter the front once instead of carrying the hubs. On the Arizona normal
+/// matrices its profile is then well below RCM's (tests/unit/test_ordering_adjustment.cpp
+/// checks that it is never above; tests/bench/bench_ordering.cpp gives the figures).
+/// Where it is worse: a scheme with one parameter set for all legs (FFF: 9 hubs adjacent to
+/// nearly every coordinate), where the best order numbers the few hubs last, and a greedy rule
+/// that starts from a peripheral coordinate pulls the hubs into the front at the first step.
+/// And on the grid course (simulator.hpp), about twice RCM's: every line's 18 parameters touch
+/// all the coordinates of the line and every station joins a row line to a column line, so
+/// the parameters of all lines enter the front within the first sweep whatever the order,
+/// and the one-step loan misleads (a hub that brings a whole line looks costly, a coordinate
+/// that brings its crossing line's 18 hubs looks cheap). No profile ordering does well there;
+/// CHOLMOD's AMD or METIS are the orderings to use for such networks.
 /// Cost: O(E log n) for E edges.
 [[nodiscard]] Permutation banker_ordering(const UnknownGraph& graph);
 

@@ -3,6 +3,15 @@
 // a large simulated network (the grid course, 50 x 50 stations, scheme AAA). The matrix is the
 // adjustment's own scaled normal matrix at the preliminary values.
 //   usage: bench_ordering [grid lines, default 50]
+//
+// The figures behind Banker's rule as profile_ordering.hpp describes it (profiles; Banker,
+// RCM, natural order), from this bench when the rule was chosen (the AAA and DCA lines are
+// unchanged at `bench_ordering 10` on 2026-12-16; FFF is the same deck with *AL*FFF):
+//   data/arizona.dat AAA   12,912 against RCM's 26,087
+//   data/arizona.dat DCA    8,000 against RCM's 14,660
+//   data/arizona.dat FFF    2,310 against RCM's 1,809 and the natural order's 1,071
+//   grid 50 x 50 AAA (9,300 unknowns)  26.2e6 against RCM's 13.9e6, natural 12.9e6
+// and a rule that looked at the front alone was up to 28 % above RCM's on the Arizona decks.
 #include <fmt/format.h>
 
 #include <chrono>
