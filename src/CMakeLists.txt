@@ -1,7 +1,7 @@
 # The library, as one static library per stage of the data flow (README.md, "The code, in the
-# order the data flows"). A stage links only the stages before it, so a call against the flow
-# fails to link, and the test `layering` (cmake/check_layering.cmake) fails when a file
-# includes a header of a later stage. Third-party libraries are PUBLIC only where a stage's
+# order the data flows"). A stage links only the stages before it, so what links a stage gets
+# nothing after it (inertc-sim has no output code), and the test `layering`
+# (cmake/check_layering.cmake) fails when a file includes a header of a later stage. Third-party libraries are PUBLIC only where a stage's
 # headers include them (Eigen, GeographicLib, nlohmann_json); CHOLMOD, Boost, fmt, OpenMP and
 # LAPACK are PRIVATE to the stages whose sources call them.
 #

@@ -144,7 +144,6 @@ struct AdjustmentOptions {
 /// unknown.
 [[nodiscard]] AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options = {});
 
-
 /// An unknown in words: "latitude of station 12 (LANG 1960)", "S1 parameter 7 (leg 13)".
 [[nodiscard]] std::string describe_unknown(const Deck& deck, const UnknownIndex& index,
                                            int unknown);

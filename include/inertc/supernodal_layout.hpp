@@ -40,8 +40,9 @@ class SupernodalLayout {
   };
 
   SupernodalLayout() = default;
-  /// \param factor the pattern and value starts (values are not read); \param permutation CHOLMOD's perm: row k
-  /// of P N P' is row perm[k] of N. Throws std::logic_error when their sizes differ.
+  /// \param factor the pattern and the value starts (the values are not read);
+  /// \param permutation CHOLMOD's perm: row k of P N P' is row perm[k] of N.
+  /// Throws std::logic_error when their sizes differ.
   SupernodalLayout(const SupernodalFactor& factor, Permutation permutation);
 
   [[nodiscard]] int size() const { return static_cast<int>(perm_.size()); }
