@@ -377,6 +377,39 @@ void AllocationScreen::screen_all(SearchSlice slice,
   walk.descend(0, 0, slice, visit);
 }
 
+SchemeCode common_refinement(const Network& network, const SchemeCode& a, const SchemeCode& b) {
+  SchemeCode out = a;
+  for (int c = 0; c < kCategories; ++c) {
+    const auto at = static_cast<std::size_t>(c);
+    // Letters are compared as uniform schemes: a category's sets depend on its letter only.
+    const Allocation aa = allocate(uniform_scheme(a.letters[at]), network);
+    const Allocation ab = allocate(uniform_scheme(b.letters[at]), network);
+    int fewest = -1;
+    for (AllocationLetter l : kSearchLetterValues) {
+      const Allocation af = allocate(uniform_scheme(l), network);
+      if (!is_constraint_of(aa, af) || !is_constraint_of(ab, af)) continue;
+      if (fewest < 0 || af.count(c) < fewest) {
+        fewest = af.count(c);
+        out.letters[at] = l;
+      }
+    }
+  }
+  return out;
+}
+
+bool f_tests_cannot_tell_apart(const AllocationScreen& screen, const Network& network,
+                               const SchemeCode& a, const SchemeCode& b, double alpha) {
+  const ScreenedScheme fine = screen.screen(common_refinement(network, a, b));
+  for (const SchemeCode& s : {a, b}) {
+    const ScreenedScheme coarse = screen.screen(s);
+    if (coarse.degrees_of_freedom == fine.degrees_of_freedom) continue;
+    if (f_test(fine.vtpv, fine.degrees_of_freedom, coarse.vtpv, coarse.degrees_of_freedom, alpha)
+            .rejected)
+      return false;
+  }
+  return true;
+}
+
 // ---------------------------------------------------------------------------------------------
 // The search
 

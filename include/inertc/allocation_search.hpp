@@ -120,6 +120,19 @@ class AllocationScreen {
   friend struct Walk;
 };
 
+/// The common refinement of two schemes, category by category: the coarsest letter of which
+/// both schemes' letters are constraints (A always is). It is the finer of the two where one
+/// letter nests the other.
+[[nodiscard]] SchemeCode common_refinement(const Network& network, const SchemeCode& a,
+                                           const SchemeCode& b);
+
+/// True when the F-tests (§3.3.1) at `alpha` cannot tell two schemes apart: each, tested
+/// against their common refinement, is not rejected (a scheme equal to the refinement is not
+/// tested). For nested schemes this is the one F-test of the coarser against the finer.
+[[nodiscard]] bool f_tests_cannot_tell_apart(const AllocationScreen& screen, const Network& network,
+                                             const SchemeCode& a, const SchemeCode& b,
+                                             double alpha);
+
 /// "SEARCH" or "EXHAUSTIVE", as on the `*ST*` card.
 [[nodiscard]] std::string to_string(SearchMode mode);
 

@@ -39,47 +39,6 @@ std::vector<double> stations_of(const Deck& deck) {
   return {r.values.data(), r.values.data() + r.unknowns.station_unknowns()};
 }
 
-// The common refinement of two schemes, category by category: the coarsest letter of which
-// both letters are constraints (A always is).
-SchemeCode common_refinement(const Deck& deck, const SchemeCode& a, const SchemeCode& b) {
-  SchemeCode out = a;
-  for (int c = 0; c < kCategories; ++c) {
-    int best_count = -1;
-    for (AllocationLetter l : {AllocationLetter::A, AllocationLetter::B, AllocationLetter::C,
-                               AllocationLetter::D, AllocationLetter::E, AllocationLetter::F}) {
-      SchemeCode fine = a, ca = a, cb = a;
-      fine.letters.fill(l);
-      ca.letters.fill(a.letters[c]);
-      cb.letters.fill(b.letters[c]);
-      const Allocation af = allocate(fine, deck.network);
-      if (!is_constraint_of(allocate(ca, deck.network), af) ||
-          !is_constraint_of(allocate(cb, deck.network), af))
-        continue;
-      const int count = af.count(c);
-      if (best_count < 0 || count < best_count) {
-        best_count = count;
-        out.letters[c] = l;
-      }
-    }
-  }
-  return out;
-}
-
-// True when the F-tests cannot tell `found` from `truth`: each, tested against their common
-// refinement (itself when one nests the other), is not rejected at ALPHA.
-bool indistinguishable(const Deck& deck, const AllocationScreen& screen, const SchemeCode& truth,
-                       const SchemeCode& found, double alpha) {
-  const SchemeCode fine = common_refinement(deck, truth, found);
-  const ScreenedScheme f = screen.screen(fine);
-  for (const SchemeCode& s : {truth, found}) {
-    const ScreenedScheme c = screen.screen(s);
-    if (c.degrees_of_freedom == f.degrees_of_freedom) continue;
-    if (f_test(f.vtpv, f.degrees_of_freedom, c.vtpv, c.degrees_of_freedom, alpha).rejected)
-      return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 TEST_CASE("SEARCH finds a planted nine-letter truth or one the F-tests cannot tell from it",
@@ -94,7 +53,8 @@ TEST_CASE("SEARCH finds a planted nine-letter truth or one the F-tests cannot te
     const AllocationSearch search = run_allocation_search(deck, screen, request);
     REQUIRE(search.best);
     const SchemeCode best = search.ranking[*search.best].scheme;
-    const bool ok = best == truth || indistinguishable(deck, screen, truth, best, 0.05);
+    const bool ok =
+        best == truth || f_tests_cannot_tell_apart(screen, deck.network, truth, best, 0.05);
     INFO("seed " << seed << " best " << nine_letter_code(best));
     found += ok ? 1 : 0;
     WARN("seed " << seed << ": SEARCH " << nine_letter_code(best)
@@ -102,7 +62,9 @@ TEST_CASE("SEARCH finds a planted nine-letter truth or one the F-tests cannot te
   }
   // The target is 9 of 10; the stepwise rule reaches 7 of these 10 seeds (the misses: a
   // category kept finer, or coarser, than the truth where the F-test of the truth against the
-  // scheme found rejects it). Held here so that a change of the rule cannot lose ground.
+  // scheme found rejects it). Held here so that a change of the rule cannot lose ground. The
+  // rate over fresh seeds, and why a test at ALPHA against a refinement the search chose is
+  // not a test at ALPHA, are bench_search_truth's.
   CHECK(found >= 7);
 }
 
