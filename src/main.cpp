@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   std::string deck_path;
   inertc::AdjustmentRequest request;
   inertc::PlotsRequest& plots = request.plots;
-  if (const char* path = std::getenv("PATH"); path && *path) plots.search_path = path;
+  plots = inertc::plots_from_environment(std::getenv("PATH"), std::getenv("INERTC_GNUPLOT"));
   app.footer(inertc::kHelpFooter);
   app.add_option("DECK", deck_path, "deck file (80-column cards); standard input when omitted")
       ->option_text(" ");
@@ -49,8 +49,6 @@ int main(int argc, char** argv) {
   app.add_option("--csv", request.exports.csv_path,
                  "also write the adjusted stations as CSV to FILE")
       ->option_text("FILE");
-  if (const char* program = std::getenv("INERTC_GNUPLOT"); program && *program)
-    plots.gnuplot = program;
   app.add_option("--plots", plots.dir,
                  "also draw the thesis' figures (SVG, PNG, their data as CSV, gnuplot scripts, "
                  "index.html) into DIR")

@@ -292,6 +292,13 @@ std::optional<std::string> read_text_file(const std::string& path) {
   return read_stream(file);
 }
 
+PlotsRequest plots_from_environment(const char* path, const char* gnuplot) {
+  PlotsRequest plots;
+  if (path && *path) plots.search_path = path;
+  if (gnuplot && *gnuplot) plots.gnuplot = gnuplot;
+  return plots;
+}
+
 int run_deck(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
              std::ostream& out, std::ostream& err) {
   // One OpenMP thread (CHOLMOD, OpenBLAS) unless OMP_NUM_THREADS asks for more: libgomp's idle

@@ -66,6 +66,11 @@ struct PlotsRequest {
   std::string search_path = "/usr/bin:/bin";  ///< the PATH in which to look for it
 };
 
+/// The plots' defaults from the environment's values, as the executable reads them: `path`
+/// ($PATH) is where gnuplot is looked for, `gnuplot` ($INERTC_GNUPLOT) the program. A null or
+/// empty value keeps PlotsRequest's default. The directory is left empty (not asked for).
+[[nodiscard]] PlotsRequest plots_from_environment(const char* path, const char* gnuplot);
+
 /// The files of adjusted positions a run writes; an empty path: not asked for.
 struct ExportRequest {
   std::string bluebook_path;  ///< --bluebook FILE: `*80*` cards (bluebook_writer.hpp)

@@ -186,10 +186,9 @@ PlotRun run_plots(const std::string& deck, const std::string& name,
                     json.string() + "' " + *options + " '" + deck_path + "'");
   } else {
     inertc::AdjustmentRequest request = json_request(json.string());
+    request.plots =
+        inertc::plots_from_environment(std::getenv("PATH"), std::getenv("INERTC_GNUPLOT"));
     request.plots.dir = run.dir.string();
-    if (const char* path = std::getenv("PATH"); path && *path) request.plots.search_path = path;
-    if (const char* program = std::getenv("INERTC_GNUPLOT"); program && *program)
-      request.plots.gnuplot = program;
     run.process = run_in_process(read_file(deck_path), request);
   }
   run.json = nlohmann::json::parse(read_file(json));

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "inertc/gnuplot_process.hpp"
+#include "inertc/program.hpp"
 
 using inertc::find_program;
 using inertc::run_program;
@@ -120,4 +121,19 @@ TEST_CASE("run_program: a program ended by a signal has no exit status", "[gnupl
   REQUIRE(run.has_value());
   CHECK(run->exit_status == -1);
   CHECK(run->output == "before\n");
+}
+
+TEST_CASE("the plots' gnuplot and search path come from the environment's values", "[plots]") {
+  const inertc::PlotsRequest defaults;
+  const inertc::PlotsRequest unset = inertc::plots_from_environment(nullptr, nullptr);
+  CHECK(unset.gnuplot == defaults.gnuplot);
+  CHECK(unset.search_path == defaults.search_path);
+  CHECK(unset.dir.empty());
+  const inertc::PlotsRequest empty = inertc::plots_from_environment("", "");
+  CHECK(empty.gnuplot == "gnuplot");
+  CHECK(empty.search_path == "/usr/bin:/bin");
+  const inertc::PlotsRequest set =
+      inertc::plots_from_environment("/opt/x/bin:/usr/bin", "/opt/x/bin/gnuplot5");
+  CHECK(set.search_path == "/opt/x/bin:/usr/bin");
+  CHECK(set.gnuplot == "/opt/x/bin/gnuplot5");
 }
