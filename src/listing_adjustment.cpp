@@ -469,7 +469,9 @@ constexpr SectionEntry kSections[] = {
        l.section(Section::Summary);
        write_quality_summary(
            l, summarize_quality(r.deck, r.results.adjustment, r.results.accuracy,
-                                r.results.station_quality, r.results.checks, r.results.geometry));
+                                r.results.station_quality, r.results.checks, r.results.geometry,
+                                r.results.blunders.has_value() ? &*r.results.blunders : nullptr,
+                                r.results.blunders.reason));
        l.new_page();
      }},
     {Section::DeckSummary, always_printed,

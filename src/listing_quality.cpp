@@ -3,11 +3,19 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 namespace inertc {
 
 namespace {
+
+// The listing's summary is in capitals; reasons and stops come in lower case words.
+std::string upper(std::string words) {
+  std::transform(words.begin(), words.end(), words.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return words;
+}
 
 std::string fixed(double value, int decimals, int width) {
   const std::string text = fmt::format("{:.{}f}", value, decimals);
@@ -198,7 +206,8 @@ QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& resul
                                  const AccuracyAnalysis& accuracy,
                                  const std::vector<StationQuality>& stations,
                                  const DeckChecks& checks,
-                                 const std::vector<CollinearHeldStations>& geometry) {
+                                 const std::vector<CollinearHeldStations>& geometry,
+                                 const SnoopingResult* snooping, const std::string& not_made) {
   QualitySummary s;
   s.chi_square = result.chi_square;
   s.variance_of_unit_weight = result.variance_of_unit_weight;
@@ -229,6 +238,19 @@ QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& resul
   }
   if (s.largest_ellipse) s.largest_ellipse_ssn = s.largest_ellipse->ssn;
   s.warnings = checks.warnings;
+  if (!snooping)
+    s.suspects_not_searched = not_made;
+  else if (deck.options.snoop == SnoopMode::Off)
+    s.suspects_not_searched = "not searched (SNOOP=OFF)";
+  else {
+    for (const Suspect& x : snooping->suspects)
+      s.suspects.push_back({fmt::format(
+          "ROUND {}: LINE {} (SEQ {}), STATION {} IN LEG {}: ABOUT {:.3f} M (N {:.3f}, E {:.3f}, "
+          "U {:.3f}), T(Q=3) {:.3f} > {:.3f}",
+          x.round, x.line, x.sequence, x.ssn, x.leg_number, x.blunder.norm(), x.blunder[0],
+          x.blunder[1], x.blunder[2], x.statistic, x.critical)});
+    s.snooping_stopped = snooping->stopped;
+  }
   return s;
 }
 
@@ -259,13 +281,19 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
   listing.line(
       fmt::format("   POORLY DETERMINED UNKNOWNS           {}   SECTION 5", s.poorly_determined));
   for (const std::string& g : s.geometry) listing.line(fmt::format("     GEOMETRY: {}", g));
-  if (s.suspects.empty()) {
-    listing.line("   SUSPECT READINGS                     NONE LISTED");
+  if (!s.suspects_not_searched.empty()) {
+    listing.line(
+        fmt::format("   SUSPECT READINGS                     {}", upper(s.suspects_not_searched)));
+  } else if (s.suspects.empty()) {
+    listing.line("   SUSPECT READINGS                     NONE   SECTION 13");
   } else {
-    listing.line(fmt::format("   SUSPECT READINGS                     {}", s.suspects.size()));
+    listing.line(
+        fmt::format("   SUSPECT READINGS                     {}   SECTION 13", s.suspects.size()));
     for (const SummarySuspect& suspect : s.suspects)
       listing.line(fmt::format("     {}", suspect.words));
   }
+  if (!s.snooping_stopped.empty())
+    listing.line(fmt::format("     SNOOPING STOPPED: {}", upper(s.snooping_stopped)));
   if (s.accuracies) {
     const AccuracySummary& a = *s.accuracies;
     listing.line(

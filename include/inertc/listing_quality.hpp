@@ -12,6 +12,7 @@
 
 #include "inertc/accuracy.hpp"
 #include "inertc/adjustment.hpp"
+#include "inertc/data_snooping.hpp"
 #include "inertc/deck.hpp"
 #include "inertc/deck_checks.hpp"
 #include "inertc/geometry_notes.hpp"
@@ -39,9 +40,11 @@ void write_relative_ellipses(Listing& listing, const std::vector<RelativeQuality
 /// The geometric causes of poorly determined unknowns (section 5), if any.
 void write_geometry_notes(Listing& listing, const std::vector<CollinearHeldStations>& notes);
 
-/// One suspect reading for the summary (from the blunder detection, when there is one).
+/// One suspect reading for the summary (from the iterated data snooping, section 13).
 struct SummarySuspect {
-  std::string words;  ///< "deck line 460, sequence 460: 1012 in leg 1, about 15 m north"
+  /// "ROUND 1: LINE 298 (SEQ 2970), STATION 1010 IN LEG 19: ABOUT 0.294 M (N 0.111, E -0.243,
+  /// U 0.127), T(Q=3) 16.528 > 12.633"
+  std::string words;
 };
 
 /// What the one-page summary at the head of the listing shows, each item with its section.
@@ -57,15 +60,22 @@ struct QualitySummary {
   std::optional<StationQuality> largest_ellipse;  ///< section 6, by 95 % semi-major axis
   int largest_ellipse_ssn = 0;
   std::vector<DeckWarning> warnings;  ///< section 1
-  std::vector<SummarySuspect> suspects;
+  /// Why no reading was searched for blunders, in words (SNOOP=OFF, or the tests not made);
+  /// empty when the snooping ran.
+  std::string suspects_not_searched;
+  std::vector<SummarySuspect> suspects;  ///< most suspect first
+  std::string snooping_stopped;          ///< SnoopingResult::stopped
 };
 
-/// The summary of a run's results.
+/// The summary of a run's results. `snooping`: the blunder detection, or null when it was
+/// not made, `not_made` then saying why.
 [[nodiscard]] QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& result,
                                                const AccuracyAnalysis& accuracy,
                                                const std::vector<StationQuality>& stations,
                                                const DeckChecks& checks,
-                                               const std::vector<CollinearHeldStations>& geometry);
+                                               const std::vector<CollinearHeldStations>& geometry,
+                                               const SnoopingResult* snooping,
+                                               const std::string& not_made);
 
 /// The summary's lines (without a section heading).
 void write_quality_summary(Listing& listing, const QualitySummary& summary);

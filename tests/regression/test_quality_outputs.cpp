@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "inertc/deck_reader.hpp"
+#include "inertc/deck_writer.hpp"
 #include "inertc/geojson_writer.hpp"
 #include "inertc/program.hpp"
 #include "inertc/reading_tests.hpp"
@@ -216,4 +217,44 @@ TEST_CASE("The maps put a planted blunder's suspect reading on its station", "[q
                Catch::Contains("deck line " + std::to_string(line)));
   }
   CHECK(found);
+}
+
+TEST_CASE("The summary page names the suspect readings the snooping found", "[quality][listing]") {
+  // 15 m north added to the third reading of the seventh leg: the snooping's first suspect is
+  // that card, with its line, sequence, station and leg, and a blunder of about 15 m north.
+  Deck deck = read_deck(arizona_text());
+  Reading& reading = deck.network.legs[6].readings[2];
+  reading.latitude += 15.0 / reading_metres_per_unit(deck, reading)[0];
+  std::ostringstream card_text;
+  write_deck(deck, card_text);
+  const Deck written = read_deck(card_text.str());
+  const Reading& card = written.network.legs[6].readings[2];
+  const auto summary_of = [](const std::string& listing) {
+    const std::size_t from = listing.find(" 0. SUMMARY");
+    return listing.substr(from, listing.find(" 1. DECK SUMMARY") - from);
+  };
+
+  const QualityRun r = run(card_text.str(), "summary-suspects");
+  REQUIRE(r.status == 0);
+  const std::string page = summary_of(r.listing);
+  const std::string first = "     ROUND 1: LINE " + std::to_string(card.line) + " (SEQ " +
+                            card.sequence + "), STATION " + std::to_string(card.ssn) + " IN LEG " +
+                            std::to_string(written.network.legs[6].number) + ": ABOUT ";
+  const std::size_t at = page.find(first);
+  REQUIRE(at != std::string::npos);
+  // "ABOUT 15.0xx M (N 15.0xx, E ..." : the north component within 10 % of the planted 15 m.
+  const std::size_t north = page.find("(N ", at);
+  REQUIRE(north != std::string::npos);
+  CHECK(std::stod(page.substr(north + 3)) == Approx(15.0).epsilon(0.10));
+  // The count agrees with section 13's table and with the JSON.
+  const std::size_t suspects =
+      r.json.at("adjustments").at(0).at("blunder_detection").at("suspects").size();
+  CHECK_THAT(page, Catch::Contains("SUSPECT READINGS                     " +
+                                   std::to_string(suspects) + "   SECTION 13"));
+  CHECK(suspects >= 1);
+
+  const QualityRun off = run(with_options(card_text.str(), "SNOOP=OFF"), "summary-snoop-off");
+  REQUIRE(off.status == 0);
+  CHECK_THAT(summary_of(off.listing),
+             Catch::Contains("SUSPECT READINGS                     NOT SEARCHED (SNOOP=OFF)"));
 }
