@@ -42,7 +42,7 @@ void write_geometry_notes(Listing& listing, const std::vector<CollinearHeldStati
 
 /// One suspect reading for the summary (from the iterated data snooping, section 13).
 struct SummarySuspect {
-  /// "ROUND 1: LINE 298 (SEQ 2970), STATION 1010 IN LEG 19: ABOUT 0.294 M (N 0.111, E -0.243,
+  /// "ROUND 1: LINE 298 (SEQ 2970), STATION 1010 IN LEG 19: ABOUT 0.295 M (N 0.111, E -0.243,
   /// U 0.127), T(Q=3) 16.528 > 12.633"
   std::string words;
 };
