@@ -10,15 +10,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "inertc/adjustment.hpp"
 #include "inertc/allocation_search.hpp"
 #include "inertc/deck_reader.hpp"
+#include "inertc/program.hpp"
 #include "inertc/study.hpp"
 
 using namespace inertc;
@@ -33,13 +33,6 @@ bool run(const std::string& command) {
   if (std::system(command.c_str()) == 0) return true;
   std::fprintf(stderr, "failed: %s\n", command.c_str());
   return false;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace
@@ -67,7 +60,9 @@ int main() {
     ok = ok && run("SOURCE_DATE_EPOCH=0 " + std::string(INERTC_EXE) + " --compare" + tables +
                    " --json '" + json + "' > /dev/null");
     if (!ok) return 1;
-    searches.push_back(nlohmann::json::parse(slurp(json)).at("search"));
+    const std::optional<std::string> merged = read_text_file(json);
+    if (!merged) return 1;
+    searches.push_back(nlohmann::json::parse(*merged).at("search"));
     std::printf("N = %d: %d shards screened and merged in %.1f s wall\n", n, n, wall() - t0);
   }
   const nlohmann::json& one = searches.front();
@@ -89,7 +84,9 @@ int main() {
   }
 
   // The best 20 re-adjusted rigorously, ranked again by BIC with the exact V'PV.
-  const Deck deck = read_deck(slurp(deck_path));
+  const std::optional<std::string> deck_text = read_text_file(deck_path);
+  if (!deck_text) return 1;
+  const Deck deck = read_deck(*deck_text);
   const AdjustmentResult main = adjust(deck);
   const AllocationScreen screen(
       deck, {main.values.data(), main.values.data() + main.unknowns.station_unknowns()});
