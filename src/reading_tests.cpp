@@ -19,26 +19,19 @@ constexpr double kUntestable = 1e-8;
 
 // First observation row (the latitude) of every difference: rows[leg][pair], pair r being the
 // difference from reading r to r + 1.
-std::vector<std::vector<std::size_t>> difference_rows(const AdjustmentResult& result,
+std::vector<std::vector<std::size_t>> difference_rows(const std::vector<Observation>& observations,
                                                       std::size_t legs) {
   std::vector<std::vector<std::size_t>> rows(legs);
-  for (std::size_t i = 0; i < result.observations.size(); ++i) {
-    const Observation& o = result.observations[i];
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const Observation& o = observations[i];
     if (o.kind != ObservationKind::InertialDifference || o.component != Component::Latitude)
       continue;
     auto& leg = rows[o.leg];
-    if (leg.size() <= o.from) leg.resize(o.from + 1, result.observations.size());
+    if (leg.size() <= o.from) leg.resize(o.from + 1, observations.size());
     leg[o.from] = i;
   }
   return rows;
 }
-
-// The rows (and signs) a reading enters: +nabla in the difference ending at it, -nabla in the
-// one starting from it.
-struct ReadingRows {
-  std::vector<std::size_t> observations;
-  std::vector<double> signs;
-};
 
 ReadingRows reading_rows(const std::vector<std::vector<std::size_t>>& rows, ReadingRef ref,
                          std::size_t readings) {
@@ -71,23 +64,6 @@ std::vector<LinearisedRow> linearised(const AdjustmentResult& result,
   for (std::size_t i : observations)
     rows.push_back(linearise(result.observations[i], result.values));
   return rows;
-}
-
-// Every reading of the deck that enters at least one difference, with its rows.
-struct ReadingLayout {
-  ReadingRef ref;
-  ReadingRows rows;
-};
-
-std::vector<ReadingLayout> reading_layout(const Network& network, const AdjustmentResult& result) {
-  const auto rows = difference_rows(result, network.legs.size());
-  std::vector<ReadingLayout> out;
-  for (std::size_t l = 0; l < network.legs.size(); ++l) {
-    const std::size_t n = network.legs[l].readings.size();
-    if (n < 2) continue;
-    for (std::size_t r = 0; r < n; ++r) out.push_back({{l, r}, reading_rows(rows, {l, r}, n)});
-  }
-  return out;
 }
 
 double station_metres(const Deck& deck, const AdjustmentResult& result, int unknown) {
@@ -147,7 +123,7 @@ ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
   std::size_t legs = 0;
   for (const Observation& o : result.observations)
     if (o.kind == ObservationKind::InertialDifference) legs = std::max(legs, o.leg + 1);
-  const auto differences = difference_rows(result, legs);
+  const auto differences = difference_rows(result.observations, legs);
   const std::size_t none = result.observations.size();  // difference_rows' filler
   for (const auto& leg : differences)
     for (std::size_t r = 0; r < leg.size(); ++r) {
@@ -231,21 +207,83 @@ Eigen::Vector3d reading_metres_per_unit(const Deck& deck, const Reading& reading
 namespace {
 
 // C of the reading's rows: sign / (metres per unit) in the row's component.
-Eigen::MatrixXd blunder_design(const Deck& deck, const AdjustmentResult& result,
+Eigen::MatrixXd blunder_design(const Deck& deck, const std::vector<Observation>& observations,
                                const ReadingRef& ref, const ReadingRows& rows) {
   const Reading& reading = deck.network.legs[ref.leg].readings[ref.reading];
   const Eigen::Vector3d metres = reading_metres_per_unit(deck, reading);
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.observations.size()), 3);
   for (std::size_t r = 0; r < rows.observations.size(); ++r) {
-    const int k = static_cast<int>(result.observations[rows.observations[r]].component);
+    const int k = static_cast<int>(observations[rows.observations[r]].component);
     c(static_cast<Eigen::Index>(r), k) = rows.signs[r] / metres[k];
   }
   return c;
 }
 
+// The rows of a reading, linearised at the adjustment's solution; the union of their
+// unknowns; and A restricted to those unknowns.
+struct LocalRows {
+  std::vector<int> unknowns;
+  Eigen::MatrixXd design;
+};
+
+LocalRows local_rows(const AdjustmentResult& result, const std::vector<std::size_t>& observations) {
+  const std::vector<LinearisedRow> rows = linearised(result, observations);
+  LocalRows out;
+  out.unknowns = union_of(rows);
+  out.design = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.size()),
+                                     static_cast<Eigen::Index>(out.unknowns.size()));
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (int k = 0; k < rows[r].size; ++k) {
+      const auto at =
+          std::lower_bound(out.unknowns.begin(), out.unknowns.end(), rows[r].unknowns[k]) -
+          out.unknowns.begin();
+      out.design(static_cast<Eigen::Index>(r), at) += rows[r].partials[k];
+    }
+  return out;
+}
+
 ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
                      const ReadingCofactors& cofactors, const BMethodLevels& levels,
                      const ReadingLayout& layout) {
+  const LocalRows local = local_rows(result, layout.rows.observations);
+  const std::vector<int>& u = local.unknowns;
+  const auto nu = static_cast<Eigen::Index>(u.size());
+  const auto nr = static_cast<Eigen::Index>(layout.rows.observations.size());
+  Eigen::MatrixXd q(nu, nu);
+  for (Eigen::Index a = 0; a < nu; ++a)
+    for (Eigen::Index b = a; b < nu; ++b) q(a, b) = q(b, a) = cofactors.at(u[a], u[b]);
+  ReadingEvidence evidence;
+  evidence.weights.resize(nr);
+  evidence.misclosures.resize(nr);
+  for (Eigen::Index r = 0; r < nr; ++r) {
+    const std::size_t i = layout.rows.observations[static_cast<std::size_t>(r)];
+    evidence.weights[r] = result.weights[i];
+    evidence.misclosures[r] = -result.residuals[i].residual;
+  }
+  evidence.residual_cofactors = -(local.design * q * local.design.transpose());
+  evidence.residual_cofactors.diagonal() += evidence.weights.cwiseInverse();
+  return test_reading(deck, layout, result.observations, evidence,
+                      {result.a_priori_variance, result.vtpv, result.degrees_of_freedom}, levels);
+}
+
+}  // namespace
+
+std::vector<ReadingLayout> reading_layout(const Network& network,
+                                          const std::vector<Observation>& observations) {
+  const auto rows = difference_rows(observations, network.legs.size());
+  std::vector<ReadingLayout> out;
+  for (std::size_t l = 0; l < network.legs.size(); ++l) {
+    const std::size_t n = network.legs[l].readings.size();
+    if (n < 2) continue;
+    for (std::size_t r = 0; r < n; ++r) out.push_back({{l, r}, reading_rows(rows, {l, r}, n)});
+  }
+  return out;
+}
+
+ReadingTest test_reading(const Deck& deck, const ReadingLayout& layout,
+                         const std::vector<Observation>& observations,
+                         const ReadingEvidence& evidence, const TestedAdjustment& adjustment,
+                         const BMethodLevels& levels) {
   const Leg& leg = deck.network.legs[layout.ref.leg];
   const Reading& reading = leg.readings[layout.ref.reading];
   ReadingTest test;
@@ -255,31 +293,10 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
   test.ssn = reading.ssn;
   test.leg_number = leg.number;
   test.observations = layout.rows.observations;
-  const std::vector<LinearisedRow> rows = linearised(result, test.observations);
-  const std::vector<int> u = union_of(rows);
-  const auto nu = static_cast<Eigen::Index>(u.size());
-  const auto nr = static_cast<Eigen::Index>(rows.size());
-  Eigen::MatrixXd q(nu, nu);
-  for (Eigen::Index a = 0; a < nu; ++a)
-    for (Eigen::Index b = a; b < nu; ++b) q(a, b) = q(b, a) = cofactors.at(u[a], u[b]);
-  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(nr, nu);
-  Eigen::VectorXd p(nr);
-  Eigen::VectorXd e(nr);
-  for (Eigen::Index r = 0; r < nr; ++r) {
-    const LinearisedRow& row = rows[r];
-    for (int k = 0; k < row.size; ++k) {
-      const auto at = std::lower_bound(u.begin(), u.end(), row.unknowns[k]) - u.begin();
-      g(r, at) += row.partials[k];
-    }
-    const std::size_t i = test.observations[r];
-    p[r] = result.weights[i];
-    e[r] = -result.residuals[i].residual;
-  }
-  Eigen::MatrixXd qvv = -(g * q * g.transpose());
-  qvv.diagonal() += p.cwiseInverse();
-  const Eigen::MatrixXd c = blunder_design(deck, result, layout.ref, layout.rows);
+  const Eigen::VectorXd& p = evidence.weights;
+  const Eigen::MatrixXd c = blunder_design(deck, observations, layout.ref, layout.rows);
   const Eigen::MatrixXd pc = p.asDiagonal() * c;
-  Eigen::Matrix3d m = pc.transpose() * qvv * pc;
+  Eigen::Matrix3d m = pc.transpose() * evidence.residual_cofactors * pc;
   m = 0.5 * (m + m.transpose()).eval();
   test.information = m;
   // Testability: M against C'PC, the information the differences alone give on nabla; their
@@ -290,14 +307,15 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> redundancy(relative);
   if (!(redundancy.eigenvalues()[0] > kUntestable)) return test;
   test.testable = true;
-  const double variance = result.a_priori_variance;
-  const Eigen::Vector3d gradient = pc.transpose() * e;
+  const double variance = adjustment.a_priori_variance;
+  const Eigen::Vector3d gradient = pc.transpose() * evidence.misclosures;
   const Eigen::Matrix3d m_inverse = m.inverse();
   test.blunder = m_inverse * gradient;
   test.statistic = gradient.dot(test.blunder) / variance;
-  test.f_statistic =
-      f_statistic(test.statistic, levels.q, result.vtpv / variance, result.degrees_of_freedom);
+  test.f_statistic = f_statistic(test.statistic, levels.q, adjustment.vtpv / variance,
+                                 adjustment.degrees_of_freedom);
   test.rejected = test.statistic > levels.critical_q;
+  if (!adjustment.reliability) return test;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(m);
   test.mdb = std::sqrt(levels.lambda0 * variance / eigen.eigenvalues()[0]);
   Eigen::Vector3d direction = eigen.eigenvectors().col(0);
@@ -309,8 +327,6 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
     test.mdb_extent[k] = std::sqrt(levels.lambda0 * variance * m_inverse(k, k));
   return test;
 }
-
-}  // namespace
 
 ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                            const ReadingCofactors& cofactors, const BMethodLevels& levels) {
@@ -324,7 +340,7 @@ ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
   const double nan = std::numeric_limits<double>::quiet_NaN();
   tests.tau_critical = df >= 2 ? tau_critical(levels.alpha0, df) : nan;
   tests.f_critical = df > levels.q ? f_critical(levels.alpha_q, levels.q, df) : nan;
-  for (const ReadingLayout& layout : reading_layout(deck.network, result))
+  for (const ReadingLayout& layout : reading_layout(deck.network, result.observations))
     tests.readings.push_back(test_one(deck, result, cofactors, levels, layout));
   const double variance = result.a_priori_variance;
   const double posterior = result.variance_of_unit_weight.value_or(nan);

@@ -67,6 +67,42 @@ struct ReadingRef {
   friend bool operator==(const ReadingRef&, const ReadingRef&) = default;
 };
 
+/// The difference rows a reading enters (3 or 6 indices into the observations, latitude,
+/// longitude, elevation of each difference) and the sign with which its blunder enters each:
+/// +1 in the difference ending at it, -1 in the one starting from it.
+struct ReadingRows {
+  std::vector<std::size_t> observations;
+  std::vector<double> signs;
+};
+
+/// A reading with its rows.
+struct ReadingLayout {
+  ReadingRef ref;
+  ReadingRows rows;
+};
+
+/// Every reading of `network` that enters at least one difference of `observations` (as
+/// observations(deck, index) orders them), legs and readings in deck order.
+[[nodiscard]] std::vector<ReadingLayout> reading_layout(
+    const Network& network, const std::vector<Observation>& observations);
+
+/// What the test of one reading takes from an adjustment: for each of its rows (ReadingRows
+/// order) the weight p, the least squares misclosure e^ = -V and, for all rows together, the
+/// cofactor matrix of the residuals Q_vv = P^-1 - A Q A'.
+struct ReadingEvidence {
+  Eigen::VectorXd weights;
+  Eigen::VectorXd misclosures;
+  Eigen::MatrixXd residual_cofactors;
+};
+
+/// The figures of the adjustment a reading's test is made in.
+struct TestedAdjustment {
+  double a_priori_variance = 1.0;  ///< sigma0^2
+  double vtpv = 0.0;
+  int degrees_of_freedom = 0;
+  bool reliability = true;  ///< false: the test alone, no MDB (a snooping round's need)
+};
+
 /// The test and the internal reliability of one reading.
 struct ReadingTest {
   ReadingRef ref;
@@ -124,6 +160,14 @@ struct ReadingTests {
   std::vector<ReadingTest> readings;        ///< legs, readings in deck order
   std::vector<DifferenceTest> differences;  ///< every InertialDifference row, in order
 };
+
+/// The test and internal reliability of the reading `layout` of `deck`, from its evidence in an
+/// adjustment whose observations are `observations`.
+[[nodiscard]] ReadingTest test_reading(const Deck& deck, const ReadingLayout& layout,
+                                       const std::vector<Observation>& observations,
+                                       const ReadingEvidence& evidence,
+                                       const TestedAdjustment& adjustment,
+                                       const BMethodLevels& levels);
 
 /// Tests the readings and differences of `result`, an adjustment of `deck` made with
 /// observation statistics (AdjustmentOptions::observation_statistics, the default).
