@@ -1,6 +1,13 @@
 #include "inertc/data_snooping.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <tuple>
+#include <unordered_map>
 
 namespace inertc {
 
@@ -43,17 +50,366 @@ AdjustmentOptions round_options(const AdjustmentResult& previous) {
   return options;
 }
 
+// The most nonlinearity (RemovalUpdate::Prediction) a round's update may have (see snoop()).
+constexpr double kUpdateNonlinearity = 3e-6;
+
+// The largest distance in metres on the ground between the station coordinates of two
+// solutions (CONVERGE's measure, with the meridian and parallel radii at each latitude).
+double largest_shift(const Deck& deck, const AdjustmentResult& result, const Eigen::VectorXd& a,
+                     const Eigen::VectorXd& b) {
+  double largest = 0.0;
+  for (int k = 0; k < result.unknowns.station_unknowns(); ++k) {
+    const Unknown& u = result.unknowns[k];
+    const double phi = result.station_value(u.station, Component::Latitude);
+    const double metres = u.component == Component::Latitude ? deck.ellipsoid.meridian_radius(phi)
+                          : u.component == Component::Longitude
+                              ? deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi)
+                              : 1.0;
+    largest = std::max(largest, std::abs(a[k] - b[k]) * metres);
+  }
+  return largest;
+}
+
+bool same_unknowns(const UnknownIndex& a, const UnknownIndex& b) {
+  if (a.size() != b.size() || a.station_unknowns() != b.station_unknowns()) return false;
+  for (int k = 0; k < a.size(); ++k) {
+    const Unknown& x = a[k];
+    const Unknown& y = b[k];
+    if (x.kind != y.kind || x.station != y.station || x.component != y.component ||
+        x.category != y.category || x.number != y.number)
+      return false;
+  }
+  return true;
+}
+
+// Whether two observations (with their weights) are the same row of A'PA: the same quantity,
+// observed alike; their indices within the leg may differ, since readings before them went.
+bool same_row(const Observation& a, double wa, const Observation& b, double wb) {
+  return a.kind == b.kind && a.component == b.component && a.leg == b.leg &&
+         a.station_from == b.station_from && a.station_to == b.station_to && a.t_from == b.t_from &&
+         a.t_to == b.t_to && a.parameters == b.parameters && a.unknown == b.unknown &&
+         a.observed == b.observed && a.sd == b.sd && a.metres_per_unit == b.metres_per_unit &&
+         a.model == b.model && wa == wb;
+}
+
+// The tests of a deck without some readings of `deck`, made in the adjustment of that deck
+// linearised at the solution with all readings (SnoopRounds::Updated). The legs whose readings
+// changed are compared row by row with the adjustment's: rows that went (the differences of the
+// removed reading, or every difference of its leg when the leg's first reading and so its time
+// origin went) and rows that came (the merged differences) form U and S, the weights with a
+// minus sign for the rows that went.
+class RemovalUpdate {
+ public:
+  RemovalUpdate(const Deck& deck, const AdjustmentResult& base, const ReadingCofactors& cofactors,
+                const VarianceModel& model)
+      : deck_(deck), base_(base), cofactors_(cofactors), model_(model) {
+    rows_.reserve(base.observations.size());
+    for (const Observation& o : base.observations) rows_.push_back(linearise(o, base.values));
+    // The gradient A'PV at the solution: zero to within CONVERGE, kept so that the prediction
+    // of an unchanged model is the solution itself.
+    gradient_ = Eigen::VectorXd::Zero(base.unknown_count());
+    for (std::size_t i = 0; i < rows_.size(); ++i)
+      add_row(gradient_, rows_[i], base.weights[i] * base.residuals[i].residual);
+  }
+
+  struct Prediction {
+    ReadingTests tests;  ///< of the readings only (no difference tests)
+    Eigen::VectorXd values;
+    double vtpv = 0.0;
+    int degrees_of_freedom = 0;
+    /// The largest difference between a residual at the predicted solution and its linear
+    /// prediction, in standard errors: how far the linearisation is from holding.
+    double nonlinearity = 0.0;
+  };
+
+  // Nothing when the removal changes the unknowns or leaves the update singular: the caller
+  // adjusts instead.
+  [[nodiscard]] std::optional<Prediction> operator()(const Deck& without,
+                                                     const BMethodLevels& levels) const {
+    const UnknownIndex index(without.network.stations.size(), without.allocation);
+    if (!same_unknowns(index, base_.unknowns)) return std::nullopt;
+    const std::vector<Observation> obs = observations(without, index);
+    std::vector<double> weights;
+    {
+      const std::vector<double> factors = model_.grouping != VarianceGrouping::Off
+                                              ? model_.factors_for(without, obs)
+                                              : std::vector<double>{};
+      weights.reserve(obs.size());
+      for (std::size_t i = 0; i < obs.size(); ++i)
+        weights.push_back(weight(obs[i], without.options.variance) /
+                          (factors.empty() ? 1.0 : factors[i]));
+    }
+    const std::vector<std::size_t> base_of = match_rows(without, obs, weights);
+    // U S U': the rows that went and the rows that came, at the old solution.
+    std::vector<LinearisedRow> changed;
+    std::vector<double> s;
+    std::vector<double> v0;
+    std::vector<bool> kept(base_.observations.size(), false);
+    std::vector<std::size_t>
+        came;  // obs index of each row that came, in U's order after those that went
+    for (std::size_t j = 0; j < obs.size(); ++j)
+      if (base_of[j] != kNone) kept[base_of[j]] = true;
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      if (!kept[i]) {
+        changed.push_back(rows_[i]);
+        s.push_back(-base_.weights[i]);
+        v0.push_back(base_.residuals[i].residual);
+      }
+    std::vector<LinearisedRow> came_rows(obs.size());
+    for (std::size_t j = 0; j < obs.size(); ++j)
+      if (base_of[j] == kNone) {
+        came_rows[j] = linearise(obs[j], base_.values);
+        changed.push_back(came_rows[j]);
+        s.push_back(weights[j]);
+        v0.push_back(came_rows[j].value - obs[j].observed);
+        came.push_back(j);
+      }
+    const int n = base_.unknown_count();
+    const auto r = static_cast<Eigen::Index>(changed.size());
+    Eigen::MatrixXd u = Eigen::MatrixXd::Zero(n, r);
+    Eigen::VectorXd gradient = gradient_;
+    // Each column of U carries sqrt|s| and S^-1 becomes the signs, so that K = S^-1 + U'QU is
+    // well scaled (the weights of latitude rows in radians and elevation rows in metres differ
+    // by 10^14) and its condition number means something.
+    for (Eigen::Index c = 0; c < r; ++c) {
+      const LinearisedRow& row = changed[static_cast<std::size_t>(c)];
+      const double sc = s[static_cast<std::size_t>(c)];
+      for (int a = 0; a < row.size; ++a)
+        u(row.unknowns[a], c) += row.partials[a] * std::sqrt(std::abs(sc));
+      add_row(gradient, row, sc * v0[static_cast<std::size_t>(c)]);
+    }
+    const Eigen::MatrixXd z = cofactors_.solve_columns(u);  // Q U
+    Eigen::MatrixXd k = u.transpose() * z;
+    for (Eigen::Index c = 0; c < r; ++c) k(c, c) += s[static_cast<std::size_t>(c)] > 0 ? 1.0 : -1.0;
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(k);
+    if (r > 0 && !(lu.rcond() > 1e-12)) return std::nullopt;
+    // delta = -Q' g' with Q' = Q - Z K^-1 Z'.
+    const Eigen::VectorXd qg = cofactors_.solve(gradient);
+    const Eigen::VectorXd delta =
+        r > 0 ? Eigen::VectorXd(-(qg - z * lu.solve(z.transpose() * gradient)))
+              : Eigen::VectorXd(-qg);
+    Prediction out;
+    out.values = base_.values + delta;
+    std::vector<double> v(obs.size());
+    for (std::size_t j = 0; j < obs.size(); ++j) {
+      const bool kept_row = base_of[j] != kNone;
+      const LinearisedRow& row = kept_row ? rows_[base_of[j]] : came_rows[j];
+      double value = kept_row ? base_.residuals[base_of[j]].residual : row.value - obs[j].observed;
+      for (int a = 0; a < row.size; ++a) value += row.partials[a] * delta[row.unknowns[a]];
+      v[j] = value;
+      out.nonlinearity = std::max(out.nonlinearity,
+                                  std::abs(evaluate(obs[j], out.values) - obs[j].observed - value) *
+                                      std::sqrt(weights[j] / without.options.variance));
+      out.vtpv += weights[j] * value * value;
+    }
+    out.degrees_of_freedom = static_cast<int>(obs.size()) - n;
+    const double variance = without.options.variance;
+    const int df = out.degrees_of_freedom;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.tests.levels = levels;
+    out.tests.tau_critical = df >= 2 ? tau_critical(levels.alpha0, df) : nan;
+    out.tests.f_critical = df > levels.q ? f_critical(levels.alpha_q, levels.q, df) : nan;
+    const TestedAdjustment tested{variance, out.vtpv, df, false};
+    const Eigen::MatrixXd k_inverse = r > 0 ? Eigen::MatrixXd(lu.inverse()) : Eigen::MatrixXd();
+    std::vector<std::size_t> base_rows;
+    for (const ReadingLayout& layout : reading_layout(without.network, obs)) {
+      const std::vector<std::size_t>& rows = layout.rows.observations;
+      const auto nr = static_cast<Eigen::Index>(rows.size());
+      base_rows.clear();
+      for (std::size_t j : rows) base_rows.push_back(base_of[j]);
+      const Local* local = cached(base_rows);
+      Local fresh;
+      if (!local) {
+        fresh = local_of(
+            rows,
+            [&](std::size_t j) -> const LinearisedRow& {
+              return base_of[j] != kNone ? rows_[base_of[j]] : came_rows[j];
+            },
+            [&](std::size_t j) { return weights[j]; });
+        local = &fresh;
+      }
+      ReadingEvidence evidence;
+      evidence.weights.resize(nr);
+      evidence.misclosures.resize(nr);
+      for (Eigen::Index t = 0; t < nr; ++t) {
+        const std::size_t j = rows[static_cast<std::size_t>(t)];
+        evidence.weights[t] = weights[j];
+        evidence.misclosures[t] = -v[j];
+      }
+      // Q_vv' = Q_vv + (A Q U) K^-1 (A Q U)'.
+      evidence.residual_cofactors = local->residual_cofactors;
+      if (r > 0) {
+        Eigen::MatrixXd zu(static_cast<Eigen::Index>(local->unknowns.size()), r);
+        for (std::size_t a = 0; a < local->unknowns.size(); ++a)
+          zu.row(static_cast<Eigen::Index>(a)) = z.row(local->unknowns[a]);
+        const Eigen::MatrixXd h = local->design * zu;
+        evidence.residual_cofactors += h * k_inverse * h.transpose();
+      }
+      out.tests.readings.push_back(test_reading(without, layout, obs, evidence, tested, levels));
+    }
+    return out;
+  }
+
+ private:
+  static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
+  // A reading's rows restricted to their unknowns, and the cofactors of its residuals in the
+  // adjustment (P^-1 - A Q A').
+  struct Local {
+    std::vector<int> unknowns;
+    Eigen::MatrixXd design;
+    Eigen::MatrixXd residual_cofactors;
+  };
+
+  // Q_ij, from the factor's selected inverse where the pair is on its pattern, else from a
+  // column solve (a merged difference couples stations two readings apart).
+  double q_at(int a, int b) const {
+    try {
+      return cofactors_.at(a, b);
+    } catch (const std::out_of_range&) {
+      auto it = columns_.find(b);
+      if (it == columns_.end()) {
+        Eigen::VectorXd e = Eigen::VectorXd::Zero(base_.unknown_count());
+        e[b] = 1.0;
+        it = columns_.emplace(b, cofactors_.solve(e)).first;
+      }
+      return it->second[a];
+    }
+  }
+
+  template <typename RowOf, typename WeightOf>
+  Local local_of(const std::vector<std::size_t>& rows, RowOf&& row_of, WeightOf&& weight_of) const {
+    Local local;
+    for (std::size_t j : rows) {
+      const LinearisedRow& row = row_of(j);
+      local.unknowns.insert(local.unknowns.end(), row.unknowns.begin(),
+                            row.unknowns.begin() + row.size);
+    }
+    std::sort(local.unknowns.begin(), local.unknowns.end());
+    local.unknowns.erase(std::unique(local.unknowns.begin(), local.unknowns.end()),
+                         local.unknowns.end());
+    const auto nu = static_cast<Eigen::Index>(local.unknowns.size());
+    const auto nr = static_cast<Eigen::Index>(rows.size());
+    local.design = Eigen::MatrixXd::Zero(nr, nu);
+    Eigen::VectorXd p(nr);
+    for (Eigen::Index t = 0; t < nr; ++t) {
+      const std::size_t j = rows[static_cast<std::size_t>(t)];
+      const LinearisedRow& row = row_of(j);
+      for (int a = 0; a < row.size; ++a)
+        local.design(
+            t, std::lower_bound(local.unknowns.begin(), local.unknowns.end(), row.unknowns[a]) -
+                   local.unknowns.begin()) += row.partials[a];
+      p[t] = weight_of(j);
+    }
+    Eigen::MatrixXd q(nu, nu);
+    for (Eigen::Index a = 0; a < nu; ++a)
+      for (Eigen::Index b = a; b < nu; ++b)
+        q(a, b) = q(b, a) = q_at(local.unknowns[a], local.unknowns[b]);
+    local.residual_cofactors = -(local.design * q * local.design.transpose());
+    local.residual_cofactors.diagonal() += p.cwiseInverse();
+    return local;
+  }
+
+  static void add_row(Eigen::VectorXd& gradient, const LinearisedRow& row, double factor) {
+    for (int a = 0; a < row.size; ++a) gradient[row.unknowns[a]] += row.partials[a] * factor;
+  }
+
+  // The Local of a reading whose rows are all the adjustment's (`rows`, its indices), made once
+  // and kept for the later rounds; nullptr when a row is new.
+  const Local* cached(const std::vector<std::size_t>& rows) const {
+    if (rows.empty() || std::find(rows.begin(), rows.end(), kNone) != rows.end()) return nullptr;
+    const auto key = std::make_pair(rows.front(), rows.size());
+    auto it = cache_.find(key);
+    if (it == cache_.end())
+      it = cache_
+               .emplace(key,
+                        std::make_pair(rows, local_of(
+                                                 rows,
+                                                 [&](std::size_t i) -> const LinearisedRow& {
+                                                   return rows_[i];
+                                                 },
+                                                 [&](std::size_t i) { return base_.weights[i]; })))
+               .first;
+    return it->second.first == rows ? &it->second.second : nullptr;
+  }
+
+  // For each observation of `without`, the same row of the adjustment's, or kNone.
+  std::vector<std::size_t> match_rows(const Deck& without, const std::vector<Observation>& obs,
+                                      const std::vector<double>& weights) const {
+    const std::vector<Observation>& old = base_.observations;
+    std::vector<std::size_t> out(obs.size(), kNone);
+    // The adjustment's rows of each leg, by what identifies a difference within it.
+    using Key = std::tuple<double, double, int>;
+    std::vector<std::map<Key, std::size_t>> by_leg(deck_.network.legs.size());
+    std::vector<std::size_t> others;
+    for (std::size_t i = 0; i < old.size(); ++i) {
+      if (old[i].kind == ObservationKind::InertialDifference)
+        by_leg[old[i].leg].emplace(
+            Key{old[i].t_from, old[i].t_to, static_cast<int>(old[i].component)}, i);
+      else
+        others.push_back(i);
+    }
+    std::size_t other = 0;
+    for (std::size_t j = 0; j < obs.size(); ++j) {
+      const Observation& o = obs[j];
+      std::size_t i = kNone;
+      if (o.kind == ObservationKind::InertialDifference) {
+        if (o.leg >= by_leg.size() || without.network.legs.size() != deck_.network.legs.size())
+          continue;
+        const auto& leg = by_leg[o.leg];
+        const auto it = leg.find(Key{o.t_from, o.t_to, static_cast<int>(o.component)});
+        if (it != leg.end()) i = it->second;
+      } else if (other < others.size()) {
+        i = others[other++];
+      }
+      if (i != kNone && same_row(old[i], base_.weights[i], o, weights[j])) out[j] = i;
+    }
+    return out;
+  }
+
+  const Deck& deck_;
+  const AdjustmentResult& base_;
+  const ReadingCofactors& cofactors_;
+  const VarianceModel& model_;
+  std::vector<LinearisedRow> rows_;
+  Eigen::VectorXd gradient_;
+  mutable std::unordered_map<int, Eigen::VectorXd> columns_;  // Q e_j, by j
+  struct PairHash {
+    std::size_t operator()(const std::pair<std::size_t, std::size_t>& k) const {
+      return std::hash<std::size_t>()(k.first * 8 + k.second);
+    }
+  };
+  mutable std::unordered_map<std::pair<std::size_t, std::size_t>,
+                             std::pair<std::vector<std::size_t>, Local>, PairHash>
+      cache_;
+};
+
+Suspect suspect_from(const ReadingTest& worst, std::size_t original_reading, int round,
+                     const BMethodLevels& levels) {
+  Suspect s;
+  s.ref = {worst.ref.leg, original_reading};
+  s.line = worst.line;
+  s.sequence = worst.sequence;
+  s.ssn = worst.ssn;
+  s.leg_number = worst.leg_number;
+  s.round = round;
+  s.statistic = worst.statistic;
+  s.critical = levels.critical_q;
+  s.f_statistic = worst.f_statistic;
+  s.blunder = worst.blunder;
+  return s;
+}
+
 }  // namespace
 
-SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const VarianceModel& model) {
+SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const VarianceModel& model,
+                     SnoopRounds rounds) {
   SnoopingResult out;
   out.all_readings = summary_of(result);
   const BMethodLevels levels = b_method(deck.options.alpha0, deck.options.beta0, 3);
-  {
-    const ReadingCofactors cofactors(result);
-    out.tests = test_readings(deck, result, cofactors, levels);
-    out.external = external_reliability(deck, result, cofactors, out.tests);
-  }
+  auto cofactors = std::make_unique<ReadingCofactors>(result);
+  out.tests = test_readings(deck, result, *cofactors, levels);
+  out.external = external_reliability(deck, result, *cofactors, out.tests);
   if (deck.options.snoop == SnoopMode::Off) return out;
   // original[l][k]: index in the given deck's leg l of reading k of the current deck's leg l.
   std::vector<std::vector<std::size_t>> original(deck.network.legs.size());
@@ -61,60 +417,102 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     original[l].resize(deck.network.legs[l].readings.size());
     for (std::size_t k = 0; k < original[l].size(); ++k) original[l][k] = k;
   }
+  // The last adjustment made (the base of the updates), its deck, and the deck without the
+  // suspects found since, whose tests are `tests` (predicted from the base when `predicted`).
+  const AdjustmentResult* base = &result;
+  std::optional<AdjustmentResult> adjusted;
+  Deck base_deck = deck;
   Deck current_deck = deck;
-  std::optional<AdjustmentResult> current;
-  const ReadingTests* tests = &out.tests;
+  std::optional<RemovalUpdate> update;
+  if (rounds == SnoopRounds::Updated) update.emplace(deck, result, *cofactors, model);
+  std::optional<RemovalUpdate::Prediction> predicted;
   ReadingTests later;
-  for (int round = 1; round <= kSnoopRounds; ++round) {
-    const ReadingTest* worst = most_significant(*tests);
-    if (!worst) break;
-    const int df = current ? current->degrees_of_freedom : result.degrees_of_freedom;
+  const ReadingTests* tests = &out.tests;
+  int df = result.degrees_of_freedom;
+  // Adjusts the current deck from the base solution and makes it the base; false (with
+  // out.stopped said) when it is undetermined.
+  const auto adjust_current = [&](int cause_line) {
+    try {
+      adjusted = adjust_with(current_deck, model, round_options(*base));
+    } catch (const AdjustmentError& e) {
+      out.stopped = "removing the reading on line " + std::to_string(cause_line) +
+                    " leaves the adjustment undetermined: " + e.what();
+      return false;
+    }
+    ++out.adjustments;
+    base = &*adjusted;
+    base_deck = current_deck;
+    df = base->degrees_of_freedom;
+    return true;
+  };
+  // Tests the base's readings, from its own cofactors.
+  const auto retest = [&] {
+    update.reset();
+    cofactors = std::make_unique<ReadingCofactors>(*base);
+    if (rounds == SnoopRounds::Updated) update.emplace(base_deck, *base, *cofactors, model);
+    later = test_readings(base_deck, *base, *cofactors, levels);
+    tests = &later;
+    predicted.reset();
+  };
+  for (int round = 1;;) {
+    const ReadingTest* worst = round <= kSnoopRounds ? most_significant(*tests) : nullptr;
+    if (!worst) {
+      if (predicted) {
+        // The predicted rounds end with the adjustment of the cleaned deck. A solution farther
+        // than CONVERGE from the predicted one means the linearisation did not hold: the rounds
+        // go on from the new solution, with tests of its own.
+        if (!adjust_current(out.suspects.back().line)) break;
+        if (largest_shift(deck, *base, predicted->values, base->values) > deck.options.converge) {
+          retest();
+          if (round <= kSnoopRounds) continue;
+        }
+      }
+      if (round > kSnoopRounds && most_significant(*tests))
+        out.stopped = "the snooping stopped after " + std::to_string(kSnoopRounds) + " suspects";
+      break;
+    }
     if (df <= 3) {
       out.stopped = "no degrees of freedom would be left after removing the reading on line " +
                     std::to_string(worst->line);
+      if (predicted) adjust_current(out.suspects.back().line);
       break;
     }
-    Suspect s;
-    s.ref = {worst->ref.leg, original[worst->ref.leg][worst->ref.reading]};
-    s.line = worst->line;
-    s.sequence = worst->sequence;
-    s.ssn = worst->ssn;
-    s.leg_number = worst->leg_number;
-    s.round = round;
-    s.statistic = worst->statistic;
-    s.critical = levels.critical_q;
-    s.f_statistic = worst->f_statistic;
-    s.blunder = worst->blunder;
+    const Suspect s =
+        suspect_from(*worst, original[worst->ref.leg][worst->ref.reading], round, levels);
     Deck next = without_reading(current_deck, worst->ref);
-    AdjustmentResult adjusted;
-    try {
-      adjusted = adjust_with(next, model, round_options(current ? *current : result));
-    } catch (const AdjustmentError& e) {
-      out.suspects.push_back(s);
-      out.stopped = "removing the reading on line " + std::to_string(s.line) +
-                    " leaves the adjustment undetermined: " + e.what();
-      break;
-    }
-    out.suspects.push_back(s);
     auto& map = original[worst->ref.leg];
     map.erase(map.begin() + static_cast<std::ptrdiff_t>(worst->ref.reading));
+    out.suspects.push_back(s);
+    ++round;
+    std::optional<RemovalUpdate::Prediction> guess;
+    if (update) guess = (*update)(next, levels);
     current_deck = std::move(next);
-    current = std::move(adjusted);
-    later = test_readings(current_deck, *current, levels);
-    tests = &later;
-    if (round == kSnoopRounds && most_significant(*tests))
-      out.stopped = "the snooping stopped after " + std::to_string(kSnoopRounds) + " suspects";
+    // The update is the model linearised at the base solution; eq. 3.2 multiplies parameters
+    // with coordinate differences. Its statistics differ from an adjustment's by about the
+    // nonlinearity (Prediction::nonlinearity) relative: on data/arizona.dat by 1.5e-7 in its
+    // three rounds, by at most 3.4e-6 in the fifty of ALPHA0=0.05. A removal with more
+    // nonlinearity than kUpdateNonlinearity (a blunder that moves the solution by more than
+    // a few centimetres) is adjusted instead.
+    if (guess && guess->nonlinearity > kUpdateNonlinearity) guess.reset();
+    if (guess) {
+      predicted = std::move(guess);
+      tests = &predicted->tests;
+      df = predicted->degrees_of_freedom;
+    } else {
+      if (!adjust_current(s.line)) break;
+      retest();
+    }
   }
-  if (current && deck.options.snoop == SnoopMode::Remove) {
+  if (adjusted && deck.options.snoop == SnoopMode::Remove) {
     // SNOOP=REMOVE prints the cleaned adjustment in full (sections 3 to 16): it is made again
     // from the deck's preliminary values with the deck's own ordering, as the listing of that
     // deck alone would show it.
-    current = adjust_with(current_deck, model);
+    adjusted = adjust_with(base_deck, model);
   }
-  if (current) {
-    out.cleaned_summary = summary_of(*current);
-    out.cleaned_deck = std::move(current_deck);
-    out.cleaned = std::move(current);
+  if (adjusted) {
+    out.cleaned_summary = summary_of(*adjusted);
+    out.cleaned_deck = std::move(base_deck);
+    out.cleaned = std::move(adjusted);
   }
   return out;
 }

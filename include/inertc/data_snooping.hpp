@@ -50,15 +50,35 @@ struct SnoopingResult {
   std::optional<Deck> cleaned_deck;         ///< the deck without the suspects' cards, if any
   std::optional<AdjustmentResult> cleaned;  ///< its adjustment, with the same weights model
   std::optional<CleanedSummary> cleaned_summary;
+  int adjustments = 0;  ///< adjustments the rounds made (SnoopRounds: one per round or fewer)
 };
 
 /// The largest number of suspects snooping removes.
 inline constexpr int kSnoopRounds = 50;
 
+/// How a round finds the tests of the deck without one more reading.
+enum class SnoopRounds {
+  /// From the adjustment with all readings, by a low-rank update of its cofactors: the rows the
+  /// removals take away and the merged differences they add change A'PA by U S U', so
+  /// Q' = Q - Q U (S^-1 + U'QU)^-1 U'Q (Sherman-Morrison-Woodbury) and the solution moves by
+  /// -Q' g' (the gradient g' of the changed rows at the old solution). This is the changed
+  /// model linearised at the old solution: its statistics agree with the re-adjusted rounds'
+  /// to a few parts in 10^6 (data/arizona.dat: 1.5e-7). A removal whose residuals at the
+  /// predicted solution leave the linear prediction by more than 3e-6 standard errors (a
+  /// blunder that moves the solution more than a few centimetres) is adjusted instead. The
+  /// rounds end with one adjustment of the cleaned deck; if its solution is farther than
+  /// CONVERGE from the predicted one, the rounds go on from it.
+  Updated,
+  /// Each round adjusts the deck without the reading again and factors its cofactors again:
+  /// the plain method, several times slower; the tests compare the two.
+  Readjusted,
+};
+
 /// Snoops `deck`, whose adjustment (Full detail, with the variance model `model`) is `result`.
 /// With Options::snoop == SnoopMode::Off only the tests and reliability of `result` are made.
 [[nodiscard]] SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result,
-                                   const VarianceModel& model = {});
+                                   const VarianceModel& model = {},
+                                   SnoopRounds rounds = SnoopRounds::Updated);
 
 /// The deck with the reading `ref` removed from its leg.
 [[nodiscard]] Deck without_reading(const Deck& deck, ReadingRef ref);

@@ -9,6 +9,7 @@
 
 #include "inertc/data_snooping.hpp"
 #include "inertc/deck_reader.hpp"
+#include "inertc/variance_components.hpp"
 
 using namespace inertc;
 
@@ -91,4 +92,88 @@ TEST_CASE("Snooping rounds give what the adjustment of the cleaned deck gives") 
   CHECK(removed.cleaned->values == fresh.values);
   CHECK(removed.cleaned->ordering_report.method == fresh.ordering_report.method);
   CHECK(removed.cleaned->ordering_report.profile_after == fresh.ordering_report.profile_after);
+}
+
+namespace {
+
+// Moves reading `reading` (0-based) of the leg with index `leg` by metres north, east, up.
+void plant_blunder(Deck& deck, std::size_t leg, std::size_t reading, double north, double east,
+                   double up) {
+  Reading& r = deck.network.legs.at(leg).readings.at(reading);
+  r.latitude += north / deck.ellipsoid.meridian_radius(r.latitude);
+  r.longitude += east / (deck.ellipsoid.prime_vertical_radius(r.latitude) * std::cos(r.latitude));
+  r.elevation += up;
+}
+
+// The second method is SnoopRounds::Readjusted, which adjusts the deck again in every round:
+// the update must find the same suspects in the same order, with the same figures to the
+// linearisation's 5e-6 relative (the JSON's digits; the listing prints three decimals), and
+// leave the same cleaned adjustment. Returns the adjustments the update's rounds made.
+int same_snooping(const Deck& deck, std::size_t expected_suspects,
+                  const VarianceModel& model = {}) {
+  const AdjustmentResult result = adjust_with(deck, model);
+  const SnoopingResult updated = snoop(deck, result, model, SnoopRounds::Updated);
+  const SnoopingResult readjusted = snoop(deck, result, model, SnoopRounds::Readjusted);
+  REQUIRE(readjusted.suspects.size() >= expected_suspects);
+  REQUIRE(updated.suspects.size() == readjusted.suspects.size());
+  CHECK(readjusted.adjustments == static_cast<int>(readjusted.suspects.size()));
+  CHECK(updated.adjustments < readjusted.adjustments);
+  for (std::size_t k = 0; k < updated.suspects.size(); ++k) {
+    const Suspect& a = updated.suspects[k];
+    const Suspect& b = readjusted.suspects[k];
+    INFO("suspect " << k + 1 << ": line " << b.line);
+    CHECK(a.line == b.line);
+    CHECK(a.ref == b.ref);
+    CHECK(a.round == b.round);
+    CHECK(a.statistic == Approx(b.statistic).epsilon(5e-6));
+    CHECK(a.f_statistic == Approx(b.f_statistic).epsilon(5e-6));
+    CHECK((a.blunder - b.blunder).norm() < 5e-6 * std::max(1.0, b.blunder.norm()));
+  }
+  CHECK(updated.stopped == readjusted.stopped);
+  REQUIRE(updated.cleaned_summary);
+  REQUIRE(readjusted.cleaned_summary);
+  CHECK(updated.cleaned_summary->degrees_of_freedom ==
+        readjusted.cleaned_summary->degrees_of_freedom);
+  CHECK(updated.cleaned_summary->vtpv == Approx(readjusted.cleaned_summary->vtpv).epsilon(1e-9));
+  return updated.adjustments;
+}
+
+}  // namespace
+
+TEST_CASE("Rounds by the low-rank update find what rounds that adjust again find") {
+  Deck deck = arizona();
+  SECTION("data/arizona.dat as shipped: three suspects, one adjustment") {
+    CHECK(same_snooping(deck, 3) == 1);
+  }
+  SECTION("small blunders inside legs, at a leg's ends and in consecutive readings") {
+    // Of noise size, so that the rounds are the update's: the merged differences, the time
+    // origin of a leg whose first reading goes, and a difference merged twice.
+    plant_blunder(deck, 4, 2, 0.35, 0.0, 0.0);
+    plant_blunder(deck, 9, 0, 0.0, 0.0, 0.35);
+    plant_blunder(deck, 11, deck.network.legs[11].readings.size() - 1, 0.0, -0.35, 0.0);
+    plant_blunder(deck, 15, 3, 0.3, 0.3, 0.0);
+    plant_blunder(deck, 15, 4, -0.3, 0.3, 0.2);
+    same_snooping(deck, 6);
+  }
+  SECTION("ALPHA0=0.05: fifty suspects of noise size, among them first and last readings") {
+    deck.options.alpha0 = 0.05;
+    CHECK(same_snooping(deck, kSnoopRounds) < kSnoopRounds / 2);
+  }
+  SECTION("blunders of metres: those rounds adjust") {
+    plant_blunder(deck, 4, 2, 15.0, 0.0, 0.0);
+    plant_blunder(deck, 9, 0, 0.0, 0.0, 3.0);
+    plant_blunder(deck, 11, deck.network.legs[11].readings.size() - 1, 0.0, -8.0, 0.0);
+    plant_blunder(deck, 15, 3, 4.0, 4.0, 0.0);
+    plant_blunder(deck, 15, 4, -3.0, 5.0, 2.0);
+    same_snooping(deck, 5);
+  }
+  SECTION("with estimated variance factors (VCE=COMPONENT)") {
+    VarianceModel model;
+    model.grouping = VarianceGrouping::Component;
+    model.factors = {{{Component::Latitude, 0}, 2.0},
+                     {{Component::Longitude, 0}, 0.5},
+                     {{Component::Elevation, 0}, 1.5}};
+    plant_blunder(deck, 4, 2, 0.6, 0.0, 0.0);
+    same_snooping(deck, 1, model);
+  }
 }
