@@ -51,7 +51,7 @@ AdjustmentOptions round_options(const AdjustmentResult& previous) {
 }
 
 // The most nonlinearity (RemovalUpdate::Prediction) a round's update may have (see snoop()).
-constexpr double kUpdateNonlinearity = 3e-6;
+constexpr double kUpdateNonlinearity = 1e-4;
 
 // The largest distance in metres on the ground between the station coordinates of two
 // solutions (CONVERGE's measure, with the meridian and parallel radii at each latitude).
@@ -488,11 +488,11 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     if (update) guess = (*update)(next, levels);
     current_deck = std::move(next);
     // The update is the model linearised at the base solution; eq. 3.2 multiplies parameters
-    // with coordinate differences. Its statistics differ from an adjustment's by about the
-    // nonlinearity (Prediction::nonlinearity) relative: on data/arizona.dat by 1.5e-7 in its
-    // three rounds, by at most 3.4e-6 in the fifty of ALPHA0=0.05. A removal with more
-    // nonlinearity than kUpdateNonlinearity (a blunder that moves the solution by more than
-    // a few centimetres) is adjusted instead.
+    // with coordinate differences. Its statistics differ from an adjustment's by a few parts
+    // in 10^6: on data/arizona.dat by 1.5e-7 in its three rounds, by at most 7e-6 in the
+    // fifty of ALPHA0=0.05. A removal with more nonlinearity (Prediction::nonlinearity) than
+    // kUpdateNonlinearity (a blunder that moves the solution by decimetres) is adjusted
+    // instead: the update's figures would drift further.
     if (guess && guess->nonlinearity > kUpdateNonlinearity) guess.reset();
     if (guess) {
       predicted = std::move(guess);

@@ -63,11 +63,11 @@ enum class SnoopRounds {
   /// Q' = Q - Q U (S^-1 + U'QU)^-1 U'Q (Sherman-Morrison-Woodbury) and the solution moves by
   /// -Q' g' (the gradient g' of the changed rows at the old solution). This is the changed
   /// model linearised at the old solution: its statistics agree with the re-adjusted rounds'
-  /// to a few parts in 10^6 (data/arizona.dat: 1.5e-7). A removal whose residuals at the
-  /// predicted solution leave the linear prediction by more than 3e-6 standard errors (a
-  /// blunder that moves the solution more than a few centimetres) is adjusted instead. The
-  /// rounds end with one adjustment of the cleaned deck; if its solution is farther than
-  /// CONVERGE from the predicted one, the rounds go on from it.
+  /// to 1e-5 relative (data/arizona.dat: 1.5e-7). A removal whose residuals at the predicted
+  /// solution leave the linear prediction by more than 1e-4 standard errors (a blunder that
+  /// moves the solution by decimetres) is adjusted instead. The rounds end with one
+  /// adjustment of the cleaned deck; if its solution is farther than CONVERGE from the
+  /// predicted one, the rounds go on from it.
   Updated,
   /// Each round adjusts the deck without the reading again and factors its cofactors again:
   /// the plain method, several times slower; the tests compare the two.

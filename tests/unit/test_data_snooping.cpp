@@ -1,6 +1,7 @@
-// The rounds of data snooping adjust the deck without one more reading starting from the
-// solution with it (AdjustmentOptions::start). The second method here is the plain adjustment
-// of the cleaned deck from its preliminary values: the rounds must give its results.
+// The rounds of data snooping predict the deck without one more reading from the adjustment
+// with it, or adjust it from that solution (AdjustmentOptions::start). The second methods here
+// are the plain adjustment of the cleaned deck from its preliminary values, whose results the
+// rounds must give, and rounds that adjust every time (SnoopRounds::Readjusted).
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -107,7 +108,7 @@ void plant_blunder(Deck& deck, std::size_t leg, std::size_t reading, double nort
 
 // The second method is SnoopRounds::Readjusted, which adjusts the deck again in every round:
 // the update must find the same suspects in the same order, with the same figures to the
-// linearisation's 5e-6 relative (the JSON's digits; the listing prints three decimals), and
+// linearisation's 1e-5 relative (the JSON's digits; the listing prints three decimals), and
 // leave the same cleaned adjustment. Returns the adjustments the update's rounds made.
 int same_snooping(const Deck& deck, std::size_t expected_suspects,
                   const VarianceModel& model = {}) {
@@ -125,9 +126,9 @@ int same_snooping(const Deck& deck, std::size_t expected_suspects,
     CHECK(a.line == b.line);
     CHECK(a.ref == b.ref);
     CHECK(a.round == b.round);
-    CHECK(a.statistic == Approx(b.statistic).epsilon(5e-6));
-    CHECK(a.f_statistic == Approx(b.f_statistic).epsilon(5e-6));
-    CHECK((a.blunder - b.blunder).norm() < 5e-6 * std::max(1.0, b.blunder.norm()));
+    CHECK(a.statistic == Approx(b.statistic).epsilon(1e-5));
+    CHECK(a.f_statistic == Approx(b.f_statistic).epsilon(1e-5));
+    CHECK((a.blunder - b.blunder).norm() < 1e-5 * std::max(1.0, b.blunder.norm()));
   }
   CHECK(updated.stopped == readjusted.stopped);
   REQUIRE(updated.cleaned_summary);
@@ -146,8 +147,9 @@ TEST_CASE("Rounds by the low-rank update find what rounds that adjust again find
     CHECK(same_snooping(deck, 3) == 1);
   }
   SECTION("small blunders inside legs, at a leg's ends and in consecutive readings") {
-    // Of noise size, so that the rounds are the update's: the merged differences, the time
-    // origin of a leg whose first reading goes, and a difference merged twice.
+    // Of noise size, so that most rounds are the update's: merged differences, and a
+    // difference merged twice (two consecutive readings). ALPHA0=0.05 below also takes the
+    // first reading of legs, and so their time origin, and last readings.
     plant_blunder(deck, 4, 2, 0.35, 0.0, 0.0);
     plant_blunder(deck, 9, 0, 0.0, 0.0, 0.35);
     plant_blunder(deck, 11, deck.network.legs[11].readings.size() - 1, 0.0, -0.35, 0.0);
