@@ -166,6 +166,9 @@ class RemovalUpdate {
       }
     const int n = base_.unknown_count();
     const auto r = static_cast<Eigen::Index>(changed.size());
+    // A removal that changes many rows (the first reading of a run, with T0=RUN, moves
+    // the time origin of all its legs) makes K large and dense: adjusting is then cheaper.
+    if (r > kMostChangedRows) return std::nullopt;
     Eigen::MatrixXd u = Eigen::MatrixXd::Zero(n, r);
     Eigen::VectorXd gradient = gradient_;
     // Each column of U carries sqrt|s| and S^-1 becomes the signs, so that K = S^-1 + U'QU is
@@ -252,6 +255,7 @@ class RemovalUpdate {
 
  private:
   static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+  static constexpr Eigen::Index kMostChangedRows = 300;
 
   // A reading's rows restricted to their unknowns, and the cofactors of its residuals in the
   // adjustment (P^-1 - A Q A').

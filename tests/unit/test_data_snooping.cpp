@@ -161,6 +161,11 @@ TEST_CASE("Rounds by the low-rank update find what rounds that adjust again find
     deck.options.alpha0 = 0.05;
     CHECK(same_snooping(deck, kSnoopRounds) < kSnoopRounds / 2);
   }
+  SECTION("T0=RUN: the first reading of a run moves the time origin of all its legs") {
+    deck.options.t0 = TimeOrigin::Run;
+    deck.options.alpha0 = 0.05;
+    same_snooping(deck, kSnoopRounds);
+  }
   SECTION("blunders of metres: those rounds adjust") {
     plant_blunder(deck, 4, 2, 15.0, 0.0, 0.0);
     plant_blunder(deck, 9, 0, 0.0, 0.0, 3.0);
