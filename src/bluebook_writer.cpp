@@ -61,7 +61,9 @@ void write_bluebook(const Deck& deck, const std::vector<AdjustedStation>& statio
   out << (coarse_elevation
               ? "# elevations to 0.001 m, 0.01 m where 3 decimals do not fit columns 70-76\n"
               : "# elevations to 0.001 m\n");
-  write_station_cards(adjusted_station_cards(deck, stations), out);
+  if (deck.options.numbering == Numbering::Wide)
+    out << "# station numbers in columns 11-17 (NUMBERS=WIDE)\n";
+  write_station_cards(adjusted_station_cards(deck, stations), out, deck.options.numbering);
 }
 
 }  // namespace inertc

@@ -71,7 +71,8 @@ int scheme_parameter_count(AllocationLetter letter, const Network& net) {
 
 class DeckBuilder {
  public:
-  DeckBuilder(const DeckCounts& counts, Diagnostics& diags) : counts_(counts), diags_(diags) {
+  DeckBuilder(const DeckCounts& counts, Numbering numbering, Diagnostics& diags)
+      : counts_(counts), diags_(diags), fields_(numbered_fields(numbering == Numbering::Wide)) {
     deck_.record_counts = counts.records;
     deck_.network.stations.reserve(counts.stations);
     deck_.network.legs.reserve(counts.legs);
@@ -124,6 +125,7 @@ class DeckBuilder {
 
   const DeckCounts& counts_;
   Diagnostics& diags_;
+  NumberedFields fields_;  // the columns messages cite, under the deck's numbering
   Deck deck_;
   int records_seen_ = 0;
   int title_line_ = 0;
@@ -174,7 +176,7 @@ void DeckBuilder::close_leg() {
   leg_open_ = false;
   const Leg& leg = deck_.network.legs.back();
   if (leg.readings.size() < 2) {
-    error(*leg_card_, layout::leg::kNumber, "a leg of at least two readings (*UP* then *MK* ...)",
+    error(*leg_card_, fields_.leg_number, "a leg of at least two readings (*UP* then *MK* ...)",
           fmt::format("leg {} with {} reading{}", leg.number, leg.readings.size(),
                       leg.readings.size() == 1 ? "" : "s"));
   }
@@ -228,7 +230,7 @@ void DeckBuilder::on(const Card& card, const StationRecord& rec) {
   const auto [it, inserted] = station_lines_.emplace(rec.station->ssn, card.line());
   if (!inserted) {
     error(
-        card, layout::station::kSsn,
+        card, fields_.station_ssn,
         fmt::format("an SSN not used before (SSN {} is on line {})", rec.station->ssn, it->second));
     return;
   }
@@ -239,7 +241,7 @@ void DeckBuilder::on(const Card& card, const HeldRecord& rec) {
   if (!before_first_leg(card) || !rec.held) return;
   const auto [it, inserted] = held_lines_.emplace(rec.held->ssn, card.line());
   if (!inserted) {
-    error(card, layout::held::kSsn,
+    error(card, fields_.held_ssn,
           fmt::format("one *FX* record per station (SSN {} is held on line {})", rec.held->ssn,
                       it->second));
     return;
@@ -364,7 +366,7 @@ void DeckBuilder::on(const Card& card, const LegRecord& rec) {
   if (rec.number) {
     const auto [it, inserted] = leg_lines_.emplace(*rec.number, card.line());
     if (!inserted)
-      error(card, layout::leg::kNumber,
+      error(card, fields_.leg_number,
             fmt::format("a leg number not used before (leg {} is on line {})", *rec.number,
                         it->second));
   }
@@ -391,7 +393,7 @@ void DeckBuilder::add_to_run(const Card& card, int number, Direction direction, 
   Run& r = net.runs[*run];
   if (r.north_south != ns) {
     const Leg& first = net.legs[r.legs.front()];
-    error(card, layout::leg::kDirection,
+    error(card, fields_.leg_direction,
           fmt::format("{} like the other legs of run {} (leg {} on line {} goes {})",
                       r.north_south ? "N or S" : "E or W", r.number, first.number, first.line,
                       direction_letter(first.direction)));
@@ -418,7 +420,7 @@ void DeckBuilder::take_reading_time(const Card& card, const ReadingRecord& rec, 
     double dt = *rec.clock - *last_clock_;
     if (dt < 0.0 && dt + kDay < kMidnightWindow) dt += kDay;
     if (dt <= 0.0) {
-      error(card, layout::reading::kTime,
+      error(card, fields_.reading_time,
             fmt::format("a time later than {} on line {} (an earlier time is the next day only "
                         "if the interval is shorter than 6 hours)",
                         clock_text(*last_clock_), last_clock_line_));
@@ -437,7 +439,7 @@ void DeckBuilder::take_reading_time(const Card& card, const ReadingRecord& rec, 
 void DeckBuilder::take_reading_station(const Card& card, const ReadingRecord& rec) {
   if (!rec.ssn || station_lines_.count(*rec.ssn) != 0) return;
   if (rec.reading.kind == ReadingKind::Update) {
-    error(card, layout::reading::kSsn,
+    error(card, fields_.reading_ssn,
           "the SSN of a station with an *80* record (an *UP* is at a known point)");
     return;
   }
@@ -478,7 +480,7 @@ void DeckBuilder::on(const Card& card, const ReadingRecord& rec) {
 void DeckBuilder::check_held() {
   for (const HeldStation& h : deck_.network.held) {
     if (station_lines_.count(h.ssn) != 0) continue;
-    const Field& ssn = layout::held::kSsn;
+    const Field& ssn = fields_.held_ssn;
     diags_.add({h.line, ssn.first, ssn.last, "*FX*", std::string(ssn.name),
                 "the SSN of a station with an *80* record", std::to_string(h.ssn)});
   }
@@ -552,16 +554,18 @@ Deck read_deck(std::istream& in) {
     diags.add({0, 0, 0, "", "", "a deck of 80-column cards beginning with *AA*", "no cards"});
     throw DeckError(diags.sorted());
   }
-  // Pass one: every card, field by field, and the counts.
+  // Pass one: every card, field by field, and the counts; under the numbering an *OP* card
+  // anywhere in the deck asks for.
+  const Numbering numbering = numbering_of(cards);
   std::vector<DeckRecord> records;
   records.reserve(cards.size());
   DeckCounts counts;
   for (const Card& card : cards) {
-    records.push_back({&card, decode_card(card, diags)});
+    records.push_back({&card, decode_card(card, numbering, diags)});
     count_record(records.back(), counts);
   }
   // Pass two: context, and the Deck.
-  DeckBuilder builder(counts, diags);
+  DeckBuilder builder(counts, numbering, diags);
   for (const DeckRecord& r : records) builder.add(r);
   Deck deck = builder.finish();
   if (diags.empty()) check_standard_error_span(deck, diags);
@@ -575,7 +579,7 @@ Deck read_deck(std::string_view text) {
 }
 
 void require_reading_coordinates(const Deck& deck, bool plan) {
-  namespace f = layout::reading;
+  const NumberedFields f = numbered_fields(deck.options.numbering == Numbering::Wide);
   std::vector<DeckDiagnostic> errors;
   for (const Leg& leg : deck.network.legs)
     for (const Reading& r : leg.readings) {
@@ -584,13 +588,13 @@ void require_reading_coordinates(const Deck& deck, bool plan) {
       const bool known = s && deck.network.stations[*s].known;
       if (plan && known) continue;
       if (errors.size() == kMaxDeckDiagnostics) break;
-      errors.push_back({r.line, f::kLatitude.first, f::kElevation.last,
+      errors.push_back({r.line, f.reading_latitude.first, f.reading_elevation.last,
                         r.kind == ReadingKind::Update ? "*UP*" : "*MK*",
                         "latitude, longitude and elevation",
                         plan ? "the reading's position: station " + std::to_string(r.ssn) +
                                    " has no *80* record to plan it from"
                              : "the reading's position (blank only in a plan, inertc --plan)",
-                        std::string(f::kElevation.last - f::kLatitude.first + 1, ' ')});
+                        std::string(f.reading_elevation.last - f.reading_latitude.first + 1, ' ')});
     }
   if (!errors.empty()) throw DeckError(std::move(errors));
 }

@@ -237,6 +237,11 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
     o.snoop = *mode;
     return std::nullopt;
   }
+  if (key == "NUMBERS") {
+    if (value != "STANDARD" && value != "WIDE") return "NUMBERS=STANDARD or WIDE";
+    o.numbering = value == "WIDE" ? Numbering::Wide : Numbering::Standard;
+    return std::nullopt;
+  }
   if (key == "VCE") {
     const auto grouping = variance_grouping_named(value);
     if (!grouping) return "VCE=OFF, COMPONENT, DIRECTION, DAY or RUN";
@@ -255,7 +260,7 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
 /// if the value is bad.
 std::optional<std::string> set_option(Options& o, std::string_view key, std::string_view value) {
   const bool word = key == "ORDER" || key == "MODEL" || key == "T0" || key == "PRINT" ||
-                    key == "SNOOP" || key == "VCE";
+                    key == "SNOOP" || key == "VCE" || key == "NUMBERS";
   return word ? set_word_option(o, key, value) : set_number_option(o, key, value);
 }
 
@@ -335,8 +340,8 @@ std::optional<int> read_ssn(const Card& card, const Field& f, Diagnostics& diags
   return diags.take(read_integer(card, f, Justify::Right, 1, static_cast<int>(largest_number(f))));
 }
 
+template <typename f>
 StationRecord decode_station(const Card& card, Diagnostics& diags) {
-  namespace f = layout::station;
   const auto ssn = read_ssn(card, f::kSsn, diags);
   const auto lat = signed_angle(card, f::kLatitude, f::kLatitudeHemisphere, 2, 90, "NS", diags);
   const auto lon = signed_angle(card, f::kLongitude, f::kLongitudeHemisphere, 3, 180, "EW", diags);
@@ -368,8 +373,8 @@ std::optional<double> read_sd(const Card& card, const Field& f, Diagnostics& dia
   return v ? std::optional<double>(v->value) : std::nullopt;
 }
 
+template <typename f>
 HeldRecord decode_held(const Card& card, Diagnostics& diags) {
-  namespace f = layout::held;
   const auto ssn = read_ssn(card, f::kSsn, diags);
   HeldStation h;
   h.sd_latitude = read_sd(card, f::kLatitudeSd, diags);
@@ -503,8 +508,8 @@ Direction direction_of(char c) {
   }
 }
 
+template <typename f>
 LegRecord decode_leg(const Card& card, Diagnostics& diags) {
-  namespace f = layout::leg;
   LegRecord rec;
   rec.number = diags.take(read_integer(card, f::kNumber, Justify::Right, 1,
                                        static_cast<int>(largest_number(f::kNumber))));
@@ -522,8 +527,8 @@ LegRecord decode_leg(const Card& card, Diagnostics& diags) {
   return rec;
 }
 
+template <typename f>
 ReadingRecord decode_reading(const Card& card, ReadingKind kind, Diagnostics& diags) {
-  namespace f = layout::reading;
   ReadingRecord rec;
   rec.ssn = read_ssn(card, f::kSsn, diags);
   rec.clock = diags.take(read_clock(card, f::kTime));
@@ -556,21 +561,39 @@ ReadingRecord decode_reading(const Card& card, ReadingKind kind, Diagnostics& di
 
 }  // namespace
 
-RecordData decode_card(const Card& card, Diagnostics& diags) {
+RecordData decode_card(const Card& card, Numbering numbering, Diagnostics& diags) {
   const std::string_view code = card.code();
+  const bool wide = numbering == Numbering::Wide;
   if (code == "*AA*") return decode_title(card, diags);
   if (code == "*13*") return decode_datum(card, diags);
   if (code == "*OP*") return decode_options(card, diags);
-  if (code == "*80*") return decode_station(card, diags);
-  if (code == "*FX*") return decode_held(card, diags);
+  if (code == "*80*")
+    return wide ? decode_station<layout::station_wide>(card, diags)
+                : decode_station<layout::station>(card, diags);
+  if (code == "*FX*")
+    return wide ? decode_held<layout::held_wide>(card, diags)
+                : decode_held<layout::held>(card, diags);
   if (code == "*AS*") return decode_scheme(card, diags);
   if (code == "*AL*") return decode_control(card, diags);
   if (code == "*PW*") return decode_weight(card, diags);
   if (code == "*ST*") return decode_study(card, diags);
-  if (code == "*LG*") return decode_leg(card, diags);
-  if (code == "*UP*") return decode_reading(card, ReadingKind::Update, diags);
-  if (code == "*MK*") return decode_reading(card, ReadingKind::Mark, diags);
+  if (code == "*LG*")
+    return wide ? decode_leg<layout::leg_wide>(card, diags) : decode_leg<layout::leg>(card, diags);
+  if (code == "*UP*" || code == "*MK*") {
+    const ReadingKind kind = code == "*UP*" ? ReadingKind::Update : ReadingKind::Mark;
+    return wide ? decode_reading<layout::reading_wide>(card, kind, diags)
+                : decode_reading<layout::reading>(card, kind, diags);
+  }
   return std::monostate{};
+}
+
+Numbering numbering_of(const std::vector<Card>& cards) {
+  for (const Card& card : cards) {
+    if (card.code() != "*OP*") continue;
+    for (const Token& token : card.tokens(layout::options::kOptions))
+      if (token.text == "NUMBERS=WIDE") return Numbering::Wide;
+  }
+  return Numbering::Standard;
 }
 
 void count_record(const DeckRecord& r, DeckCounts& counts) {

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -16,8 +17,11 @@ namespace {
 /// One card image under construction, its text placed in the fields of card_layout.hpp.
 class CardImage {
  public:
-  CardImage(int sequence, std::string_view code) {
-    put(layout::kSequence, std::to_string(sequence));
+  CardImage(long long sequence, std::string_view code) {
+    // The sequence number is optional: beyond what columns 1-6 hold (a deck of more than
+    // 99,999 cards) it is left blank.
+    if (sequence <= largest_number(layout::kSequence))
+      put(layout::kSequence, std::to_string(sequence));
     put(layout::kCode, code);
   }
   /// Places `text` in field f, on the side the field's alignment says; text longer than the
@@ -108,7 +112,7 @@ class CardWriter {
 
  private:
   std::ostream& out_;
-  int sequence_ = 0;
+  long long sequence_ = 0;
 };
 
 void write_header(const Deck& deck, CardWriter& w) {
@@ -124,6 +128,16 @@ void write_header(const Deck& deck, CardWriter& w) {
           std::to_string(std::llround(deck.ellipsoid.inverse_flattening() * 1e7)));
     w.emit(c);
   }
+  // A deck made in memory (the simulator's) with the wide numbering says so on a card of its
+  // own; a deck read from cards has the word among its own.
+  bool says_wide = false;
+  for (const auto& tokens : deck.option_cards)
+    says_wide |= std::find(tokens.begin(), tokens.end(), "NUMBERS=WIDE") != tokens.end();
+  if (deck.options.numbering == Numbering::Wide && !says_wide) {
+    CardImage c = w.card("*OP*");
+    c.put(layout::options::kOptions, "NUMBERS=WIDE");
+    w.emit(c);
+  }
   for (const auto& tokens : deck.option_cards) {
     CardImage c = w.card("*OP*");
     c.put(layout::options::kOptions, fmt::format("{}", fmt::join(tokens, " ")));
@@ -131,8 +145,8 @@ void write_header(const Deck& deck, CardWriter& w) {
   }
 }
 
+template <typename f>
 void write_station(const Station& s, CardWriter& w) {
-  namespace f = layout::station;
   CardImage c = w.card("*80*");
   c.put(f::kSsn, std::to_string(s.ssn));
   c.put(f::kName, s.name);
@@ -143,11 +157,11 @@ void write_station(const Station& s, CardWriter& w) {
   w.emit(c);
 }
 
+template <typename station, typename f>
 void write_stations(const Network& network, CardWriter& w) {
   for (const Station& s : network.stations)
-    if (s.known) write_station(s, w);
+    if (s.known) write_station<station>(s, w);
   for (const HeldStation& h : network.held) {
-    namespace f = layout::held;
     CardImage c = w.card("*FX*");
     c.put(f::kSsn, std::to_string(h.ssn));
     if (h.sd_latitude) c.put(f::kLatitudeSd, explicit_number(*h.sd_latitude));
@@ -197,8 +211,8 @@ void write_allocation(const Deck& deck, CardWriter& w) {
   }
 }
 
+template <typename f>
 void write_reading(const Reading& r, CardWriter& w) {
-  namespace f = layout::reading;
   CardImage c = w.card(r.kind == ReadingKind::Update ? "*UP*" : "*MK*");
   c.put(f::kSsn, std::to_string(r.ssn));
   c.put(f::kTime, time_field(r.clock));
@@ -209,8 +223,8 @@ void write_reading(const Reading& r, CardWriter& w) {
   w.emit(c);
 }
 
+template <typename f, typename reading>
 void write_leg(const Leg& leg, CardWriter& w) {
-  namespace f = layout::leg;
   CardImage c = w.card("*LG*");
   c.put(f::kNumber, std::to_string(leg.number));
   c.put(f::kRun, std::to_string(leg.run));
@@ -218,7 +232,7 @@ void write_leg(const Leg& leg, CardWriter& w) {
   c.put(f::kDirection, direction_letter(leg.direction));
   c.put(f::kRemark, leg.remark);
   w.emit(c);
-  for (const Reading& r : leg.readings) write_reading(r, w);
+  for (const Reading& r : leg.readings) write_reading<reading>(r, w);
 }
 
 }  // namespace
@@ -227,20 +241,43 @@ void write_deck(const Deck& deck, std::ostream& out, const std::vector<std::stri
   for (const auto& comment : comments) out << "# " << comment << '\n';
   CardWriter w(out);
   write_header(deck, w);
-  write_stations(deck.network, w);
+  const bool wide = deck.options.numbering == Numbering::Wide;
+  if (wide)
+    write_stations<layout::station_wide, layout::held_wide>(deck.network, w);
+  else
+    write_stations<layout::station, layout::held>(deck.network, w);
   write_allocation(deck, w);
   const auto& legs = deck.network.legs;
   for (std::size_t i = 0; i < legs.size(); ++i) {
     if (i > 0) write_controls_before(deck, i, w);
-    write_leg(legs[i], w);
+    if (wide)
+      write_leg<layout::leg_wide, layout::reading_wide>(legs[i], w);
+    else
+      write_leg<layout::leg, layout::reading>(legs[i], w);
   }
   // Records that stood after the last leg (legal for *AL* acting on no leg) keep their place.
   if (!legs.empty()) write_controls_before(deck, legs.size(), w);
 }
 
-void write_station_cards(const std::vector<Station>& stations, std::ostream& out) {
+bool needs_wide_numbering(const Network& network) {
+  const auto too_wide = [](int number, const Field& f) { return number > largest_number(f); };
+  for (const Station& s : network.stations)
+    if (too_wide(s.ssn, layout::station::kSsn)) return true;
+  for (const Leg& leg : network.legs)
+    if (too_wide(leg.number, layout::leg::kNumber) || too_wide(leg.run, layout::leg::kRun))
+      return true;
+  return false;
+}
+
+void write_station_cards(const std::vector<Station>& stations, std::ostream& out,
+                         Numbering numbering) {
   CardWriter w(out);
-  for (const Station& s : stations) write_station(s, w);
+  for (const Station& s : stations) {
+    if (numbering == Numbering::Wide)
+      write_station<layout::station_wide>(s, w);
+    else
+      write_station<layout::station>(s, w);
+  }
 }
 
 int elevation_decimals_that_fit(double metres) {

@@ -31,6 +31,15 @@ std::string e_notation(double value, int width, int digits) {
 
 }  // namespace
 
+std::string column(std::string_view text, int width) {
+  if (text.size() >= static_cast<std::size_t>(width)) {
+    std::string out(1, ' ');  // (not " " + std::string: GCC 12 warns falsely, -Wrestrict)
+    out.append(text);
+    return out;
+  }
+  return fmt::format("{:>{}}", text, width);
+}
+
 std::string fixed(double value, int width, int decimals) {
   if (!std::isfinite(value)) return fmt::format("{:>{}}", std::isnan(value) ? "NAN" : "INF", width);
   std::string text = fmt::format("{:>{}.{}f}", value, width, decimals);

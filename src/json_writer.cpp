@@ -49,7 +49,8 @@ Json options_json(const Options& o) {
           {"order", to_string(o.ordering)},
           {"model", to_string(o.model)},
           {"t0", to_string(o.t0)},
-          {"print", print}};
+          {"print", print},
+          {"numbers", to_string(o.numbering)}};
 }
 
 Json allocation_json(const Deck& deck) {

@@ -309,9 +309,12 @@ std::string residual_row(std::string_view number, std::string_view leg, std::str
                          std::string_view computed, std::string_view v, std::string_view sd,
                          std::string_view ratio, std::string_view redundancy,
                          std::string_view line) {
-  return fmt::format("   {:>6}{:>6}{:>6}{:>6}  {:<10}{:>19}{:>19}{:>12}{:>12}{:>9}{:>11}{:>7}",
-                     number, leg, from, to, component, observed, computed, v, sd, ratio, redundancy,
-                     line);
+  // Wide station and leg numbers (NUMBERS=WIDE) take their room from the OBSERVED column's
+  // leading blanks, so that the row still fits the page.
+  const std::string numbers = column(number, 6) + column(leg, 6) + column(from, 6) + column(to, 6);
+  const int observed_width = std::max(14, 19 - (static_cast<int>(numbers.size()) - 24));
+  return fmt::format("   {}  {:<10}{:>{}}{:>19}{:>12}{:>12}{:>9}{:>11}{:>7}", numbers, component,
+                     observed, observed_width, computed, v, sd, ratio, redundancy, line);
 }
 
 std::string component_name(const ObservationReport& o) {

@@ -101,6 +101,10 @@ void write_options(Listing& listing, const Deck& deck) {
   option("BETA0", fmt::format("{}", o.beta0), "POWER OF THE BLUNDER TESTS AT THE MDB (B-METHOD)");
   option("SNOOP", to_string(o.snoop), "ITERATED DATA SNOOPING OF THE READINGS");
   option("VCE", to_string(o.vce), "VARIANCE COMPONENT ESTIMATION");
+  // The Blue Book's 4-digit numbers go without saying; only a deck that widens them says so.
+  if (o.numbering == Numbering::Wide)
+    option("NUMBERS", to_string(o.numbering),
+           "STATION NUMBERS OF 7 DIGITS, LEG AND RUN NUMBERS OF 6 (WIDE CARD LAYOUT)");
   listing.line();
 }
 
@@ -185,7 +189,8 @@ void write_category_counts(Listing& listing, const Deck& deck) {
 
 std::string leg_row(std::string_view leg, std::string_view run, std::string_view day,
                     std::string_view direction, const std::array<std::string, kCategories>& s) {
-  std::string row = fmt::format("   {:>6}{:>6}  {:<10}  {:^3} ", leg, run, day, direction);
+  std::string row =
+      fmt::format("   {}{}  {:<10}  {:^3} ", column(leg, 6), column(run, 6), day, direction);
   for (const std::string& cell : s) row += fmt::format("{:>7}", cell);
   return row;
 }

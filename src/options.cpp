@@ -23,9 +23,13 @@ std::optional<std::string> read_option_in_range(std::string_view key, std::strin
 
 const std::vector<std::string>& option_keys() {
   static const std::vector<std::string> keys{
-      "SDLAT", "SDLON", "SDHGT", "VARIANCE",   "MAXITER", "CONVERGE", "ALPHA", "ORDER",
-      "MODEL", "T0",    "PRINT", "FARREADING", "ALPHA0",  "BETA0",    "SNOOP", "VCE"};
+      "SDLAT", "SDLON", "SDHGT",      "VARIANCE", "MAXITER", "CONVERGE", "ALPHA", "ORDER",  "MODEL",
+      "T0",    "PRINT", "FARREADING", "ALPHA0",   "BETA0",   "SNOOP",    "VCE",   "NUMBERS"};
   return keys;
+}
+
+std::string to_string(Numbering n) {
+  return n == Numbering::Wide ? "WIDE" : "STANDARD";
 }
 
 std::string to_string(OrderingMethod m) {

@@ -79,8 +79,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(inertc::course_names()))
       ->capture_default_str();
   app.add_option("--lines", options.grid_lines,
-                 "grid course: traverse lines each way (lines x lines stations)")
-      ->check(CLI::Range(2, 99))
+                 "grid course: traverse lines each way (lines x lines stations; beyond 99 "
+                 "the deck is written with NUMBERS=WIDE)")
+      ->check(CLI::Range(2, inertc::kMostGridLines))
       ->capture_default_str();
   app.add_option("--truth-scheme", truth_scheme,
                  "allocation of the true system parameters (3- or 9-letter code)")

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "inertc/deck_writer.hpp"
+
 namespace inertc {
 namespace {
 
@@ -161,8 +163,9 @@ double on_card(double radians) {
 }  // namespace
 
 Course grid_course(int lines) {
-  if (lines < 2 || lines > 99)
-    throw std::invalid_argument("grid course: lines must be 2 to 99, not " + std::to_string(lines));
+  if (lines < 2 || lines > kMostGridLines)
+    throw std::invalid_argument("grid course: lines must be 2 to " +
+                                std::to_string(kMostGridLines) + ", not " + std::to_string(lines));
   Course c;
   c.name = "grid";
   c.title = "GRID OF " + std::to_string(lines) + " X " + std::to_string(lines) +
@@ -173,7 +176,10 @@ Course grid_course(int lines) {
   const MetresPerRadian radii = c.ellipsoid.metres_per_radian(lat0);
   const double dlat = spacing / radii.latitude;
   const double dlon = spacing / radii.longitude;
-  const auto ssn = [](int r, int col) { return 100 * (r + 1) + col + 1; };
+  // Row and column in the number: 101 ... 9999 up to 99 lines, 1001 ... 1001000 beyond (a deck
+  // with the wide numbering, NUMBERS=WIDE).
+  const int row_step = lines <= 99 ? 100 : 1000;
+  const auto ssn = [row_step](int r, int col) { return row_step * (r + 1) + col + 1; };
   for (int r = 0; r < lines; ++r)
     for (int col = 0; col < lines; ++col) {
       Station s;
@@ -426,8 +432,8 @@ SystemParameters leg_parameters(const Allocation& allocation, std::size_t index,
 /// `extra`: the error model's errors of the leg's differences (north, east, up, m), or empty.
 void observe_leg(Leg& leg, const std::vector<Visit>& visits, const ObservationModel& model,
                  const SystemParameters& s, const Course& course, const std::vector<Station>& truth,
-                 const std::array<double, 3>& noise, const std::vector<std::array<double, 3>>& extra,
-                 NormalSource& normal) {
+                 const std::array<double, 3>& noise,
+                 const std::vector<std::array<double, 3>>& extra, NormalSource& normal) {
   const double t0 = visits.front().clock;
   const Station& start = station_of(course.stations, visits.front().ssn);
   Reading shown{visits.front().kind, visits.front().ssn, visits.front().clock,  0.0, start.latitude,
@@ -534,9 +540,9 @@ Simulation simulate(const SimulationOptions& options) {
     if (!truth.errors.leg_offsets.empty())
       for (std::size_t c = 0; c < s.size(); ++c) s[c] += truth.errors.leg_offsets[i][c];
     static const std::vector<std::array<double, 3>> none;
-    observe_leg(
-        network.legs[i], visits[i], *options.model, s, course, truth.stations, noise,
-        truth.errors.difference_errors.empty() ? none : truth.errors.difference_errors[i], normal);
+    observe_leg(network.legs[i], visits[i], *options.model, s, course, truth.stations, noise,
+                truth.errors.difference_errors.empty() ? none : truth.errors.difference_errors[i],
+                normal);
   }
 
   Deck deck;
@@ -556,6 +562,7 @@ Simulation simulate(const SimulationOptions& options) {
   }
   deck.allocation = allocate(deck.scheme, deck.network);
   if (!options.study.empty()) deck.study_cards.push_back(options.study);
+  if (needs_wide_numbering(deck.network)) deck.options.numbering = Numbering::Wide;
   return {std::move(deck), std::move(truth)};
 }
 

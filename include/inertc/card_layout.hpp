@@ -70,30 +70,30 @@ inline constexpr std::array kFields{kOptions};
 }  // namespace options
 
 /// `*80*`
-namespace station {
-inline constexpr Field kSsn{11, 14, "SSN", Align::Right};
-inline constexpr Field kName{15, 44, "station name"};
-inline constexpr Field kLatitude{45, 55, "latitude"};
-inline constexpr Field kLatitudeHemisphere{56, 56, "latitude hemisphere"};
-inline constexpr Field kLongitude{57, 68, "longitude"};
-inline constexpr Field kLongitudeHemisphere{69, 69, "longitude hemisphere"};
-inline constexpr Field kElevation{70, 76, "elevation", Align::Right};
-inline constexpr Field kStateCode{77, 78, "state code"};
-inline constexpr Field kUnused{79, 80, "unused"};
-inline constexpr std::array kFields{
-    kSsn,       kName,      kLatitude, kLatitudeHemisphere, kLongitude, kLongitudeHemisphere,
-    kElevation, kStateCode, kUnused};
-}  // namespace station
+struct station {
+  static constexpr Field kSsn{11, 14, "SSN", Align::Right};
+  static constexpr Field kName{15, 44, "station name"};
+  static constexpr Field kLatitude{45, 55, "latitude"};
+  static constexpr Field kLatitudeHemisphere{56, 56, "latitude hemisphere"};
+  static constexpr Field kLongitude{57, 68, "longitude"};
+  static constexpr Field kLongitudeHemisphere{69, 69, "longitude hemisphere"};
+  static constexpr Field kElevation{70, 76, "elevation", Align::Right};
+  static constexpr Field kStateCode{77, 78, "state code"};
+  static constexpr Field kUnused{79, 80, "unused"};
+  static constexpr std::array kFields{
+      kSsn,       kName,      kLatitude, kLatitudeHemisphere, kLongitude, kLongitudeHemisphere,
+      kElevation, kStateCode, kUnused};
+};
 
 /// `*FX*`: standard errors in metres, blank for the default.
-namespace held {
-inline constexpr Field kSsn = station::kSsn;
-inline constexpr Field kLatitudeSd{15, 24, "latitude standard error", Align::Right};
-inline constexpr Field kLongitudeSd{25, 34, "longitude standard error", Align::Right};
-inline constexpr Field kElevationSd{35, 44, "elevation standard error", Align::Right};
-inline constexpr Field kUnused{45, 80, "unused"};
-inline constexpr std::array kFields{kSsn, kLatitudeSd, kLongitudeSd, kElevationSd, kUnused};
-}  // namespace held
+struct held {
+  static constexpr Field kSsn = station::kSsn;
+  static constexpr Field kLatitudeSd{15, 24, "latitude standard error", Align::Right};
+  static constexpr Field kLongitudeSd{25, 34, "longitude standard error", Align::Right};
+  static constexpr Field kElevationSd{35, 44, "elevation standard error", Align::Right};
+  static constexpr Field kUnused{45, 80, "unused"};
+  static constexpr std::array kFields{kSsn, kLatitudeSd, kLongitudeSd, kElevationSd, kUnused};
+};
 
 /// `*AS*`: a three-letter group code or a nine-letter code, from column 11.
 namespace scheme {
@@ -134,30 +134,85 @@ inline constexpr std::array kFields{kSchemes};
 }  // namespace study
 
 /// `*LG*`
-namespace leg {
-inline constexpr Field kNumber{11, 14, "leg number", Align::Right};
-inline constexpr Field kRun{15, 18, "run number", Align::Right};
-inline constexpr Field kDate{19, 26, "date"};
-inline constexpr Field kDirection{27, 27, "direction"};
-inline constexpr Field kRemark{28, 80, "remark"};
-inline constexpr std::array kFields{kNumber, kRun, kDate, kDirection, kRemark};
-}  // namespace leg
+struct leg {
+  static constexpr Field kNumber{11, 14, "leg number", Align::Right};
+  static constexpr Field kRun{15, 18, "run number", Align::Right};
+  static constexpr Field kDate{19, 26, "date"};
+  static constexpr Field kDirection{27, 27, "direction"};
+  static constexpr Field kRemark{28, 80, "remark"};
+  static constexpr std::array kFields{kNumber, kRun, kDate, kDirection, kRemark};
+};
 
 /// `*UP*` and `*MK*`: the position the system showed.
-namespace reading {
-inline constexpr Field kSsn = station::kSsn;
-inline constexpr Field kTime{15, 22, "time"};
-inline constexpr Field kUnused{23, 23, "unused"};
-inline constexpr Field kLatitude{24, 34, "latitude"};
-inline constexpr Field kLatitudeHemisphere{35, 35, "latitude hemisphere"};
-inline constexpr Field kLongitude{36, 47, "longitude"};
-inline constexpr Field kLongitudeHemisphere{48, 48, "longitude hemisphere"};
-inline constexpr Field kElevation{49, 57, "elevation", Align::Right};
-inline constexpr Field kRemark{58, 80, "remark"};
-inline constexpr std::array kFields{
-    kSsn,       kTime,  kUnused, kLatitude, kLatitudeHemisphere, kLongitude, kLongitudeHemisphere,
-    kElevation, kRemark};
-}  // namespace reading
+struct reading {
+  static constexpr Field kSsn = station::kSsn;
+  static constexpr Field kTime{15, 22, "time"};
+  static constexpr Field kUnused{23, 23, "unused"};
+  static constexpr Field kLatitude{24, 34, "latitude"};
+  static constexpr Field kLatitudeHemisphere{35, 35, "latitude hemisphere"};
+  static constexpr Field kLongitude{36, 47, "longitude"};
+  static constexpr Field kLongitudeHemisphere{48, 48, "longitude hemisphere"};
+  static constexpr Field kElevation{49, 57, "elevation", Align::Right};
+  static constexpr Field kRemark{58, 80, "remark"};
+  static constexpr std::array kFields{
+      kSsn,       kTime,  kUnused, kLatitude, kLatitudeHemisphere, kLongitude, kLongitudeHemisphere,
+      kElevation, kRemark};
+};
+
+/// The wide numbering (`*OP*NUMBERS=WIDE`): station numbers of up to 7 digits and leg and run
+/// numbers of up to 6, for networks beyond 9,999 stations or legs. Only the cards that hold
+/// those numbers change: the number takes the columns it needs and the fields after it move
+/// right by as many (the `*80*` name, which shrinks, excepted).
+struct station_wide {
+  static constexpr Field kSsn{11, 17, "SSN", Align::Right};
+  static constexpr Field kName{18, 44, "station name"};
+  static constexpr Field kLatitude = station::kLatitude;
+  static constexpr Field kLatitudeHemisphere = station::kLatitudeHemisphere;
+  static constexpr Field kLongitude = station::kLongitude;
+  static constexpr Field kLongitudeHemisphere = station::kLongitudeHemisphere;
+  static constexpr Field kElevation = station::kElevation;
+  static constexpr Field kStateCode = station::kStateCode;
+  static constexpr Field kUnused = station::kUnused;
+  static constexpr std::array kFields{
+      kSsn,       kName,      kLatitude, kLatitudeHemisphere, kLongitude, kLongitudeHemisphere,
+      kElevation, kStateCode, kUnused};
+};
+
+/// `*FX*` with the wide numbering.
+struct held_wide {
+  static constexpr Field kSsn = station_wide::kSsn;
+  static constexpr Field kLatitudeSd{18, 27, "latitude standard error", Align::Right};
+  static constexpr Field kLongitudeSd{28, 37, "longitude standard error", Align::Right};
+  static constexpr Field kElevationSd{38, 47, "elevation standard error", Align::Right};
+  static constexpr Field kUnused{48, 80, "unused"};
+  static constexpr std::array kFields{kSsn, kLatitudeSd, kLongitudeSd, kElevationSd, kUnused};
+};
+
+/// `*LG*` with the wide numbering.
+struct leg_wide {
+  static constexpr Field kNumber{11, 16, "leg number", Align::Right};
+  static constexpr Field kRun{17, 22, "run number", Align::Right};
+  static constexpr Field kDate{23, 30, "date"};
+  static constexpr Field kDirection{31, 31, "direction"};
+  static constexpr Field kRemark{32, 80, "remark"};
+  static constexpr std::array kFields{kNumber, kRun, kDate, kDirection, kRemark};
+};
+
+/// `*UP*` and `*MK*` with the wide numbering.
+struct reading_wide {
+  static constexpr Field kSsn = station_wide::kSsn;
+  static constexpr Field kTime{18, 25, "time"};
+  static constexpr Field kUnused{26, 26, "unused"};
+  static constexpr Field kLatitude{27, 37, "latitude"};
+  static constexpr Field kLatitudeHemisphere{38, 38, "latitude hemisphere"};
+  static constexpr Field kLongitude{39, 50, "longitude"};
+  static constexpr Field kLongitudeHemisphere{51, 51, "longitude hemisphere"};
+  static constexpr Field kElevation{52, 60, "elevation", Align::Right};
+  static constexpr Field kRemark{61, 80, "remark"};
+  static constexpr std::array kFields{
+      kSsn,       kTime,  kUnused, kLatitude, kLatitudeHemisphere, kLongitude, kLongitudeHemisphere,
+      kElevation, kRemark};
+};
 
 }  // namespace layout
 
@@ -184,9 +239,55 @@ inline constexpr std::array<RecordLayout, 12> kRecordLayouts{{
     {"*MK*", "MARK READINGS", layout::reading::kFields},
 }};
 
+/// The same with the wide numbering (`*OP*NUMBERS=WIDE`).
+inline constexpr std::array<RecordLayout, 12> kWideRecordLayouts{{
+    kRecordLayouts[0],
+    kRecordLayouts[1],
+    kRecordLayouts[2],
+    {"*80*", "STATIONS", layout::station_wide::kFields},
+    {"*FX*", "HELD STATIONS", layout::held_wide::kFields},
+    kRecordLayouts[5],
+    kRecordLayouts[6],
+    kRecordLayouts[7],
+    kRecordLayouts[8],
+    {"*LG*", "LEGS", layout::leg_wide::kFields},
+    {"*UP*", "UPDATE READINGS", layout::reading_wide::kFields},
+    {"*MK*", "MARK READINGS", layout::reading_wide::kFields},
+}};
+
+/// The record layouts of a numbering.
+[[nodiscard]] constexpr const std::array<RecordLayout, 12>& record_layouts(bool wide) {
+  return wide ? kWideRecordLayouts : kRecordLayouts;
+}
+
+/// The fields whose columns depend on the numbering, for the messages that cite them.
+struct NumberedFields {
+  Field station_ssn;
+  Field held_ssn;
+  Field leg_number;
+  Field leg_direction;
+  Field reading_ssn;
+  Field reading_time;
+  Field reading_latitude;
+  Field reading_elevation;
+};
+
+/// Those fields under the standard (`wide` false) or the wide numbering.
+[[nodiscard]] constexpr NumberedFields numbered_fields(bool wide) {
+  if (wide)
+    return {layout::station_wide::kSsn,      layout::held_wide::kSsn,
+            layout::leg_wide::kNumber,       layout::leg_wide::kDirection,
+            layout::reading_wide::kSsn,      layout::reading_wide::kTime,
+            layout::reading_wide::kLatitude, layout::reading_wide::kElevation};
+  return {layout::station::kSsn,      layout::held::kSsn,         layout::leg::kNumber,
+          layout::leg::kDirection,    layout::reading::kSsn,      layout::reading::kTime,
+          layout::reading::kLatitude, layout::reading::kElevation};
+}
+
 /// The layout of a record code, or nullptr for a code outside the contract.
-[[nodiscard]] constexpr const RecordLayout* record_layout(std::string_view code) {
-  for (const RecordLayout& r : kRecordLayouts)
+[[nodiscard]] constexpr const RecordLayout* record_layout(std::string_view code,
+                                                          bool wide = false) {
+  for (const RecordLayout& r : record_layouts(wide))
     if (r.code == code) return &r;
   return nullptr;
 }

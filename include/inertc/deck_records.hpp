@@ -120,7 +120,11 @@ struct DeckCounts {
 };
 
 /// Decodes and checks every field of one card.
-[[nodiscard]] RecordData decode_card(const Card& card, Diagnostics& diags);
+[[nodiscard]] RecordData decode_card(const Card& card, Numbering numbering, Diagnostics& diags);
+
+/// The numbering of a deck: Wide when one of its `*OP*` cards says NUMBERS=WIDE (wherever it
+/// stands: the cards before it are read under it too).
+[[nodiscard]] Numbering numbering_of(const std::vector<Card>& cards);
 /// Adds a decoded card to the counts.
 void count_record(const DeckRecord& record, DeckCounts& counts);
 

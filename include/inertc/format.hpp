@@ -25,6 +25,11 @@ namespace inertc {
 /// ranges over many decades (S3, S6 in rad/s^2 are of the order of 1e-12).
 [[nodiscard]] std::string scientific(double value, int width, int digits);
 
+/// `text` right-aligned in `width` columns, with one blank before it when it fills them: so that
+/// two such cells never run together (the 7-digit station numbers of NUMBERS=WIDE in a table
+/// made for 4-digit ones), and a table of short numbers is the same as with "{:>width}".
+[[nodiscard]] std::string column(std::string_view text, int width);
+
 /// A length in metres with its unit: fixed(value, width, decimals) followed by " m".
 [[nodiscard]] std::string metres(double value, int width, int decimals);
 

@@ -24,6 +24,9 @@ enum class SnoopMode { Report, Remove, Off };
 /// Variance component estimation (`VCE=`): none, or one factor per component (latitude,
 /// longitude, elevation differences), per component and direction of travel, day or run.
 enum class VarianceGrouping { Off, Component, Direction, Day, Run };
+/// The widths of the station, leg and run numbers on the cards (`NUMBERS=`): the Blue Book's
+/// 4 digits, or 7 for stations and 6 for legs and runs (card_layout.hpp, `layout::*_wide`).
+enum class Numbering { Standard, Wide };
 /// Optional listing sections (`PRINT=`).
 enum class PrintSection { Residuals, Correlations, Accuracy, Echo };
 
@@ -43,6 +46,7 @@ struct Options {
   double beta0 = 0.80;    ///< BETA0, power of every blunder test at the MDB (B-method)
   SnoopMode snoop = SnoopMode::Report;                                            ///< SNOOP
   VarianceGrouping vce = VarianceGrouping::Off;                                   ///< VCE
+  Numbering numbering = Numbering::Standard;                                      ///< NUMBERS
   std::set<PrintSection> print{PrintSection::Residuals, PrintSection::Accuracy};  ///< PRINT
   /// FARREADING, metres: a reading farther than this from its station's `*80*` position is
   /// warned about before the adjustment (deck_checks.hpp).
@@ -68,6 +72,7 @@ struct Options {
 [[nodiscard]] std::string to_string(PrintSection s);
 [[nodiscard]] std::string to_string(SnoopMode m);
 [[nodiscard]] std::string to_string(VarianceGrouping g);
+[[nodiscard]] std::string to_string(Numbering n);
 
 /// The value a card's word names, the inverse of to_string; nothing for any other word (the
 /// spelling is exact: upper case, no blanks).

@@ -59,6 +59,8 @@ struct Course {
 /// each line is one double run on a day of its own (rows first, then columns), from
 /// 1982-04-01 on; no repeat marks. The midpoint of a line is its station (lines / 2).
 /// Throws std::invalid_argument unless 2 <= lines <= 99 (SSNs have four digits).
+/// The most traverse lines each way of grid_course(): 10^6 stations, in the wide numbering.
+inline constexpr int kMostGridLines = 1000;
 [[nodiscard]] Course grid_course(int lines);
 /// The course of that name ("arizona", or "grid" with `grid_lines` lines each way); throws
 /// std::invalid_argument for an unknown name.

@@ -36,7 +36,7 @@ std::pair<std::string, std::string> written(double lat, double lon) {
   std::getline(in, line);  // *AA*
   std::getline(in, line);
   const Card card(line, 2);
-  namespace f = layout::station;
+  using f = layout::station;
   return {std::string(card.text(f::kLatitude)) + std::string(card.text(f::kLatitudeHemisphere)),
           std::string(card.text(f::kLongitude)) + std::string(card.text(f::kLongitudeHemisphere))};
 }

@@ -31,7 +31,13 @@ TEST_CASE("grid course 3 x 3: stations, lines and runs by hand", "[simulator]") 
   CHECK(c.runs[5].line == 5);
   CHECK(c.repeat_marks.empty());
   CHECK_THROWS_AS(grid_course(1), std::invalid_argument);
-  CHECK_THROWS_AS(grid_course(100), std::invalid_argument);
+  CHECK_THROWS_AS(grid_course(kMostGridLines + 1), std::invalid_argument);
+  // Beyond 99 lines the row is numbered in thousands (the wide numbering): 100 lines end at
+  // row 100, column 100.
+  const Course wide = grid_course(100);
+  CHECK(wide.stations.front().ssn == 1001);
+  CHECK(wide.stations.back().ssn == 100100);
+  CHECK(wide.lines.front().stations[1] == 1002);
   // Neighbours 4 km apart on the ideal grid, the marks moved north 300 sin(1.7 c + 0.9 r) m and
   // east 300 cos(1.3 r + 0.5 c) m: (0,0) -> (1,0) is hypot(4000 + 300 sin 0.9, 300 cos 1.3 - 300)
   // = 4240.7 m, (0,0) -> (0,1) hypot(300 sin 1.7, 4000 + 300 cos 0.5 - 300) = 3974.4 m, to the

@@ -115,6 +115,15 @@ std::string check_listing(const Deck& deck, int lines_per_page = Listing::kLines
 
 }  // namespace
 
+TEST_CASE("Table cells never run together", "[listing][format]") {
+  CHECK(column("1001", 6) == "  1001");
+  CHECK(column("", 3) == "   ");
+  // A wide number (NUMBERS=WIDE) that fills or overflows its cell keeps a blank before it.
+  CHECK(column("100001", 6) == " 100001");
+  CHECK(column("1001010", 6) == " 1001010");
+  CHECK(column("1001010", 6) + column("1001011", 6) == " 1001010 1001011");
+}
+
 TEST_CASE("Fixed-width numbers never print asterisks", "[listing][format]") {
   CHECK(fixed(1234.5678, 10, 3) == "  1234.568");
   CHECK(fixed(-2.5, 6, 1) == "  -2.5");
@@ -265,6 +274,7 @@ TEST_CASE("Deck summary prints every option and marks the defaults", "[listing]"
   CHECK(sdlat.find("(DEFAULT)") == std::string::npos);
   for (const std::string& key : option_keys()) {
     INFO(key);
+    if (key == "NUMBERS") continue;  // printed only when WIDE (test_wide_numbering.cpp)
     const std::string line = line_starting(text, key + " ");
     REQUIRE_FALSE(line.empty());
     CHECK(line.size() <= 132);
