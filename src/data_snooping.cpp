@@ -58,15 +58,8 @@ constexpr double kUpdateNonlinearity = 1e-4;
 double largest_shift(const Deck& deck, const AdjustmentResult& result, const Eigen::VectorXd& a,
                      const Eigen::VectorXd& b) {
   double largest = 0.0;
-  for (int k = 0; k < result.unknowns.station_unknowns(); ++k) {
-    const Unknown& u = result.unknowns[k];
-    const double phi = result.station_value(u.station, Component::Latitude);
-    const double metres = u.component == Component::Latitude ? deck.ellipsoid.meridian_radius(phi)
-                          : u.component == Component::Longitude
-                              ? deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi)
-                              : 1.0;
-    largest = std::max(largest, std::abs(a[k] - b[k]) * metres);
-  }
+  for (int k = 0; k < result.unknowns.station_unknowns(); ++k)
+    largest = std::max(largest, std::abs(a[k] - b[k]) * station_metres(deck, result, k));
   return largest;
 }
 

@@ -66,20 +66,6 @@ std::vector<LinearisedRow> linearised(const AdjustmentResult& result,
   return rows;
 }
 
-double station_metres(const Deck& deck, const AdjustmentResult& result, int unknown) {
-  const Unknown& u = result.unknowns[unknown];
-  const double phi = result.station_value(u.station, Component::Latitude);
-  switch (u.component) {
-    case Component::Latitude:
-      return deck.ellipsoid.meridian_radius(phi);
-    case Component::Longitude:
-      return deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);
-    case Component::Elevation:
-      return 1.0;
-  }
-  return 1.0;
-}
-
 }  // namespace
 
 struct ReadingCofactors::Impl {
@@ -196,6 +182,20 @@ Eigen::VectorXd ReadingCofactors::solve(const Eigen::VectorXd& b) const {
 Eigen::MatrixXd ReadingCofactors::solve_columns(const Eigen::MatrixXd& b) const {
   const Eigen::VectorXd& d = impl_->scale;
   return d.asDiagonal() * impl_->solver.solve_columns(d.asDiagonal() * b);
+}
+
+double station_metres(const Deck& deck, const AdjustmentResult& result, int unknown) {
+  const Unknown& u = result.unknowns[unknown];
+  const double phi = result.station_value(u.station, Component::Latitude);
+  switch (u.component) {
+    case Component::Latitude:
+      return deck.ellipsoid.meridian_radius(phi);
+    case Component::Longitude:
+      return deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);
+    case Component::Elevation:
+      return 1.0;
+  }
+  return 1.0;
 }
 
 Eigen::Vector3d reading_metres_per_unit(const Deck& deck, const Reading& reading) {

@@ -191,6 +191,10 @@ struct ReadingTests {
                                                     const ReadingTest& test,
                                                     const Eigen::Vector3d& nabla);
 
+/// Metres on the ground per unit of station unknown `unknown` of `result` (M or N cos(phi) at
+/// the station's adjusted latitude for latitude and longitude, 1 for elevation).
+[[nodiscard]] double station_metres(const Deck& deck, const AdjustmentResult& result, int unknown);
+
 /// Metres per unit of latitude and longitude (and 1 for elevation) at a reading's shown
 /// latitude: how a blunder in metres enters its differences.
 [[nodiscard]] Eigen::Vector3d reading_metres_per_unit(const Deck& deck, const Reading& reading);

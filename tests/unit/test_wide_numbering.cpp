@@ -4,7 +4,6 @@
 // the same adjustment, and a wide deck must come back from the writer card for card.
 
 #include <catch2/catch.hpp>
-#include <fstream>
 #include <sstream>
 
 #include "inertc/adjustment.hpp"
@@ -13,6 +12,7 @@
 #include "inertc/deck_reader.hpp"
 #include "inertc/deck_writer.hpp"
 #include "inertc/listing.hpp"
+#include "inertc/program.hpp"
 #include "inertc/simulator.hpp"
 
 using namespace inertc;
@@ -20,10 +20,7 @@ using namespace inertc;
 namespace {
 
 Deck arizona() {
-  std::ifstream in(INERTC_DATA_DIR "/arizona.dat");
-  std::stringstream text;
-  text << in.rdbuf();
-  return read_deck(text.str());
+  return read_deck(read_text_file(INERTC_DATA_DIR "/arizona.dat").value());
 }
 
 // The lines of a text.
