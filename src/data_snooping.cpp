@@ -138,8 +138,6 @@ class RemovalUpdate {
     std::vector<double> s;
     std::vector<double> v0;
     std::vector<bool> kept(base_.observations.size(), false);
-    std::vector<std::size_t>
-        came;  // obs index of each row that came, in U's order after those that went
     for (std::size_t j = 0; j < obs.size(); ++j)
       if (base_of[j] != kNone) kept[base_of[j]] = true;
     for (std::size_t i = 0; i < kept.size(); ++i)
@@ -155,7 +153,6 @@ class RemovalUpdate {
         changed.push_back(came_rows[j]);
         s.push_back(weights[j]);
         v0.push_back(came_rows[j].value - obs[j].observed);
-        came.push_back(j);
       }
     const int n = base_.unknown_count();
     const auto r = static_cast<Eigen::Index>(changed.size());
@@ -252,9 +249,7 @@ class RemovalUpdate {
 
   // A reading's rows restricted to their unknowns, and the cofactors of its residuals in the
   // adjustment (P^-1 - A Q A').
-  struct Local {
-    std::vector<int> unknowns;
-    Eigen::MatrixXd design;
+  struct Local : LocalRows {
     Eigen::MatrixXd residual_cofactors;
   };
 
@@ -276,34 +271,15 @@ class RemovalUpdate {
 
   template <typename RowOf, typename WeightOf>
   Local local_of(const std::vector<std::size_t>& rows, RowOf&& row_of, WeightOf&& weight_of) const {
-    Local local;
-    for (std::size_t j : rows) {
-      const LinearisedRow& row = row_of(j);
-      local.unknowns.insert(local.unknowns.end(), row.unknowns.begin(),
-                            row.unknowns.begin() + row.size);
+    std::vector<LinearisedRow> linear;
+    Eigen::VectorXd p(static_cast<Eigen::Index>(rows.size()));
+    for (std::size_t t = 0; t < rows.size(); ++t) {
+      linear.push_back(row_of(rows[t]));
+      p[static_cast<Eigen::Index>(t)] = weight_of(rows[t]);
     }
-    std::sort(local.unknowns.begin(), local.unknowns.end());
-    local.unknowns.erase(std::unique(local.unknowns.begin(), local.unknowns.end()),
-                         local.unknowns.end());
-    const auto nu = static_cast<Eigen::Index>(local.unknowns.size());
-    const auto nr = static_cast<Eigen::Index>(rows.size());
-    local.design = Eigen::MatrixXd::Zero(nr, nu);
-    Eigen::VectorXd p(nr);
-    for (Eigen::Index t = 0; t < nr; ++t) {
-      const std::size_t j = rows[static_cast<std::size_t>(t)];
-      const LinearisedRow& row = row_of(j);
-      for (int a = 0; a < row.size; ++a)
-        local.design(
-            t, std::lower_bound(local.unknowns.begin(), local.unknowns.end(), row.unknowns[a]) -
-                   local.unknowns.begin()) += row.partials[a];
-      p[t] = weight_of(j);
-    }
-    Eigen::MatrixXd q(nu, nu);
-    for (Eigen::Index a = 0; a < nu; ++a)
-      for (Eigen::Index b = a; b < nu; ++b)
-        q(a, b) = q(b, a) = q_at(local.unknowns[a], local.unknowns[b]);
-    local.residual_cofactors = -(local.design * q * local.design.transpose());
-    local.residual_cofactors.diagonal() += p.cwiseInverse();
+    Local local{local_rows(linear), {}};
+    local.residual_cofactors =
+        residual_cofactors(local, p, [this](int i, int j) { return q_at(i, j); });
     return local;
   }
 

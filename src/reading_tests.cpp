@@ -219,15 +219,28 @@ Eigen::MatrixXd blunder_design(const Deck& deck, const std::vector<Observation>&
   return c;
 }
 
-// The rows of a reading, linearised at the adjustment's solution; the union of their
-// unknowns; and A restricted to those unknowns.
-struct LocalRows {
-  std::vector<int> unknowns;
-  Eigen::MatrixXd design;
-};
+ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
+                     const ReadingCofactors& cofactors, const BMethodLevels& levels,
+                     const ReadingLayout& layout) {
+  const LocalRows local = local_rows(linearised(result, layout.rows.observations));
+  const auto nr = static_cast<Eigen::Index>(layout.rows.observations.size());
+  ReadingEvidence evidence;
+  evidence.weights.resize(nr);
+  evidence.misclosures.resize(nr);
+  for (Eigen::Index r = 0; r < nr; ++r) {
+    const std::size_t i = layout.rows.observations[static_cast<std::size_t>(r)];
+    evidence.weights[r] = result.weights[i];
+    evidence.misclosures[r] = -result.residuals[i].residual;
+  }
+  evidence.residual_cofactors = residual_cofactors(
+      local, evidence.weights, [&cofactors](int a, int b) { return cofactors.at(a, b); });
+  return test_reading(deck, layout, result.observations, evidence,
+                      {result.a_priori_variance, result.vtpv, result.degrees_of_freedom}, levels);
+}
 
-LocalRows local_rows(const AdjustmentResult& result, const std::vector<std::size_t>& observations) {
-  const std::vector<LinearisedRow> rows = linearised(result, observations);
+}  // namespace
+
+LocalRows local_rows(const std::vector<LinearisedRow>& rows) {
   LocalRows out;
   out.unknowns = union_of(rows);
   out.design = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.size()),
@@ -242,31 +255,17 @@ LocalRows local_rows(const AdjustmentResult& result, const std::vector<std::size
   return out;
 }
 
-ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
-                     const ReadingCofactors& cofactors, const BMethodLevels& levels,
-                     const ReadingLayout& layout) {
-  const LocalRows local = local_rows(result, layout.rows.observations);
+Eigen::MatrixXd residual_cofactors(const LocalRows& local, const Eigen::VectorXd& weights,
+                                   const std::function<double(int, int)>& cofactor) {
   const std::vector<int>& u = local.unknowns;
   const auto nu = static_cast<Eigen::Index>(u.size());
-  const auto nr = static_cast<Eigen::Index>(layout.rows.observations.size());
   Eigen::MatrixXd q(nu, nu);
   for (Eigen::Index a = 0; a < nu; ++a)
-    for (Eigen::Index b = a; b < nu; ++b) q(a, b) = q(b, a) = cofactors.at(u[a], u[b]);
-  ReadingEvidence evidence;
-  evidence.weights.resize(nr);
-  evidence.misclosures.resize(nr);
-  for (Eigen::Index r = 0; r < nr; ++r) {
-    const std::size_t i = layout.rows.observations[static_cast<std::size_t>(r)];
-    evidence.weights[r] = result.weights[i];
-    evidence.misclosures[r] = -result.residuals[i].residual;
-  }
-  evidence.residual_cofactors = -(local.design * q * local.design.transpose());
-  evidence.residual_cofactors.diagonal() += evidence.weights.cwiseInverse();
-  return test_reading(deck, layout, result.observations, evidence,
-                      {result.a_priori_variance, result.vtpv, result.degrees_of_freedom}, levels);
+    for (Eigen::Index b = a; b < nu; ++b) q(a, b) = q(b, a) = cofactor(u[a], u[b]);
+  Eigen::MatrixXd qvv = -(local.design * q * local.design.transpose());
+  qvv.diagonal() += weights.cwiseInverse();
+  return qvv;
 }
-
-}  // namespace
 
 std::vector<ReadingLayout> reading_layout(const Network& network,
                                           const std::vector<Observation>& observations) {

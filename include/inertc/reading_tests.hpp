@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -85,6 +86,20 @@ struct ReadingLayout {
 /// observations(deck, index) orders them), legs and readings in deck order.
 [[nodiscard]] std::vector<ReadingLayout> reading_layout(
     const Network& network, const std::vector<Observation>& observations);
+
+/// A reading's rows restricted to the unknowns they involve: the sorted union of those unknowns
+/// and A on them (one row per linearised row, in order).
+struct LocalRows {
+  std::vector<int> unknowns;
+  Eigen::MatrixXd design;
+};
+[[nodiscard]] LocalRows local_rows(const std::vector<LinearisedRow>& rows);
+
+/// The cofactors of those rows' residuals, Q_vv = P^-1 - A Q A', with weights P and the
+/// entries Q_ij of the unknowns from `cofactor(i, j)`.
+[[nodiscard]] Eigen::MatrixXd residual_cofactors(const LocalRows& local,
+                                                 const Eigen::VectorXd& weights,
+                                                 const std::function<double(int, int)>& cofactor);
 
 /// What the test of one reading takes from an adjustment: for each of its rows (ReadingRows
 /// order) the weight p, the least squares misclosure e^ = -V and, for all rows together, the
