@@ -59,20 +59,13 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingR
   listing.line(fmt::format("   ITS F FORM (A-POSTERIORI VARIANCE)     F > {:11.4f}   F(3, {})",
                            s.tests.f_critical, all.degrees_of_freedom - 3));
   listing.line();
-  const int testable =
-      static_cast<int>(std::count_if(s.tests.readings.begin(), s.tests.readings.end(),
-                                     [](const ReadingTest& t) { return t.testable; }));
-  const int rejected =
-      static_cast<int>(std::count_if(s.tests.readings.begin(), s.tests.readings.end(),
-                                     [](const ReadingTest& t) { return t.rejected; }));
-  // What a deck without blunders rejects on average: each testable reading is rejected with
-  // probability alpha_q under H0 (the count the calibration tests check by simulation), so a
-  // user can tell a few false alarms from a blunder.
+  // The expected count lets a user tell a few false alarms from a blunder.
+  const int testable = s.tests.testable_count();
   listing.line(
       fmt::format(" READINGS TESTED {}   NOT TESTABLE {}   REJECTED IN THE FIRST ROUND {}   "
                   "EXPECTED WITHOUT BLUNDERS {:.1f} (TESTED X LEVEL)",
-                  testable, s.tests.readings.size() - static_cast<std::size_t>(testable), rejected,
-                  testable * b.alpha_q));
+                  testable, s.tests.readings.size() - static_cast<std::size_t>(testable),
+                  s.tests.rejected_count(), s.tests.expected_rejections()));
   listing.line();
   const std::string mode = to_string(deck.options.snoop);
   if (deck.options.snoop == SnoopMode::Off) {
@@ -226,13 +219,9 @@ Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
   j["alpha_q"] = b.alpha_q;
   j["critical_q"] = b.critical_q;
   j["critical_f"] = number_or_null(s.tests.f_critical);
-  const auto testable = std::count_if(s.tests.readings.begin(), s.tests.readings.end(),
-                                      [](const ReadingTest& t) { return t.testable; });
-  j["readings_tested"] = testable;
-  j["rejected_first_round"] =
-      std::count_if(s.tests.readings.begin(), s.tests.readings.end(),
-                    [](const ReadingTest& t) { return t.testable && t.rejected; });
-  j["expected_rejections"] = static_cast<double>(testable) * b.alpha_q;
+  j["readings_tested"] = s.tests.testable_count();
+  j["rejected_first_round"] = s.tests.rejected_count();
+  j["expected_rejections"] = s.tests.expected_rejections();
   j["snoop"] = to_string(deck.options.snoop);
   Json suspects = Json::array();
   for (const Suspect& x : s.suspects)

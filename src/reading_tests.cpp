@@ -240,6 +240,17 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
 
 }  // namespace
 
+int ReadingTests::testable_count() const {
+  return static_cast<int>(std::count_if(readings.begin(), readings.end(),
+                                        [](const ReadingTest& t) { return t.testable; }));
+}
+
+int ReadingTests::rejected_count() const {
+  // An untestable reading is never rejected (test_reading()).
+  return static_cast<int>(std::count_if(readings.begin(), readings.end(),
+                                        [](const ReadingTest& t) { return t.rejected; }));
+}
+
 LocalRows local_rows(const std::vector<LinearisedRow>& rows) {
   LocalRows out;
   out.unknowns = union_of(rows);

@@ -174,6 +174,14 @@ struct ReadingTests {
   double f_critical = 0.0;                  ///< F(3, DF - 3) at 1 - alpha_q; NaN when DF <= 3
   std::vector<ReadingTest> readings;        ///< legs, readings in deck order
   std::vector<DifferenceTest> differences;  ///< every InertialDifference row, in order
+
+  [[nodiscard]] int testable_count() const;
+  [[nodiscard]] int rejected_count() const;
+  /// What a deck without blunders rejects on average: each testable reading is rejected with
+  /// probability alpha_q under H0 (the calibration tests check the count by simulation).
+  [[nodiscard]] double expected_rejections() const {
+    return static_cast<double>(testable_count()) * levels.alpha_q;
+  }
 };
 
 /// The test and internal reliability of the reading `layout` of `deck`, from its evidence in an
