@@ -1,5 +1,6 @@
 #include "inertc/program.hpp"
 
+#include <malloc.h>
 #include <omp.h>
 
 #include <cstdlib>
@@ -26,6 +27,7 @@
 #include "inertc/prior_results.hpp"
 #include "inertc/run_results.hpp"
 #include "inertc/search_report.hpp"
+#include "inertc/solver.hpp"
 #include "inertc/stations_csv.hpp"
 #include "inertc/study.hpp"
 #include "inertc/version.hpp"
@@ -299,12 +301,22 @@ PlotsRequest plots_from_environment(const char* path, const char* gnuplot) {
   return plots;
 }
 
-int run_deck(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
-             std::ostream& out, std::ostream& err) {
+void configure_process() {
   // One OpenMP thread (CHOLMOD, OpenBLAS) unless OMP_NUM_THREADS asks for more: libgomp's idle
   // threads spin, and on a loaded machine that spinning cost 17 times the processor time of a
   // one-thread run of a 32 x 32 grid (README: speed, memory and threads).
-  if (!std::getenv("OMP_NUM_THREADS")) omp_set_num_threads(1);
+  if (!std::getenv("OMP_NUM_THREADS") || omp_get_max_threads() == 1) use_one_solver_thread();
+  // glibc gives a freed block above its mmap threshold back to the kernel, so every
+  // factorisation, selected inverse and block of solves faulted its pages in and had them zeroed
+  // again: 15 % of a 32 x 32 grid's run. 32 MiB is the largest threshold mallopt accepts; the
+  // trim threshold keeps the freed top of the heap as well.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+}
+
+int run_deck(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
+             std::ostream& out, std::ostream& err) {
+  configure_process();
   try {
     const Deck read = read_deck(text);
     require_reading_coordinates(read, request.plan.has_value());

@@ -2,6 +2,10 @@
 
 #include <cholmod.h>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include <algorithm>
 #include <stdexcept>
 #include <string>
@@ -88,6 +92,13 @@ double factor_diagonal(const cholmod_factor& f, const SupernodalLayout& layout, 
 }
 
 }  // namespace
+
+void use_one_solver_thread() {
+#ifdef _OPENMP
+  omp_set_num_threads(1);
+  omp_set_max_active_levels(0);
+#endif
+}
 
 struct CholeskySolver::Impl {
   Common common;  // analyses and factorisations

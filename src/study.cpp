@@ -7,12 +7,9 @@
 #include <map>
 #include <thread>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include "inertc/accuracy.hpp"
 #include "inertc/adjustment.hpp"
+#include "inertc/solver.hpp"
 #include "inertc/study_context.hpp"
 
 namespace inertc {
@@ -230,10 +227,8 @@ std::vector<StudyRow> adjust_schemes(const Deck& deck, unsigned threads,
   std::vector<StudyRow> rows(deck.study.size());
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
-#ifdef _OPENMP
     // CHOLMOD's OpenMP teams would compete with the other workers for the same cores.
-    omp_set_num_threads(1);
-#endif
+    use_one_solver_thread();
     for (std::size_t i = next++; i < rows.size(); i = next++)
       rows[i] = adjust_scheme(deck, deck.study[i], context);
   };

@@ -17,6 +17,14 @@
 
 namespace inertc {
 
+/// Makes CHOLMOD and the BLAS run on the calling thread alone, in it and in the OpenMP
+/// regions it opens: an OpenMP thread count of 1 and no active parallel levels. The count
+/// alone is not enough, because CHOLMOD 3.0's supernodal loops ask for teams of
+/// CHOLMOD_OMP_NUM_THREADS (4) by name; on a one-thread run those idle threads cost 13 % of the
+/// Arizona deck's adjustment. Both settings belong to the calling thread (threads it starts
+/// later begin with OpenMP's defaults), so each worker thread calls it for itself.
+void use_one_solver_thread();
+
 /// What CHOLMOD's symbolic analysis of one ordering predicts for the factor.
 struct FactorCost {
   double nonzeros = 0.0;  ///< non-zeros of L (without the explicit zeros of supernodes)

@@ -17,6 +17,7 @@
 #include "inertc/cofactors.hpp"
 #include "inertc/correlations.hpp"
 #include "inertc/observation_model.hpp"
+#include "inertc/program.hpp"
 #include "inertc/simulator.hpp"
 
 using namespace inertc;
@@ -132,6 +133,7 @@ double best_seconds(int repeats, F&& work) {
 }  // namespace
 
 int main() {
+  inertc::configure_process();  // as inertc itself runs (program.hpp)
   std::printf("# accuracy analysis cost on ladder networks (%d stations per east-west line)\n",
               kStationsPerLine);
   std::printf("%6s %8s %8s %9s %6s %7s %10s %10s %12s %10s %12s %7s %10s\n", "lines", "stations",

@@ -21,6 +21,7 @@
 
 #include "inertc/adjustment.hpp"
 #include "inertc/deck_reader.hpp"
+#include "inertc/program.hpp"
 
 namespace {
 
@@ -44,6 +45,7 @@ long peak_resident_kib() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  inertc::configure_process();  // as inertc itself runs (program.hpp)
   const int repetitions = argc > 1 ? std::max(1, std::stoi(argv[1])) : 50;
   std::ifstream in(INERTC_DATA_DIR "/arizona.dat");
   std::stringstream text;

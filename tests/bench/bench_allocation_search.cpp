@@ -13,6 +13,7 @@
 #include "inertc/adjustment.hpp"
 #include "inertc/allocation_search.hpp"
 #include "inertc/deck_reader.hpp"
+#include "inertc/program.hpp"
 
 using namespace inertc;
 
@@ -25,6 +26,7 @@ double cpu() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  inertc::configure_process();  // as inertc itself runs (program.hpp)
   std::ifstream in(INERTC_DATA_DIR "/arizona-study.dat", std::ios::binary);
   std::stringstream text;
   text << in.rdbuf();

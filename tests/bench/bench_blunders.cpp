@@ -21,6 +21,7 @@
 
 #include "inertc/adjustment.hpp"
 #include "inertc/deck_reader.hpp"
+#include "inertc/program.hpp"
 #include "inertc/reading_tests.hpp"
 #include "inertc/run_results.hpp"
 #include "inertc/simulator.hpp"
@@ -46,6 +47,7 @@ double median_ms(int repetitions, F&& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  inertc::configure_process();  // as inertc itself runs (program.hpp)
   const int repetitions = argc > 1 ? std::max(1, std::stoi(argv[1])) : 10;
   std::ifstream in(INERTC_DATA_DIR "/arizona.dat");
   std::stringstream text;

@@ -27,6 +27,7 @@
 #include "inertc/observation_equations.hpp"
 #include "inertc/ordering.hpp"
 #include "inertc/ordering_report.hpp"
+#include "inertc/program.hpp"
 #include "inertc/simulator.hpp"
 #include "inertc/solver.hpp"
 
@@ -107,6 +108,7 @@ void measure(const std::string& name, const Deck& deck) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  inertc::configure_process();  // as inertc itself runs (program.hpp)
   const int lines = argc > 1 ? std::atoi(argv[1]) : 50;
   std::cout << "PROFILE and BANDWIDTH: lower triangle of P N P' (row i from its first non-zero);\n"
                "FACTOR NNZ: CHOLMOD supernodal L; ORDER S: ordering + symbolic analysis;\n"

@@ -16,11 +16,13 @@
 
 #include "inertc/adjustment.hpp"
 #include "inertc/allocation_search.hpp"
+#include "inertc/program.hpp"
 #include "inertc/simulator.hpp"
 
 using namespace inertc;
 
 int main(int argc, char** argv) {
+  inertc::configure_process();  // as inertc itself runs (program.hpp)
   const std::uint64_t first = argc > 1 ? std::stoull(argv[1]) : 1000;
   const std::uint64_t last = argc > 2 ? std::stoull(argv[2]) : 1099;
   constexpr const char* kTruth = "DCBFEADBC";

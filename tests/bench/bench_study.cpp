@@ -46,6 +46,7 @@
 #include <string>
 
 #include "inertc/deck_reader.hpp"
+#include "inertc/program.hpp"
 #include "inertc/study.hpp"
 
 namespace {
@@ -108,6 +109,7 @@ void print(const std::string& name, const char* mode, const Timed& t) {
 }  // namespace
 
 int main() {
+  inertc::configure_process();  // as inertc itself runs (program.hpp)
   std::ifstream file(INERTC_DATA_DIR "/arizona-study.dat", std::ios::binary);
   const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
   inertc::Deck deck = inertc::read_deck(std::string_view(text));
