@@ -6,18 +6,6 @@
 
 namespace inertc {
 
-namespace {
-
-int value_index(const Eigen::SparseMatrix<double>& m, int row, int col) {
-  const int* begin = m.innerIndexPtr() + m.outerIndexPtr()[col];
-  const int* end = m.innerIndexPtr() + m.outerIndexPtr()[col + 1];
-  const int* it = std::lower_bound(begin, end, row);
-  if (it == end || *it != row) throw std::logic_error("entry outside the normal pattern");
-  return static_cast<int>(it - m.innerIndexPtr());
-}
-
-}  // namespace
-
 NormalEquations::NormalEquations(const std::vector<Observation>& observations, int unknowns) {
   rows_.reserve(observations.size());
   for (const Observation& o : observations) rows_.push_back({row_pattern(o), {}});
@@ -48,11 +36,20 @@ NormalEquations::NormalEquations(const std::vector<Observation>& observations, i
   std::copy(starts.begin(), starts.end(), matrix_.outerIndexPtr());
   std::copy(inner.begin(), inner.end(), matrix_.innerIndexPtr());
   std::fill(matrix_.valuePtr(), matrix_.valuePtr() + inner.size(), 0.0);
-  for (RowSlots& row : rows_) {
-    row.slots.reserve(row.unknowns.size() * (row.unknowns.size() + 1) / 2);
-    for (std::size_t b = 0; b < row.unknowns.size(); ++b)
-      for (std::size_t a = 0; a <= b; ++a)
-        row.slots.push_back(value_index(matrix_, row.unknowns[a], row.unknowns[b]));
+  // Each row's slots, column by column: with the column's entries scattered into `position`,
+  // every row that touches the column finds its entries in it without a search.
+  for (RowSlots& row : rows_) row.slots.resize(row.unknowns.size() * (row.unknowns.size() + 1) / 2);
+  std::vector<int>& position = marker;
+  for (int k = 0; k < unknowns; ++k) {
+    for (int v = starts[k]; v < starts[k + 1]; ++v) position[inner[v]] = v;
+    for (int i : touching[k]) {
+      RowSlots& row = rows_[i];
+      const std::vector<int>& u = row.unknowns;
+      const std::size_t b =
+          static_cast<std::size_t>(std::lower_bound(u.begin(), u.end(), k) - u.begin());
+      int* slot = row.slots.data() + b * (b + 1) / 2;
+      for (std::size_t a = 0; a <= b; ++a) slot[a] = position[u[a]];
+    }
   }
   scaled_ = matrix_;
   rhs_ = Eigen::VectorXd::Zero(unknowns);
