@@ -48,6 +48,17 @@ struct Common {
     cholmod_start(&c);
     c.print = 0;  // no messages on stdout: the listing is ours
     c.supernodal = CHOLMOD_SUPERNODAL;
+    // Merge supernodes more eagerly than CHOLMOD's defaults (4, 16, 48 columns; 0.8, 0.1, 0.05
+    // of explicit zeros): each supernode costs an OpenMP region and a workspace besides its
+    // BLAS calls, which on the Arizona deck's factor of 8,000 non-zeros was most of the
+    // factorisation. Measured: one Arizona adjustment 5.5 -> 4.9 ms, a 48 x 48 grid's memory
+    // +3.6 % at the same time.
+    c.nrelax[0] = 8;
+    c.nrelax[1] = 32;
+    c.nrelax[2] = 128;
+    c.zrelax[0] = 0.8;
+    c.zrelax[1] = 0.3;
+    c.zrelax[2] = 0.1;
   }
   ~Common() { cholmod_finish(&c); }
   Common(const Common&) = delete;
