@@ -1,11 +1,13 @@
-// Benchmark: the allocation study of the Arizona deck (target: the ALL216 study under 1 s wall
-// time on two cores), with and without the reuse between schemes (study_context.hpp).
+// Benchmark: the allocation study of the Arizona deck (target: the ALL216 study with reuse
+// within 0.3 s wall time on two cores), with and without the reuse between schemes
+// (study_context.hpp).
 //
 //   build/tests/bench/bench_study            ALL96 (the deck's *ST*) and ALL216, both modes
 //
 // Prints, per study and mode, the wall and processor time of run_study and the time per scheme,
 // and checks that both modes give the same rows (DF equal, V'PV and minimum shift ratio to 1e-12
-// relative); exits 1 when a scheme failed or the modes disagree.
+// relative); exits 1 when a scheme failed, the modes disagree or ALL216 with reuse misses the
+// target.
 //
 // Measured 2026-12-13, Release build, `build/tests/bench/bench_study`, 2 threads, on the shared
 // 2-core machine with a load average of 5-7 from other jobs: wall times vary by a factor of two
@@ -113,7 +115,9 @@ int main() {
   std::ifstream file(INERTC_DATA_DIR "/arizona-study.dat", std::ios::binary);
   const std::string text{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
   inertc::Deck deck = inertc::read_deck(std::string_view(text));
+  constexpr double kTargetSeconds = 0.3;
   int status = 0;
+  double all216_wall = 0.0;
   for (const std::string name : {"ALL96", "ALL216"}) {
     if (name == "ALL216") deck.study = inertc::all_group_schemes();
     const Timed before = timed_study(deck, inertc::SchemeReuse::None);
@@ -125,7 +129,10 @@ int main() {
     for (const Timed* t : {&before, &after})
       for (const inertc::StudyRow& row : t->study.rows) status |= row.failed ? 1 : 0;
     status |= differ ? 1 : 0;
+    all216_wall = after.wall;
   }
-  std::cout << "target: ALL216 under 1 s wall on 2 cores\n";
+  std::cout << "target: ALL216 with reuse within " << kTargetSeconds
+            << " s wall on 2 cores: " << (all216_wall <= kTargetSeconds ? "met" : "MISSED") << "\n";
+  status |= all216_wall <= kTargetSeconds ? 0 : 1;
   return status;
 }
