@@ -14,10 +14,14 @@
 
 using namespace inertc;
 
-TEST_CASE("Card layout: every record's fields lie in columns 11-80, in order, apart",
-          "[card_layout]") {
+TEST_CASE(
+    "Card layout: every record's fields lie in columns 11-80, in order, apart, in both "
+    "numberings",
+    "[card_layout]") {
+  const bool wide = GENERATE(false, true);
+  INFO((wide ? "NUMBERS=WIDE" : "standard numbering"));
   std::set<std::string_view> codes;
-  for (const RecordLayout& r : kRecordLayouts) {
+  for (const RecordLayout& r : record_layouts(wide)) {
     INFO(r.code);
     CHECK(codes.insert(r.code).second);
     CHECK(r.code.size() == 4);
