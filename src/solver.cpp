@@ -48,17 +48,6 @@ struct Common {
     cholmod_start(&c);
     c.print = 0;  // no messages on stdout: the listing is ours
     c.supernodal = CHOLMOD_SUPERNODAL;
-    // Merge supernodes more eagerly than CHOLMOD's defaults (4, 16, 48 columns; 0.8, 0.1, 0.05
-    // of explicit zeros): each supernode costs an OpenMP region and a workspace besides its
-    // BLAS calls, which on the Arizona deck's factor of 8,000 non-zeros was most of the
-    // factorisation. Measured: one Arizona adjustment 5.5 -> 4.9 ms, a 48 x 48 grid's memory
-    // +3.6 % at the same time.
-    c.nrelax[0] = 8;
-    c.nrelax[1] = 32;
-    c.nrelax[2] = 128;
-    c.zrelax[0] = 0.8;
-    c.zrelax[1] = 0.3;
-    c.zrelax[2] = 0.1;
   }
   ~Common() { cholmod_finish(&c); }
   Common(const Common&) = delete;
@@ -111,6 +100,24 @@ void use_one_solver_thread() {
 #endif
 }
 
+// How eagerly the analysis merges supernodes. Each supernode costs an OpenMP region (whose end
+// is a futex wake even on one thread) and a workspace besides its BLAS calls, which on a small
+// matrix is most of the factorisation: with 8/32/128 columns and 0.8/0.3/0.1 of explicit zeros,
+// one adjustment of data/arizona.dat (270 unknowns) took 4.8 ms instead of 5.5. On a large one
+// the explicit zeros cost memory and operations instead (a 32 x 32 AAA grid stored 16 % more),
+// so beyond kSmallSystem unknowns CHOLMOD's defaults (4/16/48, 0.8/0.1/0.05) stay.
+constexpr std::size_t kSmallSystem = 2000;
+
+void amalgamate(cholmod_common& c, std::size_t unknowns) {
+  const bool small = unknowns < kSmallSystem;
+  c.nrelax[0] = small ? 8 : 4;
+  c.nrelax[1] = small ? 32 : 16;
+  c.nrelax[2] = small ? 128 : 48;
+  c.zrelax[0] = 0.8;
+  c.zrelax[1] = small ? 0.3 : 0.1;
+  c.zrelax[2] = small ? 0.1 : 0.05;
+}
+
 struct CholeskySolver::Impl {
   Common common;  // analyses and factorisations
   std::shared_ptr<Factor> factor;
@@ -125,6 +132,7 @@ struct CholeskySolver::Impl {
 
   cholmod_factor* analyse_one(cholmod_sparse& a, const Candidate& candidate) {
     common.c.nmethods = 1;
+    amalgamate(common.c, a.ncol);
     cholmod_factor* f = nullptr;
     if (candidate.permutation) {
       if (candidate.permutation->size() != a.ncol)
