@@ -159,27 +159,36 @@ class RemovalUpdate {
     // A removal that changes many rows (the first reading of a run, with T0=RUN, moves
     // the time origin of all its legs) makes K large and dense: adjusting is then cheaper.
     if (r > kMostChangedRows) return std::nullopt;
-    Eigen::MatrixXd u = Eigen::MatrixXd::Zero(n, r);
     Eigen::VectorXd gradient = gradient_;
     // Each column of U carries sqrt|s| and S^-1 becomes the signs, so that K = S^-1 + U'QU is
     // well scaled (the weights of latitude rows in radians and elevation rows in metres differ
     // by 10^14) and its condition number means something.
+    std::vector<double> scale(static_cast<std::size_t>(r));
     for (Eigen::Index c = 0; c < r; ++c) {
-      const LinearisedRow& row = changed[static_cast<std::size_t>(c)];
-      const double sc = s[static_cast<std::size_t>(c)];
-      for (int a = 0; a < row.size; ++a)
-        u(row.unknowns[a], c) += row.partials[a] * std::sqrt(std::abs(sc));
-      add_row(gradient, row, sc * v0[static_cast<std::size_t>(c)]);
+      const auto cu = static_cast<std::size_t>(c);
+      scale[cu] = std::sqrt(std::abs(s[cu]));
+      add_row(gradient, changed[cu], s[cu] * v0[cu]);
     }
-    const Eigen::MatrixXd z = cofactors_.solve_columns(u);  // Q U
-    Eigen::MatrixXd k = u.transpose() * z;
+    // Z = Q U, from Q a of each changed row a: the rows removed in earlier rounds are removed
+    // again in every later one, so each is solved for once.
+    // Z' rather than Z, so that the entries of one unknown lie together.
+    const Eigen::MatrixXd zt = solved_rows(changed, scale);
+    // K = S^-1 + U'Z, with U's columns as sparse as their rows (at most nine entries).
+    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(r, r);
+    for (Eigen::Index a = 0; a < r; ++a) {
+      const LinearisedRow& row = changed[static_cast<std::size_t>(a)];
+      for (int e = 0; e < row.size; ++e)
+        k.col(a) +=
+            (row.partials[e] * scale[static_cast<std::size_t>(a)]) * zt.col(row.unknowns[e]);
+    }
+    k = 0.5 * (k + k.transpose()).eval();
     for (Eigen::Index c = 0; c < r; ++c) k(c, c) += s[static_cast<std::size_t>(c)] > 0 ? 1.0 : -1.0;
     const Eigen::FullPivLU<Eigen::MatrixXd> lu(k);
     if (r > 0 && !(lu.rcond() > 1e-12)) return std::nullopt;
     // delta = -Q' g' with Q' = Q - Z K^-1 Z'.
     const Eigen::VectorXd qg = cofactors_.solve(gradient);
     const Eigen::VectorXd delta =
-        r > 0 ? Eigen::VectorXd(-(qg - z * lu.solve(z.transpose() * gradient)))
+        r > 0 ? Eigen::VectorXd(-(qg - zt.transpose() * lu.solve(zt * gradient)))
               : Eigen::VectorXd(-qg);
     Prediction out;
     out.values = base_.values + delta;
@@ -203,7 +212,9 @@ class RemovalUpdate {
     out.tests.tau_critical = df >= 2 ? tau_critical(levels.alpha0, df) : nan;
     out.tests.f_critical = df > levels.q ? f_critical(levels.alpha_q, levels.q, df) : nan;
     const TestedAdjustment tested{variance, out.vtpv, df, false};
-    const Eigen::MatrixXd k_inverse = r > 0 ? Eigen::MatrixXd(lu.inverse()) : Eigen::MatrixXd();
+    // W = Z K^-1, so that a reading's (A Q U) K^-1 (A Q U)' is D (Z_l W_l') D' over its few
+    // unknowns l: local^2 r per reading instead of r^2 (K is symmetric, so W' = K^-1 Z').
+    const Eigen::MatrixXd wt = r > 0 ? Eigen::MatrixXd(lu.inverse() * zt) : Eigen::MatrixXd();
     std::vector<std::size_t> base_rows;
     for (const ReadingLayout& layout : reading_layout(without.network, obs)) {
       const std::vector<std::size_t>& rows = layout.rows.observations;
@@ -232,11 +243,15 @@ class RemovalUpdate {
       // Q_vv' = Q_vv + (A Q U) K^-1 (A Q U)'.
       evidence.residual_cofactors = local->residual_cofactors;
       if (r > 0) {
-        Eigen::MatrixXd zu(static_cast<Eigen::Index>(local->unknowns.size()), r);
-        for (std::size_t a = 0; a < local->unknowns.size(); ++a)
-          zu.row(static_cast<Eigen::Index>(a)) = z.row(local->unknowns[a]);
-        const Eigen::MatrixXd h = local->design * zu;
-        evidence.residual_cofactors += h * k_inverse * h.transpose();
+        const auto nl = static_cast<Eigen::Index>(local->unknowns.size());
+        Eigen::MatrixXd zl(r, nl), wl(r, nl);
+        for (Eigen::Index a = 0; a < nl; ++a) {
+          zl.col(a) = zt.col(local->unknowns[static_cast<std::size_t>(a)]);
+          wl.col(a) = wt.col(local->unknowns[static_cast<std::size_t>(a)]);
+        }
+        const Eigen::MatrixXd m = zl.transpose() * wl;
+        evidence.residual_cofactors +=
+            local->design * (0.5 * (m + m.transpose())) * local->design.transpose();
       }
       out.tests.readings.push_back(test_reading(without, layout, obs, evidence, tested, levels));
     }
@@ -281,6 +296,44 @@ class RemovalUpdate {
     local.residual_cofactors =
         residual_cofactors(local, p, [this](int i, int j) { return q_at(i, j); });
     return local;
+  }
+
+  // Z' = (Q U)': the rows sqrt|s_c| (Q a_c)' for the changed rows a_c, each Q a solved for once
+  // over the rounds (kept by the row's unknowns and partials) and the new ones in one batch.
+  Eigen::MatrixXd solved_rows(const std::vector<LinearisedRow>& rows,
+                              const std::vector<double>& scale) const {
+    const auto n = static_cast<Eigen::Index>(base_.unknown_count());
+    std::vector<RowKey> keys;
+    std::vector<std::size_t> fresh;
+    for (std::size_t c = 0; c < rows.size(); ++c) {
+      keys.push_back(key_of(rows[c]));
+      if (!solved_.count(keys.back()) &&
+          std::find_if(fresh.begin(), fresh.end(),
+                       [&](std::size_t f) { return keys[f] == keys.back(); }) == fresh.end())
+        fresh.push_back(c);
+    }
+    if (!fresh.empty()) {
+      Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(fresh.size()));
+      for (std::size_t f = 0; f < fresh.size(); ++f) {
+        const LinearisedRow& row = rows[fresh[f]];
+        for (int e = 0; e < row.size; ++e)
+          a(row.unknowns[e], static_cast<Eigen::Index>(f)) += row.partials[e];
+      }
+      const Eigen::MatrixXd qa = cofactors_.solve_columns(a);
+      for (std::size_t f = 0; f < fresh.size(); ++f)
+        solved_.emplace(keys[fresh[f]], qa.col(static_cast<Eigen::Index>(f)));
+    }
+    Eigen::MatrixXd zt(static_cast<Eigen::Index>(rows.size()), n);
+    for (std::size_t c = 0; c < rows.size(); ++c)
+      zt.row(static_cast<Eigen::Index>(c)) = scale[c] * solved_.at(keys[c]).transpose();
+    return zt;
+  }
+
+  using RowKey = std::vector<std::pair<int, double>>;
+  static RowKey key_of(const LinearisedRow& row) {
+    RowKey key;
+    for (int e = 0; e < row.size; ++e) key.emplace_back(row.unknowns[e], row.partials[e]);
+    return key;
   }
 
   static void add_row(Eigen::VectorXd& gradient, const LinearisedRow& row, double factor) {
@@ -347,6 +400,7 @@ class RemovalUpdate {
   std::vector<LinearisedRow> rows_;
   Eigen::VectorXd gradient_;
   mutable std::unordered_map<int, Eigen::VectorXd> columns_;  // Q e_j, by j
+  mutable std::map<RowKey, Eigen::VectorXd> solved_;          // Q a, by the row a
   struct PairHash {
     std::size_t operator()(const std::pair<std::size_t, std::size_t>& k) const {
       return std::hash<std::size_t>()(k.first * 8 + k.second);
