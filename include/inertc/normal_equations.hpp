@@ -44,15 +44,17 @@ class NormalEquations {
   [[nodiscard]] SparsityPattern pattern() const;
 
  private:
-  struct RowSlots {
-    std::vector<int> unknowns;  ///< sorted
-    std::vector<int> slots;     ///< value index of (unknowns[a], unknowns[b]), a <= b, row-major
-  };
   Eigen::SparseMatrix<double> matrix_;
   Eigen::SparseMatrix<double> scaled_;
   Eigen::VectorXd rhs_;
   Eigen::VectorXd scale_;
-  std::vector<RowSlots> rows_;
+  // Row i's unknowns, sorted, are row_unknowns_[row_start_[i] .. row_start_[i + 1]); its slots,
+  // the value index of (unknowns[a], unknowns[b]) for a <= b, row-major, start at
+  // row_slots_[slot_start_[i]].
+  std::vector<int> row_start_;
+  std::vector<int> row_unknowns_;
+  std::vector<int> slot_start_;
+  std::vector<int> row_slots_;
 };
 
 }  // namespace inertc
