@@ -58,7 +58,9 @@ class SelectedInverse {
 
  private:
   std::shared_ptr<const SupernodalLayout> layout_;
-  std::vector<double> z_;  ///< Z in the layout of L, each diagonal block full
+  /// Z in the layout of L, each diagonal block full; shared by copies, written only while
+  /// constructing.
+  std::shared_ptr<double[]> z_;
   BlockSolve solve_;
 };
 
