@@ -94,16 +94,6 @@ Linearisation linearise_all(const std::vector<Observation>& observations,
   return lin;
 }
 
-double vtpv_at(const std::vector<Observation>& observations, const std::vector<double>& weights,
-               const Eigen::VectorXd& x) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < observations.size(); ++i) {
-    const double v = evaluate(observations[i], x) - observations[i].observed;
-    sum += weights[i] * v * v;
-  }
-  return sum;
-}
-
 std::optional<double> variance_of_unit_weight(double vtpv, int df) {
   if (df <= 0) return std::nullopt;
   return vtpv / df;
@@ -164,6 +154,13 @@ class NormalSystem {
   void factor_at(const Eigen::VectorXd& x) {
     Linearisation lin = linearise_all(observations_, x);
     normal_.assemble(lin.rows, weights_, lin.misclosure);
+    // V'PV at x, from the misclosures the linearisation has just made: the iterations need it
+    // at every x they reach, and every x is linearised next.
+    vtpv_ = 0.0;
+    for (std::size_t i = 0; i < weights_.size(); ++i) {
+      const double v = lin.misclosure[static_cast<Eigen::Index>(i)];
+      vtpv_ += weights_[i] * v * v;
+    }
     rows_ = std::move(lin.rows);
     if (const auto zeros = normal_.zero_diagonal(); !zeros.empty())
       throw_undetermined(deck_, index_, zeros, "");
@@ -190,6 +187,8 @@ class NormalSystem {
     return normal_.scale().cwiseProduct(solver_.solve(normal_.scaled_rhs()));
   }
   [[nodiscard]] const std::vector<LinearisedRow>& rows() const { return rows_; }
+  /// V'PV at the x of the last factor_at().
+  [[nodiscard]] double vtpv() const { return vtpv_; }
   [[nodiscard]] const Eigen::VectorXd& pivot_ratios() const { return ratios_; }
   [[nodiscard]] const Eigen::VectorXd& scale() const { return normal_.scale(); }
   /// diag(D N D): 1 up to rounding.
@@ -210,6 +209,7 @@ class NormalSystem {
   NormalEquations normal_;
   CholeskySolver solver_;
   std::vector<LinearisedRow> rows_;
+  double vtpv_ = 0.0;
   Eigen::VectorXd ratios_;
   OrderingReport report_;
   int covered_ = 0;
@@ -350,8 +350,17 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
   if (options.start && options.start->size() != result.unknown_count())
     throw std::invalid_argument("one start value per unknown expected");
   Eigen::VectorXd x = options.start ? *options.start : result.initial;
+  // An iteration's V'PV is that of the solution it reaches, which the next linearisation (the
+  // next iteration's, or the final one below) evaluates.
+  const auto reached = [&] {
+    if (result.iterations.empty()) return;
+    IterationRecord& last = result.iterations.back();
+    last.vtpv = system.vtpv();
+    last.variance_of_unit_weight = variance_of_unit_weight(last.vtpv, result.degrees_of_freedom);
+  };
   for (int iteration = 1; iteration <= deck.options.max_iterations; ++iteration) {
     system.factor_at(x);
+    reached();
     const Eigen::VectorXd correction = system.correction();
     if (!correction.allFinite())
       throw AdjustmentError("the adjustment diverged in iteration " + std::to_string(iteration) +
@@ -359,10 +368,7 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
     IterationRecord record = largest_correction(deck, result.unknowns, x, correction);
     x += correction;
     record.number = iteration;
-    record.vtpv = vtpv_at(result.observations, weights, x);
     record.degrees_of_freedom = result.degrees_of_freedom;
-    record.variance_of_unit_weight =
-        variance_of_unit_weight(record.vtpv, result.degrees_of_freedom);
     result.iterations.push_back(record);
     if (record.largest_correction < deck.options.converge) {
       result.converged = true;
@@ -371,8 +377,9 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
   }
   // Cofactors, residuals and redundancies belong to the final solution: linearise there.
   system.factor_at(x);
+  reached();
   result.values = x;
-  result.vtpv = vtpv_at(result.observations, weights, x);
+  result.vtpv = system.vtpv();
   result.variance_of_unit_weight = variance_of_unit_weight(result.vtpv, result.degrees_of_freedom);
   if (result.degrees_of_freedom > 0)
     result.chi_square = chi_square_test(result.vtpv, result.degrees_of_freedom,
