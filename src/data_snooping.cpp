@@ -170,8 +170,8 @@ class RemovalUpdate {
       add_row(gradient, changed[cu], s[cu] * v0[cu]);
     }
     // Z = Q U, from Q a of each changed row a: the rows removed in earlier rounds are removed
-    // again in every later one, so each is solved for once.
-    // Z' rather than Z, so that the entries of one unknown lie together.
+    // again in every later one, so each is solved for once. Held as Z', so that the entries of
+    // one unknown lie together.
     const Eigen::MatrixXd zt = solved_rows(changed, scale);
     // K = S^-1 + U'Z, with U's columns as sparse as their rows (at most nine entries).
     Eigen::MatrixXd k = Eigen::MatrixXd::Zero(r, r);

@@ -308,8 +308,9 @@ void configure_process() {
   if (!std::getenv("OMP_NUM_THREADS") || omp_get_max_threads() == 1) use_one_solver_thread();
   // glibc gives a freed block above its mmap threshold back to the kernel, so every
   // factorisation, selected inverse and block of solves faulted its pages in and had them zeroed
-  // again: 15 % of a 32 x 32 grid's run. 32 MiB is the largest threshold mallopt accepts; the
-  // trim threshold keeps the freed top of the heap as well.
+  // again: 15 % of a 32 x 32 grid's run. 32 MiB is the ceiling of glibc's own sliding
+  // threshold on 64-bit systems (larger blocks were not measured); the trim threshold keeps
+  // the freed top of the heap as well.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
 }

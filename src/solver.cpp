@@ -91,15 +91,6 @@ double factor_diagonal(const cholmod_factor& f, const SupernodalLayout& layout, 
   return static_cast<const double*>(f.x)[layout.value_index({s, c, c})];
 }
 
-}  // namespace
-
-void use_one_solver_thread() {
-#ifdef _OPENMP
-  omp_set_num_threads(1);
-  omp_set_max_active_levels(0);
-#endif
-}
-
 // How eagerly the analysis merges supernodes. Each supernode costs an OpenMP region (whose end
 // is a futex wake even on one thread) and a workspace besides its BLAS calls, which on a small
 // matrix is most of the factorisation: with 8/32/128 columns and 0.8/0.3/0.1 of explicit zeros,
@@ -116,6 +107,15 @@ void amalgamate(cholmod_common& c, std::size_t unknowns) {
   c.zrelax[0] = 0.8;
   c.zrelax[1] = small ? 0.3 : 0.1;
   c.zrelax[2] = small ? 0.1 : 0.05;
+}
+
+}  // namespace
+
+void use_one_solver_thread() {
+#ifdef _OPENMP
+  omp_set_num_threads(1);
+  omp_set_max_active_levels(0);
+#endif
 }
 
 struct CholeskySolver::Impl {
