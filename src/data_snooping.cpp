@@ -436,7 +436,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   const BMethodLevels levels = b_method(deck.options.alpha0, deck.options.beta0, 3);
   auto cofactors = std::make_unique<ReadingCofactors>(result);
   out.tests = test_readings(deck, result, *cofactors, levels);
-  out.external = external_reliability(deck, result, *cofactors, out.tests);
+  out.external = external_reliability(deck, result, *cofactors, out.tests, deck.options.external);
   if (deck.options.snoop == SnoopMode::Off) return out;
   // original[l][k]: index in the given deck's leg l of reading k of the current deck's leg l.
   std::vector<std::vector<std::size_t>> original(deck.network.legs.size());

@@ -237,6 +237,12 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
     o.snoop = *mode;
     return std::nullopt;
   }
+  if (key == "EXTERNAL") {
+    const auto method = external_method_named(value);
+    if (!method) return "EXTERNAL=AUTO, EXACT or BOUND";
+    o.external = *method;
+    return std::nullopt;
+  }
   if (key == "NUMBERS") {
     if (value != "STANDARD" && value != "WIDE") return "NUMBERS=STANDARD or WIDE";
     o.numbering = value == "WIDE" ? Numbering::Wide : Numbering::Standard;
@@ -260,7 +266,7 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
 /// if the value is bad.
 std::optional<std::string> set_option(Options& o, std::string_view key, std::string_view value) {
   const bool word = key == "ORDER" || key == "MODEL" || key == "T0" || key == "PRINT" ||
-                    key == "SNOOP" || key == "VCE" || key == "NUMBERS";
+                    key == "SNOOP" || key == "EXTERNAL" || key == "VCE" || key == "NUMBERS";
   return word ? set_word_option(o, key, value) : set_number_option(o, key, value);
 }
 

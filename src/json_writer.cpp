@@ -369,6 +369,7 @@ Json results_json(const Deck& deck, const RunResults& results, bool print_times)
   if (results.blunders.has_value()) {
     adjustment["blunder_detection"] = blunder_detection_json(deck, *results.blunders);
     adjustment["reliability"] = reliability_json(*results.blunders);
+    adjustment["external_reliability"] = external_reliability_json(*results.blunders);
   }
   if (results.variance_components.has_value())
     adjustment["variance_components"] = variance_components_json(*results.variance_components);

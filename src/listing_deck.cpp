@@ -100,6 +100,7 @@ void write_options(Listing& listing, const Deck& deck) {
   option("ALPHA0", fmt::format("{}", o.alpha0), "LEVEL OF THE W-TEST OF A DIFFERENCE (B-METHOD)");
   option("BETA0", fmt::format("{}", o.beta0), "POWER OF THE BLUNDER TESTS AT THE MDB (B-METHOD)");
   option("SNOOP", to_string(o.snoop), "ITERATED DATA SNOOPING OF THE READINGS");
+  option("EXTERNAL", to_string(o.external), "EXTERNAL RELIABILITY OF SECTION 14");
   option("VCE", to_string(o.vce), "VARIANCE COMPONENT ESTIMATION");
   // The Blue Book's 4-digit numbers go without saying; only a deck that widens them says so.
   if (o.numbering == Numbering::Wide)

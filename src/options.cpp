@@ -23,8 +23,9 @@ std::optional<std::string> read_option_in_range(std::string_view key, std::strin
 
 const std::vector<std::string>& option_keys() {
   static const std::vector<std::string> keys{
-      "SDLAT", "SDLON", "SDHGT",      "VARIANCE", "MAXITER", "CONVERGE", "ALPHA", "ORDER",  "MODEL",
-      "T0",    "PRINT", "FARREADING", "ALPHA0",   "BETA0",   "SNOOP",    "VCE",   "NUMBERS"};
+      "SDLAT",  "SDLON", "SDHGT", "VARIANCE", "MAXITER", "CONVERGE",
+      "ALPHA",  "ORDER", "MODEL", "T0",       "PRINT",   "FARREADING",
+      "ALPHA0", "BETA0", "SNOOP", "EXTERNAL", "VCE",     "NUMBERS"};
   return keys;
 }
 
@@ -71,6 +72,10 @@ std::optional<SnoopMode> snoop_mode_named(std::string_view word) {
   return named(word, {SnoopMode::Report, SnoopMode::Remove, SnoopMode::Off});
 }
 
+std::optional<ExternalMethod> external_method_named(std::string_view word) {
+  return named(word, {ExternalMethod::Auto, ExternalMethod::Exact, ExternalMethod::Bound});
+}
+
 std::optional<VarianceGrouping> variance_grouping_named(std::string_view word) {
   return named(word, {VarianceGrouping::Off, VarianceGrouping::Component,
                       VarianceGrouping::Direction, VarianceGrouping::Day, VarianceGrouping::Run});
@@ -110,6 +115,18 @@ std::string to_string(SnoopMode m) {
       return "REMOVE";
     case SnoopMode::Off:
       return "OFF";
+  }
+  return "?";
+}
+
+std::string to_string(ExternalMethod m) {
+  switch (m) {
+    case ExternalMethod::Auto:
+      return "AUTO";
+    case ExternalMethod::Exact:
+      return "EXACT";
+    case ExternalMethod::Bound:
+      return "BOUND";
   }
   return "?";
 }

@@ -142,16 +142,23 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingR
                   w, tau, s.tests.differences.size()));
 }
 
-void write_reliability(Listing& listing, const SnoopingResult& s) {
-  const BMethodLevels& b = s.tests.levels;
-  listing.line(
-      fmt::format(" MINIMAL DETECTABLE BLUNDERS (MDB) WITH LAMBDA0 = {:.4f}, BETA0 = {}: "
-                  "3-D (THE LARGEST OVER DIRECTIONS),",
-                  b.lambda0, b.beta0));
-  listing.line(" AND ITS NORTH, EAST, UP EXTENTS");
+namespace {
+
+std::string line_of(const ExternalReliability& e) {
+  return e.line ? fmt::format("{}-{}", e.line_from_ssn, e.line_to_ssn) : "-";
+}
+
+void write_exact_external(Listing& listing, const SnoopingResult& s) {
+  const ExternalReliabilities& external = s.external;
   listing.line(
       " EXTERNAL RELIABILITY: THE LARGEST SHIFT OF A STATION COORDINATE AND OF A LENGTH "
       "(OVER ITS LENGTH) THAT THE UNDETECTED MDB CAUSES");
+  listing.line(
+      external.method == ExternalMethod::Auto
+          ? fmt::format(" (EXTERNAL=AUTO: EXACT, ONE SOLVE PER READING, {} TESTABLE READINGS, "
+                        "AT MOST {})",
+                        external.testable, kExactExternalReadings)
+          : std::string(" (EXTERNAL=EXACT: ONE SOLVE PER READING)"));
   listing.begin_table({fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9} {:>9} {:>9} {:>9}  {:>10} "
                                    "{:>5} {:<9} {:>12} {}",
                                    "LINE", "SEQ", "LEG", "SSN", "MDB (M)", "NORTH", "EAST", "UP",
@@ -159,24 +166,79 @@ void write_reliability(Listing& listing, const SnoopingResult& s) {
                        ""});
   for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
     const ReadingTest& t = s.tests.readings[i];
-    const std::string seq = t.sequence;
     if (!t.testable) {
       listing.line(
           fmt::format("   {:>6} {:>6} {:>5} {:>5}  NOT TESTABLE: THE ADJUSTMENT ABSORBS A "
                       "BLUNDER OF THIS READING",
-                      t.line, seq, t.leg_number, t.ssn));
+                      t.line, t.sequence, t.leg_number, t.ssn));
       continue;
     }
-    const ExternalReliability& e = s.external[i];
-    std::string line_text = "-";
-    if (e.line) line_text = fmt::format("{}-{}", e.line_from_ssn, e.line_to_ssn);
+    const ExternalReliability& e = external.readings[i];
     listing.line(
         fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f}  "
                     "{:>10.3f} {:>5} {:<9} {:>12} {}",
-                    t.line, seq, t.leg_number, t.ssn, t.mdb, t.mdb_extent[0], t.mdb_extent[1],
-                    t.mdb_extent[2], e.coordinate, e.station_ssn, to_string(e.component),
-                    ratio_text(e.length_ratio), line_text));
+                    t.line, t.sequence, t.leg_number, t.ssn, t.mdb, t.mdb_extent[0],
+                    t.mdb_extent[1], t.mdb_extent[2], e.coordinate, e.station_ssn,
+                    to_string(e.component), ratio_text(e.length_ratio), line_of(e)));
   }
+}
+
+// Baarda's bound: the shifts themselves would take one solve per reading. The listing gives the
+// ratio and the length bound; the coordinate bound, BNR times the network's largest standard
+// deviation (often a far elevation's), is in the JSON, since printed per reading it would read as
+// a shift tens of times the real one.
+void write_bounded_external(Listing& listing, const SnoopingResult& s) {
+  const ExternalReliabilities& external = s.external;
+  const std::string why = external.method == ExternalMethod::Auto
+                              ? fmt::format("EXTERNAL=AUTO, {} TESTABLE READINGS, MORE THAN {}",
+                                            external.testable, kExactExternalReadings)
+                              : std::string("EXTERNAL=BOUND");
+  listing.line(fmt::format(
+      " EXTERNAL RELIABILITY ({}): BAARDA'S BIAS-TO-NOISE RATIO BNR, NOT THE SHIFTS", why));
+  listing.line(
+      " (EXTERNAL=EXACT GIVES THOSE, AT ONE SOLVE PER READING). THE UNDETECTED MDB MOVES NO "
+      "COORDINATE BY MORE THAN BNR TIMES ITS SD");
+  listing.line(
+      " (SECTION 6) AND NO LENGTH BY MORE THAN BNR TIMES ITS SD (SECTION 9). LENGTH: BNR TIMES "
+      "THE LARGEST SD OF A LENGTH");
+  listing.line(fmt::format(" OVER THE LENGTH, {} (LINE {}), A BOUND ON THE CHANGE OF ANY LENGTH",
+                           ratio_text(external.scale.length_ratio), line_of(external.scale)));
+  listing.begin_table(
+      {fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9} {:>9} {:>9} {:>9}  {:>8} "
+                   "{:>12}",
+                   "LINE", "SEQ", "LEG", "SSN", "MDB (M)", "NORTH", "EAST", "UP", "BNR", "LENGTH"),
+       ""});
+  for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
+    const ReadingTest& t = s.tests.readings[i];
+    if (!t.testable) {
+      listing.line(
+          fmt::format("   {:>6} {:>6} {:>5} {:>5}  NOT TESTABLE: THE ADJUSTMENT ABSORBS A "
+                      "BLUNDER OF THIS READING",
+                      t.line, t.sequence, t.leg_number, t.ssn));
+      continue;
+    }
+    const ExternalReliability& e = external.readings[i];
+    listing.line(
+        fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f}  "
+                    "{:>8.3f} {:>12}",
+                    t.line, t.sequence, t.leg_number, t.ssn, t.mdb, t.mdb_extent[0],
+                    t.mdb_extent[1], t.mdb_extent[2], t.bias_to_noise, ratio_text(e.length_ratio)));
+  }
+}
+
+}  // namespace
+
+void write_reliability(Listing& listing, const SnoopingResult& s) {
+  const BMethodLevels& b = s.tests.levels;
+  listing.line(
+      fmt::format(" MINIMAL DETECTABLE BLUNDERS (MDB) WITH LAMBDA0 = {:.4f}, BETA0 = {}: "
+                  "3-D (THE LARGEST OVER DIRECTIONS),",
+                  b.lambda0, b.beta0));
+  listing.line(" AND ITS NORTH, EAST, UP EXTENTS");
+  if (s.external.exact)
+    write_exact_external(listing, s);
+  else
+    write_bounded_external(listing, s);
   listing.end_table();
   // Per difference: the extremes (the full list is in the JSON).
   const auto& d = s.tests.differences;
@@ -294,12 +356,13 @@ Json reliability_json(const SnoopingResult& s) {
     r["leg"] = t.leg_number;
     r["testable"] = t.testable;
     if (t.testable) {
-      const ExternalReliability& e = s.external[i];
+      const ExternalReliability& e = s.external.readings[i];
       r["mdb_m"] = t.mdb;
       r["mdb_north_m"] = t.mdb_extent[0];
       r["mdb_east_m"] = t.mdb_extent[1];
       r["mdb_up_m"] = t.mdb_extent[2];
       r["mdb_vector_m"] = {t.mdb_vector[0], t.mdb_vector[1], t.mdb_vector[2]};
+      r["bias_to_noise_ratio"] = t.bias_to_noise;
       r["external_coordinate_m"] = e.coordinate;
       r["external_ssn"] = e.station_ssn;
       r["external_component"] = to_string(e.component);
@@ -310,6 +373,25 @@ Json reliability_json(const SnoopingResult& s) {
       r["mdb_m"] = nullptr;
     }
     out.push_back(std::move(r));
+  }
+  return out;
+}
+
+Json external_reliability_json(const SnoopingResult& s) {
+  const ExternalReliabilities& e = s.external;
+  Json out;
+  out["option"] = to_string(e.method);
+  out["method"] = e.exact ? "exact" : "bound";
+  out["testable_readings"] = e.testable;
+  out["exact_limit"] = kExactExternalReadings;
+  if (!e.exact) {
+    out["largest_coordinate_sd_m"] = e.scale.coordinate;
+    out["largest_coordinate_sd_ssn"] = e.scale.station_ssn;
+    out["largest_coordinate_sd_component"] = to_string(e.scale.component);
+    out["largest_length_sd_ratio"] = e.scale.line ? Json(e.scale.length_ratio) : Json(nullptr);
+    out["largest_length_sd_line"] =
+        e.scale.line ? Json({{"from", e.scale.line_from_ssn}, {"to", e.scale.line_to_ssn}})
+                     : Json(nullptr);
   }
   return out;
 }

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <Eigen/SparseCore>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -335,6 +336,11 @@ ReadingTest test_reading(const Deck& deck, const ReadingLayout& layout,
   test.mdb_vector = test.mdb * direction;
   for (int k = 0; k < 3; ++k)
     test.mdb_extent[k] = std::sqrt(levels.lambda0 * variance * m_inverse(k, k));
+  // nabla' M nabla = lambda0 sigma0^2 along the MDB, so C'PC gives the rest of its information.
+  const Eigen::Matrix3d cpc_full = c.transpose() * pc;
+  const double lambda_x =
+      test.mdb_vector.dot(cpc_full * test.mdb_vector) / variance - levels.lambda0;
+  test.bias_to_noise = std::sqrt(std::max(0.0, lambda_x));
   return test;
 }
 
@@ -404,52 +410,90 @@ Eigen::VectorXd blunder_normal_column(const Deck& deck, const AdjustmentResult& 
   return b;
 }
 
-std::vector<ExternalReliability> external_reliability(const Deck& deck,
-                                                      const AdjustmentResult& result,
-                                                      const ReadingCofactors& cofactors,
-                                                      const ReadingTests& tests) {
-  const std::vector<Line> lines = directly_connected_lines(deck.network);
-  // A line whose adjusted ends coincide has no length to shift relative to: it is left out of
-  // the largest ratio here, as section 9 leaves it out of the minima and names it.
+bool external_is_exact(ExternalMethod method, int testable) {
+  switch (method) {
+    case ExternalMethod::Exact:
+      return true;
+    case ExternalMethod::Bound:
+      return false;
+    case ExternalMethod::Auto:
+      break;
+  }
+  return testable <= kExactExternalReadings;
+}
+
+namespace {
+
+/// The lines of section 9 with the geodesic of their adjusted ends; a line whose ends coincide
+/// has no length to shift relative to and is left out, as section 9 leaves it out of the minima.
+struct MeasuredLines {
+  std::vector<Line> lines;
   std::vector<std::optional<LineGeodesic>> geodesics;
-  for (const Line& line : lines) {
+};
+
+MeasuredLines measured_lines(const Deck& deck, const AdjustmentResult& result) {
+  MeasuredLines out;
+  out.lines = directly_connected_lines(deck.network);
+  for (const Line& line : out.lines) {
     const GeodeticPoint from{result.station_value(line.from, Component::Latitude),
                              result.station_value(line.from, Component::Longitude)};
     const GeodeticPoint to{result.station_value(line.to, Component::Latitude),
                            result.station_value(line.to, Component::Longitude)};
     try {
-      geodesics.push_back(line_geodesic(deck.ellipsoid, from, to));
+      out.geodesics.push_back(line_geodesic(deck.ellipsoid, from, to));
     } catch (const CoincidentLineEnds&) {
-      geodesics.push_back(std::nullopt);
+      out.geodesics.push_back(std::nullopt);
     }
   }
+  return out;
+}
+
+std::vector<double> station_unknown_metres(const Deck& deck, const AdjustmentResult& result) {
   std::vector<double> metres(static_cast<std::size_t>(result.unknowns.station_unknowns()));
   for (int k = 0; k < result.unknowns.station_unknowns(); ++k)
     metres[static_cast<std::size_t>(k)] = station_metres(deck, result, k);
-  // dx = Q A'P C nabla for each testable reading: every coordinate can move, so each needs
-  // a whole solve. They are made for blocks of readings at once, in one supernodal solve each.
+  return metres;
+}
+
+/// Keeps in `ext` the largest of `value` over the station unknowns k (metres).
+void keep_largest_coordinate(ExternalReliability& ext, const Deck& deck,
+                             const AdjustmentResult& result, int k, double value) {
+  if (value <= ext.coordinate) return;
+  ext.coordinate = value;
+  ext.station = result.unknowns[k].station;
+  ext.station_ssn = deck.network.stations[ext.station].ssn;
+  ext.component = result.unknowns[k].component;
+}
+
+/// Keeps in `ext` the largest of `ratio` over the lines l.
+void keep_largest_ratio(ExternalReliability& ext, const Deck& deck, const Line& line, std::size_t l,
+                        double ratio) {
+  if (ext.line && ratio <= ext.length_ratio) return;
+  ext.length_ratio = ratio;
+  ext.line = l;
+  ext.line_from_ssn = deck.network.stations[line.from].ssn;
+  ext.line_to_ssn = deck.network.stations[line.to].ssn;
+}
+
+/// dx = Q A'P C nabla for each testable reading: every coordinate can move, so each needs a
+/// whole solve. They are made for blocks of readings at once, in one supernodal solve each.
+std::vector<ExternalReliability> exact_effects(const Deck& deck, const AdjustmentResult& result,
+                                               const ReadingCofactors& cofactors,
+                                               const ReadingTests& tests) {
+  const MeasuredLines measured = measured_lines(deck, result);
+  const std::vector<double> metres = station_unknown_metres(deck, result);
   const auto effect = [&](ExternalReliability& ext, const auto& dx) {
-    for (int k = 0; k < result.unknowns.station_unknowns(); ++k) {
-      const double shift = std::abs(dx[k]) * metres[static_cast<std::size_t>(k)];
-      if (shift > ext.coordinate) {
-        ext.coordinate = shift;
-        ext.station = result.unknowns[k].station;
-        ext.station_ssn = deck.network.stations[ext.station].ssn;
-        ext.component = result.unknowns[k].component;
-      }
-    }
-    for (std::size_t l = 0; l < lines.size(); ++l) {
-      if (!geodesics[l]) continue;
-      const int a = result.unknowns.station(lines[l].from, Component::Latitude);
-      const int b = result.unknowns.station(lines[l].to, Component::Latitude);
+    for (int k = 0; k < result.unknowns.station_unknowns(); ++k)
+      keep_largest_coordinate(ext, deck, result, k,
+                              std::abs(dx[k]) * metres[static_cast<std::size_t>(k)]);
+    for (std::size_t l = 0; l < measured.lines.size(); ++l) {
+      const auto& geodesic = measured.geodesics[l];
+      if (!geodesic) continue;
+      const int a = result.unknowns.station(measured.lines[l].from, Component::Latitude);
+      const int b = result.unknowns.station(measured.lines[l].to, Component::Latitude);
       const Eigen::Vector4d d{dx[a], dx[a + 1], dx[b], dx[b + 1]};
-      const double ratio = std::abs(geodesics[l]->gradient.dot(d)) / geodesics[l]->length;
-      if (!ext.line || ratio > ext.length_ratio) {
-        ext.length_ratio = ratio;
-        ext.line = l;
-        ext.line_from_ssn = deck.network.stations[lines[l].from].ssn;
-        ext.line_to_ssn = deck.network.stations[lines[l].to].ssn;
-      }
+      keep_largest_ratio(ext, deck, measured.lines[l], l,
+                         std::abs(geodesic->gradient.dot(d)) / geodesic->length);
     }
   };
   std::vector<ExternalReliability> out(tests.readings.size());
@@ -468,6 +512,60 @@ std::vector<ExternalReliability> external_reliability(const Deck& deck,
     const Eigen::MatrixXd dx = cofactors.solve_columns(b);
     for (std::size_t c = 0; c < count; ++c)
       effect(out[testable[first + c]], dx.col(static_cast<Eigen::Index>(c)));
+  }
+  return out;
+}
+
+/// The largest a-priori standard deviations of a station coordinate and of a length over its
+/// length, from the selected inverse: the lines' pairs of stations share differences, so they
+/// are on the factor's pattern.
+ExternalReliability largest_standard_deviations(const Deck& deck, const AdjustmentResult& result,
+                                                const ReadingCofactors& cofactors) {
+  const double variance = result.a_priori_variance;
+  ExternalReliability out;
+  for (int k = 0; k < result.unknowns.station_unknowns(); ++k)
+    keep_largest_coordinate(
+        out, deck, result, k,
+        std::sqrt(variance * std::max(0.0, cofactors.at(k, k))) * station_metres(deck, result, k));
+  const MeasuredLines measured = measured_lines(deck, result);
+  for (std::size_t l = 0; l < measured.lines.size(); ++l) {
+    const auto& geodesic = measured.geodesics[l];
+    if (!geodesic) continue;
+    const int a = result.unknowns.station(measured.lines[l].from, Component::Latitude);
+    const int b = result.unknowns.station(measured.lines[l].to, Component::Latitude);
+    const std::array<int, 4> u{a, a + 1, b, b + 1};
+    Eigen::Matrix4d q;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i; j < 4; ++j) q(i, j) = q(j, i) = cofactors.at(u[i], u[j]);
+    const double g_q_g = (geodesic->gradient * q).dot(geodesic->gradient);
+    const double sd = std::sqrt(variance * std::max(0.0, g_q_g));
+    keep_largest_ratio(out, deck, measured.lines[l], l, sd / geodesic->length);
+  }
+  return out;
+}
+
+}  // namespace
+
+ExternalReliabilities external_reliability(const Deck& deck, const AdjustmentResult& result,
+                                           const ReadingCofactors& cofactors,
+                                           const ReadingTests& tests, ExternalMethod method) {
+  ExternalReliabilities out;
+  out.method = method;
+  out.testable = tests.testable_count();
+  out.exact = external_is_exact(method, out.testable);
+  if (out.exact) {
+    out.readings = exact_effects(deck, result, cofactors, tests);
+    return out;
+  }
+  out.scale = largest_standard_deviations(deck, result, cofactors);
+  out.readings.resize(tests.readings.size());
+  for (std::size_t t = 0; t < tests.readings.size(); ++t) {
+    const ReadingTest& test = tests.readings[t];
+    if (!test.testable) continue;
+    ExternalReliability& ext = out.readings[t];
+    ext = out.scale;
+    ext.coordinate *= test.bias_to_noise;
+    ext.length_ratio *= test.bias_to_noise;
   }
   return out;
 }

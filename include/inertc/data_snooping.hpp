@@ -40,10 +40,10 @@ struct CleanedSummary {
 };
 
 struct SnoopingResult {
-  ReadingTests tests;                         ///< of the adjustment given (all readings)
-  CleanedSummary all_readings;                ///< that adjustment's figures
-  std::vector<ExternalReliability> external;  ///< same order as tests.readings
-  std::vector<Suspect> suspects;              ///< most suspect first
+  ReadingTests tests;              ///< of the adjustment given (all readings)
+  CleanedSummary all_readings;     ///< that adjustment's figures
+  ExternalReliabilities external;  ///< of the adjustment given, by Options::external
+  std::vector<Suspect> suspects;   ///< most suspect first
   /// Why the snooping stopped with a reading still rejected (its removal would leave the
   /// adjustment undetermined, or no degrees of freedom); empty when no reading is rejected.
   std::string stopped;

@@ -21,6 +21,11 @@ enum class TimeOrigin { Leg, Run };
 /// Iterated data snooping of the readings (`SNOOP=`): REPORT lists the suspects and what the
 /// adjustment without them gives, REMOVE prints that adjustment, OFF tests nothing.
 enum class SnoopMode { Report, Remove, Off };
+/// The external reliability of section 14 (`EXTERNAL=`): EXACT solves the normal equations once
+/// per testable reading for the shifts its undetected MDB causes; BOUND gives Baarda's bound on
+/// them from the bias-to-noise ratio, which needs no solve; AUTO is EXACT up to
+/// kExactExternalReadings testable readings and BOUND beyond (reading_tests.hpp).
+enum class ExternalMethod { Auto, Exact, Bound };
 /// Variance component estimation (`VCE=`): none, or one factor per component (latitude,
 /// longitude, elevation differences), per component and direction of travel, day or run.
 enum class VarianceGrouping { Off, Component, Direction, Day, Run };
@@ -45,6 +50,7 @@ struct Options {
   double alpha0 = 0.001;  ///< ALPHA0, level of the one-dimensional w-test (B-method)
   double beta0 = 0.80;    ///< BETA0, power of every blunder test at the MDB (B-method)
   SnoopMode snoop = SnoopMode::Report;                                            ///< SNOOP
+  ExternalMethod external = ExternalMethod::Auto;                                 ///< EXTERNAL
   VarianceGrouping vce = VarianceGrouping::Off;                                   ///< VCE
   Numbering numbering = Numbering::Standard;                                      ///< NUMBERS
   std::set<PrintSection> print{PrintSection::Residuals, PrintSection::Accuracy};  ///< PRINT
@@ -71,6 +77,7 @@ struct Options {
 [[nodiscard]] std::string to_string(TimeOrigin t);
 [[nodiscard]] std::string to_string(PrintSection s);
 [[nodiscard]] std::string to_string(SnoopMode m);
+[[nodiscard]] std::string to_string(ExternalMethod m);
 [[nodiscard]] std::string to_string(VarianceGrouping g);
 [[nodiscard]] std::string to_string(Numbering n);
 
@@ -78,6 +85,7 @@ struct Options {
 /// spelling is exact: upper case, no blanks).
 [[nodiscard]] std::optional<OrderingMethod> ordering_method_named(std::string_view word);
 [[nodiscard]] std::optional<SnoopMode> snoop_mode_named(std::string_view word);
+[[nodiscard]] std::optional<ExternalMethod> external_method_named(std::string_view word);
 [[nodiscard]] std::optional<VarianceGrouping> variance_grouping_named(std::string_view word);
 
 /// The PRINT= list in force as a card spells it ("RESIDUALS,ACCURACY"; "NONE" when empty).

@@ -27,6 +27,9 @@ void write_variance_components(Listing& listing, const VarianceEstimation& estim
 [[nodiscard]] Json blunder_detection_json(const Deck& deck, const SnoopingResult& snooping);
 /// `reliability`: one element per reading.
 [[nodiscard]] Json reliability_json(const SnoopingResult& snooping);
+/// `external_reliability`: how section 14's external reliability was made (exact or bound, by
+/// EXTERNAL=) and, for bounds, the standard deviations they scale.
+[[nodiscard]] Json external_reliability_json(const SnoopingResult& snooping);
 /// `variance_components`: one element per group.
 [[nodiscard]] Json variance_components_json(const VarianceEstimation& estimation);
 

@@ -35,6 +35,7 @@
 
 #include "inertc/adjustment.hpp"
 #include "inertc/deck.hpp"
+#include "inertc/options.hpp"
 #include "inertc/testing_theory.hpp"
 
 namespace inertc {
@@ -139,6 +140,11 @@ struct ReadingTest {
   double mdb = 0.0;
   Eigen::Vector3d mdb_vector = Eigen::Vector3d::Zero();
   Eigen::Vector3d mdb_extent = Eigen::Vector3d::Zero();
+  /// Baarda's bias-to-noise ratio sqrt(lambda_x) of the MDB: lambda_x sigma0^2 =
+  /// nabla' C'P A Q A'P C nabla = nabla' (C'PC - M) nabla, the shift of the solution that the
+  /// MDB causes in the metric of the normal equations. No estimable quantity f moves by more
+  /// than sqrt(lambda_x) sigma_f (Cauchy-Schwarz; Teunissen 2000, sec. 4.5).
+  double bias_to_noise = 0.0;
 };
 
 /// The w- and tau-tests and the MDB of one difference component.
@@ -155,7 +161,8 @@ struct DifferenceTest {
   double mdb = 0.0;           ///< sigma sqrt(lambda0 / r) metres; infinite when r ~ 0
 };
 
-/// External reliability of a reading: the effect of its undetected MDB (mdb_vector).
+/// External reliability of a reading: the effect of its undetected MDB (mdb_vector), exact or
+/// bounded (ExternalReliabilities::exact).
 struct ExternalReliability {
   double coordinate = 0.0;  ///< largest |shift| of a station coordinate, metres
   std::size_t station = 0;  ///< the station it moves most (index into Network::stations)
@@ -201,11 +208,39 @@ struct ReadingTests {
 [[nodiscard]] ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                                          const BMethodLevels& levels);
 
-/// The external reliability of each testable reading of `tests` (same order; untestable ones
-/// get zeros): a solve with the factor per reading, made for blocks of readings at a time.
-[[nodiscard]] std::vector<ExternalReliability> external_reliability(
-    const Deck& deck, const AdjustmentResult& result, const ReadingCofactors& cofactors,
-    const ReadingTests& tests);
+/// AUTO's limit (`EXTERNAL=AUTO`): the external reliability is exact up to this many testable
+/// readings and bounded beyond. The exact one solves over the whole factor once per reading, so
+/// its cost grows as readings times factor; at this limit (a 35 x 35 grid) it is about a fifth
+/// of the whole run, and on a 70 x 70 grid it would be most of it.
+inline constexpr int kExactExternalReadings = 5000;
+
+/// Whether `method` makes the external reliability of `testable` readings exactly.
+[[nodiscard]] bool external_is_exact(ExternalMethod method, int testable);
+
+/// The external reliability of every reading of an adjustment.
+struct ExternalReliabilities {
+  ExternalMethod method = ExternalMethod::Auto;  ///< as the deck asked (EXTERNAL=)
+  int testable = 0;                              ///< readings tested, which AUTO decides by
+  /// True: each reading's shifts are those its MDB causes. False: they are Baarda's bounds,
+  /// its bias-to-noise ratio times `scale`.
+  bool exact = true;
+  /// Bounds only: the largest a-priori standard deviation of a station coordinate (metres, with
+  /// its station and component) and of a line's length over its length (with its line). No
+  /// undetected MDB moves a coordinate or a length by more than its bias-to-noise ratio times
+  /// these, and only they are that far from their adjusted values in standard deviations.
+  ExternalReliability scale;
+  std::vector<ExternalReliability> readings;  ///< same order as ReadingTests::readings
+};
+
+/// The external reliability of each testable reading of `tests` (untestable ones get zeros),
+/// by `method`. Exact: a solve with the factor per reading, made for blocks of readings at a
+/// time. Bound: from each reading's bias-to-noise ratio and the standard deviations of the
+/// coordinates and lines, which the factor's selected inverse holds.
+[[nodiscard]] ExternalReliabilities external_reliability(const Deck& deck,
+                                                         const AdjustmentResult& result,
+                                                         const ReadingCofactors& cofactors,
+                                                         const ReadingTests& tests,
+                                                         ExternalMethod method);
 
 /// The sparse column A'P C nabla of a blunder nabla (metres north, east, up) in reading `ref`:
 /// the change of A'PL that it makes (exposed for tests).

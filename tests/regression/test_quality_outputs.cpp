@@ -258,3 +258,64 @@ TEST_CASE("The summary page names the suspect readings the snooping found", "[qu
   CHECK_THAT(summary_of(off.listing),
              Catch::Contains("SUSPECT READINGS                     NOT SEARCHED (SNOOP=OFF)"));
 }
+
+TEST_CASE("EXTERNAL=BOUND prints Baarda's bounds, and they hold the exact shifts",
+          "[quality][listing][json]") {
+  // data/arizona.dat has far fewer testable readings than AUTO's limit, so its default is the
+  // exact external reliability; EXTERNAL=BOUND gives each reading's bias-to-noise ratio times
+  // the network's largest standard deviations instead, which must not be below the exact.
+  const QualityRun exact = run(with_options(arizona_text(), "EXTERNAL=AUTO"), "external-exact");
+  const QualityRun bound = run(with_options(arizona_text(), "EXTERNAL=BOUND"), "external-bound");
+  REQUIRE(exact.status == 0);
+  REQUIRE(bound.status == 0);
+  const auto& e = exact.json.at("adjustments").at(0);
+  const auto& b = bound.json.at("adjustments").at(0);
+  CHECK(e.at("external_reliability").at("method") == "exact");
+  CHECK(e.at("external_reliability").at("option") == "AUTO");
+  const auto& scale = b.at("external_reliability");
+  CHECK(scale.at("method") == "bound");
+  CHECK(scale.at("option") == "BOUND");
+  CHECK(scale.at("testable_readings").get<int>() < kExactExternalReadings);
+  const double sd = scale.at("largest_coordinate_sd_m").get<double>();
+  const double ratio = scale.at("largest_length_sd_ratio").get<double>();
+  CHECK(sd > 0.0);
+  CHECK(ratio > 0.0);
+  const auto& rows_e = e.at("reliability");
+  const auto& rows_b = b.at("reliability");
+  REQUIRE(rows_e.size() == rows_b.size());
+  int testable = 0;
+  for (std::size_t i = 0; i < rows_b.size(); ++i) {
+    if (!rows_b[i].at("testable").get<bool>()) continue;
+    ++testable;
+    const double bnr = rows_b[i].at("bias_to_noise_ratio").get<double>();
+    CHECK(bnr == Approx(rows_e[i].at("bias_to_noise_ratio").get<double>()).epsilon(1e-12));
+    CHECK(rows_b[i].at("external_coordinate_m").get<double>() == Approx(bnr * sd).epsilon(1e-12));
+    CHECK(rows_e[i].at("external_coordinate_m").get<double>() <=
+          rows_b[i].at("external_coordinate_m").get<double>() * (1 + 1e-9));
+    CHECK(rows_e[i].at("external_length_ratio").get<double>() <=
+          rows_b[i].at("external_length_ratio").get<double>() * (1 + 1e-9));
+  }
+  CHECK(testable == scale.at("testable_readings").get<int>());
+  CHECK_THAT(bound.listing, Catch::Contains(" EXTERNAL RELIABILITY (EXTERNAL=BOUND): BAARDA'S "
+                                            "BIAS-TO-NOISE RATIO BNR, NOT THE SHIFTS"));
+  CHECK_THAT(bound.listing, Catch::Contains("   EXTERNAL   BOUND "));
+  CHECK_THAT(exact.listing, Catch::Contains(" (EXTERNAL=AUTO: EXACT, ONE SOLVE PER READING, " +
+                                            std::to_string(testable) +
+                                            " TESTABLE READINGS, AT "
+                                            "MOST " +
+                                            std::to_string(kExactExternalReadings) + ")"));
+  // Sections 0 to 13 are the same either way, but for the option's own line.
+  const auto before_14 = [](const std::string& listing) {
+    return listing.substr(0, listing.find("14. RELIABILITY OF THE READINGS"));
+  };
+  const auto without_option_line = [](std::string text) {
+    const std::size_t at = text.find("   EXTERNAL  ");
+    return text.erase(at, text.find('\n', at) - at);
+  };
+  CHECK(without_option_line(before_14(exact.listing)) ==
+        without_option_line(before_14(bound.listing)));
+
+  const QualityRun bad = run(with_options(arizona_text(), "EXTERNAL=FAST"), "external-bad");
+  CHECK(bad.status == 2);
+  CHECK_THAT(bad.errors, Catch::Contains("EXTERNAL=AUTO, EXACT or BOUND"));
+}

@@ -98,12 +98,9 @@ TEST_CASE("Deck reader: title, datum and options", "[deck_reader]") {
 
 TEST_CASE("Deck reader: every ORDER of the contract, and METIS and AUTO", "[deck_reader]") {
   const std::pair<const char*, OrderingMethod> orders[] = {
-      {"BANKER", OrderingMethod::Banker},
-      {"RCM", OrderingMethod::ReverseCuthillMcKee},
-      {"AMD", OrderingMethod::Amd},
-      {"NATURAL", OrderingMethod::Natural},
-      {"METIS", OrderingMethod::Metis},
-      {"AUTO", OrderingMethod::Auto}};
+      {"BANKER", OrderingMethod::Banker}, {"RCM", OrderingMethod::ReverseCuthillMcKee},
+      {"AMD", OrderingMethod::Amd},       {"NATURAL", OrderingMethod::Natural},
+      {"METIS", OrderingMethod::Metis},   {"AUTO", OrderingMethod::Auto}};
   for (const auto& [word, method] : orders) {
     INFO(word);
     std::vector<std::string> cards = full_deck();
@@ -122,6 +119,9 @@ TEST_CASE("Option words: each value's card spelling names it, and nothing else d
     CHECK(ordering_method_named(to_string(m)) == m);
   for (const SnoopMode m : {SnoopMode::Report, SnoopMode::Remove, SnoopMode::Off})
     CHECK(snoop_mode_named(to_string(m)) == m);
+  for (const ExternalMethod m :
+       {ExternalMethod::Auto, ExternalMethod::Exact, ExternalMethod::Bound})
+    CHECK(external_method_named(to_string(m)) == m);
   for (const VarianceGrouping g :
        {VarianceGrouping::Off, VarianceGrouping::Component, VarianceGrouping::Direction,
         VarianceGrouping::Day, VarianceGrouping::Run})
@@ -130,6 +130,7 @@ TEST_CASE("Option words: each value's card spelling names it, and nothing else d
     INFO(word);
     CHECK_FALSE(ordering_method_named(word).has_value());
     CHECK_FALSE(snoop_mode_named(word).has_value());
+    CHECK_FALSE(external_method_named(word).has_value());
     CHECK_FALSE(variance_grouping_named(word).has_value());
   }
 }

@@ -151,7 +151,10 @@ TEST_CASE("Reading tests equal the dense adjustment of the alternative hypothesi
     CHECK(std::abs(planted->blunder[k] - Eigen::Vector3d(3, -2, 1)[k]) < 4 * std::sqrt(cov(k, k)));
 
   // External reliability: the dense effect of the MDB on the unknowns, Q A'P C nabla.
-  const std::vector<ExternalReliability> ext = external_reliability(deck, result, cofactors, tests);
+  const ExternalReliabilities exact =
+      external_reliability(deck, result, cofactors, tests, ExternalMethod::Exact);
+  REQUIRE(exact.exact);
+  const std::vector<ExternalReliability>& ext = exact.readings;
   REQUIRE(ext.size() == tests.readings.size());
   const ReadingTest& t = *planted;
   const Eigen::VectorXd b = blunder_normal_column(deck, result, t, t.mdb_vector);
@@ -171,6 +174,62 @@ TEST_CASE("Reading tests equal the dense adjustment of the alternative hypothesi
   }
   const auto at = static_cast<std::size_t>(planted - tests.readings.begin());
   CHECK(ext[at].coordinate == Approx(largest).epsilon(1e-6));
+  // Its bias-to-noise ratio: the shift in the metric of the normal equations, b'Q b / sigma0^2.
+  CHECK(t.bias_to_noise * t.bias_to_noise == Approx(b_dense.dot(q * b_dense) / s0).epsilon(1e-6));
+}
+
+TEST_CASE("Baarda's bound holds every reading's exact external reliability") {
+  // Cauchy-Schwarz in the metric of the normal equations: |c'dx| <= sqrt(c'Qc) sqrt(dx'N dx), so
+  // no coordinate or length moves by more than the bias-to-noise ratio times its standard
+  // deviation. The ratio and the standard deviations come from a dense inverse here. (On this
+  // deck the bound is conservative: the largest exact coordinate shift is 0.03 of it, since the
+  // largest standard deviation is a far elevation's, and the largest length change 0.18.)
+  const Deck deck = small_deck(11);
+  const AdjustmentResult result = adjust(deck);
+  const ReadingCofactors cofactors(result);
+  const ReadingTests tests = test_readings(deck, result, cofactors, b_method(0.001, 0.8, 3));
+  const ExternalReliabilities exact =
+      external_reliability(deck, result, cofactors, tests, ExternalMethod::Exact);
+  const ExternalReliabilities bound =
+      external_reliability(deck, result, cofactors, tests, ExternalMethod::Bound);
+  const ExternalReliabilities automatic =
+      external_reliability(deck, result, cofactors, tests, ExternalMethod::Auto);
+  REQUIRE(exact.exact);
+  REQUIRE_FALSE(bound.exact);
+  CHECK(automatic.exact);  // far fewer readings than kExactExternalReadings
+  CHECK(automatic.testable == tests.testable_count());
+  CHECK(external_is_exact(ExternalMethod::Auto, kExactExternalReadings));
+  CHECK_FALSE(external_is_exact(ExternalMethod::Auto, kExactExternalReadings + 1));
+  CHECK(external_is_exact(ExternalMethod::Exact, 1000000));
+  CHECK_FALSE(external_is_exact(ExternalMethod::Bound, 1));
+
+  const Dense d = dense(result);
+  const Eigen::MatrixXd n = d.a.transpose() * d.p.asDiagonal() * d.a;
+  const Eigen::VectorXd dscale = n.diagonal().cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd q = dscale.asDiagonal() *
+                            (dscale.asDiagonal() * n * dscale.asDiagonal()).inverse() *
+                            dscale.asDiagonal();
+  const double s0 = result.a_priori_variance;
+  double largest_sd = 0.0;
+  for (int k = 0; k < result.unknowns.station_unknowns(); ++k)
+    largest_sd = std::max(largest_sd, std::sqrt(s0 * q(k, k)) * station_metres(deck, result, k));
+  CHECK(bound.scale.coordinate == Approx(largest_sd).epsilon(1e-6));
+  REQUIRE(bound.scale.line.has_value());
+
+  int tested = 0;
+  for (std::size_t i = 0; i < tests.readings.size(); ++i) {
+    const ReadingTest& t = tests.readings[i];
+    if (!t.testable) continue;
+    ++tested;
+    const Eigen::VectorXd b = blunder_normal_column(deck, result, t, t.mdb_vector);
+    CHECK(t.bias_to_noise * t.bias_to_noise == Approx(b.dot(q * b) / s0).epsilon(1e-6));
+    const ExternalReliability& e = exact.readings[i];
+    const ExternalReliability& u = bound.readings[i];
+    CHECK(u.coordinate == Approx(t.bias_to_noise * largest_sd).epsilon(1e-6));
+    CHECK(e.coordinate <= u.coordinate * (1 + 1e-9));
+    CHECK(e.length_ratio <= u.length_ratio * (1 + 1e-9));
+  }
+  CHECK(tested > 100);
 }
 
 TEST_CASE("A leg of two readings (one difference) is tested like any other", "[fuzz]") {
