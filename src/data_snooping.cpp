@@ -3,9 +3,12 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 #include <tuple>
 #include <unordered_map>
 
@@ -85,6 +88,34 @@ bool same_row(const Observation& a, double wa, const Observation& b, double wb) 
          a.model == b.model && wa == wb;
 }
 
+// Calls work(i) for i in [0, count), on the processor's threads when there are enough readings
+// to be worth them (a snooping round of a 70 x 70 grid tests 19,600).
+template <typename Work>
+void for_each_reading(std::size_t count, Work&& work) {
+  constexpr std::size_t kPerThread = 1000;
+  const std::size_t threads =
+      std::min<std::size_t>({std::max(1u, std::thread::hardware_concurrency()),
+                             std::max<std::size_t>(1, count / kPerThread), 8});
+  if (threads == 1) {
+    for (std::size_t i = 0; i < count; ++i) work(i);
+    return;
+  }
+  std::vector<std::thread> pool;
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  for (std::size_t t = 0; t < threads; ++t)
+    pool.emplace_back([&, t] {
+      try {
+        for (std::size_t i = t; i < count; i += threads) work(i);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    });
+  for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
 // The tests of a deck without some readings of `deck`, made in the adjustment of that deck
 // linearised at the solution with all readings (SnoopRounds::Updated). The legs whose readings
 // changed are compared row by row with the adjustment's: rows that went (the differences of the
@@ -154,42 +185,59 @@ class RemovalUpdate {
         s.push_back(weights[j]);
         v0.push_back(came_rows[j].value - obs[j].observed);
       }
-    const int n = base_.unknown_count();
     const auto r = static_cast<Eigen::Index>(changed.size());
     // A removal that changes many rows (the first reading of a run, with T0=RUN, moves
-    // the time origin of all its legs) makes K large and dense: adjusting is then cheaper.
+    // the time origin of all its legs) makes the update large and dense: adjusting is then
+    // cheaper.
     if (r > kMostChangedRows) return std::nullopt;
     Eigen::VectorXd gradient = gradient_;
-    // Each column of U carries sqrt|s| and S^-1 becomes the signs, so that K = S^-1 + U'QU is
-    // well scaled (the weights of latitude rows in radians and elevation rows in metres differ
-    // by 10^14) and its condition number means something.
-    std::vector<double> scale(static_cast<std::size_t>(r));
     for (Eigen::Index c = 0; c < r; ++c) {
       const auto cu = static_cast<std::size_t>(c);
-      scale[cu] = std::sqrt(std::abs(s[cu]));
       add_row(gradient, changed[cu], s[cu] * v0[cu]);
     }
-    // Z = Q U, from Q a of each changed row a: the rows removed in earlier rounds are removed
-    // again in every later one, so each is solved for once. Held as Z', so that the entries of
-    // one unknown lie together.
-    const Eigen::MatrixXd zt = solved_rows(changed, scale);
-    // K = S^-1 + U'Z, with U's columns as sparse as their rows (at most nine entries).
-    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(r, r);
-    for (Eigen::Index a = 0; a < r; ++a) {
-      const LinearisedRow& row = changed[static_cast<std::size_t>(a)];
-      for (int e = 0; e < row.size; ++e)
-        k.col(a) +=
-            (row.partials[e] * scale[static_cast<std::size_t>(a)]) * zt.col(row.unknowns[e]);
+    // The model changed from the base by U S U' (all changed rows); from the previous call's by
+    // the rows changed now that were not then, and with the opposite sign those changed then
+    // that are not now (a merged difference whose next reading went too). Only that step is a
+    // new low-rank update of Q; the earlier ones are kept (increments_).
+    std::map<ChangeKey, Change> now;
+    for (Eigen::Index c = 0; c < r; ++c) {
+      const auto cu = static_cast<std::size_t>(c);
+      Change& change = now[{key_of(changed[cu]), s[cu]}];
+      change.row = changed[cu];
+      ++change.count;
     }
-    k = 0.5 * (k + k.transpose()).eval();
-    for (Eigen::Index c = 0; c < r; ++c) k(c, c) += s[static_cast<std::size_t>(c)] > 0 ? 1.0 : -1.0;
-    const Eigen::FullPivLU<Eigen::MatrixXd> lu(k);
-    if (r > 0 && !(lu.rcond() > 1e-12)) return std::nullopt;
-    // delta = -Q' g' with Q' = Q - Z K^-1 Z'.
-    const Eigen::VectorXd qg = cofactors_.solve(gradient);
-    const Eigen::VectorXd delta =
-        r > 0 ? Eigen::VectorXd(-(qg - zt.transpose() * lu.solve(zt * gradient)))
-              : Eigen::VectorXd(-qg);
+    std::vector<LinearisedRow> step;
+    std::vector<double> step_s;
+    const auto add_step = [&](const std::map<ChangeKey, Change>& from,
+                              const std::map<ChangeKey, Change>& less, double sign) {
+      for (const auto& [key, change] : from) {
+        const auto other = less.find(key);
+        const int left = change.count - (other == less.end() ? 0 : other->second.count);
+        for (int i = 0; i < left; ++i) {
+          step.push_back(change.row);
+          step_s.push_back(sign * key.second);
+        }
+      }
+    };
+    add_step(now, applied_, 1.0);
+    add_step(applied_, now, -1.0);
+    if (!step.empty()) {
+      std::optional<Increment> increment = increment_for(step, step_s);
+      if (!increment) return std::nullopt;
+      increments_.push_back(std::move(*increment));
+    }
+    applied_ = std::move(now);
+    // delta = -Q' g', with Q' = Q - (the sum of the increments' zt' wt) and Q g' = Q g + the sum of
+    // s_c v0_c Q a_c over the changed rows, whose Q a the steps solved for: no solve here.
+    if (!q_gradient_) q_gradient_ = cofactors_.solve(gradient_);
+    Eigen::VectorXd qg = *q_gradient_;
+    for (Eigen::Index c = 0; c < r; ++c) {
+      const auto cu = static_cast<std::size_t>(c);
+      qg += (s[cu] * v0[cu]) * solved_.at(key_of(changed[cu]));
+    }
+    for (const Increment& inc : increments_)
+      qg.noalias() -= inc.zt.transpose() * (inc.wt * gradient);
+    const Eigen::VectorXd delta = -qg;
     Prediction out;
     out.values = base_.values + delta;
     std::vector<double> v(obs.size());
@@ -204,7 +252,7 @@ class RemovalUpdate {
                                       std::sqrt(weights[j] / without.options.variance));
       out.vtpv += weights[j] * value * value;
     }
-    out.degrees_of_freedom = static_cast<int>(obs.size()) - n;
+    out.degrees_of_freedom = static_cast<int>(obs.size()) - base_.unknown_count();
     const double variance = without.options.variance;
     const int df = out.degrees_of_freedom;
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -212,26 +260,31 @@ class RemovalUpdate {
     out.tests.tau_critical = df >= 2 ? tau_critical(levels.alpha0, df) : nan;
     out.tests.f_critical = df > levels.q ? f_critical(levels.alpha_q, levels.q, df) : nan;
     const TestedAdjustment tested{variance, out.vtpv, df, false};
-    // W = Z K^-1, so that a reading's (A Q U) K^-1 (A Q U)' is D (Z_l W_l') D' over its few
-    // unknowns l: local^2 r per reading instead of r^2 (K is symmetric, so W' = K^-1 Z').
-    const Eigen::MatrixXd wt = r > 0 ? Eigen::MatrixXd(lu.inverse() * zt) : Eigen::MatrixXd();
+    // Each reading's Local: kept from round to round when its rows are all the base's, made
+    // afresh (with columns of Q solved for, into members) when not, so one thread at a time.
+    const std::vector<ReadingLayout> layouts = reading_layout(without.network, obs);
+    std::vector<CachedLocal*> cached_local(layouts.size(), nullptr);
+    std::vector<std::optional<Local>> fresh(layouts.size());
     std::vector<std::size_t> base_rows;
-    for (const ReadingLayout& layout : reading_layout(without.network, obs)) {
-      const std::vector<std::size_t>& rows = layout.rows.observations;
-      const auto nr = static_cast<Eigen::Index>(rows.size());
+    for (std::size_t i = 0; i < layouts.size(); ++i) {
+      const std::vector<std::size_t>& rows = layouts[i].rows.observations;
       base_rows.clear();
       for (std::size_t j : rows) base_rows.push_back(base_of[j]);
-      const Local* local = cached(base_rows);
-      Local fresh;
-      if (!local) {
-        fresh = local_of(
+      cached_local[i] = cached(base_rows);
+      if (!cached_local[i])
+        fresh[i] = local_of(
             rows,
             [&](std::size_t j) -> const LinearisedRow& {
               return base_of[j] != kNone ? rows_[base_of[j]] : came_rows[j];
             },
             [&](std::size_t j) { return weights[j]; });
-        local = &fresh;
-      }
+    }
+    // The tests themselves touch only their own reading's Local: the processor's threads share
+    // them (the same results in any order).
+    out.tests.readings.resize(layouts.size());
+    const auto test_one = [&](std::size_t i) {
+      const std::vector<std::size_t>& rows = layouts[i].rows.observations;
+      const auto nr = static_cast<Eigen::Index>(rows.size());
       ReadingEvidence evidence;
       evidence.weights.resize(nr);
       evidence.misclosures.resize(nr);
@@ -240,21 +293,20 @@ class RemovalUpdate {
         evidence.weights[t] = weights[j];
         evidence.misclosures[t] = -v[j];
       }
-      // Q_vv' = Q_vv + (A Q U) K^-1 (A Q U)'.
-      evidence.residual_cofactors = local->residual_cofactors;
-      if (r > 0) {
-        const auto nl = static_cast<Eigen::Index>(local->unknowns.size());
-        Eigen::MatrixXd zl(r, nl), wl(r, nl);
-        for (Eigen::Index a = 0; a < nl; ++a) {
-          zl.col(a) = zt.col(local->unknowns[static_cast<std::size_t>(a)]);
-          wl.col(a) = wt.col(local->unknowns[static_cast<std::size_t>(a)]);
-        }
-        const Eigen::MatrixXd m = zl.transpose() * wl;
-        evidence.residual_cofactors +=
-            local->design * (0.5 * (m + m.transpose())) * local->design.transpose();
+      // Q_vv' = Q_vv + (A Q U) K^-1 (A Q U)', one increment at a time: a kept reading keeps its
+      // Q_vv' from round to round and takes only the new increments.
+      if (CachedLocal* local = cached_local[i]) {
+        for (; local->applied < increments_.size(); ++local->applied)
+          local->current += correction(local->local, increments_[local->applied]);
+        evidence.residual_cofactors = local->current;
+      } else {
+        evidence.residual_cofactors = fresh[i]->residual_cofactors;
+        for (const Increment& inc : increments_)
+          evidence.residual_cofactors += correction(*fresh[i], inc);
       }
-      out.tests.readings.push_back(test_reading(without, layout, obs, evidence, tested, levels));
-    }
+      out.tests.readings[i] = test_reading(without, layouts[i], obs, evidence, tested, levels);
+    };
+    for_each_reading(layouts.size(), test_one);
     return out;
   }
 
@@ -271,17 +323,14 @@ class RemovalUpdate {
   // Q_ij, from the factor's selected inverse where the pair is on its pattern, else from a
   // column solve (a merged difference couples stations two readings apart).
   double q_at(int a, int b) const {
-    try {
-      return cofactors_.at(a, b);
-    } catch (const std::out_of_range&) {
-      auto it = columns_.find(b);
-      if (it == columns_.end()) {
-        Eigen::VectorXd e = Eigen::VectorXd::Zero(base_.unknown_count());
-        e[b] = 1.0;
-        it = columns_.emplace(b, cofactors_.solve(e)).first;
-      }
-      return it->second[a];
+    if (const std::optional<double> q = cofactors_.entry(a, b)) return *q;
+    auto it = columns_.find(b);
+    if (it == columns_.end()) {
+      Eigen::VectorXd e = Eigen::VectorXd::Zero(base_.unknown_count());
+      e[b] = 1.0;
+      it = columns_.emplace(b, cofactors_.solve(e)).first;
     }
+    return it->second[a];
   }
 
   template <typename RowOf, typename WeightOf>
@@ -340,23 +389,89 @@ class RemovalUpdate {
     for (int a = 0; a < row.size; ++a) gradient[row.unknowns[a]] += row.partials[a] * factor;
   }
 
-  // The Local of a reading whose rows are all the adjustment's (`rows`, its indices), made once
-  // and kept for the later rounds; nullptr when a row is new.
-  const Local* cached(const std::vector<std::size_t>& rows) const {
+  // A reading whose rows are all the adjustment's: its Local, made once, and its Q_vv' with the
+  // first `applied` increments.
+  struct CachedLocal {
+    std::vector<std::size_t> rows;
+    Local local;
+    Eigen::MatrixXd current;
+    std::size_t applied = 0;
+  };
+
+  // The CachedLocal of the reading whose rows are `rows` (indices into the adjustment's), made
+  // at its first call; nullptr when a row is new.
+  CachedLocal* cached(const std::vector<std::size_t>& rows) const {
     if (rows.empty() || std::find(rows.begin(), rows.end(), kNone) != rows.end()) return nullptr;
     const auto key = std::make_pair(rows.front(), rows.size());
     auto it = cache_.find(key);
-    if (it == cache_.end())
-      it = cache_
-               .emplace(key,
-                        std::make_pair(rows, local_of(
-                                                 rows,
-                                                 [&](std::size_t i) -> const LinearisedRow& {
-                                                   return rows_[i];
-                                                 },
-                                                 [&](std::size_t i) { return base_.weights[i]; })))
-               .first;
-    return it->second.first == rows ? &it->second.second : nullptr;
+    if (it == cache_.end()) {
+      CachedLocal entry;
+      entry.rows = rows;
+      entry.local = local_of(
+          rows, [&](std::size_t i) -> const LinearisedRow& { return rows_[i]; },
+          [&](std::size_t i) { return base_.weights[i]; });
+      entry.current = entry.local.residual_cofactors;
+      it = cache_.emplace(key, std::move(entry)).first;
+    }
+    return it->second.rows == rows ? &it->second : nullptr;
+  }
+
+  // One step of the update: the changed rows a_c with their signed weights s_c, applied to the
+  // model of the previous step (Q_{k-1}). Each row carries sqrt|s| and S^-1 becomes the signs,
+  // so that K = S^-1 + U'Q_{k-1}U is well scaled (the weights of latitude rows in radians and
+  // elevation rows in metres differ by 10^14) and its condition number means something. Then
+  // Q_k = Q_{k-1} - zt' wt with zt = (Q_{k-1} U)' and wt = K^-1 zt (Sherman-Morrison-Woodbury).
+  struct Increment {
+    Eigen::MatrixXd zt;
+    Eigen::MatrixXd wt;
+  };
+
+  // Nothing when K is singular (the step leaves the adjustment undetermined).
+  std::optional<Increment> increment_for(const std::vector<LinearisedRow>& rows,
+                                         const std::vector<double>& s) const {
+    const auto m = static_cast<Eigen::Index>(rows.size());
+    std::vector<double> scale(rows.size());
+    for (std::size_t c = 0; c < rows.size(); ++c) scale[c] = std::sqrt(std::abs(s[c]));
+    // U'x for the columns x of a matrix held as its transpose `xt` (rows x n): U's columns are as
+    // sparse as their rows (at most nine entries).
+    const auto u_times = [&](const Eigen::MatrixXd& xt) {
+      Eigen::MatrixXd out = Eigen::MatrixXd::Zero(xt.rows(), m);
+      for (Eigen::Index c = 0; c < m; ++c) {
+        const LinearisedRow& row = rows[static_cast<std::size_t>(c)];
+        for (int e = 0; e < row.size; ++e)
+          out.col(c) +=
+              (row.partials[e] * scale[static_cast<std::size_t>(c)]) * xt.col(row.unknowns[e]);
+      }
+      return out;
+    };
+    // Q_{k-1} a = Q a - sum_j zt_j' (wt_j a), with Q a of each row solved once over the rounds.
+    Increment inc;
+    inc.zt = solved_rows(rows, scale);
+    for (const Increment& earlier : increments_)
+      inc.zt.noalias() -= u_times(earlier.wt).transpose() * earlier.zt;
+    Eigen::MatrixXd k = u_times(inc.zt);
+    k = 0.5 * (k + k.transpose()).eval();
+    for (Eigen::Index c = 0; c < m; ++c) k(c, c) += s[static_cast<std::size_t>(c)] > 0 ? 1.0 : -1.0;
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(k);
+    if (!(lu.rcond() > 1e-12)) return std::nullopt;
+    inc.wt = lu.inverse() * inc.zt;
+    return inc;
+  }
+
+  // What the increment adds to the Q_vv of a reading: D (zt_l' wt_l) D' over its own unknowns l,
+  // local^2 times the increment's rows instead of n.
+  static Eigen::MatrixXd correction(const Local& local, const Increment& inc) {
+    const auto m = inc.zt.rows();
+    const auto nl = static_cast<Eigen::Index>(local.unknowns.size());
+    Eigen::MatrixXd zl(m, nl), wl(m, nl);
+    for (Eigen::Index a = 0; a < nl; ++a) {
+      zl.col(a) = inc.zt.col(local.unknowns[static_cast<std::size_t>(a)]);
+      wl.col(a) = inc.wt.col(local.unknowns[static_cast<std::size_t>(a)]);
+    }
+    const Eigen::MatrixXd yz = local.design * zl.transpose();
+    const Eigen::MatrixXd yw = local.design * wl.transpose();
+    const Eigen::MatrixXd c = yz * yw.transpose();
+    return 0.5 * (c + c.transpose());
   }
 
   // For each observation of `without`, the same row of the adjustment's, or kNone.
@@ -399,16 +514,24 @@ class RemovalUpdate {
   const VarianceModel& model_;
   std::vector<LinearisedRow> rows_;
   Eigen::VectorXd gradient_;
+  mutable std::optional<Eigen::VectorXd> q_gradient_;         // Q gradient_, at the first round
   mutable std::unordered_map<int, Eigen::VectorXd> columns_;  // Q e_j, by j
   mutable std::map<RowKey, Eigen::VectorXd> solved_;          // Q a, by the row a
+  // The changed rows of the last call against the base, by row and signed weight, and the steps
+  // of the update that took the base's Q to that call's.
+  struct Change {
+    LinearisedRow row;
+    int count = 0;
+  };
+  using ChangeKey = std::pair<RowKey, double>;
+  mutable std::map<ChangeKey, Change> applied_;
+  mutable std::vector<Increment> increments_;
   struct PairHash {
     std::size_t operator()(const std::pair<std::size_t, std::size_t>& k) const {
       return std::hash<std::size_t>()(k.first * 8 + k.second);
     }
   };
-  mutable std::unordered_map<std::pair<std::size_t, std::size_t>,
-                             std::pair<std::vector<std::size_t>, Local>, PairHash>
-      cache_;
+  mutable std::unordered_map<std::pair<std::size_t, std::size_t>, CachedLocal, PairHash> cache_;
 };
 
 Suspect suspect_from(const ReadingTest& worst, std::size_t original_reading, int round,

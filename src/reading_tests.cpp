@@ -175,6 +175,12 @@ double ReadingCofactors::at(int i, int j) const {
   return impl_->inverse.at(i, j) * impl_->scale[i] * impl_->scale[j];
 }
 
+std::optional<double> ReadingCofactors::entry(int i, int j) const {
+  const std::optional<double> value = impl_->inverse.entry(i, j);
+  if (!value) return std::nullopt;
+  return *value * impl_->scale[i] * impl_->scale[j];
+}
+
 Eigen::VectorXd ReadingCofactors::solve(const Eigen::VectorXd& b) const {
   const Eigen::VectorXd& d = impl_->scale;
   return d.cwiseProduct(impl_->solver.solve(d.cwiseProduct(b)));

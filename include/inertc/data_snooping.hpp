@@ -61,7 +61,9 @@ enum class SnoopRounds {
   /// From the adjustment with all readings, by a low-rank update of its cofactors: the rows the
   /// removals take away and the merged differences they add change A'PA by U S U', so
   /// Q' = Q - Q U (S^-1 + U'QU)^-1 U'Q (Sherman-Morrison-Woodbury) and the solution moves by
-  /// -Q' g' (the gradient g' of the changed rows at the old solution). This is the changed
+  /// -Q' g' (the gradient g' of the changed rows at the old solution). Each round applies only
+  /// its own step, the rows that changed since the round before, to the previous round's Q', so
+  /// a round costs the same whether it is the first or the fiftieth. This is the changed
   /// model linearised at the old solution: its statistics agree with the re-adjusted rounds'
   /// to 1e-5 relative (data/arizona.dat: 1.5e-7). A removal whose residuals at the predicted
   /// solution leave the linear prediction by more than 1e-4 standard errors (a blunder that

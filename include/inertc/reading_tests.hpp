@@ -52,6 +52,8 @@ class ReadingCofactors {
 
   /// Q_ij; throws std::out_of_range for a pair no reading couples (nor N).
   [[nodiscard]] double at(int i, int j) const;
+  /// Q_ij, or nothing for a pair no reading couples (nor N).
+  [[nodiscard]] std::optional<double> entry(int i, int j) const;
   /// Q b, by a forward and a back substitution with the factor.
   [[nodiscard]] Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   /// Q B for a block of columns, in one solve.
