@@ -582,8 +582,13 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   // Adjusts the current deck from the base solution and makes it the base; false (with
   // out.stopped said) when it is undetermined.
   const auto adjust_current = [&](int cause_line) {
+    // The update and its cofactors (a factor and its selected inverse) are made again from the
+    // new base, if at all: freed first, they do not add to the peak memory of the adjustment.
+    const AdjustmentOptions options = round_options(*base);
+    update.reset();
+    cofactors.reset();
     try {
-      adjusted = adjust_with(current_deck, model, round_options(*base));
+      adjusted = adjust_with(current_deck, model, options);
     } catch (const AdjustmentError& e) {
       out.stopped = "removing the reading on line " + std::to_string(cause_line) +
                     " leaves the adjustment undetermined: " + e.what();
