@@ -523,16 +523,16 @@ std::vector<ExternalReliability> exact_effects(const Deck& deck, const Adjustmen
 }
 
 /// The largest a-priori standard deviations of a station coordinate and of a length over its
-/// length, from the selected inverse: the lines' pairs of stations share differences, so they
-/// are on the factor's pattern.
-ExternalReliability largest_standard_deviations(const Deck& deck, const AdjustmentResult& result,
-                                                const ReadingCofactors& cofactors) {
+/// length, from the adjustment's own cofactors: section 9 put its lines' pairs of stations on
+/// their factor's pattern, and Cofactors::block() solves for a column off it should one be.
+ExternalReliability largest_standard_deviations(const Deck& deck, const AdjustmentResult& result) {
   const double variance = result.a_priori_variance;
   ExternalReliability out;
+  const Eigen::VectorXd q = result.cofactors.diagonal();
   for (int k = 0; k < result.unknowns.station_unknowns(); ++k)
     keep_largest_coordinate(
         out, deck, result, k,
-        std::sqrt(variance * std::max(0.0, cofactors.at(k, k))) * station_metres(deck, result, k));
+        std::sqrt(variance * std::max(0.0, q[k])) * station_metres(deck, result, k));
   const MeasuredLines measured = measured_lines(deck, result);
   for (std::size_t l = 0; l < measured.lines.size(); ++l) {
     const auto& geodesic = measured.geodesics[l];
@@ -540,10 +540,8 @@ ExternalReliability largest_standard_deviations(const Deck& deck, const Adjustme
     const int a = result.unknowns.station(measured.lines[l].from, Component::Latitude);
     const int b = result.unknowns.station(measured.lines[l].to, Component::Latitude);
     const std::array<int, 4> u{a, a + 1, b, b + 1};
-    Eigen::Matrix4d q;
-    for (int i = 0; i < 4; ++i)
-      for (int j = i; j < 4; ++j) q(i, j) = q(j, i) = cofactors.at(u[i], u[j]);
-    const double g_q_g = (geodesic->gradient * q).dot(geodesic->gradient);
+    const Eigen::Matrix4d block = result.cofactors.block(u);
+    const double g_q_g = (geodesic->gradient * block).dot(geodesic->gradient);
     const double sd = std::sqrt(variance * std::max(0.0, g_q_g));
     keep_largest_ratio(out, deck, measured.lines[l], l, sd / geodesic->length);
   }
@@ -563,7 +561,7 @@ ExternalReliabilities external_reliability(const Deck& deck, const AdjustmentRes
     out.readings = exact_effects(deck, result, cofactors, tests);
     return out;
   }
-  out.scale = largest_standard_deviations(deck, result, cofactors);
+  out.scale = largest_standard_deviations(deck, result);
   out.readings.resize(tests.readings.size());
   for (std::size_t t = 0; t < tests.readings.size(); ++t) {
     const ReadingTest& test = tests.readings[t];

@@ -279,7 +279,11 @@ TEST_CASE("EXTERNAL=BOUND prints Baarda's bounds, and they hold the exact shifts
   const double sd = scale.at("largest_coordinate_sd_m").get<double>();
   const double ratio = scale.at("largest_length_sd_ratio").get<double>();
   CHECK(sd > 0.0);
-  CHECK(ratio > 0.0);
+  // The largest standard deviation of a length over its length is section 9's minimum
+  // propagated length relative accuracy (a-priori), on the same line.
+  CHECK(ratio * b.at("min_ratio_propagated").get<double>() == Approx(1.0).epsilon(1e-9));
+  CHECK(scale.at("largest_length_sd_line").at("from") == b.at("min_propagated_line").at("from"));
+  CHECK(scale.at("largest_length_sd_line").at("to") == b.at("min_propagated_line").at("to"));
   const auto& rows_e = e.at("reliability");
   const auto& rows_b = b.at("reliability");
   REQUIRE(rows_e.size() == rows_b.size());
