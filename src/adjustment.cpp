@@ -142,13 +142,14 @@ class NormalSystem {
  public:
   NormalSystem(const Deck& deck, const UnknownIndex& index,
                const std::vector<Observation>& observations, const std::vector<double>& weights,
-               const Ordering& ordering, bool ordering_figures)
+               const Ordering& ordering, bool ordering_figures, bool covariances)
       : deck_(deck),
         index_(index),
         observations_(observations),
         weights_(weights),
         ordering_(ordering),
         ordering_figures_(ordering_figures),
+        covariances_(covariances),
         normal_(observations, index.size()) {}
 
   void factor_at(const Eigen::VectorXd& x) {
@@ -206,6 +207,7 @@ class NormalSystem {
   const std::vector<double>& weights_;
   const Ordering& ordering_;
   bool ordering_figures_;
+  bool covariances_;
   NormalEquations normal_;
   CholeskySolver solver_;
   std::vector<LinearisedRow> rows_;
@@ -227,7 +229,8 @@ class NormalSystem {
       if (o.name == "BANKER") banker = candidates.back().permutation;
     }
     const std::size_t chosen = solver_.analyse_cheapest(normal_.scaled_matrix(), candidates);
-    covered_ = solver_.cover(normal_.scaled_matrix(), covariance_pairs(deck_, index_));
+    if (covariances_)
+      covered_ = solver_.cover(normal_.scaled_matrix(), covariance_pairs(deck_, index_));
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
     const std::string name = automatic ? ordering_.candidates[chosen].name : ordering_.name;
     if (ordering_figures_) {
@@ -275,6 +278,17 @@ double row_cofactor(const AdjustmentResult& result, const LinearisedRow& row) {
            *result.cofactors.entry(row.unknowns[a], row.unknowns[b]);
   }
   return q;
+}
+
+// V'PV at x, by evaluating every observation there.
+double vtpv_at(const std::vector<Observation>& observations, const std::vector<double>& weights,
+               const Eigen::VectorXd& x) {
+  double vtpv = 0.0;
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const double v = evaluate(observations[i], x) - observations[i].observed;
+    vtpv += weights[i] * v * v;
+  }
+  return vtpv;
 }
 
 void fill_statistics(const Deck& deck, const std::vector<double>& weights,
@@ -346,7 +360,7 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
                       (options.variance_factors.empty() ? 1.0 : options.variance_factors[i]));
 
   NormalSystem system(deck, result.unknowns, result.observations, weights, ordering,
-                      options.ordering_figures);
+                      options.ordering_figures, options.covariances);
   if (options.start && options.start->size() != result.unknown_count())
     throw std::invalid_argument("one start value per unknown expected");
   Eigen::VectorXd x = options.start ? *options.start : result.initial;
@@ -375,16 +389,30 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
       break;
     }
   }
-  // Cofactors, residuals and redundancies belong to the final solution: linearise there.
-  system.factor_at(x);
-  reached();
   result.values = x;
-  result.vtpv = system.vtpv();
+  if (options.covariances) {
+    // Cofactors, residuals and redundancies belong to the final solution: linearise there.
+    system.factor_at(x);
+    reached();
+    result.vtpv = system.vtpv();
+  } else {
+    result.vtpv = vtpv_at(result.observations, weights, x);
+    if (!result.iterations.empty()) {
+      result.iterations.back().vtpv = result.vtpv;
+      result.iterations.back().variance_of_unit_weight =
+          variance_of_unit_weight(result.vtpv, result.degrees_of_freedom);
+    }
+  }
   result.variance_of_unit_weight = variance_of_unit_weight(result.vtpv, result.degrees_of_freedom);
   if (result.degrees_of_freedom > 0)
     result.chi_square = chi_square_test(result.vtpv, result.degrees_of_freedom,
                                         deck.options.variance, deck.options.alpha);
-  fill_statistics(deck, weights, system, options.observation_statistics, result);
+  if (options.covariances) {
+    fill_statistics(deck, weights, system, options.observation_statistics, result);
+  } else {
+    result.pivot_ratios = system.pivot_ratios();
+    result.ordering_report = system.ordering_report();
+  }
   result.weights = std::move(weights);
   return result;
 }

@@ -581,10 +581,11 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   int df = result.degrees_of_freedom;
   // Adjusts the current deck from the base solution and makes it the base; false (with
   // out.stopped said) when it is undetermined.
-  const auto adjust_current = [&](int cause_line) {
+  const auto adjust_current = [&](int cause_line, bool covariances) {
     // The update and its cofactors (a factor and its selected inverse) are made again from the
     // new base, if at all: freed first, they do not add to the peak memory of the adjustment.
-    const AdjustmentOptions options = round_options(*base);
+    AdjustmentOptions options = round_options(*base);
+    options.covariances = covariances;
     update.reset();
     cofactors.reset();
     try {
@@ -616,8 +617,10 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
         // The predicted rounds end with the adjustment of the cleaned deck. A solution farther
         // than CONVERGE from the predicted one means the linearisation did not hold: the rounds
         // go on from the new solution, with tests of its own.
-        if (!adjust_current(out.suspects.back().line)) break;
+        // Its summary is all the listing prints of it: no covariances, unless the rounds go on.
+        if (!adjust_current(out.suspects.back().line, false)) break;
         if (largest_shift(deck, *base, predicted->values, base->values) > deck.options.converge) {
+          if (!adjust_current(out.suspects.back().line, true)) break;
           retest();
           if (round <= kSnoopRounds) continue;
         }
@@ -629,7 +632,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     if (df <= 3) {
       out.stopped = "no degrees of freedom would be left after removing the reading on line " +
                     std::to_string(worst->line);
-      if (predicted) adjust_current(out.suspects.back().line);
+      if (predicted) adjust_current(out.suspects.back().line, false);
       break;
     }
     const Suspect s =
@@ -654,7 +657,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
       tests = &predicted->tests;
       df = predicted->degrees_of_freedom;
     } else {
-      if (!adjust_current(s.line)) break;
+      if (!adjust_current(s.line, true)) break;
       retest();
     }
   }

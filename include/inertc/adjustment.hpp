@@ -124,6 +124,12 @@ struct AdjustmentOptions {
   /// allocation study needs. A residual's a Q a' is the most expensive part of a small
   /// adjustment.
   bool observation_statistics = true;
+  /// The covariances: the selected inverse (AdjustmentResult::cofactors), standard deviations,
+  /// determinacies and the observation statistics, with the pairs of section 9 put on the
+  /// factor's pattern for them. Without them, the solution, V'PV, DF, the variance of unit weight,
+  /// the chi-square test and the ordering's report alone, and no factorisation at the solution
+  /// reached: what data snooping's adjustment of the cleaned deck needs for its summary.
+  bool covariances = true;
   /// The profile figures of the ordering (OrderingReport's profiles and bandwidths, listing
   /// section 3). Without them the report holds only the method, the order of N, the factor's
   /// non-zeros and the seconds; the schemes of a study print no section 3, so they skip them
