@@ -148,6 +148,12 @@ std::string line_of(const ExternalReliability& e) {
   return e.line ? fmt::format("{}-{}", e.line_from_ssn, e.line_to_ssn) : "-";
 }
 
+void write_untestable(Listing& listing, const ReadingTest& t) {
+  listing.line(fmt::format(
+      "   {:>6} {:>6} {:>5} {:>5}  NOT TESTABLE: THE ADJUSTMENT ABSORBS A BLUNDER OF THIS READING",
+      t.line, t.sequence, t.leg_number, t.ssn));
+}
+
 void write_exact_external(Listing& listing, const SnoopingResult& s) {
   const ExternalReliabilities& external = s.external;
   listing.line(
@@ -167,10 +173,7 @@ void write_exact_external(Listing& listing, const SnoopingResult& s) {
   for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
     const ReadingTest& t = s.tests.readings[i];
     if (!t.testable) {
-      listing.line(
-          fmt::format("   {:>6} {:>6} {:>5} {:>5}  NOT TESTABLE: THE ADJUSTMENT ABSORBS A "
-                      "BLUNDER OF THIS READING",
-                      t.line, t.sequence, t.leg_number, t.ssn));
+      write_untestable(listing, t);
       continue;
     }
     const ExternalReliability& e = external.readings[i];
@@ -211,10 +214,7 @@ void write_bounded_external(Listing& listing, const SnoopingResult& s) {
   for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
     const ReadingTest& t = s.tests.readings[i];
     if (!t.testable) {
-      listing.line(
-          fmt::format("   {:>6} {:>6} {:>5} {:>5}  NOT TESTABLE: THE ADJUSTMENT ABSORBS A "
-                      "BLUNDER OF THIS READING",
-                      t.line, t.sequence, t.leg_number, t.ssn));
+      write_untestable(listing, t);
       continue;
     }
     const ExternalReliability& e = external.readings[i];

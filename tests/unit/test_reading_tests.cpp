@@ -41,6 +41,15 @@ Dense dense(const AdjustmentResult& result) {
   return d;
 }
 
+// Q = N^-1 of the dense normal equations, inverted on the unit diagonal: radians, metres and
+// drift rates differ by 20 orders.
+Eigen::MatrixXd dense_cofactors(const Dense& d) {
+  const Eigen::MatrixXd n = d.a.transpose() * d.p.asDiagonal() * d.a;
+  const Eigen::VectorXd dscale = n.diagonal().cwiseSqrt().cwiseInverse();
+  return dscale.asDiagonal() * (dscale.asDiagonal() * n * dscale.asDiagonal()).inverse() *
+         dscale.asDiagonal();
+}
+
 // C of a reading's rows in the dense design: +1 / (metres per unit) in the difference ending
 // at the reading, -1 in the one starting from it.
 Eigen::MatrixXd blunder_columns(const Deck& deck, const AdjustmentResult& result,
@@ -108,12 +117,7 @@ TEST_CASE("Reading tests equal the dense adjustment of the alternative hypothesi
   const ReadingTests tests = test_readings(deck, result, cofactors, levels);
 
   const Dense d = dense(result);
-  const Eigen::MatrixXd n = d.a.transpose() * d.p.asDiagonal() * d.a;
-  // Inverted on the unit diagonal: radians, metres and drift rates differ by 20 orders.
-  const Eigen::VectorXd dscale = n.diagonal().cwiseSqrt().cwiseInverse();
-  const Eigen::MatrixXd q = dscale.asDiagonal() *
-                            (dscale.asDiagonal() * n * dscale.asDiagonal()).inverse() *
-                            dscale.asDiagonal();
+  const Eigen::MatrixXd q = dense_cofactors(d);
   const double s0 = result.a_priori_variance;
   int checked = 0;
   for (const ReadingTest& t : tests.readings) {
@@ -204,11 +208,7 @@ TEST_CASE("Baarda's bound holds every reading's exact external reliability") {
   CHECK_FALSE(external_is_exact(ExternalMethod::Bound, 1));
 
   const Dense d = dense(result);
-  const Eigen::MatrixXd n = d.a.transpose() * d.p.asDiagonal() * d.a;
-  const Eigen::VectorXd dscale = n.diagonal().cwiseSqrt().cwiseInverse();
-  const Eigen::MatrixXd q = dscale.asDiagonal() *
-                            (dscale.asDiagonal() * n * dscale.asDiagonal()).inverse() *
-                            dscale.asDiagonal();
+  const Eigen::MatrixXd q = dense_cofactors(d);
   const double s0 = result.a_priori_variance;
   double largest_sd = 0.0;
   for (int k = 0; k < result.unknowns.station_unknowns(); ++k)
@@ -254,11 +254,7 @@ TEST_CASE("A leg of two readings (one difference) is tested like any other", "[f
     const AdjustmentResult result = adjust(deck);
     const ReadingTests tests = test_readings(deck, result, b_method(0.001, 0.8, 3));
     const Dense d = dense(result);
-    const Eigen::MatrixXd n = d.a.transpose() * d.p.asDiagonal() * d.a;
-    const Eigen::VectorXd dscale = n.diagonal().cwiseSqrt().cwiseInverse();
-    const Eigen::MatrixXd q = dscale.asDiagonal() *
-                              (dscale.asDiagonal() * n * dscale.asDiagonal()).inverse() *
-                              dscale.asDiagonal();
+    const Eigen::MatrixXd q = dense_cofactors(d);
     const Eigen::MatrixXd qvv =
         Eigen::MatrixXd(d.p.cwiseInverse().asDiagonal()) - d.a * q * d.a.transpose();
     int checked = 0;
