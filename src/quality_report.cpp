@@ -148,10 +148,23 @@ std::string line_of(const ExternalReliability& e) {
   return e.line ? fmt::format("{}-{}", e.line_from_ssn, e.line_to_ssn) : "-";
 }
 
-void write_untestable(Listing& listing, const ReadingTest& t) {
-  listing.line(fmt::format(
-      "   {:>6} {:>6} {:>5} {:>5}  NOT TESTABLE: THE ADJUSTMENT ABSORBS A BLUNDER OF THIS READING",
-      t.line, t.sequence, t.leg_number, t.ssn));
+// One line per reading in deck order: its card, its MDB and extents, then `external` of it.
+template <typename External>
+void write_reading_rows(Listing& listing, const SnoopingResult& s, External&& external) {
+  for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
+    const ReadingTest& t = s.tests.readings[i];
+    if (!t.testable) {
+      listing.line(
+          fmt::format("   {:>6} {:>6} {:>5} {:>5}  NOT TESTABLE: THE ADJUSTMENT ABSORBS A "
+                      "BLUNDER OF THIS READING",
+                      t.line, t.sequence, t.leg_number, t.ssn));
+      continue;
+    }
+    listing.line(fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f}  ",
+                             t.line, t.sequence, t.leg_number, t.ssn, t.mdb, t.mdb_extent[0],
+                             t.mdb_extent[1], t.mdb_extent[2]) +
+                 external(t, s.external.readings[i]));
+  }
 }
 
 void write_exact_external(Listing& listing, const SnoopingResult& s) {
@@ -170,20 +183,10 @@ void write_exact_external(Listing& listing, const SnoopingResult& s) {
                                    "LINE", "SEQ", "LEG", "SSN", "MDB (M)", "NORTH", "EAST", "UP",
                                    "SHIFT (M)", "SSN", "COMPONENT", "LENGTH", "LINE"),
                        ""});
-  for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
-    const ReadingTest& t = s.tests.readings[i];
-    if (!t.testable) {
-      write_untestable(listing, t);
-      continue;
-    }
-    const ExternalReliability& e = external.readings[i];
-    listing.line(
-        fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f}  "
-                    "{:>10.3f} {:>5} {:<9} {:>12} {}",
-                    t.line, t.sequence, t.leg_number, t.ssn, t.mdb, t.mdb_extent[0],
-                    t.mdb_extent[1], t.mdb_extent[2], e.coordinate, e.station_ssn,
-                    to_string(e.component), ratio_text(e.length_ratio), line_of(e)));
-  }
+  write_reading_rows(listing, s, [](const ReadingTest&, const ExternalReliability& e) {
+    return fmt::format("{:>10.3f} {:>5} {:<9} {:>12} {}", e.coordinate, e.station_ssn,
+                       to_string(e.component), ratio_text(e.length_ratio), line_of(e));
+  });
 }
 
 // Baarda's bound: the shifts themselves would take one solve per reading. The listing gives the
@@ -211,19 +214,9 @@ void write_bounded_external(Listing& listing, const SnoopingResult& s) {
                    "{:>12}",
                    "LINE", "SEQ", "LEG", "SSN", "MDB (M)", "NORTH", "EAST", "UP", "BNR", "LENGTH"),
        ""});
-  for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
-    const ReadingTest& t = s.tests.readings[i];
-    if (!t.testable) {
-      write_untestable(listing, t);
-      continue;
-    }
-    const ExternalReliability& e = external.readings[i];
-    listing.line(
-        fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f}  "
-                    "{:>8.3f} {:>12}",
-                    t.line, t.sequence, t.leg_number, t.ssn, t.mdb, t.mdb_extent[0],
-                    t.mdb_extent[1], t.mdb_extent[2], t.bias_to_noise, ratio_text(e.length_ratio)));
-  }
+  write_reading_rows(listing, s, [](const ReadingTest& t, const ExternalReliability& e) {
+    return fmt::format("{:>8.3f} {:>12}", t.bias_to_noise, ratio_text(e.length_ratio));
+  });
 }
 
 }  // namespace
