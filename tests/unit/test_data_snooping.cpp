@@ -67,6 +67,28 @@ TEST_CASE("An adjustment started near its solution converges to the same solutio
   CHECK_THROWS_AS(adjust(deck, {.start = Eigen::VectorXd::Zero(3)}), std::invalid_argument);
 }
 
+TEST_CASE("An adjustment without covariances reaches the same solution and statistics") {
+  // The snooping's adjustment of the cleaned deck makes no covariances: its solution, V'PV
+  // (evaluated at the solution instead of linearised there), DF and chi-square test must be the
+  // full adjustment's, and it must hold no cofactors or observation statistics.
+  const Deck deck = arizona();
+  const AdjustmentResult full = adjust(deck);
+  const AdjustmentResult bare = adjust(deck, {.covariances = false});
+  REQUIRE(full.converged);
+  REQUIRE(bare.converged);
+  CHECK(bare.iterations.size() == full.iterations.size());
+  CHECK(difference(deck, full, bare).metres < 1e-9);
+  CHECK(bare.vtpv == Approx(full.vtpv).epsilon(1e-9));
+  CHECK(bare.iterations.back().vtpv == Approx(full.iterations.back().vtpv).epsilon(1e-9));
+  CHECK(bare.degrees_of_freedom == full.degrees_of_freedom);
+  REQUIRE(bare.chi_square.has_value());
+  CHECK(bare.chi_square->accepted == full.chi_square->accepted);
+  CHECK(bare.ordering_report.method == full.ordering_report.method);
+  CHECK(bare.residuals.empty());
+  CHECK(bare.standard_deviations.size() == 0);
+  CHECK(bare.cofactors.size() == 0);
+}
+
 TEST_CASE("Snooping rounds give what the adjustment of the cleaned deck gives") {
   // data/arizona.dat: three suspects (listing section 13), so three rounds from a warm start.
   const Deck deck = arizona();
