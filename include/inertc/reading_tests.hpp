@@ -145,7 +145,7 @@ struct ReadingTest {
   /// Baarda's bias-to-noise ratio sqrt(lambda_x) of the MDB: lambda_x sigma0^2 =
   /// nabla' C'P A Q A'P C nabla = nabla' (C'PC - M) nabla, the shift of the solution that the
   /// MDB causes in the metric of the normal equations. No estimable quantity f moves by more
-  /// than sqrt(lambda_x) sigma_f (Cauchy-Schwarz; Teunissen 2000, sec. 4.5).
+  /// than sqrt(lambda_x) sigma_f (Cauchy-Schwarz; Baarda 1968; Teunissen 2000, ch. 4).
   double bias_to_noise = 0.0;
 };
 
@@ -212,8 +212,8 @@ struct ReadingTests {
 
 /// AUTO's limit (`EXTERNAL=AUTO`): the external reliability is exact up to this many testable
 /// readings and bounded beyond. The exact one solves over the whole factor once per reading, so
-/// its cost grows as readings times factor; at this limit (a 35 x 35 grid) it is about a fifth
-/// of the whole run, and on a 70 x 70 grid it would be most of it.
+/// its cost grows as readings times factor: on a 32 x 32 grid (4,096 readings) it was a fifth of
+/// the whole run, on a 70 x 70 grid (19,600) most of it.
 inline constexpr int kExactExternalReadings = 5000;
 
 /// Whether `method` makes the external reliability of `testable` readings exactly.
@@ -229,7 +229,7 @@ struct ExternalReliabilities {
   /// Bounds only: the largest a-priori standard deviation of a station coordinate (metres, with
   /// its station and component) and of a line's length over its length (with its line). No
   /// undetected MDB moves a coordinate or a length by more than its bias-to-noise ratio times
-  /// these, and only they are that far from their adjusted values in standard deviations.
+  /// these.
   ExternalReliability scale;
   std::vector<ExternalReliability> readings;  ///< same order as ReadingTests::readings
 };
@@ -237,7 +237,7 @@ struct ExternalReliabilities {
 /// The external reliability of each testable reading of `tests` (untestable ones get zeros),
 /// by `method`. Exact: a solve with the factor per reading, made for blocks of readings at a
 /// time. Bound: from each reading's bias-to-noise ratio and the standard deviations of the
-/// coordinates and lines, which the factor's selected inverse holds.
+/// coordinates and lines, from the adjustment's own cofactors (result.cofactors).
 [[nodiscard]] ExternalReliabilities external_reliability(const Deck& deck,
                                                          const AdjustmentResult& result,
                                                          const ReadingCofactors& cofactors,
