@@ -99,41 +99,41 @@ std::optional<double> variance_of_unit_weight(double vtpv, int df) {
   return vtpv / df;
 }
 
-// The pairs of unknowns whose cofactors the accuracy analysis (every directly connected line's
-// latitudes and longitudes) and, with PRINT=CORRELATIONS, the parameter correlations (all of
-// them up to kFullCorrelationLimit, else each leg's set) need. The factor's pattern is made to
-// hold them (CholeskySolver::cover), so that the selected inverse gives them all and no section
+// The cliques of unknowns whose cofactors the accuracy analysis (every directly connected
+// line's latitudes and longitudes), with PRINT=CORRELATIONS the parameter correlations (all of
+// them up to kFullCorrelationLimit, else each leg's set) and, with `readings`, every reading's
+// blunder test (reading_couplings()) need. The factor's pattern is made to hold every pair of
+// each (CholeskySolver::cover), so that the selected inverse gives them all and no section
 // solves for a column per line: that would make the section's cost grow with the square of the
 // network.
-std::vector<std::pair<int, int>> covariance_pairs(const Deck& deck, const UnknownIndex& index) {
-  std::vector<std::pair<int, int>> pairs;
-  const auto clique = [&pairs](const std::vector<int>& unknowns) {
-    for (std::size_t a = 0; a < unknowns.size(); ++a)
-      for (std::size_t b = a + 1; b < unknowns.size(); ++b)
-        pairs.emplace_back(unknowns[a], unknowns[b]);
-  };
+std::vector<std::vector<int>> covariance_cliques(const Deck& deck, const UnknownIndex& index,
+                                                 const std::vector<Observation>* readings) {
+  std::vector<std::vector<int>> cliques;
   for (const Line& line : directly_connected_lines(deck.network))
-    clique({index.station(line.from, Component::Latitude),
-            index.station(line.from, Component::Longitude),
-            index.station(line.to, Component::Latitude),
-            index.station(line.to, Component::Longitude)});
-  if (!deck.options.prints(PrintSection::Correlations)) return pairs;
+    cliques.push_back({index.station(line.from, Component::Latitude),
+                       index.station(line.from, Component::Longitude),
+                       index.station(line.to, Component::Latitude),
+                       index.station(line.to, Component::Longitude)});
+  if (readings)
+    for (std::vector<int>& coupling : reading_couplings(*readings))
+      cliques.push_back(std::move(coupling));
+  if (!deck.options.prints(PrintSection::Correlations)) return cliques;
   const int first = index.station_unknowns();
   const int count = index.parameter_unknowns();
   if (count <= kFullCorrelationLimit) {
     std::vector<int> all(static_cast<std::size_t>(count));
     std::iota(all.begin(), all.end(), first);
-    clique(all);
-    return pairs;
+    cliques.push_back(std::move(all));
+    return cliques;
   }
   std::set<std::vector<int>> seen;
   for (std::size_t leg = 0; leg < deck.network.legs.size(); ++leg) {
     std::vector<int> set;
     for (int c = 0; c < kCategories; ++c)
       if (const auto k = deck.allocation.parameter(leg, c)) set.push_back(index.parameter(c, *k));
-    if (set.size() > 1 && seen.insert(set).second) clique(set);
+    if (set.size() > 1 && seen.insert(set).second) cliques.push_back(std::move(set));
   }
-  return pairs;
+  return cliques;
 }
 
 // Assembles and factors the scaled normal equations at x; throws AdjustmentError with the
@@ -142,7 +142,8 @@ class NormalSystem {
  public:
   NormalSystem(const Deck& deck, const UnknownIndex& index,
                const std::vector<Observation>& observations, const std::vector<double>& weights,
-               const Ordering& ordering, bool ordering_figures, bool covariances)
+               const Ordering& ordering, bool ordering_figures, bool covariances,
+               bool reading_couplings)
       : deck_(deck),
         index_(index),
         observations_(observations),
@@ -150,7 +151,37 @@ class NormalSystem {
         ordering_(ordering),
         ordering_figures_(ordering_figures),
         covariances_(covariances),
+        reading_couplings_(covariances && reading_couplings),
         normal_(observations, index.size()) {}
+
+  /// The factorisation at the solution, for the covariances: analysed once more on N with the
+  /// pairs the sections need (covariance_cliques()) added to its pattern, ordered by the
+  /// iterations' permutation or by AMD of the larger pattern, whichever factors with fewer
+  /// operations. The iterations factor N alone: the pairs would double their work on a grid.
+  void factor_for_covariances(const Eigen::VectorXd& x) {
+    // A pivot ratio depends on the order of elimination: the ones reported are those of the
+    // ordering of section 3, from the last iteration's factorisation (at the solution to within
+    // the convergence criterion).
+    std::optional<Eigen::VectorXd> iteration_ratios;
+    if (solver_.factorisations() > 0) iteration_ratios = ratios_;
+    if (covariances_) {
+      const auto start = std::chrono::steady_clock::now();
+      if (solver_.analyses() == 0) analyse();
+      const Eigen::SparseMatrix<double> covered = with_cliques(
+          normal_.scaled_matrix(),
+          covariance_cliques(deck_, index_, reading_couplings_ ? &observations_ : nullptr));
+      covered_ = static_cast<int>(covered.nonZeros() - normal_.scaled_matrix().nonZeros());
+      const std::size_t chosen = solver_.analyse_cheapest(
+          covered,
+          {{solver_.permutation(), CholmodOrdering::Amd}, {std::nullopt, CholmodOrdering::Amd}});
+      report_.covariance_factor_nonzeros = solver_.factor_nonzeros();
+      report_.covariance_ordering = chosen == 0 ? report_.method : "AMD";
+      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+      report_.covariance_seconds = elapsed.count();
+    }
+    factor_at(x);
+    if (iteration_ratios) ratios_ = std::move(*iteration_ratios);
+  }
 
   void factor_at(const Eigen::VectorXd& x) {
     Linearisation lin = linearise_all(observations_, x);
@@ -178,11 +209,7 @@ class NormalSystem {
   }
 
   /// The reordering's figures (listing section 3), complete after the first factor_at().
-  [[nodiscard]] OrderingReport ordering_report() const {
-    OrderingReport report = report_;
-    report.factor_nonzeros = solver_.factor_nonzeros();
-    return report;
-  }
+  [[nodiscard]] OrderingReport ordering_report() const { return report_; }
 
   [[nodiscard]] Eigen::VectorXd correction() const {
     return normal_.scale().cwiseProduct(solver_.solve(normal_.scaled_rhs()));
@@ -199,6 +226,8 @@ class NormalSystem {
   [[nodiscard]] const CholeskySolver& solver() const { return solver_; }
   /// Pairs of unknowns added to the factor's pattern for the covariances (CholeskySolver::cover).
   [[nodiscard]] int covered() const { return covered_; }
+  /// Whether those pairs include the reading tests' (reading_couplings()).
+  [[nodiscard]] bool covers_reading_couplings() const { return reading_couplings_; }
 
  private:
   const Deck& deck_;
@@ -208,6 +237,7 @@ class NormalSystem {
   const Ordering& ordering_;
   bool ordering_figures_;
   bool covariances_;
+  bool reading_couplings_;
   NormalEquations normal_;
   CholeskySolver solver_;
   std::vector<LinearisedRow> rows_;
@@ -229,8 +259,6 @@ class NormalSystem {
       if (o.name == "BANKER") banker = candidates.back().permutation;
     }
     const std::size_t chosen = solver_.analyse_cheapest(normal_.scaled_matrix(), candidates);
-    if (covariances_)
-      covered_ = solver_.cover(normal_.scaled_matrix(), covariance_pairs(deck_, index_));
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
     const std::string name = automatic ? ordering_.candidates[chosen].name : ordering_.name;
     if (ordering_figures_) {
@@ -249,6 +277,7 @@ class NormalSystem {
       for (std::size_t c = 0; c < candidates.size(); ++c)
         report_.candidates.push_back(
             {ordering_.candidates[c].name, solver_.costs()[c].nonzeros, solver_.costs()[c].flops});
+    report_.factor_nonzeros = solver_.factor_nonzeros();
     report_.seconds = elapsed.count();
   }
 };
@@ -302,6 +331,7 @@ void fill_statistics(const Deck& deck, const std::vector<double>& weights,
   result.pivot_ratios = system.pivot_ratios();
   result.ordering_report = system.ordering_report();
   result.pattern_pairs_added = system.covered();
+  result.reading_couplings_covered = system.covers_reading_couplings();
   result.standard_deviations.resize(result.unknown_count());
   for (int k = 0; k < result.unknown_count(); ++k)
     result.standard_deviations[k] = std::sqrt(variance * z[k]) * scale[k];
@@ -360,7 +390,8 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
                       (options.variance_factors.empty() ? 1.0 : options.variance_factors[i]));
 
   NormalSystem system(deck, result.unknowns, result.observations, weights, ordering,
-                      options.ordering_figures, options.covariances);
+                      options.ordering_figures, options.covariances,
+                      options.observation_statistics && options.reading_tests);
   if (options.start && options.start->size() != result.unknown_count())
     throw std::invalid_argument("one start value per unknown expected");
   Eigen::VectorXd x = options.start ? *options.start : result.initial;
@@ -392,7 +423,7 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
   result.values = x;
   if (options.covariances) {
     // Cofactors, residuals and redundancies belong to the final solution: linearise there.
-    system.factor_at(x);
+    system.factor_for_covariances(x);
     reached();
     result.vtpv = system.vtpv();
   } else {

@@ -23,6 +23,10 @@ Eigen::VectorXd Cofactors::column(int j) const {
   return scale_.cwiseProduct(scaled_.column(j)) * scale_[j];
 }
 
+Eigen::MatrixXd Cofactors::solve(const Eigen::MatrixXd& b) const {
+  return scale_.asDiagonal() * scaled_.solve(scale_.asDiagonal() * b);
+}
+
 Eigen::MatrixXd Cofactors::block(std::span<const int> unknowns, int* columns_solved) const {
   ++counters_.blocks;
   const auto n = static_cast<Eigen::Index>(unknowns.size());

@@ -282,6 +282,9 @@ Json ordering_json(const OrderingReport& report, bool print_time) {
   j["profile"] = {{"before", report.profile_before}, {"after", report.profile_after}};
   j["half_bandwidth"] = {{"before", report.bandwidth_before}, {"after", report.bandwidth_after}};
   j["factor_nonzeros"] = report.factor_nonzeros;
+  if (report.covariance_factor_nonzeros)
+    j["covariance_factor"] = {{"method", report.covariance_ordering},
+                              {"factor_nonzeros", *report.covariance_factor_nonzeros}};
   if (!report.candidates.empty()) {
     j["requested"] = report.requested;
     Json candidates = Json::array();

@@ -53,9 +53,15 @@ void write_ordering(Listing& listing, const OrderingReport& report, bool print_t
         "4.1)");
   listing.line();
   listing.line(fmt::format(" NON-ZEROS OF THE CHOLESKY FACTOR    {:>12}", report.factor_nonzeros));
+  if (report.covariance_factor_nonzeros)
+    listing.line(fmt::format(
+        " AND OF THE FACTOR AT THE SOLUTION   {:>12}   (ORDERED BY {}, WITH THE PAIRS OF UNKNOWNS "
+        "THE COVARIANCES NEED)",
+        *report.covariance_factor_nonzeros, report.covariance_ordering));
   listing.line(
       print_time
-          ? fmt::format(" TIME TAKEN (ORDERING AND ANALYSIS)  {:>12.3f} s", report.seconds)
+          ? fmt::format(" TIME TAKEN (ORDERING AND ANALYSIS)  {:>12.3f} s",
+                        report.seconds + report.covariance_seconds)
           : std::string(
                 " TIME TAKEN (ORDERING AND ANALYSIS)  NOT PRINTED (SOURCE_DATE_EPOCH IS SET)"));
   listing.line();

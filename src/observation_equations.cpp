@@ -234,4 +234,42 @@ std::vector<int> row_pattern(const Observation& observation) {
   return pattern;
 }
 
+std::vector<std::vector<std::size_t>> difference_rows(const std::vector<Observation>& observations,
+                                                      std::size_t legs) {
+  std::vector<std::vector<std::size_t>> rows(legs);
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const Observation& o = observations[i];
+    if (o.kind != ObservationKind::InertialDifference || o.component != Component::Latitude)
+      continue;
+    auto& leg = rows[o.leg];
+    if (leg.size() <= o.from) leg.resize(o.from + 1, observations.size());
+    leg[o.from] = i;
+  }
+  return rows;
+}
+
+std::vector<std::vector<int>> reading_couplings(const std::vector<Observation>& observations) {
+  std::size_t legs = 0;
+  for (const Observation& o : observations)
+    if (o.kind == ObservationKind::InertialDifference) legs = std::max(legs, o.leg + 1);
+  const std::size_t none = observations.size();  // difference_rows' filler
+  std::vector<std::vector<int>> couplings;
+  for (const auto& leg : difference_rows(observations, legs))
+    for (std::size_t r = 0; r < leg.size(); ++r) {
+      if (r + 1 == leg.size() && r > 0) break;  // the last difference: coupled with the one before
+      std::vector<int> u;
+      for (std::size_t k : {leg[r], r + 1 < leg.size() ? leg[r + 1] : none}) {
+        if (k == none) continue;
+        for (std::size_t c = 0; c < 3; ++c) {
+          const std::vector<int> pattern = row_pattern(observations[k + c]);
+          u.insert(u.end(), pattern.begin(), pattern.end());
+        }
+      }
+      std::sort(u.begin(), u.end());
+      u.erase(std::unique(u.begin(), u.end()), u.end());
+      couplings.push_back(std::move(u));
+    }
+  return couplings;
+}
+
 }  // namespace inertc

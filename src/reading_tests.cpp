@@ -18,22 +18,6 @@ namespace {
 
 constexpr double kUntestable = 1e-8;
 
-// First observation row (the latitude) of every difference: rows[leg][pair], pair r being the
-// difference from reading r to r + 1.
-std::vector<std::vector<std::size_t>> difference_rows(const std::vector<Observation>& observations,
-                                                      std::size_t legs) {
-  std::vector<std::vector<std::size_t>> rows(legs);
-  for (std::size_t i = 0; i < observations.size(); ++i) {
-    const Observation& o = observations[i];
-    if (o.kind != ObservationKind::InertialDifference || o.component != Component::Latitude)
-      continue;
-    auto& leg = rows[o.leg];
-    if (leg.size() <= o.from) leg.resize(o.from + 1, observations.size());
-    leg[o.from] = i;
-  }
-  return rows;
-}
-
 ReadingRows reading_rows(const std::vector<std::vector<std::size_t>>& rows, ReadingRef ref,
                          std::size_t readings) {
   ReadingRows out;
@@ -69,7 +53,10 @@ std::vector<LinearisedRow> linearised(const AdjustmentResult& result,
 
 }  // namespace
 
+// Either the adjustment's own cofactors, when its factor's pattern holds the readings'
+// couplings, or a factorisation of N on a pattern that does.
 struct ReadingCofactors::Impl {
+  std::optional<Cofactors> adjustment;
   CholeskySolver solver;
   SelectedInverse inverse;
   Eigen::VectorXd scale;
@@ -82,6 +69,10 @@ ReadingCofactors::~ReadingCofactors() = default;
 ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
     : impl_(std::make_unique<Impl>()) {
   const int n = result.unknown_count();
+  if (result.reading_couplings_covered && result.cofactors.size() == n) {
+    impl_->adjustment = result.cofactors;  // shares its selected inverse and factor
+    return;
+  }
   if (result.weights.size() != result.observations.size())
     throw std::logic_error("reading cofactors need the adjustment's weights");
   // The pattern first, as each column's rows (upper triangle): N's own entries and the
@@ -104,29 +95,7 @@ ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
     std::sort(u.begin(), u.end());
     clique(u);
   }
-  // Reading r + 1 enters differences r and r + 1: all unknowns of both, in all three
-  // components. A leg of one difference (two readings, an *UP* straight to an *UP*) still
-  // needs its own three components coupled: each of its readings enters only that one.
-  std::size_t legs = 0;
-  for (const Observation& o : result.observations)
-    if (o.kind == ObservationKind::InertialDifference) legs = std::max(legs, o.leg + 1);
-  const auto differences = difference_rows(result.observations, legs);
-  const std::size_t none = result.observations.size();  // difference_rows' filler
-  for (const auto& leg : differences)
-    for (std::size_t r = 0; r < leg.size(); ++r) {
-      if (r + 1 == leg.size() && r > 0) break;  // the last difference: coupled with the one before
-      std::vector<int> u;
-      for (std::size_t k : {leg[r], r + 1 < leg.size() ? leg[r + 1] : none}) {
-        if (k == none) continue;
-        for (std::size_t c = 0; c < 3; ++c) {
-          const std::vector<int> pattern = row_pattern(result.observations[k + c]);
-          u.insert(u.end(), pattern.begin(), pattern.end());
-        }
-      }
-      std::sort(u.begin(), u.end());
-      u.erase(std::unique(u.begin(), u.end()), u.end());
-      clique(u);
-    }
+  for (const std::vector<int>& coupling : reading_couplings(result.observations)) clique(coupling);
   Eigen::SparseMatrix<double> upper(n, n);
   {
     std::vector<int> starts{0};
@@ -172,21 +141,24 @@ ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
 }
 
 double ReadingCofactors::at(int i, int j) const {
-  return impl_->inverse.at(i, j) * impl_->scale[i] * impl_->scale[j];
+  const std::optional<double> value = entry(i, j);
+  if (!value) throw std::out_of_range("a cofactor no reading couples");
+  return *value;
 }
 
 std::optional<double> ReadingCofactors::entry(int i, int j) const {
+  if (impl_->adjustment) return impl_->adjustment->entry(i, j);
   const std::optional<double> value = impl_->inverse.entry(i, j);
   if (!value) return std::nullopt;
   return *value * impl_->scale[i] * impl_->scale[j];
 }
 
 Eigen::VectorXd ReadingCofactors::solve(const Eigen::VectorXd& b) const {
-  const Eigen::VectorXd& d = impl_->scale;
-  return d.cwiseProduct(impl_->solver.solve(d.cwiseProduct(b)));
+  return solve_columns(b);
 }
 
 Eigen::MatrixXd ReadingCofactors::solve_columns(const Eigen::MatrixXd& b) const {
+  if (impl_->adjustment) return impl_->adjustment->solve(b);
   const Eigen::VectorXd& d = impl_->scale;
   return d.asDiagonal() * impl_->solver.solve_columns(d.asDiagonal() * b);
 }

@@ -140,8 +140,13 @@ Eigen::MatrixXd SelectedInverse::columns(std::span<const int> js) const {
     if (js[c] < 0 || js[c] >= n) throw std::out_of_range("inverse column outside the matrix");
     e(js[c], static_cast<Eigen::Index>(c)) = 1.0;
   }
+  return solve(e);
+}
+
+Eigen::MatrixXd SelectedInverse::solve(const Eigen::MatrixXd& b) const {
   if (!solve_) throw std::logic_error("selected inverse without its factor");
-  return solve_(e);
+  if (b.rows() != size()) throw std::invalid_argument("right-hand side of the wrong size");
+  return solve_(b);
 }
 
 }  // namespace inertc

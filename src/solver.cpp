@@ -7,6 +7,7 @@
 #endif
 
 #include <algorithm>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -210,22 +211,42 @@ std::size_t CholeskySolver::analyse_cheapest(const Eigen::SparseMatrix<double>& 
 }
 
 int CholeskySolver::cover(const Eigen::SparseMatrix<double>& upper,
-                          const std::vector<std::pair<int, int>>& pairs) {
+                          const std::vector<std::vector<int>>& cliques) {
   Impl& s = *impl_;
   if (!s.factor) throw std::logic_error("cover before analyse");
   const SupernodalLayout& layout = *s.layout;
   const int n = layout.size();
-  std::vector<std::pair<int, int>> missing;  // (row, column) of the upper triangle of N
-  for (const auto& [i, j] : pairs)
-    if (layout.connected(i, j) && !layout.locate(i, j))
-      missing.emplace_back(std::min(i, j), std::max(i, j));
-  if (missing.empty()) return 0;
-  // The pattern of N with the missing pairs: an upper triangle, sorted and without duplicates.
+  // Every pair the pattern must hold goes into the matrix analysed, not only those off the
+  // present pattern: a pair on it only because CHOLMOD merged supernodes (explicit zeros) can
+  // leave it when the analysis is repeated, whereas the matrix's own entries stay on L + L'.
+  const auto in_matrix = [&upper](int r, int c) {
+    const int* begin = upper.innerIndexPtr() + upper.outerIndexPtr()[c];
+    const int* end = upper.innerIndexPtr() + upper.outerIndexPtr()[c + 1];
+    return std::binary_search(begin, end, r);
+  };
+  std::vector<std::pair<int, int>> wanted;  // (row, column) of the upper triangle of N
+  bool missing = false;
+  for (const std::vector<int>& clique : cliques)
+    for (std::size_t a = 0; a < clique.size(); ++a)
+      for (std::size_t b = a + 1; b < clique.size(); ++b) {
+        const int r = std::min(clique[a], clique[b]), c = std::max(clique[a], clique[b]);
+        if (r == c || !layout.connected(r, c) || in_matrix(r, c)) continue;
+        wanted.emplace_back(r, c);
+        missing = missing || !layout.locate(r, c);
+      }
+  if (!missing) return 0;
+  // Cliques overlap (a line's ends, consecutive readings): each pair once.
+  std::sort(wanted.begin(), wanted.end());
+  wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+  const auto added = std::count_if(wanted.begin(), wanted.end(), [&layout](const auto& p) {
+    return !layout.locate(p.first, p.second);
+  });
+  // The pattern of N with the pairs: an upper triangle, sorted and without duplicates.
   std::vector<std::vector<int>> columns(static_cast<std::size_t>(n));
   for (int c = 0; c < n; ++c)
     for (int p = upper.outerIndexPtr()[c]; p < upper.outerIndexPtr()[c + 1]; ++p)
       columns[c].push_back(upper.innerIndexPtr()[p]);
-  for (const auto& [r, c] : missing) columns[c].push_back(r);
+  for (const auto& [r, c] : wanted) columns[c].push_back(r);
   std::vector<int> starts{0}, indices;
   for (auto& column : columns) {
     std::sort(column.begin(), column.end());
@@ -254,7 +275,7 @@ int CholeskySolver::cover(const Eigen::SparseMatrix<double>& upper,
   s.factor->f = covered;
   s.layout = layout_of(*covered);
   s.factored = false;
-  return static_cast<int>(missing.size());
+  return static_cast<int>(added);
 }
 
 const std::vector<FactorCost>& CholeskySolver::costs() const {
@@ -374,6 +395,54 @@ int CholeskySolver::analyses() const {
 }
 int CholeskySolver::factorisations() const {
   return impl_->factorisations;
+}
+
+Eigen::SparseMatrix<double> with_cliques(const Eigen::SparseMatrix<double>& upper,
+                                         const std::vector<std::vector<int>>& cliques) {
+  const int n = static_cast<int>(upper.cols());
+  // The connected components of N's graph, by union-find with path halving.
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto root = [&parent](int k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  for (int c = 0; c < n; ++c)
+    for (int p = upper.outerIndexPtr()[c]; p < upper.outerIndexPtr()[c + 1]; ++p)
+      parent[root(upper.innerIndexPtr()[p])] = root(c);
+  std::vector<std::vector<int>> columns(static_cast<std::size_t>(n));
+  for (const std::vector<int>& clique : cliques)
+    for (std::size_t a = 0; a < clique.size(); ++a)
+      for (std::size_t b = a + 1; b < clique.size(); ++b) {
+        const int r = std::min(clique[a], clique[b]), c = std::max(clique[a], clique[b]);
+        if (r != c && root(r) == root(c)) columns[c].push_back(r);
+      }
+  Eigen::SparseMatrix<double> out(n, n);
+  std::vector<int> starts{0}, indices;
+  std::vector<double> values;
+  for (int c = 0; c < n; ++c) {
+    std::vector<std::pair<int, double>> column;
+    for (int p = upper.outerIndexPtr()[c]; p < upper.outerIndexPtr()[c + 1]; ++p)
+      column.emplace_back(upper.innerIndexPtr()[p], upper.valuePtr()[p]);
+    for (int r : columns[c]) column.emplace_back(r, 0.0);
+    std::vector<int>().swap(columns[c]);
+    // N's own entry first among equal rows, so that unique() keeps its value.
+    std::stable_sort(column.begin(), column.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    column.erase(std::unique(column.begin(), column.end(),
+                             [](const auto& x, const auto& y) { return x.first == y.first; }),
+                 column.end());
+    for (const auto& [r, v] : column) {
+      indices.push_back(r);
+      values.push_back(v);
+    }
+    starts.push_back(static_cast<int>(indices.size()));
+  }
+  out.resizeNonZeros(static_cast<Eigen::Index>(indices.size()));
+  std::copy(starts.begin(), starts.end(), out.outerIndexPtr());
+  std::copy(indices.begin(), indices.end(), out.innerIndexPtr());
+  std::copy(values.begin(), values.end(), out.valuePtr());
+  return out;
 }
 
 }  // namespace inertc

@@ -92,10 +92,13 @@ struct AdjustmentResult {
   /// The ordering used (its method) and its figures (listing section 3), the factor's
   /// non-zeros among them.
   OrderingReport ordering_report;
-  /// Pairs of unknowns that the accuracy analysis and the correlations need and that were
-  /// added to the factor's pattern so that the selected inverse holds them (0 when the
-  /// pattern of N already gives them all).
+  /// Pairs of unknowns that the accuracy analysis, the correlations and the reading tests need
+  /// and that were added to the factor's pattern so that the selected inverse holds them (0
+  /// when the pattern of N already gives them all).
   int pattern_pairs_added = 0;
+  /// Whether the factor's pattern also holds every pair of unknowns of reading_couplings(), so
+  /// that `cofactors` gives each reading's test all it needs (AdjustmentOptions::reading_tests).
+  bool reading_couplings_covered = false;
 
   /// n, the observations.
   [[nodiscard]] int observation_count() const { return static_cast<int>(observations.size()); }
@@ -130,6 +133,11 @@ struct AdjustmentOptions {
   /// the chi-square test and the ordering's report alone, and no factorisation at the solution
   /// reached: what data snooping's adjustment of the cleaned deck needs for its summary.
   bool covariances = true;
+  /// With the covariances and the observation statistics: the pairs of unknowns of every
+  /// reading's blunder test (reading_couplings()) put on the factor's pattern as well, so that
+  /// the reading tests and data snooping take their cofactors from this adjustment's selected
+  /// inverse instead of factoring N again for them.
+  bool reading_tests = true;
   /// The profile figures of the ordering (OrderingReport's profiles and bandwidths, listing
   /// section 3). Without them the report holds only the method, the order of N, the factor's
   /// non-zeros and the seconds; the schemes of a study print no section 3, so they skip them

@@ -43,6 +43,9 @@ class Cofactors {
   [[nodiscard]] Eigen::VectorXd diagonal() const;
   /// Column j of Q, by one forward and one back substitution: D (D N D)^-1 e_j D_j.
   [[nodiscard]] Eigen::VectorXd column(int j) const;
+  /// Q B for a block of right-hand sides, in one solve: D (D N D)^-1 D B. Not counted in
+  /// counters(), which count what the sections ask of the cofactors.
+  [[nodiscard]] Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
   /// The cofactors Q_ab of the unknowns listed (a, b index `unknowns`), symmetric. Entries on
   /// the factor's pattern come from the selected inverse; for every column with an entry off
   /// the pattern the whole column is solved for, and `columns_solved`, when given, counts them.

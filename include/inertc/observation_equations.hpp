@@ -114,6 +114,21 @@ struct LinearisedRow {
 /// ObservationModel::involves(), so that they are the same as linearise()'s.
 [[nodiscard]] std::vector<int> row_pattern(const Observation& observation);
 
+/// The first observation row (the latitude) of every inertial difference: rows[leg][r] for the
+/// difference from reading r to reading r + 1 of the leg (legs: Network::legs.size()); the
+/// longitude and elevation rows follow it. A difference a leg lacks holds observations.size().
+[[nodiscard]] std::vector<std::vector<std::size_t>> difference_rows(
+    const std::vector<Observation>& observations, std::size_t legs);
+
+/// For every reading, the unknowns of the differences it enters (the one ending at it and the
+/// one starting from it), all three components, sorted: the unknowns whose cofactors the
+/// reading's blunder test needs (reading_tests.hpp). Reading r + 1 of a leg couples the
+/// stations of readings r and r + 2, and the components of the two, which N does not. A reading
+/// at an end of a leg enters one difference, all of whose unknowns its neighbour's list holds,
+/// so it has a list of its own only in a leg of one difference.
+[[nodiscard]] std::vector<std::vector<int>> reading_couplings(
+    const std::vector<Observation>& observations);
+
 /// Evaluates F at x and its analytic partial derivatives (the model's, differentiated).
 [[nodiscard]] LinearisedRow linearise(const Observation& observation, const Eigen::VectorXd& x);
 

@@ -32,8 +32,15 @@ struct OrderingReport {
   int bandwidth_before = 0;         ///< half-bandwidth in the natural order
   std::int64_t profile_after = 0;   ///< profile in the order CHOLMOD factored
   int bandwidth_after = 0;          ///< half-bandwidth in that order
-  long factor_nonzeros = 0;         ///< non-zeros of the Cholesky factor L
+  long factor_nonzeros = 0;         ///< non-zeros of the Cholesky factor L of the iterations
   double seconds = 0.0;  ///< wall time to compute the ordering and CHOLMOD's symbolic analysis
+  /// The factor at the solution, from which the covariances come (the selected inverse): its
+  /// pattern also holds the pairs of unknowns the sections need (adjustment.cpp), so it is
+  /// analysed once more, ordered by `method`'s permutation or by AMD of the larger pattern,
+  /// whichever factors with fewer operations. None without covariances.
+  std::optional<long> covariance_factor_nonzeros;
+  std::string covariance_ordering;  ///< `method` or AMD
+  double covariance_seconds = 0.0;  ///< wall time of that analysis
   /// ORDER=AUTO: every candidate analysed, in the order tried; `method` is the one taken.
   std::vector<OrderingCandidate> candidates;
   /// ORDER=AUTO: the profile and half-bandwidth of Banker's ordering (thesis §4.1's measure),

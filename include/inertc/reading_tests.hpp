@@ -17,10 +17,12 @@
 ///
 /// The 6x6 block of Q_vv of a reading needs Q between the stations before and after it, which
 /// need not be coupled in N and so may lie off the pattern of the adjustment's factor. The
-/// tests therefore factor N once more with those couplings added to its pattern (explicit
-/// zeros: the matrix is the same), and take every entry they need from that factor's selected
-/// inverse: one factorisation and one selected inverse in all, whatever the number of readings,
-/// and a fixed amount of work per reading.
+/// adjustment therefore puts those couplings (reading_couplings()) on its factor's pattern
+/// before it factors (AdjustmentOptions::reading_tests), and the tests take every entry they
+/// need from its selected inverse: no factorisation of their own, whatever the number of
+/// readings, and a fixed amount of work per reading. For an adjustment made without them,
+/// ReadingCofactors factors N once more with the couplings added to its pattern (explicit
+/// zeros: the matrix is the same).
 ///
 /// Units: blunders and MDBs in metres north, east, up at the reading (latitude and longitude
 /// converted with M and N cos(phi) at the latitude shown there); statistics dimensionless.
@@ -44,7 +46,9 @@ namespace inertc {
 /// unknowns of the differences it enters (see above).
 class ReadingCofactors {
  public:
-  /// Factors A'PA of `result` (its observations and weights, linearised at its solution).
+  /// The cofactors of `result` itself when its pattern covers the readings' couplings
+  /// (AdjustmentResult::reading_couplings_covered); otherwise factors A'PA of `result` (its
+  /// observations and weights, linearised at its solution) on a pattern that does.
   explicit ReadingCofactors(const AdjustmentResult& result);
   ReadingCofactors(ReadingCofactors&&) noexcept;
   ReadingCofactors& operator=(ReadingCofactors&&) noexcept;

@@ -55,6 +55,8 @@ class SelectedInverse {
   /// Columns js of N^-1 (one per column of the result), in one multi-right-hand-side solve:
   /// CHOLMOD's supernodal solve then runs at BLAS-3 speed over the block.
   [[nodiscard]] Eigen::MatrixXd columns(std::span<const int> js) const;
+  /// N^-1 B for a block of right-hand sides in the original order, in one solve.
+  [[nodiscard]] Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
 
  private:
   std::shared_ptr<const SupernodalLayout> layout_;

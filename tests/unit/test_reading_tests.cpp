@@ -300,3 +300,44 @@ TEST_CASE("Difference tests: w is -V/SDV, tau uses the a-posteriori sigma, MDB s
     CHECK(t.mdb == Approx(o.sd * o.metres_per_unit * std::sqrt(levels.lambda0 / r.redundancy)));
   }
 }
+
+TEST_CASE("The adjustment's own cofactors hold every pair the reading tests need") {
+  const Deck deck = small_deck(5);
+  const AdjustmentResult result = adjust(deck);
+  REQUIRE(result.reading_couplings_covered);
+  REQUIRE(result.ordering_report.covariance_factor_nonzeros.has_value());
+  AdjustmentOptions separate;
+  separate.reading_tests = false;  // the reading tests then factor N once more on their own
+  const AdjustmentResult apart = adjust(deck, separate);
+  REQUIRE_FALSE(apart.reading_couplings_covered);
+  const ReadingCofactors shared(result), own(apart);
+  const Eigen::MatrixXd q = dense_cofactors(dense(result));
+  long pairs = 0;
+  for (const std::vector<int>& coupling : reading_couplings(result.observations))
+    for (int a : coupling)
+      for (int b : coupling) {
+        // Relative to the pair's scale: a free network's N is ill-conditioned (its three
+        // factorisations agree to a few 1e-10 of it).
+        const double tolerance = 1e-8 * std::sqrt(q(a, a) * q(b, b));
+        REQUIRE(result.cofactors.entry(a, b).has_value());
+        CHECK(std::abs(*result.cofactors.entry(a, b) - q(a, b)) < tolerance);
+        CHECK(std::abs(shared.at(a, b) - own.at(a, b)) < tolerance);
+        ++pairs;
+      }
+  CHECK(pairs > 10000);
+  // The solves the external reliability makes: the same factor's, the same Q.
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(result.unknown_count(), -1.0, 1.0);
+  const Eigen::VectorXd expected = q * b;
+  CHECK((shared.solve(b) - expected).norm() < 1e-8 * expected.norm());
+  CHECK((own.solve(b) - expected).norm() < 1e-8 * expected.norm());
+  // And the tests themselves, made from either.
+  const BMethodLevels levels = b_method(0.001, 0.8, 3);
+  const ReadingTests from_shared = test_readings(deck, result, shared, levels);
+  const ReadingTests from_own = test_readings(deck, apart, own, levels);
+  REQUIRE(from_shared.readings.size() == from_own.readings.size());
+  for (std::size_t k = 0; k < from_shared.readings.size(); ++k) {
+    CHECK(from_shared.readings[k].statistic ==
+          Approx(from_own.readings[k].statistic).epsilon(1e-8).margin(1e-10));
+    CHECK(from_shared.readings[k].mdb == Approx(from_own.readings[k].mdb).epsilon(1e-8));
+  }
+}

@@ -267,12 +267,12 @@ TEST_CASE("cover puts requested pairs on the factor's pattern; the factor is sti
   CholeskySolver solver;
   solver.analyse(upper, std::nullopt);
   REQUIRE(solver.factorise(upper));
-  std::vector<std::pair<int, int>> wanted;
+  std::vector<std::vector<int>> wanted;  // pairs: cliques of two
   {
     const SelectedInverse before = solver.selected_inverse();
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j)
-        if (!before.entry(i, j) && (i * 7 + j) % 5 == 0) wanted.emplace_back(i, j);
+        if (!before.entry(i, j) && (i * 7 + j) % 5 == 0) wanted.push_back({i, j});
   }
   REQUIRE(wanted.size() > 20);
   const long nonzeros_before = solver.factor_nonzeros();
@@ -283,7 +283,8 @@ TEST_CASE("cover puts requested pairs on the factor's pattern; the factor is sti
   REQUIRE(solver.factorise(upper));
   const SelectedInverse z = solver.selected_inverse();
   const double scale = inverse.cwiseAbs().maxCoeff();
-  for (const auto& [i, j] : wanted) {
+  for (const auto& pair : wanted) {
+    const int i = pair[0], j = pair[1];
     REQUIRE(z.entry(i, j).has_value());
     CHECK(std::abs(*z.entry(i, j) - inverse(i, j)) < 1e-10 * scale);
   }
@@ -325,4 +326,38 @@ TEST_CASE("Supernodal layout: where an entry of L + L' lies, and which unknowns 
   CHECK_FALSE(layout.locate(3, 0).has_value());
   CHECK(layout.locate(3, 3).has_value());
   CHECK_THROWS_AS(SupernodalLayout(factor, {0, 1, 2}), std::logic_error);
+}
+
+TEST_CASE("with_cliques adds a clique's connected pairs as explicit zeros, and nothing else",
+          "[solver]") {
+  // Two components: unknowns 0-1-2 (a path) and 3-4 (a pair). N's values stay.
+  Eigen::SparseMatrix<double> upper(5, 5);
+  std::vector<Eigen::Triplet<double>> t{{0, 0, 4.0}, {1, 1, 4.0}, {2, 2, 4.0}, {3, 3, 4.0},
+                                        {4, 4, 4.0}, {0, 1, 1.0}, {1, 2, 1.0}, {3, 4, 1.0}};
+  upper.setFromTriplets(t.begin(), t.end());
+  upper.makeCompressed();
+  const Eigen::SparseMatrix<double> covered = with_cliques(upper, {{2, 0, 3}, {1, 0}});
+  // (0, 2) is added; (0, 3) and (2, 3) join the components and are not; (0, 1) is N's own.
+  CHECK(covered.nonZeros() == upper.nonZeros() + 1);
+  CHECK(covered.coeff(0, 2) == 0.0);
+  CHECK(covered.coeff(0, 1) == 1.0);
+  CHECK(covered.coeff(1, 1) == 4.0);
+  CHECK(covered.coeff(0, 3) == 0.0);
+  bool found = false;
+  for (Eigen::SparseMatrix<double>::InnerIterator it(covered, 2); it; ++it)
+    found = found || it.row() == 0;
+  CHECK(found);
+  for (Eigen::SparseMatrix<double>::InnerIterator it(covered, 3); it; ++it) CHECK(it.row() >= 3);
+  // Analysed in place of N, the factor's pattern holds the pair; N itself factors on it.
+  CholeskySolver solver;
+  solver.analyse(covered, std::nullopt);
+  REQUIRE(solver.factorise(upper));
+  const SelectedInverse z = solver.selected_inverse();
+  const Eigen::MatrixXd triangle(upper);
+  const Eigen::MatrixXd dense =
+      triangle + triangle.transpose() - Eigen::MatrixXd(triangle.diagonal().asDiagonal());
+  const Eigen::MatrixXd inverse = dense.inverse();
+  REQUIRE(z.entry(0, 2).has_value());
+  CHECK(*z.entry(0, 2) == Approx(inverse(0, 2)).epsilon(1e-12));
+  CHECK(*z.entry(0, 3) == 0.0);
 }
