@@ -103,7 +103,7 @@ std::optional<double> variance_of_unit_weight(double vtpv, int df) {
 // line's latitudes and longitudes), with PRINT=CORRELATIONS the parameter correlations (all of
 // them up to kFullCorrelationLimit, else each leg's set) and, with `readings`, every reading's
 // blunder test (reading_couplings()) need. The factor's pattern is made to hold every pair of
-// each (CholeskySolver::cover), so that the selected inverse gives them all and no section
+// each (with_cliques()), so that the selected inverse gives them all and no section
 // solves for a column per line: that would make the section's cost grow with the square of the
 // network.
 std::vector<std::vector<int>> covariance_cliques(const Deck& deck, const UnknownIndex& index,
@@ -224,7 +224,7 @@ class NormalSystem {
     return normal_.scaled_matrix().diagonal();
   }
   [[nodiscard]] const CholeskySolver& solver() const { return solver_; }
-  /// Pairs of unknowns added to the factor's pattern for the covariances (CholeskySolver::cover).
+  /// Pairs of unknowns added to the factor's pattern for the covariances (with_cliques()).
   [[nodiscard]] int covered() const { return covered_; }
   /// Whether those pairs include the reading tests' (reading_couplings()).
   [[nodiscard]] bool covers_reading_couplings() const { return reading_couplings_; }

@@ -93,8 +93,8 @@ struct AdjustmentResult {
   /// non-zeros among them.
   OrderingReport ordering_report;
   /// Pairs of unknowns that the accuracy analysis, the correlations and the reading tests need
-  /// and that were added to the factor's pattern so that the selected inverse holds them (0
-  /// when the pattern of N already gives them all).
+  /// and that were added to the pattern of N for the factor at the solution, so that the
+  /// selected inverse holds them (0 when N couples them all).
   int pattern_pairs_added = 0;
   /// Whether the factor's pattern also holds every pair of unknowns of reading_couplings(), so
   /// that `cofactors` gives each reading's test all it needs (AdjustmentOptions::reading_tests).

@@ -56,16 +56,6 @@ class CholeskySolver {
   /// as one analysis.
   std::size_t analyse_cheapest(const Eigen::SparseMatrix<double>& upper,
                                const std::vector<Candidate>& candidates);
-  /// Makes the pattern of the analysed factor hold every pair (i, j) of original unknowns
-  /// within each clique given (a list of unknowns; a pair is a clique of two), so that the
-  /// selected inverse has their entries. Pairs in different connected components of N's graph
-  /// (their entry is exactly 0) need nothing. When every other pair is on the pattern already,
-  /// nothing changes; otherwise all of them (those on it too, which may be there only as
-  /// explicit zeros of merged supernodes) are added to the pattern of `upper` and the analysis
-  /// is repeated with the same permutation (the fill grows only along their paths in the
-  /// elimination tree). Returns how many pairs were off the pattern; factorise() then takes
-  /// `upper` itself.
-  int cover(const Eigen::SparseMatrix<double>& upper, const std::vector<std::vector<int>>& cliques);
   /// The predicted cost of the factor of each ordering of the last analysis.
   [[nodiscard]] const std::vector<FactorCost>& costs() const;
   /// Numeric factorisation of a matrix with the analysed pattern. Returns false when the

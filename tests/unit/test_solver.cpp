@@ -258,7 +258,7 @@ TEST_CASE("analyse_cheapest keeps the ordering with the fewest operations", "[so
   CHECK((solver.solve(b) - a.ldlt().solve(b)).norm() < 1e-9 * a.ldlt().solve(b).norm());
 }
 
-TEST_CASE("cover puts requested pairs on the factor's pattern; the factor is still N's",
+TEST_CASE("Analysed with_cliques, the factor's pattern holds the pairs; the factor is still N's",
           "[solver]") {
   const Eigen::MatrixXd a = grid_spd(8, 1, 13);  // a 2-D grid: many pairs off the pattern
   const int n = static_cast<int>(a.rows());
@@ -276,9 +276,7 @@ TEST_CASE("cover puts requested pairs on the factor's pattern; the factor is sti
   }
   REQUIRE(wanted.size() > 20);
   const long nonzeros_before = solver.factor_nonzeros();
-  solver.analyse(upper, std::nullopt);
-  CHECK(solver.cover(upper, wanted) == static_cast<int>(wanted.size()));
-  CHECK(solver.cover(upper, wanted) == 0);  // now all on it
+  solver.analyse(with_cliques(upper, wanted), std::nullopt);
   CHECK(solver.factor_nonzeros() > nonzeros_before);
   REQUIRE(solver.factorise(upper));
   const SelectedInverse z = solver.selected_inverse();
