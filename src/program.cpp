@@ -313,6 +313,7 @@ void configure_process() {
   // the freed top of the heap as well.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  use_huge_pages();
 }
 
 int run_deck(std::string_view text, const AdjustmentRequest& request, const RunTime& when,

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "inertc/solver.hpp"
+
 // The reference BLAS/LAPACK interface (Fortran calling convention), as CHOLMOD itself calls it;
 // Debian resolves libblas.so.3 and liblapack.so.3 to OpenBLAS when it is installed.
 extern "C" {
@@ -31,6 +33,7 @@ SelectedInverse::SelectedInverse(std::shared_ptr<const SupernodalLayout> layout,
       z_(std::make_shared_for_overwrite<double[]>(
           static_cast<std::size_t>(layout_->value_count()))),
       solve_(std::move(solve)) {
+  advise_huge_pages(z_.get(), static_cast<std::size_t>(layout_->value_count()) * sizeof(double));
   const SupernodalLayout& pattern = *layout_;
   const double one = 1.0, minus_one = -1.0, zero = 0.0;
   std::vector<double> inverse;  // L_JJ^-1, then Z_JJ

@@ -6,7 +6,11 @@
 #include <omp.h>
 #endif
 
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -117,6 +121,43 @@ void use_one_solver_thread() {
   omp_set_num_threads(1);
   omp_set_max_active_levels(0);
 #endif
+}
+
+void advise_huge_pages(void* p, std::size_t bytes) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  if (!p || bytes < 2 * kHuge) return;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(kHuge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
+namespace {
+
+void* huge_malloc(std::size_t bytes) {
+  void* p = std::malloc(bytes);
+  advise_huge_pages(p, bytes);
+  return p;
+}
+
+void* huge_calloc(std::size_t count, std::size_t size) {
+  void* p = std::calloc(count, size);
+  advise_huge_pages(p, count * size);
+  return p;
+}
+
+void* huge_realloc(void* old, std::size_t bytes) {
+  void* p = std::realloc(old, bytes);
+  advise_huge_pages(p, bytes);
+  return p;
+}
+
+}  // namespace
+
+void use_huge_pages() {
+  SuiteSparse_config.malloc_func = huge_malloc;
+  SuiteSparse_config.calloc_func = huge_calloc;
+  SuiteSparse_config.realloc_func = huge_realloc;
+  SuiteSparse_config.free_func = std::free;
 }
 
 struct CholeskySolver::Impl {

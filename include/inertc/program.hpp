@@ -96,7 +96,8 @@ struct AdjustmentRequest {
 /// The process-wide settings that run_deck makes before it adjusts, for the benchmarks to make
 /// too: one solver thread (use_one_solver_thread) unless OMP_NUM_THREADS asks for more, and a
 /// heap that keeps freed blocks of up to 32 MiB for the next factorisation instead of handing
-/// them back to the kernel. Repeating it changes nothing.
+/// them back to the kernel, and transparent huge pages for CHOLMOD's large blocks
+/// (use_huge_pages). Repeating it changes nothing.
 void configure_process();
 
 /// Reads the deck `text`, then checks or adjusts it as `request` says: the listing goes to

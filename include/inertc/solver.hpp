@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <cstddef>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -24,6 +25,17 @@ namespace inertc {
 /// Arizona deck's adjustment. Both settings belong to the calling thread (threads it starts
 /// later begin with OpenMP's defaults), so each worker thread calls it for itself.
 void use_one_solver_thread();
+
+/// Asks the kernel for transparent huge pages (2 MiB) for every block of 4 MiB or more that
+/// CHOLMOD allocates (its factor, its solves' results): they are touched page by page in
+/// dense BLAS kernels, and with 4 KiB pages the TLB misses and page faults took a fifth of a
+/// 70 x 70 grid's run. Advice only (madvise): no value changes, and nothing happens where the
+/// system's transparent huge pages are off. Process-wide (CHOLMOD's allocator is a global of
+/// SuiteSparse); repeating it changes nothing.
+void use_huge_pages();
+
+/// The same advice for one block of `bytes` at `p`, not yet touched, that the caller allocated.
+void advise_huge_pages(void* p, std::size_t bytes);
 
 /// What CHOLMOD's symbolic analysis of one ordering predicts for the factor.
 struct FactorCost {

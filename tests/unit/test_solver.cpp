@@ -359,3 +359,25 @@ TEST_CASE("with_cliques adds a clique's connected pairs as explicit zeros, and n
   CHECK(*z.entry(0, 2) == Approx(inverse(0, 2)).epsilon(1e-12));
   CHECK(*z.entry(0, 3) == 0.0);
 }
+
+TEST_CASE("The huge-page allocator changes no value of a factorisation or a solve", "[solver]") {
+  const Eigen::MatrixXd a = grid_spd(40, 1, 17);  // 1,600 unknowns: blocks above 4 MiB
+  const Eigen::SparseMatrix<double> upper = upper_of(a);
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Identity(a.rows(), 400);
+  const auto solve = [&] {
+    CholeskySolver solver;
+    solver.analyse(upper, std::nullopt);
+    REQUIRE(solver.factorise(upper));
+    return std::pair{solver.solve_columns(b), solver.selected_inverse().diagonal()};
+  };
+  const auto before = solve();
+  use_huge_pages();
+  use_huge_pages();  // twice: nothing more
+  const auto after = solve();
+  CHECK(after.first == before.first);  // bit for bit
+  CHECK(after.second == before.second);
+  std::vector<double> block(1 << 20, 1.0);  // 8 MiB, advised after it was touched: harmless
+  advise_huge_pages(block.data(), block.size() * sizeof(double));
+  advise_huge_pages(nullptr, 1 << 24);
+  CHECK(block[12345] == 1.0);
+}
