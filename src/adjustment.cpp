@@ -155,9 +155,9 @@ class NormalSystem {
         normal_(observations, index.size()) {}
 
   /// The factorisation at the solution, for the covariances: analysed once more on N with the
-  /// pairs the sections need (covariance_cliques()) added to its pattern, ordered by the
-  /// iterations' permutation or by AMD of the larger pattern, whichever factors with fewer
-  /// operations. The iterations factor N alone: the pairs would double their work on a grid.
+  /// pairs the sections need (covariance_cliques()) added to its pattern, ordered by AMD of
+  /// that pattern. The iterations factor N alone: the pairs would double their work on a grid,
+  /// and added to the iterations' ordering instead they grew the grid's factor fourfold.
   void factor_for_covariances(const Eigen::VectorXd& x) {
     // A pivot ratio depends on the order of elimination: the ones reported are those of the
     // ordering of section 3, from the last iteration's factorisation (at the solution to within
@@ -171,11 +171,9 @@ class NormalSystem {
           normal_.scaled_matrix(),
           covariance_cliques(deck_, index_, reading_couplings_ ? &observations_ : nullptr));
       covered_ = static_cast<int>(covered.nonZeros() - normal_.scaled_matrix().nonZeros());
-      const std::size_t chosen = solver_.analyse_cheapest(
-          covered,
-          {{solver_.permutation(), CholmodOrdering::Amd}, {std::nullopt, CholmodOrdering::Amd}});
+      solver_.analyse(covered, std::nullopt, CholmodOrdering::Amd);
       report_.covariance_factor_nonzeros = solver_.factor_nonzeros();
-      report_.covariance_ordering = chosen == 0 ? report_.method : "AMD";
+      report_.covariance_ordering = "AMD";
       const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
       report_.covariance_seconds = elapsed.count();
     }

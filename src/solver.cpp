@@ -383,32 +383,39 @@ Eigen::SparseMatrix<double> with_cliques(const Eigen::SparseMatrix<double>& uppe
   for (int c = 0; c < n; ++c)
     for (int p = upper.outerIndexPtr()[c]; p < upper.outerIndexPtr()[c + 1]; ++p)
       parent[root(upper.innerIndexPtr()[p])] = root(c);
+  for (int k = 0; k < n; ++k) parent[k] = root(k);  // each unknown's component, flat
   std::vector<std::vector<int>> columns(static_cast<std::size_t>(n));
   for (const std::vector<int>& clique : cliques)
     for (std::size_t a = 0; a < clique.size(); ++a)
       for (std::size_t b = a + 1; b < clique.size(); ++b) {
         const int r = std::min(clique[a], clique[b]), c = std::max(clique[a], clique[b]);
-        if (r != c && root(r) == root(c)) columns[c].push_back(r);
+        if (r != c && parent[r] == parent[c]) columns[c].push_back(r);
       }
   Eigen::SparseMatrix<double> out(n, n);
   std::vector<int> starts{0}, indices;
   std::vector<double> values;
+  indices.reserve(static_cast<std::size_t>(upper.nonZeros()));
+  values.reserve(static_cast<std::size_t>(upper.nonZeros()));
   for (int c = 0; c < n; ++c) {
-    std::vector<std::pair<int, double>> column;
-    for (int p = upper.outerIndexPtr()[c]; p < upper.outerIndexPtr()[c + 1]; ++p)
-      column.emplace_back(upper.innerIndexPtr()[p], upper.valuePtr()[p]);
-    for (int r : columns[c]) column.emplace_back(r, 0.0);
-    std::vector<int>().swap(columns[c]);
-    // N's own entry first among equal rows, so that unique() keeps its value.
-    std::stable_sort(column.begin(), column.end(),
-                     [](const auto& x, const auto& y) { return x.first < y.first; });
-    column.erase(std::unique(column.begin(), column.end(),
-                             [](const auto& x, const auto& y) { return x.first == y.first; }),
-                 column.end());
-    for (const auto& [r, v] : column) {
-      indices.push_back(r);
-      values.push_back(v);
+    std::vector<int>& added = columns[c];
+    std::sort(added.begin(), added.end());
+    added.erase(std::unique(added.begin(), added.end()), added.end());
+    // Merge N's column (sorted) with the added rows: N's value where it has the entry.
+    int p = upper.outerIndexPtr()[c];
+    const int end = upper.outerIndexPtr()[c + 1];
+    auto a = added.begin();
+    while (p < end || a != added.end()) {
+      if (a == added.end() || (p < end && upper.innerIndexPtr()[p] <= *a)) {
+        if (a != added.end() && upper.innerIndexPtr()[p] == *a) ++a;
+        indices.push_back(upper.innerIndexPtr()[p]);
+        values.push_back(upper.valuePtr()[p]);
+        ++p;
+      } else {
+        indices.push_back(*a++);
+        values.push_back(0.0);
+      }
     }
+    std::vector<int>().swap(added);
     starts.push_back(static_cast<int>(indices.size()));
   }
   out.resizeNonZeros(static_cast<Eigen::Index>(indices.size()));

@@ -36,10 +36,9 @@ struct OrderingReport {
   double seconds = 0.0;  ///< wall time to compute the ordering and CHOLMOD's symbolic analysis
   /// The factor at the solution, from which the covariances come (the selected inverse): its
   /// pattern also holds the pairs of unknowns the sections need (adjustment.cpp), so it is
-  /// analysed once more, ordered by `method`'s permutation or by AMD of the larger pattern,
-  /// whichever factors with fewer operations. None without covariances.
+  /// analysed once more, ordered by AMD of that larger pattern. None without covariances.
   std::optional<long> covariance_factor_nonzeros;
-  std::string covariance_ordering;  ///< `method` or AMD
+  std::string covariance_ordering;  ///< its ordering's name (AMD)
   double covariance_seconds = 0.0;  ///< wall time of that analysis
   /// ORDER=AUTO: every candidate analysed, in the order tried; `method` is the one taken.
   std::vector<OrderingCandidate> candidates;
