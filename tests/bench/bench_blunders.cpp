@@ -82,7 +82,9 @@ int main(int argc, char** argv) {
     });
     per_reading.push_back(ms / static_cast<double>(readings));
     std::cout << "grid " << lines << "x" << lines << ": " << readings << " readings, "
-              << result.unknown_count() << " unknowns: factorisation and selected inverse "
+              << result.unknown_count() << " unknowns: reading cofactors "
+              << (result.reading_couplings_covered ? "(the adjustment's own, shared) "
+                                                   : "(a factorisation and selected inverse) ")
               << factor_ms << " ms, reading tests " << ms << " ms, " << 1000.0 * per_reading.back()
               << " us per reading\n";
   }
