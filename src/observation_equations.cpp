@@ -215,20 +215,29 @@ double evaluate(const Observation& observation, const Eigen::VectorXd& x) {
   return linearise(observation, x).value;
 }
 
-std::vector<int> row_pattern(const Observation& observation) {
-  std::vector<int> pattern;
+namespace {
+
+// The structural unknowns of an observation appended to `out`, unsorted, perhaps repeated.
+void append_unknowns(const Observation& observation, std::vector<int>& out) {
   if (observation.kind != ObservationKind::InertialDifference) {
-    pattern.push_back(observation.unknown);
-    return pattern;
+    out.push_back(observation.unknown);
+    return;
   }
   const int i = static_cast<int>(3 * observation.station_from);
   const int j = static_cast<int>(3 * observation.station_to);
   const ParametersPresent present = present_parameters(observation);
   for (const Component c : coordinate_order(observation.component))
     if (observation.model->involves(observation.component, c, present))
-      pattern.insert(pattern.end(), {i + static_cast<int>(c), j + static_cast<int>(c)});
+      out.insert(out.end(), {i + static_cast<int>(c), j + static_cast<int>(c)});
   for (int p : observation.parameters)
-    if (p >= 0) pattern.push_back(p);
+    if (p >= 0) out.push_back(p);
+}
+
+}  // namespace
+
+std::vector<int> row_pattern(const Observation& observation) {
+  std::vector<int> pattern;
+  append_unknowns(observation, pattern);
   std::sort(pattern.begin(), pattern.end());
   pattern.erase(std::unique(pattern.begin(), pattern.end()), pattern.end());
   return pattern;
@@ -260,10 +269,7 @@ std::vector<std::vector<int>> reading_couplings(const std::vector<Observation>& 
       std::vector<int> u;
       for (std::size_t k : {leg[r], r + 1 < leg.size() ? leg[r + 1] : none}) {
         if (k == none) continue;
-        for (std::size_t c = 0; c < 3; ++c) {
-          const std::vector<int> pattern = row_pattern(observations[k + c]);
-          u.insert(u.end(), pattern.begin(), pattern.end());
-        }
+        for (std::size_t c = 0; c < 3; ++c) append_unknowns(observations[k + c], u);
       }
       std::sort(u.begin(), u.end());
       u.erase(std::unique(u.begin(), u.end()), u.end());

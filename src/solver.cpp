@@ -384,29 +384,42 @@ Eigen::SparseMatrix<double> with_cliques(const Eigen::SparseMatrix<double>& uppe
     for (int p = upper.outerIndexPtr()[c]; p < upper.outerIndexPtr()[c + 1]; ++p)
       parent[root(upper.innerIndexPtr()[p])] = root(c);
   for (int k = 0; k < n; ++k) parent[k] = root(k);  // each unknown's component, flat
-  std::vector<std::vector<int>> columns(static_cast<std::size_t>(n));
+  // The cliques each unknown is in (compressed), so that each column is built once, with a
+  // mark per row: the cliques overlap a great deal (a reading's with its neighbours', and with
+  // N's own pairs), and sorting every duplicate cost more than the analysis of small decks.
+  std::vector<int> member_start(static_cast<std::size_t>(n) + 1, 0);
   for (const std::vector<int>& clique : cliques)
-    for (std::size_t a = 0; a < clique.size(); ++a)
-      for (std::size_t b = a + 1; b < clique.size(); ++b) {
-        const int r = std::min(clique[a], clique[b]), c = std::max(clique[a], clique[b]);
-        if (r != c && parent[r] == parent[c]) columns[c].push_back(r);
-      }
+    for (int k : clique) ++member_start[k + 1];
+  std::partial_sum(member_start.begin(), member_start.end(), member_start.begin());
+  std::vector<int> members(static_cast<std::size_t>(member_start[n]));
+  {
+    std::vector<int> next(member_start.begin(), member_start.end() - 1);
+    for (std::size_t q = 0; q < cliques.size(); ++q)
+      for (int k : cliques[q]) members[next[k]++] = static_cast<int>(q);
+  }
   Eigen::SparseMatrix<double> out(n, n);
   std::vector<int> starts{0}, indices;
   std::vector<double> values;
   indices.reserve(static_cast<std::size_t>(upper.nonZeros()));
   values.reserve(static_cast<std::size_t>(upper.nonZeros()));
+  std::vector<int> mark(static_cast<std::size_t>(n), -1);
+  std::vector<int> added;
   for (int c = 0; c < n; ++c) {
-    std::vector<int>& added = columns[c];
+    const int begin = upper.outerIndexPtr()[c], end = upper.outerIndexPtr()[c + 1];
+    for (int p = begin; p < end; ++p) mark[upper.innerIndexPtr()[p]] = c;
+    added.clear();
+    for (int m = member_start[c]; m < member_start[c + 1]; ++m)
+      for (int r : cliques[members[m]])
+        if (r < c && mark[r] != c && parent[r] == parent[c]) {
+          mark[r] = c;
+          added.push_back(r);
+        }
     std::sort(added.begin(), added.end());
-    added.erase(std::unique(added.begin(), added.end()), added.end());
-    // Merge N's column (sorted) with the added rows: N's value where it has the entry.
-    int p = upper.outerIndexPtr()[c];
-    const int end = upper.outerIndexPtr()[c + 1];
+    // Merge N's column (sorted) with the added rows, none of which it holds.
+    int p = begin;
     auto a = added.begin();
     while (p < end || a != added.end()) {
-      if (a == added.end() || (p < end && upper.innerIndexPtr()[p] <= *a)) {
-        if (a != added.end() && upper.innerIndexPtr()[p] == *a) ++a;
+      if (a == added.end() || (p < end && upper.innerIndexPtr()[p] < *a)) {
         indices.push_back(upper.innerIndexPtr()[p]);
         values.push_back(upper.valuePtr()[p]);
         ++p;
@@ -415,7 +428,6 @@ Eigen::SparseMatrix<double> with_cliques(const Eigen::SparseMatrix<double>& uppe
         values.push_back(0.0);
       }
     }
-    std::vector<int>().swap(added);
     starts.push_back(static_cast<int>(indices.size()));
   }
   out.resizeNonZeros(static_cast<Eigen::Index>(indices.size()));
