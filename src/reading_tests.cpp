@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "inertc/length_relative_accuracy.hpp"
+#include "inertc/normal_equations.hpp"
 #include "inertc/solver.hpp"
 
 namespace inertc {
@@ -75,66 +76,19 @@ ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
   }
   if (result.weights.size() != result.observations.size())
     throw std::logic_error("reading cofactors need the adjustment's weights");
-  // The pattern first, as each column's rows (upper triangle): N's own entries and the
-  // couplings of every reading's rows. The cliques of consecutive readings overlap (a leg's
-  // parameters are in all of them), so each column's list is sorted and made unique once,
-  // which is several times cheaper than summing duplicate triplets.
-  std::vector<std::vector<int>> column_rows(static_cast<std::size_t>(n));
-  const auto clique = [&column_rows](const std::vector<int>& sorted) {
-    for (std::size_t b = 0; b < sorted.size(); ++b)
-      column_rows[sorted[b]].insert(column_rows[sorted[b]].end(), sorted.begin(),
-                                    sorted.begin() + static_cast<std::ptrdiff_t>(b) + 1);
-  };
+  // N = A'PA at the solution, scaled as the adjustment scales it, factored on a pattern that
+  // also holds every reading's couplings (explicit zeros: the matrix is the same).
   std::vector<LinearisedRow> rows;
   rows.reserve(result.observations.size());
-  for (std::size_t i = 0; i < result.observations.size(); ++i) {
-    rows.push_back(linearise(result.observations[i], result.values));
-    // A row's unknowns are distinct (LinearisedRow).
-    std::vector<int> u(rows.back().unknowns.begin(),
-                       rows.back().unknowns.begin() + rows.back().size);
-    std::sort(u.begin(), u.end());
-    clique(u);
-  }
-  for (const std::vector<int>& coupling : reading_couplings(result.observations)) clique(coupling);
-  Eigen::SparseMatrix<double> upper(n, n);
-  {
-    std::vector<int> starts{0};
-    std::vector<int> indices;
-    for (auto& column : column_rows) {
-      std::sort(column.begin(), column.end());
-      column.erase(std::unique(column.begin(), column.end()), column.end());
-      indices.insert(indices.end(), column.begin(), column.end());
-      starts.push_back(static_cast<int>(indices.size()));
-      std::vector<int>().swap(column);
-    }
-    upper.resizeNonZeros(static_cast<Eigen::Index>(indices.size()));
-    std::copy(starts.begin(), starts.end(), upper.outerIndexPtr());
-    std::copy(indices.begin(), indices.end(), upper.innerIndexPtr());
-    std::fill(upper.valuePtr(), upper.valuePtr() + indices.size(), 0.0);
-  }
-  // Then the values of N = A'PA, each found in its column by a binary search.
-  const auto add = [&upper](int a, int b, double value) {
-    if (a > b) std::swap(a, b);
-    const int* begin = upper.innerIndexPtr() + upper.outerIndexPtr()[b];
-    const int* end = upper.innerIndexPtr() + upper.outerIndexPtr()[b + 1];
-    upper.valuePtr()[std::lower_bound(begin, end, a) - upper.innerIndexPtr()] += value;
-  };
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const LinearisedRow& row = rows[i];
-    const double p = result.weights[i];
-    for (int a = 0; a < row.size; ++a)
-      for (int b = a; b < row.size; ++b)
-        add(row.unknowns[a], row.unknowns[b], p * row.partials[a] * row.partials[b]);
-  }
-  Eigen::VectorXd& scale = impl_->scale;
-  scale = Eigen::VectorXd::Ones(n);
-  for (int k = 0; k < n; ++k)
-    if (upper.coeff(k, k) > 0.0) scale[k] = 1.0 / std::sqrt(upper.coeff(k, k));
-  for (int col = 0; col < n; ++col)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(upper, col); it; ++it)
-      it.valueRef() *= scale[it.row()] * scale[col];
-  impl_->solver.analyse(upper, std::nullopt, CholmodOrdering::Amd);
-  if (!impl_->solver.factorise(upper))
+  for (const Observation& o : result.observations) rows.push_back(linearise(o, result.values));
+  NormalEquations normal(result.observations, n);
+  normal.assemble(rows, result.weights,
+                  Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rows.size())));
+  impl_->scale = normal.scale();
+  impl_->solver.analyse(
+      with_cliques(normal.scaled_matrix(), reading_couplings(result.observations)), std::nullopt,
+      CholmodOrdering::Amd);
+  if (!impl_->solver.factorise(normal.scaled_matrix()))
     throw std::logic_error(
         "the normal equations of a finished adjustment are not positive definite");
   impl_->inverse = impl_->solver.selected_inverse();
