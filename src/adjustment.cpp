@@ -175,7 +175,7 @@ class NormalSystem {
       report_.covariance_factor_nonzeros = solver_.factor_nonzeros();
       report_.covariance_ordering = "AMD";
       const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-      report_.covariance_seconds = elapsed.count();
+      report_.seconds += elapsed.count();
     }
     factor_at(x);
     if (iteration_ratios) ratios_ = std::move(*iteration_ratios);

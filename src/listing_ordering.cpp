@@ -60,8 +60,7 @@ void write_ordering(Listing& listing, const OrderingReport& report, bool print_t
         *report.covariance_factor_nonzeros, report.covariance_ordering));
   listing.line(
       print_time
-          ? fmt::format(" TIME TAKEN (ORDERING AND ANALYSIS)  {:>12.3f} s",
-                        report.seconds + report.covariance_seconds)
+          ? fmt::format(" TIME TAKEN (ORDERING AND ANALYSIS)  {:>12.3f} s", report.seconds)
           : std::string(
                 " TIME TAKEN (ORDERING AND ANALYSIS)  NOT PRINTED (SOURCE_DATE_EPOCH IS SET)"));
   listing.line();

@@ -33,13 +33,14 @@ struct OrderingReport {
   std::int64_t profile_after = 0;   ///< profile in the order CHOLMOD factored
   int bandwidth_after = 0;          ///< half-bandwidth in that order
   long factor_nonzeros = 0;         ///< non-zeros of the Cholesky factor L of the iterations
-  double seconds = 0.0;  ///< wall time to compute the ordering and CHOLMOD's symbolic analysis
+  /// Wall time to compute the orderings and CHOLMOD's symbolic analyses: the iterations' and,
+  /// with covariances, that of the factor at the solution.
+  double seconds = 0.0;
   /// The factor at the solution, from which the covariances come (the selected inverse): its
   /// pattern also holds the pairs of unknowns the sections need (adjustment.cpp), so it is
   /// analysed once more, ordered by AMD of that larger pattern. None without covariances.
   std::optional<long> covariance_factor_nonzeros;
   std::string covariance_ordering;  ///< its ordering's name (AMD)
-  double covariance_seconds = 0.0;  ///< wall time of that analysis
   /// ORDER=AUTO: every candidate analysed, in the order tried; `method` is the one taken.
   std::vector<OrderingCandidate> candidates;
   /// ORDER=AUTO: the profile and half-bandwidth of Banker's ordering (thesis §4.1's measure),

@@ -86,6 +86,13 @@ TEST_CASE("Without SOURCE_DATE_EPOCH the time of the reordering is given", "[cli
   CHECK((taken == "AMD" || taken == "METIS" || taken == "BANKER"));
   REQUIRE(o.contains("seconds"));
   CHECK(o["seconds"].get<double>() >= 0.0);
-  CHECK(listing.find(" TIME TAKEN (ORDERING AND ANALYSIS)") != std::string::npos);
+  const std::string label = " TIME TAKEN (ORDERING AND ANALYSIS)";
+  const std::size_t at = listing.find(label);
+  REQUIRE(at != std::string::npos);
   CHECK(listing.find("NOT PRINTED (SOURCE_DATE_EPOCH IS SET)") == std::string::npos);
+  // The listing and the JSON give the same time: the iterations' analyses and, since the run
+  // makes covariances, that of the factor at the solution.
+  REQUIRE(o.contains("covariance_factor"));
+  const double printed = std::stod(listing.substr(at + label.size(), 14));
+  CHECK(printed == Approx(o["seconds"].get<double>()).margin(0.0005));
 }
