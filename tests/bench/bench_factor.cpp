@@ -1,0 +1,132 @@
+// The floor of an adjustment with covariances on a large network: for the grid course's normal
+// matrix (scheme AAA, at the preliminary values, ordered by AMD as ORDER=AUTO takes it on grids),
+// the factor's operations (CHOLMOD's analysis), one numeric factorisation, and the selected
+// inverse from it (selected_inverse.hpp), with their rate and the peak memory of the process.
+// Every adjustment with covariances makes at least one factorisation and one selected inverse,
+// so their sum bounds the time of a whole run from below, whatever else is made faster.
+//
+// Usage: bench_factor [LINES...] (default 70 100). A grid of N lines has N^2 stations
+// (`inertc-sim --course grid --lines N --scheme AAA`). The time is wall time, the best of three
+// below one second (the machine may be shared), else of one. OMP_NUM_THREADS sets the BLAS
+// threads, as for inertc. Exit status 1 when a selected inverse takes more than twice its
+// factorisation.
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+#include <vector>
+
+#include "inertc/normal_equations.hpp"
+#include "inertc/observation_equations.hpp"
+#include "inertc/ordering.hpp"
+#include "inertc/program.hpp"
+#include "inertc/selected_inverse.hpp"
+#include "inertc/simulator.hpp"
+#include "inertc/solver.hpp"
+
+using namespace inertc;
+
+namespace {
+
+constexpr double kLargestRatio = 2.0;  // selected inverse against factorisation
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+long peak_resident_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024;  // KiB on Linux
+}
+
+Deck grid(int lines) {
+  SimulationOptions options;
+  options.course = "grid";
+  options.grid_lines = lines;
+  options.seed = 1;
+  options.deck_scheme = "AAA";
+  return simulate(options).deck;
+}
+
+// The adjustment's own scaled normal matrix at the preliminary values.
+NormalEquations normal_equations(const Deck& deck, const UnknownIndex& index) {
+  const std::vector<Observation> obs = observations(deck, index);
+  NormalEquations normal(obs, index.size());
+  const Eigen::VectorXd x = initial_values(deck.network, index);
+  std::vector<LinearisedRow> rows;
+  Eigen::VectorXd misclosure(static_cast<Eigen::Index>(obs.size()));
+  std::vector<double> weights;
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    rows.push_back(linearise(obs[i], x));
+    misclosure[static_cast<Eigen::Index>(i)] = rows.back().value - obs[i].observed;
+    weights.push_back(weight(obs[i], deck.options.variance));
+  }
+  normal.assemble(rows, weights, misclosure);
+  return normal;
+}
+
+// Best of three when each run is short, else one.
+template <typename Work>
+double best_time(Work&& work) {
+  double best = 1e300;
+  for (int repeat = 0; repeat < 3 && (repeat == 0 || best < 1.0); ++repeat) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    best = std::min(best, seconds_since(start));
+  }
+  return best;
+}
+
+// Prints one grid's line; false when the selected inverse takes more than kLargestRatio times
+// the factorisation.
+bool measure(int lines) {
+  const Deck deck = grid(lines);
+  const UnknownIndex index(deck.network.stations.size(), deck.allocation);
+  const NormalEquations normal = normal_equations(deck, index);
+  CholeskySolver solver;
+  solver.analyse_cheapest(normal.scaled_matrix(), {CholeskySolver::Candidate{std::nullopt}});
+  const FactorCost cost = solver.costs().front();
+  bool factored = true;
+  const double factor_seconds =
+      best_time([&] { factored = factored && solver.factorise(normal.scaled_matrix()); });
+  if (!factored) {
+    std::cout << fmt::format("{0} x {0}: the factorisation failed\n", lines);
+    return false;
+  }
+  const double inverse_seconds = best_time([&] { (void)solver.selected_inverse(); });
+  const double ratio = inverse_seconds / factor_seconds;
+  std::cout << fmt::format(
+                   "{0:>4} x {0:<4} {1:>7} {2:>8} {3:>11.3e} {4:>10.3e} {5:>9.2f} {6:>8.1f} "
+                   "{7:>9.2f} {8:>6.2f} {9:>9.2f} {10:>9}\n",
+                   lines, deck.network.stations.size(), index.size(), cost.nonzeros, cost.flops,
+                   factor_seconds, cost.flops / factor_seconds / 1e9, inverse_seconds, ratio,
+                   factor_seconds + inverse_seconds, peak_resident_mib())
+            << std::flush;
+  return ratio <= kLargestRatio;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  configure_process();  // as inertc itself runs (program.hpp)
+  std::vector<int> lines;
+  for (int a = 1; a < argc; ++a) lines.push_back(std::max(2, std::atoi(argv[a])));
+  if (lines.empty()) lines = {70, 100};
+  const char* threads = std::getenv("OMP_NUM_THREADS");
+  std::cout << fmt::format("grid course, scheme AAA, ordered by AMD; OMP_NUM_THREADS={}\n",
+                           threads ? threads : "(unset: one)")
+            << fmt::format("{:<11} {:>7} {:>8} {:>11} {:>10} {:>9} {:>8} {:>9} {:>6} {:>9} {:>9}\n",
+                           "grid", "STATNS", "UNKNOWNS", "L NONZEROS", "FLOPS", "FACTOR S",
+                           "GFLOP/S", "SELINV S", "RATIO", "SUM S", "PEAK MIB");
+  bool within = true;
+  for (const int n : lines) within = measure(n) && within;
+  std::cout << fmt::format("target: selected inverse at most {} x its factorisation: {}\n",
+                           kLargestRatio, within ? "met" : "missed");
+  return within ? 0 : 1;
+}
