@@ -21,12 +21,10 @@
 #include <optional>
 #include <vector>
 
-#include "inertc/normal_equations.hpp"
-#include "inertc/observation_equations.hpp"
+#include "bench_grid.hpp"
 #include "inertc/ordering.hpp"
 #include "inertc/program.hpp"
 #include "inertc/selected_inverse.hpp"
-#include "inertc/simulator.hpp"
 #include "inertc/solver.hpp"
 
 using namespace inertc;
@@ -45,32 +43,6 @@ long peak_resident_mib() {
   return usage.ru_maxrss / 1024;  // KiB on Linux
 }
 
-Deck grid(int lines) {
-  SimulationOptions options;
-  options.course = "grid";
-  options.grid_lines = lines;
-  options.seed = 1;
-  options.deck_scheme = "AAA";
-  return simulate(options).deck;
-}
-
-// The adjustment's own scaled normal matrix at the preliminary values.
-NormalEquations normal_equations(const Deck& deck, const UnknownIndex& index) {
-  const std::vector<Observation> obs = observations(deck, index);
-  NormalEquations normal(obs, index.size());
-  const Eigen::VectorXd x = initial_values(deck.network, index);
-  std::vector<LinearisedRow> rows;
-  Eigen::VectorXd misclosure(static_cast<Eigen::Index>(obs.size()));
-  std::vector<double> weights;
-  for (std::size_t i = 0; i < obs.size(); ++i) {
-    rows.push_back(linearise(obs[i], x));
-    misclosure[static_cast<Eigen::Index>(i)] = rows.back().value - obs[i].observed;
-    weights.push_back(weight(obs[i], deck.options.variance));
-  }
-  normal.assemble(rows, weights, misclosure);
-  return normal;
-}
-
 // Best of three when each run is short, else one.
 template <typename Work>
 double best_time(Work&& work) {
@@ -86,9 +58,9 @@ double best_time(Work&& work) {
 // Prints one grid's line; false when the selected inverse takes more than kLargestRatio times
 // the factorisation.
 bool measure(int lines) {
-  const Deck deck = grid(lines);
+  const Deck deck = bench::grid(lines);
   const UnknownIndex index(deck.network.stations.size(), deck.allocation);
-  const NormalEquations normal = normal_equations(deck, index);
+  const NormalEquations normal = bench::preliminary_normal_equations(deck, index);
   CholeskySolver solver;
   solver.analyse_cheapest(normal.scaled_matrix(), {CholeskySolver::Candidate{std::nullopt}});
   const FactorCost cost = solver.costs().front();

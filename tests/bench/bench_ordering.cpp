@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_grid.hpp"
 #include "inertc/deck_reader.hpp"
 #include "inertc/normal_equations.hpp"
 #include "inertc/observation_equations.hpp"
@@ -49,32 +50,12 @@ Deck shipped(const std::string& name, const char* scheme) {
   return deck;
 }
 
-Deck grid(int lines) {
-  SimulationOptions options;
-  options.course = "grid";
-  options.grid_lines = lines;
-  options.seed = 1;
-  options.deck_scheme = "AAA";
-  return simulate(options).deck;
-}
-
 void measure(const std::string& name, const Deck& deck) {
   const UnknownIndex index(deck.network.stations.size(), deck.allocation);
-  const std::vector<Observation> obs = observations(deck, index);
-  NormalEquations normal(obs, index.size());
-  const Eigen::VectorXd x = initial_values(deck.network, index);
-  std::vector<LinearisedRow> rows;
-  Eigen::VectorXd misclosure(static_cast<Eigen::Index>(obs.size()));
-  std::vector<double> weights;
-  for (std::size_t i = 0; i < obs.size(); ++i) {
-    rows.push_back(linearise(obs[i], x));
-    misclosure[static_cast<Eigen::Index>(i)] = rows.back().value - obs[i].observed;
-    weights.push_back(weight(obs[i], deck.options.variance));
-  }
-  normal.assemble(rows, weights, misclosure);
+  const NormalEquations normal = bench::preliminary_normal_equations(deck, index);
   const UnknownGraph graph = graph_of(normal.pattern());
   std::cout << fmt::format("{}: {} stations, {} observations\n", name, deck.network.stations.size(),
-                           obs.size());
+                           observations(deck, index).size());
   std::cout << fmt::format("  {:<8} {:>8} {:>10} {:>12} {:>9} {:>12} {:>10} {:>10}\n", "ORDER",
                            "UNKNOWNS", "NONZEROS", "PROFILE", "BANDWIDTH", "FACTOR NNZ", "ORDER S",
                            "FACTOR S");
@@ -116,6 +97,6 @@ int main(int argc, char** argv) {
                "the deck's.\n\n";
   measure("data/arizona.dat, scheme AAA", shipped("arizona.dat", "AAA"));
   measure("data/arizona.dat, scheme DCA", shipped("arizona.dat", "DCA"));
-  measure(fmt::format("grid course {0} x {0}, scheme AAA", lines), grid(lines));
+  measure(fmt::format("grid course {0} x {0}, scheme AAA", lines), bench::grid(lines));
   return 0;
 }

@@ -1,0 +1,43 @@
+// What the benches that time the normal matrix share: the grid course's deck and the
+// adjustment's own normal equations at the preliminary values.
+#pragma once
+
+#include <vector>
+
+#include "inertc/deck.hpp"
+#include "inertc/normal_equations.hpp"
+#include "inertc/observation_equations.hpp"
+#include "inertc/simulator.hpp"
+
+namespace inertc::bench {
+
+/// The grid course of `lines` x `lines` stations, scheme AAA, seed 1
+/// (`inertc-sim --course grid --lines N --scheme AAA`).
+inline Deck grid(int lines) {
+  SimulationOptions options;
+  options.course = "grid";
+  options.grid_lines = lines;
+  options.seed = 1;
+  options.deck_scheme = "AAA";
+  return simulate(options).deck;
+}
+
+/// The deck's normal equations (eq. 3.7) linearised at its preliminary values, scaled as the
+/// adjustment scales them.
+inline NormalEquations preliminary_normal_equations(const Deck& deck, const UnknownIndex& index) {
+  const std::vector<Observation> obs = observations(deck, index);
+  NormalEquations normal(obs, index.size());
+  const Eigen::VectorXd x = initial_values(deck.network, index);
+  std::vector<LinearisedRow> rows;
+  Eigen::VectorXd misclosure(static_cast<Eigen::Index>(obs.size()));
+  std::vector<double> weights;
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    rows.push_back(linearise(obs[i], x));
+    misclosure[static_cast<Eigen::Index>(i)] = rows.back().value - obs[i].observed;
+    weights.push_back(weight(obs[i], deck.options.variance));
+  }
+  normal.assemble(rows, weights, misclosure);
+  return normal;
+}
+
+}  // namespace inertc::bench
