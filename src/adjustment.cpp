@@ -165,8 +165,8 @@ class NormalSystem {
     std::optional<Eigen::VectorXd> iteration_ratios;
     if (solver_.factorisations() > 0) iteration_ratios = ratios_;
     if (covariances_) {
-      const auto start = std::chrono::steady_clock::now();
       if (solver_.analyses() == 0) analyse();
+      const auto start = std::chrono::steady_clock::now();
       const Eigen::SparseMatrix<double> covered = with_cliques(
           normal_.scaled_matrix(),
           covariance_cliques(deck_, index_, reading_couplings_ ? &observations_ : nullptr));
