@@ -19,7 +19,9 @@ RunResults compute_results(const Deck& deck) {
 RunResults compute_results(const Deck& deck, DeckChecks checks) {
   RunResults r;
   r.checks = std::move(checks);
-  r.adjustment = adjust(deck);
+  // With VCE= the adjustment with the estimated weights replaces this one before the reading
+  // tests, so this one needs no pairs for them.
+  r.adjustment = adjust(deck, {.reading_tests = deck.options.vce == VarianceGrouping::Off});
   VarianceModel model;
   if (deck.options.vce == VarianceGrouping::Off) {
     r.variance_components = Computed<VarianceEstimation>::left_out("not asked for (VCE=OFF)");

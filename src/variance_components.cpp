@@ -120,7 +120,11 @@ VarianceEstimation estimate_variance_components(const Deck& deck, const Adjustme
       f *= ratio;
       largest_change = std::max(largest_change, std::abs(ratio - 1.0));
     }
-    current = adjust_with(deck, out.model);
+    // An iteration's adjustment serves the next group sums alone, whose redundancy numbers
+    // need no pair off the pattern of N; the last one is the run's, which the reading tests
+    // and the snooping take their cofactors from, with the pairs they need.
+    const bool last = largest_change < 1e-4 || iteration == kVarianceIterations;
+    current = adjust_with(deck, out.model, {.reading_tests = last});
     out.iterations = iteration;
     if (largest_change < 1e-4) {
       out.converged = true;

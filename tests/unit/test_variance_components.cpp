@@ -1,0 +1,62 @@
+// The variance-component estimation's adjustments: its iterations skip the pairs of unknowns
+// only the reading tests need, its last adjustment has them, and the factors it ends with are a
+// fixed point of adjustments made in full.
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <map>
+
+#include "inertc/adjustment.hpp"
+#include "inertc/simulator.hpp"
+#include "inertc/variance_components.hpp"
+
+using namespace inertc;
+
+namespace {
+
+// Per component: V'PV over the inertial differences and the sum of their redundancy numbers,
+// summed here from the residuals (a second computation of what the estimation sums).
+std::map<Component, std::pair<double, double>> component_sums(const AdjustmentResult& result) {
+  std::map<Component, std::pair<double, double>> sums;
+  for (std::size_t i = 0; i < result.observations.size(); ++i) {
+    const Observation& o = result.observations[i];
+    if (o.kind != ObservationKind::InertialDifference) continue;
+    const double v = result.residuals[i].residual;
+    sums[o.component].first += result.weights[i] * v * v;
+    sums[o.component].second += result.residuals[i].redundancy;
+  }
+  return sums;
+}
+
+}  // namespace
+
+TEST_CASE("VCE's last adjustment carries the reading tests' pairs and is a fixed point",
+          "[variance]") {
+  SimulationOptions options;
+  options.seed = 703;
+  options.deck_scheme = "DCA";
+  options.component_noise = {0.10, 0.20, 0.30};
+  Deck deck = simulate(options).deck;
+  deck.options.vce = VarianceGrouping::Component;
+  const VarianceEstimation e = estimate_variance_components(deck, adjust(deck));
+  REQUIRE(e.converged);
+  REQUIRE(e.iterations > 1);
+  // The reading tests and the snooping take their cofactors from this adjustment.
+  CHECK(e.final.reading_couplings_covered);
+
+  // Adjusted again in full with the factors estimated, each component's V'PV over its
+  // redundancy equals the a-priori variance of unit weight: the estimation has converged
+  // (to its criterion of 1e-4), whichever pattern its iterations factored.
+  const AdjustmentResult full = adjust_with(deck, e.model);
+  REQUIRE(full.reading_couplings_covered);
+  const auto sums = component_sums(full);
+  REQUIRE(sums.size() == 3);
+  for (const auto& [component, s] : sums) {
+    INFO("component " << static_cast<int>(component));
+    CHECK(s.first / s.second / deck.options.variance == Approx(1.0).margin(2e-4));
+  }
+  // And it is the estimation's own last adjustment, value for value.
+  CHECK(full.vtpv == Approx(e.final.vtpv).epsilon(1e-12));
+  for (Eigen::Index k = 0; k < full.values.size(); ++k)
+    CHECK(full.values[k] == Approx(e.final.values[k]).epsilon(1e-12).margin(1e-15));
+}
