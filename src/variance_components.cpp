@@ -123,13 +123,11 @@ VarianceEstimation estimate_variance_components(const Deck& deck, const Adjustme
     // An iteration's adjustment serves the next group sums alone, whose redundancy numbers
     // need no pair off the pattern of N; the last one is the run's, which the reading tests
     // and the snooping take their cofactors from, with the pairs they need.
-    const bool last = largest_change < 1e-4 || iteration == kVarianceIterations;
+    out.converged = largest_change < 1e-4;
+    const bool last = out.converged || iteration == kVarianceIterations;
     current = adjust_with(deck, out.model, {.reading_tests = last});
     out.iterations = iteration;
-    if (largest_change < 1e-4) {
-      out.converged = true;
-      break;
-    }
+    if (out.converged) break;
   }
   for (const auto& [group, s] : group_sums(deck, out.model, current)) {
     VarianceComponent c;
