@@ -20,10 +20,10 @@ find_package(Boost 1.74 REQUIRED)
 find_package(fmt 9 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-# CHOLMOD runs OpenMP teams; the study (src/study.cpp) limits them to one thread inside its own
-# worker threads, which already use every core (GCC's libgomp, no extra package).
+# CHOLMOD runs OpenMP teams; the study (src/study/study.cpp) limits them to one thread inside its
+# own worker threads, which already use every core (GCC's libgomp, no extra package).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-# The selected inverse (src/selected_inverse.cpp) calls BLAS-3 and LAPACK kernels itself, as
+# The selected inverse (src/solve/selected_inverse.cpp) calls BLAS-3 and LAPACK kernels itself, as
 # CHOLMOD does; both resolve at run time to Debian's libblas.so.3 / liblapack.so.3, which are
 # OpenBLAS when libopenblas0-openmp is installed (cmake/debian-packages.txt).
 find_package(LAPACK REQUIRED)
@@ -42,8 +42,8 @@ endif()
 add_library(inertc_warnings INTERFACE)
 target_compile_options(inertc_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
-# The version, as a configured header in the build tree (include "inertc/version.hpp").
-configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/inertc/version.hpp" @ONLY)
+# The version, as a configured header in the build tree (include "inertc/deck/version.hpp").
+configure_file(cmake/version.hpp.in "${PROJECT_BINARY_DIR}/include/inertc/deck/version.hpp" @ONLY)
 
 # The library, one static library per stage of the data flow, and the two programs whose
 # main() files only parse the command line: src/CMakeLists.txt.

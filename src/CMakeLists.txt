@@ -1,46 +1,85 @@
 # The library, as one static library per stage of the data flow (README.md, "The code, in the
-# order the data flows"). A stage links only the stages before it, so what links a stage gets
-# nothing after it (inertc-sim has no output code), and the test `layering`
-# (cmake/check_layering.cmake) fails when a file includes a header of a later stage. Third-party libraries are PUBLIC only where a stage's
-# headers include them (Eigen, GeographicLib, nlohmann_json); CHOLMOD, Boost, fmt, OpenMP and
-# LAPACK are PRIVATE to the stages whose sources call them.
+# order the data flows"), and a folder per stage: a concept is include/inertc/<stage>/<name>.hpp
+# and/or src/<stage>/<name>.cpp, included as "inertc/<stage>/<name>.hpp". A stage links only the
+# stages before it, so what links a stage gets nothing after it (inertc-sim has no output code),
+# and the test `layering` (cmake/check_layering.cmake) fails when a file includes a header of a
+# later stage's folder. Third-party libraries are PUBLIC only where a stage's headers include
+# them (Eigen, GeographicLib, nlohmann_json); CHOLMOD, Boost, fmt, OpenMP and LAPACK are PRIVATE
+# to the stages whose sources call them.
 #
-# A concept is named once below: include/inertc/<name>.hpp and/or src/<name>.cpp. Configuring
-# fails if a header or a source is in no stage or in two, so a new file cannot be forgotten.
+# The stages, in the order of the flow:
+#   deck        the deck and the survey it describes: cards, network, options, allocation, the
+#               observation model's description (S1..S9) and eq. 3.2, the checks that need no
+#               adjustment;
+#   solve       observation and normal equations, orderings, the solver, the selected inverse,
+#               the cofactors;
+#   adjustment  the adjustment and what one adjustment gives: statistics, accuracy, ellipses;
+#   quality     blunders at the reading (testing theory, reading tests, data snooping) and the
+#               variance components;
+#   study       the schemes adjusted and compared (the study, its F-tests, the preferred
+#               allocation, prior results, the allocation search);
+#   simulator   simulated decks: the courses, errors beyond eq. 3.2, planted blunders (sized by
+#               reliability);
+#   results     one run's results, computed once, survey planning among them;
+#   report      outputs, pure functions of the results: listing, JSON, plots, maps, exports;
+#   program     what `inertc` does with a deck (run_deck, run_compare); main() only parses the
+#               command line.
+set(INERTC_STAGES deck solve adjustment quality study simulator results report program)
 
-# The deck and the survey it describes: cards, network, options, allocation, the observation
-# model's description (S1..S9) and eq. 3.2, the checks that need no adjustment.
-set(INERTC_STAGE_deck
-    angle card card_layout deck deck_error deck_records deck_reader deck_writer deck_checks
-    weight_span options option_ranges network ellipsoid allocation observation_model
-    challstrom_model version)
-# Observation and normal equations, orderings, the solver, the adjustment and everything
-# computed from one adjustment or from many (statistics, accuracy, blunders, the study, the
-# allocation search).
-set(INERTC_STAGE_adjustment
-    observation_equations normal_equations unknown_graph profile_ordering ordering
-    ordering_report supernodal_layout solver selected_inverse cofactors statistics adjustment
-    adjustment_report fgcc length_relative_accuracy accuracy correlations error_ellipse
-    position_quality geometry_notes testing_theory reading_tests data_snooping
-    variance_components study_context study_row study f_test_tables preferred_allocation
-    prior_results allocation_search)
-# Simulated decks: the courses, errors beyond eq. 3.2, planted blunders (sized by reliability).
-set(INERTC_STAGE_simulator simulator error_model blunder_planting)
-# One run's results, computed once, survey planning among them.
-set(INERTC_STAGE_results run_results network_map survey_plan planner)
-# Outputs, pure functions of the results: listing, JSON, plots, maps, exports.
-set(INERTC_STAGE_report
-    format run_time listing listing_deck listing_ordering listing_accuracy listing_quality
-    listing_study listing_plan listing_adjustment quality_report search_report json_writer
-    figure_data gnuplot_process plots network_figure ellipse_outline kml_writer geojson_writer
-    stations_csv bluebook_writer)
-# What `inertc` does with a deck (run_deck, run_compare); main() only parses the command line.
-set(INERTC_STAGE_program program)
+# The concepts of each stage are the files of its two folders (INERTC_STAGE_<stage>). Configuring
+# fails if a header or a source is outside every stage's folder, if a folder is no stage, or if
+# a name is in two stages (a concept's header and source in two folders among them), so each
+# concept is found in one place by its name.
+set(include_root "${PROJECT_SOURCE_DIR}/include/inertc")
+set(source_root "${CMAKE_CURRENT_SOURCE_DIR}")
+file(GLOB stray CONFIGURE_DEPENDS "${include_root}/*.hpp")
+if(stray)
+  message(FATAL_ERROR "headers outside a stage's folder: ${stray} (move each to "
+                      "include/inertc/<stage>/, a stage of INERTC_STAGES in src/CMakeLists.txt)")
+endif()
+file(GLOB stray RELATIVE "${source_root}" CONFIGURE_DEPENDS "${source_root}/*.cpp")
+list(REMOVE_ITEM stray main.cpp sim_main.cpp)
+if(stray)
+  message(FATAL_ERROR "sources outside a stage's folder: ${stray} (move each to "
+                      "src/<stage>/, a stage of INERTC_STAGES in src/CMakeLists.txt)")
+endif()
+foreach(root "${include_root}" "${source_root}")
+  file(GLOB folders RELATIVE "${root}" LIST_DIRECTORIES true CONFIGURE_DEPENDS "${root}/*")
+  foreach(folder ${folders})
+    if(IS_DIRECTORY "${root}/${folder}" AND NOT folder IN_LIST INERTC_STAGES)
+      message(FATAL_ERROR "${root}/${folder} is no stage: INERTC_STAGES in src/CMakeLists.txt "
+                          "is ${INERTC_STAGES}")
+    endif()
+  endforeach()
+endforeach()
+set(placed)
+foreach(stage ${INERTC_STAGES})
+  file(GLOB headers RELATIVE "${include_root}/${stage}" CONFIGURE_DEPENDS
+       "${include_root}/${stage}/*.hpp")
+  file(GLOB sources RELATIVE "${source_root}/${stage}" CONFIGURE_DEPENDS
+       "${source_root}/${stage}/*.cpp")
+  set(INERTC_STAGE_${stage})
+  foreach(file ${headers} ${sources})
+    get_filename_component(name "${file}" NAME_WE)
+    list(APPEND INERTC_STAGE_${stage} ${name})
+  endforeach()
+  if(stage STREQUAL "deck")
+    list(APPEND INERTC_STAGE_deck version)  # configured into the build tree (cmake/version.hpp.in)
+  endif()
+  list(REMOVE_DUPLICATES INERTC_STAGE_${stage})
+  list(SORT INERTC_STAGE_${stage})
+  foreach(name ${INERTC_STAGE_${stage}})
+    if(name IN_LIST placed)
+      message(FATAL_ERROR "'${name}' is in two stages (include/inertc/*/${name}.hpp, "
+                          "src/*/${name}.cpp): a concept's files belong in one stage's folders")
+    endif()
+    list(APPEND placed ${name})
+  endforeach()
+  set(INERTC_STAGE_${stage}_SOURCES ${sources})
+endforeach()
 
-set(INERTC_STAGES deck adjustment simulator results report program)
-
-# The stages, for the test `layering` (cmake/check_layering.cmake); each main file at the
-# stage of the library it links.
+# The stages, for the test `layering` (cmake/check_layering.cmake), which reads the folders
+# itself; each main file at the stage of the library it links.
 set(stages_file "${PROJECT_BINARY_DIR}/inertc-stages.cmake")
 set(text "set(INERTC_STAGES ${INERTC_STAGES})\n")
 foreach(stage ${INERTC_STAGES})
@@ -51,47 +90,12 @@ string(APPEND text "set(INERTC_MAINS main sim_main)\n"
 file(CONFIGURE OUTPUT "${stages_file}" CONTENT "${text}")
 set(INERTC_STAGES_FILE "${stages_file}" PARENT_SCOPE)
 
-# Every header and every source (but the two main files) in exactly one stage.
-file(GLOB headers RELATIVE "${PROJECT_SOURCE_DIR}/include/inertc" CONFIGURE_DEPENDS
-     "${PROJECT_SOURCE_DIR}/include/inertc/*.hpp")
-file(GLOB sources RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" CONFIGURE_DEPENDS
-     "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
-list(REMOVE_ITEM sources main.cpp sim_main.cpp)
-set(concepts)
-foreach(file ${headers} ${sources})
-  get_filename_component(name "${file}" NAME_WE)
-  list(APPEND concepts ${name})
-endforeach()
-list(APPEND concepts version)  # configured into the build tree (cmake/version.hpp.in)
-list(REMOVE_DUPLICATES concepts)
-set(placed)
-foreach(stage ${INERTC_STAGES})
-  foreach(name ${INERTC_STAGE_${stage}})
-    if(name IN_LIST placed)
-      message(FATAL_ERROR "src/CMakeLists.txt: '${name}' is in two stages")
-    endif()
-    if(NOT name IN_LIST concepts)
-      message(FATAL_ERROR "src/CMakeLists.txt: stage ${stage} names '${name}', which is neither "
-                          "include/inertc/${name}.hpp nor src/${name}.cpp")
-    endif()
-    list(APPEND placed ${name})
-  endforeach()
-endforeach()
-foreach(name ${concepts})
-  if(NOT name IN_LIST placed)
-    message(FATAL_ERROR "'${name}' (include/inertc/${name}.hpp or src/${name}.cpp) is in no "
-                        "stage: name it in one of the INERTC_STAGE_ lists of src/CMakeLists.txt")
-  endif()
-endforeach()
-
 # inertc_add_stage(<stage> [AFTER <stage>...] [PUBLIC <lib>...] [PRIVATE <lib>...])
 function(inertc_add_stage stage)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "AFTER;PUBLIC;PRIVATE")
   set(files)
-  foreach(name ${INERTC_STAGE_${stage}})
-    if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp")
-      list(APPEND files "${name}.cpp")
-    endif()
+  foreach(file ${INERTC_STAGE_${stage}_SOURCES})
+    list(APPEND files "${stage}/${file}")
   endforeach()
   add_library(inertc_${stage} STATIC ${files})
   target_link_libraries(inertc_${stage} PUBLIC ${arg_AFTER} ${arg_PUBLIC}
@@ -102,10 +106,12 @@ inertc_add_stage(deck PUBLIC ${GeographicLib_LIBRARIES} PRIVATE fmt::fmt)
 target_include_directories(inertc_deck PUBLIC "${PROJECT_SOURCE_DIR}/include"
                                               "${PROJECT_BINARY_DIR}/include")
 target_include_directories(inertc_deck SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
-inertc_add_stage(adjustment AFTER inertc_deck PUBLIC Eigen3::Eigen
-                 PRIVATE SuiteSparse::CHOLMOD Boost::headers fmt::fmt OpenMP::OpenMP_CXX
-                         LAPACK::LAPACK)
-inertc_add_stage(simulator AFTER inertc_adjustment PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+inertc_add_stage(solve AFTER inertc_deck PUBLIC Eigen3::Eigen
+                 PRIVATE SuiteSparse::CHOLMOD Boost::headers OpenMP::OpenMP_CXX LAPACK::LAPACK)
+inertc_add_stage(adjustment AFTER inertc_solve PRIVATE Boost::headers fmt::fmt)
+inertc_add_stage(quality AFTER inertc_adjustment PRIVATE Boost::headers fmt::fmt)
+inertc_add_stage(study AFTER inertc_quality)
+inertc_add_stage(simulator AFTER inertc_study PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
 inertc_add_stage(results AFTER inertc_simulator PRIVATE fmt::fmt)
 inertc_add_stage(report AFTER inertc_results PUBLIC nlohmann_json::nlohmann_json
                  PRIVATE fmt::fmt)

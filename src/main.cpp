@@ -6,11 +6,11 @@
 #include <iostream>
 #include <optional>
 
-#include "inertc/error_model.hpp"
-#include "inertc/option_ranges.hpp"
-#include "inertc/program.hpp"
-#include "inertc/run_time.hpp"
-#include "inertc/version.hpp"
+#include "inertc/simulator/error_model.hpp"
+#include "inertc/deck/option_ranges.hpp"
+#include "inertc/program/program.hpp"
+#include "inertc/report/run_time.hpp"
+#include "inertc/deck/version.hpp"
 
 namespace {
 

@@ -9,11 +9,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "inertc/blunder_planting.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/deck_writer.hpp"
-#include "inertc/simulator.hpp"
-#include "inertc/version.hpp"
+#include "inertc/simulator/blunder_planting.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/deck/deck_writer.hpp"
+#include "inertc/simulator/simulator.hpp"
+#include "inertc/deck/version.hpp"
 
 namespace {
 

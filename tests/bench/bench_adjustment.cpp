@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/program.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/program/program.hpp"
 
 namespace {
 

@@ -10,10 +10,10 @@
 #include <sstream>
 #include <string>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/allocation_search.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/program.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/study/allocation_search.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/program/program.hpp"
 
 using namespace inertc;
 

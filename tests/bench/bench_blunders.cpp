@@ -19,12 +19,12 @@
 #include <string>
 #include <vector>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/program.hpp"
-#include "inertc/reading_tests.hpp"
-#include "inertc/run_results.hpp"
-#include "inertc/simulator.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/program/program.hpp"
+#include "inertc/quality/reading_tests.hpp"
+#include "inertc/results/run_results.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 namespace {
 

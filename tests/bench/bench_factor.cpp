@@ -22,10 +22,10 @@
 #include <vector>
 
 #include "bench_grid.hpp"
-#include "inertc/ordering.hpp"
-#include "inertc/program.hpp"
-#include "inertc/selected_inverse.hpp"
-#include "inertc/solver.hpp"
+#include "inertc/solve/ordering.hpp"
+#include "inertc/program/program.hpp"
+#include "inertc/solve/selected_inverse.hpp"
+#include "inertc/solve/solver.hpp"
 
 using namespace inertc;
 

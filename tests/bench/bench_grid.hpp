@@ -4,10 +4,10 @@
 
 #include <vector>
 
-#include "inertc/deck.hpp"
-#include "inertc/normal_equations.hpp"
-#include "inertc/observation_equations.hpp"
-#include "inertc/simulator.hpp"
+#include "inertc/deck/deck.hpp"
+#include "inertc/solve/normal_equations.hpp"
+#include "inertc/solve/observation_equations.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 namespace inertc::bench {
 

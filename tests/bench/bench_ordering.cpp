@@ -23,14 +23,14 @@
 #include <vector>
 
 #include "bench_grid.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/normal_equations.hpp"
-#include "inertc/observation_equations.hpp"
-#include "inertc/ordering.hpp"
-#include "inertc/ordering_report.hpp"
-#include "inertc/program.hpp"
-#include "inertc/simulator.hpp"
-#include "inertc/solver.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/solve/normal_equations.hpp"
+#include "inertc/solve/observation_equations.hpp"
+#include "inertc/solve/ordering.hpp"
+#include "inertc/solve/ordering_report.hpp"
+#include "inertc/program/program.hpp"
+#include "inertc/simulator/simulator.hpp"
+#include "inertc/solve/solver.hpp"
 
 using namespace inertc;
 

@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/allocation_search.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/program.hpp"
-#include "inertc/study.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/study/allocation_search.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/program/program.hpp"
+#include "inertc/study/study.hpp"
 
 using namespace inertc;
 

@@ -14,10 +14,10 @@
 #include <cstdio>
 #include <string>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/allocation_search.hpp"
-#include "inertc/program.hpp"
-#include "inertc/simulator.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/study/allocation_search.hpp"
+#include "inertc/program/program.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 using namespace inertc;
 

@@ -47,9 +47,9 @@
 #include <iterator>
 #include <string>
 
-#include "inertc/deck_reader.hpp"
-#include "inertc/program.hpp"
-#include "inertc/study.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/program/program.hpp"
+#include "inertc/study/study.hpp"
 
 namespace {
 

@@ -9,8 +9,8 @@
 #include <sstream>
 #include <string_view>
 
-#include "inertc/deck_reader.hpp"
-#include "inertc/program.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/program/program.hpp"
 
 namespace {
 

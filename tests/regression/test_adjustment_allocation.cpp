@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/deck_reader.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/deck_reader.hpp"
 #include "support/deck_cards.hpp"
 #include "support/deck_edits.hpp"
 #include "support/truth_decks.hpp"

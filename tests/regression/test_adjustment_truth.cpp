@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "inertc/adjustment.hpp"
+#include "inertc/adjustment/adjustment.hpp"
 #include "support/truth_decks.hpp"
 
 using namespace inertc;

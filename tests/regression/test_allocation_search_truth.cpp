@@ -8,13 +8,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/allocation_search.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/deck_writer.hpp"
-#include "inertc/prior_results.hpp"
-#include "inertc/simulator.hpp"
-#include "inertc/study.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/study/allocation_search.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/deck/deck_writer.hpp"
+#include "inertc/study/prior_results.hpp"
+#include "inertc/simulator/simulator.hpp"
+#include "inertc/study/study.hpp"
 #include "support/run_in_process.hpp"
 
 using namespace inertc;

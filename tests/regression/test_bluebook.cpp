@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/adjustment_report.hpp"
-#include "inertc/bluebook_writer.hpp"
-#include "inertc/deck_reader.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/adjustment_report.hpp"
+#include "inertc/report/bluebook_writer.hpp"
+#include "inertc/deck/deck_reader.hpp"
 #include "support/truth_decks.hpp"
 
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "inertc/version.hpp"
+#include "inertc/deck/version.hpp"
 #include "support/deck_edits.hpp"
 #include "support/numeric_text.hpp"
 #include "support/run_in_process.hpp"

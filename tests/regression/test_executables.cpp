@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "inertc/version.hpp"
+#include "inertc/deck/version.hpp"
 #include "support/run_process.hpp"
 
 using inertc::test::run_process;

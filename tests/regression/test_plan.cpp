@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "inertc/deck_reader.hpp"
-#include "inertc/error_model.hpp"
-#include "inertc/planner.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/simulator/error_model.hpp"
+#include "inertc/results/planner.hpp"
 #include "support/run_in_process.hpp"
 
 using inertc::test::read_file;

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "inertc/gnuplot_process.hpp"
-#include "inertc/plots.hpp"
+#include "inertc/report/gnuplot_process.hpp"
+#include "inertc/report/plots.hpp"
 #include "support/numeric_text.hpp"
 #include "support/run_in_process.hpp"
 

@@ -10,12 +10,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "inertc/deck_reader.hpp"
-#include "inertc/deck_writer.hpp"
-#include "inertc/geojson_writer.hpp"
-#include "inertc/program.hpp"
-#include "inertc/reading_tests.hpp"
-#include "inertc/run_results.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/deck/deck_writer.hpp"
+#include "inertc/report/geojson_writer.hpp"
+#include "inertc/program/program.hpp"
+#include "inertc/quality/reading_tests.hpp"
+#include "inertc/results/run_results.hpp"
 #include "support/deck_edits.hpp"
 #include "support/truth_decks.hpp"
 

@@ -3,8 +3,8 @@
 #include <sstream>
 #include <string>
 
-#include "inertc/deck_reader.hpp"
-#include "inertc/deck_writer.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/deck/deck_writer.hpp"
 #include "support/run_process.hpp"
 
 using inertc::test::read_file;

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "inertc/deck_reader.hpp"
-#include "inertc/length_relative_accuracy.hpp"
-#include "inertc/program.hpp"
-#include "inertc/run_results.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/adjustment/length_relative_accuracy.hpp"
+#include "inertc/program/program.hpp"
+#include "inertc/results/run_results.hpp"
 #include "support/deck_edits.hpp"
 #include "support/run_process.hpp"
 #include "support/truth_decks.hpp"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "inertc/version.hpp"
+#include "inertc/deck/version.hpp"
 #include "support/run_process.hpp"
 
 using inertc::test::read_file;

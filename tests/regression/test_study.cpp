@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "inertc/deck_reader.hpp"
-#include "inertc/simulator.hpp"
-#include "inertc/study.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/simulator/simulator.hpp"
+#include "inertc/study/study.hpp"
 #include "support/numeric_text.hpp"
 #include "support/run_in_process.hpp"
 #include "support/thesis_tables.hpp"

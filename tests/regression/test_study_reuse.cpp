@@ -5,11 +5,11 @@
 #include <cmath>
 #include <string>
 
-#include "inertc/deck_reader.hpp"
-#include "inertc/profile_ordering.hpp"
-#include "inertc/simulator.hpp"
-#include "inertc/study.hpp"
-#include "inertc/study_context.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/solve/profile_ordering.hpp"
+#include "inertc/simulator/simulator.hpp"
+#include "inertc/study/study.hpp"
+#include "inertc/study/study_context.hpp"
 #include "support/run_process.hpp"
 
 namespace {

@@ -8,8 +8,8 @@
 #include <map>
 #include <string>
 
-#include "inertc/deck_reader.hpp"
-#include "inertc/run_results.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/results/run_results.hpp"
 #include "support/run_process.hpp"
 #include "support/thesis_tables.hpp"
 

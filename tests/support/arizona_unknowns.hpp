@@ -6,8 +6,8 @@
 
 #include <vector>
 
-#include "inertc/allocation.hpp"
-#include "inertc/unknown_graph.hpp"
+#include "inertc/deck/allocation.hpp"
+#include "inertc/solve/unknown_graph.hpp"
 #include "support/thesis_network.hpp"
 
 namespace inertc::test {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "inertc/allocation.hpp"
+#include "inertc/deck/allocation.hpp"
 #include "support/deck_cards.hpp"
 
 namespace inertc::test {

@@ -11,8 +11,8 @@
 #include <string>
 #include <string_view>
 
-#include "inertc/program.hpp"
-#include "inertc/run_time.hpp"
+#include "inertc/program/program.hpp"
+#include "inertc/report/run_time.hpp"
 #include "support/run_process.hpp"
 
 namespace inertc::test {

@@ -2,7 +2,7 @@
 // Networks of the thesis built by hand for tests (Challstrom 1982, Table 2). Only what the
 // allocation needs: legs with run, date and direction; no readings. Test support only.
 
-#include "inertc/network.hpp"
+#include "inertc/deck/network.hpp"
 
 namespace inertc::test {
 

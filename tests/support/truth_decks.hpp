@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/simulator.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 namespace inertc::test {
 

@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "inertc/deck.hpp"
-#include "inertc/observation_model.hpp"
+#include "inertc/deck/deck.hpp"
+#include "inertc/deck/observation_model.hpp"
 
 namespace inertc::test {
 

@@ -8,11 +8,11 @@
 #include <numbers>
 #include <vector>
 
-#include "inertc/accuracy.hpp"
-#include "inertc/adjustment.hpp"
-#include "inertc/cofactors.hpp"
-#include "inertc/correlations.hpp"
-#include "inertc/simulator.hpp"
+#include "inertc/adjustment/accuracy.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/solve/cofactors.hpp"
+#include "inertc/adjustment/correlations.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 using namespace inertc;
 

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "inertc/adjustment.hpp"
+#include "inertc/adjustment/adjustment.hpp"
 #include "network_builder.hpp"
 
 using namespace inertc;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "inertc/adjustment.hpp"
+#include "inertc/adjustment/adjustment.hpp"
 #include "network_builder.hpp"
 
 using namespace inertc;

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "inertc/allocation.hpp"
-#include "inertc/network.hpp"
+#include "inertc/deck/allocation.hpp"
+#include "inertc/deck/network.hpp"
 #include "support/thesis_network.hpp"
 #include "support/thesis_tables.hpp"
 

@@ -6,11 +6,11 @@
 #include <catch2/catch.hpp>
 #include <set>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/allocation_search.hpp"
-#include "inertc/observation_equations.hpp"
-#include "inertc/simulator.hpp"
-#include "inertc/study.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/study/allocation_search.hpp"
+#include "inertc/solve/observation_equations.hpp"
+#include "inertc/simulator/simulator.hpp"
+#include "inertc/study/study.hpp"
 
 using namespace inertc;
 

@@ -7,10 +7,10 @@
 #include <sstream>
 #include <string>
 
-#include "inertc/angle.hpp"
-#include "inertc/card.hpp"
-#include "inertc/deck_writer.hpp"
-#include "inertc/format.hpp"
+#include "inertc/deck/angle.hpp"
+#include "inertc/deck/card.hpp"
+#include "inertc/deck/deck_writer.hpp"
+#include "inertc/report/format.hpp"
 
 using namespace inertc;
 

@@ -10,12 +10,12 @@
 #include <random>
 #include <sstream>
 
-#include "inertc/blunder_planting.hpp"
-#include "inertc/data_snooping.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/reading_tests.hpp"
-#include "inertc/simulator.hpp"
-#include "inertc/variance_components.hpp"
+#include "inertc/simulator/blunder_planting.hpp"
+#include "inertc/quality/data_snooping.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/quality/reading_tests.hpp"
+#include "inertc/simulator/simulator.hpp"
+#include "inertc/quality/variance_components.hpp"
 
 using namespace inertc;
 

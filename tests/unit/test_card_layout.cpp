@@ -6,11 +6,11 @@
 #include <sstream>
 #include <string>
 
-#include "inertc/card_layout.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/deck_records.hpp"
-#include "inertc/deck_writer.hpp"
-#include "inertc/listing.hpp"
+#include "inertc/deck/card_layout.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/deck/deck_records.hpp"
+#include "inertc/deck/deck_writer.hpp"
+#include "inertc/report/listing.hpp"
 
 using namespace inertc;
 

@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "inertc/data_snooping.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/variance_components.hpp"
+#include "inertc/quality/data_snooping.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/quality/variance_components.hpp"
 
 using namespace inertc;
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <string>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/deck_checks.hpp"
-#include "inertc/deck_reader.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/deck_checks.hpp"
+#include "inertc/deck/deck_reader.hpp"
 #include "support/deck_edits.hpp"
 #include "support/truth_decks.hpp"
 

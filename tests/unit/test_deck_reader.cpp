@@ -5,8 +5,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "inertc/card.hpp"
-#include "inertc/deck_reader.hpp"
+#include "inertc/deck/card.hpp"
+#include "inertc/deck/deck_reader.hpp"
 #include "support/deck_cards.hpp"
 
 using namespace inertc;

@@ -3,7 +3,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "inertc/deck_reader.hpp"
+#include "inertc/deck/deck_reader.hpp"
 #include "support/deck_cards.hpp"
 
 using namespace inertc;

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "inertc/deck_writer.hpp"
+#include "inertc/deck/deck_writer.hpp"
 
 using namespace inertc;
 
@@ -202,7 +202,7 @@ TEST_CASE("Comment lines come first and start with '# '", "[deck_writer]") {
   CHECK(out.str() == "# inertc-sim --seed 1\n# second\n    10*AA*COMMENTED\n");
 }
 
-#include "inertc/deck_reader.hpp"
+#include "inertc/deck/deck_reader.hpp"
 
 TEST_CASE("Writing what the reader read gives the same cards", "[deck_writer]") {
   // Canonical decks written by hand-built data models: read back, write again, compare.

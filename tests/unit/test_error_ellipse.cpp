@@ -5,7 +5,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "inertc/error_ellipse.hpp"
+#include "inertc/adjustment/error_ellipse.hpp"
 
 using namespace inertc;
 

@@ -8,9 +8,9 @@
 #include <set>
 #include <sstream>
 
-#include "inertc/deck_writer.hpp"
-#include "inertc/error_model.hpp"
-#include "inertc/simulator.hpp"
+#include "inertc/deck/deck_writer.hpp"
+#include "inertc/simulator/error_model.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 using namespace inertc;
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/simulator.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 using namespace inertc;
 

@@ -8,10 +8,10 @@
 #include <random>
 #include <vector>
 
-#include "inertc/ellipsoid.hpp"
-#include "inertc/fgcc.hpp"
-#include "inertc/length_relative_accuracy.hpp"
-#include "inertc/network.hpp"
+#include "inertc/deck/ellipsoid.hpp"
+#include "inertc/adjustment/fgcc.hpp"
+#include "inertc/adjustment/length_relative_accuracy.hpp"
+#include "inertc/deck/network.hpp"
 
 using namespace inertc;
 

@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "inertc/allocation.hpp"
-#include "inertc/deck.hpp"
-#include "inertc/format.hpp"
-#include "inertc/listing.hpp"
-#include "inertc/run_time.hpp"
-#include "inertc/version.hpp"
+#include "inertc/deck/allocation.hpp"
+#include "inertc/deck/deck.hpp"
+#include "inertc/report/format.hpp"
+#include "inertc/report/listing.hpp"
+#include "inertc/report/run_time.hpp"
+#include "inertc/deck/version.hpp"
 
 using namespace inertc;
 

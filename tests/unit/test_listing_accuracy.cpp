@@ -5,9 +5,9 @@
 #include <sstream>
 #include <string>
 
-#include "inertc/json_writer.hpp"
-#include "inertc/listing_accuracy.hpp"
-#include "inertc/simulator.hpp"
+#include "inertc/report/json_writer.hpp"
+#include "inertc/report/listing_accuracy.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 using namespace inertc;
 

@@ -9,12 +9,12 @@
 #include <sstream>
 #include <string>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/adjustment_report.hpp"
-#include "inertc/format.hpp"
-#include "inertc/json_writer.hpp"
-#include "inertc/listing_adjustment.hpp"
-#include "inertc/run_results.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/adjustment_report.hpp"
+#include "inertc/report/format.hpp"
+#include "inertc/report/json_writer.hpp"
+#include "inertc/report/listing_adjustment.hpp"
+#include "inertc/results/run_results.hpp"
 #include "network_builder.hpp"
 
 using namespace inertc;

@@ -4,8 +4,8 @@
 #include <sstream>
 #include <string>
 
-#include "inertc/json_writer.hpp"
-#include "inertc/listing_ordering.hpp"
+#include "inertc/report/json_writer.hpp"
+#include "inertc/report/listing_ordering.hpp"
 
 using namespace inertc;
 

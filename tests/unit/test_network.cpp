@@ -1,8 +1,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "inertc/ellipsoid.hpp"
-#include "inertc/network.hpp"
+#include "inertc/deck/ellipsoid.hpp"
+#include "inertc/deck/network.hpp"
 
 using namespace inertc;
 

@@ -1,7 +1,7 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 
-#include "inertc/normal_equations.hpp"
+#include "inertc/solve/normal_equations.hpp"
 #include "network_builder.hpp"
 
 using namespace inertc;

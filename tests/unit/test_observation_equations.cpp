@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "inertc/observation_equations.hpp"
+#include "inertc/solve/observation_equations.hpp"
 #include "network_builder.hpp"
 
 using namespace inertc;

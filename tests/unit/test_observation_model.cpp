@@ -6,9 +6,9 @@
 #include <cmath>
 #include <map>
 
-#include "inertc/observation_equations.hpp"
-#include "inertc/observation_model.hpp"
-#include "inertc/simulator.hpp"
+#include "inertc/solve/observation_equations.hpp"
+#include "inertc/deck/observation_model.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 using namespace inertc;
 

@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/normal_equations.hpp"
-#include "inertc/profile_ordering.hpp"
-#include "inertc/simulator.hpp"
-#include "inertc/solver.hpp"
-#include "inertc/unknown_graph.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/solve/normal_equations.hpp"
+#include "inertc/solve/profile_ordering.hpp"
+#include "inertc/simulator/simulator.hpp"
+#include "inertc/solve/solver.hpp"
+#include "inertc/solve/unknown_graph.hpp"
 
 using namespace inertc;
 

@@ -7,8 +7,8 @@
 #include <sstream>
 #include <string>
 
-#include "inertc/deck_reader.hpp"
-#include "inertc/plots.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/report/plots.hpp"
 
 using namespace inertc;
 

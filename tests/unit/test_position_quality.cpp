@@ -7,10 +7,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/length_relative_accuracy.hpp"
-#include "inertc/position_quality.hpp"
-#include "inertc/simulator.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/length_relative_accuracy.hpp"
+#include "inertc/adjustment/position_quality.hpp"
+#include "inertc/simulator/simulator.hpp"
 #include "support/truth_decks.hpp"
 
 using namespace inertc;

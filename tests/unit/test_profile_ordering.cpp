@@ -9,9 +9,9 @@
 #include <tuple>
 #include <vector>
 
-#include "inertc/allocation.hpp"
-#include "inertc/profile_ordering.hpp"
-#include "inertc/unknown_graph.hpp"
+#include "inertc/deck/allocation.hpp"
+#include "inertc/solve/profile_ordering.hpp"
+#include "inertc/solve/unknown_graph.hpp"
 #include "support/arizona_unknowns.hpp"
 
 using namespace inertc;

@@ -6,9 +6,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "inertc/reading_tests.hpp"
-#include "inertc/simulator.hpp"
-#include "inertc/testing_theory.hpp"
+#include "inertc/quality/reading_tests.hpp"
+#include "inertc/simulator/simulator.hpp"
+#include "inertc/quality/testing_theory.hpp"
 
 using namespace inertc;
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "inertc/deck_writer.hpp"
-#include "inertc/simulator.hpp"
+#include "inertc/deck/deck_writer.hpp"
+#include "inertc/simulator/simulator.hpp"
 #include "support/thesis_tables.hpp"
 
 using namespace inertc;

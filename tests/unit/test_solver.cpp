@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "inertc/solver.hpp"
-#include "inertc/supernodal_layout.hpp"
+#include "inertc/solve/solver.hpp"
+#include "inertc/solve/supernodal_layout.hpp"
 
 using namespace inertc;
 

@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "inertc/format.hpp"
-#include "inertc/listing_study.hpp"
-#include "inertc/prior_results.hpp"
-#include "inertc/study.hpp"
+#include "inertc/report/format.hpp"
+#include "inertc/report/listing_study.hpp"
+#include "inertc/study/prior_results.hpp"
+#include "inertc/study/study.hpp"
 
 using inertc::SchemeCode;
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <map>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/simulator.hpp"
-#include "inertc/variance_components.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/simulator/simulator.hpp"
+#include "inertc/quality/variance_components.hpp"
 
 using namespace inertc;
 

@@ -6,14 +6,14 @@
 #include <catch2/catch.hpp>
 #include <sstream>
 
-#include "inertc/adjustment.hpp"
-#include "inertc/card.hpp"
-#include "inertc/deck_error.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/deck_writer.hpp"
-#include "inertc/listing.hpp"
-#include "inertc/program.hpp"
-#include "inertc/simulator.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/card.hpp"
+#include "inertc/deck/deck_error.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/deck/deck_writer.hpp"
+#include "inertc/report/listing.hpp"
+#include "inertc/program/program.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 using namespace inertc;
 

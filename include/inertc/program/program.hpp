@@ -1,0 +1,129 @@
+#pragma once
+/// \file program.hpp
+/// What `inertc` does with a deck once its command line is parsed: read the deck, compute its
+/// results once (run_results.hpp), write the listing, the JSON and the plots from them, and
+/// map the outcome to the exit status. In the library, so that main() only parses the command line
+/// and so that the whole run can be tested without a process.
+
+#include <istream>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "inertc/results/run_results.hpp"
+#include "inertc/report/run_time.hpp"
+#include "inertc/results/survey_plan.hpp"
+
+namespace inertc {
+
+/// Exit status of `inertc` (README.md): success, adjustment failed (singular normals,
+/// no convergence, an internal error), deck errors, usage (command line, unreadable or
+/// unwritable files).
+inline constexpr int kExitSuccess = 0;
+inline constexpr int kExitAdjustmentFailed = 1;
+inline constexpr int kExitDeckErrors = 2;
+inline constexpr int kExitUsage = 64;
+
+/// The end of `inertc --help`: the exit statuses and where the documentation is.
+inline constexpr const char* kHelpFooter =
+    "Exit status: 0 success; 1 the adjustment failed (the message names the stations and\n"
+    "parameters); 2 the deck has errors (each with its line and columns, no listing);\n"
+    "64 usage error (command line, a file that cannot be read or written, including the\n"
+    "listing on standard output).\n"
+    "The listing goes to standard output, messages to standard error. The program and its\n"
+    "options: README.md; how to write a deck: data/DECK-FORMAT.md (the deck guide).";
+
+/// Which of the options that go together a command line gave.
+struct CommandLineUse {
+  bool compare = false;       ///< --compare TABLE
+  bool deck = false;          ///< a DECK argument
+  bool alpha = false;         ///< --alpha
+  bool check = false;         ///< --check
+  bool plan = false;          ///< --plan
+  bool plan_options = false;  ///< --simulate, --errors or --seed
+  bool shard = false;         ///< --shard K/N
+};
+
+/// What is wrong with a command line that CLI11 parsed (`--compare` with a deck, `--alpha`
+/// without `--compare`, `--plan` with `--check`, `--simulate` without `--plan`), in words;
+/// nothing when it is fine. Checked after parsing so that --help shows no CLI11 relations.
+[[nodiscard]] std::optional<std::string> command_line_conflict(const CommandLineUse& use);
+
+/// The whole content of a file; nothing when it cannot be opened or read (missing, no
+/// permission, a directory).
+[[nodiscard]] std::optional<std::string> read_text_file(const std::string& path);
+/// The whole content of a stream; nothing when reading it fails.
+[[nodiscard]] std::optional<std::string> read_stream(std::istream& in);
+/// Whether `path` names a directory (for the message of a deck that is one).
+[[nodiscard]] bool is_directory(const std::string& path);
+
+/// Where `--plots` draws and with what program; an empty `dir`: no plots.
+struct PlotsRequest {
+  std::string dir;
+  std::string gnuplot = "gnuplot";            ///< a name looked up in `search_path`, or a path
+  std::string search_path = "/usr/bin:/bin";  ///< the PATH in which to look for it
+};
+
+/// The plots' defaults from the environment's values, as the executable reads them: `path`
+/// ($PATH) is where gnuplot is looked for, `gnuplot` ($INERTC_GNUPLOT) the program. A null or
+/// empty value keeps PlotsRequest's default. The directory is left empty (not asked for).
+[[nodiscard]] PlotsRequest plots_from_environment(const char* path, const char* gnuplot);
+
+/// The files of adjusted positions a run writes; an empty path: not asked for.
+struct ExportRequest {
+  std::string bluebook_path;  ///< --bluebook FILE: `*80*` cards (bluebook_writer.hpp)
+  std::string geojson_path;   ///< --geojson FILE: RFC 7946 (geojson_writer.hpp)
+  std::string kml_path;       ///< --kml FILE: KML 2.2 (kml_writer.hpp)
+  std::string csv_path;       ///< --csv FILE: the stations (stations_csv.hpp)
+};
+
+/// What the command line asks of one deck.
+struct AdjustmentRequest {
+  bool check_only = false;          ///< --check: read and check, print sections 1, 2 and the end
+  std::string json_path;            ///< --json FILE; empty: none
+  PlotsRequest plots;               ///< --plots DIR
+  ExportRequest exports;            ///< --bluebook, --geojson, --kml, --csv
+  std::optional<PlanRequest> plan;  ///< --plan: plan the survey instead of adjusting it
+  /// --shard K/N: screen the K-th of N slices of the 6^9 allocations (EXHAUSTIVE) and write
+  /// its table (shard_table in allocation_search.hpp) to the output instead of a listing;
+  /// 0/0: none.
+  int shard = 0;
+  int shards = 0;
+};
+
+/// The process-wide settings that run_deck makes before it adjusts, for the benchmarks to make
+/// too: one solver thread (use_one_solver_thread) unless OMP_NUM_THREADS asks for more, and a
+/// heap that keeps freed blocks of up to 32 MiB for the next factorisation instead of handing
+/// them back to the kernel, and transparent huge pages for CHOLMOD's large blocks
+/// (use_huge_pages). Repeating it changes nothing.
+void configure_process();
+
+/// Reads the deck `text`, then checks or adjusts it as `request` says: the listing goes to
+/// `out`, messages to `err`. A deck with errors or an adjustment that fails writes nothing to
+/// `out`. Returns the exit status.
+[[nodiscard]] int run_deck(std::string_view text, const AdjustmentRequest& request,
+                           const RunTime& when, std::ostream& out, std::ostream& err);
+
+/// What run_deck does with a deck's results once they are computed (compute_results): the
+/// plots, the listing on `out`, the JSON file, messages on `err`; all of them only print
+/// `results`. Returns the exit status (1 for an adjustment that did not converge).
+[[nodiscard]] int write_outputs(const Deck& deck, std::string_view text, const RunResults& results,
+                                const AdjustmentRequest& request, const RunTime& when,
+                                std::ostream& out, std::ostream& err);
+
+/// `--compare TABLE`: the F-test tables of a table of prior results (no deck: nesting is judged
+/// by the letters of Figure 2). Returns the exit status.
+[[nodiscard]] int run_compare(const std::string& table_path, const std::string& json_path,
+                              double alpha, const RunTime& when, std::ostream& out,
+                              std::ostream& err);
+
+/// `--compare TABLE...`: with one table of prior results, as above; with the shard tables of
+/// an allocation search (`--shard`), their merged ranking (merge_shard_tables), the same as
+/// one process over the whole space would give.
+[[nodiscard]] int run_compare(const std::vector<std::string>& table_paths,
+                              const std::string& json_path, double alpha, const RunTime& when,
+                              std::ostream& out, std::ostream& err);
+
+}  // namespace inertc

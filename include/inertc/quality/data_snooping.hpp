@@ -1,0 +1,88 @@
+#pragma once
+/// \file data_snooping.hpp
+/// Iterated data snooping at the reading (Baarda 1968, extended to the q = 3 test of a
+/// reading): test every reading (reading_tests.hpp); the reading with the largest T_q above its
+/// critical value is the suspect; remove its card, adjust again, test again, until no reading
+/// is rejected. Removing a card leaves the difference from the reading before it to the one
+/// after it (eq. 3.2 adds up along a leg), with the deck's standard errors.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/deck.hpp"
+#include "inertc/quality/reading_tests.hpp"
+#include "inertc/quality/variance_components.hpp"
+
+namespace inertc {
+
+/// A reading found suspect, as its card stands in the deck given to snoop().
+struct Suspect {
+  ReadingRef ref;
+  int line = 0;
+  std::string sequence;
+  int ssn = 0;
+  int leg_number = 0;
+  int round = 0;                                      ///< 1 for the first suspect
+  double statistic = 0.0;                             ///< T_q in the round it was found
+  double critical = 0.0;                              ///< BMethodLevels::critical_q
+  double f_statistic = 0.0;                           ///< its F form
+  Eigen::Vector3d blunder = Eigen::Vector3d::Zero();  ///< estimated, metres north, east, up
+};
+
+/// The adjustment without the suspects, in figures.
+struct CleanedSummary {
+  int degrees_of_freedom = 0;
+  double vtpv = 0.0;
+  std::optional<double> variance_of_unit_weight;
+  std::optional<ChiSquareTest> chi_square;
+};
+
+struct SnoopingResult {
+  ReadingTests tests;              ///< of the adjustment given (all readings)
+  CleanedSummary all_readings;     ///< that adjustment's figures
+  ExternalReliabilities external;  ///< of the adjustment given, by Options::external
+  std::vector<Suspect> suspects;   ///< most suspect first
+  /// Why the snooping stopped with a reading still rejected (its removal would leave the
+  /// adjustment undetermined, or no degrees of freedom); empty when no reading is rejected.
+  std::string stopped;
+  std::optional<Deck> cleaned_deck;         ///< the deck without the suspects' cards, if any
+  std::optional<AdjustmentResult> cleaned;  ///< its adjustment, with the same weights model
+  std::optional<CleanedSummary> cleaned_summary;
+  int adjustments = 0;  ///< adjustments the rounds made (SnoopRounds: one per round or fewer)
+};
+
+/// The largest number of suspects snooping removes.
+inline constexpr int kSnoopRounds = 50;
+
+/// How a round finds the tests of the deck without one more reading.
+enum class SnoopRounds {
+  /// From the adjustment with all readings, by a low-rank update of its cofactors: the rows the
+  /// removals take away and the merged differences they add change A'PA by U S U', so
+  /// Q' = Q - Q U (S^-1 + U'QU)^-1 U'Q (Sherman-Morrison-Woodbury) and the solution moves by
+  /// -Q' g' (the gradient g' of the changed rows at the old solution). Each round applies only
+  /// its own step, the rows that changed since the round before, to the previous round's Q', so
+  /// a round costs the same whether it is the first or the fiftieth. This is the changed
+  /// model linearised at the old solution: its statistics agree with the re-adjusted rounds'
+  /// to 1e-5 relative (data/arizona.dat: 1.5e-7). A removal whose residuals at the predicted
+  /// solution leave the linear prediction by more than 1e-4 standard errors (a blunder that
+  /// moves the solution by decimetres) is adjusted instead. The rounds end with one
+  /// adjustment of the cleaned deck; if its solution is farther than CONVERGE from the
+  /// predicted one, the rounds go on from it.
+  Updated,
+  /// Each round adjusts the deck without the reading again and factors its cofactors again:
+  /// the plain method, several times slower; the tests compare the two.
+  Readjusted,
+};
+
+/// Snoops `deck`, whose adjustment (Full detail, with the variance model `model`) is `result`.
+/// With Options::snoop == SnoopMode::Off only the tests and reliability of `result` are made.
+[[nodiscard]] SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result,
+                                   const VarianceModel& model = {},
+                                   SnoopRounds rounds = SnoopRounds::Updated);
+
+/// The deck with the reading `ref` removed from its leg.
+[[nodiscard]] Deck without_reading(const Deck& deck, ReadingRef ref);
+
+}  // namespace inertc

@@ -1,0 +1,16 @@
+#pragma once
+/// \file listing_ordering.hpp
+/// Listing section 3, REORDERING (docs/LISTING.md): what the reordering of the unknowns did to
+/// the normal matrix.
+
+#include "inertc/report/listing.hpp"
+#include "inertc/solve/ordering_report.hpp"
+
+namespace inertc {
+
+/// Writes section 3. \param print_time false when the listing must not vary between runs
+/// (SOURCE_DATE_EPOCH set, RunTime::reproducible): the time is then left out and the line
+/// says so.
+void write_ordering(Listing& listing, const OrderingReport& report, bool print_time);
+
+}  // namespace inertc

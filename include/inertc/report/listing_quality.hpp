@@ -1,0 +1,96 @@
+#pragma once
+/// \file listing_quality.hpp
+/// The quality-control parts of the listing and the JSON: the checks before the adjustment
+/// (closures, forward against reverse, warnings; in section 1), the station error ellipses (in
+/// section 6), the relative ellipses of the lines (in section 9), and the one-page summary at
+/// the head of the listing. Pure functions of the deck and of what deck_checks.hpp,
+/// position_quality.hpp and geometry_notes.hpp computed.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "inertc/adjustment/accuracy.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/quality/data_snooping.hpp"
+#include "inertc/deck/deck.hpp"
+#include "inertc/deck/deck_checks.hpp"
+#include "inertc/adjustment/geometry_notes.hpp"
+#include "inertc/report/json_writer.hpp"
+#include "inertc/report/listing.hpp"
+#include "inertc/adjustment/position_quality.hpp"
+
+namespace inertc {
+
+/// The checks before the adjustment: leg closures, the largest forward-reverse difference of
+/// each run (with every mark that differs by more than 1 m horizontally), the warnings.
+void write_deck_checks(Listing& listing, const Deck& deck, const DeckChecks& checks);
+
+/// The standard and 95 % ellipse of every station, its vertical sd and 95 % interval.
+void write_station_ellipses(Listing& listing, const Deck& deck,
+                            const std::vector<StationQuality>& stations);
+
+/// Section 9's lines with the a-posteriori variance of unit weight: sd and 1:a, and the minimum.
+void write_posterior_accuracies(Listing& listing, const Deck& deck,
+                                const AccuracyAnalysis& analysis);
+
+/// The relative ellipses of the lines of section 9.
+void write_relative_ellipses(Listing& listing, const std::vector<RelativeQuality>& lines);
+
+/// The geometric causes of poorly determined unknowns (section 5), if any.
+void write_geometry_notes(Listing& listing, const std::vector<CollinearHeldStations>& notes);
+
+/// One suspect reading for the summary (from the iterated data snooping, section 13).
+struct SummarySuspect {
+  /// "ROUND 1: LINE 298 (SEQ 2970), STATION 1010 IN LEG 19: ABOUT 0.295 M (N 0.111, E -0.243,
+  /// U 0.127), T(Q=3) 16.528 > 12.633"
+  std::string words;
+};
+
+/// What the one-page summary at the head of the listing shows, each item with its section.
+struct QualitySummary {
+  std::optional<ChiSquareTest> chi_square;  ///< section 5
+  std::optional<double> variance_of_unit_weight;
+  int degrees_of_freedom = 0;
+  bool converged = false;
+  std::size_t poorly_determined = 0;
+  std::vector<std::string> geometry;              ///< section 5
+  std::optional<AccuracySummary> accuracies;      ///< section 9
+  std::vector<std::string> minimum_lines;         ///< the lines of the three minima, words
+  std::optional<StationQuality> largest_ellipse;  ///< section 6, by 95 % semi-major axis
+  int largest_ellipse_ssn = 0;
+  std::vector<DeckWarning> warnings;  ///< section 1
+  /// Why no reading was searched for blunders, in words (SNOOP=OFF, or the tests not made);
+  /// empty when the snooping ran.
+  std::string suspects_not_searched;
+  std::vector<SummarySuspect> suspects;  ///< most suspect first
+  std::string snooping_stopped;          ///< SnoopingResult::stopped
+};
+
+/// The summary of a run's results. `snooping`: the blunder detection, or null when it was
+/// not made, `not_made` then saying why.
+[[nodiscard]] QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& result,
+                                               const AccuracyAnalysis& accuracy,
+                                               const std::vector<StationQuality>& stations,
+                                               const DeckChecks& checks,
+                                               const std::vector<CollinearHeldStations>& geometry,
+                                               const SnoopingResult* snooping,
+                                               const std::string& not_made);
+
+/// The summary's lines (without a section heading).
+void write_quality_summary(Listing& listing, const QualitySummary& summary);
+
+/// JSON: `error_ellipses` [{ssn, semi_major_m, semi_minor_m, azimuth_deg, semi_major_95_m,
+/// semi_minor_95_m, sd_up_m, up_95_m, covariance_neu_m2 (3x3, rows north, east, up)}].
+[[nodiscard]] Json error_ellipses_json(const std::vector<StationQuality>& stations);
+/// JSON: `relative_ellipses` [{from, to, semi_major_m, semi_minor_m, azimuth_deg,
+/// semi_major_95_m, semi_minor_95_m, sd_up_m, up_95_m}].
+[[nodiscard]] Json relative_ellipses_json(const std::vector<RelativeQuality>& lines);
+/// JSON: `closures` [{leg, ssn, deck_line, sequence, north_m, east_m, up_m, length_m, ppm}].
+[[nodiscard]] Json closures_json(const DeckChecks& checks);
+/// JSON: `run_comparisons` [{run, forward_leg, reverse_leg, ssn, north_m, east_m, up_m}].
+[[nodiscard]] Json run_comparisons_json(const DeckChecks& checks);
+/// JSON: top-level `warnings` [{kind, deck_line, sequence, ssn, message}].
+[[nodiscard]] Json warnings_json(const std::vector<DeckWarning>& warnings);
+
+}  // namespace inertc

@@ -1,0 +1,36 @@
+#pragma once
+/// \file quality_report.hpp
+/// The listing's and the JSON's view of the blunder tests, the reliability and the variance
+/// components (data_snooping.hpp, reading_tests.hpp, variance_components.hpp): pure functions
+/// of those results. The listing writers print a section's body; the caller opens the section.
+
+#include "inertc/quality/data_snooping.hpp"
+#include "inertc/report/json_writer.hpp"
+#include "inertc/report/listing.hpp"
+#include "inertc/quality/variance_components.hpp"
+
+namespace inertc {
+
+/// Blunder detection at the reading: the B-method's levels, the suspects of the iterated data
+/// snooping with their estimated blunders, what the adjustment without them gives, the largest
+/// reading statistics and the differences the w- and tau-tests reject.
+void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingResult& snooping);
+
+/// Internal reliability (MDB per reading, 3-D and north/east/up, and per difference) and
+/// external reliability (the effect of each reading's undetected MDB).
+void write_reliability(Listing& listing, const SnoopingResult& snooping);
+
+/// The variance components: a-priori and estimated standard errors side by side.
+void write_variance_components(Listing& listing, const VarianceEstimation& estimation);
+
+/// `blunder_detection`: {alpha0, beta0, lambda0, levels, snoop, suspects [...], ...}.
+[[nodiscard]] Json blunder_detection_json(const Deck& deck, const SnoopingResult& snooping);
+/// `reliability`: one element per reading.
+[[nodiscard]] Json reliability_json(const SnoopingResult& snooping);
+/// `external_reliability`: how section 14's external reliability was made (exact or bound, by
+/// EXTERNAL=) and, for bounds, the standard deviations they scale.
+[[nodiscard]] Json external_reliability_json(const SnoopingResult& snooping);
+/// `variance_components`: one element per group.
+[[nodiscard]] Json variance_components_json(const VarianceEstimation& estimation);
+
+}  // namespace inertc

@@ -1,0 +1,114 @@
+#pragma once
+/// \file run_results.hpp
+/// The results of one run of a deck, computed once: compute once, print many. compute_results()
+/// makes every computation a run asks for — the main adjustment, its accuracy analysis, the
+/// correlations of the system parameters, the allocation study — and nothing else computes.
+/// The outputs are pure functions of the deck and of this value:
+///  - the listing: write_listing() (listing_adjustment.hpp), one entry per section in the
+///    section table of listing_adjustment.cpp;
+///  - the JSON document: results_json() (json_writer.hpp), the one JSON writer;
+///  - the plots: plot_results() (plots.hpp).
+///
+/// How to add a result (one computation, one printer each):
+///  1. Give RunResults a member. A result that not every run computes is a Computed<T>, whose
+///     `reason` says in words why it is absent (the listing's end, section 16, prints it).
+///  2. Compute it in compute_results() (run_results.cpp), from the deck and the members above
+///     it. Only there: the printers get `const RunResults&` and call no analysis.
+///  3. Print it: a writer `void write_xxx(Listing&, const Deck&, const Xxx&)` for its section
+///     (listing.hpp numbers the sections), and one entry in kSections of
+///     listing_adjustment.cpp that says when the section is left out and calls the writer.
+///  4. Add its JSON member in results_json() (json_writer.cpp), beside the others of its kind
+///     (per adjustment, or per run), and document the member in README.md.
+/// A result within an existing section (a column, a line) is the same with steps 3 and 4
+/// editing that section's writer and JSON member.
+
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "inertc/adjustment/accuracy.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/study/allocation_search.hpp"
+#include "inertc/adjustment/correlations.hpp"
+#include "inertc/quality/data_snooping.hpp"
+#include "inertc/deck/deck.hpp"
+#include "inertc/deck/deck_checks.hpp"
+#include "inertc/adjustment/geometry_notes.hpp"
+#include "inertc/results/network_map.hpp"
+#include "inertc/adjustment/position_quality.hpp"
+#include "inertc/study/study.hpp"
+#include "inertc/results/survey_plan.hpp"
+#include "inertc/quality/variance_components.hpp"
+
+namespace inertc {
+
+/// A result that a run may leave out, and why.
+template <typename T>
+struct Computed {
+  std::optional<T> value;
+  std::string reason;  ///< why there is no value, in lower case words ("not asked for ...")
+
+  [[nodiscard]] static Computed made(T v) { return {std::move(v), {}}; }
+  [[nodiscard]] static Computed left_out(std::string why) { return {std::nullopt, std::move(why)}; }
+  [[nodiscard]] bool has_value() const { return value.has_value(); }
+  [[nodiscard]] const T& operator*() const { return *value; }
+  [[nodiscard]] const T* operator->() const { return &*value; }
+};
+
+/// Everything a run of a deck computed.
+struct RunResults {
+  /// The checks made before the adjustment (closures, forward/reverse, warnings) on the deck
+  /// as read, unobserved stations included. Section 1 and the top-level JSON `warnings`.
+  DeckChecks checks;
+  /// The deck's main adjustment (its `*AS*` or `*AL*` allocation). Listing sections 3-8.
+  AdjustmentResult adjustment;
+  /// The length relative accuracies of the main adjustment (§3.3.3). Always computed: the
+  /// JSON has them whatever PRINT= says. Section 9.
+  AccuracyAnalysis accuracy;
+  /// The network as the map exports (--geojson, --kml, --csv) and the network figure of
+  /// --plots show it: stations with their error ellipses, legs, the lines above.
+  NetworkMap network;
+  /// Every station's north/east/up covariance and error ellipses. Section 6.
+  std::vector<StationQuality> station_quality;
+  /// The relative ellipses of the lines of the length relative accuracies. Section 9.
+  std::vector<RelativeQuality> relative_quality;
+  /// Held stations nearly on one line (the geometry behind poorly determined unknowns).
+  /// Section 5.
+  std::vector<CollinearHeldStations> geometry;
+  /// The correlations of the system parameters (Appendix 4), with PRINT=CORRELATIONS.
+  /// Section 10.
+  Computed<ParameterCorrelations> correlations;
+  /// The allocation study of the deck's `*ST*` schemes (§3.3.1), run only when the main
+  /// adjustment converged. Section 11.
+  Computed<Study> study;
+  /// What the planned survey achieves (`inertc --plan`, planner.hpp): made only by
+  /// plan_survey(), whose design adjustment the members above then are.
+  Computed<SurveyPlan> plan = Computed<SurveyPlan>::left_out("not a plan (inertc --plan)");
+  /// Variance component estimation (VCE=), made first: with it `adjustment` is the adjustment
+  /// with the estimated weights. Section 12.
+  Computed<VarianceEstimation> variance_components;
+  /// The blunder tests of the readings and differences, the iterated data snooping (SNOOP=)
+  /// and the reliability, of the adjustment of all readings. Sections 13 and 14.
+  Computed<SnoopingResult> blunders;
+  /// With SNOOP=REMOVE and suspects: the deck without their cards. `adjustment` (and every
+  /// result made from it) is then that deck's adjustment, and the outputs print this deck.
+  std::optional<Deck> printed_deck;
+  /// The allocation search of `*ST*SEARCH` or `*ST*EXHAUSTIVE` (allocation_search.hpp),
+  /// linearised at the main adjustment's station coordinates, run only when it converged.
+  /// Section 11, after the study.
+  Computed<AllocationSearch> search;
+
+  /// Adjustments made: the main one and one per scheme of the study.
+  [[nodiscard]] int adjustments() const;
+};
+
+/// Adjusts the deck and computes every result the deck asks for. Throws AdjustmentError when
+/// the main adjustment cannot be made (nothing to print then). A main adjustment that does
+/// not converge still gives results (its listing says why); the analyses that need a
+/// solution (the study) are then left out with that reason.
+[[nodiscard]] RunResults compute_results(const Deck& deck);
+/// The same with the checks made on the deck as read (`deck` is then the deck without its
+/// unobserved stations, without_unobserved_stations()).
+[[nodiscard]] RunResults compute_results(const Deck& deck, DeckChecks checks);
+
+}  // namespace inertc

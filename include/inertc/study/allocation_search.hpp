@@ -1,0 +1,219 @@
+#pragma once
+/// \file allocation_search.hpp
+/// The allocation search: every per-category allocation of the nine system parameters (6^9 =
+/// 10,077,696 schemes, letters A-F in each of S1..S9), screened without adjusting them one by
+/// one (thesis §3.3.1, §4.3.1, §5.1).
+///
+/// Every scheme is a linear constraint of the finest one (A in every category): a coarse
+/// parameter is one value shared by the per-leg parameters of its legs, X_p = G y, G an
+/// aggregation of columns. The finest normal equations, linearised once at fixed station
+/// coordinates and zero parameters (a point every scheme contains), are reduced onto the
+/// parameters by eliminating the station coordinates (the Schur complement, computed in the
+/// scaled system D N D of normal_equations.hpp); a scheme's V'PV is then
+///   V'PV = c - (G'r)' (G'RG)^-1 (G'r)
+/// with R, r, c the reduced matrix, right-hand side and constant. The space is a product of
+/// nine choices, so the elimination is done category by category down a tree: a node holds
+/// the reduction of the remaining categories' per-leg parameters given the letters chosen
+/// above it, and the six children of a node share it. Each node's block is equilibrated (unit
+/// diagonal by the unreduced N_kk of its parameters) before it is factored; a pivot ratio
+/// below kSingularPivotRatio makes the scheme (and every scheme under the node) singular.
+///
+/// The screened V'PV is that of one Gauss-Newton step from the linearisation point: exact
+/// where eq. 3.2 is linear. Eq. 3.2 multiplies parameters by coordinate differences, so the
+/// best schemes are re-adjusted rigorously (adjust(), iterated) and both values reported.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "inertc/deck/allocation.hpp"
+#include "inertc/deck/deck.hpp"
+#include "inertc/adjustment/statistics.hpp"
+
+namespace inertc {
+
+/// Letters per category in the search space (A-F; '-' is not searched).
+inline constexpr int kSearchLetters = 6;
+/// 6^9, the number of per-category allocations.
+inline constexpr std::uint64_t kSearchSpaceSize = 10077696;
+
+/// A scheme's position in the search space: the letters read as a base-6 number, S1 the most
+/// significant digit (AAAAAAAAA = 0, FFFFFFFFF = 6^9 - 1).
+[[nodiscard]] std::uint64_t search_index(const SchemeCode& scheme);
+/// The scheme at a position of the search space; throws std::out_of_range beyond it.
+[[nodiscard]] SchemeCode scheme_at(std::uint64_t index);
+/// Nine letters, always (SchemeCode::to_string shortens group codes to three).
+[[nodiscard]] std::string nine_letter_code(const SchemeCode& scheme);
+
+/// The k-th (1-based) of N equal, deterministic slices of the space: [first, last).
+struct SearchSlice {
+  std::uint64_t first = 0;
+  std::uint64_t last = kSearchSpaceSize;
+};
+/// Slice k of n (1 <= k <= n): first = floor((k - 1) 6^9 / n), last = floor(k 6^9 / n).
+[[nodiscard]] SearchSlice shard_slice(int k, int n);
+
+/// One screened scheme.
+struct ScreenedScheme {
+  SchemeCode scheme;
+  bool singular = false;  ///< the observations do not determine its parameters
+  int parameters = 0;     ///< system parameters of the scheme
+  int observations = 0;   ///< n, including its `*PW*` rows
+  int degrees_of_freedom = 0;
+  double vtpv = 0.0;  ///< screened V'PV (linearised), meaningless when singular
+};
+
+/// The information criteria of a scheme (Gaussian likelihood with the variance of unit weight
+/// estimated, constants dropped): BIC = n ln(V'PV / n) + u ln n, AIC = n ln(V'PV / n) + 2u,
+/// u = n - DF unknowns. Lower is better.
+[[nodiscard]] double bic(double vtpv, int observations, int degrees_of_freedom);
+[[nodiscard]] double aic(double vtpv, int observations, int degrees_of_freedom);
+
+/// The finest allocation's normal equations reduced onto its parameters, and the tree walk.
+class AllocationScreen {
+ public:
+  /// Linearises the deck's observations with the finest allocation at the station coordinates
+  /// `stations` (3 per station, radians and metres, Network::stations order; e.g. the values
+  /// of an adjustment of the deck) and zero parameters, and eliminates the stations. Throws
+  /// AdjustmentError when the station coordinates are not determined with the parameters held
+  /// at zero (a datum defect).
+  AllocationScreen(const Deck& deck, const std::vector<double>& stations);
+
+  /// The screened V'PV etc. of one scheme (nine letters A-F).
+  [[nodiscard]] ScreenedScheme screen(const SchemeCode& scheme) const;
+  /// The six schemes that differ from `base` at most in `category` (0..8), letters A-F in
+  /// order; the levels above the category are reduced once for all six.
+  [[nodiscard]] std::array<ScreenedScheme, kSearchLetters> screen_variants(const SchemeCode& base,
+                                                                           int category) const;
+  /// Every scheme of the slice [first, last) in index order, passed to `visit`. Singular
+  /// schemes are passed too (singular = true).
+  void screen_all(SearchSlice slice, const std::function<void(const ScreenedScheme&)>& visit) const;
+
+  [[nodiscard]] int station_unknowns() const { return station_unknowns_; }
+  [[nodiscard]] std::size_t leg_count() const { return legs_; }
+
+ private:
+  struct Letter {                   // one letter of one category
+    std::vector<int> set_of_leg;    // coarse parameter (0-based) of each leg
+    int sets = 0;                   // its number of parameters
+    std::vector<double> diagonal;   // unreduced N_kk of each coarse parameter (with *PW*)
+    std::vector<double> pw_weight;  // the *PW* weight on each coarse parameter
+    std::vector<double> pw_rhs;     // and its -A'PL
+    double pw_constant = 0.0;       // and L'PL
+    int pw_rows = 0;
+  };
+  std::size_t legs_ = 0;
+  int station_unknowns_ = 0;
+  int base_observations_ = 0;  // without *PW*
+  // letters_[category][letter]
+  std::vector<std::vector<Letter>> letters_;
+  std::vector<double> reduced_;  // R, (9 legs)^2, column major, unscaled
+  std::vector<double> rhs_;      // r
+  double constant_ = 0.0;        // c
+
+  struct Walk;
+  friend struct Walk;
+};
+
+/// The common refinement of two schemes, category by category: the coarsest letter of which
+/// both schemes' letters are constraints (A always is). It is the finer of the two where one
+/// letter nests the other.
+[[nodiscard]] SchemeCode common_refinement(const Network& network, const SchemeCode& a,
+                                           const SchemeCode& b);
+
+/// True when the F-tests (§3.3.1) at `alpha` cannot tell two schemes apart: each, tested
+/// against their common refinement, is not rejected (a scheme equal to the refinement is not
+/// tested). For nested schemes this is the one F-test of the coarser against the finer.
+[[nodiscard]] bool f_tests_cannot_tell_apart(const AllocationScreen& screen, const Network& network,
+                                             const SchemeCode& a, const SchemeCode& b,
+                                             double alpha);
+
+/// "SEARCH" or "EXHAUSTIVE", as on the `*ST*` card.
+[[nodiscard]] std::string to_string(SearchMode mode);
+
+/// One scheme of the search's report.
+struct SearchRow {
+  SchemeCode scheme;
+  std::string code;  ///< nine letters
+  int parameters = 0;
+  int observations = 0;
+  int degrees_of_freedom = 0;
+  double vtpv = 0.0;                     ///< screened
+  double variance_of_unit_weight = 0.0;  ///< screened V'PV / DF
+  double bic = 0.0;
+  double aic = 0.0;
+  std::optional<FTest> against_finest;  ///< F-test against the finest scheme (none: itself)
+  bool rejected = false;                ///< H0 (the constraint holds) rejected at ALPHA
+  std::optional<double> exact_vtpv;     ///< the rigorous adjustment's V'PV, if re-adjusted
+  std::optional<int> exact_iterations;  ///< its Gauss-Newton iterations
+  std::string exact_failure;            ///< why the re-adjustment failed, if it did
+};
+
+/// The result of an allocation search.
+struct AllocationSearch {
+  SearchMode mode = SearchMode::Search;
+  double alpha = 0.05;
+  std::uint64_t schemes_screened = 0;  ///< every scheme looked at (singular ones included)
+  std::uint64_t singular = 0;          ///< of those, singular (or without degrees of freedom)
+  std::size_t keep = 20;               ///< EXHAUSTIVE: rows of the ranking kept
+  SearchSlice slice;                   ///< EXHAUSTIVE: the part of the space screened
+  SearchRow finest;                    ///< AAAAAAAAA, the reference of the F-tests
+  std::optional<std::size_t> best;     ///< index into ranking
+  /// SEARCH: the steps taken, best last; EXHAUSTIVE: the best by BIC, best first.
+  std::vector<SearchRow> ranking;
+  /// Codes nested with the best whose F-test against it does not reject H0 (among the rows).
+  std::vector<std::string> indistinguishable;
+  std::optional<std::string> bic_choice;  ///< SEARCH: where the BIC stepwise path ends
+  std::optional<std::string> aic_choice;  ///< SEARCH: where the AIC stepwise path ends
+  std::vector<std::string> steps;         ///< SEARCH: one sentence per move, in order
+  double processor_seconds = 0.0;         ///< of the screening (not printed when reproducible)
+};
+
+/// Options of a search.
+struct SearchRequest {
+  SearchMode mode = SearchMode::Search;
+  SearchSlice slice;      ///< EXHAUSTIVE only
+  std::size_t keep = 20;  ///< EXHAUSTIVE: rows of the ranking kept
+  std::size_t exact = 5;  ///< rows re-adjusted rigorously (the best first)
+  unsigned threads = 0;   ///< EXHAUSTIVE: screening threads (0: all cores)
+};
+
+/// Stepwise SEARCH from the finest scheme (the rule is that of choose_preferred, category by
+/// category): in each pass over S1..S9, the candidates for a category are the current scheme
+/// with that category's letter changed to one that is a constraint of it (is_constraint_of);
+/// a candidate is acceptable when neither its F-test against the finest scheme (all the
+/// constraints so far together) nor that against the current scheme (the constraint added, the
+/// sharper test of it) rejects H0 at ALPHA, nor that against a finer acceptable candidate of
+/// the same category that it is a constraint of; move to the coarsest acceptable candidate (most
+/// DF, then the lower F probability, then the letter order). Passes repeat until one changes
+/// nothing. The same walk with "lower BIC (AIC) than the current scheme" as the acceptance gives
+/// the criteria's second opinion. EXHAUSTIVE: every scheme of the slice, the `keep` best by BIC
+/// (ties by index) kept. The `exact` best rows are then re-adjusted rigorously (adjust()) when
+/// `deck` is given.
+[[nodiscard]] AllocationSearch run_allocation_search(const Deck& deck,
+                                                     const AllocationScreen& screen,
+                                                     const SearchRequest& request);
+
+/// The table a shard writes: the `--compare` format (`CODE DF VTPV VARIANCE` rows, the finest
+/// first, then the ranking) with `#!` lines, comments to read_prior_results, that carry what
+/// the merge needs: `#! search EXHAUSTIVE first=F last=L screened=S singular=Z alpha=A
+/// keep=K` and before each row `#! row CODE PARAMETERS OBSERVATIONS`. V'PV is written with 17
+/// significant digits so that a merge reproduces the figures bit for bit.
+[[nodiscard]] std::string shard_table(const AllocationSearch& search);
+
+/// True when a table of prior results is a shard table (it has a `#! search` line).
+[[nodiscard]] bool is_shard_table(std::string_view text);
+
+/// Merges shard tables into the search one process over their slices would give: the rows
+/// ranked by BIC (ties by index), the `keep` best, F-tests against the finest. Throws
+/// PriorResultsError (prior_results.hpp) naming the table's line when a table cannot be read, and
+/// std::invalid_argument when the shards overlap or disagree on the finest scheme.
+[[nodiscard]] AllocationSearch merge_shard_tables(const std::vector<std::string>& tables,
+                                                  std::size_t keep = 20);
+
+}  // namespace inertc

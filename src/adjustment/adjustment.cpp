@@ -1,0 +1,471 @@
+#include "inertc/adjustment/adjustment.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+#include "inertc/adjustment/correlations.hpp"
+#include "inertc/adjustment/length_relative_accuracy.hpp"
+#include "inertc/solve/normal_equations.hpp"
+#include "inertc/solve/ordering_report.hpp"
+#include "inertc/solve/solver.hpp"
+
+namespace inertc {
+
+namespace {
+
+std::string station_words(const Station& station) {
+  std::string words = "station " + std::to_string(station.ssn);
+  if (!station.name.empty()) words += " (" + station.name + ")";
+  if (!station.known) words += " (new)";
+  return words;
+}
+
+// The station coordinates are observed only through differences and held coordinates, so
+// every group of stations the legs connect needs a held station (§4.3.2).
+void check_datum(const Network& network) {
+  const std::size_t count = network.stations.size();
+  if (network.held.empty())
+    throw AdjustmentError("no held station: latitude, longitude and elevation of all " +
+                          std::to_string(count) + " stations are undetermined (datum defect)");
+  const std::vector<std::size_t> component = connected_parts(network);
+  std::set<std::size_t> held_components;
+  for (const HeldStation& held : network.held)
+    if (const auto s = network.find_station(held.ssn)) held_components.insert(component[*s]);
+  std::map<std::size_t, std::vector<std::string>> free_groups;
+  for (std::size_t s = 0; s < count; ++s)
+    if (!held_components.count(component[s]))
+      free_groups[component[s]].push_back(station_words(network.stations[s]));
+  if (free_groups.empty()) return;
+  std::vector<std::string> messages;
+  for (const auto& [root, names] : free_groups)
+    messages.push_back(fmt::format("no held station among {}", fmt::join(names, ", ")) +
+                       ": their latitude, longitude and elevation are undetermined "
+                       "(datum defect)");
+  throw AdjustmentError(fmt::format("{}", fmt::join(messages, "; ")));
+}
+
+[[noreturn]] void throw_undetermined(const Deck& deck, const UnknownIndex& index,
+                                     const std::vector<int>& unknowns, const std::string& why) {
+  std::vector<std::string> messages;
+  for (int k : unknowns)
+    messages.push_back(describe_unknown(deck, index, k) + " is not determined by the observations" +
+                       why);
+  throw AdjustmentError(fmt::format("{}", fmt::join(messages, "; ")));
+}
+
+// Metres per unit of a station unknown at its current latitude (1 for elevations).
+double metres_per_unit(const Deck& deck, const UnknownIndex& index, const Eigen::VectorXd& x,
+                       int unknown) {
+  const Unknown& u = index[unknown];
+  const double phi = x[index.station(u.station, Component::Latitude)];
+  switch (u.component) {
+    case Component::Latitude:
+      return deck.ellipsoid.metres_per_radian(phi).latitude;
+    case Component::Longitude:
+      return deck.ellipsoid.metres_per_radian(phi).longitude;
+    case Component::Elevation:
+      return 1.0;
+  }
+  return 1.0;
+}
+
+// The linearised system at x: rows and misclosures L = F(x) - Lb.
+struct Linearisation {
+  std::vector<LinearisedRow> rows;
+  Eigen::VectorXd misclosure;
+};
+
+Linearisation linearise_all(const std::vector<Observation>& observations,
+                            const Eigen::VectorXd& x) {
+  Linearisation lin;
+  lin.rows.reserve(observations.size());
+  lin.misclosure.resize(static_cast<Eigen::Index>(observations.size()));
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    lin.rows.push_back(linearise(observations[i], x));
+    lin.misclosure[static_cast<Eigen::Index>(i)] = lin.rows.back().value - observations[i].observed;
+  }
+  return lin;
+}
+
+std::optional<double> variance_of_unit_weight(double vtpv, int df) {
+  if (df <= 0) return std::nullopt;
+  return vtpv / df;
+}
+
+// The cliques of unknowns whose cofactors the accuracy analysis (every directly connected
+// line's latitudes and longitudes), with PRINT=CORRELATIONS the parameter correlations (all of
+// them up to kFullCorrelationLimit, else each leg's set) and, with `readings`, every reading's
+// blunder test (reading_couplings()) need. The factor's pattern is made to hold every pair of
+// each (with_cliques()), so that the selected inverse gives them all and no section
+// solves for a column per line: that would make the section's cost grow with the square of the
+// network.
+std::vector<std::vector<int>> covariance_cliques(const Deck& deck, const UnknownIndex& index,
+                                                 const std::vector<Observation>* readings) {
+  std::vector<std::vector<int>> cliques;
+  for (const Line& line : directly_connected_lines(deck.network))
+    cliques.push_back({index.station(line.from, Component::Latitude),
+                       index.station(line.from, Component::Longitude),
+                       index.station(line.to, Component::Latitude),
+                       index.station(line.to, Component::Longitude)});
+  if (readings)
+    for (std::vector<int>& coupling : reading_couplings(*readings))
+      cliques.push_back(std::move(coupling));
+  if (!deck.options.prints(PrintSection::Correlations)) return cliques;
+  const int first = index.station_unknowns();
+  const int count = index.parameter_unknowns();
+  if (count <= kFullCorrelationLimit) {
+    std::vector<int> all(static_cast<std::size_t>(count));
+    std::iota(all.begin(), all.end(), first);
+    cliques.push_back(std::move(all));
+    return cliques;
+  }
+  std::set<std::vector<int>> seen;
+  for (std::size_t leg = 0; leg < deck.network.legs.size(); ++leg) {
+    std::vector<int> set;
+    for (int c = 0; c < kCategories; ++c)
+      if (const auto k = deck.allocation.parameter(leg, c)) set.push_back(index.parameter(c, *k));
+    if (set.size() > 1 && seen.insert(set).second) cliques.push_back(std::move(set));
+  }
+  return cliques;
+}
+
+// Assembles and factors the scaled normal equations at x; throws AdjustmentError with the
+// undetermined unknowns in words when they are singular.
+class NormalSystem {
+ public:
+  NormalSystem(const Deck& deck, const UnknownIndex& index,
+               const std::vector<Observation>& observations, const std::vector<double>& weights,
+               const Ordering& ordering, bool ordering_figures, bool covariances,
+               bool reading_couplings)
+      : deck_(deck),
+        index_(index),
+        observations_(observations),
+        weights_(weights),
+        ordering_(ordering),
+        ordering_figures_(ordering_figures),
+        covariances_(covariances),
+        reading_couplings_(covariances && reading_couplings),
+        normal_(observations, index.size()) {}
+
+  /// The factorisation at the solution, for the covariances: analysed once more on N with the
+  /// pairs the sections need (covariance_cliques()) added to its pattern, ordered by AMD of
+  /// that pattern. The iterations factor N alone: the pairs would double their work on a grid,
+  /// and added to the iterations' ordering instead they grew the grid's factor fourfold.
+  void factor_for_covariances(const Eigen::VectorXd& x) {
+    // A pivot ratio depends on the order of elimination: the ones reported are those of the
+    // ordering of section 3, from the last iteration's factorisation (at the solution to within
+    // the convergence criterion).
+    std::optional<Eigen::VectorXd> iteration_ratios;
+    if (solver_.factorisations() > 0) iteration_ratios = ratios_;
+    if (covariances_) {
+      if (solver_.analyses() == 0) analyse();
+      const auto start = std::chrono::steady_clock::now();
+      const Eigen::SparseMatrix<double> covered = with_cliques(
+          normal_.scaled_matrix(),
+          covariance_cliques(deck_, index_, reading_couplings_ ? &observations_ : nullptr));
+      covered_ = static_cast<int>(covered.nonZeros() - normal_.scaled_matrix().nonZeros());
+      solver_.analyse(covered, std::nullopt, CholmodOrdering::Amd);
+      report_.covariance_factor_nonzeros = solver_.factor_nonzeros();
+      report_.covariance_ordering = "AMD";
+      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+      report_.seconds += elapsed.count();
+    }
+    factor_at(x);
+    if (iteration_ratios) ratios_ = std::move(*iteration_ratios);
+  }
+
+  void factor_at(const Eigen::VectorXd& x) {
+    Linearisation lin = linearise_all(observations_, x);
+    normal_.assemble(lin.rows, weights_, lin.misclosure);
+    // V'PV at x, from the misclosures the linearisation has just made: the iterations need it
+    // at every x they reach, and every x is linearised next.
+    vtpv_ = 0.0;
+    for (std::size_t i = 0; i < weights_.size(); ++i) {
+      const double v = lin.misclosure[static_cast<Eigen::Index>(i)];
+      vtpv_ += weights_[i] * v * v;
+    }
+    rows_ = std::move(lin.rows);
+    if (const auto zeros = normal_.zero_diagonal(); !zeros.empty())
+      throw_undetermined(deck_, index_, zeros, "");
+    if (solver_.analyses() == 0) analyse();
+    if (!solver_.factorise(normal_.scaled_matrix()))
+      throw_undetermined(deck_, index_, {*solver_.failed_unknown()},
+                         " (it depends linearly on the other unknowns)");
+    ratios_ = solver_.pivot_ratios();
+    std::vector<int> singular;
+    for (int k = 0; k < ratios_.size(); ++k)
+      if (ratios_[k] < kSingularPivotRatio) singular.push_back(k);
+    if (!singular.empty())
+      throw_undetermined(deck_, index_, singular, " (pivot ratio below 1e-10)");
+  }
+
+  /// The reordering's figures (listing section 3), complete after the first factor_at().
+  [[nodiscard]] OrderingReport ordering_report() const { return report_; }
+
+  [[nodiscard]] Eigen::VectorXd correction() const {
+    return normal_.scale().cwiseProduct(solver_.solve(normal_.scaled_rhs()));
+  }
+  [[nodiscard]] const std::vector<LinearisedRow>& rows() const { return rows_; }
+  /// V'PV at the x of the last factor_at().
+  [[nodiscard]] double vtpv() const { return vtpv_; }
+  [[nodiscard]] const Eigen::VectorXd& pivot_ratios() const { return ratios_; }
+  [[nodiscard]] const Eigen::VectorXd& scale() const { return normal_.scale(); }
+  /// diag(D N D): 1 up to rounding.
+  [[nodiscard]] Eigen::VectorXd scaled_diagonal() const {
+    return normal_.scaled_matrix().diagonal();
+  }
+  [[nodiscard]] const CholeskySolver& solver() const { return solver_; }
+  /// Pairs of unknowns added to the factor's pattern for the covariances (with_cliques()).
+  [[nodiscard]] int covered() const { return covered_; }
+  /// Whether those pairs include the reading tests' (reading_couplings()).
+  [[nodiscard]] bool covers_reading_couplings() const { return reading_couplings_; }
+
+ private:
+  const Deck& deck_;
+  const UnknownIndex& index_;
+  const std::vector<Observation>& observations_;
+  const std::vector<double>& weights_;
+  const Ordering& ordering_;
+  bool ordering_figures_;
+  bool covariances_;
+  bool reading_couplings_;
+  NormalEquations normal_;
+  CholeskySolver solver_;
+  std::vector<LinearisedRow> rows_;
+  double vtpv_ = 0.0;
+  Eigen::VectorXd ratios_;
+  OrderingReport report_;
+  int covered_ = 0;
+
+  // The ordering and the symbolic analysis, timed together: they are the reordering's cost.
+  // ORDER=AUTO analyses each candidate and factors with the cheapest (ordering.hpp).
+  void analyse() {
+    const auto start = std::chrono::steady_clock::now();
+    const UnknownGraph graph = graph_of(normal_.pattern());
+    const bool automatic = !ordering_.candidates.empty();
+    std::vector<CholeskySolver::Candidate> candidates;
+    std::optional<Permutation> banker;
+    for (const Ordering& o : automatic ? ordering_.candidates : std::vector<Ordering>{ordering_}) {
+      candidates.push_back({o.permute(graph), o.cholmod});
+      if (o.name == "BANKER") banker = candidates.back().permutation;
+    }
+    const std::size_t chosen = solver_.analyse_cheapest(normal_.scaled_matrix(), candidates);
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    const std::string name = automatic ? ordering_.candidates[chosen].name : ordering_.name;
+    if (ordering_figures_) {
+      report_ = inertc::ordering_report(graph, solver_.permutation(), name);
+      if (automatic && banker) {
+        const OrderingReport figures = inertc::ordering_report(graph, *banker, "BANKER");
+        report_.profile_banker = figures.profile_after;
+        report_.bandwidth_banker = figures.bandwidth_after;
+      }
+    } else {
+      report_.method = name;
+      report_.unknowns = graph.size();
+    }
+    report_.requested = ordering_.name;
+    if (automatic)
+      for (std::size_t c = 0; c < candidates.size(); ++c)
+        report_.candidates.push_back(
+            {ordering_.candidates[c].name, solver_.costs()[c].nonzeros, solver_.costs()[c].flops});
+    report_.factor_nonzeros = solver_.factor_nonzeros();
+    report_.seconds = elapsed.count();
+  }
+};
+
+IterationRecord largest_correction(const Deck& deck, const UnknownIndex& index,
+                                   const Eigen::VectorXd& x, const Eigen::VectorXd& correction) {
+  IterationRecord record;
+  for (int k = 0; k < index.station_unknowns(); ++k) {
+    const double metres = std::abs(correction[k]) * metres_per_unit(deck, index, x, k);
+    if (record.largest_unknown < 0 || metres > record.largest_correction) {
+      record.largest_correction = metres;
+      record.largest_unknown = k;
+    }
+  }
+  return record;
+}
+
+// a Q a' of one row, Q = D Z D from the selected inverse (all pairs of a row's unknowns are
+// coupled in N, hence on the factor's pattern).
+double row_cofactor(const AdjustmentResult& result, const LinearisedRow& row) {
+  double q = 0.0;
+  for (int a = 0; a < row.size; ++a) {
+    q += row.partials[a] * row.partials[a] *
+         *result.cofactors.entry(row.unknowns[a], row.unknowns[a]);
+    for (int b = a + 1; b < row.size; ++b)  // Q is symmetric: each pair once, twice over
+      q += 2.0 * row.partials[a] * row.partials[b] *
+           *result.cofactors.entry(row.unknowns[a], row.unknowns[b]);
+  }
+  return q;
+}
+
+// V'PV at x, by evaluating every observation there.
+double vtpv_at(const std::vector<Observation>& observations, const std::vector<double>& weights,
+               const Eigen::VectorXd& x) {
+  double vtpv = 0.0;
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    const double v = evaluate(observations[i], x) - observations[i].observed;
+    vtpv += weights[i] * v * v;
+  }
+  return vtpv;
+}
+
+void fill_statistics(const Deck& deck, const std::vector<double>& weights,
+                     const NormalSystem& system, bool observation_statistics,
+                     AdjustmentResult& result) {
+  const double variance = result.a_priori_variance;
+  SelectedInverse scaled = system.solver().selected_inverse();
+  const Eigen::VectorXd z = scaled.diagonal();
+  const Eigen::VectorXd& scale = system.scale();
+  result.cofactors = Cofactors(std::move(scaled), scale);
+  result.pivot_ratios = system.pivot_ratios();
+  result.ordering_report = system.ordering_report();
+  result.pattern_pairs_added = system.covered();
+  result.reading_couplings_covered = system.covers_reading_couplings();
+  result.standard_deviations.resize(result.unknown_count());
+  for (int k = 0; k < result.unknown_count(); ++k)
+    result.standard_deviations[k] = std::sqrt(variance * z[k]) * scale[k];
+  // 1 / (N_kk Q_kk) = 1 / ((D N D)_kk (D N D)^-1_kk): the scaling cancels.
+  result.determinacies = system.scaled_diagonal().cwiseProduct(z).cwiseInverse();
+  for (int k = 0; k < result.unknown_count(); ++k)
+    if (result.determinacies[k] < kPoorDeterminacy)
+      result.poorly_determined.push_back({k, result.determinacies[k], result.pivot_ratios[k],
+                                          describe_unknown(deck, result.unknowns, k)});
+  if (!observation_statistics) return;
+  result.residuals.resize(result.observations.size());
+  for (std::size_t i = 0; i < result.observations.size(); ++i) {
+    const LinearisedRow& row = system.rows()[i];
+    ObservationResult& r = result.residuals[i];
+    r.computed = row.value;
+    r.residual = row.value - result.observations[i].observed;
+    const double q = row_cofactor(result, row);
+    r.redundancy = 1.0 - weights[i] * q;
+    r.residual_sd = std::sqrt(std::max(0.0, variance * (1.0 / weights[i] - q)));
+  }
+}
+
+}  // namespace
+
+std::string describe_unknown(const Deck& deck, const UnknownIndex& index, int unknown) {
+  const Unknown& u = index[unknown];
+  if (u.kind == Unknown::Kind::StationCoordinate)
+    return to_string(u.component) + " of " + station_words(deck.network.stations[u.station]);
+  std::vector<std::string> legs;
+  for (std::size_t leg : deck.allocation.legs_using(u.category, u.number))
+    legs.push_back(std::to_string(deck.network.legs[leg].number));
+  const std::string where = legs.empty()       ? "no leg"
+                            : legs.size() == 1 ? "leg " + legs.front()
+                                               : fmt::format("legs {}", fmt::join(legs, ", "));
+  std::ostringstream out;  // (not string + std::to_string(): GCC 12 warns falsely, -Wrestrict)
+  out << system_parameter_name(u.category) << " parameter " << u.number << " (" << where << ")";
+  return out.str();
+}
+
+AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
+  check_datum(deck.network);
+  const Ordering ordering =
+      options.ordering ? *options.ordering : ordering_for(deck.options.ordering);
+  AdjustmentResult result;
+  result.unknowns = UnknownIndex(deck.network.stations.size(), deck.allocation);
+  result.observations = observations(deck, result.unknowns);
+  result.initial = initial_values(deck.network, result.unknowns);
+  result.degrees_of_freedom = result.observation_count() - result.unknown_count();
+  result.a_priori_variance = deck.options.variance;
+  if (!options.variance_factors.empty() &&
+      options.variance_factors.size() != result.observations.size())
+    throw std::invalid_argument("one variance factor per observation expected");
+  std::vector<double> weights;
+  for (std::size_t i = 0; i < result.observations.size(); ++i)
+    weights.push_back(weight(result.observations[i], deck.options.variance) /
+                      (options.variance_factors.empty() ? 1.0 : options.variance_factors[i]));
+
+  NormalSystem system(deck, result.unknowns, result.observations, weights, ordering,
+                      options.ordering_figures, options.covariances,
+                      options.observation_statistics && options.reading_tests);
+  if (options.start && options.start->size() != result.unknown_count())
+    throw std::invalid_argument("one start value per unknown expected");
+  Eigen::VectorXd x = options.start ? *options.start : result.initial;
+  // An iteration's V'PV is that of the solution it reaches, which the next linearisation (the
+  // next iteration's, or the final one below) evaluates.
+  const auto reached = [&] {
+    if (result.iterations.empty()) return;
+    IterationRecord& last = result.iterations.back();
+    last.vtpv = system.vtpv();
+    last.variance_of_unit_weight = variance_of_unit_weight(last.vtpv, result.degrees_of_freedom);
+  };
+  for (int iteration = 1; iteration <= deck.options.max_iterations; ++iteration) {
+    system.factor_at(x);
+    reached();
+    const Eigen::VectorXd correction = system.correction();
+    if (!correction.allFinite())
+      throw AdjustmentError("the adjustment diverged in iteration " + std::to_string(iteration) +
+                            ": the corrections are not finite numbers");
+    IterationRecord record = largest_correction(deck, result.unknowns, x, correction);
+    x += correction;
+    record.number = iteration;
+    record.degrees_of_freedom = result.degrees_of_freedom;
+    result.iterations.push_back(record);
+    if (record.largest_correction < deck.options.converge) {
+      result.converged = true;
+      break;
+    }
+  }
+  result.values = x;
+  if (options.covariances) {
+    // Cofactors, residuals and redundancies belong to the final solution: linearise there.
+    system.factor_for_covariances(x);
+    reached();
+    result.vtpv = system.vtpv();
+  } else {
+    result.vtpv = vtpv_at(result.observations, weights, x);
+    if (!result.iterations.empty()) {
+      result.iterations.back().vtpv = result.vtpv;
+      result.iterations.back().variance_of_unit_weight =
+          variance_of_unit_weight(result.vtpv, result.degrees_of_freedom);
+    }
+  }
+  result.variance_of_unit_weight = variance_of_unit_weight(result.vtpv, result.degrees_of_freedom);
+  if (result.degrees_of_freedom > 0)
+    result.chi_square = chi_square_test(result.vtpv, result.degrees_of_freedom,
+                                        deck.options.variance, deck.options.alpha);
+  if (options.covariances) {
+    fill_statistics(deck, weights, system, options.observation_statistics, result);
+  } else {
+    result.pivot_ratios = system.pivot_ratios();
+    result.ordering_report = system.ordering_report();
+  }
+  result.weights = std::move(weights);
+  return result;
+}
+
+std::string parameter_label(const UnknownIndex& index, int unknown) {
+  const Unknown& u = index[unknown];
+  std::ostringstream out;  // (not string + std::to_string(): GCC 12 warns falsely, -Wrestrict)
+  out << system_parameter_name(u.category) << '-' << u.number;
+  return out.str();
+}
+
+std::string convergence_failure(const Deck& deck, const AdjustmentResult& result) {
+  if (result.converged) return {};
+  std::ostringstream out;
+  out << "the adjustment did not converge in " << result.iterations.size()
+      << " iterations (CONVERGE=" << deck.options.converge << " m); largest corrections:";
+  const std::size_t shown = std::min<std::size_t>(3, result.iterations.size());
+  for (std::size_t i = result.iterations.size() - shown; i < result.iterations.size(); ++i) {
+    const IterationRecord& r = result.iterations[i];
+    out << (i + shown == result.iterations.size() ? " " : "; ") << "iteration " << r.number << ": "
+        << r.largest_correction << " m ("
+        << describe_unknown(deck, result.unknowns, r.largest_unknown) << ")";
+  }
+  return out.str();
+}
+
+}  // namespace inertc

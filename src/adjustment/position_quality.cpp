@@ -1,0 +1,75 @@
+#include "inertc/adjustment/position_quality.hpp"
+
+#include <array>
+#include <cmath>
+
+#include "inertc/solve/cofactors.hpp"
+
+namespace inertc {
+
+namespace {
+
+// Radians of latitude and longitude to metres north and east at latitude phi, metres up.
+Eigen::Vector3d ground_scale(const Ellipsoid& ellipsoid, double phi) {
+  return {ellipsoid.meridian_radius(phi), ellipsoid.prime_vertical_radius(phi) * std::cos(phi),
+          1.0};
+}
+
+std::array<int, 3> station_unknowns(const AdjustmentResult& result, std::size_t station) {
+  return {result.unknowns.station(station, Component::Latitude),
+          result.unknowns.station(station, Component::Longitude),
+          result.unknowns.station(station, Component::Elevation)};
+}
+
+}  // namespace
+
+PositionQuality position_quality(const Eigen::Matrix3d& covariance, double probability) {
+  PositionQuality q;
+  // J Q J' is symmetric only to rounding; the exports print both off-diagonal entries.
+  q.covariance = 0.5 * (covariance + covariance.transpose());
+  q.probability = probability;
+  q.standard = error_ellipse(q.covariance.topLeftCorner<2, 2>());
+  q.confidence = q.standard.scaled(ellipse_scale(probability));
+  q.sd_up = std::sqrt(std::max(q.covariance(2, 2), 0.0));
+  q.up_interval = q.sd_up * interval_scale(probability);
+  return q;
+}
+
+std::vector<StationQuality> station_qualities(const Deck& deck, const AdjustmentResult& result,
+                                              double probability) {
+  std::vector<StationQuality> rows;
+  rows.reserve(deck.network.stations.size());
+  for (std::size_t s = 0; s < deck.network.stations.size(); ++s) {
+    const std::array<int, 3> unknowns = station_unknowns(result, s);
+    const Eigen::Matrix3d q = result.cofactors.block(unknowns);
+    const Eigen::Vector3d j = ground_scale(deck.ellipsoid, result.values[unknowns[0]]);
+    const Eigen::Matrix3d covariance =
+        result.a_priori_variance * (j.asDiagonal() * q * j.asDiagonal());
+    rows.push_back({s, deck.network.stations[s].ssn, position_quality(covariance, probability)});
+  }
+  return rows;
+}
+
+std::vector<RelativeQuality> relative_qualities(const Deck& deck, const AdjustmentResult& result,
+                                                const std::vector<Line>& lines, double probability,
+                                                int* columns_solved) {
+  std::vector<RelativeQuality> rows;
+  rows.reserve(lines.size());
+  for (const Line& line : lines) {
+    const std::array<int, 3> a = station_unknowns(result, line.from);
+    const std::array<int, 3> b = station_unknowns(result, line.to);
+    const std::array<int, 6> unknowns{a[0], a[1], a[2], b[0], b[1], b[2]};
+    const Eigen::MatrixXd q = result.cofactors.block(unknowns, columns_solved);
+    const double phi = 0.5 * (result.values[a[0]] + result.values[b[0]]);
+    const Eigen::Vector3d j = ground_scale(deck.ellipsoid, phi);
+    // d(to - from) = [-J  J] d(x_from, x_to)
+    Eigen::Matrix<double, 3, 6> g;
+    g << -Eigen::Matrix3d(j.asDiagonal()), Eigen::Matrix3d(j.asDiagonal());
+    const Eigen::Matrix3d covariance = result.a_priori_variance * (g * q * g.transpose());
+    rows.push_back({line, deck.network.stations[line.from].ssn, deck.network.stations[line.to].ssn,
+                    position_quality(covariance, probability)});
+  }
+  return rows;
+}
+
+}  // namespace inertc

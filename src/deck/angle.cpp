@@ -1,0 +1,31 @@
+#include "inertc/deck/angle.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace inertc {
+
+Dms to_dms(double radians) {
+  // Round once, in integer units of 1e-5 arc-second, then split: the carries are exact.
+  constexpr long long kPerSecond = 100000;
+  constexpr long long kPerMinute = 60 * kPerSecond;
+  constexpr long long kPerDegree = 60 * kPerMinute;
+  const double degrees = radians * 180.0 / std::numbers::pi;
+  const long long units = std::llround(std::abs(degrees) * static_cast<double>(kPerDegree));
+  Dms dms;
+  dms.degrees = static_cast<int>(units / kPerDegree);
+  dms.minutes = static_cast<int>(units % kPerDegree / kPerMinute);
+  dms.seconds = static_cast<int>(units % kPerMinute / kPerSecond);
+  dms.seconds_fraction = static_cast<int>(units % kPerSecond);
+  dms.negative = degrees < 0.0 && units != 0;
+  return dms;
+}
+
+std::string card_angle_digits(const Dms& angle, int degree_digits) {
+  return fmt::format("{:0{}}{:02}{:02}{:05}", angle.degrees, degree_digits, angle.minutes,
+                     angle.seconds, angle.seconds_fraction);
+}
+
+}  // namespace inertc

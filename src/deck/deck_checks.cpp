@@ -1,0 +1,309 @@
+#include "inertc/deck/deck_checks.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <set>
+
+namespace inertc {
+
+namespace {
+
+// North, east and up offsets of `to` from `from`, metres, with M and N cos(phi) at the mean
+// latitude: the offsets compared here are metres to kilometres, where this is exact to far
+// better than the readings are.
+struct Offset {
+  double north = 0.0;
+  double east = 0.0;
+  double up = 0.0;
+  [[nodiscard]] double horizontal() const { return std::hypot(north, east); }
+};
+
+Offset offset(const Ellipsoid& ellipsoid, double lat_from, double lon_from, double h_from,
+              double lat_to, double lon_to, double h_to) {
+  const double phi = 0.5 * (lat_from + lat_to);
+  double dlon = lon_to - lon_from;
+  if (dlon > M_PI) dlon -= 2.0 * M_PI;
+  if (dlon < -M_PI) dlon += 2.0 * M_PI;
+  return {(lat_to - lat_from) * ellipsoid.meridian_radius(phi),
+          dlon * ellipsoid.prime_vertical_radius(phi) * std::cos(phi), h_to - h_from};
+}
+
+Offset reading_offset(const Ellipsoid& ellipsoid, const Station& station, const Reading& r) {
+  return offset(ellipsoid, station.latitude, station.longitude, station.elevation, r.latitude,
+                r.longitude, r.elevation);
+}
+
+double geodesic_distance(const Ellipsoid& ellipsoid, double lat1, double lon1, double lat2,
+                         double lon2) {
+  double s12 = 0.0;
+  constexpr double kDegree = 180.0 / M_PI;
+  ellipsoid.geodesic().Inverse(lat1 * kDegree, lon1 * kDegree, lat2 * kDegree, lon2 * kDegree, s12);
+  return s12;
+}
+
+std::string station_words(const Station& s) {
+  return s.known ? fmt::format("{} ({})", s.ssn, s.name) : fmt::format("{} (NEW)", s.ssn);
+}
+
+void add_warning(std::vector<DeckWarning>& warnings, WarningKind kind, int line,
+                 const std::string& sequence, int ssn, const std::string& what) {
+  warnings.push_back({kind, line, sequence, ssn, card_reference(line, sequence) + ": " + what});
+}
+
+std::vector<LegClosure> leg_closures(const Deck& deck, std::vector<int>& without) {
+  const Network& network = deck.network;
+  std::vector<LegClosure> closures;
+  for (const Leg& leg : network.legs) {
+    if (leg.readings.size() < 2 || leg.readings.back().kind != ReadingKind::Update) {
+      without.push_back(leg.number);
+      continue;
+    }
+    const Reading& first = leg.readings.front();
+    const Reading& last = leg.readings.back();
+    const auto start = network.find_station(first.ssn);
+    const auto end = network.find_station(last.ssn);
+    if (!start || !end) continue;
+    const Offset at_start = reading_offset(deck.ellipsoid, network.stations[*start], first);
+    const Offset at_end = reading_offset(deck.ellipsoid, network.stations[*end], last);
+    LegClosure c;
+    c.leg = leg.number;
+    c.ssn = last.ssn;
+    c.deck_line = last.line;
+    c.sequence = last.sequence;
+    c.north = at_end.north - at_start.north;
+    c.east = at_end.east - at_start.east;
+    c.up = at_end.up - at_start.up;
+    for (std::size_t r = 0; r + 1 < leg.readings.size(); ++r)
+      c.length +=
+          geodesic_distance(deck.ellipsoid, leg.readings[r].latitude, leg.readings[r].longitude,
+                            leg.readings[r + 1].latitude, leg.readings[r + 1].longitude);
+    if (c.length > 0.0) c.ppm = std::hypot(c.north, c.east) / c.length * 1e6;
+    closures.push_back(c);
+  }
+  return closures;
+}
+
+// The marks (`*MK*`) of a leg by SSN, the first reading of each.
+std::map<int, const Reading*> marks_of(const Leg& leg) {
+  std::map<int, const Reading*> marks;
+  for (const Reading& r : leg.readings)
+    if (r.kind == ReadingKind::Mark) marks.emplace(r.ssn, &r);
+  return marks;
+}
+
+std::vector<RunComparison> run_comparisons(const Deck& deck) {
+  const Network& network = deck.network;
+  std::vector<RunComparison> comparisons;
+  for (const Run& run : network.runs) {
+    if (run.legs.size() < 2) continue;
+    const Leg& forward = network.legs[run.legs.front()];
+    for (std::size_t k = 1; k < run.legs.size(); ++k) {
+      const Leg& reverse = network.legs[run.legs[k]];
+      const std::map<int, const Reading*> reverse_marks = marks_of(reverse);
+      std::set<int> seen;
+      for (const Reading& f : forward.readings) {
+        if (f.kind != ReadingKind::Mark || !seen.insert(f.ssn).second) continue;
+        const auto found = reverse_marks.find(f.ssn);
+        if (found == reverse_marks.end()) continue;
+        const Reading& r = *found->second;
+        const Offset d = offset(deck.ellipsoid, r.latitude, r.longitude, r.elevation, f.latitude,
+                                f.longitude, f.elevation);
+        comparisons.push_back({run.number, forward.number, reverse.number, f.ssn, f.line, r.line,
+                               d.north, d.east, d.up});
+      }
+    }
+  }
+  return comparisons;
+}
+
+// A reading's position less the error the leg shows at that time: the offsets (reading
+// minus `*80*`) of the leg's nearest readings of known stations before and after it,
+// interpolated linearly in time (the one that exists when it lies outside them). An inertial
+// traverse drifts by tens of metres over a leg, far more than the few metres that tell a
+// mistyped station number, but smoothly, so that its neighbours' offsets remove most of it.
+struct Position {
+  double latitude = 0.0;
+  double longitude = 0.0;
+};
+
+Position drift_corrected(const Network& network, const Leg& leg, std::size_t index) {
+  const Reading& reading = leg.readings[index];
+  const auto known_offset = [&](std::size_t k) -> std::optional<Position> {
+    const auto s = network.find_station(leg.readings[k].ssn);
+    if (!s || !network.stations[*s].known) return std::nullopt;
+    const Station& station = network.stations[*s];
+    return Position{leg.readings[k].latitude - station.latitude,
+                    leg.readings[k].longitude - station.longitude};
+  };
+  std::optional<std::size_t> before, after;
+  for (std::size_t k = index; k-- > 0;)
+    if (known_offset(k)) {
+      before = k;
+      break;
+    }
+  for (std::size_t k = index + 1; k < leg.readings.size(); ++k)
+    if (known_offset(k)) {
+      after = k;
+      break;
+    }
+  Position error;
+  if (before && after) {
+    const Position a = *known_offset(*before), b = *known_offset(*after);
+    const double t0 = leg.readings[*before].time, t1 = leg.readings[*after].time;
+    const double w = t1 > t0 ? (reading.time - t0) / (t1 - t0) : 0.5;
+    error = {a.latitude + w * (b.latitude - a.latitude),
+             a.longitude + w * (b.longitude - a.longitude)};
+  } else if (before || after) {
+    error = *known_offset(before ? *before : *after);
+  }
+  return {reading.latitude - error.latitude, reading.longitude - error.longitude};
+}
+
+void station_warnings(const Deck& deck, const DeckCheckOptions& options,
+                      std::vector<DeckWarning>& warnings) {
+  const Network& network = deck.network;
+  std::map<int, std::set<int>> legs_of;  // SSN -> leg numbers reading it
+  // Where each station is: the `*80*` position, or for a new point its first reading less
+  // the leg's drift there.
+  std::map<int, Position> where;
+  for (const Station& s : network.stations)
+    if (s.known) where[s.ssn] = {s.latitude, s.longitude};
+  for (const Leg& leg : network.legs)
+    for (std::size_t r = 0; r < leg.readings.size(); ++r) {
+      const Reading& reading = leg.readings[r];
+      legs_of[reading.ssn].insert(leg.number);
+      if (!where.count(reading.ssn)) where[reading.ssn] = drift_corrected(network, leg, r);
+    }
+
+  for (const Station& s : network.stations) {
+    if (s.known) {
+      if (!legs_of.count(s.ssn))
+        add_warning(warnings, WarningKind::UnobservedStation, s.line, s.sequence, s.ssn,
+                    fmt::format("station {} is read by no leg; it is left out of the "
+                                "adjustment",
+                                station_words(s)));
+      continue;
+    }
+    const std::set<int>& legs = legs_of[s.ssn];
+    if (legs.size() == 1)
+      add_warning(warnings, WarningKind::NewStationOneLeg, s.line, s.sequence, s.ssn,
+                  fmt::format("new station {} is read in leg {} only: nothing checks its "
+                              "position (a mistyped station number?)",
+                              s.ssn, *legs.begin()));
+    // The nearest other station: a new point a few metres from another one is most likely
+    // that station under a mistyped number.
+    const Position here = where[s.ssn];
+    const Station* nearest = nullptr;
+    double nearest_distance = 0.0;
+    for (const Station& other : network.stations) {
+      if (other.ssn == s.ssn || !where.count(other.ssn)) continue;
+      const Position there = where[other.ssn];
+      // The plane offset screens out the far stations cheaply (a grid of new points would
+      // otherwise cost a geodesic for every pair).
+      if (offset(deck.ellipsoid, here.latitude, here.longitude, 0.0, there.latitude,
+                 there.longitude, 0.0)
+              .horizontal() > 2.0 * options.near_station + 1000.0)
+        continue;
+      const double d = geodesic_distance(deck.ellipsoid, here.latitude, here.longitude,
+                                         there.latitude, there.longitude);
+      if (!nearest || d < nearest_distance) {
+        nearest = &other;
+        nearest_distance = d;
+      }
+    }
+    if (nearest && nearest_distance <= options.near_station)
+      add_warning(warnings, WarningKind::NewStationNearStation, s.line, s.sequence, s.ssn,
+                  fmt::format("new station {} lies {:.2f} m from station {} (its reading "
+                              "less the leg's drift there): the same point under a mistyped "
+                              "number?",
+                              s.ssn, nearest_distance, station_words(*nearest)));
+  }
+
+  for (const Leg& leg : network.legs)
+    for (const Reading& r : leg.readings) {
+      const auto index = network.find_station(r.ssn);
+      if (!index || !network.stations[*index].known) continue;
+      const Station& station = network.stations[*index];
+      const Offset d = reading_offset(deck.ellipsoid, station, r);
+      const double distance = geodesic_distance(deck.ellipsoid, station.latitude, station.longitude,
+                                                r.latitude, r.longitude);
+      if (distance > options.far_reading)
+        add_warning(warnings, WarningKind::FarReading, r.line, r.sequence, r.ssn,
+                    fmt::format("the reading of station {} in leg {} lies {:.1f} m from its "
+                                "*80* position ({:.1f} m north, {:.1f} m east), more than "
+                                "FARREADING = {:g} m: a wrong station number?",
+                                station_words(station), leg.number, distance, d.north, d.east,
+                                options.far_reading));
+    }
+}
+
+}  // namespace
+
+std::string to_string(WarningKind kind) {
+  switch (kind) {
+    case WarningKind::NewStationOneLeg:
+      return "new_station_one_leg";
+    case WarningKind::NewStationNearStation:
+      return "new_station_near_station";
+    case WarningKind::FarReading:
+      return "far_reading";
+    case WarningKind::UnobservedStation:
+      return "unobserved_station";
+  }
+  return "?";
+}
+
+std::string card_reference(int line, const std::string& sequence) {
+  return sequence.empty() ? fmt::format("deck line {}, no sequence number", line)
+                          : fmt::format("deck line {}, sequence {}", line, sequence);
+}
+
+double RunComparison::horizontal() const {
+  return std::hypot(north, east);
+}
+
+DeckChecks check_deck(const Deck& deck, const DeckCheckOptions& options) {
+  DeckChecks checks;
+  checks.closures = leg_closures(deck, checks.legs_without_closure);
+  checks.run_comparisons = run_comparisons(deck);
+  station_warnings(deck, options, checks.warnings);
+  std::stable_sort(
+      checks.warnings.begin(), checks.warnings.end(),
+      [](const DeckWarning& a, const DeckWarning& b) { return a.deck_line < b.deck_line; });
+  checks.unobserved = unobserved_stations(deck.network);
+  return checks;
+}
+
+DeckCheckOptions deck_check_options(const Deck& deck) {
+  DeckCheckOptions options;
+  options.far_reading = deck.options.far_reading;
+  return options;
+}
+
+std::vector<int> unobserved_stations(const Network& network) {
+  std::set<int> read;
+  for (const Leg& leg : network.legs)
+    for (const Reading& r : leg.readings) read.insert(r.ssn);
+  std::vector<int> unobserved;
+  for (const Station& s : network.stations)
+    if (s.known && !read.count(s.ssn)) unobserved.push_back(s.ssn);
+  return unobserved;
+}
+
+Deck without_unobserved_stations(const Deck& deck) {
+  const std::vector<int> unobserved = unobserved_stations(deck.network);
+  if (unobserved.empty()) return deck;
+  const std::set<int> drop(unobserved.begin(), unobserved.end());
+  Deck adjusted = deck;
+  std::erase_if(adjusted.network.stations,
+                [&drop](const Station& s) { return drop.count(s.ssn) != 0; });
+  std::erase_if(adjusted.network.held,
+                [&drop](const HeldStation& h) { return drop.count(h.ssn) != 0; });
+  return adjusted;
+}
+
+}  // namespace inertc

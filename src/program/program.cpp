@@ -1,0 +1,346 @@
+#include "inertc/program/program.hpp"
+
+#include <malloc.h>
+#include <omp.h>
+
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <sstream>
+
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/study/allocation_search.hpp"
+#include "inertc/report/bluebook_writer.hpp"
+#include "inertc/deck/deck_checks.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/report/geojson_writer.hpp"
+#include "inertc/report/json_writer.hpp"
+#include "inertc/report/kml_writer.hpp"
+#include "inertc/report/listing.hpp"
+#include "inertc/report/listing_adjustment.hpp"
+#include "inertc/report/listing_study.hpp"
+#include "inertc/results/planner.hpp"
+#include "inertc/report/plots.hpp"
+#include "inertc/study/prior_results.hpp"
+#include "inertc/results/run_results.hpp"
+#include "inertc/report/search_report.hpp"
+#include "inertc/solve/solver.hpp"
+#include "inertc/report/stations_csv.hpp"
+#include "inertc/study/study.hpp"
+#include "inertc/deck/version.hpp"
+
+namespace inertc {
+
+namespace {
+
+std::string read_all(std::istream& in) {
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Writes a JSON document to `path`; false (with the message on `err`) when it cannot.
+bool write_json_file(const std::string& path, const Json& document, std::ostream& err) {
+  std::ofstream file(path, std::ios::binary);
+  write_json(file, document);
+  if (file) return true;
+  err << "inertc: cannot write the JSON file \"" << path << "\"\n";
+  return false;
+}
+
+// Writes `text` to `path`; false (with the message naming `what` on `err`) when it cannot.
+bool write_text_file(const std::string& path, const std::string& text, std::string_view what,
+                     std::ostream& err) {
+  std::ofstream file(path, std::ios::binary);
+  file << text;
+  if (file.flush()) return true;
+  err << "inertc: cannot write the " << what << " file \"" << path << "\"\n";
+  return false;
+}
+
+// --bluebook, --geojson, --kml, --csv: each a pure function of the results. Every file asked
+// for is tried, so that one unwritable path does not keep the others from being written.
+bool write_exports(const Deck& deck, const RunResults& results, const ExportRequest& exports,
+                   const RunTime& when, std::ostream& err) {
+  const NetworkMap& map = results.network;
+  bool ok = true;
+  if (!exports.bluebook_path.empty()) {
+    std::vector<AdjustedStation> stations;
+    for (const MapStation& s : map.stations) stations.push_back(s.adjusted);
+    std::ostringstream text;
+    write_bluebook(deck, stations,
+                   {map.scheme, when.utc_seconds,
+                    static_cast<int>(results.adjustment.iterations.size()), map.converged},
+                   text);
+    ok = write_text_file(exports.bluebook_path, text.str(), "Blue Book", err) && ok;
+  }
+  if (!exports.geojson_path.empty()) {
+    std::ostringstream text;
+    write_json(text, geojson_document(map));
+    ok = write_text_file(exports.geojson_path, text.str(), "GeoJSON", err) && ok;
+  }
+  if (!exports.kml_path.empty())
+    ok = write_text_file(exports.kml_path, kml_document(map), "KML", err) && ok;
+  if (!exports.csv_path.empty())
+    ok = write_text_file(exports.csv_path, stations_csv(map), "CSV", err) && ok;
+  return ok;
+}
+
+// A listing that could not be written (a full disk, a closed standard output) is lost: say so
+// rather than exit 0 with nothing to show for it.
+bool listing_written(std::ostream& out, std::ostream& err) {
+  out.flush();
+  if (out) return true;
+  err << "inertc: cannot write the listing to standard output (disk full, or output closed?)\n";
+  return false;
+}
+
+std::optional<double> processor_seconds(const RunTime& when) {
+  if (when.reproducible) return std::nullopt;
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+int check(const Deck& deck, std::string_view text, const RunTime& when, std::ostream& out,
+          std::ostream& err) {
+  Listing listing(out, {deck.title, when.utc_seconds});
+  write_check_sections(listing, deck, text);
+  write_end(listing, 0, processor_seconds(when));
+  return listing_written(out, err) ? kExitSuccess : kExitUsage;
+}
+
+// The plots are made before the listing, whose end says what became of them.
+std::vector<std::string> make_plots(const PlotsRequest& plots, const Deck& deck,
+                                    const RunResults& results, std::ostream& err, bool& io_error) {
+  if (plots.dir.empty()) return {};
+  if (!results.adjustment.converged)
+    return {"PLOTS SKIPPED: the adjustment did not converge, its results are not a solution"};
+  const PlotsOutcome outcome =
+      plot_results(plots.dir, deck, results, plots.gnuplot, plots.search_path);
+  if (outcome.io_error) {
+    err << "inertc: " << *outcome.io_error << '\n';
+    io_error = true;
+  } else if (outcome.skipped) {
+    err << "inertc: plots skipped: " << *outcome.skipped << '\n';
+  }
+  return plots_notes(plots.dir, outcome);
+}
+
+}  // namespace
+
+// The results are computed once (compute_results); the listing, the JSON and the plots only
+// print them. The listing is written only once the adjustment has been made, so that a failed
+// one leaves standard output empty. A run that does not converge still prints its listing,
+// which says why, and writes its JSON (converged: false), but exits 1: its results are not a
+// solution.
+int write_outputs(const Deck& given, std::string_view text, const RunResults& results,
+                  const AdjustmentRequest& request, const RunTime& when, std::ostream& out,
+                  std::ostream& err) {
+  // SNOOP=REMOVE: the adjustment printed is that of the deck without the suspects' cards.
+  const Deck& deck = results.printed_deck ? *results.printed_deck : given;
+  bool plots_io_error = false;
+  const std::vector<std::string> notes =
+      make_plots(request.plots, deck, results, err, plots_io_error);
+  Listing listing(out, {deck.title, when.utc_seconds});
+  write_listing(listing, deck, results, {text, !when.reproducible});
+  write_end(listing, results.adjustments(), processor_seconds(when), notes);
+  const bool listing_ok = listing_written(out, err);
+  if (!request.json_path.empty() &&
+      !write_json_file(request.json_path, results_json(deck, results, !when.reproducible), err))
+    return kExitUsage;
+  if (!write_exports(deck, results, request.exports, when, err)) return kExitUsage;
+  if (!results.adjustment.converged) {
+    err << "inertc: " << convergence_failure(deck, results.adjustment) << '\n';
+    return kExitAdjustmentFailed;
+  }
+  return plots_io_error || !listing_ok ? kExitUsage : kExitSuccess;
+}
+
+namespace {
+
+// --shard K/N: the slice's table on `out`, no listing. The deck's adjustment gives the station
+// coordinates the screening is linearised at.
+int shard(const Deck& deck, const AdjustmentRequest& request, std::ostream& out,
+          std::ostream& err) {
+  const AdjustmentResult result = adjust(deck);
+  if (!result.converged) {
+    err << "inertc: " << convergence_failure(deck, result) << '\n';
+    return kExitAdjustmentFailed;
+  }
+  const std::vector<double> stations(result.values.data(),
+                                     result.values.data() + result.unknowns.station_unknowns());
+  const AllocationScreen screen(deck, stations);
+  SearchRequest search;
+  search.mode = SearchMode::Exhaustive;
+  search.slice = shard_slice(request.shard, request.shards);
+  search.exact = 0;
+  out << shard_table(run_allocation_search(deck, screen, search));
+  return listing_written(out, err) ? 0 : kExitUsage;
+}
+
+}  // namespace
+
+int run_compare(const std::vector<std::string>& paths, const std::string& json_path, double alpha,
+                const RunTime& when, std::ostream& out, std::ostream& err) {
+  std::vector<std::string> texts;
+  for (const std::string& path : paths) {
+    std::optional<std::string> text = read_text_file(path);
+    if (!text) {
+      err << "inertc: cannot read the table of prior results \"" << path << "\""
+          << (is_directory(path) ? ": it is a directory" : "") << '\n';
+      return kExitUsage;
+    }
+    texts.push_back(std::move(*text));
+  }
+  if (texts.size() == 1 && !is_shard_table(texts.front()))
+    return run_compare(paths.front(), json_path, alpha, when, out, err);
+  for (std::size_t i = 0; i < texts.size(); ++i)
+    if (!is_shard_table(texts[i])) {
+      err << "inertc: " << paths[i]
+          << " is not a shard table of inertc --shard (no \"#! search\" line); several "
+             "tables are merged only as shards\n";
+      return kExitUsage;
+    }
+  AllocationSearch search;
+  std::size_t current = 0;
+  try {
+    std::vector<std::string> one(1);
+    for (current = 0; current < texts.size(); ++current) {  // each table's errors by its name
+      one.front() = texts[current];
+      (void)merge_shard_tables(one, 0);
+    }
+    search = merge_shard_tables(texts);
+  } catch (const PriorResultsError& e) {
+    err << paths[std::min(current, paths.size() - 1)] << ": " << e.what() << '\n';
+    return kExitDeckErrors;
+  } catch (const std::invalid_argument& e) {
+    err << "inertc: " << e.what() << '\n';
+    return kExitDeckErrors;
+  }
+  Listing listing(out, {"MERGED ALLOCATION SEARCH: " + std::to_string(paths.size()) + " SHARDS",
+                        when.utc_seconds});
+  listing.section(Section::Study);
+  write_allocation_search(listing, search, false);
+  write_end(listing, 0, processor_seconds(when));
+  if (!listing_written(out, err)) return kExitUsage;
+  if (!json_path.empty()) {
+    Json document;
+    document["program"] = "inertc";
+    document["version"] = INERTC_VERSION;
+    document["search"] = search_json(search);
+    if (!write_json_file(json_path, document, err)) return kExitUsage;
+  }
+  return 0;
+}
+
+// --compare: the F-test tables of a table of prior results. There is no deck, hence no
+// network: which schemes are nested is judged by the letters of Figure 2.
+int run_compare(const std::string& path, const std::string& json_path, double alpha,
+                const RunTime& when, std::ostream& out, std::ostream& err) {
+  const std::optional<std::string> table = read_text_file(path);
+  if (!table) {
+    err << "inertc: cannot read the table of prior results \"" << path << "\""
+        << (is_directory(path) ? ": it is a directory" : "") << '\n';
+    return kExitUsage;
+  }
+  Study study;
+  try {
+    study = compare_prior_results(read_prior_results(*table), alpha);
+  } catch (const PriorResultsError& e) {
+    err << path << ": " << e.what() << '\n';
+    return kExitDeckErrors;
+  }
+  Listing listing(out, {"COMPARISON OF PRIOR RESULTS: " + path, when.utc_seconds});
+  write_study(listing, study, nullptr);
+  write_end(listing, 0, processor_seconds(when));
+  const bool listing_ok = listing_written(out, err);
+  if (!json_path.empty() && !write_json_file(json_path, compare_json(study), err))
+    return kExitUsage;
+  return listing_ok ? kExitSuccess : kExitUsage;
+}
+
+std::optional<std::string> command_line_conflict(const CommandLineUse& use) {
+  if (use.compare && use.deck)
+    return "--compare reads a table of prior results, not a DECK: give one";
+  if (use.alpha && !use.compare)
+    return "--alpha applies to --compare only; a deck sets its level with ALPHA= on an *OP* card";
+  if (use.plan && use.check) return "--plan and --check exclude each other: give one";
+  if (use.plan && use.compare) return "--plan plans a DECK, --compare reads a table: give one";
+  if (use.plan_options && !use.plan) return "--simulate, --errors and --seed go with --plan";
+  if (use.shard && (use.compare || use.plan || use.check))
+    return "--shard screens a DECK's allocations: not with --compare, --plan or --check";
+  return std::nullopt;
+}
+
+bool is_directory(const std::string& path) {
+  std::error_code ignored;
+  return !path.empty() && std::filesystem::is_directory(path, ignored);
+}
+
+std::optional<std::string> read_stream(std::istream& in) {
+  try {
+    std::string text = read_all(in);
+    if (in.bad()) return std::nullopt;
+    return text;
+  } catch (const std::ios_base::failure&) {
+    return std::nullopt;  // libstdc++ throws from underflow when read() fails (EISDIR, EIO)
+  }
+}
+
+std::optional<std::string> read_text_file(const std::string& path) {
+  if (is_directory(path)) return std::nullopt;
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return std::nullopt;
+  return read_stream(file);
+}
+
+PlotsRequest plots_from_environment(const char* path, const char* gnuplot) {
+  PlotsRequest plots;
+  if (path && *path) plots.search_path = path;
+  if (gnuplot && *gnuplot) plots.gnuplot = gnuplot;
+  return plots;
+}
+
+void configure_process() {
+  // One OpenMP thread (CHOLMOD, OpenBLAS) unless OMP_NUM_THREADS asks for more: libgomp's idle
+  // threads spin, and on a loaded machine that spinning cost 17 times the processor time of a
+  // one-thread run of a 32 x 32 grid (README: speed, memory and threads).
+  if (!std::getenv("OMP_NUM_THREADS") || omp_get_max_threads() == 1) use_one_solver_thread();
+  // glibc gives a freed block above its mmap threshold back to the kernel, so every
+  // factorisation, selected inverse and block of solves faulted its pages in and had them zeroed
+  // again: 15 % of a 32 x 32 grid's run. 32 MiB is the ceiling of glibc's own sliding
+  // threshold on 64-bit systems (larger blocks were not measured); the trim threshold keeps
+  // the freed top of the heap as well.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  use_huge_pages();
+}
+
+int run_deck(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
+             std::ostream& out, std::ostream& err) {
+  configure_process();
+  try {
+    const Deck read = read_deck(text);
+    require_reading_coordinates(read, request.plan.has_value());
+    if (request.check_only) return check(read, text, when, out, err);
+    if (request.shards > 0) return shard(read, request, out, err);
+    if (request.plan) {
+      const PlannedSurvey run = plan_survey(read, *request.plan);
+      return write_outputs(run.deck, text, run.results, request, when, out, err);
+    }
+    // The checks see the deck as read; the adjustment leaves out the stations no leg reads
+    // (listed as unobserved in section 1), which nothing else would determine.
+    DeckChecks checks = check_deck(read, deck_check_options(read));
+    const Deck deck = without_unobserved_stations(read);
+    return write_outputs(deck, text, compute_results(deck, std::move(checks)), request, when, out,
+                         err);
+  } catch (const DeckError& e) {
+    for (const auto& diagnostic : e.diagnostics()) err << diagnostic.message() << '\n';
+    return kExitDeckErrors;
+  } catch (const AdjustmentError& e) {
+    err << "inertc: " << e.what() << '\n';
+    return kExitAdjustmentFailed;
+  }
+}
+
+}  // namespace inertc

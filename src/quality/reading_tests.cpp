@@ -1,0 +1,503 @@
+#include "inertc/quality/reading_tests.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "inertc/adjustment/length_relative_accuracy.hpp"
+#include "inertc/solve/normal_equations.hpp"
+#include "inertc/solve/solver.hpp"
+
+namespace inertc {
+
+namespace {
+
+constexpr double kUntestable = 1e-8;
+
+ReadingRows reading_rows(const std::vector<std::vector<std::size_t>>& rows, ReadingRef ref,
+                         std::size_t readings) {
+  ReadingRows out;
+  const auto add = [&](std::size_t first, double sign) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      out.observations.push_back(first + c);
+      out.signs.push_back(sign);
+    }
+  };
+  if (ref.reading >= 1) add(rows[ref.leg][ref.reading - 1], 1.0);
+  if (ref.reading + 1 < readings) add(rows[ref.leg][ref.reading], -1.0);
+  return out;
+}
+
+// The unknowns of a set of rows, sorted, each once.
+std::vector<int> union_of(const std::vector<LinearisedRow>& rows) {
+  std::vector<int> u;
+  for (const LinearisedRow& row : rows)
+    u.insert(u.end(), row.unknowns.begin(), row.unknowns.begin() + row.size);
+  std::sort(u.begin(), u.end());
+  u.erase(std::unique(u.begin(), u.end()), u.end());
+  return u;
+}
+
+std::vector<LinearisedRow> linearised(const AdjustmentResult& result,
+                                      const std::vector<std::size_t>& observations) {
+  std::vector<LinearisedRow> rows;
+  rows.reserve(observations.size());
+  for (std::size_t i : observations)
+    rows.push_back(linearise(result.observations[i], result.values));
+  return rows;
+}
+
+}  // namespace
+
+// Either the adjustment's own cofactors, when its factor's pattern holds the readings'
+// couplings, or a factorisation of N on a pattern that does.
+struct ReadingCofactors::Impl {
+  std::optional<Cofactors> adjustment;
+  CholeskySolver solver;
+  SelectedInverse inverse;
+  Eigen::VectorXd scale;
+};
+
+ReadingCofactors::ReadingCofactors(ReadingCofactors&&) noexcept = default;
+ReadingCofactors& ReadingCofactors::operator=(ReadingCofactors&&) noexcept = default;
+ReadingCofactors::~ReadingCofactors() = default;
+
+ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
+    : impl_(std::make_unique<Impl>()) {
+  const int n = result.unknown_count();
+  if (result.reading_couplings_covered && result.cofactors.size() == n) {
+    impl_->adjustment = result.cofactors;  // shares its selected inverse and factor
+    return;
+  }
+  if (result.weights.size() != result.observations.size())
+    throw std::logic_error("reading cofactors need the adjustment's weights");
+  // N = A'PA at the solution, scaled as the adjustment scales it, factored on a pattern that
+  // also holds every reading's couplings (explicit zeros: the matrix is the same).
+  std::vector<LinearisedRow> rows;
+  rows.reserve(result.observations.size());
+  for (const Observation& o : result.observations) rows.push_back(linearise(o, result.values));
+  NormalEquations normal(result.observations, n);
+  normal.assemble(rows, result.weights,
+                  Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rows.size())));
+  impl_->scale = normal.scale();
+  impl_->solver.analyse(
+      with_cliques(normal.scaled_matrix(), reading_couplings(result.observations)), std::nullopt,
+      CholmodOrdering::Amd);
+  if (!impl_->solver.factorise(normal.scaled_matrix()))
+    throw std::logic_error(
+        "the normal equations of a finished adjustment are not positive definite");
+  impl_->inverse = impl_->solver.selected_inverse();
+}
+
+double ReadingCofactors::at(int i, int j) const {
+  const std::optional<double> value = entry(i, j);
+  if (!value) throw std::out_of_range("a cofactor no reading couples");
+  return *value;
+}
+
+std::optional<double> ReadingCofactors::entry(int i, int j) const {
+  if (impl_->adjustment) return impl_->adjustment->entry(i, j);
+  const std::optional<double> value = impl_->inverse.entry(i, j);
+  if (!value) return std::nullopt;
+  return *value * impl_->scale[i] * impl_->scale[j];
+}
+
+Eigen::VectorXd ReadingCofactors::solve(const Eigen::VectorXd& b) const {
+  return solve_columns(b);
+}
+
+Eigen::MatrixXd ReadingCofactors::solve_columns(const Eigen::MatrixXd& b) const {
+  if (impl_->adjustment) return impl_->adjustment->solve(b);
+  const Eigen::VectorXd& d = impl_->scale;
+  return d.asDiagonal() * impl_->solver.solve_columns(d.asDiagonal() * b);
+}
+
+double station_metres(const Deck& deck, const AdjustmentResult& result, int unknown) {
+  const Unknown& u = result.unknowns[unknown];
+  const double phi = result.station_value(u.station, Component::Latitude);
+  switch (u.component) {
+    case Component::Latitude:
+      return deck.ellipsoid.meridian_radius(phi);
+    case Component::Longitude:
+      return deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);
+    case Component::Elevation:
+      return 1.0;
+  }
+  return 1.0;
+}
+
+Eigen::Vector3d reading_metres_per_unit(const Deck& deck, const Reading& reading) {
+  const double phi = reading.latitude;
+  return {deck.ellipsoid.meridian_radius(phi),
+          deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi), 1.0};
+}
+
+namespace {
+
+// C of the reading's rows: sign / (metres per unit) in the row's component.
+Eigen::MatrixXd blunder_design(const Deck& deck, const std::vector<Observation>& observations,
+                               const ReadingRef& ref, const ReadingRows& rows) {
+  const Reading& reading = deck.network.legs[ref.leg].readings[ref.reading];
+  const Eigen::Vector3d metres = reading_metres_per_unit(deck, reading);
+  Eigen::MatrixXd c = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.observations.size()), 3);
+  for (std::size_t r = 0; r < rows.observations.size(); ++r) {
+    const int k = static_cast<int>(observations[rows.observations[r]].component);
+    c(static_cast<Eigen::Index>(r), k) = rows.signs[r] / metres[k];
+  }
+  return c;
+}
+
+ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
+                     const ReadingCofactors& cofactors, const BMethodLevels& levels,
+                     const ReadingLayout& layout) {
+  const LocalRows local = local_rows(linearised(result, layout.rows.observations));
+  const auto nr = static_cast<Eigen::Index>(layout.rows.observations.size());
+  ReadingEvidence evidence;
+  evidence.weights.resize(nr);
+  evidence.misclosures.resize(nr);
+  for (Eigen::Index r = 0; r < nr; ++r) {
+    const std::size_t i = layout.rows.observations[static_cast<std::size_t>(r)];
+    evidence.weights[r] = result.weights[i];
+    evidence.misclosures[r] = -result.residuals[i].residual;
+  }
+  evidence.residual_cofactors = residual_cofactors(
+      local, evidence.weights, [&cofactors](int a, int b) { return cofactors.at(a, b); });
+  return test_reading(deck, layout, result.observations, evidence,
+                      {result.a_priori_variance, result.vtpv, result.degrees_of_freedom}, levels);
+}
+
+}  // namespace
+
+int ReadingTests::testable_count() const {
+  return static_cast<int>(std::count_if(readings.begin(), readings.end(),
+                                        [](const ReadingTest& t) { return t.testable; }));
+}
+
+int ReadingTests::rejected_count() const {
+  // An untestable reading is never rejected (test_reading()).
+  return static_cast<int>(std::count_if(readings.begin(), readings.end(),
+                                        [](const ReadingTest& t) { return t.rejected; }));
+}
+
+LocalRows local_rows(const std::vector<LinearisedRow>& rows) {
+  LocalRows out;
+  out.unknowns = union_of(rows);
+  out.design = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(rows.size()),
+                                     static_cast<Eigen::Index>(out.unknowns.size()));
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (int k = 0; k < rows[r].size; ++k) {
+      const auto at =
+          std::lower_bound(out.unknowns.begin(), out.unknowns.end(), rows[r].unknowns[k]) -
+          out.unknowns.begin();
+      out.design(static_cast<Eigen::Index>(r), at) += rows[r].partials[k];
+    }
+  return out;
+}
+
+Eigen::MatrixXd residual_cofactors(const LocalRows& local, const Eigen::VectorXd& weights,
+                                   const std::function<double(int, int)>& cofactor) {
+  const std::vector<int>& u = local.unknowns;
+  const auto nu = static_cast<Eigen::Index>(u.size());
+  Eigen::MatrixXd q(nu, nu);
+  for (Eigen::Index a = 0; a < nu; ++a)
+    for (Eigen::Index b = a; b < nu; ++b) q(a, b) = q(b, a) = cofactor(u[a], u[b]);
+  Eigen::MatrixXd qvv = -(local.design * q * local.design.transpose());
+  qvv.diagonal() += weights.cwiseInverse();
+  return qvv;
+}
+
+std::vector<ReadingLayout> reading_layout(const Network& network,
+                                          const std::vector<Observation>& observations) {
+  const auto rows = difference_rows(observations, network.legs.size());
+  std::vector<ReadingLayout> out;
+  for (std::size_t l = 0; l < network.legs.size(); ++l) {
+    const std::size_t n = network.legs[l].readings.size();
+    if (n < 2) continue;
+    for (std::size_t r = 0; r < n; ++r) out.push_back({{l, r}, reading_rows(rows, {l, r}, n)});
+  }
+  return out;
+}
+
+ReadingTest test_reading(const Deck& deck, const ReadingLayout& layout,
+                         const std::vector<Observation>& observations,
+                         const ReadingEvidence& evidence, const TestedAdjustment& adjustment,
+                         const BMethodLevels& levels) {
+  const Leg& leg = deck.network.legs[layout.ref.leg];
+  const Reading& reading = leg.readings[layout.ref.reading];
+  ReadingTest test;
+  test.ref = layout.ref;
+  test.line = reading.line;
+  test.sequence = reading.sequence;
+  test.ssn = reading.ssn;
+  test.leg_number = leg.number;
+  test.observations = layout.rows.observations;
+  const Eigen::VectorXd& p = evidence.weights;
+  const Eigen::MatrixXd c = blunder_design(deck, observations, layout.ref, layout.rows);
+  const Eigen::MatrixXd pc = p.asDiagonal() * c;
+  Eigen::Matrix3d m = pc.transpose() * evidence.residual_cofactors * pc;
+  m = 0.5 * (m + m.transpose()).eval();
+  test.information = m;
+  // Testability: M against C'PC, the information the differences alone give on nabla; their
+  // ratio is the redundancy of the reading in each direction, between 0 and 1.
+  const Eigen::Vector3d cpc = (c.transpose() * pc).diagonal();
+  const Eigen::Vector3d root = cpc.cwiseSqrt().cwiseInverse();
+  const Eigen::Matrix3d relative = root.asDiagonal() * m * root.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> redundancy(relative);
+  if (!(redundancy.eigenvalues()[0] > kUntestable)) return test;
+  test.testable = true;
+  const double variance = adjustment.a_priori_variance;
+  const Eigen::Vector3d gradient = pc.transpose() * evidence.misclosures;
+  const Eigen::Matrix3d m_inverse = m.inverse();
+  test.blunder = m_inverse * gradient;
+  test.statistic = gradient.dot(test.blunder) / variance;
+  test.f_statistic = f_statistic(test.statistic, levels.q, adjustment.vtpv / variance,
+                                 adjustment.degrees_of_freedom);
+  test.rejected = test.statistic > levels.critical_q;
+  if (!adjustment.reliability) return test;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(m);
+  test.mdb = std::sqrt(levels.lambda0 * variance / eigen.eigenvalues()[0]);
+  Eigen::Vector3d direction = eigen.eigenvectors().col(0);
+  Eigen::Index largest = 0;
+  direction.cwiseAbs().maxCoeff(&largest);
+  if (direction[largest] < 0.0) direction = -direction;  // one sign, for the same output
+  test.mdb_vector = test.mdb * direction;
+  for (int k = 0; k < 3; ++k)
+    test.mdb_extent[k] = std::sqrt(levels.lambda0 * variance * m_inverse(k, k));
+  // nabla' M nabla = lambda0 sigma0^2 along the MDB, so C'PC gives the rest of its information.
+  const Eigen::Matrix3d cpc_full = c.transpose() * pc;
+  const double lambda_x =
+      test.mdb_vector.dot(cpc_full * test.mdb_vector) / variance - levels.lambda0;
+  test.bias_to_noise = std::sqrt(std::max(0.0, lambda_x));
+  return test;
+}
+
+ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
+                           const ReadingCofactors& cofactors, const BMethodLevels& levels) {
+  if (result.residuals.size() != result.observations.size())
+    throw std::logic_error(
+        "reading tests need an adjustment with observation statistics "
+        "(AdjustmentOptions::observation_statistics)");
+  ReadingTests tests;
+  tests.levels = levels;
+  const int df = result.degrees_of_freedom;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  tests.tau_critical = df >= 2 ? tau_critical(levels.alpha0, df) : nan;
+  tests.f_critical = df > levels.q ? f_critical(levels.alpha_q, levels.q, df) : nan;
+  for (const ReadingLayout& layout : reading_layout(deck.network, result.observations))
+    tests.readings.push_back(test_one(deck, result, cofactors, levels, layout));
+  const double variance = result.a_priori_variance;
+  const double posterior = result.variance_of_unit_weight.value_or(nan);
+  for (std::size_t i = 0; i < result.observations.size(); ++i) {
+    const Observation& o = result.observations[i];
+    if (o.kind != ObservationKind::InertialDifference) continue;
+    const ObservationResult& r = result.residuals[i];
+    DifferenceTest t;
+    t.observation = i;
+    const Leg& leg = deck.network.legs[o.leg];
+    t.leg_number = leg.number;
+    t.from_ssn = leg.readings[o.from].ssn;
+    t.to_ssn = leg.readings[o.to].ssn;
+    t.component = o.component;
+    const double sd_metres = std::sqrt(variance / result.weights[i]) * o.metres_per_unit;
+    if (r.residual_sd > 0.0 && r.redundancy > kUntestable) {
+      t.w = -r.residual / r.residual_sd;
+      t.tau = t.w * std::sqrt(variance / posterior);
+      t.w_rejected = std::abs(t.w) > levels.critical_w;
+      t.tau_rejected = std::abs(t.tau) > tests.tau_critical;
+      t.mdb = sd_metres * std::sqrt(levels.lambda0 / r.redundancy);
+    } else {
+      t.w = t.tau = nan;
+      t.mdb = std::numeric_limits<double>::infinity();
+    }
+    tests.differences.push_back(t);
+  }
+  return tests;
+}
+
+ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
+                           const BMethodLevels& levels) {
+  return test_readings(deck, result, ReadingCofactors(result), levels);
+}
+
+Eigen::VectorXd blunder_normal_column(const Deck& deck, const AdjustmentResult& result,
+                                      const ReadingTest& test, const Eigen::Vector3d& nabla) {
+  const Reading& reading = deck.network.legs[test.ref.leg].readings[test.ref.reading];
+  const Eigen::Vector3d metres = reading_metres_per_unit(deck, reading);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(result.unknown_count());
+  for (std::size_t i : test.observations) {
+    const Observation& o = result.observations[i];
+    const int k = static_cast<int>(o.component);
+    // The difference ending at the reading has it as `to`: +nabla; the next one: -nabla.
+    const bool ends_here = o.to == test.ref.reading;
+    const double c = (ends_here ? 1.0 : -1.0) * nabla[k] / metres[k];
+    const LinearisedRow row = linearise(o, result.values);
+    for (int a = 0; a < row.size; ++a)
+      b[row.unknowns[a]] += row.partials[a] * result.weights[i] * c;
+  }
+  return b;
+}
+
+bool external_is_exact(ExternalMethod method, int testable) {
+  switch (method) {
+    case ExternalMethod::Exact:
+      return true;
+    case ExternalMethod::Bound:
+      return false;
+    case ExternalMethod::Auto:
+      break;
+  }
+  return testable <= kExactExternalReadings;
+}
+
+namespace {
+
+/// The lines of section 9 with the geodesic of their adjusted ends; a line whose ends coincide
+/// has no length to shift relative to and is left out, as section 9 leaves it out of the minima.
+struct MeasuredLines {
+  std::vector<Line> lines;
+  std::vector<std::optional<LineGeodesic>> geodesics;
+};
+
+MeasuredLines measured_lines(const Deck& deck, const AdjustmentResult& result) {
+  MeasuredLines out;
+  out.lines = directly_connected_lines(deck.network);
+  for (const Line& line : out.lines) {
+    const GeodeticPoint from{result.station_value(line.from, Component::Latitude),
+                             result.station_value(line.from, Component::Longitude)};
+    const GeodeticPoint to{result.station_value(line.to, Component::Latitude),
+                           result.station_value(line.to, Component::Longitude)};
+    try {
+      out.geodesics.push_back(line_geodesic(deck.ellipsoid, from, to));
+    } catch (const CoincidentLineEnds&) {
+      out.geodesics.push_back(std::nullopt);
+    }
+  }
+  return out;
+}
+
+std::vector<double> station_unknown_metres(const Deck& deck, const AdjustmentResult& result) {
+  std::vector<double> metres(static_cast<std::size_t>(result.unknowns.station_unknowns()));
+  for (int k = 0; k < result.unknowns.station_unknowns(); ++k)
+    metres[static_cast<std::size_t>(k)] = station_metres(deck, result, k);
+  return metres;
+}
+
+/// Keeps in `ext` the largest of `value` over the station unknowns k (metres).
+void keep_largest_coordinate(ExternalReliability& ext, const Deck& deck,
+                             const AdjustmentResult& result, int k, double value) {
+  if (value <= ext.coordinate) return;
+  ext.coordinate = value;
+  ext.station = result.unknowns[k].station;
+  ext.station_ssn = deck.network.stations[ext.station].ssn;
+  ext.component = result.unknowns[k].component;
+}
+
+/// Keeps in `ext` the largest of `ratio` over the lines l.
+void keep_largest_ratio(ExternalReliability& ext, const Deck& deck, const Line& line, std::size_t l,
+                        double ratio) {
+  if (ext.line && ratio <= ext.length_ratio) return;
+  ext.length_ratio = ratio;
+  ext.line = l;
+  ext.line_from_ssn = deck.network.stations[line.from].ssn;
+  ext.line_to_ssn = deck.network.stations[line.to].ssn;
+}
+
+/// dx = Q A'P C nabla for each testable reading: every coordinate can move, so each needs a
+/// whole solve. They are made for blocks of readings at once, in one supernodal solve each.
+std::vector<ExternalReliability> exact_effects(const Deck& deck, const AdjustmentResult& result,
+                                               const ReadingCofactors& cofactors,
+                                               const ReadingTests& tests) {
+  const MeasuredLines measured = measured_lines(deck, result);
+  const std::vector<double> metres = station_unknown_metres(deck, result);
+  const auto effect = [&](ExternalReliability& ext, const auto& dx) {
+    for (int k = 0; k < result.unknowns.station_unknowns(); ++k)
+      keep_largest_coordinate(ext, deck, result, k,
+                              std::abs(dx[k]) * metres[static_cast<std::size_t>(k)]);
+    for (std::size_t l = 0; l < measured.lines.size(); ++l) {
+      const auto& geodesic = measured.geodesics[l];
+      if (!geodesic) continue;
+      const int a = result.unknowns.station(measured.lines[l].from, Component::Latitude);
+      const int b = result.unknowns.station(measured.lines[l].to, Component::Latitude);
+      const Eigen::Vector4d d{dx[a], dx[a + 1], dx[b], dx[b + 1]};
+      keep_largest_ratio(ext, deck, measured.lines[l], l,
+                         std::abs(geodesic->gradient.dot(d)) / geodesic->length);
+    }
+  };
+  std::vector<ExternalReliability> out(tests.readings.size());
+  std::vector<std::size_t> testable;
+  for (std::size_t t = 0; t < tests.readings.size(); ++t)
+    if (tests.readings[t].testable) testable.push_back(t);
+  constexpr std::size_t kBlock = 32;
+  for (std::size_t first = 0; first < testable.size(); first += kBlock) {
+    const std::size_t count = std::min(kBlock, testable.size() - first);
+    Eigen::MatrixXd b(result.unknown_count(), static_cast<Eigen::Index>(count));
+    for (std::size_t c = 0; c < count; ++c) {
+      const ReadingTest& test = tests.readings[testable[first + c]];
+      b.col(static_cast<Eigen::Index>(c)) =
+          blunder_normal_column(deck, result, test, test.mdb_vector);
+    }
+    const Eigen::MatrixXd dx = cofactors.solve_columns(b);
+    for (std::size_t c = 0; c < count; ++c)
+      effect(out[testable[first + c]], dx.col(static_cast<Eigen::Index>(c)));
+  }
+  return out;
+}
+
+/// The largest a-priori standard deviations of a station coordinate and of a length over its
+/// length, from the adjustment's own cofactors: section 9 put its lines' pairs of stations on
+/// their factor's pattern, and Cofactors::block() solves for a column off it should one be.
+ExternalReliability largest_standard_deviations(const Deck& deck, const AdjustmentResult& result) {
+  const double variance = result.a_priori_variance;
+  ExternalReliability out;
+  const Eigen::VectorXd q = result.cofactors.diagonal();
+  for (int k = 0; k < result.unknowns.station_unknowns(); ++k)
+    keep_largest_coordinate(
+        out, deck, result, k,
+        std::sqrt(variance * std::max(0.0, q[k])) * station_metres(deck, result, k));
+  const MeasuredLines measured = measured_lines(deck, result);
+  for (std::size_t l = 0; l < measured.lines.size(); ++l) {
+    const auto& geodesic = measured.geodesics[l];
+    if (!geodesic) continue;
+    const int a = result.unknowns.station(measured.lines[l].from, Component::Latitude);
+    const int b = result.unknowns.station(measured.lines[l].to, Component::Latitude);
+    const std::array<int, 4> u{a, a + 1, b, b + 1};
+    const Eigen::Matrix4d block = result.cofactors.block(u);
+    const double g_q_g = (geodesic->gradient * block).dot(geodesic->gradient);
+    const double sd = std::sqrt(variance * std::max(0.0, g_q_g));
+    keep_largest_ratio(out, deck, measured.lines[l], l, sd / geodesic->length);
+  }
+  return out;
+}
+
+}  // namespace
+
+ExternalReliabilities external_reliability(const Deck& deck, const AdjustmentResult& result,
+                                           const ReadingCofactors& cofactors,
+                                           const ReadingTests& tests, ExternalMethod method) {
+  ExternalReliabilities out;
+  out.method = method;
+  out.testable = tests.testable_count();
+  out.exact = external_is_exact(method, out.testable);
+  if (out.exact) {
+    out.readings = exact_effects(deck, result, cofactors, tests);
+    return out;
+  }
+  out.scale = largest_standard_deviations(deck, result);
+  out.readings.resize(tests.readings.size());
+  for (std::size_t t = 0; t < tests.readings.size(); ++t) {
+    const ReadingTest& test = tests.readings[t];
+    if (!test.testable) continue;
+    ExternalReliability& ext = out.readings[t];
+    ext = out.scale;
+    ext.coordinate *= test.bias_to_noise;
+    ext.length_ratio *= test.bias_to_noise;
+  }
+  return out;
+}
+
+}  // namespace inertc

@@ -1,0 +1,66 @@
+#include "inertc/quality/testing_theory.hpp"
+
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/fisher_f.hpp>
+#include <boost/math/distributions/non_central_chi_squared.hpp>
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace inertc {
+
+BMethodLevels b_method(double alpha0, double beta0, int q) {
+  if (!(alpha0 > 0.0 && alpha0 < 1.0)) throw std::invalid_argument("alpha0 outside (0, 1)");
+  if (!(beta0 > 0.0 && beta0 < 1.0)) throw std::invalid_argument("beta0 outside (0, 1)");
+  if (beta0 <= alpha0) throw std::invalid_argument("beta0 must exceed alpha0");
+  if (q < 1) throw std::invalid_argument("q must be at least 1");
+  const boost::math::normal normal;
+  BMethodLevels levels;
+  levels.alpha0 = alpha0;
+  levels.beta0 = beta0;
+  levels.q = q;
+  levels.critical_w = boost::math::quantile(boost::math::complement(normal, alpha0 / 2.0));
+  const double z_beta = boost::math::quantile(normal, beta0);
+  levels.lambda0 = std::pow(levels.critical_w + z_beta, 2);
+  // The one-dimensional lambda0 above neglects the far tail (w < -z): the q = 1 power at it is
+  // beta0 to within alpha0/2 of the rejection on the wrong side, which is negligible.
+  const boost::math::non_central_chi_squared alternative(q, levels.lambda0);
+  levels.critical_q = boost::math::quantile(boost::math::complement(alternative, beta0));
+  const boost::math::chi_squared null(q);
+  levels.alpha_q = boost::math::cdf(boost::math::complement(null, levels.critical_q));
+  return levels;
+}
+
+double tau_critical(double alpha, int df) {
+  if (!(alpha > 0.0 && alpha < 1.0)) throw std::invalid_argument("alpha outside (0, 1)");
+  if (df < 2) throw std::invalid_argument("the tau-test needs at least 2 degrees of freedom");
+  const boost::math::students_t student(df - 1);
+  const double t = boost::math::quantile(boost::math::complement(student, alpha / 2.0));
+  return std::sqrt(df * t * t / (df - 1 + t * t));
+}
+
+double f_critical(double alpha, int q, int df) {
+  if (!(alpha > 0.0 && alpha < 1.0)) throw std::invalid_argument("alpha outside (0, 1)");
+  if (q < 1 || df <= q) throw std::invalid_argument("the F form needs df > q >= 1");
+  const boost::math::fisher_f f(q, df - q);
+  return boost::math::quantile(boost::math::complement(f, alpha));
+}
+
+double f_statistic(double t_q, int q, double vtpv_over_sigma0_squared, int df) {
+  const double rest = vtpv_over_sigma0_squared - t_q;
+  if (df <= q || !(rest > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  return (t_q / q) / (rest / (df - q));
+}
+
+double chi_square_power(int q, double critical, double lambda) {
+  if (lambda <= 0.0) {
+    const boost::math::chi_squared null(q);
+    return boost::math::cdf(boost::math::complement(null, critical));
+  }
+  const boost::math::non_central_chi_squared alternative(q, lambda);
+  return boost::math::cdf(boost::math::complement(alternative, critical));
+}
+
+}  // namespace inertc

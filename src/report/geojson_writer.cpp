@@ -1,0 +1,170 @@
+#include "inertc/report/geojson_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "inertc/deck/version.hpp"
+
+namespace inertc {
+
+namespace {
+
+double degrees(double radians) {
+  return radians * 180.0 / std::numbers::pi;
+}
+
+Json position(const AdjustedStation& s) {
+  return Json::array({degrees(s.longitude), degrees(s.latitude)});
+}
+
+Json ratio(const RelativeAccuracy& r) {
+  if (r.unbounded()) return nullptr;
+  return r.denominator;
+}
+
+std::string iso_date(const CivilDate& d) {
+  return fmt::format("{:04}-{:02}-{:02}", d.year, d.month, d.day);
+}
+
+// Properties stay flat (a GIS shows them as columns): the warnings as one text, and of the
+// suspect readings their number, their words, and the figures of the most suspect one.
+void add_quality_control(Json& properties, const MapStation& m) {
+  std::string warnings;
+  for (const std::string& w : m.warnings) warnings += (warnings.empty() ? "" : " | ") + w;
+  properties["warnings"] = warnings;
+  properties["warning_count"] = m.warnings.size();
+  properties["suspect_count"] = m.suspects.size();
+  std::string words;
+  for (const MapSuspect& x : m.suspects)
+    words += fmt::format("{}deck line {} (leg {}, round {})", words.empty() ? "" : " | ",
+                         x.deck_line, x.leg, x.round);
+  properties["suspects"] = words;
+  const MapSuspect* first = m.suspects.empty() ? nullptr : &m.suspects.front();
+  const auto value = [first](auto member) { return first ? Json(first->*member) : Json(nullptr); };
+  properties["suspect_deck_line"] = value(&MapSuspect::deck_line);
+  properties["suspect_round"] = value(&MapSuspect::round);
+  properties["suspect_t_q"] = value(&MapSuspect::statistic);
+  properties["suspect_critical"] = value(&MapSuspect::critical);
+  properties["suspect_blunder_north_m"] = value(&MapSuspect::north);
+  properties["suspect_blunder_east_m"] = value(&MapSuspect::east);
+  properties["suspect_blunder_up_m"] = value(&MapSuspect::up);
+}
+
+Json station_feature(const MapStation& m) {
+  const AdjustedStation& s = m.adjusted;
+  const ErrorEllipse& e = m.quality.confidence;
+  Json properties{{"feature", "station"},
+                  {"ssn", s.ssn},
+                  {"name", s.name},
+                  {"role", role_name(m.role)},
+                  {"latitude_deg", degrees(s.latitude)},
+                  {"longitude_deg", degrees(s.longitude)},
+                  {"elevation_m", s.elevation},
+                  {"shift_north_m", s.shift_north},
+                  {"shift_east_m", s.shift_east},
+                  {"shift_up_m", s.shift_up},
+                  {"sd_north_m", s.sd_north},
+                  {"sd_east_m", s.sd_east},
+                  {"sd_up_m", s.sd_up},
+                  {"cov_north_east_m2", m.quality.covariance(1, 0)},
+                  {"ellipse95_semi_major_m", e.semi_major},
+                  {"ellipse95_semi_minor_m", e.semi_minor},
+                  {"ellipse95_azimuth_deg", e.azimuth_degrees()}};
+  add_quality_control(properties, m);
+  return {{"type", "Feature"},
+          {"id", fmt::format("station-{}", s.ssn)},
+          {"geometry", {{"type", "Point"}, {"coordinates", position(s)}}},
+          {"properties", std::move(properties)}};
+}
+
+Json line_string(const NetworkMap& map, const std::vector<std::size_t>& stations) {
+  if (stations.size() < 2) return nullptr;  // RFC 7946 3.2: a Feature may have no geometry
+  Json coordinates = Json::array();
+  for (const std::size_t s : stations) coordinates.push_back(position(map.stations[s].adjusted));
+  return {{"type", "LineString"}, {"coordinates", std::move(coordinates)}};
+}
+
+Json leg_feature(const NetworkMap& map, const MapLeg& leg) {
+  const auto ssn = [&](std::size_t s) { return map.stations[s].adjusted.ssn; };
+  Json properties{{"feature", "leg"},
+                  {"leg", leg.number},
+                  {"run", leg.run},
+                  {"date", iso_date(leg.date)},
+                  {"direction", std::string(1, direction_letter(leg.direction))},
+                  {"travel", leg.forward ? "forward" : "reverse"},
+                  {"from", leg.stations.empty() ? Json(nullptr) : Json(ssn(leg.stations.front()))},
+                  {"to", leg.stations.empty() ? Json(nullptr) : Json(ssn(leg.stations.back()))},
+                  {"readings", leg.readings}};
+  return {{"type", "Feature"},
+          {"id", fmt::format("leg-{}", leg.number)},
+          {"geometry", line_string(map, leg.stations)},
+          {"properties", std::move(properties)}};
+}
+
+Json line_feature(const NetworkMap& map, const MapLine& line) {
+  const int from = map.stations[line.from].adjusted.ssn;
+  const int to = map.stations[line.to].adjusted.ssn;
+  Json properties{{"feature", "line"}, {"from", from}, {"to", to}};
+  if (line.accuracy) {
+    const LineAccuracy& a = *line.accuracy;
+    properties["length_m"] = a.length;
+    properties["sd_m"] = a.sd;
+    properties["ratio_propagated"] = ratio(a.propagated);
+    properties["fgcc_class_propagated"] = std::string(FgccClass::of(a.propagated).words());
+    properties["shift_m"] = a.shift;
+    properties["ratio_shift"] = ratio(a.from_shift);
+    properties["fgcc_class_shift"] = std::string(FgccClass::of(a.from_shift).words());
+    properties["three_sigma_m"] = a.three_sigma;
+    properties["shift_within_three_sigma"] = std::abs(a.shift) <= a.three_sigma;
+    properties["weakest_propagated"] = line.weakest_propagated;
+    properties["weakest_shift"] = line.weakest_shift;
+    properties["not_evaluated"] = nullptr;
+  } else {
+    properties["not_evaluated"] = line.reason;
+  }
+  return {{"type", "Feature"},
+          {"id", fmt::format("line-{}-{}", from, to)},
+          {"geometry", line_string(map, {line.from, line.to})},
+          {"properties", std::move(properties)}};
+}
+
+}  // namespace
+
+Json geojson_document(const NetworkMap& map) {
+  Json features = Json::array();
+  for (const MapStation& s : map.stations) features.push_back(station_feature(s));
+  for (const MapLeg& leg : map.legs) features.push_back(leg_feature(map, leg));
+  for (const MapLine& line : map.lines) features.push_back(line_feature(map, line));
+
+  Json document{{"type", "FeatureCollection"}, {"name", map.title}};
+  if (!map.stations.empty()) {  // RFC 7946 5: west, south, east, north
+    double west = map.stations.front().adjusted.longitude, east = west;
+    double south = map.stations.front().adjusted.latitude, north = south;
+    for (const MapStation& s : map.stations) {
+      west = std::min(west, s.adjusted.longitude);
+      east = std::max(east, s.adjusted.longitude);
+      south = std::min(south, s.adjusted.latitude);
+      north = std::max(north, s.adjusted.latitude);
+    }
+    document["bbox"] = Json::array({degrees(west), degrees(south), degrees(east), degrees(north)});
+  }
+  Json about{{"program", "inertc"},
+             {"version", INERTC_VERSION},
+             {"deck", map.title},
+             {"scheme", map.scheme},
+             {"converged", map.converged},
+             {"datum", map.ellipsoid.name()},
+             {"ellipsoid_a_m", map.ellipsoid.a()},
+             {"ellipsoid_inverse_flattening", map.ellipsoid.inverse_flattening()},
+             {"datum_note", "positions on the deck's datum, not transformed to WGS 84"},
+             {"ellipse_probability", kConfidence},
+             {"fgcc_class", map.fgcc ? Json(std::string(map.fgcc->words())) : Json(nullptr)}};
+  document["inertc"] = std::move(about);
+  document["features"] = std::move(features);
+  return document;
+}
+
+}  // namespace inertc

@@ -1,0 +1,407 @@
+#include "inertc/report/json_writer.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <string>
+
+#include "inertc/adjustment/adjustment_report.hpp"
+#include "inertc/report/listing_quality.hpp"
+#include "inertc/report/quality_report.hpp"
+#include "inertc/report/search_report.hpp"
+#include "inertc/deck/version.hpp"
+
+namespace inertc {
+
+namespace {
+
+double degrees(double radians) {
+  return radians * 180.0 / std::numbers::pi;
+}
+
+template <typename T>
+Json optional_number(const std::optional<T>& value) {
+  return value ? Json(*value) : Json(nullptr);
+}
+
+std::string kind_name(ObservationKind kind) {
+  switch (kind) {
+    case ObservationKind::InertialDifference:
+      return "inertial_difference";
+    case ObservationKind::HeldCoordinate:
+      return "held_coordinate";
+    case ObservationKind::ParameterWeight:
+      return "parameter_weight";
+  }
+  return {};
+}
+
+Json options_json(const Options& o) {
+  Json print = Json::array();
+  for (const PrintSection s : o.print) print.push_back(to_string(s));
+  return {{"sd_latitude_m", o.sd_latitude},
+          {"sd_longitude_m", o.sd_longitude},
+          {"sd_height_m", o.sd_height},
+          {"variance", o.variance},
+          {"max_iterations", o.max_iterations},
+          {"converge_m", o.converge},
+          {"alpha", o.alpha},
+          {"order", to_string(o.ordering)},
+          {"model", to_string(o.model)},
+          {"t0", to_string(o.t0)},
+          {"print", print},
+          {"numbers", to_string(o.numbering)}};
+}
+
+Json allocation_json(const Deck& deck) {
+  Json counts = Json::array();
+  for (int c = 0; c < kCategories; ++c) counts.push_back(deck.allocation.count(c));
+  return {{"scheme", deck.scheme_code()},
+          {"source", deck.allocation_source == AllocationSource::Controls ? "control records"
+                     : deck.allocation_source == AllocationSource::Scheme ? "*AS*"
+                                                                          : "default"},
+          {"parameters_per_category", counts},
+          {"parameters", deck.allocation.total()}};
+}
+
+Json chi_square_json(const std::optional<ChiSquareTest>& test) {
+  if (!test) return nullptr;
+  return {{"statistic", test->statistic},
+          {"df", test->df},
+          {"lower", test->lower},
+          {"upper", test->upper},
+          {"alpha", test->alpha},
+          {"accepted", test->accepted},
+          {"one_sided_upper", test->one_sided_upper},
+          {"one_sided_accepted", test->one_sided_accepted}};
+}
+
+Json iterations_json(const Deck& deck, const AdjustmentResult& result) {
+  Json rows = Json::array();
+  for (const IterationRecord& r : result.iterations)
+    rows.push_back({{"number", r.number},
+                    {"largest_correction_m", r.largest_correction},
+                    {"largest_unknown", describe_unknown(deck, result.unknowns, r.largest_unknown)},
+                    {"vtpv", r.vtpv},
+                    {"degrees_of_freedom", r.degrees_of_freedom},
+                    {"variance_of_unit_weight", optional_number(r.variance_of_unit_weight)}});
+  return rows;
+}
+
+Json stations_json(const Deck& deck, const AdjustmentResult& result) {
+  Json rows = Json::array();
+  for (const AdjustedStation& s : adjusted_stations(deck, result))
+    rows.push_back({{"ssn", s.ssn},
+                    {"name", s.name},
+                    {"latitude_deg", degrees(s.latitude)},
+                    {"longitude_deg", degrees(s.longitude)},
+                    {"elevation_m", s.elevation},
+                    {"shift_north_m", s.shift_north},
+                    {"shift_east_m", s.shift_east},
+                    {"shift_up_m", s.shift_up},
+                    {"sd_north_m", s.sd_north},
+                    {"sd_east_m", s.sd_east},
+                    {"sd_up_m", s.sd_up},
+                    {"held", s.held},
+                    {"new", s.is_new}});
+  return rows;
+}
+
+Json parameters_json(const Deck& deck, const AdjustmentResult& result) {
+  Json rows = Json::array();
+  for (const AdjustedParameter& p : adjusted_parameters(deck, result))
+    rows.push_back({{"category", p.category + 1},
+                    {"number", p.number},
+                    {"value", p.value},
+                    {"sd", p.sd},
+                    {"value_over_sd", optional_number(p.normalized())},
+                    {"legs", p.legs}});
+  return rows;
+}
+
+Json residuals_json(const Deck& deck, const AdjustmentResult& result) {
+  Json rows = Json::array();
+  for (const ObservationReport& o : observation_reports(deck, result)) {
+    Json row = {{"number", o.number},
+                {"kind", kind_name(o.kind)},
+                {"leg", optional_number(o.leg)},
+                {"from", optional_number(o.from)},
+                {"to", optional_number(o.to)}};
+    if (o.kind == ObservationKind::ParameterWeight) {
+      row["component"] = "parameter";
+      row["category"] = o.category + 1;
+      row["parameter"] = o.parameter;
+    } else {
+      row["component"] = to_string(o.component);
+    }
+    row["v"] = o.v;
+    row["sd_v"] = o.sd_v;
+    row["v_over_sd"] = optional_number(o.v_over_sd);
+    row["redundancy"] = o.redundancy;
+    row["deck_line"] = o.line;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+Json scheme_json(const StudyRow& r) {
+  Json j;
+  j["scheme"] = r.code;
+  j["degrees_of_freedom"] = r.degrees_of_freedom;
+  j["vtpv"] = r.vtpv;
+  j["variance_of_unit_weight"] = nullptr;
+  if (r.variance_of_unit_weight) j["variance_of_unit_weight"] = *r.variance_of_unit_weight;
+  j["chi_square_accepted"] = nullptr;
+  if (r.chi_square) j["chi_square_accepted"] = r.chi_square->accepted;
+  j["min_ratio_shift"] = nullptr;
+  if (r.min_shift && !r.min_shift->ratio.unbounded())
+    j["min_ratio_shift"] = r.min_shift->ratio.denominator;
+  if (r.failed) j["failure"] = r.failure;
+  return j;
+}
+
+Json json_ratio(RelativeAccuracy accuracy) {
+  if (accuracy.unbounded()) return nullptr;
+  return accuracy.denominator;
+}
+
+Json poorly_determined_json(const AdjustmentResult& result) {
+  Json rows = Json::array();
+  for (const PoorlyDetermined& p : result.poorly_determined)
+    rows.push_back({{"unknown", p.description},
+                    {"determinacy", p.determinacy},
+                    {"pivot_ratio", p.pivot_ratio}});
+  return rows;
+}
+
+}  // namespace
+
+Json deck_json(const Deck& deck) {
+  const Network& n = deck.network;
+  const Ellipsoid& e = deck.ellipsoid;
+  return {{"title", deck.title},
+          {"ellipsoid",
+           {{"name", e.name()}, {"a_m", e.a()}, {"inverse_flattening", e.inverse_flattening()}}},
+          {"stations", n.stations.size()},
+          {"known_stations", n.known_station_count()},
+          {"new_stations", n.new_station_count()},
+          {"held_stations", n.held.size()},
+          {"legs", n.legs.size()},
+          {"runs", n.runs.size()},
+          {"allocation", allocation_json(deck)},
+          {"options", options_json(deck.options)}};
+}
+
+Json adjustment_json(const Deck& deck, const AdjustmentResult& result) {
+  const ObservationCounts counts = count_observations(result);
+  return {{"scheme", deck.scheme_code()},
+          {"converged", result.converged},
+          {"iterations", result.iterations.size()},
+          {"observations", result.observation_count()},
+          {"observation_counts",
+           {{"inertial_differences", counts.inertial_differences},
+            {"held_coordinates", counts.held_coordinates},
+            {"parameter_weights", counts.parameter_weights}}},
+          {"unknowns", result.unknown_count()},
+          {"unknown_counts",
+           {{"coordinates", result.unknowns.station_unknowns()},
+            {"parameters", result.unknowns.parameter_unknowns()}}},
+          {"degrees_of_freedom", result.degrees_of_freedom},
+          {"vtpv", result.vtpv},
+          {"a_priori_variance", result.a_priori_variance},
+          {"variance_of_unit_weight", optional_number(result.variance_of_unit_weight)},
+          {"chi_square", chi_square_json(result.chi_square)},
+          {"iteration_log", iterations_json(deck, result)},
+          {"stations", stations_json(deck, result)},
+          {"parameters", parameters_json(deck, result)},
+          {"residuals", residuals_json(deck, result)},
+          {"poorly_determined", poorly_determined_json(result)}};
+}
+
+void add_accuracy_json(Json& adjustment, const Deck& deck, const AccuracyAnalysis& analysis) {
+  Json lines = Json::array();
+  for (const LineResult& r : analysis.lines) {
+    const LineAccuracy& a = r.accuracy;
+    lines.push_back({{"from", deck.network.stations[r.line.from].ssn},
+                     {"to", deck.network.stations[r.line.to].ssn},
+                     {"length_m", a.length},
+                     {"sd_m", a.sd},
+                     {"ratio_propagated", json_ratio(a.propagated)},
+                     {"shift_m", a.shift},
+                     {"ratio_shift", json_ratio(a.from_shift)},
+                     {"three_sigma_m", a.three_sigma},
+                     {"sd_posterior_m", a.sd_posterior},
+                     {"ratio_propagated_posterior", json_ratio(a.propagated_posterior)}});
+  }
+  adjustment["length_relative_accuracies"] = std::move(lines);
+  if (!analysis.summary) {
+    adjustment["min_ratio_propagated"] = nullptr;
+    adjustment["min_ratio_shift"] = nullptr;
+    adjustment["fgcc_class"] = nullptr;
+    return;
+  }
+  const AccuracySummary& s = *analysis.summary;
+  const auto line_of = [&](const MinimumAccuracy& m) {
+    const Line& line = analysis.lines[m.line].line;
+    return Json{{"from", deck.network.stations[line.from].ssn},
+                {"to", deck.network.stations[line.to].ssn},
+                {"fgcc_class", std::string(m.fgcc.words())}};
+  };
+  adjustment["min_ratio_propagated"] = json_ratio(s.propagated.accuracy);
+  adjustment["min_ratio_shift"] = json_ratio(s.from_shift.accuracy);
+  adjustment["min_ratio_propagated_posterior"] = json_ratio(s.propagated_posterior.accuracy);
+  adjustment["min_propagated_line"] = line_of(s.propagated);
+  adjustment["min_shift_line"] = line_of(s.from_shift);
+  const MinimumAccuracy& worst =
+      s.from_shift.accuracy < s.propagated.accuracy ? s.from_shift : s.propagated;
+  adjustment["fgcc_class"] = std::string(worst.fgcc.words());
+}
+
+Json correlations_json(const Deck& deck, const AdjustmentResult& result,
+                       const ParameterCorrelations& correlations) {
+  Json blocks = Json::array();
+  for (const CorrelationBlock& block : correlations.blocks) {
+    Json labels = Json::array(), legs = Json::array(), matrix = Json::array();
+    for (int u : block.unknowns) labels.push_back(parameter_label(result.unknowns, u));
+    for (std::size_t leg : block.legs) legs.push_back(deck.network.legs[leg].number);
+    for (Eigen::Index a = 0; a < block.matrix.rows(); ++a) {
+      Json row = Json::array();
+      for (Eigen::Index b = 0; b < block.matrix.cols(); ++b) row.push_back(block.matrix(a, b));
+      matrix.push_back(std::move(row));
+    }
+    blocks.push_back({{"parameters", labels}, {"legs", legs}, {"matrix", matrix}});
+  }
+  return {{"full", correlations.full}, {"blocks", blocks}};
+}
+
+Json ordering_json(const OrderingReport& report, bool print_time) {
+  Json j;
+  j["method"] = report.method;
+  j["unknowns"] = report.unknowns;
+  j["nonzeros"] = report.nonzeros;
+  j["profile"] = {{"before", report.profile_before}, {"after", report.profile_after}};
+  j["half_bandwidth"] = {{"before", report.bandwidth_before}, {"after", report.bandwidth_after}};
+  j["factor_nonzeros"] = report.factor_nonzeros;
+  if (report.covariance_factor_nonzeros)
+    j["covariance_factor"] = {{"method", report.covariance_ordering},
+                              {"factor_nonzeros", *report.covariance_factor_nonzeros}};
+  if (!report.candidates.empty()) {
+    j["requested"] = report.requested;
+    Json candidates = Json::array();
+    for (const OrderingCandidate& c : report.candidates)
+      candidates.push_back(
+          {{"method", c.name}, {"factor_nonzeros", c.factor_nonzeros}, {"flops", c.flops}});
+    j["candidates"] = candidates;
+  }
+  if (report.profile_banker && report.bandwidth_banker)
+    j["banker"] = {{"profile", *report.profile_banker},
+                   {"half_bandwidth", *report.bandwidth_banker}};
+  if (print_time) j["seconds"] = report.seconds;
+  return j;
+}
+
+Json study_json(const Study& study) {
+  Json j;
+  j["schemes"] = Json::array();
+  for (const StudyRow& r : study.rows) j["schemes"].push_back(scheme_json(r));
+  j["f_tests"] = Json::array();
+  for (const StudyComparison& k : study.comparisons)
+    j["f_tests"].push_back({{"fine", study.rows[k.fine].code},
+                            {"coarse", study.rows[k.coarse].code},
+                            {"statistic", k.test.statistic},
+                            {"probability", k.test.probability}});
+  j["preferred"] = nullptr;
+  if (study.preferred.scheme) j["preferred"] = study.rows[*study.preferred.scheme].code;
+  j["indistinguishable"] = Json::array();
+  for (std::size_t i : study.preferred.indistinguishable)
+    j["indistinguishable"].push_back(study.rows[i].code);
+  j["nesting"] = study.basis == NestingBasis::Allocations ? "allocations" : "letters";
+  return j;
+}
+
+/// `plan`: the design's propagated minimum and class, the simulations and the classes reached.
+Json plan_json(const AccuracyAnalysis& design, const SurveyPlan& plan) {
+  Json j;
+  j["readings"] = plan.readings_given ? "given" : "noise-free";
+  j["min_ratio_propagated"] = nullptr;
+  j["fgcc_class"] = nullptr;
+  if (design.summary) {
+    const RelativeAccuracy a = design.summary->propagated.accuracy;
+    if (!a.unbounded()) j["min_ratio_propagated"] = a.denominator;
+    j["fgcc_class"] = std::string(design.summary->propagated.fgcc.words());
+  }
+  j["error_model"] = plan.error_model;
+  j["simulations"] = Json::array();
+  for (const SimulatedSurvey& s : plan.simulations) {
+    Json k;
+    k["seed"] = s.seed;
+    k["adjusted"] = s.adjusted;
+    if (!s.adjusted) k["failure"] = s.failure;
+    k["converged"] = s.converged;
+    k["variance_of_unit_weight"] =
+        s.variance_of_unit_weight ? Json(*s.variance_of_unit_weight) : Json();
+    k["chi_square_accepted"] = s.chi_square_accepted ? Json(*s.chi_square_accepted) : Json();
+    k["min_ratio_shift"] = s.min_ratio_shift && !s.min_ratio_shift->unbounded()
+                               ? Json(s.min_ratio_shift->denominator)
+                               : Json();
+    k["fgcc_class"] = std::string(s.fgcc_class.words());
+    j["simulations"].push_back(std::move(k));
+  }
+  j["classes"] = Json::array();
+  for (const ClassReached& c : plan.classes)
+    j["classes"].push_back({{"fgcc_class", std::string(c.fgcc_class.words())},
+                            {"predicted", c.predicted},
+                            {"simulated", c.surveys}});
+  return j;
+}
+
+Json results_json(const Deck& deck, const RunResults& results, bool print_times) {
+  const AdjustmentResult& main = results.adjustment;
+  Json adjustment = adjustment_json(deck, main);
+  add_accuracy_json(adjustment, deck, results.accuracy);
+  if (results.correlations.has_value())
+    adjustment["correlations"] = correlations_json(deck, main, *results.correlations);
+  adjustment["ordering"] = ordering_json(main.ordering_report, print_times);
+  adjustment["error_ellipses"] = error_ellipses_json(results.station_quality);
+  adjustment["relative_ellipses"] = relative_ellipses_json(results.relative_quality);
+  adjustment["closures"] = closures_json(results.checks);
+  adjustment["run_comparisons"] = run_comparisons_json(results.checks);
+  Json geometry = Json::array();
+  for (const CollinearHeldStations& note : results.geometry) geometry.push_back(note.words);
+  adjustment["geometry"] = std::move(geometry);
+  if (results.blunders.has_value()) {
+    adjustment["blunder_detection"] = blunder_detection_json(deck, *results.blunders);
+    adjustment["reliability"] = reliability_json(*results.blunders);
+    adjustment["external_reliability"] = external_reliability_json(*results.blunders);
+  }
+  if (results.variance_components.has_value())
+    adjustment["variance_components"] = variance_components_json(*results.variance_components);
+  Json document;
+  document["program"] = "inertc";
+  document["version"] = INERTC_VERSION;
+  document["deck"] = deck_json(deck);
+  document["adjustments"] = Json::array();
+  document["adjustments"].push_back(std::move(adjustment));
+  if (results.study.has_value()) document["study"] = study_json(*results.study);
+  document["warnings"] = warnings_json(results.checks.warnings);
+  Json unobserved = Json::array();
+  for (int ssn : results.checks.unobserved) unobserved.push_back(ssn);
+  document["unobserved_stations"] = std::move(unobserved);
+  if (results.plan.has_value()) document["plan"] = plan_json(results.accuracy, *results.plan);
+  if (results.search.has_value()) document["search"] = search_json(*results.search);
+  return document;
+}
+
+Json compare_json(const Study& study) {
+  Json document;
+  document["program"] = "inertc";
+  document["version"] = INERTC_VERSION;
+  document["study"] = study_json(study);
+  return document;
+}
+
+void write_json(std::ostream& out, const Json& document) {
+  out << document.dump(2) << '\n';
+}
+
+}  // namespace inertc

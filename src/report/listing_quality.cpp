@@ -1,0 +1,406 @@
+#include "inertc/report/listing_quality.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+namespace inertc {
+
+namespace {
+
+// The listing's summary is in capitals; reasons and stops come in lower case words.
+std::string upper(std::string words) {
+  std::transform(words.begin(), words.end(), words.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return words;
+}
+
+std::string fixed(double value, int decimals, int width) {
+  const std::string text = fmt::format("{:.{}f}", value, decimals);
+  if (static_cast<int>(text.size()) <= width) return text;
+  return fmt::format("{:.{}e}", value, std::max(width - 7, 1));
+}
+
+std::string ellipse_columns(const PositionQuality& q) {
+  return fmt::format("{:>10} {:>10} {:>8} {:>10} {:>10} {:>9} {:>9}",
+                     fixed(q.standard.semi_major, 4, 10), fixed(q.standard.semi_minor, 4, 10),
+                     fixed(q.standard.azimuth_degrees(), 1, 8),
+                     fixed(q.confidence.semi_major, 4, 10), fixed(q.confidence.semi_minor, 4, 10),
+                     fixed(q.sd_up, 4, 9), fixed(q.up_interval, 4, 9));
+}
+
+const std::string kEllipseHeading =
+    fmt::format("{:>10} {:>10} {:>8} {:>10} {:>10} {:>9} {:>9}", "SEMI-MAJOR", "SEMI-MINOR",
+                "AZIMUTH", "95% MAJOR", "95% MINOR", "SD UP", "95% UP");
+
+std::string ratio(const RelativeAccuracy& a) {
+  return a.unbounded() ? std::string("UNBOUNDED")
+                       : fmt::format("1:{}", static_cast<long long>(a.denominator));
+}
+
+Json number_or_null(const std::optional<double>& v) {
+  return v ? Json(*v) : Json(nullptr);
+}
+
+void add_ellipse_members(Json& j, const PositionQuality& q) {
+  j["semi_major_m"] = q.standard.semi_major;
+  j["semi_minor_m"] = q.standard.semi_minor;
+  j["azimuth_deg"] = q.standard.azimuth_degrees();
+  j["semi_major_95_m"] = q.confidence.semi_major;
+  j["semi_minor_95_m"] = q.confidence.semi_minor;
+  j["sd_up_m"] = q.sd_up;
+  j["up_95_m"] = q.up_interval;
+}
+
+}  // namespace
+
+void write_deck_checks(Listing& listing, const Deck& deck, const DeckChecks& checks) {
+  listing.keep(8);
+  listing.line(" CHECKS BEFORE THE ADJUSTMENT");
+  listing.line(
+      " CLOSURE: THE CLOSING *UP* READING MINUS THE CLOSING STATION'S *80* POSITION, LESS THE "
+      "SAME AT THE STARTING UPDATE, METRES;");
+  listing.line(
+      " PPM: HORIZONTAL CLOSURE IN PARTS PER MILLION OF THE LEG'S LENGTH ALONG ITS READINGS");
+  listing.line();
+  if (checks.closures.empty()) {
+    listing.line("   NO LEG ENDS ON A CLOSING UPDATE");
+  } else {
+    listing.begin_table({fmt::format("   {:>5} {:>6} {:>8} {:>10} {:>10} {:>10} {:>12} {:>9}",
+                                     "LEG", "SSN", "SEQ", "NORTH", "EAST", "UP", "LENGTH", "PPM")});
+    for (const LegClosure& c : checks.closures)
+      listing.line(fmt::format("   {:>5} {:>6} {:>8} {:>10} {:>10} {:>10} {:>12} {:>9}", c.leg,
+                               c.ssn, c.sequence, fixed(c.north, 3, 10), fixed(c.east, 3, 10),
+                               fixed(c.up, 3, 10), fixed(c.length, 1, 12),
+                               c.ppm ? fixed(*c.ppm, 1, 9) : std::string("-")));
+    listing.end_table();
+  }
+  if (!checks.legs_without_closure.empty()) {
+    std::string legs;
+    for (int leg : checks.legs_without_closure) legs += fmt::format(" {}", leg);
+    listing.line(fmt::format("   LEGS ENDING ON A MARK (NO CLOSURE):{}", legs));
+  }
+  listing.line();
+
+  // Forward against reverse: the largest horizontal difference of each run.
+  listing.keep(5);
+  listing.line(
+      " FORWARD MINUS REVERSE READING AT THE MARKS BOTH LEGS OF A RUN SHARE, METRES: THE LARGEST "
+      "HORIZONTAL DIFFERENCE OF EACH RUN");
+  listing.line();
+  if (checks.run_comparisons.empty()) {
+    listing.line("   NO RUN HAS A MARK READ BY TWO OF ITS LEGS");
+  } else {
+    listing.begin_table({fmt::format("   {:>5} {:>7} {:>7} {:>6} {:>6} {:>10} {:>10} {:>10}", "RUN",
+                                     "FORWARD", "REVERSE", "MARKS", "SSN", "NORTH", "EAST", "UP")});
+    std::size_t k = 0;
+    while (k < checks.run_comparisons.size()) {
+      std::size_t end = k;
+      const RunComparison* largest = &checks.run_comparisons[k];
+      while (end < checks.run_comparisons.size() &&
+             checks.run_comparisons[end].run == checks.run_comparisons[k].run &&
+             checks.run_comparisons[end].reverse_leg == checks.run_comparisons[k].reverse_leg) {
+        if (checks.run_comparisons[end].horizontal() > largest->horizontal())
+          largest = &checks.run_comparisons[end];
+        ++end;
+      }
+      listing.line(fmt::format("   {:>5} {:>7} {:>7} {:>6} {:>6} {:>10} {:>10} {:>10}",
+                               largest->run, largest->forward_leg, largest->reverse_leg, end - k,
+                               largest->ssn, fixed(largest->north, 3, 10),
+                               fixed(largest->east, 3, 10), fixed(largest->up, 3, 10)));
+      k = end;
+    }
+    listing.end_table();
+  }
+  listing.line();
+
+  listing.keep(3);
+  if (checks.warnings.empty()) {
+    listing.line(" WARNINGS: NONE");
+  } else {
+    listing.line(fmt::format(" WARNINGS ({}; NOT FATAL)", checks.warnings.size()));
+    for (const DeckWarning& w : checks.warnings) listing.line(fmt::format("   {}", w.message));
+  }
+  if (!checks.unobserved.empty()) {
+    std::string ssns;
+    for (int ssn : checks.unobserved) ssns += fmt::format(" {}", ssn);
+    listing.line(fmt::format(" UNOBSERVED STATIONS, LEFT OUT OF THE ADJUSTMENT:{}", ssns));
+  }
+  (void)deck;
+  listing.line();
+}
+
+void write_station_ellipses(Listing& listing, const Deck& deck,
+                            const std::vector<StationQuality>& stations) {
+  listing.keep(8);
+  listing.line(
+      " ERROR ELLIPSES: STANDARD (1 SIGMA) AND 95 % CONFIDENCE, SEMI-AXES IN METRES, AZIMUTH OF "
+      "THE SEMI-MAJOR AXIS IN DEGREES CLOCKWISE FROM NORTH;");
+  listing.line(
+      fmt::format(" VERTICAL: SD AND HALF-WIDTH OF THE 95 % INTERVAL. A-PRIORI VARIANCE OF UNIT "
+                  "WEIGHT; 95 % FACTORS {:.4f} (CHI-SQUARE, 2 DF) AND {:.4f} (NORMAL)",
+                  ellipse_scale(kConfidence), interval_scale(kConfidence)));
+  listing.line();
+  listing.begin_table({fmt::format("   {:>6}  {:<30} ", "SSN", "NAME") + kEllipseHeading});
+  for (const StationQuality& s : stations)
+    listing.line(fmt::format("   {:>6}  {:<30} ", s.ssn,
+                             deck.network.stations[s.station].name.substr(0, 30)) +
+                 ellipse_columns(s.quality));
+  listing.end_table();
+  listing.line();
+}
+
+void write_posterior_accuracies(Listing& listing, const Deck& deck,
+                                const AccuracyAnalysis& analysis) {
+  if (analysis.lines.empty()) return;
+  listing.keep(6);
+  listing.line(fmt::format(
+      " THE SAME LINES WITH THE A-POSTERIORI VARIANCE OF UNIT WEIGHT: SD TIMES {:.4f} (SIGMA0 HAT "
+      "OVER SIGMA0)",
+      analysis.posterior_factor));
+  listing.line();
+  listing.begin_table(
+      {fmt::format("   {:>6} {:>6} {:>13} {:>9} {:>14}", "FROM", "TO", "LENGTH", "SD", "1:A")});
+  for (const LineResult& r : analysis.lines)
+    listing.line(
+        fmt::format("   {:>6} {:>6} {:>13} {:>9} {:>14}", deck.network.stations[r.line.from].ssn,
+                    deck.network.stations[r.line.to].ssn, fixed(r.accuracy.length, 3, 13),
+                    fixed(r.accuracy.sd_posterior, 4, 9), ratio(r.accuracy.propagated_posterior)));
+  listing.end_table();
+  if (analysis.summary) {
+    const MinimumAccuracy& m = analysis.summary->propagated_posterior;
+    const Line& l = analysis.lines[m.line].line;
+    listing.line(fmt::format("   MINIMUM, A-POSTERIORI: {} LINE {} - {}  {}", ratio(m.accuracy),
+                             deck.network.stations[l.from].ssn, deck.network.stations[l.to].ssn,
+                             m.fgcc.words()));
+  }
+  listing.line();
+}
+
+void write_relative_ellipses(Listing& listing, const std::vector<RelativeQuality>& lines) {
+  if (lines.empty()) return;
+  listing.keep(6);
+  listing.line(
+      " RELATIVE ERROR ELLIPSES OF THE LINES ABOVE (TO MINUS FROM), METRES AND DEGREES, AS THE "
+      "STATIONS' ELLIPSES OF SECTION 6");
+  listing.line();
+  listing.begin_table({fmt::format("   {:>6} {:>6}  ", "FROM", "TO") + kEllipseHeading});
+  for (const RelativeQuality& r : lines)
+    listing.line(fmt::format("   {:>6} {:>6}  ", r.from_ssn, r.to_ssn) +
+                 ellipse_columns(r.quality));
+  listing.end_table();
+  listing.line();
+}
+
+void write_geometry_notes(Listing& listing, const std::vector<CollinearHeldStations>& notes) {
+  if (notes.empty()) return;
+  listing.keep(2 + static_cast<int>(notes.size()));
+  listing.line(" GEOMETRY OF THE HELD STATIONS");
+  for (const CollinearHeldStations& n : notes) listing.line(fmt::format("   {}", n.words));
+  listing.line();
+}
+
+QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& result,
+                                 const AccuracyAnalysis& accuracy,
+                                 const std::vector<StationQuality>& stations,
+                                 const DeckChecks& checks,
+                                 const std::vector<CollinearHeldStations>& geometry,
+                                 const SnoopingResult* snooping, const std::string& not_made) {
+  QualitySummary s;
+  s.chi_square = result.chi_square;
+  s.variance_of_unit_weight = result.variance_of_unit_weight;
+  s.degrees_of_freedom = result.degrees_of_freedom;
+  s.converged = result.converged;
+  s.poorly_determined = result.poorly_determined.size();
+  for (const CollinearHeldStations& n : geometry) s.geometry.push_back(n.words);
+  s.accuracies = accuracy.summary;
+  if (accuracy.summary) {
+    const auto words = [&](std::size_t k) {
+      const Line& l = accuracy.lines[k].line;
+      return fmt::format("{} - {}", deck.network.stations[l.from].ssn,
+                         deck.network.stations[l.to].ssn);
+    };
+    s.minimum_lines = {words(accuracy.summary->propagated.line),
+                       words(accuracy.summary->propagated_posterior.line),
+                       words(accuracy.summary->from_shift.line)};
+  }
+  for (const StationQuality& q : stations) {
+    if (deck.network.stations[q.station].known) {
+      bool held = false;
+      for (const HeldStation& h : deck.network.held) held |= h.ssn == q.ssn;
+      if (held) continue;
+    }
+    if (!s.largest_ellipse ||
+        q.quality.confidence.semi_major > s.largest_ellipse->quality.confidence.semi_major)
+      s.largest_ellipse = q;
+  }
+  if (s.largest_ellipse) s.largest_ellipse_ssn = s.largest_ellipse->ssn;
+  s.warnings = checks.warnings;
+  if (!snooping)
+    s.suspects_not_searched = not_made;
+  else if (deck.options.snoop == SnoopMode::Off)
+    s.suspects_not_searched = "not searched (SNOOP=OFF)";
+  else {
+    for (const Suspect& x : snooping->suspects)
+      s.suspects.push_back({fmt::format(
+          "ROUND {}: LINE {} (SEQ {}), STATION {} IN LEG {}: ABOUT {:.3f} M (N {:.3f}, E {:.3f}, "
+          "U {:.3f}), T(Q=3) {:.3f} > {:.3f}",
+          x.round, x.line, x.sequence, x.ssn, x.leg_number, x.blunder.norm(), x.blunder[0],
+          x.blunder[1], x.blunder[2], x.statistic, x.critical)});
+    s.snooping_stopped = snooping->stopped;
+  }
+  return s;
+}
+
+void write_quality_summary(Listing& listing, const QualitySummary& s) {
+  const auto verdict = [](bool accepted) { return accepted ? "ACCEPTED" : "REJECTED"; };
+  listing.line(
+      " WHAT IS WRONG WITH THIS SURVEY, WHERE, AND HOW GOOD IS THE RESULT (DETAILS IN THE "
+      "SECTIONS NAMED)");
+  listing.line();
+  listing.line(fmt::format("   ADJUSTMENT                           {}   SECTION 4",
+                           s.converged ? "CONVERGED" : "DID NOT CONVERGE"));
+  if (s.variance_of_unit_weight)
+    listing.line(fmt::format("   VARIANCE OF UNIT WEIGHT              {:.6f}  DF = {}   SECTION 5",
+                             *s.variance_of_unit_weight, s.degrees_of_freedom));
+  else
+    listing.line(
+        "   VARIANCE OF UNIT WEIGHT              NONE (NO DEGREES OF FREEDOM)   SECTION 5");
+  if (s.chi_square) {
+    const ChiSquareTest& c = *s.chi_square;
+    listing.line(fmt::format(
+        "   CHI-SQUARE, ONE-SIDED (THESIS 3.3.4)  {}: {:.3f} {} {:.3f}, ALPHA = {}   SECTION 5",
+        verdict(c.one_sided_accepted), c.statistic, c.one_sided_accepted ? "<=" : ">",
+        c.one_sided_upper, c.alpha));
+    listing.line(fmt::format(
+        "   CHI-SQUARE, TWO-SIDED INTERVAL       {}: {:.3f} IN [{:.3f}, {:.3f}]{}   SECTION 5",
+        verdict(c.accepted), c.statistic, c.lower, c.upper, c.accepted ? "" : " FAILS"));
+  }
+  listing.line(
+      fmt::format("   POORLY DETERMINED UNKNOWNS           {}   SECTION 5", s.poorly_determined));
+  for (const std::string& g : s.geometry) listing.line(fmt::format("     GEOMETRY: {}", g));
+  if (!s.suspects_not_searched.empty()) {
+    listing.line(
+        fmt::format("   SUSPECT READINGS                     {}", upper(s.suspects_not_searched)));
+  } else if (s.suspects.empty()) {
+    listing.line("   SUSPECT READINGS                     NONE   SECTION 13");
+  } else {
+    listing.line(
+        fmt::format("   SUSPECT READINGS                     {}   SECTION 13", s.suspects.size()));
+    for (const SummarySuspect& suspect : s.suspects)
+      listing.line(fmt::format("     {}", suspect.words));
+  }
+  if (!s.snooping_stopped.empty())
+    listing.line(fmt::format("     SNOOPING STOPPED: {}", upper(s.snooping_stopped)));
+  if (s.accuracies) {
+    const AccuracySummary& a = *s.accuracies;
+    listing.line(
+        fmt::format("   MINIMUM LRA, PROPAGATED, A-PRIORI    {:<12} LINE {:<12} {}   SECTION 9",
+                    ratio(a.propagated.accuracy), s.minimum_lines[0], a.propagated.fgcc.words()));
+    listing.line(
+        fmt::format("   MINIMUM LRA, PROPAGATED, A-POSTERIORI {:<11} LINE {:<12} {}   SECTION 9",
+                    ratio(a.propagated_posterior.accuracy), s.minimum_lines[1],
+                    a.propagated_posterior.fgcc.words()));
+    listing.line(
+        fmt::format("   MINIMUM LRA, FROM SHIFTS             {:<12} LINE {:<12} {}   SECTION 9",
+                    ratio(a.from_shift.accuracy), s.minimum_lines[2], a.from_shift.fgcc.words()));
+  } else {
+    listing.line("   LENGTH RELATIVE ACCURACIES           NO LINE BETWEEN KNOWN STATIONS");
+  }
+  if (s.largest_ellipse) {
+    const PositionQuality& q = s.largest_ellipse->quality;
+    listing.line(fmt::format(
+        "   LARGEST 95 % ELLIPSE                 STATION {}: {:.4f} M BY {:.4f} M AT {:.1f} DEG"
+        "   SECTION 6",
+        s.largest_ellipse_ssn, q.confidence.semi_major, q.confidence.semi_minor,
+        q.confidence.azimuth_degrees()));
+  }
+  if (s.warnings.empty()) {
+    listing.line("   WARNINGS                             NONE   SECTION 1");
+  } else {
+    listing.line(
+        fmt::format("   WARNINGS                             {}   SECTION 1", s.warnings.size()));
+    for (const DeckWarning& w : s.warnings) listing.line(fmt::format("     {}", w.message));
+  }
+  listing.line();
+}
+
+Json error_ellipses_json(const std::vector<StationQuality>& stations) {
+  Json list = Json::array();
+  for (const StationQuality& s : stations) {
+    Json j;
+    j["ssn"] = s.ssn;
+    add_ellipse_members(j, s.quality);
+    Json covariance = Json::array();
+    for (int r = 0; r < 3; ++r)
+      covariance.push_back(
+          {s.quality.covariance(r, 0), s.quality.covariance(r, 1), s.quality.covariance(r, 2)});
+    j["covariance_neu_m2"] = std::move(covariance);
+    list.push_back(std::move(j));
+  }
+  return list;
+}
+
+Json relative_ellipses_json(const std::vector<RelativeQuality>& lines) {
+  Json list = Json::array();
+  for (const RelativeQuality& r : lines) {
+    Json j;
+    j["from"] = r.from_ssn;
+    j["to"] = r.to_ssn;
+    add_ellipse_members(j, r.quality);
+    list.push_back(std::move(j));
+  }
+  return list;
+}
+
+Json closures_json(const DeckChecks& checks) {
+  Json list = Json::array();
+  for (const LegClosure& c : checks.closures) {
+    Json j;
+    j["leg"] = c.leg;
+    j["ssn"] = c.ssn;
+    j["deck_line"] = c.deck_line;
+    j["sequence"] = c.sequence;
+    j["north_m"] = c.north;
+    j["east_m"] = c.east;
+    j["up_m"] = c.up;
+    j["length_m"] = c.length;
+    j["ppm"] = number_or_null(c.ppm);
+    list.push_back(std::move(j));
+  }
+  return list;
+}
+
+Json run_comparisons_json(const DeckChecks& checks) {
+  Json list = Json::array();
+  for (const RunComparison& r : checks.run_comparisons) {
+    Json j;
+    j["run"] = r.run;
+    j["forward_leg"] = r.forward_leg;
+    j["reverse_leg"] = r.reverse_leg;
+    j["ssn"] = r.ssn;
+    j["north_m"] = r.north;
+    j["east_m"] = r.east;
+    j["up_m"] = r.up;
+    list.push_back(std::move(j));
+  }
+  return list;
+}
+
+Json warnings_json(const std::vector<DeckWarning>& warnings) {
+  Json list = Json::array();
+  for (const DeckWarning& w : warnings) {
+    Json j;
+    j["kind"] = to_string(w.kind);
+    j["deck_line"] = w.deck_line;
+    j["sequence"] = w.sequence;
+    j["ssn"] = w.ssn;
+    j["message"] = w.message;
+    list.push_back(std::move(j));
+  }
+  return list;
+}
+
+}  // namespace inertc

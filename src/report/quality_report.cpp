@@ -1,0 +1,406 @@
+#include "inertc/report/quality_report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "inertc/report/format.hpp"
+
+namespace inertc {
+
+namespace {
+
+std::string verdict(const std::optional<ChiSquareTest>& t) {
+  if (!t) return "NO TEST (DF <= 0)";
+  return t->accepted ? "ACCEPTED" : "REJECTED";
+}
+
+Json number_or_null(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+std::string ratio_text(double ratio) {
+  if (!(ratio > 0.0)) return "-";
+  return fmt::format("1:{:.0f}", 1.0 / ratio);
+}
+
+// Readings sorted by decreasing T_q (testable ones), the earlier card on a tie.
+std::vector<const ReadingTest*> by_statistic(const ReadingTests& tests) {
+  std::vector<const ReadingTest*> out;
+  for (const ReadingTest& t : tests.readings)
+    if (t.testable) out.push_back(&t);
+  std::sort(out.begin(), out.end(), [](const ReadingTest* a, const ReadingTest* b) {
+    return a->statistic != b->statistic ? a->statistic > b->statistic : a->line < b->line;
+  });
+  return out;
+}
+
+}  // namespace
+
+void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingResult& s) {
+  const CleanedSummary& all = s.all_readings;
+  const BMethodLevels& b = s.tests.levels;
+  listing.line(
+      fmt::format(" CRITICAL VALUES BY BAARDA'S B-METHOD: ALPHA0 = {}  BETA0 = {}  "
+                  "LAMBDA0 = {:.4f} (NON-CENTRALITY SHARED BY ALL TESTS)",
+                  b.alpha0, b.beta0, b.lambda0));
+  listing.line(fmt::format("   W-TEST OF A DIFFERENCE (BAARDA)        |W| > {:9.4f}   LEVEL {}",
+                           b.critical_w, b.alpha0));
+  listing.line(
+      fmt::format("   TAU-TEST OF A DIFFERENCE (POPE)        |TAU| > {:7.4f}   LEVEL {}, "
+                  "DF = {}",
+                  s.tests.tau_critical, b.alpha0, all.degrees_of_freedom));
+  listing.line(
+      fmt::format("   T(Q=3) TEST OF A READING (TEUNISSEN)   T > {:11.4f}   LEVEL {:.6f}, "
+                  "CHI-SQUARE 3 DF, SAME LAMBDA0 AND BETA0",
+                  b.critical_q, b.alpha_q));
+  listing.line(fmt::format("   ITS F FORM (A-POSTERIORI VARIANCE)     F > {:11.4f}   F(3, {})",
+                           s.tests.f_critical, all.degrees_of_freedom - 3));
+  listing.line();
+  // The expected count lets a user tell a few false alarms from a blunder.
+  const int testable = s.tests.testable_count();
+  listing.line(
+      fmt::format(" READINGS TESTED {}   NOT TESTABLE {}   REJECTED IN THE FIRST ROUND {}   "
+                  "EXPECTED WITHOUT BLUNDERS {:.1f} (TESTED X LEVEL)",
+                  testable, s.tests.readings.size() - static_cast<std::size_t>(testable),
+                  s.tests.rejected_count(), s.tests.expected_rejections()));
+  listing.line();
+  const std::string mode = to_string(deck.options.snoop);
+  if (deck.options.snoop == SnoopMode::Off) {
+    listing.line(" ITERATED DATA SNOOPING NOT MADE (SNOOP=OFF)");
+  } else if (s.suspects.empty()) {
+    listing.line(fmt::format(" ITERATED DATA SNOOPING (SNOOP={}): NO READING IS SUSPECT", mode));
+  } else {
+    listing.keep(6);
+    listing.line(
+        fmt::format(" ITERATED DATA SNOOPING (SNOOP={}): SUSPECT READINGS, MOST SUSPECT "
+                    "FIRST (EACH REMOVED BEFORE THE NEXT ROUND)",
+                    mode));
+    listing.begin_table(
+        {fmt::format("   {:>5} {:>6} {:>6} {:>5} {:>5} {:>11} {:>10} {:>10}  {:>10} "
+                     "{:>10} {:>10}",
+                     "ROUND", "LINE", "SEQ", "LEG", "SSN", "T(Q=3)", "CRITICAL", "F", "NORTH (M)",
+                     "EAST (M)", "UP (M)")});
+    for (const Suspect& x : s.suspects)
+      listing.line(
+          fmt::format("   {:>5} {:>6} {:>6} {:>5} {:>5} {:>11.3f} {:>10.3f} {:>10.3f}  "
+                      "{:>10.3f} {:>10.3f} {:>10.3f}",
+                      x.round, x.line, x.sequence, x.leg_number, x.ssn, x.statistic, x.critical,
+                      x.f_statistic, x.blunder[0], x.blunder[1], x.blunder[2]));
+    listing.end_table();
+    if (!s.stopped.empty()) listing.line(" SNOOPING STOPPED: " + s.stopped);
+    if (s.cleaned_summary) {
+      const CleanedSummary& c = *s.cleaned_summary;
+      listing.line();
+      listing.line(
+          fmt::format(" THE ADJUSTMENT WITHOUT THE SUSPECTS{}: DF {}  VTPV {:.6f}  "
+                      "VARIANCE OF UNIT WEIGHT {}  CHI-SQUARE (TWO-SIDED) {}",
+                      deck.options.snoop == SnoopMode::Remove ? " (PRINTED ABOVE)" : "",
+                      c.degrees_of_freedom, c.vtpv,
+                      c.variance_of_unit_weight ? fmt::format("{:.6f}", *c.variance_of_unit_weight)
+                                                : std::string("-"),
+                      verdict(c.chi_square)));
+      listing.line(fmt::format(
+          " THE ADJUSTMENT OF ALL READINGS: DF {}  VTPV {:.6f}  VARIANCE OF "
+          "UNIT WEIGHT {}  CHI-SQUARE (TWO-SIDED) {}",
+          all.degrees_of_freedom, all.vtpv,
+          all.variance_of_unit_weight ? fmt::format("{:.6f}", *all.variance_of_unit_weight)
+                                      : std::string("-"),
+          verdict(all.chi_square)));
+    }
+  }
+  listing.line();
+  const auto sorted = by_statistic(s.tests);
+  const std::size_t shown = std::min<std::size_t>(10, sorted.size());
+  listing.keep(4);
+  listing.line(
+      fmt::format(" THE {} LARGEST READING STATISTICS OF THE ADJUSTMENT OF ALL READINGS", shown));
+  listing.begin_table(
+      {fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>11} {:>10}  {:>10} {:>10} {:>10}  {}", "LINE",
+                   "SEQ", "LEG", "SSN", "T(Q=3)", "F", "NORTH (M)", "EAST (M)", "UP (M)", "")});
+  for (std::size_t i = 0; i < shown; ++i) {
+    const ReadingTest& t = *sorted[i];
+    listing.line(
+        fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>11.3f} {:>10.3f}  {:>10.3f} {:>10.3f} "
+                    "{:>10.3f}  {}",
+                    t.line, t.sequence, t.leg_number, t.ssn, t.statistic, t.f_statistic,
+                    t.blunder[0], t.blunder[1], t.blunder[2], t.rejected ? "REJECTED" : ""));
+  }
+  listing.end_table();
+  int w = 0;
+  int tau = 0;
+  for (const DifferenceTest& d : s.tests.differences) {
+    w += d.w_rejected ? 1 : 0;
+    tau += d.tau_rejected ? 1 : 0;
+  }
+  listing.line();
+  listing.line(
+      fmt::format(" DIFFERENCES REJECTED BY THE W-TEST {} AND BY THE TAU-TEST {} OF {} "
+                  "(W = -V/SDV OF SECTION 8)",
+                  w, tau, s.tests.differences.size()));
+}
+
+namespace {
+
+std::string line_of(const ExternalReliability& e) {
+  return e.line ? fmt::format("{}-{}", e.line_from_ssn, e.line_to_ssn) : "-";
+}
+
+// One line per reading in deck order: its card, its MDB and extents, then `external` of it.
+template <typename External>
+void write_reading_rows(Listing& listing, const SnoopingResult& s, External&& external) {
+  for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
+    const ReadingTest& t = s.tests.readings[i];
+    if (!t.testable) {
+      listing.line(
+          fmt::format("   {:>6} {:>6} {:>5} {:>5}  NOT TESTABLE: THE ADJUSTMENT ABSORBS A "
+                      "BLUNDER OF THIS READING",
+                      t.line, t.sequence, t.leg_number, t.ssn));
+      continue;
+    }
+    listing.line(fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9.3f} {:>9.3f} {:>9.3f} {:>9.3f}  ",
+                             t.line, t.sequence, t.leg_number, t.ssn, t.mdb, t.mdb_extent[0],
+                             t.mdb_extent[1], t.mdb_extent[2]) +
+                 external(t, s.external.readings[i]));
+  }
+}
+
+void write_exact_external(Listing& listing, const SnoopingResult& s) {
+  const ExternalReliabilities& external = s.external;
+  listing.line(
+      " EXTERNAL RELIABILITY: THE LARGEST SHIFT OF A STATION COORDINATE AND OF A LENGTH "
+      "(OVER ITS LENGTH) THAT THE UNDETECTED MDB CAUSES");
+  listing.line(
+      external.method == ExternalMethod::Auto
+          ? fmt::format(" (EXTERNAL=AUTO: EXACT, ONE SOLVE PER READING, {} TESTABLE READINGS, "
+                        "AT MOST {})",
+                        external.testable, kExactExternalReadings)
+          : std::string(" (EXTERNAL=EXACT: ONE SOLVE PER READING)"));
+  listing.begin_table({fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9} {:>9} {:>9} {:>9}  {:>10} "
+                                   "{:>5} {:<9} {:>12} {}",
+                                   "LINE", "SEQ", "LEG", "SSN", "MDB (M)", "NORTH", "EAST", "UP",
+                                   "SHIFT (M)", "SSN", "COMPONENT", "LENGTH", "LINE"),
+                       ""});
+  write_reading_rows(listing, s, [](const ReadingTest&, const ExternalReliability& e) {
+    return fmt::format("{:>10.3f} {:>5} {:<9} {:>12} {}", e.coordinate, e.station_ssn,
+                       to_string(e.component), ratio_text(e.length_ratio), line_of(e));
+  });
+}
+
+// Baarda's bound: the shifts themselves would take one solve per reading. The listing gives the
+// ratio and the length bound; the coordinate bound, BNR times the network's largest standard
+// deviation (often a far elevation's), is in the JSON, since printed per reading it would read as
+// a shift tens of times the real one.
+void write_bounded_external(Listing& listing, const SnoopingResult& s) {
+  const ExternalReliabilities& external = s.external;
+  const std::string why = external.method == ExternalMethod::Auto
+                              ? fmt::format("EXTERNAL=AUTO, {} TESTABLE READINGS, MORE THAN {}",
+                                            external.testable, kExactExternalReadings)
+                              : std::string("EXTERNAL=BOUND");
+  listing.line(fmt::format(
+      " EXTERNAL RELIABILITY ({}): BAARDA'S BIAS-TO-NOISE RATIO BNR, NOT THE SHIFTS", why));
+  listing.line(
+      " (EXTERNAL=EXACT GIVES THOSE, AT ONE SOLVE PER READING). THE UNDETECTED MDB MOVES NO "
+      "COORDINATE BY MORE THAN BNR TIMES ITS SD");
+  listing.line(
+      " (SECTION 6) AND NO LENGTH BY MORE THAN BNR TIMES ITS SD (SECTION 9). LENGTH: BNR TIMES "
+      "THE LARGEST SD OF A LENGTH");
+  listing.line(fmt::format(" OVER THE LENGTH, {} (LINE {}), A BOUND ON THE CHANGE OF ANY LENGTH",
+                           ratio_text(external.scale.length_ratio), line_of(external.scale)));
+  listing.begin_table(
+      {fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9} {:>9} {:>9} {:>9}  {:>8} "
+                   "{:>12}",
+                   "LINE", "SEQ", "LEG", "SSN", "MDB (M)", "NORTH", "EAST", "UP", "BNR", "LENGTH"),
+       ""});
+  write_reading_rows(listing, s, [](const ReadingTest& t, const ExternalReliability& e) {
+    return fmt::format("{:>8.3f} {:>12}", t.bias_to_noise, ratio_text(e.length_ratio));
+  });
+}
+
+}  // namespace
+
+void write_reliability(Listing& listing, const SnoopingResult& s) {
+  const BMethodLevels& b = s.tests.levels;
+  listing.line(
+      fmt::format(" MINIMAL DETECTABLE BLUNDERS (MDB) WITH LAMBDA0 = {:.4f}, BETA0 = {}: "
+                  "3-D (THE LARGEST OVER DIRECTIONS),",
+                  b.lambda0, b.beta0));
+  listing.line(" AND ITS NORTH, EAST, UP EXTENTS");
+  if (s.external.exact)
+    write_exact_external(listing, s);
+  else
+    write_bounded_external(listing, s);
+  listing.end_table();
+  // Per difference: the extremes (the full list is in the JSON).
+  const auto& d = s.tests.differences;
+  if (!d.empty()) {
+    const auto [lo, hi] = std::minmax_element(
+        d.begin(), d.end(), [](const auto& a, const auto& c) { return a.mdb < c.mdb; });
+    listing.line();
+    listing.line(
+        fmt::format(" MDB OF ONE DIFFERENCE COMPONENT, SIGMA SQRT(LAMBDA0 / R): SMALLEST "
+                    "{:.3f} M, LARGEST {:.3f} M (ALL OF THEM IN THE JSON)",
+                    lo->mdb, hi->mdb));
+  }
+}
+
+void write_variance_components(Listing& listing, const VarianceEstimation& e) {
+  listing.line(fmt::format(
+      " VARIANCE COMPONENTS (VCE={}), FOERSTNER'S ESTIMATOR ITERATED: {} "
+      "ADJUSTMENTS, {}",
+      to_string(e.grouping), e.iterations, e.converged ? "CONVERGED" : "NOT CONVERGED"));
+  listing.line(" THE ADJUSTMENT PRINTED USES THE ESTIMATED STANDARD ERRORS");
+  listing.begin_table(
+      {fmt::format("   {:<32} {:>6} {:>11} {:>10} {:>10}  {:>12} {:>12}", "GROUP", "OBS",
+                   "REDUNDANCY", "FACTOR", "SD FACTOR", "A-PRIORI (M)", "ESTIMATED (M)")});
+  for (const VarianceComponent& c : e.components)
+    listing.line(fmt::format("   {:<32} {:>6} {:>11.2f} {:>10.4f} {:>10.4f}  {:>12.4f} {:>12.4f}",
+                             c.name, c.observations, c.redundancy, c.factor, c.factor_sd,
+                             c.sd_a_priori, c.sd_estimated));
+  listing.end_table();
+}
+
+Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
+  const BMethodLevels& b = s.tests.levels;
+  Json j;
+  j["alpha0"] = b.alpha0;
+  j["beta0"] = b.beta0;
+  j["lambda0"] = b.lambda0;
+  j["critical_w"] = b.critical_w;
+  j["critical_tau"] = number_or_null(s.tests.tau_critical);
+  j["q"] = b.q;
+  j["alpha_q"] = b.alpha_q;
+  j["critical_q"] = b.critical_q;
+  j["critical_f"] = number_or_null(s.tests.f_critical);
+  j["readings_tested"] = s.tests.testable_count();
+  j["rejected_first_round"] = s.tests.rejected_count();
+  j["expected_rejections"] = s.tests.expected_rejections();
+  j["snoop"] = to_string(deck.options.snoop);
+  Json suspects = Json::array();
+  for (const Suspect& x : s.suspects)
+    suspects.push_back({{"deck_line", x.line},
+                        {"sequence", x.sequence},
+                        {"ssn", x.ssn},
+                        {"leg", x.leg_number},
+                        {"round", x.round},
+                        {"statistic", x.statistic},
+                        {"critical_value", x.critical},
+                        {"f_statistic", number_or_null(x.f_statistic)},
+                        {"blunder_north_m", x.blunder[0]},
+                        {"blunder_east_m", x.blunder[1]},
+                        {"blunder_up_m", x.blunder[2]}});
+  j["suspects"] = std::move(suspects);
+  j["stopped"] = s.stopped.empty() ? Json(nullptr) : Json(s.stopped);
+  if (s.cleaned_summary) {
+    const CleanedSummary& c = *s.cleaned_summary;
+    Json w;
+    w["degrees_of_freedom"] = c.degrees_of_freedom;
+    w["vtpv"] = c.vtpv;
+    w["variance_of_unit_weight"] =
+        c.variance_of_unit_weight ? Json(*c.variance_of_unit_weight) : Json(nullptr);
+    w["chi_square_accepted"] = c.chi_square ? Json(c.chi_square->accepted) : Json(nullptr);
+    j["without_suspects"] = std::move(w);
+  } else {
+    j["without_suspects"] = nullptr;
+  }
+  Json readings = Json::array();
+  for (const ReadingTest& t : s.tests.readings) {
+    Json r;
+    r["deck_line"] = t.line;
+    r["sequence"] = t.sequence;
+    r["ssn"] = t.ssn;
+    r["leg"] = t.leg_number;
+    r["testable"] = t.testable;
+    r["statistic"] = t.testable ? Json(t.statistic) : Json(nullptr);
+    r["f_statistic"] = t.testable ? number_or_null(t.f_statistic) : Json(nullptr);
+    r["rejected"] = t.rejected;
+    r["blunder_north_m"] = t.blunder[0];
+    r["blunder_east_m"] = t.blunder[1];
+    r["blunder_up_m"] = t.blunder[2];
+    readings.push_back(std::move(r));
+  }
+  j["readings"] = std::move(readings);
+  Json differences = Json::array();
+  for (const DifferenceTest& d : s.tests.differences) {
+    differences.push_back({{"leg", d.leg_number},
+                           {"from", d.from_ssn},
+                           {"to", d.to_ssn},
+                           {"component", to_string(d.component)},
+                           {"w", number_or_null(d.w)},
+                           {"tau", number_or_null(d.tau)},
+                           {"w_rejected", d.w_rejected},
+                           {"tau_rejected", d.tau_rejected},
+                           {"mdb_m", number_or_null(d.mdb)}});
+  }
+  j["differences"] = std::move(differences);
+  return j;
+}
+
+Json reliability_json(const SnoopingResult& s) {
+  Json out = Json::array();
+  for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
+    const ReadingTest& t = s.tests.readings[i];
+    Json r;
+    r["deck_line"] = t.line;
+    r["sequence"] = t.sequence;
+    r["ssn"] = t.ssn;
+    r["leg"] = t.leg_number;
+    r["testable"] = t.testable;
+    if (t.testable) {
+      const ExternalReliability& e = s.external.readings[i];
+      r["mdb_m"] = t.mdb;
+      r["mdb_north_m"] = t.mdb_extent[0];
+      r["mdb_east_m"] = t.mdb_extent[1];
+      r["mdb_up_m"] = t.mdb_extent[2];
+      r["mdb_vector_m"] = {t.mdb_vector[0], t.mdb_vector[1], t.mdb_vector[2]};
+      r["bias_to_noise_ratio"] = t.bias_to_noise;
+      r["external_coordinate_m"] = e.coordinate;
+      r["external_ssn"] = e.station_ssn;
+      r["external_component"] = to_string(e.component);
+      r["external_length_ratio"] = e.line ? Json(e.length_ratio) : Json(nullptr);
+      r["external_line"] =
+          e.line ? Json({{"from", e.line_from_ssn}, {"to", e.line_to_ssn}}) : Json(nullptr);
+    } else {
+      r["mdb_m"] = nullptr;
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+Json external_reliability_json(const SnoopingResult& s) {
+  const ExternalReliabilities& e = s.external;
+  Json out;
+  out["option"] = to_string(e.method);
+  out["method"] = e.exact ? "exact" : "bound";
+  out["testable_readings"] = e.testable;
+  out["exact_limit"] = kExactExternalReadings;
+  if (!e.exact) {
+    out["largest_coordinate_sd_m"] = e.scale.coordinate;
+    out["largest_coordinate_sd_ssn"] = e.scale.station_ssn;
+    out["largest_coordinate_sd_component"] = to_string(e.scale.component);
+    out["largest_length_sd_ratio"] = e.scale.line ? Json(e.scale.length_ratio) : Json(nullptr);
+    out["largest_length_sd_line"] =
+        e.scale.line ? Json({{"from", e.scale.line_from_ssn}, {"to", e.scale.line_to_ssn}})
+                     : Json(nullptr);
+  }
+  return out;
+}
+
+Json variance_components_json(const VarianceEstimation& e) {
+  Json out = Json::array();
+  for (const VarianceComponent& c : e.components)
+    out.push_back({{"group", c.name},
+                   {"component", to_string(c.group.component)},
+                   {"observations", c.observations},
+                   {"redundancy", c.redundancy},
+                   {"factor", c.factor},
+                   {"factor_sd", c.factor_sd},
+                   {"sd", c.sd_estimated},
+                   {"sd_a_priori", c.sd_a_priori}});
+  return out;
+}
+
+}  // namespace inertc

@@ -1,0 +1,94 @@
+#include "inertc/results/run_results.hpp"
+
+namespace inertc {
+
+int RunResults::adjustments() const {
+  int count = 1 + (study.has_value() ? static_cast<int>(study->rows.size()) : 0);
+  if (search.has_value()) {  // the re-adjusted rows (SEARCH's path starts at the finest)
+    count += search->finest.exact_iterations ? 1 : 0;
+    for (const SearchRow& row : search->ranking)
+      count += row.exact_iterations && row.code != search->finest.code ? 1 : 0;
+  }
+  return count;
+}
+
+RunResults compute_results(const Deck& deck) {
+  return compute_results(deck, check_deck(deck, deck_check_options(deck)));
+}
+
+RunResults compute_results(const Deck& deck, DeckChecks checks) {
+  RunResults r;
+  r.checks = std::move(checks);
+  // With VCE= the adjustment with the estimated weights replaces this one before the reading
+  // tests, so this one needs no pairs for them.
+  r.adjustment = adjust(deck, {.reading_tests = deck.options.vce == VarianceGrouping::Off});
+  VarianceModel model;
+  if (deck.options.vce == VarianceGrouping::Off) {
+    r.variance_components = Computed<VarianceEstimation>::left_out("not asked for (VCE=OFF)");
+  } else if (!r.adjustment.converged) {
+    r.variance_components = Computed<VarianceEstimation>::left_out(
+        "not made: the adjustment with the a-priori weights did not converge");
+  } else {
+    VarianceEstimation e = estimate_variance_components(deck, r.adjustment);
+    r.adjustment = std::move(e.final);
+    model = e.model;
+    r.variance_components = Computed<VarianceEstimation>::made(std::move(e));
+  }
+  if (!r.adjustment.converged) {
+    r.blunders = Computed<SnoopingResult>::left_out(
+        "not made: the adjustment did not converge (section 4 says why)");
+  } else {
+    SnoopingResult s = snoop(deck, r.adjustment, model);
+    if (deck.options.snoop == SnoopMode::Remove && s.cleaned) {
+      r.adjustment = std::move(*s.cleaned);
+      s.cleaned.reset();
+      r.printed_deck = std::move(s.cleaned_deck);
+      s.cleaned_deck.reset();
+    } else {
+      s.cleaned.reset();  // its figures are in cleaned_summary
+      s.cleaned_deck.reset();
+    }
+    r.blunders = Computed<SnoopingResult>::made(std::move(s));
+  }
+  const Deck& printed = r.printed_deck ? *r.printed_deck : deck;
+  r.accuracy = analyse_accuracy(printed, r.adjustment);
+  r.station_quality = station_qualities(printed, r.adjustment);
+  std::vector<Line> lines;
+  for (const LineResult& line : r.accuracy.lines) lines.push_back(line.line);
+  r.relative_quality = relative_qualities(printed, r.adjustment, lines);
+  r.geometry = collinear_held_stations(printed);
+  r.network = network_map(printed, r.adjustment, r.accuracy, r.station_quality);
+  add_quality_control(r.network, r.checks,
+                      r.blunders.has_value() ? r.blunders->suspects : std::vector<Suspect>{});
+  if (deck.options.prints(PrintSection::Correlations))
+    r.correlations =
+        Computed<ParameterCorrelations>::made(parameter_correlations(printed, r.adjustment));
+  else
+    r.correlations = Computed<ParameterCorrelations>::left_out(not_asked_for(deck.options));
+  // The schemes of a study are compared with the main adjustment's solution: without one
+  // there is nothing to compare them with.
+  if (deck.study.empty())
+    r.study = Computed<Study>::left_out("no *ST* record in the deck");
+  else if (!r.adjustment.converged)
+    r.study = Computed<Study>::left_out(
+        "not run: the main adjustment did not converge (section 4 says why)");
+  else
+    r.study = Computed<Study>::made(run_study(deck));
+  if (!deck.search) {
+    r.search = Computed<AllocationSearch>::left_out("no *ST*SEARCH or *ST*EXHAUSTIVE record");
+  } else if (!r.adjustment.converged) {
+    r.search = Computed<AllocationSearch>::left_out(
+        "not run: the main adjustment did not converge (section 4 says why)");
+  } else {
+    const AdjustmentResult& a = r.adjustment;
+    const std::vector<double> stations(a.values.data(),
+                                       a.values.data() + a.unknowns.station_unknowns());
+    SearchRequest asked;
+    asked.mode = *deck.search;
+    r.search = Computed<AllocationSearch>::made(
+        run_allocation_search(deck, AllocationScreen(deck, stations), asked));
+  }
+  return r;
+}
+
+}  // namespace inertc

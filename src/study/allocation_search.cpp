@@ -1,0 +1,927 @@
+#include "inertc/study/allocation_search.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <map>
+#include <queue>
+#include <sstream>
+#include <thread>
+
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/solve/normal_equations.hpp"
+#include "inertc/solve/observation_equations.hpp"
+#include "inertc/study/prior_results.hpp"
+#include "inertc/solve/solver.hpp"
+#include "inertc/study/study.hpp"
+
+namespace inertc {
+
+namespace {
+
+constexpr std::array<AllocationLetter, kSearchLetters> kSearchLetterValues{
+    AllocationLetter::A, AllocationLetter::B, AllocationLetter::C,
+    AllocationLetter::D, AllocationLetter::E, AllocationLetter::F};
+
+constexpr std::string_view kLetterChars = "ABCDEF";
+
+// 6^k for k = 0..9.
+constexpr std::array<std::uint64_t, kCategories + 1> kPowers{
+    1, 6, 36, 216, 1296, 7776, 46656, 279936, 1679616, 10077696};
+
+SchemeCode uniform_scheme(AllocationLetter letter) {
+  SchemeCode code;
+  code.letters.fill(letter);
+  return code;
+}
+
+double cpu_seconds() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+}  // namespace
+
+std::uint64_t search_index(const SchemeCode& scheme) {
+  std::uint64_t index = 0;
+  for (int c = 0; c < kCategories; ++c) {
+    const auto letter = static_cast<std::uint64_t>(scheme.letters[c]);
+    if (scheme.letters[c] == AllocationLetter::Off)
+      throw std::invalid_argument("search_index: a category is off");
+    index = index * kSearchLetters + letter;
+  }
+  return index;
+}
+
+SchemeCode scheme_at(std::uint64_t index) {
+  if (index >= kSearchSpaceSize) throw std::out_of_range("scheme_at: beyond 6^9");
+  SchemeCode code;
+  for (int c = kCategories - 1; c >= 0; --c) {
+    code.letters[c] = kSearchLetterValues[index % kSearchLetters];
+    index /= kSearchLetters;
+  }
+  return code;
+}
+
+std::string nine_letter_code(const SchemeCode& scheme) {
+  std::string text;
+  for (AllocationLetter letter : scheme.letters)
+    text += letter == AllocationLetter::Off ? '-' : kLetterChars[static_cast<std::size_t>(letter)];
+  return text;
+}
+
+SearchSlice shard_slice(int k, int n) {
+  if (n < 1 || k < 1 || k > n) throw std::invalid_argument("shard_slice: k must be in 1..n");
+  const auto nn = static_cast<std::uint64_t>(n);
+  return {static_cast<std::uint64_t>(k - 1) * kSearchSpaceSize / nn,
+          static_cast<std::uint64_t>(k) * kSearchSpaceSize / nn};
+}
+
+double bic(double vtpv, int observations, int degrees_of_freedom) {
+  const double n = observations;
+  return n * std::log(vtpv / n) + (n - degrees_of_freedom) * std::log(n);
+}
+
+double aic(double vtpv, int observations, int degrees_of_freedom) {
+  const double n = observations;
+  return n * std::log(vtpv / n) + 2.0 * (n - degrees_of_freedom);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The reduced finest system
+
+AllocationScreen::AllocationScreen(const Deck& deck, const std::vector<double>& stations) {
+  const Network& network = deck.network;
+  legs_ = network.legs.size();
+  const int legs = static_cast<int>(legs_);
+  Deck fine = deck;
+  fine.allocation_source = AllocationSource::Scheme;
+  fine.scheme = uniform_scheme(AllocationLetter::A);
+  fine.scheme_text = nine_letter_code(fine.scheme);
+  fine.controls.clear();
+  fine.allocation = allocate(fine.scheme, network);
+  fine.weights.clear();  // *PW* rows depend on the scheme: added per node (Letter)
+  const UnknownIndex index(network.stations.size(), fine.allocation);
+  station_unknowns_ = index.station_unknowns();
+  if (stations.size() != static_cast<std::size_t>(station_unknowns_))
+    throw std::invalid_argument("AllocationScreen: three coordinates per station expected");
+  const std::vector<Observation> obs = observations(fine, index);
+  base_observations_ = static_cast<int>(obs.size());
+  std::vector<double> weights;
+  for (const Observation& o : obs) weights.push_back(weight(o, deck.options.variance));
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(index.size());
+  for (int k = 0; k < station_unknowns_; ++k) x[k] = stations[static_cast<std::size_t>(k)];
+  std::vector<LinearisedRow> rows;
+  Eigen::VectorXd misclosure(static_cast<Eigen::Index>(obs.size()));
+  double ltpl = 0.0;
+  for (std::size_t i = 0; i < obs.size(); ++i) {
+    rows.push_back(linearise(obs[i], x));
+    const double l = rows.back().value - obs[i].observed;
+    misclosure[static_cast<Eigen::Index>(i)] = l;
+    ltpl += weights[i] * l * l;
+  }
+  NormalEquations normal(obs, index.size());
+  normal.assemble(rows, weights, misclosure);
+
+  // Split the scaled system D N D into stations (s) and parameters (p).
+  const int ns = station_unknowns_;
+  const int np = index.size() - ns;
+  const Eigen::SparseMatrix<double>& scaled = normal.scaled_matrix();  // upper
+  const Eigen::VectorXd b = normal.scaled_rhs();
+  Eigen::SparseMatrix<double> nss = scaled.topLeftCorner(ns, ns);
+  Eigen::MatrixXd nsp = Eigen::MatrixXd(scaled.topRightCorner(ns, np));
+  Eigen::MatrixXd npp = Eigen::MatrixXd(scaled.bottomRightCorner(np, np));
+  npp = npp.selfadjointView<Eigen::Upper>();
+  CholeskySolver solver;
+  solver.analyse(nss, std::nullopt);
+  bool determined = solver.factorise(nss);
+  if (determined) {
+    const Eigen::VectorXd ratios = solver.pivot_ratios();
+    determined = ratios.minCoeff() >= kSingularPivotRatio;
+  }
+  if (!determined)
+    throw AdjustmentError(
+        "the allocation search cannot eliminate the station coordinates: with the system "
+        "parameters held at zero the observations do not determine them");
+  Eigen::MatrixXd z(ns, np);
+  for (int j = 0; j < np; ++j) z.col(j) = solver.solve(nsp.col(j));
+  const Eigen::VectorXd zb = solver.solve(b.head(ns));
+  Eigen::MatrixXd reduced = npp - nsp.transpose() * z;
+  Eigen::VectorXd rhs = b.tail(np) - nsp.transpose() * zb;
+  constant_ = ltpl - b.head(ns).dot(zb);
+  // Back to the unknowns' own units: the aggregation sums parameters, not scaled ones.
+  const Eigen::VectorXd inverse_scale = normal.scale().tail(np).cwiseInverse();
+  reduced = inverse_scale.asDiagonal() * reduced * inverse_scale.asDiagonal();
+  rhs = inverse_scale.cwiseProduct(rhs);
+  reduced_.assign(reduced.data(), reduced.data() + reduced.size());
+  rhs_.assign(rhs.data(), rhs.data() + rhs.size());
+  const Eigen::VectorXd diagonal = Eigen::VectorXd(normal.matrix().diagonal()).tail(np);
+
+  letters_.assign(kCategories, std::vector<Letter>(kSearchLetters));
+  for (int l = 0; l < kSearchLetters; ++l) {
+    const Allocation allocation = allocate(uniform_scheme(kSearchLetterValues[l]), network);
+    for (int c = 0; c < kCategories; ++c) {
+      Letter& letter = letters_[c][l];
+      letter.sets = allocation.count(c);
+      letter.set_of_leg.resize(legs_);
+      letter.diagonal.assign(static_cast<std::size_t>(letter.sets), 0.0);
+      letter.pw_weight.assign(static_cast<std::size_t>(letter.sets), 0.0);
+      letter.pw_rhs.assign(static_cast<std::size_t>(letter.sets), 0.0);
+      for (int leg = 0; leg < legs; ++leg) {
+        const int set = *allocation.parameter(static_cast<std::size_t>(leg), c) - 1;
+        letter.set_of_leg[static_cast<std::size_t>(leg)] = set;
+        letter.diagonal[static_cast<std::size_t>(set)] += diagonal[c * legs + leg];
+      }
+      // *PW* records as scheme_deck keeps them: all of a category's parameters, or one that
+      // exists in this allocation. Observation p at x = 0: L = -value.
+      for (const ParameterWeight& w : deck.weights) {
+        if (w.category != c) continue;
+        if (w.number && *w.number > letter.sets) continue;
+        const double p = deck.options.variance / (w.sd * w.sd);
+        const int first = w.number ? *w.number - 1 : 0;
+        const int last = w.number ? *w.number : letter.sets;
+        for (int k = first; k < last; ++k) {
+          letter.pw_weight[static_cast<std::size_t>(k)] += p;
+          letter.diagonal[static_cast<std::size_t>(k)] += p;
+          letter.pw_rhs[static_cast<std::size_t>(k)] += p * w.value;
+          letter.pw_constant += p * w.value * w.value;
+          ++letter.pw_rows;
+        }
+      }
+    }
+  }
+}
+
+// The walk down the tree of categories. Level k holds, for categories k..8, the per-leg
+// parameters' normal equations with the stations and the coarse parameters of categories
+// 0..k-1 eliminated: matrix (9-k)L square, right-hand side, constant.
+struct AllocationScreen::Walk {
+  const AllocationScreen& screen;
+  int legs;
+  std::array<Eigen::MatrixXd, kCategories + 1> matrix;
+  std::array<Eigen::VectorXd, kCategories + 1> rhs;
+  std::array<double, kCategories + 1> constant{};
+  std::array<int, kCategories + 1> parameters{};
+  std::array<int, kCategories + 1> extra_rows{};
+  SchemeCode code;
+  // Work space of one step.
+  Eigen::MatrixXd block;
+  Eigen::VectorXd block_rhs;
+  Eigen::MatrixXd coupling;
+  Eigen::VectorXd equilibration;
+
+  explicit Walk(const AllocationScreen& s) : screen(s), legs(static_cast<int>(s.legs_)) {
+    const int n = kCategories * legs;
+    matrix[0] = Eigen::Map<const Eigen::MatrixXd>(s.reduced_.data(), n, n);
+    rhs[0] = Eigen::Map<const Eigen::VectorXd>(s.rhs_.data(), n);
+    constant[0] = s.constant_;
+    code = uniform_scheme(AllocationLetter::A);
+  }
+
+  // Eliminates category k's coarse parameters under letter l from level k into level k + 1.
+  // Returns false when the scheme is singular there.
+  bool step(int k, int l) {
+    const Letter& letter =
+        screen.letters_[static_cast<std::size_t>(k)][static_cast<std::size_t>(l)];
+    const int m = letter.sets;
+    const Eigen::MatrixXd& r = matrix[static_cast<std::size_t>(k)];
+    const Eigen::VectorXd& v = rhs[static_cast<std::size_t>(k)];
+    const int rest = static_cast<int>(r.rows()) - legs;
+    const std::vector<int>& set = letter.set_of_leg;
+    block.setZero(m, m);
+    block_rhs.setZero(m);
+    if (m == legs && l == 0) {  // letter A: no aggregation
+      block = r.topLeftCorner(legs, legs);
+      block_rhs = v.head(legs);
+    } else {
+      for (int j = 0; j < legs; ++j) {
+        const int sj = set[static_cast<std::size_t>(j)];
+        block_rhs[sj] += v[j];
+        for (int i = 0; i < legs; ++i) block(set[static_cast<std::size_t>(i)], sj) += r(i, j);
+      }
+    }
+    for (int a = 0; a < m; ++a) {
+      block(a, a) += letter.pw_weight[static_cast<std::size_t>(a)];
+      block_rhs[a] += letter.pw_rhs[static_cast<std::size_t>(a)];
+    }
+    // Equilibrate by the unreduced diagonal: the pivots are then the pivot ratios.
+    equilibration.resize(m);
+    for (int a = 0; a < m; ++a) {
+      const double d = letter.diagonal[static_cast<std::size_t>(a)];
+      if (!(d > 0.0)) return false;
+      equilibration[a] = 1.0 / std::sqrt(d);
+    }
+    block = equilibration.asDiagonal() * block * equilibration.asDiagonal();
+    block_rhs = equilibration.cwiseProduct(block_rhs);
+    Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> llt(block);
+    if (llt.info() != Eigen::Success) return false;
+    const auto factor = llt.matrixL();
+    const Eigen::MatrixXd& lower = llt.matrixLLT();
+    for (int a = 0; a < m; ++a)
+      if (!(lower(a, a) * lower(a, a) >= kSingularPivotRatio)) return false;
+    factor.solveInPlace(block_rhs);  // L^-1 E G'r
+    const auto next = static_cast<std::size_t>(k + 1);
+    constant[next] =
+        constant[static_cast<std::size_t>(k)] + letter.pw_constant - block_rhs.squaredNorm();
+    parameters[next] = parameters[static_cast<std::size_t>(k)] + m;
+    extra_rows[next] = extra_rows[static_cast<std::size_t>(k)] + letter.pw_rows;
+    code.letters[static_cast<std::size_t>(k)] = kSearchLetterValues[static_cast<std::size_t>(l)];
+    if (rest == 0) return true;
+    // coupling' = L^-1 E G' R_k,rest  (m x rest)
+    if (m == legs && l == 0) {
+      coupling = r.bottomLeftCorner(rest, legs).transpose();
+    } else {
+      coupling.setZero(m, rest);
+      for (int j = 0; j < legs; ++j)
+        coupling.row(set[static_cast<std::size_t>(j)]) +=
+            r.bottomLeftCorner(rest, legs).col(j).transpose();
+    }
+    coupling = equilibration.asDiagonal() * coupling;
+    factor.solveInPlace(coupling);
+    Eigen::MatrixXd& out = matrix[next];
+    out = r.bottomRightCorner(rest, rest);
+    out.selfadjointView<Eigen::Lower>().rankUpdate(coupling.transpose(), -1.0);
+    out.triangularView<Eigen::StrictlyUpper>() = out.transpose();
+    rhs[next] = v.tail(rest) - coupling.transpose() * block_rhs;
+    return true;
+  }
+
+  ScreenedScheme result(bool singular, int depth) const {
+    ScreenedScheme s;
+    s.scheme = code;
+    s.singular = singular;
+    if (singular) return s;
+    s.parameters = parameters[static_cast<std::size_t>(depth)];
+    s.observations = screen.base_observations_ + extra_rows[static_cast<std::size_t>(depth)];
+    s.degrees_of_freedom = s.observations - screen.station_unknowns_ - s.parameters;
+    s.vtpv = constant[static_cast<std::size_t>(depth)];
+    return s;
+  }
+
+  // Depth-first over the schemes of [first, last) below the node at depth k whose prefix
+  // has index `prefix` (letters of categories 0..k-1).
+  void descend(int k, std::uint64_t prefix, SearchSlice slice,
+               const std::function<void(const ScreenedScheme&)>& visit) {
+    const std::uint64_t width = kPowers[static_cast<std::size_t>(kCategories - 1 - k)];
+    for (int l = 0; l < kSearchLetters; ++l) {
+      const std::uint64_t node = prefix * kSearchLetters + static_cast<std::uint64_t>(l);
+      const std::uint64_t lo = node * width;
+      const std::uint64_t hi = lo + width;
+      if (hi <= slice.first || lo >= slice.last) continue;
+      const bool ok = step(k, l);
+      if (!ok) {
+        // A singular leading block makes every scheme under the node singular.
+        for (std::uint64_t i = std::max(lo, slice.first); i < std::min(hi, slice.last); ++i) {
+          ScreenedScheme s;
+          s.scheme = scheme_at(i);
+          s.singular = true;
+          visit(s);
+        }
+        continue;
+      }
+      if (k == kCategories - 1)
+        visit(result(false, kCategories));
+      else
+        descend(k + 1, node, slice, visit);
+    }
+  }
+};
+
+ScreenedScheme AllocationScreen::screen(const SchemeCode& scheme) const {
+  Walk walk(*this);
+  for (int k = 0; k < kCategories; ++k) {
+    const auto l = static_cast<int>(scheme.letters[static_cast<std::size_t>(k)]);
+    if (scheme.letters[static_cast<std::size_t>(k)] == AllocationLetter::Off)
+      throw std::invalid_argument("AllocationScreen::screen: a category is off");
+    if (!walk.step(k, l)) {
+      ScreenedScheme s;
+      s.scheme = scheme;
+      s.singular = true;
+      return s;
+    }
+  }
+  return walk.result(false, kCategories);
+}
+
+std::array<ScreenedScheme, kSearchLetters> AllocationScreen::screen_variants(const SchemeCode& base,
+                                                                             int category) const {
+  std::array<ScreenedScheme, kSearchLetters> out;
+  Walk walk(*this);
+  const auto letter_of = [&base](int k) {
+    if (base.letters[static_cast<std::size_t>(k)] == AllocationLetter::Off)
+      throw std::invalid_argument("AllocationScreen::screen_variants: a category is off");
+    return static_cast<int>(base.letters[static_cast<std::size_t>(k)]);
+  };
+  bool singular = false;
+  for (int k = 0; k < category && !singular; ++k) singular = !walk.step(k, letter_of(k));
+  for (int l = 0; l < kSearchLetters; ++l) {
+    SchemeCode code = base;
+    code.letters[static_cast<std::size_t>(category)] =
+        kSearchLetterValues[static_cast<std::size_t>(l)];
+    bool bad = singular || !walk.step(category, l);
+    for (int k = category + 1; k < kCategories && !bad; ++k) bad = !walk.step(k, letter_of(k));
+    out[static_cast<std::size_t>(l)] = bad ? ScreenedScheme{} : walk.result(false, kCategories);
+    out[static_cast<std::size_t>(l)].scheme = code;
+    out[static_cast<std::size_t>(l)].singular = bad;
+  }
+  return out;
+}
+
+void AllocationScreen::screen_all(SearchSlice slice,
+                                  const std::function<void(const ScreenedScheme&)>& visit) const {
+  if (slice.first >= slice.last) return;
+  Walk walk(*this);
+  walk.descend(0, 0, slice, visit);
+}
+
+SchemeCode common_refinement(const Network& network, const SchemeCode& a, const SchemeCode& b) {
+  SchemeCode out = a;
+  for (int c = 0; c < kCategories; ++c) {
+    const auto at = static_cast<std::size_t>(c);
+    // Letters are compared as uniform schemes: a category's sets depend on its letter only.
+    const Allocation aa = allocate(uniform_scheme(a.letters[at]), network);
+    const Allocation ab = allocate(uniform_scheme(b.letters[at]), network);
+    int fewest = -1;
+    for (AllocationLetter l : kSearchLetterValues) {
+      const Allocation af = allocate(uniform_scheme(l), network);
+      if (!is_constraint_of(aa, af) || !is_constraint_of(ab, af)) continue;
+      if (fewest < 0 || af.count(c) < fewest) {
+        fewest = af.count(c);
+        out.letters[at] = l;
+      }
+    }
+  }
+  return out;
+}
+
+bool f_tests_cannot_tell_apart(const AllocationScreen& screen, const Network& network,
+                               const SchemeCode& a, const SchemeCode& b, double alpha) {
+  const ScreenedScheme fine = screen.screen(common_refinement(network, a, b));
+  for (const SchemeCode& s : {a, b}) {
+    const ScreenedScheme coarse = screen.screen(s);
+    if (coarse.degrees_of_freedom == fine.degrees_of_freedom) continue;
+    if (f_test(fine.vtpv, fine.degrees_of_freedom, coarse.vtpv, coarse.degrees_of_freedom, alpha)
+            .rejected)
+      return false;
+  }
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The search
+
+std::string to_string(SearchMode mode) {
+  return mode == SearchMode::Search ? "SEARCH" : "EXHAUSTIVE";
+}
+
+namespace {
+
+SearchRow make_row(const ScreenedScheme& s, const std::optional<SearchRow>& finest, double alpha) {
+  SearchRow row;
+  row.scheme = s.scheme;
+  row.code = nine_letter_code(s.scheme);
+  row.parameters = s.parameters;
+  row.observations = s.observations;
+  row.degrees_of_freedom = s.degrees_of_freedom;
+  row.vtpv = s.vtpv;
+  row.variance_of_unit_weight = s.degrees_of_freedom > 0 ? s.vtpv / s.degrees_of_freedom : 0.0;
+  row.bic = bic(s.vtpv, s.observations, s.degrees_of_freedom);
+  row.aic = aic(s.vtpv, s.observations, s.degrees_of_freedom);
+  if (finest && finest->degrees_of_freedom < s.degrees_of_freedom) {
+    row.against_finest =
+        f_test(finest->vtpv, finest->degrees_of_freedom, s.vtpv, s.degrees_of_freedom, alpha);
+    row.rejected = row.against_finest->rejected;
+  }
+  return row;
+}
+
+// Ranking order: lower BIC first, then the lower index (deterministic across shards).
+bool ranks_before(const SearchRow& a, const SearchRow& b) {
+  if (a.bic != b.bic) return a.bic < b.bic;
+  return search_index(a.scheme) < search_index(b.scheme);
+}
+
+// The rows nested with the best one (either way) whose F-test against it does not reject.
+std::vector<std::string> indistinguishable_from(const Deck* deck, const SearchRow& best,
+                                                const std::vector<SearchRow>& rows, double alpha) {
+  std::vector<std::string> codes;
+  for (const SearchRow& row : rows) {
+    if (row.code == best.code) continue;
+    const bool row_coarser = row.degrees_of_freedom > best.degrees_of_freedom;
+    const SearchRow& fine = row_coarser ? best : row;
+    const SearchRow& coarse = row_coarser ? row : best;
+    if (fine.degrees_of_freedom == coarse.degrees_of_freedom) continue;
+    const bool nested = deck ? is_constraint_of(allocate(coarse.scheme, deck->network),
+                                                allocate(fine.scheme, deck->network))
+                             : letters_nest(coarse.scheme, fine.scheme);
+    if (!nested) continue;
+    const FTest t =
+        f_test(fine.vtpv, fine.degrees_of_freedom, coarse.vtpv, coarse.degrees_of_freedom, alpha);
+    if (!t.rejected) codes.push_back(row.code);
+  }
+  return codes;
+}
+
+struct Candidate {
+  SearchRow row;
+  bool acceptable = false;
+};
+
+// One stepwise walk. `accept(candidate, current)` decides; the coarsest acceptable candidate
+// (most DF, then the lower F probability, then the letter order) is taken.
+SearchRow stepwise(const Deck& deck, const AllocationScreen& screen, const SearchRow& finest,
+                   double alpha, std::uint64_t& screened,
+                   const std::function<bool(const SearchRow&, const SearchRow&)>& accept,
+                   std::vector<SearchRow>* path, std::vector<std::string>* steps, bool f_tests) {
+  SearchRow current = finest;
+  std::array<Allocation, kSearchLetters> per_letter;
+  for (int l = 0; l < kSearchLetters; ++l) {
+    SchemeCode u;
+    u.letters.fill(kSearchLetterValues[static_cast<std::size_t>(l)]);
+    per_letter[static_cast<std::size_t>(l)] = allocate(u, deck.network);
+  }
+  // nests[c][f][k]: letter k of category c is a constraint of letter f of it.
+  std::array<std::array<std::array<bool, kSearchLetters>, kSearchLetters>, kCategories> nests{};
+  for (int c = 0; c < kCategories; ++c)
+    for (int f = 0; f < kSearchLetters; ++f)
+      for (int k = 0; k < kSearchLetters; ++k) {
+        bool ok = true;
+        std::map<int, int> coarse_of_fine;
+        for (std::size_t leg = 0; leg < deck.network.legs.size() && ok; ++leg) {
+          const int pf = *per_letter[static_cast<std::size_t>(f)].parameter(leg, c);
+          const int pk = *per_letter[static_cast<std::size_t>(k)].parameter(leg, c);
+          const auto [it, inserted] = coarse_of_fine.try_emplace(pf, pk);
+          if (!inserted && it->second != pk) ok = false;
+        }
+        nests[static_cast<std::size_t>(c)][static_cast<std::size_t>(f)]
+             [static_cast<std::size_t>(k)] = ok;
+      }
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (int c = 0; c < kCategories; ++c) {
+      const auto from =
+          static_cast<std::size_t>(current.scheme.letters[static_cast<std::size_t>(c)]);
+      std::optional<SearchRow> chosen;
+      bool any = false;
+      for (int l = 0; l < kSearchLetters; ++l)
+        any = any || (static_cast<std::size_t>(l) != from &&
+                      nests[static_cast<std::size_t>(c)][from][static_cast<std::size_t>(l)]);
+      if (!any) continue;
+      const auto variants = screen.screen_variants(current.scheme, c);
+      std::vector<std::pair<int, SearchRow>> acceptable;
+      for (int l = 0; l < kSearchLetters; ++l) {
+        if (static_cast<std::size_t>(l) == from) continue;
+        if (!nests[static_cast<std::size_t>(c)][from][static_cast<std::size_t>(l)]) continue;
+        const ScreenedScheme& s = variants[static_cast<std::size_t>(l)];
+        ++screened;
+        if (s.singular || s.degrees_of_freedom <= current.degrees_of_freedom) continue;
+        SearchRow row = make_row(s, finest, alpha);
+        if (!accept(row, current)) continue;
+        acceptable.push_back({l, row});
+      }
+      for (const auto& [l, row] : acceptable) {
+        // With the F-tests: not significantly worse than a finer acceptable alternative of
+        // the same category that it is a constraint of (a test of fewer constraints has
+        // more power to see the one that matters).
+        bool worse = false;
+        for (const auto& [k, finer] : acceptable)
+          if (f_tests && finer.degrees_of_freedom < row.degrees_of_freedom &&
+              nests[static_cast<std::size_t>(c)][static_cast<std::size_t>(k)]
+                   [static_cast<std::size_t>(l)] &&
+              f_test(finer.vtpv, finer.degrees_of_freedom, row.vtpv, row.degrees_of_freedom, alpha)
+                  .rejected)
+            worse = true;
+        if (worse) continue;
+        const double p = row.against_finest ? row.against_finest->probability : 0.0;
+        if (!chosen || row.degrees_of_freedom > chosen->degrees_of_freedom ||
+            (row.degrees_of_freedom == chosen->degrees_of_freedom &&
+             p < (chosen->against_finest ? chosen->against_finest->probability : 0.0)))
+          chosen = row;
+      }
+      if (chosen) {
+        if (steps) {
+          std::ostringstream sentence;
+          sentence << "S" << c + 1 << ": " << current.code << " -> " << chosen->code << " (DF "
+                   << chosen->degrees_of_freedom;
+          if (chosen->against_finest)
+            sentence << ", F against the finest " << chosen->against_finest->statistic
+                     << ", probability " << chosen->against_finest->probability;
+          sentence << ")";
+          steps->push_back(sentence.str());
+        }
+        current = *chosen;
+        if (path) path->push_back(current);
+        changed = true;
+      }
+    }
+  }
+  return current;
+}
+
+void readjust(const Deck& deck, SearchRow& row) {
+  try {
+    const Deck copy = scheme_deck(deck, row.scheme);
+    const AdjustmentResult r = adjust(copy, {.ordering = ordering_for(OrderingMethod::Amd),
+                                             .observation_statistics = false,
+                                             .ordering_figures = false});
+    row.exact_iterations = static_cast<int>(r.iterations.size());
+    if (!r.converged)
+      row.exact_failure = convergence_failure(copy, r);
+    else
+      row.exact_vtpv = r.vtpv;
+  } catch (const std::exception& e) {
+    row.exact_failure = e.what();
+  }
+}
+
+// The `keep` best rows of a slice, screened on `threads` threads (each its own sub-slice).
+std::vector<SearchRow> exhaustive(const AllocationScreen& screen, SearchSlice slice,
+                                  std::size_t keep, const SearchRow& finest, double alpha,
+                                  unsigned threads, std::uint64_t& screened,
+                                  std::uint64_t& singular) {
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  const std::uint64_t size = slice.last - slice.first;
+  threads =
+      static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(size, 1)));
+  struct Part {
+    std::vector<SearchRow> heap;  // a max-heap by ranks_before: the worst kept on top
+    std::uint64_t screened = 0, singular = 0;
+  };
+  std::vector<Part> parts(threads);
+  const auto work = [&](unsigned t) {
+    const SearchSlice sub{slice.first + size * t / threads, slice.first + size * (t + 1) / threads};
+    Part& part = parts[t];
+    screen.screen_all(sub, [&](const ScreenedScheme& s) {
+      ++part.screened;
+      if (s.singular || s.degrees_of_freedom <= 0) {
+        ++part.singular;
+        return;
+      }
+      const double b = bic(s.vtpv, s.observations, s.degrees_of_freedom);
+      if (part.heap.size() == keep &&
+          !(b < part.heap.front().bic ||
+            (b == part.heap.front().bic &&
+             search_index(s.scheme) < search_index(part.heap.front().scheme))))
+        return;
+      part.heap.push_back(make_row(s, finest, alpha));
+      std::push_heap(part.heap.begin(), part.heap.end(), ranks_before);
+      if (part.heap.size() > keep) {
+        std::pop_heap(part.heap.begin(), part.heap.end(), ranks_before);
+        part.heap.pop_back();
+      }
+    });
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  std::vector<SearchRow> rows;
+  for (Part& part : parts) {
+    screened += part.screened;
+    singular += part.singular;
+    rows.insert(rows.end(), part.heap.begin(), part.heap.end());
+  }
+  std::sort(rows.begin(), rows.end(), ranks_before);
+  if (rows.size() > keep) rows.resize(keep);
+  return rows;
+}
+
+}  // namespace
+
+AllocationSearch run_allocation_search(const Deck& deck, const AllocationScreen& screen,
+                                       const SearchRequest& request) {
+  const double start = cpu_seconds();
+  AllocationSearch search;
+  search.mode = request.mode;
+  search.alpha = deck.options.alpha;
+  const double alpha = search.alpha;
+  const ScreenedScheme finest = screen.screen(uniform_scheme(AllocationLetter::A));
+  if (finest.singular || finest.degrees_of_freedom <= 0)
+    throw AdjustmentError(
+        "the allocation search needs the finest scheme AAAAAAAAA (a set of every parameter "
+        "per leg) to be determined, with degrees of freedom, as the reference of its F-tests; "
+        "the observations do not determine it");
+  search.finest = make_row(finest, std::nullopt, alpha);
+  if (request.mode == SearchMode::Search) {
+    search.slice = {0, 0};
+    search.schemes_screened = 1;
+    search.ranking.push_back(search.finest);
+    const SearchRow best = stepwise(
+        deck, screen, search.finest, alpha, search.schemes_screened,
+        [alpha](const SearchRow& candidate, const SearchRow& current) {
+          // Not rejected against the finest (all constraints so far together) nor against the
+          // current scheme (the one constraint added: the sharper test of it).
+          if (candidate.rejected) return false;
+          return !f_test(current.vtpv, current.degrees_of_freedom, candidate.vtpv,
+                         candidate.degrees_of_freedom, alpha)
+                      .rejected;
+        },
+        &search.ranking, &search.steps, true);
+    std::uint64_t extra = 0;
+    search.bic_choice =
+        stepwise(
+            deck, screen, search.finest, alpha, extra,
+            [](const SearchRow& c, const SearchRow& cur) { return c.bic < cur.bic; }, nullptr,
+            nullptr, false)
+            .code;
+    search.aic_choice =
+        stepwise(
+            deck, screen, search.finest, alpha, extra,
+            [](const SearchRow& c, const SearchRow& cur) { return c.aic < cur.aic; }, nullptr,
+            nullptr, false)
+            .code;
+    search.schemes_screened += extra;
+    search.best = search.ranking.size() - 1;
+    (void)best;
+  } else {
+    search.slice = request.slice;
+    search.keep = request.keep;
+    search.ranking = exhaustive(screen, request.slice, request.keep, search.finest, alpha,
+                                request.threads, search.schemes_screened, search.singular);
+    if (!search.ranking.empty()) search.best = 0;
+  }
+  if (search.best)
+    search.indistinguishable =
+        indistinguishable_from(&deck, search.ranking[*search.best], search.ranking, alpha);
+  search.processor_seconds = cpu_seconds() - start;
+  // Re-adjust the best rows rigorously: the finest, the best, then the ranking's order.
+  if (request.exact == 0) return search;
+  readjust(deck, search.finest);
+  std::vector<std::size_t> order;
+  if (search.best) order.push_back(*search.best);
+  for (std::size_t i = 0; i < search.ranking.size(); ++i)
+    if (!search.best || i != *search.best) order.push_back(i);
+  std::size_t done = 0;
+  for (std::size_t i : order) {
+    if (done == request.exact) break;
+    SearchRow& row = search.ranking[i];
+    if (row.code == search.finest.code) {  // SEARCH starts its path at the finest
+      row.exact_vtpv = search.finest.exact_vtpv;
+      row.exact_iterations = search.finest.exact_iterations;
+      row.exact_failure = search.finest.exact_failure;
+      continue;
+    }
+    readjust(deck, row);
+    ++done;
+  }
+  return search;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Shard tables
+
+namespace {
+
+std::string exact_digits(double value) {
+  std::ostringstream out;
+  out.precision(17);
+  out << value;
+  return out.str();
+}
+
+void write_row(std::ostringstream& out, const SearchRow& row) {
+  out << "#! row " << row.code << ' ' << row.parameters << ' ' << row.observations << '\n';
+  out << row.code << ' ' << row.degrees_of_freedom << ' ' << exact_digits(row.vtpv) << ' '
+      << exact_digits(row.variance_of_unit_weight) << '\n';
+}
+
+std::vector<std::string_view> words_of(std::string_view line) {
+  std::vector<std::string_view> words;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    if (i > start) words.push_back(line.substr(start, i - start));
+  }
+  return words;
+}
+
+int column_of(std::string_view line, std::string_view word) {
+  return static_cast<int>(word.data() - line.data()) + 1;
+}
+
+// Parses a number of a shard table, naming the line and column when it is not one.
+template <typename T>
+T number_of(std::string_view line, int line_number, std::string_view word, const char* what) {
+  const std::string text(word);
+  std::size_t used = 0;
+  T value{};
+  try {
+    if constexpr (std::is_same_v<T, double>)
+      value = std::stod(text, &used);
+    else
+      value = static_cast<T>(std::stoull(text, &used));
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty())
+    throw PriorResultsError(line_number, column_of(line, word),
+                            std::string("expected ") + what + ", found \"" + text + "\"");
+  return value;
+}
+
+std::string_view value_of(std::string_view line, int line_number, std::string_view word,
+                          std::string_view key) {
+  if (word.substr(0, key.size()) != key || word.size() <= key.size() || word[key.size()] != '=')
+    throw PriorResultsError(
+        line_number, column_of(line, word),
+        "expected " + std::string(key) + "=..., found \"" + std::string(word) + "\"");
+  return word.substr(key.size() + 1);
+}
+
+struct ShardTable {
+  SearchSlice slice;
+  std::uint64_t screened = 0, singular = 0;
+  double alpha = 0.05;
+  std::size_t keep = 20;
+  std::vector<ScreenedScheme> rows;  // the finest first
+};
+
+ShardTable read_shard_table(std::string_view text) {
+  ShardTable table;
+  bool header = false;
+  std::optional<ScreenedScheme> pending;
+  int line_number = 0;
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    const std::string_view line = text.substr(0, end);
+    text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
+    ++line_number;
+    const std::vector<std::string_view> words = words_of(line);
+    if (words.empty()) continue;
+    if (words[0] == "#!") {
+      if (words.size() >= 2 && words[1] == "search") {
+        if (words.size() != 9)
+          throw PriorResultsError(line_number, 1,
+                                  "expected \"#! search EXHAUSTIVE first= last= screened= "
+                                  "singular= alpha= keep=\"");
+        table.slice.first = number_of<std::uint64_t>(
+            line, line_number, value_of(line, line_number, words[3], "first"), "a number");
+        table.slice.last = number_of<std::uint64_t>(
+            line, line_number, value_of(line, line_number, words[4], "last"), "a number");
+        table.screened = number_of<std::uint64_t>(
+            line, line_number, value_of(line, line_number, words[5], "screened"), "a number");
+        table.singular = number_of<std::uint64_t>(
+            line, line_number, value_of(line, line_number, words[6], "singular"), "a number");
+        table.alpha = number_of<double>(line, line_number,
+                                        value_of(line, line_number, words[7], "alpha"), "a number");
+        table.keep = number_of<std::size_t>(
+            line, line_number, value_of(line, line_number, words[8], "keep"), "a number");
+        if (table.slice.first > table.slice.last || table.slice.last > kSearchSpaceSize)
+          throw PriorResultsError(line_number, column_of(line, words[3]),
+                                  "the slice lies outside the 6^9 schemes");
+        header = true;
+      } else if (words.size() == 5 && words[1] == "row") {
+        const auto code = SchemeCode::parse(words[2]);
+        if (!code || words[2].size() != 9 || words[2].find('-') != std::string_view::npos)
+          throw PriorResultsError(
+              line_number, column_of(line, words[2]),
+              "expected a nine-letter code A-F, found \"" + std::string(words[2]) + "\"");
+        pending = ScreenedScheme{};
+        pending->scheme = *code;
+        pending->parameters = number_of<int>(line, line_number, words[3], "a parameter count");
+        pending->observations = number_of<int>(line, line_number, words[4], "an observation count");
+      } else {
+        throw PriorResultsError(line_number, 1,
+                                "expected \"#! search ...\" or \"#! row CODE PARAMETERS "
+                                "OBSERVATIONS\"");
+      }
+      continue;
+    }
+    if (words[0][0] == '#') continue;
+    if (!pending) throw PriorResultsError(line_number, 1, "a row without its \"#! row\" line");
+    if (words.size() != 4 || words[0] != nine_letter_code(pending->scheme))
+      throw PriorResultsError(line_number, 1,
+                              "expected \"" + nine_letter_code(pending->scheme) +
+                                  " DF VTPV VARIANCE\", as the \"#! row\" line before it says");
+    pending->degrees_of_freedom = number_of<int>(line, line_number, words[1], "DF");
+    pending->vtpv = number_of<double>(line, line_number, words[2], "V'PV");
+    table.rows.push_back(*pending);
+    pending.reset();
+  }
+  if (!header) throw PriorResultsError(1, 1, "not a shard table: no \"#! search\" line");
+  if (table.rows.empty() || search_index(table.rows.front().scheme) != 0)
+    throw PriorResultsError(line_number, 1, "the finest scheme AAAAAAAAA is not the first row");
+  return table;
+}
+
+}  // namespace
+
+std::string shard_table(const AllocationSearch& search) {
+  std::ostringstream out;
+  out << "# inertc allocation search: schemes " << search.slice.first << " to " << search.slice.last
+      << " (exclusive) of the 6^9, ranked by BIC; merge with inertc --compare\n";
+  out << "#! search " << to_string(search.mode) << " first=" << search.slice.first
+      << " last=" << search.slice.last << " screened=" << search.schemes_screened
+      << " singular=" << search.singular << " alpha=" << exact_digits(search.alpha)
+      << " keep=" << search.keep << '\n';
+  write_row(out, search.finest);
+  for (const SearchRow& row : search.ranking) write_row(out, row);
+  return out.str();
+}
+
+bool is_shard_table(std::string_view text) {
+  for (std::size_t start = 0; start < text.size();) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::vector<std::string_view> words = words_of(text.substr(start, end - start));
+    if (words.size() >= 2 && words[0] == "#!" && words[1] == "search") return true;
+    start = end + 1;
+  }
+  return false;
+}
+
+AllocationSearch merge_shard_tables(const std::vector<std::string>& tables, std::size_t keep) {
+  AllocationSearch search;
+  search.mode = SearchMode::Exhaustive;
+  search.keep = keep;
+  std::vector<ShardTable> shards;
+  for (const std::string& text : tables) shards.push_back(read_shard_table(text));
+  if (shards.empty()) throw std::invalid_argument("no shard table to merge");
+  std::sort(shards.begin(), shards.end(),
+            [](const ShardTable& a, const ShardTable& b) { return a.slice.first < b.slice.first; });
+  const ScreenedScheme finest = shards.front().rows.front();
+  search.alpha = shards.front().alpha;
+  search.finest = make_row(finest, std::nullopt, search.alpha);
+  search.slice = {shards.front().slice.first, shards.back().slice.last};
+  std::vector<SearchRow> rows;
+  for (std::size_t i = 0; i < shards.size(); ++i) {
+    const ShardTable& shard = shards[i];
+    if (i > 0 && shard.slice.first < shards[i - 1].slice.last)
+      throw std::invalid_argument("the shard tables overlap: schemes " +
+                                  std::to_string(shard.slice.first) + " to " +
+                                  std::to_string(shards[i - 1].slice.last) + " appear twice");
+    if (i > 0 && shard.slice.first > shards[i - 1].slice.last)
+      throw std::invalid_argument("the shard tables leave out schemes " +
+                                  std::to_string(shards[i - 1].slice.last) + " to " +
+                                  std::to_string(shard.slice.first));
+    const ScreenedScheme& f = shard.rows.front();
+    if (f.degrees_of_freedom != finest.degrees_of_freedom || f.vtpv != finest.vtpv ||
+        shard.alpha != search.alpha)
+      throw std::invalid_argument(
+          "the shard tables disagree on the finest scheme or ALPHA: not from the same deck");
+    if (shard.keep < keep)
+      throw std::invalid_argument("a shard kept " + std::to_string(shard.keep) +
+                                  " rows, fewer than the " + std::to_string(keep) +
+                                  " of the merged ranking");
+    search.schemes_screened += shard.screened;
+    search.singular += shard.singular;
+    for (std::size_t r = 1; r < shard.rows.size(); ++r)
+      rows.push_back(make_row(shard.rows[r], search.finest, search.alpha));
+  }
+  std::sort(rows.begin(), rows.end(), ranks_before);
+  if (rows.size() > keep) rows.resize(keep);
+  search.ranking = std::move(rows);
+  if (!search.ranking.empty()) {
+    search.best = 0;
+    search.indistinguishable =
+        indistinguishable_from(nullptr, search.ranking.front(), search.ranking, search.alpha);
+  }
+  return search;
+}
+
+}  // namespace inertc
