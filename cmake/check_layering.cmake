@@ -1,38 +1,39 @@
 # cmake -DSOURCE_DIR=<tree> -DSTAGES_FILE=<file> [-DREADME=<README.md>] -P check_layering.cmake
 #
 # Fails when a file of one stage includes a header of a later stage: the direction of the data
-# flow that src/CMakeLists.txt gives its libraries. STAGES_FILE sets INERTC_STAGES (in the
-# order of the flow) and INERTC_STAGE_<stage> (the concepts of each), as src/CMakeLists.txt
-# writes them; the two main files are checked at the stage of the library they link
-# (INERTC_MAIN_<file>). Each violation is printed as "<file> includes inertc/<header>.hpp of
-# stage <later>, after its own stage <stage>".
+# flow that src/CMakeLists.txt gives its libraries. A stage is a pair of folders,
+# include/inertc/<stage>/ and src/<stage>/; STAGES_FILE sets INERTC_STAGES (in the order of the
+# flow), as src/CMakeLists.txt writes it, and the files of each stage are read from its folders.
+# A file in the folders of stage X may include "inertc/<Y>/<name>.hpp" only for Y = X or a stage
+# before X. The main files src/<main>.cpp (INERTC_MAINS) are checked at the stage of the library
+# they link (INERTC_MAIN_<main>). Each violation is printed as "<file> includes
+# inertc/<later>/<name>.hpp of stage <later>, after its own stage <stage>".
 cmake_minimum_required(VERSION 3.25)
 include("${STAGES_FILE}")
 
 set(index 0)
 foreach(stage ${INERTC_STAGES})
-  foreach(name ${INERTC_STAGE_${stage}})
-    set(stage_of_${name} ${stage})
-    set(rank_of_${name} ${index})
-  endforeach()
   set(rank_of_stage_${stage} ${index})
   math(EXPR index "${index} + 1")
 endforeach()
 
 set(violations 0)
 function(check_file file stage)
-  if(NOT EXISTS "${SOURCE_DIR}/${file}")
-    return()
-  endif()
-  file(STRINGS "${SOURCE_DIR}/${file}" lines REGEX "^#include \"inertc/[a-z_0-9]+\\.hpp\"")
+  file(STRINGS "${SOURCE_DIR}/${file}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<]inertc/")
   foreach(line ${lines})
-    string(REGEX REPLACE "^#include \"inertc/([a-z_0-9]+)\\.hpp\".*" "\\1" header "${line}")
-    if(NOT DEFINED rank_of_${header})
-      message("${file} includes inertc/${header}.hpp, which is in no stage")
-      math(EXPR violations "${violations} + 1")
-    elseif(rank_of_${header} GREATER rank_of_stage_${stage})
-      message("${file} includes inertc/${header}.hpp of stage ${stage_of_${header}}, after its "
-              "own stage ${stage}")
+    if(line MATCHES "inertc/([a-z_0-9]+)/([a-z_0-9]+)\\.hpp")
+      set(included ${CMAKE_MATCH_1})
+      set(header "inertc/${CMAKE_MATCH_1}/${CMAKE_MATCH_2}.hpp")
+      if(NOT DEFINED rank_of_stage_${included})
+        message("${file} includes ${header}, whose folder is no stage")
+        math(EXPR violations "${violations} + 1")
+      elseif(rank_of_stage_${included} GREATER rank_of_stage_${stage})
+        message("${file} includes ${header} of stage ${included}, after its own stage ${stage}")
+        math(EXPR violations "${violations} + 1")
+      endif()
+    else()
+      string(STRIP "${line}" line)
+      message("${file}: '${line}' names no stage's folder (\"inertc/<stage>/<name>.hpp\")")
       math(EXPR violations "${violations} + 1")
     endif()
   endforeach()
@@ -40,17 +41,25 @@ function(check_file file stage)
 endfunction()
 
 foreach(stage ${INERTC_STAGES})
-  foreach(name ${INERTC_STAGE_${stage}})
-    check_file("include/inertc/${name}.hpp" ${stage})
-    check_file("src/${name}.cpp" ${stage})
+  file(GLOB files RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/include/inertc/${stage}/*.hpp"
+       "${SOURCE_DIR}/src/${stage}/*.cpp")
+  set(headers_of_${stage})
+  foreach(file ${files})
+    check_file("${file}" ${stage})
+    if(file MATCHES "^include/inertc/[a-z_0-9]+/([a-z_0-9]+)\\.hpp$")
+      list(APPEND headers_of_${stage} ${CMAKE_MATCH_1})
+    endif()
   endforeach()
 endforeach()
 foreach(main ${INERTC_MAINS})
-  check_file("src/${main}.cpp" ${INERTC_MAIN_${main}})
+  if(EXISTS "${SOURCE_DIR}/src/${main}.cpp")
+    check_file("src/${main}.cpp" ${INERTC_MAIN_${main}})
+  endif()
 endforeach()
 
-# README.md's table "The code, in the order the data flows" (when README is given): every
-# header named in the rows of the library that holds it.
+# README.md's table "The code, in the order the data flows" (when README is given): a row per
+# library `inertc_<stage>` whose folder column is `<stage>/`, and every header of the folder
+# named in the rows of its library.
 if(DEFINED README)
   file(READ "${README}" text)
   string(FIND "${text}" "## The code, in the order the data flows" begin)
@@ -63,8 +72,17 @@ if(DEFINED README)
   set(rows ${lines})
   set(library "")
   foreach(row ${rows})
-    if(row MATCHES "^\\| `inertc_([a-z]+)`")
+    if(row MATCHES "^\\| `inertc_([a-z]+)` *\\| *`([a-z]+)/`")
       set(library ${CMAKE_MATCH_1})
+      if(NOT CMAKE_MATCH_2 STREQUAL library)
+        message("README.md's table of the code gives inertc_${library} the folder "
+                "${CMAKE_MATCH_2}/, not ${library}/")
+        math(EXPR violations "${violations} + 1")
+      endif()
+    elseif(row MATCHES "^\\| `inertc_([a-z]+)`")
+      set(library ${CMAKE_MATCH_1})
+      message("README.md's table of the code names no folder (`${library}/`) for inertc_${library}")
+      math(EXPR violations "${violations} + 1")
     endif()
     string(REGEX MATCHALL "`[a-z_0-9]+\\.(hpp|cpp)`" files "${row}")
     foreach(file ${files})
@@ -75,10 +93,10 @@ if(DEFINED README)
   # A header may also be mentioned in another library's row (as what that one uses); it must
   # be named at least once in its own.
   foreach(stage ${INERTC_STAGES})
-    foreach(name ${INERTC_STAGE_${stage}})
-      if(EXISTS "${SOURCE_DIR}/include/inertc/${name}.hpp" AND NOT stage IN_LIST listed_under_${name})
+    foreach(name ${headers_of_${stage}})
+      if(NOT stage IN_LIST listed_under_${name})
         message("README.md's table of the code does not name ${name}.hpp in the row of its "
-                "library inertc_${stage}")
+                "library inertc_${stage} (folder ${stage}/)")
         math(EXPR violations "${violations} + 1")
       endif()
     endforeach()
@@ -87,7 +105,7 @@ endif()
 
 if(violations GREATER 0)
   message(FATAL_ERROR "${violations} include(s) against the data flow or README rows out of "
-                      "step with src/CMakeLists.txt")
+                      "step with the stages' folders")
 endif()
 list(JOIN INERTC_STAGES " -> " flow)
 message("every include follows the data flow: ${flow}")

@@ -46,24 +46,24 @@ add_test(NAME sources_cite_only_the_repository
          WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(sources_cite_only_the_repository PROPERTIES LABELS regression)
 
-# No file includes a header of a later stage of the data flow (src/CMakeLists.txt), and the
-# README's table of the code names every header under its own library. The probe
-# is a two-stage tree whose first stage includes the second's header: the check must name it.
+# No file includes a header of a later stage's folder (src/CMakeLists.txt), and the README's
+# table of the code names every header under its own library and folder. The probe is a
+# two-stage tree whose first stage's folder includes the second's header: the check must name it.
 add_test(NAME layering
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DSTAGES_FILE=${INERTC_STAGES_FILE} -DREADME=${PROJECT_SOURCE_DIR}/README.md
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
 set_tests_properties(layering PROPERTIES LABELS regression)
 set(probe "${CMAKE_CURRENT_BINARY_DIR}/layering-probe")
-file(CONFIGURE OUTPUT "${probe}/src/first.cpp" CONTENT "#include \"inertc/second.hpp\"\n")
-file(CONFIGURE OUTPUT "${probe}/include/inertc/second.hpp" CONTENT "#pragma once\n")
-file(CONFIGURE OUTPUT "${probe}/stages.cmake"
-     CONTENT "set(INERTC_STAGES one two)\nset(INERTC_STAGE_one first)\nset(INERTC_STAGE_two second)\n")
+file(CONFIGURE OUTPUT "${probe}/src/one/first.cpp" CONTENT "#include \"inertc/two/second.hpp\"\n")
+file(CONFIGURE OUTPUT "${probe}/include/inertc/two/second.hpp" CONTENT "#pragma once\n")
+file(CONFIGURE OUTPUT "${probe}/stages.cmake" CONTENT "set(INERTC_STAGES one two)\n")
 add_test(NAME layering_names_an_include_against_the_flow
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${probe} -DSTAGES_FILE=${probe}/stages.cmake
                  -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
 set_tests_properties(layering_names_an_include_against_the_flow PROPERTIES LABELS regression
-  PASS_REGULAR_EXPRESSION "src/first.cpp includes inertc/second.hpp of stage two, after its own stage one")
+  PASS_REGULAR_EXPRESSION
+  "src/one/first.cpp includes inertc/two/second.hpp of stage two, after its own stage one")
 
 # Benchmarks (label bench, excluded from the default test run).
 add_subdirectory(bench)
