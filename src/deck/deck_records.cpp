@@ -196,6 +196,19 @@ std::optional<std::string> set_number_option(Options& o, std::string_view key,
   // of a sensible size would be found.
   if (key == "ALPHA0") return read_option_in_range(key, value, kSignificanceRange, o.alpha0);
   if (key == "BETA0") return read_option_in_range(key, value, kPowerRange, o.beta0);
+  if (key == "ALPHAF") return read_option_in_range(key, value, kSignificanceRange, o.alpha_family);
+  if (key == "SNOOPMAX") {
+    if (value == "AUTO") {
+      o.max_suspects = 0;
+      return std::nullopt;
+    }
+    const auto v = parse_number(value);
+    const bool digits = !value.empty() && std::all_of(value.begin(), value.end(),
+                                                      [](char c) { return c >= '0' && c <= '9'; });
+    if (!digits || !v || *v < 1.0 || *v > 1e6) return "SNOOPMAX=AUTO or an integer 1-1000000";
+    o.max_suspects = static_cast<int>(*v);
+    return std::nullopt;
+  }
   if (key == "MAXITER") {
     const auto v = parse_number(value);
     const bool digits = !value.empty() && std::all_of(value.begin(), value.end(),
@@ -237,6 +250,12 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
     o.snoop = *mode;
     return std::nullopt;
   }
+  if (key == "SNOOPLEVEL") {
+    const auto level = snoop_level_named(value);
+    if (!level) return "SNOOPLEVEL=FAMILY or READING";
+    o.snoop_level = *level;
+    return std::nullopt;
+  }
   if (key == "EXTERNAL") {
     const auto method = external_method_named(value);
     if (!method) return "EXTERNAL=AUTO, EXACT or BOUND";
@@ -266,7 +285,7 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
 /// if the value is bad.
 std::optional<std::string> set_option(Options& o, std::string_view key, std::string_view value) {
   const bool word = key == "ORDER" || key == "MODEL" || key == "T0" || key == "PRINT" ||
-                    key == "SNOOP" || key == "EXTERNAL" || key == "VCE" || key == "NUMBERS";
+                    key == "SNOOP" || key == "SNOOPLEVEL" || key == "EXTERNAL" || key == "VCE" || key == "NUMBERS";
   return word ? set_word_option(o, key, value) : set_number_option(o, key, value);
 }
 

@@ -25,7 +25,7 @@ const std::vector<std::string>& option_keys() {
   static const std::vector<std::string> keys{
       "SDLAT",  "SDLON", "SDHGT", "VARIANCE", "MAXITER", "CONVERGE",
       "ALPHA",  "ORDER", "MODEL", "T0",       "PRINT",   "FARREADING",
-      "ALPHA0", "BETA0", "SNOOP", "EXTERNAL", "VCE",     "NUMBERS"};
+      "ALPHA0", "BETA0", "SNOOP", "SNOOPLEVEL", "ALPHAF", "SNOOPMAX", "EXTERNAL", "VCE", "NUMBERS"};
   return keys;
 }
 
@@ -72,6 +72,10 @@ std::optional<SnoopMode> snoop_mode_named(std::string_view word) {
   return named(word, {SnoopMode::Report, SnoopMode::Remove, SnoopMode::Off});
 }
 
+std::optional<SnoopLevel> snoop_level_named(std::string_view word) {
+  return named(word, {SnoopLevel::Family, SnoopLevel::Reading});
+}
+
 std::optional<ExternalMethod> external_method_named(std::string_view word) {
   return named(word, {ExternalMethod::Auto, ExternalMethod::Exact, ExternalMethod::Bound});
 }
@@ -105,6 +109,10 @@ std::string to_string(PrintSection s) {
       return "ECHO";
   }
   return "?";
+}
+
+std::string to_string(SnoopLevel l) {
+  return l == SnoopLevel::Family ? "FAMILY" : "READING";
 }
 
 std::string to_string(SnoopMode m) {

@@ -535,7 +535,7 @@ class RemovalUpdate {
 };
 
 Suspect suspect_from(const ReadingTest& worst, std::size_t original_reading, int round,
-                     const BMethodLevels& levels) {
+                     const BMethodLevels& levels, double variance, int tested) {
   Suspect s;
   s.ref = {worst.ref.leg, original_reading};
   s.line = worst.line;
@@ -547,18 +547,37 @@ Suspect suspect_from(const ReadingTest& worst, std::size_t original_reading, int
   s.critical = levels.critical_q;
   s.f_statistic = worst.f_statistic;
   s.blunder = worst.blunder;
+  s.p_value = chi_square_p_value(levels.q, worst.statistic);
+  s.p_value_family = -std::expm1(static_cast<double>(tested) * std::log1p(-s.p_value));
+  const Eigen::Matrix3d covariance = variance * worst.information.inverse();
+  s.blunder_sd = covariance.diagonal().cwiseSqrt();
   return s;
 }
 
 }  // namespace
 
+int suspect_limit(const Options& options, int tested) {
+  if (options.max_suspects > 0) return options.max_suspects;
+  return std::max(kSnoopRounds, tested / 20);
+}
+
 SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const VarianceModel& model,
                      SnoopRounds rounds) {
   SnoopingResult out;
   out.all_readings = summary_of(result);
-  const BMethodLevels levels = b_method(deck.options.alpha0, deck.options.beta0, 3);
   auto cofactors = std::make_unique<ReadingCofactors>(result);
-  out.tests = test_readings(deck, result, *cofactors, levels);
+  // The level follows from the readings the first round finds testable and stays for all
+  // rounds: a family-wise level for the list the rounds make, not for each round's list.
+  out.tests = test_readings(deck, result, *cofactors,
+                            b_method(deck.options.alpha0, deck.options.beta0, 3));
+  const int tested = out.tests.testable_count();
+  out.level = detection_level(deck.options, tested);
+  const BMethodLevels levels = out.level.in_force;
+  if (levels.alpha_q != out.tests.levels.alpha_q)
+    apply_levels(out.tests, levels, result.degrees_of_freedom);
+  const int limit = suspect_limit(deck.options, tested);
+  out.suspect_limit = limit;
+  const double variance = deck.options.variance;
   out.external = external_reliability(deck, result, *cofactors, out.tests, deck.options.external);
   if (deck.options.snoop == SnoopMode::Off) return out;
   // original[l][k]: index in the given deck's leg l of reading k of the current deck's leg l.
@@ -611,7 +630,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     predicted.reset();
   };
   for (int round = 1;;) {
-    const ReadingTest* worst = round <= kSnoopRounds ? most_significant(*tests) : nullptr;
+    const ReadingTest* worst = round <= limit ? most_significant(*tests) : nullptr;
     if (!worst) {
       if (predicted) {
         // The predicted rounds end with the adjustment of the cleaned deck. A solution farther
@@ -622,11 +641,12 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
         if (largest_shift(deck, *base, predicted->values, base->values) > deck.options.converge) {
           if (!adjust_current(out.suspects.back().line, true)) break;
           retest();
-          if (round <= kSnoopRounds) continue;
+          if (round <= limit) continue;
         }
       }
-      if (round > kSnoopRounds && most_significant(*tests))
-        out.stopped = "the snooping stopped after " + std::to_string(kSnoopRounds) + " suspects";
+      if (round > limit && most_significant(*tests))
+        out.stopped = "the snooping stopped after " + std::to_string(limit) +
+                      " suspects (SNOOPMAX=)";
       break;
     }
     if (df <= 3) {
@@ -635,8 +655,8 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
       if (predicted) adjust_current(out.suspects.back().line, false);
       break;
     }
-    const Suspect s =
-        suspect_from(*worst, original[worst->ref.leg][worst->ref.reading], round, levels);
+    const Suspect s = suspect_from(*worst, original[worst->ref.leg][worst->ref.reading], round,
+                                   levels, variance, tested);
     Deck next = without_reading(current_deck, worst->ref);
     auto& map = original[worst->ref.leg];
     map.erase(map.begin() + static_cast<std::ptrdiff_t>(worst->ref.reading));
@@ -660,6 +680,16 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
       if (!adjust_current(s.line, true)) break;
       retest();
     }
+  }
+  // Flagged: above the B-method's per-reading value in the last round's tests, not suspect.
+  if (out.level.per_reading.critical_q < levels.critical_q) {
+    for (const ReadingTest& t : tests->readings)
+      if (t.testable && !t.rejected && t.statistic > out.level.per_reading.critical_q)
+        out.flagged.push_back(suspect_from(t, original[t.ref.leg][t.ref.reading], 0, levels,
+                                           variance, tested));
+    std::sort(out.flagged.begin(), out.flagged.end(), [](const Suspect& a, const Suspect& b) {
+      return a.statistic != b.statistic ? a.statistic > b.statistic : a.line < b.line;
+    });
   }
   if (adjusted && deck.options.snoop == SnoopMode::Remove) {
     // SNOOP=REMOVE prints the cleaned adjustment in full (sections 3 to 16): it is made again

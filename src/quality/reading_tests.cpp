@@ -319,6 +319,57 @@ ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
   return tests;
 }
 
+DetectionLevel detection_level(const Options& options, int tested) {
+  DetectionLevel level;
+  level.mode = options.snoop_level;
+  level.tested = tested;
+  level.per_reading = b_method(options.alpha0, options.beta0, 3);
+  level.in_force = level.per_reading;
+  if (options.snoop_level == SnoopLevel::Family && tested > 0) {
+    level.alpha_family = options.alpha_family;
+    level.in_force = b_method_at_level_q(sidak_level(options.alpha_family, tested),
+                                         options.beta0, 3);
+  } else {
+    level.alpha_family = -std::expm1(static_cast<double>(tested) *
+                                      std::log1p(-level.per_reading.alpha_q));
+  }
+  return level;
+}
+
+void apply_levels(ReadingTests& tests, const BMethodLevels& levels, int degrees_of_freedom) {
+  const double grow = std::sqrt(levels.lambda0 / tests.levels.lambda0);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const int df = degrees_of_freedom;
+  tests.levels = levels;
+  tests.tau_critical = df >= 2 ? tau_critical(levels.alpha0, df) : nan;
+  tests.f_critical = df > levels.q ? f_critical(levels.alpha_q, levels.q, df) : nan;
+  for (ReadingTest& t : tests.readings) {
+    if (!t.testable) continue;
+    t.rejected = t.statistic > levels.critical_q;
+    t.mdb *= grow;
+    t.mdb_vector *= grow;
+    t.mdb_extent *= grow;
+    // lambda_x = nabla'(C'PC)nabla / sigma0^2 - lambda0 is quadratic in the MDB's length.
+    t.bias_to_noise *= grow;
+  }
+  for (DifferenceTest& d : tests.differences) {
+    if (!std::isfinite(d.w)) continue;
+    d.w_rejected = std::abs(d.w) > levels.critical_w;
+    d.tau_rejected = std::abs(d.tau) > tests.tau_critical;
+    d.mdb *= grow;
+  }
+}
+
+ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
+                           const ReadingCofactors& cofactors) {
+  ReadingTests tests =
+      test_readings(deck, result, cofactors, b_method(deck.options.alpha0, deck.options.beta0, 3));
+  const DetectionLevel level = detection_level(deck.options, tests.testable_count());
+  if (level.in_force.alpha_q != tests.levels.alpha_q)
+    apply_levels(tests, level.in_force, result.degrees_of_freedom);
+  return tests;
+}
+
 ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                            const BMethodLevels& levels) {
   return test_readings(deck, result, ReadingCofactors(result), levels);

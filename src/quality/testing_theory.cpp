@@ -33,6 +33,35 @@ BMethodLevels b_method(double alpha0, double beta0, int q) {
   return levels;
 }
 
+BMethodLevels b_method_at_level_q(double alpha_q, double beta0, int q) {
+  if (!(alpha_q > 0.0 && alpha_q < 1.0)) throw std::invalid_argument("alpha_q outside (0, 1)");
+  if (!(beta0 > 0.0 && beta0 < 1.0)) throw std::invalid_argument("beta0 outside (0, 1)");
+  if (beta0 <= alpha_q) throw std::invalid_argument("beta0 must exceed alpha_q");
+  if (q < 1) throw std::invalid_argument("q must be at least 1");
+  const boost::math::normal normal;
+  const boost::math::chi_squared null(q);
+  BMethodLevels levels;
+  levels.beta0 = beta0;
+  levels.q = q;
+  levels.alpha_q = alpha_q;
+  levels.critical_q = boost::math::quantile(boost::math::complement(null, alpha_q));
+  // P(chi-square(q, lambda0) <= critical_q) = 1 - beta0.
+  levels.lambda0 = boost::math::non_central_chi_squared::find_non_centrality(
+      static_cast<double>(q), levels.critical_q, 1.0 - beta0);
+  const double z_beta = boost::math::quantile(normal, beta0);
+  levels.critical_w = std::sqrt(levels.lambda0) - z_beta;
+  levels.alpha0 = 2.0 * boost::math::cdf(boost::math::complement(normal, levels.critical_w));
+  return levels;
+}
+
+double sidak_level(double alpha_family, int tests) {
+  if (!(alpha_family > 0.0 && alpha_family < 1.0))
+    throw std::invalid_argument("alpha_family outside (0, 1)");
+  if (tests < 1) throw std::invalid_argument("at least one test");
+  // -expm1(log1p(-a) / m): no loss of digits for small levels and many tests.
+  return -std::expm1(std::log1p(-alpha_family) / static_cast<double>(tests));
+}
+
 double tau_critical(double alpha, int df) {
   if (!(alpha > 0.0 && alpha < 1.0)) throw std::invalid_argument("alpha outside (0, 1)");
   if (df < 2) throw std::invalid_argument("the tau-test needs at least 2 degrees of freedom");
@@ -52,6 +81,12 @@ double f_statistic(double t_q, int q, double vtpv_over_sigma0_squared, int df) {
   const double rest = vtpv_over_sigma0_squared - t_q;
   if (df <= q || !(rest > 0.0)) return std::numeric_limits<double>::quiet_NaN();
   return (t_q / q) / (rest / (df - q));
+}
+
+double chi_square_p_value(int q, double statistic) {
+  if (!(statistic > 0.0)) return 1.0;
+  const boost::math::chi_squared null(q);
+  return boost::math::cdf(boost::math::complement(null, statistic));
 }
 
 double chi_square_power(int q, double critical, double lambda) {

@@ -70,7 +70,7 @@ std::string option_line(std::string_view key, std::string_view value, std::strin
 void write_options(Listing& listing, const Deck& deck) {
   const Options& o = deck.options;
   const Ellipsoid& e = deck.ellipsoid;
-  listing.keep(19);
+  listing.keep(22);
   listing.line(" OPTIONS IN FORCE");
   listing.line(option_line(
       "ELLIPSOID", fmt::format("{}  A = {} m  1/F = {}", e.name(), e.a(), e.inverse_flattening()),
@@ -100,6 +100,13 @@ void write_options(Listing& listing, const Deck& deck) {
   option("ALPHA0", fmt::format("{}", o.alpha0), "LEVEL OF THE W-TEST OF A DIFFERENCE (B-METHOD)");
   option("BETA0", fmt::format("{}", o.beta0), "POWER OF THE BLUNDER TESTS AT THE MDB (B-METHOD)");
   option("SNOOP", to_string(o.snoop), "ITERATED DATA SNOOPING OF THE READINGS");
+  option("SNOOPLEVEL", to_string(o.snoop_level),
+         o.snoop_level == SnoopLevel::Family ? "A SUSPECT AT THE LEVEL OF THE WHOLE LIST (SIDAK)"
+                                             : "A SUSPECT AT THE B-METHOD'S LEVEL PER READING");
+  option("ALPHAF", fmt::format("{}", o.alpha_family),
+         "FAMILY-WISE LEVEL OF THE LIST OF SUSPECTS (SNOOPLEVEL=FAMILY)");
+  option("SNOOPMAX", o.max_suspects > 0 ? fmt::format("{}", o.max_suspects) : "AUTO",
+         "MOST SUSPECTS NAMED; AUTO: 50 OR 5 % OF THE READINGS TESTED");
   option("EXTERNAL", to_string(o.external), "EXTERNAL RELIABILITY OF SECTION 14");
   option("VCE", to_string(o.vce), "VARIANCE COMPONENT ESTIMATION");
   // The Blue Book's 4-digit numbers go without saying; only a deck that widens them says so.

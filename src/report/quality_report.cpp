@@ -37,19 +37,63 @@ std::vector<const ReadingTest*> by_statistic(const ReadingTests& tests) {
   return out;
 }
 
+// The suspects' (or flagged readings') table: the test, its p-values, the estimated blunder
+// and its standard deviation.
+void write_suspect_table(Listing& listing, const std::vector<Suspect>& rows,
+                         std::string_view first) {
+  listing.begin_table(
+      {fmt::format("   {:>5} {:>6} {:>6} {:>5} {:>5} {:>10} {:>9} {:>9} {:>9}  {:>16} "
+                   "{:>16} {:>16}",
+                   first, "LINE", "SEQ", "LEG", "SSN", "T(Q=3)", "CRITICAL", "P", "P (LIST)",
+                   "NORTH (M)  SD", "EAST (M)  SD", "UP (M)  SD")});
+  for (const Suspect& x : rows)
+    listing.line(fmt::format(
+        "   {:>5} {:>6} {:>6} {:>5} {:>5} {:>10.3f} {:>9.3f} {:>9.2e} {:>9.2e}  {:>9.3f} {:>6.3f} "
+        "{:>9.3f} {:>6.3f} {:>9.3f} {:>6.3f}",
+        x.round > 0 ? std::to_string(x.round) : std::string(), x.line, x.sequence, x.leg_number,
+        x.ssn, x.statistic, x.critical, x.p_value, x.p_value_family, x.blunder[0],
+        x.blunder_sd[0], x.blunder[1], x.blunder_sd[1], x.blunder[2], x.blunder_sd[2]));
+  listing.end_table();
+}
+
 }  // namespace
 
 void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingResult& s) {
   const CleanedSummary& all = s.all_readings;
   const BMethodLevels& b = s.tests.levels;
-  listing.line(
-      fmt::format(" CRITICAL VALUES BY BAARDA'S B-METHOD: ALPHA0 = {}  BETA0 = {}  "
-                  "LAMBDA0 = {:.4f} (NON-CENTRALITY SHARED BY ALL TESTS)",
-                  b.alpha0, b.beta0, b.lambda0));
-  listing.line(fmt::format("   W-TEST OF A DIFFERENCE (BAARDA)        |W| > {:9.4f}   LEVEL {}",
+  const DetectionLevel& level = s.level;
+  const bool family = level.mode == SnoopLevel::Family && level.tested > 0;
+  listing.keep(4);
+  if (family) {
+    listing.line(fmt::format(
+        " LEVEL OF THE LIST OF SUSPECTS (SNOOPLEVEL=FAMILY): ALPHAF = {} FOR THE {} READINGS "
+        "TESTED TOGETHER",
+        level.alpha_family, level.tested));
+    listing.line(fmt::format(
+        "   PER READING 1 - (1 - ALPHAF)**(1/{}) = {:.4e} (SIDAK; CONSERVATIVE UNDER CORRELATION)",
+        level.tested, b.alpha_q));
+    listing.line(fmt::format(
+        "   A DECK WITHOUT BLUNDERS NAMES ANY SUSPECT WITH PROBABILITY AT MOST {}", level.alpha_family));
+    listing.line(
+        fmt::format(" CRITICAL VALUES AT THAT LEVEL, WITH BETA0 = {}: LAMBDA0 = {:.4f} "
+                    "(NON-CENTRALITY SHARED BY ALL TESTS)",
+                    b.beta0, b.lambda0));
+  } else {
+    listing.line(fmt::format(
+        " LEVEL OF THE LIST OF SUSPECTS (SNOOPLEVEL=READING): EACH READING AT THE B-METHOD'S LEVEL"));
+    listing.line(fmt::format(
+        "   A DECK WITHOUT BLUNDERS NAMES SOME SUSPECT WITH PROBABILITY ABOUT {:.3f} "
+        "(1 - (1 - LEVEL)**{}, INDEPENDENT TESTS)",
+        level.alpha_family, level.tested));
+    listing.line(
+        fmt::format(" CRITICAL VALUES BY BAARDA'S B-METHOD: ALPHA0 = {}  BETA0 = {}  "
+                    "LAMBDA0 = {:.4f} (NON-CENTRALITY SHARED BY ALL TESTS)",
+                    b.alpha0, b.beta0, b.lambda0));
+  }
+  listing.line(fmt::format("   W-TEST OF A DIFFERENCE (BAARDA)        |W| > {:9.4f}   LEVEL {:.4g}",
                            b.critical_w, b.alpha0));
   listing.line(
-      fmt::format("   TAU-TEST OF A DIFFERENCE (POPE)        |TAU| > {:7.4f}   LEVEL {}, "
+      fmt::format("   TAU-TEST OF A DIFFERENCE (POPE)        |TAU| > {:7.4f}   LEVEL {:.4g}, "
                   "DF = {}",
                   s.tests.tau_critical, b.alpha0, all.degrees_of_freedom));
   listing.line(
@@ -58,6 +102,13 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingR
                   b.critical_q, b.alpha_q));
   listing.line(fmt::format("   ITS F FORM (A-POSTERIORI VARIANCE)     F > {:11.4f}   F(3, {})",
                            s.tests.f_critical, all.degrees_of_freedom - 3));
+  if (family) {
+    const BMethodLevels& r = level.per_reading;
+    listing.line(fmt::format(
+        " PER READING (B-METHOD, ALPHA0 = {}): T(Q=3) > {:.4f}, LEVEL {:.6f}; A READING ABOVE "
+        "IT ONLY IS FLAGGED, NOT SUSPECT",
+        r.alpha0, r.critical_q, r.alpha_q));
+  }
   listing.line();
   // The expected count lets a user tell a few false alarms from a blunder.
   const int testable = s.tests.testable_count();
@@ -78,18 +129,7 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingR
         fmt::format(" ITERATED DATA SNOOPING (SNOOP={}): SUSPECT READINGS, MOST SUSPECT "
                     "FIRST (EACH REMOVED BEFORE THE NEXT ROUND)",
                     mode));
-    listing.begin_table(
-        {fmt::format("   {:>5} {:>6} {:>6} {:>5} {:>5} {:>11} {:>10} {:>10}  {:>10} "
-                     "{:>10} {:>10}",
-                     "ROUND", "LINE", "SEQ", "LEG", "SSN", "T(Q=3)", "CRITICAL", "F", "NORTH (M)",
-                     "EAST (M)", "UP (M)")});
-    for (const Suspect& x : s.suspects)
-      listing.line(
-          fmt::format("   {:>5} {:>6} {:>6} {:>5} {:>5} {:>11.3f} {:>10.3f} {:>10.3f}  "
-                      "{:>10.3f} {:>10.3f} {:>10.3f}",
-                      x.round, x.line, x.sequence, x.leg_number, x.ssn, x.statistic, x.critical,
-                      x.f_statistic, x.blunder[0], x.blunder[1], x.blunder[2]));
-    listing.end_table();
+    write_suspect_table(listing, s.suspects, "ROUND");
     if (!s.stopped.empty()) listing.line(" SNOOPING STOPPED: " + s.stopped);
     if (s.cleaned_summary) {
       const CleanedSummary& c = *s.cleaned_summary;
@@ -111,6 +151,20 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingR
           verdict(all.chi_square)));
     }
   }
+  if (!s.flagged.empty()) {
+    listing.line();
+    listing.keep(6);
+    listing.line(fmt::format(
+        " FLAGGED, NOT SUSPECT: {} READING{} ABOVE THE PER-READING VALUE {:.3f} BUT NOT THE "
+        "FAMILY-WISE {:.3f}",
+        s.flagged.size(), s.flagged.size() == 1 ? "" : "S", s.level.per_reading.critical_q,
+        b.critical_q));
+    listing.line(fmt::format(
+        "   (CHANCE GIVES ABOUT {:.1f} SUCH READINGS IN A DECK WITHOUT BLUNDERS; LOOK AT THEM, "
+        "DO NOT REMOVE THEM ON THIS ALONE)",
+        static_cast<double>(s.level.tested) * s.level.per_reading.alpha_q));
+    write_suspect_table(listing, s.flagged, "");
+  }
   listing.line();
   const auto sorted = by_statistic(s.tests);
   const std::size_t shown = std::min<std::size_t>(10, sorted.size());
@@ -126,7 +180,10 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingR
         fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>11.3f} {:>10.3f}  {:>10.3f} {:>10.3f} "
                     "{:>10.3f}  {}",
                     t.line, t.sequence, t.leg_number, t.ssn, t.statistic, t.f_statistic,
-                    t.blunder[0], t.blunder[1], t.blunder[2], t.rejected ? "REJECTED" : ""));
+                    t.blunder[0], t.blunder[1], t.blunder[2],
+                    t.rejected                                     ? "REJECTED"
+                    : family && t.statistic > level.per_reading.critical_q ? "FLAGGED"
+                                                                   : ""));
   }
   listing.end_table();
   int w = 0;
@@ -278,20 +335,36 @@ Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
   j["rejected_first_round"] = s.tests.rejected_count();
   j["expected_rejections"] = s.tests.expected_rejections();
   j["snoop"] = to_string(deck.options.snoop);
-  Json suspects = Json::array();
-  for (const Suspect& x : s.suspects)
-    suspects.push_back({{"deck_line", x.line},
-                        {"sequence", x.sequence},
-                        {"ssn", x.ssn},
-                        {"leg", x.leg_number},
-                        {"round", x.round},
-                        {"statistic", x.statistic},
-                        {"critical_value", x.critical},
-                        {"f_statistic", number_or_null(x.f_statistic)},
-                        {"blunder_north_m", x.blunder[0]},
-                        {"blunder_east_m", x.blunder[1]},
-                        {"blunder_up_m", x.blunder[2]}});
-  j["suspects"] = std::move(suspects);
+  j["level"] = {{"mode", to_string(s.level.mode)},
+                {"alpha_family", s.level.alpha_family},
+                {"alpha_reading", b.alpha_q},
+                {"readings_tested", s.level.tested},
+                {"per_reading_alpha_q", s.level.per_reading.alpha_q},
+                {"per_reading_critical_q", s.level.per_reading.critical_q},
+                {"simulations", nullptr}};
+  j["suspect_limit"] = s.suspect_limit;
+  const auto listed = [](const std::vector<Suspect>& rows) {
+    Json out = Json::array();
+    for (const Suspect& x : rows)
+      out.push_back({{"deck_line", x.line},
+                     {"sequence", x.sequence},
+                     {"ssn", x.ssn},
+                     {"leg", x.leg_number},
+                     {"round", x.round},
+                     {"statistic", x.statistic},
+                     {"critical_value", x.critical},
+                     {"p_value", x.p_value},
+                     {"p_value_family", x.p_value_family},
+                     {"f_statistic", number_or_null(x.f_statistic)},
+                     {"blunder_north_m", x.blunder[0]},
+                     {"blunder_east_m", x.blunder[1]},
+                     {"blunder_up_m", x.blunder[2]},
+                     {"blunder_sd_m",
+                      {{"north", x.blunder_sd[0]}, {"east", x.blunder_sd[1]}, {"up", x.blunder_sd[2]}}}});
+    return out;
+  };
+  j["suspects"] = listed(s.suspects);
+  j["flagged"] = listed(s.flagged);
   j["stopped"] = s.stopped.empty() ? Json(nullptr) : Json(s.stopped);
   if (s.cleaned_summary) {
     const CleanedSummary& c = *s.cleaned_summary;

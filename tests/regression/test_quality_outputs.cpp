@@ -249,9 +249,19 @@ TEST_CASE("The summary page names the suspect readings the snooping found", "[qu
   // The count agrees with section 13's table and with the JSON.
   const std::size_t suspects =
       r.json.at("adjustments").at(0).at("blunder_detection").at("suspects").size();
+  const int tested = r.json.at("adjustments")
+                         .at(0)
+                         .at("blunder_detection")
+                         .at("level")
+                         .at("readings_tested")
+                         .get<int>();
   CHECK_THAT(page, Catch::Contains("SUSPECT READINGS                     " +
-                                   std::to_string(suspects) + "   SECTION 13"));
-  CHECK(suspects >= 1);
+                                   std::to_string(suspects) + " AT FAMILY-WISE LEVEL 0.05 (" +
+                                   std::to_string(tested) + " READINGS TESTED)   SECTION 13"));
+  // data/arizona.dat names no suspect at the family-wise level: the planted card alone.
+  CHECK(suspects == 1);
+  CHECK_THAT(page, Catch::Contains("REOBSERVE OR REMOVE LINE " + std::to_string(card.line) +
+                                   ", THEN ADJUST AGAIN"));
 
   const QualityRun off = run(with_options(card_text.str(), "SNOOP=OFF"), "summary-snoop-off");
   REQUIRE(off.status == 0);

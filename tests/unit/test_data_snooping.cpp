@@ -20,7 +20,12 @@ Deck arizona() {
   std::ifstream in(INERTC_DATA_DIR "/arizona.dat");
   std::stringstream text;
   text << in.rdbuf();
-  return read_deck(text.str());
+  // The rounds are exercised at the B-method's level per reading (SNOOPLEVEL=READING), at
+  // which data/arizona.dat names three suspects of noise size; the family-wise level of the
+  // default names none (test_family_wise_level.cpp).
+  Deck deck = read_deck(text.str());
+  deck.options.snoop_level = SnoopLevel::Reading;
+  return deck;
 }
 
 // The largest difference of two solutions in metres on the ground (CONVERGE's unit) over the

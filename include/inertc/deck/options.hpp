@@ -21,6 +21,12 @@ enum class TimeOrigin { Leg, Run };
 /// Iterated data snooping of the readings (`SNOOP=`): REPORT lists the suspects and what the
 /// adjustment without them gives, REMOVE prints that adjustment, OFF tests nothing.
 enum class SnoopMode { Report, Remove, Off };
+/// The level at which the snooping names a reading suspect (`SNOOPLEVEL=`). FAMILY: the list of
+/// suspects as a whole, so that a deck without blunders names any suspect with probability at
+/// most ALPHAF (Sidak's per-reading level 1 - (1 - ALPHAF)^(1/m) over the m readings tested);
+/// READING: each reading at the B-method's own level (ALPHA0, BETA0), the level for judging one
+/// reading, under which a deck of many readings names some by chance.
+enum class SnoopLevel { Family, Reading };
 /// The external reliability of section 14 (`EXTERNAL=`): EXACT solves the normal equations once
 /// per testable reading for the shifts its undetected MDB causes; BOUND gives Baarda's bound on
 /// them from the bias-to-noise ratio, which needs no solve; AUTO is EXACT up to
@@ -50,6 +56,9 @@ struct Options {
   double alpha0 = 0.001;  ///< ALPHA0, level of the one-dimensional w-test (B-method)
   double beta0 = 0.80;    ///< BETA0, power of every blunder test at the MDB (B-method)
   SnoopMode snoop = SnoopMode::Report;                                            ///< SNOOP
+  SnoopLevel snoop_level = SnoopLevel::Family;  ///< SNOOPLEVEL
+  double alpha_family = 0.05;  ///< ALPHAF, family-wise level of the list of suspects
+  int max_suspects = 0;        ///< SNOOPMAX; 0: AUTO (data_snooping.hpp, suspect_limit())
   ExternalMethod external = ExternalMethod::Auto;                                 ///< EXTERNAL
   VarianceGrouping vce = VarianceGrouping::Off;                                   ///< VCE
   Numbering numbering = Numbering::Standard;                                      ///< NUMBERS
@@ -77,6 +86,7 @@ struct Options {
 [[nodiscard]] std::string to_string(TimeOrigin t);
 [[nodiscard]] std::string to_string(PrintSection s);
 [[nodiscard]] std::string to_string(SnoopMode m);
+[[nodiscard]] std::string to_string(SnoopLevel l);
 [[nodiscard]] std::string to_string(ExternalMethod m);
 [[nodiscard]] std::string to_string(VarianceGrouping g);
 [[nodiscard]] std::string to_string(Numbering n);
@@ -85,6 +95,7 @@ struct Options {
 /// spelling is exact: upper case, no blanks).
 [[nodiscard]] std::optional<OrderingMethod> ordering_method_named(std::string_view word);
 [[nodiscard]] std::optional<SnoopMode> snoop_mode_named(std::string_view word);
+[[nodiscard]] std::optional<SnoopLevel> snoop_level_named(std::string_view word);
 [[nodiscard]] std::optional<ExternalMethod> external_method_named(std::string_view word);
 [[nodiscard]] std::optional<VarianceGrouping> variance_grouping_named(std::string_view word);
 

@@ -28,7 +28,14 @@ struct Suspect {
   double statistic = 0.0;                             ///< T_q in the round it was found
   double critical = 0.0;                              ///< BMethodLevels::critical_q
   double f_statistic = 0.0;                           ///< its F form
+  /// P(chi-square(3) > statistic): the probability of so large a T_q in one reading without
+  /// a blunder; and for the list, 1 - (1 - p_value)^m over the m readings tested (Sidak).
+  double p_value = 0.0;
+  double p_value_family = 0.0;
   Eigen::Vector3d blunder = Eigen::Vector3d::Zero();  ///< estimated, metres north, east, up
+  /// Standard deviation of the estimated blunder, metres north, east, up: sigma0 sqrt of the
+  /// diagonal of M^-1 (reading_tests.hpp), the a-priori covariance of nabla^.
+  Eigen::Vector3d blunder_sd = Eigen::Vector3d::Zero();
 };
 
 /// The adjustment without the suspects, in figures.
@@ -40,10 +47,16 @@ struct CleanedSummary {
 };
 
 struct SnoopingResult {
-  ReadingTests tests;              ///< of the adjustment given (all readings)
+  DetectionLevel level;            ///< the level the suspects are named at
+  ReadingTests tests;              ///< of the adjustment given (all readings), at that level
   CleanedSummary all_readings;     ///< that adjustment's figures
   ExternalReliabilities external;  ///< of the adjustment given, by Options::external
   std::vector<Suspect> suspects;   ///< most suspect first
+  /// Readings above the per-reading level (DetectionLevel::per_reading) but not at the level
+  /// in force, in the adjustment without the suspects (the last round), largest T_q first;
+  /// `round` is 0. Under SNOOPLEVEL=READING none.
+  std::vector<Suspect> flagged;
+  int suspect_limit = 0;  ///< the most suspects the rounds may name (suspect_limit())
   /// Why the snooping stopped with a reading still rejected (its removal would leave the
   /// adjustment undetermined, or no degrees of freedom); empty when no reading is rejected.
   std::string stopped;
@@ -53,8 +66,13 @@ struct SnoopingResult {
   int adjustments = 0;  ///< adjustments the rounds made (SnoopRounds: one per round or fewer)
 };
 
-/// The largest number of suspects snooping removes.
+/// The fewest suspects the snooping may name before it stops (SNOOPMAX=AUTO).
 inline constexpr int kSnoopRounds = 50;
+
+/// The most suspects the snooping names: SNOOPMAX= when the deck gives it, else the larger
+/// of kSnoopRounds and 5 % of the `tested` readings, so that the limit grows with the survey
+/// (a survey with more blunders than that is to be reobserved, not snooped).
+[[nodiscard]] int suspect_limit(const Options& options, int tested);
 
 /// How a round finds the tests of the deck without one more reading.
 enum class SnoopRounds {

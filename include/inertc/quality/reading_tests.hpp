@@ -197,6 +197,30 @@ struct ReadingTests {
   }
 };
 
+/// The level at which the snooping names suspects (SNOOPLEVEL=, ALPHAF=, ALPHA0=, BETA0=), for
+/// `tested` testable readings.
+struct DetectionLevel {
+  SnoopLevel mode = SnoopLevel::Family;
+  int tested = 0;  ///< m, the testable readings of the adjustment with all of them
+  /// The probability that a deck without blunders names any suspect: ALPHAF under FAMILY (an
+  /// upper bound, sidak_level()); under READING what the per-reading level gives a list of m
+  /// independent tests, 1 - (1 - alpha_q)^m.
+  double alpha_family = 0.0;
+  BMethodLevels in_force;     ///< what the tests apply: rejection, MDBs, reliability
+  BMethodLevels per_reading;  ///< the B-method's own (ALPHA0, BETA0): above it, a reading is
+                              ///< flagged when it is not suspect at the level in force
+};
+
+/// The level of `options` for `tested` testable readings. FAMILY: the q = 3 test at
+/// sidak_level(ALPHAF, tested), lambda0 and the w-test's level following from it with BETA0
+/// (b_method_at_level_q), so that an MDB is found with power BETA0 by the test applied.
+/// READING: b_method(ALPHA0, BETA0, 3). With no testable reading, the per-reading level.
+[[nodiscard]] DetectionLevel detection_level(const Options& options, int tested);
+
+/// Puts `tests`, made at some levels, at `levels`: the rejections, the critical values, and the
+/// MDBs and bias-to-noise ratios, which grow as sqrt(lambda0). The statistics do not change.
+void apply_levels(ReadingTests& tests, const BMethodLevels& levels, int degrees_of_freedom);
+
 /// The test and internal reliability of the reading `layout` of `deck`, from its evidence in an
 /// adjustment whose observations are `observations`.
 [[nodiscard]] ReadingTest test_reading(const Deck& deck, const ReadingLayout& layout,
@@ -210,6 +234,9 @@ struct ReadingTests {
 [[nodiscard]] ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                                          const ReadingCofactors& cofactors,
                                          const BMethodLevels& levels);
+/// The same at the deck's own level (detection_level() of its testable readings).
+[[nodiscard]] ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
+                                         const ReadingCofactors& cofactors);
 /// The same, factoring the cofactors itself.
 [[nodiscard]] ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                                          const BMethodLevels& levels);

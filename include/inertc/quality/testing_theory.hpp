@@ -34,6 +34,21 @@ struct BMethodLevels {
 /// The levels for 0 < alpha0 < 1, 0 < beta0 < 1 (beta0 > alpha0) and q >= 1.
 [[nodiscard]] BMethodLevels b_method(double alpha0, double beta0, int q);
 
+/// The levels for a q-dimensional test at level 0 < alpha_q < 1 with power beta0 (alpha_q < beta0 < 1):
+/// critical_q from alpha_q, lambda0 the non-centrality at which chi-square(q, lambda0) exceeds it
+/// with probability beta0, and the one-dimensional w-test with the same lambda0 and beta0
+/// (critical_w = sqrt(lambda0) - z_beta0). The inverse of b_method(): the B-method started
+/// from the level of the reading test instead of the w-test's (SNOOPLEVEL=FAMILY).
+[[nodiscard]] BMethodLevels b_method_at_level_q(double alpha_q, double beta0, int q);
+
+/// Sidak's level per test for `tests` >= 1 tests at family-wise level 0 < alpha_family < 1:
+/// 1 - (1 - alpha_family)^(1/tests). Exact for independent tests. For the reading tests, whose
+/// statistics are quadratic forms of one Gaussian residual vector, each acceptance region is a
+/// symmetric convex set, and the Gaussian correlation inequality (Royen 2014; Latala and
+/// Matlak 2017) gives P(all accept) >= the product of the single P(accept): the family-wise
+/// level is then at most alpha_family, conservative under correlation.
+[[nodiscard]] double sidak_level(double alpha_family, int tests);
+
 /// Pope's tau critical value for a two-sided test at `alpha` with `df` >= 2 degrees of freedom:
 /// sqrt(df t^2 / (df - 1 + t^2)), t the Student quantile at 1 - alpha/2 with df - 1.
 [[nodiscard]] double tau_critical(double alpha, int df);
@@ -43,6 +58,9 @@ struct BMethodLevels {
 
 /// The F form of T_q (see above); NaN when df <= q or the remaining V'PV is not positive.
 [[nodiscard]] double f_statistic(double t_q, int q, double vtpv_over_sigma0_squared, int df);
+
+/// P(chi-square(q) > statistic): the p-value of a T_q test.
+[[nodiscard]] double chi_square_p_value(int q, double statistic);
 
 /// Power of the chi-square(q) test with critical value `critical` against non-centrality
 /// `lambda`: P(chi-square(q, lambda) > critical).

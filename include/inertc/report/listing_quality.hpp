@@ -45,6 +45,8 @@ struct SummarySuspect {
   /// "ROUND 1: LINE 298 (SEQ 2970), STATION 1010 IN LEG 19: ABOUT 0.295 M (N 0.111, E -0.243,
   /// U 0.127), T(Q=3) 16.528 > 12.633"
   std::string words;
+  /// "P (LIST) 1.2E-05: REOBSERVE OR REMOVE LINE 298, THEN ADJUST AGAIN"
+  std::string action;
 };
 
 /// What the one-page summary at the head of the listing shows, each item with its section.
@@ -64,6 +66,9 @@ struct QualitySummary {
   /// empty when the snooping ran.
   std::string suspects_not_searched;
   std::vector<SummarySuspect> suspects;  ///< most suspect first
+  /// The level the suspects were named at: "AT FAMILY-WISE LEVEL 0.05 (481 READINGS TESTED)".
+  std::string level;
+  std::size_t flagged = 0;               ///< SnoopingResult::flagged
   std::string snooping_stopped;          ///< SnoopingResult::stopped
 };
 

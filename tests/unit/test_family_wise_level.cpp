@@ -1,0 +1,173 @@
+// The family-wise level of the list of suspects (SNOOPLEVEL=FAMILY, the default): its levels
+// follow from Sidak's per-reading level and the B-method run backwards, and by simulation a
+// deck without blunders names a suspect at most ALPHAF of the time while a blunder of one MDB
+// at that level is still found with power BETA0. The truth is the simulator's; nothing here is
+// copied from inertc's output.
+
+#include <boost/math/distributions/binomial.hpp>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "inertc/blunder_planting.hpp"
+#include "inertc/data_snooping.hpp"
+#include "inertc/deck_reader.hpp"
+#include "inertc/reading_tests.hpp"
+#include "inertc/simulator.hpp"
+#include "inertc/testing_theory.hpp"
+
+using namespace inertc;
+
+TEST_CASE("The B-method from the reading test's level is the inverse of the B-method") {
+  for (const double alpha0 : {0.05, 0.001, 1e-6}) {
+    const BMethodLevels forward = b_method(alpha0, 0.8, 3);
+    const BMethodLevels back = b_method_at_level_q(forward.alpha_q, 0.8, 3);
+    CHECK(back.alpha0 == Approx(alpha0).epsilon(1e-8));
+    CHECK(back.lambda0 == Approx(forward.lambda0).epsilon(1e-8));
+    CHECK(back.critical_q == Approx(forward.critical_q).epsilon(1e-10));
+    CHECK(back.critical_w == Approx(forward.critical_w).epsilon(1e-8));
+    // The power at lambda0 is beta0, as the B-method promises.
+    CHECK(chi_square_power(3, back.critical_q, back.lambda0) == Approx(0.8).epsilon(1e-8));
+  }
+  CHECK_THROWS_AS(b_method_at_level_q(0.0, 0.8, 3), std::invalid_argument);
+  CHECK_THROWS_AS(b_method_at_level_q(0.9, 0.8, 3), std::invalid_argument);
+}
+
+TEST_CASE("Sidak's level keeps m independent tests at the family-wise level") {
+  CHECK(sidak_level(0.05, 1) == Approx(0.05).epsilon(1e-14));
+  for (const int m : {2, 481, 100000}) {
+    const double a = sidak_level(0.05, m);
+    CHECK(std::pow(1.0 - a, m) == Approx(0.95).epsilon(1e-10));
+    CHECK(a < 0.05 / m * 1.03);  // close to Bonferroni's, and above it
+    CHECK(a > 0.05 / m);
+  }
+  CHECK_THROWS_AS(sidak_level(0.05, 0), std::invalid_argument);
+}
+
+TEST_CASE("The deck's detection level: FAMILY by default, READING as the B-method gives it") {
+  Options options;
+  REQUIRE(options.snoop_level == SnoopLevel::Family);
+  const DetectionLevel family = detection_level(options, 481);
+  CHECK(family.alpha_family == 0.05);
+  CHECK(family.in_force.alpha_q == Approx(1.0 - std::pow(0.95, 1.0 / 481)).epsilon(1e-12));
+  const boost::math::chi_squared chi3(3);
+  CHECK(family.in_force.critical_q ==
+        Approx(boost::math::quantile(boost::math::complement(chi3, family.in_force.alpha_q)))
+            .epsilon(1e-12));
+  CHECK(family.in_force.critical_q > family.per_reading.critical_q);
+  CHECK(family.per_reading.alpha0 == 0.001);
+  options.snoop_level = SnoopLevel::Reading;
+  const DetectionLevel reading = detection_level(options, 481);
+  CHECK(reading.in_force.alpha_q == family.per_reading.alpha_q);
+  CHECK(reading.alpha_family == Approx(1.0 - std::pow(1.0 - reading.in_force.alpha_q, 481)));
+}
+
+namespace {
+
+SimulationOptions arizona(std::uint64_t seed) {
+  SimulationOptions options;
+  options.seed = seed;
+  options.held = HeldMode::Free;
+  options.deck_scheme = "DCA";
+  return options;
+}
+
+// The tests of the Arizona design at the deck's level (the MDBs depend on the geometry and
+// weights, not on the noise drawn), from one clean deck.
+const ReadingTests& family_design() {
+  static const ReadingTests tests = [] {
+    const Deck deck = simulate(arizona(2000)).deck;
+    const AdjustmentResult result = adjust(deck);
+    return test_readings(deck, result, ReadingCofactors(result));
+  }();
+  return tests;
+}
+
+}  // namespace
+
+TEST_CASE("Clean decks name a suspect in at most ALPHAF of 200 at SNOOPLEVEL=FAMILY",
+          "[calibration]") {
+  int named = 0;
+  int named_per_reading = 0;
+  double alpha_family = 0.0;
+  for (std::uint64_t seed = 3001; seed <= 3200; ++seed) {
+    Deck deck = simulate(arizona(seed)).deck;
+    REQUIRE(deck.options.snoop_level == SnoopLevel::Family);
+    const AdjustmentResult result = adjust(deck);
+    const SnoopingResult family = snoop(deck, result);
+    alpha_family = family.level.alpha_family;
+    named += family.suspects.empty() ? 0 : 1;
+    // Every flagged reading is above the per-reading value and below the family-wise one.
+    for (const Suspect& f : family.flagged) {
+      CHECK(f.statistic > family.level.per_reading.critical_q);
+      CHECK(f.statistic <= family.level.in_force.critical_q);
+    }
+    // The first round's rejections at the per-reading level name the READING level's list.
+    int first_round = 0;
+    for (const ReadingTest& t : family.tests.readings)
+      first_round += t.testable && t.statistic > family.level.per_reading.critical_q ? 1 : 0;
+    named_per_reading += first_round > 0 ? 1 : 0;
+  }
+  const boost::math::binomial promised(200.0, alpha_family);
+  INFO(named << " of 200 clean decks name a suspect at the family-wise level " << alpha_family
+             << "; " << named_per_reading << " at the level per reading");
+  CHECK(alpha_family == 0.05);
+  CHECK(named <= boost::math::quantile(boost::math::complement(promised, 0.005)));
+  // The per-reading level names suspects in most clean decks: what the family-wise level is for.
+  CHECK(named_per_reading > 100);
+}
+
+TEST_CASE("Blunders of 1 MDB at the family-wise level are detected in beta0 +- 6 % of 200 decks",
+          "[calibration]") {
+  std::vector<const ReadingTest*> candidates;
+  for (const ReadingTest& t : family_design().readings)
+    if (t.testable) candidates.push_back(&t);
+  std::mt19937_64 engine(31);
+  std::uniform_int_distribution<std::size_t> pick(0, candidates.size() - 1);
+  int detected = 0;
+  for (std::uint64_t seed = 3201; seed <= 3400; ++seed) {
+    const ReadingTest& chosen = *candidates[pick(engine)];
+    Simulation simulation = simulate(arizona(seed));
+    // Planted in the reading's shown coordinates, as a blunder in the card's text would be.
+    Reading& reading = simulation.deck.network.legs[chosen.ref.leg].readings[chosen.ref.reading];
+    const Eigen::Vector3d metres = reading_metres_per_unit(simulation.deck, reading);
+    reading.latitude += chosen.mdb_vector[0] / metres[0];
+    reading.longitude += chosen.mdb_vector[1] / metres[1];
+    reading.elevation += chosen.mdb_vector[2] / metres[2];
+    const Deck& deck = simulation.deck;
+    const AdjustmentResult result = adjust(deck);
+    const ReadingTests tests = test_readings(deck, result, ReadingCofactors(result));
+    for (const ReadingTest& t : tests.readings)
+      if (t.ref == chosen.ref && t.rejected) ++detected;
+  }
+  INFO("detected in " << detected << " of 200");
+  CHECK(detected >= 148);  // (0.80 - 0.06) * 200
+  CHECK(detected <= 172);  // (0.80 + 0.06) * 200
+}
+
+TEST_CASE("Blunders of 10 MDB at the family-wise level are the first suspect in >= 95 of 100",
+          "[calibration]") {
+  std::vector<const ReadingTest*> candidates;
+  for (const ReadingTest& t : family_design().readings)
+    if (t.testable) candidates.push_back(&t);
+  std::mt19937_64 engine(37);
+  std::uniform_int_distribution<std::size_t> pick(0, candidates.size() - 1);
+  int first = 0;
+  for (std::uint64_t seed = 3401; seed <= 3500; ++seed) {
+    const ReadingTest& chosen = *candidates[pick(engine)];
+    Simulation simulation = simulate(arizona(seed));
+    BlunderRequest request;
+    request.leg = simulation.deck.network.legs[chosen.ref.leg].number;
+    request.reading = static_cast<int>(chosen.ref.reading) + 1;
+    for (int k = 0; k < 3; ++k) request.metres[k] = 10.0 * chosen.mdb_vector[k];
+    plant(simulation, {request}, {}, seed);
+    const Deck& deck = simulation.deck;
+    const SnoopingResult s = snoop(deck, adjust(deck));
+    if (!s.suspects.empty() && s.suspects.front().ref == chosen.ref) ++first;
+  }
+  INFO("first suspect in " << first << " of 100");
+  CHECK(first >= 95);
+}
