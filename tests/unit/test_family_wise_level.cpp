@@ -8,16 +8,13 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
 #include <random>
-#include <sstream>
 
-#include "inertc/blunder_planting.hpp"
-#include "inertc/data_snooping.hpp"
-#include "inertc/deck_reader.hpp"
-#include "inertc/reading_tests.hpp"
-#include "inertc/simulator.hpp"
-#include "inertc/testing_theory.hpp"
+#include "inertc/quality/data_snooping.hpp"
+#include "inertc/quality/reading_tests.hpp"
+#include "inertc/quality/testing_theory.hpp"
+#include "inertc/simulator/blunder_planting.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 using namespace inertc;
 
