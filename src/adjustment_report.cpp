@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "inertc/angle.hpp"
+
 namespace inertc {
 
 namespace {
@@ -34,11 +36,12 @@ std::vector<AdjustedStation> adjusted_stations(const Deck& deck, const Adjustmen
     row.ssn = station.ssn;
     row.name = station.name;
     row.latitude = result.values[lat];
-    row.longitude = result.values[lon];
+    // An adjusted longitude may step past 180°; it is printed and exported within (-180, 180].
+    row.longitude = longitude_difference(result.values[lon], 0.0);
     row.elevation = result.values[up];
     const MetresPerRadian radii = deck.ellipsoid.metres_per_radian(row.latitude);
     row.shift_north = (row.latitude - result.initial[lat]) * radii.latitude;
-    row.shift_east = (row.longitude - result.initial[lon]) * radii.longitude;
+    row.shift_east = longitude_difference(row.longitude, result.initial[lon]) * radii.longitude;
     row.shift_up = row.elevation - result.initial[up];
     row.sd_north = result.standard_deviations[lat] * radii.latitude;
     row.sd_east = result.standard_deviations[lon] * radii.longitude;

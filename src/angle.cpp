@@ -23,6 +23,13 @@ Dms to_dms(double radians) {
   return dms;
 }
 
+double longitude_difference(double to, double from) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  // std::remainder is exact and gives [-pi, pi]; -pi is the same meridian as pi.
+  const double d = std::remainder(to - from, kTwoPi);
+  return d <= -std::numbers::pi ? d + kTwoPi : d;
+}
+
 std::string card_angle_digits(const Dms& angle, int degree_digits) {
   return fmt::format("{:0{}}{:02}{:02}{:05}", angle.degrees, degree_digits, angle.minutes,
                      angle.seconds, angle.seconds_fraction);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "inertc/adjustment.hpp"
+#include "inertc/angle.hpp"
 #include "inertc/reading_tests.hpp"
 #include "inertc/testing_theory.hpp"
 
@@ -145,7 +146,8 @@ void plant(Simulation& simulation, const std::vector<BlunderRequest>& blunders,
     Reading& reading = leg.readings[ref.reading];
     const Eigen::Vector3d metres = reading_metres_per_unit(deck, reading);
     reading.latitude += nabla[0] / metres[0];
-    reading.longitude += nabla[1] / metres[1];
+    // Within (-180, 180], as the card writes it, when the blunder moves it past 180°.
+    reading.longitude = longitude_difference(reading.longitude + nabla[1] / metres[1], 0.0);
     reading.elevation += nabla[2];
     PlantedBlunder planted;
     planted.leg = leg.number;

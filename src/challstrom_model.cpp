@@ -4,6 +4,7 @@
 //   dh_ij   = (h_j - h_i) + S7 (phi_j - phi_i) + S8 (lam_j - lam_i) + S9 (t_j - t_i)
 // The thesis calls S7 S8 unitless and S9 rad/s; with elevations in metres and angles in
 // radians they are metres per radian and metres per second, which is what is printed.
+#include "inertc/angle.hpp"
 #include "inertc/observation_model.hpp"
 
 namespace inertc {
@@ -36,7 +37,7 @@ class ChallstromModel final : public ObservationModel {
                                               const TimedPosition& i,
                                               const TimedPosition& j) const override {
     const double dphi = j.latitude - i.latitude;
-    const double dlam = j.longitude - i.longitude;
+    const double dlam = longitude_difference(j.longitude, i.longitude);
     const double dt2 = j.time * j.time - i.time * i.time;
     ModelledDifference d;
     switch (c) {

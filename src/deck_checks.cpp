@@ -8,6 +8,8 @@
 #include <optional>
 #include <set>
 
+#include "inertc/angle.hpp"
+
 namespace inertc {
 
 namespace {
@@ -25,9 +27,7 @@ struct Offset {
 Offset offset(const Ellipsoid& ellipsoid, double lat_from, double lon_from, double h_from,
               double lat_to, double lon_to, double h_to) {
   const double phi = 0.5 * (lat_from + lat_to);
-  double dlon = lon_to - lon_from;
-  if (dlon > M_PI) dlon -= 2.0 * M_PI;
-  if (dlon < -M_PI) dlon += 2.0 * M_PI;
+  const double dlon = longitude_difference(lon_to, lon_from);
   return {(lat_to - lat_from) * ellipsoid.meridian_radius(phi),
           dlon * ellipsoid.prime_vertical_radius(phi) * std::cos(phi), h_to - h_from};
 }
@@ -137,7 +137,7 @@ Position drift_corrected(const Network& network, const Leg& leg, std::size_t ind
     if (!s || !network.stations[*s].known) return std::nullopt;
     const Station& station = network.stations[*s];
     return Position{leg.readings[k].latitude - station.latitude,
-                    leg.readings[k].longitude - station.longitude};
+                    longitude_difference(leg.readings[k].longitude, station.longitude)};
   };
   std::optional<std::size_t> before, after;
   for (std::size_t k = index; k-- > 0;)
@@ -160,7 +160,8 @@ Position drift_corrected(const Network& network, const Leg& leg, std::size_t ind
   } else if (before || after) {
     error = *known_offset(before ? *before : *after);
   }
-  return {reading.latitude - error.latitude, reading.longitude - error.longitude};
+  return {reading.latitude - error.latitude,
+          longitude_difference(reading.longitude, error.longitude)};
 }
 
 void station_warnings(const Deck& deck, const DeckCheckOptions& options,

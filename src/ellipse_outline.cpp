@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "inertc/angle.hpp"
+
 namespace inertc {
 
 std::vector<GeodeticPoint> ellipse_outline(const Ellipsoid& ellipsoid, GeodeticPoint centre,
@@ -22,7 +24,8 @@ std::vector<GeodeticPoint> ellipse_outline(const Ellipsoid& ellipsoid, GeodeticP
     // The semi-major axis points at the azimuth (clockwise from north), the minor 90 deg on.
     const double north = a * std::cos(t) * ca - b * std::sin(t) * sa;
     const double east = a * std::cos(t) * sa + b * std::sin(t) * ca;
-    outline.push_back({centre.latitude + north / m, centre.longitude + east / n_cos});
+    outline.push_back(
+        {centre.latitude + north / m, longitude_difference(centre.longitude + east / n_cos, 0.0)});
   }
   return outline;
 }

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "inertc/allocation.hpp"
+#include "inertc/angle.hpp"
 #include "inertc/ellipsoid.hpp"
 #include "inertc/network.hpp"
 #include "inertc/simulator.hpp"
@@ -224,7 +225,7 @@ std::vector<std::string> error_magnitude_keys() {
 
 std::array<double, 3> PositionField::at(double latitude, double longitude) const {
   const double north = (latitude - origin_latitude) * metres_per_radian_north;
-  const double east = (longitude - origin_longitude) * metres_per_radian_east;
+  const double east = longitude_difference(longitude, origin_longitude) * metres_per_radian_east;
   std::array<double, 3> value{};
   for (std::size_t c = 0; c < 3; ++c)
     for (const FieldWave& w : waves[c])

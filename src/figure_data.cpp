@@ -9,6 +9,7 @@
 #include <numbers>
 #include <set>
 
+#include "inertc/angle.hpp"
 #include "inertc/observation_model.hpp"
 
 namespace inertc {
@@ -209,7 +210,8 @@ FigureTable coordinate_figure(const Deck& deck, const std::vector<SchemeStations
       const Station& known = network.stations[s.index];
       if (s.is_new || !known.known || !on_axis.contains(s.index)) continue;
       const double change =
-          spec.south_north ? known.latitude - origin.latitude : known.longitude - origin.longitude;
+          spec.south_north ? known.latitude - origin.latitude
+                           : longitude_difference(known.longitude, origin.longitude);
       points.emplace_back(arc_minutes(change), &s);
     }
     if (points.empty()) continue;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "inertc/angle.hpp"
 #include "inertc/version.hpp"
 
 namespace inertc {
@@ -141,14 +142,20 @@ Json geojson_document(const NetworkMap& map) {
 
   Json document{{"type", "FeatureCollection"}, {"name", map.title}};
   if (!map.stations.empty()) {  // RFC 7946 5: west, south, east, north
-    double west = map.stations.front().adjusted.longitude, east = west;
+    // West and east as longitude differences from the first station, so that a network across
+    // the antimeridian gets west > east (RFC 7946 5.2), not a box round the rest of the world.
+    const double first = map.stations.front().adjusted.longitude;
+    double west = 0.0, east = 0.0;
     double south = map.stations.front().adjusted.latitude, north = south;
     for (const MapStation& s : map.stations) {
-      west = std::min(west, s.adjusted.longitude);
-      east = std::max(east, s.adjusted.longitude);
+      const double d = longitude_difference(s.adjusted.longitude, first);
+      west = std::min(west, d);
+      east = std::max(east, d);
       south = std::min(south, s.adjusted.latitude);
       north = std::max(north, s.adjusted.latitude);
     }
+    west = longitude_difference(first + west, 0.0);
+    east = longitude_difference(first + east, 0.0);
     document["bbox"] = Json::array({degrees(west), degrees(south), degrees(east), degrees(north)});
   }
   Json about{{"program", "inertc"},

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 
+#include "inertc/angle.hpp"
 #include "inertc/error_ellipse.hpp"
 
 namespace inertc {
@@ -45,10 +46,14 @@ std::vector<CollinearHeldStations> collinear_held_stations(const Deck& deck) {
   for (std::size_t root : order) {
     const std::vector<std::size_t>& held = held_of[root];
     if (held.size() < 2) continue;
-    double phi0 = 0.0, lambda0 = 0.0;
+    // The centroid's longitude as a mean of differences from the first station, so that a
+    // group across the antimeridian has its centroid among the stations, not half a world off.
+    const double lambda_first = network.stations[held.front()].longitude;
+    double phi0 = 0.0, lambda0 = lambda_first;
     for (std::size_t s : held) {
       phi0 += network.stations[s].latitude / static_cast<double>(held.size());
-      lambda0 += network.stations[s].longitude / static_cast<double>(held.size());
+      lambda0 += longitude_difference(network.stations[s].longitude, lambda_first) /
+                 static_cast<double>(held.size());
     }
     const double m = deck.ellipsoid.meridian_radius(phi0);
     const double n = deck.ellipsoid.prime_vertical_radius(phi0) * std::cos(phi0);
@@ -56,7 +61,7 @@ std::vector<CollinearHeldStations> collinear_held_stations(const Deck& deck) {
     double nn = 0.0, ne = 0.0, ee = 0.0;
     for (std::size_t s : held) {
       north.push_back((network.stations[s].latitude - phi0) * m);
-      east.push_back((network.stations[s].longitude - lambda0) * n);
+      east.push_back(longitude_difference(network.stations[s].longitude, lambda0) * n);
       nn += north.back() * north.back();
       ne += north.back() * east.back();
       ee += east.back() * east.back();

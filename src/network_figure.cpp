@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "inertc/angle.hpp"
 #include "inertc/ellipse_outline.hpp"
 #include "inertc/version.hpp"
 
@@ -31,7 +32,8 @@ struct Plane {
   double m = 1.0;      // metres per radian of latitude
   double n_cos = 1.0;  // metres per radian of longitude
   [[nodiscard]] std::array<double, 2> km(double latitude, double longitude) const {
-    return {(longitude - longitude0) * n_cos / 1000.0, (latitude - latitude0) * m / 1000.0};
+    return {longitude_difference(longitude, longitude0) * n_cos / 1000.0,
+            (latitude - latitude0) * m / 1000.0};
   }
 };
 

@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "inertc/angle.hpp"
 #include "inertc/observation_model.hpp"
 #include "inertc/simulator.hpp"
 
@@ -32,7 +33,8 @@ std::vector<Station> true_stations(const Deck& deck, NormalSource& normal) {
     Station& s = truth[*index];
     const MetresPerRadian radii = deck.ellipsoid.metres_per_radian(s.latitude);
     s.latitude += normal.next(held.latitude_sd()) / radii.latitude;
-    s.longitude += normal.next(held.longitude_sd()) / radii.longitude;
+    s.longitude =
+        longitude_difference(s.longitude + normal.next(held.longitude_sd()) / radii.longitude, 0.0);
     s.elevation += normal.next(held.elevation_sd(deck.network.stations[*index]));
   }
   return truth;
@@ -151,8 +153,11 @@ Deck simulated_readings(const Deck& planned, const ErrorModel& errors, std::uint
       Reading& r = leg.readings[k];
       r.latitude = previous->latitude + d.latitude +
                    (normal.next(o.sd_latitude) + extra_error[0]) / radii.latitude;
-      r.longitude = previous->longitude + d.longitude +
-                    (normal.next(o.sd_longitude) + extra_error[1]) / radii.longitude;
+      // Within (-180, 180], as the card writes it, when the leg steps past 180°.
+      r.longitude = longitude_difference(
+          previous->longitude + d.longitude +
+              (normal.next(o.sd_longitude) + extra_error[1]) / radii.longitude,
+          0.0);
       r.elevation = previous->elevation + d.elevation + normal.next(o.sd_height) + extra_error[2];
       r.has_coordinates = true;
       previous = &r;

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "inertc/angle.hpp"
 #include "inertc/deck_writer.hpp"
 
 namespace inertc {
@@ -392,7 +393,7 @@ std::vector<Station> true_stations(const Course& course, NormalSource& normal, b
     const double dh = normal.next(s.elevation_precision());
     if (!disturb) continue;
     s.latitude += dlat;
-    s.longitude += dlon;
+    s.longitude = longitude_difference(s.longitude + dlon, 0.0);  // within (-180, 180]
     s.elevation += dh;
   }
   return stations;
@@ -460,7 +461,8 @@ void observe_leg(Leg& leg, const std::vector<Visit>& visits, const ObservationMo
     shown.clock = visits[k].clock;
     shown.time = visits[k].clock - t0;
     shown.latitude += d.latitude + e_lat;
-    shown.longitude += d.longitude + e_lon;
+    // A reading that steps past 180° is shown on the other side, as the card writes it.
+    shown.longitude = longitude_difference(shown.longitude + d.longitude + e_lon, 0.0);
     shown.elevation += d.elevation + e_h;
     shown.remark = visits[k].remark;
     leg.readings.push_back(shown);

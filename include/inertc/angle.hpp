@@ -28,6 +28,14 @@ struct Dms {
 /// `DDDMMSSsssss` with 3 (longitude).
 [[nodiscard]] std::string card_angle_digits(const Dms& angle, int degree_digits);
 
+/// The longitude difference `to - from`, radians, reduced to (-pi, pi]: the short way round the
+/// parallel. Longitudes are kept in (-pi, pi] (the card's 180° limit), so a raw difference
+/// across the antimeridian is off by 2 pi; every longitude difference the program forms (eq. 3.2,
+/// the checks, the simulator, figures and maps) goes through this one function. With from = 0
+/// it reduces an absolute longitude (one moved past 180° by an adjustment or a simulation) to
+/// (-pi, pi].
+[[nodiscard]] double longitude_difference(double to, double from);
+
 /// `positive` (N or E) or `negative` (S or W).
 [[nodiscard]] inline char hemisphere(const Dms& angle, char positive, char negative) {
   return angle.negative ? negative : positive;

@@ -1,0 +1,196 @@
+// The tutorial network moved in longitude adjusts to the same results as where it is: eq. 3.2's
+// longitude differences, the shifts, the length relative accuracies and the map's bounding box
+// do not depend on where the meridian of 180° (or of Greenwich) falls. The moved deck is the
+// shipped one with every longitude on its `*80*`, `*UP*` and `*MK*` cards moved by a whole
+// number of 1e-5 arc-seconds, so the move is exact on the cards; the reference is the unmoved
+// deck adjusted in the same test.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "inertc/angle.hpp"
+#include "support/deck_edits.hpp"
+#include "support/run_in_process.hpp"
+
+using inertc::test::is_record;
+using inertc::test::joined;
+using inertc::test::lines_of;
+using inertc::test::read_file;
+using inertc::test::run_in_process;
+
+namespace {
+
+constexpr std::int64_t kUnitsPerDegree = 3600LL * 100000LL;  // units of 1e-5 arc-second
+
+/// The card's longitude field `DDDMMSSsssss` at 1-based column `first`, hemisphere letter in the
+/// next column, moved east by `east_units` and written back in the same columns, reduced to
+/// (-180°, 180°] (180° itself written E).
+void move_longitude(std::string& card, std::size_t first, std::int64_t east_units) {
+  const std::string digits = card.substr(first - 1, 12);
+  const char hemisphere = card.at(first - 1 + 12);
+  REQUIRE((hemisphere == 'E' || hemisphere == 'W'));
+  const std::int64_t magnitude = std::stoll(digits.substr(0, 3)) * kUnitsPerDegree +
+                                 std::stoll(digits.substr(3, 2)) * 60 * 100000 +
+                                 std::stoll(digits.substr(5, 7));
+  std::int64_t east = (hemisphere == 'E' ? magnitude : -magnitude) + east_units;
+  const std::int64_t half = 180 * kUnitsPerDegree;
+  while (east > half) east -= 2 * half;
+  while (east <= -half) east += 2 * half;
+  const std::int64_t m = east < 0 ? -east : east;
+  const std::int64_t degrees = m / kUnitsPerDegree;
+  const std::int64_t minutes = m % kUnitsPerDegree / (60 * 100000);
+  const std::int64_t seconds5 = m % (60 * 100000);
+  char field[14];
+  std::snprintf(field, sizeof field, "%03lld%02lld%07lld%c", static_cast<long long>(degrees),
+                static_cast<long long>(minutes), static_cast<long long>(seconds5),
+                east < 0 ? 'W' : 'E');
+  card.replace(first - 1, 13, field);
+}
+
+/// The deck with every longitude moved east by `degrees` (a multiple of 1e-5").
+std::string moved_east(const std::string& deck, double degrees) {
+  const auto units = static_cast<std::int64_t>(std::llround(degrees * kUnitsPerDegree));
+  std::vector<std::string> lines = lines_of(deck);
+  int moved = 0;
+  for (std::string& line : lines) {
+    if (is_record(line, "*80*")) {
+      move_longitude(line, 57, units);
+      ++moved;
+    } else if (is_record(line, "*UP*") || is_record(line, "*MK*")) {
+      move_longitude(line, 36, units);
+      ++moved;
+    }
+  }
+  REQUIRE(moved > 20);
+  return joined(lines);
+}
+
+struct Outputs {
+  nlohmann::json adjustment;  ///< the JSON's first adjustment
+  nlohmann::json geojson;
+};
+
+Outputs adjust(const std::string& deck, const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto json = dir / ("inertc-antimeridian-" + name + ".json");
+  const auto geojson = dir / ("inertc-antimeridian-" + name + ".geojson");
+  inertc::AdjustmentRequest request;
+  request.json_path = json.string();
+  request.exports.geojson_path = geojson.string();
+  const auto r = run_in_process(deck, request);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  Outputs o{nlohmann::json::parse(read_file(json))["adjustments"][0],
+            nlohmann::json::parse(read_file(geojson))};
+  std::filesystem::remove(json);
+  std::filesystem::remove(geojson);
+  return o;
+}
+
+/// `a - b` in degrees reduced to (-180, 180].
+double degrees_apart(double a, double b) {
+  constexpr double kDegree = 3.14159265358979323846 / 180.0;
+  return inertc::longitude_difference(a * kDegree, b * kDegree) / kDegree;
+}
+
+void same_results(const Outputs& moved, const Outputs& home, double east_degrees) {
+  const nlohmann::json& a = moved.adjustment;
+  const nlohmann::json& b = home.adjustment;
+  const double vtpv = a["vtpv"].get<double>(), vtpv_home = b["vtpv"].get<double>();
+  INFO("V'PV moved " << vtpv << ", unmoved " << vtpv_home);
+  CHECK(vtpv == Approx(vtpv_home).epsilon(1e-6));
+  CHECK(a["degrees_of_freedom"] == b["degrees_of_freedom"]);
+
+  REQUIRE(a["stations"].size() == b["stations"].size());
+  for (std::size_t s = 0; s < a["stations"].size(); ++s) {
+    const nlohmann::json& x = a["stations"][s];
+    const nlohmann::json& y = b["stations"][s];
+    INFO("station " << x["ssn"]);
+    CHECK(x["ssn"] == y["ssn"]);
+    for (const char* key : {"shift_north_m", "shift_east_m", "shift_up_m", "sd_north_m",
+                            "sd_east_m", "sd_up_m"})
+      CHECK(x[key].get<double>() == Approx(y[key].get<double>()).margin(1e-6));
+    const double longitude = x["longitude_deg"].get<double>();
+    CHECK(longitude > -180.0);
+    CHECK(longitude <= 180.0);
+    // The adjusted position is the unmoved one moved (1e-9 degree is 0.1 mm).
+    CHECK(degrees_apart(longitude, y["longitude_deg"].get<double>()) ==
+          Approx(east_degrees).margin(1e-9));
+    CHECK(x["latitude_deg"].get<double>() ==
+          Approx(y["latitude_deg"].get<double>()).margin(1e-9));
+  }
+
+  const nlohmann::json& la = a["length_relative_accuracies"];
+  const nlohmann::json& lb = b["length_relative_accuracies"];
+  REQUIRE(la.size() == lb.size());
+  REQUIRE(la.size() > 0);
+  for (std::size_t k = 0; k < la.size(); ++k) {
+    INFO("line " << la[k]["from"] << "-" << la[k]["to"]);
+    for (const char* key : {"length_m", "sd_m", "shift_m"})
+      CHECK(la[k][key].get<double>() == Approx(lb[k][key].get<double>()).epsilon(1e-6).margin(1e-7));
+    for (const char* key : {"ratio_propagated", "ratio_shift"})
+      if (la[k][key].is_number())
+        CHECK(la[k][key].get<double>() == Approx(lb[k][key].get<double>()).epsilon(1e-5));
+  }
+  CHECK(a["min_ratio_propagated"].get<double>() ==
+        Approx(b["min_ratio_propagated"].get<double>()).epsilon(1e-6));
+  CHECK(a["min_ratio_shift"].get<double>() ==
+        Approx(b["min_ratio_shift"].get<double>()).epsilon(1e-6));
+  CHECK(a["fgcc_class"] == b["fgcc_class"]);
+
+  // The bounding box, west, south, east, north: the unmoved one moved (RFC 7946 5.2 lets west
+  // exceed east across the antimeridian).
+  const nlohmann::json& ba = moved.geojson["bbox"];
+  const nlohmann::json& bb = home.geojson["bbox"];
+  for (int k : {0, 2})
+    CHECK(degrees_apart(ba[k].get<double>(), bb[k].get<double>()) ==
+          Approx(east_degrees).margin(1e-9));
+  for (int k : {1, 3}) CHECK(ba[k].get<double>() == Approx(bb[k].get<double>()).margin(1e-9));
+}
+
+}  // namespace
+
+TEST_CASE("The tutorial moved across 180 degrees adjusts as it does where it is", "[antimeridian]") {
+  const std::string home = read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat");
+  const Outputs unmoved = adjust(home, "home");
+  // The tutorial spans 114°04' to 114°25' W; 65°45' further west puts 180° at 114°15' W,
+  // between its stations, so its east-west legs cross it.
+  const double east = -65.75;
+  const std::string across = moved_east(home, east);
+  REQUIRE(across.find("E   104.") != std::string::npos);  // 1001, west of 114°15' W, now east
+  REQUIRE(across.find("W   84.3") != std::string::npos);   // 1004, east of it, stays west
+  const Outputs moved = adjust(across, "across");
+  same_results(moved, unmoved, east);
+  // West of the box is in the eastern hemisphere, east of it in the western.
+  CHECK(moved.geojson["bbox"][0].get<double>() > 179.0);
+  CHECK(moved.geojson["bbox"][2].get<double>() < -179.0);
+}
+
+TEST_CASE("The tutorial moved across Greenwich adjusts as it does where it is", "[antimeridian]") {
+  const std::string home = read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat");
+  const Outputs unmoved = adjust(home, "home-g");
+  const double east = 114.25;  // 0° at 114°15' W
+  const std::string across = moved_east(home, east);
+  const Outputs moved = adjust(across, "greenwich");
+  same_results(moved, unmoved, east);
+  CHECK(moved.geojson["bbox"][0].get<double>() < 0.0);
+  CHECK(moved.geojson["bbox"][2].get<double>() > 0.0);
+}
+
+TEST_CASE("A longitude difference is the short way round, in (-pi, pi]", "[antimeridian]") {
+  constexpr double pi = 3.14159265358979323846;
+  constexpr double degree = pi / 180.0;
+  using inertc::longitude_difference;
+  CHECK(longitude_difference(-179.0 * degree, 179.0 * degree) == Approx(2.0 * degree));
+  CHECK(longitude_difference(179.0 * degree, -179.0 * degree) == Approx(-2.0 * degree));
+  CHECK(longitude_difference(pi, -pi) == 0.0);
+  CHECK(longitude_difference(-pi, 0.0) == Approx(pi));  // -180° is 180°: (-pi, pi]
+  CHECK(longitude_difference(pi, 0.0) == Approx(pi));
+  CHECK(longitude_difference(0.3, 0.1) == 0.3 - 0.1);  // exact where no reduction is needed
+  CHECK(longitude_difference(-2.0, 0.0) == -2.0);
+}
