@@ -33,7 +33,7 @@ set(INERTC_STAGE_report
     format run_time listing listing_deck listing_ordering listing_accuracy listing_quality
     listing_study listing_plan listing_adjustment quality_report search_report json_writer
     figure_data gnuplot_process plots network_figure ellipse_outline kml_writer geojson_writer
-    stations_csv bluebook_writer)
+    stations_csv bluebook_writer output_file)
 # What `inertc` does with a deck (run_deck, run_compare); main() only parses the command line.
 set(INERTC_STAGE_program program)
 

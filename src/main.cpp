@@ -5,9 +5,12 @@
 #include <cstdlib>
 #include <iostream>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "inertc/error_model.hpp"
 #include "inertc/option_ranges.hpp"
+#include "inertc/output_file.hpp"
 #include "inertc/program.hpp"
 #include "inertc/run_time.hpp"
 #include "inertc/version.hpp"
@@ -114,6 +117,26 @@ int main(int argc, char** argv) {
       !shard_text.empty()};
   if (const auto misuse = inertc::command_line_conflict(use)) {
     std::cerr << "inertc: " << *misuse << "\nRun with --help for more information.\n";
+    return kExitUsage;
+  }
+
+  // Before anything is read or computed: no output may replace an input or another output.
+  std::vector<inertc::NamedFile> inputs;
+  // Standard input by its device and inode too, so that `inertc --json deck < deck` is caught.
+  inputs.push_back(deck_path.empty() ? inertc::NamedFile{"standard input", "/dev/stdin"}
+                                     : inertc::NamedFile{"DECK", deck_path});
+  for (const std::string& table : compare_paths) inputs.push_back({"--compare", table});
+  std::vector<inertc::NamedFile> outputs;
+  const std::pair<const char*, const std::string*> named_outputs[] = {
+      {"--json", &request.json_path},
+      {"--bluebook", &request.exports.bluebook_path},
+      {"--geojson", &request.exports.geojson_path},
+      {"--kml", &request.exports.kml_path},
+      {"--csv", &request.exports.csv_path}};
+  for (const auto& [option, path] : named_outputs)
+    if (!path->empty()) outputs.push_back({option, *path});
+  if (const auto clash = inertc::file_clash(inputs, outputs)) {
+    std::cerr << "inertc: " << *clash << '\n';
     return kExitUsage;
   }
 

@@ -13,6 +13,7 @@
 #include "inertc/gnuplot_process.hpp"
 #include "inertc/listing.hpp"
 #include "inertc/network_figure.hpp"
+#include "inertc/output_file.hpp"
 #include "inertc/version.hpp"
 
 namespace inertc {
@@ -69,9 +70,7 @@ std::string run_axis_commands(const FigureTable& f) {
 }
 
 bool write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  return static_cast<bool>(out.flush());
+  return !write_output_file(file.string(), text);
 }
 
 std::string first_line(const std::string& text) {

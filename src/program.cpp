@@ -22,6 +22,7 @@
 #include "inertc/listing.hpp"
 #include "inertc/listing_adjustment.hpp"
 #include "inertc/listing_study.hpp"
+#include "inertc/output_file.hpp"
 #include "inertc/planner.hpp"
 #include "inertc/plots.hpp"
 #include "inertc/prior_results.hpp"
@@ -40,23 +41,21 @@ std::string read_all(std::istream& in) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// Writes a JSON document to `path`; false (with the message on `err`) when it cannot.
-bool write_json_file(const std::string& path, const Json& document, std::ostream& err) {
-  std::ofstream file(path, std::ios::binary);
-  write_json(file, document);
-  if (file) return true;
-  err << "inertc: cannot write the JSON file \"" << path << "\"\n";
+// Writes `text` to `path` whole (output_file.hpp); false (with the message naming `what` and
+// the system's reason on `err`) when it cannot.
+bool write_text_file(const std::string& path, const std::string& text, std::string_view what,
+                     std::ostream& err) {
+  const std::optional<std::string> failure = write_output_file(path, text);
+  if (!failure) return true;
+  err << "inertc: cannot write the " << what << " file \"" << path << "\": " << *failure << '\n';
   return false;
 }
 
-// Writes `text` to `path`; false (with the message naming `what` on `err`) when it cannot.
-bool write_text_file(const std::string& path, const std::string& text, std::string_view what,
-                     std::ostream& err) {
-  std::ofstream file(path, std::ios::binary);
-  file << text;
-  if (file.flush()) return true;
-  err << "inertc: cannot write the " << what << " file \"" << path << "\"\n";
-  return false;
+// Writes a JSON document to `path`; false (with the message on `err`) when it cannot.
+bool write_json_file(const std::string& path, const Json& document, std::ostream& err) {
+  std::ostringstream text;
+  write_json(text, document);
+  return write_text_file(path, text.str(), "JSON", err);
 }
 
 // --bluebook, --geojson, --kml, --csv: each a pure function of the results. Every file asked

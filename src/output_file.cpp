@@ -1,0 +1,134 @@
+#include "inertc/output_file.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <system_error>
+
+namespace inertc {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string system_words(int error) { return std::strerror(error); }
+
+// Writes all of `text` to `fd`, retrying short writes and interrupted ones; errno on failure.
+int write_all(int fd, std::string_view text) {
+  while (!text.empty()) {
+    const ssize_t n = ::write(fd, text.data(), text.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    text.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return 0;
+}
+
+// The permissions a new file gets from the umask (mkstemp makes its file 0600).
+mode_t new_file_mode() {
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  return static_cast<mode_t>(0666 & ~mask);
+}
+
+std::optional<std::string> write_in_place(const std::string& path, std::string_view text) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CREAT | O_CLOEXEC, 0666);
+  if (fd < 0) return system_words(errno);
+  const int error = write_all(fd, text);
+  // close() reports a deferred write error (NFS, some devices): it is checked too.
+  const int closed = ::close(fd) == 0 ? 0 : errno;
+  if (error != 0) return system_words(error);
+  if (closed != 0) return system_words(closed);
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> write_output_file(const std::string& path, std::string_view text) {
+  if (path.empty()) return "no file name";
+  std::error_code ec;
+  // Follow a link, so that the file it names is replaced and the link stays a link.
+  fs::path target = fs::path(path);
+  if (fs::is_symlink(target, ec)) {
+    const fs::path resolved = fs::weakly_canonical(target, ec);
+    if (!ec) target = resolved;
+  }
+  // /dev/stdout and its kin are links to whatever the descriptor is, often a regular file:
+  // that file is written through the name as given, never renamed over.
+  const bool device_name = path.starts_with("/dev/") || path.starts_with("/proc/");
+  struct stat st {};
+  if (device_name || (::stat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode))) {
+    if (device_name) return write_in_place(path, text);
+    if (S_ISDIR(st.st_mode)) return system_words(EISDIR);
+    return write_in_place(target.string(), text);
+  }
+  const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  // Hidden, beside the target (rename is atomic within one file system only).
+  std::string name = ".";
+  name += target.filename().string();
+  name += ".inertc-XXXXXX";
+  std::string temporary = (directory / name).string();
+  const int fd = ::mkstemp(temporary.data());
+  if (fd < 0) return system_words(errno);
+  int error = write_all(fd, text);
+  if (error == 0 && ::fchmod(fd, new_file_mode()) != 0) error = errno;
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error == 0 && ::rename(temporary.c_str(), target.c_str()) != 0) error = errno;
+  if (error != 0) {
+    ::unlink(temporary.c_str());
+    return system_words(error);
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// The same regular file: by device and inode when both exist. Devices and pipes are not
+// replaced by a write (/dev/null may take two outputs), so only regular files can clash.
+bool same_existing_file(const std::string& a, const std::string& b) {
+  struct stat sa {}, sb {};
+  if (::stat(a.c_str(), &sa) != 0 || ::stat(b.c_str(), &sb) != 0) return false;
+  return S_ISREG(sa.st_mode) && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+}
+
+bool exists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+// Two outputs are one file: the same inode, or (not yet existing) the same resolved path.
+bool same_output(const std::string& a, const std::string& b) {
+  if (exists(a) || exists(b)) return same_existing_file(a, b);
+  std::error_code ea, eb;
+  const fs::path ca = fs::weakly_canonical(fs::absolute(a, ea), ea);
+  const fs::path cb = fs::weakly_canonical(fs::absolute(b, eb), eb);
+  return !ea && !eb ? ca == cb : a == b;
+}
+
+std::string clash(const NamedFile& a, const NamedFile& b, std::string_view what) {
+  std::string words = a.option + " \"" + a.path + "\" and " + b.option + " \"" + b.path + "\"";
+  return words + " are the same file: " + std::string(what);
+}
+
+}  // namespace
+
+std::optional<std::string> file_clash(const std::vector<NamedFile>& inputs,
+                                      const std::vector<NamedFile>& outputs) {
+  for (const NamedFile& out : outputs)
+    for (const NamedFile& in : inputs)
+      if (same_existing_file(out.path, in.path))
+        return clash(out, in, "an output would replace an input; give another file name");
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t j = i + 1; j < outputs.size(); ++j)
+      if (same_output(outputs[i].path, outputs[j].path))
+        return clash(outputs[i], outputs[j], "the second output would replace the first");
+  return std::nullopt;
+}
+
+}  // namespace inertc

@@ -1,0 +1,145 @@
+// Outputs never touch inputs, and a file written is whole: every output option aimed at the
+// deck (by its name, through a link, as standard input) or at a `--compare` table is a usage
+// error before anything is computed, with the input unchanged byte for byte; two outputs aimed
+// at one file are too; a write that fails (/dev/full) is reported, not exit 0; a file written
+// replaces the old one whole (output_file.hpp). Through the executable, as a user meets it.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "inertc/output_file.hpp"
+#include "support/run_process.hpp"
+
+using inertc::test::read_file;
+using inertc::test::run_process;
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string& kExe = inertc::test::kInertcCommand;
+
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+/// A scratch directory with a copy of the tutorial deck as `deck.dat`, removed at the end.
+struct Scratch {
+  fs::path dir;
+  fs::path deck;
+  std::string deck_text;
+  Scratch() {
+    dir = fs::temp_directory_path() / ("inertc-output-files-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    deck = dir / "deck.dat";
+    fs::copy_file(fs::path(INERTC_DATA_DIR) / "tutorial.dat", deck);
+    deck_text = read_file(deck);
+  }
+  ~Scratch() { fs::remove_all(dir); }
+  [[nodiscard]] std::string q(const fs::path& p) const { return std::string("'") + p.string() + "'"; }
+};
+
+}  // namespace
+
+TEST_CASE("An output given the deck's own path is a usage error; the deck is unchanged",
+          "[outputs]") {
+  Scratch s;
+  fs::create_symlink(s.deck, s.dir / "link.dat");
+  fs::create_hard_link(s.deck, s.dir / "hard.dat");
+  for (const std::string flag : {"--json", "--bluebook", "--geojson", "--kml", "--csv"}) {
+    for (const fs::path& target : {s.deck, s.dir / "link.dat", s.dir / "hard.dat",
+                                   s.dir / "." / "deck.dat"}) {
+      INFO(flag << " " << target);
+      const auto r = run_process(kExe + " " + flag + " " + s.q(target) + " " + s.q(s.deck));
+      CHECK(r.exit_code == 64);
+      CHECK(r.out.empty());
+      CHECK(has(r.err, flag + " \"" + target.string() + "\" and DECK \"" + s.deck.string() + "\""));
+      CHECK(has(r.err, "an output would replace an input"));
+      CHECK(read_file(s.deck) == s.deck_text);
+      CHECK(fs::is_symlink(s.dir / "link.dat"));
+    }
+  }
+  // The deck on standard input, redirected from the file that --json names.
+  const auto r =
+      run_process("sh -c \"" + kExe + " --json " + s.q(s.deck) + " < " + s.q(s.deck) + "\"");
+  CHECK(r.exit_code == 64);
+  CHECK(has(r.err, "--json \"" + s.deck.string() + "\" and standard input"));
+  CHECK(read_file(s.deck) == s.deck_text);
+}
+
+TEST_CASE("An output given a --compare table's path is a usage error", "[outputs]") {
+  Scratch s;
+  const fs::path table = s.dir / "appendix1.txt";
+  fs::copy_file(fs::path(INERTC_TEST_DATA_DIR) / "appendix1.txt", table);
+  const std::string before = read_file(table);
+  const auto r = run_process(kExe + " --compare " + s.q(table) + " --json " + s.q(table));
+  CHECK(r.exit_code == 64);
+  CHECK(has(r.err, "--json \"" + table.string() + "\" and --compare \"" + table.string() + "\""));
+  CHECK(read_file(table) == before);
+}
+
+TEST_CASE("Two outputs aimed at one file are a usage error", "[outputs]") {
+  Scratch s;
+  const fs::path out = s.dir / "out.txt";
+  // Neither exists yet: the same path once resolved.
+  const auto r = run_process(kExe + " --json " + s.q(out) + " --csv " + s.q(s.dir / "." / "out.txt") +
+                             " " + s.q(s.deck));
+  CHECK(r.exit_code == 64);
+  CHECK(has(r.err, "--json \"" + out.string() + "\" and --csv"));
+  CHECK(has(r.err, "the second output would replace the first"));
+  CHECK_FALSE(fs::exists(out));
+  // It exists, and the second names it through a link.
+  { std::ofstream(out) << "old\n"; }
+  fs::create_symlink(out, s.dir / "out-link.txt");
+  const auto linked = run_process(kExe + " --kml " + s.q(out) + " --geojson " +
+                                  s.q(s.dir / "out-link.txt") + " " + s.q(s.deck));
+  CHECK(linked.exit_code == 64);
+  CHECK(has(linked.err, "--geojson \"" + (s.dir / "out-link.txt").string() + "\" and --kml \"" +
+                            out.string() + "\""));
+  CHECK(read_file(out) == "old\n");
+  // Different files are fine, and a link is followed: the file it names is replaced, the link
+  // stays.
+  const auto fine = run_process(kExe + " --json " + s.q(s.dir / "out-link.txt") + " --csv " +
+                                s.q(s.dir / "stations.csv") + " " + s.q(s.deck));
+  CHECK(fine.exit_code == 0);
+  CHECK(fs::is_symlink(s.dir / "out-link.txt"));
+  CHECK(read_file(out).starts_with("{"));
+  CHECK(read_file(s.dir / "stations.csv").starts_with("ssn,"));
+  // No temporary file is left beside the outputs: the deck, the two outputs and the link.
+  CHECK(std::distance(fs::directory_iterator(s.dir), fs::directory_iterator()) == 4);
+}
+
+TEST_CASE("An output that cannot be written is an error with a message, not exit 0", "[outputs]") {
+  Scratch s;
+  for (const std::string flag : {"--json", "--bluebook", "--geojson", "--kml", "--csv"}) {
+    INFO(flag);
+    const auto r = run_process(kExe + " " + flag + " /dev/full " + s.q(s.deck));
+    CHECK(r.exit_code == 64);
+    CHECK(has(r.err, "\"/dev/full\": No space left on device"));
+  }
+  const auto compare = run_process(kExe + " --compare '" + INERTC_TEST_DATA_DIR +
+                                   "/appendix1.txt' --json /dev/full");
+  CHECK(compare.exit_code == 64);
+  CHECK(has(compare.err, "cannot write the JSON file \"/dev/full\": No space left on device"));
+}
+
+TEST_CASE("write_output_file replaces a file whole, or leaves it as it was", "[outputs]") {
+  Scratch s;
+  const fs::path file = s.dir / "out.json";
+  CHECK_FALSE(inertc::write_output_file(file.string(), "first\n"));
+  CHECK(read_file(file) == "first\n");
+  CHECK_FALSE(inertc::write_output_file(file.string(), "second\n"));
+  CHECK(read_file(file) == "second\n");
+  // A directory that does not exist: the reason, and nothing written.
+  const auto missing = inertc::write_output_file((s.dir / "no" / "out.json").string(), "x");
+  REQUIRE(missing);
+  CHECK(has(*missing, "No such file or directory"));
+  // A directory as the target: refused, the directory untouched.
+  const auto directory = inertc::write_output_file(s.dir.string(), "x");
+  REQUIRE(directory);
+  CHECK(fs::is_directory(s.dir));
+  CHECK(read_file(file) == "second\n");
+}
