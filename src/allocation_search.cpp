@@ -7,6 +7,8 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <exception>
+#include <iomanip>
 #include <map>
 #include <queue>
 #include <sstream>
@@ -592,7 +594,10 @@ std::vector<SearchRow> exhaustive(const AllocationScreen& screen, SearchSlice sl
     std::uint64_t screened = 0, singular = 0;
   };
   std::vector<Part> parts(threads);
-  const auto work = [&](unsigned t) {
+  // An exception may not leave a thread (std::terminate, SIGABRT): each worker keeps its own
+  // and the first is rethrown here, on the caller's thread, once all have joined.
+  std::vector<std::exception_ptr> failures(threads);
+  const auto screen_part = [&](unsigned t) {
     const SearchSlice sub{slice.first + size * t / threads, slice.first + size * (t + 1) / threads};
     Part& part = parts[t];
     screen.screen_all(sub, [&](const ScreenedScheme& s) {
@@ -615,10 +620,19 @@ std::vector<SearchRow> exhaustive(const AllocationScreen& screen, SearchSlice sl
       }
     });
   };
+  const auto work = [&](unsigned t) {
+    try {
+      screen_part(t);
+    } catch (...) {
+      failures[t] = std::current_exception();
+    }
+  };
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
   work(0);
   for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
   std::vector<SearchRow> rows;
   for (Part& part : parts) {
     screened += part.screened;
@@ -645,6 +659,18 @@ AllocationSearch run_allocation_search(const Deck& deck, const AllocationScreen&
         "the allocation search needs the finest scheme AAAAAAAAA (a set of every parameter "
         "per leg) to be determined, with degrees of freedom, as the reference of its F-tests; "
         "the observations do not determine it");
+  // Every F-test of the search divides by the finest scheme's V'PV. Below 1e-12 per
+  // observation (residuals a millionth of their standard errors, far below the cards' 1e-5"
+  // resolution) the observations fit exactly, as a deck whose readings are their *80*
+  // positions does (an --plan deck): the statistic is 0/0 or infinite, and no test is possible.
+  if (!(finest.vtpv > 1e-12 * static_cast<double>(finest.observations))) {
+    std::ostringstream words;
+    words << "the observations fit exactly (V'PV = " << std::setprecision(3) << finest.vtpv
+          << " with the finest scheme AAAAAAAAA); no F-test is possible, and the allocation "
+             "search ranks schemes by F-tests against that scheme: search with the survey's "
+             "real readings";
+    throw AdjustmentError(words.str());
+  }
   search.finest = make_row(finest, std::nullopt, alpha);
   if (request.mode == SearchMode::Search) {
     search.slice = {0, 0};
