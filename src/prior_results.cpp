@@ -103,6 +103,10 @@ void read_numbers(StudyRow& row, const std::vector<Token>& t, int line) {
   row.vtpv = t.size() == 4 ? parse_number(t[2], line, "V'PV") : variance * row.degrees_of_freedom;
   if (!(row.vtpv > 0.0))
     throw PriorResultsError(line, t.back().column, "V'PV must be > 0 for an F-test");
+  // The variance times DF can overflow where each is finite (1e308 x 10).
+  if (!std::isfinite(row.vtpv))
+    throw PriorResultsError(line, t.back().column,
+                            "V'PV = DF x the variance of unit weight overflows (above 1.8e308)");
 }
 
 }  // namespace

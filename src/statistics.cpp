@@ -74,7 +74,14 @@ FTest f_test(double vpv_fine, int df_fine, double vpv_coarse, int df_coarse, dou
   const FisherF distribution(test.df_numerator, test.df_denominator);
   // A coarse adjustment that fits better than the fine one (rounding, or not truly nested)
   // gives no evidence against H0.
-  test.probability = test.statistic <= 0.0 ? 0.0 : boost::math::cdf(distribution, test.statistic);
+  // A statistic that overflows (a fine V'PV of 1e-300 against a coarse one of 1e+10) is
+  // beyond every quantile: the coarse scheme is rejected with probability 1, where Boost's cdf
+  // would throw on the infinite argument.
+  if (std::isinf(test.statistic))
+    test.probability = 1.0;
+  else
+    test.probability =
+        test.statistic <= 0.0 ? 0.0 : boost::math::cdf(distribution, test.statistic);
   test.critical = boost::math::quantile(boost::math::complement(distribution, alpha));
   test.alpha = alpha;
   test.rejected = test.statistic > test.critical;

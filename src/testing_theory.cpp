@@ -14,7 +14,10 @@ namespace inertc {
 BMethodLevels b_method(double alpha0, double beta0, int q) {
   if (!(alpha0 > 0.0 && alpha0 < 1.0)) throw std::invalid_argument("alpha0 outside (0, 1)");
   if (!(beta0 > 0.0 && beta0 < 1.0)) throw std::invalid_argument("beta0 outside (0, 1)");
-  if (beta0 <= alpha0) throw std::invalid_argument("beta0 must exceed alpha0");
+  // A power below the level is no test. Equal is the one corner the deck's ranges share
+  // (ALPHA0 up to 0.5, BETA0 from 0.5): a blunder found as often as missed at a level of 0.5,
+  // weak but well defined (lambda0 = z(0.75)^2 = 0.455), so it is computed, not refused.
+  if (beta0 < alpha0) throw std::invalid_argument("beta0 must be at least alpha0");
   if (q < 1) throw std::invalid_argument("q must be at least 1");
   const boost::math::normal normal;
   BMethodLevels levels;

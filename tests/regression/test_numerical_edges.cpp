@@ -4,7 +4,8 @@
 // positions and every parameter of eq. 3.2 is 0. Its adjustment is fine (the chi-square test
 // takes V'PV = 0); an allocation search, whose F-tests divide by the finest scheme's V'PV, says
 // why it cannot run (exit 1) instead of aborting (SIGABRT from a worker thread) or reporting an
-// internal error. Through the executable, so that a crash is an
+// internal error. --compare tables whose F statistic or V'PV overflow, --alpha nan, and the
+// corner ALPHA0 = BETA0 = 0.5 of the B-method. Through the executable, so that a crash is an
 // exit status, not a lost test run.
 #include <catch2/catch.hpp>
 #include <cstdio>
@@ -79,7 +80,7 @@ void fails_with_reason(const inertc::test::ProcessResult& r) {
 }  // namespace
 
 TEST_CASE("An exact-fit deck adjusts; its allocation search says why it cannot run",
-          "[exact-fit]") {
+          "[numerical]") {
   const std::string deck = exact_fit_tutorial();
   {
     // The deck itself: V'PV 0 and exit 0 (the readings are the positions).
@@ -96,4 +97,54 @@ TEST_CASE("An exact-fit deck adjusts; its allocation search says why it cannot r
   }
   const DeckFile file(deck, "shard");
   fails_with_reason(run_process(kExe + " --shard 1/1000 " + file.q()));
+}
+
+namespace {
+
+/// `inertc --compare` on a table written to a scratch file.
+inertc::test::ProcessResult compare(const std::string& table, const std::string& options = {}) {
+  const DeckFile file(table, "table");
+  return run_process(kExe + " --compare " + file.q() + options);
+}
+
+}  // namespace
+
+TEST_CASE("--compare: an infinite F statistic rejects, an overflowing V'PV is a table error",
+          "[numerical]") {
+  // F = (1e300 / 10) / (1e-300 / 10) overflows: FFF fits infinitely worse than AAA, rejected.
+  const auto infinite = compare("AAA 10 1e-300 1e-301\nFFF 20 1e300 5e298\n");
+  INFO(infinite.err);
+  CHECK(infinite.exit_code == 0);
+  CHECK_FALSE(has(infinite.err, "internal error"));
+  CHECK(has(infinite.out, "FFF"));
+  // DF x variance = 10 x 1e308 is above the largest double.
+  const auto overflow = compare("AAA 10 1e308\nFFF 20 1e308\n");
+  CHECK(overflow.exit_code == 2);
+  CHECK(has(overflow.err, ": line 1, column 8: "));
+  CHECK(has(overflow.err, "V'PV = DF x the variance of unit weight overflows"));
+  CHECK_FALSE(has(overflow.err, "internal error"));
+}
+
+TEST_CASE("--alpha nan is a usage error", "[numerical]") {
+  for (const std::string value : {"nan", "NaN", "-nan"}) {
+    INFO(value);
+    const auto r = run_process(kExe + " --compare '" + INERTC_TEST_DATA_DIR +
+                               "/appendix1.txt' --alpha " + value);
+    CHECK(r.exit_code == 64);
+    CHECK(has(r.err, "--alpha: expected a number from 1e-09 to 0.5, found"));
+    CHECK_FALSE(has(r.err, "internal error"));
+  }
+}
+
+TEST_CASE("ALPHA0=0.5 BETA0=0.5, both inside their ranges, adjust", "[numerical]") {
+  const std::string deck =
+      inertc::test::with_options(read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat"),
+                                 "ALPHA0=0.5 BETA0=0.5");
+  const DeckFile file(deck, "b-method");
+  const auto r = run_process(kExe + " " + file.q());
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK_FALSE(has(r.err, "internal error"));
+  // lambda0 = (z(1 - 0.5/2) + z(0.5))^2 = 0.6744897501960817^2 (normal quantiles).
+  CHECK(has(r.out, "LAMBDA0 = 0.4549"));
 }
