@@ -209,9 +209,9 @@ FigureTable coordinate_figure(const Deck& deck, const std::vector<SchemeStations
     for (const AdjustedStation& s : scheme.stations) {
       const Station& known = network.stations[s.index];
       if (s.is_new || !known.known || !on_axis.contains(s.index)) continue;
-      const double change =
-          spec.south_north ? known.latitude - origin.latitude
-                           : longitude_difference(known.longitude, origin.longitude);
+      const double change = spec.south_north
+                                ? known.latitude - origin.latitude
+                                : longitude_difference(known.longitude, origin.longitude);
       points.emplace_back(arc_minutes(change), &s);
     }
     if (points.empty()) continue;

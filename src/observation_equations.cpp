@@ -58,7 +58,8 @@ void add_leg(const Deck& deck, const UnknownIndex& index, std::size_t leg_index,
     const Reading& rj = leg.readings[r + 1];
     const MetresPerRadian radii = ellipsoid.metres_per_radian(0.5 * (ri.latitude + rj.latitude));
     const double metres[3] = {radii.latitude, radii.longitude, 1.0};
-    const double shown[3] = {rj.latitude - ri.latitude, longitude_difference(rj.longitude, ri.longitude),
+    const double shown[3] = {rj.latitude - ri.latitude,
+                             longitude_difference(rj.longitude, ri.longitude),
                              rj.elevation - ri.elevation};
     for (int c = 0; c < 3; ++c) {
       Observation o;

@@ -154,10 +154,10 @@ Deck simulated_readings(const Deck& planned, const ErrorModel& errors, std::uint
       r.latitude = previous->latitude + d.latitude +
                    (normal.next(o.sd_latitude) + extra_error[0]) / radii.latitude;
       // Within (-180, 180], as the card writes it, when the leg steps past 180°.
-      r.longitude = longitude_difference(
-          previous->longitude + d.longitude +
-              (normal.next(o.sd_longitude) + extra_error[1]) / radii.longitude,
-          0.0);
+      r.longitude =
+          longitude_difference(previous->longitude + d.longitude +
+                                   (normal.next(o.sd_longitude) + extra_error[1]) / radii.longitude,
+                               0.0);
       r.elevation = previous->elevation + d.elevation + normal.next(o.sd_height) + extra_error[2];
       r.has_coordinates = true;
       previous = &r;

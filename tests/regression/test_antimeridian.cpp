@@ -1,6 +1,7 @@
 // The tutorial network moved in longitude adjusts to the same results as where it is: eq. 3.2's
-// longitude differences, the shifts, the length relative accuracies and the map's bounding box
-// do not depend on where the meridian of 180° (or of Greenwich) falls. The moved deck is the
+// longitude differences, the shifts, the length relative accuracies, the map's bounding box and
+// the planner's simulated surveys do not depend on where the meridian of 180° (or of
+// Greenwich) falls. The moved deck is the
 // shipped one with every longitude on its `*80*`, `*UP*` and `*MK*` cards moved by a whole
 // number of 1e-5 arc-seconds, so the move is exact on the cards; the reference is the unmoved
 // deck adjusted in the same test.
@@ -14,6 +15,8 @@
 #include <vector>
 
 #include "inertc/angle.hpp"
+#include "inertc/error_model.hpp"
+#include "inertc/survey_plan.hpp"
 #include "support/deck_edits.hpp"
 #include "support/run_in_process.hpp"
 
@@ -75,6 +78,22 @@ struct Outputs {
   nlohmann::json geojson;
 };
 
+/// The JSON's plan of `inertc --plan --simulate 3 --errors thesis`: the simulator's readings
+/// and the thesis error model's position field, both across 180° in the moved deck.
+nlohmann::json plan(const std::string& deck, const std::string& name) {
+  const auto json =
+      std::filesystem::temp_directory_path() / ("inertc-antimeridian-" + name + "-plan.json");
+  inertc::AdjustmentRequest request;
+  request.json_path = json.string();
+  request.plan = inertc::PlanRequest{3, inertc::error_model_by_name("thesis"), 1};
+  const auto r = run_in_process(deck, request);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  nlohmann::json j = nlohmann::json::parse(read_file(json))["plan"];
+  std::filesystem::remove(json);
+  return j;
+}
+
 Outputs adjust(const std::string& deck, const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path();
   const auto json = dir / ("inertc-antimeridian-" + name + ".json");
@@ -112,8 +131,8 @@ void same_results(const Outputs& moved, const Outputs& home, double east_degrees
     const nlohmann::json& y = b["stations"][s];
     INFO("station " << x["ssn"]);
     CHECK(x["ssn"] == y["ssn"]);
-    for (const char* key : {"shift_north_m", "shift_east_m", "shift_up_m", "sd_north_m",
-                            "sd_east_m", "sd_up_m"})
+    for (const char* key :
+         {"shift_north_m", "shift_east_m", "shift_up_m", "sd_north_m", "sd_east_m", "sd_up_m"})
       CHECK(x[key].get<double>() == Approx(y[key].get<double>()).margin(1e-6));
     const double longitude = x["longitude_deg"].get<double>();
     CHECK(longitude > -180.0);
@@ -121,8 +140,7 @@ void same_results(const Outputs& moved, const Outputs& home, double east_degrees
     // The adjusted position is the unmoved one moved (1e-9 degree is 0.1 mm).
     CHECK(degrees_apart(longitude, y["longitude_deg"].get<double>()) ==
           Approx(east_degrees).margin(1e-9));
-    CHECK(x["latitude_deg"].get<double>() ==
-          Approx(y["latitude_deg"].get<double>()).margin(1e-9));
+    CHECK(x["latitude_deg"].get<double>() == Approx(y["latitude_deg"].get<double>()).margin(1e-9));
   }
 
   const nlohmann::json& la = a["length_relative_accuracies"];
@@ -132,7 +150,8 @@ void same_results(const Outputs& moved, const Outputs& home, double east_degrees
   for (std::size_t k = 0; k < la.size(); ++k) {
     INFO("line " << la[k]["from"] << "-" << la[k]["to"]);
     for (const char* key : {"length_m", "sd_m", "shift_m"})
-      CHECK(la[k][key].get<double>() == Approx(lb[k][key].get<double>()).epsilon(1e-6).margin(1e-7));
+      CHECK(la[k][key].get<double>() ==
+            Approx(lb[k][key].get<double>()).epsilon(1e-6).margin(1e-7));
     for (const char* key : {"ratio_propagated", "ratio_shift"})
       if (la[k][key].is_number())
         CHECK(la[k][key].get<double>() == Approx(lb[k][key].get<double>()).epsilon(1e-5));
@@ -155,7 +174,8 @@ void same_results(const Outputs& moved, const Outputs& home, double east_degrees
 
 }  // namespace
 
-TEST_CASE("The tutorial moved across 180 degrees adjusts as it does where it is", "[antimeridian]") {
+TEST_CASE("The tutorial moved across 180 degrees adjusts as it does where it is",
+          "[antimeridian]") {
   const std::string home = read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat");
   const Outputs unmoved = adjust(home, "home");
   // The tutorial spans 114°04' to 114°25' W; 65°45' further west puts 180° at 114°15' W,
@@ -163,12 +183,30 @@ TEST_CASE("The tutorial moved across 180 degrees adjusts as it does where it is"
   const double east = -65.75;
   const std::string across = moved_east(home, east);
   REQUIRE(across.find("E   104.") != std::string::npos);  // 1001, west of 114°15' W, now east
-  REQUIRE(across.find("W   84.3") != std::string::npos);   // 1004, east of it, stays west
+  REQUIRE(across.find("W   84.3") != std::string::npos);  // 1004, east of it, stays west
   const Outputs moved = adjust(across, "across");
   same_results(moved, unmoved, east);
   // West of the box is in the eastern hemisphere, east of it in the western.
   CHECK(moved.geojson["bbox"][0].get<double>() > 179.0);
   CHECK(moved.geojson["bbox"][2].get<double>() < -179.0);
+}
+
+TEST_CASE("A plan of the tutorial moved across 180 degrees simulates as it does where it is",
+          "[antimeridian]") {
+  const std::string home = read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat");
+  const nlohmann::json a = plan(moved_east(home, -65.75), "across");
+  const nlohmann::json b = plan(home, "home");
+  CHECK(a["min_ratio_propagated"].get<double>() ==
+        Approx(b["min_ratio_propagated"].get<double>()).epsilon(1e-6));
+  REQUIRE(a["simulations"].size() == 3);
+  REQUIRE(b["simulations"].size() == 3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    INFO("simulation " << k + 1);
+    CHECK(a["simulations"][k]["variance_of_unit_weight"].get<double>() ==
+          Approx(b["simulations"][k]["variance_of_unit_weight"].get<double>()).epsilon(1e-6));
+    CHECK(a["simulations"][k]["min_ratio_shift"].get<double>() ==
+          Approx(b["simulations"][k]["min_ratio_shift"].get<double>()).epsilon(1e-6));
+  }
 }
 
 TEST_CASE("The tutorial moved across Greenwich adjusts as it does where it is", "[antimeridian]") {
@@ -182,7 +220,8 @@ TEST_CASE("The tutorial moved across Greenwich adjusts as it does where it is", 
   CHECK(moved.geojson["bbox"][2].get<double>() > 0.0);
 }
 
-TEST_CASE("A longitude difference is the short way round, in (-pi, pi]", "[antimeridian]") {
+TEST_CASE("A longitude difference is the short way round, from -pi exclusive to pi",
+          "[antimeridian]") {
   constexpr double pi = 3.14159265358979323846;
   constexpr double degree = pi / 180.0;
   using inertc::longitude_difference;
