@@ -15,7 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string system_words(int error) { return std::strerror(error); }
+std::string system_words(int error) {
+  return std::strerror(error);
+}
 
 // Writes all of `text` to `fd`, retrying short writes and interrupted ones; errno on failure.
 int write_all(int fd, std::string_view text) {
@@ -75,7 +77,12 @@ std::optional<std::string> write_output_file(const std::string& path, std::strin
   name += ".inertc-XXXXXX";
   std::string temporary = (directory / name).string();
   const int fd = ::mkstemp(temporary.data());
-  if (fd < 0) return system_words(errno);
+  if (fd < 0) {
+    // A file one may write in a directory one may not: written in place, as before.
+    if ((errno == EACCES || errno == EPERM) && ::access(target.c_str(), W_OK) == 0)
+      return write_in_place(target.string(), text);
+    return system_words(errno);
+  }
   int error = write_all(fd, text);
   if (error == 0 && ::fchmod(fd, new_file_mode()) != 0) error = errno;
   if (::close(fd) != 0 && error == 0) error = errno;
@@ -92,7 +99,8 @@ namespace {
 // The same regular file: by device and inode when both exist. Devices and pipes are not
 // replaced by a write (/dev/null may take two outputs), so only regular files can clash.
 bool same_existing_file(const std::string& a, const std::string& b) {
-  struct stat sa {}, sb {};
+  struct stat sa {
+  }, sb{};
   if (::stat(a.c_str(), &sa) != 0 || ::stat(b.c_str(), &sb) != 0) return false;
   return S_ISREG(sa.st_mode) && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }

@@ -15,7 +15,8 @@ namespace inertc {
 /// written and the file closed, so that a failed run (a full disk, a signal) leaves the old file
 /// or none, never a truncated one; a link is followed, so the file it names is replaced and the
 /// link kept. A target that is not a regular file (a device such as /dev/stdout or /dev/full, a
-/// pipe) is written in place. Every write and the close are checked. Returns nothing when the
+/// pipe) is written in place, and so is a writable file in a directory where no temporary file
+/// may be made. Every write and the close are checked. Returns nothing when the
 /// file is written, else why not (the system's words).
 [[nodiscard]] std::optional<std::string> write_output_file(const std::string& path,
                                                            std::string_view text);
@@ -29,7 +30,8 @@ struct NamedFile {
 /// The first clash among the files of one run, in words naming both options and the path: an
 /// output that is one of the inputs (the same device and inode, so that a link, a hard link or
 /// `./x` counts), or two outputs that are one file (the same inode when it exists, else the
-/// same path once `.`, `..` and links in it are resolved). Nothing when there is none. Called
+/// same path once `.`, `..` and links in it are resolved). Only regular files clash: a device
+/// such as /dev/null may take any number of outputs. Nothing when there is none. Called
 /// before anything is computed, so that a clash costs no input and no time.
 [[nodiscard]] std::optional<std::string> file_clash(const std::vector<NamedFile>& inputs,
                                                     const std::vector<NamedFile>& outputs);

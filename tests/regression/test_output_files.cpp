@@ -39,7 +39,9 @@ struct Scratch {
     deck_text = read_file(deck);
   }
   ~Scratch() { fs::remove_all(dir); }
-  [[nodiscard]] std::string q(const fs::path& p) const { return std::string("'") + p.string() + "'"; }
+  [[nodiscard]] std::string q(const fs::path& p) const {
+    return std::string("'") + p.string() + "'";
+  }
 };
 
 }  // namespace
@@ -50,8 +52,8 @@ TEST_CASE("An output given the deck's own path is a usage error; the deck is unc
   fs::create_symlink(s.deck, s.dir / "link.dat");
   fs::create_hard_link(s.deck, s.dir / "hard.dat");
   for (const std::string flag : {"--json", "--bluebook", "--geojson", "--kml", "--csv"}) {
-    for (const fs::path& target : {s.deck, s.dir / "link.dat", s.dir / "hard.dat",
-                                   s.dir / "." / "deck.dat"}) {
+    for (const fs::path& target :
+         {s.deck, s.dir / "link.dat", s.dir / "hard.dat", s.dir / "." / "deck.dat"}) {
       INFO(flag << " " << target);
       const auto r = run_process(kExe + " " + flag + " " + s.q(target) + " " + s.q(s.deck));
       CHECK(r.exit_code == 64);
@@ -85,8 +87,8 @@ TEST_CASE("Two outputs aimed at one file are a usage error", "[outputs]") {
   Scratch s;
   const fs::path out = s.dir / "out.txt";
   // Neither exists yet: the same path once resolved.
-  const auto r = run_process(kExe + " --json " + s.q(out) + " --csv " + s.q(s.dir / "." / "out.txt") +
-                             " " + s.q(s.deck));
+  const auto r = run_process(kExe + " --json " + s.q(out) + " --csv " +
+                             s.q(s.dir / "." / "out.txt") + " " + s.q(s.deck));
   CHECK(r.exit_code == 64);
   CHECK(has(r.err, "--json \"" + out.string() + "\" and --csv"));
   CHECK(has(r.err, "the second output would replace the first"));
