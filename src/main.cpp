@@ -108,8 +108,8 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
   }
   // CLI11's Range lets NaN through (every comparison with it is false).
-  if (alpha_option->count() > 0 && !(alpha >= inertc::kSignificanceRange.min &&
-                                     alpha <= inertc::kSignificanceRange.max)) {
+  if (alpha_option->count() > 0 &&
+      !(alpha >= inertc::kSignificanceRange.min && alpha <= inertc::kSignificanceRange.max)) {
     std::cerr << "inertc: --alpha: expected a number from " << inertc::kSignificanceRange.min
               << " to " << inertc::kSignificanceRange.max << ", found " << alpha
               << "\nRun with --help for more information.\n";

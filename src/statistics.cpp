@@ -80,8 +80,7 @@ FTest f_test(double vpv_fine, int df_fine, double vpv_coarse, int df_coarse, dou
   if (std::isinf(test.statistic))
     test.probability = 1.0;
   else
-    test.probability =
-        test.statistic <= 0.0 ? 0.0 : boost::math::cdf(distribution, test.statistic);
+    test.probability = test.statistic <= 0.0 ? 0.0 : boost::math::cdf(distribution, test.statistic);
   test.critical = boost::math::quantile(boost::math::complement(distribution, alpha));
   test.alpha = alpha;
   test.rejected = test.statistic > test.critical;

@@ -109,7 +109,7 @@ inertc::test::ProcessResult compare(const std::string& table, const std::string&
 
 }  // namespace
 
-TEST_CASE("--compare: an infinite F statistic rejects, an overflowing V'PV is a table error",
+TEST_CASE("inertc --compare: an infinite F statistic rejects, an overflowing V'PV is a table error",
           "[numerical]") {
   // F = (1e300 / 10) / (1e-300 / 10) overflows: FFF fits infinitely worse than AAA, rejected.
   const auto infinite = compare("AAA 10 1e-300 1e-301\nFFF 20 1e300 5e298\n");
@@ -125,7 +125,7 @@ TEST_CASE("--compare: an infinite F statistic rejects, an overflowing V'PV is a 
   CHECK_FALSE(has(overflow.err, "internal error"));
 }
 
-TEST_CASE("--alpha nan is a usage error", "[numerical]") {
+TEST_CASE("inertc --alpha nan is a usage error", "[numerical]") {
   for (const std::string value : {"nan", "NaN", "-nan"}) {
     INFO(value);
     const auto r = run_process(kExe + " --compare '" + INERTC_TEST_DATA_DIR +
@@ -137,9 +137,8 @@ TEST_CASE("--alpha nan is a usage error", "[numerical]") {
 }
 
 TEST_CASE("ALPHA0=0.5 BETA0=0.5, both inside their ranges, adjust", "[numerical]") {
-  const std::string deck =
-      inertc::test::with_options(read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat"),
-                                 "ALPHA0=0.5 BETA0=0.5");
+  const std::string deck = inertc::test::with_options(
+      read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat"), "ALPHA0=0.5 BETA0=0.5");
   const DeckFile file(deck, "b-method");
   const auto r = run_process(kExe + " " + file.q());
   INFO(r.err);
