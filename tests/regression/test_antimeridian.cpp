@@ -5,11 +5,14 @@
 // shipped one with every longitude on its `*80*`, `*UP*` and `*MK*` cards moved by a whole
 // number of 1e-5 arc-seconds, so the move is exact on the cards; the reference is the unmoved
 // deck adjusted in the same test.
+#include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -206,6 +209,92 @@ TEST_CASE("A plan of the tutorial moved across 180 degrees simulates as it does 
           Approx(b["simulations"][k]["variance_of_unit_weight"].get<double>()).epsilon(1e-6));
     CHECK(a["simulations"][k]["min_ratio_shift"].get<double>() ==
           Approx(b["simulations"][k]["min_ratio_shift"].get<double>()).epsilon(1e-6));
+  }
+}
+
+namespace {
+
+/// The network figure's data (fig01-network.csv of --plots, without gnuplot) of `deck`.
+std::vector<std::vector<std::string>> network_figure_cells(const std::string& deck,
+                                                           const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("inertc-antimeridian-plots-" + name);
+  std::filesystem::remove_all(dir);
+  inertc::AdjustmentRequest request;
+  request.plots.dir = dir.string();
+  request.plots.gnuplot = "/nonexistent/gnuplot";  // the data without the drawing
+  const auto r = run_in_process(deck, request);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  std::vector<std::vector<std::string>> cells;
+  for (const std::string& line : lines_of(read_file(dir / "fig01-network.csv"))) {
+    std::vector<std::string> row;
+    std::size_t start = 0;
+    for (std::size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1)
+      row.push_back(line.substr(start, comma - start));
+    row.push_back(line.substr(start));
+    cells.push_back(std::move(row));
+  }
+  std::filesystem::remove_all(dir);
+  return cells;
+}
+
+}  // namespace
+
+namespace {
+
+/// An ellipse of the figure by what does not depend on where its outline starts (a held
+/// station's is a circle, whose starting point rounding decides): its centre and its largest
+/// and smallest distances from it, km.
+std::array<double, 4> ellipse_shape(const std::vector<std::array<double, 2>>& points) {
+  double x = 0.0, y = 0.0;
+  for (const auto& p : points) {
+    x += p[0] / static_cast<double>(points.size());
+    y += p[1] / static_cast<double>(points.size());
+  }
+  double largest = 0.0, smallest = 1e300;
+  for (const auto& p : points) {
+    largest = std::max(largest, std::hypot(p[0] - x, p[1] - y));
+    smallest = std::min(smallest, std::hypot(p[0] - x, p[1] - y));
+  }
+  return {x, y, largest, smallest};
+}
+
+}  // namespace
+
+TEST_CASE("The network figure of the tutorial moved across 180 degrees is the same figure",
+          "[antimeridian]") {
+  const std::string home = read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat");
+  const auto a = network_figure_cells(moved_east(home, -65.75), "across");
+  const auto b = network_figure_cells(home, "home");
+  REQUIRE(a.size() == b.size());
+  REQUIRE(a.size() > 10);
+  int numbers = 0;
+  std::map<std::string, std::vector<std::array<double, 2>>> outline_a, outline_b;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    REQUIRE(a[i].size() == b[i].size());
+    REQUIRE(a[i].size() == 6);  // series, label, x_km, y_km, dx_km, dy_km
+    CHECK(a[i][0] == b[i][0]);
+    CHECK(a[i][1] == b[i][1]);
+    if (i == 0) continue;
+    if (b[i][0] == "ellipses") {
+      outline_a[a[i][1]].push_back({std::stod(a[i][2]), std::stod(a[i][3])});
+      outline_b[b[i][1]].push_back({std::stod(b[i][2]), std::stod(b[i][3])});
+      continue;
+    }
+    for (std::size_t k = 2; k < 6; ++k) {
+      INFO("row " << i + 1 << ", column " << k + 1 << ": " << a[i][k] << " against " << b[i][k]);
+      CHECK(std::stod(a[i][k]) == Approx(std::stod(b[i][k])).margin(1e-8));  // km: 0.01 mm
+      ++numbers;
+    }
+  }
+  CHECK(numbers > 40);
+  REQUIRE(outline_a.size() == outline_b.size());
+  REQUIRE(outline_b.size() >= 9);  // one ellipse per station
+  for (const auto& [ssn, points] : outline_b) {
+    INFO("ellipse of " << ssn);
+    const auto shape_a = ellipse_shape(outline_a[ssn]);
+    const auto shape_b = ellipse_shape(points);
+    for (std::size_t k = 0; k < 4; ++k) CHECK(shape_a[k] == Approx(shape_b[k]).margin(1e-8));
   }
 }
 
