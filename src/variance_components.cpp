@@ -116,6 +116,15 @@ VarianceEstimation estimate_variance_components(const Deck& deck, const Adjustme
     for (const auto& [group, s] : group_sums(deck, out.model, current)) {
       if (s.redundancy < 0.5) continue;
       const double ratio = s.vtpv / variance / s.redundancy;
+      // A group whose residuals vanish (an exact fit, as a deck whose readings are their *80*
+      // positions) would get a variance of 0 and infinite weights, and the next adjustment
+      // would call every station undetermined; say what it is instead.
+      if (!(ratio > 1e-12))
+        throw AdjustmentError(fmt::format(
+            "the observations fit exactly (V'PV = {:.3g} in the group \"{}\", redundancy {:.1f}); "
+            "no variance component can be estimated: give the survey's real readings, or "
+            "adjust without VCE",
+            s.vtpv, group_name(out.grouping, group), s.redundancy));
       double& f = out.model.factors.try_emplace(group, 1.0).first->second;
       f *= ratio;
       largest_change = std::max(largest_change, std::abs(ratio - 1.0));

@@ -147,3 +147,19 @@ TEST_CASE("ALPHA0=0.5 BETA0=0.5, both inside their ranges, adjust", "[numerical]
   // lambda0 = (z(1 - 0.5/2) + z(0.5))^2 = 0.6744897501960817^2 (normal quantiles).
   CHECK(has(r.out, "LAMBDA0 = 0.4549"));
 }
+
+TEST_CASE("VCE on an exact-fit deck says the observations fit exactly", "[numerical]") {
+  // It used to call every station's latitude and longitude undetermined: a group variance of
+  // 0 made the next adjustment's weights infinite.
+  for (const std::string grouping : {"COMPONENT", "DIRECTION", "RUN"}) {
+    INFO(grouping);
+    const DeckFile file(inertc::test::with_options(exact_fit_tutorial(), "VCE=" + grouping),
+                        "vce");
+    const auto r = run_process(kExe + " " + file.q());
+    CHECK(r.exit_code == 1);
+    CHECK(has(r.err, "inertc: the observations fit exactly (V'PV = 0 in the group \"latitude"));
+    CHECK(has(r.err, "no variance component can be estimated"));
+    CHECK_FALSE(has(r.err, "is not determined by the observations"));
+    CHECK(r.out.empty());
+  }
+}
