@@ -195,6 +195,7 @@ int main(int argc, char** argv) {
   if (!truth_file.empty()) {
     std::ofstream out(truth_file, std::ios::binary);
     out << inertc::truth_json(simulation.truth);
+    out.close();  // the last of the file is written here: a full disk shows only now
     if (!out) {
       std::cerr << "inertc-sim: cannot write " << truth_file << '\n';
       return 1;
@@ -202,5 +203,9 @@ int main(int argc, char** argv) {
   }
   std::cout << deck_text;
   std::cout.flush();
-  return std::cout ? 0 : 1;
+  if (std::cout) return 0;
+  // A deck that was not written (a full disk, a closed output) is said to be lost.
+  std::cerr << "inertc-sim: cannot write the deck to standard output (disk full, or output "
+               "closed?)\n";
+  return 1;
 }

@@ -145,3 +145,15 @@ TEST_CASE("write_output_file replaces a file whole, or leaves it as it was", "[o
   CHECK(fs::is_directory(s.dir));
   CHECK(read_file(file) == "second\n");
 }
+
+TEST_CASE("inertc-sim reports a deck or a truth file that cannot be written", "[outputs]") {
+  const std::string sim = std::string("'") + INERTC_SIM_EXE + "' --course tutorial";
+  // Standard output on /dev/full: it used to exit 1 without a word.
+  const auto deck = run_process("sh -c \"" + sim + " > /dev/full\"");
+  CHECK(deck.exit_code == 1);
+  CHECK(has(deck.err, "inertc-sim: cannot write the deck to standard output"));
+  // The truth JSON on /dev/full: checked once the file is closed, so that its last bytes count.
+  const auto truth = run_process(sim + " --truth /dev/full");
+  CHECK(truth.exit_code == 1);
+  CHECK(has(truth.err, "inertc-sim: cannot write /dev/full"));
+}
