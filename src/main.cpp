@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "inertc/allocation_search.hpp"
 #include "inertc/error_model.hpp"
 #include "inertc/option_ranges.hpp"
 #include "inertc/output_file.hpp"
@@ -157,12 +158,15 @@ int main(int argc, char** argv) {
       std::size_t used_k = 0, used_n = 0;
       request.shard = std::stoi(shard_text.substr(0, slash), &used_k);
       request.shards = std::stoi(shard_text.substr(slash + 1), &used_n);
+      // More slices than the 6^9 schemes would leave some empty (schemes 0 to 0).
       if (slash == std::string::npos || used_k != slash ||
           used_n != shard_text.size() - slash - 1 || request.shards < 1 || request.shard < 1 ||
-          request.shard > request.shards)
+          request.shard > request.shards ||
+          static_cast<std::uint64_t>(request.shards) > inertc::kSearchSpaceSize)
         throw std::invalid_argument("range");
     } catch (const std::exception&) {
-      std::cerr << "--shard: expected K/N with 1 <= K <= N, found \"" << shard_text << "\"\n";
+      std::cerr << "--shard: expected K/N with 1 <= K <= N <= " << inertc::kSearchSpaceSize
+                << " (6^9, the allocations screened), found \"" << shard_text << "\"\n";
       return kExitUsage;
     }
   }

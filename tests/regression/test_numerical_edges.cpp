@@ -153,8 +153,7 @@ TEST_CASE("VCE on an exact-fit deck says the observations fit exactly", "[numeri
   // 0 made the next adjustment's weights infinite.
   for (const std::string grouping : {"COMPONENT", "DIRECTION", "RUN"}) {
     INFO(grouping);
-    const DeckFile file(inertc::test::with_options(exact_fit_tutorial(), "VCE=" + grouping),
-                        "vce");
+    const DeckFile file(inertc::test::with_options(exact_fit_tutorial(), "VCE=" + grouping), "vce");
     const auto r = run_process(kExe + " " + file.q());
     CHECK(r.exit_code == 1);
     CHECK(has(r.err, "inertc: the observations fit exactly (V'PV = 0 in the group \"latitude"));
@@ -162,4 +161,13 @@ TEST_CASE("VCE on an exact-fit deck says the observations fit exactly", "[numeri
     CHECK_FALSE(has(r.err, "is not determined by the observations"));
     CHECK(r.out.empty());
   }
+}
+
+TEST_CASE("inertc --shard with more slices than the 6^9 allocations is a usage error",
+          "[numerical]") {
+  const std::string deck = std::string(" '") + INERTC_DATA_DIR + "/tutorial.dat'";
+  const auto r = run_process(kExe + " --shard 1/10077697" + deck);
+  CHECK(r.exit_code == 64);
+  CHECK(has(r.err, "--shard: expected K/N with 1 <= K <= N <= 10077696"));
+  CHECK(r.out.empty());
 }
