@@ -81,11 +81,32 @@ Json station_feature(const MapStation& m) {
           {"properties", std::move(properties)}};
 }
 
+// A line through the stations; one that crosses the antimeridian is cut there into the parts
+// of a MultiLineString (RFC 7946 3.1.9), each ending or starting at +-180 degrees at the
+// latitude interpolated along the short way round, so that no part spans the world.
 Json line_string(const NetworkMap& map, const std::vector<std::size_t>& stations) {
   if (stations.size() < 2) return nullptr;  // RFC 7946 3.2: a Feature may have no geometry
+  Json parts = Json::array();
   Json coordinates = Json::array();
-  for (const std::size_t s : stations) coordinates.push_back(position(map.stations[s].adjusted));
-  return {{"type", "LineString"}, {"coordinates", std::move(coordinates)}};
+  for (std::size_t k = 0; k < stations.size(); ++k) {
+    const AdjustedStation& b = map.stations[stations[k]].adjusted;
+    if (k > 0) {
+      const AdjustedStation& a = map.stations[stations[k - 1]].adjusted;
+      if (std::abs(b.longitude - a.longitude) > std::numbers::pi) {  // longitudes in (-pi, pi]
+        const double d = longitude_difference(b.longitude, a.longitude);
+        const double meridian = d > 0.0 ? std::numbers::pi : -std::numbers::pi;
+        const double t = (meridian - a.longitude) / d;
+        const double latitude = degrees(a.latitude + t * (b.latitude - a.latitude));
+        coordinates.push_back(Json::array({degrees(meridian), latitude}));
+        parts.push_back(std::move(coordinates));
+        coordinates = Json::array({Json::array({-degrees(meridian), latitude})});
+      }
+    }
+    coordinates.push_back(position(b));
+  }
+  if (parts.empty()) return {{"type", "LineString"}, {"coordinates", std::move(coordinates)}};
+  parts.push_back(std::move(coordinates));
+  return {{"type", "MultiLineString"}, {"coordinates", std::move(parts)}};
 }
 
 Json leg_feature(const NetworkMap& map, const MapLeg& leg) {

@@ -192,6 +192,35 @@ TEST_CASE("The tutorial moved across 180 degrees adjusts as it does where it is"
   // West of the box is in the eastern hemisphere, east of it in the western.
   CHECK(moved.geojson["bbox"][0].get<double>() > 179.0);
   CHECK(moved.geojson["bbox"][2].get<double>() < -179.0);
+  // The legs and lines that cross 180° are cut there (RFC 7946 3.1.9): no part spans the
+  // world, each cut ends on the meridian, and the parts hold the line's stations.
+  int cut = 0;
+  for (std::size_t f = 0; f < moved.geojson["features"].size(); ++f) {
+    const nlohmann::json& g = moved.geojson["features"][f]["geometry"];
+    const nlohmann::json& home_geometry = unmoved.geojson["features"][f]["geometry"];
+    if (g.is_null()) continue;
+    INFO("feature " << f << ": " << g.dump());
+    std::vector<nlohmann::json> parts;
+    if (g["type"] == "MultiLineString") {
+      ++cut;
+      for (const auto& part : g["coordinates"]) parts.push_back(part);
+      CHECK(std::abs(parts.front().back()[0].get<double>()) == 180.0);
+      CHECK(std::abs(parts.back().front()[0].get<double>()) == 180.0);
+    } else if (g["type"] == "LineString") {
+      parts.push_back(g["coordinates"]);
+    }
+    std::size_t stations = 0;
+    for (const auto& part : parts) {
+      REQUIRE(part.size() >= 2);
+      for (std::size_t k = 1; k < part.size(); ++k)
+        CHECK(std::abs(part[k][0].get<double>() - part[k - 1][0].get<double>()) < 1.0);
+      stations += part.size();
+    }
+    if (g["type"] == "MultiLineString") stations -= 2 * (parts.size() - 1);  // the cuts' ends
+    if (home_geometry["type"] == "LineString")  // the unmoved tutorial crosses nothing
+      CHECK(stations == home_geometry["coordinates"].size());
+  }
+  CHECK(cut >= 4);  // the east-west legs
 }
 
 TEST_CASE("A plan of the tutorial moved across 180 degrees simulates as it does where it is",
