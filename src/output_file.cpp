@@ -78,10 +78,11 @@ std::optional<std::string> write_output_file(const std::string& path, std::strin
   std::string temporary = (directory / name).string();
   const int fd = ::mkstemp(temporary.data());
   if (fd < 0) {
+    const int refused = errno;  // before access() may change it
     // A file one may write in a directory one may not: written in place, as before.
-    if ((errno == EACCES || errno == EPERM) && ::access(target.c_str(), W_OK) == 0)
+    if ((refused == EACCES || refused == EPERM) && ::access(target.c_str(), W_OK) == 0)
       return write_in_place(target.string(), text);
-    return system_words(errno);
+    return system_words(refused);
   }
   int error = write_all(fd, text);
   if (error == 0 && ::fchmod(fd, new_file_mode()) != 0) error = errno;
