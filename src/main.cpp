@@ -5,12 +5,16 @@
 #include <cstdlib>
 #include <iostream>
 #include <optional>
+#include <utility>
+#include <vector>
 
-#include "inertc/simulator/error_model.hpp"
 #include "inertc/deck/option_ranges.hpp"
-#include "inertc/program/program.hpp"
-#include "inertc/report/run_time.hpp"
 #include "inertc/deck/version.hpp"
+#include "inertc/program/program.hpp"
+#include "inertc/report/output_file.hpp"
+#include "inertc/report/run_time.hpp"
+#include "inertc/simulator/error_model.hpp"
+#include "inertc/study/allocation_search.hpp"
 
 namespace {
 
@@ -104,6 +108,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
   }
+  // CLI11's Range lets NaN through (every comparison with it is false).
+  if (alpha_option->count() > 0 &&
+      !(alpha >= inertc::kSignificanceRange.min && alpha <= inertc::kSignificanceRange.max)) {
+    std::cerr << "inertc: --alpha: expected a number from " << inertc::kSignificanceRange.min
+              << " to " << inertc::kSignificanceRange.max << ", found " << alpha
+              << "\nRun with --help for more information.\n";
+    return kExitUsage;
+  }
   const inertc::CommandLineUse use{
       !compare_paths.empty(),
       !deck_path.empty(),
@@ -117,6 +129,26 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
 
+  // Before anything is read or computed: no output may replace an input or another output.
+  std::vector<inertc::NamedFile> inputs;
+  // Standard input by its device and inode too, so that `inertc --json deck < deck` is caught.
+  inputs.push_back(deck_path.empty() ? inertc::NamedFile{"standard input", "/dev/stdin"}
+                                     : inertc::NamedFile{"DECK", deck_path});
+  for (const std::string& table : compare_paths) inputs.push_back({"--compare", table});
+  std::vector<inertc::NamedFile> outputs;
+  const std::pair<const char*, const std::string*> named_outputs[] = {
+      {"--json", &request.json_path},
+      {"--bluebook", &request.exports.bluebook_path},
+      {"--geojson", &request.exports.geojson_path},
+      {"--kml", &request.exports.kml_path},
+      {"--csv", &request.exports.csv_path}};
+  for (const auto& [option, path] : named_outputs)
+    if (!path->empty()) outputs.push_back({option, *path});
+  if (const auto clash = inertc::file_clash(inputs, outputs)) {
+    std::cerr << "inertc: " << *clash << '\n';
+    return kExitUsage;
+  }
+
   if (plan)
     request.plan = inertc::PlanRequest{simulations, inertc::error_model_by_name(errors), seed};
 
@@ -126,12 +158,15 @@ int main(int argc, char** argv) {
       std::size_t used_k = 0, used_n = 0;
       request.shard = std::stoi(shard_text.substr(0, slash), &used_k);
       request.shards = std::stoi(shard_text.substr(slash + 1), &used_n);
+      // More slices than the 6^9 schemes would leave some empty (schemes 0 to 0).
       if (slash == std::string::npos || used_k != slash ||
           used_n != shard_text.size() - slash - 1 || request.shards < 1 || request.shard < 1 ||
-          request.shard > request.shards)
+          request.shard > request.shards ||
+          static_cast<std::uint64_t>(request.shards) > inertc::kSearchSpaceSize)
         throw std::invalid_argument("range");
     } catch (const std::exception&) {
-      std::cerr << "--shard: expected K/N with 1 <= K <= N, found \"" << shard_text << "\"\n";
+      std::cerr << "--shard: expected K/N with 1 <= K <= N <= " << inertc::kSearchSpaceSize
+                << " (6^9, the allocations screened), found \"" << shard_text << "\"\n";
       return kExitUsage;
     }
   }

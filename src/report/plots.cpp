@@ -9,11 +9,12 @@
 #include <fstream>
 #include <set>
 
+#include "inertc/deck/version.hpp"
 #include "inertc/report/format.hpp"
 #include "inertc/report/gnuplot_process.hpp"
 #include "inertc/report/listing.hpp"
 #include "inertc/report/network_figure.hpp"
-#include "inertc/deck/version.hpp"
+#include "inertc/report/output_file.hpp"
 
 namespace inertc {
 
@@ -69,9 +70,7 @@ std::string run_axis_commands(const FigureTable& f) {
 }
 
 bool write_text(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  return static_cast<bool>(out.flush());
+  return !write_output_file(file.string(), text);
 }
 
 std::string first_line(const std::string& text) {
