@@ -50,6 +50,9 @@ RunResults compute_results(const Deck& deck, DeckChecks checks) {
     }
     r.blunders = Computed<SnoopingResult>::made(std::move(s));
   }
+  // The deck of record: with SNOOP=REMOVE and suspects, the deck without their cards. Every
+  // analysis below, the study and the search among them, is of that deck, so that every
+  // section of the listing is of one deck.
   const Deck& printed = r.printed_deck ? *r.printed_deck : deck;
   r.accuracy = analyse_accuracy(printed, r.adjustment);
   r.station_quality = station_qualities(printed, r.adjustment);
@@ -73,7 +76,7 @@ RunResults compute_results(const Deck& deck, DeckChecks checks) {
     r.study = Computed<Study>::left_out(
         "not run: the main adjustment did not converge (section 4 says why)");
   else
-    r.study = Computed<Study>::made(run_study(deck));
+    r.study = Computed<Study>::made(run_study(printed));
   if (!deck.search) {
     r.search = Computed<AllocationSearch>::left_out("no *ST*SEARCH or *ST*EXHAUSTIVE record");
   } else if (!r.adjustment.converged) {
@@ -86,7 +89,7 @@ RunResults compute_results(const Deck& deck, DeckChecks checks) {
     SearchRequest asked;
     asked.mode = *deck.search;
     r.search = Computed<AllocationSearch>::made(
-        run_allocation_search(deck, AllocationScreen(deck, stations), asked));
+        run_allocation_search(printed, AllocationScreen(printed, stations), asked));
   }
   return r;
 }

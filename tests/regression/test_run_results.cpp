@@ -17,6 +17,7 @@
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/adjustment/length_relative_accuracy.hpp"
 #include "inertc/program/program.hpp"
+#include "inertc/quality/reading_tests.hpp"
 #include "inertc/results/run_results.hpp"
 #include "support/deck_edits.hpp"
 #include "support/run_process.hpp"
@@ -116,4 +117,37 @@ TEST_CASE("A study whose main adjustment does not converge: section 12 says why 
   std::filesystem::remove(json);
   CHECK(document["adjustments"][0]["converged"] == false);
   CHECK_FALSE(document.contains("study"));
+}
+
+TEST_CASE("With SNOOP=REMOVE the study is of the deck without the suspects' cards", "[results]") {
+  // 15 m north in the third reading of the seventh leg of the study deck. SNOOP=REPORT studies
+  // the deck as read; SNOOP=REMOVE must study the deck of record, without the suspects' cards.
+  // Removing a reading merges the two differences it enters into one: three observations fewer
+  // and the same unknowns, so every scheme loses three degrees of freedom per suspect.
+  Deck deck = read_deck(read_file(std::string(INERTC_DATA_DIR) + "/arizona-study.dat"));
+  REQUIRE_FALSE(deck.study.empty());
+  Reading& reading = deck.network.legs[6].readings[2];
+  reading.latitude += 15.0 / reading_metres_per_unit(deck, reading)[0];
+  deck.options.snoop = SnoopMode::Report;
+  const RunResults reported = compute_results(deck);
+  deck.options.snoop = SnoopMode::Remove;
+  const RunResults removed = compute_results(deck);
+  REQUIRE(reported.blunders.has_value());
+  const int suspects = static_cast<int>(reported.blunders->suspects.size());
+  REQUIRE(suspects >= 1);
+  CHECK(reported.blunders->suspects.front().line == reading.line);
+  CHECK(removed.adjustment.degrees_of_freedom ==
+        reported.adjustment.degrees_of_freedom - 3 * suspects);
+  REQUIRE(reported.study.has_value());
+  REQUIRE(removed.study.has_value());
+  REQUIRE(removed.study->rows.size() == reported.study->rows.size());
+  for (std::size_t i = 0; i < reported.study->rows.size(); ++i) {
+    const StudyRow& with = reported.study->rows[i];
+    const StudyRow& without = removed.study->rows[i];
+    INFO(with.code);
+    REQUIRE(without.code == with.code);
+    if (with.failed || without.failed) continue;
+    CHECK(without.degrees_of_freedom == with.degrees_of_freedom - 3 * suspects);
+    CHECK(without.vtpv < with.vtpv);
+  }
 }
