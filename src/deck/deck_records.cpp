@@ -197,6 +197,14 @@ std::optional<std::string> set_number_option(Options& o, std::string_view key,
   if (key == "ALPHA0") return read_option_in_range(key, value, kSignificanceRange, o.alpha0);
   if (key == "BETA0") return read_option_in_range(key, value, kPowerRange, o.beta0);
   if (key == "ALPHAF") return read_option_in_range(key, value, kSignificanceRange, o.alpha_family);
+  if (key == "SIMULATIONS") {
+    const auto v = parse_number(value);
+    const bool digits = !value.empty() && std::all_of(value.begin(), value.end(),
+                                                      [](char c) { return c >= '0' && c <= '9'; });
+    if (!digits || !v || *v < 100.0 || *v > 1e6) return "SIMULATIONS=an integer 100-1000000";
+    o.simulations = static_cast<int>(*v);
+    return std::nullopt;
+  }
   if (key == "SNOOPMAX") {
     if (value == "AUTO") {
       o.max_suspects = 0;
@@ -252,7 +260,7 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
   }
   if (key == "SNOOPLEVEL") {
     const auto level = snoop_level_named(value);
-    if (!level) return "SNOOPLEVEL=FAMILY or READING";
+    if (!level) return "SNOOPLEVEL=FAMILY, READING or SIMULATED";
     o.snoop_level = *level;
     return std::nullopt;
   }

@@ -25,7 +25,7 @@ const std::vector<std::string>& option_keys() {
   static const std::vector<std::string> keys{
       "SDLAT",  "SDLON", "SDHGT", "VARIANCE", "MAXITER", "CONVERGE",
       "ALPHA",  "ORDER", "MODEL", "T0",       "PRINT",   "FARREADING",
-      "ALPHA0", "BETA0", "SNOOP", "SNOOPLEVEL", "ALPHAF", "SNOOPMAX", "EXTERNAL", "VCE", "NUMBERS"};
+      "ALPHA0", "BETA0", "SNOOP", "SNOOPLEVEL", "ALPHAF", "SNOOPMAX", "SIMULATIONS", "EXTERNAL", "VCE", "NUMBERS"};
   return keys;
 }
 
@@ -73,7 +73,7 @@ std::optional<SnoopMode> snoop_mode_named(std::string_view word) {
 }
 
 std::optional<SnoopLevel> snoop_level_named(std::string_view word) {
-  return named(word, {SnoopLevel::Family, SnoopLevel::Reading});
+  return named(word, {SnoopLevel::Family, SnoopLevel::Reading, SnoopLevel::Simulated});
 }
 
 std::optional<ExternalMethod> external_method_named(std::string_view word) {
@@ -112,7 +112,15 @@ std::string to_string(PrintSection s) {
 }
 
 std::string to_string(SnoopLevel l) {
-  return l == SnoopLevel::Family ? "FAMILY" : "READING";
+  switch (l) {
+    case SnoopLevel::Family:
+      return "FAMILY";
+    case SnoopLevel::Reading:
+      return "READING";
+    case SnoopLevel::Simulated:
+      return "SIMULATED";
+  }
+  return "?";
 }
 
 std::string to_string(SnoopMode m) {

@@ -571,7 +571,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   out.tests = test_readings(deck, result, *cofactors,
                             b_method(deck.options.alpha0, deck.options.beta0, 3));
   const int tested = out.tests.testable_count();
-  out.level = detection_level(deck.options, tested);
+  out.level = detection_level(deck, result, *cofactors, out.tests);
   const BMethodLevels levels = out.level.in_force;
   if (levels.alpha_q != out.tests.levels.alpha_q)
     apply_levels(out.tests, levels, result.degrees_of_freedom);

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <stdexcept>
 
 #include "inertc/adjustment/length_relative_accuracy.hpp"
@@ -360,11 +361,115 @@ void apply_levels(ReadingTests& tests, const BMethodLevels& levels, int degrees_
   }
 }
 
+std::vector<double> simulated_largest_statistics(const Deck& deck,
+                                                 const AdjustmentResult& result,
+                                                 const ReadingCofactors& cofactors,
+                                                 const ReadingTests& tests, int simulations,
+                                                 std::uint64_t seed) {
+  const auto n_obs = static_cast<Eigen::Index>(result.observations.size());
+  const auto n = static_cast<Eigen::Index>(result.unknown_count());
+  const double sigma0 = std::sqrt(result.a_priori_variance);
+  std::vector<LinearisedRow> rows;
+  rows.reserve(result.observations.size());
+  for (const Observation& o : result.observations) rows.push_back(linearise(o, result.values));
+  // Each testable reading's test as a function of e^ on its rows: T = g' M^-1 g / sigma0^2 with
+  // g = (PC)' e^ (test_reading()).
+  struct Tested {
+    std::vector<std::size_t> rows;
+    Eigen::MatrixXd pc;
+    Eigen::Matrix3d m_inverse;
+  };
+  std::vector<Tested> tested;
+  for (const ReadingTest& t : tests.readings) {
+    if (!t.testable) continue;
+    ReadingRows reading_rows_of{t.observations, {}};
+    // The signs: +1 in the difference ending at the reading, -1 in the one from it.
+    for (std::size_t r = 0; r < t.observations.size(); ++r) {
+      const Observation& o = result.observations[t.observations[r]];
+      reading_rows_of.signs.push_back(o.to == t.ref.reading ? 1.0 : -1.0);
+    }
+    Tested x;
+    x.rows = t.observations;
+    const Eigen::MatrixXd c =
+        blunder_design(deck, result.observations, t.ref, reading_rows_of);
+    Eigen::VectorXd p(static_cast<Eigen::Index>(x.rows.size()));
+    for (std::size_t r = 0; r < x.rows.size(); ++r)
+      p[static_cast<Eigen::Index>(r)] = result.weights[x.rows[r]];
+    x.pc = p.asDiagonal() * c;
+    x.m_inverse = t.information.inverse();
+    tested.push_back(std::move(x));
+  }
+  std::mt19937_64 engine(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<double> largest;
+  largest.reserve(static_cast<std::size_t>(std::max(0, simulations)));
+  // In blocks of columns: one solve with the factor for many simulated decks.
+  constexpr int kBlock = 64;
+  for (int done = 0; done < simulations; done += kBlock) {
+    const int block = std::min(kBlock, simulations - done);
+    Eigen::MatrixXd e(n_obs, block);
+    for (Eigen::Index j = 0; j < block; ++j)
+      for (Eigen::Index i = 0; i < n_obs; ++i)
+        e(i, j) = normal(engine) * sigma0 / std::sqrt(result.weights[static_cast<std::size_t>(i)]);
+    Eigen::MatrixXd g = Eigen::MatrixXd::Zero(n, block);
+    for (Eigen::Index i = 0; i < n_obs; ++i) {
+      const LinearisedRow& row = rows[static_cast<std::size_t>(i)];
+      const double w = result.weights[static_cast<std::size_t>(i)];
+      for (int a = 0; a < row.size; ++a) g.row(row.unknowns[a]) += (w * row.partials[a]) * e.row(i);
+    }
+    const Eigen::MatrixXd x = cofactors.solve_columns(g);
+    for (Eigen::Index i = 0; i < n_obs; ++i) {
+      const LinearisedRow& row = rows[static_cast<std::size_t>(i)];
+      for (int a = 0; a < row.size; ++a) e.row(i) -= row.partials[a] * x.row(row.unknowns[a]);
+    }
+    for (Eigen::Index j = 0; j < block; ++j) {
+      double most = 0.0;
+      for (const Tested& t : tested) {
+        Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+        for (std::size_t r = 0; r < t.rows.size(); ++r)
+          gradient += t.pc.row(static_cast<Eigen::Index>(r)).transpose() *
+                      e(static_cast<Eigen::Index>(t.rows[r]), j);
+        most = std::max(most, gradient.dot(t.m_inverse * gradient) / result.a_priori_variance);
+      }
+      largest.push_back(most);
+    }
+  }
+  std::sort(largest.begin(), largest.end());
+  return largest;
+}
+
+DetectionLevel detection_level(const Deck& deck, const AdjustmentResult& result,
+                               const ReadingCofactors& cofactors, const ReadingTests& tests) {
+  const Options& options = deck.options;
+  const int testable = tests.testable_count();
+  if (options.snoop_level != SnoopLevel::Simulated || testable == 0)
+    return detection_level(options, testable);
+  DetectionLevel level = detection_level(options, testable);
+  level.mode = SnoopLevel::Simulated;
+  level.alpha_family = options.alpha_family;
+  level.simulations = options.simulations;
+  // A fixed stream: the same deck gives the same critical value, and so the same listing.
+  constexpr std::uint64_t kSeed = 19820601;
+  level.simulated_largest =
+      simulated_largest_statistics(deck, result, cofactors, tests, options.simulations, kSeed);
+  // The empirical (1 - ALPHAF) quantile: the smallest value that at most ALPHAF of the
+  // simulated decks exceed.
+  const auto s = level.simulated_largest.size();
+  const auto at = std::min(
+      s - 1, static_cast<std::size_t>(std::ceil((1.0 - options.alpha_family) * static_cast<double>(s))) -
+                 1);
+  const double critical = level.simulated_largest[at];
+  const double alpha_q = chi_square_p_value(3, critical);
+  level.in_force = b_method_at_level_q(alpha_q, options.beta0, 3);
+  level.in_force.critical_q = critical;  // the quantile itself, not its round trip
+  return level;
+}
+
 ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                            const ReadingCofactors& cofactors) {
   ReadingTests tests =
       test_readings(deck, result, cofactors, b_method(deck.options.alpha0, deck.options.beta0, 3));
-  const DetectionLevel level = detection_level(deck.options, tests.testable_count());
+  const DetectionLevel level = detection_level(deck, result, cofactors, tests);
   if (level.in_force.alpha_q != tests.levels.alpha_q)
     apply_levels(tests, level.in_force, result.degrees_of_freedom);
   return tests;

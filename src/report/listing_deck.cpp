@@ -2,6 +2,7 @@
 // 12 end (docs/LISTING.md).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "inertc/deck/card_layout.hpp"
@@ -63,14 +64,19 @@ void write_network(Listing& listing, const Network& network) {
 /// One option: key, value as used (shortest exact decimal form), meaning, default mark.
 std::string option_line(std::string_view key, std::string_view value, std::string_view meaning,
                         bool is_default) {
-  const std::string text = fmt::format("   {:<11}{:<30}{}", key, value, meaning);
+  // A key of 11 letters (SIMULATIONS) keeps one blank before its value; the meaning's column
+  // stays where it is.
+  const std::string k = key.size() < 11 ? fmt::format("{:<11}", key) : std::string(key) + " ";
+  const std::string text =
+      fmt::format("   {}{:<{}}{}", k, value, 41 - k.size(),
+                  meaning);
   return fmt::format("{:<109}{}", text, is_default ? "(DEFAULT)" : "");
 }
 
 void write_options(Listing& listing, const Deck& deck) {
   const Options& o = deck.options;
   const Ellipsoid& e = deck.ellipsoid;
-  listing.keep(22);
+  listing.keep(23);
   listing.line(" OPTIONS IN FORCE");
   listing.line(option_line(
       "ELLIPSOID", fmt::format("{}  A = {} m  1/F = {}", e.name(), e.a(), e.inverse_flattening()),
@@ -101,8 +107,11 @@ void write_options(Listing& listing, const Deck& deck) {
   option("BETA0", fmt::format("{}", o.beta0), "POWER OF THE BLUNDER TESTS AT THE MDB (B-METHOD)");
   option("SNOOP", to_string(o.snoop), "ITERATED DATA SNOOPING OF THE READINGS");
   option("SNOOPLEVEL", to_string(o.snoop_level),
-         o.snoop_level == SnoopLevel::Family ? "A SUSPECT AT THE LEVEL OF THE WHOLE LIST (SIDAK)"
-                                             : "A SUSPECT AT THE B-METHOD'S LEVEL PER READING");
+         o.snoop_level == SnoopLevel::Family      ? "A SUSPECT AT THE LEVEL OF THE WHOLE LIST (SIDAK)"
+         : o.snoop_level == SnoopLevel::Simulated ? "A SUSPECT AT THE LEVEL OF THE WHOLE LIST (SIMULATED)"
+                                                  : "A SUSPECT AT THE B-METHOD'S LEVEL PER READING");
+  option("SIMULATIONS", fmt::format("{}", o.simulations),
+         "DECKS WITHOUT BLUNDERS SIMULATED (SNOOPLEVEL=SIMULATED)");
   option("ALPHAF", fmt::format("{}", o.alpha_family),
          "FAMILY-WISE LEVEL OF THE LIST OF SUSPECTS (SNOOPLEVEL=FAMILY)");
   option("SNOOPMAX", o.max_suspects > 0 ? fmt::format("{}", o.max_suspects) : "AUTO",

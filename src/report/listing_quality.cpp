@@ -247,6 +247,9 @@ QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& resul
     s.level = level.mode == SnoopLevel::Family
                   ? fmt::format("AT FAMILY-WISE LEVEL {} ({} READINGS TESTED)",
                                 level.alpha_family, level.tested)
+              : level.mode == SnoopLevel::Simulated
+                  ? fmt::format("AT FAMILY-WISE LEVEL {}, SIMULATED ({} READINGS TESTED)",
+                                level.alpha_family, level.tested)
                   : fmt::format("AT THE LEVEL PER READING {:.6f} ({} READINGS TESTED)",
                                 snooping->tests.levels.alpha_q, level.tested);
     for (const Suspect& x : snooping->suspects)

@@ -62,9 +62,25 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingR
   const CleanedSummary& all = s.all_readings;
   const BMethodLevels& b = s.tests.levels;
   const DetectionLevel& level = s.level;
-  const bool family = level.mode == SnoopLevel::Family && level.tested > 0;
+  const bool family = level.mode != SnoopLevel::Reading && level.tested > 0;
   listing.keep(4);
-  if (family) {
+  if (level.mode == SnoopLevel::Simulated && level.tested > 0) {
+    listing.line(fmt::format(
+        " LEVEL OF THE LIST OF SUSPECTS (SNOOPLEVEL=SIMULATED): ALPHAF = {} FOR THE {} READINGS "
+        "TESTED TOGETHER",
+        level.alpha_family, level.tested));
+    listing.line(fmt::format(
+        "   T(Q=3) > {:.4f}: THE {} QUANTILE OF THE LARGEST T(Q=3) OF {} DECKS WITHOUT BLUNDERS "
+        "SIMULATED FROM THIS ONE (LEHMANN 2012)",
+        b.critical_q, 1.0 - level.alpha_family, level.simulations));
+    listing.line(fmt::format(
+        "   PER READING {:.4e} (SIDAK'S BOUND WOULD BE {:.4e})", b.alpha_q,
+        sidak_level(level.alpha_family, level.tested)));
+    listing.line(
+        fmt::format(" CRITICAL VALUES AT THAT LEVEL, WITH BETA0 = {}: LAMBDA0 = {:.4f} "
+                    "(NON-CENTRALITY SHARED BY ALL TESTS)",
+                    b.beta0, b.lambda0));
+  } else if (family) {
     listing.line(fmt::format(
         " LEVEL OF THE LIST OF SUSPECTS (SNOOPLEVEL=FAMILY): ALPHAF = {} FOR THE {} READINGS "
         "TESTED TOGETHER",
@@ -335,13 +351,15 @@ Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
   j["rejected_first_round"] = s.tests.rejected_count();
   j["expected_rejections"] = s.tests.expected_rejections();
   j["snoop"] = to_string(deck.options.snoop);
+  Json simulations = nullptr;
+  if (s.level.simulations > 0) simulations = s.level.simulations;
   j["level"] = {{"mode", to_string(s.level.mode)},
                 {"alpha_family", s.level.alpha_family},
                 {"alpha_reading", b.alpha_q},
                 {"readings_tested", s.level.tested},
                 {"per_reading_alpha_q", s.level.per_reading.alpha_q},
                 {"per_reading_critical_q", s.level.per_reading.critical_q},
-                {"simulations", nullptr}};
+                {"simulations", simulations}};
   j["suspect_limit"] = s.suspect_limit;
   const auto listed = [](const std::vector<Suspect>& rows) {
     Json out = Json::array();

@@ -168,3 +168,54 @@ TEST_CASE("Blunders of 10 MDB at the family-wise level are the first suspect in 
   INFO("first suspect in " << first << " of 100");
   CHECK(first >= 95);
 }
+
+TEST_CASE("A simulated reading's T(q=3) without blunders is chi-square with 3 degrees of freedom") {
+  // The simulation of SNOOPLEVEL=SIMULATED restricted to one reading: its largest T_q is that
+  // reading's T_q, chi-square(3) under H0 whatever the network (reading_tests.hpp).
+  const Deck deck = simulate(arizona(2001)).deck;
+  const AdjustmentResult result = adjust(deck);
+  const ReadingCofactors cofactors(result);
+  ReadingTests tests = test_readings(deck, result, cofactors);
+  bool kept = false;
+  for (ReadingTest& t : tests.readings) {
+    if (t.testable && !kept && t.ref.reading > 0) {
+      kept = true;  // an inner reading: six rows, two differences
+      continue;
+    }
+    t.testable = false;
+  }
+  REQUIRE(kept);
+  const std::vector<double> t = simulated_largest_statistics(deck, result, cofactors, tests, 4000, 7);
+  REQUIRE(t.size() == 4000);
+  double mean = 0.0;
+  for (const double x : t) mean += x / 4000.0;
+  const boost::math::chi_squared chi3(3);
+  // Mean 3, standard error sqrt(6 / 4000) = 0.039; the 0.95 quantile 7.815 within its error.
+  CHECK(mean == Approx(3.0).margin(4 * std::sqrt(6.0 / 4000.0)));
+  CHECK(t[3799] == Approx(boost::math::quantile(chi3, 0.95)).margin(0.5));
+  CHECK(std::is_sorted(t.begin(), t.end()));
+}
+
+TEST_CASE("Clean decks name a suspect in ALPHAF of 200 at SNOOPLEVEL=SIMULATED", "[calibration]") {
+  int named = 0;
+  double sidak_critical = 0.0;
+  double simulated_critical = 0.0;
+  for (std::uint64_t seed = 3601; seed <= 3800; ++seed) {
+    Deck deck = simulate(arizona(seed)).deck;
+    deck.options.snoop_level = SnoopLevel::Simulated;
+    const AdjustmentResult result = adjust(deck);
+    const SnoopingResult s = snoop(deck, result);
+    REQUIRE(s.level.simulations == 1000);
+    named += s.suspects.empty() ? 0 : 1;
+    simulated_critical = s.level.in_force.critical_q;
+    sidak_critical =
+        b_method_at_level_q(sidak_level(0.05, s.level.tested), 0.8, 3).critical_q;
+  }
+  const boost::math::binomial promised(200.0, 0.05);
+  INFO(named << " of 200 clean decks name a suspect at the simulated level; critical value "
+             << simulated_critical << " against Sidak's " << sidak_critical);
+  CHECK(named >= boost::math::quantile(promised, 0.005));
+  CHECK(named <= boost::math::quantile(boost::math::complement(promised, 0.005)));
+  // Sidak's bound is conservative but close for weakly correlated readings.
+  CHECK(simulated_critical == Approx(sidak_critical).margin(1.0));
+}

@@ -25,8 +25,11 @@ enum class SnoopMode { Report, Remove, Off };
 /// suspects as a whole, so that a deck without blunders names any suspect with probability at
 /// most ALPHAF (Sidak's per-reading level 1 - (1 - ALPHAF)^(1/m) over the m readings tested);
 /// READING: each reading at the B-method's own level (ALPHA0, BETA0), the level for judging one
-/// reading, under which a deck of many readings names some by chance.
-enum class SnoopLevel { Family, Reading };
+/// reading, under which a deck of many readings names some by chance. SIMULATED: the list as a
+/// whole, its critical value the (1 - ALPHAF) quantile of the largest T_q of SIMULATIONS decks
+/// without blunders simulated from the deck's own model (Lehmann 2012): exact up to the
+/// simulation's error where FAMILY's Sidak bound is conservative.
+enum class SnoopLevel { Family, Reading, Simulated };
 /// The external reliability of section 14 (`EXTERNAL=`): EXACT solves the normal equations once
 /// per testable reading for the shifts its undetected MDB causes; BOUND gives Baarda's bound on
 /// them from the bias-to-noise ratio, which needs no solve; AUTO is EXACT up to
@@ -59,6 +62,7 @@ struct Options {
   SnoopLevel snoop_level = SnoopLevel::Family;  ///< SNOOPLEVEL
   double alpha_family = 0.05;  ///< ALPHAF, family-wise level of the list of suspects
   int max_suspects = 0;        ///< SNOOPMAX; 0: AUTO (data_snooping.hpp, suspect_limit())
+  int simulations = 1000;      ///< SIMULATIONS, of SNOOPLEVEL=SIMULATED
   ExternalMethod external = ExternalMethod::Auto;                                 ///< EXTERNAL
   VarianceGrouping vce = VarianceGrouping::Off;                                   ///< VCE
   Numbering numbering = Numbering::Standard;                                      ///< NUMBERS

@@ -29,6 +29,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -202,6 +203,9 @@ struct ReadingTests {
 struct DetectionLevel {
   SnoopLevel mode = SnoopLevel::Family;
   int tested = 0;  ///< m, the testable readings of the adjustment with all of them
+  int simulations = 0;  ///< SIMULATED: the decks simulated; else 0
+  /// SIMULATED: the largest T_q of each simulated deck, ascending; else empty.
+  std::vector<double> simulated_largest;
   /// The probability that a deck without blunders names any suspect: ALPHAF under FAMILY (an
   /// upper bound, sidak_level()); under READING what the per-reading level gives a list of m
   /// independent tests, 1 - (1 - alpha_q)^m.
@@ -216,6 +220,28 @@ struct DetectionLevel {
 /// (b_method_at_level_q), so that an MDB is found with power BETA0 by the test applied.
 /// READING: b_method(ALPHA0, BETA0, 3). With no testable reading, the per-reading level.
 [[nodiscard]] DetectionLevel detection_level(const Options& options, int tested);
+
+/// The largest T_q of a deck without blunders, by simulation from the adjustment's own model
+/// (Lehmann 2012, "Improved critical values for extreme normalized and studentized residuals in
+/// Gauss-Markov models", J Geod 86): `simulations` error vectors e ~ N(0, sigma0^2 P^-1) over
+/// every observation of `result` (a fixed stream from `seed`, so that a listing is reproducible),
+/// each adjusted with the factor in hand (e^ = e - A Q A'P e), every testable reading of `tests`
+/// tested on e^ as in test_reading(), the largest T_q kept. Ascending.
+[[nodiscard]] std::vector<double> simulated_largest_statistics(const Deck& deck,
+                                                               const AdjustmentResult& result,
+                                                               const ReadingCofactors& cofactors,
+                                                               const ReadingTests& tests,
+                                                               int simulations,
+                                                               std::uint64_t seed);
+
+/// The level of the deck for the tests `tests` of `result` (made at any level): as
+/// detection_level(options, tested) for FAMILY and READING; for SIMULATED the critical value is
+/// the (1 - ALPHAF) quantile of simulated_largest_statistics() (SIMULATIONS of them), the level per
+/// reading the chi-square(3) probability above it, lambda0 and the w-test's level from that
+/// level and BETA0.
+[[nodiscard]] DetectionLevel detection_level(const Deck& deck, const AdjustmentResult& result,
+                                             const ReadingCofactors& cofactors,
+                                             const ReadingTests& tests);
 
 /// Puts `tests`, made at some levels, at `levels`: the rejections, the critical values, and the
 /// MDBs and bias-to-noise ratios, which grow as sqrt(lambda0). The statistics do not change.
