@@ -164,6 +164,151 @@ Position drift_corrected(const Network& network, const Leg& leg, std::size_t ind
           longitude_difference(reading.longitude, error.longitude)};
 }
 
+// The far-reading check, with the leg's drift removed. An inertial system's shown coordinates
+// drift along a leg by eq. 3.2 (§3.1): the error of a reading against the leg's start is
+// S1 dphi + S2 dlam + S3 (t^2 - t0^2) in latitude and likewise in longitude, i.e. linear in the
+// coordinate differences travelled (scale, misalignment) and quadratic in time (drift). Over a
+// leg of hours and tens of kilometres that reaches hundreds of metres, so the raw distance of a
+// reading from its `*80*` position says nothing about its station number. Instead, per leg and
+// per component (north, east), the offsets (reading - `*80*` position) of the readings of known
+// stations are fitted by least squares with the terms of eq. 3.2: 1, t, t^2 and the `*80*`
+// north and east offsets from the leg's first known station (fewer terms when the leg has
+// few such readings: at most n - 2, so that every fit is checked by the rest; columns that
+// the others already span, as time and distance along a straight leg, are dropped). The fit is
+// made robust by leaving readings out one at a time, as data snooping does (Baarda
+// 1968, the w-test): the reading with the largest normalized residual |e_i| / sqrt(1 - h_ii), which
+// under a single gross error is the erroneous reading, is left out while its leave-one-out
+// residual |e_i| / (1 - h_ii) (its offset less the trend the other readings give at its
+// time) exceeds FARREADING, and the trend is fitted again. A reading is warned about when its
+// offset differs from the trend of the other readings by more than FARREADING horizontally.
+void far_reading_warnings(const Deck& deck, const DeckCheckOptions& options, const Leg& leg,
+                          std::vector<DeckWarning>& warnings) {
+  const Network& network = deck.network;
+  struct Checked {
+    const Reading* reading;
+    const Station* station;
+    Offset offset;  // reading - *80*
+  };
+  std::vector<Checked> checked;
+  for (const Reading& r : leg.readings) {
+    const auto index = network.find_station(r.ssn);
+    if (!r.has_coordinates || !index || !network.stations[*index].known) continue;
+    const Station& station = network.stations[*index];
+    checked.push_back({&r, &station, reading_offset(deck.ellipsoid, station, r)});
+  }
+  const std::size_t n = checked.size();
+  if (n == 0) return;
+  // Terms of eq. 3.2, scaled to order 1: hours, (hours)^2, tens of kilometres.
+  std::vector<std::vector<double>> a(5, std::vector<double>(n));
+  const Station& first = *checked.front().station;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = (checked[i].reading->time - checked.front().reading->time) / 3600.0;
+    const Offset travelled =
+        offset(deck.ellipsoid, first.latitude, first.longitude, first.elevation,
+               checked[i].station->latitude, checked[i].station->longitude,
+               checked[i].station->elevation);
+    a[0][i] = 1.0;
+    a[1][i] = t;
+    a[2][i] = t * t;
+    a[3][i] = travelled.north / 1e4;
+    a[4][i] = travelled.east / 1e4;
+  }
+  std::vector<bool> kept(n, true);
+  std::vector<double> trend_north(n, 0.0), trend_east(n, 0.0), leverage(n, 0.0);
+  std::size_t in = n;
+  // The trend of the kept readings, evaluated at every reading; leverage of the kept ones.
+  const auto refit = [&] {
+    // At most n - 2 terms (one for two readings), so that the others check each reading.
+    const auto terms = static_cast<std::size_t>(std::clamp<long>(static_cast<long>(in) - 2, 1, 5));
+    std::fill(trend_north.begin(), trend_north.end(), 0.0);
+    std::fill(trend_east.begin(), trend_east.end(), 0.0);
+    std::fill(leverage.begin(), leverage.end(), 0.0);
+    // Modified Gram-Schmidt of the terms over the kept readings (a term whose remainder is
+    // below 1e-9 of its norm is spanned by the others and dropped), each combination carried
+    // to every reading, so that the trend is evaluated at the left-out ones as well.
+    std::vector<std::vector<double>> basis;
+    for (std::size_t c = 0; c < a.size() && basis.size() < terms; ++c) {
+      std::vector<double> v = a[c];
+      double norm0 = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (kept[i]) norm0 += v[i] * v[i];
+      if (norm0 == 0.0) continue;
+      for (int pass = 0; pass < 2; ++pass)
+        for (const std::vector<double>& u : basis) {
+          double dot = 0.0;
+          for (std::size_t i = 0; i < n; ++i)
+            if (kept[i]) dot += u[i] * v[i];
+          for (std::size_t i = 0; i < n; ++i) v[i] -= dot * u[i];
+        }
+      double norm = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (kept[i]) norm += v[i] * v[i];
+      if (norm <= 1e-18 * norm0) continue;
+      norm = std::sqrt(norm);
+      for (double& x : v) x /= norm;
+      basis.push_back(std::move(v));
+    }
+    for (const std::vector<double>& u : basis) {
+      double dn = 0.0, de = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (kept[i]) {
+          dn += u[i] * checked[i].offset.north;
+          de += u[i] * checked[i].offset.east;
+        }
+      for (std::size_t i = 0; i < n; ++i) {
+        trend_north[i] += dn * u[i];
+        trend_east[i] += de * u[i];
+        if (kept[i]) leverage[i] += u[i] * u[i];
+      }
+    }
+  };
+  // The horizontal residual of reading i from the trend of the others (leave-one-out for a
+  // kept reading; a left-out one is not in the trend). None when the others cannot predict it.
+  const auto residual = [&](std::size_t i) -> std::optional<double> {
+    const double e = std::hypot(checked[i].offset.north - trend_north[i],
+                                checked[i].offset.east - trend_east[i]);
+    if (!kept[i]) return e;
+    if (leverage[i] > 1.0 - 1e-9) return std::nullopt;
+    return e / (1.0 - leverage[i]);
+  };
+  for (;;) {
+    refit();
+    std::optional<std::size_t> worst;
+    double worst_w = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!kept[i] || leverage[i] > 1.0 - 1e-9) continue;
+      const double w = std::hypot(checked[i].offset.north - trend_north[i],
+                                  checked[i].offset.east - trend_east[i]) /
+                       std::sqrt(1.0 - leverage[i]);
+      if (!worst || w > worst_w) {
+        worst = i;
+        worst_w = w;
+      }
+    }
+    if (!worst || in <= 2) break;
+    const std::optional<double> e = residual(*worst);
+    if (!e || *e <= options.far_reading) break;
+    kept[*worst] = false;
+    --in;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    // A leg with a single reading of a known station has no trend: its raw offset is compared.
+    const std::optional<double> e =
+        n == 1 ? std::optional<double>(checked[i].offset.horizontal()) : residual(i);
+    if (!e || *e <= options.far_reading) continue;
+    const Checked& c = checked[i];
+    add_warning(warnings, WarningKind::FarReading, c.reading->line, c.reading->sequence,
+                c.reading->ssn,
+                fmt::format("the reading of station {} in leg {} lies {:.1f} m from its *80* "
+                            "position after the leg's drift there is removed (its offset "
+                            "{:.1f} m north, {:.1f} m east, of which the trend of the leg's "
+                            "other readings gives {:.1f} m north, {:.1f} m east), more than "
+                            "FARREADING = {:g} m: a wrong station number?",
+                            station_words(*c.station), leg.number, *e, c.offset.north,
+                            c.offset.east, trend_north[i], trend_east[i], options.far_reading));
+  }
+}
+
 void station_warnings(const Deck& deck, const DeckCheckOptions& options,
                       std::vector<DeckWarning>& warnings) {
   const Network& network = deck.network;
@@ -224,22 +369,7 @@ void station_warnings(const Deck& deck, const DeckCheckOptions& options,
                               s.ssn, nearest_distance, station_words(*nearest)));
   }
 
-  for (const Leg& leg : network.legs)
-    for (const Reading& r : leg.readings) {
-      const auto index = network.find_station(r.ssn);
-      if (!index || !network.stations[*index].known) continue;
-      const Station& station = network.stations[*index];
-      const Offset d = reading_offset(deck.ellipsoid, station, r);
-      const double distance = geodesic_distance(deck.ellipsoid, station.latitude, station.longitude,
-                                                r.latitude, r.longitude);
-      if (distance > options.far_reading)
-        add_warning(warnings, WarningKind::FarReading, r.line, r.sequence, r.ssn,
-                    fmt::format("the reading of station {} in leg {} lies {:.1f} m from its "
-                                "*80* position ({:.1f} m north, {:.1f} m east), more than "
-                                "FARREADING = {:g} m: a wrong station number?",
-                                station_words(station), leg.number, distance, d.north, d.east,
-                                options.far_reading));
-    }
+  for (const Leg& leg : network.legs) far_reading_warnings(deck, options, leg, warnings);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/deck/deck_checks.hpp"
 #include "inertc/deck/deck_reader.hpp"
+#include "inertc/simulator/simulator.hpp"
 #include "support/deck_edits.hpp"
 #include "support/truth_decks.hpp"
 
@@ -198,4 +199,79 @@ TEST_CASE("A held *80* station no leg reads is dropped with its *FX*", "[deck_ch
   const Deck kept = without_unobserved_stations(deck);
   CHECK(kept.network.held.size() == deck.network.held.size() - 1);
   CHECK(adjust(kept).vtpv == Approx(adjust(read_deck(arizona_text())).vtpv).epsilon(1e-12));
+}
+
+namespace {
+
+// Horizontal distance of each reading of a known station from its *80* position, by hand
+// (spherical, radius 6371 km: good to 0.5 % at these distances, enough to count).
+std::vector<double> raw_distances(const Deck& deck) {
+  std::vector<double> d;
+  for (const Leg& leg : deck.network.legs)
+    for (const Reading& r : leg.readings) {
+      const auto s = deck.network.find_station(r.ssn);
+      if (!s || !deck.network.stations[*s].known) continue;
+      const Station& st = deck.network.stations[*s];
+      const double north = (r.latitude - st.latitude) * 6371000.0;
+      const double east = (r.longitude - st.longitude) * 6371000.0 * std::cos(st.latitude);
+      d.push_back(std::hypot(north, east));
+    }
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("A clean simulated grid has no far reading, though its legs drift far",
+          "[deck_checks][simulator]") {
+  // A clean 30 x 30 grid: no blunder and no wrong station number were planted (the truth
+  // says so), but eq. 3.2 drifts the readings by tens to hundreds of metres along a leg.
+  SimulationOptions options;
+  options.course = "grid";
+  options.grid_lines = 30;
+  options.seed = 5;
+  options.deck_scheme = "AAA";
+  const Simulation sim = simulate(options);
+  REQUIRE(sim.truth.blunders.empty());
+  REQUIRE(sim.truth.wrong_stations.empty());
+  const std::vector<double> raw = raw_distances(sim.deck);
+  REQUIRE(raw.size() == 30u * 2u * 2u * 30u);  // 60 lines, each run forward and reverse
+  // The drift is real: hundreds of readings lie more than FARREADING from their *80* position,
+  // which a check of the raw distance would all call wrong station numbers.
+  const auto far = std::count_if(raw.begin(), raw.end(), [](double d) { return d > 50.0; });
+  CHECK(far >= 100);
+  const DeckChecks checks = check_deck(sim.deck, deck_check_options(sim.deck));
+  CHECK(of_kind(checks, WarningKind::FarReading).empty());
+}
+
+TEST_CASE("Every clean shipped deck has no far reading", "[deck_checks]") {
+  for (const char* name : {"arizona", "arizona-calibration", "arizona-study", "arizona-thesis",
+                           "tutorial"}) {
+    INFO(name);
+    const Deck deck = read_deck(file_text(std::string(INERTC_DATA_DIR) + "/" + name + ".dat"));
+    CHECK(of_kind(check_deck(deck, deck_check_options(deck)), WarningKind::FarReading).empty());
+  }
+}
+
+TEST_CASE("A typo to an existing station several km away is warned at its line", "[deck_checks]") {
+  // Arizona, sequence 390: 1005 -> 1006, whose *80* lies 6.2 km away (deck lines 8 and 9:
+  // 28.7" of latitude and 3' 55.7" of longitude, 0.89 km north and 6.12 km east).
+  const int line = line_of(arizona_text(), "   390*MK*1005");
+  const Deck deck = read_deck(with_ssn(arizona_text(), line, "1006"));
+  const std::vector<DeckWarning> far =
+      of_kind(check_deck(deck, deck_check_options(deck)), WarningKind::FarReading);
+  REQUIRE(far.size() == 1);
+  CHECK(far[0].deck_line == line);
+  CHECK(far[0].sequence == "390");
+  CHECK(far[0].ssn == 1006);
+  CHECK_THAT(far[0].message, Catch::Contains("after the leg's drift"));
+
+  // The tutorial, sequence 210: 1003 -> 1004, about 7 km east; each leg has five readings only.
+  const std::string tutorial = file_text(std::string(INERTC_DATA_DIR) + "/tutorial.dat");
+  const int t_line = line_of(tutorial, "   210*MK*1003");
+  const Deck t_deck = read_deck(with_ssn(tutorial, t_line, "1004"));
+  const std::vector<DeckWarning> t_far =
+      of_kind(check_deck(t_deck, deck_check_options(t_deck)), WarningKind::FarReading);
+  REQUIRE(t_far.size() == 1);
+  CHECK(t_far[0].deck_line == t_line);
+  CHECK(t_far[0].ssn == 1004);
 }

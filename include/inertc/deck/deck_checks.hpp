@@ -3,7 +3,7 @@
 /// Checks of a deck that need no adjustment: how each leg closes on its closing update, how
 /// the forward and reverse legs of each run agree at the marks they share, and warnings about
 /// cards that look wrong (a new point seen by one leg only or lying a few metres from another
-/// station, a reading far from its station's `*80*` position, an `*80*` station no leg
+/// station, a reading far from its station's `*80*` position once the leg's drift is removed, an `*80*` station no leg
 /// observes). Warnings are never fatal; each names the deck line and the card's sequence number
 /// (columns 1-6). A station no leg observes is left out of the adjustment
 /// (without_unobserved_stations), since nothing but its own `*80*` (and `*FX*`) card would
@@ -22,8 +22,11 @@ namespace inertc {
 
 /// Thresholds of the warnings.
 struct DeckCheckOptions {
-  /// A reading farther than this (horizontally, metres) from its station's `*80*` position is
-  /// warned about: deck option FARREADING.
+  /// A reading farther than this (horizontally, metres) from its station's `*80*` position,
+  /// once the leg's drift there is removed, is warned about: deck option FARREADING. The drift
+  /// is the trend in the terms of eq. 3.2 (1, t, t^2 and the distance travelled north and east)
+  /// of the offsets (reading - `*80*`) of the leg's other readings of known stations, fitted
+  /// robustly (deck_checks.cpp says how).
   double far_reading = 50.0;
   /// A new point that lies within this horizontal distance (metres) of another station is
   /// warned about: a mistyped station number. A new point's position is its first reading less

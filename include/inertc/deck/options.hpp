@@ -63,8 +63,8 @@ struct Options {
   VarianceGrouping vce = VarianceGrouping::Off;                                   ///< VCE
   Numbering numbering = Numbering::Standard;                                      ///< NUMBERS
   std::set<PrintSection> print{PrintSection::Residuals, PrintSection::Accuracy};  ///< PRINT
-  /// FARREADING, metres: a reading farther than this from its station's `*80*` position is
-  /// warned about before the adjustment (deck_checks.hpp).
+  /// FARREADING, metres: a reading farther than this from its station's `*80*` position, once
+  /// the leg's drift there is removed, is warned about before the adjustment (deck_checks.hpp).
   double far_reading = 50.0;
 
   /// Keys given explicitly in the deck ("SDLAT", ...); the listing marks the others as defaults.
