@@ -263,6 +263,28 @@ QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& resul
   return s;
 }
 
+namespace {
+
+// The warnings the summary page prints in full; the rest are counted.
+constexpr std::size_t kSummaryWarnings = 5;
+
+// A warning's kind as the summary counts it.
+std::string summary_words(WarningKind kind) {
+  switch (kind) {
+    case WarningKind::FarReading:
+      return "FAR FROM ITS STATION (FARREADING)";
+    case WarningKind::NewStationNearStation:
+      return "NEW STATION NEAR ANOTHER";
+    case WarningKind::NewStationOneLeg:
+      return "NEW STATION READ IN ONE LEG";
+    case WarningKind::UnobservedStation:
+      return "STATION READ BY NO LEG";
+  }
+  return "?";
+}
+
+}  // namespace
+
 void write_quality_summary(Listing& listing, const QualitySummary& s) {
   const auto verdict = [](bool accepted) { return accepted ? "ACCEPTED" : "REJECTED"; };
   listing.line(
@@ -336,9 +358,22 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
   if (s.warnings.empty()) {
     listing.line("   WARNINGS                             NONE   SECTION 1");
   } else {
+    // Counts by kind and the first few: section 1 and the JSON carry every warning, once each;
+    // the summary page stays one page however many there are.
     listing.line(
         fmt::format("   WARNINGS                             {}   SECTION 1", s.warnings.size()));
-    for (const DeckWarning& w : s.warnings) listing.line(fmt::format("     {}", w.message));
+    for (const WarningKind kind : {WarningKind::FarReading, WarningKind::NewStationNearStation,
+                                   WarningKind::NewStationOneLeg, WarningKind::UnobservedStation}) {
+      const auto count = std::count_if(s.warnings.begin(), s.warnings.end(),
+                                       [kind](const DeckWarning& w) { return w.kind == kind; });
+      if (count > 0) listing.line(fmt::format("     {:<35}{}", summary_words(kind), count));
+    }
+    const std::size_t shown = std::min(s.warnings.size(), kSummaryWarnings);
+    for (std::size_t k = 0; k < shown; ++k)
+      listing.line(fmt::format("     {}", s.warnings[k].message));
+    if (shown < s.warnings.size())
+      listing.line(fmt::format("     AND {} MORE, ALL IN SECTION 1 AND THE JSON",
+                               s.warnings.size() - shown));
   }
   listing.line();
 }

@@ -333,3 +333,70 @@ TEST_CASE("EXTERNAL=BOUND prints Baarda's bounds, and they hold the exact shifts
   CHECK(bad.status == 2);
   CHECK_THAT(bad.errors, Catch::Contains("EXTERNAL=AUTO, EXACT or BOUND"));
 }
+
+namespace {
+
+std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+    ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("A typo to an existing station is one warning in section 1 and the JSON",
+          "[quality][json][listing]") {
+  // Sequence 390 reads 1005; typed as 1006, whose *80* lies 6.2 km away.
+  std::vector<std::string> lines = lines_of(arizona_text());
+  const int line = line_of(arizona_text(), "   390*MK*1005");
+  REQUIRE(line > 0);
+  lines[static_cast<std::size_t>(line - 1)].replace(10, 4, "1006");
+  const QualityRun r = run(joined(lines), "far");
+  const nlohmann::json& warnings = r.json.at("warnings");
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0].at("kind") == "far_reading");
+  CHECK(warnings[0].at("deck_line") == line);
+  CHECK(warnings[0].at("ssn") == 1006);
+  const std::string where = "deck line " + std::to_string(line) + ", sequence 390: ";
+  const std::size_t deck = r.listing.find(" 1. DECK SUMMARY");
+  const std::size_t allocation = r.listing.find(" 2. PARAMETER ALLOCATION", deck);
+  REQUIRE(deck != std::string::npos);
+  REQUIRE(allocation != std::string::npos);
+  CHECK(occurrences(r.listing.substr(deck, allocation - deck), where) == 1);
+  // The summary counts it by kind and quotes it (one of the first five).
+  const std::string summary = r.listing.substr(0, deck);
+  CHECK_THAT(summary, Catch::Contains("WARNINGS                             1   SECTION 1"));
+  CHECK_THAT(summary, Catch::Contains("FAR FROM ITS STATION (FARREADING)  1"));
+  CHECK(occurrences(summary, where) == 1);
+}
+
+TEST_CASE("The summary counts many warnings by kind and quotes the first five",
+          "[quality][listing]") {
+  // FARREADING = 1 cm: every reading lies farther than that from its leg's trend (the noise
+  // is 0.1 m), so the deck has a warning for nearly every reading.
+  std::vector<std::string> lines = lines_of(arizona_text());
+  lines.insert(lines.begin() + line_of(arizona_text(), "    20*13*"),
+               "      *OP*FARREADING=0.01");
+  const QualityRun r = run(joined(lines), "many");
+  const nlohmann::json& warnings = r.json.at("warnings");
+  REQUIRE(warnings.size() > 100);
+  const std::size_t deck = r.listing.find(" 1. DECK SUMMARY");
+  const std::size_t allocation = r.listing.find(" 2. PARAMETER ALLOCATION", deck);
+  REQUIRE(allocation != std::string::npos);
+  const std::string summary = r.listing.substr(0, deck);
+  const std::string section1 = r.listing.substr(deck, allocation - deck);
+  const std::string count = std::to_string(warnings.size());
+  CHECK_THAT(summary, Catch::Contains("WARNINGS                             " + count));
+  CHECK_THAT(summary, Catch::Contains("FAR FROM ITS STATION (FARREADING)  " + count));
+  CHECK_THAT(summary,
+             Catch::Contains("AND " + std::to_string(warnings.size() - 5) + " MORE, ALL IN SECTION 1"));
+  // Five messages on the summary; every one once in section 1.
+  CHECK(occurrences(summary, ": the reading of station") == 5);
+  for (const nlohmann::json& w : warnings) {
+    const std::string where =
+        "deck line " + std::to_string(w.at("deck_line").get<int>()) + ", sequence " +
+        w.at("sequence").get<std::string>() + ": ";
+    CHECK(occurrences(section1, where) == 1);
+  }
+}
