@@ -14,6 +14,7 @@
 #include "support/run_in_process.hpp"
 
 using inertc::test::lines_of;
+using inertc::test::has;
 using inertc::test::read_file;
 using inertc::test::run_in_process;
 using inertc::test::run_process;
@@ -30,9 +31,6 @@ std::string tutorial_path() {
   return std::string("'") + INERTC_DATA_DIR + "/tutorial.dat'";
 }
 
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 /// The deck with line `line` (1-based) replaced.
 std::string with_line(const std::string& deck, std::size_t line, const std::string& text) {

@@ -22,6 +22,7 @@ using inertc::test::after_scheme;
 using inertc::test::is_record;
 using inertc::test::joined;
 using inertc::test::lines_of;
+using inertc::test::has;
 using inertc::test::read_file;
 using inertc::test::run_process;
 
@@ -30,9 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 const std::string& kExe = inertc::test::kInertcCommand;
 
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 /// The tutorial with each `*UP*`/`*MK*` reading (columns 24-48, elevation 49-57) equal to its
 /// station's `*80*` latitude, longitude (columns 45-69) and elevation (70-76).

@@ -13,6 +13,7 @@
 #include "inertc/report/output_file.hpp"
 #include "support/run_process.hpp"
 
+using inertc::test::has;
 using inertc::test::read_file;
 using inertc::test::run_process;
 
@@ -21,9 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 const std::string& kExe = inertc::test::kInertcCommand;
 
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 /// A scratch directory with a copy of the tutorial deck as `deck.dat`, removed at the end.
 struct Scratch {

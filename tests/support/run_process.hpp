@@ -19,6 +19,11 @@ struct ProcessResult {
   std::string err;
 };
 
+/// Whether `text` (a listing, a message) contains `part`.
+inline bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
 inline std::string read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + path.string());
