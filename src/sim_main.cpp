@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -18,6 +20,39 @@
 namespace {
 
 constexpr int kUsageError = 64;
+
+/// The largest standard deviation of a coordinate difference --noise and --noise-components
+/// take, metres (man page inertc-sim(1)): a kilometre, far beyond any inertial system, and
+/// small enough that every reading still fits its deck columns. CLI11's NonNegativeNumber let
+/// NaN (every comparison with it is false), infinities and 1e300 through to the deck writer.
+constexpr double kLargestNoise = 1e3;
+/// The largest error magnitude of --error KEY=VALUE, in its own unit (field_wavelength, in
+/// metres, up to kLargestWavelength).
+constexpr double kLargestErrorMagnitude = 1e3;
+constexpr double kLargestWavelength = 1e8;
+
+/// A metre value of the command line: finite, from 0 to `largest`.
+void check_metres(const std::string& option, double value, double largest) {
+  if (!(value >= 0.0 && value <= largest))
+    throw CLI::ValidationError(option, fmt::format("expected a number of metres from 0 to {}, "
+                                                   "found {}",
+                                                   largest, value));
+}
+
+/// The seed as a whole number from 0 to 2^64 - 1: CLI11 read "-1" as 2^64 - 1.
+std::uint64_t seed_of(const std::string& text) {
+  const bool digits = !text.empty() && text.size() <= 20 &&
+                      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  std::uint64_t value = 0;
+  if (digits) try {
+      std::size_t used = 0;
+      value = std::stoull(text, &used);
+      if (used == text.size()) return value;
+    } catch (const std::exception&) {
+    }
+  throw CLI::ValidationError("--seed", "expected a whole number from 0 to "
+                                       "18446744073709551615, found " + text);
+}
 
 /// `*ST*` tokens: blank-separated within each argument, each a scheme code, ALL96, ALL216,
 /// SEARCH or EXHAUSTIVE.
@@ -87,8 +122,7 @@ int main(int argc, char** argv) {
                  "allocation of the true system parameters (3- or 9-letter code)")
       ->capture_default_str();
   app.add_option("--noise", options.noise,
-                 "standard deviation of each coordinate-difference component, metres")
-      ->check(CLI::NonNegativeNumber)
+                 "standard deviation of each coordinate-difference component, metres (0 to 1000)")
       ->capture_default_str();
   std::string errors = "ideal";
   app.add_option("--errors", errors,
@@ -98,7 +132,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> error_settings;
   app.add_option("--error", error_settings,
                  "change one magnitude of the error model: KEY=VALUE (keys in data/README.md)");
-  app.add_option("--seed", options.seed, "seed of the random generator")->capture_default_str();
+  std::string seed_text = "1";
+  app.add_option("--seed", seed_text, "seed of the random generator (0 to 2^64 - 1)")
+      ->option_text("UINT=1");
   app.add_option("--held", held, "held stations: free (3 per line) or all (calibration)")
       ->check(CLI::IsMember({"free", "all"}))
       ->capture_default_str();
@@ -126,14 +162,28 @@ int main(int argc, char** argv) {
       throw CLI::ValidationError("--truth-scheme", "not a scheme code: " + truth_scheme);
     options.truth_scheme = *truth_code;
     options.truth_scheme_text = truth_scheme;
+    options.seed = seed_of(seed_text);
+    check_metres("--noise", options.noise, kLargestNoise);
     options.errors = inertc::error_model_by_name(errors);
     for (const auto& setting : error_settings) {
       const auto equals = setting.find('=');
       if (equals == std::string::npos)
         throw CLI::ValidationError("--error", "expected KEY=VALUE, found '" + setting + "'");
       try {
-        inertc::set_error_magnitude(options.errors, setting.substr(0, equals),
-                                    std::stod(setting.substr(equals + 1)));
+        const std::string key = setting.substr(0, equals);
+        std::size_t used = 0;
+        const double value = std::stod(setting.substr(equals + 1), &used);
+        if (used != setting.size() - equals - 1)
+          throw CLI::ValidationError("--error", "expected KEY=NUMBER, found '" + setting + "'");
+        const double largest = key == "field_wavelength" ? kLargestWavelength
+                                                         : kLargestErrorMagnitude;
+        // set_error_magnitude refuses NaN and negatives, not infinities or 1e300.
+        if (std::isfinite(value) && value > largest)
+          throw CLI::ValidationError("--error", fmt::format("{} must be at most {}, found {}",
+                                                            key, largest, value));
+        if (std::isinf(value))
+          throw CLI::ValidationError("--error", "expected a finite number in '" + setting + "'");
+        inertc::set_error_magnitude(options.errors, key, value);
       } catch (const std::invalid_argument& e) {
         throw CLI::ValidationError("--error", e.what());
       } catch (const std::out_of_range&) {
@@ -148,9 +198,9 @@ int main(int argc, char** argv) {
     options.study = study_tokens(study);
     options.held = held == "all" ? inertc::HeldMode::All : inertc::HeldMode::Free;
     if (!component_noise.empty()) {
-      if (component_noise.size() != 3 || std::any_of(component_noise.begin(), component_noise.end(),
-                                                     [](double v) { return v < 0; }))
+      if (component_noise.size() != 3)
         throw CLI::ValidationError("--noise-components", "three numbers >= 0 expected");
+      for (const double v : component_noise) check_metres("--noise-components", v, kLargestNoise);
       options.component_noise = {component_noise[0], component_noise[1], component_noise[2]};
     }
   } catch (const CLI::CallForHelp& e) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <random>
 #include <stdexcept>
 
@@ -14,6 +15,14 @@ namespace inertc {
 
 namespace {
 
+std::string format_limit(double v) {
+  if (v == 0.0) return "0";
+  std::string text = std::to_string(v);
+  text.erase(text.find_last_not_of('0') + 1);
+  if (!text.empty() && text.back() == '.') text.pop_back();
+  return text;
+}
+
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
   std::size_t start = 0;
@@ -25,11 +34,15 @@ std::vector<std::string> split(const std::string& text, char separator) {
   }
 }
 
-double number(const std::string& text, const std::string& what) {
+// A number of a request, from -largest to largest: std::from_chars reads "nan" and "inf", which
+// the deck writer then failed on (a reading that fits no columns).
+double number(const std::string& text, const std::string& what, double least, double largest) {
   double v = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || text.empty())
-    throw std::invalid_argument(what + " expected, found '" + text + "'");
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty() ||
+      !(v >= least && v <= largest))
+    throw std::invalid_argument(what + " from " + format_limit(least) + " to " +
+                                format_limit(largest) + " expected, found '" + text + "'");
   return v;
 }
 
@@ -43,7 +56,8 @@ int integer(const std::string& text, const std::string& what) {
 
 void parse_size(const std::string& text, BlunderRequest& r) {
   if (text.size() > 3 && text.substr(text.size() - 3) == "MDB") {
-    r.mdb_multiple = number(text.substr(0, text.size() - 3), "a multiple of the MDB");
+    r.mdb_multiple = number(text.substr(0, text.size() - 3), "a multiple of the MDB", 0.0,
+                            kLargestBlunderMdbMultiple);
     if (!(r.mdb_multiple > 0.0))
       throw std::invalid_argument("a positive multiple of the MDB expected");
     return;
@@ -51,7 +65,8 @@ void parse_size(const std::string& text, BlunderRequest& r) {
   const auto parts = split(text, ',');
   if (parts.size() != 3)
     throw std::invalid_argument("N,E,U in metres or KMDB expected, found '" + text + "'");
-  for (int k = 0; k < 3; ++k) r.metres[k] = number(parts[k], "a blunder in metres");
+  for (int k = 0; k < 3; ++k) r.metres[k] = number(parts[k], "a blunder in metres", -kLargestBlunderMetres,
+                         kLargestBlunderMetres);
 }
 
 std::size_t leg_index(const Deck& deck, int number) {

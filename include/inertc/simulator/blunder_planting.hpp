@@ -34,8 +34,15 @@ struct WrongStationRequest {
   int ssn = 0;      ///< the number written instead
 };
 
-/// Parses "LEG:READING:N,E,U" (metres), "LEG:READING:KMDB" (K multiples of the MDB),
-/// "random:N,E,U" or "random:KMDB"; throws std::invalid_argument with what was expected.
+/// The largest blunder component a request takes, metres (10 km: a reading still fits its
+/// deck columns), and the largest multiple of the MDB.
+inline constexpr double kLargestBlunderMetres = 1e4;
+inline constexpr double kLargestBlunderMdbMultiple = 1e3;
+
+/// Parses "LEG:READING:N,E,U" (metres, each within +-kLargestBlunderMetres),
+/// "LEG:READING:KMDB" (K multiples of the MDB, 0 < K <= kLargestBlunderMdbMultiple),
+/// "random:N,E,U" or "random:KMDB"; throws std::invalid_argument with what was expected (NaN
+/// and infinities are not numbers here).
 [[nodiscard]] BlunderRequest parse_blunder_request(const std::string& text);
 /// Parses "LEG:READING:SSN".
 [[nodiscard]] WrongStationRequest parse_wrong_station_request(const std::string& text);
