@@ -33,7 +33,15 @@ int main(int argc, char** argv) {
   std::string deck_path;
   inertc::AdjustmentRequest request;
   inertc::PlotsRequest& plots = request.plots;
-  plots = inertc::plots_from_environment(std::getenv("PATH"), std::getenv("INERTC_GNUPLOT"));
+  // A bad INERTC_GNUPLOT_TIMEOUT matters only with --plots: said after the parse.
+  std::string timeout_error;
+  try {
+    plots = inertc::plots_from_environment(std::getenv("PATH"), std::getenv("INERTC_GNUPLOT"),
+                                           std::getenv("INERTC_GNUPLOT_TIMEOUT"));
+  } catch (const std::invalid_argument& e) {
+    plots = inertc::plots_from_environment(std::getenv("PATH"), std::getenv("INERTC_GNUPLOT"));
+    timeout_error = e.what();
+  }
   app.footer(inertc::kHelpFooter);
   app.add_option("DECK", deck_path, "deck file (80-column cards); standard input when omitted")
       ->option_text(" ");
@@ -108,6 +116,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : kExitUsage;
   }
+  if (!plots.dir.empty() && !timeout_error.empty()) {
+    std::cerr << "inertc: " << timeout_error << '\n';
+    return kExitUsage;
+  }
   // CLI11's Range lets NaN through (every comparison with it is false).
   if (alpha_option->count() > 0 &&
       !(alpha >= inertc::kSignificanceRange.min && alpha <= inertc::kSignificanceRange.max)) {
@@ -116,14 +128,24 @@ int main(int argc, char** argv) {
               << "\nRun with --help for more information.\n";
     return kExitUsage;
   }
-  const inertc::CommandLineUse use{
+  inertc::CommandLineUse use{
       !compare_paths.empty(),
       !deck_path.empty(),
       alpha_option->count() > 0,
       request.check_only,
       plan,
       simulate_option->count() + errors_option->count() + seed_option->count() > 0,
-      !shard_text.empty()};
+      !shard_text.empty(),
+      {}};
+  const std::pair<const char*, const std::string*> output_options[] = {
+      {"--json", &request.json_path},
+      {"--bluebook", &request.exports.bluebook_path},
+      {"--geojson", &request.exports.geojson_path},
+      {"--kml", &request.exports.kml_path},
+      {"--csv", &request.exports.csv_path},
+      {"--plots", &plots.dir}};
+  for (const auto& [option, path] : output_options)
+    if (!path->empty()) use.outputs.push_back(option);
   if (const auto misuse = inertc::command_line_conflict(use)) {
     std::cerr << "inertc: " << *misuse << "\nRun with --help for more information.\n";
     return kExitUsage;
@@ -187,8 +209,15 @@ int main(int argc, char** argv) {
     // system what /dev/stdin is.
     const std::string source = deck_path.empty() ? "/dev/stdin" : deck_path;
     std::optional<std::string> text;
-    if (!inertc::is_directory(source))
-      text = deck_path.empty() ? inertc::read_stream(std::cin) : inertc::read_text_file(deck_path);
+    try {
+      if (!inertc::is_directory(source))
+        text =
+            deck_path.empty() ? inertc::read_stream(std::cin) : inertc::read_text_file(deck_path);
+    } catch (const inertc::InputTooLarge& e) {
+      std::cerr << "inertc: the deck \"" << (deck_path.empty() ? "-" : deck_path)
+                << "\" is not read: " << e.what() << '\n';
+      return inertc::kExitDeckErrors;
+    }
     if (!text) {
       std::cerr << "inertc: cannot read deck file \"" << (deck_path.empty() ? "-" : deck_path)
                 << "\"" << (inertc::is_directory(source) ? ": it is a directory" : "") << '\n';

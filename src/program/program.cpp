@@ -3,6 +3,7 @@
 #include <malloc.h>
 #include <omp.h>
 
+#include <array>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -37,8 +38,21 @@ namespace inertc {
 
 namespace {
 
-std::string read_all(std::istream& in) {
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+std::string read_all(std::istream& in, std::size_t limit) {
+  std::string text;
+  std::array<char, 1 << 16> buffer{};
+  while (in) {
+    in.read(buffer.data(), buffer.size());
+    const auto n = static_cast<std::size_t>(in.gcount());
+    if (n > limit - text.size()) throw InputTooLarge(limit);
+    text.append(buffer.data(), n);
+  }
+  return text;
+}
+
+std::string size_in_words(std::size_t bytes) {
+  return std::to_string(bytes) + " bytes" +
+         (bytes % (1 << 20) == 0 ? " (" + std::to_string(bytes >> 20) + " MiB)" : "");
 }
 
 // Writes `text` to `path` whole (output_file.hpp); false (with the message naming `what` and
@@ -115,7 +129,8 @@ std::vector<std::string> make_plots(const PlotsRequest& plots, const Deck& deck,
   if (!results.adjustment.converged)
     return {"PLOTS SKIPPED: the adjustment did not converge, its results are not a solution"};
   const PlotsOutcome outcome =
-      plot_results(plots.dir, deck, results, plots.gnuplot, plots.search_path);
+      plot_results(plots.dir, deck, results, plots.gnuplot, plots.search_path,
+                   plots.timeout_seconds);
   if (outcome.io_error) {
     err << "inertc: " << *outcome.io_error << '\n';
     io_error = true;
@@ -183,7 +198,13 @@ int run_compare(const std::vector<std::string>& paths, const std::string& json_p
                 const RunTime& when, std::ostream& out, std::ostream& err) {
   std::vector<std::string> texts;
   for (const std::string& path : paths) {
-    std::optional<std::string> text = read_text_file(path);
+    std::optional<std::string> text;
+    try {
+      text = read_text_file(path);
+    } catch (const InputTooLarge& e) {
+      err << "inertc: the table \"" << path << "\" is not read: " << e.what() << '\n';
+      return kExitDeckErrors;
+    }
     if (!text) {
       err << "inertc: cannot read the table of prior results \"" << path << "\""
           << (is_directory(path) ? ": it is a directory" : "") << '\n';
@@ -208,7 +229,8 @@ int run_compare(const std::vector<std::string>& paths, const std::string& json_p
       one.front() = texts[current];
       (void)merge_shard_tables(one, 0);
     }
-    search = merge_shard_tables(texts);
+    // Every scheme once: a missing shard (a job that failed) would rank the others alone.
+    search = merge_shard_tables(texts, 20, paths, true);
   } catch (const PriorResultsError& e) {
     err << paths[std::min(current, paths.size() - 1)] << ": " << e.what() << '\n';
     return kExitDeckErrors;
@@ -236,7 +258,13 @@ int run_compare(const std::vector<std::string>& paths, const std::string& json_p
 // network: which schemes are nested is judged by the letters of Figure 2.
 int run_compare(const std::string& path, const std::string& json_path, double alpha,
                 const RunTime& when, std::ostream& out, std::ostream& err) {
-  const std::optional<std::string> table = read_text_file(path);
+  std::optional<std::string> table;
+  try {
+    table = read_text_file(path);
+  } catch (const InputTooLarge& e) {
+    err << "inertc: the table \"" << path << "\" is not read: " << e.what() << '\n';
+    return kExitDeckErrors;
+  }
   if (!table) {
     err << "inertc: cannot read the table of prior results \"" << path << "\""
         << (is_directory(path) ? ": it is a directory" : "") << '\n';
@@ -268,6 +296,18 @@ std::optional<std::string> command_line_conflict(const CommandLineUse& use) {
   if (use.plan_options && !use.plan) return "--simulate, --errors and --seed go with --plan";
   if (use.shard && (use.compare || use.plan || use.check))
     return "--shard screens a DECK's allocations: not with --compare, --plan or --check";
+  // These used to be ignored without a word: a user asking for a file got none, and exit 0.
+  for (const std::string& output : use.outputs) {
+    if (use.check)
+      return "--check reads and checks the deck without adjusting it: " + output +
+             " has no results to write; give one of --check and " + output;
+    if (use.shard)
+      return "--shard writes its table to standard output, no adjustment results: " + output +
+             " is not written with it; give one of --shard and " + output;
+    if (use.compare && output != "--json")
+      return "--compare writes its listing and --json only: " + output +
+             " is not written with it; give one of --compare and " + output;
+  }
   return std::nullopt;
 }
 
@@ -276,9 +316,13 @@ bool is_directory(const std::string& path) {
   return !path.empty() && std::filesystem::is_directory(path, ignored);
 }
 
-std::optional<std::string> read_stream(std::istream& in) {
+InputTooLarge::InputTooLarge(std::size_t limit)
+    : std::runtime_error("it is longer than " + size_in_words(limit) +
+                         ", the most inertc reads (README, \"Exit status\")") {}
+
+std::optional<std::string> read_stream(std::istream& in, std::size_t limit) {
   try {
-    std::string text = read_all(in);
+    std::string text = read_all(in, limit);
     if (in.bad()) return std::nullopt;
     return text;
   } catch (const std::ios_base::failure&) {
@@ -286,17 +330,36 @@ std::optional<std::string> read_stream(std::istream& in) {
   }
 }
 
-std::optional<std::string> read_text_file(const std::string& path) {
+std::optional<std::string> read_text_file(const std::string& path, std::size_t limit) {
   if (is_directory(path)) return std::nullopt;
+  std::error_code ignored;
+  if (std::filesystem::is_regular_file(path, ignored)) {
+    const std::uintmax_t size = std::filesystem::file_size(path, ignored);
+    if (!ignored && size > limit) throw InputTooLarge(limit);
+  }
   std::ifstream file(path, std::ios::binary);
   if (!file) return std::nullopt;
-  return read_stream(file);
+  return read_stream(file, limit);
 }
 
-PlotsRequest plots_from_environment(const char* path, const char* gnuplot) {
+PlotsRequest plots_from_environment(const char* path, const char* gnuplot, const char* timeout) {
   PlotsRequest plots;
   if (path && *path) plots.search_path = path;
   if (gnuplot && *gnuplot) plots.gnuplot = gnuplot;
+  if (timeout && *timeout) {
+    const std::string text(timeout);
+    std::size_t used = 0;
+    double seconds = 0.0;
+    try {
+      seconds = std::stod(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != text.size() || !(seconds > 0.0 && seconds <= 1e6))
+      throw std::invalid_argument("INERTC_GNUPLOT_TIMEOUT: expected the seconds gnuplot may run, "
+                                  "a number > 0 up to 1e6, found \"" + text + "\"");
+    plots.timeout_seconds = seconds;
+  }
   return plots;
 }
 

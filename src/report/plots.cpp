@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -212,7 +214,7 @@ std::optional<std::string> write_figure_files(const std::string& dir,
 std::optional<std::string> draw_with_gnuplot(const std::string& dir,
                                              const std::vector<FigureTable>& figures,
                                              const std::string& gnuplot_program,
-                                             std::string_view path) {
+                                             std::string_view path, double timeout_seconds) {
   const std::optional<std::string> program = find_program(gnuplot_program, path);
   if (!program)
     return gnuplot_program.find('/') == std::string::npos
@@ -222,8 +224,12 @@ std::optional<std::string> draw_with_gnuplot(const std::string& dir,
   std::vector<std::string> scripts;
   for (const FigureTable& f : figures) scripts.push_back(f.stem + ".gp");
   const std::optional<ProgramRun> run =
-      run_program(*program, scripts, std::filesystem::absolute(dir).string());
+      run_program(*program, scripts, std::filesystem::absolute(dir).string(),
+                  std::chrono::milliseconds(static_cast<std::int64_t>(timeout_seconds * 1000.0)));
   if (!run) return fmt::format("{} could not be started", *program);
+  if (run->timed_out)
+    return fmt::format("{} had not finished after {} s and was killed (INERTC_GNUPLOT_TIMEOUT)",
+                       *program, timeout_seconds);
   if (run->exit_status != 0)
     return fmt::format("{} failed (exit status {}): {}", *program, run->exit_status,
                        first_line(run->output));
@@ -234,12 +240,13 @@ std::optional<std::string> draw_with_gnuplot(const std::string& dir,
 
 PlotsOutcome write_plots(const std::string& dir, const std::string& deck_title,
                          const std::vector<FigureTable>& figures,
-                         const std::string& gnuplot_program, std::string_view path) {
+                         const std::string& gnuplot_program, std::string_view path,
+                         double timeout_seconds) {
   PlotsOutcome outcome;
   outcome.figures = figures.size();
   outcome.io_error = write_figure_files(dir, figures);
   if (outcome.io_error) return outcome;
-  outcome.skipped = draw_with_gnuplot(dir, figures, gnuplot_program, path);
+  outcome.skipped = draw_with_gnuplot(dir, figures, gnuplot_program, path, timeout_seconds);
   outcome.drawn = !outcome.skipped;
   const std::filesystem::path index = std::filesystem::path(dir) / "index.html";
   if (!write_text(index, index_html(deck_title, figures, outcome.skipped)))
@@ -248,7 +255,8 @@ PlotsOutcome write_plots(const std::string& dir, const std::string& deck_title,
 }
 
 PlotsOutcome plot_results(const std::string& dir, const Deck& deck, const RunResults& results,
-                          const std::string& gnuplot_program, std::string_view path) {
+                          const std::string& gnuplot_program, std::string_view path,
+                          double timeout_seconds) {
   const AdjustmentResult& result = results.adjustment;
   std::vector<FigureTable> figures{network_figure(results.network)};
   for (FigureTable& f : parameter_figures(deck, adjusted_parameters(deck, result)))
@@ -257,7 +265,7 @@ PlotsOutcome plot_results(const std::string& dir, const Deck& deck, const RunRes
   if (results.study.has_value()) schemes = study_comparison_stations(*results.study);
   if (schemes.empty()) schemes.push_back({deck.scheme_code(), adjusted_stations(deck, result)});
   for (FigureTable& f : coordinate_figures(deck, schemes)) figures.push_back(std::move(f));
-  return write_plots(dir, deck.title, figures, gnuplot_program, path);
+  return write_plots(dir, deck.title, figures, gnuplot_program, path, timeout_seconds);
 }
 
 std::vector<std::string> plots_notes(const std::string& dir, const PlotsOutcome& outcome) {

@@ -9,12 +9,15 @@
 #include <ctime>
 #include <exception>
 #include <iomanip>
+#include <limits>
 #include <map>
+#include <optional>
 #include <queue>
 #include <sstream>
 #include <thread>
 
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/option_ranges.hpp"
 #include "inertc/solve/normal_equations.hpp"
 #include "inertc/solve/observation_equations.hpp"
 #include "inertc/study/prior_results.hpp"
@@ -771,23 +774,47 @@ int column_of(std::string_view line, std::string_view word) {
   return static_cast<int>(word.data() - line.data()) + 1;
 }
 
-// Parses a number of a shard table, naming the line and column when it is not one.
-template <typename T>
-T number_of(std::string_view line, int line_number, std::string_view word, const char* what) {
+// A shard table's numbers are read as strictly as a deck's: digits only for a count (no sign,
+// which std::stoull would wrap round), a finite number for a V'PV or a level; the message names
+// the line, the column, what was expected and what was found (the caller adds the file).
+[[noreturn]] void bad_field(std::string_view line, int line_number, std::string_view word,
+                            const std::string& expected) {
+  throw PriorResultsError(line_number, column_of(line, word),
+                          "expected " + expected + ", found \"" + std::string(word) + "\"");
+}
+
+std::uint64_t count_of(std::string_view line, int line_number, std::string_view word,
+                       const std::string& what, std::uint64_t min, std::uint64_t max) {
+  const std::string expected =
+      what + ", a whole number from " + std::to_string(min) + " to " + std::to_string(max);
+  if (word.empty() || word.size() > 19 ||
+      !std::all_of(word.begin(), word.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    bad_field(line, line_number, word, expected);
+  const std::uint64_t value = std::stoull(std::string(word));
+  if (value < min || value > max) bad_field(line, line_number, word, expected);
+  return value;
+}
+
+int int_of(std::string_view line, int line_number, std::string_view word, const std::string& what,
+           int min) {
+  return static_cast<int>(count_of(line, line_number, word, what, static_cast<std::uint64_t>(min),
+                                   std::numeric_limits<int>::max()));
+}
+
+double real_of(std::string_view line, int line_number, std::string_view word,
+               const std::string& expected, double min, double max, bool min_open) {
   const std::string text(word);
   std::size_t used = 0;
-  T value{};
+  double value = std::numeric_limits<double>::quiet_NaN();
   try {
-    if constexpr (std::is_same_v<T, double>)
-      value = std::stod(text, &used);
-    else
-      value = static_cast<T>(std::stoull(text, &used));
+    value = std::stod(text, &used);
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != text.size() || text.empty())
-    throw PriorResultsError(line_number, column_of(line, word),
-                            std::string("expected ") + what + ", found \"" + text + "\"");
+  // NaN fails every comparison, and so is refused with infinities and overflows.
+  const bool inside = min_open ? value > min : value >= min;
+  if (used != text.size() || text.empty() || !std::isfinite(value) || !inside || !(value <= max))
+    bad_field(line, line_number, word, expected);
   return value;
 }
 
@@ -808,10 +835,37 @@ struct ShardTable {
   std::vector<ScreenedScheme> rows;  // the finest first
 };
 
+constexpr const char* kSearchLineFormat =
+    "\"#! search EXHAUSTIVE first=F last=L screened=S singular=Z alpha=A keep=K\"";
+
+void read_search_line(ShardTable& table, std::string_view line, int line_number,
+                      const std::vector<std::string_view>& words) {
+  if (words.size() != 9 || words[2] != "EXHAUSTIVE")
+    throw PriorResultsError(line_number, 1, std::string("expected ") + kSearchLineFormat);
+  const auto field = [&](std::size_t i, std::string_view key) {
+    return value_of(line, line_number, words[i], key);
+  };
+  table.slice.first =
+      count_of(line, line_number, field(3, "first"), "the first scheme", 0, kSearchSpaceSize - 1);
+  table.slice.last = count_of(line, line_number, field(4, "last"), "the end of the slice",
+                              table.slice.first + 1, kSearchSpaceSize);
+  table.screened = count_of(line, line_number, field(5, "screened"), "the schemes screened", 0,
+                            table.slice.last - table.slice.first);
+  table.singular = count_of(line, line_number, field(6, "singular"), "the singular schemes", 0,
+                            table.screened);
+  table.alpha = real_of(line, line_number, field(7, "alpha"),
+                        "ALPHA, a number from 1e-09 to 0.5", kSignificanceRange.min,
+                        kSignificanceRange.max, false);
+  table.keep = count_of(line, line_number, field(8, "keep"), "the rows kept", 1, kSearchSpaceSize);
+}
+
 ShardTable read_shard_table(std::string_view text) {
   ShardTable table;
   bool header = false;
+  std::optional<std::uint64_t> end_rows;  // from "#! end rows=R"
   std::optional<ScreenedScheme> pending;
+  int pending_line = 0;
+  std::map<std::string, int> seen;  // code -> the line that gave it
   int line_number = 0;
   while (!text.empty()) {
     const std::size_t end = text.find('\n');
@@ -820,42 +874,62 @@ ShardTable read_shard_table(std::string_view text) {
     ++line_number;
     const std::vector<std::string_view> words = words_of(line);
     if (words.empty()) continue;
+    if (end_rows && words[0][0] != '#')
+      throw PriorResultsError(line_number, column_of(line, words[0]),
+                              "expected nothing after the \"#! end\" line, found \"" +
+                                  std::string(words[0]) + "\"");
     if (words[0] == "#!") {
+      if (pending)
+        throw PriorResultsError(line_number, 1,
+                                "expected the row of " + nine_letter_code(pending->scheme) +
+                                    " announced on line " + std::to_string(pending_line));
       if (words.size() >= 2 && words[1] == "search") {
-        if (words.size() != 9)
+        if (header)
           throw PriorResultsError(line_number, 1,
-                                  "expected \"#! search EXHAUSTIVE first= last= screened= "
-                                  "singular= alpha= keep=\"");
-        table.slice.first = number_of<std::uint64_t>(
-            line, line_number, value_of(line, line_number, words[3], "first"), "a number");
-        table.slice.last = number_of<std::uint64_t>(
-            line, line_number, value_of(line, line_number, words[4], "last"), "a number");
-        table.screened = number_of<std::uint64_t>(
-            line, line_number, value_of(line, line_number, words[5], "screened"), "a number");
-        table.singular = number_of<std::uint64_t>(
-            line, line_number, value_of(line, line_number, words[6], "singular"), "a number");
-        table.alpha = number_of<double>(line, line_number,
-                                        value_of(line, line_number, words[7], "alpha"), "a number");
-        table.keep = number_of<std::size_t>(
-            line, line_number, value_of(line, line_number, words[8], "keep"), "a number");
-        if (table.slice.first > table.slice.last || table.slice.last > kSearchSpaceSize)
-          throw PriorResultsError(line_number, column_of(line, words[3]),
-                                  "the slice lies outside the 6^9 schemes");
+                                  "a second \"#! search\" line: one table per shard (tables "
+                                  "joined together?)");
+        read_search_line(table, line, line_number, words);
         header = true;
+      } else if (words.size() >= 2 && words[1] == "end") {
+        if (words.size() != 3)
+          throw PriorResultsError(line_number, 1, "expected \"#! end rows=R\"");
+        end_rows = count_of(line, line_number, value_of(line, line_number, words[2], "rows"),
+                            "the rows of the table", 1, kSearchSpaceSize);
+        if (*end_rows != table.rows.size())
+          throw PriorResultsError(line_number, column_of(line, words[2]),
+                                  "expected rows=" + std::to_string(table.rows.size()) +
+                                      " (the rows above), found \"" + std::string(words[2]) +
+                                      "\"");
       } else if (words.size() == 5 && words[1] == "row") {
+        if (!header)
+          throw PriorResultsError(line_number, 1,
+                                  std::string("expected ") + kSearchLineFormat +
+                                      " before the first \"#! row\" line");
         const auto code = SchemeCode::parse(words[2]);
         if (!code || words[2].size() != 9 || words[2].find('-') != std::string_view::npos)
-          throw PriorResultsError(
-              line_number, column_of(line, words[2]),
-              "expected a nine-letter code A-F, found \"" + std::string(words[2]) + "\"");
+          bad_field(line, line_number, words[2], "a nine-letter code A-F");
+        const std::uint64_t index = search_index(*code);
+        // The finest scheme heads every table; every other row lies in the table's slice.
+        if (table.rows.empty() ? index != 0
+                               : index < table.slice.first || index >= table.slice.last)
+          bad_field(line, line_number, words[2],
+                    table.rows.empty() ? std::string("the finest scheme AAAAAAAAA first")
+                                       : "a scheme of the slice " +
+                                             std::to_string(table.slice.first) + " to " +
+                                             std::to_string(table.slice.last) + " (exclusive)");
+        if (const auto [it, fresh] = seen.emplace(std::string(words[2]), line_number); !fresh)
+          throw PriorResultsError(line_number, column_of(line, words[2]),
+                                  "scheme " + std::string(words[2]) + " already given on line " +
+                                      std::to_string(it->second));
         pending = ScreenedScheme{};
         pending->scheme = *code;
-        pending->parameters = number_of<int>(line, line_number, words[3], "a parameter count");
-        pending->observations = number_of<int>(line, line_number, words[4], "an observation count");
+        pending->parameters = int_of(line, line_number, words[3], "a parameter count", 1);
+        pending->observations = int_of(line, line_number, words[4], "an observation count", 1);
+        pending_line = line_number;
       } else {
         throw PriorResultsError(line_number, 1,
-                                "expected \"#! search ...\" or \"#! row CODE PARAMETERS "
-                                "OBSERVATIONS\"");
+                                "expected \"#! search ...\", \"#! row CODE PARAMETERS "
+                                "OBSERVATIONS\" or \"#! end rows=R\"");
       }
       continue;
     }
@@ -865,14 +939,36 @@ ShardTable read_shard_table(std::string_view text) {
       throw PriorResultsError(line_number, 1,
                               "expected \"" + nine_letter_code(pending->scheme) +
                                   " DF VTPV VARIANCE\", as the \"#! row\" line before it says");
-    pending->degrees_of_freedom = number_of<int>(line, line_number, words[1], "DF");
-    pending->vtpv = number_of<double>(line, line_number, words[2], "V'PV");
+    pending->degrees_of_freedom =
+        int_of(line, line_number, words[1],
+               "DF, from 1 to the " + std::to_string(pending->observations) + " observations", 1);
+    if (pending->degrees_of_freedom > pending->observations)
+      bad_field(line, line_number, words[1],
+                "DF, from 1 to the " + std::to_string(pending->observations) + " observations");
+    const double largest = std::numeric_limits<double>::max();
+    pending->vtpv = real_of(line, line_number, words[2], "V'PV, a finite number > 0", 0.0,
+                            largest, true);
+    (void)real_of(line, line_number, words[3], "the variance of unit weight, a finite number > 0",
+                  0.0, largest, true);
     table.rows.push_back(*pending);
     pending.reset();
   }
   if (!header) throw PriorResultsError(1, 1, "not a shard table: no \"#! search\" line");
-  if (table.rows.empty() || search_index(table.rows.front().scheme) != 0)
+  if (pending)
+    throw PriorResultsError(line_number, 1,
+                            "the table is truncated: the row of " +
+                                nine_letter_code(pending->scheme) + " announced on line " +
+                                std::to_string(pending_line) + " is missing");
+  if (table.rows.empty())
     throw PriorResultsError(line_number, 1, "the finest scheme AAAAAAAAA is not the first row");
+  if (!end_rows)
+    throw PriorResultsError(line_number, 1,
+                            "the table is truncated: no \"#! end rows=R\" line after its last "
+                            "row (a shard that did not finish, or a copy cut short?)");
+  if (table.rows.size() - 1 > table.keep)
+    throw PriorResultsError(line_number, 1,
+                            "the table ranks " + std::to_string(table.rows.size() - 1) +
+                                " schemes, more than its keep=" + std::to_string(table.keep));
   return table;
 }
 
@@ -888,6 +984,8 @@ std::string shard_table(const AllocationSearch& search) {
       << " keep=" << search.keep << '\n';
   write_row(out, search.finest);
   for (const SearchRow& row : search.ranking) write_row(out, row);
+  // The last line: a table cut short (a shard killed, a copy interrupted) lacks it.
+  out << "#! end rows=" << search.ranking.size() + 1 << '\n';
   return out.str();
 }
 
@@ -901,13 +999,61 @@ bool is_shard_table(std::string_view text) {
   return false;
 }
 
-AllocationSearch merge_shard_tables(const std::vector<std::string>& tables, std::size_t keep) {
+std::string shard_coverage_problem(const std::vector<SearchSlice>& slices,
+                                   const std::vector<std::string>& names, bool whole_space) {
+  const auto name = [&](std::size_t i) {
+    return i < names.size() ? names[i] : "table " + std::to_string(i + 1);
+  };
+  const auto range = [](std::uint64_t first, std::uint64_t last) {
+    return "schemes " + std::to_string(first) + " to " + std::to_string(last) + " (exclusive)";
+  };
+  std::vector<std::size_t> order(slices.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return slices[a].first < slices[b].first;
+  });
+  std::vector<std::string> problems;
+  std::uint64_t covered = whole_space ? 0 : (order.empty() ? 0 : slices[order.front()].first);
+  std::size_t previous = order.size();  // the table that ends the coverage so far
+  for (const std::size_t i : order) {
+    const SearchSlice& s = slices[i];
+    if (s.first > covered)
+      problems.push_back(range(covered, s.first) + " are in no table (a shard missing?)");
+    else if (previous < order.size() && s.first < covered) {
+      const SearchSlice& p = slices[previous];
+      problems.push_back(s.first == p.first && s.last == p.last
+                             ? name(i) + " and " + name(previous) + " are the same shard (" +
+                                   range(s.first, s.last) + "): a table given twice?"
+                             : name(i) + " and " + name(previous) + " overlap: " +
+                                   range(s.first, std::min(covered, s.last)) + " are in both");
+    }
+    if (s.last > covered || previous == order.size()) {
+      covered = std::max(covered, s.last);
+      previous = i;
+    }
+  }
+  if (whole_space && covered < kSearchSpaceSize)
+    problems.push_back(range(covered, kSearchSpaceSize) + " are in no table (a shard missing?)");
+  std::string text;
+  for (const std::string& p : problems) text += (text.empty() ? "" : "; ") + p;
+  return text;
+}
+
+AllocationSearch merge_shard_tables(const std::vector<std::string>& tables, std::size_t keep,
+                                    const std::vector<std::string>& names, bool whole_space) {
   AllocationSearch search;
   search.mode = SearchMode::Exhaustive;
   search.keep = keep;
   std::vector<ShardTable> shards;
   for (const std::string& text : tables) shards.push_back(read_shard_table(text));
   if (shards.empty()) throw std::invalid_argument("no shard table to merge");
+  std::vector<SearchSlice> slices;
+  for (const ShardTable& shard : shards) slices.push_back(shard.slice);
+  if (const std::string problem = shard_coverage_problem(slices, names, whole_space);
+      !problem.empty())
+    throw std::invalid_argument("the shard tables do not cover the " +
+                                std::string(whole_space ? "6^9 schemes" : "slice") +
+                                " once: " + problem);
   std::sort(shards.begin(), shards.end(),
             [](const ShardTable& a, const ShardTable& b) { return a.slice.first < b.slice.first; });
   const ScreenedScheme finest = shards.front().rows.front();
@@ -917,14 +1063,6 @@ AllocationSearch merge_shard_tables(const std::vector<std::string>& tables, std:
   std::vector<SearchRow> rows;
   for (std::size_t i = 0; i < shards.size(); ++i) {
     const ShardTable& shard = shards[i];
-    if (i > 0 && shard.slice.first < shards[i - 1].slice.last)
-      throw std::invalid_argument("the shard tables overlap: schemes " +
-                                  std::to_string(shard.slice.first) + " to " +
-                                  std::to_string(shards[i - 1].slice.last) + " appear twice");
-    if (i > 0 && shard.slice.first > shards[i - 1].slice.last)
-      throw std::invalid_argument("the shard tables leave out schemes " +
-                                  std::to_string(shards[i - 1].slice.last) + " to " +
-                                  std::to_string(shard.slice.first));
     const ScreenedScheme& f = shard.rows.front();
     if (f.degrees_of_freedom != finest.degrees_of_freedom || f.vtpv != finest.vtpv ||
         shard.alpha != search.alpha)

@@ -157,3 +157,36 @@ TEST_CASE("inertc-sim reports a deck or a truth file that cannot be written", "[
   CHECK(truth.exit_code == 1);
   CHECK(has(truth.err, "inertc-sim: cannot write /dev/full"));
 }
+
+TEST_CASE("Output options that --check, --shard and --compare would not write are refused",
+          "[outputs]") {
+  // They used to ignore them: no file, and exit 0. Refused before anything is read.
+  const Scratch s;
+  const std::string deck = " '" + s.deck.string() + "'";
+  const std::string file = " '" + (s.dir / "out").string() + "'";
+  for (const std::string output : {"--json", "--bluebook", "--geojson", "--kml", "--csv",
+                                   "--plots"}) {
+    INFO(output);
+    const auto check = run_process(kExe + " --check " + output + file + deck);
+    CHECK(check.exit_code == 64);
+    CHECK(has(check.err, "give one of --check and " + output));
+    CHECK(check.out.empty());
+    const auto shard = run_process(kExe + " --shard 1/1000 " + output + file + deck);
+    CHECK(shard.exit_code == 64);
+    CHECK(has(shard.err, "give one of --shard and " + output));
+    CHECK(shard.out.empty());
+    CHECK_FALSE(fs::exists(s.dir / "out"));
+  }
+  for (const std::string output : {"--bluebook", "--geojson", "--kml", "--csv", "--plots"}) {
+    INFO(output);
+    const auto compare = run_process(kExe + " --compare '" + INERTC_TEST_DATA_DIR +
+                                     "/appendix1.txt' " + output + file);
+    CHECK(compare.exit_code == 64);
+    CHECK(has(compare.err, "give one of --compare and " + output));
+  }
+  // --compare --json is written, as before.
+  const auto json = run_process(kExe + " --compare '" + INERTC_TEST_DATA_DIR +
+                                "/appendix1.txt' --json" + file);
+  CHECK(json.exit_code == 0);
+  CHECK(fs::exists(s.dir / "out"));
+}

@@ -6,12 +6,15 @@
 /// and so that the whole run can be tested without a process.
 
 #include <istream>
+#include <cstddef>
 #include <optional>
+#include <stdexcept>
 #include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "inertc/report/plots.hpp"
 #include "inertc/results/run_results.hpp"
 #include "inertc/report/run_time.hpp"
 #include "inertc/results/survey_plan.hpp"
@@ -44,18 +47,38 @@ struct CommandLineUse {
   bool plan = false;          ///< --plan
   bool plan_options = false;  ///< --simulate, --errors or --seed
   bool shard = false;         ///< --shard K/N
+  /// The output options given, by name ("--json", "--bluebook", "--geojson", "--kml",
+  /// "--csv", "--plots"), in that order.
+  std::vector<std::string> outputs;
 };
 
 /// What is wrong with a command line that CLI11 parsed (`--compare` with a deck, `--alpha`
-/// without `--compare`, `--plan` with `--check`, `--simulate` without `--plan`), in words;
+/// without `--compare`, `--plan` with `--check`, `--simulate` without `--plan`, an output
+/// option with `--check` or `--shard`, which have no results to write, or with `--compare`
+/// other than `--json`), in words, naming both options;
 /// nothing when it is fine. Checked after parsing so that --help shows no CLI11 relations.
 [[nodiscard]] std::optional<std::string> command_line_conflict(const CommandLineUse& use);
 
+/// The largest deck or table inertc reads, bytes (README: "Exit status"): 512 MiB, above the
+/// 324 MB of the largest deck inertc-sim writes (a 1000 x 1000 grid; the 316 x 316 grid's is
+/// 32 MB), so that `inertc /dev/zero` is refused instead of reading until memory runs out.
+inline constexpr std::size_t kMaxInputBytes = std::size_t{512} << 20;
+
+/// An input longer than the limit read_text_file and read_stream were given.
+class InputTooLarge : public std::runtime_error {
+ public:
+  explicit InputTooLarge(std::size_t limit);
+};
+
 /// The whole content of a file; nothing when it cannot be opened or read (missing, no
-/// permission, a directory).
-[[nodiscard]] std::optional<std::string> read_text_file(const std::string& path);
-/// The whole content of a stream; nothing when reading it fails.
-[[nodiscard]] std::optional<std::string> read_stream(std::istream& in);
+/// permission, a directory). Throws InputTooLarge past `limit` bytes (a regular file's size is
+/// looked at before anything is read).
+[[nodiscard]] std::optional<std::string> read_text_file(const std::string& path,
+                                                        std::size_t limit = kMaxInputBytes);
+/// The whole content of a stream; nothing when reading it fails. Throws InputTooLarge past
+/// `limit` bytes, having read no more than that.
+[[nodiscard]] std::optional<std::string> read_stream(std::istream& in,
+                                                     std::size_t limit = kMaxInputBytes);
 /// Whether `path` names a directory (for the message of a deck that is one).
 [[nodiscard]] bool is_directory(const std::string& path);
 
@@ -64,12 +87,16 @@ struct PlotsRequest {
   std::string dir;
   std::string gnuplot = "gnuplot";            ///< a name looked up in `search_path`, or a path
   std::string search_path = "/usr/bin:/bin";  ///< the PATH in which to look for it
+  double timeout_seconds = kGnuplotTimeoutSeconds;  ///< then gnuplot is killed (plots.hpp)
 };
 
 /// The plots' defaults from the environment's values, as the executable reads them: `path`
-/// ($PATH) is where gnuplot is looked for, `gnuplot` ($INERTC_GNUPLOT) the program. A null or
-/// empty value keeps PlotsRequest's default. The directory is left empty (not asked for).
-[[nodiscard]] PlotsRequest plots_from_environment(const char* path, const char* gnuplot);
+/// ($PATH) is where gnuplot is looked for, `gnuplot` ($INERTC_GNUPLOT) the program, `timeout`
+/// ($INERTC_GNUPLOT_TIMEOUT) the seconds it may run (a number > 0 up to 1e6; else throws
+/// std::invalid_argument saying so). A null or empty value keeps PlotsRequest's default. The
+/// directory is left empty (not asked for).
+[[nodiscard]] PlotsRequest plots_from_environment(const char* path, const char* gnuplot,
+                                                  const char* timeout = nullptr);
 
 /// The files of adjusted positions a run writes; an empty path: not asked for.
 struct ExportRequest {

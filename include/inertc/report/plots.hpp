@@ -53,13 +53,21 @@ struct PlotsOutcome {
   std::optional<std::string> io_error;  ///< the directory or a file could not be written
 };
 
+/// How long gnuplot may run before it is killed and the figures are skipped, seconds (README:
+/// "Graphical analysis"; `INERTC_GNUPLOT_TIMEOUT` changes it): a gnuplot that never exits
+/// (waiting on a terminal, a hung X server) used to hang inertc. The 316 x 316 grid's figures
+/// take seconds.
+inline constexpr double kGnuplotTimeoutSeconds = 600.0;
+
 /// Writes the figures' CSV and gnuplot scripts into `dir` (created if need be), runs
 /// `gnuplot_program` (a name looked up on `path`, or a path) on the scripts in `dir` (by
-/// fork and exec with an argument vector: no shell), and writes `dir/index.html`. Never
-/// throws for a missing or failing gnuplot: the outcome says why the figures were skipped.
+/// fork and exec with an argument vector: no shell) for at most `timeout_seconds`, and writes
+/// `dir/index.html`. Never throws for a missing, failing or hanging gnuplot: the outcome says
+/// why the figures were skipped.
 [[nodiscard]] PlotsOutcome write_plots(const std::string& dir, const std::string& deck_title,
                                        const std::vector<FigureTable>& figures,
-                                       const std::string& gnuplot_program, std::string_view path);
+                                       const std::string& gnuplot_program, std::string_view path,
+                                       double timeout_seconds = kGnuplotTimeoutSeconds);
 
 /// Everything `inertc --plots DIR` draws from a run's results: figures 3-23 of the main
 /// adjustment, figures 24-35 of the study's AAA..FFF schemes (of the main adjustment alone
@@ -67,7 +75,8 @@ struct PlotsOutcome {
 /// nothing: the study kept the schemes' stations.
 [[nodiscard]] PlotsOutcome plot_results(const std::string& dir, const Deck& deck,
                                         const RunResults& results,
-                                        const std::string& gnuplot_program, std::string_view path);
+                                        const std::string& gnuplot_program, std::string_view path,
+                                       double timeout_seconds = kGnuplotTimeoutSeconds);
 
 /// The lines for the listing's end (section 16) that say what became of the plots.
 [[nodiscard]] std::vector<std::string> plots_notes(const std::string& dir,

@@ -202,18 +202,32 @@ struct SearchRequest {
 /// The table a shard writes: the `--compare` format (`CODE DF VTPV VARIANCE` rows, the finest
 /// first, then the ranking) with `#!` lines, comments to read_prior_results, that carry what
 /// the merge needs: `#! search EXHAUSTIVE first=F last=L screened=S singular=Z alpha=A
-/// keep=K` and before each row `#! row CODE PARAMETERS OBSERVATIONS`. V'PV is written with 17
-/// significant digits so that a merge reproduces the figures bit for bit.
+/// keep=K`, before each row `#! row CODE PARAMETERS OBSERVATIONS`, and last `#! end rows=R`
+/// (the rows, the finest included), without which a table is taken as truncated. V'PV is
+/// written with 17 significant digits so that a merge reproduces the figures bit for bit.
 [[nodiscard]] std::string shard_table(const AllocationSearch& search);
 
 /// True when a table of prior results is a shard table (it has a `#! search` line).
 [[nodiscard]] bool is_shard_table(std::string_view text);
 
+/// What is wrong with the slices of shard tables named `names` (the i-th slice is that of
+/// names[i]; "table i" without a name): the ranges no table covers, the tables that overlap
+/// and those given twice, all of them, in words; empty when they cover their span (with
+/// `whole_space`, the 6^9 schemes) once.
+[[nodiscard]] std::string shard_coverage_problem(const std::vector<SearchSlice>& slices,
+                                                 const std::vector<std::string>& names,
+                                                 bool whole_space);
+
 /// Merges shard tables into the search one process over their slices would give: the rows
 /// ranked by BIC (ties by index), the `keep` best, F-tests against the finest. Throws
-/// PriorResultsError (prior_results.hpp) naming the table's line when a table cannot be read, and
-/// std::invalid_argument when the shards overlap or disagree on the finest scheme.
+/// PriorResultsError (prior_results.hpp) naming the table's line and column, what was expected
+/// and what was found, when a table cannot be read (a bad or impossible number, a row outside
+/// its slice or given twice, a table truncated); and std::invalid_argument, naming the tables
+/// by `names`, when their slices leave a gap or overlap (shard_coverage_problem; with
+/// `whole_space`, when they do not cover the 6^9 schemes) or disagree on the finest scheme.
 [[nodiscard]] AllocationSearch merge_shard_tables(const std::vector<std::string>& tables,
-                                                  std::size_t keep = 20);
+                                                  std::size_t keep = 20,
+                                                  const std::vector<std::string>& names = {},
+                                                  bool whole_space = false);
 
 }  // namespace inertc
