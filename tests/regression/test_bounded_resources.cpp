@@ -13,6 +13,7 @@
 #include "inertc/program/program.hpp"
 #include "support/run_process.hpp"
 
+using inertc::test::has;
 using inertc::test::run_process;
 
 namespace {
@@ -20,9 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 const std::string& kExe = inertc::test::kInertcCommand;
 
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 std::string tutorial_path() { return std::string("'") + INERTC_DATA_DIR + "/tutorial.dat'"; }
 

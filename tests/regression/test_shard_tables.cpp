@@ -12,6 +12,7 @@
 
 #include "support/run_process.hpp"
 
+using inertc::test::has;
 using inertc::test::run_process;
 
 namespace {
@@ -19,9 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 const std::string& kExe = inertc::test::kInertcCommand;
 
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 /// A shard table over schemes [first, last): the finest scheme and one ranked scheme (index
 /// 10: AAAAAAABE, in the first half), as `inertc --shard` writes them.

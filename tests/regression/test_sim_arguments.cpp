@@ -8,13 +8,11 @@
 
 #include "support/run_process.hpp"
 
+using inertc::test::has;
 using inertc::test::run_process;
 
 namespace {
 
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 void usage_error(const std::string& options, const std::string& message) {
   INFO(options);
