@@ -11,11 +11,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "inertc/simulator/blunder_planting.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/deck/deck_writer.hpp"
-#include "inertc/simulator/simulator.hpp"
 #include "inertc/deck/version.hpp"
+#include "inertc/simulator/blunder_planting.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 namespace {
 
@@ -41,8 +41,9 @@ void check_metres(const std::string& option, double value, double largest) {
 
 /// The seed as a whole number from 0 to 2^64 - 1: CLI11 read "-1" as 2^64 - 1.
 std::uint64_t seed_of(const std::string& text) {
-  const bool digits = !text.empty() && text.size() <= 20 &&
-                      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  const bool digits =
+      !text.empty() && text.size() <= 20 &&
+      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
   std::uint64_t value = 0;
   if (digits) try {
       std::size_t used = 0;
@@ -50,8 +51,10 @@ std::uint64_t seed_of(const std::string& text) {
       if (used == text.size()) return value;
     } catch (const std::exception&) {
     }
-  throw CLI::ValidationError("--seed", "expected a whole number from 0 to "
-                                       "18446744073709551615, found " + text);
+  throw CLI::ValidationError("--seed",
+                             "expected a whole number from 0 to "
+                             "18446744073709551615, found " +
+                                 text);
 }
 
 /// `*ST*` tokens: blank-separated within each argument, each a scheme code, ALL96, ALL216,
@@ -175,12 +178,12 @@ int main(int argc, char** argv) {
         const double value = std::stod(setting.substr(equals + 1), &used);
         if (used != setting.size() - equals - 1)
           throw CLI::ValidationError("--error", "expected KEY=NUMBER, found '" + setting + "'");
-        const double largest = key == "field_wavelength" ? kLargestWavelength
-                                                         : kLargestErrorMagnitude;
+        const double largest =
+            key == "field_wavelength" ? kLargestWavelength : kLargestErrorMagnitude;
         // set_error_magnitude refuses NaN and negatives, not infinities or 1e300.
         if (std::isfinite(value) && value > largest)
-          throw CLI::ValidationError("--error", fmt::format("{} must be at most {}, found {}",
-                                                            key, largest, value));
+          throw CLI::ValidationError(
+              "--error", fmt::format("{} must be at most {}, found {}", key, largest, value));
         if (std::isinf(value))
           throw CLI::ValidationError("--error", "expected a finite number in '" + setting + "'");
         inertc::set_error_magnitude(options.errors, key, value);

@@ -203,10 +203,9 @@ void far_reading_warnings(const Deck& deck, const DeckCheckOptions& options, con
   const Station& first = *checked.front().station;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = (checked[i].reading->time - checked.front().reading->time) / 3600.0;
-    const Offset travelled =
-        offset(deck.ellipsoid, first.latitude, first.longitude, first.elevation,
-               checked[i].station->latitude, checked[i].station->longitude,
-               checked[i].station->elevation);
+    const Offset travelled = offset(deck.ellipsoid, first.latitude, first.longitude,
+                                    first.elevation, checked[i].station->latitude,
+                                    checked[i].station->longitude, checked[i].station->elevation);
     a[0][i] = 1.0;
     a[1][i] = t;
     a[2][i] = t * t;

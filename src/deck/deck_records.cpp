@@ -293,7 +293,8 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
 /// if the value is bad.
 std::optional<std::string> set_option(Options& o, std::string_view key, std::string_view value) {
   const bool word = key == "ORDER" || key == "MODEL" || key == "T0" || key == "PRINT" ||
-                    key == "SNOOP" || key == "SNOOPLEVEL" || key == "EXTERNAL" || key == "VCE" || key == "NUMBERS";
+                    key == "SNOOP" || key == "SNOOPLEVEL" || key == "EXTERNAL" || key == "VCE" ||
+                    key == "NUMBERS";
   return word ? set_word_option(o, key, value) : set_number_option(o, key, value);
 }
 

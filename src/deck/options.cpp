@@ -23,9 +23,10 @@ std::optional<std::string> read_option_in_range(std::string_view key, std::strin
 
 const std::vector<std::string>& option_keys() {
   static const std::vector<std::string> keys{
-      "SDLAT",  "SDLON", "SDHGT", "VARIANCE", "MAXITER", "CONVERGE",
-      "ALPHA",  "ORDER", "MODEL", "T0",       "PRINT",   "FARREADING",
-      "ALPHA0", "BETA0", "SNOOP", "SNOOPLEVEL", "ALPHAF", "SNOOPMAX", "SIMULATIONS", "EXTERNAL", "VCE", "NUMBERS"};
+      "SDLAT",       "SDLON",    "SDHGT", "VARIANCE",   "MAXITER", "CONVERGE",
+      "ALPHA",       "ORDER",    "MODEL", "T0",         "PRINT",   "FARREADING",
+      "ALPHA0",      "BETA0",    "SNOOP", "SNOOPLEVEL", "ALPHAF",  "SNOOPMAX",
+      "SIMULATIONS", "EXTERNAL", "VCE",   "NUMBERS"};
   return keys;
 }
 

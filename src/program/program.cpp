@@ -128,9 +128,8 @@ std::vector<std::string> make_plots(const PlotsRequest& plots, const Deck& deck,
   if (plots.dir.empty()) return {};
   if (!results.adjustment.converged)
     return {"PLOTS SKIPPED: the adjustment did not converge, its results are not a solution"};
-  const PlotsOutcome outcome =
-      plot_results(plots.dir, deck, results, plots.gnuplot, plots.search_path,
-                   plots.timeout_seconds);
+  const PlotsOutcome outcome = plot_results(plots.dir, deck, results, plots.gnuplot,
+                                            plots.search_path, plots.timeout_seconds);
   if (outcome.io_error) {
     err << "inertc: " << *outcome.io_error << '\n';
     io_error = true;
@@ -356,8 +355,10 @@ PlotsRequest plots_from_environment(const char* path, const char* gnuplot, const
       used = 0;
     }
     if (used != text.size() || !(seconds > 0.0 && seconds <= 1e6))
-      throw std::invalid_argument("INERTC_GNUPLOT_TIMEOUT: expected the seconds gnuplot may run, "
-                                  "a number > 0 up to 1e6, found \"" + text + "\"");
+      throw std::invalid_argument(
+          "INERTC_GNUPLOT_TIMEOUT: expected the seconds gnuplot may run, "
+          "a number > 0 up to 1e6, found \"" +
+          text + "\"");
     plots.timeout_seconds = seconds;
   }
   return plots;

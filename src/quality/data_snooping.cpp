@@ -568,8 +568,8 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   auto cofactors = std::make_unique<ReadingCofactors>(result);
   // The level follows from the readings the first round finds testable and stays for all
   // rounds: a family-wise level for the list the rounds make, not for each round's list.
-  out.tests = test_readings(deck, result, *cofactors,
-                            b_method(deck.options.alpha0, deck.options.beta0, 3));
+  out.tests =
+      test_readings(deck, result, *cofactors, b_method(deck.options.alpha0, deck.options.beta0, 3));
   const int tested = out.tests.testable_count();
   out.level = detection_level(deck, result, *cofactors, out.tests);
   const BMethodLevels levels = out.level.in_force;
@@ -645,8 +645,8 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
         }
       }
       if (round > limit && most_significant(*tests))
-        out.stopped = "the snooping stopped after " + std::to_string(limit) +
-                      " suspects (SNOOPMAX=)";
+        out.stopped =
+            "the snooping stopped after " + std::to_string(limit) + " suspects (SNOOPMAX=)";
       break;
     }
     if (df <= 3) {
@@ -685,8 +685,8 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   if (out.level.per_reading.critical_q < levels.critical_q) {
     for (const ReadingTest& t : tests->readings)
       if (t.testable && !t.rejected && t.statistic > out.level.per_reading.critical_q)
-        out.flagged.push_back(suspect_from(t, original[t.ref.leg][t.ref.reading], 0, levels,
-                                           variance, tested));
+        out.flagged.push_back(
+            suspect_from(t, original[t.ref.leg][t.ref.reading], 0, levels, variance, tested));
     std::sort(out.flagged.begin(), out.flagged.end(), [](const Suspect& a, const Suspect& b) {
       return a.statistic != b.statistic ? a.statistic > b.statistic : a.line < b.line;
     });

@@ -328,11 +328,11 @@ DetectionLevel detection_level(const Options& options, int tested) {
   level.in_force = level.per_reading;
   if (options.snoop_level == SnoopLevel::Family && tested > 0) {
     level.alpha_family = options.alpha_family;
-    level.in_force = b_method_at_level_q(sidak_level(options.alpha_family, tested),
-                                         options.beta0, 3);
+    level.in_force =
+        b_method_at_level_q(sidak_level(options.alpha_family, tested), options.beta0, 3);
   } else {
-    level.alpha_family = -std::expm1(static_cast<double>(tested) *
-                                      std::log1p(-level.per_reading.alpha_q));
+    level.alpha_family =
+        -std::expm1(static_cast<double>(tested) * std::log1p(-level.per_reading.alpha_q));
   }
   return level;
 }
@@ -361,8 +361,7 @@ void apply_levels(ReadingTests& tests, const BMethodLevels& levels, int degrees_
   }
 }
 
-std::vector<double> simulated_largest_statistics(const Deck& deck,
-                                                 const AdjustmentResult& result,
+std::vector<double> simulated_largest_statistics(const Deck& deck, const AdjustmentResult& result,
                                                  const ReadingCofactors& cofactors,
                                                  const ReadingTests& tests, int simulations,
                                                  std::uint64_t seed) {
@@ -390,8 +389,7 @@ std::vector<double> simulated_largest_statistics(const Deck& deck,
     }
     Tested x;
     x.rows = t.observations;
-    const Eigen::MatrixXd c =
-        blunder_design(deck, result.observations, t.ref, reading_rows_of);
+    const Eigen::MatrixXd c = blunder_design(deck, result.observations, t.ref, reading_rows_of);
     Eigen::VectorXd p(static_cast<Eigen::Index>(x.rows.size()));
     for (std::size_t r = 0; r < x.rows.size(); ++r)
       p[static_cast<Eigen::Index>(r)] = result.weights[x.rows[r]];
@@ -455,9 +453,9 @@ DetectionLevel detection_level(const Deck& deck, const AdjustmentResult& result,
   // The empirical (1 - ALPHAF) quantile: the smallest value that at most ALPHAF of the
   // simulated decks exceed.
   const auto s = level.simulated_largest.size();
-  const auto at = std::min(
-      s - 1, static_cast<std::size_t>(std::ceil((1.0 - options.alpha_family) * static_cast<double>(s))) -
-                 1);
+  const auto at = std::min(s - 1, static_cast<std::size_t>(std::ceil((1.0 - options.alpha_family) *
+                                                                     static_cast<double>(s))) -
+                                      1);
   const double critical = level.simulated_largest[at];
   const double alpha_q = chi_square_p_value(3, critical);
   level.in_force = b_method_at_level_q(alpha_q, options.beta0, 3);

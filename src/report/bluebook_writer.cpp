@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include "inertc/deck/deck_writer.hpp"
-#include "inertc/report/format.hpp"
 #include "inertc/deck/version.hpp"
+#include "inertc/report/format.hpp"
 
 namespace inertc {
 

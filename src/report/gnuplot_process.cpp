@@ -67,7 +67,9 @@ bool read_all(int fd, std::string& text, const std::optional<Clock::time_point>&
   }
 }
 
-int exit_status_of(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
+int exit_status_of(int status) {
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
 
 // Waits for `pid` until `deadline`: its status, or none when the deadline came first.
 std::optional<int> wait_for(pid_t pid, const std::optional<Clock::time_point>& deadline) {

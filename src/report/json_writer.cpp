@@ -6,10 +6,10 @@
 #include <string>
 
 #include "inertc/adjustment/adjustment_report.hpp"
+#include "inertc/deck/version.hpp"
 #include "inertc/report/listing_quality.hpp"
 #include "inertc/report/quality_report.hpp"
 #include "inertc/report/search_report.hpp"
-#include "inertc/deck/version.hpp"
 
 namespace inertc {
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "inertc/deck/version.hpp"
 #include "inertc/report/ellipse_outline.hpp"
 #include "inertc/report/format.hpp"
-#include "inertc/deck/version.hpp"
 
 namespace inertc {
 

@@ -67,9 +67,7 @@ std::string option_line(std::string_view key, std::string_view value, std::strin
   // A key of 11 letters (SIMULATIONS) keeps one blank before its value; the meaning's column
   // stays where it is.
   const std::string k = key.size() < 11 ? fmt::format("{:<11}", key) : std::string(key) + " ";
-  const std::string text =
-      fmt::format("   {}{:<{}}{}", k, value, 41 - k.size(),
-                  meaning);
+  const std::string text = fmt::format("   {}{:<{}}{}", k, value, 41 - k.size(), meaning);
   return fmt::format("{:<109}{}", text, is_default ? "(DEFAULT)" : "");
 }
 
@@ -107,9 +105,10 @@ void write_options(Listing& listing, const Deck& deck) {
   option("BETA0", fmt::format("{}", o.beta0), "POWER OF THE BLUNDER TESTS AT THE MDB (B-METHOD)");
   option("SNOOP", to_string(o.snoop), "ITERATED DATA SNOOPING OF THE READINGS");
   option("SNOOPLEVEL", to_string(o.snoop_level),
-         o.snoop_level == SnoopLevel::Family      ? "A SUSPECT AT THE LEVEL OF THE WHOLE LIST (SIDAK)"
-         : o.snoop_level == SnoopLevel::Simulated ? "A SUSPECT AT THE LEVEL OF THE WHOLE LIST (SIMULATED)"
-                                                  : "A SUSPECT AT THE B-METHOD'S LEVEL PER READING");
+         o.snoop_level == SnoopLevel::Family ? "A SUSPECT AT THE LEVEL OF THE WHOLE LIST (SIDAK)"
+         : o.snoop_level == SnoopLevel::Simulated
+             ? "A SUSPECT AT THE LEVEL OF THE WHOLE LIST (SIMULATED)"
+             : "A SUSPECT AT THE B-METHOD'S LEVEL PER READING");
   option("SIMULATIONS", fmt::format("{}", o.simulations),
          "DECKS WITHOUT BLUNDERS SIMULATED (SNOOPLEVEL=SIMULATED)");
   option("ALPHAF", fmt::format("{}", o.alpha_family),

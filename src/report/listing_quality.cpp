@@ -245,8 +245,8 @@ QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& resul
   else {
     const DetectionLevel& level = snooping->level;
     s.level = level.mode == SnoopLevel::Family
-                  ? fmt::format("AT FAMILY-WISE LEVEL {} ({} READINGS TESTED)",
-                                level.alpha_family, level.tested)
+                  ? fmt::format("AT FAMILY-WISE LEVEL {} ({} READINGS TESTED)", level.alpha_family,
+                                level.tested)
               : level.mode == SnoopLevel::Simulated
                   ? fmt::format("AT FAMILY-WISE LEVEL {}, SIMULATED ({} READINGS TESTED)",
                                 level.alpha_family, level.tested)
@@ -254,10 +254,11 @@ QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& resul
                                 snooping->tests.levels.alpha_q, level.tested);
     for (const Suspect& x : snooping->suspects)
       s.suspects.push_back(
-          {fmt::format("ROUND {}: LINE {} (SEQ {}), STATION {} IN LEG {}: ABOUT {:.3f} M (N {:.3f}, "
-                       "E {:.3f}, U {:.3f}), T(Q=3) {:.3f} > {:.3f}",
-                       x.round, x.line, x.sequence, x.ssn, x.leg_number, x.blunder.norm(),
-                       x.blunder[0], x.blunder[1], x.blunder[2], x.statistic, x.critical),
+          {fmt::format(
+               "ROUND {}: LINE {} (SEQ {}), STATION {} IN LEG {}: ABOUT {:.3f} M (N {:.3f}, "
+               "E {:.3f}, U {:.3f}), T(Q=3) {:.3f} > {:.3f}",
+               x.round, x.line, x.sequence, x.ssn, x.leg_number, x.blunder.norm(), x.blunder[0],
+               x.blunder[1], x.blunder[2], x.statistic, x.critical),
            fmt::format("P (LIST) {:.1E}: REOBSERVE OR REMOVE LINE {}, THEN ADJUST AGAIN",
                        x.p_value_family, x.line)});
     s.flagged = snooping->flagged.size();
@@ -319,7 +320,8 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
     listing.line(
         fmt::format("   SUSPECT READINGS                     {}", upper(s.suspects_not_searched)));
   } else if (s.suspects.empty()) {
-    listing.line(fmt::format("   SUSPECT READINGS                     NONE {}   SECTION 13", s.level));
+    listing.line(
+        fmt::format("   SUSPECT READINGS                     NONE {}   SECTION 13", s.level));
   } else {
     listing.line(fmt::format("   SUSPECT READINGS                     {} {}   SECTION 13",
                              s.suspects.size(), s.level));
@@ -329,10 +331,11 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
     }
   }
   if (s.flagged > 0)
-    listing.line(fmt::format(
-        "   FLAGGED READINGS                     {} ABOVE THE PER-READING LEVEL ONLY, NOT SUSPECT   "
-        "SECTION 13",
-        s.flagged));
+    listing.line(
+        fmt::format("   FLAGGED READINGS                     {} ABOVE THE PER-READING LEVEL ONLY, "
+                    "NOT SUSPECT   "
+                    "SECTION 13",
+                    s.flagged));
   if (!s.snooping_stopped.empty())
     listing.line(fmt::format("     SNOOPING STOPPED: {}", upper(s.snooping_stopped)));
   if (s.accuracies) {

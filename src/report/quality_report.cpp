@@ -51,8 +51,8 @@ void write_suspect_table(Listing& listing, const std::vector<Suspect>& rows,
         "   {:>5} {:>6} {:>6} {:>5} {:>5} {:>10.3f} {:>9.3f} {:>9.2e} {:>9.2e}  {:>9.3f} {:>6.3f} "
         "{:>9.3f} {:>6.3f} {:>9.3f} {:>6.3f}",
         x.round > 0 ? std::to_string(x.round) : std::string(), x.line, x.sequence, x.leg_number,
-        x.ssn, x.statistic, x.critical, x.p_value, x.p_value_family, x.blunder[0],
-        x.blunder_sd[0], x.blunder[1], x.blunder_sd[1], x.blunder[2], x.blunder_sd[2]));
+        x.ssn, x.statistic, x.critical, x.p_value, x.p_value_family, x.blunder[0], x.blunder_sd[0],
+        x.blunder[1], x.blunder_sd[1], x.blunder[2], x.blunder_sd[2]));
   listing.end_table();
 }
 
@@ -73,9 +73,8 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingR
         "   T(Q=3) > {:.4f}: THE {} QUANTILE OF THE LARGEST T(Q=3) OF {} DECKS WITHOUT BLUNDERS "
         "SIMULATED FROM THIS ONE (LEHMANN 2012)",
         b.critical_q, 1.0 - level.alpha_family, level.simulations));
-    listing.line(fmt::format(
-        "   PER READING {:.4e} (SIDAK'S BOUND WOULD BE {:.4e})", b.alpha_q,
-        sidak_level(level.alpha_family, level.tested)));
+    listing.line(fmt::format("   PER READING {:.4e} (SIDAK'S BOUND WOULD BE {:.4e})", b.alpha_q,
+                             sidak_level(level.alpha_family, level.tested)));
     listing.line(
         fmt::format(" CRITICAL VALUES AT THAT LEVEL, WITH BETA0 = {}: LAMBDA0 = {:.4f} "
                     "(NON-CENTRALITY SHARED BY ALL TESTS)",
@@ -88,19 +87,21 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingR
     listing.line(fmt::format(
         "   PER READING 1 - (1 - ALPHAF)**(1/{}) = {:.4e} (SIDAK; CONSERVATIVE UNDER CORRELATION)",
         level.tested, b.alpha_q));
-    listing.line(fmt::format(
-        "   A DECK WITHOUT BLUNDERS NAMES ANY SUSPECT WITH PROBABILITY AT MOST {}", level.alpha_family));
+    listing.line(
+        fmt::format("   A DECK WITHOUT BLUNDERS NAMES ANY SUSPECT WITH PROBABILITY AT MOST {}",
+                    level.alpha_family));
     listing.line(
         fmt::format(" CRITICAL VALUES AT THAT LEVEL, WITH BETA0 = {}: LAMBDA0 = {:.4f} "
                     "(NON-CENTRALITY SHARED BY ALL TESTS)",
                     b.beta0, b.lambda0));
   } else {
-    listing.line(fmt::format(
-        " LEVEL OF THE LIST OF SUSPECTS (SNOOPLEVEL=READING): EACH READING AT THE B-METHOD'S LEVEL"));
-    listing.line(fmt::format(
-        "   A DECK WITHOUT BLUNDERS NAMES SOME SUSPECT WITH PROBABILITY ABOUT {:.3f} "
-        "(1 - (1 - LEVEL)**{}, INDEPENDENT TESTS)",
-        level.alpha_family, level.tested));
+    listing.line(
+        fmt::format(" LEVEL OF THE LIST OF SUSPECTS (SNOOPLEVEL=READING): EACH READING AT THE "
+                    "B-METHOD'S LEVEL"));
+    listing.line(
+        fmt::format("   A DECK WITHOUT BLUNDERS NAMES SOME SUSPECT WITH PROBABILITY ABOUT {:.3f} "
+                    "(1 - (1 - LEVEL)**{}, INDEPENDENT TESTS)",
+                    level.alpha_family, level.tested));
     listing.line(
         fmt::format(" CRITICAL VALUES BY BAARDA'S B-METHOD: ALPHA0 = {}  BETA0 = {}  "
                     "LAMBDA0 = {:.4f} (NON-CENTRALITY SHARED BY ALL TESTS)",
@@ -197,9 +198,9 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingR
                     "{:>10.3f}  {}",
                     t.line, t.sequence, t.leg_number, t.ssn, t.statistic, t.f_statistic,
                     t.blunder[0], t.blunder[1], t.blunder[2],
-                    t.rejected                                     ? "REJECTED"
+                    t.rejected                                             ? "REJECTED"
                     : family && t.statistic > level.per_reading.critical_q ? "FLAGGED"
-                                                                   : ""));
+                                                                           : ""));
   }
   listing.end_table();
   int w = 0;
@@ -364,21 +365,22 @@ Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
   const auto listed = [](const std::vector<Suspect>& rows) {
     Json out = Json::array();
     for (const Suspect& x : rows)
-      out.push_back({{"deck_line", x.line},
-                     {"sequence", x.sequence},
-                     {"ssn", x.ssn},
-                     {"leg", x.leg_number},
-                     {"round", x.round},
-                     {"statistic", x.statistic},
-                     {"critical_value", x.critical},
-                     {"p_value", x.p_value},
-                     {"p_value_family", x.p_value_family},
-                     {"f_statistic", number_or_null(x.f_statistic)},
-                     {"blunder_north_m", x.blunder[0]},
-                     {"blunder_east_m", x.blunder[1]},
-                     {"blunder_up_m", x.blunder[2]},
-                     {"blunder_sd_m",
-                      {{"north", x.blunder_sd[0]}, {"east", x.blunder_sd[1]}, {"up", x.blunder_sd[2]}}}});
+      out.push_back(
+          {{"deck_line", x.line},
+           {"sequence", x.sequence},
+           {"ssn", x.ssn},
+           {"leg", x.leg_number},
+           {"round", x.round},
+           {"statistic", x.statistic},
+           {"critical_value", x.critical},
+           {"p_value", x.p_value},
+           {"p_value_family", x.p_value_family},
+           {"f_statistic", number_or_null(x.f_statistic)},
+           {"blunder_north_m", x.blunder[0]},
+           {"blunder_east_m", x.blunder[1]},
+           {"blunder_up_m", x.blunder[2]},
+           {"blunder_sd_m",
+            {{"north", x.blunder_sd[0]}, {"east", x.blunder_sd[1]}, {"up", x.blunder_sd[2]}}}});
     return out;
   };
   j["suspects"] = listed(s.suspects);

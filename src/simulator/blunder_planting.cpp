@@ -65,8 +65,9 @@ void parse_size(const std::string& text, BlunderRequest& r) {
   const auto parts = split(text, ',');
   if (parts.size() != 3)
     throw std::invalid_argument("N,E,U in metres or KMDB expected, found '" + text + "'");
-  for (int k = 0; k < 3; ++k) r.metres[k] = number(parts[k], "a blunder in metres", -kLargestBlunderMetres,
-                         kLargestBlunderMetres);
+  for (int k = 0; k < 3; ++k)
+    r.metres[k] =
+        number(parts[k], "a blunder in metres", -kLargestBlunderMetres, kLargestBlunderMetres);
 }
 
 std::size_t leg_index(const Deck& deck, int number) {

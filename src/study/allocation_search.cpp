@@ -20,8 +20,8 @@
 #include "inertc/deck/option_ranges.hpp"
 #include "inertc/solve/normal_equations.hpp"
 #include "inertc/solve/observation_equations.hpp"
-#include "inertc/study/prior_results.hpp"
 #include "inertc/solve/solver.hpp"
+#include "inertc/study/prior_results.hpp"
 #include "inertc/study/study.hpp"
 
 namespace inertc {
@@ -851,11 +851,10 @@ void read_search_line(ShardTable& table, std::string_view line, int line_number,
                               table.slice.first + 1, kSearchSpaceSize);
   table.screened = count_of(line, line_number, field(5, "screened"), "the schemes screened", 0,
                             table.slice.last - table.slice.first);
-  table.singular = count_of(line, line_number, field(6, "singular"), "the singular schemes", 0,
-                            table.screened);
-  table.alpha = real_of(line, line_number, field(7, "alpha"),
-                        "ALPHA, a number from 1e-09 to 0.5", kSignificanceRange.min,
-                        kSignificanceRange.max, false);
+  table.singular =
+      count_of(line, line_number, field(6, "singular"), "the singular schemes", 0, table.screened);
+  table.alpha = real_of(line, line_number, field(7, "alpha"), "ALPHA, a number from 1e-09 to 0.5",
+                        kSignificanceRange.min, kSignificanceRange.max, false);
   table.keep = count_of(line, line_number, field(8, "keep"), "the rows kept", 1, kSearchSpaceSize);
 }
 
@@ -875,9 +874,9 @@ ShardTable read_shard_table(std::string_view text) {
     const std::vector<std::string_view> words = words_of(line);
     if (words.empty()) continue;
     if (end_rows && words[0][0] != '#')
-      throw PriorResultsError(line_number, column_of(line, words[0]),
-                              "expected nothing after the \"#! end\" line, found \"" +
-                                  std::string(words[0]) + "\"");
+      throw PriorResultsError(
+          line_number, column_of(line, words[0]),
+          "expected nothing after the \"#! end\" line, found \"" + std::string(words[0]) + "\"");
     if (words[0] == "#!") {
       if (pending)
         throw PriorResultsError(line_number, 1,
@@ -898,13 +897,12 @@ ShardTable read_shard_table(std::string_view text) {
         if (*end_rows != table.rows.size())
           throw PriorResultsError(line_number, column_of(line, words[2]),
                                   "expected rows=" + std::to_string(table.rows.size()) +
-                                      " (the rows above), found \"" + std::string(words[2]) +
-                                      "\"");
+                                      " (the rows above), found \"" + std::string(words[2]) + "\"");
       } else if (words.size() == 5 && words[1] == "row") {
         if (!header)
-          throw PriorResultsError(line_number, 1,
-                                  std::string("expected ") + kSearchLineFormat +
-                                      " before the first \"#! row\" line");
+          throw PriorResultsError(
+              line_number, 1,
+              std::string("expected ") + kSearchLineFormat + " before the first \"#! row\" line");
         const auto code = SchemeCode::parse(words[2]);
         if (!code || words[2].size() != 9 || words[2].find('-') != std::string_view::npos)
           bad_field(line, line_number, words[2], "a nine-letter code A-F");
@@ -913,10 +911,10 @@ ShardTable read_shard_table(std::string_view text) {
         if (table.rows.empty() ? index != 0
                                : index < table.slice.first || index >= table.slice.last)
           bad_field(line, line_number, words[2],
-                    table.rows.empty() ? std::string("the finest scheme AAAAAAAAA first")
-                                       : "a scheme of the slice " +
-                                             std::to_string(table.slice.first) + " to " +
-                                             std::to_string(table.slice.last) + " (exclusive)");
+                    table.rows.empty()
+                        ? std::string("the finest scheme AAAAAAAAA first")
+                        : "a scheme of the slice " + std::to_string(table.slice.first) + " to " +
+                              std::to_string(table.slice.last) + " (exclusive)");
         if (const auto [it, fresh] = seen.emplace(std::string(words[2]), line_number); !fresh)
           throw PriorResultsError(line_number, column_of(line, words[2]),
                                   "scheme " + std::string(words[2]) + " already given on line " +
@@ -946,8 +944,8 @@ ShardTable read_shard_table(std::string_view text) {
       bad_field(line, line_number, words[1],
                 "DF, from 1 to the " + std::to_string(pending->observations) + " observations");
     const double largest = std::numeric_limits<double>::max();
-    pending->vtpv = real_of(line, line_number, words[2], "V'PV, a finite number > 0", 0.0,
-                            largest, true);
+    pending->vtpv =
+        real_of(line, line_number, words[2], "V'PV, a finite number > 0", 0.0, largest, true);
     (void)real_of(line, line_number, words[3], "the variance of unit weight, a finite number > 0",
                   0.0, largest, true);
     table.rows.push_back(*pending);
@@ -1009,9 +1007,8 @@ std::string shard_coverage_problem(const std::vector<SearchSlice>& slices,
   };
   std::vector<std::size_t> order(slices.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return slices[a].first < slices[b].first;
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return slices[a].first < slices[b].first; });
   std::vector<std::string> problems;
   std::uint64_t covered = whole_space ? 0 : (order.empty() ? 0 : slices[order.front()].first);
   std::size_t previous = order.size();  // the table that ends the coverage so far

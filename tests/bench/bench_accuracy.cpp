@@ -14,11 +14,11 @@
 
 #include "inertc/adjustment/accuracy.hpp"
 #include "inertc/adjustment/adjustment.hpp"
-#include "inertc/solve/cofactors.hpp"
 #include "inertc/adjustment/correlations.hpp"
 #include "inertc/deck/observation_model.hpp"
 #include "inertc/program/program.hpp"
 #include "inertc/simulator/simulator.hpp"
+#include "inertc/solve/cofactors.hpp"
 
 using namespace inertc;
 

@@ -11,9 +11,9 @@
 #include <string>
 
 #include "inertc/adjustment/adjustment.hpp"
-#include "inertc/study/allocation_search.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/program/program.hpp"
+#include "inertc/study/allocation_search.hpp"
 
 using namespace inertc;
 

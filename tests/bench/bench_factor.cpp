@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "bench_grid.hpp"
-#include "inertc/solve/ordering.hpp"
 #include "inertc/program/program.hpp"
+#include "inertc/solve/ordering.hpp"
 #include "inertc/solve/selected_inverse.hpp"
 #include "inertc/solve/solver.hpp"
 

@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "inertc/deck/deck.hpp"
+#include "inertc/simulator/simulator.hpp"
 #include "inertc/solve/normal_equations.hpp"
 #include "inertc/solve/observation_equations.hpp"
-#include "inertc/simulator/simulator.hpp"
 
 namespace inertc::bench {
 

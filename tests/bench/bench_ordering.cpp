@@ -24,12 +24,12 @@
 
 #include "bench_grid.hpp"
 #include "inertc/deck/deck_reader.hpp"
+#include "inertc/program/program.hpp"
+#include "inertc/simulator/simulator.hpp"
 #include "inertc/solve/normal_equations.hpp"
 #include "inertc/solve/observation_equations.hpp"
 #include "inertc/solve/ordering.hpp"
 #include "inertc/solve/ordering_report.hpp"
-#include "inertc/program/program.hpp"
-#include "inertc/simulator/simulator.hpp"
 #include "inertc/solve/solver.hpp"
 
 using namespace inertc;

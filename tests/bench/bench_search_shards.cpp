@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "inertc/adjustment/adjustment.hpp"
-#include "inertc/study/allocation_search.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/program/program.hpp"
+#include "inertc/study/allocation_search.hpp"
 #include "inertc/study/study.hpp"
 
 using namespace inertc;

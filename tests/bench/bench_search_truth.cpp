@@ -15,9 +15,9 @@
 #include <string>
 
 #include "inertc/adjustment/adjustment.hpp"
-#include "inertc/study/allocation_search.hpp"
 #include "inertc/program/program.hpp"
 #include "inertc/simulator/simulator.hpp"
+#include "inertc/study/allocation_search.hpp"
 
 using namespace inertc;
 

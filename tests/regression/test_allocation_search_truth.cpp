@@ -9,11 +9,11 @@
 #include <sstream>
 
 #include "inertc/adjustment/adjustment.hpp"
-#include "inertc/study/allocation_search.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/deck/deck_writer.hpp"
-#include "inertc/study/prior_results.hpp"
 #include "inertc/simulator/simulator.hpp"
+#include "inertc/study/allocation_search.hpp"
+#include "inertc/study/prior_results.hpp"
 #include "inertc/study/study.hpp"
 #include "support/run_in_process.hpp"
 

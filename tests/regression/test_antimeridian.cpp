@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "inertc/deck/angle.hpp"
-#include "inertc/simulator/error_model.hpp"
 #include "inertc/results/survey_plan.hpp"
+#include "inertc/simulator/error_model.hpp"
 #include "support/deck_edits.hpp"
 #include "support/run_in_process.hpp"
 

@@ -11,8 +11,8 @@
 
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/adjustment/adjustment_report.hpp"
-#include "inertc/report/bluebook_writer.hpp"
 #include "inertc/deck/deck_reader.hpp"
+#include "inertc/report/bluebook_writer.hpp"
 #include "support/truth_decks.hpp"
 
 namespace {

@@ -21,15 +21,15 @@ namespace {
 namespace fs = std::filesystem;
 const std::string& kExe = inertc::test::kInertcCommand;
 
-
-std::string tutorial_path() { return std::string("'") + INERTC_DATA_DIR + "/tutorial.dat'"; }
+std::string tutorial_path() {
+  return std::string("'") + INERTC_DATA_DIR + "/tutorial.dat'";
+}
 
 /// A scratch directory, removed at the end.
 struct Scratch {
   fs::path dir;
   explicit Scratch(const std::string& name) {
-    dir = fs::temp_directory_path() /
-          ("inertc-bounded-" + name + "-" + std::to_string(::getpid()));
+    dir = fs::temp_directory_path() / ("inertc-bounded-" + name + "-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
   }
@@ -45,14 +45,14 @@ struct Scratch {
 
 }  // namespace
 
-TEST_CASE("A deck past the input limit is refused, not read until memory runs out",
-          "[resources]") {
+TEST_CASE("A deck past the input limit is refused, not read until memory runs out", "[resources]") {
   // /dev/zero never ends: read up to the limit, then refused.
   const auto zero = run_process("timeout 120 " + kExe + " /dev/zero");
   INFO(zero.err);
   CHECK(zero.exit_code == 2);
-  CHECK(has(zero.err, "inertc: the deck \"/dev/zero\" is not read: it is longer than 536870912 "
-                      "bytes (512 MiB), the most inertc reads"));
+  CHECK(has(zero.err,
+            "inertc: the deck \"/dev/zero\" is not read: it is longer than 536870912 "
+            "bytes (512 MiB), the most inertc reads"));
   CHECK(zero.out.empty());
   // Standard input the same way.
   const auto piped = run_process("sh -c \"timeout 120 " + kExe + " < /dev/zero\"");
@@ -89,9 +89,9 @@ TEST_CASE("A gnuplot that never exits is killed after INERTC_GNUPLOT_TIMEOUT", "
     INFO(body);
     const std::string fake = s.script("gnuplot-" + std::to_string(body.size()), body);
     const auto start = std::chrono::steady_clock::now();
-    const auto r = run_process("INERTC_GNUPLOT_TIMEOUT=1 timeout 120 " + kExe + " --plots '" +
-                               (s.dir / "plots").string() + "' --gnuplot '" + fake + "' " +
-                               tutorial_path());
+    const auto r =
+        run_process("INERTC_GNUPLOT_TIMEOUT=1 timeout 120 " + kExe + " --plots '" +
+                    (s.dir / "plots").string() + "' --gnuplot '" + fake + "' " + tutorial_path());
     const auto seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start);
     INFO(r.err);
     CHECK(r.exit_code == 0);
@@ -108,11 +108,13 @@ TEST_CASE("A bad INERTC_GNUPLOT_TIMEOUT is a usage error with --plots only", "[r
     const auto r = run_process("INERTC_GNUPLOT_TIMEOUT=" + value + " timeout 120 " + kExe +
                                " --plots '" + (s.dir / "plots").string() + "' " + tutorial_path());
     CHECK(r.exit_code == 64);
-    CHECK(has(r.err, "INERTC_GNUPLOT_TIMEOUT: expected the seconds gnuplot may run, a number > 0 "
-                     "up to 1e6, found \"" + value + "\""));
+    CHECK(has(r.err,
+              "INERTC_GNUPLOT_TIMEOUT: expected the seconds gnuplot may run, a number > 0 "
+              "up to 1e6, found \"" +
+                  value + "\""));
     CHECK(r.out.empty());
   }
-  const auto without_plots =
-      run_process("INERTC_GNUPLOT_TIMEOUT=soon timeout 120 " + kExe + " --check " + tutorial_path());
+  const auto without_plots = run_process("INERTC_GNUPLOT_TIMEOUT=soon timeout 120 " + kExe +
+                                         " --check " + tutorial_path());
   CHECK(without_plots.exit_code == 0);
 }

@@ -13,8 +13,8 @@
 #include "support/deck_edits.hpp"
 #include "support/run_in_process.hpp"
 
-using inertc::test::lines_of;
 using inertc::test::has;
+using inertc::test::lines_of;
 using inertc::test::read_file;
 using inertc::test::run_in_process;
 using inertc::test::run_process;
@@ -30,7 +30,6 @@ std::string tutorial() {
 std::string tutorial_path() {
   return std::string("'") + INERTC_DATA_DIR + "/tutorial.dat'";
 }
-
 
 /// The deck with line `line` (1-based) replaced.
 std::string with_line(const std::string& deck, std::size_t line, const std::string& text) {

@@ -21,14 +21,14 @@
 
 #include "inertc/adjustment/accuracy.hpp"
 #include "inertc/adjustment/adjustment.hpp"
-#include "inertc/solve/cofactors.hpp"
+#include "inertc/adjustment/position_quality.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/report/geojson_writer.hpp"
 #include "inertc/report/kml_writer.hpp"
 #include "inertc/report/network_figure.hpp"
-#include "inertc/results/network_map.hpp"
-#include "inertc/adjustment/position_quality.hpp"
 #include "inertc/report/stations_csv.hpp"
+#include "inertc/results/network_map.hpp"
+#include "inertc/solve/cofactors.hpp"
 #include "support/run_process.hpp"
 #include "support/truth_decks.hpp"
 

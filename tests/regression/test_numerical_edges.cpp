@@ -19,10 +19,10 @@
 #include "support/run_process.hpp"
 
 using inertc::test::after_scheme;
+using inertc::test::has;
 using inertc::test::is_record;
 using inertc::test::joined;
 using inertc::test::lines_of;
-using inertc::test::has;
 using inertc::test::read_file;
 using inertc::test::run_process;
 
@@ -30,7 +30,6 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string& kExe = inertc::test::kInertcCommand;
-
 
 /// The tutorial with each `*UP*`/`*MK*` reading (columns 24-48, elevation 49-57) equal to its
 /// station's `*80*` latitude, longitude (columns 45-69) and elevation (70-76).
@@ -135,9 +134,9 @@ TEST_CASE("inertc --alpha nan is a usage error", "[numerical]") {
 }
 
 TEST_CASE("ALPHA0=0.5 BETA0=0.5, both inside their ranges, adjust", "[numerical]") {
-  const std::string deck = inertc::test::with_options(
-      read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat"),
-      "ALPHA0=0.5 BETA0=0.5 SNOOPLEVEL=READING");
+  const std::string deck =
+      inertc::test::with_options(read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat"),
+                                 "ALPHA0=0.5 BETA0=0.5 SNOOPLEVEL=READING");
   const DeckFile file(deck, "b-method");
   const auto r = run_process(kExe + " " + file.q());
   INFO(r.err);

@@ -22,7 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 const std::string& kExe = inertc::test::kInertcCommand;
 
-
 /// A scratch directory with a copy of the tutorial deck as `deck.dat`, removed at the end.
 struct Scratch {
   fs::path dir;
@@ -162,8 +161,8 @@ TEST_CASE("Output options that --check, --shard and --compare would not write ar
   const Scratch s;
   const std::string deck = " '" + s.deck.string() + "'";
   const std::string file = " '" + (s.dir / "out").string() + "'";
-  for (const std::string output : {"--json", "--bluebook", "--geojson", "--kml", "--csv",
-                                   "--plots"}) {
+  for (const std::string output :
+       {"--json", "--bluebook", "--geojson", "--kml", "--csv", "--plots"}) {
     INFO(output);
     const auto check = run_process(kExe + " --check " + output + file + deck);
     CHECK(check.exit_code == 64);
@@ -183,8 +182,8 @@ TEST_CASE("Output options that --check, --shard and --compare would not write ar
     CHECK(has(compare.err, "give one of --compare and " + output));
   }
   // --compare --json is written, as before.
-  const auto json = run_process(kExe + " --compare '" + INERTC_TEST_DATA_DIR +
-                                "/appendix1.txt' --json" + file);
+  const auto json =
+      run_process(kExe + " --compare '" + INERTC_TEST_DATA_DIR + "/appendix1.txt' --json" + file);
   CHECK(json.exit_code == 0);
   CHECK(fs::exists(s.dir / "out"));
 }

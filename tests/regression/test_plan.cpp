@@ -8,8 +8,8 @@
 #include <string>
 
 #include "inertc/deck/deck_reader.hpp"
-#include "inertc/simulator/error_model.hpp"
 #include "inertc/results/planner.hpp"
+#include "inertc/simulator/error_model.hpp"
 #include "support/run_in_process.hpp"
 
 using inertc::test::read_file;

@@ -12,9 +12,9 @@
 
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/deck/deck_writer.hpp"
-#include "inertc/report/geojson_writer.hpp"
 #include "inertc/program/program.hpp"
 #include "inertc/quality/reading_tests.hpp"
+#include "inertc/report/geojson_writer.hpp"
 #include "inertc/results/run_results.hpp"
 #include "support/deck_edits.hpp"
 #include "support/truth_decks.hpp"
@@ -338,8 +338,7 @@ namespace {
 
 std::size_t occurrences(const std::string& text, const std::string& what) {
   std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
-    ++n;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
 }
 
@@ -376,8 +375,7 @@ TEST_CASE("The summary counts many warnings by kind and quotes the first five",
   // FARREADING = 1 cm: every reading lies farther than that from its leg's trend (the noise
   // is 0.1 m), so the deck has a warning for nearly every reading.
   std::vector<std::string> lines = lines_of(arizona_text());
-  lines.insert(lines.begin() + line_of(arizona_text(), "    20*13*"),
-               "      *OP*FARREADING=0.01");
+  lines.insert(lines.begin() + line_of(arizona_text(), "    20*13*"), "      *OP*FARREADING=0.01");
   const QualityRun r = run(joined(lines), "many");
   const nlohmann::json& warnings = r.json.at("warnings");
   REQUIRE(warnings.size() > 100);
@@ -389,14 +387,13 @@ TEST_CASE("The summary counts many warnings by kind and quotes the first five",
   const std::string count = std::to_string(warnings.size());
   CHECK_THAT(summary, Catch::Contains("WARNINGS                             " + count));
   CHECK_THAT(summary, Catch::Contains("FAR FROM ITS STATION (FARREADING)  " + count));
-  CHECK_THAT(summary,
-             Catch::Contains("AND " + std::to_string(warnings.size() - 5) + " MORE, ALL IN SECTION 1"));
+  CHECK_THAT(summary, Catch::Contains("AND " + std::to_string(warnings.size() - 5) +
+                                      " MORE, ALL IN SECTION 1"));
   // Five messages on the summary; every one once in section 1.
   CHECK(occurrences(summary, ": the reading of station") == 5);
   for (const nlohmann::json& w : warnings) {
-    const std::string where =
-        "deck line " + std::to_string(w.at("deck_line").get<int>()) + ", sequence " +
-        w.at("sequence").get<std::string>() + ": ";
+    const std::string where = "deck line " + std::to_string(w.at("deck_line").get<int>()) +
+                              ", sequence " + w.at("sequence").get<std::string>() + ": ";
     CHECK(occurrences(section1, where) == 1);
   }
 }

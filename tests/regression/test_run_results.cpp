@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "inertc/deck/deck_reader.hpp"
 #include "inertc/adjustment/length_relative_accuracy.hpp"
+#include "inertc/deck/deck_reader.hpp"
 #include "inertc/program/program.hpp"
 #include "inertc/quality/reading_tests.hpp"
 #include "inertc/results/run_results.hpp"

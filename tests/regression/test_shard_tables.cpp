@@ -20,17 +20,16 @@ namespace {
 namespace fs = std::filesystem;
 const std::string& kExe = inertc::test::kInertcCommand;
 
-
 /// A shard table over schemes [first, last): the finest scheme and one ranked scheme (index
 /// 10: AAAAAAABE, in the first half), as `inertc --shard` writes them.
 std::string table(std::uint64_t first, std::uint64_t last, const std::string& ranked = "",
                   bool end = true) {
-  std::string text = "# inertc allocation search\n#! search EXHAUSTIVE first=" +
-                     std::to_string(first) + " last=" + std::to_string(last) +
-                     " screened=" + std::to_string(last - first) +
-                     " singular=0 alpha=0.05 keep=20\n"
-                     "#! row AAAAAAAAA 72 111\n"
-                     "AAAAAAAAA 12 12.968630735898998 1.0807192279915832\n";
+  std::string text =
+      "# inertc allocation search\n#! search EXHAUSTIVE first=" + std::to_string(first) +
+      " last=" + std::to_string(last) + " screened=" + std::to_string(last - first) +
+      " singular=0 alpha=0.05 keep=20\n"
+      "#! row AAAAAAAAA 72 111\n"
+      "AAAAAAAAA 12 12.968630735898998 1.0807192279915832\n";
   int rows = 1;
   if (!ranked.empty()) {
     text += ranked;
@@ -101,12 +100,11 @@ TEST_CASE("A bad number in a shard table names the file, line, column, expected 
        14},
       {"12 12.968630735898998", "12 inf", "expected V'PV, a finite number > 0, found \"inf\"", 4,
        14},
-      {"12 12.968630735898998", "12 -3", "expected V'PV, a finite number > 0, found \"-3\"", 4,
-       14},
+      {"12 12.968630735898998", "12 -3", "expected V'PV, a finite number > 0, found \"-3\"", 4, 14},
       {"12 12.968630735898998", "12 1e999", "found \"1e999\"", 4, 14},
       // A static_cast of std::stoull read 4294967308 as 12.
-      {"AAAAAAAAA 12 ", "AAAAAAAAA 4294967308 ", "expected DF, from 1 to the 111 observations",
-       4, 11},
+      {"AAAAAAAAA 12 ", "AAAAAAAAA 4294967308 ", "expected DF, from 1 to the 111 observations", 4,
+       11},
       {"AAAAAAAAA 12 ", "AAAAAAAAA 0 ", "expected DF", 4, 11},
       {"AAAAAAAAA 12 ", "AAAAAAAAA 200 ", "expected DF, from 1 to the 111 observations", 4, 11},
       {"1.0807192279915832", "zero", "expected the variance of unit weight", 4, 33},
@@ -182,9 +180,9 @@ TEST_CASE("Shard tables that leave schemes out, overlap or repeat are named", "[
   }
   {
     const Tables t({table(0, kHalf), table(kHalf, 10077696)});
-    refused(t.compare({0, 1, 1}),
-            {t.names[1] + " and " + t.names[1] + " are the same shard (schemes 5038848 to "
-                                                 "10077696 (exclusive)): a table given twice?"});
+    refused(t.compare({0, 1, 1}), {t.names[1] + " and " + t.names[1] +
+                                   " are the same shard (schemes 5038848 to "
+                                   "10077696 (exclusive)): a table given twice?"});
   }
   {
     const Tables t({table(0, kHalf + 10), table(kHalf, 10077696)});

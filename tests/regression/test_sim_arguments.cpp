@@ -13,7 +13,6 @@ using inertc::test::run_process;
 
 namespace {
 
-
 void usage_error(const std::string& options, const std::string& message) {
   INFO(options);
   const auto r = run_process(std::string("'") + INERTC_SIM_EXE + "' --course tutorial " + options);

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "inertc/deck/deck_reader.hpp"
-#include "inertc/solve/profile_ordering.hpp"
 #include "inertc/simulator/simulator.hpp"
+#include "inertc/solve/profile_ordering.hpp"
 #include "inertc/study/study.hpp"
 #include "inertc/study/study_context.hpp"
 #include "support/run_process.hpp"

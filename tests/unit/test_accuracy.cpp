@@ -10,9 +10,9 @@
 
 #include "inertc/adjustment/accuracy.hpp"
 #include "inertc/adjustment/adjustment.hpp"
-#include "inertc/solve/cofactors.hpp"
 #include "inertc/adjustment/correlations.hpp"
 #include "inertc/simulator/simulator.hpp"
+#include "inertc/solve/cofactors.hpp"
 
 using namespace inertc;
 

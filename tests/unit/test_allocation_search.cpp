@@ -7,9 +7,9 @@
 #include <set>
 
 #include "inertc/adjustment/adjustment.hpp"
-#include "inertc/study/allocation_search.hpp"
-#include "inertc/solve/observation_equations.hpp"
 #include "inertc/simulator/simulator.hpp"
+#include "inertc/solve/observation_equations.hpp"
+#include "inertc/study/allocation_search.hpp"
 #include "inertc/study/study.hpp"
 
 using namespace inertc;

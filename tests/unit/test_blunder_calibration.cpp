@@ -10,12 +10,12 @@
 #include <random>
 #include <sstream>
 
-#include "inertc/simulator/blunder_planting.hpp"
-#include "inertc/quality/data_snooping.hpp"
 #include "inertc/deck/deck_reader.hpp"
+#include "inertc/quality/data_snooping.hpp"
 #include "inertc/quality/reading_tests.hpp"
-#include "inertc/simulator/simulator.hpp"
 #include "inertc/quality/variance_components.hpp"
+#include "inertc/simulator/blunder_planting.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 using namespace inertc;
 

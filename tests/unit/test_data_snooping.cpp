@@ -8,8 +8,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "inertc/quality/data_snooping.hpp"
 #include "inertc/deck/deck_reader.hpp"
+#include "inertc/quality/data_snooping.hpp"
 #include "inertc/quality/variance_components.hpp"
 
 using namespace inertc;

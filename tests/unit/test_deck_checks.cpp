@@ -244,8 +244,8 @@ TEST_CASE("A clean simulated grid has no far reading, though its legs drift far"
 }
 
 TEST_CASE("Every clean shipped deck has no far reading", "[deck_checks]") {
-  for (const char* name : {"arizona", "arizona-calibration", "arizona-study", "arizona-thesis",
-                           "tutorial"}) {
+  for (const char* name :
+       {"arizona", "arizona-calibration", "arizona-study", "arizona-thesis", "tutorial"}) {
     INFO(name);
     const Deck deck = read_deck(file_text(std::string(INERTC_DATA_DIR) + "/" + name + ".dat"));
     CHECK(of_kind(check_deck(deck, deck_check_options(deck)), WarningKind::FarReading).empty());

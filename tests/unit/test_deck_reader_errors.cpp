@@ -174,7 +174,8 @@ TEST_CASE("Deck errors: station fields", "[deck_errors]") {
                 "the SSN of a station with an *80* record");
   }
   SECTION("*FX* with a zero standard error") {
-    check_error(with(base(), 3, held(1, "0.000")), 4, 15, 24, "*FX*", "a standard error in metres with a decimal point, a number from 1e-05 to 1000");
+    check_error(with(base(), 3, held(1, "0.000")), 4, 15, 24, "*FX*",
+                "a standard error in metres with a decimal point, a number from 1e-05 to 1000");
   }
   SECTION("*80* after the first *LG*") {
     check_error(
@@ -342,7 +343,8 @@ TEST_CASE("Deck errors: options", "[deck_errors]") {
     CHECK_THAT(d[0].message(), Catch::Contains("ORDER=AUTO, BANKER, RCM, AMD, NATURAL or METIS"));
     check_error(with(base(), 1, options("ALPHA=1.5")), 2, 11, 19, "*OP*",
                 "ALPHA=a number from 1e-09 to 0.5");
-    check_error(with(base(), 1, options("SDHGT=-0.1")), 2, 11, 20, "*OP*", "SDHGT=a number from 0.001 to 1000");
+    check_error(with(base(), 1, options("SDHGT=-0.1")), 2, 11, 20, "*OP*",
+                "SDHGT=a number from 0.001 to 1000");
     check_error(with(base(), 1, options("PRINT=RESIDUALS,,ECHO")), 2, 11, 31, "*OP*",
                 "PRINT=NONE or a comma list of RESIDUALS, CORRELATIONS, ACCURACY, ECHO");
     check_error(with(base(), 1, options("MAXITER=2.5")), 2, 11, 21, "*OP*",

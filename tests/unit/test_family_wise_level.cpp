@@ -185,7 +185,8 @@ TEST_CASE("A simulated reading's T(q=3) without blunders is chi-square with 3 de
     t.testable = false;
   }
   REQUIRE(kept);
-  const std::vector<double> t = simulated_largest_statistics(deck, result, cofactors, tests, 4000, 7);
+  const std::vector<double> t =
+      simulated_largest_statistics(deck, result, cofactors, tests, 4000, 7);
   REQUIRE(t.size() == 4000);
   double mean = 0.0;
   for (const double x : t) mean += x / 4000.0;
@@ -208,8 +209,7 @@ TEST_CASE("Clean decks name a suspect in ALPHAF of 200 at SNOOPLEVEL=SIMULATED",
     REQUIRE(s.level.simulations == 1000);
     named += s.suspects.empty() ? 0 : 1;
     simulated_critical = s.level.in_force.critical_q;
-    sidak_critical =
-        b_method_at_level_q(sidak_level(0.05, s.level.tested), 0.8, 3).critical_q;
+    sidak_critical = b_method_at_level_q(sidak_level(0.05, s.level.tested), 0.8, 3).critical_q;
   }
   const boost::math::binomial promised(200.0, 0.05);
   INFO(named << " of 200 clean decks name a suspect at the simulated level; critical value "

@@ -4,8 +4,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "inertc/deck/deck_reader.hpp"
 #include "inertc/adjustment/geometry_notes.hpp"
+#include "inertc/deck/deck_reader.hpp"
 #include "support/deck_edits.hpp"
 #include "support/truth_decks.hpp"
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "inertc/report/gnuplot_process.hpp"
 #include "inertc/program/program.hpp"
+#include "inertc/report/gnuplot_process.hpp"
 
 using inertc::find_program;
 using inertc::run_program;

@@ -8,9 +8,9 @@
 #include <random>
 #include <vector>
 
-#include "inertc/deck/ellipsoid.hpp"
 #include "inertc/adjustment/fgcc.hpp"
 #include "inertc/adjustment/length_relative_accuracy.hpp"
+#include "inertc/deck/ellipsoid.hpp"
 #include "inertc/deck/network.hpp"
 
 using namespace inertc;

@@ -9,10 +9,10 @@
 
 #include "inertc/deck/allocation.hpp"
 #include "inertc/deck/deck.hpp"
+#include "inertc/deck/version.hpp"
 #include "inertc/report/format.hpp"
 #include "inertc/report/listing.hpp"
 #include "inertc/report/run_time.hpp"
-#include "inertc/deck/version.hpp"
 
 using namespace inertc;
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <map>
 
-#include "inertc/solve/observation_equations.hpp"
 #include "inertc/deck/observation_model.hpp"
 #include "inertc/simulator/simulator.hpp"
+#include "inertc/solve/observation_equations.hpp"
 
 using namespace inertc;
 

@@ -12,9 +12,9 @@
 
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/deck/deck_reader.hpp"
+#include "inertc/simulator/simulator.hpp"
 #include "inertc/solve/normal_equations.hpp"
 #include "inertc/solve/profile_ordering.hpp"
-#include "inertc/simulator/simulator.hpp"
 #include "inertc/solve/solver.hpp"
 #include "inertc/solve/unknown_graph.hpp"
 

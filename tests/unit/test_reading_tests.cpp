@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "inertc/quality/reading_tests.hpp"
-#include "inertc/simulator/simulator.hpp"
 #include "inertc/quality/testing_theory.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 using namespace inertc;
 

@@ -4,8 +4,8 @@
 #include <map>
 #include <string>
 
-#include "inertc/deck/allocation.hpp"
 #include "inertc/adjustment/statistics.hpp"
+#include "inertc/deck/allocation.hpp"
 #include "support/thesis_network.hpp"
 #include "support/thesis_tables.hpp"
 

@@ -7,8 +7,8 @@
 #include <map>
 
 #include "inertc/adjustment/adjustment.hpp"
-#include "inertc/simulator/simulator.hpp"
 #include "inertc/quality/variance_components.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 using namespace inertc;
 

@@ -11,8 +11,8 @@
 #include "inertc/deck/deck_error.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/deck/deck_writer.hpp"
-#include "inertc/report/listing.hpp"
 #include "inertc/program/program.hpp"
+#include "inertc/report/listing.hpp"
 #include "inertc/simulator/simulator.hpp"
 
 using namespace inertc;

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "inertc/adjustment/adjustment.hpp"
-#include "inertc/deck/deck.hpp"
 #include "inertc/adjustment/length_relative_accuracy.hpp"
+#include "inertc/deck/deck.hpp"
 
 namespace inertc {
 

@@ -21,12 +21,12 @@
 #include <string>
 #include <vector>
 
-#include "inertc/solve/cofactors.hpp"
+#include "inertc/adjustment/statistics.hpp"
 #include "inertc/deck/deck.hpp"
+#include "inertc/solve/cofactors.hpp"
 #include "inertc/solve/observation_equations.hpp"
 #include "inertc/solve/ordering.hpp"
 #include "inertc/solve/ordering_report.hpp"
-#include "inertc/adjustment/statistics.hpp"
 
 namespace inertc {
 

@@ -16,8 +16,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "inertc/deck/ellipsoid.hpp"
 #include "inertc/adjustment/fgcc.hpp"
+#include "inertc/deck/ellipsoid.hpp"
 #include "inertc/deck/network.hpp"
 
 namespace inertc {

@@ -3,9 +3,9 @@
 /// Checks of a deck that need no adjustment: how each leg closes on its closing update, how
 /// the forward and reverse legs of each run agree at the marks they share, and warnings about
 /// cards that look wrong (a new point seen by one leg only or lying a few metres from another
-/// station, a reading far from its station's `*80*` position once the leg's drift is removed, an `*80*` station no leg
-/// observes). Warnings are never fatal; each names the deck line and the card's sequence number
-/// (columns 1-6). A station no leg observes is left out of the adjustment
+/// station, a reading far from its station's `*80*` position once the leg's drift is removed, an
+/// `*80*` station no leg observes). Warnings are never fatal; each names the deck line and the
+/// card's sequence number (columns 1-6). A station no leg observes is left out of the adjustment
 /// (without_unobserved_stations), since nothing but its own `*80*` (and `*FX*`) card would
 /// determine it.
 ///

@@ -58,7 +58,7 @@ struct Options {
   TimeOrigin t0 = TimeOrigin::Leg;                                ///< T0
   double alpha0 = 0.001;  ///< ALPHA0, level of the one-dimensional w-test (B-method)
   double beta0 = 0.80;    ///< BETA0, power of every blunder test at the MDB (B-method)
-  SnoopMode snoop = SnoopMode::Report;                                            ///< SNOOP
+  SnoopMode snoop = SnoopMode::Report;          ///< SNOOP
   SnoopLevel snoop_level = SnoopLevel::Family;  ///< SNOOPLEVEL
   double alpha_family = 0.05;  ///< ALPHAF, family-wise level of the list of suspects
   int max_suspects = 0;        ///< SNOOPMAX; 0: AUTO (data_snooping.hpp, suspect_limit())

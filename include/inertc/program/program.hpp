@@ -5,18 +5,18 @@
 /// map the outcome to the exit status. In the library, so that main() only parses the command line
 /// and so that the whole run can be tested without a process.
 
-#include <istream>
 #include <cstddef>
+#include <istream>
 #include <optional>
-#include <stdexcept>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "inertc/report/plots.hpp"
-#include "inertc/results/run_results.hpp"
 #include "inertc/report/run_time.hpp"
+#include "inertc/results/run_results.hpp"
 #include "inertc/results/survey_plan.hpp"
 
 namespace inertc {

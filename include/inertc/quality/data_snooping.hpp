@@ -24,10 +24,10 @@ struct Suspect {
   std::string sequence;
   int ssn = 0;
   int leg_number = 0;
-  int round = 0;                                      ///< 1 for the first suspect
-  double statistic = 0.0;                             ///< T_q in the round it was found
-  double critical = 0.0;                              ///< BMethodLevels::critical_q
-  double f_statistic = 0.0;                           ///< its F form
+  int round = 0;             ///< 1 for the first suspect
+  double statistic = 0.0;    ///< T_q in the round it was found
+  double critical = 0.0;     ///< BMethodLevels::critical_q
+  double f_statistic = 0.0;  ///< its F form
   /// P(chi-square(3) > statistic): the probability of so large a T_q in one reading without
   /// a blunder; and for the list, 1 - (1 - p_value)^m over the m readings tested (Sidak).
   double p_value = 0.0;

@@ -202,7 +202,7 @@ struct ReadingTests {
 /// `tested` testable readings.
 struct DetectionLevel {
   SnoopLevel mode = SnoopLevel::Family;
-  int tested = 0;  ///< m, the testable readings of the adjustment with all of them
+  int tested = 0;       ///< m, the testable readings of the adjustment with all of them
   int simulations = 0;  ///< SIMULATED: the decks simulated; else 0
   /// SIMULATED: the largest T_q of each simulated deck, ascending; else empty.
   std::vector<double> simulated_largest;
@@ -231,8 +231,7 @@ struct DetectionLevel {
                                                                const AdjustmentResult& result,
                                                                const ReadingCofactors& cofactors,
                                                                const ReadingTests& tests,
-                                                               int simulations,
-                                                               std::uint64_t seed);
+                                                               int simulations, std::uint64_t seed);
 
 /// The level of the deck for the tests `tests` of `result` (made at any level): as
 /// detection_level(options, tested) for FAMILY and READING; for SIMULATED the critical value is

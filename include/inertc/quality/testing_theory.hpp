@@ -34,9 +34,9 @@ struct BMethodLevels {
 /// The levels for 0 < alpha0 < 1, 0 < beta0 < 1 (beta0 > alpha0) and q >= 1.
 [[nodiscard]] BMethodLevels b_method(double alpha0, double beta0, int q);
 
-/// The levels for a q-dimensional test at level 0 < alpha_q < 1 with power beta0 (alpha_q < beta0 < 1):
-/// critical_q from alpha_q, lambda0 the non-centrality at which chi-square(q, lambda0) exceeds it
-/// with probability beta0, and the one-dimensional w-test with the same lambda0 and beta0
+/// The levels for a q-dimensional test at level 0 < alpha_q < 1 with power beta0 (alpha_q < beta0 <
+/// 1): critical_q from alpha_q, lambda0 the non-centrality at which chi-square(q, lambda0) exceeds
+/// it with probability beta0, and the one-dimensional w-test with the same lambda0 and beta0
 /// (critical_w = sqrt(lambda0) - z_beta0). The inverse of b_method(): the B-method started
 /// from the level of the reading test instead of the w-test's (SNOOPLEVEL=FAMILY).
 [[nodiscard]] BMethodLevels b_method_at_level_q(double alpha_q, double beta0, int q);

@@ -68,8 +68,8 @@ struct VarianceEstimation {
 inline constexpr int kVarianceIterations = 50;
 
 /// Estimates the components of deck.options.vce (not OFF) starting from `first`, the deck's
-/// adjustment with its a-priori weights (with observation statistics, the default). A group whose redundancy is
-/// below 0.5 keeps its factor of 1 (too few observations to estimate it).
+/// adjustment with its a-priori weights (with observation statistics, the default). A group whose
+/// redundancy is below 0.5 keeps its factor of 1 (too few observations to estimate it).
 [[nodiscard]] VarianceEstimation estimate_variance_components(const Deck& deck,
                                                               const AdjustmentResult& first);
 

@@ -21,8 +21,8 @@
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/adjustment/correlations.hpp"
 #include "inertc/deck/deck.hpp"
-#include "inertc/solve/ordering_report.hpp"
 #include "inertc/results/run_results.hpp"
+#include "inertc/solve/ordering_report.hpp"
 #include "inertc/study/study.hpp"
 
 namespace inertc {

@@ -12,13 +12,13 @@
 
 #include "inertc/adjustment/accuracy.hpp"
 #include "inertc/adjustment/adjustment.hpp"
-#include "inertc/quality/data_snooping.hpp"
+#include "inertc/adjustment/geometry_notes.hpp"
+#include "inertc/adjustment/position_quality.hpp"
 #include "inertc/deck/deck.hpp"
 #include "inertc/deck/deck_checks.hpp"
-#include "inertc/adjustment/geometry_notes.hpp"
+#include "inertc/quality/data_snooping.hpp"
 #include "inertc/report/json_writer.hpp"
 #include "inertc/report/listing.hpp"
-#include "inertc/adjustment/position_quality.hpp"
 
 namespace inertc {
 
@@ -68,8 +68,8 @@ struct QualitySummary {
   std::vector<SummarySuspect> suspects;  ///< most suspect first
   /// The level the suspects were named at: "AT FAMILY-WISE LEVEL 0.05 (481 READINGS TESTED)".
   std::string level;
-  std::size_t flagged = 0;               ///< SnoopingResult::flagged
-  std::string snooping_stopped;          ///< SnoopingResult::stopped
+  std::size_t flagged = 0;       ///< SnoopingResult::flagged
+  std::string snooping_stopped;  ///< SnoopingResult::stopped
 };
 
 /// The summary of a run's results. `snooping`: the blunder detection, or null when it was

@@ -76,7 +76,7 @@ inline constexpr double kGnuplotTimeoutSeconds = 600.0;
 [[nodiscard]] PlotsOutcome plot_results(const std::string& dir, const Deck& deck,
                                         const RunResults& results,
                                         const std::string& gnuplot_program, std::string_view path,
-                                       double timeout_seconds = kGnuplotTimeoutSeconds);
+                                        double timeout_seconds = kGnuplotTimeoutSeconds);
 
 /// The lines for the listing's end (section 16) that say what became of the plots.
 [[nodiscard]] std::vector<std::string> plots_notes(const std::string& dir,

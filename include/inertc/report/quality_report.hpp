@@ -5,9 +5,9 @@
 /// of those results. The listing writers print a section's body; the caller opens the section.
 
 #include "inertc/quality/data_snooping.hpp"
+#include "inertc/quality/variance_components.hpp"
 #include "inertc/report/json_writer.hpp"
 #include "inertc/report/listing.hpp"
-#include "inertc/quality/variance_components.hpp"
 
 namespace inertc {
 

@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "inertc/study/allocation_search.hpp"
 #include "inertc/report/listing.hpp"
+#include "inertc/study/allocation_search.hpp"
 
 namespace inertc {
 

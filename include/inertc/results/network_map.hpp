@@ -15,10 +15,10 @@
 #include "inertc/adjustment/accuracy.hpp"
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/adjustment/adjustment_report.hpp"
-#include "inertc/quality/data_snooping.hpp"
+#include "inertc/adjustment/position_quality.hpp"
 #include "inertc/deck/deck.hpp"
 #include "inertc/deck/deck_checks.hpp"
-#include "inertc/adjustment/position_quality.hpp"
+#include "inertc/quality/data_snooping.hpp"
 
 namespace inertc {
 

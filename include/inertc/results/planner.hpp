@@ -6,9 +6,9 @@
 #include <cstdint>
 
 #include "inertc/deck/deck.hpp"
-#include "inertc/simulator/error_model.hpp"
 #include "inertc/results/run_results.hpp"
 #include "inertc/results/survey_plan.hpp"
+#include "inertc/simulator/error_model.hpp"
 
 namespace inertc {
 

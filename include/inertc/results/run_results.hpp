@@ -28,17 +28,17 @@
 
 #include "inertc/adjustment/accuracy.hpp"
 #include "inertc/adjustment/adjustment.hpp"
-#include "inertc/study/allocation_search.hpp"
 #include "inertc/adjustment/correlations.hpp"
-#include "inertc/quality/data_snooping.hpp"
+#include "inertc/adjustment/geometry_notes.hpp"
+#include "inertc/adjustment/position_quality.hpp"
 #include "inertc/deck/deck.hpp"
 #include "inertc/deck/deck_checks.hpp"
-#include "inertc/adjustment/geometry_notes.hpp"
-#include "inertc/results/network_map.hpp"
-#include "inertc/adjustment/position_quality.hpp"
-#include "inertc/study/study.hpp"
-#include "inertc/results/survey_plan.hpp"
+#include "inertc/quality/data_snooping.hpp"
 #include "inertc/quality/variance_components.hpp"
+#include "inertc/results/network_map.hpp"
+#include "inertc/results/survey_plan.hpp"
+#include "inertc/study/allocation_search.hpp"
+#include "inertc/study/study.hpp"
 
 namespace inertc {
 

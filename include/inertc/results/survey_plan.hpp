@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "inertc/simulator/error_model.hpp"
 #include "inertc/adjustment/fgcc.hpp"
+#include "inertc/simulator/error_model.hpp"
 
 namespace inertc {
 

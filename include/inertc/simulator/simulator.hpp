@@ -16,9 +16,9 @@
 #include "inertc/deck/allocation.hpp"
 #include "inertc/deck/deck.hpp"
 #include "inertc/deck/ellipsoid.hpp"
-#include "inertc/simulator/error_model.hpp"
 #include "inertc/deck/network.hpp"
 #include "inertc/deck/observation_model.hpp"
+#include "inertc/simulator/error_model.hpp"
 
 namespace inertc {
 

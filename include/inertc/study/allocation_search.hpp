@@ -31,9 +31,9 @@
 #include <string_view>
 #include <vector>
 
+#include "inertc/adjustment/statistics.hpp"
 #include "inertc/deck/allocation.hpp"
 #include "inertc/deck/deck.hpp"
-#include "inertc/adjustment/statistics.hpp"
 
 namespace inertc {
 

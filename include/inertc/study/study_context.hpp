@@ -15,8 +15,8 @@
 
 #include <vector>
 
-#include "inertc/deck/deck.hpp"
 #include "inertc/adjustment/length_relative_accuracy.hpp"
+#include "inertc/deck/deck.hpp"
 #include "inertc/solve/ordering.hpp"
 
 namespace inertc {

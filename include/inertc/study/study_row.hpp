@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "inertc/adjustment/adjustment_report.hpp"
-#include "inertc/deck/allocation.hpp"
 #include "inertc/adjustment/length_relative_accuracy.hpp"
 #include "inertc/adjustment/statistics.hpp"
+#include "inertc/deck/allocation.hpp"
 
 namespace inertc {
 
