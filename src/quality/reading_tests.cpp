@@ -5,6 +5,7 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <array>
+#include <boost/random/normal_distribution.hpp>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -397,8 +398,10 @@ std::vector<double> simulated_largest_statistics(const Deck& deck, const Adjustm
     x.m_inverse = t.information.inverse();
     tested.push_back(std::move(x));
   }
+  // Boost's normal distribution is a ziggurat: several times faster than the standard
+  // library's polar method, and the simulation draws one number per observation and deck.
   std::mt19937_64 engine(seed);
-  std::normal_distribution<double> normal(0.0, 1.0);
+  boost::random::normal_distribution<double> normal(0.0, 1.0);
   std::vector<double> largest;
   largest.reserve(static_cast<std::size_t>(std::max(0, simulations)));
   // In blocks of columns: one solve with the factor for many simulated decks.

@@ -6,7 +6,9 @@
 // selected inverse (ReadingCofactors), which grows as a factorisation does (n^1.5 on a grid,
 // whatever the method), and the tests themselves, a fixed amount of work per reading: their
 // time per reading must stay flat (linear growth), target: the largest grid's at most 3x the
-// smallest's.
+// smallest's; (3) SNOOPLEVEL=SIMULATED against the default FAMILY on data/arizona.dat (target:
+// at most 5x); (4) a clean 70 x 70 grid's results with the default snooping against SNOOP=OFF
+// (target: at most 1.3x, and no suspect).
 //
 // Usage: bench_blunders [repetitions, default 10]. Exit status 1 when a target is missed.
 
@@ -63,6 +65,42 @@ int main(int argc, char** argv) {
             << " ms: REPORT/OFF " << t_report / t_off << ", REPORT/adjustment " << t_report / bare
             << '\n';
   bool ok = t_report <= 2.0 * t_off;
+
+  // (3) SNOOPLEVEL=SIMULATED against the default FAMILY on the same deck (target: at most 5x):
+  // the simulation's solves and tests beside Sidak's closed form.
+  inertc::Deck simulated = report;
+  simulated.options.snoop_level = inertc::SnoopLevel::Simulated;
+  const double t_simulated =
+      median_ms(repetitions, [&] { (void)inertc::compute_results(simulated); });
+  std::cout << "data/arizona.dat: SNOOPLEVEL=SIMULATED (" << simulated.options.simulations
+            << " decks) " << t_simulated << " ms against FAMILY " << t_report
+            << " ms: SIMULATED/FAMILY " << t_simulated / t_report << '\n';
+  ok = ok && t_simulated <= 5.0 * t_report;
+
+  // (4) A clean 70 x 70 grid (inertc-sim --course grid --lines 70 --seed 5 --scheme AAA): the
+  // default snooping at the family-wise level names no suspect, so it costs little more than
+  // SNOOP=OFF (target: at most 1.3x; at the per-reading level it was 3.4-3.9x).
+  {
+    inertc::SimulationOptions options;
+    options.course = "grid";
+    options.grid_lines = 70;
+    options.seed = 5;
+    options.deck_scheme = "AAA";
+    const inertc::Deck grid = inertc::simulate(options).deck;
+    inertc::Deck grid_off = grid;
+    grid_off.options.snoop = inertc::SnoopMode::Off;
+    const int reps = std::max(1, repetitions / 5);
+    std::size_t suspects = 0;
+    const double t_grid = median_ms(reps, [&] {
+      const inertc::RunResults r = inertc::compute_results(grid);
+      suspects = r.blunders.has_value() ? r.blunders->suspects.size() : 0;
+    });
+    const double t_grid_off = median_ms(reps, [&] { (void)inertc::compute_results(grid_off); });
+    std::cout << "grid 70x70 (seed 5, AAA): results with the default snooping " << t_grid << " ms ("
+              << suspects << " suspects), with SNOOP=OFF " << t_grid_off << " ms: default/OFF "
+              << t_grid / t_grid_off << '\n';
+    ok = ok && suspects == 0 && t_grid <= 1.3 * t_grid_off;
+  }
 
   std::vector<double> per_reading;
   for (int lines : {6, 12, 24, 48}) {
