@@ -597,6 +597,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   std::optional<RemovalUpdate::Prediction> predicted;
   ReadingTests later;
   const ReadingTests* tests = &out.tests;
+  bool tests_current = true;  // `tests` are of current_deck, whose readings `original` maps
   int df = result.degrees_of_freedom;
   // Adjusts the current deck from the base solution and makes it the base; false (with
   // out.stopped said) when it is undetermined.
@@ -627,6 +628,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     if (rounds == SnoopRounds::Updated) update.emplace(base_deck, *base, *cofactors, model);
     later = test_readings(base_deck, *base, *cofactors, levels);
     tests = &later;
+    tests_current = true;
     predicted.reset();
   };
   for (int round = 1;;) {
@@ -660,6 +662,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     Deck next = without_reading(current_deck, worst->ref);
     auto& map = original[worst->ref.leg];
     map.erase(map.begin() + static_cast<std::ptrdiff_t>(worst->ref.reading));
+    tests_current = false;  // until the deck without the suspect is tested
     out.suspects.push_back(s);
     ++round;
     std::optional<RemovalUpdate::Prediction> guess;
@@ -674,6 +677,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     if (guess && guess->nonlinearity > kUpdateNonlinearity) guess.reset();
     if (guess) {
       predicted = std::move(guess);
+      tests_current = true;
       tests = &predicted->tests;
       df = predicted->degrees_of_freedom;
     } else {
@@ -682,7 +686,9 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     }
   }
   // Flagged: above the B-method's per-reading value in the last round's tests, not suspect.
-  if (out.level.per_reading.critical_q < levels.critical_q) {
+  // (Not when the snooping stopped on a removal that left the adjustment undetermined: the last
+  // tests are then of the deck before that removal, and `original` no longer maps them.)
+  if (tests_current && out.level.per_reading.critical_q < levels.critical_q) {
     for (const ReadingTest& t : tests->readings)
       if (t.testable && !t.rejected && t.statistic > out.level.per_reading.critical_q)
         out.flagged.push_back(
