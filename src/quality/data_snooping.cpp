@@ -548,7 +548,7 @@ Suspect suspect_from(const ReadingTest& worst, std::size_t original_reading, int
   s.f_statistic = worst.f_statistic;
   s.blunder = worst.blunder;
   s.p_value = chi_square_p_value(levels.q, worst.statistic);
-  s.p_value_family = -std::expm1(static_cast<double>(tested) * std::log1p(-s.p_value));
+  s.p_value_family = family_level(s.p_value, tested);
   const Eigen::Matrix3d covariance = variance * worst.information.inverse();
   s.blunder_sd = covariance.diagonal().cwiseSqrt();
   return s;
@@ -568,13 +568,11 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   auto cofactors = std::make_unique<ReadingCofactors>(result);
   // The level follows from the readings the first round finds testable and stays for all
   // rounds: a family-wise level for the list the rounds make, not for each round's list.
-  out.tests =
-      test_readings(deck, result, *cofactors, b_method(deck.options.alpha0, deck.options.beta0, 3));
+  LevelledReadingTests first = test_readings_at_deck_level(deck, result, *cofactors);
+  out.tests = std::move(first.tests);
+  out.level = first.level;
   const int tested = out.tests.testable_count();
-  out.level = detection_level(deck, result, *cofactors, out.tests);
   const BMethodLevels levels = out.level.in_force;
-  if (levels.alpha_q != out.tests.levels.alpha_q)
-    apply_levels(out.tests, levels, result.degrees_of_freedom);
   const int limit = suspect_limit(deck.options, tested);
   out.suspect_limit = limit;
   const double variance = deck.options.variance;

@@ -332,8 +332,7 @@ DetectionLevel detection_level(const Options& options, int tested) {
     level.in_force =
         b_method_at_level_q(sidak_level(options.alpha_family, tested), options.beta0, 3);
   } else {
-    level.alpha_family =
-        -std::expm1(static_cast<double>(tested) * std::log1p(-level.per_reading.alpha_q));
+    level.alpha_family = family_level(level.per_reading.alpha_q, tested);
   }
   return level;
 }
@@ -468,12 +467,18 @@ DetectionLevel detection_level(const Deck& deck, const AdjustmentResult& result,
 
 ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                            const ReadingCofactors& cofactors) {
-  ReadingTests tests =
+  return test_readings_at_deck_level(deck, result, cofactors).tests;
+}
+
+LevelledReadingTests test_readings_at_deck_level(const Deck& deck, const AdjustmentResult& result,
+                                                 const ReadingCofactors& cofactors) {
+  LevelledReadingTests out;
+  out.tests =
       test_readings(deck, result, cofactors, b_method(deck.options.alpha0, deck.options.beta0, 3));
-  const DetectionLevel level = detection_level(deck, result, cofactors, tests);
-  if (level.in_force.alpha_q != tests.levels.alpha_q)
-    apply_levels(tests, level.in_force, result.degrees_of_freedom);
-  return tests;
+  out.level = detection_level(deck, result, cofactors, out.tests);
+  if (out.level.in_force.alpha_q != out.tests.levels.alpha_q)
+    apply_levels(out.tests, out.level.in_force, result.degrees_of_freedom);
+  return out;
 }
 
 ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,

@@ -1,5 +1,6 @@
 #include "inertc/quality/testing_theory.hpp"
 
+#include <algorithm>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/fisher_f.hpp>
 #include <boost/math/distributions/non_central_chi_squared.hpp>
@@ -39,7 +40,6 @@ BMethodLevels b_method(double alpha0, double beta0, int q) {
 BMethodLevels b_method_at_level_q(double alpha_q, double beta0, int q) {
   if (!(alpha_q > 0.0 && alpha_q < 1.0)) throw std::invalid_argument("alpha_q outside (0, 1)");
   if (!(beta0 > 0.0 && beta0 < 1.0)) throw std::invalid_argument("beta0 outside (0, 1)");
-  if (beta0 <= alpha_q) throw std::invalid_argument("beta0 must exceed alpha_q");
   if (q < 1) throw std::invalid_argument("q must be at least 1");
   const boost::math::normal normal;
   const boost::math::chi_squared null(q);
@@ -48,11 +48,17 @@ BMethodLevels b_method_at_level_q(double alpha_q, double beta0, int q) {
   levels.q = q;
   levels.alpha_q = alpha_q;
   levels.critical_q = boost::math::quantile(boost::math::complement(null, alpha_q));
-  // P(chi-square(q, lambda0) <= critical_q) = 1 - beta0.
-  levels.lambda0 = boost::math::non_central_chi_squared::find_non_centrality(
-      static_cast<double>(q), levels.critical_q, 1.0 - beta0);
+  // A level at or above the power asked for (the deck's corner ALPHAF = BETA0 = 0.5 with one
+  // reading tested, or a simulated quantile a little past it): the test rejects with
+  // probability beta0 already without a blunder, so every blunder is found with at least
+  // that power and lambda0 is 0, the MDB zero. Computed, not refused, as in b_method().
+  // Otherwise P(chi-square(q, lambda0) <= critical_q) = 1 - beta0.
+  levels.lambda0 = beta0 <= alpha_q ? 0.0
+                                    : boost::math::non_central_chi_squared::find_non_centrality(
+                                          static_cast<double>(q), levels.critical_q, 1.0 - beta0);
   const double z_beta = boost::math::quantile(normal, beta0);
-  levels.critical_w = std::sqrt(levels.lambda0) - z_beta;
+  // With lambda0 = 0 the w-test that shares it rejects every residual (beta0 >= 0.5 in a deck).
+  levels.critical_w = std::max(0.0, std::sqrt(levels.lambda0) - z_beta);
   levels.alpha0 = 2.0 * boost::math::cdf(boost::math::complement(normal, levels.critical_w));
   return levels;
 }
@@ -63,6 +69,14 @@ double sidak_level(double alpha_family, int tests) {
   if (tests < 1) throw std::invalid_argument("at least one test");
   // -expm1(log1p(-a) / m): no loss of digits for small levels and many tests.
   return -std::expm1(std::log1p(-alpha_family) / static_cast<double>(tests));
+}
+
+double family_level(double alpha_per_test, int tests) {
+  if (!(alpha_per_test >= 0.0 && alpha_per_test <= 1.0))
+    throw std::invalid_argument("alpha_per_test outside [0, 1]");
+  if (tests < 0) throw std::invalid_argument("a negative number of tests");
+  // -expm1(m log1p(-a)): no loss of digits for small levels and many tests.
+  return -std::expm1(static_cast<double>(tests) * std::log1p(-alpha_per_test));
 }
 
 double tau_critical(double alpha, int df) {

@@ -121,7 +121,8 @@ void plant(Simulation& simulation, const std::vector<BlunderRequest>& blunders,
   std::optional<ReadingTests> tests;
   if (need_tests) {
     const AdjustmentResult clean = adjust(deck);
-    tests = test_readings(deck, clean, b_method(deck.options.alpha0, deck.options.beta0, 3));
+    // The MDB the listing of the deck prints: at its own detection level (SNOOPLEVEL=).
+    tests = test_readings(deck, clean, ReadingCofactors(clean));
   }
   // A stream of its own, so that planting leaves the deck's noise as it was.
   std::mt19937_64 engine(seed ^ 0x9e3779b97f4a7c15ULL);

@@ -30,7 +30,33 @@ TEST_CASE("The B-method from the reading test's level is the inverse of the B-me
     CHECK(chi_square_power(3, back.critical_q, back.lambda0) == Approx(0.8).epsilon(1e-8));
   }
   CHECK_THROWS_AS(b_method_at_level_q(0.0, 0.8, 3), std::invalid_argument);
-  CHECK_THROWS_AS(b_method_at_level_q(0.9, 0.8, 3), std::invalid_argument);
+  CHECK_THROWS_AS(b_method_at_level_q(0.2, 1.0, 3), std::invalid_argument);
+}
+
+TEST_CASE("A reading test at a level as high as its power finds every blunder: lambda0 is 0") {
+  // The deck's corner: ALPHAF = BETA0 = 0.5 with one reading tested, so Sidak's level is 0.5.
+  const BMethodLevels corner = b_method_at_level_q(sidak_level(0.5, 1), 0.5, 3);
+  CHECK(corner.lambda0 == 0.0);
+  CHECK(corner.critical_w == 0.0);
+  CHECK(corner.alpha0 == Approx(1.0));
+  // chi-square(3) median by hand: 2.365973884 (the tables' 2.366).
+  CHECK(corner.critical_q == Approx(2.365973884).epsilon(1e-8));
+  // Without a blunder the test already rejects half the time: the power asked for.
+  CHECK(chi_square_power(3, corner.critical_q, 0.0) == Approx(0.5).epsilon(1e-10));
+  // A level past the power (a simulated quantile a little beyond it) is no different.
+  CHECK(b_method_at_level_q(0.9, 0.8, 3).lambda0 == 0.0);
+}
+
+TEST_CASE("The family-wise level of m tests is the inverse of Sidak's level") {
+  CHECK(family_level(0.05, 1) == Approx(0.05).epsilon(1e-14));
+  CHECK(family_level(0.05, 0) == 0.0);
+  // By hand: 1 - 0.95^2 = 0.0975.
+  CHECK(family_level(0.05, 2) == Approx(0.0975).epsilon(1e-14));
+  for (const int m : {3, 481, 100000})
+    CHECK(family_level(sidak_level(0.05, m), m) == Approx(0.05).epsilon(1e-12));
+  // Small levels over many tests keep their digits: m a = 1e-10 to first order.
+  CHECK(family_level(1e-15, 100000) == Approx(1e-10).epsilon(1e-6));
+  CHECK_THROWS_AS(family_level(-0.1, 3), std::invalid_argument);
 }
 
 TEST_CASE("Sidak's level keeps m independent tests at the family-wise level") {

@@ -259,7 +259,17 @@ void apply_levels(ReadingTests& tests, const BMethodLevels& levels, int degrees_
 [[nodiscard]] ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                                          const ReadingCofactors& cofactors,
                                          const BMethodLevels& levels);
-/// The same at the deck's own level (detection_level() of its testable readings).
+/// The tests at the deck's own detection level, and that level.
+struct LevelledReadingTests {
+  ReadingTests tests;
+  DetectionLevel level;
+};
+/// Tests at the B-method's per-reading level first: the testable readings they find set the
+/// deck's level (detection_level(): SNOOPLEVEL=, ALPHAF=), at which they are then judged.
+[[nodiscard]] LevelledReadingTests test_readings_at_deck_level(const Deck& deck,
+                                                               const AdjustmentResult& result,
+                                                               const ReadingCofactors& cofactors);
+/// The same at the deck's own level, without the level.
 [[nodiscard]] ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                                          const ReadingCofactors& cofactors);
 /// The same, factoring the cofactors itself.

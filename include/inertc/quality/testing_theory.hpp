@@ -34,11 +34,13 @@ struct BMethodLevels {
 /// The levels for 0 < alpha0 < 1, 0 < beta0 < 1 (beta0 > alpha0) and q >= 1.
 [[nodiscard]] BMethodLevels b_method(double alpha0, double beta0, int q);
 
-/// The levels for a q-dimensional test at level 0 < alpha_q < 1 with power beta0 (alpha_q < beta0 <
-/// 1): critical_q from alpha_q, lambda0 the non-centrality at which chi-square(q, lambda0) exceeds
+/// The levels for a q-dimensional test at level 0 < alpha_q < 1 with power 0 < beta0 < 1:
+/// critical_q from alpha_q, lambda0 the non-centrality at which chi-square(q, lambda0) exceeds
 /// it with probability beta0, and the one-dimensional w-test with the same lambda0 and beta0
 /// (critical_w = sqrt(lambda0) - z_beta0). The inverse of b_method(): the B-method started
-/// from the level of the reading test instead of the w-test's (SNOOPLEVEL=FAMILY).
+/// from the level of the reading test instead of the w-test's (SNOOPLEVEL=FAMILY). When
+/// alpha_q >= beta0 the test has that power against no blunder at all: lambda0 = 0 and
+/// critical_w = 0.
 [[nodiscard]] BMethodLevels b_method_at_level_q(double alpha_q, double beta0, int q);
 
 /// Sidak's level per test for `tests` >= 1 tests at family-wise level 0 < alpha_family < 1:
@@ -48,6 +50,11 @@ struct BMethodLevels {
 /// Matlak 2017) gives P(all accept) >= the product of the single P(accept): the family-wise
 /// level is then at most alpha_family, conservative under correlation.
 [[nodiscard]] double sidak_level(double alpha_family, int tests);
+
+/// The chance that at least one of `tests` >= 0 independent tests, each at level
+/// 0 <= alpha_per_test <= 1, rejects when nothing is wrong: 1 - (1 - alpha_per_test)^tests, the
+/// inverse of sidak_level(). For the reading tests an upper bound, as there.
+[[nodiscard]] double family_level(double alpha_per_test, int tests);
 
 /// Pope's tau critical value for a two-sided test at `alpha` with `df` >= 2 degrees of freedom:
 /// sqrt(df t^2 / (df - 1 + t^2)), t the Student quantile at 1 - alpha/2 with df - 1.
