@@ -66,7 +66,9 @@ set_tests_properties(layering_names_an_include_against_the_flow PROPERTIES LABEL
   "src/one/first.cpp includes inertc/two/second.hpp of stage two, after its own stage one")
 
 # Benchmarks (label bench, excluded from the default test run).
-add_subdirectory(bench)
+if(INERTC_BENCH)
+  add_subdirectory(bench)
+endif()
 
 # The installed program: cmake --install into a prefix and the Debian package (cpack -G DEB),
 # each running the shipped deck and printing its man page (tests/package/test_install.sh says

@@ -8,6 +8,8 @@
 # SKIP_RETURN_CODE 77 for what the machine lacks (no clang, not root). The whole of
 # `ctest --preset ci` must stay within 90 minutes on 2 cores from a fresh clone: the nested
 # builds take about 10 (sanitizers) and 5 (fuzz) minutes there, and the suite under ASan 2-4.
+# The sanitizer build leaves out the benchmarks (INERTC_BENCH=OFF in the `sanitize` preset): its
+# ctest excludes them, so compiling them under ASan was only time.
 # The nested builds share one lock so that they do not build at the same time on 2 cores.
 
 # The compiler launcher (ccache) of this build is handed on to the nested builds.
