@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "inertc/report/format.hpp"
@@ -102,11 +104,28 @@ void Listing::line(std::string_view text) {
     line(text.substr(newline + 1));
     return;
   }
-  do {
-    const std::string_view piece = text.substr(0, kWidth);
-    text.remove_prefix(piece.size());
-    emit(piece);
-  } while (!text.empty());
+  if (text.size() <= static_cast<std::size_t>(kWidth)) {
+    emit(text);
+    return;
+  }
+  // An overlong line breaks at its last blank within the width, and goes on indented two
+  // columns past its own indentation: a heading or a sentence is never cut inside a word, a
+  // table row never inside a number. Only a run of kWidth columns without a blank is cut.
+  const std::size_t indent = std::min(text.find_first_not_of(' '), std::size_t{kWidth / 4});
+  const std::string continuation(indent + 2, ' ');
+  std::string rest;
+  std::string_view left = text;
+  while (left.size() > static_cast<std::size_t>(kWidth)) {
+    std::size_t cut = left.rfind(' ', kWidth);
+    const std::size_t start = left.find_first_not_of(' ');
+    if (cut == std::string_view::npos || cut <= start) cut = kWidth;
+    emit(left.substr(0, cut));
+    const std::size_t next = left.find_first_not_of(' ', cut);
+    if (next == std::string_view::npos) return;
+    rest = continuation + std::string(left.substr(next));
+    left = rest;
+  }
+  emit(left);
 }
 
 void Listing::keep(int lines) {

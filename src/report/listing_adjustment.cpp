@@ -471,10 +471,11 @@ constexpr SectionEntry kSections[] = {
      [](Listing& l, const RunView& r) {
        l.section(Section::Summary);
        write_quality_summary(
-           l, summarize_quality(r.deck, r.results.adjustment, r.results.accuracy,
-                                r.results.station_quality, r.results.checks, r.results.geometry,
-                                r.results.blunders.has_value() ? &*r.results.blunders : nullptr,
-                                r.results.blunders.reason));
+           l,
+           summarize_quality(r.deck, r.results.adjustment, r.results.accuracy,
+                             r.results.station_quality, r.results.checks, r.results.geometry,
+                             r.results.blunders.has_value() ? &*r.results.blunders : nullptr,
+                             r.results.blunders.reason, r.results.variance_components.has_value()));
        l.new_page();
      }},
     {Section::DeckSummary, always_printed,

@@ -6,6 +6,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "inertc/adjustment/fgcc.hpp"
+
 namespace inertc {
 
 namespace {
@@ -23,21 +25,33 @@ std::string fixed(double value, int decimals, int width) {
   return fmt::format("{:.{}e}", value, std::max(width - 7, 1));
 }
 
+// Below this ratio of the semi-axes an ellipse is printed without an azimuth: a change of one
+// variance by the same 1 % turns its axes by tens of degrees, so the direction says nothing.
+constexpr double kNearCircular = 0.99;
+
+bool near_circular(const ErrorEllipse& e) {
+  return !(e.semi_minor < kNearCircular * e.semi_major);
+}
+
+std::string azimuth_text(const ErrorEllipse& e) {
+  return near_circular(e) ? std::string("-") : fixed(e.azimuth_degrees(), 1, 8);
+}
+
 std::string ellipse_columns(const PositionQuality& q) {
   return fmt::format("{:>10} {:>10} {:>8} {:>10} {:>10} {:>9} {:>9}",
                      fixed(q.standard.semi_major, 4, 10), fixed(q.standard.semi_minor, 4, 10),
-                     fixed(q.standard.azimuth_degrees(), 1, 8),
-                     fixed(q.confidence.semi_major, 4, 10), fixed(q.confidence.semi_minor, 4, 10),
-                     fixed(q.sd_up, 4, 9), fixed(q.up_interval, 4, 9));
+                     azimuth_text(q.standard), fixed(q.confidence.semi_major, 4, 10),
+                     fixed(q.confidence.semi_minor, 4, 10), fixed(q.sd_up, 4, 9),
+                     fixed(q.up_interval, 4, 9));
 }
 
 const std::string kEllipseHeading =
     fmt::format("{:>10} {:>10} {:>8} {:>10} {:>10} {:>9} {:>9}", "SEMI-MAJOR", "SEMI-MINOR",
                 "AZIMUTH", "95% MAJOR", "95% MINOR", "SD UP", "95% UP");
 
+// The summary's ratios as section 9 prints them.
 std::string ratio(const RelativeAccuracy& a) {
-  return a.unbounded() ? std::string("UNBOUNDED")
-                       : fmt::format("1:{}", static_cast<long long>(a.denominator));
+  return ratio_text(a, kListingRatio);
 }
 
 Json number_or_null(const std::optional<double>& v) {
@@ -134,14 +148,18 @@ void write_deck_checks(Listing& listing, const Deck& deck, const DeckChecks& che
 
 void write_station_ellipses(Listing& listing, const Deck& deck,
                             const std::vector<StationQuality>& stations) {
-  listing.keep(8);
+  listing.keep(10);
   listing.line(
       " ERROR ELLIPSES: STANDARD (1 SIGMA) AND 95 % CONFIDENCE, SEMI-AXES IN METRES, AZIMUTH OF "
-      "THE SEMI-MAJOR AXIS IN DEGREES CLOCKWISE FROM NORTH;");
+      "THE SEMI-MAJOR AXIS IN DEGREES");
+  listing.line(
+      " CLOCKWISE FROM NORTH ('-' WHERE THE SEMI-AXES DIFFER BY LESS THAN 1 %: A NEAR-CIRCLE HAS "
+      "NO DIRECTION);");
   listing.line(
       fmt::format(" VERTICAL: SD AND HALF-WIDTH OF THE 95 % INTERVAL. A-PRIORI VARIANCE OF UNIT "
-                  "WEIGHT; 95 % FACTORS {:.4f} (CHI-SQUARE, 2 DF) AND {:.4f} (NORMAL)",
-                  ellipse_scale(kConfidence), interval_scale(kConfidence)));
+                  "WEIGHT;"));
+  listing.line(fmt::format(" 95 % FACTORS {:.4f} (CHI-SQUARE, 2 DF) AND {:.4f} (NORMAL)",
+                           ellipse_scale(kConfidence), interval_scale(kConfidence)));
   listing.line();
   listing.begin_table({fmt::format("   {:>6}  {:<30} ", "SSN", "NAME") + kEllipseHeading});
   for (const StationQuality& s : stations)
@@ -207,8 +225,10 @@ QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& resul
                                  const std::vector<StationQuality>& stations,
                                  const DeckChecks& checks,
                                  const std::vector<CollinearHeldStations>& geometry,
-                                 const SnoopingResult* snooping, const std::string& not_made) {
+                                 const SnoopingResult* snooping, const std::string& not_made,
+                                 bool weights_estimated) {
   QualitySummary s;
+  s.weights_estimated = weights_estimated;
   s.chi_square = result.chi_square;
   s.variance_of_unit_weight = result.variance_of_unit_weight;
   s.degrees_of_freedom = result.degrees_of_freedom;
@@ -263,6 +283,11 @@ QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& resul
                        x.p_value_family, x.line)});
     s.flagged = snooping->flagged.size();
     s.snooping_stopped = snooping->stopped;
+    if (!snooping->suspects.empty() && snooping->cleaned_summary) {
+      s.other_is_without_suspects = deck.options.snoop != SnoopMode::Remove;
+      s.other_adjustment =
+          s.other_is_without_suspects ? *snooping->cleaned_summary : snooping->all_readings;
+    }
   }
   return s;
 }
@@ -303,7 +328,14 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
   else
     listing.line(
         "   VARIANCE OF UNIT WEIGHT              NONE (NO DEGREES OF FREEDOM)   SECTION 5");
-  if (s.chi_square) {
+  if (s.chi_square && s.weights_estimated) {
+    // The estimated factors make each group's V'PV its redundancy: the statistic is DF by
+    // construction, so neither bound says anything of the weights.
+    listing.line(
+        fmt::format("   CHI-SQUARE                           NOT A TEST AFTER VCE= "
+                    "({:.3f}, DF {}: THE WEIGHTS ARE FITTED TO IT)   SECTION 5",
+                    s.chi_square->statistic, s.degrees_of_freedom));
+  } else if (s.chi_square) {
     const ChiSquareTest& c = *s.chi_square;
     listing.line(fmt::format(
         "   CHI-SQUARE, ONE-SIDED (THESIS 3.3.4)  {}: {:.3f} {} {:.3f}, ALPHA = {}   SECTION 5",
@@ -328,6 +360,25 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
     for (const SummarySuspect& suspect : s.suspects) {
       listing.line(fmt::format("     {}", suspect.words));
       listing.line(fmt::format("       {}", suspect.action));
+    }
+    if (s.other_adjustment) {
+      // What removing the suspects would change, beside what the figures above are of.
+      const CleanedSummary& o = *s.other_adjustment;
+      const std::string which = s.other_is_without_suspects
+                                    ? fmt::format("WITHOUT THE {} SUSPECT{}", s.suspects.size(),
+                                                  s.suspects.size() == 1 ? "" : "S")
+                                    : std::string("WITH ALL READINGS (THE SUSPECTS' TOO)");
+      const std::string variance = o.variance_of_unit_weight
+                                       ? fmt::format("{:.6f}", *o.variance_of_unit_weight)
+                                       : std::string("NONE");
+      const std::string chi = !o.chi_square            ? std::string("NO TEST (DF <= 0)")
+                              : s.weights_estimated    ? std::string("NOT A TEST AFTER VCE=")
+                              : o.chi_square->accepted ? std::string("ACCEPTED")
+                                                       : std::string("REJECTED");
+      listing.line(
+          fmt::format("     {}: VARIANCE OF UNIT WEIGHT {}  DF = {}, CHI-SQUARE "
+                      "(TWO-SIDED) {}   SECTION 13",
+                      which, variance, o.degrees_of_freedom, chi));
     }
   }
   if (s.flagged > 0)
@@ -356,10 +407,11 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
   if (s.largest_ellipse) {
     const PositionQuality& q = s.largest_ellipse->quality;
     listing.line(fmt::format(
-        "   LARGEST 95 % ELLIPSE                 STATION {}: {:.4f} M BY {:.4f} M AT {:.1f} DEG"
-        "   SECTION 6",
+        "   LARGEST 95 % ELLIPSE                 STATION {}: {:.4f} M BY {:.4f} M {}   SECTION 6",
         s.largest_ellipse_ssn, q.confidence.semi_major, q.confidence.semi_minor,
-        q.confidence.azimuth_degrees()));
+        near_circular(q.confidence)
+            ? std::string("(NEAR-CIRCULAR)")
+            : fmt::format("AT {:.1f} DEG", q.confidence.azimuth_degrees())));
   }
   if (s.warnings.empty()) {
     listing.line("   WARNINGS                             NONE   SECTION 1");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "inertc/adjustment/fgcc.hpp"
 #include "inertc/report/format.hpp"
 
 namespace inertc {
@@ -21,9 +22,11 @@ Json number_or_null(double v) {
   return std::isfinite(v) ? Json(v) : Json(nullptr);
 }
 
-std::string ratio_text(double ratio) {
+// A length's change over its length (ExternalReliability::length_ratio) written as section 9
+// writes its ratios (kListingRatio: truncated, capped at >1:10,000,000); "-" for none.
+std::string length_ratio_text(double ratio) {
   if (!(ratio > 0.0)) return "-";
-  return fmt::format("1:{:.0f}", 1.0 / ratio);
+  return ratio_text(RelativeAccuracy{1.0 / ratio}, kListingRatio);
 }
 
 // Readings sorted by decreasing T_q (testable ones), the earlier card on a tie.
@@ -253,13 +256,13 @@ void write_exact_external(Listing& listing, const SnoopingResult& s) {
                         external.testable, kExactExternalReadings)
           : std::string(" (EXTERNAL=EXACT: ONE SOLVE PER READING)"));
   listing.begin_table({fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9} {:>9} {:>9} {:>9}  {:>10} "
-                                   "{:>5} {:<9} {:>12} {}",
+                                   "{:>5} {:<9} {:>13} {}",
                                    "LINE", "SEQ", "LEG", "SSN", "MDB (M)", "NORTH", "EAST", "UP",
                                    "SHIFT (M)", "SSN", "COMPONENT", "LENGTH", "LINE"),
                        ""});
   write_reading_rows(listing, s, [](const ReadingTest&, const ExternalReliability& e) {
-    return fmt::format("{:>10.3f} {:>5} {:<9} {:>12} {}", e.coordinate, e.station_ssn,
-                       to_string(e.component), ratio_text(e.length_ratio), line_of(e));
+    return fmt::format("{:>10.3f} {:>5} {:<9} {:>13} {}", e.coordinate, e.station_ssn,
+                       to_string(e.component), length_ratio_text(e.length_ratio), line_of(e));
   });
 }
 
@@ -282,14 +285,15 @@ void write_bounded_external(Listing& listing, const SnoopingResult& s) {
       " (SECTION 6) AND NO LENGTH BY MORE THAN BNR TIMES ITS SD (SECTION 9). LENGTH: BNR TIMES "
       "THE LARGEST SD OF A LENGTH");
   listing.line(fmt::format(" OVER THE LENGTH, {} (LINE {}), A BOUND ON THE CHANGE OF ANY LENGTH",
-                           ratio_text(external.scale.length_ratio), line_of(external.scale)));
+                           length_ratio_text(external.scale.length_ratio),
+                           line_of(external.scale)));
   listing.begin_table(
       {fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>9} {:>9} {:>9} {:>9}  {:>8} "
-                   "{:>12}",
+                   "{:>13}",
                    "LINE", "SEQ", "LEG", "SSN", "MDB (M)", "NORTH", "EAST", "UP", "BNR", "LENGTH"),
        ""});
   write_reading_rows(listing, s, [](const ReadingTest& t, const ExternalReliability& e) {
-    return fmt::format("{:>8.3f} {:>12}", t.bias_to_noise, ratio_text(e.length_ratio));
+    return fmt::format("{:>8.3f} {:>13}", t.bias_to_noise, length_ratio_text(e.length_ratio));
   });
 }
 

@@ -397,3 +397,94 @@ TEST_CASE("The summary counts many warnings by kind and quotes the first five",
     CHECK(occurrences(section1, where) == 1);
   }
 }
+
+namespace {
+
+// "VARIANCE OF UNIT WEIGHT              1.234567  DF = 478" of a summary page, or of the
+// comparison line "...: VARIANCE OF UNIT WEIGHT 1.234567  DF = 477, ...".
+std::pair<double, int> variance_and_df(const std::string& text, std::size_t from = 0) {
+  const std::string key = "VARIANCE OF UNIT WEIGHT ";
+  const std::size_t at = text.find(key, from);
+  REQUIRE(at != std::string::npos);
+  const double variance = std::stod(text.substr(text.find_first_not_of(' ', at + key.size())));
+  const std::size_t df = text.find("DF = ", at);
+  REQUIRE(df != std::string::npos);
+  return {variance, std::stoi(text.substr(df + 5))};
+}
+
+std::string summary_page(const std::string& listing) {
+  const std::size_t from = listing.find(" 0. SUMMARY");
+  return listing.substr(from, listing.find(" 1. DECK SUMMARY") - from);
+}
+
+}  // namespace
+
+TEST_CASE("The summary sets the adjustment without the suspects beside the one with them",
+          "[quality][listing]") {
+  // 15 m north in the third reading of the seventh leg, as above: one suspect. The second
+  // method is the adjustment of the deck whose card text lacks that reading's card.
+  Deck deck = read_deck(arizona_text());
+  Reading& reading = deck.network.legs[6].readings[2];
+  reading.latitude += 15.0 / reading_metres_per_unit(deck, reading)[0];
+  std::ostringstream card_text;
+  write_deck(deck, card_text);
+  const int line = read_deck(card_text.str()).network.legs[6].readings[2].line;
+  std::vector<std::string> cards = lines_of(card_text.str());
+  cards.erase(cards.begin() + (line - 1));
+  const QualityRun without = run(joined(cards), "summary-without-card");
+  REQUIRE(without.status == 0);
+  const auto [variance_without, df_without] = variance_and_df(summary_page(without.listing));
+  const QualityRun all = run(with_options(card_text.str(), "SNOOP=OFF"), "summary-all-readings");
+  REQUIRE(all.status == 0);
+  const auto [variance_all, df_all] = variance_and_df(summary_page(all.listing));
+  CHECK(df_all == df_without + 3);  // one reading: three differences fewer
+  CHECK(variance_all > 10.0 * variance_without);
+
+  SECTION("SNOOP=REPORT: the figures are of all readings, the line below of the deck without") {
+    const QualityRun r = run(card_text.str(), "summary-report");
+    REQUIRE(r.status == 0);
+    const std::string page = summary_page(r.listing);
+    const auto [variance, df] = variance_and_df(page);
+    CHECK(variance == Approx(variance_all).epsilon(1e-6));
+    CHECK(df == df_all);
+    const std::size_t at = page.find("     WITHOUT THE 1 SUSPECT: ");
+    REQUIRE(at != std::string::npos);
+    const auto [other_variance, other_df] = variance_and_df(page, at);
+    CHECK(other_variance == Approx(variance_without).epsilon(1e-6));
+    CHECK(other_df == df_without);
+    CHECK_THAT(page.substr(at, page.find('\n', at) - at),
+               Catch::Contains("CHI-SQUARE (TWO-SIDED) ACCEPTED   SECTION 13"));
+  }
+  SECTION("SNOOP=REMOVE: the figures are of the deck without, the line below of all readings") {
+    const QualityRun r = run(with_options(card_text.str(), "SNOOP=REMOVE"), "summary-remove");
+    REQUIRE(r.status == 0);
+    const std::string page = summary_page(r.listing);
+    const auto [variance, df] = variance_and_df(page);
+    CHECK(variance == Approx(variance_without).epsilon(1e-6));
+    CHECK(df == df_without);
+    const std::size_t at = page.find("     WITH ALL READINGS (THE SUSPECTS' TOO): ");
+    REQUIRE(at != std::string::npos);
+    const auto [other_variance, other_df] = variance_and_df(page, at);
+    CHECK(other_variance == Approx(variance_all).epsilon(1e-6));
+    CHECK(other_df == df_all);
+    CHECK_THAT(page.substr(at, page.find('\n', at) - at), Catch::Contains("REJECTED"));
+  }
+}
+
+TEST_CASE("After VCE= the summary calls the chi-square no test, and it is about DF",
+          "[quality][listing]") {
+  const QualityRun r = run(with_options(arizona_text(), "VCE=COMPONENT"), "summary-vce");
+  REQUIRE(r.status == 0);
+  const std::string page = summary_page(r.listing);
+  CHECK(page.find("CHI-SQUARE, ONE-SIDED") == std::string::npos);
+  const std::string key = "CHI-SQUARE                           NOT A TEST AFTER VCE= (";
+  const std::size_t at = page.find(key);
+  REQUIRE(at != std::string::npos);
+  const double statistic = std::stod(page.substr(at + key.size()));
+  const int df = variance_and_df(page).second;
+  const nlohmann::json& chi = r.json.at("adjustments").at(0).at("chi_square");
+  CHECK(statistic == Approx(chi.at("statistic").get<double>()).margin(5e-4));
+  // Förstner's estimates make each group's V'PV its redundancy: the sum is DF but for the
+  // held coordinates, which keep their a-priori weights.
+  CHECK(statistic == Approx(static_cast<double>(df)).epsilon(0.05));
+}

@@ -404,9 +404,31 @@ TEST_CASE("Overlong lines and embedded newlines still count one line each", "[li
   REQUIRE(pages.size() == 2);
   const std::vector<std::string> first = split(pages[0], '\n');
   CHECK(first[3] == std::string(132, 'X'));
-  CHECK(first[4] == std::string(8, 'X'));
+  CHECK(first[4] == "  " + std::string(8, 'X'));  // no blank to break at: cut, indented
   CHECK(first[5] == "A");
   CHECK(first[6] == "B");
   CHECK(first.size() == 13);
   CHECK(split(pages[1], '\n')[3] == "NEXT");
+}
+
+TEST_CASE("An overlong line breaks between words, never inside one", "[listing]") {
+  std::ostringstream out;
+  Listing listing(out, {"T", 0}, 60);
+  // 30 words of 4 letters and a blank, after one blank of margin: 151 columns. The last blank
+  // within 132 columns follows word 26 (1 + 26 * 5 = 131), so 26 words stay on the first line
+  // and 4 go on the next, indented 1 + 2 columns.
+  std::string sentence = " ";
+  for (int k = 0; k < 30; ++k) sentence += fmt::format("W{:03d} ", k);
+  sentence.pop_back();
+  listing.line(sentence);
+  // A run of 140 letters without a blank is still cut at the width.
+  listing.line(std::string(140, 'Y'));
+  const std::vector<std::string> lines = split(split(out.str(), '\f')[0], '\n');
+  std::string first = " ";
+  for (int k = 0; k < 26; ++k) first += fmt::format("W{:03d} ", k);
+  first.pop_back();
+  CHECK(lines[3] == first);
+  CHECK(lines[4] == "   W026 W027 W028 W029");
+  CHECK(lines[5] == std::string(132, 'Y'));
+  CHECK(lines[6] == "  " + std::string(8, 'Y'));
 }

@@ -70,8 +70,10 @@ class Listing {
   void section(Section section);
   /// Records that a section is left out and why; write_end() lists these.
   void skip(Section section, std::string reason);
-  /// One line; a longer line than kWidth continues on the next line, nothing is cut off, and
-  /// a newline in `text` starts a new line. A blank line at the top of a page is dropped.
+  /// One line; a longer line than kWidth breaks at its last blank within the width and
+  /// continues on the next line, indented two columns more (only a run of kWidth columns without
+  /// a blank is cut), nothing is lost, and a newline in `text` starts a new line. A blank line at
+  /// the top of a page is dropped.
   void line(std::string_view text = {});
   /// Starts a new page unless `lines` more lines still fit on this one (keeps a heading with
   /// the lines that follow it).

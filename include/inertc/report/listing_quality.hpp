@@ -70,17 +70,26 @@ struct QualitySummary {
   std::string level;
   std::size_t flagged = 0;       ///< SnoopingResult::flagged
   std::string snooping_stopped;  ///< SnoopingResult::stopped
+  /// With suspects, the other adjustment for comparison (section 13): under SNOOP=REPORT the
+  /// one without the suspects (the figures above are of all readings), under SNOOP=REMOVE the
+  /// one of all readings (the figures above are without the suspects).
+  std::optional<CleanedSummary> other_adjustment;
+  bool other_is_without_suspects = true;
+  /// The weights are VCE='s estimates (section 5): the chi-square then equals about DF by
+  /// construction and is no test of the a-priori weights.
+  bool weights_estimated = false;
 };
 
 /// The summary of a run's results. `snooping`: the blunder detection, or null when it was
-/// not made, `not_made` then saying why.
+/// not made, `not_made` then saying why. `weights_estimated`: the variance components of VCE=
+/// were estimated and their weights applied.
 [[nodiscard]] QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& result,
                                                const AccuracyAnalysis& accuracy,
                                                const std::vector<StationQuality>& stations,
                                                const DeckChecks& checks,
                                                const std::vector<CollinearHeldStations>& geometry,
                                                const SnoopingResult* snooping,
-                                               const std::string& not_made);
+                                               const std::string& not_made, bool weights_estimated);
 
 /// The summary's lines (without a section heading).
 void write_quality_summary(Listing& listing, const QualitySummary& summary);
