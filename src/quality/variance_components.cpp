@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
+#include <set>
 
 namespace inertc {
 
@@ -105,16 +108,25 @@ double a_priori_sd(const Options& o, Component c) {
 
 }  // namespace
 
-VarianceEstimation estimate_variance_components(const Deck& deck, const AdjustmentResult& first) {
-  VarianceEstimation out;
-  out.grouping = deck.options.vce;
-  out.model.grouping = deck.options.vce;
+namespace {
+
+// Förstner's iteration: every group's factor not in `fixed` times its V'PV / (sigma0^2 r_g),
+// re-adjusting until every ratio is 1 within 1e-4 or `budget` adjustments are made. `current`
+// is the adjustment with `model`'s factors; so is the result.
+struct Iterated {
+  AdjustmentResult last;
+  int adjustments = 0;
+  bool converged = false;
+};
+
+Iterated iterate(const Deck& deck, VarianceModel& model, AdjustmentResult current,
+                 const std::set<VarianceGroup>& fixed, int budget) {
   const double variance = deck.options.variance;
-  AdjustmentResult current = first;
-  for (int iteration = 1; iteration <= kVarianceIterations; ++iteration) {
+  Iterated out;
+  for (int iteration = 1; iteration <= budget; ++iteration) {
     double largest_change = 0.0;
-    for (const auto& [group, s] : group_sums(deck, out.model, current)) {
-      if (s.redundancy < 0.5) continue;
+    for (const auto& [group, s] : group_sums(deck, model, current)) {
+      if (s.redundancy < 0.5 || fixed.contains(group)) continue;
       const double ratio = s.vtpv / variance / s.redundancy;
       // A group whose residuals vanish (an exact fit, as a deck whose readings are their *80*
       // positions) would get a variance of 0 and infinite weights, and the next adjustment
@@ -124,8 +136,8 @@ VarianceEstimation estimate_variance_components(const Deck& deck, const Adjustme
             "the observations fit exactly (V'PV = {:.3g} in the group \"{}\", redundancy {:.1f}); "
             "no variance component can be estimated: give the survey's real readings, or "
             "adjust without VCE",
-            s.vtpv, group_name(out.grouping, group), s.redundancy));
-      double& f = out.model.factors.try_emplace(group, 1.0).first->second;
+            s.vtpv, group_name(model.grouping, group), s.redundancy));
+      double& f = model.factors.try_emplace(group, 1.0).first->second;
       f *= ratio;
       largest_change = std::max(largest_change, std::abs(ratio - 1.0));
     }
@@ -133,25 +145,85 @@ VarianceEstimation estimate_variance_components(const Deck& deck, const Adjustme
     // need no pair off the pattern of N; the last one is the run's, which the reading tests
     // and the snooping take their cofactors from, with the pairs they need.
     out.converged = largest_change < 1e-4;
-    const bool last = out.converged || iteration == kVarianceIterations;
-    current = adjust_with(deck, out.model, {.reading_tests = last});
-    out.iterations = iteration;
+    const bool last = out.converged || iteration == budget;
+    current = adjust_with(deck, model, {.reading_tests = last});
+    out.adjustments = iteration;
     if (out.converged) break;
   }
-  for (const auto& [group, s] : group_sums(deck, out.model, current)) {
+  out.last = std::move(current);
+  return out;
+}
+
+}  // namespace
+
+bool factor_differs_from_one(double factor, double redundancy, double alpha) {
+  // Under H0 (the a-priori variance is right) V'P_gV / sigma0^2 = f r_g is chi-square with
+  // r_g degrees of freedom (Förstner 1979; Koch 1999, Parameter estimation and hypothesis
+  // testing in linear models, 3.6.4): the two-sided test at alpha.
+  if (!(redundancy >= 0.5)) return false;
+  const boost::math::chi_squared null(redundancy);
+  const double statistic = factor * redundancy;
+  return statistic < boost::math::quantile(null, alpha / 2.0) ||
+         statistic > boost::math::quantile(boost::math::complement(null, alpha / 2.0));
+}
+
+VarianceEstimation estimate_variance_components(const Deck& deck, const AdjustmentResult& first) {
+  VarianceEstimation out;
+  out.grouping = deck.options.vce;
+  out.model.grouping = deck.options.vce;
+  Iterated pass = iterate(deck, out.model, first, {}, kVarianceIterations);
+  out.iterations = pass.adjustments;
+  out.converged = pass.converged;
+  // Each estimate is tested against 1 at ALPHA; a factor the data do not tell from 1 is not
+  // applied (the a-priori standard error stands), and the others are estimated again with
+  // those held at 1. One pass: the test is of the estimates with every group free.
+  struct Estimate {
+    double factor = 1.0;
+    double redundancy = 0.0;
+  };
+  std::map<VarianceGroup, Estimate> estimates;
+  std::set<VarianceGroup> kept_at_one;
+  for (const auto& [group, s] : group_sums(deck, out.model, pass.last)) {
+    const auto it = out.model.factors.find(group);
+    const double f = it == out.model.factors.end() ? 1.0 : it->second;
+    estimates[group] = {f, s.redundancy};
+    if (it != out.model.factors.end() &&
+        !factor_differs_from_one(f, s.redundancy, deck.options.alpha))
+      kept_at_one.insert(group);
+  }
+  if (!kept_at_one.empty()) {
+    for (const VarianceGroup& g : kept_at_one) out.model.factors[g] = 1.0;
+    const bool others = kept_at_one.size() < out.model.factors.size();
+    AdjustmentResult start = adjust_with(deck, out.model, {.reading_tests = !others});
+    ++out.iterations;
+    if (others) {
+      pass = iterate(deck, out.model, std::move(start), kept_at_one,
+                     std::max(1, kVarianceIterations - out.iterations));
+      out.iterations += pass.adjustments;
+      out.converged = out.converged && pass.converged;
+    } else {
+      pass.last = std::move(start);
+    }
+  }
+  for (const auto& [group, s] : group_sums(deck, out.model, pass.last)) {
     VarianceComponent c;
     c.group = group;
     c.name = group_name(out.grouping, group);
     c.observations = s.count;
     c.redundancy = s.redundancy;
     const auto it = out.model.factors.find(group);
-    c.factor = it == out.model.factors.end() ? 1.0 : it->second;
-    c.factor_sd = s.redundancy > 0.0 ? c.factor * std::sqrt(2.0 / s.redundancy) : 0.0;
+    c.applied = it != out.model.factors.end() && !kept_at_one.contains(group);
+    // The factor in force where applied; where not, the estimate the test found no different
+    // from 1, with its redundancy.
+    const auto e = estimates.find(group);
+    c.factor = c.applied ? it->second : e != estimates.end() ? e->second.factor : 1.0;
+    const double r = c.applied || e == estimates.end() ? s.redundancy : e->second.redundancy;
+    c.factor_sd = r > 0.0 ? c.factor * std::sqrt(2.0 / r) : 0.0;
     c.sd_a_priori = a_priori_sd(deck.options, group.component);
     c.sd_estimated = c.sd_a_priori * std::sqrt(c.factor);
     out.components.push_back(c);
   }
-  out.final = std::move(current);
+  out.final = std::move(pass.last);
   return out;
 }
 

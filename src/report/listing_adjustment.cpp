@@ -539,7 +539,7 @@ constexpr SectionEntry kSections[] = {
      [](const RunView& r) { return unless_computed(r.results.variance_components); },
      [](Listing& l, const RunView& r) {
        l.section(Section::VarianceComponents);
-       write_variance_components(l, *r.results.variance_components);
+       write_variance_components(l, *r.results.variance_components, r.deck.options.alpha);
      }},
     {Section::BlunderDetection,
      [](const RunView& r) {

@@ -324,19 +324,26 @@ void write_reliability(Listing& listing, const SnoopingResult& s) {
   }
 }
 
-void write_variance_components(Listing& listing, const VarianceEstimation& e) {
+void write_variance_components(Listing& listing, const VarianceEstimation& e, double alpha) {
   listing.line(fmt::format(
       " VARIANCE COMPONENTS (VCE={}), FOERSTNER'S ESTIMATOR ITERATED: {} "
       "ADJUSTMENTS, {}",
       to_string(e.grouping), e.iterations, e.converged ? "CONVERGED" : "NOT CONVERGED"));
-  listing.line(" THE ADJUSTMENT PRINTED USES THE ESTIMATED STANDARD ERRORS");
-  listing.begin_table(
-      {fmt::format("   {:<32} {:>6} {:>11} {:>10} {:>10}  {:>12} {:>12}", "GROUP", "OBS",
-                   "REDUNDANCY", "FACTOR", "SD FACTOR", "A-PRIORI (M)", "ESTIMATED (M)")});
+  listing.line(fmt::format(
+      " A FACTOR IS APPLIED WHERE IT DIFFERS FROM 1 AT ALPHA = {} (TWO-SIDED CHI-SQUARE OF "
+      "FACTOR X REDUNDANCY);",
+      alpha));
+  listing.line(
+      " ELSEWHERE THE A-PRIORI STANDARD ERROR STANDS. THE ADJUSTMENT PRINTED USES THE FACTORS "
+      "APPLIED");
+  listing.begin_table({fmt::format("   {:<32} {:>6} {:>11} {:>10} {:>10}  {:>12} {:>12}  {}",
+                                   "GROUP", "OBS", "REDUNDANCY", "FACTOR", "SD FACTOR",
+                                   "A-PRIORI (M)", "ESTIMATED (M)", "APPLIED")});
   for (const VarianceComponent& c : e.components)
-    listing.line(fmt::format("   {:<32} {:>6} {:>11.2f} {:>10.4f} {:>10.4f}  {:>12.4f} {:>12.4f}",
-                             c.name, c.observations, c.redundancy, c.factor, c.factor_sd,
-                             c.sd_a_priori, c.sd_estimated));
+    listing.line(
+        fmt::format("   {:<32} {:>6} {:>11.2f} {:>10.4f} {:>10.4f}  {:>12.4f} {:>12.4f}  {}",
+                    c.name, c.observations, c.redundancy, c.factor, c.factor_sd, c.sd_a_priori,
+                    c.sd_estimated, c.applied ? "YES" : "NO, NOT DIFFERENT FROM 1"));
   listing.end_table();
 }
 
@@ -495,6 +502,7 @@ Json variance_components_json(const VarianceEstimation& e) {
                    {"redundancy", c.redundancy},
                    {"factor", c.factor},
                    {"factor_sd", c.factor_sd},
+                   {"applied", c.applied},
                    {"sd", c.sd_estimated},
                    {"sd_a_priori", c.sd_a_priori}});
   return out;

@@ -204,3 +204,40 @@ TEST_CASE("VCE: noise 0.10/0.20/0.30 m against 0.10 m a priori gives factors 1/4
     for (double v : f) CHECK(v == Approx(1.0).margin(0.1));
   }
 }
+
+TEST_CASE("VCE applies a factor of a right a-priori variance as often as ALPHA says",
+          "[calibration]") {
+  // Noise drawn with the a-priori 0.10 m in every component: each of the three factors is
+  // applied only when its test rejects 1, which at ALPHA = 0.05 should happen in about 5 % of
+  // them. 20 decks give 60 tests; the binomial 99.9 % upper bound at 0.05 is 10. (40 decks,
+  // seeds 5100-5139, applied 3 of 120: 2.5 %, the test a little conservative, as the sum of
+  // weighted squares is only nearly chi-square.)
+  int applied = 0, tests = 0;
+  for (int d = 0; d < 20; ++d) {
+    SimulationOptions options = arizona(5100 + static_cast<std::uint64_t>(d), HeldMode::Free);
+    options.component_noise = {0.10, 0.10, 0.10};
+    Deck deck = simulate(options).deck;
+    deck.options.vce = VarianceGrouping::Component;
+    const VarianceEstimation e = estimate_variance_components(deck, adjust(deck));
+    for (const VarianceComponent& c : e.components) {
+      ++tests;
+      applied += c.applied ? 1 : 0;
+      // Held at 1 when not applied: the adjustment printed has the a-priori weights there.
+      if (!c.applied) CHECK(e.model.factors.at(c.group) == 1.0);
+    }
+  }
+  const boost::math::binomial chance(tests, 0.05);
+  const double upper = boost::math::quantile(boost::math::complement(chance, 0.001));
+  INFO(applied << " of " << tests << " factors applied");
+  CHECK(tests == 60);
+  CHECK(applied <= upper);
+  // And noise twice the a-priori (a factor of 4) is applied in every deck: the power.
+  for (int d = 0; d < 2; ++d) {
+    SimulationOptions options = arizona(5200 + static_cast<std::uint64_t>(d), HeldMode::Free);
+    options.component_noise = {0.20, 0.20, 0.20};
+    Deck deck = simulate(options).deck;
+    deck.options.vce = VarianceGrouping::Component;
+    for (const VarianceComponent& c : estimate_variance_components(deck, adjust(deck)).components)
+      CHECK(c.applied);
+  }
+}

@@ -51,12 +51,35 @@ TEST_CASE("VCE's last adjustment carries the reading tests' pairs and is a fixed
   REQUIRE(full.reading_couplings_covered);
   const auto sums = component_sums(full);
   REQUIRE(sums.size() == 3);
-  for (const auto& [component, s] : sums) {
-    INFO("component " << static_cast<int>(component));
-    CHECK(s.first / s.second / deck.options.variance == Approx(1.0).margin(2e-4));
+  // Noise 0.2 and 0.3 m against 0.1 m a priori: factors of about 4 and 9, applied.
+  for (const VarianceComponent& c : e.components)
+    if (c.group.component != Component::Latitude) CHECK(c.applied);
+  for (const VarianceComponent& c : e.components) {
+    INFO("component " << static_cast<int>(c.group.component));
+    const auto& s = sums.at(c.group.component);
+    if (c.applied) {
+      CHECK(s.first / s.second / deck.options.variance == Approx(1.0).margin(2e-4));
+    } else {
+      // Held at 1: its own ratio is whatever the data give, within the test's acceptance.
+      CHECK(e.model.factors.at(c.group) == 1.0);
+      CHECK_FALSE(factor_differs_from_one(s.first / s.second / deck.options.variance, s.second,
+                                          deck.options.alpha));
+    }
   }
   // And it is the estimation's own last adjustment, value for value.
   CHECK(full.vtpv == Approx(e.final.vtpv).epsilon(1e-12));
   for (Eigen::Index k = 0; k < full.values.size(); ++k)
     CHECK(full.values[k] == Approx(e.final.values[k]).epsilon(1e-12).margin(1e-15));
+}
+
+TEST_CASE("A variance factor is applied only where it differs from 1 at ALPHA", "[variance]") {
+  // chi-square(100) quantiles, from the tables (Abramowitz and Stegun 26.4): 74.2219 at 0.025,
+  // 129.5612 at 0.975. f r with r = 100 outside [74.2219, 129.5612] differs from 1 at 0.05.
+  CHECK_FALSE(factor_differs_from_one(0.75, 100.0, 0.05));
+  CHECK(factor_differs_from_one(0.74, 100.0, 0.05));
+  CHECK_FALSE(factor_differs_from_one(1.29, 100.0, 0.05));
+  CHECK(factor_differs_from_one(1.30, 100.0, 0.05));
+  CHECK_FALSE(factor_differs_from_one(1.0, 100.0, 0.05));
+  // Too little redundancy to estimate: never applied.
+  CHECK_FALSE(factor_differs_from_one(9.0, 0.4, 0.05));
 }

@@ -46,10 +46,13 @@ struct VarianceModel {
 /// One estimated component.
 struct VarianceComponent {
   VarianceGroup group;
-  std::string name;           ///< group_name()
-  int observations = 0;       ///< differences in the group
-  double redundancy = 0.0;    ///< r_g at convergence
-  double factor = 1.0;        ///< sigma_hat^2 / sigma_a-priori^2
+  std::string name;         ///< group_name()
+  int observations = 0;     ///< differences in the group
+  double redundancy = 0.0;  ///< r_g at convergence
+  double factor = 1.0;      ///< sigma_hat^2 / sigma_a-priori^2 (the estimate, applied or not)
+  /// Whether the factor differs from 1 at ALPHA (factor_differs_from_one) and so weights the
+  /// adjustment printed; a factor that does not is left at 1 (the a-priori standard error).
+  bool applied = false;
   double factor_sd = 0.0;     ///< its standard deviation, sqrt(2 / r_g) f (asymptotic)
   double sd_a_priori = 0.0;   ///< metres (SDLAT, SDLON or SDHGT)
   double sd_estimated = 0.0;  ///< metres, sd_a_priori sqrt(factor)
@@ -64,12 +67,20 @@ struct VarianceEstimation {
   AdjustmentResult final;  ///< the adjustment with the estimated weights
 };
 
+/// Whether a factor estimated with redundancy r_g differs from 1 at level `alpha`: the
+/// two-sided chi-square test of f r_g with r_g degrees of freedom. A group below a redundancy of
+/// 0.5 is never estimated, and never differs.
+[[nodiscard]] bool factor_differs_from_one(double factor, double redundancy, double alpha);
+
 /// The largest number of re-adjustments the estimation makes.
 inline constexpr int kVarianceIterations = 50;
 
 /// Estimates the components of deck.options.vce (not OFF) starting from `first`, the deck's
 /// adjustment with its a-priori weights (with observation statistics, the default). A group whose
-/// redundancy is below 0.5 keeps its factor of 1 (too few observations to estimate it).
+/// redundancy is below 0.5 keeps its factor of 1 (too few observations to estimate it). Each
+/// estimate is then tested against 1 at ALPHA (factor_differs_from_one); those that do not
+/// differ are held at 1 and the others estimated again, so that `final` is weighted only by
+/// the factors the data support.
 [[nodiscard]] VarianceEstimation estimate_variance_components(const Deck& deck,
                                                               const AdjustmentResult& first);
 

@@ -20,8 +20,10 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingR
 /// external reliability (the effect of each reading's undetected MDB).
 void write_reliability(Listing& listing, const SnoopingResult& snooping);
 
-/// The variance components: a-priori and estimated standard errors side by side.
-void write_variance_components(Listing& listing, const VarianceEstimation& estimation);
+/// The variance components: a-priori and estimated standard errors side by side, and whether
+/// each factor is applied (it differs from 1 at `alpha`, ALPHA).
+void write_variance_components(Listing& listing, const VarianceEstimation& estimation,
+                               double alpha);
 
 /// `blunder_detection`: {alpha0, beta0, lambda0, levels, snoop, suspects [...], ...}.
 [[nodiscard]] Json blunder_detection_json(const Deck& deck, const SnoopingResult& snooping);
@@ -30,7 +32,8 @@ void write_variance_components(Listing& listing, const VarianceEstimation& estim
 /// `external_reliability`: how section 14's external reliability was made (exact or bound, by
 /// EXTERNAL=) and, for bounds, the standard deviations they scale.
 [[nodiscard]] Json external_reliability_json(const SnoopingResult& snooping);
-/// `variance_components`: one element per group.
+/// `variance_components`: one element per group ({group, component, observations, redundancy,
+/// factor, factor_sd, applied, sd, sd_a_priori}).
 [[nodiscard]] Json variance_components_json(const VarianceEstimation& estimation);
 
 }  // namespace inertc
