@@ -12,7 +12,8 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake" "/usr/share/cmake/geographiclib")
 
-# Every dependency is a Debian 12 package listed in cmake/debian-packages.txt.
+# Every dependency is a Debian 12 package listed in cmake/debian-packages.txt (the tests'
+# additions in cmake/debian-packages-test.txt).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CHOLMOD REQUIRED)
 find_package(GeographicLib REQUIRED)
@@ -57,6 +58,10 @@ install(TARGETS inertc inertc-sim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(FILES docs/man/inertc.1 docs/man/inertc-sim.1 DESTINATION "${CMAKE_INSTALL_MANDIR}/man1")
 install(FILES docs/man/inertc-deck.5 DESTINATION "${CMAKE_INSTALL_MANDIR}/man5")
 install(FILES README.md DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+# The licence as Debian wants it in every package (machine-readable, with the dependencies'),
+# and its full text.
+install(FILES cmake/copyright DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DOCDIR}")
 install(FILES data/DECK-FORMAT.md data/README.md DESTINATION "${CMAKE_INSTALL_DOCDIR}/data")
 install(DIRECTORY docs/ DESTINATION "${CMAKE_INSTALL_DOCDIR}/docs" FILES_MATCHING PATTERN "*.md")
 install(DIRECTORY data/figures/ DESTINATION "${CMAKE_INSTALL_DOCDIR}/data/figures"
@@ -80,6 +85,8 @@ string(CONCAT CPACK_PACKAGE_DESCRIPTION
        "inertc-sim writes simulated decks.")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_PACKAGE_LICENSE "GPL-3.0-or-later")
+set(CPACK_RESOURCE_FILE_LICENSE "${CMAKE_CURRENT_SOURCE_DIR}/LICENSE")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox")
 set(CPACK_STRIP_FILES ON)

@@ -1,6 +1,13 @@
-find_package(Catch2 2.13 REQUIRED)
+# The tests' packages are cmake/debian-packages-test.txt, installed by the quick start's second
+# command: without them the programs are still configured and built (the first command).
+find_package(Catch2 2.13 QUIET)
 # libxml2 reads the KML export back as strict XML (tests only; inertc writes it without it).
-find_package(LibXml2 REQUIRED)
+find_package(LibXml2 QUIET)
+if(NOT Catch2_FOUND OR NOT LibXml2_FOUND)
+  message(STATUS "Catch2 or libxml2 not found: the tests are not built "
+                 "(install the packages of cmake/debian-packages-test.txt, then configure again)")
+  return()
+endif()
 include(Catch)
 
 # Where the tests find the shipped decks and the test data, and the executables they run.

@@ -52,7 +52,8 @@ prefix="$scratch/prefix"
 cmake --install "$build" --prefix "$prefix" > /dev/null
 for f in bin/inertc bin/inertc-sim share/man/man1/inertc.1 share/man/man1/inertc-sim.1 \
          share/man/man5/inertc-deck.5 share/doc/inertc/README.md \
-         share/doc/inertc/data/DECK-FORMAT.md share/inertc/arizona.dat; do
+         share/doc/inertc/data/DECK-FORMAT.md share/doc/inertc/copyright \
+         share/doc/inertc/LICENSE share/inertc/arizona.dat; do
   [ -e "$prefix/$f" ] || fail "cmake --install left out $f"
 done
 check_adjusts "$prefix/bin" "$prefix/share/inertc/arizona.dat"
@@ -71,6 +72,14 @@ for lib in libcholmod libgeographiclib libfmt libgomp libstdc++ libc6; do
 done
 dpkg-deb -c "$deb" > "$scratch/contents.txt"
 grep -q "\./usr/bin/inertc$" "$scratch/contents.txt" || fail "no /usr/bin/inertc in the package"
+# Debian policy 12.5: every package has its copyright file, machine-readable (DEP-5) here.
+grep -q "\./usr/share/doc/inertc/copyright$" "$scratch/contents.txt" \
+  || fail "no /usr/share/doc/inertc/copyright in the package"
+dpkg-deb --fsys-tarfile "$deb" | tar -xO ./usr/share/doc/inertc/copyright > "$scratch/copyright"
+head -n 1 "$scratch/copyright" | grep -q "^Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/" \
+  || fail "the package's copyright file is not in the machine-readable format"
+grep -q "^License: GPL-3+" "$scratch/copyright" || fail "the copyright file does not say GPL-3+"
+cmp -s "$scratch/copyright" "$source/cmake/copyright" || fail "the packaged copyright is not cmake/copyright"
 
 if [ "$(id -u)" = 0 ] && [ "${CI:-}" = true ]; then
   echo "== apt-get install $deb"
