@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "inertc/deck/command_line.hpp"
 #include "inertc/deck/option_ranges.hpp"
 #include "inertc/deck/version.hpp"
 #include "inertc/program/program.hpp"
@@ -20,6 +21,23 @@ namespace {
 
 using inertc::kExitAdjustmentFailed;
 using inertc::kExitUsage;
+using inertc::kHelpFooter;
+
+constexpr const char* kHelpHint = "\nRun 'inertc --help' for the options.\n";
+
+// CLI11's Range prints a double bound with six fixed decimals (1e-9 as 0.000000).
+CLI::Validator plain_range(double min, double max) {
+  return CLI::Validator(
+      [min, max](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value))
+          return "expected a number, found \"" + text + "\"";
+        if (value >= min && value <= max) return {};
+        return "expected a number from " + inertc::plain_number(min) + " to " +
+               inertc::plain_number(max) + ", found " + text;
+      },
+      "NUMBER in [" + inertc::plain_number(min) + " - " + inertc::plain_number(max) + "]");
+}
 
 std::int64_t now_utc_seconds() {
   using namespace std::chrono;
@@ -43,7 +61,7 @@ int main(int argc, char** argv) {
     timeout_error = e.what();
   }
   app.footer(inertc::kHelpFooter);
-  app.add_option("DECK", deck_path, "deck file (80-column cards); standard input when omitted")
+  app.add_option("DECK", deck_path, "deck file (80-column cards); standard input when omitted or -")
       ->option_text(" ");
   app.add_flag("--check", request.check_only,
                "read and check the deck, print sections 1, 2 and the end");
@@ -89,7 +107,7 @@ int main(int argc, char** argv) {
                      "significance level of the F-tests with --compare (default 0.05, from "
                      "1e-9 to 0.5); a deck sets it with ALPHA=")
           ->option_text("A")
-          ->check(CLI::Range(inertc::kSignificanceRange.min, inertc::kSignificanceRange.max));
+          ->check(plain_range(inertc::kSignificanceRange.min, inertc::kSignificanceRange.max));
   bool plan = false;
   int simulations = 0;
   std::string errors = "ideal";
@@ -113,9 +131,20 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "inertc " INERTC_VERSION);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ExtrasError&) {
+    std::vector<std::string> known;
+    for (const CLI::Option* option : app.get_options()) known.push_back(option->get_name());
+    std::cerr << inertc::unexpected_arguments("inertc", app.remaining(), known) << kHelpHint;
+    return kExitUsage;
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : kExitUsage;
+    std::cerr << inertc::usage_words("inertc", e.what()) << kHelpHint;
+    return kExitUsage;
   }
+  if (deck_path == inertc::kStandardStream) deck_path.clear();
   if (!plots.dir.empty() && !timeout_error.empty()) {
     std::cerr << "inertc: " << timeout_error << '\n';
     return kExitUsage;
@@ -123,9 +152,10 @@ int main(int argc, char** argv) {
   // CLI11's Range lets NaN through (every comparison with it is false).
   if (alpha_option->count() > 0 &&
       !(alpha >= inertc::kSignificanceRange.min && alpha <= inertc::kSignificanceRange.max)) {
-    std::cerr << "inertc: --alpha: expected a number from " << inertc::kSignificanceRange.min
-              << " to " << inertc::kSignificanceRange.max << ", found " << alpha
-              << "\nRun with --help for more information.\n";
+    std::cerr << "inertc: --alpha: expected a number from "
+              << inertc::plain_number(inertc::kSignificanceRange.min) << " to "
+              << inertc::plain_number(inertc::kSignificanceRange.max) << ", found " << alpha
+              << kHelpHint;
     return kExitUsage;
   }
   inertc::CommandLineUse use{
@@ -147,7 +177,7 @@ int main(int argc, char** argv) {
   for (const auto& [option, path] : output_options)
     if (!path->empty()) use.outputs.push_back(option);
   if (const auto misuse = inertc::command_line_conflict(use)) {
-    std::cerr << "inertc: " << *misuse << "\nRun with --help for more information.\n";
+    std::cerr << "inertc: " << *misuse << kHelpHint;
     return kExitUsage;
   }
 
@@ -156,7 +186,8 @@ int main(int argc, char** argv) {
   // Standard input by its device and inode too, so that `inertc --json deck < deck` is caught.
   inputs.push_back(deck_path.empty() ? inertc::NamedFile{"standard input", "/dev/stdin"}
                                      : inertc::NamedFile{"DECK", deck_path});
-  for (const std::string& table : compare_paths) inputs.push_back({"--compare", table});
+  for (const std::string& table : compare_paths)
+    inputs.push_back({"--compare", table == inertc::kStandardStream ? "/dev/stdin" : table});
   std::vector<inertc::NamedFile> outputs;
   const std::pair<const char*, const std::string*> named_outputs[] = {
       {"--json", &request.json_path},
@@ -164,8 +195,23 @@ int main(int argc, char** argv) {
       {"--geojson", &request.exports.geojson_path},
       {"--kml", &request.exports.kml_path},
       {"--csv", &request.exports.csv_path}};
-  for (const auto& [option, path] : named_outputs)
-    if (!path->empty()) outputs.push_back({option, *path});
+  // "-" is standard output, which takes one document: the listing or that one file.
+  const char* to_standard_output = nullptr;
+  for (const auto& [option, path] : named_outputs) {
+    if (path->empty()) continue;
+    if (*path == inertc::kStandardStream) {
+      if (to_standard_output) {
+        std::cerr << "inertc: " << to_standard_output << " - and " << option
+                  << " - both ask for standard output, which takes one file: give one a FILE"
+                  << kHelpHint;
+        return kExitUsage;
+      }
+      to_standard_output = option;
+      outputs.push_back({option, "/dev/stdout"});
+    } else {
+      outputs.push_back({option, *path});
+    }
+  }
   if (const auto clash = inertc::file_clash(inputs, outputs)) {
     std::cerr << "inertc: " << *clash << '\n';
     return kExitUsage;
@@ -187,7 +233,7 @@ int main(int argc, char** argv) {
           static_cast<std::uint64_t>(request.shards) > inertc::kSearchSpaceSize)
         throw std::invalid_argument("range");
     } catch (const std::exception&) {
-      std::cerr << "--shard: expected K/N with 1 <= K <= N <= " << inertc::kSearchSpaceSize
+      std::cerr << "inertc: --shard: expected K/N with 1 <= K <= N <= " << inertc::kSearchSpaceSize
                 << " (6^9, the allocations screened), found \"" << shard_text << "\"\n";
       return kExitUsage;
     }
@@ -220,7 +266,7 @@ int main(int argc, char** argv) {
     }
     if (!text) {
       std::cerr << "inertc: cannot read deck file \"" << (deck_path.empty() ? "-" : deck_path)
-                << "\"" << (inertc::is_directory(source) ? ": it is a directory" : "") << '\n';
+                << "\": " << inertc::unreadable_reason(source) << '\n';
       return kExitUsage;
     }
     return inertc::run_deck(*text, request, when, std::cout, std::cerr);

@@ -1,16 +1,20 @@
 // inertc-sim: the deck simulator. Parses the command line, simulates, writes the deck to
-// standard output and, with --truth, the truth as JSON. Exit 0, or 64 on usage errors.
+// standard output and, with --truth, the truth as JSON. Exit statuses as inertc's
+// (command_line.hpp): 0 success, 1 the simulation failed, 64 usage (command line, an output that
+// cannot be written).
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
+#include "inertc/deck/command_line.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/deck/deck_writer.hpp"
 #include "inertc/deck/version.hpp"
@@ -19,7 +23,29 @@
 
 namespace {
 
-constexpr int kUsageError = 64;
+using inertc::kExitAdjustmentFailed;
+using inertc::kExitUsage;
+
+constexpr const char* kHelpHint = "\nRun 'inertc-sim --help' for the options.\n";
+
+constexpr const char* kSimHelpFooter =
+    "The deck goes to standard output, messages to standard error; --truth - is refused (the\n"
+    "deck takes standard output). Exit status: 0 success; 1 the simulation failed (a blunder\n"
+    "that cannot be planted); 64 usage error (command line, a file or the deck on standard\n"
+    "output that cannot be written): the same scheme as inertc's. inertc-sim(1), README.md.";
+
+// Writes the truth file, with the system's reason when it cannot (a full disk shows only at the
+// close).
+std::optional<std::string> write_truth(const std::string& path, const std::string& text) {
+  errno = 0;
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  if (!file) return inertc::system_reason(errno);
+  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  int error = errno;
+  if (std::fclose(file) != 0 && written) error = errno;
+  if (written && error == 0) return std::nullopt;
+  return inertc::system_reason(error != 0 ? error : EIO);
+}
 
 /// The largest standard deviation of a coordinate difference --noise and --noise-components
 /// take, metres (man page inertc-sim(1)): a kilometre, far beyond any inertial system, and
@@ -107,6 +133,7 @@ int main(int argc, char** argv) {
   CLI::App app{"inertc-sim: simulated inertial survey decks (Challstrom 1982, eq. 3.2)",
                "inertc-sim"};
   app.set_version_flag("--version", std::string("inertc-sim ") + INERTC_VERSION);
+  app.footer(kSimHelpFooter);
   inertc::SimulationOptions options;
   std::string held = "free";
   std::string truth_scheme = "DCA";
@@ -210,9 +237,19 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::ExtrasError&) {
+    std::vector<std::string> known;
+    for (const CLI::Option* option : app.get_options()) known.push_back(option->get_name());
+    std::cerr << inertc::unexpected_arguments("inertc-sim", app.remaining(), known) << kHelpHint;
+    return kExitUsage;
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kUsageError;
+    std::cerr << inertc::usage_words("inertc-sim", e.what()) << kHelpHint;
+    return kExitUsage;
+  }
+  if (truth_file == inertc::kStandardStream) {
+    std::cerr << "inertc-sim: --truth -: the deck goes to standard output; give the truth a FILE"
+              << kHelpHint;
+    return kExitUsage;
   }
 
   inertc::Simulation simulation;
@@ -231,8 +268,8 @@ int main(int argc, char** argv) {
         plants.push_back("--wrong-ssn " + w);
       }
     } catch (const std::invalid_argument& e) {
-      std::cerr << "inertc-sim: " << e.what() << '\n';
-      return kUsageError;
+      std::cerr << "inertc-sim: " << e.what() << kHelpHint;
+      return kExitUsage;
     }
     simulation = inertc::simulate(options);
     inertc::plant(simulation, blunder_requests, wrong_requests, options.seed);
@@ -243,22 +280,19 @@ int main(int argc, char** argv) {
       inertc::record_deck_lines(simulation.truth, inertc::read_deck(deck_text));
   } catch (const std::exception& e) {
     std::cerr << "inertc-sim: " << e.what() << '\n';
-    return 1;
+    return kExitAdjustmentFailed;
   }
-  if (!truth_file.empty()) {
-    std::ofstream out(truth_file, std::ios::binary);
-    out << inertc::truth_json(simulation.truth);
-    out.close();  // the last of the file is written here: a full disk shows only now
-    if (!out) {
-      std::cerr << "inertc-sim: cannot write " << truth_file << '\n';
-      return 1;
+  if (!truth_file.empty())
+    if (const auto failure = write_truth(truth_file, inertc::truth_json(simulation.truth))) {
+      std::cerr << "inertc-sim: cannot write the truth file \"" << truth_file << "\": " << *failure
+                << '\n';
+      return kExitUsage;
     }
-  }
   std::cout << deck_text;
   std::cout.flush();
   if (std::cout) return 0;
   // A deck that was not written (a full disk, a closed output) is said to be lost.
   std::cerr << "inertc-sim: cannot write the deck to standard output (disk full, or output "
                "closed?)\n";
-  return 1;
+  return kExitUsage;
 }

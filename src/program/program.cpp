@@ -4,10 +4,13 @@
 #include <omp.h>
 
 #include <array>
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <optional>
 #include <sstream>
@@ -58,7 +61,14 @@ std::string size_in_words(std::size_t bytes) {
 // Writes `text` to `path` whole (output_file.hpp); false (with the message naming `what` and
 // the system's reason on `err`) when it cannot.
 bool write_text_file(const std::string& path, const std::string& text, std::string_view what,
-                     std::ostream& err) {
+                     std::ostream& out, std::ostream& err) {
+  if (path == kStandardStream) {  // in the listing's place (main allows one such file)
+    out << text;
+    out.flush();
+    if (out) return true;
+    err << "inertc: cannot write the " << what << " file to standard output\n";
+    return false;
+  }
   const std::optional<std::string> failure = write_output_file(path, text);
   if (!failure) return true;
   err << "inertc: cannot write the " << what << " file \"" << path << "\": " << *failure << '\n';
@@ -66,16 +76,17 @@ bool write_text_file(const std::string& path, const std::string& text, std::stri
 }
 
 // Writes a JSON document to `path`; false (with the message on `err`) when it cannot.
-bool write_json_file(const std::string& path, const Json& document, std::ostream& err) {
+bool write_json_file(const std::string& path, const Json& document, std::ostream& out,
+                     std::ostream& err) {
   std::ostringstream text;
   write_json(text, document);
-  return write_text_file(path, text.str(), "JSON", err);
+  return write_text_file(path, text.str(), "JSON", out, err);
 }
 
 // --bluebook, --geojson, --kml, --csv: each a pure function of the results. Every file asked
 // for is tried, so that one unwritable path does not keep the others from being written.
 bool write_exports(const Deck& deck, const RunResults& results, const ExportRequest& exports,
-                   const RunTime& when, std::ostream& err) {
+                   const RunTime& when, std::ostream& out, std::ostream& err) {
   const NetworkMap& map = results.network;
   bool ok = true;
   if (!exports.bluebook_path.empty()) {
@@ -86,17 +97,17 @@ bool write_exports(const Deck& deck, const RunResults& results, const ExportRequ
                    {map.scheme, when.utc_seconds,
                     static_cast<int>(results.adjustment.iterations.size()), map.converged},
                    text);
-    ok = write_text_file(exports.bluebook_path, text.str(), "Blue Book", err) && ok;
+    ok = write_text_file(exports.bluebook_path, text.str(), "Blue Book", out, err) && ok;
   }
   if (!exports.geojson_path.empty()) {
     std::ostringstream text;
     write_json(text, geojson_document(map));
-    ok = write_text_file(exports.geojson_path, text.str(), "GeoJSON", err) && ok;
+    ok = write_text_file(exports.geojson_path, text.str(), "GeoJSON", out, err) && ok;
   }
   if (!exports.kml_path.empty())
-    ok = write_text_file(exports.kml_path, kml_document(map), "KML", err) && ok;
+    ok = write_text_file(exports.kml_path, kml_document(map), "KML", out, err) && ok;
   if (!exports.csv_path.empty())
-    ok = write_text_file(exports.csv_path, stations_csv(map), "CSV", err) && ok;
+    ok = write_text_file(exports.csv_path, stations_csv(map), "CSV", out, err) && ok;
   return ok;
 }
 
@@ -154,14 +165,18 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
   bool plots_io_error = false;
   const std::vector<std::string> notes =
       make_plots(request.plots, deck, results, err, plots_io_error);
-  Listing listing(out, {deck.title, when.utc_seconds});
-  write_listing(listing, deck, results, {text, !when.reproducible});
-  write_end(listing, results.adjustments(), processor_seconds(when), notes);
-  const bool listing_ok = listing_written(out, err);
+  bool listing_ok = true;
+  if (!file_on_standard_output(request)) {
+    Listing listing(out, {deck.title, when.utc_seconds});
+    write_listing(listing, deck, results, {text, !when.reproducible});
+    write_end(listing, results.adjustments(), processor_seconds(when), notes);
+    listing_ok = listing_written(out, err);
+  }
   if (!request.json_path.empty() &&
-      !write_json_file(request.json_path, results_json(deck, results, !when.reproducible), err))
+      !write_json_file(request.json_path, results_json(deck, results, !when.reproducible), out,
+                       err))
     return kExitUsage;
-  if (!write_exports(deck, results, request.exports, when, err)) return kExitUsage;
+  if (!write_exports(deck, results, request.exports, when, out, err)) return kExitUsage;
   if (!results.adjustment.converged) {
     err << "inertc: " << convergence_failure(deck, results.adjustment) << '\n';
     return kExitAdjustmentFailed;
@@ -205,8 +220,8 @@ int run_compare(const std::vector<std::string>& paths, const std::string& json_p
       return kExitDeckErrors;
     }
     if (!text) {
-      err << "inertc: cannot read the table of prior results \"" << path << "\""
-          << (is_directory(path) ? ": it is a directory" : "") << '\n';
+      err << "inertc: cannot read the table of prior results \"" << path
+          << "\": " << unreadable_reason(path) << '\n';
       return kExitUsage;
     }
     texts.push_back(std::move(*text));
@@ -237,18 +252,20 @@ int run_compare(const std::vector<std::string>& paths, const std::string& json_p
     err << "inertc: " << e.what() << '\n';
     return kExitDeckErrors;
   }
-  Listing listing(out, {"MERGED ALLOCATION SEARCH: " + std::to_string(paths.size()) + " SHARDS",
-                        when.utc_seconds});
-  listing.section(Section::Study);
-  write_allocation_search(listing, search, false);
-  write_end(listing, 0, processor_seconds(when));
-  if (!listing_written(out, err)) return kExitUsage;
+  if (json_path != kStandardStream) {
+    Listing listing(out, {"MERGED ALLOCATION SEARCH: " + std::to_string(paths.size()) + " SHARDS",
+                          when.utc_seconds});
+    listing.section(Section::Study);
+    write_allocation_search(listing, search, false);
+    write_end(listing, 0, processor_seconds(when));
+    if (!listing_written(out, err)) return kExitUsage;
+  }
   if (!json_path.empty()) {
     Json document;
     document["program"] = "inertc";
     document["version"] = INERTC_VERSION;
     document["search"] = search_json(search);
-    if (!write_json_file(json_path, document, err)) return kExitUsage;
+    if (!write_json_file(json_path, document, out, err)) return kExitUsage;
   }
   return 0;
 }
@@ -265,8 +282,8 @@ int run_compare(const std::string& path, const std::string& json_path, double al
     return kExitDeckErrors;
   }
   if (!table) {
-    err << "inertc: cannot read the table of prior results \"" << path << "\""
-        << (is_directory(path) ? ": it is a directory" : "") << '\n';
+    err << "inertc: cannot read the table of prior results \"" << path
+        << "\": " << unreadable_reason(path) << '\n';
     return kExitUsage;
   }
   Study study;
@@ -276,11 +293,14 @@ int run_compare(const std::string& path, const std::string& json_path, double al
     err << path << ": " << e.what() << '\n';
     return kExitDeckErrors;
   }
-  Listing listing(out, {"COMPARISON OF PRIOR RESULTS: " + path, when.utc_seconds});
-  write_study(listing, study, nullptr);
-  write_end(listing, 0, processor_seconds(when));
-  const bool listing_ok = listing_written(out, err);
-  if (!json_path.empty() && !write_json_file(json_path, compare_json(study), err))
+  bool listing_ok = true;
+  if (json_path != kStandardStream) {
+    Listing listing(out, {"COMPARISON OF PRIOR RESULTS: " + path, when.utc_seconds});
+    write_study(listing, study, nullptr);
+    write_end(listing, 0, processor_seconds(when));
+    listing_ok = listing_written(out, err);
+  }
+  if (!json_path.empty() && !write_json_file(json_path, compare_json(study), out, err))
     return kExitUsage;
   return listing_ok ? kExitSuccess : kExitUsage;
 }
@@ -329,7 +349,29 @@ std::optional<std::string> read_stream(std::istream& in, std::size_t limit) {
   }
 }
 
+std::string unreadable_reason(const std::string& path) {
+  if (is_directory(path)) return "it is a directory";
+  errno = 0;
+  if (std::FILE* file = std::fopen(path.c_str(), "rb")) {
+    // Opened now: what failed was the reading (EIO), or the file came into being since.
+    const bool failed = std::fgetc(file) == EOF && std::ferror(file);
+    const int error = errno;
+    std::fclose(file);
+    return failed && error != 0 ? system_reason(error) : "it could not be read";
+  }
+  return system_reason(errno);
+}
+
+bool file_on_standard_output(const AdjustmentRequest& request) {
+  for (const std::string* path :
+       {&request.json_path, &request.exports.bluebook_path, &request.exports.geojson_path,
+        &request.exports.kml_path, &request.exports.csv_path})
+    if (*path == kStandardStream) return true;
+  return false;
+}
+
 std::optional<std::string> read_text_file(const std::string& path, std::size_t limit) {
+  if (path == kStandardStream) return read_stream(std::cin, limit);
   if (is_directory(path)) return std::nullopt;
   std::error_code ignored;
   if (std::filesystem::is_regular_file(path, ignored)) {

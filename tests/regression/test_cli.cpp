@@ -1,12 +1,14 @@
 // The inertc command line as a user meets it: --check on good and bad decks, usage errors,
 // --version, and byte-for-byte reproducible listings under SOURCE_DATE_EPOCH.
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "inertc/deck/version.hpp"
 #include "support/run_process.hpp"
 
+using inertc::test::has;
 using inertc::test::read_file;
 using inertc::test::run_process;
 
@@ -157,4 +159,97 @@ TEST_CASE("With SOURCE_DATE_EPOCH two runs give the same bytes", "[cli]") {
   const auto timed = run_process("env -u SOURCE_DATE_EPOCH " + kExe + " --check", example_deck());
   CHECK(timed.out.find("not shown") == std::string::npos);
   CHECK(timed.out.find("PROCESSOR TIME") != std::string::npos);
+}
+
+namespace {
+
+const std::string kSim = std::string("'") + INERTC_SIM_EXE + "'";
+const std::string kArizona = std::string(INERTC_DATA_DIR) + "/arizona.dat";
+
+}  // namespace
+
+TEST_CASE("An unknown option is named as such, with the nearest known one, not the deck", "[cli]") {
+  // CLI11 said "The following arguments were not expected: arizona.dat --jsn", blaming the deck.
+  const auto r = run_process(kExe + " --jsn out.json '" + kArizona + "'");
+  CHECK(r.exit_code == 64);
+  CHECK(r.out.empty());
+  CHECK(r.err.rfind("inertc: unknown option --jsn (did you mean --json?)\n", 0) == 0);
+  CHECK_FALSE(has(r.err, "arizona.dat"));
+  const auto far = run_process(kExe + " --zzzzzzzz '" + kArizona + "'");
+  CHECK(far.exit_code == 64);
+  CHECK(far.err.rfind("inertc: unknown option --zzzzzzzz\n", 0) == 0);
+  const auto extra = run_process(kExe + " '" + kArizona + "' second.dat");
+  CHECK(extra.exit_code == 64);
+  CHECK(extra.err.rfind("inertc: unexpected argument \"second.dat\"", 0) == 0);
+  const auto sim = run_process(kSim + " --nosie 0.1");
+  CHECK(sim.exit_code == 64);
+  CHECK(sim.err.rfind("inertc-sim: unknown option --nosie (did you mean --noise?)\n", 0) == 0);
+}
+
+TEST_CASE("Ranges and bad numbers are said plainly, prefixed by the program", "[cli]") {
+  // "--noise 0,1" is not a number; the message is one short line, not a 300-digit range.
+  const auto noise = run_process(kSim + " --noise 0,1");
+  CHECK(noise.exit_code == 64);
+  CHECK(noise.err.rfind("inertc-sim: --noise: expected a number, found \"0,1\"\n", 0) == 0);
+  CHECK(noise.err.size() < 120);
+  const auto huge = run_process(kSim + " --noise 1e300");
+  CHECK(huge.exit_code == 64);
+  CHECK(has(huge.err, "inertc-sim: --noise: expected a number of metres from 0 to 1000"));
+  CHECK(huge.err.size() < 160);
+  // --alpha's range was printed with six fixed decimals: "0.000000 to 0.500000".
+  const auto alpha = run_process(kExe + " --alpha 2 --compare table.txt");
+  CHECK(alpha.exit_code == 64);
+  CHECK(has(alpha.err, "inertc: --alpha: expected a number from 1e-09 to 0.5, found 2"));
+  const auto shard = run_process(kExe + " --shard 0/3 '" + kArizona + "'");
+  CHECK(shard.exit_code == 64);
+  CHECK(shard.err.rfind("inertc: --shard: expected K/N", 0) == 0);
+}
+
+TEST_CASE("- is standard input for the deck and standard output for one output file", "[cli]") {
+  const std::string deck = read_file(kArizona);
+  const auto named = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --check '" + kArizona + "'");
+  const auto dash = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --check -", deck);
+  REQUIRE(named.exit_code == 0);
+  CHECK(dash.exit_code == 0);
+  CHECK(dash.out == named.out);
+  // --csv -: the CSV instead of the listing on standard output; the same bytes as a file.
+  const std::string file = std::filesystem::temp_directory_path() / "inertc-cli-dash.csv";
+  const auto to_file = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --csv '" + file + "' -", deck);
+  const auto to_out = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --csv - -", deck);
+  REQUIRE(to_file.exit_code == 0);
+  CHECK(to_out.exit_code == 0);
+  CHECK(to_out.out == read_file(file));
+  CHECK(to_out.out.rfind("ssn,", 0) == 0);
+  std::filesystem::remove(file);
+  const auto two = run_process(kExe + " --json - --csv - '" + kArizona + "'");
+  CHECK(two.exit_code == 64);
+  CHECK(has(two.err, "inertc: --json - and --csv - both ask for standard output"));
+  const auto truth = run_process(kSim + " --truth -");
+  CHECK(truth.exit_code == 64);
+  CHECK(truth.out.empty());
+  CHECK(has(truth.err, "inertc-sim: --truth -: the deck goes to standard output"));
+}
+
+TEST_CASE("A deck that cannot be read is reported with the system's reason", "[cli]") {
+  const auto missing = run_process(kExe + " /nonexistent/deck.dat");
+  CHECK(missing.exit_code == 64);
+  CHECK(has(missing.err,
+            "inertc: cannot read deck file \"/nonexistent/deck.dat\": No such file or directory"));
+  const auto directory = run_process(kExe + " /tmp");
+  CHECK(directory.exit_code == 64);
+  CHECK(has(directory.err, "\"/tmp\": it is a directory"));
+  const auto table = run_process(kExe + " --compare /nonexistent/table.txt");
+  CHECK(table.exit_code == 64);
+  CHECK(has(table.err, "\"/nonexistent/table.txt\": No such file or directory"));
+}
+
+TEST_CASE("Both programs' --help give the one exit-status scheme", "[cli]") {
+  for (const std::string& program : {kExe, kSim}) {
+    const auto help = run_process(program + " --help");
+    REQUIRE(help.exit_code == 0);
+    CHECK(has(help.out, "0 success"));
+    CHECK(has(help.out, "1 the"));
+    CHECK(has(help.out, "64 usage error"));
+    CHECK(has(help.out, "the same scheme as"));
+  }
 }

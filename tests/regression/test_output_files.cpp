@@ -147,12 +147,15 @@ TEST_CASE("inertc-sim reports a deck or a truth file that cannot be written", "[
   const std::string sim = std::string("'") + INERTC_SIM_EXE + "' --course tutorial";
   // Standard output on /dev/full: it used to exit 1 without a word.
   const auto deck = run_process("sh -c \"" + sim + " > /dev/full\"");
-  CHECK(deck.exit_code == 1);
+  // An output that cannot be written is a usage error (64), as in inertc.
+  CHECK(deck.exit_code == 64);
   CHECK(has(deck.err, "inertc-sim: cannot write the deck to standard output"));
-  // The truth JSON on /dev/full: checked once the file is closed, so that its last bytes count.
+  // The truth JSON on /dev/full: checked once the file is closed, so that its last bytes count;
+  // the system's reason is said (ENOSPC).
   const auto truth = run_process(sim + " --truth /dev/full");
-  CHECK(truth.exit_code == 1);
-  CHECK(has(truth.err, "inertc-sim: cannot write /dev/full"));
+  CHECK(truth.exit_code == 64);
+  CHECK(has(truth.err,
+            "inertc-sim: cannot write the truth file \"/dev/full\": No space left on device"));
 }
 
 TEST_CASE("Output options that --check, --shard and --compare would not write are refused",

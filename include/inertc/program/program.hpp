@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "inertc/deck/command_line.hpp"
 #include "inertc/report/plots.hpp"
 #include "inertc/report/run_time.hpp"
 #include "inertc/results/run_results.hpp"
@@ -21,22 +22,19 @@
 
 namespace inertc {
 
-/// Exit status of `inertc` (README.md): success, adjustment failed (singular normals,
-/// no convergence, an internal error), deck errors, usage (command line, unreadable or
-/// unwritable files).
-inline constexpr int kExitSuccess = 0;
-inline constexpr int kExitAdjustmentFailed = 1;
-inline constexpr int kExitDeckErrors = 2;
-inline constexpr int kExitUsage = 64;
+// The exit statuses (kExitSuccess, kExitAdjustmentFailed, kExitDeckErrors, kExitUsage) are
+// those of both programs: command_line.hpp.
 
 /// The end of `inertc --help`: the exit statuses and where the documentation is.
 inline constexpr const char* kHelpFooter =
     "Exit status: 0 success; 1 the adjustment failed (the message names the stations and\n"
-    "parameters); 2 the deck has errors (each with its line and columns, no listing);\n"
-    "64 usage error (command line, a file that cannot be read or written, including the\n"
-    "listing on standard output).\n"
-    "The listing goes to standard output, messages to standard error. The program and its\n"
-    "options: README.md; how to write a deck: data/DECK-FORMAT.md (the deck guide).";
+    "parameters); 2 the deck has errors, or a table (each with its line and columns, no\n"
+    "listing); 64 usage error (command line, a file that cannot be read or written, including\n"
+    "the listing on standard output): the same scheme as inertc-sim's.\n"
+    "A DECK or TABLE of - is standard input, an output FILE of - standard output (instead of\n"
+    "the listing). The listing goes to standard output, messages to standard error. The\n"
+    "program and its options: inertc(1), README.md; how to write a deck: inertc-deck(5),\n"
+    "data/DECK-FORMAT.md (the deck guide).";
 
 /// Which of the options that go together a command line gave.
 struct CommandLineUse {
@@ -70,15 +68,18 @@ class InputTooLarge : public std::runtime_error {
   explicit InputTooLarge(std::size_t limit);
 };
 
-/// The whole content of a file; nothing when it cannot be opened or read (missing, no
-/// permission, a directory). Throws InputTooLarge past `limit` bytes (a regular file's size is
-/// looked at before anything is read).
+/// The whole content of a file (of standard input for "-"); nothing when it cannot be opened
+/// or read (missing, no permission, a directory). Throws InputTooLarge past `limit` bytes (a
+/// regular file's size is looked at before anything is read).
 [[nodiscard]] std::optional<std::string> read_text_file(const std::string& path,
                                                         std::size_t limit = kMaxInputBytes);
 /// The whole content of a stream; nothing when reading it fails. Throws InputTooLarge past
 /// `limit` bytes, having read no more than that.
 [[nodiscard]] std::optional<std::string> read_stream(std::istream& in,
                                                      std::size_t limit = kMaxInputBytes);
+/// Why `path` cannot be read, in words: "it is a directory", or the system's reason
+/// (strerror: "No such file or directory", "Permission denied").
+[[nodiscard]] std::string unreadable_reason(const std::string& path);
 /// Whether `path` names a directory (for the message of a deck that is one).
 [[nodiscard]] bool is_directory(const std::string& path);
 
@@ -119,6 +120,10 @@ struct AdjustmentRequest {
   int shard = 0;
   int shards = 0;
 };
+
+/// Whether one of the request's output files is standard output ("-"), which then holds that
+/// file instead of the listing.
+[[nodiscard]] bool file_on_standard_output(const AdjustmentRequest& request);
 
 /// The process-wide settings that run_deck makes before it adjusts, for the benchmarks to make
 /// too: one solver thread (use_one_solver_thread) unless OMP_NUM_THREADS asks for more, and a
