@@ -22,7 +22,8 @@ find_package(fmt 9 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # CHOLMOD runs OpenMP teams; the study (src/study/study.cpp) limits them to one thread inside its
-# own worker threads, which already use every core (GCC's libgomp, no extra package).
+# own worker threads, as many as OMP_NUM_THREADS or the CPU affinity allow (threads.hpp; GCC's
+# libgomp, no extra package).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 # The selected inverse (src/solve/selected_inverse.cpp) calls BLAS-3 and LAPACK kernels itself, as
 # CHOLMOD does; both resolve at run time to Debian's libblas.so.3 / liblapack.so.3, which are

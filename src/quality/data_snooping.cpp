@@ -12,6 +12,8 @@
 #include <tuple>
 #include <unordered_map>
 
+#include "inertc/solve/threads.hpp"
+
 namespace inertc {
 
 Deck without_reading(const Deck& deck, ReadingRef ref) {
@@ -94,8 +96,7 @@ template <typename Work>
 void for_each_reading(std::size_t count, Work&& work) {
   constexpr std::size_t kPerThread = 1000;
   const std::size_t threads =
-      std::min<std::size_t>({std::max(1u, std::thread::hardware_concurrency()),
-                             std::max<std::size_t>(1, count / kPerThread), 8});
+      std::min<std::size_t>({available_threads(), std::max<std::size_t>(1, count / kPerThread), 8});
   if (threads == 1) {
     for (std::size_t i = 0; i < count; ++i) work(i);
     return;

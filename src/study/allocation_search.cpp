@@ -21,6 +21,7 @@
 #include "inertc/solve/normal_equations.hpp"
 #include "inertc/solve/observation_equations.hpp"
 #include "inertc/solve/solver.hpp"
+#include "inertc/solve/threads.hpp"
 #include "inertc/study/prior_results.hpp"
 #include "inertc/study/study.hpp"
 
@@ -588,7 +589,7 @@ std::vector<SearchRow> exhaustive(const AllocationScreen& screen, SearchSlice sl
                                   std::size_t keep, const SearchRow& finest, double alpha,
                                   unsigned threads, std::uint64_t& screened,
                                   std::uint64_t& singular) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  if (threads == 0) threads = available_threads();
   const std::uint64_t size = slice.last - slice.first;
   threads =
       static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(size, 1)));

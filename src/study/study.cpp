@@ -10,6 +10,7 @@
 #include "inertc/adjustment/accuracy.hpp"
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/solve/solver.hpp"
+#include "inertc/solve/threads.hpp"
 #include "inertc/study/study_context.hpp"
 
 namespace inertc {
@@ -250,7 +251,7 @@ NestingTest allocation_nesting(const std::vector<Allocation>& allocations, Schem
 }  // namespace
 
 Study run_study(const Deck& deck, unsigned threads, SchemeReuse reuse) {
-  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  if (threads == 0) threads = available_threads();
   threads = std::min<unsigned>(threads, std::max<std::size_t>(1, deck.study.size()));
   const auto start = Clock::now();
   std::optional<StudyContext> context;
