@@ -70,6 +70,9 @@ install(DIRECTORY data/figures/ DESTINATION "${CMAKE_INSTALL_DOCDIR}/data/figure
 file(GLOB INERTC_SHIPPED_DECKS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/*.dat"
      "${CMAKE_CURRENT_SOURCE_DIR}/data/*.truth.json")
 install(FILES ${INERTC_SHIPPED_DECKS} DESTINATION "${CMAKE_INSTALL_DATADIR}/inertc")
+# The JSON contract of --json (docs/inertc.schema.json), beside the decks, for scripts to validate
+# against.
+install(FILES docs/inertc.schema.json DESTINATION "${CMAKE_INSTALL_DATADIR}/inertc")
 
 # `cpack -G DEB` in the build directory makes the Debian package. Its Depends are found by
 # dpkg-shlibdeps from the shared libraries the executables link (CHOLMOD, GeographicLib, fmt,

@@ -72,6 +72,20 @@ set_tests_properties(layering_names_an_include_against_the_flow PROPERTIES LABEL
   PASS_REGULAR_EXPRESSION
   "src/one/first.cpp includes inertc/two/second.hpp of stage two, after its own stage one")
 
+# The JSON contract: every JSON document of the shipped decks against docs/inertc.schema.json,
+# with Debian's python3-jsonschema (cmake/debian-packages-test.txt), run by Debian's python3.
+find_program(INERTC_DEBIAN_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME json_schema_outputs
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/schema/test_json_outputs.sh" "$<TARGET_FILE:inertc>"
+                 "${PROJECT_SOURCE_DIR}" "${INERTC_DEBIAN_PYTHON3}")
+set_tests_properties(json_schema_outputs PROPERTIES LABELS regression ENVIRONMENT "OMP_NUM_THREADS=1")
+
+# The thread count does not change the results: listings and JSON at 1 and 2 threads.
+add_test(NAME thread_count_golden
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/regression/thread_count_golden.sh"
+                 "$<TARGET_FILE:inertc>" "$<TARGET_FILE:inertc-sim>" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(thread_count_golden PROPERTIES LABELS regression TIMEOUT 900)
+
 # Benchmarks (label bench, excluded from the default test run).
 add_subdirectory(bench)
 

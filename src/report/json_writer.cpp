@@ -1,11 +1,13 @@
 #include "inertc/report/json_writer.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <optional>
 #include <string>
 
 #include "inertc/adjustment/adjustment_report.hpp"
+#include "inertc/deck/observation_model.hpp"
 #include "inertc/deck/version.hpp"
 #include "inertc/report/listing_quality.hpp"
 #include "inertc/report/quality_report.hpp"
@@ -34,6 +36,33 @@ std::string kind_name(ObservationKind kind) {
       return "parameter_weight";
   }
   return {};
+}
+
+// An unknown as fields, beside its words (describe_unknown), so that a script need not parse
+// them: a station coordinate by SSN and component, a parameter by category 1-9 and number.
+Json unknown_json(const Deck& deck, const UnknownIndex& index, int unknown) {
+  if (unknown < 0 || unknown >= index.size()) return nullptr;
+  const Unknown& u = index[unknown];
+  if (u.kind == Unknown::Kind::StationCoordinate)
+    return {{"kind", "coordinate"},
+            {"ssn", deck.network.stations[u.station].ssn},
+            {"component", to_string(u.component)}};
+  return {{"kind", "parameter"}, {"category", u.category + 1}, {"number", u.number}};
+}
+
+// A unit as the model prints it ("RAD/S**2") in the schema's spelling ("rad/s^2"; "1" for a
+// pure number).
+std::string unit_text(std::string_view printed) {
+  std::string unit;
+  for (std::size_t i = 0; i < printed.size(); ++i) {
+    if (printed.compare(i, 2, "**") == 0) {
+      unit += '^';
+      ++i;
+    } else {
+      unit += static_cast<char>(std::tolower(static_cast<unsigned char>(printed[i])));
+    }
+  }
+  return unit;
 }
 
 Json options_json(const Options& o) {
@@ -82,6 +111,7 @@ Json iterations_json(const Deck& deck, const AdjustmentResult& result) {
     rows.push_back({{"number", r.number},
                     {"largest_correction_m", r.largest_correction},
                     {"largest_unknown", describe_unknown(deck, result.unknowns, r.largest_unknown)},
+                    {"largest_unknown_id", unknown_json(deck, result.unknowns, r.largest_unknown)},
                     {"vtpv", r.vtpv},
                     {"degrees_of_freedom", r.degrees_of_freedom},
                     {"variance_of_unit_weight", optional_number(r.variance_of_unit_weight)}});
@@ -109,9 +139,11 @@ Json stations_json(const Deck& deck, const AdjustmentResult& result) {
 
 Json parameters_json(const Deck& deck, const AdjustmentResult& result) {
   Json rows = Json::array();
+  const ObservationModel& model = observation_model(deck.options.model);
   for (const AdjustedParameter& p : adjusted_parameters(deck, result))
     rows.push_back({{"category", p.category + 1},
                     {"number", p.number},
+                    {"unit", unit_text(model.term(p.category).unit)},
                     {"value", p.value},
                     {"sd", p.sd},
                     {"value_over_sd", optional_number(p.normalized())},
@@ -165,10 +197,11 @@ Json json_ratio(RelativeAccuracy accuracy) {
   return accuracy.denominator;
 }
 
-Json poorly_determined_json(const AdjustmentResult& result) {
+Json poorly_determined_json(const Deck& deck, const AdjustmentResult& result) {
   Json rows = Json::array();
   for (const PoorlyDetermined& p : result.poorly_determined)
     rows.push_back({{"unknown", p.description},
+                    {"unknown_id", unknown_json(deck, result.unknowns, p.unknown)},
                     {"determinacy", p.determinacy},
                     {"pivot_ratio", p.pivot_ratio}});
   return rows;
@@ -215,7 +248,7 @@ Json adjustment_json(const Deck& deck, const AdjustmentResult& result) {
           {"stations", stations_json(deck, result)},
           {"parameters", parameters_json(deck, result)},
           {"residuals", residuals_json(deck, result)},
-          {"poorly_determined", poorly_determined_json(result)}};
+          {"poorly_determined", poorly_determined_json(deck, result)}};
 }
 
 void add_accuracy_json(Json& adjustment, const Deck& deck, const AccuracyAnalysis& analysis) {
@@ -289,8 +322,11 @@ Json ordering_json(const OrderingReport& report, bool print_time) {
     j["requested"] = report.requested;
     Json candidates = Json::array();
     for (const OrderingCandidate& c : report.candidates)
-      candidates.push_back(
-          {{"method", c.name}, {"factor_nonzeros", c.factor_nonzeros}, {"flops", c.flops}});
+      // Counts, which CHOLMOD's analysis gives as doubles: integers in the JSON (8659, not
+      // 8659.0), exact below 2^53.
+      candidates.push_back({{"method", c.name},
+                            {"factor_nonzeros", std::llround(c.factor_nonzeros)},
+                            {"flops", std::llround(c.flops)}});
     j["candidates"] = candidates;
   }
   if (report.profile_banker && report.bandwidth_banker)
@@ -376,9 +412,7 @@ Json results_json(const Deck& deck, const RunResults& results, bool print_times)
   }
   if (results.variance_components.has_value())
     adjustment["variance_components"] = variance_components_json(*results.variance_components);
-  Json document;
-  document["program"] = "inertc";
-  document["version"] = INERTC_VERSION;
+  Json document = document_head();
   document["deck"] = deck_json(deck);
   document["adjustments"] = Json::array();
   document["adjustments"].push_back(std::move(adjustment));
@@ -392,10 +426,13 @@ Json results_json(const Deck& deck, const RunResults& results, bool print_times)
   return document;
 }
 
+Json document_head() {
+  return {
+      {"program", "inertc"}, {"version", INERTC_VERSION}, {"format_version", kJsonFormatVersion}};
+}
+
 Json compare_json(const Study& study) {
-  Json document;
-  document["program"] = "inertc";
-  document["version"] = INERTC_VERSION;
+  Json document = document_head();
   document["study"] = study_json(study);
   return document;
 }

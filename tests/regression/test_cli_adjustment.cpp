@@ -174,6 +174,27 @@ TEST_CASE("The --json file holds the results of the listing", "[cli][json]") {
     const nlohmann::json& p = a["parameters"][0];
     CHECK(p["category"] == 1);
     CHECK(p["number"] == 1);
+    // The units of eq. 3.2's terms: S1, S2, S4, S5 scale a difference of angles by an angle
+    // ratio, S3 and S6 multiply t^2 (s^2) into radians, S7 and S8 turn radians into metres, S9
+    // multiplies t (s) into metres.
+    const char* units[] = {"1", "1", "rad/s^2", "1", "1", "rad/s^2", "m/rad", "m/rad", "m/s"};
+    for (const nlohmann::json& parameter : a["parameters"])
+      CHECK(parameter["unit"] == units[parameter["category"].get<int>() - 1]);
+    // The largest correction's unknown as fields, beside the words that name it.
+    for (const nlohmann::json& step : a["iteration_log"]) {
+      const nlohmann::json& id = step["largest_unknown_id"];
+      const std::string words = step["largest_unknown"];
+      REQUIRE(id.is_object());
+      if (id["kind"] == "coordinate") {
+        CHECK(words.find(std::to_string(id["ssn"].get<int>())) != std::string::npos);
+        CHECK(words.find(id["component"].get<std::string>()) != std::string::npos);
+      } else {
+        CHECK(id["kind"] == "parameter");
+        CHECK(words.find(" parameter " + std::to_string(id["number"].get<int>())) !=
+              std::string::npos);
+      }
+    }
+    CHECK(j["format_version"] == "1.0");
     const auto parameters = section_lines(listing, " 7. SYSTEM PARAMETERS", " 8. RESIDUALS");
     std::vector<std::string> pw;
     for (const std::string& line : parameters) {

@@ -180,7 +180,8 @@ TEST_CASE("The JSON document: shape, key order and the closed-form numbers", "[j
   const Json doc = results_json(deck, results, false);
   std::vector<std::string> keys;
   for (const auto& item : doc.items()) keys.push_back(item.key());
-  CHECK(keys == std::vector<std::string>{"program", "version", "deck", "adjustments", "warnings",
+  CHECK(keys == std::vector<std::string>{"program", "version", "format_version", "deck",
+                                         "adjustments", "warnings",
                                          "unobserved_stations"});  // no *ST*
   const Json& a = doc["adjustments"][0];
   CHECK(a["observations"] == 9);

@@ -69,6 +69,15 @@ void add_accuracy_json(Json& adjustment, const Deck& deck, const AccuracyAnalysi
 /// not vary (SOURCE_DATE_EPOCH set): "ordering" then has no "seconds".
 [[nodiscard]] Json results_json(const Deck& deck, const RunResults& results, bool print_times);
 
+/// The version of the JSON contract, docs/inertc.schema.json, that every document inertc
+/// writes carries as "format_version": "MAJOR.MINOR". A member added raises MINOR (readers of
+/// the same MAJOR still read the document); a member removed, renamed or changed in meaning or
+/// unit raises MAJOR.
+inline constexpr const char* kJsonFormatVersion = "1.0";
+
+/// The members every document starts with: "program", "version", "format_version".
+[[nodiscard]] Json document_head();
+
 /// The document of `inertc --compare`: program, version and "study".
 [[nodiscard]] Json compare_json(const Study& study);
 

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Every JSON document the shipped decks give validates against docs/inertc.schema.json: the
+# --json of every data/*.dat, of --plan (with simulated surveys), of --compare on the thesis'
+# Appendix 1 and of a merged --shard search; and the validator refuses what the contract forbids.
+# (--check writes no JSON: it refuses --json.)
+# Usage: test_json_outputs.sh INERTC SOURCE_DIR PYTHON3
+set -euo pipefail
+inertc=$1 source=$2 python=$3
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+export SOURCE_DATE_EPOCH=0
+schema="$source/docs/inertc.schema.json"
+"$python" -c 'import jsonschema' || { echo "FAIL: $python has no jsonschema (python3-jsonschema, cmake/debian-packages-test.txt)" >&2; exit 1; }
+files=()
+for deck in "$source"/data/*.dat; do
+  name=$(basename "$deck" .dat)
+  "$inertc" --json "$scratch/$name.json" "$deck" > /dev/null
+  files+=("$scratch/$name.json")
+done
+"$inertc" --plan --simulate 2 --json "$scratch/plan.json" "$source/data/tutorial.dat" > /dev/null
+files+=("$scratch/plan.json")
+"$inertc" --compare "$source/tests/data/appendix1.txt" --json "$scratch/compare.json" > /dev/null
+files+=("$scratch/compare.json")
+for k in 1 2; do "$inertc" --shard "$k/2" "$source/data/tutorial.dat" > "$scratch/shard-$k.txt"; done
+"$inertc" --compare "$scratch/shard-1.txt" "$scratch/shard-2.txt" --json "$scratch/search.json" > /dev/null
+files+=("$scratch/search.json")
+# --json - writes the same document to standard output.
+"$inertc" --json - "$source/data/tutorial.dat" > "$scratch/stdout.json"
+cmp "$scratch/stdout.json" "$scratch/tutorial.json"
+"$python" "$source/tests/schema/validate_json.py" "$schema" "${files[@]}"
+"$python" "$source/tests/schema/validate_json.py" --self-test "$schema" "$scratch/arizona.json"
