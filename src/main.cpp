@@ -128,6 +128,14 @@ int main(int argc, char** argv) {
   auto* seed_option =
       app.add_option("--seed", seed, "with --plan --simulate: the first simulated survey's seed")
           ->option_text("N");
+  unsigned threads = 0;
+  auto* threads_option =
+      app.add_option("--threads", threads,
+                     "threads of the study, the allocation search and the snooping's tests "
+                     "(default: OMP_NUM_THREADS, else the processors of the CPU affinity); the "
+                     "results do not depend on it")
+          ->option_text("N")
+          ->check(CLI::Range(1, 4096));
   app.set_version_flag("--version", "inertc " INERTC_VERSION);
   try {
     app.parse(argc, argv);
@@ -145,6 +153,9 @@ int main(int argc, char** argv) {
     return kExitUsage;
   }
   if (deck_path == inertc::kStandardStream) deck_path.clear();
+  // The one thread setting is OpenMP's (available_threads() in threads.hpp): --threads N is
+  // OMP_NUM_THREADS=N for this process, set before any pool or OpenMP team starts.
+  if (threads_option->count() > 0) setenv("OMP_NUM_THREADS", std::to_string(threads).c_str(), 1);
   if (!plots.dir.empty() && !timeout_error.empty()) {
     std::cerr << "inertc: " << timeout_error << '\n';
     return kExitUsage;
@@ -216,6 +227,23 @@ int main(int argc, char** argv) {
     std::cerr << "inertc: " << *clash << '\n';
     return kExitUsage;
   }
+
+  // Before anything is read or computed: every output can be written, so that an unwritable
+  // path fails at once, not after the whole adjustment.
+  for (const inertc::NamedFile& output : outputs) {
+    if (output.path == "/dev/stdout") continue;  // "-": checked as the listing is
+    if (const auto problem = inertc::output_file_problem(output.path)) {
+      std::cerr << "inertc: cannot write the " << output.option << " file \"" << output.path
+                << "\": " << *problem << '\n';
+      return kExitUsage;
+    }
+  }
+  if (!plots.dir.empty())
+    if (const auto problem = inertc::output_directory_problem(plots.dir)) {
+      std::cerr << "inertc: cannot write the --plots directory \"" << plots.dir
+                << "\": " << *problem << '\n';
+      return kExitUsage;
+    }
 
   if (plan)
     request.plan = inertc::PlanRequest{simulations, inertc::error_model_by_name(errors), seed};

@@ -1,7 +1,6 @@
 #include "inertc/program/program.hpp"
 
 #include <malloc.h>
-#include <omp.h>
 
 #include <array>
 #include <cerrno>
@@ -261,9 +260,7 @@ int run_compare(const std::vector<std::string>& paths, const std::string& json_p
     if (!listing_written(out, err)) return kExitUsage;
   }
   if (!json_path.empty()) {
-    Json document;
-    document["program"] = "inertc";
-    document["version"] = INERTC_VERSION;
+    Json document = document_head();
     document["search"] = search_json(search);
     if (!write_json_file(json_path, document, out, err)) return kExitUsage;
   }
@@ -407,10 +404,14 @@ PlotsRequest plots_from_environment(const char* path, const char* gnuplot, const
 }
 
 void configure_process() {
-  // One OpenMP thread (CHOLMOD, OpenBLAS) unless OMP_NUM_THREADS asks for more: libgomp's idle
-  // threads spin, and on a loaded machine that spinning cost 17 times the processor time of a
+  // One OpenMP thread for CHOLMOD and OpenBLAS whatever the thread setting: their kernels' sums
+  // run in an order that depends on the team (OpenBLAS's parallel potrf blocks by it), so that
+  // V'PV of data/arizona-study.dat changed in its 13th digit, and 15,014 JSON numbers and 53
+  // listing lines with it, between 1 and 2 threads. The setting (available_threads) goes to
+  // inertc's own pools, whose tasks are independent and gathered in a fixed order. libgomp's
+  // idle threads also spin: on a loaded machine that cost 17 times the processor time of a
   // one-thread run of a 32 x 32 grid (README: speed, memory and threads).
-  if (!std::getenv("OMP_NUM_THREADS") || omp_get_max_threads() == 1) use_one_solver_thread();
+  use_one_solver_thread();
   // glibc gives a freed block above its mmap threshold back to the kernel, so every
   // factorisation, selected inverse and block of solves faulted its pages in and had them zeroed
   // again: 15 % of a 32 x 32 grid's run. 32 MiB is the ceiling of glibc's own sliding

@@ -50,7 +50,47 @@ std::optional<std::string> write_in_place(const std::string& path, std::string_v
   return std::nullopt;
 }
 
+// Whether a new file can be made in `directory`: made (exclusively, under a temporary name) and
+// removed at once.
+std::optional<std::string> directory_takes_files(const fs::path& directory) {
+  std::string name = (directory / ".inertc-probe-XXXXXX").string();
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0) return system_words(errno);
+  ::close(fd);
+  ::unlink(name.c_str());
+  return std::nullopt;
+}
+
 }  // namespace
+
+std::optional<std::string> output_file_problem(const std::string& path) {
+  if (path.empty()) return "no file name";
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return "it is a directory";
+  if (fs::exists(path, ec)) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) return system_words(errno);
+    ::close(fd);
+    return std::nullopt;
+  }
+  fs::path directory = fs::path(path).parent_path();
+  if (directory.empty()) directory = ".";
+  if (!fs::is_directory(directory, ec))
+    return fs::exists(directory, ec) ? system_words(ENOTDIR) : system_words(ENOENT);
+  return directory_takes_files(directory);
+}
+
+std::optional<std::string> output_directory_problem(const std::string& path) {
+  if (path.empty()) return "no directory name";
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return directory_takes_files(path);
+  if (fs::exists(path, ec)) return system_words(ENOTDIR);
+  fs::path parent = fs::path(path).parent_path();
+  if (parent.empty()) parent = ".";
+  if (!fs::is_directory(parent, ec))
+    return fs::exists(parent, ec) ? system_words(ENOTDIR) : system_words(ENOENT);
+  return directory_takes_files(parent);
+}
 
 std::optional<std::string> write_output_file(const std::string& path, std::string_view text) {
   if (path.empty()) return "no file name";

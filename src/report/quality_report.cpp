@@ -21,9 +21,14 @@ Json number_or_null(double v) {
   return std::isfinite(v) ? Json(v) : Json(nullptr);
 }
 
+// A length change over its length as 1:a to four significant digits: the ten digits of
+// 1:7794716886 said nothing the first four do not, and their last ones followed the rounding of
+// the sums that made them.
 std::string ratio_text(double ratio) {
   if (!(ratio > 0.0)) return "-";
-  return fmt::format("1:{:.0f}", 1.0 / ratio);
+  const double a = 1.0 / ratio;
+  if (a < 9999.5) return fmt::format("1:{:.0f}", a);
+  return fmt::format("1:{:.3E}", a);
 }
 
 // Readings sorted by decreasing T_q (testable ones), the earlier card on a tie.

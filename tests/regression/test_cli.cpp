@@ -205,7 +205,7 @@ TEST_CASE("Ranges and bad numbers are said plainly, prefixed by the program", "[
   CHECK(shard.err.rfind("inertc: --shard: expected K/N", 0) == 0);
 }
 
-TEST_CASE("- is standard input for the deck and standard output for one output file", "[cli]") {
+TEST_CASE("A DECK of - is standard input, an output FILE of - standard output", "[cli]") {
   const std::string deck = read_file(kArizona);
   const auto named = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --check '" + kArizona + "'");
   const auto dash = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --check -", deck);

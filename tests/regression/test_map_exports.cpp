@@ -414,8 +414,10 @@ TEST_CASE("inertc writes the exports it is asked for; an unwritable one is exit 
   const auto bad = inertc::test::run_process(inertc::test::kInertcCommand + " --kml '" +
                                              (dir / "no/such/dir/a.kml").string() + "' '" +
                                              INERTC_DATA_DIR "/arizona.dat'");
+  // Found before the adjustment, with the system's reason: nothing is computed or printed.
   CHECK(bad.exit_code == 64);
-  CHECK(bad.err.find("cannot write the KML file") != std::string::npos);
-  CHECK(bad.out.find("ADJUSTED POSITIONS") != std::string::npos);
+  CHECK(bad.err.find("cannot write the --kml file") != std::string::npos);
+  CHECK(bad.err.find("No such file or directory") != std::string::npos);
+  CHECK(bad.out.empty());
   fs::remove_all(dir);
 }

@@ -393,16 +393,17 @@ TEST_CASE("Without gnuplot the adjustment runs, the data are written, the listin
   fs::remove_all(run.dir);
 }
 
-TEST_CASE("A --plots directory that cannot be made: the listing is printed, exit 64", "[plots]") {
+TEST_CASE("A --plots directory that cannot be made fails at once, before the adjustment",
+          "[plots]") {
   const fs::path file =
       fs::temp_directory_path() / ("inertc-plots-" + std::to_string(::getpid()) + "-file");
   { std::ofstream(file) << "a file, not a directory\n"; }
   const auto run = run_process(kExe + " --plots '" + (file / "sub").string() + "' '" +
                                INERTC_DATA_DIR + "/arizona.dat'");
   CHECK(run.exit_code == 64);
-  CHECK(run.out.find("PLOTS NOT WRITTEN: cannot create the directory") != std::string::npos);
-  CHECK(run.out.find("END OF INERTC") != std::string::npos);
-  CHECK(run.err.find("cannot create the directory") != std::string::npos);
+  CHECK(run.out.empty());  // found before anything is read: no adjustment, no listing
+  CHECK(run.err == "inertc: cannot write the --plots directory \"" + (file / "sub").string() +
+                       "\": Not a directory\n");
   fs::remove(file);
 }
 

@@ -21,6 +21,16 @@ namespace inertc {
 [[nodiscard]] std::optional<std::string> write_output_file(const std::string& path,
                                                            std::string_view text);
 
+/// Why `path` could not be written, found before the run makes anything to write: an existing
+/// file is opened for writing (and left as it was), a new one is created in its directory as a
+/// temporary file and removed again. Nothing when it can be written. (A full disk still shows only
+/// when the file is written.) So that an unwritable --json costs no adjustment.
+[[nodiscard]] std::optional<std::string> output_file_problem(const std::string& path);
+
+/// The same for an output directory (--plots DIR): one that exists must take a new file, one that
+/// does not must have a parent that does (the run creates it).
+[[nodiscard]] std::optional<std::string> output_directory_problem(const std::string& path);
+
 /// A file named on the command line, by the option that named it (`--json`, `DECK`).
 struct NamedFile {
   std::string option;
