@@ -12,7 +12,8 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake" "/usr/share/cmake/geographiclib")
 
-# Every dependency is a Debian 12 package listed in cmake/debian-packages.txt.
+# Every dependency is a Debian 12 package listed in cmake/debian-packages.txt (the tests'
+# additions in cmake/debian-packages-test.txt).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CHOLMOD REQUIRED)
 find_package(GeographicLib REQUIRED)
@@ -21,7 +22,8 @@ find_package(fmt 9 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # CHOLMOD runs OpenMP teams; the study (src/study/study.cpp) limits them to one thread inside its
-# own worker threads, which already use every core (GCC's libgomp, no extra package).
+# own worker threads, as many as OMP_NUM_THREADS or the CPU affinity allow (threads.hpp; GCC's
+# libgomp, no extra package).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 # The selected inverse (src/solve/selected_inverse.cpp) calls BLAS-3 and LAPACK kernels itself, as
 # CHOLMOD does; both resolve at run time to Debian's libblas.so.3 / liblapack.so.3, which are
@@ -60,6 +62,10 @@ install(TARGETS inertc inertc-sim RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(FILES docs/man/inertc.1 docs/man/inertc-sim.1 DESTINATION "${CMAKE_INSTALL_MANDIR}/man1")
 install(FILES docs/man/inertc-deck.5 DESTINATION "${CMAKE_INSTALL_MANDIR}/man5")
 install(FILES README.md DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+# The licence as Debian wants it in every package (machine-readable, with the dependencies'),
+# and its full text.
+install(FILES cmake/copyright DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+install(FILES LICENSE DESTINATION "${CMAKE_INSTALL_DOCDIR}")
 install(FILES data/DECK-FORMAT.md data/README.md DESTINATION "${CMAKE_INSTALL_DOCDIR}/data")
 install(DIRECTORY docs/ DESTINATION "${CMAKE_INSTALL_DOCDIR}/docs" FILES_MATCHING PATTERN "*.md")
 install(DIRECTORY data/figures/ DESTINATION "${CMAKE_INSTALL_DOCDIR}/data/figures"
@@ -67,6 +73,9 @@ install(DIRECTORY data/figures/ DESTINATION "${CMAKE_INSTALL_DOCDIR}/data/figure
 file(GLOB INERTC_SHIPPED_DECKS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/data/*.dat"
      "${CMAKE_CURRENT_SOURCE_DIR}/data/*.truth.json")
 install(FILES ${INERTC_SHIPPED_DECKS} DESTINATION "${CMAKE_INSTALL_DATADIR}/inertc")
+# The JSON contract of --json (docs/inertc.schema.json), beside the decks, for scripts to validate
+# against.
+install(FILES docs/inertc.schema.json DESTINATION "${CMAKE_INSTALL_DATADIR}/inertc")
 
 # `cpack -G DEB` in the build directory makes the Debian package. Its Depends are found by
 # dpkg-shlibdeps from the shared libraries the executables link (CHOLMOD, GeographicLib, fmt,
@@ -83,6 +92,8 @@ string(CONCAT CPACK_PACKAGE_DESCRIPTION
        "inertc-sim writes simulated decks.")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_PACKAGE_LICENSE "GPL-3.0-or-later")
+set(CPACK_RESOURCE_FILE_LICENSE "${CMAKE_CURRENT_SOURCE_DIR}/LICENSE")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox")
 set(CPACK_STRIP_FILES ON)

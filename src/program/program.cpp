@@ -1,13 +1,15 @@
 #include "inertc/program/program.hpp"
 
 #include <malloc.h>
-#include <omp.h>
 
 #include <array>
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <optional>
 #include <sstream>
@@ -58,7 +60,14 @@ std::string size_in_words(std::size_t bytes) {
 // Writes `text` to `path` whole (output_file.hpp); false (with the message naming `what` and
 // the system's reason on `err`) when it cannot.
 bool write_text_file(const std::string& path, const std::string& text, std::string_view what,
-                     std::ostream& err) {
+                     std::ostream& out, std::ostream& err) {
+  if (path == kStandardStream) {  // in the listing's place (main allows one such file)
+    out << text;
+    out.flush();
+    if (out) return true;
+    err << "inertc: cannot write the " << what << " file to standard output\n";
+    return false;
+  }
   const std::optional<std::string> failure = write_output_file(path, text);
   if (!failure) return true;
   err << "inertc: cannot write the " << what << " file \"" << path << "\": " << *failure << '\n';
@@ -66,16 +75,17 @@ bool write_text_file(const std::string& path, const std::string& text, std::stri
 }
 
 // Writes a JSON document to `path`; false (with the message on `err`) when it cannot.
-bool write_json_file(const std::string& path, const Json& document, std::ostream& err) {
+bool write_json_file(const std::string& path, const Json& document, std::ostream& out,
+                     std::ostream& err) {
   std::ostringstream text;
   write_json(text, document);
-  return write_text_file(path, text.str(), "JSON", err);
+  return write_text_file(path, text.str(), "JSON", out, err);
 }
 
 // --bluebook, --geojson, --kml, --csv: each a pure function of the results. Every file asked
 // for is tried, so that one unwritable path does not keep the others from being written.
 bool write_exports(const Deck& deck, const RunResults& results, const ExportRequest& exports,
-                   const RunTime& when, std::ostream& err) {
+                   const RunTime& when, std::ostream& out, std::ostream& err) {
   const NetworkMap& map = results.network;
   bool ok = true;
   if (!exports.bluebook_path.empty()) {
@@ -86,17 +96,17 @@ bool write_exports(const Deck& deck, const RunResults& results, const ExportRequ
                    {map.scheme, when.utc_seconds,
                     static_cast<int>(results.adjustment.iterations.size()), map.converged},
                    text);
-    ok = write_text_file(exports.bluebook_path, text.str(), "Blue Book", err) && ok;
+    ok = write_text_file(exports.bluebook_path, text.str(), "Blue Book", out, err) && ok;
   }
   if (!exports.geojson_path.empty()) {
     std::ostringstream text;
     write_json(text, geojson_document(map));
-    ok = write_text_file(exports.geojson_path, text.str(), "GeoJSON", err) && ok;
+    ok = write_text_file(exports.geojson_path, text.str(), "GeoJSON", out, err) && ok;
   }
   if (!exports.kml_path.empty())
-    ok = write_text_file(exports.kml_path, kml_document(map), "KML", err) && ok;
+    ok = write_text_file(exports.kml_path, kml_document(map), "KML", out, err) && ok;
   if (!exports.csv_path.empty())
-    ok = write_text_file(exports.csv_path, stations_csv(map), "CSV", err) && ok;
+    ok = write_text_file(exports.csv_path, stations_csv(map), "CSV", out, err) && ok;
   return ok;
 }
 
@@ -154,14 +164,18 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
   bool plots_io_error = false;
   const std::vector<std::string> notes =
       make_plots(request.plots, deck, results, err, plots_io_error);
-  Listing listing(out, {deck.title, when.utc_seconds});
-  write_listing(listing, deck, results, {text, !when.reproducible});
-  write_end(listing, results.adjustments(), processor_seconds(when), notes);
-  const bool listing_ok = listing_written(out, err);
+  bool listing_ok = true;
+  if (!file_on_standard_output(request)) {
+    Listing listing(out, {deck.title, when.utc_seconds});
+    write_listing(listing, deck, results, {text, !when.reproducible});
+    write_end(listing, results.adjustments(), processor_seconds(when), notes);
+    listing_ok = listing_written(out, err);
+  }
   if (!request.json_path.empty() &&
-      !write_json_file(request.json_path, results_json(deck, results, !when.reproducible), err))
+      !write_json_file(request.json_path, results_json(deck, results, !when.reproducible), out,
+                       err))
     return kExitUsage;
-  if (!write_exports(deck, results, request.exports, when, err)) return kExitUsage;
+  if (!write_exports(deck, results, request.exports, when, out, err)) return kExitUsage;
   if (!results.adjustment.converged) {
     err << "inertc: " << convergence_failure(deck, results.adjustment) << '\n';
     return kExitAdjustmentFailed;
@@ -205,8 +219,8 @@ int run_compare(const std::vector<std::string>& paths, const std::string& json_p
       return kExitDeckErrors;
     }
     if (!text) {
-      err << "inertc: cannot read the table of prior results \"" << path << "\""
-          << (is_directory(path) ? ": it is a directory" : "") << '\n';
+      err << "inertc: cannot read the table of prior results \"" << path
+          << "\": " << unreadable_reason(path) << '\n';
       return kExitUsage;
     }
     texts.push_back(std::move(*text));
@@ -237,18 +251,18 @@ int run_compare(const std::vector<std::string>& paths, const std::string& json_p
     err << "inertc: " << e.what() << '\n';
     return kExitDeckErrors;
   }
-  Listing listing(out, {"MERGED ALLOCATION SEARCH: " + std::to_string(paths.size()) + " SHARDS",
-                        when.utc_seconds});
-  listing.section(Section::Study);
-  write_allocation_search(listing, search, false);
-  write_end(listing, 0, processor_seconds(when));
-  if (!listing_written(out, err)) return kExitUsage;
+  if (json_path != kStandardStream) {
+    Listing listing(out, {"MERGED ALLOCATION SEARCH: " + std::to_string(paths.size()) + " SHARDS",
+                          when.utc_seconds});
+    listing.section(Section::Study);
+    write_allocation_search(listing, search, false);
+    write_end(listing, 0, processor_seconds(when));
+    if (!listing_written(out, err)) return kExitUsage;
+  }
   if (!json_path.empty()) {
-    Json document;
-    document["program"] = "inertc";
-    document["version"] = INERTC_VERSION;
+    Json document = document_head();
     document["search"] = search_json(search);
-    if (!write_json_file(json_path, document, err)) return kExitUsage;
+    if (!write_json_file(json_path, document, out, err)) return kExitUsage;
   }
   return 0;
 }
@@ -265,8 +279,8 @@ int run_compare(const std::string& path, const std::string& json_path, double al
     return kExitDeckErrors;
   }
   if (!table) {
-    err << "inertc: cannot read the table of prior results \"" << path << "\""
-        << (is_directory(path) ? ": it is a directory" : "") << '\n';
+    err << "inertc: cannot read the table of prior results \"" << path
+        << "\": " << unreadable_reason(path) << '\n';
     return kExitUsage;
   }
   Study study;
@@ -276,11 +290,14 @@ int run_compare(const std::string& path, const std::string& json_path, double al
     err << path << ": " << e.what() << '\n';
     return kExitDeckErrors;
   }
-  Listing listing(out, {"COMPARISON OF PRIOR RESULTS: " + path, when.utc_seconds});
-  write_study(listing, study, nullptr);
-  write_end(listing, 0, processor_seconds(when));
-  const bool listing_ok = listing_written(out, err);
-  if (!json_path.empty() && !write_json_file(json_path, compare_json(study), err))
+  bool listing_ok = true;
+  if (json_path != kStandardStream) {
+    Listing listing(out, {"COMPARISON OF PRIOR RESULTS: " + path, when.utc_seconds});
+    write_study(listing, study, nullptr);
+    write_end(listing, 0, processor_seconds(when));
+    listing_ok = listing_written(out, err);
+  }
+  if (!json_path.empty() && !write_json_file(json_path, compare_json(study), out, err))
     return kExitUsage;
   return listing_ok ? kExitSuccess : kExitUsage;
 }
@@ -329,7 +346,29 @@ std::optional<std::string> read_stream(std::istream& in, std::size_t limit) {
   }
 }
 
+std::string unreadable_reason(const std::string& path) {
+  if (is_directory(path)) return "it is a directory";
+  errno = 0;
+  if (std::FILE* file = std::fopen(path.c_str(), "rb")) {
+    // Opened now: what failed was the reading (EIO), or the file came into being since.
+    const bool failed = std::fgetc(file) == EOF && std::ferror(file);
+    const int error = errno;
+    std::fclose(file);
+    return failed && error != 0 ? system_reason(error) : "it could not be read";
+  }
+  return system_reason(errno);
+}
+
+bool file_on_standard_output(const AdjustmentRequest& request) {
+  for (const std::string* path :
+       {&request.json_path, &request.exports.bluebook_path, &request.exports.geojson_path,
+        &request.exports.kml_path, &request.exports.csv_path})
+    if (*path == kStandardStream) return true;
+  return false;
+}
+
 std::optional<std::string> read_text_file(const std::string& path, std::size_t limit) {
+  if (path == kStandardStream) return read_stream(std::cin, limit);
   if (is_directory(path)) return std::nullopt;
   std::error_code ignored;
   if (std::filesystem::is_regular_file(path, ignored)) {
@@ -365,10 +404,14 @@ PlotsRequest plots_from_environment(const char* path, const char* gnuplot, const
 }
 
 void configure_process() {
-  // One OpenMP thread (CHOLMOD, OpenBLAS) unless OMP_NUM_THREADS asks for more: libgomp's idle
-  // threads spin, and on a loaded machine that spinning cost 17 times the processor time of a
+  // One OpenMP thread for CHOLMOD and OpenBLAS whatever the thread setting: their kernels' sums
+  // run in an order that depends on the team (OpenBLAS's parallel potrf blocks by it), so that
+  // V'PV of data/arizona-study.dat changed in its 13th digit, and 15,014 JSON numbers and 53
+  // listing lines with it, between 1 and 2 threads. The setting (available_threads) goes to
+  // inertc's own pools, whose tasks are independent and gathered in a fixed order. libgomp's
+  // idle threads also spin: on a loaded machine that cost 17 times the processor time of a
   // one-thread run of a 32 x 32 grid (README: speed, memory and threads).
-  if (!std::getenv("OMP_NUM_THREADS") || omp_get_max_threads() == 1) use_one_solver_thread();
+  use_one_solver_thread();
   // glibc gives a freed block above its mmap threshold back to the kernel, so every
   // factorisation, selected inverse and block of solves faulted its pages in and had them zeroed
   // again: 15 % of a 32 x 32 grid's run. 32 MiB is the ceiling of glibc's own sliding
