@@ -20,6 +20,8 @@ find_package(Boost 1.74 REQUIRED)
 find_package(fmt 9 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# PROJ places the map exports on WGS 84 and gives --crs its projected coordinates.
+find_package(PROJ 9 REQUIRED CONFIG)
 # CHOLMOD runs OpenMP teams; the study (src/study/study.cpp) limits them to one thread inside its
 # own worker threads, which already use every core (GCC's libgomp, no extra package).
 find_package(OpenMP REQUIRED COMPONENTS CXX)

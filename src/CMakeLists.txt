@@ -112,7 +112,7 @@ inertc_add_stage(adjustment AFTER inertc_solve PRIVATE Boost::headers fmt::fmt)
 inertc_add_stage(quality AFTER inertc_adjustment PRIVATE Boost::headers fmt::fmt)
 inertc_add_stage(study AFTER inertc_quality)
 inertc_add_stage(simulator AFTER inertc_study PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
-inertc_add_stage(results AFTER inertc_simulator PRIVATE fmt::fmt)
+inertc_add_stage(results AFTER inertc_simulator PRIVATE fmt::fmt PROJ::proj)
 inertc_add_stage(report AFTER inertc_results PUBLIC nlohmann_json::nlohmann_json
                  PRIVATE fmt::fmt)
 inertc_add_stage(program AFTER inertc_report PRIVATE fmt::fmt OpenMP::OpenMP_CXX)

@@ -49,8 +49,9 @@ int main(int argc, char** argv) {
                "read and check the deck, print sections 1, 2 and the end");
   app.add_option("--json", request.json_path, "also write the results as JSON to FILE")
       ->option_text("FILE");
-  app.add_option("--bluebook", request.exports.bluebook_path,
-                 "also write the adjusted positions of every station as *80* cards to FILE")
+  app.add_option(
+         "--bluebook", request.exports.bluebook_path,
+         "also write the adjusted positions of every station as NGS *80* and *86* records to FILE")
       ->option_text("FILE");
   app.add_option("--geojson", request.exports.geojson_path,
                  "also write the network (stations, legs, section 9's lines) as GeoJSON to FILE")
@@ -58,6 +59,10 @@ int main(int argc, char** argv) {
   app.add_option("--kml", request.exports.kml_path,
                  "also write the network with its 95 % error ellipses as KML to FILE")
       ->option_text("FILE");
+  app.add_option("--crs", request.crs,
+                 "also give the adjusted positions in the projected CRS (UTM, State Plane: "
+                 "EPSG:26912, EPSG:2223), with grid convergence and scale factor")
+      ->option_text("EPSG:NNNN");
   app.add_option("--csv", request.exports.csv_path,
                  "also write the adjusted stations as CSV to FILE")
       ->option_text("FILE");

@@ -88,6 +88,7 @@ class DeckBuilder {
     if (records_seen_++ == 0 && card.code() != "*AA*" && counts_.first_title_line == 0)
       error(card, layout::kCode, "an *AA* title record as the first record");
     std::visit([&](const auto& data) { on(card, data); }, r.data);
+    previous_record_line_ = card.line();
   }
 
   Deck finish();
@@ -98,6 +99,7 @@ class DeckBuilder {
   void on(const Card& card, const DatumRecord& rec);
   void on(const Card& card, const OptionRecord& rec);
   void on(const Card& card, const StationRecord& rec);
+  void on(const Card& card, const HeightRecord& rec);
   void on(const Card& card, const HeldRecord& rec);
   void on(const Card& card, const SchemeRecord& rec);
   void on(const Card& card, const ControlRecord& rec);
@@ -133,6 +135,8 @@ class DeckBuilder {
   int scheme_line_ = 0;
   int first_leg_line_ = 0;
   std::map<int, int> station_lines_;         ///< SSN -> line of its `*80*`
+  int previous_record_line_ = 0;             ///< the card before this one (the `*86*` rule)
+  int last_station_line_ = 0;                ///< the last `*80*` taken
   std::map<int, int> held_lines_;            ///< SSN -> line of its `*FX*`
   std::map<int, int> leg_lines_;             ///< leg number -> line of its `*LG*`
   std::map<std::string, int> option_lines_;  ///< key -> line that set it
@@ -235,6 +239,37 @@ void DeckBuilder::on(const Card& card, const StationRecord& rec) {
     return;
   }
   deck_.network.stations.push_back(*rec.station);
+  last_station_line_ = card.line();
+}
+
+// NGS writes each `*86*` right after the `*80*` it belongs to (Blue Book Volume I); its
+// orthometric height is the station's elevation, to the millimetre of its three decimals.
+void DeckBuilder::on(const Card& card, const HeightRecord& rec) {
+  if (!before_first_leg(card) || !rec.ssn) return;
+  Station* station = deck_.network.stations.empty() ? nullptr : &deck_.network.stations.back();
+  if (station == nullptr || last_station_line_ != previous_record_line_ ||
+      station->ssn != *rec.ssn) {
+    error(card, layout::height::kSsn,
+          station == nullptr || last_station_line_ != previous_record_line_
+              ? "an *86* record right after the *80* record of its station"
+              : fmt::format("the SSN of the *80* record just before it ({})", station->ssn));
+    return;
+  }
+  if (station->elevation_source == Station::ElevationSource::Ngs86) {
+    error(card, layout::kCode, "one *86* record per station");
+    return;
+  }
+  if (station->elevation_source != Station::ElevationSource::NgsCurrent) {
+    error(card, layout::height::kOrthometricHeight,
+          fmt::format("columns 70-76 of the *80* record on line {} blank when an *86* record "
+                      "gives the height",
+                      station->line));
+    return;
+  }
+  if (!rec.orthometric_height) return;  // no height: the *80* stays without one
+  station->elevation = *rec.orthometric_height;
+  station->elevation_decimals = 3;
+  station->elevation_source = Station::ElevationSource::Ngs86;
 }
 
 void DeckBuilder::on(const Card& card, const HeldRecord& rec) {

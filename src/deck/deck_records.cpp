@@ -374,22 +374,75 @@ std::optional<int> read_ssn(const Card& card, const Field& f, Diagnostics& diags
   return diags.take(read_integer(card, f, Justify::Right, 1, static_cast<int>(largest_number(f))));
 }
 
+/// An NGS number with implied decimals: digits right-justified in the field, blanks on the
+/// left, a '-' just left of the first digit when negative (Blue Book Volume I).
+std::optional<double> read_implied(const Card& card, const Field& f, int decimals,
+                                   std::string_view shape, Diagnostics& diags) {
+  const std::string_view raw = card.text(f);
+  const std::string core = card.trimmed(f);
+  std::string_view digits = core;
+  const bool negative = !digits.empty() && digits.front() == '-';
+  if (negative) digits.remove_prefix(1);
+  const bool ok =
+      !digits.empty() && raw.back() != ' ' &&
+      std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (!ok) {
+    diags.add(card.error(
+        f, fmt::format("{} right-justified, {} implied decimals, '-' before the first digit if "
+                       "negative",
+                       shape, decimals)));
+    return std::nullopt;
+  }
+  double value = static_cast<double>(std::stoll(std::string(digits)));
+  for (int k = 0; k < decimals; ++k) value /= 10.0;
+  return negative ? -value : value;
+}
+
+/// The three layouts of the `*80*` elevation (card_layout.hpp): a decimal point anywhere in
+/// 70-76 is inertc's; 70-76 blank is NGS's current layout (the height comes on `*86*`); else
+/// the 1987 layout, `EEEEee` in 70-75 and a code in 76.
+template <typename f>
+void decode_station_elevation(const Card& card, Station& s, Diagnostics& diags) {
+  if (card.blank(f::kElevation)) {
+    s.elevation_source = Station::ElevationSource::NgsCurrent;
+    return;
+  }
+  if (card.text(f::kElevation).find('.') != std::string_view::npos) {
+    if (const auto elev = diags.take(read_explicit(card, f::kElevation, true))) {
+      s.elevation = elev->value;
+      s.elevation_decimals = elev->decimals;
+    }
+    return;
+  }
+  s.elevation_source = Station::ElevationSource::Ngs1987;
+  const char code = card.text(f::kElevationCode1987).front();
+  if (code >= '0' && code <= '9') {
+    // A digit in 76: an inertc elevation without its decimal point, not an NGS code.
+    diags.add(card.error(f::kElevation,
+                         "an elevation with a decimal point in 70-76 (inertc), EEEEee in 70-75 "
+                         "and a letter code or blank in 76 (NGS 1987), or blank (NGS, *86*)"));
+    return;
+  }
+  if (const auto elev = read_implied(card, f::kElevation1987, 2, "EEEEee", diags)) {
+    s.elevation = *elev;
+    s.elevation_decimals = 2;
+  }
+}
+
 template <typename f>
 StationRecord decode_station(const Card& card, Diagnostics& diags) {
   const auto ssn = read_ssn(card, f::kSsn, diags);
   const auto lat = signed_angle(card, f::kLatitude, f::kLatitudeHemisphere, 2, 90, "NS", diags);
   const auto lon = signed_angle(card, f::kLongitude, f::kLongitudeHemisphere, 3, 180, "EW", diags);
-  const auto elev = diags.take(read_explicit(card, f::kElevation, true));
-  check_blank(card, f::kUnused, diags);
-  if (!ssn) return {};
   Station s;
+  decode_station_elevation<f>(card, s, diags);
+  if (!ssn) return {};
   s.ssn = *ssn;
   s.name = card.trimmed_right(f::kName);
   s.latitude = lat.value_or(0.0);
   s.longitude = lon.value_or(0.0);
-  s.elevation = elev ? elev->value : 0.0;
-  s.elevation_decimals = elev ? elev->decimals : 0;
   s.state_code = card.trimmed(f::kStateCode);
+  s.order_type = card.trimmed(f::kOrderType);
   s.line = card.line();
   s.sequence = card.trimmed(layout::kSequence);
   return {s};
@@ -405,6 +458,23 @@ std::optional<double> read_sd(const Card& card, const Field& f, Diagnostics& dia
     return std::nullopt;
   }
   return v ? std::optional<double>(v->value) : std::nullopt;
+}
+
+HeightRecord decode_height(const Card& card, Numbering numbering, Diagnostics& diags) {
+  using f = layout::height;
+  if (numbering == Numbering::Wide) {
+    diags.add(card.error(f::kSsn,
+                         "no *86* record under NUMBERS=WIDE (NGS's *86* holds a 4-digit SSN in "
+                         "columns 11-14)",
+                         card.trimmed(f::kSsn)));
+    return {};
+  }
+  HeightRecord rec;
+  rec.ssn = read_ssn(card, f::kSsn, diags);
+  check_blank(card, f::kBlank, diags);
+  if (!card.blank(f::kOrthometricHeight))
+    rec.orthometric_height = read_implied(card, f::kOrthometricHeight, 3, "MMMMmmm", diags);
+  return rec;
 }
 
 template <typename f>
@@ -604,6 +674,7 @@ RecordData decode_card(const Card& card, Numbering numbering, Diagnostics& diags
   if (code == "*80*")
     return wide ? decode_station<layout::station_wide>(card, diags)
                 : decode_station<layout::station>(card, diags);
+  if (code == "*86*") return decode_height(card, numbering, diags);
   if (code == "*FX*")
     return wide ? decode_held<layout::held_wide>(card, diags)
                 : decode_held<layout::held>(card, diags);

@@ -154,6 +154,7 @@ void write_station(const Station& s, CardWriter& w) {
   put_angle(c, f::kLongitude, f::kLongitudeHemisphere, s.longitude, 3, 'E', 'W');
   c.put(f::kElevation, elevation_field(s.elevation, s.elevation_decimals));
   c.put(f::kStateCode, s.state_code);
+  c.put(f::kOrderType, s.order_type);
   w.emit(c);
 }
 
@@ -277,6 +278,30 @@ void write_station_cards(const std::vector<Station>& stations, std::ostream& out
       write_station<layout::station_wide>(s, w);
     else
       write_station<layout::station>(s, w);
+  }
+}
+
+void write_ngs_station_cards(const std::vector<Station>& stations, std::ostream& out) {
+  CardWriter w(out);
+  using f = layout::station;
+  using h = layout::height;
+  for (const Station& s : stations) {
+    CardImage c = w.card("*80*");
+    c.put(f::kSsn, fmt::format("{:04}", s.ssn));  // NGS writes the SSN with its zeros: 0008
+    c.put(f::kName, s.name);
+    put_angle(c, f::kLatitude, f::kLatitudeHemisphere, s.latitude, 2, 'N', 'S');
+    put_angle(c, f::kLongitude, f::kLongitudeHemisphere, s.longitude, 3, 'E', 'W');
+    c.put(f::kStateCode, s.state_code);
+    c.put(f::kOrderType, s.order_type);
+    w.emit(c);
+    CardImage height = w.card("*86*");
+    height.put(h::kSsn, fmt::format("{:04}", s.ssn));
+    const long long mm = std::llround(s.elevation * 1000.0);
+    // 7 columns: 9999.999 m at most, -999.999 m at least (the sign takes a column); a height
+    // outside (none on Earth) is left blank rather than cut.
+    if (mm <= largest_number(h::kOrthometricHeight) && mm >= -999'999)
+      height.put(h::kOrthometricHeight, std::to_string(mm));
+    w.emit(height);
   }
 }
 

@@ -27,6 +27,7 @@
 #include "inertc/report/plots.hpp"
 #include "inertc/report/search_report.hpp"
 #include "inertc/report/stations_csv.hpp"
+#include "inertc/results/map_datum.hpp"
 #include "inertc/results/planner.hpp"
 #include "inertc/results/run_results.hpp"
 #include "inertc/solve/solver.hpp"
@@ -75,26 +76,35 @@ bool write_json_file(const std::string& path, const Json& document, std::ostream
 // --bluebook, --geojson, --kml, --csv: each a pure function of the results. Every file asked
 // for is tried, so that one unwritable path does not keep the others from being written.
 bool write_exports(const Deck& deck, const RunResults& results, const ExportRequest& exports,
-                   const RunTime& when, std::ostream& err) {
+                   const RunTime& /*when*/, std::ostream& err) {
   const NetworkMap& map = results.network;
   bool ok = true;
   if (!exports.bluebook_path.empty()) {
     std::vector<AdjustedStation> stations;
     for (const MapStation& s : map.stations) stations.push_back(s.adjusted);
     std::ostringstream text;
-    write_bluebook(deck, stations,
-                   {map.scheme, when.utc_seconds,
-                    static_cast<int>(results.adjustment.iterations.size()), map.converged},
-                   text);
+    write_bluebook(deck, stations, text);
     ok = write_text_file(exports.bluebook_path, text.str(), "Blue Book", err) && ok;
   }
-  if (!exports.geojson_path.empty()) {
-    std::ostringstream text;
-    write_json(text, geojson_document(map));
-    ok = write_text_file(exports.geojson_path, text.str(), "GeoJSON", err) && ok;
+  if (!exports.geojson_path.empty() || !exports.kml_path.empty()) {
+    // RFC 7946 and KML mean WGS 84: the map goes there first (run_deck checked the datum).
+    const NetworkMap wgs84 =
+        on_wgs84(map, map_datum_epsg(deck.ellipsoid, deck.ellipsoid_from_deck));
+    if (!exports.geojson_path.empty()) {
+      std::ostringstream text;
+      write_json(text, geojson_document(wgs84));
+      ok = write_text_file(exports.geojson_path, text.str(), "GeoJSON", err) && ok;
+      for (const MapLayer layer : kMapLayers) {
+        std::ostringstream layer_text;
+        write_json(layer_text, geojson_layer(wgs84, layer));
+        ok = write_text_file(geojson_layer_path(exports.geojson_path, layer), layer_text.str(),
+                             "GeoJSON", err) &&
+             ok;
+      }
+    }
+    if (!exports.kml_path.empty())
+      ok = write_text_file(exports.kml_path, kml_document(wgs84), "KML", err) && ok;
   }
-  if (!exports.kml_path.empty())
-    ok = write_text_file(exports.kml_path, kml_document(map), "KML", err) && ok;
   if (!exports.csv_path.empty())
     ok = write_text_file(exports.csv_path, stations_csv(map), "CSV", err) && ok;
   return ok;
@@ -385,6 +395,12 @@ int run_deck(std::string_view text, const AdjustmentRequest& request, const RunT
   try {
     const Deck read = read_deck(text);
     require_reading_coordinates(read, request.plan.has_value());
+    // The maps' datum is checked before the adjustment, not found wanting after it.
+    if (!request.check_only && request.shards == 0 &&
+        (!request.exports.geojson_path.empty() || !request.exports.kml_path.empty()))
+      (void)map_datum_epsg(read.ellipsoid, read.ellipsoid_from_deck);
+    if (!request.check_only && request.shards == 0 && !request.crs.empty())
+      (void)project(map_datum_epsg(read.ellipsoid, read.ellipsoid_from_deck), request.crs, {});
     if (request.check_only) return check(read, text, when, out, err);
     if (request.shards > 0) return shard(read, request, out, err);
     if (request.plan) {
@@ -395,14 +411,18 @@ int run_deck(std::string_view text, const AdjustmentRequest& request, const RunT
     // (listed as unobserved in section 1), which nothing else would determine.
     DeckChecks checks = check_deck(read, deck_check_options(read));
     const Deck deck = without_unobserved_stations(read);
-    return write_outputs(deck, text, compute_results(deck, std::move(checks)), request, when, out,
-                         err);
+    RunResults results = compute_results(deck, std::move(checks));
+    add_projection(results, results.printed_deck ? *results.printed_deck : deck, request.crs);
+    return write_outputs(deck, text, results, request, when, out, err);
   } catch (const DeckError& e) {
     for (const auto& diagnostic : e.diagnostics()) err << diagnostic.message() << '\n';
     return kExitDeckErrors;
   } catch (const AdjustmentError& e) {
     err << "inertc: " << e.what() << '\n';
     return kExitAdjustmentFailed;
+  } catch (const MapDatumError& e) {
+    err << "inertc: " << e.what() << '\n';
+    return kExitDeckErrors;
   }
 }
 

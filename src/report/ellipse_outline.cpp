@@ -20,7 +20,9 @@ std::vector<GeodeticPoint> ellipse_outline(const Ellipsoid& ellipsoid, GeodeticP
   outline.reserve(static_cast<std::size_t>(points) + 1);
   for (int i = 0; i <= points; ++i) {
     const int k = i == points ? 0 : i;  // the ring closes on exactly its first point
-    const double t = 2.0 * std::numbers::pi * k / points;
+    // Counter-clockwise (north, west, south, east as seen from above): the exterior ring of
+    // RFC 7946 3.1.6 and of KML, as GIS tools take it for the outside of the polygon.
+    const double t = -2.0 * std::numbers::pi * k / points;
     // The semi-major axis points at the azimuth (clockwise from north), the minor 90 deg on.
     const double north = a * std::cos(t) * ca - b * std::sin(t) * sa;
     const double east = a * std::cos(t) * sa + b * std::sin(t) * ca;

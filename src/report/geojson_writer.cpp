@@ -8,6 +8,7 @@
 
 #include "inertc/deck/angle.hpp"
 #include "inertc/deck/version.hpp"
+#include "inertc/report/ellipse_outline.hpp"
 
 namespace inertc {
 
@@ -153,14 +154,82 @@ Json line_feature(const NetworkMap& map, const MapLine& line) {
           {"properties", std::move(properties)}};
 }
 
+// The ellipse's ring, counter-clockwise as RFC 7946 3.1.6 asks of an exterior ring.
+Json ellipse_feature(const NetworkMap& map, const MapStation& m) {
+  const AdjustedStation& s = m.adjusted;
+  const ErrorEllipse& e = m.quality.confidence;
+  Json ring = Json::array();
+  for (const GeodeticPoint& p : ellipse_outline(map.ellipsoid, {s.latitude, s.longitude}, e, 1.0))
+    ring.push_back(Json::array({degrees(p.longitude), degrees(p.latitude)}));
+  Json properties{{"feature", "ellipse"},         {"ssn", s.ssn},
+                  {"probability", kConfidence},   {"semi_major_m", e.semi_major},
+                  {"semi_minor_m", e.semi_minor}, {"azimuth_deg", e.azimuth_degrees()}};
+  return {{"type", "Feature"},
+          {"id", fmt::format("ellipse-{}", s.ssn)},
+          {"geometry", {{"type", "Polygon"}, {"coordinates", Json::array({std::move(ring)})}}},
+          {"properties", std::move(properties)}};
+}
+
+Json features_of(const NetworkMap& map, MapLayer layer) {
+  Json features = Json::array();
+  switch (layer) {
+    case MapLayer::Stations:
+      for (const MapStation& s : map.stations) features.push_back(station_feature(s));
+      break;
+    case MapLayer::Ellipses:
+      for (const MapStation& s : map.stations) features.push_back(ellipse_feature(map, s));
+      break;
+    case MapLayer::Legs:
+      for (const MapLeg& leg : map.legs) features.push_back(leg_feature(map, leg));
+      break;
+    case MapLayer::Lines:
+      for (const MapLine& line : map.lines) features.push_back(line_feature(map, line));
+      break;
+  }
+  return features;
+}
+
+Json collection(const NetworkMap& map, Json features);
+
 }  // namespace
+
+const char* layer_name(MapLayer layer) {
+  switch (layer) {
+    case MapLayer::Stations:
+      return "stations";
+    case MapLayer::Ellipses:
+      return "ellipses";
+    case MapLayer::Legs:
+      return "legs";
+    case MapLayer::Lines:
+      return "lines";
+  }
+  return "";
+}
+
+std::string geojson_layer_path(const std::string& path, MapLayer layer) {
+  const auto slash = path.find_last_of('/');
+  const auto dot = path.find_last_of('.');
+  const bool extension = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  const std::string stem = extension ? path.substr(0, dot) : path;
+  return fmt::format("{}-{}{}", stem, layer_name(layer), extension ? path.substr(dot) : ".geojson");
+}
 
 Json geojson_document(const NetworkMap& map) {
   Json features = Json::array();
-  for (const MapStation& s : map.stations) features.push_back(station_feature(s));
-  for (const MapLeg& leg : map.legs) features.push_back(leg_feature(map, leg));
-  for (const MapLine& line : map.lines) features.push_back(line_feature(map, line));
+  for (const MapLayer layer :
+       {MapLayer::Stations, MapLayer::Legs, MapLayer::Lines, MapLayer::Ellipses})
+    for (Json& f : features_of(map, layer)) features.push_back(std::move(f));
+  return collection(map, std::move(features));
+}
 
+Json geojson_layer(const NetworkMap& map, MapLayer layer) {
+  return collection(map, features_of(map, layer));
+}
+
+namespace {
+
+Json collection(const NetworkMap& map, Json features) {
   Json document{{"type", "FeatureCollection"}, {"name", map.title}};
   if (!map.stations.empty()) {  // RFC 7946 5: west, south, east, north
     // West and east as longitude differences from the first station, so that a network across
@@ -184,15 +253,23 @@ Json geojson_document(const NetworkMap& map) {
              {"deck", map.title},
              {"scheme", map.scheme},
              {"converged", map.converged},
-             {"datum", map.ellipsoid.name()},
+             {"datum", map.wgs84 ? map.wgs84->source_datum : map.ellipsoid.name()},
              {"ellipsoid_a_m", map.ellipsoid.a()},
              {"ellipsoid_inverse_flattening", map.ellipsoid.inverse_flattening()},
-             {"datum_note", "positions on the deck's datum, not transformed to WGS 84"},
+             {"crs", map.wgs84 ? Json("EPSG:4326") : Json(nullptr)},
+             {"source_crs",
+              map.wgs84 ? Json(fmt::format("EPSG:{}", map.wgs84->source_epsg)) : Json(nullptr)},
+             {"transformation", map.wgs84 ? Json(operations_text(*map.wgs84)) : Json(nullptr)},
+             {"transformation_accuracy_m",
+              map.wgs84 && map.wgs84->accuracy_m ? Json(*map.wgs84->accuracy_m) : Json(nullptr)},
+             {"datum_note", datum_note(map)},
              {"ellipse_probability", kConfidence},
              {"fgcc_class", map.fgcc ? Json(std::string(map.fgcc->words())) : Json(nullptr)}};
   document["inertc"] = std::move(about);
   document["features"] = std::move(features);
   return document;
 }
+
+}  // namespace
 
 }  // namespace inertc

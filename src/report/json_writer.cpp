@@ -355,6 +355,23 @@ Json plan_json(const AccuracyAnalysis& design, const SurveyPlan& plan) {
   return j;
 }
 
+// FGDC-STD-007.2-1998, beside the FGCC classes of "accuracy" (fgdc_accuracy.hpp).
+Json fgdc_accuracy_json(const FgdcAccuracies& a) {
+  Json stations = Json::array();
+  for (const FgdcStationAccuracy& s : a.stations)
+    stations.push_back({{"ssn", s.ssn},
+                        {"network_cm", s.network_cm},
+                        {"local_cm", s.local_cm ? Json(*s.local_cm) : Json(nullptr)}});
+  Json lines = Json::array();
+  for (const FgdcLineAccuracy& l : a.lines)
+    lines.push_back({{"from", l.from_ssn}, {"to", l.to_ssn}, {"local_cm", l.local_cm}});
+  return {{"standard", "FGDC-STD-007.2-1998"},
+          {"confidence", 0.95},
+          {"unit", "cm"},
+          {"stations", std::move(stations)},
+          {"lines", std::move(lines)}};
+}
+
 Json results_json(const Deck& deck, const RunResults& results, bool print_times) {
   const AdjustmentResult& main = results.adjustment;
   Json adjustment = adjustment_json(deck, main);
@@ -364,6 +381,22 @@ Json results_json(const Deck& deck, const RunResults& results, bool print_times)
   adjustment["ordering"] = ordering_json(main.ordering_report, print_times);
   adjustment["error_ellipses"] = error_ellipses_json(results.station_quality);
   adjustment["relative_ellipses"] = relative_ellipses_json(results.relative_quality);
+  adjustment["fgdc_accuracy"] = fgdc_accuracy_json(results.fgdc);
+  if (results.projected) {
+    const ProjectedCoordinates& p = *results.projected;
+    Json positions = Json::array();
+    for (std::size_t k = 0; k < p.positions.size() && k < results.station_quality.size(); ++k)
+      positions.push_back({{"ssn", results.station_quality[k].ssn},
+                           {"easting", p.positions[k].easting},
+                           {"northing", p.positions[k].northing},
+                           {"convergence_deg", p.positions[k].convergence_deg},
+                           {"scale_factor", p.positions[k].scale_factor}});
+    adjustment["projected_coordinates"] = {{"crs", p.crs},
+                                           {"name", p.name},
+                                           {"unit", p.unit},
+                                           {"operation", p.operation},
+                                           {"stations", std::move(positions)}};
+  }
   adjustment["closures"] = closures_json(results.checks);
   adjustment["run_comparisons"] = run_comparisons_json(results.checks);
   Json geometry = Json::array();

@@ -161,11 +161,10 @@ std::string kml_document(const NetworkMap& map) {
   k += "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n";
   k += fmt::format("<name>{}</name>\n", markup_escaped(map.title));
   k += fmt::format(
-      "<description>inertc {}: scheme {}{}; datum {}, positions not transformed to WGS 84; "
-      "FGCC {}</description>\n",
-      INERTC_VERSION, markup_escaped(map.scheme), map.converged ? "" : " (NOT CONVERGED)",
-      markup_escaped(map.ellipsoid.name()),
-      map.fgcc ? map.fgcc->words() : "not classified (no lines)");
+      "<description>inertc {}: scheme {}{}; datum {}: {}; FGCC {}</description>\n", INERTC_VERSION,
+      markup_escaped(map.scheme), map.converged ? "" : " (NOT CONVERGED)",
+      markup_escaped(map.wgs84 ? map.wgs84->source_datum : map.ellipsoid.name()),
+      markup_escaped(datum_note(map)), map.fgcc ? map.fgcc->words() : "not classified (no lines)");
   k += kStyles;
   k += "<Folder><name>Stations</name>\n";
   for (const MapStation& s : map.stations) k += station_placemark(s);

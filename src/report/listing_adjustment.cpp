@@ -499,6 +499,8 @@ constexpr SectionEntry kSections[] = {
      [](Listing& l, const RunView& r) {
        write_adjusted_positions(l, r.deck, r.results.adjustment);
        write_station_ellipses(l, r.deck, r.results.station_quality);
+       if (r.results.projected)
+         write_projected_positions(l, r.results.station_quality, *r.results.projected);
      }},
     {Section::SystemParameters, unless_noise_free_plan,
      [](Listing& l, const RunView& r) {
@@ -515,6 +517,7 @@ constexpr SectionEntry kSections[] = {
        write_length_accuracies(l, r.deck, r.results.accuracy);
        write_posterior_accuracies(l, r.deck, r.results.accuracy);
        write_relative_ellipses(l, r.results.relative_quality);
+       write_fgdc_accuracies(l, r.results.fgdc);
      }},
     {Section::Correlations,
      [](const RunView& r) { return unless_computed(r.results.correlations); },

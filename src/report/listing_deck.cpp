@@ -24,6 +24,7 @@ void write_records(Listing& listing, const Deck& deck) {
   for (const RecordLayout& kind : kRecordLayouts) {
     const auto found = deck.record_counts.find(std::string(kind.code));
     const int count = found == deck.record_counts.end() ? 0 : found->second;
+    if (count == 0 && !kind.always_listed) continue;
     listing.line(count_line(fmt::format("{}  {}", kind.code, kind.holds), count));
   }
   // A code outside the contract cannot pass the reader; listed anyway so the total adds up.

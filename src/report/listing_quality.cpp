@@ -194,6 +194,57 @@ void write_relative_ellipses(Listing& listing, const std::vector<RelativeQuality
   listing.line();
 }
 
+void write_fgdc_accuracies(Listing& listing, const FgdcAccuracies& accuracies) {
+  if (accuracies.stations.empty()) return;
+  listing.keep(8);
+  listing.line(
+      " FGDC-STD-007.2-1998 ACCURACIES, CENTIMETRES AT 95 % CONFIDENCE (BESIDE THE FGCC 1984 "
+      "CLASSES ABOVE)");
+  listing.line(
+      "   NETWORK: RADIUS OF THE 95 % CIRCLE OF THE STATION'S POSITION (ITS ELLIPSE, SECTION 6). "
+      "LOCAL: THE SAME OF A LINE'S RELATIVE");
+  listing.line(
+      "   POSITION (ITS RELATIVE ELLIPSE ABOVE), AND OF A STATION THE MEDIAN OVER ITS LINES. "
+      "R = K SIGMA MAX, K = 1.960790 + 0.004071 C");
+  listing.line("   + 0.114276 C**2 + 0.371625 C**3, C = SIGMA MIN / SIGMA MAX (LEENHOUTS 1985)");
+  listing.line();
+  listing.begin_table({fmt::format("   {:>6}  {:>10}  {:>10}", "SSN", "NETWORK", "LOCAL")});
+  for (const FgdcStationAccuracy& s : accuracies.stations)
+    listing.line(fmt::format("   {:>6}  {:>10.2f}  {:>10}", s.ssn, s.network_cm,
+                             s.local_cm ? fmt::format("{:.2f}", *s.local_cm) : "NO LINE"));
+  listing.end_table();
+  listing.line();
+  if (accuracies.lines.empty()) return;
+  listing.keep(4);
+  listing.begin_table({fmt::format("   {:>6} {:>6}  {:>10}", "FROM", "TO", "LOCAL")});
+  for (const FgdcLineAccuracy& l : accuracies.lines)
+    listing.line(fmt::format("   {:>6} {:>6}  {:>10.2f}", l.from_ssn, l.to_ssn, l.local_cm));
+  listing.end_table();
+  listing.line();
+}
+
+void write_projected_positions(Listing& listing, const std::vector<StationQuality>& stations,
+                               const ProjectedCoordinates& p) {
+  listing.keep(6);
+  listing.line(fmt::format(" ADJUSTED POSITIONS IN {} ({}), {}; FROM THE DECK'S DATUM BY {} (PROJ)",
+                           p.crs, p.name, p.unit,
+                           p.operation.empty() ? "NO OPERATION" : p.operation));
+  listing.line(
+      "   CONVERGENCE: GRID NORTH FROM TRUE NORTH, DEGREES, POSITIVE EAST; SCALE FACTOR: THE "
+      "PROJECTION'S POINT SCALE K");
+  listing.line();
+  listing.begin_table({fmt::format("   {:>6}  {:>16}  {:>16}  {:>14}  {:>14}", "SSN", "EASTING",
+                                   "NORTHING", "CONVERGENCE", "SCALE FACTOR")});
+  for (std::size_t k = 0; k < p.positions.size() && k < stations.size(); ++k) {
+    const ProjectedPosition& x = p.positions[k];
+    listing.line(fmt::format("   {:>6}  {:>16.4f}  {:>16.4f}  {:>14.8f}  {:>14.10f}",
+                             stations[k].ssn, x.easting, x.northing, x.convergence_deg,
+                             x.scale_factor));
+  }
+  listing.end_table();
+  listing.line();
+}
+
 void write_geometry_notes(Listing& listing, const std::vector<CollinearHeldStations>& notes) {
   if (notes.empty()) return;
   listing.keep(2 + static_cast<int>(notes.size()));

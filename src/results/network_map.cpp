@@ -1,5 +1,7 @@
 #include "inertc/results/network_map.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 namespace inertc {
@@ -82,6 +84,38 @@ void add_quality_control(NetworkMap& map, const DeckChecks& checks,
     if (MapStation* s = station(x.ssn))
       s->suspects.push_back({x.line, x.sequence, x.leg_number, x.round, x.statistic, x.critical,
                              x.blunder[0], x.blunder[1], x.blunder[2]});
+}
+
+NetworkMap on_wgs84(NetworkMap map, int source_epsg) {
+  std::vector<GeographicPosition> positions;
+  positions.reserve(map.stations.size());
+  for (const MapStation& s : map.stations)
+    positions.push_back({s.adjusted.latitude, s.adjusted.longitude});
+  const Wgs84Positions moved = to_wgs84(source_epsg, positions);
+  for (std::size_t k = 0; k < map.stations.size(); ++k) {
+    map.stations[k].adjusted.latitude = moved.positions[k].latitude;
+    map.stations[k].adjusted.longitude = moved.positions[k].longitude;
+  }
+  map.wgs84 =
+      MapTransformation{source_epsg, map.ellipsoid.name(), moved.operations, moved.accuracy_m};
+  map.ellipsoid = Ellipsoid("WGS 84", 6378137.0, 298.257223563);
+  return map;
+}
+
+std::string operations_text(const MapTransformation& t) {
+  std::string text;
+  for (const std::string& o : t.operations) text += (text.empty() ? "" : "; ") + o;
+  return text;
+}
+
+std::string datum_note(const NetworkMap& map) {
+  if (!map.wgs84) return "positions on the deck's datum, not transformed to WGS 84";
+  const MapTransformation& t = *map.wgs84;
+  if (t.source_epsg == 4326) return "positions on WGS 84, the deck's datum";
+  return fmt::format("positions carried from {} (EPSG:{}) to WGS 84 by PROJ {}: {}, {}",
+                     t.source_datum, t.source_epsg, proj_release(), operations_text(t),
+                     t.accuracy_m ? fmt::format("stated accuracy {} m", *t.accuracy_m)
+                                  : std::string("accuracy not stated"));
 }
 
 }  // namespace inertc

@@ -59,6 +59,7 @@ RunResults compute_results(const Deck& deck, DeckChecks checks) {
   std::vector<Line> lines;
   for (const LineResult& line : r.accuracy.lines) lines.push_back(line.line);
   r.relative_quality = relative_qualities(printed, r.adjustment, lines);
+  r.fgdc = fgdc_accuracies(r.station_quality, r.relative_quality);
   r.geometry = collinear_held_stations(printed);
   r.network = network_map(printed, r.adjustment, r.accuracy, r.station_quality);
   add_quality_control(r.network, r.checks,
@@ -92,6 +93,15 @@ RunResults compute_results(const Deck& deck, DeckChecks checks) {
         run_allocation_search(printed, AllocationScreen(printed, stations), asked));
   }
   return r;
+}
+
+void add_projection(RunResults& results, const Deck& deck, const std::string& crs) {
+  if (crs.empty()) return;
+  std::vector<GeographicPosition> positions;
+  for (const MapStation& s : results.network.stations)
+    positions.push_back({s.adjusted.latitude, s.adjusted.longitude});
+  results.projected =
+      project(map_datum_epsg(deck.ellipsoid, deck.ellipsoid_from_deck), crs, positions);
 }
 
 }  // namespace inertc

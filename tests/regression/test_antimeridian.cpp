@@ -97,7 +97,19 @@ nlohmann::json plan(const std::string& deck, const std::string& name) {
   return j;
 }
 
-Outputs adjust(const std::string& deck, const std::string& name) {
+/// The deck on WGS 84: the GeoJSON is carried to WGS 84 (map_datum.hpp), and a NAD 27 deck
+/// moved into the Pacific would get another datum shift there than at home, which this test of
+/// the geometry across 180 degrees is not about. On WGS 84 the shift is none in both places.
+std::string on_wgs84(const std::string& deck) {
+  std::vector<std::string> lines = lines_of(deck);
+  for (std::string& line : lines)
+    if (is_record(line, "*13*"))
+      line = line.substr(0, 10) + "WORLD GEODETIC SYSTEM 1984              63781370002982572236";
+  return joined(lines);
+}
+
+Outputs adjust(const std::string& given, const std::string& name) {
+  const std::string deck = on_wgs84(given);
   const auto dir = std::filesystem::temp_directory_path();
   const auto json = dir / ("inertc-antimeridian-" + name + ".json");
   const auto geojson = dir / ("inertc-antimeridian-" + name + ".geojson");

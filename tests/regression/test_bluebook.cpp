@@ -1,6 +1,7 @@
-// --bluebook: the adjusted positions written as `*80*` cards read back, by hand and by the
-// deck reader, to the card's resolution, and taken as the stations of the same deck they give
-// the same adjustment again (the held stations aside, only starting values change).
+// --bluebook: the adjusted positions written as NGS `*80*` and `*86*` cards read back, by hand
+// (the columns of NGS's current layout, data/DECK-FORMAT.md) and by the deck reader, to the card's
+// resolution, and taken as the stations of the same deck they give the same adjustment again (the
+// held stations aside, only starting values change).
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -22,6 +23,11 @@ using inertc::Deck;
 
 constexpr double kArcSecond = std::numbers::pi / 180.0 / 3600.0;
 
+std::string fmt_ssn(int ssn) {
+  std::string text = std::to_string(ssn);
+  return std::string(4 - text.size(), '0') + text;
+}
+
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);
@@ -30,7 +36,7 @@ std::vector<std::string> lines_of(const std::string& text) {
 }
 
 bool is_station_card(const std::string& line) {
-  return line.size() >= 10 && line.compare(6, 4, "*80*") == 0;
+  return line.size() >= 10 && (line.compare(6, 4, "*80*") == 0 || line.compare(6, 4, "*86*") == 0);
 }
 
 /// The deck `text` with its `*80*` cards replaced by `cards`, put where the first one stood.
@@ -83,7 +89,7 @@ Adjusted adjust_text(const std::string& text) {
 
 std::string bluebook_of(const Adjusted& a) {
   std::ostringstream out;
-  inertc::write_bluebook(a.deck, a.stations, {"DCA", 0, 3, true}, out);
+  inertc::write_bluebook(a.deck, a.stations, out);
   return out.str();
 }
 
@@ -104,28 +110,36 @@ TEST_CASE("Blue Book cards hold every adjusted station to 1e-5 arc-second and 1 
                         [](const AdjustedStation& s) { return s.is_new; }) == 1);
   const std::string bluebook = bluebook_of(first);
   const std::vector<std::string> cards = station_cards(bluebook);
-  REQUIRE(cards.size() == first.stations.size());
-  CHECK(bluebook.rfind("# inertc ", 0) == 0);
-  CHECK(bluebook.find(first.deck.title) != std::string::npos);
-  CHECK(bluebook.find("new points (no *80* record in the deck, written without a name): 1004") !=
-        std::string::npos);
+  // Nothing but the pairs: no comment lines, which NGS tools do not know.
+  REQUIRE(lines_of(bluebook).size() == 2 * first.stations.size());
+  REQUIRE(cards.size() == 2 * first.stations.size());
 
-  // By hand, from the columns of the contract: 45-56 latitude, 57-69 longitude, 70-76 elevation.
-  for (std::size_t i = 0; i < cards.size(); ++i) {
-    const std::string& card = cards[i];
+  // By hand, from NGS's current layout: *80* SSN 11-14 with its zeros, latitude 45-55 and N/S
+  // in 56, longitude 57-68 and E/W in 69, 70-76 blank, state code 77-78; then *86* with the
+  // same SSN and the orthometric height in 17-23, 3 implied decimals.
+  for (std::size_t i = 0; i < first.stations.size(); ++i) {
+    const std::string card = cards[2 * i] + std::string(80 - cards[2 * i].size(), ' ');
+    const std::string height = cards[2 * i + 1];
     const AdjustedStation& s = first.stations[i];
-    INFO(card);
-    CHECK(card.size() <= 80);
-    CHECK(std::stoi(card.substr(10, 4)) == s.ssn);
+    INFO(card << '\n' << height);
+    CHECK(cards[2 * i].size() <= 80);
+    CHECK(card.substr(6, 4) == "*80*");
+    CHECK(card.substr(10, 4) == fmt_ssn(s.ssn));
     CHECK(std::abs(angle(card, 44, 2, 'S') - s.latitude) <= 0.5e-5 * kArcSecond * (1 + 1e-9));
     CHECK(std::abs(angle(card, 56, 3, 'W') - s.longitude) <= 0.5e-5 * kArcSecond * (1 + 1e-9));
-    CHECK(std::abs(std::stod(card.substr(69, 7)) - s.elevation) <= 0.0005 + 1e-12);
+    CHECK(card.substr(69, 7) == "       ");
+    CHECK(card.substr(76, 2) == (s.is_new ? "  " : "AZ"));
+    CHECK(height.substr(6, 4) == "*86*");
+    CHECK(height.substr(10, 4) == fmt_ssn(s.ssn));
+    CHECK(height.size() == 23);
+    CHECK(std::abs(std::stod(height.substr(16, 7)) / 1000.0 - s.elevation) <= 0.0005 + 1e-12);
+    CHECK(height.substr(16, 7).find_first_not_of(" -0123456789") == std::string::npos);
   }
 
   // By the reader, as the stations of the same deck: the new point is then a known station.
   const Deck reread = inertc::read_deck(with_stations(text, cards));
   REQUIRE(reread.network.stations.size() == first.stations.size());
-  for (std::size_t i = 0; i < cards.size(); ++i) {
+  for (std::size_t i = 0; i < first.stations.size(); ++i) {
     const inertc::Station& s = reread.network.stations[i];
     REQUIRE(s.ssn == first.stations[i].ssn);
     CHECK(s.known);

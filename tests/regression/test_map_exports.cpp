@@ -174,7 +174,9 @@ TEST_CASE("The GeoJSON of the Arizona deck is RFC 7946 and holds its network", "
   CHECK(stations.size() == 24);
   CHECK(legs.size() == 36);
   CHECK(lines.size() == inertc::directly_connected_lines(a.deck.network).size());
-  CHECK(d["features"].size() == stations.size() + legs.size() + lines.size());
+  const auto ellipses = features_of(d, "ellipse");
+  CHECK(ellipses.size() == 24);
+  CHECK(d["features"].size() == stations.size() + legs.size() + lines.size() + ellipses.size());
 
   int held = 0;
   for (const json& f : stations) {
@@ -409,7 +411,9 @@ TEST_CASE("inertc writes the exports it is asked for; an unwritable one is exit 
     INFO(name);
     CHECK(fs::file_size(dir / name) > 1000);
   }
-  CHECK(inertc::test::read_file(dir / "a.bb").find("adjusted 1970-01-01 00:00:00 UTC") !=
+  // NGS's current layout, nothing before the first station: its *80* and then its *86*.
+  CHECK(inertc::test::read_file(dir / "a.bb").rfind("    10*80*1001LANG 1960 RM 4", 0) == 0);
+  CHECK(inertc::test::read_file(dir / "a.bb").find("\n    20*86*1001   104000\n") !=
         std::string::npos);
   const auto bad = inertc::test::run_process(inertc::test::kInertcCommand + " --kml '" +
                                              (dir / "no/such/dir/a.kml").string() + "' '" +

@@ -37,7 +37,7 @@ TEST_CASE(
       next = f.last + 1;
     }
   }
-  CHECK(codes.size() == 12);
+  CHECK(codes.size() == 13);
   CHECK(layout::kSequence.last + 1 == layout::kCode.first);
   CHECK(layout::kCode.last + 1 == 11);
 }
@@ -96,6 +96,13 @@ TEST_CASE("Card layout: the listing's table of records read follows the table",
   const std::string text = out.str();
   for (const RecordLayout& r : kRecordLayouts) {
     INFO(r.code);
-    CHECK(text.find(std::string(r.code) + "  " + std::string(r.holds)) != std::string::npos);
+    // NGS's *86* is named only by a deck that has one.
+    CHECK((text.find(std::string(r.code) + "  " + std::string(r.holds)) != std::string::npos) ==
+          r.always_listed);
   }
+  deck.record_counts["*86*"] = 2;
+  std::ostringstream with_heights;
+  Listing second(with_heights, {deck.title, 0});
+  write_deck_summary(second, deck);
+  CHECK(with_heights.str().find("*86*  NGS HEIGHTS") != std::string::npos);
 }

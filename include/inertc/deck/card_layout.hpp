@@ -69,7 +69,10 @@ inline constexpr Field kOptions{11, 80, "option"};
 inline constexpr std::array kFields{kOptions};
 }  // namespace options
 
-/// `*80*`
+/// `*80*`. The elevation field 70-76 is read in three layouts (data/DECK-FORMAT.md): inertc's,
+/// with an explicit decimal point in 70-76; NGS's 1987 layout (TOLADD documentation, Appendix A),
+/// `EEEEee` in 70-75 with the point implied between 73 and 74 and an elevation code in 76; and
+/// NGS's current Blue Book layout, 70-76 blank and the height on the `*86*` record that follows.
 struct station {
   static constexpr Field kSsn{11, 14, "SSN", Align::Right};
   static constexpr Field kName{15, 44, "station name"};
@@ -79,10 +82,29 @@ struct station {
   static constexpr Field kLongitudeHemisphere{69, 69, "longitude hemisphere"};
   static constexpr Field kElevation{70, 76, "elevation", Align::Right};
   static constexpr Field kStateCode{77, 78, "state code"};
-  static constexpr Field kUnused{79, 80, "unused"};
+  /// NGS's station order and type (Blue Book Annex E), kept for the writer.
+  static constexpr Field kOrderType{79, 80, "order and type"};
+  /// The 1987 layout's parts of the elevation field.
+  static constexpr Field kElevation1987{70, 75, "elevation (EEEEee)", Align::Right};
+  static constexpr Field kElevationCode1987{76, 76, "elevation code"};
   static constexpr std::array kFields{
       kSsn,       kName,      kLatitude, kLatitudeHemisphere, kLongitude, kLongitudeHemisphere,
-      kElevation, kStateCode, kUnused};
+      kElevation, kStateCode, kOrderType};
+};
+
+/// `*86*`: NGS's orthometric, geoid and ellipsoid height record (Blue Book Volume I, the current
+/// layout; checked against NGS ADJUST's sample B-file). inertc reads the orthometric height and
+/// keeps the rest of the card unread; the record belongs to the `*80*` just before it.
+struct height {
+  static constexpr Field kSsn{11, 14, "SSN", Align::Right};
+  static constexpr Field kBlank{15, 16, "unused"};
+  /// `MMMMmmm`, 3 implied decimals, a '-' just left of the first digit when negative.
+  static constexpr Field kOrthometricHeight{17, 23, "orthometric height", Align::Right};
+  static constexpr Field kOrthometricCode{24, 24, "orthometric height code"};
+  /// Order and class, NGSIDB indicator, datum, organization, geoid and ellipsoid heights with
+  /// their codes, comments (columns 25-80): NGS's, not inertc's.
+  static constexpr Field kRest{25, 80, "NGS height fields"};
+  static constexpr std::array kFields{kSsn, kBlank, kOrthometricHeight, kOrthometricCode, kRest};
 };
 
 /// `*FX*`: standard errors in metres, blank for the default.
@@ -172,10 +194,12 @@ struct station_wide {
   static constexpr Field kLongitudeHemisphere = station::kLongitudeHemisphere;
   static constexpr Field kElevation = station::kElevation;
   static constexpr Field kStateCode = station::kStateCode;
-  static constexpr Field kUnused = station::kUnused;
+  static constexpr Field kOrderType = station::kOrderType;
+  static constexpr Field kElevation1987 = station::kElevation1987;
+  static constexpr Field kElevationCode1987 = station::kElevationCode1987;
   static constexpr std::array kFields{
       kSsn,       kName,      kLatitude, kLatitudeHemisphere, kLongitude, kLongitudeHemisphere,
-      kElevation, kStateCode, kUnused};
+      kElevation, kStateCode, kOrderType};
 };
 
 /// `*FX*` with the wide numbering.
@@ -221,14 +245,18 @@ struct RecordLayout {
   std::string_view code;          ///< columns 7-10, e.g. `*80*`
   std::string_view holds;         ///< what its cards hold, as the listing says it
   std::span<const Field> fields;  ///< in column order, columns 11-80
+  /// False for a record the listing's table of records read names only when the deck has one
+  /// (NGS's `*86*`, which inertc decks need not carry).
+  bool always_listed = true;
 };
 
 /// The record codes of the contract in deck order.
-inline constexpr std::array<RecordLayout, 12> kRecordLayouts{{
+inline constexpr std::array<RecordLayout, 13> kRecordLayouts{{
     {"*AA*", "TITLE", layout::title::kFields},
     {"*13*", "DATUM AND ELLIPSOID", layout::datum::kFields},
     {"*OP*", "OPTIONS", layout::options::kFields},
     {"*80*", "STATIONS", layout::station::kFields},
+    {"*86*", "NGS HEIGHTS", layout::height::kFields, false},
     {"*FX*", "HELD STATIONS", layout::held::kFields},
     {"*AS*", "ALLOCATION SCHEME", layout::scheme::kFields},
     {"*AL*", "ALLOCATION CONTROL", layout::control::kFields},
@@ -240,23 +268,24 @@ inline constexpr std::array<RecordLayout, 12> kRecordLayouts{{
 }};
 
 /// The same with the wide numbering (`*OP*NUMBERS=WIDE`).
-inline constexpr std::array<RecordLayout, 12> kWideRecordLayouts{{
+inline constexpr std::array<RecordLayout, 13> kWideRecordLayouts{{
     kRecordLayouts[0],
     kRecordLayouts[1],
     kRecordLayouts[2],
     {"*80*", "STATIONS", layout::station_wide::kFields},
+    kRecordLayouts[4],
     {"*FX*", "HELD STATIONS", layout::held_wide::kFields},
-    kRecordLayouts[5],
     kRecordLayouts[6],
     kRecordLayouts[7],
     kRecordLayouts[8],
+    kRecordLayouts[9],
     {"*LG*", "LEGS", layout::leg_wide::kFields},
     {"*UP*", "UPDATE READINGS", layout::reading_wide::kFields},
     {"*MK*", "MARK READINGS", layout::reading_wide::kFields},
 }};
 
 /// The record layouts of a numbering.
-[[nodiscard]] constexpr const std::array<RecordLayout, 12>& record_layouts(bool wide) {
+[[nodiscard]] constexpr const std::array<RecordLayout, 13>& record_layouts(bool wide) {
   return wide ? kWideRecordLayouts : kRecordLayouts;
 }
 

@@ -20,7 +20,7 @@
 
 namespace inertc {
 
-/// One of the twelve record codes of the contract (kRecordLayouts).
+/// One of the thirteen record codes of the contract (kRecordLayouts).
 [[nodiscard]] bool known_record_code(std::string_view code);
 
 /// The deck's cards. Blank lines and `#` comments are skipped; TABs, lines longer than 80
@@ -55,6 +55,11 @@ struct OptionRecord {
 /// `*80*`.
 struct StationRecord {
   std::optional<Station> station;  ///< none without a valid SSN
+};
+/// `*86*`: the orthometric height of the station of the `*80*` before it.
+struct HeightRecord {
+  std::optional<int> ssn;
+  std::optional<double> orthometric_height;  ///< metres; none when columns 17-23 are blank
 };
 /// `*FX*`.
 struct HeldRecord {
@@ -98,9 +103,9 @@ struct ReadingRecord {
 };
 
 /// A decoded card; monostate for an unknown record code.
-using RecordData =
-    std::variant<std::monostate, TitleRecord, DatumRecord, OptionRecord, StationRecord, HeldRecord,
-                 SchemeRecord, ControlRecord, WeightRecord, StudyRecord, LegRecord, ReadingRecord>;
+using RecordData = std::variant<std::monostate, TitleRecord, DatumRecord, OptionRecord,
+                                StationRecord, HeightRecord, HeldRecord, SchemeRecord,
+                                ControlRecord, WeightRecord, StudyRecord, LegRecord, ReadingRecord>;
 
 /// A card and what pass one made of it.
 struct DeckRecord {

@@ -27,6 +27,12 @@ void write_deck(const Deck& deck, std::ostream& out, const std::vector<std::stri
 void write_station_cards(const std::vector<Station>& stations, std::ostream& out,
                          Numbering numbering = Numbering::Standard);
 
+/// The NGS Blue Book's current layout (data/DECK-FORMAT.md): per station an `*80*` card with
+/// columns 70-76 blank, the state code in 77-78 and the order and type in 79-80, then an `*86*`
+/// card with the elevation as orthometric height in 17-23 (3 implied decimals), numbered 10, 20,
+/// ... Standard numbering only: NGS's SSN has 4 digits.
+void write_ngs_station_cards(const std::vector<Station>& stations, std::ostream& out);
+
 /// The most decimals (3 at most) with which `metres` fits the elevation field of a `*80*` card
 /// (columns 70-76, the point and sign included): 3 up to 999.999 m, 2 up to 9999.99 m.
 [[nodiscard]] int elevation_decimals_that_fit(double metres);

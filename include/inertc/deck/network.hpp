@@ -38,9 +38,13 @@ struct Station {
   double elevation = 0.0;  ///< preliminary elevation, metres
   int elevation_decimals = 0;  ///< digits after the elevation's decimal point on the card
   std::string state_code;      ///< `*80*` columns 77-78 (kept for the writer, not used)
-  bool known = true;           ///< false for a new point (no `*80*` record)
-  int line = 0;                ///< deck line of the `*80*` record (or of the first `*MK*`)
-  std::string sequence;        ///< that card's sequence number (columns 1-6, blanks removed)
+  std::string order_type;      ///< `*80*` columns 79-80, NGS's order and type (kept, not used)
+  /// Which layout the card's elevation was in (card_layout.hpp); NgsCurrent until its `*86*`.
+  enum class ElevationSource { Inertc, Ngs1987, NgsCurrent, Ngs86 };
+  ElevationSource elevation_source = ElevationSource::Inertc;
+  bool known = true;     ///< false for a new point (no `*80*` record)
+  int line = 0;          ///< deck line of the `*80*` record (or of the first `*MK*`)
+  std::string sequence;  ///< that card's sequence number (columns 1-6, blanks removed)
 
   /// Default standard error of a held elevation from the number of decimals on the card,
   /// as Table 1 of the thesis does: none 1.0 m, one 0.1 m, two or more 0.01 m.

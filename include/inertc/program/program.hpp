@@ -108,10 +108,13 @@ struct ExportRequest {
 
 /// What the command line asks of one deck.
 struct AdjustmentRequest {
-  bool check_only = false;          ///< --check: read and check, print sections 1, 2 and the end
-  std::string json_path;            ///< --json FILE; empty: none
-  PlotsRequest plots;               ///< --plots DIR
-  ExportRequest exports;            ///< --bluebook, --geojson, --kml, --csv
+  bool check_only = false;  ///< --check: read and check, print sections 1, 2 and the end
+  std::string json_path;    ///< --json FILE; empty: none
+  PlotsRequest plots;       ///< --plots DIR
+  ExportRequest exports;    ///< --bluebook, --geojson, --kml, --csv
+  /// --crs EPSG:NNNN: the adjusted positions also in this projected CRS (map_datum.hpp), in
+  /// section 6 and the JSON; empty: none.
+  std::string crs;
   std::optional<PlanRequest> plan;  ///< --plan: plan the survey instead of adjusting it
   /// --shard K/N: screen the K-th of N slices of the 6^9 allocations (EXHAUSTIVE) and write
   /// its table (shard_table in allocation_search.hpp) to the output instead of a listing;

@@ -10,7 +10,8 @@
 
 namespace inertc {
 
-/// `points` points (the first repeated at the end, so that a ring is closed) of `ellipse`
+/// `points` points counter-clockwise (the first repeated at the end, so that a ring is closed;
+/// the first at the end of the semi-major axis at its azimuth) of `ellipse`
 /// magnified by `magnification` around `centre`, on the deck's ellipsoid: a north offset n
 /// moves the latitude by n / M, an east offset e the longitude by e / (N cos phi), M and N at
 /// the centre (the ellipses are metres across, where this is exact to far below a millimetre).

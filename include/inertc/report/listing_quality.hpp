@@ -12,6 +12,7 @@
 
 #include "inertc/adjustment/accuracy.hpp"
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/fgdc_accuracy.hpp"
 #include "inertc/adjustment/geometry_notes.hpp"
 #include "inertc/adjustment/position_quality.hpp"
 #include "inertc/deck/deck.hpp"
@@ -19,6 +20,7 @@
 #include "inertc/quality/data_snooping.hpp"
 #include "inertc/report/json_writer.hpp"
 #include "inertc/report/listing.hpp"
+#include "inertc/results/map_datum.hpp"
 
 namespace inertc {
 
@@ -36,6 +38,13 @@ void write_posterior_accuracies(Listing& listing, const Deck& deck,
 
 /// The relative ellipses of the lines of section 9.
 void write_relative_ellipses(Listing& listing, const std::vector<RelativeQuality>& lines);
+/// Section 6's positions in the CRS of --crs (map_datum.hpp), one row per station of
+/// `stations` (Network::stations order, as the projection's).
+void write_projected_positions(Listing& listing, const std::vector<StationQuality>& stations,
+                               const ProjectedCoordinates& projected);
+
+/// Section 9's FGDC-STD-007.2-1998 network and local accuracies (fgdc_accuracy.hpp).
+void write_fgdc_accuracies(Listing& listing, const FgdcAccuracies& accuracies);
 
 /// The geometric causes of poorly determined unknowns (section 5), if any.
 void write_geometry_notes(Listing& listing, const std::vector<CollinearHeldStations>& notes);

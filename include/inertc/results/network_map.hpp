@@ -19,6 +19,7 @@
 #include "inertc/deck/deck.hpp"
 #include "inertc/deck/deck_checks.hpp"
 #include "inertc/quality/data_snooping.hpp"
+#include "inertc/results/map_datum.hpp"
 
 namespace inertc {
 
@@ -77,6 +78,14 @@ struct MapLine {
   bool weakest_shift = false;            ///< the minimum ratio by length shifts
 };
 
+/// How a map's positions were carried from the deck's datum to WGS 84 (map_datum.hpp).
+struct MapTransformation {
+  int source_epsg = 0;                  ///< the deck's datum: 4267, 4269, 4326
+  std::string source_datum;             ///< its `*13*` name
+  std::vector<std::string> operations;  ///< PROJ's, by name
+  std::optional<double> accuracy_m;     ///< EPSG's stated accuracy; none when not stated
+};
+
 struct NetworkMap {
   std::string title;   ///< the deck's `*AA*`
   std::string scheme;  ///< the allocation adjusted ("DCA", or "*AL*")
@@ -89,12 +98,26 @@ struct NetworkMap {
   /// The FGCC order and class reached: by the smaller of the two minimum ratios (as the
   /// listing's section 9 and the JSON's fgcc_class).
   std::optional<FgccClass> fgcc;
+  /// Set by on_wgs84(): the positions are WGS 84, carried there so. None: the deck's datum.
+  std::optional<MapTransformation> wgs84;
 };
 
 /// `quality` is station_qualities(deck, result), computed once for the listing and the map.
 [[nodiscard]] NetworkMap network_map(const Deck& deck, const AdjustmentResult& result,
                                      const AccuracyAnalysis& accuracy,
                                      const std::vector<StationQuality>& quality);
+
+/// The map with every station's adjusted position carried from the deck's datum (EPSG:
+/// `source_epsg`, map_datum_epsg()) to WGS 84 by PROJ, and the ellipsoid WGS 84's: what
+/// --geojson and --kml write. Shifts, standard deviations and ellipses are unchanged (a datum
+/// shift of tens of metres changes them by far less than their last digit).
+[[nodiscard]] NetworkMap on_wgs84(NetworkMap map, int source_epsg);
+
+/// PROJ's operations of a transformation, "; "-separated.
+[[nodiscard]] std::string operations_text(const MapTransformation& t);
+/// Where the map's positions are, in a sentence for the maps: the deck's datum, or carried to
+/// WGS 84 by which operation of which PROJ, with what stated accuracy.
+[[nodiscard]] std::string datum_note(const NetworkMap& map);
 
 /// The map with the deck checks' warnings and the data snooping's suspects (when it ran) put
 /// on the stations they name: what the maps show of the quality control.

@@ -29,6 +29,7 @@
 #include "inertc/adjustment/accuracy.hpp"
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/adjustment/correlations.hpp"
+#include "inertc/adjustment/fgdc_accuracy.hpp"
 #include "inertc/adjustment/geometry_notes.hpp"
 #include "inertc/adjustment/position_quality.hpp"
 #include "inertc/deck/deck.hpp"
@@ -72,6 +73,11 @@ struct RunResults {
   std::vector<StationQuality> station_quality;
   /// The relative ellipses of the lines of the length relative accuracies. Section 9.
   std::vector<RelativeQuality> relative_quality;
+  /// FGDC-STD-007.2-1998 network and local accuracies from the two above. Section 9.
+  FgdcAccuracies fgdc;
+  /// The adjusted positions in the CRS of --crs, with convergence and scale factor (none
+  /// without it; set by add_projection()). Section 6.
+  std::optional<ProjectedCoordinates> projected;
   /// Held stations nearly on one line (the geometry behind poorly determined unknowns).
   /// Section 5.
   std::vector<CollinearHeldStations> geometry;
@@ -110,5 +116,9 @@ struct RunResults {
 /// The same with the checks made on the deck as read (`deck` is then the deck without its
 /// unobserved stations, without_unobserved_stations()).
 [[nodiscard]] RunResults compute_results(const Deck& deck, DeckChecks checks);
+
+/// Sets `results.projected`: the adjusted stations of `results.network` projected into `crs`
+/// ("EPSG:NNNN") from the deck's datum; nothing for an empty `crs`. Throws MapDatumError.
+void add_projection(RunResults& results, const Deck& deck, const std::string& crs);
 
 }  // namespace inertc
