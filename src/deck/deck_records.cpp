@@ -388,9 +388,11 @@ std::optional<double> read_implied(const Card& card, const Field& f, int decimal
       std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; });
   if (!ok) {
     diags.add(card.error(
-        f, fmt::format("{} right-justified, {} implied decimals, '-' before the first digit if "
-                       "negative",
-                       shape, decimals)));
+        f,
+        fmt::format("{} right-justified, {} implied decimals, '-' before the first digit if "
+                    "negative",
+                    shape, decimals),
+        std::string(raw)));
     return std::nullopt;
   }
   double value = static_cast<double>(std::stoll(std::string(digits)));
@@ -420,7 +422,8 @@ void decode_station_elevation(const Card& card, Station& s, Diagnostics& diags) 
     // A digit in 76: an inertc elevation without its decimal point, not an NGS code.
     diags.add(card.error(f::kElevation,
                          "an elevation with a decimal point in 70-76 (inertc), EEEEee in 70-75 "
-                         "and a letter code or blank in 76 (NGS 1987), or blank (NGS, *86*)"));
+                         "and a letter code or blank in 76 (NGS 1987), or blank (NGS, *86*)",
+                         card.trimmed(f::kElevation)));
     return;
   }
   if (const auto elev = read_implied(card, f::kElevation1987, 2, "EEEEee", diags)) {

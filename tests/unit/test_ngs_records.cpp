@@ -41,8 +41,34 @@ CardText control_point(int sequence, const std::string& ssn, const std::string& 
 constexpr double kArcSecond = std::numbers::pi / 180.0 / 3600.0;
 const double kLatitude = (32.0 + 40.0 / 60.0 + 7.39636 / 3600.0) * std::numbers::pi / 180.0;
 
-std::string deck_with(const std::string& stations) {
-  return CardText().at(5, "10").at(7, "*AA*").at(11, "NGS RECORDS").line() + stations;
+/// A deck of `stations` and one leg from the station `ssn` (a deck needs a leg) to a new point.
+std::string deck_with(const std::string& stations, int ssn = 1) {
+  const std::string number = std::to_string(ssn);
+  const std::string legs = CardText()
+                               .at(4, "900")
+                               .at(7, "*LG*")
+                               .at(14, "1")
+                               .at(18, "1")
+                               .at(19, "19810319")
+                               .at(27, "E")
+                               .line() +
+                           CardText()
+                               .at(4, "910")
+                               .at(7, "*UP*")
+                               .at(15 - static_cast<int>(number.size()), number)
+                               .at(15, "08000000")
+                               .at(24, "32400739636N114242994778W")
+                               .at(51, "104.000")
+                               .line() +
+                           CardText()
+                               .at(4, "920")
+                               .at(7, "*MK*")
+                               .at(11, "9999")
+                               .at(15, "08300000")
+                               .at(24, "32400839636N114242994778W")
+                               .at(51, "104.000")
+                               .line();
+  return CardText().at(5, "10").at(7, "*AA*").at(11, "NGS RECORDS").line() + stations + legs;
 }
 
 }  // namespace
@@ -62,8 +88,8 @@ TEST_CASE("NGS current layout: *80* with 70-76 blank and its *86* orthometric he
   low.at(77, "CA");
   CardText low_height;
   low_height.at(5, "50").at(7, "*86*").at(11, "0009").at(17, "-012345").at(24, "K");
-  const inertc::Deck deck =
-      inertc::read_deck(deck_with(station.line() + height.line() + low.line() + low_height.line()));
+  const inertc::Deck deck = inertc::read_deck(
+      deck_with(station.line() + height.line() + low.line() + low_height.line(), 8));
   REQUIRE(deck.network.stations.size() == 2);
   const inertc::Station& s = deck.network.stations[0];
   CHECK(s.ssn == 8);
@@ -83,7 +109,7 @@ TEST_CASE("NGS 1987 layout: elevation EEEEee in 70-75 with an implied point and 
   station.at(70, "010400").at(76, "B").at(77, "AZ");  // 0104.00 m, code B
   CardText blank_code = control_point(30, "1002", "BEACON");
   blank_code.at(72, "9531");  // 95.31 m, right-justified, no code
-  const inertc::Deck deck = inertc::read_deck(deck_with(station.line() + blank_code.line()));
+  const inertc::Deck deck = inertc::read_deck(deck_with(station.line() + blank_code.line(), 1001));
   REQUIRE(deck.network.stations.size() == 2);
   CHECK(deck.network.stations[0].elevation == Approx(104.0).margin(1e-12));
   CHECK(deck.network.stations[0].elevation_decimals == 2);
@@ -94,7 +120,7 @@ TEST_CASE("NGS 1987 layout: elevation EEEEee in 70-75 with an implied point and 
 TEST_CASE("inertc's own *80* form reads as before beside the NGS layouts", "[deck][ngs]") {
   CardText station = control_point(20, "1001", "LANG 1960 RM 4");
   station.at(70, "  95.1").at(77, "AZ");  // explicit point: one decimal, 0.1 m
-  const inertc::Deck deck = inertc::read_deck(deck_with(station.line()));
+  const inertc::Deck deck = inertc::read_deck(deck_with(station.line(), 1001));
   CHECK(deck.network.stations[0].elevation == Approx(95.1).margin(1e-12));
   CHECK(deck.network.stations[0].elevation_decimals == 1);
 }
