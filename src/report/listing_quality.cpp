@@ -225,9 +225,10 @@ void write_fgdc_accuracies(Listing& listing, const FgdcAccuracies& accuracies) {
 
 void write_projected_positions(Listing& listing, const std::vector<StationQuality>& stations,
                                const ProjectedCoordinates& p) {
-  listing.keep(6);
-  listing.line(fmt::format(" ADJUSTED POSITIONS IN {} ({}), {}; FROM THE DECK'S DATUM BY {} (PROJ)",
-                           p.crs, p.name, p.unit,
+  listing.keep(7);
+  listing.line(fmt::format(" ADJUSTED POSITIONS IN {} ({}), {}, BY PROJ {}", p.crs, p.name, p.unit,
+                           proj_release()));
+  listing.line(fmt::format("   FROM THE DECK'S DATUM BY: {}",
                            p.operation.empty() ? "NO OPERATION" : p.operation));
   listing.line(
       "   CONVERGENCE: GRID NORTH FROM TRUE NORTH, DEGREES, POSITIVE EAST; SCALE FACTOR: THE "

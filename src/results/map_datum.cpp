@@ -107,7 +107,7 @@ PJ_COORD transformed(PJ* p, double latitude, double longitude) {
 }  // namespace
 
 std::string proj_release() {
-  return proj_info().release;
+  return proj_info().version;
 }
 
 std::optional<int> epsg_of_datum(std::string_view name) {

@@ -29,7 +29,9 @@ struct Scratch {
   fs::path dir = fs::temp_directory_path() / ("inertc-map-datum-" + std::to_string(::getpid()));
   Scratch() { fs::create_directories(dir); }
   ~Scratch() { fs::remove_all(dir); }
-  [[nodiscard]] std::string q(const fs::path& p) const { return "'" + p.string() + "'"; }
+  [[nodiscard]] std::string q(const fs::path& p) const {
+    return std::string("'") + p.string() + "'";
+  }
 };
 
 /// The CSV's rows: ssn, latitude_deg, longitude_deg (the deck's datum, full precision).
@@ -70,9 +72,13 @@ std::string fmt_row(double latitude, double longitude) {
 
 /// Twice the signed area of a ring of [x, y] positions: positive counter-clockwise.
 double signed_area(const std::vector<std::pair<double, double>>& ring) {
+  // About the first position: a held station's ellipse is 1e-8 degree across, and the products
+  // of raw longitudes and latitudes (114 x 32) would cancel it to nothing.
+  const auto [x0, y0] = ring.front();
   double a = 0.0;
   for (std::size_t k = 0; k + 1 < ring.size(); ++k)
-    a += ring[k].first * ring[k + 1].second - ring[k + 1].first * ring[k].second;
+    a += (ring[k].first - x0) * (ring[k + 1].second - y0) -
+         (ring[k + 1].first - x0) * (ring[k].second - y0);
   return a;
 }
 
@@ -171,7 +177,7 @@ TEST_CASE("Map datum: a datum the maps cannot place is a deck error before the a
   std::string deck = read_file(fs::path(INERTC_DATA_DIR) / "arizona.dat");
   const auto at = deck.find("NORTH AMERICAN DATUM-27 CLARKE 1866");
   REQUIRE(at != std::string::npos);
-  deck.replace(at, 35, "TOKYO DATUM ON THE CLARKE ELLIPSOID  ");
+  deck.replace(at, 35, "TOKYO DATUM ON THE CLARKE ELLIPSOID");
   std::ofstream(s.dir / "tokyo.dat") << deck;
   const auto run = run_process(inertc::test::kInertcCommand + " --geojson " +
                                s.q(s.dir / "t.geojson") + " " + s.q(s.dir / "tokyo.dat"));
@@ -267,11 +273,13 @@ TEST_CASE("Map datum: --crs adds the projected positions to the listing and the 
                                " --crs EPSG:26912 --json " + s.q(s.dir / "a.json") + " '" +
                                INERTC_DATA_DIR "/arizona.dat'");
   REQUIRE(run.exit_code == 0);
-  CHECK(has(run.out, "ADJUSTED POSITIONS IN EPSG:26912 (NAD83 / UTM zone 12N), metre"));
+  CHECK(has(run.out, "ADJUSTED POSITIONS IN EPSG:26912 (NAD83 / UTM zone 12N), metre, BY PROJ"));
   const nlohmann::json j = nlohmann::json::parse(read_file(s.dir / "a.json"));
   const nlohmann::json& p = j["adjustments"][0]["projected_coordinates"];
   CHECK(p["crs"] == "EPSG:26912");
-  CHECK(has(p["operation"].get<std::string>(), "NAD27 to NAD83"));
+  // Offline PROJ goes NAD 27 -> WGS 84 -> NAD 83 (no NADCON grid), and says so.
+  CHECK(has(p["operation"].get<std::string>(), "NAD27 to WGS 84"));
+  CHECK(has(p["operation"].get<std::string>(), "UTM zone 12N"));
   REQUIRE(p["stations"].size() == 24);
   // Station 1001 (32 40 07.4 N, 114 24 29.9 W) is 3.4 degrees west of zone 12's meridian (111 W):
   // `cs2cs EPSG:4267 EPSG:26912` puts its *80* position at E 180272.5 m, N 3619708.1 m.

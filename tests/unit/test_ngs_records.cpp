@@ -90,7 +90,7 @@ TEST_CASE("NGS current layout: *80* with 70-76 blank and its *86* orthometric he
   low_height.at(5, "50").at(7, "*86*").at(11, "0009").at(17, "-012345").at(24, "K");
   const inertc::Deck deck = inertc::read_deck(
       deck_with(station.line() + height.line() + low.line() + low_height.line(), 8));
-  REQUIRE(deck.network.stations.size() == 2);
+  REQUIRE(deck.network.stations.size() == 3);  // and the leg's new point
   const inertc::Station& s = deck.network.stations[0];
   CHECK(s.ssn == 8);
   CHECK(s.name == "B 490");
@@ -110,7 +110,7 @@ TEST_CASE("NGS 1987 layout: elevation EEEEee in 70-75 with an implied point and 
   CardText blank_code = control_point(30, "1002", "BEACON");
   blank_code.at(72, "9531");  // 95.31 m, right-justified, no code
   const inertc::Deck deck = inertc::read_deck(deck_with(station.line() + blank_code.line(), 1001));
-  REQUIRE(deck.network.stations.size() == 2);
+  REQUIRE(deck.network.stations.size() == 3);  // and the leg's new point
   CHECK(deck.network.stations[0].elevation == Approx(104.0).margin(1e-12));
   CHECK(deck.network.stations[0].elevation_decimals == 2);
   CHECK(deck.network.stations[1].elevation == Approx(95.31).margin(1e-12));
