@@ -79,7 +79,7 @@ TEST_CASE("Deck errors: the message format", "[deck_errors]") {
 TEST_CASE("Deck errors: cards and lines", "[deck_errors]") {
   SECTION("unknown record code") {
     check_error(with(base(), 3, "      *XX* WHAT"), 4, 7, 10, "",
-                "a record code *AA* *13* *OP* *80* *FX* *AS* *AL* *PW* *ST* *LG* *UP* *MK*");
+                "a record code *AA* *13* *OP* *80* *86* *FX* *AS* *AL* *PW* *ST* *LG* *UP* *MK*");
   }
   SECTION("line too long") {
     auto cards = base();
@@ -159,7 +159,7 @@ TEST_CASE("Deck errors: station fields", "[deck_errors]") {
   }
   SECTION("elevation without a decimal point") {
     check_error(with_station(station(2, "TWO", "32450000000", 'N', "114300000000", 'W', "95")), 3,
-                70, 76, "*80*", "a signed number with a decimal point");
+                70, 76, "*80*", "an elevation with a decimal point in 70-76 (inertc)");
   }
   SECTION("SSN out of range") {
     check_error(with_station(station(0, "TWO", "32450000000", 'N', "114300000000", 'W', "95.1")), 3,
