@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
   app.add_option("--kml", request.exports.kml_path,
                  "also write the network with its 95 % error ellipses as KML to FILE")
       ->option_text("FILE");
+  app.add_option("--html", request.exports.html_path,
+                 "also write the results as one self-contained HTML page to FILE")
+      ->option_text("FILE");
   app.add_option("--csv", request.exports.csv_path,
                  "also write the adjusted stations as CSV to FILE")
       ->option_text("FILE");
@@ -143,6 +146,7 @@ int main(int argc, char** argv) {
       {"--geojson", &request.exports.geojson_path},
       {"--kml", &request.exports.kml_path},
       {"--csv", &request.exports.csv_path},
+      {"--html", &request.exports.html_path},
       {"--plots", &plots.dir}};
   for (const auto& [option, path] : output_options)
     if (!path->empty()) use.outputs.push_back(option);
@@ -163,7 +167,8 @@ int main(int argc, char** argv) {
       {"--bluebook", &request.exports.bluebook_path},
       {"--geojson", &request.exports.geojson_path},
       {"--kml", &request.exports.kml_path},
-      {"--csv", &request.exports.csv_path}};
+      {"--csv", &request.exports.csv_path},
+      {"--html", &request.exports.html_path}};
   for (const auto& [option, path] : named_outputs)
     if (!path->empty()) outputs.push_back({option, *path});
   if (const auto clash = inertc::file_clash(inputs, outputs)) {

@@ -3,6 +3,7 @@
 #include <malloc.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <ctime>
@@ -18,6 +19,7 @@
 #include "inertc/deck/version.hpp"
 #include "inertc/report/bluebook_writer.hpp"
 #include "inertc/report/geojson_writer.hpp"
+#include "inertc/report/html_report.hpp"
 #include "inertc/report/json_writer.hpp"
 #include "inertc/report/kml_writer.hpp"
 #include "inertc/report/listing.hpp"
@@ -122,6 +124,23 @@ int check(const Deck& deck, std::string_view text, const RunTime& when, std::ost
   return listing_written(out, err) ? kExitSuccess : kExitUsage;
 }
 
+// The SVG figures gnuplot drew into `dir` (none when it was not asked for or not run), in the
+// order of their names: the thesis' figure number first.
+std::vector<HtmlFigure> drawn_figures(const std::string& dir) {
+  std::vector<HtmlFigure> figures;
+  if (dir.empty()) return figures;
+  std::error_code ignored;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ignored))
+    if (entry.path().extension() == ".svg" && entry.path().filename().string().rfind("fig", 0) == 0)
+      files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& file : files)
+    if (auto text = read_text_file(file.string()))
+      figures.push_back({file.stem().string(), std::move(*text)});
+  return figures;
+}
+
 // The plots are made before the listing, whose end says what became of them.
 std::vector<std::string> make_plots(const PlotsRequest& plots, const Deck& deck,
                                     const RunResults& results, std::ostream& err, bool& io_error) {
@@ -161,7 +180,14 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
   if (!request.json_path.empty() &&
       !write_json_file(request.json_path, results_json(deck, results, !when.reproducible), err))
     return kExitUsage;
-  if (!write_exports(deck, results, request.exports, when, err)) return kExitUsage;
+  bool html_ok = true;
+  if (!request.exports.html_path.empty()) {
+    const HtmlContext context{when.utc_seconds, !when.reproducible, listing.skipped(), notes,
+                              drawn_figures(request.plots.dir)};
+    html_ok = write_text_file(request.exports.html_path, html_report(deck, results, context),
+                              "HTML", err);
+  }
+  if (!write_exports(deck, results, request.exports, when, err) || !html_ok) return kExitUsage;
   if (!results.adjustment.converged) {
     err << "inertc: " << convergence_failure(deck, results.adjustment) << '\n';
     return kExitAdjustmentFailed;

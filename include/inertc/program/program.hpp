@@ -104,6 +104,7 @@ struct ExportRequest {
   std::string geojson_path;   ///< --geojson FILE: RFC 7946 (geojson_writer.hpp)
   std::string kml_path;       ///< --kml FILE: KML 2.2 (kml_writer.hpp)
   std::string csv_path;       ///< --csv FILE: the stations (stations_csv.hpp)
+  std::string html_path;      ///< --html FILE: the page for a browser (html_report.hpp)
 };
 
 /// What the command line asks of one deck.

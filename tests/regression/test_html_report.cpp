@@ -1,0 +1,326 @@
+// The HTML page (html_report.hpp) read back with a real HTML parser, libxml2's: every number
+// of sections 5, 6 and 13 is the JSON's, cell by cell; the summary links the planted blunder's
+// deck line to the reading's row; one station row per station; the map draws every station.
+#include <libxml/HTMLparser.h>
+#include <libxml/tree.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/quality/reading_tests.hpp"
+#include "inertc/report/html_report.hpp"
+#include "inertc/report/json_writer.hpp"
+#include "inertc/results/run_results.hpp"
+#include "support/truth_decks.hpp"
+
+using namespace inertc;
+using namespace inertc::test;
+
+namespace {
+
+struct Page {
+  std::unique_ptr<xmlDoc, void (*)(xmlDoc*)> doc{nullptr, xmlFreeDoc};
+  explicit Page(const std::string& html)
+      : doc(htmlReadMemory(
+                html.data(), static_cast<int>(html.size()), "page.html", "UTF-8",
+                HTML_PARSE_NOERROR | HTML_PARSE_NOWARNING | HTML_PARSE_NONET | HTML_PARSE_NOBLANKS),
+            xmlFreeDoc) {}
+};
+
+std::string name(const xmlNode* n) {
+  return n && n->name ? reinterpret_cast<const char*>(n->name) : "";
+}
+
+std::string attribute(const xmlNode* n, const char* key) {
+  xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(key));
+  if (!v) return {};
+  std::string s(reinterpret_cast<const char*>(v));
+  xmlFree(v);
+  return s;
+}
+
+bool has_attribute(const xmlNode* n, const char* key) {
+  return xmlHasProp(n, reinterpret_cast<const xmlChar*>(key)) != nullptr;
+}
+
+std::string text(const xmlNode* n) {
+  xmlChar* v = xmlNodeGetContent(n);
+  std::string s = v ? reinterpret_cast<const char*>(v) : "";
+  xmlFree(v);
+  return s;
+}
+
+void walk(xmlNode* n, const std::function<void(xmlNode*)>& visit) {
+  for (; n; n = n->next) {
+    if (n->type == XML_ELEMENT_NODE) visit(n);
+    walk(n->children, visit);
+  }
+}
+
+std::vector<xmlNode*> elements(xmlNode* root, const std::string& tag) {
+  std::vector<xmlNode*> found;
+  walk(root ? root->children : nullptr, [&](xmlNode* n) {
+    if (name(n) == tag) found.push_back(n);
+  });
+  return found;
+}
+
+xmlNode* by_id(xmlDoc* doc, const std::string& id) {
+  xmlNode* found = nullptr;
+  walk(xmlDocGetRootElement(doc), [&](xmlNode* n) {
+    if (!found && attribute(n, "id") == id) found = n;
+  });
+  return found;
+}
+
+std::vector<xmlNode*> children(xmlNode* n, const std::string& tag) {
+  std::vector<xmlNode*> out;
+  for (xmlNode* c = n ? n->children : nullptr; c; c = c->next)
+    if (c->type == XML_ELEMENT_NODE && name(c) == tag) out.push_back(c);
+  return out;
+}
+
+// The JSON's numbers under `v`, in order.
+void numbers(const nlohmann::ordered_json& v, std::vector<double>& out) {
+  if (v.is_number()) out.push_back(v.get<double>());
+  if (v.is_structured())
+    for (const auto& e : v) numbers(e, out);
+}
+
+struct Tally {
+  std::size_t numbers = 0;  // numbers of the JSON found equal in the page
+};
+
+// A cell against the JSON's value: a number in full in data-v (or as an integer's text), a
+// string as its text, null as a dash, a boolean as yes/no, an array of numbers in order.
+void check_cell(xmlNode* td, const nlohmann::ordered_json& v, const std::string& where,
+                Tally& tally) {
+  INFO(where << ": " << text(td) << " against " << v.dump());
+  std::vector<xmlNode*> spans;
+  walk(td->children, [&](xmlNode* n) {
+    if (has_attribute(n, "data-v")) spans.push_back(n);
+  });
+  if (v.is_null()) {
+    CHECK(text(td) == "\u2013");
+  } else if (v.is_boolean()) {
+    CHECK(text(td) == (v.get<bool>() ? "yes" : "no"));
+  } else if (v.is_string()) {
+    CHECK(text(td) == v.get<std::string>());
+  } else if (v.is_number_integer() || v.is_number_unsigned()) {
+    CHECK(text(td) == v.dump());
+    ++tally.numbers;
+  } else if (v.is_number()) {
+    REQUIRE(spans.size() == 1);
+    CHECK(std::stod(attribute(spans.front(), "data-v")) == v.get<double>());
+    CHECK(!text(spans.front()).empty());
+    ++tally.numbers;
+  } else if (v.is_array() && v.empty()) {
+    CHECK(text(td) == "none");
+  } else if (v.is_array()) {
+    std::vector<double> expected;
+    numbers(v, expected);
+    if (spans.empty()) {  // integers: their text, blank-separated
+      std::string words;
+      for (const double e : expected)
+        words += (words.empty() ? "" : " ") + std::to_string(std::llround(e));
+      CHECK(text(td) == words);
+    } else {
+      REQUIRE(spans.size() == expected.size());
+      for (std::size_t i = 0; i < spans.size(); ++i)
+        CHECK(std::stod(attribute(spans[i], "data-v")) == expected[i]);
+    }
+    tally.numbers += expected.size();
+  } else {
+    FAIL_CHECK("a cell for an object: " << v.dump());
+  }
+}
+
+// "a.b" -> v["a"]["b"].
+const nlohmann::ordered_json& member(const nlohmann::ordered_json& v, const std::string& key) {
+  const auto dot = key.find('.');
+  if (dot == std::string::npos) return v.at(key);
+  return v.at(key.substr(0, dot)).at(key.substr(dot + 1));
+}
+
+xmlNode* tbody(xmlNode* table) {
+  const auto b = children(table, "tbody");
+  REQUIRE(b.size() == 1);
+  return b.front();
+}
+
+// A table of the page against the JSON it shows: rows of an array (columns named by data-k), or
+// the members of an object (rows named by data-k).
+void check_table(xmlNode* table, const nlohmann::ordered_json& source, Tally& tally) {
+  const std::string id = attribute(table, "id");
+  if (source.is_array()) {
+    std::vector<std::string> keys;
+    for (xmlNode* th : elements(children(table, "thead").at(0), "th"))
+      keys.push_back(attribute(th, "data-k"));
+    const auto rows = children(tbody(table), "tr");
+    REQUIRE(rows.size() == source.size());
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const auto cells = children(rows[r], "td");
+      REQUIRE(cells.size() == keys.size());
+      for (std::size_t c = 0; c < keys.size(); ++c)
+        check_cell(cells[c], member(source[r], keys[c]),
+                   id + " row " + std::to_string(r) + " " + keys[c], tally);
+    }
+  } else {
+    for (xmlNode* tr : children(tbody(table), "tr")) {
+      const std::string key = attribute(tr, "data-k");
+      const auto cells = children(tr, "td");
+      REQUIRE(cells.size() == 1);
+      check_cell(cells.front(), member(source, key), id + " " + key, tally);
+    }
+  }
+}
+
+// The JSON behind a table's id: "<prefix>-<member>-<member>...", the prefix naming its part.
+const nlohmann::ordered_json& table_source(
+    const std::string& id, const std::map<std::string, const nlohmann::ordered_json*>& prefixes) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t dash; (dash = id.find('-', start)) != std::string::npos; start = dash + 1)
+    parts.push_back(id.substr(start, dash - start));
+  parts.push_back(id.substr(start));
+  const auto base = prefixes.find(parts.front());
+  REQUIRE(base != prefixes.end());
+  const nlohmann::ordered_json* v = base->second;
+  for (std::size_t i = 1; i < parts.size(); ++i) v = &v->at(parts[i]);
+  return *v;
+}
+
+// The deck of data/arizona.dat with 15 m north added to the third reading of the seventh leg
+// (as the calibration of the blunder tests does): its line is the one the page must name.
+struct Planted {
+  Deck deck;
+  int line = 0;
+  int ssn = 0;
+};
+
+Planted planted_deck() {
+  Planted p{read_deck(arizona_text())};
+  Reading& reading = p.deck.network.legs[6].readings[2];
+  reading.latitude += 15.0 / reading_metres_per_unit(p.deck, reading)[0];
+  p.line = reading.line;
+  p.ssn = reading.ssn;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("Every number of the HTML page's sections 5, 6 and 13 is the JSON's",
+          "[html][regression]") {
+  const Planted planted = planted_deck();
+  const RunResults results = compute_results(planted.deck);
+  const std::string html = html_report(planted.deck, results, {0, false, {}, {}, {}});
+  const nlohmann::ordered_json document = results_json(planted.deck, results, false);
+  const nlohmann::ordered_json& adjustment = document.at("adjustments").at(0);
+  Page page(html);
+  REQUIRE(page.doc);
+
+  const std::map<int, std::pair<std::map<std::string, const nlohmann::ordered_json*>,
+                                std::vector<const char*>>>
+      sections{{5,
+                {{{"statistics", &adjustment}},
+                 {"observations", "observation_counts", "unknowns", "unknown_counts",
+                  "degrees_of_freedom", "vtpv", "a_priori_variance", "variance_of_unit_weight",
+                  "chi_square", "poorly_determined", "geometry"}}},
+               {6,
+                {{{"stations", &adjustment.at("stations")}, {"positions", &adjustment}},
+                 {"stations", "error_ellipses"}}},
+               {13, {{{"blunders", &adjustment.at("blunder_detection")}}, {"blunder_detection"}}}};
+  for (const auto& [number, what] : sections) {
+    const auto& [prefixes, json_members] = what;
+    xmlNode* section = by_id(page.doc.get(), "section-" + std::to_string(number));
+    REQUIRE(section);
+    CHECK(name(section) == "section");
+    Tally tally;
+    const auto tables = elements(section, "table");
+    CHECK(!tables.empty());
+    for (xmlNode* table : tables)
+      check_table(table, table_source(attribute(table, "id"), prefixes), tally);
+    // Every number of those JSON members was found in a cell.
+    std::vector<double> expected;
+    for (const char* m : json_members) numbers(adjustment.at(m), expected);
+    INFO("section " << number);
+    CHECK(tally.numbers == expected.size());
+    CHECK(tally.numbers > 20);
+  }
+
+  // The planted reading: the summary names its line and links it to the row of section 14.
+  xmlNode* summary = by_id(page.doc.get(), "summary");
+  REQUIRE(summary);
+  const std::string target = "#line-" + std::to_string(planted.line);
+  bool linked = false;
+  for (xmlNode* a : elements(summary, "a"))
+    linked = linked ||
+             (attribute(a, "href") == target && text(a) == "LINE " + std::to_string(planted.line));
+  CHECK(linked);
+  xmlNode* row = by_id(page.doc.get(), "line-" + std::to_string(planted.line));
+  REQUIRE(row);
+  CHECK(name(row) == "tr");
+  CHECK(text(children(row, "td").at(0)) == std::to_string(planted.line));
+
+  // One station row per station of the deck, in section 6, and each drawn on the map.
+  std::size_t station_rows = 0;
+  walk(xmlDocGetRootElement(page.doc.get()), [&](xmlNode* n) {
+    if (name(n) == "tr" && has_attribute(n, "data-ssn")) ++station_rows;
+  });
+  CHECK(station_rows == planted.deck.network.stations.size());
+  xmlNode* map = by_id(page.doc.get(), "network-map");
+  REQUIRE(map);
+  std::size_t drawn = 0, suspects = 0;
+  walk(map->children, [&](xmlNode* n) {
+    if (name(n) != "a" || !has_attribute(n, "data-ssn")) return;
+    ++drawn;
+    if (attribute(n, "class").find("suspect") != std::string::npos) {
+      ++suspects;
+      CHECK(attribute(n, "data-ssn") == std::to_string(planted.ssn));
+    }
+  });
+  CHECK(drawn == planted.deck.network.stations.size());
+  CHECK(suspects == 1);
+  CHECK(elements(map, "ellipse").size() >= planted.deck.network.stations.size());
+}
+
+TEST_CASE("The HTML page holds the sections the listing printed, and fetches nothing",
+          "[html][regression]") {
+  const Deck deck = read_deck(arizona_text());
+  const RunResults results = compute_results(deck);
+  std::map<Section, std::string> skipped{{Section::Correlations, "not asked for"}};
+  const std::string html = html_report(deck, results, {0, false, skipped, {}, {}});
+  Page page(html);
+  REQUIRE(page.doc);
+  for (int n = 1; n <= 16; ++n) {
+    INFO("section " << n);
+    CHECK((by_id(page.doc.get(), "section-" + std::to_string(n)) != nullptr) == (n != 10));
+  }
+  // No file is fetched: no element names a source or a style sheet outside the page.
+  walk(xmlDocGetRootElement(page.doc.get()), [&](xmlNode* n) {
+    const std::string src = attribute(n, "src");
+    CHECK((src.empty() || src.rfind("data:", 0) == 0));
+    CHECK(name(n) != "link");
+    const std::string href = attribute(n, "href");
+    CHECK((href.empty() || href.front() == '#'));
+  });
+  // Every table has headings.
+  for (xmlNode* table : elements(xmlDocGetRootElement(page.doc.get()), "table"))
+    CHECK(!elements(table, "th").empty());
+}
+
+TEST_CASE(
+    "The map's ellipses are magnified by a nice factor that draws them a few per cent of "
+    "the network",
+    "[html][regression]") {
+  const RunResults results = compute_results(read_deck(arizona_text()));
+  // Arizona: about 100 km across, a largest 95 % ellipse of 3.27 m (section 6 of the listing):
+  // 4 % of the extent is 4,000 m, 1,222 times the ellipse, so the nice factor is 1,000.
+  CHECK(map_ellipse_factor(results.network) == 1000.0);
+}
