@@ -65,6 +65,20 @@ set_tests_properties(layering_names_an_include_against_the_flow PROPERTIES LABEL
   PASS_REGULAR_EXPRESSION
   "src/one/first.cpp includes inertc/two/second.hpp of stage two, after its own stage one")
 
+# The HTML page of `inertc --html` in a real browser, headless Chromium, and read by html5lib
+# (Debian chromium and python3-html5lib, test dependencies; skipped with a message without them).
+# Debian's own python3, which has python3-html5lib, before any other on PATH.
+find_program(INERTC_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT INERTC_SYSTEM_PYTHON)
+  set(INERTC_SYSTEM_PYTHON python3)
+endif()
+add_test(NAME html_page_in_chromium
+         COMMAND ${INERTC_SYSTEM_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/browser/check_html_page.py"
+                 "$<TARGET_FILE:inertc>" "$<TARGET_FILE:inertc-sim>" "${PROJECT_SOURCE_DIR}/data"
+                 "${CMAKE_CURRENT_BINARY_DIR}/html-page")
+set_tests_properties(html_page_in_chromium PROPERTIES LABELS "regression;browser"
+                     SKIP_RETURN_CODE 77 TIMEOUT 1500)
+
 # Benchmarks (label bench, excluded from the default test run).
 add_subdirectory(bench)
 

@@ -82,7 +82,7 @@ std::string value_text(std::string_view key, const Json& v, const Links& links) 
   if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
   if (v.is_number()) {
     if (key == "deck_line" && v.is_number_integer()) return line_link(links, v.get<int>());
-    if ((key == "ssn" || key == "from" || key == "to" || key == "external_ssn") &&
+    if (key == "ssn" &&
         v.is_number_integer() && links.station_ids.count(v.get<int>()))
       return fmt::format("<a href=\"#station-{0}\">{0}</a>", v.get<int>());
     return number_span(key, v);
@@ -104,7 +104,12 @@ std::string value_text(std::string_view key, const Json& v, const Links& links) 
   return out;
 }
 
+// A number alone in its cell keeps its digits in the cell's own data-v (the page's size is
+// mostly such cells: a 40 x 40 grid has half a million).
 std::string cell(std::string_view key, const Json& v, const Links& links) {
+  if (v.is_number_float())
+    return fmt::format("<td class=\"n\" data-v=\"{}\">{}</td>", v.dump(),
+                       esc(shown_number(key, v.get<double>())));
   const bool right = v.is_number() || (v.is_array() && !v.empty() && v.front().is_number());
   return fmt::format("<td{}>{}</td>", right ? " class=\"n\"" : "", value_text(key, v, links));
 }
@@ -594,7 +599,7 @@ constexpr std::string_view kScript = R"(
 (function () {
   "use strict";
   function key(cell) {
-    var span = cell.querySelector("[data-v]");
+    var span = cell.hasAttribute("data-v") ? cell : cell.querySelector("[data-v]");
     var text = span ? span.getAttribute("data-v") : cell.textContent.replace(/^1:|,/g, "");
     var number = parseFloat(text);
     return isNaN(number) ? cell.textContent : number;

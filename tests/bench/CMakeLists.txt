@@ -12,3 +12,14 @@ foreach(source ${BENCH_SOURCES})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS bench)
 endforeach()
+
+# The HTML page of a 40 x 40 grid rendered by headless Chromium (skipped without it).
+find_program(INERTC_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT INERTC_SYSTEM_PYTHON)
+  set(INERTC_SYSTEM_PYTHON python3)
+endif()
+add_test(NAME bench_html_grid
+         COMMAND ${INERTC_SYSTEM_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/bench_html_grid.py"
+                 "$<TARGET_FILE:inertc>" "$<TARGET_FILE:inertc-sim>"
+                 "${CMAKE_CURRENT_BINARY_DIR}/html-grid" 40)
+set_tests_properties(bench_html_grid PROPERTIES LABELS bench SKIP_RETURN_CODE 77 TIMEOUT 1800)

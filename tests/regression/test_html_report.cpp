@@ -103,9 +103,12 @@ void check_cell(xmlNode* td, const nlohmann::ordered_json& v, const std::string&
                 Tally& tally) {
   INFO(where << ": " << text(td) << " against " << v.dump());
   std::vector<xmlNode*> spans;
-  walk(td->children, [&](xmlNode* n) {
-    if (has_attribute(n, "data-v")) spans.push_back(n);
-  });
+  if (has_attribute(td, "data-v"))
+    spans.push_back(td);
+  else
+    walk(td->children, [&](xmlNode* n) {
+      if (has_attribute(n, "data-v")) spans.push_back(n);
+    });
   if (v.is_null()) {
     CHECK(text(td) == "\u2013");
   } else if (v.is_boolean()) {
@@ -127,8 +130,10 @@ void check_cell(xmlNode* td, const nlohmann::ordered_json& v, const std::string&
     numbers(v, expected);
     if (spans.empty()) {  // integers: their text, blank-separated
       std::string words;
-      for (const double e : expected)
-        words += (words.empty() ? "" : " ") + std::to_string(std::llround(e));
+      for (const double e : expected) {
+        if (!words.empty()) words += ' ';
+        words += std::to_string(std::llround(e));
+      }
       CHECK(text(td) == words);
     } else {
       REQUIRE(spans.size() == expected.size());
@@ -320,7 +325,9 @@ TEST_CASE(
     "the network",
     "[html][regression]") {
   const RunResults results = compute_results(read_deck(arizona_text()));
-  // Arizona: about 100 km across, a largest 95 % ellipse of 3.27 m (section 6 of the listing):
-  // 4 % of the extent is 4,000 m, 1,222 times the ellipse, so the nice factor is 1,000.
+  // Arizona: 89.4 km from its southernmost to its northernmost station (73.0 km east-west, by
+  // M and N cos(phi) of Clarke 1866 at the mean latitude), a largest 95 % ellipse of 3.2734 m
+  // (station 2006, the listing's summary): 4 % of 89.4 km is 3,574 m, 1,092 times the ellipse,
+  // and the nice factor below that is 1,000.
   CHECK(map_ellipse_factor(results.network) == 1000.0);
 }

@@ -48,7 +48,7 @@ TEST_CASE("An output given the deck's own path is a usage error; the deck is unc
   Scratch s;
   fs::create_symlink(s.deck, s.dir / "link.dat");
   fs::create_hard_link(s.deck, s.dir / "hard.dat");
-  for (const std::string flag : {"--json", "--bluebook", "--geojson", "--kml", "--csv"}) {
+  for (const std::string flag : {"--json", "--bluebook", "--geojson", "--kml", "--csv", "--html"}) {
     for (const fs::path& target :
          {s.deck, s.dir / "link.dat", s.dir / "hard.dat", s.dir / "." / "deck.dat"}) {
       INFO(flag << " " << target);
@@ -113,7 +113,7 @@ TEST_CASE("Two outputs aimed at one file are a usage error", "[outputs]") {
 
 TEST_CASE("An output that cannot be written is an error with a message, not exit 0", "[outputs]") {
   Scratch s;
-  for (const std::string flag : {"--json", "--bluebook", "--geojson", "--kml", "--csv"}) {
+  for (const std::string flag : {"--json", "--bluebook", "--geojson", "--kml", "--csv", "--html"}) {
     INFO(flag);
     const auto r = run_process(kExe + " " + flag + " /dev/full " + s.q(s.deck));
     CHECK(r.exit_code == 64);
@@ -162,7 +162,7 @@ TEST_CASE("Output options that --check, --shard and --compare would not write ar
   const std::string deck = " '" + s.deck.string() + "'";
   const std::string file = " '" + (s.dir / "out").string() + "'";
   for (const std::string output :
-       {"--json", "--bluebook", "--geojson", "--kml", "--csv", "--plots"}) {
+       {"--json", "--bluebook", "--geojson", "--kml", "--csv", "--html", "--plots"}) {
     INFO(output);
     const auto check = run_process(kExe + " --check " + output + file + deck);
     CHECK(check.exit_code == 64);
@@ -174,7 +174,8 @@ TEST_CASE("Output options that --check, --shard and --compare would not write ar
     CHECK(shard.out.empty());
     CHECK_FALSE(fs::exists(s.dir / "out"));
   }
-  for (const std::string output : {"--bluebook", "--geojson", "--kml", "--csv", "--plots"}) {
+  for (const std::string output :
+       {"--bluebook", "--geojson", "--kml", "--csv", "--html", "--plots"}) {
     INFO(output);
     const auto compare = run_process(kExe + " --compare '" + INERTC_TEST_DATA_DIR +
                                      "/appendix1.txt' " + output + file);
