@@ -82,8 +82,7 @@ std::string value_text(std::string_view key, const Json& v, const Links& links) 
   if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
   if (v.is_number()) {
     if (key == "deck_line" && v.is_number_integer()) return line_link(links, v.get<int>());
-    if (key == "ssn" &&
-        v.is_number_integer() && links.station_ids.count(v.get<int>()))
+    if (key == "ssn" && v.is_number_integer() && links.station_ids.count(v.get<int>()))
       return fmt::format("<a href=\"#station-{0}\">{0}</a>", v.get<int>());
     return number_span(key, v);
   }
@@ -373,8 +372,9 @@ std::string network_svg(const NetworkMap& map) {
     north = std::max(north, y);
   }
   const double extent = std::max({east - west, north - south, 1.0});
-  constexpr double kWidth = 960.0, kMargin = 50.0, kLegend = 150.0;
-  const double scale = (kWidth - 2 * kMargin) / extent;  // pixels per metre
+  constexpr double kWidth = 960.0, kMargin = 50.0, kLegend = 150.0, kColumn = 230.0;
+  constexpr double kMinWidth = 2 * kMargin + 4 * kColumn;  // the legend's four columns
+  const double scale = (kWidth - 2 * kMargin) / extent;    // pixels per metre
   const double width = (east - west) * scale + 2 * kMargin;
   const double height = (north - south) * scale + 2 * kMargin + kLegend;
   const auto px = [&](const std::array<double, 2>& p) {
@@ -388,8 +388,8 @@ std::string network_svg(const NetworkMap& map) {
       "role=\"img\" aria-labelledby=\"map-title\">\n<title id=\"map-title\">The network: {} "
       "stations, {} legs; 95 % ellipses magnified {:g} times</title>\n"
       "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n",
-      svg_number(std::max(width, 600.0)), svg_number(height), map.stations.size(), map.legs.size(),
-      factor);
+      svg_number(std::max(width, kMinWidth)), svg_number(height), map.stations.size(),
+      map.legs.size(), factor);
 
   out += "<g class=\"legs\" fill=\"none\" stroke-width=\"1.5\">\n";
   for (const MapLeg& leg : map.legs) {
@@ -485,7 +485,7 @@ std::string network_svg(const NetworkMap& map) {
   }
 
   // North arrow (the plane's north is up) and scale bar.
-  const double ax = std::max(width, 600.0) - 30.0;
+  const double ax = std::max(width, kMinWidth) - 30.0;
   out += fmt::format(
       "<g class=\"north-arrow\"><title>north</title><polygon points=\"{0:.1f},12 {1:.1f},42 "
       "{0:.1f},34 {2:.1f},42\" fill=\"#000000\"/><text x=\"{0:.1f}\" y=\"56\" "
@@ -510,7 +510,7 @@ std::string network_svg(const NetworkMap& map) {
         "<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"{3}\" "
         "stroke-width=\"2\"/><text x=\"{4:.1f}\" y=\"{5:.1f}\">legs travelling {6}</text>\n",
         lx, ly, lx + 24, c.colour, lx + 30, ly + 4, c.words);
-    lx += 170;
+    lx += kColumn;
   }
   ly += 24;
   out += fmt::format(
@@ -520,7 +520,8 @@ std::string network_svg(const NetworkMap& map) {
       "y=\"{6:.1f}\">known station</text>\n<circle cx=\"{10:.1f}\" cy=\"{8:.1f}\" r=\"3.5\" "
       "fill=\"#ffffff\" stroke=\"#000000\"/><text x=\"{11:.1f}\" y=\"{6:.1f}\">new point</text>\n",
       kMargin + 12, ly - 6, kMargin + 6.5, ly + 4, kMargin + 17.5, kMargin + 30, ly + 4,
-      kMargin + 170 + 12, ly, kMargin + 170 + 30, kMargin + 340 + 12, kMargin + 340 + 30);
+      kMargin + kColumn + 12, ly, kMargin + kColumn + 30, kMargin + 2 * kColumn + 12,
+      kMargin + 2 * kColumn + 30);
   ly += 24;
   out += fmt::format(
       "<circle cx=\"{0:.1f}\" cy=\"{1:.1f}\" r=\"8\" fill=\"none\" stroke=\"#d7191c\" "
@@ -530,8 +531,8 @@ std::string network_svg(const NetworkMap& map) {
       "<text x=\"{7:.1f}\" y=\"{3:.1f}\">warning (section 1)</text>\n"
       "<ellipse cx=\"{8:.1f}\" cy=\"{1:.1f}\" rx=\"12\" ry=\"6\" fill=\"none\" stroke=\"#7f3f98\"/>"
       "<text x=\"{9:.1f}\" y=\"{3:.1f}\">95 % error ellipse, magnified {10:g} times</text>\n",
-      kMargin + 12, ly, kMargin + 30, ly + 4, kMargin + 170 + 6, ly - 6, kMargin + 170 + 12,
-      kMargin + 170 + 30, kMargin + 340 + 12, kMargin + 340 + 30, factor);
+      kMargin + 12, ly, kMargin + 30, ly + 4, kMargin + kColumn + 6, ly - 6, kMargin + kColumn + 12,
+      kMargin + kColumn + 30, kMargin + 2 * kColumn + 12, kMargin + 2 * kColumn + 30, factor);
   out += "</g>\n</svg>\n";
   return out;
 }
@@ -572,7 +573,7 @@ tbody tr:nth-child(even) { background: #fafafa; }
 tr:target, tr:target td { background: #ffe08a; }
 details.table > summary { cursor: pointer; font-weight: bold; margin: 0.6em 0 0.2em; }
 .scroll { overflow-x: auto; }
-#network-map { width: 100%; height: auto; max-height: 92vh; border: 1px solid #ccc; }
+#network-map { width: 100%; height: auto; max-height: 70vh; border: 1px solid #ccc; box-sizing: border-box; }
 #network-map a.station:hover circle, #network-map a.station:hover polygon { fill: #d7191c; }
 figure { margin: 1em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
 .meta { color: #444; }
