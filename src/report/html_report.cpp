@@ -107,7 +107,7 @@ std::string value_text(std::string_view key, const Json& v, const Links& links) 
 // mostly such cells: a 40 x 40 grid has half a million).
 std::string cell(std::string_view key, const Json& v, const Links& links) {
   if (v.is_number_float())
-    return fmt::format("<td class=\"n\" data-v=\"{}\">{}</td>", v.dump(),
+    return fmt::format("<td data-v=\"{}\">{}</td>", v.dump(),
                        esc(shown_number(key, v.get<double>())));
   const bool right = v.is_number() || (v.is_array() && !v.empty() && v.front().is_number());
   return fmt::format("<td{}>{}</td>", right ? " class=\"n\"" : "", value_text(key, v, links));
@@ -568,7 +568,7 @@ caption { text-align: left; font-weight: bold; padding: 0.3em 0; }
 th, td { border: 1px solid #bbb; padding: 2px 6px; vertical-align: top; }
 thead th { background: #e8e8e8; position: sticky; top: 0; }
 th[scope=row] { text-align: left; background: #f4f4f4; font-weight: normal; }
-td.n { text-align: right; white-space: nowrap; }
+td.n, td[data-v] { text-align: right; white-space: nowrap; }
 tbody tr:nth-child(even) { background: #fafafa; }
 tr:target, tr:target td { background: #ffe08a; }
 details.table > summary { cursor: pointer; font-weight: bold; margin: 0.6em 0 0.2em; }

@@ -8,8 +8,9 @@ For each N: `inertc-sim --course grid --lines N --seed 5 --scheme AAA`, adjusted
 each time) takes a 1280 x 2000 screenshot of the page, which needs the whole page parsed, laid
 out and painted, three times, and the same of an empty page, whose time is Chromium's own start
 and stop. Printed: the page's size, the wall time of each (the smallest of three) and their
-difference, the page's own time, which the 10 s target is about, and the processor time of the
-browser's processes. Skipped (77) without Chromium.
+difference, the page's own time, which the 10 s target is about, and the processor time of all
+the browser's processes, which a loaded machine does not stretch as it does the wall time.
+Skipped (77) without Chromium.
 """
 
 import os
@@ -33,21 +34,49 @@ def chromium_program():
     return None
 
 
+def processes_of(profile):
+    """The processor seconds so far of every process whose command line names `profile`."""
+    ticks = os.sysconf("SC_CLK_TCK")
+    seen = {}
+    for pid in os.listdir("/proc"):
+        if not pid.isdigit():
+            continue
+        try:
+            with open("/proc/%s/cmdline" % pid, "rb") as f:
+                if profile.encode() not in f.read():
+                    continue
+            with open("/proc/%s/stat" % pid) as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+            seen[pid] = (int(fields[11]) + int(fields[12])) / ticks
+        except OSError:
+            continue
+    return seen
+
+
 def render(chromium, work, page):
+    """Wall seconds of a screenshot, and the processor seconds of all of Chromium's processes
+    (browser, renderer, GPU, utility: sampled every 20 ms from /proc, since the renderer is
+    not a child whose time the browser collects)."""
     profile = tempfile.mkdtemp(prefix="profile-", dir=work)
     png = os.path.join(work, "shot.png")
     if os.path.exists(png):
         os.remove(png)
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.monotonic()
-    subprocess.run([chromium, *FLAGS, "--user-data-dir=" + profile, "--screenshot=" + png,
-                    "file://" + os.path.abspath(page)], capture_output=True, timeout=600)
+    process = subprocess.Popen([chromium, *FLAGS, "--user-data-dir=" + profile,
+                                "--screenshot=" + png, "file://" + os.path.abspath(page)],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    cpu = {}
+    while process.poll() is None:
+        cpu.update(processes_of(profile))
+        time.sleep(0.02)
+        if time.monotonic() - start > 600:
+            process.kill()
+            raise SystemExit("Chromium took over 600 s on " + page)
     wall = time.monotonic() - start
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     shutil.rmtree(profile, ignore_errors=True)
     if not os.path.exists(png) or os.path.getsize(png) == 0:
         raise SystemExit("no screenshot of " + page)
-    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return wall, sum(cpu.values())
 
 
 def main():
@@ -76,9 +105,9 @@ def main():
         runs = [render(chromium, work, page) for _ in range(3)]
         wall, processor = min(runs)
         print("%d x %d grid: %d stations, page %.1f MB: %.2f s wall (%.2f s above the empty "
-              "page), %.2f s processor; within 10 s: %s"
+              "page), %.2f s processor (%.2f s above it); within 10 s of wall time: %s"
               % (n, n, n * n, os.path.getsize(page) / 1e6, wall, wall - base[0], processor,
-                 "yes" if wall <= 10.0 else "no"))
+                 processor - base[1], "yes" if wall <= 10.0 else "no"))
     return 0
 
 

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "inertc/report/html_report.hpp"
 #include "inertc/report/json_writer.hpp"
 #include "inertc/results/run_results.hpp"
+#include "support/run_process.hpp"
 #include "support/truth_decks.hpp"
 
 using namespace inertc;
@@ -330,4 +332,26 @@ TEST_CASE(
   // (station 2006, the listing's summary): 4 % of 89.4 km is 3,574 m, 1,092 times the ellipse,
   // and the nice factor below that is 1,000.
   CHECK(map_ellipse_factor(results.network) == 1000.0);
+}
+
+TEST_CASE("inertc --html writes the same page twice under SOURCE_DATE_EPOCH, and the same listing",
+          "[html][regression]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("inertc-html-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string deck = std::string(" '") + INERTC_DATA_DIR + "/tutorial.dat'";
+  const std::string env = "SOURCE_DATE_EPOCH=0 ";
+  const auto plain = run_process(env + kInertcCommand + deck);
+  const auto first =
+      run_process(env + kInertcCommand + " --html '" + (dir / "a.html").string() + "'" + deck);
+  const auto second =
+      run_process(env + kInertcCommand + " --html '" + (dir / "b.html").string() + "'" + deck);
+  CHECK(plain.exit_code == 0);
+  CHECK(first.exit_code == 0);
+  CHECK(first.out == plain.out);
+  const std::string a = read_file(dir / "a.html");
+  CHECK(a.rfind("<!DOCTYPE html>", 0) == 0);
+  CHECK(a == read_file(dir / "b.html"));
+  fs::remove_all(dir);
 }
