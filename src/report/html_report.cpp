@@ -69,6 +69,7 @@ std::string number_span(std::string_view key, const Json& v) {
 struct Links {
   std::set<int> line_ids;     // deck lines that have a reading row
   std::set<int> station_ids;  // SSNs that have a station row
+  std::set<int> line_rows;    // the deck lines whose row has been given its id
 };
 
 std::string line_link(const Links& links, int line) {
@@ -549,9 +550,7 @@ std::string reading_row(const Json& row, Links& links) {
   const auto it = row.find("deck_line");
   if (it == row.end() || !it->is_number_integer()) return {};
   const int line = it->get<int>();
-  if (!links.line_ids.count(line)) return {};
-  if (links.line_ids.count(-line)) return {};  // already given: -line marks it
-  links.line_ids.insert(-line);
+  if (!links.line_ids.count(line) || !links.line_rows.insert(line).second) return {};
   return fmt::format(" id=\"line-{}\"", line);
 }
 

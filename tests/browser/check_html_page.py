@@ -10,7 +10,9 @@ console message (the page logs none, so any is an error); the DOM Chromium dumps
 summary, every section the page lists, one data-ssn row per station of the JSON and the map; the
 page's script ran (it titles the sortable headings); a screenshot 1280 px wide is not blank;
 the planted deck's suspect line is named in the summary and its link resolves to a row; and
-Chromium prints the Arizona page to a PDF of several pages.
+Chromium prints the Arizona page to a PDF of several pages. (With scripts off Chromium's
+--dump-dom and --screenshot give nothing, as they run scripts themselves; the page's content
+without scripts is what html5lib, and libxml2 in test_html_report.cpp, read from the file.)
 
 Exit 77 (CTest's skip) with a message when no Chromium or no html5lib is installed: Debian
 `chromium` and `python3-html5lib`, test dependencies in cmake/debian-packages.txt.
