@@ -81,6 +81,9 @@ int main(int argc, char** argv) {
                  "also give the adjusted positions in the projected CRS (UTM, State Plane: "
                  "EPSG:26912, EPSG:2223), with grid convergence and scale factor")
       ->option_text("EPSG:NNNN");
+  app.add_option("--html", request.exports.html_path,
+                 "also write the results as one self-contained HTML page to FILE")
+      ->option_text("FILE");
   app.add_option("--csv", request.exports.csv_path,
                  "also write the adjusted stations as CSV to FILE")
       ->option_text("FILE");
@@ -189,6 +192,7 @@ int main(int argc, char** argv) {
       {"--geojson", &request.exports.geojson_path},
       {"--kml", &request.exports.kml_path},
       {"--csv", &request.exports.csv_path},
+      {"--html", &request.exports.html_path},
       {"--plots", &plots.dir}};
   for (const auto& [option, path] : output_options)
     if (!path->empty()) use.outputs.push_back(option);
@@ -210,7 +214,8 @@ int main(int argc, char** argv) {
       {"--bluebook", &request.exports.bluebook_path},
       {"--geojson", &request.exports.geojson_path},
       {"--kml", &request.exports.kml_path},
-      {"--csv", &request.exports.csv_path}};
+      {"--csv", &request.exports.csv_path},
+      {"--html", &request.exports.html_path}};
   // "-" is standard output, which takes one document: the listing or that one file.
   const char* to_standard_output = nullptr;
   for (const auto& [option, path] : named_outputs) {

@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include <iostream>
 #include <iterator>
 #include <optional>
+#include <map>
 #include <sstream>
 
 #include "inertc/adjustment/adjustment.hpp"
@@ -20,6 +22,7 @@
 #include "inertc/deck/version.hpp"
 #include "inertc/report/bluebook_writer.hpp"
 #include "inertc/report/geojson_writer.hpp"
+#include "inertc/report/html_report.hpp"
 #include "inertc/report/json_writer.hpp"
 #include "inertc/report/kml_writer.hpp"
 #include "inertc/report/listing.hpp"
@@ -146,6 +149,23 @@ int check(const Deck& deck, std::string_view text, const RunTime& when, std::ost
   return listing_written(out, err) ? kExitSuccess : kExitUsage;
 }
 
+// The SVG figures gnuplot drew into `dir` (none when it was not asked for or not run), in the
+// order of their names: the thesis' figure number first.
+std::vector<HtmlFigure> drawn_figures(const std::string& dir) {
+  std::vector<HtmlFigure> figures;
+  if (dir.empty()) return figures;
+  std::error_code ignored;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ignored))
+    if (entry.path().extension() == ".svg" && entry.path().filename().string().rfind("fig", 0) == 0)
+      files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& file : files)
+    if (auto text = read_text_file(file.string()))
+      figures.push_back({file.stem().string(), std::move(*text)});
+  return figures;
+}
+
 // The plots are made before the listing, whose end says what became of them.
 std::vector<std::string> make_plots(const PlotsRequest& plots, const Deck& deck,
                                     const RunResults& results, std::ostream& err, bool& io_error) {
@@ -179,17 +199,33 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
   const std::vector<std::string> notes =
       make_plots(request.plots, deck, results, err, plots_io_error);
   bool listing_ok = true;
+  // The sections the listing leaves out, which the HTML page names too.
+  std::map<Section, std::string> skipped;
   if (!file_on_standard_output(request)) {
     Listing listing(out, {deck.title, when.utc_seconds});
     write_listing(listing, deck, results, {text, !when.reproducible});
     write_end(listing, results.adjustments(), processor_seconds(when), notes);
     listing_ok = listing_written(out, err);
+    skipped = listing.skipped();
+  } else if (!request.exports.html_path.empty()) {
+    // Standard output holds another file: the listing is made only to learn what it leaves out.
+    std::ostringstream unused;
+    Listing listing(unused, {deck.title, when.utc_seconds});
+    write_listing(listing, deck, results, {text, !when.reproducible});
+    skipped = listing.skipped();
   }
   if (!request.json_path.empty() &&
       !write_json_file(request.json_path, results_json(deck, results, !when.reproducible), out,
                        err))
     return kExitUsage;
-  if (!write_exports(deck, results, request.exports, when, out, err)) return kExitUsage;
+  bool html_ok = true;
+  if (!request.exports.html_path.empty()) {
+    const HtmlContext context{when.utc_seconds, !when.reproducible, skipped, notes,
+                              drawn_figures(request.plots.dir)};
+    html_ok = write_text_file(request.exports.html_path, html_report(deck, results, context),
+                              "HTML", out, err);
+  }
+  if (!write_exports(deck, results, request.exports, when, out, err) || !html_ok) return kExitUsage;
   if (!results.adjustment.converged) {
     err << "inertc: " << convergence_failure(deck, results.adjustment) << '\n';
     return kExitAdjustmentFailed;
