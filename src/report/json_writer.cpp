@@ -316,6 +316,12 @@ Json study_json(const Study& study) {
   for (std::size_t i : study.preferred.indistinguishable)
     j["indistinguishable"].push_back(study.rows[i].code);
   j["nesting"] = study.basis == NestingBasis::Allocations ? "allocations" : "letters";
+  // The confidence set of the study's finest scheme (null: failed or not nested in it).
+  j["confidence_set_finest"] = nullptr;
+  if (study.finest) j["confidence_set_finest"] = study.rows[*study.finest].code;
+  j["in_confidence_set"] = Json::array();
+  for (const std::optional<bool>& in : study.in_confidence_set)
+    j["in_confidence_set"].push_back(in ? Json(*in) : Json(nullptr));
   return j;
 }
 

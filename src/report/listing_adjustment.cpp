@@ -475,6 +475,11 @@ constexpr SectionEntry kSections[] = {
                                 r.results.station_quality, r.results.checks, r.results.geometry,
                                 r.results.blunders.has_value() ? &*r.results.blunders : nullptr,
                                 r.results.blunders.reason));
+       // What the data decide of the allocation, and what they leave open (section 11).
+       if (r.results.search.has_value() && r.results.search->confidence_set) {
+         l.line();
+         write_confidence_letters(l, *r.results.search->confidence_set);
+       }
        l.new_page();
      }},
     {Section::DeckSummary, always_printed,

@@ -19,6 +19,36 @@ std::string line_text(const Deck* deck, const Line& line) {
                      deck->network.stations[line.to].ssn);
 }
 
+// Which schemes lie in the confidence set of the study's own finest scheme: beside the nested
+// F-tests of the tables, the one test per scheme whose level holds for the true allocation.
+void write_confidence_marks(Listing& listing, const Study& study) {
+  if (!study.finest) return;
+  std::string inside, outside, apart;
+  for (std::size_t i = 0; i < study.rows.size(); ++i) {
+    const std::optional<bool>& in = study.in_confidence_set[i];
+    if (study.rows[i].failed) continue;
+    std::string& list = !in ? apart : (*in ? inside : outside);
+    list += " " + study.rows[i].code;
+  }
+  listing.keep(4);
+  for (const std::string& text : wrap_words(
+           fmt::format("IN THE CONFIDENCE SET OF THE STUDY'S FINEST SCHEME {} (F-TEST AGAINST IT "
+                       "NOT REJECTED AT ALPHA = {:g}):{}",
+                       study.rows[*study.finest].code, study.alpha,
+                       inside.empty() ? " NONE" : inside),
+           Listing::kWidth, " ", "   "))
+    listing.line(text);
+  for (const std::string& text :
+       wrap_words("REJECTED AGAINST IT:" + (outside.empty() ? std::string(" NONE") : outside),
+                  Listing::kWidth, " ", "   "))
+    listing.line(text);
+  if (!apart.empty())
+    for (const std::string& text :
+         wrap_words("NOT NESTED IN IT (NO F-TEST):" + apart, Listing::kWidth, " ", "   "))
+      listing.line(text);
+  listing.line();
+}
+
 void write_summary(Listing& listing, const Study& study, const Deck* deck) {
   int failed = 0;
   for (const StudyRow& r : study.rows) failed += r.failed ? 1 : 0;
@@ -59,6 +89,7 @@ void write_summary(Listing& listing, const Study& study, const Deck* deck) {
   }
   listing.end_table();
   listing.line();
+  write_confidence_marks(listing, study);
 }
 
 std::string cell_text(const Study& study, const FTestCell& cell) {

@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <queue>
+#include <random>
 #include <sstream>
 #include <thread>
 
@@ -583,49 +584,35 @@ void readjust(const Deck& deck, SearchRow& row) {
   }
 }
 
-// The `keep` best rows of a slice, screened on `threads` threads (each its own sub-slice).
-std::vector<SearchRow> exhaustive(const AllocationScreen& screen, SearchSlice slice,
-                                  std::size_t keep, const SearchRow& finest, double alpha,
-                                  unsigned threads, std::uint64_t& screened,
-                                  std::uint64_t& singular) {
+// A rigorous adjustment of one scheme: its V'PV, or why it failed.
+struct ExactAdjustment {
+  std::optional<double> vtpv;
+  std::optional<int> iterations;
+  std::string failure;
+};
+
+ExactAdjustment exact_adjustment(const Deck& deck, const SchemeCode& scheme) {
+  SearchRow row;
+  row.scheme = scheme;
+  readjust(deck, row);
+  return {row.exact_vtpv, row.exact_iterations, row.exact_failure};
+}
+
+unsigned thread_count(unsigned threads, std::uint64_t work) {
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  const std::uint64_t size = slice.last - slice.first;
-  threads =
-      static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(size, 1)));
-  struct Part {
-    std::vector<SearchRow> heap;  // a max-heap by ranks_before: the worst kept on top
-    std::uint64_t screened = 0, singular = 0;
-  };
-  std::vector<Part> parts(threads);
-  // An exception may not leave a thread (std::terminate, SIGABRT): each worker keeps its own
-  // and the first is rethrown here, on the caller's thread, once all have joined.
+  return static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(work, 1)));
+}
+
+// fn(i) for i in [0, n) on `threads` threads, item by item in turn. An exception may not leave
+// a thread (std::terminate, SIGABRT): each worker keeps its own and the first is rethrown here.
+void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& fn) {
+  threads = thread_count(threads, n);
   std::vector<std::exception_ptr> failures(threads);
-  const auto screen_part = [&](unsigned t) {
-    const SearchSlice sub{slice.first + size * t / threads, slice.first + size * (t + 1) / threads};
-    Part& part = parts[t];
-    screen.screen_all(sub, [&](const ScreenedScheme& s) {
-      ++part.screened;
-      if (s.singular || s.degrees_of_freedom <= 0) {
-        ++part.singular;
-        return;
-      }
-      const double b = bic(s.vtpv, s.observations, s.degrees_of_freedom);
-      if (part.heap.size() == keep &&
-          !(b < part.heap.front().bic ||
-            (b == part.heap.front().bic &&
-             search_index(s.scheme) < search_index(part.heap.front().scheme))))
-        return;
-      part.heap.push_back(make_row(s, finest, alpha));
-      std::push_heap(part.heap.begin(), part.heap.end(), ranks_before);
-      if (part.heap.size() > keep) {
-        std::pop_heap(part.heap.begin(), part.heap.end(), ranks_before);
-        part.heap.pop_back();
-      }
-    });
-  };
   const auto work = [&](unsigned t) {
     try {
-      screen_part(t);
+      // CHOLMOD's OpenMP teams would compete with the other workers for the same cores.
+      if (threads > 1) use_one_solver_thread();
+      for (std::size_t i = t; i < n; i += threads) fn(i);
     } catch (...) {
       failures[t] = std::current_exception();
     }
@@ -636,16 +623,242 @@ std::vector<SearchRow> exhaustive(const AllocationScreen& screen, SearchSlice sl
   for (std::thread& t : pool) t.join();
   for (const std::exception_ptr& failure : failures)
     if (failure) std::rethrow_exception(failure);
+}
+
+ConfidenceMember member_of(const ScreenedScheme& s) {
+  ConfidenceMember m;
+  m.scheme = s.scheme;
+  m.code = nine_letter_code(s.scheme);
+  m.parameters = s.parameters;
+  m.observations = s.observations;
+  m.degrees_of_freedom = s.degrees_of_freedom;
+  m.vtpv = s.vtpv;
+  return m;
+}
+
+bool parsimony_before(const ConfidenceMember& a, const ConfidenceMember& b) {
+  return more_parsimonious(a, b, false);
+}
+
+// What one slice's screening gives: the `keep` best rows by BIC (members of the confidence set
+// only, when there is a rule), the members the screen decides, the schemes it leaves undecided
+// and the most parsimonious members it decided.
+struct Screening {
   std::vector<SearchRow> rows;
-  for (Part& part : parts) {
+  std::vector<std::uint32_t> members;
+  std::vector<ScreenedScheme> undecided;
+  std::vector<ConfidenceMember> parsimonious;
+};
+
+// Keeps the `keep` best of a max-heap (the worst on top) under `before`.
+template <typename T, typename Before>
+void offer(std::vector<T>& heap, std::size_t keep, T item, Before before) {
+  heap.push_back(std::move(item));
+  std::push_heap(heap.begin(), heap.end(), before);
+  if (heap.size() > keep) {
+    std::pop_heap(heap.begin(), heap.end(), before);
+    heap.pop_back();
+  }
+}
+
+void offer_row(std::vector<SearchRow>& heap, std::size_t keep, const ScreenedScheme& s,
+               const SearchRow& finest, double alpha) {
+  if (keep == 0) return;
+  const double b = bic(s.vtpv, s.observations, s.degrees_of_freedom);
+  if (heap.size() == keep &&
+      !(b < heap.front().bic ||
+        (b == heap.front().bic && search_index(s.scheme) < search_index(heap.front().scheme))))
+    return;
+  offer(heap, keep, make_row(s, finest, alpha), ranks_before);
+}
+
+void offer_member(std::vector<ConfidenceMember>& heap, const ScreenedScheme& s) {
+  if (heap.size() == kParsimonious) {
+    const ConfidenceMember& worst = heap.front();
+    if (s.parameters > worst.parameters ||
+        (s.parameters == worst.parameters &&
+         (s.vtpv > worst.vtpv ||
+          (s.vtpv == worst.vtpv && search_index(s.scheme) > search_index(worst.scheme)))))
+      return;
+  }
+  offer(heap, kParsimonious, member_of(s), parsimony_before);
+}
+
+// Every scheme of a slice, screened on `threads` threads (each its own sub-slice).
+Screening exhaustive(const AllocationScreen& screen, SearchSlice slice, std::size_t keep,
+                     const SearchRow& finest, double alpha, const ConfidenceRule* rule,
+                     unsigned threads, std::uint64_t& screened, std::uint64_t& singular) {
+  const std::uint64_t size = slice.last - slice.first;
+  threads = thread_count(threads, size);
+  struct Part {
+    std::vector<SearchRow> heap;  // a max-heap by ranks_before: the worst kept on top
+    std::vector<std::uint32_t> members;
+    std::vector<ScreenedScheme> undecided;
+    std::vector<ConfidenceMember> parsimonious;  // a max-heap by parsimony_before
+    std::uint64_t screened = 0, singular = 0;
+  };
+  std::vector<Part> parts(threads);
+  parallel_for(threads, threads, [&](std::size_t t) {
+    const SearchSlice sub{slice.first + size * t / threads, slice.first + size * (t + 1) / threads};
+    Part& part = parts[t];
+    screen.screen_all(sub, [&](const ScreenedScheme& s) {
+      ++part.screened;
+      if (s.singular || s.degrees_of_freedom <= 0) {
+        ++part.singular;
+        return;
+      }
+      if (rule) {
+        // The confidence set: the BIC ranking is of its members only.
+        switch (rule->screened(s.degrees_of_freedom, s.vtpv)) {
+          case ConfidenceRule::Verdict::Outside:
+            return;
+          case ConfidenceRule::Verdict::Undecided:
+            part.undecided.push_back(s);
+            return;
+          case ConfidenceRule::Verdict::Inside:
+            part.members.push_back(static_cast<std::uint32_t>(search_index(s.scheme)));
+            offer_member(part.parsimonious, s);
+            break;
+        }
+      }
+      offer_row(part.heap, keep, s, finest, alpha);
+    });
+  });
+  Screening out;
+  for (Part& part : parts) {  // the sub-slices in order: the members stay ascending
     screened += part.screened;
     singular += part.singular;
-    rows.insert(rows.end(), part.heap.begin(), part.heap.end());
+    out.rows.insert(out.rows.end(), part.heap.begin(), part.heap.end());
+    out.members.insert(out.members.end(), part.members.begin(), part.members.end());
+    out.undecided.insert(out.undecided.end(), part.undecided.begin(), part.undecided.end());
+    out.parsimonious.insert(out.parsimonious.end(), part.parsimonious.begin(),
+                            part.parsimonious.end());
   }
-  std::sort(rows.begin(), rows.end(), ranks_before);
-  if (rows.size() > keep) rows.resize(keep);
-  return rows;
+  return out;
 }
+
+}  // namespace
+
+std::optional<ConfidenceRule> make_confidence_rule(const Deck& deck, const AllocationScreen& screen,
+                                                   double alpha, unsigned threads,
+                                                   std::string& failure) {
+  const ScreenedScheme finest = screen.screen(uniform_scheme(AllocationLetter::A));
+  if (finest.singular || finest.degrees_of_freedom <= 0) {
+    failure = "the finest scheme AAAAAAAAA is not determined";
+    return std::nullopt;
+  }
+  // The probes: the six one-letter schemes, then kRandomProbes drawn over the whole space by a
+  // generator of fixed seed (the same schemes for every deck, shard and platform).
+  std::vector<SchemeCode> probes;
+  for (AllocationLetter l : kSearchLetterValues) probes.push_back(uniform_scheme(l));
+  std::mt19937_64 draw(kSearchSpaceSize);
+  for (std::size_t i = 0; i < kRandomProbes; ++i)
+    probes.push_back(scheme_at(draw() % kSearchSpaceSize));
+  std::vector<ScreenedScheme> screened(probes.size());
+  std::vector<ExactAdjustment> exact(probes.size());
+  parallel_for(probes.size(), threads, [&](std::size_t i) {
+    screened[i] = screen.screen(probes[i]);
+    if (!screened[i].singular) exact[i] = exact_adjustment(deck, probes[i]);
+  });
+  if (!exact[0].vtpv) {
+    failure = "the rigorous adjustment of the finest scheme AAAAAAAAA failed: " + exact[0].failure;
+    return std::nullopt;
+  }
+  std::vector<double> errors;
+  for (std::size_t i = 0; i < probes.size(); ++i)
+    if (exact[i].vtpv && *exact[i].vtpv > 0.0)
+      errors.push_back(std::abs(screened[i].vtpv - *exact[i].vtpv) / *exact[i].vtpv);
+  return ConfidenceRule::make(alpha, finest.degrees_of_freedom, *exact[0].vtpv,
+                              allowed_screen_error(errors), finest.observations);
+}
+
+bool in_confidence_set(const Deck& deck, const AllocationScreen& screen, const ConfidenceRule& rule,
+                       const SchemeCode& scheme) {
+  const ScreenedScheme s = screen.screen(scheme);
+  if (s.singular || s.degrees_of_freedom <= 0) return false;
+  switch (rule.screened(s.degrees_of_freedom, s.vtpv)) {
+    case ConfidenceRule::Verdict::Inside:
+      return true;
+    case ConfidenceRule::Verdict::Outside:
+      return false;
+    case ConfidenceRule::Verdict::Undecided:
+      break;
+  }
+  const ExactAdjustment exact = exact_adjustment(deck, scheme);
+  return rule.inside(s.degrees_of_freedom, exact.vtpv ? *exact.vtpv : s.vtpv);
+}
+
+namespace {
+
+void note_error(ConfidenceSet& set, double screened, const ExactAdjustment& exact) {
+  if (exact.vtpv && *exact.vtpv > 0.0)
+    set.largest_error = std::max(set.largest_error, std::abs(screened - *exact.vtpv) / *exact.vtpv);
+}
+
+// The confidence set of a slice from its screening: the undecided schemes decided by their
+// rigorous adjustments (a failed one by its screened V'PV against the bound itself), then the
+// most parsimonious members adjusted rigorously and put in order.
+ConfidenceSet decide(const Deck& deck, const ConfidenceRule& rule, Screening& screening,
+                     std::size_t keep, const SearchRow& finest, double alpha, unsigned threads) {
+  ConfidenceSet set;
+  set.rule = rule;
+  set.undecided = screening.undecided.size();
+  std::vector<ExactAdjustment> exact(screening.undecided.size());
+  parallel_for(exact.size(), threads, [&](std::size_t i) {
+    exact[i] = exact_adjustment(deck, screening.undecided[i].scheme);
+  });
+  std::vector<SearchRow> heap = std::move(screening.rows);
+  std::make_heap(heap.begin(), heap.end(), ranks_before);
+  std::vector<ConfidenceMember>& parsimonious = screening.parsimonious;
+  std::make_heap(parsimonious.begin(), parsimonious.end(), parsimony_before);
+  for (std::size_t i = 0; i < exact.size(); ++i) {
+    const ScreenedScheme& s = screening.undecided[i];
+    note_error(set, s.vtpv, exact[i]);
+    bool inside = false;
+    if (exact[i].vtpv) {
+      inside = rule.inside(s.degrees_of_freedom, *exact[i].vtpv);
+    } else {
+      ++set.failed;
+      inside = rule.inside(s.degrees_of_freedom, s.vtpv);
+    }
+    if (!inside) continue;
+    ++set.undecided_inside;
+    screening.members.push_back(static_cast<std::uint32_t>(search_index(s.scheme)));
+    offer_member(parsimonious, s);
+    offer_row(heap, keep, s, finest, alpha);
+  }
+  std::sort(screening.members.begin(), screening.members.end());
+  set.members = std::move(screening.members);
+  set.count = set.members.size();
+  set.letters = letter_counts(set.members);
+  std::sort(heap.begin(), heap.end(), ranks_before);
+  screening.rows = std::move(heap);
+  std::sort(parsimonious.begin(), parsimonious.end(), parsimony_before);
+  if (parsimonious.size() > kParsimonious) parsimonious.resize(kParsimonious);
+  set.parsimonious = std::move(parsimonious);
+  std::vector<ExactAdjustment> top(set.parsimonious.size());
+  parallel_for(top.size(), threads, [&](std::size_t i) {
+    if (search_index(set.parsimonious[i].scheme) == 0)
+      top[i].vtpv = rule.finest_vtpv;
+    else
+      top[i] = exact_adjustment(deck, set.parsimonious[i].scheme);
+  });
+  for (std::size_t i = 0; i < top.size(); ++i) {
+    ConfidenceMember& m = set.parsimonious[i];
+    note_error(set, m.vtpv, top[i]);
+    m.exact_vtpv = top[i].vtpv;
+    m.exact_failure = top[i].failure;
+    m.test = rule.test(m.degrees_of_freedom, m.exact_vtpv ? *m.exact_vtpv : m.vtpv);
+  }
+  std::sort(set.parsimonious.begin(), set.parsimonious.end(),
+            [](const ConfidenceMember& a, const ConfidenceMember& b) {
+              return more_parsimonious(a, b, true);
+            });
+  return set;
+}
+
+void readjust_rows(const Deck& deck, AllocationSearch& search, std::size_t exact);
+void test_best(const Deck& deck, AllocationSearch& search);
 
 }  // namespace
 
@@ -709,8 +922,20 @@ AllocationSearch run_allocation_search(const Deck& deck, const AllocationScreen&
   } else {
     search.slice = request.slice;
     search.keep = request.keep;
-    search.ranking = exhaustive(screen, request.slice, request.keep, search.finest, alpha,
-                                request.threads, search.schemes_screened, search.singular);
+    std::optional<ConfidenceRule> rule;
+    if (request.confidence_set)
+      rule =
+          make_confidence_rule(deck, screen, alpha, request.threads, search.confidence_set_failure);
+    Screening screening = exhaustive(screen, request.slice, request.keep, search.finest, alpha,
+                                     rule ? &*rule : nullptr, request.threads,
+                                     search.schemes_screened, search.singular);
+    if (rule)
+      search.confidence_set =
+          decide(deck, *rule, screening, request.keep, search.finest, alpha, request.threads);
+    else
+      std::sort(screening.rows.begin(), screening.rows.end(), ranks_before);
+    if (screening.rows.size() > request.keep) screening.rows.resize(request.keep);
+    search.ranking = std::move(screening.rows);
     if (!search.ranking.empty()) search.best = 0;
   }
   if (search.best)
@@ -718,7 +943,14 @@ AllocationSearch run_allocation_search(const Deck& deck, const AllocationScreen&
         indistinguishable_from(&deck, search.ranking[*search.best], search.ranking, alpha);
   search.processor_seconds = cpu_seconds() - start;
   // Re-adjust the best rows rigorously: the finest, the best, then the ranking's order.
-  if (request.exact == 0) return search;
+  if (request.exact > 0) readjust_rows(deck, search, request.exact);
+  if (request.mode == SearchMode::Search && search.best) test_best(deck, search);
+  return search;
+}
+
+namespace {
+
+void readjust_rows(const Deck& deck, AllocationSearch& search, std::size_t exact) {
   readjust(deck, search.finest);
   std::vector<std::size_t> order;
   if (search.best) order.push_back(*search.best);
@@ -726,7 +958,7 @@ AllocationSearch run_allocation_search(const Deck& deck, const AllocationScreen&
     if (!search.best || i != *search.best) order.push_back(i);
   std::size_t done = 0;
   for (std::size_t i : order) {
-    if (done == request.exact) break;
+    if (done == exact) break;
     SearchRow& row = search.ranking[i];
     if (row.code == search.finest.code) {  // SEARCH starts its path at the finest
       row.exact_vtpv = search.finest.exact_vtpv;
@@ -737,8 +969,29 @@ AllocationSearch run_allocation_search(const Deck& deck, const AllocationScreen&
     readjust(deck, row);
     ++done;
   }
-  return search;
 }
+
+// SEARCH: whether the walk's best is in the confidence set, by the one F-test of its rigorous
+// V'PV against the finest's.
+void test_best(const Deck& deck, AllocationSearch& search) {
+  SearchRow finest = search.finest;
+  SearchRow best = search.ranking[*search.best];
+  if (best.degrees_of_freedom <= finest.degrees_of_freedom) {
+    search.best_in_confidence_set = true;  // the finest scheme itself
+    return;
+  }
+  if (!finest.exact_vtpv && finest.exact_failure.empty()) readjust(deck, finest);
+  if (!best.exact_vtpv && best.exact_failure.empty()) readjust(deck, best);
+  search.best_test_screened = !finest.exact_vtpv || !best.exact_vtpv;
+  search.best_test = search.best_test_screened
+                         ? f_test(finest.vtpv, finest.degrees_of_freedom, best.vtpv,
+                                  best.degrees_of_freedom, search.alpha)
+                         : f_test(*finest.exact_vtpv, finest.degrees_of_freedom, *best.exact_vtpv,
+                                  best.degrees_of_freedom, search.alpha);
+  search.best_in_confidence_set = !search.best_test->rejected;
+}
+
+}  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // Shard tables
@@ -833,7 +1086,109 @@ struct ShardTable {
   double alpha = 0.05;
   std::size_t keep = 20;
   std::vector<ScreenedScheme> rows;  // the finest first
+  // The confidence set of the slice ("#! set", "#! in", "#! member" lines), if written.
+  std::optional<ConfidenceSet> set;
+  std::uint64_t runs = 0, tops = 0;  // as the "#! set" line announces them
+  std::uint64_t runs_read = 0;
 };
+
+constexpr const char* kSetLineFormat =
+    "\"#! set alpha=A finest=V df=D error=E largest=L undecided=U inside=I failed=X members=M "
+    "runs=R top=T\"";
+
+void read_set_line(ShardTable& table, std::string_view line, int line_number,
+                   const std::vector<std::string_view>& words) {
+  if (words.size() != 13)
+    throw PriorResultsError(line_number, 1, std::string("expected ") + kSetLineFormat);
+  const auto field = [&](std::size_t i, std::string_view key) {
+    return value_of(line, line_number, words[i], key);
+  };
+  const double largest = std::numeric_limits<double>::max();
+  const double alpha =
+      real_of(line, line_number, field(2, "alpha"), "ALPHA, a number from 1e-09 to 0.5",
+              kSignificanceRange.min, kSignificanceRange.max, false);
+  const double finest =
+      real_of(line, line_number, field(3, "finest"),
+              "the finest scheme's V'PV, a finite number > 0", 0.0, largest, true);
+  const auto df = static_cast<int>(
+      count_of(line, line_number, field(4, "df"), "the finest scheme's DF", 1, 1u << 30));
+  const double error =
+      real_of(line, line_number, field(5, "error"),
+              "the screen's relative error, a number from 0 to 1", 0.0, 1.0, false);
+  ConfidenceSet set;
+  set.largest_error = real_of(line, line_number, field(6, "largest"),
+                              "the largest error seen, a finite number >= 0", 0.0, largest, false);
+  const std::uint64_t size = table.slice.last - table.slice.first;
+  set.undecided =
+      count_of(line, line_number, field(7, "undecided"), "the schemes undecided", 0, size);
+  set.undecided_inside = count_of(line, line_number, field(8, "inside"),
+                                  "the undecided schemes inside", 0, set.undecided);
+  set.failed = count_of(line, line_number, field(9, "failed"), "the failed re-adjustments", 0,
+                        set.undecided);
+  set.count = count_of(line, line_number, field(10, "members"), "the members", 0, size);
+  table.runs = count_of(line, line_number, field(11, "runs"), "the runs of members", 0, set.count);
+  table.tops = count_of(line, line_number, field(12, "top"), "the members listed", 0,
+                        std::min<std::uint64_t>(set.count, kParsimonious));
+  // The rule's bounds are rebuilt from the finest scheme's row, once it is known (merge).
+  set.rule.alpha = alpha;
+  set.rule.finest_vtpv = finest;
+  set.rule.finest_df = df;
+  set.rule.screen_error = error;
+  table.set = std::move(set);
+}
+
+void read_set_entry(ShardTable& table, std::string_view line, int line_number,
+                    const std::vector<std::string_view>& words) {
+  if (!table.set)
+    throw PriorResultsError(line_number, 1,
+                            std::string("expected ") + kSetLineFormat + " before \"#! " +
+                                std::string(words[1]) + "\" lines");
+  ConfidenceSet& set = *table.set;
+  const std::uint64_t size = table.slice.last - table.slice.first;
+  if (words[1] == "in") {
+    if (words.size() != 4)
+      throw PriorResultsError(line_number, 1, "expected \"#! in FIRST COUNT\"");
+    const std::uint64_t first = count_of(line, line_number, words[2], "a member of the slice",
+                                         table.slice.first, table.slice.last - 1);
+    const std::uint64_t count =
+        count_of(line, line_number, words[3], "a run of members", 1, table.slice.last - first);
+    if (!set.members.empty() && first <= set.members.back())
+      bad_field(line, line_number, words[2],
+                "a member after " + std::to_string(set.members.back()) + " (runs in order)");
+    if (set.members.size() + count > set.count)
+      bad_field(line, line_number, words[3],
+                "at most the " + std::to_string(set.count) + " members of the \"#! set\" line");
+    for (std::uint64_t i = 0; i < count; ++i)
+      set.members.push_back(static_cast<std::uint32_t>(first + i));
+    ++table.runs_read;
+    (void)size;
+    return;
+  }
+  // "#! member CODE PARAMETERS OBSERVATIONS DF SCREENED EXACT|-"
+  if (words.size() != 8)
+    throw PriorResultsError(line_number, 1,
+                            "expected \"#! member CODE PARAMETERS OBSERVATIONS DF SCREENED "
+                            "EXACT\" (EXACT - when the re-adjustment failed)");
+  const auto code = SchemeCode::parse(words[2]);
+  if (!code || words[2].size() != 9 || words[2].find('-') != std::string_view::npos)
+    bad_field(line, line_number, words[2], "a nine-letter code A-F");
+  const std::uint64_t index = search_index(*code);
+  if (index < table.slice.first || index >= table.slice.last)
+    bad_field(line, line_number, words[2], "a scheme of the slice");
+  ConfidenceMember m;
+  m.scheme = *code;
+  m.code = std::string(words[2]);
+  m.parameters = int_of(line, line_number, words[3], "a parameter count", 1);
+  m.observations = int_of(line, line_number, words[4], "an observation count", 1);
+  m.degrees_of_freedom = int_of(line, line_number, words[5], "DF", 1);
+  const double largest = std::numeric_limits<double>::max();
+  m.vtpv = real_of(line, line_number, words[6], "V'PV, a finite number > 0", 0.0, largest, true);
+  if (words[7] != "-")
+    m.exact_vtpv = real_of(line, line_number, words[7], "the exact V'PV or -", 0.0, largest, true);
+  else
+    m.exact_failure = "the re-adjustment failed (in its shard)";
+  set.parsimonious.push_back(std::move(m));
+}
 
 constexpr const char* kSearchLineFormat =
     "\"#! search EXHAUSTIVE first=F last=L screened=S singular=Z alpha=A keep=K\"";
@@ -889,6 +1244,13 @@ ShardTable read_shard_table(std::string_view text) {
                                   "joined together?)");
         read_search_line(table, line, line_number, words);
         header = true;
+      } else if (words.size() >= 2 && words[1] == "set") {
+        if (!header || table.set)
+          throw PriorResultsError(line_number, 1,
+                                  "a \"#! set\" line out of place: one, after \"#! search\"");
+        read_set_line(table, line, line_number, words);
+      } else if (words.size() >= 2 && (words[1] == "in" || words[1] == "member")) {
+        read_set_entry(table, line, line_number, words);
       } else if (words.size() >= 2 && words[1] == "end") {
         if (words.size() != 3)
           throw PriorResultsError(line_number, 1, "expected \"#! end rows=R\"");
@@ -927,7 +1289,8 @@ ShardTable read_shard_table(std::string_view text) {
       } else {
         throw PriorResultsError(line_number, 1,
                                 "expected \"#! search ...\", \"#! row CODE PARAMETERS "
-                                "OBSERVATIONS\" or \"#! end rows=R\"");
+                                "OBSERVATIONS\", \"#! set ...\", \"#! in FIRST COUNT\", "
+                                "\"#! member ...\" or \"#! end rows=R\"");
       }
       continue;
     }
@@ -963,11 +1326,63 @@ ShardTable read_shard_table(std::string_view text) {
     throw PriorResultsError(line_number, 1,
                             "the table is truncated: no \"#! end rows=R\" line after its last "
                             "row (a shard that did not finish, or a copy cut short?)");
+  if (table.set && (table.set->members.size() != table.set->count ||
+                    table.runs_read != table.runs || table.set->parsimonious.size() != table.tops))
+    throw PriorResultsError(
+        line_number, 1,
+        "the table is truncated: its \"#! set\" line announces " +
+            std::to_string(table.set->count) + " members in " + std::to_string(table.runs) +
+            " runs and " + std::to_string(table.tops) + " listed, found " +
+            std::to_string(table.set->members.size()) + " in " + std::to_string(table.runs_read) +
+            " and " + std::to_string(table.set->parsimonious.size()));
   if (table.rows.size() - 1 > table.keep)
     throw PriorResultsError(line_number, 1,
                             "the table ranks " + std::to_string(table.rows.size() - 1) +
                                 " schemes, more than its keep=" + std::to_string(table.keep));
   return table;
+}
+
+// The shards' confidence sets as one: the members together, the letter counts of them all, the
+// most parsimonious of every shard's most parsimonious (each shard lists its kParsimonious best
+// by screened V'PV, so the best of the whole are among them), ordered by their exact V'PV.
+std::optional<ConfidenceSet> merge_sets(const std::vector<ShardTable>& shards) {
+  std::size_t with = 0;
+  for (const ShardTable& shard : shards) with += shard.set ? 1 : 0;
+  if (with == 0) return std::nullopt;
+  if (with != shards.size())
+    throw std::invalid_argument(
+        "some shard tables have a confidence set (\"#! set\" lines) and some do not: not from "
+        "the same version of inertc");
+  const ConfidenceRule& first = shards.front().set->rule;
+  ConfidenceSet set;
+  const ScreenedScheme& finest = shards.front().rows.front();
+  set.rule = ConfidenceRule::make(first.alpha, first.finest_df, first.finest_vtpv,
+                                  first.screen_error, finest.observations);
+  for (const ShardTable& shard : shards) {
+    const ConfidenceSet& s = *shard.set;
+    if (s.rule.alpha != first.alpha || s.rule.finest_vtpv != first.finest_vtpv ||
+        s.rule.finest_df != first.finest_df || s.rule.screen_error != first.screen_error)
+      throw std::invalid_argument(
+          "the shard tables disagree on the confidence set's rule (ALPHA, the finest scheme's "
+          "exact V'PV or the screen's error): not from the same deck");
+    set.count += s.count;
+    set.undecided += s.undecided;
+    set.undecided_inside += s.undecided_inside;
+    set.failed += s.failed;
+    set.largest_error = std::max(set.largest_error, s.largest_error);
+    set.members.insert(set.members.end(), s.members.begin(), s.members.end());
+    set.parsimonious.insert(set.parsimonious.end(), s.parsimonious.begin(), s.parsimonious.end());
+  }
+  set.letters = letter_counts(set.members);
+  std::sort(set.parsimonious.begin(), set.parsimonious.end(), parsimony_before);
+  if (set.parsimonious.size() > kParsimonious) set.parsimonious.resize(kParsimonious);
+  for (ConfidenceMember& m : set.parsimonious)
+    m.test = set.rule.test(m.degrees_of_freedom, m.exact_vtpv ? *m.exact_vtpv : m.vtpv);
+  std::sort(set.parsimonious.begin(), set.parsimonious.end(),
+            [](const ConfidenceMember& a, const ConfidenceMember& b) {
+              return more_parsimonious(a, b, true);
+            });
+  return set;
 }
 
 }  // namespace
@@ -982,6 +1397,24 @@ std::string shard_table(const AllocationSearch& search) {
       << " keep=" << search.keep << '\n';
   write_row(out, search.finest);
   for (const SearchRow& row : search.ranking) write_row(out, row);
+  if (search.confidence_set) {
+    // The slice's confidence set: its members as runs of consecutive indices, then its most
+    // parsimonious members with their exact V'PV (the merge keeps the best of all shards').
+    const ConfidenceSet& set = *search.confidence_set;
+    const auto runs = index_runs(set.members);
+    out << "#! set alpha=" << exact_digits(set.rule.alpha)
+        << " finest=" << exact_digits(set.rule.finest_vtpv) << " df=" << set.rule.finest_df
+        << " error=" << exact_digits(set.rule.screen_error)
+        << " largest=" << exact_digits(set.largest_error) << " undecided=" << set.undecided
+        << " inside=" << set.undecided_inside << " failed=" << set.failed
+        << " members=" << set.count << " runs=" << runs.size() << " top=" << set.parsimonious.size()
+        << '\n';
+    for (const auto& [first, count] : runs) out << "#! in " << first << ' ' << count << '\n';
+    for (const ConfidenceMember& m : set.parsimonious)
+      out << "#! member " << m.code << ' ' << m.parameters << ' ' << m.observations << ' '
+          << m.degrees_of_freedom << ' ' << exact_digits(m.vtpv) << ' '
+          << (m.exact_vtpv ? exact_digits(*m.exact_vtpv) : std::string("-")) << '\n';
+  }
   // The last line: a table cut short (a shard killed, a copy interrupted) lacks it.
   out << "#! end rows=" << search.ranking.size() + 1 << '\n';
   return out.str();
@@ -1077,6 +1510,7 @@ AllocationSearch merge_shard_tables(const std::vector<std::string>& tables, std:
   std::sort(rows.begin(), rows.end(), ranks_before);
   if (rows.size() > keep) rows.resize(keep);
   search.ranking = std::move(rows);
+  search.confidence_set = merge_sets(shards);
   if (!search.ranking.empty()) {
     search.best = 0;
     search.indistinguishable =

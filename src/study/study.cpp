@@ -210,6 +210,22 @@ Study analyse_study(std::vector<StudyRow> rows, const NestingTest& nested, Nesti
   s.tables = appendix_tables(rows, s.comparisons, nested);
   s.ranking = rank_by_shift(rows);
   s.preferred = choose_preferred(rows, s.comparisons);
+  // The confidence set of the study's finest scheme, read off the nested F-tests against it.
+  s.in_confidence_set.assign(rows.size(), std::nullopt);
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (!rows[i].failed && rows[i].degrees_of_freedom > 0 && rows[i].vtpv > 0.0 &&
+        (!s.finest || rows[i].degrees_of_freedom < rows[*s.finest].degrees_of_freedom))
+      s.finest = i;
+  if (s.finest) {
+    s.in_confidence_set[*s.finest] = true;
+    for (const StudyComparison& k : s.comparisons)
+      if (k.fine == *s.finest) s.in_confidence_set[k.coarse] = !k.test.rejected;
+    // A scheme of the finest's degrees of freedom nested in it is the same model.
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (i != *s.finest && !rows[i].failed &&
+          rows[i].degrees_of_freedom == rows[*s.finest].degrees_of_freedom && nested(i, *s.finest))
+        s.in_confidence_set[i] = true;
+  }
   s.rows = std::move(rows);
   return s;
 }

@@ -34,6 +34,7 @@
 #include "inertc/adjustment/statistics.hpp"
 #include "inertc/deck/allocation.hpp"
 #include "inertc/deck/deck.hpp"
+#include "inertc/study/confidence_set.hpp"
 
 namespace inertc {
 
@@ -133,6 +134,21 @@ class AllocationScreen {
                                              const SchemeCode& a, const SchemeCode& b,
                                              double alpha);
 
+/// The confidence set's rule for a deck (confidence_set.hpp): the finest scheme's rigorous
+/// V'PV and DF, and the screen's error from the rigorous adjustments of the six one-letter
+/// and random probes (allowed_screen_error), run on `threads` threads (0: all cores). None, with
+/// the reason in `failure`, when the finest scheme's rigorous adjustment fails.
+[[nodiscard]] std::optional<ConfidenceRule> make_confidence_rule(const Deck& deck,
+                                                                 const AllocationScreen& screen,
+                                                                 double alpha, unsigned threads,
+                                                                 std::string& failure);
+
+/// Whether one scheme is in the confidence set, decided as EXHAUSTIVE decides it: by its
+/// screened V'PV, or by its rigorous adjustment when the screen leaves it undecided (a failed
+/// adjustment: by the screened V'PV against the bound itself). A singular scheme is not.
+[[nodiscard]] bool in_confidence_set(const Deck& deck, const AllocationScreen& screen,
+                                     const ConfidenceRule& rule, const SchemeCode& scheme);
+
 /// "SEARCH" or "EXHAUSTIVE", as on the `*ST*` card.
 [[nodiscard]] std::string to_string(SearchMode mode);
 
@@ -171,7 +187,17 @@ struct AllocationSearch {
   std::optional<std::string> bic_choice;  ///< SEARCH: where the BIC stepwise path ends
   std::optional<std::string> aic_choice;  ///< SEARCH: where the AIC stepwise path ends
   std::vector<std::string> steps;         ///< SEARCH: one sentence per move, in order
-  double processor_seconds = 0.0;         ///< of the screening (not printed when reproducible)
+  /// EXHAUSTIVE: the confidence set of the slice (confidence_set.hpp); none when the finest
+  /// scheme's rigorous adjustment failed (`confidence_set_failure` says why) or not asked.
+  std::optional<ConfidenceSet> confidence_set;
+  std::string confidence_set_failure;
+  /// SEARCH: the one F-test that says whether the walk's best is in the confidence set, of
+  /// the rigorous V'PV of the best against that of the finest (the screened ones when either
+  /// adjustment failed: `best_test_screened`); none when the best is the finest itself.
+  std::optional<FTest> best_test;
+  bool best_test_screened = false;
+  std::optional<bool> best_in_confidence_set;
+  double processor_seconds = 0.0;  ///< of the screening (not printed when reproducible)
 };
 
 /// Options of a search.
@@ -181,6 +207,10 @@ struct SearchRequest {
   std::size_t keep = 20;  ///< EXHAUSTIVE: rows of the ranking kept
   std::size_t exact = 5;  ///< rows re-adjusted rigorously (the best first)
   unsigned threads = 0;   ///< EXHAUSTIVE: screening threads (0: all cores)
+  /// EXHAUSTIVE: also the confidence set (rigorous adjustments of the finest, the probes of
+  /// allowed_screen_error, the schemes the screen leaves undecided and the most parsimonious
+  /// members, whatever `exact` says).
+  bool confidence_set = true;
 };
 
 /// Stepwise SEARCH from the finest scheme (the rule is that of choose_preferred, category by

@@ -11,6 +11,7 @@
 /// f_test_tables.hpp, the preferred allocation chosen in preferred_allocation.hpp.
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "inertc/deck/allocation.hpp"
@@ -42,6 +43,13 @@ struct Study {
   double alpha = 0.05;
   double wall_seconds = 0.0;  ///< wall time of all the schemes' adjustments
   int threads = 1;            ///< threads the adjustments ran on
+  /// The study's own finest scheme: the row with the fewest degrees of freedom (the first of
+  /// equals) that did not fail; none when every row failed.
+  std::optional<std::size_t> finest;
+  /// For each row, whether it lies in the confidence set of `finest` (confidence_set.hpp):
+  /// its F-test against that scheme is not rejected at ALPHA (the finest itself: true);
+  /// none when the row failed or is not nested in the finest (no F-test compares them).
+  std::vector<std::optional<bool>> in_confidence_set;
 };
 
 /// True when `coarse` is a constraint of `fine` by the letters alone (Figure 2): in every
