@@ -50,8 +50,7 @@ Deck simulated(const std::string& course, std::uint64_t seed, const std::string&
 std::optional<std::vector<double>> stations_of(const Deck& deck) {
   const AdjustmentResult r = adjust(deck);
   if (!r.converged) return std::nullopt;
-  return std::vector<double>(r.values.data(),
-                             r.values.data() + r.unknowns.station_unknowns());
+  return std::vector<double>(r.values.data(), r.values.data() + r.unknowns.station_unknowns());
 }
 
 }  // namespace
@@ -116,8 +115,7 @@ int main(int argc, char** argv) {
       const std::set<std::uint32_t> members(set.members.begin(), set.members.end());
       const SchemeCode best = search.ranking[*search.best].scheme;
       in_set += members.count(static_cast<std::uint32_t>(search_index(best))) ? 1 : 0;
-      truth_in += members.count(
-                      static_cast<std::uint32_t>(search_index(*SchemeCode::parse(truth))))
+      truth_in += members.count(static_cast<std::uint32_t>(search_index(*SchemeCode::parse(truth))))
                       ? 1
                       : 0;
       if (!set.parsimonious.empty()) {
@@ -134,8 +132,7 @@ int main(int argc, char** argv) {
                   nine_letter_code(best).c_str(),
                   set.parsimonious.empty() ? "-" : set.parsimonious.front().code.c_str(),
                   static_cast<unsigned long long>(set.count),
-                  members.count(static_cast<std::uint32_t>(
-                      search_index(*SchemeCode::parse(truth))))
+                  members.count(static_cast<std::uint32_t>(search_index(*SchemeCode::parse(truth))))
                       ? "in"
                       : "out");
       std::fflush(stdout);

@@ -88,7 +88,8 @@ TEST_CASE("EXHAUSTIVE's confidence set holds every sampled scheme its own F-test
   const std::set<std::uint32_t> members(set.members.begin(), set.members.end());
   const AdjustmentResult finest = adjust(scheme_deck(deck, *SchemeCode::parse("AAAAAAAAA")));
   REQUIRE(finest.converged);
-  CHECK(set.rule.finest_vtpv == Approx(finest.vtpv).epsilon(1e-12));
+  // The same adjustment up to the ordering of the unknowns (rounding).
+  CHECK(set.rule.finest_vtpv == Approx(finest.vtpv).epsilon(1e-9));
   // 400 schemes drawn over the whole space, and the 40 members and 40 non-members nearest the
   // bound (where the screen alone could be wrong), each adjusted rigorously here.
   std::mt19937_64 random(34);
@@ -103,10 +104,9 @@ TEST_CASE("EXHAUSTIVE's confidence set holds every sampled scheme its own F-test
       CHECK(members.count(static_cast<std::uint32_t>(index)) == 0);
       continue;
     }
-    const bool inside =
-        r.degrees_of_freedom <= finest.degrees_of_freedom ||
-        !rejected_by_hand(finest.vtpv, finest.degrees_of_freedom, r.vtpv, r.degrees_of_freedom,
-                          deck.options.alpha);
+    const bool inside = r.degrees_of_freedom <= finest.degrees_of_freedom ||
+                        !rejected_by_hand(finest.vtpv, finest.degrees_of_freedom, r.vtpv,
+                                          r.degrees_of_freedom, deck.options.alpha);
     INFO(nine_letter_code(scheme) << " exact V'PV " << r.vtpv << " DF " << r.degrees_of_freedom);
     CHECK(inside == (members.count(static_cast<std::uint32_t>(index)) == 1));
     CHECK(inside == in_confidence_set(deck, screen, set.rule, scheme));
@@ -244,8 +244,9 @@ TEST_CASE("the README's GNU parallel recipe: 3 shards merged give the single run
   const test::ProcessResult shards = test::run_process(
       "cd " + d + " && parallel -j 3 " + exe + " --shard {}/3 deck.dat '>' shard-{}.txt ::: 1 2 3");
   REQUIRE(shards.exit_code == 0);
-  const test::ProcessResult merged = test::run_process(
-      "cd " + d + " && " + exe + " --compare shard-1.txt shard-2.txt shard-3.txt --json merged.json");
+  const test::ProcessResult merged =
+      test::run_process("cd " + d + " && " + exe +
+                        " --compare shard-1.txt shard-2.txt shard-3.txt --json merged.json");
   INFO(merged.err);
   REQUIRE(merged.exit_code == 0);
   CHECK(test::has(merged.out, "CONFIDENCE SET AT ALPHA = 0.05"));
@@ -253,12 +254,10 @@ TEST_CASE("the README's GNU parallel recipe: 3 shards merged give the single run
       test::run_process("cd " + d + " && " + exe + " exhaustive.dat --json single.json");
   INFO(single.err);
   REQUIRE(single.exit_code == 0);
-  const auto a = nlohmann::json::parse(test::read_file(dir / "merged.json"))
-                     .at("search")
-                     .at("confidence_set");
-  const auto b = nlohmann::json::parse(test::read_file(dir / "single.json"))
-                     .at("search")
-                     .at("confidence_set");
+  const auto a =
+      nlohmann::json::parse(test::read_file(dir / "merged.json")).at("search").at("confidence_set");
+  const auto b =
+      nlohmann::json::parse(test::read_file(dir / "single.json")).at("search").at("confidence_set");
   fs::remove_all(dir);
   REQUIRE(a.at("count").get<std::uint64_t>() > 0);
   CHECK(a.at("count") == b.at("count"));
