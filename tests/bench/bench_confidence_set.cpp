@@ -9,7 +9,8 @@
 //    EXHAUSTIVE over the 6^9 takes seconds, not a minute), whether SEARCH's best is in the set
 //    (target: >= 90 of 100), whether it equals the set's preferred member (measured, reported),
 //    and whether the preferred member is a member (always).
-// Arguments: DECKS SEEDS (e.g. `bench_confidence_set 200 100`; 0 skips a part).
+// Arguments: DECKS SEEDS [undisturbed] (e.g. `bench_confidence_set 200 100`; 0 skips a part;
+// `undisturbed`: the held stations at their true coordinates, the adjustment's model exact).
 
 #include <cmath>
 #include <cstdio>
@@ -35,9 +36,14 @@ std::string drawn_truth(std::uint64_t seed) {
   }
 }
 
+// `undisturbed`: the held stations at their true coordinates (SimulationOptions::
+// disturb_control false), so that the adjustment's model is the simulation's exactly.
+bool undisturbed = false;
+
 Deck simulated(const std::string& course, std::uint64_t seed, const std::string& truth,
                const char* deck_scheme) {
   SimulationOptions o;
+  o.disturb_control = !undisturbed;
   o.course = course;
   o.seed = seed;
   o.noise = 0.1;
@@ -59,6 +65,7 @@ int main(int argc, char** argv) {
   inertc::configure_process();
   const int decks = argc > 1 ? std::stoi(argv[1]) : 200;
   const int seeds = argc > 2 ? std::stoi(argv[2]) : 100;
+  undisturbed = argc > 3 && std::string(argv[3]) == "undisturbed";
   constexpr double kAlpha = 0.05;
   bool ok = true;
   if (decks > 0) {
@@ -90,8 +97,11 @@ int main(int argc, char** argv) {
     const bool met = std::abs(share - (1.0 - kAlpha)) <= 0.03;
     std::printf(
         "calibration: the truth in the confidence set in %d of %d Arizona decks (%.1f %%; "
-        "target %.0f +- 3 %%), %d decks skipped (truth singular or no adjustment): %s\n",
-        inside, done, 100.0 * share, 100.0 * (1.0 - kAlpha), skipped, met ? "met" : "MISSED");
+        "target %.0f +- 3 %%), %d decks skipped (truth singular or no adjustment)%s: %s\n",
+        inside, done, 100.0 * share, 100.0 * (1.0 - kAlpha), skipped,
+        undisturbed ? ", held stations undisturbed"
+                    : ", held stations off their truth by their published errors",
+        met ? "met" : "MISSED");
     ok = ok && met;
   }
   if (seeds > 0) {
