@@ -9,8 +9,9 @@
 //    EXHAUSTIVE over the 6^9 takes seconds, not a minute), whether SEARCH's best is in the set
 //    (target: >= 90 of 100), whether it equals the set's preferred member (measured, reported),
 //    and whether the preferred member is a member (always).
-// Arguments: DECKS SEEDS [undisturbed] (e.g. `bench_confidence_set 200 100`; 0 skips a part;
-// `undisturbed`: the held stations at their true coordinates, the adjustment's model exact).
+// Arguments: DECKS SEEDS [undisturbed|disturbed [FIRST_SEED]] (e.g. `bench_confidence_set 200 100`;
+// 0 skips a part; `undisturbed`: the held stations at their true coordinates, the adjustment's
+// model exact).
 
 #include <cmath>
 #include <cstdio>
@@ -66,11 +67,12 @@ int main(int argc, char** argv) {
   const int decks = argc > 1 ? std::stoi(argv[1]) : 200;
   const int seeds = argc > 2 ? std::stoi(argv[2]) : 100;
   undisturbed = argc > 3 && std::string(argv[3]) == "undisturbed";
+  const std::uint64_t first_seed = argc > 4 ? std::stoull(argv[4]) : 20000;
   constexpr double kAlpha = 0.05;
   bool ok = true;
   if (decks > 0) {
     int inside = 0, done = 0, skipped = 0;
-    for (std::uint64_t seed = 20000; done < decks; ++seed) {
+    for (std::uint64_t seed = first_seed; done < decks; ++seed) {
       const std::string truth = drawn_truth(seed);
       const Deck deck = simulated("arizona", seed, truth, "DCA");
       const auto stations = stations_of(deck);
