@@ -470,16 +470,17 @@ constexpr SectionEntry kSections[] = {
     {Section::Summary, always_printed,
      [](Listing& l, const RunView& r) {
        l.section(Section::Summary);
+       // What the data decide of the allocation, and what they leave open (section 11): what
+       // a surveyor reads first.
+       if (r.results.search.has_value() && r.results.search->confidence_set) {
+         write_confidence_letters(l, *r.results.search->confidence_set);
+         l.line();
+       }
        write_quality_summary(
            l, summarize_quality(r.deck, r.results.adjustment, r.results.accuracy,
                                 r.results.station_quality, r.results.checks, r.results.geometry,
                                 r.results.blunders.has_value() ? &*r.results.blunders : nullptr,
                                 r.results.blunders.reason));
-       // What the data decide of the allocation, and what they leave open (section 11).
-       if (r.results.search.has_value() && r.results.search->confidence_set) {
-         l.line();
-         write_confidence_letters(l, *r.results.search->confidence_set);
-       }
        l.new_page();
      }},
     {Section::DeckSummary, always_printed,
