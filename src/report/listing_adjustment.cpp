@@ -470,6 +470,12 @@ constexpr SectionEntry kSections[] = {
     {Section::Summary, always_printed,
      [](Listing& l, const RunView& r) {
        l.section(Section::Summary);
+       // What the data decide of the allocation, and what they leave open (section 11): what
+       // a surveyor reads first.
+       if (r.results.search.has_value() && r.results.search->confidence_set) {
+         write_confidence_letters(l, *r.results.search->confidence_set);
+         l.line();
+       }
        write_quality_summary(
            l,
            summarize_quality(r.deck, r.results.adjustment, r.results.accuracy,
