@@ -12,8 +12,8 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
-#include <optional>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "inertc/adjustment/adjustment.hpp"
