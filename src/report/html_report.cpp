@@ -358,13 +358,11 @@ std::string network_svg(const NetworkMap& map) {
   if (map.stations.empty()) return "<p>No stations to draw.</p>\n";
   // The local plane of the network figure: metres east and north of the first station.
   const AdjustedStation& origin = map.stations.front().adjusted;
-  const double m = map.ellipsoid.meridian_radius(origin.latitude);
-  const double n_cos =
-      map.ellipsoid.prime_vertical_radius(origin.latitude) * std::cos(origin.latitude);
+  const MetresPerRadian metres = map.ellipsoid.metres_per_radian(origin.latitude);
   std::vector<std::array<double, 2>> at;
   for (const MapStation& s : map.stations)
-    at.push_back({longitude_difference(s.adjusted.longitude, origin.longitude) * n_cos,
-                  (s.adjusted.latitude - origin.latitude) * m});
+    at.push_back({longitude_difference(s.adjusted.longitude, origin.longitude) * metres.longitude,
+                  (s.adjusted.latitude - origin.latitude) * metres.latitude});
   double west = at.front()[0], east = west, south = at.front()[1], north = south;
   for (const auto& [x, y] : at) {
     west = std::min(west, x);

@@ -64,8 +64,8 @@ FigureTable network_figure(const NetworkMap& map) {
   if (map.stations.empty()) return f;
 
   const AdjustedStation& origin = map.stations.front().adjusted;
-  Plane plane{origin.latitude, origin.longitude, map.ellipsoid.meridian_radius(origin.latitude),
-              map.ellipsoid.prime_vertical_radius(origin.latitude) * std::cos(origin.latitude)};
+  const MetresPerRadian scale = map.ellipsoid.metres_per_radian(origin.latitude);
+  Plane plane{origin.latitude, origin.longitude, scale.latitude, scale.longitude};
   std::vector<std::array<double, 2>> at;
   for (const MapStation& s : map.stations)
     at.push_back(plane.km(s.adjusted.latitude, s.adjusted.longitude));
