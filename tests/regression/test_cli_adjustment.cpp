@@ -194,7 +194,7 @@ TEST_CASE("The --json file holds the results of the listing", "[cli][json]") {
               std::string::npos);
       }
     }
-    CHECK(j["format_version"] == "1.0");
+    CHECK(j["format_version"] == "1.1");
     const auto parameters = section_lines(listing, " 7. SYSTEM PARAMETERS", " 8. RESIDUALS");
     std::vector<std::string> pw;
     for (const std::string& line : parameters) {

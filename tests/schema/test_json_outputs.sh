@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every JSON document the shipped decks give validates against docs/inertc.schema.json: the
-# --json of every data/*.dat, of --plan (with simulated surveys), of --compare on the thesis'
+# --json of every data/*.dat, of one with VCE= and --crs, of --plan (with simulated surveys), of --compare on the thesis'
 # Appendix 1 and of a merged --shard search; and the validator refuses what the contract forbids.
 # (--check writes no JSON: it refuses --json.)
 # Usage: test_json_outputs.sh INERTC SOURCE_DIR PYTHON3
@@ -17,6 +17,11 @@ for deck in "$source"/data/*.dat; do
   "$inertc" --json "$scratch/$name.json" "$deck" > /dev/null
   files+=("$scratch/$name.json")
 done
+# The members no shipped deck writes: variance components (VCE=COMPONENT as a fourth card) and
+# projected coordinates (--crs, NAD 83 / UTM 12N).
+{ sed -n 1,3p "$source/data/arizona.dat"; echo "      *OP*VCE=COMPONENT"; sed -n '4,$p' "$source/data/arizona.dat"; } > "$scratch/vce.dat"
+"$inertc" --crs EPSG:26912 --json "$scratch/vce-crs.json" "$scratch/vce.dat" > /dev/null
+files+=("$scratch/vce-crs.json")
 "$inertc" --plan --simulate 2 --json "$scratch/plan.json" "$source/data/tutorial.dat" > /dev/null
 files+=("$scratch/plan.json")
 "$inertc" --compare "$source/tests/data/appendix1.txt" --json "$scratch/compare.json" > /dev/null
