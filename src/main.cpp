@@ -196,6 +196,8 @@ int main(int argc, char** argv) {
       {"--plots", &plots.dir}};
   for (const auto& [option, path] : output_options)
     if (!path->empty()) use.outputs.push_back(option);
+  // Not a file, but an addition to the adjustment's results as the outputs are.
+  if (!request.crs.empty()) use.outputs.push_back("--crs");
   if (const auto misuse = inertc::command_line_conflict(use)) {
     std::cerr << "inertc: " << *misuse << kHelpHint;
     return kExitUsage;

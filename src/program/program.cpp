@@ -364,6 +364,9 @@ std::optional<std::string> command_line_conflict(const CommandLineUse& use) {
     return "--shard screens a DECK's allocations: not with --compare, --plan or --check";
   // These used to be ignored without a word: a user asking for a file got none, and exit 0.
   for (const std::string& output : use.outputs) {
+    if (output == "--crs" && use.plan)
+      return "--plan predicts accuracies, not positions: --crs has none to project; give one of "
+             "--plan and --crs";
     if (use.check)
       return "--check reads and checks the deck without adjusting it: " + output +
              " has no results to write; give one of --check and " + output;

@@ -185,6 +185,19 @@ TEST_CASE("Output options that --check, --shard and --compare would not write ar
     CHECK(compare.exit_code == 64);
     CHECK(has(compare.err, "give one of --compare and " + output));
   }
+  // --crs projects the adjusted positions: none with --check, --shard, --compare or --plan
+  // (maps' note: it was silently ignored with them).
+  for (const std::string use : {"--check", "--shard 1/1000", "--plan"}) {
+    INFO(use);
+    const auto r = run_process(kExe + " " + use + " --crs EPSG:26912" + deck);
+    CHECK(r.exit_code == 64);
+    CHECK(has(r.err, "--crs"));
+    CHECK(r.out.empty());
+  }
+  const auto crs = run_process(kExe + " --compare '" + INERTC_TEST_DATA_DIR +
+                               "/appendix1.txt' --crs EPSG:26912");
+  CHECK(crs.exit_code == 64);
+  CHECK(has(crs.err, "give one of --compare and --crs"));
   // --compare --json is written, as before.
   const auto json =
       run_process(kExe + " --compare '" + INERTC_TEST_DATA_DIR + "/appendix1.txt' --json" + file);

@@ -46,7 +46,8 @@ struct CommandLineUse {
   bool plan_options = false;  ///< --simulate, --errors or --seed
   bool shard = false;         ///< --shard K/N
   /// The output options given, by name ("--json", "--bluebook", "--geojson", "--kml",
-  /// "--csv", "--plots"), in that order.
+  /// "--csv", "--html", "--plots", then "--crs", which adds to the results as they do), in
+  /// that order.
   std::vector<std::string> outputs;
 };
 
