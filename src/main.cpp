@@ -1,5 +1,7 @@
 // inertc: the adjustment. Parses the command line, reads the deck, hands it to the library and
 // maps the outcome to the exit status: 0 success, 1 adjustment failed, 2 deck errors, 64 usage.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdlib>
@@ -144,6 +146,14 @@ int main(int argc, char** argv) {
                      "results do not depend on it")
           ->option_text("N")
           ->check(CLI::Range(1, 4096));
+  bool progress = false;
+  bool quiet = false;
+  app.add_flag(
+      "--progress", progress,
+      "one line per phase on standard error (reading, ordering, each iteration, covariances, "
+      "snooping rounds, writing) with the seconds elapsed; the default when standard error is a "
+      "terminal");
+  app.add_flag("--quiet", quiet, "no progress lines, even on a terminal");
   app.set_version_flag("--version", "inertc " INERTC_VERSION);
   try {
     app.parse(argc, argv);
@@ -185,6 +195,8 @@ int main(int argc, char** argv) {
       plan,
       simulate_option->count() + errors_option->count() + seed_option->count() > 0,
       !shard_text.empty(),
+      progress,
+      quiet,
       {}};
   const std::pair<const char*, const std::string*> output_options[] = {
       {"--json", &request.json_path},
@@ -309,6 +321,9 @@ int main(int argc, char** argv) {
                 << "\": " << inertc::unreadable_reason(source) << '\n';
       return kExitUsage;
     }
+    // Progress is for a person watching: on by default only where one may be (a terminal).
+    if (progress || (!quiet && isatty(STDERR_FILENO)))
+      request.progress = inertc::progress_printer(std::cerr);
     return inertc::run_deck(*text, request, when, std::cout, std::cerr);
   } catch (const std::exception& e) {
     // Nothing should reach here; if something does, say so instead of aborting.

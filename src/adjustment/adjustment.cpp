@@ -143,7 +143,7 @@ class NormalSystem {
   NormalSystem(const Deck& deck, const UnknownIndex& index,
                const std::vector<Observation>& observations, const std::vector<double>& weights,
                const Ordering& ordering, bool ordering_figures, bool covariances,
-               bool reading_couplings)
+               bool reading_couplings, const ProgressSink& progress)
       : deck_(deck),
         index_(index),
         observations_(observations),
@@ -152,6 +152,7 @@ class NormalSystem {
         ordering_figures_(ordering_figures),
         covariances_(covariances),
         reading_couplings_(covariances && reading_couplings),
+        progress_(progress),
         normal_(observations, index.size()) {}
 
   /// The factorisation at the solution, for the covariances: analysed once more on N with the
@@ -181,7 +182,9 @@ class NormalSystem {
     if (iteration_ratios) ratios_ = std::move(*iteration_ratios);
   }
 
-  void factor_at(const Eigen::VectorXd& x) {
+  /// Linearises at x and factors N there; `phase` (an iteration's words) is reported once the
+  /// ordering, which the first call makes, is done, so that each line times what it names.
+  void factor_at(const Eigen::VectorXd& x, const std::string& phase = {}) {
     Linearisation lin = linearise_all(observations_, x);
     normal_.assemble(lin.rows, weights_, lin.misclosure);
     // V'PV at x, from the misclosures the linearisation has just made: the iterations need it
@@ -195,6 +198,7 @@ class NormalSystem {
     if (const auto zeros = normal_.zero_diagonal(); !zeros.empty())
       throw_undetermined(deck_, index_, zeros, "");
     if (solver_.analyses() == 0) analyse();
+    if (!phase.empty()) report_phase(progress_, phase);
     if (!solver_.factorise(normal_.scaled_matrix()))
       throw_undetermined(deck_, index_, {*solver_.failed_unknown()},
                          " (it depends linearly on the other unknowns)");
@@ -236,6 +240,7 @@ class NormalSystem {
   bool ordering_figures_;
   bool covariances_;
   bool reading_couplings_;
+  const ProgressSink& progress_;
   NormalEquations normal_;
   CholeskySolver solver_;
   std::vector<LinearisedRow> rows_;
@@ -247,6 +252,8 @@ class NormalSystem {
   // The ordering and the symbolic analysis, timed together: they are the reordering's cost.
   // ORDER=AUTO analyses each candidate and factors with the cheapest (ordering.hpp).
   void analyse() {
+    report_phase(progress_, "ordering " + std::to_string(index_.size()) +
+                                " unknowns (ORDER=" + ordering_.name + ")");
     const auto start = std::chrono::steady_clock::now();
     const UnknownGraph graph = graph_of(normal_.pattern());
     const bool automatic = !ordering_.candidates.empty();
@@ -389,7 +396,7 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
 
   NormalSystem system(deck, result.unknowns, result.observations, weights, ordering,
                       options.ordering_figures, options.covariances,
-                      options.observation_statistics && options.reading_tests);
+                      options.observation_statistics && options.reading_tests, options.progress);
   if (options.start && options.start->size() != result.unknown_count())
     throw std::invalid_argument("one start value per unknown expected");
   Eigen::VectorXd x = options.start ? *options.start : result.initial;
@@ -402,7 +409,15 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
     last.variance_of_unit_weight = variance_of_unit_weight(last.vtpv, result.degrees_of_freedom);
   };
   for (int iteration = 1; iteration <= deck.options.max_iterations; ++iteration) {
-    system.factor_at(x);
+    std::string phase;
+    if (options.progress) {
+      phase = "iteration " + std::to_string(iteration) + " of " +
+              std::to_string(deck.options.max_iterations) + " (MAXITER)";
+      if (!result.iterations.empty())
+        phase += fmt::format(", the last corrected by up to {:.4g} m",
+                             result.iterations.back().largest_correction);
+    }
+    system.factor_at(x, phase);
     reached();
     const Eigen::VectorXd correction = system.correction();
     if (!correction.allFinite())
@@ -421,6 +436,9 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
   result.values = x;
   if (options.covariances) {
     // Cofactors, residuals and redundancies belong to the final solution: linearise there.
+    report_phase(options.progress,
+                 "covariances: the factor at the solution and its selected "
+                 "inverse");
     system.factor_for_covariances(x);
     reached();
     result.vtpv = system.vtpv();

@@ -1,10 +1,12 @@
 #include "inertc/program/program.hpp"
 
+#include <fmt/format.h>
 #include <malloc.h>
 
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -13,6 +15,8 @@
 #include <iostream>
 #include <iterator>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 
@@ -196,12 +200,14 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
   // SNOOP=REMOVE: the adjustment printed is that of the deck without the suspects' cards.
   const Deck& deck = results.printed_deck ? *results.printed_deck : given;
   bool plots_io_error = false;
+  if (!request.plots.dir.empty()) report_phase(request.progress, "drawing the figures (--plots)");
   const std::vector<std::string> notes =
       make_plots(request.plots, deck, results, err, plots_io_error);
   bool listing_ok = true;
   // The sections the listing leaves out, which the HTML page names too.
   std::map<Section, std::string> skipped;
   if (!file_on_standard_output(request)) {
+    report_phase(request.progress, "writing the listing");
     Listing listing(out, {deck.title, when.utc_seconds});
     write_listing(listing, deck, results, {text, !when.reproducible});
     write_end(listing, results.adjustments(), processor_seconds(when), notes);
@@ -214,17 +220,23 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
     write_listing(listing, deck, results, {text, !when.reproducible});
     skipped = listing.skipped();
   }
+  if (!request.json_path.empty()) report_phase(request.progress, "writing the JSON (--json)");
   if (!request.json_path.empty() &&
       !write_json_file(request.json_path, results_json(deck, results, !when.reproducible), out,
                        err))
     return kExitUsage;
   bool html_ok = true;
   if (!request.exports.html_path.empty()) {
+    report_phase(request.progress, "writing the HTML page (--html)");
     const HtmlContext context{when.utc_seconds, !when.reproducible, skipped, notes,
                               drawn_figures(request.plots.dir)};
     html_ok = write_text_file(request.exports.html_path, html_report(deck, results, context),
                               "HTML", out, err);
   }
+  const ExportRequest& e = request.exports;
+  if (!e.bluebook_path.empty() || !e.geojson_path.empty() || !e.kml_path.empty() ||
+      !e.csv_path.empty())
+    report_phase(request.progress, "writing the positions (--bluebook, --geojson, --kml, --csv)");
   if (!write_exports(deck, results, request.exports, when, out, err) || !html_ok) return kExitUsage;
   if (!results.adjustment.converged) {
     err << "inertc: " << convergence_failure(deck, results.adjustment) << '\n';
@@ -239,7 +251,7 @@ namespace {
 // coordinates the screening is linearised at.
 int shard(const Deck& deck, const AdjustmentRequest& request, std::ostream& out,
           std::ostream& err) {
-  const AdjustmentResult result = adjust(deck);
+  const AdjustmentResult result = adjust(deck, {.progress = request.progress});
   if (!result.converged) {
     err << "inertc: " << convergence_failure(deck, result) << '\n';
     return kExitAdjustmentFailed;
@@ -251,6 +263,8 @@ int shard(const Deck& deck, const AdjustmentRequest& request, std::ostream& out,
   search.mode = SearchMode::Exhaustive;
   search.slice = shard_slice(request.shard, request.shards);
   search.exact = 0;
+  report_phase(request.progress, "screening shard " + std::to_string(request.shard) + " of " +
+                                     std::to_string(request.shards));
   out << shard_table(run_allocation_search(deck, screen, search));
   return listing_written(out, err) ? 0 : kExitUsage;
 }
@@ -357,6 +371,7 @@ std::optional<std::string> command_line_conflict(const CommandLineUse& use) {
     return "--compare reads a table of prior results, not a DECK: give one";
   if (use.alpha && !use.compare)
     return "--alpha applies to --compare only; a deck sets its level with ALPHA= on an *OP* card";
+  if (use.progress && use.quiet) return "--progress shows the phases, --quiet hides them: give one";
   if (use.plan && use.check) return "--plan and --check exclude each other: give one";
   if (use.plan && use.compare) return "--plan plans a DECK, --compare reads a table: give one";
   if (use.plan_options && !use.plan) return "--simulate, --errors and --seed go with --plan";
@@ -475,10 +490,14 @@ void configure_process() {
   use_huge_pages();
 }
 
-int run_deck(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
-             std::ostream& out, std::ostream& err) {
+namespace {
+
+// run_deck, which reports its end.
+int run_deck_reporting(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
+                       std::ostream& out, std::ostream& err) {
   configure_process();
   try {
+    report_phase(request.progress, "reading the deck (" + size_in_words(text.size()) + ")");
     const Deck read = read_deck(text);
     require_reading_coordinates(read, request.plan.has_value());
     // The maps' datum is checked before the adjustment, not found wanting after it.
@@ -487,17 +506,22 @@ int run_deck(std::string_view text, const AdjustmentRequest& request, const RunT
       (void)map_datum_epsg(read.ellipsoid, read.ellipsoid_from_deck);
     if (!request.check_only && request.shards == 0 && !request.crs.empty())
       (void)project(map_datum_epsg(read.ellipsoid, read.ellipsoid_from_deck), request.crs, {});
-    if (request.check_only) return check(read, text, when, out, err);
+    if (request.check_only) {
+      report_phase(request.progress, "checking the deck (--check)");
+      return check(read, text, when, out, err);
+    }
     if (request.shards > 0) return shard(read, request, out, err);
     if (request.plan) {
+      report_phase(request.progress, "planning the survey (--plan)");
       const PlannedSurvey run = plan_survey(read, *request.plan);
       return write_outputs(run.deck, text, run.results, request, when, out, err);
     }
     // The checks see the deck as read; the adjustment leaves out the stations no leg reads
     // (listed as unobserved in section 1), which nothing else would determine.
+    report_phase(request.progress, "checking the deck (section 2)");
     DeckChecks checks = check_deck(read, deck_check_options(read));
     const Deck deck = without_unobserved_stations(read);
-    RunResults results = compute_results(deck, std::move(checks));
+    RunResults results = compute_results(deck, std::move(checks), request.progress);
     add_projection(results, results.printed_deck ? *results.printed_deck : deck, request.crs);
     return write_outputs(deck, text, results, request, when, out, err);
   } catch (const DeckError& e) {
@@ -510,6 +534,30 @@ int run_deck(std::string_view text, const AdjustmentRequest& request, const RunT
     err << "inertc: " << e.what() << '\n';
     return kExitDeckErrors;
   }
+}
+
+}  // namespace
+
+int run_deck(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
+             std::ostream& out, std::ostream& err) {
+  const int status = run_deck_reporting(text, request, when, out, err);
+  report_phase(request.progress, "done: exit status " + std::to_string(status));
+  return status;
+}
+
+ProgressSink progress_printer(std::ostream& err, std::function<double()> elapsed) {
+  if (!elapsed) {
+    const auto start = std::chrono::steady_clock::now();
+    elapsed = [start] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+  }
+  // Shared by the copies std::function makes of the receiver.
+  auto lock = std::make_shared<std::mutex>();
+  return [&err, elapsed = std::move(elapsed), lock](const std::string& phase) {
+    const std::lock_guard<std::mutex> guard(*lock);
+    err << fmt::format("inertc: {:8.1f} s  {}\n", elapsed(), phase) << std::flush;
+  };
 }
 
 }  // namespace inertc

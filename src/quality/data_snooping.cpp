@@ -563,9 +563,10 @@ int suspect_limit(const Options& options, int tested) {
 }
 
 SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const VarianceModel& model,
-                     SnoopRounds rounds) {
+                     SnoopRounds rounds, const ProgressSink& progress) {
   SnoopingResult out;
   out.all_readings = summary_of(result);
+  report_phase(progress, "reading tests: the cofactors of every reading's blunder test");
   auto cofactors = std::make_unique<ReadingCofactors>(result);
   // The level follows from the readings the first round finds testable and stays for all
   // rounds: a family-wise level for the list the rounds make, not for each round's list.
@@ -577,6 +578,8 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   const int limit = suspect_limit(deck.options, tested);
   out.suspect_limit = limit;
   const double variance = deck.options.variance;
+  report_phase(progress, "reliability: the minimal detectable blunders of " +
+                             std::to_string(tested) + " readings");
   out.external = external_reliability(deck, result, *cofactors, out.tests, deck.options.external);
   if (deck.options.snoop == SnoopMode::Off) return out;
   // original[l][k]: index in the given deck's leg l of reading k of the current deck's leg l.
@@ -605,6 +608,8 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     // new base, if at all: freed first, they do not add to the peak memory of the adjustment.
     AdjustmentOptions options = round_options(*base);
     options.covariances = covariances;
+    report_phase(progress, "data snooping: the adjustment without the " +
+                               std::to_string(out.suspects.size()) + " suspect readings");
     update.reset();
     cofactors.reset();
     try {
@@ -631,6 +636,9 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     predicted.reset();
   };
   for (int round = 1;;) {
+    if (round <= limit)
+      report_phase(progress, "data snooping round " + std::to_string(round) + " (at most " +
+                                 std::to_string(limit) + ")");
     const ReadingTest* worst = round <= limit ? most_significant(*tests) : nullptr;
     if (!worst) {
       if (predicted) {

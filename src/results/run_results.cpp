@@ -16,12 +16,15 @@ RunResults compute_results(const Deck& deck) {
   return compute_results(deck, check_deck(deck, deck_check_options(deck)));
 }
 
-RunResults compute_results(const Deck& deck, DeckChecks checks) {
+RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSink& progress) {
   RunResults r;
   r.checks = std::move(checks);
   // With VCE= the adjustment with the estimated weights replaces this one before the reading
   // tests, so this one needs no pairs for them.
-  r.adjustment = adjust(deck, {.reading_tests = deck.options.vce == VarianceGrouping::Off});
+  report_phase(progress, "adjustment: " + std::to_string(deck.network.stations.size()) +
+                             " stations, " + std::to_string(deck.network.legs.size()) + " legs");
+  r.adjustment = adjust(
+      deck, {.reading_tests = deck.options.vce == VarianceGrouping::Off, .progress = progress});
   VarianceModel model;
   if (deck.options.vce == VarianceGrouping::Off) {
     r.variance_components = Computed<VarianceEstimation>::left_out("not asked for (VCE=OFF)");
@@ -29,6 +32,7 @@ RunResults compute_results(const Deck& deck, DeckChecks checks) {
     r.variance_components = Computed<VarianceEstimation>::left_out(
         "not made: the adjustment with the a-priori weights did not converge");
   } else {
+    report_phase(progress, "variance component estimation (VCE=)");
     VarianceEstimation e = estimate_variance_components(deck, r.adjustment);
     r.adjustment = std::move(e.final);
     model = e.model;
@@ -38,7 +42,7 @@ RunResults compute_results(const Deck& deck, DeckChecks checks) {
     r.blunders = Computed<SnoopingResult>::left_out(
         "not made: the adjustment did not converge (section 4 says why)");
   } else {
-    SnoopingResult s = snoop(deck, r.adjustment, model);
+    SnoopingResult s = snoop(deck, r.adjustment, model, SnoopRounds::Updated, progress);
     if (deck.options.snoop == SnoopMode::Remove && s.cleaned) {
       r.adjustment = std::move(*s.cleaned);
       s.cleaned.reset();
@@ -54,6 +58,7 @@ RunResults compute_results(const Deck& deck, DeckChecks checks) {
   // analysis below, the study and the search among them, is of that deck, so that every
   // section of the listing is of one deck.
   const Deck& printed = r.printed_deck ? *r.printed_deck : deck;
+  report_phase(progress, "accuracy: lines, stations and their ellipses");
   r.accuracy = analyse_accuracy(printed, r.adjustment);
   r.station_quality = station_qualities(printed, r.adjustment);
   std::vector<Line> lines;
@@ -76,8 +81,10 @@ RunResults compute_results(const Deck& deck, DeckChecks checks) {
   else if (!r.adjustment.converged)
     r.study = Computed<Study>::left_out(
         "not run: the main adjustment did not converge (section 4 says why)");
-  else
+  else {
+    report_phase(progress, "allocation study: " + std::to_string(deck.study.size()) + " schemes");
     r.study = Computed<Study>::made(run_study(printed));
+  }
   if (!deck.search) {
     r.search = Computed<AllocationSearch>::left_out("no *ST*SEARCH or *ST*EXHAUSTIVE record");
   } else if (!r.adjustment.converged) {
@@ -89,6 +96,9 @@ RunResults compute_results(const Deck& deck, DeckChecks checks) {
                                        a.values.data() + a.unknowns.station_unknowns());
     SearchRequest asked;
     asked.mode = *deck.search;
+    report_phase(progress, std::string("allocation search (*ST*") +
+                               (asked.mode == SearchMode::Exhaustive ? "EXHAUSTIVE" : "SEARCH") +
+                               ")");
     r.search = Computed<AllocationSearch>::made(
         run_allocation_search(printed, AllocationScreen(printed, stations), asked));
   }

@@ -27,6 +27,7 @@
 #include "inertc/solve/observation_equations.hpp"
 #include "inertc/solve/ordering.hpp"
 #include "inertc/solve/ordering_report.hpp"
+#include "inertc/solve/progress.hpp"
 
 namespace inertc {
 
@@ -152,6 +153,10 @@ struct AdjustmentOptions {
   /// saves iterations, as in the rounds of data snooping, where the adjustment without one
   /// reading starts from the adjustment with it.
   std::optional<Eigen::VectorXd> start = std::nullopt;
+  /// Where the phases are reported (the ordering, each iteration, the covariances); empty:
+  /// nowhere. Only the main adjustment of a run is given one: the study's schemes and the
+  /// snooping's rounds report their own phases, not each adjustment's.
+  ProgressSink progress = {};
 };
 
 /// Adjusts a deck. Throws AdjustmentError when the observations do not determine every

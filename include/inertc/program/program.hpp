@@ -6,6 +6,7 @@
 /// and so that the whole run can be tested without a process.
 
 #include <cstddef>
+#include <functional>
 #include <istream>
 #include <optional>
 #include <ostream>
@@ -19,6 +20,7 @@
 #include "inertc/report/run_time.hpp"
 #include "inertc/results/run_results.hpp"
 #include "inertc/results/survey_plan.hpp"
+#include "inertc/solve/progress.hpp"
 
 namespace inertc {
 
@@ -45,6 +47,8 @@ struct CommandLineUse {
   bool plan = false;          ///< --plan
   bool plan_options = false;  ///< --simulate, --errors or --seed
   bool shard = false;         ///< --shard K/N
+  bool progress = false;      ///< --progress
+  bool quiet = false;         ///< --quiet
   /// The output options given, by name ("--json", "--bluebook", "--geojson", "--kml",
   /// "--csv", "--html", "--plots", then "--crs", which adds to the results as they do), in
   /// that order.
@@ -54,7 +58,7 @@ struct CommandLineUse {
 /// What is wrong with a command line that CLI11 parsed (`--compare` with a deck, `--alpha`
 /// without `--compare`, `--plan` with `--check`, `--simulate` without `--plan`, an output
 /// option with `--check` or `--shard`, which have no results to write, or with `--compare`
-/// other than `--json`), in words, naming both options;
+/// other than `--json`, `--progress` with `--quiet`), in words, naming both options;
 /// nothing when it is fine. Checked after parsing so that --help shows no CLI11 relations.
 [[nodiscard]] std::optional<std::string> command_line_conflict(const CommandLineUse& use);
 
@@ -124,7 +128,15 @@ struct AdjustmentRequest {
   /// 0/0: none.
   int shard = 0;
   int shards = 0;
+  /// --progress: where the run's phases are reported (progress_printer()); empty: nowhere.
+  ProgressSink progress;
 };
+
+/// The receiver of --progress: writes each phase to `err` as one line, "inertc:   12.3 s
+/// iteration 2 of 10 (MAXITER)", with the seconds `elapsed` gives (by default the steady
+/// clock's since this call), and flushes it. Lines from several threads do not mix.
+[[nodiscard]] ProgressSink progress_printer(std::ostream& err,
+                                            std::function<double()> elapsed = {});
 
 /// Whether one of the request's output files is standard output ("-"), which then holds that
 /// file instead of the listing.

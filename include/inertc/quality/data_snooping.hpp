@@ -14,6 +14,7 @@
 #include "inertc/deck/deck.hpp"
 #include "inertc/quality/reading_tests.hpp"
 #include "inertc/quality/variance_components.hpp"
+#include "inertc/solve/progress.hpp"
 
 namespace inertc {
 
@@ -96,9 +97,11 @@ enum class SnoopRounds {
 
 /// Snoops `deck`, whose adjustment (Full detail, with the variance model `model`) is `result`.
 /// With Options::snoop == SnoopMode::Off only the tests and reliability of `result` are made.
+/// `progress` hears the tests, the reliability and each round begin (progress.hpp).
 [[nodiscard]] SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result,
                                    const VarianceModel& model = {},
-                                   SnoopRounds rounds = SnoopRounds::Updated);
+                                   SnoopRounds rounds = SnoopRounds::Updated,
+                                   const ProgressSink& progress = {});
 
 /// The deck with the reading `ref` removed from its leg.
 [[nodiscard]] Deck without_reading(const Deck& deck, ReadingRef ref);

@@ -115,7 +115,10 @@ struct RunResults {
 [[nodiscard]] RunResults compute_results(const Deck& deck);
 /// The same with the checks made on the deck as read (`deck` is then the deck without its
 /// unobserved stations, without_unobserved_stations()).
-[[nodiscard]] RunResults compute_results(const Deck& deck, DeckChecks checks);
+/// `progress` hears each phase begin: the main adjustment's (AdjustmentOptions::progress),
+/// the variance components, the snooping's (snoop()), the accuracies, the study and the search.
+[[nodiscard]] RunResults compute_results(const Deck& deck, DeckChecks checks,
+                                         const ProgressSink& progress = {});
 
 /// Sets `results.projected`: the adjusted stations of `results.network` projected into `crs`
 /// ("EPSG:NNNN") from the deck's datum; nothing for an empty `crs`. Throws MapDatumError.
