@@ -408,6 +408,27 @@ DeckChecks check_deck(const Deck& deck, const DeckCheckOptions& options) {
   return checks;
 }
 
+std::string likely_divergence_cause(const DeckChecks& checks, double far_reading) {
+  std::vector<int> lines;
+  for (const DeckWarning& w : checks.warnings)
+    if (w.kind == WarningKind::FarReading) lines.push_back(w.deck_line);
+  if (lines.empty())
+    return fmt::format(
+        "no reading lies farther than FARREADING = {:g} m from its station once its leg's "
+        "drift is removed (section 1): look at the largest corrections of section 4",
+        far_reading);
+  constexpr std::size_t kNamed = 10;  // the summary stays one line or two
+  std::string named = fmt::format(
+      "{}", fmt::join(lines.begin(), lines.begin() + std::min(lines.size(), kNamed), ", "));
+  if (lines.size() > kNamed) named += fmt::format(" and {} more", lines.size() - kNamed);
+  return fmt::format(
+      "the reading{} on deck line{} {}, farther than FARREADING = {:g} m from {} station{} once "
+      "{} leg's drift is removed (section 1): correct or remove {}, then adjust again",
+      lines.size() == 1 ? "" : "s", lines.size() == 1 ? "" : "s", named, far_reading,
+      lines.size() == 1 ? "its" : "their", lines.size() == 1 ? "" : "s",
+      lines.size() == 1 ? "its" : "each", lines.size() == 1 ? "it" : "them");
+}
+
 DeckCheckOptions deck_check_options(const Deck& deck) {
   DeckCheckOptions options;
   options.far_reading = deck.options.far_reading;

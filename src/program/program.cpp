@@ -239,7 +239,8 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
     report_phase(request.progress, "writing the positions (--bluebook, --geojson, --kml, --csv)");
   if (!write_exports(deck, results, request.exports, when, out, err) || !html_ok) return kExitUsage;
   if (!results.adjustment.converged) {
-    err << "inertc: " << convergence_failure(deck, results.adjustment) << '\n';
+    err << "inertc: " << convergence_failure(deck, results.adjustment) << "\ninertc: likely cause: "
+        << likely_divergence_cause(results.checks, deck.options.far_reading) << '\n';
     return kExitAdjustmentFailed;
   }
   return plots_io_error || !listing_ok ? kExitUsage : kExitSuccess;

@@ -285,6 +285,8 @@ QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& resul
   s.variance_of_unit_weight = result.variance_of_unit_weight;
   s.degrees_of_freedom = result.degrees_of_freedom;
   s.converged = result.converged;
+  if (!result.converged)
+    s.divergence_cause = likely_divergence_cause(checks, deck.options.far_reading);
   s.poorly_determined = result.poorly_determined.size();
   for (const CollinearHeldStations& n : geometry) s.geometry.push_back(n.words);
   s.accuracies = accuracy.summary;
@@ -374,13 +376,21 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
   listing.line();
   listing.line(fmt::format("   ADJUSTMENT                           {}   SECTION 4",
                            s.converged ? "CONVERGED" : "DID NOT CONVERGE"));
+  if (!s.converged) listing.line(fmt::format("     LIKELY CAUSE: {}", upper(s.divergence_cause)));
+  // Of a solution not reached, the figures below are of the last iterate: shown, but neither
+  // tested nor turned into accuracies.
   if (s.variance_of_unit_weight)
-    listing.line(fmt::format("   VARIANCE OF UNIT WEIGHT              {:.6f}  DF = {}   SECTION 5",
-                             *s.variance_of_unit_weight, s.degrees_of_freedom));
+    listing.line(fmt::format(
+        "   VARIANCE OF UNIT WEIGHT              {:.6f}  DF = {}{}   SECTION 5",
+        *s.variance_of_unit_weight, s.degrees_of_freedom, s.converged ? "" : "  (NOT A SOLUTION)"));
   else
     listing.line(
         "   VARIANCE OF UNIT WEIGHT              NONE (NO DEGREES OF FREEDOM)   SECTION 5");
-  if (s.chi_square && s.weights_estimated) {
+  if (s.chi_square && !s.converged) {
+    listing.line(
+        "   CHI-SQUARE                           NOT A TEST: THE ADJUSTMENT DID NOT CONVERGE   "
+        "SECTION 4");
+  } else if (s.chi_square && s.weights_estimated) {
     // The estimated factors make each group's V'PV its redundancy: the statistic is DF by
     // construction, so neither bound says anything of the weights.
     listing.line(
@@ -441,7 +451,11 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
                     s.flagged));
   if (!s.snooping_stopped.empty())
     listing.line(fmt::format("     SNOOPING STOPPED: {}", upper(s.snooping_stopped)));
-  if (s.accuracies) {
+  if (!s.converged) {
+    listing.line(
+        "   ACCURACIES (SECTIONS 6 AND 9)        NONE: THE ADJUSTMENT DID NOT CONVERGE, AND A "
+        "SOLUTION NOT REACHED HAS NO ACCURACY");
+  } else if (s.accuracies) {
     const AccuracySummary& a = *s.accuracies;
     listing.line(
         fmt::format("   MINIMUM LRA, PROPAGATED, A-PRIORI    {:<12} LINE {:<12} {}   SECTION 9",
@@ -456,7 +470,7 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
   } else {
     listing.line("   LENGTH RELATIVE ACCURACIES           NO LINE BETWEEN KNOWN STATIONS");
   }
-  if (s.largest_ellipse) {
+  if (s.largest_ellipse && s.converged) {
     const PositionQuality& q = s.largest_ellipse->quality;
     listing.line(fmt::format(
         "   LARGEST 95 % ELLIPSE                 STATION {}: {:.4f} M BY {:.4f} M {}   SECTION 6",

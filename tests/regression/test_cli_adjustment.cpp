@@ -103,6 +103,64 @@ TEST_CASE("An adjustment stopped by MAXITER prints its listing and why, and exit
   CHECK(r.err.find("did not converge") != std::string::npos);
 }
 
+namespace {
+
+// The summary page: from its heading to the heading of section 1.
+std::string summary_page(const std::string& listing) {
+  const auto from = listing.find("WHAT IS WRONG WITH THIS SURVEY");
+  const auto to = listing.find(" 1. DECK SUMMARY");
+  REQUIRE(from != std::string::npos);
+  REQUIRE(to != std::string::npos);
+  return listing.substr(from, to - from);
+}
+
+}  // namespace
+
+TEST_CASE("A summary of an adjustment that did not converge gives no accuracy and no test",
+          "[cli]") {
+  // The solution not reached has no accuracy: the rows of the minimum LRAs, the FGCC class
+  // and the largest ellipse (which a converged Arizona prints, the control) are not given.
+  const std::string converged = summary_page(run_in_process(arizona()).out);
+  CHECK(converged.find("MINIMUM LRA, PROPAGATED") != std::string::npos);
+  CHECK(converged.find("LARGEST 95 % ELLIPSE") != std::string::npos);
+  CHECK(converged.find("LIKELY CAUSE") == std::string::npos);
+
+  const auto r = run_in_process(with_options(arizona(), "MAXITER=1"));
+  REQUIRE(r.exit_code == 1);
+  const std::string page = summary_page(r.out);
+  CHECK(page.find("MINIMUM LRA") == std::string::npos);
+  CHECK(page.find("LARGEST 95 % ELLIPSE") == std::string::npos);
+  CHECK(page.find("CLASS") == std::string::npos);
+  CHECK(page.find("NOT A TEST: THE ADJUSTMENT DID NOT CONVERGE") != std::string::npos);
+  CHECK(page.find("(NOT A SOLUTION)") != std::string::npos);
+  CHECK(page.find("ACCEPTED") == std::string::npos);
+  // Arizona has no far reading: the cause names none, and points to the corrections.
+  CHECK(page.find("LIKELY CAUSE: NO READING LIES FARTHER THAN FARREADING = 50 M") !=
+        std::string::npos);
+  CHECK(r.err.find("likely cause: no reading lies farther than FARREADING = 50 m") !=
+        std::string::npos);
+}
+
+TEST_CASE("A wrong station number that breaks the adjustment is named as its likely cause",
+          "[cli]") {
+  // Line 40 of data/arizona.dat reads station 1005; typed 1006, the reading lies 6.2 km from
+  // its station (NAVI 1960), and the Gauss-Newton iteration does not converge.
+  std::vector<std::string> lines = split_lines(arizona());
+  REQUIRE(lines.at(39).substr(10, 4) == "1005");
+  lines[39].replace(10, 4, "1006");
+  std::string deck;
+  for (const std::string& line : lines) deck += line + "\n";
+  const auto r = run_in_process(deck);
+  REQUIRE(r.exit_code == 1);
+  const std::string page = summary_page(r.out);
+  CHECK(page.find("DID NOT CONVERGE") != std::string::npos);
+  CHECK(page.find("LIKELY CAUSE: THE READING ON DECK LINE 40, FARTHER THAN FARREADING = 50 M") !=
+        std::string::npos);
+  CHECK(page.find("MINIMUM LRA") == std::string::npos);
+  CHECK(r.err.find("likely cause: the reading on deck line 40,") != std::string::npos);
+  CHECK(r.err.find("correct or remove it, then adjust again") != std::string::npos);
+}
+
 TEST_CASE("The --json file holds the results of the listing", "[cli][json]") {
   std::string listing;
   const nlohmann::json j = run_json(arizona(), listing);

@@ -102,6 +102,12 @@ struct DeckChecks {
 /// The options the deck asks for (FARREADING).
 [[nodiscard]] DeckCheckOptions deck_check_options(const Deck& deck);
 
+/// What most likely made an adjustment of the deck fail to converge, in words for the message
+/// and the summary: the readings the far-reading check warned of (a wrong station number moves
+/// a reading kilometres, and eq. 3.2 is then far from linear), by deck line; or that there are
+/// none farther than `far_reading` metres (FARREADING).
+[[nodiscard]] std::string likely_divergence_cause(const DeckChecks& checks, double far_reading);
+
 /// SSNs of the `*80*` stations that no leg reads, in deck order.
 [[nodiscard]] std::vector<int> unobserved_stations(const Network& network);
 

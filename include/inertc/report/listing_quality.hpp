@@ -64,6 +64,9 @@ struct QualitySummary {
   std::optional<double> variance_of_unit_weight;
   int degrees_of_freedom = 0;
   bool converged = false;
+  /// When it did not converge: its likely cause, in words (likely_divergence_cause()); the
+  /// summary then gives no accuracy and no test of the solution it did not reach.
+  std::string divergence_cause;
   std::size_t poorly_determined = 0;
   std::vector<std::string> geometry;              ///< section 5
   std::optional<AccuracySummary> accuracies;      ///< section 9
