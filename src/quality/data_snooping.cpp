@@ -16,6 +16,10 @@
 
 namespace inertc {
 
+CleanedSummary summary_of(const AdjustmentResult& r) {
+  return {r.degrees_of_freedom, r.vtpv, r.variance_of_unit_weight, r.chi_square};
+}
+
 Deck without_reading(const Deck& deck, ReadingRef ref) {
   Deck out = deck;
   auto& readings = out.network.legs.at(ref.leg).readings;
@@ -34,10 +38,6 @@ const ReadingTest* most_significant(const ReadingTests& tests) {
          (t.statistic == best->statistic && t.line < best->line)))
       best = &t;
   return best;
-}
-
-CleanedSummary summary_of(const AdjustmentResult& r) {
-  return {r.degrees_of_freedom, r.vtpv, r.variance_of_unit_weight, r.chi_square};
 }
 
 // How a round adjusts the deck without one more reading: from the solution with it (a

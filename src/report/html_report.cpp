@@ -251,10 +251,7 @@ std::vector<std::string> summary_lines(const Deck& deck, const RunResults& r) {
   std::ostringstream text;
   {
     Listing listing(text, {deck.title, 0}, 1000000);
-    write_quality_summary(
-        listing, summarize_quality(deck, r.adjustment, r.accuracy, r.station_quality, r.checks,
-                                   r.geometry, r.blunders.has_value() ? &*r.blunders : nullptr,
-                                   r.blunders.reason, r.variance_components.has_value()));
+    write_quality_summary(listing, summarize_quality(deck, r));
   }
   std::vector<std::string> lines;
   std::string line;

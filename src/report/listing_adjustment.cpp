@@ -476,12 +476,7 @@ constexpr SectionEntry kSections[] = {
          write_confidence_letters(l, *r.results.search->confidence_set);
          l.line();
        }
-       write_quality_summary(
-           l,
-           summarize_quality(r.deck, r.results.adjustment, r.results.accuracy,
-                             r.results.station_quality, r.results.checks, r.results.geometry,
-                             r.results.blunders.has_value() ? &*r.results.blunders : nullptr,
-                             r.results.blunders.reason, r.results.variance_components.has_value()));
+       write_quality_summary(l, summarize_quality(r.deck, r.results));
        l.new_page();
      }},
     {Section::DeckSummary, always_printed,

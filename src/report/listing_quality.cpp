@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "inertc/adjustment/fgcc.hpp"
+#include "inertc/results/run_results.hpp"
 
 namespace inertc {
 
@@ -346,6 +347,34 @@ QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& resul
   return s;
 }
 
+QualitySummary summarize_quality(const Deck& deck, const RunResults& r) {
+  QualitySummary s = summarize_quality(deck, r.adjustment, r.accuracy, r.station_quality, r.checks,
+                                       r.geometry, r.blunders.has_value() ? &*r.blunders : nullptr,
+                                       r.blunders.reason, r.variance_components.has_value());
+  if (!r.without_far_readings) return s;
+  const FarReadingTrial& t = *r.without_far_readings;
+  const std::string which =
+      fmt::format("WITHOUT LINE{} {}", t.lines.size() == 1 ? "" : "S", fmt::join(t.lines, ", "));
+  if (!t.failure.empty()) {
+    s.divergence_trial = fmt::format("{}: NOT MADE: {}", which, upper(t.failure));
+  } else if (!t.converged) {
+    s.divergence_trial =
+        fmt::format("{}: DID NOT CONVERGE EITHER ({} ITERATIONS)", which, t.iterations);
+  } else {
+    const CleanedSummary& f = t.figures;
+    s.divergence_trial = fmt::format(
+        "{}: CONVERGED IN {} ITERATIONS, VARIANCE OF UNIT WEIGHT {}  DF = {}, CHI-SQUARE "
+        "(TWO-SIDED) {}",
+        which, t.iterations,
+        f.variance_of_unit_weight ? fmt::format("{:.6f}", *f.variance_of_unit_weight) : "NONE",
+        f.degrees_of_freedom,
+        !f.chi_square            ? "NO TEST (DF <= 0)"
+        : f.chi_square->accepted ? "ACCEPTED"
+                                 : "REJECTED");
+  }
+  return s;
+}
+
 namespace {
 
 // The warnings the summary page prints in full; the rest are counted.
@@ -377,6 +406,7 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
   listing.line(fmt::format("   ADJUSTMENT                           {}   SECTION 4",
                            s.converged ? "CONVERGED" : "DID NOT CONVERGE"));
   if (!s.converged) listing.line(fmt::format("     LIKELY CAUSE: {}", upper(s.divergence_cause)));
+  if (!s.divergence_trial.empty()) listing.line(fmt::format("       {}", s.divergence_trial));
   // Of a solution not reached, the figures below are of the last iterate: shown, but neither
   // tested nor turned into accuracies.
   if (s.variance_of_unit_weight)

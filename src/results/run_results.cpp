@@ -1,5 +1,8 @@
 #include "inertc/results/run_results.hpp"
 
+#include <algorithm>
+#include <vector>
+
 namespace inertc {
 
 int RunResults::adjustments() const {
@@ -11,6 +14,45 @@ int RunResults::adjustments() const {
   }
   return count;
 }
+
+namespace {
+
+// The deck without the far readings of `checks`, adjusted for its figures alone; none when
+// the check found none.
+std::optional<FarReadingTrial> far_reading_trial(const Deck& deck, const DeckChecks& checks,
+                                                 const ProgressSink& progress) {
+  FarReadingTrial trial;
+  std::vector<ReadingRef> refs;
+  for (const DeckWarning& w : checks.warnings) {
+    if (w.kind != WarningKind::FarReading) continue;
+    for (std::size_t l = 0; l < deck.network.legs.size(); ++l)
+      for (std::size_t k = 0; k < deck.network.legs[l].readings.size(); ++k)
+        if (deck.network.legs[l].readings[k].line == w.deck_line) {
+          refs.push_back({l, k});
+          trial.lines.push_back(w.deck_line);
+        }
+  }
+  if (refs.empty()) return std::nullopt;
+  report_phase(progress, "adjustment without the " + std::to_string(refs.size()) +
+                             " far readings (the deck's own did not converge)");
+  // Removed last first, so that the indices of the others in their legs still hold.
+  std::sort(refs.begin(), refs.end(), [](const ReadingRef& a, const ReadingRef& b) {
+    return a.leg != b.leg ? a.leg > b.leg : a.reading > b.reading;
+  });
+  Deck without = deck;
+  for (const ReadingRef& ref : refs) without = without_reading(without, ref);
+  try {
+    const AdjustmentResult a = adjust(without, {.covariances = false, .ordering_figures = false});
+    trial.converged = a.converged;
+    trial.iterations = static_cast<int>(a.iterations.size());
+    trial.figures = summary_of(a);
+  } catch (const AdjustmentError& e) {
+    trial.failure = e.what();
+  }
+  return trial;
+}
+
+}  // namespace
 
 RunResults compute_results(const Deck& deck) {
   return compute_results(deck, check_deck(deck, deck_check_options(deck)));
@@ -25,6 +67,7 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSi
                              " stations, " + std::to_string(deck.network.legs.size()) + " legs");
   r.adjustment = adjust(
       deck, {.reading_tests = deck.options.vce == VarianceGrouping::Off, .progress = progress});
+  if (!r.adjustment.converged) r.without_far_readings = far_reading_trial(deck, r.checks, progress);
   VarianceModel model;
   if (deck.options.vce == VarianceGrouping::Off) {
     r.variance_components = Computed<VarianceEstimation>::left_out("not asked for (VCE=OFF)");

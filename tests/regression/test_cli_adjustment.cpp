@@ -159,6 +159,26 @@ TEST_CASE("A wrong station number that breaks the adjustment is named as its lik
   CHECK(page.find("MINIMUM LRA") == std::string::npos);
   CHECK(r.err.find("likely cause: the reading on deck line 40,") != std::string::npos);
   CHECK(r.err.find("correct or remove it, then adjust again") != std::string::npos);
+
+  // The trial without line 40 is the deck without that card, read and adjusted as a deck.
+  std::string without;
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    if (k != 39) without += lines[k] + "\n";
+  const auto clean = run_in_process(without);
+  REQUIRE(clean.exit_code == 0);
+  const std::string clean_page = summary_page(clean.out);
+  const auto at = clean_page.find("VARIANCE OF UNIT WEIGHT");
+  REQUIRE(at != std::string::npos);
+  const std::vector<std::string> words = split_words(clean_page.substr(at, 80));
+  // "VARIANCE OF UNIT WEIGHT 0.970000 DF = 1077": the value and DF of the deck without it.
+  REQUIRE(words.size() >= 8);
+  const std::string expected = "WITHOUT LINE 40: CONVERGED IN ";
+  const auto trial = page.find(expected);
+  REQUIRE(trial != std::string::npos);
+  const std::string trial_line = page.substr(trial, page.find('\n', trial) - trial);
+  CHECK(trial_line.find("VARIANCE OF UNIT WEIGHT " + words[4] + "  DF = " + words[7]) !=
+        std::string::npos);
+  CHECK(trial_line.find("CHI-SQUARE (TWO-SIDED) ACCEPTED") != std::string::npos);
 }
 
 TEST_CASE("The --json file holds the results of the listing", "[cli][json]") {

@@ -47,6 +47,9 @@ struct CleanedSummary {
   std::optional<ChiSquareTest> chi_square;
 };
 
+/// An adjustment's figures as the summary compares them.
+[[nodiscard]] CleanedSummary summary_of(const AdjustmentResult& result);
+
 struct SnoopingResult {
   DetectionLevel level;            ///< the level the suspects are named at
   ReadingTests tests;              ///< of the adjustment given (all readings), at that level

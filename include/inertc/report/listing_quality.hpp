@@ -67,6 +67,9 @@ struct QualitySummary {
   /// When it did not converge: its likely cause, in words (likely_divergence_cause()); the
   /// summary then gives no accuracy and no test of the solution it did not reach.
   std::string divergence_cause;
+  /// And what the adjustment without the far readings gave (FarReadingTrial), in words; empty
+  /// when it was not made.
+  std::string divergence_trial;
   std::size_t poorly_determined = 0;
   std::vector<std::string> geometry;              ///< section 5
   std::optional<AccuracySummary> accuracies;      ///< section 9
@@ -102,6 +105,11 @@ struct QualitySummary {
                                                const std::vector<CollinearHeldStations>& geometry,
                                                const SnoopingResult* snooping,
                                                const std::string& not_made, bool weights_estimated);
+
+struct RunResults;  // run_results.hpp
+
+/// The summary of a run's results (the call above, with the trial without the far readings).
+[[nodiscard]] QualitySummary summarize_quality(const Deck& deck, const RunResults& results);
 
 /// The summary's lines (without a section heading).
 void write_quality_summary(Listing& listing, const QualitySummary& summary);

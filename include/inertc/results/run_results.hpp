@@ -56,6 +56,17 @@ struct Computed {
   [[nodiscard]] const T* operator->() const { return &*value; }
 };
 
+/// The adjustment of a deck without the readings the far-reading check warned of, made when
+/// the deck's own did not converge: whether they are its cause (a wrong station number moves
+/// a reading kilometres, far outside eq. 3.2's linear range).
+struct FarReadingTrial {
+  std::vector<int> lines;  ///< deck lines of the readings left out
+  bool converged = false;
+  int iterations = 0;
+  CleanedSummary figures;  ///< when it converged
+  std::string failure;     ///< why it could not be made (undetermined without them), if so
+};
+
 /// Everything a run of a deck computed.
 struct RunResults {
   /// The checks made before the adjustment (closures, forward/reverse, warnings) on the deck
@@ -63,6 +74,9 @@ struct RunResults {
   DeckChecks checks;
   /// The deck's main adjustment (its `*AS*` or `*AL*` allocation). Listing sections 3-8.
   AdjustmentResult adjustment;
+  /// When `adjustment` did not converge and there are far readings: the trial without them
+  /// (the summary's LIKELY CAUSE).
+  std::optional<FarReadingTrial> without_far_readings;
   /// The length relative accuracies of the main adjustment (§3.3.3). Always computed: the
   /// JSON has them whatever PRINT= says. Section 9.
   AccuracyAnalysis accuracy;
