@@ -255,6 +255,32 @@ int shard(const Deck& deck, const AdjustmentRequest& request, std::ostream& out,
   return listing_written(out, err) ? 0 : kExitUsage;
 }
 
+// --compare: the F-test tables of a table of prior results, given as the text already read
+// (standard input cannot be read twice: reading `--compare -` again found it empty, and an
+// empty study was printed with exit 0). There is no deck, hence no network: which schemes are
+// nested is judged by the letters of Figure 2.
+int compare_prior_table(const std::string& path, const std::string& table,
+                        const std::string& json_path, double alpha, const RunTime& when,
+                        std::ostream& out, std::ostream& err) {
+  Study study;
+  try {
+    study = compare_prior_results(read_prior_results(table), alpha);
+  } catch (const PriorResultsError& e) {
+    err << path << ": " << e.what() << '\n';
+    return kExitDeckErrors;
+  }
+  bool listing_ok = true;
+  if (json_path != kStandardStream) {
+    Listing listing(out, {"COMPARISON OF PRIOR RESULTS: " + path, when.utc_seconds});
+    write_study(listing, study, nullptr);
+    write_end(listing, 0, processor_seconds(when));
+    listing_ok = listing_written(out, err);
+  }
+  if (!json_path.empty() && !write_json_file(json_path, compare_json(study), out, err))
+    return kExitUsage;
+  return listing_ok ? kExitSuccess : kExitUsage;
+}
+
 }  // namespace
 
 int run_compare(const std::vector<std::string>& paths, const std::string& json_path, double alpha,
@@ -276,7 +302,7 @@ int run_compare(const std::vector<std::string>& paths, const std::string& json_p
     texts.push_back(std::move(*text));
   }
   if (texts.size() == 1 && !is_shard_table(texts.front()))
-    return run_compare(paths.front(), json_path, alpha, when, out, err);
+    return compare_prior_table(paths.front(), texts.front(), json_path, alpha, when, out, err);
   for (std::size_t i = 0; i < texts.size(); ++i)
     if (!is_shard_table(texts[i])) {
       err << "inertc: " << paths[i]
@@ -315,41 +341,6 @@ int run_compare(const std::vector<std::string>& paths, const std::string& json_p
     if (!write_json_file(json_path, document, out, err)) return kExitUsage;
   }
   return 0;
-}
-
-// --compare: the F-test tables of a table of prior results. There is no deck, hence no
-// network: which schemes are nested is judged by the letters of Figure 2.
-int run_compare(const std::string& path, const std::string& json_path, double alpha,
-                const RunTime& when, std::ostream& out, std::ostream& err) {
-  std::optional<std::string> table;
-  try {
-    table = read_text_file(path);
-  } catch (const InputTooLarge& e) {
-    err << "inertc: the table \"" << path << "\" is not read: " << e.what() << '\n';
-    return kExitDeckErrors;
-  }
-  if (!table) {
-    err << "inertc: cannot read the table of prior results \"" << path
-        << "\": " << unreadable_reason(path) << '\n';
-    return kExitUsage;
-  }
-  Study study;
-  try {
-    study = compare_prior_results(read_prior_results(*table), alpha);
-  } catch (const PriorResultsError& e) {
-    err << path << ": " << e.what() << '\n';
-    return kExitDeckErrors;
-  }
-  bool listing_ok = true;
-  if (json_path != kStandardStream) {
-    Listing listing(out, {"COMPARISON OF PRIOR RESULTS: " + path, when.utc_seconds});
-    write_study(listing, study, nullptr);
-    write_end(listing, 0, processor_seconds(when));
-    listing_ok = listing_written(out, err);
-  }
-  if (!json_path.empty() && !write_json_file(json_path, compare_json(study), out, err))
-    return kExitUsage;
-  return listing_ok ? kExitSuccess : kExitUsage;
 }
 
 std::optional<std::string> command_line_conflict(const CommandLineUse& use) {

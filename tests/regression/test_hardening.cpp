@@ -162,6 +162,31 @@ TEST_CASE("Messages quote a few dozen characters of raw input, escaped", "[harde
   CHECK(lines_of(control.err).size() == 1);  // one per line and kind
 }
 
+TEST_CASE("inertc --compare - reads the table from standard input once", "[hardening]") {
+  // The table was read to tell a shard table from prior results, then read again, and
+  // standard input, already at its end, gave an empty study with exit 0.
+  const std::string path = std::string(INERTC_TEST_DATA_DIR) + "/appendix1.txt";
+  const std::string table = read_file(path);
+  std::size_t schemes = 0;
+  for (const std::string& line : lines_of(table))
+    if (line.find_first_not_of(' ') != std::string::npos &&
+        line[line.find_first_not_of(' ')] != '#')
+      ++schemes;
+  REQUIRE(schemes == 96);  // Appendix 1's adjustments
+  const auto piped = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --compare -", table);
+  const auto named = run_process("SOURCE_DATE_EPOCH=0 " + kExe + " --compare '" + path + "'");
+  CHECK(piped.exit_code == 0);
+  CHECK(has(piped.out, "SCHEMES: " + std::to_string(schemes) + " "));
+  // The same listing but the page headings, which name the table.
+  const auto without_headings = [](const std::string& listing) {
+    std::vector<std::string> kept;
+    for (const std::string& line : lines_of(listing))
+      if (!has(line, "COMPARISON OF PRIOR RESULTS: ")) kept.push_back(line);
+    return kept;
+  };
+  CHECK(without_headings(piped.out) == without_headings(named.out));
+}
+
 TEST_CASE("Non-ASCII input is named at its line and column", "[hardening]") {
   // A UTF-8 name (two bytes for the e acute): one error at the character's column, and the
   // latitude that follows is read in its own columns, not blamed.

@@ -150,13 +150,8 @@ void configure_process();
                                 const AdjustmentRequest& request, const RunTime& when,
                                 std::ostream& out, std::ostream& err);
 
-/// `--compare TABLE`: the F-test tables of a table of prior results (no deck: nesting is judged
-/// by the letters of Figure 2). Returns the exit status.
-[[nodiscard]] int run_compare(const std::string& table_path, const std::string& json_path,
-                              double alpha, const RunTime& when, std::ostream& out,
-                              std::ostream& err);
-
-/// `--compare TABLE...`: with one table of prior results, as above; with the shard tables of
+/// `--compare TABLE...`: with one table of prior results, its F-test tables (no deck: nesting
+/// is judged by the letters of Figure 2); with the shard tables of
 /// an allocation search (`--shard`), their merged ranking (merge_shard_tables), the same as
 /// one process over the whole space would give.
 [[nodiscard]] int run_compare(const std::vector<std::string>& table_paths,
