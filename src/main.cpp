@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "inertc/deck/command_line.hpp"
+#include "inertc/deck/deck_error.hpp"
 #include "inertc/deck/option_ranges.hpp"
 #include "inertc/deck/version.hpp"
 #include "inertc/program/program.hpp"
@@ -31,10 +32,10 @@ CLI::Validator plain_range(double min, double max) {
       [min, max](std::string& text) -> std::string {
         double value = 0.0;
         if (!CLI::detail::lexical_cast(text, value))
-          return "expected a number, found \"" + text + "\"";
+          return "expected a number, found " + inertc::quote_input(text);
         if (value >= min && value <= max) return {};
         return "expected a number from " + inertc::plain_number(min) + " to " +
-               inertc::plain_number(max) + ", found " + text;
+               inertc::plain_number(max) + ", found " + text;  // a number: nothing to escape
       },
       "NUMBER in [" + inertc::plain_number(min) + " - " + inertc::plain_number(max) + "]");
 }
@@ -274,7 +275,8 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("range");
     } catch (const std::exception&) {
       std::cerr << "inertc: --shard: expected K/N with 1 <= K <= N <= " << inertc::kSearchSpaceSize
-                << " (6^9, the allocations screened), found \"" << shard_text << "\"\n";
+                << " (6^9, the allocations screened), found " << inertc::quote_input(shard_text)
+                << '\n';
       return kExitUsage;
     }
   }

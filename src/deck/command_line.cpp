@@ -5,6 +5,8 @@
 #include <cstring>
 #include <numeric>
 
+#include "inertc/deck/deck_error.hpp"
+
 namespace inertc {
 
 namespace {
@@ -74,8 +76,8 @@ std::string usage_words(std::string_view program, std::string_view cli11_words) 
     const std::string_view rest = cli11_words.substr(kConversion.size());
     const auto equals = rest.find(" = ");
     if (equals != std::string_view::npos)
-      return words + ": " + std::string(rest.substr(0, equals)) + ": expected a number, found \"" +
-             std::string(rest.substr(equals + 3)) + "\"";
+      return words + ": " + std::string(rest.substr(0, equals)) + ": expected a number, found " +
+             quote_input(rest.substr(equals + 3));
   }
   return words + ": " + std::string(cli11_words);
 }

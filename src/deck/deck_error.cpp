@@ -12,9 +12,8 @@ namespace {
 // message.
 constexpr std::size_t kMaxQuotedCharacters = 40;
 
-// Raw input as a message shows it: in double quotes, at most kMaxQuotedCharacters of it (then
-// "... (N characters in all)"), every byte that is not printable ASCII written \xHH, so that
-// control bytes, terminal escapes and invalid UTF-8 never reach a terminal.
+}  // namespace
+
 std::string quote_input(std::string_view raw) {
   std::string quoted = "\"";
   std::size_t shown = 0;
@@ -29,8 +28,6 @@ std::string quote_input(std::string_view raw) {
   if (shown < raw.size()) quoted += fmt::format("... ({} characters in all)", raw.size());
   return quoted;
 }
-
-}  // namespace
 
 std::string DeckDiagnostic::message() const {
   std::string where = line > 0 ? fmt::format("deck line {}", line) : std::string("deck");

@@ -18,6 +18,7 @@
 
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/deck/deck_checks.hpp"
+#include "inertc/deck/deck_error.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/deck/version.hpp"
 #include "inertc/report/bluebook_writer.hpp"
@@ -440,8 +441,8 @@ PlotsRequest plots_from_environment(const char* path, const char* gnuplot, const
     if (used != text.size() || !(seconds > 0.0 && seconds <= 1e6))
       throw std::invalid_argument(
           "INERTC_GNUPLOT_TIMEOUT: expected the seconds gnuplot may run, "
-          "a number > 0 up to 1e6, found \"" +
-          text + "\"");
+          "a number > 0 up to 1e6, found " +
+          quote_input(text));
     plots.timeout_seconds = seconds;
   }
   return plots;

@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "inertc/deck/deck_error.hpp"
+
 namespace inertc {
 
 RunTime run_time(const char* source_date_epoch, std::int64_t now_utc_seconds) {
@@ -16,8 +18,8 @@ RunTime run_time(const char* source_date_epoch, std::int64_t now_utc_seconds) {
       end != text.data() + text.size())
     throw std::invalid_argument(
         "SOURCE_DATE_EPOCH must be a non-negative integer number of "
-        "seconds, found \"" +
-        std::string(text) + "\"");
+        "seconds, found " +
+        quote_input(text));
   return {seconds, true};
 }
 

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/deck_error.hpp"
 #include "inertc/deck/option_ranges.hpp"
 #include "inertc/solve/normal_equations.hpp"
 #include "inertc/solve/observation_equations.hpp"
@@ -1034,7 +1035,7 @@ int column_of(std::string_view line, std::string_view word) {
 [[noreturn]] void bad_field(std::string_view line, int line_number, std::string_view word,
                             const std::string& expected) {
   throw PriorResultsError(line_number, column_of(line, word),
-                          "expected " + expected + ", found \"" + std::string(word) + "\"");
+                          "expected " + expected + ", found " + quote_input(word));
 }
 
 std::uint64_t count_of(std::string_view line, int line_number, std::string_view word,
@@ -1075,9 +1076,8 @@ double real_of(std::string_view line, int line_number, std::string_view word,
 std::string_view value_of(std::string_view line, int line_number, std::string_view word,
                           std::string_view key) {
   if (word.substr(0, key.size()) != key || word.size() <= key.size() || word[key.size()] != '=')
-    throw PriorResultsError(
-        line_number, column_of(line, word),
-        "expected " + std::string(key) + "=..., found \"" + std::string(word) + "\"");
+    throw PriorResultsError(line_number, column_of(line, word),
+                            "expected " + std::string(key) + "=..., found " + quote_input(word));
   return word.substr(key.size() + 1);
 }
 
@@ -1232,7 +1232,7 @@ ShardTable read_shard_table(std::string_view text) {
     if (end_rows && words[0][0] != '#')
       throw PriorResultsError(
           line_number, column_of(line, words[0]),
-          "expected nothing after the \"#! end\" line, found \"" + std::string(words[0]) + "\"");
+          "expected nothing after the \"#! end\" line, found " + quote_input(words[0]));
     if (words[0] == "#!") {
       if (pending)
         throw PriorResultsError(line_number, 1,
@@ -1260,7 +1260,7 @@ ShardTable read_shard_table(std::string_view text) {
         if (*end_rows != table.rows.size())
           throw PriorResultsError(line_number, column_of(line, words[2]),
                                   "expected rows=" + std::to_string(table.rows.size()) +
-                                      " (the rows above), found \"" + std::string(words[2]) + "\"");
+                                      " (the rows above), found " + quote_input(words[2]));
       } else if (words.size() == 5 && words[1] == "row") {
         if (!header)
           throw PriorResultsError(

@@ -5,6 +5,8 @@
 #include <map>
 #include <optional>
 
+#include "inertc/deck/deck_error.hpp"
+
 namespace inertc {
 
 PriorResultsError::PriorResultsError(int line, int column, const std::string& message)
@@ -42,7 +44,7 @@ int parse_df(const Token& t, int line) {
   if (!is_integer(t.text) || t.text.size() > 9)
     throw PriorResultsError(
         line, t.column,
-        "expected the degrees of freedom, a whole number > 0, found \"" + t.text + "\"");
+        "expected the degrees of freedom, a whole number > 0, found " + quote_input(t.text));
   const int df = std::stoi(t.text);
   if (df <= 0)
     throw PriorResultsError(line, t.column, "the degrees of freedom must be > 0, found " + t.text);
@@ -59,7 +61,7 @@ double parse_number(const Token& t, int line, const std::string& what) {
   }
   if (used != t.text.size() || !std::isfinite(value) || value < 0.0)
     throw PriorResultsError(line, t.column,
-                            "expected " + what + ", a number >= 0, found \"" + t.text + "\"");
+                            "expected " + what + ", a number >= 0, found " + quote_input(t.text));
   return value;
 }
 
@@ -87,8 +89,8 @@ StudyRow row_of_code(const Token& t, int line) {
   if (!code)
     throw PriorResultsError(line, t.column,
                             "expected a scheme code of three or nine letters A-F ('-' for off), "
-                            "found \"" +
-                                t.text + "\"");
+                            "found " +
+                                quote_input(t.text));
   StudyRow row;
   row.scheme = *code;
   row.code = code->to_string();

@@ -7,6 +7,7 @@
 // (run_in_process.hpp), exceptions out of it reported as main() reports them.
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -185,6 +186,64 @@ TEST_CASE("inertc --compare - reads the table from standard input once", "[harde
     return kept;
   };
   CHECK(without_headings(piped.out) == without_headings(named.out));
+}
+
+TEST_CASE("Terminal escapes in a --compare table, the environment or an option are escaped",
+          "[hardening]") {
+  // ESC sequences (clear the screen, set the window title), BEL, DEL and a byte that is not
+  // UTF-8, in every field of a table of prior results that a message quotes back, in the
+  // environment variables inertc reads and in an option's value: the message shows each
+  // such byte as \xHH and never writes it.
+  const std::string esc = "\x1b[2J\x1b]0;owned\x07\x7f\xff";
+  const std::string shown = "\"\\x1B[2J\\x1B]0;owned\\x07\\x7F\\xFF\"";
+  const auto no_raw_bytes = [](const std::string& err) {
+    for (const char raw : {'\x1b', '\x07', '\x7f', '\xff'})
+      CHECK(err.find(raw) == std::string::npos);
+  };
+  struct Case {
+    std::string table, expected;
+  };
+  const std::vector<Case> cases = {
+      {esc + " 12 1.0\n", "line 1, column 1: expected a scheme code of three or nine letters"},
+      {"AAA " + esc + " 1.0\n", "line 1, column 5: expected the degrees of freedom"},
+      {"AAA 12 " + esc + "\n", "line 1, column 8: expected the variance of unit weight"},
+      {"AAA 12 " + esc + " 1.0\n", "line 1, column 8: expected V'PV"},
+  };
+  for (const Case& c : cases) {
+    INFO(c.expected);
+    const auto r = run_process(kExe + " --compare -", c.table);
+    CHECK(r.exit_code == 2);
+    CHECK(has(r.err, c.expected));
+    CHECK(has(r.err, "found " + shown));
+    no_raw_bytes(r.err);
+  }
+  // The environment, set for the one command by env(1) from a file that holds the bytes.
+  const std::filesystem::path scratch =
+      std::filesystem::temp_directory_path() / ("inertc-escapes-" + std::to_string(::getpid()));
+  { std::ofstream(scratch, std::ios::binary) << esc; }
+  const std::string value = "\"$(cat '" + scratch.string() + "')\"";
+  const auto epoch =
+      run_process("SOURCE_DATE_EPOCH=" + value + " " + kExe + " --check " + tutorial_path());
+  CHECK(epoch.exit_code == 64);
+  CHECK(has(epoch.err,
+            "SOURCE_DATE_EPOCH must be a non-negative integer number of seconds, "
+            "found " +
+                shown));
+  no_raw_bytes(epoch.err);
+  const auto timeout =
+      run_process("INERTC_GNUPLOT_TIMEOUT=" + value + " " + kExe + " --plots '" +
+                  (std::filesystem::temp_directory_path() / "inertc-escapes-plots").string() +
+                  "' " + tutorial_path());
+  CHECK(timeout.exit_code == 64);
+  CHECK(has(timeout.err, "INERTC_GNUPLOT_TIMEOUT: expected the seconds gnuplot may run"));
+  CHECK(has(timeout.err, "found " + shown));
+  no_raw_bytes(timeout.err);
+  const auto shard = run_process(kExe + " --shard " + value + " " + tutorial_path());
+  CHECK(shard.exit_code == 64);
+  CHECK(has(shard.err, "--shard: expected K/N"));
+  CHECK(has(shard.err, "found " + shown));
+  no_raw_bytes(shard.err);
+  std::filesystem::remove(scratch);
 }
 
 TEST_CASE("Non-ASCII input is named at its line and column", "[hardening]") {

@@ -190,3 +190,39 @@ TEST_CASE("Shard tables that leave schemes out, overlap or repeat are named", "[
                           " overlap: schemes 5038848 to 5038858 (exclusive) are in both"});
   }
 }
+
+TEST_CASE("Terminal escapes in a shard table are shown escaped, never written raw",
+          "[shard-tables][hardening]") {
+  // Each field that a message quotes back, holding ESC sequences (clear screen, set the
+  // window title), DEL and a byte that is not UTF-8: the message shows every such byte as
+  // \xHH, so that a merged table from an untrusted host cannot drive the terminal.
+  const std::string esc = "\x1b[2J\x1b]0;owned\x07\x7f\xff";
+  const std::string shown = "\\x1B[2J\\x1B]0;owned\\x07\\x7F\\xFF";
+  struct Case {
+    std::string from, to, expected;
+  };
+  const std::vector<Case> cases = {
+      {"screened=5038848", "screened=" + esc,
+       "expected the schemes screened, a whole number from 0 to 5038848, found \"" + shown + "\""},
+      {"alpha=0.05", esc, "expected alpha=..., found \"" + shown + "\""},
+      {"12 12.968630735898998", "12 " + esc,
+       "expected V'PV, a finite number > 0, found \"" + shown + "\""},
+      {"#! end rows=1\n", "#! end rows=1\n" + esc + "\n",
+       "expected nothing after the \"#! end\" line, found \"" + shown + "\""},
+      {"rows=1", "rows=" + esc,
+       "expected the rows of the table, a whole number from 1 to 10077696, found \"" + shown +
+           "\""},
+  };
+  for (const Case& c : cases) {
+    INFO(c.expected);
+    std::string first = table(0, kHalf);
+    const auto at = first.find(c.from);
+    REQUIRE(at != std::string::npos);
+    first.replace(at, c.from.size(), c.to);
+    const Tables t({first, table(kHalf, 10077696)});
+    const auto r = t.compare();
+    refused(r, {c.expected});
+    for (const char raw : {'\x1b', '\x07', '\x7f', '\xff'})
+      CHECK(r.err.find(raw) == std::string::npos);
+  }
+}

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace inertc {
@@ -23,6 +24,13 @@ struct DeckDiagnostic {
   /// found "3240O739636"`.
   [[nodiscard]] std::string message() const;
 };
+
+/// Text read from a file (a deck, a table) or from the environment, as a message quotes it back:
+/// in double quotes, at most 40 characters of it (then `... (N characters in all)`), and every
+/// byte that is not printable ASCII written `\xHH`, so that control characters, terminal escape
+/// sequences, DEL and invalid UTF-8 never reach a terminal. Every message that quotes what it
+/// found takes it through here.
+[[nodiscard]] std::string quote_input(std::string_view raw);
 
 /// The most diagnostics one run reports before it stops reading.
 inline constexpr std::size_t kMaxDeckDiagnostics = 100;
