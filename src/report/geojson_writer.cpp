@@ -82,32 +82,25 @@ Json station_feature(const MapStation& m) {
           {"properties", std::move(properties)}};
 }
 
-// A line through the stations; one that crosses the antimeridian is cut there into the parts
-// of a MultiLineString (RFC 7946 3.1.9), each ending or starting at +-180 degrees at the
-// latitude interpolated along the short way round, so that no part spans the world.
+Json positions(const std::vector<GeodeticPoint>& points) {
+  Json coordinates = Json::array();
+  for (const GeodeticPoint& p : points)
+    coordinates.push_back(Json::array({degrees(p.longitude), degrees(p.latitude)}));
+  return coordinates;
+}
+
+// A line through the stations; one that crosses the antimeridian is a MultiLineString of the
+// parts cut there (RFC 7946 3.1.9), so that no part spans the world.
 Json line_string(const NetworkMap& map, const std::vector<std::size_t>& stations) {
   if (stations.size() < 2) return nullptr;  // RFC 7946 3.2: a Feature may have no geometry
-  Json parts = Json::array();
+  std::vector<GeodeticPoint> path;
+  for (const std::size_t s : stations)
+    path.push_back({map.stations[s].adjusted.latitude, map.stations[s].adjusted.longitude});
+  const auto parts = cut_at_antimeridian(path);
+  if (parts.size() == 1) return {{"type", "LineString"}, {"coordinates", positions(parts[0])}};
   Json coordinates = Json::array();
-  for (std::size_t k = 0; k < stations.size(); ++k) {
-    const AdjustedStation& b = map.stations[stations[k]].adjusted;
-    if (k > 0) {
-      const AdjustedStation& a = map.stations[stations[k - 1]].adjusted;
-      if (std::abs(b.longitude - a.longitude) > std::numbers::pi) {  // longitudes in (-pi, pi]
-        const double d = longitude_difference(b.longitude, a.longitude);
-        const double meridian = d > 0.0 ? std::numbers::pi : -std::numbers::pi;
-        const double t = (meridian - a.longitude) / d;
-        const double latitude = degrees(a.latitude + t * (b.latitude - a.latitude));
-        coordinates.push_back(Json::array({degrees(meridian), latitude}));
-        parts.push_back(std::move(coordinates));
-        coordinates = Json::array({Json::array({-degrees(meridian), latitude})});
-      }
-    }
-    coordinates.push_back(position(b));
-  }
-  if (parts.empty()) return {{"type", "LineString"}, {"coordinates", std::move(coordinates)}};
-  parts.push_back(std::move(coordinates));
-  return {{"type", "MultiLineString"}, {"coordinates", std::move(parts)}};
+  for (const auto& part : parts) coordinates.push_back(positions(part));
+  return {{"type", "MultiLineString"}, {"coordinates", std::move(coordinates)}};
 }
 
 Json leg_feature(const NetworkMap& map, const MapLeg& leg) {
@@ -154,19 +147,27 @@ Json line_feature(const NetworkMap& map, const MapLine& line) {
           {"properties", std::move(properties)}};
 }
 
-// The ellipse's ring, counter-clockwise as RFC 7946 3.1.6 asks of an exterior ring.
+// The ellipse's ring, counter-clockwise as RFC 7946 3.1.6 asks of an exterior ring; an ellipse
+// across the antimeridian is a MultiPolygon of its parts on either side (RFC 7946 3.1.9).
 Json ellipse_feature(const NetworkMap& map, const MapStation& m) {
   const AdjustedStation& s = m.adjusted;
   const ErrorEllipse& e = m.quality.confidence;
-  Json ring = Json::array();
-  for (const GeodeticPoint& p : ellipse_outline(map.ellipsoid, {s.latitude, s.longitude}, e, 1.0))
-    ring.push_back(Json::array({degrees(p.longitude), degrees(p.latitude)}));
+  const auto rings =
+      cut_ring_at_antimeridian(ellipse_outline(map.ellipsoid, {s.latitude, s.longitude}, e, 1.0));
+  Json geometry;
+  if (rings.size() == 1) {
+    geometry = {{"type", "Polygon"}, {"coordinates", Json::array({positions(rings[0])})}};
+  } else {
+    Json polygons = Json::array();
+    for (const auto& ring : rings) polygons.push_back(Json::array({positions(ring)}));
+    geometry = {{"type", "MultiPolygon"}, {"coordinates", std::move(polygons)}};
+  }
   Json properties{{"feature", "ellipse"},         {"ssn", s.ssn},
                   {"probability", kConfidence},   {"semi_major_m", e.semi_major},
                   {"semi_minor_m", e.semi_minor}, {"azimuth_deg", e.azimuth_degrees()}};
   return {{"type", "Feature"},
           {"id", fmt::format("ellipse-{}", s.ssn)},
-          {"geometry", {{"type", "Polygon"}, {"coordinates", Json::array({std::move(ring)})}}},
+          {"geometry", std::move(geometry)},
           {"properties", std::move(properties)}};
 }
 

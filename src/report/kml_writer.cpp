@@ -96,25 +96,49 @@ std::string station_placemark(const MapStation& m) {
   return p;
 }
 
+// KML's positions of a path or ring, separated by white space.
+std::string positions(const std::vector<GeodeticPoint>& points) {
+  std::string text;
+  for (const GeodeticPoint& p : points) append_position(text, coordinate(p.latitude, p.longitude));
+  return text;
+}
+
+// One geometry, or a MultiGeometry of its parts when it was cut at the antimeridian: KML 2.2
+// leaves the way round between +179.9 and -179.9 degrees to the viewer, and some draw it
+// round the world.
+std::string geometry(const std::vector<std::string>& parts) {
+  if (parts.size() == 1) return parts.front();
+  std::string text = "<MultiGeometry>";
+  for (const std::string& part : parts) text += part;
+  return text + "</MultiGeometry>";
+}
+
 std::string ellipse_placemark(const NetworkMap& map, const MapStation& m) {
   const AdjustedStation& s = m.adjusted;
   const ErrorEllipse& e = m.quality.confidence;
-  std::string ring;
-  for (const GeodeticPoint& p : ellipse_outline(map.ellipsoid, {s.latitude, s.longitude}, e, 1.0))
-    append_position(ring, coordinate(p.latitude, p.longitude));
+  std::vector<std::string> polygons;
+  for (const auto& ring :
+       cut_ring_at_antimeridian(ellipse_outline(map.ellipsoid, {s.latitude, s.longitude}, e, 1.0)))
+    polygons.push_back(
+        "<Polygon><tessellate>1</tessellate><outerBoundaryIs><LinearRing><coordinates>" +
+        positions(ring) + "</coordinates></LinearRing></outerBoundaryIs></Polygon>");
   return fmt::format(
       "<Placemark><name>{} ellipse</name><description>95 % error ellipse of {}, true size: "
       "semi-axes {:.4f} m and {:.4f} m, major axis at {:.1f} deg</description>"
-      "<styleUrl>#ellipse</styleUrl><Polygon><tessellate>1</tessellate><outerBoundaryIs>"
-      "<LinearRing><coordinates>{}</coordinates></LinearRing></outerBoundaryIs></Polygon>"
-      "</Placemark>\n",
-      s.ssn, s.ssn, e.semi_major, e.semi_minor, e.azimuth_degrees(), ring);
+      "<styleUrl>#ellipse</styleUrl>{}</Placemark>\n",
+      s.ssn, s.ssn, e.semi_major, e.semi_minor, e.azimuth_degrees(), geometry(polygons));
 }
 
+// The LineString through the stations, or the LineStrings of its parts cut at the antimeridian.
 std::string path(const NetworkMap& map, const std::vector<std::size_t>& stations) {
-  std::string text;
-  for (const std::size_t s : stations) append_position(text, coordinate(map.stations[s].adjusted));
-  return text;
+  std::vector<GeodeticPoint> points;
+  for (const std::size_t s : stations)
+    points.push_back({map.stations[s].adjusted.latitude, map.stations[s].adjusted.longitude});
+  std::vector<std::string> lines;
+  for (const auto& part : cut_at_antimeridian(points))
+    lines.push_back("<LineString><tessellate>1</tessellate><coordinates>" + positions(part) +
+                    "</coordinates></LineString>");
+  return geometry(lines);
 }
 
 std::string leg_placemark(const NetworkMap& map, const MapLeg& leg) {
@@ -122,8 +146,7 @@ std::string leg_placemark(const NetworkMap& map, const MapLeg& leg) {
   const auto ssn = [&](std::size_t s) { return map.stations[s].adjusted.ssn; };
   return fmt::format(
       "<Placemark><name>leg {}</name><description>run {}, {:04}-{:02}-{:02}, direction {}, {} "
-      "leg, {} to {}, {} readings</description><styleUrl>#{}</styleUrl><LineString>"
-      "<tessellate>1</tessellate><coordinates>{}</coordinates></LineString></Placemark>\n",
+      "leg, {} to {}, {} readings</description><styleUrl>#{}</styleUrl>{}</Placemark>\n",
       leg.number, leg.run, leg.date.year, leg.date.month, leg.date.day,
       direction_letter(leg.direction), leg.forward ? "forward" : "reverse",
       ssn(leg.stations.front()), ssn(leg.stations.back()), leg.readings,
@@ -147,8 +170,7 @@ std::string line_placemark(const NetworkMap& map, const MapLine& line) {
   }
   const bool weakest = line.weakest_propagated || line.weakest_shift;
   return fmt::format(
-      "<Placemark><name>{}-{}</name><description>{}</description><styleUrl>#{}</styleUrl>"
-      "<LineString><tessellate>1</tessellate><coordinates>{}</coordinates></LineString>"
+      "<Placemark><name>{}-{}</name><description>{}</description><styleUrl>#{}</styleUrl>{}"
       "</Placemark>\n",
       from, to, markup_escaped(description), weakest ? "weakest-line" : "line",
       path(map, {line.from, line.to}));

@@ -14,14 +14,17 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "inertc/deck/angle.hpp"
+#include "inertc/report/geojson_writer.hpp"
 #include "inertc/results/survey_plan.hpp"
 #include "inertc/simulator/error_model.hpp"
 #include "support/deck_edits.hpp"
 #include "support/run_in_process.hpp"
+#include "support/xml_document.hpp"
 
 using inertc::test::is_record;
 using inertc::test::joined;
@@ -79,6 +82,7 @@ std::string moved_east(const std::string& deck, double degrees) {
 struct Outputs {
   nlohmann::json adjustment;  ///< the JSON's first adjustment
   nlohmann::json geojson;
+  std::string kml;
 };
 
 /// The JSON's plan of `inertc --plan --simulate 3 --errors thesis`: the simulator's readings
@@ -113,16 +117,23 @@ Outputs adjust(const std::string& given, const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path();
   const auto json = dir / ("inertc-antimeridian-" + name + ".json");
   const auto geojson = dir / ("inertc-antimeridian-" + name + ".geojson");
+  const auto kml = dir / ("inertc-antimeridian-" + name + ".kml");
   inertc::AdjustmentRequest request;
   request.json_path = json.string();
   request.exports.geojson_path = geojson.string();
+  request.exports.kml_path = kml.string();
   const auto r = run_in_process(deck, request);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   Outputs o{nlohmann::json::parse(read_file(json))["adjustments"][0],
-            nlohmann::json::parse(read_file(geojson))};
+            nlohmann::json::parse(read_file(geojson)), read_file(kml)};
   std::filesystem::remove(json);
   std::filesystem::remove(geojson);
+  std::filesystem::remove(kml);
+  // The GeoJSON's companion files, one per feature kind.
+  for (const auto layer : {inertc::MapLayer::Stations, inertc::MapLayer::Ellipses,
+                           inertc::MapLayer::Legs, inertc::MapLayer::Lines})
+    std::filesystem::remove(inertc::geojson_layer_path(geojson.string(), layer));
   return o;
 }
 
@@ -362,4 +373,231 @@ TEST_CASE("A longitude difference is the short way round, from -pi exclusive to 
   CHECK(longitude_difference(pi, 0.0) == Approx(pi));
   CHECK(longitude_difference(0.3, 0.1) == 0.3 - 0.1);  // exact where no reduction is needed
   CHECK(longitude_difference(-2.0, 0.0) == -2.0);
+}
+
+namespace {
+
+using inertc::test::kml_positions;
+using inertc::test::XmlDocument;
+
+/// The positions of each LineString (or Polygon ring) of each Placemark of the KML's folder
+/// `folder` (1-based: 2 ellipses, 3 legs, 4 lines), in document order.
+std::vector<std::vector<std::vector<std::array<double, 2>>>> kml_parts(const XmlDocument& xml,
+                                                                       int folder,
+                                                                       const char* geometry) {
+  const std::string placemarks =
+      "/k:kml/k:Document/k:Folder[" + std::to_string(folder) + "]/k:Placemark";
+  const std::size_t count = xml.texts(placemarks.c_str()).size();
+  std::vector<std::vector<std::vector<std::array<double, 2>>>> out;
+  for (std::size_t p = 1; p <= count; ++p) {
+    const std::string path =
+        placemarks + "[" + std::to_string(p) + "]//k:" + geometry + "//k:coordinates";
+    std::vector<std::vector<std::array<double, 2>>> parts;
+    for (const std::string& text : xml.texts(path.c_str())) parts.push_back(kml_positions(text));
+    out.push_back(std::move(parts));
+  }
+  return out;
+}
+
+/// Where the segment from `a` to `b` (longitude, latitude in degrees, not across 180°) crosses
+/// the meridian `x`, if it does: the latitude interpolated linearly in longitude.
+std::optional<double> crossing(const std::array<double, 2>& a, const std::array<double, 2>& b,
+                               double x) {
+  if ((a[0] - x) * (b[0] - x) >= 0.0) return std::nullopt;
+  return a[1] + (x - a[0]) / (b[0] - a[0]) * (b[1] - a[1]);
+}
+
+}  // namespace
+
+TEST_CASE("The KML of the tutorial moved across 180 degrees cuts its legs and lines there",
+          "[antimeridian][kml]") {
+  // KML 2.2 leaves the way round between +179.9 and -179.9 degrees to the viewer, and a
+  // LineString across 180 degrees was drawn round the world. Now each is a MultiGeometry of
+  // the parts cut at the meridian. Where each must be cut is found from the unmoved network:
+  // 180 degrees falls at 114°15' W there, so a step of a home LineString across 114°15' W is
+  // cut, at the latitude where the home step crosses it.
+  const std::string home = read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat");
+  const double east = -65.75;
+  const double meridian_at_home = -180.0 - east;
+  const Outputs unmoved = adjust(home, "kml-home");
+  const Outputs moved = adjust(moved_east(home, east), "kml-across");
+  const XmlDocument xml_home(unmoved.kml), xml_moved(moved.kml);
+  REQUIRE(xml_home.doc != nullptr);
+  REQUIRE(xml_moved.doc != nullptr);
+  int cut = 0;
+  for (const int folder : {3, 4}) {  // legs, lines
+    const auto home_parts = kml_parts(xml_home, folder, "LineString");
+    const auto moved_parts = kml_parts(xml_moved, folder, "LineString");
+    REQUIRE(home_parts.size() == moved_parts.size());
+    REQUIRE(!home_parts.empty());
+    for (std::size_t p = 0; p < home_parts.size(); ++p) {
+      INFO("folder " << folder << ", placemark " << p + 1);
+      REQUIRE(home_parts[p].size() == 1);  // the tutorial at home crosses nothing
+      const auto& line = home_parts[p][0];
+      std::vector<double> cuts;
+      for (std::size_t k = 1; k < line.size(); ++k)
+        if (const auto latitude = crossing(line[k - 1], line[k], meridian_at_home))
+          cuts.push_back(*latitude);
+      const auto& parts = moved_parts[p];
+      REQUIRE(parts.size() == cuts.size() + 1);
+      std::size_t positions = 0;
+      for (std::size_t q = 0; q < parts.size(); ++q) {
+        REQUIRE(parts[q].size() >= 2);
+        positions += parts[q].size();
+        for (std::size_t k = 0; k < parts[q].size(); ++k) {
+          CHECK(std::abs(parts[q][k][0]) <= 180.0);
+          if (k > 0) CHECK(std::abs(parts[q][k][0] - parts[q][k - 1][0]) < 1.0);
+        }
+        if (q + 1 < parts.size()) {  // the cut: on the meridian, the same point both sides
+          const auto& end = parts[q].back();
+          const auto& start = parts[q + 1].front();
+          CHECK(std::abs(end[0]) == 180.0);
+          CHECK(start[0] == -end[0]);
+          CHECK(end[1] == Approx(cuts[q]).margin(1e-9));
+          CHECK(start[1] == end[1]);
+          ++cut;
+        }
+      }
+      CHECK(positions == line.size() + 2 * cuts.size());
+    }
+  }
+  CHECK(cut >= 4);  // the east-west legs
+  // One Placemark geometry each: a MultiGeometry only where a cut was made.
+  CHECK(xml_moved.texts("//k:Placemark/k:MultiGeometry").size() > 0);
+  CHECK(xml_home.texts("//k:Placemark/k:MultiGeometry").empty());
+}
+
+namespace {
+
+/// The area in m² of a ring (longitude, latitude in degrees) on the ground near (lon0, lat0):
+/// the shoelace formula in metres east and north, with the radii of curvature of WGS 84 at
+/// lat0 (the rings are millimetres across). Positive when counter-clockwise.
+double ring_area(const std::vector<std::array<double, 2>>& ring, double lon0, double lat0) {
+  constexpr double pi = 3.14159265358979323846;
+  constexpr double a = 6378137.0, f = 1.0 / 298.257223563;
+  const double e2 = f * (2.0 - f);
+  const double phi = lat0 * pi / 180.0;
+  const double w = 1.0 - e2 * std::sin(phi) * std::sin(phi);
+  const double m = a * (1.0 - e2) / (w * std::sqrt(w));
+  const double n_cos = a / std::sqrt(w) * std::cos(phi);
+  double twice = 0.0;
+  for (std::size_t k = 1; k < ring.size(); ++k) {
+    const double x1 = degrees_apart(ring[k - 1][0], lon0) * pi / 180.0 * n_cos;
+    const double y1 = (ring[k - 1][1] - lat0) * pi / 180.0 * m;
+    const double x2 = degrees_apart(ring[k][0], lon0) * pi / 180.0 * n_cos;
+    const double y2 = (ring[k][1] - lat0) * pi / 180.0 * m;
+    twice += x1 * y2 - x2 * y1;
+  }
+  return twice / 2.0;
+}
+
+/// Checks the parts of an ellipse ring cut at 180 degrees: each closed, on its own side, with
+/// its cut along the meridian, counter-clockwise; together the area of the uncut ellipse, to
+/// `tolerance` (relative).
+void check_cut_ellipse(const std::vector<std::vector<std::array<double, 2>>>& parts, double area,
+                       double lon0, double lat0, double tolerance) {
+  REQUIRE(parts.size() == 2);
+  double total = 0.0;
+  for (const auto& ring : parts) {
+    REQUIRE(ring.size() >= 4);
+    CHECK(ring.front() == ring.back());
+    const bool east = ring.front()[0] > 0.0;
+    int on_meridian = 0;
+    for (const auto& p : ring) {
+      CHECK(std::abs(p[0]) <= 180.0);
+      CHECK((p[0] > 0.0) == east);  // no point on the other side
+      if (std::abs(p[0]) == 180.0) ++on_meridian;
+    }
+    CHECK(on_meridian >= 2);
+    const double part = ring_area(ring, lon0, lat0);
+    CHECK(part > 0.0);
+    total += part;
+  }
+  CHECK(total == Approx(area).epsilon(tolerance));
+}
+
+}  // namespace
+
+TEST_CASE("An error ellipse across 180 degrees is cut there in the GeoJSON and the KML",
+          "[antimeridian][kml]") {
+  // The tutorial moved so that held station 1003 (114°15'52.09266" W) is at 180°: its 95 %
+  // ellipse, millimetres across, straddles the meridian, and its ring was one polygon from
+  // +179.99999 to -179.99999 degrees, round the world. Now it is two, one each side.
+  const std::string home = read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat");
+  const double station = -(114.0 + 15.0 / 60.0 + 52.09266 / 3600.0);
+  const double east = -180.0 - station;
+  const Outputs unmoved = adjust(home, "ellipse-home");
+  const Outputs moved = adjust(moved_east(home, east), "ellipse-across");
+  REQUIRE(
+      moved_east(home, east).find("1003OVERPASS 1934                 32400924811N180000000000E") !=
+      std::string::npos);
+  const auto ellipse_of = [](const nlohmann::json& geojson, int ssn) {
+    for (const auto& f : geojson["features"])
+      if (f["properties"]["feature"] == "ellipse" && f["properties"]["ssn"] == ssn)
+        return f["geometry"];
+    FAIL("no ellipse of " << ssn);
+    return nlohmann::json();
+  };
+  const auto as_ring = [](const nlohmann::json& coordinates) {
+    std::vector<std::array<double, 2>> ring;
+    for (const auto& p : coordinates) ring.push_back({p[0].get<double>(), p[1].get<double>()});
+    return ring;
+  };
+  // The home ellipse: one ring, its area on the ground that of the 72-gon inscribed in the
+  // ellipse of the semi-axes given, (72 / 2 pi) sin(2 pi / 72) pi a b.
+  const nlohmann::json home_ellipse = ellipse_of(unmoved.geojson, 1003);
+  REQUIRE(home_ellipse["type"] == "Polygon");
+  const nlohmann::json home_station = [&] {
+    for (const auto& s : unmoved.adjustment["stations"])
+      if (s["ssn"] == 1003) return s;
+    return nlohmann::json();
+  }();
+  const double lat0 = home_station["latitude_deg"].get<double>();
+  const double home_lon0 = home_station["longitude_deg"].get<double>();
+  const double area = ring_area(as_ring(home_ellipse["coordinates"][0]), home_lon0, lat0);
+  const nlohmann::json semi = [&] {
+    for (const auto& f : unmoved.geojson["features"])
+      if (f["properties"]["feature"] == "ellipse" && f["properties"]["ssn"] == 1003)
+        return f["properties"];
+    return nlohmann::json();
+  }();
+  constexpr double pi = 3.14159265358979323846;
+  CHECK(area == Approx(72.0 / (2.0 * pi) * std::sin(2.0 * pi / 72.0) * pi *
+                       semi["semi_major_m"].get<double>() * semi["semi_minor_m"].get<double>())
+                    .epsilon(1e-4));
+  const double lon0 = degrees_apart(home_lon0 + east, 0.0);
+
+  const nlohmann::json cut = ellipse_of(moved.geojson, 1003);
+  REQUIRE(cut["type"] == "MultiPolygon");
+  std::vector<std::vector<std::array<double, 2>>> geojson_parts;
+  for (const auto& polygon : cut["coordinates"]) {
+    REQUIRE(polygon.size() == 1);  // an exterior ring, no holes
+    geojson_parts.push_back(as_ring(polygon[0]));
+  }
+  {
+    INFO("GeoJSON");
+    check_cut_ellipse(geojson_parts, area, lon0, lat0, 1e-6);
+  }
+  // The other ellipses, metres from 180° and more, stay one Polygon.
+  int whole = 0;
+  for (const auto& f : moved.geojson["features"])
+    if (f["properties"]["feature"] == "ellipse" && f["properties"]["ssn"] != 1003) {
+      CHECK(f["geometry"]["type"] == "Polygon");
+      ++whole;
+    }
+  CHECK(whole >= 8);
+
+  const XmlDocument xml(moved.kml);
+  REQUIRE(xml.doc != nullptr);
+  const auto rings = kml_parts(xml, 2, "Polygon");
+  const auto names = xml.texts("/k:kml/k:Document/k:Folder[2]/k:Placemark/k:name");
+  REQUIRE(names.size() == rings.size());
+  for (std::size_t p = 0; p < names.size(); ++p) {
+    INFO("KML " << names[p]);
+    if (names[p] == "1003 ellipse")
+      // 10 decimals of a degree, 0.01 mm, on an ellipse some millimetres across.
+      check_cut_ellipse(rings[p], area, lon0, lat0, 1e-4);
+    else
+      CHECK(rings[p].size() == 1);
+  }
 }

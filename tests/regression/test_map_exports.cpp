@@ -3,10 +3,6 @@
 // placemarks the network has, the CSV as one row per station. The figures are checked against
 // the deck itself (its *80* positions, its legs' readings) and against the station covariance
 // computed a second way (a column of Q by forward and back substitution).
-#include <libxml/parser.h>
-#include <libxml/xpath.h>
-#include <libxml/xpathInternals.h>
-
 #include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -31,6 +27,7 @@
 #include "inertc/solve/cofactors.hpp"
 #include "support/run_process.hpp"
 #include "support/truth_decks.hpp"
+#include "support/xml_document.hpp"
 
 namespace {
 
@@ -253,47 +250,10 @@ TEST_CASE("A station's north/east covariance is its block of Q, in metres", "[ge
   }
 }
 
-namespace {
-
 // ---- KML by libxml2 --------------------------------------------------------------------------
 
-struct XmlDocument {
-  xmlDocPtr doc = nullptr;
-  explicit XmlDocument(const std::string& text)
-      : doc(xmlReadMemory(text.data(), static_cast<int>(text.size()), "network.kml", "UTF-8",
-                          XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING)) {}
-  ~XmlDocument() { xmlFreeDoc(doc); }
-  XmlDocument(const XmlDocument&) = delete;
-  XmlDocument& operator=(const XmlDocument&) = delete;
-
-  std::vector<std::string> texts(const char* xpath) const {
-    std::vector<std::string> out;
-    xmlXPathContextPtr context = xmlXPathNewContext(doc);
-    xmlXPathRegisterNs(context, BAD_CAST "k", BAD_CAST "http://www.opengis.net/kml/2.2");
-    xmlXPathObjectPtr result = xmlXPathEvalExpression(BAD_CAST xpath, context);
-    if (result && result->nodesetval)
-      for (int i = 0; i < result->nodesetval->nodeNr; ++i) {
-        xmlChar* content = xmlNodeGetContent(result->nodesetval->nodeTab[i]);
-        out.emplace_back(content ? reinterpret_cast<const char*>(content) : "");
-        xmlFree(content);
-      }
-    xmlXPathFreeObject(result);
-    xmlXPathFreeContext(context);
-    return out;
-  }
-};
-
-std::vector<std::array<double, 2>> kml_positions(const std::string& text) {
-  std::vector<std::array<double, 2>> out;
-  std::istringstream in(text);
-  for (std::string token; in >> token;) {
-    const auto comma = token.find(',');
-    out.push_back({std::stod(token.substr(0, comma)), std::stod(token.substr(comma + 1))});
-  }
-  return out;
-}
-
-}  // namespace
+using inertc::test::kml_positions;
+using inertc::test::XmlDocument;
 
 TEST_CASE("The KML of the Arizona deck is well-formed with the expected placemarks", "[kml]") {
   const Arizona& a = arizona();
