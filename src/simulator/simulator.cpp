@@ -505,6 +505,26 @@ std::vector<std::vector<TimedPosition>> true_positions(
   return positions;
 }
 
+// The course with its first station at `origin` and the others at the same metres north and
+// east of it as before, on the cards' 1e-5 arc-second.
+Course moved_course(Course course, const std::array<double, 2>& origin) {
+  if (course.stations.empty()) return course;
+  const Station first = course.stations.front();
+  const MetresPerRadian home = course.ellipsoid.metres_per_radian(first.latitude);
+  const MetresPerRadian there = course.ellipsoid.metres_per_radian(origin[0]);
+  for (Station& s : course.stations) {
+    const double north = (s.latitude - first.latitude) * home.latitude;
+    const double east = longitude_difference(s.longitude, first.longitude) * home.longitude;
+    s.latitude = on_card(origin[0] + north / there.latitude);
+    // North offsets are carried in latitude alone, which past a pole would be no position.
+    if (std::abs(s.latitude) >= std::numbers::pi / 2)
+      throw std::invalid_argument("the course moved there puts station " + std::to_string(s.ssn) +
+                                  " at or past a pole");
+    s.longitude = on_card(longitude_difference(origin[1] + east / there.longitude, 0.0));
+  }
+  return course;
+}
+
 std::string held_suffix(HeldMode mode) {
   return mode == HeldMode::Free ? "FREE" : "CALIBRATION";
 }
@@ -512,7 +532,10 @@ std::string held_suffix(HeldMode mode) {
 }  // namespace
 
 Simulation simulate(const SimulationOptions& options) {
-  const Course course = course_by_name(options.course, options.grid_lines);
+  const Course course =
+      options.origin
+          ? moved_course(course_by_name(options.course, options.grid_lines), *options.origin)
+          : course_by_name(options.course, options.grid_lines);
   auto [network, visits] = plan_survey(course, options.timing);
   network.held = held_stations(course, options.held);
   // The error model's stream of its own, so that the deck's other numbers do not depend on it.

@@ -107,6 +107,11 @@ struct SimulationOptions {
   std::optional<std::string> deck_scheme;  ///< written as `*AS*`
   std::vector<std::string> study;          ///< written as `*ST*` tokens
   FieldTiming timing;
+  /// Where the course is flown: none, where it is; else the latitude and longitude (radians)
+  /// its first station is moved to, every other station at the same metres north and east of
+  /// it as at home (M and N cos(phi) at the first station, there and here), so that a course
+  /// keeps its size and shape at any latitude (tests near the poles and across 180 degrees).
+  std::optional<std::array<double, 2>> origin;
   /// The errors beyond eq. 3.2 and `noise` (error_model.hpp); `ideal`: none.
   ErrorModel errors;
   /// The model the readings follow: the same object the adjustment linearises (the deck's
