@@ -2,10 +2,15 @@
 
 #include <sched.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <thread>
+#include <vector>
+
+#include "inertc/solve/solver.hpp"
 
 namespace inertc {
 
@@ -31,6 +36,30 @@ unsigned available_threads() {
     processors = static_cast<unsigned>(CPU_COUNT(&set));
   if (processors == 0) processors = std::thread::hardware_concurrency();
   return available_threads(std::getenv("OMP_NUM_THREADS"), processors);
+}
+
+unsigned pool_size(unsigned threads, std::uint64_t work) {
+  if (threads == 0) threads = available_threads();
+  return static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(work, 1)));
+}
+
+void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& fn) {
+  threads = pool_size(threads, n);
+  std::vector<std::exception_ptr> failures(threads);
+  const auto work = [&](unsigned t) {
+    try {
+      if (threads > 1) use_one_solver_thread();
+      for (std::size_t i = t; i < n; i += threads) fn(i);
+    } catch (...) {
+      failures[t] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& failure : failures)
+    if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace inertc

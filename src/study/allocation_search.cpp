@@ -600,33 +600,6 @@ ExactAdjustment exact_adjustment(const Deck& deck, const SchemeCode& scheme) {
   return {row.exact_vtpv, row.exact_iterations, row.exact_failure};
 }
 
-unsigned thread_count(unsigned threads, std::uint64_t work) {
-  if (threads == 0) threads = available_threads();
-  return static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(work, 1)));
-}
-
-// fn(i) for i in [0, n) on `threads` threads, item by item in turn. An exception may not leave
-// a thread (std::terminate, SIGABRT): each worker keeps its own and the first is rethrown here.
-void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& fn) {
-  threads = thread_count(threads, n);
-  std::vector<std::exception_ptr> failures(threads);
-  const auto work = [&](unsigned t) {
-    try {
-      // CHOLMOD's OpenMP teams would compete with the other workers for the same cores.
-      if (threads > 1) use_one_solver_thread();
-      for (std::size_t i = t; i < n; i += threads) fn(i);
-    } catch (...) {
-      failures[t] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& failure : failures)
-    if (failure) std::rethrow_exception(failure);
-}
-
 ConfidenceMember member_of(const ScreenedScheme& s) {
   ConfidenceMember m;
   m.scheme = s.scheme;
@@ -691,7 +664,7 @@ Screening exhaustive(const AllocationScreen& screen, SearchSlice slice, std::siz
                      const SearchRow& finest, double alpha, const ConfidenceRule* rule,
                      unsigned threads, std::uint64_t& screened, std::uint64_t& singular) {
   const std::uint64_t size = slice.last - slice.first;
-  threads = thread_count(threads, size);
+  threads = pool_size(threads, size);
   struct Part {
     std::vector<SearchRow> heap;  // a max-heap by ranks_before: the worst kept on top
     std::vector<std::uint32_t> members;

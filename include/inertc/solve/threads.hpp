@@ -4,6 +4,10 @@
 /// shards, the snooping's tests): the setting OpenMP's own teams follow, so that one setting
 /// governs every pool. In the solve stage, the first whose work runs on threads.
 
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+
 namespace inertc {
 
 /// The first number of OMP_NUM_THREADS when it is a whole number > 0, else the processors this
@@ -14,5 +18,17 @@ namespace inertc {
 
 /// The same from the given OMP_NUM_THREADS text (null: unset) and processor count, for tests.
 [[nodiscard]] unsigned available_threads(const char* omp_num_threads, unsigned processors);
+
+/// The threads a pool asked for `threads` (0: available_threads()) starts for `work` items:
+/// no more than the items, at least 1.
+[[nodiscard]] unsigned pool_size(unsigned threads, std::uint64_t work);
+
+/// fn(i) for every i in [0, n), on pool_size(threads, n) threads, the calling thread one of
+/// them; thread t takes items t, t + threads, ... in turn, so which thread takes an item does
+/// not depend on the scheduling. With more than one thread, each uses one solver thread
+/// (CHOLMOD's OpenMP teams would compete with the workers for the same cores). An exception
+/// may not leave a thread (std::terminate): each thread stops at its first and keeps it, every
+/// thread is joined, and the first kept (in thread order) is rethrown on the calling thread.
+void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& fn);
 
 }  // namespace inertc
