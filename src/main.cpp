@@ -92,10 +92,11 @@ int main(int argc, char** argv) {
                  "also draw the thesis' figures (SVG, PNG, their data as CSV, gnuplot scripts, "
                  "index.html) into DIR")
       ->option_text("DIR");
-  app.add_option("--gnuplot", plots.gnuplot,
-                 "the gnuplot program for --plots (default: $INERTC_GNUPLOT, else gnuplot on "
-                 "PATH)")
-      ->option_text("PROGRAM");
+  auto* gnuplot_option =
+      app.add_option("--gnuplot", plots.gnuplot,
+                     "the gnuplot program for --plots (default: $INERTC_GNUPLOT, else gnuplot on "
+                     "PATH)")
+          ->option_text("PROGRAM");
   std::vector<std::string> compare_paths;
   double alpha = 0.05;
   app.add_option("--compare", compare_paths,
@@ -186,6 +187,7 @@ int main(int argc, char** argv) {
       plan,
       simulate_option->count() + errors_option->count() + seed_option->count() > 0,
       !shard_text.empty(),
+      gnuplot_option->count() > 0,
       {}};
   const std::pair<const char*, const std::string*> output_options[] = {
       {"--json", &request.json_path},

@@ -369,6 +369,11 @@ std::optional<std::string> command_line_conflict(const CommandLineUse& use) {
       return "--compare writes its listing and --json only: " + output +
              " is not written with it; give one of --compare and " + output;
   }
+  // Ignored before: a user naming a gnuplot got no figures and no word why.
+  if (use.gnuplot &&
+      std::find(use.outputs.begin(), use.outputs.end(), "--plots") == use.outputs.end())
+    return "--gnuplot names the gnuplot that --plots runs: without --plots nothing is drawn; give "
+           "--plots DIR too, or leave --gnuplot out";
   return std::nullopt;
 }
 

@@ -198,6 +198,24 @@ TEST_CASE("Output options that --check, --shard and --compare would not write ar
                                "/appendix1.txt' --crs EPSG:26912");
   CHECK(crs.exit_code == 64);
   CHECK(has(crs.err, "give one of --compare and --crs"));
+  // --gnuplot names the gnuplot --plots runs: without --plots it was ignored, exit 0 and no
+  // figures. Now refused, naming both; with --plots it is taken.
+  const std::vector<std::string> uses = {"", "--check ",
+                                         "--json '" + (s.dir / "j.json").string() + "' "};
+  for (const std::string& use : uses) {
+    INFO(use);
+    const auto r = run_process(kExe + " " + use + "--gnuplot /nonexistent/gnuplot" + deck);
+    CHECK(r.exit_code == 64);
+    CHECK(has(r.err,
+              "--gnuplot names the gnuplot that --plots runs: without --plots nothing is "
+              "drawn; give --plots DIR too, or leave --gnuplot out"));
+    CHECK(r.out.empty());
+  }
+  CHECK_FALSE(fs::exists(s.dir / "j.json"));
+  const auto plots =
+      run_process(kExe + " --check --gnuplot /nonexistent/gnuplot --plots" + file + deck);
+  CHECK(plots.exit_code == 64);
+  CHECK(has(plots.err, "give one of --check and --plots"));  // the plots' own refusal
   // --compare --json is written, as before.
   const auto json =
       run_process(kExe + " --compare '" + INERTC_TEST_DATA_DIR + "/appendix1.txt' --json" + file);

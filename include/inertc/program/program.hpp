@@ -45,6 +45,7 @@ struct CommandLineUse {
   bool plan = false;          ///< --plan
   bool plan_options = false;  ///< --simulate, --errors or --seed
   bool shard = false;         ///< --shard K/N
+  bool gnuplot = false;       ///< --gnuplot PROGRAM
   /// The output options given, by name ("--json", "--bluebook", "--geojson", "--kml",
   /// "--csv", "--html", "--plots", then "--crs", which adds to the results as they do), in
   /// that order.
@@ -54,7 +55,7 @@ struct CommandLineUse {
 /// What is wrong with a command line that CLI11 parsed (`--compare` with a deck, `--alpha`
 /// without `--compare`, `--plan` with `--check`, `--simulate` without `--plan`, an output
 /// option with `--check` or `--shard`, which have no results to write, or with `--compare`
-/// other than `--json`), in words, naming both options;
+/// other than `--json`, `--gnuplot` without `--plots`), in words, naming both options;
 /// nothing when it is fine. Checked after parsing so that --help shows no CLI11 relations.
 [[nodiscard]] std::optional<std::string> command_line_conflict(const CommandLineUse& use);
 
