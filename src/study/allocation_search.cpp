@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/deck_error.hpp"
 #include "inertc/deck/option_ranges.hpp"
 #include "inertc/solve/normal_equations.hpp"
 #include "inertc/solve/observation_equations.hpp"
@@ -599,33 +600,6 @@ ExactAdjustment exact_adjustment(const Deck& deck, const SchemeCode& scheme) {
   return {row.exact_vtpv, row.exact_iterations, row.exact_failure};
 }
 
-unsigned thread_count(unsigned threads, std::uint64_t work) {
-  if (threads == 0) threads = available_threads();
-  return static_cast<unsigned>(std::min<std::uint64_t>(threads, std::max<std::uint64_t>(work, 1)));
-}
-
-// fn(i) for i in [0, n) on `threads` threads, item by item in turn. An exception may not leave
-// a thread (std::terminate, SIGABRT): each worker keeps its own and the first is rethrown here.
-void parallel_for(std::size_t n, unsigned threads, const std::function<void(std::size_t)>& fn) {
-  threads = thread_count(threads, n);
-  std::vector<std::exception_ptr> failures(threads);
-  const auto work = [&](unsigned t) {
-    try {
-      // CHOLMOD's OpenMP teams would compete with the other workers for the same cores.
-      if (threads > 1) use_one_solver_thread();
-      for (std::size_t i = t; i < n; i += threads) fn(i);
-    } catch (...) {
-      failures[t] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (std::thread& t : pool) t.join();
-  for (const std::exception_ptr& failure : failures)
-    if (failure) std::rethrow_exception(failure);
-}
-
 ConfidenceMember member_of(const ScreenedScheme& s) {
   ConfidenceMember m;
   m.scheme = s.scheme;
@@ -690,7 +664,7 @@ Screening exhaustive(const AllocationScreen& screen, SearchSlice slice, std::siz
                      const SearchRow& finest, double alpha, const ConfidenceRule* rule,
                      unsigned threads, std::uint64_t& screened, std::uint64_t& singular) {
   const std::uint64_t size = slice.last - slice.first;
-  threads = thread_count(threads, size);
+  threads = pool_size(threads, size);
   struct Part {
     std::vector<SearchRow> heap;  // a max-heap by ranks_before: the worst kept on top
     std::vector<std::uint32_t> members;
@@ -1034,7 +1008,7 @@ int column_of(std::string_view line, std::string_view word) {
 [[noreturn]] void bad_field(std::string_view line, int line_number, std::string_view word,
                             const std::string& expected) {
   throw PriorResultsError(line_number, column_of(line, word),
-                          "expected " + expected + ", found \"" + std::string(word) + "\"");
+                          "expected " + expected + ", found " + quote_input(word));
 }
 
 std::uint64_t count_of(std::string_view line, int line_number, std::string_view word,
@@ -1075,9 +1049,8 @@ double real_of(std::string_view line, int line_number, std::string_view word,
 std::string_view value_of(std::string_view line, int line_number, std::string_view word,
                           std::string_view key) {
   if (word.substr(0, key.size()) != key || word.size() <= key.size() || word[key.size()] != '=')
-    throw PriorResultsError(
-        line_number, column_of(line, word),
-        "expected " + std::string(key) + "=..., found \"" + std::string(word) + "\"");
+    throw PriorResultsError(line_number, column_of(line, word),
+                            "expected " + std::string(key) + "=..., found " + quote_input(word));
   return word.substr(key.size() + 1);
 }
 
@@ -1232,7 +1205,7 @@ ShardTable read_shard_table(std::string_view text) {
     if (end_rows && words[0][0] != '#')
       throw PriorResultsError(
           line_number, column_of(line, words[0]),
-          "expected nothing after the \"#! end\" line, found \"" + std::string(words[0]) + "\"");
+          "expected nothing after the \"#! end\" line, found " + quote_input(words[0]));
     if (words[0] == "#!") {
       if (pending)
         throw PriorResultsError(line_number, 1,
@@ -1260,7 +1233,7 @@ ShardTable read_shard_table(std::string_view text) {
         if (*end_rows != table.rows.size())
           throw PriorResultsError(line_number, column_of(line, words[2]),
                                   "expected rows=" + std::to_string(table.rows.size()) +
-                                      " (the rows above), found \"" + std::string(words[2]) + "\"");
+                                      " (the rows above), found " + quote_input(words[2]));
       } else if (words.size() == 5 && words[1] == "row") {
         if (!header)
           throw PriorResultsError(

@@ -49,6 +49,7 @@ struct CommandLineUse {
   bool shard = false;         ///< --shard K/N
   bool progress = false;      ///< --progress
   bool quiet = false;         ///< --quiet
+  bool gnuplot = false;       ///< --gnuplot PROGRAM
   /// The output options given, by name ("--json", "--bluebook", "--geojson", "--kml",
   /// "--csv", "--html", "--plots", then "--crs", which adds to the results as they do), in
   /// that order.
@@ -58,7 +59,8 @@ struct CommandLineUse {
 /// What is wrong with a command line that CLI11 parsed (`--compare` with a deck, `--alpha`
 /// without `--compare`, `--plan` with `--check`, `--simulate` without `--plan`, an output
 /// option with `--check` or `--shard`, which have no results to write, or with `--compare`
-/// other than `--json`, `--progress` with `--quiet`), in words, naming both options;
+/// other than `--json`, `--gnuplot` without `--plots`, `--progress` with `--quiet`), in
+/// words, naming both options;
 /// nothing when it is fine. Checked after parsing so that --help shows no CLI11 relations.
 [[nodiscard]] std::optional<std::string> command_line_conflict(const CommandLineUse& use);
 
@@ -162,13 +164,8 @@ void configure_process();
                                 const AdjustmentRequest& request, const RunTime& when,
                                 std::ostream& out, std::ostream& err);
 
-/// `--compare TABLE`: the F-test tables of a table of prior results (no deck: nesting is judged
-/// by the letters of Figure 2). Returns the exit status.
-[[nodiscard]] int run_compare(const std::string& table_path, const std::string& json_path,
-                              double alpha, const RunTime& when, std::ostream& out,
-                              std::ostream& err);
-
-/// `--compare TABLE...`: with one table of prior results, as above; with the shard tables of
+/// `--compare TABLE...`: with one table of prior results, its F-test tables (no deck: nesting
+/// is judged by the letters of Figure 2); with the shard tables of
 /// an allocation search (`--shard`), their merged ranking (merge_shard_tables), the same as
 /// one process over the whole space would give.
 [[nodiscard]] int run_compare(const std::vector<std::string>& table_paths,
