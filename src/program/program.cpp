@@ -257,33 +257,69 @@ int shard(const Deck& deck, const AdjustmentRequest& request, std::ostream& out,
 
 }  // namespace
 
-int run_compare(const std::vector<std::string>& paths, const std::string& json_path, double alpha,
-                const RunTime& when, std::ostream& out, std::ostream& err) {
-  std::vector<std::string> texts;
+namespace {
+
+// Reads the tables of --compare; false (the message on `err`, `status` set) when one cannot be.
+bool read_tables(const std::vector<std::string>& paths, std::vector<TableText>& tables, int& status,
+                 std::ostream& err) {
   for (const std::string& path : paths) {
     std::optional<std::string> text;
     try {
       text = read_text_file(path);
     } catch (const InputTooLarge& e) {
       err << "inertc: the table \"" << path << "\" is not read: " << e.what() << '\n';
-      return kExitDeckErrors;
+      status = kExitDeckErrors;
+      return false;
     }
     if (!text) {
       err << "inertc: cannot read the table of prior results \"" << path
           << "\": " << unreadable_reason(path) << '\n';
-      return kExitUsage;
+      status = kExitUsage;
+      return false;
     }
-    texts.push_back(std::move(*text));
+    tables.push_back({path, std::move(*text)});
   }
-  if (texts.size() == 1 && !is_shard_table(texts.front()))
-    return run_compare(paths.front(), json_path, alpha, when, out, err);
-  for (std::size_t i = 0; i < texts.size(); ++i)
-    if (!is_shard_table(texts[i])) {
-      err << "inertc: " << paths[i]
+  return true;
+}
+
+// The F-test tables of a table of prior results. There is no deck, hence no network: which
+// schemes are nested is judged by the letters of Figure 2.
+int compare_prior(const TableText& table, const std::string& json_path, double alpha,
+                  const RunTime& when, std::ostream& out, std::ostream& err) {
+  Study study;
+  try {
+    study = compare_prior_results(read_prior_results(table.text), alpha);
+  } catch (const PriorResultsError& e) {
+    err << table.name << ": " << e.what() << '\n';
+    return kExitDeckErrors;
+  }
+  bool listing_ok = true;
+  if (json_path != kStandardStream) {
+    Listing listing(out, {"COMPARISON OF PRIOR RESULTS: " + table.name, when.utc_seconds});
+    write_study(listing, study, nullptr);
+    write_end(listing, 0, processor_seconds(when));
+    listing_ok = listing_written(out, err);
+  }
+  if (!json_path.empty() && !write_json_file(json_path, compare_json(study), out, err))
+    return kExitUsage;
+  return listing_ok ? kExitSuccess : kExitUsage;
+}
+
+// The merged ranking of the shard tables of an allocation search.
+int merge_shards(const std::vector<TableText>& tables, const std::string& json_path,
+                 const RunTime& when, std::ostream& out, std::ostream& err) {
+  std::vector<std::string> texts;
+  std::vector<std::string> names;
+  for (const TableText& table : tables) {
+    if (!is_shard_table(table.text)) {
+      err << "inertc: " << table.name
           << " is not a shard table of inertc --shard (no \"#! search\" line); several "
              "tables are merged only as shards\n";
       return kExitUsage;
     }
+    texts.push_back(table.text);
+    names.push_back(table.name);
+  }
   AllocationSearch search;
   std::size_t current = 0;
   try {
@@ -293,16 +329,16 @@ int run_compare(const std::vector<std::string>& paths, const std::string& json_p
       (void)merge_shard_tables(one, 0);
     }
     // Every scheme once: a missing shard (a job that failed) would rank the others alone.
-    search = merge_shard_tables(texts, 20, paths, true);
+    search = merge_shard_tables(texts, 20, names, true);
   } catch (const PriorResultsError& e) {
-    err << paths[std::min(current, paths.size() - 1)] << ": " << e.what() << '\n';
+    err << names[std::min(current, names.size() - 1)] << ": " << e.what() << '\n';
     return kExitDeckErrors;
   } catch (const std::invalid_argument& e) {
     err << "inertc: " << e.what() << '\n';
     return kExitDeckErrors;
   }
   if (json_path != kStandardStream) {
-    Listing listing(out, {"MERGED ALLOCATION SEARCH: " + std::to_string(paths.size()) + " SHARDS",
+    Listing listing(out, {"MERGED ALLOCATION SEARCH: " + std::to_string(tables.size()) + " SHARDS",
                           when.utc_seconds});
     listing.section(Section::Study);
     write_allocation_search(listing, search, false);
@@ -314,42 +350,32 @@ int run_compare(const std::vector<std::string>& paths, const std::string& json_p
     document["search"] = search_json(search);
     if (!write_json_file(json_path, document, out, err)) return kExitUsage;
   }
-  return 0;
+  return kExitSuccess;
 }
 
-// --compare: the F-test tables of a table of prior results. There is no deck, hence no
-// network: which schemes are nested is judged by the letters of Figure 2.
+}  // namespace
+
+int compare_tables(const std::vector<TableText>& tables, const std::string& json_path, double alpha,
+                   const RunTime& when, std::ostream& out, std::ostream& err) {
+  if (tables.size() == 1 && !is_shard_table(tables.front().text))
+    return compare_prior(tables.front(), json_path, alpha, when, out, err);
+  return merge_shards(tables, json_path, when, out, err);
+}
+
+int run_compare(const std::vector<std::string>& paths, const std::string& json_path, double alpha,
+                const RunTime& when, std::ostream& out, std::ostream& err) {
+  std::vector<TableText> tables;
+  int status = kExitSuccess;
+  if (!read_tables(paths, tables, status, err)) return status;
+  return compare_tables(tables, json_path, alpha, when, out, err);
+}
+
 int run_compare(const std::string& path, const std::string& json_path, double alpha,
                 const RunTime& when, std::ostream& out, std::ostream& err) {
-  std::optional<std::string> table;
-  try {
-    table = read_text_file(path);
-  } catch (const InputTooLarge& e) {
-    err << "inertc: the table \"" << path << "\" is not read: " << e.what() << '\n';
-    return kExitDeckErrors;
-  }
-  if (!table) {
-    err << "inertc: cannot read the table of prior results \"" << path
-        << "\": " << unreadable_reason(path) << '\n';
-    return kExitUsage;
-  }
-  Study study;
-  try {
-    study = compare_prior_results(read_prior_results(*table), alpha);
-  } catch (const PriorResultsError& e) {
-    err << path << ": " << e.what() << '\n';
-    return kExitDeckErrors;
-  }
-  bool listing_ok = true;
-  if (json_path != kStandardStream) {
-    Listing listing(out, {"COMPARISON OF PRIOR RESULTS: " + path, when.utc_seconds});
-    write_study(listing, study, nullptr);
-    write_end(listing, 0, processor_seconds(when));
-    listing_ok = listing_written(out, err);
-  }
-  if (!json_path.empty() && !write_json_file(json_path, compare_json(study), out, err))
-    return kExitUsage;
-  return listing_ok ? kExitSuccess : kExitUsage;
+  std::vector<TableText> tables;
+  int status = kExitSuccess;
+  if (!read_tables({path}, tables, status, err)) return status;
+  return compare_prior(tables.front(), json_path, alpha, when, out, err);
 }
 
 std::optional<std::string> command_line_conflict(const CommandLineUse& use) {

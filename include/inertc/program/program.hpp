@@ -150,6 +150,23 @@ void configure_process();
                                 const AdjustmentRequest& request, const RunTime& when,
                                 std::ostream& out, std::ostream& err);
 
+/// One table of `--compare`, already read.
+struct TableText {
+  std::string name;  ///< its path as given: the messages and the listing's title name it
+  std::string text;
+};
+
+/// What `--compare` does with its tables once they are read: with one table of prior results,
+/// its F-test tables (no deck: nesting is judged by the letters of Figure 2); with the shard
+/// tables of an allocation search (`--shard`), their merged ranking (merge_shard_tables). The
+/// listing goes to `out` (or the JSON, for a `json_path` of "-"), messages to `err`. In memory,
+/// so that the fuzz target (tests/fuzz/fuzz_tables.cpp) runs what the command line runs.
+/// Returns the exit status: 2 for a table with errors (the message names the table, the line
+/// and the column) or shard tables that do not cover the 6^9 schemes once.
+[[nodiscard]] int compare_tables(const std::vector<TableText>& tables, const std::string& json_path,
+                                 double alpha, const RunTime& when, std::ostream& out,
+                                 std::ostream& err);
+
 /// `--compare TABLE`: the F-test tables of a table of prior results (no deck: nesting is judged
 /// by the letters of Figure 2). Returns the exit status.
 [[nodiscard]] int run_compare(const std::string& table_path, const std::string& json_path,
