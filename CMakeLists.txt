@@ -36,9 +36,9 @@ option(INERTC_CI_BUILDS "Register the CI-only tests (label ci) that build the pr
 # The benchmarks (tests/bench, label `bench`): the sanitizer suite leaves them out, as its ctest
 # does, so that its nested build does not compile eleven programs it never runs.
 option(INERTC_BENCH "Build the benchmarks (tests/bench, CTest label bench)" ON)
-# The libFuzzer target (tests/fuzz; the `fuzz` preset): clang only. Every object is instrumented
+# The libFuzzer targets (tests/fuzz; the `fuzz` preset): clang only. Every object is instrumented
 # for coverage and built with ASan and UBSan, so that the fuzzer sees inside the library.
-option(INERTC_FUZZ "Build the libFuzzer target inertc_fuzz_deck (needs clang)" OFF)
+option(INERTC_FUZZ "Build the libFuzzer targets inertc_fuzz_deck, _tables (needs clang)" OFF)
 if(INERTC_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
