@@ -3,13 +3,16 @@
 // what was found; a truncated table (no `#! end` line, a `#! row` without its row) is named;
 // tables whose slices leave schemes out, overlap or repeat one another are named, with the
 // ranges. Each used to be accepted with exit 0 (a count of -1 wrapped round to 2^64 - 1, a V'PV
-// of nan ranked, a lost last shard ranked the others alone). Through the executable.
+// of nan ranked, a lost last shard ranked the others alone). Through the executable, and the
+// last test through compare_tables in memory.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "inertc/program/program.hpp"
 #include "support/run_process.hpp"
 
 using inertc::test::has;
@@ -188,5 +191,41 @@ TEST_CASE("Shard tables that leave schemes out, overlap or repeat are named", "[
     const Tables t({table(0, kHalf + 10), table(kHalf, 10077696)});
     refused(t.compare(), {t.names[1] + " and " + t.names[0] +
                           " overlap: schemes 5038848 to 5038858 (exclusive) are in both"});
+  }
+}
+
+TEST_CASE("compare_tables merges tables held in memory and names a bad one by its name",
+          "[shard-tables]") {
+  // What --compare runs once it has read its files, on texts in memory (the fuzz target for the
+  // tables calls it so): the names stand for the paths in the listing and the messages.
+  const inertc::RunTime when{0, true};
+  {
+    std::ostringstream out, err;
+    const int status = inertc::compare_tables(
+        {{"first half", table(0, kHalf, kRanked)}, {"second half", table(kHalf, 10077696)}}, "",
+        0.05, when, out, err);
+    INFO(err.str());
+    CHECK(status == 0);
+    CHECK(has(out.str(), "MERGED ALLOCATION SEARCH: 2 SHARDS"));
+    CHECK(has(out.str(), "AAAAAAABE"));
+    CHECK(err.str().empty());
+  }
+  {
+    std::ostringstream out, err;
+    const int status = inertc::compare_tables({{"first half", table(0, kHalf, kRanked)},
+                                               {"second half", table(kHalf, 10077696, "", false)}},
+                                              "", 0.05, when, out, err);
+    CHECK(status == 2);
+    CHECK(has(err.str(), "second half: line 4, column 1: the table is truncated"));
+    CHECK(out.str().empty());
+  }
+  {
+    // One table that is not a shard table is a table of prior results, titled by its name.
+    std::ostringstream out, err;
+    const int status = inertc::compare_tables({{"thesis rows", "AAA 954 3.09\nBBB 1098 3.15\n"}},
+                                              "", 0.05, when, out, err);
+    INFO(err.str());
+    CHECK(status == 0);
+    CHECK(has(out.str(), "COMPARISON OF PRIOR RESULTS: thesis rows"));
   }
 }
