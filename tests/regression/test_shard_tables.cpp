@@ -227,40 +227,41 @@ TEST_CASE("Terminal escapes in a shard table are shown escaped, never written ra
     refused(r, {c.expected});
     for (const char raw : {'\x1b', '\x07', '\x7f', '\xff'})
       CHECK(r.err.find(raw) == std::string::npos);
+  }
+}
 
-    TEST_CASE("compare_tables merges tables held in memory and names a bad one by its name",
-              "[shard-tables]") {
-      // What --compare runs once it has read its files, on texts in memory (the fuzz target for the
-      // tables calls it so): the names stand for the paths in the listing and the messages.
-      const inertc::RunTime when{0, true};
-      {
-        std::ostringstream out, err;
-        const int status = inertc::compare_tables(
-            {{"first half", table(0, kHalf, kRanked)}, {"second half", table(kHalf, 10077696)}}, "",
-            0.05, when, out, err);
-        INFO(err.str());
-        CHECK(status == 0);
-        CHECK(has(out.str(), "MERGED ALLOCATION SEARCH: 2 SHARDS"));
-        CHECK(has(out.str(), "AAAAAAABE"));
-        CHECK(err.str().empty());
-      }
-      {
-        std::ostringstream out, err;
-        const int status =
-            inertc::compare_tables({{"first half", table(0, kHalf, kRanked)},
-                                    {"second half", table(kHalf, 10077696, "", false)}},
-                                   "", 0.05, when, out, err);
-        CHECK(status == 2);
-        CHECK(has(err.str(), "second half: line 4, column 1: the table is truncated"));
-        CHECK(out.str().empty());
-      }
-      {
-        // One table that is not a shard table is a table of prior results, titled by its name.
-        std::ostringstream out, err;
-        const int status = inertc::compare_tables(
-            {{"thesis rows", "AAA 954 3.09\nBBB 1098 3.15\n"}}, "", 0.05, when, out, err);
-        INFO(err.str());
-        CHECK(status == 0);
-        CHECK(has(out.str(), "COMPARISON OF PRIOR RESULTS: thesis rows"));
-      }
-    }
+TEST_CASE("compare_tables merges tables held in memory and names a bad one by its name",
+          "[shard-tables]") {
+  // What --compare runs once it has read its files, on texts in memory (the fuzz target for the
+  // tables calls it so): the names stand for the paths in the listing and the messages.
+  const inertc::RunTime when{0, true};
+  {
+    std::ostringstream out, err;
+    const int status = inertc::compare_tables(
+        {{"first half", table(0, kHalf, kRanked)}, {"second half", table(kHalf, 10077696)}}, "",
+        0.05, when, out, err);
+    INFO(err.str());
+    CHECK(status == 0);
+    CHECK(has(out.str(), "MERGED ALLOCATION SEARCH: 2 SHARDS"));
+    CHECK(has(out.str(), "AAAAAAABE"));
+    CHECK(err.str().empty());
+  }
+  {
+    std::ostringstream out, err;
+    const int status = inertc::compare_tables({{"first half", table(0, kHalf, kRanked)},
+                                               {"second half", table(kHalf, 10077696, "", false)}},
+                                              "", 0.05, when, out, err);
+    CHECK(status == 2);
+    CHECK(has(err.str(), "second half: line 4, column 1: the table is truncated"));
+    CHECK(out.str().empty());
+  }
+  {
+    // One table that is not a shard table is a table of prior results, titled by its name.
+    std::ostringstream out, err;
+    const int status = inertc::compare_tables({{"thesis rows", "AAA 954 3.09\nBBB 1098 3.15\n"}},
+                                              "", 0.05, when, out, err);
+    INFO(err.str());
+    CHECK(status == 0);
+    CHECK(has(out.str(), "COMPARISON OF PRIOR RESULTS: thesis rows"));
+  }
+}
