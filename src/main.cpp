@@ -19,6 +19,7 @@
 #include "inertc/report/run_time.hpp"
 #include "inertc/simulator/error_model.hpp"
 #include "inertc/study/allocation_search.hpp"
+#include "parse_failure.hpp"
 
 namespace {
 
@@ -159,18 +160,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "inertc " INERTC_VERSION);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ExtrasError&) {
-    std::vector<std::string> known;
-    for (const CLI::Option* option : app.get_options()) known.push_back(option->get_name());
-    std::cerr << inertc::unexpected_arguments("inertc", app.remaining(), known) << kHelpHint;
-    return kExitUsage;
   } catch (const CLI::ParseError& e) {
-    std::cerr << inertc::usage_words("inertc", e.what()) << kHelpHint;
-    return kExitUsage;
+    return inertc::exit_after_parse_failure(app, e, "inertc");
   }
   if (deck_path == inertc::kStandardStream) deck_path.clear();
   // The one thread setting is OpenMP's (available_threads() in threads.hpp): --threads N is

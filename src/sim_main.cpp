@@ -20,6 +20,7 @@
 #include "inertc/deck/version.hpp"
 #include "inertc/simulator/blunder_planting.hpp"
 #include "inertc/simulator/simulator.hpp"
+#include "parse_failure.hpp"
 
 namespace {
 
@@ -233,18 +234,8 @@ int main(int argc, char** argv) {
       for (const double v : component_noise) check_metres("--noise-components", v, kLargestNoise);
       options.component_noise = {component_noise[0], component_noise[1], component_noise[2]};
     }
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ExtrasError&) {
-    std::vector<std::string> known;
-    for (const CLI::Option* option : app.get_options()) known.push_back(option->get_name());
-    std::cerr << inertc::unexpected_arguments("inertc-sim", app.remaining(), known) << kHelpHint;
-    return kExitUsage;
   } catch (const CLI::ParseError& e) {
-    std::cerr << inertc::usage_words("inertc-sim", e.what()) << kHelpHint;
-    return kExitUsage;
+    return inertc::exit_after_parse_failure(app, e, "inertc-sim");
   }
   if (truth_file == inertc::kStandardStream) {
     std::cerr << "inertc-sim: --truth -: the deck goes to standard output; give the truth a FILE"
