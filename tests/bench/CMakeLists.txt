@@ -5,6 +5,8 @@ foreach(source ${BENCH_SOURCES})
   get_filename_component(name "${source}" NAME_WE)
   add_executable(${name} "${source}")
   target_link_libraries(${name} PRIVATE inertc_program inertc_warnings)
+  # The tests' support headers (tests/support), which benchmarks share with the tests.
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests")
   target_compile_definitions(${name} PRIVATE INERTC_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                              INERTC_EXE="$<TARGET_FILE:inertc>"
                              INERTC_SIM_EXE="$<TARGET_FILE:inertc-sim>")

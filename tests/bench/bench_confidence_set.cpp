@@ -15,7 +15,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <random>
 #include <set>
 #include <string>
 
@@ -23,42 +22,19 @@
 #include "inertc/program/program.hpp"
 #include "inertc/simulator/simulator.hpp"
 #include "inertc/study/allocation_search.hpp"
+#include "support/truth_decks.hpp"
 
 using namespace inertc;
 
 namespace {
 
-std::string drawn_truth(std::uint64_t seed) {
-  std::mt19937_64 random(seed * 7919 + 17);
-  for (;;) {
-    std::string code;
-    for (int c = 0; c < 9; ++c) code += "ABCDEF"[random() % 6];
-    if (std::set<char>(code.begin(), code.end()).size() >= 3) return code;
-  }
-}
+using inertc::test::adjusted_stations;
+using inertc::test::drawn_truth;
+using inertc::test::simulated_course;
 
 // `undisturbed`: the held stations at their true coordinates (SimulationOptions::
 // disturb_control false), so that the adjustment's model is the simulation's exactly.
 bool undisturbed = false;
-
-Deck simulated(const std::string& course, std::uint64_t seed, const std::string& truth,
-               const char* deck_scheme) {
-  SimulationOptions o;
-  o.disturb_control = !undisturbed;
-  o.course = course;
-  o.seed = seed;
-  o.noise = 0.1;
-  o.truth_scheme = *SchemeCode::parse(truth);
-  o.truth_scheme_text = truth;
-  o.deck_scheme = deck_scheme;
-  return simulate(o).deck;
-}
-
-std::optional<std::vector<double>> stations_of(const Deck& deck) {
-  const AdjustmentResult r = adjust(deck);
-  if (!r.converged) return std::nullopt;
-  return std::vector<double>(r.values.data(), r.values.data() + r.unknowns.station_unknowns());
-}
 
 }  // namespace
 
@@ -74,8 +50,8 @@ int main(int argc, char** argv) {
     int inside = 0, done = 0, skipped = 0;
     for (std::uint64_t seed = first_seed; done < decks; ++seed) {
       const std::string truth = drawn_truth(seed);
-      const Deck deck = simulated("arizona", seed, truth, "DCA");
-      const auto stations = stations_of(deck);
+      const Deck deck = simulated_course("arizona", seed, truth, "DCA", !undisturbed);
+      const auto stations = adjusted_stations(deck);
       if (!stations) {
         ++skipped;
         continue;
@@ -111,8 +87,8 @@ int main(int argc, char** argv) {
     double set_sizes = 0.0;
     for (std::uint64_t seed = 30000; done < seeds; ++seed) {
       const std::string truth = drawn_truth(seed);
-      const Deck deck = simulated("tutorial", seed, truth, "BBB");
-      const auto stations = stations_of(deck);
+      const Deck deck = simulated_course("tutorial", seed, truth, "BBB", !undisturbed);
+      const auto stations = adjusted_stations(deck);
       if (!stations) continue;
       const AllocationScreen screen(deck, *stations);
       SearchRequest walk;

@@ -19,6 +19,7 @@
 #include "inertc/study/allocation_search.hpp"
 #include "inertc/study/study.hpp"
 #include "support/run_process.hpp"
+#include "support/truth_decks.hpp"
 
 using namespace inertc;
 
@@ -27,33 +28,13 @@ namespace {
 namespace fs = std::filesystem;
 
 std::vector<double> stations_of(const Deck& deck) {
-  const AdjustmentResult r = adjust(deck);
-  REQUIRE(r.converged);
-  return {r.values.data(), r.values.data() + r.unknowns.station_unknowns()};
+  const auto stations = inertc::test::adjusted_stations(deck);
+  REQUIRE(stations);
+  return *stations;
 }
 
-// A nine-letter truth with at least three different letters, drawn from `seed` (the simulator
-// plants it; the search never sees it).
-std::string drawn_truth(std::uint64_t seed) {
-  std::mt19937_64 random(seed * 7919 + 17);
-  for (;;) {
-    std::string code;
-    for (int c = 0; c < 9; ++c) code += "ABCDEF"[random() % 6];
-    if (std::set<char>(code.begin(), code.end()).size() >= 3) return code;
-  }
-}
-
-Deck simulated(const std::string& course, std::uint64_t seed, const std::string& truth,
-               const char* deck_scheme) {
-  SimulationOptions o;
-  o.course = course;
-  o.seed = seed;
-  o.noise = 0.1;
-  o.truth_scheme = *SchemeCode::parse(truth);
-  o.truth_scheme_text = truth;
-  o.deck_scheme = deck_scheme;
-  return simulate(o).deck;
-}
+using inertc::test::drawn_truth;
+using inertc::test::simulated_course;
 
 // The F-test of §3.3.1 written out: F = ((V'PV2 - V'PV1) / (DF2 - DF1)) / (V'PV1 / DF1) against
 // the F(DF2 - DF1, DF1) quantile, the quantile found by bisection of f_test's probability (its
@@ -75,7 +56,7 @@ bool rejected_by_hand(double v1, int d1, double v2, int d2, double alpha) {
 
 TEST_CASE("EXHAUSTIVE's confidence set holds every sampled scheme its own F-test accepts",
           "[confidence-set]") {
-  const Deck deck = simulated("tutorial", 7, "BAFCABFFA", "BBB");
+  const Deck deck = simulated_course("tutorial", 7, "BAFCABFFA", "BBB");
   const AllocationScreen screen(deck, stations_of(deck));
   SearchRequest request;
   request.mode = SearchMode::Exhaustive;
@@ -155,7 +136,7 @@ TEST_CASE("the confidence set holds the planted truth at 1 - ALPHA (40 simulated
   int outside = 0, decks = 0;
   for (std::uint64_t seed = 3401; decks < 40; ++seed) {
     const std::string truth = drawn_truth(seed);
-    const Deck deck = simulated("arizona", seed, truth, "DCA");
+    const Deck deck = simulated_course("arizona", seed, truth, "DCA");
     const AllocationScreen screen(deck, stations_of(deck));
     const SchemeCode t = *SchemeCode::parse(truth);
     if (screen.screen(t).singular) continue;  // the truth must be determined to be tested
@@ -177,7 +158,7 @@ TEST_CASE("the confidence set holds the planted truth at 1 - ALPHA (40 simulated
 
 TEST_CASE("SEARCH says whether its best is in the confidence set, by the exact F-test",
           "[confidence-set]") {
-  const Deck deck = simulated("arizona", 5, "DCBFEADBC", "DCA");
+  const Deck deck = simulated_course("arizona", 5, "DCBFEADBC", "DCA");
   const AllocationScreen screen(deck, stations_of(deck));
   SearchRequest request;
   request.exact = 0;
@@ -200,7 +181,7 @@ TEST_CASE("SEARCH says whether its best is in the confidence set, by the exact F
 
 TEST_CASE("the study marks the schemes in the confidence set of its own finest scheme",
           "[confidence-set]") {
-  Deck deck = simulated("arizona", 9, "DCBFEADBC", "DCA");
+  Deck deck = simulated_course("arizona", 9, "DCBFEADBC", "DCA");
   for (const char* code : {"AAA", "BBB", "DCA", "FFF", "DCBFEADBC"})
     deck.study.push_back(*SchemeCode::parse(code));
   const Study study = run_study(deck, 1);
@@ -224,7 +205,7 @@ TEST_CASE("the study marks the schemes in the confidence set of its own finest s
 TEST_CASE("the README's GNU parallel recipe: 3 shards merged give the single run's set",
           "[confidence-set]") {
   if (std::system("parallel --version > /dev/null 2>&1") != 0) FAIL("GNU parallel is missing");
-  Deck deck = simulated("tutorial", 11, "FAACABFFA", "BBB");
+  Deck deck = simulated_course("tutorial", 11, "FAACABFFA", "BBB");
   const fs::path dir =
       fs::temp_directory_path() / ("inertc-confidence-" + std::to_string(::getpid()));
   fs::remove_all(dir);

@@ -4,8 +4,12 @@
 // the simulator (or a shipped truth file), never from the adjustment under test.
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -126,5 +130,41 @@ struct RatioSummary {
     return count ? std::sqrt(sum_of_squares / static_cast<double>(count)) : 0.0;
   }
 };
+
+/// A nine-letter truth scheme with at least three different letters, drawn from `seed` (the
+/// simulator plants it; the allocation search never sees it).
+inline std::string drawn_truth(std::uint64_t seed) {
+  std::mt19937_64 random(seed * 7919 + 17);
+  for (;;) {
+    std::string code;
+    for (int c = 0; c < 9; ++c) code += "ABCDEF"[random() % 6];
+    if (std::set<char>(code.begin(), code.end()).size() >= 3) return code;
+  }
+}
+
+/// A deck of `course` (inertc-sim's --course) simulated with 0.1 m noise from the nine-letter
+/// `truth`, adjusted with the scheme `deck_scheme`. `disturb_control` false: the held stations
+/// at their true coordinates, so that the adjustment's model is the simulation's exactly.
+inline Deck simulated_course(const std::string& course, std::uint64_t seed,
+                             const std::string& truth, const char* deck_scheme,
+                             bool disturb_control = true) {
+  SimulationOptions o;
+  o.disturb_control = disturb_control;
+  o.course = course;
+  o.seed = seed;
+  o.noise = 0.1;
+  o.truth_scheme = *SchemeCode::parse(truth);
+  o.truth_scheme_text = truth;
+  o.deck_scheme = deck_scheme;
+  return simulate(o).deck;
+}
+
+/// The adjusted station coordinates of `deck` (what AllocationScreen is linearised at); none
+/// when its adjustment does not converge.
+inline std::optional<std::vector<double>> adjusted_stations(const Deck& deck) {
+  const AdjustmentResult r = adjust(deck);
+  if (!r.converged) return std::nullopt;
+  return std::vector<double>(r.values.data(), r.values.data() + r.unknowns.station_unknowns());
+}
 
 }  // namespace inertc::test
