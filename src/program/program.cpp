@@ -239,6 +239,10 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
       !e.csv_path.empty())
     report_phase(request.progress, "writing the positions (--bluebook, --geojson, --kml, --csv)");
   if (!write_exports(deck, results, request.exports, when, out, err) || !html_ok) return kExitUsage;
+  if (const auto& t = results.without_far_readings; t && t->adopted && !t->kept_out.empty())
+    err << "inertc: the deck as read did not converge; adjusted without deck line"
+        << (t->kept_out.size() == 1 ? " " : "s ") << fmt::format("{}", fmt::join(t->kept_out, ", "))
+        << ", far from its station and rejected when tested back in (the summary names it)\n";
   if (!results.adjustment.converged) {
     err << "inertc: " << convergence_failure(deck, results.adjustment) << "\ninertc: likely cause: "
         << likely_divergence_cause(results.checks, deck.options.far_reading) << '\n';

@@ -535,10 +535,12 @@ class RemovalUpdate {
   mutable std::unordered_map<std::pair<std::size_t, std::size_t>, CachedLocal, PairHash> cache_;
 };
 
-Suspect suspect_from(const ReadingTest& worst, std::size_t original_reading, int round,
+}  // namespace
+
+Suspect suspect_from(const ReadingTest& worst, ReadingRef ref, int round,
                      const BMethodLevels& levels, double variance, int tested) {
   Suspect s;
-  s.ref = {worst.ref.leg, original_reading};
+  s.ref = ref;
   s.line = worst.line;
   s.sequence = worst.sequence;
   s.ssn = worst.ssn;
@@ -554,8 +556,6 @@ Suspect suspect_from(const ReadingTest& worst, std::size_t original_reading, int
   s.blunder_sd = covariance.diagonal().cwiseSqrt();
   return s;
 }
-
-}  // namespace
 
 int suspect_limit(const Options& options, int tested) {
   if (options.max_suspects > 0) return options.max_suspects;
@@ -664,8 +664,9 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
       if (predicted) adjust_current(out.suspects.back().line, false);
       break;
     }
-    const Suspect s = suspect_from(*worst, original[worst->ref.leg][worst->ref.reading], round,
-                                   levels, variance, tested);
+    const Suspect s =
+        suspect_from(*worst, {worst->ref.leg, original[worst->ref.leg][worst->ref.reading]}, round,
+                     levels, variance, tested);
     Deck next = without_reading(current_deck, worst->ref);
     auto& map = original[worst->ref.leg];
     map.erase(map.begin() + static_cast<std::ptrdiff_t>(worst->ref.reading));
@@ -698,8 +699,8 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   if (tests_current && out.level.per_reading.critical_q < levels.critical_q) {
     for (const ReadingTest& t : tests->readings)
       if (t.testable && !t.rejected && t.statistic > out.level.per_reading.critical_q)
-        out.flagged.push_back(
-            suspect_from(t, original[t.ref.leg][t.ref.reading], 0, levels, variance, tested));
+        out.flagged.push_back(suspect_from(t, {t.ref.leg, original[t.ref.leg][t.ref.reading]}, 0,
+                                           levels, variance, tested));
     std::sort(out.flagged.begin(), out.flagged.end(), [](const Suspect& a, const Suspect& b) {
       return a.statistic != b.statistic ? a.statistic > b.statistic : a.line < b.line;
     });

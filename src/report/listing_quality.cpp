@@ -331,11 +331,18 @@ QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& resul
       s.suspects.push_back(
           {fmt::format(
                "ROUND {}: LINE {} (SEQ {}), STATION {} IN LEG {}: ABOUT {:.3f} M (N {:.3f}, "
-               "E {:.3f}, U {:.3f}), T(Q=3) {:.3f} > {:.3f}",
+               "E {:.3f}, U {:.3f}), T(Q=3) {} > {:.3f}",
                x.round, x.line, x.sequence, x.ssn, x.leg_number, x.blunder.norm(), x.blunder[0],
-               x.blunder[1], x.blunder[2], x.statistic, x.critical),
-           fmt::format("P (LIST) {:.1E}: REOBSERVE OR REMOVE LINE {}, THEN ADJUST AGAIN",
-                       x.p_value_family, x.line)});
+               x.blunder[1], x.blunder[2],
+               x.statistic < 1e6 ? fmt::format("{:.3f}", x.statistic)
+                                 : fmt::format("{:.3E}", x.statistic),
+               x.critical),
+           x.left_out
+               ? fmt::format("P (LIST) {:.1E}: A FAR READING, LEFT OUT: CHECK ITS STATION NUMBER, "
+                             "CORRECT OR REMOVE LINE {}, THEN ADJUST AGAIN",
+                             x.p_value_family, x.line)
+               : fmt::format("P (LIST) {:.1E}: REOBSERVE OR REMOVE LINE {}, THEN ADJUST AGAIN",
+                             x.p_value_family, x.line)});
     s.flagged = snooping->flagged.size();
     s.snooping_stopped = snooping->stopped;
     if (!snooping->suspects.empty() && snooping->cleaned_summary) {
@@ -353,8 +360,37 @@ QualitySummary summarize_quality(const Deck& deck, const RunResults& r) {
                                        r.blunders.reason, r.variance_components.has_value());
   if (!r.without_far_readings) return s;
   const FarReadingTrial& t = *r.without_far_readings;
-  const std::string which =
-      fmt::format("WITHOUT LINE{} {}", t.lines.size() == 1 ? "" : "S", fmt::join(t.lines, ", "));
+  const auto lines = [](const std::vector<int>& l) {
+    return fmt::format("LINE{} {}", l.size() == 1 ? "" : "S", fmt::join(l, ", "));
+  };
+  const std::string which = "WITHOUT " + lines(t.lines);
+  if (t.adopted) {
+    s.far_readings.push_back(
+        fmt::format("THE DECK AS READ DID NOT CONVERGE ({} ITERATIONS); {} ({}) IT CONVERGED IN {}",
+                    t.deck_iterations, which,
+                    t.lines.size() == 1 ? "A FAR READING" : "FAR READINGS", t.iterations));
+    std::vector<int> back;
+    for (const int line : t.lines)
+      if (std::find(t.kept_out.begin(), t.kept_out.end(), line) == t.kept_out.end())
+        back.push_back(line);
+    // The one reading kept out, when one is: its test is quoted.
+    const ReadingTest* kept_test = nullptr;
+    for (const ReadingTest& test : t.tests)
+      if (t.kept_out.size() == 1 && test.line == t.kept_out[0]) kept_test = &test;
+    if (!t.kept_out.empty())
+      s.far_readings.push_back(fmt::format(
+          "{} LEFT OUT: {}; EVERY FIGURE HERE IS OF THE DECK WITHOUT {}", lines(t.kept_out),
+          !t.put_back_failed.empty() ? "THE OTHERS ACCEPTED, BUT " + upper(t.put_back_failed)
+          : kept_test && kept_test->testable
+              ? fmt::format("TESTED BACK IN, REJECTED: T(Q=3) {:.3E} > {:.3f}",
+                            kept_test->statistic, t.level.critical_q)
+              : std::string("TESTED BACK IN, EACH REJECTED OR NOT TESTABLE (SECTION 13)"),
+          t.kept_out.size() == 1 ? "IT" : "THEM"));
+    if (!back.empty() && t.put_back_failed.empty())
+      s.far_readings.push_back(
+          fmt::format("{} PUT BACK: TESTED BACK IN, NOT REJECTED", lines(back)));
+    return s;
+  }
   if (!t.failure.empty()) {
     s.divergence_trial = fmt::format("{}: NOT MADE: {}", which, upper(t.failure));
   } else if (!t.converged) {
@@ -406,6 +442,7 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
   listing.line(fmt::format("   ADJUSTMENT                           {}   SECTION 4",
                            s.converged ? "CONVERGED" : "DID NOT CONVERGE"));
   if (!s.converged) listing.line(fmt::format("     LIKELY CAUSE: {}", upper(s.divergence_cause)));
+  for (const std::string& f : s.far_readings) listing.line(fmt::format("     {}", f));
   if (!s.divergence_trial.empty()) listing.line(fmt::format("       {}", s.divergence_trial));
   // Of a solution not reached, the figures below are of the last iterate: shown, but neither
   // tested nor turned into accuracies.
@@ -456,10 +493,11 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
     if (s.other_adjustment) {
       // What removing the suspects would change, beside what the figures above are of.
       const CleanedSummary& o = *s.other_adjustment;
-      const std::string which = s.other_is_without_suspects
-                                    ? fmt::format("WITHOUT THE {} SUSPECT{}", s.suspects.size(),
-                                                  s.suspects.size() == 1 ? "" : "S")
-                                    : std::string("WITH ALL READINGS (THE SUSPECTS' TOO)");
+      const std::string which =
+          s.other_is_without_suspects ? fmt::format("WITHOUT THE {} SUSPECT{}", s.suspects.size(),
+                                                    s.suspects.size() == 1 ? "" : "S")
+          : s.far_readings.empty()    ? std::string("WITH ALL READINGS (THE SUSPECTS' TOO)")
+                                      : std::string("WITH THE OTHER SUSPECTS' READINGS");
       const std::string variance = o.variance_of_unit_weight
                                        ? fmt::format("{:.6f}", *o.variance_of_unit_weight)
                                        : std::string("NONE");

@@ -51,11 +51,11 @@ void write_suspect_table(Listing& listing, const std::vector<Suspect>& rows,
                    "NORTH (M)  SD", "EAST (M)  SD", "UP (M)  SD")});
   for (const Suspect& x : rows)
     listing.line(fmt::format(
-        "   {:>5} {:>6} {:>6} {:>5} {:>5} {:>10.3f} {:>9.3f} {:>9.2e} {:>9.2e}  {:>9.3f} {:>6.3f} "
+        "   {:>5} {:>6} {:>6} {:>5} {:>5} {} {:>9.3f} {:>9.2e} {:>9.2e}  {:>9.3f} {:>6.3f} "
         "{:>9.3f} {:>6.3f} {:>9.3f} {:>6.3f}",
         x.round > 0 ? std::to_string(x.round) : std::string(), x.line, x.sequence, x.leg_number,
-        x.ssn, x.statistic, x.critical, x.p_value, x.p_value_family, x.blunder[0], x.blunder_sd[0],
-        x.blunder[1], x.blunder_sd[1], x.blunder[2], x.blunder_sd[2]));
+        x.ssn, fixed(x.statistic, 10, 3), x.critical, x.p_value, x.p_value_family, x.blunder[0],
+        x.blunder_sd[0], x.blunder[1], x.blunder_sd[1], x.blunder[2], x.blunder_sd[2]));
   listing.end_table();
 }
 
@@ -150,6 +150,14 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingR
                     "FIRST (EACH REMOVED BEFORE THE NEXT ROUND)",
                     mode));
     write_suspect_table(listing, s.suspects, "ROUND");
+    for (const Suspect& x : s.suspects)
+      if (x.left_out)
+        listing.line(fmt::format(
+            "   LINE {}: A FAR READING LEFT OUT, SINCE THE DECK WITH IT DID NOT CONVERGE, AND "
+            "TESTED "
+            "BACK IN: ITS T(Q=3) IS THAT OF THE DECK WITH IT, ONE GAUSS-NEWTON STEP FROM THE "
+            "SOLUTION WITHOUT IT",
+            x.line));
     if (!s.stopped.empty()) listing.line(" SNOOPING STOPPED: " + s.stopped);
     if (s.cleaned_summary) {
       const CleanedSummary& c = *s.cleaned_summary;
@@ -391,7 +399,8 @@ Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
            {"blunder_east_m", x.blunder[1]},
            {"blunder_up_m", x.blunder[2]},
            {"blunder_sd_m",
-            {{"north", x.blunder_sd[0]}, {"east", x.blunder_sd[1]}, {"up", x.blunder_sd[2]}}}});
+            {{"north", x.blunder_sd[0]}, {"east", x.blunder_sd[1]}, {"up", x.blunder_sd[2]}}},
+           {"left_out", x.left_out}});
     return out;
   };
   j["suspects"] = listed(s.suspects);

@@ -1,7 +1,11 @@
 #include "inertc/results/run_results.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <stdexcept>
 #include <vector>
+
+#include "inertc/quality/left_out_readings.hpp"
 
 namespace inertc {
 
@@ -17,39 +21,125 @@ int RunResults::adjustments() const {
 
 namespace {
 
-// The deck without the far readings of `checks`, adjusted for its figures alone; none when
-// the check found none.
+// The readings of the deck that enter a difference: the m of the deck's level.
+int readings_tested(const Deck& deck) {
+  int m = 0;
+  for (const Leg& leg : deck.network.legs)
+    if (leg.readings.size() >= 2) m += static_cast<int>(leg.readings.size());
+  return m;
+}
+
+// The level at which far readings are tested back in: the deck's own where it needs no
+// solution; SIMULATED's simulation needs one, so FAMILY's Sidak bound (conservative) stands in.
+BMethodLevels far_reading_level(const Deck& deck) {
+  Options options = deck.options;
+  if (options.snoop_level == SnoopLevel::Simulated) options.snoop_level = SnoopLevel::Family;
+  return detection_level(options, readings_tested(deck)).in_force;
+}
+
+// What the trial adopted: the deck without the readings kept out, and its adjustment.
+struct Adopted {
+  Deck deck;
+  AdjustmentResult adjustment;
+};
+
+// The deck without the far readings of `checks`, adjusted when the deck's own did not
+// converge; none when the check found none. When it converges, each far reading is tested
+// back in; `adopted` then receives the deck without those rejected and its adjustment.
 std::optional<FarReadingTrial> far_reading_trial(const Deck& deck, const DeckChecks& checks,
-                                                 const ProgressSink& progress) {
+                                                 const AdjustmentOptions& options,
+                                                 const ProgressSink& progress,
+                                                 std::optional<Adopted>& adopted) {
   FarReadingTrial trial;
-  std::vector<ReadingRef> refs;
-  for (const DeckWarning& w : checks.warnings) {
-    if (w.kind != WarningKind::FarReading) continue;
-    for (std::size_t l = 0; l < deck.network.legs.size(); ++l)
-      for (std::size_t k = 0; k < deck.network.legs[l].readings.size(); ++k)
-        if (deck.network.legs[l].readings[k].line == w.deck_line) {
-          refs.push_back({l, k});
-          trial.lines.push_back(w.deck_line);
-        }
-  }
+  for (const DeckWarning& w : checks.warnings)
+    if (w.kind == WarningKind::FarReading) trial.lines.push_back(w.deck_line);
+  const std::vector<ReadingRef> refs = readings_on_lines(deck, trial.lines);
   if (refs.empty()) return std::nullopt;
+  trial.lines.clear();
+  for (const ReadingRef& ref : refs)
+    trial.lines.push_back(deck.network.legs[ref.leg].readings[ref.reading].line);
   report_phase(progress, "adjustment without the " + std::to_string(refs.size()) +
                              " far readings (the deck's own did not converge)");
-  // Removed last first, so that the indices of the others in their legs still hold.
-  std::sort(refs.begin(), refs.end(), [](const ReadingRef& a, const ReadingRef& b) {
-    return a.leg != b.leg ? a.leg > b.leg : a.reading > b.reading;
-  });
-  Deck without = deck;
-  for (const ReadingRef& ref : refs) without = without_reading(without, ref);
+  const Deck without = without_readings(deck, refs);
+  std::optional<AdjustmentResult> a;
   try {
-    const AdjustmentResult a = adjust(without, {.covariances = false, .ordering_figures = false});
-    trial.converged = a.converged;
-    trial.iterations = static_cast<int>(a.iterations.size());
-    trial.figures = summary_of(a);
+    a = adjust(without, options);
+    trial.converged = a->converged;
+    trial.iterations = static_cast<int>(a->iterations.size());
+    trial.figures = summary_of(*a);
   } catch (const AdjustmentError& e) {
     trial.failure = e.what();
   }
+  if (!trial.converged) return trial;
+
+  // Each tested back in alone, in the deck without the others, at the solution without them.
+  report_phase(progress, "the far readings tested back in");
+  trial.level = far_reading_level(deck);
+  std::vector<ReadingRef> kept_out;
+  for (std::size_t k = 0; k < refs.size(); ++k) {
+    std::vector<ReadingRef> others = refs;
+    others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
+    const Deck with_it = without_readings(deck, others);
+    const std::vector<ReadingRef> own = readings_on_lines(with_it, {trial.lines[k]});
+    ReadingTest test;
+    try {
+      test = test_left_out_reading(with_it, own.at(0), a->values, trial.level);
+    } catch (const std::invalid_argument&) {
+      test.line = trial.lines[k];  // enters no difference: untestable, and stays out
+    }
+    test.ref = refs[k];  // as its card stands in the deck as read
+    if (!test.testable || test.rejected) {
+      kept_out.push_back(refs[k]);
+      trial.kept_out.push_back(trial.lines[k]);
+    }
+    trial.tests.push_back(std::move(test));
+  }
+  trial.adopted = true;
+  if (kept_out.size() == refs.size()) {
+    adopted = Adopted{without, std::move(*a)};
+    return trial;
+  }
+  // The others back in, from the solution without them, which they fit.
+  report_phase(progress, "adjustment with the far readings the tests accept put back");
+  Deck back = without_readings(deck, kept_out);
+  AdjustmentOptions from_trial = options;
+  from_trial.start = a->values;
+  try {
+    AdjustmentResult b = adjust(back, from_trial);
+    if (b.converged) {
+      adopted = Adopted{std::move(back), std::move(b)};
+      return trial;
+    }
+    trial.put_back_failed = "with them put back the adjustment did not converge";
+  } catch (const AdjustmentError& e) {
+    trial.put_back_failed = e.what();
+  }
+  trial.kept_out = trial.lines;  // all stay out: the deck with the others has no solution
+  adopted = Adopted{without, std::move(*a)};
   return trial;
+}
+
+// The far readings kept out, as the first suspects (rounds 1, 2, ... by T_q), before those
+// the snooping of the deck without them names, at its level: rejected at the deck's level
+// (m readings and these), a reading is rejected at that of the m others, whose critical value
+// is lower; under SIMULATED the Sidak bound they were judged at lies above the simulated one.
+void name_far_readings_first(SnoopingResult& s, const FarReadingTrial& trial, double variance) {
+  std::vector<const ReadingTest*> kept;
+  for (const ReadingTest& t : trial.tests)
+    if (std::find(trial.kept_out.begin(), trial.kept_out.end(), t.line) != trial.kept_out.end())
+      kept.push_back(&t);
+  std::stable_sort(kept.begin(), kept.end(), [](const ReadingTest* a, const ReadingTest* b) {
+    return a->statistic > b->statistic;
+  });
+  const int tested = s.level.tested + static_cast<int>(kept.size());
+  std::vector<Suspect> first;
+  for (const ReadingTest* t : kept) {
+    first.push_back(suspect_from(*t, t->ref, static_cast<int>(first.size()) + 1, s.level.in_force,
+                                 variance, tested));
+    first.back().left_out = true;
+  }
+  for (Suspect& later : s.suspects) later.round += static_cast<int>(first.size());
+  s.suspects.insert(s.suspects.begin(), first.begin(), first.end());
 }
 
 }  // namespace
@@ -65,9 +155,23 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSi
   // tests, so this one needs no pairs for them.
   report_phase(progress, "adjustment: " + std::to_string(deck.network.stations.size()) +
                              " stations, " + std::to_string(deck.network.legs.size()) + " legs");
-  r.adjustment = adjust(
-      deck, {.reading_tests = deck.options.vce == VarianceGrouping::Off, .progress = progress});
-  if (!r.adjustment.converged) r.without_far_readings = far_reading_trial(deck, r.checks, progress);
+  const AdjustmentOptions main_options{.reading_tests = deck.options.vce == VarianceGrouping::Off,
+                                       .progress = progress};
+  r.adjustment = adjust(deck, main_options);
+  std::optional<Deck> without_far;  // the deck as read without the far readings kept out
+  if (!r.adjustment.converged) {
+    std::optional<Adopted> adopted;
+    AdjustmentOptions trial_options = main_options;
+    trial_options.progress = {};
+    r.without_far_readings = far_reading_trial(deck, r.checks, trial_options, progress, adopted);
+    if (adopted) {
+      r.without_far_readings->deck_iterations = static_cast<int>(r.adjustment.iterations.size());
+      r.adjustment = std::move(adopted->adjustment);
+      without_far = std::move(adopted->deck);
+    }
+  }
+  // The deck the adjustment is of: as read, or without the far readings kept out.
+  const Deck& adjusted = without_far ? *without_far : deck;
   VarianceModel model;
   if (deck.options.vce == VarianceGrouping::Off) {
     r.variance_components = Computed<VarianceEstimation>::left_out("not asked for (VCE=OFF)");
@@ -76,7 +180,7 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSi
         "not made: the adjustment with the a-priori weights did not converge");
   } else {
     report_phase(progress, "variance component estimation (VCE=)");
-    VarianceEstimation e = estimate_variance_components(deck, r.adjustment);
+    VarianceEstimation e = estimate_variance_components(adjusted, r.adjustment);
     r.adjustment = std::move(e.final);
     model = e.model;
     r.variance_components = Computed<VarianceEstimation>::made(std::move(e));
@@ -85,7 +189,10 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSi
     r.blunders = Computed<SnoopingResult>::left_out(
         "not made: the adjustment did not converge (section 4 says why)");
   } else {
-    SnoopingResult s = snoop(deck, r.adjustment, model, SnoopRounds::Updated, progress);
+    SnoopingResult s = snoop(adjusted, r.adjustment, model, SnoopRounds::Updated, progress);
+    if (r.without_far_readings && r.without_far_readings->adopted &&
+        deck.options.snoop != SnoopMode::Off)
+      name_far_readings_first(s, *r.without_far_readings, r.adjustment.a_priori_variance);
     if (deck.options.snoop == SnoopMode::Remove && s.cleaned) {
       r.adjustment = std::move(*s.cleaned);
       s.cleaned.reset();
@@ -94,6 +201,7 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSi
     } else {
       s.cleaned.reset();  // its figures are in cleaned_summary
       s.cleaned_deck.reset();
+      if (without_far) r.printed_deck = *without_far;
     }
     r.blunders = Computed<SnoopingResult>::made(std::move(s));
   }

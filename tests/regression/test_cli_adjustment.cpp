@@ -141,44 +141,88 @@ TEST_CASE("A summary of an adjustment that did not converge gives no accuracy an
         std::string::npos);
 }
 
-TEST_CASE("A wrong station number that breaks the adjustment is named as its likely cause",
+TEST_CASE("A wrong station number that breaks the adjustment is left out and named first",
           "[cli]") {
   // Line 40 of data/arizona.dat reads station 1005; typed 1006, the reading lies 6.2 km from
-  // its station (NAVI 1960), and the Gauss-Newton iteration does not converge.
+  // its station (NAVI 1960), and the Gauss-Newton iteration of the deck as read does not
+  // converge. Left out, the deck converges; tested back in, line 40 is the first suspect.
   std::vector<std::string> lines = split_lines(arizona());
   REQUIRE(lines.at(39).substr(10, 4) == "1005");
   lines[39].replace(10, 4, "1006");
   std::string deck;
   for (const std::string& line : lines) deck += line + "\n";
-  const auto r = run_in_process(deck);
-  REQUIRE(r.exit_code == 1);
+  namespace fs = std::filesystem;
+  const fs::path file =
+      fs::temp_directory_path() / ("inertc-typo-" + std::to_string(::getpid()) + ".json");
+  const auto r = run_in_process(deck, json_request(file.string()));
+  REQUIRE(r.exit_code == 0);
   const std::string page = summary_page(r.out);
-  CHECK(page.find("DID NOT CONVERGE") != std::string::npos);
-  CHECK(page.find("LIKELY CAUSE: THE READING ON DECK LINE 40, FARTHER THAN FARREADING = 50 M") !=
+  CHECK(page.find("THE DECK AS READ DID NOT CONVERGE (10 ITERATIONS); WITHOUT LINE 40 (A FAR "
+                  "READING) IT CONVERGED IN ") != std::string::npos);
+  CHECK(page.find("LINE 40 LEFT OUT: TESTED BACK IN, REJECTED: T(Q=3) ") != std::string::npos);
+  CHECK(page.find("ROUND 1: LINE 40 (SEQ 390), STATION 1006 IN LEG 1: ABOUT 6") !=
         std::string::npos);
-  CHECK(page.find("MINIMUM LRA") == std::string::npos);
-  CHECK(r.err.find("likely cause: the reading on deck line 40,") != std::string::npos);
-  CHECK(r.err.find("correct or remove it, then adjust again") != std::string::npos);
+  CHECK(page.find("A FAR READING, LEFT OUT: CHECK ITS STATION NUMBER, CORRECT OR REMOVE LINE 40") !=
+        std::string::npos);
+  CHECK(page.find("MINIMUM LRA") != std::string::npos);  // a solution, with its accuracies
+  CHECK(r.err.find("the deck as read did not converge; adjusted without deck line 40") !=
+        std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(read_file(file.string()));
+  fs::remove(file);
+  const nlohmann::json& suspects = j["adjustments"][0]["blunder_detection"]["suspects"];
+  REQUIRE(suspects.size() >= 1);
+  CHECK(suspects[0]["deck_line"] == 40);
+  CHECK(suspects[0]["round"] == 1);
+  CHECK(suspects[0]["left_out"] == true);
+  // The estimated blunder is the offset of station 1006 from 1005, less the leg's error there:
+  // from the *80* cards of the two, about 6.2 km.
+  const double north = suspects[0]["blunder_north_m"], east = suspects[0]["blunder_east_m"];
+  CHECK(std::hypot(north, east) == Approx(6204).margin(10));
 
-  // The trial without line 40 is the deck without that card, read and adjusted as a deck.
+  // The adjustment printed is the deck without that card, read and adjusted as a deck: the
+  // same variance of unit weight and DF.
   std::string without;
   for (std::size_t k = 0; k < lines.size(); ++k)
     if (k != 39) without += lines[k] + "\n";
   const auto clean = run_in_process(without);
   REQUIRE(clean.exit_code == 0);
-  const std::string clean_page = summary_page(clean.out);
-  const auto at = clean_page.find("VARIANCE OF UNIT WEIGHT");
-  REQUIRE(at != std::string::npos);
-  const std::vector<std::string> words = split_words(clean_page.substr(at, 80));
-  // "VARIANCE OF UNIT WEIGHT 0.970000 DF = 1077": the value and DF of the deck without it.
-  REQUIRE(words.size() >= 8);
-  const std::string expected = "WITHOUT LINE 40: CONVERGED IN ";
-  const auto trial = page.find(expected);
-  REQUIRE(trial != std::string::npos);
-  const std::string trial_line = page.substr(trial, page.find('\n', trial) - trial);
-  CHECK(trial_line.find("VARIANCE OF UNIT WEIGHT " + words[4] + "  DF = " + words[7]) !=
-        std::string::npos);
-  CHECK(trial_line.find("CHI-SQUARE (TWO-SIDED) ACCEPTED") != std::string::npos);
+  const auto figures = [](const std::string& summary) {
+    const auto at = summary.find("   VARIANCE OF UNIT WEIGHT");
+    REQUIRE(at != std::string::npos);
+    const std::vector<std::string> words = split_words(summary.substr(at, 60));
+    REQUIRE(words.size() >= 8);
+    return words[4] + " " + words[7];  // "0.975015 1077"
+  };
+  CHECK(figures(page) == figures(summary_page(clean.out)));
+}
+
+TEST_CASE("Far readings the test back in accepts are put back", "[cli]") {
+  // FARREADING=0.2 m warns of dozens of ordinary readings besides the typo of line 40 (the
+  // `*OP*` card makes it line 41). All are left out; tested back in, only line 41 is
+  // rejected, the others are put back: the adjustment printed is the deck without line 41.
+  std::vector<std::string> lines = split_lines(arizona());
+  lines[39].replace(10, 4, "1006");
+  std::string typo;
+  for (const std::string& line : lines) typo += line + "\n";
+  const auto r = run_in_process(with_options(typo, "FARREADING=0.2"));
+  REQUIRE(r.exit_code == 0);
+  const std::string page = summary_page(r.out);
+  CHECK(page.find("LINE 41 LEFT OUT: TESTED BACK IN, REJECTED: T(Q=3) ") != std::string::npos);
+  CHECK(page.find("PUT BACK: TESTED BACK IN, NOT") != std::string::npos);
+  CHECK(page.find("ROUND 1: LINE 41 (SEQ 390)") != std::string::npos);
+  std::string without;
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    if (k != 39) without += lines[k] + "\n";
+  const std::string clean =
+      summary_page(run_in_process(with_options(without, "FARREADING=0.2")).out);
+  const auto figures = [](const std::string& summary) {
+    const auto at = summary.find("   VARIANCE OF UNIT WEIGHT");
+    REQUIRE(at != std::string::npos);
+    const std::vector<std::string> words = split_words(summary.substr(at, 60));
+    REQUIRE(words.size() >= 8);
+    return words[4] + " " + words[7];
+  };
+  CHECK(figures(page) == figures(clean));
 }
 
 TEST_CASE("The --json file holds the results of the listing", "[cli][json]") {

@@ -37,6 +37,10 @@ struct Suspect {
   /// Standard deviation of the estimated blunder, metres north, east, up: sigma0 sqrt of the
   /// diagonal of M^-1 (reading_tests.hpp), the a-priori covariance of nabla^.
   Eigen::Vector3d blunder_sd = Eigen::Vector3d::Zero();
+  /// A far reading left out before the snooping, because the deck with it did not converge,
+  /// and tested back in (left_out_readings.hpp): its T_q is that of the deck with it,
+  /// linearised at the solution without it.
+  bool left_out = false;
 };
 
 /// The adjustment without the suspects, in figures.
@@ -105,6 +109,12 @@ enum class SnoopRounds {
                                    const VarianceModel& model = {},
                                    SnoopRounds rounds = SnoopRounds::Updated,
                                    const ProgressSink& progress = {});
+
+/// The suspect that the test `test` names in round `round` at `levels`, with the a-priori
+/// variance of unit weight `variance` and `tested` readings in the list (for its family-wise
+/// p-value); `ref` is where its card stands in the deck the caller keeps.
+[[nodiscard]] Suspect suspect_from(const ReadingTest& test, ReadingRef ref, int round,
+                                   const BMethodLevels& levels, double variance, int tested);
 
 /// The deck with the reading `ref` removed from its leg.
 [[nodiscard]] Deck without_reading(const Deck& deck, ReadingRef ref);

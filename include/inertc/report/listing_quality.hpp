@@ -70,6 +70,9 @@ struct QualitySummary {
   /// And what the adjustment without the far readings gave (FarReadingTrial), in words; empty
   /// when it was not made.
   std::string divergence_trial;
+  /// When the deck as read did not converge and the adjustment is of the deck without far
+  /// readings (FarReadingTrial::adopted): lines that say so, which readings stay out and why.
+  std::vector<std::string> far_readings;
   std::size_t poorly_determined = 0;
   std::vector<std::string> geometry;              ///< section 5
   std::optional<AccuracySummary> accuracies;      ///< section 9

@@ -58,13 +58,30 @@ struct Computed {
 
 /// The adjustment of a deck without the readings the far-reading check warned of, made when
 /// the deck's own did not converge: whether they are its cause (a wrong station number moves
-/// a reading kilometres, far outside eq. 3.2's linear range).
+/// a reading kilometres, far outside eq. 3.2's linear range). When it converges, each of them
+/// is tested back in (left_out_readings.hpp); those the test rejects stay out and the main
+/// adjustment is of the deck without them (`adopted`), the others are put back.
 struct FarReadingTrial {
   std::vector<int> lines;  ///< deck lines of the readings left out
   bool converged = false;
   int iterations = 0;
-  CleanedSummary figures;  ///< when it converged
-  std::string failure;     ///< why it could not be made (undetermined without them), if so
+  CleanedSummary figures;   ///< when it converged
+  std::string failure;      ///< why it could not be made (undetermined without them), if so
+  int deck_iterations = 0;  ///< the iterations the deck as read made before it was given up
+  /// Each reading of `lines` tested back in, in that order, at `level` (made when the trial
+  /// converged): T_q of the deck with it, linearised at the solution without them.
+  std::vector<ReadingTest> tests;
+  /// The level of those tests: the deck's (detection_level()) for the readings that enter a
+  /// difference; SNOOPLEVEL=SIMULATED takes FAMILY's Sidak bound, which is conservative, since
+  /// no simulation of a deck without a solution can be made.
+  BMethodLevels level;
+  /// True when the main adjustment is of the deck without the readings of `kept_out` (then
+  /// RunResults::printed_deck is that deck, and every result is of it).
+  bool adopted = false;
+  std::vector<int> kept_out;  ///< lines of the readings rejected back in: left out for good
+  /// When readings tested back in were put back but that deck did not converge: why the main
+  /// adjustment leaves them out all the same; empty otherwise.
+  std::string put_back_failed;
 };
 
 /// Everything a run of a deck computed.
@@ -74,8 +91,9 @@ struct RunResults {
   DeckChecks checks;
   /// The deck's main adjustment (its `*AS*` or `*AL*` allocation). Listing sections 3-8.
   AdjustmentResult adjustment;
-  /// When `adjustment` did not converge and there are far readings: the trial without them
-  /// (the summary's LIKELY CAUSE).
+  /// When the deck as read did not converge and there are far readings: the trial without them
+  /// (the summary's LIKELY CAUSE), and, when it converged, their tests back in; `adjustment` is
+  /// then of the deck without those the tests reject (FarReadingTrial::adopted).
   std::optional<FarReadingTrial> without_far_readings;
   /// The length relative accuracies of the main adjustment (§3.3.3). Always computed: the
   /// JSON has them whatever PRINT= says. Section 9.
@@ -110,8 +128,9 @@ struct RunResults {
   /// The blunder tests of the readings and differences, the iterated data snooping (SNOOP=)
   /// and the reliability, of the adjustment of all readings. Sections 13 and 14.
   Computed<SnoopingResult> blunders;
-  /// With SNOOP=REMOVE and suspects: the deck without their cards. `adjustment` (and every
-  /// result made from it) is then that deck's adjustment, and the outputs print this deck.
+  /// With SNOOP=REMOVE and suspects, or far readings left out (FarReadingTrial::adopted): the
+  /// deck without their cards. `adjustment` (and every result made from it) is then that
+  /// deck's adjustment, and the outputs print this deck.
   std::optional<Deck> printed_deck;
   /// The allocation search of `*ST*SEARCH` or `*ST*EXHAUSTIVE` (allocation_search.hpp),
   /// linearised at the main adjustment's station coordinates, run only when it converged.
