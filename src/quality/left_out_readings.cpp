@@ -72,9 +72,10 @@ ReadingTest test_left_out_reading(const Deck& deck, ReadingRef ref, const Eigen:
 std::vector<ReadingRef> readings_on_lines(const Deck& deck, const std::vector<int>& lines) {
   std::vector<ReadingRef> refs;
   for (const int line : lines)
-    for (std::size_t l = 0; l < deck.network.legs.size(); ++l)
-      for (std::size_t k = 0; k < deck.network.legs[l].readings.size(); ++k)
-        if (deck.network.legs[l].readings[k].line == line) refs.push_back({l, k});
+    if (line > 0)  // a deck made in memory, not read, has no lines
+      for (std::size_t l = 0; l < deck.network.legs.size(); ++l)
+        for (std::size_t k = 0; k < deck.network.legs[l].readings.size(); ++k)
+          if (deck.network.legs[l].readings[k].line == line) refs.push_back({l, k});
   return refs;
 }
 

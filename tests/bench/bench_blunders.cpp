@@ -8,7 +8,8 @@
 // time per reading must stay flat (linear growth), target: the largest grid's at most 3x the
 // smallest's; (3) SNOOPLEVEL=SIMULATED against the default FAMILY on data/arizona.dat (target:
 // at most 5x); (4) a clean 70 x 70 grid's results with the default snooping against SNOOP=OFF
-// (target: at most 1.3x, and no suspect).
+// (target: at most 1.3x, and no suspect); (5) that grid with 20 blunders of 10 MDB: exactly
+// they are named; (6) that grid with a wrong station number: named first.
 //
 // Usage: bench_blunders [repetitions, default 10]. Exit status 1 when a target is missed.
 
@@ -19,13 +20,16 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/deck/deck_reader.hpp"
+#include "inertc/deck/deck_writer.hpp"
 #include "inertc/program/program.hpp"
 #include "inertc/quality/reading_tests.hpp"
 #include "inertc/results/run_results.hpp"
+#include "inertc/simulator/blunder_planting.hpp"
 #include "inertc/simulator/simulator.hpp"
 
 namespace {
@@ -100,6 +104,55 @@ int main(int argc, char** argv) {
               << suspects << " suspects), with SNOOP=OFF " << t_grid_off << " ms: default/OFF "
               << t_grid / t_grid_off << '\n';
     ok = ok && suspects == 0 && t_grid <= 1.3 * t_grid_off;
+  }
+
+  // (5) The same grid with 20 blunders of 10 MDB planted in random readings (seed 7): the
+  // snooping names exactly the 20 planted readings, nothing else (issue 31's criterion).
+  // (6) And with one reading written with a station number 256 km away (leg 10, reading 5,
+  // station 102 for 566): the deck as read diverges; left out and tested back in, it is the
+  // first suspect.
+  {
+    inertc::SimulationOptions options;
+    options.course = "grid";
+    options.grid_lines = 70;
+    options.seed = 5;
+    options.deck_scheme = "AAA";
+    inertc::Simulation blundered = inertc::simulate(options);
+    std::vector<inertc::BlunderRequest> twenty(20);
+    for (inertc::BlunderRequest& b : twenty) b.mdb_multiple = 10.0;
+    inertc::plant(blundered, twenty, {}, 7);
+    const double started = processor_ms();
+    const inertc::RunResults r = inertc::compute_results(blundered.deck);
+    const double t_blundered = processor_ms() - started;
+    std::vector<std::pair<int, int>> planted, named;
+    for (const inertc::PlantedBlunder& b : blundered.truth.blunders)
+      planted.emplace_back(b.leg, b.reading);
+    if (r.blunders.has_value())
+      for (const inertc::Suspect& x : r.blunders->suspects)
+        named.emplace_back(x.leg_number, static_cast<int>(x.ref.reading) + 1);
+    std::sort(planted.begin(), planted.end());
+    std::sort(named.begin(), named.end());
+    std::size_t found = 0;
+    for (const auto& p : planted) found += std::binary_search(named.begin(), named.end(), p);
+    std::cout << "grid 70x70 with " << planted.size() << " blunders of 10 MDB: " << named.size()
+              << " suspects, " << found << " of them planted, " << t_blundered << " ms\n";
+    ok = ok && planted.size() == 20 && found == 20 && named.size() == 20;
+
+    inertc::Simulation typo = inertc::simulate(options);
+    inertc::plant(typo, {}, {{10, 5, 102}}, 7);
+    // As read from its text, as inertc reads it: the far-reading check names deck lines.
+    const inertc::Deck typo_deck = inertc::read_deck(inertc::deck_text(typo.deck));
+    const double typo_started = processor_ms();
+    const inertc::RunResults t = inertc::compute_results(typo_deck);
+    const double t_typo = processor_ms() - typo_started;
+    const bool first = t.adjustment.converged && t.blunders.has_value() &&
+                       !t.blunders->suspects.empty() && t.blunders->suspects[0].left_out &&
+                       t.blunders->suspects[0].leg_number == 10 &&
+                       t.blunders->suspects[0].ref.reading == 4;
+    std::cout << "grid 70x70 with reading 5 of leg 10 written as station 102: "
+              << (first ? "converged without it, named first" : "NOT NAMED FIRST") << ", " << t_typo
+              << " ms\n";
+    ok = ok && first;
   }
 
   std::vector<double> per_reading;

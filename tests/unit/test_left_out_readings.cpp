@@ -105,8 +105,8 @@ TEST_CASE("A reading typed with another station's number tests back in as a blun
 
 TEST_CASE("Readings are found by line and left out together", "[left_out][quality]") {
   const Deck deck = arizona();
-  const std::vector<ReadingRef> refs = readings_on_lines(deck, {40, 1, 41});
-  REQUIRE(refs.size() == 2);  // line 1 is the title
+  const std::vector<ReadingRef> refs = readings_on_lines(deck, {40, 1, 0, 41});
+  REQUIRE(refs.size() == 2);  // line 1 is the title; no reading has line 0 in a deck read
   const Deck without = without_readings(deck, refs);
   std::size_t before = 0, after = 0;
   for (const Leg& leg : deck.network.legs) before += leg.readings.size();

@@ -38,7 +38,8 @@ namespace inertc {
                                                 const BMethodLevels& levels);
 
 /// The readings of `deck` on the deck lines `lines`, in the order of the lines given; a line
-/// that is no reading is skipped.
+/// that is no reading is skipped, and so is a line 0 (the readings of a deck made in memory,
+/// which have no lines).
 [[nodiscard]] std::vector<ReadingRef> readings_on_lines(const Deck& deck,
                                                         const std::vector<int>& lines);
 
