@@ -264,6 +264,12 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
     o.snoop_level = *level;
     return std::nullopt;
   }
+  if (key == "ESTIMATOR") {
+    const auto estimator = estimator_named(value);
+    if (!estimator) return "ESTIMATOR=LSQ, HUBER or DANISH";
+    o.estimator = *estimator;
+    return std::nullopt;
+  }
   if (key == "EXTERNAL") {
     const auto method = external_method_named(value);
     if (!method) return "EXTERNAL=AUTO, EXACT or BOUND";
@@ -294,7 +300,7 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
 std::optional<std::string> set_option(Options& o, std::string_view key, std::string_view value) {
   const bool word = key == "ORDER" || key == "MODEL" || key == "T0" || key == "PRINT" ||
                     key == "SNOOP" || key == "SNOOPLEVEL" || key == "EXTERNAL" || key == "VCE" ||
-                    key == "NUMBERS";
+                    key == "NUMBERS" || key == "ESTIMATOR";
   return word ? set_word_option(o, key, value) : set_number_option(o, key, value);
 }
 

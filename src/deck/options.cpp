@@ -23,15 +23,27 @@ std::optional<std::string> read_option_in_range(std::string_view key, std::strin
 
 const std::vector<std::string>& option_keys() {
   static const std::vector<std::string> keys{
-      "SDLAT",       "SDLON",    "SDHGT", "VARIANCE",   "MAXITER", "CONVERGE",
-      "ALPHA",       "ORDER",    "MODEL", "T0",         "PRINT",   "FARREADING",
-      "ALPHA0",      "BETA0",    "SNOOP", "SNOOPLEVEL", "ALPHAF",  "SNOOPMAX",
-      "SIMULATIONS", "EXTERNAL", "VCE",   "NUMBERS"};
+      "SDLAT",       "SDLON",    "SDHGT", "VARIANCE",   "MAXITER",  "CONVERGE",
+      "ALPHA",       "ORDER",    "MODEL", "T0",         "PRINT",    "FARREADING",
+      "ALPHA0",      "BETA0",    "SNOOP", "SNOOPLEVEL", "ALPHAF",   "SNOOPMAX",
+      "SIMULATIONS", "EXTERNAL", "VCE",   "NUMBERS",    "ESTIMATOR"};
   return keys;
 }
 
 std::string to_string(Numbering n) {
   return n == Numbering::Wide ? "WIDE" : "STANDARD";
+}
+
+std::string to_string(Estimator e) {
+  switch (e) {
+    case Estimator::Lsq:
+      return "LSQ";
+    case Estimator::Huber:
+      return "HUBER";
+    case Estimator::Danish:
+      return "DANISH";
+  }
+  return "?";
 }
 
 std::string to_string(OrderingMethod m) {
@@ -75,6 +87,10 @@ std::optional<SnoopMode> snoop_mode_named(std::string_view word) {
 
 std::optional<SnoopLevel> snoop_level_named(std::string_view word) {
   return named(word, {SnoopLevel::Family, SnoopLevel::Reading, SnoopLevel::Simulated});
+}
+
+std::optional<Estimator> estimator_named(std::string_view word) {
+  return named(word, {Estimator::Lsq, Estimator::Huber, Estimator::Danish});
 }
 
 std::optional<ExternalMethod> external_method_named(std::string_view word) {

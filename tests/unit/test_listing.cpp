@@ -274,7 +274,8 @@ TEST_CASE("Deck summary prints every option and marks the defaults", "[listing]"
   CHECK(sdlat.find("(DEFAULT)") == std::string::npos);
   for (const std::string& key : option_keys()) {
     INFO(key);
-    if (key == "NUMBERS") continue;  // printed only when WIDE (test_wide_numbering.cpp)
+    if (key == "NUMBERS") continue;    // printed only when WIDE (test_wide_numbering.cpp)
+    if (key == "ESTIMATOR") continue;  // printed only when robust (test_robust_estimation.cpp)
     const std::string line = line_starting(text, key + " ");
     REQUIRE_FALSE(line.empty());
     CHECK(line.size() <= 132);

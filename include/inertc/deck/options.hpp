@@ -41,6 +41,13 @@ enum class VarianceGrouping { Off, Component, Direction, Day, Run };
 /// The widths of the station, leg and run numbers on the cards (`NUMBERS=`): the Blue Book's
 /// 4 digits, or 7 for stations and 6 for legs and runs (card_layout.hpp, `layout::*_wide`).
 enum class Numbering { Standard, Wide };
+/// The estimator of the robust adjustment (`ESTIMATOR=`, robust_estimation.hpp): LSQ makes none
+/// (least squares alone, the default); HUBER and DANISH reweight each reading by its q = 3
+/// statistic T, with Huber's weight min(1, c / sqrt(T)) (Huber 1964, 1981) or the Danish
+/// method's exp(1 - T / c^2) beyond c^2 (Krarup, Juhl and Kubik 1980; Kubik, Weng and
+/// Frederiksen 1985), c^2 the critical value of the reading test at the level in force. The
+/// positions printed stay least squares'.
+enum class Estimator { Lsq, Huber, Danish };
 /// Optional listing sections (`PRINT=`).
 enum class PrintSection { Residuals, Correlations, Accuracy, Echo };
 
@@ -64,6 +71,7 @@ struct Options {
   int max_suspects = 0;        ///< SNOOPMAX; 0: AUTO (data_snooping.hpp, suspect_limit())
   int simulations = 1000;      ///< SIMULATIONS, of SNOOPLEVEL=SIMULATED
   ExternalMethod external = ExternalMethod::Auto;                                 ///< EXTERNAL
+  Estimator estimator = Estimator::Lsq;                                           ///< ESTIMATOR
   VarianceGrouping vce = VarianceGrouping::Off;                                   ///< VCE
   Numbering numbering = Numbering::Standard;                                      ///< NUMBERS
   std::set<PrintSection> print{PrintSection::Residuals, PrintSection::Accuracy};  ///< PRINT
@@ -94,6 +102,7 @@ struct Options {
 [[nodiscard]] std::string to_string(ExternalMethod m);
 [[nodiscard]] std::string to_string(VarianceGrouping g);
 [[nodiscard]] std::string to_string(Numbering n);
+[[nodiscard]] std::string to_string(Estimator e);
 
 /// The value a card's word names, the inverse of to_string; nothing for any other word (the
 /// spelling is exact: upper case, no blanks).
@@ -102,6 +111,7 @@ struct Options {
 [[nodiscard]] std::optional<SnoopLevel> snoop_level_named(std::string_view word);
 [[nodiscard]] std::optional<ExternalMethod> external_method_named(std::string_view word);
 [[nodiscard]] std::optional<VarianceGrouping> variance_grouping_named(std::string_view word);
+[[nodiscard]] std::optional<Estimator> estimator_named(std::string_view word);
 
 /// The PRINT= list in force as a card spells it ("RESIDUALS,ACCURACY"; "NONE" when empty).
 [[nodiscard]] std::string print_list(const Options& options);
