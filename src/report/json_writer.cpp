@@ -449,6 +449,7 @@ Json results_json(const Deck& deck, const RunResults& results, bool print_times)
     adjustment["reliability"] = reliability_json(*results.blunders);
     adjustment["external_reliability"] = external_reliability_json(*results.blunders);
   }
+  if (results.robust.has_value()) adjustment["robust"] = robust_json(*results.robust);
   if (results.variance_components.has_value())
     adjustment["variance_components"] = variance_components_json(*results.variance_components);
   Json document = document_head();

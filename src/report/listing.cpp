@@ -88,6 +88,17 @@ void Listing::section(Section section) {
   line();
 }
 
+void Listing::subsection(std::string_view number, std::string_view title) {
+  end_table();
+  const std::string heading = fmt::format("{:>2}. {}", number, title);
+  keep(8);  // as section(): the heading stays with the first lines below it
+  line();
+  line(heading);
+  const std::size_t indent = heading.find_first_not_of(' ');
+  line(std::string(indent, ' ') + std::string(heading.size() - indent, '='));
+  line();
+}
+
 void Listing::skip(Section section, std::string reason) {
   if (printed_.count(section) != 0)
     throw std::logic_error(

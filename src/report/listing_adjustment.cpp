@@ -555,6 +555,7 @@ constexpr SectionEntry kSections[] = {
      [](Listing& l, const RunView& r) {
        l.section(Section::BlunderDetection);
        write_blunder_detection(l, r.deck, *r.results.blunders);
+       if (r.results.robust.has_value()) write_robust_estimation(l, *r.results.robust);
      }},
     {Section::Reliability, [](const RunView& r) { return unless_computed(r.results.blunders); },
      [](Listing& l, const RunView& r) {

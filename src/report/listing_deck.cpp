@@ -118,6 +118,11 @@ void write_options(Listing& listing, const Deck& deck) {
          "MOST SUSPECTS NAMED; AUTO: 50 OR 5 % OF THE READINGS TESTED");
   option("EXTERNAL", to_string(o.external), "EXTERNAL RELIABILITY OF SECTION 14");
   option("VCE", to_string(o.vce), "VARIANCE COMPONENT ESTIMATION");
+  // Least squares alone goes without saying, as before the option was; only a deck that asks
+  // for a robust estimation says so (section 13A).
+  if (o.estimator != Estimator::Lsq)
+    option("ESTIMATOR", to_string(o.estimator),
+           "ROBUST ESTIMATION AT THE READING, SECTION 13A (POSITIONS STAY LEAST SQUARES')");
   // The Blue Book's 4-digit numbers go without saying; only a deck that widens them says so.
   if (o.numbering == Numbering::Wide)
     option("NUMBERS", to_string(o.numbering),

@@ -221,6 +221,119 @@ void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingR
 
 namespace {
 
+// The weight function of section 13A in words, with its constant and its source.
+std::string weight_words(const RobustResult& r) {
+  if (r.estimator == Estimator::Huber)
+    return fmt::format(
+        " WEIGHT W = MIN(1, C / SQRT(T)), C**2 = {:.4f} (HUBER 1964, 1981): A BLUNDER'S "
+        "INFLUENCE BOUNDED, NEVER REMOVED",
+        r.critical);
+  return fmt::format(
+      " WEIGHT W = EXP(1 - T / C**2) ABOVE C**2 = {:.4f}, 1 BELOW (THE DANISH METHOD: KRARUP ET "
+      "AL. 1980; KUBIK ET AL. 1985)",
+      r.critical);
+}
+
+}  // namespace
+
+void write_robust_estimation(Listing& listing, const RobustResult& r) {
+  listing.subsection("13A",
+                     "ROBUST ESTIMATION AT THE READING (ESTIMATOR=" + to_string(r.estimator) + ")");
+  listing.line(
+      " ITERATIVELY REWEIGHTED LEAST SQUARES: EACH READING WEIGHTED BY ITS T(Q=3), TESTED AT "
+      "FULL WEIGHT AMONG THE OTHERS AS WEIGHTED");
+  listing.line(weight_words(r));
+  listing.line(
+      "   C**2: THE CRITICAL VALUE OF THE T(Q=3) TEST AT THE LEVEL IN FORCE (SECTION 13); A "
+      "READING THE TEST ACCEPTS KEEPS WEIGHT 1");
+  listing.line(
+      " THE POSITIONS PRINTED (SECTION 6) ARE THE LEAST SQUARES ONES; THESE WEIGHTS CHANGE NO "
+      "OTHER SECTION");
+  listing.line();
+  listing.keep(4);
+  listing.begin_table({fmt::format("   {:>9} {:>14} {:>16} {:>18}", "ITERATION", "DOWN-WEIGHTED",
+                                   "LARGEST CHANGE", "VTPV (WEIGHTED)")});
+  for (const RobustIteration& it : r.iterations)
+    listing.line(fmt::format("   {:>9} {:>14} {:>16.6f} {:>18.6f}", it.number, it.down_weighted,
+                             it.largest_change, it.vtpv));
+  listing.end_table();
+  if (r.converged)
+    listing.line(fmt::format(" CONVERGED IN {} ITERATION{}: NO WEIGHT CHANGED BY MORE THAN {}",
+                             r.iterations.size(), r.iterations.size() == 1 ? "" : "S",
+                             kRobustWeightChange));
+  else
+    listing.line(" NOT CONVERGED: " + r.stopped);
+  const auto below = std::count_if(r.readings.begin(), r.readings.end(),
+                                   [](const RobustReading& x) { return x.weight < 0.1; });
+  listing.line(fmt::format(" READINGS TESTED {}   DOWN-WEIGHTED {}   BELOW WEIGHT 0.1 {}", r.tested,
+                           r.readings.size(), below));
+  if (r.largest_horizontal_ssn != 0 || r.largest_vertical_ssn != 0)
+    listing.line(
+        fmt::format(" ROBUST MINUS LEAST SQUARES: LARGEST HORIZONTAL SHIFT {:.3f} M AT STATION {}, "
+                    "VERTICAL {:.3f} M AT STATION {}",
+                    r.largest_horizontal_shift, r.largest_horizontal_ssn, r.largest_vertical_shift,
+                    r.largest_vertical_ssn));
+  listing.line();
+  if (r.readings.empty()) {
+    listing.line(" NO READING IS DOWN-WEIGHTED");
+    return;
+  }
+  listing.keep(4);
+  listing.line(
+      " DOWN-WEIGHTED READINGS, IN DECK ORDER (ESTIMATED BLUNDER WITH THE READING AT "
+      "FULL WEIGHT)");
+  listing.begin_table(
+      {fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>10} {:>11}  {:>10} {:>10} "
+                   "{:>10}  {}",
+                   "LINE", "SEQ", "LEG", "SSN", "WEIGHT", "T(Q=3)", "NORTH (M)", "EAST (M)",
+                   "UP (M)", "SNOOPING")});
+  for (const RobustReading& x : r.readings)
+    listing.line(
+        fmt::format("   {:>6} {:>6} {:>5} {:>5} {:>10.6f} {:>11.3f}  {:>10.3f} "
+                    "{:>10.3f} {:>10.3f}  {}",
+                    x.line, x.sequence, x.leg_number, x.ssn, x.weight, x.statistic, x.blunder[0],
+                    x.blunder[1], x.blunder[2], x.also_suspect ? "SUSPECT" : ""));
+  listing.end_table();
+}
+
+Json robust_json(const RobustResult& r) {
+  Json j;
+  j["estimator"] = to_string(r.estimator);
+  j["critical_q"] = r.critical;
+  j["converged"] = r.converged;
+  j["stopped"] = r.stopped.empty() ? Json(nullptr) : Json(r.stopped);
+  j["readings_tested"] = r.tested;
+  j["vtpv"] = r.vtpv;
+  Json iterations = Json::array();
+  for (const RobustIteration& it : r.iterations)
+    iterations.push_back({{"number", it.number},
+                          {"down_weighted", it.down_weighted},
+                          {"largest_change", it.largest_change},
+                          {"vtpv", it.vtpv}});
+  j["iterations"] = std::move(iterations);
+  Json readings = Json::array();
+  for (const RobustReading& x : r.readings)
+    readings.push_back({{"deck_line", x.line},
+                        {"sequence", x.sequence},
+                        {"ssn", x.ssn},
+                        {"leg", x.leg_number},
+                        {"weight", x.weight},
+                        {"statistic", x.statistic},
+                        {"blunder_north_m", x.blunder[0]},
+                        {"blunder_east_m", x.blunder[1]},
+                        {"blunder_up_m", x.blunder[2]},
+                        {"also_suspect", x.also_suspect}});
+  j["readings"] = std::move(readings);
+  const auto ssn_or_null = [](int ssn) { return ssn != 0 ? Json(ssn) : Json(nullptr); };
+  j["largest_shift_m"] = {{"horizontal", r.largest_horizontal_shift},
+                          {"horizontal_ssn", ssn_or_null(r.largest_horizontal_ssn)},
+                          {"vertical", r.largest_vertical_shift},
+                          {"vertical_ssn", ssn_or_null(r.largest_vertical_ssn)}};
+  return j;
+}
+
+namespace {
+
 std::string line_of(const ExternalReliability& e) {
   return e.line ? fmt::format("{}-{}", e.line_from_ssn, e.line_to_ssn) : "-";
 }

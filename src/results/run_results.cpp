@@ -84,8 +84,19 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSi
   if (!r.adjustment.converged) {
     r.blunders = Computed<SnoopingResult>::left_out(
         "not made: the adjustment did not converge (section 4 says why)");
+    r.robust = Computed<RobustResult>::left_out(
+        "not made: the adjustment did not converge (section 4 says why)");
   } else {
     SnoopingResult s = snoop(deck, r.adjustment, model, SnoopRounds::Updated, progress);
+    // From the adjustment of all readings, before SNOOP=REMOVE replaces it.
+    if (deck.options.estimator == Estimator::Lsq) {
+      r.robust = Computed<RobustResult>::left_out("not asked for (ESTIMATOR=LSQ)");
+    } else {
+      report_phase(progress,
+                   "robust estimation (ESTIMATOR=" + to_string(deck.options.estimator) + ")");
+      r.robust = Computed<RobustResult>::made(robust_estimate(
+          deck, r.adjustment, deck.options.estimator, s.tests.levels, model, s.suspects));
+    }
     if (deck.options.snoop == SnoopMode::Remove && s.cleaned) {
       r.adjustment = std::move(*s.cleaned);
       s.cleaned.reset();

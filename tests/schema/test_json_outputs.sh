@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Every JSON document the shipped decks give validates against docs/inertc.schema.json: the
-# --json of every data/*.dat, of one with VCE= and --crs, of --plan (with simulated surveys), of --compare on the thesis'
+# --json of every data/*.dat, of one with VCE= and --crs, of one with ESTIMATOR=DANISH, of --plan (with simulated surveys), of --compare on the thesis'
 # Appendix 1 and of a merged --shard search; and the validator refuses what the contract forbids.
 # (--check writes no JSON: it refuses --json.)
 # Usage: test_json_outputs.sh INERTC SOURCE_DIR PYTHON3
@@ -22,6 +22,15 @@ done
 { sed -n 1,3p "$source/data/arizona.dat"; echo "      *OP*VCE=COMPONENT"; sed -n '4,$p' "$source/data/arizona.dat"; } > "$scratch/vce.dat"
 "$inertc" --crs EPSG:26912 --json "$scratch/vce-crs.json" "$scratch/vce.dat" > /dev/null
 files+=("$scratch/vce-crs.json")
+# The robust estimation (ESTIMATOR=DANISH) of the same deck with 15 m planted in the elevation
+# (columns 49-57) of the card with sequence 590.
+{ sed -n 1,3p "$source/data/arizona.dat"; echo "      *OP*ESTIMATOR=DANISH"
+  sed -n '4,$p' "$source/data/arizona.dat" |
+    awk '/^   590\*MK\*/ { printf "%s%9.3f%s\n", substr($0, 1, 48), substr($0, 49, 9) + 15, substr($0, 58); next } { print }'
+} > "$scratch/robust.dat"
+"$inertc" --json "$scratch/robust.json" "$scratch/robust.dat" > /dev/null
+grep -q '"robust"' "$scratch/robust.json"
+files+=("$scratch/robust.json")
 "$inertc" --plan --simulate 2 --json "$scratch/plan.json" "$source/data/tutorial.dat" > /dev/null
 files+=("$scratch/plan.json")
 "$inertc" --compare "$source/tests/data/appendix1.txt" --json "$scratch/compare.json" > /dev/null

@@ -68,6 +68,9 @@ class Listing {
   /// Opens a section: its number and title, underlined. Sections must come in increasing
   /// order and not be skipped as well (std::logic_error otherwise: a bug, not a deck error).
   void section(Section section);
+  /// Opens a headed part of the section opened last, numbered after it ("13A"): printed only
+  /// with its section, and so never in section 16's list of sections not printed.
+  void subsection(std::string_view number, std::string_view title);
   /// Records that a section is left out and why; write_end() lists these.
   void skip(Section section, std::string reason);
   /// One line; a longer line than kWidth breaks at its last blank within the width and

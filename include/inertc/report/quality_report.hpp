@@ -5,6 +5,7 @@
 /// of those results. The listing writers print a section's body; the caller opens the section.
 
 #include "inertc/quality/data_snooping.hpp"
+#include "inertc/quality/robust_estimation.hpp"
 #include "inertc/quality/variance_components.hpp"
 #include "inertc/report/json_writer.hpp"
 #include "inertc/report/listing.hpp"
@@ -15,6 +16,12 @@ namespace inertc {
 /// snooping with their estimated blunders, what the adjustment without them gives, the largest
 /// reading statistics and the differences the w- and tau-tests reject.
 void write_blunder_detection(Listing& listing, const Deck& deck, const SnoopingResult& snooping);
+
+/// Section 13A, the robust estimation (ESTIMATOR=HUBER or DANISH): its heading, the weight
+/// function and its constant, the iterations and every down-weighted reading (weight, T, the
+/// estimated blunder, whether the snooping also names it). Printed after section 13's body, as
+/// part of it (a deck without it, ESTIMATOR=LSQ, prints no 13A and section 16 does not list it).
+void write_robust_estimation(Listing& listing, const RobustResult& robust);
 
 /// Internal reliability (MDB per reading, 3-D and north/east/up, and per difference) and
 /// external reliability (the effect of each reading's undetected MDB).
@@ -27,6 +34,9 @@ void write_variance_components(Listing& listing, const VarianceEstimation& estim
 
 /// `blunder_detection`: {alpha0, beta0, lambda0, levels, snoop, suspects [...], ...}.
 [[nodiscard]] Json blunder_detection_json(const Deck& deck, const SnoopingResult& snooping);
+/// `robust`: {estimator, critical_q, converged, stopped, readings_tested, iterations [...],
+/// readings [...], largest shifts}; the numbers section 13A prints.
+[[nodiscard]] Json robust_json(const RobustResult& robust);
 /// `reliability`: one element per reading.
 [[nodiscard]] Json reliability_json(const SnoopingResult& snooping);
 /// `external_reliability`: how section 14's external reliability was made (exact or bound, by

@@ -35,6 +35,7 @@
 #include "inertc/deck/deck.hpp"
 #include "inertc/deck/deck_checks.hpp"
 #include "inertc/quality/data_snooping.hpp"
+#include "inertc/quality/robust_estimation.hpp"
 #include "inertc/quality/variance_components.hpp"
 #include "inertc/results/network_map.hpp"
 #include "inertc/results/survey_plan.hpp"
@@ -110,6 +111,10 @@ struct RunResults {
   /// The blunder tests of the readings and differences, the iterated data snooping (SNOOP=)
   /// and the reliability, of the adjustment of all readings. Sections 13 and 14.
   Computed<SnoopingResult> blunders;
+  /// The robust estimation (ESTIMATOR=HUBER or DANISH) from the adjustment of all readings, at
+  /// the level of `blunders`' tests. Section 13A, after section 13; nothing else uses it (the
+  /// positions printed stay least squares').
+  Computed<RobustResult> robust;
   /// With SNOOP=REMOVE and suspects: the deck without their cards. `adjustment` (and every
   /// result made from it) is then that deck's adjustment, and the outputs print this deck.
   std::optional<Deck> printed_deck;
