@@ -18,18 +18,20 @@ double fgdc_radius_95(const Eigen::Matrix2d& north_east) {
 }
 
 FgdcAccuracies fgdc_accuracies(const std::vector<StationQuality>& stations,
-                               const std::vector<RelativeQuality>& lines) {
+                               const std::vector<RelativeQuality>& lines, double to_a_priori) {
   FgdcAccuracies out;
   std::map<int, std::vector<double>> local;  // SSN -> its lines' local accuracies
   for (const RelativeQuality& r : lines) {
-    const double cm = 100.0 * fgdc_radius_95(r.quality.covariance.topLeftCorner<2, 2>());
+    const double cm =
+        100.0 * fgdc_radius_95(to_a_priori * r.quality.covariance.topLeftCorner<2, 2>());
     out.lines.push_back({r.from_ssn, r.to_ssn, cm});
     local[r.from_ssn].push_back(cm);
     local[r.to_ssn].push_back(cm);
   }
   for (const StationQuality& s : stations) {
-    FgdcStationAccuracy a{s.ssn, 100.0 * fgdc_radius_95(s.quality.covariance.topLeftCorner<2, 2>()),
-                          std::nullopt};
+    FgdcStationAccuracy a{
+        s.ssn, 100.0 * fgdc_radius_95(to_a_priori * s.quality.covariance.topLeftCorner<2, 2>()),
+        std::nullopt};
     if (auto it = local.find(s.ssn); it != local.end()) {
       std::vector<double> v = it->second;
       std::sort(v.begin(), v.end());

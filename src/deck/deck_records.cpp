@@ -228,6 +228,7 @@ std::optional<std::string> set_number_option(Options& o, std::string_view key,
   if (key == "VARIANCE") return read_option_in_range(key, value, kVarianceRange, o.variance);
   if (key == "CONVERGE") return read_option_in_range(key, value, kConvergeRange, o.converge);
   if (key == "FARREADING") return read_option_in_range(key, value, kFarReadingRange, o.far_reading);
+  if (key == "CONFIDENCE") return read_option_in_range(key, value, kConfidenceRange, o.confidence);
   double& target = key == "SDLAT" ? o.sd_latitude : key == "SDLON" ? o.sd_longitude : o.sd_height;
   return read_option_in_range(key, value, kCoordinateDifferenceSdRange, target);
 }
@@ -281,6 +282,12 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
     o.vce = *grouping;
     return std::nullopt;
   }
+  if (key == "ELLIPSES") {
+    const auto variance = ellipse_variance_named(value);
+    if (!variance) return "ELLIPSES=APRIORI or APOSTERIORI";
+    o.ellipses = *variance;
+    return std::nullopt;
+  }
   const auto sections = parse_print(value);
   if (!sections) return "PRINT=NONE or a comma list of RESIDUALS, CORRELATIONS, ACCURACY, ECHO";
   o.print = *sections;
@@ -294,7 +301,7 @@ std::optional<std::string> set_word_option(Options& o, std::string_view key,
 std::optional<std::string> set_option(Options& o, std::string_view key, std::string_view value) {
   const bool word = key == "ORDER" || key == "MODEL" || key == "T0" || key == "PRINT" ||
                     key == "SNOOP" || key == "SNOOPLEVEL" || key == "EXTERNAL" || key == "VCE" ||
-                    key == "NUMBERS";
+                    key == "NUMBERS" || key == "ELLIPSES";
   return word ? set_word_option(o, key, value) : set_number_option(o, key, value);
 }
 

@@ -23,15 +23,19 @@ std::optional<std::string> read_option_in_range(std::string_view key, std::strin
 
 const std::vector<std::string>& option_keys() {
   static const std::vector<std::string> keys{
-      "SDLAT",       "SDLON",    "SDHGT", "VARIANCE",   "MAXITER", "CONVERGE",
-      "ALPHA",       "ORDER",    "MODEL", "T0",         "PRINT",   "FARREADING",
-      "ALPHA0",      "BETA0",    "SNOOP", "SNOOPLEVEL", "ALPHAF",  "SNOOPMAX",
-      "SIMULATIONS", "EXTERNAL", "VCE",   "NUMBERS"};
+      "SDLAT",       "SDLON",    "SDHGT", "VARIANCE",   "MAXITER",    "CONVERGE",
+      "ALPHA",       "ORDER",    "MODEL", "T0",         "PRINT",      "FARREADING",
+      "ALPHA0",      "BETA0",    "SNOOP", "SNOOPLEVEL", "ALPHAF",     "SNOOPMAX",
+      "SIMULATIONS", "EXTERNAL", "VCE",   "NUMBERS",    "CONFIDENCE", "ELLIPSES"};
   return keys;
 }
 
 std::string to_string(Numbering n) {
   return n == Numbering::Wide ? "WIDE" : "STANDARD";
+}
+
+std::string to_string(EllipseVariance v) {
+  return v == EllipseVariance::APosteriori ? "APOSTERIORI" : "APRIORI";
 }
 
 std::string to_string(OrderingMethod m) {
@@ -84,6 +88,10 @@ std::optional<ExternalMethod> external_method_named(std::string_view word) {
 std::optional<VarianceGrouping> variance_grouping_named(std::string_view word) {
   return named(word, {VarianceGrouping::Off, VarianceGrouping::Component,
                       VarianceGrouping::Direction, VarianceGrouping::Day, VarianceGrouping::Run});
+}
+
+std::optional<EllipseVariance> ellipse_variance_named(std::string_view word) {
+  return named(word, {EllipseVariance::APriori, EllipseVariance::APosteriori});
 }
 
 std::string to_string(ObservationModelKind m) {

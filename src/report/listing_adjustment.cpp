@@ -500,7 +500,7 @@ constexpr SectionEntry kSections[] = {
     {Section::AdjustedPositions, always_printed,
      [](Listing& l, const RunView& r) {
        write_adjusted_positions(l, r.deck, r.results.adjustment);
-       write_station_ellipses(l, r.deck, r.results.station_quality);
+       write_station_ellipses(l, r.deck, r.results.station_quality, r.results.confidence);
        if (r.results.projected)
          write_projected_positions(l, r.results.station_quality, *r.results.projected);
      }},
@@ -518,7 +518,7 @@ constexpr SectionEntry kSections[] = {
      [](Listing& l, const RunView& r) {
        write_length_accuracies(l, r.deck, r.results.accuracy);
        write_posterior_accuracies(l, r.deck, r.results.accuracy);
-       write_relative_ellipses(l, r.results.relative_quality);
+       write_relative_ellipses(l, r.results.relative_quality, r.results.confidence);
        write_fgdc_accuracies(l, r.results.fgdc);
      }},
     {Section::Correlations,

@@ -75,7 +75,7 @@ std::string option_line(std::string_view key, std::string_view value, std::strin
 void write_options(Listing& listing, const Deck& deck) {
   const Options& o = deck.options;
   const Ellipsoid& e = deck.ellipsoid;
-  listing.keep(23);
+  listing.keep(25);
   listing.line(" OPTIONS IN FORCE");
   listing.line(option_line(
       "ELLIPSOID", fmt::format("{}  A = {} m  1/F = {}", e.name(), e.a(), e.inverse_flattening()),
@@ -118,6 +118,12 @@ void write_options(Listing& listing, const Deck& deck) {
          "MOST SUSPECTS NAMED; AUTO: 50 OR 5 % OF THE READINGS TESTED");
   option("EXTERNAL", to_string(o.external), "EXTERNAL RELIABILITY OF SECTION 14");
   option("VCE", to_string(o.vce), "VARIANCE COMPONENT ESTIMATION");
+  option("CONFIDENCE", fmt::format("{}", o.confidence),
+         "PROBABILITY OF THE CONFIDENCE ELLIPSES AND INTERVALS");
+  option("ELLIPSES", to_string(o.ellipses),
+         o.ellipses == EllipseVariance::APriori
+             ? "THEIR VARIANCE OF UNIT WEIGHT: A-PRIORI (CHI-SQUARE, NORMAL)"
+             : "THEIR VARIANCE OF UNIT WEIGHT: A-POSTERIORI (F, STUDENT'S T)");
   // The Blue Book's 4-digit numbers go without saying; only a deck that widens them says so.
   if (o.numbering == Numbering::Wide)
     option("NUMBERS", to_string(o.numbering),

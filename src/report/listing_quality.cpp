@@ -46,9 +46,20 @@ std::string ellipse_columns(const PositionQuality& q) {
                      fixed(q.up_interval, 4, 9));
 }
 
-const std::string kEllipseHeading =
-    fmt::format("{:>10} {:>10} {:>8} {:>10} {:>10} {:>9} {:>9}", "SEMI-MAJOR", "SEMI-MINOR",
-                "AZIMUTH", "95% MAJOR", "95% MINOR", "SD UP", "95% UP");
+// A column heading of the level in force: "95% MAJOR"; "99.9%MAJOR" where the blank does not
+// fit, "CONF MAJOR" where the percentage does not (the heading above the table states it).
+std::string level_column(const ConfidenceLevel& level, std::string_view what, std::size_t width) {
+  const std::string p = fmt::format("{:g}%", 100.0 * level.probability);
+  for (std::string text : {p + " " + std::string(what), p + std::string(what)})
+    if (text.size() <= width) return text;
+  return "CONF " + std::string(what);
+}
+
+std::string ellipse_heading(const ConfidenceLevel& level) {
+  return fmt::format("{:>10} {:>10} {:>8} {:>10} {:>10} {:>9} {:>9}", "SEMI-MAJOR", "SEMI-MINOR",
+                     "AZIMUTH", level_column(level, "MAJOR", 10), level_column(level, "MINOR", 10),
+                     "SD UP", level_column(level, "UP", 9));
+}
 
 // The summary's ratios as section 9 prints them.
 std::string ratio(const RelativeAccuracy& a) {
@@ -148,21 +159,44 @@ void write_deck_checks(Listing& listing, const Deck& deck, const DeckChecks& che
 }
 
 void write_station_ellipses(Listing& listing, const Deck& deck,
-                            const std::vector<StationQuality>& stations) {
-  listing.keep(10);
-  listing.line(
-      " ERROR ELLIPSES: STANDARD (1 SIGMA) AND 95 % CONFIDENCE, SEMI-AXES IN METRES, AZIMUTH OF "
-      "THE SEMI-MAJOR AXIS IN DEGREES");
+                            const std::vector<StationQuality>& stations,
+                            const ConfidenceLevel& level) {
+  const std::string p = percent_text(level.probability);
+  listing.keep(11);
+  listing.line(fmt::format(
+      " ERROR ELLIPSES: STANDARD (1 SIGMA) AND {} CONFIDENCE, SEMI-AXES IN METRES, AZIMUTH OF "
+      "THE SEMI-MAJOR AXIS IN DEGREES",
+      p));
   listing.line(
       " CLOCKWISE FROM NORTH ('-' WHERE THE SEMI-AXES DIFFER BY LESS THAN 1 %: A NEAR-CIRCLE HAS "
       "NO DIRECTION);");
-  listing.line(
-      fmt::format(" VERTICAL: SD AND HALF-WIDTH OF THE 95 % INTERVAL. A-PRIORI VARIANCE OF UNIT "
-                  "WEIGHT;"));
-  listing.line(fmt::format(" 95 % FACTORS {:.4f} (CHI-SQUARE, 2 DF) AND {:.4f} (NORMAL)",
-                           ellipse_scale(kConfidence), interval_scale(kConfidence)));
+  if (level.a_posteriori()) {
+    // The semi-axes and SD UP are of sigma0_hat^2 J Q J', so they differ from the SDs of the
+    // positions above (sigma0^2, eq. 3.10) by sigma0_hat / sigma0.
+    listing.line(fmt::format(
+        " VERTICAL: SD AND HALF-WIDTH OF THE {} INTERVAL. A-POSTERIORI VARIANCE OF UNIT WEIGHT "
+        "{:.4f} (ELLIPSES=APOSTERIORI, DF {}):",
+        p, level.unit_variance, level.degrees_of_freedom));
+    listing.line(fmt::format(
+        " THE SEMI-AXES AND SD UP ARE SIGMA0 HAT / SIGMA0 = {:.4f} TIMES THOSE OF THE A-PRIORI "
+        "VARIANCE (AS THE SDS ABOVE);",
+        std::sqrt(level.unit_variance / deck.options.variance)));
+    listing.line(
+        fmt::format(" {} FACTORS {:.4f} (2 F(2, {}), SQUARE ROOT) AND {:.4f} (STUDENT'S "
+                    "T, {} DF)",
+                    p, level.ellipse_factor(), level.degrees_of_freedom, level.interval_factor(),
+                    level.degrees_of_freedom));
+  } else {
+    listing.line(fmt::format(
+        " VERTICAL: SD AND HALF-WIDTH OF THE {} INTERVAL. A-PRIORI VARIANCE OF UNIT WEIGHT{};", p,
+        level.a_posteriori_unavailable
+            ? " (ELLIPSES=APOSTERIORI ASKED FOR, BUT NO DEGREES OF FREEDOM TO ESTIMATE IT)"
+            : ""));
+    listing.line(fmt::format(" {} FACTORS {:.4f} (CHI-SQUARE, 2 DF) AND {:.4f} (NORMAL)", p,
+                             level.ellipse_factor(), level.interval_factor()));
+  }
   listing.line();
-  listing.begin_table({fmt::format("   {:>6}  {:<30} ", "SSN", "NAME") + kEllipseHeading});
+  listing.begin_table({fmt::format("   {:>6}  {:<30} ", "SSN", "NAME") + ellipse_heading(level)});
   for (const StationQuality& s : stations)
     listing.line(fmt::format("   {:>6}  {:<30} ", s.ssn,
                              deck.network.stations[s.station].name.substr(0, 30)) +
@@ -198,14 +232,21 @@ void write_posterior_accuracies(Listing& listing, const Deck& deck,
   listing.line();
 }
 
-void write_relative_ellipses(Listing& listing, const std::vector<RelativeQuality>& lines) {
+void write_relative_ellipses(Listing& listing, const std::vector<RelativeQuality>& lines,
+                             const ConfidenceLevel& level) {
   if (lines.empty()) return;
   listing.keep(6);
   listing.line(
       " RELATIVE ERROR ELLIPSES OF THE LINES ABOVE (TO MINUS FROM), METRES AND DEGREES, AS THE "
       "STATIONS' ELLIPSES OF SECTION 6");
+  // The level stated only where it is not the default, so that the default listing keeps its
+  // lines; section 6 states the variance and the factors in every case.
+  if (level.probability != kConfidence || level.a_posteriori())
+    listing.line(fmt::format(" AT {} CONFIDENCE WITH THE {} VARIANCE OF UNIT WEIGHT",
+                             percent_text(level.probability),
+                             level.a_posteriori() ? "A-POSTERIORI" : "A-PRIORI"));
   listing.line();
-  listing.begin_table({fmt::format("   {:>6} {:>6}  ", "FROM", "TO") + kEllipseHeading});
+  listing.begin_table({fmt::format("   {:>6} {:>6}  ", "FROM", "TO") + ellipse_heading(level)});
   for (const RelativeQuality& r : lines)
     listing.line(fmt::format("   {:>6} {:>6}  ", r.from_ssn, r.to_ssn) +
                  ellipse_columns(r.quality));
@@ -502,12 +543,14 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
   }
   if (s.largest_ellipse && s.converged) {
     const PositionQuality& q = s.largest_ellipse->quality;
-    listing.line(fmt::format(
-        "   LARGEST 95 % ELLIPSE                 STATION {}: {:.4f} M BY {:.4f} M {}   SECTION 6",
-        s.largest_ellipse_ssn, q.confidence.semi_major, q.confidence.semi_minor,
-        near_circular(q.confidence)
-            ? std::string("(NEAR-CIRCULAR)")
-            : fmt::format("AT {:.1f} DEG", q.confidence.azimuth_degrees())));
+    const std::string label = fmt::format("LARGEST {} {}ELLIPSE", percent_text(q.level.probability),
+                                          q.level.a_posteriori() ? "A-POSTERIORI " : "");
+    listing.line(fmt::format("   {:<37}STATION {}: {:.4f} M BY {:.4f} M {}   SECTION 6", label,
+                             s.largest_ellipse_ssn, q.confidence.semi_major,
+                             q.confidence.semi_minor,
+                             near_circular(q.confidence)
+                                 ? std::string("(NEAR-CIRCULAR)")
+                                 : fmt::format("AT {:.1f} DEG", q.confidence.azimuth_degrees())));
   }
   if (s.warnings.empty()) {
     listing.line("   WARNINGS                             NONE   SECTION 1");

@@ -103,11 +103,13 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSi
   const Deck& printed = r.printed_deck ? *r.printed_deck : deck;
   report_phase(progress, "accuracy: lines, stations and their ellipses");
   r.accuracy = analyse_accuracy(printed, r.adjustment);
-  r.station_quality = station_qualities(printed, r.adjustment);
+  r.confidence = confidence_level(printed.options, r.adjustment);
+  r.station_quality = station_qualities(printed, r.adjustment, r.confidence);
   std::vector<Line> lines;
   for (const LineResult& line : r.accuracy.lines) lines.push_back(line.line);
-  r.relative_quality = relative_qualities(printed, r.adjustment, lines);
-  r.fgdc = fgdc_accuracies(r.station_quality, r.relative_quality);
+  r.relative_quality = relative_qualities(printed, r.adjustment, lines, r.confidence);
+  r.fgdc = fgdc_accuracies(r.station_quality, r.relative_quality,
+                           r.adjustment.a_priori_variance / r.confidence.unit_variance);
   r.geometry = collinear_held_stations(printed);
   r.network = network_map(printed, r.adjustment, r.accuracy, r.station_quality);
   add_quality_control(r.network, r.checks,

@@ -349,6 +349,29 @@ TEST_CASE("Deck errors: options", "[deck_errors]") {
                 "PRINT=NONE or a comma list of RESIDUALS, CORRELATIONS, ACCURACY, ECHO");
     check_error(with(base(), 1, options("MAXITER=2.5")), 2, 11, 21, "*OP*",
                 "MAXITER=an integer 1-10000");
+    // CONFIDENCE is a probability of 0.5 to 0.9999: 95 (a percentage), 0.4 and 1 are not.
+    check_error(with(base(), 1, options("CONFIDENCE=95")), 2, 11, 23, "*OP*",
+                "CONFIDENCE=a number from 0.5 to 0.9999");
+    check_error(with(base(), 1, options("CONFIDENCE=0.4")), 2, 11, 24, "*OP*",
+                "CONFIDENCE=a number from 0.5 to 0.9999");
+    check_error(with(base(), 1, options("CONFIDENCE=1")), 2, 11, 22, "*OP*",
+                "CONFIDENCE=a number from 0.5 to 0.9999");
+    check_error(with(base(), 1, options("ELLIPSES=POSTERIOR")), 2, 11, 28, "*OP*",
+                "ELLIPSES=APRIORI or APOSTERIORI");
+  }
+  SECTION("CONFIDENCE and ELLIPSES in range are read") {
+    const Deck deck =
+        read_deck(deck_text(with(base(), 1, options("CONFIDENCE=0.99 ELLIPSES=APOSTERIORI"))));
+    CHECK(deck.options.confidence == 0.99);
+    CHECK(deck.options.ellipses == EllipseVariance::APosteriori);
+    const Deck plain = read_deck(deck_text(base()));
+    CHECK(plain.options.confidence == kConfidence);
+    CHECK(plain.options.ellipses == EllipseVariance::APriori);
+    CHECK(plain.options.is_default("CONFIDENCE"));
+    CHECK(read_deck(deck_text(with(base(), 1, options("CONFIDENCE=0.5")))).options.confidence ==
+          0.5);
+    CHECK(read_deck(deck_text(with(base(), 1, options("CONFIDENCE=0.9999")))).options.confidence ==
+          0.9999);
   }
   SECTION("token without =") {
     check_error(with(base(), 1, options("SDLAT")), 2, 11, 15, "*OP*", "KEY=VALUE");

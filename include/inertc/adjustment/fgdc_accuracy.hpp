@@ -47,8 +47,14 @@ struct FgdcAccuracies {
   std::vector<FgdcLineAccuracy> lines;        ///< in the order of the relative qualities
 };
 
-/// The network accuracy of every station and the local accuracy of every line and station.
+/// The network accuracy of every station and the local accuracy of every line and station, at
+/// the standard's 95 % whatever CONFIDENCE is. `to_a_priori` multiplies the qualities'
+/// covariances back to the a-priori variance of unit weight (sigma0^2 / sigma0_hat^2 under
+/// ELLIPSES=APOSTERIORI, else 1), so that these figures, like today's, do not move with the
+/// ellipses' variant: the standard fixes its own 95 % and its r = K sigma_max assumes a known
+/// covariance (a normal, not a t, distribution).
 [[nodiscard]] FgdcAccuracies fgdc_accuracies(const std::vector<StationQuality>& stations,
-                                             const std::vector<RelativeQuality>& lines);
+                                             const std::vector<RelativeQuality>& lines,
+                                             double to_a_priori = 1.0);
 
 }  // namespace inertc

@@ -27,6 +27,10 @@ inline constexpr OptionRange kTypeTwoErrorRange{1e-3, 0.5};
 /// The power of a test against its minimal detectable blunder (BETA0 of the B-method): 0.5, a
 /// blunder found as often as missed, to 0.999.
 inline constexpr OptionRange kPowerRange{0.5, 0.999};
+/// CONFIDENCE: the probability of a confidence ellipse or interval. Below 0.5 a region holds
+/// the truth less often than not, which no one would call confidence; above 0.9999 the factors
+/// rest on the far tail of the normal model, which inertial errors do not follow that closely.
+inline constexpr OptionRange kConfidenceRange{0.5, 0.9999};
 /// FARREADING: the distance from its station's `*80*` position beyond which a reading is
 /// warned about, metres (a centimetre to a thousand kilometres).
 inline constexpr OptionRange kFarReadingRange{0.01, 1e6};

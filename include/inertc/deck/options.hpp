@@ -10,6 +10,10 @@
 
 namespace inertc {
 
+/// CONFIDENCE's default: the level of the listing's, the JSON's and the maps' confidence
+/// ellipses and intervals (position_quality.hpp).
+inline constexpr double kConfidence = 0.95;
+
 /// Reordering of the unknowns before the Cholesky factorisation (thesis §4.1). Metis is
 /// CHOLMOD's nested dissection and Auto the choice among AMD, METIS and Banker's by the cost of
 /// the factor (ordering.hpp), both extensions of the deck contract's list.
@@ -41,6 +45,12 @@ enum class VarianceGrouping { Off, Component, Direction, Day, Run };
 /// The widths of the station, leg and run numbers on the cards (`NUMBERS=`): the Blue Book's
 /// 4 digits, or 7 for stations and 6 for legs and runs (card_layout.hpp, `layout::*_wide`).
 enum class Numbering { Standard, Wide };
+/// The variance of unit weight the confidence ellipses and intervals assume (`ELLIPSES=`).
+/// APRIORI: sigma0^2 of VARIANCE taken as known, factors from chi-square (2 DF) and the normal
+/// distribution; APOSTERIORI: the covariances scaled by the estimate sigma0_hat^2 = V'PV / DF
+/// and the factors from F(2, DF) and Student's t(DF), which allow for that estimate's own
+/// error (Mikhail 1976, Observations and Least Squares).
+enum class EllipseVariance { APriori, APosteriori };
 /// Optional listing sections (`PRINT=`).
 enum class PrintSection { Residuals, Correlations, Accuracy, Echo };
 
@@ -63,9 +73,14 @@ struct Options {
   double alpha_family = 0.05;  ///< ALPHAF, family-wise level of the list of suspects
   int max_suspects = 0;        ///< SNOOPMAX; 0: AUTO (data_snooping.hpp, suspect_limit())
   int simulations = 1000;      ///< SIMULATIONS, of SNOOPLEVEL=SIMULATED
-  ExternalMethod external = ExternalMethod::Auto;                                 ///< EXTERNAL
-  VarianceGrouping vce = VarianceGrouping::Off;                                   ///< VCE
-  Numbering numbering = Numbering::Standard;                                      ///< NUMBERS
+  ExternalMethod external = ExternalMethod::Auto;  ///< EXTERNAL
+  VarianceGrouping vce = VarianceGrouping::Off;    ///< VCE
+  Numbering numbering = Numbering::Standard;       ///< NUMBERS
+  /// CONFIDENCE, the probability of every confidence ellipse and vertical interval (not of the
+  /// FGCC classes of section 9, 1 sigma by their definition, nor of the FGDC accuracies, 95 %
+  /// by theirs).
+  double confidence = kConfidence;
+  EllipseVariance ellipses = EllipseVariance::APriori;                            ///< ELLIPSES
   std::set<PrintSection> print{PrintSection::Residuals, PrintSection::Accuracy};  ///< PRINT
   /// FARREADING, metres: a reading farther than this from its station's `*80*` position, once
   /// the leg's drift there is removed, is warned about before the adjustment (deck_checks.hpp).
@@ -94,6 +109,7 @@ struct Options {
 [[nodiscard]] std::string to_string(ExternalMethod m);
 [[nodiscard]] std::string to_string(VarianceGrouping g);
 [[nodiscard]] std::string to_string(Numbering n);
+[[nodiscard]] std::string to_string(EllipseVariance v);
 
 /// The value a card's word names, the inverse of to_string; nothing for any other word (the
 /// spelling is exact: upper case, no blanks).
@@ -102,6 +118,7 @@ struct Options {
 [[nodiscard]] std::optional<SnoopLevel> snoop_level_named(std::string_view word);
 [[nodiscard]] std::optional<ExternalMethod> external_method_named(std::string_view word);
 [[nodiscard]] std::optional<VarianceGrouping> variance_grouping_named(std::string_view word);
+[[nodiscard]] std::optional<EllipseVariance> ellipse_variance_named(std::string_view word);
 
 /// The PRINT= list in force as a card spells it ("RESIDUALS,ACCURACY"; "NONE" when empty).
 [[nodiscard]] std::string print_list(const Options& options);

@@ -28,16 +28,20 @@ namespace inertc {
 /// each run (with every mark that differs by more than 1 m horizontally), the warnings.
 void write_deck_checks(Listing& listing, const Deck& deck, const DeckChecks& checks);
 
-/// The standard and 95 % ellipse of every station, its vertical sd and 95 % interval.
+/// The standard and confidence ellipse of every station, its vertical sd and confidence
+/// interval, at `level` (CONFIDENCE=, ELLIPSES=; its probability, variance and factors are
+/// printed above the table).
 void write_station_ellipses(Listing& listing, const Deck& deck,
-                            const std::vector<StationQuality>& stations);
+                            const std::vector<StationQuality>& stations,
+                            const ConfidenceLevel& level);
 
 /// Section 9's lines with the a-posteriori variance of unit weight: sd and 1:a, and the minimum.
 void write_posterior_accuracies(Listing& listing, const Deck& deck,
                                 const AccuracyAnalysis& analysis);
 
-/// The relative ellipses of the lines of section 9.
-void write_relative_ellipses(Listing& listing, const std::vector<RelativeQuality>& lines);
+/// The relative ellipses of the lines of section 9, at `level` as section 6's.
+void write_relative_ellipses(Listing& listing, const std::vector<RelativeQuality>& lines,
+                             const ConfidenceLevel& level);
 /// Section 6's positions in the CRS of --crs (map_datum.hpp), one row per station of
 /// `stations` (Network::stations order, as the projection's).
 void write_projected_positions(Listing& listing, const std::vector<StationQuality>& stations,
@@ -74,7 +78,7 @@ struct QualitySummary {
   std::vector<std::string> geometry;              ///< section 5
   std::optional<AccuracySummary> accuracies;      ///< section 9
   std::vector<std::string> minimum_lines;         ///< the lines of the three minima, words
-  std::optional<StationQuality> largest_ellipse;  ///< section 6, by 95 % semi-major axis
+  std::optional<StationQuality> largest_ellipse;  ///< section 6, by confidence semi-major axis
   int largest_ellipse_ssn = 0;
   std::vector<DeckWarning> warnings;  ///< section 1
   /// Why no reading was searched for blunders, in words (SNOOP=OFF, or the tests not made);
@@ -115,7 +119,9 @@ struct RunResults;  // run_results.hpp
 void write_quality_summary(Listing& listing, const QualitySummary& summary);
 
 /// JSON: `error_ellipses` [{ssn, semi_major_m, semi_minor_m, azimuth_deg, semi_major_95_m,
-/// semi_minor_95_m, sd_up_m, up_95_m, covariance_neu_m2 (3x3, rows north, east, up)}].
+/// semi_minor_95_m, sd_up_m, up_95_m, confidence_semi_major_m, confidence_semi_minor_m,
+/// confidence_up_m, covariance_neu_m2 (3x3, rows north, east, up)}]: the `_95_` members at 95 %,
+/// the `confidence_` ones at CONFIDENCE, both with the variance of ELLIPSES=.
 [[nodiscard]] Json error_ellipses_json(const std::vector<StationQuality>& stations);
 /// JSON: `relative_ellipses` [{from, to, semi_major_m, semi_minor_m, azimuth_deg,
 /// semi_major_95_m, semi_minor_95_m, sd_up_m, up_95_m}].

@@ -83,6 +83,9 @@ struct RunResults {
   /// The network as the map exports (--geojson, --kml, --csv) and the network figure of
   /// --plots show it: stations with their error ellipses, legs, the lines above.
   NetworkMap network;
+  /// The level (CONFIDENCE=) and the variance of unit weight (ELLIPSES=) of every confidence
+  /// ellipse and interval below and in the maps.
+  ConfidenceLevel confidence;
   /// Every station's north/east/up covariance and error ellipses. Section 6.
   std::vector<StationQuality> station_quality;
   /// The relative ellipses of the lines of the length relative accuracies. Section 9.
