@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
                  "also write the network (stations, legs, section 9's lines) as GeoJSON to FILE")
       ->option_text("FILE");
   app.add_option("--kml", request.exports.kml_path,
-                 "also write the network with its 95 % error ellipses as KML to FILE")
+                 "also write the network with its error ellipses (CONFIDENCE=) as KML to FILE")
       ->option_text("FILE");
   app.add_option("--crs", request.crs,
                  "also give the adjusted positions in the projected CRS (UTM, State Plane: "

@@ -57,7 +57,7 @@ void add_quality_control(Json& properties, const MapStation& m) {
 
 Json station_feature(const MapStation& m) {
   const AdjustedStation& s = m.adjusted;
-  const ErrorEllipse& e = m.quality.confidence;
+  const ErrorEllipse at95 = m.quality.ellipse_at(0.95);
   Json properties{{"feature", "station"},
                   {"ssn", s.ssn},
                   {"name", s.name},
@@ -72,9 +72,11 @@ Json station_feature(const MapStation& m) {
                   {"sd_east_m", s.sd_east},
                   {"sd_up_m", s.sd_up},
                   {"cov_north_east_m2", m.quality.covariance(1, 0)},
-                  {"ellipse95_semi_major_m", e.semi_major},
-                  {"ellipse95_semi_minor_m", e.semi_minor},
-                  {"ellipse95_azimuth_deg", e.azimuth_degrees()}};
+                  // The 95 of these names is their level at every CONFIDENCE; the ellipse
+                  // feature drawn is at the level in force ("ellipse_probability").
+                  {"ellipse95_semi_major_m", at95.semi_major},
+                  {"ellipse95_semi_minor_m", at95.semi_minor},
+                  {"ellipse95_azimuth_deg", at95.azimuth_degrees()}};
   add_quality_control(properties, m);
   return {{"type", "Feature"},
           {"id", fmt::format("station-{}", s.ssn)},
@@ -162,9 +164,13 @@ Json ellipse_feature(const NetworkMap& map, const MapStation& m) {
     for (const auto& ring : rings) polygons.push_back(Json::array({positions(ring)}));
     geometry = {{"type", "MultiPolygon"}, {"coordinates", std::move(polygons)}};
   }
-  Json properties{{"feature", "ellipse"},         {"ssn", s.ssn},
-                  {"probability", kConfidence},   {"semi_major_m", e.semi_major},
-                  {"semi_minor_m", e.semi_minor}, {"azimuth_deg", e.azimuth_degrees()}};
+  Json properties{{"feature", "ellipse"},
+                  {"ssn", s.ssn},
+                  {"probability", map.ellipses.probability},
+                  {"variance", variance_name(map.ellipses)},
+                  {"semi_major_m", e.semi_major},
+                  {"semi_minor_m", e.semi_minor},
+                  {"azimuth_deg", e.azimuth_degrees()}};
   return {{"type", "Feature"},
           {"id", fmt::format("ellipse-{}", s.ssn)},
           {"geometry", std::move(geometry)},
@@ -264,7 +270,8 @@ Json collection(const NetworkMap& map, Json features) {
              {"transformation_accuracy_m",
               map.wgs84 && map.wgs84->accuracy_m ? Json(*map.wgs84->accuracy_m) : Json(nullptr)},
              {"datum_note", datum_note(map)},
-             {"ellipse_probability", kConfidence},
+             {"ellipse_probability", map.ellipses.probability},
+             {"ellipse_variance", variance_name(map.ellipses)},
              {"fgcc_class", map.fgcc ? Json(std::string(map.fgcc->words())) : Json(nullptr)}};
   document["inertc"] = std::move(about);
   document["features"] = std::move(features);

@@ -382,10 +382,10 @@ std::string network_svg(const NetworkMap& map) {
   std::string out = fmt::format(
       "<svg id=\"network-map\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 {} {}\" "
       "role=\"img\" aria-labelledby=\"map-title\">\n<title id=\"map-title\">The network: {} "
-      "stations, {} legs; 95 % ellipses magnified {:g} times</title>\n"
+      "stations, {} legs; {} ellipses magnified {:g} times</title>\n"
       "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n",
       svg_number(std::max(width, kMinWidth)), svg_number(height), map.stations.size(),
-      map.legs.size(), factor);
+      map.legs.size(), level_words(map.ellipses), factor);
 
   out += "<g class=\"legs\" fill=\"none\" stroke-width=\"1.5\">\n";
   for (const MapLeg& leg : map.legs) {
@@ -435,11 +435,11 @@ std::string network_svg(const NetworkMap& map) {
     const auto p = px(at[i]);
     const std::string x = svg_number(p[0]), y = svg_number(p[1]);
     std::string title = fmt::format(
-        "{} {} ({}): SD north {:.4f} m, east {:.4f} m, up {:.4f} m; 95 % ellipse {:.4f} m by "
+        "{} {} ({}): SD north {:.4f} m, east {:.4f} m, up {:.4f} m; {} ellipse {:.4f} m by "
         "{:.4f} m at {:.1f}\u00b0",
         a.ssn, a.name.empty() ? std::string("new point") : a.name, role_name(s.role), a.sd_north,
-        a.sd_east, a.sd_up, s.quality.confidence.semi_major, s.quality.confidence.semi_minor,
-        s.quality.confidence.azimuth_degrees());
+        a.sd_east, a.sd_up, level_words(map.ellipses), s.quality.confidence.semi_major,
+        s.quality.confidence.semi_minor, s.quality.confidence.azimuth_degrees());
     for (const MapSuspect& suspect : s.suspects)
       title += fmt::format("; SUSPECT reading, deck line {} (leg {}), T(q=3) {:.3f} > {:.3f}",
                            suspect.deck_line, suspect.leg, suspect.statistic, suspect.critical);
@@ -526,9 +526,10 @@ std::string network_svg(const NetworkMap& map) {
       "stroke=\"#fdae61\" stroke-width=\"2.5\" transform=\"rotate(45 {6:.1f} {1:.1f})\"/>"
       "<text x=\"{7:.1f}\" y=\"{3:.1f}\">warning (section 1)</text>\n"
       "<ellipse cx=\"{8:.1f}\" cy=\"{1:.1f}\" rx=\"12\" ry=\"6\" fill=\"none\" stroke=\"#7f3f98\"/>"
-      "<text x=\"{9:.1f}\" y=\"{3:.1f}\">95 % error ellipse, magnified {10:g} times</text>\n",
+      "<text x=\"{9:.1f}\" y=\"{3:.1f}\">{11} error ellipse, magnified {10:g} times</text>\n",
       kMargin + 12, ly, kMargin + 30, ly + 4, kMargin + kColumn + 6, ly - 6, kMargin + kColumn + 12,
-      kMargin + kColumn + 30, kMargin + 2 * kColumn + 12, kMargin + 2 * kColumn + 30, factor);
+      kMargin + kColumn + 30, kMargin + 2 * kColumn + 12, kMargin + 2 * kColumn + 30, factor,
+      level_words(map.ellipses));
   out += "</g>\n</svg>\n";
   return out;
 }

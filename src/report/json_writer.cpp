@@ -79,7 +79,9 @@ Json options_json(const Options& o) {
           {"model", to_string(o.model)},
           {"t0", to_string(o.t0)},
           {"print", print},
-          {"numbers", to_string(o.numbering)}};
+          {"numbers", to_string(o.numbering)},
+          {"confidence", o.confidence},
+          {"ellipses", to_string(o.ellipses)}};
 }
 
 Json allocation_json(const Deck& deck) {
@@ -397,6 +399,17 @@ Json plan_json(const AccuracyAnalysis& design, const SurveyPlan& plan) {
   return j;
 }
 
+// The level and variance of unit weight of error_ellipses and relative_ellipses (1.2).
+Json confidence_json(const ConfidenceLevel& level) {
+  return {{"confidence", level.probability},
+          {"variance", variance_name(level)},
+          {"variance_of_unit_weight", level.unit_variance},
+          {"degrees_of_freedom", level.a_posteriori() ? Json(level.degrees_of_freedom) : Json()},
+          {"ellipse_factor", level.ellipse_factor()},
+          {"interval_factor", level.interval_factor()},
+          {"a_posteriori_unavailable", level.a_posteriori_unavailable}};
+}
+
 // FGDC-STD-007.2-1998, beside the FGCC classes of "accuracy" (fgdc_accuracy.hpp).
 Json fgdc_accuracy_json(const FgdcAccuracies& a) {
   Json stations = Json::array();
@@ -421,6 +434,7 @@ Json results_json(const Deck& deck, const RunResults& results, bool print_times)
   if (results.correlations.has_value())
     adjustment["correlations"] = correlations_json(deck, main, *results.correlations);
   adjustment["ordering"] = ordering_json(main.ordering_report, print_times);
+  adjustment["ellipses"] = confidence_json(results.confidence);
   adjustment["error_ellipses"] = error_ellipses_json(results.station_quality);
   adjustment["relative_ellipses"] = relative_ellipses_json(results.relative_quality);
   adjustment["fgdc_accuracy"] = fgdc_accuracy_json(results.fgdc);

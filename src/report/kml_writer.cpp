@@ -60,7 +60,6 @@ constexpr std::string_view kStyles =
 
 std::string station_placemark(const MapStation& m) {
   const AdjustedStation& s = m.adjusted;
-  const ErrorEllipse& e = m.quality.confidence;
   std::string p = "<Placemark>";
   p += fmt::format("<name>{}</name>", s.ssn);
   p += fmt::format("<description>{} ({} station)</description>",
@@ -76,9 +75,12 @@ std::string station_placemark(const MapStation& m) {
   p += data("sd_north_m", fmt::format("{:.4f}", s.sd_north));
   p += data("sd_east_m", fmt::format("{:.4f}", s.sd_east));
   p += data("sd_up_m", fmt::format("{:.4f}", s.sd_up));
-  p += data("ellipse95_semi_major_m", fmt::format("{:.4f}", e.semi_major));
-  p += data("ellipse95_semi_minor_m", fmt::format("{:.4f}", e.semi_minor));
-  p += data("ellipse95_azimuth_deg", fmt::format("{:.1f}", e.azimuth_degrees()));
+  // The 95 of these names is their level at every CONFIDENCE; the polygon drawn is at the
+  // level in force, which its description states.
+  const ErrorEllipse at95 = m.quality.ellipse_at(0.95);
+  p += data("ellipse95_semi_major_m", fmt::format("{:.4f}", at95.semi_major));
+  p += data("ellipse95_semi_minor_m", fmt::format("{:.4f}", at95.semi_minor));
+  p += data("ellipse95_azimuth_deg", fmt::format("{:.1f}", at95.azimuth_degrees()));
   // Google Earth shows ExtendedData as a table: one row for all warnings, one for all suspects.
   std::string warnings;
   for (const std::string& w : m.warnings) warnings += (warnings.empty() ? "" : " | ") + w;
@@ -123,10 +125,11 @@ std::string ellipse_placemark(const NetworkMap& map, const MapStation& m) {
         "<Polygon><tessellate>1</tessellate><outerBoundaryIs><LinearRing><coordinates>" +
         positions(ring) + "</coordinates></LinearRing></outerBoundaryIs></Polygon>");
   return fmt::format(
-      "<Placemark><name>{} ellipse</name><description>95 % error ellipse of {}, true size: "
+      "<Placemark><name>{} ellipse</name><description>{} error ellipse of {}, true size: "
       "semi-axes {:.4f} m and {:.4f} m, major axis at {:.1f} deg</description>"
       "<styleUrl>#ellipse</styleUrl>{}</Placemark>\n",
-      s.ssn, s.ssn, e.semi_major, e.semi_minor, e.azimuth_degrees(), geometry(polygons));
+      s.ssn, level_words(map.ellipses), s.ssn, e.semi_major, e.semi_minor, e.azimuth_degrees(),
+      geometry(polygons));
 }
 
 // The LineString through the stations, or the LineStrings of its parts cut at the antimeridian.
@@ -190,7 +193,8 @@ std::string kml_document(const NetworkMap& map) {
   k += kStyles;
   k += "<Folder><name>Stations</name>\n";
   for (const MapStation& s : map.stations) k += station_placemark(s);
-  k += "</Folder>\n<Folder><name>Error ellipses (95 %, true size)</name>\n";
+  k += fmt::format("</Folder>\n<Folder><name>Error ellipses ({}, true size)</name>\n",
+                   level_words(map.ellipses));
   for (const MapStation& s : map.stations) k += ellipse_placemark(map, s);
   k += "</Folder>\n<Folder><name>Legs</name>\n";
   for (const MapLeg& leg : map.legs) k += leg_placemark(map, leg);

@@ -74,10 +74,16 @@ void add_ellipse_members(Json& j, const PositionQuality& q) {
   j["semi_major_m"] = q.standard.semi_major;
   j["semi_minor_m"] = q.standard.semi_minor;
   j["azimuth_deg"] = q.standard.azimuth_degrees();
-  j["semi_major_95_m"] = q.confidence.semi_major;
-  j["semi_minor_95_m"] = q.confidence.semi_minor;
+  // The members named 95 keep their name's level (format 1.1) at every CONFIDENCE; the
+  // confidence_* ones are at the level in force (the JSON's ellipses.confidence).
+  const ErrorEllipse at95 = q.ellipse_at(0.95);
+  j["semi_major_95_m"] = at95.semi_major;
+  j["semi_minor_95_m"] = at95.semi_minor;
   j["sd_up_m"] = q.sd_up;
-  j["up_95_m"] = q.up_interval;
+  j["up_95_m"] = q.up_interval_at(0.95);
+  j["confidence_semi_major_m"] = q.confidence.semi_major;
+  j["confidence_semi_minor_m"] = q.confidence.semi_minor;
+  j["confidence_up_m"] = q.up_interval;
 }
 
 }  // namespace

@@ -167,9 +167,9 @@ FigureTable network_figure(const NetworkMap& map) {
   f.title = fmt::format("Network of {}, scheme {}", map.title, map.scheme);
   f.caption = fmt::format(
       "The network (the thesis' Figure 1, drawn from the deck): held, known and new stations, "
-      "the legs by direction of travel (set slightly apart), the 95 % error ellipses magnified "
+      "the legs by direction of travel (set slightly apart), the {} error ellipses magnified "
       "{} times and the shifts adjusted minus preliminary magnified {} times{}.",
-      factor_text(ellipse_factor), factor_text(shift_factor),
+      level_words(map.ellipses), factor_text(ellipse_factor), factor_text(shift_factor),
       weakest_title.empty() ? std::string() : "; the " + weakest_title);
   f.x_label = fmt::format("east of station {} (km)", origin.ssn);
   f.y_label = fmt::format("north of station {} (km)", origin.ssn);
@@ -209,7 +209,7 @@ FigureTable network_figure(const NetworkMap& map) {
   plots.push_back(fmt::format(
       "data skip 1 using 3:(is('ellipses') ? column(4) : NaN):5:6 with vectors nohead lw 1.5 "
       "lc rgb '#CC79A7' title {}",
-      gp("95 % error ellipses x " + factor_text(ellipse_factor))));
+      gp(level_words(map.ellipses) + " error ellipses x " + factor_text(ellipse_factor))));
   if (rows_of("shifts"))
     plots.push_back(fmt::format(
         "data skip 1 using 3:(is('shifts') ? column(4) : NaN):5:6 with vectors head filled "

@@ -31,7 +31,8 @@ std::string stations_csv(const NetworkMap& map) {
   const auto degrees = [](double radians) { return radians * 180.0 / std::numbers::pi; };
   for (const MapStation& m : map.stations) {
     const AdjustedStation& s = m.adjusted;
-    const ErrorEllipse& e = m.quality.confidence;
+    // The columns' names promise 95 %, at every CONFIDENCE (the maps draw the level in force).
+    const ErrorEllipse e = m.quality.ellipse_at(0.95);
     out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.ssn,
                        quoted(s.name), role_name(m.role), degrees(s.latitude), degrees(s.longitude),
                        latitude_dms(s.latitude), longitude_dms(s.longitude), s.elevation,

@@ -27,6 +27,8 @@ NetworkMap network_map(const Deck& deck, const AdjustmentResult& result,
   map.scheme = deck.scheme_code();
   map.ellipsoid = deck.ellipsoid;
   map.converged = result.converged;
+  map.ellipses =
+      quality.empty() ? confidence_level(deck.options, result) : quality.front().quality.level;
 
   const std::vector<AdjustedStation> adjusted = adjusted_stations(deck, result);
   for (std::size_t s = 0; s < adjusted.size(); ++s) {

@@ -272,7 +272,7 @@ TEST_CASE("The --json file holds the results of the listing", "[cli][json]") {
               std::string::npos);
       }
     }
-    CHECK(j["format_version"] == "1.1");
+    CHECK(j["format_version"] == "1.2");
     const auto parameters = section_lines(listing, " 7. SYSTEM PARAMETERS", " 8. RESIDUALS");
     std::vector<std::string> pw;
     for (const std::string& line : parameters) {

@@ -12,9 +12,11 @@
 /// datum, the operation PROJ used and the accuracy EPSG states for it. A map not carried there
 /// (the library's caller's choice) says so in "datum_note".
 ///
-/// The 95 % error ellipses are Polygons (counter-clockwise exterior rings, RFC 7946 3.1.6) of
-/// feature "ellipse". GIS formats with one geometry type per layer (a Shapefile) cannot take the
-/// mixed collection: geojson_layer() gives one kind alone, which `ogr2ogr` converts.
+/// The error ellipses at the level in force (CONFIDENCE=, ELLIPSES=; "probability" and
+/// "variance" of the feature, "ellipse_probability" of the collection) are Polygons
+/// (counter-clockwise exterior rings, RFC 7946 3.1.6) of feature "ellipse". GIS formats with one
+/// geometry type per layer (a Shapefile) cannot take the mixed collection: geojson_layer() gives
+/// one kind alone, which `ogr2ogr` converts.
 ///
 /// Properties are flat (numbers, strings, booleans, null) so that a GIS shows them as columns:
 /// every feature has "feature" ("station", "leg" or "line"). Keys keep their order and numbers

@@ -15,7 +15,8 @@
 ///    the listing, each with `<table>`s whose columns are the JSON members (`<th data-k>`);
 ///  - station rows `<tr data-ssn>` (section 6, id `station-SSN`), reading rows `<tr id="line-N">`
 ///    (N the deck line: section 14's rows, or section 8's first row of the line without it);
-///  - the network map as inline SVG (stations, held stations, legs by direction, 95 % ellipses
+///  - the network map as inline SVG (stations, held stations, legs by direction, the ellipses at
+///  CONFIDENCE=,
 ///    magnified by the factor its legend states, suspects and warned stations, a scale bar and
 ///    a north arrow, a `<title>` per station);
 ///  - the figures of `--plots`, inline as data: URIs, when they were drawn;
@@ -55,7 +56,7 @@ struct HtmlContext {
 [[nodiscard]] std::string html_report(const Deck& deck, const RunResults& results,
                                       const HtmlContext& context);
 
-/// The magnification of the map's 95 % ellipses: the largest drawn as about 4 % of the
+/// The magnification of the map's confidence ellipses: the largest drawn as about 4 % of the
 /// network's extent (nice_magnification(), network_figure.hpp).
 [[nodiscard]] double map_ellipse_factor(const NetworkMap& map);
 

@@ -3,9 +3,10 @@
 /// The network figure of `--plots`, the thesis' Figure 1 (the map of the test course) drawn
 /// from the deck and its adjustment: held, known and new stations; the legs, coloured and
 /// set slightly apart by direction of travel (a double run's two legs would otherwise lie on
-/// one another); each station's 95 % error ellipse and its shift (adjusted minus preliminary)
-/// as an arrow, each magnified by a factor the title states; and the weakest line of listing
-/// section 9 (the minimum length relative accuracy that sets the FGCC class) marked.
+/// one another); each station's error ellipse at the level in force (CONFIDENCE=) and its shift
+/// (adjusted minus preliminary) as an arrow, each magnified by a factor the title states; and the
+/// weakest line of listing section 9 (the minimum length relative accuracy that sets the FGCC
+/// class) marked.
 ///
 /// The map is a local plane: east and north in kilometres from the first station, by the
 /// radii M and N cos(phi) at that station (equirectangular; over the Arizona course, 100 km,

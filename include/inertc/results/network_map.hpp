@@ -1,10 +1,11 @@
 #pragma once
 /// \file network_map.hpp
 /// The adjusted network as the map exports (--geojson, --kml, --csv) and the network figure of
-/// --plots show it: stations with their adjusted positions, shifts, standard deviations and 95 %
-/// error ellipses; legs as the stations their readings visit; the lines of the accuracy analysis
-/// (listing section 9) with their ratios. Built once per run from the results, so that every
-/// export prints the same numbers; each export is a pure function of this value.
+/// --plots show it: stations with their adjusted positions, shifts, standard deviations and
+/// confidence error ellipses (at the deck's CONFIDENCE=, ELLIPSES=; 95 %, a-priori, by default);
+/// legs as the stations their readings visit; the lines of the accuracy analysis (listing section
+/// 9) with their ratios. Built once per run from the results, so that every export prints the same
+/// numbers; each export is a pure function of this value.
 ///
 /// Units: radians (longitude positive east) and metres, as everywhere at interfaces.
 
@@ -91,6 +92,9 @@ struct NetworkMap {
   std::string scheme;  ///< the allocation adjusted ("DCA", or "*AL*")
   Ellipsoid ellipsoid = Ellipsoid::grs80();
   bool converged = false;
+  /// The level and the variance of unit weight of every station's `quality.confidence`: what
+  /// the maps print beside the ellipses they draw.
+  ConfidenceLevel ellipses;
   std::vector<MapStation> stations;  ///< Network::stations order
   std::vector<MapLeg> legs;          ///< deck order
   std::vector<MapLine> lines;        ///< evaluated ones first (section 9's order), then the rest
