@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
   }
 
   // (5) The same grid with 20 blunders of 10 MDB planted in random readings (seed 7): the
-  // snooping names exactly the 20 planted readings, nothing else (issue 31's criterion).
+  // snooping names exactly the 20 planted readings, nothing else (the quality-control criterion).
   // (6) And with one reading written with a station number 256 km away (leg 10, reading 5,
   // station 102 for 566): the deck as read diverges; left out and tested back in, it is the
   // first suspect.

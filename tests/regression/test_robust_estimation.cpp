@@ -113,10 +113,10 @@ TEST_CASE("ESTIMATOR=DANISH down-weights a reading planted in the card text, pos
   REQUIRE(lsq.status == 0);
   REQUIRE(danish.status == 0);
 
-  // Least squares prints no 13A, no robust member and no ESTIMATOR line; section 16 does not
-  // list it either (it is part of section 13).
+  // Least squares prints no 13A and no robust member; section 16 does not list it either (it
+  // is part of section 13). Section 1 lists ESTIMATOR=LSQ as a default, as every option.
   CHECK(lsq.listing.find("13A.") == std::string::npos);
-  CHECK(lsq.listing.find("ESTIMATOR") == std::string::npos);
+  CHECK(lsq.listing.find("ESTIMATOR  LSQ") != std::string::npos);
   CHECK_FALSE(lsq.json.at("adjustments").at(0).contains("robust"));
   CHECK(lsq.json.at("format_version") == "1.2");
 
