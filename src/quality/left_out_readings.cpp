@@ -79,18 +79,4 @@ std::vector<ReadingRef> readings_on_lines(const Deck& deck, const std::vector<in
   return refs;
 }
 
-Deck without_readings(const Deck& deck, std::vector<ReadingRef> refs) {
-  // Removed last first, so that the indices of the others in their legs still hold.
-  std::sort(refs.begin(), refs.end(), [](const ReadingRef& a, const ReadingRef& b) {
-    return a.leg != b.leg ? a.leg > b.leg : a.reading > b.reading;
-  });
-  refs.erase(std::unique(refs.begin(), refs.end()), refs.end());
-  Deck out = deck;
-  for (const ReadingRef& ref : refs) {
-    auto& readings = out.network.legs.at(ref.leg).readings;
-    readings.erase(readings.begin() + static_cast<std::ptrdiff_t>(ref.reading));
-  }
-  return out;
-}
-
 }  // namespace inertc

@@ -118,5 +118,7 @@ enum class SnoopRounds {
 
 /// The deck with the reading `ref` removed from its leg.
 [[nodiscard]] Deck without_reading(const Deck& deck, ReadingRef ref);
+/// `deck` without the readings `refs` (any order, each once however often given).
+[[nodiscard]] Deck without_readings(const Deck& deck, std::vector<ReadingRef> refs);
 
 }  // namespace inertc

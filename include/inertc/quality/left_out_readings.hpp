@@ -43,7 +43,4 @@ namespace inertc {
 [[nodiscard]] std::vector<ReadingRef> readings_on_lines(const Deck& deck,
                                                         const std::vector<int>& lines);
 
-/// `deck` without the readings `refs` (any order).
-[[nodiscard]] Deck without_readings(const Deck& deck, std::vector<ReadingRef> refs);
-
 }  // namespace inertc
