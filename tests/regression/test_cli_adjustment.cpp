@@ -13,6 +13,7 @@
 
 #include "inertc/deck/version.hpp"
 #include "support/deck_edits.hpp"
+#include "support/json_run.hpp"
 #include "support/numeric_text.hpp"
 #include "support/run_in_process.hpp"
 
@@ -151,12 +152,9 @@ TEST_CASE("A wrong station number that breaks the adjustment is left out and nam
   lines[39].replace(10, 4, "1006");
   std::string deck;
   for (const std::string& line : lines) deck += line + "\n";
-  namespace fs = std::filesystem;
-  const fs::path file =
-      fs::temp_directory_path() / ("inertc-typo-" + std::to_string(::getpid()) + ".json");
-  const auto r = run_in_process(deck, json_request(file.string()));
-  REQUIRE(r.exit_code == 0);
-  const std::string page = summary_page(r.out);
+  const inertc::test::JsonRun r = inertc::test::run_with_json(deck, "typo");
+  REQUIRE(r.status == 0);
+  const std::string page = summary_page(r.listing);
   CHECK(page.find("THE DECK AS READ DID NOT CONVERGE (10 ITERATIONS); WITHOUT LINE 40 (A FAR "
                   "READING) IT CONVERGED IN ") != std::string::npos);
   CHECK(page.find("LINE 40 LEFT OUT: TESTED BACK IN, REJECTED: T(Q=3) ") != std::string::npos);
@@ -165,11 +163,9 @@ TEST_CASE("A wrong station number that breaks the adjustment is left out and nam
   CHECK(page.find("A FAR READING, LEFT OUT: CHECK ITS STATION NUMBER, CORRECT OR REMOVE LINE 40") !=
         std::string::npos);
   CHECK(page.find("MINIMUM LRA") != std::string::npos);  // a solution, with its accuracies
-  CHECK(r.err.find("the deck as read did not converge; adjusted without deck line 40") !=
+  CHECK(r.errors.find("the deck as read did not converge; adjusted without deck line 40") !=
         std::string::npos);
-  const nlohmann::json j = nlohmann::json::parse(read_file(file.string()));
-  fs::remove(file);
-  const nlohmann::json& suspects = j["adjustments"][0]["blunder_detection"]["suspects"];
+  const nlohmann::json& suspects = r.json["adjustments"][0]["blunder_detection"]["suspects"];
   REQUIRE(suspects.size() >= 1);
   CHECK(suspects[0]["deck_line"] == 40);
   CHECK(suspects[0]["round"] == 1);

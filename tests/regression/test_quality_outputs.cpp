@@ -17,6 +17,7 @@
 #include "inertc/report/geojson_writer.hpp"
 #include "inertc/results/run_results.hpp"
 #include "support/deck_edits.hpp"
+#include "support/json_run.hpp"
 #include "support/truth_decks.hpp"
 
 using namespace inertc;
@@ -24,28 +25,10 @@ using namespace inertc::test;
 
 namespace {
 
-struct QualityRun {
-  int status = 0;
-  std::string listing;
-  std::string errors;
-  nlohmann::json json;
-};
+using QualityRun = inertc::test::JsonRun;
 
 QualityRun run(const std::string& text, const std::string& name) {
-  const std::filesystem::path json =
-      std::filesystem::temp_directory_path() / ("inertc-quality-" + name + ".json");
-  AdjustmentRequest request;
-  request.json_path = json.string();
-  std::ostringstream out, err;
-  QualityRun r;
-  r.status = run_deck(text, request, RunTime{0, true}, out, err);
-  r.listing = out.str();
-  r.errors = err.str();
-  if (std::filesystem::exists(json)) {
-    r.json = nlohmann::json::parse(file_text(json.string()));
-    std::filesystem::remove(json);
-  }
-  return r;
+  return inertc::test::run_with_json(text, "quality-" + name);
 }
 
 int line_of(const std::string& text, const std::string& prefix) {

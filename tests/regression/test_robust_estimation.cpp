@@ -7,12 +7,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "inertc/program/program.hpp"
 #include "support/deck_edits.hpp"
+#include "support/json_run.hpp"
 #include "support/truth_decks.hpp"
 
 using namespace inertc;
@@ -20,28 +19,10 @@ using namespace inertc::test;
 
 namespace {
 
-struct RobustRun {
-  int status = 0;
-  std::string listing;
-  std::string errors;
-  nlohmann::json json;
-};
+using RobustRun = inertc::test::JsonRun;
 
 RobustRun run(const std::string& text, const std::string& name) {
-  const std::filesystem::path json =
-      std::filesystem::temp_directory_path() / ("inertc-robust-" + name + ".json");
-  AdjustmentRequest request;
-  request.json_path = json.string();
-  std::ostringstream out, err;
-  RobustRun r;
-  r.status = run_deck(text, request, RunTime{0, true}, out, err);
-  r.listing = out.str();
-  r.errors = err.str();
-  if (std::filesystem::exists(json)) {
-    r.json = nlohmann::json::parse(file_text(json.string()));
-    std::filesystem::remove(json);
-  }
-  return r;
+  return inertc::test::run_with_json(text, "robust-" + name);
 }
 
 // The card with sequence `sequence` (columns 1-6) with `metres` added to its elevation

@@ -3,6 +3,7 @@
 // with that truth in units of its standard deviations. Test support only: the truth comes from
 // the simulator (or a shipped truth file), never from the adjustment under test.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/error_ellipse.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/simulator/simulator.hpp"
 
@@ -57,6 +59,26 @@ inline Truth read_truth(const std::string& path) {
   return truth;
 }
 
+/// The Arizona course simulated with seed `seed`, its deck written with the truth's own scheme,
+/// so that the adjustment's model is the one the readings were drawn from: the decks of the
+/// coverage tests.
+inline Simulation free_arizona(std::uint64_t seed) {
+  SimulationOptions o;
+  o.seed = seed;
+  o.deck_scheme = o.truth_scheme_text;
+  return simulate(o);
+}
+
+/// Whether the offset (north, east), metres, lies inside the ellipse `e`, by the ellipse's own
+/// geometry: the offset turned into the axes' frame (major axis at `azimuth` clockwise from
+/// north).
+inline bool inside_ellipse(const ErrorEllipse& e, double north, double east) {
+  const double along = north * std::cos(e.azimuth) + east * std::sin(e.azimuth);
+  const double across = -north * std::sin(e.azimuth) + east * std::cos(e.azimuth);
+  const double a = along / e.semi_major, b = across / e.semi_minor;
+  return a * a + b * b <= 1.0;
+}
+
 /// The text of data/arizona.dat, read once.
 inline const std::string& arizona_text() {
   static const std::string text = file_text(INERTC_DATA_DIR "/arizona.dat");
@@ -97,6 +119,18 @@ inline bool is_held(const Deck& deck, int ssn) {
   for (const HeldStation& h : deck.network.held)
     if (h.ssn == ssn) return true;
   return false;
+}
+
+/// True minus adjusted position of the station `truth`, metres north, east, up (M and
+/// N cos(phi) at the adjusted latitude): the offset a confidence region must hold.
+inline std::array<double, 3> truth_offset(const Deck& deck, const AdjustmentResult& result,
+                                          const Station& truth) {
+  const std::size_t s = *deck.network.find_station(truth.ssn);
+  const double phi = result.station_value(s, Component::Latitude);
+  return {(truth.latitude - phi) * deck.ellipsoid.meridian_radius(phi),
+          (truth.longitude - result.station_value(s, Component::Longitude)) *
+              deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi),
+          truth.elevation - result.station_value(s, Component::Elevation)};
 }
 
 /// (adjusted - true) / sd of the three coordinates of every station the deck does not hold.

@@ -19,21 +19,6 @@ using namespace inertc::test;
 
 namespace {
 
-Simulation free_arizona(std::uint64_t seed) {
-  SimulationOptions o;
-  o.seed = seed;
-  o.deck_scheme = o.truth_scheme_text;
-  return simulate(o);
-}
-
-// Whether the offset (north, east) lies inside the ellipse, in the frame of its axes.
-bool inside(const ErrorEllipse& e, double north, double east) {
-  const double along = north * std::cos(e.azimuth) + east * std::sin(e.azimuth);
-  const double across = -north * std::sin(e.azimuth) + east * std::cos(e.azimuth);
-  const double a = along / e.semi_major, b = across / e.semi_minor;
-  return a * a + b * b <= 1.0;
-}
-
 double t_quantile(double p, int df) {
   return boost::math::quantile(boost::math::students_t(df), 0.5 * (1.0 + p));
 }
@@ -174,20 +159,16 @@ TEST_CASE("The true position lies inside its 90 % ellipse at 90 % of 1000 indepe
     REQUIRE_FALSE(free.empty());
     const Station& truth = *free[seed % free.size()];
     const std::size_t s = *sim.deck.network.find_station(truth.ssn);
-    const double phi = result.station_value(s, Component::Latitude);
-    const double north = (truth.latitude - phi) * sim.deck.ellipsoid.meridian_radius(phi);
-    const double east = (truth.longitude - result.station_value(s, Component::Longitude)) *
-                        sim.deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);
-    const double up = truth.elevation - result.station_value(s, Component::Elevation);
+    const auto [north, east, up] = truth_offset(sim.deck, result, truth);
 
     const PositionQuality prior = station_qualities(sim.deck, result)[s].quality;
     REQUIRE(prior.level.probability == kLevel);
-    horizontal += inside(prior.confidence, north, east);
+    horizontal += inside_ellipse(prior.confidence, north, east);
     vertical += std::abs(up) <= prior.up_interval;
     sim.deck.options.ellipses = EllipseVariance::APosteriori;
     const PositionQuality post = station_qualities(sim.deck, result)[s].quality;
     REQUIRE(post.level.a_posteriori());
-    horizontal_post += inside(post.confidence, north, east);
+    horizontal_post += inside_ellipse(post.confidence, north, east);
     vertical_post += std::abs(up) <= post.up_interval;
   }
   const boost::math::binomial binomial(kDecks, kLevel);

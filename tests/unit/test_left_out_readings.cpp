@@ -6,22 +6,18 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/quality/data_snooping.hpp"
 #include "inertc/quality/left_out_readings.hpp"
+#include "support/truth_decks.hpp"
 
 using namespace inertc;
 
 namespace {
 
 Deck arizona() {
-  std::ifstream in(INERTC_DATA_DIR "/arizona.dat");
-  std::stringstream text;
-  text << in.rdbuf();
-  return read_deck(text.str());
+  return read_deck(inertc::test::arizona_text());
 }
 
 // Moves reading `ref` by metres north, east, up.

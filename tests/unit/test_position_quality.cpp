@@ -63,22 +63,6 @@ double axis_difference(double a, double b) {
   return std::min(d, std::numbers::pi - d);
 }
 
-Simulation free_arizona(std::uint64_t seed) {
-  SimulationOptions o;
-  o.seed = seed;
-  o.deck_scheme = o.truth_scheme_text;
-  return simulate(o);
-}
-
-// Whether the offset (north, east) lies inside the ellipse, by the ellipse's own geometry: the
-// offset turned into the axes' frame (major axis at `azimuth` clockwise from north).
-bool inside(const ErrorEllipse& e, double north, double east) {
-  const double along = north * std::cos(e.azimuth) + east * std::sin(e.azimuth);
-  const double across = -north * std::sin(e.azimuth) + east * std::cos(e.azimuth);
-  const double a = along / e.semi_major, b = across / e.semi_minor;
-  return a * a + b * b <= 1.0;
-}
-
 }  // namespace
 
 TEST_CASE("Station and relative ellipses agree with a dense inverse", "[position_quality]") {
@@ -145,14 +129,10 @@ TEST_CASE("The true position lies inside the 95 % ellipse in 95 % of the cases",
     for (const Station& truth : sim.truth.stations) {
       if (is_held(sim.deck, truth.ssn)) continue;
       const std::size_t s = *sim.deck.network.find_station(truth.ssn);
-      const double phi = result.station_value(s, Component::Latitude);
-      const double north = (truth.latitude - phi) * sim.deck.ellipsoid.meridian_radius(phi);
-      const double east = (truth.longitude - result.station_value(s, Component::Longitude)) *
-                          sim.deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);
-      const double up = truth.elevation - result.station_value(s, Component::Elevation);
+      const auto [north, east, up] = truth_offset(sim.deck, result, truth);
       const PositionQuality& q = stations[s].quality;
       ++cases;
-      horizontal += inside(q.confidence, north, east);
+      horizontal += inside_ellipse(q.confidence, north, east);
       vertical += std::abs(up) <= q.up_interval;
     }
   }
