@@ -24,6 +24,10 @@ target_include_directories(inertc_catch_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}
 
 # Unit tests: one concept at a time, fast.
 file(GLOB UNIT_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
+file(GLOB REGRESSION_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cpp")
+# Both executables' tests land in one CTest: a name may be used once across them.
+include(UniqueTestNames)
+inertc_check_unique_test_names(${UNIT_TEST_SOURCES} ${REGRESSION_TEST_SOURCES})
 add_executable(inertc_unit_tests ${UNIT_TEST_SOURCES})
 target_link_libraries(inertc_unit_tests PRIVATE inertc_program inertc_catch_main inertc_warnings)
 target_compile_definitions(inertc_unit_tests PRIVATE ${INERTC_TEST_DEFINITIONS})
@@ -36,7 +40,6 @@ set(INERTC_TEST_ENVIRONMENT "OMP_NUM_THREADS=1")
 catch_discover_tests(inertc_unit_tests PROPERTIES LABELS unit ENVIRONMENT "${INERTC_TEST_ENVIRONMENT}")
 
 # Regression tests: whole decks, the executables, shipped data and golden listings.
-file(GLOB REGRESSION_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regression/*.cpp")
 add_executable(inertc_regression_tests ${REGRESSION_TEST_SOURCES})
 target_link_libraries(inertc_regression_tests PRIVATE inertc_program inertc_catch_main inertc_warnings
                                                       LibXml2::LibXml2)

@@ -45,7 +45,7 @@ const Observation& largest_standardised_residual(const AdjustmentResult& result,
 
 }  // namespace
 
-TEST_CASE("no held station: the datum defect is named", "[bad-numerics]") {
+TEST_CASE("Arizona without its held stations: the datum defect is named", "[bad-numerics]") {
   const Deck deck = read_deck(without_records(arizona_text(), "*FX*"));
   REQUIRE(deck.network.held.empty());
   CHECK(adjustment_error(deck) ==
@@ -53,7 +53,7 @@ TEST_CASE("no held station: the datum defect is named", "[bad-numerics]") {
         "undetermined (datum defect)");
 }
 
-TEST_CASE("a parameter no observation determines is named", "[bad-numerics]") {
+TEST_CASE("Arizona with a stationary leg of its own S1: the parameter is named", "[bad-numerics]") {
   // A 37th leg standing on 1001 for ten minutes (a stationary check: UPDATE, then a mark
   // reading of the same station) with a new S1 of its own. S1 multiplies the latitude change
   // of the leg, which is zero: no observation determines it, whatever the readings show.
