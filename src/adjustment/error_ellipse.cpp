@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "inertc/deck/angle.hpp"
+
 namespace inertc {
 
 namespace {
@@ -28,7 +30,7 @@ void require_df(int df) {
 }  // namespace
 
 double ErrorEllipse::azimuth_degrees() const {
-  return azimuth * 180.0 / std::numbers::pi;
+  return degrees(azimuth);
 }
 
 ErrorEllipse ErrorEllipse::scaled(double factor) const {

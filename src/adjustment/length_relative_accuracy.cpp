@@ -11,11 +11,11 @@
 #include <string>
 #include <utility>
 
+#include "inertc/deck/angle.hpp"
+
 namespace inertc {
 
 namespace {
-
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 // Network::find_station searches linearly; one map keeps a large network's walk linear.
 std::map<int, std::size_t> index_by_ssn(const Network& network) {
@@ -90,14 +90,14 @@ LineGeodesic line_geodesic(const Ellipsoid& ellipsoid, GeodeticPoint from, Geode
   LineGeodesic g;
   double azi1_deg = 0.0;
   double azi2_deg = 0.0;
-  ellipsoid.geodesic().Inverse(from.latitude / kDegree, from.longitude / kDegree,
-                               to.latitude / kDegree, to.longitude / kDegree, g.length, azi1_deg,
+  ellipsoid.geodesic().Inverse(degrees(from.latitude), degrees(from.longitude),
+                               degrees(to.latitude), degrees(to.longitude), g.length, azi1_deg,
                                azi2_deg);
   if (!(g.length > 0.0)) {
     throw CoincidentLineEnds("geodesic: the two points coincide, so the line has no direction");
   }
-  g.azimuth1 = full_circle(azi1_deg) * kDegree;
-  g.azimuth2 = full_circle(azi2_deg) * kDegree;
+  g.azimuth1 = radians(full_circle(azi1_deg));
+  g.azimuth2 = radians(full_circle(azi2_deg));
   const double m1 = ellipsoid.meridian_radius(from.latitude);
   const double n1 = ellipsoid.prime_vertical_radius(from.latitude);
   const double m2 = ellipsoid.meridian_radius(to.latitude);
@@ -117,10 +117,10 @@ LineAccuracy line_accuracy(const Ellipsoid& ellipsoid, const LineCoordinates& co
   const LineGeodesic adjusted =
       line_geodesic(ellipsoid, coordinates.adjusted_from, coordinates.adjusted_to);
   double preliminary_length = 0.0;
-  ellipsoid.geodesic().Inverse(coordinates.preliminary_from.latitude / kDegree,
-                               coordinates.preliminary_from.longitude / kDegree,
-                               coordinates.preliminary_to.latitude / kDegree,
-                               coordinates.preliminary_to.longitude / kDegree, preliminary_length);
+  ellipsoid.geodesic().Inverse(degrees(coordinates.preliminary_from.latitude),
+                               degrees(coordinates.preliminary_from.longitude),
+                               degrees(coordinates.preliminary_to.latitude),
+                               degrees(coordinates.preliminary_to.longitude), preliminary_length);
 
   LineAccuracy a;
   a.length = adjusted.length;

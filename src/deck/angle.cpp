@@ -12,14 +12,14 @@ Dms to_dms(double radians) {
   constexpr long long kPerSecond = 100000;
   constexpr long long kPerMinute = 60 * kPerSecond;
   constexpr long long kPerDegree = 60 * kPerMinute;
-  const double degrees = radians * 180.0 / std::numbers::pi;
-  const long long units = std::llround(std::abs(degrees) * static_cast<double>(kPerDegree));
+  const double value = degrees(radians);
+  const long long units = std::llround(std::abs(value) * static_cast<double>(kPerDegree));
   Dms dms;
   dms.degrees = static_cast<int>(units / kPerDegree);
   dms.minutes = static_cast<int>(units % kPerDegree / kPerMinute);
   dms.seconds = static_cast<int>(units % kPerMinute / kPerSecond);
   dms.seconds_fraction = static_cast<int>(units % kPerSecond);
-  dms.negative = degrees < 0.0 && units != 0;
+  dms.negative = value < 0.0 && units != 0;
   return dms;
 }
 

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "inertc/deck/angle.hpp"
+
 namespace inertc {
 
 namespace {
@@ -179,8 +181,7 @@ Parsed<double> read_angle(const Card& card, const Field& f, int degree_digits, i
   const long long units = (static_cast<long long>(d) * 3600 + m * 60) * 100'000 + s;
   if (units > static_cast<long long>(max_degrees) * 3600 * 100'000)
     return card.error(f, fmt::format("at most {} degrees", max_degrees));
-  const double degrees = static_cast<double>(units) / 360'000'000.0;
-  return degrees * (std::numbers::pi / 180.0);
+  return radians(static_cast<double>(units) / 360'000'000.0);
 }
 
 Parsed<double> read_clock(const Card& card, const Field& f) {

@@ -40,8 +40,7 @@ Offset reading_offset(const Ellipsoid& ellipsoid, const Station& station, const 
 double geodesic_distance(const Ellipsoid& ellipsoid, double lat1, double lon1, double lat2,
                          double lon2) {
   double s12 = 0.0;
-  constexpr double kDegree = 180.0 / M_PI;
-  ellipsoid.geodesic().Inverse(lat1 * kDegree, lon1 * kDegree, lat2 * kDegree, lon2 * kDegree, s12);
+  ellipsoid.geodesic().Inverse(degrees(lat1), degrees(lon1), degrees(lat2), degrees(lon2), s12);
   return s12;
 }
 

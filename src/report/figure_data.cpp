@@ -11,6 +11,7 @@
 
 #include "inertc/deck/angle.hpp"
 #include "inertc/deck/observation_model.hpp"
+#include "inertc/report/format.hpp"
 
 namespace inertc {
 
@@ -38,12 +39,6 @@ std::vector<ParameterFigureSpec> parameter_figure_specs() {
 
 std::string category_name(int category) {
   return std::string(system_parameter_name(category));
-}
-
-std::string lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
 }
 
 // Position of a leg within its run (0: the forward leg) and the run's number of legs.
@@ -90,9 +85,9 @@ FigureTable parameter_figure(
   for (const int c : spec.categories) names.push_back(category_name(c));
   const std::string_view group = kGroupNames[kGroupOfCategory[spec.categories.front()]];
   FigureTable f;
-  f.stem =
-      fmt::format("fig{:02}-{}-{}{}", spec.figure, lower(fmt::format("{}", fmt::join(names, "-"))),
-                  group, spec.forward_reverse ? "-fwd-rev" : "");
+  f.stem = fmt::format("fig{:02}-{}-{}{}", spec.figure,
+                       in_lower_case(fmt::format("{}", fmt::join(names, "-"))), group,
+                       spec.forward_reverse ? "-fwd-rev" : "");
   f.thesis_figure = spec.figure;
   f.title = fmt::format(
       "{}, {} parameters / standard deviation, {}, scheme {}", fmt::join(names, ", "), group,
@@ -151,7 +146,7 @@ constexpr std::array<CoordinateFigureSpec, 4> kCoordinateSpecs{
     {{24, true, true}, {27, false, false}, {30, true, false}, {33, false, true}}};
 
 double arc_minutes(double radians) {
-  return radians * 180.0 / std::numbers::pi * 60.0;
+  return degrees(radians) * 60.0;
 }
 
 // Indices of the stations the legs of one travel axis read.
@@ -178,7 +173,7 @@ FigureTable coordinate_figure(const Deck& deck, const std::vector<SchemeStations
   FigureTable f;
   f.stem =
       fmt::format("fig{:02}-{}-diff-{}{}", figure, spec.latitude_difference ? "lat" : "lon", axis,
-                  auxiliary ? "-" + lower(fmt::format("{}", fmt::join(codes, "-"))) : "");
+                  auxiliary ? "-" + in_lower_case(fmt::format("{}", fmt::join(codes, "-"))) : "");
   f.thesis_figure = figure;
   f.title = fmt::format("{} differences adjusted - known, {} legs, {}{}", what, axis,
                         codes.size() == 1 ? "scheme " : "schemes ", fmt::join(codes, ", "));
@@ -189,7 +184,7 @@ FigureTable coordinate_figure(const Deck& deck, const std::vector<SchemeStations
       (schemes.size() == 1 ? "scheme " : "schemes ") + fmt::format("{}", fmt::join(codes, ", ")));
   f.x_label = fmt::format("change in {} from {} (arc-minutes{})", along, origin.ssn,
                           spec.south_north ? ", north" : ", east");
-  f.y_label = fmt::format("{} difference, adjusted - known (m{})", lower(what),
+  f.y_label = fmt::format("{} difference, adjusted - known (m{})", in_lower_case(what),
                           spec.latitude_difference ? ", north" : ", east");
   f.columns = {"series",
                "ssn",
@@ -203,7 +198,6 @@ FigureTable coordinate_figure(const Deck& deck, const std::vector<SchemeStations
   f.x_column = 2;
   f.y_column = 3;
   const std::set<std::size_t> on_axis = stations_on_axis(network, spec.south_north);
-  const auto degrees = [](double radians) { return radians * 180.0 / std::numbers::pi; };
   for (const SchemeStations& scheme : schemes) {
     std::vector<std::pair<double, const AdjustedStation*>> points;
     for (const AdjustedStation& s : scheme.stations) {

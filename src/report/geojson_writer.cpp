@@ -14,10 +14,6 @@ namespace inertc {
 
 namespace {
 
-double degrees(double radians) {
-  return radians * 180.0 / std::numbers::pi;
-}
-
 Json position(const AdjustedStation& s) {
   return Json::array({degrees(s.longitude), degrees(s.latitude)});
 }

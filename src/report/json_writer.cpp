@@ -7,6 +7,7 @@
 #include <string>
 
 #include "inertc/adjustment/adjustment_report.hpp"
+#include "inertc/deck/angle.hpp"
 #include "inertc/deck/observation_model.hpp"
 #include "inertc/deck/version.hpp"
 #include "inertc/report/listing_quality.hpp"
@@ -16,15 +17,6 @@
 namespace inertc {
 
 namespace {
-
-double degrees(double radians) {
-  return radians * 180.0 / std::numbers::pi;
-}
-
-template <typename T>
-Json optional_number(const std::optional<T>& value) {
-  return value ? Json(*value) : Json(nullptr);
-}
 
 std::string kind_name(ObservationKind kind) {
   switch (kind) {
@@ -116,7 +108,7 @@ Json iterations_json(const Deck& deck, const AdjustmentResult& result) {
                     {"largest_unknown_id", unknown_json(deck, result.unknowns, r.largest_unknown)},
                     {"vtpv", r.vtpv},
                     {"degrees_of_freedom", r.degrees_of_freedom},
-                    {"variance_of_unit_weight", optional_number(r.variance_of_unit_weight)}});
+                    {"variance_of_unit_weight", value_or_null(r.variance_of_unit_weight)}});
   return rows;
 }
 
@@ -148,7 +140,7 @@ Json parameters_json(const Deck& deck, const AdjustmentResult& result) {
                     {"unit", unit_text(model.term(p.category).unit)},
                     {"value", p.value},
                     {"sd", p.sd},
-                    {"value_over_sd", optional_number(p.normalized())},
+                    {"value_over_sd", value_or_null(p.normalized())},
                     {"legs", p.legs}});
   return rows;
 }
@@ -158,9 +150,9 @@ Json residuals_json(const Deck& deck, const AdjustmentResult& result) {
   for (const ObservationReport& o : observation_reports(deck, result)) {
     Json row = {{"number", o.number},
                 {"kind", kind_name(o.kind)},
-                {"leg", optional_number(o.leg)},
-                {"from", optional_number(o.from)},
-                {"to", optional_number(o.to)}};
+                {"leg", value_or_null(o.leg)},
+                {"from", value_or_null(o.from)},
+                {"to", value_or_null(o.to)}};
     if (o.kind == ObservationKind::ParameterWeight) {
       row["component"] = "parameter";
       row["category"] = o.category + 1;
@@ -170,7 +162,7 @@ Json residuals_json(const Deck& deck, const AdjustmentResult& result) {
     }
     row["v"] = o.v;
     row["sd_v"] = o.sd_v;
-    row["v_over_sd"] = optional_number(o.v_over_sd);
+    row["v_over_sd"] = value_or_null(o.v_over_sd);
     row["redundancy"] = o.redundancy;
     row["deck_line"] = o.line;
     rows.push_back(std::move(row));
@@ -244,7 +236,7 @@ Json adjustment_json(const Deck& deck, const AdjustmentResult& result) {
           {"degrees_of_freedom", result.degrees_of_freedom},
           {"vtpv", result.vtpv},
           {"a_priori_variance", result.a_priori_variance},
-          {"variance_of_unit_weight", optional_number(result.variance_of_unit_weight)},
+          {"variance_of_unit_weight", value_or_null(result.variance_of_unit_weight)},
           {"chi_square", chi_square_json(result.chi_square)},
           {"iteration_log", iterations_json(deck, result)},
           {"stations", stations_json(deck, result)},
@@ -359,7 +351,7 @@ Json study_json(const Study& study) {
   if (study.finest) j["confidence_set_finest"] = study.rows[*study.finest].code;
   j["in_confidence_set"] = Json::array();
   for (const std::optional<bool>& in : study.in_confidence_set)
-    j["in_confidence_set"].push_back(in ? Json(*in) : Json(nullptr));
+    j["in_confidence_set"].push_back(value_or_null(in));
   return j;
 }
 
@@ -414,9 +406,8 @@ Json confidence_json(const ConfidenceLevel& level) {
 Json fgdc_accuracy_json(const FgdcAccuracies& a) {
   Json stations = Json::array();
   for (const FgdcStationAccuracy& s : a.stations)
-    stations.push_back({{"ssn", s.ssn},
-                        {"network_cm", s.network_cm},
-                        {"local_cm", s.local_cm ? Json(*s.local_cm) : Json(nullptr)}});
+    stations.push_back(
+        {{"ssn", s.ssn}, {"network_cm", s.network_cm}, {"local_cm", value_or_null(s.local_cm)}});
   Json lines = Json::array();
   for (const FgdcLineAccuracy& l : a.lines)
     lines.push_back({{"from", l.from_ssn}, {"to", l.to_ssn}, {"local_cm", l.local_cm}});

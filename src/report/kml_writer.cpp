@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "inertc/deck/angle.hpp"
 #include "inertc/deck/version.hpp"
 #include "inertc/report/ellipse_outline.hpp"
 #include "inertc/report/format.hpp"
@@ -12,10 +13,6 @@
 namespace inertc {
 
 namespace {
-
-double degrees(double radians) {
-  return radians * 180.0 / std::numbers::pi;
-}
 
 // KML writes longitude,latitude[,altitude]; 10 decimals of a degree are 0.01 mm.
 std::string coordinate(double latitude, double longitude) {

@@ -7,20 +7,17 @@
 #include <cmath>
 
 #include "inertc/adjustment/fgcc.hpp"
+#include "inertc/report/format.hpp"
 #include "inertc/results/run_results.hpp"
 
 namespace inertc {
 
 namespace {
 
-// The listing's summary is in capitals; reasons and stops come in lower case words.
-std::string upper(std::string words) {
-  std::transform(words.begin(), words.end(), words.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  return words;
-}
-
-std::string fixed(double value, int decimals, int width) {
+// The value with `decimals` decimals, unpadded for the format's own column, or in E-notation
+// when that is wider than `width`. Not format.hpp's fixed(value, width, decimals), which pads
+// and takes its arguments the other way round: hence another name.
+std::string fitted(double value, int decimals, int width) {
   const std::string text = fmt::format("{:.{}f}", value, decimals);
   if (static_cast<int>(text.size()) <= width) return text;
   return fmt::format("{:.{}e}", value, std::max(width - 7, 1));
@@ -35,15 +32,15 @@ bool near_circular(const ErrorEllipse& e) {
 }
 
 std::string azimuth_text(const ErrorEllipse& e) {
-  return near_circular(e) ? std::string("-") : fixed(e.azimuth_degrees(), 1, 8);
+  return near_circular(e) ? std::string("-") : fitted(e.azimuth_degrees(), 1, 8);
 }
 
 std::string ellipse_columns(const PositionQuality& q) {
   return fmt::format("{:>10} {:>10} {:>8} {:>10} {:>10} {:>9} {:>9}",
-                     fixed(q.standard.semi_major, 4, 10), fixed(q.standard.semi_minor, 4, 10),
-                     azimuth_text(q.standard), fixed(q.confidence.semi_major, 4, 10),
-                     fixed(q.confidence.semi_minor, 4, 10), fixed(q.sd_up, 4, 9),
-                     fixed(q.up_interval, 4, 9));
+                     fitted(q.standard.semi_major, 4, 10), fitted(q.standard.semi_minor, 4, 10),
+                     azimuth_text(q.standard), fitted(q.confidence.semi_major, 4, 10),
+                     fitted(q.confidence.semi_minor, 4, 10), fitted(q.sd_up, 4, 9),
+                     fitted(q.up_interval, 4, 9));
 }
 
 // A column heading of the level in force: "95% MAJOR"; "99.9%MAJOR" where the blank does not
@@ -64,10 +61,6 @@ std::string ellipse_heading(const ConfidenceLevel& level) {
 // The summary's ratios as section 9 prints them.
 std::string ratio(const RelativeAccuracy& a) {
   return ratio_text(a, kListingRatio);
-}
-
-Json number_or_null(const std::optional<double>& v) {
-  return v ? Json(*v) : Json(nullptr);
 }
 
 void add_ellipse_members(Json& j, const PositionQuality& q) {
@@ -104,9 +97,9 @@ void write_deck_checks(Listing& listing, const Deck& deck, const DeckChecks& che
                                      "LEG", "SSN", "SEQ", "NORTH", "EAST", "UP", "LENGTH", "PPM")});
     for (const LegClosure& c : checks.closures)
       listing.line(fmt::format("   {:>5} {:>6} {:>8} {:>10} {:>10} {:>10} {:>12} {:>9}", c.leg,
-                               c.ssn, c.sequence, fixed(c.north, 3, 10), fixed(c.east, 3, 10),
-                               fixed(c.up, 3, 10), fixed(c.length, 1, 12),
-                               c.ppm ? fixed(*c.ppm, 1, 9) : std::string("-")));
+                               c.ssn, c.sequence, fitted(c.north, 3, 10), fitted(c.east, 3, 10),
+                               fitted(c.up, 3, 10), fitted(c.length, 1, 12),
+                               c.ppm ? fitted(*c.ppm, 1, 9) : std::string("-")));
     listing.end_table();
   }
   if (!checks.legs_without_closure.empty()) {
@@ -140,8 +133,8 @@ void write_deck_checks(Listing& listing, const Deck& deck, const DeckChecks& che
       }
       listing.line(fmt::format("   {:>5} {:>7} {:>7} {:>6} {:>6} {:>10} {:>10} {:>10}",
                                largest->run, largest->forward_leg, largest->reverse_leg, end - k,
-                               largest->ssn, fixed(largest->north, 3, 10),
-                               fixed(largest->east, 3, 10), fixed(largest->up, 3, 10)));
+                               largest->ssn, fitted(largest->north, 3, 10),
+                               fitted(largest->east, 3, 10), fitted(largest->up, 3, 10)));
       k = end;
     }
     listing.end_table();
@@ -225,8 +218,8 @@ void write_posterior_accuracies(Listing& listing, const Deck& deck,
   for (const LineResult& r : analysis.lines)
     listing.line(
         fmt::format("   {:>6} {:>6} {:>13} {:>9} {:>14}", deck.network.stations[r.line.from].ssn,
-                    deck.network.stations[r.line.to].ssn, fixed(r.accuracy.length, 3, 13),
-                    fixed(r.accuracy.sd_posterior, 4, 9), ratio(r.accuracy.propagated_posterior)));
+                    deck.network.stations[r.line.to].ssn, fitted(r.accuracy.length, 3, 13),
+                    fitted(r.accuracy.sd_posterior, 4, 9), ratio(r.accuracy.propagated_posterior)));
   listing.end_table();
   if (analysis.summary) {
     const MinimumAccuracy& m = analysis.summary->propagated_posterior;
@@ -427,7 +420,7 @@ QualitySummary summarize_quality(const Deck& deck, const RunResults& r) {
     if (!t.kept_out.empty())
       s.far_readings.push_back(fmt::format(
           "{} LEFT OUT: {}; EVERY FIGURE HERE IS OF THE DECK WITHOUT {}", lines(t.kept_out),
-          !t.put_back_failed.empty() ? "THE OTHERS ACCEPTED, BUT " + upper(t.put_back_failed)
+          !t.put_back_failed.empty() ? "THE OTHERS ACCEPTED, BUT " + in_capitals(t.put_back_failed)
           : kept_test && kept_test->testable
               ? fmt::format("TESTED BACK IN, REJECTED: T(Q=3) {:.3E} > {:.3f}",
                             kept_test->statistic, t.level.critical_q)
@@ -439,7 +432,7 @@ QualitySummary summarize_quality(const Deck& deck, const RunResults& r) {
     return s;
   }
   if (!t.failure.empty()) {
-    s.divergence_trial = fmt::format("{}: NOT MADE: {}", which, upper(t.failure));
+    s.divergence_trial = fmt::format("{}: NOT MADE: {}", which, in_capitals(t.failure));
   } else if (!t.converged) {
     s.divergence_trial =
         fmt::format("{}: DID NOT CONVERGE EITHER ({} ITERATIONS)", which, t.iterations);
@@ -488,7 +481,8 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
   listing.line();
   listing.line(fmt::format("   ADJUSTMENT                           {}   SECTION 4",
                            s.converged ? "CONVERGED" : "DID NOT CONVERGE"));
-  if (!s.converged) listing.line(fmt::format("     LIKELY CAUSE: {}", upper(s.divergence_cause)));
+  if (!s.converged)
+    listing.line(fmt::format("     LIKELY CAUSE: {}", in_capitals(s.divergence_cause)));
   for (const std::string& f : s.far_readings) listing.line(fmt::format("     {}", f));
   if (!s.divergence_trial.empty()) listing.line(fmt::format("       {}", s.divergence_trial));
   // Of a solution not reached, the figures below are of the last iterate: shown, but neither
@@ -525,8 +519,8 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
       fmt::format("   POORLY DETERMINED UNKNOWNS           {}   SECTION 5", s.poorly_determined));
   for (const std::string& g : s.geometry) listing.line(fmt::format("     GEOMETRY: {}", g));
   if (!s.suspects_not_searched.empty()) {
-    listing.line(
-        fmt::format("   SUSPECT READINGS                     {}", upper(s.suspects_not_searched)));
+    listing.line(fmt::format("   SUSPECT READINGS                     {}",
+                             in_capitals(s.suspects_not_searched)));
   } else if (s.suspects.empty()) {
     listing.line(
         fmt::format("   SUSPECT READINGS                     NONE {}   SECTION 13", s.level));
@@ -565,7 +559,7 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
                     "SECTION 13",
                     s.flagged));
   if (!s.snooping_stopped.empty())
-    listing.line(fmt::format("     SNOOPING STOPPED: {}", upper(s.snooping_stopped)));
+    listing.line(fmt::format("     SNOOPING STOPPED: {}", in_capitals(s.snooping_stopped)));
   if (!s.converged) {
     listing.line(
         "   ACCURACIES (SECTIONS 6 AND 9)        NONE: THE ADJUSTMENT DID NOT CONVERGE, AND A "
@@ -659,7 +653,7 @@ Json closures_json(const DeckChecks& checks) {
     j["east_m"] = c.east;
     j["up_m"] = c.up;
     j["length_m"] = c.length;
-    j["ppm"] = number_or_null(c.ppm);
+    j["ppm"] = value_or_null(c.ppm);
     list.push_back(std::move(j));
   }
   return list;

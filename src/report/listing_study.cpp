@@ -166,11 +166,6 @@ void write_ranking(Listing& listing, const Study& study, const Deck* deck) {
   listing.line();
 }
 
-std::string in_capitals(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return text;
-}
-
 void write_preferred(Listing& listing, const Study& study) {
   listing.keep(4);
   const Preference& p = study.preferred;

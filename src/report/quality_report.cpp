@@ -18,10 +18,6 @@ std::string verdict(const std::optional<ChiSquareTest>& t) {
   return t->accepted ? "ACCEPTED" : "REJECTED";
 }
 
-Json number_or_null(double v) {
-  return std::isfinite(v) ? Json(v) : Json(nullptr);
-}
-
 // A length's change over its length (ExternalReliability::length_ratio) written as section 9
 // writes its ratios (kListingRatio: truncated, capped at >1:10,000,000); "-" for none.
 std::string length_ratio_text(double ratio) {
@@ -475,11 +471,11 @@ Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
   j["beta0"] = b.beta0;
   j["lambda0"] = b.lambda0;
   j["critical_w"] = b.critical_w;
-  j["critical_tau"] = number_or_null(s.tests.tau_critical);
+  j["critical_tau"] = value_or_null(s.tests.tau_critical);
   j["q"] = b.q;
   j["alpha_q"] = b.alpha_q;
   j["critical_q"] = b.critical_q;
-  j["critical_f"] = number_or_null(s.tests.f_critical);
+  j["critical_f"] = value_or_null(s.tests.f_critical);
   j["readings_tested"] = s.tests.testable_count();
   j["rejected_first_round"] = s.tests.rejected_count();
   j["expected_rejections"] = s.tests.expected_rejections();
@@ -507,7 +503,7 @@ Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
            {"critical_value", x.critical},
            {"p_value", x.p_value},
            {"p_value_family", x.p_value_family},
-           {"f_statistic", number_or_null(x.f_statistic)},
+           {"f_statistic", value_or_null(x.f_statistic)},
            {"blunder_north_m", x.blunder[0]},
            {"blunder_east_m", x.blunder[1]},
            {"blunder_up_m", x.blunder[2]},
@@ -540,7 +536,7 @@ Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
     r["leg"] = t.leg_number;
     r["testable"] = t.testable;
     r["statistic"] = t.testable ? Json(t.statistic) : Json(nullptr);
-    r["f_statistic"] = t.testable ? number_or_null(t.f_statistic) : Json(nullptr);
+    r["f_statistic"] = t.testable ? value_or_null(t.f_statistic) : Json(nullptr);
     r["rejected"] = t.rejected;
     r["blunder_north_m"] = t.blunder[0];
     r["blunder_east_m"] = t.blunder[1];
@@ -554,11 +550,11 @@ Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
                            {"from", d.from_ssn},
                            {"to", d.to_ssn},
                            {"component", to_string(d.component)},
-                           {"w", number_or_null(d.w)},
-                           {"tau", number_or_null(d.tau)},
+                           {"w", value_or_null(d.w)},
+                           {"tau", value_or_null(d.tau)},
                            {"w_rejected", d.w_rejected},
                            {"tau_rejected", d.tau_rejected},
-                           {"mdb_m", number_or_null(d.mdb)}});
+                           {"mdb_m", value_or_null(d.mdb)}});
   }
   j["differences"] = std::move(differences);
   return j;

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <vector>
 
+#include "inertc/deck/angle.hpp"
 #include "inertc/report/format.hpp"
 
 namespace inertc {
@@ -28,7 +29,6 @@ std::string stations_csv(const NetworkMap& map) {
       "ssn,name,role,latitude_deg,longitude_deg,latitude_dms,longitude_dms,elevation_m,"
       "shift_north_m,shift_east_m,shift_up_m,sd_north_m,sd_east_m,sd_up_m,cov_north_east_m2,"
       "ellipse95_semi_major_m,ellipse95_semi_minor_m,ellipse95_azimuth_deg\n";
-  const auto degrees = [](double radians) { return radians * 180.0 / std::numbers::pi; };
   for (const MapStation& m : map.stations) {
     const AdjustedStation& s = m.adjusted;
     // The columns' names promise 95 %, at every CONFIDENCE (the maps draw the level in force).

@@ -12,16 +12,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "inertc/deck/angle.hpp"
+
 namespace inertc {
 
 namespace {
-
-double degrees(double radians) {
-  return radians * 180.0 / std::numbers::pi;
-}
-double radians(double degrees) {
-  return degrees * std::numbers::pi / 180.0;
-}
 
 /// The name in capitals with every blank, '-', '_' and '.' removed: "NORTH AMERICAN DATUM-27"
 /// and "North_American_Datum_1927" become NORTHAMERICANDATUM27 and NORTHAMERICANDATUM1927.

@@ -172,8 +172,8 @@ Course grid_course(int lines) {
   c.title = "GRID OF " + std::to_string(lines) + " X " + std::to_string(lines) +
             " TRAVERSE LINES (SIMULATED)";
   const double spacing = 4000.0;  // metres between neighbouring stations
-  const double lat0 = 33.0 * std::numbers::pi / 180.0;
-  const double lon0 = -112.0 * std::numbers::pi / 180.0;
+  const double lat0 = radians(33.0);
+  const double lon0 = radians(-112.0);
   const MetresPerRadian radii = c.ellipsoid.metres_per_radian(lat0);
   const double dlat = spacing / radii.latitude;
   const double dlon = spacing / radii.longitude;
@@ -271,9 +271,8 @@ struct Visit {
 double flight_time(const Station& from, const Station& to, const Course& course,
                    const FieldTiming& timing) {
   double distance = 0.0;
-  course.ellipsoid.geodesic().Inverse(
-      from.latitude * 180.0 / std::numbers::pi, from.longitude * 180.0 / std::numbers::pi,
-      to.latitude * 180.0 / std::numbers::pi, to.longitude * 180.0 / std::numbers::pi, distance);
+  course.ellipsoid.geodesic().Inverse(degrees(from.latitude), degrees(from.longitude),
+                                      degrees(to.latitude), degrees(to.longitude), distance);
   const double flying = std::round(distance / timing.speed);
   const double stops = std::max(0.0, std::ceil(flying / timing.zupt_interval) - 1.0);
   return flying + stops * timing.zupt_duration;

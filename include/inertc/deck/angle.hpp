@@ -5,9 +5,24 @@
 /// listing's `DD MM SS.sssss` columns so that a card and a listing never disagree on a digit or
 /// a hemisphere.
 
+#include <numbers>
 #include <string>
 
 namespace inertc {
+
+/// Radians in a degree, rounded once: both conversions below use it, so that every stage turns
+/// an angle into degrees alike and two outputs of one angle never differ in a last digit.
+inline constexpr double kRadiansPerDegree = std::numbers::pi / 180.0;
+
+/// Degrees from radians.
+[[nodiscard]] constexpr double degrees(double radians) {
+  return radians / kRadiansPerDegree;
+}
+
+/// Radians from degrees, as the deck's angle fields are read (card.hpp).
+[[nodiscard]] constexpr double radians(double degrees) {
+  return degrees * kRadiansPerDegree;
+}
 
 /// An angle split into degrees, minutes and seconds, rounded to 1e-5 arc-second first so that
 /// the rounding carries into minutes and degrees (59.999996" becomes the next minute).

@@ -38,6 +38,12 @@ namespace inertc {
 /// Longitude (radians, positive east) as `DDD MM SS.sssss H`, H = E or W: 17 characters.
 [[nodiscard]] std::string longitude_dms(double radians);
 
+/// `text` with its ASCII letters in capitals, as the listing's summary prints the reasons and
+/// stops that come in lower-case words (no locale: the same bytes everywhere).
+[[nodiscard]] std::string in_capitals(std::string text);
+/// `text` with its ASCII letters in lower case, as the figures' file names are made.
+[[nodiscard]] std::string in_lower_case(std::string text);
+
 /// `text` with the characters that XML and HTML treat as markup (& < > ") escaped as
 /// entities, for the KML and the figures' index page.
 [[nodiscard]] std::string markup_escaped(std::string_view text);

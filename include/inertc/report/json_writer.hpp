@@ -13,8 +13,11 @@
 /// results_json() assembles the document from the parts below; a new result adds its member
 /// there (run_results.hpp says how), and README.md documents it.
 
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
+#include <type_traits>
 #include <vector>
 
 #include "inertc/adjustment/accuracy.hpp"
@@ -28,6 +31,18 @@
 namespace inertc {
 
 using Json = nlohmann::ordered_json;
+
+/// The one null rule of every document: a number that is not finite (an unbounded ratio, a
+/// bound no test reached) is written as null, as is a member that has no value.
+[[nodiscard]] inline Json value_or_null(double value) {
+  return std::isfinite(value) ? Json(value) : Json(nullptr);
+}
+template <typename T>
+[[nodiscard]] Json value_or_null(const std::optional<T>& value) {
+  if (!value) return nullptr;
+  if constexpr (std::is_floating_point_v<T>) return value_or_null(static_cast<double>(*value));
+  return Json(*value);
+}
 
 /// What the deck holds: title, ellipsoid, counts, allocation, options in force.
 [[nodiscard]] Json deck_json(const Deck& deck);
