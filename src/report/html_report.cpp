@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "inertc/deck/angle.hpp"
+#include "inertc/deck/observation_model.hpp"
 #include "inertc/deck/version.hpp"
 #include "inertc/report/format.hpp"
 #include "inertc/report/json_writer.hpp"
@@ -114,23 +115,296 @@ std::string cell(std::string_view key, const Json& v, const Links& links) {
   return fmt::format("<td{}>{}</td>", right ? " class=\"n\"" : "", value_text(key, v, links));
 }
 
-// "sd_north_m" -> "sd north (m)".
-std::string heading(std::string_view key) {
+// The listing's words for a JSON member, as the printed section heads its column (units in
+// the heading, as the listing writes them). A member is looked up as "table|member" first
+// (the table's id: "number" is the ITERATION of section 4 and the OBS. NO. of section 8), then
+// as the member alone; the members the listing does not print get words of the same kind.
+struct Words {
+  std::string_view key;
+  std::string_view words;
+};
+constexpr std::array kWords = std::to_array<Words>({
+    // Stations (section 6) and their ellipses.
+    {"ssn", "SSN"},
+    {"name", "NAME"},
+    {"latitude_deg", "LATITUDE (DEG)"},
+    {"longitude_deg", "LONGITUDE (DEG)"},
+    {"elevation_m", "ELEVATION (M)"},
+    {"shift_north_m", "SHIFT NORTH (M)"},
+    {"shift_east_m", "SHIFT EAST (M)"},
+    {"shift_up_m", "SHIFT UP (M)"},
+    {"sd_north_m", "SD NORTH (M)"},
+    {"sd_east_m", "SD EAST (M)"},
+    {"sd_up_m", "SD UP (M)"},
+    {"held", "HELD"},
+    {"new", "NEW"},
+    {"semi_major_m", "SEMI-MAJOR (M)"},
+    {"semi_minor_m", "SEMI-MINOR (M)"},
+    {"azimuth_deg", "AZIMUTH (DEG)"},
+    {"semi_major_95_m", "95% MAJOR (M)"},
+    {"semi_minor_95_m", "95% MINOR (M)"},
+    {"up_95_m", "95% UP (M)"},
+    {"confidence_semi_major_m", "SEMI-MAJOR AT CONFIDENCE= (M)"},
+    {"confidence_semi_minor_m", "SEMI-MINOR AT CONFIDENCE= (M)"},
+    {"confidence_up_m", "UP AT CONFIDENCE= (M)"},
+    {"covariance_neu_m2", "COVARIANCE NORTH, EAST, UP (M**2)"},
+    // Section 1: closures and run comparisons.
+    {"leg", "LEG"},
+    {"deck_line", "DECK LINE"},
+    {"sequence", "SEQ"},
+    {"north_m", "NORTH (M)"},
+    {"east_m", "EAST (M)"},
+    {"up_m", "UP (M)"},
+    {"length_m", "LENGTH (M)"},
+    {"ppm", "PPM"},
+    {"run", "RUN"},
+    {"forward_leg", "FORWARD"},
+    {"reverse_leg", "REVERSE"},
+    // Section 3.
+    {"method", "METHOD"},
+    {"factor_nonzeros", "FACTOR NON-ZEROS"},
+    {"flops", "OPERATIONS (FLOPS)"},
+    {"unknowns", "UNKNOWNS"},
+    {"nonzeros", "NON-ZEROS OF THE NORMAL MATRIX"},
+    {"profile", "PROFILE"},
+    {"half_bandwidth", "HALF-BANDWIDTH"},
+    {"before", "BEFORE"},
+    {"after", "AFTER"},
+    {"covariance_factor", "FACTOR AT THE SOLUTION"},
+    {"requested", "ORDER="},
+    {"banker", "BANKER"},
+    // Section 4.
+    {"iteration-log|number", "ITERATION"},
+    {"largest_correction_m", "LARGEST CORRECTION (M)"},
+    {"largest_unknown", "OF THE UNKNOWN"},
+    {"largest_unknown_id", "UNKNOWN"},
+    {"kind", "KIND"},
+    {"component", "COMPONENT"},
+    {"category", "CATEGORY"},
+    {"vtpv", "VTPV"},
+    {"degrees_of_freedom", "DF"},
+    {"variance_of_unit_weight", "VARIANCE OF UNIT WEIGHT"},
+    {"converged", "CONVERGED"},
+    {"iterations", "ITERATIONS"},
+    // Section 5.
+    {"scheme", "SCHEME"},
+    {"observations", "ALL OBSERVATIONS (N)"},
+    {"observation_counts", "OBSERVATIONS"},
+    {"inertial_differences", "INERTIAL COORDINATE DIFFERENCES (EQ. 3.2)"},
+    {"held_coordinates", "HELD-COORDINATE OBSERVATIONS (*FX*)"},
+    {"parameter_weights", "PARAMETER WEIGHTS (*PW*)"},
+    {"statistics|unknowns", "ALL UNKNOWNS (U)"},
+    {"unknown_counts", "UNKNOWNS"},
+    {"coordinates", "STATION COORDINATES"},
+    {"parameters", "SYSTEM PARAMETERS"},
+    {"statistics|degrees_of_freedom", "DEGREES OF FREEDOM (DF = N - U)"},
+    {"a_priori_variance", "A-PRIORI VARIANCE OF UNIT WEIGHT"},
+    {"chi_square", "CHI-SQUARE TEST"},
+    {"statistic", "STATISTIC"},
+    {"df", "DF"},
+    {"lower", "ACCEPTANCE INTERVAL, LOWER BOUND"},
+    {"upper", "ACCEPTANCE INTERVAL, UPPER BOUND"},
+    {"alpha", "ALPHA"},
+    {"accepted", "ACCEPTED"},
+    {"one_sided_upper", "ONE-SIDED TEST, UPPER BOUND"},
+    {"one_sided_accepted", "ONE-SIDED TEST, ACCEPTED"},
+    {"geometry", "GEOMETRY"},
+    {"poorly_determined", "POORLY DETERMINED UNKNOWNS"},
+    {"unknown", "UNKNOWN"},
+    {"unknown_id", "UNKNOWN"},
+    {"determinacy", "DETERMINACY"},
+    {"pivot_ratio", "PIVOT RATIO IN THIS ORDER"},
+    // Section 7.
+    {"parameters-parameters|number", "NUMBER"},
+    {"number", "NUMBER"},
+    {"unit", "UNIT"},
+    {"value", "VALUE"},
+    {"sd", "SD"},
+    {"value_over_sd", "VALUE/SD"},
+    {"legs", "LEGS USING IT"},
+    // Section 8.
+    {"residuals|number", "OBS. NO."},
+    {"residuals|from", "FROM SSN"},
+    {"residuals|to", "TO SSN"},
+    {"v", "V = C - O (M)"},
+    {"sd_v", "SD OF V (M)"},
+    {"v_over_sd", "V/SDV"},
+    {"redundancy", "REDUNDANCY"},
+    // Section 9.
+    {"from", "FROM"},
+    {"to", "TO"},
+    {"sd_m", "SD (M)"},
+    {"ratio_propagated", "1:A BY SD"},
+    {"shift_m", "SHIFT (M)"},
+    {"ratio_shift", "1:A BY SHIFT"},
+    {"three_sigma_m", "3 SIGMA (M)"},
+    {"sd_posterior_m", "SD, A-POSTERIORI (M)"},
+    {"ratio_propagated_posterior", "1:A BY SD, A-POSTERIORI"},
+    {"min_ratio_propagated", "MINIMUM LRA, PROPAGATED, A-PRIORI"},
+    {"min_ratio_shift", "MINIMUM LRA, FROM SHIFTS"},
+    {"min_ratio_propagated_posterior", "MINIMUM LRA, PROPAGATED, A-POSTERIORI"},
+    {"min_propagated_line", "LINE OF THE MINIMUM, PROPAGATED"},
+    {"min_shift_line", "LINE OF THE MINIMUM, FROM SHIFTS"},
+    {"fgcc_class", "FGCC ORDER AND CLASS"},
+    {"length_relative_accuracies", "LENGTH RELATIVE ACCURACIES"},
+    {"relative_ellipses", "RELATIVE ERROR ELLIPSES"},
+    {"error_ellipses", "ERROR ELLIPSES"},
+    {"network_cm", "NETWORK (CM)"},
+    {"local_cm", "LOCAL (CM)"},
+    // Section 13.
+    {"blunders-flagged|deck_line", "LINE"},
+    {"blunders-readings|deck_line", "LINE"},
+    {"blunders-suspects|deck_line", "LINE"},
+    {"blunders-rounds|deck_line", "LINE"},
+    {"blunders-flagged|statistic", "T(Q=3)"},
+    {"blunders-readings|statistic", "T(Q=3)"},
+    {"blunders-suspects|statistic", "T(Q=3)"},
+    {"round", "ROUND"},
+    {"critical_value", "CRITICAL"},
+    {"p_value", "P"},
+    {"p_value_family", "P (LIST)"},
+    {"f_statistic", "F"},
+    {"blunder_north_m", "NORTH (M)"},
+    {"blunder_east_m", "EAST (M)"},
+    {"blunder_up_m", "UP (M)"},
+    {"blunder_sd_m", "SD (M)"},
+    {"north", "NORTH"},
+    {"east", "EAST"},
+    {"up", "UP"},
+    {"left_out", "LEFT OUT"},
+    {"testable", "TESTABLE"},
+    {"rejected", "REJECTED"},
+    {"w", "W"},
+    {"tau", "TAU"},
+    {"w_rejected", "W REJECTED"},
+    {"tau_rejected", "TAU REJECTED"},
+    {"alpha0", "ALPHA0 (PER DIFFERENCE)"},
+    {"beta0", "BETA0"},
+    {"lambda0", "LAMBDA0"},
+    {"critical_w", "W-TEST OF A DIFFERENCE (BAARDA), |W| >"},
+    {"critical_tau", "TAU-TEST OF A DIFFERENCE (POPE), |TAU| >"},
+    {"q", "Q"},
+    {"alpha_q", "LEVEL OF THE T(Q=3) TEST"},
+    {"critical_q", "T(Q=3) TEST OF A READING (TEUNISSEN), T >"},
+    {"critical_f", "ITS F FORM (A-POSTERIORI VARIANCE), F >"},
+    {"readings_tested", "READINGS TESTED"},
+    {"rejected_first_round", "REJECTED IN THE FIRST ROUND"},
+    {"expected_rejections", "EXPECTED WITHOUT BLUNDERS"},
+    {"snoop", "SNOOP="},
+    {"level", "LEVEL"},
+    {"mode", "SNOOPLEVEL="},
+    {"alpha_family", "ALPHAF"},
+    {"alpha_reading", "PER READING"},
+    {"per_reading_alpha_q", "PER READING (B-METHOD), LEVEL"},
+    {"per_reading_critical_q", "PER READING (B-METHOD), T(Q=3) >"},
+    {"simulations", "SIMULATIONS"},
+    {"suspect_limit", "SUSPECT LIMIT"},
+    {"suspects", "SUSPECT READINGS"},
+    {"stopped", "STOPPED"},
+    {"without_suspects", "WITHOUT THE SUSPECTS"},
+    {"flagged", "FLAGGED, NOT SUSPECT"},
+    {"readings", "READING STATISTICS"},
+    {"differences", "DIFFERENCES (W- AND TAU-TESTS)"},
+    // Section 14.
+    {"reliability|deck_line", "LINE"},
+    {"mdb_m", "MDB (M)"},
+    {"mdb_north_m", "MDB NORTH (M)"},
+    {"mdb_east_m", "MDB EAST (M)"},
+    {"mdb_up_m", "MDB UP (M)"},
+    {"mdb_vector_m", "MDB VECTOR NORTH, EAST, UP (M)"},
+    {"bias_to_noise_ratio", "BIAS TO NOISE"},
+    {"external_coordinate_m", "SHIFT (M)"},
+    {"external_ssn", "SSN OF THE SHIFT"},
+    {"external_component", "COMPONENT"},
+    {"external_length_ratio", "LENGTH"},
+    {"external_line", "LINE"},
+    {"external_reliability", "EXTERNAL RELIABILITY"},
+    {"option", "EXTERNAL="},
+    {"testable_readings", "TESTABLE READINGS"},
+    {"exact_limit", "AT MOST"},
+    // Section 11: the study and the search.
+    {"study-study-schemes|variance_of_unit_weight", "VARIANCE"},
+    {"chi_square_accepted", "CHI-SQUARE"},
+    {"study-study-schemes|min_ratio_shift", "MIN RATIO (SHIFT)"},
+    {"fine", "FINE"},
+    {"coarse", "COARSE"},
+    {"probability", "PROBABILITY"},
+    {"preferred", "PREFERRED ALLOCATION"},
+    {"indistinguishable", "INDISTINGUISHABLE"},
+    {"nesting", "NESTING OF SCHEMES CHECKED FROM THE"},
+    {"confidence_set_finest", "FINEST SCHEME"},
+    {"in_confidence_set", "IN THE CONFIDENCE SET"},
+    // Section 1: the deck.
+    {"title", "TITLE"},
+    {"ellipsoid", "ELLIPSOID"},
+    {"a_m", "A (M)"},
+    {"inverse_flattening", "1/F"},
+    {"stations", "STATIONS"},
+    {"known_stations", "KNOWN STATIONS"},
+    {"new_stations", "NEW STATIONS"},
+    {"held_stations", "HELD STATIONS"},
+    {"runs", "RUNS"},
+    {"allocation", "PARAMETER ALLOCATION"},
+    {"source", "SOURCE"},
+    {"parameters_per_category", "PARAMETERS PER CATEGORY S1..S9"},
+    {"options", "OPTIONS IN FORCE"},
+    {"sd_latitude_m", "SDLAT (M)"},
+    {"sd_longitude_m", "SDLON (M)"},
+    {"sd_height_m", "SDHT (M)"},
+    {"variance", "VARIANCE="},
+    {"max_iterations", "MAXITER"},
+    {"converge_m", "CONVERGE (M)"},
+    {"order", "ORDER"},
+    {"model", "MODEL"},
+    {"t0", "T0"},
+    {"print", "PRINT"},
+    {"numbers", "NUMBERS"},
+    {"confidence", "CONFIDENCE"},
+    {"ellipses", "ELLIPSES"},
+    {"warnings", "WARNINGS"},
+    {"unobserved_stations", "STATIONS WITHOUT A READING"},
+    {"closures", "CLOSURES"},
+    {"run_comparisons", "FORWARD MINUS REVERSE"},
+});
+
+// A member's words by kWords, or, for a member it lacks, its name in capitals with its unit.
+std::string member_words(std::string_view table, std::string_view key) {
+  const std::string contextual = std::string(table) + "|" + std::string(key);
+  for (const Words& w : kWords)
+    if (w.key == contextual) return std::string(w.words);
+  for (const Words& w : kWords)
+    if (w.key == key) return std::string(w.words);
   std::string unit;
   if (ends_with(key, "_m2")) {
-    unit = " (m\u00b2)";
+    unit = " (M**2)";
     key.remove_suffix(3);
   } else if (ends_with(key, "_m")) {
-    unit = " (m)";
+    unit = " (M)";
     key.remove_suffix(2);
+  } else if (ends_with(key, "_cm")) {
+    unit = " (CM)";
+    key.remove_suffix(3);
   } else if (ends_with(key, "_deg")) {
-    unit = " (\u00b0)";
+    unit = " (DEG)";
     key.remove_suffix(4);
   }
   std::string words(key);
-  std::replace(words.begin(), words.end(), '_', ' ');
-  std::replace(words.begin(), words.end(), '.', ' ');
-  return esc(words + unit);
+  for (char& c : words) c = c == '_' ? ' ' : static_cast<char>(std::toupper(c));
+  return words + unit;
+}
+
+// A column or row heading: "profile.before" (a member of a member) is "PROFILE: BEFORE", and
+// "blunder_sd_m.north" is "SD: NORTH (M)", the unit at the end.
+std::string heading(std::string_view table, std::string_view key) {
+  const auto dot = key.find('.');
+  if (dot == std::string_view::npos) return esc(member_words(table, key));
+  std::string outer = member_words(table, key.substr(0, dot));
+  std::string unit;
+  if (const auto bracket = outer.rfind(" ("); bracket != std::string::npos && outer.back() == ')') {
+    unit = outer.substr(bracket);
+    outer.resize(bracket);
+  }
+  return esc(outer + ": " + member_words(table, key.substr(dot + 1)) + unit);
 }
 
 bool is_table(const Json& v) {
@@ -175,7 +449,7 @@ std::string object_table(std::string_view id, std::string_view caption, const Js
                      open ? " open" : "", esc(caption), rows.size());
   out += fmt::format("<table id=\"{}\" class=\"sortable\"><thead><tr>", id);
   for (const std::string& k : keys)
-    out += fmt::format("<th scope=\"col\" data-k=\"{}\">{}</th>", esc(k), heading(k));
+    out += fmt::format("<th scope=\"col\" data-k=\"{}\">{}</th>", esc(k), heading(id, k));
   out += "</tr></thead>\n<tbody>\n";
   for (const Json& row : rows) {
     out += "<tr";
@@ -208,17 +482,17 @@ std::string member_tables(std::string_view id, std::string_view caption, const J
   std::string tables;
   const auto scalar_row = [&](const std::string& key, const Json& v) {
     scalars += fmt::format("<tr data-k=\"{}\"><th scope=\"row\">{}</th>{}</tr>\n", esc(key),
-                           heading(key), cell(key, v, links));
+                           heading(id, key), cell(key, v, links));
   };
   for (const auto& [k, v] : object.items()) {
     if (is_table(v)) {
-      tables += object_table(std::string(id) + "-" + k, heading(k), v, links);
+      tables += object_table(std::string(id) + "-" + k, member_words(id, k), v, links);
     } else if (v.is_object()) {
       bool flat = std::none_of(v.begin(), v.end(), [](const Json& e) { return is_table(e); });
       if (flat) {
         for (const auto& [sub, e] : v.items()) scalar_row(k + "." + sub, e);
       } else {
-        tables += member_tables(std::string(id) + "-" + k, heading(k), v, links);
+        tables += member_tables(std::string(id) + "-" + k, member_words(id, k), v, links);
       }
     } else if (v.is_array() && v.empty()) {
       scalar_row(k, "none");
@@ -230,7 +504,7 @@ std::string member_tables(std::string_view id, std::string_view caption, const J
   if (!scalars.empty())
     out += fmt::format(
         "<table id=\"{}\" class=\"values\"><caption>{}</caption><thead><tr><th scope=\"col\">"
-        "member</th><th scope=\"col\">value</th></tr></thead>\n<tbody>\n{}</tbody></table>\n",
+        "QUANTITY</th><th scope=\"col\">VALUE</th></tr></thead>\n<tbody>\n{}</tbody></table>\n",
         id, esc(caption), scalars);
   return out + tables;
 }
@@ -242,6 +516,63 @@ std::string members(std::string_view id, std::string_view caption, const Json& o
   for (const char* k : keys)
     if (object.contains(k)) part[k] = object.at(k);
   return member_tables(id, caption, part, links);
+}
+
+// ------------------------------------------------------------------ section 2
+
+// Section 2 as the listing prints it (write_allocation): the scheme, the parameters of each
+// category and, leg by leg, the parameter number each category uses: the deck's allocation,
+// the one the adjustment used, read and not recomputed.
+std::string allocation_tables(const Deck& deck, const Json& allocation, Links& links) {
+  std::string out = members("allocation", "Parameter allocation", allocation,
+                            {"scheme", "source", "parameters"}, links);
+  const bool by_scheme = deck.allocation_source != AllocationSource::Controls;
+  const ObservationModel& model = observation_model(deck.options.model);
+  out +=
+      "<table id=\"allocation-categories\"><caption>Parameters per category</caption><thead><tr>"
+      "<th scope=\"col\">CATEGORY</th><th scope=\"col\">TERM OF EQ. 3.2</th><th scope=\"col\">"
+      "UNIT</th><th scope=\"col\">ALLOCATION (THESIS 4.3.1)</th><th scope=\"col\">PARAMETERS"
+      "</th></tr></thead>\n<tbody>\n";
+  for (int c = 0; c < kCategories; ++c) {
+    const SystemParameterTerm& term = model.term(c);
+    out += fmt::format(
+        "<tr><th scope=\"row\">{}</th><td>{}</td><td>{}</td><td>{}</td><td class=\"n\">{}</td>"
+        "</tr>\n",
+        system_parameter_name(c), esc(term.meaning), esc(term.unit),
+        esc(by_scheme ? allocation_letter_words(deck.scheme.letters[c]) : "BY *AL* RECORDS"),
+        deck.allocation.count(c));
+  }
+  out += fmt::format(
+      "<tr><th scope=\"row\" colspan=\"4\">ALL CATEGORIES</th><td class=\"n\">{}</td></tr>\n"
+      "</tbody></table>\n",
+      deck.allocation.total());
+
+  const Network& network = deck.network;
+  if (deck.allocation.leg_count() != network.legs.size()) return out;
+  std::string rows;
+  for (std::size_t i = 0; i < network.legs.size(); ++i) {
+    const Leg& leg = network.legs[i];
+    const CivilDate day = network.run_of(leg).day;
+    rows += fmt::format(
+        "<tr data-leg=\"{0}\"><td>{0}</td><td>{1}</td><td>{2:04}-{3:02}-{4:02}</td><td>{5}</td>",
+        leg.number, leg.run, day.year, day.month, day.day, direction_letter(leg.direction));
+    for (int c = 0; c < kCategories; ++c) {
+      const std::optional<int> k = deck.allocation.parameter(i, c);
+      rows += k ? fmt::format("<td>{}</td>", *k) : std::string("<td>-</td>");
+    }
+    rows += "</tr>\n";
+  }
+  std::string head =
+      "<th scope=\"col\">LEG</th><th scope=\"col\">RUN</th><th scope=\"col\">DAY</th>"
+      "<th scope=\"col\">DIR</th>";
+  for (int c = 0; c < kCategories; ++c)
+    head += fmt::format("<th scope=\"col\">{}</th>", system_parameter_name(c));
+  out += fmt::format(
+      "<details class=\"table\"{}><summary>Parameter number (within its category) used by each "
+      "leg; - : category left out ({} rows)</summary>\n<table id=\"allocation-legs\" "
+      "class=\"sortable\"><thead><tr>{}</tr></thead>\n<tbody>\n{}</tbody></table></details>\n",
+      network.legs.size() <= kOpenRows ? " open" : "", network.legs.size(), head, rows);
+  return out;
 }
 
 // ------------------------------------------------------------------ the summary
@@ -318,7 +649,7 @@ std::string summary_section(const Deck& deck, const RunResults& results, const L
   }
   return fmt::format(
       "<section id=\"summary\"><h2>0. Summary</h2>\n<p>{}</p>\n<table class=\"summary\">"
-      "<thead><tr><th scope=\"col\">item</th><th scope=\"col\">result</th></tr></thead>\n"
+      "<thead><tr><th scope=\"col\">ITEM</th><th scope=\"col\">RESULT</th></tr></thead>\n"
       "<tbody>\n{}</tbody></table>\n</section>\n",
       intro, rows);
 }
@@ -581,6 +912,11 @@ figure { margin: 1em 0; } figure img { max-width: 100%; border: 1px solid #ddd; 
   table { break-inside: auto; }
   tr, th, td { break-inside: avoid; page-break-inside: avoid; }
   thead { display: table-header-group; }
+  /* A wide table (section 14 has 17 columns) fits the width of A4 and letter in smaller type
+     and with less padding: the paper cuts what runs past its edge. */
+  th, td { padding: 1px 3px; }
+  table:has(thead th:nth-child(10)) { font-size: 7.5pt; }
+  table:has(thead th:nth-child(14)) { font-size: 6.5pt; }
   thead th { position: static; }
   details > summary { list-style: none; }
   details::details-content { content-visibility: visible; display: contents; }
@@ -732,8 +1068,7 @@ std::string html_report(const Deck& deck, const RunResults& results, const HtmlC
                                     members("warnings", "Warnings", document,
                                             {"warnings", "unobserved_stations"}, links));
   section(Section::ParameterAllocation,
-          member_tables("allocation", "Parameter allocation",
-                        document.at("deck").value("allocation", empty), links));
+          allocation_tables(deck, document.at("deck").value("allocation", empty), links));
   section(Section::Reordering,
           member_tables("ordering", "Reordering", adjustment.value("ordering", empty), links));
   section(
@@ -790,7 +1125,7 @@ std::string html_report(const Deck& deck, const RunResults& results, const HtmlC
   {
     std::string end =
         "<table id=\"not-printed\"><caption>Sections not printed</caption><thead><tr>"
-        "<th scope=\"col\">section</th><th scope=\"col\">why</th></tr></thead>"
+        "<th scope=\"col\">SECTION</th><th scope=\"col\">WHY</th></tr></thead>"
         "<tbody>\n";
     for (const auto& [s, why] : skipped)
       end += fmt::format("<tr><td class=\"n\">{}</td><td>{}: {}</td></tr>\n", static_cast<int>(s),

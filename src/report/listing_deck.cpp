@@ -161,9 +161,7 @@ void write_deck_summary(Listing& listing, const Deck& deck, std::string_view dec
   if (deck.options.prints(PrintSection::Echo) && !deck_text.empty()) write_echo(listing, deck_text);
 }
 
-namespace {
-
-std::string_view letter_meaning(AllocationLetter letter) {
+std::string_view allocation_letter_words(AllocationLetter letter) {
   switch (letter) {
     case AllocationLetter::A:
       return "A  ONE SET PER LEG";
@@ -182,6 +180,8 @@ std::string_view letter_meaning(AllocationLetter letter) {
   }
   return "?";
 }
+
+namespace {
 
 std::string scheme_description(const Deck& deck) {
   switch (deck.allocation_source) {
@@ -204,7 +204,7 @@ void write_category_counts(Listing& listing, const Deck& deck) {
                    "ALLOCATION (THESIS 4.3.1)", "PARAMETERS")});
   for (int c = 0; c < kCategories; ++c) {
     const std::string_view allocation =
-        by_scheme ? letter_meaning(deck.scheme.letters[c]) : "BY *AL* RECORDS";
+        by_scheme ? allocation_letter_words(deck.scheme.letters[c]) : "BY *AL* RECORDS";
     const SystemParameterTerm& term = model.term(c);
     listing.line(fmt::format("   {:<10}{:<40}{:<12}{:<38}{:>10}", system_parameter_name(c),
                              term.meaning, term.unit, allocation, deck.allocation.count(c)));

@@ -4,19 +4,26 @@
 #include <libxml/HTMLparser.h>
 #include <libxml/tree.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <memory>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "inertc/deck/deck_reader.hpp"
+#include "inertc/deck/observation_model.hpp"
 #include "inertc/quality/reading_tests.hpp"
 #include "inertc/report/html_report.hpp"
 #include "inertc/report/json_writer.hpp"
+#include "inertc/report/listing.hpp"
 #include "inertc/results/run_results.hpp"
 #include "support/run_process.hpp"
 #include "support/truth_decks.hpp"
@@ -366,4 +373,162 @@ TEST_CASE("inertc --html writes the same page twice under SOURCE_DATE_EPOCH, and
   CHECK(a.rfind("<!DOCTYPE html>", 0) == 0);
   CHECK(a == read_file(dir / "b.html"));
   fs::remove_all(dir);
+}
+
+namespace {
+
+// The headings of a table's columns, in order.
+std::vector<std::string> column_headings(xmlNode* table) {
+  std::vector<std::string> out;
+  for (xmlNode* th : elements(children(table, "thead").at(0), "th")) out.push_back(text(th));
+  return out;
+}
+
+// "LENGTH (M)" -> "LENGTH": the words, without the unit the page adds in brackets.
+std::string without_unit(const std::string& heading) {
+  const auto bracket = heading.rfind(" (");
+  return bracket != std::string::npos && heading.back() == ')' ? heading.substr(0, bracket)
+                                                               : heading;
+}
+
+}  // namespace
+
+TEST_CASE("The HTML page heads its columns in the listing's words, units in the heading",
+          "[html][regression]") {
+  const Deck deck = read_deck(arizona_text());
+  const RunResults results = compute_results(deck);
+  Page page(html_report(deck, results, {0, false, {}, {}, {}}));
+  REQUIRE(page.doc);
+  xmlDoc* doc = page.doc.get();
+
+  // Section 6 and section 8 as the listing heads them (its latitude and longitude are in
+  // degrees, minutes and seconds, the page's in decimal degrees: the unit says which).
+  CHECK(column_headings(by_id(doc, "stations")) ==
+        std::vector<std::string>{"SSN", "NAME", "LATITUDE (DEG)", "LONGITUDE (DEG)",
+                                 "ELEVATION (M)", "SHIFT NORTH (M)", "SHIFT EAST (M)",
+                                 "SHIFT UP (M)", "SD NORTH (M)", "SD EAST (M)", "SD UP (M)", "HELD",
+                                 "NEW"});
+  CHECK(column_headings(by_id(doc, "residuals")) ==
+        std::vector<std::string>{"OBS. NO.", "KIND", "LEG", "FROM SSN", "TO SSN", "COMPONENT",
+                                 "V = C - O (M)", "SD OF V (M)", "V/SDV", "REDUNDANCY",
+                                 "DECK LINE"});
+  CHECK(column_headings(by_id(doc, "parameters-parameters")) ==
+        std::vector<std::string>{"CATEGORY", "NUMBER", "UNIT", "VALUE", "SD", "VALUE/SD",
+                                 "LEGS USING IT"});
+
+  // Every heading of every table: the listing's capitals, never a JSON member's name, and,
+  // but for the members the listing does not print, words the listing itself prints.
+  const std::string listing =
+      read_file(std::string(INERTC_SOURCE_DIR) + "/tests/regression/golden/arizona.lst");
+  const std::set<std::string> not_in_the_listing{
+      "KIND",  // of an unknown or a residual: the listing's words for it are in the row
+      "OBS. NO.",
+      "FROM SSN",
+      "TO SSN",  // printed over two lines
+      "SEMI-MAJOR AT CONFIDENCE=",
+      "SEMI-MINOR AT CONFIDENCE=",
+      "UP AT CONFIDENCE=",
+      "COVARIANCE NORTH, EAST, UP",
+      "SD, A-POSTERIORI",
+      "1:A BY SD, A-POSTERIORI",
+      "ROUND",
+      "LEFT OUT",
+      "TESTABLE",
+      "REJECTED",
+      "W",
+      "TAU",
+      "W REJECTED",
+      "TAU REJECTED",
+      "MDB NORTH",
+      "MDB EAST",
+      "MDB UP",
+      "MDB VECTOR NORTH, EAST, UP",
+      "BIAS TO NOISE",
+      "SSN OF THE SHIFT",
+      "UNKNOWN: KIND",
+      "UNKNOWN: SSN",
+      "UNKNOWN: COMPONENT",
+      "UNKNOWN: CATEGORY",
+      "UNKNOWN: NUMBER",
+      "SD: NORTH",
+      "SD: EAST",
+      "SD: UP",
+      "LINE: FROM",
+      "LINE: TO",
+      "QUANTITY",
+      "ITEM",
+      "RESULT",
+      "WHY",
+      "FACTOR NON-ZEROS"};
+  std::size_t headings = 0;
+  for (xmlNode* th : elements(xmlDocGetRootElement(doc), "th")) {
+    const std::string words = text(th);
+    INFO("heading \"" << words << "\" (" << attribute(th, "data-k") << ")");
+    CHECK(words.find('_') == std::string::npos);
+    CHECK(std::none_of(words.begin(), words.end(), [](char c) { return std::islower(c); }));
+    if (attribute(th, "scope") != "col" || words.empty()) continue;
+    ++headings;
+    const std::string bare = without_unit(words);
+    CHECK((not_in_the_listing.count(bare) || listing.find(bare) != std::string::npos));
+  }
+  CHECK(headings > 150);
+}
+
+TEST_CASE("The HTML page's section 2 is the listing's: categories and the legs' parameters",
+          "[html][regression]") {
+  const Deck deck = read_deck(arizona_text());
+  const RunResults results = compute_results(deck);
+  Page page(html_report(deck, results, {0, false, {}, {}, {}}));
+  REQUIRE(page.doc);
+  xmlNode* section = by_id(page.doc.get(), "section-2");
+  REQUIRE(section);
+
+  // The listing's section 2, its leg table's rows split into words.
+  std::ostringstream printed;
+  {
+    Listing listing(printed, {deck.title, 0}, 1000000);
+    write_allocation(listing, deck);
+  }
+  std::vector<std::vector<std::string>> listed;
+  std::istringstream in(printed.str());
+  bool legs = false;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::vector<std::string> row{std::istream_iterator<std::string>(words), {}};
+    if (row.size() == 4 + kCategories && row.front() == "LEG")
+      legs = true;
+    else if (legs && row.size() == 4 + kCategories)
+      listed.push_back(row);
+  }
+  REQUIRE(listed.size() == deck.network.legs.size());
+
+  xmlNode* table = by_id(page.doc.get(), "allocation-legs");
+  REQUIRE(table);
+  CHECK(column_headings(table) == std::vector<std::string>{"LEG", "RUN", "DAY", "DIR", "S1", "S2",
+                                                           "S3", "S4", "S5", "S6", "S7", "S8",
+                                                           "S9"});
+  const auto rows = children(tbody(table), "tr");
+  REQUIRE(rows.size() == listed.size());
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    std::vector<std::string> cells;
+    for (xmlNode* td : children(rows[r], "td")) cells.push_back(text(td));
+    INFO("leg row " << r);
+    CHECK(cells == listed[r]);
+  }
+
+  // The categories: the parameters of each as the JSON counts them (and the listing prints).
+  xmlNode* categories = by_id(page.doc.get(), "allocation-categories");
+  REQUIRE(categories);
+  const nlohmann::ordered_json document = results_json(deck, results, false);
+  const auto& counts = document.at("deck").at("allocation").at("parameters_per_category");
+  const auto category_rows = children(tbody(categories), "tr");
+  REQUIRE(category_rows.size() == kCategories + 1);
+  for (int c = 0; c < kCategories; ++c) {
+    const auto cells = children(category_rows[c], "td");
+    REQUIRE(cells.size() == 4);
+    CHECK(text(children(category_rows[c], "th").at(0)) == system_parameter_name(c));
+    CHECK(text(cells.back()) == std::to_string(counts.at(c).get<int>()));
+  }
+  CHECK(text(children(category_rows.back(), "td").at(0)) ==
+        std::to_string(document.at("deck").at("allocation").at("parameters").get<int>()));
 }

@@ -12,7 +12,10 @@
 ///
 /// What the page holds (docs/LISTING.md, "The HTML page"):
 ///  - `<section id="summary">`, then one `<section id="section-N">` per printed section N of
-///    the listing, each with `<table>`s whose columns are the JSON members (`<th data-k>`);
+///    the listing, each with `<table>`s whose columns are the JSON members (`<th data-k>`),
+///    headed in the listing's words with the unit in the heading; section 2 also has the
+///    listing's table of the parameter number each category uses, leg by leg (from the deck's
+///    allocation, as write_allocation() prints it);
 ///  - station rows `<tr data-ssn>` (section 6, id `station-SSN`), reading rows `<tr id="line-N">`
 ///    (N the deck line: section 14's rows, or section 8's first row of the line without it);
 ///  - the network map as inline SVG (stations, held stations, legs by direction, the ellipses at

@@ -115,6 +115,10 @@ void write_deck_summary(Listing& listing, const Deck& deck, std::string_view dec
 /// §4.3.1) and, leg by leg, the parameter number each category uses.
 void write_allocation(Listing& listing, const Deck& deck);
 
+/// An allocation letter with its meaning as section 2 prints it ("D  ONE SET PER DAY"); the
+/// HTML page's section 2 shows the same words.
+[[nodiscard]] std::string_view allocation_letter_words(AllocationLetter letter);
+
 /// Everything `inertc --check` prints before the end: sections 1 and 2; 3-11 skipped.
 void write_check_sections(Listing& listing, const Deck& deck, std::string_view deck_text = {});
 
