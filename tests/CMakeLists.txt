@@ -99,6 +99,15 @@ add_test(NAME html_page_in_chromium
                  "${CMAKE_CURRENT_BINARY_DIR}/html-page")
 set_tests_properties(html_page_in_chromium PROPERTIES LABELS "regression;browser"
                      SKIP_RETURN_CODE 77 TIMEOUT 1500)
+# The same page printed by Chromium, on letter (--print-to-pdf) and on A4, and read back by
+# poppler's pdftotext (Debian poppler-utils, a test dependency): no table row cut between two
+# pages, no cell past the paper's edge, every carried-over table's heading repeated.
+add_test(NAME html_page_printed_whole
+         COMMAND ${INERTC_SYSTEM_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/browser/check_html_print.py"
+                 "$<TARGET_FILE:inertc>" "${PROJECT_SOURCE_DIR}/data"
+                 "${CMAKE_CURRENT_BINARY_DIR}/html-print")
+set_tests_properties(html_page_printed_whole PROPERTIES LABELS "regression;browser"
+                     SKIP_RETURN_CODE 77 TIMEOUT 1800)
 
 # Benchmarks (label bench, excluded from the default test run).
 if(INERTC_BENCH)

@@ -10,9 +10,11 @@ console message (the page logs none, so any is an error); the DOM Chromium dumps
 summary, every section the page lists, one data-ssn row per station of the JSON and the map; the
 page's script ran (it titles the sortable headings); a screenshot 1280 px wide is not blank;
 the planted deck's suspect line is named in the summary and its link resolves to a row; and
-Chromium prints the Arizona page to a PDF of several pages. (With scripts off Chromium's
---dump-dom and --screenshot give nothing, as they run scripts themselves; the page's content
-without scripts is what html5lib, and libxml2 in test_html_report.cpp, read from the file.)
+Chromium prints the Arizona page to a PDF of several pages. With the page's scripts off
+(Chromium's --dump-dom runs script itself and gives nothing then, so the DOM is read over the
+DevTools protocol, cdp_pipe.py), the document Chromium built holds the same summary, sections,
+tables, station rows and map: nothing of the page is made by its script, which did not run.
+(check_html_print.py prints the page and checks that no table row is cut.)
 
 Exit 77 (CTest's skip) with a message when no Chromium or no html5lib is installed: Debian
 `chromium` and `python3-html5lib`, test dependencies in cmake/debian-packages.txt.
@@ -27,6 +29,9 @@ import subprocess
 import sys
 import tempfile
 import zlib
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cdp_pipe  # noqa: E402
 
 SKIP = 77
 
@@ -134,6 +139,51 @@ def png_is_not_blank(path, width):
     return len(pixels) > 8 and w == width, w
 
 
+def content(tree):
+    """What the page shows, element by element: the summary's text, the ids of the sections,
+    each table's id, headings and rows (the text of every cell), the station rows and the
+    map's stations and ellipses."""
+    def words(e):
+        return " ".join("".join(e.itertext()).split())
+    ids = {e.get("id"): e for e in tree.iter() if e.get("id")}
+    summary = words(ids["summary"]) if "summary" in ids else None
+    sections = sorted(i for i in ids if i.startswith("section-"))
+    tables = [(t.get("id"), [words(th) for th in t.iter("th")],
+               [[words(c) for c in tr if c.tag in ("td", "th")] for tr in t.iter("tr")])
+              for t in tree.iter("table")]
+    stations = sorted(tr.get("data-ssn") for tr in tree.iter("tr") if tr.get("data-ssn"))
+    svg = ids.get("network-map")
+    drawn = (len([a for a in svg.iter() if a.get("data-ssn")]),
+             len([e for e in svg.iter() if e.tag.endswith("ellipse")])) if svg is not None \
+        else None
+    return summary, sections, tables, stations, drawn
+
+
+def check_without_scripts(work, label, page, scripted_tree, station_count):
+    """The page loaded with its scripts off shows what it shows with them on."""
+    with cdp_pipe.Browser(CHROMIUM, FLAGS + ["--window-size=1280,1024"], work, 300) as browser:
+        browser.open(page, scripts=False)
+        dom = browser.dom()
+    tree = html5lib.parse(dom, namespaceHTMLElements=False)
+    check(not any(th.get("title") for th in tree.iter("th")),
+          label + ", scripts off: the page's script did not run (no heading titled)")
+    summary, sections, tables, stations, drawn = content(tree)
+    with_scripts = content(scripted_tree)
+    check(summary and summary == with_scripts[0],
+          label + ", scripts off: the summary, as with scripts (%d characters)"
+          % len(summary or ""))
+    check(len(sections) >= 8 and sections == with_scripts[1],
+          label + ", scripts off: the %d sections" % len(sections))
+    # Headings and rows cell by cell; the script's sorting titles are attributes, not text.
+    check(tables == with_scripts[2] and len(tables) > 10,
+          label + ", scripts off: the %d tables, every heading and cell as with scripts (%d rows)"
+          % (len(tables), sum(len(t[2]) for t in tables)))
+    check(len(stations) == station_count and stations == with_scripts[3],
+          label + ", scripts off: one data-ssn row per station (%d)" % len(stations))
+    check(drawn is not None and drawn == with_scripts[4] and drawn[0] >= station_count,
+          label + ", scripts off: the map, its stations and ellipses %s" % (drawn,))
+
+
 def check_page(work, label, page, json_path, planted_line=None, pdf=False):
     print("--- " + label + ": " + page)
     source = open(page, "rb").read()
@@ -165,6 +215,7 @@ def check_page(work, label, page, json_path, planted_line=None, pdf=False):
           label + ": the network map, an ellipse per station")
     check(any(th.get("title") == "sort by this column" for th in tree.iter("th")),
           label + ": the page's script ran")
+    check_without_scripts(work, label, page, tree, len(stations))
     if planted_line is not None:
         target = "#line-%d" % planted_line
         summary_links = [a for a in ids["summary"].iter("a") if a.get("href") == target]
