@@ -13,15 +13,20 @@
 // 0 skips a part; `undisturbed`: the held stations at their true coordinates, the adjustment's
 // model exact).
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/program/program.hpp"
 #include "inertc/simulator/simulator.hpp"
+#include "inertc/solve/ordering.hpp"
 #include "inertc/study/allocation_search.hpp"
+#include "inertc/study/study.hpp"
 #include "support/truth_decks.hpp"
 
 using namespace inertc;
@@ -36,6 +41,27 @@ using inertc::test::simulated_course;
 // disturb_control false), so that the adjustment's model is the simulation's exactly.
 bool undisturbed = false;
 
+constexpr double kLevels[3] = {0.01, 0.05, 0.10};
+
+// The Wilson score interval (95 %) of a binomial proportion k / n.
+std::pair<double, double> wilson(int k, int n) {
+  const double z = 1.959964, p = static_cast<double>(k) / n;
+  const double centre = (p + z * z / (2.0 * n)) / (1.0 + z * z / n);
+  const double half = z * std::sqrt(p * (1.0 - p) / n + z * z / (4.0 * n * n)) / (1.0 + z * z / n);
+  return {centre - half, centre + half};
+}
+
+// The Kolmogorov-Smirnov distance of a sample from the uniform distribution on [0, 1]: under
+// H0 the F-test's distribution function value at its statistic is uniform.
+double ks_uniform(std::vector<double> u) {
+  std::sort(u.begin(), u.end());
+  double d = 0.0;
+  const double n = static_cast<double>(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i)
+    d = std::max({d, (static_cast<double>(i) + 1.0) / n - u[i], u[i] - static_cast<double>(i) / n});
+  return d;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,6 +74,12 @@ int main(int argc, char** argv) {
   bool ok = true;
   if (decks > 0) {
     int inside = 0, done = 0, skipped = 0;
+    // The truth's own F-test against AAAAAAAAA by the rigorous adjustments of both (the
+    // finest's is the rule's), independent of the screen: it tells a miss that is the F-test's
+    // own false alarm (exactly rejected) from one the screen makes (not rejected exactly).
+    int exact_rejected = 0, exact_failed = 0, screen_out = 0, screen_in = 0;
+    std::vector<double> probabilities;  // F(DF - DF1, DF1) distribution function at F
+    int levels[3] = {0, 0, 0};          // exactly rejected at 0.01, 0.05, 0.10
     for (std::uint64_t seed = first_seed; done < decks; ++seed) {
       const std::string truth = drawn_truth(seed);
       const Deck deck = simulated_course("arizona", seed, truth, "DCA", !undisturbed);
@@ -58,7 +90,8 @@ int main(int argc, char** argv) {
       }
       const AllocationScreen screen(deck, *stations);
       const SchemeCode t = *SchemeCode::parse(truth);
-      if (screen.screen(t).singular) {
+      const ScreenedScheme s = screen.screen(t);
+      if (s.singular) {
         ++skipped;
         continue;
       }
@@ -68,18 +101,60 @@ int main(int argc, char** argv) {
         ++skipped;
         continue;
       }
-      inside += in_confidence_set(deck, screen, *rule, t) ? 1 : 0;
+      const bool in = in_confidence_set(deck, screen, *rule, t);
+      inside += in ? 1 : 0;
       ++done;
+      // As the search re-adjusts a scheme (readjust in allocation_search.cpp).
+      const AdjustmentResult exact =
+          adjust(scheme_deck(deck, t), {.ordering = ordering_for(OrderingMethod::Amd),
+                                        .observation_statistics = false,
+                                        .ordering_figures = false});
+      if (!exact.converged) {
+        ++exact_failed;
+        std::printf("seed %llu truth %s: %s, its rigorous adjustment failed\n",
+                    static_cast<unsigned long long>(seed), truth.c_str(), in ? "in" : "OUT");
+        continue;
+      }
+      const FTest f = *rule->test(s.degrees_of_freedom, exact.vtpv);
+      probabilities.push_back(f.probability);
+      for (int l = 0; l < 3; ++l) levels[l] += f.probability > 1.0 - kLevels[l] ? 1 : 0;
+      exact_rejected += f.rejected ? 1 : 0;
+      if (in == f.rejected) (in ? screen_in : screen_out) += 1;
+      if (!in || f.rejected)
+        std::printf(
+            "seed %llu truth %s: %s the set; DF %d - %d, V'PV screened %.6g exact %.6g, bound "
+            "%.6g (screen error %.3g, real %.3g), exact F %.4f, critical %.4f: %s\n",
+            static_cast<unsigned long long>(seed), truth.c_str(), in ? "in" : "OUT of",
+            s.degrees_of_freedom, rule->finest_df, s.vtpv, exact.vtpv,
+            rule->bound[static_cast<std::size_t>(s.degrees_of_freedom)], rule->screen_error,
+            std::abs(s.vtpv - exact.vtpv) / exact.vtpv, f.statistic, f.critical,
+            f.rejected == !in ? "as the exact F-test says" : "NOT as the exact F-test says");
+      std::fflush(stdout);
     }
     const double share = static_cast<double>(inside) / done;
     const bool met = std::abs(share - (1.0 - kAlpha)) <= 0.03;
+    const auto [low, high] = wilson(done - inside, done);
     std::printf(
         "calibration: the truth in the confidence set in %d of %d Arizona decks (%.1f %%; "
-        "target %.0f +- 3 %%), %d decks skipped (truth singular or no adjustment)%s: %s\n",
-        inside, done, 100.0 * share, 100.0 * (1.0 - kAlpha), skipped,
+        "target %.0f +- 3 %%; outside %.1f %%, 95 %% interval %.1f-%.1f %%), %d decks skipped "
+        "(truth singular or no adjustment)%s: %s\n",
+        inside, done, 100.0 * share, 100.0 * (1.0 - kAlpha), 100.0 * (done - inside) / done,
+        100.0 * low, 100.0 * high, skipped,
         undisturbed ? ", held stations undisturbed"
                     : ", held stations off their truth by their published errors",
         met ? "met" : "MISSED");
+    const int n = static_cast<int>(probabilities.size());
+    std::printf(
+        "the truth's exact F-test against AAAAAAAAA (rigorous adjustments of both) on %d decks "
+        "(%d failed): rejected in %d (%.1f %%) at %.2f; the set disagrees with it in %d (out "
+        "though not rejected: the screen) and %d (in though rejected)\n",
+        n, exact_failed, exact_rejected, 100.0 * exact_rejected / n, kAlpha, screen_out, screen_in);
+    std::printf(
+        "its rejection fractions at 0.01 / 0.05 / 0.10: %.3f / %.3f / %.3f; Kolmogorov-Smirnov "
+        "distance of F's distribution function values from uniform (F(DF - DF1, DF1) exact): "
+        "%.3f (5 %% critical value %.3f)\n",
+        static_cast<double>(levels[0]) / n, static_cast<double>(levels[1]) / n,
+        static_cast<double>(levels[2]) / n, ks_uniform(probabilities), 1.358 / std::sqrt(n));
     ok = ok && met;
   }
   if (seeds > 0) {
