@@ -751,14 +751,8 @@ bool in_confidence_set(const Deck& deck, const AllocationScreen& screen, const C
                        const SchemeCode& scheme) {
   const ScreenedScheme s = screen.screen(scheme);
   if (s.singular || s.degrees_of_freedom <= 0) return false;
-  switch (rule.screened(s.degrees_of_freedom, s.vtpv)) {
-    case ConfidenceRule::Verdict::Inside:
-      return true;
-    case ConfidenceRule::Verdict::Outside:
-      return false;
-    case ConfidenceRule::Verdict::Undecided:
-      break;
-  }
+  // One scheme is one rigorous adjustment: decided by its exact V'PV (the F-test of §3.3.1
+  // itself), never by the screen's, whose error the probes' allowance does not bound.
   const ExactAdjustment exact = exact_adjustment(deck, scheme);
   return rule.inside(s.degrees_of_freedom, exact.vtpv ? *exact.vtpv : s.vtpv);
 }
@@ -773,15 +767,64 @@ void note_error(ConfidenceSet& set, double screened, const ExactAdjustment& exac
 // The confidence set of a slice from its screening: the undecided schemes decided by their
 // rigorous adjustments (a failed one by its screened V'PV against the bound itself), then the
 // most parsimonious members adjusted rigorously and put in order.
+// Letters that allocate a category alike on the deck's legs (on a small network several do:
+// one run of one day makes B, D and F one set), so that schemes equal up to such letters are
+// one adjustment (§4.3.1: a scheme is its allocation), adjusted once.
+class LetterClasses {
+ public:
+  explicit LetterClasses(const Network& network) {
+    std::array<Allocation, kSearchLetters> uniform;
+    for (int l = 0; l < kSearchLetters; ++l)
+      uniform[static_cast<std::size_t>(l)] =
+          allocate(uniform_scheme(static_cast<AllocationLetter>(l)), network);
+    for (int c = 0; c < kCategories; ++c)
+      for (int l = 0; l < kSearchLetters; ++l) {
+        int same = l;
+        for (int k = 0; k < l && same == l; ++k) {
+          bool equal = true;
+          for (std::size_t leg = 0; leg < uniform[0].leg_count() && equal; ++leg)
+            equal = uniform[static_cast<std::size_t>(k)].parameter(leg, c) ==
+                    uniform[static_cast<std::size_t>(l)].parameter(leg, c);
+          if (equal) same = k;
+        }
+        canonical_[static_cast<std::size_t>(c)][static_cast<std::size_t>(l)] = same;
+      }
+  }
+  // The search index of the scheme with every letter replaced by the first of its class.
+  [[nodiscard]] std::uint64_t key(const SchemeCode& scheme) const {
+    std::uint64_t index = 0;
+    for (int c = 0; c < kCategories; ++c)
+      index = index * kSearchLetters +
+              static_cast<std::uint64_t>(canonical_[static_cast<std::size_t>(
+                  c)][static_cast<std::size_t>(scheme.letters[static_cast<std::size_t>(c)])]);
+    return index;
+  }
+
+ private:
+  std::array<std::array<int, kSearchLetters>, kCategories> canonical_{};
+};
+
+// The rigorous adjustments already made, by LetterClasses::key, kept across the widenings.
+using AdjustmentCache = std::map<std::uint64_t, ExactAdjustment>;
+
 ConfidenceSet decide(const Deck& deck, const ConfidenceRule& rule, Screening& screening,
-                     std::size_t keep, const SearchRow& finest, double alpha, unsigned threads) {
+                     std::size_t keep, const SearchRow& finest, double alpha, unsigned threads,
+                     const LetterClasses& classes, AdjustmentCache& cache) {
   ConfidenceSet set;
   set.rule = rule;
   set.undecided = screening.undecided.size();
-  std::vector<ExactAdjustment> exact(screening.undecided.size());
-  parallel_for(exact.size(), threads, [&](std::size_t i) {
-    exact[i] = exact_adjustment(deck, screening.undecided[i].scheme);
-  });
+  std::vector<std::uint64_t> keys(screening.undecided.size());
+  std::vector<std::uint64_t> fresh;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    keys[i] = classes.key(screening.undecided[i].scheme);
+    if (cache.emplace(keys[i], ExactAdjustment{}).second) fresh.push_back(keys[i]);
+  }
+  std::vector<ExactAdjustment> adjusted(fresh.size());
+  parallel_for(fresh.size(), threads,
+               [&](std::size_t i) { adjusted[i] = exact_adjustment(deck, scheme_at(fresh[i])); });
+  for (std::size_t i = 0; i < fresh.size(); ++i) cache[fresh[i]] = std::move(adjusted[i]);
+  std::vector<ExactAdjustment> exact(keys.size());
+  for (std::size_t i = 0; i < keys.size(); ++i) exact[i] = cache.at(keys[i]);
   std::vector<SearchRow> heap = std::move(screening.rows);
   std::make_heap(heap.begin(), heap.end(), ranks_before);
   std::vector<ConfidenceMember>& parsimonious = screening.parsimonious;
@@ -901,14 +944,32 @@ AllocationSearch run_allocation_search(const Deck& deck, const AllocationScreen&
     if (request.confidence_set)
       rule =
           make_confidence_rule(deck, screen, alpha, request.threads, search.confidence_set_failure);
-    Screening screening = exhaustive(screen, request.slice, request.keep, search.finest, alpha,
-                                     rule ? &*rule : nullptr, request.threads,
-                                     search.schemes_screened, search.singular);
-    if (rule)
-      search.confidence_set =
-          decide(deck, *rule, screening, request.keep, search.finest, alpha, request.threads);
-    else
-      std::sort(screening.rows.begin(), screening.rows.end(), ranks_before);
+    const LetterClasses classes(deck.network);
+    AdjustmentCache cache;
+    Screening screening;
+    for (int widenings = 0;; ++widenings) {
+      search.schemes_screened = 0;
+      search.singular = 0;
+      screening = exhaustive(screen, request.slice, request.keep, search.finest, alpha,
+                             rule ? &*rule : nullptr, request.threads, search.schemes_screened,
+                             search.singular);
+      if (!rule) {
+        std::sort(screening.rows.begin(), screening.rows.end(), ranks_before);
+        break;
+      }
+      search.confidence_set = decide(deck, *rule, screening, request.keep, search.finest, alpha,
+                                     request.threads, classes, cache);
+      // The probes' allowance is a guess at the screen's error; the schemes it left undecided,
+      // those nearest the bound, measure it where membership turns on it. While they err by
+      // more than 1 / kWideningMargin of the allowance, a scheme just outside the band could
+      // be on the wrong side of the bound: the allowance is widened to kWideningMargin times
+      // the error seen and the slice screened again (the rule is the same for every shard up
+      // to this measured allowance, which merge_sets takes the largest of).
+      const double seen = search.confidence_set->largest_error;
+      if (seen * kWideningMargin <= rule->screen_error || widenings == kMaxWidenings) break;
+      rule = ConfidenceRule::make(rule->alpha, rule->finest_df, rule->finest_vtpv,
+                                  kWideningMargin * seen, finest.observations);
+    }
     if (screening.rows.size() > request.keep) screening.rows.resize(request.keep);
     search.ranking = std::move(screening.rows);
     if (!search.ranking.empty()) search.best = 0;
@@ -1334,11 +1395,13 @@ std::optional<ConfidenceSet> merge_sets(const std::vector<ShardTable>& shards) {
                                   first.screen_error, finest.observations);
   for (const ShardTable& shard : shards) {
     const ConfidenceSet& s = *shard.set;
+    // The screen's allowance may differ: each shard widens it by the errors it measured.
     if (s.rule.alpha != first.alpha || s.rule.finest_vtpv != first.finest_vtpv ||
-        s.rule.finest_df != first.finest_df || s.rule.screen_error != first.screen_error)
+        s.rule.finest_df != first.finest_df)
       throw std::invalid_argument(
-          "the shard tables disagree on the confidence set's rule (ALPHA, the finest scheme's "
-          "exact V'PV or the screen's error): not from the same deck");
+          "the shard tables disagree on the confidence set's rule (ALPHA or the finest scheme's "
+          "exact V'PV): not from the same deck");
+    set.rule.screen_error = std::max(set.rule.screen_error, s.rule.screen_error);
     set.count += s.count;
     set.undecided += s.undecided;
     set.undecided_inside += s.undecided_inside;

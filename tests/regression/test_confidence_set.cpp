@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/deck_reader.hpp"
 #include "inertc/deck/deck_writer.hpp"
 #include "inertc/simulator/simulator.hpp"
 #include "inertc/study/allocation_search.hpp"
@@ -256,4 +257,69 @@ TEST_CASE("the README's GNU parallel recipe: 3 shards merged give the single run
     CHECK(a.at("parsimonious")[i].at("code") == b.at("parsimonious")[i].at("code"));
     CHECK(a.at("parsimonious")[i].at("exact_vtpv") == b.at("parsimonious")[i].at("exact_vtpv"));
   }
+}
+
+TEST_CASE("EXHAUSTIVE decides as the exact F-test the schemes the probes' allowance misjudged",
+          "[confidence-set]") {
+  // The tutorial deck, where the screen errs by up to 2e-3 near the bound against the probes'
+  // allowance of 3.5e-4: schemes whose screened V'PV lies beyond that allowance on the wrong
+  // side of the bound were decided by the screen alone, and wrongly (e.g. AFBACBBAF: screened
+  // 1.4e-3 above the bound, exact below it). Every sampled scheme near the bound is adjusted
+  // rigorously here and its F-test written out; the set must agree with each.
+  const Deck deck = read_deck(test::read_file(fs::path(INERTC_DATA_DIR) / "tutorial.dat"));
+  const AllocationScreen screen(deck, stations_of(deck));
+  std::string failure;
+  const auto probes = make_confidence_rule(deck, screen, 0.05, 0, failure);
+  REQUIRE(probes);
+  SearchRequest request;
+  request.mode = SearchMode::Exhaustive;
+  request.exact = 0;
+  const AllocationSearch search = run_allocation_search(deck, screen, request);
+  REQUIRE(search.confidence_set);
+  const ConfidenceSet& set = *search.confidence_set;
+  const std::set<std::uint32_t> members(set.members.begin(), set.members.end());
+  const AdjustmentResult finest = adjust(scheme_deck(deck, *SchemeCode::parse("AAAAAAAAA")));
+  REQUIRE(finest.converged);
+  // Schemes the probes' rule decides by the screen alone, within 2e-3 of the bound: every
+  // 40th of them in index order.
+  std::vector<SchemeCode> near;
+  std::uint64_t seen = 0;
+  screen.screen_all({}, [&](const ScreenedScheme& s) {
+    if (s.singular || s.degrees_of_freedom <= probes->finest_df) return;
+    const double r = s.vtpv / probes->bound[static_cast<std::size_t>(s.degrees_of_freedom)] - 1;
+    if (std::abs(r) > probes->screen_error && std::abs(r) < 2e-3 && seen++ % 40 == 0)
+      near.push_back(s.scheme);
+  });
+  int misjudged = 0;
+  for (const SchemeCode& scheme : near) {
+    const AdjustmentResult r = adjust(scheme_deck(deck, scheme));
+    REQUIRE(r.converged);
+    const bool inside = !rejected_by_hand(finest.vtpv, finest.degrees_of_freedom, r.vtpv,
+                                          r.degrees_of_freedom, 0.05);
+    const ScreenedScheme s = screen.screen(scheme);
+    misjudged += (probes->screened(s.degrees_of_freedom, s.vtpv) ==
+                  ConfidenceRule::Verdict::Inside) != inside
+                     ? 1
+                     : 0;
+    INFO(nine_letter_code(scheme) << " screened " << s.vtpv << " exact " << r.vtpv << " DF "
+                                  << r.degrees_of_freedom);
+    CHECK(inside == (members.count(static_cast<std::uint32_t>(search_index(scheme))) == 1));
+    CHECK(inside == in_confidence_set(deck, screen, *probes, scheme));
+  }
+  WARN(near.size() << " schemes near the bound checked; the probes' allowance "
+                   << probes->screen_error << " misjudged " << misjudged << "; EXHAUSTIVE's "
+                   << set.rule.screen_error << ", largest error seen " << set.largest_error);
+  // The old rule's defect is present in the sample, and the widened allowance covers what the
+  // adjustments measured.
+  CHECK(misjudged > 0);
+  CHECK(set.largest_error <= set.rule.screen_error);
+  // AFBACBBAF, the first found: the screen puts it out, its rigorous adjustment in.
+  const SchemeCode afbac = *SchemeCode::parse("AFBACBBAF");
+  const AdjustmentResult a = adjust(scheme_deck(deck, afbac));
+  REQUIRE(a.converged);
+  const ScreenedScheme sa = screen.screen(afbac);
+  CHECK(probes->screened(sa.degrees_of_freedom, sa.vtpv) == ConfidenceRule::Verdict::Outside);
+  CHECK_FALSE(
+      rejected_by_hand(finest.vtpv, finest.degrees_of_freedom, a.vtpv, a.degrees_of_freedom, 0.05));
+  CHECK(members.count(static_cast<std::uint32_t>(search_index(afbac))) == 1);
 }

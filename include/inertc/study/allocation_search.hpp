@@ -143,9 +143,9 @@ class AllocationScreen {
                                                                  double alpha, unsigned threads,
                                                                  std::string& failure);
 
-/// Whether one scheme is in the confidence set, decided as EXHAUSTIVE decides it: by its
-/// screened V'PV, or by its rigorous adjustment when the screen leaves it undecided (a failed
-/// adjustment: by the screened V'PV against the bound itself). A singular scheme is not.
+/// Whether one scheme is in the confidence set: by the F-test of its rigorous adjustment (a
+/// failed adjustment: by the screened V'PV against the bound itself), as EXHAUSTIVE decides it
+/// wherever its widened allowance covers the screen's error. A singular scheme is not.
 [[nodiscard]] bool in_confidence_set(const Deck& deck, const AllocationScreen& screen,
                                      const ConfidenceRule& rule, const SchemeCode& scheme);
 

@@ -9,7 +9,8 @@
 /// The test is that of the rigorous adjustments (exact V'PV). The screen (allocation_search.hpp)
 /// gives V'PV to a relative error `screen_error`, so a screened V'PV decides membership only when
 /// it lies further than that from the test's bound; a scheme within it is adjusted rigorously
-/// and decided by its exact V'PV.
+/// and decided by its exact V'PV. The allowance is widened until it covers the errors measured
+/// on the schemes so adjusted (kWideningMargin).
 
 #include <array>
 #include <cstddef>
@@ -56,6 +57,16 @@ inline constexpr std::size_t kRandomProbes = 32;
 inline constexpr double kScreenErrorSafety = 4.0;
 inline constexpr double kScreenErrorFloor = 1e-7;
 [[nodiscard]] double allowed_screen_error(const std::vector<double>& probe_relative_errors);
+
+/// The probes are few and seldom near the bound, where the screen errs most (on the tutorial
+/// deck by 2e-3 against a probes' allowance of 3.5e-4, wrongly excluding schemes the exact
+/// F-test keeps). EXHAUSTIVE therefore measures the error again on the schemes it adjusts
+/// (those within the allowance of the bound, and the most parsimonious members): while the
+/// largest error seen exceeds the allowance / kWideningMargin, the allowance becomes
+/// kWideningMargin times it and the slice is screened again, at most kMaxWidenings times (the
+/// listing's WARNING says when that did not suffice).
+inline constexpr double kWideningMargin = 2.0;
+inline constexpr int kMaxWidenings = 4;
 
 /// One member of the set, as the listing shows the most parsimonious ones.
 struct ConfidenceMember {
