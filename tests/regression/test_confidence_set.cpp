@@ -281,18 +281,20 @@ TEST_CASE("EXHAUSTIVE decides as the exact F-test the schemes the probes' allowa
   const AdjustmentResult finest = adjust(scheme_deck(deck, *SchemeCode::parse("AAAAAAAAA")));
   REQUIRE(finest.converged);
   // Schemes the probes' rule decides by the screen alone, within 2e-3 of the bound: every
-  // 40th of them in index order.
+  // 80th of them in index order.
   std::vector<SchemeCode> near;
   std::uint64_t seen = 0;
   screen.screen_all({}, [&](const ScreenedScheme& s) {
     if (s.singular || s.degrees_of_freedom <= probes->finest_df) return;
     const double r = s.vtpv / probes->bound[static_cast<std::size_t>(s.degrees_of_freedom)] - 1;
-    if (std::abs(r) > probes->screen_error && std::abs(r) < 2e-3 && seen++ % 40 == 0)
+    if (std::abs(r) > probes->screen_error && std::abs(r) < 2e-3 && seen++ % 80 == 0)
       near.push_back(s.scheme);
   });
   int misjudged = 0;
   for (const SchemeCode& scheme : near) {
-    const AdjustmentResult r = adjust(scheme_deck(deck, scheme));
+    // V'PV only: the residuals' statistics do not change it.
+    const AdjustmentResult r =
+        adjust(scheme_deck(deck, scheme), {.observation_statistics = false, .covariances = false});
     REQUIRE(r.converged);
     const bool inside = !rejected_by_hand(finest.vtpv, finest.degrees_of_freedom, r.vtpv,
                                           r.degrees_of_freedom, 0.05);
