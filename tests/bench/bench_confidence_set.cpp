@@ -2,9 +2,11 @@
 // (a different truth per deck, at least three different letters, drawn from the seed; the
 // simulator plants it, the search never sees it).
 //
-// 1. Calibration: on DECKS Arizona decks (default 200), how often the truth is in the set, as
-//    EXHAUSTIVE decides membership (in_confidence_set: the screen, and a rigorous adjustment
-//    near the bound). Target: (1 - ALPHA) +- 3 %.
+// 1. Calibration: on DECKS Arizona decks (default 200), how often the truth is in the set
+//    (in_confidence_set: by the truth's rigorous adjustment, as EXHAUSTIVE decides it where its
+//    widened allowance covers the screen's error). Target: (1 - ALPHA) +- 3 %. Beside it, how
+//    often the screen with the probes' allowance alone (EXHAUSTIVE's first screening: screened
+//    V'PV, rigorous only within the allowance of the bound) disagrees with that exact test.
 // 2. SEARCH against the set: on SEEDS tutorial decks (default 100; the tutorial course, so that
 //    EXHAUSTIVE over the 6^9 takes seconds, not a minute), whether SEARCH's best is in the set
 //    (target: >= 90 of 100), whether it equals the set's preferred member (measured, reported),
@@ -119,7 +121,11 @@ int main(int argc, char** argv) {
       probabilities.push_back(f.probability);
       for (int l = 0; l < 3; ++l) levels[l] += f.probability > 1.0 - kLevels[l] ? 1 : 0;
       exact_rejected += f.rejected ? 1 : 0;
-      if (in == f.rejected) (in ? screen_in : screen_out) += 1;
+      const ConfidenceRule::Verdict verdict = rule->screened(s.degrees_of_freedom, s.vtpv);
+      const bool by_screen = verdict == ConfidenceRule::Verdict::Undecided
+                                 ? !f.rejected
+                                 : verdict == ConfidenceRule::Verdict::Inside;
+      if (by_screen == f.rejected) (by_screen ? screen_in : screen_out) += 1;
       if (!in || f.rejected)
         std::printf(
             "seed %llu truth %s: %s the set; DF %d - %d, V'PV screened %.6g exact %.6g, bound "
@@ -128,7 +134,7 @@ int main(int argc, char** argv) {
             s.degrees_of_freedom, rule->finest_df, s.vtpv, exact.vtpv,
             rule->bound[static_cast<std::size_t>(s.degrees_of_freedom)], rule->screen_error,
             std::abs(s.vtpv - exact.vtpv) / exact.vtpv, f.statistic, f.critical,
-            f.rejected == !in ? "as the exact F-test says" : "NOT as the exact F-test says");
+            by_screen == in ? "the screen agrees" : "the screen alone DISAGREES");
       std::fflush(stdout);
     }
     const double share = static_cast<double>(inside) / done;
@@ -146,8 +152,8 @@ int main(int argc, char** argv) {
     const int n = static_cast<int>(probabilities.size());
     std::printf(
         "the truth's exact F-test against AAAAAAAAA (rigorous adjustments of both) on %d decks "
-        "(%d failed): rejected in %d (%.1f %%) at %.2f; the set disagrees with it in %d (out "
-        "though not rejected: the screen) and %d (in though rejected)\n",
+        "(%d failed): rejected in %d (%.1f %%) at %.2f; the screen with the probes' allowance "
+        "disagrees with it in %d (out though not rejected) and %d (in though rejected)\n",
         n, exact_failed, exact_rejected, 100.0 * exact_rejected / n, kAlpha, screen_out, screen_in);
     std::printf(
         "its rejection fractions at 0.01 / 0.05 / 0.10: %.3f / %.3f / %.3f; Kolmogorov-Smirnov "
