@@ -764,9 +764,6 @@ void note_error(ConfidenceSet& set, double screened, const ExactAdjustment& exac
     set.largest_error = std::max(set.largest_error, std::abs(screened - *exact.vtpv) / *exact.vtpv);
 }
 
-// The confidence set of a slice from its screening: the undecided schemes decided by their
-// rigorous adjustments (a failed one by its screened V'PV against the bound itself), then the
-// most parsimonious members adjusted rigorously and put in order.
 // Letters that allocate a category alike on the deck's legs (on a small network several do:
 // one run of one day makes B, D and F one set), so that schemes equal up to such letters are
 // one adjustment (§4.3.1: a scheme is its allocation), adjusted once.
@@ -807,6 +804,9 @@ class LetterClasses {
 // The rigorous adjustments already made, by LetterClasses::key, kept across the widenings.
 using AdjustmentCache = std::map<std::uint64_t, ExactAdjustment>;
 
+// The confidence set of a slice from its screening: the undecided schemes decided by their
+// rigorous adjustments (a failed one by its screened V'PV against the bound itself), then the
+// most parsimonious members adjusted rigorously and put in order.
 ConfidenceSet decide(const Deck& deck, const ConfidenceRule& rule, Screening& screening,
                      std::size_t keep, const SearchRow& finest, double alpha, unsigned threads,
                      const LetterClasses& classes, AdjustmentCache& cache) {
