@@ -39,6 +39,17 @@ option(INERTC_BENCH "Build the benchmarks (tests/bench, CTest label bench)" ON)
 # The libFuzzer targets (tests/fuzz; the `fuzz` preset): clang only. Every object is instrumented
 # for coverage and built with ASan and UBSan, so that the fuzzer sees inside the library.
 option(INERTC_FUZZ "Build the libFuzzer targets inertc_fuzz_deck, _tables (needs clang)" OFF)
+# Precompiled headers (the third-party and standard headers most sources parse: Catch2, Eigen,
+# GeographicLib, nlohmann::json) for the test programs, whose 85 sources spent half their
+# compile time parsing them. Off when a compiler launcher is set: ccache does not cache a
+# source compiled against a precompiled header unless told to be sloppy about it, and the
+# developers' loop with ccache then checks that every source includes what it uses.
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  set(pch_default OFF)
+else()
+  set(pch_default ON)
+endif()
+option(INERTC_PCH "Precompile the common third-party headers of the tests" ${pch_default})
 if(INERTC_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)

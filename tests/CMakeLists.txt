@@ -18,6 +18,15 @@ set(INERTC_TEST_DEFINITIONS
   INERTC_EXE="$<TARGET_FILE:inertc>"
   INERTC_SIM_EXE="$<TARGET_FILE:inertc-sim>")
 
+# The test programs' precompiled header (INERTC_PCH): what most of their sources include, through
+# our headers or directly. The regression program reuses the unit program's, as both are
+# compiled alike (the regression program's libxml2 is not in it).
+if(INERTC_PCH)
+  set(INERTC_TEST_PCH <catch2/catch.hpp> <Eigen/Core> <Eigen/SparseCore> <GeographicLib/Geodesic.hpp>
+      <nlohmann/json.hpp> <algorithm> <array> <cmath> <functional> <map> <memory> <optional>
+      <sstream> <string> <string_view> <vector>)
+endif()
+
 add_library(inertc_catch_main STATIC catch_main.cpp)
 target_link_libraries(inertc_catch_main PUBLIC Catch2::Catch2)
 target_include_directories(inertc_catch_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -37,6 +46,9 @@ add_dependencies(inertc_unit_tests inertc inertc-sim)
 # half speed. The executables choose one thread themselves (run_deck); the tests call the
 # library directly.
 set(INERTC_TEST_ENVIRONMENT "OMP_NUM_THREADS=1")
+if(INERTC_PCH)
+  target_precompile_headers(inertc_unit_tests PRIVATE ${INERTC_TEST_PCH})
+endif()
 catch_discover_tests(inertc_unit_tests PROPERTIES LABELS unit ENVIRONMENT "${INERTC_TEST_ENVIRONMENT}")
 
 # Regression tests: whole decks, the executables, shipped data and golden listings.
@@ -45,6 +57,9 @@ target_link_libraries(inertc_regression_tests PRIVATE inertc_program inertc_catc
                                                       LibXml2::LibXml2)
 target_compile_definitions(inertc_regression_tests PRIVATE ${INERTC_TEST_DEFINITIONS})
 add_dependencies(inertc_regression_tests inertc inertc-sim)
+if(INERTC_PCH)
+  target_precompile_headers(inertc_regression_tests REUSE_FROM inertc_unit_tests)
+endif()
 catch_discover_tests(inertc_regression_tests PROPERTIES LABELS regression
                      ENVIRONMENT "${INERTC_TEST_ENVIRONMENT}")
 
