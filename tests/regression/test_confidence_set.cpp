@@ -53,16 +53,21 @@ bool rejected_by_hand(double v1, int d1, double v2, int d2, double alpha) {
   return f > 0.5 * (lo + hi);
 }
 
+// EXHAUSTIVE over all 6^9 schemes, its ranking not adjusted rigorously (the set is).
+AllocationSearch exhaustive_search(const Deck& deck, const AllocationScreen& screen) {
+  SearchRequest request;
+  request.mode = SearchMode::Exhaustive;
+  request.exact = 0;
+  return run_allocation_search(deck, screen, request);
+}
+
 }  // namespace
 
 TEST_CASE("EXHAUSTIVE's confidence set holds every sampled scheme its own F-test accepts",
           "[confidence-set]") {
   const Deck deck = simulated_course("tutorial", 7, "BAFCABFFA", "BBB");
   const AllocationScreen screen(deck, stations_of(deck));
-  SearchRequest request;
-  request.mode = SearchMode::Exhaustive;
-  request.exact = 0;
-  const AllocationSearch search = run_allocation_search(deck, screen, request);
+  const AllocationSearch search = exhaustive_search(deck, screen);
   REQUIRE(search.confidence_set);
   const ConfidenceSet& set = *search.confidence_set;
   REQUIRE(set.count == set.members.size());
@@ -271,10 +276,7 @@ TEST_CASE("EXHAUSTIVE decides as the exact F-test the schemes the probes' allowa
   std::string failure;
   const auto probes = make_confidence_rule(deck, screen, 0.05, 0, failure);
   REQUIRE(probes);
-  SearchRequest request;
-  request.mode = SearchMode::Exhaustive;
-  request.exact = 0;
-  const AllocationSearch search = run_allocation_search(deck, screen, request);
+  const AllocationSearch search = exhaustive_search(deck, screen);
   REQUIRE(search.confidence_set);
   const ConfidenceSet& set = *search.confidence_set;
   const std::set<std::uint32_t> members(set.members.begin(), set.members.end());

@@ -7,23 +7,30 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/quality/data_snooping.hpp"
 #include "inertc/quality/removal_update.hpp"
+#include "support/truth_decks.hpp"
 
 using namespace inertc;
 
 namespace {
 
 Deck arizona() {
-  std::ifstream in(INERTC_DATA_DIR "/arizona.dat");
-  std::stringstream text;
-  text << in.rdbuf();
-  return read_deck(text.str());
+  return read_deck(test::arizona_text());
 }
+
+// The update of a deck's adjustment, with what it refers to.
+struct Updated {
+  explicit Updated(const Deck& d) : deck(d), base(adjust(deck)), cofactors(base) {}
+  Deck deck;
+  AdjustmentResult base;
+  ReadingCofactors cofactors;
+  VarianceModel model;
+  RemovalUpdate update{deck, base, cofactors, model};
+  BMethodLevels levels = b_method(deck.options.alpha0, deck.options.beta0, 3);
+};
 
 // The linearisation's error the prediction may have, relative (see the file's comment).
 constexpr double kLinearisation = 1e-5;
@@ -70,39 +77,29 @@ void check_prediction(const RemovalUpdate::Prediction& predicted, const Deck& wi
 
 TEST_CASE("The low-rank update predicts the adjustment without a reading") {
   Deck deck = arizona();
-  const BMethodLevels levels = b_method(deck.options.alpha0, deck.options.beta0, 3);
   SECTION("a reading inside a leg: its two differences merge into one") {
-    const AdjustmentResult base = adjust(deck);
-    const ReadingCofactors cofactors(base);
-    const VarianceModel model;
-    const RemovalUpdate update(deck, base, cofactors, model);
+    const Updated u(deck);
     const Deck without = without_reading(deck, {4, 2});
-    const auto predicted = update(without, levels);
+    const auto predicted = u.update(without, u.levels);
     REQUIRE(predicted);
-    CHECK(predicted->degrees_of_freedom == base.degrees_of_freedom - 3);
-    check_prediction(*predicted, without, levels);
+    CHECK(predicted->degrees_of_freedom == u.base.degrees_of_freedom - 3);
+    check_prediction(*predicted, without, u.levels);
   }
   SECTION("the last reading of a leg: its one difference goes") {
-    const AdjustmentResult base = adjust(deck);
-    const ReadingCofactors cofactors(base);
-    const VarianceModel model;
-    const RemovalUpdate update(deck, base, cofactors, model);
+    const Updated u(deck);
     const Deck without = without_reading(deck, {11, deck.network.legs[11].readings.size() - 1});
-    const auto predicted = update(without, levels);
+    const auto predicted = u.update(without, u.levels);
     REQUIRE(predicted);
-    CHECK(predicted->degrees_of_freedom == base.degrees_of_freedom - 3);
-    check_prediction(*predicted, without, levels);
+    CHECK(predicted->degrees_of_freedom == u.base.degrees_of_freedom - 3);
+    check_prediction(*predicted, without, u.levels);
   }
   SECTION("the first reading of a run with T0=RUN: the time origin of its legs moves") {
     deck.options.t0 = TimeOrigin::Run;
-    const AdjustmentResult base = adjust(deck);
-    const ReadingCofactors cofactors(base);
-    const VarianceModel model;
-    const RemovalUpdate update(deck, base, cofactors, model);
+    const Updated u(deck);
     const Deck without = without_reading(deck, {0, 0});
-    const auto predicted = update(without, levels);
+    const auto predicted = u.update(without, u.levels);
     REQUIRE(predicted);
-    check_prediction(*predicted, without, levels);
+    check_prediction(*predicted, without, u.levels);
   }
 }
 
@@ -110,18 +107,16 @@ TEST_CASE("Successive removals by one update equal the adjustment without all of
   // The second call adds only the rows changed since the first (an increment of Q): it must
   // give the deck without both readings, not without the second alone.
   const Deck deck = arizona();
-  const BMethodLevels levels = b_method(deck.options.alpha0, deck.options.beta0, 3);
-  const AdjustmentResult base = adjust(deck);
-  const ReadingCofactors cofactors(base);
-  const VarianceModel model;
-  const RemovalUpdate update(deck, base, cofactors, model);
+  const Updated u(deck);
+  const BMethodLevels& levels = u.levels;
+  const RemovalUpdate& update = u.update;
   const Deck one = without_reading(deck, {4, 2});
   REQUIRE(update(one, levels));
   // The neighbour of the first: the merged difference across the gap is merged again.
   const Deck two = without_readings(deck, {{4, 2}, {4, 3}});
   const auto predicted = update(two, levels);
   REQUIRE(predicted);
-  CHECK(predicted->degrees_of_freedom == base.degrees_of_freedom - 6);
+  CHECK(predicted->degrees_of_freedom == u.base.degrees_of_freedom - 6);
   check_prediction(*predicted, two, levels);
   // And back to one removal: the update takes the second step away again.
   const auto again = update(one, levels);
@@ -131,12 +126,9 @@ TEST_CASE("Successive removals by one update equal the adjustment without all of
 
 TEST_CASE("A deck with other unknowns than the base's is not predicted") {
   const Deck deck = arizona();
-  const AdjustmentResult base = adjust(deck);
-  const ReadingCofactors cofactors(base);
-  const VarianceModel model;
-  const RemovalUpdate update(deck, base, cofactors, model);
+  const Updated u(deck);
   Deck other = without_reading(deck, {4, 2});
   other.network.stations.push_back(other.network.stations.back());
   other.network.stations.back().ssn = 9999;
-  CHECK_FALSE(update(other, b_method(deck.options.alpha0, deck.options.beta0, 3)));
+  CHECK_FALSE(u.update(other, u.levels));
 }
