@@ -11,6 +11,10 @@
 # The sanitizer build leaves out the benchmarks (INERTC_BENCH=OFF in the `sanitize` preset): its
 # ctest excludes them, so compiling them under ASan was only time.
 # The nested builds share one lock so that they do not build at the same time on 2 cores.
+# Their COST starts them first (CTest runs the costliest first when it runs tests in parallel,
+# and a fresh clone has no timings of its own): they are the longest, so the other tests share
+# the second slot with them instead of running before them. The fuzz smoke test first: its
+# fuzzers run on one core, and the other tests take the other.
 
 # The compiler launcher (ccache) of this build is handed on to the nested builds.
 set(launcher "${CMAKE_CXX_COMPILER_LAUNCHER}")
@@ -19,10 +23,10 @@ add_test(NAME sanitizer_suite
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/sanitizer-suite.sh" "${PROJECT_SOURCE_DIR}"
                  "${PROJECT_BINARY_DIR}/ci-sanitize" "${launcher}")
 set_tests_properties(sanitizer_suite PROPERTIES LABELS "ci;sanitize" TIMEOUT 3600
-                     RESOURCE_LOCK nested_build)
+                     RESOURCE_LOCK nested_build COST 1000)
 
 add_test(NAME fuzz_smoke
          COMMAND bash "${PROJECT_SOURCE_DIR}/tests/fuzz/smoke.sh" "${PROJECT_SOURCE_DIR}"
                  "${PROJECT_BINARY_DIR}/ci-fuzz" "${launcher}")
 set_tests_properties(fuzz_smoke PROPERTIES LABELS "ci;fuzz" TIMEOUT 1800 SKIP_RETURN_CODE 77
-                     RESOURCE_LOCK nested_build)
+                     RESOURCE_LOCK nested_build COST 2000)
