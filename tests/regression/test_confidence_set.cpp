@@ -208,7 +208,26 @@ TEST_CASE("the study marks the schemes in the confidence set of its own finest s
   }
 }
 
-TEST_CASE("the README's GNU parallel recipe: 3 shards merged give the single run's set",
+namespace {
+
+/// The body of the first ```sh block of the README after `marker`.
+std::string readme_sh_block(const std::string& marker, std::size_t which = 0) {
+  const std::string readme = test::read_file(fs::path(INERTC_SOURCE_DIR) / "README.md");
+  std::size_t at = readme.find(marker);
+  REQUIRE(at != std::string::npos);
+  for (std::size_t k = 0;; ++k) {
+    at = readme.find("```sh\n", at);
+    REQUIRE(at != std::string::npos);
+    const std::size_t end = readme.find("```\n", at + 6);
+    REQUIRE(end != std::string::npos);
+    if (k == which) return readme.substr(at + 6, end - at - 6);
+    at = end + 4;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("the README's GNU parallel and Slurm recipes: 3 shards merged give the single run's set",
           "[confidence-set]") {
   if (std::system("parallel --version > /dev/null 2>&1") != 0) FAIL("GNU parallel is missing");
   Deck deck = simulated_course("tutorial", 11, "FAACABFFA", "BBB");
@@ -241,6 +260,45 @@ TEST_CASE("the README's GNU parallel recipe: 3 shards merged give the single run
       test::run_process("cd " + d + " && " + exe + " exhaustive.dat --json single.json");
   INFO(single.err);
   REQUIRE(single.exit_code == 0);
+  // The Slurm recipe, read from the README and run as a job array of 3 tasks would (no cluster
+  // here: sbatch's part is to start shard.sh once per task with these two variables set, in the
+  // submission directory, with inertc on the PATH). Its tables must be the GNU parallel ones,
+  // byte for byte, and the merge its --wrap gives must print the same listing.
+  const std::string job = readme_sh_block("as a Slurm job array");
+  REQUIRE(test::has(job, "SLURM_ARRAY_TASK_ID"));
+  const std::string merge = readme_sh_block("as a Slurm job array", 1);
+  const std::size_t wrap = merge.find("--wrap '");
+  REQUIRE(wrap != std::string::npos);
+  const std::string merge_command = merge.substr(wrap + 8, merge.find('\'', wrap + 8) - (wrap + 8));
+  REQUIRE(test::has(merge_command, "--compare"));
+  fs::create_directories(dir / "slurm" / "bin");
+  fs::create_symlink(fs::absolute(INERTC_EXE), dir / "slurm" / "bin" / "inertc");
+  fs::copy_file(dir / "deck.dat", dir / "slurm" / "deck.dat");
+  {
+    std::ofstream out(dir / "slurm" / "shard.sh");
+    out << job;
+  }
+  const std::string s = "'" + (dir / "slurm").string() + "'";
+  const std::string path = "PATH=" + s + "/bin:\"$PATH\" SOURCE_DATE_EPOCH=0 ";
+  for (int task = 1; task <= 3; ++task) {
+    const test::ProcessResult run = test::run_process(
+        "cd " + s + " && " + path + "SLURM_ARRAY_TASK_ID=" + std::to_string(task) +
+        " SLURM_ARRAY_TASK_COUNT=3 sh shard.sh");
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    const std::string name = "shard-" + std::to_string(task) + ".txt";
+    CHECK(test::read_file(dir / "slurm" / name) == test::read_file(dir / name));
+  }
+  const test::ProcessResult slurm_merge =
+      test::run_process("cd " + s + " && (" + path + merge_command + ")");
+  INFO(slurm_merge.err);
+  REQUIRE(slurm_merge.exit_code == 0);
+  const test::ProcessResult parallel_merge =
+      test::run_process("cd " + d + " && SOURCE_DATE_EPOCH=0 " + exe +
+                        " --compare shard-1.txt shard-2.txt shard-3.txt");
+  REQUIRE(parallel_merge.exit_code == 0);
+  CHECK(test::read_file(dir / "slurm" / "search.txt") == parallel_merge.out);
+
   const auto a =
       nlohmann::json::parse(test::read_file(dir / "merged.json")).at("search").at("confidence_set");
   const auto b =
