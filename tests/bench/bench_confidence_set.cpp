@@ -2,7 +2,7 @@
 // (a different truth per deck, at least three different letters, drawn from the seed; the
 // simulator plants it, the search never sees it).
 //
-// 1. Calibration: on DECKS Arizona decks (default 200), how often the truth is in the set
+// 1. Calibration: on DECKS Arizona decks (default 1000), how often the truth is in the set
 //    (in_confidence_set: by the truth's rigorous adjustment, as EXHAUSTIVE decides it where its
 //    widened allowance covers the screen's error). Target: (1 - ALPHA) +- 3 %. Beside it, how
 //    often the screen with the probes' allowance alone (EXHAUSTIVE's first screening: screened
@@ -11,6 +11,11 @@
 //    EXHAUSTIVE over the 6^9 takes seconds, not a minute), whether SEARCH's best is in the set
 //    (target: >= 90 of 100), whether it equals the set's preferred member (measured, reported),
 //    and whether the preferred member is a member (always).
+// Why 1000 and not the 200 the criterion allows: at 200 decks a set that holds the truth with
+// probability exactly 0.95 still falls outside 95 +- 3 % with probability 0.033 (binomial: 3 or
+// fewer, or 17 or more, misses), so the bench would print MISSED about once in 30 runs of a
+// correct program; at 1000 that is 2e-5. (The first 200 decks from seed 20000 give 183, 91.5 %,
+// such a case: P(17 or more) = 0.024.)
 // Arguments: DECKS SEEDS [undisturbed|disturbed [FIRST_SEED]] (e.g. `bench_confidence_set 200 100`;
 // 0 skips a part; `undisturbed`: the held stations at their true coordinates, the adjustment's
 // model exact).
@@ -68,7 +73,7 @@ double ks_uniform(std::vector<double> u) {
 
 int main(int argc, char** argv) {
   inertc::configure_process();
-  const int decks = argc > 1 ? std::stoi(argv[1]) : 200;
+  const int decks = argc > 1 ? std::stoi(argv[1]) : 1000;
   const int seeds = argc > 2 ? std::stoi(argv[2]) : 100;
   undisturbed = argc > 3 && std::string(argv[3]) == "undisturbed";
   const std::uint64_t first_seed = argc > 4 ? std::stoull(argv[4]) : 20000;
