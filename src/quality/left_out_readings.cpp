@@ -50,18 +50,15 @@ ReadingTest test_left_out_reading(const Deck& deck, ReadingRef ref, const Eigen:
   std::vector<LinearisedRow> own;
   for (std::size_t i : tested) own.push_back(rows[i]);
   const LocalRows local = local_rows(own);
-  const auto nr = static_cast<Eigen::Index>(tested.size());
-  ReadingEvidence evidence;
-  evidence.weights.resize(nr);
-  evidence.misclosures.resize(nr);
-  for (Eigen::Index r = 0; r < nr; ++r) {
-    const std::size_t i = tested[static_cast<std::size_t>(r)];
-    const LinearisedRow& row = rows[i];
-    double moved = 0.0;
-    for (int k = 0; k < row.size; ++k) moved += row.partials[k] * step[row.unknowns[k]];
-    evidence.weights[r] = at.weights[i];
-    evidence.misclosures[r] = misclosures[static_cast<Eigen::Index>(i)] - moved;
-  }
+  // e^ = w - A dx of each of the reading's rows, after the one step.
+  ReadingEvidence evidence = reading_evidence(
+      tested, [&](std::size_t i) { return at.weights[i]; },
+      [&](std::size_t i) {
+        const LinearisedRow& row = rows[i];
+        double moved = 0.0;
+        for (int k = 0; k < row.size; ++k) moved += row.partials[k] * step[row.unknowns[k]];
+        return misclosures[static_cast<Eigen::Index>(i)] - moved;
+      });
   evidence.residual_cofactors = residual_cofactors(
       local, evidence.weights, [&cofactors](int a, int b) { return cofactors.at(a, b); });
   const double vtpv = wpw - gradient.dot(step);  // the step's own V'PV, linear

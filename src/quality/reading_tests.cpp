@@ -158,15 +158,9 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
                      const ReadingCofactors& cofactors, const BMethodLevels& levels,
                      const ReadingLayout& layout) {
   const LocalRows local = local_rows(linearised(result, layout.rows.observations));
-  const auto nr = static_cast<Eigen::Index>(layout.rows.observations.size());
-  ReadingEvidence evidence;
-  evidence.weights.resize(nr);
-  evidence.misclosures.resize(nr);
-  for (Eigen::Index r = 0; r < nr; ++r) {
-    const std::size_t i = layout.rows.observations[static_cast<std::size_t>(r)];
-    evidence.weights[r] = result.weights[i];
-    evidence.misclosures[r] = -result.residuals[i].residual;
-  }
+  ReadingEvidence evidence = reading_evidence(
+      layout.rows.observations, [&](std::size_t i) { return result.weights[i]; },
+      [&](std::size_t i) { return -result.residuals[i].residual; });
   evidence.residual_cofactors = residual_cofactors(
       local, evidence.weights, [&cofactors](int a, int b) { return cofactors.at(a, b); });
   return test_reading(deck, layout, result.observations, evidence,
@@ -174,6 +168,21 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
 }
 
 }  // namespace
+
+ReadingEvidence reading_evidence(const std::vector<std::size_t>& rows,
+                                 const std::function<double(std::size_t)>& weight,
+                                 const std::function<double(std::size_t)>& misclosure) {
+  const auto nr = static_cast<Eigen::Index>(rows.size());
+  ReadingEvidence evidence;
+  evidence.weights.resize(nr);
+  evidence.misclosures.resize(nr);
+  for (Eigen::Index r = 0; r < nr; ++r) {
+    const std::size_t j = rows[static_cast<std::size_t>(r)];
+    evidence.weights[r] = weight(j);
+    evidence.misclosures[r] = misclosure(j);
+  }
+  return evidence;
+}
 
 int ReadingTests::testable_count() const {
   return static_cast<int>(std::count_if(readings.begin(), readings.end(),

@@ -225,16 +225,9 @@ class RemovalUpdate::Impl {
     // them (the same results in any order).
     out.tests.readings.resize(layouts.size());
     const auto test_one = [&](std::size_t i) {
-      const std::vector<std::size_t>& rows = layouts[i].rows.observations;
-      const auto nr = static_cast<Eigen::Index>(rows.size());
-      ReadingEvidence evidence;
-      evidence.weights.resize(nr);
-      evidence.misclosures.resize(nr);
-      for (Eigen::Index t = 0; t < nr; ++t) {
-        const std::size_t j = rows[static_cast<std::size_t>(t)];
-        evidence.weights[t] = weights[j];
-        evidence.misclosures[t] = -v[j];
-      }
+      ReadingEvidence evidence = reading_evidence(
+          layouts[i].rows.observations, [&](std::size_t j) { return weights[j]; },
+          [&](std::size_t j) { return -v[j]; });
       // Q_vv' = Q_vv + (A Q U) K^-1 (A Q U)', one increment at a time: a kept reading keeps its
       // Q_vv' from round to round and takes only the new increments.
       if (CachedLocal* local = cached_local[i]) {

@@ -118,6 +118,13 @@ struct ReadingEvidence {
   Eigen::MatrixXd residual_cofactors;
 };
 
+/// The weights and misclosures of a reading's rows (the indices `rows`, ReadingRows order): row
+/// j's weight is `weight(j)`, its misclosure `misclosure(j)`. Q_vv is the caller's: each way of
+/// testing a reading (at the solution, after removals, tested back in) has its own.
+[[nodiscard]] ReadingEvidence reading_evidence(
+    const std::vector<std::size_t>& rows, const std::function<double(std::size_t)>& weight,
+    const std::function<double(std::size_t)>& misclosure);
+
 /// The figures of the adjustment a reading's test is made in.
 struct TestedAdjustment {
   double a_priori_variance = 1.0;  ///< sigma0^2
