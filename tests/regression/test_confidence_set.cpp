@@ -320,6 +320,40 @@ TEST_CASE("the README's GNU parallel and Slurm recipes: 3 shards merged give the
     CHECK(a.at("parsimonious")[i].at("code") == b.at("parsimonious")[i].at("code"));
     CHECK(a.at("parsimonious")[i].at("exact_vtpv") == b.at("parsimonious")[i].at("exact_vtpv"));
   }
+
+  // The single run's listing says what its JSON says: the summary page's line and 9 x 6 table,
+  // section 11's members and preferred, the parsimonious table's codes in order. A category's
+  // word is counted here from the table: one letter with members is DECIDED, more are OPEN.
+  const std::string count = std::to_string(b.at("count").get<std::uint64_t>());
+  const std::string preferred = b.at("preferred").get<std::string>();
+  CHECK(test::has(single.out, "CONFIDENCE SET OF THE ALLOCATION (ALPHA = 0.05): " + count +
+                                  " SCHEMES, PREFERRED " + preferred));
+  CHECK(test::has(single.out,
+                  "MEMBERS: " + count +
+                      "   PREFERRED (FEWEST PARAMETERS, THEN THE SMALLER VTPV): " + preferred));
+  REQUIRE(b.at("letters").size() == 9);
+  for (const auto& row : b.at("letters")) {
+    const std::string category = row.at("category").get<std::string>();
+    std::string line = "   " + category + std::string(4 - category.size(), ' ');
+    std::vector<char> with_members;
+    for (const char* letter : {"A", "B", "C", "D", "E", "F"}) {
+      const std::string n = std::to_string(row.at(letter).get<std::uint64_t>());
+      line += std::string(11 - n.size(), ' ') + n;
+      if (row.at(letter).get<std::uint64_t>() > 0) with_members.push_back(letter[0]);
+    }
+    line += with_members.size() == 1
+                ? std::string("   DECIDED: ") + with_members.front()
+                : "   OPEN: " + std::to_string(with_members.size()) + " LETTERS";
+    INFO(line);
+    CHECK(test::has(single.out, line + "\n"));
+  }
+  std::size_t at = single.out.find("THE 20 MOST PARSIMONIOUS MEMBERS, PREFERRED FIRST");
+  REQUIRE(at != std::string::npos);
+  for (const auto& member : b.at("parsimonious")) {
+    at = single.out.find(" " + member.at("code").get<std::string>() + " ", at);
+    INFO(member.at("code"));
+    REQUIRE(at != std::string::npos);  // present, and after the one before it
+  }
 }
 
 TEST_CASE("EXHAUSTIVE decides as the exact F-test the schemes the probes' allowance misjudged",
