@@ -9,17 +9,22 @@
 #include <cctype>
 #include <cmath>
 #include <initializer_list>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string_view>
 
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/fgcc.hpp"
 #include "inertc/deck/angle.hpp"
 #include "inertc/deck/observation_model.hpp"
 #include "inertc/deck/version.hpp"
 #include "inertc/report/format.hpp"
 #include "inertc/report/json_writer.hpp"
+#include "inertc/report/listing_ordering.hpp"
 #include "inertc/report/listing_quality.hpp"
 #include "inertc/report/network_figure.hpp"
+#include "inertc/report/quality_report.hpp"
 
 namespace inertc {
 
@@ -29,27 +34,41 @@ std::string esc(std::string_view text) {
   return markup_escaped(text);
 }
 
-// ------------------------------------------------------------------ numbers and cells
-
-std::string grouped(long long n) {
-  std::string digits = std::to_string(n < 0 ? -n : n);
-  for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3) digits.insert(i, ",");
-  return (n < 0 ? "-" : "") + digits;
+std::string trimmed(std::string_view s) {
+  const auto a = s.find_first_not_of(' ');
+  if (a == std::string_view::npos) return {};
+  return std::string(s.substr(a, s.find_last_not_of(' ') - a + 1));
 }
+
+// ------------------------------------------------------------------ numbers and cells
 
 bool ends_with(std::string_view text, std::string_view tail) {
   return text.size() >= tail.size() && text.substr(text.size() - tail.size()) == tail;
 }
 
-// The rounding a number is shown with, by what its JSON key says it is; the cell's data-v keeps
-// every digit.
-std::string shown_number(std::string_view key, double v) {
+// A length ratio as the listing writes it, or nullopt for a member that is not one: the
+// denominators a of 1:a of sections 9 and 15 in the listing's style (truncated, capped at
+// >1:10,000,000), the study's in its own (no cap), and a length's change over its length
+// (section 14) as the listing inverts it. The helpers are the listing's own, so that the page
+// and the listing cannot disagree about a ratio.
+std::optional<std::string> listed_ratio(std::string_view table, std::string_view key, double v) {
+  if (key == "external_length_ratio" || key == "largest_length_sd_ratio")
+    return length_ratio_text(v);
+  constexpr std::array<std::string_view, 6> kDenominators{
+      "ratio_propagated",     "ratio_shift",     "ratio_propagated_posterior",
+      "min_ratio_propagated", "min_ratio_shift", "min_ratio_propagated_posterior"};
+  if (std::find(kDenominators.begin(), kDenominators.end(), key) == kDenominators.end())
+    return std::nullopt;
+  return ratio_text(RelativeAccuracy{v},
+                    table == "study-study-schemes" ? kStudyRatio : kListingRatio);
+}
+
+// The rounding a number is shown with, by what its JSON key says it is (and, for a ratio, by
+// the table it is in); the cell's data-v keeps every digit.
+std::string shown_number(std::string_view table, std::string_view key, double v) {
   if (!std::isfinite(v)) return fmt::format("{}", v);
+  if (std::optional<std::string> ratio = listed_ratio(table, key, v)) return *std::move(ratio);
   if (key == "latitude_deg" || key == "longitude_deg") return fmt::format("{:.8f}", v);
-  if ((key.rfind("ratio", 0) == 0 || key.rfind("min_ratio", 0) == 0 ||
-       key == "external_length_ratio") &&
-      v >= 1.0)
-    return "1:" + grouped(std::llround(v));
   if (ends_with(key, "_m2")) return fmt::format("{:.3e}", v);
   if (ends_with(key, "_m") || key.find("_m.") != std::string_view::npos)
     return fmt::format("{:.4f}", v);
@@ -61,10 +80,10 @@ std::string shown_number(std::string_view key, double v) {
 }
 
 // A number as a cell's content: shown rounded, every digit in data-v (the JSON's own text).
-std::string number_span(std::string_view key, const Json& v) {
+std::string number_span(std::string_view table, std::string_view key, const Json& v) {
   if (v.is_number_integer() || v.is_number_unsigned()) return v.dump();
   return fmt::format("<span data-v=\"{}\">{}</span>", v.dump(),
-                     esc(shown_number(key, v.get<double>())));
+                     esc(shown_number(table, key, v.get<double>())));
 }
 
 struct Links {
@@ -78,41 +97,43 @@ std::string line_link(const Links& links, int line) {
   return std::to_string(line);
 }
 
-// Any JSON value as the content of a cell.
-std::string value_text(std::string_view key, const Json& v, const Links& links) {
+// Any JSON value as the content of a cell of the table `table`.
+std::string value_text(std::string_view table, std::string_view key, const Json& v,
+                       const Links& links) {
   if (v.is_null()) return "&#8211;";
   if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
   if (v.is_number()) {
     if (key == "deck_line" && v.is_number_integer()) return line_link(links, v.get<int>());
     if (key == "ssn" && v.is_number_integer() && links.station_ids.count(v.get<int>()))
       return fmt::format("<a href=\"#station-{0}\">{0}</a>", v.get<int>());
-    return number_span(key, v);
+    return number_span(table, key, v);
   }
   if (v.is_string()) return esc(v.get<std::string>());
   if (v.is_array()) {
     std::string out;
     for (const Json& e : v) {
       if (!out.empty()) out += e.is_array() ? "; " : " ";
-      out += value_text(key, e, links);
+      out += value_text(table, key, e, links);
     }
     return out;
   }
   std::string out;  // an object inside a cell: its members in words
   for (const auto& [k, e] : v.items()) {
     if (!out.empty()) out += ", ";
-    out += esc(k) + " " + value_text(k, e, links);
+    out += esc(k) + " " + value_text(table, k, e, links);
   }
   return out;
 }
 
 // A number alone in its cell keeps its digits in the cell's own data-v (the page's size is
 // mostly such cells: a 40 x 40 grid has half a million).
-std::string cell(std::string_view key, const Json& v, const Links& links) {
+std::string cell(std::string_view table, std::string_view key, const Json& v, const Links& links) {
   if (v.is_number_float())
     return fmt::format("<td data-v=\"{}\">{}</td>", v.dump(),
-                       esc(shown_number(key, v.get<double>())));
+                       esc(shown_number(table, key, v.get<double>())));
   const bool right = v.is_number() || (v.is_array() && !v.empty() && v.front().is_number());
-  return fmt::format("<td{}>{}</td>", right ? " class=\"n\"" : "", value_text(key, v, links));
+  return fmt::format("<td{}>{}</td>", right ? " class=\"n\"" : "",
+                     value_text(table, key, v, links));
 }
 
 // The listing's words for a JSON member, as the printed section heads its column (units in
@@ -417,6 +438,8 @@ bool is_table(const Json& v) {
 struct TableRows {
   // Attributes of a row (data-ssn, id="line-N"), given the row.
   std::string (*attributes)(const Json& row, Links& links) = nullptr;
+  // The columns the listing prints, first and in its order; the JSON's others after them.
+  std::vector<std::string_view> first = {};
 };
 
 constexpr std::size_t kOpenRows = 60;  // longer tables start collapsed
@@ -443,6 +466,13 @@ std::string object_table(std::string_view id, std::string_view caption, const Js
         flat.emplace_back(k, "");
       }
     }
+  for (auto at = how.first.rbegin(); at != how.first.rend(); ++at) {
+    const auto it = std::find(keys.begin(), keys.end(), *at);
+    if (it == keys.end()) continue;
+    const auto column = it - keys.begin();
+    std::rotate(keys.begin(), it, it + 1);
+    std::rotate(flat.begin(), flat.begin() + column, flat.begin() + column + 1);
+  }
   std::string out;
   const bool open = rows.size() <= kOpenRows;
   out += fmt::format("<details class=\"table\"{}><summary>{} ({} rows)</summary>\n",
@@ -462,10 +492,10 @@ std::string object_table(std::string_view id, std::string_view caption, const Js
         continue;
       }
       if (sub.empty()) {
-        out += cell(member, *it, links);
+        out += cell(id, member, *it, links);
       } else {
         const auto s = it->find(sub);
-        out += s == it->end() ? std::string("<td></td>") : cell(member + "." + sub, *s, links);
+        out += s == it->end() ? std::string("<td></td>") : cell(id, member + "." + sub, *s, links);
       }
     }
     out += "</tr>\n";
@@ -482,7 +512,7 @@ std::string member_tables(std::string_view id, std::string_view caption, const J
   std::string tables;
   const auto scalar_row = [&](const std::string& key, const Json& v) {
     scalars += fmt::format("<tr data-k=\"{}\"><th scope=\"row\">{}</th>{}</tr>\n", esc(key),
-                           heading(id, key), cell(key, v, links));
+                           heading(id, key), cell(id, key, v, links));
   };
   for (const auto& [k, v] : object.items()) {
     if (is_table(v)) {
@@ -516,6 +546,187 @@ std::string members(std::string_view id, std::string_view caption, const Json& o
   for (const char* k : keys)
     if (object.contains(k)) part[k] = object.at(k);
   return member_tables(id, caption, part, links);
+}
+
+// ------------------------------------------------------------------ tables in the listing's layout
+
+// `key` ("a" or "a.b") of `object`, or null when it has none.
+const Json* find_member(const Json& object, std::string_view key) {
+  const auto dot = key.find('.');
+  const auto it = object.find(std::string(key.substr(0, dot)));
+  if (it == object.end()) return nullptr;
+  if (dot == std::string_view::npos) return &*it;
+  const auto sub = it->find(std::string(key.substr(dot + 1)));
+  return sub == it->end() ? nullptr : &*sub;
+}
+
+struct Listed {
+  std::string_view key;    // the member of the table's object, "a" or "a.b"
+  std::string_view words;  // the listing's words for it
+};
+
+// Members of `object` as a two-column table, one row per member it has, headed by the listing's
+// words and in the listing's order (data-k names the member); empty when it has none of them.
+std::string listed_values(std::string_view id, std::string_view caption, const Json& object,
+                          std::initializer_list<Listed> rows, const Links& links) {
+  std::string body;
+  for (const Listed& r : rows)
+    if (const Json* v = find_member(object, r.key))
+      body += fmt::format("<tr data-k=\"{}\"><th scope=\"row\">{}</th>{}</tr>\n", esc(r.key),
+                          esc(r.words), cell(id, r.key, *v, links));
+  if (body.empty()) return {};
+  return fmt::format(
+      "<table id=\"{}\" class=\"values\"><caption>{}</caption><thead><tr><th scope=\"col\">"
+      "QUANTITY</th><th scope=\"col\">VALUE</th></tr></thead>\n<tbody>\n{}</tbody></table>\n",
+      id, esc(caption), body);
+}
+
+// A cell that names its member ("profile.before") in its own data-k, for a table whose rows and
+// columns are both members.
+std::string keyed_cell(const std::string& key, const Json& v, const Links& links) {
+  return fmt::format("<td data-k=\"{}\"{}", esc(key), cell("", key, v, links).substr(3));
+}
+
+// `object` without the members `keys`.
+Json without(const Json& object, std::initializer_list<std::string_view> keys) {
+  Json rest = Json::object();
+  for (const auto& [k, v] : object.items())
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) rest[k] = v;
+  return rest;
+}
+
+// ------------------------------------------------------------------ section 3
+
+// Section 3 as the listing prints it (write_ordering): the method and the normal matrix, the
+// candidates of ORDER=AUTO, the profile and half-bandwidth before and after the reordering (the
+// listing's own reduction), and the factor.
+std::string ordering_tables(const Json& ordering, Links& links) {
+  std::string out = listed_values("ordering", "Reordering", ordering,
+                                  {{"method", "METHOD OF REORDERING"},
+                                   {"requested", "ORDER="},
+                                   {"unknowns", "UNKNOWNS"},
+                                   {"nonzeros", "NON-ZEROS OF THE NORMAL MATRIX"}},
+                                  links);
+  if (is_table(ordering.value("candidates", Json()))) {
+    const std::string taken = ordering.value("method", "");
+    std::string rows;
+    for (const Json& c : ordering.at("candidates")) {
+      rows += "<tr>";
+      for (const char* k : {"method", "factor_nonzeros", "flops"})
+        rows += c.contains(k) ? cell("ordering-candidates", k, c.at(k), links) : "<td></td>";
+      rows += c.value("method", "") == taken ? "<td>TAKEN</td></tr>\n" : "<td></td></tr>\n";
+    }
+    out += fmt::format(
+        "<table id=\"ordering-candidates\"><caption>Candidates of ORDER=AUTO: the one whose "
+        "factor takes the fewest operations is taken</caption><thead><tr><th scope=\"col\" "
+        "data-k=\"method\">CANDIDATES OF ORDER=AUTO</th><th scope=\"col\" data-k=\""
+        "factor_nonzeros\">FACTOR NON-ZEROS</th><th scope=\"col\" data-k=\"flops\">OPERATIONS "
+        "(FLOPS)</th><th scope=\"col\">TAKEN</th></tr></thead>\n<tbody>\n{}</tbody></table>\n",
+        rows);
+  }
+  const Json* banker = find_member(ordering, "banker");
+  std::string measures;
+  for (const auto& [key, words] : {std::pair<const char*, const char*>{"profile", "PROFILE"},
+                                   {"half_bandwidth", "HALF-BANDWIDTH"}}) {
+    const Json* m = find_member(ordering, key);
+    if (!m || !m->is_object()) continue;
+    measures += fmt::format("<tr data-k=\"{}\"><th scope=\"row\">{}</th>", key, words);
+    for (const char* when : {"before", "after"})
+      measures += m->contains(when)
+                      ? keyed_cell(fmt::format("{}.{}", key, when), m->at(when), links)
+                      : std::string("<td></td>");
+    const Json before = m->value("before", Json()), after = m->value("after", Json());
+    measures += before.is_number_integer() && after.is_number_integer()
+                    ? fmt::format("<td class=\"n\">{}</td>",
+                                  esc(trimmed(ordering_reduction(before.get<std::int64_t>(),
+                                                                 after.get<std::int64_t>()))))
+                    : std::string("<td></td>");
+    if (banker)
+      measures += banker->contains(key)
+                      ? keyed_cell(fmt::format("banker.{}", key), banker->at(key), links)
+                      : std::string("<td></td>");
+    measures += "</tr>\n";
+  }
+  if (!measures.empty())
+    out += fmt::format(
+        "<table id=\"ordering-measures\"><caption>Profile and half-bandwidth of the normal "
+        "matrix</caption><thead><tr><th scope=\"col\"></th><th scope=\"col\" data-k=\"before\">"
+        "BEFORE</th><th scope=\"col\" data-k=\"after\">AFTER</th><th scope=\"col\">REDUCTION"
+        "</th>{}</tr></thead>\n<tbody>\n{}</tbody></table>\n{}",
+        banker ? "<th scope=\"col\" data-k=\"banker\">BANKER</th>" : "", measures,
+        banker ? "<p>(BANKER: THE PROFILE AND HALF-BANDWIDTH OF BANKER'S ORDERING, THE MEASURE "
+                 "OF THESIS 4.1)</p>\n"
+               : "");
+  out += listed_values("ordering-factor", "The factor", ordering,
+                       {{"factor_nonzeros", "NON-ZEROS OF THE CHOLESKY FACTOR"},
+                        {"covariance_factor.factor_nonzeros", "AND OF THE FACTOR AT THE SOLUTION"},
+                        {"covariance_factor.method", "ORDERED BY"},
+                        {"seconds", "TIME TAKEN (ORDERING AND ANALYSIS) (S)"}},
+                       links);
+  // Anything else the JSON has (nothing today): its members as the other sections show them.
+  const Json rest = without(
+      ordering, {"method", "requested", "unknowns", "nonzeros", "candidates", "profile",
+                 "half_bandwidth", "banker", "factor_nonzeros", "covariance_factor", "seconds"});
+  if (!rest.empty()) out += member_tables("ordering-other", "Reordering", rest, links);
+  return out;
+}
+
+// ------------------------------------------------------------------ section 5
+
+// Section 5 as the listing prints it (write_statistics): the observations and the unknowns
+// counted, the variance of unit weight, its chi-square test, the poorly determined unknowns.
+std::string statistics_tables(const Json& adjustment, Links& links) {
+  std::string out = listed_values(
+      "statistics-observations", "OBSERVATIONS", adjustment,
+      {{"observation_counts.inertial_differences", "INERTIAL COORDINATE DIFFERENCES (EQ. 3.2)"},
+       {"observation_counts.held_coordinates", "HELD-COORDINATE OBSERVATIONS (*FX*)"},
+       {"observation_counts.parameter_weights", "PARAMETER WEIGHTS (*PW*)"},
+       {"observations", "ALL OBSERVATIONS (N)"}},
+      links);
+  out += listed_values("statistics-unknowns", "UNKNOWNS", adjustment,
+                       {{"unknown_counts.coordinates", "STATION COORDINATES"},
+                        {"unknown_counts.parameters", "SYSTEM PARAMETERS"},
+                        {"unknowns", "ALL UNKNOWNS (U)"}},
+                       links);
+  out += listed_values("statistics-variance", "VARIANCE OF UNIT WEIGHT", adjustment,
+                       {{"degrees_of_freedom", "DEGREES OF FREEDOM (DF = N - U)"},
+                        {"vtpv", "VTPV"},
+                        {"a_priori_variance", "A-PRIORI VARIANCE OF UNIT WEIGHT"},
+                        {"variance_of_unit_weight", "VARIANCE OF UNIT WEIGHT"}},
+                       links);
+  const Json chi_square = adjustment.value("chi_square", Json());
+  if (chi_square.is_object())
+    out += listed_values("statistics-chi_square",
+                         "CHI-SQUARE TEST OF THE VARIANCE OF UNIT WEIGHT (THESIS 3.3.4), TWO-SIDED",
+                         chi_square,
+                         {{"alpha", "ALPHA"},
+                          {"df", "DF"},
+                          {"statistic", "STATISTIC"},
+                          {"lower", "ACCEPTANCE INTERVAL, LOWER BOUND"},
+                          {"upper", "ACCEPTANCE INTERVAL, UPPER BOUND"},
+                          {"accepted", "ACCEPTED"},
+                          {"one_sided_upper", "ONE-SIDED TEST (THESIS 3.3.4), UPPER BOUND"},
+                          {"one_sided_accepted", "ONE-SIDED: ACCEPTED"}},
+                         links);
+  else
+    out += listed_values(
+        "statistics-chi_square_test",
+        "CHI-SQUARE TEST OF THE VARIANCE OF UNIT WEIGHT (THESIS 3.3.4)", adjustment,
+        {{"chi_square", "NOT MADE: THE ADJUSTMENT HAS NO DEGREES OF FREEDOM"}}, links);
+  const Json poorly = adjustment.value("poorly_determined", Json());
+  if (is_table(poorly))
+    out += object_table("statistics-poorly_determined",
+                        fmt::format("POORLY DETERMINED UNKNOWNS: DETERMINACY BELOW {}",
+                                    scientific(kPoorDeterminacy, 0, 0)),
+                        poorly, links, {nullptr, {"unknown", "determinacy", "pivot_ratio"}});
+  // The scheme and the geometry notes, and the poorly determined unknowns when there are none.
+  Json rest = Json::object();
+  for (const char* k : {"scheme", "geometry"})
+    if (adjustment.contains(k)) rest[k] = adjustment.at(k);
+  if (adjustment.contains("poorly_determined") && !is_table(poorly))
+    rest["poorly_determined"] = poorly;
+  if (!rest.empty()) out += member_tables("statistics", "Scheme and geometry", rest, links);
+  return out;
 }
 
 // ------------------------------------------------------------------ section 2
@@ -620,12 +831,6 @@ std::string linked(std::string_view text, const Links& links,
     if (!done) out += esc(text.substr(i++, 1));
   }
   return out;
-}
-
-std::string trimmed(std::string_view s) {
-  const auto a = s.find_first_not_of(' ');
-  if (a == std::string_view::npos) return {};
-  return std::string(s.substr(a, s.find_last_not_of(' ') - a + 1));
 }
 
 std::string summary_section(const Deck& deck, const RunResults& results, const Links& links,
@@ -1069,20 +1274,14 @@ std::string html_report(const Deck& deck, const RunResults& results, const HtmlC
                                             {"warnings", "unobserved_stations"}, links));
   section(Section::ParameterAllocation,
           allocation_tables(deck, document.at("deck").value("allocation", empty), links));
-  section(Section::Reordering,
-          member_tables("ordering", "Reordering", adjustment.value("ordering", empty), links));
+  section(Section::Reordering, ordering_tables(adjustment.value("ordering", empty), links));
   section(
       Section::Iterations,
       members("iterations", "Iterations", adjustment, {"converged", "iterations"}, links) +
           (is_table(adjustment.value("iteration_log", Json()))
                ? object_table("iteration-log", "Iterations", adjustment.at("iteration_log"), links)
                : std::string()));
-  section(Section::Statistics,
-          members("statistics", "Statistics", adjustment,
-                  {"scheme", "observations", "observation_counts", "unknowns", "unknown_counts",
-                   "degrees_of_freedom", "vtpv", "a_priori_variance", "variance_of_unit_weight",
-                   "chi_square", "poorly_determined", "geometry"},
-                  links));
+  section(Section::Statistics, statistics_tables(adjustment, links));
   {
     std::string positions;
     if (is_table(adjustment.value("stations", Json())))

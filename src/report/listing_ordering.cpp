@@ -4,15 +4,11 @@
 
 namespace inertc {
 
-namespace {
-
-std::string reduction(std::int64_t before, std::int64_t after) {
+std::string ordering_reduction(std::int64_t before, std::int64_t after) {
   if (before <= 0) return "";
   return fmt::format("{:>8.1f} %",
                      100.0 * static_cast<double>(before - after) / static_cast<double>(before));
 }
-
-}  // namespace
 
 void write_ordering(Listing& listing, const OrderingReport& report, bool print_time) {
   listing.section(Section::Reordering);
@@ -41,11 +37,11 @@ void write_ordering(Listing& listing, const OrderingReport& report, bool print_t
                            "BEFORE", "AFTER", "REDUCTION", banker ? "        BANKER" : ""));
   listing.line(fmt::format(" PROFILE                             {:>12}  {:>12}  {}{}",
                            report.profile_before, report.profile_after,
-                           reduction(report.profile_before, report.profile_after),
+                           ordering_reduction(report.profile_before, report.profile_after),
                            banker ? fmt::format("  {:>12}", *report.profile_banker) : ""));
   listing.line(fmt::format(" HALF-BANDWIDTH                      {:>12}  {:>12}  {}{}",
                            report.bandwidth_before, report.bandwidth_after,
-                           reduction(report.bandwidth_before, report.bandwidth_after),
+                           ordering_reduction(report.bandwidth_before, report.bandwidth_after),
                            banker ? fmt::format("  {:>12}", *report.bandwidth_banker) : ""));
   if (banker)
     listing.line(

@@ -11,18 +11,16 @@
 
 namespace inertc {
 
+std::string length_ratio_text(double ratio) {
+  if (!(ratio > 0.0)) return "-";
+  return ratio_text(RelativeAccuracy{1.0 / ratio}, kListingRatio);
+}
+
 namespace {
 
 std::string verdict(const std::optional<ChiSquareTest>& t) {
   if (!t) return "NO TEST (DF <= 0)";
   return t->accepted ? "ACCEPTED" : "REJECTED";
-}
-
-// A length's change over its length (ExternalReliability::length_ratio) written as section 9
-// writes its ratios (kListingRatio: truncated, capped at >1:10,000,000); "-" for none.
-std::string length_ratio_text(double ratio) {
-  if (!(ratio > 0.0)) return "-";
-  return ratio_text(RelativeAccuracy{1.0 / ratio}, kListingRatio);
 }
 
 // Readings sorted by decreasing T_q (testable ones), the earlier card on a tie.

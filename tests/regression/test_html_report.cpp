@@ -13,6 +13,7 @@
 #include <iterator>
 #include <map>
 #include <memory>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -25,6 +26,7 @@
 #include "inertc/report/json_writer.hpp"
 #include "inertc/report/listing.hpp"
 #include "inertc/results/run_results.hpp"
+#include "support/run_in_process.hpp"
 #include "support/run_process.hpp"
 #include "support/truth_decks.hpp"
 
@@ -188,6 +190,7 @@ void check_table(xmlNode* table, const nlohmann::ordered_json& source, Tally& ta
       const auto cells = children(rows[r], "td");
       REQUIRE(cells.size() == keys.size());
       for (std::size_t c = 0; c < keys.size(); ++c) {
+        if (keys[c].empty()) continue;  // a column of the listing's words (TAKEN), no member
         if (!has_member(source[r], keys[c])) {
           // A member this row lacks (a coordinate's unknown_id has no category): an empty cell.
           CHECK(text(cells[c]).empty());
@@ -201,13 +204,26 @@ void check_table(xmlNode* table, const nlohmann::ordered_json& source, Tally& ta
     for (xmlNode* tr : children(tbody(table), "tr")) {
       const std::string key = attribute(tr, "data-k");
       const auto cells = children(tr, "td");
+      // A row of several members (section 3's PROFILE: before, after, Banker's): each cell
+      // names its own; a cell that names none holds the listing's words for them (REDUCTION).
+      if (std::any_of(cells.begin(), cells.end(),
+                      [](xmlNode* td) { return has_attribute(td, "data-k"); })) {
+        for (xmlNode* td : cells)
+          if (has_attribute(td, "data-k"))
+            check_cell(td, member(source, attribute(td, "data-k")),
+                       id + " " + attribute(td, "data-k"), tally);
+        continue;
+      }
       REQUIRE(cells.size() == 1);
       check_cell(cells.front(), member(source, key), id + " " + key, tally);
     }
   }
 }
 
-// The JSON behind a table's id: "<prefix>-<member>-<member>...", the prefix naming its part.
+// The JSON behind a table's id: "<prefix>-<member>-<member>...", the prefix naming its part. A
+// part that names no object or array of the JSON names a table of the listing's layout
+// ("statistics-observations", "ordering-measures"): its rows' data-k are members of the JSON
+// reached before it.
 const nlohmann::ordered_json& table_source(
     const std::string& id, const std::map<std::string, const nlohmann::ordered_json*>& prefixes) {
   std::vector<std::string> parts;
@@ -218,7 +234,10 @@ const nlohmann::ordered_json& table_source(
   const auto base = prefixes.find(parts.front());
   REQUIRE(base != prefixes.end());
   const nlohmann::ordered_json* v = base->second;
-  for (std::size_t i = 1; i < parts.size(); ++i) v = &v->at(parts[i]);
+  for (std::size_t i = 1; i < parts.size(); ++i) {
+    if (!v->is_object() || !v->contains(parts[i]) || !v->at(parts[i]).is_structured()) break;
+    v = &v->at(parts[i]);
+  }
   return *v;
 }
 
@@ -241,7 +260,7 @@ Planted planted_deck() {
 
 }  // namespace
 
-TEST_CASE("Every number of the HTML page's sections 5, 6 and 13 is the JSON's",
+TEST_CASE("Every number of the HTML page's sections 3, 5, 6 and 13 is the JSON's",
           "[html][regression]") {
   const Planted planted = planted_deck();
   const RunResults results = compute_results(planted.deck);
@@ -253,7 +272,8 @@ TEST_CASE("Every number of the HTML page's sections 5, 6 and 13 is the JSON's",
 
   const std::map<int, std::pair<std::map<std::string, const nlohmann::ordered_json*>,
                                 std::vector<const char*>>>
-      sections{{5,
+      sections{{3, {{{"ordering", &adjustment.at("ordering")}}, {"ordering"}}},
+               {5,
                 {{{"statistics", &adjustment}},
                  {"observations", "observation_counts", "unknowns", "unknown_counts",
                   "degrees_of_freedom", "vtpv", "a_priori_variance", "variance_of_unit_weight",
@@ -277,7 +297,7 @@ TEST_CASE("Every number of the HTML page's sections 5, 6 and 13 is the JSON's",
     for (const char* m : json_members) numbers(adjustment.at(m), expected);
     INFO("section " << number);
     CHECK(tally.numbers == expected.size());
-    CHECK(tally.numbers > 20);
+    CHECK(tally.numbers > 15);
   }
 
   // The planted reading: the summary names its line and links it to the row of section 14.
@@ -531,4 +551,325 @@ TEST_CASE("The HTML page's section 2 is the listing's: categories and the legs' 
   }
   CHECK(text(children(category_rows.back(), "td").at(0)) ==
         std::to_string(document.at("deck").at("allocation").at("parameters").get<int>()));
+}
+
+namespace {
+
+// The listing's rule for a length relative accuracy 1:a (docs/LISTING.md, section 9): a
+// truncated, not rounded, so that the number and its FGCC class agree; its digits in groups of
+// three; and, in the listing's sections (not the study's table), 1:10,000,000 or better written
+// ">1:10,000,000", the discrepancy being far below the millimetre of the control.
+std::string ratio_rule(double a, bool capped) {
+  if (capped && a >= 10'000'000.0) return ">1:10,000,000";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.0f", std::floor(a));
+  const std::string digits = buffer;
+  std::string out("1:");
+  for (std::size_t k = 0; k < digits.size(); ++k) {
+    if (k > 0 && (digits.size() - k) % 3 == 0) out.push_back(',');
+    out.push_back(digits[k]);
+  }
+  return out;
+}
+
+// Section 14's LENGTH: a length's change over its length r, written as the ratio 1:(1/r).
+std::string length_change_rule(double r) {
+  return r > 0.0 ? ratio_rule(1.0 / r, true) : "-";
+}
+
+const std::set<std::string> kDenominators{
+    "ratio_propagated",     "ratio_shift",     "ratio_propagated_posterior",
+    "min_ratio_propagated", "min_ratio_shift", "min_ratio_propagated_posterior"};
+const std::set<std::string> kLengthChanges{"external_length_ratio", "largest_length_sd_ratio"};
+
+struct RatioCell {
+  std::string table;
+  std::string key;
+  double value = 0.0;  // the JSON's, from data-v
+  std::string shown;   // the cell's text
+};
+
+// Every cell of the page that holds a number under a length-ratio member, in page order: the
+// columns of the tables of rows (named by their heading's data-k) and the rows of the tables
+// of values (named by the row's data-k).
+std::vector<RatioCell> ratio_cells(xmlDoc* doc) {
+  std::vector<RatioCell> out;
+  const auto is_ratio = [](const std::string& k) {
+    return kDenominators.count(k) > 0 || kLengthChanges.count(k) > 0;
+  };
+  for (xmlNode* table : elements(xmlDocGetRootElement(doc), "table")) {
+    const std::string id = attribute(table, "id");
+    const auto head = children(table, "thead");
+    const auto body = children(table, "tbody");
+    if (head.empty() || body.size() != 1) continue;
+    std::vector<std::string> keys;
+    for (xmlNode* th : elements(head.front(), "th")) keys.push_back(attribute(th, "data-k"));
+    for (xmlNode* tr : children(body.front(), "tr")) {
+      const auto cells = children(tr, "td");
+      const std::string row_key = attribute(tr, "data-k");
+      for (std::size_t c = 0; c < cells.size(); ++c) {
+        const std::string key = !row_key.empty() ? row_key : c < keys.size() ? keys[c] : "";
+        if (!is_ratio(key) || !has_attribute(cells[c], "data-v")) continue;
+        out.push_back({id, key, std::stod(attribute(cells[c], "data-v")), text(cells[c])});
+      }
+    }
+  }
+  return out;
+}
+
+// The listing's lines of section `n` (from its heading to the next section's).
+std::vector<std::string> listing_section(const std::string& listing, int n) {
+  std::vector<std::string> lines, out;
+  std::istringstream in(listing);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  const std::regex heading(R"(^ ?(\d{1,2})\. [A-Z].*)");
+  int current = -1;
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i) {
+    std::smatch m;
+    if (std::regex_match(lines[i], m, heading) && lines[i + 1].find("====") != std::string::npos)
+      current = std::stoi(m[1]);
+    else if (current == n)
+      out.push_back(lines[i]);
+  }
+  return out;
+}
+
+std::vector<std::string> words_of(const std::string& line) {
+  std::istringstream in(line);
+  return {std::istream_iterator<std::string>(in), {}};
+}
+
+bool is_ratio_word(const std::string& w) {
+  static const std::regex ratio(R"(^>?1:[0-9,]+$)");
+  return std::regex_match(w, ratio) || w == "UNBOUNDED" || w == "NO SHIFT";
+}
+
+// The text of the cell in column `key` of each row of table `id`.
+std::vector<std::string> column_texts(xmlDoc* doc, const std::string& id, const std::string& key) {
+  xmlNode* table = by_id(doc, id);
+  REQUIRE(table);
+  std::size_t column = 0;
+  const auto heads = elements(children(table, "thead").at(0), "th");
+  while (column < heads.size() && attribute(heads[column], "data-k") != key) ++column;
+  REQUIRE(column < heads.size());
+  std::vector<std::string> out;
+  for (xmlNode* tr : children(tbody(table), "tr"))
+    out.push_back(text(children(tr, "td").at(column)));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("The HTML page shows every length ratio in the listing's words, the JSON's in data-v",
+          "[html][regression]") {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("inertc-html-ratio-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  // Arizona (section 14 past the cap), its calibration deck (section 9 and the summary past the
+  // cap) and the study deck (the study's table, which has no cap).
+  std::size_t capped9 = 0, capped14 = 0, study_rows = 0;
+  for (const std::string name : {"arizona", "arizona-calibration", "arizona-study"}) {
+    INFO(name);
+    AdjustmentRequest request;
+    request.exports.html_path = (dir / (name + ".html")).string();
+    const ProcessResult run =
+        run_in_process(file_text(std::string(INERTC_DATA_DIR) + "/" + name + ".dat"), request);
+    REQUIRE(run.exit_code == 0);
+    const std::string& listing = run.out;
+    Page page(read_file(request.exports.html_path));
+    REQUIRE(page.doc);
+    xmlDoc* doc = page.doc.get();
+
+    // Every ratio cell: the listing's rule applied to the JSON's number.
+    const std::vector<RatioCell> cells = ratio_cells(doc);
+    CHECK(cells.size() > 10);
+    for (const RatioCell& c : cells) {
+      INFO(c.table << " " << c.key << " " << c.value);
+      if (kLengthChanges.count(c.key))
+        CHECK(c.shown == length_change_rule(c.value));
+      else
+        CHECK(c.shown == ratio_rule(c.value, c.table != "study-study-schemes"));
+    }
+
+    // And the listing's own lines. The summary's minima:
+    for (const auto& [label, key] :
+         {std::pair<std::string, std::string>{"MINIMUM LRA, PROPAGATED, A-PRIORI",
+                                              "min_ratio_propagated"},
+          {"MINIMUM LRA, PROPAGATED, A-POSTERIORI", "min_ratio_propagated_posterior"},
+          {"MINIMUM LRA, FROM SHIFTS", "min_ratio_shift"}}) {
+      const auto at = listing.find("   " + label + " ");
+      REQUIRE(at != std::string::npos);
+      const std::string listed = words_of(listing.substr(at + 3 + label.size(), 40)).at(0);
+      xmlNode* table = by_id(doc, "accuracy");
+      REQUIRE(table);
+      bool found = false;
+      for (xmlNode* tr : children(tbody(table), "tr"))
+        if (attribute(tr, "data-k") == key) {
+          CHECK(text(children(tr, "td").at(0)) == listed);
+          found = true;
+        }
+      CHECK(found);
+    }
+    // Section 9: the two ratios of each line, in the listing's order.
+    std::vector<std::string> listed9;
+    for (const std::string& line : listing_section(listing, 9)) {
+      std::vector<std::string> ratios;
+      for (const std::string& w : words_of(line))
+        if (is_ratio_word(w)) ratios.push_back(w);
+      if (ratios.size() == 2 && line.rfind("    ", 0) == 0 && std::isdigit(line[4]))
+        listed9.insert(listed9.end(), ratios.begin(), ratios.end());
+    }
+    const auto by_sd = column_texts(doc, "accuracy-length_relative_accuracies", "ratio_propagated");
+    const auto by_shift = column_texts(doc, "accuracy-length_relative_accuracies", "ratio_shift");
+    REQUIRE(listed9.size() == 2 * by_sd.size());
+    for (std::size_t i = 0; i < by_sd.size(); ++i) {
+      INFO("section 9 line " << i);
+      CHECK(by_sd[i] == listed9[2 * i]);
+      CHECK(by_shift[i] == listed9[2 * i + 1]);
+      capped9 += (by_shift[i].front() == '>') + (by_sd[i].front() == '>');
+    }
+    // Section 14: LENGTH of each testable reading, by its deck line and sequence.
+    if (by_id(doc, "reliability")) {
+      std::map<std::pair<std::string, std::string>, std::string> listed14;
+      for (const std::string& line : listing_section(listing, 14)) {
+        const auto w = words_of(line);
+        if (w.size() == 13 && std::isdigit(w[0][0]) && (is_ratio_word(w[11]) || w[11] == "-"))
+          listed14[{w[0], w[1]}] = w[11];
+      }
+      const auto lines = column_texts(doc, "reliability", "deck_line");
+      const auto sequences = column_texts(doc, "reliability", "sequence");
+      const auto lengths = column_texts(doc, "reliability", "external_length_ratio");
+      std::size_t compared = 0;
+      for (std::size_t i = 0; i < lines.size(); ++i) {
+        const auto it = listed14.find({lines[i], sequences[i]});
+        if (it == listed14.end()) continue;  // not testable: no LENGTH
+        INFO("section 14 line " << lines[i]);
+        CHECK(lengths[i] == it->second);
+        ++compared;
+        capped14 += lengths[i].front() == '>';
+      }
+      CHECK(compared == listed14.size());
+      CHECK(compared > 100);
+    }
+    // Section 11: each scheme's minimum ratio by shifts, as the study's table prints it.
+    if (by_id(doc, "study-study-schemes")) {
+      std::map<std::string, std::string> listed11;
+      for (const std::string& line : listing_section(listing, 11)) {
+        const auto w = words_of(line);
+        for (std::size_t i = 2; i < w.size(); ++i)
+          if (w.size() > 8 && std::isdigit(w[0][0]) && is_ratio_word(w[i]) && !listed11.count(w[1]))
+            listed11[w[1]] = w[i];
+      }
+      const auto schemes = column_texts(doc, "study-study-schemes", "scheme");
+      const auto ratios = column_texts(doc, "study-study-schemes", "min_ratio_shift");
+      for (std::size_t i = 0; i < schemes.size(); ++i) {
+        if (!listed11.count(schemes[i])) continue;
+        INFO("scheme " << schemes[i]);
+        CHECK(ratios[i] == listed11.at(schemes[i]));
+        ++study_rows;
+      }
+    }
+  }
+  CHECK(capped9 > 0);
+  CHECK(capped14 > 0);
+  CHECK(study_rows > 20);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("The HTML page's sections 3 and 5 are laid out as the listing's", "[html][regression]") {
+  const std::string deck_text = arizona_text();
+  const ProcessResult run = run_in_process(deck_text);
+  REQUIRE(run.exit_code == 0);
+  const Deck deck = read_deck(deck_text);
+  const RunResults results = compute_results(deck);
+  Page page(html_report(deck, results, {0, false, {}, {}, {}}));
+  REQUIRE(page.doc);
+  xmlDoc* doc = page.doc.get();
+
+  // Section 3: the candidates of ORDER=AUTO (name, factor non-zeros, operations, TAKEN), and
+  // PROFILE and HALF-BANDWIDTH by BEFORE, AFTER, REDUCTION, BANKER, as the listing's rows.
+  const std::vector<std::string> listed3 = listing_section(run.out, 3);
+  const auto listed_row = [&](const std::string& first) {
+    for (const std::string& line : listed3) {
+      const auto w = words_of(line);
+      if (!w.empty() && w.front() == first) return w;
+    }
+    FAIL("no row " << first << " in the listing's section 3");
+    return std::vector<std::string>{};
+  };
+  xmlNode* candidates = by_id(doc, "ordering-candidates");
+  REQUIRE(candidates);
+  CHECK(column_headings(candidates) == std::vector<std::string>{"CANDIDATES OF ORDER=AUTO",
+                                                                "FACTOR NON-ZEROS",
+                                                                "OPERATIONS (FLOPS)", "TAKEN"});
+  const auto candidate_rows = children(tbody(candidates), "tr");
+  CHECK(candidate_rows.size() == 3);
+  std::size_t taken = 0;
+  for (xmlNode* tr : candidate_rows) {
+    std::vector<std::string> cells;
+    for (xmlNode* td : children(tr, "td")) cells.push_back(text(td));
+    REQUIRE(cells.size() == 4);
+    INFO("candidate " << cells[0]);
+    const auto w = listed_row(cells[0]);
+    REQUIRE(w.size() >= 3);
+    CHECK(cells[1] == w[1]);
+    // The listing prints the operations as 3.3247E+05, the JSON (and the page) in full.
+    CHECK(std::abs(std::stod(cells[2]) - std::stod(w[2])) <= 5e-5 * std::stod(w[2]));
+    CHECK((cells[3] == "TAKEN") == (w.size() == 4 && w[3] == "TAKEN"));
+    taken += cells[3] == "TAKEN";
+  }
+  CHECK(taken == 1);
+  xmlNode* measures = by_id(doc, "ordering-measures");
+  REQUIRE(measures);
+  std::vector<std::string> heads = column_headings(measures);
+  CHECK(heads == std::vector<std::string>{"", "BEFORE", "AFTER", "REDUCTION", "BANKER"});
+  const auto measure_rows = children(tbody(measures), "tr");
+  REQUIRE(measure_rows.size() == 2);
+  for (xmlNode* tr : measure_rows) {
+    std::vector<std::string> shown{text(children(tr, "th").at(0))};
+    for (xmlNode* td : children(tr, "td"))
+      for (const std::string& w : words_of(text(td))) shown.push_back(w);
+    CHECK(shown == listed_row(shown.front()));
+  }
+
+  // Section 5: each labelled value of the listing (label, then its number), in its order, is a
+  // row of the page's tables with the same words and number. Not on the page: the standard
+  // deviation of unit weight, the root the listing takes of the variance, which the JSON does
+  // not hold; the page's ALPHA and DF rows are the listing's chi-square heading.
+  // (A label's words are one blank apart; two or more end it.)
+  const std::regex labelled(
+      R"(^   ([A-Z](?:[-A-Z0-9,.()*=/]| (?! ))*[A-Z)])  +(-?[0-9]+(\.[0-9]+)?)(  .*)?$)");
+  std::vector<std::pair<std::string, double>> listed5;
+  for (const std::string& line : listing_section(run.out, 5)) {
+    std::smatch m;
+    if (std::regex_match(line, m, labelled) && m[1] != "STANDARD DEVIATION OF UNIT WEIGHT")
+      listed5.emplace_back(m[1], std::stod(m[2]));
+  }
+  std::vector<std::pair<std::string, double>> shown5;
+  for (const char* id : {"statistics-observations", "statistics-unknowns", "statistics-variance",
+                         "statistics-chi_square"}) {
+    xmlNode* table = by_id(doc, id);
+    REQUIRE(table);
+    for (xmlNode* tr : children(tbody(table), "tr")) {
+      const std::string key = attribute(tr, "data-k");
+      if (key == "alpha" || key == "df" || key == "accepted" || key == "one_sided_accepted")
+        continue;
+      xmlNode* td = children(tr, "td").at(0);
+      const std::string v = has_attribute(td, "data-v") ? attribute(td, "data-v") : text(td);
+      shown5.emplace_back(text(children(tr, "th").at(0)), std::stod(v));
+    }
+  }
+  REQUIRE(shown5.size() == listed5.size());
+  for (std::size_t i = 0; i < shown5.size(); ++i) {
+    INFO(listed5[i].first);
+    CHECK(shown5[i].first == listed5[i].first);
+    CHECK(std::abs(shown5[i].second - listed5[i].second) <= 5e-7);
+  }
+  CHECK(listed5.size() == 15);
+  // The poorly determined unknowns: the listing's three columns first.
+  const auto poorly = column_headings(by_id(doc, "statistics-poorly_determined"));
+  REQUIRE(poorly.size() >= 3);
+  CHECK(std::vector<std::string>(poorly.begin(), poorly.begin() + 3) ==
+        std::vector<std::string>{"UNKNOWN", "DETERMINACY", "PIVOT RATIO IN THIS ORDER"});
 }

@@ -3,6 +3,9 @@
 /// Listing section 3, REORDERING (docs/LISTING.md): what the reordering of the unknowns did to
 /// the normal matrix.
 
+#include <cstdint>
+#include <string>
+
 #include "inertc/report/listing.hpp"
 #include "inertc/solve/ordering_report.hpp"
 
@@ -12,5 +15,10 @@ namespace inertc {
 /// (SOURCE_DATE_EPOCH set, RunTime::reproducible): the time is then left out and the line
 /// says so.
 void write_ordering(Listing& listing, const OrderingReport& report, bool print_time);
+
+/// The reduction of a profile or half-bandwidth from `before` to `after` as section 3 prints it:
+/// the per cent to one decimal, right-aligned in 10 columns ("    77.9 %"); empty when `before`
+/// is not positive. The HTML page shows the same words.
+[[nodiscard]] std::string ordering_reduction(std::int64_t before, std::int64_t after);
 
 }  // namespace inertc

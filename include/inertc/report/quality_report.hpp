@@ -4,6 +4,8 @@
 /// components (data_snooping.hpp, reading_tests.hpp, variance_components.hpp): pure functions
 /// of those results. The listing writers print a section's body; the caller opens the section.
 
+#include <string>
+
 #include "inertc/quality/data_snooping.hpp"
 #include "inertc/quality/robust_estimation.hpp"
 #include "inertc/quality/variance_components.hpp"
@@ -11,6 +13,11 @@
 #include "inertc/report/listing.hpp"
 
 namespace inertc {
+
+/// A length's change over its length r (ExternalReliability::length_ratio) as section 14
+/// prints it: the ratio 1:(1/r) written as section 9 writes its ratios (kListingRatio: truncated,
+/// capped at >1:10,000,000); "-" for none (r not positive). The HTML page shows the same words.
+[[nodiscard]] std::string length_ratio_text(double ratio);
 
 /// Blunder detection at the reading: the B-method's levels, the suspects of the iterated data
 /// snooping with their estimated blunders, what the adjustment without them gives, the largest
