@@ -22,8 +22,9 @@
 #               reliability);
 #   results     one run's results, computed once, survey planning among them;
 #   report      outputs, pure functions of the results: listing, JSON, plots, maps, exports;
-#   program     what `inertc` does with a deck (run_deck, run_compare); main() only parses the
-#               command line.
+#   program     what `inertc` does: its command line parsed into a value (parse_command_line),
+#               then a deck run (run_deck) or the tables compared (run_compare); main() only
+#               hands over its arguments and environment.
 set(INERTC_STAGES deck solve adjustment quality study simulator results report program)
 
 # The concepts of each stage are the files of its two folders (INERTC_STAGE_<stage>). Configuring
@@ -115,10 +116,10 @@ inertc_add_stage(simulator AFTER inertc_study PRIVATE fmt::fmt nlohmann_json::nl
 inertc_add_stage(results AFTER inertc_simulator PRIVATE fmt::fmt PROJ::proj)
 inertc_add_stage(report AFTER inertc_results PUBLIC nlohmann_json::nlohmann_json
                  PRIVATE fmt::fmt)
-inertc_add_stage(program AFTER inertc_report PRIVATE fmt::fmt OpenMP::OpenMP_CXX)
+inertc_add_stage(program AFTER inertc_report PRIVATE fmt::fmt OpenMP::OpenMP_CXX CLI11::CLI11)
 
 add_executable(inertc main.cpp)
-target_link_libraries(inertc PRIVATE inertc_program CLI11::CLI11 inertc_warnings)
+target_link_libraries(inertc PRIVATE inertc_program inertc_warnings)
 set_target_properties(inertc PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
 
 add_executable(inertc-sim sim_main.cpp)

@@ -17,10 +17,10 @@
 #include "inertc/deck/command_line.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/deck/deck_writer.hpp"
+#include "inertc/deck/parse_failure.hpp"
 #include "inertc/deck/version.hpp"
 #include "inertc/simulator/blunder_planting.hpp"
 #include "inertc/simulator/simulator.hpp"
-#include "parse_failure.hpp"
 
 namespace {
 
@@ -235,7 +235,10 @@ int main(int argc, char** argv) {
       options.component_noise = {component_noise[0], component_noise[1], component_noise[2]};
     }
   } catch (const CLI::ParseError& e) {
-    return inertc::exit_after_parse_failure(app, e, "inertc-sim");
+    const inertc::UsageOutcome outcome = inertc::usage_outcome(app, e, "inertc-sim");
+    std::cout << outcome.out;
+    std::cerr << outcome.err;
+    return outcome.exit_status;
   }
   if (truth_file == inertc::kStandardStream) {
     std::cerr << "inertc-sim: --truth -: the deck goes to standard output; give the truth a FILE"

@@ -43,8 +43,8 @@ target_compile_definitions(inertc_unit_tests PRIVATE ${INERTC_TEST_DEFINITIONS})
 add_dependencies(inertc_unit_tests inertc inertc-sim)
 # One OpenMP thread per test (CHOLMOD's and OpenBLAS's teams): CTest runs a test per core, and
 # libgomp's idle threads spin, so two tests of two threads each on two cores ran the suite at
-# half speed. The executables choose one thread themselves (run_deck); the tests call the
-# library directly.
+# half speed. The executables choose one solver thread themselves (configure_process), and
+# run_deck for its own run; the other tests call the library directly.
 set(INERTC_TEST_ENVIRONMENT "OMP_NUM_THREADS=1")
 if(INERTC_PCH)
   target_precompile_headers(inertc_unit_tests PRIVATE ${INERTC_TEST_PCH})

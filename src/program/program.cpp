@@ -298,10 +298,12 @@ bool read_tables(const std::vector<std::string>& paths, std::vector<TableText>& 
   return true;
 }
 
-// The F-test tables of a table of prior results. There is no deck, hence no network: which
-// schemes are nested is judged by the letters of Figure 2.
-int compare_prior(const TableText& table, const std::string& json_path, double alpha,
-                  const RunTime& when, std::ostream& out, std::ostream& err) {
+}  // namespace
+
+// There is no deck, hence no network: which schemes are nested is judged by the letters of
+// Figure 2.
+int compare_prior_results_table(const TableText& table, const std::string& json_path, double alpha,
+                                const RunTime& when, std::ostream& out, std::ostream& err) {
   Study study;
   try {
     study = compare_prior_results(read_prior_results(table.text), alpha);
@@ -321,9 +323,8 @@ int compare_prior(const TableText& table, const std::string& json_path, double a
   return listing_ok ? kExitSuccess : kExitUsage;
 }
 
-// The merged ranking of the shard tables of an allocation search.
-int merge_shards(const std::vector<TableText>& tables, const std::string& json_path,
-                 const RunTime& when, std::ostream& out, std::ostream& err) {
+int merge_shard_table_files(const std::vector<TableText>& tables, const std::string& json_path,
+                            const RunTime& when, std::ostream& out, std::ostream& err) {
   std::vector<std::string> texts;
   std::vector<std::string> names;
   for (const TableText& table : tables) {
@@ -369,13 +370,11 @@ int merge_shards(const std::vector<TableText>& tables, const std::string& json_p
   return kExitSuccess;
 }
 
-}  // namespace
-
 int compare_tables(const std::vector<TableText>& tables, const std::string& json_path, double alpha,
                    const RunTime& when, std::ostream& out, std::ostream& err) {
   if (tables.size() == 1 && !is_shard_table(tables.front().text))
-    return compare_prior(tables.front(), json_path, alpha, when, out, err);
-  return merge_shards(tables, json_path, when, out, err);
+    return compare_prior_results_table(tables.front(), json_path, alpha, when, out, err);
+  return merge_shard_table_files(tables, json_path, when, out, err);
 }
 
 int run_compare(const std::vector<std::string>& paths, const std::string& json_path, double alpha,
@@ -496,7 +495,10 @@ PlotsRequest plots_from_environment(const char* path, const char* gnuplot, const
   return plots;
 }
 
-void configure_process() {
+void configure_process(std::optional<unsigned> threads) {
+  // --threads N is OMP_NUM_THREADS=N for this process, set before any pool starts; OpenMP's own
+  // teams read the variable at load, and inertc runs them on one thread anyway (below).
+  if (threads) setenv("OMP_NUM_THREADS", std::to_string(*threads).c_str(), 1);
   // One OpenMP thread for CHOLMOD and OpenBLAS whatever the thread setting: their kernels' sums
   // run in an order that depends on the team (OpenBLAS's parallel potrf blocks by it), so that
   // V'PV of data/arizona-study.dat changed in its 13th digit, and 15,014 JSON numbers and 53
@@ -520,7 +522,10 @@ namespace {
 // run_deck, which reports its end.
 int run_deck_reporting(std::string_view text, const AdjustmentRequest& request, const RunTime& when,
                        std::ostream& out, std::ostream& err) {
-  configure_process();
+  // The solver's and the BLAS's sums depend on their team (configure_process): on one thread
+  // for this run alone, so that an in-process caller gets the executable's results and keeps
+  // its own setting.
+  const OneSolverThread one_solver_thread;
   try {
     report_phase(request.progress, "reading the deck (" + size_in_words(text.size()) + ")");
     const Deck read = read_deck(text);

@@ -123,6 +123,21 @@ void use_one_solver_thread() {
 #endif
 }
 
+OneSolverThread::OneSolverThread() {
+#ifdef _OPENMP
+  threads_ = omp_get_max_threads();
+  active_levels_ = omp_get_max_active_levels();
+#endif
+  use_one_solver_thread();
+}
+
+OneSolverThread::~OneSolverThread() {
+#ifdef _OPENMP
+  omp_set_num_threads(threads_);
+  omp_set_max_active_levels(active_levels_);
+#endif
+}
+
 void advise_huge_pages(void* p, std::size_t bytes) {
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
   if (!p || bytes < 2 * kHuge) return;

@@ -145,7 +145,7 @@ TEST_CASE("A plan whose marks leave their positions blank is the noise-free desi
     CHECK(p[i].accuracy.sd == Approx(d[i].accuracy.sd).epsilon(1e-12));
 
   // The listing names the weakest line by its stations' numbers, as section 9 does. `--plan`
-  // alone: no simulations, the ideal error model, seed 1 (as main() fills it in).
+  // alone: no simulations, the ideal error model, seed 1 (as parse_command_line fills it in).
   inertc::AdjustmentRequest plan;
   plan.plan = inertc::PlanRequest{0, inertc::error_model_by_name("ideal"), 1};
   const auto run = inertc::test::run_in_process(blanked, plan);

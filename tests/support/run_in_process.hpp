@@ -1,5 +1,5 @@
 #pragma once
-// Runs a deck through inertc::run_deck, the function main() of inertc hands the deck to, and
+// Runs a deck through inertc::run_deck, the function run_invocation hands inertc's deck to, and
 // returns what a run of the executable would have given (run_process.hpp): the listing, the
 // messages and the exit status, without starting a process. For the tests that feed a deck and
 // look at what comes out; what only the executable does (the command line, SOURCE_DATE_EPOCH,

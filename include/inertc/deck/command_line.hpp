@@ -25,6 +25,15 @@ inline constexpr int kExitUsage = 64;
 /// FILE), as in POSIX utilities.
 inline constexpr std::string_view kStandardStream = "-";
 
+/// What a command line that asks for no run gives: --help or --version (the text for standard
+/// output, exit 0) or a usage error (the message for standard error, with its end, exit 64).
+/// A value, so that the parsing can be tested without a process.
+struct UsageOutcome {
+  int exit_status = kExitUsage;
+  std::string out;
+  std::string err;
+};
+
 /// The known option nearest to `given` by edit distance, when it is near enough to be a typing
 /// slip (at most a third of its letters wrong); nothing otherwise.
 [[nodiscard]] std::optional<std::string> nearest_option(std::string_view given,

@@ -144,16 +144,19 @@ struct AdjustmentRequest {
 /// file instead of the listing.
 [[nodiscard]] bool file_on_standard_output(const AdjustmentRequest& request);
 
-/// The process-wide settings that run_deck makes before it adjusts, for the benchmarks to make
-/// too: one solver thread (use_one_solver_thread) unless OMP_NUM_THREADS asks for more, and a
-/// heap that keeps freed blocks of up to 32 MiB for the next factorisation instead of handing
-/// them back to the kernel, and transparent huge pages for CHOLMOD's large blocks
-/// (use_huge_pages). Repeating it changes nothing.
-void configure_process();
+/// The process-wide settings, made once by main() before anything runs (and by the benchmarks,
+/// to run as inertc runs): `threads` (--threads N) as OMP_NUM_THREADS=N, the one thread setting
+/// of inertc's pools (available_threads in threads.hpp); one solver thread on the calling thread
+/// (use_one_solver_thread); a heap that keeps freed blocks of up to 32 MiB for the next
+/// factorisation instead of handing them back to the kernel; and transparent huge pages for
+/// CHOLMOD's large blocks (use_huge_pages). None of them changes a result.
+void configure_process(std::optional<unsigned> threads = std::nullopt);
 
 /// Reads the deck `text`, then checks or adjusts it as `request` says: the listing goes to
 /// `out`, messages to `err`. A deck with errors or an adjustment that fails writes nothing to
-/// `out`. Returns the exit status.
+/// `out`. Returns the exit status. The calling thread solves on one solver thread while it runs
+/// (OneSolverThread), whatever its caller set, so that the results do not depend on the caller;
+/// nothing of the process is changed after it returns.
 [[nodiscard]] int run_deck(std::string_view text, const AdjustmentRequest& request,
                            const RunTime& when, std::ostream& out, std::ostream& err);
 
@@ -170,20 +173,31 @@ struct TableText {
   std::string text;
 };
 
-/// What `--compare` does with its tables once they are read: with one table of prior results,
-/// its F-test tables (no deck: nesting is judged by the letters of Figure 2); with the shard
-/// tables of an allocation search (`--shard`), their merged ranking (merge_shard_tables). The
-/// listing goes to `out` (or the JSON, for a `json_path` of "-"), messages to `err`. In memory,
-/// so that the fuzz target (tests/fuzz/fuzz_tables.cpp) runs what the command line runs.
-/// Returns the exit status: 2 for a table with errors (the message names the table, the line
-/// and the column) or shard tables that do not cover the 6^9 schemes once.
+/// The first job of `--compare`: the F-test tables of one table of prior results (no deck:
+/// nesting is judged by the letters of Figure 2). The listing goes to `out` (or the JSON, for a
+/// `json_path` of "-"), messages to `err`. Returns the exit status: 2 for a table with errors
+/// (the message names the table, the line and the column).
+[[nodiscard]] int compare_prior_results_table(const TableText& table, const std::string& json_path,
+                                              double alpha, const RunTime& when, std::ostream& out,
+                                              std::ostream& err);
+
+/// The second job of `--compare`: the merged ranking of the shard tables of an allocation
+/// search (`--shard`, merge_shard_tables), the same as one process over the whole space would
+/// give. Output as compare_prior_results_table's. Returns the exit status: 64 for a table that
+/// is no shard table, 2 for one with errors or tables that do not cover the 6^9 schemes once.
+[[nodiscard]] int merge_shard_table_files(const std::vector<TableText>& tables,
+                                          const std::string& json_path, const RunTime& when,
+                                          std::ostream& out, std::ostream& err);
+
+/// What `--compare` does with its tables once they are read: one table that is not a shard
+/// table is compared (compare_prior_results_table), shard tables, or several tables, are
+/// merged (merge_shard_table_files). In memory, so that the fuzz target
+/// (tests/fuzz/fuzz_tables.cpp) runs what the command line runs.
 [[nodiscard]] int compare_tables(const std::vector<TableText>& tables, const std::string& json_path,
                                  double alpha, const RunTime& when, std::ostream& out,
                                  std::ostream& err);
 
-/// `--compare TABLE...`: reads the tables, then compare_tables(); with the shard tables of
-/// an allocation search (`--shard`), their merged ranking (merge_shard_tables), the same as
-/// one process over the whole space would give.
+/// `--compare TABLE...`: reads the tables, then compare_tables().
 [[nodiscard]] int run_compare(const std::vector<std::string>& table_paths,
                               const std::string& json_path, double alpha, const RunTime& when,
                               std::ostream& out, std::ostream& err);

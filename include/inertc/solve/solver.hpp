@@ -26,6 +26,21 @@ namespace inertc {
 /// later begin with OpenMP's defaults), so each worker thread calls it for itself.
 void use_one_solver_thread();
 
+/// use_one_solver_thread() for as long as it lives, then the calling thread's settings as they
+/// were: for a run whose results must not depend on its caller's OpenMP settings (run_deck),
+/// which leaves the caller's thread as it found it.
+class OneSolverThread {
+ public:
+  OneSolverThread();
+  ~OneSolverThread();
+  OneSolverThread(const OneSolverThread&) = delete;
+  OneSolverThread& operator=(const OneSolverThread&) = delete;
+
+ private:
+  int threads_ = 1;        // omp_get_max_threads() before
+  int active_levels_ = 0;  // omp_get_max_active_levels() before
+};
+
 /// Asks the kernel for transparent huge pages (2 MiB) for every block of 4 MiB or more that
 /// CHOLMOD allocates (its factor, its solves' results): they are touched page by page in
 /// dense BLAS kernels, and with 4 KiB pages the TLB misses and page faults took a fifth of a
