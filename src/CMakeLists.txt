@@ -112,7 +112,8 @@ inertc_add_stage(solve AFTER inertc_deck PUBLIC Eigen3::Eigen
 inertc_add_stage(adjustment AFTER inertc_solve PRIVATE Boost::headers fmt::fmt)
 inertc_add_stage(quality AFTER inertc_adjustment PRIVATE Boost::headers fmt::fmt)
 inertc_add_stage(study AFTER inertc_quality)
-inertc_add_stage(simulator AFTER inertc_study PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+inertc_add_stage(simulator AFTER inertc_study PRIVATE fmt::fmt nlohmann_json::nlohmann_json
+                 CLI11::CLI11)
 inertc_add_stage(results AFTER inertc_simulator PRIVATE fmt::fmt PROJ::proj)
 inertc_add_stage(report AFTER inertc_results PUBLIC nlohmann_json::nlohmann_json
                  PRIVATE fmt::fmt)
@@ -123,5 +124,5 @@ target_link_libraries(inertc PRIVATE inertc_program inertc_warnings)
 set_target_properties(inertc PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
 
 add_executable(inertc-sim sim_main.cpp)
-target_link_libraries(inertc-sim PRIVATE inertc_simulator CLI11::CLI11 fmt::fmt inertc_warnings)
+target_link_libraries(inertc-sim PRIVATE inertc_simulator inertc_warnings)
 set_target_properties(inertc-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

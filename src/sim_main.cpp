@@ -1,39 +1,28 @@
-// inertc-sim: the deck simulator. Parses the command line, simulates, writes the deck to
-// standard output and, with --truth, the truth as JSON. Exit statuses as inertc's
-// (command_line.hpp): 0 success, 1 the simulation failed, 64 usage (command line, an output that
-// cannot be written).
-#include <fmt/format.h>
-
-#include <CLI/CLI.hpp>
-#include <algorithm>
+// inertc-sim: the deck simulator. Hands its arguments to parse_sim_command_line, prints what a
+// command line that asks for no deck gives (--help, --version, a usage error), or simulates and
+// writes the deck to standard output and, with --truth, the truth as JSON. Exit statuses as
+// inertc's (command_line.hpp): 0 success, 1 the simulation failed, 64 usage (command line, an
+// output that cannot be written).
 #include <cerrno>
-#include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <string>
+#include <variant>
+#include <vector>
 
 #include "inertc/deck/command_line.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/deck/deck_writer.hpp"
-#include "inertc/deck/parse_failure.hpp"
-#include "inertc/deck/version.hpp"
 #include "inertc/simulator/blunder_planting.hpp"
+#include "inertc/simulator/sim_command_line.hpp"
 #include "inertc/simulator/simulator.hpp"
 
 namespace {
 
 using inertc::kExitAdjustmentFailed;
 using inertc::kExitUsage;
-
-constexpr const char* kHelpHint = "\nRun 'inertc-sim --help' for the options.\n";
-
-constexpr const char* kSimHelpFooter =
-    "The deck goes to standard output, messages to standard error; --truth - is refused (the\n"
-    "deck takes standard output). Exit status: 0 success; 1 the simulation failed (a blunder\n"
-    "that cannot be planted); 64 usage error (command line, a file or the deck on standard\n"
-    "output that cannot be written): the same scheme as inertc's. inertc-sim(1), README.md.";
 
 // Writes the truth file, with the system's reason when it cannot (a full disk shows only at the
 // close).
@@ -48,227 +37,24 @@ std::optional<std::string> write_truth(const std::string& path, const std::strin
   return inertc::system_reason(error != 0 ? error : EIO);
 }
 
-/// The largest standard deviation of a coordinate difference --noise and --noise-components
-/// take, metres (man page inertc-sim(1)): a kilometre, far beyond any inertial system, and
-/// small enough that every reading still fits its deck columns. CLI11's NonNegativeNumber let
-/// NaN (every comparison with it is false), infinities and 1e300 through to the deck writer.
-constexpr double kLargestNoise = 1e3;
-/// The largest error magnitude of --error KEY=VALUE, in its own unit (field_wavelength, in
-/// metres, up to kLargestWavelength).
-constexpr double kLargestErrorMagnitude = 1e3;
-constexpr double kLargestWavelength = 1e8;
-
-/// A metre value of the command line: finite, from 0 to `largest`.
-void check_metres(const std::string& option, double value, double largest) {
-  if (!(value >= 0.0 && value <= largest))
-    throw CLI::ValidationError(option, fmt::format("expected a number of metres from 0 to {}, "
-                                                   "found {}",
-                                                   largest, value));
-}
-
-/// The seed as a whole number from 0 to 2^64 - 1: CLI11 read "-1" as 2^64 - 1.
-std::uint64_t seed_of(const std::string& text) {
-  const bool digits =
-      !text.empty() && text.size() <= 20 &&
-      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-  std::uint64_t value = 0;
-  if (digits) try {
-      std::size_t used = 0;
-      value = std::stoull(text, &used);
-      if (used == text.size()) return value;
-    } catch (const std::exception&) {
-    }
-  throw CLI::ValidationError("--seed",
-                             "expected a whole number from 0 to "
-                             "18446744073709551615, found " +
-                                 text);
-}
-
-/// `*ST*` tokens: blank-separated within each argument, each a scheme code, ALL96, ALL216,
-/// SEARCH or EXHAUSTIVE.
-std::vector<std::string> study_tokens(const std::vector<std::string>& arguments) {
-  std::vector<std::string> tokens;
-  for (const auto& argument : arguments) {
-    std::istringstream words(argument);
-    for (std::string token; words >> token;) {
-      if (token != "ALL96" && token != "ALL216" && token != "SEARCH" && token != "EXHAUSTIVE" &&
-          !inertc::SchemeCode::parse(token))
-        throw CLI::ValidationError(
-            "--study", "not a scheme code, ALL96, ALL216, SEARCH or EXHAUSTIVE: " + token);
-      tokens.push_back(token);
-    }
-  }
-  return tokens;
-}
-
-/// The command line that regenerates the deck, with every option explicit (no --truth file:
-/// the deck does not depend on it), for the deck's leading comment.
-std::string canonical_command(const inertc::SimulationOptions& o, const std::string& held,
-                              const std::vector<std::string>& plants) {
-  // {} prints the shortest text that reads back as the same double.
-  std::string s =
-      fmt::format("inertc-sim --course {} --truth-scheme {} --noise {} --seed {} --held {}",
-                  o.course, o.truth_scheme_text, o.noise, o.seed, held);
-  if (o.course == "grid") s += fmt::format(" --lines {}", o.grid_lines);
-  if (o.errors.name != "ideal") s += " --errors " + o.errors.name;
-  const inertc::ErrorModel preset = inertc::error_model_by_name(o.errors.name);
-  for (const auto& key : inertc::error_magnitude_keys())
-    if (const double v = inertc::error_magnitude(o.errors, key);
-        v != inertc::error_magnitude(preset, key))
-      s += fmt::format(" --error {}={}", key, v);
-  if (o.deck_scheme) s += " --scheme " + *o.deck_scheme;
-  if (!o.study.empty()) {
-    s += " --study";
-    for (const auto& t : o.study) s += ' ' + t;
-  }
-  if (o.component_noise)
-    s += fmt::format(" --noise-components {},{},{}", (*o.component_noise)[0],
-                     (*o.component_noise)[1], (*o.component_noise)[2]);
-  for (const auto& p : plants) s += ' ' + p;
-  return s;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"inertc-sim: simulated inertial survey decks (Challstrom 1982, eq. 3.2)",
-               "inertc-sim"};
-  app.set_version_flag("--version", std::string("inertc-sim ") + INERTC_VERSION);
-  app.footer(kSimHelpFooter);
-  inertc::SimulationOptions options;
-  std::string held = "free";
-  std::string truth_scheme = "DCA";
-  std::string scheme;
-  std::vector<std::string> study;
-  std::string truth_file;
-  app.add_option("--course", options.course, "test course")
-      ->check(CLI::IsMember(inertc::course_names()))
-      ->capture_default_str();
-  app.add_option("--lines", options.grid_lines,
-                 "grid course: traverse lines each way (lines x lines stations; beyond 99 "
-                 "the deck is written with NUMBERS=WIDE)")
-      ->check(CLI::Range(2, inertc::kMostGridLines))
-      ->capture_default_str();
-  app.add_option("--truth-scheme", truth_scheme,
-                 "allocation of the true system parameters (3- or 9-letter code)")
-      ->capture_default_str();
-  app.add_option("--noise", options.noise,
-                 "standard deviation of each coordinate-difference component, metres (0 to 1000)")
-      ->capture_default_str();
-  std::string errors = "ideal";
-  app.add_option("--errors", errors,
-                 "errors beyond eq. 3.2 and --noise: ideal (none) or thesis (a 1981 system)")
-      ->check(CLI::IsMember(inertc::error_model_names()))
-      ->capture_default_str();
-  std::vector<std::string> error_settings;
-  app.add_option("--error", error_settings,
-                 "change one magnitude of the error model: KEY=VALUE (keys in data/README.md)");
-  std::string seed_text = "1";
-  app.add_option("--seed", seed_text, "seed of the random generator (0 to 2^64 - 1)")
-      ->option_text("UINT=1");
-  app.add_option("--held", held, "held stations: free (3 per line) or all (calibration)")
-      ->check(CLI::IsMember({"free", "all"}))
-      ->capture_default_str();
-  app.add_option("--scheme", scheme, "allocation scheme written as *AS* (3- or 9-letter code)");
-  app.add_option("--study", study, "*ST* tokens: scheme codes, ALL96, ALL216, SEARCH, EXHAUSTIVE");
-  app.add_option("--truth", truth_file, "write the truth as JSON to this file");
-  std::vector<double> component_noise;
-  std::vector<std::string> blunders;
-  std::vector<std::string> wrong_ssns;
-  app.add_option("--noise-components", component_noise,
-                 "standard deviations of the latitude, longitude and elevation differences, "
-                 "metres (LAT,LON,ELEV)")
-      ->delimiter(',')
-      ->expected(3);
-  app.add_option("--blunder", blunders,
-                 "plant a blunder: LEG:READING:N,E,U (metres), LEG:READING:KMDB, random:N,E,U "
-                 "or random:KMDB (repeatable)");
-  app.add_option("--wrong-ssn", wrong_ssns,
-                 "write the reading LEG:READING with the station number SSN (LEG:READING:SSN, "
-                 "repeatable)");
-  try {
-    app.parse(argc, argv);
-    const auto truth_code = inertc::SchemeCode::parse(truth_scheme);
-    if (!truth_code)
-      throw CLI::ValidationError("--truth-scheme", "not a scheme code: " + truth_scheme);
-    options.truth_scheme = *truth_code;
-    options.truth_scheme_text = truth_scheme;
-    options.seed = seed_of(seed_text);
-    check_metres("--noise", options.noise, kLargestNoise);
-    options.errors = inertc::error_model_by_name(errors);
-    for (const auto& setting : error_settings) {
-      const auto equals = setting.find('=');
-      if (equals == std::string::npos)
-        throw CLI::ValidationError("--error", "expected KEY=VALUE, found '" + setting + "'");
-      try {
-        const std::string key = setting.substr(0, equals);
-        std::size_t used = 0;
-        const double value = std::stod(setting.substr(equals + 1), &used);
-        if (used != setting.size() - equals - 1)
-          throw CLI::ValidationError("--error", "expected KEY=NUMBER, found '" + setting + "'");
-        const double largest =
-            key == "field_wavelength" ? kLargestWavelength : kLargestErrorMagnitude;
-        // set_error_magnitude refuses NaN and negatives, not infinities or 1e300.
-        if (std::isfinite(value) && value > largest)
-          throw CLI::ValidationError(
-              "--error", fmt::format("{} must be at most {}, found {}", key, largest, value));
-        if (std::isinf(value))
-          throw CLI::ValidationError("--error", "expected a finite number in '" + setting + "'");
-        inertc::set_error_magnitude(options.errors, key, value);
-      } catch (const std::invalid_argument& e) {
-        throw CLI::ValidationError("--error", e.what());
-      } catch (const std::out_of_range&) {
-        throw CLI::ValidationError("--error", "value out of range in '" + setting + "'");
-      }
-    }
-    if (!scheme.empty()) {
-      if (!inertc::SchemeCode::parse(scheme))
-        throw CLI::ValidationError("--scheme", "not a scheme code: " + scheme);
-      options.deck_scheme = scheme;
-    }
-    options.study = study_tokens(study);
-    options.held = held == "all" ? inertc::HeldMode::All : inertc::HeldMode::Free;
-    if (!component_noise.empty()) {
-      if (component_noise.size() != 3)
-        throw CLI::ValidationError("--noise-components", "three numbers >= 0 expected");
-      for (const double v : component_noise) check_metres("--noise-components", v, kLargestNoise);
-      options.component_noise = {component_noise[0], component_noise[1], component_noise[2]};
-    }
-  } catch (const CLI::ParseError& e) {
-    const inertc::UsageOutcome outcome = inertc::usage_outcome(app, e, "inertc-sim");
-    std::cout << outcome.out;
-    std::cerr << outcome.err;
-    return outcome.exit_status;
+  const auto parsed = inertc::parse_sim_command_line(std::vector<std::string>(argv, argv + argc));
+  if (const auto* outcome = std::get_if<inertc::UsageOutcome>(&parsed)) {
+    std::cout << outcome->out << std::flush;
+    std::cerr << outcome->err;
+    return outcome->exit_status;
   }
-  if (truth_file == inertc::kStandardStream) {
-    std::cerr << "inertc-sim: --truth -: the deck goes to standard output; give the truth a FILE"
-              << kHelpHint;
-    return kExitUsage;
-  }
-
+  const auto& run = std::get<inertc::SimInvocation>(parsed);
+  const std::string& truth_file = run.truth_file;
   inertc::Simulation simulation;
-  std::vector<std::string> plants;
   std::string deck_text;
   try {
-    std::vector<inertc::BlunderRequest> blunder_requests;
-    std::vector<inertc::WrongStationRequest> wrong_requests;
-    try {
-      for (const auto& b : blunders) {
-        blunder_requests.push_back(inertc::parse_blunder_request(b));
-        plants.push_back("--blunder " + b);
-      }
-      for (const auto& w : wrong_ssns) {
-        wrong_requests.push_back(inertc::parse_wrong_station_request(w));
-        plants.push_back("--wrong-ssn " + w);
-      }
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "inertc-sim: " << e.what() << kHelpHint;
-      return kExitUsage;
-    }
-    simulation = inertc::simulate(options);
-    inertc::plant(simulation, blunder_requests, wrong_requests, options.seed);
+    simulation = inertc::simulate(run.options);
+    inertc::plant(simulation, run.blunders, run.wrong_stations, run.options.seed);
     std::ostringstream text;
-    inertc::write_deck(simulation.deck, text, {canonical_command(options, held, plants)});
+    inertc::write_deck(simulation.deck, text, {inertc::canonical_command(run)});
     deck_text = text.str();
     if (!simulation.truth.blunders.empty() || !simulation.truth.wrong_stations.empty())
       inertc::record_deck_lines(simulation.truth, inertc::read_deck(deck_text));
