@@ -37,14 +37,19 @@ TEST_CASE("run_invocation runs a parsed command line as run_deck runs its reques
   CHECK(err.str() == expected.err);
 }
 
-TEST_CASE("run_deck leaves its caller's OpenMP thread setting as it was", "[invocation]") {
+TEST_CASE("run_deck leaves its caller's OpenMP thread setting as it was, and does not depend on it",
+          "[invocation]") {
+  // The study deck's V'PV moved in its 13th digit, and some 15,000 JSON lines with it, when
+  // run_deck's solver ran on two OpenMP threads (README: speed, memory and threads).
+  const std::string deck =
+      inertc::test::read_file(std::string(INERTC_DATA_DIR) + "/arizona-study.dat");
   const int before = omp_get_max_threads();
   omp_set_num_threads(1);
-  const auto one = inertc::test::run_in_process(tutorial_deck());
-  omp_set_num_threads(3);
-  const auto three = inertc::test::run_in_process(tutorial_deck());
-  CHECK(omp_get_max_threads() == 3);
+  const auto one = inertc::test::run_in_process(deck, inertc::test::json_request("-"));
+  omp_set_num_threads(2);
+  const auto two = inertc::test::run_in_process(deck, inertc::test::json_request("-"));
+  CHECK(omp_get_max_threads() == 2);
   omp_set_num_threads(before);
-  CHECK(three.exit_code == 0);
-  CHECK(three.out == one.out);  // the README: the same byte for byte at any thread count
+  CHECK(two.exit_code == 0);
+  CHECK(two.out == one.out);  // the JSON, byte for byte
 }
