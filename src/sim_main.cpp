@@ -101,6 +101,17 @@ std::vector<std::string> study_tokens(const std::vector<std::string>& arguments)
   return tokens;
 }
 
+/// NONE names the scheme with every parameter off: a model without system parameters, which
+/// "---------" also writes but a command line reads as an option unless given with "=".
+std::string scheme_code_text(const std::string& text) {
+  return text == "NONE" ? std::string(inertc::kCategories, '-') : text;
+}
+
+/// The scheme as the command line takes it back.
+std::string scheme_argument(const std::string& text) {
+  return text == std::string(inertc::kCategories, '-') ? std::string("NONE") : text;
+}
+
 /// The command line that regenerates the deck, with every option explicit (no --truth file:
 /// the deck does not depend on it), for the deck's leading comment.
 std::string canonical_command(const inertc::SimulationOptions& o, const std::string& held,
@@ -108,7 +119,7 @@ std::string canonical_command(const inertc::SimulationOptions& o, const std::str
   // {} prints the shortest text that reads back as the same double.
   std::string s =
       fmt::format("inertc-sim --course {} --truth-scheme {} --noise {} --seed {} --held {}",
-                  o.course, o.truth_scheme_text, o.noise, o.seed, held);
+                  o.course, scheme_argument(o.truth_scheme_text), o.noise, o.seed, held);
   if (o.course == "grid") s += fmt::format(" --lines {}", o.grid_lines);
   if (o.errors.name != "ideal") s += " --errors " + o.errors.name;
   const inertc::ErrorModel preset = inertc::error_model_by_name(o.errors.name);
@@ -116,7 +127,7 @@ std::string canonical_command(const inertc::SimulationOptions& o, const std::str
     if (const double v = inertc::error_magnitude(o.errors, key);
         v != inertc::error_magnitude(preset, key))
       s += fmt::format(" --error {}={}", key, v);
-  if (o.deck_scheme) s += " --scheme " + *o.deck_scheme;
+  if (o.deck_scheme) s += " --scheme " + scheme_argument(*o.deck_scheme);
   if (!o.study.empty()) {
     s += " --study";
     for (const auto& t : o.study) s += ' ' + t;
@@ -150,7 +161,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(2, inertc::kMostGridLines))
       ->capture_default_str();
   app.add_option("--truth-scheme", truth_scheme,
-                 "allocation of the true system parameters (3- or 9-letter code)")
+                 "allocation of the true system parameters (3- or 9-letter code, or NONE: "
+                 "readings without system-parameter errors)")
       ->capture_default_str();
   app.add_option("--noise", options.noise,
                  "standard deviation of each coordinate-difference component, metres (0 to 1000)")
@@ -188,11 +200,11 @@ int main(int argc, char** argv) {
                  "repeatable)");
   try {
     app.parse(argc, argv);
-    const auto truth_code = inertc::SchemeCode::parse(truth_scheme);
+    const auto truth_code = inertc::SchemeCode::parse(scheme_code_text(truth_scheme));
     if (!truth_code)
       throw CLI::ValidationError("--truth-scheme", "not a scheme code: " + truth_scheme);
     options.truth_scheme = *truth_code;
-    options.truth_scheme_text = truth_scheme;
+    options.truth_scheme_text = scheme_argument(truth_scheme);
     options.seed = seed_of(seed_text);
     check_metres("--noise", options.noise, kLargestNoise);
     options.errors = inertc::error_model_by_name(errors);
@@ -222,9 +234,9 @@ int main(int argc, char** argv) {
       }
     }
     if (!scheme.empty()) {
-      if (!inertc::SchemeCode::parse(scheme))
+      if (!inertc::SchemeCode::parse(scheme_code_text(scheme)))
         throw CLI::ValidationError("--scheme", "not a scheme code: " + scheme);
-      options.deck_scheme = scheme;
+      options.deck_scheme = scheme_code_text(scheme);
     }
     options.study = study_tokens(study);
     options.held = held == "all" ? inertc::HeldMode::All : inertc::HeldMode::Free;
