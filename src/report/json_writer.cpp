@@ -1,5 +1,6 @@
 #include "inertc/report/json_writer.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <numbers>
@@ -418,6 +419,44 @@ Json fgdc_accuracy_json(const FgdcAccuracies& a) {
           {"lines", std::move(lines)}};
 }
 
+namespace {
+
+// The adjustment without the far readings, made when the deck as read did not converge
+// (FarReadingTrial), and each of them tested back in. A reading's test members are null when
+// no test was made (the trial did not converge) or the reading is not testable.
+Json far_reading_trial_json(const FarReadingTrial& t) {
+  const bool tested = !t.tests.empty();
+  Json readings = Json::array();
+  for (std::size_t k = 0; k < t.readings.size(); ++k) {
+    const FarReadingTrial::Reading& x = t.readings[k];
+    const ReadingTest* test = k < t.tests.size() ? &t.tests[k] : nullptr;
+    const bool has_statistic = test && test->testable;
+    const bool kept_out =
+        std::find(t.kept_out.begin(), t.kept_out.end(), x.line) != t.kept_out.end();
+    readings.push_back({{"deck_line", x.line},
+                        {"sequence", x.sequence},
+                        {"ssn", x.ssn},
+                        {"leg", x.leg_number},
+                        {"testable", test ? Json(test->testable) : Json()},
+                        {"statistic", has_statistic ? Json(test->statistic) : Json()},
+                        {"critical_value", tested ? Json(t.level.critical_q) : Json()},
+                        {"rejected", has_statistic ? Json(test->rejected) : Json()},
+                        {"kept_out", kept_out}});
+  }
+  const bool made = t.failure.empty();
+  return {{"deck_as_read_converged", false},
+          {"iterations_as_read", t.deck_iterations},
+          {"converged_without", t.converged},
+          {"iterations_without", made ? Json(t.iterations) : Json()},
+          {"failure", made ? Json() : Json(t.failure)},
+          {"alpha_reading", tested ? Json(t.level.alpha_q) : Json()},
+          {"adopted", t.adopted},
+          {"put_back_failed", t.put_back_failed.empty() ? Json() : Json(t.put_back_failed)},
+          {"readings", std::move(readings)}};
+}
+
+}  // namespace
+
 Json results_json(const Deck& deck, const RunResults& results, bool print_times) {
   const AdjustmentResult& main = results.adjustment;
   Json adjustment = adjustment_json(deck, main);
@@ -466,6 +505,8 @@ Json results_json(const Deck& deck, const RunResults& results, bool print_times)
   Json unobserved = Json::array();
   for (int ssn : results.checks.unobserved) unobserved.push_back(ssn);
   document["unobserved_stations"] = std::move(unobserved);
+  if (results.without_far_readings)
+    document["far_reading_trial"] = far_reading_trial_json(*results.without_far_readings);
   if (results.plan.has_value()) document["plan"] = plan_json(results.accuracy, *results.plan);
   if (results.search.has_value()) document["search"] = search_json(*results.search);
   return document;

@@ -56,8 +56,12 @@ std::optional<FarReadingTrial> far_reading_trial(const Deck& deck, const DeckChe
   const std::vector<ReadingRef> refs = readings_on_lines(deck, trial.lines);
   if (refs.empty()) return std::nullopt;
   trial.lines.clear();
-  for (const ReadingRef& ref : refs)
-    trial.lines.push_back(deck.network.legs[ref.leg].readings[ref.reading].line);
+  for (const ReadingRef& ref : refs) {
+    const Leg& leg = deck.network.legs[ref.leg];
+    const Reading& reading = leg.readings[ref.reading];
+    trial.lines.push_back(reading.line);
+    trial.readings.push_back({reading.line, reading.sequence, reading.ssn, leg.number});
+  }
   report_phase(progress, "adjustment without the " + std::to_string(refs.size()) +
                              " far readings (the deck's own did not converge)");
   const Deck without = without_readings(deck, refs);
@@ -164,8 +168,9 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSi
     AdjustmentOptions trial_options = main_options;
     trial_options.progress = {};
     r.without_far_readings = far_reading_trial(deck, r.checks, trial_options, progress, adopted);
-    if (adopted) {
+    if (r.without_far_readings)
       r.without_far_readings->deck_iterations = static_cast<int>(r.adjustment.iterations.size());
+    if (adopted) {
       r.adjustment = std::move(adopted->adjustment);
       without_far = std::move(adopted->deck);
     }

@@ -2,6 +2,8 @@
 // paths (datum defect, no convergence), and --json against the listing and against
 // properties that hold whatever the numbers (redundancies sum to DF, the chi-square interval
 // is Boost's quantiles, held stations keep their coordinates).
+#include <fmt/format.h>
+
 #include <boost/math/distributions/chi_squared.hpp>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -11,7 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/deck_reader.hpp"
 #include "inertc/deck/version.hpp"
+#include "inertc/quality/left_out_readings.hpp"
+#include "inertc/quality/testing_theory.hpp"
 #include "support/deck_edits.hpp"
 #include "support/json_run.hpp"
 #include "support/numeric_text.hpp"
@@ -192,6 +198,95 @@ TEST_CASE("A wrong station number that breaks the adjustment is left out and nam
   CHECK(figures(page) == figures(summary_page(clean.out)));
 }
 
+TEST_CASE("The JSON far_reading_trial holds what separate runs of the typo deck give",
+          "[cli][json]") {
+  // The typo of line 40 (station 1005 written 1006) as above; the member's numbers against
+  // runs made apart from the trial: the deck as read adjusted alone, the deck without line 40
+  // adjusted alone, and the left-out reading test of line 40 at that deck's solution, at the
+  // Sidak level of ALPHAF = 0.05 over the readings that enter a difference.
+  std::vector<std::string> lines = split_lines(arizona());
+  lines[39].replace(10, 4, "1006");
+  std::string deck, without;
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    deck += lines[k] + "\n";
+    if (k != 39) without += lines[k] + "\n";
+  }
+  const inertc::test::JsonRun r = inertc::test::run_with_json(deck, "trial");
+  REQUIRE(r.status == 0);
+  CHECK(r.json["format_version"] == "1.3");
+  REQUIRE(r.json.contains("far_reading_trial"));
+  const nlohmann::json& t = r.json["far_reading_trial"];
+
+  const inertc::Deck typo = inertc::read_deck(deck);
+  const inertc::AdjustmentResult as_read = inertc::adjust(typo);
+  REQUIRE_FALSE(as_read.converged);
+  CHECK(t["deck_as_read_converged"] == false);
+  CHECK(t["iterations_as_read"] == static_cast<int>(as_read.iterations.size()));
+  const inertc::AdjustmentResult alone = inertc::adjust(inertc::read_deck(without));
+  REQUIRE(alone.converged);
+  CHECK(t["converged_without"] == true);
+  CHECK(t["iterations_without"] == static_cast<int>(alone.iterations.size()));
+  CHECK(t["failure"].is_null());
+  CHECK(t["adopted"] == true);
+  CHECK(t["put_back_failed"].is_null());
+
+  int tested = 0;  // readings that enter a difference: every reading of a leg of two or more
+  for (const inertc::Leg& leg : typo.network.legs)
+    if (leg.readings.size() >= 2) tested += static_cast<int>(leg.readings.size());
+  const double alpha = 1.0 - std::pow(1.0 - 0.05, 1.0 / tested);
+  const double critical =
+      boost::math::quantile(boost::math::complement(boost::math::chi_squared(3), alpha));
+  CHECK(t["alpha_reading"].get<double>() == Approx(alpha).epsilon(1e-9));
+  REQUIRE(t["readings"].size() == 1);
+  const nlohmann::json& x = t["readings"][0];
+  CHECK(x["deck_line"] == 40);
+  CHECK(x["sequence"] == "390");
+  CHECK(x["ssn"] == 1006);
+  CHECK(x["leg"] == 1);
+  CHECK(x["testable"] == true);
+  // The reading's test, from the solution of the deck without it (the same unknowns: leaving a
+  // reading out leaves every station and parameter).
+  const std::vector<inertc::ReadingRef> refs = inertc::readings_on_lines(typo, {40});
+  REQUIRE(refs.size() == 1);
+  const inertc::BMethodLevels levels = inertc::b_method_at_level_q(alpha, 0.80, 3);
+  const inertc::ReadingTest test =
+      inertc::test_left_out_reading(typo, refs[0], alone.values, levels);
+  REQUIRE(test.testable);
+  CHECK(x["statistic"].get<double>() == Approx(test.statistic).epsilon(1e-6));
+  CHECK(x["critical_value"].get<double>() == Approx(critical).epsilon(1e-9));
+  CHECK(x["statistic"].get<double>() > critical);
+  CHECK(x["rejected"] == true);
+  CHECK(x["kept_out"] == true);
+  // The summary page quotes the same test.
+  CHECK(summary_page(r.listing).find(fmt::format("REJECTED: T(Q=3) {:.3E} > {:.3f}", test.statistic,
+                                                 critical)) != std::string::npos);
+
+  // MAXITER=2 (the *OP* card makes the typo line 41): the deck without it does not converge
+  // either, so nothing is tested back in and the test members are null.
+  const inertc::test::JsonRun short_run =
+      inertc::test::run_with_json(with_options(deck, "MAXITER=2"), "trial-short");
+  CHECK(short_run.status == 1);
+  const nlohmann::json& u = short_run.json["far_reading_trial"];
+  const inertc::AdjustmentResult short_without =
+      inertc::adjust(inertc::read_deck(with_options(without, "MAXITER=2")));
+  REQUIRE_FALSE(short_without.converged);
+  CHECK(u["iterations_as_read"] == 2);
+  CHECK(u["converged_without"] == false);
+  CHECK(u["iterations_without"] == static_cast<int>(short_without.iterations.size()));
+  CHECK(u["adopted"] == false);
+  CHECK(u["alpha_reading"].is_null());
+  REQUIRE(u["readings"].size() == 1);
+  CHECK(u["readings"][0]["deck_line"] == 41);
+  for (const char* key : {"testable", "statistic", "critical_value", "rejected"})
+    CHECK(u["readings"][0][key].is_null());
+  CHECK(u["readings"][0]["kept_out"] == false);
+
+  // A deck that converges as read makes no trial, and its JSON has no such member.
+  const inertc::test::JsonRun clean = inertc::test::run_with_json(arizona(), "no-trial");
+  REQUIRE(clean.status == 0);
+  CHECK_FALSE(clean.json.contains("far_reading_trial"));
+}
+
 TEST_CASE("Far readings the test back in accepts are put back", "[cli]") {
   // FARREADING=0.2 m warns of dozens of ordinary readings besides the typo of line 40 (the
   // `*OP*` card makes it line 41). All are left out; tested back in, only line 41 is
@@ -312,7 +407,7 @@ TEST_CASE("The --json file holds the results of the listing", "[cli][json]") {
               std::string::npos);
       }
     }
-    CHECK(j["format_version"] == "1.2");
+    CHECK(j["format_version"] == "1.3");
     const auto parameters = section_lines(listing, " 7. SYSTEM PARAMETERS", " 8. RESIDUALS");
     std::vector<std::string> pw;
     for (const std::string& line : parameters) {

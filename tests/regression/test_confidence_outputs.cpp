@@ -84,7 +84,7 @@ TEST_CASE("CONFIDENCE=0.99: the listing, the JSON and the GeoJSON agree at 99 %"
   CHECK(o.listing.find("LARGEST 95 %") == std::string::npos);
 
   const nlohmann::json& a = o.json["adjustments"][0];
-  CHECK(o.json["format_version"] == "1.2");
+  CHECK(o.json["format_version"] == "1.3");
   CHECK(a["ellipses"]["confidence"] == 0.99);
   CHECK(a["ellipses"]["variance"] == "a_priori");
   CHECK(a["ellipses"]["ellipse_factor"].get<double>() == Approx(chi).epsilon(1e-12));

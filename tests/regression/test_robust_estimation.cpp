@@ -99,7 +99,7 @@ TEST_CASE("ESTIMATOR=DANISH down-weights a reading planted in the card text, pos
   CHECK(lsq.listing.find("13A.") == std::string::npos);
   CHECK(lsq.listing.find("ESTIMATOR  LSQ") != std::string::npos);
   CHECK_FALSE(lsq.json.at("adjustments").at(0).contains("robust"));
-  CHECK(lsq.json.at("format_version") == "1.2");
+  CHECK(lsq.json.at("format_version") == "1.3");
 
   // The positions printed are least squares', with or without ESTIMATOR=.
   CHECK(positions_of(danish.listing) == positions_of(lsq.listing));

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Every JSON document the shipped decks give validates against docs/inertc.schema.json: the
-# --json of every data/*.dat, of one with VCE= and --crs, of one with ESTIMATOR=DANISH, of --plan (with simulated surveys), of --compare on the thesis'
+# --json of every data/*.dat, of one with VCE= and --crs, of one with ESTIMATOR=DANISH, of one
+# whose far-reading trial is made, of --plan (with simulated surveys), of --compare on the thesis'
 # Appendix 1 and of a merged --shard search; and the validator refuses what the contract forbids.
 # (--check writes no JSON: it refuses --json.)
 # Usage: test_json_outputs.sh INERTC SOURCE_DIR PYTHON3
@@ -31,6 +32,13 @@ files+=("$scratch/vce-crs.json")
 "$inertc" --json "$scratch/robust.json" "$scratch/robust.dat" > /dev/null
 grep -q '"robust"' "$scratch/robust.json"
 files+=("$scratch/robust.json")
+# The far-reading trial: line 40's station number 1005 typed 1006 (columns 11-14), a deck that
+# does not converge as read.
+awk 'NR == 40 { print substr($0, 1, 10) "1006" substr($0, 15); next } { print }' \
+  "$source/data/arizona.dat" > "$scratch/typo.dat"
+"$inertc" --json "$scratch/typo.json" "$scratch/typo.dat" > /dev/null
+grep -q '"far_reading_trial"' "$scratch/typo.json"
+files+=("$scratch/typo.json")
 "$inertc" --plan --simulate 2 --json "$scratch/plan.json" "$source/data/tutorial.dat" > /dev/null
 files+=("$scratch/plan.json")
 "$inertc" --compare "$source/tests/data/appendix1.txt" --json "$scratch/compare.json" > /dev/null

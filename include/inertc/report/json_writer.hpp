@@ -88,7 +88,7 @@ void add_accuracy_json(Json& adjustment, const Deck& deck, const AccuracyAnalysi
 /// writes carries as "format_version": "MAJOR.MINOR". A member added raises MINOR (readers of
 /// the same MAJOR still read the document); a member removed, renamed or changed in meaning or
 /// unit raises MAJOR.
-inline constexpr const char* kJsonFormatVersion = "1.2";
+inline constexpr const char* kJsonFormatVersion = "1.3";
 
 /// The members every document starts with: "program", "version", "format_version".
 [[nodiscard]] Json document_head();

@@ -64,6 +64,15 @@ struct Computed {
 /// adjustment is of the deck without them (`adopted`), the others are put back.
 struct FarReadingTrial {
   std::vector<int> lines;  ///< deck lines of the readings left out
+  /// Those readings as their cards stand in the deck as read, in the order of `lines` (the
+  /// JSON names each; the deck printed may be without them).
+  struct Reading {
+    int line = 0;
+    std::string sequence;  ///< columns 1-6
+    int ssn = 0;
+    int leg_number = 0;  ///< Leg::number
+  };
+  std::vector<Reading> readings;
   bool converged = false;
   int iterations = 0;
   CleanedSummary figures;   ///< when it converged
