@@ -26,8 +26,8 @@ add_test(NAME bench_html_grid
                  "${CMAKE_CURRENT_BINARY_DIR}/html-grid" 40)
 set_tests_properties(bench_html_grid PROPERTIES LABELS bench SKIP_RETURN_CODE 77 TIMEOUT 1800)
 
-# inertc against GNU Gama's gama-local on a parameter-free 70 x 70 grid (README, "Benchmarks"):
-# skipped unless GAMA_LOCAL names the executable or gama-local is on PATH.
+# inertc against GNU Gama's gama-local on a parameter-free 70 x 70 grid (README, "Speed, memory
+# and threads"): skipped unless GAMA_LOCAL names the executable or gama-local is on PATH.
 add_test(NAME bench_gama
          COMMAND ${INERTC_SYSTEM_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/bench_gama.py"
                  "$<TARGET_FILE:inertc>" "$<TARGET_FILE:inertc-sim>"

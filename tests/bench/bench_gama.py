@@ -5,8 +5,8 @@ Usage: bench_gama.py INERTC INERTC_SIM WORKDIR [LINES [REPETITIONS]]
 
 gama-local is found through the environment variable GAMA_LOCAL (the executable's path), else
 on PATH; without it the bench is skipped (exit status 77). It is a peer for measurement only,
-built from source apart from this repository (README, "Benchmarks"); nothing of it is linked or
-copied here.
+built from source apart from this repository (README, "Speed, memory and threads"); nothing of
+it is linked or copied here.
 
 Two decks of the grid course (inertc-sim --course grid --lines LINES --seed 5, default 70), both
 adjusted without system parameters (*AS*---------, inertc-sim --scheme NONE), the only model
@@ -155,7 +155,8 @@ def main(argv):
     gama = gama_local()
     if not gama:
         print("bench_gama: skipped: gama-local not found (set GAMA_LOCAL to its path or put it on "
-              "PATH; README, \"Benchmarks\", says how it was built for the figures there)")
+              "PATH; README, \"Speed, memory and threads\", says how it was built for the "
+              "figures there)")
         return SKIP
     os.makedirs(work, exist_ok=True)
     version = subprocess.run([gama, "--version"], capture_output=True, text=True).stdout.split("\n")[0]
