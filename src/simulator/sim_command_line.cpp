@@ -78,6 +78,17 @@ std::vector<std::string> study_tokens(const std::vector<std::string>& arguments)
   return tokens;
 }
 
+/// NONE names the scheme with every parameter off: a model without system parameters, which
+/// "---------" also writes but a command line reads as an option unless given with "=".
+std::string scheme_code_text(const std::string& text) {
+  return text == "NONE" ? std::string(kCategories, '-') : text;
+}
+
+/// The scheme as the command line takes it back.
+std::string scheme_argument(const std::string& text) {
+  return text == std::string(kCategories, '-') ? std::string("NONE") : text;
+}
+
 }  // namespace
 
 std::variant<SimInvocation, UsageOutcome> parse_sim_command_line(
@@ -102,7 +113,8 @@ std::variant<SimInvocation, UsageOutcome> parse_sim_command_line(
       ->check(CLI::Range(2, kMostGridLines))
       ->capture_default_str();
   app.add_option("--truth-scheme", truth_scheme,
-                 "allocation of the true system parameters (3- or 9-letter code)")
+                 "allocation of the true system parameters (3- or 9-letter code, or NONE: "
+                 "readings without system-parameter errors)")
       ->capture_default_str();
   app.add_option("--noise", options.noise,
                  "standard deviation of each coordinate-difference component, metres (0 to 1000)")
@@ -144,11 +156,11 @@ std::variant<SimInvocation, UsageOutcome> parse_sim_command_line(
   if (argv.empty()) argv.push_back("inertc-sim");
   try {
     app.parse(static_cast<int>(argv.size()), argv.data());
-    const auto truth_code = SchemeCode::parse(truth_scheme);
+    const auto truth_code = SchemeCode::parse(scheme_code_text(truth_scheme));
     if (!truth_code)
       throw CLI::ValidationError("--truth-scheme", "not a scheme code: " + truth_scheme);
     options.truth_scheme = *truth_code;
-    options.truth_scheme_text = truth_scheme;
+    options.truth_scheme_text = scheme_argument(truth_scheme);
     options.seed = seed_of(seed_text);
     check_metres("--noise", options.noise, kLargestNoise);
     options.errors = error_model_by_name(errors);
@@ -178,9 +190,9 @@ std::variant<SimInvocation, UsageOutcome> parse_sim_command_line(
       }
     }
     if (!scheme.empty()) {
-      if (!SchemeCode::parse(scheme))
+      if (!SchemeCode::parse(scheme_code_text(scheme)))
         throw CLI::ValidationError("--scheme", "not a scheme code: " + scheme);
-      options.deck_scheme = scheme;
+      options.deck_scheme = scheme_code_text(scheme);
     }
     options.study = study_tokens(study);
     options.held = held == "all" ? HeldMode::All : HeldMode::Free;
@@ -221,14 +233,14 @@ std::string canonical_command(const SimInvocation& run) {
   // {} prints the shortest text that reads back as the same double.
   std::string s =
       fmt::format("inertc-sim --course {} --truth-scheme {} --noise {} --seed {} --held {}",
-                  o.course, o.truth_scheme_text, o.noise, o.seed, held);
+                  o.course, scheme_argument(o.truth_scheme_text), o.noise, o.seed, held);
   if (o.course == "grid") s += fmt::format(" --lines {}", o.grid_lines);
   if (o.errors.name != "ideal") s += " --errors " + o.errors.name;
   const ErrorModel preset = error_model_by_name(o.errors.name);
   for (const auto& key : error_magnitude_keys())
     if (const double v = error_magnitude(o.errors, key); v != error_magnitude(preset, key))
       s += fmt::format(" --error {}={}", key, v);
-  if (o.deck_scheme) s += " --scheme " + *o.deck_scheme;
+  if (o.deck_scheme) s += " --scheme " + scheme_argument(*o.deck_scheme);
   if (!o.study.empty()) {
     s += " --study";
     for (const auto& t : o.study) s += ' ' + t;
