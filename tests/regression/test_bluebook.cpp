@@ -14,6 +14,7 @@
 #include "inertc/adjustment/adjustment_report.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/report/bluebook_writer.hpp"
+#include "support/text_files.hpp"
 #include "support/truth_decks.hpp"
 
 namespace {
@@ -28,12 +29,7 @@ std::string fmt_ssn(int ssn) {
   return std::string(4 - text.size(), '0') + text;
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
+using inertc::test::lines_of;
 
 bool is_station_card(const std::string& line) {
   return line.size() >= 10 && (line.compare(6, 4, "*80*") == 0 || line.compare(6, 4, "*86*") == 0);
@@ -74,20 +70,20 @@ double angle(const std::string& card, std::size_t first, int degree_digits, char
   return card[first + d + 9] == negative ? -value : value;
 }
 
-struct Adjusted {
+struct BluebookRun {
   Deck deck;
   std::vector<AdjustedStation> stations;
 };
 
-Adjusted adjust_text(const std::string& text) {
-  Adjusted a{inertc::read_deck(text), {}};
+BluebookRun adjust_text(const std::string& text) {
+  BluebookRun a{inertc::read_deck(text), {}};
   const inertc::AdjustmentResult result = inertc::adjust(a.deck);
   REQUIRE(result.converged);
   a.stations = inertc::adjusted_stations(a.deck, result);
   return a;
 }
 
-std::string bluebook_of(const Adjusted& a) {
+std::string bluebook_of(const BluebookRun& a) {
   std::ostringstream out;
   inertc::write_bluebook(a.deck, a.stations, out);
   return out.str();
@@ -105,7 +101,7 @@ std::vector<std::string> station_cards(const std::string& bluebook) {
 TEST_CASE("Blue Book cards hold every adjusted station to 1e-5 arc-second and 1 mm", "[bluebook]") {
   // Station 1004 loses its *80* card: the deck then has a new point, which must be written too.
   const std::string text = without_station(inertc::test::arizona_text(), 1004);
-  const Adjusted first = adjust_text(text);
+  const BluebookRun first = adjust_text(text);
   REQUIRE(std::count_if(first.stations.begin(), first.stations.end(),
                         [](const AdjustedStation& s) { return s.is_new; }) == 1);
   const std::string bluebook = bluebook_of(first);
@@ -156,8 +152,8 @@ TEST_CASE("The Blue Book cards as the stations of the deck reproduce its adjustm
   // the deck's to its adjusted value (a shift of the order of its 1 mm standard error), which
   // moves the solution by a fraction of that.
   const std::string text = without_station(inertc::test::arizona_text(), 1004);
-  const Adjusted first = adjust_text(text);
-  const Adjusted second = adjust_text(with_stations(text, station_cards(bluebook_of(first))));
+  const BluebookRun first = adjust_text(text);
+  const BluebookRun second = adjust_text(with_stations(text, station_cards(bluebook_of(first))));
   REQUIRE(second.stations.size() == first.stations.size());
   for (std::size_t i = 0; i < first.stations.size(); ++i) {
     const AdjustedStation& a = first.stations[i];

@@ -19,7 +19,7 @@ using inertc::test::run_process;
 namespace {
 
 namespace fs = std::filesystem;
-const std::string& kExe = inertc::test::kInertcCommand;
+using inertc::test::kExe;
 
 std::string tutorial_path() {
   return std::string("'") + INERTC_DATA_DIR + "/tutorial.dat'";

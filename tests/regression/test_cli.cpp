@@ -14,7 +14,7 @@ using inertc::test::run_process;
 
 namespace {
 
-const std::string& kExe = inertc::test::kInertcCommand;
+using inertc::test::kExe;
 
 /// The example deck of data/DECK-FORMAT.md, between its example-deck markers, so that the
 /// user's documentation is checked against the program.
@@ -28,7 +28,7 @@ std::string example_deck() {
   return doc.substr(open + 4, close - open - 4);
 }
 
-std::vector<std::string> lines_of(const std::string& text) {
+std::vector<std::string> cli_lines(const std::string& text) {
   std::vector<std::string> lines;
   std::string line;
   for (const char c : text) {
@@ -45,7 +45,7 @@ std::vector<std::string> lines_of(const std::string& text) {
 /// Replaces the `length` characters at 0-based `column` of line `line` (1-based).
 std::string with_field(const std::string& deck, int line, std::size_t column,
                        const std::string& text) {
-  std::vector<std::string> lines = lines_of(deck);
+  std::vector<std::string> lines = cli_lines(deck);
   lines.at(static_cast<std::size_t>(line - 1)).replace(column, text.size(), text);
   std::string out;
   for (const std::string& l : lines) out += l + "\n";
@@ -75,7 +75,7 @@ TEST_CASE("inertc --check prints the summary of a valid deck and exits 0", "[cli
     CHECK(r.out.find(text) != std::string::npos);
   // 132 columns, and 60 lines a page, form feed (which starts a page) aside.
   std::size_t line_on_page = 0;
-  for (std::string line : lines_of(r.out)) {
+  for (std::string line : cli_lines(r.out)) {
     if (!line.empty() && line.front() == '\f') {
       line.erase(0, 1);
       line_on_page = 0;
@@ -107,7 +107,7 @@ TEST_CASE("A deck with errors: every error on stderr, nothing on stdout, exit 2"
   const auto r = run_process(kExe + " --check", deck);
   CHECK(r.exit_code == 2);
   CHECK(r.out.empty());
-  const std::vector<std::string> errors = lines_of(r.err);
+  const std::vector<std::string> errors = cli_lines(r.err);
   REQUIRE(errors.size() == 2);
   CHECK(errors[0].find("deck line 6, columns 45-55 (*80* latitude)") == 0);
   CHECK(errors[0].find("\"325O0000000\"") != std::string::npos);

@@ -22,30 +22,27 @@
 #include "support/json_run.hpp"
 #include "support/numeric_text.hpp"
 #include "support/run_in_process.hpp"
+#include "support/truth_decks.hpp"
 
 using inertc::test::json_request;
+using inertc::test::lines_of;
 using inertc::test::read_file;
 using inertc::test::run_in_process;
 using inertc::test::run_process;
-using inertc::test::split_lines;
 using inertc::test::split_words;
 using inertc::test::with_options;
 using inertc::test::without_records;
 
 namespace {
 
-const std::string& kExe = inertc::test::kInertcCommand;
-
-std::string arizona() {
-  return read_file(std::string(INERTC_DATA_DIR) + "/arizona.dat");
-}
+using inertc::test::kExe;
 
 /// The listing's lines between the heading of section `from` and that of section `to`.
 std::vector<std::string> section_lines(const std::string& listing, const std::string& from,
                                        const std::string& to) {
   std::vector<std::string> lines;
   bool inside = false;
-  for (const std::string& line : split_lines(listing)) {
+  for (const std::string& line : lines_of(listing)) {
     if (line.rfind(from, 0) == 0) inside = true;
     if (line.rfind(to, 0) == 0) break;
     if (inside) lines.push_back(line);
@@ -74,7 +71,7 @@ nlohmann::json run_json(const std::string& deck, std::string& listing) {
 }  // namespace
 
 TEST_CASE("inertc adjusts the Arizona deck: sections 1, 2, 4-8 and 16, exit 0", "[cli]") {
-  const auto r = run_in_process(arizona());
+  const auto r = run_in_process(inertc::test::arizona_text());
   CHECK(r.exit_code == 0);
   CHECK(r.err.empty());
   for (const char* text : {" 1. DECK SUMMARY", " 2. PARAMETER ALLOCATION", " 4. ITERATIONS",
@@ -88,12 +85,12 @@ TEST_CASE("inertc adjusts the Arizona deck: sections 1, 2, 4-8 and 16, exit 0", 
                            "SYSTEM PARAMETERS                                      198",
                            "HELD-COORDINATE OBSERVATIONS (*FX*)                     15"})
     CHECK(r.out.find(text) != std::string::npos);
-  for (const std::string& line : split_lines(r.out))
+  for (const std::string& line : lines_of(r.out))
     CHECK(line.size() <= (line.rfind('\f', 0) == 0 ? 133U : 132U));
 }
 
 TEST_CASE("No held station: the datum defect named on stderr, nothing on stdout, exit 1", "[cli]") {
-  const auto r = run_in_process(without_records(arizona(), "*FX*"));
+  const auto r = run_in_process(without_records(inertc::test::arizona_text(), "*FX*"));
   CHECK(r.exit_code == 1);
   CHECK(r.out.empty());
   CHECK(r.err.find("no held station") != std::string::npos);
@@ -102,7 +99,7 @@ TEST_CASE("No held station: the datum defect named on stderr, nothing on stdout,
 
 TEST_CASE("An adjustment stopped by MAXITER prints its listing and why, and exits 1", "[cli]") {
   // One Gauss-Newton step cannot converge: the preliminary elevations are whole metres off.
-  const auto r = run_in_process(with_options(arizona(), "MAXITER=1"));
+  const auto r = run_in_process(with_options(inertc::test::arizona_text(), "MAXITER=1"));
   CHECK(r.exit_code == 1);
   CHECK(r.out.find("ADJUSTMENT NOT CONVERGED: the adjustment did not converge in 1 iterations") !=
         std::string::npos);
@@ -127,12 +124,12 @@ TEST_CASE("A summary of an adjustment that did not converge gives no accuracy an
           "[cli]") {
   // The solution not reached has no accuracy: the rows of the minimum LRAs, the FGCC class
   // and the largest ellipse (which a converged Arizona prints, the control) are not given.
-  const std::string converged = summary_page(run_in_process(arizona()).out);
+  const std::string converged = summary_page(run_in_process(inertc::test::arizona_text()).out);
   CHECK(converged.find("MINIMUM LRA, PROPAGATED") != std::string::npos);
   CHECK(converged.find("LARGEST 95 % ELLIPSE") != std::string::npos);
   CHECK(converged.find("LIKELY CAUSE") == std::string::npos);
 
-  const auto r = run_in_process(with_options(arizona(), "MAXITER=1"));
+  const auto r = run_in_process(with_options(inertc::test::arizona_text(), "MAXITER=1"));
   REQUIRE(r.exit_code == 1);
   const std::string page = summary_page(r.out);
   CHECK(page.find("MINIMUM LRA") == std::string::npos);
@@ -153,7 +150,7 @@ TEST_CASE("A wrong station number that breaks the adjustment is left out and nam
   // Line 40 of data/arizona.dat reads station 1005; typed 1006, the reading lies 6.2 km from
   // its station (NAVI 1960), and the Gauss-Newton iteration of the deck as read does not
   // converge. Left out, the deck converges; tested back in, line 40 is the first suspect.
-  std::vector<std::string> lines = split_lines(arizona());
+  std::vector<std::string> lines = lines_of(inertc::test::arizona_text());
   REQUIRE(lines.at(39).substr(10, 4) == "1005");
   lines[39].replace(10, 4, "1006");
   std::string deck;
@@ -204,7 +201,7 @@ TEST_CASE("The JSON far_reading_trial holds what separate runs of the typo deck 
   // runs made apart from the trial: the deck as read adjusted alone, the deck without line 40
   // adjusted alone, and the left-out reading test of line 40 at that deck's solution, at the
   // Sidak level of ALPHAF = 0.05 over the readings that enter a difference.
-  std::vector<std::string> lines = split_lines(arizona());
+  std::vector<std::string> lines = lines_of(inertc::test::arizona_text());
   lines[39].replace(10, 4, "1006");
   std::string deck, without;
   for (std::size_t k = 0; k < lines.size(); ++k) {
@@ -282,7 +279,8 @@ TEST_CASE("The JSON far_reading_trial holds what separate runs of the typo deck 
   CHECK(u["readings"][0]["kept_out"] == false);
 
   // A deck that converges as read makes no trial, and its JSON has no such member.
-  const inertc::test::JsonRun clean = inertc::test::run_with_json(arizona(), "no-trial");
+  const inertc::test::JsonRun clean =
+      inertc::test::run_with_json(inertc::test::arizona_text(), "no-trial");
   REQUIRE(clean.status == 0);
   CHECK_FALSE(clean.json.contains("far_reading_trial"));
 }
@@ -291,7 +289,7 @@ TEST_CASE("Far readings the test back in accepts are put back", "[cli]") {
   // FARREADING=0.2 m warns of dozens of ordinary readings besides the typo of line 40 (the
   // `*OP*` card makes it line 41). All are left out; tested back in, only line 41 is
   // rejected, the others are put back: the adjustment printed is the deck without line 41.
-  std::vector<std::string> lines = split_lines(arizona());
+  std::vector<std::string> lines = lines_of(inertc::test::arizona_text());
   lines[39].replace(10, 4, "1006");
   std::string typo;
   for (const std::string& line : lines) typo += line + "\n";
@@ -318,7 +316,7 @@ TEST_CASE("Far readings the test back in accepts are put back", "[cli]") {
 
 TEST_CASE("The --json file holds the results of the listing", "[cli][json]") {
   std::string listing;
-  const nlohmann::json j = run_json(arizona(), listing);
+  const nlohmann::json j = run_json(inertc::test::arizona_text(), listing);
   CHECK(j["program"] == "inertc");
   CHECK(j["version"] == INERTC_VERSION);
   CHECK(j["deck"]["title"] == "SW ARIZONA ISS TEST COURSE MARCH 1981 (SIMULATED) FREE");
@@ -426,7 +424,7 @@ TEST_CASE("The --json file holds the results of the listing", "[cli][json]") {
 TEST_CASE("A 100 m blunder in one elevation: converged, rejected, the largest |V/SDV| at it",
           "[cli]") {
   // Deck line 38 is leg 1's reading at station 1003 (elevation 88.241 m): make it 188.241 m.
-  std::vector<std::string> lines = split_lines(arizona());
+  std::vector<std::string> lines = lines_of(inertc::test::arizona_text());
   REQUIRE(lines.at(37).substr(0, 10) == "   370*MK*");
   REQUIRE(lines[37].substr(48, 9) == "   88.241");
   lines[37].replace(48, 9, "  188.241");
@@ -452,8 +450,8 @@ TEST_CASE("A run stopped by MAXITER still writes its JSON, converged false", "[c
   namespace fs = std::filesystem;
   const fs::path file =
       fs::temp_directory_path() / ("inertc-cli-maxiter-" + std::to_string(::getpid()) + ".json");
-  const auto r =
-      run_process(kExe + " --json '" + file.string() + "'", with_options(arizona(), "MAXITER=1"));
+  const auto r = run_process(kExe + " --json '" + file.string() + "'",
+                             with_options(inertc::test::arizona_text(), "MAXITER=1"));
   CHECK(r.exit_code == 1);
   const nlohmann::json j = nlohmann::json::parse(read_file(file));
   fs::remove(file);

@@ -13,6 +13,7 @@
 #include "support/deck_edits.hpp"
 #include "support/numeric_text.hpp"
 #include "support/run_in_process.hpp"
+#include "support/truth_decks.hpp"
 
 using inertc::test::json_request;
 using inertc::test::read_file;
@@ -22,11 +23,7 @@ using inertc::test::with_options;
 
 namespace {
 
-const std::string& kExe = inertc::test::kInertcCommand;
-
-std::string arizona() {
-  return read_file(std::string(INERTC_DATA_DIR) + "/arizona.dat");
-}
+using inertc::test::kExe;
 
 /// The deck's first adjustment in the --json file, and its listing.
 nlohmann::json adjustment_of(const std::string& deck, bool reproducible, std::string& listing) {
@@ -55,8 +52,8 @@ TEST_CASE("ORDER= selects the method of section 3 and of the JSON ordering objec
   for (const char* method : {"BANKER", "RCM", "AMD", "NATURAL", "METIS"}) {
     INFO(method);
     std::string listing;
-    const nlohmann::json a =
-        adjustment_of(with_options(arizona(), std::string("ORDER=") + method), true, listing);
+    const nlohmann::json a = adjustment_of(
+        with_options(inertc::test::arizona_text(), std::string("ORDER=") + method), true, listing);
     const nlohmann::json& o = a["ordering"];
     CHECK(o["method"] == method);
     CHECK(listing.find(std::string(" METHOD OF REORDERING                ") + method) !=
@@ -79,7 +76,7 @@ TEST_CASE("ORDER= selects the method of section 3 and of the JSON ordering objec
 
 TEST_CASE("Without SOURCE_DATE_EPOCH the time of the reordering is given", "[cli]") {
   std::string listing;
-  const nlohmann::json o = ordering_of(arizona(), false, listing);
+  const nlohmann::json o = ordering_of(inertc::test::arizona_text(), false, listing);
   // The default, ORDER=AUTO, takes one of its candidates; the time covers all their analyses.
   CHECK(o["requested"] == "AUTO");
   const std::string taken = o["method"];

@@ -34,7 +34,7 @@ std::string with_options(const std::string& options) {
   return deck.substr(0, next) + "      *OP*" + options + "\n" + deck.substr(next);
 }
 
-Outputs run(const std::string& deck, const std::string& name) {
+Outputs confidence_run(const std::string& deck, const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path();
   const auto json = dir / ("inertc-confidence-" + name + ".json");
   const auto geojson = dir / ("inertc-confidence-" + name + ".geojson");
@@ -64,8 +64,8 @@ std::string ellipse_row(const std::string& listing, int ssn) {
 
 TEST_CASE("CONFIDENCE=0.99: the listing, the JSON and the GeoJSON agree at 99 %",
           "[confidence][listing]") {
-  const Outputs base = run(arizona_text(), "default");
-  const Outputs o = run(with_options("CONFIDENCE=0.99"), "99");
+  const Outputs base = confidence_run(arizona_text(), "default");
+  const Outputs o = confidence_run(with_options("CONFIDENCE=0.99"), "99");
   const double chi = std::sqrt(-2.0 * std::log(0.01));
 
   // The listing states the level in force: section 1, section 6, section 9, the summary.
@@ -134,8 +134,8 @@ TEST_CASE("CONFIDENCE=0.99: the listing, the JSON and the GeoJSON agree at 99 %"
 
 TEST_CASE("ELLIPSES=APOSTERIORI: sigma0 hat and the F and t factors, in every output",
           "[confidence][listing]") {
-  const Outputs base = run(arizona_text(), "default-post");
-  const Outputs o = run(with_options("CONFIDENCE=0.99 ELLIPSES=APOSTERIORI"), "99-post");
+  const Outputs base = confidence_run(arizona_text(), "default-post");
+  const Outputs o = confidence_run(with_options("CONFIDENCE=0.99 ELLIPSES=APOSTERIORI"), "99-post");
   const nlohmann::json& a = o.json["adjustments"][0];
   const nlohmann::json& b = base.json["adjustments"][0];
   const int df = a["degrees_of_freedom"].get<int>();

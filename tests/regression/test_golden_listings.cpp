@@ -23,7 +23,7 @@ using inertc::test::run_process;
 
 namespace {
 
-const std::string& kExe = inertc::test::kInertcCommand;
+using inertc::test::kExe;
 
 std::string shipped_deck(const std::string& name) {
   return read_file(std::string(INERTC_DATA_DIR) + "/" + name);
@@ -170,10 +170,10 @@ TEST_CASE("The README's listing excerpt is a part of the Arizona listing", "[gol
   const auto close = readme.find("```\n", open + 8);
   REQUIRE(close != std::string::npos);
   const auto r = run_in_process(shipped_deck("arizona.dat"));
-  const std::vector<std::string> listing = inertc::test::split_lines(r.out);
+  const std::vector<std::string> listing = inertc::test::lines_of(r.out);
   int checked = 0;
   for (const std::string& line :
-       inertc::test::split_lines(readme.substr(open + 8, close - open - 8))) {
+       inertc::test::lines_of(readme.substr(open + 8, close - open - 8))) {
     if (line == "...") continue;  // the excerpt's elision
     INFO(line);
     CHECK(std::find(listing.begin(), listing.end(), line) != listing.end());

@@ -23,7 +23,7 @@ using inertc::test::with_options;
 
 namespace {
 
-const std::string& kExe = inertc::test::kInertcCommand;
+using inertc::test::kExe;
 
 std::string tutorial() {
   return read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat");

@@ -24,8 +24,6 @@
 
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
-
 inertc::Simulation tutorial_at(double latitude_deg, double longitude_deg, std::uint64_t seed) {
   inertc::SimulationOptions options;
   options.course = "tutorial";
@@ -33,7 +31,8 @@ inertc::Simulation tutorial_at(double latitude_deg, double longitude_deg, std::u
   options.truth_scheme_text = "BBB";
   options.deck_scheme = "BBB";
   options.seed = seed;
-  options.origin = std::array<double, 2>{latitude_deg * kDegree, longitude_deg * kDegree};
+  options.origin = std::array<double, 2>{latitude_deg * inertc::kRadiansPerDegree,
+                                         longitude_deg * inertc::kRadiansPerDegree};
   return inertc::simulate(options);
 }
 

@@ -674,7 +674,7 @@ TEST_CASE("The HTML page shows every length ratio in the listing's words, the JS
     AdjustmentRequest request;
     request.exports.html_path = (dir / (name + ".html")).string();
     const ProcessResult run =
-        run_in_process(file_text(std::string(INERTC_DATA_DIR) + "/" + name + ".dat"), request);
+        run_in_process(read_file(std::string(INERTC_DATA_DIR) + "/" + name + ".dat"), request);
     REQUIRE(run.exit_code == 0);
     const std::string& listing = run.out;
     Page page(read_file(request.exports.html_path));

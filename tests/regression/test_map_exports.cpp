@@ -18,6 +18,7 @@
 #include "inertc/adjustment/accuracy.hpp"
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/adjustment/position_quality.hpp"
+#include "inertc/deck/angle.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/report/geojson_writer.hpp"
 #include "inertc/report/kml_writer.hpp"
@@ -32,7 +33,6 @@
 namespace {
 
 using nlohmann::json;
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 struct Arizona {
   inertc::Deck deck;
@@ -183,8 +183,10 @@ TEST_CASE("The GeoJSON of the Arizona deck is RFC 7946 and holds its network", "
     const inertc::Station& known = a.deck.network.stations[*index];
     const double lon = f["geometry"]["coordinates"][0], lat = f["geometry"]["coordinates"][1];
     // Adjusted positions stay within a few decimetres of the *80* ones (1e-5 deg is ~1 m).
-    CHECK(std::abs(lat * kDegree - known.latitude) < 1e-5 * kDegree);
-    CHECK(std::abs(lon * kDegree - known.longitude) < 1e-5 * kDegree);
+    CHECK(std::abs(lat * inertc::kRadiansPerDegree - known.latitude) <
+          1e-5 * inertc::kRadiansPerDegree);
+    CHECK(std::abs(lon * inertc::kRadiansPerDegree - known.longitude) <
+          1e-5 * inertc::kRadiansPerDegree);
     if (p["role"] == "held") ++held;
     // The 95 % ellipse's semi-axes: a^2 + b^2 is the trace of the covariance times the
     // chi-square(2) quantile -2 ln(0.05), the eigenvalues' sum whatever the rotation.
@@ -288,8 +290,8 @@ TEST_CASE("The KML of the Arizona deck is well-formed with the expected placemar
     const double m = a.deck.ellipsoid.meridian_radius(phi);
     const double nc = a.deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);
     for (const auto& [lon, lat] : ring) {
-      const double north = (lat * kDegree - phi) * m;
-      const double east = (lon * kDegree - station.adjusted.longitude) * nc;
+      const double north = (lat * inertc::kRadiansPerDegree - phi) * m;
+      const double east = (lon * inertc::kRadiansPerDegree - station.adjusted.longitude) * nc;
       const double r = std::hypot(north, east);
       CHECK(r <= station.quality.confidence.semi_major * (1 + 1e-6) + 2e-5);
       CHECK(r >= station.quality.confidence.semi_minor * (1 - 1e-6) - 2e-5);

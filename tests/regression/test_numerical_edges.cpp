@@ -29,7 +29,7 @@ using inertc::test::run_process;
 namespace {
 
 namespace fs = std::filesystem;
-const std::string& kExe = inertc::test::kInertcCommand;
+using inertc::test::kExe;
 
 /// The tutorial with each `*UP*`/`*MK*` reading (columns 24-48, elevation 49-57) equal to its
 /// station's `*80*` latitude, longitude (columns 45-69) and elevation (70-76).

@@ -20,7 +20,7 @@ using inertc::test::run_process;
 namespace {
 
 namespace fs = std::filesystem;
-const std::string& kExe = inertc::test::kInertcCommand;
+using inertc::test::kExe;
 
 /// A scratch directory with a copy of the tutorial deck as `deck.dat`, removed at the end.
 struct Scratch {

@@ -22,15 +22,15 @@
 #include "support/run_in_process.hpp"
 
 using inertc::test::json_request;
+using inertc::test::lines_of;
 using inertc::test::read_file;
 using inertc::test::run_in_process;
 using inertc::test::run_process;
-using inertc::test::split_lines;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string& kExe = inertc::test::kInertcCommand;
+using inertc::test::kExe;
 
 bool have_gnuplot() {
   const char* path = std::getenv("PATH");
@@ -91,7 +91,7 @@ std::vector<std::string> csv_fields(const std::string& line) {
 }
 
 std::vector<CsvRow> read_csv(const fs::path& file) {
-  const std::vector<std::string> lines = split_lines(read_file(file));
+  const std::vector<std::string> lines = lines_of(read_file(file));
   REQUIRE(!lines.empty());
   const std::vector<std::string> header = csv_fields(lines[0]);
   std::vector<CsvRow> rows;
@@ -207,8 +207,7 @@ const nlohmann::json& station(const nlohmann::json& adjustment, long ssn) {
 // DDMMSSsssss + N/S, 57-69 DDDMMSSsssss + E/W), in degrees, longitude positive east.
 std::map<long, std::pair<double, double>> known_positions(const std::string& deck) {
   std::map<long, std::pair<double, double>> out;
-  for (const std::string& line :
-       split_lines(read_file(std::string(INERTC_DATA_DIR) + "/" + deck))) {
+  for (const std::string& line : lines_of(read_file(std::string(INERTC_DATA_DIR) + "/" + deck))) {
     if (line.size() < 69 || line.compare(6, 4, "*80*") != 0) continue;
     const auto angle = [&](std::size_t at, std::size_t degree_digits) {
       const double d = std::stod(line.substr(at, degree_digits));
@@ -351,7 +350,7 @@ TEST_CASE("inertc --plots with *ST*: Figures 24-35 compare the study's schemes A
   const auto known = known_positions("arizona-study.dat");
   for (const std::string scheme : {"AAA", "FFF"}) {
     std::string single;
-    for (const std::string& line : split_lines(deck)) {
+    for (const std::string& line : lines_of(deck)) {
       if (line.size() >= 10 && line.compare(6, 4, "*ST*") == 0) continue;
       single += (line.size() >= 10 && line.compare(6, 4, "*AS*") == 0 ? line.substr(0, 10) + scheme
                                                                       : line) +

@@ -27,7 +27,7 @@ using inertc::test::run_process;
 
 namespace {
 
-const std::string& kExe = inertc::test::kInertcCommand;
+using inertc::test::kExe;
 
 // The phases a run reports, in order, heard by a receiver that keeps them.
 struct Heard {

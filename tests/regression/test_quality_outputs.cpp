@@ -27,7 +27,7 @@ namespace {
 
 using QualityRun = inertc::test::JsonRun;
 
-QualityRun run(const std::string& text, const std::string& name) {
+QualityRun quality_run(const std::string& text, const std::string& name) {
   return inertc::test::run_with_json(text, "quality-" + name);
 }
 
@@ -41,7 +41,7 @@ int line_of(const std::string& text, const std::string& prefix) {
 }  // namespace
 
 TEST_CASE("The listing opens with the summary page", "[quality][listing]") {
-  const QualityRun r = run(arizona_text(), "summary");
+  const QualityRun r = quality_run(arizona_text(), "summary");
   REQUIRE(r.status == 0);
   const std::size_t summary = r.listing.find(" 0. SUMMARY");
   const std::size_t deck = r.listing.find(" 1. DECK SUMMARY");
@@ -62,7 +62,7 @@ TEST_CASE("The listing opens with the summary page", "[quality][listing]") {
 }
 
 TEST_CASE("JSON error ellipses are those of the JSON covariance", "[quality][json]") {
-  const QualityRun r = run(arizona_text(), "ellipses");
+  const QualityRun r = quality_run(arizona_text(), "ellipses");
   REQUIRE(r.status == 0);
   const nlohmann::json& a = r.json.at("adjustments").at(0);
   const nlohmann::json& stations = a.at("stations");
@@ -98,7 +98,7 @@ TEST_CASE("A mistyped station number is a warning in the listing and the JSON", 
   const int line = line_of(arizona_text(), "   460*MK*1012");
   REQUIRE(line > 0);
   lines[static_cast<std::size_t>(line - 1)].replace(10, 4, "1021");
-  const QualityRun r = run(joined(lines), "typo");
+  const QualityRun r = quality_run(joined(lines), "typo");
   REQUIRE(r.status == 0);
   const nlohmann::json& warnings = r.json.at("warnings");
   REQUIRE(warnings.size() == 2);
@@ -119,7 +119,7 @@ TEST_CASE("An *80* station no leg reads is listed, not fatal", "[quality][json]"
   const int after = line_of(arizona_text(), "   260*80*2012");
   lines.insert(lines.begin() + after,
                "   265*80*3000LONELY MARK 1981              33000000000N114000000000W   300.AZ");
-  const QualityRun r = run(joined(lines), "unobserved");
+  const QualityRun r = quality_run(joined(lines), "unobserved");
   CHECK(r.errors.empty());
   REQUIRE(r.status == 0);
   CHECK(r.json.at("unobserved_stations") == nlohmann::json::array({3000}));
@@ -129,7 +129,7 @@ TEST_CASE("An *80* station no leg reads is listed, not fatal", "[quality][json]"
   CHECK(r.json.at("warnings")[0].at("sequence") == "265");
   CHECK_THAT(r.listing, Catch::Contains("UNOBSERVED STATIONS, LEFT OUT OF THE ADJUSTMENT: 3000"));
   // The adjustment is that of the shipped deck: 24 stations, the same V'PV.
-  const QualityRun shipped = run(arizona_text(), "shipped");
+  const QualityRun shipped = quality_run(arizona_text(), "shipped");
   CHECK(r.json.at("adjustments")[0].at("stations").size() == 24);
   CHECK(r.json.at("adjustments")[0].at("vtpv").get<double>() ==
         Approx(shipped.json.at("adjustments")[0].at("vtpv").get<double>()).epsilon(1e-12));
@@ -146,8 +146,8 @@ TEST_CASE("The maps carry the warnings of the station they name", "[quality][geo
   request.exports.kml_path = (dir / "inertc-quality-typo.kml").string();
   std::ostringstream out, err;
   REQUIRE(run_deck(joined(lines), request, RunTime{0, true}, out, err) == 0);
-  const nlohmann::json geojson = nlohmann::json::parse(file_text(request.exports.geojson_path));
-  const std::string kml = file_text(request.exports.kml_path);
+  const nlohmann::json geojson = nlohmann::json::parse(read_file(request.exports.geojson_path));
+  const std::string kml = read_file(request.exports.kml_path);
   std::filesystem::remove(request.exports.geojson_path);
   std::filesystem::remove(request.exports.kml_path);
   const std::string where = "deck line " + std::to_string(line) + ", sequence 460";
@@ -217,7 +217,7 @@ TEST_CASE("The summary page names the suspect readings the snooping found", "[qu
     return listing.substr(from, listing.find(" 1. DECK SUMMARY") - from);
   };
 
-  const QualityRun r = run(card_text.str(), "summary-suspects");
+  const QualityRun r = quality_run(card_text.str(), "summary-suspects");
   REQUIRE(r.status == 0);
   const std::string page = summary_of(r.listing);
   const std::string first = "     ROUND 1: LINE " + std::to_string(card.line) + " (SEQ " +
@@ -246,7 +246,8 @@ TEST_CASE("The summary page names the suspect readings the snooping found", "[qu
   CHECK_THAT(page, Catch::Contains("REOBSERVE OR REMOVE LINE " + std::to_string(card.line) +
                                    ", THEN ADJUST AGAIN"));
 
-  const QualityRun off = run(with_options(card_text.str(), "SNOOP=OFF"), "summary-snoop-off");
+  const QualityRun off =
+      quality_run(with_options(card_text.str(), "SNOOP=OFF"), "summary-snoop-off");
   REQUIRE(off.status == 0);
   CHECK_THAT(summary_of(off.listing),
              Catch::Contains("SUSPECT READINGS                     NOT SEARCHED (SNOOP=OFF)"));
@@ -257,8 +258,10 @@ TEST_CASE("EXTERNAL=BOUND prints Baarda's bounds, and they hold the exact shifts
   // data/arizona.dat has far fewer testable readings than AUTO's limit, so its default is the
   // exact external reliability; EXTERNAL=BOUND gives each reading's bias-to-noise ratio times
   // the network's largest standard deviations instead, which must not be below the exact.
-  const QualityRun exact = run(with_options(arizona_text(), "EXTERNAL=AUTO"), "external-exact");
-  const QualityRun bound = run(with_options(arizona_text(), "EXTERNAL=BOUND"), "external-bound");
+  const QualityRun exact =
+      quality_run(with_options(arizona_text(), "EXTERNAL=AUTO"), "external-exact");
+  const QualityRun bound =
+      quality_run(with_options(arizona_text(), "EXTERNAL=BOUND"), "external-bound");
   REQUIRE(exact.status == 0);
   REQUIRE(bound.status == 0);
   const auto& e = exact.json.at("adjustments").at(0);
@@ -312,7 +315,7 @@ TEST_CASE("EXTERNAL=BOUND prints Baarda's bounds, and they hold the exact shifts
   CHECK(without_option_line(before_14(exact.listing)) ==
         without_option_line(before_14(bound.listing)));
 
-  const QualityRun bad = run(with_options(arizona_text(), "EXTERNAL=FAST"), "external-bad");
+  const QualityRun bad = quality_run(with_options(arizona_text(), "EXTERNAL=FAST"), "external-bad");
   CHECK(bad.status == 2);
   CHECK_THAT(bad.errors, Catch::Contains("EXTERNAL=AUTO, EXACT or BOUND"));
 }
@@ -334,7 +337,7 @@ TEST_CASE("A typo to an existing station is one warning in section 1 and the JSO
   const int line = line_of(arizona_text(), "   390*MK*1005");
   REQUIRE(line > 0);
   lines[static_cast<std::size_t>(line - 1)].replace(10, 4, "1006");
-  const QualityRun r = run(joined(lines), "far");
+  const QualityRun r = quality_run(joined(lines), "far");
   const nlohmann::json& warnings = r.json.at("warnings");
   REQUIRE(warnings.size() == 1);
   CHECK(warnings[0].at("kind") == "far_reading");
@@ -359,7 +362,7 @@ TEST_CASE("The summary counts many warnings by kind and quotes the first five",
   // is 0.1 m), so the deck has a warning for nearly every reading.
   std::vector<std::string> lines = lines_of(arizona_text());
   lines.insert(lines.begin() + line_of(arizona_text(), "    20*13*"), "      *OP*FARREADING=0.01");
-  const QualityRun r = run(joined(lines), "many");
+  const QualityRun r = quality_run(joined(lines), "many");
   const nlohmann::json& warnings = r.json.at("warnings");
   REQUIRE(warnings.size() > 100);
   const std::size_t deck = r.listing.find(" 1. DECK SUMMARY");
@@ -414,17 +417,18 @@ TEST_CASE("The summary sets the adjustment without the suspects beside the one w
   const int line = read_deck(card_text.str()).network.legs[6].readings[2].line;
   std::vector<std::string> cards = lines_of(card_text.str());
   cards.erase(cards.begin() + (line - 1));
-  const QualityRun without = run(joined(cards), "summary-without-card");
+  const QualityRun without = quality_run(joined(cards), "summary-without-card");
   REQUIRE(without.status == 0);
   const auto [variance_without, df_without] = variance_and_df(summary_page(without.listing));
-  const QualityRun all = run(with_options(card_text.str(), "SNOOP=OFF"), "summary-all-readings");
+  const QualityRun all =
+      quality_run(with_options(card_text.str(), "SNOOP=OFF"), "summary-all-readings");
   REQUIRE(all.status == 0);
   const auto [variance_all, df_all] = variance_and_df(summary_page(all.listing));
   CHECK(df_all == df_without + 3);  // one reading: three differences fewer
   CHECK(variance_all > 10.0 * variance_without);
 
   SECTION("SNOOP=REPORT: the figures are of all readings, the line below of the deck without") {
-    const QualityRun r = run(card_text.str(), "summary-report");
+    const QualityRun r = quality_run(card_text.str(), "summary-report");
     REQUIRE(r.status == 0);
     const std::string page = summary_page(r.listing);
     const auto [variance, df] = variance_and_df(page);
@@ -439,7 +443,8 @@ TEST_CASE("The summary sets the adjustment without the suspects beside the one w
                Catch::Contains("CHI-SQUARE (TWO-SIDED) ACCEPTED   SECTION 13"));
   }
   SECTION("SNOOP=REMOVE: the figures are of the deck without, the line below of all readings") {
-    const QualityRun r = run(with_options(card_text.str(), "SNOOP=REMOVE"), "summary-remove");
+    const QualityRun r =
+        quality_run(with_options(card_text.str(), "SNOOP=REMOVE"), "summary-remove");
     REQUIRE(r.status == 0);
     const std::string page = summary_page(r.listing);
     const auto [variance, df] = variance_and_df(page);
@@ -456,7 +461,7 @@ TEST_CASE("The summary sets the adjustment without the suspects beside the one w
 
 TEST_CASE("After VCE= the summary calls the chi-square no test, and it is about DF",
           "[quality][listing]") {
-  const QualityRun r = run(with_options(arizona_text(), "VCE=COMPONENT"), "summary-vce");
+  const QualityRun r = quality_run(with_options(arizona_text(), "VCE=COMPONENT"), "summary-vce");
   REQUIRE(r.status == 0);
   const std::string page = summary_page(r.listing);
   CHECK(page.find("CHI-SQUARE, ONE-SIDED") == std::string::npos);

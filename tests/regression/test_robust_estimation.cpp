@@ -21,7 +21,7 @@ namespace {
 
 using RobustRun = inertc::test::JsonRun;
 
-RobustRun run(const std::string& text, const std::string& name) {
+RobustRun robust_run(const std::string& text, const std::string& name) {
   return inertc::test::run_with_json(text, "robust-" + name);
 }
 
@@ -89,8 +89,8 @@ TEST_CASE("ESTIMATOR=DANISH down-weights a reading planted in the card text, pos
   const std::string danish_deck = with_options(planted, "ESTIMATOR=DANISH");
   const int line = line_starting(danish_deck, "   590");
   REQUIRE(line > 0);
-  const RobustRun lsq = run(planted, "lsq");
-  const RobustRun danish = run(danish_deck, "danish");
+  const RobustRun lsq = robust_run(planted, "lsq");
+  const RobustRun danish = robust_run(danish_deck, "danish");
   REQUIRE(lsq.status == 0);
   REQUIRE(danish.status == 0);
 
@@ -153,7 +153,7 @@ TEST_CASE("ESTIMATOR=HUBER bounds the planted reading's weight without removing 
           "[robust][json]") {
   const std::string deck =
       with_options(with_elevation_blunder(arizona_text(), "   590", 15.0), "ESTIMATOR=HUBER");
-  const RobustRun huber = run(deck, "huber");
+  const RobustRun huber = robust_run(deck, "huber");
   REQUIRE(huber.status == 0);
   const nlohmann::json& robust = huber.json.at("adjustments").at(0).at("robust");
   CHECK(robust.at("estimator") == "HUBER");

@@ -97,7 +97,7 @@ TEST_CASE("A study whose main adjustment does not converge: section 12 says why 
           "[results][study]") {
   // One Gauss-Newton step cannot converge: the preliminary elevations are whole metres off.
   const std::string text =
-      with_options(file_text(INERTC_DATA_DIR "/arizona-study.dat"), "MAXITER=1");
+      with_options(read_file(INERTC_DATA_DIR "/arizona-study.dat"), "MAXITER=1");
   const std::filesystem::path json =
       std::filesystem::temp_directory_path() / "inertc-test-study-not-converged.json";
   AdjustmentRequest request;

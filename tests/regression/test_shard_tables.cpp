@@ -21,7 +21,7 @@ using inertc::test::run_process;
 namespace {
 
 namespace fs = std::filesystem;
-const std::string& kExe = inertc::test::kInertcCommand;
+using inertc::test::kExe;
 
 /// A shard table over schemes [first, last): the finest scheme and one ranked scheme (index
 /// 10: AAAAAAABE, in the first half), as `inertc --shard` writes them.

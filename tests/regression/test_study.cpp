@@ -16,21 +16,19 @@
 #include "support/numeric_text.hpp"
 #include "support/run_in_process.hpp"
 #include "support/thesis_tables.hpp"
+#include "support/truth_decks.hpp"
 
 using inertc::test::json_request;
+using inertc::test::lines_of;
 using inertc::test::read_file;
 using inertc::test::run_in_process;
 using inertc::test::run_process;
-using inertc::test::split_lines;
 
 namespace {
 
-const std::string& kExe = inertc::test::kInertcCommand;
+using inertc::test::kExe;
 
-inertc::Deck arizona_study_deck() {
-  const std::string text = read_file(std::string(INERTC_DATA_DIR) + "/arizona-study.dat");
-  return inertc::read_deck(std::string_view(text));
-}
+using inertc::test::arizona_study_deck;
 
 std::vector<inertc::SchemeCode> schemes(std::initializer_list<const char*> codes) {
   std::vector<inertc::SchemeCode> out;
@@ -205,7 +203,7 @@ TEST_CASE("inertc on the Arizona study deck: section 11 and the study JSON", "[s
   // its full stop); only the rules under headings are punctuation, and they are dashes or
   // equals signs. The preferred allocation and its reasons are in capitals like the rest.
   bool in_preferred = false;
-  for (std::string line : split_lines(run.out)) {
+  for (std::string line : lines_of(run.out)) {
     if (!line.empty() && line.front() == '\f') line.erase(0, 1);
     INFO(line);
     const bool rule = line.find_first_not_of(" -") == std::string::npos ||

@@ -11,14 +11,11 @@
 #include "inertc/study/study.hpp"
 #include "inertc/study/study_context.hpp"
 #include "support/run_process.hpp"
+#include "support/truth_decks.hpp"
 
 namespace {
 
-inertc::Deck arizona_study_deck() {
-  const std::string text =
-      inertc::test::read_file(std::string(INERTC_DATA_DIR) + "/arizona-study.dat");
-  return inertc::read_deck(std::string_view(text));
-}
+using inertc::test::arizona_study_deck;
 
 bool close(double a, double b, double relative) {
   return std::abs(a - b) <= relative * std::max(std::abs(a), std::abs(b));

@@ -11,15 +11,9 @@
 
 #include "inertc/deck/allocation.hpp"
 #include "support/deck_cards.hpp"
+#include "support/text_files.hpp"
 
 namespace inertc::test {
-
-inline std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
 
 inline std::string joined(const std::vector<std::string>& lines) {
   std::string text;

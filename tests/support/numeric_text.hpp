@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "support/text_files.hpp"
+
 namespace inertc::test {
 
 /// A decimal number as printed, with the size of one unit of its last digit.
@@ -35,13 +37,6 @@ inline std::optional<PrintedNumber> printed_number(const std::string& word) {
   return PrintedNumber{std::stod(word), std::pow(10.0, exponent - decimals)};
 }
 
-inline std::vector<std::string> split_lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
 inline std::vector<std::string> split_words(const std::string& line) {
   std::vector<std::string> words;
   std::istringstream in(line);
@@ -59,7 +54,7 @@ inline std::optional<PrintedNumber> printed_ratio(const std::string& word) {
 
 /// Empty when `actual` matches `expected`, else the first difference in words.
 inline std::string first_difference(const std::string& expected, const std::string& actual) {
-  const std::vector<std::string> e = split_lines(expected), a = split_lines(actual);
+  const std::vector<std::string> e = lines_of(expected), a = lines_of(actual);
   for (std::size_t i = 0; i < std::max(e.size(), a.size()); ++i) {
     const std::string where = "line " + std::to_string(i + 1) + ": ";
     if (i >= e.size()) return where + "unexpected \"" + a[i] + "\"";

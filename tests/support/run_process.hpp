@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "support/text_files.hpp"
+
 namespace inertc::test {
 
 struct ProcessResult {
@@ -24,17 +26,11 @@ inline bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
-inline std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 #ifdef INERTC_EXE
 /// The inertc executable, quoted for a shell command line.
 inline const std::string kInertcCommand = std::string("'") + INERTC_EXE + "'";
+/// The name the command-line tests give it.
+inline const std::string& kExe = kInertcCommand;
 #endif
 
 /// Runs `command` (a shell command line) with `input` on standard input.

@@ -19,6 +19,7 @@
 #include "inertc/adjustment/error_ellipse.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/simulator/simulator.hpp"
+#include "support/text_files.hpp"
 
 namespace inertc::test {
 
@@ -29,17 +30,9 @@ struct TruthDeck {
   Truth truth;
 };
 
-inline std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 /// A truth file written by `inertc-sim --truth` (category 1-9 there, 0-8 here).
 inline Truth read_truth(const std::string& path) {
-  const nlohmann::json j = nlohmann::json::parse(file_text(path));
+  const nlohmann::json j = nlohmann::json::parse(read_file(path));
   Truth truth;
   truth.course = j.at("course").get<std::string>();
   truth.seed = j.at("seed").get<std::uint64_t>();
@@ -81,14 +74,24 @@ inline bool inside_ellipse(const ErrorEllipse& e, double north, double east) {
 
 /// The text of data/arizona.dat, read once.
 inline const std::string& arizona_text() {
-  static const std::string text = file_text(INERTC_DATA_DIR "/arizona.dat");
+  static const std::string text = read_file(INERTC_DATA_DIR "/arizona.dat");
   return text;
+}
+
+/// data/arizona.dat as read.
+inline Deck arizona_deck() {
+  return read_deck(arizona_text());
+}
+
+/// data/arizona-study.dat as read.
+inline Deck arizona_study_deck() {
+  return read_deck(read_file(INERTC_DATA_DIR "/arizona-study.dat"));
 }
 
 /// A shipped deck (data/NAME.dat) with its truth (data/NAME.truth.json).
 inline TruthDeck shipped_deck(const std::string& name) {
   const std::string base = std::string(INERTC_DATA_DIR) + "/" + name;
-  return {name + ".dat", read_deck(file_text(base + ".dat")), read_truth(base + ".truth.json")};
+  return {name + ".dat", read_deck(read_file(base + ".dat")), read_truth(base + ".truth.json")};
 }
 
 /// A simulated Arizona deck whose `*AS*` is its truth scheme.

@@ -19,7 +19,7 @@ using namespace inertc;
 namespace {
 
 // The free Arizona deck adjusted with the scheme its truth was drawn with.
-Simulation arizona(std::uint64_t seed, double noise = 0.1, bool disturb = true) {
+Simulation simulated_arizona(std::uint64_t seed, double noise = 0.1, bool disturb = true) {
   SimulationOptions o;
   o.seed = seed;
   o.noise = noise;
@@ -71,7 +71,7 @@ double rms_normalised_shift(std::uint64_t first_seed, int seeds) {
   double sum = 0.0;
   int count = 0;
   for (std::uint64_t seed = first_seed; seed < first_seed + seeds; ++seed) {
-    const Simulation sim = arizona(seed);
+    const Simulation sim = simulated_arizona(seed);
     const AdjustmentResult result = adjust(sim.deck);
     for (const LineResult& line : analyse_accuracy(sim.deck, result).lines) {
       const double z = line.accuracy.shift / line.accuracy.sd;
@@ -85,7 +85,7 @@ double rms_normalised_shift(std::uint64_t first_seed, int seeds) {
 }  // namespace
 
 TEST_CASE("Sigma of a line agrees with a dense inverse and a numerical Jacobian", "[accwire]") {
-  const Simulation sim = arizona(7);
+  const Simulation sim = simulated_arizona(7);
   const AdjustmentResult result = adjust(sim.deck);
   REQUIRE(result.converged);
   const Eigen::MatrixXd q = dense_cofactors(result);
@@ -115,7 +115,7 @@ TEST_CASE("Sigma of a line agrees with a dense inverse and a numerical Jacobian"
 
 TEST_CASE("Off-pattern cofactors come from column solves and match the dense inverse",
           "[accwire]") {
-  const Simulation sim = arizona(3);
+  const Simulation sim = simulated_arizona(3);
   const AdjustmentResult result = adjust(sim.deck);
   const Eigen::MatrixXd q = dense_cofactors(result);
   // Every station's latitude and the last parameter: far apart stations are not coupled.
@@ -135,7 +135,7 @@ TEST_CASE("Off-pattern cofactors come from column solves and match the dense inv
 }
 
 TEST_CASE("Noise-free simulation: every length shift is below 1 mm", "[accwire]") {
-  const Simulation sim = arizona(11, 0.0, false);
+  const Simulation sim = simulated_arizona(11, 0.0, false);
   const AdjustmentResult result = adjust(sim.deck);
   REQUIRE(result.converged);
   const AccuracyAnalysis analysis = analyse_accuracy(sim.deck, result);
@@ -151,7 +151,7 @@ TEST_CASE("Noisy simulations: shift over sigma has unit RMS over 20 seeds", "[ac
 }
 
 TEST_CASE("Summary: the minima are the smallest ratios and name their lines", "[accwire]") {
-  const Simulation sim = arizona(5);
+  const Simulation sim = simulated_arizona(5);
   const AccuracyAnalysis analysis = analyse_accuracy(sim.deck, adjust(sim.deck));
   REQUIRE(analysis.summary);
   double smallest = INFINITY;
@@ -163,7 +163,7 @@ TEST_CASE("Summary: the minima are the smallest ratios and name their lines", "[
 }
 
 TEST_CASE("Correlations: symmetric, unit diagonal, equal to a dense computation", "[accwire]") {
-  const Simulation sim = arizona(9);
+  const Simulation sim = simulated_arizona(9);
   const AdjustmentResult result = adjust(sim.deck);
   const Eigen::MatrixXd q = dense_cofactors(result);
   const int first = result.unknowns.station_unknowns();

@@ -21,7 +21,7 @@ using namespace inertc;
 
 namespace {
 
-SimulationOptions arizona(std::uint64_t seed, HeldMode held = HeldMode::Free) {
+SimulationOptions calibration_options(std::uint64_t seed, HeldMode held = HeldMode::Free) {
   SimulationOptions options;
   options.seed = seed;
   options.held = held;
@@ -33,7 +33,7 @@ SimulationOptions arizona(std::uint64_t seed, HeldMode held = HeldMode::Free) {
 // drawn), from one clean deck.
 const ReadingTests& design_tests() {
   static const ReadingTests tests = [] {
-    const Deck deck = simulate(arizona(1000)).deck;
+    const Deck deck = simulate(calibration_options(1000)).deck;
     return test_readings(deck, adjust(deck), b_method(0.001, 0.8, 3));
   }();
   return tests;
@@ -51,7 +51,7 @@ ReadingRef planted_deck(std::uint64_t seed, double multiple, std::mt19937_64& en
   const auto candidates = testable(design_tests());
   std::uniform_int_distribution<std::size_t> pick(0, candidates.size() - 1);
   const ReadingTest& chosen = *candidates[pick(engine)];
-  Simulation simulation = simulate(arizona(seed));
+  Simulation simulation = simulate(calibration_options(seed));
   BlunderRequest request;
   request.leg = simulation.deck.network.legs[chosen.ref.leg].number;
   request.reading = static_cast<int>(chosen.ref.reading) + 1;
@@ -107,7 +107,7 @@ TEST_CASE("Clean decks: rejected readings within the binomial 99 % interval of t
   int w_rejected = 0;
   long differences = 0;
   for (std::uint64_t seed = 301; seed <= 500; ++seed) {
-    const Deck deck = simulate(arizona(seed)).deck;
+    const Deck deck = simulate(calibration_options(seed)).deck;
     const ReadingTests tests = test_readings(deck, adjust(deck), b_method(0.001, 0.8, 3));
     alpha_q = tests.levels.alpha_q;
     for (const ReadingTest& t : tests.readings)
@@ -163,7 +163,7 @@ namespace {
 std::array<double, 3> mean_factors(std::array<double, 3> noise, HeldMode held, int decks) {
   std::array<double, 3> sum{};
   for (int d = 0; d < decks; ++d) {
-    SimulationOptions options = arizona(700 + static_cast<std::uint64_t>(d), held);
+    SimulationOptions options = calibration_options(700 + static_cast<std::uint64_t>(d), held);
     options.component_noise = noise;
     Deck deck = simulate(options).deck;
     deck.options.vce = VarianceGrouping::Component;
@@ -214,7 +214,8 @@ TEST_CASE("VCE applies a factor of a right a-priori variance as often as ALPHA s
   // weighted squares is only nearly chi-square.)
   int applied = 0, tests = 0;
   for (int d = 0; d < 20; ++d) {
-    SimulationOptions options = arizona(5100 + static_cast<std::uint64_t>(d), HeldMode::Free);
+    SimulationOptions options =
+        calibration_options(5100 + static_cast<std::uint64_t>(d), HeldMode::Free);
     options.component_noise = {0.10, 0.10, 0.10};
     Deck deck = simulate(options).deck;
     deck.options.vce = VarianceGrouping::Component;
@@ -233,7 +234,8 @@ TEST_CASE("VCE applies a factor of a right a-priori variance as often as ALPHA s
   CHECK(applied <= upper);
   // And noise twice the a-priori (a factor of 4) is applied in every deck: the power.
   for (int d = 0; d < 2; ++d) {
-    SimulationOptions options = arizona(5200 + static_cast<std::uint64_t>(d), HeldMode::Free);
+    SimulationOptions options =
+        calibration_options(5200 + static_cast<std::uint64_t>(d), HeldMode::Free);
     options.component_noise = {0.20, 0.20, 0.20};
     Deck deck = simulate(options).deck;
     deck.options.vce = VarianceGrouping::Component;

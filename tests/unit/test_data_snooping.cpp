@@ -16,7 +16,7 @@ using namespace inertc;
 
 namespace {
 
-Deck arizona() {
+Deck arizona_at_reading_level() {
   std::ifstream in(INERTC_DATA_DIR "/arizona.dat");
   std::stringstream text;
   text << in.rdbuf();
@@ -53,7 +53,7 @@ Difference difference(const Deck& deck, const AdjustmentResult& a, const Adjustm
 }  // namespace
 
 TEST_CASE("An adjustment started near its solution converges to the same solution, sooner") {
-  const Deck deck = arizona();
+  const Deck deck = arizona_at_reading_level();
   const AdjustmentResult cold = adjust(deck);
   REQUIRE(cold.converged);
   // A start 0.3 m off in every coordinate, as a removed blunder leaves it.
@@ -76,7 +76,7 @@ TEST_CASE("An adjustment without covariances reaches the same solution and stati
   // The snooping's adjustment of the cleaned deck makes no covariances: its solution, V'PV
   // (evaluated at the solution instead of linearised there), DF and chi-square test must be the
   // full adjustment's, and it must hold no cofactors or observation statistics.
-  const Deck deck = arizona();
+  const Deck deck = arizona_at_reading_level();
   const AdjustmentResult full = adjust(deck);
   const AdjustmentResult bare = adjust(deck, {.covariances = false});
   REQUIRE(full.converged);
@@ -96,7 +96,7 @@ TEST_CASE("An adjustment without covariances reaches the same solution and stati
 
 TEST_CASE("Snooping rounds give what the adjustment of the cleaned deck gives") {
   // data/arizona.dat: three suspects (listing section 13), so three rounds from a warm start.
-  const Deck deck = arizona();
+  const Deck deck = arizona_at_reading_level();
   REQUIRE(deck.options.snoop == SnoopMode::Report);
   const AdjustmentResult result = adjust(deck);
   const SnoopingResult report = snoop(deck, result);
@@ -169,7 +169,7 @@ int same_snooping(const Deck& deck, std::size_t expected_suspects,
 }  // namespace
 
 TEST_CASE("Rounds by the low-rank update find what rounds that adjust again find") {
-  Deck deck = arizona();
+  Deck deck = arizona_at_reading_level();
   SECTION("data/arizona.dat as shipped: three suspects, one adjustment") {
     CHECK(same_snooping(deck, 3) == 1);
   }

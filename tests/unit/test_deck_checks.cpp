@@ -247,7 +247,7 @@ TEST_CASE("Every clean shipped deck has no far reading", "[deck_checks]") {
   for (const char* name :
        {"arizona", "arizona-calibration", "arizona-study", "arizona-thesis", "tutorial"}) {
     INFO(name);
-    const Deck deck = read_deck(file_text(std::string(INERTC_DATA_DIR) + "/" + name + ".dat"));
+    const Deck deck = read_deck(read_file(std::string(INERTC_DATA_DIR) + "/" + name + ".dat"));
     CHECK(of_kind(check_deck(deck, deck_check_options(deck)), WarningKind::FarReading).empty());
   }
 }
@@ -266,7 +266,7 @@ TEST_CASE("A typo to an existing station several km away is warned at its line",
   CHECK_THAT(far[0].message, Catch::Contains("after the leg's drift"));
 
   // The tutorial, sequence 210: 1003 -> 1004, about 7 km east; each leg has five readings only.
-  const std::string tutorial = file_text(std::string(INERTC_DATA_DIR) + "/tutorial.dat");
+  const std::string tutorial = read_file(std::string(INERTC_DATA_DIR) + "/tutorial.dat");
   const int t_line = line_of(tutorial, "   210*MK*1003");
   const Deck t_deck = read_deck(with_ssn(tutorial, t_line, "1004"));
   const std::vector<DeckWarning> t_far =

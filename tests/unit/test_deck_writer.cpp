@@ -5,21 +5,16 @@
 #include <vector>
 
 #include "inertc/deck/deck_writer.hpp"
+#include "support/text_files.hpp"
 
 using namespace inertc;
+using inertc::test::lines_of;
 
 namespace {
 
 /// Degrees, minutes, seconds to radians, the way a surveyor reads them off the card.
 double dms(int d, int m, double s) {
   return (d + m / 60.0 + s / 3600.0) * M_PI / 180.0;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
 }
 
 Station station(int ssn, std::string name, double lat, double lon, double h, int decimals) {

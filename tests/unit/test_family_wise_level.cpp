@@ -90,7 +90,7 @@ TEST_CASE("The deck's detection level: FAMILY by default, READING as the B-metho
 
 namespace {
 
-SimulationOptions arizona(std::uint64_t seed) {
+SimulationOptions family_options(std::uint64_t seed) {
   SimulationOptions options;
   options.seed = seed;
   options.held = HeldMode::Free;
@@ -102,7 +102,7 @@ SimulationOptions arizona(std::uint64_t seed) {
 // weights, not on the noise drawn), from one clean deck.
 const ReadingTests& family_design() {
   static const ReadingTests tests = [] {
-    const Deck deck = simulate(arizona(2000)).deck;
+    const Deck deck = simulate(family_options(2000)).deck;
     const AdjustmentResult result = adjust(deck);
     return test_readings(deck, result, ReadingCofactors(result));
   }();
@@ -117,7 +117,7 @@ TEST_CASE("Clean decks name a suspect in at most ALPHAF of 200 at SNOOPLEVEL=FAM
   int named_per_reading = 0;
   double alpha_family = 0.0;
   for (std::uint64_t seed = 3001; seed <= 3200; ++seed) {
-    Deck deck = simulate(arizona(seed)).deck;
+    Deck deck = simulate(family_options(seed)).deck;
     REQUIRE(deck.options.snoop_level == SnoopLevel::Family);
     const AdjustmentResult result = adjust(deck);
     const SnoopingResult family = snoop(deck, result);
@@ -153,7 +153,7 @@ TEST_CASE("Blunders of 1 MDB at the family-wise level are detected in beta0 +- 6
   int detected = 0;
   for (std::uint64_t seed = 3201; seed <= 3400; ++seed) {
     const ReadingTest& chosen = *candidates[pick(engine)];
-    Simulation simulation = simulate(arizona(seed));
+    Simulation simulation = simulate(family_options(seed));
     // Planted in the reading's shown coordinates, as a blunder in the card's text would be.
     Reading& reading = simulation.deck.network.legs[chosen.ref.leg].readings[chosen.ref.reading];
     const Eigen::Vector3d metres = reading_metres_per_unit(simulation.deck, reading);
@@ -181,7 +181,7 @@ TEST_CASE("Blunders of 10 MDB at the family-wise level are the first suspect in 
   int first = 0;
   for (std::uint64_t seed = 3401; seed <= 3500; ++seed) {
     const ReadingTest& chosen = *candidates[pick(engine)];
-    Simulation simulation = simulate(arizona(seed));
+    Simulation simulation = simulate(family_options(seed));
     BlunderRequest request;
     request.leg = simulation.deck.network.legs[chosen.ref.leg].number;
     request.reading = static_cast<int>(chosen.ref.reading) + 1;
@@ -198,7 +198,7 @@ TEST_CASE("Blunders of 10 MDB at the family-wise level are the first suspect in 
 TEST_CASE("A simulated reading's T(q=3) without blunders is chi-square with 3 degrees of freedom") {
   // The simulation of SNOOPLEVEL=SIMULATED restricted to one reading: its largest T_q is that
   // reading's T_q, chi-square(3) under H0 whatever the network (reading_tests.hpp).
-  const Deck deck = simulate(arizona(2001)).deck;
+  const Deck deck = simulate(family_options(2001)).deck;
   const AdjustmentResult result = adjust(deck);
   const ReadingCofactors cofactors(result);
   ReadingTests tests = test_readings(deck, result, cofactors);
@@ -228,7 +228,7 @@ TEST_CASE("Clean decks name a suspect in ALPHAF of 200 at SNOOPLEVEL=SIMULATED",
   double sidak_critical = 0.0;
   double simulated_critical = 0.0;
   for (std::uint64_t seed = 3601; seed <= 3800; ++seed) {
-    Deck deck = simulate(arizona(seed)).deck;
+    Deck deck = simulate(family_options(seed)).deck;
     deck.options.snoop_level = SnoopLevel::Simulated;
     const AdjustmentResult result = adjust(deck);
     const SnoopingResult s = snoop(deck, result);

@@ -13,12 +13,9 @@
 #include "support/truth_decks.hpp"
 
 using namespace inertc;
+using inertc::test::arizona_deck;
 
 namespace {
-
-Deck arizona() {
-  return read_deck(inertc::test::arizona_text());
-}
 
 // Moves reading `ref` by metres north, east, up.
 void plant_blunder(Deck& deck, ReadingRef ref, double north, double east, double up) {
@@ -50,7 +47,7 @@ TEST_CASE("A reading tested back in has the test it has in the adjustment with i
       {{4, 2}, {2.0, -1.5, 0.8}}, {{9, 0}, {0.0, 1.2, -1.0}}, {{6, 3}, {0, 0, 0}}};
   for (const Case& c : cases) {
     CAPTURE(c.ref.leg, c.ref.reading);
-    Deck deck = arizona();
+    Deck deck = arizona_deck();
     plant_blunder(deck, c.ref, c.blunder[0], c.blunder[1], c.blunder[2]);
     const AdjustmentResult with = adjust(deck);
     REQUIRE(with.converged);
@@ -77,7 +74,7 @@ TEST_CASE("A reading typed with another station's number tests back in as a blun
           "[left_out][quality]") {
   // Line 40 of data/arizona.dat reads station 1005; with 1006, 6.2 km away, the adjustment
   // with it does not converge, so there is no test of it but this one.
-  Deck deck = arizona();
+  Deck deck = arizona_deck();
   const std::vector<ReadingRef> refs = readings_on_lines(deck, {40});
   REQUIRE(refs.size() == 1);
   Reading& r = deck.network.legs[refs[0].leg].readings[refs[0].reading];
@@ -100,7 +97,7 @@ TEST_CASE("A reading typed with another station's number tests back in as a blun
 }
 
 TEST_CASE("Readings are found by line and left out together", "[left_out][quality]") {
-  const Deck deck = arizona();
+  const Deck deck = arizona_deck();
   const std::vector<ReadingRef> refs = readings_on_lines(deck, {40, 1, 0, 41});
   REQUIRE(refs.size() == 2);  // line 1 is the title; no reading has line 0 in a deck read
   const Deck without = without_readings(deck, refs);

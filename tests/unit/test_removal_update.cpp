@@ -14,12 +14,9 @@
 #include "support/truth_decks.hpp"
 
 using namespace inertc;
+using inertc::test::arizona_deck;
 
 namespace {
-
-Deck arizona() {
-  return read_deck(test::arizona_text());
-}
 
 // The update of a deck's adjustment, with what it refers to.
 struct Updated {
@@ -76,7 +73,7 @@ void check_prediction(const RemovalUpdate::Prediction& predicted, const Deck& wi
 }  // namespace
 
 TEST_CASE("The low-rank update predicts the adjustment without a reading") {
-  Deck deck = arizona();
+  Deck deck = arizona_deck();
   SECTION("a reading inside a leg: its two differences merge into one") {
     const Updated u(deck);
     const Deck without = without_reading(deck, {4, 2});
@@ -106,7 +103,7 @@ TEST_CASE("The low-rank update predicts the adjustment without a reading") {
 TEST_CASE("Successive removals by one update equal the adjustment without all of them") {
   // The second call adds only the rows changed since the first (an increment of Q): it must
   // give the deck without both readings, not without the second alone.
-  const Deck deck = arizona();
+  const Deck deck = arizona_deck();
   const Updated u(deck);
   const BMethodLevels& levels = u.levels;
   const RemovalUpdate& update = u.update;
@@ -125,7 +122,7 @@ TEST_CASE("Successive removals by one update equal the adjustment without all of
 }
 
 TEST_CASE("A deck with other unknowns than the base's is not predicted") {
-  const Deck deck = arizona();
+  const Deck deck = arizona_deck();
   const Updated u(deck);
   Deck other = without_reading(deck, {4, 2});
   other.network.stations.push_back(other.network.stations.back());

@@ -16,14 +16,14 @@ using namespace inertc;
 
 namespace {
 
-SimulationOptions arizona(std::uint64_t seed = 1981) {
+SimulationOptions arizona_options(std::uint64_t seed = 1981) {
   SimulationOptions o;
   o.seed = seed;
   return o;
 }
 
 SimulationOptions noiseless_without_parameters() {
-  SimulationOptions o = arizona();
+  SimulationOptions o = arizona_options();
   o.noise = 0.0;
   o.truth_scheme = *SchemeCode::parse("---------");
   o.truth_scheme_text = "---------";
@@ -76,7 +76,7 @@ std::string trimmed(std::string s) {
 
 TEST_CASE("Arizona stations: Table 1's coordinates to the printed digits", "[simulator]") {
   // The simulator's deck and the three shipped ones.
-  std::vector<std::string> texts{deck_text(simulate(arizona()).deck)};
+  std::vector<std::string> texts{deck_text(simulate(arizona_options()).deck)};
   for (const char* name : {"arizona.dat", "arizona-calibration.dat", "arizona-study.dat"}) {
     std::ifstream file(std::string(INERTC_DATA_DIR) + "/" + name);
     std::ostringstream content;
@@ -107,14 +107,14 @@ TEST_CASE("Arizona stations: Table 1's coordinates to the printed digits", "[sim
 }
 
 TEST_CASE("Arizona ellipsoid is NAD 27 / Clarke 1866 on a *13* card", "[simulator]") {
-  const std::string text = deck_text(simulate(arizona()).deck);
+  const std::string text = deck_text(simulate(arizona_options()).deck);
   const auto at = text.find("*13*");
   REQUIRE(at != std::string::npos);
   CHECK(text.substr(at + 44, 20) == "63782064002949786982");
 }
 
 TEST_CASE("Arizona legs, runs and dates follow Table 2", "[simulator]") {
-  const Network net = simulate(arizona()).deck.network;
+  const Network net = simulate(arizona_options()).deck.network;
   // Table 2: run dates (March 1981) and the West-East-West runs.
   const int days[18] = {19, 21, 21, 22, 22, 22, 24, 26, 27, 27, 27, 28, 28, 28, 29, 29, 29, 31};
   const std::set<int> east_west{1, 9, 10, 11, 12, 13, 14, 15, 16, 17};
@@ -169,7 +169,7 @@ TEST_CASE("Arizona legs, runs and dates follow Table 2", "[simulator]") {
 
 TEST_CASE("Arizona observations give Appendix 1's degrees of freedom for all 96 schemes",
           "[simulator]") {
-  const Network net = simulate(arizona()).deck.network;
+  const Network net = simulate(arizona_options()).deck.network;
   // 416 differences of the full legs plus the 29 repeat marks (data/README.md).
   REQUIRE(difference_count(net) == 445);
   REQUIRE(net.held.size() == 5);
@@ -190,19 +190,19 @@ TEST_CASE("Arizona observations give Appendix 1's degrees of freedom for all 96 
 
 TEST_CASE("Held stations: three per line when free, every station for calibration", "[simulator]") {
   std::set<int> free_held;
-  for (const auto& h : simulate(arizona()).deck.network.held) {
+  for (const auto& h : simulate(arizona_options()).deck.network.held) {
     free_held.insert(h.ssn);
     CHECK(!h.sd_latitude);  // blank on the card: the defaults of Table 1's note
     CHECK(!h.sd_elevation);
   }
   CHECK(free_held == std::set<int>{1001, 1007, 1013, 2007, 2012});
-  SimulationOptions all = arizona();
+  SimulationOptions all = arizona_options();
   all.held = HeldMode::All;
   CHECK(simulate(all).deck.network.held.size() == 24);
 }
 
 TEST_CASE("Arizona field times are those of a helicopter survey", "[simulator]") {
-  const Network net = simulate(arizona()).deck.network;
+  const Network net = simulate(arizona_options()).deck.network;
   std::map<int, double> first_of_day;
   for (const Leg& leg : net.legs) {
     INFO("leg " << leg.number);
@@ -281,7 +281,7 @@ TEST_CASE("The reading noise has the requested standard deviation", "[simulator]
 }
 
 TEST_CASE("Readings follow eq. 3.2 with the parameters of the truth file", "[simulator]") {
-  SimulationOptions o = arizona();
+  SimulationOptions o = arizona_options();
   o.noise = 0.0;
   const Simulation sim = simulate(o);
   const auto truth = nlohmann::json::parse(truth_json(sim.truth));
@@ -324,7 +324,7 @@ TEST_CASE("Readings follow eq. 3.2 with the parameters of the truth file", "[sim
 }
 
 TEST_CASE("True coordinates and parameters scatter as documented", "[simulator]") {
-  const Simulation sim = simulate(arizona());
+  const Simulation sim = simulate(arizona_options());
   const Ellipsoid& e = sim.deck.ellipsoid;
   for (const Station& t : sim.truth.stations) {
     const Station& p = find(sim.deck.network.stations, t.ssn);
@@ -350,7 +350,8 @@ TEST_CASE("True coordinates and parameters scatter as documented", "[simulator]"
 }
 
 TEST_CASE("The same seed gives the same deck, another seed another", "[simulator]") {
-  const Simulation a = simulate(arizona(7)), b = simulate(arizona(7)), c = simulate(arizona(8));
+  const Simulation a = simulate(arizona_options(7)), b = simulate(arizona_options(7)),
+                   c = simulate(arizona_options(8));
   CHECK(deck_text(a.deck) == deck_text(b.deck));
   CHECK(truth_json(a.truth) == truth_json(b.truth));
   CHECK(deck_text(a.deck) != deck_text(c.deck));
@@ -379,7 +380,7 @@ TEST_CASE("Unknown courses are refused", "[simulator]") {
 
 TEST_CASE("Undisturbed control: the truth is the published coordinates, the stream unchanged",
           "[simulator]") {
-  SimulationOptions o = arizona(77);
+  SimulationOptions o = arizona_options(77);
   const Simulation disturbed = simulate(o);
   o.disturb_control = false;
   const Simulation exact = simulate(o);

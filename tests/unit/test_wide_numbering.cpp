@@ -14,22 +14,14 @@
 #include "inertc/program/program.hpp"
 #include "inertc/report/listing.hpp"
 #include "inertc/simulator/simulator.hpp"
+#include "support/text_files.hpp"
+#include "support/truth_decks.hpp"
 
 using namespace inertc;
+using inertc::test::arizona_deck;
+using inertc::test::lines_of;
 
 namespace {
-
-Deck arizona() {
-  return read_deck(read_text_file(INERTC_DATA_DIR "/arizona.dat").value());
-}
-
-// The lines of a text.
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
 
 // The deck sections of the listing (sections 1 and 2), as the check listing prints them.
 std::string listing_text(const Deck& deck) {
@@ -107,7 +99,7 @@ TEST_CASE("A grid of 101 x 101 stations is written wide and comes back card for 
 }
 
 TEST_CASE("The same survey numbered wide gives the same adjustment") {
-  const Deck standard = arizona();
+  const Deck standard = arizona_deck();
   REQUIRE(standard.options.numbering == Numbering::Standard);
   REQUIRE_FALSE(needs_wide_numbering(standard.network));
   // Every station number + 1,000,000 and every leg and run number + 100,000: numbers no
@@ -173,7 +165,7 @@ TEST_CASE("Numbers too wide for the numbering are deck errors naming their colum
 }
 
 TEST_CASE("The writer leaves a sequence number blank beyond 999,999") {
-  Deck deck = arizona();
+  Deck deck = arizona_deck();
   // 100,050 known stations: more than 99,999 cards, so the last ones get no sequence number.
   const Station model = deck.network.stations.front();
   deck.network.stations.clear();
