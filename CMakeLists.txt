@@ -50,6 +50,17 @@ else()
   set(pch_default ON)
 endif()
 option(INERTC_PCH "Precompile the common third-party headers of the tests" ${pch_default})
+# Unity builds (each target's sources compiled in batches of 8 as one translation unit) for
+# the same builds: a fresh build, which CI makes three times (Release, sanitizers, fuzzers),
+# then parses Eigen's, CHOLMOD's, fmt's and Catch2's headers once a batch instead of once a
+# source. A fresh Release build without benchmarks on the 2-core machine: 3 min 57 s wall and
+# 6 min 51 s of processor time in batches, 7 min 6 s and 12 min 14 s one source a unit. With a
+# launcher (the developers' loop with ccache) every source stays a unit of its own, so that a
+# change recompiles one file and each source must compile alone; -DCMAKE_UNITY_BUILD=OFF or ON
+# chooses either way.
+if(NOT DEFINED CMAKE_UNITY_BUILD AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
 if(INERTC_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
