@@ -46,6 +46,13 @@ void check(const cholmod_common& common, const char* what) {
                              std::to_string(common.status));
 }
 
+}  // namespace
+
+// The CHOLMOD handles are members of CholeskySolver::Impl, a class of the library's, so they are
+// not in the anonymous namespace: a unity build, where this file is not the main source, would
+// otherwise give those members types of internal linkage (GCC's -Wsubobject-linkage).
+namespace cholmod_handles {
+
 // One CHOLMOD workspace, started and finished with its owner.
 struct Common {
   cholmod_common c{};
@@ -68,6 +75,13 @@ struct Factor {
     if (f) cholmod_free_factor(&f, &common.c);
   }
 };
+
+}  // namespace cholmod_handles
+
+using cholmod_handles::Common;
+using cholmod_handles::Factor;
+
+namespace {
 
 // CHOLMOD's supernodal factor seen as supernodal_layout.hpp's view (values null before the
 // numeric factorisation).
