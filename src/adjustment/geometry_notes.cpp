@@ -55,8 +55,9 @@ std::vector<CollinearHeldStations> collinear_held_stations(const Deck& deck) {
       lambda0 += longitude_difference(network.stations[s].longitude, lambda_first) /
                  static_cast<double>(held.size());
     }
-    const double m = deck.ellipsoid.meridian_radius(phi0);
-    const double n = deck.ellipsoid.prime_vertical_radius(phi0) * std::cos(phi0);
+    const MetresPerRadian metres = deck.ellipsoid.metres_per_radian(phi0);
+    const double m = metres.latitude;
+    const double n = metres.longitude;
     std::vector<double> north, east;
     double nn = 0.0, ne = 0.0, ee = 0.0;
     for (std::size_t s : held) {

@@ -98,12 +98,10 @@ LineGeodesic line_geodesic(const Ellipsoid& ellipsoid, GeodeticPoint from, Geode
   }
   g.azimuth1 = radians(full_circle(azi1_deg));
   g.azimuth2 = radians(full_circle(azi2_deg));
-  const double m1 = ellipsoid.meridian_radius(from.latitude);
-  const double n1 = ellipsoid.prime_vertical_radius(from.latitude);
-  const double m2 = ellipsoid.meridian_radius(to.latitude);
-  const double n2 = ellipsoid.prime_vertical_radius(to.latitude);
-  g.gradient << -m1 * std::cos(g.azimuth1), -n1 * std::cos(from.latitude) * std::sin(g.azimuth1),
-      m2 * std::cos(g.azimuth2), n2 * std::cos(to.latitude) * std::sin(g.azimuth2);
+  const MetresPerRadian at1 = ellipsoid.metres_per_radian(from.latitude);
+  const MetresPerRadian at2 = ellipsoid.metres_per_radian(to.latitude);
+  g.gradient << -at1.latitude * std::cos(g.azimuth1), -at1.longitude * std::sin(g.azimuth1),
+      at2.latitude * std::cos(g.azimuth2), at2.longitude * std::sin(g.azimuth2);
   return g;
 }
 

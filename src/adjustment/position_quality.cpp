@@ -13,8 +13,8 @@ namespace {
 
 // Radians of latitude and longitude to metres north and east at latitude phi, metres up.
 Eigen::Vector3d ground_scale(const Ellipsoid& ellipsoid, double phi) {
-  return {ellipsoid.meridian_radius(phi), ellipsoid.prime_vertical_radius(phi) * std::cos(phi),
-          1.0};
+  const MetresPerRadian metres = ellipsoid.metres_per_radian(phi);
+  return {metres.latitude, metres.longitude, 1.0};
 }
 
 std::array<int, 3> station_unknowns(const AdjustmentResult& result, std::size_t station) {

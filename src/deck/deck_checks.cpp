@@ -27,9 +27,9 @@ struct Offset {
 Offset offset(const Ellipsoid& ellipsoid, double lat_from, double lon_from, double h_from,
               double lat_to, double lon_to, double h_to) {
   const double phi = 0.5 * (lat_from + lat_to);
-  const double dlon = longitude_difference(lon_to, lon_from);
-  return {(lat_to - lat_from) * ellipsoid.meridian_radius(phi),
-          dlon * ellipsoid.prime_vertical_radius(phi) * std::cos(phi), h_to - h_from};
+  const MetresPerRadian metres = ellipsoid.metres_per_radian(phi);
+  return {(lat_to - lat_from) * metres.latitude,
+          longitude_difference(lon_to, lon_from) * metres.longitude, h_to - h_from};
 }
 
 Offset reading_offset(const Ellipsoid& ellipsoid, const Station& station, const Reading& r) {

@@ -124,9 +124,9 @@ double station_metres(const Deck& deck, const AdjustmentResult& result, int unkn
   const double phi = result.station_value(u.station, Component::Latitude);
   switch (u.component) {
     case Component::Latitude:
-      return deck.ellipsoid.meridian_radius(phi);
+      return deck.ellipsoid.metres_per_radian(phi).latitude;
     case Component::Longitude:
-      return deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);
+      return deck.ellipsoid.metres_per_radian(phi).longitude;
     case Component::Elevation:
       return 1.0;
   }
@@ -134,9 +134,8 @@ double station_metres(const Deck& deck, const AdjustmentResult& result, int unkn
 }
 
 Eigen::Vector3d reading_metres_per_unit(const Deck& deck, const Reading& reading) {
-  const double phi = reading.latitude;
-  return {deck.ellipsoid.meridian_radius(phi),
-          deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi), 1.0};
+  const MetresPerRadian metres = deck.ellipsoid.metres_per_radian(reading.latitude);
+  return {metres.latitude, metres.longitude, 1.0};
 }
 
 namespace {

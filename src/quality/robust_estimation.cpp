@@ -108,11 +108,11 @@ void largest_shifts(const Deck& deck, const AdjustmentResult& a, const Adjustmen
                     RobustResult& out) {
   for (std::size_t s = 0; s < deck.network.stations.size(); ++s) {
     const double phi = a.station_value(s, Component::Latitude);
-    const double north =
-        (b.station_value(s, Component::Latitude) - phi) * deck.ellipsoid.meridian_radius(phi);
+    const MetresPerRadian metres = deck.ellipsoid.metres_per_radian(phi);
+    const double north = (b.station_value(s, Component::Latitude) - phi) * metres.latitude;
     const double east =
         (b.station_value(s, Component::Longitude) - a.station_value(s, Component::Longitude)) *
-        deck.ellipsoid.prime_vertical_radius(phi) * std::cos(phi);
+        metres.longitude;
     const double up =
         b.station_value(s, Component::Elevation) - a.station_value(s, Component::Elevation);
     const double horizontal = std::hypot(north, east);

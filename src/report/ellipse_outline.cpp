@@ -11,8 +11,9 @@ namespace inertc {
 std::vector<GeodeticPoint> ellipse_outline(const Ellipsoid& ellipsoid, GeodeticPoint centre,
                                            const ErrorEllipse& ellipse, double magnification,
                                            int points) {
-  const double m = ellipsoid.meridian_radius(centre.latitude);
-  const double n_cos = ellipsoid.prime_vertical_radius(centre.latitude) * std::cos(centre.latitude);
+  const MetresPerRadian metres = ellipsoid.metres_per_radian(centre.latitude);
+  const double m = metres.latitude;
+  const double n_cos = metres.longitude;
   const double a = ellipse.semi_major * magnification;
   const double b = ellipse.semi_minor * magnification;
   const double ca = std::cos(ellipse.azimuth);

@@ -1216,10 +1216,9 @@ double map_ellipse_factor(const NetworkMap& map) {
     north = std::max(north, s.adjusted.latitude);
     largest = std::max(largest, s.quality.confidence.semi_major);
   }
-  const double mid = (south + north) / 2;
-  const double extent = std::max(
-      {longitude_difference(east, west) * map.ellipsoid.prime_vertical_radius(mid) * std::cos(mid),
-       (north - south) * map.ellipsoid.meridian_radius(mid), 1.0});
+  const MetresPerRadian metres = map.ellipsoid.metres_per_radian((south + north) / 2);
+  const double extent = std::max({longitude_difference(east, west) * metres.longitude,
+                                  (north - south) * metres.latitude, 1.0});
   return nice_magnification(largest, 0.04 * extent);
 }
 

@@ -44,9 +44,9 @@ PositionField draw_field(const ErrorModel& model, const Network& network,
     field.origin_latitude = network.stations.front().latitude;
     field.origin_longitude = network.stations.front().longitude;
   }
-  field.metres_per_radian_north = ellipsoid.meridian_radius(field.origin_latitude);
-  field.metres_per_radian_east =
-      ellipsoid.prime_vertical_radius(field.origin_latitude) * std::cos(field.origin_latitude);
+  const MetresPerRadian metres = ellipsoid.metres_per_radian(field.origin_latitude);
+  field.metres_per_radian_north = metres.latitude;
+  field.metres_per_radian_east = metres.longitude;
   field.waves[0] = draw_waves(model.field_horizontal, model.field_wavelength, normal);
   field.waves[1] = draw_waves(model.field_horizontal, model.field_wavelength, normal);
   field.waves[2] = draw_waves(model.field_vertical, model.field_wavelength, normal);
