@@ -96,9 +96,15 @@ const Run& Network::run_of(const Leg& leg) const {
   return runs[*index];
 }
 
-bool is_forward_leg(const Network& network, std::size_t leg) {
+PlaceInRun place_in_run(const Network& network, std::size_t leg) {
   const Run& run = network.run_of(network.legs.at(leg));
-  return !run.legs.empty() && run.legs.front() == leg;
+  const auto at = std::find(run.legs.begin(), run.legs.end(), leg);
+  return {static_cast<std::size_t>(at - run.legs.begin()), run.legs.size()};
+}
+
+bool is_forward_leg(const Network& network, std::size_t leg) {
+  const PlaceInRun place = place_in_run(network, leg);
+  return place.legs > 0 && place.position == 0;
 }
 
 // A union-find over station indices, with path halving.

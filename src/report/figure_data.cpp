@@ -41,13 +41,6 @@ std::string category_name(int category) {
   return std::string(system_parameter_name(category));
 }
 
-// Position of a leg within its run (0: the forward leg) and the run's number of legs.
-std::pair<std::size_t, std::size_t> place_in_run(const Network& network, std::size_t leg) {
-  const Run& run = network.run_of(network.legs[leg]);
-  const auto at = std::find(run.legs.begin(), run.legs.end(), leg);
-  return {static_cast<std::size_t>(at - run.legs.begin()), run.legs.size()};
-}
-
 struct ParameterPoint {
   double x;
   std::size_t leg;

@@ -24,3 +24,26 @@ TEST_CASE("Radii of curvature on GRS 80 at 45 degrees", "[ellipsoid]") {
   CHECK(grs80.meridian_radius(phi) == Approx(6367381.815566519).epsilon(1e-13));
   CHECK(grs80.prime_vertical_radius(phi) == Approx(6388838.290173647).epsilon(1e-13));
 }
+
+TEST_CASE("place_in_run: a leg's position in its run, forward leg first", "[network]") {
+  // Legs in deck order: run 7 forward, run 9 (single), run 7 reverse, run 7 reverse again.
+  Network network;
+  for (const int run : {7, 9, 7, 7}) {
+    Leg leg;
+    leg.number = static_cast<int>(network.legs.size()) + 1;
+    leg.run = run;
+    network.legs.push_back(leg);
+  }
+  network.runs = {Run{7, {0, 2, 3}, {}, false}, Run{9, {1}, {}, false}};
+  CHECK(place_in_run(network, 0).position == 0);
+  CHECK(place_in_run(network, 0).legs == 3);
+  CHECK(place_in_run(network, 1).position == 0);
+  CHECK(place_in_run(network, 1).legs == 1);
+  CHECK(place_in_run(network, 2).position == 1);
+  CHECK(place_in_run(network, 3).position == 2);
+  CHECK(is_forward_leg(network, 0));
+  CHECK(is_forward_leg(network, 1));
+  CHECK_FALSE(is_forward_leg(network, 2));
+  CHECK_FALSE(is_forward_leg(network, 3));
+  CHECK_THROWS(place_in_run(network, 4));
+}

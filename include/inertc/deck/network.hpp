@@ -147,8 +147,15 @@ struct Network {
   [[nodiscard]] const Run& run_of(const Leg& leg) const;
 };
 
-/// Whether leg `leg` (index into Network::legs) is the forward (first) or a reverse (later)
-/// leg of its run (Run::legs: the legs of a double run, forward then reverse).
+/// Where leg `leg` (index into Network::legs) stands in its run (Run::legs: the legs of a double
+/// run, forward then reverse): its position, 0 for the forward leg, and the run's legs.
+struct PlaceInRun {
+  std::size_t position = 0;
+  std::size_t legs = 0;
+};
+[[nodiscard]] PlaceInRun place_in_run(const Network& network, std::size_t leg);
+
+/// Whether leg `leg` is the forward (first) or a reverse (later) leg of its run.
 [[nodiscard]] bool is_forward_leg(const Network& network, std::size_t leg);
 
 /// The parts of the network that the legs connect: for every station (Network::stations
