@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
+#include <variant>
 
 #include "inertc/deck/angle.hpp"
 #include "inertc/deck/version.hpp"
 #include "inertc/report/ellipse_outline.hpp"
+#include "inertc/report/station_fields.hpp"
 
 namespace inertc {
 
@@ -53,26 +56,10 @@ void add_quality_control(Json& properties, const MapStation& m) {
 
 Json station_feature(const MapStation& m) {
   const AdjustedStation& s = m.adjusted;
-  const ErrorEllipse at95 = m.quality.ellipse_at(0.95);
-  Json properties{{"feature", "station"},
-                  {"ssn", s.ssn},
-                  {"name", s.name},
-                  {"role", role_name(m.role)},
-                  {"latitude_deg", degrees(s.latitude)},
-                  {"longitude_deg", degrees(s.longitude)},
-                  {"elevation_m", s.elevation},
-                  {"shift_north_m", s.shift_north},
-                  {"shift_east_m", s.shift_east},
-                  {"shift_up_m", s.shift_up},
-                  {"sd_north_m", s.sd_north},
-                  {"sd_east_m", s.sd_east},
-                  {"sd_up_m", s.sd_up},
-                  {"cov_north_east_m2", m.quality.covariance(1, 0)},
-                  // The 95 of these names is their level at every CONFIDENCE; the ellipse
-                  // feature drawn is at the level in force ("ellipse_probability").
-                  {"ellipse95_semi_major_m", at95.semi_major},
-                  {"ellipse95_semi_minor_m", at95.semi_minor},
-                  {"ellipse95_azimuth_deg", at95.azimuth_degrees()}};
+  Json properties{{"feature", "station"}};
+  // The ellipse feature drawn is at the level in force ("ellipse_probability").
+  for (const StationField& f : station_fields(m))
+    if (f.in_maps) std::visit([&](const auto& v) { properties[f.name] = v; }, f.value);
   add_quality_control(properties, m);
   return {{"type", "Feature"},
           {"id", fmt::format("station-{}", s.ssn)},

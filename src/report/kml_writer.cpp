@@ -4,11 +4,14 @@
 
 #include <cmath>
 #include <numbers>
+#include <type_traits>
+#include <variant>
 
 #include "inertc/deck/angle.hpp"
 #include "inertc/deck/version.hpp"
 #include "inertc/report/ellipse_outline.hpp"
 #include "inertc/report/format.hpp"
+#include "inertc/report/station_fields.hpp"
 
 namespace inertc {
 
@@ -62,22 +65,22 @@ std::string station_placemark(const MapStation& m) {
   p += fmt::format("<description>{} ({} station)</description>",
                    markup_escaped(s.name.empty() ? "new point" : s.name), role_name(m.role));
   p += fmt::format("<styleUrl>#{}</styleUrl><ExtendedData>", role_name(m.role));
-  p += data("ssn", std::to_string(s.ssn)) + data("name", s.name) + data("role", role_name(m.role));
-  p += data("latitude_deg", fmt::format("{}", degrees(s.latitude)));
-  p += data("longitude_deg", fmt::format("{}", degrees(s.longitude)));
-  p += data("elevation_m", fmt::format("{:.4f}", s.elevation));
-  p += data("shift_north_m", fmt::format("{:.4f}", s.shift_north));
-  p += data("shift_east_m", fmt::format("{:.4f}", s.shift_east));
-  p += data("shift_up_m", fmt::format("{:.4f}", s.shift_up));
-  p += data("sd_north_m", fmt::format("{:.4f}", s.sd_north));
-  p += data("sd_east_m", fmt::format("{:.4f}", s.sd_east));
-  p += data("sd_up_m", fmt::format("{:.4f}", s.sd_up));
-  // The 95 of these names is their level at every CONFIDENCE; the polygon drawn is at the
-  // level in force, which its description states.
-  const ErrorEllipse at95 = m.quality.ellipse_at(0.95);
-  p += data("ellipse95_semi_major_m", fmt::format("{:.4f}", at95.semi_major));
-  p += data("ellipse95_semi_minor_m", fmt::format("{:.4f}", at95.semi_minor));
-  p += data("ellipse95_azimuth_deg", fmt::format("{:.1f}", at95.azimuth_degrees()));
+  // The polygon drawn is at the level in force, which its description states.
+  for (const StationField& f : station_fields(m)) {
+    if (!f.in_maps) continue;
+    std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, std::string>)
+            p += data(f.name, v);
+          else if constexpr (std::is_same_v<T, int>)
+            p += data(f.name, std::to_string(v));
+          else
+            p += data(f.name, f.decimals < 0 ? fmt::format("{}", v)
+                                             : fmt::format("{:.{}f}", v, f.decimals));
+        },
+        f.value);
+  }
   // Google Earth shows ExtendedData as a table: one row for all warnings, one for all suspects.
   std::string warnings;
   for (const std::string& w : m.warnings) warnings += (warnings.empty() ? "" : " | ") + w;

@@ -2,11 +2,11 @@
 
 #include <fmt/format.h>
 
-#include <numbers>
-#include <vector>
+#include <string>
+#include <type_traits>
+#include <variant>
 
-#include "inertc/deck/angle.hpp"
-#include "inertc/report/format.hpp"
+#include "inertc/report/station_fields.hpp"
 
 namespace inertc {
 
@@ -25,19 +25,24 @@ std::string quoted(const std::string& text) {
 }  // namespace
 
 std::string stations_csv(const NetworkMap& map) {
-  std::string out =
-      "ssn,name,role,latitude_deg,longitude_deg,latitude_dms,longitude_dms,elevation_m,"
-      "shift_north_m,shift_east_m,shift_up_m,sd_north_m,sd_east_m,sd_up_m,cov_north_east_m2,"
-      "ellipse95_semi_major_m,ellipse95_semi_minor_m,ellipse95_azimuth_deg\n";
+  std::string out;
+  for (const std::string& name : station_field_names()) out += (out.empty() ? "" : ",") + name;
+  out += '\n';
   for (const MapStation& m : map.stations) {
-    const AdjustedStation& s = m.adjusted;
-    // The columns' names promise 95 %, at every CONFIDENCE (the maps draw the level in force).
-    const ErrorEllipse e = m.quality.ellipse_at(0.95);
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", s.ssn,
-                       quoted(s.name), role_name(m.role), degrees(s.latitude), degrees(s.longitude),
-                       latitude_dms(s.latitude), longitude_dms(s.longitude), s.elevation,
-                       s.shift_north, s.shift_east, s.shift_up, s.sd_north, s.sd_east, s.sd_up,
-                       m.quality.covariance(1, 0), e.semi_major, e.semi_minor, e.azimuth_degrees());
+    std::string row;
+    for (const StationField& f : station_fields(m)) {
+      if (!row.empty()) row += ',';
+      // Every number in its shortest exact form: a spreadsheet rounds as its user asks.
+      std::visit(
+          [&row](const auto& v) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::string>)
+              row += quoted(v);
+            else
+              row += fmt::format("{}", v);
+          },
+          f.value);
+    }
+    out += row + '\n';
   }
   return out;
 }

@@ -387,3 +387,82 @@ TEST_CASE("inertc writes the exports it is asked for; an unwritable one is exit 
   CHECK(bad.out.empty());
   fs::remove_all(dir);
 }
+
+TEST_CASE("The CSV, GeoJSON and KML give a station the same fields, in the same order",
+          "[exports]") {
+  // The fields README.md documents, in its order; the DMS texts are the spreadsheet's alone.
+  const std::vector<std::string> documented = {"ssn",
+                                               "name",
+                                               "role",
+                                               "latitude_deg",
+                                               "longitude_deg",
+                                               "latitude_dms",
+                                               "longitude_dms",
+                                               "elevation_m",
+                                               "shift_north_m",
+                                               "shift_east_m",
+                                               "shift_up_m",
+                                               "sd_north_m",
+                                               "sd_east_m",
+                                               "sd_up_m",
+                                               "cov_north_east_m2",
+                                               "ellipse95_semi_major_m",
+                                               "ellipse95_semi_minor_m",
+                                               "ellipse95_azimuth_deg"};
+  std::vector<std::string> in_maps;
+  for (const std::string& f : documented)
+    if (f.find("_dms") == std::string::npos) in_maps.push_back(f);
+
+  const Arizona& a = arizona();
+  std::istringstream csv(inertc::stations_csv(a.map));
+  std::string header, first_row;
+  std::getline(csv, header);
+  std::getline(csv, first_row);
+  std::vector<std::string> columns, cells;
+  for (std::istringstream h(header); std::getline(h, header, ',');) columns.push_back(header);
+  for (std::istringstream r(first_row); std::getline(r, first_row, ',');)
+    cells.push_back(first_row);
+  CHECK(columns == documented);
+  REQUIRE(cells.size() == documented.size());
+
+  // In the document's own key order (ordered_json), which nlohmann::json would sort.
+  const inertc::Json geojson = inertc::geojson_document(a.map);
+  const inertc::Json* station = nullptr;
+  for (const inertc::Json& f : geojson.at("features"))
+    if (f.at("properties").at("feature") == "station") {
+      station = &f;
+      break;
+    }
+  REQUIRE(station != nullptr);
+  std::vector<std::string> properties;
+  for (const auto& [key, value] : station->at("properties").items()) {
+    if (key == "warnings") break;  // the quality control's members follow the station's fields
+    if (key != "feature") properties.push_back(key);
+  }
+  CHECK(properties == in_maps);
+
+  const XmlDocument xml(inertc::kml_document(a.map));
+  REQUIRE(xml.doc != nullptr);
+  const std::string data = "/k:kml/k:Document/k:Folder[1]/k:Placemark[1]/k:ExtendedData/k:Data";
+  std::vector<std::string> names = xml.texts((data + "/@name").c_str());
+  names.erase(std::find(names.begin(), names.end(), "warnings"), names.end());
+  CHECK(names == in_maps);
+  const std::vector<std::string> values = xml.texts((data + "/k:value").c_str());
+
+  // The same values: the CSV and GeoJSON to the last digit, the KML to its decimals.
+  for (std::size_t k = 0; k < in_maps.size(); ++k) {
+    const std::string& field = in_maps[k];
+    const inertc::Json& g = station->at("properties").at(field);
+    const std::size_t column = static_cast<std::size_t>(
+        std::find(documented.begin(), documented.end(), field) - documented.begin());
+    INFO(field << ": CSV " << cells[column] << ", GeoJSON " << g << ", KML " << values[k]);
+    if (!g.is_number_float()) continue;
+    CHECK(std::stod(cells[column]) == g.get<double>());
+    const double decimals = field == "ellipse95_azimuth_deg" ? 1
+                            : field == "cov_north_east_m2"   ? 6
+                            : field.ends_with("_deg")        ? 12
+                                                             : 4;
+    CHECK(std::abs(std::stod(values[k]) - g.get<double>()) <=
+          0.5 * std::pow(10.0, -decimals) * (1 + 1e-9) + 1e-12 * std::abs(g.get<double>()));
+  }
+}
