@@ -22,32 +22,51 @@ Deck small_deck(std::uint64_t seed) {
   return simulate(options).deck;
 }
 
-// Dense A (observation units) and P at the solution.
+// Dense A (observation units) and P at the solution, and the normal equations of the null
+// hypothesis, N = A'PA and A'Pe, which every alternative's normal equations border.
 struct Dense {
   Eigen::MatrixXd a;
   Eigen::VectorXd p;
   Eigen::VectorXd e;  // e^ = -V
+  Eigen::MatrixXd n;
+  Eigen::VectorXd ape;
 };
 
 Dense dense(const AdjustmentResult& result) {
   const auto n = static_cast<Eigen::Index>(result.observations.size());
-  Dense d{Eigen::MatrixXd::Zero(n, result.unknown_count()), Eigen::VectorXd(n), Eigen::VectorXd(n)};
+  Dense d{Eigen::MatrixXd::Zero(n, result.unknown_count()),
+          Eigen::VectorXd(n),
+          Eigen::VectorXd(n),
+          {},
+          {}};
   for (Eigen::Index i = 0; i < n; ++i) {
     const LinearisedRow row = linearise(result.observations[i], result.values);
     for (int k = 0; k < row.size; ++k) d.a(i, row.unknowns[k]) += row.partials[k];
     d.p[i] = result.weights[i];
     d.e[i] = -result.residuals[i].residual;
   }
+  d.n = d.a.transpose() * d.p.asDiagonal() * d.a;
+  d.ape = d.a.transpose() * d.p.asDiagonal() * d.e;
   return d;
 }
 
 // Q = N^-1 of the dense normal equations, inverted on the unit diagonal: radians, metres and
 // drift rates differ by 20 orders.
 Eigen::MatrixXd dense_cofactors(const Dense& d) {
-  const Eigen::MatrixXd n = d.a.transpose() * d.p.asDiagonal() * d.a;
+  const Eigen::MatrixXd& n = d.n;
   const Eigen::VectorXd dscale = n.diagonal().cwiseSqrt().cwiseInverse();
   return dscale.asDiagonal() * (dscale.asDiagonal() * n * dscale.asDiagonal()).inverse() *
          dscale.asDiagonal();
+}
+
+// M = C'P Q_vv P C from the dense Q (the tests' information about nabla), with
+// Q_vv = P^-1 - A Q A': C'PC - (A'PC)' Q (A'PC), without forming the n x n Q_vv (once per
+// reading, that was nine tenths of the first test's time).
+Eigen::Matrix3d dense_information(const Dense& d, const Eigen::MatrixXd& q,
+                                  const Eigen::MatrixXd& c) {
+  const Eigen::MatrixXd pc = d.p.asDiagonal() * c;
+  const Eigen::MatrixXd apc = d.a.transpose() * pc;
+  return pc.transpose() * c - apc.transpose() * q * apc;
 }
 
 // C of a reading's rows in the dense design: +1 / (metres per unit) in the difference ending
@@ -74,11 +93,19 @@ struct Alternative {
 };
 
 Alternative adjust_alternative(const Dense& d, const Eigen::MatrixXd& c) {
-  Eigen::MatrixXd ac(d.a.rows(), d.a.cols() + 3);
-  ac << d.a, c;
-  const Eigen::MatrixXd nac = ac.transpose() * d.p.asDiagonal() * ac;
-  const Eigen::VectorXd x = nac.ldlt().solve(ac.transpose() * d.p.asDiagonal() * d.e);
-  const Eigen::VectorXd rest = d.e - ac * x;
+  // [A C]'P[A C] and [A C]'Pe, the null hypothesis' N and A'Pe bordered by C's columns (the
+  // product of the whole augmented design, once per reading, was 90 % of the test's time).
+  const Eigen::Index u = d.a.cols();
+  const Eigen::MatrixXd pc = d.p.asDiagonal() * c;
+  Eigen::MatrixXd nac(u + 3, u + 3);
+  nac.topLeftCorner(u, u) = d.n;
+  nac.topRightCorner(u, 3) = d.a.transpose() * pc;
+  nac.bottomLeftCorner(3, u) = nac.topRightCorner(u, 3).transpose();
+  nac.bottomRightCorner(3, 3) = c.transpose() * pc;
+  Eigen::VectorXd rhs(u + 3);
+  rhs << d.ape, pc.transpose() * d.e;
+  const Eigen::VectorXd x = nac.ldlt().solve(rhs);
+  const Eigen::VectorXd rest = d.e - d.a * x.head(u) - c * x.tail<3>();
   return {x.tail<3>(), d.e.dot(d.p.asDiagonal() * d.e) - rest.dot(d.p.asDiagonal() * rest)};
 }
 
@@ -128,11 +155,7 @@ TEST_CASE("Reading tests equal the dense adjustment of the alternative hypothesi
     const Alternative alt = adjust_alternative(d, c);
     for (int k = 0; k < 3; ++k) CHECK(t.blunder[k] == Approx(alt.nabla[k]).margin(1e-6));
     CHECK(t.statistic == Approx(alt.drop / s0).epsilon(1e-6).margin(1e-6));
-    // M from the dense Q_vv.
-    const Eigen::MatrixXd qvv =
-        Eigen::MatrixXd(d.p.cwiseInverse().asDiagonal()) - d.a * q * d.a.transpose();
-    const Eigen::MatrixXd pc = d.p.asDiagonal() * c;
-    const Eigen::Matrix3d m = pc.transpose() * qvv * pc;
+    const Eigen::Matrix3d m = dense_information(d, q, c);
     CHECK((t.information - m).norm() == Approx(0.0).margin(1e-6 * m.norm()));
     // The MDB has non-centrality lambda0 and is the largest over directions.
     CHECK(t.mdb_vector.dot(m * t.mdb_vector) / s0 == Approx(levels.lambda0).epsilon(1e-6));
@@ -255,15 +278,13 @@ TEST_CASE("A leg of two readings (one difference) is tested like any other", "[f
     const ReadingTests tests = test_readings(deck, result, b_method(0.001, 0.8, 3));
     const Dense d = dense(result);
     const Eigen::MatrixXd q = dense_cofactors(d);
-    const Eigen::MatrixXd qvv =
-        Eigen::MatrixXd(d.p.cwiseInverse().asDiagonal()) - d.a * q * d.a.transpose();
     int checked = 0;
     for (const ReadingTest& t : tests.readings) {
       if (t.ref.leg != 2) continue;
       REQUIRE(t.observations.size() == 3);
       const Eigen::MatrixXd c = blunder_columns(deck, result, t);
       const Eigen::MatrixXd pc = d.p.asDiagonal() * c;
-      const Eigen::Matrix3d m = pc.transpose() * qvv * pc;
+      const Eigen::Matrix3d m = dense_information(d, q, c);
       // Against the blunder's own scale, C'PC: 1 where nothing absorbs it, 0 where all does.
       const Eigen::Matrix3d cpc = pc.transpose() * c;
       const double share = (m.diagonal().cwiseQuotient(cpc.diagonal())).minCoeff();
