@@ -18,7 +18,6 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <sstream>
 
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/deck/deck_checks.hpp"
@@ -66,29 +65,34 @@ std::string size_in_words(std::size_t bytes) {
          (bytes % (1 << 20) == 0 ? " (" + std::to_string(bytes >> 20) + " MiB)" : "");
 }
 
-// Writes `text` to `path` whole (output_file.hpp); false (with the message naming `what` and
-// the system's reason on `err`) when it cannot.
-bool write_text_file(const std::string& path, const std::string& text, std::string_view what,
-                     std::ostream& out, std::ostream& err) {
+// Writes what `write` produces to `path` (output_file.hpp) as it is produced; false (with the
+// message naming `what` and the system's reason on `err`) when it cannot.
+bool write_file(const std::string& path, const OutputWriter& write, std::string_view what,
+                std::ostream& out, std::ostream& err) {
   if (path == kStandardStream) {  // in the listing's place (main allows one such file)
-    out << text;
+    write(out);
     out.flush();
     if (out) return true;
     err << "inertc: cannot write the " << what << " file to standard output\n";
     return false;
   }
-  const std::optional<std::string> failure = write_output_file(path, text);
+  const std::optional<std::string> failure = write_output_file(path, write);
   if (!failure) return true;
   err << "inertc: cannot write the " << what << " file \"" << path << "\": " << *failure << '\n';
   return false;
 }
 
+bool write_text_file(const std::string& path, const std::string& text, std::string_view what,
+                     std::ostream& out, std::ostream& err) {
+  return write_file(
+      path, [&text](std::ostream& o) { o << text; }, what, out, err);
+}
+
 // Writes a JSON document to `path`; false (with the message on `err`) when it cannot.
-bool write_json_file(const std::string& path, const Json& document, std::ostream& out,
-                     std::ostream& err) {
-  std::ostringstream text;
-  write_json(text, document);
-  return write_text_file(path, text.str(), "JSON", out, err);
+bool write_json_file(const std::string& path, const Json& document, std::string_view what,
+                     std::ostream& out, std::ostream& err) {
+  return write_file(
+      path, [&document](std::ostream& o) { write_json(o, document); }, what, out, err);
 }
 
 // --bluebook, --geojson, --kml, --csv: each a pure function of the results. Every file asked
@@ -100,26 +104,24 @@ bool write_exports(const Deck& deck, const RunResults& results, const ExportRequ
   if (!exports.bluebook_path.empty()) {
     std::vector<AdjustedStation> stations;
     for (const MapStation& s : map.stations) stations.push_back(s.adjusted);
-    std::ostringstream text;
-    write_bluebook(deck, stations, text);
-    ok = write_text_file(exports.bluebook_path, text.str(), "Blue Book", out, err) && ok;
+    ok = write_file(
+             exports.bluebook_path, [&](std::ostream& o) { write_bluebook(deck, stations, o); },
+             "Blue Book", out, err) &&
+         ok;
   }
   if (!exports.geojson_path.empty() || !exports.kml_path.empty()) {
     // RFC 7946 and KML mean WGS 84: the map goes there first (run_deck checked the datum).
     const NetworkMap wgs84 =
         on_wgs84(map, map_datum_epsg(deck.ellipsoid, deck.ellipsoid_from_deck));
     if (!exports.geojson_path.empty()) {
-      std::ostringstream text;
-      write_json(text, geojson_document(wgs84));
-      ok = write_text_file(exports.geojson_path, text.str(), "GeoJSON", out, err) && ok;
+      ok =
+          write_json_file(exports.geojson_path, geojson_document(wgs84), "GeoJSON", out, err) && ok;
       // One file per kind of feature beside it, for GIS converters; not for standard output,
       // which holds the one document.
       if (exports.geojson_path != "-") {
         for (const MapLayer layer : kMapLayers) {
-          std::ostringstream layer_text;
-          write_json(layer_text, geojson_layer(wgs84, layer));
-          ok = write_text_file(geojson_layer_path(exports.geojson_path, layer), layer_text.str(),
-                               "GeoJSON", out, err) &&
+          ok = write_json_file(geojson_layer_path(exports.geojson_path, layer),
+                               geojson_layer(wgs84, layer), "GeoJSON", out, err) &&
                ok;
         }
       }
@@ -215,16 +217,20 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
     listing_ok = listing_written(out, err);
     skipped = listing.skipped();
   } else if (!request.exports.html_path.empty()) {
-    // Standard output holds another file: the listing is made only to learn what it leaves out.
-    std::ostringstream unused;
+    // Standard output holds another file: the listing is made only to learn what it leaves
+    // out, and its text goes nowhere (a stream without a buffer writes nothing).
+    std::ostream unused(nullptr);
     Listing listing(unused, {deck.title, when.utc_seconds});
     write_listing(listing, deck, results, {text, !when.reproducible});
     skipped = listing.skipped();
   }
   if (!request.json_path.empty()) report_phase(request.progress, "writing the JSON (--json)");
+  // Written as it is made: the document of a large network is never held whole.
   if (!request.json_path.empty() &&
-      !write_json_file(request.json_path, results_json(deck, results, !when.reproducible), out,
-                       err))
+      !write_file(
+          request.json_path,
+          [&](std::ostream& o) { write_results_json(o, deck, results, !when.reproducible); },
+          "JSON", out, err))
     return kExitUsage;
   bool html_ok = true;
   if (!request.exports.html_path.empty()) {
@@ -318,7 +324,7 @@ int compare_prior_results_table(const TableText& table, const std::string& json_
     write_end(listing, 0, processor_seconds(when));
     listing_ok = listing_written(out, err);
   }
-  if (!json_path.empty() && !write_json_file(json_path, compare_json(study), out, err))
+  if (!json_path.empty() && !write_json_file(json_path, compare_json(study), "JSON", out, err))
     return kExitUsage;
   return listing_ok ? kExitSuccess : kExitUsage;
 }
@@ -365,7 +371,7 @@ int merge_shard_table_files(const std::vector<TableText>& tables, const std::str
   if (!json_path.empty()) {
     Json document = document_head();
     document["search"] = search_json(search);
-    if (!write_json_file(json_path, document, out, err)) return kExitUsage;
+    if (!write_json_file(json_path, document, "JSON", out, err)) return kExitUsage;
   }
   return kExitSuccess;
 }

@@ -100,75 +100,70 @@ Json chi_square_json(const std::optional<ChiSquareTest>& test) {
           {"one_sided_accepted", test->one_sided_accepted}};
 }
 
-Json iterations_json(const Deck& deck, const AdjustmentResult& result) {
-  Json rows = Json::array();
-  for (const IterationRecord& r : result.iterations)
-    rows.push_back({{"number", r.number},
-                    {"largest_correction_m", r.largest_correction},
-                    {"largest_unknown", describe_unknown(deck, result.unknowns, r.largest_unknown)},
-                    {"largest_unknown_id", unknown_json(deck, result.unknowns, r.largest_unknown)},
-                    {"vtpv", r.vtpv},
-                    {"degrees_of_freedom", r.degrees_of_freedom},
-                    {"variance_of_unit_weight", value_or_null(r.variance_of_unit_weight)}});
-  return rows;
+// The large arrays of an adjustment, one row at a time: the rows are made, written and freed
+// one by one when the document is streamed (JsonStream).
+template <typename Rows, typename Row>
+void put_rows(JsonSink& sink, std::string_view key, const Rows& rows, Row row) {
+  sink.open_array(key);
+  for (const auto& r : rows) sink.put(row(r));
+  sink.close();
 }
 
-Json stations_json(const Deck& deck, const AdjustmentResult& result) {
-  Json rows = Json::array();
-  for (const AdjustedStation& s : adjusted_stations(deck, result))
-    rows.push_back({{"ssn", s.ssn},
-                    {"name", s.name},
-                    {"latitude_deg", degrees(s.latitude)},
-                    {"longitude_deg", degrees(s.longitude)},
-                    {"elevation_m", s.elevation},
-                    {"shift_north_m", s.shift_north},
-                    {"shift_east_m", s.shift_east},
-                    {"shift_up_m", s.shift_up},
-                    {"sd_north_m", s.sd_north},
-                    {"sd_east_m", s.sd_east},
-                    {"sd_up_m", s.sd_up},
-                    {"held", s.held},
-                    {"new", s.is_new}});
-  return rows;
+Json iteration_json(const Deck& deck, const AdjustmentResult& result, const IterationRecord& r) {
+  return {{"number", r.number},
+          {"largest_correction_m", r.largest_correction},
+          {"largest_unknown", describe_unknown(deck, result.unknowns, r.largest_unknown)},
+          {"largest_unknown_id", unknown_json(deck, result.unknowns, r.largest_unknown)},
+          {"vtpv", r.vtpv},
+          {"degrees_of_freedom", r.degrees_of_freedom},
+          {"variance_of_unit_weight", value_or_null(r.variance_of_unit_weight)}};
 }
 
-Json parameters_json(const Deck& deck, const AdjustmentResult& result) {
-  Json rows = Json::array();
-  const ObservationModel& model = observation_model(deck.options.model);
-  for (const AdjustedParameter& p : adjusted_parameters(deck, result))
-    rows.push_back({{"category", p.category + 1},
-                    {"number", p.number},
-                    {"unit", unit_text(model.term(p.category).unit)},
-                    {"value", p.value},
-                    {"sd", p.sd},
-                    {"value_over_sd", value_or_null(p.normalized())},
-                    {"legs", p.legs}});
-  return rows;
+Json station_json(const AdjustedStation& s) {
+  return {{"ssn", s.ssn},
+          {"name", s.name},
+          {"latitude_deg", degrees(s.latitude)},
+          {"longitude_deg", degrees(s.longitude)},
+          {"elevation_m", s.elevation},
+          {"shift_north_m", s.shift_north},
+          {"shift_east_m", s.shift_east},
+          {"shift_up_m", s.shift_up},
+          {"sd_north_m", s.sd_north},
+          {"sd_east_m", s.sd_east},
+          {"sd_up_m", s.sd_up},
+          {"held", s.held},
+          {"new", s.is_new}};
 }
 
-Json residuals_json(const Deck& deck, const AdjustmentResult& result) {
-  Json rows = Json::array();
-  for (const ObservationReport& o : observation_reports(deck, result)) {
-    Json row = {{"number", o.number},
-                {"kind", kind_name(o.kind)},
-                {"leg", value_or_null(o.leg)},
-                {"from", value_or_null(o.from)},
-                {"to", value_or_null(o.to)}};
-    if (o.kind == ObservationKind::ParameterWeight) {
-      row["component"] = "parameter";
-      row["category"] = o.category + 1;
-      row["parameter"] = o.parameter;
-    } else {
-      row["component"] = to_string(o.component);
-    }
-    row["v"] = o.v;
-    row["sd_v"] = o.sd_v;
-    row["v_over_sd"] = value_or_null(o.v_over_sd);
-    row["redundancy"] = o.redundancy;
-    row["deck_line"] = o.line;
-    rows.push_back(std::move(row));
+Json parameter_json(const ObservationModel& model, const AdjustedParameter& p) {
+  return {{"category", p.category + 1},
+          {"number", p.number},
+          {"unit", unit_text(model.term(p.category).unit)},
+          {"value", p.value},
+          {"sd", p.sd},
+          {"value_over_sd", value_or_null(p.normalized())},
+          {"legs", p.legs}};
+}
+
+Json residual_json(const ObservationReport& o) {
+  Json row = {{"number", o.number},
+              {"kind", kind_name(o.kind)},
+              {"leg", value_or_null(o.leg)},
+              {"from", value_or_null(o.from)},
+              {"to", value_or_null(o.to)}};
+  if (o.kind == ObservationKind::ParameterWeight) {
+    row["component"] = "parameter";
+    row["category"] = o.category + 1;
+    row["parameter"] = o.parameter;
+  } else {
+    row["component"] = to_string(o.component);
   }
-  return rows;
+  row["v"] = o.v;
+  row["sd_v"] = o.sd_v;
+  row["v_over_sd"] = value_or_null(o.v_over_sd);
+  row["redundancy"] = o.redundancy;
+  row["deck_line"] = o.line;
+  return row;
 }
 
 Json scheme_json(const StudyRow& r) {
@@ -192,14 +187,104 @@ Json json_ratio(RelativeAccuracy accuracy) {
   return accuracy.denominator;
 }
 
-Json poorly_determined_json(const Deck& deck, const AdjustmentResult& result) {
-  Json rows = Json::array();
-  for (const PoorlyDetermined& p : result.poorly_determined)
-    rows.push_back({{"unknown", p.description},
-                    {"unknown_id", unknown_json(deck, result.unknowns, p.unknown)},
-                    {"determinacy", p.determinacy},
-                    {"pivot_ratio", p.pivot_ratio}});
-  return rows;
+Json poorly_determined_json(const Deck& deck, const AdjustmentResult& result,
+                            const PoorlyDetermined& p) {
+  return {{"unknown", p.description},
+          {"unknown_id", unknown_json(deck, result.unknowns, p.unknown)},
+          {"determinacy", p.determinacy},
+          {"pivot_ratio", p.pivot_ratio}};
+}
+
+Json line_accuracy_json(const Deck& deck, const LineResult& r) {
+  const LineAccuracy& a = r.accuracy;
+  return {{"from", deck.network.stations[r.line.from].ssn},
+          {"to", deck.network.stations[r.line.to].ssn},
+          {"length_m", a.length},
+          {"sd_m", a.sd},
+          {"ratio_propagated", json_ratio(a.propagated)},
+          {"shift_m", a.shift},
+          {"ratio_shift", json_ratio(a.from_shift)},
+          {"three_sigma_m", a.three_sigma},
+          {"sd_posterior_m", a.sd_posterior},
+          {"ratio_propagated_posterior", json_ratio(a.propagated_posterior)}};
+}
+
+// The members of adjustment_json(), into the object open in `sink`.
+void put_adjustment(JsonSink& sink, const Deck& deck, const AdjustmentResult& result) {
+  const ObservationCounts counts = count_observations(result);
+  sink.put("scheme", deck.scheme_code());
+  sink.put("converged", result.converged);
+  sink.put("iterations", result.iterations.size());
+  sink.put("observations", result.observation_count());
+  sink.put("observation_counts", {{"inertial_differences", counts.inertial_differences},
+                                  {"held_coordinates", counts.held_coordinates},
+                                  {"parameter_weights", counts.parameter_weights}});
+  sink.put("unknowns", result.unknown_count());
+  sink.put("unknown_counts", {{"coordinates", result.unknowns.station_unknowns()},
+                              {"parameters", result.unknowns.parameter_unknowns()}});
+  sink.put("degrees_of_freedom", result.degrees_of_freedom);
+  sink.put("vtpv", result.vtpv);
+  sink.put("a_priori_variance", result.a_priori_variance);
+  sink.put("variance_of_unit_weight", value_or_null(result.variance_of_unit_weight));
+  sink.put("chi_square", chi_square_json(result.chi_square));
+  put_rows(sink, "iteration_log", result.iterations,
+           [&](const IterationRecord& r) { return iteration_json(deck, result, r); });
+  put_rows(sink, "stations", adjusted_stations(deck, result), station_json);
+  const ObservationModel& model = observation_model(deck.options.model);
+  put_rows(sink, "parameters", adjusted_parameters(deck, result),
+           [&](const AdjustedParameter& p) { return parameter_json(model, p); });
+  put_rows(sink, "residuals", observation_reports(deck, result), residual_json);
+  put_rows(sink, "poorly_determined", result.poorly_determined,
+           [&](const PoorlyDetermined& p) { return poorly_determined_json(deck, result, p); });
+}
+
+// The members of add_accuracy_json(), into the object open in `sink`.
+void put_accuracy(JsonSink& sink, const Deck& deck, const AccuracyAnalysis& analysis) {
+  put_rows(sink, "length_relative_accuracies", analysis.lines,
+           [&](const LineResult& r) { return line_accuracy_json(deck, r); });
+  if (!analysis.summary) {
+    sink.put("min_ratio_propagated", nullptr);
+    sink.put("min_ratio_shift", nullptr);
+    sink.put("fgcc_class", nullptr);
+    return;
+  }
+  const AccuracySummary& s = *analysis.summary;
+  const auto line_of = [&](const MinimumAccuracy& m) {
+    const Line& line = analysis.lines[m.line].line;
+    return Json{{"from", deck.network.stations[line.from].ssn},
+                {"to", deck.network.stations[line.to].ssn},
+                {"fgcc_class", std::string(m.fgcc.words())}};
+  };
+  sink.put("min_ratio_propagated", json_ratio(s.propagated.accuracy));
+  sink.put("min_ratio_shift", json_ratio(s.from_shift.accuracy));
+  sink.put("min_ratio_propagated_posterior", json_ratio(s.propagated_posterior.accuracy));
+  sink.put("min_propagated_line", line_of(s.propagated));
+  sink.put("min_shift_line", line_of(s.from_shift));
+  const MinimumAccuracy& worst =
+      s.from_shift.accuracy < s.propagated.accuracy ? s.from_shift : s.propagated;
+  sink.put("fgcc_class", std::string(worst.fgcc.words()));
+}
+
+// study_json() as it is produced.
+void put_study(JsonSink& sink, const Study& study) {
+  sink.open_object();
+  put_rows(sink, "schemes", study.rows, scheme_json);
+  put_rows(sink, "f_tests", study.comparisons, [&](const StudyComparison& k) {
+    return Json{{"fine", study.rows[k.fine].code},
+                {"coarse", study.rows[k.coarse].code},
+                {"statistic", k.test.statistic},
+                {"probability", k.test.probability}};
+  });
+  sink.put("preferred",
+           study.preferred.scheme ? Json(study.rows[*study.preferred.scheme].code) : Json());
+  put_rows(sink, "indistinguishable", study.preferred.indistinguishable,
+           [&](std::size_t i) { return Json(study.rows[i].code); });
+  sink.put("nesting", study.basis == NestingBasis::Allocations ? "allocations" : "letters");
+  // The confidence set of the study's finest scheme (null: failed or not nested in it).
+  sink.put("confidence_set_finest", study.finest ? Json(study.rows[*study.finest].code) : Json());
+  put_rows(sink, "in_confidence_set", study.in_confidence_set,
+           [](const std::optional<bool>& in) { return value_or_null(in); });
+  sink.close();
 }
 
 }  // namespace
@@ -221,68 +306,21 @@ Json deck_json(const Deck& deck) {
 }
 
 Json adjustment_json(const Deck& deck, const AdjustmentResult& result) {
-  const ObservationCounts counts = count_observations(result);
-  return {{"scheme", deck.scheme_code()},
-          {"converged", result.converged},
-          {"iterations", result.iterations.size()},
-          {"observations", result.observation_count()},
-          {"observation_counts",
-           {{"inertial_differences", counts.inertial_differences},
-            {"held_coordinates", counts.held_coordinates},
-            {"parameter_weights", counts.parameter_weights}}},
-          {"unknowns", result.unknown_count()},
-          {"unknown_counts",
-           {{"coordinates", result.unknowns.station_unknowns()},
-            {"parameters", result.unknowns.parameter_unknowns()}}},
-          {"degrees_of_freedom", result.degrees_of_freedom},
-          {"vtpv", result.vtpv},
-          {"a_priori_variance", result.a_priori_variance},
-          {"variance_of_unit_weight", value_or_null(result.variance_of_unit_weight)},
-          {"chi_square", chi_square_json(result.chi_square)},
-          {"iteration_log", iterations_json(deck, result)},
-          {"stations", stations_json(deck, result)},
-          {"parameters", parameters_json(deck, result)},
-          {"residuals", residuals_json(deck, result)},
-          {"poorly_determined", poorly_determined_json(deck, result)}};
+  JsonTree tree;
+  tree.open_object();
+  put_adjustment(tree, deck, result);
+  tree.close();
+  return tree.take();
 }
 
 void add_accuracy_json(Json& adjustment, const Deck& deck, const AccuracyAnalysis& analysis) {
-  Json lines = Json::array();
-  for (const LineResult& r : analysis.lines) {
-    const LineAccuracy& a = r.accuracy;
-    lines.push_back({{"from", deck.network.stations[r.line.from].ssn},
-                     {"to", deck.network.stations[r.line.to].ssn},
-                     {"length_m", a.length},
-                     {"sd_m", a.sd},
-                     {"ratio_propagated", json_ratio(a.propagated)},
-                     {"shift_m", a.shift},
-                     {"ratio_shift", json_ratio(a.from_shift)},
-                     {"three_sigma_m", a.three_sigma},
-                     {"sd_posterior_m", a.sd_posterior},
-                     {"ratio_propagated_posterior", json_ratio(a.propagated_posterior)}});
-  }
-  adjustment["length_relative_accuracies"] = std::move(lines);
-  if (!analysis.summary) {
-    adjustment["min_ratio_propagated"] = nullptr;
-    adjustment["min_ratio_shift"] = nullptr;
-    adjustment["fgcc_class"] = nullptr;
-    return;
-  }
-  const AccuracySummary& s = *analysis.summary;
-  const auto line_of = [&](const MinimumAccuracy& m) {
-    const Line& line = analysis.lines[m.line].line;
-    return Json{{"from", deck.network.stations[line.from].ssn},
-                {"to", deck.network.stations[line.to].ssn},
-                {"fgcc_class", std::string(m.fgcc.words())}};
-  };
-  adjustment["min_ratio_propagated"] = json_ratio(s.propagated.accuracy);
-  adjustment["min_ratio_shift"] = json_ratio(s.from_shift.accuracy);
-  adjustment["min_ratio_propagated_posterior"] = json_ratio(s.propagated_posterior.accuracy);
-  adjustment["min_propagated_line"] = line_of(s.propagated);
-  adjustment["min_shift_line"] = line_of(s.from_shift);
-  const MinimumAccuracy& worst =
-      s.from_shift.accuracy < s.propagated.accuracy ? s.from_shift : s.propagated;
-  adjustment["fgcc_class"] = std::string(worst.fgcc.words());
+  JsonTree tree;
+  tree.open_object();
+  put_accuracy(tree, deck, analysis);
+  tree.close();
+  Json members = tree.take();
+  for (auto it = members.begin(); it != members.end(); ++it)
+    adjustment[it.key()] = std::move(it.value());
 }
 
 Json correlations_json(const Deck& deck, const AdjustmentResult& result,
@@ -332,28 +370,9 @@ Json ordering_json(const OrderingReport& report, bool print_time) {
 }
 
 Json study_json(const Study& study) {
-  Json j;
-  j["schemes"] = Json::array();
-  for (const StudyRow& r : study.rows) j["schemes"].push_back(scheme_json(r));
-  j["f_tests"] = Json::array();
-  for (const StudyComparison& k : study.comparisons)
-    j["f_tests"].push_back({{"fine", study.rows[k.fine].code},
-                            {"coarse", study.rows[k.coarse].code},
-                            {"statistic", k.test.statistic},
-                            {"probability", k.test.probability}});
-  j["preferred"] = nullptr;
-  if (study.preferred.scheme) j["preferred"] = study.rows[*study.preferred.scheme].code;
-  j["indistinguishable"] = Json::array();
-  for (std::size_t i : study.preferred.indistinguishable)
-    j["indistinguishable"].push_back(study.rows[i].code);
-  j["nesting"] = study.basis == NestingBasis::Allocations ? "allocations" : "letters";
-  // The confidence set of the study's finest scheme (null: failed or not nested in it).
-  j["confidence_set_finest"] = nullptr;
-  if (study.finest) j["confidence_set_finest"] = study.rows[*study.finest].code;
-  j["in_confidence_set"] = Json::array();
-  for (const std::optional<bool>& in : study.in_confidence_set)
-    j["in_confidence_set"].push_back(value_or_null(in));
-  return j;
+  JsonTree tree;
+  put_study(tree, study);
+  return tree.take();
 }
 
 /// `plan`: the design's propagated minimum and class, the simulations and the classes reached.
@@ -457,59 +476,84 @@ Json far_reading_trial_json(const FarReadingTrial& t) {
 
 }  // namespace
 
-Json results_json(const Deck& deck, const RunResults& results, bool print_times) {
+namespace {
+
+// The whole document of a run, member by member; the large arrays row by row.
+void put_results(JsonSink& sink, const Deck& deck, const RunResults& results, bool print_times) {
   const AdjustmentResult& main = results.adjustment;
-  Json adjustment = adjustment_json(deck, main);
-  add_accuracy_json(adjustment, deck, results.accuracy);
+  sink.open_object();
+  const Json head = document_head();
+  for (auto it = head.begin(); it != head.end(); ++it) sink.put(it.key(), it.value());
+  sink.put("deck", deck_json(deck));
+  sink.open_array("adjustments");
+  sink.open_object();
+  put_adjustment(sink, deck, main);
+  put_accuracy(sink, deck, results.accuracy);
   if (results.correlations.has_value())
-    adjustment["correlations"] = correlations_json(deck, main, *results.correlations);
-  adjustment["ordering"] = ordering_json(main.ordering_report, print_times);
-  adjustment["ellipses"] = confidence_json(results.confidence);
-  adjustment["error_ellipses"] = error_ellipses_json(results.station_quality);
-  adjustment["relative_ellipses"] = relative_ellipses_json(results.relative_quality);
-  adjustment["fgdc_accuracy"] = fgdc_accuracy_json(results.fgdc);
+    sink.put("correlations", correlations_json(deck, main, *results.correlations));
+  sink.put("ordering", ordering_json(main.ordering_report, print_times));
+  sink.put("ellipses", confidence_json(results.confidence));
+  sink.put("error_ellipses", error_ellipses_json(results.station_quality));
+  sink.put("relative_ellipses", relative_ellipses_json(results.relative_quality));
+  sink.put("fgdc_accuracy", fgdc_accuracy_json(results.fgdc));
   if (results.projected) {
     const ProjectedCoordinates& p = *results.projected;
-    Json positions = Json::array();
+    sink.open_object("projected_coordinates");
+    sink.put("crs", p.crs);
+    sink.put("name", p.name);
+    sink.put("unit", p.unit);
+    sink.put("operation", p.operation);
+    sink.open_array("stations");
     for (std::size_t k = 0; k < p.positions.size() && k < results.station_quality.size(); ++k)
-      positions.push_back({{"ssn", results.station_quality[k].ssn},
-                           {"easting", p.positions[k].easting},
-                           {"northing", p.positions[k].northing},
-                           {"convergence_deg", p.positions[k].convergence_deg},
-                           {"scale_factor", p.positions[k].scale_factor}});
-    adjustment["projected_coordinates"] = {{"crs", p.crs},
-                                           {"name", p.name},
-                                           {"unit", p.unit},
-                                           {"operation", p.operation},
-                                           {"stations", std::move(positions)}};
+      sink.put({{"ssn", results.station_quality[k].ssn},
+                {"easting", p.positions[k].easting},
+                {"northing", p.positions[k].northing},
+                {"convergence_deg", p.positions[k].convergence_deg},
+                {"scale_factor", p.positions[k].scale_factor}});
+    sink.close();
+    sink.close();
   }
-  adjustment["closures"] = closures_json(results.checks);
-  adjustment["run_comparisons"] = run_comparisons_json(results.checks);
-  Json geometry = Json::array();
-  for (const CollinearHeldStations& note : results.geometry) geometry.push_back(note.words);
-  adjustment["geometry"] = std::move(geometry);
+  sink.put("closures", closures_json(results.checks));
+  sink.put("run_comparisons", run_comparisons_json(results.checks));
+  put_rows(sink, "geometry", results.geometry,
+           [](const CollinearHeldStations& note) { return Json(note.words); });
   if (results.blunders.has_value()) {
-    adjustment["blunder_detection"] = blunder_detection_json(deck, *results.blunders);
-    adjustment["reliability"] = reliability_json(*results.blunders);
-    adjustment["external_reliability"] = external_reliability_json(*results.blunders);
+    sink.put("blunder_detection", blunder_detection_json(deck, *results.blunders));
+    sink.put("reliability", reliability_json(*results.blunders));
+    sink.put("external_reliability", external_reliability_json(*results.blunders));
   }
-  if (results.robust.has_value()) adjustment["robust"] = robust_json(*results.robust);
+  if (results.robust.has_value()) sink.put("robust", robust_json(*results.robust));
   if (results.variance_components.has_value())
-    adjustment["variance_components"] = variance_components_json(*results.variance_components);
-  Json document = document_head();
-  document["deck"] = deck_json(deck);
-  document["adjustments"] = Json::array();
-  document["adjustments"].push_back(std::move(adjustment));
-  if (results.study.has_value()) document["study"] = study_json(*results.study);
-  document["warnings"] = warnings_json(results.checks.warnings);
-  Json unobserved = Json::array();
-  for (int ssn : results.checks.unobserved) unobserved.push_back(ssn);
-  document["unobserved_stations"] = std::move(unobserved);
+    sink.put("variance_components", variance_components_json(*results.variance_components));
+  sink.close();  // the adjustment
+  sink.close();  // "adjustments"
+  if (results.study.has_value()) {
+    sink.key("study");
+    put_study(sink, *results.study);
+  }
+  sink.put("warnings", warnings_json(results.checks.warnings));
+  put_rows(sink, "unobserved_stations", results.checks.unobserved,
+           [](int ssn) { return Json(ssn); });
   if (results.without_far_readings)
-    document["far_reading_trial"] = far_reading_trial_json(*results.without_far_readings);
-  if (results.plan.has_value()) document["plan"] = plan_json(results.accuracy, *results.plan);
-  if (results.search.has_value()) document["search"] = search_json(*results.search);
-  return document;
+    sink.put("far_reading_trial", far_reading_trial_json(*results.without_far_readings));
+  if (results.plan.has_value()) sink.put("plan", plan_json(results.accuracy, *results.plan));
+  if (results.search.has_value()) sink.put("search", search_json(*results.search));
+  sink.close();
+}
+
+}  // namespace
+
+Json results_json(const Deck& deck, const RunResults& results, bool print_times) {
+  JsonTree tree;
+  put_results(tree, deck, results, print_times);
+  return tree.take();
+}
+
+void write_results_json(std::ostream& out, const Deck& deck, const RunResults& results,
+                        bool print_times) {
+  JsonStream stream(out);
+  put_results(stream, deck, results, print_times);
+  stream.finish();
 }
 
 Json document_head() {
@@ -524,7 +568,9 @@ Json compare_json(const Study& study) {
 }
 
 void write_json(std::ostream& out, const Json& document) {
-  out << document.dump(2) << '\n';
+  JsonStream stream(out);
+  stream.put(document);
+  stream.finish();
 }
 
 }  // namespace inertc

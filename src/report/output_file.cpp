@@ -4,9 +4,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <ostream>
+#include <streambuf>
 #include <system_error>
 
 namespace inertc {
@@ -32,6 +35,48 @@ int write_all(int fd, std::string_view text) {
   return 0;
 }
 
+// A stream onto a descriptor, so that a file is written as its text is produced: every write
+// checked (write_all), the first error kept, and nothing written after it.
+class DescriptorBuffer final : public std::streambuf {
+ public:
+  explicit DescriptorBuffer(int fd) : fd_(fd) {
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+  }
+  [[nodiscard]] int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!drain()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return drain() ? 0 : -1; }
+
+ private:
+  bool drain() {
+    if (error_ == 0) error_ = write_all(fd_, {pbase(), static_cast<std::size_t>(pptr() - pbase())});
+    setp(buffer_.data(), buffer_.data() + buffer_.size());
+    return error_ == 0;
+  }
+
+  int fd_;
+  int error_ = 0;
+  std::array<char, 1 << 16> buffer_{};
+};
+
+// What `write` writes, onto `fd`; errno on failure.
+int write_through(int fd, const OutputWriter& write) {
+  DescriptorBuffer buffer(fd);
+  std::ostream out(&buffer);
+  write(out);
+  out.flush();
+  if (buffer.error() != 0) return buffer.error();
+  return out ? 0 : EIO;
+}
+
 // The permissions a new file gets from the umask (mkstemp makes its file 0600).
 mode_t new_file_mode() {
   const mode_t mask = ::umask(0);
@@ -39,10 +84,16 @@ mode_t new_file_mode() {
   return static_cast<mode_t>(0666 & ~mask);
 }
 
-std::optional<std::string> write_in_place(const std::string& path, std::string_view text) {
+std::optional<std::string> write_in_place(const std::string& path, const OutputWriter& write) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_CREAT | O_CLOEXEC, 0666);
   if (fd < 0) return system_words(errno);
-  const int error = write_all(fd, text);
+  int error = 0;
+  try {
+    error = write_through(fd, write);
+  } catch (...) {
+    ::close(fd);
+    throw;
+  }
   // close() reports a deferred write error (NFS, some devices): it is checked too.
   const int closed = ::close(fd) == 0 ? 0 : errno;
   if (error != 0) return system_words(error);
@@ -93,6 +144,12 @@ std::optional<std::string> output_directory_problem(const std::string& path) {
 }
 
 std::optional<std::string> write_output_file(const std::string& path, std::string_view text) {
+  return write_output_file(path, [text](std::ostream& out) {
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  });
+}
+
+std::optional<std::string> write_output_file(const std::string& path, const OutputWriter& write) {
   if (path.empty()) return "no file name";
   std::error_code ec;
   // Follow a link, so that the file it names is replaced and the link stays a link.
@@ -106,9 +163,9 @@ std::optional<std::string> write_output_file(const std::string& path, std::strin
   const bool device_name = path.starts_with("/dev/") || path.starts_with("/proc/");
   struct stat st {};
   if (device_name || (::stat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode))) {
-    if (device_name) return write_in_place(path, text);
+    if (device_name) return write_in_place(path, write);
     if (S_ISDIR(st.st_mode)) return system_words(EISDIR);
-    return write_in_place(target.string(), text);
+    return write_in_place(target.string(), write);
   }
   const fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
   // Hidden, beside the target (rename is atomic within one file system only).
@@ -121,10 +178,18 @@ std::optional<std::string> write_output_file(const std::string& path, std::strin
     const int refused = errno;  // before access() may change it
     // A file one may write in a directory one may not: written in place, as before.
     if ((refused == EACCES || refused == EPERM) && ::access(target.c_str(), W_OK) == 0)
-      return write_in_place(target.string(), text);
+      return write_in_place(target.string(), write);
     return system_words(refused);
   }
-  int error = write_all(fd, text);
+  int error = 0;
+  try {
+    error = write_through(fd, write);
+  } catch (...) {
+    // A writer that fails half way leaves no part of its file behind.
+    ::close(fd);
+    ::unlink(temporary.c_str());
+    throw;
+  }
   if (error == 0 && ::fchmod(fd, new_file_mode()) != 0) error = errno;
   if (::close(fd) != 0 && error == 0) error = errno;
   if (error == 0 && ::rename(temporary.c_str(), target.c_str()) != 0) error = errno;

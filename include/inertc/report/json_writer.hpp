@@ -10,8 +10,10 @@
 /// elevations, shifts and standard deviations, eq. 3.2 units for system parameters.
 /// Standard deviations use the a-priori variance of unit weight (sigma0^2 Q, eq. 3.10).
 ///
-/// results_json() assembles the document from the parts below; a new result adds its member
-/// there (run_results.hpp says how), and README.md documents it.
+/// put_results() in json_writer.cpp assembles the document from the parts below, into a
+/// JsonSink (json_stream.hpp): a tree for results_json(), the file as it is written for
+/// write_results_json(); a new result adds its member there (run_results.hpp says how), and
+/// README.md documents it.
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -24,6 +26,7 @@
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/adjustment/correlations.hpp"
 #include "inertc/deck/deck.hpp"
+#include "inertc/report/json_stream.hpp"
 #include "inertc/results/run_results.hpp"
 #include "inertc/solve/ordering_report.hpp"
 #include "inertc/study/study.hpp"
@@ -84,6 +87,13 @@ void add_accuracy_json(Json& adjustment, const Deck& deck, const AccuracyAnalysi
 /// not vary (SOURCE_DATE_EPOCH set): "ordering" then has no "seconds".
 [[nodiscard]] Json results_json(const Deck& deck, const RunResults& results, bool print_times);
 
+/// The same document written to `out` as it is made (json_stream.hpp), byte for byte
+/// write_json(out, results_json(...)) without ever holding it whole: each member, and each row
+/// of the large arrays, is made, written and freed in turn, so that the memory it takes is that
+/// of its largest member made by another file's builder (blunder_detection's), not the file's.
+void write_results_json(std::ostream& out, const Deck& deck, const RunResults& results,
+                        bool print_times);
+
 /// The version of the JSON contract, docs/inertc.schema.json, that every document inertc
 /// writes carries as "format_version": "MAJOR.MINOR". A member added raises MINOR (readers of
 /// the same MAJOR still read the document); a member removed, renamed or changed in meaning or
@@ -96,7 +106,8 @@ inline constexpr const char* kJsonFormatVersion = "1.3";
 /// The document of `inertc --compare`: program, version and "study".
 [[nodiscard]] Json compare_json(const Study& study);
 
-/// Writes `document` indented by two spaces, with a final newline.
+/// Writes `document` indented by two spaces, with a final newline: nlohmann's dump(2), written
+/// piece by piece (JsonStream) rather than made into one string first.
 void write_json(std::ostream& out, const Json& document);
 
 }  // namespace inertc

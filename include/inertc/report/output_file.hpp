@@ -3,7 +3,9 @@
 /// The one way inertc writes a file it was asked for (--json, --bluebook, --geojson, --kml,
 /// --csv, the plots): whole or not at all, and never over one of its inputs.
 
+#include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,6 +22,16 @@ namespace inertc {
 /// file is written, else why not (the system's words).
 [[nodiscard]] std::optional<std::string> write_output_file(const std::string& path,
                                                            std::string_view text);
+
+/// What writes a file's text, as it produces it, to the stream it is given.
+using OutputWriter = std::function<void(std::ostream&)>;
+
+/// The same, the text written by `write` as it is produced (the --json file of a large network,
+/// never held whole), through a buffer of 64 KiB: the same temporary file, checks and rename,
+/// the first failed write ending the file. An exception out of `write` removes the temporary
+/// file and goes on.
+[[nodiscard]] std::optional<std::string> write_output_file(const std::string& path,
+                                                           const OutputWriter& write);
 
 /// Why `path` could not be written, found before the run makes anything to write: an existing
 /// file is opened for writing (and left as it was), a new one is created in its directory as a

@@ -17,8 +17,10 @@
 ///  3. Print it: a writer `void write_xxx(Listing&, const Deck&, const Xxx&)` for its section
 ///     (listing.hpp numbers the sections), and one entry in kSections of
 ///     listing_adjustment.cpp that says when the section is left out and calls the writer.
-///  4. Add its JSON member in results_json() (json_writer.cpp), beside the others of its kind
-///     (per adjustment, or per run), and document the member in README.md.
+///  4. Add its JSON member in put_results() (json_writer.cpp, which results_json() and the
+///     streamed write_results_json() share), beside the others of its kind (per adjustment, or
+///     per run): a large array row by row (put_rows), so that the file is never held whole;
+///     and document the member in README.md.
 /// A result within an existing section (a column, a line) is the same with steps 3 and 4
 /// editing that section's writer and JSON member.
 
