@@ -29,7 +29,7 @@ using OutputWriter = std::function<void(std::ostream&)>;
 /// The same, the text written by `write` as it is produced (the --json file of a large network,
 /// never held whole), through a buffer of 64 KiB: the same temporary file, checks and rename,
 /// the first failed write ending the file. An exception out of `write` removes the temporary
-/// file and goes on.
+/// file, leaving the old one, and is passed on.
 [[nodiscard]] std::optional<std::string> write_output_file(const std::string& path,
                                                            const OutputWriter& write);
 
