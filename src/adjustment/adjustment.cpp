@@ -76,24 +76,6 @@ double metres_per_unit(const Deck& deck, const UnknownIndex& index, const Eigen:
   return 1.0;
 }
 
-// The linearised system at x: rows and misclosures L = F(x) - Lb.
-struct Linearisation {
-  std::vector<LinearisedRow> rows;
-  Eigen::VectorXd misclosure;
-};
-
-Linearisation linearise_all(const std::vector<Observation>& observations,
-                            const Eigen::VectorXd& x) {
-  Linearisation lin;
-  lin.rows.reserve(observations.size());
-  lin.misclosure.resize(static_cast<Eigen::Index>(observations.size()));
-  for (std::size_t i = 0; i < observations.size(); ++i) {
-    lin.rows.push_back(linearise(observations[i], x));
-    lin.misclosure[static_cast<Eigen::Index>(i)] = lin.rows.back().value - observations[i].observed;
-  }
-  return lin;
-}
-
 std::optional<double> variance_of_unit_weight(double vtpv, int df) {
   if (df <= 0) return std::nullopt;
   return vtpv / df;
@@ -185,15 +167,11 @@ class NormalSystem {
   /// Linearises at x and factors N there; `phase` (an iteration's words) is reported once the
   /// ordering, which the first call makes, is done, so that each line times what it names.
   void factor_at(const Eigen::VectorXd& x, const std::string& phase = {}) {
-    Linearisation lin = linearise_all(observations_, x);
-    normal_.assemble(lin.rows, weights_, lin.misclosure);
+    LinearisedSystem lin = linearised_system(observations_, weights_, x);
+    normal_.assemble(lin.rows, lin.weights, lin.misclosures);
     // V'PV at x, from the misclosures the linearisation has just made: the iterations need it
     // at every x they reach, and every x is linearised next.
-    vtpv_ = 0.0;
-    for (std::size_t i = 0; i < weights_.size(); ++i) {
-      const double v = lin.misclosure[static_cast<Eigen::Index>(i)];
-      vtpv_ += weights_[i] * v * v;
-    }
+    vtpv_ = lin.weighted_square_sum();
     rows_ = std::move(lin.rows);
     if (const auto zeros = normal_.zero_diagonal(); !zeros.empty())
       throw_undetermined(deck_, index_, zeros, "");
@@ -462,6 +440,10 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
   }
   result.weights = std::move(weights);
   return result;
+}
+
+LinearisedSystem system_at_solution(const AdjustmentResult& result) {
+  return linearised_system(result.observations, result.weights, result.values);
 }
 
 std::string parameter_label(const UnknownIndex& index, int unknown) {

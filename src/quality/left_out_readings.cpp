@@ -30,17 +30,14 @@ ReadingTest test_left_out_reading(const Deck& deck, ReadingRef ref, const Eigen:
 
   // One Gauss-Newton step from the solution: w = L_b - F(X^), dx = Q A'P w, e^ = w - A dx.
   const ReadingCofactors cofactors(at);
-  std::vector<LinearisedRow> rows;
-  rows.reserve(at.observations.size());
-  Eigen::VectorXd misclosures(at.observation_count());
+  const LinearisedSystem system = system_at_solution(at);
+  const std::vector<LinearisedRow>& rows = system.rows;
+  const Eigen::VectorXd misclosures = -system.misclosures;
   Eigen::VectorXd gradient = Eigen::VectorXd::Zero(at.unknown_count());
-  double wpw = 0.0;
+  const double wpw = system.weighted_square_sum();
   for (std::size_t i = 0; i < at.observations.size(); ++i) {
-    rows.push_back(linearise(at.observations[i], solution));
-    const LinearisedRow& row = rows.back();
-    const double w = at.observations[i].observed - row.value;
-    misclosures[static_cast<Eigen::Index>(i)] = w;
-    wpw += at.weights[i] * w * w;
+    const LinearisedRow& row = rows[i];
+    const double w = misclosures[static_cast<Eigen::Index>(i)];
     for (int k = 0; k < row.size; ++k)
       gradient[row.unknowns[k]] += at.weights[i] * row.partials[k] * w;
   }

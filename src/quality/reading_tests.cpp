@@ -80,12 +80,9 @@ ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
     throw std::logic_error("reading cofactors need the adjustment's weights");
   // N = A'PA at the solution, scaled as the adjustment scales it, factored on a pattern that
   // also holds every reading's couplings (explicit zeros: the matrix is the same).
-  std::vector<LinearisedRow> rows;
-  rows.reserve(result.observations.size());
-  for (const Observation& o : result.observations) rows.push_back(linearise(o, result.values));
+  const LinearisedSystem system = system_at_solution(result);
   NormalEquations normal(result.observations, n);
-  normal.assemble(rows, result.weights,
-                  Eigen::VectorXd::Zero(static_cast<Eigen::Index>(rows.size())));
+  normal.assemble(system.rows, system.weights, system.misclosures);
   impl_->scale = normal.scale();
   impl_->solver.analyse(
       with_cliques(normal.scaled_matrix(), reading_couplings(result.observations)), std::nullopt,
@@ -377,9 +374,7 @@ std::vector<double> simulated_largest_statistics(const Deck& deck, const Adjustm
   const auto n_obs = static_cast<Eigen::Index>(result.observations.size());
   const auto n = static_cast<Eigen::Index>(result.unknown_count());
   const double sigma0 = std::sqrt(result.a_priori_variance);
-  std::vector<LinearisedRow> rows;
-  rows.reserve(result.observations.size());
-  for (const Observation& o : result.observations) rows.push_back(linearise(o, result.values));
+  const std::vector<LinearisedRow> rows = system_at_solution(result).rows;
   // Each testable reading's test as a function of e^ on its rows: T = g' M^-1 g / sigma0^2 with
   // g = (PC)' e^ (test_reading()).
   struct Tested {

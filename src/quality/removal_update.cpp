@@ -79,8 +79,7 @@ class RemovalUpdate::Impl {
   Impl(const Deck& deck, const AdjustmentResult& base, const ReadingCofactors& cofactors,
        const VarianceModel& model)
       : deck_(deck), base_(base), cofactors_(cofactors), model_(model) {
-    rows_.reserve(base.observations.size());
-    for (const Observation& o : base.observations) rows_.push_back(linearise(o, base.values));
+    rows_ = system_at_solution(base).rows;
     // The gradient A'PV at the solution: zero to within CONVERGE, kept so that the prediction
     // of an unchanged model is the solution itself.
     gradient_ = Eigen::VectorXd::Zero(base.unknown_count());

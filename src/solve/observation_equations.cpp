@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <utility>
 
 #include "inertc/deck/angle.hpp"
 
@@ -216,6 +217,31 @@ LinearisedRow linearise(const Observation& observation, const Eigen::VectorXd& x
 
 double evaluate(const Observation& observation, const Eigen::VectorXd& x) {
   return linearise(observation, x).value;
+}
+
+double LinearisedSystem::weighted_square_sum() const {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    const double v = misclosures[static_cast<Eigen::Index>(i)];
+    sum += weights[i] * v * v;
+  }
+  return sum;
+}
+
+LinearisedSystem linearised_system(const std::vector<Observation>& observations,
+                                   std::vector<double> weights, const Eigen::VectorXd& x) {
+  if (weights.size() != observations.size())
+    throw std::invalid_argument("one weight per observation expected");
+  LinearisedSystem system;
+  system.weights = std::move(weights);
+  system.rows.reserve(observations.size());
+  system.misclosures.resize(static_cast<Eigen::Index>(observations.size()));
+  for (std::size_t i = 0; i < observations.size(); ++i) {
+    system.rows.push_back(linearise(observations[i], x));
+    system.misclosures[static_cast<Eigen::Index>(i)] =
+        system.rows.back().value - observations[i].observed;
+  }
+  return system;
 }
 
 namespace {

@@ -122,17 +122,10 @@ AllocationScreen::AllocationScreen(const Deck& deck, const std::vector<double>& 
   for (const Observation& o : obs) weights.push_back(weight(o, deck.options.variance));
   Eigen::VectorXd x = Eigen::VectorXd::Zero(index.size());
   for (int k = 0; k < station_unknowns_; ++k) x[k] = stations[static_cast<std::size_t>(k)];
-  std::vector<LinearisedRow> rows;
-  Eigen::VectorXd misclosure(static_cast<Eigen::Index>(obs.size()));
-  double ltpl = 0.0;
-  for (std::size_t i = 0; i < obs.size(); ++i) {
-    rows.push_back(linearise(obs[i], x));
-    const double l = rows.back().value - obs[i].observed;
-    misclosure[static_cast<Eigen::Index>(i)] = l;
-    ltpl += weights[i] * l * l;
-  }
+  const LinearisedSystem system = linearised_system(obs, std::move(weights), x);
+  const double ltpl = system.weighted_square_sum();
   NormalEquations normal(obs, index.size());
-  normal.assemble(rows, weights, misclosure);
+  normal.assemble(system.rows, system.weights, system.misclosures);
 
   // Split the scaled system D N D into stations (s) and parameters (p).
   const int ns = station_unknowns_;

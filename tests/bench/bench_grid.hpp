@@ -28,15 +28,10 @@ inline NormalEquations preliminary_normal_equations(const Deck& deck, const Unkn
   const std::vector<Observation> obs = observations(deck, index);
   NormalEquations normal(obs, index.size());
   const Eigen::VectorXd x = initial_values(deck.network, index);
-  std::vector<LinearisedRow> rows;
-  Eigen::VectorXd misclosure(static_cast<Eigen::Index>(obs.size()));
   std::vector<double> weights;
-  for (std::size_t i = 0; i < obs.size(); ++i) {
-    rows.push_back(linearise(obs[i], x));
-    misclosure[static_cast<Eigen::Index>(i)] = rows.back().value - obs[i].observed;
-    weights.push_back(weight(obs[i], deck.options.variance));
-  }
-  normal.assemble(rows, weights, misclosure);
+  for (const Observation& o : obs) weights.push_back(weight(o, deck.options.variance));
+  const LinearisedSystem system = linearised_system(obs, std::move(weights), x);
+  normal.assemble(system.rows, system.weights, system.misclosures);
   return normal;
 }
 

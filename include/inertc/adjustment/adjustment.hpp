@@ -163,6 +163,12 @@ struct AdjustmentOptions {
 /// unknown.
 [[nodiscard]] AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options = {});
 
+/// The normal system of `result` at its solution: every observation's row there (F(X_a) and
+/// A), its weight and its misclosure L = F(X_a) - L_b = V. What the analyses after the
+/// adjustment that need A (the reading tests, the removal update, the simulated critical values)
+/// take, rather than linearising each for itself.
+[[nodiscard]] LinearisedSystem system_at_solution(const AdjustmentResult& result);
+
 /// An unknown in words: "latitude of station 12 (LANG 1960)", "S1 parameter 7 (leg 13)".
 [[nodiscard]] std::string describe_unknown(const Deck& deck, const UnknownIndex& index,
                                            int unknown);

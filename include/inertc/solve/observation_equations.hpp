@@ -132,6 +132,22 @@ struct LinearisedRow {
 /// Evaluates F at x and its analytic partial derivatives (the model's, differentiated).
 [[nodiscard]] LinearisedRow linearise(const Observation& observation, const Eigen::VectorXd& x);
 
+/// The observation equations linearised at x (eq. 3.5): what N = A'PA, -A'PL and L'PL are made
+/// of. At the solution L is V, the residuals (eq. 3.8).
+struct LinearisedSystem {
+  std::vector<LinearisedRow> rows;  ///< F(x) and A, one per observation, in their order
+  std::vector<double> weights;      ///< P, diagonal, as given
+  Eigen::VectorXd misclosures;      ///< L = F(x) - L_b
+  /// L'PL, summed in the order of the observations: V'PV at the solution.
+  [[nodiscard]] double weighted_square_sum() const;
+};
+
+/// Every observation of `observations` linearised at x, with the weights `weights` (one per
+/// observation).
+[[nodiscard]] LinearisedSystem linearised_system(const std::vector<Observation>& observations,
+                                                 std::vector<double> weights,
+                                                 const Eigen::VectorXd& x);
+
 /// F(x) alone.
 [[nodiscard]] double evaluate(const Observation& observation, const Eigen::VectorXd& x);
 
