@@ -10,8 +10,7 @@
 #include <set>
 #include <sstream>
 
-#include "inertc/adjustment/correlations.hpp"
-#include "inertc/adjustment/length_relative_accuracy.hpp"
+#include "inertc/solve/covariance_factor.hpp"
 #include "inertc/solve/normal_equations.hpp"
 #include "inertc/solve/ordering_report.hpp"
 #include "inertc/solve/solver.hpp"
@@ -81,111 +80,57 @@ std::optional<double> variance_of_unit_weight(double vtpv, int df) {
   return vtpv / df;
 }
 
-// The cliques of unknowns whose cofactors the accuracy analysis (every directly connected
-// line's latitudes and longitudes), with PRINT=CORRELATIONS the parameter correlations (all of
-// them up to kFullCorrelationLimit, else each leg's set) and, with `readings`, every reading's
-// blunder test (reading_couplings()) need. The factor's pattern is made to hold every pair of
-// each (with_cliques()), so that the selected inverse gives them all and no section
-// solves for a column per line: that would make the section's cost grow with the square of the
-// network.
-std::vector<std::vector<int>> covariance_cliques(const Deck& deck, const UnknownIndex& index,
-                                                 const std::vector<Observation>* readings) {
-  std::vector<std::vector<int>> cliques;
-  for (const Line& line : directly_connected_lines(deck.network))
-    cliques.push_back({index.station(line.from, Component::Latitude),
-                       index.station(line.from, Component::Longitude),
-                       index.station(line.to, Component::Latitude),
-                       index.station(line.to, Component::Longitude)});
-  if (readings)
-    for (std::vector<int>& coupling : reading_couplings(*readings))
-      cliques.push_back(std::move(coupling));
-  if (!deck.options.prints(PrintSection::Correlations)) return cliques;
-  const int first = index.station_unknowns();
-  const int count = index.parameter_unknowns();
-  if (count <= kFullCorrelationLimit) {
-    std::vector<int> all(static_cast<std::size_t>(count));
-    std::iota(all.begin(), all.end(), first);
-    cliques.push_back(std::move(all));
-    return cliques;
-  }
-  std::set<std::vector<int>> seen;
-  for (std::size_t leg = 0; leg < deck.network.legs.size(); ++leg) {
-    std::vector<int> set;
-    for (int c = 0; c < kCategories; ++c)
-      if (const auto k = deck.allocation.parameter(leg, c)) set.push_back(index.parameter(c, *k));
-    if (set.size() > 1 && seen.insert(set).second) cliques.push_back(std::move(set));
-  }
-  return cliques;
-}
-
 // Assembles and factors the scaled normal equations at x; throws AdjustmentError with the
 // undetermined unknowns in words when they are singular.
 class NormalSystem {
  public:
   NormalSystem(const Deck& deck, const UnknownIndex& index,
                const std::vector<Observation>& observations, const std::vector<double>& weights,
-               const Ordering& ordering, bool ordering_figures, bool covariances,
-               bool reading_couplings, const ProgressSink& progress)
+               const Ordering& ordering, bool ordering_figures, const ProgressSink& progress)
       : deck_(deck),
         index_(index),
         observations_(observations),
         weights_(weights),
         ordering_(ordering),
         ordering_figures_(ordering_figures),
-        covariances_(covariances),
-        reading_couplings_(covariances && reading_couplings),
         progress_(progress),
         normal_(observations, index.size()) {}
 
-  /// The factorisation at the solution, for the covariances: analysed once more on N with the
-  /// pairs the sections need (covariance_cliques()) added to its pattern, ordered by AMD of
-  /// that pattern. The iterations factor N alone: the pairs would double their work on a grid,
-  /// and added to the iterations' ordering instead they grew the grid's factor fourfold.
-  void factor_for_covariances(const Eigen::VectorXd& x) {
+  /// The factor at the solution for the covariances (covariance_factor()), with `cliques` on
+  /// its pattern. The iterations' factor is freed first, so that the two are never held at once.
+  [[nodiscard]] CovarianceFactor factor_for_covariances(
+      const Eigen::VectorXd& x, const std::vector<std::vector<int>>& cliques,
+      double cliques_seconds, CofactorCounters* counters) {
+    if (solver_.analyses() == 0) analyse();
+    linearise_at(x);
     // A pivot ratio depends on the order of elimination: the ones reported are those of the
     // ordering of section 3, from the last iteration's factorisation (at the solution to within
     // the convergence criterion).
-    std::optional<Eigen::VectorXd> iteration_ratios;
-    if (solver_.factorisations() > 0) iteration_ratios = ratios_;
-    if (covariances_) {
-      if (solver_.analyses() == 0) analyse();
-      const auto start = std::chrono::steady_clock::now();
-      const Eigen::SparseMatrix<double> covered = with_cliques(
-          normal_.scaled_matrix(),
-          covariance_cliques(deck_, index_, reading_couplings_ ? &observations_ : nullptr));
-      covered_ = static_cast<int>(covered.nonZeros() - normal_.scaled_matrix().nonZeros());
-      solver_.analyse(covered, std::nullopt, CholmodOrdering::Amd);
-      report_.covariance_factor_nonzeros = solver_.factor_nonzeros();
-      report_.covariance_ordering = "AMD";
-      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-      report_.seconds += elapsed.count();
-    }
-    factor_at(x);
-    if (iteration_ratios) ratios_ = std::move(*iteration_ratios);
+    const bool iterated = solver_.factorisations() > 0;
+    solver_ = CholeskySolver();
+    CovarianceFactor factor = covariance_factor(normal_, cliques, counters);
+    report_.covariance_factor_nonzeros = factor.factor_nonzeros;
+    report_.covariance_ordering = "AMD";
+    report_.seconds += cliques_seconds + factor.analysis_seconds;
+    if (factor.failed_unknown)
+      throw_undetermined(deck_, index_, {*factor.failed_unknown},
+                         " (it depends linearly on the other unknowns)");
+    check_pivot_ratios(factor.pivot_ratios);
+    if (!iterated) ratios_ = factor.pivot_ratios;
+    return factor;
   }
 
   /// Linearises at x and factors N there; `phase` (an iteration's words) is reported once the
   /// ordering, which the first call makes, is done, so that each line times what it names.
   void factor_at(const Eigen::VectorXd& x, const std::string& phase = {}) {
-    LinearisedSystem lin = linearised_system(observations_, weights_, x);
-    normal_.assemble(lin.rows, lin.weights, lin.misclosures);
-    // V'PV at x, from the misclosures the linearisation has just made: the iterations need it
-    // at every x they reach, and every x is linearised next.
-    vtpv_ = lin.weighted_square_sum();
-    rows_ = std::move(lin.rows);
-    if (const auto zeros = normal_.zero_diagonal(); !zeros.empty())
-      throw_undetermined(deck_, index_, zeros, "");
+    linearise_at(x);
     if (solver_.analyses() == 0) analyse();
     if (!phase.empty()) report_phase(progress_, phase);
     if (!solver_.factorise(normal_.scaled_matrix()))
       throw_undetermined(deck_, index_, {*solver_.failed_unknown()},
                          " (it depends linearly on the other unknowns)");
     ratios_ = solver_.pivot_ratios();
-    std::vector<int> singular;
-    for (int k = 0; k < ratios_.size(); ++k)
-      if (ratios_[k] < kSingularPivotRatio) singular.push_back(k);
-    if (!singular.empty())
-      throw_undetermined(deck_, index_, singular, " (pivot ratio below 1e-10)");
+    check_pivot_ratios(ratios_);
   }
 
   /// The reordering's figures (listing section 3), complete after the first factor_at().
@@ -203,11 +148,6 @@ class NormalSystem {
   [[nodiscard]] Eigen::VectorXd scaled_diagonal() const {
     return normal_.scaled_matrix().diagonal();
   }
-  [[nodiscard]] const CholeskySolver& solver() const { return solver_; }
-  /// Pairs of unknowns added to the factor's pattern for the covariances (with_cliques()).
-  [[nodiscard]] int covered() const { return covered_; }
-  /// Whether those pairs include the reading tests' (reading_couplings()).
-  [[nodiscard]] bool covers_reading_couplings() const { return reading_couplings_; }
 
  private:
   const Deck& deck_;
@@ -216,8 +156,6 @@ class NormalSystem {
   const std::vector<double>& weights_;
   const Ordering& ordering_;
   bool ordering_figures_;
-  bool covariances_;
-  bool reading_couplings_;
   const ProgressSink& progress_;
   NormalEquations normal_;
   CholeskySolver solver_;
@@ -225,7 +163,25 @@ class NormalSystem {
   double vtpv_ = 0.0;
   Eigen::VectorXd ratios_;
   OrderingReport report_;
-  int covered_ = 0;
+
+  // N and -A'PL at x, and V'PV there from the misclosures the linearisation has just made: the
+  // iterations need it at every x they reach, and every x is linearised next.
+  void linearise_at(const Eigen::VectorXd& x) {
+    LinearisedSystem lin = linearised_system(observations_, weights_, x);
+    normal_.assemble(lin.rows, lin.weights, lin.misclosures);
+    vtpv_ = lin.weighted_square_sum();
+    rows_ = std::move(lin.rows);
+    if (const auto zeros = normal_.zero_diagonal(); !zeros.empty())
+      throw_undetermined(deck_, index_, zeros, "");
+  }
+
+  void check_pivot_ratios(const Eigen::VectorXd& ratios) const {
+    std::vector<int> singular;
+    for (int k = 0; k < ratios.size(); ++k)
+      if (ratios[k] < kSingularPivotRatio) singular.push_back(k);
+    if (!singular.empty())
+      throw_undetermined(deck_, index_, singular, " (pivot ratio below 1e-10)");
+  }
 
   // The ordering and the symbolic analysis, timed together: they are the reordering's cost.
   // ORDER=AUTO analyses each candidate and factors with the cheapest (ordering.hpp).
@@ -304,17 +260,14 @@ double vtpv_at(const std::vector<Observation>& observations, const std::vector<d
 }
 
 void fill_statistics(const Deck& deck, const std::vector<double>& weights,
-                     const NormalSystem& system, bool observation_statistics,
-                     AdjustmentResult& result) {
+                     const NormalSystem& system, CovarianceFactor factor,
+                     bool observation_statistics, AdjustmentResult& result) {
   const double variance = result.a_priori_variance;
-  SelectedInverse scaled = system.solver().selected_inverse();
-  const Eigen::VectorXd z = scaled.diagonal();
+  const Eigen::VectorXd& z = factor.scaled_diagonal;
   const Eigen::VectorXd& scale = system.scale();
-  result.cofactors = Cofactors(std::move(scaled), scale);
+  result.cofactors = std::move(factor.cofactors);
   result.pivot_ratios = system.pivot_ratios();
   result.ordering_report = system.ordering_report();
-  result.pattern_pairs_added = system.covered();
-  result.reading_couplings_covered = system.covers_reading_couplings();
   result.standard_deviations.resize(result.unknown_count());
   for (int k = 0; k < result.unknown_count(); ++k)
     result.standard_deviations[k] = std::sqrt(variance * z[k]) * scale[k];
@@ -373,8 +326,7 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
                       (options.variance_factors.empty() ? 1.0 : options.variance_factors[i]));
 
   NormalSystem system(deck, result.unknowns, result.observations, weights, ordering,
-                      options.ordering_figures, options.covariances,
-                      options.observation_statistics && options.reading_tests, options.progress);
+                      options.ordering_figures, options.progress);
   if (options.start && options.start->size() != result.unknown_count())
     throw std::invalid_argument("one start value per unknown expected");
   Eigen::VectorXd x = options.start ? *options.start : result.initial;
@@ -412,12 +364,19 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
     }
   }
   result.values = x;
+  std::optional<CovarianceFactor> factor;
   if (options.covariances) {
     // Cofactors, residuals and redundancies belong to the final solution: linearise there.
     report_phase(options.progress,
                  "covariances: the factor at the solution and its selected "
                  "inverse");
-    system.factor_for_covariances(x);
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<std::vector<int>> cliques =
+        options.covariance_cliques
+            ? options.covariance_cliques(deck, result.unknowns, result.observations)
+            : std::vector<std::vector<int>>{};
+    const std::chrono::duration<double> made = std::chrono::steady_clock::now() - start;
+    factor = system.factor_for_covariances(x, cliques, made.count(), options.cofactor_counters);
     reached();
     result.vtpv = system.vtpv();
   } else {
@@ -432,8 +391,9 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
   if (result.degrees_of_freedom > 0)
     result.chi_square = chi_square_test(result.vtpv, result.degrees_of_freedom,
                                         deck.options.variance, deck.options.alpha);
-  if (options.covariances) {
-    fill_statistics(deck, weights, system, options.observation_statistics, result);
+  if (factor) {
+    fill_statistics(deck, weights, system, std::move(*factor), options.observation_statistics,
+                    result);
   } else {
     result.pivot_ratios = system.pivot_ratios();
     result.ordering_report = system.ordering_report();

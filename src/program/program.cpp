@@ -21,6 +21,7 @@
 #include <sstream>
 
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/covariance_cliques.hpp"
 #include "inertc/deck/deck_checks.hpp"
 #include "inertc/deck/deck_error.hpp"
 #include "inertc/deck/deck_reader.hpp"
@@ -257,7 +258,8 @@ namespace {
 // coordinates the screening is linearised at.
 int shard(const Deck& deck, const AdjustmentRequest& request, std::ostream& out,
           std::ostream& err) {
-  const AdjustmentResult result = adjust(deck, {.progress = request.progress});
+  const AdjustmentResult result =
+      adjust(deck, {.covariance_cliques = listing_cliques(true), .progress = request.progress});
   if (!result.converged) {
     err << "inertc: " << convergence_failure(deck, result) << '\n';
     return kExitAdjustmentFailed;

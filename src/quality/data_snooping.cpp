@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "inertc/adjustment/covariance_cliques.hpp"
 #include "inertc/quality/removal_update.hpp"
 
 namespace inertc {
@@ -58,6 +59,7 @@ AdjustmentOptions round_options(const AdjustmentResult& previous) {
   if (const auto taken = ordering_method_named(previous.ordering_report.method))
     options.ordering = ordering_for(*taken);
   options.ordering_figures = false;
+  options.covariance_cliques = listing_cliques(true);
   options.start = previous.values;
   return options;
 }
@@ -107,7 +109,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   SnoopingResult out;
   out.all_readings = summary_of(result);
   report_phase(progress, "reading tests: the cofactors of every reading's blunder test");
-  auto cofactors = std::make_unique<ReadingCofactors>(result);
+  auto cofactors = std::make_unique<Cofactors>(reading_cofactors(result));
   // The level follows from the readings the first round finds testable and stays for all
   // rounds: a family-wise level for the list the rounds make, not for each round's list.
   LevelledReadingTests first = test_readings_at_deck_level(deck, result, *cofactors);
@@ -168,7 +170,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   // Tests the base's readings, from its own cofactors.
   const auto retest = [&] {
     update.reset();
-    cofactors = std::make_unique<ReadingCofactors>(*base);
+    cofactors = std::make_unique<Cofactors>(reading_cofactors(*base));
     if (rounds == SnoopRounds::Updated) update.emplace(base_deck, *base, *cofactors, model);
     later = test_readings(base_deck, *base, *cofactors, levels);
     tests = &later;
@@ -249,7 +251,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     // SNOOP=REMOVE prints the cleaned adjustment in full (sections 3 to 16): it is made again
     // from the deck's preliminary values with the deck's own ordering, as the listing of that
     // deck alone would show it.
-    adjusted = adjust_with(base_deck, model);
+    adjusted = adjust_with(base_deck, model, {.covariance_cliques = listing_cliques(true)});
   }
   if (adjusted) {
     out.cleaned_summary = summary_of(*adjusted);

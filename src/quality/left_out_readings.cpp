@@ -29,7 +29,7 @@ ReadingTest test_left_out_reading(const Deck& deck, ReadingRef ref, const Eigen:
     throw std::invalid_argument("the reading left out enters no difference");
 
   // One Gauss-Newton step from the solution: w = L_b - F(X^), dx = Q A'P w, e^ = w - A dx.
-  const ReadingCofactors cofactors(at);
+  const Cofactors cofactors = reading_cofactors(at);
   const LinearisedSystem system = system_at_solution(at);
   const std::vector<LinearisedRow>& rows = system.rows;
   const Eigen::VectorXd misclosures = -system.misclosures;

@@ -12,8 +12,8 @@
 #include <stdexcept>
 
 #include "inertc/adjustment/length_relative_accuracy.hpp"
+#include "inertc/solve/covariance_factor.hpp"
 #include "inertc/solve/normal_equations.hpp"
-#include "inertc/solve/solver.hpp"
 
 namespace inertc {
 
@@ -56,64 +56,23 @@ std::vector<LinearisedRow> linearised(const AdjustmentResult& result,
 
 }  // namespace
 
-// Either the adjustment's own cofactors, when its factor's pattern holds the readings'
-// couplings, or a factorisation of N on a pattern that does.
-struct ReadingCofactors::Impl {
-  std::optional<Cofactors> adjustment;
-  CholeskySolver solver;
-  SelectedInverse inverse;
-  Eigen::VectorXd scale;
-};
-
-ReadingCofactors::ReadingCofactors(ReadingCofactors&&) noexcept = default;
-ReadingCofactors& ReadingCofactors::operator=(ReadingCofactors&&) noexcept = default;
-ReadingCofactors::~ReadingCofactors() = default;
-
-ReadingCofactors::ReadingCofactors(const AdjustmentResult& result)
-    : impl_(std::make_unique<Impl>()) {
-  const int n = result.unknown_count();
-  if (result.reading_couplings_covered && result.cofactors.size() == n) {
-    impl_->adjustment = result.cofactors;  // shares its selected inverse and factor
-    return;
-  }
+Cofactors reading_cofactors(const AdjustmentResult& result, CofactorCounters* counters) {
+  const std::vector<std::vector<int>> couplings = reading_couplings(result.observations);
+  const Cofactors& own = result.cofactors;
+  if (own.size() == result.unknown_count() &&
+      std::all_of(couplings.begin(), couplings.end(),
+                  [&own](const std::vector<int>& coupling) { return own.holds(coupling); }))
+    return counters ? own.counted_by(counters) : own;
   if (result.weights.size() != result.observations.size())
     throw std::logic_error("reading cofactors need the adjustment's weights");
-  // N = A'PA at the solution, scaled as the adjustment scales it, factored on a pattern that
-  // also holds every reading's couplings (explicit zeros: the matrix is the same).
   const LinearisedSystem system = system_at_solution(result);
-  NormalEquations normal(result.observations, n);
+  NormalEquations normal(result.observations, result.unknown_count());
   normal.assemble(system.rows, system.weights, system.misclosures);
-  impl_->scale = normal.scale();
-  impl_->solver.analyse(
-      with_cliques(normal.scaled_matrix(), reading_couplings(result.observations)), std::nullopt,
-      CholmodOrdering::Amd);
-  if (!impl_->solver.factorise(normal.scaled_matrix()))
+  CovarianceFactor factor = covariance_factor(normal, couplings, counters);
+  if (factor.failed_unknown)
     throw std::logic_error(
         "the normal equations of a finished adjustment are not positive definite");
-  impl_->inverse = impl_->solver.selected_inverse();
-}
-
-double ReadingCofactors::at(int i, int j) const {
-  const std::optional<double> value = entry(i, j);
-  if (!value) throw std::out_of_range("a cofactor no reading couples");
-  return *value;
-}
-
-std::optional<double> ReadingCofactors::entry(int i, int j) const {
-  if (impl_->adjustment) return impl_->adjustment->entry(i, j);
-  const std::optional<double> value = impl_->inverse.entry(i, j);
-  if (!value) return std::nullopt;
-  return *value * impl_->scale[i] * impl_->scale[j];
-}
-
-Eigen::VectorXd ReadingCofactors::solve(const Eigen::VectorXd& b) const {
-  return solve_columns(b);
-}
-
-Eigen::MatrixXd ReadingCofactors::solve_columns(const Eigen::MatrixXd& b) const {
-  if (impl_->adjustment) return impl_->adjustment->solve(b);
-  const Eigen::VectorXd& d = impl_->scale;
-  return d.asDiagonal() * impl_->solver.solve_columns(d.asDiagonal() * b);
+  return std::move(factor.cofactors);
 }
 
 double station_metres(const Deck& deck, const AdjustmentResult& result, int unknown) {
@@ -151,9 +110,8 @@ Eigen::MatrixXd blunder_design(const Deck& deck, const std::vector<Observation>&
   return c;
 }
 
-ReadingTest test_one(const Deck& deck, const AdjustmentResult& result,
-                     const ReadingCofactors& cofactors, const BMethodLevels& levels,
-                     const ReadingLayout& layout) {
+ReadingTest test_one(const Deck& deck, const AdjustmentResult& result, const Cofactors& cofactors,
+                     const BMethodLevels& levels, const ReadingLayout& layout) {
   const LocalRows local = local_rows(linearised(result, layout.rows.observations));
   ReadingEvidence evidence = reading_evidence(
       layout.rows.observations, [&](std::size_t i) { return result.weights[i]; },
@@ -285,7 +243,7 @@ ReadingTest test_reading(const Deck& deck, const ReadingLayout& layout,
 }
 
 ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
-                           const ReadingCofactors& cofactors, const BMethodLevels& levels) {
+                           const Cofactors& cofactors, const BMethodLevels& levels) {
   if (result.residuals.size() != result.observations.size())
     throw std::logic_error(
         "reading tests need an adjustment with observation statistics "
@@ -368,7 +326,7 @@ void apply_levels(ReadingTests& tests, const BMethodLevels& levels, int degrees_
 }
 
 std::vector<double> simulated_largest_statistics(const Deck& deck, const AdjustmentResult& result,
-                                                 const ReadingCofactors& cofactors,
+                                                 const Cofactors& cofactors,
                                                  const ReadingTests& tests, int simulations,
                                                  std::uint64_t seed) {
   const auto n_obs = static_cast<Eigen::Index>(result.observations.size());
@@ -443,7 +401,7 @@ std::vector<double> simulated_largest_statistics(const Deck& deck, const Adjustm
 }
 
 DetectionLevel detection_level(const Deck& deck, const AdjustmentResult& result,
-                               const ReadingCofactors& cofactors, const ReadingTests& tests) {
+                               const Cofactors& cofactors, const ReadingTests& tests) {
   const Options& options = deck.options;
   const int testable = tests.testable_count();
   if (options.snoop_level != SnoopLevel::Simulated || testable == 0)
@@ -470,12 +428,12 @@ DetectionLevel detection_level(const Deck& deck, const AdjustmentResult& result,
 }
 
 ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
-                           const ReadingCofactors& cofactors) {
+                           const Cofactors& cofactors) {
   return test_readings_at_deck_level(deck, result, cofactors).tests;
 }
 
 LevelledReadingTests test_readings_at_deck_level(const Deck& deck, const AdjustmentResult& result,
-                                                 const ReadingCofactors& cofactors) {
+                                                 const Cofactors& cofactors) {
   LevelledReadingTests out;
   out.tests =
       test_readings(deck, result, cofactors, b_method(deck.options.alpha0, deck.options.beta0, 3));
@@ -487,7 +445,7 @@ LevelledReadingTests test_readings_at_deck_level(const Deck& deck, const Adjustm
 
 ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                            const BMethodLevels& levels) {
-  return test_readings(deck, result, ReadingCofactors(result), levels);
+  return test_readings(deck, result, reading_cofactors(result), levels);
 }
 
 Eigen::VectorXd blunder_normal_column(const Deck& deck, const AdjustmentResult& result,
@@ -576,7 +534,7 @@ void keep_largest_ratio(ExternalReliability& ext, const Deck& deck, const Line& 
 /// dx = Q A'P C nabla for each testable reading: every coordinate can move, so each needs a
 /// whole solve. They are made for blocks of readings at once, in one supernodal solve each.
 std::vector<ExternalReliability> exact_effects(const Deck& deck, const AdjustmentResult& result,
-                                               const ReadingCofactors& cofactors,
+                                               const Cofactors& cofactors,
                                                const ReadingTests& tests) {
   const MeasuredLines measured = measured_lines(deck, result);
   const std::vector<double> metres = station_unknown_metres(deck, result);
@@ -643,8 +601,8 @@ ExternalReliability largest_standard_deviations(const Deck& deck, const Adjustme
 }  // namespace
 
 ExternalReliabilities external_reliability(const Deck& deck, const AdjustmentResult& result,
-                                           const ReadingCofactors& cofactors,
-                                           const ReadingTests& tests, ExternalMethod method) {
+                                           const Cofactors& cofactors, const ReadingTests& tests,
+                                           ExternalMethod method) {
   ExternalReliabilities out;
   out.method = method;
   out.testable = tests.testable_count();

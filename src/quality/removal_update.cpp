@@ -76,7 +76,7 @@ void for_each_reading(std::size_t count, Work&& work) {
 // S, the weights with a minus sign for the rows that went.
 class RemovalUpdate::Impl {
  public:
-  Impl(const Deck& deck, const AdjustmentResult& base, const ReadingCofactors& cofactors,
+  Impl(const Deck& deck, const AdjustmentResult& base, const Cofactors& cofactors,
        const VarianceModel& model)
       : deck_(deck), base_(base), cofactors_(cofactors), model_(model) {
     rows_ = system_at_solution(base).rows;
@@ -444,7 +444,7 @@ class RemovalUpdate::Impl {
 
   const Deck& deck_;
   const AdjustmentResult& base_;
-  const ReadingCofactors& cofactors_;
+  const Cofactors& cofactors_;
   const VarianceModel& model_;
   std::vector<LinearisedRow> rows_;
   Eigen::VectorXd gradient_;
@@ -469,7 +469,7 @@ class RemovalUpdate::Impl {
 };
 
 RemovalUpdate::RemovalUpdate(const Deck& deck, const AdjustmentResult& base,
-                             const ReadingCofactors& cofactors, const VarianceModel& model)
+                             const Cofactors& cofactors, const VarianceModel& model)
     : impl_(std::make_unique<Impl>(deck, base, cofactors, model)) {}
 RemovalUpdate::RemovalUpdate(RemovalUpdate&&) noexcept = default;
 RemovalUpdate& RemovalUpdate::operator=(RemovalUpdate&&) noexcept = default;

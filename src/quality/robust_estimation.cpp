@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "inertc/adjustment/covariance_cliques.hpp"
 #include "inertc/solve/observation_equations.hpp"
 
 namespace inertc {
@@ -58,7 +59,7 @@ double row_factor(const RowReadings& rows, const std::vector<double>& weights, s
 // p0 times the other readings' weights, the misclosures and A Q A' on those rows updated for
 // that change (robust_estimation.hpp).
 ReadingTest restored_test(const Deck& deck, const AdjustmentResult& current,
-                          const ReadingCofactors& cofactors, const RowReadings& rows,
+                          const Cofactors& cofactors, const RowReadings& rows,
                           const std::vector<double>& base_weights,
                           const std::vector<double>& weights, std::size_t k,
                           const BMethodLevels& levels) {
@@ -144,7 +145,7 @@ RobustResult robust_estimate(const Deck& deck, const AdjustmentResult& lsq, Esti
   std::optional<AdjustmentResult> reweighted;
   const AdjustmentResult* current = &lsq;
   for (int number = 1; number <= kRobustIterations; ++number) {
-    const ReadingCofactors cofactors(*current);
+    const Cofactors cofactors = reading_cofactors(*current);
     std::vector<double> next(weights.size(), 1.0);
     int tested = 0;
     for (std::size_t k = 0; k < rows.layout.size(); ++k) {
@@ -191,6 +192,7 @@ RobustResult robust_estimate(const Deck& deck, const AdjustmentResult& lsq, Esti
     }
     AdjustmentOptions options;
     options.ordering_figures = false;
+    options.covariance_cliques = listing_cliques(true);
     options.start = current->values;
     options.variance_factors = model_factors;
     for (std::size_t i = 0; i < options.variance_factors.size(); ++i)

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <set>
 
+#include "inertc/adjustment/covariance_cliques.hpp"
+
 namespace inertc {
 
 VarianceGroup VarianceModel::group_of(const Deck& deck, const Observation& o) const {
@@ -146,7 +148,7 @@ Iterated iterate(const Deck& deck, VarianceModel& model, AdjustmentResult curren
     // and the snooping take their cofactors from, with the pairs they need.
     out.converged = largest_change < 1e-4;
     const bool last = out.converged || iteration == budget;
-    current = adjust_with(deck, model, {.reading_tests = last});
+    current = adjust_with(deck, model, {.covariance_cliques = listing_cliques(last)});
     out.adjustments = iteration;
     if (out.converged) break;
   }
@@ -194,7 +196,8 @@ VarianceEstimation estimate_variance_components(const Deck& deck, const Adjustme
   if (!kept_at_one.empty()) {
     for (const VarianceGroup& g : kept_at_one) out.model.factors[g] = 1.0;
     const bool others = kept_at_one.size() < out.model.factors.size();
-    AdjustmentResult start = adjust_with(deck, out.model, {.reading_tests = !others});
+    AdjustmentResult start =
+        adjust_with(deck, out.model, {.covariance_cliques = listing_cliques(!others)});
     ++out.iterations;
     if (others) {
       pass = iterate(deck, out.model, std::move(start), kept_at_one,

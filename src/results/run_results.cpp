@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "inertc/adjustment/covariance_cliques.hpp"
 #include "inertc/quality/left_out_readings.hpp"
 
 namespace inertc {
@@ -152,15 +153,18 @@ RunResults compute_results(const Deck& deck) {
   return compute_results(deck, check_deck(deck, deck_check_options(deck)));
 }
 
-RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSink& progress) {
+RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSink& progress,
+                           CofactorCounters* counters) {
   RunResults r;
   r.checks = std::move(checks);
   // With VCE= the adjustment with the estimated weights replaces this one before the reading
   // tests, so this one needs no pairs for them.
   report_phase(progress, "adjustment: " + std::to_string(deck.network.stations.size()) +
                              " stations, " + std::to_string(deck.network.legs.size()) + " legs");
-  const AdjustmentOptions main_options{.reading_tests = deck.options.vce == VarianceGrouping::Off,
-                                       .progress = progress};
+  const AdjustmentOptions main_options{
+      .covariance_cliques = listing_cliques(deck.options.vce == VarianceGrouping::Off),
+      .progress = progress,
+      .cofactor_counters = counters};
   r.adjustment = adjust(deck, main_options);
   std::optional<Deck> without_far;  // the deck as read without the far readings kept out
   if (!r.adjustment.converged) {

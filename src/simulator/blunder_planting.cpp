@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/covariance_cliques.hpp"
 #include "inertc/deck/angle.hpp"
 #include "inertc/quality/reading_tests.hpp"
 #include "inertc/quality/testing_theory.hpp"
@@ -120,9 +121,9 @@ void plant(Simulation& simulation, const std::vector<BlunderRequest>& blunders,
                                       [](const auto& b) { return b.mdb_multiple > 0.0 || !b.leg; });
   std::optional<ReadingTests> tests;
   if (need_tests) {
-    const AdjustmentResult clean = adjust(deck);
+    const AdjustmentResult clean = adjust(deck, {.covariance_cliques = listing_cliques(true)});
     // The MDB the listing of the deck prints: at its own detection level (SNOOPLEVEL=).
-    tests = test_readings(deck, clean, ReadingCofactors(clean));
+    tests = test_readings(deck, clean, reading_cofactors(clean));
   }
   // A stream of its own, so that planting leaves the deck's noise as it was.
   std::mt19937_64 engine(seed ^ 0x9e3779b97f4a7c15ULL);

@@ -1,34 +1,66 @@
 #include "inertc/solve/cofactors.hpp"
 
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
+#include "selected_inverse.hpp"
+
 namespace inertc {
 
-Cofactors::Cofactors(SelectedInverse scaled, Eigen::VectorXd scale)
-    : scaled_(std::move(scaled)), scale_(std::move(scale)) {}
+Cofactors::Cofactors(SelectedInverse scaled, Eigen::VectorXd scale, CofactorCounters* counters)
+    : scaled_(std::make_shared<const SelectedInverse>(std::move(scaled))),
+      scale_(std::move(scale)),
+      counters_(counters) {}
+
+const SelectedInverse& Cofactors::scaled() const {
+  if (!scaled_) throw std::logic_error("cofactors without a factor");
+  return *scaled_;
+}
+
+int Cofactors::size() const {
+  return scaled_ ? scaled_->size() : 0;
+}
 
 std::optional<double> Cofactors::entry(int i, int j) const {
-  const auto z = scaled_.entry(i, j);
+  const auto z = scaled().entry(i, j);
   if (!z) return std::nullopt;
   return *z * scale_[i] * scale_[j];
 }
 
+double Cofactors::at(int i, int j) const {
+  const std::optional<double> value = entry(i, j);
+  if (!value) throw std::out_of_range("a cofactor off the pattern of the factor");
+  return *value;
+}
+
+bool Cofactors::holds(std::span<const int> unknowns) const {
+  const SelectedInverse& z = scaled();
+  for (std::size_t a = 0; a < unknowns.size(); ++a)
+    for (std::size_t b = a + 1; b < unknowns.size(); ++b)
+      if (!z.entry(unknowns[a], unknowns[b])) return false;
+  return true;
+}
+
 Eigen::VectorXd Cofactors::diagonal() const {
-  return scaled_.diagonal().cwiseProduct(scale_.cwiseAbs2());
+  return scaled().diagonal().cwiseProduct(scale_.cwiseAbs2());
 }
 
 Eigen::VectorXd Cofactors::column(int j) const {
-  ++counters_.columns_solved;
-  return scale_.cwiseProduct(scaled_.column(j)) * scale_[j];
+  if (counters_) ++counters_->columns_solved;
+  return scale_.cwiseProduct(scaled().column(j)) * scale_[j];
 }
 
-Eigen::MatrixXd Cofactors::solve(const Eigen::MatrixXd& b) const {
-  return scale_.asDiagonal() * scaled_.solve(scale_.asDiagonal() * b);
+Eigen::VectorXd Cofactors::solve(const Eigen::VectorXd& b) const {
+  return solve_columns(b);
+}
+
+Eigen::MatrixXd Cofactors::solve_columns(const Eigen::MatrixXd& b) const {
+  return scale_.asDiagonal() * scaled().solve(scale_.asDiagonal() * b);
 }
 
 Eigen::MatrixXd Cofactors::block(std::span<const int> unknowns, int* columns_solved) const {
-  ++counters_.blocks;
+  if (counters_) ++counters_->blocks;
   const auto n = static_cast<Eigen::Index>(unknowns.size());
   Eigen::MatrixXd q(n, n);
   std::vector<Eigen::Index> incomplete;  // columns of the block with an entry off the pattern
@@ -44,8 +76,8 @@ Eigen::MatrixXd Cofactors::block(std::span<const int> unknowns, int* columns_sol
   if (!incomplete.empty()) {  // one multi-right-hand-side solve for all of them
     std::vector<int> js;
     for (Eigen::Index b : incomplete) js.push_back(unknowns[b]);
-    const Eigen::MatrixXd columns = scaled_.columns(js);
-    counters_.columns_solved += static_cast<long>(incomplete.size());
+    const Eigen::MatrixXd columns = scaled().columns(js);
+    if (counters_) counters_->columns_solved += static_cast<long>(incomplete.size());
     for (std::size_t c = 0; c < incomplete.size(); ++c) {
       const Eigen::Index b = incomplete[c];
       for (Eigen::Index a = b; a < n; ++a)
@@ -57,6 +89,12 @@ Eigen::MatrixXd Cofactors::block(std::span<const int> unknowns, int* columns_sol
     for (Eigen::Index a = b + 1; a < n; ++a) q(b, a) = q(a, b);
   if (columns_solved) *columns_solved = static_cast<int>(incomplete.size());
   return q;
+}
+
+Cofactors Cofactors::counted_by(CofactorCounters* counters) const {
+  Cofactors out = *this;
+  out.counters_ = counters;
+  return out;
 }
 
 }  // namespace inertc

@@ -1,4 +1,4 @@
-#include "inertc/solve/selected_inverse.hpp"
+#include "selected_inverse.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "inertc/solve/supernodal_layout.hpp"
+#include "selected_inverse.hpp"
 
 namespace inertc {
 

@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/covariance_cliques.hpp"
 #include "inertc/deck/deck_error.hpp"
 #include "inertc/deck/option_ranges.hpp"
 #include "inertc/solve/normal_equations.hpp"
@@ -568,6 +569,7 @@ void readjust(const Deck& deck, SearchRow& row) {
     const Deck copy = scheme_deck(deck, row.scheme);
     const AdjustmentResult r = adjust(copy, {.ordering = ordering_for(OrderingMethod::Amd),
                                              .observation_statistics = false,
+                                             .covariance_cliques = listing_cliques(false),
                                              .ordering_figures = false});
     row.exact_iterations = static_cast<int>(r.iterations.size());
     if (!r.converged)

@@ -9,6 +9,7 @@
 
 #include "inertc/adjustment/accuracy.hpp"
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/covariance_cliques.hpp"
 #include "inertc/solve/solver.hpp"
 #include "inertc/solve/threads.hpp"
 #include "inertc/study/study_context.hpp"
@@ -60,7 +61,8 @@ StudyRow adjust_scheme(const Deck& deck, const SchemeCode& scheme, const StudyCo
   try {
     const Deck copy = scheme_deck(deck, scheme);
     row.parameters = copy.allocation.total();
-    AdjustmentOptions options{.observation_statistics = false};
+    AdjustmentOptions options{.observation_statistics = false,
+                              .covariance_cliques = listing_cliques(false)};
     if (context) {
       options.ordering = context->ordering;
       options.ordering_figures = false;

@@ -3,7 +3,7 @@
 // either, SNOOP=OFF skipping only the snooping rounds, so the comparison that matters is also
 // printed: REPORT against the bare adjustment); (2) the reading tests on grid courses of
 // growing size, in their two parts: the factorisation with the readings' couplings and its
-// selected inverse (ReadingCofactors), which grows as a factorisation does (n^1.5 on a grid,
+// selected inverse (reading_cofactors()), which grows as a factorisation does (n^1.5 on a grid,
 // whatever the method), and the tests themselves, a fixed amount of work per reading: their
 // time per reading must stay flat (linear growth), target: the largest grid's at most 3x the
 // smallest's; (3) SNOOPLEVEL=SIMULATED against the default FAMILY on data/arizona.dat (target:
@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/covariance_cliques.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/deck/deck_writer.hpp"
 #include "inertc/program/program.hpp"
@@ -162,11 +163,14 @@ int main(int argc, char** argv) {
     options.grid_lines = lines;
     options.deck_scheme = "DCA";
     const inertc::Deck deck = inertc::simulate(options).deck;
-    const inertc::AdjustmentResult result = inertc::adjust(deck);
+    const inertc::AdjustmentResult result =
+        inertc::adjust(deck, {.covariance_cliques = inertc::listing_cliques(true)});
     const auto levels = inertc::b_method(0.001, 0.8, 3);
     const int reps = std::max(1, repetitions / (lines >= 48 ? 10 : 3));
-    std::optional<inertc::ReadingCofactors> cofactors;
-    const double factor_ms = median_ms(reps, [&] { cofactors.emplace(result); });
+    std::optional<inertc::Cofactors> cofactors;
+    inertc::CofactorCounters counted;
+    const double factor_ms =
+        median_ms(reps, [&] { cofactors.emplace(inertc::reading_cofactors(result, &counted)); });
     std::size_t readings = 0;
     const double ms = median_ms(reps, [&] {
       readings = inertc::test_readings(deck, result, *cofactors, levels).readings.size();
@@ -174,8 +178,8 @@ int main(int argc, char** argv) {
     per_reading.push_back(ms / static_cast<double>(readings));
     std::cout << "grid " << lines << "x" << lines << ": " << readings << " readings, "
               << result.unknown_count() << " unknowns: reading cofactors "
-              << (result.reading_couplings_covered ? "(the adjustment's own, shared) "
-                                                   : "(a factorisation and selected inverse) ")
+              << (counted.factorisations == 0 ? "(the adjustment's own, shared) "
+                                              : "(a factorisation and selected inverse) ")
               << factor_ms << " ms, reading tests " << ms << " ms, " << 1000.0 * per_reading.back()
               << " us per reading\n";
   }

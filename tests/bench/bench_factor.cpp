@@ -21,10 +21,10 @@
 #include <optional>
 #include <vector>
 
+#include "../src/solve/selected_inverse.hpp"  // the solve stage's own, timed here
 #include "bench_grid.hpp"
 #include "inertc/program/program.hpp"
 #include "inertc/solve/ordering.hpp"
-#include "inertc/solve/selected_inverse.hpp"
 #include "inertc/solve/solver.hpp"
 
 using namespace inertc;

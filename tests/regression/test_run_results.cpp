@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "inertc/adjustment/length_relative_accuracy.hpp"
+#include "inertc/deck/deck_checks.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/program/program.hpp"
 #include "inertc/quality/reading_tests.hpp"
@@ -64,8 +65,11 @@ TEST_CASE("A --json run computes the accuracy analysis and the correlations once
   REQUIRE(lines > 0);
   REQUIRE(sets > 1);
 
-  const RunResults results = compute_results(deck);
-  const Cofactors::Counters computed = results.adjustment.cofactors.counters();
+  CofactorCounters counted;
+  const RunResults results =
+      compute_results(deck, check_deck(deck, deck_check_options(deck)), {}, &counted);
+  const CofactorCounters computed = counted;
+  CHECK(computed.factorisations == 1);
   // One block per line (its 4x4 covariance), one per parameter set, one per station (its 3x3
   // error ellipse, which the network map shares) and one per line again (its 6x6 relative ellipse):
   // each analysis once.
@@ -82,7 +86,7 @@ TEST_CASE("A --json run computes the accuracy analysis and the correlations once
   std::ostringstream out, err;
   REQUIRE(write_outputs(deck, text, results, request, {0, true}, out, err) == kExitSuccess);
   // The listing (sections 9 and 10 printed) and the JSON asked the cofactors for nothing.
-  const Cofactors::Counters printed = results.adjustment.cofactors.counters();
+  const CofactorCounters printed = counted;
   CHECK(printed.blocks == computed.blocks);
   CHECK(printed.columns_solved == computed.columns_solved);
   CHECK(out.str().find(" 9. LENGTH RELATIVE ACCURACIES") != std::string::npos);

@@ -58,7 +58,7 @@ struct RobustOutcome {
 inline RobustOutcome robust_outcome(std::uint64_t seed) {
   const RobustDeck planted = robust_deck(seed, 1 + static_cast<int>(seed % 3));
   const AdjustmentResult lsq = adjust(planted.deck);
-  const ReadingCofactors cofactors(lsq);
+  const Cofactors cofactors = reading_cofactors(lsq);
   const LevelledReadingTests levelled = test_readings_at_deck_level(planted.deck, lsq, cofactors);
   const RobustResult robust =
       robust_estimate(planted.deck, lsq, Estimator::Danish, levelled.tests.levels);

@@ -104,7 +104,7 @@ const ReadingTests& family_design() {
   static const ReadingTests tests = [] {
     const Deck deck = simulate(family_options(2000)).deck;
     const AdjustmentResult result = adjust(deck);
-    return test_readings(deck, result, ReadingCofactors(result));
+    return test_readings(deck, result, reading_cofactors(result));
   }();
   return tests;
 }
@@ -162,7 +162,7 @@ TEST_CASE("Blunders of 1 MDB at the family-wise level are detected in beta0 +- 6
     reading.elevation += chosen.mdb_vector[2] / metres[2];
     const Deck& deck = simulation.deck;
     const AdjustmentResult result = adjust(deck);
-    const ReadingTests tests = test_readings(deck, result, ReadingCofactors(result));
+    const ReadingTests tests = test_readings(deck, result, reading_cofactors(result));
     for (const ReadingTest& t : tests.readings)
       if (t.ref == chosen.ref && t.rejected) ++detected;
   }
@@ -200,7 +200,7 @@ TEST_CASE("A simulated reading's T(q=3) without blunders is chi-square with 3 de
   // reading's T_q, chi-square(3) under H0 whatever the network (reading_tests.hpp).
   const Deck deck = simulate(family_options(2001)).deck;
   const AdjustmentResult result = adjust(deck);
-  const ReadingCofactors cofactors(result);
+  const Cofactors cofactors = reading_cofactors(result);
   ReadingTests tests = test_readings(deck, result, cofactors);
   bool kept = false;
   for (ReadingTest& t : tests.readings) {

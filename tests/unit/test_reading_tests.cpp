@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "inertc/adjustment/covariance_cliques.hpp"
 #include "inertc/quality/reading_tests.hpp"
 #include "inertc/quality/testing_theory.hpp"
 #include "inertc/simulator/simulator.hpp"
@@ -113,7 +114,7 @@ TEST_CASE("Reading tests equal the dense adjustment of the alternative hypothesi
   reading.elevation += 1.0;
   const AdjustmentResult result = adjust(deck);
   const BMethodLevels levels = b_method(0.001, 0.8, 3);
-  const ReadingCofactors cofactors(result);
+  const Cofactors cofactors = reading_cofactors(result);
   const ReadingTests tests = test_readings(deck, result, cofactors, levels);
 
   const Dense d = dense(result);
@@ -190,7 +191,7 @@ TEST_CASE("Baarda's bound holds every reading's exact external reliability") {
   // largest standard deviation is a far elevation's, and the largest length change 0.18.)
   const Deck deck = small_deck(11);
   const AdjustmentResult result = adjust(deck);
-  const ReadingCofactors cofactors(result);
+  const Cofactors cofactors = reading_cofactors(result);
   const ReadingTests tests = test_readings(deck, result, cofactors, b_method(0.001, 0.8, 3));
   const ExternalReliabilities exact =
       external_reliability(deck, result, cofactors, tests, ExternalMethod::Exact);
@@ -303,14 +304,18 @@ TEST_CASE("Difference tests: w is -V/SDV, tau uses the a-posteriori sigma, MDB s
 
 TEST_CASE("The adjustment's own cofactors hold every pair the reading tests need") {
   const Deck deck = small_deck(5);
-  const AdjustmentResult result = adjust(deck);
-  REQUIRE(result.reading_couplings_covered);
+  CofactorCounters counted;
+  const AdjustmentResult result =
+      adjust(deck, {.covariance_cliques = listing_cliques(true), .cofactor_counters = &counted});
+  REQUIRE(counted.factorisations == 1);
   REQUIRE(result.ordering_report.covariance_factor_nonzeros.has_value());
-  AdjustmentOptions separate;
-  separate.reading_tests = false;  // the reading tests then factor N once more on their own
-  const AdjustmentResult apart = adjust(deck, separate);
-  REQUIRE_FALSE(apart.reading_couplings_covered);
-  const ReadingCofactors shared(result), own(apart);
+  const Cofactors shared = reading_cofactors(result, &counted);
+  CHECK(counted.factorisations == 1);  // the adjustment's own factor: nothing more
+  // Without the readings' cliques the reading tests factor N once more on their own.
+  CofactorCounters apart_counted;
+  const AdjustmentResult apart = adjust(deck, {.cofactor_counters = &apart_counted});
+  const Cofactors own = reading_cofactors(apart, &apart_counted);
+  CHECK(apart_counted.factorisations == 2);
   const Eigen::MatrixXd q = dense_cofactors(dense(result));
   long pairs = 0;
   for (const std::vector<int>& coupling : reading_couplings(result.observations))

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "inertc/adjustment/covariance_cliques.hpp"
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/quality/data_snooping.hpp"
 #include "inertc/quality/removal_update.hpp"
@@ -20,10 +21,13 @@ namespace {
 
 // The update of a deck's adjustment, with what it refers to.
 struct Updated {
-  explicit Updated(const Deck& d) : deck(d), base(adjust(deck)), cofactors(base) {}
+  explicit Updated(const Deck& d)
+      : deck(d),
+        base(adjust(deck, {.covariance_cliques = listing_cliques(true)})),
+        cofactors(reading_cofactors(base)) {}
   Deck deck;
   AdjustmentResult base;
-  ReadingCofactors cofactors;
+  Cofactors cofactors;
   VarianceModel model;
   RemovalUpdate update{deck, base, cofactors, model};
   BMethodLevels levels = b_method(deck.options.alpha0, deck.options.beta0, 3);
@@ -37,7 +41,7 @@ void check_prediction(const RemovalUpdate::Prediction& predicted, const Deck& wi
                       const BMethodLevels& levels) {
   const AdjustmentResult adjusted = adjust(without);
   REQUIRE(adjusted.converged);
-  const ReadingTests tests = test_readings(without, adjusted, ReadingCofactors(adjusted), levels);
+  const ReadingTests tests = test_readings(without, adjusted, reading_cofactors(adjusted), levels);
   CHECK(predicted.degrees_of_freedom == adjusted.degrees_of_freedom);
   CHECK(predicted.vtpv == Approx(adjusted.vtpv).epsilon(kLinearisation));
   // Station coordinates in metres on the ground (1e-4 m is CONVERGE's default), the system

@@ -39,7 +39,7 @@ TEST_CASE("Robust weights at known statistics", "[robust]") {
 TEST_CASE("The first robust iteration tests the least squares adjustment itself", "[robust]") {
   const test::RobustDeck planted = test::robust_deck(7, 1);
   const AdjustmentResult lsq = adjust(planted.deck);
-  const ReadingCofactors cofactors(lsq);
+  const Cofactors cofactors = reading_cofactors(lsq);
   const LevelledReadingTests levelled = test_readings_at_deck_level(planted.deck, lsq, cofactors);
   const RobustResult robust =
       robust_estimate(planted.deck, lsq, Estimator::Danish, levelled.tests.levels);

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <random>
 
+#include "../src/solve/selected_inverse.hpp"  // the solve stage's own, tested here as a unit
 #include "inertc/solve/solver.hpp"
 #include "inertc/solve/supernodal_layout.hpp"
 

@@ -41,14 +41,15 @@ TEST_CASE("VCE's last adjustment carries the reading tests' pairs and is a fixed
   const VarianceEstimation e = estimate_variance_components(deck, adjust(deck));
   REQUIRE(e.converged);
   REQUIRE(e.iterations > 1);
-  // The reading tests and the snooping take their cofactors from this adjustment.
-  CHECK(e.final.reading_couplings_covered);
+  // The reading tests and the snooping take their cofactors from this adjustment: its pattern
+  // holds every reading's pairs.
+  for (const std::vector<int>& coupling : reading_couplings(e.final.observations))
+    CHECK(e.final.cofactors.holds(coupling));
 
   // Adjusted again in full with the factors estimated, each component's V'PV over its
   // redundancy equals the a-priori variance of unit weight: the estimation has converged
   // (to its criterion of 1e-4), whichever pattern its iterations factored.
   const AdjustmentResult full = adjust_with(deck, e.model);
-  REQUIRE(full.reading_couplings_covered);
   const auto sums = component_sums(full);
   REQUIRE(sums.size() == 3);
   // Noise 0.2 and 0.3 m against 0.1 m a priori: factors of about 4 and 9, applied.

@@ -16,6 +16,7 @@
 ///   it is 1 / (D N D)^-1_kk, from the selected inverse's diagonal.
 
 #include <Eigen/Core>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -93,13 +94,6 @@ struct AdjustmentResult {
   /// The ordering used (its method) and its figures (listing section 3), the factor's
   /// non-zeros among them.
   OrderingReport ordering_report;
-  /// Pairs of unknowns that the accuracy analysis, the correlations and the reading tests need
-  /// and that were added to the pattern of N for the factor at the solution, so that the
-  /// selected inverse holds them (0 when N couples them all).
-  int pattern_pairs_added = 0;
-  /// Whether the factor's pattern also holds every pair of unknowns of reading_couplings(), so
-  /// that `cofactors` gives each reading's test all it needs (AdjustmentOptions::reading_tests).
-  bool reading_couplings_covered = false;
 
   /// n, the observations.
   [[nodiscard]] int observation_count() const { return static_cast<int>(observations.size()); }
@@ -114,9 +108,17 @@ struct AdjustmentResult {
   [[nodiscard]] double parameter_value(int category, int number) const {
     return values[unknowns.parameter(category, number)];
   }
-  /// Q = (A'PA)^-1 at the final solution (covariance sigma0^2 Q), on the factor's pattern.
+  /// Q = (A'PA)^-1 at the final solution (covariance sigma0^2 Q), on the pattern of the factor
+  /// made with AdjustmentOptions::covariance_cliques.
   Cofactors cofactors;
 };
+
+/// Groups of unknowns (cliques) every pair of which the factor at the solution is to hold, so
+/// that AdjustmentResult::cofactors gives their cofactors without a solve (covariance_factor()):
+/// what the sections that will read the cofactors ask for (covariance_cliques.hpp), from the
+/// adjustment's deck, unknowns and observations.
+using CovarianceCliques = std::function<std::vector<std::vector<int>>(
+    const Deck& deck, const UnknownIndex& index, const std::vector<Observation>& observations)>;
 
 /// How an adjustment is made, and how much it computes after the solution.
 struct AdjustmentOptions {
@@ -129,16 +131,15 @@ struct AdjustmentOptions {
   /// adjustment.
   bool observation_statistics = true;
   /// The covariances: the selected inverse (AdjustmentResult::cofactors), standard deviations,
-  /// determinacies and the observation statistics, with the pairs of section 9 put on the
-  /// factor's pattern for them. Without them, the solution, V'PV, DF, the variance of unit weight,
-  /// the chi-square test and the ordering's report alone, and no factorisation at the solution
-  /// reached: what data snooping's adjustment of the cleaned deck needs for its summary.
+  /// determinacies and the observation statistics. Without them, the solution, V'PV, DF, the
+  /// variance of unit weight, the chi-square test and the ordering's report alone, and no
+  /// factorisation at the solution reached: what data snooping's adjustment of the cleaned deck
+  /// needs for its summary.
   bool covariances = true;
-  /// With the covariances and the observation statistics: the pairs of unknowns of every
-  /// reading's blunder test (reading_couplings()) put on the factor's pattern as well, so that
-  /// the reading tests and data snooping take their cofactors from this adjustment's selected
-  /// inverse instead of factoring N again for them.
-  bool reading_tests = true;
+  /// With the covariances: the cliques the factor at the solution is to hold for the sections
+  /// that will read the cofactors (listing_cliques(), covariance_cliques.hpp); empty: N's own
+  /// pattern, every other entry by a solve.
+  CovarianceCliques covariance_cliques = {};
   /// The profile figures of the ordering (OrderingReport's profiles and bandwidths, listing
   /// section 3). Without them the report holds only the method, the order of N, the factor's
   /// non-zeros and the seconds; the schemes of a study print no section 3, so they skip them
@@ -157,6 +158,9 @@ struct AdjustmentOptions {
   /// nowhere. Only the main adjustment of a run is given one: the study's schemes and the
   /// snooping's rounds report their own phases, not each adjustment's.
   ProgressSink progress = {};
+  /// Where the cofactors count their factorisation and what they are asked for (cofactors.hpp);
+  /// none: nowhere. It must outlive AdjustmentResult::cofactors and their copies.
+  CofactorCounters* cofactor_counters = nullptr;
 };
 
 /// Adjusts a deck. Throws AdjustmentError when the observations do not determine every

@@ -18,11 +18,11 @@
 /// The 6x6 block of Q_vv of a reading needs Q between the stations before and after it, which
 /// need not be coupled in N and so may lie off the pattern of the adjustment's factor. The
 /// adjustment therefore puts those couplings (reading_couplings()) on its factor's pattern
-/// before it factors (AdjustmentOptions::reading_tests), and the tests take every entry they
-/// need from its selected inverse: no factorisation of their own, whatever the number of
-/// readings, and a fixed amount of work per reading. For an adjustment made without them,
-/// ReadingCofactors factors N once more with the couplings added to its pattern (explicit
-/// zeros: the matrix is the same).
+/// before it factors (AdjustmentOptions::covariance_cliques, listing_cliques(true)), and the
+/// tests take every entry they need from its selected inverse: no factorisation of their own,
+/// whatever the number of readings, and a fixed amount of work per reading. For an adjustment
+/// made without them, reading_cofactors() factors N once more with the couplings added to its
+/// pattern (explicit zeros: the matrix is the same).
 ///
 /// Units: blunders and MDBs in metres north, east, up at the reading (latitude and longitude
 /// converted with M and N cos(phi) at the latitude shown there); statistics dimensionless.
@@ -43,31 +43,14 @@
 
 namespace inertc {
 
-/// Cofactors Q = (A'PA)^-1 of an adjustment on a pattern that couples, for every reading, all
-/// unknowns of the differences it enters (see above).
-class ReadingCofactors {
- public:
-  /// The cofactors of `result` itself when its pattern covers the readings' couplings
-  /// (AdjustmentResult::reading_couplings_covered); otherwise factors A'PA of `result` (its
-  /// observations and weights, linearised at its solution) on a pattern that does.
-  explicit ReadingCofactors(const AdjustmentResult& result);
-  ReadingCofactors(ReadingCofactors&&) noexcept;
-  ReadingCofactors& operator=(ReadingCofactors&&) noexcept;
-  ~ReadingCofactors();
-
-  /// Q_ij; throws std::out_of_range for a pair no reading couples (nor N).
-  [[nodiscard]] double at(int i, int j) const;
-  /// Q_ij, or nothing for a pair no reading couples (nor N).
-  [[nodiscard]] std::optional<double> entry(int i, int j) const;
-  /// Q b, by a forward and a back substitution with the factor.
-  [[nodiscard]] Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
-  /// Q B for a block of columns, in one solve.
-  [[nodiscard]] Eigen::MatrixXd solve_columns(const Eigen::MatrixXd& b) const;
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
+/// Q = (A'PA)^-1 of `result` on a pattern that holds, for every reading, every pair of the
+/// unknowns of the differences it enters (reading_couplings()): the adjustment's own cofactors
+/// (shared) when their pattern holds them, as an adjustment given them among its cliques makes
+/// it (listing_cliques()); otherwise the cofactors of its normal system at its solution
+/// (system_at_solution()) with them added (covariance_factor()), one factorisation more,
+/// counted into `counters` when given.
+[[nodiscard]] Cofactors reading_cofactors(const AdjustmentResult& result,
+                                          CofactorCounters* counters = nullptr);
 
 /// A reading of the deck: leg and position in it.
 struct ReadingRef {
@@ -236,7 +219,7 @@ struct DetectionLevel {
 /// tested on e^ as in test_reading(), the largest T_q kept. Ascending.
 [[nodiscard]] std::vector<double> simulated_largest_statistics(const Deck& deck,
                                                                const AdjustmentResult& result,
-                                                               const ReadingCofactors& cofactors,
+                                                               const Cofactors& cofactors,
                                                                const ReadingTests& tests,
                                                                int simulations, std::uint64_t seed);
 
@@ -246,8 +229,7 @@ struct DetectionLevel {
 /// reading the chi-square(3) probability above it, lambda0 and the w-test's level from that
 /// level and BETA0.
 [[nodiscard]] DetectionLevel detection_level(const Deck& deck, const AdjustmentResult& result,
-                                             const ReadingCofactors& cofactors,
-                                             const ReadingTests& tests);
+                                             const Cofactors& cofactors, const ReadingTests& tests);
 
 /// Puts `tests`, made at some levels, at `levels`: the rejections, the critical values, and the
 /// MDBs and bias-to-noise ratios, which grow as sqrt(lambda0). The statistics do not change.
@@ -264,8 +246,7 @@ void apply_levels(ReadingTests& tests, const BMethodLevels& levels, int degrees_
 /// Tests the readings and differences of `result`, an adjustment of `deck` made with
 /// observation statistics (AdjustmentOptions::observation_statistics, the default).
 [[nodiscard]] ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
-                                         const ReadingCofactors& cofactors,
-                                         const BMethodLevels& levels);
+                                         const Cofactors& cofactors, const BMethodLevels& levels);
 /// The tests at the deck's own detection level, and that level.
 struct LevelledReadingTests {
   ReadingTests tests;
@@ -275,10 +256,10 @@ struct LevelledReadingTests {
 /// deck's level (detection_level(): SNOOPLEVEL=, ALPHAF=), at which they are then judged.
 [[nodiscard]] LevelledReadingTests test_readings_at_deck_level(const Deck& deck,
                                                                const AdjustmentResult& result,
-                                                               const ReadingCofactors& cofactors);
+                                                               const Cofactors& cofactors);
 /// The same at the deck's own level, without the level.
 [[nodiscard]] ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
-                                         const ReadingCofactors& cofactors);
+                                         const Cofactors& cofactors);
 /// The same, factoring the cofactors itself.
 [[nodiscard]] ReadingTests test_readings(const Deck& deck, const AdjustmentResult& result,
                                          const BMethodLevels& levels);
@@ -313,7 +294,7 @@ struct ExternalReliabilities {
 /// coordinates and lines, from the adjustment's own cofactors (result.cofactors).
 [[nodiscard]] ExternalReliabilities external_reliability(const Deck& deck,
                                                          const AdjustmentResult& result,
-                                                         const ReadingCofactors& cofactors,
+                                                         const Cofactors& cofactors,
                                                          const ReadingTests& tests,
                                                          ExternalMethod method);
 

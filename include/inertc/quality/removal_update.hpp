@@ -38,8 +38,8 @@ namespace inertc {
 /// The references it is made with must outlive it. Not for concurrent calls.
 class RemovalUpdate {
  public:
-  /// `base` is the adjustment of `deck` with `model`; `cofactors` its Q (ReadingCofactors).
-  RemovalUpdate(const Deck& deck, const AdjustmentResult& base, const ReadingCofactors& cofactors,
+  /// `base` is the adjustment of `deck` with `model`; `cofactors` its Q (reading_cofactors()).
+  RemovalUpdate(const Deck& deck, const AdjustmentResult& base, const Cofactors& cofactors,
                 const VarianceModel& model);
   RemovalUpdate(RemovalUpdate&&) noexcept;
   RemovalUpdate& operator=(RemovalUpdate&&) noexcept;

@@ -167,8 +167,11 @@ struct RunResults {
 /// unobserved stations, without_unobserved_stations()).
 /// `progress` hears each phase begin: the main adjustment's (AdjustmentOptions::progress),
 /// the variance components, the snooping's (snoop()), the accuracies, the study and the search.
+/// `counters`, when given, counts what the main adjustment's cofactors are asked for
+/// (AdjustmentOptions::cofactor_counters); it must outlive the results.
 [[nodiscard]] RunResults compute_results(const Deck& deck, DeckChecks checks,
-                                         const ProgressSink& progress = {});
+                                         const ProgressSink& progress = {},
+                                         CofactorCounters* counters = nullptr);
 
 /// Sets `results.projected`: the adjusted stations of `results.network` projected into `crs`
 /// ("EPSG:NNNN") from the deck's datum; nothing for an empty `crs`. Throws MapDatumError.

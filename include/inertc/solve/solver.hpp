@@ -14,9 +14,10 @@
 #include <vector>
 
 #include "inertc/solve/ordering.hpp"
-#include "inertc/solve/selected_inverse.hpp"
 
 namespace inertc {
+
+class SelectedInverse;  // the solve stage's own (src/solve/selected_inverse.hpp)
 
 /// Makes CHOLMOD and the BLAS run on the calling thread alone, in it and in the OpenMP
 /// regions it opens: an OpenMP thread count of 1 and no active parallel levels. The count
@@ -98,7 +99,8 @@ class CholeskySolver {
   /// For every original unknown k: its reduced pivot L_kk^2 over its original diagonal N_kk,
   /// 1 minus the squared multiple correlation with the unknowns eliminated before it.
   [[nodiscard]] Eigen::VectorXd pivot_ratios() const;
-  /// Entries of N^-1 on the pattern of the factor (supernodal Takahashi, selected_inverse.hpp),
+  /// Entries of N^-1 on the pattern of the factor (supernodal Takahashi, the solve stage's own
+  /// src/solve/selected_inverse.hpp: the other stages read them as Cofactors, covariance_factor()),
   /// which keeps the factor for its column solves: the next factorise() then works on a copy.
   [[nodiscard]] SelectedInverse selected_inverse() const;
   /// The permutation used: row k of P N P' is row perm[k] of N.

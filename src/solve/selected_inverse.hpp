@@ -1,5 +1,8 @@
 #pragma once
 /// \file selected_inverse.hpp
+/// Private to the solve stage: every other stage reads N^-1 through Cofactors (cofactors.hpp),
+/// which holds one of these, and covariance_factor() makes them.
+///
 /// Entries of the inverse of a sparse symmetric positive definite matrix on the pattern of its
 /// Cholesky factor (Takahashi, Fagan and Chen 1973), without forming the dense inverse, computed
 /// supernode by supernode with dense blocks (the supernodal form of the recursion, as in Lin et

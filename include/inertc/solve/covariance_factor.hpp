@@ -1,0 +1,44 @@
+#pragma once
+/// \file covariance_factor.hpp
+/// The factor for the covariances at a solution (thesis §3.2, eq. 3.10: sigma0^2 Q with
+/// Q = N^-1): N = A'PA there, analysed once more with groups of unknowns (cliques) added to its
+/// pattern as explicit zeros (with_cliques()) and ordered by AMD of that pattern, factored, and
+/// its selected inverse taken. Every pair of a clique then lies on the factor's pattern, so
+/// Cofactors::entry() gives its cofactor without a solve. The iterations factor N alone: the
+/// pairs would double their work on a grid, and added to the iterations' ordering instead they
+/// grew a grid's factor fourfold.
+///
+/// The one recipe for Q: the adjustment makes it with the cliques its caller names
+/// (AdjustmentOptions::covariance_cliques), the reading tests with the readings' couplings when
+/// the adjustment's pattern lacks them (reading_cofactors()).
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "inertc/solve/cofactors.hpp"
+#include "inertc/solve/normal_equations.hpp"
+
+namespace inertc {
+
+/// What covariance_factor() made.
+struct CovarianceFactor {
+  Cofactors cofactors;                ///< Q; empty when failed_unknown
+  std::optional<int> failed_unknown;  ///< the unknown at which N proved not positive definite
+  Eigen::VectorXd pivot_ratios;       ///< L_kk^2 / N_kk in this factor's order (none if failed)
+  /// diag((D N D)^-1), Q's diagonal before the scaling: the determinacies 1 / (N_kk Q_kk) take
+  /// it as it is, the scaling cancelling.
+  Eigen::VectorXd scaled_diagonal;
+  long factor_nonzeros = 0;       ///< of L, explicit zeros included
+  double analysis_seconds = 0.0;  ///< the cliques added and the symbolic analysis
+};
+
+/// The cofactors of `normal`, assembled at the solution, with every pair of each of `cliques`
+/// (indices of unknowns) on the factor's pattern. `counters`, when given, counts the
+/// factorisation and is kept by the cofactors, which count what they are asked for into it
+/// (cofactors.hpp): it must outlive them.
+[[nodiscard]] CovarianceFactor covariance_factor(const NormalEquations& normal,
+                                                 const std::vector<std::vector<int>>& cliques,
+                                                 CofactorCounters* counters = nullptr);
+
+}  // namespace inertc

@@ -1,0 +1,143 @@
+// covariance_factor() against a second method: Q = (A'PA)^-1 of a small network inverted densely
+// here, from the rows of the normal system at the solution; and the cofactor counters, the
+// observer the caller passes.
+
+#include <Eigen/Dense>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/simulator/simulator.hpp"
+#include "inertc/solve/covariance_factor.hpp"
+
+using namespace inertc;
+
+namespace {
+
+struct FactorCase {
+  AdjustmentResult result;
+  NormalEquations normal;
+  Eigen::MatrixXd q;  // dense
+};
+
+FactorCase factor_case() {
+  SimulationOptions options;
+  options.seed = 23;
+  options.deck_scheme = "DCA";
+  AdjustmentResult result = adjust(simulate(options).deck);
+  const LinearisedSystem system = system_at_solution(result);
+  const int n = result.unknown_count();
+  NormalEquations normal(result.observations, n);
+  normal.assemble(system.rows, system.weights, system.misclosures);
+  // N = A'PA densely, inverted on its unit diagonal: radians, metres and drift rates differ by
+  // twenty orders.
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(system.rows.size()), n);
+  Eigen::VectorXd p(static_cast<Eigen::Index>(system.rows.size()));
+  for (std::size_t i = 0; i < system.rows.size(); ++i) {
+    const LinearisedRow& row = system.rows[i];
+    for (int k = 0; k < row.size; ++k)
+      a(static_cast<Eigen::Index>(i), row.unknowns[k]) += row.partials[k];
+    p[static_cast<Eigen::Index>(i)] = system.weights[i];
+  }
+  const Eigen::MatrixXd dense = a.transpose() * p.asDiagonal() * a;
+  const Eigen::VectorXd d = dense.diagonal().cwiseSqrt().cwiseInverse();
+  Eigen::MatrixXd q =
+      d.asDiagonal() * (d.asDiagonal() * dense * d.asDiagonal()).inverse() * d.asDiagonal();
+  return {std::move(result), std::move(normal), std::move(q)};
+}
+
+double pair_tolerance(const Eigen::MatrixXd& q, int i, int j) {
+  return 1e-8 * std::sqrt(q(i, i) * q(j, j));
+}
+
+}  // namespace
+
+TEST_CASE("covariance_factor gives a dense inverse's Q, its cliques' pairs on the pattern",
+          "[cofactors]") {
+  const FactorCase c = factor_case();
+  const int n = c.result.unknown_count();
+  const int last = c.result.unknowns.station_unknowns() - 3;
+  // Pairs N does not couple: the first station with the last, and all parameters together.
+  std::vector<std::vector<int>> cliques = {{0, 1, last, last + 1}};
+  std::vector<int> parameters;
+  for (int k = c.result.unknowns.station_unknowns(); k < n; ++k) parameters.push_back(k);
+  cliques.push_back(parameters);
+  CofactorCounters counted;
+  const CovarianceFactor factor = covariance_factor(c.normal, cliques, &counted);
+  REQUIRE_FALSE(factor.failed_unknown);
+  CHECK(counted.factorisations == 1);
+  const Cofactors& q = factor.cofactors;
+  REQUIRE(q.size() == n);
+  for (const std::vector<int>& clique : cliques) {
+    CHECK(q.holds(clique));
+    for (int i : clique)
+      for (int j : clique) CHECK(std::abs(q.at(i, j) - c.q(i, j)) < pair_tolerance(c.q, i, j));
+  }
+  long on_pattern = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      if (const auto e = q.entry(i, j)) {
+        CHECK(std::abs(*e - c.q(i, j)) < pair_tolerance(c.q, i, j));
+        ++on_pattern;
+      } else {
+        CHECK_THROWS_AS(q.at(i, j), std::out_of_range);
+      }
+    }
+  CHECK(on_pattern < static_cast<long>(n) * n);  // a sparse factor: some entries need solves
+  for (int k = 0; k < n; ++k) {
+    CHECK(q.diagonal()[k] == Approx(c.q(k, k)).epsilon(1e-8));
+    CHECK(factor.scaled_diagonal[k] * c.normal.scale()[k] * c.normal.scale()[k] ==
+          Approx(c.q(k, k)).epsilon(1e-8));
+  }
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+  CHECK((q.solve(b) - c.q * b).norm() < 1e-8 * (c.q * b).norm());
+  const int j = n / 2;
+  CHECK((q.column(j) - c.q.col(j)).norm() < 1e-8 * c.q.col(j).norm());
+  CHECK(counted.columns_solved == 1);
+  // A block with entries off the pattern solves for the columns it lacks, and counts them.
+  const std::vector<int> unknowns = {0, last + 2, j, n - 1};
+  int solved = 0;
+  const Eigen::MatrixXd block = q.block(unknowns, &solved);
+  for (std::size_t a = 0; a < unknowns.size(); ++a)
+    for (std::size_t e = 0; e < unknowns.size(); ++e)
+      CHECK(std::abs(block(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(e)) -
+                     c.q(unknowns[a], unknowns[e])) <
+            pair_tolerance(c.q, unknowns[a], unknowns[e]));
+  CHECK(counted.blocks == 1);
+  CHECK(counted.columns_solved == 1 + solved);
+  CHECK(counted.factorisations == 1);  // asking made no factor
+}
+
+TEST_CASE("The cofactor counters are the caller's: copies count into them, or elsewhere",
+          "[cofactors]") {
+  const FactorCase c = factor_case();
+  const CovarianceFactor uncounted = covariance_factor(c.normal, {});
+  const std::vector<int> station = {0, 1, 2};
+  (void)uncounted.cofactors.block(station);  // counted nowhere, and no failure
+  CofactorCounters mine;
+  const Cofactors copy = uncounted.cofactors.counted_by(&mine);
+  (void)copy.block(station);
+  (void)copy.column(0);
+  const Cofactors copy_of_copy = copy;
+  (void)copy_of_copy.block(station);
+  CHECK(mine.blocks == 2);
+  CHECK(mine.columns_solved == 1);
+  CHECK(mine.factorisations == 0);  // the factor was made before they were given
+  // The same factor: the copies agree with the original entry for entry.
+  CHECK(*copy.entry(0, 1) == *uncounted.cofactors.entry(0, 1));
+  // An adjustment given counters counts its one factor at the solution, and its cofactors
+  // what the sections ask.
+  CofactorCounters adjusted;
+  SimulationOptions options;
+  options.seed = 23;
+  options.deck_scheme = "DCA";
+  const AdjustmentResult result = adjust(simulate(options).deck, {.cofactor_counters = &adjusted});
+  CHECK(adjusted.factorisations == 1);
+  (void)result.cofactors.block(station);
+  CHECK(adjusted.blocks == 1);
+  CofactorCounters none;
+  (void)adjust(simulate(options).deck, {.covariances = false, .cofactor_counters = &none});
+  CHECK(none.factorisations == 0);
+}
