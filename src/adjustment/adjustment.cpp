@@ -98,9 +98,10 @@ class NormalSystem {
 
   /// The factor at the solution for the covariances (covariance_factor()), with `cliques` on
   /// its pattern. The iterations' factor is freed first, so that the two are never held at once.
-  [[nodiscard]] CovarianceFactor factor_for_covariances(
-      const Eigen::VectorXd& x, const std::vector<std::vector<int>>& cliques,
-      double cliques_seconds, CofactorCounters* counters) {
+  [[nodiscard]] CovarianceFactor factor_for_covariances(const Eigen::VectorXd& x,
+                                                        std::vector<std::vector<int>> cliques,
+                                                        double cliques_seconds,
+                                                        CofactorCounters* counters) {
     if (solver_.analyses() == 0) analyse();
     linearise_at(x);
     // A pivot ratio depends on the order of elimination: the ones reported are those of the
@@ -108,7 +109,7 @@ class NormalSystem {
     // the convergence criterion).
     const bool iterated = solver_.factorisations() > 0;
     solver_ = CholeskySolver();
-    CovarianceFactor factor = covariance_factor(normal_, cliques, counters);
+    CovarianceFactor factor = covariance_factor(normal_, std::move(cliques), counters);
     report_.covariance_factor_nonzeros = factor.factor_nonzeros;
     report_.covariance_ordering = "AMD";
     report_.seconds += cliques_seconds + factor.analysis_seconds;
@@ -371,12 +372,13 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
                  "covariances: the factor at the solution and its selected "
                  "inverse");
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<std::vector<int>> cliques =
+    std::vector<std::vector<int>> cliques =
         options.covariance_cliques
             ? options.covariance_cliques(deck, result.unknowns, result.observations)
             : std::vector<std::vector<int>>{};
     const std::chrono::duration<double> made = std::chrono::steady_clock::now() - start;
-    factor = system.factor_for_covariances(x, cliques, made.count(), options.cofactor_counters);
+    factor = system.factor_for_covariances(x, std::move(cliques), made.count(),
+                                           options.cofactor_counters);
     reached();
     result.vtpv = system.vtpv();
   } else {

@@ -57,7 +57,7 @@ std::vector<LinearisedRow> linearised(const AdjustmentResult& result,
 }  // namespace
 
 Cofactors reading_cofactors(const AdjustmentResult& result, CofactorCounters* counters) {
-  const std::vector<std::vector<int>> couplings = reading_couplings(result.observations);
+  std::vector<std::vector<int>> couplings = reading_couplings(result.observations);
   const Cofactors& own = result.cofactors;
   if (own.size() == result.unknown_count() &&
       std::all_of(couplings.begin(), couplings.end(),
@@ -68,7 +68,7 @@ Cofactors reading_cofactors(const AdjustmentResult& result, CofactorCounters* co
   const LinearisedSystem system = system_at_solution(result);
   NormalEquations normal(result.observations, result.unknown_count());
   normal.assemble(system.rows, system.weights, system.misclosures);
-  CovarianceFactor factor = covariance_factor(normal, couplings, counters);
+  CovarianceFactor factor = covariance_factor(normal, std::move(couplings), counters);
   if (factor.failed_unknown)
     throw std::logic_error(
         "the normal equations of a finished adjustment are not positive definite");

@@ -9,12 +9,13 @@
 namespace inertc {
 
 CovarianceFactor covariance_factor(const NormalEquations& normal,
-                                   const std::vector<std::vector<int>>& cliques,
+                                   std::vector<std::vector<int>> cliques,
                                    CofactorCounters* counters) {
   CovarianceFactor out;
   CholeskySolver solver;
   const auto start = std::chrono::steady_clock::now();
   solver.analyse(with_cliques(normal.scaled_matrix(), cliques), std::nullopt, CholmodOrdering::Amd);
+  std::vector<std::vector<int>>().swap(cliques);
   out.factor_nonzeros = solver.factor_nonzeros();
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
   out.analysis_seconds = elapsed.count();

@@ -34,11 +34,12 @@ struct CovarianceFactor {
 };
 
 /// The cofactors of `normal`, assembled at the solution, with every pair of each of `cliques`
-/// (indices of unknowns) on the factor's pattern. `counters`, when given, counts the
+/// (indices of unknowns) on the factor's pattern; they are freed once analysed, before the
+/// numeric factorisation, which is the peak of the memory. `counters`, when given, counts the
 /// factorisation and is kept by the cofactors, which count what they are asked for into it
 /// (cofactors.hpp): it must outlive them.
 [[nodiscard]] CovarianceFactor covariance_factor(const NormalEquations& normal,
-                                                 const std::vector<std::vector<int>>& cliques,
+                                                 std::vector<std::vector<int>> cliques,
                                                  CofactorCounters* counters = nullptr);
 
 }  // namespace inertc
