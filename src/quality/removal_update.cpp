@@ -76,11 +76,10 @@ void for_each_reading(std::size_t count, Work&& work) {
 // S, the weights with a minus sign for the rows that went.
 class RemovalUpdate::Impl {
  public:
-  Impl(const Deck& deck, const AdjustmentResult& base, const ReadingCofactors& cofactors,
+  Impl(const Deck& deck, const AdjustmentResult& base, const Cofactors& cofactors,
        const VarianceModel& model)
       : deck_(deck), base_(base), cofactors_(cofactors), model_(model) {
-    rows_.reserve(base.observations.size());
-    for (const Observation& o : base.observations) rows_.push_back(linearise(o, base.values));
+    rows_ = system_at_solution(base).rows;
     // The gradient A'PV at the solution: zero to within CONVERGE, kept so that the prediction
     // of an unchanged model is the solution itself.
     gradient_ = Eigen::VectorXd::Zero(base.unknown_count());
@@ -445,7 +444,7 @@ class RemovalUpdate::Impl {
 
   const Deck& deck_;
   const AdjustmentResult& base_;
-  const ReadingCofactors& cofactors_;
+  const Cofactors& cofactors_;
   const VarianceModel& model_;
   std::vector<LinearisedRow> rows_;
   Eigen::VectorXd gradient_;
@@ -470,7 +469,7 @@ class RemovalUpdate::Impl {
 };
 
 RemovalUpdate::RemovalUpdate(const Deck& deck, const AdjustmentResult& base,
-                             const ReadingCofactors& cofactors, const VarianceModel& model)
+                             const Cofactors& cofactors, const VarianceModel& model)
     : impl_(std::make_unique<Impl>(deck, base, cofactors, model)) {}
 RemovalUpdate::RemovalUpdate(RemovalUpdate&&) noexcept = default;
 RemovalUpdate& RemovalUpdate::operator=(RemovalUpdate&&) noexcept = default;

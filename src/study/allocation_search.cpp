@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/covariance_cliques.hpp"
 #include "inertc/deck/deck_error.hpp"
 #include "inertc/deck/option_ranges.hpp"
 #include "inertc/solve/normal_equations.hpp"
@@ -122,17 +123,10 @@ AllocationScreen::AllocationScreen(const Deck& deck, const std::vector<double>& 
   for (const Observation& o : obs) weights.push_back(weight(o, deck.options.variance));
   Eigen::VectorXd x = Eigen::VectorXd::Zero(index.size());
   for (int k = 0; k < station_unknowns_; ++k) x[k] = stations[static_cast<std::size_t>(k)];
-  std::vector<LinearisedRow> rows;
-  Eigen::VectorXd misclosure(static_cast<Eigen::Index>(obs.size()));
-  double ltpl = 0.0;
-  for (std::size_t i = 0; i < obs.size(); ++i) {
-    rows.push_back(linearise(obs[i], x));
-    const double l = rows.back().value - obs[i].observed;
-    misclosure[static_cast<Eigen::Index>(i)] = l;
-    ltpl += weights[i] * l * l;
-  }
+  const LinearisedSystem system = linearised_system(obs, std::move(weights), x);
+  const double ltpl = system.weighted_square_sum();
   NormalEquations normal(obs, index.size());
-  normal.assemble(rows, weights, misclosure);
+  normal.assemble(system.rows, system.weights, system.misclosures);
 
   // Split the scaled system D N D into stations (s) and parameters (p).
   const int ns = station_unknowns_;
@@ -575,6 +569,7 @@ void readjust(const Deck& deck, SearchRow& row) {
     const Deck copy = scheme_deck(deck, row.scheme);
     const AdjustmentResult r = adjust(copy, {.ordering = ordering_for(OrderingMethod::Amd),
                                              .observation_statistics = false,
+                                             .covariance_cliques = listing_cliques(false),
                                              .ordering_figures = false});
     row.exact_iterations = static_cast<int>(r.iterations.size());
     if (!r.converged)
