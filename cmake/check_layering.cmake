@@ -8,6 +8,12 @@
 # before X. The main files src/<main>.cpp (INERTC_MAINS) are checked at the stage of the library
 # they link (INERTC_MAIN_<main>). Each violation is printed as "<file> includes
 # inertc/<later>/<name>.hpp of stage <later>, after its own stage <stage>".
+#
+# -DLIGHT_STAGES=<stage;...>: no header of those stages reaches Eigen or CHOLMOD (<Eigen/...>,
+# <cholmod.h>, <suitesparse/...>), directly or through the "inertc/..." headers it includes,
+# followed transitively: their types are taken by reference (forward declarations) or copied
+# into plain rows, so that a source of the stage that needs no matrix parses none. Each
+# violation is printed as "<header> reaches <Eigen/Core>: <header> -> ... -> <Eigen/Core>".
 cmake_minimum_required(VERSION 3.25)
 include("${STAGES_FILE}")
 
@@ -103,9 +109,41 @@ if(DEFINED README)
   endforeach()
 endif()
 
+foreach(stage ${LIGHT_STAGES})
+  file(GLOB light RELATIVE "${SOURCE_DIR}/include" "${SOURCE_DIR}/include/inertc/${stage}/*.hpp")
+  foreach(start ${light})
+    set(queue ${start})
+    set(seen ${start})
+    set(chain_${start} "${start}")
+    while(queue)
+      list(POP_FRONT queue header)
+      file(STRINGS "${SOURCE_DIR}/include/${header}" lines
+           REGEX "^[ \t]*#[ \t]*include[ \t]*[\"<]")
+      foreach(line ${lines})
+        if(line MATCHES "[\"<]((Eigen|suitesparse)/[^\">]*|cholmod[^\">]*)[\">]")
+          message("include/${start} reaches <${CMAKE_MATCH_1}>: ${chain_${header}} -> "
+                  "<${CMAKE_MATCH_1}>")
+          math(EXPR violations "${violations} + 1")
+          set(queue "")
+          break()
+        elseif(line MATCHES "\"(inertc/[^\"]+)\"")
+          set(next ${CMAKE_MATCH_1})
+          # A header the build generates (version.hpp) is not in the tree, and includes none.
+          if(NOT next IN_LIST seen AND EXISTS "${SOURCE_DIR}/include/${next}")
+            list(APPEND seen ${next})
+            list(APPEND queue ${next})
+            set(chain_${next} "${chain_${header}} -> ${next}")
+          endif()
+        endif()
+      endforeach()
+    endwhile()
+  endforeach()
+endforeach()
+
 if(violations GREATER 0)
-  message(FATAL_ERROR "${violations} include(s) against the data flow or README rows out of "
-                      "step with the stages' folders")
+  message(FATAL_ERROR "${violations} include(s) against the data flow, README rows out of "
+                      "step with the stages' folders, or light headers that reach Eigen or "
+                      "CHOLMOD")
 endif()
 list(JOIN INERTC_STAGES " -> " flow)
 message("every include follows the data flow: ${flow}")

@@ -74,10 +74,11 @@ set_tests_properties(sources_cite_only_the_repository PROPERTIES LABELS regressi
 # No file includes a header of a later stage's folder (src/CMakeLists.txt), and the README's
 # table of the code names every header under its own library and folder. The probe is a
 # two-stage tree whose first stage's folder includes the second's header: the check must name it.
+# The report stage's headers are light: none reaches Eigen or CHOLMOD through its includes.
 add_test(NAME layering
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DSTAGES_FILE=${INERTC_STAGES_FILE} -DREADME=${PROJECT_SOURCE_DIR}/README.md
-                 -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+                 -DLIGHT_STAGES=report -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
 set_tests_properties(layering PROPERTIES LABELS regression)
 set(probe "${CMAKE_CURRENT_BINARY_DIR}/layering-probe")
 file(CONFIGURE OUTPUT "${probe}/src/one/first.cpp" CONTENT "#include \"inertc/two/second.hpp\"\n")
@@ -89,6 +90,20 @@ add_test(NAME layering_names_an_include_against_the_flow
 set_tests_properties(layering_names_an_include_against_the_flow PROPERTIES LABELS regression
   PASS_REGULAR_EXPRESSION
   "src/one/first.cpp includes inertc/two/second.hpp of stage two, after its own stage one")
+# A light stage's header that reaches Eigen through an earlier stage's header: the check must
+# name the header and the chain.
+set(probe "${CMAKE_CURRENT_BINARY_DIR}/light-probe")
+file(CONFIGURE OUTPUT "${probe}/include/inertc/one/heavy.hpp"
+     CONTENT "#pragma once\n#include <vector>\n#include <Eigen/Core>\n")
+file(CONFIGURE OUTPUT "${probe}/include/inertc/two/light.hpp"
+     CONTENT "#pragma once\n#include \"inertc/one/heavy.hpp\"\n")
+file(CONFIGURE OUTPUT "${probe}/stages.cmake" CONTENT "set(INERTC_STAGES one two)\n")
+add_test(NAME layering_names_a_light_header_that_reaches_eigen
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${probe} -DSTAGES_FILE=${probe}/stages.cmake
+                 -DLIGHT_STAGES=two -P ${PROJECT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering_names_a_light_header_that_reaches_eigen PROPERTIES
+  LABELS regression PASS_REGULAR_EXPRESSION
+  "include/inertc/two/light.hpp reaches <Eigen/Core>: inertc/two/light.hpp -> inertc/one/heavy.hpp -> <Eigen/Core>")
 
 # The JSON contract: every JSON document of the shipped decks against docs/inertc.schema.json,
 # with Debian's python3-jsonschema (cmake/debian-packages-test.txt), run by Debian's python3.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "inertc/adjustment/adjustment.hpp"
 #include "inertc/deck/angle.hpp"
 
 namespace inertc {

@@ -68,11 +68,6 @@ ErrorEllipse error_ellipse(double c_nn, double c_ne, double c_ee) {
   return {std::sqrt(larger), std::sqrt(smaller), azimuth};
 }
 
-ErrorEllipse error_ellipse(const Eigen::Matrix2d& north_east_covariance) {
-  return error_ellipse(north_east_covariance(0, 0), north_east_covariance(1, 0),
-                       north_east_covariance(1, 1));
-}
-
 double ellipse_scale(double probability) {
   require_probability(probability);
   return std::sqrt(boost::math::quantile(boost::math::chi_squared(2.0), probability));

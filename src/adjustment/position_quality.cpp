@@ -73,7 +73,7 @@ PositionQuality position_quality(const Eigen::Matrix3d& covariance, const Confid
   // J Q J' is symmetric only to rounding; the exports print both off-diagonal entries.
   q.covariance = 0.5 * (covariance + covariance.transpose());
   q.level = level;
-  q.standard = error_ellipse(q.covariance.topLeftCorner<2, 2>());
+  q.standard = error_ellipse(q.covariance(0, 0), q.covariance(1, 0), q.covariance(1, 1));
   q.confidence = q.standard.scaled(level.ellipse_factor());
   q.sd_up = std::sqrt(std::max(q.covariance(2, 2), 0.0));
   q.up_interval = q.sd_up * level.interval_factor();

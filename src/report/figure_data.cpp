@@ -12,6 +12,7 @@
 #include "inertc/deck/angle.hpp"
 #include "inertc/deck/observation_model.hpp"
 #include "inertc/report/format.hpp"
+#include "inertc/study/study.hpp"
 
 namespace inertc {
 

@@ -25,6 +25,8 @@
 #include "inertc/report/listing_quality.hpp"
 #include "inertc/report/network_figure.hpp"
 #include "inertc/report/quality_report.hpp"
+#include "inertc/results/network_map.hpp"
+#include "inertc/results/run_results.hpp"
 
 namespace inertc {
 

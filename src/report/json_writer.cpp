@@ -7,13 +7,19 @@
 #include <optional>
 #include <string>
 
+#include "inertc/adjustment/accuracy.hpp"
+#include "inertc/adjustment/adjustment.hpp"
 #include "inertc/adjustment/adjustment_report.hpp"
+#include "inertc/adjustment/correlations.hpp"
 #include "inertc/deck/angle.hpp"
 #include "inertc/deck/observation_model.hpp"
 #include "inertc/deck/version.hpp"
 #include "inertc/report/listing_quality.hpp"
 #include "inertc/report/quality_report.hpp"
 #include "inertc/report/search_report.hpp"
+#include "inertc/results/run_results.hpp"
+#include "inertc/solve/ordering_report.hpp"
+#include "inertc/study/study.hpp"
 
 namespace inertc {
 

@@ -9,6 +9,7 @@
 #include "inertc/deck/version.hpp"
 #include "inertc/report/ellipse_outline.hpp"
 #include "inertc/report/format.hpp"
+#include "inertc/results/network_map.hpp"
 
 namespace inertc {
 

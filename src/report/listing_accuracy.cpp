@@ -7,6 +7,9 @@
 #include <optional>
 #include <vector>
 
+#include "inertc/adjustment/accuracy.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/correlations.hpp"
 #include "inertc/report/format.hpp"
 
 namespace inertc {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "inertc/adjustment/adjustment.hpp"
 #include "inertc/adjustment/adjustment_report.hpp"
 #include "inertc/report/format.hpp"
 #include "inertc/report/listing_accuracy.hpp"
@@ -18,6 +19,7 @@
 #include "inertc/report/listing_study.hpp"
 #include "inertc/report/quality_report.hpp"
 #include "inertc/report/search_report.hpp"
+#include "inertc/results/run_results.hpp"
 
 namespace inertc {
 

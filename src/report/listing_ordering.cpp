@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "inertc/solve/ordering_report.hpp"
+
 namespace inertc {
 
 std::string ordering_reduction(std::int64_t before, std::int64_t after) {

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 
+#include "inertc/adjustment/accuracy.hpp"
 #include "inertc/report/listing_accuracy.hpp"
+#include "inertc/results/survey_plan.hpp"
 
 namespace inertc {
 

@@ -6,7 +6,12 @@
 #include <cctype>
 #include <cmath>
 
+#include "inertc/adjustment/accuracy.hpp"
+#include "inertc/adjustment/adjustment.hpp"
 #include "inertc/adjustment/fgcc.hpp"
+#include "inertc/adjustment/fgdc_accuracy.hpp"
+#include "inertc/adjustment/position_quality.hpp"
+#include "inertc/quality/data_snooping.hpp"
 #include "inertc/report/format.hpp"
 #include "inertc/results/run_results.hpp"
 
@@ -348,10 +353,10 @@ QualitySummary summarize_quality(const Deck& deck, const AdjustmentResult& resul
       if (held) continue;
     }
     if (!s.largest_ellipse ||
-        q.quality.confidence.semi_major > s.largest_ellipse->quality.confidence.semi_major)
-      s.largest_ellipse = q;
+        q.quality.confidence.semi_major > s.largest_ellipse->confidence.semi_major)
+      s.largest_ellipse = SummaryEllipse{q.ssn, q.quality.confidence, q.quality.level.probability,
+                                         q.quality.level.a_posteriori()};
   }
-  if (s.largest_ellipse) s.largest_ellipse_ssn = s.largest_ellipse->ssn;
   s.warnings = checks.warnings;
   if (!snooping)
     s.suspects_not_searched = not_made;
@@ -580,12 +585,11 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
     listing.line("   LENGTH RELATIVE ACCURACIES           NO LINE BETWEEN KNOWN STATIONS");
   }
   if (s.largest_ellipse && s.converged) {
-    const PositionQuality& q = s.largest_ellipse->quality;
-    const std::string label = fmt::format("LARGEST {} {}ELLIPSE", percent_text(q.level.probability),
-                                          q.level.a_posteriori() ? "A-POSTERIORI " : "");
+    const SummaryEllipse& q = *s.largest_ellipse;
+    const std::string label = fmt::format("LARGEST {} {}ELLIPSE", percent_text(q.probability),
+                                          q.a_posteriori ? "A-POSTERIORI " : "");
     listing.line(fmt::format("   {:<37}STATION {}: {:.4f} M BY {:.4f} M {}   SECTION 6", label,
-                             s.largest_ellipse_ssn, q.confidence.semi_major,
-                             q.confidence.semi_minor,
+                             q.ssn, q.confidence.semi_major, q.confidence.semi_minor,
                              near_circular(q.confidence)
                                  ? std::string("(NEAR-CIRCULAR)")
                                  : fmt::format("AT {:.1f} DEG", q.confidence.azimuth_degrees())));

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "inertc/report/format.hpp"
+#include "inertc/study/study.hpp"
 
 namespace inertc {
 

@@ -17,6 +17,7 @@
 #include "inertc/report/listing.hpp"
 #include "inertc/report/network_figure.hpp"
 #include "inertc/report/output_file.hpp"
+#include "inertc/results/run_results.hpp"
 
 namespace inertc {
 

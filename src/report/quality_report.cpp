@@ -7,6 +7,9 @@
 #include <numeric>
 
 #include "inertc/adjustment/fgcc.hpp"
+#include "inertc/quality/data_snooping.hpp"
+#include "inertc/quality/robust_estimation.hpp"
+#include "inertc/quality/variance_components.hpp"
 #include "inertc/report/format.hpp"
 
 namespace inertc {

@@ -7,6 +7,7 @@
 
 #include "inertc/deck/angle.hpp"
 #include "inertc/report/format.hpp"
+#include "inertc/results/network_map.hpp"
 
 namespace inertc {
 

@@ -78,7 +78,7 @@ TEST_CASE("Error ellipse agrees with an eigen-decomposition", "[error_ellipse]")
     const double scale = std::pow(10.0, log_scale(random));
     Eigen::Matrix2d c = scale * scale * (a * a.transpose());
     c += 1e-6 * c.trace() * Eigen::Matrix2d::Identity();
-    const ErrorEllipse mine = error_ellipse(c);
+    const ErrorEllipse mine = error_ellipse(c(0, 0), c(1, 0), c(1, 1));
     const ErrorEllipse reference = by_eigen_decomposition(c);
     CHECK(mine.semi_major == Approx(reference.semi_major).epsilon(1e-9));
     CHECK(mine.semi_minor == Approx(reference.semi_minor).epsilon(1e-9));

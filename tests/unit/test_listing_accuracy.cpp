@@ -5,6 +5,10 @@
 #include <sstream>
 #include <string>
 
+#include "inertc/adjustment/accuracy.hpp"
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/correlations.hpp"
+#include "inertc/adjustment/fgcc.hpp"
 #include "inertc/report/json_writer.hpp"
 #include "inertc/report/listing_accuracy.hpp"
 #include "inertc/simulator/simulator.hpp"

@@ -6,6 +6,7 @@
 
 #include "inertc/report/json_writer.hpp"
 #include "inertc/report/listing_ordering.hpp"
+#include "inertc/solve/ordering_report.hpp"
 
 using namespace inertc;
 

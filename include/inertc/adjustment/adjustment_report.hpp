@@ -8,14 +8,19 @@
 /// Standard deviations use the a-priori variance of unit weight, sigma0^2 Q (eq. 3.10), as
 /// AdjustmentResult::standard_deviations does.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "inertc/adjustment/adjustment.hpp"
 #include "inertc/deck/deck.hpp"
+#include "inertc/deck/observation_model.hpp"
 
 namespace inertc {
+
+// Taken by reference only: the rows are plain numbers, so that their readers (the report stage,
+// the study's rows) parse no matrix.
+struct AdjustmentResult;  // adjustment.hpp
 
 /// One adjusted station (listing section 6).
 struct AdjustedStation {

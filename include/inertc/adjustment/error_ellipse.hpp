@@ -9,8 +9,6 @@
 /// a-posteriori one of `df` degrees of freedom the factors come from Student's t and
 /// Fisher's F instead. Pure functions; bad arguments throw std::invalid_argument.
 
-#include <Eigen/Core>
-
 namespace inertc {
 
 /// An ellipse of a horizontal position, in metres and radians.
@@ -31,8 +29,6 @@ struct ErrorEllipse {
 /// first). The matrix must be finite and positive semi-definite (a negative determinant within
 /// rounding of the larger eigenvalue counts as zero).
 [[nodiscard]] ErrorEllipse error_ellipse(double c_nn, double c_ne, double c_ee);
-/// The same for a 2x2 matrix (north, east); only its lower triangle is read.
-[[nodiscard]] ErrorEllipse error_ellipse(const Eigen::Matrix2d& north_east_covariance);
 
 /// Factor from the standard ellipse to the confidence ellipse of probability 0 < p < 1 with a
 /// known variance of unit weight: sqrt(chi-square quantile(p), 2 degrees of freedom).

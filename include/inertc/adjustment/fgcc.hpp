@@ -4,6 +4,7 @@
 /// (thesis §3.3.3: surveys are classified by the minimum length relative accuracy between
 /// directly connected, adjacent points; FGCC 1984 standards, notes/ngs-background.md).
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -72,6 +73,21 @@ struct FgccClass {
   /// The a of the order's threshold 1:a (100000 ... 5000); 0 for below third order class II.
   [[nodiscard]] double minimum_denominator() const;
   friend bool operator==(const FgccClass&, const FgccClass&) = default;
+};
+
+/// The minimum of one kind of ratio over all lines.
+struct MinimumAccuracy {
+  std::size_t line = 0;  ///< index into the accuracies summarized (the first one on a tie)
+  RelativeAccuracy accuracy;
+  FgccClass fgcc;  ///< the order and class the survey reaches by this ratio
+};
+
+/// The classification of §3.3.3: "made using the minimum value for Length Relative Accuracy".
+struct AccuracySummary {
+  MinimumAccuracy propagated;  ///< by linear error propagation
+  MinimumAccuracy from_shift;  ///< by length shifts (the thesis' Table 3)
+  /// By linear error propagation with the a-posteriori variance of unit weight.
+  MinimumAccuracy propagated_posterior;
 };
 
 }  // namespace inertc

@@ -39,12 +39,6 @@ struct Line {
 /// point. Throws std::invalid_argument for a reading of a station the network lacks.
 [[nodiscard]] std::vector<Line> directly_connected_lines(const Network& network);
 
-/// A position on the ellipsoid.
-struct GeodeticPoint {
-  double latitude = 0.0;   ///< radians
-  double longitude = 0.0;  ///< radians, positive east
-};
-
 /// The geodesic between two points and the partial derivatives of its length.
 struct LineGeodesic {
   double length = 0.0;  ///< s, metres
@@ -115,21 +109,6 @@ struct LineAccuracy {
 [[nodiscard]] LineAccuracy line_accuracy(const Ellipsoid& ellipsoid,
                                          const LineCoordinates& coordinates,
                                          double posterior_factor);
-
-/// The minimum of one kind of ratio over all lines.
-struct MinimumAccuracy {
-  std::size_t line = 0;  ///< index into the accuracies summarized (the first one on a tie)
-  RelativeAccuracy accuracy;
-  FgccClass fgcc;  ///< the order and class the survey reaches by this ratio
-};
-
-/// The classification of §3.3.3: "made using the minimum value for Length Relative Accuracy".
-struct AccuracySummary {
-  MinimumAccuracy propagated;  ///< by linear error propagation
-  MinimumAccuracy from_shift;  ///< by length shifts (the thesis' Table 3)
-  /// By linear error propagation with the a-posteriori variance of unit weight.
-  MinimumAccuracy propagated_posterior;
-};
 
 /// The minima over `lines`; nothing when there are no lines.
 [[nodiscard]] std::optional<AccuracySummary> summarize_accuracies(

@@ -4,6 +4,8 @@
 /// unit weight (§3.3.4) and the F-test between two nested adjustments (§3.3.1), with the
 /// distributions of Boost.Math. Pure functions; bad arguments throw std::invalid_argument.
 
+#include <optional>
+
 namespace inertc {
 
 /// Result of the chi-square test of the a-posteriori variance of unit weight (§3.3.4, after
@@ -28,6 +30,15 @@ struct ChiSquareTest {
 /// freedom, a-priori variance of unit weight `sigma0_squared` > 0, and level 0 < `alpha` < 1.
 [[nodiscard]] ChiSquareTest chi_square_test(double vpv, int df, double sigma0_squared,
                                             double alpha);
+
+/// An adjustment's figures as the summary compares them: of the adjustment without the
+/// suspects, or of the one with all readings (data_snooping.hpp).
+struct CleanedSummary {
+  int degrees_of_freedom = 0;
+  double vtpv = 0.0;
+  std::optional<double> variance_of_unit_weight;
+  std::optional<ChiSquareTest> chi_square;
+};
 
 /// Result of the F-test between a fine adjustment (1) and a coarse one (2) that is a
 /// constraint of it (§3.3.1, after Hamilton 1964). H0: the constrained parameters are equal.

@@ -15,6 +15,12 @@ struct MetresPerRadian {
   double longitude = 0.0;
 };
 
+/// A position on the ellipsoid.
+struct GeodeticPoint {
+  double latitude = 0.0;   ///< radians
+  double longitude = 0.0;  ///< radians, positive east
+};
+
 class Ellipsoid {
  public:
   /// \param name datum / ellipsoid name as on the `*13*` card

@@ -30,6 +30,13 @@ inline constexpr int kCategories = 9;
 /// The coordinate a station unknown or an observation refers to.
 enum class Component { Latitude = 0, Longitude = 1, Elevation = 2 };
 
+/// Which kind of observation a row is.
+enum class ObservationKind {
+  InertialDifference,  ///< eq. 3.2: a coordinate difference between consecutive readings
+  HeldCoordinate,      ///< `*FX*`: a direct observation of a held station's coordinate
+  ParameterWeight,     ///< `*PW*`: a direct observation of a system parameter
+};
+
 /// "latitude", "longitude", "elevation".
 [[nodiscard]] std::string to_string(Component c);
 

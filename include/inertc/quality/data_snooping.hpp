@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/statistics.hpp"
 #include "inertc/deck/deck.hpp"
 #include "inertc/quality/reading_tests.hpp"
 #include "inertc/quality/variance_components.hpp"
@@ -41,14 +42,6 @@ struct Suspect {
   /// and tested back in (left_out_readings.hpp): its T_q is that of the deck with it,
   /// linearised at the solution without it.
   bool left_out = false;
-};
-
-/// The adjustment without the suspects, in figures.
-struct CleanedSummary {
-  int degrees_of_freedom = 0;
-  double vtpv = 0.0;
-  std::optional<double> variance_of_unit_weight;
-  std::optional<ChiSquareTest> chi_square;
 };
 
 /// An adjustment's figures as the summary compares them.

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "inertc/adjustment/error_ellipse.hpp"
-#include "inertc/adjustment/length_relative_accuracy.hpp"
+#include "inertc/deck/ellipsoid.hpp"
 
 namespace inertc {
 

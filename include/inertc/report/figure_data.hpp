@@ -13,9 +13,10 @@
 #include "inertc/adjustment/adjustment_report.hpp"
 #include "inertc/deck/deck.hpp"
 #include "inertc/deck/network.hpp"
-#include "inertc/study/study.hpp"
 
 namespace inertc {
+
+struct Study;  // study.hpp
 
 /// One CSV cell: text, an integer or a number (written with the shortest round-trip digits).
 using CsvCell = std::variant<std::string, long, double>;

@@ -23,9 +23,10 @@
 /// their full precision (json_writer.hpp).
 
 #include "inertc/report/json_writer.hpp"
-#include "inertc/results/network_map.hpp"
 
 namespace inertc {
+
+struct NetworkMap;  // network_map.hpp
 
 /// The feature kinds, one layer each.
 enum class MapLayer { Stations, Ellipses, Legs, Lines };

@@ -34,9 +34,11 @@
 
 #include "inertc/deck/deck.hpp"
 #include "inertc/report/listing.hpp"
-#include "inertc/results/run_results.hpp"
 
 namespace inertc {
+
+struct NetworkMap;  // network_map.hpp
+struct RunResults;  // run_results.hpp
 
 /// A figure of `--plots` for the page: its caption and its SVG file's text.
 struct HtmlFigure {

@@ -20,15 +20,16 @@
 #include <type_traits>
 #include <vector>
 
-#include "inertc/adjustment/accuracy.hpp"
-#include "inertc/adjustment/adjustment.hpp"
-#include "inertc/adjustment/correlations.hpp"
 #include "inertc/deck/deck.hpp"
-#include "inertc/results/run_results.hpp"
-#include "inertc/solve/ordering_report.hpp"
-#include "inertc/study/study.hpp"
 
 namespace inertc {
+
+struct AccuracyAnalysis;       // accuracy.hpp
+struct AdjustmentResult;       // adjustment.hpp
+struct OrderingReport;         // ordering_report.hpp
+struct ParameterCorrelations;  // correlations.hpp
+struct RunResults;             // run_results.hpp
+struct Study;                  // study.hpp
 
 using Json = nlohmann::ordered_json;
 

@@ -9,9 +9,9 @@
 
 #include <string>
 
-#include "inertc/results/network_map.hpp"
-
 namespace inertc {
+
+struct NetworkMap;  // network_map.hpp
 
 [[nodiscard]] std::string kml_document(const NetworkMap& map);
 

@@ -5,12 +5,14 @@
 
 #include <string>
 
-#include "inertc/adjustment/accuracy.hpp"
-#include "inertc/adjustment/adjustment.hpp"
-#include "inertc/adjustment/correlations.hpp"
+#include "inertc/deck/deck.hpp"
 #include "inertc/report/listing.hpp"
 
 namespace inertc {
+
+struct AccuracyAnalysis;       // accuracy.hpp
+struct AdjustmentResult;       // adjustment.hpp
+struct ParameterCorrelations;  // correlations.hpp
 
 /// Section 9: per line (from, to), geodesic length, propagated sd and 1:a, length shift
 /// (adjusted minus preliminary) and 1:a, 3 sigma-hat; then the minimum of each ratio, its line

@@ -7,12 +7,13 @@
 
 #include <string_view>
 
-#include "inertc/adjustment/adjustment.hpp"
 #include "inertc/deck/deck.hpp"
 #include "inertc/report/listing.hpp"
-#include "inertc/results/run_results.hpp"
 
 namespace inertc {
+
+struct AdjustmentResult;  // adjustment.hpp
+struct RunResults;        // run_results.hpp
 
 /// Section 4: one line per Gauss-Newton iteration (thesis §3.2), then ADJUSTMENT CONVERGED or
 /// why not.

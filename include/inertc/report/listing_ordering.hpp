@@ -7,9 +7,10 @@
 #include <string>
 
 #include "inertc/report/listing.hpp"
-#include "inertc/solve/ordering_report.hpp"
 
 namespace inertc {
+
+struct OrderingReport;  // ordering_report.hpp
 
 /// Writes section 3. \param print_time false when the listing must not vary between runs
 /// (SOURCE_DATE_EPOCH set, RunTime::reproducible): the time is then left out and the line

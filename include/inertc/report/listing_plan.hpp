@@ -2,12 +2,13 @@
 /// \file listing_plan.hpp
 /// The survey plan's section of the listing (`inertc --plan`, docs/LISTING.md).
 
-#include "inertc/adjustment/accuracy.hpp"
 #include "inertc/deck/deck.hpp"
 #include "inertc/report/listing.hpp"
-#include "inertc/results/survey_plan.hpp"
 
 namespace inertc {
+
+struct AccuracyAnalysis;  // accuracy.hpp
+struct SurveyPlan;        // survey_plan.hpp
 
 /// The plan: the design's propagated minimum ratio and FGCC class, the simulated surveys
 /// (variance of unit weight, chi-square verdicts, minimum ratios by shifts) and, per FGCC order

@@ -10,19 +10,26 @@
 #include <string>
 #include <vector>
 
-#include "inertc/adjustment/accuracy.hpp"
-#include "inertc/adjustment/adjustment.hpp"
-#include "inertc/adjustment/fgdc_accuracy.hpp"
+#include "inertc/adjustment/error_ellipse.hpp"
+#include "inertc/adjustment/fgcc.hpp"
 #include "inertc/adjustment/geometry_notes.hpp"
-#include "inertc/adjustment/position_quality.hpp"
+#include "inertc/adjustment/statistics.hpp"
 #include "inertc/deck/deck.hpp"
 #include "inertc/deck/deck_checks.hpp"
-#include "inertc/quality/data_snooping.hpp"
 #include "inertc/report/json_writer.hpp"
 #include "inertc/report/listing.hpp"
 #include "inertc/results/map_datum.hpp"
 
 namespace inertc {
+
+struct AccuracyAnalysis;  // accuracy.hpp
+struct AdjustmentResult;  // adjustment.hpp
+struct ConfidenceLevel;   // position_quality.hpp
+struct FgdcAccuracies;    // fgdc_accuracy.hpp
+struct RelativeQuality;   // position_quality.hpp
+struct RunResults;        // run_results.hpp
+struct SnoopingResult;    // data_snooping.hpp
+struct StationQuality;    // position_quality.hpp
 
 /// The checks before the adjustment: leg closures, the largest forward-reverse difference of
 /// each run (with every mark that differs by more than 1 m horizontally), the warnings.
@@ -62,6 +69,15 @@ struct SummarySuspect {
   std::string action;
 };
 
+/// The station with the largest confidence ellipse, as the summary prints it (a row of
+/// numbers, not the station's covariance).
+struct SummaryEllipse {
+  int ssn = 0;
+  ErrorEllipse confidence;    ///< at `probability`
+  double probability = 0.0;   ///< ConfidenceLevel::probability
+  bool a_posteriori = false;  ///< ConfidenceLevel::a_posteriori()
+};
+
 /// What the one-page summary at the head of the listing shows, each item with its section.
 struct QualitySummary {
   std::optional<ChiSquareTest> chi_square;  ///< section 5
@@ -81,9 +97,8 @@ struct QualitySummary {
   std::vector<std::string> geometry;              ///< section 5
   std::optional<AccuracySummary> accuracies;      ///< section 9
   std::vector<std::string> minimum_lines;         ///< the lines of the three minima, words
-  std::optional<StationQuality> largest_ellipse;  ///< section 6, by confidence semi-major axis
-  int largest_ellipse_ssn = 0;
-  std::vector<DeckWarning> warnings;  ///< section 1
+  std::optional<SummaryEllipse> largest_ellipse;  ///< section 6, by confidence semi-major axis
+  std::vector<DeckWarning> warnings;              ///< section 1
   /// Why no reading was searched for blunders, in words (SNOOP=OFF, or the tests not made);
   /// empty when the snooping ran.
   std::string suspects_not_searched;
@@ -112,8 +127,6 @@ struct QualitySummary {
                                                const std::vector<CollinearHeldStations>& geometry,
                                                const SnoopingResult* snooping,
                                                const std::string& not_made, bool weights_estimated);
-
-struct RunResults;  // run_results.hpp
 
 /// The summary of a run's results (the call above, with the trial without the far readings).
 [[nodiscard]] QualitySummary summarize_quality(const Deck& deck, const RunResults& results);

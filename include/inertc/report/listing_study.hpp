@@ -7,9 +7,10 @@
 
 #include "inertc/deck/deck.hpp"
 #include "inertc/report/listing.hpp"
-#include "inertc/study/study.hpp"
 
 namespace inertc {
+
+struct Study;  // study.hpp
 
 /// Section 11: one line per scheme in the manner of Appendix 1 (failed schemes with the
 /// reason), the F-test tables of Appendices 2 and 3, the ranking of Table 3 and the preferred

@@ -13,9 +13,10 @@
 /// its scale errs by well under 1 %, invisible at the figure's size).
 
 #include "inertc/report/figure_data.hpp"
-#include "inertc/results/network_map.hpp"
 
 namespace inertc {
+
+struct NetworkMap;  // network_map.hpp
 
 /// A "nice" magnification (1, 2 or 5 times a power of ten, at least 1) that draws `largest`
 /// metres as about `target` metres: the figure's ellipses and arrows take a few per cent of

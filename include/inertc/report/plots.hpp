@@ -28,9 +28,10 @@
 
 #include "inertc/deck/deck.hpp"
 #include "inertc/report/figure_data.hpp"
-#include "inertc/results/run_results.hpp"
 
 namespace inertc {
+
+struct RunResults;  // run_results.hpp
 
 /// The CSV text of a figure (RFC 4180 quoting, LF line ends).
 [[nodiscard]] std::string figure_csv(const FigureTable& figure);

@@ -6,13 +6,15 @@
 
 #include <string>
 
-#include "inertc/quality/data_snooping.hpp"
-#include "inertc/quality/robust_estimation.hpp"
-#include "inertc/quality/variance_components.hpp"
+#include "inertc/deck/deck.hpp"
 #include "inertc/report/json_writer.hpp"
 #include "inertc/report/listing.hpp"
 
 namespace inertc {
+
+struct RobustResult;        // robust_estimation.hpp
+struct SnoopingResult;      // data_snooping.hpp
+struct VarianceEstimation;  // variance_components.hpp
 
 /// A length's change over its length r (ExternalReliability::length_ratio) as section 14
 /// prints it: the ratio 1:(1/r) written as section 9 writes its ratios (kListingRatio: truncated,

@@ -9,9 +9,9 @@
 
 #include <string>
 
-#include "inertc/results/network_map.hpp"
-
 namespace inertc {
+
+struct NetworkMap;  // network_map.hpp
 
 [[nodiscard]] std::string stations_csv(const NetworkMap& map);
 

@@ -55,13 +55,6 @@ class UnknownIndex {
   std::vector<Unknown> unknowns_;
 };
 
-/// Which kind of observation a row is.
-enum class ObservationKind {
-  InertialDifference,  ///< eq. 3.2: a coordinate difference between consecutive readings
-  HeldCoordinate,      ///< `*FX*`: a direct observation of a held station's coordinate
-  ParameterWeight,     ///< `*PW*`: a direct observation of a system parameter
-};
-
 /// One observation with its a-priori standard error.
 struct Observation {
   ObservationKind kind = ObservationKind::InertialDifference;
