@@ -28,6 +28,7 @@
 #include "inertc/report/bluebook_writer.hpp"
 #include "inertc/report/geojson_writer.hpp"
 #include "inertc/report/html_report.hpp"
+#include "inertc/report/json_search.hpp"
 #include "inertc/report/json_writer.hpp"
 #include "inertc/report/kml_writer.hpp"
 #include "inertc/report/listing.hpp"

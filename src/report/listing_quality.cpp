@@ -68,22 +68,6 @@ std::string ratio(const RelativeAccuracy& a) {
   return ratio_text(a, kListingRatio);
 }
 
-void add_ellipse_members(Json& j, const PositionQuality& q) {
-  j["semi_major_m"] = q.standard.semi_major;
-  j["semi_minor_m"] = q.standard.semi_minor;
-  j["azimuth_deg"] = q.standard.azimuth_degrees();
-  // The members named 95 keep their name's level (format 1.1) at every CONFIDENCE; the
-  // confidence_* ones are at the level in force (the JSON's ellipses.confidence).
-  const ErrorEllipse at95 = q.ellipse_at(0.95);
-  j["semi_major_95_m"] = at95.semi_major;
-  j["semi_minor_95_m"] = at95.semi_minor;
-  j["sd_up_m"] = q.sd_up;
-  j["up_95_m"] = q.up_interval_at(0.95);
-  j["confidence_semi_major_m"] = q.confidence.semi_major;
-  j["confidence_semi_minor_m"] = q.confidence.semi_minor;
-  j["confidence_up_m"] = q.up_interval;
-}
-
 }  // namespace
 
 void write_deck_checks(Listing& listing, const Deck& deck, const DeckChecks& checks) {
@@ -615,82 +599,6 @@ void write_quality_summary(Listing& listing, const QualitySummary& s) {
                                s.warnings.size() - shown));
   }
   listing.line();
-}
-
-Json error_ellipses_json(const std::vector<StationQuality>& stations) {
-  Json list = Json::array();
-  for (const StationQuality& s : stations) {
-    Json j;
-    j["ssn"] = s.ssn;
-    add_ellipse_members(j, s.quality);
-    Json covariance = Json::array();
-    for (int r = 0; r < 3; ++r)
-      covariance.push_back(
-          {s.quality.covariance(r, 0), s.quality.covariance(r, 1), s.quality.covariance(r, 2)});
-    j["covariance_neu_m2"] = std::move(covariance);
-    list.push_back(std::move(j));
-  }
-  return list;
-}
-
-Json relative_ellipses_json(const std::vector<RelativeQuality>& lines) {
-  Json list = Json::array();
-  for (const RelativeQuality& r : lines) {
-    Json j;
-    j["from"] = r.from_ssn;
-    j["to"] = r.to_ssn;
-    add_ellipse_members(j, r.quality);
-    list.push_back(std::move(j));
-  }
-  return list;
-}
-
-Json closures_json(const DeckChecks& checks) {
-  Json list = Json::array();
-  for (const LegClosure& c : checks.closures) {
-    Json j;
-    j["leg"] = c.leg;
-    j["ssn"] = c.ssn;
-    j["deck_line"] = c.deck_line;
-    j["sequence"] = c.sequence;
-    j["north_m"] = c.north;
-    j["east_m"] = c.east;
-    j["up_m"] = c.up;
-    j["length_m"] = c.length;
-    j["ppm"] = value_or_null(c.ppm);
-    list.push_back(std::move(j));
-  }
-  return list;
-}
-
-Json run_comparisons_json(const DeckChecks& checks) {
-  Json list = Json::array();
-  for (const RunComparison& r : checks.run_comparisons) {
-    Json j;
-    j["run"] = r.run;
-    j["forward_leg"] = r.forward_leg;
-    j["reverse_leg"] = r.reverse_leg;
-    j["ssn"] = r.ssn;
-    j["north_m"] = r.north;
-    j["east_m"] = r.east;
-    j["up_m"] = r.up;
-    list.push_back(std::move(j));
-  }
-  return list;
-}
-
-Json warnings_json(const std::vector<DeckWarning>& warnings) {
-  Json list = Json::array();
-  for (const DeckWarning& w : warnings) {
-    Json j;
-    j["kind"] = to_string(w.kind);
-    j["deck_line"] = w.deck_line;
-    j["sequence"] = w.sequence;
-    j["ssn"] = w.ssn;
-    j["message"] = w.message;
-    list.push_back(std::move(j));
-  }
-  return list;
 }
 
 }  // namespace inertc

@@ -1,9 +1,9 @@
 #pragma once
 /// \file listing_quality.hpp
-/// The quality-control parts of the listing and the JSON: the checks before the adjustment
-/// (closures, forward against reverse, warnings; in section 1), the station error ellipses (in
-/// section 6), the relative ellipses of the lines (in section 9), and the one-page summary at
-/// the head of the listing. Pure functions of the deck and of what deck_checks.hpp,
+/// The quality-control parts of the listing (their JSON: json_quality.hpp): the checks before the
+/// adjustment (closures, forward against reverse, warnings; in section 1), the station error
+/// ellipses (in section 6), the relative ellipses of the lines (in section 9), and the one-page
+/// summary at the head of the listing. Pure functions of the deck and of what deck_checks.hpp,
 /// position_quality.hpp and geometry_notes.hpp computed.
 
 #include <optional>
@@ -16,7 +16,6 @@
 #include "inertc/adjustment/statistics.hpp"
 #include "inertc/deck/deck.hpp"
 #include "inertc/deck/deck_checks.hpp"
-#include "inertc/report/json_writer.hpp"
 #include "inertc/report/listing.hpp"
 #include "inertc/results/map_datum.hpp"
 
@@ -133,20 +132,5 @@ struct QualitySummary {
 
 /// The summary's lines (without a section heading).
 void write_quality_summary(Listing& listing, const QualitySummary& summary);
-
-/// JSON: `error_ellipses` [{ssn, semi_major_m, semi_minor_m, azimuth_deg, semi_major_95_m,
-/// semi_minor_95_m, sd_up_m, up_95_m, confidence_semi_major_m, confidence_semi_minor_m,
-/// confidence_up_m, covariance_neu_m2 (3x3, rows north, east, up)}]: the `_95_` members at 95 %,
-/// the `confidence_` ones at CONFIDENCE, both with the variance of ELLIPSES=.
-[[nodiscard]] Json error_ellipses_json(const std::vector<StationQuality>& stations);
-/// JSON: `relative_ellipses` [{from, to, semi_major_m, semi_minor_m, azimuth_deg,
-/// semi_major_95_m, semi_minor_95_m, sd_up_m, up_95_m}].
-[[nodiscard]] Json relative_ellipses_json(const std::vector<RelativeQuality>& lines);
-/// JSON: `closures` [{leg, ssn, deck_line, sequence, north_m, east_m, up_m, length_m, ppm}].
-[[nodiscard]] Json closures_json(const DeckChecks& checks);
-/// JSON: `run_comparisons` [{run, forward_leg, reverse_leg, ssn, north_m, east_m, up_m}].
-[[nodiscard]] Json run_comparisons_json(const DeckChecks& checks);
-/// JSON: top-level `warnings` [{kind, deck_line, sequence, ssn, message}].
-[[nodiscard]] Json warnings_json(const std::vector<DeckWarning>& warnings);
 
 }  // namespace inertc

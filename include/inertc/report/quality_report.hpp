@@ -1,13 +1,13 @@
 #pragma once
 /// \file quality_report.hpp
-/// The listing's and the JSON's view of the blunder tests, the reliability and the variance
-/// components (data_snooping.hpp, reading_tests.hpp, variance_components.hpp): pure functions
-/// of those results. The listing writers print a section's body; the caller opens the section.
+/// The listing's view (the JSON's: json_quality.hpp) of the blunder tests, the reliability and the
+/// variance components (data_snooping.hpp, reading_tests.hpp, variance_components.hpp): pure
+/// functions of those results. The listing writers print a section's body; the caller opens the
+/// section.
 
 #include <string>
 
 #include "inertc/deck/deck.hpp"
-#include "inertc/report/json_writer.hpp"
 #include "inertc/report/listing.hpp"
 
 namespace inertc {
@@ -40,19 +40,5 @@ void write_reliability(Listing& listing, const SnoopingResult& snooping);
 /// each factor is applied (it differs from 1 at `alpha`, ALPHA).
 void write_variance_components(Listing& listing, const VarianceEstimation& estimation,
                                double alpha);
-
-/// `blunder_detection`: {alpha0, beta0, lambda0, levels, snoop, suspects [...], ...}.
-[[nodiscard]] Json blunder_detection_json(const Deck& deck, const SnoopingResult& snooping);
-/// `robust`: {estimator, critical_q, converged, stopped, readings_tested, iterations [...],
-/// readings [...], largest shifts}; the numbers section 13A prints.
-[[nodiscard]] Json robust_json(const RobustResult& robust);
-/// `reliability`: one element per reading.
-[[nodiscard]] Json reliability_json(const SnoopingResult& snooping);
-/// `external_reliability`: how section 14's external reliability was made (exact or bound, by
-/// EXTERNAL=) and, for bounds, the standard deviations they scale.
-[[nodiscard]] Json external_reliability_json(const SnoopingResult& snooping);
-/// `variance_components`: one element per group ({group, component, observations, redundancy,
-/// factor, factor_sd, applied, sd, sd_a_priori}).
-[[nodiscard]] Json variance_components_json(const VarianceEstimation& estimation);
 
 }  // namespace inertc
