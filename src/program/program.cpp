@@ -263,9 +263,7 @@ int shard(const Deck& deck, const AdjustmentRequest& request, std::ostream& out,
     err << "inertc: " << convergence_failure(deck, result) << '\n';
     return kExitAdjustmentFailed;
   }
-  const std::vector<double> stations(result.values.data(),
-                                     result.values.data() + result.unknowns.station_unknowns());
-  const AllocationScreen screen(deck, stations);
+  const AllocationScreen screen(deck, result);
   SearchRequest search;
   search.mode = SearchMode::Exhaustive;
   search.slice = shard_slice(request.shard, request.shards);

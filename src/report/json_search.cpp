@@ -52,7 +52,7 @@ Json confidence_set_json(const ConfidenceSet& set) {
     j["letters"].push_back(row);
   }
   j["parsimonious"] = Json::array();
-  for (const ConfidenceMember& m : set.parsimonious) {
+  for (const SearchRow& m : set.parsimonious) {
     Json row;
     row["code"] = m.code;
     row["parameters"] = m.parameters;
@@ -62,9 +62,9 @@ Json confidence_set_json(const ConfidenceSet& set) {
     if (m.exact_vtpv) row["exact_vtpv"] = *m.exact_vtpv;
     row["f"] = nullptr;
     row["f_probability"] = nullptr;
-    if (m.test) {
-      row["f"] = m.test->statistic;
-      row["f_probability"] = m.test->probability;
+    if (m.against_finest) {
+      row["f"] = m.against_finest->statistic;
+      row["f_probability"] = m.against_finest->probability;
     }
     j["parsimonious"].push_back(row);
   }

@@ -35,13 +35,14 @@ std::string row_text(std::size_t number, const SearchRow& row) {
   return text;
 }
 
-std::string member_text(std::size_t number, const ConfidenceMember& m) {
+std::string member_text(std::size_t number, const SearchRow& m) {
   std::string text = fmt::format("  {:>4} {:<9} {:>6} {:>6} {} ", number, m.code, m.parameters,
                                  m.degrees_of_freedom, fixed(m.vtpv, 15, 4));
   text += m.exact_vtpv ? fixed(*m.exact_vtpv, 15, 4) : std::string(15, ' ');
-  if (m.test)
-    text += fmt::format(" {} {} {}", fixed(m.test->statistic, 8, 3), fixed(m.test->critical, 8, 3),
-                        fixed(m.test->probability, 7, 4));
+  if (m.against_finest)
+    text += fmt::format(" {} {} {}", fixed(m.against_finest->statistic, 8, 3),
+                        fixed(m.against_finest->critical, 8, 3),
+                        fixed(m.against_finest->probability, 7, 4));
   else
     text += "   FINEST";
   if (!m.exact_failure.empty()) text += "  RE-ADJUSTMENT FAILED: " + m.exact_failure;

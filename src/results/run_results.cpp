@@ -259,16 +259,13 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSi
     r.search = Computed<AllocationSearch>::left_out(
         "not run: the main adjustment did not converge (section 4 says why)");
   } else {
-    const AdjustmentResult& a = r.adjustment;
-    const std::vector<double> stations(a.values.data(),
-                                       a.values.data() + a.unknowns.station_unknowns());
     SearchRequest asked;
     asked.mode = *deck.search;
     report_phase(progress, std::string("allocation search (*ST*") +
                                (asked.mode == SearchMode::Exhaustive ? "EXHAUSTIVE" : "SEARCH") +
                                ")");
     r.search = Computed<AllocationSearch>::made(
-        run_allocation_search(printed, AllocationScreen(printed, stations), asked));
+        run_allocation_search(printed, AllocationScreen(printed, r.adjustment), asked));
   }
   return r;
 }

@@ -203,6 +203,11 @@ AllocationScreen::AllocationScreen(const Deck& deck, const std::vector<double>& 
   }
 }
 
+AllocationScreen::AllocationScreen(const Deck& deck, const AdjustmentResult& adjusted)
+    : AllocationScreen(deck, std::vector<double>(
+                                 adjusted.values.data(),
+                                 adjusted.values.data() + adjusted.unknowns.station_unknowns())) {}
+
 // The walk down the tree of categories. Level k holds, for categories k..8, the per-leg
 // parameters' normal equations with the stations and the coarse parameters of categories
 // 0..k-1 eliminated: matrix (9-k)L square, right-hand side, constant.
@@ -600,18 +605,18 @@ ExactAdjustment exact_adjustment(const Deck& deck, const SchemeCode& scheme) {
   return {row.exact_vtpv, row.exact_iterations, row.exact_failure};
 }
 
-ConfidenceMember member_of(const ScreenedScheme& s) {
-  ConfidenceMember m;
-  m.scheme = s.scheme;
-  m.code = nine_letter_code(s.scheme);
-  m.parameters = s.parameters;
-  m.observations = s.observations;
-  m.degrees_of_freedom = s.degrees_of_freedom;
-  m.vtpv = s.vtpv;
-  return m;
+// A member's row: the screened figures; its test is the set's own, made once it is adjusted
+// (member_test).
+SearchRow member_of(const ScreenedScheme& s) {
+  return make_row(s, std::nullopt, 0.0);
 }
 
-bool parsimony_before(const ConfidenceMember& a, const ConfidenceMember& b) {
+void member_test(SearchRow& m, const ConfidenceRule& rule) {
+  m.against_finest = rule.test(m.degrees_of_freedom, m.exact_vtpv ? *m.exact_vtpv : m.vtpv);
+  m.rejected = m.against_finest && m.against_finest->rejected;
+}
+
+bool parsimony_before(const SearchRow& a, const SearchRow& b) {
   return more_parsimonious(a, b, false);
 }
 
@@ -622,7 +627,7 @@ struct Screening {
   std::vector<SearchRow> rows;
   std::vector<std::uint32_t> members;
   std::vector<ScreenedScheme> undecided;
-  std::vector<ConfidenceMember> parsimonious;
+  std::vector<SearchRow> parsimonious;
 };
 
 // Keeps the `keep` best of a max-heap (the worst on top) under `before`.
@@ -647,9 +652,9 @@ void offer_row(std::vector<SearchRow>& heap, std::size_t keep, const ScreenedSch
   offer(heap, keep, make_row(s, finest, alpha), ranks_before);
 }
 
-void offer_member(std::vector<ConfidenceMember>& heap, const ScreenedScheme& s) {
+void offer_member(std::vector<SearchRow>& heap, const ScreenedScheme& s) {
   if (heap.size() == kParsimonious) {
-    const ConfidenceMember& worst = heap.front();
+    const SearchRow& worst = heap.front();
     if (s.parameters > worst.parameters ||
         (s.parameters == worst.parameters &&
          (s.vtpv > worst.vtpv ||
@@ -669,7 +674,7 @@ Screening exhaustive(const AllocationScreen& screen, SearchSlice slice, std::siz
     std::vector<SearchRow> heap;  // a max-heap by ranks_before: the worst kept on top
     std::vector<std::uint32_t> members;
     std::vector<ScreenedScheme> undecided;
-    std::vector<ConfidenceMember> parsimonious;  // a max-heap by parsimony_before
+    std::vector<SearchRow> parsimonious;  // a max-heap by parsimony_before
     std::uint64_t screened = 0, singular = 0;
   };
   std::vector<Part> parts(threads);
@@ -827,7 +832,7 @@ ConfidenceSet decide(const Deck& deck, const ConfidenceRule& rule, Screening& sc
   for (std::size_t i = 0; i < keys.size(); ++i) exact[i] = cache.at(keys[i]);
   std::vector<SearchRow> heap = std::move(screening.rows);
   std::make_heap(heap.begin(), heap.end(), ranks_before);
-  std::vector<ConfidenceMember>& parsimonious = screening.parsimonious;
+  std::vector<SearchRow>& parsimonious = screening.parsimonious;
   std::make_heap(parsimonious.begin(), parsimonious.end(), parsimony_before);
   for (std::size_t i = 0; i < exact.size(); ++i) {
     const ScreenedScheme& s = screening.undecided[i];
@@ -862,16 +867,14 @@ ConfidenceSet decide(const Deck& deck, const ConfidenceRule& rule, Screening& sc
       top[i] = exact_adjustment(deck, set.parsimonious[i].scheme);
   });
   for (std::size_t i = 0; i < top.size(); ++i) {
-    ConfidenceMember& m = set.parsimonious[i];
+    SearchRow& m = set.parsimonious[i];
     note_error(set, m.vtpv, top[i]);
     m.exact_vtpv = top[i].vtpv;
     m.exact_failure = top[i].failure;
-    m.test = rule.test(m.degrees_of_freedom, m.exact_vtpv ? *m.exact_vtpv : m.vtpv);
+    member_test(m, rule);
   }
   std::sort(set.parsimonious.begin(), set.parsimonious.end(),
-            [](const ConfidenceMember& a, const ConfidenceMember& b) {
-              return more_parsimonious(a, b, true);
-            });
+            [](const SearchRow& a, const SearchRow& b) { return more_parsimonious(a, b, true); });
   return set;
 }
 
@@ -1210,14 +1213,15 @@ void read_set_entry(ShardTable& table, std::string_view line, int line_number,
   const std::uint64_t index = search_index(*code);
   if (index < table.slice.first || index >= table.slice.last)
     bad_field(line, line_number, words[2], "a scheme of the slice");
-  ConfidenceMember m;
-  m.scheme = *code;
-  m.code = std::string(words[2]);
-  m.parameters = int_of(line, line_number, words[3], "a parameter count", 1);
-  m.observations = int_of(line, line_number, words[4], "an observation count", 1);
-  m.degrees_of_freedom = int_of(line, line_number, words[5], "DF", 1);
+  ScreenedScheme screened;
+  screened.scheme = *code;
+  screened.parameters = int_of(line, line_number, words[3], "a parameter count", 1);
+  screened.observations = int_of(line, line_number, words[4], "an observation count", 1);
+  screened.degrees_of_freedom = int_of(line, line_number, words[5], "DF", 1);
   const double largest = std::numeric_limits<double>::max();
-  m.vtpv = real_of(line, line_number, words[6], "V'PV, a finite number > 0", 0.0, largest, true);
+  screened.vtpv =
+      real_of(line, line_number, words[6], "V'PV, a finite number > 0", 0.0, largest, true);
+  SearchRow m = member_of(screened);
   if (words[7] != "-")
     m.exact_vtpv = real_of(line, line_number, words[7], "the exact V'PV or -", 0.0, largest, true);
   else
@@ -1413,12 +1417,9 @@ std::optional<ConfidenceSet> merge_sets(const std::vector<ShardTable>& shards) {
   set.letters = letter_counts(set.members);
   std::sort(set.parsimonious.begin(), set.parsimonious.end(), parsimony_before);
   if (set.parsimonious.size() > kParsimonious) set.parsimonious.resize(kParsimonious);
-  for (ConfidenceMember& m : set.parsimonious)
-    m.test = set.rule.test(m.degrees_of_freedom, m.exact_vtpv ? *m.exact_vtpv : m.vtpv);
+  for (SearchRow& m : set.parsimonious) member_test(m, set.rule);
   std::sort(set.parsimonious.begin(), set.parsimonious.end(),
-            [](const ConfidenceMember& a, const ConfidenceMember& b) {
-              return more_parsimonious(a, b, true);
-            });
+            [](const SearchRow& a, const SearchRow& b) { return more_parsimonious(a, b, true); });
   return set;
 }
 
@@ -1447,7 +1448,7 @@ std::string shard_table(const AllocationSearch& search) {
         << " members=" << set.count << " runs=" << runs.size() << " top=" << set.parsimonious.size()
         << '\n';
     for (const auto& [first, count] : runs) out << "#! in " << first << ' ' << count << '\n';
-    for (const ConfidenceMember& m : set.parsimonious)
+    for (const SearchRow& m : set.parsimonious)
       out << "#! member " << m.code << ' ' << m.parameters << ' ' << m.observations << ' '
           << m.degrees_of_freedom << ' ' << exact_digits(m.vtpv) << ' '
           << (m.exact_vtpv ? exact_digits(*m.exact_vtpv) : std::string("-")) << '\n';

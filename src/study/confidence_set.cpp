@@ -61,7 +61,7 @@ std::uint64_t index_of(const SchemeCode& code) {
 
 }  // namespace
 
-bool more_parsimonious(const ConfidenceMember& a, const ConfidenceMember& b, bool exact) {
+bool more_parsimonious(const SearchRow& a, const SearchRow& b, bool exact) {
   if (a.parameters != b.parameters) return a.parameters < b.parameters;
   const double va = exact && a.exact_vtpv ? *a.exact_vtpv : a.vtpv;
   const double vb = exact && b.exact_vtpv ? *b.exact_vtpv : b.vtpv;

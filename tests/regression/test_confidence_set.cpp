@@ -82,7 +82,7 @@ TEST_CASE("EXHAUSTIVE's confidence set holds every sampled scheme its own F-test
   std::mt19937_64 random(34);
   std::vector<std::uint64_t> sample;
   for (int i = 0; i < 400; ++i) sample.push_back(random() % kSearchSpaceSize);
-  for (const ConfidenceMember& m : set.parsimonious) sample.push_back(search_index(m.scheme));
+  for (const SearchRow& m : set.parsimonious) sample.push_back(search_index(m.scheme));
   int in_sample = 0, checked = 0;
   for (const std::uint64_t index : sample) {
     const SchemeCode scheme = scheme_at(index);

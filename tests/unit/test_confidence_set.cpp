@@ -51,7 +51,7 @@ TEST_CASE("letter counts and runs of members, by hand", "[confidence-set]") {
 
 TEST_CASE("parsimony: fewer parameters, then the smaller V'PV, exact where asked",
           "[confidence-set]") {
-  ConfidenceMember a, b;
+  SearchRow a, b;
   a.scheme = *SchemeCode::parse("BAAAAAAAA");
   b.scheme = *SchemeCode::parse("CAAAAAAAA");
   a.parameters = b.parameters = 10;

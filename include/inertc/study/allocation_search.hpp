@@ -38,6 +38,8 @@
 
 namespace inertc {
 
+struct AdjustmentResult;  // adjustment.hpp
+
 /// Letters per category in the search space (A-F; '-' is not searched).
 inline constexpr int kSearchLetters = 6;
 /// 6^9, the number of per-category allocations.
@@ -84,6 +86,9 @@ class AllocationScreen {
   /// AdjustmentError when the station coordinates are not determined with the parameters held
   /// at zero (a datum defect).
   AllocationScreen(const Deck& deck, const std::vector<double>& stations);
+  /// The same at the station coordinates an adjustment of the deck reached (the first
+  /// station_unknowns() of `adjusted`'s values), where the search linearises.
+  AllocationScreen(const Deck& deck, const AdjustmentResult& adjusted);
 
   /// The screened V'PV etc. of one scheme (nine letters A-F).
   [[nodiscard]] ScreenedScheme screen(const SchemeCode& scheme) const;
@@ -151,24 +156,6 @@ class AllocationScreen {
 
 /// "SEARCH" or "EXHAUSTIVE", as on the `*ST*` card.
 [[nodiscard]] std::string to_string(SearchMode mode);
-
-/// One scheme of the search's report.
-struct SearchRow {
-  SchemeCode scheme;
-  std::string code;  ///< nine letters
-  int parameters = 0;
-  int observations = 0;
-  int degrees_of_freedom = 0;
-  double vtpv = 0.0;                     ///< screened
-  double variance_of_unit_weight = 0.0;  ///< screened V'PV / DF
-  double bic = 0.0;
-  double aic = 0.0;
-  std::optional<FTest> against_finest;  ///< F-test against the finest scheme (none: itself)
-  bool rejected = false;                ///< H0 (the constraint holds) rejected at ALPHA
-  std::optional<double> exact_vtpv;     ///< the rigorous adjustment's V'PV, if re-adjusted
-  std::optional<int> exact_iterations;  ///< its Gauss-Newton iterations
-  std::string exact_failure;            ///< why the re-adjustment failed, if it did
-};
 
 /// The result of an allocation search.
 struct AllocationSearch {

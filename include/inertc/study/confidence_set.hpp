@@ -68,23 +68,32 @@ inline constexpr double kScreenErrorFloor = 1e-7;
 inline constexpr double kWideningMargin = 2.0;
 inline constexpr int kMaxWidenings = 4;
 
-/// One member of the set, as the listing shows the most parsimonious ones.
-struct ConfidenceMember {
+/// One scheme of the allocation search's report, and one member of its confidence set (the
+/// listing shows the most parsimonious members): its screened figures and, when it was
+/// adjusted rigorously, the exact ones.
+struct SearchRow {
   SchemeCode scheme;
   std::string code;  ///< nine letters
   int parameters = 0;
   int observations = 0;
   int degrees_of_freedom = 0;
-  double vtpv = 0.0;                 ///< screened
-  std::optional<double> exact_vtpv;  ///< of the rigorous adjustment
-  std::string exact_failure;         ///< why the rigorous adjustment failed, if it did
-  std::optional<FTest> test;         ///< against the finest, by the exact V'PV if there is one
+  double vtpv = 0.0;                     ///< screened
+  double variance_of_unit_weight = 0.0;  ///< screened V'PV / DF
+  double bic = 0.0;
+  double aic = 0.0;
+  /// F-test against the finest scheme (none: itself): of the screened V'PV in the ranking; of
+  /// a member of the confidence set, the set's own test (ConfidenceRule::test), by the exact
+  /// V'PV if there is one.
+  std::optional<FTest> against_finest;
+  bool rejected = false;                ///< H0 (the constraint holds) rejected at ALPHA
+  std::optional<double> exact_vtpv;     ///< the rigorous adjustment's V'PV, if re-adjusted
+  std::optional<int> exact_iterations;  ///< its Gauss-Newton iterations
+  std::string exact_failure;            ///< why the re-adjustment failed, if it did
 };
 
 /// Orders members by parsimony: fewer parameters first, then the smaller V'PV (`exact`: the
 /// exact one where there is one), then the search index.
-[[nodiscard]] bool more_parsimonious(const ConfidenceMember& a, const ConfidenceMember& b,
-                                     bool exact);
+[[nodiscard]] bool more_parsimonious(const SearchRow& a, const SearchRow& b, bool exact);
 
 /// The confidence set of an EXHAUSTIVE search (of its slice).
 struct ConfidenceSet {
@@ -99,7 +108,7 @@ struct ConfidenceSet {
   std::array<std::array<std::uint64_t, 6>, 9> letters{};
   /// The kParsimonious most parsimonious members (by screened V'PV among equal parameters),
   /// adjusted rigorously and ordered by more_parsimonious(exact); the first is the preferred.
-  std::vector<ConfidenceMember> parsimonious;
+  std::vector<SearchRow> parsimonious;
 };
 inline constexpr std::size_t kParsimonious = 20;
 
