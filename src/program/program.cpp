@@ -28,6 +28,7 @@
 #include "inertc/report/bluebook_writer.hpp"
 #include "inertc/report/geojson_writer.hpp"
 #include "inertc/report/html_report.hpp"
+#include "inertc/report/json_search.hpp"
 #include "inertc/report/json_writer.hpp"
 #include "inertc/report/kml_writer.hpp"
 #include "inertc/report/listing.hpp"
@@ -270,9 +271,7 @@ int shard(const Deck& deck, const AdjustmentRequest& request, std::ostream& out,
     err << "inertc: " << convergence_failure(deck, result) << '\n';
     return kExitAdjustmentFailed;
   }
-  const std::vector<double> stations(result.values.data(),
-                                     result.values.data() + result.unknowns.station_unknowns());
-  const AllocationScreen screen(deck, stations);
+  const AllocationScreen screen(deck, result);
   SearchRequest search;
   search.mode = SearchMode::Exhaustive;
   search.slice = shard_slice(request.shard, request.shards);

@@ -12,6 +12,7 @@
 #include "inertc/report/ellipse_outline.hpp"
 #include "inertc/report/format.hpp"
 #include "inertc/report/station_fields.hpp"
+#include "inertc/results/network_map.hpp"
 
 namespace inertc {
 

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "inertc/report/station_fields.hpp"
+#include "inertc/results/network_map.hpp"
 
 namespace inertc {
 

@@ -22,18 +22,17 @@
 #include <type_traits>
 #include <vector>
 
-#include "inertc/adjustment/accuracy.hpp"
-#include "inertc/adjustment/adjustment.hpp"
-#include "inertc/adjustment/correlations.hpp"
 #include "inertc/deck/deck.hpp"
 #include "inertc/report/json_stream.hpp"
-#include "inertc/results/run_results.hpp"
-#include "inertc/solve/ordering_report.hpp"
-#include "inertc/study/study.hpp"
 
 namespace inertc {
 
-using Json = nlohmann::ordered_json;
+struct AccuracyAnalysis;       // accuracy.hpp
+struct AdjustmentResult;       // adjustment.hpp
+struct OrderingReport;         // ordering_report.hpp
+struct ParameterCorrelations;  // correlations.hpp
+struct RunResults;             // run_results.hpp
+struct Study;                  // study.hpp
 
 /// The one null rule of every document: a number that is not finite (an unbounded ratio, a
 /// bound no test reached) is written as null, as is a member that has no value.

@@ -1,28 +1,34 @@
 #pragma once
 /// \file listing_quality.hpp
-/// The quality-control parts of the listing and the JSON: the checks before the adjustment
-/// (closures, forward against reverse, warnings; in section 1), the station error ellipses (in
-/// section 6), the relative ellipses of the lines (in section 9), and the one-page summary at
-/// the head of the listing. Pure functions of the deck and of what deck_checks.hpp,
+/// The quality-control parts of the listing (their JSON: json_quality.hpp): the checks before the
+/// adjustment (closures, forward against reverse, warnings; in section 1), the station error
+/// ellipses (in section 6), the relative ellipses of the lines (in section 9), and the one-page
+/// summary at the head of the listing. Pure functions of the deck and of what deck_checks.hpp,
 /// position_quality.hpp and geometry_notes.hpp computed.
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "inertc/adjustment/accuracy.hpp"
-#include "inertc/adjustment/adjustment.hpp"
-#include "inertc/adjustment/fgdc_accuracy.hpp"
+#include "inertc/adjustment/error_ellipse.hpp"
+#include "inertc/adjustment/fgcc.hpp"
 #include "inertc/adjustment/geometry_notes.hpp"
-#include "inertc/adjustment/position_quality.hpp"
+#include "inertc/adjustment/statistics.hpp"
 #include "inertc/deck/deck.hpp"
 #include "inertc/deck/deck_checks.hpp"
-#include "inertc/quality/data_snooping.hpp"
-#include "inertc/report/json_writer.hpp"
 #include "inertc/report/listing.hpp"
 #include "inertc/results/map_datum.hpp"
 
 namespace inertc {
+
+struct AccuracyAnalysis;  // accuracy.hpp
+struct AdjustmentResult;  // adjustment.hpp
+struct ConfidenceLevel;   // position_quality.hpp
+struct FgdcAccuracies;    // fgdc_accuracy.hpp
+struct RelativeQuality;   // position_quality.hpp
+struct RunResults;        // run_results.hpp
+struct SnoopingResult;    // data_snooping.hpp
+struct StationQuality;    // position_quality.hpp
 
 /// The checks before the adjustment: leg closures, the largest forward-reverse difference of
 /// each run (with every mark that differs by more than 1 m horizontally), the warnings.
@@ -62,6 +68,15 @@ struct SummarySuspect {
   std::string action;
 };
 
+/// The station with the largest confidence ellipse, as the summary prints it (a row of
+/// numbers, not the station's covariance).
+struct SummaryEllipse {
+  int ssn = 0;
+  ErrorEllipse confidence;    ///< at `probability`
+  double probability = 0.0;   ///< ConfidenceLevel::probability
+  bool a_posteriori = false;  ///< ConfidenceLevel::a_posteriori()
+};
+
 /// What the one-page summary at the head of the listing shows, each item with its section.
 struct QualitySummary {
   std::optional<ChiSquareTest> chi_square;  ///< section 5
@@ -81,9 +96,8 @@ struct QualitySummary {
   std::vector<std::string> geometry;              ///< section 5
   std::optional<AccuracySummary> accuracies;      ///< section 9
   std::vector<std::string> minimum_lines;         ///< the lines of the three minima, words
-  std::optional<StationQuality> largest_ellipse;  ///< section 6, by confidence semi-major axis
-  int largest_ellipse_ssn = 0;
-  std::vector<DeckWarning> warnings;  ///< section 1
+  std::optional<SummaryEllipse> largest_ellipse;  ///< section 6, by confidence semi-major axis
+  std::vector<DeckWarning> warnings;              ///< section 1
   /// Why no reading was searched for blunders, in words (SNOOP=OFF, or the tests not made);
   /// empty when the snooping ran.
   std::string suspects_not_searched;
@@ -113,27 +127,10 @@ struct QualitySummary {
                                                const SnoopingResult* snooping,
                                                const std::string& not_made, bool weights_estimated);
 
-struct RunResults;  // run_results.hpp
-
 /// The summary of a run's results (the call above, with the trial without the far readings).
 [[nodiscard]] QualitySummary summarize_quality(const Deck& deck, const RunResults& results);
 
 /// The summary's lines (without a section heading).
 void write_quality_summary(Listing& listing, const QualitySummary& summary);
-
-/// JSON: `error_ellipses` [{ssn, semi_major_m, semi_minor_m, azimuth_deg, semi_major_95_m,
-/// semi_minor_95_m, sd_up_m, up_95_m, confidence_semi_major_m, confidence_semi_minor_m,
-/// confidence_up_m, covariance_neu_m2 (3x3, rows north, east, up)}]: the `_95_` members at 95 %,
-/// the `confidence_` ones at CONFIDENCE, both with the variance of ELLIPSES=.
-[[nodiscard]] Json error_ellipses_json(const std::vector<StationQuality>& stations);
-/// JSON: `relative_ellipses` [{from, to, semi_major_m, semi_minor_m, azimuth_deg,
-/// semi_major_95_m, semi_minor_95_m, sd_up_m, up_95_m}].
-[[nodiscard]] Json relative_ellipses_json(const std::vector<RelativeQuality>& lines);
-/// JSON: `closures` [{leg, ssn, deck_line, sequence, north_m, east_m, up_m, length_m, ppm}].
-[[nodiscard]] Json closures_json(const DeckChecks& checks);
-/// JSON: `run_comparisons` [{run, forward_leg, reverse_leg, ssn, north_m, east_m, up_m}].
-[[nodiscard]] Json run_comparisons_json(const DeckChecks& checks);
-/// JSON: top-level `warnings` [{kind, deck_line, sequence, ssn, message}].
-[[nodiscard]] Json warnings_json(const std::vector<DeckWarning>& warnings);
 
 }  // namespace inertc

@@ -11,9 +11,9 @@
 #include <variant>
 #include <vector>
 
-#include "inertc/results/network_map.hpp"
-
 namespace inertc {
+
+struct MapStation;  // network_map.hpp
 
 struct StationField {
   const char* name = "";  ///< CSV column, GeoJSON property and KML data name, with its unit
