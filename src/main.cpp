@@ -14,6 +14,7 @@
 
 #include "inertc/program/invocation.hpp"
 #include "inertc/program/program.hpp"
+#include "inertc/solve/threads.hpp"
 
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv, argv + argc);
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   using namespace std::chrono;
   env.now_utc_seconds = duration_cast<seconds>(system_clock::now().time_since_epoch()).count();
   env.standard_error_is_terminal = isatty(STDERR_FILENO) != 0;
+  env.processors = inertc::affinity_processors();
 
   const auto parsed = inertc::parse_command_line(args, env);
   if (const auto* outcome = std::get_if<inertc::UsageOutcome>(&parsed)) {
@@ -31,7 +33,7 @@ int main(int argc, char** argv) {
     return outcome->exit_status;
   }
   const auto& invocation = std::get<inertc::Invocation>(parsed);
-  inertc::configure_process(invocation.threads);
+  inertc::configure_process();
   try {
     return inertc::run_invocation(invocation, std::cin, std::cout, std::cerr);
   } catch (const std::exception& e) {

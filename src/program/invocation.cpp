@@ -14,6 +14,7 @@
 #include "inertc/deck/version.hpp"
 #include "inertc/report/output_file.hpp"
 #include "inertc/simulator/error_model.hpp"
+#include "inertc/solve/threads.hpp"
 #include "inertc/study/allocation_search.hpp"
 
 namespace inertc {
@@ -189,7 +190,14 @@ std::variant<Invocation, UsageOutcome> parse_command_line(const std::vector<std:
     return usage_outcome(app, e, "inertc");
   }
   if (deck_path == kStandardStream) deck_path.clear();
-  if (threads_option->count() > 0) run.threads = threads;
+  // The one thread count of the run, resolved here and handed down to every pool.
+  if (threads_option->count() > 0) {
+    request.threads = threads;
+  } else {
+    const auto omp = env.variables.find("OMP_NUM_THREADS");
+    request.threads = available_threads(omp == env.variables.end() ? nullptr : omp->second.c_str(),
+                                        env.processors);
+  }
   if (!plots.dir.empty() && !timeout_error.empty()) return usage_error(timeout_error + '\n');
   // CLI11's Range lets NaN through (every comparison with it is false).
   if (alpha_option->count() > 0 &&

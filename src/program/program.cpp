@@ -276,6 +276,7 @@ int shard(const Deck& deck, const AdjustmentRequest& request, std::ostream& out,
   search.mode = SearchMode::Exhaustive;
   search.slice = shard_slice(request.shard, request.shards);
   search.exact = 0;
+  search.threads = request.threads;
   report_phase(request.progress, "screening shard " + std::to_string(request.shard) + " of " +
                                      std::to_string(request.shards));
   out << shard_table(run_allocation_search(deck, screen, search));
@@ -502,17 +503,14 @@ PlotsRequest plots_from_environment(const char* path, const char* gnuplot, const
   return plots;
 }
 
-void configure_process(std::optional<unsigned> threads) {
-  // --threads N is OMP_NUM_THREADS=N for this process, set before any pool starts; OpenMP's own
-  // teams read the variable at load, and inertc runs them on one thread anyway (below).
-  if (threads) setenv("OMP_NUM_THREADS", std::to_string(*threads).c_str(), 1);
+void configure_process() {
   // One OpenMP thread for CHOLMOD and OpenBLAS whatever the thread setting: their kernels' sums
   // run in an order that depends on the team (OpenBLAS's parallel potrf blocks by it), so that
   // V'PV of data/arizona-study.dat changed in its 13th digit, and 15,014 JSON numbers and 53
-  // listing lines with it, between 1 and 2 threads. The setting (available_threads) goes to
-  // inertc's own pools, whose tasks are independent and gathered in a fixed order. libgomp's
-  // idle threads also spin: on a loaded machine that cost 17 times the processor time of a
-  // one-thread run of a 32 x 32 grid (README: speed, memory and threads).
+  // listing lines with it, between 1 and 2 threads. The thread count (AdjustmentRequest::threads)
+  // goes to inertc's own pools, whose tasks are independent and gathered in a fixed order.
+  // libgomp's idle threads also spin: on a loaded machine that cost 17 times the processor time of
+  // a one-thread run of a 32 x 32 grid (README: speed, memory and threads).
   use_one_solver_thread();
   // glibc gives a freed block above its mmap threshold back to the kernel, so every
   // factorisation, selected inverse and block of solves faulted its pages in and had them zeroed
@@ -550,7 +548,7 @@ int run_deck_reporting(std::string_view text, const AdjustmentRequest& request, 
     if (request.shards > 0) return shard(read, request, out, err);
     if (request.plan) {
       report_phase(request.progress, "planning the survey (--plan)");
-      const PlannedSurvey run = plan_survey(read, *request.plan);
+      const PlannedSurvey run = plan_survey(read, *request.plan, request.threads);
       return write_outputs(run.deck, text, run.results, request, when, out, err);
     }
     // The checks see the deck as read; the adjustment leaves out the stations no leg reads
@@ -558,7 +556,8 @@ int run_deck_reporting(std::string_view text, const AdjustmentRequest& request, 
     report_phase(request.progress, "checking the deck (section 2)");
     DeckChecks checks = check_deck(read, deck_check_options(read));
     const Deck deck = without_unobserved_stations(read);
-    RunResults results = compute_results(deck, std::move(checks), request.progress);
+    RunResults results = compute_results(
+        deck, std::move(checks), {.progress = request.progress, .threads = request.threads});
     add_projection(results, results.printed_deck ? *results.printed_deck : deck, request.crs);
     return write_outputs(deck, text, results, request, when, out, err);
   } catch (const DeckError& e) {

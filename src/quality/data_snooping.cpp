@@ -105,7 +105,7 @@ int suspect_limit(const Options& options, int tested) {
 }
 
 SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const VarianceModel& model,
-                     SnoopRounds rounds, const ProgressSink& progress) {
+                     SnoopRounds rounds, const ProgressSink& progress, unsigned threads) {
   SnoopingResult out;
   out.all_readings = summary_of(result);
   report_phase(progress, "reading tests: the cofactors of every reading's blunder test");
@@ -137,7 +137,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   Deck base_deck = deck;
   Deck current_deck = deck;
   std::optional<RemovalUpdate> update;
-  if (rounds == SnoopRounds::Updated) update.emplace(deck, result, *cofactors, model);
+  if (rounds == SnoopRounds::Updated) update.emplace(deck, result, *cofactors, model, threads);
   std::optional<RemovalUpdate::Prediction> predicted;
   ReadingTests later;
   const ReadingTests* tests = &out.tests;
@@ -171,7 +171,8 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   const auto retest = [&] {
     update.reset();
     cofactors = std::make_unique<Cofactors>(reading_cofactors(*base));
-    if (rounds == SnoopRounds::Updated) update.emplace(base_deck, *base, *cofactors, model);
+    if (rounds == SnoopRounds::Updated)
+      update.emplace(base_deck, *base, *cofactors, model, threads);
     later = test_readings(base_deck, *base, *cofactors, levels);
     tests = &later;
     tests_current = true;

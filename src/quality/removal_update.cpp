@@ -41,13 +41,13 @@ bool same_row(const Observation& a, double wa, const Observation& b, double wb) 
          a.model == b.model && wa == wb;
 }
 
-// Calls work(i) for i in [0, count), on the processor's threads when there are enough readings
-// to be worth them (a snooping round of a 70 x 70 grid tests 19,600).
+// Calls work(i) for i in [0, count), on up to `threads` threads (0: available_threads()) when
+// there are enough readings to be worth them (a snooping round of a 70 x 70 grid tests 19,600).
 template <typename Work>
-void for_each_reading(std::size_t count, Work&& work) {
+void for_each_reading(std::size_t count, unsigned threads_asked, Work&& work) {
   constexpr std::size_t kPerThread = 1000;
-  const std::size_t threads =
-      std::min<std::size_t>({available_threads(), std::max<std::size_t>(1, count / kPerThread), 8});
+  const std::size_t threads = std::min<std::size_t>(
+      {pool_size(threads_asked, count), std::max<std::size_t>(1, count / kPerThread), 8});
   if (threads == 1) {
     for (std::size_t i = 0; i < count; ++i) work(i);
     return;
@@ -77,8 +77,8 @@ void for_each_reading(std::size_t count, Work&& work) {
 class RemovalUpdate::Impl {
  public:
   Impl(const Deck& deck, const AdjustmentResult& base, const Cofactors& cofactors,
-       const VarianceModel& model)
-      : deck_(deck), base_(base), cofactors_(cofactors), model_(model) {
+       const VarianceModel& model, unsigned threads)
+      : deck_(deck), base_(base), cofactors_(cofactors), model_(model), threads_(threads) {
     rows_ = system_at_solution(base).rows;
     // The gradient A'PV at the solution: zero to within CONVERGE, kept so that the prediction
     // of an unchanged model is the solution itself.
@@ -240,7 +240,7 @@ class RemovalUpdate::Impl {
       }
       out.tests.readings[i] = test_reading(without, layouts[i], obs, evidence, tested, levels);
     };
-    for_each_reading(layouts.size(), test_one);
+    for_each_reading(layouts.size(), threads_, test_one);
     return out;
   }
 
@@ -446,6 +446,7 @@ class RemovalUpdate::Impl {
   const AdjustmentResult& base_;
   const Cofactors& cofactors_;
   const VarianceModel& model_;
+  unsigned threads_ = 0;  // of the predicted tests (0: available_threads())
   std::vector<LinearisedRow> rows_;
   Eigen::VectorXd gradient_;
   mutable std::optional<Eigen::VectorXd> q_gradient_;         // Q gradient_, at the first round
@@ -469,8 +470,9 @@ class RemovalUpdate::Impl {
 };
 
 RemovalUpdate::RemovalUpdate(const Deck& deck, const AdjustmentResult& base,
-                             const Cofactors& cofactors, const VarianceModel& model)
-    : impl_(std::make_unique<Impl>(deck, base, cofactors, model)) {}
+                             const Cofactors& cofactors, const VarianceModel& model,
+                             unsigned threads)
+    : impl_(std::make_unique<Impl>(deck, base, cofactors, model, threads)) {}
 RemovalUpdate::RemovalUpdate(RemovalUpdate&&) noexcept = default;
 RemovalUpdate& RemovalUpdate::operator=(RemovalUpdate&&) noexcept = default;
 RemovalUpdate::~RemovalUpdate() = default;

@@ -76,12 +76,14 @@ double predicted_probability(const AccuracyAnalysis& accuracy, double a) {
   return p;
 }
 
-SimulatedSurvey simulate_one(const Deck& planned, const PlanRequest& request, std::uint64_t seed) {
+SimulatedSurvey simulate_one(const Deck& planned, const PlanRequest& request, std::uint64_t seed,
+                             unsigned threads) {
   SimulatedSurvey s;
   s.seed = seed;
   try {
     const Deck flown = simulated_readings(planned, request.errors, seed);
-    const RunResults r = compute_results(flown);
+    const RunResults r =
+        compute_results(flown, check_deck(flown, deck_check_options(flown)), {.threads = threads});
     s.adjusted = true;
     s.converged = r.adjustment.converged;
     s.variance_of_unit_weight = r.adjustment.variance_of_unit_weight;
@@ -166,15 +168,16 @@ Deck simulated_readings(const Deck& planned, const ErrorModel& errors, std::uint
   return deck;
 }
 
-PlannedSurvey plan_survey(const Deck& deck, const PlanRequest& request) {
+PlannedSurvey plan_survey(const Deck& deck, const PlanRequest& request, unsigned threads) {
   SurveyPlan plan;
   plan.readings_given = readings_have_coordinates(deck.network);
   PlannedSurvey run{plan.readings_given ? deck : noise_free_readings(deck), {}};
-  run.results = compute_results(run.deck);
+  run.results = compute_results(run.deck, check_deck(run.deck, deck_check_options(run.deck)),
+                                {.threads = threads});
   plan.error_model = request.errors.name;
   for (int k = 0; k < request.simulations; ++k)
     plan.simulations.push_back(
-        simulate_one(run.deck, request, request.seed + static_cast<std::uint64_t>(k)));
+        simulate_one(run.deck, request, request.seed + static_cast<std::uint64_t>(k), threads));
   for (FgccOrder order : {FgccOrder::First, FgccOrder::SecondClassI, FgccOrder::SecondClassII,
                           FgccOrder::ThirdClassI, FgccOrder::ThirdClassII}) {
     ClassReached c;

@@ -153,8 +153,8 @@ RunResults compute_results(const Deck& deck) {
   return compute_results(deck, check_deck(deck, deck_check_options(deck)));
 }
 
-RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSink& progress,
-                           CofactorCounters* counters) {
+RunResults compute_results(const Deck& deck, DeckChecks checks, const ComputeOptions& options) {
+  const ProgressSink& progress = options.progress;
   RunResults r;
   r.checks = std::move(checks);
   // With VCE= the adjustment with the estimated weights replaces this one before the reading
@@ -164,7 +164,7 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSi
   const AdjustmentOptions main_options{
       .covariance_cliques = listing_cliques(deck.options.vce == VarianceGrouping::Off),
       .progress = progress,
-      .cofactor_counters = counters};
+      .cofactor_counters = options.counters};
   r.adjustment = adjust(deck, main_options);
   std::optional<Deck> without_far;  // the deck as read without the far readings kept out
   if (!r.adjustment.converged) {
@@ -200,7 +200,8 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSi
     r.robust = Computed<RobustResult>::left_out(
         "not made: the adjustment did not converge (section 4 says why)");
   } else {
-    SnoopingResult s = snoop(adjusted, r.adjustment, model, SnoopRounds::Updated, progress);
+    SnoopingResult s =
+        snoop(adjusted, r.adjustment, model, SnoopRounds::Updated, progress, options.threads);
     if (r.without_far_readings && r.without_far_readings->adopted &&
         deck.options.snoop != SnoopMode::Off)
       name_far_readings_first(s, *r.without_far_readings, r.adjustment.a_priori_variance);
@@ -255,7 +256,7 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSi
         "not run: the main adjustment did not converge (section 4 says why)");
   else {
     report_phase(progress, "allocation study: " + std::to_string(deck.study.size()) + " schemes");
-    r.study = Computed<Study>::made(run_study(printed));
+    r.study = Computed<Study>::made(run_study(printed, options.threads));
   }
   if (!deck.search) {
     r.search = Computed<AllocationSearch>::left_out("no *ST*SEARCH or *ST*EXHAUSTIVE record");
@@ -265,6 +266,7 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ProgressSi
   } else {
     SearchRequest asked;
     asked.mode = *deck.search;
+    asked.threads = options.threads;
     report_phase(progress, std::string("allocation search (*ST*") +
                                (asked.mode == SearchMode::Exhaustive ? "EXHAUSTIVE" : "SEARCH") +
                                ")");

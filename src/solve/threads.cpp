@@ -28,14 +28,18 @@ unsigned available_threads(const char* omp_num_threads, unsigned processors) {
   return processors > 0 ? processors : 1;
 }
 
-unsigned available_threads() {
+unsigned affinity_processors() {
   unsigned processors = 0;
   cpu_set_t set;
   CPU_ZERO(&set);
   if (sched_getaffinity(0, sizeof set, &set) == 0)
     processors = static_cast<unsigned>(CPU_COUNT(&set));
   if (processors == 0) processors = std::thread::hardware_concurrency();
-  return available_threads(std::getenv("OMP_NUM_THREADS"), processors);
+  return processors;
+}
+
+unsigned available_threads() {
+  return available_threads(std::getenv("OMP_NUM_THREADS"), affinity_processors());
 }
 
 unsigned pool_size(unsigned threads, std::uint64_t work) {

@@ -67,7 +67,7 @@ TEST_CASE("A --json run computes the accuracy analysis and the correlations once
 
   CofactorCounters counted;
   const RunResults results =
-      compute_results(deck, check_deck(deck, deck_check_options(deck)), {}, &counted);
+      compute_results(deck, check_deck(deck, deck_check_options(deck)), {.counters = &counted});
   const CofactorCounters computed = counted;
   CHECK(computed.factorisations == 1);
   // One block per line (its 4x4 covariance), one per parameter set, one per station (its 3x3
@@ -154,4 +154,26 @@ TEST_CASE("With SNOOP=REMOVE the study is of the deck without the suspects' card
     CHECK(without.degrees_of_freedom == with.degrees_of_freedom - 3 * suspects);
     CHECK(without.vtpv < with.vtpv);
   }
+}
+
+TEST_CASE("The thread count goes down to the study's pool, and no result depends on it",
+          "[results][threads]") {
+  // CTest runs every test with OMP_NUM_THREADS=1: a study on 2 threads has its count from
+  // ComputeOptions, not from the environment.
+  Deck deck = read_deck(read_file(std::string(INERTC_DATA_DIR) + "/arizona-study.dat"));
+  REQUIRE(deck.study.size() >= 2);
+  const DeckChecks checks = check_deck(deck, deck_check_options(deck));
+  const RunResults one = compute_results(deck, checks, {.threads = 1});
+  const RunResults two = compute_results(deck, checks, {.threads = 2});
+  REQUIRE(one.study.has_value());
+  REQUIRE(two.study.has_value());
+  CHECK(one.study->threads == 1);
+  CHECK(two.study->threads == 2);
+  REQUIRE(one.study->rows.size() == two.study->rows.size());
+  for (std::size_t i = 0; i < one.study->rows.size(); ++i) {
+    INFO(one.study->rows[i].code);
+    CHECK(one.study->rows[i].failed == two.study->rows[i].failed);
+    CHECK(one.study->rows[i].vtpv == two.study->rows[i].vtpv);  // the same sums, bit for bit
+  }
+  CHECK(one.adjustment.vtpv == two.adjustment.vtpv);
 }

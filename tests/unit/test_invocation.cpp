@@ -97,8 +97,8 @@ TEST_CASE("parse_command_line: every option of --help, with the values the READM
     CHECK(run.request.plots.gnuplot == "gnuplot");  // default: gnuplot (on PATH)
     CHECK_FALSE(run.request.plan.has_value());
     CHECK(run.request.shards == 0);
-    CHECK_FALSE(run.threads.has_value());
-    CHECK_FALSE(run.progress);  // standard error is no terminal here
+    CHECK(run.request.threads == 1u);  // no --threads, no OMP_NUM_THREADS, processors unknown
+    CHECK_FALSE(run.progress);         // standard error is no terminal here
     CHECK(run.when.utc_seconds == 129600);
     CHECK_FALSE(run.when.reproducible);
   }
@@ -176,8 +176,15 @@ TEST_CASE("parse_command_line: every option of --help, with the values the READM
     require_usage_error({"--plan", "--errors", "wild", "d"}, "--errors");
   }
   cover("--threads");
-  SECTION("--threads N: for configure_process; 0 is no thread count") {
-    CHECK(run_of({"--threads", "3", "d"}).threads == 3u);
+  SECTION("--threads N, else OMP_NUM_THREADS, else the processors: one count for the pools") {
+    Environment env = quiet_environment();
+    env.processors = 7;
+    CHECK(run_of({"d"}, env).request.threads == 7u);
+    env.variables["OMP_NUM_THREADS"] = "5,2";  // the outer team's: the first number
+    CHECK(run_of({"d"}, env).request.threads == 5u);
+    CHECK(run_of({"--threads", "3", "d"}, env).request.threads == 3u);
+    env.variables["OMP_NUM_THREADS"] = "many";  // not a count: the processors
+    CHECK(run_of({"d"}, env).request.threads == 7u);
     require_usage_error({"--threads", "0", "d"}, "--threads");
   }
   cover("--progress");

@@ -27,15 +27,18 @@ namespace inertc {
 /// absent name is unset), the clock and whether standard error is a terminal.
 struct Environment {
   /// PATH and INERTC_GNUPLOT (the gnuplot of --plots), INERTC_GNUPLOT_TIMEOUT,
-  /// SOURCE_DATE_EPOCH: kEnvironmentVariables. Others are not looked at.
+  /// SOURCE_DATE_EPOCH, OMP_NUM_THREADS: kEnvironmentVariables. Others are not looked at.
   std::map<std::string, std::string> variables;
+  /// The processors of the CPU affinity (affinity_processors() in threads.hpp): the threads
+  /// without --threads or OMP_NUM_THREADS; 0 when unknown (then 1).
+  unsigned processors = 0;
   std::int64_t now_utc_seconds = 0;         ///< the page headings' time without SOURCE_DATE_EPOCH
   bool standard_error_is_terminal = false;  ///< then the phases are shown without --progress
 };
 
 /// The variables parse_command_line reads, for main() to copy out of its environment.
 inline constexpr const char* kEnvironmentVariables[] = {
-    "PATH", "INERTC_GNUPLOT", "INERTC_GNUPLOT_TIMEOUT", "SOURCE_DATE_EPOCH"};
+    "PATH", "INERTC_GNUPLOT", "INERTC_GNUPLOT_TIMEOUT", "SOURCE_DATE_EPOCH", "OMP_NUM_THREADS"};
 
 /// What inertc reads: a deck (checked, adjusted, planned or screened by shard, as `request`
 /// says), or the tables of --compare.
@@ -48,12 +51,12 @@ struct Invocation {
   std::vector<std::string> tables;  ///< --compare TABLE..., as given (- is standard input)
   double alpha = 0.05;              ///< --alpha, with --compare only
   /// The deck's options; its `plots` with PATH, INERTC_GNUPLOT and INERTC_GNUPLOT_TIMEOUT, its
-  /// `progress` empty (run_invocation sets it from `progress`, on the stream it writes to).
+  /// `progress` empty (run_invocation sets it from `progress`, on the stream it writes to), its
+  /// `threads` --threads N, else available_threads(OMP_NUM_THREADS, processors): never 0.
   AdjustmentRequest request;
   /// The phases on standard error: --progress, or a terminal there without --quiet.
   bool progress = false;
-  std::optional<unsigned> threads;  ///< --threads N, for configure_process
-  RunTime when;                     ///< from SOURCE_DATE_EPOCH, else the clock
+  RunTime when;  ///< from SOURCE_DATE_EPOCH, else the clock
 };
 
 /// The command line `args` (args[0] the program's name as invoked, which the help's usage line

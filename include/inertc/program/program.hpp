@@ -132,6 +132,11 @@ struct AdjustmentRequest {
   int shards = 0;
   /// --progress: where the run's phases are reported (progress_printer()); empty: nowhere.
   ProgressSink progress;
+  /// The threads of inertc's own pools: the study, the allocation search and each --shard, the
+  /// snooping's tests and --plan's simulated surveys' (--threads N, else OMP_NUM_THREADS, else
+  /// the processors of the CPU affinity, as parse_command_line resolves it); 0:
+  /// available_threads(). None of them changes a result.
+  unsigned threads = 0;
 };
 
 /// The receiver of --progress: writes each phase to `err` as one line, "inertc:   12.3 s
@@ -145,12 +150,12 @@ struct AdjustmentRequest {
 [[nodiscard]] bool file_on_standard_output(const AdjustmentRequest& request);
 
 /// The process-wide settings, made once by main() before anything runs (and by the benchmarks,
-/// to run as inertc runs): `threads` (--threads N) as OMP_NUM_THREADS=N, the one thread setting
-/// of inertc's pools (available_threads in threads.hpp); one solver thread on the calling thread
-/// (use_one_solver_thread); a heap that keeps freed blocks of up to 32 MiB for the next
-/// factorisation instead of handing them back to the kernel; and transparent huge pages for
-/// CHOLMOD's large blocks (use_huge_pages). None of them changes a result.
-void configure_process(std::optional<unsigned> threads = std::nullopt);
+/// to run as inertc runs): one solver thread on the calling thread (use_one_solver_thread); a
+/// heap that keeps freed blocks of up to 32 MiB for the next factorisation instead of handing
+/// them back to the kernel; and transparent huge pages for CHOLMOD's large blocks
+/// (use_huge_pages). None of them changes a result. The threads of inertc's own pools are not
+/// among them: they go down with the request (AdjustmentRequest::threads).
+void configure_process();
 
 /// Reads the deck `text`, then checks or adjusts it as `request` says: the listing goes to
 /// `out`, messages to `err`. A deck with errors or an adjustment that fails writes nothing to

@@ -97,11 +97,12 @@ enum class SnoopRounds {
 
 /// Snoops `deck`, whose adjustment (Full detail, with the variance model `model`) is `result`.
 /// With Options::snoop == SnoopMode::Off only the tests and reliability of `result` are made.
-/// `progress` hears the tests, the reliability and each round begin (progress.hpp).
+/// `progress` hears the tests, the reliability and each round begin (progress.hpp). The
+/// rounds' predicted tests run on up to `threads` threads (0: available_threads()).
 [[nodiscard]] SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result,
                                    const VarianceModel& model = {},
                                    SnoopRounds rounds = SnoopRounds::Updated,
-                                   const ProgressSink& progress = {});
+                                   const ProgressSink& progress = {}, unsigned threads = 0);
 
 /// The suspect that the test `test` names in round `round` at `levels`, with the a-priori
 /// variance of unit weight `variance` and `tested` readings in the list (for its family-wise

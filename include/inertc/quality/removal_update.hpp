@@ -39,8 +39,9 @@ namespace inertc {
 class RemovalUpdate {
  public:
   /// `base` is the adjustment of `deck` with `model`; `cofactors` its Q (reading_cofactors()).
+  /// The predicted tests run on up to `threads` threads (0: available_threads()).
   RemovalUpdate(const Deck& deck, const AdjustmentResult& base, const Cofactors& cofactors,
-                const VarianceModel& model);
+                const VarianceModel& model, unsigned threads = 0);
   RemovalUpdate(RemovalUpdate&&) noexcept;
   RemovalUpdate& operator=(RemovalUpdate&&) noexcept;
   ~RemovalUpdate();

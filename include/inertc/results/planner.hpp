@@ -32,7 +32,9 @@ struct PlannedSurvey {
 
 /// Plans the deck as `request` says. Throws AdjustmentError when the design itself cannot be
 /// adjusted (a datum defect, an undetermined parameter): such a survey cannot be flown as
-/// planned, and the message says why.
-[[nodiscard]] PlannedSurvey plan_survey(const Deck& deck, const PlanRequest& request);
+/// planned, and the message says why. The pools of each adjustment's analyses (the study, the
+/// snooping's tests) run on up to `threads` threads (0: available_threads()).
+[[nodiscard]] PlannedSurvey plan_survey(const Deck& deck, const PlanRequest& request,
+                                        unsigned threads = 0);
 
 }  // namespace inertc

@@ -165,15 +165,23 @@ struct RunResults {
 /// not converge still gives results (its listing says why); the analyses that need a
 /// solution (the study) are then left out with that reason.
 [[nodiscard]] RunResults compute_results(const Deck& deck);
+/// How compute_results() runs; none of it changes a result.
+struct ComputeOptions {
+  /// Hears each phase begin: the main adjustment's (AdjustmentOptions::progress), the variance
+  /// components, the snooping's (snoop()), the accuracies, the study and the search.
+  ProgressSink progress = {};
+  /// The threads of the study, the allocation search and the snooping's tests (--threads);
+  /// 0: available_threads().
+  unsigned threads = 0;
+  /// When given, counts what the main adjustment's cofactors are asked for
+  /// (AdjustmentOptions::cofactor_counters); it must outlive the results.
+  CofactorCounters* counters = nullptr;
+};
+
 /// The same with the checks made on the deck as read (`deck` is then the deck without its
 /// unobserved stations, without_unobserved_stations()).
-/// `progress` hears each phase begin: the main adjustment's (AdjustmentOptions::progress),
-/// the variance components, the snooping's (snoop()), the accuracies, the study and the search.
-/// `counters`, when given, counts what the main adjustment's cofactors are asked for
-/// (AdjustmentOptions::cofactor_counters); it must outlive the results.
 [[nodiscard]] RunResults compute_results(const Deck& deck, DeckChecks checks,
-                                         const ProgressSink& progress = {},
-                                         CofactorCounters* counters = nullptr);
+                                         const ComputeOptions& options = {});
 
 /// Sets `results.projected`: the adjusted stations of `results.network` projected into `crs`
 /// ("EPSG:NNNN") from the deck's datum; nothing for an empty `crs`. Throws MapDatumError.

@@ -10,10 +10,16 @@
 
 namespace inertc {
 
-/// The first number of OMP_NUM_THREADS when it is a whole number > 0, else the processors this
-/// process may run on (sched_getaffinity: under `taskset -c 0,1` or a Slurm
-/// `--cpus-per-task=2`, 2, where std::thread::hardware_concurrency() says the whole node's).
-/// At least 1.
+/// The processors this process may run on (sched_getaffinity: under `taskset -c 0,1` or a
+/// Slurm `--cpus-per-task=2`, 2, where std::thread::hardware_concurrency() says the whole
+/// node's); std::thread::hardware_concurrency() when the affinity cannot be read; 0 when
+/// neither is known.
+[[nodiscard]] unsigned affinity_processors();
+
+/// The first number of OMP_NUM_THREADS when it is a whole number > 0, else
+/// affinity_processors(); at least 1. The default of a pool asked for 0 threads: a library
+/// caller's. inertc itself resolves its count once, from --threads or this (parse_command_line),
+/// and hands it down to every pool.
 [[nodiscard]] unsigned available_threads();
 
 /// The same from the given OMP_NUM_THREADS text (null: unset) and processor count, for tests.

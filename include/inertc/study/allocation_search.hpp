@@ -141,8 +141,8 @@ class AllocationScreen {
 
 /// The confidence set's rule for a deck (confidence_set.hpp): the finest scheme's rigorous
 /// V'PV and DF, and the screen's error from the rigorous adjustments of the six one-letter
-/// and random probes (allowed_screen_error), run on `threads` threads (0: all cores). None, with
-/// the reason in `failure`, when the finest scheme's rigorous adjustment fails.
+/// and random probes (allowed_screen_error), run on `threads` threads (0: available_threads()).
+/// None, with the reason in `failure`, when the finest scheme's rigorous adjustment fails.
 [[nodiscard]] std::optional<ConfidenceRule> make_confidence_rule(const Deck& deck,
                                                                  const AllocationScreen& screen,
                                                                  double alpha, unsigned threads,
@@ -193,7 +193,7 @@ struct SearchRequest {
   SearchSlice slice;      ///< EXHAUSTIVE only
   std::size_t keep = 20;  ///< EXHAUSTIVE: rows of the ranking kept
   std::size_t exact = 5;  ///< rows re-adjusted rigorously (the best first)
-  unsigned threads = 0;   ///< EXHAUSTIVE: screening threads (0: all cores)
+  unsigned threads = 0;   ///< EXHAUSTIVE: screening threads (0: available_threads())
   /// EXHAUSTIVE: also the confidence set (rigorous adjustments of the finest, the probes of
   /// allowed_screen_error, the schemes the screen leaves undecided and the most parsimonious
   /// members, whatever `exact` says).

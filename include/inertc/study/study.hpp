@@ -71,7 +71,7 @@ struct Study {
 
 /// Adjusts the deck under each of its `*ST*` schemes (a copy of the deck with the scheme's
 /// allocation; the deck's `*PW*` records are kept only if every parameter they name exists in
-/// the scheme), on `threads` threads (0: all cores), and analyses the results with
+/// the scheme), on `threads` threads (0: available_threads()), and analyses the results with
 /// is_constraint_of. A scheme whose adjustment fails is a failed row, with the reason.
 [[nodiscard]] Study run_study(const Deck& deck, unsigned threads = 0);
 
