@@ -21,11 +21,9 @@ Json row_json(const SearchRow& row) {
   j["variance_of_unit_weight"] = row.variance_of_unit_weight;
   j["bic"] = row.bic;
   j["aic"] = row.aic;
-  j["f_probability"] = nullptr;
-  if (row.against_finest) j["f_probability"] = row.against_finest->probability;
+  j["f_probability"] = row.against_finest ? Json(row.against_finest->probability) : Json(nullptr);
   j["rejected"] = row.rejected;
-  j["exact_vtpv"] = nullptr;
-  if (row.exact_vtpv) j["exact_vtpv"] = *row.exact_vtpv;
+  j["exact_vtpv"] = value_or_null(row.exact_vtpv);
   if (!row.exact_failure.empty()) j["exact_failure"] = row.exact_failure;
   return j;
 }
@@ -36,8 +34,7 @@ Json confidence_set_json(const ConfidenceSet& set) {
   Json j;
   j["alpha"] = set.rule.alpha;
   j["count"] = set.count;
-  j["preferred"] = nullptr;
-  if (!set.parsimonious.empty()) j["preferred"] = set.parsimonious.front().code;
+  j["preferred"] = !set.parsimonious.empty() ? Json(set.parsimonious.front().code) : Json(nullptr);
   j["schemes"] = Json::array();
   const std::size_t listed = std::min<std::size_t>(set.members.size(), kConfidenceSchemesListed);
   for (std::size_t i = 0; i < listed; ++i)
@@ -58,8 +55,7 @@ Json confidence_set_json(const ConfidenceSet& set) {
     row["parameters"] = m.parameters;
     row["df"] = m.degrees_of_freedom;
     row["vtpv"] = m.vtpv;
-    row["exact_vtpv"] = nullptr;
-    if (m.exact_vtpv) row["exact_vtpv"] = *m.exact_vtpv;
+    row["exact_vtpv"] = value_or_null(m.exact_vtpv);
     row["f"] = nullptr;
     row["f_probability"] = nullptr;
     if (m.against_finest) {
@@ -83,22 +79,18 @@ Json search_json(const AllocationSearch& search) {
   j["mode"] = to_string(search.mode);
   j["schemes_screened"] = search.schemes_screened;
   j["singular"] = search.singular;
-  j["best"] = nullptr;
-  if (search.best) j["best"] = search.ranking[*search.best].code;
+  j["best"] = search.best ? Json(search.ranking[*search.best].code) : Json(nullptr);
   j["finest"] = row_json(search.finest);
   j["ranking"] = Json::array();
   for (const SearchRow& row : search.ranking) j["ranking"].push_back(row_json(row));
   j["indistinguishable"] = search.indistinguishable;
-  j["bic_choice"] = nullptr;
-  if (search.bic_choice) j["bic_choice"] = *search.bic_choice;
-  j["aic_choice"] = nullptr;
-  if (search.aic_choice) j["aic_choice"] = *search.aic_choice;
+  j["bic_choice"] = value_or_null(search.bic_choice);
+  j["aic_choice"] = value_or_null(search.aic_choice);
   j["alpha"] = search.alpha;
   j["first"] = search.slice.first;
   j["last"] = search.slice.last;
   if (search.mode == SearchMode::Search) {
-    j["best_in_confidence_set"] = nullptr;
-    if (search.best_in_confidence_set) j["best_in_confidence_set"] = *search.best_in_confidence_set;
+    j["best_in_confidence_set"] = value_or_null(search.best_in_confidence_set);
     j["best_f_test"] = nullptr;
     if (search.best_test) {
       j["best_f_test"] = {{"statistic", search.best_test->statistic},
@@ -109,8 +101,8 @@ Json search_json(const AllocationSearch& search) {
     }
   }
   if (search.mode == SearchMode::Exhaustive) {
-    j["confidence_set"] = nullptr;
-    if (search.confidence_set) j["confidence_set"] = confidence_set_json(*search.confidence_set);
+    j["confidence_set"] =
+        search.confidence_set ? Json(confidence_set_json(*search.confidence_set)) : Json(nullptr);
     if (!search.confidence_set_failure.empty())
       j["confidence_set_failure"] = search.confidence_set_failure;
   }

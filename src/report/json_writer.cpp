@@ -176,10 +176,8 @@ Json scheme_json(const StudyRow& r) {
   j["scheme"] = r.code;
   j["degrees_of_freedom"] = r.degrees_of_freedom;
   j["vtpv"] = r.vtpv;
-  j["variance_of_unit_weight"] = nullptr;
-  if (r.variance_of_unit_weight) j["variance_of_unit_weight"] = *r.variance_of_unit_weight;
-  j["chi_square_accepted"] = nullptr;
-  if (r.chi_square) j["chi_square_accepted"] = r.chi_square->accepted;
+  j["variance_of_unit_weight"] = value_or_null(r.variance_of_unit_weight);
+  j["chi_square_accepted"] = r.chi_square ? Json(r.chi_square->accepted) : Json(nullptr);
   j["min_ratio_shift"] = nullptr;
   if (r.min_shift && !r.min_shift->ratio.unbounded())
     j["min_ratio_shift"] = r.min_shift->ratio.denominator;
