@@ -14,6 +14,11 @@ foreach(source ${BENCH_SOURCES})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS bench)
 endforeach()
+# bench_scale runs bench_factor for each grid's floor; its default list reaches 316 x 316, whose
+# run alone takes many minutes on two cores.
+target_compile_definitions(bench_scale PRIVATE BENCH_FACTOR_EXE="$<TARGET_FILE:bench_factor>")
+add_dependencies(bench_scale bench_factor)
+set_tests_properties(bench_scale PROPERTIES TIMEOUT 7200)
 
 # The HTML page of a 40 x 40 grid rendered by headless Chromium (skipped without it).
 find_program(INERTC_SYSTEM_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -1,18 +1,22 @@
 // The floor of an adjustment with covariances on a large network: for the grid course's normal
 // matrix (scheme AAA, at the preliminary values, ordered by AMD as ORDER=AUTO takes it on grids),
 // the factor's operations (CHOLMOD's analysis), one numeric factorisation, and the selected
-// inverse from it (selected_inverse.hpp), with their rate and the peak memory of the process.
+// inverse from it (selected_inverse.hpp), with their rate, the processor time of the two and the
+// peak memory of the process.
 // Every adjustment with covariances makes at least one factorisation and one selected inverse,
 // so their sum bounds the time of a whole run from below, whatever else is made faster.
 //
 // Usage: bench_factor [LINES...] (default 70 100). A grid of N lines has N^2 stations
-// (`inertc-sim --course grid --lines N --scheme AAA`). The time is wall time, the best of three
-// below one second (the machine may be shared), else of one. OMP_NUM_THREADS sets the BLAS
-// threads, as for inertc. Exit status 1 when a selected inverse takes more than twice its
+// (`inertc-sim --course grid --lines N --scheme AAA --seed 1`). The times are wall times, the best
+// of three below one second (the machine may be shared), else of one; CPU S is the processor time
+// (every thread's) of the factorisation and the selected inverse, the least of the repeats, which a
+// loaded machine changes less. OMP_NUM_THREADS sets the BLAS threads, as for inertc. bench_scale
+// reads the table's rows. Exit status 1 when a selected inverse takes more than twice its
 // factorisation.
 
 #include <fmt/format.h>
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -43,14 +47,27 @@ long peak_resident_mib() {
   return usage.ru_maxrss / 1024;  // KiB on Linux
 }
 
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Timing {
+  double wall = 1e300;
+  double cpu = 1e300;
+};
+
 // Best of three when each run is short, else one.
 template <typename Work>
-double best_time(Work&& work) {
-  double best = 1e300;
-  for (int repeat = 0; repeat < 3 && (repeat == 0 || best < 1.0); ++repeat) {
+Timing best_time(Work&& work) {
+  Timing best;
+  for (int repeat = 0; repeat < 3 && (repeat == 0 || best.wall < 1.0); ++repeat) {
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = process_cpu_seconds();
     work();
-    best = std::min(best, seconds_since(start));
+    best.cpu = std::min(best.cpu, process_cpu_seconds() - cpu_start);
+    best.wall = std::min(best.wall, seconds_since(start));
   }
   return best;
 }
@@ -65,20 +82,22 @@ bool measure(int lines) {
   solver.analyse_cheapest(normal.scaled_matrix(), {CholeskySolver::Candidate{std::nullopt}});
   const FactorCost cost = solver.costs().front();
   bool factored = true;
-  const double factor_seconds =
+  const Timing factor =
       best_time([&] { factored = factored && solver.factorise(normal.scaled_matrix()); });
+  const double factor_seconds = factor.wall;
   if (!factored) {
     std::cout << fmt::format("{0} x {0}: the factorisation failed\n", lines);
     return false;
   }
-  const double inverse_seconds = best_time([&] { (void)solver.selected_inverse(); });
+  const Timing inverse = best_time([&] { (void)solver.selected_inverse(); });
+  const double inverse_seconds = inverse.wall;
   const double ratio = inverse_seconds / factor_seconds;
   std::cout << fmt::format(
                    "{0:>4} x {0:<4} {1:>7} {2:>8} {3:>11.3e} {4:>10.3e} {5:>9.2f} {6:>8.1f} "
-                   "{7:>9.2f} {8:>6.2f} {9:>9.2f} {10:>9}\n",
+                   "{7:>9.2f} {8:>6.2f} {9:>9.2f} {10:>9.2f} {11:>9}\n",
                    lines, deck.network.stations.size(), index.size(), cost.nonzeros, cost.flops,
                    factor_seconds, cost.flops / factor_seconds / 1e9, inverse_seconds, ratio,
-                   factor_seconds + inverse_seconds, peak_resident_mib())
+                   factor_seconds + inverse_seconds, factor.cpu + inverse.cpu, peak_resident_mib())
             << std::flush;
   return ratio <= kLargestRatio;
 }
@@ -93,9 +112,10 @@ int main(int argc, char** argv) {
   const char* threads = std::getenv("OMP_NUM_THREADS");
   std::cout << fmt::format("grid course, scheme AAA, ordered by AMD; OMP_NUM_THREADS={}\n",
                            threads ? threads : "(unset: one)")
-            << fmt::format("{:<11} {:>7} {:>8} {:>11} {:>10} {:>9} {:>8} {:>9} {:>6} {:>9} {:>9}\n",
-                           "grid", "STATNS", "UNKNOWNS", "L NONZEROS", "FLOPS", "FACTOR S",
-                           "GFLOP/S", "SELINV S", "RATIO", "SUM S", "PEAK MIB");
+            << fmt::format(
+                   "{:<11} {:>7} {:>8} {:>11} {:>10} {:>9} {:>8} {:>9} {:>6} {:>9} {:>9} {:>9}\n",
+                   "grid", "STATNS", "UNKNOWNS", "L NONZEROS", "FLOPS", "FACTOR S", "GFLOP/S",
+                   "SELINV S", "RATIO", "SUM S", "CPU S", "PEAK MIB");
   bool within = true;
   for (const int n : lines) within = measure(n) && within;
   std::cout << fmt::format("target: selected inverse at most {} x its factorisation: {}\n",

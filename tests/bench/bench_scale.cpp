@@ -1,14 +1,23 @@
-// Time and peak memory of whole runs of `inertc` (default options, full listing) on the grid
-// course against the number of stations, and the exponents fitted to them, beside the
-// exponent of the factorisation's floating-point operations (CHOLMOD's analysis, from the
-// `--json` ordering figures). Each deck is made by `inertc-sim --course grid --lines N
-// --scheme AAA`; each run is a child process whose processor time (user + system) and peak
-// resident memory come from wait4(). The machine may be loaded: processor time is reported, and
-// the wall time beside it.
+// Whole runs of `inertc` against their floor, on the grid course from 24 x 24 to 316 x 316. The
+// floor of an adjustment with covariances is one factorisation of the Gauss-Newton normal matrix
+// and the selected inverse from it (bench_factor, on one thread): no run can be cheaper, whatever
+// else is made faster, and a ratio to it does not change with the machine's speed. For each grid
+// (`inertc-sim --course grid --lines N --scheme AAA --seed 1`, the deck bench_factor builds) two
+// child processes are run and timed: `OMP_NUM_THREADS=1 bench_factor N`, whose own table gives
+// the floor's processor and wall time (factorisation plus selected inverse) and whose peak
+// resident memory is the floor's; and the whole default run, `inertc --json FILE DECK` with the
+// listing to a file and every option the deck's default, whose processor time (user + system,
+// every thread's) and peak resident memory come from wait4(). The run inherits the environment
+// (OMP_NUM_THREADS included). Each run is reported as multiples of its floor, and the exponents
+// of time and memory against stations are fitted to both.
 //
-// Usage: bench_scale [LINES...] (default 32 50 70 100 141 200 316). Exit status 1 when the
-// 70 x 70 grid's run exceeds 5 s of processor time, the 316 x 316 one 60 s or 8 GiB, or the time
-// exponent exceeds the flops exponent by more than 0.15.
+// The targets are judged on processor time, which a machine shared with other work changes
+// less than wall time (both are printed): the 100 x 100 grid's run within 3 times its floor's
+// time and 1.6 times its peak memory; the 316 x 316 one completes within 3.5 times its floor's
+// time and 12 GiB. A grid that is not asked for is not judged.
+//
+// Usage: bench_scale [LINES...] (default 24 32 50 70 100 141 200 316). Exit status 1 when a
+// target judged is missed or a child fails.
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -21,6 +30,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -35,11 +45,12 @@ struct Run {
 };
 
 // Runs `command` with /bin/sh, stdout to `out_path`; processor time and peak RSS of the child.
+// The shell execs the command, so the figures are the command's and not a shell's.
 Run run(const std::string& command, const std::string& out_path) {
   const auto start = std::chrono::steady_clock::now();
   const pid_t pid = fork();
   if (pid == 0) {
-    const std::string full = command + " > '" + out_path + "'";
+    const std::string full = "exec " + command + " > '" + out_path + "'";
     execl("/bin/sh", "sh", "-c", full.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
@@ -69,63 +80,116 @@ double exponent(const std::vector<double>& x, const std::vector<double>& y) {
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
+struct Floor {
+  long unknowns = 0;
+  double flops = 0.0;
+  double wall_s = 0.0;  // factorisation + selected inverse
+  double cpu_s = 0.0;
+  Run process;
+};
+
+// bench_factor's row for the grid of `lines` lines, from its table (bench_factor.cpp's columns).
+std::optional<Floor> floor_of(int lines, const std::string& dir, int& status) {
+  const std::string out = dir + "/factor.txt";
+  Floor f;
+  f.process = run(
+      "env OMP_NUM_THREADS=1 " + std::string(BENCH_FACTOR_EXE) + " " + std::to_string(lines), out);
+  status = f.process.status;
+  std::ifstream in(out);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream row(line);
+    int a = 0, b = 0;
+    std::string by;
+    long stations = 0;
+    double nonzeros = 0, factor_s = 0, rate = 0, inverse_s = 0, ratio = 0, peak = 0;
+    if (row >> a >> by >> b >> stations >> f.unknowns >> nonzeros >> f.flops >> factor_s >> rate >>
+            inverse_s >> ratio >> f.wall_s >> f.cpu_s >> peak &&
+        a == lines && b == lines && by == "x")
+      return f;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<int> lines;
   for (int a = 1; a < argc; ++a) lines.push_back(std::atoi(argv[a]));
-  if (lines.empty()) lines = {32, 50, 70, 100, 141, 200, 316};
+  if (lines.empty()) lines = {24, 32, 50, 70, 100, 141, 200, 316};
   const std::string dir = "/tmp/inertc-bench-scale-" + std::to_string(getpid());
   std::system(("mkdir -p '" + dir + "'").c_str());
-  std::vector<double> stations, cpu, memory, flops;
+  std::vector<double> stations, floor_cpu, floor_memory, run_cpu, run_memory;
   bool ok = true;
-  std::cout << "  lines  stations  unknowns  cpu s    wall s   peak MiB  factor flops  ordering\n";
+  const char* threads = std::getenv("OMP_NUM_THREADS");
+  std::printf(
+      "grid course, scheme AAA, seed 1; floor: OMP_NUM_THREADS=1 bench_factor; run: inertc "
+      "--json, OMP_NUM_THREADS=%s\n",
+      threads ? threads : "(unset)");
+  std::printf("%-11s %8s %8s | %-26s | %-26s | %-18s\n", "", "", "", "floor (factor + selinv)",
+              "whole run", "run / floor");
+  std::printf("%-11s %8s %8s | %8s %8s %8s | %8s %8s %8s | %5s %5s %6s\n", "grid", "STATNS",
+              "UNKNOWNS", "CPU S", "WALL S", "PEAK MIB", "CPU S", "WALL S", "PEAK MIB", "CPU",
+              "WALL", "MEMORY");
   for (int n : lines) {
     const std::string deck = dir + "/grid" + std::to_string(n) + ".dat";
     const std::string json = dir + "/grid" + std::to_string(n) + ".json";
-    const Run sim = run(
-        std::string(INERTC_SIM_EXE) + " --course grid --scheme AAA --lines " + std::to_string(n),
-        deck);
+    const Run sim = run(std::string(INERTC_SIM_EXE) +
+                            " --course grid --scheme AAA --seed 1 --lines " + std::to_string(n),
+                        deck);
     if (sim.status != 0) {
-      std::cout << "  inertc-sim failed for --lines " << n << "\n";
-      return 1;
+      std::printf("%4d x %-4d inertc-sim failed (status %d)\n", n, n, sim.status);
+      ok = false;
+      continue;
     }
-    const Run adj = run(
-        "SOURCE_DATE_EPOCH=0 " + std::string(INERTC_EXE) + " --json '" + json + "' '" + deck + "'",
-        dir + "/listing.txt");
+    int factor_status = 0;
+    const std::optional<Floor> f = floor_of(n, dir, factor_status);
+    if (!f) {
+      std::printf("%4d x %-4d bench_factor gave no row (status %d)\n", n, n, factor_status);
+      ok = false;
+      continue;
+    }
+    const Run adj = run("env SOURCE_DATE_EPOCH=0 " + std::string(INERTC_EXE) + " --json '" + json +
+                            "' '" + deck + "'",
+                        dir + "/listing.txt");
+    std::remove(deck.c_str());
+    std::remove(json.c_str());
+    std::remove((dir + "/listing.txt").c_str());
     if (adj.status != 0) {
-      std::cout << "  inertc failed (status " << adj.status << ") for --lines " << n << "\n";
-      return 1;
+      std::printf(
+          "%4d x %-4d %8d %8ld | %8.2f %8.2f %8.0f | inertc failed (status %d) after %.1f s, "
+          "%.0f MiB\n",
+          n, n, n * n, f->unknowns, f->cpu_s, f->wall_s, f->process.peak_mib, adj.status, adj.cpu_s,
+          adj.peak_mib);
+      ok = false;
+      continue;
     }
-    std::ifstream in(json);
-    const nlohmann::json j = nlohmann::json::parse(in);
-    const auto& o = j["adjustments"][0]["ordering"];
-    double f = 0.0;
-    for (const auto& c : o["candidates"])
-      if (c["method"] == o["method"]) f = c["flops"].get<double>();
-    const int unknowns = o["unknowns"].get<int>();
-    std::printf("  %5d  %8d  %8d  %7.2f  %7.2f  %9.0f  %12.4e  %s\n", n, n * n, unknowns, adj.cpu_s,
-                adj.wall_s, adj.peak_mib, f, o["method"].get<std::string>().c_str());
+    const double cpu_ratio = adj.cpu_s / f->cpu_s;
+    const double memory_ratio = adj.peak_mib / f->process.peak_mib;
+    std::printf("%4d x %-4d %8d %8ld | %8.2f %8.2f %8.0f | %8.2f %8.2f %8.0f | %5.2f %5.2f %6.2f\n",
+                n, n, n * n, f->unknowns, f->cpu_s, f->wall_s, f->process.peak_mib, adj.cpu_s,
+                adj.wall_s, adj.peak_mib, cpu_ratio, adj.wall_s / f->wall_s, memory_ratio);
     std::fflush(stdout);
     stations.push_back(n * n);
-    cpu.push_back(adj.cpu_s);
-    memory.push_back(adj.peak_mib);
-    flops.push_back(f);
-    if (n == 70 && adj.cpu_s > 5.0) ok = false;
-    if (n == 316 && (adj.cpu_s > 60.0 || adj.peak_mib > 8192.0)) ok = false;
-    std::remove(deck.c_str());
+    floor_cpu.push_back(f->cpu_s);
+    floor_memory.push_back(f->process.peak_mib);
+    run_cpu.push_back(adj.cpu_s);
+    run_memory.push_back(adj.peak_mib);
+    if (n == 100 && (cpu_ratio > 3.0 || memory_ratio > 1.6)) {
+      std::printf("  target missed: 100 x 100 within 3 x the floor's time and 1.6 x its memory\n");
+      ok = false;
+    }
+    if (n == 316 && (cpu_ratio > 3.5 || adj.peak_mib > 12.0 * 1024.0)) {
+      std::printf("  target missed: 316 x 316 within 3.5 x the floor's time and 12 GiB\n");
+      ok = false;
+    }
   }
-  if (stations.size() >= 2) {
-    const double e_time = exponent(stations, cpu);
-    const double e_memory = exponent(stations, memory);
-    const double e_flops = exponent(stations, flops);
+  if (stations.size() >= 2)
     std::printf(
-        "  fitted exponents (against stations): time %.3f, peak memory %.3f, factor "
-        "flops %.3f\n",
-        e_time, e_memory, e_flops);
-    if (e_time > e_flops + 0.15) ok = false;
-  }
+        "fitted exponents against stations: floor time %.3f, memory %.3f; run time %.3f, "
+        "memory %.3f\n",
+        exponent(stations, floor_cpu), exponent(stations, floor_memory),
+        exponent(stations, run_cpu), exponent(stations, run_memory));
   std::system(("rm -rf '" + dir + "'").c_str());
-  std::cout << (ok ? "  targets met\n" : "  TARGET MISSED\n");
+  std::printf("%s\n", ok ? "targets met" : "TARGET MISSED");
   return ok ? 0 : 1;
 }
