@@ -141,6 +141,14 @@ add_test(NAME html_page_printed_whole
                  "${CMAKE_CURRENT_BINARY_DIR}/html-print")
 set_tests_properties(html_page_printed_whole PROPERTIES LABELS "regression;browser"
                      SKIP_RETURN_CODE 77 TIMEOUT 1800)
+# The same check on a page broken on purpose (one row made taller than a page, printed on
+# letter): it passes only when the check of cut rows fails and names that row.
+add_test(NAME html_print_check_sees_a_cut_row
+         COMMAND ${INERTC_SYSTEM_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/browser/check_html_print.py"
+                 --probe-cut "$<TARGET_FILE:inertc>" "${PROJECT_SOURCE_DIR}/data"
+                 "${CMAKE_CURRENT_BINARY_DIR}/html-print-probe")
+set_tests_properties(html_print_check_sees_a_cut_row PROPERTIES LABELS "regression;browser"
+                     SKIP_RETURN_CODE 77 TIMEOUT 1800)
 
 # Benchmarks (label bench, excluded from the default test run).
 if(INERTC_BENCH)

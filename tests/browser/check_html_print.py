@@ -1,21 +1,30 @@
 #!/usr/bin/python3
 """The printed HTML page of `inertc --html`: no table row cut, by Chromium's own print.
 
-Usage: check_html_print.py INERTC DATA_DIR WORK_DIR
+Usage: check_html_print.py [--probe-cut] INERTC DATA_DIR WORK_DIR
 
 Makes the page of data/arizona.dat and prints a copy of it to PDF twice, on letter by
 `chromium --print-to-pdf` and on A4 by the DevTools protocol's Page.printToPDF (cdp_pipe.py),
 then reads each PDF's text per page with poppler's pdftotext. The copy is the page with a
-script added that marks every cell of every table: a token "#R<k>#" at its top and
-"#E<k>#" at its bottom (k the row's number in the page), and "#H<t>#" in every heading of table t,
-each in 1 px type and out of the flow (absolutely placed in the cell's top left and bottom
-right corners), so that the marks leave the layout they check as it is. Then:
- - no row is cut between two pages: all the tokens of row k are on one page (a cell whose
-   lines are split puts its #R and #E on two pages);
- - every cell is printed whole: each row has its cells' count of #R and of #E tokens, so no
-   column runs past the paper's edge and no collapsed (<details>) table is left out;
+script added that marks every body row of every table: a token "#R<k>#" in its first cell's top
+left corner and "#E<k>#" in its last cell's bottom right corner (k the row's number in the page),
+and "#H<t>#" in the first heading cell of table t, each in 1 px type and out of the flow
+(absolutely placed), so that the marks leave the layout they check as it is. A cell is as tall
+as its row, so the two tokens are at the row's top and its bottom; the last cell ends at the
+row's right edge. Then:
+ - no row is cut between two pages: both tokens of row k are on one page (a row whose lines
+   are split puts its #R and #E on two pages);
+ - every row is printed whole: each row's #R and #E are printed once, so no column runs past
+   the paper's edge (the last cell's corner would be cut off) and no collapsed (<details>) table
+   is left out;
  - a table carried over to the next page repeats its heading there: every page holding a row
    of table t holds #H<t>.
+Two marks a row, not two a cell: a mark in every cell of the page's ~4,400 rows made Chromium's
+renderer take gigabytes and minutes to lay out and print the page.
+
+With --probe-cut, one row of the first long table is made taller than a page, which no
+printer can keep whole: the check of cut rows must then fail and the script exits 0 only if it
+does (CTest's html_print_check_sees_a_cut_row), so that the marks are shown to see a cut.
 
 Exit 77 (CTest's skip) with a message when no Chromium, no html5lib or no pdftotext is
 installed: Debian `chromium`, `python3-html5lib` and `poppler-utils`, test dependencies in
@@ -41,7 +50,7 @@ if not PDFTOTEXT:
     browser_page.skip("pdftotext is not installed (apt-get install poppler-utils), so the "
                       "printed page is not read back")
 
-# Marks every cell and heading (see above); the page's own script is left as it is.
+# Marks every row and table heading (see above); the page's own script is left as it is.
 MARK = """<script>
 (function () {
   "use strict";
@@ -55,16 +64,16 @@ MARK = """<script>
     cell.style.position = "relative";
     cell.appendChild(span);
   }
-  var k = 0;
+  var k = 0, probe = PROBE;
   document.querySelectorAll("table").forEach(function (table, t) {
-    table.querySelectorAll("thead th").forEach(function (th) {
-      mark(th, "#H" + t + "#", "left: 0; top: 0");
-    });
+    var heading = table.querySelector("thead th");
+    if (heading) mark(heading, "#H" + t + "#", "left: 0; top: 0");
     table.querySelectorAll("tbody > tr").forEach(function (tr) {
-      Array.prototype.forEach.call(tr.cells, function (cell) {
-        mark(cell, "#R" + k + "#", "left: 0; top: 0");
-        mark(cell, "#E" + k + "#", "right: 0; bottom: 0");
-      });
+      if (k === probe) tr.cells[0].insertAdjacentHTML("beforeend", "<br>probe".repeat(300));
+      if (tr.cells.length) {
+        mark(tr.cells[0], "#R" + k + "#", "left: 0; top: 0");
+        mark(tr.cells[tr.cells.length - 1], "#E" + k + "#", "right: 0; bottom: 0");
+      }
       ++k;
     });
   });
@@ -83,6 +92,14 @@ def rows_of(page):
             for tr in body.findall("tr"):
                 rows.append((t, len([c for c in tr if c.tag in ("td", "th")])))
     return rows
+
+
+def probed_row(rows):
+    """The middle row of the table with the most rows: the one --probe-cut makes too tall."""
+    count = collections.Counter(t for t, _ in rows)
+    table = max(count, key=lambda t: (count[t], -t))
+    ks = [k for k, (t, _) in enumerate(rows) if t == table]
+    return ks[len(ks) // 2]
 
 
 def check_pdf(label, pdf, rows):
@@ -106,39 +123,52 @@ def check_pdf(label, pdf, rows):
     cut = [k for k, where in on_pages.items() if len(where) > 1]
     check(not cut, label + ": no row cut between two pages (%d rows printed, %d cut: rows %s)"
           % (len(on_pages), len(cut), cut[:5]))
-    short = [k for k, (t, cells) in enumerate(rows)
-             if starts[k] != cells or ends[k] != cells]
-    check(not short, label + ": every cell of the %d rows printed whole, %d rows short: %s"
+    short = [k for k in range(len(rows)) if starts[k] != 1 or ends[k] != 1]
+    check(not short, label + ": every one of the %d rows printed whole, %d rows short: %s"
           % (len(rows), len(short),
-             ["row %d of table %d: %d of %d cells begin, %d end"
-              % (k, rows[k][0], starts[k], rows[k][1], ends[k]) for k in short[:3]]))
+             ["row %d of table %d: %d beginnings, %d ends" % (k, rows[k][0], starts[k], ends[k])
+              for k in short[:3]]))
     missing = sorted({(rows[k][0], p) for k, where in on_pages.items() if k < len(rows)
                       for p in where if p not in headings[rows[k][0]]})
     check(not missing, label + ": every page of a table repeats its heading, missing on "
           "(table, page): %s" % missing[:5])
+    return cut
 
 
 def main():
-    inertc, data_dir, work = sys.argv[1:4]
+    arguments = sys.argv[1:]
+    probe_cut = arguments[:1] == ["--probe-cut"]
+    if probe_cut:
+        arguments = arguments[1:]
+    inertc, data_dir, work = arguments[:3]
     os.makedirs(work, exist_ok=True)
     page = os.path.join(work, "arizona.html")
     subprocess.run([inertc, "--html", page, os.path.join(data_dir, "arizona.dat")], check=True,
                    env=dict(os.environ, SOURCE_DATE_EPOCH="0"), stdout=subprocess.DEVNULL)
     source = open(page, encoding="utf-8").read()
     check(source.count("</body>") == 1, "the page has one end of body for the marks")
-    marked = os.path.join(work, "arizona-marked.html")
-    with open(marked, "w", encoding="utf-8") as out:
-        out.write(source.replace("</body>", MARK + "</body>"))
     rows = rows_of(page)
     print("%d body rows in %d tables" % (len(rows), len({t for t, _ in rows})))
+    probe = probed_row(rows) if probe_cut else -1
+    marked = os.path.join(work, "arizona-marked.html")
+    with open(marked, "w", encoding="utf-8") as out:
+        out.write(source.replace("</body>", MARK.replace("PROBE", str(probe)) + "</body>"))
 
     letter = os.path.join(work, "arizona-letter.pdf")
     if os.path.exists(letter):
         os.remove(letter)
     browser_page.chromium(work, marked, "--print-to-pdf=" + letter, "--no-pdf-header-footer",
                           timeout=900)
+    cut = []
     if check(os.path.exists(letter), "letter: chromium --print-to-pdf wrote " + letter):
-        check_pdf("letter (--print-to-pdf)", letter, rows)
+        cut = check_pdf("letter (--print-to-pdf)", letter, rows)
+
+    if probe_cut:
+        # One print shows it: the A4 one checks the same marks.
+        seen = probe in cut
+        print("probe: row %d of table %d made taller than a page; the check of cut rows %s"
+              % (probe, rows[probe][0], "saw it" if seen else "DID NOT see it"))
+        return 0 if seen else 1
 
     a4 = os.path.join(work, "arizona-a4.pdf")
     with cdp_pipe.Browser(browser_page.CHROMIUM, browser_page.FLAGS, work, 900) as browser:
