@@ -56,7 +56,8 @@ std::vector<LinearisedRow> linearised(const AdjustmentResult& result,
 
 }  // namespace
 
-Cofactors reading_cofactors(const AdjustmentResult& result, CofactorCounters* counters) {
+Cofactors reading_cofactors(const AdjustmentResult& result, CofactorCounters* counters,
+                            PairMethod method) {
   std::vector<std::vector<int>> couplings = reading_couplings(result.observations);
   const Cofactors& own = result.cofactors;
   if (own.size() == result.unknown_count() &&
@@ -68,7 +69,7 @@ Cofactors reading_cofactors(const AdjustmentResult& result, CofactorCounters* co
   const LinearisedSystem system = system_at_solution(result);
   NormalEquations normal(result.observations, result.unknown_count());
   normal.assemble(system.rows, system.weights, system.misclosures);
-  CovarianceFactor factor = covariance_factor(normal, std::move(couplings), counters);
+  CovarianceFactor factor = covariance_factor(normal, std::move(couplings), counters, method);
   if (factor.failed_unknown)
     throw std::logic_error(
         "the normal equations of a finished adjustment are not positive definite");

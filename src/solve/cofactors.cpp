@@ -1,5 +1,6 @@
 #include "inertc/solve/cofactors.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -23,7 +24,11 @@ int Cofactors::size() const {
 }
 
 std::optional<double> Cofactors::entry(int i, int j) const {
-  const auto z = scaled().entry(i, j);
+  auto z = scaled().entry(i, j);
+  if (!z && beside_) {
+    const auto found = beside_->find(static_cast<long>(std::min(i, j)) * size() + std::max(i, j));
+    if (found != beside_->end()) z = found->second;
+  }
   if (!z) return std::nullopt;
   return *z * scale_[i] * scale_[j];
 }
@@ -35,10 +40,9 @@ double Cofactors::at(int i, int j) const {
 }
 
 bool Cofactors::holds(std::span<const int> unknowns) const {
-  const SelectedInverse& z = scaled();
   for (std::size_t a = 0; a < unknowns.size(); ++a)
     for (std::size_t b = a + 1; b < unknowns.size(); ++b)
-      if (!z.entry(unknowns[a], unknowns[b])) return false;
+      if (!entry(unknowns[a], unknowns[b])) return false;
   return true;
 }
 
@@ -89,6 +93,35 @@ Eigen::MatrixXd Cofactors::block(std::span<const int> unknowns, int* columns_sol
     for (Eigen::Index a = b + 1; a < n; ++a) q(b, a) = q(a, b);
   if (columns_solved) *columns_solved = static_cast<int>(incomplete.size());
   return q;
+}
+
+Cofactors Cofactors::with_pairs(const std::vector<std::vector<int>>& groups, long* segments) const {
+  const SelectedInverse& z = scaled();
+  const long n = size();
+  std::unordered_map<long, double> beside = beside_ ? *beside_ : std::unordered_map<long, double>();
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<long> keys;
+  for (const std::vector<int>& group : groups)
+    for (std::size_t a = 0; a < group.size(); ++a)
+      for (std::size_t b = a + 1; b < group.size(); ++b) {
+        const int i = std::min(group[a], group[b]), j = std::max(group[a], group[b]);
+        if (z.entry(i, j)) continue;
+        const long key = i * n + j;
+        if (!beside.emplace(key, 0.0).second) continue;
+        pairs.emplace_back(i, j);
+        keys.push_back(key);
+      }
+  SelectedInverse::EntriesWork work;
+  const std::vector<double> values = z.entries(pairs, &work);
+  for (std::size_t p = 0; p < pairs.size(); ++p) beside[keys[p]] = values[p];
+  if (segments) *segments = work.segments;
+  Cofactors out = *this;
+  out.beside_ = std::make_shared<const std::unordered_map<long, double>>(std::move(beside));
+  return out;
+}
+
+long Cofactors::pairs_beside() const {
+  return beside_ ? static_cast<long>(beside_->size()) : 0;
 }
 
 Cofactors Cofactors::counted_by(CofactorCounters* counters) const {

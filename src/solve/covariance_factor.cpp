@@ -1,6 +1,7 @@
 #include "inertc/solve/covariance_factor.hpp"
 
 #include <chrono>
+#include <limits>
 #include <utility>
 
 #include "inertc/solve/solver.hpp"
@@ -8,14 +9,38 @@
 
 namespace inertc {
 
+namespace {
+
+// From this order of N up the pairs would be taken by the recurrence (PairMethod::Automatic):
+// never, as measured. bench_blocks (OMP_NUM_THREADS=1, grid course, scheme AAA, the cliques of
+// listing_cliques(true); a machine at load 9-11 on 2 cores, so the seconds are inflated alike):
+//   24 x 24 ( 2,592 unknowns): cliques 1.24 s, 56 MiB;  recurrence 4.87 s (4.07 of them the
+//                               4,377 pairs off the pattern, 52,548 row segments), 48 MiB
+//   40 x 40 ( 6,240 unknowns): cliques 3.61 s, 140 MiB; recurrence 18.93 s (16.06; 12,045 pairs,
+//                               189,972 segments), 129 MiB
+// The recurrence saves a third of the factor's non-zeros and flops, but its segments grow as the
+// pairs times the depth of the tree, each gathered over its supernode's rows.
+constexpr long kRecurrenceFromUnknowns = std::numeric_limits<long>::max();
+
+}  // namespace
+
 CovarianceFactor covariance_factor(const NormalEquations& normal,
                                    std::vector<std::vector<int>> cliques,
-                                   CofactorCounters* counters) {
+                                   CofactorCounters* counters, PairMethod method) {
   CovarianceFactor out;
   CholeskySolver solver;
+  if (method == PairMethod::Automatic)
+    method =
+        normal.size() >= kRecurrenceFromUnknowns ? PairMethod::Recurrence : PairMethod::OnPattern;
+  out.method = method;
   const auto start = std::chrono::steady_clock::now();
-  solver.analyse(with_cliques(normal.scaled_matrix(), cliques), std::nullopt, CholmodOrdering::Amd);
-  std::vector<std::vector<int>>().swap(cliques);
+  if (method == PairMethod::OnPattern) {
+    solver.analyse(with_cliques(normal.scaled_matrix(), cliques), std::nullopt,
+                   CholmodOrdering::Amd);
+    std::vector<std::vector<int>>().swap(cliques);
+  } else {
+    solver.analyse(normal.scaled_matrix(), std::nullopt, CholmodOrdering::Amd);
+  }
   out.factor_nonzeros = solver.factor_nonzeros();
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
   out.analysis_seconds = elapsed.count();
@@ -29,6 +54,8 @@ CovarianceFactor covariance_factor(const NormalEquations& normal,
   SelectedInverse scaled = solver.selected_inverse();
   out.scaled_diagonal = scaled.diagonal();
   out.cofactors = Cofactors(std::move(scaled), normal.scale(), counters);
+  if (method == PairMethod::Recurrence && !cliques.empty())
+    out.cofactors = out.cofactors.with_pairs(cliques, &out.recurrence_segments);
   return out;
 }
 

@@ -1,7 +1,9 @@
 #include "selected_inverse.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
+#include <unordered_map>
 #include <utility>
 
 #include "inertc/solve/solver.hpp"
@@ -21,18 +23,23 @@ void dgemm_(const char* transa, const char* transb, const int* m, const int* n, 
 void dtrtri_(const char* uplo, const char* diag, const int* n, double* a, const int* lda,
              int* info);
 void dlauum_(const char* uplo, const int* n, double* a, const int* lda, int* info);
+void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
+            const int* n, const double* alpha, const double* a, const int* lda, double* b,
+            const int* ldb);
 }
 
 namespace inertc {
 
 SelectedInverse::SelectedInverse(std::shared_ptr<const SupernodalLayout> layout,
-                                 const double* values, BlockSolve solve)
+                                 std::shared_ptr<const double[]> factor_values, BlockSolve solve)
     : layout_(std::move(layout)),
       // Every entry is written below before it is read, so the storage starts uninitialised:
       // zeroing it first was 4 % of a 32 x 32 grid's run.
       z_(std::make_shared_for_overwrite<double[]>(
           static_cast<std::size_t>(layout_->value_count()))),
+      l_(std::move(factor_values)),
       solve_(std::move(solve)) {
+  const double* values = l_.get();
   advise_huge_pages(z_.get(), static_cast<std::size_t>(layout_->value_count()) * sizeof(double));
   const SupernodalLayout& pattern = *layout_;
   const double one = 1.0, minus_one = -1.0, zero = 0.0;
@@ -144,6 +151,176 @@ Eigen::MatrixXd SelectedInverse::columns(std::span<const int> js) const {
     e(js[c], static_cast<Eigen::Index>(c)) = 1.0;
   }
   return solve(e);
+}
+
+namespace {
+
+// A row segment Z_iJ: row i (permuted) by the columns of supernode J.
+std::uint64_t segment_key(int row, int supernode) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(row)) << 32) |
+         static_cast<std::uint32_t>(supernode);
+}
+
+}  // namespace
+
+std::vector<double> SelectedInverse::entries(std::span<const std::pair<int, int>> pairs,
+                                             EntriesWork* work) const {
+  if (!layout_) throw std::logic_error("selected inverse without its factor");
+  const SupernodalLayout& pattern = *layout_;
+  const int n = size();
+  // Where (a, b), permuted, a > b, lies in z_; -1 off the pattern.
+  const auto on_pattern = [&pattern](int a, int b) -> std::ptrdiff_t {
+    const int k = pattern.supernode_of(b);
+    const int first = pattern.first_column(k);
+    const int* begin = pattern.rows_of(k);
+    const int* end = begin + pattern.row_count(k);
+    const int* it = std::lower_bound(begin + (b - first), end, a);
+    if (it == end || *it != a) return -1;
+    return static_cast<std::ptrdiff_t>(pattern.value_start(k)) +
+           static_cast<std::ptrdiff_t>(b - first) * pattern.row_count(k) + (it - begin);
+  };
+
+  // The segments needed, found by walking up from each pair's column: a segment (i, J) needs
+  // Z_ir for every r in J's rows below its columns, each on the pattern or in a segment of a
+  // later supernode.
+  std::unordered_map<std::uint64_t, std::size_t> index;  // segment -> position in `segments`
+  std::vector<std::pair<int, int>> segments;             // (row, supernode)
+  std::vector<std::pair<int, int>> pending;
+  const auto need = [&](int a, int b) {  // a > b, off the pattern
+    const int k = pattern.supernode_of(b);
+    if (index.emplace(segment_key(a, k), segments.size()).second) {
+      segments.emplace_back(a, k);
+      pending.emplace_back(a, k);
+    }
+  };
+  std::vector<double> out(pairs.size(), 0.0);
+  std::vector<std::ptrdiff_t> where(pairs.size(), -1);  // in z_, when on the pattern
+  long off_pattern = 0;
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const auto [i, j] = pairs[p];
+    if (i < 0 || j < 0 || i >= n || j >= n)
+      throw std::out_of_range("inverse entry outside the matrix");
+    int a = pattern.position(i), b = pattern.position(j);
+    if (a < b) std::swap(a, b);
+    where[p] = on_pattern(a, b);
+    if (where[p] >= 0 || !pattern.connected(i, j)) continue;
+    ++off_pattern;
+    need(a, b);
+  }
+  while (!pending.empty()) {
+    const auto [a, k] = pending.back();
+    pending.pop_back();
+    const int nc = pattern.first_column(k + 1) - pattern.first_column(k);
+    const int* rows = pattern.rows_of(k);
+    for (int t = nc; t < pattern.row_count(k); ++t) {
+      const int r = rows[t];
+      if (r == a) continue;
+      const int hi = std::max(a, r), lo = std::min(a, r);
+      if (on_pattern(hi, lo) < 0) need(hi, lo);
+    }
+  }
+
+  // The segments by supernode, computed from the last to the first: each reads only segments
+  // of later supernodes.
+  std::vector<std::vector<std::size_t>> by_supernode(
+      static_cast<std::size_t>(pattern.supernodes()));
+  for (std::size_t s = 0; s < segments.size(); ++s)
+    by_supernode[static_cast<std::size_t>(segments[s].second)].push_back(s);
+  std::vector<std::size_t> offset(segments.size());
+  std::size_t total = 0;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    offset[s] = total;
+    const int k = segments[s].second;
+    total += static_cast<std::size_t>(pattern.first_column(k + 1) - pattern.first_column(k));
+  }
+  std::vector<double> values(total);
+  const auto value = [&](int a, int b) {  // Z_ab, permuted, a > b
+    const std::ptrdiff_t at = on_pattern(a, b);
+    if (at >= 0) return z_[static_cast<std::size_t>(at)];
+    const int k = pattern.supernode_of(b);
+    return values[offset[index.at(segment_key(a, k))] +
+                  static_cast<std::size_t>(b - pattern.first_column(k))];
+  };
+  const double one = 1.0, minus_one = -1.0, zero = 0.0;
+  std::vector<double> gathered, product;
+  for (int k = pattern.supernodes() - 1; k >= 0; --k) {
+    const std::vector<std::size_t>& here = by_supernode[static_cast<std::size_t>(k)];
+    if (here.empty()) continue;
+    const int m = static_cast<int>(here.size());
+    const int nc = pattern.first_column(k + 1) - pattern.first_column(k);
+    const int nrows = pattern.row_count(k);
+    const int nr = nrows - nc;
+    const int* rows = pattern.rows_of(k);
+    const double* l = l_.get() + pattern.value_start(k);
+    product.assign(static_cast<std::size_t>(m) * nc, 0.0);
+    if (nr > 0) {
+      // G = Z_{rows asked, R} (m x nr), then G L_RJ (m x nc).
+      gathered.resize(static_cast<std::size_t>(m) * nr);
+      // The rows of R in one ancestor K are consecutive: for a row a after K, all their
+      // entries are in row a of K's block, on the pattern or in one segment (a, K).
+      for (int t = 0; t < nr;) {
+        const int k = pattern.supernode_of(rows[nc + t]);
+        const int fk = pattern.first_column(k), lk = pattern.first_column(k + 1);
+        int end = t;
+        while (end < nr && rows[nc + end] < lk) ++end;
+        const int k_nrows = pattern.row_count(k);
+        const int* k_rows = pattern.rows_of(k);
+        for (int q = 0; q < m; ++q) {
+          const int a = segments[here[static_cast<std::size_t>(q)]].first;
+          double* g = gathered.data() + q;
+          if (a >= lk) {
+            const int* it = std::lower_bound(k_rows + (lk - fk), k_rows + k_nrows, a);
+            const double* from;
+            std::size_t stride;
+            if (it != k_rows + k_nrows && *it == a) {
+              from = z_.get() + pattern.value_start(k) + (it - k_rows);
+              stride = static_cast<std::size_t>(k_nrows);
+            } else {
+              from = values.data() + offset[index.at(segment_key(a, k))];
+              stride = 1;
+            }
+            for (int u = t; u < end; ++u)
+              g[static_cast<std::size_t>(u) * m] =
+                  from[static_cast<std::size_t>(rows[nc + u] - fk) * stride];
+          } else {
+            for (int u = t; u < end; ++u) {
+              const int r = rows[nc + u];
+              g[static_cast<std::size_t>(u) * m] = value(std::max(a, r), std::min(a, r));
+            }
+          }
+        }
+        t = end;
+      }
+      dgemm_("N", "N", &m, &nc, &nr, &one, gathered.data(), &m, l + nc, &nrows, &zero,
+             product.data(), &m);
+    }
+    // Z_{rows asked, J} = -(G L_RJ) L_JJ^-1.
+    dtrsm_("R", "L", "N", "N", &m, &nc, &minus_one, l, &nrows, product.data(), &m);
+    for (int q = 0; q < m; ++q) {
+      const std::size_t s = here[static_cast<std::size_t>(q)];
+      for (int c = 0; c < nc; ++c)
+        values[offset[s] + static_cast<std::size_t>(c)] =
+            product[static_cast<std::size_t>(c) * m + q];
+    }
+  }
+
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    if (where[p] >= 0) {
+      out[p] = z_[static_cast<std::size_t>(where[p])];
+      continue;
+    }
+    const auto [i, j] = pairs[p];
+    if (!pattern.connected(i, j)) continue;
+    int a = pattern.position(i), b = pattern.position(j);
+    if (a < b) std::swap(a, b);
+    out[p] = value(a, b);
+  }
+  if (work) {
+    work->off_pattern = off_pattern;
+    work->segments = static_cast<long>(segments.size());
+    work->segment_values = static_cast<long>(total);
+  }
+  return out;
 }
 
 Eigen::MatrixXd SelectedInverse::solve(const Eigen::MatrixXd& b) const {

@@ -23,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "inertc/solve/ordering.hpp"
@@ -37,10 +38,11 @@ class SelectedInverse {
  public:
   SelectedInverse() = default;
   /// \param layout the factor's pattern, shared with the solver that analysed it;
-  /// \param values L of P N P' in that layout (layout->value_count() of them, read only here);
+  /// \param values L of P N P' in that layout (layout->value_count() of them), kept for
+  /// entries() (an aliasing pointer that keeps the factor alive);
   /// \param solve solves with the same factor, for column() and columns().
-  SelectedInverse(std::shared_ptr<const SupernodalLayout> layout, const double* values,
-                  BlockSolve solve);
+  SelectedInverse(std::shared_ptr<const SupernodalLayout> layout,
+                  std::shared_ptr<const double[]> values, BlockSolve solve);
 
   [[nodiscard]] int size() const { return layout_ ? layout_->size() : 0; }
   /// (N^-1)_ij for original unknowns i, j, if it lies on the pattern of L + L' or if i and j
@@ -58,6 +60,16 @@ class SelectedInverse {
   /// Columns js of N^-1 (one per column of the result), in one multi-right-hand-side solve:
   /// CHOLMOD's supernodal solve then runs at BLAS-3 speed over the block.
   [[nodiscard]] Eigen::MatrixXd columns(std::span<const int> js) const;
+  /// What entries() computed: the pairs off the pattern and the row segments Z_iJ they took.
+  struct EntriesWork {
+    long off_pattern = 0;     ///< pairs asked for that lie off the pattern (and are connected)
+    long segments = 0;        ///< row segments Z_iJ computed (the recursion's memo)
+    long segment_values = 0;  ///< their values: the memory the recursion held at its peak
+  };
+  /// (N^-1)_ij for every pair asked (original unknowns), on the pattern or off it, by the
+  /// restricted recurrence of the file's comment; `work`, when given, says what it took.
+  [[nodiscard]] std::vector<double> entries(std::span<const std::pair<int, int>> pairs,
+                                            EntriesWork* work = nullptr) const;
   /// N^-1 B for a block of right-hand sides in the original order, in one solve.
   [[nodiscard]] Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
 
@@ -66,6 +78,7 @@ class SelectedInverse {
   /// Z in the layout of L, each diagonal block full; shared by copies, written only while
   /// constructing.
   std::shared_ptr<double[]> z_;
+  std::shared_ptr<const double[]> l_;  ///< the factor's values
   BlockSolve solve_;
 };
 

@@ -366,7 +366,9 @@ SelectedInverse CholeskySolver::selected_inverse() const {
   const Impl& s = *impl_;
   if (!s.factored) throw std::logic_error("inverse without a factorisation");
   std::shared_ptr<const Factor> keep = s.factor;
-  return SelectedInverse(s.layout, static_cast<const double*>(s.factor->f->x),
+  // The values share the factor's lifetime, as the solves do.
+  std::shared_ptr<const double[]> values(keep, static_cast<const double*>(s.factor->f->x));
+  return SelectedInverse(s.layout, std::move(values),
                          [keep](const Eigen::MatrixXd& b) { return solve_with(*keep, b); });
 }
 

@@ -47,10 +47,11 @@ namespace inertc {
 /// unknowns of the differences it enters (reading_couplings()): the adjustment's own cofactors
 /// (shared) when their pattern holds them, as an adjustment given them among its cliques makes
 /// it (listing_cliques()); otherwise the cofactors of its normal system at its solution
-/// (system_at_solution()) with them added (covariance_factor()), one factorisation more,
-/// counted into `counters` when given.
+/// (system_at_solution()) holding them (covariance_factor(), as `method` says), one
+/// factorisation more, counted into `counters` when given.
 [[nodiscard]] Cofactors reading_cofactors(const AdjustmentResult& result,
-                                          CofactorCounters* counters = nullptr);
+                                          CofactorCounters* counters = nullptr,
+                                          PairMethod method = PairMethod::Automatic);
 
 /// A reading of the deck: leg and position in it.
 struct ReadingRef {

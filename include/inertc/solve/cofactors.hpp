@@ -8,7 +8,8 @@
 /// solve stage's, not seen outside it); a block with entries off the pattern takes the columns
 /// it lacks from forward and back substitutions with the factor, one per column, so that the
 /// cost stays proportional to the factor's non-zeros times the columns needed. covariance_factor()
-/// makes them, with the pairs the sections will ask for on the pattern.
+/// makes them with the pairs the sections will ask for held: on the pattern, or computed off it
+/// once, all together, and kept beside it (with_pairs()).
 ///
 /// A copy shares the factor and the selected inverse. Cofactors are read by one thread at a
 /// time (a study's schemes each have their own).
@@ -19,6 +20,8 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <unordered_map>
+#include <vector>
 
 namespace inertc {
 
@@ -35,6 +38,13 @@ struct CofactorCounters {
   long columns_solved = 0;  ///< columns solved by substitution (column(), block())
 };
 
+/// How covariance_factor() holds the cliques' pairs.
+enum class PairMethod {
+  Automatic,   ///< by the order of N: kRecurrenceFromUnknowns (covariance_factor.cpp)
+  OnPattern,   ///< added to the factor's pattern as explicit zeros
+  Recurrence,  ///< N's own pattern, the pairs off it by Cofactors::with_pairs()
+};
+
 class Cofactors {
  public:
   Cofactors() = default;
@@ -45,8 +55,8 @@ class Cofactors {
   /// The order of Q (0 for cofactors made of nothing).
   [[nodiscard]] int size() const;
   /// Q_ij if it lies on the pattern of the factor (every pair of unknowns that share an
-  /// observation, every pair of a clique given to covariance_factor(), and every pair that N
-  /// does not connect, exactly 0); none otherwise.
+  /// observation, and every pair that N does not connect, exactly 0) or is held beside it
+  /// (every pair of a clique given to covariance_factor() or to with_pairs()); none otherwise.
   [[nodiscard]] std::optional<double> entry(int i, int j) const;
   /// Q_ij on the pattern; throws std::out_of_range off it.
   [[nodiscard]] double at(int i, int j) const;
@@ -67,12 +77,24 @@ class Cofactors {
   [[nodiscard]] Eigen::MatrixXd block(std::span<const int> unknowns,
                                       int* columns_solved = nullptr) const;
 
+  /// The same cofactors (shared) holding, besides, every pair of each of `groups` (indices of
+  /// unknowns) off the factor's pattern, computed at once from the selected inverse by the
+  /// Takahashi recurrence along the elimination tree (src/solve/selected_inverse.hpp), each
+  /// shared step once: a fixed amount of work per pair, not a column's solve. `segments`, when
+  /// given, counts the recurrence's row segments (its work and memory).
+  [[nodiscard]] Cofactors with_pairs(const std::vector<std::vector<int>>& groups,
+                                     long* segments = nullptr) const;
+  /// How many pairs are held beside the pattern.
+  [[nodiscard]] long pairs_beside() const;
+
   /// The same cofactors (shared), counted into `counters` instead.
   [[nodiscard]] Cofactors counted_by(CofactorCounters* counters) const;
 
  private:
   std::shared_ptr<const SelectedInverse> scaled_;
   Eigen::VectorXd scale_;
+  /// (N^-1)_ij of the scaled matrix, i < j, off the pattern, keyed i * size() + j.
+  std::shared_ptr<const std::unordered_map<long, double>> beside_;
   CofactorCounters* counters_ = nullptr;
 
   [[nodiscard]] const SelectedInverse& scaled() const;

@@ -8,6 +8,10 @@
 /// pairs would double their work on a grid, and added to the iterations' ordering instead they
 /// grew a grid's factor fourfold.
 ///
+/// On a large network the pairs on the pattern double its factor (a 100 x 100 grid: 1.76e7 ->
+/// 3.27e7 non-zeros): there N's own pattern is factored and the pairs off it are computed from
+/// its selected inverse (Cofactors::with_pairs()), which gives the same Q (PairMethod).
+///
 /// The one recipe for Q: the adjustment makes it with the cliques its caller names
 /// (AdjustmentOptions::covariance_cliques), the reading tests with the readings' couplings when
 /// the adjustment's pattern lacks them (reading_cofactors()).
@@ -29,17 +33,20 @@ struct CovarianceFactor {
   /// diag((D N D)^-1), Q's diagonal before the scaling: the determinacies 1 / (N_kk Q_kk) take
   /// it as it is, the scaling cancelling.
   Eigen::VectorXd scaled_diagonal;
-  long factor_nonzeros = 0;       ///< of L, explicit zeros included
-  double analysis_seconds = 0.0;  ///< the cliques added and the symbolic analysis
+  long factor_nonzeros = 0;                   ///< of L, explicit zeros included
+  double analysis_seconds = 0.0;              ///< the cliques added and the symbolic analysis
+  PairMethod method = PairMethod::OnPattern;  ///< how the pairs were held (never Automatic)
+  long recurrence_segments = 0;               ///< Cofactors::with_pairs()' work, if taken
 };
 
-/// The cofactors of `normal`, assembled at the solution, with every pair of each of `cliques`
-/// (indices of unknowns) on the factor's pattern; they are freed once analysed, before the
-/// numeric factorisation, which is the peak of the memory. `counters`, when given, counts the
+/// The cofactors of `normal`, assembled at the solution, holding every pair of each of `cliques`
+/// (indices of unknowns) as `method` says; on the pattern, they are freed once analysed, before
+/// the numeric factorisation, which is the peak of the memory. `counters`, when given, counts the
 /// factorisation and is kept by the cofactors, which count what they are asked for into it
 /// (cofactors.hpp): it must outlive them.
 [[nodiscard]] CovarianceFactor covariance_factor(const NormalEquations& normal,
                                                  std::vector<std::vector<int>> cliques,
-                                                 CofactorCounters* counters = nullptr);
+                                                 CofactorCounters* counters = nullptr,
+                                                 PairMethod method = PairMethod::Automatic);
 
 }  // namespace inertc
