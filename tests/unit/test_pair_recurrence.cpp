@@ -1,0 +1,129 @@
+// Entries of Q off the factor's pattern by the Takahashi recurrence along the elimination tree
+// (Cofactors::with_pairs(), PairMethod::Recurrence) against two other methods: a dense inverse
+// of a small network's N, and the factor with the same pairs put on its pattern as explicit
+// zeros (PairMethod::OnPattern), through the reading tests' statistics and MDBs, on every
+// shipped deck and a 40 x 40 grid.
+
+#include <Eigen/Dense>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "inertc/adjustment/adjustment.hpp"
+#include "inertc/deck/deck_reader.hpp"
+#include "inertc/quality/reading_tests.hpp"
+#include "inertc/simulator/simulator.hpp"
+#include "inertc/solve/covariance_factor.hpp"
+
+using namespace inertc;
+
+namespace {
+
+Deck shipped(const std::string& name) {
+  std::ifstream in(std::string(INERTC_DATA_DIR "/") + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return read_deck(text.str());
+}
+
+Deck grid(int lines) {
+  SimulationOptions options;
+  options.course = "grid";
+  options.grid_lines = lines;
+  options.seed = 5;
+  options.deck_scheme = "AAA";
+  return simulate(options).deck;
+}
+
+bool close(double a, double b, double scale) {
+  return std::abs(a - b) <= 1e-9 * scale;
+}
+
+}  // namespace
+
+TEST_CASE("The recurrence gives a dense inverse's every entry off the factor's pattern",
+          "[cofactors]") {
+  SimulationOptions options;
+  options.seed = 23;
+  options.deck_scheme = "DCA";
+  const AdjustmentResult result = adjust(simulate(options).deck);
+  const LinearisedSystem system = system_at_solution(result);
+  const int n = result.unknown_count();
+  NormalEquations normal(result.observations, n);
+  normal.assemble(system.rows, system.weights, system.misclosures);
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(system.rows.size()), n);
+  Eigen::VectorXd p(static_cast<Eigen::Index>(system.rows.size()));
+  for (std::size_t i = 0; i < system.rows.size(); ++i) {
+    const LinearisedRow& row = system.rows[i];
+    for (int k = 0; k < row.size; ++k)
+      a(static_cast<Eigen::Index>(i), row.unknowns[k]) += row.partials[k];
+    p[static_cast<Eigen::Index>(i)] = system.weights[i];
+  }
+  // Inverted on its unit diagonal: radians, metres and drift rates differ by twenty orders.
+  const Eigen::MatrixXd dense = a.transpose() * p.asDiagonal() * a;
+  const Eigen::VectorXd d = dense.diagonal().cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd q =
+      d.asDiagonal() * (d.asDiagonal() * dense * d.asDiagonal()).inverse() * d.asDiagonal();
+
+  // Every pair of unknowns at once: the recurrence then walks every path of the tree.
+  std::vector<int> all(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) all[static_cast<std::size_t>(k)] = k;
+  const CovarianceFactor factor = covariance_factor(normal, {all}, nullptr, PairMethod::Recurrence);
+  REQUIRE_FALSE(factor.failed_unknown);
+  CHECK(factor.method == PairMethod::Recurrence);
+  const Cofactors& cofactors = factor.cofactors;
+  CHECK(cofactors.pairs_beside() > n);  // a real share of the pairs is off the pattern
+  CHECK(factor.recurrence_segments > 0);
+  CHECK(cofactors.holds(all));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      CHECK(close(cofactors.at(i, j), q(i, j), std::sqrt(q(i, i) * q(j, j))));
+}
+
+TEST_CASE("Reading tests by the recurrence equal those with the pairs on the pattern",
+          "[cofactors][reading-tests]") {
+  std::vector<std::pair<std::string, Deck>> decks;
+  for (const char* name : {"arizona.dat", "arizona-calibration.dat", "arizona-study.dat",
+                           "arizona-thesis.dat", "tutorial.dat"})
+    decks.emplace_back(name, shipped(name));
+  decks.emplace_back("40 x 40 grid", grid(40));
+  for (const auto& [name, deck] : decks) {
+    INFO(name);
+    const AdjustmentResult result = adjust(deck);
+    const Cofactors cliques = reading_cofactors(result, nullptr, PairMethod::OnPattern);
+    const Cofactors recurrence = reading_cofactors(result, nullptr, PairMethod::Recurrence);
+    long compared = 0;
+    for (const std::vector<int>& coupling : reading_couplings(result.observations))
+      for (int i : coupling)
+        for (int j : coupling) {
+          const double scale = std::sqrt(cliques.at(i, i) * cliques.at(j, j));
+          if (!close(recurrence.at(i, j), cliques.at(i, j), scale)) {
+            FAIL_CHECK("Q_" << i << "," << j << ": " << recurrence.at(i, j) << " against "
+                            << cliques.at(i, j));
+          }
+          ++compared;
+        }
+    CHECK(compared > 0);
+    const ReadingTests a = test_readings(deck, result, cliques);
+    const ReadingTests b = test_readings(deck, result, recurrence);
+    REQUIRE(a.readings.size() == b.readings.size());
+    for (std::size_t r = 0; r < a.readings.size(); ++r) {
+      const ReadingTest& x = a.readings[r];
+      const ReadingTest& y = b.readings[r];
+      INFO("reading " << r);
+      REQUIRE(x.testable == y.testable);
+      if (!x.testable) continue;
+      CHECK(close(y.statistic, x.statistic, std::max(1.0, std::abs(x.statistic))));
+      CHECK(close(y.mdb, x.mdb, x.mdb));
+      CHECK(close(y.bias_to_noise, x.bias_to_noise, x.bias_to_noise));
+      for (int k = 0; k < 3; ++k) {
+        CHECK(close(y.blunder[k], x.blunder[k], x.blunder.norm()));
+        CHECK(close(y.mdb_extent[k], x.mdb_extent[k], x.mdb_extent.norm()));
+      }
+      CHECK(y.rejected == x.rejected);
+    }
+  }
+}
