@@ -13,13 +13,16 @@ namespace {
 
 // From this order of N up the pairs would be taken by the recurrence (PairMethod::Automatic):
 // never, as measured. bench_blocks (OMP_NUM_THREADS=1, grid course, scheme AAA, the cliques of
-// listing_cliques(true); a machine at load 9-11 on 2 cores, so the seconds are inflated alike):
-//   24 x 24 ( 2,592 unknowns): cliques 1.24 s, 56 MiB;  recurrence 4.87 s (4.07 of them the
-//                               4,377 pairs off the pattern, 52,548 row segments), 48 MiB
-//   40 x 40 ( 6,240 unknowns): cliques 3.61 s, 140 MiB; recurrence 18.93 s (16.06; 12,045 pairs,
-//                               189,972 segments), 129 MiB
-// The recurrence saves a third of the factor's non-zeros and flops, but its segments grow as the
-// pairs times the depth of the tree, each gathered over its supernode's rows.
+// listing_cliques(true); seconds of the analysis, factor, selected inverse and pairs, on a
+// machine at load 9-10 on 2 cores, so the seconds are inflated alike):
+//   grid     unknowns  cliques          recurrence (of it the pairs)   pairs off   segments
+//   24 x 24     2,592   1.01 s  56 MiB   3.22 s ( 2.51 s)   48 MiB        4,377     52,548
+//   40 x 40     6,240   2.86 s 140 MiB  12.13 s (10.29 s)  129 MiB       12,045    189,972
+//   70 x 70    17,220  14.7 s  506 MiB  38.8 s  (33.1 s)   447 MiB       36,582    754,524
+//   100 x 100  33,600  33.1 s 1159 MiB 123.8 s (107.0 s)   916 MiB       75,243  2,079,903
+// The recurrence's factor has 0.6-0.7 of the cliques' non-zeros and 0.5-0.6 of their flops,
+// but its row segments grow as the pairs times the depth of the tree (28 per pair at 100 x 100),
+// each gathered over its supernode's rows: more than the whole saving on every grid.
 constexpr long kRecurrenceFromUnknowns = std::numeric_limits<long>::max();
 
 }  // namespace
