@@ -3,14 +3,20 @@
 // are the plain adjustment of the cleaned deck from its preliminary values, whose results the
 // rounds must give, and rounds that adjust every time (SnoopRounds::Readjusted).
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/quality/data_snooping.hpp"
 #include "inertc/quality/variance_components.hpp"
+#include "inertc/simulator/blunder_planting.hpp"
+#include "inertc/simulator/simulator.hpp"
 
 using namespace inertc;
 
@@ -210,4 +216,54 @@ TEST_CASE("Rounds by the low-rank update find what rounds that adjust again find
     plant_blunder(deck, 4, 2, 0.6, 0.0, 0.0);
     same_snooping(deck, 1, model);
   }
+}
+
+// Several removals in one round would take the next rejected readings of the round's own tests
+// with the most significant, when their readings do not interact. On a 24 x 24 grid (AAA: each
+// leg has its own parameters, and every leg crosses the grid) with 12 blunders of 10 MDB in
+// readings of different legs, they do interact: a suspect's T_q in its round differs from its
+// T_q before any removal by up to a tenth, and from the fourth on the rounds do not take them in
+// the order of the first round's statistics. So a round cannot take them from the list it
+// starts with; one removal a round, predicted or adjusted, finds them, as rounds that adjust
+// every time do (the second method).
+TEST_CASE("Blunders in different legs of a grid move each other's T_q: rounds of one removal") {
+  SimulationOptions options;
+  options.course = "grid";
+  options.grid_lines = 24;
+  options.seed = 5;
+  options.deck_scheme = "AAA";
+  Simulation simulation = simulate(options);
+  std::vector<BlunderRequest> blunders(12);
+  for (BlunderRequest& b : blunders) b.mdb_multiple = 10.0;
+  plant(simulation, blunders, {}, 7);
+  const Deck& deck = simulation.deck;
+  same_snooping(deck, 12);
+
+  const AdjustmentResult result = adjust_with(deck, {});
+  const SnoopingResult s = snoop(deck, result);
+  REQUIRE(s.suspects.size() == 12);
+  std::set<std::pair<int, int>> planted, named, legs;
+  for (const PlantedBlunder& b : simulation.truth.blunders) {
+    planted.emplace(b.leg, b.reading);
+    legs.emplace(b.leg, 0);
+  }
+  for (const Suspect& x : s.suspects)
+    named.emplace(x.leg_number, static_cast<int>(x.ref.reading) + 1);
+  CHECK(named == planted);
+  CHECK(legs.size() == 12);
+  std::size_t out_of_order = 0;
+  double moved = 0.0;
+  for (std::size_t j = 0; j < s.suspects.size(); ++j) {
+    const Suspect& x = s.suspects[j];
+    const auto first = std::find_if(s.tests.readings.begin(), s.tests.readings.end(),
+                                    [&](const ReadingTest& t) { return t.ref == x.ref; });
+    REQUIRE(first != s.tests.readings.end());
+    std::size_t rank = 1;
+    for (const ReadingTest& t : s.tests.readings)
+      rank += t.testable && t.statistic > first->statistic;
+    out_of_order += rank != j + 1;
+    moved = std::max(moved, std::abs(first->statistic / x.statistic - 1.0));
+  }
+  CHECK(out_of_order >= 4);
+  CHECK(moved > 0.01);
 }
