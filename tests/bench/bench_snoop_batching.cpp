@@ -8,7 +8,8 @@
 //    round began, would report wrongly;
 //  - the relative difference between its T_q in round j and the update's prediction from the
 //    first adjustment of the deck without b_1 .. b_j-1 (RemovalUpdate, as a batched round
-//    would predict it without adjusting), and that prediction's nonlinearity.
+//    would predict it without adjusting), that prediction's nonlinearity, and whether the
+//    prediction's largest T_q is b_j's (the order of one removal a round kept);
 // Then the processor time of one removal a round, split into the rounds the update predicted
 // (what several removals a round could save at most: all but one of their tests) and the
 // rounds that adjusted again (an adjustment, a factor with its selected inverse, the tests).
@@ -117,10 +118,11 @@ int main(int argc, char** argv) {
   const inertc::RemovalUpdate update(deck, result, cofactors, {});
   const inertc::BMethodLevels levels = singly.level.in_force;
   std::vector<inertc::ReadingRef> gone;
-  double worst_start = 0.0, worst_update = 0.0;
+  double worst_start = 0.0, worst_update = 0.0, predicting_ms = 0.0;
+  std::size_t kept_order = 0;
   std::cout << std::setw(4) << "j" << std::setw(8) << "leg" << std::setw(10) << "T_q"
             << std::setw(14) << "vs round 1" << std::setw(14) << "vs update" << std::setw(14)
-            << "nonlinearity" << std::setw(16) << "rank in round 1\n";
+            << "nonlinearity" << std::setw(16) << "rank in round 1" << std::setw(10) << "largest\n";
   // The first 40 suspects (on the DCA deck the rounds name hundreds).
   const std::size_t shown = std::min<std::size_t>(singly.suspects.size(), 40);
   for (std::size_t j = 0; j < shown; ++j) {
@@ -134,13 +136,21 @@ int main(int argc, char** argv) {
         rank += t.testable && t.statistic > first->statistic;
     const double start = first ? std::abs(first->statistic / s.statistic - 1.0) : NAN;
     double predicted = NAN, nonlinearity = NAN;
+    bool largest = j == 0;
     if (j > 0) {
+      const double before = processor_ms();
       const std::optional<inertc::RemovalUpdate::Prediction> p =
           update(inertc::without_readings(deck, gone), levels);
+      predicting_ms += processor_ms() - before;
       if (p) {
         nonlinearity = p->nonlinearity;
-        if (const inertc::ReadingTest* t = test_of(p->tests, shifted(s.ref, gone)))
+        const inertc::ReadingRef here = shifted(s.ref, gone);
+        if (const inertc::ReadingTest* t = test_of(p->tests, here))
           predicted = std::abs(t->statistic / s.statistic - 1.0);
+        const inertc::ReadingTest* top = nullptr;
+        for (const inertc::ReadingTest& t : p->tests.readings)
+          if (t.testable && (!top || t.statistic > top->statistic)) top = &t;
+        largest = top && top->ref == here;
       }
       worst_start = std::max(worst_start, start);
       worst_update = std::max(worst_update, predicted);
@@ -149,11 +159,14 @@ int main(int argc, char** argv) {
               << std::fixed << std::setprecision(1) << s.statistic << std::scientific
               << std::setprecision(2) << std::setw(14) << start << std::setw(14) << predicted
               << std::setw(14) << nonlinearity << std::defaultfloat << std::setw(16) << rank
-              << '\n';
+              << std::setw(10) << (largest ? "yes" : "NO") << '\n';
+    kept_order += largest;
     gone.push_back(s.ref);
   }
   std::cout << "largest relative difference of a suspect's T_q from one removal a round's: "
             << "with the round-1 statistic " << worst_start << ", with the update's prediction "
-            << worst_update << '\n';
+            << worst_update << "; the update's predictions took " << predicting_ms << " ms for "
+            << shown - 1 << " rounds, and their largest T_q was the next suspect in " << kept_order
+            << " of " << shown << '\n';
   return 0;
 }
