@@ -89,6 +89,16 @@ enum class SnoopRounds {
   /// moves the solution by decimetres) is adjusted instead. The rounds end with one
   /// adjustment of the cleaned deck; if its solution is farther than CONVERGE from the
   /// predicted one, the rounds go on from it.
+  ///
+  /// A round removes one reading. Rounds of several removals (the next rejected readings of a
+  /// round's tests with its most significant, where their readings do not interact) would keep
+  /// the suspects and order of these rounds only by testing every reading after each removal
+  /// again, which is what a round costs: readings of different legs of a grid move each other's
+  /// T_q (by up to 11 % on a 24 x 24 AAA grid with 12 blunders of 10 MDB in 12 legs, whose
+  /// fourth and later suspects are not in the order of the first round's statistics). And most
+  /// of the time is in the removals adjusted instead (on a 70 x 70 grid with 20 such blunders,
+  /// 6 of 21 rounds take 79 % of the snooping), which taking several at once would not spare
+  /// without giving up their adjusted figures (tests/bench/bench_snoop_batching.cpp).
   Updated,
   /// Each round adjusts the deck without the reading again and factors its cofactors again:
   /// the plain method, several times slower; the tests compare the two.
