@@ -7,8 +7,6 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,17 +15,11 @@
 #include "inertc/quality/reading_tests.hpp"
 #include "inertc/simulator/simulator.hpp"
 #include "inertc/solve/covariance_factor.hpp"
+#include "support/text_files.hpp"
 
 using namespace inertc;
 
 namespace {
-
-Deck shipped(const std::string& name) {
-  std::ifstream in(std::string(INERTC_DATA_DIR "/") + name);
-  std::stringstream text;
-  text << in.rdbuf();
-  return read_deck(text.str());
-}
 
 Deck grid(int lines) {
   SimulationOptions options;
@@ -88,7 +80,7 @@ TEST_CASE("Reading tests by the recurrence equal those with the pairs on the pat
   std::vector<std::pair<std::string, Deck>> decks;
   for (const char* name : {"arizona.dat", "arizona-calibration.dat", "arizona-study.dat",
                            "arizona-thesis.dat", "tutorial.dat"})
-    decks.emplace_back(name, shipped(name));
+    decks.emplace_back(name, read_deck(test::read_file(std::string(INERTC_DATA_DIR "/") + name)));
   decks.emplace_back("40 x 40 grid", grid(40));
   for (const auto& [name, deck] : decks) {
     INFO(name);
