@@ -37,16 +37,6 @@ using namespace inertc;
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-long peak_resident_mib() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024;  // KiB on Linux
-}
-
 // One grid by one method, in this (child) process; false on a failed factorisation.
 bool measure(int lines, PairMethod method) {
   const Deck deck = bench::grid(lines);
@@ -55,7 +45,7 @@ bool measure(int lines, PairMethod method) {
   const NormalEquations normal = bench::preliminary_normal_equations(deck, index);
   std::vector<std::vector<int>> cliques = listing_cliques(true)(deck, index, obs);
   std::vector<std::vector<int>> couplings = reading_couplings(obs);
-  const long base_mib = peak_resident_mib();
+  const long base_mib = bench::peak_resident_mib();
 
   // As covariance_factor() makes it, each stage timed.
   const bool on_pattern = method == PairMethod::OnPattern;
@@ -66,18 +56,18 @@ bool measure(int lines, PairMethod method) {
                    CholmodOrdering::Amd);
   else
     solver.analyse(normal.scaled_matrix(), std::nullopt, CholmodOrdering::Amd);
-  const double analysis_seconds = seconds_since(start);
+  const double analysis_seconds = bench::seconds_since(start);
   const FactorCost cost = solver.costs().front();
   start = std::chrono::steady_clock::now();
   if (!solver.factorise(normal.scaled_matrix())) return false;
-  const double factor_seconds = seconds_since(start);
+  const double factor_seconds = bench::seconds_since(start);
   start = std::chrono::steady_clock::now();
   Cofactors q(solver.selected_inverse(), normal.scale());
-  const double inverse_seconds = seconds_since(start);
+  const double inverse_seconds = bench::seconds_since(start);
   start = std::chrono::steady_clock::now();
   long segments = 0;
   if (!on_pattern) q = q.with_pairs(cliques, &segments);
-  const double pairs_seconds = seconds_since(start);
+  const double pairs_seconds = bench::seconds_since(start);
   std::vector<std::vector<int>>().swap(cliques);
 
   // The reading tests' reads: every pair of every coupling.
@@ -86,14 +76,15 @@ bool measure(int lines, PairMethod method) {
   for (const std::vector<int>& coupling : couplings)
     for (int a : coupling)
       for (int b : coupling) sum += std::abs(q.at(a, b));
-  const double read_seconds = seconds_since(start);
+  const double read_seconds = bench::seconds_since(start);
   const double total = analysis_seconds + factor_seconds + inverse_seconds + pairs_seconds;
   std::cout << fmt::format(
                    "{0:>4} x {0:<4} {1:>8} {2:<10} {3:>11.3e} {4:>10.3e} {5:>8.2f} {6:>8.2f} "
                    "{7:>8.2f} {8:>8.2f} {9:>7.3f} {10:>8.2f} {11:>9} {12:>8} {13:>9} {14:>9}\n",
                    lines, index.size(), on_pattern ? "cliques" : "recurrence", cost.nonzeros,
                    cost.flops, analysis_seconds, factor_seconds, inverse_seconds, pairs_seconds,
-                   read_seconds, total, peak_resident_mib(), base_mib, q.pairs_beside(), segments)
+                   read_seconds, total, bench::peak_resident_mib(), base_mib, q.pairs_beside(),
+                   segments)
             << std::flush;
   return std::isfinite(sum);
 }
@@ -102,12 +93,8 @@ bool measure(int lines, PairMethod method) {
 
 int main(int argc, char** argv) {
   configure_process();  // as inertc itself runs (program.hpp)
-  std::vector<int> lines;
-  for (int a = 1; a < argc; ++a) lines.push_back(std::max(2, std::atoi(argv[a])));
-  if (lines.empty()) lines = {24, 40};
-  const char* threads = std::getenv("OMP_NUM_THREADS");
-  std::cout << fmt::format("grid course, scheme AAA, ordered by AMD; OMP_NUM_THREADS={}\n",
-                           threads ? threads : "(unset: one)")
+  const std::vector<int> lines = bench::grid_lines(argc, argv, {24, 40});
+  std::cout << bench::grid_bench_heading()
             << fmt::format(
                    "{:<11} {:>8} {:<10} {:>11} {:>10} {:>8} {:>8} {:>8} {:>8} {:>7} {:>8} {:>9} "
                    "{:>8} {:>9} {:>9}\n",

@@ -37,16 +37,6 @@ namespace {
 
 constexpr double kLargestRatio = 2.0;  // selected inverse against factorisation
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-long peak_resident_mib() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024;  // KiB on Linux
-}
-
 double process_cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
@@ -67,7 +57,7 @@ Timing best_time(Work&& work) {
     const double cpu_start = process_cpu_seconds();
     work();
     best.cpu = std::min(best.cpu, process_cpu_seconds() - cpu_start);
-    best.wall = std::min(best.wall, seconds_since(start));
+    best.wall = std::min(best.wall, bench::seconds_since(start));
   }
   return best;
 }
@@ -97,7 +87,8 @@ bool measure(int lines) {
                    "{7:>9.2f} {8:>6.2f} {9:>9.2f} {10:>9.2f} {11:>9}\n",
                    lines, deck.network.stations.size(), index.size(), cost.nonzeros, cost.flops,
                    factor_seconds, cost.flops / factor_seconds / 1e9, inverse_seconds, ratio,
-                   factor_seconds + inverse_seconds, factor.cpu + inverse.cpu, peak_resident_mib())
+                   factor_seconds + inverse_seconds, factor.cpu + inverse.cpu,
+                   bench::peak_resident_mib())
             << std::flush;
   return ratio <= kLargestRatio;
 }
@@ -106,12 +97,8 @@ bool measure(int lines) {
 
 int main(int argc, char** argv) {
   configure_process();  // as inertc itself runs (program.hpp)
-  std::vector<int> lines;
-  for (int a = 1; a < argc; ++a) lines.push_back(std::max(2, std::atoi(argv[a])));
-  if (lines.empty()) lines = {70, 100};
-  const char* threads = std::getenv("OMP_NUM_THREADS");
-  std::cout << fmt::format("grid course, scheme AAA, ordered by AMD; OMP_NUM_THREADS={}\n",
-                           threads ? threads : "(unset: one)")
+  const std::vector<int> lines = bench::grid_lines(argc, argv, {70, 100});
+  std::cout << bench::grid_bench_heading()
             << fmt::format(
                    "{:<11} {:>7} {:>8} {:>11} {:>10} {:>9} {:>8} {:>9} {:>6} {:>9} {:>9} {:>9}\n",
                    "grid", "STATNS", "UNKNOWNS", "L NONZEROS", "FLOPS", "FACTOR S", "GFLOP/S",

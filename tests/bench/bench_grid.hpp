@@ -2,6 +2,12 @@
 // adjustment's own normal equations at the preliminary values.
 #pragma once
 
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "inertc/deck/deck.hpp"
@@ -10,6 +16,33 @@
 #include "inertc/solve/observation_equations.hpp"
 
 namespace inertc::bench {
+
+/// The grids a bench is asked for: its arguments as numbers of lines (at least 2 each), else
+/// `defaults`.
+inline std::vector<int> grid_lines(int argc, char** argv, std::vector<int> defaults) {
+  std::vector<int> lines;
+  for (int a = 1; a < argc; ++a) lines.push_back(std::max(2, std::atoi(argv[a])));
+  return lines.empty() ? defaults : lines;
+}
+
+/// Wall seconds since `start`.
+inline double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// The peak resident memory of this process so far, MiB.
+inline long peak_resident_mib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024;  // KiB on Linux
+}
+
+/// The first line of a grid bench's table: the course and the thread setting it ran with.
+inline std::string grid_bench_heading() {
+  const char* threads = std::getenv("OMP_NUM_THREADS");
+  return std::string("grid course, scheme AAA, ordered by AMD; OMP_NUM_THREADS=") +
+         (threads ? threads : "(unset: one)") + "\n";
+}
 
 /// The grid course of `lines` x `lines` stations, scheme AAA, seed 1
 /// (`inertc-sim --course grid --lines N --scheme AAA`).

@@ -11,6 +11,7 @@
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/simulator/simulator.hpp"
 #include "inertc/solve/covariance_factor.hpp"
+#include "support/dense_cofactors.hpp"
 
 using namespace inertc;
 
@@ -27,25 +28,8 @@ FactorCase factor_case() {
   options.seed = 23;
   options.deck_scheme = "DCA";
   AdjustmentResult result = adjust(simulate(options).deck);
-  const LinearisedSystem system = system_at_solution(result);
-  const int n = result.unknown_count();
-  NormalEquations normal(result.observations, n);
-  normal.assemble(system.rows, system.weights, system.misclosures);
-  // N = A'PA densely, inverted on its unit diagonal: radians, metres and drift rates differ by
-  // twenty orders.
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(system.rows.size()), n);
-  Eigen::VectorXd p(static_cast<Eigen::Index>(system.rows.size()));
-  for (std::size_t i = 0; i < system.rows.size(); ++i) {
-    const LinearisedRow& row = system.rows[i];
-    for (int k = 0; k < row.size; ++k)
-      a(static_cast<Eigen::Index>(i), row.unknowns[k]) += row.partials[k];
-    p[static_cast<Eigen::Index>(i)] = system.weights[i];
-  }
-  const Eigen::MatrixXd dense = a.transpose() * p.asDiagonal() * a;
-  const Eigen::VectorXd d = dense.diagonal().cwiseSqrt().cwiseInverse();
-  Eigen::MatrixXd q =
-      d.asDiagonal() * (d.asDiagonal() * dense * d.asDiagonal()).inverse() * d.asDiagonal();
-  return {std::move(result), std::move(normal), std::move(q)};
+  test::DenseCofactors dense = test::dense_cofactors(result);
+  return {std::move(result), std::move(dense.normal), std::move(dense.q)};
 }
 
 double pair_tolerance(const Eigen::MatrixXd& q, int i, int j) {

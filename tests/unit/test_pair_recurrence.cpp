@@ -15,6 +15,7 @@
 #include "inertc/quality/reading_tests.hpp"
 #include "inertc/simulator/simulator.hpp"
 #include "inertc/solve/covariance_factor.hpp"
+#include "support/dense_cofactors.hpp"
 #include "support/text_files.hpp"
 
 using namespace inertc;
@@ -42,23 +43,10 @@ TEST_CASE("The recurrence gives a dense inverse's every entry off the factor's p
   options.seed = 23;
   options.deck_scheme = "DCA";
   const AdjustmentResult result = adjust(simulate(options).deck);
-  const LinearisedSystem system = system_at_solution(result);
   const int n = result.unknown_count();
-  NormalEquations normal(result.observations, n);
-  normal.assemble(system.rows, system.weights, system.misclosures);
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(system.rows.size()), n);
-  Eigen::VectorXd p(static_cast<Eigen::Index>(system.rows.size()));
-  for (std::size_t i = 0; i < system.rows.size(); ++i) {
-    const LinearisedRow& row = system.rows[i];
-    for (int k = 0; k < row.size; ++k)
-      a(static_cast<Eigen::Index>(i), row.unknowns[k]) += row.partials[k];
-    p[static_cast<Eigen::Index>(i)] = system.weights[i];
-  }
-  // Inverted on its unit diagonal: radians, metres and drift rates differ by twenty orders.
-  const Eigen::MatrixXd dense = a.transpose() * p.asDiagonal() * a;
-  const Eigen::VectorXd d = dense.diagonal().cwiseSqrt().cwiseInverse();
-  const Eigen::MatrixXd q =
-      d.asDiagonal() * (d.asDiagonal() * dense * d.asDiagonal()).inverse() * d.asDiagonal();
+  const test::DenseCofactors dense = test::dense_cofactors(result);
+  const NormalEquations& normal = dense.normal;
+  const Eigen::MatrixXd& q = dense.q;
 
   // Every pair of unknowns at once: the recurrence then walks every path of the tree.
   std::vector<int> all(static_cast<std::size_t>(n));
