@@ -1,7 +1,7 @@
 #include "inertc/solve/covariance_factor.hpp"
 
 #include <chrono>
-#include <limits>
+#include <optional>
 #include <utility>
 
 #include "inertc/solve/solver.hpp"
@@ -23,7 +23,8 @@ namespace {
 // The recurrence's factor has 0.6-0.7 of the cliques' non-zeros and 0.5-0.6 of their flops,
 // but its row segments grow as the pairs times the depth of the tree (28 per pair at 100 x 100),
 // each gathered over its supernode's rows: more than the whole saving on every grid.
-constexpr long kRecurrenceFromUnknowns = std::numeric_limits<long>::max();
+// None: no size measured, so the cliques always.
+constexpr std::optional<int> kRecurrenceFromUnknowns = std::nullopt;
 
 }  // namespace
 
@@ -33,8 +34,9 @@ CovarianceFactor covariance_factor(const NormalEquations& normal,
   CovarianceFactor out;
   CholeskySolver solver;
   if (method == PairMethod::Automatic)
-    method =
-        normal.size() >= kRecurrenceFromUnknowns ? PairMethod::Recurrence : PairMethod::OnPattern;
+    method = kRecurrenceFromUnknowns && normal.size() >= *kRecurrenceFromUnknowns
+                 ? PairMethod::Recurrence
+                 : PairMethod::OnPattern;
   out.method = method;
   const auto start = std::chrono::steady_clock::now();
   if (method == PairMethod::OnPattern) {
