@@ -8,9 +8,11 @@
 /// pairs would double their work on a grid, and added to the iterations' ordering instead they
 /// grew a grid's factor fourfold.
 ///
-/// On a large network the pairs on the pattern double its factor (a 100 x 100 grid: 1.76e7 ->
-/// 3.27e7 non-zeros): there N's own pattern is factored and the pairs off it are computed from
-/// its selected inverse (Cofactors::with_pairs()), which gives the same Q (PairMethod).
+/// On a grid the pairs on the pattern double its factor (100 x 100: 1.76e7 -> 3.27e7
+/// non-zeros). The other way, N's own pattern factored and the pairs off it computed from its
+/// selected inverse (PairMethod::Recurrence, Cofactors::with_pairs()), gives the same Q but was
+/// 3-4 times slower on every grid measured, so PairMethod::Automatic keeps them on the pattern
+/// (covariance_factor.cpp has the figures).
 ///
 /// The one recipe for Q: the adjustment makes it with the cliques its caller names
 /// (AdjustmentOptions::covariance_cliques), the reading tests with the readings' couplings when
