@@ -3,11 +3,9 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-#include <exception>
+#include <functional>
 #include <limits>
 #include <map>
-#include <mutex>
-#include <thread>
 #include <tuple>
 #include <unordered_map>
 #include <utility>
@@ -41,31 +39,15 @@ bool same_row(const Observation& a, double wa, const Observation& b, double wb) 
          a.model == b.model && wa == wb;
 }
 
-// Calls work(i) for i in [0, count), on up to `threads` threads (0: available_threads()) when
-// there are enough readings to be worth them (a snooping round of a 70 x 70 grid tests 19,600).
-template <typename Work>
-void for_each_reading(std::size_t count, unsigned threads_asked, Work&& work) {
+// Calls work(i) for i in [0, count) by parallel_for, on up to `threads_asked` threads (0:
+// available_threads()) when there are enough readings to be worth them (a snooping round of a
+// 70 x 70 grid tests 19,600).
+void for_each_reading(std::size_t count, unsigned threads_asked,
+                      const std::function<void(std::size_t)>& work) {
   constexpr std::size_t kPerThread = 1000;
-  const std::size_t threads = std::min<std::size_t>(
-      {pool_size(threads_asked, count), std::max<std::size_t>(1, count / kPerThread), 8});
-  if (threads == 1) {
-    for (std::size_t i = 0; i < count; ++i) work(i);
-    return;
-  }
-  std::vector<std::thread> pool;
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  for (std::size_t t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] {
-      try {
-        for (std::size_t i = t; i < count; i += threads) work(i);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-      }
-    });
-  for (std::thread& thread : pool) thread.join();
-  if (failure) std::rethrow_exception(failure);
+  const auto threads = static_cast<unsigned>(std::min<std::size_t>(
+      {pool_size(threads_asked, count), std::max<std::size_t>(1, count / kPerThread), 8}));
+  parallel_for(count, threads, work);
 }
 
 }  // namespace

@@ -10,6 +10,11 @@ namespace inertc {
 
 namespace {
 
+// compute_results(deck) with the pools' thread count: the deck checked as it stands.
+RunResults results_of(const Deck& deck, unsigned threads) {
+  return compute_results(deck, check_deck(deck, deck_check_options(deck)), {.threads = threads});
+}
+
 bool readings_have_coordinates(const Network& network) {
   for (const Leg& leg : network.legs)
     for (const Reading& r : leg.readings)
@@ -82,8 +87,7 @@ SimulatedSurvey simulate_one(const Deck& planned, const PlanRequest& request, st
   s.seed = seed;
   try {
     const Deck flown = simulated_readings(planned, request.errors, seed);
-    const RunResults r =
-        compute_results(flown, check_deck(flown, deck_check_options(flown)), {.threads = threads});
+    const RunResults r = results_of(flown, threads);
     s.adjusted = true;
     s.converged = r.adjustment.converged;
     s.variance_of_unit_weight = r.adjustment.variance_of_unit_weight;
@@ -172,8 +176,7 @@ PlannedSurvey plan_survey(const Deck& deck, const PlanRequest& request, unsigned
   SurveyPlan plan;
   plan.readings_given = readings_have_coordinates(deck.network);
   PlannedSurvey run{plan.readings_given ? deck : noise_free_readings(deck), {}};
-  run.results = compute_results(run.deck, check_deck(run.deck, deck_check_options(run.deck)),
-                                {.threads = threads});
+  run.results = results_of(run.deck, threads);
   plan.error_model = request.errors.name;
   for (int k = 0; k < request.simulations; ++k)
     plan.simulations.push_back(

@@ -269,8 +269,7 @@ NestingTest allocation_nesting(const std::vector<Allocation>& allocations, Schem
 }  // namespace
 
 Study run_study(const Deck& deck, unsigned threads, SchemeReuse reuse) {
-  if (threads == 0) threads = available_threads();
-  threads = std::min<unsigned>(threads, std::max<std::size_t>(1, deck.study.size()));
+  threads = pool_size(threads, deck.study.size());
   const auto start = Clock::now();
   std::optional<StudyContext> context;
   if (reuse == SchemeReuse::Shared) context = study_context(deck);
