@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <utility>
 
 #include "inertc/deck/angle.hpp"
 
@@ -53,7 +54,8 @@ void add_warning(std::vector<DeckWarning>& warnings, WarningKind kind, int line,
   warnings.push_back({kind, line, sequence, ssn, card_reference(line, sequence) + ": " + what});
 }
 
-std::vector<LegClosure> leg_closures(const Deck& deck, std::vector<int>& without) {
+std::vector<LegClosure> leg_closures(const Deck& deck, const StationIndex& stations,
+                                     std::vector<int>& without) {
   const Network& network = deck.network;
   std::vector<LegClosure> closures;
   for (const Leg& leg : network.legs) {
@@ -63,8 +65,8 @@ std::vector<LegClosure> leg_closures(const Deck& deck, std::vector<int>& without
     }
     const Reading& first = leg.readings.front();
     const Reading& last = leg.readings.back();
-    const auto start = network.find_station(first.ssn);
-    const auto end = network.find_station(last.ssn);
+    const auto start = stations.find(first.ssn);
+    const auto end = stations.find(last.ssn);
     if (!start || !end) continue;
     const Offset at_start = reading_offset(deck.ellipsoid, network.stations[*start], first);
     const Offset at_end = reading_offset(deck.ellipsoid, network.stations[*end], last);
@@ -129,10 +131,11 @@ struct Position {
   double longitude = 0.0;
 };
 
-Position drift_corrected(const Network& network, const Leg& leg, std::size_t index) {
+Position drift_corrected(const Network& network, const StationIndex& stations, const Leg& leg,
+                         std::size_t index) {
   const Reading& reading = leg.readings[index];
   const auto known_offset = [&](std::size_t k) -> std::optional<Position> {
-    const auto s = network.find_station(leg.readings[k].ssn);
+    const auto s = stations.find(leg.readings[k].ssn);
     if (!s || !network.stations[*s].known) return std::nullopt;
     const Station& station = network.stations[*s];
     return Position{leg.readings[k].latitude - station.latitude,
@@ -180,7 +183,8 @@ Position drift_corrected(const Network& network, const Leg& leg, std::size_t ind
 // residual |e_i| / (1 - h_ii) (its offset less the trend the other readings give at its
 // time) exceeds FARREADING, and the trend is fitted again. A reading is warned about when its
 // offset differs from the trend of the other readings by more than FARREADING horizontally.
-void far_reading_warnings(const Deck& deck, const DeckCheckOptions& options, const Leg& leg,
+void far_reading_warnings(const Deck& deck, const StationIndex& stations,
+                          const DeckCheckOptions& options, const Leg& leg,
                           std::vector<DeckWarning>& warnings) {
   const Network& network = deck.network;
   struct Checked {
@@ -190,7 +194,7 @@ void far_reading_warnings(const Deck& deck, const DeckCheckOptions& options, con
   };
   std::vector<Checked> checked;
   for (const Reading& r : leg.readings) {
-    const auto index = network.find_station(r.ssn);
+    const auto index = stations.find(r.ssn);
     if (!r.has_coordinates || !index || !network.stations[*index].known) continue;
     const Station& station = network.stations[*index];
     checked.push_back({&r, &station, reading_offset(deck.ellipsoid, station, r)});
@@ -307,8 +311,8 @@ void far_reading_warnings(const Deck& deck, const DeckCheckOptions& options, con
   }
 }
 
-void station_warnings(const Deck& deck, const DeckCheckOptions& options,
-                      std::vector<DeckWarning>& warnings) {
+void station_warnings(const Deck& deck, const StationIndex& stations,
+                      const DeckCheckOptions& options, std::vector<DeckWarning>& warnings) {
   const Network& network = deck.network;
   std::map<int, std::set<int>> legs_of;  // SSN -> leg numbers reading it
   // Where each station is: the `*80*` position, or for a new point its first reading less
@@ -320,8 +324,21 @@ void station_warnings(const Deck& deck, const DeckCheckOptions& options,
     for (std::size_t r = 0; r < leg.readings.size(); ++r) {
       const Reading& reading = leg.readings[r];
       legs_of[reading.ssn].insert(leg.number);
-      if (!where.count(reading.ssn)) where[reading.ssn] = drift_corrected(network, leg, r);
+      if (!where.count(reading.ssn))
+        where[reading.ssn] = drift_corrected(network, stations, leg, r);
     }
+
+  // The stations with a position, by latitude: a new point is compared only with those whose
+  // latitude alone leaves them within the screen below (its north offset is at least the
+  // latitude difference times the meridian radius at the equator, the least), so that a deck of
+  // many new points is not a comparison of every pair.
+  const double screen = 2.0 * options.near_station + 1000.0;
+  const double screen_latitude = screen / deck.ellipsoid.metres_per_radian(0.0).latitude;
+  std::vector<std::pair<double, std::size_t>> by_latitude;
+  for (std::size_t i = 0; i < network.stations.size(); ++i)
+    if (const auto at = where.find(network.stations[i].ssn); at != where.end())
+      by_latitude.emplace_back(at->second.latitude, i);
+  std::sort(by_latitude.begin(), by_latitude.end());
 
   for (const Station& s : network.stations) {
     if (s.known) {
@@ -342,20 +359,29 @@ void station_warnings(const Deck& deck, const DeckCheckOptions& options,
     // that station under a mistyped number.
     const Position here = where[s.ssn];
     const Station* nearest = nullptr;
+    std::size_t nearest_index = 0;
     double nearest_distance = 0.0;
-    for (const Station& other : network.stations) {
-      if (other.ssn == s.ssn || !where.count(other.ssn)) continue;
+    const auto from = std::lower_bound(
+        by_latitude.begin(), by_latitude.end(),
+        std::pair<double, std::size_t>{here.latitude - 1.000001 * screen_latitude, 0});
+    for (auto c = from;
+         c != by_latitude.end() && c->first <= here.latitude + 1.000001 * screen_latitude; ++c) {
+      const Station& other = network.stations[c->second];
+      if (other.ssn == s.ssn) continue;
       const Position there = where[other.ssn];
       // The plane offset screens out the far stations cheaply (a grid of new points would
       // otherwise cost a geodesic for every pair).
       if (offset(deck.ellipsoid, here.latitude, here.longitude, 0.0, there.latitude,
                  there.longitude, 0.0)
-              .horizontal() > 2.0 * options.near_station + 1000.0)
+              .horizontal() > screen)
         continue;
       const double d = geodesic_distance(deck.ellipsoid, here.latitude, here.longitude,
                                          there.latitude, there.longitude);
-      if (!nearest || d < nearest_distance) {
+      // Of equal distances the first station of the deck, whatever the latitudes' order.
+      if (!nearest || d < nearest_distance ||
+          (d == nearest_distance && c->second < nearest_index)) {
         nearest = &other;
+        nearest_index = c->second;
         nearest_distance = d;
       }
     }
@@ -367,7 +393,7 @@ void station_warnings(const Deck& deck, const DeckCheckOptions& options,
                               s.ssn, nearest_distance, station_words(*nearest)));
   }
 
-  for (const Leg& leg : network.legs) far_reading_warnings(deck, options, leg, warnings);
+  for (const Leg& leg : network.legs) far_reading_warnings(deck, stations, options, leg, warnings);
 }
 
 }  // namespace
@@ -397,9 +423,10 @@ double RunComparison::horizontal() const {
 
 DeckChecks check_deck(const Deck& deck, const DeckCheckOptions& options) {
   DeckChecks checks;
-  checks.closures = leg_closures(deck, checks.legs_without_closure);
+  const StationIndex stations(deck.network);
+  checks.closures = leg_closures(deck, stations, checks.legs_without_closure);
   checks.run_comparisons = run_comparisons(deck);
-  station_warnings(deck, options, checks.warnings);
+  station_warnings(deck, stations, options, checks.warnings);
   std::stable_sort(
       checks.warnings.begin(), checks.warnings.end(),
       [](const DeckWarning& a, const DeckWarning& b) { return a.deck_line < b.deck_line; });

@@ -616,10 +616,11 @@ Deck read_deck(std::string_view text) {
 void require_reading_coordinates(const Deck& deck, bool plan) {
   const NumberedFields f = numbered_fields(deck.options.numbering == Numbering::Wide);
   std::vector<DeckDiagnostic> errors;
+  const StationIndex stations(deck.network);
   for (const Leg& leg : deck.network.legs)
     for (const Reading& r : leg.readings) {
       if (r.has_coordinates) continue;
-      const auto s = deck.network.find_station(r.ssn);
+      const auto s = stations.find(r.ssn);
       const bool known = s && deck.network.stations[*s].known;
       if (plan && known) continue;
       if (errors.size() == kMaxDeckDiagnostics) break;

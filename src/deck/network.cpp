@@ -107,6 +107,18 @@ bool is_forward_leg(const Network& network, std::size_t leg) {
   return place.legs > 0 && place.position == 0;
 }
 
+StationIndex::StationIndex(const Network& network) {
+  by_ssn_.reserve(network.stations.size());
+  for (std::size_t s = 0; s < network.stations.size(); ++s)
+    by_ssn_.emplace(network.stations[s].ssn, s);
+}
+
+std::optional<std::size_t> StationIndex::find(int ssn) const {
+  const auto at = by_ssn_.find(ssn);
+  if (at == by_ssn_.end()) return std::nullopt;
+  return at->second;
+}
+
 // A union-find over station indices, with path halving.
 std::vector<std::size_t> connected_parts(const Network& network) {
   std::vector<std::size_t> parent(network.stations.size());
@@ -115,15 +127,12 @@ std::vector<std::size_t> connected_parts(const Network& network) {
     while (parent[s] != s) s = parent[s] = parent[parent[s]];
     return s;
   };
-  // One map, not Network::find_station per reading: that search is linear in the stations.
-  std::unordered_map<int, std::size_t> by_ssn;
-  for (std::size_t s = 0; s < network.stations.size(); ++s)
-    by_ssn.emplace(network.stations[s].ssn, s);
+  const StationIndex by_ssn(network);
   for (const Leg& leg : network.legs)
     for (std::size_t r = 0; r + 1 < leg.readings.size(); ++r) {
       const auto a = by_ssn.find(leg.readings[r].ssn);
       const auto b = by_ssn.find(leg.readings[r + 1].ssn);
-      if (a != by_ssn.end() && b != by_ssn.end()) parent[root(a->second)] = root(b->second);
+      if (a && b) parent[root(*a)] = root(*b);
     }
   for (std::size_t s = 0; s < parent.size(); ++s) parent[s] = root(s);
   return parent;

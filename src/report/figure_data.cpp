@@ -146,10 +146,11 @@ double arc_minutes(double radians) {
 // Indices of the stations the legs of one travel axis read.
 std::set<std::size_t> stations_on_axis(const Network& network, bool south_north) {
   std::set<std::size_t> on_axis;
+  const StationIndex stations(network);
   for (const Leg& leg : network.legs) {
     if (north_south(leg.direction) != south_north) continue;
     for (const Reading& r : leg.readings)
-      if (const auto s = network.find_station(r.ssn)) on_axis.insert(*s);
+      if (const auto s = stations.find(r.ssn)) on_axis.insert(*s);
   }
   return on_axis;
 }

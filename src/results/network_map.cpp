@@ -43,12 +43,13 @@ NetworkMap network_map(const Deck& deck, const AdjustmentResult& result,
     map.stations.push_back(std::move(station));
   }
 
+  const StationIndex stations(network);
   for (std::size_t l = 0; l < network.legs.size(); ++l) {
     const Leg& leg = network.legs[l];
     MapLeg m{leg.number,         leg.run, leg.date, leg.direction, is_forward_leg(network, l), {},
              leg.readings.size()};
     for (const Reading& r : leg.readings) {
-      const std::optional<std::size_t> s = network.find_station(r.ssn);
+      const std::optional<std::size_t> s = stations.find(r.ssn);
       if (s && (m.stations.empty() || m.stations.back() != *s)) m.stations.push_back(*s);
     }
     map.legs.push_back(std::move(m));

@@ -126,10 +126,11 @@ Deck simulated_readings(const Deck& planned, const ErrorModel& errors, std::uint
       leg_parameters(planned, errors.truth_spread, normal);
   Deck deck = planned;
   std::vector<std::vector<TimedPosition>> positions;
+  const StationIndex stations(deck.network);
   for (const Leg& leg : deck.network.legs) {
     std::vector<TimedPosition> at;
     for (const Reading& r : leg.readings) {
-      const Station& s = truth[*deck.network.find_station(r.ssn)];
+      const Station& s = truth[*stations.find(r.ssn)];
       at.push_back({s.latitude, s.longitude, s.elevation, r.time});
     }
     positions.push_back(std::move(at));

@@ -47,3 +47,17 @@ TEST_CASE("place_in_run: a leg's position in its run, forward leg first", "[netw
   CHECK_FALSE(is_forward_leg(network, 3));
   CHECK_THROWS(place_in_run(network, 4));
 }
+
+TEST_CASE("StationIndex finds what find_station finds, the first of a repeated SSN", "[network]") {
+  Network network;
+  for (const int ssn : {1001, 1005, 1003, 1005, 2001}) {
+    Station s;
+    s.ssn = ssn;
+    network.stations.push_back(s);
+  }
+  const StationIndex index(network);
+  for (const int ssn : {1001, 1003, 1005, 2001, 9999, 0})
+    CHECK(index.find(ssn) == network.find_station(ssn));
+  CHECK(index.find(1005) == std::optional<std::size_t>{1});
+  CHECK_FALSE(index.find(9999).has_value());
+}

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace inertc {
@@ -130,7 +131,8 @@ struct Network {
   std::vector<Leg> legs;
   std::vector<Run> runs;
 
-  /// Index into `stations` of the station with this SSN, if any.
+  /// Index into `stations` of the first station with this SSN, if any. A linear search: a pass
+  /// over the readings takes a StationIndex instead.
   [[nodiscard]] std::optional<std::size_t> find_station(int ssn) const;
   /// Index into `runs` of the run with this number, if any.
   [[nodiscard]] std::optional<std::size_t> find_run(int number) const;
@@ -145,6 +147,19 @@ struct Network {
   [[nodiscard]] std::size_t direction_count() const;
   /// The run a leg belongs to.
   [[nodiscard]] const Run& run_of(const Leg& leg) const;
+};
+
+/// SSN -> index into Network::stations (the first station of an SSN, as find_station()), made
+/// once for the lookups of a pass over the readings: find_station() per reading would make the
+/// pass quadratic in the network (a 316 x 316 grid's deck checks took 12.6 s of it). It holds
+/// indices only, so it stays right while the stations it was made from are not changed.
+class StationIndex {
+ public:
+  explicit StationIndex(const Network& network);
+  [[nodiscard]] std::optional<std::size_t> find(int ssn) const;
+
+ private:
+  std::unordered_map<int, std::size_t> by_ssn_;
 };
 
 /// Where leg `leg` (index into Network::legs) stands in its run (Run::legs: the legs of a double
