@@ -111,7 +111,7 @@ class NormalSystem {
     solver_ = CholeskySolver();
     CovarianceFactor factor = covariance_factor(normal_, std::move(cliques), counters);
     report_.covariance_factor_nonzeros = factor.factor_nonzeros;
-    report_.covariance_ordering = "AMD";
+    report_.covariance_ordering = factor.ordering == CholmodOrdering::Metis ? "METIS" : "AMD";
     report_.seconds += cliques_seconds + factor.analysis_seconds;
     if (factor.failed_unknown)
       throw_undetermined(deck_, index_, {*factor.failed_unknown},

@@ -39,13 +39,19 @@ CovarianceFactor covariance_factor(const NormalEquations& normal,
                  : PairMethod::OnPattern;
   out.method = method;
   const auto start = std::chrono::steady_clock::now();
+  // The pairs widen the separators, where nested dissection can gain on AMD (100 x 100 grid:
+  // 7.36e10 -> 6.94e10 operations, the run's peak 1.22 -> 1.15 GB; data/arizona.dat: 14,385 ->
+  // 12,769 non-zeros); AMD stays where it is the cheaper (data/tutorial.dat).
+  const std::vector<CholeskySolver::Candidate> orderings{{std::nullopt, CholmodOrdering::Amd},
+                                                         {std::nullopt, CholmodOrdering::Metis}};
+  std::size_t chosen = 0;
   if (method == PairMethod::OnPattern) {
-    solver.analyse(with_cliques(normal.scaled_matrix(), cliques), std::nullopt,
-                   CholmodOrdering::Amd);
+    chosen = solver.analyse_cheapest(with_cliques(normal.scaled_matrix(), cliques), orderings);
     std::vector<std::vector<int>>().swap(cliques);
   } else {
-    solver.analyse(normal.scaled_matrix(), std::nullopt, CholmodOrdering::Amd);
+    chosen = solver.analyse_cheapest(normal.scaled_matrix(), orderings);
   }
+  out.ordering = orderings[chosen].fallback;
   out.factor_nonzeros = solver.factor_nonzeros();
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
   out.analysis_seconds = elapsed.count();

@@ -5,12 +5,14 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/simulator/simulator.hpp"
 #include "inertc/solve/covariance_factor.hpp"
+#include "inertc/solve/solver.hpp"
 #include "support/dense_cofactors.hpp"
 
 using namespace inertc;
@@ -124,4 +126,26 @@ TEST_CASE("The cofactor counters are the caller's: copies count into them, or el
   CofactorCounters none;
   (void)adjust(simulate(options).deck, {.covariances = false, .cofactor_counters = &none});
   CHECK(none.factorisations == 0);
+}
+
+TEST_CASE("The factor at the solution takes the cheaper of AMD and METIS", "[cofactors]") {
+  // Each ordering analysed alone, by the solver, on the pattern with the same cliques: the
+  // factor covariance_factor() makes is the one of fewer operations, AMD on a tie.
+  const FactorCase c = factor_case();
+  const int last = c.result.unknowns.station_unknowns() - 3;
+  const std::vector<std::vector<int>> cliques = {{0, 1, 2, last, last + 1, last + 2}};
+  const Eigen::SparseMatrix<double> pattern = with_cliques(c.normal.scaled_matrix(), cliques);
+  double flops[2] = {0.0, 0.0};
+  long nonzeros[2] = {0, 0};
+  for (const CholmodOrdering ordering : {CholmodOrdering::Amd, CholmodOrdering::Metis}) {
+    CholeskySolver alone;
+    alone.analyse(pattern, std::nullopt, ordering);
+    const int k = ordering == CholmodOrdering::Metis ? 1 : 0;
+    flops[k] = alone.costs().front().flops;
+    nonzeros[k] = alone.factor_nonzeros();
+  }
+  const CovarianceFactor factor = covariance_factor(c.normal, cliques);
+  const int cheaper = flops[1] < flops[0] ? 1 : 0;
+  CHECK(factor.ordering == (cheaper == 1 ? CholmodOrdering::Metis : CholmodOrdering::Amd));
+  CHECK(factor.factor_nonzeros == nonzeros[cheaper]);
 }

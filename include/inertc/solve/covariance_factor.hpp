@@ -2,17 +2,18 @@
 /// \file covariance_factor.hpp
 /// The factor for the covariances at a solution (thesis §3.2, eq. 3.10: sigma0^2 Q with
 /// Q = N^-1): N = A'PA there, analysed once more with groups of unknowns (cliques) added to its
-/// pattern as explicit zeros (with_cliques()) and ordered by AMD of that pattern, factored, and
+/// pattern as explicit zeros (with_cliques()) and ordered by AMD or METIS of that pattern,
+/// whichever factor takes fewer operations, factored, and
 /// its selected inverse taken. Every pair of a clique then lies on the factor's pattern, so
 /// Cofactors::entry() gives its cofactor without a solve. The iterations factor N alone: the
 /// pairs would double their work on a grid, and added to the iterations' ordering instead they
 /// grew a grid's factor fourfold.
 ///
-/// On a grid the pairs on the pattern double its factor (100 x 100: 1.76e7 -> 3.27e7
-/// non-zeros). The other way, N's own pattern factored and the pairs off it computed from its
-/// selected inverse (PairMethod::Recurrence, Cofactors::with_pairs()), gives the same Q but was
-/// 3-4 times slower on every grid measured, so PairMethod::Automatic keeps them on the pattern
-/// (covariance_factor.cpp has the figures).
+/// On a grid the pairs on the pattern double its factor (100 x 100: 1.76e7 non-zeros -> 3.27e7 by
+/// AMD, 3.20e7 by METIS). The other way, N's own pattern factored and the pairs off it computed
+/// from its selected inverse (PairMethod::Recurrence, Cofactors::with_pairs()), gives the same Q
+/// but was 3-4 times slower on every grid measured, so PairMethod::Automatic keeps them on the
+/// pattern (covariance_factor.cpp has the figures).
 ///
 /// The one recipe for Q: the adjustment makes it with the cliques its caller names
 /// (AdjustmentOptions::covariance_cliques), the reading tests with the readings' couplings when
@@ -35,10 +36,11 @@ struct CovarianceFactor {
   /// diag((D N D)^-1), Q's diagonal before the scaling: the determinacies 1 / (N_kk Q_kk) take
   /// it as it is, the scaling cancelling.
   Eigen::VectorXd scaled_diagonal;
-  long factor_nonzeros = 0;                   ///< of L, explicit zeros included
-  double analysis_seconds = 0.0;              ///< the cliques added and the symbolic analysis
-  PairMethod method = PairMethod::OnPattern;  ///< how the pairs were held (never Automatic)
-  long recurrence_segments = 0;               ///< Cofactors::with_pairs()' work, if taken
+  long factor_nonzeros = 0;                         ///< of L, explicit zeros included
+  CholmodOrdering ordering = CholmodOrdering::Amd;  ///< the ordering taken (AMD or METIS)
+  double analysis_seconds = 0.0;                    ///< the cliques added and the symbolic analysis
+  PairMethod method = PairMethod::OnPattern;        ///< how the pairs were held (never Automatic)
+  long recurrence_segments = 0;                     ///< Cofactors::with_pairs()' work, if taken
 };
 
 /// The cofactors of `normal`, assembled at the solution, holding every pair of each of `cliques`

@@ -38,9 +38,10 @@ struct OrderingReport {
   double seconds = 0.0;
   /// The factor at the solution, from which the covariances come (the selected inverse): its
   /// pattern also holds the pairs of unknowns the sections need (adjustment.cpp), so it is
-  /// analysed once more, ordered by AMD of that larger pattern. None without covariances.
+  /// analysed once more, ordered by AMD or METIS of that larger pattern, whichever factor takes
+  /// fewer operations. None without covariances.
   std::optional<long> covariance_factor_nonzeros;
-  std::string covariance_ordering;  ///< its ordering's name (AMD)
+  std::string covariance_ordering;  ///< its ordering's name (AMD or METIS)
   /// ORDER=AUTO: every candidate analysed, in the order tried; `method` is the one taken.
   std::vector<OrderingCandidate> candidates;
   /// ORDER=AUTO: the profile and half-bandwidth of Banker's ordering (thesis §4.1's measure),
