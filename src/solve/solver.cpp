@@ -305,6 +305,11 @@ bool CholeskySolver::factorise(const Eigen::SparseMatrix<double>& upper) {
     return false;
   }
   check(s.common.c, "factorize");
+  // The numeric factorisation's workspace (its largest update matrix among it) serves neither
+  // the solves, which have a workspace each, nor the selected inverse, whose peak it would
+  // otherwise add to (100 x 100 grid: 18 MB of the run's peak); the next factorisation makes it
+  // again.
+  cholmod_free_work(&s.common.c);
   const cholmod_factor& f = *s.factor->f;
   if (!f.is_super) throw std::logic_error("CHOLMOD returned a simplicial factor");
   s.diagonal = upper.diagonal();

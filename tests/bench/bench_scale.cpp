@@ -16,13 +16,19 @@
 // time and 1.6 times its peak memory; the 316 x 316 one completes within 3.5 times its floor's
 // time and 12 GiB. A grid that is not asked for is not judged.
 //
-// Usage: bench_scale [LINES...] (default 24 32 50 70 100 141 200 316). Exit status 1 when a
-// target judged is missed or a child fails.
+// A virtual machine's speed drifts by tens of per cent over minutes (the 100 x 100 floor has
+// measured 2.57 s and 4.81 s an hour apart), which a ratio of two runs made minutes apart
+// inherits. `--repeat R` makes the floor and the run R times each, alternated, and keeps the
+// least processor and wall time of each (the peak memory does not drift; its largest is kept).
+//
+// Usage: bench_scale [--repeat R] [LINES...] (default R 1; grids 24 32 50 70 100 141 200 316).
+// Exit status 1 when a target judged is missed or a child fails.
 
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -114,7 +120,13 @@ std::optional<Floor> floor_of(int lines, const std::string& dir, int& status) {
 
 int main(int argc, char** argv) {
   std::vector<int> lines;
-  for (int a = 1; a < argc; ++a) lines.push_back(std::atoi(argv[a]));
+  int repeats = 1;
+  for (int a = 1; a < argc; ++a) {
+    if (std::string(argv[a]) == "--repeat" && a + 1 < argc)
+      repeats = std::max(1, std::atoi(argv[++a]));
+    else
+      lines.push_back(std::atoi(argv[a]));
+  }
   if (lines.empty()) lines = {24, 32, 50, 70, 100, 141, 200, 316};
   const std::string dir = "/tmp/inertc-bench-scale-" + std::to_string(getpid());
   std::system(("mkdir -p '" + dir + "'").c_str());
@@ -123,8 +135,8 @@ int main(int argc, char** argv) {
   const char* threads = std::getenv("OMP_NUM_THREADS");
   std::printf(
       "grid course, scheme AAA, seed 1; floor: OMP_NUM_THREADS=1 bench_factor; run: inertc "
-      "--json, OMP_NUM_THREADS=%s\n",
-      threads ? threads : "(unset)");
+      "--json, OMP_NUM_THREADS=%s; least of %d alternated\n",
+      threads ? threads : "(unset)", repeats);
   std::printf("%-11s %8s %8s | %-26s | %-26s | %-18s\n", "", "", "", "floor (factor + selinv)",
               "whole run", "run / floor");
   std::printf("%-11s %8s %8s | %8s %8s %8s | %8s %8s %8s | %5s %5s %6s\n", "grid", "STATNS",
@@ -142,15 +154,35 @@ int main(int argc, char** argv) {
       continue;
     }
     int factor_status = 0;
-    const std::optional<Floor> f = floor_of(n, dir, factor_status);
+    std::optional<Floor> f;
+    Run adj;
+    for (int repeat = 0; repeat < repeats; ++repeat) {
+      const std::optional<Floor> floor = floor_of(n, dir, factor_status);
+      if (!floor) {
+        f.reset();
+        break;
+      }
+      const Run whole = run("env SOURCE_DATE_EPOCH=0 " + std::string(INERTC_EXE) + " --json '" +
+                                json + "' '" + deck + "'",
+                            dir + "/listing.txt");
+      if (repeat == 0) {
+        f = floor;
+        adj = whole;
+        continue;
+      }
+      f->cpu_s = std::min(f->cpu_s, floor->cpu_s);
+      f->wall_s = std::min(f->wall_s, floor->wall_s);
+      f->process.peak_mib = std::max(f->process.peak_mib, floor->process.peak_mib);
+      if (whole.status != 0) adj.status = whole.status;
+      adj.cpu_s = std::min(adj.cpu_s, whole.cpu_s);
+      adj.wall_s = std::min(adj.wall_s, whole.wall_s);
+      adj.peak_mib = std::max(adj.peak_mib, whole.peak_mib);
+    }
     if (!f) {
       std::printf("%4d x %-4d bench_factor gave no row (status %d)\n", n, n, factor_status);
       ok = false;
       continue;
     }
-    const Run adj = run("env SOURCE_DATE_EPOCH=0 " + std::string(INERTC_EXE) + " --json '" + json +
-                            "' '" + deck + "'",
-                        dir + "/listing.txt");
     std::remove(deck.c_str());
     std::remove(json.c_str());
     std::remove((dir + "/listing.txt").c_str());
