@@ -46,7 +46,6 @@ SelectedInverse::SelectedInverse(std::shared_ptr<const SupernodalLayout> layout,
   std::vector<double> inverse;  // L_JJ^-1, then Z_JJ
   std::vector<double> y;        // Y = L_RJ L_JJ^-1
   std::vector<double> z_rr;     // Z_RR gathered, lower triangle
-  std::vector<double> z_rj;     // Z_RJ
   std::vector<int> relative;    // position of each row of R in an ancestor's row list
   for (int j = pattern.supernodes() - 1; j >= 0; --j) {
     const int first = pattern.first_column(j);
@@ -55,6 +54,10 @@ SelectedInverse::SelectedInverse(std::shared_ptr<const SupernodalLayout> layout,
     const int nr = nrows - nc;
     const int* r_rows = pattern.rows_of(j) + nc;
     const double* l = values + pattern.value_start(j);
+    // Z_RJ is made where it is kept, below Z_JJ in Z's columns of this supernode (leading
+    // dimension nrows): a buffer of its own was as large as L_RJ.
+    double* z = z_.get() + pattern.value_start(j);
+    double* z_rj = z + nc;
 
     inverse.assign(static_cast<std::size_t>(nc) * nc, 0.0);
     for (int c = 0; c < nc; ++c)
@@ -94,23 +97,18 @@ SelectedInverse::SelectedInverse(std::shared_ptr<const SupernodalLayout> layout,
           for (int b = a; b < nr; ++b) out[b] = z_col[relative[b]];
         }
       }
-      z_rj.resize(static_cast<std::size_t>(nr) * nc);
-      dsymm_("L", "L", &nr, &nc, &minus_one, z_rr.data(), &nr, y.data(), &nr, &zero, z_rj.data(),
-             &nr);
+      dsymm_("L", "L", &nr, &nc, &minus_one, z_rr.data(), &nr, y.data(), &nr, &zero, z_rj, &nrows);
     }
     // Z_JJ = L_JJ^-T L_JJ^-1 - Y' Z_RJ (lower triangle from LAUUM, then the full block).
     dlauum_("L", &nc, inverse.data(), &nc, &info);
     for (int c = 0; c < nc; ++c)
       for (int r = 0; r < c; ++r) inverse[c * nc + r] = inverse[r * nc + c];
     if (nr > 0)
-      dgemm_("T", "N", &nc, &nc, &nr, &minus_one, y.data(), &nr, z_rj.data(), &nr, &one,
-             inverse.data(), &nc);
-    double* z = z_.get() + pattern.value_start(j);
-    for (int c = 0; c < nc; ++c) {
+      dgemm_("T", "N", &nc, &nc, &nr, &minus_one, y.data(), &nr, z_rj, &nrows, &one, inverse.data(),
+             &nc);
+    for (int c = 0; c < nc; ++c)
       for (int r = 0; r < nc; ++r)
         z[c * nrows + r] = 0.5 * (inverse[c * nc + r] + inverse[r * nc + c]);
-      if (nr > 0) std::copy(z_rj.begin() + c * nr, z_rj.begin() + (c + 1) * nr, z + c * nrows + nc);
-    }
   }
 }
 
