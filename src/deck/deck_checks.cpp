@@ -331,7 +331,8 @@ void station_warnings(const Deck& deck, const StationIndex& stations,
   // The stations with a position, by latitude: a new point is compared only with those whose
   // latitude alone leaves them within the screen below (its north offset is at least the
   // latitude difference times the meridian radius at the equator, the least), so that a deck of
-  // many new points is not a comparison of every pair.
+  // many new points is not a comparison of every pair. The band is widened by a part in a million
+  // against rounding.
   const double screen = 2.0 * options.near_station + 1000.0;
   const double screen_latitude = screen / deck.ellipsoid.metres_per_radian(0.0).latitude;
   std::vector<std::pair<double, std::size_t>> by_latitude;

@@ -40,8 +40,8 @@ CovarianceFactor covariance_factor(const NormalEquations& normal,
   out.method = method;
   const auto start = std::chrono::steady_clock::now();
   // The pairs widen the separators, where nested dissection can gain on AMD (100 x 100 grid:
-  // 7.36e10 -> 6.94e10 operations, the run's peak 1.22 -> 1.15 GB; data/arizona.dat: 14,385 ->
-  // 12,769 non-zeros); AMD stays where it is the cheaper (data/tutorial.dat).
+  // 7.36e10 -> 6.94e10 operations, the run's peak 1,219,640 -> 1,150,872 KiB; data/arizona.dat:
+  // 14,385 -> 12,769 non-zeros); AMD stays where it is the cheaper (data/tutorial.dat).
   const std::vector<CholeskySolver::Candidate> orderings{{std::nullopt, CholmodOrdering::Amd},
                                                          {std::nullopt, CholmodOrdering::Metis}};
   std::size_t chosen = 0;

@@ -305,7 +305,8 @@ bool CholeskySolver::factorise(const Eigen::SparseMatrix<double>& upper) {
     return false;
   }
   check(s.common.c, "factorize");
-  // The numeric factorisation's workspace (its largest update matrix among it) serves neither
+  // The numeric factorisation's workspace (room for its largest update matrix, among others)
+  // serves neither
   // the solves, which have a workspace each, nor the selected inverse, whose peak it would
   // otherwise add to (100 x 100 grid: 18 MB of the run's peak); the next factorisation makes it
   // again.
