@@ -22,10 +22,11 @@ bool readings_have_coordinates(const Network& network) {
   return true;
 }
 
-const Station& station_of(const Network& network, int ssn) {
-  const auto index = network.find_station(ssn);
+// Index into the planned deck's stations of the station `ssn`, by `stations` (made from them).
+std::size_t station_of(const StationIndex& stations, int ssn) {
+  const auto index = stations.find(ssn);
   if (!index) throw std::logic_error("planned deck has no station " + std::to_string(ssn));
-  return network.stations[*index];
+  return *index;
 }
 
 /// True positions of the simulated survey: the preliminary ones, a held station's disturbed by
@@ -108,9 +109,10 @@ SimulatedSurvey simulate_one(const Deck& planned, const PlanRequest& request, st
 
 Deck noise_free_readings(const Deck& planned) {
   Deck deck = planned;
+  const StationIndex stations(planned.network);
   for (Leg& leg : deck.network.legs)
     for (Reading& r : leg.readings) {
-      const Station& s = station_of(planned.network, r.ssn);
+      const Station& s = planned.network.stations[station_of(stations, r.ssn)];
       r.latitude = s.latitude;
       r.longitude = s.longitude;
       r.elevation = s.elevation;
@@ -126,11 +128,11 @@ Deck simulated_readings(const Deck& planned, const ErrorModel& errors, std::uint
       leg_parameters(planned, errors.truth_spread, normal);
   Deck deck = planned;
   std::vector<std::vector<TimedPosition>> positions;
-  const StationIndex stations(deck.network);
+  const StationIndex stations(planned.network);  // `truth` is in the same order
   for (const Leg& leg : deck.network.legs) {
     std::vector<TimedPosition> at;
     for (const Reading& r : leg.readings) {
-      const Station& s = truth[*stations.find(r.ssn)];
+      const Station& s = truth[station_of(stations, r.ssn)];
       at.push_back({s.latitude, s.longitude, s.elevation, r.time});
     }
     positions.push_back(std::move(at));
@@ -146,7 +148,7 @@ Deck simulated_readings(const Deck& planned, const ErrorModel& errors, std::uint
     SystemParameters s = parameters[l];
     for (std::size_t c = 0; c < s.size(); ++c) s[c] += realised.leg_offsets[l][c];
     // The first reading shows the update point's published coordinates.
-    const Station& start = station_of(planned.network, leg.readings.front().ssn);
+    const Station& start = planned.network.stations[station_of(stations, leg.readings.front().ssn)];
     Reading* previous = &leg.readings.front();
     previous->latitude = start.latitude;
     previous->longitude = start.longitude;
