@@ -62,7 +62,11 @@ CovarianceFactor covariance_factor(const NormalEquations& normal,
     return out;
   }
   out.pivot_ratios = solver.pivot_ratios();
-  SelectedInverse scaled = solver.selected_inverse();
+  // On the pattern, Z takes L's own storage: nothing after it reads L but the solves, which
+  // most runs ask none of (the factor is then made again, once). The recurrence reads L.
+  SelectedInverse scaled = method == PairMethod::Recurrence
+                               ? solver.selected_inverse()
+                               : solver.take_selected_inverse(normal.scaled_matrix());
   out.scaled_diagonal = scaled.diagonal();
   out.cofactors = Cofactors(std::move(scaled), normal.scale(), counters);
   if (method == PairMethod::Recurrence && !cliques.empty())

@@ -30,18 +30,12 @@ void dtrsm_(const char* side, const char* uplo, const char* transa, const char* 
 
 namespace inertc {
 
-SelectedInverse::SelectedInverse(std::shared_ptr<const SupernodalLayout> layout,
-                                 std::shared_ptr<const double[]> factor_values, BlockSolve solve)
-    : layout_(std::move(layout)),
-      // Every entry is written below before it is read, so the storage starts uninitialised:
-      // zeroing it first was 4 % of a 32 x 32 grid's run.
-      z_(std::make_shared_for_overwrite<double[]>(
-          static_cast<std::size_t>(layout_->value_count()))),
-      l_(std::move(factor_values)),
-      solve_(std::move(solve)) {
-  const double* values = l_.get();
-  advise_huge_pages(z_.get(), static_cast<std::size_t>(layout_->value_count()) * sizeof(double));
-  const SupernodalLayout& pattern = *layout_;
+namespace {
+
+// Z on the pattern of L, from the last supernode to the first (the file's comment in the
+// header). `z` may be `l` itself: each supernode's columns of L are copied (to L_JJ^-1 and Y)
+// before Z's are written over them, and later supernodes' L is never read again.
+void invert_on_pattern(const SupernodalLayout& pattern, const double* values, double* z_values) {
   const double one = 1.0, minus_one = -1.0, zero = 0.0;
   std::vector<double> inverse;  // L_JJ^-1, then Z_JJ
   std::vector<double> y;        // Y = L_RJ L_JJ^-1
@@ -56,7 +50,7 @@ SelectedInverse::SelectedInverse(std::shared_ptr<const SupernodalLayout> layout,
     const double* l = values + pattern.value_start(j);
     // Z_RJ is made where it is kept, below Z_JJ in Z's columns of this supernode (leading
     // dimension nrows): a buffer of its own was as large as L_RJ.
-    double* z = z_.get() + pattern.value_start(j);
+    double* z = z_values + pattern.value_start(j);
     double* z_rj = z + nc;
 
     inverse.assign(static_cast<std::size_t>(nc) * nc, 0.0);
@@ -91,7 +85,7 @@ SelectedInverse::SelectedInverse(std::shared_ptr<const SupernodalLayout> layout,
             std::lower_bound(r_rows + a, r_rows + nr, pattern.first_column(k + 1)) - r_rows);
         for (; a < group_end; ++a) {
           const double* z_col =
-              z_.get() + pattern.value_start(k) +
+              z_values + pattern.value_start(k) +
               static_cast<std::size_t>(r_rows[a] - pattern.first_column(k)) * k_nrows;
           double* out = z_rr.data() + static_cast<std::size_t>(a) * nr;
           for (int b = a; b < nr; ++b) out[b] = z_col[relative[b]];
@@ -110,6 +104,31 @@ SelectedInverse::SelectedInverse(std::shared_ptr<const SupernodalLayout> layout,
       for (int r = 0; r < nc; ++r)
         z[c * nrows + r] = 0.5 * (inverse[c * nc + r] + inverse[r * nc + c]);
   }
+}
+
+}  // namespace
+
+SelectedInverse::SelectedInverse(std::shared_ptr<const SupernodalLayout> layout,
+                                 std::shared_ptr<const double[]> factor_values, BlockSolve solve)
+    : layout_(std::move(layout)),
+      // Every entry is written below before it is read, so the storage starts uninitialised:
+      // zeroing it first was 4 % of a 32 x 32 grid's run.
+      z_(std::make_shared_for_overwrite<double[]>(
+          static_cast<std::size_t>(layout_->value_count()))),
+      l_(std::move(factor_values)),
+      solve_(std::move(solve)) {
+  advise_huge_pages(z_.get(), static_cast<std::size_t>(layout_->value_count()) * sizeof(double));
+  invert_on_pattern(*layout_, l_.get(), z_.get());
+}
+
+SelectedInverse SelectedInverse::in_place(std::shared_ptr<const SupernodalLayout> layout,
+                                          std::shared_ptr<double[]> values, BlockSolve solve) {
+  SelectedInverse out;
+  out.layout_ = std::move(layout);
+  out.z_ = std::move(values);
+  out.solve_ = std::move(solve);
+  invert_on_pattern(*out.layout_, out.z_.get(), out.z_.get());
+  return out;
 }
 
 std::optional<double> SelectedInverse::entry(int i, int j) const {
@@ -166,6 +185,7 @@ std::vector<double> SelectedInverse::entries(std::span<const std::pair<int, int>
   if (!layout_) throw std::logic_error("selected inverse without its factor");
   const SupernodalLayout& pattern = *layout_;
   const int n = size();
+  const bool keeps_factor = static_cast<bool>(l_);
   // Where (a, b), permuted, a > b, lies in z_; -1 off the pattern.
   const auto on_pattern = [&pattern](int a, int b) -> std::ptrdiff_t {
     const int k = pattern.supernode_of(b);
@@ -202,6 +222,8 @@ std::vector<double> SelectedInverse::entries(std::span<const std::pair<int, int>
     if (a < b) std::swap(a, b);
     where[p] = on_pattern(a, b);
     if (where[p] >= 0 || !pattern.connected(i, j)) continue;
+    if (!keeps_factor)
+      throw std::logic_error("inverse entries off the pattern after Z overwrote the factor");
     ++off_pattern;
     need(a, b);
   }

@@ -43,6 +43,13 @@ class SelectedInverse {
   /// \param solve solves with the same factor, for column() and columns().
   SelectedInverse(std::shared_ptr<const SupernodalLayout> layout,
                   std::shared_ptr<const double[]> values, BlockSolve solve);
+  /// Z made in L's own storage, which it overwrites: supernode J's columns of L are last read
+  /// when J is reached, from the last supernode to the first, and Z_J is written there, so the
+  /// arithmetic is the constructor's, value for value. A run then holds one array of the
+  /// factor's size instead of two (316 x 316 grid: about 5 GB). entries() off the pattern reads
+  /// L and is not available; `solve` (column(), columns(), solve()) must not need L's values.
+  [[nodiscard]] static SelectedInverse in_place(std::shared_ptr<const SupernodalLayout> layout,
+                                                std::shared_ptr<double[]> values, BlockSolve solve);
 
   [[nodiscard]] int size() const { return layout_ ? layout_->size() : 0; }
   /// (N^-1)_ij for original unknowns i, j, if it lies on the pattern of L + L' or if i and j
@@ -78,7 +85,7 @@ class SelectedInverse {
   /// Z in the layout of L, each diagonal block full; shared by copies, written only while
   /// constructing.
   std::shared_ptr<double[]> z_;
-  std::shared_ptr<const double[]> l_;  ///< the factor's values
+  std::shared_ptr<const double[]> l_;  ///< the factor's values (none when Z overwrote them)
   BlockSolve solve_;
 };
 

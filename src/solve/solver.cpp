@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdlib>
+#include <mutex>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -376,6 +377,57 @@ SelectedInverse CholeskySolver::selected_inverse() const {
   std::shared_ptr<const double[]> values(keep, static_cast<const double*>(s.factor->f->x));
   return SelectedInverse(s.layout, std::move(values),
                          [keep](const Eigen::MatrixXd& b) { return solve_with(*keep, b); });
+}
+
+namespace {
+
+// The factor a selected inverse made in place solves with: made again from its pattern, once,
+// by the first solve asked for (from any thread: the snooping's update asks one at a time, but
+// nothing here relies on it).
+class FactorAgain {
+ public:
+  FactorAgain(std::shared_ptr<const Factor> pattern, const Eigen::SparseMatrix<double>& upper)
+      : pattern_(std::move(pattern)), upper_(upper) {}
+  const Factor& factor() {
+    std::call_once(once_, [this] {
+      auto fresh = std::make_shared<Factor>();
+      fresh->f = cholmod_copy_factor(pattern_->f, &fresh->common.c);
+      check(fresh->common.c, "copy_factor");
+      cholmod_sparse a = view_of(upper_);
+      cholmod_factorize(&a, fresh->f, &fresh->common.c);
+      check(fresh->common.c, "factorize");
+      if (fresh->common.c.status == CHOLMOD_NOT_POSDEF)
+        throw std::logic_error("the factor made again for a solve is not the first");
+      cholmod_free_work(&fresh->common.c);
+      factor_ = std::move(fresh);
+      Eigen::SparseMatrix<double>().swap(upper_);
+    });
+    return *factor_;
+  }
+
+ private:
+  std::shared_ptr<const Factor> pattern_;  // its values are the selected inverse's now
+  Eigen::SparseMatrix<double> upper_;
+  std::once_flag once_;
+  std::shared_ptr<Factor> factor_;
+};
+
+}  // namespace
+
+SelectedInverse CholeskySolver::take_selected_inverse(const Eigen::SparseMatrix<double>& upper) {
+  Impl& s = *impl_;
+  if (!s.factored) throw std::logic_error("inverse without a factorisation");
+  if (s.factor.use_count() > 1)
+    throw std::logic_error("the factor is shared: its selected inverse cannot overwrite it");
+  // The solver keeps the pattern (permutation(), factor_nonzeros()); its next factorise() works
+  // on a copy, as after selected_inverse(), and it solves nothing until then.
+  std::shared_ptr<Factor> taken = s.factor;
+  s.factored = false;
+  std::shared_ptr<double[]> values(taken, static_cast<double*>(taken->f->x));
+  auto again = std::make_shared<FactorAgain>(taken, upper);
+  return SelectedInverse::in_place(s.layout, std::move(values), [again](const Eigen::MatrixXd& b) {
+    return solve_with(again->factor(), b);
+  });
 }
 
 Permutation CholeskySolver::permutation() const {

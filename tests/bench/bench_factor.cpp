@@ -1,10 +1,10 @@
 // The floor of an adjustment with covariances on a large network: for the grid course's normal
 // matrix (scheme AAA, at the preliminary values, ordered by AMD as ORDER=AUTO takes it on grids),
 // the factor's operations (CHOLMOD's analysis), one numeric factorisation, and the selected
-// inverse from it (selected_inverse.hpp), with their rate, the processor time of the two and the
-// peak memory of the process.
-// Every adjustment with covariances makes at least one factorisation and one selected inverse,
-// so their sum bounds the time of a whole run from below, whatever else is made faster.
+// inverse from it made in the factor's storage (selected_inverse.hpp), with their rate, the
+// processor time of the two and the peak memory of the process. Every adjustment with covariances
+// makes at least one factorisation and one selected inverse, so their sum bounds the time of a
+// whole run from below, whatever else is made faster.
 //
 // Usage: bench_factor [LINES...] (default 70 100). A grid of N lines has N^2 stations
 // (`inertc-sim --course grid --lines N --scheme AAA --seed 1`). The times are wall times, the best
@@ -48,18 +48,13 @@ struct Timing {
   double cpu = 1e300;
 };
 
-// Best of three when each run is short, else one.
+// The wall and processor time of one call.
 template <typename Work>
-Timing best_time(Work&& work) {
-  Timing best;
-  for (int repeat = 0; repeat < 3 && (repeat == 0 || best.wall < 1.0); ++repeat) {
-    const auto start = std::chrono::steady_clock::now();
-    const double cpu_start = process_cpu_seconds();
-    work();
-    best.cpu = std::min(best.cpu, process_cpu_seconds() - cpu_start);
-    best.wall = std::min(best.wall, bench::seconds_since(start));
-  }
-  return best;
+Timing time_once(Work&& work) {
+  const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = process_cpu_seconds();
+  work();
+  return {bench::seconds_since(start), process_cpu_seconds() - cpu_start};
 }
 
 // Prints one grid's line; false when the selected inverse takes more than kLargestRatio times
@@ -71,15 +66,21 @@ bool measure(int lines) {
   CholeskySolver solver;
   solver.analyse_cheapest(normal.scaled_matrix(), {CholeskySolver::Candidate{std::nullopt}});
   const FactorCost cost = solver.costs().front();
-  bool factored = true;
-  const Timing factor =
-      best_time([&] { factored = factored && solver.factorise(normal.scaled_matrix()); });
-  const double factor_seconds = factor.wall;
-  if (!factored) {
-    std::cout << fmt::format("{0} x {0}: the factorisation failed\n", lines);
-    return false;
+  // Each repeat factorises and then makes the selected inverse in the factor's own storage, as
+  // a run does (covariance_factor()), so the next repeat must factorise again.
+  Timing factor, inverse;
+  for (int repeat = 0; repeat < 3 && (repeat == 0 || factor.wall + inverse.wall < 1.0); ++repeat) {
+    bool factored = true;
+    const Timing f = time_once([&] { factored = solver.factorise(normal.scaled_matrix()); });
+    if (!factored) {
+      std::cout << fmt::format("{0} x {0}: the factorisation failed\n", lines);
+      return false;
+    }
+    const Timing z = time_once([&] { (void)solver.take_selected_inverse(normal.scaled_matrix()); });
+    factor = {std::min(factor.wall, f.wall), std::min(factor.cpu, f.cpu)};
+    inverse = {std::min(inverse.wall, z.wall), std::min(inverse.cpu, z.cpu)};
   }
-  const Timing inverse = best_time([&] { (void)solver.selected_inverse(); });
+  const double factor_seconds = factor.wall;
   const double inverse_seconds = inverse.wall;
   const double ratio = inverse_seconds / factor_seconds;
   std::cout << fmt::format(

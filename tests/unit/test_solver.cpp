@@ -1,6 +1,8 @@
 #include <Eigen/Dense>
 #include <catch2/catch.hpp>
+#include <optional>
 #include <random>
+#include <utility>
 
 #include "../src/solve/selected_inverse.hpp"  // the solve stage's own, tested here as a unit
 #include "inertc/solve/solver.hpp"
@@ -228,6 +230,57 @@ TEST_CASE("a selected inverse keeps its factor when the solver factors again", "
   CHECK(
       (solver.solve(Eigen::VectorXd::Ones(n)) - a2.ldlt().solve(Eigen::VectorXd::Ones(n))).norm() <
       1e-10);
+}
+
+TEST_CASE("A selected inverse made in the factor's storage is the one made beside it", "[solver]") {
+  // A 2-D grid of 3 x 3 blocks: supernodes of several columns with ancestors of several.
+  const Eigen::MatrixXd a = grid_spd(12, 3, 17);
+  const int n = static_cast<int>(a.rows());
+  const Eigen::SparseMatrix<double> upper = upper_of(a);
+  CholeskySolver beside, in_place;
+  beside.analyse(upper, std::nullopt);
+  in_place.analyse(upper, std::nullopt);
+  REQUIRE(beside.factorise(upper));
+  REQUIRE(in_place.factorise(upper));
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+  const Eigen::VectorXd x = beside.solve(b);
+  const SelectedInverse z = beside.selected_inverse();
+  const SelectedInverse taken = in_place.take_selected_inverse(upper);
+  // The same arithmetic in the same order: equal to the last bit, entry for entry.
+  int on_pattern = 0;
+  std::optional<std::pair<int, int>> off;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j <= i; ++j) {
+      const auto e = z.entry(i, j);
+      REQUIRE(taken.entry(i, j).has_value() == e.has_value());
+      if (e) {
+        CHECK(*taken.entry(i, j) == *e);
+        ++on_pattern;
+      } else {
+        off = std::pair{i, j};
+      }
+    }
+  CHECK(on_pattern > 4 * n);
+  REQUIRE(off);
+  // Its solves make the factor again, which is the first, value for value.
+  const int js[] = {0, n / 2, n - 1};
+  CHECK(taken.columns(js) == z.columns(js));
+  CHECK(taken.solve(b) == z.solve(b));
+  // And the dense inverse, as a second method.
+  const Eigen::MatrixXd inverse = a.inverse();
+  CHECK((taken.column(n / 3) - inverse.col(n / 3)).norm() < 1e-10 * inverse.col(n / 3).norm());
+  // The solver gave its factor's values up: it solves nothing until it factorises again, and
+  // then works on a copy, leaving the inverse's values as they were.
+  CHECK_THROWS_AS(in_place.solve(b), std::logic_error);
+  REQUIRE(in_place.factorise(upper));
+  CHECK(in_place.solve(b) == x);
+  CHECK(*taken.entry(n - 1, n - 1) == *z.entry(n - 1, n - 1));
+  // Entries off the pattern read L, which is gone; a factor shared with another inverse is not
+  // overwritten.
+  const std::pair<int, int> pairs[] = {*off};
+  CHECK(z.entries(pairs).size() == 1);
+  CHECK_THROWS_AS(taken.entries(pairs), std::logic_error);
+  CHECK_THROWS_AS(beside.take_selected_inverse(upper), std::logic_error);
 }
 
 TEST_CASE("analyse_cheapest keeps the ordering with the fewest operations", "[solver]") {

@@ -103,6 +103,14 @@ class CholeskySolver {
   /// src/solve/selected_inverse.hpp: the other stages read them as Cofactors, covariance_factor()),
   /// which keeps the factor for its column solves: the next factorise() then works on a copy.
   [[nodiscard]] SelectedInverse selected_inverse() const;
+  /// The same entries made in the factor's own storage (SelectedInverse::in_place()), so that a
+  /// run holds one array of the factor's size, not two: the solver solves nothing more until it
+  /// factorises again (on a copy, as after selected_inverse()). The inverse's solves (its column(),
+  /// columns(), solve()) factor `upper`, the matrix factorised last, again into a copy of the
+  /// pattern, once, when the first is asked for: the solves most runs make are none, and those that
+  /// make some pay one factorisation more. The factor made again is the first's, value for value
+  /// (the same pattern, matrix and CHOLMOD).
+  [[nodiscard]] SelectedInverse take_selected_inverse(const Eigen::SparseMatrix<double>& upper);
   /// The permutation used: row k of P N P' is row perm[k] of N.
   [[nodiscard]] Permutation permutation() const;
   /// Non-zeros of the factor L (supernodal storage, explicit zeros included).
