@@ -13,6 +13,7 @@
 #include "inertc/solve/covariance_factor.hpp"
 #include "inertc/solve/normal_equations.hpp"
 #include "inertc/solve/ordering_report.hpp"
+#include "inertc/solve/refined_solve.hpp"
 #include "inertc/solve/solver.hpp"
 
 namespace inertc {
@@ -75,6 +76,19 @@ double metres_per_unit(const Deck& deck, const UnknownIndex& index, const Eigen:
   return 1.0;
 }
 
+// From this many operations of the factorisation per non-zero of the factor up, the iterations
+// after the first solve by conjugate gradients with the last factor (refined_solve.hpp) instead
+// of factorising N again. A step is one solve, about 4 operations per non-zero but at memory
+// speed, several times slower per operation than the factorisation's BLAS-3; a correction
+// takes 2-6 steps. Measured by bench_factor (OMP_NUM_THREADS=1, 2 cores; the grid course,
+// scheme AAA, seed 1): operations per non-zero, and the factorisation's time in solves:
+//   data/tutorial.dat, data/arizona.dat      12, 32     (not timed: well below a millisecond)
+//   12 x 12, 24 x 24, 40 x 40 grids          208, 512, 814     22, 23, 31
+//   70 x 70, 100 x 100 grids                 1,311, 1,844      75, 65
+// The gain is real from about 40 x 40 up (100 x 100: iteration 2 1.9 s -> 0.2 s); below, both
+// take milliseconds, and the shipped decks keep the path of every earlier release.
+constexpr double kRefineFromFlopsPerNonzero = 400.0;
+
 std::optional<double> variance_of_unit_weight(double vtpv, int df) {
   if (df <= 0) return std::nullopt;
   return vtpv / df;
@@ -86,13 +100,15 @@ class NormalSystem {
  public:
   NormalSystem(const Deck& deck, const UnknownIndex& index,
                const std::vector<Observation>& observations, const std::vector<double>& weights,
-               const Ordering& ordering, bool ordering_figures, const ProgressSink& progress)
+               const Ordering& ordering, bool ordering_figures, std::optional<bool> refine,
+               const ProgressSink& progress)
       : deck_(deck),
         index_(index),
         observations_(observations),
         weights_(weights),
         ordering_(ordering),
         ordering_figures_(ordering_figures),
+        refine_(refine),
         progress_(progress),
         normal_(observations, index.size()) {}
 
@@ -121,25 +137,43 @@ class NormalSystem {
     return factor;
   }
 
-  /// Linearises at x and factors N there; `phase` (an iteration's words) is reported once the
-  /// ordering, which the first call makes, is done, so that each line times what it names.
-  void factor_at(const Eigen::VectorXd& x, const std::string& phase = {}) {
+  /// Linearises at x and finds the Gauss-Newton correction there: by a factorisation of N, or,
+  /// after the first iteration where factorising costs far more than a solve (refined_), by
+  /// conjugate gradients preconditioned with the last factorisation's factor
+  /// (refined_solve.hpp), which give the same correction to the rounding of either. `phase` (an
+  /// iteration's words) is reported once the ordering, which the first call makes, is done, so
+  /// that each line times what it names.
+  [[nodiscard]] Eigen::VectorXd correction_at(const Eigen::VectorXd& x,
+                                              const std::string& phase = {}) {
     linearise_at(x);
     if (solver_.analyses() == 0) analyse();
     if (!phase.empty()) report_phase(progress_, phase);
+    if (refined_ && factored_scale_.size() == normal_.size()) {
+      if (const auto refined = refined_solve(normal_.scaled_matrix(), normal_.scaled_rhs(), solver_,
+                                             normal_.scale(), factored_scale_)) {
+        refined_steps_.push_back(refined->steps);
+        return normal_.scale().cwiseProduct(refined->solution);
+      }
+    }
     if (!solver_.factorise(normal_.scaled_matrix()))
       throw_undetermined(deck_, index_, {*solver_.failed_unknown()},
                          " (it depends linearly on the other unknowns)");
+    factored_scale_ = normal_.scale();
+    refined_steps_.push_back(0);
+    factored_iteration_ = static_cast<int>(refined_steps_.size());
     ratios_ = solver_.pivot_ratios();
     check_pivot_ratios(ratios_);
+    return normal_.scale().cwiseProduct(solver_.solve(normal_.scaled_rhs()));
   }
+
+  /// Per iteration, the conjugate-gradient steps of its correction; 0 where it factorised.
+  [[nodiscard]] const std::vector<int>& refined_steps() const { return refined_steps_; }
+  /// The iteration (1-based) whose factor the last correction was made with.
+  [[nodiscard]] int factored_iteration() const { return factored_iteration_; }
 
   /// The reordering's figures (listing section 3), complete after the first factor_at().
   [[nodiscard]] OrderingReport ordering_report() const { return report_; }
 
-  [[nodiscard]] Eigen::VectorXd correction() const {
-    return normal_.scale().cwiseProduct(solver_.solve(normal_.scaled_rhs()));
-  }
   [[nodiscard]] const std::vector<LinearisedRow>& rows() const { return rows_; }
   /// V'PV at the x of the last factor_at().
   [[nodiscard]] double vtpv() const { return vtpv_; }
@@ -157,9 +191,16 @@ class NormalSystem {
   const std::vector<double>& weights_;
   const Ordering& ordering_;
   bool ordering_figures_;
+  std::optional<bool> refine_;  // AdjustmentOptions::refined_iterations
   const ProgressSink& progress_;
   NormalEquations normal_;
   CholeskySolver solver_;
+  // Whether iterations after the first may solve by conjugate gradients (refine_from_ratio()),
+  // with the factor of the N whose scale is factored_scale_.
+  bool refined_ = false;
+  Eigen::VectorXd factored_scale_;
+  std::vector<int> refined_steps_;
+  int factored_iteration_ = 0;
   std::vector<LinearisedRow> rows_;
   double vtpv_ = 0.0;
   Eigen::VectorXd ratios_;
@@ -219,6 +260,10 @@ class NormalSystem {
             {ordering_.candidates[c].name, solver_.costs()[c].nonzeros, solver_.costs()[c].flops});
     report_.factor_nonzeros = solver_.factor_nonzeros();
     report_.seconds = elapsed.count();
+    const FactorCost& cost = solver_.costs()[chosen];
+    refined_ = refine_
+                   ? *refine_
+                   : cost.flops >= kRefineFromFlopsPerNonzero * static_cast<double>(cost.nonzeros);
   }
 };
 
@@ -327,7 +372,7 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
                       (options.variance_factors.empty() ? 1.0 : options.variance_factors[i]));
 
   NormalSystem system(deck, result.unknowns, result.observations, weights, ordering,
-                      options.ordering_figures, options.progress);
+                      options.ordering_figures, options.refined_iterations, options.progress);
   if (options.start && options.start->size() != result.unknown_count())
     throw std::invalid_argument("one start value per unknown expected");
   Eigen::VectorXd x = options.start ? *options.start : result.initial;
@@ -348,15 +393,16 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
         phase += fmt::format(", the last corrected by up to {:.4g} m",
                              result.iterations.back().largest_correction);
     }
-    system.factor_at(x, phase);
+    const Eigen::VectorXd correction = system.correction_at(x, phase);
     reached();
-    const Eigen::VectorXd correction = system.correction();
     if (!correction.allFinite())
       throw AdjustmentError("the adjustment diverged in iteration " + std::to_string(iteration) +
                             ": the corrections are not finite numbers");
     IterationRecord record = largest_correction(deck, result.unknowns, x, correction);
     x += correction;
     record.number = iteration;
+    record.conjugate_gradient_steps = system.refined_steps().back();
+    record.factor_of_iteration = system.factored_iteration();
     record.degrees_of_freedom = result.degrees_of_freedom;
     result.iterations.push_back(record);
     if (record.largest_correction < deck.options.converge) {

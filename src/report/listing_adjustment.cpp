@@ -100,6 +100,15 @@ void write_iterations(Listing& listing, const Deck& deck, const AdjustmentResult
                                count_text(r.degrees_of_freedom),
                                optional_fixed(r.variance_of_unit_weight, 14, 6)));
   listing.end_table();
+  for (const IterationRecord& r : result.iterations)
+    if (r.conjugate_gradient_steps > 0)
+      for (const std::string& line :
+           wrap_words(fmt::format("ITERATION {}: THE CORRECTION BY {} STEPS OF CONJUGATE GRADIENTS "
+                                  "PRECONDITIONED WITH THE FACTOR OF ITERATION {}, WITHOUT "
+                                  "FACTORISING N AGAIN (THE SAME CORRECTION TO ROUNDING)",
+                                  r.number, r.conjugate_gradient_steps, r.factor_of_iteration),
+                      Listing::kWidth, " ", "   "))
+        listing.line(line);
   write_convergence(listing, deck, result);
 }
 
@@ -194,6 +203,12 @@ void write_poorly_determined(Listing& listing, const AdjustmentResult& result) {
   for (const PoorlyDetermined& p : result.poorly_determined)
     listing.line(fmt::format("   {:<70}{}{}", p.description, scientific(p.determinacy, 12, 3),
                              scientific(p.pivot_ratio, 27, 3)));
+  // The pivots are those of the iterations' last factorisation, which is not the last
+  // iteration's when that one was solved with an earlier factor.
+  if (!result.poorly_determined.empty() && !result.iterations.empty() &&
+      result.iterations.back().conjugate_gradient_steps > 0)
+    listing.line(fmt::format("   PIVOT RATIOS OF THE FACTORISATION OF ITERATION {}",
+                             result.iterations.back().factor_of_iteration));
   listing.line();
 }
 

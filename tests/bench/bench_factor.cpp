@@ -1,7 +1,9 @@
 // The floor of an adjustment with covariances on a large network: for the grid course's normal
 // matrix (scheme AAA, at the preliminary values, ordered by AMD as ORDER=AUTO takes it on grids),
 // the factor's operations (CHOLMOD's analysis), one numeric factorisation, and the selected
-// inverse from it made in the factor's storage (selected_inverse.hpp), with their rate, the
+// inverse from it made in the factor's storage (selected_inverse.hpp), with their rate,
+// one solve with the factor (the refined iterations' step, refined_solve.hpp) and the
+// factorisation's time in solves, the
 // processor time of the two and the peak memory of the process. Every adjustment with covariances
 // makes at least one factorisation and one selected inverse, so their sum bounds the time of a
 // whole run from below, whatever else is made faster.
@@ -69,6 +71,7 @@ bool measure(int lines) {
   // Each repeat factorises and then makes the selected inverse in the factor's own storage, as
   // a run does (covariance_factor()), so the next repeat must factorise again.
   Timing factor, inverse;
+  double solve = 1e300;  // one forward and one back substitution: a refined iteration's step
   for (int repeat = 0; repeat < 3 && (repeat == 0 || factor.wall + inverse.wall < 1.0); ++repeat) {
     bool factored = true;
     const Timing f = time_once([&] { factored = solver.factorise(normal.scaled_matrix()); });
@@ -76,7 +79,10 @@ bool measure(int lines) {
       std::cout << fmt::format("{0} x {0}: the factorisation failed\n", lines);
       return false;
     }
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(normal.size());
+    const Timing once = time_once([&] { (void)solver.solve(ones); });
     const Timing z = time_once([&] { (void)solver.take_selected_inverse(normal.scaled_matrix()); });
+    solve = std::min(solve, once.wall);
     factor = {std::min(factor.wall, f.wall), std::min(factor.cpu, f.cpu)};
     inverse = {std::min(inverse.wall, z.wall), std::min(inverse.cpu, z.cpu)};
   }
@@ -85,11 +91,11 @@ bool measure(int lines) {
   const double ratio = inverse_seconds / factor_seconds;
   std::cout << fmt::format(
                    "{0:>4} x {0:<4} {1:>7} {2:>8} {3:>11.3e} {4:>10.3e} {5:>9.2f} {6:>8.1f} "
-                   "{7:>9.2f} {8:>6.2f} {9:>9.2f} {10:>9.2f} {11:>9}\n",
+                   "{7:>9.2f} {8:>6.2f} {9:>9.2f} {10:>9.2f} {11:>9} {12:>9.4f} {13:>9.1f}\n",
                    lines, deck.network.stations.size(), index.size(), cost.nonzeros, cost.flops,
                    factor_seconds, cost.flops / factor_seconds / 1e9, inverse_seconds, ratio,
                    factor_seconds + inverse_seconds, factor.cpu + inverse.cpu,
-                   bench::peak_resident_mib())
+                   bench::peak_resident_mib(), solve, factor_seconds / solve)
             << std::flush;
   return ratio <= kLargestRatio;
 }
@@ -99,11 +105,13 @@ bool measure(int lines) {
 int main(int argc, char** argv) {
   configure_process();  // as inertc itself runs (program.hpp)
   const std::vector<int> lines = bench::grid_lines(argc, argv, {70, 100});
-  std::cout << bench::grid_bench_heading()
-            << fmt::format(
-                   "{:<11} {:>7} {:>8} {:>11} {:>10} {:>9} {:>8} {:>9} {:>6} {:>9} {:>9} {:>9}\n",
-                   "grid", "STATNS", "UNKNOWNS", "L NONZEROS", "FLOPS", "FACTOR S", "GFLOP/S",
-                   "SELINV S", "RATIO", "SUM S", "CPU S", "PEAK MIB");
+  std::cout
+      << bench::grid_bench_heading()
+      << fmt::format(
+             "{:<11} {:>7} {:>8} {:>11} {:>10} {:>9} {:>8} {:>9} {:>6} {:>9} {:>9} {:>9} {:>9} "
+             "{:>9}\n",
+             "grid", "STATNS", "UNKNOWNS", "L NONZEROS", "FLOPS", "FACTOR S", "GFLOP/S", "SELINV S",
+             "RATIO", "SUM S", "CPU S", "PEAK MIB", "SOLVE S", "F / SOLVE");
   bool within = true;
   for (const int n : lines) within = measure(n) && within;
   std::cout << fmt::format("target: selected inverse at most {} x its factorisation: {}\n",

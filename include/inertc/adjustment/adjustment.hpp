@@ -52,6 +52,11 @@ struct IterationRecord {
   double vtpv = 0.0;                ///< V'PV after applying the corrections
   int degrees_of_freedom = 0;
   std::optional<double> variance_of_unit_weight;  ///< V'PV / DF, none when DF <= 0
+  /// How the correction was solved for: 0, by factorising N at this iteration; else the steps of
+  /// conjugate gradients preconditioned with the factor of iteration factor_of_iteration
+  /// (refined_solve.hpp), the same correction to the rounding of either.
+  int conjugate_gradient_steps = 0;
+  int factor_of_iteration = 0;  ///< the iteration whose factorisation solved this one
 };
 
 /// An unknown whose determinacy is below kPoorDeterminacy.
@@ -161,6 +166,11 @@ struct AdjustmentOptions {
   /// Where the cofactors count their factorisation and what they are asked for (cofactors.hpp);
   /// none: nowhere. It must outlive AdjustmentResult::cofactors and their copies.
   CofactorCounters* cofactor_counters = nullptr;
+  /// Whether the iterations after the first solve by conjugate gradients with the last
+  /// factorisation's factor (refined_solve.hpp) instead of factorising N again; none: where
+  /// factorising costs much more than a solve (adjustment.cpp, kRefineFromFlopsPerNonzero),
+  /// which is on large networks. Either gives the same solution to the rounding.
+  std::optional<bool> refined_iterations = std::nullopt;
 };
 
 /// Adjusts a deck. Throws AdjustmentError when the observations do not determine every
