@@ -121,8 +121,8 @@ class NormalSystem {
     if (solver_.analyses() == 0) analyse();
     linearise_at(x);
     // A pivot ratio depends on the order of elimination: the ones reported are those of the
-    // ordering of section 3, from the last iteration's factorisation (at the solution to within
-    // the convergence criterion).
+    // ordering of section 3, from the iterations' last factorisation (the last iteration's, or
+    // the first's when the later ones were refined with its factor).
     const bool iterated = solver_.factorisations() > 0;
     solver_ = CholeskySolver();
     CovarianceFactor factor = covariance_factor(normal_, std::move(cliques), counters);

@@ -4,6 +4,8 @@
 /// Gauss-Newton iteration X = -(A'PA)^-1 A'PL (eq. 3.7) until the largest coordinate
 /// correction is below CONVERGE metres, then the residuals (eq. 3.8), the variance of unit
 /// weight (eq. 3.9), the standard deviations (eq. 3.10), redundancy numbers and pivot ratios.
+/// On a large network the iterations after the first solve eq. 3.7 by conjugate gradients with
+/// the first iteration's factor (AdjustmentOptions::refined_iterations, refined_solve.hpp).
 ///
 /// Two ratios measure how well the observations separate an unknown k from the others:
 /// - its pivot ratio, L_kk^2 / N_kk: 1 - R^2 of k on the unknowns eliminated before it. It
