@@ -83,6 +83,17 @@ inline Deck arizona_deck() {
   return read_deck(arizona_text());
 }
 
+/// The grid course of `lines` x `lines` stations under scheme AAA
+/// (`inertc-sim --course grid --lines N --seed S --scheme AAA`).
+inline Deck grid_deck(int lines, std::uint64_t seed) {
+  SimulationOptions options;
+  options.course = "grid";
+  options.grid_lines = lines;
+  options.seed = seed;
+  options.deck_scheme = "AAA";
+  return simulate(options).deck;
+}
+
 /// data/arizona-study.dat as read.
 inline Deck arizona_study_deck() {
   return read_deck(read_file(INERTC_DATA_DIR "/arizona-study.dat"));

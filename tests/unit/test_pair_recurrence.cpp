@@ -17,18 +17,14 @@
 #include "inertc/solve/covariance_factor.hpp"
 #include "support/dense_cofactors.hpp"
 #include "support/text_files.hpp"
+#include "support/truth_decks.hpp"
 
 using namespace inertc;
 
 namespace {
 
 Deck grid(int lines) {
-  SimulationOptions options;
-  options.course = "grid";
-  options.grid_lines = lines;
-  options.seed = 5;
-  options.deck_scheme = "AAA";
-  return simulate(options).deck;
+  return test::grid_deck(lines, 5);
 }
 
 bool close(double a, double b, double scale) {

@@ -10,11 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "../support/truth_decks.hpp"
 #include "inertc/adjustment/adjustment.hpp"
-#include "inertc/simulator/simulator.hpp"
 #include "inertc/solve/refined_solve.hpp"
 #include "inertc/solve/solver.hpp"
+#include "support/truth_decks.hpp"
 
 using namespace inertc;
 
@@ -101,15 +100,6 @@ TEST_CASE("refined_solve solves a nearby system to the dense solve's rounding, o
 
 namespace {
 
-Deck grid_deck(int lines) {
-  SimulationOptions options;
-  options.course = "grid";
-  options.grid_lines = lines;
-  options.seed = 1;
-  options.deck_scheme = "AAA";
-  return simulate(options).deck;
-}
-
 // The refined adjustment against the factorised one: each unknown to a millionth of its
 // standard deviation, V'PV, the standard deviations, residuals and their standard deviations
 // and redundancies to 1e-9 relative (or their rounding, below).
@@ -165,7 +155,7 @@ void check_same_adjustment(const Deck& deck, int refined_iterations_expected) {
 TEST_CASE("Iterations solved with an earlier factor give the factorised iterations' adjustment",
           "[refined_solve]") {
   SECTION("a 24 x 24 grid, scheme AAA: iteration 2 refined") {
-    check_same_adjustment(grid_deck(24), 1);
+    check_same_adjustment(test::grid_deck(24, 1), 1);
   }
   SECTION("data/arizona.dat: every iteration after the first refined") {
     const Deck deck = test::arizona_deck();
@@ -182,7 +172,7 @@ TEST_CASE("By default only networks whose factorisation costs far more than a so
   // data/arizona.dat: 32 operations per non-zero of its factor; the 24 x 24 grid: 512.
   for (const IterationRecord& r : adjust(test::arizona_deck()).iterations)
     CHECK(r.conjugate_gradient_steps == 0);
-  const AdjustmentResult grid = adjust(grid_deck(24));
+  const AdjustmentResult grid = adjust(test::grid_deck(24, 1));
   REQUIRE(grid.iterations.size() >= 2);
   CHECK(grid.iterations[0].conjugate_gradient_steps == 0);
   CHECK(grid.iterations[1].conjugate_gradient_steps > 0);
