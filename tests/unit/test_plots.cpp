@@ -9,17 +9,11 @@
 
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/report/plots.hpp"
+#include "support/truth_decks.hpp"
 
 using namespace inertc;
 
 namespace {
-
-Deck arizona_deck() {
-  std::ifstream in(std::string(INERTC_DATA_DIR) + "/arizona.dat", std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return read_deck(std::string_view(text.str()));
-}
 
 // Parameter k of category c has value 10 (c + 1) + k and standard deviation 2: its value / sd
 // is known without the program.
@@ -52,7 +46,7 @@ double number(const CsvCell& cell) {
 }  // namespace
 
 TEST_CASE("The first leg of a run is its forward leg, the other its reverse", "[plots]") {
-  const Deck deck = arizona_deck();
+  const Deck deck = test::arizona_deck();
   // data/arizona.dat: legs 1, 3, 5, ... are FORWARD, 2, 4, 6, ... REVERSE (their remarks).
   for (std::size_t leg = 0; leg < deck.network.legs.size(); ++leg)
     CHECK(is_forward_leg(deck.network, leg) == (leg % 2 == 0));
@@ -60,7 +54,7 @@ TEST_CASE("The first leg of a run is its forward leg, the other its reverse", "[
 
 TEST_CASE("Figures 3-23: one per thesis figure, with value / sd of the parameter each leg uses",
           "[plots]") {
-  const Deck deck = arizona_deck();  // scheme DCA: S1, S4 per day; drift per leg
+  const Deck deck = test::arizona_deck();  // scheme DCA: S1, S4 per day; drift per leg
   const std::vector<FigureTable> figures = parameter_figures(deck, hand_parameters(deck));
   REQUIRE(figures.size() == 21);
   for (int n = 3; n <= 23; ++n) CHECK(figures[n - 3].thesis_figure == n);
@@ -107,7 +101,7 @@ TEST_CASE("Figures 3-23: one per thesis figure, with value / sd of the parameter
 }
 
 TEST_CASE("A category that no leg uses has no figure", "[plots]") {
-  Deck deck = arizona_deck();
+  Deck deck = test::arizona_deck();
   deck.scheme = *SchemeCode::parse("DCADCA-CA");  // S7 off
   deck.allocation = allocate(deck.scheme, deck.network);
   const std::vector<FigureTable> figures = parameter_figures(deck, hand_parameters(deck));
@@ -118,7 +112,7 @@ TEST_CASE("A category that no leg uses has no figure", "[plots]") {
 
 TEST_CASE("Figures 24-35: coordinate differences against the change from the first update",
           "[plots]") {
-  const Deck deck = arizona_deck();
+  const Deck deck = test::arizona_deck();
   // Shifts by hand: north 0.001 m times the SSN's last two digits, east minus that.
   const auto shifted = [&](const std::string& code, double factor) {
     SchemeStations s{code, {}};
