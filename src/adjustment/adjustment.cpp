@@ -171,11 +171,11 @@ class NormalSystem {
   /// The iteration (1-based) whose factor the last correction was made with.
   [[nodiscard]] int factored_iteration() const { return factored_iteration_; }
 
-  /// The reordering's figures (listing section 3), complete after the first factor_at().
+  /// The reordering's figures (listing section 3), complete after the first correction_at().
   [[nodiscard]] OrderingReport ordering_report() const { return report_; }
 
   [[nodiscard]] const std::vector<LinearisedRow>& rows() const { return rows_; }
-  /// V'PV at the x of the last factor_at().
+  /// V'PV at the x of the last correction_at().
   [[nodiscard]] double vtpv() const { return vtpv_; }
   [[nodiscard]] const Eigen::VectorXd& pivot_ratios() const { return ratios_; }
   [[nodiscard]] const Eigen::VectorXd& scale() const { return normal_.scale(); }
@@ -195,8 +195,8 @@ class NormalSystem {
   const ProgressSink& progress_;
   NormalEquations normal_;
   CholeskySolver solver_;
-  // Whether iterations after the first may solve by conjugate gradients (refine_from_ratio()),
-  // with the factor of the N whose scale is factored_scale_.
+  // Whether iterations after the first may solve by conjugate gradients (refine_, else
+  // kRefineFromFlopsPerNonzero), with the factor of the N whose scale is factored_scale_.
   bool refined_ = false;
   Eigen::VectorXd factored_scale_;
   std::vector<int> refined_steps_;

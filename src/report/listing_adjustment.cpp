@@ -101,7 +101,7 @@ void write_iterations(Listing& listing, const Deck& deck, const AdjustmentResult
                                optional_fixed(r.variance_of_unit_weight, 14, 6)));
   listing.end_table();
   for (const IterationRecord& r : result.iterations)
-    if (r.conjugate_gradient_steps > 0)
+    if (r.factor_of_iteration != r.number)
       for (const std::string& line :
            wrap_words(fmt::format("ITERATION {}: THE CORRECTION BY {} STEPS OF CONJUGATE GRADIENTS "
                                   "PRECONDITIONED WITH THE FACTOR OF ITERATION {}, WITHOUT "
@@ -206,7 +206,7 @@ void write_poorly_determined(Listing& listing, const AdjustmentResult& result) {
   // The pivots are those of the iterations' last factorisation, which is not the last
   // iteration's when that one was solved with an earlier factor.
   if (!result.poorly_determined.empty() && !result.iterations.empty() &&
-      result.iterations.back().conjugate_gradient_steps > 0)
+      result.iterations.back().factor_of_iteration != result.iterations.back().number)
     listing.line(fmt::format("   PIVOT RATIOS OF THE FACTORISATION OF ITERATION {}",
                              result.iterations.back().factor_of_iteration));
   listing.line();

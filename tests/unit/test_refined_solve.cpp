@@ -117,9 +117,10 @@ void check_same_adjustment(const Deck& deck, int refined_iterations_expected) {
   for (std::size_t i = 0; i < a.iterations.size(); ++i) {
     CHECK(a.iterations[i].conjugate_gradient_steps == 0);
     CHECK(a.iterations[i].factor_of_iteration == static_cast<int>(i) + 1);
-    if (b.iterations[i].conjugate_gradient_steps > 0) {
+    if (b.iterations[i].factor_of_iteration != b.iterations[i].number) {
       ++refined_count;
-      CHECK(b.iterations[i].factor_of_iteration < static_cast<int>(i) + 1);
+      CHECK(b.iterations[i].factor_of_iteration < b.iterations[i].number);
+      CHECK(b.iterations[i].conjugate_gradient_steps > 0);
     }
   }
   CHECK(b.iterations.front().conjugate_gradient_steps == 0);

@@ -54,9 +54,10 @@ struct IterationRecord {
   double vtpv = 0.0;                ///< V'PV after applying the corrections
   int degrees_of_freedom = 0;
   std::optional<double> variance_of_unit_weight;  ///< V'PV / DF, none when DF <= 0
-  /// How the correction was solved for: 0, by factorising N at this iteration; else the steps of
-  /// conjugate gradients preconditioned with the factor of iteration factor_of_iteration
-  /// (refined_solve.hpp), the same correction to the rounding of either.
+  /// How the correction was solved for: by factorising N at this iteration (factor_of_iteration
+  /// == number, no steps), or by conjugate gradients preconditioned with the factor of the
+  /// earlier iteration factor_of_iteration (refined_solve.hpp; 0 steps only when the right-hand
+  /// side is exactly zero), the same correction to the rounding of either.
   int conjugate_gradient_steps = 0;
   int factor_of_iteration = 0;  ///< the iteration whose factorisation solved this one
 };
