@@ -94,6 +94,13 @@ std::optional<double> variance_of_unit_weight(double vtpv, int df) {
   return vtpv / df;
 }
 
+// A Gauss-Newton correction and how it was solved for (IterationRecord's two fields).
+struct Correction {
+  Eigen::VectorXd dx;
+  int conjugate_gradient_steps = 0;
+  int factor_of_iteration = 0;
+};
+
 // Assembles and factors the scaled normal equations at x; throws AdjustmentError with the
 // undetermined unknowns in words when they are singular.
 class NormalSystem {
@@ -143,33 +150,28 @@ class NormalSystem {
   /// (refined_solve.hpp), which give the same correction to the rounding of either. `phase` (an
   /// iteration's words) is reported once the ordering, which the first call makes, is done, so
   /// that each line times what it names.
-  [[nodiscard]] Eigen::VectorXd correction_at(const Eigen::VectorXd& x,
-                                              const std::string& phase = {}) {
+  [[nodiscard]] Correction correction_at(const Eigen::VectorXd& x, const std::string& phase = {}) {
+    ++iterations_;
     linearise_at(x);
     if (solver_.analyses() == 0) analyse();
     if (!phase.empty()) report_phase(progress_, phase);
     if (refined_ && factored_scale_.size() == normal_.size()) {
       if (const auto refined = refined_solve(normal_.scaled_matrix(), normal_.scaled_rhs(), solver_,
                                              normal_.scale(), factored_scale_)) {
-        refined_steps_.push_back(refined->steps);
-        return normal_.scale().cwiseProduct(refined->solution);
+        return {normal_.scale().cwiseProduct(refined->solution), refined->steps,
+                factored_iteration_};
       }
     }
     if (!solver_.factorise(normal_.scaled_matrix()))
       throw_undetermined(deck_, index_, {*solver_.failed_unknown()},
                          " (it depends linearly on the other unknowns)");
     factored_scale_ = normal_.scale();
-    refined_steps_.push_back(0);
-    factored_iteration_ = static_cast<int>(refined_steps_.size());
+    factored_iteration_ = iterations_;
     ratios_ = solver_.pivot_ratios();
     check_pivot_ratios(ratios_);
-    return normal_.scale().cwiseProduct(solver_.solve(normal_.scaled_rhs()));
+    return {normal_.scale().cwiseProduct(solver_.solve(normal_.scaled_rhs())), 0,
+            factored_iteration_};
   }
-
-  /// Per iteration, the conjugate-gradient steps of its correction; 0 where it factorised.
-  [[nodiscard]] const std::vector<int>& refined_steps() const { return refined_steps_; }
-  /// The iteration (1-based) whose factor the last correction was made with.
-  [[nodiscard]] int factored_iteration() const { return factored_iteration_; }
 
   /// The reordering's figures (listing section 3), complete after the first correction_at().
   [[nodiscard]] OrderingReport ordering_report() const { return report_; }
@@ -199,8 +201,8 @@ class NormalSystem {
   // kRefineFromFlopsPerNonzero), with the factor of the N whose scale is factored_scale_.
   bool refined_ = false;
   Eigen::VectorXd factored_scale_;
-  std::vector<int> refined_steps_;
-  int factored_iteration_ = 0;
+  int iterations_ = 0;          // correction_at() calls
+  int factored_iteration_ = 0;  // the one that factorised last
   std::vector<LinearisedRow> rows_;
   double vtpv_ = 0.0;
   Eigen::VectorXd ratios_;
@@ -393,7 +395,7 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
         phase += fmt::format(", the last corrected by up to {:.4g} m",
                              result.iterations.back().largest_correction);
     }
-    const Eigen::VectorXd correction = system.correction_at(x, phase);
+    const auto [correction, steps, factor_of_iteration] = system.correction_at(x, phase);
     reached();
     if (!correction.allFinite())
       throw AdjustmentError("the adjustment diverged in iteration " + std::to_string(iteration) +
@@ -401,8 +403,8 @@ AdjustmentResult adjust(const Deck& deck, const AdjustmentOptions& options) {
     IterationRecord record = largest_correction(deck, result.unknowns, x, correction);
     x += correction;
     record.number = iteration;
-    record.conjugate_gradient_steps = system.refined_steps().back();
-    record.factor_of_iteration = system.factored_iteration();
+    record.conjugate_gradient_steps = steps;
+    record.factor_of_iteration = factor_of_iteration;
     record.degrees_of_freedom = result.degrees_of_freedom;
     result.iterations.push_back(record);
     if (record.largest_correction < deck.options.converge) {

@@ -191,6 +191,19 @@ void use_huge_pages() {
   SuiteSparse_config.free_func = std::free;
 }
 
+namespace {
+
+// A factor of the same pattern (and, until factorised, values) as `factor`, for a factorisation
+// that must not overwrite one a selected inverse still holds.
+std::shared_ptr<Factor> copy_of(const Factor& factor) {
+  auto fresh = std::make_shared<Factor>();
+  fresh->f = cholmod_copy_factor(factor.f, &fresh->common.c);
+  check(fresh->common.c, "copy_factor");
+  return fresh;
+}
+
+}  // namespace
+
 struct CholeskySolver::Impl {
   Common common;  // analyses and factorisations
   std::shared_ptr<Factor> factor;
@@ -289,12 +302,8 @@ const std::vector<FactorCost>& CholeskySolver::costs() const {
 bool CholeskySolver::factorise(const Eigen::SparseMatrix<double>& upper) {
   Impl& s = *impl_;
   if (!s.factor) throw std::logic_error("factorise before analyse");
-  if (s.factor.use_count() > 1) {  // a selected inverse still solves with this one
-    auto fresh = std::make_shared<Factor>();
-    fresh->f = cholmod_copy_factor(s.factor->f, &fresh->common.c);
-    check(fresh->common.c, "copy_factor");
-    s.factor = std::move(fresh);
-  }
+  if (s.factor.use_count() > 1)  // a selected inverse still solves with this one
+    s.factor = copy_of(*s.factor);
   cholmod_sparse a = view_of(upper);
   cholmod_factorize(&a, s.factor->f, &s.common.c);
   ++s.factorisations;
@@ -390,9 +399,7 @@ class FactorAgain {
       : pattern_(std::move(pattern)), upper_(upper) {}
   const Factor& factor() {
     std::call_once(once_, [this] {
-      auto fresh = std::make_shared<Factor>();
-      fresh->f = cholmod_copy_factor(pattern_->f, &fresh->common.c);
-      check(fresh->common.c, "copy_factor");
+      std::shared_ptr<Factor> fresh = copy_of(*pattern_);
       cholmod_sparse a = view_of(upper_);
       cholmod_factorize(&a, fresh->f, &fresh->common.c);
       check(fresh->common.c, "factorize");
