@@ -67,6 +67,23 @@ AdjustmentOptions round_options(const AdjustmentResult& previous) {
 // The most nonlinearity (RemovalUpdate::Prediction) a round's update may have (see snoop()).
 constexpr double kUpdateNonlinearity = 1e-4;
 
+// The most significant rejected reading of `p` when it may join the round whose earlier
+// removals `p` predicts (SnoopRounds::Batched): the linearisation holds at its own rows and at
+// those of every reading whose T_q is a quarter of its own or more, so that its statistics and
+// its rank are as sure as a predicted round's. Nothing when it may not.
+const ReadingTest* joins_round(const RemovalUpdate::Prediction& p) {
+  const ReadingTest* next = most_significant(p.tests);
+  if (!next) return nullptr;
+  const double near = next->statistic / 4.0;
+  for (std::size_t i = 0; i < p.tests.readings.size(); ++i) {
+    const ReadingTest& t = p.tests.readings[i];
+    if ((&t == next || (t.testable && t.statistic >= near)) &&
+        !(p.reading_nonlinearity[i] <= kUpdateNonlinearity))
+      return nullptr;
+  }
+  return next;
+}
+
 // The largest distance in metres on the ground between the station coordinates of two
 // solutions (CONVERGE's measure, with the meridian and parallel radii at each latitude).
 double largest_shift(const Deck& deck, const AdjustmentResult& result, const Eigen::VectorXd& a,
@@ -137,7 +154,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   Deck base_deck = deck;
   Deck current_deck = deck;
   std::optional<RemovalUpdate> update;
-  if (rounds == SnoopRounds::Updated) update.emplace(deck, result, *cofactors, model, threads);
+  if (rounds != SnoopRounds::Readjusted) update.emplace(deck, result, *cofactors, model, threads);
   std::optional<RemovalUpdate::Prediction> predicted;
   ReadingTests later;
   const ReadingTests* tests = &out.tests;
@@ -157,8 +174,14 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     try {
       adjusted = adjust_with(current_deck, model, options);
     } catch (const AdjustmentError& e) {
-      out.stopped = "removing the reading on line " + std::to_string(cause_line) +
-                    " leaves the adjustment undetermined: " + e.what();
+      // A round of several removals names them all (SnoopRounds::Batched).
+      std::string lines;
+      for (const Suspect& x : out.suspects)
+        if (x.round == out.suspects.back().round && x.line != cause_line)
+          lines += std::to_string(x.line) + ", ";
+      out.stopped = (lines.empty() ? "removing the reading on line "
+                                   : "removing the readings on lines " + lines) +
+                    std::to_string(cause_line) + " leaves the adjustment undetermined: " + e.what();
       return false;
     }
     ++out.adjustments;
@@ -171,7 +194,7 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
   const auto retest = [&] {
     update.reset();
     cofactors = std::make_unique<Cofactors>(reading_cofactors(*base));
-    if (rounds == SnoopRounds::Updated)
+    if (rounds != SnoopRounds::Readjusted)
       update.emplace(base_deck, *base, *cofactors, model, threads);
     later = test_readings(base_deck, *base, *cofactors, levels);
     tests = &later;
@@ -179,10 +202,11 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     predicted.reset();
   };
   for (int round = 1;;) {
-    if (round <= limit)
+    const bool more = static_cast<int>(out.suspects.size()) < limit;
+    if (more)
       report_phase(progress, "data snooping round " + std::to_string(round) + " (at most " +
-                                 std::to_string(limit) + ")");
-    const ReadingTest* worst = round <= limit ? most_significant(*tests) : nullptr;
+                                 std::to_string(limit) + " suspects)");
+    const ReadingTest* worst = more ? most_significant(*tests) : nullptr;
     if (!worst) {
       if (predicted) {
         // The predicted rounds end with the adjustment of the cleaned deck. A solution farther
@@ -193,10 +217,10 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
         if (largest_shift(deck, *base, predicted->values, base->values) > deck.options.converge) {
           if (!adjust_current(out.suspects.back().line, true)) break;
           retest();
-          if (round <= limit) continue;
+          if (more) continue;
         }
       }
-      if (round > limit && most_significant(*tests))
+      if (!more && most_significant(*tests))
         out.stopped =
             "the snooping stopped after " + std::to_string(limit) + " suspects (SNOOPMAX=)";
       break;
@@ -225,14 +249,32 @@ SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result, const Var
     // fifty of ALPHA0=0.05. A removal with more nonlinearity (Prediction::nonlinearity) than
     // kUpdateNonlinearity (a blunder that moves the solution by decimetres) is adjusted
     // instead: the update's figures would drift further.
-    if (guess && guess->nonlinearity > kUpdateNonlinearity) guess.reset();
+    if (guess && guess->nonlinearity > kUpdateNonlinearity) {
+      // Batched: the suspects this removal does not interact with join the round (joins_round),
+      // each taken from the update's prediction of the deck without the round's suspects so
+      // far; the round then adjusts once for all of them.
+      while (rounds == SnoopRounds::Batched && guess &&
+             static_cast<int>(out.suspects.size()) < limit && guess->degrees_of_freedom > 3) {
+        const ReadingTest* with = joins_round(*guess);
+        if (!with) break;
+        out.suspects.push_back(
+            suspect_from(*with, {with->ref.leg, original[with->ref.leg][with->ref.reading]},
+                         s.round, levels, variance, tested));
+        Deck fewer = without_reading(current_deck, with->ref);
+        auto& leg_map = original[with->ref.leg];
+        leg_map.erase(leg_map.begin() + static_cast<std::ptrdiff_t>(with->ref.reading));
+        guess = (*update)(fewer, levels);
+        current_deck = std::move(fewer);
+      }
+      guess.reset();
+    }
     if (guess) {
       predicted = std::move(guess);
       tests_current = true;
       tests = &predicted->tests;
       df = predicted->degrees_of_freedom;
     } else {
-      if (!adjust_current(s.line, true)) break;
+      if (!adjust_current(out.suspects.back().line, true)) break;
       retest();
     }
   }

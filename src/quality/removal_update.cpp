@@ -164,15 +164,16 @@ class RemovalUpdate::Impl {
     Prediction out;
     out.values = base_.values + delta;
     std::vector<double> v(obs.size());
+    std::vector<double> row_nonlinearity(obs.size());
     for (std::size_t j = 0; j < obs.size(); ++j) {
       const bool kept_row = base_of[j] != kNone;
       const LinearisedRow& row = kept_row ? rows_[base_of[j]] : came_rows[j];
       double value = kept_row ? base_.residuals[base_of[j]].residual : row.value - obs[j].observed;
       for (int a = 0; a < row.size; ++a) value += row.partials[a] * delta[row.unknowns[a]];
       v[j] = value;
-      out.nonlinearity = std::max(out.nonlinearity,
-                                  std::abs(evaluate(obs[j], out.values) - obs[j].observed - value) *
-                                      std::sqrt(weights[j] / without.options.variance));
+      row_nonlinearity[j] = std::abs(evaluate(obs[j], out.values) - obs[j].observed - value) *
+                            std::sqrt(weights[j] / without.options.variance);
+      out.nonlinearity = std::max(out.nonlinearity, row_nonlinearity[j]);
       out.vtpv += weights[j] * value * value;
     }
     out.degrees_of_freedom = static_cast<int>(obs.size()) - base_.unknown_count();
@@ -186,6 +187,10 @@ class RemovalUpdate::Impl {
     // Each reading's Local: kept from round to round when its rows are all the base's, made
     // afresh (with columns of Q solved for, into members) when not, so one thread at a time.
     const std::vector<ReadingLayout> layouts = reading_layout(without.network, obs);
+    out.reading_nonlinearity.assign(layouts.size(), 0.0);
+    for (std::size_t i = 0; i < layouts.size(); ++i)
+      for (std::size_t j : layouts[i].rows.observations)
+        out.reading_nonlinearity[i] = std::max(out.reading_nonlinearity[i], row_nonlinearity[j]);
     std::vector<CachedLocal*> cached_local(layouts.size(), nullptr);
     std::vector<std::optional<Local>> fresh(layouts.size());
     std::vector<std::size_t> base_rows;

@@ -201,7 +201,7 @@ RunResults compute_results(const Deck& deck, DeckChecks checks, const ComputeOpt
         "not made: the adjustment did not converge (section 4 says why)");
   } else {
     SnoopingResult s =
-        snoop(adjusted, r.adjustment, model, SnoopRounds::Updated, progress, options.threads);
+        snoop(adjusted, r.adjustment, model, SnoopRounds::Batched, progress, options.threads);
     if (r.without_far_readings && r.without_far_readings->adopted &&
         deck.options.snoop != SnoopMode::Off)
       name_far_readings_first(s, *r.without_far_readings, r.adjustment.a_priori_variance);

@@ -113,6 +113,26 @@ int main(int argc, char** argv) {
             << " ms; rounds that adjusted again: " << adjusted_rounds << ", " << adjusted_rounds_ms
             << " ms (the last round's includes the cleaned deck's)\n";
 
+  // The default, several removals a round where the readings do not interact.
+  const double batched_started = processor_ms();
+  const inertc::SnoopingResult batched =
+      inertc::snoop(deck, result, {}, inertc::SnoopRounds::Batched);
+  const double batched_ms = processor_ms() - batched_started;
+  bool same = batched.suspects.size() == singly.suspects.size();
+  double batched_worst = 0.0;
+  for (std::size_t j = 0; same && j < batched.suspects.size(); ++j) {
+    same = batched.suspects[j].line == singly.suspects[j].line;
+    batched_worst =
+        std::max(batched_worst,
+                 std::abs(batched.suspects[j].statistic / singly.suspects[j].statistic - 1.0));
+  }
+  const int batched_rounds = batched.suspects.empty() ? 0 : batched.suspects.back().round;
+  std::cout << "  several removals a round (SnoopRounds::Batched): " << batched_ms << " ms, "
+            << batched.suspects.size() << " suspects in " << batched_rounds << " rounds, "
+            << batched.adjustments
+            << " adjustments; the same suspects in the same order: " << (same ? "yes" : "NO")
+            << ", T_q to " << batched_worst << " relative\n";
+
   // The update from the first adjustment, predicting the deck without b_1 .. b_j-1 for each j.
   const inertc::Cofactors cofactors = inertc::reading_cofactors(result);
   const inertc::RemovalUpdate update(deck, result, cofactors, {});

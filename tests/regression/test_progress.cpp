@@ -138,7 +138,7 @@ TEST_CASE("Each round of data snooping is reported", "[progress]") {
   std::size_t at = 0;
   for (std::size_t r = 1; r <= suspects + 1; ++r) {
     at = heard.find("data snooping round " + std::to_string(r) + " (at most " +
-                        std::to_string(snooped.suspect_limit) + ")",
+                        std::to_string(snooped.suspect_limit) + " suspects)",
                     at);
     CHECK(at < heard.phases.size());
   }

@@ -139,37 +139,73 @@ void plant_blunder(Deck& deck, std::size_t leg, std::size_t reading, double nort
   r.elevation += up;
 }
 
+// `a` names the suspects of `b` in the same order, with the same figures to the
+// linearisation's 1e-5 relative (the JSON's digits; the listing prints three decimals), stops
+// alike and leaves the same cleaned adjustment. The estimated blunders agree to
+// `blunder_relative` and to a hundredth of their standard deviations.
+void same_suspects(const SnoopingResult& a, const SnoopingResult& b,
+                   double blunder_relative = 1e-5) {
+  REQUIRE(a.suspects.size() == b.suspects.size());
+  for (std::size_t k = 0; k < a.suspects.size(); ++k) {
+    const Suspect& x = a.suspects[k];
+    const Suspect& y = b.suspects[k];
+    INFO("suspect " << k + 1 << ": line " << y.line);
+    CHECK(x.line == y.line);
+    CHECK(x.ref == y.ref);
+    CHECK(x.statistic == Approx(y.statistic).epsilon(1e-5));
+    CHECK(x.f_statistic == Approx(y.f_statistic).epsilon(1e-5));
+    CHECK((x.blunder - y.blunder).norm() < blunder_relative * std::max(1.0, y.blunder.norm()));
+    CHECK(((x.blunder - y.blunder).cwiseQuotient(y.blunder_sd)).cwiseAbs().maxCoeff() < 0.01);
+  }
+  CHECK(a.stopped == b.stopped);
+  REQUIRE(a.cleaned_summary);
+  REQUIRE(b.cleaned_summary);
+  CHECK(a.cleaned_summary->degrees_of_freedom == b.cleaned_summary->degrees_of_freedom);
+  CHECK(a.cleaned_summary->vtpv == Approx(b.cleaned_summary->vtpv).epsilon(1e-9));
+}
+
+// What the three kinds of rounds made of one deck.
+struct ThreeWays {
+  int updated = 0;  // the adjustments of one removal a round by the update
+  int batched = 0;  // those of several removals a round (the default)
+  int batched_rounds = 0;
+};
+
 // The second method is SnoopRounds::Readjusted, which adjusts the deck again in every round:
-// the update must find the same suspects in the same order, with the same figures to the
-// linearisation's 1e-5 relative (the JSON's digits; the listing prints three decimals), and
-// leave the same cleaned adjustment. Returns the adjustments the update's rounds made.
-int same_snooping(const Deck& deck, std::size_t expected_suspects,
-                  const VarianceModel& model = {}) {
+// the update, one removal a round (Updated) and several (Batched), must find its suspects in
+// its order with its figures (same_suspects). A round of several removals keeps its number for
+// all of them, and the rounds of one removal are those of Readjusted.
+ThreeWays same_snooping(const Deck& deck, std::size_t expected_suspects,
+                        const VarianceModel& model = {}) {
   const AdjustmentResult result = adjust_with(deck, model);
   const SnoopingResult updated = snoop(deck, result, model, SnoopRounds::Updated);
+  const SnoopingResult batched = snoop(deck, result, model, SnoopRounds::Batched);
   const SnoopingResult readjusted = snoop(deck, result, model, SnoopRounds::Readjusted);
   REQUIRE(readjusted.suspects.size() >= expected_suspects);
-  REQUIRE(updated.suspects.size() == readjusted.suspects.size());
   CHECK(readjusted.adjustments == static_cast<int>(readjusted.suspects.size()));
   CHECK(updated.adjustments < readjusted.adjustments);
-  for (std::size_t k = 0; k < updated.suspects.size(); ++k) {
-    const Suspect& a = updated.suspects[k];
-    const Suspect& b = readjusted.suspects[k];
-    INFO("suspect " << k + 1 << ": line " << b.line);
-    CHECK(a.line == b.line);
-    CHECK(a.ref == b.ref);
-    CHECK(a.round == b.round);
-    CHECK(a.statistic == Approx(b.statistic).epsilon(1e-5));
-    CHECK(a.f_statistic == Approx(b.f_statistic).epsilon(1e-5));
-    CHECK((a.blunder - b.blunder).norm() < 1e-5 * std::max(1.0, b.blunder.norm()));
+  CHECK(batched.adjustments <= updated.adjustments);
+  {
+    INFO("one removal a round");
+    same_suspects(updated, readjusted);
   }
-  CHECK(updated.stopped == readjusted.stopped);
-  REQUIRE(updated.cleaned_summary);
-  REQUIRE(readjusted.cleaned_summary);
-  CHECK(updated.cleaned_summary->degrees_of_freedom ==
-        readjusted.cleaned_summary->degrees_of_freedom);
-  CHECK(updated.cleaned_summary->vtpv == Approx(readjusted.cleaned_summary->vtpv).epsilon(1e-9));
-  return updated.adjustments;
+  {
+    // A later suspect of a round of several removals has the update's figures for a solution
+    // that the round's first removal moved by decimetres elsewhere: its T_q and F stay within
+    // 1e-5 (the criterion), its estimated blunder within 1e-4 (24 x 24 grid below: 2.9e-5, a
+    // thousandth of its standard deviation).
+    INFO("several removals a round");
+    same_suspects(batched, readjusted, 1e-4);
+  }
+  for (std::size_t k = 0; k < readjusted.suspects.size(); ++k) {
+    CHECK(updated.suspects[k].round == readjusted.suspects[k].round);
+    CHECK(batched.suspects[k].round >= (k == 0 ? 1 : batched.suspects[k - 1].round));
+    CHECK(batched.suspects[k].round <= readjusted.suspects[k].round);
+  }
+  const int rounds = batched.suspects.empty() ? 0 : batched.suspects.back().round;
+  INFO("adjustments: " << updated.adjustments << " one removal a round, " << batched.adjustments
+                       << " several, in " << rounds << " rounds");
+  return {updated.adjustments, batched.adjustments, rounds};
 }
 
 }  // namespace
@@ -177,7 +213,10 @@ int same_snooping(const Deck& deck, std::size_t expected_suspects,
 TEST_CASE("Rounds by the low-rank update find what rounds that adjust again find") {
   Deck deck = arizona_at_reading_level();
   SECTION("data/arizona.dat as shipped: three suspects, one adjustment") {
-    CHECK(same_snooping(deck, 3) == 1);
+    const ThreeWays made = same_snooping(deck, 3);
+    CHECK(made.updated == 1);
+    CHECK(made.batched == 1);
+    CHECK(made.batched_rounds == 3);
   }
   SECTION("small blunders inside legs, at a leg's ends and in consecutive readings") {
     // Of noise size, so that most rounds are the update's: merged differences, and a
@@ -192,7 +231,7 @@ TEST_CASE("Rounds by the low-rank update find what rounds that adjust again find
   }
   SECTION("ALPHA0=0.05: fifty suspects of noise size, among them first and last readings") {
     deck.options.alpha0 = 0.05;
-    CHECK(same_snooping(deck, kSnoopRounds) < kSnoopRounds / 2);
+    CHECK(same_snooping(deck, kSnoopRounds).updated < kSnoopRounds / 2);
   }
   SECTION("T0=RUN: the first reading of a run moves the time origin of all its legs") {
     deck.options.t0 = TimeOrigin::Run;
@@ -218,15 +257,18 @@ TEST_CASE("Rounds by the low-rank update find what rounds that adjust again find
   }
 }
 
-// Several removals in one round would take the next rejected readings of the round's own tests
-// with the most significant, when their readings do not interact. On a 24 x 24 grid (AAA: each
-// leg has its own parameters, and every leg crosses the grid) with 12 blunders of 10 MDB in
-// readings of different legs, they do interact: a suspect's T_q in its round differs from its
-// T_q before any removal by up to a tenth, and from the fourth on the rounds do not take them in
-// the order of the first round's statistics. So a round cannot take them from the list it
-// starts with; one removal a round, predicted or adjusted, finds them, as rounds that adjust
-// every time do (the second method).
-TEST_CASE("Blunders in different legs of a grid move each other's T_q: rounds of one removal") {
+// A round of several removals cannot take the next rejected readings from the list of tests
+// it starts with. On a 24 x 24 grid (AAA: each leg has its own parameters, and every leg
+// crosses the grid) with 12 blunders of 10 MDB in readings of different legs, they move each
+// other's T_q: a suspect's T_q in its round differs from its T_q before any removal by up to a
+// tenth, and from the fourth on the rounds do not take them in the order of the first round's
+// statistics. Each later suspect of a round is therefore the most significant reading of the
+// update's prediction without the round's suspects so far (SnoopRounds::Batched), and joins
+// only where that prediction holds; the rounds then find what rounds that adjust every time
+// find (the second method), with one adjustment instead of ten.
+TEST_CASE(
+    "Blunders in different legs of a grid move each other's T_q: several removals a round "
+    "take them from the update's prediction") {
   SimulationOptions options;
   options.course = "grid";
   options.grid_lines = 24;
@@ -237,7 +279,12 @@ TEST_CASE("Blunders in different legs of a grid move each other's T_q: rounds of
   for (BlunderRequest& b : blunders) b.mdb_multiple = 10.0;
   plant(simulation, blunders, {}, 7);
   const Deck& deck = simulation.deck;
-  same_snooping(deck, 12);
+  const ThreeWays made = same_snooping(deck, 12);
+  // The removals from the third on each move the solution by more than a predicted round's
+  // gate: one removal a round adjusts for most of them, a round of several removals once.
+  CHECK(made.updated >= 8);
+  CHECK(made.batched < made.updated / 2);
+  CHECK(made.batched_rounds < 12);
 
   const AdjustmentResult result = adjust_with(deck, {});
   const SnoopingResult s = snoop(deck, result);

@@ -77,6 +77,23 @@ inline constexpr int kSnoopRounds = 50;
 
 /// How a round finds the tests of the deck without one more reading.
 enum class SnoopRounds {
+  /// As Updated, but a round whose removal the update cannot predict within the gate (the
+  /// removal Updated adjusts for) names more suspects before it adjusts, all of them in that
+  /// round: the next is the most significant reading of the update's prediction of the deck
+  /// without the round's suspects so far, and it joins when the readings it could be confused
+  /// with do not interact with them. The criterion: the linearisation holds (nonlinearity at
+  /// most 1e-4 standard errors, the gate of a predicted round) at the candidate's own difference
+  /// rows and at those of every reading whose predicted T_q is a quarter of the candidate's or
+  /// more. The candidate's statistics and its rank are then as sure as a predicted round's (its
+  /// figures agree with one removal a round's to 1e-5 relative); the readings where the
+  /// linearisation fails, near the round's earlier removals, are those the removals reach, and
+  /// their T_q is too far below (half the square root) for their nonlinearity to close. The
+  /// round ends with one adjustment of the deck without all its suspects. It names the suspects
+  /// of Updated in the same order (the tests compare them on every test deck), with fewer
+  /// adjustments where blunders far apart each move the solution by decimetres: on a 70 x 70
+  /// grid with 20 blunders of 10 MDB, 6 of 21 rounds adjusted and took 79 % of the snooping
+  /// (tests/bench/bench_snoop_batching.cpp measures both).
+  Batched,
   /// From the adjustment with all readings, by a low-rank update of its cofactors: the rows the
   /// removals take away and the merged differences they add change A'PA by U S U', so
   /// Q' = Q - Q U (S^-1 + U'QU)^-1 U'Q (Sherman-Morrison-Woodbury) and the solution moves by
@@ -90,15 +107,7 @@ enum class SnoopRounds {
   /// adjustment of the cleaned deck; if its solution is farther than CONVERGE from the
   /// predicted one, the rounds go on from it.
   ///
-  /// A round removes one reading. Rounds of several removals (the next rejected readings of a
-  /// round's tests with its most significant, where their readings do not interact) would keep
-  /// the suspects and order of these rounds only by testing every reading after each removal
-  /// again, which is what a round costs: readings of different legs of a grid move each other's
-  /// T_q (by up to 11 % on a 24 x 24 AAA grid with 12 blunders of 10 MDB in 12 legs, whose
-  /// fourth and later suspects are not in the order of the first round's statistics). And most
-  /// of the time is in the removals adjusted instead (on a 70 x 70 grid with 20 such blunders,
-  /// 6 of 21 rounds take 79 % of the snooping), which taking several at once would not spare
-  /// without giving up their adjusted figures (tests/bench/bench_snoop_batching.cpp).
+  /// A round removes one reading (Batched takes several where that saves an adjustment).
   Updated,
   /// Each round adjusts the deck without the reading again and factors its cofactors again:
   /// the plain method, several times slower; the tests compare the two.
@@ -111,7 +120,7 @@ enum class SnoopRounds {
 /// rounds' predicted tests run on up to `threads` threads (0: available_threads()).
 [[nodiscard]] SnoopingResult snoop(const Deck& deck, const AdjustmentResult& result,
                                    const VarianceModel& model = {},
-                                   SnoopRounds rounds = SnoopRounds::Updated,
+                                   SnoopRounds rounds = SnoopRounds::Batched,
                                    const ProgressSink& progress = {}, unsigned threads = 0);
 
 /// The suspect that the test `test` names in round `round` at `levels`, with the a-priori

@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/deck/deck.hpp"
@@ -55,6 +56,9 @@ class RemovalUpdate {
     /// The largest difference between a residual at the predicted solution and its linear
     /// prediction, in standard errors: how far the linearisation is from holding.
     double nonlinearity = 0.0;
+    /// The same, over each reading's own difference rows (parallel to tests.readings): where
+    /// the linearisation holds although it fails elsewhere (SnoopRounds::Batched).
+    std::vector<double> reading_nonlinearity;
   };
 
   /// Nothing when the removal changes the unknowns (a station or a parameter loses its last
