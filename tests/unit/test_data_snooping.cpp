@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -17,6 +18,7 @@
 #include "inertc/quality/variance_components.hpp"
 #include "inertc/simulator/blunder_planting.hpp"
 #include "inertc/simulator/simulator.hpp"
+#include "support/robust_decks.hpp"
 
 using namespace inertc;
 
@@ -244,6 +246,7 @@ TEST_CASE("Rounds by the low-rank update find what rounds that adjust again find
     plant_blunder(deck, 11, deck.network.legs[11].readings.size() - 1, 0.0, -8.0, 0.0);
     plant_blunder(deck, 15, 3, 4.0, 4.0, 0.0);
     plant_blunder(deck, 15, 4, -3.0, 5.0, 2.0);
+    // They interact (five blunders of metres in a network of 24 stations): no round takes two.
     same_snooping(deck, 5);
   }
   SECTION("with estimated variance factors (VCE=COMPONENT)") {
@@ -313,4 +316,31 @@ TEST_CASE(
   }
   CHECK(out_of_order >= 4);
   CHECK(moved > 0.01);
+}
+
+// The calibration decks of the robust estimation (simulated Arizona decks with 1-3 blunders of
+// 5-10 MDB in random readings, written as cards and read back): several removals a round name
+// the suspects of one removal a round, in its order, with its figures, at the default
+// family-wise level; where blunders of metres each move the solution by decimetres, with fewer
+// adjustments.
+TEST_CASE("Several removals a round name one removal a round's suspects on planted decks") {
+  int saved = 0, shared = 0, suspects = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const test::RobustDeck planted = test::robust_deck(seed, 1 + static_cast<int>(seed % 3));
+    const AdjustmentResult result = adjust_with(planted.deck, {});
+    const SnoopingResult updated = snoop(planted.deck, result, {}, SnoopRounds::Updated);
+    const SnoopingResult batched = snoop(planted.deck, result, {}, SnoopRounds::Batched);
+    INFO("seed " << seed);
+    same_suspects(batched, updated, 1e-4);
+    CHECK(batched.adjustments <= updated.adjustments);
+    saved += updated.adjustments - batched.adjustments;
+    suspects += static_cast<int>(batched.suspects.size());
+    for (std::size_t k = 1; k < batched.suspects.size(); ++k)
+      shared += batched.suspects[k].round == batched.suspects[k - 1].round;
+  }
+  INFO(suspects << " suspects, " << shared << " named in a round with the one before, " << saved
+                << " adjustments saved");
+  CHECK(suspects >= 40);
+  CHECK(shared > 0);
+  CHECK(saved > 0);
 }
