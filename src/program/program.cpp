@@ -18,6 +18,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <vector>
 
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/adjustment/covariance_cliques.hpp"
@@ -247,10 +248,22 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
       !e.csv_path.empty())
     report_phase(request.progress, "writing the positions (--bluebook, --geojson, --kml, --csv)");
   if (!write_exports(deck, results, request.exports, when, out, err) || !html_ok) return kExitUsage;
-  if (const auto& t = results.without_far_readings; t && t->adopted && !t->kept_out.empty())
-    err << "inertc: the deck as read did not converge; adjusted without deck line"
-        << (t->kept_out.size() == 1 ? " " : "s ") << fmt::format("{}", fmt::join(t->kept_out, ", "))
-        << ", far from its station and rejected when tested back in (the summary names it)\n";
+  if (const auto& t = results.without_far_readings; t && t->adopted && !t->kept_out.empty()) {
+    const auto named = [](const std::vector<int>& lines) {
+      return fmt::format("deck line{} {}", lines.size() == 1 ? "" : "s", fmt::join(lines, ", "));
+    };
+    err << "inertc: the deck as read did not converge; adjusted without " << named(t->kept_out);
+    if (t->not_put_back.empty()) {
+      err << ", far from its station and rejected when tested back in (the summary names it)\n";
+    } else {
+      std::vector<int> rejected;
+      for (const ReadingTest* test : t->rejected_back_in()) rejected.push_back(test->line);
+      err << ", far from their stations: ";
+      if (!rejected.empty()) err << named(rejected) << " rejected when tested back in; ";
+      err << named(t->not_put_back) << " accepted back in, but " << t->put_back_failed
+          << " (the summary names them)\n";
+    }
+  }
   if (!results.adjustment.converged) {
     err << "inertc: " << convergence_failure(deck, results.adjustment) << "\ninertc: likely cause: "
         << likely_divergence_cause(results.checks, deck.options.far_reading) << '\n';

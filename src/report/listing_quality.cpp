@@ -398,24 +398,36 @@ QualitySummary summarize_quality(const Deck& deck, const RunResults& r) {
         fmt::format("THE DECK AS READ DID NOT CONVERGE ({} ITERATIONS); {} ({}) IT CONVERGED IN {}",
                     t.deck_iterations, which,
                     t.lines.size() == 1 ? "A FAR READING" : "FAR READINGS", t.iterations));
-    std::vector<int> back;
+    std::vector<int> back, rejected;
     for (const int line : t.lines)
       if (std::find(t.kept_out.begin(), t.kept_out.end(), line) == t.kept_out.end())
         back.push_back(line);
-    // The one reading kept out, when one is: its test is quoted.
-    const ReadingTest* kept_test = nullptr;
-    for (const ReadingTest& test : t.tests)
-      if (t.kept_out.size() == 1 && test.line == t.kept_out[0]) kept_test = &test;
-    if (!t.kept_out.empty())
+    for (const ReadingTest* test : t.rejected_back_in()) rejected.push_back(test->line);
+    // The one reading rejected, when one is: its test is quoted.
+    const std::vector<const ReadingTest*> tests = t.rejected_back_in();
+    const ReadingTest* kept_test = tests.size() == 1 ? tests[0] : nullptr;
+    // Whose figures these are: IT or THEM when one line of the summary names all left out.
+    const std::string without_them = t.not_put_back.empty() || rejected.empty()
+                                         ? (t.kept_out.size() == 1 ? "IT" : "THEM")
+                                         : lines(t.kept_out);
+    if (!rejected.empty())
       s.far_readings.push_back(fmt::format(
-          "{} LEFT OUT: {}; EVERY FIGURE HERE IS OF THE DECK WITHOUT {}", lines(t.kept_out),
-          !t.put_back_failed.empty() ? "THE OTHERS ACCEPTED, BUT " + in_capitals(t.put_back_failed)
-          : kept_test && kept_test->testable
+          "{} LEFT OUT: {}; EVERY FIGURE HERE IS OF THE DECK WITHOUT {}", lines(rejected),
+          kept_test && kept_test->testable
               ? fmt::format("TESTED BACK IN, REJECTED: T(Q=3) {:.3E} > {:.3f}",
                             kept_test->statistic, t.level.critical_q)
               : std::string("TESTED BACK IN, EACH REJECTED OR NOT TESTABLE (SECTION 13)"),
-          t.kept_out.size() == 1 ? "IT" : "THEM"));
-    if (!back.empty() && t.put_back_failed.empty())
+          without_them));
+    // Accepted back in, yet left out: no suspects, but their cards are to be checked.
+    if (!t.not_put_back.empty())
+      s.far_readings.push_back(fmt::format(
+          "{} LEFT OUT THOUGH TESTED BACK IN AND NOT REJECTED: {}; CHECK {} STATION NUMBER{}, "
+          "THEN ADJUST AGAIN{}",
+          lines(t.not_put_back), in_capitals(t.put_back_failed),
+          t.not_put_back.size() == 1 ? "ITS" : "THEIR", t.not_put_back.size() == 1 ? "" : "S",
+          rejected.empty() ? "; EVERY FIGURE HERE IS OF THE DECK WITHOUT " + without_them
+                           : std::string()));
+    if (!back.empty())
       s.far_readings.push_back(
           fmt::format("{} PUT BACK: TESTED BACK IN, NOT REJECTED", lines(back)));
     return s;

@@ -119,24 +119,38 @@ std::optional<FarReadingTrial> far_reading_trial(const Deck& deck, const DeckChe
   } catch (const AdjustmentError& e) {
     trial.put_back_failed = e.what();
   }
-  trial.kept_out = trial.lines;  // all stay out: the deck with the others has no solution
+  // All stay out: the deck with the others has no solution. The accepted ones are no
+  // suspects, but their cards are to be checked as the rejected ones are.
+  for (const int line : trial.lines)
+    if (std::find(trial.kept_out.begin(), trial.kept_out.end(), line) == trial.kept_out.end())
+      trial.not_put_back.push_back(line);
+  trial.kept_out = trial.lines;
   adopted = Adopted{without, std::move(*a)};
   return trial;
 }
 
-// The far readings kept out, as the first suspects (rounds 1, 2, ... by T_q), before those
-// the snooping of the deck without them names, at its level: rejected at the deck's level
-// (m readings and these), a reading is rejected at that of the m others, whose critical value
-// is lower; under SIMULATED the Sidak bound they were judged at lies above the simulated one.
+}  // namespace
+
+std::vector<const ReadingTest*> FarReadingTrial::rejected_back_in() const {
+  const auto among = [](const std::vector<int>& lines, int line) {
+    return std::find(lines.begin(), lines.end(), line) != lines.end();
+  };
+  std::vector<const ReadingTest*> rejected;
+  for (const ReadingTest& t : tests)
+    if (among(kept_out, t.line) && !among(not_put_back, t.line)) rejected.push_back(&t);
+  std::stable_sort(
+      rejected.begin(), rejected.end(),
+      [](const ReadingTest* a, const ReadingTest* b) { return a->statistic > b->statistic; });
+  return rejected;
+}
+
+// Rejected at the deck's level (m readings and these), a reading is rejected at that of the m
+// others, whose critical value is lower; under SIMULATED the Sidak bound they were judged at
+// lies above the simulated one.
 void name_far_readings_first(SnoopingResult& s, const FarReadingTrial& trial, double variance) {
-  std::vector<const ReadingTest*> kept;
-  for (const ReadingTest& t : trial.tests)
-    if (std::find(trial.kept_out.begin(), trial.kept_out.end(), t.line) != trial.kept_out.end())
-      kept.push_back(&t);
-  std::stable_sort(kept.begin(), kept.end(), [](const ReadingTest* a, const ReadingTest* b) {
-    return a->statistic > b->statistic;
-  });
-  const int tested = s.level.tested + static_cast<int>(kept.size());
+  const std::vector<const ReadingTest*> kept = trial.rejected_back_in();
+  // The list's m counts every reading left out and tested back in, accepted or not.
+  const int tested = s.level.tested + static_cast<int>(trial.kept_out.size());
   std::vector<Suspect> first;
   for (const ReadingTest* t : kept) {
     first.push_back(suspect_from(*t, t->ref, static_cast<int>(first.size()) + 1, s.level.in_force,
@@ -146,8 +160,6 @@ void name_far_readings_first(SnoopingResult& s, const FarReadingTrial& trial, do
   for (Suspect& later : s.suspects) later.round += static_cast<int>(first.size());
   s.suspects.insert(s.suspects.begin(), first.begin(), first.end());
 }
-
-}  // namespace
 
 RunResults compute_results(const Deck& deck) {
   return compute_results(deck, check_deck(deck, deck_check_options(deck)));

@@ -6,10 +6,15 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "inertc/deck/deck_reader.hpp"
 #include "inertc/quality/data_snooping.hpp"
 #include "inertc/quality/left_out_readings.hpp"
+#include "inertc/report/listing_quality.hpp"
+#include "inertc/results/run_results.hpp"
+#include "support/deck_edits.hpp"
 #include "support/truth_decks.hpp"
 
 using namespace inertc;
@@ -106,4 +111,79 @@ TEST_CASE("Readings are found by line and left out together", "[left_out][qualit
   for (const Leg& leg : without.network.legs) after += leg.readings.size();
   CHECK(after == before - 2);
   CHECK(readings_on_lines(without, {40, 41}).empty());
+}
+
+// A far reading accepted when tested back in whose deck does not converge with it put back (a
+// path no shipped or simulated deck has reached: a reading that fits the solution without it
+// converges from there) stays out with the rejected ones, but is no suspect: the summary says it
+// was accepted and asks for its card to be checked. The trial is made by hand here, on the
+// Arizona deck's own results: line 40 rejected back in, lines 41 and 42 accepted.
+TEST_CASE("A far reading accepted back in but left out is no suspect, and the summary says so") {
+  const Deck deck = arizona_deck();
+  RunResults r = compute_results(deck);
+  REQUIRE(r.blunders.has_value());
+  FarReadingTrial t;
+  t.lines = {40, 41, 42};
+  const std::vector<ReadingRef> refs = readings_on_lines(deck, t.lines);
+  REQUIRE(refs.size() == 3);
+  t.converged = true;
+  t.adopted = true;
+  t.level = r.blunders->level.in_force;
+  for (std::size_t k = 0; k < 3; ++k) {
+    ReadingTest test;
+    test.ref = refs[k];
+    test.line = t.lines[k];
+    test.testable = true;
+    test.statistic = k == 0 ? 4.0e9 : 3.0 - static_cast<double>(k);
+    test.rejected = k == 0;
+    test.information = Eigen::Matrix3d::Identity();
+    t.tests.push_back(test);
+  }
+  t.put_back_failed = "with them put back the adjustment did not converge";
+  t.kept_out = t.lines;
+  t.not_put_back = {41, 42};
+
+  const std::vector<const ReadingTest*> rejected = t.rejected_back_in();
+  REQUIRE(rejected.size() == 1);
+  CHECK(rejected[0]->line == 40);
+
+  SnoopingResult s = *r.blunders;
+  const std::size_t before = s.suspects.size();
+  name_far_readings_first(s, t, deck.options.variance);
+  REQUIRE(s.suspects.size() == before + 1);
+  CHECK(s.suspects[0].line == 40);
+  CHECK(s.suspects[0].left_out);
+  CHECK(s.suspects[0].round == 1);
+  for (std::size_t k = 1; k < s.suspects.size(); ++k) {
+    CHECK(s.suspects[k].line != 41);
+    CHECK(s.suspects[k].line != 42);
+    CHECK(s.suspects[k].round == r.blunders->suspects[k - 1].round + 1);
+  }
+
+  r.without_far_readings = t;
+  const QualitySummary summary = summarize_quality(deck, r);
+  const std::string said = test::joined(summary.far_readings);
+  INFO(said);
+  CHECK(said.find("LINE 40 LEFT OUT: TESTED BACK IN, REJECTED: T(Q=3) 4.000E+09 > ") !=
+        std::string::npos);
+  CHECK(said.find("EVERY FIGURE HERE IS OF THE DECK WITHOUT LINES 40, 41, 42") !=
+        std::string::npos);
+  CHECK(said.find("LINES 41, 42 LEFT OUT THOUGH TESTED BACK IN AND NOT REJECTED: WITH THEM PUT "
+                  "BACK THE ADJUSTMENT DID NOT CONVERGE; CHECK THEIR STATION NUMBERS, THEN "
+                  "ADJUST AGAIN") != std::string::npos);
+  CHECK(said.find("PUT BACK: TESTED BACK IN") == std::string::npos);
+
+  // Only accepted ones left out: the line that names them says whose figures these are.
+  t.kept_out = {41, 42};
+  t.lines = {41, 42};
+  t.tests.erase(t.tests.begin());
+  CHECK(t.rejected_back_in().empty());
+  r.without_far_readings = t;
+  const std::string alone = test::joined(summarize_quality(deck, r).far_readings);
+  INFO(alone);
+  CHECK(alone.find("LINES 41, 42 LEFT OUT THOUGH TESTED BACK IN AND NOT REJECTED: WITH THEM PUT "
+                   "BACK THE ADJUSTMENT DID NOT CONVERGE; CHECK THEIR STATION NUMBERS, THEN "
+                   "ADJUST AGAIN; EVERY FIGURE HERE IS OF THE DECK WITHOUT THEM") !=
+        std::string::npos);
+  CHECK(alone.find("TESTED BACK IN, REJECTED") == std::string::npos);
 }

@@ -90,11 +90,24 @@ struct FarReadingTrial {
   /// True when the main adjustment is of the deck without the readings of `kept_out` (then
   /// RunResults::printed_deck is that deck, and every result is of it).
   bool adopted = false;
-  std::vector<int> kept_out;  ///< lines of the readings rejected back in: left out for good
+  /// Lines of the readings left out for good: those rejected when tested back in (or not
+  /// testable), and those of `not_put_back`.
+  std::vector<int> kept_out;
   /// When readings tested back in were put back but that deck did not converge: why the main
   /// adjustment leaves them out all the same; empty otherwise.
   std::string put_back_failed;
+  /// Then the lines of those readings: accepted when tested back in, so not suspects, but left
+  /// out (their station numbers are to be checked all the same).
+  std::vector<int> not_put_back;
+  /// The tests of the readings left out because their test back in rejects them (or cannot
+  /// test them), most significant first: the first suspects (name_far_readings_first()).
+  [[nodiscard]] std::vector<const ReadingTest*> rejected_back_in() const;
 };
+
+/// Names the far readings `trial` rejected back in as the first suspects of `s`, in rounds 1,
+/// 2, ... by T_q, before those the snooping of the deck without them names, at its level;
+/// `variance` is the a-priori variance of unit weight.
+void name_far_readings_first(SnoopingResult& s, const FarReadingTrial& trial, double variance);
 
 /// Everything a run of a deck computed.
 struct RunResults {
