@@ -12,7 +12,10 @@
 //    prediction's largest T_q is b_j's (the order of one removal a round kept);
 // Then the processor time of one removal a round, split into the rounds the update predicted
 // (what several removals a round could save at most: all but one of their tests) and the
-// rounds that adjusted again (an adjustment, a factor with its selected inverse, the tests).
+// rounds that adjusted again (an adjustment, a factor with its selected inverse, the tests);
+// and the rounds, adjustments and time of several removals a round (SnoopRounds::Batched, the
+// default), whether it names the same suspects in the same order, and its largest relative
+// difference of T_q from one removal a round's.
 //
 // Usage: bench_snoop_batching [grid lines, default 24] [blunders, default 12] [*AS* scheme,
 // default AAA]. With blunders 0 and scheme NONE the grid's truth scheme DCA is left unmodelled

@@ -89,10 +89,12 @@ enum class SnoopRounds {
   /// linearisation fails, near the round's earlier removals, are those the removals reach, and
   /// their T_q is too far below (half the square root) for their nonlinearity to close. The
   /// round ends with one adjustment of the deck without all its suspects. It names the suspects
-  /// of Updated in the same order (the tests compare them on every test deck), with fewer
-  /// adjustments where blunders far apart each move the solution by decimetres: on a 70 x 70
-  /// grid with 20 blunders of 10 MDB, 6 of 21 rounds adjusted and took 79 % of the snooping
-  /// (tests/bench/bench_snoop_batching.cpp measures both).
+  /// of Updated in the same order (the tests compare them on every test deck; the estimated
+  /// blunders of a round's later suspects agree to 1e-4 relative), with fewer adjustments where
+  /// blunders far apart each move the solution by decimetres: on a 70 x 70 grid with 20 blunders
+  /// of 10 MDB, Updated made 21 rounds and 6 adjustments in 33.9 s, Batched 10 rounds and one
+  /// adjustment in 10.7 s (tests/bench/bench_snoop_batching.cpp measures both). Where every
+  /// removal is predicted (a model that barely curves), both are the same rounds.
   Batched,
   /// From the adjustment with all readings, by a low-rank update of its cofactors: the rows the
   /// removals take away and the merged differences they add change A'PA by U S U', so
