@@ -398,11 +398,16 @@ QualitySummary summarize_quality(const Deck& deck, const RunResults& r) {
         fmt::format("THE DECK AS READ DID NOT CONVERGE ({} ITERATIONS); {} ({}) IT CONVERGED IN {}",
                     t.deck_iterations, which,
                     t.lines.size() == 1 ? "A FAR READING" : "FAR READINGS", t.iterations));
+    const auto among = [](const std::vector<int>& lines, int line) {
+      return std::find(lines.begin(), lines.end(), line) != lines.end();
+    };
+    // Put back; and left out as rejected (in deck order), the others left out being accepted.
     std::vector<int> back, rejected;
     for (const int line : t.lines)
-      if (std::find(t.kept_out.begin(), t.kept_out.end(), line) == t.kept_out.end())
+      if (!among(t.kept_out, line))
         back.push_back(line);
-    for (const ReadingTest* test : t.rejected_back_in()) rejected.push_back(test->line);
+      else if (!among(t.not_put_back, line))
+        rejected.push_back(line);
     // The one reading rejected, when one is: its test is quoted.
     const std::vector<const ReadingTest*> tests = t.rejected_back_in();
     const ReadingTest* kept_test = tests.size() == 1 ? tests[0] : nullptr;
