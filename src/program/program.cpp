@@ -253,14 +253,14 @@ int write_outputs(const Deck& given, std::string_view text, const RunResults& re
       return fmt::format("deck line{} {}", lines.size() == 1 ? "" : "s", fmt::join(lines, ", "));
     };
     err << "inertc: the deck as read did not converge; adjusted without " << named(t->kept_out);
-    if (t->not_put_back.empty()) {
+    const std::vector<int> accepted = t->not_put_back();
+    if (accepted.empty()) {
       err << ", far from its station and rejected when tested back in (the summary names it)\n";
     } else {
-      std::vector<int> rejected;
-      for (const ReadingTest* test : t->rejected_back_in()) rejected.push_back(test->line);
+      const std::vector<int> rejected = t->rejected_lines();
       err << ", far from their stations: ";
       if (!rejected.empty()) err << named(rejected) << " rejected when tested back in; ";
-      err << named(t->not_put_back) << " accepted back in, but " << t->put_back_failed
+      err << named(accepted) << " accepted back in, but " << t->put_back_failed
           << " (the summary names them)\n";
     }
   }

@@ -398,21 +398,17 @@ QualitySummary summarize_quality(const Deck& deck, const RunResults& r) {
         fmt::format("THE DECK AS READ DID NOT CONVERGE ({} ITERATIONS); {} ({}) IT CONVERGED IN {}",
                     t.deck_iterations, which,
                     t.lines.size() == 1 ? "A FAR READING" : "FAR READINGS", t.iterations));
-    const auto among = [](const std::vector<int>& lines, int line) {
-      return std::find(lines.begin(), lines.end(), line) != lines.end();
-    };
-    // Put back; and left out as rejected (in deck order), the others left out being accepted.
-    std::vector<int> back, rejected;
+    std::vector<int> back;
     for (const int line : t.lines)
-      if (!among(t.kept_out, line))
+      if (std::find(t.kept_out.begin(), t.kept_out.end(), line) == t.kept_out.end())
         back.push_back(line);
-      else if (!among(t.not_put_back, line))
-        rejected.push_back(line);
+    const std::vector<int> rejected = t.rejected_lines();
+    const std::vector<int> accepted = t.not_put_back();
     // The one reading rejected, when one is: its test is quoted.
     const std::vector<const ReadingTest*> tests = t.rejected_back_in();
     const ReadingTest* kept_test = tests.size() == 1 ? tests[0] : nullptr;
     // Whose figures these are: IT or THEM when one line of the summary names all left out.
-    const std::string without_them = t.not_put_back.empty() || rejected.empty()
+    const std::string without_them = accepted.empty() || rejected.empty()
                                          ? (t.kept_out.size() == 1 ? "IT" : "THEM")
                                          : lines(t.kept_out);
     if (!rejected.empty())
@@ -424,12 +420,12 @@ QualitySummary summarize_quality(const Deck& deck, const RunResults& r) {
               : std::string("TESTED BACK IN, EACH REJECTED OR NOT TESTABLE (SECTION 13)"),
           without_them));
     // Accepted back in, yet left out: no suspects, but their cards are to be checked.
-    if (!t.not_put_back.empty())
+    if (!accepted.empty())
       s.far_readings.push_back(fmt::format(
           "{} LEFT OUT THOUGH TESTED BACK IN AND NOT REJECTED: {}; CHECK {} STATION NUMBER{}, "
           "THEN ADJUST AGAIN{}",
-          lines(t.not_put_back), in_capitals(t.put_back_failed),
-          t.not_put_back.size() == 1 ? "ITS" : "THEIR", t.not_put_back.size() == 1 ? "" : "S",
+          lines(accepted), in_capitals(t.put_back_failed), accepted.size() == 1 ? "ITS" : "THEIR",
+          accepted.size() == 1 ? "" : "S",
           rejected.empty() ? "; EVERY FIGURE HERE IS OF THE DECK WITHOUT " + without_them
                            : std::string()));
     if (!back.empty())

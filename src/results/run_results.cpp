@@ -120,10 +120,7 @@ std::optional<FarReadingTrial> far_reading_trial(const Deck& deck, const DeckChe
     trial.put_back_failed = e.what();
   }
   // All stay out: the deck with the others has no solution. The accepted ones are no
-  // suspects, but their cards are to be checked as the rejected ones are.
-  for (const int line : trial.lines)
-    if (std::find(trial.kept_out.begin(), trial.kept_out.end(), line) == trial.kept_out.end())
-      trial.not_put_back.push_back(line);
+  // suspects (FarReadingTrial::not_put_back), but their cards are to be checked all the same.
   trial.kept_out = trial.lines;
   adopted = Adopted{without, std::move(*a)};
   return trial;
@@ -131,13 +128,33 @@ std::optional<FarReadingTrial> far_reading_trial(const Deck& deck, const DeckChe
 
 }  // namespace
 
-std::vector<const ReadingTest*> FarReadingTrial::rejected_back_in() const {
-  const auto among = [](const std::vector<int>& lines, int line) {
-    return std::find(lines.begin(), lines.end(), line) != lines.end();
-  };
-  std::vector<const ReadingTest*> rejected;
+const ReadingTest* FarReadingTrial::test_of(int line) const {
   for (const ReadingTest& t : tests)
-    if (among(kept_out, t.line) && !among(not_put_back, t.line)) rejected.push_back(&t);
+    if (t.line == line) return &t;
+  return nullptr;
+}
+
+std::vector<int> FarReadingTrial::kept_out_where(bool rejected) const {
+  std::vector<int> out;
+  for (const int line : kept_out) {
+    const ReadingTest* t = test_of(line);
+    if ((!t || !t->testable || t->rejected) == rejected) out.push_back(line);
+  }
+  return out;
+}
+
+std::vector<int> FarReadingTrial::rejected_lines() const {
+  return kept_out_where(true);
+}
+
+std::vector<int> FarReadingTrial::not_put_back() const {
+  return kept_out_where(false);
+}
+
+std::vector<const ReadingTest*> FarReadingTrial::rejected_back_in() const {
+  std::vector<const ReadingTest*> rejected;
+  for (const int line : rejected_lines())
+    if (const ReadingTest* t = test_of(line)) rejected.push_back(t);
   std::stable_sort(
       rejected.begin(), rejected.end(),
       [](const ReadingTest* a, const ReadingTest* b) { return a->statistic > b->statistic; });

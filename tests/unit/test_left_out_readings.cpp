@@ -141,7 +141,8 @@ TEST_CASE("A far reading accepted back in but left out is no suspect, and the su
   }
   t.put_back_failed = "with them put back the adjustment did not converge";
   t.kept_out = t.lines;
-  t.not_put_back = {41, 42};
+  CHECK(t.not_put_back() == std::vector<int>{41, 42});
+  CHECK(t.rejected_lines() == std::vector<int>{40});
 
   const std::vector<const ReadingTest*> rejected = t.rejected_back_in();
   REQUIRE(rejected.size() == 1);

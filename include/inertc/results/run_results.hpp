@@ -90,18 +90,27 @@ struct FarReadingTrial {
   /// True when the main adjustment is of the deck without the readings of `kept_out` (then
   /// RunResults::printed_deck is that deck, and every result is of it).
   bool adopted = false;
-  /// Lines of the readings left out for good: those rejected when tested back in (or not
-  /// testable), and those of `not_put_back`.
+  /// Lines of the readings left out for good, in the order of `lines`: those rejected when
+  /// tested back in (or not testable), and those of not_put_back().
   std::vector<int> kept_out;
   /// When readings tested back in were put back but that deck did not converge: why the main
   /// adjustment leaves them out all the same; empty otherwise.
   std::string put_back_failed;
-  /// Then the lines of those readings: accepted when tested back in, so not suspects, but left
-  /// out (their station numbers are to be checked all the same).
-  std::vector<int> not_put_back;
-  /// The tests of the readings left out because their test back in rejects them (or cannot
-  /// test them), most significant first: the first suspects (name_far_readings_first()).
+  /// The lines of `kept_out` that their test back in rejects (or cannot test), in its order.
+  [[nodiscard]] std::vector<int> rejected_lines() const;
+  /// The others of `kept_out` (only when put_back_failed): accepted when tested back in, so no
+  /// suspects, but left out (their station numbers are to be checked all the same).
+  [[nodiscard]] std::vector<int> not_put_back() const;
+  /// The tests of rejected_lines(), most significant first: the first suspects
+  /// (name_far_readings_first()).
   [[nodiscard]] std::vector<const ReadingTest*> rejected_back_in() const;
+
+ private:
+  // The test back in of the reading on `line`, if it has one.
+  [[nodiscard]] const ReadingTest* test_of(int line) const;
+  // The lines of `kept_out` whose test rejects them (or cannot test them) or, `rejected`
+  // false, accepts them.
+  [[nodiscard]] std::vector<int> kept_out_where(bool rejected) const;
 };
 
 /// Names the far readings `trial` rejected back in as the first suspects of `s`, in rounds 1,
