@@ -205,8 +205,6 @@ ThreeWays same_snooping(const Deck& deck, std::size_t expected_suspects,
     CHECK(batched.suspects[k].round <= readjusted.suspects[k].round);
   }
   const int rounds = batched.suspects.empty() ? 0 : batched.suspects.back().round;
-  INFO("adjustments: " << updated.adjustments << " one removal a round, " << batched.adjustments
-                       << " several, in " << rounds << " rounds");
   return {updated.adjustments, batched.adjustments, rounds};
 }
 
