@@ -56,6 +56,9 @@ bool more_values_than(const Json& value, std::size_t& budget) {
   return false;
 }
 
+// What the buffer holds before it is written out.
+constexpr std::size_t kBufferBytes = std::size_t{1} << 16;
+
 // Keys that nlohmann writes as they are (no byte it escapes), the common case, need no dump.
 bool plain_key(std::string_view key) {
   for (const char c : key) {
@@ -67,31 +70,45 @@ bool plain_key(std::string_view key) {
 
 }  // namespace
 
-void JsonStream::indent(std::size_t columns) {
-  static constexpr std::string_view kBlanks = "                                                ";
-  while (columns > 0) {
-    const std::size_t n = std::min(columns, kBlanks.size());
-    out_.write(kBlanks.data(), static_cast<std::streamsize>(n));
-    columns -= n;
+JsonStream::~JsonStream() {
+  try {
+    flush();
+  } catch (...) {  // a stream that throws on failure: its state says so, a destructor must not
   }
+}
+
+void JsonStream::flush() {
+  out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+  buffer_.clear();
+}
+
+void JsonStream::flush_if_full() {
+  if (buffer_.size() >= kBufferBytes) flush();
+}
+
+void JsonStream::indent(std::size_t columns) {
+  buffer_.append(columns, ' ');
 }
 
 void JsonStream::separate(const std::string* key) {
   if (closing_.empty()) return;  // the document itself
-  out_ << (empty_.back() ? "\n" : ",\n");
+  buffer_.append(empty_.back() ? "\n" : ",\n");
   empty_.back() = false;
   indent(kIndent * closing_.size());
   if (!key) return;
-  if (plain_key(*key))
-    out_ << '"' << *key << '"';
-  else
-    out_ << Json(*key).dump();
-  out_ << ": ";
+  if (plain_key(*key)) {
+    buffer_ += '"';
+    buffer_ += *key;
+    buffer_ += '"';
+  } else {
+    serializer_.dump(Json(*key), false, false, 0);
+  }
+  buffer_.append(": ");
 }
 
 void JsonStream::begin(bool object, const std::string* key) {
   separate(key);
-  out_ << (object ? '{' : '[');
+  buffer_ += object ? '{' : '[';
   closing_.push_back(object ? '}' : ']');
   empty_.push_back(true);
 }
@@ -102,10 +119,11 @@ void JsonStream::end() {
   closing_.pop_back();
   empty_.pop_back();
   if (!empty) {
-    out_ << '\n';
+    buffer_ += '\n';
     indent(kIndent * closing_.size());
   }
-  out_ << closing;
+  buffer_ += closing;
+  flush_if_full();
 }
 
 void JsonStream::add(const Json& value, const std::string* key) {
@@ -116,11 +134,14 @@ void JsonStream::add(const Json& value, const std::string* key) {
 void JsonStream::write_value(const Json& value) {
   std::size_t budget = kPieceValues;
   if (!value.is_structured() || !more_values_than(value, budget)) {
-    write_indented(value.dump(static_cast<int>(kIndent)));
+    // dump(2)'s text with every line after the first indented to the depth open.
+    serializer_.dump(value, true, false, static_cast<unsigned>(kIndent),
+                     static_cast<unsigned>(kIndent * closing_.size()));
+    flush_if_full();
     return;
   }
   const bool object = value.is_object();
-  out_ << (object ? '{' : '[');
+  buffer_ += object ? '{' : '[';
   closing_.push_back(object ? '}' : ']');
   empty_.push_back(true);
   for (auto it = value.begin(); it != value.end(); ++it) {
@@ -133,20 +154,10 @@ void JsonStream::write_value(const Json& value) {
   end();
 }
 
-void JsonStream::write_indented(std::string_view text) {
-  // Only the layout puts newlines in nlohmann's text: a string's own are written "\n".
-  const std::size_t columns = kIndent * closing_.size();
-  for (std::size_t newline; (newline = text.find('\n')) != std::string_view::npos;) {
-    out_.write(text.data(), static_cast<std::streamsize>(newline + 1));
-    indent(columns);
-    text.remove_prefix(newline + 1);
-  }
-  out_.write(text.data(), static_cast<std::streamsize>(text.size()));
-}
-
 void JsonStream::finish() {
   if (!complete()) throw std::logic_error("JSON: the document is not complete");
-  out_ << '\n';
+  buffer_ += '\n';
+  flush();
 }
 
 Json& JsonTree::place(const std::string* key) {

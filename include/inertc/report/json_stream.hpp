@@ -2,11 +2,11 @@
 /// \file json_stream.hpp
 /// A JSON document produced member by member and element by element into a sink, so that the
 /// `--json` file of a large network is written as it is made instead of held whole: JsonStream
-/// writes each piece to a stream at once, in exactly the bytes of nlohmann's `dump(2)` of the
-/// whole document (two-space indentation, `": "` after a key, the library's numbers and string
-/// escapes, UTF-8 as is); JsonTree builds the same document in memory, for the HTML page and
-/// the tests that look into it. One assembly (results_json and write_results_json in
-/// json_writer.hpp) feeds either.
+/// writes each piece to a stream as it comes (through a buffer of 64 KiB), in exactly the bytes of
+/// nlohmann's `dump(2)` of the whole document (two-space indentation, `": "` after a key, the
+/// library's numbers and string escapes, UTF-8 as is); JsonTree builds the same document in memory,
+/// for the HTML page and the tests that look into it. One assembly (results_json and
+/// write_results_json in json_writer.hpp) feeds either.
 
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -78,13 +78,17 @@ class JsonSink {
   std::vector<bool> open_;  // the containers open, outermost first: true for an object
 };
 
-/// Writes the document to `out` as it comes: what is put is written at once and not kept. A
-/// value put that is itself large (more than a few dozen values in all) is written piece by
-/// piece in turn, so that no piece's text is large either. finish() ends the document with the
-/// newline that write_json() writes.
+/// Writes the document to `out` as it comes: what is put is written within the next 64 KiB of
+/// text (one write for many small pieces) and not kept. A value put that is itself large (more
+/// than a few dozen values in all) is written piece by piece in turn, so that no piece's text
+/// is large either. finish() ends the document with the newline that write_json() writes.
 class JsonStream final : public JsonSink {
  public:
   explicit JsonStream(std::ostream& out) : out_(out) {}
+  JsonStream(const JsonStream&) = delete;
+  JsonStream& operator=(const JsonStream&) = delete;
+  /// Writes what is still buffered, as the stream's own writes would have by then.
+  ~JsonStream() override;
 
   /// The final newline; throws std::logic_error when the document is not complete.
   void finish();
@@ -100,10 +104,17 @@ class JsonStream final : public JsonSink {
  private:
   void separate(const std::string* key);  // the comma, newline, indentation and key before a value
   void write_value(const Json& value);
-  void write_indented(std::string_view text);  // continuation lines indented to the depth open
   void indent(std::size_t columns);
+  void flush_if_full();
+  void flush();
 
   std::ostream& out_;
+  // The text not yet written: many small pieces go to `out_` as one write. The serializer is
+  // nlohmann's own, the one dump() makes, kept for the document and writing into `buffer_` at
+  // the depth open, so that a row's text is neither a string of its own nor indented again.
+  std::string buffer_;
+  nlohmann::detail::serializer<Json> serializer_{
+      nlohmann::detail::output_adapter<char, std::string>(buffer_), ' '};
   std::vector<char> closing_;  // of the containers open
   std::vector<bool> empty_;    // whether each has a value yet
 };
