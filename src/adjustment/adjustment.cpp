@@ -7,8 +7,11 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
+#include <span>
 #include <sstream>
+#include <stdexcept>
 
 #include "inertc/solve/covariance_factor.hpp"
 #include "inertc/solve/normal_equations.hpp"
@@ -285,13 +288,14 @@ IterationRecord largest_correction(const Deck& deck, const UnknownIndex& index,
 // a Q a' of one row, Q = D Z D from the selected inverse (all pairs of a row's unknowns are
 // coupled in N, hence on the factor's pattern).
 double row_cofactor(const AdjustmentResult& result, const LinearisedRow& row) {
+  const std::optional<Eigen::MatrixXd> block = result.cofactors.entries(
+      std::span<const int>(row.unknowns.data(), static_cast<std::size_t>(row.size)));
+  if (!block) throw std::logic_error("an observation's unknowns off the pattern of the factor");
   double q = 0.0;
   for (int a = 0; a < row.size; ++a) {
-    q += row.partials[a] * row.partials[a] *
-         *result.cofactors.entry(row.unknowns[a], row.unknowns[a]);
+    q += row.partials[a] * row.partials[a] * (*block)(a, a);
     for (int b = a + 1; b < row.size; ++b)  // Q is symmetric: each pair once, twice over
-      q += 2.0 * row.partials[a] * row.partials[b] *
-           *result.cofactors.entry(row.unknowns[a], row.unknowns[b]);
+      q += 2.0 * row.partials[a] * row.partials[b] * (*block)(a, b);
   }
   return q;
 }

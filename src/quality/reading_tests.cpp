@@ -8,6 +8,7 @@
 #include <boost/random/normal_distribution.hpp>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -116,8 +117,9 @@ ReadingTest test_one(const Deck& deck, const AdjustmentResult& result, const Cof
   ReadingEvidence evidence = reading_evidence(
       layout.rows.observations, [&](std::size_t i) { return result.weights[i]; },
       [&](std::size_t i) { return -result.residuals[i].residual; });
-  evidence.residual_cofactors = residual_cofactors(
-      local, evidence.weights, [&cofactors](int a, int b) { return cofactors.at(a, b); });
+  const std::optional<Eigen::MatrixXd> q = cofactors.entries(local.unknowns);
+  if (!q) throw std::out_of_range("a cofactor off the pattern of the factor");
+  evidence.residual_cofactors = residual_cofactors(local, evidence.weights, *q);
   return test_reading(deck, layout, result.observations, evidence,
                       {result.a_priori_variance, result.vtpv, result.degrees_of_freedom}, levels);
 }
@@ -172,6 +174,11 @@ Eigen::MatrixXd residual_cofactors(const LocalRows& local, const Eigen::VectorXd
   Eigen::MatrixXd q(nu, nu);
   for (Eigen::Index a = 0; a < nu; ++a)
     for (Eigen::Index b = a; b < nu; ++b) q(a, b) = q(b, a) = cofactor(u[a], u[b]);
+  return residual_cofactors(local, weights, q);
+}
+
+Eigen::MatrixXd residual_cofactors(const LocalRows& local, const Eigen::VectorXd& weights,
+                                   const Eigen::MatrixXd& q) {
   Eigen::MatrixXd qvv = -(local.design * q * local.design.transpose());
   qvv.diagonal() += weights.cwiseInverse();
   return qvv;

@@ -39,7 +39,31 @@ double Cofactors::at(int i, int j) const {
   return *value;
 }
 
+std::optional<Eigen::MatrixXd> Cofactors::entries(std::span<const int> unknowns) const {
+  const auto n = static_cast<Eigen::Index>(unknowns.size());
+  Eigen::MatrixXd q;
+  if (scaled().gather(unknowns, q)) {
+    for (Eigen::Index b = 0; b < n; ++b)
+      for (Eigen::Index a = 0; a <= b; ++a)  // entry()'s product, in its order
+        q(a, b) = q(b, a) = q(a, b) * scale_[unknowns[a]] * scale_[unknowns[b]];
+    return q;
+  }
+  if (!beside_) return std::nullopt;
+  q.resize(n, n);
+  for (Eigen::Index b = 0; b < n; ++b)
+    for (Eigen::Index a = 0; a <= b; ++a) {
+      const std::optional<double> value = entry(unknowns[a], unknowns[b]);
+      if (!value) return std::nullopt;
+      q(a, b) = q(b, a) = *value;
+    }
+  return q;
+}
+
 bool Cofactors::holds(std::span<const int> unknowns) const {
+  if (!beside_) {
+    Eigen::MatrixXd z;
+    return scaled().gather(unknowns, z);
+  }
   for (std::size_t a = 0; a < unknowns.size(); ++a)
     for (std::size_t b = a + 1; b < unknowns.size(); ++b)
       if (!entry(unknowns[a], unknowns[b])) return false;
@@ -67,6 +91,13 @@ Eigen::MatrixXd Cofactors::block(std::span<const int> unknowns, int* columns_sol
   if (counters_) ++counters_->blocks;
   const auto n = static_cast<Eigen::Index>(unknowns.size());
   Eigen::MatrixXd q(n, n);
+  if (Eigen::MatrixXd z; scaled().gather(unknowns, z)) {
+    for (Eigen::Index b = 0; b < n; ++b)
+      for (Eigen::Index a = b; a < n; ++a)  // entry()'s product, in the order used below
+        q(a, b) = q(b, a) = z(a, b) * scale_[unknowns[a]] * scale_[unknowns[b]];
+    if (columns_solved) *columns_solved = 0;
+    return q;
+  }
   std::vector<Eigen::Index> incomplete;  // columns of the block with an entry off the pattern
   for (Eigen::Index b = 0; b < n; ++b) {
     bool complete = true;

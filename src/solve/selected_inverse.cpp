@@ -143,6 +143,56 @@ std::optional<double> SelectedInverse::entry(int i, int j) const {
   return z_[layout_->value_index(*at)];
 }
 
+bool SelectedInverse::gather(std::span<const int> unknowns, Eigen::MatrixXd& out) const {
+  if (!layout_) throw std::logic_error("selected inverse without its factor");
+  const SupernodalLayout& pattern = *layout_;
+  const auto n = static_cast<Eigen::Index>(unknowns.size());
+  out.resize(n, n);
+  // (position, index into unknowns), in the factor's order.
+  std::vector<std::pair<int, Eigen::Index>> order(static_cast<std::size_t>(n));
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const int i = unknowns[static_cast<std::size_t>(k)];
+    if (i < 0 || i >= size()) throw std::out_of_range("inverse entry outside the matrix");
+    order[static_cast<std::size_t>(k)] = {pattern.position(i), k};
+  }
+  std::sort(order.begin(), order.end());
+  for (std::size_t c = 0; c < order.size(); ++c) {
+    const auto [b, kb] = order[c];
+    const int s = pattern.supernode_of(b);
+    const int first = pattern.first_column(s);
+    const int* rows = pattern.rows_of(s);
+    const int* end = rows + pattern.row_count(s);
+    const double* column =
+        z_.get() + pattern.value_start(s) +
+        static_cast<std::size_t>(b - first) * static_cast<std::size_t>(pattern.row_count(s));
+    // The rows asked come in increasing order: each search starts where the last one ended,
+    // by doubling steps (the rows of one station or leg lie close together).
+    const int* at = rows + (b - first);
+    for (std::size_t r = c; r < order.size(); ++r) {
+      const auto [a, ka] = order[r];
+      std::size_t step = 1;
+      const int* low = at;
+      while (low + step < end && low[step] < a) {
+        low += step;
+        step *= 2;
+      }
+      at = std::lower_bound(low, std::min(low + step + 1, end), a);
+      double value;
+      if (at != end && *at == a) {
+        value = column[at - rows];
+      } else {
+        if (layout_->connected(unknowns[static_cast<std::size_t>(ka)],
+                               unknowns[static_cast<std::size_t>(kb)]))
+          return false;
+        value = 0.0;
+      }
+      out(ka, kb) = value;
+      out(kb, ka) = value;
+    }
+  }
+  return true;
+}
+
 double SelectedInverse::at(int i, int j) const {
   const auto value = entry(i, j);
   if (!value) throw std::out_of_range("inverse entry outside the pattern of the factor");

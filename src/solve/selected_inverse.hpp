@@ -56,6 +56,12 @@ class SelectedInverse {
   /// are not connected in the graph of N (then exactly 0: on a deck without cross-component
   /// parameters the latitudes, longitudes and elevations are three independent systems).
   [[nodiscard]] std::optional<double> entry(int i, int j) const;
+  /// (N^-1)_ab for every pair of the original unknowns listed (a, b index `unknowns`): the
+  /// values entry() gives, symmetric, into `out`; false (and `out` unspecified) when a pair
+  /// has none. The unknowns are taken in the factor's order and each one's column of the
+  /// pattern is walked once for all the later ones, instead of a search from the start for
+  /// each pair: the blocks of the reading tests and of every residual's cofactor.
+  [[nodiscard]] bool gather(std::span<const int> unknowns, Eigen::MatrixXd& out) const;
   /// (N^-1)_ij; throws std::out_of_range outside the pattern.
   [[nodiscard]] double at(int i, int j) const;
   /// diag(N^-1), in the original order.

@@ -3,15 +3,18 @@
 // observer the caller passes.
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "inertc/adjustment/adjustment.hpp"
 #include "inertc/simulator/simulator.hpp"
 #include "inertc/solve/covariance_factor.hpp"
+#include "inertc/solve/observation_equations.hpp"
 #include "inertc/solve/solver.hpp"
 #include "support/dense_cofactors.hpp"
 
@@ -148,4 +151,48 @@ TEST_CASE("The factor at the solution takes the cheaper of AMD and METIS", "[cof
   const int cheaper = flops[1] < flops[0] ? 1 : 0;
   CHECK(factor.ordering == (cheaper == 1 ? CholmodOrdering::Metis : CholmodOrdering::Amd));
   CHECK(factor.factor_nonzeros == nonzeros[cheaper]);
+}
+
+TEST_CASE("A block of entries is entry() pair by pair, in any order, and none off the pattern",
+          "[cofactors]") {
+  const FactorCase c = factor_case();
+  const int n = c.result.unknown_count();
+  const CovarianceFactor factor = covariance_factor(c.normal, {});
+  REQUIRE_FALSE(factor.failed_unknown);
+  const Cofactors& q = factor.cofactors;
+  // The unknowns of each observation row, unsorted as the model lists them, with the first
+  // repeated at the end: all coupled in N, so on the pattern.
+  long blocks = 0;
+  for (const Observation& o : c.result.observations) {
+    std::vector<int> unknowns = row_pattern(o);
+    std::reverse(unknowns.begin(), unknowns.end());
+    unknowns.push_back(unknowns.front());
+    const std::optional<Eigen::MatrixXd> block = q.entries(unknowns);
+    REQUIRE(block);
+    CHECK(q.holds(unknowns));
+    for (std::size_t a = 0; a < unknowns.size(); ++a)
+      for (std::size_t b = a; b < unknowns.size(); ++b) {
+        const double expected = *q.entry(unknowns[a], unknowns[b]);  // the same product
+        CHECK((*block)(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) == expected);
+        CHECK((*block)(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(a)) == expected);
+      }
+    ++blocks;
+  }
+  CHECK(blocks > 100);
+  // A pair off the pattern, among unknowns on it: no block, and holds() says so.
+  std::optional<std::pair<int, int>> off;
+  for (int i = 0; i < n && !off; ++i)
+    for (int j = i + 1; j < n && !off; ++j)
+      if (!q.entry(i, j)) off = std::pair{i, j};
+  REQUIRE(off);
+  const std::vector<int> with_off = {off->second, off->second - 1, off->first};
+  CHECK_FALSE(q.entries(with_off));
+  CHECK_FALSE(q.holds(with_off));
+  // block() takes the missing columns by solves and so still matches the dense inverse.
+  const Eigen::MatrixXd solved = q.block(with_off);
+  for (std::size_t a = 0; a < with_off.size(); ++a)
+    for (std::size_t b = 0; b < with_off.size(); ++b)
+      CHECK(std::abs(solved(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) -
+                     c.q(with_off[a], with_off[b])) <
+            pair_tolerance(c.q, with_off[a], with_off[b]));
 }

@@ -92,6 +92,10 @@ struct LocalRows {
 [[nodiscard]] Eigen::MatrixXd residual_cofactors(const LocalRows& local,
                                                  const Eigen::VectorXd& weights,
                                                  const std::function<double(int, int)>& cofactor);
+/// The same, with the cofactors of local.unknowns given as a block (Cofactors::entries()).
+[[nodiscard]] Eigen::MatrixXd residual_cofactors(const LocalRows& local,
+                                                 const Eigen::VectorXd& weights,
+                                                 const Eigen::MatrixXd& q);
 
 /// What the test of one reading takes from an adjustment: for each of its rows (ReadingRows
 /// order) the weight p, the least squares misclosure e^ = -V and, for all rows together, the

@@ -60,6 +60,10 @@ class Cofactors {
   [[nodiscard]] std::optional<double> entry(int i, int j) const;
   /// Q_ij on the pattern; throws std::out_of_range off it.
   [[nodiscard]] double at(int i, int j) const;
+  /// Q_ab of the unknowns listed (a, b index `unknowns`), each as entry(unknowns[a],
+  /// unknowns[b]) gives it for a <= b and mirrored; none when a pair has no entry(). Each
+  /// column's pattern is walked once for the whole block, not searched once per pair.
+  [[nodiscard]] std::optional<Eigen::MatrixXd> entries(std::span<const int> unknowns) const;
   /// Whether every pair of `unknowns` has its entry().
   [[nodiscard]] bool holds(std::span<const int> unknowns) const;
   /// diag(Q), in the order of the unknowns.
