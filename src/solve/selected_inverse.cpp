@@ -170,13 +170,13 @@ bool SelectedInverse::gather(std::span<const int> unknowns, Eigen::MatrixXd& out
     const int* at = rows + (b - first);
     for (std::size_t r = c; r < order.size(); ++r) {
       const auto [a, ka] = order[r];
-      std::size_t step = 1;
+      std::ptrdiff_t step = 1;
       const int* low = at;
-      while (low + step < end && low[step] < a) {
+      while (step < end - low && low[step] < a) {
         low += step;
         step *= 2;
       }
-      at = std::lower_bound(low, std::min(low + step + 1, end), a);
+      at = std::lower_bound(low, low + std::min(step + 1, end - low), a);
       double value;
       if (at != end && *at == a) {
         value = column[at - rows];
