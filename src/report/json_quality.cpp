@@ -14,50 +14,51 @@ namespace inertc {
 
 namespace {
 
-void add_ellipse_members(Json& j, const PositionQuality& q) {
-  j["semi_major_m"] = q.standard.semi_major;
-  j["semi_minor_m"] = q.standard.semi_minor;
-  j["azimuth_deg"] = q.standard.azimuth_degrees();
+// The members every ellipse row has, into the row open in `sink`.
+void put_ellipse_members(JsonSink& sink, const PositionQuality& q) {
+  sink.put("semi_major_m", q.standard.semi_major);
+  sink.put("semi_minor_m", q.standard.semi_minor);
+  sink.put("azimuth_deg", q.standard.azimuth_degrees());
   // The members named 95 keep their name's level (format 1.1) at every CONFIDENCE; the
   // confidence_* ones are at the level in force (the JSON's ellipses.confidence).
   const ErrorEllipse at95 = q.ellipse_at(0.95);
-  j["semi_major_95_m"] = at95.semi_major;
-  j["semi_minor_95_m"] = at95.semi_minor;
-  j["sd_up_m"] = q.sd_up;
-  j["up_95_m"] = q.up_interval_at(0.95);
-  j["confidence_semi_major_m"] = q.confidence.semi_major;
-  j["confidence_semi_minor_m"] = q.confidence.semi_minor;
-  j["confidence_up_m"] = q.up_interval;
+  sink.put("semi_major_95_m", at95.semi_major);
+  sink.put("semi_minor_95_m", at95.semi_minor);
+  sink.put("sd_up_m", q.sd_up);
+  sink.put("up_95_m", q.up_interval_at(0.95));
+  sink.put("confidence_semi_major_m", q.confidence.semi_major);
+  sink.put("confidence_semi_minor_m", q.confidence.semi_minor);
+  sink.put("confidence_up_m", q.up_interval);
 }
 
 }  // namespace
 
-Json error_ellipses_json(const std::vector<StationQuality>& stations) {
-  Json list = Json::array();
+void put_error_ellipses(JsonSink& sink, const std::vector<StationQuality>& stations) {
+  sink.open_array();
   for (const StationQuality& s : stations) {
-    Json j;
-    j["ssn"] = s.ssn;
-    add_ellipse_members(j, s.quality);
+    sink.open_object();
+    sink.put("ssn", s.ssn);
+    put_ellipse_members(sink, s.quality);
     Json covariance = Json::array();
     for (int r = 0; r < 3; ++r)
       covariance.push_back(
           {s.quality.covariance(r, 0), s.quality.covariance(r, 1), s.quality.covariance(r, 2)});
-    j["covariance_neu_m2"] = std::move(covariance);
-    list.push_back(std::move(j));
+    sink.put("covariance_neu_m2", std::move(covariance));
+    sink.close();
   }
-  return list;
+  sink.close();
 }
 
-Json relative_ellipses_json(const std::vector<RelativeQuality>& lines) {
-  Json list = Json::array();
+void put_relative_ellipses(JsonSink& sink, const std::vector<RelativeQuality>& lines) {
+  sink.open_array();
   for (const RelativeQuality& r : lines) {
-    Json j;
-    j["from"] = r.from_ssn;
-    j["to"] = r.to_ssn;
-    add_ellipse_members(j, r.quality);
-    list.push_back(std::move(j));
+    sink.open_object();
+    sink.put("from", r.from_ssn);
+    sink.put("to", r.to_ssn);
+    put_ellipse_members(sink, r.quality);
+    sink.close();
   }
-  return list;
+  sink.close();
 }
 
 Json closures_json(const DeckChecks& checks) {
@@ -108,32 +109,32 @@ Json warnings_json(const std::vector<DeckWarning>& warnings) {
   return list;
 }
 
-Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
+void put_blunder_detection(JsonSink& sink, const Deck& deck, const SnoopingResult& s) {
   const BMethodLevels& b = s.tests.levels;
-  Json j;
-  j["alpha0"] = b.alpha0;
-  j["beta0"] = b.beta0;
-  j["lambda0"] = b.lambda0;
-  j["critical_w"] = b.critical_w;
-  j["critical_tau"] = value_or_null(s.tests.tau_critical);
-  j["q"] = b.q;
-  j["alpha_q"] = b.alpha_q;
-  j["critical_q"] = b.critical_q;
-  j["critical_f"] = value_or_null(s.tests.f_critical);
-  j["readings_tested"] = s.tests.testable_count();
-  j["rejected_first_round"] = s.tests.rejected_count();
-  j["expected_rejections"] = s.tests.expected_rejections();
-  j["snoop"] = to_string(deck.options.snoop);
+  sink.open_object();
+  sink.put("alpha0", b.alpha0);
+  sink.put("beta0", b.beta0);
+  sink.put("lambda0", b.lambda0);
+  sink.put("critical_w", b.critical_w);
+  sink.put("critical_tau", value_or_null(s.tests.tau_critical));
+  sink.put("q", b.q);
+  sink.put("alpha_q", b.alpha_q);
+  sink.put("critical_q", b.critical_q);
+  sink.put("critical_f", value_or_null(s.tests.f_critical));
+  sink.put("readings_tested", s.tests.testable_count());
+  sink.put("rejected_first_round", s.tests.rejected_count());
+  sink.put("expected_rejections", s.tests.expected_rejections());
+  sink.put("snoop", to_string(deck.options.snoop));
   Json simulations = nullptr;
   if (s.level.simulations > 0) simulations = s.level.simulations;
-  j["level"] = {{"mode", to_string(s.level.mode)},
-                {"alpha_family", s.level.alpha_family},
-                {"alpha_reading", b.alpha_q},
-                {"readings_tested", s.level.tested},
-                {"per_reading_alpha_q", s.level.per_reading.alpha_q},
-                {"per_reading_critical_q", s.level.per_reading.critical_q},
-                {"simulations", simulations}};
-  j["suspect_limit"] = s.suspect_limit;
+  sink.put("level", {{"mode", to_string(s.level.mode)},
+                     {"alpha_family", s.level.alpha_family},
+                     {"alpha_reading", b.alpha_q},
+                     {"readings_tested", s.level.tested},
+                     {"per_reading_alpha_q", s.level.per_reading.alpha_q},
+                     {"per_reading_critical_q", s.level.per_reading.critical_q},
+                     {"simulations", simulations}});
+  sink.put("suspect_limit", s.suspect_limit);
   const auto listed = [](const std::vector<Suspect>& rows) {
     Json out = Json::array();
     for (const Suspect& x : rows)
@@ -156,9 +157,9 @@ Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
            {"left_out", x.left_out}});
     return out;
   };
-  j["suspects"] = listed(s.suspects);
-  j["flagged"] = listed(s.flagged);
-  j["stopped"] = s.stopped.empty() ? Json(nullptr) : Json(s.stopped);
+  sink.put("suspects", listed(s.suspects));
+  sink.put("flagged", listed(s.flagged));
+  sink.put("stopped", s.stopped.empty() ? Json(nullptr) : Json(s.stopped));
   if (s.cleaned_summary) {
     const CleanedSummary& c = *s.cleaned_summary;
     Json w;
@@ -167,73 +168,76 @@ Json blunder_detection_json(const Deck& deck, const SnoopingResult& s) {
     w["variance_of_unit_weight"] =
         c.variance_of_unit_weight ? Json(*c.variance_of_unit_weight) : Json(nullptr);
     w["chi_square_accepted"] = c.chi_square ? Json(c.chi_square->accepted) : Json(nullptr);
-    j["without_suspects"] = std::move(w);
+    sink.put("without_suspects", std::move(w));
   } else {
-    j["without_suspects"] = nullptr;
+    sink.put("without_suspects", nullptr);
   }
-  Json readings = Json::array();
+  // One row per reading and per difference, member by member: no Json is made for a row.
+  sink.open_array("readings");
   for (const ReadingTest& t : s.tests.readings) {
-    Json r;
-    r["deck_line"] = t.line;
-    r["sequence"] = t.sequence;
-    r["ssn"] = t.ssn;
-    r["leg"] = t.leg_number;
-    r["testable"] = t.testable;
-    r["statistic"] = t.testable ? Json(t.statistic) : Json(nullptr);
-    r["f_statistic"] = t.testable ? value_or_null(t.f_statistic) : Json(nullptr);
-    r["rejected"] = t.rejected;
-    r["blunder_north_m"] = t.blunder[0];
-    r["blunder_east_m"] = t.blunder[1];
-    r["blunder_up_m"] = t.blunder[2];
-    readings.push_back(std::move(r));
+    sink.open_object();
+    sink.put("deck_line", t.line);
+    sink.put("sequence", t.sequence);
+    sink.put("ssn", t.ssn);
+    sink.put("leg", t.leg_number);
+    sink.put("testable", t.testable);
+    sink.put("statistic", t.testable ? Json(t.statistic) : Json(nullptr));
+    sink.put("f_statistic", t.testable ? value_or_null(t.f_statistic) : Json(nullptr));
+    sink.put("rejected", t.rejected);
+    sink.put("blunder_north_m", t.blunder[0]);
+    sink.put("blunder_east_m", t.blunder[1]);
+    sink.put("blunder_up_m", t.blunder[2]);
+    sink.close();
   }
-  j["readings"] = std::move(readings);
-  Json differences = Json::array();
+  sink.close();
+  sink.open_array("differences");
   for (const DifferenceTest& d : s.tests.differences) {
-    differences.push_back({{"leg", d.leg_number},
-                           {"from", d.from_ssn},
-                           {"to", d.to_ssn},
-                           {"component", to_string(d.component)},
-                           {"w", value_or_null(d.w)},
-                           {"tau", value_or_null(d.tau)},
-                           {"w_rejected", d.w_rejected},
-                           {"tau_rejected", d.tau_rejected},
-                           {"mdb_m", value_or_null(d.mdb)}});
+    sink.open_object();
+    sink.put("leg", d.leg_number);
+    sink.put("from", d.from_ssn);
+    sink.put("to", d.to_ssn);
+    sink.put("component", to_string(d.component));
+    sink.put("w", value_or_null(d.w));
+    sink.put("tau", value_or_null(d.tau));
+    sink.put("w_rejected", d.w_rejected);
+    sink.put("tau_rejected", d.tau_rejected);
+    sink.put("mdb_m", value_or_null(d.mdb));
+    sink.close();
   }
-  j["differences"] = std::move(differences);
-  return j;
+  sink.close();
+  sink.close();
 }
 
-Json reliability_json(const SnoopingResult& s) {
-  Json out = Json::array();
+void put_reliability(JsonSink& sink, const SnoopingResult& s) {
+  sink.open_array();
   for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
     const ReadingTest& t = s.tests.readings[i];
-    Json r;
-    r["deck_line"] = t.line;
-    r["sequence"] = t.sequence;
-    r["ssn"] = t.ssn;
-    r["leg"] = t.leg_number;
-    r["testable"] = t.testable;
+    sink.open_object();
+    sink.put("deck_line", t.line);
+    sink.put("sequence", t.sequence);
+    sink.put("ssn", t.ssn);
+    sink.put("leg", t.leg_number);
+    sink.put("testable", t.testable);
     if (t.testable) {
       const ExternalReliability& e = s.external.readings[i];
-      r["mdb_m"] = t.mdb;
-      r["mdb_north_m"] = t.mdb_extent[0];
-      r["mdb_east_m"] = t.mdb_extent[1];
-      r["mdb_up_m"] = t.mdb_extent[2];
-      r["mdb_vector_m"] = {t.mdb_vector[0], t.mdb_vector[1], t.mdb_vector[2]};
-      r["bias_to_noise_ratio"] = t.bias_to_noise;
-      r["external_coordinate_m"] = e.coordinate;
-      r["external_ssn"] = e.station_ssn;
-      r["external_component"] = to_string(e.component);
-      r["external_length_ratio"] = e.line ? Json(e.length_ratio) : Json(nullptr);
-      r["external_line"] =
-          e.line ? Json({{"from", e.line_from_ssn}, {"to", e.line_to_ssn}}) : Json(nullptr);
+      sink.put("mdb_m", t.mdb);
+      sink.put("mdb_north_m", t.mdb_extent[0]);
+      sink.put("mdb_east_m", t.mdb_extent[1]);
+      sink.put("mdb_up_m", t.mdb_extent[2]);
+      sink.put("mdb_vector_m", {t.mdb_vector[0], t.mdb_vector[1], t.mdb_vector[2]});
+      sink.put("bias_to_noise_ratio", t.bias_to_noise);
+      sink.put("external_coordinate_m", e.coordinate);
+      sink.put("external_ssn", e.station_ssn);
+      sink.put("external_component", to_string(e.component));
+      sink.put("external_length_ratio", e.line ? Json(e.length_ratio) : Json(nullptr));
+      sink.put("external_line",
+               e.line ? Json({{"from", e.line_from_ssn}, {"to", e.line_to_ssn}}) : Json(nullptr));
     } else {
-      r["mdb_m"] = nullptr;
+      sink.put("mdb_m", nullptr);
     }
-    out.push_back(std::move(r));
+    sink.close();
   }
-  return out;
+  sink.close();
 }
 
 Json external_reliability_json(const SnoopingResult& s) {

@@ -114,6 +114,16 @@ void put_rows(JsonSink& sink, std::string_view key, const Rows& rows, Row row) {
   sink.close();
 }
 
+// The largest arrays, whose rows are written member by member (put_row opens, fills and closes
+// each): a row made as a Json of its own (an ordered map of its members, allocated, filled,
+// written and freed) took about half the time of writing a 100 x 100 grid's JSON.
+template <typename Rows, typename PutRow>
+void stream_rows(JsonSink& sink, std::string_view key, const Rows& rows, PutRow put_row) {
+  sink.open_array(key);
+  for (const auto& r : rows) put_row(sink, r);
+  sink.close();
+}
+
 Json iteration_json(const Deck& deck, const AdjustmentResult& result, const IterationRecord& r) {
   return {{"number", r.number},
           {"largest_correction_m", r.largest_correction},
@@ -150,25 +160,26 @@ Json parameter_json(const ObservationModel& model, const AdjustedParameter& p) {
           {"legs", p.legs}};
 }
 
-Json residual_json(const ObservationReport& o) {
-  Json row = {{"number", o.number},
-              {"kind", kind_name(o.kind)},
-              {"leg", value_or_null(o.leg)},
-              {"from", value_or_null(o.from)},
-              {"to", value_or_null(o.to)}};
+void put_residual(JsonSink& sink, const ObservationReport& o) {
+  sink.open_object();
+  sink.put("number", o.number);
+  sink.put("kind", kind_name(o.kind));
+  sink.put("leg", value_or_null(o.leg));
+  sink.put("from", value_or_null(o.from));
+  sink.put("to", value_or_null(o.to));
   if (o.kind == ObservationKind::ParameterWeight) {
-    row["component"] = "parameter";
-    row["category"] = o.category + 1;
-    row["parameter"] = o.parameter;
+    sink.put("component", "parameter");
+    sink.put("category", o.category + 1);
+    sink.put("parameter", o.parameter);
   } else {
-    row["component"] = to_string(o.component);
+    sink.put("component", to_string(o.component));
   }
-  row["v"] = o.v;
-  row["sd_v"] = o.sd_v;
-  row["v_over_sd"] = value_or_null(o.v_over_sd);
-  row["redundancy"] = o.redundancy;
-  row["deck_line"] = o.line;
-  return row;
+  sink.put("v", o.v);
+  sink.put("sd_v", o.sd_v);
+  sink.put("v_over_sd", value_or_null(o.v_over_sd));
+  sink.put("redundancy", o.redundancy);
+  sink.put("deck_line", o.line);
+  sink.close();
 }
 
 Json scheme_json(const StudyRow& r) {
@@ -198,18 +209,20 @@ Json poorly_determined_json(const Deck& deck, const AdjustmentResult& result,
           {"pivot_ratio", p.pivot_ratio}};
 }
 
-Json line_accuracy_json(const Deck& deck, const LineResult& r) {
+void put_line_accuracy(JsonSink& sink, const Deck& deck, const LineResult& r) {
   const LineAccuracy& a = r.accuracy;
-  return {{"from", deck.network.stations[r.line.from].ssn},
-          {"to", deck.network.stations[r.line.to].ssn},
-          {"length_m", a.length},
-          {"sd_m", a.sd},
-          {"ratio_propagated", json_ratio(a.propagated)},
-          {"shift_m", a.shift},
-          {"ratio_shift", json_ratio(a.from_shift)},
-          {"three_sigma_m", a.three_sigma},
-          {"sd_posterior_m", a.sd_posterior},
-          {"ratio_propagated_posterior", json_ratio(a.propagated_posterior)}};
+  sink.open_object();
+  sink.put("from", deck.network.stations[r.line.from].ssn);
+  sink.put("to", deck.network.stations[r.line.to].ssn);
+  sink.put("length_m", a.length);
+  sink.put("sd_m", a.sd);
+  sink.put("ratio_propagated", json_ratio(a.propagated));
+  sink.put("shift_m", a.shift);
+  sink.put("ratio_shift", json_ratio(a.from_shift));
+  sink.put("three_sigma_m", a.three_sigma);
+  sink.put("sd_posterior_m", a.sd_posterior);
+  sink.put("ratio_propagated_posterior", json_ratio(a.propagated_posterior));
+  sink.close();
 }
 
 // The members of adjustment_json(), into the object open in `sink`.
@@ -236,15 +249,15 @@ void put_adjustment(JsonSink& sink, const Deck& deck, const AdjustmentResult& re
   const ObservationModel& model = observation_model(deck.options.model);
   put_rows(sink, "parameters", adjusted_parameters(deck, result),
            [&](const AdjustedParameter& p) { return parameter_json(model, p); });
-  put_rows(sink, "residuals", observation_reports(deck, result), residual_json);
+  stream_rows(sink, "residuals", observation_reports(deck, result), put_residual);
   put_rows(sink, "poorly_determined", result.poorly_determined,
            [&](const PoorlyDetermined& p) { return poorly_determined_json(deck, result, p); });
 }
 
 // The members of add_accuracy_json(), into the object open in `sink`.
 void put_accuracy(JsonSink& sink, const Deck& deck, const AccuracyAnalysis& analysis) {
-  put_rows(sink, "length_relative_accuracies", analysis.lines,
-           [&](const LineResult& r) { return line_accuracy_json(deck, r); });
+  stream_rows(sink, "length_relative_accuracies", analysis.lines,
+              [&](JsonSink& out, const LineResult& r) { put_line_accuracy(out, deck, r); });
   if (!analysis.summary) {
     sink.put("min_ratio_propagated", nullptr);
     sink.put("min_ratio_shift", nullptr);
@@ -496,8 +509,10 @@ void put_results(JsonSink& sink, const Deck& deck, const RunResults& results, bo
     sink.put("correlations", correlations_json(deck, main, *results.correlations));
   sink.put("ordering", ordering_json(main.ordering_report, print_times));
   sink.put("ellipses", confidence_json(results.confidence));
-  sink.put("error_ellipses", error_ellipses_json(results.station_quality));
-  sink.put("relative_ellipses", relative_ellipses_json(results.relative_quality));
+  sink.key("error_ellipses");
+  put_error_ellipses(sink, results.station_quality);
+  sink.key("relative_ellipses");
+  put_relative_ellipses(sink, results.relative_quality);
   sink.put("fgdc_accuracy", fgdc_accuracy_json(results.fgdc));
   if (results.projected) {
     const ProjectedCoordinates& p = *results.projected;
@@ -521,8 +536,10 @@ void put_results(JsonSink& sink, const Deck& deck, const RunResults& results, bo
   put_rows(sink, "geometry", results.geometry,
            [](const CollinearHeldStations& note) { return Json(note.words); });
   if (results.blunders.has_value()) {
-    sink.put("blunder_detection", blunder_detection_json(deck, *results.blunders));
-    sink.put("reliability", reliability_json(*results.blunders));
+    sink.key("blunder_detection");
+    put_blunder_detection(sink, deck, *results.blunders);
+    sink.key("reliability");
+    put_reliability(sink, *results.blunders);
     sink.put("external_reliability", external_reliability_json(*results.blunders));
   }
   if (results.robust.has_value()) sink.put("robust", robust_json(*results.robust));

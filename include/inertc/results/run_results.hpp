@@ -19,8 +19,10 @@
 ///     listing_adjustment.cpp that says when the section is left out and calls the writer.
 ///  4. Add its JSON member in put_results() (json_writer.cpp, which results_json() and the
 ///     streamed write_results_json() share), beside the others of its kind (per adjustment, or
-///     per run): a large array row by row (put_rows), so that the file is never held whole;
-///     and document the member in README.md.
+///     per run): a large array row by row (put_rows), so that the file is never held whole,
+///     and the largest member by member (stream_rows, or a put_ function of json_quality.hpp
+///     that opens and closes each row in the sink), so that no row is a Json of its own; and
+///     document the member in README.md.
 /// A result within an existing section (a column, a line) is the same with steps 3 and 4
 /// editing that section's writer and JSON member.
 
