@@ -97,6 +97,16 @@ std::optional<double> variance_of_unit_weight(double vtpv, int df) {
   return vtpv / df;
 }
 
+// Whether CHOLMOD's AMD and METIS are both among ORDER=AUTO's candidates, as covariance_factor()
+// compares them.
+bool compares_amd_and_metis(const std::vector<CholeskySolver::Candidate>& candidates) {
+  const auto has = [&](CholmodOrdering o) {
+    return std::any_of(candidates.begin(), candidates.end(),
+                       [o](const auto& c) { return !c.permutation && c.fallback == o; });
+  };
+  return has(CholmodOrdering::Amd) && has(CholmodOrdering::Metis);
+}
+
 // A Gauss-Newton correction and how it was solved for (IterationRecord's two fields).
 struct Correction {
   Eigen::VectorXd dx;
@@ -123,7 +133,9 @@ class NormalSystem {
         normal_(observations, index.size()) {}
 
   /// The factor at the solution for the covariances (covariance_factor()), with `cliques` on
-  /// its pattern. The iterations' factor is freed first, so that the two are never held at once.
+  /// its pattern: on the iterations' own analysis when they add nothing to it and ORDER=AUTO took
+  /// AMD or METIS (IterationsAnalysis), else analysed afresh, the iterations' factor freed first,
+  /// so that the two are never held at once.
   [[nodiscard]] CovarianceFactor factor_for_covariances(const Eigen::VectorXd& x,
                                                         std::vector<std::vector<int>> cliques,
                                                         double cliques_seconds,
@@ -134,8 +146,11 @@ class NormalSystem {
     // ordering of section 3, from the iterations' last factorisation (the last iteration's, or
     // the first's when the later ones were refined with its factor).
     const bool iterated = solver_.factorisations() > 0;
-    solver_ = CholeskySolver();
-    CovarianceFactor factor = covariance_factor(normal_, std::move(cliques), counters);
+    std::optional<IterationsAnalysis> analysed;
+    if (cholmod_chosen_) analysed = IterationsAnalysis{&solver_, *cholmod_chosen_};
+    CovarianceFactor factor =
+        covariance_factor(normal_, std::move(cliques), counters, PairMethod::Automatic, analysed);
+    solver_ = CholeskySolver();  // taken, or freed before the analysis: either way empty
     report_.covariance_factor_nonzeros = factor.factor_nonzeros;
     report_.covariance_ordering = factor.ordering == CholmodOrdering::Metis ? "METIS" : "AMD";
     report_.seconds += cliques_seconds + factor.analysis_seconds;
@@ -204,6 +219,9 @@ class NormalSystem {
   // kRefineFromFlopsPerNonzero), with the factor of the N whose scale is factored_scale_.
   bool refined_ = false;
   Eigen::VectorXd factored_scale_;
+  // The ordering ORDER=AUTO took when it was CHOLMOD's AMD or METIS, compared with each other
+  // among its candidates: the analysis covariance_factor() would make of N's own pattern.
+  std::optional<CholmodOrdering> cholmod_chosen_;
   int iterations_ = 0;          // correction_at() calls
   int factored_iteration_ = 0;  // the one that factorised last
   std::vector<LinearisedRow> rows_;
@@ -247,6 +265,8 @@ class NormalSystem {
     const std::size_t chosen = solver_.analyse_cheapest(normal_.scaled_matrix(), candidates);
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
     const std::string name = automatic ? ordering_.candidates[chosen].name : ordering_.name;
+    if (automatic && !candidates[chosen].permutation && compares_amd_and_metis(candidates))
+      cholmod_chosen_ = candidates[chosen].fallback;
     if (ordering_figures_) {
       report_ = inertc::ordering_report(graph, solver_.permutation(), name);
       if (automatic && banker) {

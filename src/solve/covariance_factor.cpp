@@ -30,7 +30,8 @@ constexpr std::optional<int> kRecurrenceFromUnknowns = std::nullopt;
 
 CovarianceFactor covariance_factor(const NormalEquations& normal,
                                    std::vector<std::vector<int>> cliques,
-                                   CofactorCounters* counters, PairMethod method) {
+                                   CofactorCounters* counters, PairMethod method,
+                                   std::optional<IterationsAnalysis> iterations) {
   CovarianceFactor out;
   CholeskySolver solver;
   if (method == PairMethod::Automatic)
@@ -44,14 +45,27 @@ CovarianceFactor covariance_factor(const NormalEquations& normal,
   // 14,385 -> 12,769 non-zeros); AMD stays where it is the cheaper (data/tutorial.dat).
   const std::vector<CholeskySolver::Candidate> orderings{{std::nullopt, CholmodOrdering::Amd},
                                                          {std::nullopt, CholmodOrdering::Metis}};
-  std::size_t chosen = 0;
+  const auto analyse = [&](const Eigen::SparseMatrix<double>& pattern) {
+    if (iterations && iterations->solver) *iterations->solver = CholeskySolver();
+    if (counters) ++counters->analyses;
+    out.ordering = orderings[solver.analyse_cheapest(pattern, orderings)].fallback;
+  };
   if (method == PairMethod::OnPattern) {
-    chosen = solver.analyse_cheapest(with_cliques(normal.scaled_matrix(), cliques), orderings);
+    const Eigen::SparseMatrix<double> pattern = with_cliques(normal.scaled_matrix(), cliques);
     std::vector<std::vector<int>>().swap(cliques);
+    // No pair added: the analysis of `orderings` would be the iterations' own, value for value.
+    if (iterations && iterations->solver &&
+        pattern.nonZeros() == normal.scaled_matrix().nonZeros()) {
+      solver = std::move(*iterations->solver);
+      *iterations->solver = CholeskySolver();  // empty, as the header says, not moved from
+      out.ordering = iterations->ordering;
+      out.iterations_analysis = true;
+    } else {
+      analyse(pattern);
+    }
   } else {
-    chosen = solver.analyse_cheapest(normal.scaled_matrix(), orderings);
+    analyse(normal.scaled_matrix());
   }
-  out.ordering = orderings[chosen].fallback;
   out.factor_nonzeros = solver.factor_nonzeros();
   const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
   out.analysis_seconds = elapsed.count();

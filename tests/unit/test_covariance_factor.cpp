@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "inertc/adjustment/adjustment.hpp"
+#include "inertc/adjustment/covariance_cliques.hpp"
 #include "inertc/simulator/simulator.hpp"
 #include "inertc/solve/covariance_factor.hpp"
 #include "inertc/solve/observation_equations.hpp"
@@ -195,4 +196,96 @@ TEST_CASE("A block of entries is entry() pair by pair, in any order, and none of
       CHECK(std::abs(solved(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) -
                      c.q(with_off[a], with_off[b])) <
             pair_tolerance(c.q, with_off[a], with_off[b]));
+}
+
+TEST_CASE("The factor at the solution takes the iterations' analysis when the pairs add nothing",
+          "[cofactors]") {
+  const FactorCase c = factor_case();
+  const int n = c.result.unknown_count();
+  // The iterations' analysis as ORDER=AUTO makes it (AMD and METIS compared), and a factor in it.
+  const auto iterations_solver = [&](CholmodOrdering& taken) {
+    CholeskySolver solver;
+    const std::size_t k = solver.analyse_cheapest(
+        c.normal.scaled_matrix(),
+        {{std::nullopt, CholmodOrdering::Amd}, {std::nullopt, CholmodOrdering::Metis}});
+    REQUIRE(k < 2);
+    taken = k == 0 ? CholmodOrdering::Amd : CholmodOrdering::Metis;
+    REQUIRE(solver.factorise(c.normal.scaled_matrix()));
+    return solver;
+  };
+  // Every pair of an observation row is coupled in N: these cliques add nothing to its pattern.
+  std::vector<std::vector<int>> on_n;
+  for (std::size_t i = 0; i < c.result.observations.size(); i += 7)
+    on_n.push_back(row_pattern(c.result.observations[i]));
+  CholmodOrdering taken = CholmodOrdering::Amd;
+  CholeskySolver solver = iterations_solver(taken);
+  CofactorCounters fresh_counted, reused_counted;
+  const CovarianceFactor fresh = covariance_factor(c.normal, on_n, &fresh_counted);
+  const CovarianceFactor reused =
+      covariance_factor(c.normal, on_n, &reused_counted, PairMethod::OnPattern, {{&solver, taken}});
+  CHECK_FALSE(fresh.iterations_analysis);
+  CHECK(reused.iterations_analysis);
+  CHECK(fresh_counted.analyses == 1);
+  CHECK(reused_counted.analyses == 0);
+  CHECK(reused_counted.factorisations == 1);
+  CHECK(solver.analyses() == 0);  // taken: what is left is empty
+  // The same analysis, so the same factor and inverse: equal, not merely close.
+  CHECK(reused.ordering == fresh.ordering);
+  CHECK(reused.factor_nonzeros == fresh.factor_nonzeros);
+  CHECK(reused.pivot_ratios == fresh.pivot_ratios);
+  CHECK(reused.scaled_diagonal == fresh.scaled_diagonal);
+  long compared = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j <= i; ++j) {
+      const auto a = fresh.cofactors.entry(i, j), b = reused.cofactors.entry(i, j);
+      REQUIRE(a.has_value() == b.has_value());
+      if (!a) continue;
+      CHECK(*a == *b);
+      CHECK(std::abs(*b - c.q(i, j)) < pair_tolerance(c.q, i, j));  // and the dense inverse's
+      ++compared;
+    }
+  CHECK(compared > n);
+  // A pair off N's pattern (the first station with the last): analysed afresh, the iterations'
+  // factor freed first, and its pair on the new pattern.
+  const int last = c.result.unknowns.station_unknowns() - 3;
+  CholeskySolver other = iterations_solver(taken);
+  CofactorCounters counted;
+  const CovarianceFactor own =
+      covariance_factor(c.normal, {{0, last}}, &counted, PairMethod::OnPattern, {{&other, taken}});
+  CHECK_FALSE(own.iterations_analysis);
+  CHECK(counted.analyses == 1);
+  CHECK(other.analyses() == 0);
+  REQUIRE(own.cofactors.entry(0, last).has_value());
+  CHECK(std::abs(*own.cofactors.entry(0, last) - c.q(0, last)) < pair_tolerance(c.q, 0, last));
+}
+
+TEST_CASE("An adjustment without the reading tests' pairs factors at the solution unanalysed",
+          "[cofactors]") {
+  // ORDER=AUTO's analysis is taken for the factor at the solution: the same numbers as the
+  // ordering it took asked for by name, whose factor at the solution is analysed afresh.
+  SimulationOptions options;
+  options.seed = 23;
+  options.deck_scheme = "DCA";
+  const Deck deck = simulate(options).deck;
+  CofactorCounters automatic, named;
+  const AdjustmentResult a =
+      adjust(deck, {.covariance_cliques = listing_cliques(false), .cofactor_counters = &automatic});
+  const Ordering taken =
+      a.ordering_report.method == "METIS" ? cholmod_metis_ordering() : cholmod_amd_ordering();
+  REQUIRE((a.ordering_report.method == "AMD" || a.ordering_report.method == "METIS"));
+  const AdjustmentResult b = adjust(deck, {.ordering = taken,
+                                           .covariance_cliques = listing_cliques(false),
+                                           .cofactor_counters = &named});
+  CHECK(automatic.analyses == 0);
+  CHECK(named.analyses == 1);
+  CHECK(automatic.factorisations == 1);
+  REQUIRE(a.standard_deviations.size() == b.standard_deviations.size());
+  CHECK(a.standard_deviations == b.standard_deviations);
+  CHECK(a.values == b.values);
+  CHECK(a.vtpv == b.vtpv);
+  REQUIRE(a.residuals.size() == b.residuals.size());
+  for (std::size_t i = 0; i < a.residuals.size(); ++i) {
+    CHECK(a.residuals[i].residual_sd == b.residuals[i].residual_sd);
+    CHECK(a.residuals[i].redundancy == b.residuals[i].redundancy);
+  }
 }

@@ -34,7 +34,8 @@ class SelectedInverse;  // the solve stage's (src/solve/selected_inverse.hpp)
 /// outlive them. Not synchronised.
 struct CofactorCounters {
   long factorisations = 0;  ///< factors made for cofactors (covariance_factor())
-  long blocks = 0;          ///< calls of Cofactors::block()
+  long analyses = 0;  ///< their symbolic analyses (none on the iterations', IterationsAnalysis)
+  long blocks = 0;    ///< calls of Cofactors::block()
   long columns_solved = 0;  ///< columns solved by substitution (column(), block())
 };
 

@@ -15,6 +15,13 @@
 /// but was 3-4 times slower on every grid measured, so PairMethod::Automatic keeps them on the
 /// pattern (covariance_factor.cpp has the figures).
 ///
+/// Where the cliques add no pair to N's pattern (a run without the reading tests, each scheme of
+/// a study, which names no cliques), the analysis made here would be the iterations' own when
+/// ORDER=AUTO compared AMD and METIS and took one of them: the same pattern, the same two
+/// orderings and the same rule for the cheaper. That analysis is then factored again instead
+/// (IterationsAnalysis): one analysis fewer, and the factor's storage used again instead of a
+/// new one faulted in.
+///
 /// The one recipe for Q: the adjustment makes it with the cliques its caller names
 /// (AdjustmentOptions::covariance_cliques), the reading tests with the readings' couplings when
 /// the adjustment's pattern lacks them (reading_cofactors()).
@@ -25,6 +32,7 @@
 
 #include "inertc/solve/cofactors.hpp"
 #include "inertc/solve/normal_equations.hpp"
+#include "inertc/solve/solver.hpp"
 
 namespace inertc {
 
@@ -41,6 +49,17 @@ struct CovarianceFactor {
   double analysis_seconds = 0.0;                    ///< the cliques added and the symbolic analysis
   PairMethod method = PairMethod::OnPattern;        ///< how the pairs were held (never Automatic)
   long recurrence_segments = 0;                     ///< Cofactors::with_pairs()' work, if taken
+  bool iterations_analysis = false;  ///< factored on IterationsAnalysis, no analysis of its own
+};
+
+/// The iterations' analysis of N's own pattern, offered to covariance_factor(): `solver`
+/// analysed it by ORDER=AUTO, which compared AMD and METIS (CHOLMOD's own, among its
+/// candidates) and took `ordering`, one of the two. covariance_factor() factors with it when the
+/// cliques add nothing to the pattern (moving it out of `solver`), and otherwise frees it (an
+/// empty solver is left) before it analyses, so that two factors are never held at once.
+struct IterationsAnalysis {
+  CholeskySolver* solver = nullptr;
+  CholmodOrdering ordering = CholmodOrdering::Amd;
 };
 
 /// The cofactors of `normal`, assembled at the solution, holding every pair of each of `cliques`
@@ -48,9 +67,11 @@ struct CovarianceFactor {
 /// the numeric factorisation, which is the peak of the memory. `counters`, when given, counts the
 /// factorisation and is kept by the cofactors, which count what they are asked for into it
 /// (cofactors.hpp): it must outlive them.
-[[nodiscard]] CovarianceFactor covariance_factor(const NormalEquations& normal,
-                                                 std::vector<std::vector<int>> cliques,
-                                                 CofactorCounters* counters = nullptr,
-                                                 PairMethod method = PairMethod::Automatic);
+/// `iterations`, when given, is taken as that analysis where the pattern allows (on the pattern
+/// only; the recurrence analyses N alone afresh).
+[[nodiscard]] CovarianceFactor covariance_factor(
+    const NormalEquations& normal, std::vector<std::vector<int>> cliques,
+    CofactorCounters* counters = nullptr, PairMethod method = PairMethod::Automatic,
+    std::optional<IterationsAnalysis> iterations = std::nullopt);
 
 }  // namespace inertc
