@@ -31,6 +31,15 @@ void put_ellipse_members(JsonSink& sink, const PositionQuality& q) {
   sink.put("confidence_up_m", q.up_interval);
 }
 
+// The members that name a reading and say whether it is testable, first in each of its rows.
+void put_reading_names(JsonSink& sink, const ReadingTest& t) {
+  sink.put("deck_line", t.line);
+  sink.put("sequence", t.sequence);
+  sink.put("ssn", t.ssn);
+  sink.put("leg", t.leg_number);
+  sink.put("testable", t.testable);
+}
+
 }  // namespace
 
 void put_error_ellipses(JsonSink& sink, const std::vector<StationQuality>& stations) {
@@ -176,11 +185,7 @@ void put_blunder_detection(JsonSink& sink, const Deck& deck, const SnoopingResul
   sink.open_array("readings");
   for (const ReadingTest& t : s.tests.readings) {
     sink.open_object();
-    sink.put("deck_line", t.line);
-    sink.put("sequence", t.sequence);
-    sink.put("ssn", t.ssn);
-    sink.put("leg", t.leg_number);
-    sink.put("testable", t.testable);
+    put_reading_names(sink, t);
     sink.put("statistic", t.testable ? Json(t.statistic) : Json(nullptr));
     sink.put("f_statistic", t.testable ? value_or_null(t.f_statistic) : Json(nullptr));
     sink.put("rejected", t.rejected);
@@ -213,11 +218,7 @@ void put_reliability(JsonSink& sink, const SnoopingResult& s) {
   for (std::size_t i = 0; i < s.tests.readings.size(); ++i) {
     const ReadingTest& t = s.tests.readings[i];
     sink.open_object();
-    sink.put("deck_line", t.line);
-    sink.put("sequence", t.sequence);
-    sink.put("ssn", t.ssn);
-    sink.put("leg", t.leg_number);
-    sink.put("testable", t.testable);
+    put_reading_names(sink, t);
     if (t.testable) {
       const ExternalReliability& e = s.external.readings[i];
       sink.put("mdb_m", t.mdb);
