@@ -147,7 +147,10 @@ class NormalSystem {
     // the first's when the later ones were refined with its factor).
     const bool iterated = solver_.factorisations() > 0;
     std::optional<IterationsAnalysis> analysed;
-    if (cholmod_chosen_) analysed = IterationsAnalysis{&solver_, *cholmod_chosen_};
+    if (cholmod_chosen_)
+      analysed = IterationsAnalysis{&solver_, *cholmod_chosen_};  // it frees what it does not take
+    else
+      solver_ = CholeskySolver();
     CovarianceFactor factor =
         covariance_factor(normal_, std::move(cliques), counters, PairMethod::Automatic, analysed);
     solver_ = CholeskySolver();  // taken, or freed before the analysis: either way empty
