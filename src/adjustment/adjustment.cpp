@@ -146,14 +146,10 @@ class NormalSystem {
     // ordering of section 3, from the iterations' last factorisation (the last iteration's, or
     // the first's when the later ones were refined with its factor).
     const bool iterated = solver_.factorisations() > 0;
-    std::optional<IterationsAnalysis> analysed;
-    if (cholmod_chosen_)
-      analysed = IterationsAnalysis{&solver_, *cholmod_chosen_};  // it frees what it does not take
-    else
-      solver_ = CholeskySolver();
+    // Taken, or freed before the analysis: solver_ is empty after it either way.
     CovarianceFactor factor =
-        covariance_factor(normal_, std::move(cliques), counters, PairMethod::Automatic, analysed);
-    solver_ = CholeskySolver();  // taken, or freed before the analysis: either way empty
+        covariance_factor(normal_, std::move(cliques), counters, PairMethod::Automatic,
+                          IterationsAnalysis{&solver_, cholmod_chosen_});
     report_.covariance_factor_nonzeros = factor.factor_nonzeros;
     report_.covariance_ordering = factor.ordering == CholmodOrdering::Metis ? "METIS" : "AMD";
     report_.seconds += cliques_seconds + factor.analysis_seconds;

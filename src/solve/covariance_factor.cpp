@@ -54,11 +54,11 @@ CovarianceFactor covariance_factor(const NormalEquations& normal,
     const Eigen::SparseMatrix<double> pattern = with_cliques(normal.scaled_matrix(), cliques);
     std::vector<std::vector<int>>().swap(cliques);
     // No pair added: the analysis of `orderings` would be the iterations' own, value for value.
-    if (iterations && iterations->solver &&
+    if (iterations && iterations->solver && iterations->ordering &&
         pattern.nonZeros() == normal.scaled_matrix().nonZeros()) {
       solver = std::move(*iterations->solver);
       *iterations->solver = CholeskySolver();  // empty, as the header says, not moved from
-      out.ordering = iterations->ordering;
+      out.ordering = *iterations->ordering;
       out.iterations_analysis = true;
     } else {
       analyse(pattern);

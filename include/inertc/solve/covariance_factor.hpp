@@ -52,14 +52,14 @@ struct CovarianceFactor {
   bool iterations_analysis = false;  ///< factored on IterationsAnalysis, no analysis of its own
 };
 
-/// The iterations' analysis of N's own pattern, offered to covariance_factor(): `solver`
-/// analysed it by ORDER=AUTO, which compared AMD and METIS (CHOLMOD's own, among its
-/// candidates) and took `ordering`, one of the two. covariance_factor() factors with it when the
-/// cliques add nothing to the pattern (moving it out of `solver`), and otherwise frees it (an
-/// empty solver is left) before it analyses, so that two factors are never held at once.
+/// The iterations' solver, handed to covariance_factor(), which leaves it empty either way: its
+/// analysis of N's own pattern is factored again when the cliques add nothing to the pattern and
+/// `ordering` is set (ORDER=AUTO compared AMD and METIS, CHOLMOD's own, among its candidates and
+/// took that one); otherwise its factor is freed before the analysis, so that two factors are
+/// never held at once.
 struct IterationsAnalysis {
   CholeskySolver* solver = nullptr;
-  CholmodOrdering ordering = CholmodOrdering::Amd;
+  std::optional<CholmodOrdering> ordering;
 };
 
 /// The cofactors of `normal`, assembled at the solution, holding every pair of each of `cliques`
@@ -68,7 +68,7 @@ struct IterationsAnalysis {
 /// factorisation and is kept by the cofactors, which count what they are asked for into it
 /// (cofactors.hpp): it must outlive them.
 /// `iterations`, when given, is taken as that analysis where the pattern allows (on the pattern
-/// only; the recurrence analyses N alone afresh).
+/// only; the recurrence analyses N alone afresh), and is left empty in every case.
 [[nodiscard]] CovarianceFactor covariance_factor(
     const NormalEquations& normal, std::vector<std::vector<int>> cliques,
     CofactorCounters* counters = nullptr, PairMethod method = PairMethod::Automatic,
